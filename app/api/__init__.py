@@ -1,0 +1,65 @@
+"""FastAPI application factory: routes, problem+json errors, body limit, the page."""
+
+from __future__ import annotations
+
+from contextlib import asynccontextmanager
+from collections.abc import AsyncIterator
+
+from fastapi import FastAPI
+from fastapi.responses import FileResponse
+from fastapi.staticfiles import StaticFiles
+
+from app import __version__
+from app.api import problems
+from app.api.limits import BodyLimitMiddleware
+from app.api.routes import health, library, scenes
+from app.api.service import SceneService
+from app.pipeline import Pipeline
+from app.settings import Settings
+from app.store import SceneStore
+
+
+def create_app(settings: Settings | None = None, pipeline: Pipeline | None = None) -> FastAPI:
+    settings = settings or Settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        settings.data_dir.mkdir(parents=True, exist_ok=True)
+        store = SceneStore(settings.data_dir)
+        pipe = pipeline or Pipeline(
+            library_dir=settings.library_dir,
+            width_px=settings.scene_width_px,
+            height_px=settings.scene_height_px,
+            max_objects=settings.max_objects,
+        )
+        app.state.service = SceneService(
+            pipe, store, workers=settings.workers, queue_size=settings.queue_size, timeout_s=settings.request_timeout_s
+        )
+        try:
+            yield
+        finally:
+            app.state.service.shutdown()
+            store.close()
+
+    app = FastAPI(
+        title="sketchbot",
+        version=__version__,
+        description="Describe a scene in plain English; get the composed scene, a line drawing and "
+        "ABB IRB 120 pen trajectories. Errors are application/problem+json.",
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    problems.install(app)
+    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    app.include_router(health.router)
+    app.include_router(scenes.router)
+    app.include_router(library.router)
+
+    static_dir = settings.static_dir
+    app.mount("/static", StaticFiles(directory=static_dir), name="static")
+
+    @app.get("/", include_in_schema=False)
+    def index() -> FileResponse:
+        return FileResponse(static_dir / "index.html", media_type="text/html")
+
+    return app

@@ -1,0 +1,163 @@
+"""Request and response bodies of the HTTP API, as the OpenAPI document shows them."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+MAX_TEXT = 2000
+
+
+class SceneOptions(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class SceneCreate(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    text: str = Field(min_length=1, max_length=MAX_TEXT, description="The scene, described in plain English.")
+    seed: int = Field(default=0, ge=0, le=2**32 - 1, description="Every random choice flows from this seed.")
+    options: SceneOptions | None = None
+
+
+class EditCreate(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    text: str = Field(min_length=1, max_length=MAX_TEXT, description='An edit in words, e.g. "make the dog bigger".')
+
+
+class Health(BaseModel):
+    status: str
+    version: str
+    scenes: int
+
+
+class Problem(BaseModel):
+    """RFC 9457 problem details."""
+
+    model_config = ConfigDict(extra="allow")
+
+    type: str = "about:blank"
+    title: str
+    status: int
+    detail: str
+
+
+class EntityOut(BaseModel):
+    id: str
+    label: str
+    text: str
+    properties: list[str]
+    property_kinds: dict[str, list[str]] = {}
+    sentence: int
+
+
+class FrameOut(BaseModel):
+    agent: str
+    agent_properties: list[str]
+    verb: str | None
+    relation: str
+    themes: list[str]
+    theme_properties: list[list[str]]
+    sentence: int
+
+
+class DRMOut(BaseModel):
+    ids: list[str] = Field(description="Row and column objects of the matrix.")
+    matrix: list[list[int]] = Field(description="Dependency relation matrix (eq. 4.1-4.3).")
+    order: list[str] = Field(description="Placement order, f(DRM) ascending (eq. 4.4).")
+
+
+class LayoutObjectOut(BaseModel):
+    id: str
+    label: str
+    box: list[float] = Field(description="[x, y, w, h] normalised to the canvas, origin top-left, y down.")
+    z: int
+    flip: bool = False
+
+
+class RelationOut(BaseModel):
+    agent: str
+    relation: str
+    theme: str
+    satisfied: bool
+    themes: list[str] | None = None
+
+
+class LayoutOut(BaseModel):
+    text: str
+    context: str
+    objects: list[LayoutObjectOut]
+    relations: list[RelationOut]
+
+
+class ProvenanceOut(BaseModel):
+    source: str
+    asset_id: str
+    title: str
+    licence: str
+    attribution: str
+    url: str | None = None
+    author: str | None = None
+
+
+class ObjectOut(BaseModel):
+    id: str
+    label: str
+    box_px: list[int]
+    z: int
+    flip: bool
+    verified: bool
+    colour: str | None = None
+    asset: ProvenanceOut
+
+
+class SceneOut(BaseModel):
+    id: str
+    revision: int
+    created_at: str
+    text: str
+    seed: int
+    edits: list[str] = Field(description="The edits in effect in this revision, in order.")
+    context: str
+    entities: list[EntityOut]
+    frames: list[FrameOut]
+    drm: DRMOut
+    layout: LayoutOut
+    objects: list[ObjectOut]
+    missing: list[str] = Field(description="Labels for which the library has no picture (not drawn).")
+    warnings: list[str]
+    trace: list[str] = Field(description="Supervisor events executed while generating, in order.")
+    timings: dict[str, float] = Field(description="Seconds per stage.")
+    drawing: dict[str, Any] = Field(description="Strokes, pen-down and pen-up length (mm), pen lifts, time (s).")
+    links: dict[str, str]
+
+
+class RevisionOut(BaseModel):
+    revision: int
+    created_at: str
+    action: str
+    edit_text: str | None
+    edits: list[str]
+    links: dict[str, str]
+
+
+class RevisionList(BaseModel):
+    id: str
+    latest: int
+    revisions: list[RevisionOut]
+
+
+class AssetOut(BaseModel):
+    model_config = ConfigDict(extra="allow")
+
+    id: str
+    label: str
+    licence: str
+    attribution: str
+
+
+class LibrarySearch(BaseModel):
+    query: str
+    results: list[AssetOut]

@@ -1,0 +1,88 @@
+"""sketchbot serve | draw | layout: the whole pipeline from a shell."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import typer
+
+from app.cli._app import cli, fail, guarded
+from app.errors import SketchbotInputError
+
+
+def _pipeline():  # noqa: ANN202 - imported lazily so `--help` stays fast
+    from app.pipeline import Pipeline
+    from app.settings import Settings
+
+    settings = Settings()
+    return Pipeline(
+        library_dir=settings.library_dir,
+        width_px=settings.scene_width_px,
+        height_px=settings.scene_height_px,
+        max_objects=settings.max_objects,
+    )
+
+
+@cli.command()
+@guarded
+def serve(
+    host: str = typer.Option("127.0.0.1", help="Address to listen on."),
+    port: int = typer.Option(8000, min=1, max=65535, help="Port to listen on."),
+) -> None:
+    """Run the web service and its page (SKETCHBOT_DATA_DIR holds the database and files)."""
+    import uvicorn
+
+    from app.api import create_app
+
+    typer.echo(f"sketchbot: serving http://{host}:{port}/", err=True)
+    uvicorn.run(create_app(), host=host, port=port, log_level="info")
+
+
+@cli.command()
+@guarded
+def draw(
+    text: str = typer.Argument(..., help="The scene, in plain English."),
+    edit: list[str] = typer.Option([], "--edit", help="An edit in words, applied in order (repeatable)."),
+    seed: int = typer.Option(0, min=0, help="Seed of every random choice."),
+    out: Path = typer.Option(..., "--out", help="Folder to write the files into (created if missing)."),
+) -> None:
+    """Draw a description: writes scene.png, preview.png, drawing.svg, trajectory.json/.csv, program.mod,
+    drawing.gcode and scene.json into OUT."""
+    pipeline = _pipeline()
+    state = pipeline.create(text, seed)
+    for edit_text in edit:
+        state = pipeline.edit(state, edit_text)
+    out.mkdir(parents=True, exist_ok=True)
+    for name, data in pipeline.artefacts(state).items():
+        (out / name).write_bytes(data)
+    for warning in state.warnings:
+        typer.echo(f"warning: {warning}", err=True)
+    stats = pipeline.record(state)["drawing"]
+    typer.echo(f"wrote {out}/ ({len(state.scene.instances)} objects, {stats.get('strokes', '?')} strokes)")
+
+
+@cli.command()
+@guarded
+def layout(
+    text: str | None = typer.Argument(None, help="One description (or use --batch)."),
+    batch: Path | None = typer.Option(None, "--batch", help="File of descriptions, one per line: JSON Lines out."),
+    seed: int = typer.Option(0, min=0, help="Seed of every random choice."),
+) -> None:
+    """Print the layout object as JSON (one description) or JSON Lines (--batch, one line per input line)."""
+    if (text is None) == (batch is None):
+        raise fail("give either TEXT or --batch FILE")
+    pipeline = _pipeline()
+    if text is not None:
+        _, lay = pipeline.plan(text, seed)
+        typer.echo(json.dumps(lay.to_dict()))
+        return
+    assert batch is not None
+    lines = batch.read_text(encoding="utf-8").splitlines()
+    for line, result in zip(lines, pipeline.plan_many(lines, seed), strict=True):
+        if isinstance(result, SketchbotInputError):
+            sys.stdout.write(json.dumps({"text": line, "error": result.detail}) + "\n")
+        else:
+            sys.stdout.write(json.dumps(result.to_dict()) + "\n")
+    sys.stdout.flush()

@@ -1,0 +1,59 @@
+"""Errors every stage may raise, shared by the API (problem+json) and the CLI (exit codes).
+
+A :class:`SketchbotInputError` is the user's fault (HTTP 422 / exit code 2); anything else that
+escapes a stage is ours (HTTP 500 / exit code 1) and is a bug to fix.
+"""
+
+from __future__ import annotations
+
+
+class SketchbotError(Exception):
+    """Base of all errors sketchbot raises on purpose."""
+
+    title = "Sketchbot error"
+    status = 500
+    exit_code = 1
+
+    def __init__(self, detail: str, *, title: str | None = None, **extra: object) -> None:
+        super().__init__(detail)
+        self.detail = detail
+        if title is not None:
+            self.title = title
+        # Extra members of the problem+json body (RFC 9457 allows extension members).
+        self.extra = extra
+
+
+class SketchbotInputError(SketchbotError):
+    """Bad input from the user: a description, an edit, a file. HTTP 422, CLI exit code 2."""
+
+    title = "Invalid input"
+    status = 422
+    exit_code = 2
+
+
+class NotFoundError(SketchbotError):
+    """A scene, revision or asset that does not exist. HTTP 404, CLI exit code 2."""
+
+    title = "Not found"
+    status = 404
+    exit_code = 2
+
+
+class ConflictError(SketchbotError):
+    """The resource changed under the request (two edits of one scene raced). HTTP 409."""
+
+    title = "Conflict"
+    status = 409
+    exit_code = 1
+
+
+class BusyError(SketchbotError):
+    """Every generation worker is taken and the queue is full. HTTP 429 with Retry-After."""
+
+    title = "Too many requests"
+    status = 429
+    exit_code = 1
+
+    def __init__(self, detail: str, retry_after_s: int = 5) -> None:
+        super().__init__(detail)
+        self.retry_after_s = retry_after_s

@@ -1,0 +1,173 @@
+"""Data model of the language stage: entities and relation frames (dissertation Fig. 4.3).
+
+A relation frame is (Agent, Agent property, Verb, Relation, Theme, Theme property). Agents and
+themes are entity ids, so later stages refer to objects, not to words.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+
+class Relation(StrEnum):
+    """The closed relation vocabulary shared by parsing, layout placement and the satisfaction check.
+
+    Geometric meaning (boxes in canvas coordinates, y down; A = agent, B = theme):
+    left_of / right_of: A's centre is left / right of B's, within 45 degrees of horizontal.
+    above / below: A's centre is above / below B's, within 45 degrees of vertical.
+    on: A rests on top of B: A's bottom edge near B's top part, horizontally overlapping B.
+    under: A is beneath B: A's centre below B's centre, horizontally overlapping B.
+    in_front_of: A is nearer the viewer than B (drawn over B, lower on the ground line), overlapping.
+    behind: A is farther than B (drawn under B, higher on the ground line), overlapping.
+    next_to: A is beside B, left or right, at a gap small relative to their sizes.
+    near: A's centre within a distance of B comparable to their sizes, any direction.
+    in: A's centre inside B's box and A smaller than B.
+    around: A's box contains B's centre and A is larger than B.
+    between: A's centre lies between the centres of two themes B and C.
+    """
+
+    LEFT_OF = "left_of"
+    RIGHT_OF = "right_of"
+    ABOVE = "above"
+    BELOW = "below"
+    ON = "on"
+    UNDER = "under"
+    IN_FRONT_OF = "in_front_of"
+    BEHIND = "behind"
+    NEXT_TO = "next_to"
+    NEAR = "near"
+    IN = "in"
+    AROUND = "around"
+    BETWEEN = "between"
+
+
+#: The scene contexts of eq. 4.5 (dissertation section 4.4.2).
+CONTEXTS: tuple[str, ...] = ("indoor", "road", "city plaza", "rural field", "sea shore")
+
+
+@dataclass(frozen=True)
+class Entity:
+    """One object to draw, in order of first mention.
+
+    ``label`` is the canonical object kind ("dog" for "puppies"); ``properties`` are the adjectives
+    the user gave it ("lovely", "big", "blue"), grouped by kind in ``property_kinds``.
+    """
+
+    id: str
+    label: str
+    text: str
+    properties: tuple[str, ...] = ()
+    sentence: int = 0
+    property_kinds: dict[str, tuple[str, ...]] = field(default_factory=dict, compare=False)
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "id": self.id,
+            "label": self.label,
+            "text": self.text,
+            "properties": list(self.properties),
+            "property_kinds": {k: list(v) for k, v in self.property_kinds.items()},
+            "sentence": self.sentence,
+        }
+
+
+@dataclass(frozen=True)
+class RelationFrame:
+    """(Agent, Agent property, Verb, Relation, Theme, Theme property), Fig. 4.3.
+
+    ``themes`` holds one entity id, or two for ``between``. The agent depends on its themes.
+    """
+
+    agent: str
+    relation: Relation
+    themes: tuple[str, ...]
+    verb: str | None = None
+    agent_properties: tuple[str, ...] = ()
+    theme_properties: tuple[tuple[str, ...], ...] = ()
+    sentence: int = 0
+
+    @property
+    def theme(self) -> str:
+        return self.themes[0]
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "agent": self.agent,
+            "agent_properties": list(self.agent_properties),
+            "verb": self.verb,
+            "relation": self.relation.value,
+            "themes": list(self.themes),
+            "theme_properties": [list(p) for p in self.theme_properties],
+            "sentence": self.sentence,
+        }
+
+
+@dataclass(frozen=True)
+class Description:
+    """What the language stage reads from one description."""
+
+    text: str
+    entities: tuple[Entity, ...]
+    frames: tuple[RelationFrame, ...]
+    context: str | None = None  # an explicitly named context, one of CONTEXTS
+    sentences: tuple[str, ...] = ()
+
+    def entity(self, entity_id: str) -> Entity:
+        for e in self.entities:
+            if e.id == entity_id:
+                return e
+        raise KeyError(entity_id)
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "text": self.text,
+            "context": self.context,
+            "entities": [e.to_dict() for e in self.entities],
+            "frames": [f.to_dict() for f in self.frames],
+            "sentences": list(self.sentences),
+        }
+
+
+class EditKind(StrEnum):
+    """Scene tuning events of Table 4.1 plus add / remove / undo."""
+
+    CHANGE_IMG = "change_img"
+    ZOOM_IN = "zoom_in"
+    ZOOM_OUT = "zoom_out"
+    MOVE = "move"
+    ADD = "add"
+    REMOVE = "remove"
+    UNDO = "undo"
+
+
+@dataclass(frozen=True)
+class EditCommand:
+    """One edit in words, read into a tuning event.
+
+    ``target`` is the label (or entity id) the edit names; ``factor`` scales size for zoom;
+    ``offset`` is a move in canvas fractions (dx, dy; y down); ``relation``/``theme`` place the target
+    relative to another object ("put the cat on the sofa", "add a bird above the dog");
+    ``new_entity`` carries the object an ``add`` introduces.
+    """
+
+    kind: EditKind
+    text: str
+    target: str | None = None
+    factor: float | None = None
+    offset: tuple[float, float] | None = None
+    relation: Relation | None = None
+    theme: str | None = None
+    new_entity: Entity | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "kind": self.kind.value,
+            "text": self.text,
+            "target": self.target,
+            "factor": self.factor,
+            "offset": list(self.offset) if self.offset else None,
+            "relation": self.relation.value if self.relation else None,
+            "theme": self.theme,
+            "new_entity": self.new_entity.to_dict() if self.new_entity else None,
+        }

@@ -1,0 +1,92 @@
+"""Data model of the layout stage: where each object goes on the canvas.
+
+Boxes are normalised to the canvas: (x, y, w, h) in [0, 1], origin top-left, y down.
+``z`` is the drawing order: higher z is nearer the viewer and drawn over lower z.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+#: A4 landscape, width / height.
+A4_LANDSCAPE_ASPECT = 297.0 / 210.0
+
+
+@dataclass(frozen=True)
+class LayoutObject:
+    id: str  # the entity id of the language stage
+    label: str
+    box: tuple[float, float, float, float]
+    z: int
+    flip: bool = False
+    properties: tuple[str, ...] = ()
+
+    @property
+    def centre(self) -> tuple[float, float]:
+        x, y, w, h = self.box
+        return (x + w / 2.0, y + h / 2.0)
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "id": self.id,
+            "label": self.label,
+            "box": [round(v, 6) for v in self.box],
+            "z": self.z,
+            "flip": self.flip,
+        }
+
+
+@dataclass(frozen=True)
+class RelationCheck:
+    """One relation of the description and whether the layout satisfies it.
+
+    ``theme`` is one object id, or ``themes`` holds two for ``between``.
+    """
+
+    agent: str
+    relation: str
+    themes: tuple[str, ...]
+    satisfied: bool
+
+    def to_dict(self) -> dict[str, object]:
+        d: dict[str, object] = {
+            "agent": self.agent,
+            "relation": self.relation,
+            "theme": self.themes[0],
+            "satisfied": self.satisfied,
+        }
+        if len(self.themes) > 1:
+            d["themes"] = list(self.themes)
+        return d
+
+
+@dataclass
+class Layout:
+    """The layout object of DESIGN.md, plus the DRM and the placement order it came from."""
+
+    text: str
+    context: str
+    objects: list[LayoutObject]
+    relations: list[RelationCheck]
+    aspect: float = A4_LANDSCAPE_ASPECT
+    drm: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int8))
+    order: list[str] = field(default_factory=list)  # object ids in placement order, f(DRM) ascending
+    context_scores: dict[str, float] = field(default_factory=dict)  # log P(context | objects)
+    seed: int = 0
+
+    def object(self, object_id: str) -> LayoutObject:
+        for o in self.objects:
+            if o.id == object_id:
+                return o
+        raise KeyError(object_id)
+
+    def to_dict(self) -> dict[str, object]:
+        """The stable layout contract: {text, context, objects, relations}."""
+        return {
+            "text": self.text,
+            "context": self.context,
+            "objects": [o.to_dict() for o in self.objects],
+            "relations": [r.to_dict() for r in self.relations],
+        }

@@ -1,0 +1,288 @@
+"""The one module that composes the stages: text -> frames -> layout -> scene -> drawing -> robot.
+
+It reports progress (stage started / finished, each supervisor event) and owns nothing else: the
+API and the CLI are thin wrappers over :class:`Pipeline`. A revision of a scene is fully
+determined by (text, seed, edits in effect); :meth:`Pipeline.replay` rebuilds it from those.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import io
+import json
+import threading
+import time
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from PIL import Image
+
+from app import language, layout, motion
+from app.errors import SketchbotInputError
+from app.language.model import Description, EditCommand, EditKind, Entity, RelationFrame
+from app.layout.model import Layout
+from app.motion import export as motion_export
+from app.motion.model import Drawing
+from app.motion.simulate import simulate_drawing
+from app.scene import EmbeddedLibrary, SceneGenerator
+from app.scene.model import Scene
+
+#: Stage names, in order, as the progress stream reports them.
+STAGES: tuple[str, ...] = ("language", "layout", "scene", "strokes", "paths", "robot", "export")
+
+#: The files every revision has, with their media types.
+ARTEFACTS: dict[str, str] = {
+    "scene.png": "image/png",
+    "preview.png": "image/png",
+    "drawing.svg": "image/svg+xml",
+    "trajectory.json": "application/json",
+    "trajectory.csv": "text/csv",
+    "program.mod": "text/plain",
+    "drawing.gcode": "text/plain",
+    "scene.json": "application/json",
+}
+
+
+@dataclass(frozen=True)
+class ProgressEvent:
+    """``kind`` is stage_started, stage_finished or supervisor_event."""
+
+    kind: str
+    stage: str
+    data: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": self.kind, "stage": self.stage, **self.data}
+
+
+Progress = Callable[[ProgressEvent], None]
+
+
+def _no_progress(_: ProgressEvent) -> None:
+    return None
+
+
+@dataclass
+class SceneState:
+    """Everything one revision is, in memory."""
+
+    text: str
+    seed: int
+    edits: list[str]
+    description: Description
+    layout: Layout
+    scene: Scene
+    drawing: Drawing
+    trajectory: Any  # app.motion.Trajectory
+    timings: dict[str, float] = field(default_factory=dict)
+    edit_commands: list[EditCommand] = field(default_factory=list)
+
+    @property
+    def warnings(self) -> list[str]:
+        return [f"no picture of {label!r} in the library; it is left out of the drawing" for label in self.scene.missing]
+
+
+class Pipeline:
+    """Composes the stages. Safe to share between threads: stages that keep non-thread-safe state
+    (the spaCy pipeline, the library index) run under a lock each."""
+
+    def __init__(
+        self,
+        *,
+        library_dir: Path | None = None,
+        width_px: int = 1188,
+        height_px: int = 840,
+        max_objects: int = 30,
+    ) -> None:
+        self.library = EmbeddedLibrary(library_dir) if library_dir is not None else EmbeddedLibrary.default()
+        self.generator = SceneGenerator([self.library], width_px=width_px, height_px=height_px)
+        self.max_objects = max_objects
+        self._language_lock = threading.Lock()
+        self._scene_lock = threading.Lock()
+
+    # --- single stages, for the CLI commands that stop early -----------------------------------
+    def describe(self, text: str) -> Description:
+        with self._language_lock:
+            description = language.parse_description(text)
+        self._check_drawable(description)
+        return description
+
+    def plan(self, text: str, seed: int) -> tuple[Description, Layout]:
+        description = self.describe(text)
+        return description, self._plan_layout(description, seed)
+
+    def plan_many(self, texts: Sequence[str], seed: int) -> list[Layout | SketchbotInputError]:
+        """Layouts of many descriptions, parsed in one batch; a failing one gives its error."""
+        with self._language_lock:
+            parsed = language.parse_descriptions(list(texts))
+        out: list[Layout | SketchbotInputError] = []
+        for item in parsed:
+            if isinstance(item, SketchbotInputError):
+                out.append(item)
+                continue
+            try:
+                self._check_drawable(item)
+                out.append(self._plan_layout(item, seed))
+            except SketchbotInputError as exc:
+                out.append(exc)
+        return out
+
+    # --- whole scenes ----------------------------------------------------------------------------
+    def create(self, text: str, seed: int = 0, progress: Progress | None = None) -> SceneState:
+        report = progress or _no_progress
+        timings: dict[str, float] = {}
+        with self._stage("language", report, timings):
+            with self._language_lock:
+                description = language.parse_description(text)
+            self._check_drawable(description)
+        with self._stage("layout", report, timings):
+            lay = self._plan_layout(description, seed)
+        with self._stage("scene", report, timings):
+            with self._scene_lock:
+                scene = self.generator.generate(lay, description, seed=seed, on_event=self._events(report))
+        return self._draw(text, seed, [], [], description, lay, scene, timings, report)
+
+    def edit(self, state: SceneState, edit_text: str, progress: Progress | None = None) -> SceneState:
+        """Apply one edit in words; returns the next revision's state. Undo is the caller's (revisions)."""
+        report = progress or _no_progress
+        timings: dict[str, float] = {}
+        with self._stage("language", report, timings):
+            with self._language_lock:
+                command = language.parse_edit(edit_text, state.description.entities)
+            if command.kind is EditKind.UNDO:
+                raise SketchbotInputError("'undo' goes back to the previous revision: use the undo action")
+            description = _edited_description(state.description, command)
+            if len(description.entities) > self.max_objects:
+                raise SketchbotInputError(f"a scene holds at most {self.max_objects} objects")
+        with self._stage("scene", report, timings):
+            with self._scene_lock:
+                scene, lay = self.generator.apply_edit(
+                    state.scene, state.layout, state.description, command, seed=state.seed,
+                    on_event=self._events(report),
+                )
+        return self._draw(
+            state.text, state.seed, [*state.edits, edit_text], [*state.edit_commands, command],
+            description, lay, scene, timings, report,
+        )
+
+    def replay(self, text: str, seed: int, edits: Sequence[str], progress: Progress | None = None) -> SceneState:
+        """Rebuild a revision from its text, seed and the edits in effect (deterministic)."""
+        state = self.create(text, seed, progress)
+        for edit_text in edits:
+            state = self.edit(state, edit_text, progress)
+        return state
+
+    # --- outputs ---------------------------------------------------------------------------------
+    def record(self, state: SceneState) -> dict[str, Any]:
+        """The JSON scene record (the API adds id, revision and links)."""
+        return {
+            "text": state.text,
+            "seed": state.seed,
+            "edits": list(state.edits),
+            "context": state.layout.context,
+            "entities": [e.to_dict() for e in state.description.entities],
+            "frames": [f.to_dict() for f in state.description.frames],
+            "drm": {
+                "ids": [e.id for e in state.description.entities],
+                "matrix": np.asarray(state.layout.drm).astype(int).tolist(),
+                "order": list(state.layout.order),
+            },
+            "layout": state.layout.to_dict(),
+            "objects": [o.to_dict() for o in state.scene.instances],
+            "missing": list(state.scene.missing),
+            "warnings": state.warnings,
+            "trace": list(state.scene.trace),
+            "timings": {k: round(v, 4) for k, v in state.timings.items()},
+            "drawing": motion.drawing_stats(state.drawing),
+        }
+
+    def artefacts(self, state: SceneState) -> dict[str, bytes]:
+        traj = state.trajectory
+        files = {
+            "scene.png": _png(state.scene.preview),
+            "preview.png": _png(simulate_drawing(traj, px_per_mm=4.0)),
+            "drawing.svg": motion_export.drawing_to_svg(state.drawing).encode(),
+            "trajectory.json": json.dumps(motion_export.trajectory_to_json(traj)).encode(),
+            "trajectory.csv": motion_export.trajectory_to_csv(traj).encode(),
+            "program.mod": motion_export.trajectory_to_rapid(traj).encode(),
+            "drawing.gcode": motion_export.drawing_to_gcode(state.drawing).encode(),
+        }
+        files["scene.json"] = json.dumps(self.record(state), indent=2).encode()
+        return files
+
+    # --- internals -------------------------------------------------------------------------------
+    def _draw(
+        self,
+        text: str,
+        seed: int,
+        edits: list[str],
+        commands: list[EditCommand],
+        description: Description,
+        lay: Layout,
+        scene: Scene,
+        timings: dict[str, float],
+        report: Progress,
+    ) -> SceneState:
+        with self._stage("strokes", report, timings):
+            drawing = motion.extract_drawing(scene.raster)
+        with self._stage("paths", report, timings):
+            drawing = motion.plan_paths(drawing)
+        with self._stage("robot", report, timings):
+            trajectory = motion.plan_trajectory(drawing)
+        return SceneState(text, seed, edits, description, lay, scene, drawing, trajectory, timings, commands)
+
+    def _plan_layout(self, description: Description, seed: int) -> Layout:
+        return layout.plan_layout(description, seed=seed, has_asset=self.library.has_label)
+
+    def _check_drawable(self, description: Description) -> None:
+        if len(description.entities) > self.max_objects:
+            raise SketchbotInputError(
+                f"the description names {len(description.entities)} objects; a scene holds at most {self.max_objects}"
+            )
+        if not any(self.library.has_label(e.label) for e in description.entities):
+            labels = ", ".join(sorted({repr(e.label) for e in description.entities}))
+            raise SketchbotInputError(f"no drawable object: the library has no picture of {labels}")
+
+    @staticmethod
+    def _events(report: Progress) -> Callable[[str, dict[str, Any]], None]:
+        def on_event(name: str, info: dict[str, Any]) -> None:
+            report(ProgressEvent("supervisor_event", "scene", {"event": name, **info}))
+
+        return on_event
+
+    @staticmethod
+    @contextmanager
+    def _stage(name: str, report: Progress, timings: dict[str, float]) -> Iterator[None]:
+        report(ProgressEvent("stage_started", name))
+        start = time.perf_counter()
+        yield
+        timings[name] = time.perf_counter() - start
+        report(ProgressEvent("stage_finished", name, {"seconds": round(timings[name], 4)}))
+
+
+def _edited_description(description: Description, command: EditCommand) -> Description:
+    """The description as an add or remove edit leaves it (other edits keep it as it is)."""
+    if command.kind is EditKind.ADD and command.new_entity is not None:
+        entities: tuple[Entity, ...] = (*description.entities, command.new_entity)
+        frames = description.frames
+        if command.relation is not None and command.theme is not None:
+            frames = (*frames, RelationFrame(command.new_entity.id, command.relation, (command.theme,)))
+        return dataclasses.replace(description, entities=entities, frames=frames)
+    if command.kind is EditKind.REMOVE and command.target is not None:
+        gone = command.target
+        return dataclasses.replace(
+            description,
+            entities=tuple(e for e in description.entities if e.id != gone),
+            frames=tuple(f for f in description.frames if f.agent != gone and gone not in f.themes),
+        )
+    return description
+
+
+def _png(image: np.ndarray) -> bytes:
+    buf = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(image)).save(buf, format="PNG", optimize=False)
+    return buf.getvalue()

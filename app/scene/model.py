@@ -1,0 +1,101 @@
+"""Data model of the scene stage: placed object instances with provenance, and the rasters.
+
+Pixel boxes are (x, y, w, h) in scene pixels, origin top-left, y down.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """Where an image came from and under which licence it may be used."""
+
+    source: str  # "openmoji", "abstract-scenes", "sketchbot", "openverse", "wikimedia", "folder"
+    asset_id: str
+    title: str
+    licence: str
+    attribution: str
+    url: str | None = None
+    author: str | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "source": self.source,
+            "asset_id": self.asset_id,
+            "title": self.title,
+            "licence": self.licence,
+            "attribution": self.attribution,
+            "url": self.url,
+            "author": self.author,
+        }
+
+
+@dataclass(frozen=True)
+class ObjectInstance:
+    """One object of the layout, bound to an image and placed in pixels."""
+
+    id: str
+    label: str
+    box_px: tuple[int, int, int, int]
+    z: int
+    flip: bool
+    asset: Provenance
+    verified: bool  # passed S1 (detect + compare affirmative) or is a curated library asset
+    colour: str | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "id": self.id,
+            "label": self.label,
+            "box_px": list(self.box_px),
+            "z": self.z,
+            "flip": self.flip,
+            "verified": self.verified,
+            "colour": self.colour,
+            "asset": self.asset.to_dict(),
+        }
+
+
+@dataclass
+class Scene:
+    """A composed scene.
+
+    ``raster`` is the greyscale line-art scene (uint8, H x W, white paper = 255) the motion stage
+    binarises; ``preview`` the colour picture (uint8, H x W x 3); ``masks`` each object's visible
+    silhouette after occlusion (bool, H x W); ``trace`` the supervisor events executed, in order;
+    ``missing`` the labels for which no image was found (reported, never substituted).
+    """
+
+    width: int
+    height: int
+    context: str
+    seed: int
+    instances: list[ObjectInstance]
+    raster: np.ndarray
+    preview: np.ndarray
+    masks: dict[str, np.ndarray] = field(default_factory=dict)
+    trace: list[str] = field(default_factory=list)
+    missing: list[str] = field(default_factory=list)
+    background: Provenance | None = None
+
+    def instance(self, object_id: str) -> ObjectInstance:
+        for o in self.instances:
+            if o.id == object_id:
+                return o
+        raise KeyError(object_id)
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "width": self.width,
+            "height": self.height,
+            "context": self.context,
+            "seed": self.seed,
+            "objects": [o.to_dict() for o in self.instances],
+            "trace": list(self.trace),
+            "missing": list(self.missing),
+            "background": self.background.to_dict() if self.background else None,
+        }

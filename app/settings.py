@@ -1,0 +1,42 @@
+"""Settings: environment variables with the ``SKETCHBOT_`` prefix (pydantic-settings).
+
+``SKETCHBOT_DATA_DIR`` is where the SQLite database and the artefact files live; by default a
+``var/`` folder inside the checkout, so the embedded run needs no configuration.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+#: The checkout (or installed tree) that holds ``data/`` and ``static/``.
+PROJECT_ROOT = Path(__file__).resolve().parent.parent
+
+
+class Settings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="SKETCHBOT_", extra="ignore")
+
+    data_dir: Path = Field(default=PROJECT_ROOT / "var", description="Database and artefact files.")
+    library_dir: Path = Field(default=PROJECT_ROOT / "data" / "library", description="Embedded asset library.")
+    static_dir: Path = Field(default=PROJECT_ROOT / "static", description="The web page.")
+
+    max_text_chars: int = 2000
+    max_objects: int = 30
+    max_body_bytes: int = 64 * 1024
+
+    workers: int = Field(default=2, ge=1, description="Generation worker threads.")
+    queue_size: int = Field(default=16, ge=1, description="Generations waiting or running before 429.")
+    request_timeout_s: float = Field(default=120.0, gt=0, description="Time limit of one generation.")
+
+    scene_width_px: int = 1188  # A4 landscape at 4 px/mm
+    scene_height_px: int = 840
+
+    @property
+    def database_path(self) -> Path:
+        return self.data_dir / "sketchbot.sqlite3"
+
+    @property
+    def artefact_dir(self) -> Path:
+        return self.data_dir / "scenes"

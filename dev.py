@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""Set up this checkout and run sketchbot, with nothing but Python 3.11 on the machine.
+
+    python3 dev.py serve [--host H] [--port P]   virtualenv + install, then the web service on the embedded defaults
+    python3 dev.py test [PYTEST ARGS]            virtualenv + install with the test extras, then the whole test suite
+
+The virtual environment lives in .venv/ inside the checkout; it is created when missing and
+(re)installed when pyproject.toml changed since the last install.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+import venv
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+VENV = ROOT / ".venv"
+BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
+PYTHON = BIN / ("python.exe" if os.name == "nt" else "python")
+STAMP = VENV / ".sketchbot-installed"
+
+
+def say(message: str) -> None:
+    print(f"[dev.py] {message}", file=sys.stderr, flush=True)
+
+
+def run(*cmd: str | Path, **kwargs: object) -> None:
+    result = subprocess.run([str(c) for c in cmd], cwd=ROOT, **kwargs)  # noqa: S603 - our own commands
+    if result.returncode != 0:
+        sys.exit(result.returncode)
+
+
+def ensure_environment(extras: str) -> None:
+    if sys.version_info < (3, 11):
+        sys.exit(f"sketchbot needs Python 3.11 or newer; this is {sys.version.split()[0]}")
+    if not PYTHON.exists():
+        say(f"creating the virtual environment in {VENV}")
+        venv.create(VENV, with_pip=True)
+    key = hashlib.sha256((ROOT / "pyproject.toml").read_bytes() + extras.encode()).hexdigest()
+    done = STAMP.read_text().split() if STAMP.exists() else []
+    if key in done:
+        return
+    target = f".[{extras}]" if extras else "."
+    say(f"installing sketchbot{target[1:]} and its pinned dependencies (first time: a few minutes)")
+    run(PYTHON, "-m", "pip", "install", "--disable-pip-version-check", "-q", "-e", target)
+    STAMP.write_text("\n".join([*done, key]) + "\n")
+
+
+def ensure_chromium() -> None:
+    """The browser tests drive Debian's chromium; install it when it is missing and we may."""
+    if shutil.which("chromium") or Path("/usr/bin/chromium").exists():
+        return
+    if os.geteuid() != 0 or not shutil.which("apt-get"):
+        say("chromium is not installed (apt-get install chromium); the browser tests will be skipped")
+        return
+    say("installing Debian's chromium for the browser tests")
+    env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
+    run("apt-get", "update", "-qq", env=env, stdout=subprocess.DEVNULL)
+    run("apt-get", "install", "-y", "-qq", "chromium", env=env, stdout=subprocess.DEVNULL)
+
+
+def main(argv: list[str]) -> None:
+    if not argv or argv[0] not in ("serve", "test"):
+        sys.exit(__doc__)
+    command, rest = argv[0], argv[1:]
+    if command == "serve":
+        ensure_environment("")
+        os.execv(BIN / "sketchbot", [str(BIN / "sketchbot"), "serve", *rest])
+    ensure_environment("dev,torch")
+    ensure_chromium()
+    result = subprocess.run([str(PYTHON), "-m", "pytest", *rest], cwd=ROOT)  # noqa: S603
+    if result.returncode == 5:
+        say("pytest collected no test: that is a failure")
+        sys.exit(1)
+    sys.exit(result.returncode)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

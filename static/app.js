@@ -1,0 +1,365 @@
+// sketchbot page: describe -> watch the stages -> see scene and drawing -> edit in words -> download.
+"use strict";
+
+const STAGES = ["language", "layout", "scene", "strokes", "paths", "robot", "export"];
+const STAGE_NAMES = {
+  language: "Reading the description", layout: "Laying out", scene: "Composing the scene",
+  strokes: "Finding strokes", paths: "Planning the pen path", robot: "Planning the arm", export: "Writing files",
+};
+const FILES = [
+  ["drawing.svg", "Drawing (SVG)"], ["program.mod", "ABB RAPID"], ["drawing.gcode", "G-code"],
+  ["trajectory.json", "Trajectory (JSON)"], ["trajectory.csv", "Trajectory (CSV)"],
+  ["scene.png", "Scene (PNG)"], ["preview.png", "Simulated drawing (PNG)"], ["scene.json", "Scene record"],
+];
+
+const $ = (id) => document.getElementById(id);
+let current = null;      // the scene record shown
+let player = null;       // pen-path playback timer
+let busy = false;
+
+function setBusy(on) {
+  busy = on;
+  for (const id of ["draw", "edit", "undo"]) $(id).disabled = on;
+  document.body.classList.toggle("busy", on);
+}
+
+function showError(el, problem) {
+  if (!problem) { el.hidden = true; el.textContent = ""; return; }
+  el.textContent = problem.detail || problem.title || String(problem);
+  el.hidden = false;
+}
+
+async function api(path, options = {}) {
+  let resp;
+  try {
+    resp = await fetch(path, { headers: { "Content-Type": "application/json" }, ...options });
+  } catch (err) {
+    throw { title: "Network error", detail: "The server cannot be reached. Is sketchbot still running?" };
+  }
+  const type = resp.headers.get("Content-Type") || "";
+  const body = type.includes("json") ? await resp.json() : await resp.text();
+  if (!resp.ok) {
+    if (resp.status === 429) {
+      const wait = resp.headers.get("Retry-After") || "a few";
+      throw { ...body, detail: `${body.detail || "The server is busy."} Try again in ${wait} s.` };
+    }
+    throw typeof body === "object" ? body : { detail: body };
+  }
+  return { status: resp.status, body };
+}
+
+// --- progress ------------------------------------------------------------------------------
+function resetProgress() {
+  const list = $("stages");
+  list.innerHTML = "";
+  for (const stage of STAGES) {
+    const li = document.createElement("li");
+    li.id = `stage-${stage}`;
+    li.innerHTML = `<span class="name">${STAGE_NAMES[stage]}</span>
+      <progress max="1" value="0" aria-label="${STAGE_NAMES[stage]}"></progress><span class="secs"></span>`;
+    list.appendChild(li);
+  }
+  $("progress").hidden = false;
+  $("panel-events").innerHTML = "<ol class='events' id='event-log'></ol>";
+}
+
+function onProgress(event) {
+  const li = $(`stage-${event.stage}`);
+  if (event.kind === "stage_started" && li) {
+    li.classList.add("running");
+    li.querySelector("progress").removeAttribute("value");
+  } else if (event.kind === "stage_finished" && li) {
+    li.classList.remove("running");
+    li.classList.add("done");
+    li.querySelector("progress").value = 1;
+    li.querySelector(".secs").textContent = `${(event.seconds * 1000).toFixed(0)} ms`;
+  } else if (event.kind === "supervisor_event") {
+    const log = $("event-log");
+    if (log) {
+      const item = document.createElement("li");
+      item.textContent = event.event;
+      log.appendChild(item);
+    }
+  }
+}
+
+function follow(sceneId) {
+  // Resolves with the final event (done or error) of the scene's current run.
+  return new Promise((resolve) => {
+    const source = new EventSource(`/api/scenes/${sceneId}/events`);
+    const finish = (event) => { source.close(); resolve(event); };
+    source.onmessage = (msg) => onProgress(JSON.parse(msg.data));
+    for (const kind of ["stage_started", "stage_finished", "supervisor_event"]) {
+      source.addEventListener(kind, (msg) => onProgress(JSON.parse(msg.data)));
+    }
+    source.addEventListener("done", (msg) => finish(JSON.parse(msg.data)));
+    source.addEventListener("error", (msg) => {
+      if (msg.data) finish(JSON.parse(msg.data));
+      else finish({ kind: "lost" });
+    });
+    source.addEventListener("idle", (msg) => finish(JSON.parse(msg.data)));
+  });
+}
+
+// --- drawing and rendering -----------------------------------------------------------------
+async function render(scene) {
+  current = scene;
+  $("result").hidden = false;
+  const bust = `?r=${scene.revision}`;
+  $("scene-img").src = scene.links["scene.png"] + bust;
+  const svgText = await (await fetch(scene.links["drawing.svg"])).text();
+  $("drawing-frame").innerHTML = svgText;
+  const svg = $("drawing-frame").querySelector("svg");
+  if (svg) { svg.removeAttribute("width"); svg.removeAttribute("height"); svg.setAttribute("role", "img");
+    svg.setAttribute("aria-label", "The line drawing the robot will draw"); }
+  const d = scene.drawing || {};
+  const parts = [];
+  if (d.strokes !== undefined) parts.push(`${d.strokes} strokes`);
+  if (d.pen_lifts !== undefined) parts.push(`${d.pen_lifts} pen lifts`);
+  if (d.time_s !== undefined) parts.push(`${Math.round(d.time_s)} s to draw`);
+  $("drawing-stats").textContent = parts.length ? `(${parts.join(", ")})` : "";
+  $("warnings").hidden = !scene.warnings.length;
+  $("warnings").textContent = scene.warnings.join(" ");
+  renderBoxes(scene);
+  renderFrames(scene);
+  renderDRM(scene);
+  renderLayout(scene);
+  renderEvents(scene);
+  renderDownloads(scene);
+  await renderRevisions(scene);
+  $("undo").disabled = busy || !scene.edits.length;
+  $("play-status").textContent = "";
+}
+
+function el(tag, attrs = {}, text = "") {
+  const node = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, v);
+  if (text) node.textContent = text;
+  return node;
+}
+
+function table(headers, rows) {
+  const t = el("table");
+  const head = el("tr");
+  for (const h of headers) head.appendChild(el("th", { scope: "col" }, h));
+  t.appendChild(el("thead")).appendChild(head);
+  const body = t.appendChild(el("tbody"));
+  for (const row of rows) {
+    const tr = el("tr");
+    row.forEach((cell, i) => tr.appendChild(el(i === 0 ? "th" : "td", i === 0 ? { scope: "row" } : {}, String(cell))));
+    body.appendChild(tr);
+  }
+  return t;
+}
+
+function renderFrames(scene) {
+  const panel = $("panel-frames");
+  panel.innerHTML = "";
+  const labelOf = Object.fromEntries(scene.entities.map((e) => [e.id, e]));
+  const props = (id) => (labelOf[id] ? labelOf[id].properties.join(", ") : "");
+  panel.appendChild(el("p", {}, `Context: ${scene.context}`));
+  panel.appendChild(table(
+    ["Agent", "Agent property", "Verb", "Relation", "Theme", "Theme property"],
+    scene.frames.map((f) => [f.agent, props(f.agent) || "-", f.verb || "-", f.relation,
+      f.themes.join(" and "), f.themes.map(props).filter(Boolean).join("; ") || "-"]),
+  ));
+  if (!scene.frames.length) panel.appendChild(el("p", { class: "muted" }, "No relations between objects were named."));
+}
+
+function renderDRM(scene) {
+  const panel = $("panel-drm");
+  panel.innerHTML = "";
+  const ids = scene.drm.ids;
+  panel.appendChild(table(["", ...ids], scene.drm.matrix.map((row, i) => [ids[i], ...row])));
+  panel.appendChild(el("p", {}, `Placement order, f(DRM) ascending: ${scene.drm.order.join(" → ")}`));
+}
+
+function renderLayout(scene) {
+  const panel = $("panel-layout");
+  panel.innerHTML = "";
+  panel.appendChild(table(["Object", "Label", "x", "y", "w", "h", "z"],
+    scene.layout.objects.map((o) => [o.id, o.label, ...o.box.map((v) => v.toFixed(3)), o.z])));
+  panel.appendChild(table(["Agent", "Relation", "Theme", "Satisfied"],
+    scene.layout.relations.map((r) => [r.agent, r.relation, (r.themes || [r.theme]).join(" and "), r.satisfied ? "yes" : "no"])));
+}
+
+function renderEvents(scene) {
+  const panel = $("panel-events");
+  panel.innerHTML = "";
+  const list = el("ol", { class: "events", id: "event-log" });
+  for (const event of scene.trace) list.appendChild(el("li", {}, event));
+  panel.appendChild(list);
+}
+
+function renderBoxes(scene) {
+  const svg = $("boxes");
+  svg.innerHTML = "";
+  for (const o of scene.layout.objects) {
+    const [x, y, w, h] = o.box;
+    const r = document.createElementNS("http://www.w3.org/2000/svg", "rect");
+    Object.entries({ x, y, width: w, height: h }).forEach(([k, v]) => r.setAttribute(k, v));
+    svg.appendChild(r);
+    const t = document.createElementNS("http://www.w3.org/2000/svg", "text");
+    t.setAttribute("x", x + 0.005); t.setAttribute("y", y + 0.03); t.textContent = o.id;
+    svg.appendChild(t);
+  }
+  svg.classList.toggle("on", $("show-boxes").checked);
+}
+
+function renderDownloads(scene) {
+  const box = $("downloads");
+  box.innerHTML = "";
+  box.appendChild(el("span", { class: "muted" }, `Revision ${scene.revision}:`));
+  for (const [name, title] of FILES) {
+    const a = el("a", { href: scene.links[name], download: "", class: "button" }, title);
+    box.appendChild(a);
+  }
+}
+
+async function renderRevisions(scene) {
+  const panel = $("panel-revisions");
+  panel.innerHTML = "";
+  try {
+    const { body } = await api(scene.links.revisions);
+    const list = el("ol", { class: "revisions" });
+    for (const r of body.revisions) {
+      const li = el("li");
+      const what = r.action === "create" ? "created" : r.action === "undo" ? "undo" : `“${r.edit_text}”`;
+      const button = el("button", { type: "button", class: "link" }, `Revision ${r.revision}: ${what}`);
+      button.addEventListener("click", async () => render((await api(r.links.self)).body));
+      if (r.revision === scene.revision) li.classList.add("current");
+      li.appendChild(button);
+      list.appendChild(li);
+    }
+    panel.appendChild(list);
+  } catch (problem) {
+    panel.appendChild(el("p", { class: "error" }, problem.detail || "Revisions are not available."));
+  }
+}
+
+function playPenPath() {
+  const svg = $("drawing-frame").querySelector("svg");
+  if (!svg) return;
+  const paths = [...svg.querySelectorAll("path, polyline")];
+  if (player) { clearInterval(player); player = null; }
+  for (const p of paths) {
+    const len = p.getTotalLength();
+    p.style.strokeDasharray = `${len}`;
+    p.style.strokeDashoffset = `${len}`;
+  }
+  let i = 0;
+  const perTick = Math.max(1, Math.ceil(paths.length / 200));
+  $("play-status").textContent = "drawing…";
+  player = setInterval(() => {
+    for (let k = 0; k < perTick && i < paths.length; k++, i++) {
+      paths[i].style.transition = "stroke-dashoffset 0.15s linear";
+      paths[i].style.strokeDashoffset = "0";
+    }
+    if (i >= paths.length) { clearInterval(player); player = null; $("play-status").textContent = "done"; }
+  }, 25);
+}
+
+// --- actions -------------------------------------------------------------------------------
+async function draw(event) {
+  event.preventDefault();
+  if (busy) return;
+  const text = $("text").value.trim();
+  showError($("describe-error"), null);
+  if (!text) { showError($("describe-error"), { detail: "Describe a scene first, e.g. “a cat sits on a sofa”." }); $("text").focus(); return; }
+  const seed = Number($("seed").value || 0);
+  setBusy(true);
+  resetProgress();
+  try {
+    const { body } = await api("/api/scenes?wait=false", { method: "POST", body: JSON.stringify({ text, seed }) });
+    const final = await follow(body.id);
+    const { status, body: scene } = await api(`/api/scenes/${body.id}`);
+    if (status === 202) throw { detail: "The scene is still being made; try reloading in a moment." };
+    if (final.kind === "error") throw final;
+    history.replaceState(null, "", `#${scene.id}`);
+    await render(scene);
+  } catch (problem) {
+    showError($("describe-error"), problem);
+    $("text").focus();
+  } finally {
+    setBusy(false);
+    if (current) $("undo").disabled = !current.edits.length;
+  }
+}
+
+async function applyEdit(event) {
+  event.preventDefault();
+  if (busy || !current) return;
+  const text = $("edit-text").value.trim();
+  showError($("edit-error"), null);
+  if (!text) { showError($("edit-error"), { detail: "Say what to change, e.g. “make the dog bigger”." }); return; }
+  setBusy(true);
+  resetProgress();
+  try {
+    await api(current.links.edits + "?wait=false", { method: "POST", body: JSON.stringify({ text }) });
+    const final = await follow(current.id);
+    if (final.kind === "error") throw final;
+    const { body } = await api(`/api/scenes/${current.id}`);
+    $("edit-text").value = "";
+    await render(body);
+  } catch (problem) {
+    showError($("edit-error"), problem);
+    $("edit-text").focus();
+  } finally {
+    setBusy(false);
+    if (current) $("undo").disabled = !current.edits.length;
+  }
+}
+
+async function undo() {
+  if (busy || !current) return;
+  showError($("edit-error"), null);
+  setBusy(true);
+  try {
+    const { body } = await api(current.links.undo, { method: "POST" });
+    await render(body);
+  } catch (problem) {
+    showError($("edit-error"), problem);
+  } finally {
+    setBusy(false);
+    if (current) $("undo").disabled = !current.edits.length;
+  }
+}
+
+function setupTabs() {
+  const tabs = [...document.querySelectorAll("[role=tab]")];
+  const select = (tab) => {
+    for (const t of tabs) {
+      const on = t === tab;
+      t.setAttribute("aria-selected", String(on));
+      t.tabIndex = on ? 0 : -1;
+      $(t.getAttribute("aria-controls")).hidden = !on;
+    }
+    tab.focus();
+  };
+  tabs.forEach((tab, i) => {
+    tab.addEventListener("click", () => select(tab));
+    tab.addEventListener("keydown", (e) => {
+      if (e.key === "ArrowRight") select(tabs[(i + 1) % tabs.length]);
+      if (e.key === "ArrowLeft") select(tabs[(i - 1 + tabs.length) % tabs.length]);
+    });
+  });
+}
+
+async function restore() {
+  const id = location.hash.slice(1);
+  if (!/^[0-9a-f]{16}$/.test(id)) return;
+  try {
+    const { status, body } = await api(`/api/scenes/${id}`);
+    if (status === 200) { $("text").value = body.text; $("seed").value = body.seed; await render(body); }
+  } catch (problem) { /* an old link: start fresh */ }
+}
+
+$("describe-form").addEventListener("submit", draw);
+$("edit-form").addEventListener("submit", applyEdit);
+$("undo").addEventListener("click", undo);
+$("play").addEventListener("click", playPenPath);
+$("show-boxes").addEventListener("change", () => $("boxes").classList.toggle("on", $("show-boxes").checked));
+$("text").addEventListener("input", () => { $("count").textContent = `${$("text").value.length} / 2000`; });
+$("text").addEventListener("keydown", (e) => { if (e.key === "Enter" && (e.ctrlKey || e.metaKey)) draw(e); });
+setupTabs();
+restore();
