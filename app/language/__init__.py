@@ -1,0 +1,35 @@
+"""Language stage: descriptions -> entities, relation frames and scene context; edits -> edit commands.
+
+Entry points: :func:`parse_description`, :func:`parse_descriptions` (batched), :func:`parse_edit` and
+:func:`load_nlp` (the one function that loads the spaCy model).
+"""
+
+from __future__ import annotations
+
+from app.language.edits import parse_edit
+from app.language.model import (
+    CONTEXTS,
+    Description,
+    EditCommand,
+    EditKind,
+    Entity,
+    Relation,
+    RelationFrame,
+)
+from app.language.nlp import load_nlp
+from app.language.parser import MAX_TEXT_CHARS, parse_description, parse_descriptions
+
+__all__ = [
+    "CONTEXTS",
+    "MAX_TEXT_CHARS",
+    "Description",
+    "EditCommand",
+    "EditKind",
+    "Entity",
+    "Relation",
+    "RelationFrame",
+    "load_nlp",
+    "parse_description",
+    "parse_descriptions",
+    "parse_edit",
+]

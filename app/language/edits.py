@@ -1,0 +1,299 @@
+"""Edit commands in words -> the scene tuning events of Table 4.1 (change_img, zoom_in, zoom_out, move) plus
+add, remove and undo.
+
+The edit is read with the same spaCy pipeline and noun-phrase chunker as descriptions: the command word gives
+the kind, the first object phrase the target (an entity of the scene, matched by label, colour and ordinal),
+a relation phrase and the object after it the theme ("put the cat on the sofa", "add a bird above the dog"),
+direction words an offset in canvas fractions (x right, y down) and degree words the size of the step:
+
+==========================  =============  ================
+degree                      zoom factor    move step
+==========================  =============  ================
+(none)                      1.25           0.10
+a bit, a little, slightly   1.10           0.05
+a lot, much, way, far       1.60           0.25
+twice / double / half       2.0 / 0.5      -
+==========================  =============  ================
+
+A zoom_out factor is the reciprocal (< 1). An edit that cannot be read, or that names an object the scene
+lacks, raises :class:`SketchbotInputError` saying what was understood and giving example edits.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from spacy.tokens import Doc
+
+from app.errors import SketchbotInputError
+from app.language import lexicon as lx
+from app.language.model import EditCommand, EditKind, Entity
+from app.language.nlp import load_nlp
+from app.language.parser import MAX_TEXT_CHARS, Mention, find_mentions, normalise_space
+from app.language.relations import PhraseMatch, match_phrases
+
+EXAMPLES = ("'make the dog bigger'", "'move the chair to the left'", "'add a bird above the dog'")
+
+ZOOM_STEP = 1.25
+ZOOM_SMALL = 1.1
+ZOOM_LARGE = 1.6
+MOVE_STEP = 0.10
+MOVE_SMALL = 0.05
+MOVE_LARGE = 0.25
+
+_UNDO = {"undo", "revert", "undo that", "go back", "take that back", "back"}
+_ADD_VERBS = {"add", "draw", "insert", "include", "create", "sketch"}
+_REMOVE_VERBS = {"remove", "delete", "erase", "drop", "hide", "eliminate", "discard"}
+_CHANGE_VERBS = {"swap", "change", "replace", "switch", "exchange", "substitute", "redraw", "reroll"}
+_MOVE_VERBS = {"move", "shift", "push", "slide", "drag", "put", "place", "bring", "set", "nudge", "position"}
+_ZOOM_VERBS_IN = {"enlarge", "grow", "magnify", "expand", "widen", "increase", "upsize", "zoom"}
+_ZOOM_VERBS_OUT = {"shrink", "reduce", "decrease", "diminish", "minimize", "minimise", "downsize"}
+_BIGGER = {"bigger", "larger", "big", "large", "huge", "taller", "tall", "wider", "greater", "giant"}
+_SMALLER = {"smaller", "small", "tiny", "tinier", "little", "shorter", "narrower", "less"}
+_SMALL_DEGREE = {"bit", "little", "slightly", "tad", "touch", "somewhat", "fraction"}
+_LARGE_DEGREE = {"lot", "much", "way", "far", "lots", "significantly", "considerably", "very", "really", "greatly"}
+_DIRECTIONS: dict[str, tuple[float, float]] = {
+    "left": (-1.0, 0.0),
+    "leftward": (-1.0, 0.0),
+    "leftwards": (-1.0, 0.0),
+    "right": (1.0, 0.0),
+    "rightward": (1.0, 0.0),
+    "rightwards": (1.0, 0.0),
+    "up": (0.0, -1.0),
+    "upward": (0.0, -1.0),
+    "upwards": (0.0, -1.0),
+    "higher": (0.0, -1.0),
+    "down": (0.0, 1.0),
+    "downward": (0.0, 1.0),
+    "downwards": (0.0, 1.0),
+    "lower": (0.0, 1.0),
+}
+_ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "fourth": 3, "4th": 3,
+             "fifth": 4, "5th": 4, "last": -1, "other": -1}
+_PICTURE_WORDS = {"picture", "image", "photo", "drawing", "version", "one", "clipart", "look"}
+
+
+def _fail(text: str, understood: str, reason: str) -> SketchbotInputError:
+    return SketchbotInputError(
+        f"could not apply the edit {text!r}: {reason}. Understood: {understood or 'nothing'}. "
+        f"Try for example {', '.join(EXAMPLES)}."
+    )
+
+
+def parse_edit(text: str, entities: Sequence[Entity]) -> EditCommand:
+    """Read one edit against the entities of the current scene (Table 4.1 events plus add/remove/undo).
+
+    ``target`` and ``theme`` of the result are entity ids of ``entities``; an ``add`` carries the new
+    :class:`Entity` (id numbered after the scene's entities of that label).
+    """
+    if not isinstance(text, str) or not text.strip():
+        raise _fail(str(text), "", "the edit is empty")
+    if len(text) > MAX_TEXT_CHARS:
+        raise _fail(text[:40] + "...", "", f"an edit is at most {MAX_TEXT_CHARS} characters")
+    flat = " ".join(text.lower().split()).strip(" .!?")
+    for prefix in ("please ", "can you ", "could you ", "now ", "ok ", "okay ", "and "):
+        if flat.startswith(prefix):
+            flat = flat[len(prefix) :]
+    flat = flat.removesuffix(" please")
+    if flat in _UNDO or flat.split()[:1] == ["undo"]:
+        return EditCommand(kind=EditKind.UNDO, text=text)
+    doc = load_nlp()(normalise_space(text))
+    return _read(doc, text, entities)
+
+
+def _read(doc: Doc, text: str, entities: Sequence[Entity]) -> EditCommand:
+    words = [t.lower_ for t in doc]
+    lemmas = [t.lemma_.lower() for t in doc]
+    lemma_set = set(lemmas) | set(words)
+    mentions = [m for m in find_mentions(doc, doc[:], 0, []) if m.kind in ("object", "pronoun")]
+    # entity ids typed as they are ("remove box_2") are object phrases too
+    by_id = {e.id: e for e in entities}
+    for t in doc:
+        if t.lower_ in by_id and not any(m.start <= t.i < m.end for m in mentions):
+            e = by_id[t.lower_]
+            mentions.append(Mention(t.i, t.i + 1, t.i, "object", label=e.label, text=t.text, definite=True))
+    mentions.sort(key=lambda m: m.start)
+    phrases = match_phrases(words)
+    # a relation word inside an object phrase is not a relation
+    phrases = [p for p in phrases if not any(m.start <= p.start < m.end for m in mentions)]
+    degree = _degree(words)
+
+    kind = _kind(words, lemmas, lemma_set, mentions, {e.label for e in entities})
+    if kind is None:
+        understood = f"objects {', '.join(m.text for m in mentions)}" if mentions else ""
+        raise _fail(text, understood, "no edit command found (make bigger/smaller, move, swap, add, remove, undo)")
+
+    if kind is EditKind.ADD:
+        return _read_add(doc, text, entities, mentions, phrases)
+
+    target_m = _first_target(mentions, phrases)
+    if target_m is None:
+        raise _fail(text, kind.value, "it names no object of the scene to change")
+    target = _resolve(target_m, doc, entities, text, kind.value)
+
+    if kind in (EditKind.REMOVE, EditKind.CHANGE_IMG):
+        return EditCommand(kind=kind, text=text, target=target)
+
+    if kind in (EditKind.ZOOM_IN, EditKind.ZOOM_OUT):
+        factor = _zoom_factor(words, degree)
+        if kind is EditKind.ZOOM_OUT and factor > 1:
+            factor = 1.0 / factor
+        if kind is EditKind.ZOOM_IN and factor < 1:
+            kind = EditKind.ZOOM_OUT
+        return EditCommand(kind=kind, text=text, target=target, factor=round(factor, 4))
+
+    # move: a relation to another object, else a direction offset
+    for p in phrases:
+        theme_m = next((m for m in mentions if m.start >= p.end and m is not target_m), None)
+        if theme_m is None:
+            continue
+        theme = _resolve(theme_m, doc, entities, text, f"move {target}")
+        if theme == target:
+            continue
+        return EditCommand(kind=EditKind.MOVE, text=text, target=target, relation=p.relation, theme=theme)
+    offset = _offset(words, degree, phrases)
+    if offset is None:
+        raise _fail(text, f"move {target}", "it says neither where to (left, up, on the sofa...) nor how far")
+    return EditCommand(kind=EditKind.MOVE, text=text, target=target, offset=offset)
+
+
+def _kind(
+    words: list[str], lemmas: list[str], lemma_set: set[str], mentions: Sequence[Mention], labels: set[str]
+) -> EditKind | None:
+    joined = " " + " ".join(words) + " "
+    if " get rid of " in joined or " take away " in joined or " take out " in joined:
+        return EditKind.REMOVE
+    if lemma_set & _REMOVE_VERBS:
+        return EditKind.REMOVE
+    if lemma_set & _ADD_VERBS:
+        return EditKind.ADD
+    other = bool(set(words) & {"another", "different", "new", "other"})
+    # "use another picture of the dog", "I want a different dog", "try another sofa"
+    picture = other and (bool(set(words) & _PICTURE_WORDS) or any(m.label in labels for m in mentions))
+    if (lemma_set & _CHANGE_VERBS or picture) and not (lemma_set & {"bigger", "smaller", "larger", "size"}):
+        return EditKind.CHANGE_IMG
+    bigger = bool(set(words) & _BIGGER) or " scale up " in joined or " zoom in " in joined
+    smaller = bool(set(words) & _SMALLER - {"little"}) or " scale down " in joined or " zoom out " in joined
+    if "twice" in words or "double" in lemma_set:
+        bigger = True
+    if "half" in words:
+        smaller = True
+    if lemma_set & _ZOOM_VERBS_OUT or (smaller and not bigger):
+        return EditKind.ZOOM_OUT
+    if lemma_set & _ZOOM_VERBS_IN or bigger:
+        return EditKind.ZOOM_IN
+    if lemma_set & _MOVE_VERBS or set(words) & set(_DIRECTIONS) or " closer " in joined:
+        # "put a bird on the tree" with a new object is an add
+        if lemma_set & {"put", "place"} and mentions and _is_new(mentions[0]):
+            return EditKind.ADD
+        return EditKind.MOVE
+    return None
+
+
+def _is_new(m: Mention) -> bool:
+    return m.kind == "object" and not m.definite
+
+
+def _degree(words: list[str]) -> str:
+    joined = " " + " ".join(words) + " "
+    if any(f" {w} " in joined for w in _SMALL_DEGREE) or " a little " in joined:
+        return "small"
+    if any(f" {w} " in joined for w in _LARGE_DEGREE):
+        return "large"
+    return "normal"
+
+
+def _zoom_factor(words: list[str], degree: str) -> float:
+    if "twice" in words or "double" in words or "doubled" in words:
+        return 2.0
+    if "half" in words:
+        return 0.5
+    if "triple" in words or "thrice" in words:
+        return 3.0
+    return {"small": ZOOM_SMALL, "large": ZOOM_LARGE}.get(degree, ZOOM_STEP)
+
+
+def _offset(words: list[str], degree: str, phrases: Sequence[PhraseMatch]) -> tuple[float, float] | None:
+    step = {"small": MOVE_SMALL, "large": MOVE_LARGE}.get(degree, MOVE_STEP)
+    dx = dy = 0.0
+    for w in words:
+        if w in _DIRECTIONS:
+            ux, uy = _DIRECTIONS[w]
+            dx += ux
+            dy += uy
+    if dx == 0.0 and dy == 0.0:
+        return None
+    return (round(max(-1.0, min(1.0, dx)) * step, 4), round(max(-1.0, min(1.0, dy)) * step, 4))
+
+
+def _first_target(mentions: Sequence[Mention], phrases: Sequence[PhraseMatch]) -> Mention | None:
+    starts = [p.start for p in phrases]
+    first_phrase = min(starts) if starts else 10**9
+    before = [m for m in mentions if m.start < first_phrase]
+    return before[0] if before else (mentions[0] if mentions else None)
+
+
+def _ordinal(doc: Doc, m: Mention) -> int | None:
+    for t in doc[m.start : m.end]:
+        if t.lower_ in _ORDINALS:
+            return _ORDINALS[t.lower_]
+    return None
+
+
+def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, understood: str) -> str:
+    """The entity id a phrase of an edit names, or an error that lists the scene's objects."""
+    known = ", ".join(e.id for e in entities) or "none"
+    if m.kind == "pronoun":
+        if len(entities) == 1:
+            return entities[0].id
+        raise _fail(text, understood, f"'{m.text}' could be any of the objects ({known}); name the object")
+    # an entity id typed as is ("dog_2")
+    for t in doc[m.start : m.end + 2] if m.end + 2 <= len(doc) else doc[m.start :]:
+        for e in entities:
+            if t.lower_ == e.id:
+                return e.id
+    same = [e for e in entities if e.label == m.label]
+    if not same:
+        raise _fail(text, understood, f"there is no {m.label} in the scene (objects: {known})")
+    colours = [p for p in m.properties if lx.property_kind(p) == "colour"]
+    fitting = [e for e in same if all(c in e.properties for c in colours)] or same
+    number = next((int(t.text) for t in doc[m.end : m.end + 1] if t.text.isdigit()), None)
+    if number is not None and 1 <= number <= len(fitting):
+        return fitting[number - 1].id
+    k = _ordinal(doc, m)
+    if k is not None and -len(fitting) <= k < len(fitting):
+        return fitting[k].id
+    return fitting[0].id
+
+
+def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequence[Mention],
+              phrases: Sequence[PhraseMatch]) -> EditCommand:
+    new_m = next((m for m in mentions if m.kind == "object"), None)
+    if new_m is None:
+        raise _fail(text, "add", "it names no object to add")
+    used = [e for e in entities if e.label == new_m.label]
+    numbers = [int(e.id.rsplit("_", 1)[1]) for e in used if e.id.rsplit("_", 1)[-1].isdigit()]
+    n = max(numbers, default=0) + 1
+    kinds: dict[str, list[str]] = {}
+    for p in new_m.properties:
+        kinds.setdefault(lx.property_kind(p), []).append(p)
+    new_entity = Entity(
+        id=f"{new_m.label.replace(' ', '_')}_{n}",
+        label=new_m.label,
+        text=new_m.text,
+        properties=tuple(new_m.properties),
+        property_kinds={k: tuple(v) for k, v in kinds.items()},
+    )
+    for p in phrases:
+        if p.start < new_m.end:
+            continue
+        theme_m = next((m for m in mentions if m.start >= p.end and m is not new_m), None)
+        if theme_m is None:
+            continue
+        theme = _resolve(theme_m, doc, entities, text, f"add {new_entity.label}")
+        return EditCommand(kind=EditKind.ADD, text=text, target=new_entity.id, relation=p.relation,
+                           theme=theme, new_entity=new_entity)
+    return EditCommand(kind=EditKind.ADD, text=text, target=new_entity.id, new_entity=new_entity)
+
+
+__all__ = ["EXAMPLES", "parse_edit"]

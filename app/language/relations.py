@@ -1,0 +1,238 @@
+"""Spatial phrase -> :class:`~app.language.model.Relation`: the table that normalises English to the closed vocabulary.
+
+Patterns are written over lower-case words: ``a|b`` is a choice, a trailing ``?`` makes a word optional and
+``$POSS`` stands for a possessive pronoun that is itself the theme ("to its left" = left of it). The matcher
+takes the longest pattern at each word, left to right, without overlaps. An ``inverse`` phrase names the
+relation of the theme to the agent ("a house surrounded by trees": the trees are around the house).
+
+The geometric meaning of each relation is documented on :class:`~app.language.model.Relation`; a phrasing is
+mapped to the relation whose geometry it describes:
+
+=================================================================  ==============
+phrasing                                                           relation
+=================================================================  ==============
+in front of, in the front of, at the front of                      in_front_of
+behind, in back of, at the back of, at the rear of                 behind
+(to/at/on) the left (hand) (side) of, left of, to its left         left_of
+(to/at/on) the right (hand) (side) of, right of, to its right      right_of
+on, on top of, atop, upon, onto, resting on                        on
+above, over, up above                                              above
+below, lower than                                                  below
+under, underneath, beneath, under neath                            under
+next to, beside, by, alongside, at/on/by the side of, adjacent to  next_to
+near, close to, nearby, across from, opposite, in the vicinity of  near
+in, inside, inside of, within, into, in the middle of              in
+around, surrounding, round; surrounded by (inverse)                around
+between, in between                                                between
+=================================================================  ==============
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from itertools import product
+
+from app.language.model import Relation
+
+POSS_SLOT = "$POSS"
+POSSESSIVES: frozenset[str] = frozenset({"its", "his", "her", "their"})
+
+_SIDE = "(to|at|on|towards|toward|by)? the? {d} (hand)? (side)? of"
+
+#: (pattern, relation, inverse)
+PHRASES: tuple[tuple[str, Relation, bool], ...] = (
+    ("in front of", Relation.IN_FRONT_OF, False),
+    ("in the front of", Relation.IN_FRONT_OF, False),
+    ("at the front of", Relation.IN_FRONT_OF, False),
+    ("infront of", Relation.IN_FRONT_OF, False),
+    ("in $POSS front", Relation.IN_FRONT_OF, False),
+    ("behind", Relation.BEHIND, False),
+    ("behind of", Relation.BEHIND, False),
+    ("in back of", Relation.BEHIND, False),
+    ("at the back of", Relation.BEHIND, False),
+    ("at the rear of", Relation.BEHIND, False),
+    ("to the rear of", Relation.BEHIND, False),
+    (_SIDE.format(d="left"), Relation.LEFT_OF, False),
+    ("(to|at|on) $POSS left (hand)? (side)?", Relation.LEFT_OF, False),
+    ("leftward of", Relation.LEFT_OF, False),
+    (_SIDE.format(d="right"), Relation.RIGHT_OF, False),
+    ("(to|at|on) $POSS right (hand)? (side)?", Relation.RIGHT_OF, False),
+    ("rightward of", Relation.RIGHT_OF, False),
+    ("on", Relation.ON, False),
+    ("on top of", Relation.ON, False),
+    ("on the top of", Relation.ON, False),
+    ("at the top of", Relation.ON, False),
+    ("on the surface of", Relation.ON, False),
+    ("on to", Relation.ON, False),
+    ("onto", Relation.ON, False),
+    ("atop", Relation.ON, False),
+    ("atop of", Relation.ON, False),
+    ("upon", Relation.ON, False),
+    ("on $POSS top", Relation.ON, False),
+    ("above", Relation.ABOVE, False),
+    ("over", Relation.ABOVE, False),
+    ("up above", Relation.ABOVE, False),
+    ("high above", Relation.ABOVE, False),
+    ("higher than", Relation.ABOVE, False),
+    ("below", Relation.BELOW, False),
+    ("lower than", Relation.BELOW, False),
+    ("at the bottom of", Relation.BELOW, False),
+    ("under", Relation.UNDER, False),
+    ("under neath", Relation.UNDER, False),
+    ("underneath", Relation.UNDER, False),
+    ("underneath of", Relation.UNDER, False),
+    ("beneath", Relation.UNDER, False),
+    ("beneath of", Relation.UNDER, False),
+    ("next to", Relation.NEXT_TO, False),
+    ("next", Relation.NEXT_TO, False),
+    ("beside", Relation.NEXT_TO, False),
+    ("besides", Relation.NEXT_TO, False),
+    ("by", Relation.NEXT_TO, False),
+    ("alongside", Relation.NEXT_TO, False),
+    ("alongside of", Relation.NEXT_TO, False),
+    ("along side", Relation.NEXT_TO, False),
+    ("along side of", Relation.NEXT_TO, False),
+    ("(at|on|by|to) the side of", Relation.NEXT_TO, False),
+    ("(at|on|by|to) $POSS side", Relation.NEXT_TO, False),
+    ("adjacent to", Relation.NEXT_TO, False),
+    ("side by side with", Relation.NEXT_TO, False),
+    ("side by side", Relation.NEXT_TO, False),
+    ("against", Relation.NEXT_TO, False),
+    ("near", Relation.NEAR, False),
+    ("near to", Relation.NEAR, False),
+    ("nearby", Relation.NEAR, False),
+    ("close to", Relation.NEAR, False),
+    ("closer to", Relation.NEAR, False),
+    ("close by", Relation.NEAR, False),
+    ("not far from", Relation.NEAR, False),
+    ("in the vicinity of", Relation.NEAR, False),
+    ("across from", Relation.NEAR, False),
+    ("opposite", Relation.NEAR, False),
+    ("opposite to", Relation.NEAR, False),
+    ("opposite of", Relation.NEAR, False),
+    ("in", Relation.IN, False),
+    ("inside", Relation.IN, False),
+    ("inside of", Relation.IN, False),
+    ("within", Relation.IN, False),
+    ("into", Relation.IN, False),
+    ("in the (middle|center|centre) of", Relation.IN, False),
+    ("around", Relation.AROUND, False),
+    ("round", Relation.AROUND, False),
+    ("surrounding", Relation.AROUND, False),
+    ("encircling", Relation.AROUND, False),
+    ("surrounded by", Relation.AROUND, True),
+    ("encircled by", Relation.AROUND, True),
+    ("topped with", Relation.ON, True),
+    ("topped by", Relation.ON, True),
+    ("filled with", Relation.IN, True),
+    ("between", Relation.BETWEEN, False),
+    ("in between", Relation.BETWEEN, False),
+    ("inbetween", Relation.BETWEEN, False),
+)
+
+#: Verbs whose object is the theme of a relation without a preposition ("a boy riding a horse").
+VERB_RELATIONS: dict[str, Relation] = {
+    "ride": Relation.ON,
+    "straddle": Relation.ON,
+    "mount": Relation.ON,
+    "surround": Relation.AROUND,
+    "encircle": Relation.AROUND,
+    "overlook": Relation.ABOVE,
+    "contain": Relation.AROUND,
+}
+
+#: The reading of one relation word heard alone in an edit ("move it left").
+DIRECTION_WORDS: dict[str, Relation] = {
+    "left": Relation.LEFT_OF,
+    "right": Relation.RIGHT_OF,
+    "up": Relation.ABOVE,
+    "down": Relation.BELOW,
+}
+
+
+@dataclass(frozen=True)
+class PhraseMatch:
+    """A relation phrase found in a token sequence: tokens ``[start, end)``."""
+
+    start: int
+    end: int
+    relation: Relation
+    inverse: bool
+    poss: int | None = None  # token index of the possessive pronoun that is the theme
+
+
+def _expand(pattern: str) -> list[tuple[str, ...]]:
+    slots: list[list[str | None]] = []
+    for word in pattern.split():
+        optional = word.endswith("?")
+        word = word.rstrip("?").strip("()")
+        choices: list[str | None] = list(word.split("|"))
+        if optional:
+            choices.append(None)
+        slots.append(choices)
+    out = []
+    for combo in product(*slots):
+        words = tuple(w for w in combo if w is not None)
+        if words:
+            out.append(words)
+    return out
+
+
+def _build_table() -> dict[tuple[str, ...], tuple[Relation, bool]]:
+    table: dict[tuple[str, ...], tuple[Relation, bool]] = {}
+    for pattern, relation, inverse in PHRASES:
+        for words in _expand(pattern):
+            table.setdefault(words, (relation, inverse))
+    return table
+
+
+PHRASE_TABLE: dict[tuple[str, ...], tuple[Relation, bool]] = _build_table()
+_MAX_LEN = max(len(k) for k in PHRASE_TABLE)
+_FIRST_WORDS = frozenset(k[0] for k in PHRASE_TABLE) | {POSS_SLOT}
+
+
+def match_phrases(words: list[str]) -> list[PhraseMatch]:
+    """All relation phrases in a list of lower-case words, longest match first, left to right.
+
+    >>> [(m.start, m.end, m.relation.value) for m in match_phrases("a cat to the left of a dog".split())]
+    [(2, 6, 'left_of')]
+    """
+    out: list[PhraseMatch] = []
+    i = 0
+    n = len(words)
+    while i < n:
+        if words[i] not in _FIRST_WORDS:
+            i += 1
+            continue
+        best: PhraseMatch | None = None
+        for length in range(min(_MAX_LEN, n - i), 0, -1):
+            window = words[i : i + length]
+            poss = None
+            key = list(window)
+            for j, w in enumerate(window):
+                if w in POSSESSIVES and j > 0:
+                    key[j] = POSS_SLOT
+                    poss = i + j
+            hit = PHRASE_TABLE.get(tuple(key))
+            if hit is None and poss is not None:
+                hit = PHRASE_TABLE.get(tuple(window))
+                poss = None
+            if hit is not None:
+                best = PhraseMatch(i, i + length, hit[0], hit[1], poss)
+                break
+        if best is None:
+            i += 1
+        else:
+            out.append(best)
+            i = best.end
+    return out
+
+
+def phrase_for(relation: Relation) -> str:
+    """The plain English phrase for a relation, for messages ("left_of" -> "to the left of")."""
+    return {
+        Relation.LEFT_OF: "to the left of",
+        Relation.RIGHT_OF: "to the right of",
+        Relation.IN_FRONT_OF: "in front of",
+        Relation.NEXT_TO: "next to",
+    }.get(relation, relation.value.replace("_", " "))

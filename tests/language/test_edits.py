@@ -1,0 +1,125 @@
+"""Edit commands: the tuning events of Table 4.1 plus add, remove, undo."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.errors import SketchbotInputError
+from app.language import EditKind, Relation, parse_description, parse_edit
+
+
+@pytest.fixture(scope="module")
+def entities():
+    d = parse_description(
+        "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog. "
+        "A cat is on a red box and a blue box."
+    )
+    return d.entities
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "target", "factor"),
+    [
+        ("make the dog bigger", EditKind.ZOOM_IN, "dog_1", 1.25),
+        ("make the dog a lot smaller", EditKind.ZOOM_OUT, "dog_1", 1 / 1.6),
+        ("make the dog a bit bigger", EditKind.ZOOM_IN, "dog_1", 1.1),
+        ("enlarge the sofa", EditKind.ZOOM_IN, "sofa_1", 1.25),
+        ("shrink the couch", EditKind.ZOOM_OUT, "sofa_1", 0.8),
+        ("make the puppy twice as big", EditKind.ZOOM_IN, "dog_1", 2.0),
+    ],
+)
+def test_zoom(entities, text, kind, target, factor):
+    e = parse_edit(text, entities)
+    assert (e.kind, e.target) == (kind, target)
+    assert e.factor == pytest.approx(factor, rel=1e-3)
+    assert (e.factor < 1) == (kind is EditKind.ZOOM_OUT)
+
+
+@pytest.mark.parametrize(
+    ("text", "offset"),
+    [
+        ("move the chair to the left", (-0.1, 0.0)),
+        ("move the chair up a bit", (0.0, -0.05)),
+        ("move the chair down", (0.0, 0.1)),
+        ("shift the chair far to the right", (0.25, 0.0)),
+    ],
+)
+def test_move_offset(entities, text, offset):
+    e = parse_edit(text, entities)
+    assert (e.kind, e.target, e.offset, e.relation) == (EditKind.MOVE, "chair_1", offset, None)
+
+
+def test_move_relative(entities):
+    e = parse_edit("move the chair closer to the sofa", entities)
+    assert (e.kind, e.target, e.relation, e.theme) == (EditKind.MOVE, "chair_1", Relation.NEAR, "sofa_1")
+    e = parse_edit("put the cat on the sofa", entities)
+    assert (e.kind, e.target, e.relation, e.theme) == (EditKind.MOVE, "cat_1", Relation.ON, "sofa_1")
+    e = parse_edit("put the cat on the blue box", entities)
+    assert e.theme == "box_2"
+
+
+@pytest.mark.parametrize(
+    "text", ["swap the sofa", "change the sofa", "replace the couch", "use another picture of the sofa"]
+)
+def test_change_img(entities, text):
+    e = parse_edit(text, entities)
+    assert (e.kind, e.target) == (EditKind.CHANGE_IMG, "sofa_1")
+
+
+@pytest.mark.parametrize("text", ["remove the chair", "delete the chair", "get rid of the chair"])
+def test_remove(entities, text):
+    e = parse_edit(text, entities)
+    assert (e.kind, e.target) == (EditKind.REMOVE, "chair_1")
+
+
+def test_add(entities):
+    e = parse_edit("add a bird above the dog", entities)
+    assert (e.kind, e.relation, e.theme) == (EditKind.ADD, Relation.ABOVE, "dog_1")
+    assert e.new_entity is not None and e.new_entity.id == "bird_1" and e.target == "bird_1"
+    e = parse_edit("add a small dog next to the chair", entities)
+    assert e.new_entity.id == "dog_2" and e.new_entity.properties == ("small",)
+    assert (e.relation, e.theme) == (Relation.NEXT_TO, "chair_1")
+
+
+def test_undo(entities):
+    assert parse_edit("undo", entities).kind is EditKind.UNDO
+    assert parse_edit("Undo that, please.", entities).kind is EditKind.UNDO
+
+
+def test_target_colour_and_id(entities):
+    assert parse_edit("remove the blue box", entities).target == "box_2"
+    assert parse_edit("remove the red box", entities).target == "box_1"
+    assert parse_edit("remove box_2", entities).target == "box_2"
+
+
+def test_missing_object_error_says_what_was_understood(entities):
+    with pytest.raises(SketchbotInputError) as err:
+        parse_edit("make the cow bigger", entities)
+    msg = err.value.detail
+    assert "no cow" in msg and "zoom_in" in msg and "make the dog bigger" in msg and "dog_1" in msg
+
+
+@pytest.mark.parametrize("text", ["", "   ", "sing a song", "move the dog", "bigger"])
+def test_not_understood(entities, text):
+    with pytest.raises(SketchbotInputError, match="Try for example"):
+        parse_edit(text, entities)
+
+
+@pytest.mark.parametrize("text", ["I want a different sofa", "try another couch", "swap the sofa for another one"])
+def test_change_img_other_phrasings(entities, text):
+    e = parse_edit(text, entities)
+    assert (e.kind, e.target) == (EditKind.CHANGE_IMG, "sofa_1")
+
+
+def test_add_other_verbs_and_put_new_object(entities):
+    e = parse_edit("put a lamp next to the chair", entities)
+    assert (e.kind, e.target, e.relation, e.theme) == (EditKind.ADD, "lamp_1", Relation.NEXT_TO, "chair_1")
+    e = parse_edit("draw a tree behind the sofa", entities)
+    assert (e.kind, e.relation, e.theme) == (EditKind.ADD, Relation.BEHIND, "sofa_1")
+
+
+def test_pronoun_target_needs_one_object(entities):
+    with pytest.raises(SketchbotInputError, match="could be any"):
+        parse_edit("delete it", entities)
+    only = tuple(e for e in entities if e.id == "dog_1")
+    assert parse_edit("delete it", only).target == "dog_1"
