@@ -83,7 +83,9 @@ class SceneState:
 
     @property
     def warnings(self) -> list[str]:
-        return [f"no picture of {label!r} in the library; it is left out of the drawing" for label in self.scene.missing]
+        return [
+            f"no picture of {label!r} in the library; it is left out of the drawing" for label in self.scene.missing
+        ]
 
 
 class Pipeline:
@@ -141,9 +143,8 @@ class Pipeline:
             self._check_drawable(description)
         with self._stage("layout", report, timings):
             lay = self._plan_layout(description, seed)
-        with self._stage("scene", report, timings):
-            with self._scene_lock:
-                scene = self.generator.generate(lay, description, seed=seed, on_event=self._events(report))
+        with self._stage("scene", report, timings), self._scene_lock:
+            scene = self.generator.generate(lay, description, seed=seed, on_event=self._events(report))
         return self._draw(text, seed, [], [], description, lay, scene, timings, report)
 
     def edit(self, state: SceneState, edit_text: str, progress: Progress | None = None) -> SceneState:
@@ -158,12 +159,11 @@ class Pipeline:
             description = _edited_description(state.description, command)
             if len(description.entities) > self.max_objects:
                 raise SketchbotInputError(f"a scene holds at most {self.max_objects} objects")
-        with self._stage("scene", report, timings):
-            with self._scene_lock:
-                scene, lay = self.generator.apply_edit(
-                    state.scene, state.layout, state.description, command, seed=state.seed,
-                    on_event=self._events(report),
-                )
+        with self._stage("scene", report, timings), self._scene_lock:
+            scene, lay = self.generator.apply_edit(
+                state.scene, state.layout, state.description, command, seed=state.seed,
+                on_event=self._events(report),
+            )
         return self._draw(
             state.text, state.seed, [*state.edits, edit_text], [*state.edit_commands, command],
             description, lay, scene, timings, report,

@@ -55,6 +55,6 @@ class BodyLimitMiddleware:
             "type": "about:blank", "title": "Request too large", "status": 413,
             "detail": f"the request body is over the limit of {self.max_bytes} bytes",
         }).encode()
-        await send({"type": "http.response.start", "status": 413,
-                    "headers": [(b"content-type", PROBLEM_JSON.encode()), (b"content-length", str(len(body)).encode())]})
+        headers = [(b"content-type", PROBLEM_JSON.encode()), (b"content-length", str(len(body)).encode())]
+        await send({"type": "http.response.start", "status": 413, "headers": headers})
         await send({"type": "http.response.body", "body": body})

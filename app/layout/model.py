@@ -32,9 +32,9 @@ class LayoutObject:
         return {
             "id": self.id,
             "label": self.label,
-            "box": [round(v, 6) for v in self.box],
-            "z": self.z,
-            "flip": self.flip,
+            "box": [round(float(v), 6) for v in self.box],
+            "z": int(self.z),
+            "flip": bool(self.flip),
         }
 
 
@@ -55,7 +55,7 @@ class RelationCheck:
             "agent": self.agent,
             "relation": self.relation,
             "theme": self.themes[0],
-            "satisfied": self.satisfied,
+            "satisfied": bool(self.satisfied),
         }
         if len(self.themes) > 1:
             d["themes"] = list(self.themes)
@@ -75,6 +75,8 @@ class Layout:
     order: list[str] = field(default_factory=list)  # object ids in placement order, f(DRM) ascending
     context_scores: dict[str, float] = field(default_factory=dict)  # log P(context | objects)
     seed: int = 0
+    drm_nodes: list[str] = field(default_factory=list)  # row / column ids of ``drm``: "@context", then entity ids
+    missing_assets: list[str] = field(default_factory=list)  # object ids whose label ``has_asset`` refused
 
     def object(self, object_id: str) -> LayoutObject:
         for o in self.objects:

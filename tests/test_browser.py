@@ -1,0 +1,128 @@
+"""The page in headless Chromium (Debian's package) driven by Playwright, against a real server.
+
+Screenshots go to tests/artifacts/ (git-ignored) to be looked at.
+"""
+
+from __future__ import annotations
+
+import re
+import socket
+import threading
+import time
+from pathlib import Path
+
+import pytest
+import uvicorn
+
+from app.api import create_app
+from app.settings import Settings
+
+CHROMIUM = Path("/usr/bin/chromium")
+ARTIFACTS = Path(__file__).resolve().parent / "artifacts"
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+REFERENCE = "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog."
+
+pytestmark = [
+    pytest.mark.browser,
+    pytest.mark.skipif(not CHROMIUM.exists(), reason="Debian's chromium is not installed (dev.py test installs it)"),
+]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    port = free_port()
+    app = create_app(Settings(data_dir=tmp_path_factory.mktemp("data")))
+    config = uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning")
+    srv = uvicorn.Server(config)
+    thread = threading.Thread(target=srv.run, daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 60
+    while not srv.started:
+        if time.monotonic() > deadline:
+            pytest.fail("server did not start")
+        time.sleep(0.05)
+    yield f"http://127.0.0.1:{port}"
+    srv.should_exit = True
+    thread.join(10)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=str(CHROMIUM), args=FLAGS)
+        yield b
+        b.close()
+
+
+def box_area(page, label: str) -> float:
+    rows = page.locator("#panel-layout table").first.locator("tbody tr")
+    for i in range(rows.count()):
+        cells = rows.nth(i).locator("th, td").all_inner_texts()
+        if cells[1] == label:
+            return float(cells[4]) * float(cells[5])
+    raise AssertionError(f"no {label} in the layout table")
+
+
+def layout_boxes(page) -> dict[str, list[str]]:
+    rows = page.locator("#panel-layout table").first.locator("tbody tr")
+    return {rows.nth(i).locator("th").inner_text(): rows.nth(i).locator("td").all_inner_texts()
+            for i in range(rows.count())}
+
+
+def test_describe_edit_download(server, browser, tmp_path):
+    ARTIFACTS.mkdir(exist_ok=True)
+    page = browser.new_page(viewport={"width": 1280, "height": 1000}, accept_downloads=True)
+    page.goto(server + "/")
+    page.fill("#text", REFERENCE)
+    page.click("#draw")
+    page.wait_for_selector("#drawing-frame svg path", timeout=120_000)
+    assert page.locator("#drawing-frame svg path").count() >= 20
+    assert page.locator("#stages li.done").count() >= 5
+    page.screenshot(path=str(ARTIFACTS / "page-drawn.png"), full_page=True)
+
+    before = layout_boxes(page)
+    dog_before = box_area(page, "dog")
+    page.fill("#edit-text", "make the dog bigger")
+    page.click("#edit")
+    page.wait_for_function("() => document.querySelector('#downloads span')?.textContent.includes('Revision 2')",
+                           timeout=120_000)
+    assert box_area(page, "dog") > dog_before
+    after = layout_boxes(page)
+    for object_id, cells in before.items():
+        if cells[0] != "dog":
+            assert after[object_id] == cells, f"{object_id} moved or changed size"
+    page.screenshot(path=str(ARTIFACTS / "page-edited.png"), full_page=True)
+
+    for name, suffix in (("Drawing (SVG)", ".svg"), ("ABB RAPID", ".mod")):
+        with page.expect_download() as info:
+            page.get_by_role("link", name=name).click()
+        target = tmp_path / f"download{suffix}"
+        info.value.save_as(target)
+        data = target.read_text()
+        assert (re.search(r"<path\b", data) if suffix == ".svg" else "MODULE" in data), name
+
+    page.set_viewport_size({"width": 390, "height": 844})
+    page.screenshot(path=str(ARTIFACTS / "page-phone.png"), full_page=True)
+    page.close()
+
+
+def test_errors_are_shown_next_to_the_box(server, browser):
+    page = browser.new_page()
+    page.goto(server + "/")
+    page.fill("#text", "Colourless green ideas sleep furiously.")
+    page.click("#draw")
+    page.wait_for_selector("#describe-error:not([hidden])", timeout=60_000)
+    assert "object" in page.inner_text("#describe-error").lower()
+    page.fill("#text", "")
+    page.click("#draw")
+    assert "Describe a scene" in page.inner_text("#describe-error")
+    page.close()
