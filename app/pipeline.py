@@ -49,7 +49,7 @@ ARTEFACTS: dict[str, str] = {
 
 @dataclass(frozen=True)
 class ProgressEvent:
-    """``kind`` is stage_started, stage_finished or supervisor_event."""
+    """``kind`` is stage_started, stage_finished, stage_skipped or supervisor_event."""
 
     kind: str
     stage: str
@@ -159,6 +159,8 @@ class Pipeline:
             description = _edited_description(state.description, command)
             if len(description.entities) > self.max_objects:
                 raise SketchbotInputError(f"a scene holds at most {self.max_objects} objects")
+        # An edit changes the layout inside the tuning supervisor's run (scene stage), not by replanning.
+        report(ProgressEvent("stage_skipped", "layout", {"reason": "the edit moves objects within the scene stage"}))
         with self._stage("scene", report, timings), self._scene_lock:
             scene, lay = self.generator.apply_edit(
                 state.scene, state.layout, state.description, command, seed=state.seed,
@@ -200,7 +202,11 @@ class Pipeline:
             "drawing": motion.drawing_stats(state.drawing),
         }
 
-    def artefacts(self, state: SceneState) -> dict[str, bytes]:
+    def artefacts(self, state: SceneState, progress: Progress | None = None) -> dict[str, bytes]:
+        with self._stage("export", progress or _no_progress, state.timings):
+            return self._artefacts(state)
+
+    def _artefacts(self, state: SceneState) -> dict[str, bytes]:
         traj = state.trajectory
         files = {
             "scene.png": _png(state.scene.preview),

@@ -73,6 +73,9 @@ function onProgress(event) {
     li.classList.add("done");
     li.querySelector("progress").value = 1;
     li.querySelector(".secs").textContent = `${(event.seconds * 1000).toFixed(0)} ms`;
+  } else if (event.kind === "stage_skipped" && li) {
+    li.classList.add("skipped");
+    li.querySelector(".secs").textContent = "not needed";
   } else if (event.kind === "supervisor_event") {
     const log = $("event-log");
     if (log) {
@@ -89,7 +92,7 @@ function follow(sceneId) {
     const source = new EventSource(`/api/scenes/${sceneId}/events`);
     const finish = (event) => { source.close(); resolve(event); };
     source.onmessage = (msg) => onProgress(JSON.parse(msg.data));
-    for (const kind of ["stage_started", "stage_finished", "supervisor_event"]) {
+    for (const kind of ["stage_started", "stage_finished", "stage_skipped", "supervisor_event"]) {
       source.addEventListener(kind, (msg) => onProgress(JSON.parse(msg.data)));
     }
     source.addEventListener("done", (msg) => finish(JSON.parse(msg.data)));

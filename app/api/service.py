@@ -104,7 +104,7 @@ class SceneService:
             def work(progress: Callable[[ProgressEvent], None]) -> tuple[SceneState, dict[str, bytes]]:
                 state = self._state(scene_id, row.latest, row.text, row.seed, current.edits)
                 new_state = self.pipeline.edit(state, edit_text, progress)
-                return new_state, self.pipeline.artefacts(new_state)
+                return new_state, self.pipeline.artefacts(new_state, progress)
 
             new_state, files = await self._run(scene_id, work, reserved=reserved)
             with self._failing(scene_id):
@@ -189,7 +189,7 @@ class SceneService:
 
         def work(progress: Callable[[ProgressEvent], None]) -> tuple[SceneState, dict[str, bytes]]:
             state = self.pipeline.create(text, seed, progress)
-            return state, self.pipeline.artefacts(state)
+            return state, self.pipeline.artefacts(state, progress)
 
         state, files = await self._run(scene_id, work, reserved=reserved)
         with self._failing(scene_id):
