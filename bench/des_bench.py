@@ -15,6 +15,7 @@ RSS is printed at the end.
 from __future__ import annotations
 
 import argparse
+import os
 import resource
 import sys
 import time
@@ -26,7 +27,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from app.des import language_equal, parallel, supcon  # noqa: E402
 from app.des.io import PLANT, SPEC, load  # noqa: E402
 
-DATA = Path("/work/shared/data/des/supremica")
+SHARED = Path(os.environ.get("SKETCHBOT_SHARED_DIR", Path(__file__).resolve().parents[2] / "shared"))
+DATA = SHARED / "data" / "des" / "supremica"
 INSTANCES = [f"{f}-{n}-{k}" for f in ("TL", "DP", "CM") for n in (1, 2, 3) for k in (1, 2, 3)]
 
 
