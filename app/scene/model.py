@@ -81,6 +81,9 @@ class Scene:
     trace: list[str] = field(default_factory=list)
     missing: list[str] = field(default_factory=list)
     background: Provenance | None = None
+    #: instance id -> the picture it was drawn from (app.scene.verified.VerifiedImage), so that edits re-use the
+    #: exact image; not part of to_dict(). A scene rebuilt without it is edited from its assets' ids.
+    pictures: dict[str, object] = field(default_factory=dict, repr=False)
 
     def instance(self, object_id: str) -> ObjectInstance:
         for o in self.instances:

@@ -1,0 +1,667 @@
+"""Scene generation under the chapter-4 supervisors (section 4.4.3, Fig. 4.6; Table 4.1).
+
+The generator never decides the order of operations itself: for every object (in the DRM order of the
+layout) it steps a :class:`~app.des.SupervisorRuntime` and executes only events the current supervisor
+state enables. The uncontrollable verdicts (affirmative / negative) are fed from what detection and
+comparison report.
+
+- S1, retrieved-image evaluation (:func:`~app.des.models.scene.retrieval_supervisor`): retrieve_img ->
+  detect -> compare -> affirmative: segment, save into the verified library | negative: change_img while
+  the attempt bound allows, else stop (the object is reported missing, never substituted).
+- S2, scene synthesis (:func:`~app.des.models.scene.synthesis_supervisor`): retrieve_img (from the verified
+  library) -> resize (fit the layout box) -> merge (into the scene, drawn in z order).
+- Tuning (:func:`~app.des.models.scene.tuning_supervisor`) for the edits: zoom_in / zoom_out / move +
+  merge, change_img + resize + merge, add + retrieve_img + resize + merge, remove + merge.
+
+Every executed event is recorded as ``"event(object_id)"`` in ``Scene.trace`` and reported to
+``on_event(trace_entry, info)``. Generation is deterministic given the seed: the seed picks which of the
+candidate pictures S1 tries first (weighted towards the source's top ranks).
+"""
+
+from __future__ import annotations
+
+import zlib
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from app.des import Automaton, SupervisorRuntime
+from app.des.models.scene import (
+    ADD,
+    AFFIRMATIVE,
+    CHANGE_IMG,
+    COMPARE,
+    DETECT,
+    MERGE,
+    MERGED,
+    MOVE,
+    NEGATIVE,
+    READY,
+    REMOVE,
+    RESIZE,
+    RETRIEVE_IMG,
+    SAVE,
+    SAVED,
+    SEGMENT,
+    STOP,
+    ZOOM_IN,
+    ZOOM_OUT,
+    retrieval_supervisor,
+    synthesis_supervisor,
+    tuning_supervisor,
+)
+from app.errors import SketchbotInputError
+from app.language.model import Description, EditCommand, EditKind, Entity, RelationFrame
+from app.layout.model import Layout, LayoutObject
+from app.scene.compose import Paper, Placement, colour_of, compose, fit_box, size_factor
+from app.scene.library import EmbeddedLibrary
+from app.scene.model import ObjectInstance, Scene
+from app.scene.render import SHARED_CUTOUTS, content_aspect
+from app.scene.segment import DeepLabSegmenter, PhotoSegmenter, TitleDetector
+from app.scene.sources import Candidate, Fetched, FetchError, ImageSource
+from app.scene.verified import (
+    CuratedDetector,
+    Detector,
+    MemoryVerifiedLibrary,
+    Segmenter,
+    VerifiedImage,
+    VerifiedLibrary,
+    compare_labels,
+)
+
+EventCallback = Callable[[str, dict], None]
+
+#: default zoom factors when an edit gives none ("make the dog bigger").
+ZOOM_IN_FACTOR = 1.25
+ZOOM_OUT_FACTOR = 0.8
+
+
+class _Generation:
+    """Book-keeping of one generate / apply_edit call: the trace and the callback."""
+
+    def __init__(self, on_event: EventCallback | None) -> None:
+        self.trace: list[str] = []
+        self.on_event = on_event
+        self.obj = ""
+
+    def callback(self, event: str, info: dict) -> None:
+        entry = f"{event}({self.obj})"
+        self.trace.append(entry)
+        if self.on_event is not None:
+            self.on_event(entry, {**info, "event": event, "object": self.obj})
+
+
+class SupervisionError(RuntimeError):
+    """The supervisor cannot follow what happened (an uncontrollable event it does not admit) or the
+    generation livelocked past the event budget. Never raised under the chapter-4 supervisors, which are
+    controllable and nonblocking; the ablation bench provokes it with weaker models."""
+
+
+def _step(rt: SupervisorRuntime, event: str) -> None:
+    """Fire an event the supervisor enables (the generator checks ψ(x) before acting)."""
+    if event not in rt.enabled():
+        en = ", ".join(sorted(rt.enabled())) or "none"
+        raise SupervisionError(f"{rt.automaton.name}: {event} is not enabled in state {rt.state} (enabled: {en})")
+    rt.fire(event)
+
+
+@dataclass
+class _Drawn:
+    """An object in the scene: its instance record and the picture it was drawn from."""
+
+    instance: ObjectInstance
+    image: VerifiedImage
+
+
+@dataclass
+class GenerationStats:
+    """Counters of the last generation (used by the ablation bench)."""
+
+    attempts: dict[str, int] = field(default_factory=dict)
+    fetch_failures: int = 0
+    rejections: int = 0
+
+
+class SceneGenerator:
+    """Composes a :class:`~app.scene.model.Scene` from a layout, driven by the S1 / S2 / tuning supervisors.
+
+    ``sources`` are tried in order for candidates (the embedded library is the default and the fallback);
+    ``verified_library`` keeps the images that passed S1 and is reused across scenes. Size adjectives are
+    the layout's (its boxes are already scaled); ``apply_size_adjectives=True`` scales pictures here instead,
+    for layouts that do not. Colour adjectives always tint the preview.
+    """
+
+    def __init__(
+        self,
+        sources: Sequence[ImageSource] | None = None,
+        verified_library: VerifiedLibrary | None = None,
+        width_px: int = 1188,
+        height_px: int = 840,
+        *,
+        max_attempts: int = 3,
+        detector: Detector | None = None,
+        segmenter: Segmenter | None = None,
+        library: EmbeddedLibrary | None = None,
+        candidates_per_source: int = 8,
+        apply_size_adjectives: bool = False,
+        retrieval_model: Callable[[int], Automaton] = retrieval_supervisor,
+        max_events_per_object: int = 1000,
+    ) -> None:
+        if width_px < 16 or height_px < 16:
+            raise SketchbotInputError(f"scene size {width_px} x {height_px} px is too small (minimum 16 x 16)")
+        if width_px * height_px > 64_000_000:
+            raise SketchbotInputError(f"scene size {width_px} x {height_px} px is too large")
+        self.library = library or EmbeddedLibrary.default()
+        self.sources: list[ImageSource] = list(sources) if sources else [self.library]
+        self.verified: VerifiedLibrary = verified_library if verified_library is not None else MemoryVerifiedLibrary()
+        self.width, self.height = int(width_px), int(height_px)
+        self.max_attempts = max_attempts
+        if detector is None:
+            # curated library pictures: the hand-verified label; photos: DeepLab when its weights are cached,
+            # else the source's title (an unverified verdict)
+            photo: Detector = (DeepLabSegmenter() if DeepLabSegmenter.available()
+                               else TitleDetector(self.library.resolve))
+            detector = CuratedDetector(fallback=photo)
+        self.detector = detector
+        self.segmenter = segmenter or PhotoSegmenter()
+        self.candidates_per_source = candidates_per_source
+        self.apply_size_adjectives = apply_size_adjectives
+        self.retrieval_model = retrieval_model
+        self.max_events_per_object = max_events_per_object
+        self._cutouts = SHARED_CUTOUTS
+        self._papers: dict[str, Paper] = {}
+        self.stats = GenerationStats()
+
+    # ------------------------------------------------------------------ labels
+    def canonical(self, label: str) -> str:
+        return self.library.resolve(label) or label.lower().strip()
+
+    def same_object(self, a: str, b: str) -> bool:
+        return self.canonical(a) == self.canonical(b)
+
+    def candidates_by_source(self, label: str, properties: Sequence[str] = ()) -> list[list[Candidate]]:
+        """Per source (in order), its candidates for a label in its rank order (empty sources dropped)."""
+        out: list[list[Candidate]] = []
+        for src in self.sources:
+            found = src.search(label, limit=self.candidates_per_source, properties=properties)
+            if found:
+                out.append(list(found))
+        return out
+
+    def candidates(self, label: str, properties: Sequence[str] = ()) -> list[Candidate]:
+        """All candidates of every source for a label, sources in order, each in its rank order."""
+        out: list[Candidate] = []
+        seen: set[tuple[str, str]] = set()
+        for group in self.candidates_by_source(label, properties):
+            for c in group:
+                k = (c.provenance.source, c.key)
+                if k not in seen:
+                    seen.add(k)
+                    out.append(c)
+        return out
+
+    def _source_of(self, candidate: Candidate) -> ImageSource:
+        for src in self.sources:
+            if getattr(src, "name", None) == candidate.provenance.source or (
+                src is self.library and candidate.key in self.library.assets
+            ):
+                return src
+        if candidate.key in self.library.assets:
+            return self.library
+        raise FetchError(f"no source for candidate {candidate.key!r}")
+
+    def _fetch(self, candidate: Candidate) -> Fetched:
+        src = self._source_of(candidate)
+        return src.fetch(candidate)
+
+    # ------------------------------------------------------------------ S1
+    def _first_pick(self, n: int, rng: np.random.Generator) -> int:
+        """Seeded choice of the candidate S1 tries first: P(rank r) ∝ 1 / (r + 1)^2."""
+        if n <= 1:
+            return 0
+        w = 1.0 / (np.arange(n, dtype=np.float64) + 1.0) ** 2
+        return int(rng.choice(n, p=w / w.sum()))
+
+    def _evaluate(self, gen: _Generation, label: str, order: list[Candidate]) -> VerifiedImage | None:
+        """Run S1 over candidates in the given order; the verified image, or None (object missing)."""
+        rt = SupervisorRuntime(self.retrieval_model(self.max_attempts), on_event=gen.callback)
+        idx = 0
+        fetched: Fetched | None = None
+        found = detected_verified = False
+        if not order:
+            _step(rt, STOP)
+            return None
+        steps = 0
+        while not rt.is_marked():
+            steps += 1
+            if steps > self.max_events_per_object:
+                raise SupervisionError(f"{rt.automaton.name}: livelock, {gen.obj} still in state {rt.state} after "
+                                       f"{self.max_events_per_object} steps")
+            enabled = rt.enabled()
+            if RETRIEVE_IMG in enabled or CHANGE_IMG in enabled:
+                ev = RETRIEVE_IMG if RETRIEVE_IMG in enabled else CHANGE_IMG
+                if ev == CHANGE_IMG:
+                    if idx + 1 >= len(order) and STOP in enabled:
+                        _step(rt, STOP)  # no other picture to change to
+                        break
+                    idx = (idx + 1) % len(order)  # a model without a stop walks the ranking again
+                try:
+                    fetched = self._fetch(order[idx])
+                except FetchError:
+                    fetched = None
+                    self.stats.fetch_failures += 1
+                _step(rt, ev)
+                self.stats.attempts[gen.obj] = self.stats.attempts.get(gen.obj, 0) + 1
+            elif DETECT in enabled:
+                detection = None
+                if fetched is not None:
+                    try:
+                        detection = self.detector.detect(label, order[idx], fetched)
+                    except FetchError:
+                        detection = None
+                _step(rt, DETECT)
+                found = detection is not None and compare_labels(label, detection, self.same_object)
+                detected_verified = bool(detection is not None and detection.verified)
+                _step(rt, COMPARE)
+                if not found:
+                    self.stats.rejections += 1
+                _step(rt, AFFIRMATIVE if found else NEGATIVE)  # uncontrollable: the verdict observed
+            elif SEGMENT in enabled:
+                assert fetched is not None
+                try:
+                    cut, ok = self.segmenter.segment(label, order[idx], fetched)
+                except FetchError:
+                    cut, ok = fetched, False
+                _step(rt, SEGMENT)
+                image = VerifiedImage(label=self.canonical(label), candidate=order[idx], fetched=cut,
+                                      verified=ok and detected_verified)
+                self.verified.save(image)
+                _step(rt, SAVE)
+            elif STOP in enabled:
+                _step(rt, STOP)
+            else:  # pragma: no cover - the supervisor is nonblocking; this would be a model bug
+                raise RuntimeError(f"{rt.automaton.name}: stuck in state {rt.state}")
+        if rt.state == SAVED:
+            return self.verified.find(self.canonical(label), order[idx].key)
+        return None  # MISSING: attempts exhausted or nothing to try
+
+    def _obtain(self, gen: _Generation, label: str, properties: Sequence[str], rng: np.random.Generator,
+                ) -> VerifiedImage | None:
+        """The picture for an object. Per source in order, one bounded S1 run over its candidates (the seed
+        picks which of the first source's pictures is tried first); the next source (e.g. the embedded
+        library after a web source) only when S1 ends in ``missing``. A seeded pick already in the verified
+        library is taken from there directly (S2 alone)."""
+        groups = self.candidates_by_source(label, properties)
+        if groups:
+            first = self._first_pick(len(groups[0]), rng)
+            g0 = groups[0]
+            groups[0] = [g0[first], *g0[:first], *g0[first + 1:]]
+            hit = self.verified.find(self.canonical(label), groups[0][0].key)
+            if hit is not None:
+                return hit
+        else:
+            groups = [[]]  # S1 still runs: with nothing to retrieve it stops at once (object missing)
+        for group in groups:
+            image = self._evaluate(gen, label, group)
+            if image is not None:
+                return image
+        return None
+
+    # ------------------------------------------------------------------ S2 / tuning helpers
+    def _fit(self, image: VerifiedImage, box: tuple[float, float, float, float], properties: Sequence[str],
+             ) -> tuple[int, int, int, int]:
+        x, y, w, h = box
+        px = (x * self.width, y * self.height, w * self.width, h * self.height)
+        scale = size_factor(properties) if self.apply_size_adjectives else 1.0
+        return fit_box(content_aspect(image.fetched), px, scale)
+
+    def _instance(self, obj: LayoutObject, image: VerifiedImage, box_px: tuple[int, int, int, int],
+                  properties: Sequence[str]) -> ObjectInstance:
+        return ObjectInstance(id=obj.id, label=obj.label, box_px=box_px, z=obj.z, flip=obj.flip,
+                              asset=image.candidate.provenance, verified=image.verified, colour=colour_of(properties))
+
+    def _synthesise(self, gen: _Generation, obj: LayoutObject, image: VerifiedImage, properties: Sequence[str],
+                    ) -> _Drawn:
+        """S2: retrieve_img (verified library) -> resize -> merge."""
+        rt = SupervisorRuntime(synthesis_supervisor(), on_event=gen.callback)
+        _step(rt, RETRIEVE_IMG)
+        box_px = self._fit(image, obj.box, properties)
+        _step(rt, RESIZE)
+        drawn = _Drawn(self._instance(obj, image, box_px, properties), image)
+        _step(rt, MERGE)
+        assert rt.state == MERGED
+        return drawn
+
+    def _properties(self, description: Description, obj: LayoutObject) -> tuple[str, ...]:
+        try:
+            return tuple(description.entity(obj.id).properties)
+        except KeyError:
+            return tuple(obj.properties)
+
+    @staticmethod
+    def _rng(seed: int, object_id: str, salt: str = "") -> np.random.Generator:
+        return np.random.default_rng([int(seed) & 0xFFFFFFFF, zlib.crc32(f"{salt}:{object_id}".encode())])
+
+    # ------------------------------------------------------------------ composition
+    def _render(self, drawn: Sequence[_Drawn], context: str, seed: int, trace: list[str],
+                missing: list[str]) -> Scene:
+        placements = []
+        for d in drawn:
+            inst = d.instance
+            cut = self._cutouts.get(f"{d.image.candidate.provenance.source}:{d.image.key}", d.image.fetched,
+                                    inst.box_px[2], inst.box_px[3])
+            placements.append(Placement(id=inst.id, box_px=inst.box_px, z=inst.z, flip=inst.flip, cutout=cut,
+                                        colour=inst.colour))
+        bg = self.library.background(context, self.width, self.height)
+        paper = None
+        if bg is not None:
+            paper = self._papers.get(bg[0].asset_id)
+            if paper is None:
+                paper = self._papers[bg[0].asset_id] = Paper.from_background(bg[1])
+        raster, preview, masks = compose(self.width, self.height, placements, paper)
+        return Scene(width=self.width, height=self.height, context=context, seed=seed,
+                     instances=[d.instance for d in drawn], raster=raster, preview=preview, masks=masks,
+                     trace=trace, missing=missing, background=bg[0] if bg else None,
+                     pictures={d.instance.id: d.image for d in drawn})
+
+    # ------------------------------------------------------------------ public API
+    def generate(self, layout: Layout, description: Description, *, seed: int,
+                 on_event: EventCallback | None = None) -> Scene:
+        """Generate the scene of a layout: S1 then S2 per object in DRM order, then compose in z order."""
+        gen = _Generation(on_event)
+        self.stats = GenerationStats()
+        by_id = {o.id: o for o in layout.objects}
+        order = [i for i in layout.order if i in by_id] + [o.id for o in layout.objects if o.id not in layout.order]
+        drawn: list[_Drawn] = []
+        missing: list[str] = []
+        for oid in order:
+            obj = by_id[oid]
+            gen.obj = oid
+            props = self._properties(description, obj)
+            image = self._obtain(gen, obj.label, props, self._rng(seed, oid))
+            if image is None:
+                missing.append(obj.label)
+                continue
+            drawn.append(self._synthesise(gen, obj, image, props))
+        return self._render(drawn, layout.context, seed, gen.trace, missing)
+
+    def apply_edit(self, scene: Scene, layout: Layout, description: Description, edit: EditCommand, *, seed: int,
+                   on_event: EventCallback | None = None) -> tuple[Scene, Layout]:
+        """One edit through the tuning supervisor; a new scene and layout (the inputs are not modified).
+
+        Objects the edit does not touch keep their picture and placement exactly.
+        """
+        gen = _Generation(on_event)
+        drawn = self._drawn_of(scene)
+        rt = SupervisorRuntime(tuning_supervisor(), on_event=gen.callback)
+        kind = EditKind(edit.kind)
+        if kind == EditKind.UNDO:
+            raise SketchbotInputError("undo restores the previous revision; it is not an edit of the scene")
+        if kind == EditKind.ADD:
+            return self._edit_add(gen, rt, scene, layout, description, edit, drawn, seed)
+        idx = self._target_index(drawn, edit.target, edit.text)
+        d = drawn[idx]
+        gen.obj = d.instance.id
+        try:
+            obj = layout.object(d.instance.id)
+        except KeyError:
+            raise SketchbotInputError(f"the layout has no object {d.instance.id!r}: scene and layout differ") from None
+        props = self._properties(description, obj)
+        new_layout = layout
+        if kind in (EditKind.ZOOM_IN, EditKind.ZOOM_OUT):
+            factor = edit.factor or (ZOOM_IN_FACTOR if kind == EditKind.ZOOM_IN else ZOOM_OUT_FACTOR)
+            if factor <= 0 or not np.isfinite(factor):
+                raise SketchbotInputError(f"zoom factor must be a positive number, got {factor}")
+            if kind == EditKind.ZOOM_IN and factor < 1:
+                factor = 1.0 / factor
+            if kind == EditKind.ZOOM_OUT and factor > 1:
+                factor = 1.0 / factor
+            _step(rt, ZOOM_IN if kind == EditKind.ZOOM_IN else ZOOM_OUT)
+            box = _scale_box(d.instance.box_px, factor, self.width, self.height)
+            new_obj = replace(obj, box=_scale_norm(obj.box, box[2] / d.instance.box_px[2]))
+            drawn[idx] = _Drawn(replace(d.instance, box_px=box), d.image)
+            new_layout = _replace_object(layout, new_obj)
+            _step(rt, MERGE)
+        elif kind == EditKind.MOVE:
+            _step(rt, MOVE)
+            if edit.relation is not None and edit.theme is not None:
+                theme = self._target_index(drawn, edit.theme, edit.text)
+                theme_id = drawn[theme].instance.id
+                entity = _entity_for(description, obj)
+                new_layout = _place_relative(layout, entity, edit.relation, theme_id, seed)
+                new_obj = new_layout.object(obj.id)
+                box = self._fit(d.image, new_obj.box, props)
+            elif edit.offset is not None:
+                dx, dy = edit.offset
+                box = _shift_box(d.instance.box_px, dx * self.width, dy * self.height, self.width, self.height)
+                ox, oy = (box[0] - d.instance.box_px[0]) / self.width, (box[1] - d.instance.box_px[1]) / self.height
+                x, y, w, h = obj.box
+                new_layout = _replace_object(layout, replace(obj, box=(x + ox, y + oy, w, h)))
+            else:
+                raise SketchbotInputError(f"move of the {obj.label}: say where to (a direction or a relation)")
+            drawn[idx] = _Drawn(replace(d.instance, box_px=box), d.image)
+            _step(rt, MERGE)
+        elif kind == EditKind.CHANGE_IMG:
+            image = self._next_image(gen, obj, props, d.image)
+            if image is None:
+                raise SketchbotInputError(f"there is no other picture of a {obj.label} to change to")
+            gen.obj = obj.id
+            _step(rt, CHANGE_IMG)
+            box = self._fit(image, obj.box, props)
+            _step(rt, RESIZE)
+            drawn[idx] = _Drawn(replace(d.instance, box_px=box, asset=image.candidate.provenance,
+                                        verified=image.verified), image)
+            _step(rt, MERGE)
+        elif kind == EditKind.REMOVE:
+            _step(rt, REMOVE)
+            del drawn[idx]
+            new_layout = _remove_object(layout, obj.id)
+            _step(rt, MERGE)
+        else:  # pragma: no cover - EditKind is closed
+            raise SketchbotInputError(f"unknown edit {edit.kind!r}")
+        assert rt.state == READY
+        new_layout = _recheck(new_layout, description)
+        new_scene = self._render(drawn, scene.context, scene.seed, gen.trace, list(scene.missing))
+        return new_scene, new_layout
+
+    # ------------------------------------------------------------------ edit helpers
+    def _drawn_of(self, scene: Scene) -> list[_Drawn]:
+        """The pictures of a scene's instances (kept on scenes this generator made; library assets re-fetched)."""
+        out = []
+        for inst in scene.instances:
+            kept = scene.pictures.get(inst.id)
+            if isinstance(kept, VerifiedImage):
+                out.append(_Drawn(inst, kept))
+                continue
+            a = self.library.assets.get(inst.asset.asset_id)
+            if a is None:
+                hit = self.verified.find(self.canonical(inst.label), inst.asset.asset_id)
+                if hit is None:
+                    raise SketchbotInputError(
+                        f"the picture of {inst.id} ({inst.asset.asset_id}) is no longer available")
+                out.append(_Drawn(inst, hit))
+                continue
+            cand = self.library.candidate(a, self.canonical(inst.label))
+            out.append(_Drawn(inst, VerifiedImage(self.canonical(inst.label), cand, self.library.fetch(cand))))
+        return out
+
+    def _target_index(self, drawn: Sequence[_Drawn], target: str | None, text: str) -> int:
+        if not target:
+            raise SketchbotInputError(f"which object? the edit {text!r} names none")
+        for i, d in enumerate(drawn):
+            if d.instance.id == target:
+                return i
+        for i, d in enumerate(drawn):
+            if self.same_object(d.instance.label, target):
+                return i
+        present = ", ".join(d.instance.label for d in drawn) or "nothing"
+        raise SketchbotInputError(f"there is no {target} in the scene (it has: {present})")
+
+    def _next_image(self, gen: _Generation, obj: LayoutObject, props: Sequence[str], current: VerifiedImage,
+                    ) -> VerifiedImage | None:
+        """The next candidate picture after the current one (rank order, wrapping), verified through S1."""
+        cands = self.candidates(obj.label, props)
+        keys = [c.key for c in cands]
+        start = keys.index(current.key) + 1 if current.key in keys else 0
+        order = [c for c in cands[start:] + cands[:start] if c.key != current.key]
+        if not order:
+            return None
+        hit = self.verified.find(self.canonical(obj.label), order[0].key)
+        return hit if hit is not None else self._evaluate(gen, obj.label, order)
+
+    def _edit_add(self, gen: _Generation, rt: SupervisorRuntime, scene: Scene, layout: Layout,
+                  description: Description, edit: EditCommand, drawn: list[_Drawn], seed: int,
+                  ) -> tuple[Scene, Layout]:
+        entity = edit.new_entity
+        if entity is None:
+            if not edit.target:
+                raise SketchbotInputError(f"add what? the edit {edit.text!r} names no object")
+            entity = Entity(id=_fresh_id(edit.target, [o.id for o in layout.objects]), label=edit.target,
+                            text=edit.target)
+        if any(o.id == entity.id for o in layout.objects):
+            entity = replace(entity, id=_fresh_id(entity.label, [o.id for o in layout.objects]))
+        gen.obj = entity.id
+        if edit.relation is not None and edit.theme is not None:
+            theme_id = drawn[self._target_index(drawn, edit.theme, edit.text)].instance.id
+            new_layout = _place_relative(layout, entity, edit.relation, theme_id, seed)
+        else:
+            new_layout = _place_free(layout, entity)
+        obj = new_layout.object(entity.id)
+        image = self._obtain(gen, entity.label, entity.properties, self._rng(seed, entity.id, "add"))
+        if image is None:
+            raise SketchbotInputError(f"no picture of a {entity.label} was found to add")
+        gen.obj = entity.id
+        _step(rt, ADD)
+        _step(rt, RETRIEVE_IMG)
+        box = self._fit(image, obj.box, entity.properties)
+        _step(rt, RESIZE)
+        drawn.append(_Drawn(self._instance(obj, image, box, entity.properties), image))
+        _step(rt, MERGE)
+        assert rt.state == READY
+        frames = list(description.frames)
+        if edit.relation is not None and edit.theme is not None:
+            theme_id = drawn[self._target_index(drawn, edit.theme, edit.text)].instance.id
+            frames.append(RelationFrame(agent=entity.id, relation=edit.relation, themes=(theme_id,)))
+        desc = replace(description, entities=(*description.entities, entity), frames=tuple(frames))
+        new_layout = _recheck(new_layout, desc)
+        return self._render(drawn, scene.context, scene.seed, gen.trace, list(scene.missing)), new_layout
+
+
+# ---------------------------------------------------------------------- box arithmetic (pixels)
+def _clamp_box(x: float, y: float, w: float, h: float, width: int, height: int) -> tuple[int, int, int, int]:
+    """Shift a box inside the canvas (shrinking it about its bottom centre first if it is larger)."""
+    s = min(1.0, width / w, height / h)
+    if s < 1.0:
+        cx, bottom = x + w / 2, y + h
+        w, h = w * s, h * s
+        x, y = cx - w / 2, bottom - h
+    x = min(max(x, 0.0), width - w)
+    y = min(max(y, 0.0), height - h)
+    return (int(round(x)), int(round(y)), max(1, int(round(w))), max(1, int(round(h))))
+
+
+def _scale_box(box: tuple[int, int, int, int], factor: float, width: int, height: int) -> tuple[int, int, int, int]:
+    """Scale about the bottom centre, clamped to the canvas."""
+    x, y, w, h = box
+    nw, nh = w * factor, h * factor
+    cx, bottom = x + w / 2, y + h
+    return _clamp_box(cx - nw / 2, bottom - nh, nw, nh, width, height)
+
+
+def _shift_box(box: tuple[int, int, int, int], dx: float, dy: float, width: int, height: int,
+               ) -> tuple[int, int, int, int]:
+    x, y, w, h = box
+    return _clamp_box(x + dx, y + dy, w, h, width, height)
+
+
+def _scale_norm(box: tuple[float, float, float, float], factor: float) -> tuple[float, float, float, float]:
+    x, y, w, h = box
+    nw, nh = w * factor, h * factor
+    return (x + w / 2 - nw / 2, y + h - nh, nw, nh)
+
+
+# ---------------------------------------------------------------------- layout helpers
+def _replace_object(layout: Layout, obj: LayoutObject) -> Layout:
+    return replace(layout, objects=[obj if o.id == obj.id else o for o in layout.objects])
+
+
+def _remove_object(layout: Layout, object_id: str) -> Layout:
+    return replace(layout, objects=[o for o in layout.objects if o.id != object_id],
+                   order=[i for i in layout.order if i != object_id],
+                   relations=[r for r in layout.relations if r.agent != object_id and object_id not in r.themes])
+
+
+def _fresh_id(label: str, taken: Sequence[str]) -> str:
+    base = "_".join(label.lower().split()) or "object"
+    n = 1
+    while f"{base}_{n}" in taken:
+        n += 1
+    return f"{base}_{n}"
+
+
+def _entity_for(description: Description, obj: LayoutObject) -> Entity:
+    try:
+        return description.entity(obj.id)
+    except KeyError:
+        return Entity(id=obj.id, label=obj.label, text=obj.label, properties=obj.properties)
+
+
+def _place_relative(layout: Layout, entity: Entity, relation: object, theme_id: str, seed: int) -> Layout:
+    try:
+        from app.layout import place_relative
+    except ImportError as exc:  # the layout stage provides it
+        raise SketchbotInputError("placing an object relative to another needs app.layout.place_relative") from exc
+    return place_relative(layout, entity, relation, theme_id, seed=seed)
+
+
+def _place_free(layout: Layout, entity: Entity) -> Layout:
+    """An added object with no relation: a default-size box on the ground line, in the widest free gap."""
+    w, h = 0.2, 0.28
+    xs = sorted((o.box[0], o.box[0] + o.box[2]) for o in layout.objects)
+    gaps, cur = [], 0.0
+    for a, b in xs:
+        if a > cur:
+            gaps.append((a - cur, cur))
+        cur = max(cur, b)
+    if cur < 1.0:
+        gaps.append((1.0 - cur, cur))
+    size, start = max(gaps) if gaps else (1.0, 0.0)
+    x = start + max(0.0, (size - w) / 2) if size >= w else min(max(0.0, start), 1.0 - w)
+    z = max((o.z for o in layout.objects), default=0) + 1
+    obj = LayoutObject(id=entity.id, label=entity.label, box=(x, 0.92 - h, w, h), z=z, properties=entity.properties)
+    return replace(layout, objects=[*layout.objects, obj], order=[*layout.order, entity.id])
+
+
+def _recheck(layout: Layout, description: Description) -> Layout:
+    """Recompute the relation checks of the frames whose objects are all still in the layout."""
+    try:
+        from app.layout import check_relations
+    except ImportError:
+        return layout
+    ids = {o.id for o in layout.objects}
+    frames = [f for f in description.frames if f.agent in ids and all(t in ids for t in f.themes)]
+    return replace(layout, relations=check_relations(layout.objects, frames))
+
+
+
+
+def sources_from_env(env: dict[str, str] | None = None, library: EmbeddedLibrary | None = None) -> list[ImageSource]:
+    """The image sources the settings ask for, in order: web (``SKETCHBOT_WEB_SEARCH=1``), a user folder
+    (``SKETCHBOT_IMAGE_DIR``), then the embedded library (always last: the offline fallback)."""
+    import os
+
+    from app.scene.sources import FolderSource
+    from app.scene.web import WebSettings, web_sources
+
+    e = os.environ if env is None else env
+    library = library or EmbeddedLibrary.default()
+    out: list[ImageSource] = list(web_sources(WebSettings.from_env(dict(e))))
+    folder = e.get("SKETCHBOT_IMAGE_DIR")
+    if folder:
+        out.append(FolderSource(folder, resolve=library.resolve))
+    out.append(library)
+    return out
+
+
+__all__ = ["GenerationStats", "SceneGenerator", "SupervisionError", "sources_from_env"]

@@ -1,0 +1,257 @@
+"""The embedded asset library (``data/library``): curated OpenMoji / Abstract Scenes / sketchbot pictures.
+
+An :class:`EmbeddedLibrary` is the offline, default :class:`~app.scene.sources.ImageSource`. Labels are
+resolved through an SQLite FTS5 index (in memory) over names (label + synonyms) and tags, so "couch",
+"sofa" and "settee" find the same asset and "puppy" finds a dog. Resolution order, so that a query never
+drifts to an unrelated object ("hot dog" is not a dog):
+
+1. exact label or synonym (also after undoing a plural: "puppies" -> "puppy");
+2. FTS5 over names with every query word required, best bm25 first;
+3. the head noun (last word) exactly ("polar bear" -> bear, "sports car" -> car).
+
+Nothing else is substituted: a label that does not resolve has no asset and is reported missing.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import sqlite3
+import threading
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+from app.scene.model import Provenance
+from app.scene.render import Cutout, CutoutCache, rasterise
+from app.scene.sources import Candidate, Fetched
+
+DEFAULT_ROOT = Path(__file__).resolve().parents[2] / "data" / "library"
+
+_WORD = re.compile(r"[a-z0-9]+")
+
+
+def _norm(text: str) -> str:
+    return " ".join(_WORD.findall(text.lower().replace("_", " ")))
+
+
+def _singulars(word: str) -> list[str]:
+    """Candidate singular forms of an English plural (tried in order; the word itself first)."""
+    out = [word]
+    if word.endswith("ies") and len(word) > 4:
+        out.append(word[:-3] + "y")
+    if word.endswith(("ches", "shes", "xes", "ses", "zes", "oes")):
+        out.append(word[:-2])
+    if word.endswith("ves") and len(word) > 4:
+        out += [word[:-3] + "f", word[:-3] + "fe"]
+    if word.endswith("s") and not word.endswith("ss"):
+        out.append(word[:-1])
+    irregular = {"mice": "mouse", "geese": "goose", "people": "person", "men": "man", "women": "woman",
+                 "children": "child", "feet": "foot", "teeth": "tooth", "oxen": "ox"}
+    if word in irregular:
+        out.append(irregular[word])
+    return out
+
+
+@dataclass(frozen=True)
+class Asset:
+    """One curated picture of the library (an entry of library.json)."""
+
+    id: str
+    labels: tuple[str, ...]
+    rank: int
+    title: str
+    source: str
+    licence: str
+    author: str
+    attribution: str
+    url: str | None
+    tags: tuple[str, ...]
+    line_file: str
+    colour_file: str
+    format: str  # "svg" or "png"
+    box: tuple[float, float, float, float]
+
+    @property
+    def label(self) -> str:
+        return self.labels[0]
+
+    @property
+    def aspect(self) -> float:
+        return self.box[2] / self.box[3]
+
+    def provenance(self) -> Provenance:
+        return Provenance(source=self.source, asset_id=self.id, title=self.title, licence=self.licence,
+                          attribution=self.attribution, url=self.url, author=self.author)
+
+
+class EmbeddedLibrary:
+    """The bundled library: an :class:`~app.scene.sources.ImageSource` that needs no network.
+
+    >>> lib = EmbeddedLibrary.default()
+    >>> lib.resolve("settee"), lib.resolve("puppies")
+    ('sofa', 'dog')
+    """
+
+    name = "library"
+
+    def __init__(self, root: Path | str = DEFAULT_ROOT) -> None:
+        self.root = Path(root)
+        index_path = self.root / "library.json"
+        if not index_path.is_file():
+            raise FileNotFoundError(f"no library index at {index_path} (run scripts/import_library.py)")
+        index = json.loads(index_path.read_text(encoding="utf-8"))
+        self.labels: dict[str, dict] = index["labels"]
+        self.assets: dict[str, Asset] = {}
+        self._by_label: dict[str, list[Asset]] = {}
+        for a in index["assets"]:
+            asset = Asset(
+                id=a["id"], labels=tuple(a["labels"]), rank=int(a["rank"]), title=a["title"], source=a["source"],
+                licence=a["licence"], author=a.get("author") or "", attribution=a["attribution"], url=a.get("url"),
+                tags=tuple(a.get("tags", ())), line_file=a["files"]["line"], colour_file=a["files"]["colour"],
+                format=a["format"], box=tuple(float(v) for v in a["box"]),  # type: ignore[arg-type]
+            )
+            self.assets[asset.id] = asset
+            for lab in asset.labels:
+                self._by_label.setdefault(lab, []).append(asset)
+        for lst in self._by_label.values():
+            lst.sort(key=lambda a: (a.rank, a.id))
+        self.backgrounds: dict[str, dict] = index.get("backgrounds", {})
+        self._names: dict[str, str] = {}
+        for lab, info in self.labels.items():
+            if lab not in self._by_label:
+                continue
+            for n in [lab, *info.get("synonyms", ())]:
+                self._names.setdefault(_norm(n), lab)
+        self._lock = threading.Lock()
+        self._db = self._build_index()
+        self._cutouts = CutoutCache()
+        self._resolved: dict[str, str | None] = {}
+
+    @classmethod
+    @cache
+    def default(cls) -> EmbeddedLibrary:
+        """The repository's ``data/library``, loaded once per process."""
+        return cls(DEFAULT_ROOT)
+
+    # ------------------------------------------------------------------ index
+    def _build_index(self) -> sqlite3.Connection:
+        db = sqlite3.connect(":memory:", check_same_thread=False)
+        db.execute("CREATE VIRTUAL TABLE labels USING fts5(label UNINDEXED, names, tags, tokenize='porter')")
+        rows = []
+        for lab, info in self.labels.items():
+            if lab not in self._by_label:
+                continue
+            names = " ; ".join([lab, *info.get("synonyms", ())])
+            tags = set(info.get("tags", ()))
+            for a in self._by_label[lab]:
+                tags.update(a.tags)
+            rows.append((lab, names, " ".join(sorted(tags))))
+        db.executemany("INSERT INTO labels(label, names, tags) VALUES (?, ?, ?)", rows)
+        return db
+
+    def _fts(self, column: str, words: Sequence[str], limit: int) -> list[str]:
+        if not words:
+            return []
+        query = " AND ".join(f'{column}:"{w}"' for w in words)
+        with self._lock:
+            rows = self._db.execute(
+                "SELECT label FROM labels WHERE labels MATCH ? ORDER BY bm25(labels, 0.0, 10.0, 1.0), label LIMIT ?",
+                (query, limit),
+            ).fetchall()
+        return [r[0] for r in rows]
+
+    def resolve(self, query: str) -> str | None:
+        """The library label a word or phrase names, or None (see the module docstring for the order)."""
+        q = _norm(query)
+        if q in self._resolved:
+            return self._resolved[q]
+        found = self._resolve(q)
+        self._resolved[q] = found
+        return found
+
+    def _resolve(self, q: str) -> str | None:
+        if not q:
+            return None
+        words = q.split()
+        for last in _singulars(words[-1]):
+            hit = self._names.get(" ".join([*words[:-1], last]))
+            if hit:
+                return hit
+        for last in _singulars(words[-1]):
+            hits = self._fts("names", [*words[:-1], last], 1)
+            if hits:
+                return hits[0]
+        if len(words) > 1:
+            for last in _singulars(words[-1]):
+                hit = self._names.get(last)
+                if hit:
+                    return hit
+        return None
+
+    def has_label(self, label: str) -> bool:
+        return self.resolve(label) is not None
+
+    def label_names(self) -> list[str]:
+        """Every label that has at least one asset."""
+        return sorted(self._by_label)
+
+    def related(self, tag: str, limit: int = 20) -> list[str]:
+        """Labels carrying a tag ("furniture", "animal", ...), via the FTS index."""
+        return self._fts("tags", [_norm(tag)], limit) if _norm(tag) else []
+
+    # ------------------------------------------------------------------ ImageSource
+    def search(self, label: str, limit: int = 8, properties: Sequence[str] = ()) -> list[Candidate]:
+        """Candidates for a label in rank order (the curated default first); [] for an unknown label.
+
+        ``properties`` do not filter (colour is applied by tinting); they are accepted for the protocol.
+        """
+        lab = self.resolve(label)
+        if lab is None:
+            return []
+        return [self.candidate(a, lab) for a in self._by_label[lab][:limit]]
+
+    def candidate(self, asset: Asset, label: str | None = None) -> Candidate:
+        media = "image/svg+xml" if asset.format == "svg" else "image/png"
+        return Candidate(label=label or asset.label, key=asset.id, rank=asset.rank, provenance=asset.provenance(),
+                         media_type=media, claimed_label=asset.label, curated=True)
+
+    def fetch(self, candidate: Candidate) -> Fetched:
+        return self._fetch(candidate.key)
+
+    @cache  # noqa: B019 - the library lives for the process; assets are immutable files
+    def _fetch(self, asset_id: str) -> Fetched:
+        a = self.assets[asset_id]
+        media = "image/svg+xml" if a.format == "svg" else "image/png"
+        return Fetched(
+            data=(self.root / a.colour_file).read_bytes(), media_type=media,
+            line_data=(self.root / a.line_file).read_bytes(), line_media_type=media,
+            box=a.box if a.format == "svg" else None, stroke_units=2.0 if a.format == "svg" else None,
+        )
+
+    def cutout(self, asset_id: str, width: int, height: int) -> Cutout:
+        """The asset rendered at width x height px (cached)."""
+        return self._cutouts.get(asset_id, self._fetch(asset_id), width, height)
+
+    # ------------------------------------------------------------------ backgrounds
+    def background(self, context: str, width: int, height: int) -> tuple[Provenance, Cutout] | None:
+        """The context's sparse line-art background at the canvas size, or None for an unknown context."""
+        info = self.backgrounds.get(context)
+        if info is None:
+            return None
+        key = info["id"]
+        fetched = _background_fetched(self.root, info["files"]["colour"], info["files"]["line"])
+        cut = self._cutouts.get(key, fetched, width, height)
+        prov = Provenance(source=info["source"], asset_id=key, title=info["title"], licence=info["licence"],
+                          attribution=info["attribution"], author=info.get("author"))
+        return prov, cut
+
+
+@cache
+def _background_fetched(root: Path, colour: str, line: str) -> Fetched:
+    return Fetched(data=(root / colour).read_bytes(), media_type="image/svg+xml",
+                   line_data=(root / line).read_bytes(), line_media_type="image/svg+xml", box=None)
+
+
+__all__ = ["Asset", "EmbeddedLibrary", "rasterise"]

@@ -1,0 +1,562 @@
+"""Import the curated embedded asset library into ``data/library/`` (issue 6).
+
+Sources:
+
+* OpenMoji 17.0.0 (CC BY-SA 4.0), from the npm registry: ``npm pack openmoji@17.0.0`` (run by this
+  script into a temp dir when no ``--source`` is given) or ``--source DIR`` = the unpacked package
+  (the folder holding ``black/svg``, ``color/svg`` and ``data/openmoji.csv``).
+* Abstract Scenes clipart (CC BY-NC 4.0, via CoDraw) from ``--abstract-scenes DIR`` (default
+  ``/work/shared/data/abstract-scenes/Pngs``) for objects OpenMoji lacks as a whole body (boy, girl,
+  bear) or draws differently; their line art is derived here by edge extraction. Non-commercial only.
+* Line art drawn for sketchbot (MIT, in this file): table, bench, sofa, lamp, and the five context
+  backgrounds.
+
+Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
+(``--contact-sheet out.png``); a label with no asset is simply absent and the scene reports it missing.
+
+Usage: ``.venv/bin/python scripts/import_library.py [--source DIR] [--out data/library] [--contact-sheet PNG]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tarfile
+import tempfile
+from pathlib import Path
+
+import cv2
+import numpy as np
+import resvg_py
+from PIL import Image
+
+OPENMOJI_VERSION = "17.0.0"
+OPENMOJI_LICENCE = "CC BY-SA 4.0"
+OPENMOJI_ATTRIBUTION = "OpenMoji - the open-source emoji and icon project (openmoji.org), License: CC BY-SA 4.0"
+AS_LICENCE = "CC BY-NC 4.0"
+AS_ATTRIBUTION = (
+    "Abstract Scenes clipart, C. L. Zitnick and D. Parikh (2013), as distributed with CoDraw (Kim et al. 2019), "
+    "License: CC BY-NC 4.0 (non-commercial use only)"
+)
+SKETCHBOT_LICENCE = "MIT"
+SKETCHBOT_ATTRIBUTION = "Drawn for sketchbot, License: MIT"
+
+ROOT = Path(__file__).resolve().parent.parent
+SHARED_DIR = Path(os.environ.get("SKETCHBOT_SHARED_DIR", ROOT.parent / "shared"))
+DEFAULT_AS_DIR = SHARED_DIR / "data" / "abstract-scenes" / "Pngs"
+
+# label -> (synonyms, tags, candidates). A candidate is "om:HEX" (OpenMoji hexcode), "as:FILE" (Abstract
+# Scenes png stem) or "sb:NAME" (drawn below). The first candidate is the default picture; change_img walks
+# the others. Notes record where a picture is a stand-in that still shows the object.
+CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
+    # --- PASCAL VOC classes ---
+    "airplane": (["aeroplane", "plane", "jet", "aircraft", "airliner"], ["vehicle", "sky"],
+                 ["om:2708", "om:1F6E9", "as:s_7s"]),
+    "bicycle": (["bike", "cycle"], ["vehicle", "road"], ["om:1F6B2"]),
+    "bird": (["birdie", "pigeon", "dove", "sparrow"], ["animal", "sky"], ["om:1F426", "om:1F54A", "om:E009"]),
+    "boat": (["sailboat", "yacht", "speedboat", "canoe", "motorboat", "dinghy"], ["vehicle", "sea"],
+             ["om:26F5", "om:1F6A4", "om:1F6E5", "om:1F6F6"]),
+    "ship": (["steamer", "liner", "ferry"], ["vehicle", "sea"], ["om:1F6A2", "om:1F6F3"]),
+    "bottle": (["flask"], ["drink", "kitchen"], ["om:E0CB", "om:E0CC"]),
+    "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690"]),
+    "car": (["automobile", "sedan", "auto", "motorcar"], ["vehicle", "road"], ["om:1F697", "om:1F699", "om:1F3CE"]),
+    "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695"]),
+    "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693"]),
+    "cat": (["kitten", "kitty", "feline", "tomcat"], ["animal", "pet"], ["om:1F408", "om:1F408-200D-2B1B", "as:a_1s"]),
+    "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141"]),
+    "cow": (["calf", "bull", "ox", "cattle", "heifer"], ["animal", "farm"], ["om:1F404", "om:1F402"]),
+    "table": (["dining table", "diningtable", "desk", "kitchen table", "picnic table"], ["furniture", "indoor"],
+              ["sb:table", "as:p_6s"]),
+    "dog": (["puppy", "doggy", "doggie", "hound", "pup", "pooch"], ["animal", "pet"],
+            ["om:1F415", "om:1F429", "as:a_2s", "om:1F9AE"]),
+    "horse": (["pony", "stallion", "mare", "foal"], ["animal", "farm"], ["om:1F40E"]),
+    "motorcycle": (["motorbike", "motor bike", "motor cycle"], ["vehicle", "road"], ["om:1F3CD"]),
+    "person": (["human", "pedestrian", "someone", "people", "adult"], ["people"], ["om:1F9CD", "om:1F6B6"]),
+    "man": (["guy", "gentleman", "father", "dad", "husband"], ["people", "person"],
+            ["om:1F9CD-200D-2642-FE0F", "om:1F6B6-200D-2642-FE0F"]),
+    "woman": (["lady", "mother", "mom", "wife"], ["people", "person"],
+              ["om:1F9CD-200D-2640-FE0F", "om:1F6B6-200D-2640-FE0F"]),
+    "boy": (["son", "lad"], ["people", "person", "child"], ["as:hb0_0s", "as:hb0_5s"]),
+    "girl": (["daughter", "lass"], ["people", "person", "child"], ["as:hb1_0s", "as:hb1_5s"]),
+    "child": (["kid", "toddler", "youngster"], ["people", "person"], ["as:hb0_11s", "as:hb1_11s"]),
+    "potted plant": (["houseplant", "pot plant", "plant pot", "pottedplant", "plant"], ["plant", "indoor"],
+                     ["om:1FAB4"]),
+    "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F"]),
+    "sofa": (["couch", "settee", "loveseat", "divan"], ["furniture", "indoor"], ["sb:sofa", "om:1F6CB"]),
+    "train": (["locomotive", "railway", "engine", "railroad"], ["vehicle"], ["om:1F686", "om:1F682", "om:1F684"]),
+    "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"], ["om:1F4FA"]),
+    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5"]),
+    # --- Abstract Scenes kinds ---
+    "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
+    "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s"]),
+    "moon": (["crescent"], ["sky"], ["om:1F319"]),
+    "star": ([], ["sky"], ["om:2B50"]),
+    "rainbow": ([], ["sky"], ["om:1F308"]),
+    "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
+    "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s"]),
+    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334"]),
+    "ball": (["soccer ball", "football ball", "beach ball"], ["toy", "sport"], ["om:26BD", "as:t_2s", "as:t_4s"]),
+    "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
+    "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s"]),
+    "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
+    "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s"]),
+    "baseball bat": (["bat"], ["sport"], ["as:t_8s"]),
+    "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s"]),
+    "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s"]),
+    "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s"]),
+    "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
+    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s"]),
+    "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s"]),
+    "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s"]),
+    "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
+    "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
+    "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453"]),
+    "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
+    "pizza": ([], ["food"], ["om:1F355", "as:e_1s"]),
+    "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s"]),
+    "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
+    "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
+    "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s"]),
+    "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F"]),
+    "bear": (["grizzly"], ["animal"], ["as:a_0s"]),
+    "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"], ["om:1F9F8"]),
+    "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
+    "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
+    "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s"]),
+    "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
+    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s"]),
+    "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s"]),
+    "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s"]),
+    "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
+    "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s"]),
+    "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
+    "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s"]),
+    # --- COCO scene objects ---
+    "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF"]),
+    "lamp": (["floor lamp", "standard lamp", "light"], ["furniture", "indoor"], ["sb:lamp"]),
+    "bench": (["park bench"], ["furniture", "park"], ["sb:bench"]),
+    "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD"]),
+    "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1"]),
+    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA"]),
+    "window": ([], ["indoor", "building"], ["om:1FA9F"]),
+    "mirror": ([], ["indoor"], ["om:1FA9E"]),
+    "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142"]),
+    "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0"]),
+    "candle": ([], ["indoor"], ["om:1F56F"]),
+    "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF"]),
+    "elephant": ([], ["animal", "zoo"], ["om:1F418"]),
+    "giraffe": ([], ["animal", "zoo"], ["om:1F992"]),
+    "zebra": ([], ["animal", "zoo"], ["om:1F993"]),
+    "tiger": ([], ["animal", "zoo"], ["om:1F405"]),
+    "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412"]),
+    "camel": (["dromedary"], ["animal", "zoo"], ["om:1F42A"]),
+    "kangaroo": ([], ["animal", "zoo"], ["om:1F998"]),
+    "deer": (["stag", "doe"], ["animal"], ["om:1F98C"]),
+    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410"]),
+    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416"]),
+    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413"]),
+    "mouse": (["mice"], ["animal"], ["om:1F401"]),
+    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407"]),
+    "penguin": ([], ["animal", "bird"], ["om:1F427"]),
+    "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422"]),
+    "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420"]),
+    "whale": ([], ["animal", "sea"], ["om:1F40B"]),
+    "dolphin": ([], ["animal", "sea"], ["om:1F42C"]),
+    "shark": ([], ["animal", "sea"], ["om:1F988"]),
+    "crab": ([], ["animal", "sea"], ["om:1F980"]),
+    "octopus": ([], ["animal", "sea"], ["om:1F419"]),
+    "butterfly": ([], ["animal", "insect"], ["om:1F98B"]),
+    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D"]),
+    "snail": ([], ["animal"], ["om:1F40C"]),
+    "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
+    "tractor": ([], ["vehicle", "farm"], ["om:1F69C"]),
+    "ambulance": ([], ["vehicle", "road"], ["om:1F691"]),
+    "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"], ["om:1F692"]),
+    "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A"]),
+    "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
+    "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9"]),
+    "skis": (["ski"], ["sport"], ["om:1F3BF"]),
+    "traffic light": (["traffic signal", "stoplight"], ["road"], ["om:1F6A6"]),
+    "stop sign": ([], ["road"], ["om:1F6D1"]),
+    "fountain": ([], ["city"], ["om:26F2"]),
+    "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
+               ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
+    "cactus": ([], ["plant"], ["om:1F335"]),
+    "mushroom": (["toadstool"], ["plant"], ["om:1F344"]),
+    "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
+    "castle": (["palace", "fortress"], ["building"], ["om:1F3F0"]),
+    "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2"]),
+    "school": ([], ["building"], ["om:1F3EB"]),
+    "hospital": ([], ["building"], ["om:1F3E5"]),
+    "mountain": (["hill"], ["landscape"], ["om:26F0"]),
+    "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8"]),
+    "snowman": ([], ["winter"], ["om:2603"]),
+    "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1"]),
+    "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"], ["om:1F392"]),
+    "handbag": (["purse", "bag"], ["clothing", "bag"], ["om:1F45C"]),
+    "suitcase": (["luggage"], ["bag"], ["om:1F9F3"]),
+    "tie": (["necktie"], ["clothing"], ["om:1F454"]),
+    "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7"]),
+    "banana": ([], ["food", "fruit"], ["om:1F34C"]),
+    "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A"]),
+    "pear": ([], ["food", "fruit"], ["om:1F350"]),
+    "grapes": (["grape"], ["food", "fruit"], ["om:1F347"]),
+    "strawberry": ([], ["food", "fruit"], ["om:1F353"]),
+    "watermelon": ([], ["food", "fruit"], ["om:1F349"]),
+    "broccoli": ([], ["food", "vegetable"], ["om:1F966"]),
+    "carrot": ([], ["food", "vegetable"], ["om:1F955"]),
+    "sandwich": ([], ["food"], ["om:1F96A"]),
+    "donut": (["doughnut"], ["food"], ["om:1F369"]),
+    "bread": (["loaf"], ["food"], ["om:1F35E"]),
+    "ice cream": (["icecream"], ["food"], ["om:1F368"]),
+    "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375"]),
+    "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377"]),
+    "teapot": ([], ["kitchen"], ["om:1FAD6"]),
+    "bowl": ([], ["kitchen"], ["om:1F963"]),
+    "spoon": ([], ["kitchen"], ["om:1F944"]),
+    "fork": (["cutlery"], ["kitchen"], ["om:1F374"]),
+    "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A"]),
+    "scissors": ([], ["tool", "office"], ["om:2702"]),
+    "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB"]),
+    "keyboard": ([], ["electronics"], ["om:2328"]),
+    "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile"], ["electronics"], ["om:1F4F1"]),
+    "camera": ([], ["electronics"], ["om:1F4F7"]),
+    "radio": ([], ["electronics"], ["om:1F4FB"]),
+    "guitar": ([], ["music"], ["om:1F3B8"]),
+    "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
+    "basket": ([], ["indoor"], ["om:1F9FA"]),
+    "ladder": ([], ["tool"], ["om:1FA9C"]),
+    "broom": ([], ["tool"], ["om:1F9F9"]),
+    "wheelbarrow": ([], ["tool", "garden"], ["om:E344"]),
+    "lawn mower": (["mower"], ["tool", "garden"], ["om:E343"]),
+    "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2"]),
+    "wheelchair": ([], ["vehicle"], ["om:1F9BD"]),
+}
+
+NOTES = {
+    "sofa": "om:1F6CB is OpenMoji's 'couch and lamp': a sofa with a small lamp beside it; sb:sofa is a plain sofa.",
+    "chair": "om:E141 is an armchair.",
+    "child": "Abstract Scenes boy/girl in another pose.",
+    "bear": "OpenMoji's bear (1F43B) is a face only, so the whole-body bear comes from Abstract Scenes.",
+    "fork": "OpenMoji has fork and knife together.",
+    "chicken": "OpenMoji's 'chicken' (1F414) is a head only: the rooster is used.",
+    "lion": "not imported: OpenMoji's lion (1F981) is a face only.",
+}
+
+# --- line art drawn for sketchbot: (72 x 72 viewBox, stroke #000 width 2, OpenMoji style) -----------------
+_LINE = 'fill="none" stroke="#000" stroke-linecap="round" stroke-linejoin="round" stroke-width="2"'
+SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
+    # name: (colour-layer shapes, line-layer shapes)
+    "table": (
+        '<rect x="6" y="24" width="60" height="6" fill="#a57939"/>'
+        '<rect x="11" y="30" width="4" height="30" fill="#6a462f"/><rect x="57" y="30" width="4" height="30" '
+        'fill="#6a462f"/><rect x="15" y="30" width="42" height="4" fill="#6a462f"/>',
+        f'<path {_LINE} d="M6 24h60v6H6z"/><path {_LINE} d="M11 30v30h4V34h42v26h4V30"/>',
+    ),
+    "bench": (
+        '<rect x="8" y="22" width="56" height="6" fill="#a57939"/><rect x="8" y="31" width="56" height="6" '
+        'fill="#a57939"/><rect x="6" y="42" width="60" height="5" fill="#a57939"/>'
+        '<rect x="12" y="47" width="4" height="13" fill="#3f3f3f"/><rect x="56" y="47" width="4" height="13" '
+        'fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M8 22h56v6H8z"/><path {_LINE} d="M8 31h56v6H8z"/><path {_LINE} d="M6 42h60v5H6z"/>'
+        f'<path {_LINE} d="M14 37v5M58 37v5"/><path {_LINE} d="M12 47v13h4V47M56 47v13h4V47"/>',
+    ),
+    "sofa": (
+        '<path fill="#d22f27" d="M13 22c0-3 2-5 5-5h36c3 0 5 2 5 5v16H13z"/>'
+        '<path fill="#ea5a47" d="M5 33c0-3 2-5 5-5s5 2 5 5v4h42v-4c0-3 2-5 5-5s5 2 5 5v22H5z"/>'
+        '<rect x="15" y="37" width="42" height="9" fill="#ea5a47"/>'
+        '<rect x="9" y="55" width="4" height="5" fill="#6a462f"/><rect x="59" y="55" width="4" height="5" '
+        'fill="#6a462f"/>',
+        f'<path {_LINE} d="M13 28v-6c0-3 2-5 5-5h36c3 0 5 2 5 5v6"/>'
+        f'<path {_LINE} d="M5 33c0-3 2-5 5-5s5 2 5 5v22H5zM57 33c0-3 2-5 5-5s5 2 5 5v22H57z"/>'
+        f'<path {_LINE} d="M15 37h42v9H15zM15 46h42v9H15zM36 37v9"/>'
+        f'<path {_LINE} d="M9 55v5h4v-5M59 55v5h4v-5"/>',
+    ),
+    "lamp": (
+        '<path fill="#fcea2b" d="M24 8h24l8 18H16z"/><rect x="34" y="26" width="4" height="32" fill="#9b9b9a"/>'
+        '<path fill="#3f3f3f" d="M24 64c0-4 5-6 12-6s12 2 12 6z"/>',
+        f'<path {_LINE} d="M24 8h24l8 18H16z"/><path {_LINE} d="M36 26v32"/>'
+        f'<path {_LINE} d="M24 64c0-4 5-6 12-6s12 2 12 6z"/>',
+    ),
+}
+
+# --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
+_BG = 'fill="none" stroke="#000" stroke-linecap="round" stroke-width="0.8"'
+
+
+def _background_svgs() -> dict[str, tuple[str, str]]:
+    """context -> (colour fills, line art), both inside a 297 x 210 viewBox."""
+    bgs: dict[str, tuple[str, str]] = {}
+    # indoor: the floor line with a skirting board, one wall corner
+    bgs["indoor"] = (
+        '<rect width="297" height="150" fill="#f4ecd8"/><rect y="150" width="297" height="60" fill="#d8c3a0"/>',
+        f'<path {_BG} d="M0 150H297"/><path {_BG} d="M0 146H297" stroke-dasharray="0"/>'
+        f'<path {_BG} d="M230 0V146"/>',
+    )
+    # road: two kerbs and a dashed lane marking
+    dashes = "".join(f"M{x} 178h14" for x in range(6, 297, 30))
+    bgs["road"] = (
+        '<rect width="297" height="150" fill="#eaf6fd"/><rect y="150" width="297" height="60" fill="#c9c9c9"/>',
+        f'<path {_BG} d="M0 150H297M0 205H297"/><path {_BG} d="{dashes}"/>',
+    )
+    # city plaza: horizon, tile joints converging to a vanishing point, a far skyline
+    tiles = "".join(f"M{148.5 + (x - 148.5) * 0.25:.1f} 140L{x} 210" for x in range(-150, 460, 50))
+    rows = "M0 140H297M0 158H297M0 182H297"
+    sky = "M0 140V112h22v-20h18v20h16V98h24v42M210 140V104h20V86h18v26h22v28"
+    bgs["city plaza"] = (
+        '<rect width="297" height="140" fill="#eaf6fd"/><rect y="140" width="297" height="70" fill="#e0d7c6"/>',
+        f'<path {_BG} d="{rows}"/><path {_BG} d="{tiles}"/><path {_BG} d="{sky}"/>',
+    )
+    # rural field: horizon with a low hill and a few grass tufts
+    tufts = "".join(f"M{x} {y}l2 -5l2 5l2 -4" for x, y in ((20, 190), (70, 172), (130, 198), (190, 178),
+                                                          (250, 195), (275, 165), (100, 160)))
+    bgs["rural field"] = (
+        '<rect width="297" height="140" fill="#eaf6fd"/><path fill="#b1cc33" d="M0 140C60 128 110 128 160 138'
+        'S250 146 297 136V210H0z"/>',
+        f'<path {_BG} d="M0 140C60 128 110 128 160 138S250 146 297 136"/><path {_BG} d="{tufts}"/>',
+    )
+    # sea shore: horizon, two rows of waves, the beach line
+    waves = "".join(f"M{x} 150q5 -4 10 0t10 0" for x in range(8, 290, 40))
+    waves2 = "".join(f"M{x} 164q5 -4 10 0t10 0" for x in range(28, 290, 40))
+    bgs["sea shore"] = (
+        '<rect width="297" height="132" fill="#eaf6fd"/><rect y="132" width="297" height="46" fill="#92d3f5"/>'
+        '<path fill="#f1e7c7" d="M0 178C80 172 200 184 297 176V210H0z"/>',
+        f'<path {_BG} d="M0 132H297"/><path {_BG} d="{waves}{waves2}"/>'
+        f'<path {_BG} d="M0 178C80 172 200 184 297 176"/>',
+    )
+    return bgs
+
+
+def _svg(view_box: str, body: str) -> str:
+    return f'<svg viewBox="{view_box}" xmlns="http://www.w3.org/2000/svg">{body}</svg>\n'
+
+
+# --- helpers ------------------------------------------------------------------------------------------------
+
+
+def fetch_openmoji(tmp: Path) -> Path:
+    """``npm pack openmoji@17.0.0`` into tmp and unpack it; returns the package folder."""
+    subprocess.run(["npm", "pack", f"openmoji@{OPENMOJI_VERSION}", "--pack-destination", str(tmp)], check=True,
+                   stdout=subprocess.DEVNULL)
+    tgz = next(tmp.glob("openmoji-*.tgz"))
+    with tarfile.open(tgz) as tar:
+        tar.extractall(tmp, filter="data")
+    return tmp / "package"
+
+
+def _render_alpha(svg_text: str, size: int = 288) -> np.ndarray:
+    png = resvg_py.svg_to_bytes(svg_string=svg_text, width=size, height=size)
+    return np.asarray(Image.open(io.BytesIO(bytes(png))).convert("RGBA"))[:, :, 3]
+
+
+def _content_box(svg_texts: list[str], view: float = 72.0) -> list[float]:
+    """Tight box [x, y, w, h] in viewBox units around everything drawn in any of the SVGs (+1 unit margin)."""
+    size = 288
+    alpha = np.maximum.reduce([_render_alpha(t, size) for t in svg_texts])
+    ys, xs = np.nonzero(alpha > 8)
+    if len(xs) == 0:
+        raise ValueError("empty drawing")
+    s = view / size
+    x0, y0 = max(0.0, xs.min() * s - 1.0), max(0.0, ys.min() * s - 1.0)
+    x1, y1 = min(view, (xs.max() + 1) * s + 1.0), min(view, (ys.max() + 1) * s + 1.0)
+    return [round(x0, 2), round(y0, 2), round(x1 - x0, 2), round(y1 - y0, 2)]
+
+
+def _strip_svg(text: str) -> str:
+    """Drop XML comments and indentation so the committed files stay small."""
+    text = re.sub(r"<!--.*?-->", "", text, flags=re.S)
+    return "\n".join(line.strip() for line in text.splitlines() if line.strip()) + "\n"
+
+
+def abstract_scenes_line_art(rgba: np.ndarray) -> np.ndarray:
+    """Derive black line art (RGBA, black on transparent) from a flat-shaded clipart png.
+
+    The clipart has no outlines, so lines = the silhouette's outline plus strong colour edges (Canny on the
+    picture composited on white), at 2x the original resolution.
+    """
+    up = cv2.resize(rgba, (rgba.shape[1] * 2, rgba.shape[0] * 2), interpolation=cv2.INTER_CUBIC)
+    alpha = up[:, :, 3].astype(np.float32) / 255.0
+    rgb = up[:, :, :3].astype(np.float32) * alpha[:, :, None] + 255.0 * (1.0 - alpha[:, :, None])
+    grey = cv2.cvtColor(rgb.astype(np.uint8), cv2.COLOR_RGB2GRAY)
+    grey = cv2.GaussianBlur(grey, (3, 3), 0)
+    edges = cv2.Canny(grey, 60, 160)
+    sil = (up[:, :, 3] > 128).astype(np.uint8) * 255
+    outline = cv2.morphologyEx(sil, cv2.MORPH_GRADIENT, np.ones((3, 3), np.uint8))
+    lines = np.maximum(edges, outline)
+    k = max(2, round(max(up.shape[:2]) / 160))
+    lines = cv2.dilate(lines, np.ones((k, k), np.uint8))
+    out = np.zeros(up.shape, np.uint8)
+    out[:, :, 3] = lines
+    return out
+
+
+def build(source: Path, out: Path, as_dir: Path) -> dict[str, object]:
+    with open(source / "data" / "openmoji.csv", encoding="utf-8") as fh:
+        rows = {r["hexcode"]: r for r in csv.DictReader(fh)}
+    if out.exists():
+        shutil.rmtree(out)
+    (out / "assets").mkdir(parents=True)
+    (out / "backgrounds").mkdir()
+    assets: list[dict[str, object]] = []
+    labels: dict[str, dict[str, object]] = {}
+    seen: dict[str, dict[str, object]] = {}
+    for label, (synonyms, tags, candidates) in CURATION.items():
+        labels[label] = {"synonyms": synonyms, "tags": tags, "note": NOTES.get(label)}
+        for rank, cand in enumerate(candidates):
+            kind, key = cand.split(":", 1)
+            if cand in seen:  # one picture serving two labels (none now; keep the rule explicit)
+                seen[cand]["labels"].append(label)  # type: ignore[union-attr]
+                continue
+            if kind == "om":
+                row = rows[key]
+                line = _strip_svg((source / "black" / "svg" / f"{key}.svg").read_text(encoding="utf-8"))
+                colour = _strip_svg((source / "color" / "svg" / f"{key}.svg").read_text(encoding="utf-8"))
+                aid = f"openmoji-{key}"
+                (out / "assets" / f"{aid}.line.svg").write_text(line, encoding="utf-8")
+                (out / "assets" / f"{aid}.colour.svg").write_text(colour, encoding="utf-8")
+                entry: dict[str, object] = {
+                    "id": aid, "title": row["annotation"], "source": "openmoji", "licence": OPENMOJI_LICENCE,
+                    "author": row["openmoji_author"] or "OpenMoji", "attribution": OPENMOJI_ATTRIBUTION,
+                    "url": f"https://openmoji.org/library/emoji-{key}/",
+                    "tags": sorted({t.strip() for t in (row["tags"] + "," + row["openmoji_tags"]).split(",")
+                                    if t.strip()}),
+                    "files": {"line": f"assets/{aid}.line.svg", "colour": f"assets/{aid}.colour.svg"},
+                    "format": "svg", "box": _content_box([line, colour]),
+                }
+            elif kind == "sb":
+                col, lin = SKETCHBOT_SVGS[key]
+                line = _svg("0 0 72 72", f'<g id="line">{lin}</g>')
+                colour = _svg("0 0 72 72", f'<g id="color">{col}</g><g id="line">{lin}</g>')
+                aid = f"sketchbot-{key}"
+                (out / "assets" / f"{aid}.line.svg").write_text(line, encoding="utf-8")
+                (out / "assets" / f"{aid}.colour.svg").write_text(colour, encoding="utf-8")
+                entry = {
+                    "id": aid, "title": key, "source": "sketchbot", "licence": SKETCHBOT_LICENCE,
+                    "author": "sketchbot", "attribution": SKETCHBOT_ATTRIBUTION, "url": None, "tags": [],
+                    "files": {"line": f"assets/{aid}.line.svg", "colour": f"assets/{aid}.colour.svg"},
+                    "format": "svg", "box": _content_box([line, colour]),
+                }
+            elif kind == "as":
+                rgba = np.asarray(Image.open(as_dir / f"{key}.png").convert("RGBA"))
+                ys, xs = np.nonzero(rgba[:, :, 3] > 8)
+                rgba = rgba[ys.min(): ys.max() + 1, xs.min(): xs.max() + 1]
+                aid = f"abstract-scenes-{key}"
+                Image.fromarray(rgba).save(out / "assets" / f"{aid}.colour.png", optimize=True)
+                Image.fromarray(abstract_scenes_line_art(rgba)).save(out / "assets" / f"{aid}.line.png",
+                                                                     optimize=True)
+                entry = {
+                    "id": aid, "title": f"{label} ({key}.png)", "source": "abstract-scenes", "licence": AS_LICENCE,
+                    "author": "C. L. Zitnick, D. Parikh", "attribution": AS_ATTRIBUTION, "url": None, "tags": [],
+                    "files": {"line": f"assets/{aid}.line.png", "colour": f"assets/{aid}.colour.png"},
+                    "format": "png", "box": [0, 0, int(rgba.shape[1]), int(rgba.shape[0])],
+                }
+            else:
+                raise ValueError(f"unknown candidate kind {cand!r}")
+            entry["labels"] = [label]
+            entry["rank"] = rank
+            seen[cand] = entry
+            assets.append(entry)
+    backgrounds = {}
+    for context, (col, lin) in _background_svgs().items():
+        name = context.replace(" ", "_")
+        (out / "backgrounds" / f"{name}.line.svg").write_text(_svg("0 0 297 210", lin), encoding="utf-8")
+        (out / "backgrounds" / f"{name}.colour.svg").write_text(_svg("0 0 297 210", col + lin), encoding="utf-8")
+        backgrounds[context] = {
+            "id": f"sketchbot-bg-{name}", "title": f"{context} background", "source": "sketchbot",
+            "licence": SKETCHBOT_LICENCE, "author": "sketchbot", "attribution": SKETCHBOT_ATTRIBUTION,
+            "files": {"line": f"backgrounds/{name}.line.svg", "colour": f"backgrounds/{name}.colour.svg"},
+        }
+    index = {"version": 1, "openmoji_version": OPENMOJI_VERSION, "labels": labels, "assets": assets,
+             "backgrounds": backgrounds}
+    (out / "library.json").write_text(json.dumps(index, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+    _write_docs(out, assets)
+    return index
+
+
+def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
+    om = [a for a in assets if a["source"] == "openmoji"]
+    ab = [a for a in assets if a["source"] == "abstract-scenes"]
+    lines = [
+        "# Attribution", "",
+        f"## OpenMoji {OPENMOJI_VERSION}", "",
+        "All emojis designed by OpenMoji - the open-source emoji and icon project. License: CC BY-SA 4.0",
+        "(https://creativecommons.org/licenses/by-sa/4.0/). Files are unmodified copies of `black/svg/` and",
+        "`color/svg/` of the npm package `openmoji@17.0.0`, minus XML comments and indentation.", "",
+        "| asset | emoji | author |", "|---|---|---|",
+        *[f"| {a['id']} | {a['title']} | {a['author']} |" for a in om],
+        "", "## Abstract Scenes clipart", "",
+        AS_ATTRIBUTION + ". **Non-commercial use only.** The `.line.png` files are derived by edge extraction",
+        "(scripts/import_library.py) and inherit the licence.", "",
+        *[f"- {a['id']}: {a['title']}" for a in ab],
+        "", "## sketchbot", "",
+        "`sketchbot-*` assets and the context backgrounds were drawn for this project (MIT).", "",
+    ]
+    (out / "ATTRIBUTION.md").write_text("\n".join(lines), encoding="utf-8")
+    readme = [
+        "# Embedded asset library", "",
+        "Generated by `scripts/import_library.py` (do not edit by hand). `library.json` lists per label its synonyms",
+        "and tags, and per asset: id, labels, rank (the order change_img walks), title, source, licence, author,",
+        "attribution, url, tags, files (`line` = black line art for drawing, `colour` = preview and silhouette),",
+        "format (svg or png) and `box` (content box in the file's own units: viewBox units for svg, px for png).",
+        "`backgrounds/` holds sparse line-art backgrounds for the five contexts (297 x 210 viewBox, A4 in mm).",
+        "", "Licences: OpenMoji CC BY-SA 4.0; Abstract Scenes clipart CC BY-NC 4.0 (non-commercial only);",
+        "sketchbot drawings MIT. See ATTRIBUTION.md.", "",
+        "Curation notes (pictures chosen by looking at a contact sheet, `--contact-sheet`):", "",
+        *[f"- {k}: {v}" for k, v in NOTES.items()],
+        "- not imported (no picture that shows the whole object): lion, frog, fox, wolf (OpenMoji draws faces only),",
+        "  microwave, oven, refrigerator, sink, fire hydrant, parking meter, vase, surfboard, snowboard, kite surfer.",
+        "",
+    ]
+    (out / "README.md").write_text("\n".join(readme), encoding="utf-8")
+
+
+def contact_sheet(out: Path, index: dict[str, object], dest: Path, kind: str = "colour") -> None:
+    """A labelled grid of every asset (for curating by eye)."""
+    from PIL import ImageDraw
+
+    assets = index["assets"]  # type: ignore[index]
+    cell, cols = 96, 16
+    rows = (len(assets) + cols - 1) // cols
+    sheet = Image.new("RGB", (cols * cell, rows * (cell + 12)), "white")
+    draw = ImageDraw.Draw(sheet)
+    for i, a in enumerate(assets):  # type: ignore[union-attr]
+        path = out / a["files"][kind]
+        if a["format"] == "svg":
+            png = resvg_py.svg_to_bytes(svg_path=str(path), width=cell - 8, height=cell - 8)
+            im = Image.open(io.BytesIO(bytes(png))).convert("RGBA")
+        else:
+            im = Image.open(path).convert("RGBA")
+            im.thumbnail((cell - 8, cell - 8))
+        x, y = (i % cols) * cell, (i // cols) * (cell + 12)
+        sheet.paste(im, (x + 4, y + 2), im)
+        draw.text((x + 2, y + cell - 4), f"{a['labels'][0]}:{a['rank']}"[:16], fill="black")
+    sheet.save(dest)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--source", type=Path, help="unpacked openmoji npm package (default: npm pack into a temp dir)")
+    p.add_argument("--abstract-scenes", type=Path, default=DEFAULT_AS_DIR, help="Abstract Scenes Pngs folder")
+    p.add_argument("--out", type=Path, default=ROOT / "data" / "library")
+    p.add_argument("--contact-sheet", type=Path, help="also write a contact sheet PNG of all assets")
+    args = p.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        source = args.source if args.source else fetch_openmoji(Path(tmp))
+        index = build(source, args.out, args.abstract_scenes)
+    if args.contact_sheet:
+        contact_sheet(args.out, index, args.contact_sheet)
+        contact_sheet(args.out, index, args.contact_sheet.with_suffix(".line.png"), kind="line")
+    n_assets = len(index["assets"])  # type: ignore[arg-type]
+    print(f"{len(index['labels'])} labels, {n_assets} assets, {len(index['backgrounds'])} backgrounds -> {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,61 @@
+"""The persistent verified library (section 4.4.3) and the user folder source."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app.scene import EmbeddedLibrary, FetchError, FolderSource, SceneGenerator, SqliteVerifiedLibrary
+from app.scene.generator import sources_from_env
+from tests.scene.scene_inputs import make_scene_input
+
+
+def test_sqlite_verified_library_is_reused_across_generators(tmp_path, dog_sofa) -> None:
+    lib = EmbeddedLibrary.default()
+    layout, desc = dog_sofa
+    store = SqliteVerifiedLibrary(tmp_path / "verified")
+    first = SceneGenerator([lib], store, library=lib).generate(layout, desc, seed=4)
+    assert len(store) == 3
+    store.close()
+    reopened = SqliteVerifiedLibrary(tmp_path / "verified")  # another process, later
+    second = SceneGenerator([lib], reopened, library=lib).generate(layout, desc, seed=4)
+    assert [t for t in second.trace if t.startswith(("detect", "save"))] == []  # S2 only
+    assert second.raster.tobytes() == first.raster.tobytes()
+    img = reopened.images("dog")[0]
+    assert img.candidate.provenance == first.instance("dog_1").asset and img.verified
+    assert img.fetched == lib._fetch(img.key)  # bytes, line art, content box and stroke width round-trip
+    assert reopened.find("dog", "no-such-key") is None
+
+
+def test_folder_source(tmp_path) -> None:
+    from PIL import Image
+
+    lib = EmbeddedLibrary.default()
+    img = np.full((60, 80, 3), 200, np.uint8)
+    img[15:45, 20:60] = (180, 90, 30)
+    Image.fromarray(img).save(tmp_path / "puppy.png")
+    Image.fromarray(img).save(tmp_path / "dog-2.png")
+    (tmp_path / "cat").mkdir()
+    Image.fromarray(img).save(tmp_path / "cat" / "mine.png")
+    (tmp_path / "notes.txt").write_text("not a picture")
+    src = FolderSource(tmp_path, resolve=lib.resolve)
+    dogs = src.search("dog")
+    assert [c.key for c in dogs] == ["dog-2.png", "puppy.png"]
+    assert [c.key for c in src.search("kitten")] == ["cat/mine.png"] and src.search("horse") == []
+    assert src.fetch(dogs[0]).data[:4] == b"\x89PNG"
+    from dataclasses import replace
+
+    with pytest.raises(FetchError, match="outside"):
+        src.fetch(replace(dogs[0], key="../../etc/passwd"))
+    layout, desc = make_scene_input([("dog_1", "dog", (0.3, 0.3, 0.3, 0.4), 0)])
+    scene = SceneGenerator([src, lib], library=lib).generate(layout, desc, seed=0)
+    assert scene.instance("dog_1").asset.source == "folder" and not scene.instance("dog_1").verified
+    with pytest.raises(FileNotFoundError):
+        FolderSource(tmp_path / "missing")
+
+
+def test_sources_from_env(tmp_path) -> None:
+    names = [s.name for s in sources_from_env({})]
+    assert names == ["library"]  # offline by default
+    names = [s.name for s in sources_from_env({"SKETCHBOT_WEB_SEARCH": "1", "SKETCHBOT_IMAGE_DIR": str(tmp_path)})]
+    assert names == ["openverse", "wikimedia", "folder", "library"]
