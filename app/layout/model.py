@@ -75,7 +75,10 @@ class Layout:
     order: list[str] = field(default_factory=list)  # object ids in placement order, f(DRM) ascending
     context_scores: dict[str, float] = field(default_factory=dict)  # log P(context | objects)
     seed: int = 0
-    drm_nodes: list[str] = field(default_factory=list)  # row / column ids of ``drm``: "@context", then entity ids
+    drm_nodes: list[str] = field(default_factory=list)  # row / column ids of ``drm``: the object ids
+    # the scene DRM of eq. 4.1-4.4 with the context as object 0 (row / column ids "@context", then drm_nodes);
+    # ``drm`` is this matrix without the context row and column (same order: every object depends on it)
+    context_drm: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int8))
     missing_assets: list[str] = field(default_factory=list)  # object ids whose label ``has_asset`` refused
 
     def object(self, object_id: str) -> LayoutObject:

@@ -1,0 +1,56 @@
+"""Layout stage: DRM ordering, context inference, learned spatial priors and placement (section 4.4.2).
+
+Entry points: :func:`plan_layout`, :func:`place_relative`, :func:`check_relations`; the task-planner side
+of the DRM (eq. 2.3-2.9) is in :mod:`app.layout.drm`.
+"""
+
+from app.layout.context import ContextPrior, infer_context
+from app.layout.drm import (
+    CONTEXT_NODE,
+    DRMConflict,
+    DRMMonitor,
+    MonitorStep,
+    SceneDRM,
+    close_drm,
+    drm_error,
+    drm_order,
+    f_drm,
+    initial_drm,
+    lyapunov,
+    scene_drm,
+    subtask_order,
+    task_drm,
+)
+from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
+from app.layout.placement import PlacementParams, place_relative, plan_layout
+from app.layout.predicates import check_relations, violation
+from app.layout.priors import SpatialPriors
+
+__all__ = [
+    "A4_LANDSCAPE_ASPECT",
+    "CONTEXT_NODE",
+    "ContextPrior",
+    "DRMConflict",
+    "DRMMonitor",
+    "Layout",
+    "LayoutObject",
+    "MonitorStep",
+    "PlacementParams",
+    "RelationCheck",
+    "SceneDRM",
+    "SpatialPriors",
+    "check_relations",
+    "close_drm",
+    "drm_error",
+    "drm_order",
+    "f_drm",
+    "infer_context",
+    "initial_drm",
+    "lyapunov",
+    "place_relative",
+    "plan_layout",
+    "scene_drm",
+    "subtask_order",
+    "task_drm",
+    "violation",
+]

@@ -1,0 +1,78 @@
+"""Context inference, eq. 4.5-4.6 (dissertation section 4.4.2).
+
+``P(context | object_1:m) = prod_i P(context | object_i)`` over :data:`app.language.model.CONTEXTS`; the
+context that maximises it is chosen, unless the description names one (an explicit context wins).
+
+``P(context | object)`` comes from the counts of eq. 4.6 (``count(object in context)``, ``count(context)``)
+that ``scripts/train_priors.py`` reads from real COCO captions into ``data/priors/context.json``. With
+only a few captions per object the estimate is smoothed towards the context prior
+``P(c) = count(c) / sum count``:
+
+    P(c | o) = (count(o in c) + alpha * P(c)) / (count(o) + alpha)
+
+so an object never seen in a context does not veto it, and an unknown object contributes P(c). Ties go to
+the earlier context in CONTEXTS.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from app.errors import SketchbotError
+from app.language.model import CONTEXTS
+from app.layout.priors import PRIORS_DIR
+
+
+@dataclass(frozen=True)
+class ContextPrior:
+    context_counts: dict[str, int]
+    object_counts: dict[str, dict[str, int]]
+    alpha: float = 1.0
+
+    @classmethod
+    @functools.cache
+    def default(cls) -> ContextPrior:
+        path = PRIORS_DIR / "context.json"
+        if not path.exists():
+            raise SketchbotError(f"context priors missing: {path}; run scripts/train_priors.py")
+        d = json.loads(path.read_text())
+        return cls(d["context_counts"], d["object_counts"], float(d.get("alpha", 1.0)))
+
+    def prior(self) -> dict[str, float]:
+        total = sum(self.context_counts.get(c, 0) for c in CONTEXTS) + len(CONTEXTS)
+        return {c: (self.context_counts.get(c, 0) + 1) / total for c in CONTEXTS}
+
+    def p_context_given_object(self, label: str) -> dict[str, float]:
+        """Smoothed P(context | object) of the module docstring."""
+        pc = self.prior()
+        counts = self.object_counts.get(label.lower(), {})
+        n = sum(counts.values())
+        return {c: (counts.get(c, 0) + self.alpha * pc[c]) / (n + self.alpha) for c in CONTEXTS}
+
+    def scores(self, labels: Iterable[str]) -> dict[str, float]:
+        """Normalised log P(context | objects) (eq. 4.5) for every context."""
+        logp = dict.fromkeys(CONTEXTS, 0.0)
+        for lab in labels:
+            p = self.p_context_given_object(lab)
+            for c in CONTEXTS:
+                logp[c] += math.log(p[c])
+        m = max(logp.values())
+        z = m + math.log(sum(math.exp(v - m) for v in logp.values()))
+        return {c: logp[c] - z for c in CONTEXTS}
+
+
+def infer_context(labels: Iterable[str], explicit: str | None = None,
+                  prior: ContextPrior | None = None) -> tuple[str, dict[str, float]]:
+    """The context of a scene and log P(context | objects) per context (eq. 4.5).
+
+    ``explicit`` (the description's own context) wins when given; the scores are reported either way.
+    """
+    scores = (prior or ContextPrior.default()).scores(labels)
+    if explicit is not None:
+        return explicit, scores
+    best = max(CONTEXTS, key=lambda c: (scores[c], -CONTEXTS.index(c)))
+    return best, scores

@@ -1,0 +1,141 @@
+"""Object kinds the priors know: the 58 Abstract Scenes clipart kinds, their groups, and typical sizes.
+
+- :data:`CLIPART_KINDS`: png prefix of the Abstract Scenes clipart (``a_2`` = ``a_2s.png``) -> the name we
+  read it as (looked up by eye in ``abstract-scenes/Pngs``; ``hb0`` / ``hb1`` are the boy and the girl in
+  all their poses).
+- :data:`LABEL_KIND`: a language-stage label -> the clipart kind whose learned priors it uses.
+- :data:`LABEL_GROUP`: label -> group (person, animal, large, sky, small, clothing) for the back-off.
+- :data:`REAL_SIZES_M`: typical (width, height) in metres of the COCO / VOC kinds the clipart lacks, as
+  seen from the side. Hand-compiled approximate everyday values (average adult height about 1.7 m,
+  standard furniture heights: seat 0.45 m, table top 0.75 m, three-seat sofa about 2.0 x 0.85 m; vehicle
+  lengths from common passenger car / bus / truck classes). They only need to get the order and rough
+  ratio right ("a sofa is larger than a dog, a cup smaller than a table").
+- :data:`SKY_SIZES`: sizes in canvas heights for sky objects the clipart lacks; sky objects are drawn at
+  picture scale, not at the ground scene's metre scale.
+"""
+
+from __future__ import annotations
+
+#: Abstract Scenes png prefix -> kind name (58 kinds).
+CLIPART_KINDS: dict[str, str] = {
+    "a_0": "bear", "a_1": "cat", "a_2": "dog", "a_3": "duck", "a_4": "owl", "a_5": "snake",
+    "c_0": "cap", "c_1": "crown", "c_2": "chef hat", "c_3": "pirate hat", "c_4": "beanie",
+    "c_5": "propeller hat", "c_6": "wizard hat", "c_7": "viking helmet", "c_8": "glasses", "c_9": "sunglasses",
+    "e_0": "pie", "e_1": "pizza", "e_2": "hot dog", "e_3": "ketchup", "e_4": "mustard", "e_5": "hamburger",
+    "e_6": "soda",
+    "hb0": "boy", "hb1": "girl",
+    "p_0": "spring rider", "p_1": "slide", "p_2": "sandbox", "p_3": "grill", "p_4": "swing", "p_5": "tent",
+    "p_6": "table", "p_7": "pine tree", "p_8": "tree", "p_9": "apple tree",
+    "s_0": "helicopter", "s_1": "balloon", "s_2": "cloud", "s_3": "sun", "s_4": "lightning cloud",
+    "s_5": "rain cloud", "s_6": "rocket", "s_7": "airplane",
+    "t_0": "baseball", "t_1": "bucket", "t_2": "beach ball", "t_3": "basketball", "t_4": "ball",
+    "t_5": "tennis ball", "t_6": "football", "t_7": "frisbee", "t_8": "baseball bat", "t_9": "balloons",
+    "t_10": "baseball glove", "t_11": "shovel", "t_12": "tennis racket", "t_13": "kite", "t_14": "campfire",
+}  # fmt: skip
+
+#: Group of each clipart png-name prefix (the README's object groups).
+PREFIX_GROUP: dict[str, str] = {
+    "s": "sky", "p": "large", "hb0": "person", "hb1": "person", "a": "animal", "c": "clothing",
+    "e": "small", "t": "small",
+}  # fmt: skip
+
+GROUPS: tuple[str, ...] = ("person", "animal", "large", "sky", "small", "clothing")
+
+
+def clipart_group(prefix: str) -> str:
+    """Group of a clipart prefix such as ``a_2`` or ``hb0``."""
+    return PREFIX_GROUP.get(prefix, PREFIX_GROUP.get(prefix.split("_")[0], "small"))
+
+
+#: Language label -> clipart kind name (labels that are also kind names map to themselves).
+LABEL_KIND: dict[str, str] = {
+    **{name: name for name in CLIPART_KINDS.values()},
+    "child": "boy", "kid": "boy", "hat": "cap", "sports ball": "ball", "soccer ball": "ball",
+    "burger": "hamburger", "cake": "pie", "drink": "soda", "can": "soda", "pail": "bucket",
+    "fire": "campfire", "picnic table": "table", "dining table": "table", "bench": "table",
+    "plane": "airplane", "hot air balloon": "balloon", "sunglass": "sunglasses", "spade": "shovel",
+}  # fmt: skip
+
+_GROUP_WORDS: dict[str, str] = {
+    "person": "person man woman child boy girl baby people player skier surfer skateboarder lady guy",
+    "animal": (
+        "dog cat horse sheep cow elephant bear zebra giraffe duck snake rabbit mouse pig goat chicken deer lion "
+        "tiger monkey fox wolf squirrel turtle frog teddy-bear fish"
+    ),
+    "sky": "bird airplane kite cloud sun moon star helicopter rocket balloon rainbow butterfly",
+    "large": (
+        "sofa chair bed dining-table table desk tv potted-plant tree car bus truck train boat bicycle motorcycle "
+        "bench tent house refrigerator toilet sink oven fire-hydrant stop-sign traffic-light parking-meter "
+        "building fence swing slide sandbox grill night-stand bookshelf shelf lamp piano door window "
+        "workpiece umbrella suitcase bin"
+    ),
+    "clothing": "cap crown hat glasses sunglasses tie helmet",
+}
+
+#: Language label -> group.
+LABEL_GROUP: dict[str, str] = {
+    w.replace("-", " "): g for g, words in _GROUP_WORDS.items() for w in words.split()
+}
+
+#: Sky objects: stay in the upper part of the canvas, no ground line.
+SKY_LABELS: frozenset[str] = frozenset(k for k, g in LABEL_GROUP.items() if g == "sky")
+
+#: Typical (width, height) in metres, side view, for kinds the clipart lacks (see module docstring).
+REAL_SIZES_M: dict[str, tuple[float, float]] = {
+    "person": (0.5, 1.7), "man": (0.5, 1.78), "woman": (0.45, 1.65), "baby": (0.35, 0.7),
+    "horse": (2.2, 1.7), "sheep": (1.2, 0.9), "cow": (2.3, 1.5), "elephant": (5.0, 3.0), "zebra": (2.3, 1.4),
+    "giraffe": (2.5, 4.8), "rabbit": (0.4, 0.3), "mouse": (0.1, 0.05), "pig": (1.4, 0.8), "goat": (1.2, 0.8),
+    "chicken": (0.4, 0.4), "deer": (1.8, 1.5), "lion": (2.2, 1.2), "tiger": (2.4, 1.1), "monkey": (0.6, 0.7),
+    "fox": (0.9, 0.5), "wolf": (1.4, 0.8), "squirrel": (0.4, 0.25), "turtle": (0.3, 0.15), "frog": (0.1, 0.08),
+    "teddy bear": (0.3, 0.4), "fish": (0.3, 0.12),
+    "sofa": (2.0, 0.85), "chair": (0.5, 0.9), "bed": (2.0, 0.6), "desk": (1.4, 0.75), "tv": (1.0, 0.6),
+    "potted plant": (0.4, 0.6), "car": (4.5, 1.5), "bus": (12.0, 3.2), "truck": (8.0, 3.5), "train": (25.0, 4.0),
+    "boat": (6.0, 2.5), "bicycle": (1.75, 1.1), "motorcycle": (2.1, 1.2), "bench": (1.6, 0.85),
+    "house": (10.0, 7.0), "refrigerator": (0.8, 1.8), "toilet": (0.4, 0.8), "sink": (0.6, 0.9),
+    "oven": (0.6, 0.9), "fire hydrant": (0.4, 0.75), "stop sign": (0.75, 2.2), "traffic light": (0.4, 3.0),
+    "parking meter": (0.3, 1.4), "building": (20.0, 15.0), "fence": (3.0, 1.2), "night stand": (0.5, 0.6),
+    "bookshelf": (0.9, 1.8), "shelf": (0.9, 1.8), "lamp": (0.4, 1.5), "piano": (1.5, 1.2), "door": (0.9, 2.0),
+    "window": (1.2, 1.2), "umbrella": (1.0, 1.0), "suitcase": (0.45, 0.65), "bin": (0.5, 0.9),
+    "workpiece": (0.1, 0.1), "dining table": (1.6, 0.75),
+    "cup": (0.08, 0.1), "bottle": (0.08, 0.3), "wine glass": (0.08, 0.2), "bowl": (0.2, 0.1),
+    "fork": (0.2, 0.03), "knife": (0.22, 0.03), "spoon": (0.18, 0.03), "banana": (0.2, 0.05),
+    "apple": (0.08, 0.08), "orange": (0.08, 0.08), "sandwich": (0.15, 0.08), "broccoli": (0.15, 0.2),
+    "carrot": (0.2, 0.04), "donut": (0.1, 0.04), "cake": (0.25, 0.15), "book": (0.2, 0.28),
+    "laptop": (0.35, 0.25), "cell phone": (0.07, 0.15), "remote": (0.05, 0.2), "keyboard": (0.45, 0.04),
+    "clock": (0.3, 0.3), "vase": (0.15, 0.3), "scissors": (0.2, 0.08), "toothbrush": (0.19, 0.02),
+    "hair drier": (0.25, 0.25), "microwave": (0.5, 0.3), "toaster": (0.3, 0.2), "backpack": (0.3, 0.45),
+    "handbag": (0.35, 0.25), "tie": (0.1, 0.5), "skis": (1.7, 0.1), "snowboard": (1.5, 0.3),
+    "skateboard": (0.8, 0.12), "surfboard": (2.0, 0.5), "tennis racket": (0.27, 0.68), "baseball bat": (0.08, 0.85),
+    "baseball glove": (0.3, 0.3), "frisbee": (0.27, 0.05), "box": (0.5, 0.4), "basket": (0.4, 0.3),
+    "flower": (0.1, 0.3), "candle": (0.05, 0.2), "pillow": (0.5, 0.3), "rock": (0.5, 0.4),
+}  # fmt: skip
+
+#: (width, height) in canvas heights for sky objects without clipart.
+SKY_SIZES: dict[str, tuple[float, float]] = {
+    "bird": (0.09, 0.07), "moon": (0.15, 0.15), "star": (0.06, 0.06), "rainbow": (0.8, 0.4),
+    "butterfly": (0.06, 0.05), "kite": (0.16, 0.2),
+}  # fmt: skip
+
+#: Size adjectives -> scale factor on both sides.
+SIZE_WORDS: dict[str, float] = {
+    "tiny": 0.55, "little": 0.75, "small": 0.75, "miniature": 0.6, "mini": 0.6, "short": 0.85,
+    "big": 1.3, "large": 1.3, "tall": 1.2, "huge": 1.6, "giant": 1.7, "enormous": 1.7, "massive": 1.6,
+}  # fmt: skip
+
+
+def label_kind(label: str) -> str | None:
+    """The clipart kind a label uses, or None when the clipart has no such kind."""
+    return LABEL_KIND.get(label.lower())
+
+
+def label_group(label: str) -> str:
+    """Group of a label for the prior back-off; unknown labels count as small objects."""
+    lab = label.lower()
+    if lab in LABEL_GROUP:
+        return LABEL_GROUP[lab]
+    kind = LABEL_KIND.get(lab)
+    if kind is not None:
+        for prefix, name in CLIPART_KINDS.items():
+            if name == kind:
+                return clipart_group(prefix)
+    return "small"

@@ -1,0 +1,224 @@
+"""One geometric predicate per relation of the closed vocabulary (``app.language.model.Relation``).
+
+Shared by placement (which samples positions where the predicate holds) and by the satisfaction check
+that runs on every layout (:func:`check_relations`). Each predicate is a *violation*: a non-negative
+number per candidate box, 0 when the relation holds, growing with the distance (in canvas heights) to the
+nearest box where it would hold, so that placement can take the closest feasible position when no
+position satisfies everything.
+
+Geometry is in isotropic canvas units: x in [0, aspect], y in [0, 1] (one unit = the canvas height),
+y down; angles of the direction relations are measured in the layout's normalised coordinates (x / aspect,
+as the layout contract and NSR-1K's evaluation do). Boxes are (x, y, w, h) arrays. A = agent (many candidate
+boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meanings refine the Relation docstring:
+
+- left_of / right_of: centre of A left / right of B's, within 45 degrees of horizontal.
+- above / below: centre of A above / below B's, within 45 degrees of vertical.
+  (Placement also keeps on / under within 28 degrees of vertical: "on top of" reads as above.)
+- on: A's bottom edge between B's top (less 10 % of B's height) and 60 % down B, A's centre above B's and
+  horizontally inside B ("a cup on a table", "a cat on a sofa" whose seat is half-way down its box).
+- under: A's centre below B's and horizontally inside B.
+- in_front_of / behind: A and B overlap (centres closer than their half sizes, each axis); A's bottom edge
+  is lower (in front) / higher (behind) on the ground line than B's; when z is known A is drawn over /
+  under B.
+- next_to: beside B within 45 degrees of horizontal, the gap between the boxes at most half the larger
+  width, and not overlapping by more than a quarter of the smaller width.
+- near: centre distance at most the sum of the two boxes' larger sides.
+- in: A's centre inside B's box, A's area smaller than B's. around: A's box contains B's centre and A's
+  area is larger.
+- between: A's centre projects between B's and C's centres (0 <= t <= 1 along B->C) and lies within half
+  the largest box height of the segment.
+
+``margin`` (0..1) tightens every predicate towards its clear cases; placement targets ``margin = 1``
+(e.g. 28 degrees instead of 45, a box mostly beside and not over its theme) so that its result satisfies
+the ``margin = 0`` check with room to spare.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from app.language.model import Relation, RelationFrame
+from app.layout.model import A4_LANDSCAPE_ASPECT, LayoutObject, RelationCheck
+
+EPS = 1e-9
+TAN45 = 1.0
+TAN_TARGET = float(np.tan(np.radians(28.0)))
+
+
+def _parts(a: np.ndarray) -> tuple:
+    """x, y, w, h, centre x, centre y: columns of a (K, 4) array, or floats of one (4,) box."""
+    if a.ndim == 1:
+        x, y, w, h = a.tolist()
+    else:
+        x, y, w, h = a.T
+    return x, y, w, h, x + w / 2, y + h / 2
+
+
+def _pos(v: np.ndarray) -> np.ndarray:
+    return np.maximum(v, 0.0)
+
+
+def _interval(v: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Distance of v outside [lo, hi]."""
+    return _pos(lo - v) + _pos(v - hi)
+
+
+def _cone(dx: np.ndarray, dy: np.ndarray, axis: int, sign: float, tan: np.ndarray | float,
+          aspect: float) -> np.ndarray:
+    """Violation of "direction (dx, dy) within atan(tan) of the ``sign`` direction of ``axis``", with the angle
+    measured in the layout's normalised coordinates (x / aspect), as NSR-1K measures it; 0 inside the cone."""
+    main = sign * (dx / aspect if axis == 0 else dy)
+    side = np.abs(dy if axis == 0 else dx / aspect)
+    return _pos(1e-6 - main) + _pos(side - tan * _pos(main))
+
+
+def _direction(pa: tuple, pb: tuple, axis: int, sign: float, margin: np.ndarray | float,
+               aspect: float) -> np.ndarray:
+    """A's centre on the ``sign`` side of B's along ``axis`` within the angle cone (45 deg, tighter with margin).
+    ``pa`` / ``pb`` are the :func:`_parts` of A and B."""
+    _, _, wa, ha, cxa, cya = pa
+    _, _, wb, hb, cxb, cyb = pb
+    dx, dy = cxa - cxb, cya - cyb
+    main = sign * (dx if axis == 0 else dy)
+    tan = TAN45 + margin * (TAN_TARGET - TAN45)
+    size = (wa + wb) / 2 if axis == 0 else (ha + hb) / 2
+    # with margin: A mostly clear of B along the axis (at most a quarter-size overlap of the two boxes)
+    need = margin * 0.75 * size
+    return _pos(need - main) + _cone(dx, dy, axis, sign, tan, aspect)
+
+
+def _overlap_both(pa: tuple, pb: tuple, margin: np.ndarray | float) -> np.ndarray:
+    _, _, wa, ha, cxa, cya = pa
+    _, _, wb, hb, cxb, cyb = pb
+    # with margin the centres are well inside each other's extent
+    fx = 1.0 - 0.5 * margin
+    vx = _pos(np.abs(cxa - cxb) - fx * (wa + wb) / 2)
+    vy = _pos(np.abs(cya - cyb) - fx * (ha + hb) / 2)
+    vx = vx + (margin > 0) * _pos(np.abs(cxa - cxb) - 0.45 * np.maximum(wb, wa))
+    return vx + vy
+
+
+def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], margin: np.ndarray | float = 0.0,
+              z: tuple[np.ndarray | float, Sequence[float]] | None = None,
+              aspect: float = A4_LANDSCAPE_ASPECT) -> np.ndarray:
+    """Violation (>= 0; 0 = holds) of ``A relation themes`` for each box of ``a`` (see module docstring).
+
+    ``z`` = (z of A, z of each theme) adds the drawing-order condition of in_front_of / behind.
+    ``margin`` is a number or one per box of ``a``. ``themes[0]`` is one box, or one box per row of ``a``
+    (the satisfaction check evaluates all frames of a relation in one call; not for ``between``).
+    """
+    a = np.atleast_2d(np.asarray(a, dtype=float))
+    margin = np.asarray(margin, dtype=float)
+    tight = margin > 0
+    b = np.asarray(themes[0], dtype=float)
+    pa, pb = _parts(a), _parts(b)
+    xa, ya, wa, ha, cxa, cya = pa
+    xb, yb, wb, hb, cxb, cyb = pb
+    r = Relation(relation)
+    if r == Relation.LEFT_OF:
+        v = _direction(pa, pb, 0, -1.0, margin, aspect)
+    elif r == Relation.RIGHT_OF:
+        v = _direction(pa, pb, 0, 1.0, margin, aspect)
+    elif r == Relation.ABOVE:
+        v = _direction(pa, pb, 1, -1.0, margin, aspect)
+    elif r == Relation.BELOW:
+        v = _direction(pa, pb, 1, 1.0, margin, aspect)
+    elif r == Relation.ON:
+        bottom = ya + ha
+        lo = yb - (0.1 - 0.08 * margin) * hb
+        hi = yb + (0.6 - 0.3 * margin) * hb
+        inset = 0.2 * margin * wb
+        v = _interval(bottom, lo, hi) + _interval(cxa, xb + inset, xb + wb - inset) + _pos(cya - cyb)
+        v = v + tight * _cone(cxa - cxb, cya - cyb, 1, -1.0, TAN_TARGET, aspect)  # clearly on top
+    elif r == Relation.UNDER:
+        inset = 0.2 * margin * wb
+        v = _pos(cyb + margin * 0.25 * hb - cya) + _interval(cxa, xb + inset, xb + wb - inset)
+        v = v + tight * (_pos(yb + 0.25 * hb - ya)  # clearly under: A's top below B's top quarter
+                         + _cone(cxa - cxb, cya - cyb, 1, 1.0, TAN_TARGET, aspect))
+    elif r in (Relation.IN_FRONT_OF, Relation.BEHIND):
+        sign = 1.0 if r == Relation.IN_FRONT_OF else -1.0
+        dfoot = sign * ((ya + ha) - (yb + hb))
+        v = _overlap_both(pa, pb, margin) + _pos(margin * 0.03 - dfoot)
+        if r == Relation.IN_FRONT_OF:  # over the lower part of B
+            v = v + tight * _pos(cyb - cya)
+        if z is not None:
+            za, zb = np.asarray(z[0], dtype=float), np.asarray(z[1], dtype=float)
+            if zb.ndim == 1 and zb.shape[0] != za.size:  # one theme: z of each theme given as a list
+                zb = zb[0]
+            v = v + np.where(sign * (za - zb) > 0, 0.0, 0.05)
+    elif r == Relation.NEXT_TO:
+        dx = np.abs(cxa - cxb)
+        gap = dx - (wa + wb) / 2
+        tan = TAN45 + margin * (TAN_TARGET - TAN45)
+        v = (_pos(np.abs(cya - cyb) - tan * dx / aspect)
+             + _pos(gap - (0.5 - 0.3 * margin) * np.maximum(wa, wb))
+             + _pos(-(0.25 - 0.25 * margin) * np.minimum(wa, wb) - gap))
+    elif r == Relation.NEAR:
+        dist = np.hypot(cxa - cxb, cya - cyb)
+        reach = (np.maximum(wa, ha) + np.maximum(wb, hb)) * (1.0 - 0.4 * margin)
+        v = _pos(dist - reach) + tight * _pos(0.5 * (np.minimum(wa, wb) + np.minimum(ha, hb)) / 2 - dist)
+    elif r == Relation.IN:
+        inset_x, inset_y = 0.15 * margin * wb, 0.15 * margin * hb
+        v = (_interval(cxa, xb + inset_x, xb + wb - inset_x) + _interval(cya, yb + inset_y, yb + hb - inset_y)
+             + 0.1 * _pos(wa * ha - wb * hb))
+    elif r == Relation.AROUND:
+        v = (_interval(cxb, xa, xa + wa) + _interval(cyb, ya, ya + ha) + 0.1 * _pos(wb * hb - wa * ha)
+             + tight * (_pos(np.abs(cxa - cxb) - 0.15 * wa) + _pos(np.abs(cya - cyb) - 0.15 * ha)))
+    elif r == Relation.BETWEEN:
+        if len(themes) < 2:
+            raise ValueError("between needs two themes")
+        c = np.asarray(themes[1], dtype=float)
+        _, _, wc, hc, cxc, cyc = _parts(c)
+        seg = np.array([cxc - cxb, cyc - cyb])
+        L2 = float(seg @ seg) + EPS
+        rel = np.stack([cxa - cxb, cya - cyb], axis=1)
+        t = rel @ seg / L2
+        perp = np.abs(rel[:, 0] * seg[1] - rel[:, 1] * seg[0]) / np.sqrt(L2)
+        lo, hi = 0.3 * margin, 1.0 - 0.3 * margin
+        tol = 0.5 * np.maximum(ha, max(hb, hc)) * (1.0 - 0.5 * margin)
+        v = _interval(t, lo, hi) * np.sqrt(L2) + _pos(perp - tol)
+    else:  # pragma: no cover - the enum is closed
+        raise ValueError(f"unknown relation {relation!r}")
+    return v if np.shape(v) == (len(a),) else np.broadcast_to(np.asarray(v, dtype=float), (len(a),))
+
+
+def holds(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], **kw: object) -> np.ndarray:
+    """Boolean version of :func:`violation` (margin 0 unless given)."""
+    return violation(relation, a, themes, **kw) <= 1e-9  # type: ignore[arg-type]
+
+
+def to_canvas(box: Sequence[float], aspect: float) -> np.ndarray:
+    """Normalised (x, y, w, h) -> isotropic canvas units (x scaled by the aspect)."""
+    x, y, w, h = box
+    return np.array([x * aspect, y, w * aspect, h], dtype=float)
+
+
+def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFrame], *,
+                    aspect: float = A4_LANDSCAPE_ASPECT) -> list[RelationCheck]:
+    """Satisfaction of every relation frame by the layout objects, with the predicates above (margin 0).
+
+    A frame naming an object that is not in ``objects`` is reported unsatisfied.
+    """
+    by_id = {o.id: k for k, o in enumerate(objects)}
+    boxes = np.array([o.box for o in objects], dtype=float).reshape(-1, 4) * [aspect, 1.0, aspect, 1.0]
+    zs = np.array([o.z for o in objects], dtype=float)
+    ok = np.zeros(len(frames), dtype=bool)
+    groups: dict[Relation, list[int]] = {}
+    for k, fr in enumerate(frames):
+        if fr.agent in by_id and all(t in by_id for t in fr.themes):
+            groups.setdefault(Relation(fr.relation), []).append(k)
+    for rel, ks in groups.items():
+        if rel == Relation.BETWEEN:
+            for k in ks:
+                fr = frames[k]
+                v = violation(rel, boxes[by_id[fr.agent]][None, :], [boxes[by_id[t]] for t in fr.themes])
+                ok[k] = v[0] <= 1e-9
+            continue
+        ai = np.array([by_id[frames[k].agent] for k in ks])
+        ti = np.array([by_id[frames[k].themes[0]] for k in ks])
+        # one call per relation: the theme boxes are per row
+        v = violation(rel, boxes[ai], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect)
+        ok[ks] = v <= 1e-9
+    return [RelationCheck(fr.agent, fr.relation.value, tuple(fr.themes), bool(ok[k])) for k, fr in enumerate(frames)]

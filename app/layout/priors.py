@@ -1,0 +1,275 @@
+"""Spatial priors learned from the Abstract Scenes layouts (dissertation section 4.4.2).
+
+The relative position of an agent A to a theme B is the offset of their centres normalised by their mean
+size: ``dx = (x_A - x_B) / ((w_A + w_B) / 2)``, ``dy = (y_A - y_B) / ((h_A + h_B) / 2)`` (y down). Its
+distribution is a 2-D histogram over ``[GRID_LO, GRID_HI)^2`` plus one overflow bin, learned per clipart
+kind pair when the train split has at least :data:`MIN_PAIR_SAMPLES` samples, else per group pair, else
+globally (back-off); each level is smoothed towards the one above with :data:`BACKOFF_WEIGHT` pseudo-samples
+and the global one with :data:`PSEUDO_COUNT` per bin.
+
+Sizes: clipart kinds take their learned typical size (``size_m``: the clipart at its mean depth scale, in
+metres via the children's height); other kinds the table of :mod:`app.layout.kinds`. Sky objects use
+canvas-relative sizes. ``scripts/train_priors.py`` writes ``data/priors/spatial.json``.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from app.errors import SketchbotError
+from app.layout.kinds import REAL_SIZES_M, SKY_LABELS, SKY_SIZES, label_group, label_kind
+
+GRID_LO = -4.0
+GRID_HI = 4.0
+GRID_BINS = 16
+MIN_PAIR_SAMPLES = 50
+PSEUDO_COUNT = 0.5
+#: Weight (in samples) of the next level's distribution when smoothing a pair or group histogram.
+BACKOFF_WEIGHT = 128.0
+
+PRIORS_DIR = Path(__file__).resolve().parents[2] / "data" / "priors"
+
+#: Size of a label nobody knows (metres): a small object.
+DEFAULT_SIZE_M = (0.4, 0.4)
+
+#: Abstract Scenes canvas (px) and clipart scale per depth z = 0 (front), 1, 2 (back): 0.7 per step.
+ABS_CANVAS = (500.0, 400.0)
+ABS_DEPTH_SCALE = (1.0, 0.7, 0.49)
+
+
+@dataclass(frozen=True)
+class AbsObject:
+    """One placed clipart of an Abstract Scenes layout: png prefix (``a_2``, ``hb0``), centre px, depth, flip."""
+
+    prefix: str
+    x: float
+    y: float
+    z: int
+    flip: int
+
+
+def parse_abs_scene(abs_t: str, known: Iterable[str]) -> list[AbsObject]:
+    """Parse CoDraw's ``abs_t``: ``count``, then per object ``png_name, index, object_index, type_index, x, y,
+    z, flip``; objects not placed (-10000) or of an unknown prefix are skipped."""
+    known = set(known)
+    t = abs_t.split(",")
+    out = []
+    for k in range(int(t[0])):
+        p = t[1 + 8 * k : 9 + 8 * k]
+        name = p[0]
+        x, y, z, flip = float(p[4]), float(p[5]), int(p[6]), int(p[7])
+        if x <= -1000 or y <= -1000:
+            continue
+        prefix = name[:3] if name.startswith("hb") else name.split("s.png")[0]
+        if prefix in known:
+            out.append(AbsObject(prefix, x, y, min(max(z, 0), 2), flip))
+    return out
+
+
+def pair_offsets(objs: Sequence[AbsObject], png_size: dict[str, tuple[int, int]]) -> tuple[np.ndarray, ...]:
+    """For every ordered pair (a, b), a != b: indices a, b and the normalised offset (dx, dy) of a from b,
+    plus the scale factors (sx, sy) in px that turn a normalised offset back into pixels."""
+    n = len(objs)
+    x = np.array([o.x for o in objs])
+    y = np.array([o.y for o in objs])
+    s = np.array([ABS_DEPTH_SCALE[o.z] for o in objs])
+    w = np.array([png_size[o.prefix][0] for o in objs]) * s
+    h = np.array([png_size[o.prefix][1] for o in objs]) * s
+    a, b = np.nonzero(~np.eye(n, dtype=bool))
+    sx, sy = (w[a] + w[b]) / 2, (h[a] + h[b]) / 2
+    return a, b, (x[a] - x[b]) / sx, (y[a] - y[b]) / sy, sx, sy
+
+
+@dataclass
+class OffsetPrior:
+    """One smoothed histogram of normalised offsets; ``level`` is "pair", "group" or "global"."""
+
+    probs: np.ndarray  # (GRID_BINS, GRID_BINS), row = dy bin, column = dx bin, sums with overflow to 1
+    overflow: float
+    level: str
+    n: int
+
+    @functools.cached_property
+    def _cdf(self) -> np.ndarray:
+        return np.cumsum(self.probs.ravel())
+
+    @property
+    def bin_width(self) -> float:
+        return (GRID_HI - GRID_LO) / GRID_BINS
+
+    def log_density(self, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
+        """log p(dx, dy) per unit of normalised offset area; outside the grid the overflow mass is spread
+        over a band of the grid's own area around it."""
+        bw = self.bin_width
+        ix = np.floor((np.asarray(dx) - GRID_LO) / bw).astype(int)
+        iy = np.floor((np.asarray(dy) - GRID_LO) / bw).astype(int)
+        inside = (ix >= 0) & (ix < GRID_BINS) & (iy >= 0) & (iy < GRID_BINS)
+        flat = np.where(inside, iy * GRID_BINS + ix, GRID_BINS * GRID_BINS)
+        return self._log_table[flat]
+
+    @functools.cached_property
+    def _log_table(self) -> np.ndarray:
+        """log density per bin (flat index) plus, last, the overflow density outside the grid."""
+        bw = self.bin_width
+        return np.log(np.append(self.probs.ravel() / (bw * bw), self.overflow / (3.0 * (GRID_HI - GRID_LO) ** 2)))
+
+    def sample(self, rng: np.random.Generator, k: int) -> np.ndarray:
+        """k offsets (dx, dy) drawn from the grid part of the histogram, uniform inside a bin."""
+        cdf = self._cdf
+        cells = np.minimum(np.searchsorted(cdf, rng.random(k) * cdf[-1], side="right"), cdf.size - 1)
+        bw = self.bin_width
+        iy, ix = np.divmod(cells, GRID_BINS)
+        u = rng.random((k, 2))
+        return np.stack([GRID_LO + (ix + u[:, 0]) * bw, GRID_LO + (iy + u[:, 1]) * bw], axis=1)
+
+
+class SpatialPriors:
+    """The learned priors of ``data/priors/spatial.json`` with the back-off of the module docstring."""
+
+    def __init__(self, data: dict) -> None:
+        self.data = data
+        self.kinds: dict[str, dict] = data["kinds"]
+        self._cache: dict[tuple[str, str], OffsetPrior] = {}
+        self._vcache: dict[str, tuple[float, float, float, float]] = {}
+
+    @classmethod
+    @functools.cache
+    def default(cls) -> SpatialPriors:
+        path = PRIORS_DIR / "spatial.json"
+        if not path.exists():
+            raise SketchbotError(f"spatial priors missing: {path}; run scripts/train_priors.py")
+        return cls(json.loads(path.read_text()))
+
+    @staticmethod
+    def _smooth(entry: dict, base: np.ndarray | None) -> np.ndarray:
+        """Counts smoothed towards the next level up: ``(c + BACKOFF_WEIGHT * p_base) / (n + BACKOFF_WEIGHT)``;
+        the global level gets :data:`PSEUDO_COUNT` per bin."""
+        c = np.asarray(entry["counts"], dtype=float)
+        c = c + (PSEUDO_COUNT if base is None else BACKOFF_WEIGHT * base)
+        return c / c.sum()
+
+    def _level_probs(self, ka: str | None, kb: str | None, ga: str, gb: str) -> tuple[np.ndarray, str, int]:
+        glob = self._smooth(self.data["global"], None)
+        probs, level, n = glob, "global", int(self.data["global"]["n"])
+        g = self.data["groups"].get(f"{ga}|{gb}")
+        if g is not None:
+            probs, level, n = self._smooth(g, glob), "group", int(g["n"])
+        e = self.data["pairs"].get(f"{ka}|{kb}") if ka and kb else None
+        if e is not None:
+            probs, level, n = self._smooth(e, probs), "pair", int(e["n"])
+        return probs, level, n
+
+    def offset_prior(self, agent_label: str, theme_label: str) -> OffsetPrior:
+        """The histogram for A relative to B: kind pair, else group pair, else global (each smoothed toward
+        the level above)."""
+        key = (agent_label, theme_label)
+        hit = self._cache.get(key)
+        if hit is not None:
+            return hit
+        ka, kb = label_kind(agent_label), label_kind(theme_label)
+        ka = ka if ka in self.kinds else None
+        kb = kb if kb in self.kinds else None
+        probs, level, n = self._level_probs(ka, kb, self.group(agent_label), self.group(theme_label))
+        prior = OffsetPrior(probs[:-1].reshape(GRID_BINS, GRID_BINS), float(probs[-1]), level, n)
+        self._cache[key] = prior
+        return prior
+
+    @staticmethod
+    def log_density_px(op: OffsetPrior, dx: float, dy: float, sx: float, sy: float, theme_x: float,
+                       theme_y: float, canvas: tuple[float, float] = ABS_CANVAS) -> float:
+        """log p(agent centre | theme) per px^2, the prior restricted to the canvas (the agent is on it).
+
+        ``(dx, dy)`` is the normalised offset, ``(sx, sy)`` the px per normalised unit, ``theme_*`` the theme
+        centre in px. The grid's mass is counted over the part of each bin inside the canvas; the overflow
+        mass is spread evenly over the part of the canvas the grid does not cover.
+        """
+        bw = op.bin_width
+        edges = GRID_LO + np.arange(GRID_BINS + 1) * bw
+        lo_x, hi_x = -theme_x / sx, (canvas[0] - theme_x) / sx
+        lo_y, hi_y = -theme_y / sy, (canvas[1] - theme_y) / sy
+        fx = np.clip(np.minimum(edges[1:], hi_x) - np.maximum(edges[:-1], lo_x), 0, None) / bw
+        fy = np.clip(np.minimum(edges[1:], hi_y) - np.maximum(edges[:-1], lo_y), 0, None) / bw
+        grid_mass = float(fy @ op.probs @ fx)
+        canvas_area = (hi_x - lo_x) * (hi_y - lo_y)
+        outside_area = max(canvas_area - float(fx.sum() * bw) * float(fy.sum() * bw), 0.0)
+        total = grid_mass + (op.overflow if outside_area > 1e-9 else 0.0)
+        ix = int(math.floor((dx - GRID_LO) / bw))
+        iy = int(math.floor((dy - GRID_LO) / bw))
+        if 0 <= ix < GRID_BINS and 0 <= iy < GRID_BINS:
+            dens = op.probs[iy, ix] / (bw * bw)
+        else:
+            dens = op.overflow / outside_area if outside_area > 1e-9 else 1e-12
+        return math.log(max(dens, 1e-300) / total) - math.log(sx * sy)
+
+    def group(self, label: str) -> str:
+        kind = label_kind(label)
+        if kind in self.kinds and label.lower() not in SKY_LABELS:
+            return self.kinds[kind]["group"]
+        return label_group(label)
+
+    def is_sky(self, label: str) -> bool:
+        return self.group(label) == "sky"
+
+    def size_m(self, label: str) -> tuple[float, float]:
+        """(width, height) in metres of a ground object: learned for clipart kinds, else the size table."""
+        lab = label.lower()
+        kind = label_kind(lab)
+        if lab in REAL_SIZES_M and (kind is None or kind not in self.kinds):
+            return REAL_SIZES_M[lab]
+        if kind in self.kinds:
+            w, h = self.kinds[kind]["size_m"]
+            return (float(w), float(h))
+        if self.group(lab) == "person":
+            return REAL_SIZES_M["person"]
+        return DEFAULT_SIZE_M
+
+    def sky_size(self, label: str) -> tuple[float, float]:
+        """(width, height) in canvas heights of a sky object."""
+        lab = label.lower()
+        if lab in SKY_SIZES:
+            return SKY_SIZES[lab]
+        kind = label_kind(lab)
+        if kind in self.kinds:
+            w, h = self.kinds[kind]["typical_canvas"]
+            return (float(w), float(h))
+        return (0.15, 0.1)
+
+    def vertical(self, label: str) -> tuple[float, float, float, float]:
+        """(centre-y mean, std, foot-y mean, std) in canvas heights, per kind or averaged over the group."""
+        hit = self._vcache.get(label)
+        if hit is None:
+            hit = self._vcache[label] = self._vertical(label)
+        return hit
+
+    def _vertical(self, label: str) -> tuple[float, float, float, float]:
+        kind = label_kind(label)
+        if kind in self.kinds and self.kinds[kind]["count"] > 0:
+            k = self.kinds[kind]
+            return (k["cy"][0], k["cy"][1], k["foot"][0], k["foot"][1])
+        g = self.group(label)
+        ks = [k for k in self.kinds.values() if k["group"] == g and k["count"] > 0]
+        if not ks:
+            return (0.6, 0.15, 0.8, 0.1)
+        return tuple(float(np.mean([k[f][i] for k in ks])) for f, i in (("cy", 0), ("cy", 1), ("foot", 0),
+                                                                          ("foot", 1)))  # type: ignore[return-value]
+
+    def depth(self) -> dict:
+        """Ground-line statistics of overlapping pairs where A is in front of B (``dfoot`` in canvas heights)."""
+        return self.data["depth"]["in_front"]
+
+    def flips_to_face(self, label: str, theme_on_left: bool) -> bool:
+        """Whether an object of this kind is mirrored when the object it relates to is on its left/right
+        (learned P(flip | side of the nearest object) > 0.5; kinds without data face the theme by default,
+        assuming right-facing artwork)."""
+        kind = label_kind(label)
+        f = self.data["facing"].get(kind) if kind else None
+        if f is not None and f["n"] >= 100:
+            return (f["flip_when_other_left"] if theme_on_left else f["flip_when_other_right"]) > 0.5
+        return theme_on_left if self.group(label) in ("person", "animal") else False

@@ -1,0 +1,48 @@
+"""Context inference, eq. 4.5-4.6, with priors trained from COCO captions."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from app.language.model import CONTEXTS
+from app.layout.context import ContextPrior, infer_context
+
+
+@pytest.mark.parametrize(
+    ("labels", "context"),
+    [(["dog", "sofa", "chair"], "indoor"), (["car", "bus"], "road"), (["cow", "horse"], "rural field"),
+     (["surfboard"], "sea shore"), (["building", "clock"], "city plaza")],
+)
+def test_context_from_objects(labels: list[str], context: str) -> None:
+    assert infer_context(labels)[0] == context
+
+
+def test_explicit_context_wins_and_scores_are_log_probabilities() -> None:
+    ctx, scores = infer_context(["cow", "horse"], explicit="indoor")
+    assert ctx == "indoor"
+    assert set(scores) == set(CONTEXTS)
+    assert math.isclose(sum(math.exp(v) for v in scores.values()), 1.0, rel_tol=1e-9)
+    assert max(scores, key=scores.get) == "rural field"
+
+
+def test_smoothing_and_unknown_objects() -> None:
+    prior = ContextPrior.default()
+    p = prior.p_context_given_object("sofa")
+    assert all(v > 0 for v in p.values()) and math.isclose(sum(p.values()), 1.0)
+    # an object never seen in captions contributes the context prior: the most frequent context wins
+    base = prior.prior()
+    assert infer_context(["zeppelin"])[0] == max(base, key=base.get)
+    # eq. 4.6 from counts: a hand-made prior behaves as the formula says
+    toy = ContextPrior({"indoor": 10, "road": 10, "city plaza": 0, "rural field": 0, "sea shore": 0},
+                       {"car": {"road": 9, "indoor": 1}}, alpha=1.0)
+    assert infer_context(["car"], prior=toy)[0] == "road"
+    pc = toy.p_context_given_object("car")
+    assert pc["road"] == pytest.approx((9 + toy.prior()["road"]) / 11)
+
+
+def test_priors_were_trained_from_captions() -> None:
+    prior = ContextPrior.default()
+    assert sum(prior.context_counts.values()) > 200
+    assert len(prior.object_counts) > 40

@@ -1,0 +1,260 @@
+"""plan_layout / place_relative: DRM-ordered placement from the learned priors (section 4.4.2)."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from app.errors import SketchbotInputError
+from app.language.model import Entity, Relation
+from app.layout import A4_LANDSCAPE_ASPECT, place_relative, plan_layout
+from app.layout.drm import Constraint, scene_drm
+from app.layout.placement import _Placed, room_needed, sibling_constraints
+from tests.layout.layout_helpers import describe
+
+SEEDS = range(8)
+
+
+def centre(o):
+    return o.centre
+
+
+def inside(o) -> bool:
+    x, y, w, h = o.box
+    return x >= -1e-9 and y >= -1e-9 and x + w <= 1 + 1e-9 and y + h <= 1 + 1e-9 and w > 0 and h > 0
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_dog_sofa_chair_requirement(dog_sofa_chair, seed: int) -> None:
+    lay = plan_layout(dog_sofa_chair, seed=seed)
+    dog, sofa, chair = (lay.object(i) for i in ("dog_1", "sofa_1", "chair_1"))
+    assert lay.context == "indoor"
+    assert lay.order == ["sofa_1", "dog_1", "chair_1"]
+    assert lay.drm_nodes == ["dog_1", "sofa_1", "chair_1"]
+    assert lay.context_drm.shape == (4, 4) and (lay.context_drm[1:, 0] == 2).all()
+    np.testing.assert_array_equal(lay.drm, lay.context_drm[1:, 1:])
+    assert [lay.drm_nodes[i] for i in np.argsort(lay.drm.sum(axis=1), kind="stable")] == lay.order
+    # the chair's box is left of the dog's
+    assert chair.box[0] + chair.box[2] <= dog.box[0] + 0.25 * dog.box[2]
+    assert chair.centre[0] < dog.centre[0]
+    # the dog overlaps the front / lower part of the sofa and is drawn over it
+    assert dog.z > sofa.z
+    assert abs(dog.centre[0] - sofa.centre[0]) < (dog.box[2] + sofa.box[2]) / 2
+    assert dog.centre[1] > sofa.centre[1]
+    assert dog.box[1] + dog.box[3] > sofa.box[1] + sofa.box[3]  # lower on the ground line
+    assert dog.box[1] < sofa.box[1] + sofa.box[3]  # overlapping vertically
+    assert all(r.satisfied for r in lay.relations)
+    assert all(inside(o) for o in lay.objects)
+    # sizes: a sofa is larger than a dog
+    assert sofa.box[2] * sofa.box[3] > dog.box[2] * dog.box[3]
+
+
+def test_layout_is_deterministic_for_a_seed(dog_sofa_chair) -> None:
+    a = plan_layout(dog_sofa_chair, seed=3).to_dict()
+    b = plan_layout(dog_sofa_chair, seed=3).to_dict()
+    c = plan_layout(dog_sofa_chair, seed=4).to_dict()
+    assert a == b
+    assert a != c
+
+
+def test_contract_shape(dog_sofa_chair) -> None:
+    d = plan_layout(dog_sofa_chair, seed=0).to_dict()
+    assert set(d) == {"text", "context", "objects", "relations"}
+    assert {"id", "label", "box", "z"} <= set(d["objects"][0])
+    assert set(d["relations"][0]) == {"agent", "relation", "theme", "satisfied"}
+    assert sorted(o["z"] for o in d["objects"]) == [1, 2, 3]
+
+
+def test_sizes_follow_kinds_and_adjectives() -> None:
+    d = describe([("cup", "cup"), ("table", "table"), ("dog", "dog"), ("big", "dog", ("big",)),
+                  ("cat", "cat", ("tiny",)), ("cat2", "cat")], [("cup", Relation.ON, ("table",), 0)])
+    lay = plan_layout(d, seed=1)
+    area = {o.id: o.box[2] * o.box[3] for o in lay.objects}
+    assert area["cup"] < area["table"]
+    assert area["big"] > area["dog"]
+    assert area["cat"] < area["cat2"]
+    assert lay.relations[0].satisfied
+
+
+def test_sky_objects_fly_and_ground_objects_stand() -> None:
+    d = describe([("sun", "sun"), ("bird", "bird"), ("cloud", "cloud"), ("boy", "boy"), ("tree", "tree"),
+                  ("car", "car")], [])
+    for seed in range(3):
+        lay = plan_layout(d, seed=seed)
+        sky = [lay.object(i).centre[1] for i in ("sun", "bird", "cloud")]
+        ground = [lay.object(i).box[1] + lay.object(i).box[3] for i in ("boy", "tree", "car")]
+        assert max(sky) < 0.45
+        assert min(ground) > 0.6
+
+
+def test_unrelated_objects_do_not_pile_up() -> None:
+    labels = ["dog", "cat", "ball", "chair", "duck"]
+    d = describe([(f"o{k}", lab) for k, lab in enumerate(labels)], [])
+    lay = plan_layout(d, seed=2)
+    for a, b in itertools.combinations(lay.objects, 2):
+        ax, ay, aw, ah = a.box
+        bx, by, bw, bh = b.box
+        inter = max(0, min(ax + aw, bx + bw) - max(ax, bx)) * max(0, min(ay + ah, by + bh) - max(ay, by))
+        assert inter < 0.3 * min(aw * ah, bw * bh), (a, b)
+
+
+def test_facing_and_depth_order() -> None:
+    d = describe([("boy", "boy"), ("dog", "dog"), ("tree", "tree")],
+                 [("dog", Relation.RIGHT_OF, ("boy",), 0), ("tree", Relation.BEHIND, ("boy",), 1)])
+    for seed in range(4):
+        lay = plan_layout(d, seed=seed)
+        boy, dog, tree = (lay.object(i) for i in ("boy", "dog", "tree"))
+        assert dog.flip  # the dog, right of the boy, is mirrored to face him (artwork faces right)
+        assert not boy.flip
+        assert tree.z < boy.z
+        assert all(r.satisfied for r in lay.relations)
+
+
+def test_every_relation_can_be_placed() -> None:
+    rels = [r for r in Relation if r != Relation.BETWEEN]
+    for seed, rel in enumerate(rels):
+        d = describe([("a", "ball"), ("b", "table")], [("a", rel, ("b",), 0)])
+        lay = plan_layout(d, seed=seed)
+        assert lay.relations[0].satisfied, rel
+    d = describe([("a", "dog"), ("b", "tree"), ("c", "car")],
+                 [("b", Relation.LEFT_OF, ("c",), 0), ("a", Relation.BETWEEN, ("b", "c"), 1)])
+    lay = plan_layout(d, seed=0)
+    assert [r.satisfied for r in lay.relations] == [True, True]
+    assert lay.relations[1].to_dict()["themes"] == ["b", "c"]
+
+
+def test_an_empty_intersection_gives_the_closest_position_and_reports_it() -> None:
+    # the cup must be inside the box and next to it (beside, not over it): no position does both
+    d = describe([("box", "box"), ("cup", "cup")],
+                 [("cup", Relation.IN, ("box",), 0), ("cup", Relation.NEXT_TO, ("box",), 1)])
+    lay = plan_layout(d, seed=0)
+    sat = [r.satisfied for r in lay.relations]
+    assert sat.count(False) >= 1
+    assert all(inside(o) for o in lay.objects)
+
+
+def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
+    lay = plan_layout(dog_sofa_chair, seed=0, has_asset=lambda label: label != "sofa")
+    assert lay.missing_assets == ["sofa_1"]
+    assert len(lay.objects) == 3
+
+
+def test_bad_input_is_an_input_error() -> None:
+    with pytest.raises(SketchbotInputError, match="no object"):
+        plan_layout(describe([], []), seed=0)
+    d = describe([("a", "cat"), ("b", "dog")], [("a", Relation.ABOVE, ("b",), 0), ("b", Relation.ON, ("a",), 1)])
+    with pytest.raises(SketchbotInputError, match="contradictory"):
+        plan_layout(d, seed=0)
+    with pytest.raises(SketchbotInputError, match="aspect"):
+        plan_layout(describe([("a", "cat")], []), seed=0, aspect=0.0)
+
+
+def test_aspect_is_a4_landscape_by_default(dog_sofa_chair) -> None:
+    assert plan_layout(dog_sofa_chair, seed=0).aspect == pytest.approx(A4_LANDSCAPE_ASPECT)
+    square = plan_layout(dog_sofa_chair, seed=0, aspect=1.0)
+    assert square.aspect == 1.0 and all(inside(o) for o in square.objects)
+
+
+def test_place_relative_adds_and_moves_without_touching_the_rest(dog_sofa_chair) -> None:
+    lay = plan_layout(dog_sofa_chair, seed=0)
+    bird = Entity("bird_1", "bird", "bird")
+    new = place_relative(lay, bird, Relation.ABOVE, "dog_1", seed=1)
+    assert [o.id for o in new.objects] == ["dog_1", "sofa_1", "chair_1", "bird_1"]
+    for o in lay.objects:
+        assert new.object(o.id).box == o.box
+    check = [r for r in new.relations if r.agent == "bird_1"]
+    assert check and check[0].satisfied
+    assert new.object("bird_1").centre[1] < new.object("dog_1").centre[1]
+    # move the chair onto the sofa: it keeps its size, the others keep their boxes, z puts it over the sofa
+    moved = place_relative(new, lay.object("chair_1") and Entity("chair_1", "chair", "chair"), Relation.ON,
+                           "sofa_1", seed=2)
+    chair = moved.object("chair_1")
+    assert chair.box[2:] == pytest.approx(lay.object("chair_1").box[2:])
+    assert moved.object("dog_1").box == lay.object("dog_1").box
+    assert chair.z > moved.object("sofa_1").z
+    assert [r.satisfied for r in moved.relations if r.agent == "chair_1" and r.relation == "on"] == [True]
+    with pytest.raises(SketchbotInputError, match="no object"):
+        place_relative(lay, bird, Relation.ON, "unicorn_1", seed=0)
+
+
+def test_thirty_objects_forty_relations() -> None:
+    rng = np.random.default_rng(0)
+    labels = ["dog", "cat", "boy", "girl", "tree", "chair", "table", "ball", "car", "bench"]
+    pos = rng.random((30, 2)) * [1.4, 1.0]
+    frames = []
+    pairs = [(k, int(rng.integers(0, k))) for k in range(1, 30)]
+    pairs += [(k, int(rng.integers(0, k))) for k in rng.integers(1, 30, 11)]
+    for s, (k, j) in enumerate(pairs):
+        dx, dy = pos[k] - pos[j]
+        rel = (Relation.LEFT_OF if dx < 0 else Relation.RIGHT_OF) if abs(dx) > abs(dy) else (
+            Relation.ABOVE if dy < 0 else Relation.BELOW)
+        frames.append((f"o{k}", rel, (f"o{j}",), s))
+    d = describe([(f"o{k}", labels[k % 10]) for k in range(30)], frames)
+    lay = plan_layout(d, seed=0)
+    assert len(lay.objects) == 30 and len(lay.relations) == 40
+    assert all(inside(o) for o in lay.objects)
+    assert np.mean([r.satisfied for r in lay.relations]) >= 0.7
+
+
+def test_two_themes_of_one_agent_are_placed_so_both_relations_can_hold() -> None:
+    # "A cat is on a table next to a soda bottle": table and bottle are unrelated, yet the cat needs both
+    d = describe([("cat", "cat"), ("table", "table"), ("bottle", "bottle")],
+                 [("cat", Relation.ON, ("table",), 0), ("cat", Relation.NEXT_TO, ("bottle",), 0)])
+    soft = sibling_constraints("bottle", scene_drm(d).constraints,
+                               {"table": _Placed("table", "table", np.array([0.2, 0.5, 0.6, 0.3]), False)})
+    assert [(c.agent, c.relation, c.themes) for c in soft] == [("bottle", Relation.ON, ("table",))]
+    ok = [all(r.satisfied for r in plan_layout(d, seed=s).relations) for s in range(10)]
+    assert sum(ok) >= 9
+
+
+def test_themes_leave_room_for_their_dependents() -> None:
+    sizes = {"a": (0.2, 0.3), "b": (0.3, 0.3), "c": (0.1, 0.1)}
+    cons = [Constraint("a", Relation.LEFT_OF, ("b",), 0), Constraint("c", Relation.LEFT_OF, ("a",), 1),
+            Constraint("c", Relation.ON, ("b",), 2)]
+    need = room_needed(["b", "a", "c"], cons, sizes)
+    assert need["b"][0] == pytest.approx(0.8 * 0.2 + 0.8 * 0.1)  # a, then c, on b's left
+    assert need["a"][0] == pytest.approx(0.08)
+    assert need["b"][2] == pytest.approx(0.07)  # c on top of b
+
+
+@settings(max_examples=60, deadline=None)
+@given(data=st.data())
+def test_any_description_gives_a_layout_or_an_input_error(data) -> None:
+    labels = ["dog", "cat", "sofa", "sun", "cup", "unicorn", "tree", "bird"]
+    n = data.draw(st.integers(1, 6))
+    ents = [(f"e{k}", data.draw(st.sampled_from(labels))) for k in range(n)]
+    frames = []
+    for s in range(data.draw(st.integers(0, 7))):
+        a, b, c = (data.draw(st.integers(0, n - 1)) for _ in range(3))
+        rel = data.draw(st.sampled_from(list(Relation)))
+        frames.append((f"e{a}", rel, (f"e{b}", f"e{c}") if rel == Relation.BETWEEN else (f"e{b}",), s))
+    d = describe(ents, frames)
+    try:
+        lay = plan_layout(d, seed=data.draw(st.integers(0, 2**31)))
+    except SketchbotInputError as err:
+        assert "contradictory" in err.detail
+        return
+    assert len(lay.objects) == n and len(lay.relations) == len(frames)
+    assert all(inside(o) for o in lay.objects)
+    assert sorted(o.z for o in lay.objects) == list(range(1, n + 1))
+
+
+def test_two_themes_overlapped_by_one_agent_stand_together() -> None:
+    # "A big tree is behind the boy and the girl": the children must stand close enough for the tree to
+    # overlap both, not on top of each other
+    d = describe([("girl", "girl"), ("boy", "boy"), ("tree", "tree", ("big",))],
+                 [("tree", Relation.BEHIND, ("girl",), 1), ("tree", Relation.BEHIND, ("boy",), 1)])
+    soft = sibling_constraints("boy", scene_drm(d).constraints,
+                               {"girl": _Placed("girl", "girl", np.array([0.5, 0.4, 0.2, 0.5]), False)})
+    assert [(c.agent, c.relation, c.themes) for c in soft] == [("boy", Relation.NEAR, ("girl",))]
+    for seed in range(6):
+        lay = plan_layout(d, seed=seed)
+        assert all(r.satisfied for r in lay.relations)
+        (gx, gy, gw, gh), (bx, by, bw, bh) = lay.object("girl").box, lay.object("boy").box
+        inter = max(0.0, min(gx + gw, bx + bw) - max(gx, bx)) * max(0.0, min(gy + gh, by + bh) - max(gy, by))
+        assert inter < 0.3 * min(gw * gh, bw * bh)
+        assert abs((gx + gw / 2) - (bx + bw / 2)) < 0.5  # together

@@ -1,0 +1,90 @@
+"""One predicate per relation (app.layout.predicates), shared by placement and the satisfaction check."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from app.language.model import Relation, RelationFrame
+from app.layout.model import LayoutObject
+from app.layout.predicates import check_relations, holds, violation
+
+A = 297.0 / 210.0
+
+
+def box(x: float, y: float, w: float, h: float) -> np.ndarray:
+    return np.array([[x, y, w, h]], dtype=float)
+
+
+B = np.array([0.6, 0.4, 0.3, 0.3])  # theme: centre (0.75, 0.55)
+
+CASES = [
+    (Relation.LEFT_OF, box(0.1, 0.45, 0.2, 0.2), box(1.0, 0.45, 0.2, 0.2)),
+    (Relation.RIGHT_OF, box(1.0, 0.45, 0.2, 0.2), box(0.1, 0.45, 0.2, 0.2)),
+    (Relation.ABOVE, box(0.65, 0.05, 0.2, 0.2), box(0.65, 0.75, 0.2, 0.2)),
+    (Relation.BELOW, box(0.65, 0.75, 0.2, 0.2), box(0.65, 0.05, 0.2, 0.2)),
+    (Relation.ON, box(0.7, 0.3, 0.1, 0.12), box(0.7, 0.75, 0.1, 0.12)),
+    (Relation.UNDER, box(0.7, 0.6, 0.1, 0.1), box(0.7, 0.1, 0.1, 0.1)),
+    (Relation.NEXT_TO, box(0.92, 0.45, 0.2, 0.25), box(1.3, 0.45, 0.2, 0.25)),
+    (Relation.NEAR, box(0.95, 0.3, 0.1, 0.1), box(0.0, 0.0, 0.1, 0.1)),
+    (Relation.IN, box(0.7, 0.5, 0.1, 0.1), box(0.1, 0.1, 0.1, 0.1)),
+    (Relation.AROUND, box(0.55, 0.35, 0.4, 0.4), box(0.0, 0.0, 0.2, 0.2)),
+]
+
+
+@pytest.mark.parametrize(("rel", "yes", "no"), CASES, ids=[c[0].value for c in CASES])
+def test_each_relation_has_a_positive_and_a_negative_case(rel: Relation, yes: np.ndarray, no: np.ndarray) -> None:
+    assert holds(rel, yes, [B])[0]
+    assert not holds(rel, no, [B])[0]
+    assert violation(rel, no, [B])[0] > 0
+
+
+def test_in_front_of_and_behind_use_the_ground_line_and_z() -> None:
+    sofa = np.array([0.3, 0.3, 0.6, 0.35])  # bottom 0.65
+    dog = box(0.45, 0.45, 0.25, 0.25)  # bottom 0.70, overlapping
+    assert holds(Relation.IN_FRONT_OF, dog, [sofa])[0]
+    assert not holds(Relation.BEHIND, dog, [sofa])[0]
+    assert holds(Relation.IN_FRONT_OF, dog, [sofa], z=(2.0, [1.0]))[0]
+    assert not holds(Relation.IN_FRONT_OF, dog, [sofa], z=(1.0, [2.0]))[0]
+    far = box(1.2, 0.45, 0.2, 0.25)  # no overlap
+    assert not holds(Relation.IN_FRONT_OF, far, [sofa])[0]
+
+
+def test_between_needs_two_themes() -> None:
+    b, c = np.array([0.0, 0.4, 0.2, 0.2]), np.array([1.0, 0.4, 0.2, 0.2])
+    assert holds(Relation.BETWEEN, box(0.5, 0.4, 0.2, 0.2), [b, c])[0]
+    assert not holds(Relation.BETWEEN, box(1.2, 0.4, 0.2, 0.2), [b, c])[0]
+    with pytest.raises(ValueError):
+        violation(Relation.BETWEEN, box(0.5, 0.4, 0.2, 0.2), [b])
+
+
+def test_direction_angles_are_measured_in_normalised_coordinates() -> None:
+    # 40 degrees in canvas units is 50 degrees once x is divided by the aspect: not "left of"
+    d = 0.3
+    a = box(0.6 - d, 0.4 - d * np.tan(np.radians(40)), 0.1, 0.1)
+    assert not holds(Relation.LEFT_OF, a, [np.array([0.6, 0.4, 0.1, 0.1])], aspect=A)[0]
+    assert holds(Relation.LEFT_OF, a, [np.array([0.6, 0.4, 0.1, 0.1])], aspect=1.0)[0]
+
+
+boxes = st.tuples(st.floats(0, 1.2), st.floats(0, 0.8), st.floats(0.02, 0.4), st.floats(0.02, 0.4))
+
+
+@settings(max_examples=300, deadline=None)
+@given(a=boxes, b=boxes, rel=st.sampled_from([r for r in Relation if r != Relation.BETWEEN]))
+def test_the_placement_target_implies_the_check(a, b, rel) -> None:
+    """Whatever placement accepts at margin 1 the satisfaction check accepts at margin 0."""
+    av, bv = np.array([a]), np.array(b)
+    if violation(rel, av, [bv], margin=1.0)[0] <= 1e-9:
+        assert violation(rel, av, [bv], margin=0.0)[0] <= 1e-9
+    assert violation(rel, av, [bv])[0] >= 0
+
+
+def test_check_relations_reports_every_frame() -> None:
+    objs = [LayoutObject("a", "cat", (0.1, 0.5, 0.1, 0.1), 1), LayoutObject("b", "dog", (0.6, 0.5, 0.1, 0.1), 2)]
+    frames = [RelationFrame("a", Relation.LEFT_OF, ("b",)), RelationFrame("a", Relation.RIGHT_OF, ("b",)),
+              RelationFrame("a", Relation.NEAR, ("gone",))]
+    checks = check_relations(objs, frames)
+    assert [c.satisfied for c in checks] == [True, False, False]
+    assert checks[0].to_dict() == {"agent": "a", "relation": "left_of", "theme": "b", "satisfied": True}
