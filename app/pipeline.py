@@ -28,7 +28,7 @@ from app.layout.model import Layout
 from app.motion import export as motion_export
 from app.motion.model import Drawing
 from app.motion.simulate import simulate_drawing
-from app.scene import EmbeddedLibrary, SceneGenerator
+from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, sources_from_env
 from app.scene.model import Scene
 
 #: Stage names, in order, as the progress stream reports them.
@@ -96,12 +96,20 @@ class Pipeline:
         self,
         *,
         library_dir: Path | None = None,
+        data_dir: Path | None = None,
         width_px: int = 1188,
         height_px: int = 840,
         max_objects: int = 30,
     ) -> None:
+        """``data_dir``: where the verified local library (section 4.4.3) persists; in memory without it.
+        Image sources follow the environment (``SKETCHBOT_WEB_SEARCH=1``, ``SKETCHBOT_IMAGE_DIR``), the
+        embedded library always last."""
         self.library = EmbeddedLibrary(library_dir) if library_dir is not None else EmbeddedLibrary.default()
-        self.generator = SceneGenerator([self.library], width_px=width_px, height_px=height_px)
+        verified = SqliteVerifiedLibrary(data_dir / "verified") if data_dir is not None else None
+        self.generator = SceneGenerator(
+            sources_from_env(library=self.library), verified_library=verified, width_px=width_px,
+            height_px=height_px, library=self.library,
+        )
         self.max_objects = max_objects
         self._language_lock = threading.Lock()
         self._scene_lock = threading.Lock()

@@ -139,3 +139,18 @@ def test_console_script_help():
     assert proc.returncode == 0, proc.stderr
     for command in ("serve", "draw", "layout"):
         assert command in proc.stdout
+
+
+def test_library_search_and_assets(client):
+    found = client.get("/api/library/search", params={"q": "settee"}).json()
+    assert found["label"] == "sofa" and found["results"]
+    first = found["results"][0]
+    assert "sofa" in first["labels"] and first["licence"] and first["attribution"]
+    again = client.get(first["links"]["self"]).json()
+    assert again == first
+    line = client.get(first["links"]["line"])
+    assert line.status_code == 200 and line.headers["content-type"].startswith(("image/svg+xml", "image/png"))
+    assert client.get("/api/library/search", params={"q": "puppy"}).json()["label"] == "dog"
+    assert client.get("/api/library/search", params={"q": "qwxzy"}).json()["results"] == []
+    missing = client.get("/api/library/no-such-asset")
+    assert missing.status_code == 404 and missing.headers["content-type"].startswith("application/problem+json")

@@ -28,6 +28,7 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
         store = SceneStore(settings.data_dir)
         pipe = pipeline or Pipeline(
             library_dir=settings.library_dir,
+            data_dir=settings.data_dir,
             width_px=settings.scene_width_px,
             height_px=settings.scene_height_px,
             max_objects=settings.max_objects,

@@ -150,14 +150,20 @@ class RevisionList(BaseModel):
 
 
 class AssetOut(BaseModel):
-    model_config = ConfigDict(extra="allow")
-
     id: str
     label: str
+    labels: list[str] = Field(description="Every label this picture serves.")
+    title: str
+    source: str
     licence: str
+    author: str | None = None
     attribution: str
+    url: str | None = None
+    tags: list[str]
+    links: dict[str, str]
 
 
 class LibrarySearch(BaseModel):
     query: str
+    label: str | None = Field(description="The library label the query resolves to (synonyms, plurals), if any.")
     results: list[AssetOut]

@@ -86,3 +86,35 @@ def layout(
         else:
             sys.stdout.write(json.dumps(result.to_dict()) + "\n")
     sys.stdout.flush()
+
+
+models_cli = typer.Typer(help="The optional segmentation model (the torch extra).", no_args_is_help=True)
+cli.add_typer(models_cli, name="models")
+
+
+@models_cli.command("fetch")
+@guarded
+def models_fetch() -> None:
+    """Download the DeepLabV3-MobileNetV3 weights once into TORCH_HOME (needs the network and the torch extra)."""
+    from app.scene.segment import DeepLabSegmenter
+
+    try:
+        path = DeepLabSegmenter.fetch_weights()
+    except RuntimeError as exc:  # the torch extra is missing
+        raise fail(str(exc), 2) from None
+    except OSError as exc:  # no network, no disk
+        raise fail(f"could not download the weights: {exc}", 1) from None
+    typer.echo(f"weights cached at {path}")
+
+
+@models_cli.command("status")
+@guarded
+def models_status() -> None:
+    """Say whether segmentation runs with DeepLabV3 or falls back to GrabCut."""
+    from app.scene.segment import DeepLabSegmenter
+
+    if DeepLabSegmenter.available():
+        typer.echo(f"DeepLabV3 weights cached at {DeepLabSegmenter.weights_path()}")
+    else:
+        typer.echo("DeepLabV3 weights are not cached: pictures from outside the library are cut out with GrabCut "
+                   "and marked unverified (run 'sketchbot models fetch' once online)")

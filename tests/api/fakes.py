@@ -70,7 +70,7 @@ class FakePipeline:
             "timings": {"language": 0.0}, "drawing": {"strokes": 1},
         }
 
-    def artefacts(self, state):
+    def artefacts(self, state, progress=None):
         body = f"{state.text}|{state.seed}|{'/'.join(state.edits)}".encode()
         return {"scene.png": b"PNG" + body, "drawing.svg": b"<svg>" + body + b"</svg>", "scene.json": b"{}",
                 "preview.png": b"P", "trajectory.json": b"{}", "trajectory.csv": b"t", "program.mod": b"MODULE",
