@@ -13,6 +13,7 @@ from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
 from app.api.routes import health, library, scenes
+from app.api.schemas import Problem
 from app.api.service import SceneService
 from app.pipeline import Pipeline
 from app.settings import Settings
@@ -48,6 +49,12 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
         description="Describe a scene in plain English; get the composed scene, a line drawing and "
         "ABB IRB 120 pen trajectories. Errors are application/problem+json.",
         lifespan=lifespan,
+        responses={
+            400: {"model": Problem, "description": "The body could not be read (not UTF-8, not JSON)",
+                  "content": {"application/problem+json": {}}},
+            413: {"model": Problem, "description": "The body is over the limit",
+                  "content": {"application/problem+json": {}}},
+        },
     )
     app.state.settings = settings
     problems.install(app)

@@ -51,7 +51,8 @@ def install(app: FastAPI) -> None:
     @app.exception_handler(StarletteHTTPException)
     async def _http_error(_: Request, exc: StarletteHTTPException) -> JSONResponse:
         detail = exc.detail if isinstance(exc.detail, str) else "request failed"
-        title = {404: "Not found", 405: "Method not allowed", 413: "Request too large"}.get(exc.status_code, "Error")
+        title = {400: "Bad request", 404: "Not found", 405: "Method not allowed",
+                 413: "Request too large"}.get(exc.status_code, "Error")
         return problem_response(exc.status_code, title, detail, dict(exc.headers or {}))
 
     @app.exception_handler(Exception)

@@ -10,11 +10,15 @@ MAX_TEXT = 2000
 
 
 class SceneOptions(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    """Reserved for per-scene drawing options; no option is defined yet, so only {} is accepted."""
+
+    model_config = ConfigDict(extra="forbid", strict=True)
 
 
 class SceneCreate(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True, json_schema_extra={"examples": [{
+        "text": "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog.", "seed": 0,
+    }]})
 
     text: str = Field(min_length=1, max_length=MAX_TEXT, description="The scene, described in plain English.")
     seed: int = Field(default=0, ge=0, le=2**32 - 1, description="Every random choice flows from this seed.")
@@ -22,7 +26,7 @@ class SceneCreate(BaseModel):
 
 
 class EditCreate(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True, json_schema_extra={"examples": [{"text": "make the dog bigger"}]})
 
     text: str = Field(min_length=1, max_length=MAX_TEXT, description='An edit in words, e.g. "make the dog bigger".')
 

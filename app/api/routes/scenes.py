@@ -25,7 +25,21 @@ _ERRORS = {
 }
 
 
-@router.post("", status_code=201, response_model=SceneOut, responses={**_ERRORS, 202: {"description": "Accepted"}})
+def _links(*names: str) -> dict[str, dict[str, object]]:
+    """OpenAPI links from a response carrying a scene id to the operations that take it."""
+    return {name: {"operationId": name, "parameters": {"scene_id": "$response.body#/id"}} for name in names}
+
+
+_SCENE_LINKS = _links("get_scene", "list_revisions", "edit_scene", "undo", "latest_drawing")
+
+
+@router.post(
+    "",
+    status_code=201,
+    response_model=SceneOut,
+    operation_id="create_scene",
+    responses={**_ERRORS, 201: {"links": _SCENE_LINKS}, 202: {"description": "Accepted", "links": _SCENE_LINKS}},
+)
 async def create_scene(
     body: SceneCreate,
     response: Response,
@@ -44,7 +58,8 @@ async def create_scene(
     return scene
 
 
-@router.get("/{scene_id}", response_model=SceneOut, responses={**_ERRORS, 202: {"description": "Still being made"}})
+@router.get("/{scene_id}", response_model=SceneOut, operation_id="get_scene",
+            responses={**_ERRORS, 202: {"description": "Still being made"}})
 def get_scene(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)):
     try:
         return service.get(scene_id)
@@ -52,7 +67,7 @@ def get_scene(scene_id: str = SCENE_ID, service: SceneService = Depends(get_serv
         return JSONResponse({"id": scene_id, "status": "pending", "links": links(scene_id, 1)}, status_code=202)
 
 
-@router.get("/{scene_id}/revisions", response_model=RevisionList, responses=_ERRORS)
+@router.get("/{scene_id}/revisions", response_model=RevisionList, operation_id="list_revisions", responses=_ERRORS)
 def list_revisions(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)) -> RevisionList:
     rows = service.store.list_revisions(scene_id)
     return RevisionList(
@@ -75,6 +90,7 @@ def get_revision(scene_id: str = SCENE_ID, n: int = REVISION, service: SceneServ
     "/{scene_id}/edits",
     status_code=201,
     response_model=SceneOut,
+    operation_id="edit_scene",
     responses={**_ERRORS, 409: _ERRORS[404], 202: {"description": "Accepted"}},
 )
 async def edit_scene(
@@ -89,7 +105,8 @@ async def edit_scene(
     return await service.edit(scene_id, body.text)
 
 
-@router.post("/{scene_id}/undo", status_code=201, response_model=SceneOut, responses={**_ERRORS, 409: _ERRORS[404]})
+@router.post("/{scene_id}/undo", status_code=201, response_model=SceneOut, operation_id="undo",
+             responses={**_ERRORS, 409: _ERRORS[404]})
 async def undo(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)):
     return await service.undo(scene_id)
 
@@ -127,7 +144,8 @@ def _download(service: SceneService, scene_id: str, n: int | None, name: str) ->
 _FILE_RESPONSES = {**_ERRORS, 200: {"content": {t: {} for t in set(ARTEFACTS.values())}, "description": "The file"}}
 
 
-@router.get("/{scene_id}/drawing.svg", response_class=FileResponse, responses=_FILE_RESPONSES)
+@router.get("/{scene_id}/drawing.svg", response_class=FileResponse, operation_id="latest_drawing",
+            responses=_FILE_RESPONSES)
 def latest_drawing(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)) -> FileResponse:
     return _download(service, scene_id, None, "drawing.svg")
 
