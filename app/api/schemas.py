@@ -26,7 +26,9 @@ class SceneCreate(BaseModel):
 
 
 class EditCreate(BaseModel):
-    model_config = ConfigDict(extra="forbid", strict=True, json_schema_extra={"examples": [{"text": "make the dog bigger"}]})
+    model_config = ConfigDict(
+        extra="forbid", strict=True, json_schema_extra={"examples": [{"text": "make the dog bigger"}]}
+    )
 
     text: str = Field(min_length=1, max_length=MAX_TEXT, description='An edit in words, e.g. "make the dog bigger".')
 
