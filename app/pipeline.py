@@ -24,6 +24,7 @@ from PIL import Image
 from app import language, layout, motion
 from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand, EditKind, Entity, RelationFrame
+from app.layout.drm import CONTEXT_NODE, scene_drm
 from app.layout.model import Layout
 from app.motion import export as motion_export
 from app.motion.model import Drawing
@@ -174,6 +175,7 @@ class Pipeline:
                 state.scene, state.layout, state.description, command, seed=state.seed,
                 on_event=self._events(report),
             )
+        lay = _with_current_drm(lay, description)
         return self._draw(
             state.text, state.seed, [*state.edits, edit_text], [*state.edit_commands, command],
             description, lay, scene, timings, report,
@@ -197,7 +199,7 @@ class Pipeline:
             "entities": [e.to_dict() for e in state.description.entities],
             "frames": [f.to_dict() for f in state.description.frames],
             "drm": {
-                "ids": [e.id for e in state.description.entities],
+                "ids": list(state.layout.drm_nodes),
                 "matrix": np.asarray(state.layout.drm).astype(int).tolist(),
                 "order": list(state.layout.order),
             },
@@ -294,6 +296,21 @@ def _edited_description(description: Description, command: EditCommand) -> Descr
             frames=tuple(f for f in description.frames if f.agent != gone and gone not in f.themes),
         )
     return description
+
+
+def _with_current_drm(lay: Layout, description: Description) -> Layout:
+    """The layout with the DRM of the description's current objects (after an add or a remove edit)."""
+    ids = [e.id for e in description.entities]
+    if list(lay.drm_nodes) == ids and lay.drm.shape == (len(ids), len(ids)):
+        return lay
+    sdrm = scene_drm(description)
+    return dataclasses.replace(
+        lay,
+        drm=sdrm.drm[1:, 1:].copy(),
+        drm_nodes=ids,
+        context_drm=sdrm.drm,
+        order=[node for node in sdrm.order if node != CONTEXT_NODE],
+    )
 
 
 def _png(image: np.ndarray) -> bytes:

@@ -1,0 +1,72 @@
+"""The composing module on its own: determinism, replay, edits that change the object set, missing assets."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.errors import SketchbotInputError
+from app.pipeline import STAGES, Pipeline, ProgressEvent
+
+REFERENCE = "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog."
+
+
+@pytest.fixture(scope="module")
+def pipeline() -> Pipeline:
+    return Pipeline()
+
+
+def test_progress_reports_every_stage_in_order(pipeline):
+    events: list[ProgressEvent] = []
+    state = pipeline.create(REFERENCE, 0, events.append)
+    pipeline.artefacts(state, events.append)
+    started = [e.stage for e in events if e.kind == "stage_started"]
+    finished = [e.stage for e in events if e.kind == "stage_finished"]
+    assert started == finished == list(STAGES)
+    assert any(e.kind == "supervisor_event" for e in events)
+    assert set(state.timings) == set(STAGES)
+
+
+def test_same_seed_same_files_other_seed_other_layout(pipeline):
+    a = pipeline.artefacts(pipeline.create(REFERENCE, 5))
+    b = pipeline.artefacts(pipeline.create(REFERENCE, 5))
+    assert a["scene.png"] == b["scene.png"] and a["drawing.svg"] == b["drawing.svg"]
+    c = pipeline.create(REFERENCE, 6)
+    assert [o.box for o in c.layout.objects] != [o.box for o in pipeline.create(REFERENCE, 5).layout.objects]
+
+
+def test_replay_rebuilds_a_revision_exactly(pipeline):
+    state = pipeline.edit(pipeline.create(REFERENCE, 2), "make the dog bigger")
+    state = pipeline.edit(state, "move the chair to the left")
+    again = pipeline.replay(REFERENCE, 2, state.edits)
+    assert pipeline.artefacts(again)["scene.png"] == pipeline.artefacts(state)["scene.png"]
+    assert again.edits == ["make the dog bigger", "move the chair to the left"]
+
+
+def test_add_and_remove_keep_the_drm_consistent(pipeline):
+    state = pipeline.edit(pipeline.create(REFERENCE, 0), "add a bird above the dog")
+    record = pipeline.record(state)
+    ids = record["drm"]["ids"]
+    assert "bird_1" in ids and len(record["drm"]["matrix"]) == len(ids)
+    assert any(r["agent"] == "bird_1" and r["relation"] == "above" for r in record["layout"]["relations"])
+    state = pipeline.edit(state, "remove the chair")
+    record = pipeline.record(state)
+    assert "chair_1" not in record["drm"]["ids"]
+    assert len(record["drm"]["matrix"]) == len(record["drm"]["ids"]) == len(record["layout"]["objects"])
+    assert all(o["label"] != "chair" for o in record["objects"])
+
+
+def test_label_without_picture_is_reported_not_substituted(pipeline):
+    state = pipeline.create("A fire hydrant stands next to a dog.", 0)
+    assert "fire hydrant" in state.scene.missing
+    assert any("fire hydrant" in w for w in state.warnings)
+    assert [o.label for o in state.scene.instances] == ["dog"]
+
+
+def test_only_unknown_objects_is_an_input_error(pipeline):
+    with pytest.raises(SketchbotInputError, match="no drawable object"):
+        pipeline.create("A fire hydrant stands next to a microwave.", 0)
+
+
+def test_undo_is_not_an_edit(pipeline):
+    with pytest.raises(SketchbotInputError, match="undo"):
+        pipeline.edit(pipeline.create(REFERENCE, 0), "undo")
