@@ -1,0 +1,1090 @@
+"""Pen-path planning: as few pen lifts and as little pen-up travel as possible, every stroke kept.
+
+The objective is drawing time (:class:`TimeModel`): pen-down length / drawing speed + pen-up length / travel
+speed + pen lifts x lift time. Stages of :func:`plan_paths`:
+
+1. **Node, join and merge networks.** Strokes are split where they cross or where an end touches another
+   stroke's interior (within the tolerance), so crossing strokes form one network. Stroke ends closer than
+   ``join_tolerance_mm`` (gaps narrower than the pen) are one node; strokes are the edges of a multigraph. Each
+   connected network is drawn with the fewest strokes an Euler decomposition allows: its odd-degree nodes are
+   paired (greedy nearest pairs, kd-tree) by virtual pen-up edges, an Euler circuit (Hierholzer) is cut at those
+   edges. A network with no odd node becomes one closed loop.
+2. **Order, directions and seams together.** Greedy nearest neighbour over a kd-tree of every candidate entry
+   point: both ends of an open stroke (its direction), every vertex of a closed loop (its seam).
+3. **TSP solver** (optional, ``fast_tsp``, Lin-Kernighan style) on the equivalent symmetric TSP, when small
+   enough (see :func:`_tsp_order`).
+4. **Local search** within a time budget that scales with the input: 2-opt moves (segment reversals, which also
+   flip stroke directions) and Or-opt moves (a chain of 1-3 strokes moved elsewhere, optionally reversed), both
+   on kd-tree neighbour lists with a work queue (don't-look bits); then the **seam** of each closed loop moves
+   to the point of the loop (vertex or foot of a perpendicular) nearest to its neighbours in the order, and the
+   search repeats; the rest of the budget goes to iterated local search (local double-bridge kicks).
+
+Greedy NN + 2-opt is where vpype's ``linesort --two-opt`` stops; it chooses no seams, merges only end-to-end and
+never turns at a crossing.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import sparse
+from scipy.sparse import csgraph
+from scipy.spatial import cKDTree
+
+from app.errors import SketchbotInputError
+from app.motion.model import Drawing
+
+
+@dataclass(frozen=True)
+class TimeModel:
+    """Pen kinematics for the time estimate: speeds in mm/s, ``lift_s`` = one pen up + down."""
+
+    draw_speed_mm_s: float = 100.0
+    travel_speed_mm_s: float = 250.0
+    lift_s: float = 0.3
+
+
+@dataclass(frozen=True)
+class PathParams:
+    """Parameters of :func:`plan_paths`.
+
+    - ``join_tolerance_mm``: stroke ends this close meet (the gap is drawn through); 0 disables joining.
+    - ``merge_networks``: Euler-merge connected line networks (else only end-to-end chaining at degree-2 nodes).
+    - ``split_crossings``: strokes that cross (or whose end touches another within the tolerance) are split
+      there first, so crossings are nodes of the network and the pen can turn at them (skipped above
+      ``max_crossings``: a dense hatch of long lines would become a huge graph).
+    - ``reverse``: strokes may be drawn backwards; ``seams``: closed loops may start anywhere.
+    - ``time_budget_s``: local-search budget; ``None`` scales with the input (``budget_base_s`` +
+      ``budget_per_stroke_s`` x strokes).
+    - ``neighbours``: kd-tree neighbour list length of the local search.
+    - ``deterministic``: the same output for the same input and ``seed`` on any machine: no clock-bound TSP
+      solver, no deadline, ``kicks_per_stroke`` x strokes (at most ``max_kicks``) kicks of iterated local search.
+    - ``tsp_solver``: start the local search from a ``fast_tsp`` tour (if installed) for up to
+      ``tsp_max_nodes`` nodes, with ``tsp_share`` of the budget.
+    - ``seed``: the iterated local search's random kicks (deterministic for a given seed and budget... up to the
+      wall clock: a slower machine makes fewer kicks).
+    """
+
+    join_tolerance_mm: float = 0.1
+    merge_networks: bool = True
+    split_crossings: bool = True
+    max_crossings: int = 50_000
+    reverse: bool = True
+    seams: bool = True
+    time_budget_s: float | None = None
+    budget_base_s: float = 0.05
+    budget_per_stroke_s: float = 1.2e-3
+    budget_max_s: float = 60.0
+    neighbours: int = 8
+    seed: int = 0
+    deterministic: bool = False
+    kicks_per_stroke: int = 5
+    max_kicks: int = 5000
+    tsp_solver: bool = True
+    tsp_share: float = 0.8
+    tsp_max_nodes: int = 4000
+    time_model: TimeModel = TimeModel()
+
+
+# --------------------------------------------------------------------------------------------- statistics
+
+
+def drawing_stats(drawing: Drawing, time_model: TimeModel | None = None) -> dict:
+    """Strokes, pen-down / pen-up length (mm), pen lifts (pen-up moves between strokes) and estimated time (s)."""
+    tm = time_model or TimeModel()
+    down = drawing.pen_down_length()
+    up = drawing.pen_up_length()
+    n = len(drawing.strokes)
+    lifts = max(0, n - 1)
+    t_down = down / tm.draw_speed_mm_s
+    t_up = up / tm.travel_speed_mm_s
+    t_lift = lifts * tm.lift_s
+    return {
+        "strokes": n,
+        "pen_down_mm": round(down, 3),
+        "pen_up_mm": round(up, 3),
+        "pen_lifts": lifts,
+        "time_s": round(t_down + t_up + t_lift, 3),
+        "time_parts_s": {"pen_down": round(t_down, 3), "pen_up": round(t_up, 3), "lifts": round(t_lift, 3)},
+    }
+
+
+# --------------------------------------------------------------------------------------------- merging
+
+
+def _clean(strokes: list[np.ndarray]) -> list[np.ndarray]:
+    """Validate strokes as (N, 2) finite arrays; drop empty strokes and repeated consecutive points."""
+    arrays = []
+    for i, st in enumerate(strokes):
+        a = np.asarray(st, dtype=np.float64)
+        if a.ndim != 2 or a.shape[1] != 2:
+            raise SketchbotInputError(f"stroke {i} must be an (N, 2) array of points, got shape {a.shape}")
+        if len(a):
+            arrays.append(a)
+    if not arrays:
+        return []
+    allp = np.concatenate(arrays)
+    if not np.isfinite(allp).all():
+        bad = int(np.flatnonzero(~np.isfinite(allp).all(axis=1))[0])
+        raise SketchbotInputError(f"a stroke has a non-finite coordinate (point {bad} of the drawing)")
+    sizes = np.array([len(a) for a in arrays])
+    starts = np.cumsum(sizes) - sizes
+    keep = np.ones(len(allp), bool)
+    keep[1:] = np.any(allp[1:] != allp[:-1], axis=1)
+    keep[starts] = True
+    if keep.all():
+        return arrays
+    group = np.repeat(np.arange(len(arrays)), sizes)[keep]
+    kept = allp[keep]
+    cuts = np.flatnonzero(np.diff(group)) + 1
+    return np.split(kept, cuts)
+
+
+def _segment_crossings(strokes: list[np.ndarray], piece_mm: float = 4.0, tol: float = 0.0,
+                       max_pairs: int | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Where strokes cross or touch (an end on another's interior, or within ``tol`` of it): (segment, t, point).
+
+    Segments are indexed over the concatenated strokes. Candidate pairs come from a kd-tree over pieces of at
+    most ``piece_mm`` of every segment (two pieces can only meet if their midpoints are that close), then the
+    exact test is vectorised over the pairs. Returns, for every split, the global segment index, the parameter
+    0 < t < 1 along it and the point; a crossing splits both segments at the same point. ``None`` when the
+    candidate pairs (counted first, cheaply) exceed ``max_pairs``.
+    """
+    sizes = np.array([len(st) for st in strokes])
+    allp = np.concatenate(strokes)
+    starts = np.cumsum(sizes) - sizes
+    valid = np.ones(len(allp), bool)
+    valid[np.cumsum(sizes) - 1] = False  # a stroke's last point starts no segment
+    seg_start = np.flatnonzero(valid)
+    if seg_start.size < 2:
+        return np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 2))
+    p0, p1 = allp[seg_start], allp[seg_start + 1]
+    stroke_of = np.repeat(np.arange(len(strokes)), np.maximum(sizes - 1, 0))
+    first_seg = np.r_[True, stroke_of[1:] != stroke_of[:-1]]
+    last_seg = np.r_[stroke_of[1:] != stroke_of[:-1], True]
+    closed = np.array([len(st) > 2 and st[0][0] == st[-1][0] and st[0][1] == st[-1][1] for st in strokes])
+    length = np.hypot(*(p1 - p0).T)
+    pieces = np.maximum(1, np.ceil(length / piece_mm).astype(np.int64))
+    seg_of_piece = np.repeat(np.arange(len(p0)), pieces)
+    frac = (np.arange(len(seg_of_piece)) - np.repeat(np.cumsum(pieces) - pieces, pieces) + 0.5) / pieces[seg_of_piece]
+    mid = p0[seg_of_piece] + (p1 - p0)[seg_of_piece] * frac[:, None]
+    tree = cKDTree(mid)
+    radius = piece_mm + 2 * tol + 1e-9
+    if max_pairs is not None and (int(tree.count_neighbors(tree, radius)) - len(mid)) // 2 > max_pairs:
+        return None
+    pairs = tree.query_pairs(radius, output_type="ndarray")
+    if len(pairs) == 0:
+        return np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 2))
+    a, b = seg_of_piece[pairs[:, 0]], seg_of_piece[pairs[:, 1]]
+    keep = a != b
+    a, b = np.minimum(a[keep], b[keep]), np.maximum(a[keep], b[keep])
+    nseg = np.int64(len(p0))
+    ab = np.unique(a.astype(np.int64) * nseg + b)
+    a, b = ab // nseg, ab % nseg
+    # adjacent segments of one stroke meet at their shared vertex: not a crossing
+    same = stroke_of[a] == stroke_of[b]
+    adjacent = same & ((b - a == 1) | (closed[stroke_of[a]] & first_seg[a] & last_seg[b]))
+    a, b = a[~adjacent], b[~adjacent]
+    r, q = p1[a] - p0[a], p1[b] - p0[b]
+    w = p0[b] - p0[a]
+    den = r[:, 0] * q[:, 1] - r[:, 1] * q[:, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (w[:, 0] * q[:, 1] - w[:, 1] * q[:, 0]) / den
+        u = (w[:, 0] * r[:, 1] - w[:, 1] * r[:, 0]) / den
+    eps = 1e-9
+    hit = (np.abs(den) > 1e-12) & (t >= -eps) & (t <= 1 + eps) & (u >= -eps) & (u <= 1 + eps)
+    t, u = np.clip(t, 0.0, 1.0), np.clip(u, 0.0, 1.0)
+    end_t = (t <= eps) | (t >= 1 - eps)
+    end_u = (u <= eps) | (u >= 1 - eps)
+    hit &= ~(end_t & end_u)  # vertex meets vertex: ordinary end joins handle that
+    a, b, t, u = a[hit], b[hit], t[hit], u[hit]
+    end_t, end_u = end_t[hit], end_u[hit]
+    point = p0[a] + r[hit] * t[:, None]
+    # a vertex of one segment on the other's interior: split only the other one
+    seg = np.concatenate([a[~end_t], b[~end_u]])
+    par = np.concatenate([t[~end_t], u[~end_u]])
+    pts = np.concatenate([point[~end_t], point[~end_u]])
+    if tol > 0:  # stroke ends within tol of another stroke's interior: split there (the gap is drawn through)
+        ends_idx = np.concatenate([starts, starts + sizes - 1])
+        e_pts = allp[ends_idx]
+        near = tree.query_ball_point(e_pts, piece_mm / 2 + tol)
+        ei = np.repeat(np.arange(len(e_pts)), [len(x) for x in near])
+        si = seg_of_piece[np.concatenate([np.asarray(x, np.int64) for x in near])] if len(ei) else np.zeros(0, int)
+        if len(ei):
+            e_stroke = np.concatenate([np.arange(len(strokes)), np.arange(len(strokes))])[ei]
+            d0, dd = p0[si], (p1 - p0)[si]
+            tt = np.clip(((e_pts[ei] - d0) * dd).sum(axis=1) / np.maximum((dd**2).sum(axis=1), 1e-18), 0, 1)
+            foot = d0 + dd * tt[:, None]
+            dist = np.hypot(*(foot - e_pts[ei]).T)
+            ok = (dist <= tol) & (tt > 1e-6) & (tt < 1 - 1e-6) & (stroke_of[si] != e_stroke)
+            seg = np.concatenate([seg, si[ok]])
+            par = np.concatenate([par, tt[ok]])
+            pts = np.concatenate([pts, foot[ok]])
+    return seg, par, pts
+
+
+def node_crossings(strokes: list[np.ndarray], tol: float = 0.0, max_crossings: int = 50_000) -> list[np.ndarray]:
+    """Split strokes where they cross or touch, so the crossings become shared nodes of one line network.
+
+    No ink is added or removed: each split point lies on the segment it splits (pen-down length unchanged).
+    Above ``max_crossings`` split points the strokes are returned unsplit.
+    """
+    dots = [st for st in strokes if len(st) < 2]
+    if dots:  # single points have no segments: they pass through unchanged
+        lines = [st for st in strokes if len(st) >= 2]
+        return (node_crossings(lines, tol, max_crossings) if lines else []) + dots
+    if len(strokes) < 2 and not any(len(st) > 3 for st in strokes):
+        return list(strokes)
+    found = _segment_crossings(strokes, tol=tol, max_pairs=20 * max_crossings)
+    if found is None or found[0].size == 0 or found[0].size > max_crossings:
+        return list(strokes)
+    seg, par, pts = found
+    sizes = np.array([len(st) for st in strokes])
+    allp = np.concatenate(strokes)
+    seg_start = np.flatnonzero(np.isin(np.arange(len(allp)), np.cumsum(sizes) - 1, invert=True))
+    # position of every original point and every split point along the concatenation, then cut at splits
+    key_orig = np.arange(len(allp), dtype=np.float64)
+    key_new = seg_start[seg] + par
+    keys = np.concatenate([key_orig, key_new])
+    coords = np.concatenate([allp, pts])
+    is_split = np.r_[np.zeros(len(allp), bool), np.ones(len(pts), bool)]
+    order = np.lexsort((~is_split, keys))  # on equal keys the split point after the original vertex
+    keys, coords, is_split = keys[order], coords[order], is_split[order]
+    stroke_id = np.searchsorted(np.cumsum(sizes), np.floor(keys + 1e-12), side="right")
+    out: list[np.ndarray] = []
+    bounds = np.flatnonzero(np.r_[True, stroke_id[1:] != stroke_id[:-1], True])
+    for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+        c, sp = coords[lo:hi], np.flatnonzero(is_split[lo:hi])
+        prev = 0
+        for k in sp:
+            piece = c[prev:k + 1]
+            if len(piece) > 1:
+                out.append(piece)
+            prev = k
+        piece = c[prev:]
+        if len(piece) > 1:
+            out.append(piece)
+    return _clean(out)
+
+
+def _stroke_ends(strokes: list[np.ndarray]) -> np.ndarray:
+    """(2n, 2) array: start and end of every stroke, interleaved."""
+    sizes = np.array([len(s) for s in strokes])
+    allp = np.concatenate(strokes)
+    last = np.cumsum(sizes) - 1
+    out = np.empty((2 * len(strokes), 2))
+    out[0::2] = allp[last - sizes + 1]
+    out[1::2] = allp[last]
+    return out
+
+
+def _endpoint_nodes(strokes: list[np.ndarray], tol: float) -> np.ndarray:
+    """Node id of each stroke end (2 per stroke): identical ends are one node, and ends within ``tol`` join,
+    nearest pairs first, as long as the node's bounding box stays within ``tol`` (single linkage alone could
+    chain many near ends into one node of any size, and a join draws the gap)."""
+    ends = _stroke_ends(strokes)
+    uniq, inv = np.unique(ends, axis=0, return_inverse=True)
+    inv = inv.ravel()
+    if tol <= 0 or len(uniq) < 2:
+        return inv
+    pairs = cKDTree(uniq).query_pairs(tol, output_type="ndarray")
+    if len(pairs) == 0:
+        return inv
+    dist = np.hypot(*(uniq[pairs[:, 0]] - uniq[pairs[:, 1]]).T)
+    parent = list(range(len(uniq)))
+    box = {i: [float(uniq[i, 0]), float(uniq[i, 1]), float(uniq[i, 0]), float(uniq[i, 1])]
+           for i in np.unique(pairs).tolist()}
+
+    def find(x: int) -> int:
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for a, b in pairs[np.argsort(dist, kind="stable")].tolist():
+        ra, rb = find(a), find(b)
+        if ra == rb:
+            continue
+        ba, bb = box[ra], box[rb]
+        merged = [min(ba[0], bb[0]), min(ba[1], bb[1]), max(ba[2], bb[2]), max(ba[3], bb[3])]
+        if merged[2] - merged[0] > tol or merged[3] - merged[1] > tol:
+            continue
+        parent[rb] = ra
+        box[ra] = merged
+    roots = np.array([find(i) for i in range(len(uniq))])
+    return roots[inv]
+
+
+def _pair_odd_nodes(odd: np.ndarray, comp: np.ndarray, pos: np.ndarray) -> list[tuple[int, int]]:
+    """Greedy nearest pairing of the odd nodes inside each network (virtual pen-up edges)."""
+    pairs: list[tuple[int, int]] = []
+    if odd.size == 0:
+        return pairs
+    k = min(8, odd.size)
+    tree = cKDTree(pos[odd])
+    dist, idx = tree.query(pos[odd], k=k)
+    dist = np.atleast_2d(dist)
+    idx = np.atleast_2d(idx)
+    a = np.repeat(np.arange(odd.size), k)
+    b = idx.ravel()
+    d = dist.ravel()
+    ok = (a < b) & (b < odd.size) & (comp[odd[a]] == comp[odd[np.minimum(b, odd.size - 1)]])
+    a, b, d = a[ok], b[ok], d[ok]
+    used = np.zeros(odd.size, bool)
+    for i in np.argsort(d, kind="stable"):
+        x, y = a[i], b[i]
+        if not used[x] and not used[y]:
+            used[x] = used[y] = True
+            pairs.append((int(odd[x]), int(odd[y])))
+    # leftovers (no close partner in the same network): pair in order within each network
+    rest = np.flatnonzero(~used)
+    if rest.size:
+        rest = rest[np.argsort(comp[odd[rest]], kind="stable")]
+        for x, y in zip(rest[0::2], rest[1::2], strict=False):
+            pairs.append((int(odd[x]), int(odd[y])))
+    return pairs
+
+
+def merge_strokes(strokes: list[np.ndarray], tol: float, networks: bool = True) -> list[np.ndarray]:
+    """Join strokes whose ends meet into as few strokes as the networks allow (Euler decomposition).
+
+    Every input point is kept; a join adds only the gap (< ``tol``) between the two ends it connects.
+    ``strokes`` must be clean (see :func:`_clean`).
+    """
+    if len(strokes) < 2:
+        return list(strokes)
+    n = len(strokes)
+    node = _endpoint_nodes(strokes, tol)
+    a_node, b_node = node[0::2], node[1::2]
+    n_nodes = int(node.max()) + 1
+    ends = _stroke_ends(strokes)
+    node_pos = np.zeros((n_nodes, 2))
+    node_pos[node] = ends
+    degree = np.bincount(a_node, minlength=n_nodes) + np.bincount(b_node, minlength=n_nodes)
+    g = sparse.coo_matrix((np.ones(n), (a_node, b_node)), shape=(n_nodes, n_nodes))
+    _, comp = csgraph.connected_components(g, directed=False)
+
+    if not networks:  # chain only through nodes of degree 2: every other node is split per stroke end
+        split = degree[node] != 2
+        node = node.copy()
+        node[split] = n_nodes + np.arange(int(split.sum()))
+        n_nodes += int(split.sum())
+        a_node, b_node = node[0::2], node[1::2]
+        node_pos = np.zeros((n_nodes, 2))
+        node_pos[node] = ends
+        degree = np.bincount(a_node, minlength=n_nodes) + np.bincount(b_node, minlength=n_nodes)
+        g = sparse.coo_matrix((np.ones(n), (a_node, b_node)), shape=(n_nodes, n_nodes))
+        _, comp = csgraph.connected_components(g, directed=False)
+    edge_a = list(a_node.tolist())
+    edge_b = list(b_node.tolist())
+    n_real = n
+    odd = np.flatnonzero(degree % 2 == 1)
+    for u, v in _pair_odd_nodes(odd, comp, node_pos):
+        edge_a.append(u)
+        edge_b.append(v)
+    m = len(edge_a)
+    adj: list[list[int]] = [[] for _ in range(n_nodes)]
+    for e in range(m):
+        adj[edge_a[e]].append(e)
+        adj[edge_b[e]].append(e)
+    used = bytearray(m)
+    ptr = [0] * n_nodes
+    trails: list[list[tuple[int, bool]]] = []
+
+    def circuit(start: int) -> list[tuple[int, bool]]:
+        # iterative Hierholzer; returns the circuit as (edge, traversed a->b?) in order
+        stack: list[tuple[int, int, bool]] = [(start, -1, True)]
+        out: list[tuple[int, bool]] = []
+        while stack:
+            v, e_in, fwd = stack[-1]
+            lst = adj[v]
+            p = ptr[v]
+            while p < len(lst) and used[lst[p]]:
+                p += 1
+            ptr[v] = p
+            if p == len(lst):
+                stack.pop()
+                if e_in >= 0:
+                    out.append((e_in, fwd))
+            else:
+                e = lst[p]
+                used[e] = 1
+                w = edge_b[e] if edge_a[e] == v else edge_a[e]
+                stack.append((w, e, edge_a[e] == v))
+        out.reverse()
+        return out
+
+    # start circuits at nodes with a virtual edge first, so cutting yields clean trails
+    starts = [edge_a[e] for e in range(n_real, m)] + list(range(n_nodes))
+    for s in starts:
+        if ptr[s] < len(adj[s]) and any(not used[e] for e in adj[s][ptr[s]:]):
+            c = circuit(s)
+            # rotate so that the circuit begins right after a virtual edge, then cut at virtual edges
+            virt = [i for i, (e, _) in enumerate(c) if e >= n_real]
+            if virt:
+                c = c[virt[0] + 1:] + c[:virt[0] + 1]
+            cur: list[tuple[int, bool]] = []
+            for e, fwd in c:
+                if e >= n_real:
+                    if cur:
+                        trails.append(cur)
+                    cur = []
+                else:
+                    cur.append((e, fwd))
+            if cur:
+                trails.append(cur)
+    merged = []
+    for t in trails:
+        parts = []
+        last = None
+        for e, fwd in t:
+            s = strokes[e] if fwd else strokes[e][::-1]
+            if last is not None and s[0][0] == last[0] and s[0][1] == last[1]:
+                s = s[1:]
+            if len(s):
+                parts.append(s)
+                last = s[-1]
+        if not parts:
+            parts = [strokes[t[0][0]]]
+        merged.append(np.concatenate(parts) if len(parts) > 1 else np.array(parts[0]))
+    return merged
+
+
+# --------------------------------------------------------------------------------------------- ordering
+
+
+class _Tour:
+    """An open tour over items; item ``k`` at position ``i`` is entered at E[i] and left at X[i]."""
+
+    def __init__(self, strokes: list[np.ndarray], closed: np.ndarray, reverse: bool):
+        self.strokes = strokes
+        self.closed = closed
+        self.reverse = reverse
+        self.n = len(strokes)
+        self.order: list[int] = []
+        self.flip: list[bool] = []  # per item
+        self.seam: list[np.ndarray | None] = [None] * self.n  # closed loops: the seam point
+
+    # ---------------------------------------------------------------- greedy nearest neighbour
+    def greedy(self, start_point: np.ndarray) -> None:
+        """Greedy nearest neighbour over every candidate entry point (stroke ends, loop vertices).
+
+        One batch k-NN query gives each candidate point its neighbour list; the walk takes the nearest live
+        candidate from it and falls back to a query on a kd-tree of the live points (rebuilt when half dead).
+        """
+        pts, owner, other = [], [], []
+        base = 0
+        for k, st in enumerate(self.strokes):
+            if self.closed[k]:
+                v = st[:-1] if len(st) > 1 else st
+                m = len(v)
+                pts.append(v)
+                owner.append(np.full(m, k))
+                other.append(base + np.arange(m))  # a loop is left where it was entered
+            elif self.reverse and len(st) > 1:
+                pts.append(st[[0, -1]])
+                owner.append(np.full(2, k))
+                other.append(base + np.array([1, 0]))
+                m = 2
+            else:
+                pts.append(st[[0]])
+                owner.append(np.full(1, k))
+                other.append(np.array([-1]))  # exit is the stroke's last point, not a candidate
+                m = 1
+            base += m
+        pts_a = np.concatenate(pts)
+        owner_a = np.concatenate(owner)
+        other_a = np.concatenate(other)
+        first_of = np.zeros(self.n, np.int64)
+        first_of[owner_a[::-1]] = np.arange(len(owner_a))[::-1]
+        kq = min(12, len(pts_a))
+        tree = cKDTree(pts_a)
+        _, nb = tree.query(pts_a, k=kq)
+        nb_l = np.atleast_2d(nb).tolist()
+        owner_l = owner_a.tolist()
+        other_l = other_a.tolist()
+        first_l = first_of.tolist()
+        alive = bytearray([1]) * self.n
+        live = np.ones(len(pts_a), bool)
+        live_tree, live_idx, stale = tree, np.arange(len(pts_a)), 0
+        order, flip, seam, strokes, closed = self.order, [False] * self.n, self.seam, self.strokes, self.closed
+        _, first_pt = tree.query(np.asarray(start_point, float), k=1)
+        cand = int(first_pt)
+        remaining = self.n
+        while True:
+            k = owner_l[cand]
+            alive[k] = 0
+            remaining -= 1
+            order.append(k)
+            st = strokes[k]
+            if closed[k]:
+                seam[k] = pts_a[cand].copy()
+                exit_pt = cand
+                dead = len(st) - 1
+            else:
+                flip[k] = cand != first_l[k]
+                exit_pt = other_l[cand]
+                dead = 2 if self.reverse and len(st) > 1 else 1
+            stale += dead
+            if not remaining:
+                break
+            cand = -1
+            if exit_pt >= 0:
+                for c in nb_l[exit_pt]:
+                    if alive[owner_l[c]]:
+                        cand = c
+                        break
+            if cand < 0:
+                live[np.flatnonzero(np.isin(owner_a, np.asarray(order[-1:])))] = False
+                if stale > 0.5 * len(live_idx):
+                    live = live & np.frombuffer(bytes(alive), np.uint8).astype(bool)[owner_a]
+                    live_idx = np.flatnonzero(live)
+                    live_tree = cKDTree(pts_a[live_idx])
+                    stale = 0
+                q = pts_a[exit_pt] if exit_pt >= 0 else (st[0] if flip[k] else st[-1])
+                kk = 8
+                while cand < 0:
+                    kk = min(kk, len(live_idx))
+                    _, idx = live_tree.query(q, k=kk)
+                    for c in np.atleast_1d(idx).tolist():
+                        if c < len(live_idx) and alive[owner_l[int(live_idx[c])]]:
+                            cand = int(live_idx[c])
+                            break
+                    if cand < 0 and kk >= len(live_idx):
+                        cand = int(first_of[int(np.flatnonzero(np.frombuffer(bytes(alive), np.uint8))[0])])
+                    kk *= 4
+        self.flip = flip
+
+    # ---------------------------------------------------------------- geometry per item
+    def entry_exit(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        s = self.strokes[k]
+        if self.closed[k]:
+            p = self.seam[k] if self.seam[k] is not None else s[0]
+            return p, p
+        return (s[-1], s[0]) if self.flip[k] else (s[0], s[-1])
+
+    def cost(self) -> float:
+        total = 0.0
+        prev = None
+        for k in self.order:
+            e, x = self.entry_exit(k)
+            if prev is not None:
+                total += math.hypot(e[0] - prev[0], e[1] - prev[1])
+            prev = x
+        return total
+
+    # ---------------------------------------------------------------- local search
+    def improve(self, deadline: float, neighbours: int, seed: int = 0, kicks: bool = True,
+                max_kicks: int | None = None) -> None:
+        """2-opt + Or-opt local search to a local optimum, then iterated local search until ``deadline``
+        (or ``max_kicks`` kicks)."""
+        n = len(self.order)
+        if n < 3:
+            if n == 2 and self.reverse:
+                self._best_pair()
+            return
+        ls = _LocalSearch(self, neighbours)
+        ls.run(deadline)
+        if kicks:
+            ls.iterate(deadline, np.random.default_rng(seed), max_kicks)
+        ls.write_back(self)
+
+    def _best_pair(self) -> None:
+        best = None
+        a, b = self.order
+        for fa in (False, True):
+            for fb in (False, True):
+                if self.closed[a] and fa or self.closed[b] and fb:
+                    continue
+                self.flip[a], self.flip[b] = fa, fb
+                c = self.cost()
+                if best is None or c < best[0]:
+                    best = (c, fa, fb)
+        assert best is not None
+        self.flip[a], self.flip[b] = best[1], best[2]
+
+    # ---------------------------------------------------------------- seams
+    def optimise_seams(self) -> int:
+        changed = 0
+        order = self.order
+        for p, k in enumerate(order):
+            if not self.closed[k]:
+                continue
+            s = self.strokes[k]
+            if len(s) < 3:
+                continue
+            anchors = []
+            if p > 0:
+                anchors.append(self.entry_exit(order[p - 1])[1])
+            if p + 1 < len(order):
+                anchors.append(self.entry_exit(order[p + 1])[0])
+            if not anchors:
+                continue
+            a0, b0 = s[:-1], s[1:]
+            seg = b0 - a0
+            seg_len2 = np.maximum((seg**2).sum(axis=1), 1e-18)
+            cands = [a0]
+            for q in anchors:
+                t = np.clip(((q - a0) * seg).sum(axis=1) / seg_len2, 0.0, 1.0)
+                cands.append(a0 + t[:, None] * seg)
+            pts = np.concatenate(cands)
+            cost = sum(np.hypot(*(pts - q).T) for q in anchors)
+            best = pts[int(np.argmin(cost))]
+            cur = self.entry_exit(k)[0]
+            cur_cost = sum(math.hypot(*(cur - q)) for q in anchors)
+            if float(cost.min()) < cur_cost - 1e-9:
+                self.seam[k] = best.copy()
+                changed += 1
+        return changed
+
+    def result(self) -> list[np.ndarray]:
+        out = []
+        for k in self.order:
+            s = self.strokes[k]
+            if self.closed[k]:
+                out.append(_rotate_loop(s, self.seam[k]) if self.seam[k] is not None else s)
+            else:
+                out.append(s[::-1].copy() if self.flip[k] else s)
+        return out
+
+
+class _LocalSearch:
+    """Array tour (lists for speed) with 2-opt and Or-opt moves on kd-tree neighbour lists.
+
+    Position ``i`` is entered at ``(ex[i], ey[i])`` and left at ``(xx[i], xy[i])``; pen-up cost is the sum of
+    distances from each exit to the next entry (an open path: nothing before the first or after the last).
+    """
+
+    def __init__(self, tour: _Tour, neighbours: int):
+        self.closed = tour.closed
+        self.rev_ok = tour.reverse
+        order = self.order = list(tour.order)
+        n = self.n = len(order)
+        ex, ey, xx, xy = [], [], [], []
+        for k in order:
+            e, x = tour.entry_exit(k)
+            ex.append(float(e[0]))
+            ey.append(float(e[1]))
+            xx.append(float(x[0]))
+            xy.append(float(x[1]))
+        self.ex, self.ey, self.xx, self.xy = ex, ey, xx, xy
+        pos_arr = np.empty(tour.n, np.int64)
+        pos_arr[np.asarray(order)] = np.arange(n)
+        ends = np.empty((2 * n, 2))
+        item_of = np.repeat(np.asarray(order), 2)
+        ends[0::2, 0], ends[0::2, 1] = ex, ey
+        ends[1::2, 0], ends[1::2, 1] = xx, xy
+        kq = min(neighbours + 1, 2 * n)
+        _, nb = cKDTree(ends).query(ends, k=kq)
+        nb_items = item_of[nb]
+        # per item: neighbour items of either of its two end points
+        self.cand: list[list[int]] = [[] for _ in range(tour.n)]
+        both = np.concatenate([nb_items[0::2], nb_items[1::2]], axis=1).tolist()
+        for p, k in enumerate(order):
+            self.cand[k] = list(dict.fromkeys(both[p]))
+        self.pos = pos_arr.tolist()
+        self.queued = [False] * tour.n
+        self.queue: deque[int] = deque()
+        self.delta = 0.0
+        self.span = (n, -1)  # positions changed since the last reset (for undo)
+        self.window = 30
+
+    # ---------------------------------------------------------------- primitives
+    def cost(self) -> float:
+        ex, ey, xx, xy = self.ex, self.ey, self.xx, self.xy
+        return sum(math.hypot(xx[i] - ex[i + 1], xy[i] - ey[i + 1]) for i in range(self.n - 1))
+
+    def d_xe(self, i: int, j: int) -> float:
+        if i < 0 or j >= self.n:
+            return 0.0
+        return math.hypot(self.xx[i] - self.ex[j], self.xy[i] - self.ey[j])
+
+    def touch(self, *positions: int) -> None:
+        order, queued, queue, n = self.order, self.queued, self.queue, self.n
+        for q in positions:
+            if 0 <= q < n:
+                it = order[q]
+                if not queued[it]:
+                    queued[it] = True
+                    queue.append(it)
+
+    def reverse(self, i: int, j: int) -> None:
+        """Reverse positions i..j inclusive (the items' directions flip: entry and exit swap)."""
+        order, ex, ey, xx, xy, pos = self.order, self.ex, self.ey, self.xx, self.xy, self.pos
+        self.span = (min(self.span[0], i), max(self.span[1], j))
+        order[i:j + 1] = order[i:j + 1][::-1]
+        a_x, a_y = xx[i:j + 1][::-1], xy[i:j + 1][::-1]
+        b_x, b_y = ex[i:j + 1][::-1], ey[i:j + 1][::-1]
+        ex[i:j + 1], ey[i:j + 1], xx[i:j + 1], xy[i:j + 1] = a_x, a_y, b_x, b_y
+        for p in range(i, j + 1):
+            pos[order[p]] = p
+
+    def move(self, s: int, e: int, p: int, rev: bool) -> None:
+        """Move block s..e to just after position p (p outside s-1..e), reversed if ``rev``."""
+        order, ex, ey, xx, xy, pos = self.order, self.ex, self.ey, self.xx, self.xy, self.pos
+        blk = order[s:e + 1]
+        bex, bey, bxx, bxy = ex[s:e + 1], ey[s:e + 1], xx[s:e + 1], xy[s:e + 1]
+        if rev:
+            blk = blk[::-1]
+            bex, bey, bxx, bxy = bxx[::-1], bxy[::-1], bex[::-1], bey[::-1]
+        q = p + 1 if p < s else p - (e - s)
+        for lst, b in ((order, blk), (ex, bex), (ey, bey), (xx, bxx), (xy, bxy)):
+            del lst[s:e + 1]
+            lst[q:q] = b
+        lo, hi = min(s, p + 1), max(e, p)
+        self.span = (min(self.span[0], lo), max(self.span[1], min(hi, self.n - 1)))
+        for t in range(lo, min(hi + 1, self.n)):
+            pos[order[t]] = t
+
+    # ---------------------------------------------------------------- local search
+    def run(self, deadline: float, items: list[int] | None = None) -> None:
+        for it in self.order if items is None else items:
+            if not self.queued[it]:
+                self.queued[it] = True
+                self.queue.append(it)
+        queue, queued, pos = self.queue, self.queued, self.pos
+        steps = 0
+        while queue:
+            steps += 1
+            if steps % 64 == 0 and time.perf_counter() > deadline:
+                break
+            k_cur = queue.popleft()
+            queued[k_cur] = False
+            i = pos[k_cur]
+            if self._two_opt(i) or self._or_opt(i):
+                self.touch(pos[k_cur])
+        for it in queue:
+            queued[it] = False
+        queue.clear()
+
+    def _gain_2opt(self, lo: int, hi: int) -> float:
+        """Gain of removing edges (lo, lo+1) and (hi, hi+1) and reversing lo+1..hi (-1 and n-1: open ends)."""
+        n, ex, ey, xx, xy, hyp = self.n, self.ex, self.ey, self.xx, self.xy, math.hypot
+        old = new = 0.0
+        if lo >= 0:
+            old += hyp(xx[lo] - ex[lo + 1], xy[lo] - ey[lo + 1])
+        if hi + 1 < n:
+            old += hyp(xx[hi] - ex[hi + 1], xy[hi] - ey[hi + 1])
+        if lo >= 0:
+            new += hyp(xx[lo] - xx[hi], xy[lo] - xy[hi])
+        if hi + 1 < n:
+            new += hyp(ex[lo + 1] - ex[hi + 1], ey[lo + 1] - ey[hi + 1])
+        return old - new
+
+    def _two_opt(self, i: int) -> bool:
+        """Best 2-opt move that gives an end of the item at ``i`` a new neighbour from its candidate list."""
+        n, order, pos, closed, rev_ok = self.n, self.order, self.pos, self.closed, self.rev_ok
+        best_gain, best = 1e-9, None
+        edges_here = (i - 1, i)
+        cands = self.cand[order[i]]
+        for c in cands:
+            j = pos[c]
+            for e1 in edges_here:
+                for e2 in (j - 1, j):
+                    if e1 == e2 or e1 < -1 or e2 < -1 or e1 >= n or e2 >= n:
+                        continue
+                    lo, hi = (e1, e2) if e1 < e2 else (e2, e1)
+                    if hi >= n - 1 and lo < 0:
+                        continue  # reversing everything changes nothing
+                    if hi == n - 1 and lo == n - 1:
+                        continue
+                    g = self._gain_2opt(lo, hi)
+                    if g > best_gain:
+                        if not rev_ok and any(not closed[order[t]] for t in range(lo + 1, hi + 1)):
+                            continue
+                        best_gain, best = g, (lo, hi)
+        if best is None:
+            return False
+        lo, hi = best
+        self.reverse(lo + 1, hi)
+        self.delta -= best_gain
+        self.touch(lo, lo + 1, hi, hi + 1)
+        return True
+
+    def _or_opt(self, i: int) -> bool:
+        n, order, pos, rev_ok = self.n, self.order, self.pos, self.rev_ok
+        ex, ey, xx, xy, hyp, d_xe = self.ex, self.ey, self.xx, self.xy, math.hypot, self.d_xe
+        for length in (1, 2, 3):
+            s, e = i, i + length - 1
+            if e >= n:
+                return False
+            remove_gain = d_xe(s - 1, s) + d_xe(e, e + 1) - (
+                hyp(xx[s - 1] - ex[e + 1], xy[s - 1] - ey[e + 1]) if s > 0 and e + 1 < n else 0.0)
+            if remove_gain <= 1e-9:
+                continue
+            sx_, sy_, tx_, ty_ = ex[s], ey[s], xx[e], xy[e]
+            best = None
+            cands = self.cand[order[s]] if length == 1 else self.cand[order[s]] + self.cand[order[e]]
+            for c in cands:
+                j = pos[c]
+                if s <= j <= e:
+                    continue
+                for p in (j - 1, j):  # insert between p and p+1
+                    if s - 1 <= p <= e or p < -1 or p >= n:
+                        continue
+                    has_l, has_r = p >= 0, p + 1 < n
+                    lx, ly = (xx[p], xy[p]) if has_l else (0.0, 0.0)
+                    rx, ry = (ex[p + 1], ey[p + 1]) if has_r else (0.0, 0.0)
+                    base = hyp(lx - rx, ly - ry) if has_l and has_r else 0.0
+                    add = ((hyp(lx - sx_, ly - sy_) if has_l else 0.0)
+                           + (hyp(tx_ - rx, ty_ - ry) if has_r else 0.0) - base)
+                    if add < remove_gain - 1e-9 and (best is None or add < best[0]):
+                        best = (add, p, False)
+                    if rev_ok:
+                        add_r = ((hyp(lx - tx_, ly - ty_) if has_l else 0.0)
+                                 + (hyp(sx_ - rx, sy_ - ry) if has_r else 0.0) - base)
+                        if add_r < remove_gain - 1e-9 and (best is None or add_r < best[0]):
+                            best = (add_r, p, True)
+            if best is not None:
+                blk = order[s:e + 1]
+                around = [order[s - 1] if s > 0 else -1, order[e + 1] if e + 1 < n else -1,
+                          order[best[1]] if best[1] >= 0 else -1, order[best[1] + 1] if best[1] + 1 < n else -1]
+                self.move(s, e, best[1], best[2])
+                self.delta += best[0] - remove_gain
+                self.touch(*(pos[it] for it in (*blk, *around) if it >= 0))
+                return True
+        return False
+
+    # ---------------------------------------------------------------- iterated local search
+    def iterate(self, deadline: float, rng: np.random.Generator, max_kicks: int | None = None) -> None:
+        """Iterated local search: a local double bridge, local search around it, keep if shorter.
+
+        The kick cuts the tour at three random positions a < b < c within ``window`` positions and swaps the
+        blocks a+1..b and b+1..c (the double bridge of Martin, Otto & Felten, localised); the items of a..c are
+        queued for the local search; a kick that does not pay is undone from a copy of the best tour (only the
+        range of positions the moves touched is copied either way).
+        """
+        n = self.n
+        if n < 8:
+            return
+        order, pos = self.order, self.pos
+        best = (order[:], self.ex[:], self.ey[:], self.xx[:], self.xy[:])
+        window = min(n - 1, self.window)
+        done = 0
+        while time.perf_counter() < deadline and (max_kicks is None or done < max_kicks):
+            done += 1
+            a = int(rng.integers(0, n - 3))
+            hi_w = min(n - 1, a + window)
+            if hi_w - a < 3:
+                continue
+            b, c = sorted(rng.choice(np.arange(a + 1, hi_w + 1), size=2, replace=False).tolist())
+            self.span = (a, c)
+            before = self.d_xe(a, a + 1) + self.d_xe(b, b + 1) + self.d_xe(c, c + 1)
+            self._swap_blocks(a + 1, b, c)
+            m = a + c - b
+            after = self.d_xe(a, a + 1) + self.d_xe(m, m + 1) + self.d_xe(c, c + 1)
+            self.delta = after - before
+            touched = [order[q] for q in range(max(0, a - 1), min(n, c + 2))]
+            self.run(deadline, touched)
+            lo, hi = self.span
+            lists = (self.order, self.ex, self.ey, self.xx, self.xy)
+            if self.delta < -1e-9:  # keep: the best copy catches up on the changed range
+                for cur, bst in zip(lists, best, strict=True):
+                    bst[lo:hi + 1] = cur[lo:hi + 1]
+            else:  # undo from the best copy
+                for cur, bst in zip(lists, best, strict=True):
+                    cur[lo:hi + 1] = bst[lo:hi + 1]
+                for q in range(lo, hi + 1):
+                    pos[order[q]] = q
+            self.delta = 0.0
+        self.delta = 0.0
+
+    def _swap_blocks(self, s: int, m: int, e: int) -> None:
+        """Blocks s..m and m+1..e trade places (no reversal)."""
+        for lst in (self.order, self.ex, self.ey, self.xx, self.xy):
+            lst[s:e + 1] = lst[m + 1:e + 1] + lst[s:m + 1]
+        for p in range(s, e + 1):
+            self.pos[self.order[p]] = p
+
+    def write_back(self, tour: _Tour) -> None:
+        tour.order = self.order
+        for p, k in enumerate(self.order):
+            if not self.closed[k]:
+                st = tour.strokes[k]
+                tour.flip[k] = not (self.ex[p] == st[0][0] and self.ey[p] == st[0][1])
+
+
+def _tsp_segment(tour: _Tour, lo: int, hi: int, seconds: float, max_nodes: int) -> bool:
+    """Re-solve positions lo..hi-1 of the tour with a Lin-Kernighan-style TSP solver (``fast_tsp``, MIT, optional).
+
+    The open-path "strokes with two ends" problem becomes a symmetric TSP: two nodes per open stroke (its ends)
+    joined by a free edge, one node per closed loop (its current seam); every other edge costs its length + M,
+    M above any stroke length, so the free edges are always taken and the triangle inequality holds. The path's
+    two ends are a free pair too: the exit of position lo-1 and the entry of position hi when they exist, a dummy
+    node (M to everything) for a free end. Distances are quantised to uint16. Returns False (tour unchanged) when
+    the solver is missing, the piece too large or small, or the answer not shorter.
+    """
+    try:
+        import fast_tsp
+    except ImportError:
+        return False
+    from scipy.spatial.distance import cdist
+
+    items = tour.order[lo:hi]
+    n_all = len(tour.order)
+    pts, node_item, node_end = [], [], []
+    for k in items:
+        st = tour.strokes[k]
+        if tour.closed[k]:
+            pts.append(tour.entry_exit(k)[0])
+            node_item.append(k)
+            node_end.append(-1)
+        else:
+            pts += [st[0], st[-1]]
+            node_item += [k, k]
+            node_end += [0, 1]
+    m = len(pts)
+    if m + 2 > max_nodes or m < 4 or not tour.reverse:
+        return False
+    start = tour.entry_exit(tour.order[lo - 1])[1] if lo > 0 else None
+    end = tour.entry_exit(tour.order[hi])[0] if hi < n_all else None
+    extra = [q for q in (start, end) if q is not None]
+    p = np.asarray(pts + extra, float)
+    d = cdist(p, p)
+    open_items = [k for k in items if not tour.closed[k]]
+    lengths = [float(np.linalg.norm(tour.strokes[k][-1] - tour.strokes[k][0])) for k in open_items]
+    big = max(max(lengths, default=0.0), 1.0) * 1.0001
+    scale = 60000.0 / (float(d.max()) + big)
+    size = m + 2 if len(extra) >= 1 else m + 1
+    q = np.empty((size, size), np.uint16)
+    q[:len(p), :len(p)] = np.round((d + big) * scale).astype(np.uint16)
+    if len(p) < size:  # a dummy node for each free end beyond the anchors
+        q[len(p):, :] = q[:, len(p):] = round(big * scale)
+    ends = np.asarray(node_end)
+    first = np.flatnonzero(ends == 0)
+    q[first, first + 1] = q[first + 1, first] = 0
+    if size == m + 2:  # the two path ends form a free pair
+        q[m, m + 1] = q[m + 1, m] = 0
+    np.fill_diagonal(q, 0)
+    try:
+        nodes = fast_tsp.find_tour(q, duration_seconds=max(0.05, seconds), max_threads=1, stop_when_converged=True)
+    except Exception:
+        return False
+    # rotate the cycle so it starts right after the end nodes; orient it to leave from the start anchor
+    pos_m = nodes.index(m)
+    if size == m + 2:
+        pos_n = nodes.index(m + 1)
+        if (pos_m + 1) % len(nodes) == pos_n:  # ... m, m+1, items ...: items leave from node m+1
+            seq = nodes[pos_n + 1:] + nodes[:pos_m]
+            leaves_from = m + 1
+        elif (pos_n + 1) % len(nodes) == pos_m:  # ... m+1, m, items ...
+            seq = nodes[pos_m + 1:] + nodes[:pos_n]
+            leaves_from = m
+        else:
+            return False
+        # node m is the start anchor when a start exists; else it is the end anchor (and m+1 a dummy)
+        start_node = m if start is not None else None
+        if start_node is None:  # only an end anchor (node m) and a dummy (m+1): items must finish at m
+            if leaves_from == m:
+                seq = seq[::-1]
+        elif leaves_from != start_node:
+            seq = seq[::-1]
+    else:
+        seq = nodes[pos_m + 1:] + nodes[:pos_m]
+    order, flip = [], list(tour.flip)
+    i = 0
+    while i < len(seq):
+        a = seq[i]
+        k = node_item[a]
+        if node_end[a] < 0:
+            order.append(k)
+            i += 1
+            continue
+        if i + 1 >= len(seq) or node_item[seq[i + 1]] != k:
+            return False
+        order.append(k)
+        flip[k] = node_end[a] == 1
+        i += 2
+    if sorted(order) != sorted(items):
+        return False
+    before = tour.cost()
+    old_order, old_flip = tour.order, tour.flip
+    tour.order, tour.flip = old_order[:lo] + order + old_order[hi:], flip
+    if tour.cost() > before + 1e-9:
+        tour.order, tour.flip = old_order, old_flip
+        return False
+    return True
+
+
+def _tsp_order(tour: _Tour, seconds: float, max_nodes: int) -> bool:
+    """The whole tour with the TSP solver when it fits in ``max_nodes`` (the distance matrix is dense).
+
+    Re-solving windows of a larger tour (anchored at both ends, as :func:`_tsp_segment` allows) was measured:
+    on 20,000 random segments it gained 0.3% for half the budget, less than the local search does with it.
+    """
+    n = len(tour.order)
+    nodes = sum(1 if tour.closed[k] else 2 for k in tour.order)
+    if n < 3 or nodes + 2 > max_nodes:
+        return False
+    return _tsp_segment(tour, 0, n, seconds, max_nodes)
+
+
+def _rotate_loop(loop: np.ndarray, seam: np.ndarray) -> np.ndarray:
+    """The closed polyline ``loop`` (first == last) restarted at ``seam`` (a point on it); same length."""
+    v = loop[:-1]
+    if len(v) < 2:
+        return loop
+    a, b = loop[:-1], loop[1:]
+    seg = b - a
+    l2 = np.maximum((seg**2).sum(axis=1), 1e-18)
+    t = np.clip(((seam - a) * seg).sum(axis=1) / l2, 0.0, 1.0)
+    foot = a + t[:, None] * seg
+    i = int(np.argmin(np.hypot(*(foot - seam).T)))
+    p = foot[i]
+    # loop: v0 .. vi [p] v(i+1) .. v(n-1) v0
+    tail = v[i + 1:]
+    head = v[: i + 1]
+    pieces = [p[None, :], tail, head, p[None, :]]
+    out = np.concatenate(pieces)
+    keep = np.r_[True, np.any(np.diff(out, axis=0) != 0, axis=1)]
+    return out[keep]
+
+
+def plan_paths(drawing: Drawing, params: PathParams | None = None) -> Drawing:
+    """Reorder, reverse, merge and re-seam the strokes of ``drawing`` to minimise drawing time.
+
+    Every input point is drawn: pen-down length changes only by the gaps (< ``join_tolerance_mm``) that joins
+    draw through. See the module docstring for the stages.
+    """
+    params = params or PathParams()
+    t0 = time.perf_counter()
+    if params.join_tolerance_mm < 0 or params.neighbours < 1:
+        raise SketchbotInputError("join_tolerance_mm must be >= 0 and neighbours >= 1")
+    strokes = _clean(drawing.strokes)
+    if params.split_crossings and params.merge_networks and strokes:
+        strokes = node_crossings(strokes, params.join_tolerance_mm, params.max_crossings)
+    if params.join_tolerance_mm > 0 or params.merge_networks:
+        strokes = merge_strokes(strokes, params.join_tolerance_mm, params.merge_networks)
+    if len(strokes) < 2:
+        return Drawing(drawing.width_mm, drawing.height_mm, [s.copy() for s in strokes])
+    budget = params.time_budget_s
+    if budget is None:
+        budget = min(params.budget_max_s, params.budget_base_s + params.budget_per_stroke_s * len(strokes))
+    deadline = t0 + budget
+    closed = np.array([len(s) > 2 and s[0][0] == s[-1][0] and s[0][1] == s[-1][1] for s in strokes])
+    if not params.seams:
+        closed[:] = False
+    tour = _Tour(strokes, closed, params.reverse)
+    tour.greedy(np.zeros(2))
+    use_seams = params.seams and bool(closed.any())
+    max_kicks = None
+    if params.deterministic:
+        deadline = math.inf
+        max_kicks = min(params.max_kicks, params.kicks_per_stroke * len(strokes))
+    elif params.tsp_solver:
+        remaining = deadline - time.perf_counter()
+        _tsp_order(tour, params.tsp_share * remaining, params.tsp_max_nodes)
+    # local search to a local optimum, then seams, and again while seams move
+    for _ in range(3):
+        tour.improve(deadline, params.neighbours, kicks=False)
+        if not use_seams or tour.optimise_seams() == 0 or time.perf_counter() >= deadline:
+            break
+    # the rest of the budget: iterated local search, then the seams once more
+    tour.improve(deadline, params.neighbours, seed=params.seed, kicks=True, max_kicks=max_kicks)
+    if use_seams:
+        tour.optimise_seams()
+    return Drawing(drawing.width_mm, drawing.height_mm, tour.result())

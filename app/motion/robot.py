@@ -1,0 +1,569 @@
+"""The ABB IRB 120-3/0.58 drawing with a pen: URDF chain, forward and closed-form inverse kinematics, paper pose,
+waypoints and their time parameterisation.
+
+Kinematics come from the URDF (``data/irb120_3_58.urdf``, ROS-Industrial, Apache-2.0) parsed at run time; the
+inverse kinematics reads the link lengths from the same chain: a spherical wrist (axes 4-6 meet at the wrist
+centre), so the wrist centre fixes axes 1-3 (two shoulder x two elbow solutions) and the orientation fixes axes
+4-6 (two wrist solutions): eight branches. The branch of each waypoint is the valid one closest (in time at the
+joint speed limits) to the previous waypoint's.
+
+Frames and units: the base frame of the URDF (metres, radians inside; the exports use mm and degrees). The paper
+lies on the plane z = ``paper_origin_m[2]``; drawing x (mm, right) runs along base +x, drawing y (mm, down the
+page) along base -y, so a drawing seen from above reads the right way round with base x to the right. The pen
+points straight down (tool0 z = -base z); tool0 x = -base x.
+
+Time parameterisation (assumptions, documented in docs/motion.md): the pen tip moves along straight segments
+between waypoints at a nominal speed (drawing, travel, pen up/down), limited per segment so that no joint exceeds
+its speed limit (linear joint interpolation over short segments); the tip accelerates at most
+``accel_mm_s2`` (assumed 2 m/s^2; the URDF has no acceleration limits), stops where the pen goes up or down, and
+slows at corners as a GRBL-style junction-deviation planner does.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from app.errors import SketchbotInputError
+from app.motion.model import Drawing
+
+URDF_PATH = Path(__file__).with_name("data") / "irb120_3_58.urdf"
+ROBOT_NAME = "ABB IRB 120-3/0.58"
+JOINT_SPEED_DEG_S = (250.0, 250.0, 250.0, 320.0, 320.0, 420.0)
+AXIS5_LIMIT_DEG = 115.0  # ABB's product specification (the URDF says 120)
+
+
+@dataclass(frozen=True)
+class Joint:
+    name: str
+    type: str
+    xyz: np.ndarray
+    rpy: np.ndarray
+    axis: np.ndarray
+    lower: float
+    upper: float
+    velocity: float
+
+
+def _rpy_matrix(rpy: np.ndarray) -> np.ndarray:
+    r, p, y = rpy
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+def _origin(j: Joint) -> np.ndarray:
+    t = np.eye(4)
+    t[:3, :3] = _rpy_matrix(j.rpy)
+    t[:3, 3] = j.xyz
+    return t
+
+
+@lru_cache(maxsize=4)
+def load_urdf_chain(path: str = str(URDF_PATH), tip: str = "tool0") -> tuple[Joint, ...]:
+    """The joints from the root link to ``tip`` (revolute and fixed), parsed from a URDF file."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise SketchbotInputError(f"cannot read the robot description {path}: {exc}") from None
+    by_child: dict[str, Joint] = {}
+    parent_of: dict[str, str] = {}
+    for el in root.iter("joint"):
+        o = el.find("origin")
+        xyz = np.array([float(v) for v in (o.get("xyz", "0 0 0") if o is not None else "0 0 0").split()])
+        rpy = np.array([float(v) for v in (o.get("rpy", "0 0 0") if o is not None else "0 0 0").split()])
+        ax = el.find("axis")
+        axis = np.array([float(v) for v in (ax.get("xyz", "1 0 0") if ax is not None else "1 0 0").split()])
+        lim = el.find("limit")
+        lower = float(lim.get("lower", "-inf")) if lim is not None else -math.inf
+        upper = float(lim.get("upper", "inf")) if lim is not None else math.inf
+        vel = float(lim.get("velocity", "inf")) if lim is not None else math.inf
+        child = el.find("child").get("link")  # type: ignore[union-attr]
+        parent = el.find("parent").get("link")  # type: ignore[union-attr]
+        by_child[child] = Joint(el.get("name", ""), el.get("type", "fixed"), xyz, rpy, axis, lower, upper, vel)
+        parent_of[child] = parent
+    chain = []
+    link = tip
+    while link in by_child:
+        chain.append(by_child[link])
+        link = parent_of[link]
+    if not chain:
+        raise SketchbotInputError(f"the robot description has no joint chain to {tip!r}")
+    return tuple(reversed(chain))
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    """Pen, paper and speeds. Lengths in mm unless named ``_m``; the paper origin is the drawing's top-left corner.
+
+    Default paper: A4 landscape centred on x 0.20-0.50 m, y +-0.105 m of the base plane (z = 0).
+    """
+
+    paper_origin_m: tuple[float, float, float] = (0.2015, 0.105, 0.0)
+    paper_size_mm: tuple[float, float] = (297.0, 210.0)
+    tool_length_mm: float = 150.0  # pen tip from the flange along tool0 z
+    tool_mass_kg: float = 0.3
+    tool_cog_mm: tuple[float, float, float] = (0.0, 0.0, 60.0)
+    pen_up_mm: float = 10.0  # pen-up height above the paper
+    draw_speed_mm_s: float = 100.0
+    travel_speed_mm_s: float = 250.0
+    pen_speed_mm_s: float = 50.0  # vertical pen up / down moves
+    accel_mm_s2: float = 2000.0  # assumed TCP acceleration limit
+    junction_deviation_mm: float = 0.05
+    max_segment_mm: float = 5.0  # longer moves are subdivided (joint interpolation stays near the line)
+    home_deg: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 90.0, 0.0)
+    axis5_limit_deg: float = AXIS5_LIMIT_DEG
+    joint_speed_deg_s: tuple[float, ...] = JOINT_SPEED_DEG_S
+    urdf_path: str = str(URDF_PATH)
+
+    def validate(self) -> None:
+        for name in ("tool_length_mm", "pen_up_mm", "draw_speed_mm_s", "travel_speed_mm_s", "pen_speed_mm_s",
+                     "accel_mm_s2", "max_segment_mm", "tool_mass_kg"):
+            v = getattr(self, name)
+            if not (isinstance(v, int | float) and v > 0 and math.isfinite(v)):
+                raise SketchbotInputError(f"robot setting {name} must be a positive number, got {v!r}")
+        if len(self.home_deg) != 6 or len(self.joint_speed_deg_s) != 6:
+            raise SketchbotInputError("home_deg and joint_speed_deg_s need 6 values")
+
+
+@dataclass
+class Trajectory:
+    """Waypoints of the pen tip with joint angles and times (SI inside: s, rad, m).
+
+    ``pen_down[i]`` says the tip is on the paper at waypoint i; ``stroke[i]`` the drawing stroke it belongs to
+    (-1 for travel); ``tcp`` is the pen tip in the base frame; ``q`` the controller's joint angles.
+    """
+
+    t: np.ndarray
+    q: np.ndarray
+    tcp: np.ndarray
+    pen_down: np.ndarray
+    stroke: np.ndarray
+    config: RobotConfig
+    drawing: Drawing
+    branch: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.t[-1]) if len(self.t) else 0.0
+
+    def summary(self) -> dict:
+        down = self.pen_down[:-1] & self.pen_down[1:]
+        seg = np.linalg.norm(np.diff(self.tcp, axis=0), axis=1) * 1000.0
+        dt = np.diff(self.t)
+        return {
+            "waypoints": int(len(self.t)),
+            "duration_s": round(self.duration_s, 3),
+            "pen_down_s": round(float(dt[down].sum()), 3),
+            "pen_up_s": round(float(dt[~down].sum()), 3),
+            "pen_down_mm": round(float(seg[down].sum()), 3),
+            "pen_up_mm": round(float(seg[~down].sum()), 3),
+            "strokes": int(len(self.drawing.strokes)),
+        }
+
+
+class IRB120:
+    """Forward and closed-form inverse kinematics of the chain in a URDF (the IRB 120 by default)."""
+
+    def __init__(self, urdf_path: str = str(URDF_PATH), axis5_limit_deg: float = AXIS5_LIMIT_DEG):
+        chain = load_urdf_chain(urdf_path)
+        self.chain = chain
+        self.revolute = [j for j in chain if j.type in ("revolute", "continuous")]
+        if len(self.revolute) != 6:
+            raise SketchbotInputError(f"expected a 6-axis arm, the URDF chain has {len(self.revolute)} joints")
+        axes = [tuple(np.round(j.axis).astype(int)) for j in self.revolute]
+        if axes != [(0, 0, 1), (0, 1, 0), (0, 1, 0), (1, 0, 0), (0, 1, 0), (1, 0, 0)]:
+            raise SketchbotInputError(f"joint axes {axes} are not those of an IRB 120-like arm")
+        j = self.revolute
+        self.d1 = float(j[1].xyz[2] + j[0].xyz[2])
+        self.a2 = float(j[2].xyz[2])
+        self.a3 = float(j[3].xyz[2])
+        self.d4 = float(j[4].xyz[0] + j[3].xyz[0])
+        self.d6 = float(j[5].xyz[0])
+        lower = np.array([x.lower for x in j])
+        upper = np.array([x.upper for x in j])
+        lim5 = math.radians(axis5_limit_deg)
+        lower[4], upper[4] = max(lower[4], -lim5), min(upper[4], lim5)
+        self.lower, self.upper = lower, upper
+        self.velocity = np.array([x.velocity for x in j])
+        # fixed transform from link_6 to the tip frame (flange, tool0)
+        after = chain[chain.index(j[5]) + 1:]
+        t = np.eye(4)
+        for f in after:
+            t = t @ _origin(f)
+        self.t6_tool0 = t
+
+    # ------------------------------------------------------------------ forward kinematics
+    def fk(self, q: np.ndarray) -> np.ndarray:
+        """tool0 poses (N, 4, 4) in the base frame for joint angles q (N, 6) rad (or (6,) -> (4, 4))."""
+        q = np.asarray(q, float)
+        single = q.ndim == 1
+        qa = np.atleast_2d(q)
+        n = len(qa)
+        t = np.broadcast_to(np.eye(4), (n, 4, 4)).copy()
+        k = 0
+        for jnt in self.chain:
+            t = t @ _origin(jnt)
+            if jnt.type in ("revolute", "continuous"):
+                t = t @ _axis_rotation(jnt.axis, qa[:, k])
+                k += 1
+        return t[0] if single else t
+
+    def tcp(self, q: np.ndarray, tool_length_m: float) -> np.ndarray:
+        """Pen tip (N, 3) m: tool0 origin + tool length along tool0 z."""
+        t = self.fk(np.atleast_2d(q))
+        return t[:, :3, 3] + tool_length_m * t[:, :3, 2]
+
+    # ------------------------------------------------------------------ inverse kinematics
+    def ik(self, tool0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """All eight solutions for tool0 poses (N, 4, 4): joint angles (N, 8, 6) rad and validity (N, 8).
+
+        Branch b = 4 * shoulder + 2 * elbow + wrist. Invalid = unreachable or outside the joint limits
+        (q4 and q6 are first moved by multiples of 2 pi into their ranges where possible).
+        """
+        tool0 = np.asarray(tool0, float)
+        n = len(tool0)
+        r6 = tool0[:, :3, :3] @ self.t6_tool0[:3, :3].T
+        p6 = tool0[:, :3, 3] - np.einsum("nij,j->ni", r6, self.t6_tool0[:3, 3])
+        wc = p6 - self.d6 * r6[:, :, 0]
+        out = np.full((n, 8, 6), np.nan)
+        radial = np.hypot(wc[:, 0], wc[:, 1])
+        base_angle = np.arctan2(wc[:, 1], wc[:, 0])
+        dd = math.hypot(self.d4, self.a3)
+        phi = math.atan2(self.a3, self.d4)
+        for shoulder in (0, 1):
+            q1 = base_angle if shoulder == 0 else base_angle + math.pi
+            q1 = (q1 + math.pi) % (2 * math.pi) - math.pi
+            r = radial if shoulder == 0 else -radial
+            wx, wy = r, -(wc[:, 2] - self.d1)  # planar problem, y' = -height
+            dist2 = wx**2 + wy**2
+            cb = (dist2 - self.a2**2 - dd**2) / (2 * self.a2 * dd)
+            reach = np.abs(cb) <= 1.0 + 1e-12
+            cb = np.clip(cb, -1.0, 1.0)
+            for elbow in (0, 1):
+                beta = np.arccos(cb) * (1 if elbow == 0 else -1)
+                alpha = np.arctan2(wy, wx) - np.arctan2(dd * np.sin(beta), self.a2 + dd * np.cos(beta))
+                q2 = alpha + math.pi / 2
+                q3 = beta + phi - math.pi / 2
+                q2 = (q2 + math.pi) % (2 * math.pi) - math.pi
+                q3 = (q3 + math.pi) % (2 * math.pi) - math.pi
+                r03 = _rz(q1) @ _ry(q2 + q3)
+                m = np.einsum("nji,njk->nik", r03, r6)  # R3_6 = R0_3^T R0_6 = Rx(q4) Ry(q5) Rx(q6)
+                s5 = np.hypot(m[:, 0, 1], m[:, 0, 2])
+                for wrist in (0, 1):
+                    sgn = 1.0 if wrist == 0 else -1.0
+                    q5 = np.arctan2(sgn * s5, m[:, 0, 0])
+                    q4 = np.arctan2(sgn * m[:, 1, 0], -sgn * m[:, 2, 0])
+                    q6 = np.arctan2(sgn * m[:, 0, 1], sgn * m[:, 0, 2])
+                    b = 4 * shoulder + 2 * elbow + wrist
+                    sol = np.stack([q1, q2, q3, q4, q5, q6], axis=1)
+                    sol[~reach] = np.nan
+                    out[:, b] = sol
+        out = self._into_limits(out)
+        valid = np.all((out >= self.lower - 1e-9) & (out <= self.upper + 1e-9), axis=2) & ~np.isnan(out).any(axis=2)
+        return out, valid
+
+    def _into_limits(self, q: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray:
+        """Move q4 and q6 by multiples of 2 pi into their limits, nearest to ``reference`` (or to 0)."""
+        q = q.copy()
+        shifts = 2 * math.pi * np.arange(-2, 3)
+        for k in (3, 5):
+            val = q[..., k]
+            ref = np.zeros_like(val) if reference is None else np.broadcast_to(reference[..., k], val.shape)
+            cand = val[..., None] + shifts
+            inside = (cand >= self.lower[k] - 1e-9) & (cand <= self.upper[k] + 1e-9)
+            dist = np.where(inside, np.abs(cand - ref[..., None]), np.inf)
+            best = np.take_along_axis(cand, np.argmin(dist, axis=-1)[..., None], axis=-1)[..., 0]
+            q[..., k] = np.where(np.isfinite(dist.min(axis=-1)), best, val)
+        return q
+
+    def solve_path(self, tool0: np.ndarray, start_q: np.ndarray, speeds: np.ndarray,
+                   describe: Callable[[int], str] | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Joint angles along a path of tool0 poses, each the valid branch nearest in time to the previous one.
+
+        Raises :class:`SketchbotInputError` naming the first waypoint with no valid solution.
+        """
+        sols, valid = self.ik(tool0)
+        n = len(tool0)
+        if n == 0:
+            return np.zeros((0, 6)), np.zeros(0, int)
+        bad = ~valid.any(axis=1)
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            raise SketchbotInputError(self._why(tool0[i], sols[i], i, describe))
+        q = np.empty((n, 6))
+        branch = np.empty(n, int)
+        lo, hi = self.lower.tolist(), self.upper.tolist()
+        inv = (1.0 / speeds).tolist()
+        two_pi = 2 * math.pi
+        sols_l = sols.tolist()
+        valid_l = valid.tolist()
+        prev = [float(v) for v in start_q]
+        rows = []
+        brs = []
+        for i in range(n):
+            best_cost, best_q, best_b = math.inf, None, -1
+            for b in range(8):
+                if not valid_l[i][b]:
+                    continue
+                c = list(sols_l[i][b])
+                for k in (3, 5):  # nearest 2 pi representation within the limits
+                    v = c[k] + two_pi * round((prev[k] - c[k]) / two_pi)
+                    if v > hi[k]:
+                        v -= two_pi
+                    if v < lo[k]:
+                        v += two_pi
+                    if lo[k] <= v <= hi[k]:
+                        c[k] = v
+                cost = max(abs(c[k] - prev[k]) * inv[k] for k in range(6))
+                if cost < best_cost:
+                    best_cost, best_q, best_b = cost, c, b
+            rows.append(best_q)
+            brs.append(best_b)
+            prev = best_q  # type: ignore[assignment]
+        q[:] = rows
+        branch[:] = brs
+        return q, branch
+
+    def _why(self, pose: np.ndarray, sols: np.ndarray, index: int, describe: Callable[[int], str] | None) -> str:
+        where = describe(index) if describe else f"waypoint {index}"
+        p = pose[:3, 3] * 1000.0
+        if np.isnan(sols).all():
+            reason = "out of reach"
+        else:
+            finite = sols[~np.isnan(sols).any(axis=1)]
+            over = (finite < self.lower) | (finite > self.upper)
+            k = int(np.argmax(over.sum(axis=0)))
+            deg = np.degrees(finite[:, k])
+            reason = (f"joint {k + 1} limit ({math.degrees(self.lower[k]):.0f}..{math.degrees(self.upper[k]):.0f} deg;"
+                      f" solutions need {', '.join(f'{d:.1f}' for d in deg[:4])} deg)")
+        return f"{where} at base ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) mm is not reachable: {reason}"
+
+
+def _rz(a: np.ndarray) -> np.ndarray:
+    c, s = np.cos(a), np.sin(a)
+    z, o = np.zeros_like(a), np.ones_like(a)
+    return np.stack([np.stack([c, -s, z], -1), np.stack([s, c, z], -1), np.stack([z, z, o], -1)], -2)
+
+
+def _ry(a: np.ndarray) -> np.ndarray:
+    c, s = np.cos(a), np.sin(a)
+    z, o = np.zeros_like(a), np.ones_like(a)
+    return np.stack([np.stack([c, z, s], -1), np.stack([z, o, z], -1), np.stack([-s, z, c], -1)], -2)
+
+
+def _axis_rotation(axis: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """(N, 4, 4) rotations about a unit axis by angles q (Rodrigues)."""
+    k = axis / np.linalg.norm(axis)
+    kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    c, s = np.cos(q)[:, None, None], np.sin(q)[:, None, None]
+    r = np.eye(3) + s * kx + (1 - c) * (kx @ kx)
+    t = np.broadcast_to(np.eye(4), (len(q), 4, 4)).copy()
+    t[:, :3, :3] = r
+    return t
+
+
+# pen straight down: tool0 z = -base z, tool0 x = -base x (a rotation of pi about base y)
+PEN_DOWN_ROTATION = np.array([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]])
+
+
+def paper_to_base(points_mm: np.ndarray, config: RobotConfig, height_mm: float | np.ndarray = 0.0) -> np.ndarray:
+    """Drawing points (N, 2) mm (x right, y down) to pen-tip positions (N, 3) m in the base frame."""
+    o = np.asarray(config.paper_origin_m, float)
+    p = np.asarray(points_mm, float) / 1000.0
+    out = np.empty((len(p), 3))
+    out[:, 0] = o[0] + p[:, 0]
+    out[:, 1] = o[1] - p[:, 1]
+    out[:, 2] = o[2] + np.asarray(height_mm, float) / 1000.0
+    return out
+
+
+def base_to_paper(tcp_m: np.ndarray, config: RobotConfig) -> np.ndarray:
+    """Inverse of :func:`paper_to_base`: (N, 3) m -> (N, 3) mm as (x, y, height above the paper)."""
+    o = np.asarray(config.paper_origin_m, float)
+    t = np.asarray(tcp_m, float)
+    return np.stack([(t[:, 0] - o[0]), (o[1] - t[:, 1]), (t[:, 2] - o[2])], axis=1) * 1000.0
+
+
+def fit_drawing(drawing: Drawing, paper_mm: tuple[float, float], margin_mm: float = 5.0) -> Drawing:
+    """The drawing scaled uniformly (about its page, aspect kept) and centred to fit the paper inside a margin."""
+    pw, ph = paper_mm
+    w, h = drawing.width_mm, drawing.height_mm
+    if w <= 0 or h <= 0:
+        raise SketchbotInputError("the drawing has no page size to fit")
+    scale = min((pw - 2 * margin_mm) / w, (ph - 2 * margin_mm) / h)
+    if scale <= 0:
+        raise SketchbotInputError(f"a {margin_mm} mm margin leaves no room on a {pw} x {ph} mm paper")
+    off = np.array([(pw - w * scale) / 2, (ph - h * scale) / 2])
+    return Drawing(pw, ph, [np.asarray(st, float) * scale + off for st in drawing.strokes])
+
+
+def _waypoints(drawing: Drawing, config: RobotConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Paper points (N, 2) mm, heights (N,) mm, pen-down flags and stroke ids for a drawing, densified."""
+    pts, hts, down, sid = [], [], [], []
+    up = config.pen_up_mm
+    for k, s in enumerate(drawing.strokes):
+        s = np.asarray(s, float)
+        if len(s) == 0:
+            continue
+        if len(s) == 1:
+            s = np.concatenate([s, s])
+        s = _densify(s, config.max_segment_mm)
+        pts += [s[:1], s, s[-1:]]
+        hts += [np.array([up]), np.zeros(len(s)), np.array([up])]
+        down += [np.array([False]), np.ones(len(s), bool), np.array([False])]
+        sid += [np.full(1, -1), np.full(len(s), k), np.full(1, -1)]
+    if not pts:
+        raise SketchbotInputError("the drawing has no strokes to draw")
+    p = np.concatenate(pts)
+    h = np.concatenate(hts)
+    d = np.concatenate(down)
+    st = np.concatenate(sid)
+    # densify pen-up travel between strokes too (joint interpolation must stay near the straight line)
+    out_p, out_h, out_d, out_s = [p[:1]], [h[:1]], [d[:1]], [st[:1]]
+    travel = (~d[:-1]) & (~d[1:]) & (np.linalg.norm(np.diff(p, axis=0), axis=1) > config.max_segment_mm)
+    if travel.any():
+        idx = np.flatnonzero(travel)
+        prev = 0
+        for i in idx:
+            out_p.append(p[prev + 1:i + 1])
+            out_h.append(h[prev + 1:i + 1])
+            out_d.append(d[prev + 1:i + 1])
+            out_s.append(st[prev + 1:i + 1])
+            seg = _densify(np.stack([p[i], p[i + 1]]), config.max_segment_mm)[1:-1]
+            out_p.append(seg)
+            out_h.append(np.full(len(seg), up))
+            out_d.append(np.zeros(len(seg), bool))
+            out_s.append(np.full(len(seg), -1))
+            prev = i
+        out_p.append(p[prev + 1:])
+        out_h.append(h[prev + 1:])
+        out_d.append(d[prev + 1:])
+        out_s.append(st[prev + 1:])
+        return np.concatenate(out_p), np.concatenate(out_h), np.concatenate(out_d), np.concatenate(out_s)
+    return p, h, d, st
+
+
+def _densify(s: np.ndarray, max_len: float) -> np.ndarray:
+    """Insert points so no segment of the polyline is longer than ``max_len``."""
+    seg = np.linalg.norm(np.diff(s, axis=0), axis=1)
+    parts = np.maximum(1, np.ceil(seg / max_len).astype(int))
+    if (parts == 1).all():
+        return s
+    t = np.concatenate([np.arange(m) / m for m in parts])
+    i = np.repeat(np.arange(len(seg)), parts)
+    out = s[i] + (s[i + 1] - s[i]) * t[:, None]
+    return np.concatenate([out, s[-1:]])
+
+
+def time_parameterise(tcp: np.ndarray, q: np.ndarray, pen_down: np.ndarray, config: RobotConfig,
+                      joint_speed_rad_s: np.ndarray) -> np.ndarray:
+    """Waypoint times (s): per-segment speed caps, junction limits, and a forward-backward acceleration pass.
+
+    Segment cap v_i = min(nominal, L_i / max_j(|dq_ij| / vmax_j)) keeps every joint within its speed limit;
+    junction speed (GRBL): v^2 <= a * delta * sin(theta/2) / (1 - sin(theta/2)); v = 0 where the pen moves
+    vertically into or out of a stroke, at the start and at the end; v_{k+1}^2 <= v_k^2 + 2 a L_k both ways.
+    """
+    n = len(tcp)
+    if n < 2:
+        return np.zeros(n)
+    d = np.diff(tcp * 1000.0, axis=0)
+    length = np.linalg.norm(d, axis=1)
+    vertical = np.abs(d[:, 2]) > 1e-9
+    both_down = pen_down[:-1] & pen_down[1:]
+    nominal = np.where(both_down, config.draw_speed_mm_s,
+                       np.where(vertical, config.pen_speed_mm_s, config.travel_speed_mm_s))
+    dq = np.abs(np.diff(q, axis=0)) / joint_speed_rad_s
+    t_joint = dq.max(axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v_joint = np.where(t_joint > 0, length / np.maximum(t_joint, 1e-300), np.inf)
+    cap = np.minimum(nominal, v_joint)
+    acc = config.accel_mm_s2
+    # junction limits
+    vj = np.zeros(n)
+    u = d / np.maximum(length, 1e-12)[:, None]
+    cos_t = np.clip(-(u[:-1] * u[1:]).sum(axis=1), -1.0, 1.0)  # angle between reversed incoming and outgoing
+    sin_half = np.sqrt(np.maximum(0.0, (1.0 - cos_t) / 2.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v_corner = np.sqrt(acc * config.junction_deviation_mm * sin_half / np.maximum(1.0 - sin_half, 1e-12))
+    vj[1:-1] = np.minimum(np.minimum(cap[:-1], cap[1:]), v_corner)
+    stop = vertical[:-1] | vertical[1:] | (length[:-1] < 1e-9) | (length[1:] < 1e-9)
+    vj[1:-1][stop] = 0.0
+    vj[0] = vj[-1] = 0.0
+    # forward and backward acceleration passes (sequential; plain floats)
+    v = vj.tolist()
+    lens = length.tolist()
+    for k in range(n - 1):
+        lim = math.sqrt(v[k] * v[k] + 2 * acc * lens[k])
+        if v[k + 1] > lim:
+            v[k + 1] = lim
+    for k in range(n - 2, -1, -1):
+        lim = math.sqrt(v[k + 1] * v[k + 1] + 2 * acc * lens[k])
+        if v[k] > lim:
+            v[k] = lim
+    v0 = np.array(v[:-1])
+    v1 = np.array(v[1:])
+    vmax = np.maximum(cap, np.maximum(v0, v1))
+    # trapezoid: accelerate v0 -> vp, cruise, decelerate vp -> v1; vp <= vmax, limited by the length
+    vp = np.minimum(vmax, np.sqrt(np.maximum(0.0, (2 * acc * length + v0**2 + v1**2) / 2.0)))
+    d_acc = (vp**2 - v0**2) / (2 * acc)
+    d_dec = (vp**2 - v1**2) / (2 * acc)
+    cruise = np.maximum(0.0, length - d_acc - d_dec)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dt = (vp - v0) / acc + (vp - v1) / acc + np.where(vp > 0, cruise / np.maximum(vp, 1e-12), 0.0)
+    dt = np.maximum(dt, t_joint)  # never faster than the joints allow
+    dt = np.where(length > 0, dt, np.maximum(t_joint, 0.0))
+    return np.concatenate([[0.0], np.cumsum(dt)])
+
+
+def plan_trajectory(drawing: Drawing, config: RobotConfig | None = None) -> Trajectory:
+    """Waypoints, joint angles (closed-form IK, continuous branch) and times for drawing ``drawing`` 1:1 on paper.
+
+    Errors (SketchbotInputError) name the first offending point: outside the paper, out of reach, or joint limits.
+    """
+    config = config or RobotConfig()
+    config.validate()
+    pw, ph = config.paper_size_mm
+    for k, s in enumerate(drawing.strokes):
+        s = np.asarray(s, float)
+        if len(s) == 0:
+            continue
+        outside = (s[:, 0] < -1e-6) | (s[:, 1] < -1e-6) | (s[:, 0] > pw + 1e-6) | (s[:, 1] > ph + 1e-6)
+        if outside.any() or not np.isfinite(s).all():
+            i = int(np.flatnonzero(outside | ~np.isfinite(s).all(axis=1))[0])
+            raise SketchbotInputError(f"point {i} of stroke {k} at ({s[i, 0]:.1f}, {s[i, 1]:.1f}) mm lies outside "
+                                      f"the {pw:g} x {ph:g} mm paper")
+    robot = _robot(config.urdf_path, config.axis5_limit_deg)
+    pts, hts, down, sid = _waypoints(drawing, config)
+    tcp = paper_to_base(pts, config, hts)
+    tool0 = np.broadcast_to(np.eye(4), (len(tcp), 4, 4)).copy()
+    tool0[:, :3, :3] = PEN_DOWN_ROTATION
+    tool_len_m = config.tool_length_mm / 1000.0
+    tool0[:, :3, 3] = tcp - tool_len_m * PEN_DOWN_ROTATION[:, 2]
+    speeds = np.radians(np.asarray(config.joint_speed_deg_s, float))
+
+    def describe(i: int) -> str:
+        k = int(sid[i])
+        lab = f"stroke {k}" if k >= 0 else "pen-up travel"
+        return f"waypoint {i} ({lab}, paper ({pts[i, 0]:.1f}, {pts[i, 1]:.1f}) mm, {hts[i]:.0f} mm up)"
+
+    q, branch = robot.solve_path(tool0, np.radians(config.home_deg), speeds, describe)
+    t = time_parameterise(tcp, q, down, config, speeds)
+    return Trajectory(t=t, q=q, tcp=tcp, pen_down=down, stroke=sid, config=config, drawing=drawing, branch=branch)
+
+
+@lru_cache(maxsize=4)
+def _robot(urdf_path: str, axis5_limit_deg: float) -> IRB120:
+    return IRB120(urdf_path, axis5_limit_deg)
+
+
+def robot_for(config: RobotConfig | None = None) -> IRB120:
+    config = config or RobotConfig()
+    return _robot(config.urdf_path, config.axis5_limit_deg)

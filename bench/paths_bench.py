@@ -1,0 +1,241 @@
+"""Pen-path planning benchmark: sketchbot's plan_paths against vpype on the same SVGs, in the same run.
+
+Inputs (each as generated and shuffled: random order and directions):
+- random segments (uniform positions, normal directions, ~8 mm long);
+- photo contours: Canny edge contours of an Abstract Scenes picture (shared data) or, without it, of a synthetic
+  photograph (smooth random field with shading and noise);
+- OpenMoji line art composed into a scene (resvg raster -> sketchbot stroke extraction), when OpenMoji SVGs exist.
+
+For each: vpype ``linemerge linesort`` and ``linemerge linesort --two-opt`` and ours; pen-up length (mm), pen
+lifts, wall time; our ratio to vpype's best pen-up and to its time; and a lower bound: the minimum spanning tree
+over stroke ends where each stroke's own ends (every vertex for a closed stroke) are joined at zero cost.
+
+    .venv/bin/python bench/paths_bench.py [--quick] [--n 2000] [--big 20000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import glob
+import importlib.util
+import io
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import minimum_spanning_tree
+from scipy.spatial import Delaunay
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from app.motion.export import drawing_to_svg, svg_to_drawing  # noqa: E402
+from app.motion.model import Drawing  # noqa: E402
+from app.motion.paths import plan_paths  # noqa: E402
+from app.motion.strokes import extract_drawing  # noqa: E402
+
+PX_MM = 25.4 / 96.0
+SHARED = Path(__file__).resolve().parents[2] / "shared" / "data"
+
+
+def random_segments(n: int, seed: int) -> Drawing:
+    rng = np.random.default_rng(seed)
+    a = rng.uniform([5, 5], [292, 205], size=(n, 2))
+    b = np.clip(a + rng.normal(size=(n, 2)) * 8.0, 0, [297, 210])
+    return Drawing(297, 210, [np.stack([p, q]) for p, q in zip(a, b, strict=True)])
+
+
+def random_lines(n: int, seed: int) -> Drawing:
+    """Like ``vpype random``: segments whose two ends are uniform over the page."""
+    rng = np.random.default_rng(seed)
+    a = rng.uniform([0, 0], [297, 210], size=(n, 2))
+    b = rng.uniform([0, 0], [297, 210], size=(n, 2))
+    return Drawing(297, 210, [np.stack([p, q]) for p, q in zip(a, b, strict=True)])
+
+
+def synthetic_photo(seed: int, shape=(840, 1188)) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    field = np.zeros(shape, np.float32)
+    for scale in (4, 8, 16, 32):
+        small = rng.normal(size=(shape[0] // (128 // scale) + 2, shape[1] // (128 // scale) + 2)).astype(np.float32)
+        field += cv2.resize(small, (shape[1], shape[0]), interpolation=cv2.INTER_CUBIC) / scale**0.5
+    yy, xx = np.mgrid[0:shape[0], 0:shape[1]]
+    field += (xx / shape[1]) * 1.5
+    field += rng.normal(scale=0.05, size=shape).astype(np.float32)
+    img = cv2.normalize(field, None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8)
+    return img
+
+
+def _photographs() -> list[Path]:
+    """Real photographs shipped inside scikit-image's wheel (camera, coffee, astronaut, chelsea), if installed."""
+    spec = importlib.util.find_spec("skimage")
+    if spec is None or not spec.submodule_search_locations:
+        return []
+    data = Path(list(spec.submodule_search_locations)[0]) / "data"
+    return [data / f for f in ("camera.png", "coffee.png", "astronaut.png", "chelsea.png") if (data / f).exists()]
+
+
+def photo_contours(seed: int, levels: int = 5) -> tuple[Drawing, str]:
+    """Closed iso-contours of a blurred photograph at several grey levels, fitted on the page, simplified."""
+    photos = _photographs()
+    if photos:
+        src = photos[seed % len(photos)]
+        img = cv2.imread(str(src), cv2.IMREAD_GRAYSCALE)
+        name = f"photo contours ({src.name})"
+    else:
+        img = synthetic_photo(seed)
+        name = "photo contours (synthetic photo)"
+    h, w = img.shape
+    scale = min(297.0 / w, 210.0 / h)
+    img = cv2.GaussianBlur(img, (5, 5), 0)
+    strokes = []
+    for level in np.linspace(0, 255, levels + 2)[1:-1]:
+        mask = (img > level).astype(np.uint8)
+        contours, _ = cv2.findContours(mask, cv2.RETR_LIST, cv2.CHAIN_APPROX_NONE)
+        for c in contours:
+            if len(c) < 8:
+                continue
+            c = cv2.approxPolyDP(c, 0.6, True)[:, 0, :].astype(float) * scale
+            if len(c) >= 3:
+                strokes.append(np.concatenate([c, c[:1]]))
+    return Drawing(297, 210, strokes), name
+
+
+def openmoji_scene(seed: int, count: int = 14) -> Drawing | None:
+    files = sorted(glob.glob("/tmp/om/package/black/svg/*.svg"))
+    if not files:
+        return None
+    import resvg_py
+    from PIL import Image
+
+    rng = np.random.default_rng(seed)
+    canvas = Image.new("L", (1188, 840), 255)
+    for f in rng.choice(files, size=count, replace=False):
+        size = int(rng.integers(160, 300))
+        png = resvg_py.svg_to_bytes(svg_path=str(f), width=size, height=size)
+        im = Image.open(io.BytesIO(bytes(png))).convert("RGBA")
+        x, y = int(rng.integers(0, 1188 - size)), int(rng.integers(0, 840 - size))
+        canvas.paste(im.convert("L"), (x, y), im)
+    return extract_drawing(np.array(canvas))
+
+
+def shuffled(d: Drawing, seed: int) -> Drawing:
+    rng = np.random.default_rng(seed)
+    order = rng.permutation(len(d.strokes))
+    flips = rng.random(len(d.strokes)) < 0.5
+    return Drawing(d.width_mm, d.height_mm, [d.strokes[i][::-1] if f else d.strokes[i] for i, f in
+                                             zip(order, flips, strict=True)])
+
+
+def mst_lower_bound(d: Drawing) -> float:
+    pts, groups = [], []
+    for k, s in enumerate(d.strokes):
+        closed = len(s) > 2 and np.array_equal(s[0], s[-1])
+        p = s[:-1] if closed else s[[0, -1]]
+        pts.append(p)
+        groups.append(np.full(len(p), k))
+    pts_a = np.concatenate(pts)
+    grp = np.concatenate(groups)
+    pts_a, idx = np.unique(pts_a + 0.0, axis=0, return_index=True)
+    grp = grp[idx]
+    n = len(pts_a)
+    if n < 3:
+        return 0.0
+    jitter = pts_a + np.random.default_rng(0).normal(scale=1e-9, size=pts_a.shape)
+    tri = Delaunay(jitter)
+    e = np.concatenate([tri.simplices[:, [0, 1]], tri.simplices[:, [1, 2]], tri.simplices[:, [0, 2]]])
+    e = np.unique(np.sort(e, axis=1), axis=0)
+    e = e[grp[e[:, 0]] != grp[e[:, 1]]]
+    w = np.hypot(*(pts_a[e[:, 0]] - pts_a[e[:, 1]]).T) + 1e-12
+    # zero-cost edges chain the points of each stroke
+    order = np.argsort(grp, kind="stable")
+    same = grp[order][1:] == grp[order][:-1]
+    z = np.stack([order[:-1][same], order[1:][same]], axis=1)
+    rows = np.concatenate([e[:, 0], z[:, 0]])
+    cols = np.concatenate([e[:, 1], z[:, 1]])
+    ww = np.concatenate([w, np.full(len(z), 1e-12)])
+    return float(minimum_spanning_tree(coo_matrix((ww, (rows, cols)), shape=(n, n))).sum())
+
+
+def run_vpype(svg_path: str, pipeline: str) -> tuple[float, int, float, float]:
+    import vpype as vp
+    import vpype_cli
+
+    doc = vp.read_multilayer_svg(svg_path, quantization=0.05 / PX_MM)
+    t = time.perf_counter()
+    out = vpype_cli.execute(pipeline, doc)
+    dt = time.perf_counter() - t
+    up = sum(layer.pen_up_length()[0] for layer in out.layers.values())
+    lifts = sum(len(layer) for layer in out.layers.values()) - 1
+    return up * PX_MM, lifts, dt, out.length() * PX_MM
+
+
+def bench_case(name: str, d: Drawing, rows: list[dict]) -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        path = str(Path(tmp) / "in.svg")
+        Path(path).write_text(drawing_to_svg(d))
+        drawing = svg_to_drawing(Path(path).read_text())
+        results = {}
+        for label, pipe in (("vpype linemerge linesort", "linemerge linesort"),
+                            ("vpype linemerge linesort --two-opt", "linemerge linesort --two-opt")):
+            results[label] = run_vpype(path, pipe)
+        t = time.perf_counter()
+        ours = plan_paths(drawing)
+        dt = time.perf_counter() - t
+        results["sketchbot plan_paths"] = (ours.pen_up_length(), len(ours.strokes) - 1, dt, ours.pen_down_length())
+        lb = mst_lower_bound(drawing)
+    best_label = min((k for k in results if k.startswith("vpype")), key=lambda k: results[k][0])
+    best_up, _, best_t, _ = results[best_label]
+    down_in = drawing.pen_down_length()
+    print(f"\n## {name}: {len(drawing.strokes)} strokes, pen-down {down_in:.0f} mm, "
+          f"input pen-up {drawing.pen_up_length():.0f} mm, MST lower bound {lb:.0f} mm "
+          f"({lb / best_up:.3f} x vpype best)")
+    print(f"{'':36s} {'pen-up mm':>10s} {'lifts':>6s} {'time s':>8s} {'pen-down':>9s}")
+    for label, (up, lifts, t, down) in results.items():
+        print(f"{label:36s} {up:10.1f} {lifts:6d} {t:8.3f} {down / down_in:9.4f}")
+    up, lifts, t, down = results["sketchbot plan_paths"]
+    ratio_up, ratio_t = up / best_up, t / best_t
+    print(f"ours / vpype best ({best_label[6:]}): pen-up {ratio_up:.3f}, time {ratio_t:.2f}, "
+          f"lifts {lifts}/{results[best_label][1]}; ours / lower bound {up / max(lb, 1e-9):.3f}")
+    rows.append({"case": name, "up_ratio": ratio_up, "time_ratio": ratio_t, "down_ratio": down / down_in})
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--n", type=int, default=2000, help="random segments")
+    ap.add_argument("--big", type=int, default=0, help="also a random-segments case of this many strokes")
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--big-only", action="store_true", help="only the --big case")
+    args = ap.parse_args()
+    rows: list[dict] = []
+    cases: list[tuple[str, Drawing]] = [
+        (f"random segments, short ({args.n})", random_segments(args.n, args.seed)),
+        (f"random segments, vpype random ({args.n})", random_lines(args.n, args.seed)),
+    ]
+    photo, pname = photo_contours(args.seed)
+    cases.append((pname, photo))
+    om = openmoji_scene(args.seed)
+    if om is not None:
+        cases.append(("OpenMoji line-art scene", om))
+    if args.big_only:
+        cases = []
+    if args.big:
+        cases.append((f"random segments, short ({args.big})", random_segments(args.big, args.seed + 1)))
+    for name, d in cases:
+        bench_case(name, d, rows)
+        if not args.quick:
+            bench_case(name + ", shuffled", shuffled(d, args.seed + 7), rows)
+    print("\n## summary (targets: pen-up <= 0.85 line art / photo, <= 0.90 random; time <= 3; pen-down 1 +- 0.005)")
+    for r in rows:
+        target = 0.90 if r["case"].startswith("random") else 0.85
+        ok = r["up_ratio"] <= target and r["time_ratio"] <= 3.0 and abs(r["down_ratio"] - 1) <= 0.005
+        print(f"{r['case']:48s} pen-up x{r['up_ratio']:.3f}  time x{r['time_ratio']:.2f}  "
+              f"pen-down x{r['down_ratio']:.4f}  {'OK' if ok else 'MISS'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,193 @@
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from app.errors import SketchbotInputError
+from app.motion.model import Drawing
+from app.motion.paths import PathParams, _rotate_loop, drawing_stats, merge_strokes, plan_paths
+
+
+def random_segments(n: int, seed: int = 0, length: float = 8.0) -> Drawing:
+    rng = np.random.default_rng(seed)
+    a = rng.uniform([10, 10], [287, 200], size=(n, 2))
+    b = np.clip(a + rng.normal(size=(n, 2)) * length, 0, [297, 210])
+    return Drawing(297, 210, [np.stack([p, q]) for p, q in zip(a, b, strict=True)])
+
+
+def circles(n: int, seed: int = 1) -> Drawing:
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0, 2 * np.pi, 33)
+    out = []
+    for c in rng.uniform([20, 20], [277, 190], size=(n, 2)):
+        r = rng.uniform(2, 8)
+        loop = np.stack([c[0] + r * np.cos(t), c[1] + r * np.sin(t)], axis=1)
+        loop[-1] = loop[0]
+        out.append(loop)
+    return Drawing(297, 210, out)
+
+
+def covers(a: Drawing, b: Drawing) -> bool:
+    """Every point of a's strokes appears in b (up to float noise)."""
+    tree = cKDTree(np.concatenate(b.strokes))
+    d, _ = tree.query(np.concatenate(a.strokes))
+    return bool(d.max() < 1e-9)
+
+
+@pytest.mark.parametrize("make", [random_segments, circles])
+def test_keeps_every_stroke_and_cuts_pen_up(make):
+    d = make(400)
+    out = plan_paths(d, PathParams(time_budget_s=0.5))
+    assert out.pen_down_length() == pytest.approx(d.pen_down_length(), rel=0.005)
+    assert covers(d, out)
+    assert out.pen_up_length() < 0.3 * d.pen_up_length()
+
+
+def test_local_search_beats_greedy():
+    d = random_segments(600, seed=3)
+    greedy = plan_paths(d, PathParams(time_budget_s=0.0, tsp_solver=False))
+    better = plan_paths(d, PathParams(time_budget_s=1.0, tsp_solver=False))
+    assert better.pen_up_length() < 0.9 * greedy.pen_up_length()
+
+
+def test_tsp_solver_start():
+    pytest.importorskip("fast_tsp")
+    d = random_segments(600, seed=4)
+    ls_only = plan_paths(d, PathParams(time_budget_s=0.4, tsp_solver=False))
+    with_tsp = plan_paths(d, PathParams(time_budget_s=0.4))
+    assert with_tsp.pen_up_length() < ls_only.pen_up_length()
+    assert covers(d, with_tsp)
+
+
+def test_tsp_on_a_piece_with_anchors():
+    pytest.importorskip("fast_tsp")
+    from app.motion.paths import _Tour, _tsp_segment
+
+    d = random_segments(300, seed=6)
+    strokes = [s for s in d.strokes]
+    tour = _Tour(strokes, np.zeros(len(strokes), bool), True)
+    tour.greedy(np.zeros(2))
+    before = tour.cost()
+    head, tail = tour.order[:100], tour.order[200:]
+    assert _tsp_segment(tour, 100, 200, 0.3, 4000)
+    assert tour.order[:100] == head and tour.order[200:] == tail  # only the piece moved
+    assert sorted(tour.order) == list(range(300))
+    assert tour.cost() < before
+
+
+def test_crossings_become_network_nodes():
+    # two overlapping rings cross twice: all four nodes even -> drawn as one closed stroke without a lift
+    t = np.linspace(0, 2 * np.pi, 49)
+    r1 = np.stack([50 + 10 * np.cos(t), 50 + 10 * np.sin(t)], axis=1)
+    r2 = np.stack([62 + 10 * np.cos(t), 50 + 10 * np.sin(t)], axis=1)
+    r1[-1], r2[-1] = r1[0], r2[0]
+    d = Drawing(297, 210, [r1, r2])
+    out = plan_paths(d)
+    assert len(out.strokes) == 1
+    assert out.pen_down_length() == pytest.approx(d.pen_down_length())
+    assert covers(d, out)
+    apart = plan_paths(d, PathParams(split_crossings=False))
+    assert len(apart.strokes) == 2
+    # an X: four ends of degree one -> two strokes at least, either way
+    x = np.array([[0.0, 0.0], [20.0, 20.0]])
+    y = np.array([[0.0, 20.0], [20.0, 0.0]])
+    assert len(plan_paths(Drawing(297, 210, [x, y])).strokes) == 2
+
+
+def test_joins_do_not_chain():
+    # ends 0.08 mm apart in a row: a 0.1 mm tolerance must not merge the whole row into one node
+    row = [np.array([[i * 0.08, 0.0], [i * 0.08, 10.0 + i]]) for i in range(20)]
+    out = plan_paths(Drawing(297, 210, row), PathParams(split_crossings=False))
+    assert out.pen_down_length() == pytest.approx(Drawing(297, 210, row).pen_down_length(), rel=0.005)
+
+
+def test_seams_move_to_the_neighbours():
+    # two rings side by side: the best tour leaves ring 1 where ring 2 is nearest
+    t = np.linspace(0, 2 * np.pi, 65)
+    ring1 = np.stack([50 + 10 * np.cos(t), 100 + 10 * np.sin(t)], axis=1)
+    ring2 = np.stack([90 + 10 * np.cos(t + 1), 100 + 10 * np.sin(t + 1)], axis=1)
+    ring1[-1], ring2[-1] = ring1[0], ring2[0]
+    d = Drawing(297, 210, [ring1, ring2])
+    out = plan_paths(d)
+    assert out.pen_up_length() < 20.5  # the gap between the rings is 20 mm
+    no_seams = plan_paths(d, PathParams(seams=False))
+    assert no_seams.pen_up_length() > out.pen_up_length()
+
+
+def test_rotate_loop_keeps_length():
+    t = np.linspace(0, 2 * np.pi, 9)
+    loop = np.stack([np.cos(t), np.sin(t)], axis=1)
+    loop[-1] = loop[0]
+    r = _rotate_loop(loop, np.array([0.5, 0.7]))
+    L = lambda s: np.hypot(*np.diff(s, axis=0).T).sum()  # noqa: E731
+    assert L(r) == pytest.approx(L(loop))
+    assert np.allclose(r[0], r[-1])
+
+
+def test_networks_merge_into_few_strokes():
+    # a 5 x 5 grid of unit segments (a lattice): many pieces, few odd nodes
+    segs = []
+    for i in range(6):
+        for j in range(5):
+            segs.append(np.array([[10.0 + 10 * j, 10.0 + 10 * i], [20.0 + 10 * j, 10.0 + 10 * i]]))
+            segs.append(np.array([[10.0 + 10 * i, 10.0 + 10 * j], [10.0 + 10 * i, 20.0 + 10 * j]]))
+    d = Drawing(297, 210, segs)
+    merged = merge_strokes(d.strokes, 0.1)
+    # odd-degree nodes: the 16 non-corner boundary nodes -> 8 trails
+    assert len(merged) == 8
+    assert sum(np.hypot(*np.diff(s, axis=0).T).sum() for s in merged) == pytest.approx(d.pen_down_length())
+    chained = merge_strokes(d.strokes, 0.1, networks=False)
+    assert len(chained) > len(merged)
+
+
+def test_gaps_narrower_than_the_pen_are_drawn_through():
+    a = np.array([[0.0, 0.0], [10.0, 0.0]])
+    b = np.array([[10.2, 0.0], [20.0, 0.0]])
+    out = plan_paths(Drawing(297, 210, [b, a]), PathParams(join_tolerance_mm=0.3))
+    assert len(out.strokes) == 1
+    assert out.pen_down_length() == pytest.approx(20.0)
+    out2 = plan_paths(Drawing(297, 210, [b, a]), PathParams(join_tolerance_mm=0.1))
+    assert len(out2.strokes) == 2
+
+
+def test_deterministic_and_no_reverse_option():
+    d = random_segments(120, seed=5)
+    a = plan_paths(d, PathParams(deterministic=True, seed=3))
+    b = plan_paths(d, PathParams(deterministic=True, seed=3))
+    assert len(a.strokes) == len(b.strokes)
+    assert all(np.array_equal(x, y) for x, y in zip(a.strokes, b.strokes, strict=True))
+    assert a.pen_up_length() < 0.3 * d.pen_up_length()
+    fixed = plan_paths(d, PathParams(reverse=False, join_tolerance_mm=0.0, merge_networks=False,
+                                     time_budget_s=0.2))
+    starts = {tuple(s[0]) for s in d.strokes}
+    assert all(tuple(s[0]) in starts for s in fixed.strokes)
+
+
+def test_stats():
+    d = Drawing(100, 100, [np.array([[0.0, 0.0], [3.0, 4.0]]), np.array([[3.0, 0.0], [3.0, 1.0]])])
+    s = drawing_stats(d)
+    assert s["strokes"] == 2 and s["pen_lifts"] == 1
+    assert s["pen_down_mm"] == pytest.approx(6.0) and s["pen_up_mm"] == pytest.approx(4.0)
+    assert s["time_s"] == pytest.approx(sum(s["time_parts_s"].values()), abs=1e-3)
+
+
+def test_bad_strokes():
+    with pytest.raises(SketchbotInputError, match="stroke 0"):
+        plan_paths(Drawing(10, 10, [np.zeros((3, 3))]))
+    with pytest.raises(SketchbotInputError, match="non-finite"):
+        plan_paths(Drawing(10, 10, [np.array([[0.0, np.nan], [1.0, 1.0]])]))
+
+
+def test_dots_are_kept():
+    d = Drawing(297, 210, [np.array([[10.0, 10.0]]), np.array([[20.0, 20.0], [30.0, 20.0]]),
+                           np.array([[25.0, 15.0], [25.0, 25.0]]), np.array([[100.0, 100.0]])])
+    out = plan_paths(d)
+    assert covers(d, out)
+    assert out.pen_down_length() == pytest.approx(d.pen_down_length())
+
+
+def test_empty_and_single():
+    assert plan_paths(Drawing(10, 10, [])).strokes == []
+    one = plan_paths(Drawing(10, 10, [np.array([[0.0, 0.0], [1.0, 1.0]])]))
+    assert len(one.strokes) == 1
