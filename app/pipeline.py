@@ -28,6 +28,7 @@ from app.layout.drm import CONTEXT_NODE, scene_drm
 from app.layout.model import Layout
 from app.motion import export as motion_export
 from app.motion.model import Drawing
+from app.motion.paths import PathParams
 from app.motion.simulate import simulate_drawing
 from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, sources_from_env
 from app.scene.model import Scene
@@ -246,7 +247,8 @@ class Pipeline:
         with self._stage("strokes", report, timings):
             drawing = motion.extract_drawing(scene.raster)
         with self._stage("paths", report, timings):
-            drawing = motion.plan_paths(drawing)
+            # deterministic mode: an iteration budget, not the clock, so a revision replays byte for byte
+            drawing = motion.plan_paths(drawing, PathParams(deterministic=True, seed=seed))
         with self._stage("robot", report, timings):
             trajectory = motion.plan_trajectory(drawing)
         return SceneState(text, seed, edits, description, lay, scene, drawing, trajectory, timings, commands)
