@@ -116,6 +116,11 @@ class Pipeline:
         self._language_lock = threading.Lock()
         self._scene_lock = threading.Lock()
 
+    def warm_up(self) -> None:
+        """Load what the first request would otherwise wait for (the spaCy pipeline, ~1 s)."""
+        with self._language_lock:
+            language.load_nlp()
+
     # --- single stages, for the CLI commands that stop early -----------------------------------
     def describe(self, text: str) -> Description:
         with self._language_lock:

@@ -245,20 +245,30 @@ function playPenPath() {
   if (!svg) return;
   const paths = [...svg.querySelectorAll("path, polyline")];
   if (player) { clearInterval(player); player = null; }
+  // The strokes are non-scaling, so their dashes are measured on screen: scale the path lengths.
+  const ctm = svg.getScreenCTM();
+  const scale = ctm ? Math.hypot(ctm.a, ctm.b) : 1;
   for (const p of paths) {
-    const len = p.getTotalLength();
+    const len = p.getTotalLength() * scale + 2;
+    p.style.transition = "none";
     p.style.strokeDasharray = `${len}`;
     p.style.strokeDashoffset = `${len}`;
   }
+  const finish = (p) => { p.style.strokeDasharray = ""; p.style.strokeDashoffset = ""; p.style.transition = ""; };
   let i = 0;
   const perTick = Math.max(1, Math.ceil(paths.length / 200));
   $("play-status").textContent = "drawing…";
   player = setInterval(() => {
     for (let k = 0; k < perTick && i < paths.length; k++, i++) {
-      paths[i].style.transition = "stroke-dashoffset 0.15s linear";
-      paths[i].style.strokeDashoffset = "0";
+      const p = paths[i];
+      p.style.transition = "stroke-dashoffset 0.15s linear";
+      p.style.strokeDashoffset = "0";
+      p.addEventListener("transitionend", () => finish(p), { once: true });
     }
-    if (i >= paths.length) { clearInterval(player); player = null; $("play-status").textContent = "done"; }
+    if (i >= paths.length) {
+      clearInterval(player); player = null;
+      setTimeout(() => { paths.forEach(finish); $("play-status").textContent = "done"; }, 200);
+    }
   }, 25);
 }
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
@@ -37,6 +38,8 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
         app.state.service = SceneService(
             pipe, store, workers=settings.workers, queue_size=settings.queue_size, timeout_s=settings.request_timeout_s
         )
+        # off the event loop, so the server answers /api/health meanwhile
+        asyncio.get_running_loop().run_in_executor(None, pipe.warm_up)
         try:
             yield
         finally:

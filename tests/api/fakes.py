@@ -29,6 +29,9 @@ class FakePipeline:
         self.gate.set()
         self.library = None
 
+    def warm_up(self):
+        pass
+
     def create(self, text, seed=0, progress=None):
         if "nothing" in text:
             raise SketchbotInputError(f"no drawable object found in {text!r}")
