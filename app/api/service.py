@@ -225,25 +225,19 @@ class SceneService:
             loop.call_soon_threadsafe(self._publish, scene_id, event.to_dict())
 
         try:
-            future = loop.run_in_executor(self._executor, work, publish)
-            try:
-                return await asyncio.wait_for(future, self.timeout_s)
-            except TimeoutError:
-                raise SketchbotError(f"generation took longer than {self.timeout_s:g} s and was abandoned",
-                                     title="Timeout") from None
-        except SketchbotError as exc:
-            self._finish(scene_id, {"kind": "error", "status": exc.status, "title": exc.title, "detail": exc.detail})
-            raise
-        except Exception:
-            self._finish(scene_id, {"kind": "error", "status": 500, "title": "Internal error",
-                                    "detail": "the generation failed; it has been logged"})
-            raise
+            with self._failing(scene_id, "the generation failed"):
+                future = loop.run_in_executor(self._executor, work, publish)
+                try:
+                    return await asyncio.wait_for(future, self.timeout_s)
+                except TimeoutError:
+                    raise SketchbotError(f"generation took longer than {self.timeout_s:g} s and was abandoned",
+                                         title="Timeout") from None
         finally:
             self._release()
 
     @contextlib.contextmanager
-    def _failing(self, scene_id: str) -> Iterator[None]:
-        """Report an error raised inside the block on the scene's channel, then re-raise it."""
+    def _failing(self, scene_id: str, what: str = "saving the scene failed") -> Iterator[None]:
+        """Report an error raised inside the block on the scene's channel as its final event, then re-raise it."""
         try:
             yield
         except SketchbotError as exc:
@@ -251,7 +245,7 @@ class SceneService:
             raise
         except Exception:
             self._finish(scene_id, {"kind": "error", "status": 500, "title": "Internal error",
-                                    "detail": "saving the scene failed; it has been logged"})
+                                    "detail": f"{what}; it has been logged"})
             raise
 
     def _publish(self, scene_id: str, event: dict[str, Any]) -> None:
