@@ -9,6 +9,10 @@
   of pairs in front of / behind each other; facing statistics (flip vs. side of the nearest other object).
 - ``context.json`` from ``coco-captions``: count(object in context) and count(context) (eq. 4.6) from the
   context words and object mentions of real captions.
+- ``drawn.json`` from the embedded library's index (``data/library/library.json``, committed): per label the
+  width / height of the content box of its first-ranked picture, so that layout boxes have the shape the
+  picture is drawn in (a picture is fitted inside its box keeping its aspect; a box of another shape would
+  draw it smaller than planned).
 
 Deterministic: no randomness, sorted keys.
 """
@@ -203,7 +207,8 @@ def _cues(words: str, context: str) -> dict[str, str]:
 
 
 CONTEXT_WORDS: dict[str, str] = {
-    **_cues("room bedroom kitchen bathroom office house home hallway classroom restaurant indoors apartment lounge "
+    # not "house": a house drawn as an object stands outdoors, and it would count as its own indoor evidence
+    **_cues("room bedroom kitchen bathroom office home hallway classroom restaurant indoors apartment lounge "
             "counter desk shower bathtub living", "indoor"),
     **_cues("beach shore seashore seaside coast ocean sea waves wave surf surfing sand", "sea shore"),
     **_cues("road street highway avenue roadway intersection crosswalk traffic lane", "road"),
@@ -261,10 +266,31 @@ def train_context(path: Path) -> dict:
     }
 
 
+def train_drawn(library_index: Path) -> dict:
+    """Per library label: width / height of the content box of its rank-0 picture (see module docstring)."""
+    index = json.loads(library_index.read_text())
+    best: dict[str, tuple[int, float]] = {}
+    for a in index["assets"]:
+        x, y, w, h = (float(v) for v in a["box"])
+        if w <= 0 or h <= 0:
+            continue
+        for lab in a["labels"]:
+            if lab not in best or a["rank"] < best[lab][0]:
+                best[lab] = (int(a["rank"]), w / h)
+    return {
+        "version": 1,
+        "source": "data/library/library.json (content boxes of the embedded pictures)",
+        "aspects": {lab: round(asp, 4) for lab, (_, asp) in sorted(best.items())},
+        "synonyms": {syn: lab for lab, info in sorted(index["labels"].items())
+                     for syn in sorted(info.get("synonyms", [])) if syn != lab},
+    }
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     ap.add_argument("--out", type=Path, default=ROOT / "data" / "priors")
+    ap.add_argument("--library", type=Path, default=ROOT / "data" / "library" / "library.json")
     args = ap.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     scenes = args.data / "abstract-scenes"
@@ -272,6 +298,8 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / "spatial.json").write_text(json.dumps(spatial, sort_keys=True, separators=(",", ":")))
     context = train_context(args.data / "coco-captions" / "captions_val2014_fakecap_results.json")
     (args.out / "context.json").write_text(json.dumps(context, sort_keys=True, indent=1))
+    drawn = train_drawn(args.library)
+    (args.out / "drawn.json").write_text(json.dumps(drawn, sort_keys=True, indent=1))
     for f in sorted(args.out.glob("*.json")):
         print(f"{f.name}: {f.stat().st_size / 1024:.0f} KiB")
     print(f"spatial: {spatial['scenes']} scenes, {len(spatial['pairs'])} kind pairs, "

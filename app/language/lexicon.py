@@ -303,7 +303,8 @@ CONTEXT_NOUNS: dict[str, str] = {
     **dict.fromkeys(_words("beach shore seashore seaside coast ocean sea"), "sea shore"),
     "sea shore": "sea shore",
     **dict.fromkeys(_words("road street highway avenue roadway intersection crosswalk sidewalk"), "road"),
-    **dict.fromkeys(_words("field farm meadow pasture countryside farmland prairie grassland"), "rural field"),
+    **dict.fromkeys(_words("field farm meadow pasture countryside farmland prairie grassland garden backyard orchard "
+                           "park lawn yard"), "rural field"),
     **dict.fromkeys(_words("square plaza piazza downtown"), "city plaza"),
     "city square": "city plaza",
     "town square": "city plaza",

@@ -177,7 +177,13 @@ def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64) -> list[De
 def normalise_space(text: str) -> str:
     """Runs of spaces and tabs -> one space; line breaks kept (they end sentences)."""
     text = re.sub(r"[^\S\n]+", " ", text)
+    # "on B. B is": a capital letter before a full stop is a name ending a sentence, not an initial
+    text = _LETTER_STOP.sub(r"\1 .", text)
     return re.sub(r" ?\n[\s]*", "\n", text).strip()
+
+
+_LETTER_STOP = re.compile(r"(?<=[a-z] )([A-Z])\.(?=\s|$)")  # after a lower-case word: not "Mr. B. Smith"
+_LETTER_STOP_BACK = re.compile(r"(?<=[a-z] )([A-Z]) \.(?=\s|$)")
 
 
 def _with_text(desc: Description, text: str) -> Description:
@@ -206,7 +212,7 @@ def description_from_doc(doc: Doc) -> Description:
         entities=tuple(state.entities),
         frames=tuple(_dedupe(frames)),
         context=state.context,
-        sentences=tuple(s.text.strip() for s in sentences),
+        sentences=tuple(_LETTER_STOP_BACK.sub(r"\1.", s.text.strip()) for s in sentences),
     )
 
 
@@ -260,6 +266,8 @@ def _nounish(tok: Token) -> bool:
     low = tok.lower_
     if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones"):
         return False
+    if _letter_name(tok):
+        return True
     lem = _lemma(tok)
     if tok.pos_ in _NOUNISH:
         if (
@@ -278,6 +286,16 @@ def _nounish(tok: Token) -> bool:
         prev = tok.doc[tok.i - 1] if tok.i > 0 else None
         return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and"))
     return tok.pos_ not in ("ADP", "DET", "CCONJ", "PRON")
+
+
+#: Dependencies of a single capital letter used as an object's name ("A is on B"), not as the article.
+_LETTER_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "conj", "attr", "appos"})
+
+
+def _letter_name(tok: Token) -> bool:
+    """A single capital letter naming an object ("A is on B. B is on A."): the tagger reads the first "A"
+    as an article, but as a subject or object it is a name."""
+    return len(tok.text) == 1 and "A" <= tok.text <= "Z" and tok.text != "I" and tok.dep_ in _LETTER_DEPS
 
 
 def _number(tok: Token) -> int | None:
@@ -694,6 +712,8 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
                 if k < end and doc[k].lower_ in ("and", "or"):
                     k += 1
                 nxt = _mention_at(mentions, k) or _mention_at(mentions, _skip_pre(doc, k, end))
+                if nxt is not None and doc[nxt.head].dep_ in ("nsubj", "nsubjpass"):
+                    break  # "on the street and a person is standing": a new clause, not a second theme
                 if nxt is not None and nxt.start >= k and nxt.end not in stops:
                     i = nxt.start
                     continue
@@ -829,7 +849,9 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: _State
             pm = _mention_at(mentions, match.poss)
             themes = [pm] if pm is not None else []
         else:
-            themes = _themes_after(doc, match.end, sent.end, mentions, starts)
+            # "between a car and a bus on the road": the second theme may be followed by another relation
+            stops = frozenset() if match.relation is Relation.BETWEEN else starts
+            themes = _themes_after(doc, match.end, sent.end, mentions, stops)
         planned.append((match, themes))
         for t in themes:
             theme_heads.add(t.head)
@@ -865,6 +887,26 @@ def _governing_verb(tok: Token, match: PhraseMatch) -> Token | None:
     return None
 
 
+def _role(tok: Token) -> str | None:
+    """"subj" or "obj" for a noun's syntactic role (through ``conj`` chains), None when unclear."""
+    for _ in range(6):
+        if tok.dep_ in ("nsubj", "nsubjpass", "expl"):
+            return "subj"
+        if tok.dep_ in ("pobj", "dobj", "attr", "oprd"):
+            return "obj"
+        if tok.dep_ != "conj" or tok.head is tok:
+            return None
+        tok = tok.head
+    return None
+
+
+def _same_role(doc: Doc, a: Mention, b: Mention) -> bool:
+    """Two phrases joined by "and" form one group unless one is a subject and the other an object: "over a
+    cliff, and a boy is standing on the horse" joins two clauses, not the cliff and the boy."""
+    ra, rb = _role(doc[a.head]), _role(doc[b.head])
+    return ra is None or rb is None or ra == rb
+
+
 def _conjoined(doc: Doc, agent: Mention, mentions: Sequence[Mention], themes: Sequence[Mention]) -> list[Mention]:
     """The agent and the phrases conjoined with it ("a keyboard and a mouse", "the grey and yellow parts")."""
     group = [agent]
@@ -881,7 +923,7 @@ def _conjoined(doc: Doc, agent: Mention, mentions: Sequence[Mention], themes: Se
         between = [t.lower_ for t in doc[prev.end : mentions[k].start]]
         if prev.kind == "object" and id(prev) not in theme_ids and between and all(
             w in ("and", ",", "&") for w in between
-        ):
+        ) and _same_role(doc, prev, mentions[k]):
             group.insert(0, prev)
             k -= 1
         else:
@@ -892,7 +934,7 @@ def _conjoined(doc: Doc, agent: Mention, mentions: Sequence[Mention], themes: Se
         between = [t.lower_ for t in doc[mentions[k].end : nxt.start]]
         if nxt.kind == "object" and id(nxt) not in theme_ids and between and all(
             w in ("and", ",", "&") for w in between
-        ):
+        ) and _same_role(doc, mentions[k], nxt):
             group.append(nxt)
             k += 1
         else:

@@ -96,6 +96,7 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("(at|on|by|to) $POSS side", Relation.NEXT_TO, False),
     ("adjacent to", Relation.NEXT_TO, False),
     ("side by side with", Relation.NEXT_TO, False),
+    ("(racing|race|races|raced|competing|compete|competes) (with|against)", Relation.NEXT_TO, False),
     ("side by side", Relation.NEXT_TO, False),
     ("against", Relation.NEXT_TO, False),
     ("near", Relation.NEAR, False),

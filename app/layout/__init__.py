@@ -22,7 +22,7 @@ from app.layout.drm import (
     task_drm,
 )
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
-from app.layout.placement import PlacementParams, place_relative, plan_layout
+from app.layout.placement import PlacementParams, place_free, place_relative, plan_layout
 from app.layout.predicates import check_relations, violation
 from app.layout.priors import SpatialPriors
 
@@ -47,6 +47,7 @@ __all__ = [
     "infer_context",
     "initial_drm",
     "lyapunov",
+    "place_free",
     "place_relative",
     "plan_layout",
     "scene_drm",

@@ -26,6 +26,18 @@ from app.errors import SketchbotError
 from app.language.model import CONTEXTS
 from app.layout.priors import PRIORS_DIR
 
+#: Objects that do not fit indoors whatever the captions say (a handful of captions cannot tell that a bus is
+#: never in a room): eq. 4.5's product gets a factor OUTDOOR_INDOOR_FACTOR on indoor per such object.
+OUTDOOR_ONLY: frozenset[str] = frozenset({
+    "bus", "truck", "train", "car", "taxi", "police car", "ambulance", "fire engine", "tram", "tractor", "boat",
+    "ship", "airplane", "helicopter", "house", "building", "castle", "school", "hospital", "tree", "palm tree",
+    "pine tree", "apple tree", "mountain", "elephant", "giraffe", "cow", "horse", "sheep", "zebra", "camel",
+    "kangaroo", "whale", "dolphin", "shark", "deer", "lion", "tiger", "bear", "goat", "pig", "donkey",
+    "traffic light", "stop sign", "fire hydrant", "parking meter", "fountain", "tent", "cloud", "sun", "moon",
+    "rainbow", "kite",
+})
+OUTDOOR_INDOOR_FACTOR = 0.05
+
 
 @dataclass(frozen=True)
 class ContextPrior:
@@ -60,6 +72,8 @@ class ContextPrior:
             p = self.p_context_given_object(lab)
             for c in CONTEXTS:
                 logp[c] += math.log(p[c])
+            if lab.lower() in OUTDOOR_ONLY:  # a bus, a cow, a castle do not fit in a room
+                logp["indoor"] += math.log(OUTDOOR_INDOOR_FACTOR)
         m = max(logp.values())
         z = m + math.log(sum(math.exp(v - m) for v in logp.values()))
         return {c: logp[c] - z for c in CONTEXTS}

@@ -60,14 +60,17 @@ _GROUP_WORDS: dict[str, str] = {
     "person": "person man woman child boy girl baby people player skier surfer skateboarder lady guy",
     "animal": (
         "dog cat horse sheep cow elephant bear zebra giraffe duck snake rabbit mouse pig goat chicken deer lion "
-        "tiger monkey fox wolf squirrel turtle frog teddy-bear fish"
+        "tiger monkey fox wolf squirrel turtle frog teddy-bear fish camel kangaroo penguin whale dolphin shark crab "
+        "octopus snail donkey"
     ),
-    "sky": "bird airplane kite cloud sun moon star helicopter rocket balloon rainbow butterfly",
+    "sky": "bird airplane kite cloud sun moon star helicopter rocket balloon rainbow butterfly bee",
     "large": (
         "sofa chair bed dining-table table desk tv potted-plant tree car bus truck train boat bicycle motorcycle "
         "bench tent house refrigerator toilet sink oven fire-hydrant stop-sign traffic-light parking-meter "
         "building fence swing slide sandbox grill night-stand bookshelf shelf lamp piano door window "
-        "workpiece umbrella suitcase bin"
+        "workpiece umbrella suitcase bin ship taxi police-car tractor ambulance fire-engine tram scooter palm-tree "
+        "bathtub washing-machine fountain cactus castle school hospital mountain snowman wheelbarrow lawn-mower "
+        "shopping-cart wheelchair ladder"
     ),
     "clothing": "cap crown hat glasses sunglasses tie helmet",
 }
@@ -85,7 +88,7 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "person": (0.5, 1.7), "man": (0.5, 1.78), "woman": (0.45, 1.65), "baby": (0.35, 0.7),
     "horse": (2.2, 1.7), "sheep": (1.2, 0.9), "cow": (2.3, 1.5), "elephant": (5.0, 3.0), "zebra": (2.3, 1.4),
     "giraffe": (2.5, 4.8), "rabbit": (0.4, 0.3), "mouse": (0.1, 0.05), "pig": (1.4, 0.8), "goat": (1.2, 0.8),
-    "chicken": (0.4, 0.4), "deer": (1.8, 1.5), "lion": (2.2, 1.2), "tiger": (2.4, 1.1), "monkey": (0.6, 0.7),
+    "chicken": (0.45, 0.4), "deer": (1.8, 1.5), "lion": (2.2, 1.2), "tiger": (2.4, 1.1), "monkey": (0.6, 0.7),
     "fox": (0.9, 0.5), "wolf": (1.4, 0.8), "squirrel": (0.4, 0.25), "turtle": (0.3, 0.15), "frog": (0.1, 0.08),
     "teddy bear": (0.3, 0.4), "fish": (0.3, 0.12),
     "sofa": (2.0, 0.85), "chair": (0.5, 0.9), "bed": (2.0, 0.6), "desk": (1.4, 0.75), "tv": (1.0, 0.6),
@@ -108,12 +111,25 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "skateboard": (0.8, 0.12), "surfboard": (2.0, 0.5), "tennis racket": (0.27, 0.68), "baseball bat": (0.08, 0.85),
     "baseball glove": (0.3, 0.3), "frisbee": (0.27, 0.05), "box": (0.5, 0.4), "basket": (0.4, 0.3),
     "flower": (0.1, 0.3), "candle": (0.05, 0.2), "pillow": (0.5, 0.3), "rock": (0.5, 0.4),
+    # the rest of the embedded library's labels (data/library), so that none falls back to DEFAULT_SIZE_M
+    "ship": (40.0, 12.0), "taxi": (4.5, 1.5), "police car": (4.8, 1.5), "tractor": (4.0, 2.7),
+    "ambulance": (6.0, 2.6), "fire engine": (9.0, 3.2), "tram": (20.0, 3.4), "scooter": (1.2, 1.0),
+    "palm tree": (3.0, 6.0), "bathtub": (1.7, 0.6), "washing machine": (0.6, 0.85), "fountain": (3.0, 2.5),
+    "cactus": (0.8, 1.6), "castle": (30.0, 24.0), "school": (25.0, 12.0), "hospital": (30.0, 18.0),
+    "mountain": (800.0, 400.0), "snowman": (0.8, 1.6), "wheelbarrow": (1.4, 0.7), "lawn mower": (1.0, 0.9),
+    "shopping cart": (0.9, 1.0), "wheelchair": (1.0, 0.95), "ladder": (0.5, 2.5), "mirror": (0.6, 0.9),
+    "picture": (0.6, 0.45), "computer": (0.5, 0.45), "camel": (2.8, 2.1), "kangaroo": (1.2, 1.5),
+    "penguin": (0.4, 0.7), "whale": (15.0, 4.0), "dolphin": (2.5, 0.8), "shark": (4.0, 1.2), "crab": (0.2, 0.1),
+    "octopus": (0.6, 0.4), "snail": (0.06, 0.04), "donkey": (1.6, 1.3), "mushroom": (0.1, 0.1),
+    "pear": (0.07, 0.1), "grapes": (0.12, 0.15), "strawberry": (0.03, 0.04), "watermelon": (0.3, 0.22),
+    "bread": (0.3, 0.12), "ice cream": (0.07, 0.18), "teapot": (0.25, 0.18), "camera": (0.12, 0.08),
+    "radio": (0.3, 0.18), "guitar": (0.38, 1.0), "broom": (0.3, 1.4),
 }  # fmt: skip
 
 #: (width, height) in canvas heights for sky objects without clipart.
 SKY_SIZES: dict[str, tuple[float, float]] = {
     "bird": (0.09, 0.07), "moon": (0.15, 0.15), "star": (0.06, 0.06), "rainbow": (0.8, 0.4),
-    "butterfly": (0.06, 0.05), "kite": (0.16, 0.2),
+    "butterfly": (0.06, 0.05), "kite": (0.16, 0.2), "bee": (0.05, 0.04),
 }  # fmt: skip
 
 #: Size adjectives -> scale factor on both sides.
@@ -139,3 +155,32 @@ def label_group(label: str) -> str:
             if name == kind:
                 return clipart_group(prefix)
     return "small"
+
+#: Ground band per context, in canvas heights from the top: (top of the ground, ground line, bottom). Matches
+#: the horizon of each context background of the embedded library (``data/library/backgrounds``: indoor and
+#: road 150 / 210, city plaza 140 / 210, rural field about 138 / 210, sea shore: the sand below 178 / 210).
+#: A ground object's foot stays inside the band; with no depth relation it stands near the ground line.
+GROUND_BANDS: dict[str | None, tuple[float, float, float]] = {
+    "indoor": (0.76, 0.88, 0.98), "road": (0.76, 0.88, 0.98), "city plaza": (0.72, 0.87, 0.98),
+    "rural field": (0.72, 0.87, 0.98), "sea shore": (0.88, 0.935, 0.99), None: (0.74, 0.88, 0.98),
+}  # fmt: skip
+#: Objects that float on water: on the sea shore they stand in the sea band, not on the sand.
+WATER_LABELS: frozenset[str] = frozenset(
+    {"boat", "ship", "sailboat", "canoe", "kayak", "surfboard", "whale", "dolphin", "shark", "fish", "octopus"})
+WATER_BAND: tuple[float, float, float] = (0.68, 0.78, 0.86)
+
+#: Where things rest on a theme, as a fraction of its box height from the top: a table top, a seat half-way
+#: down a sofa, a horse's back, a bicycle's saddle. Unlisted themes carry things on their top edge.
+SUPPORT_DEPTH: dict[str, float] = {
+    "table": 0.05, "dining table": 0.05, "desk": 0.05, "picnic table": 0.08, "bed": 0.4, "sofa": 0.45,
+    "couch": 0.45, "chair": 0.45, "bench": 0.4, "horse": 0.2, "zebra": 0.2, "donkey": 0.2, "camel": 0.15,
+    "elephant": 0.12, "cow": 0.18, "bicycle": 0.15, "motorcycle": 0.3, "scooter": 0.35, "car": 0.02,
+    "boat": 0.3, "tractor": 0.2, "sandbox": 0.3, "swing": 0.6, "spring rider": 0.3,
+}  # fmt: skip
+#: Themes a person rides astride ("a man riding a bicycle", "a man on a horse"): the rider's hips are at the
+#: support line and the legs hang down over the theme.
+RIDEABLE: frozenset[str] = frozenset(
+    {"horse", "zebra", "donkey", "camel", "elephant", "bicycle", "motorcycle", "scooter", "spring rider"})
+#: Seats a person sits on ("a man sitting on a bench"): the pictures show people standing, so a seated person
+#: is drawn with the feet on the floor in front of the seat, overlapping it, rather than standing on the seat.
+SEATS: frozenset[str] = frozenset({"chair", "sofa", "couch", "bench", "armchair", "stool"})

@@ -9,16 +9,20 @@ margin), weighted by the prior likelihood, the ground line and a penalty for cov
 When the intersection is empty the candidate closest to feasible (smallest total violation) is taken and
 the unmet relation is reported by the satisfaction check.
 
-Sizes: ground objects keep the (slightly compressed, :data:`SIZE_GAMMA`) ratios of their typical sizes in
-metres (learned clipart sizes, else the size table) on one scene scale (:func:`scene_scale`) chosen so the
-tallest object takes at most :data:`MAX_GROUND_HEIGHT` of the canvas height and chains of objects beside or
-on top of each other fit; sky objects (sun, cloud, bird, airplane, kite...) use
-picture-relative sizes. Size adjectives scale an object (:data:`app.layout.kinds.SIZE_WORDS`).
+Sizes (:func:`object_sizes`): ground objects keep the compressed ratios of their typical sizes in metres
+(learned clipart sizes, else the size table; reshaped to the aspect their picture is drawn in) on one scene
+scale (:func:`scene_scale`): the tallest takes at most :data:`MAX_GROUND_HEIGHT` of the canvas height, chains of
+objects beside or on top of each other fit, a lone object is not blown up. The compression adapts so that
+the smallest object stays recognisable (:data:`MIN_VISIBLE_SIDE`): the large one shrinks instead. Sky
+objects (sun, cloud, bird, airplane, kite...) use picture-relative sizes. Size adjectives scale an object
+(:data:`app.layout.kinds.SIZE_WORDS`).
 
-Depth: objects standing on the floor sit on a ground line learned per kind (foot position); in_front_of
-puts the agent lower on the ground line and over the theme, behind higher and under. z is a topological
-order of the "drawn over" constraints (in_front_of, on, in, under, around: agent over theme; behind:
-under), other objects ordered by their foot line (nearer = lower = over). Animate objects are mirrored
+Ground (:func:`ground_band`): ground objects stand with their foot in the context's ground band (matching the
+library backgrounds), near its ground line; in_front_of puts the agent lower in the band and over the
+theme, behind higher and under; only sky objects and objects on / above / under something leave the band.
+``on`` rests the agent on the theme's support line, riders sit astride (:func:`support_target`). z is a
+topological order of the "drawn over" constraints (in_front_of, on, in, under, around: agent over theme;
+behind: under), other objects ordered by their foot line (nearer = lower = over). Animate objects are mirrored
 to face the object they relate to (learned facing statistics).
 """
 
@@ -34,22 +38,48 @@ from app.errors import SketchbotInputError
 from app.language.model import Description, Entity, Relation, RelationFrame
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, INVERSE, Constraint, close_drm, drm_order, initial_drm, scene_drm
-from app.layout.kinds import SIZE_WORDS
+from app.layout.kinds import (
+    GROUND_BANDS,
+    RIDEABLE,
+    SEATS,
+    SIZE_WORDS,
+    SUPPORT_DEPTH,
+    WATER_BAND,
+    WATER_LABELS,
+    label_group,
+)
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import check_relations, violation
 from app.layout.priors import SpatialPriors
 
 MAX_GROUND_HEIGHT = 0.62
+#: Hard floor of an object's shorter side (canvas heights), after size adjectives.
 MIN_SIDE = 0.05
+#: The size (geometric mean of the sides, canvas heights) below which a ground object is not recognisable.
+MIN_VISIBLE_SIDE = 0.1
+#: A lone ground object is drawn at most at the scale where an object this tall (metres) takes
+#: MAX_GROUND_HEIGHT: "a dog" alone is dog-sized on the page, not a close-up.
+REFERENCE_HEIGHT_M = 1.2
+#: Objects standing side by side take at most this share of the canvas width together (they may also step
+#: forward or back inside the ground band).
+ROW_FILL = 0.8
+#: Lowest size compression tried to keep the smallest object visible.
+MIN_SIZE_GAMMA = 0.3
 #: Sizes in metres are compressed (each side times sqrt(w h) ** (SIZE_GAMMA - 1)) before scaling: ratios
 #: shrink a little (a cup next to a table stays visible, as in a drawing), their order is kept.
 SIZE_GAMMA = 0.8
 #: Relations whose agent is meant to overlap its theme (no overlap penalty between the two).
 OVERLAPPING = frozenset({Relation.ON, Relation.UNDER, Relation.IN_FRONT_OF, Relation.BEHIND, Relation.IN,
                          Relation.AROUND})
-#: Relations that fix the vertical position, so the ground-line prior does not apply.
-VERTICAL = frozenset({Relation.ON, Relation.ABOVE, Relation.BELOW, Relation.UNDER, Relation.IN, Relation.AROUND,
-                      Relation.BETWEEN})
+#: Relations that fix the vertical position, so the ground-line prior does not apply (``between`` too when a
+#: theme is a sky object; between ground objects the agent stands on the ground line between them).
+VERTICAL = frozenset({Relation.ON, Relation.ABOVE, Relation.BELOW, Relation.UNDER, Relation.IN, Relation.AROUND})
+#: Relations that move a ground object off the ground line, within the ground band (nearer / farther).
+DEPTH = frozenset({Relation.IN_FRONT_OF, Relation.BEHIND})
+#: Distance (canvas heights) kept from the canvas edges when the object fits.
+EDGE_MARGIN = 0.02
+#: Spread (canvas heights) of a foot around the ground line / of an "on" agent's bottom around its support.
+GROUND_SD = 0.035
 #: Relations after which the agent is drawn over (+1) or under (-1) its theme.
 DRAWN_OVER = {Relation.IN_FRONT_OF: 1, Relation.ON: 1, Relation.IN: 1, Relation.UNDER: 1, Relation.AROUND: 1,
               Relation.BEHIND: -1}
@@ -60,12 +90,13 @@ class PlacementParams:
     """Knobs of the sampler; defaults are what the bench and tests use."""
 
     candidates: int = 96  # per relation, plus half as many free candidates
-    overlap_weight: float = 6.0
+    overlap_weight: float = 12.0
     ground_weight: float = 1.0
     prior_weight: float = 1.0
     crowd_weight: float = 1.0
     room_weight: float = 30.0
     soft_weight: float = 20.0
+    support_weight: float = 3.0
     max_ground_height: float = MAX_GROUND_HEIGHT
 
 
@@ -123,32 +154,71 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
                      frozenset({Relation.RIGHT_OF}))
     vertical = _chain(metres, constraints, 1, frozenset({Relation.ON, Relation.ABOVE}),
                       frozenset({Relation.BELOW, Relation.UNDER}))
+    for c in constraints:  # B, A and C side by side for "A between B and C"
+        if c.relation == Relation.BETWEEN and all(t in metres for t in (c.agent, *c.themes)):
+            lateral = max(lateral, sum(metres[t][0] for t in (c.agent, *c.themes)))
     area = sum(v[0] * v[1] for v in metres.values())
-    s = min(max_ground_height / hmax, 0.9 * aspect / lateral, 0.9 / vertical, math.sqrt(0.35 * aspect / area))
+    # objects side by side on the ground (not on / in / in front of another one) share the canvas width
+    stacked = {c.agent for c in constraints if c.relation in OVERLAPPING}
+    row = sum(v[0] for k, v in metres.items() if k not in stacked) or wmax
+    s = min(max_ground_height / hmax, 0.9 * aspect / lateral, 0.9 / vertical, math.sqrt(0.35 * aspect / area),
+            ROW_FILL * aspect / row)
     if len(metres) > 1:
         s = min(s, 0.45 * aspect / wmax)
     return s
 
 
+def _ground_sizes(metres_raw: dict[str, tuple[float, float]], factor: dict[str, float],
+                  constraints: Sequence[Constraint], aspect: float, max_ground_height: float,
+                  gamma: float) -> dict[str, tuple[float, float]]:
+    """Canvas (w, h) of the ground objects, without their size adjectives, for one compression ``gamma``."""
+    metres = {}
+    for k, (w, h) in metres_raw.items():
+        g = math.sqrt(w * h) ** (gamma - 1.0) * factor[k]  # keeps the aspect ratio
+        metres[k] = (w * g, h * g)
+    s = scene_scale(metres, constraints, aspect, max_ground_height)
+    # a lone small object is not blown up to the canvas: at most the scale of a REFERENCE_HEIGHT_M object
+    s = min(s, max_ground_height / REFERENCE_HEIGHT_M ** gamma)
+    # the scale comes from the adjusted sizes (so "a big dog" next to a cat stays bigger than it); the
+    # adjective is applied again by the caller (so "a big dog" alone is drawn bigger than "a dog")
+    return {k: (w / factor[k] * s, h / factor[k] * s) for k, (w, h) in metres.items()}
+
+
 def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], priors: SpatialPriors,
                  aspect: float, max_ground_height: float = MAX_GROUND_HEIGHT) -> dict[str, tuple[float, float]]:
-    """(w, h) in canvas units per entity id (see the module docstring)."""
+    """(w, h) in canvas units per entity id (see the module docstring).
+
+    Ground objects: typical sizes in metres, compressed by ``gamma`` (each side times sqrt(w h) ** (gamma - 1))
+    and put on one scene scale. ``gamma`` starts at :data:`SIZE_GAMMA`; when the smallest object would then be
+    drawn smaller than :data:`MIN_VISIBLE_SIDE` (a dog beside a bus, a cup on a table, a castle beside a
+    cup), ``gamma`` is lowered (bisection, down to :data:`MIN_SIZE_GAMMA`) until it is not: the ratios shrink,
+    their order is kept, the large object gives up size rather than the small one becoming a speck.
+    """
     factor = {e.id: _size_factor(e.properties) for e in entities}
-    metres = {}
-    for e in entities:
-        if not priors.is_sky(e.label):
-            w, h = priors.size_m(e.label)
-            g = math.sqrt(w * h) ** (SIZE_GAMMA - 1.0) * factor[e.id]  # keeps the aspect ratio
-            metres[e.id] = (w * g, h * g)
+    metres_raw = {e.id: priors.drawn_size(e.label, priors.size_m(e.label)) for e in entities
+                  if not priors.is_sky(e.label)}
     sizes: dict[str, tuple[float, float]] = {}
-    if metres:
-        s = scene_scale(metres, constraints, aspect, max_ground_height)
-        for k, (w, h) in metres.items():
-            # the scale comes from the adjusted sizes (so "a big dog" next to a cat stays bigger than it), the
-            # adjective is applied again below (so "a big dog" alone is drawn bigger than "a dog")
-            sizes[k] = (w / factor[k] * s, h / factor[k] * s)
+    if metres_raw:
+        def smallest(sz: dict[str, tuple[float, float]]) -> float:  # geometric mean: a bottle may be thin
+            return min(math.sqrt(w * h) for w, h in sz.values())
+
+        args = (metres_raw, factor, constraints, aspect, max_ground_height)
+        sizes = _ground_sizes(*args, SIZE_GAMMA)
+        if smallest(sizes) < MIN_VISIBLE_SIDE:
+            lo_sizes = _ground_sizes(*args, MIN_SIZE_GAMMA)
+            if smallest(lo_sizes) < MIN_VISIBLE_SIDE:
+                sizes = lo_sizes
+            else:
+                lo, hi = MIN_SIZE_GAMMA, SIZE_GAMMA  # invariant: lo visible, hi not
+                for _ in range(8):
+                    mid = (lo + hi) / 2
+                    if smallest(_ground_sizes(*args, mid)) >= MIN_VISIBLE_SIDE:
+                        lo = mid
+                    else:
+                        hi = mid
+                sizes = _ground_sizes(*args, lo)
     for e in entities:
-        w, h = sizes.get(e.id) or priors.sky_size(e.label)
+        w, h = sizes.get(e.id) or priors.drawn_size(e.label, priors.sky_size(e.label))
         w, h = w * factor[e.id], h * factor[e.id]
         # keep inside the canvas, and visible
         shrink = min(1.0, 0.95 * aspect / w, 0.95 / h)
@@ -192,8 +262,8 @@ def _proposals(rel: Relation, w: float, h: float, themes: Sequence[np.ndarray], 
         return np.stack([cxb + _u(rng, -0.25, 0.25, k) * bw, cyb - hy * _u(rng, 0.9, 1.8, k)], 1)
     if rel == Relation.BELOW:
         return np.stack([cxb + _u(rng, -0.25, 0.25, k) * bw, cyb + hy * _u(rng, 0.9, 1.8, k)], 1)
-    if rel == Relation.ON:
-        return np.stack([bx + _u(rng, 0.25, 0.75, k) * bw, by + _u(rng, 0.0, 0.3, k) * bh - h / 2], 1)
+    if rel == Relation.ON:  # the bottom anywhere on the theme's upper nine tenths; the score picks the support
+        return np.stack([bx + _u(rng, 0.25, 0.75, k) * bw, by + _u(rng, 0.0, 0.9, k) * bh - h / 2], 1)
     if rel == Relation.UNDER:
         return np.stack([bx + _u(rng, 0.3, 0.7, k) * bw, foot_b - h / 2 - _u(rng, 0.0, 0.1, k) * bh], 1)
     if rel == Relation.IN_FRONT_OF:
@@ -219,8 +289,11 @@ def _proposals(rel: Relation, w: float, h: float, themes: Sequence[np.ndarray], 
 
 
 def _clip_centres(c: np.ndarray, w: float, h: float, aspect: float) -> np.ndarray:
-    lo = np.array([min(w / 2, aspect / 2), min(h / 2, 0.5)])
-    hi = np.array([max(aspect - w / 2, aspect / 2), max(1 - h / 2, 0.5)])
+    """Centres moved so the box lies inside the canvas, :data:`EDGE_MARGIN` from its edges when it fits."""
+    mx = min(EDGE_MARGIN, max(0.0, (aspect - w) / 2))
+    my = min(EDGE_MARGIN, max(0.0, (1.0 - h) / 2))
+    lo = np.array([min(w / 2 + mx, aspect / 2), min(h / 2 + my, 0.5)])
+    hi = np.array([max(aspect - w / 2 - mx, aspect / 2), max(1 - h / 2 - my, 0.5)])
     return np.minimum(np.maximum(c, lo), hi)  # np.clip is slower on small arrays
 
 
@@ -254,6 +327,10 @@ def _far_proposals(rel: Relation, w: float, h: float, b: np.ndarray, rng: np.ran
     return np.stack([cxb + rng.uniform(-0.4, 0.4, k) * dist, cyb + uy * dist], 1)
 
 
+def _pos(v: np.ndarray) -> np.ndarray:
+    return np.maximum(v, 0.0)
+
+
 def _pos_sum(v: np.ndarray) -> np.ndarray:
     return np.maximum(v, 0.0).sum(axis=1)
 
@@ -284,7 +361,14 @@ def room_needed(order: Sequence[str], constraints: Sequence[Constraint],
         by_agent.setdefault(c.agent, []).append(c)
     for node in reversed(order):
         for c in by_agent.get(node, ()):
-            if c.themes[0] not in need or c.relation == Relation.BETWEEN:
+            if c.relation == Relation.BETWEEN:  # B .. A .. C: room for A and C right of B, for A and B left of C
+                if len(c.themes) == 2 and all(t in need for t in c.themes):
+                    b, cc = c.themes
+                    wa = sizes[node][0]
+                    need[b][1] = max(need[b][1], 1.3 * wa + 0.8 * sizes[cc][0])
+                    need[cc][0] = max(need[cc][0], 1.3 * wa + 0.8 * sizes[b][0])
+                continue
+            if c.themes[0] not in need:
                 continue
             t = c.themes[0]
             w, h = sizes[node]
@@ -299,17 +383,59 @@ def room_needed(order: Sequence[str], constraints: Sequence[Constraint],
     return need
 
 
+def ground_band(context: str | None, label: str) -> tuple[float, float, float]:
+    """(top, line, bottom) of the band a ground object's foot stays in (:data:`app.layout.kinds.GROUND_BANDS`)."""
+    if context == "sea shore" and label.lower() in WATER_LABELS:
+        return WATER_BAND
+    return GROUND_BANDS.get(context, GROUND_BANDS[None])
+
+
+def support_target(agent_label: str, theme_label: str, agent_h: float, theme_box: np.ndarray,
+                   standing: bool = False, priors: SpatialPriors | None = None) -> float:
+    """Where the bottom edge of an object ``on`` a theme goes (canvas y): the theme's support line
+    (:data:`app.layout.kinds.SUPPORT_DEPTH`: a table's top, a sofa's seat, a horse's back); a person riding a
+    :data:`~app.layout.kinds.RIDEABLE` theme sits astride it, hips on the support, legs hanging (bottom half
+    its height lower, at most nine tenths down the theme); a person on a :data:`~app.layout.kinds.SEATS` seat
+    sits with the feet on the floor (the bottom at the seat's foot)."""
+    _, by, _, bh = theme_box
+    depth = SUPPORT_DEPTH.get(theme_label.lower(), 0.0)
+    group = priors.group(agent_label) if priors is not None else label_group(agent_label)
+    if not standing and group == "person" and theme_label.lower() in RIDEABLE:
+        return float(by + min(0.9 * bh, depth * bh + 0.5 * agent_h))
+    if not standing and group == "person" and theme_label.lower() in SEATS:
+        return float(by + 0.97 * bh)  # seated: the feet on the floor, in front of the seat
+    return float(by + depth * bh)
+
+
 def _place_one(oid: str, label: str, w: float, h: float, cons: Sequence[Constraint], placed: dict[str, _Placed],
                related: set[str], priors: SpatialPriors, aspect: float, rng: np.random.Generator,
                params: PlacementParams, room: np.ndarray | None = None,
-               soft: Sequence[Constraint] = ()) -> np.ndarray:
+               soft: Sequence[Constraint] = (), band: tuple[float, float, float] | None = None,
+               standing: frozenset[str] = frozenset(), low_sky: bool = False,
+               clear: Sequence[tuple[np.ndarray, float]] = (), lifted: bool = False) -> np.ndarray:
     """The box (canvas units) of one object: sample from the intersection of its relation regions.
 
-    ``soft`` relations (see :func:`sibling_constraints`) only weigh in the score."""
+    ``soft`` relations (see :func:`sibling_constraints`) only weigh in the score. ``band`` is the ground
+    band (:func:`ground_band`); ``standing`` the themes this object stands on (not rides); ``low_sky``: a sky
+    object beside a ground object ("a dog to the left of a bird") flies low, just above the ground; ``clear``
+    = (box, gap): keep at least ``gap`` sideways from that box (room for an object between the two);
+    ``lifted``: something goes below / under this object, so it leaves the ground line (its room below counts)."""
     sky = priors.is_sky(label)
     ground = not sky
-    cy_mu, cy_sd, foot_mu, foot_sd = priors.vertical(label)
+    cy_mu, cy_sd, _, _ = priors.vertical(label)
+    g_top, g_line, g_bottom = band or ground_band(None, label)
+    if sky and low_sky:
+        cy_mu, cy_sd = g_top - 0.15, 0.06
     k = params.candidates
+    vertical_free = not lifted and not any(c.relation in VERTICAL or (c.relation == Relation.BETWEEN
+                                                       and any(placed[t].sky for t in c.themes)) for c in cons)
+    on_ground = ground and vertical_free
+    depth_free = on_ground and any(c.relation in DEPTH for c in cons)
+    supports = [(support_target(label, placed[c.themes[0]].label, h, placed[c.themes[0]].box,
+                                c.themes[0] in standing, priors), placed[c.themes[0]].box)
+                for c in cons if c.relation == Relation.ON]
+    riders = [c.themes[0] not in standing and placed[c.themes[0]].label.lower() in RIDEABLE | SEATS
+              and priors.group(label) == "person" for c in cons if c.relation == Relation.ON]
     parts = []
     theme_boxes = [[placed[t].box for t in c.themes] for c in cons]
     offset_priors = []
@@ -328,15 +454,28 @@ def _place_one(oid: str, label: str, w: float, h: float, cons: Sequence[Constrai
     for c in soft:
         tb = [placed[c.themes[0]].box]
         parts.append(_proposals(c.relation, w, h, tb, rng, k // 4, ground and not placed[c.themes[0]].sky))
+    for target, b in supports:  # on: the bottom at the theme's support line
+        parts.append(np.stack([b[0] + b[2] / 2 + rng.normal(0.0, 0.12, k // 4) * b[2],
+                               target + rng.normal(0.0, 0.02, k // 4) * b[3] - h / 2], 1))
+    if on_ground and parts:  # the relation proposals again with the foot on the ground band
+        rel_c = np.concatenate(parts)
+        pick = rel_c[rng.integers(0, len(rel_c), k // 2)]
+        foot = rng.uniform(g_top, g_bottom, k // 2) if depth_free else rng.normal(g_line, GROUND_SD, k // 2)
+        parts.append(np.stack([pick[:, 0], foot - h / 2], 1))
     # free candidates: anywhere on the canvas at a plausible height
     kf = max(k // 2, 32)
-    fy = rng.normal(cy_mu, max(cy_sd, 0.03), kf) if sky else rng.normal(foot_mu, max(foot_sd, 0.03), kf) - h / 2
-    parts.append(np.stack([rng.uniform(0, aspect, kf), fy], 1))
+    fy = (rng.normal(cy_mu, max(cy_sd, 0.03), kf) if sky
+          else rng.uniform(h / 2, 1.0 - h / 2, kf) if lifted
+          else rng.normal(g_line, GROUND_SD if cons or not placed else 2.0 * GROUND_SD, kf) - h / 2)
+    mx = min(w / 2 + EDGE_MARGIN, aspect / 2)
+    parts.append(np.stack([rng.uniform(mx, aspect - mx, kf), fy], 1))
     others = np.array([p.box for pid, p in placed.items() if pid not in related]).reshape(-1, 4)
-    vertical_free = not any(c.relation in VERTICAL for c in cons)
 
     def violations(boxes: np.ndarray, margin: float) -> np.ndarray:
         v = np.zeros(len(boxes))
+        if on_ground:  # the foot inside the ground band is a hard constraint like the relations
+            foot = boxes[:, 1] + boxes[:, 3]
+            v += _pos(g_top - foot) + _pos(foot - g_bottom)
         for c, tb in zip(cons, theme_boxes, strict=True):
             v += violation(c.relation, boxes, tb, margin=margin, aspect=aspect)
         return v
@@ -348,21 +487,34 @@ def _place_one(oid: str, label: str, w: float, h: float, cons: Sequence[Constrai
             dy = (centres[:, 1] - (b[1] + b[3] / 2)) / ((h + b[3]) / 2)
             score += params.prior_weight * op.log_density(dx, dy)
         if vertical_free:
-            if sky:
+            if sky:  # sky objects: the learned height, and above the ground
                 score -= params.ground_weight * 0.5 * ((centres[:, 1] - cy_mu) / max(cy_sd, 0.05)) ** 2
-            else:
-                score -= params.ground_weight * 0.5 * ((centres[:, 1] + h / 2 - foot_mu) / max(foot_sd, 0.05)) ** 2
+                score -= params.ground_weight * 50.0 * _pos(centres[:, 1] + h / 2 - g_top)
+            else:  # ground objects: the foot on the ground line (anywhere in the band with a depth relation)
+                foot = centres[:, 1] + h / 2
+                if not depth_free:  # an unrelated object may step forward / back to stand clear of others
+                    sd = GROUND_SD if cons or not placed else 2.0 * GROUND_SD
+                    score -= params.ground_weight * 0.5 * ((foot - g_line) / sd) ** 2
+                score -= params.ground_weight * 100.0 * (_pos(g_top - foot) + _pos(foot - g_bottom))
+        for (target, b), rider in zip(supports, riders, strict=True):
+            sd = 0.04 * b[3] + 0.005
+            score -= params.support_weight * 0.5 * ((centres[:, 1] + h / 2 - target) / sd) ** 2
+            if rider:  # astride: over the middle of the theme
+                score -= params.support_weight * 0.5 * ((centres[:, 0] - b[0] - b[2] / 2) / (0.12 * b[2])) ** 2
         if len(others):
             score -= params.overlap_weight * _overlap_matrix(boxes, others).sum(axis=1)
             d2 = (centres[:, None, 0] - oc[None, :, 0]) ** 2 + (centres[:, None, 1] - oc[None, :, 1]) ** 2
             score -= params.crowd_weight * np.exp(-d2 * inv_2sig2).sum(axis=1)  # spread, do not pile up
-        if not cons:
-            score -= 0.5 * ((centres[:, 0] - aspect / 2) / aspect) ** 2  # mild pull to the middle
+        if not cons and not placed:
+            score -= 6.0 * ((centres[:, 0] - aspect / 2) / aspect) ** 2  # the first object: a pull to the middle
         if room is not None and room.any():
             avail = np.stack([boxes[:, 0], aspect - boxes[:, 0] - w, boxes[:, 1], 1.0 - boxes[:, 1] - h], 1)
             score -= params.room_weight * _pos_sum(room[None, :] - avail)
         for c in soft:
             score -= params.soft_weight * violation(c.relation, boxes, [placed[c.themes[0]].box], aspect=aspect)
+        for b, gap in clear:
+            side_gap = np.maximum(b[0] - (boxes[:, 0] + w), boxes[:, 0] - (b[0] + b[2]))
+            score -= 4.0 * params.room_weight * _pos(gap - side_gap)
         return score
 
     def sample(centres: np.ndarray, boxes: np.ndarray, ok: np.ndarray, penalty: np.ndarray | None = None):
@@ -379,7 +531,8 @@ def _place_one(oid: str, label: str, w: float, h: float, cons: Sequence[Constrai
     centres = _clip_centres(np.concatenate(parts), w, h, aspect)
     boxes = _boxes(centres, w, h)
     if not cons:
-        return sample(centres, boxes, np.ones(len(boxes), dtype=bool))
+        ok = violations(boxes, 0.0) <= 1e-9  # the ground band
+        return sample(centres, boxes, ok if ok.any() else np.ones(len(boxes), dtype=bool))
     # the intersection of the relation regions (placement margin), else of the plain relations
     target = violations(boxes, 1.0)
     if (ok := target <= 1e-9).any():
@@ -414,7 +567,8 @@ INHERITED = frozenset({Relation.ON, Relation.IN, Relation.UNDER, Relation.LEFT_O
                        Relation.BELOW})
 
 
-def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: dict[str, _Placed]) -> list[Constraint]:
+def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: dict[str, _Placed],
+                        node_label: str = "") -> list[Constraint]:
     """Soft relations for ``node`` from the objects that will be placed relative to it and to another one.
 
     If an object X, still to be placed, is beside or carried by ``node`` ("X next to / near / on / in
@@ -441,6 +595,11 @@ def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: di
                     continue
                 if c2.relation in CLOSE:  # X is close to node: node goes where X goes relative to t
                     rel = c1.relation if c2.relation in CARRIES and c1.relation in INHERITED else Relation.NEAR
+                    if c1.relation == Relation.ON and placed[t].label.lower() in RIDEABLE and c2.relation in LATERAL:
+                        rel = c2.relation  # X rides t and is beside node: node is beside t, not on it
+                    if c2.relation == Relation.ON and node_label in RIDEABLE and c1.relation in LATERAL:
+                        rel = c1.relation  # X rides / sits in node: node is beside t as X is ("a man riding a
+                        # horse next to a tree": the horse is next to the tree)
                     out.append(Constraint(node, rel, (t,), -1))
                 elif c1.relation in CLOSE and c2.relation in INVERSE:  # X close to t: t is where X is
                     rel = (INVERSE[c2.relation] if c1.relation in CARRIES and c2.relation in INHERITED
@@ -498,9 +657,23 @@ def _flips(placed: dict[str, _Placed], frames: Sequence[RelationFrame], priors: 
         if j is None or j not in placed:
             out[i] = False
             continue
-        on_left = placed[j].box[0] + placed[j].box[2] / 2 < p.box[0] + p.box[2] / 2
+        on_left = bool(placed[j].box[0] + placed[j].box[2] / 2 < p.box[0] + p.box[2] / 2)
         out[i] = priors.flips_to_face(p.label, on_left)
     return out
+
+
+def _centre_horizontally(placed: dict[str, _Placed], aspect: float) -> None:
+    """Shift the whole layout sideways so its objects' union is centred on the canvas (in place).
+
+    Every predicate depends on relative positions only, and the ground band on heights only, so the shift
+    keeps every relation; the greedy placement otherwise leaves scenes leaning towards one edge."""
+    if not placed:
+        return
+    x0 = min(float(p.box[0]) for p in placed.values())
+    x1 = max(float(p.box[0] + p.box[2]) for p in placed.values())
+    dx = (aspect - (x0 + x1)) / 2
+    for p in placed.values():
+        p.box = p.box + np.array([dx, 0.0, 0.0, 0.0])
 
 
 def _to_norm(box: np.ndarray, aspect: float) -> tuple[float, float, float, float]:
@@ -531,10 +704,22 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     related: dict[str, set[str]] = {e: set() for e in ents}
     for c in sd.constraints:
         by_agent.setdefault(c.agent, []).append(c)
-        if c.relation in OVERLAPPING or c.relation == Relation.BETWEEN:
+        if c.relation in OVERLAPPING:  # (an object between two others stands clear of both)
             for t in c.themes:
                 related[c.agent].add(t)
                 related[t].add(c.agent)
+    low_sky = {i for c in sd.constraints if c.relation in LATERAL and len(c.themes) == 1
+               for i, j in ((c.agent, c.themes[0]), (c.themes[0], c.agent))
+               if priors.is_sky(ents[i].label) and not priors.is_sky(ents[j].label)}
+    # themes with something below them, or under them that does not fit beneath ("a dog under a cat"), rise
+    lifted = {c.themes[0] for c in sd.constraints if len(c.themes) == 1 and (
+              c.relation == Relation.BELOW or (c.relation == Relation.UNDER
+                                               and sizes[c.agent][1] > 0.6 * sizes[c.themes[0]][1]))}
+    lifted |= {c.agent for c in sd.constraints if c.relation == Relation.ABOVE and len(c.themes) == 1}
+    standing: dict[str, set[str]] = {}  # agent -> themes it stands on ("a boy standing on a horse")
+    for fr in description.frames:
+        if fr.relation == Relation.ON and fr.verb and fr.verb.lower().startswith("stand"):
+            standing.setdefault(fr.agent, set()).update(fr.themes)
     rng = np.random.default_rng(seed)
     room = room_needed(sd.order, sd.constraints, sizes)
     placed: dict[str, _Placed] = {}
@@ -543,11 +728,17 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
             continue
         e = ents[node]
         w, h = sizes[node]
-        soft = sibling_constraints(node, sd.constraints, placed)
+        soft = sibling_constraints(node, sd.constraints, placed, e.label.lower())
         rel = related[node] | {c.themes[0] for c in soft if c.relation in OVERLAPPING}
+        # the second theme of "A between B and C" leaves room for A beside the first
+        clear = [(placed[o].box, 1.3 * sizes[c.agent][0]) for c in sd.constraints
+                 if c.relation == Relation.BETWEEN and node in c.themes and c.agent not in placed
+                 for o in c.themes if o != node and o in placed]
         box = _place_one(node, e.label, w, h, by_agent.get(node, []), placed, rel, priors, aspect, rng,
-                         params, room[node], soft)
+                         params, room[node], soft, ground_band(context, e.label),
+                         frozenset(standing.get(node, ())), node in low_sky, clear, node in lifted)
         placed[node] = _Placed(node, e.label, box, priors.is_sky(e.label))
+    _centre_horizontally(placed, aspect)
     z = _z_order(placed, sd.constraints)
     flips = _flips(placed, description.frames, priors)
     objects = [LayoutObject(id=e.id, label=e.label, box=_to_norm(placed[e.id].box, aspect), z=z[e.id],
@@ -610,15 +801,17 @@ def place_relative(layout: Layout, entity: Entity, relation: Relation, theme_id:
     if existing is not None:
         w, h = canvas[entity.id][2], canvas[entity.id][3]
     elif priors.is_sky(entity.label):
-        w, h = priors.sky_size(entity.label)
+        w, h = priors.drawn_size(entity.label, priors.sky_size(entity.label))
     else:
-        tm = priors.size_m(theme.label)
+        tm = priors.drawn_size(theme.label, priors.size_m(theme.label))
         s = canvas[theme_id][3] / tm[1] if not priors.is_sky(theme.label) else MAX_GROUND_HEIGHT / 1.7
-        em = priors.size_m(entity.label)
+        em = priors.drawn_size(entity.label, priors.size_m(entity.label))
         f = _size_factor(entity.properties)
         w, h = em[0] * s * f, em[1] * s * f
         shrink = min(1.0, 0.95 * aspect / w, 0.95 / h)
-        w, h = max(w * shrink, MIN_SIDE), max(h * shrink, MIN_SIDE)
+        grow = max(1.0, MIN_VISIBLE_SIDE / math.sqrt(w * h * shrink * shrink))
+        grow = min(grow, 0.95 * aspect / (w * shrink), 0.95 / (h * shrink))
+        w, h = max(w * shrink * grow, MIN_SIDE), max(h * shrink * grow, MIN_SIDE)
     con = Constraint(entity.id, relation, (theme_id,), -1)
     related = {theme_id} if relation in OVERLAPPING else set()
     rng = np.random.default_rng(seed)
@@ -651,3 +844,44 @@ def place_relative(layout: Layout, entity: Entity, relation: Relation, theme_id:
     return Layout(text=layout.text, context=layout.context, objects=objects, relations=checks, aspect=aspect,
                   drm=drm[1:, 1:].copy(), order=order, context_scores=dict(layout.context_scores), seed=seed,
                   drm_nodes=[o.id for o in objects], context_drm=drm, missing_assets=missing)
+
+
+def place_free(layout: Layout, entity: Entity, *, seed: int, priors: SpatialPriors | None = None,
+               params: PlacementParams | None = None) -> Layout:
+    """Add ``entity`` with no relation ("add a tree"): sized on the layout's scale (the metres-per-canvas-height
+    of its ground objects, as :func:`place_relative` does), placed like an unrelated object of
+    :func:`plan_layout` (on the context's ground line, or at a sky height, away from the others). Every other
+    object keeps its box; the new one is drawn over the objects whose foot is higher (farther)."""
+    priors = priors or SpatialPriors.default()
+    params = params or PlacementParams()
+    if any(o.id == entity.id for o in layout.objects):
+        raise SketchbotInputError(f"the layout already has an object {entity.id!r}")
+    aspect = layout.aspect
+    placed = {o.id: _Placed(o.id, o.label, np.array([o.box[0] * aspect, o.box[1], o.box[2] * aspect, o.box[3]]),
+                            priors.is_sky(o.label)) for o in layout.objects}
+    # the sizes plan_layout would give the scene with the new object, brought to the scale the layout has now
+    # (the ratio of the present boxes to the recomputed ones: edits such as zoom_in may have changed it)
+    ents = [Entity(o.id, o.label, o.label, tuple(o.properties)) for o in layout.objects] + [entity]
+    sizes = object_sizes(ents, [], priors, aspect, params.max_ground_height)
+    ratios = [placed[o.id].box[3] / sizes[o.id][1] for o in layout.objects if not placed[o.id].sky]
+    w, h = sizes[entity.id]
+    if not priors.is_sky(entity.label) and ratios:
+        r = float(np.median(ratios))
+        w, h = w * r, h * r
+        shrink = min(1.0, 0.95 * aspect / w, params.max_ground_height / h)
+        w, h = w * shrink, h * shrink
+    rng = np.random.default_rng(seed)
+    box = _place_one(entity.id, entity.label, float(w), float(h), [], placed, set(), priors, aspect, rng, params,
+                     band=ground_band(layout.context, entity.label))
+    foot = float(box[1] + box[3])
+    sky = priors.is_sky(entity.label)
+    # z: over every object drawn before it in plan_layout's order (sky first, then by foot line)
+    below = [o.z for o in layout.objects if (priors.is_sky(o.label) and not sky)
+             or (priors.is_sky(o.label) == sky and o.box[1] + o.box[3] <= foot)]
+    z_new = (max(below) + 0.5) if below else 0.5
+    ranked = sorted([(float(o.z), o.id) for o in layout.objects] + [(z_new, entity.id)])
+    znew = {i: k + 1 for k, (_, i) in enumerate(ranked)}
+    obj = LayoutObject(id=entity.id, label=entity.label, box=_to_norm(box, aspect), z=znew[entity.id],
+                       properties=tuple(entity.properties))
+    objects = [replace(o, z=znew[o.id]) for o in layout.objects] + [obj]
+    return replace(layout, objects=objects, order=[*layout.order, entity.id])

@@ -14,8 +14,10 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
 - left_of / right_of: centre of A left / right of B's, within 45 degrees of horizontal.
 - above / below: centre of A above / below B's, within 45 degrees of vertical.
   (Placement also keeps on / under within 28 degrees of vertical: "on top of" reads as above.)
-- on: A's bottom edge between B's top (less 10 % of B's height) and 60 % down B, A's centre above B's and
-  horizontally inside B ("a cup on a table", "a cat on a sofa" whose seat is half-way down its box).
+- on: A's bottom edge between B's top (less 10 % of B's height) and B's bottom, A's centre above B's and
+  horizontally inside B: "a cup on a table" (bottom at the top), "a cat on a sofa" (at the seat half-way
+  down), "a man riding a bicycle" (astride it: legs down to the pedals, the body above the saddle).
+  Placement aims at the theme's support line (``app.layout.kinds.SUPPORT_DEPTH``).
 - under: A's centre below B's and horizontally inside B.
 - in_front_of / behind: A and B overlap (centres closer than their half sizes, each axis); A's bottom edge
   is lower (in front) / higher (behind) on the ground line than B's; when z is known A is drawn over /
@@ -26,7 +28,8 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
 - in: A's centre inside B's box, A's area smaller than B's. around: A's box contains B's centre and A's
   area is larger.
 - between: A's centre projects between B's and C's centres (0 <= t <= 1 along B->C) and lies within half
-  the largest box height of the segment.
+  the largest box height of the segment, or A's foot (bottom centre) lies so along the segment joining B's and
+  C's feet (objects standing on the ground between two others).
 
 ``margin`` (0..1) tightens every predicate towards its clear cases; placement targets ``margin = 1``
 (e.g. 28 degrees instead of 45, a box mostly beside and not over its theme) so that its result satisfies
@@ -128,7 +131,7 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
     elif r == Relation.ON:
         bottom = ya + ha
         lo = yb - (0.1 - 0.08 * margin) * hb
-        hi = yb + (0.6 - 0.3 * margin) * hb
+        hi = yb + (1.0 - 0.08 * margin) * hb
         inset = 0.2 * margin * wb
         v = _interval(bottom, lo, hi) + _interval(cxa, xb + inset, xb + wb - inset) + _pos(cya - cyb)
         v = v + tight * _cone(cxa - cxb, cya - cyb, 1, -1.0, TAN_TARGET, aspect)  # clearly on top
@@ -171,14 +174,18 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
             raise ValueError("between needs two themes")
         c = np.asarray(themes[1], dtype=float)
         _, _, wc, hc, cxc, cyc = _parts(c)
-        seg = np.array([cxc - cxb, cyc - cyb])
-        L2 = float(seg @ seg) + EPS
-        rel = np.stack([cxa - cxb, cya - cyb], axis=1)
-        t = rel @ seg / L2
-        perp = np.abs(rel[:, 0] * seg[1] - rel[:, 1] * seg[0]) / np.sqrt(L2)
         lo, hi = 0.3 * margin, 1.0 - 0.3 * margin
         tol = 0.5 * np.maximum(ha, max(hb, hc)) * (1.0 - 0.5 * margin)
-        v = _interval(t, lo, hi) * np.sqrt(L2) + _pos(perp - tol)
+
+        def along(pa_y: np.ndarray, pb_y: float, pc_y: float) -> np.ndarray:
+            seg = np.array([cxc - cxb, pc_y - pb_y])
+            L2 = float(seg @ seg) + EPS
+            rel = np.stack([cxa - cxb, pa_y - pb_y], axis=1)
+            t = rel @ seg / L2
+            perp = np.abs(rel[:, 0] * seg[1] - rel[:, 1] * seg[0]) / np.sqrt(L2)
+            return _interval(t, lo, hi) * np.sqrt(L2) + _pos(perp - tol)
+
+        v = np.minimum(along(cya, cyb, cyc), along(ya + ha, yb + hb, c[1] + hc))
     else:  # pragma: no cover - the enum is closed
         raise ValueError(f"unknown relation {relation!r}")
     return v if np.shape(v) == (len(a),) else np.broadcast_to(np.asarray(v, dtype=float), (len(a),))

@@ -133,8 +133,12 @@ class OffsetPrior:
 class SpatialPriors:
     """The learned priors of ``data/priors/spatial.json`` with the back-off of the module docstring."""
 
-    def __init__(self, data: dict) -> None:
+    def __init__(self, data: dict, drawn: dict | None = None) -> None:
         self.data = data
+        #: ``drawn.json``: width / height of the picture each label is drawn with (empty: boxes keep the
+        #: aspect of the size tables)
+        self.drawn_aspects: dict[str, float] = dict((drawn or {}).get("aspects", {}))
+        self._drawn_synonyms: dict[str, str] = dict((drawn or {}).get("synonyms", {}))
         self.kinds: dict[str, dict] = data["kinds"]
         self._cache: dict[tuple[str, str], OffsetPrior] = {}
         self._vcache: dict[str, tuple[float, float, float, float]] = {}
@@ -145,7 +149,22 @@ class SpatialPriors:
         path = PRIORS_DIR / "spatial.json"
         if not path.exists():
             raise SketchbotError(f"spatial priors missing: {path}; run scripts/train_priors.py")
-        return cls(json.loads(path.read_text()))
+        drawn = PRIORS_DIR / "drawn.json"
+        return cls(json.loads(path.read_text()), json.loads(drawn.read_text()) if drawn.exists() else None)
+
+    def drawn_aspect(self, label: str) -> float | None:
+        """Width / height of the picture a label is drawn with (``drawn.json``), None when unknown."""
+        lab = label.lower()
+        return self.drawn_aspects.get(lab) or self.drawn_aspects.get(self._drawn_synonyms.get(lab, ""))
+
+    def drawn_size(self, label: str, size: tuple[float, float]) -> tuple[float, float]:
+        """``size`` (w, h) reshaped to the drawn picture's aspect, keeping its area (a 0.5 x 0.9 m chair drawn
+        as an armchair becomes 0.67 x 0.67 m): the picture then fills its layout box."""
+        a = self.drawn_aspect(label)
+        if not a:
+            return size
+        area = size[0] * size[1]
+        return (math.sqrt(area * a), math.sqrt(area / a))
 
     @staticmethod
     def _smooth(entry: dict, base: np.ndarray | None) -> np.ndarray:
@@ -272,4 +291,4 @@ class SpatialPriors:
         f = self.data["facing"].get(kind) if kind else None
         if f is not None and f["n"] >= 100:
             return (f["flip_when_other_left"] if theme_on_left else f["flip_when_other_right"]) > 0.5
-        return theme_on_left if self.group(label) in ("person", "animal") else False
+        return bool(theme_on_left) if self.group(label) in ("person", "animal") else False

@@ -75,6 +75,8 @@ EventCallback = Callable[[str, dict], None]
 #: default zoom factors when an edit gives none ("make the dog bigger").
 ZOOM_IN_FACTOR = 1.25
 ZOOM_OUT_FACTOR = 0.8
+#: How strongly the first picture tried prefers the layout box's shape (per unit of |log aspect ratio|).
+SHAPE_FIT = 3.0
 
 
 class _Generation:
@@ -223,6 +225,26 @@ class SceneGenerator:
         w = 1.0 / (np.arange(n, dtype=np.float64) + 1.0) ** 2
         return int(rng.choice(n, p=w / w.sum()))
 
+    def _first_pick_shaped(self, n: int, rng: np.random.Generator, fit: np.ndarray) -> int:
+        """As :meth:`_first_pick`, times ``fit`` (how well each candidate's shape fits the layout box)."""
+        if n <= 1:
+            return 0
+        w = fit[:n] / (np.arange(n, dtype=np.float64) + 1.0) ** 2
+        return int(rng.choice(n, p=w / w.sum()))
+
+    def _shape_fit(self, candidates: Sequence[Candidate], box_aspect: float | None) -> np.ndarray | None:
+        """exp(-SHAPE_FIT * |log(aspect / box aspect)|) per candidate whose content aspect is known (library
+        assets; others 1): a picture is fitted inside its layout box keeping its aspect, so a picture of
+        another shape than the box would be drawn smaller than the layout planned."""
+        if box_aspect is None or box_aspect <= 0:
+            return None
+        fit = np.ones(len(candidates))
+        for i, c in enumerate(candidates):
+            a = self.library.assets.get(c.key)
+            if a is not None and a.box[2] > 0 and a.box[3] > 0:
+                fit[i] = np.exp(-SHAPE_FIT * abs(np.log((a.box[2] / a.box[3]) / box_aspect)))
+        return fit
+
     def _evaluate(self, gen: _Generation, label: str, order: list[Candidate]) -> VerifiedImage | None:
         """Run S1 over candidates in the given order; the verified image, or None (object missing)."""
         rt = SupervisorRuntime(self.retrieval_model(self.max_attempts), on_event=gen.callback)
@@ -287,14 +309,16 @@ class SceneGenerator:
         return None  # MISSING: attempts exhausted or nothing to try
 
     def _obtain(self, gen: _Generation, label: str, properties: Sequence[str], rng: np.random.Generator,
-                ) -> VerifiedImage | None:
+                box_aspect: float | None = None) -> VerifiedImage | None:
         """The picture for an object. Per source in order, one bounded S1 run over its candidates (the seed
         picks which of the first source's pictures is tried first); the next source (e.g. the embedded
         library after a web source) only when S1 ends in ``missing``. A seeded pick already in the verified
         library is taken from there directly (S2 alone)."""
         groups = self.candidates_by_source(label, properties)
         if groups:
-            first = self._first_pick(len(groups[0]), rng)
+            fit = self._shape_fit(groups[0], box_aspect)
+            first = (self._first_pick(len(groups[0]), rng) if fit is None or bool(np.all(fit == 1.0))
+                     else self._first_pick_shaped(len(groups[0]), rng, fit))
             g0 = groups[0]
             groups[0] = [g0[first], *g0[:first], *g0[first + 1:]]
             hit = self.verified.find(self.canonical(label), groups[0][0].key)
@@ -307,6 +331,11 @@ class SceneGenerator:
             if image is not None:
                 return image
         return None
+
+    def _box_aspect(self, box: tuple[float, float, float, float]) -> float | None:
+        """Width / height in pixels of a normalised layout box."""
+        w, h = box[2] * self.width, box[3] * self.height
+        return w / h if w > 0 and h > 0 else None
 
     # ------------------------------------------------------------------ S2 / tuning helpers
     def _fit(self, image: VerifiedImage, box: tuple[float, float, float, float], properties: Sequence[str],
@@ -379,7 +408,7 @@ class SceneGenerator:
             obj = by_id[oid]
             gen.obj = oid
             props = self._properties(description, obj)
-            image = self._obtain(gen, obj.label, props, self._rng(seed, oid))
+            image = self._obtain(gen, obj.label, props, self._rng(seed, oid), self._box_aspect(obj.box))
             if image is None:
                 missing.append(obj.label)
                 continue
@@ -526,9 +555,10 @@ class SceneGenerator:
             theme_id = drawn[self._target_index(drawn, edit.theme, edit.text)].instance.id
             new_layout = _place_relative(layout, entity, edit.relation, theme_id, seed)
         else:
-            new_layout = _place_free(layout, entity)
+            new_layout = _place_free(layout, entity, seed)
         obj = new_layout.object(entity.id)
-        image = self._obtain(gen, entity.label, entity.properties, self._rng(seed, entity.id, "add"))
+        image = self._obtain(gen, entity.label, entity.properties, self._rng(seed, entity.id, "add"),
+                             self._box_aspect(obj.box))
         if image is None:
             raise SketchbotInputError(f"no picture of a {entity.label} was found to add")
         gen.obj = entity.id
@@ -615,22 +645,12 @@ def _place_relative(layout: Layout, entity: Entity, relation: object, theme_id: 
     return place_relative(layout, entity, relation, theme_id, seed=seed)
 
 
-def _place_free(layout: Layout, entity: Entity) -> Layout:
-    """An added object with no relation: a default-size box on the ground line, in the widest free gap."""
-    w, h = 0.2, 0.28
-    xs = sorted((o.box[0], o.box[0] + o.box[2]) for o in layout.objects)
-    gaps, cur = [], 0.0
-    for a, b in xs:
-        if a > cur:
-            gaps.append((a - cur, cur))
-        cur = max(cur, b)
-    if cur < 1.0:
-        gaps.append((1.0 - cur, cur))
-    size, start = max(gaps) if gaps else (1.0, 0.0)
-    x = start + max(0.0, (size - w) / 2) if size >= w else min(max(0.0, start), 1.0 - w)
-    z = max((o.z for o in layout.objects), default=0) + 1
-    obj = LayoutObject(id=entity.id, label=entity.label, box=(x, 0.92 - h, w, h), z=z, properties=entity.properties)
-    return replace(layout, objects=[*layout.objects, obj], order=[*layout.order, entity.id])
+def _place_free(layout: Layout, entity: Entity, seed: int) -> Layout:
+    """An added object with no relation: placed by the layout stage like an unrelated object of the scene
+    (on its scale, on the context's ground line or at a sky height, away from the others)."""
+    from app.layout import place_free
+
+    return place_free(layout, entity, seed=seed)
 
 
 def _recheck(layout: Layout, description: Description) -> Layout:
@@ -641,9 +661,7 @@ def _recheck(layout: Layout, description: Description) -> Layout:
         return layout
     ids = {o.id for o in layout.objects}
     frames = [f for f in description.frames if f.agent in ids and all(t in ids for t in f.themes)]
-    return replace(layout, relations=check_relations(layout.objects, frames))
-
-
+    return replace(layout, relations=check_relations(layout.objects, frames, aspect=layout.aspect))
 
 
 def sources_from_env(env: dict[str, str] | None = None, library: EmbeddedLibrary | None = None) -> list[ImageSource]:
