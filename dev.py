@@ -73,7 +73,9 @@ def main(argv: list[str]) -> None:
         os.execv(BIN / "sketchbot", [str(BIN / "sketchbot"), "serve", *rest])
     ensure_environment("dev,torch")
     ensure_chromium()
-    result = subprocess.run([str(PYTHON), "-m", "pytest", *rest], cwd=ROOT)  # noqa: S603
+    # The suite writes the pictures it checks (scenes, drawings, page screenshots) to tests/artifacts/ to be looked at.
+    env = {**os.environ, "SKETCHBOT_TEST_ARTIFACTS": os.environ.get("SKETCHBOT_TEST_ARTIFACTS", "1")}
+    result = subprocess.run([str(PYTHON), "-m", "pytest", *rest], cwd=ROOT, env=env)  # noqa: S603
     if result.returncode == 5:
         say("pytest collected no test: that is a failure")
         sys.exit(1)
