@@ -6,8 +6,10 @@ import asyncio
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
+import swagger_ui_bundle
 from fastapi import FastAPI
-from fastapi.responses import FileResponse
+from fastapi.openapi.docs import get_swagger_ui_html
+from fastapi.responses import FileResponse, HTMLResponse
 from fastapi.staticfiles import StaticFiles
 
 from app import __version__
@@ -52,6 +54,8 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
         description="Describe a scene in plain English; get the composed scene, a line drawing and "
         "ABB IRB 120 pen trajectories. Errors are application/problem+json.",
         lifespan=lifespan,
+        docs_url=None,  # served below from the swagger-ui-bundle package: the docs work offline, no CDN
+        redoc_url=None,
         responses={
             400: {"model": Problem, "description": "The body could not be read (not UTF-8, not JSON)",
                   "content": {"application/problem+json": {}}},
@@ -68,6 +72,17 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
 
     static_dir = settings.static_dir
     app.mount("/static", StaticFiles(directory=static_dir), name="static")
+    app.mount("/docs-assets", StaticFiles(directory=swagger_ui_bundle.swagger_ui_path), name="docs-assets")
+
+    @app.get("/docs", include_in_schema=False)
+    def docs() -> HTMLResponse:
+        return get_swagger_ui_html(
+            openapi_url=app.openapi_url or "/openapi.json",
+            title="sketchbot API",
+            swagger_js_url="/docs-assets/swagger-ui-bundle.js",
+            swagger_css_url="/docs-assets/swagger-ui.css",
+            swagger_favicon_url="/docs-assets/favicon-32x32.png",
+        )
 
     @app.get("/", include_in_schema=False)
     def index() -> FileResponse:

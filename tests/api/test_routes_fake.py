@@ -174,3 +174,12 @@ def test_scenes_survive_restart_and_edits_replay(tmp_path):
         third = client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"}).json()
         assert third["edits"] == ["make the dog bigger", "make the dog bigger"]
         assert pipeline.replays == 1  # the state of revision 2 was rebuilt from its text, seed and edits
+
+
+def test_docs_are_served_without_a_cdn(make_client):
+    client = make_client()
+    page = client.get("/docs")
+    assert page.status_code == 200
+    assert "cdn" not in page.text.lower() and "/docs-assets/swagger-ui-bundle.js" in page.text
+    assert client.get("/docs-assets/swagger-ui-bundle.js").status_code == 200
+    assert client.get("/docs-assets/swagger-ui.css").status_code == 200
