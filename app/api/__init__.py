@@ -54,7 +54,7 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
         description="Describe a scene in plain English; get the composed scene, a line drawing and "
         "ABB IRB 120 pen trajectories. Errors are application/problem+json.",
         lifespan=lifespan,
-        docs_url=None,  # served below from the swagger-ui-bundle package: the docs work offline, no CDN
+        docs_url=None,  # served below from the swagger-ui-bundle-v2 package: the docs work offline, no CDN
         redoc_url=None,
         responses={
             400: {"model": Problem, "description": "The body could not be read (not UTF-8, not JSON)",
