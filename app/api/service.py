@@ -11,8 +11,8 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import threading
-from collections import OrderedDict
-from collections.abc import AsyncIterator, Callable, Iterator
+from collections import OrderedDict, deque
+from collections.abc import AsyncIterator, Callable, Coroutine, Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
@@ -57,6 +57,10 @@ class SceneService:
         self._channels: dict[str, Channel] = {}
         self._scene_locks: dict[str, asyncio.Lock] = {}
         self._failed: dict[str, dict[str, Any]] = {}  # scene id -> problem, for asynchronous creations
+        # Finished channels stay a while, so that a late subscriber still sees the run; the oldest go.
+        self._finished: deque[str] = deque()
+        self._keep_finished = 256
+        self._tasks: set[asyncio.Task[None]] = set()  # background runs, referenced until they end
 
     def shutdown(self) -> None:
         self._executor.shutdown(wait=False, cancel_futures=True)
@@ -78,7 +82,7 @@ class SceneService:
             except SketchbotError as exc:
                 self._failed[scene_id] = {"title": exc.title, "status": exc.status, "detail": exc.detail}
 
-        asyncio.get_running_loop().create_task(run())
+        self._background(run())
         return scene_id
 
     def start_edit(self, scene_id: str, edit_text: str) -> None:
@@ -94,12 +98,18 @@ class SceneService:
             with contextlib.suppress(SketchbotError):  # reported on the channel as an error event
                 await self.edit(scene_id, edit_text, reserved=True)
 
-        asyncio.get_running_loop().create_task(run())
+        self._background(run())
 
     async def edit(self, scene_id: str, edit_text: str, reserved: bool = False) -> dict[str, Any]:
         async with self._scene_lock(scene_id):
-            row = self.store.get_scene(scene_id)
-            current = self.store.get_revision(scene_id, row.latest)
+            try:
+                with self._failing(scene_id):
+                    row = self.store.get_scene(scene_id)
+                    current = self.store.get_revision(scene_id, row.latest)
+            except BaseException:
+                if reserved:  # _run, which releases the slot, will not run
+                    self._release()
+                raise
 
             def work(progress: Callable[[ProgressEvent], None]) -> tuple[SceneState, dict[str, bytes]]:
                 state = self._state(scene_id, row.latest, row.text, row.seed, current.edits)
@@ -266,6 +276,24 @@ class SceneService:
             queue.put_nowait(event)
             queue.put_nowait(None)
         channel.subscribers.clear()
+        self._finished.append(scene_id)
+        self._forget_old_channels()
+
+    def _background(self, run: Coroutine[Any, Any, None]) -> None:
+        task = asyncio.get_running_loop().create_task(run)
+        self._tasks.add(task)
+        task.add_done_callback(self._tasks.discard)
+
+    def _forget_old_channels(self) -> None:
+        while len(self._finished) > self._keep_finished:
+            old = self._finished.popleft()
+            channel = self._channels.get(old)
+            if channel is not None and channel.finished:
+                del self._channels[old]
+                self._failed.pop(old, None)
+                lock = self._scene_locks.get(old)
+                if lock is not None and not lock.locked():
+                    del self._scene_locks[old]
 
     def _scene_lock(self, scene_id: str) -> asyncio.Lock:
         return self._scene_locks.setdefault(scene_id, asyncio.Lock())

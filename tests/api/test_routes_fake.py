@@ -183,3 +183,14 @@ def test_docs_are_served_without_a_cdn(make_client):
     assert "cdn" not in page.text.lower() and "/docs-assets/swagger-ui-bundle.js" in page.text
     assert client.get("/docs-assets/swagger-ui-bundle.js").status_code == 200
     assert client.get("/docs-assets/swagger-ui.css").status_code == 200
+
+
+def test_finished_progress_channels_are_forgotten(make_client):
+    client = make_client()
+    service = client.app.state.service
+    service._keep_finished = 2
+    ids = [client.post("/api/scenes", json={"text": f"a dog {i}"}).json()["id"] for i in range(5)]
+    assert set(service._channels) == set(ids[-2:])  # only the newest finished runs are kept
+    events = client.get(f"/api/scenes/{ids[0]}/events").text  # an old scene: idle, not an error
+    assert "idle" in events
+    assert client.get(f"/api/scenes/{ids[0]}").status_code == 200
