@@ -10,7 +10,14 @@ For each: vpype ``linemerge linesort`` and ``linemerge linesort --two-opt`` and 
 lifts, wall time; our ratio to vpype's best pen-up and to its time; and a lower bound: the minimum spanning tree
 over stroke ends where each stroke's own ends (every vertex for a closed stroke) are joined at zero cost.
 
-    .venv/bin/python bench/paths_bench.py [--quick] [--n 2000] [--big 20000]
+Pen-up length is counted the same way for all: vpype's ``pen_up_length`` and ``Drawing.pen_up_length`` both sum
+the moves from each stroke's end to the next stroke's start (the move from the pen's home to the first stroke is
+not counted by either), on the same SVG as read back from disk.
+
+``--long S`` adds a reference row: ``plan_paths`` with an S-second budget and the TSP solver on the whole tour up
+to 8,000 nodes (about the optimum: compare with the target, which is a ratio to vpype's best).
+
+    .venv/bin/python bench/paths_bench.py [--quick] [--n 2000] [--big 20000] [--long 30] [--only NAME]
 """
 
 from __future__ import annotations
@@ -34,7 +41,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from app.motion.export import drawing_to_svg, svg_to_drawing  # noqa: E402
 from app.motion.model import Drawing  # noqa: E402
-from app.motion.paths import plan_paths  # noqa: E402
+from app.motion.paths import PathParams, plan_paths  # noqa: E402
 from app.motion.strokes import extract_drawing  # noqa: E402
 
 PX_MM = 25.4 / 96.0
@@ -173,7 +180,7 @@ def run_vpype(svg_path: str, pipeline: str) -> tuple[float, int, float, float]:
     return up * PX_MM, lifts, dt, out.length() * PX_MM
 
 
-def bench_case(name: str, d: Drawing, rows: list[dict]) -> None:
+def bench_case(name: str, d: Drawing, rows: list[dict], long_s: float = 0.0) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         path = str(Path(tmp) / "in.svg")
         Path(path).write_text(drawing_to_svg(d))
@@ -186,6 +193,11 @@ def bench_case(name: str, d: Drawing, rows: list[dict]) -> None:
         ours = plan_paths(drawing)
         dt = time.perf_counter() - t
         results["sketchbot plan_paths"] = (ours.pen_up_length(), len(ours.strokes) - 1, dt, ours.pen_down_length())
+        if long_s > 0:
+            t = time.perf_counter()
+            ref = plan_paths(drawing, PathParams(time_budget_s=long_s, tsp_max_nodes=8000))
+            results[f"reference: plan_paths {long_s:g} s"] = (ref.pen_up_length(), len(ref.strokes) - 1,
+                                                             time.perf_counter() - t, ref.pen_down_length())
         lb = mst_lower_bound(drawing)
     best_label = min((k for k in results if k.startswith("vpype")), key=lambda k: results[k][0])
     best_up, _, best_t, _ = results[best_label]
@@ -196,6 +208,9 @@ def bench_case(name: str, d: Drawing, rows: list[dict]) -> None:
     print(f"{'':36s} {'pen-up mm':>10s} {'lifts':>6s} {'time s':>8s} {'pen-down':>9s}")
     for label, (up, lifts, t, down) in results.items():
         print(f"{label:36s} {up:10.1f} {lifts:6d} {t:8.3f} {down / down_in:9.4f}")
+    for label, (up, *_rest) in results.items():
+        if label.startswith("reference"):
+            print(f"{label}: pen-up {up / best_up:.3f} x vpype best")
     up, lifts, t, down = results["sketchbot plan_paths"]
     ratio_up, ratio_t = up / best_up, t / best_t
     print(f"ours / vpype best ({best_label[6:]}): pen-up {ratio_up:.3f}, time {ratio_t:.2f}, "
@@ -210,6 +225,8 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--big-only", action="store_true", help="only the --big case")
+    ap.add_argument("--long", type=float, default=0.0, help="also a long plan_paths run of this many seconds")
+    ap.add_argument("--only", default="", help="only the cases whose name contains this")
     args = ap.parse_args()
     rows: list[dict] = []
     cases: list[tuple[str, Drawing]] = [
@@ -225,10 +242,11 @@ def main() -> None:
         cases = []
     if args.big:
         cases.append((f"random segments, short ({args.big})", random_segments(args.big, args.seed + 1)))
+    cases = [(name, d) for name, d in cases if args.only in name]
     for name, d in cases:
-        bench_case(name, d, rows)
+        bench_case(name, d, rows, args.long)
         if not args.quick:
-            bench_case(name + ", shuffled", shuffled(d, args.seed + 7), rows)
+            bench_case(name + ", shuffled", shuffled(d, args.seed + 7), rows, args.long)
     print("\n## summary (targets: pen-up <= 0.85 line art / photo, <= 0.90 random; time <= 3; pen-down 1 +- 0.005)")
     for r in rows:
         target = 0.90 if r["case"].startswith("random") else 0.85

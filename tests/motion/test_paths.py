@@ -191,3 +191,107 @@ def test_empty_and_single():
     assert plan_paths(Drawing(10, 10, [])).strokes == []
     one = plan_paths(Drawing(10, 10, [np.array([[0.0, 0.0], [1.0, 1.0]])]))
     assert len(one.strokes) == 1
+
+
+def exact_pen_up(strokes: list[np.ndarray]) -> float:
+    """Held-Karp dynamic programme over (strokes drawn, end the pen left at): the optimal open pen-up path
+    through reversible strokes, free start (no home move, as Drawing.pen_up_length counts it)."""
+    n = len(strokes)
+    pts = np.array([[s[0], s[-1]] for s in strokes]).reshape(-1, 2)  # node 2k = start of k, 2k + 1 = its end
+    d = np.hypot(*(pts[:, None, :] - pts[None, :, :]).transpose(2, 0, 1))
+    dp = np.full((1 << n, 2 * n), np.inf)
+    for k in range(n):
+        dp[1 << k, 2 * k] = dp[1 << k, 2 * k + 1] = 0.0  # left at node e: entered at e ^ 1
+    for mask in range(1, 1 << n):
+        row = dp[mask]
+        if not np.isfinite(row).any():
+            continue
+        for k in range(n):
+            if not mask >> k & 1:
+                for left_at in (2 * k, 2 * k + 1):
+                    c = (row + d[:, left_at ^ 1]).min()
+                    dp[mask | 1 << k, left_at] = min(dp[mask | 1 << k, left_at], c)
+    return float(dp[-1].min())
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_optimal_on_small_instances(seed):
+    # the formulation (order and directions together, free start) against an exact solver
+    rng = np.random.default_rng(seed)
+    a = rng.uniform(0, 100, (9, 2))
+    b = a + rng.normal(size=(9, 2)) * 15
+    d = Drawing(297, 210, [np.stack([p, q]) for p, q in zip(a, b, strict=True)])
+    opt = exact_pen_up(d.strokes)
+    plain = dict(join_tolerance_mm=0.0, split_crossings=False)
+    for params in (PathParams(**plain), PathParams(deterministic=True, **plain),
+                   PathParams(tsp_solver=False, **plain)):
+        out = plan_paths(d, params)
+        assert out.pen_up_length() == pytest.approx(opt, abs=1e-6)
+        assert covers(d, out)
+    # a fixed-direction tour cannot do as well in general: reversals matter
+    fixed = plan_paths(d, PathParams(reverse=False, **plain)).pen_up_length()
+    assert fixed >= opt - 1e-9
+
+
+def test_tsp_segment_is_exact_with_anchors():
+    pytest.importorskip("fast_tsp")
+    import itertools
+
+    from app.motion.paths import _Tour, _tsp_segment
+
+    rng = np.random.default_rng(11)
+    a = rng.uniform(0, 100, (7, 2))
+    b = a + rng.normal(size=(7, 2)) * 10
+    strokes = [np.stack([p, q]) for p, q in zip(a, b, strict=True)]
+    closed = np.zeros(7, bool)
+    tour = _Tour(strokes, closed, True)
+    tour.order, tour.flip = list(range(7)), [False] * 7
+    best = np.inf
+    for perm in itertools.permutations(range(1, 6)):
+        for flips in itertools.product([False, True], repeat=5):
+            t = _Tour(strokes, closed, True)
+            t.order, t.flip = [0, *perm, 6], [False] * 7
+            for k, f in zip(perm, flips, strict=True):
+                t.flip[k] = f
+            best = min(best, t.cost())
+    _tsp_segment(tour, 1, 6, 0.1, 4000)
+    assert tour.order[0] == 0 and tour.order[-1] == 6 and not tour.flip[0] and not tour.flip[6]
+    assert tour.cost() == pytest.approx(best, abs=1e-6)
+
+
+def test_tsp_patch_keeps_the_rest_of_the_tour():
+    pytest.importorskip("fast_tsp")
+    from app.motion.paths import _Tour, _tsp_patch
+
+    d = random_segments(1200, seed=8)
+    strokes = list(d.strokes)
+    tour = _Tour(strokes, np.zeros(len(strokes), bool), True)
+    tour.greedy(np.zeros(2))
+    before_order, before_flip, before = list(tour.order), list(tour.flip), tour.cost()
+    mid = np.array([(s[0] + s[-1]) / 2 for s in strokes])
+    members = (mid[:, 0] < 100) & (mid[:, 1] < 100)
+    assert _tsp_patch(tour, members, 0.5, 4000)
+    assert sorted(tour.order) == list(range(len(strokes)))
+    assert tour.cost() < before
+    # every stretch outside the patch is still drawn as before, in one piece (possibly reversed as a whole)
+    pos = {k: i for i, k in enumerate(tour.order)}
+    kept = 0
+    for x, y in zip(before_order, before_order[1:], strict=False):
+        if members[x] or members[y]:
+            continue
+        assert abs(pos[x] - pos[y]) == 1  # neighbours in a stretch stay neighbours
+        same_way = pos[y] - pos[x] == 1
+        assert tour.flip[x] == (before_flip[x] if same_way else not before_flip[x])
+        kept += 1
+    assert kept > 500
+
+
+def test_patches_on_a_large_drawing():
+    # above tsp_max_nodes the solver works patch by patch; it must beat local search alone in the same time
+    pytest.importorskip("fast_tsp")
+    d = random_segments(3000, seed=9)
+    ls_only = plan_paths(d, PathParams(time_budget_s=2.0, tsp_solver=False))
+    patches = plan_paths(d, PathParams(time_budget_s=2.0, tsp_max_nodes=2000, tsp_patch_items=400))
+    assert patches.pen_up_length() < 0.97 * ls_only.pen_up_length()
+    assert patches.pen_down_length() == pytest.approx(d.pen_down_length(), rel=0.005)
+    assert covers(d, patches)
