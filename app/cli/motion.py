@@ -9,7 +9,7 @@ import typer
 
 from app.cli._app import cli, guarded
 from app.errors import SketchbotInputError
-from app.motion.export import MAX_SVG_BYTES
+from app.motion.export import MAX_SVG_BYTES, svg_too_large
 
 
 def _read_svg(path: Path):  # type: ignore[no-untyped-def]
@@ -18,7 +18,7 @@ def _read_svg(path: Path):  # type: ignore[no-untyped-def]
     if not path.is_file():
         raise SketchbotInputError(f"no such file: {path}")
     if path.stat().st_size > MAX_SVG_BYTES:
-        raise SketchbotInputError(f"{path} is {path.stat().st_size / 2**20:.0f} MB; the limit is 100 MB")
+        raise svg_too_large(path.stat().st_size, str(path))
     return svg_to_drawing(path.read_bytes())
 
 

@@ -25,6 +25,14 @@ from app.motion.model import Drawing
 from app.motion.robot import PEN_DOWN_ROTATION, ROBOT_NAME, Trajectory
 
 MAX_SVG_BYTES = 100 * 1024 * 1024
+
+
+def svg_too_large(size: int, name: str = "SVG") -> SketchbotInputError:
+    """The one message for an SVG over :data:`MAX_SVG_BYTES` (exact sizes: a rounded "100 MB" reads as a tie)."""
+    return SketchbotInputError(
+        f"{name} is {size:,} bytes ({size / 2**20:.1f} MiB); the limit is {MAX_SVG_BYTES:,} bytes "
+        f"({MAX_SVG_BYTES / 2**20:.0f} MiB)"
+    )
 TRAJECTORY_SCHEMA = "sketchbot.trajectory/1"
 _UNIT_MM = {"mm": 1.0, "cm": 10.0, "in": 25.4, "pt": 25.4 / 72.0, "pc": 25.4 / 6.0, "px": 25.4 / 96.0, "": 25.4 / 96.0,
             "q": 0.25}
@@ -90,13 +98,13 @@ def svg_to_drawing(text: str | bytes, *, curve_tolerance_mm: float = 0.05) -> Dr
 
     if isinstance(text, bytes):
         if len(text) > MAX_SVG_BYTES:
-            raise SketchbotInputError(f"SVG is {len(text) / 2**20:.0f} MB; the limit is 100 MB")
+            raise svg_too_large(len(text))
         try:
             text = text.decode("utf-8")
         except UnicodeDecodeError:
             raise SketchbotInputError("SVG is not UTF-8 text") from None
     if len(text) > MAX_SVG_BYTES:
-        raise SketchbotInputError(f"SVG is {len(text) / 2**20:.0f} MB; the limit is 100 MB")
+        raise svg_too_large(len(text))
     if not text.strip():
         raise SketchbotInputError("SVG is empty")
     try:

@@ -84,7 +84,7 @@ def test_bad_svg(text, match):
 
 
 def test_svg_over_100_mb():
-    with pytest.raises(SketchbotInputError, match="100 MB"):
+    with pytest.raises(SketchbotInputError, match="the limit is 104,857,600 bytes"):
         svg_to_drawing(b" " * (100 * 1024 * 1024 + 1))
 
 
