@@ -56,15 +56,15 @@ def test_add_and_remove_keep_the_drm_consistent(pipeline):
 
 
 def test_label_without_picture_is_reported_not_substituted(pipeline):
-    state = pipeline.create("A fire hydrant stands next to a dog.", 0)
-    assert "fire hydrant" in state.scene.missing
-    assert any("fire hydrant" in w for w in state.warnings)
+    state = pipeline.create("A lion stands next to a dog.", 0)
+    assert "lion" in state.scene.missing
+    assert any("lion" in w for w in state.warnings)
     assert [o.label for o in state.scene.instances] == ["dog"]
 
 
 def test_only_unknown_objects_is_an_input_error(pipeline):
     with pytest.raises(SketchbotInputError, match="no drawable object"):
-        pipeline.create("A fire hydrant stands next to a microwave.", 0)
+        pipeline.create("A lion stands next to a wolf.", 0)
 
 
 def test_undo_is_not_an_edit(pipeline):
