@@ -8,8 +8,9 @@ Sources:
 * Abstract Scenes clipart (CC BY-NC 4.0, via CoDraw) from ``--abstract-scenes DIR`` (default
   ``/work/shared/data/abstract-scenes/Pngs``) for objects OpenMoji lacks as a whole body (boy, girl,
   bear) or draws differently; their line art is derived here by edge extraction. Non-commercial only.
-* Line art drawn for sketchbot (MIT, in this file): table, bench, sofa, lamp, and the five context
-  backgrounds.
+* Line art drawn for sketchbot (MIT, in this file): table, bench, sofa, lamp, fire hydrant, vase, microwave,
+  oven, refrigerator, sink, surfboard, and the five context backgrounds.
+* The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
 (``--contact-sheet out.png``); a label with no asset is simply absent and the scene reports it missing.
@@ -238,6 +239,18 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2"]),
     "wheelchair": ([], ["vehicle"], ["om:1F9BD"]),
+    # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
+    "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
+                     ["sb:fire hydrant"]),
+    "vase": (["flower vase", "amphora"], ["indoor", "decoration"], ["sb:vase"]),
+    "microwave": (["microwave oven"], ["kitchen", "appliance", "indoor"], ["sb:microwave"]),
+    "oven": (["stove", "cooker", "kitchen stove", "gas stove", "stovetop", "stove top"],
+             ["kitchen", "appliance", "indoor"], ["sb:oven"]),
+    "refrigerator": (["fridge", "freezer", "icebox", "fridge freezer"], ["kitchen", "appliance", "indoor"],
+                     ["sb:refrigerator"]),
+    "sink": (["washbasin", "wash basin", "basin", "washstand", "bathroom sink", "kitchen sink"],
+             ["indoor", "bathroom", "kitchen"], ["sb:sink"]),
+    "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard"]),
 }
 
 NOTES = {
@@ -248,7 +261,42 @@ NOTES = {
     "fork": "OpenMoji has fork and knife together.",
     "chicken": "OpenMoji's 'chicken' (1F414) is a head only: the rooster is used.",
     "lion": "not imported: OpenMoji's lion (1F981) is a face only.",
+    "boat": "the OpenMoji boats (26F5, 1F6A4, 1F6E5) stand in a patch of water; the import removes the water and "
+            "closes the hull (BOAT_WATER), so a boat on a road draws no sea. The canoe (1F6F6) is unchanged.",
+    "fire hydrant": "drawn for sketchbot (sb:), as are vase, microwave, oven, refrigerator, sink (a pedestal "
+                    "washbasin) and surfboard: OpenMoji has no picture of them.",
 }
+
+# OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
+# draw water on the road. hexcode -> (a string unique to each element to drop: the water fill, the waterline and
+# the invisible water frame; a line that closes the hull where the waterline used to be its bottom edge).
+BOAT_WATER: dict[str, tuple[tuple[str, ...], str]] = {
+    "26F5": (('d="m64.4414,44.7846v18.7598', 'd="m8.1621,44.7846c2.68', 'points="64.4414 63.5444'),
+             "M20.48 47.32L52.04 47.29"),
+    "1F6A4": (('d="M68,47v22H4V47h1c3', 'd="M5,47c3,0,9,3,15,3', 'points="68,39.0208'),
+              "M22.23 49.74L30.63 50.37C41.5 50.88 58.77 51.46 58.77 51.46L63.45 47.07"),
+    "1F6E5": (('d="m68,47.0208h-.9583', 'd="m5.0417,47.0208c3', 'points="67.9643 48.1099'),
+              "M21.45 50H60V47.02"),
+}
+_ELEMENT = r"<(?:path|polyline|polygon|line)\b[^>]*{}[^>]*/>"
+
+
+def strip_water(hexcode: str, line: str, colour: str) -> tuple[str, str]:
+    """Remove a boat's water patch and waterline from both files and close its hull (see BOAT_WATER).
+
+    Each marker must remove at least one element of the colour file (which holds the line group too), so a
+    changed OpenMoji release fails loudly instead of silently keeping the water.
+    """
+    markers, closing = BOAT_WATER[hexcode]
+    for marker in markers:
+        pattern = re.compile(_ELEMENT.format(re.escape(marker)))
+        colour, n = pattern.subn("", colour)
+        if n == 0:
+            raise ValueError(f"openmoji {hexcode}: no element matches {marker!r}")
+        line = pattern.sub("", line)
+    hull = f'<path {_LINE} d="{closing}"/>'
+    line, colour = (t.replace('<g id="line">', '<g id="line">' + hull, 1) for t in (line, colour))
+    return line, colour
 
 # --- line art drawn for sketchbot: (72 x 72 viewBox, stroke #000 width 2, OpenMoji style) -----------------
 _LINE = 'fill="none" stroke="#000" stroke-linecap="round" stroke-linejoin="round" stroke-width="2"'
@@ -284,6 +332,80 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         '<path fill="#3f3f3f" d="M24 64c0-4 5-6 12-6s12 2 12 6z"/>',
         f'<path {_LINE} d="M24 8h24l8 18H16z"/><path {_LINE} d="M36 26v32"/>'
         f'<path {_LINE} d="M24 64c0-4 5-6 12-6s12 2 12 6z"/>',
+    ),
+    "fire hydrant": (
+        '<rect x="32" y="7" width="8" height="5" fill="#d22f27"/>'
+        '<path fill="#ea5a47" d="M23 23c0-7 6-11 13-11s13 4 13 11z"/>'
+        '<rect x="20" y="23" width="32" height="5" fill="#d22f27"/><rect x="24" y="28" width="24" height="27" '
+        'fill="#ea5a47"/><rect x="16" y="33" width="8" height="9" fill="#ea5a47"/><rect x="48" y="33" width="8" '
+        'height="9" fill="#ea5a47"/><rect x="12" y="31" width="4" height="13" fill="#d22f27"/><rect x="56" y="31" '
+        'width="4" height="13" fill="#d22f27"/><circle cx="36" cy="40" r="4.5" fill="#d22f27"/>'
+        '<rect x="20" y="55" width="32" height="7" fill="#d22f27"/>',
+        f'<path {_LINE} d="M32 12V7h8v5"/><path {_LINE} d="M23 23c0-7 6-11 13-11s13 4 13 11"/>'
+        f'<path {_LINE} d="M20 23h32v5H20z"/><path {_LINE} d="M24 28v27M48 28v27"/>'
+        f'<path {_LINE} d="M24 33h-8v9h8M48 33h8v9h-8"/><path {_LINE} d="M16 31h-4v13h4zM56 31h4v13h-4z"/>'
+        f'<circle {_LINE} cx="36" cy="40" r="4.5"/><path {_LINE} d="M20 55h32v7H20z"/>',
+    ),
+    "vase": (
+        '<path fill="#61b2e4" d="M27 9h18c0 3-4 5-4 9 0 6 15 10 15 24 0 9-6 15-11 18H27c-5-3-11-9-11-18 0-14 15-18 '
+        '15-24 0-4-4-6-4-9z"/><path fill="#ffffff" d="M17.5 35h37c.8 2 1.3 4.3 1.4 7H16.1c.1-2.7.6-5 1.4-7z"/>'
+        '<path fill="#1e50a0" d="M26 60h20l2 4H24z"/>',
+        f'<path {_LINE} d="M27 9h18c0 3-4 5-4 9 0 6 15 10 15 24 0 9-6 15-11 18H27c-5-3-11-9-11-18 0-14 15-18 15-24 '
+        f'0-4-4-6-4-9z"/><path {_LINE} d="M17.5 35h37M16.1 42h39.8"/><path {_LINE} d="M31 18h10"/>'
+        f'<path {_LINE} d="M26 60l-2 4h24l-2-4"/>',
+    ),
+    "microwave": (
+        '<rect x="5" y="17" width="62" height="38" rx="2" fill="#d0cfce"/>'
+        '<rect x="10" y="22" width="38" height="28" rx="2" fill="#3f3f3f"/>'
+        '<ellipse cx="29" cy="44" rx="13" ry="3" fill="#9b9b9a"/>'
+        '<rect x="55" y="22" width="8" height="5" fill="#b1cc33"/>'
+        '<rect x="9" y="55" width="6" height="3" fill="#3f3f3f"/><rect x="57" y="55" width="6" height="3" '
+        'fill="#3f3f3f"/>',
+        f'<rect {_LINE} x="5" y="17" width="62" height="38" rx="2"/><rect {_LINE} x="10" y="22" width="38" '
+        f'height="28" rx="2"/><ellipse {_LINE} cx="29" cy="44" rx="13" ry="3"/><path {_LINE} d="M52 17v38"/>'
+        f'<rect {_LINE} x="55" y="22" width="8" height="5"/>'
+        f'<path {_LINE} d="M56 32h0M59 32h0M62 32h0M56 36h0M59 36h0M62 36h0M56 40h0M59 40h0M62 40h0"/>'
+        f'<circle {_LINE} cx="59" cy="47" r="3"/><path {_LINE} d="M9 55v3h6v-3M57 55v3h6v-3"/>',
+    ),
+    "oven": (
+        '<rect x="13" y="8" width="46" height="54" rx="2" fill="#d0cfce"/>'
+        '<rect x="13" y="8" width="46" height="10" fill="#9b9b9a"/>'
+        '<rect x="19" y="30" width="34" height="24" rx="2" fill="#3f3f3f"/>'
+        '<path fill="#f1b31c" d="M22 48h28v3H22z"/>'
+        '<rect x="15" y="62" width="5" height="3" fill="#3f3f3f"/><rect x="52" y="62" width="5" height="3" '
+        'fill="#3f3f3f"/>',
+        f'<rect {_LINE} x="13" y="8" width="46" height="54" rx="2"/><path {_LINE} d="M13 18h46"/>'
+        f'<circle {_LINE} cx="20" cy="13" r="2"/><circle {_LINE} cx="28" cy="13" r="2"/>'
+        f'<circle {_LINE} cx="44" cy="13" r="2"/><circle {_LINE} cx="52" cy="13" r="2"/>'
+        f'<path {_LINE} d="M33 12h6v2h-6z"/><path {_LINE} d="M20 25h32M22 22v3M50 22v3"/>'
+        f'<rect {_LINE} x="19" y="30" width="34" height="24" rx="2"/><path {_LINE} d="M22 48h28"/>'
+        f'<path {_LINE} d="M15 62v3h5v-3M52 62v3h5v-3"/>',
+    ),
+    "refrigerator": (
+        '<rect x="19" y="5" width="34" height="58" rx="3" fill="#d0cfce"/>'
+        '<rect x="24" y="11" width="3" height="8" fill="#9b9b9a"/><rect x="24" y="30" width="3" height="14" '
+        'fill="#9b9b9a"/><rect x="21" y="63" width="5" height="3" fill="#3f3f3f"/><rect x="46" y="63" width="5" '
+        'height="3" fill="#3f3f3f"/>',
+        f'<rect {_LINE} x="19" y="5" width="34" height="58" rx="3"/><path {_LINE} d="M19 25h34"/>'
+        f'<path {_LINE} d="M24 11h3v8h-3zM24 30h3v14h-3z"/><path {_LINE} d="M21 63v3h5v-3M46 63v3h5v-3"/>',
+    ),
+    "sink": (
+        '<path fill="#ffffff" d="M9 31h54v4c0 9-11 15-27 15S9 44 9 35z"/>'
+        '<path fill="#d0cfce" d="M31 49h10v9l3 5H28l3-5z"/>'
+        '<path fill="#9b9b9a" d="M34 31V18c0-3 2-5 5-5h4c3 0 5 2 5 5v3h-4v-2c0-1-.5-2-1.5-2H40c-1 0-2 1-2 2v12z"/>'
+        '<rect x="22" y="27" width="6" height="4" rx="1" fill="#61b2e4"/><rect x="52" y="27" width="6" height="4" '
+        'rx="1" fill="#ea5a47"/>',
+        f'<path {_LINE} d="M9 31h54v4c0 9-11 15-27 15S9 44 9 35z"/><path {_LINE} d="M9 35h54"/>'
+        f'<path {_LINE} d="M31 50v8l-3 5h16l-3-5v-8"/>'
+        f'<path {_LINE} d="M34 31V18c0-3 2-5 5-5h4c3 0 5 2 5 5v3h-4v-2c0-1-.5-2-1.5-2H40c-1 0-2 1-2 2v12"/>'
+        f'<rect {_LINE} x="22" y="27" width="6" height="4" rx="1"/>'
+        f'<rect {_LINE} x="52" y="27" width="6" height="4" rx="1"/>',
+    ),
+    "surfboard": (
+        '<path fill="#f1b31c" d="M36 4c8 10 11 26 10 40-1 10-4 18-10 20-6-2-9-10-10-20-1-14 2-30 10-40z"/>'
+        '<path fill="#ea5a47" d="M33 14l3-4 3 4v47.5c-1 1.5-2 2.3-3 2.5-1-.2-2-1-3-2.5z"/>',
+        f'<path {_LINE} d="M36 4c8 10 11 26 10 40-1 10-4 18-10 20-6-2-9-10-10-20-1-14 2-30 10-40z"/>'
+        f'<path {_LINE} d="M33 61.5V14l3-4 3 4v47.5"/><path {_LINE} d="M36 64c2 3 8 2 10 5s8 2 10 0"/>',
     ),
 }
 
@@ -418,6 +540,8 @@ def build(source: Path, out: Path, as_dir: Path) -> dict[str, object]:
                 row = rows[key]
                 line = _strip_svg((source / "black" / "svg" / f"{key}.svg").read_text(encoding="utf-8"))
                 colour = _strip_svg((source / "color" / "svg" / f"{key}.svg").read_text(encoding="utf-8"))
+                if key in BOAT_WATER:
+                    line, colour = strip_water(key, line, colour)
                 aid = f"openmoji-{key}"
                 (out / "assets" / f"{aid}.line.svg").write_text(line, encoding="utf-8")
                 (out / "assets" / f"{aid}.colour.svg").write_text(colour, encoding="utf-8")
@@ -434,7 +558,7 @@ def build(source: Path, out: Path, as_dir: Path) -> dict[str, object]:
                 col, lin = SKETCHBOT_SVGS[key]
                 line = _svg("0 0 72 72", f'<g id="line">{lin}</g>')
                 colour = _svg("0 0 72 72", f'<g id="color">{col}</g><g id="line">{lin}</g>')
-                aid = f"sketchbot-{key}"
+                aid = f"sketchbot-{key.replace(' ', '-')}"
                 (out / "assets" / f"{aid}.line.svg").write_text(line, encoding="utf-8")
                 (out / "assets" / f"{aid}.colour.svg").write_text(colour, encoding="utf-8")
                 entry = {
@@ -488,7 +612,8 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         f"## OpenMoji {OPENMOJI_VERSION}", "",
         "All emojis designed by OpenMoji - the open-source emoji and icon project. License: CC BY-SA 4.0",
         "(https://creativecommons.org/licenses/by-sa/4.0/). Files are unmodified copies of `black/svg/` and",
-        "`color/svg/` of the npm package `openmoji@17.0.0`, minus XML comments and indentation.", "",
+        "`color/svg/` of the npm package `openmoji@17.0.0`, minus XML comments and indentation, except the boats",
+        f"{', '.join(sorted(BOAT_WATER))}: their water patch and waterline are removed and the hull closed.", "",
         "| asset | emoji | author |", "|---|---|---|",
         *[f"| {a['id']} | {a['title']} | {a['author']} |" for a in om],
         "", "## Abstract Scenes clipart", "",
@@ -511,7 +636,7 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "Curation notes (pictures chosen by looking at a contact sheet, `--contact-sheet`):", "",
         *[f"- {k}: {v}" for k, v in NOTES.items()],
         "- not imported (no picture that shows the whole object): lion, frog, fox, wolf (OpenMoji draws faces only),",
-        "  microwave, oven, refrigerator, sink, fire hydrant, parking meter, vase, surfboard, snowboard, kite surfer.",
+        "  parking meter, snowboard, kite surfer.",
         "",
     ]
     (out / "README.md").write_text("\n".join(readme), encoding="utf-8")

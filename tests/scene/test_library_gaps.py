@@ -1,0 +1,130 @@
+"""Gaps of the embedded library filled by sketchbot drawings, and boats without their patch of water."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+from types import ModuleType
+
+import cv2
+import numpy as np
+import pytest
+
+from app.scene import EmbeddedLibrary
+from app.scene.render import Cutout
+
+ROOT = Path(__file__).resolve().parents[2]
+OM_WATER = (146, 211, 245)  # OpenMoji's light blue #92d3f5, the water fill
+BOATS = ("openmoji-26F5", "openmoji-1F6A4", "openmoji-1F6E5")
+
+DRAWN = {
+    "fire hydrant": ("hydrant", "fire plug", "fire hydrants"),
+    "vase": ("flower vase", "vases"),
+    "microwave": ("microwave oven", "microwaves"),
+    "oven": ("stove", "cooker", "kitchen stove"),
+    "refrigerator": ("fridge", "freezer", "fridges"),
+    "sink": ("washbasin", "wash basin", "kitchen sink"),
+    "surfboard": ("surf board", "surfboards"),
+}
+
+
+@pytest.fixture(scope="module")
+def importer() -> ModuleType:
+    spec = importlib.util.spec_from_file_location("import_library", ROOT / "scripts" / "import_library.py")
+    mod = importlib.util.module_from_spec(spec)  # type: ignore[arg-type]
+    spec.loader.exec_module(mod)  # type: ignore[union-attr]
+    return mod
+
+
+def _cutout(library: EmbeddedLibrary, aid: str, size: int = 160) -> Cutout:
+    aspect = library.assets[aid].aspect
+    w, h = (size, round(size / aspect)) if aspect >= 1 else (round(size * aspect), size)
+    return library.cutout(aid, w, h)
+
+
+def _enclosed(line: np.ndarray) -> np.ndarray:
+    """Pixels the line art encloses (ink included): everything a flood fill from outside cannot reach."""
+    free = np.pad((line <= 128).astype(np.uint8), 1, constant_values=1)
+    mask = np.zeros((free.shape[0] + 2, free.shape[1] + 2), np.uint8)
+    cv2.floodFill(free, mask, (0, 0), 2)
+    return free[1:-1, 1:-1] != 2
+
+
+def _outlined_fraction(cut: Cutout) -> float:
+    """Share of the colour silhouette that lies inside the line art's closed outlines."""
+    sil = cut.colour[:, :, 3] > 128
+    return float((_enclosed(cut.line) & sil).sum() / sil.sum())
+
+
+def _water_fraction(cut: Cutout) -> float:
+    sil = cut.colour[:, :, 3] > 128
+    water = np.all(np.abs(cut.colour[:, :, :3].astype(int) - OM_WATER) < 12, axis=2) & sil
+    return float(water.sum() / sil.sum())
+
+
+@pytest.mark.parametrize("label", sorted(DRAWN))
+def test_drawn_labels_resolve_through_their_synonyms(library: EmbeddedLibrary, label: str) -> None:
+    assert library.resolve(label) == label
+    for name in DRAWN[label]:
+        assert library.resolve(name) == label, name
+    first = library.search(label)[0]
+    assert first.key.startswith("sketchbot-") and " " not in first.key
+    assert first.provenance.licence == "MIT" and first.provenance.source == "sketchbot"
+
+
+def test_no_new_synonym_steals_another_object(library: EmbeddedLibrary) -> None:
+    assert library.resolve("microwave oven") == "microwave"  # not the oven
+    assert library.resolve("washing machine") == "washing machine"
+    assert library.resolve("skateboard") == "skateboard"
+    assert library.resolve("fire engine") == "fire engine"
+    assert library.resolve("fire") == "fire"
+
+
+@pytest.mark.parametrize("label", sorted(DRAWN))
+def test_drawn_pictures_are_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
+    cut = _cutout(library, library.search(label)[0].key)
+    sil = cut.colour[:, :, 3] > 128
+    ink = cut.line > 128
+    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
+    assert sil.sum() > 2.0 * ink.sum()  # filled, so an object in front hides what is behind it
+    assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+
+
+@pytest.mark.parametrize("aid", BOATS)
+def test_boats_carry_no_water(library: EmbeddedLibrary, aid: str) -> None:
+    cut = _cutout(library, aid)
+    assert _water_fraction(cut) < 0.05  # 1F6A4 keeps its small light-blue windscreen; the water was > 50 %
+    assert _outlined_fraction(cut) > 0.97  # the hull is closed where the waterline used to be its bottom
+    x, y, w, h = library.assets[aid].box
+    assert y + h < 56  # the content box ends at the hull, not at the bottom of the water (63-68)
+
+
+def test_the_canoe_keeps_its_picture(library: EmbeddedLibrary, importer: ModuleType) -> None:
+    assert "1F6F6" not in importer.BOAT_WATER
+    assert "openmoji-1F6F6" in [c.key for c in library.search("canoe", limit=10)]
+    colour = (library.root / library.assets["openmoji-1F6F6"].colour_file).read_text(encoding="utf-8")
+    assert 'fill="#61b2e4"' in colour
+
+
+def test_strip_water_drops_the_marked_elements_and_closes_the_hull(importer: ModuleType) -> None:
+    markers, closing = importer.BOAT_WATER["26F5"]
+    water = '<path fill="#92d3f5" d="m64.4414,44.7846v18.7598H7z"/>'
+    wave = '<path fill="none" stroke="#000" stroke-width="2" d="m8.1621,44.7846c2.68,0,8,2.68,13,2.68"/>'
+    frame = '<polyline fill="none" points="64.4414 63.5444 7.2688 63.5444"/>'
+    sail = '<polygon fill="#d0cfce" points="38 8 38 35 55 35"/>'
+    colour = f'<svg><g id="color">{sail}{frame}{water}</g><g id="line">{wave}</g></svg>'
+    line = f'<svg><g id="line">{wave}</g></svg>'
+    new_line, new_colour = importer.strip_water("26F5", line, colour)
+    for gone in (water, wave, frame):
+        assert gone not in new_colour and gone not in new_line
+    assert sail in new_colour
+    assert closing in new_line and closing in new_colour
+    with pytest.raises(ValueError, match="no element matches"):
+        importer.strip_water("26F5", line, f'<svg><g id="color">{sail}</g><g id="line"></g></svg>')
+
+
+def test_readme_no_longer_calls_the_drawn_labels_missing() -> None:
+    readme = (ROOT / "data" / "library" / "README.md").read_text(encoding="utf-8")
+    missing = readme.split("not imported (no picture that shows the whole object)")[1]
+    for label in DRAWN:
+        assert label not in missing, label
