@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from app.errors import BusyError, ConflictError, NotFoundError, SketchbotError, SketchbotInputError
-from app.pipeline import Pipeline, ProgressEvent, SceneState
-from app.store import SceneStore
+from app.pipeline import ARTEFACTS, Pipeline, ProgressEvent, SceneState
+from app.store import RevisionRow, SceneStore
 
 T = TypeVar("T")
 
@@ -171,6 +171,10 @@ class SceneService:
             "links": links(scene_id, rev.n),
         }
 
+    def has_channel(self, scene_id: str) -> bool:
+        """Whether the scene has a progress channel (a run under way, or one that finished lately)."""
+        return scene_id in self._channels
+
     async def events(self, scene_id: str) -> AsyncIterator[dict[str, Any]]:
         """Progress events of the scene's current run; one ``idle`` event when nothing runs."""
         channel = self._channels.get(scene_id)
@@ -315,7 +319,7 @@ class SceneService:
             while len(self._cache) > self._cache_size:
                 self._cache.popitem(last=False)
 
-    def _previous_of(self, scene_id: str, n: int):  # noqa: ANN202 - RevisionRow
+    def _previous_of(self, scene_id: str, n: int) -> RevisionRow:
         """The revision an undo of revision ``n`` returns to, following earlier undos back."""
         revisions = {r.n: r for r in self.store.list_revisions(scene_id)}
         # Walk the undo chain: each undo revision points back to the edits list it restored; the
@@ -346,7 +350,6 @@ def links(scene_id: str, n: int) -> dict[str, str]:
     rev = f"{base}/revisions/{n}"
     out = {"self": rev, "scene": base, "revisions": f"{base}/revisions", "events": f"{base}/events",
            "edits": f"{base}/edits", "undo": f"{base}/undo"}
-    for name in ("scene.png", "preview.png", "drawing.svg", "trajectory.json", "trajectory.csv", "program.mod",
-                 "drawing.gcode", "scene.json"):
+    for name in ARTEFACTS:
         out[name] = f"{rev}/{name}"
     return out

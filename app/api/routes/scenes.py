@@ -117,7 +117,7 @@ async def undo(scene_id: str = SCENE_ID, service: SceneService = Depends(get_ser
     response_class=StreamingResponse,
 )
 async def events(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)) -> StreamingResponse:
-    if scene_id not in service._channels:  # noqa: SLF001 - 404 before the stream starts
+    if not service.has_channel(scene_id):  # a scene still being made has no row yet; others: 404 now
         service.store.get_scene(scene_id)
 
     async def stream() -> AsyncIterator[bytes]:
