@@ -38,23 +38,6 @@ def ours(plants, specs):  # noqa: ANN001, ANN201
     return p, k, supcon(p, k)
 
 
-def reference(faudes, fplants, fspecs):  # noqa: ANN001, ANN201
-    def compose(xs):  # noqa: ANN001, ANN202
-        acc = xs[0]
-        for x in xs[1:]:
-            r = faudes.System()
-            faudes.Parallel(acc, x, r)
-            acc = r
-        return acc
-
-    p = compose(fplants)
-    k = compose(fspecs)
-    faudes.InvProject(k, p.Alphabet())  # no-op on these instances (spec alphabet = plant alphabet)
-    s = faudes.System()
-    faudes.SupCon(p, k, s)
-    return p, k, s
-
-
 def best(fn, repeat: int):  # noqa: ANN001, ANN201
     t_best, out = float("inf"), None
     for _ in range(repeat):
@@ -70,9 +53,8 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=1, help="best of N runs per engine")
     ap.add_argument("--verify", action="store_true", help="also check language equality of the supervisors")
     args = ap.parse_args()
-    import faudes  # noqa: PLC0415 - dev dependency
 
-    from app.des.reference import from_faudes, to_faudes  # noqa: PLC0415
+    from app.des.reference import faudes_supcon_systems, from_faudes, to_faudes  # noqa: PLC0415
 
     hdr = (
         f"{'instance':9} {'plant Q':>8} {'plant T':>9} {'sup Q':>7} {'sup T':>8} {'ours s':>8} "
@@ -91,7 +73,7 @@ def main() -> None:
         tracemalloc.stop()
         fplants = [to_faudes(g) for g in plants]
         fspecs = [to_faudes(g) for g in specs]
-        t_ref, (fp, _, fs) = best(lambda: reference(faudes, fplants, fspecs), args.repeat)  # noqa: B023
+        t_ref, (fp, _, fs) = best(lambda: faudes_supcon_systems(fplants, fspecs), args.repeat)  # noqa: B023
         same = (p.n_states, p.n_transitions, s.n_states, s.n_transitions) == (
             fp.Size(),
             fp.TransRelSize(),

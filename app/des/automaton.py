@@ -273,22 +273,20 @@ class Automaton:
         return self._namer(q) if self._namer else f"q{q}"
 
     def state_id(self, name: str) -> int:
-        ids = self._cache.get("state_ids")
-        if ids is None:
-            ids = self._cache["state_ids"] = {n: i for i, n in enumerate(self.states)}
-        try:
-            return ids[name]
-        except KeyError:
-            raise DESError(f"automaton {self.name!r} has no state {name!r}") from None
+        return self._name_id("state", self.states, name)
 
     def event_id(self, name: str) -> int:
-        ids = self._cache.get("event_ids")
+        return self._name_id("event", self.events, name)
+
+    def _name_id(self, kind: str, names: Sequence[str], name: str) -> int:
+        """Id of a state or event name, through a name -> id map built once per automaton."""
+        ids = self._cache.get(f"{kind}_ids")
         if ids is None:
-            ids = self._cache["event_ids"] = {n: i for i, n in enumerate(self.events)}
+            ids = self._cache[f"{kind}_ids"] = {n: i for i, n in enumerate(names)}
         try:
             return ids[name]
         except KeyError:
-            raise DESError(f"automaton {self.name!r} has no event {name!r}") from None
+            raise DESError(f"automaton {self.name!r} has no {kind} {name!r}") from None
 
     def has_event(self, name: str) -> bool:
         try:
