@@ -7,18 +7,13 @@ Runs schemathesis' own CLI (its pytest plugin does not support this pytest) agai
 from __future__ import annotations
 
 import shutil
-import socket
 import subprocess
 import sys
-import threading
-import time
 from pathlib import Path
 
 import pytest
-import uvicorn
 
-from app.api import create_app
-from app.settings import Settings
+from tests.live_server import live_server
 
 CHECKS = ",".join([
     "not_a_server_error",
@@ -32,20 +27,8 @@ CHECKS = ",".join([
 
 @pytest.fixture(scope="module")
 def base_url(tmp_path_factory):
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    app = create_app(Settings(data_dir=tmp_path_factory.mktemp("schema-data")))
-    srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
-    thread = threading.Thread(target=srv.run, daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 60
-    while not srv.started:
-        assert time.monotonic() < deadline, "server did not start"
-        time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}"
-    srv.should_exit = True
-    thread.join(10)
+    with live_server(tmp_path_factory.mktemp("schema-data")) as url:
+        yield url
 
 
 @pytest.mark.slow
