@@ -172,8 +172,7 @@ class Pipeline:
             if command.kind is EditKind.UNDO:
                 raise SketchbotInputError("'undo' goes back to the previous revision: use the undo action")
             description = _edited_description(state.description, command)
-            if len(description.entities) > self.max_objects:
-                raise SketchbotInputError(f"a scene holds at most {self.max_objects} objects")
+            self._check_object_count(description, "the edit would make it")
         # An edit changes the layout inside the tuning supervisor's run (scene stage), not by replanning.
         report(ProgressEvent("stage_skipped", "layout", {"reason": "the edit moves objects within the scene stage"}))
         with self._stage("scene", report, timings), self._scene_lock:
@@ -261,11 +260,14 @@ class Pipeline:
     def _plan_layout(self, description: Description, seed: int) -> Layout:
         return layout.plan_layout(description, seed=seed, has_asset=self.library.has_label)
 
-    def _check_drawable(self, description: Description) -> None:
+    def _check_object_count(self, description: Description, what: str) -> None:
         if len(description.entities) > self.max_objects:
             raise SketchbotInputError(
-                f"the description names {len(description.entities)} objects; a scene holds at most {self.max_objects}"
+                f"{what} {len(description.entities)} objects; a scene holds at most {self.max_objects}"
             )
+
+    def _check_drawable(self, description: Description) -> None:
+        self._check_object_count(description, "the description names")
         if not any(self.library.has_label(e.label) for e in description.entities):
             labels = ", ".join(sorted({repr(e.label) for e in description.entities}))
             raise SketchbotInputError(f"no drawable object: the library has no picture of {labels}")

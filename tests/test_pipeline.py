@@ -70,3 +70,12 @@ def test_only_unknown_objects_is_an_input_error(pipeline):
 def test_undo_is_not_an_edit(pipeline):
     with pytest.raises(SketchbotInputError, match="undo"):
         pipeline.edit(pipeline.create(REFERENCE, 0), "undo")
+
+
+def test_more_objects_than_a_scene_holds_is_an_input_error():
+    small = Pipeline(max_objects=3)
+    with pytest.raises(SketchbotInputError, match="names 4 objects; a scene holds at most 3"):
+        small.create("A dog, a cat, a bird and a horse.", 0)
+    state = small.create(REFERENCE, 0)
+    with pytest.raises(SketchbotInputError, match="would make it 4 objects; a scene holds at most 3"):
+        small.edit(state, "add a bird above the dog")
