@@ -7,8 +7,15 @@ Inputs (each as generated and shuffled: random order and directions):
 - OpenMoji line art composed into a scene (resvg raster -> sketchbot stroke extraction), when OpenMoji SVGs exist.
 
 For each: vpype ``linemerge linesort`` and ``linemerge linesort --two-opt`` and ours; pen-up length (mm), pen
-lifts, wall time; our ratio to vpype's best pen-up and to its time; and a lower bound: the minimum spanning tree
-over stroke ends where each stroke's own ends (every vertex for a closed stroke) are joined at zero cost.
+lifts, wall time; our ratio to vpype's best pen-up and to its time; and two lower bounds:
+- MST: the minimum spanning tree over stroke ends where each stroke's own ends (every vertex for a closed
+  stroke) are joined at zero cost;
+- matching (up to 8,000 odd nodes): the pen-up moves of any plan, plus one free move from its last point back to
+  its first, join up every odd-degree node of the line network (crossings are nodes: the pen may turn there) so
+  they cost at least a minimum perfect matching of those nodes with two free partners, and at least half the
+  assignment problem over them (the matching's LP relaxation; ``scipy.optimize.linear_sum_assignment``). The
+  network is the one ``plan_paths`` draws (:func:`node_crossings` + :func:`merge_strokes`), so the bound holds
+  for vpype's plans (which never turn at a crossing) as well as for ours.
 
 Pen-up length is counted the same way for all: vpype's ``pen_up_length`` and ``Drawing.pen_up_length`` both sum
 the moves from each stroke's end to the next stroke's start (the move from the pen's home to the first stroke is
@@ -33,15 +40,17 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+from scipy.optimize import linear_sum_assignment
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import minimum_spanning_tree
 from scipy.spatial import Delaunay
+from scipy.spatial.distance import cdist
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from app.motion.export import drawing_to_svg, svg_to_drawing  # noqa: E402
 from app.motion.model import Drawing  # noqa: E402
-from app.motion.paths import PathParams, plan_paths  # noqa: E402
+from app.motion.paths import PathParams, merge_strokes, node_crossings, plan_paths  # noqa: E402
 from app.motion.strokes import extract_drawing  # noqa: E402
 
 PX_MM = 25.4 / 96.0
@@ -167,6 +176,28 @@ def mst_lower_bound(d: Drawing) -> float:
     return float(minimum_spanning_tree(coo_matrix((ww, (rows, cols)), shape=(n, n))).sum())
 
 
+def matching_lower_bound(d: Drawing, params: PathParams | None = None, max_nodes: int = 8000) -> float | None:
+    """Half the assignment relaxation of the min perfect matching over the network's odd nodes (see top)."""
+    p = params or PathParams()
+    strokes = [s for s in d.strokes if len(s) > 1]
+    strokes = merge_strokes(node_crossings(strokes, p.join_tolerance_mm, p.max_crossings), p.join_tolerance_mm)
+    # every odd node ends exactly one stroke of the Euler decomposition; closed strokes have none
+    ends = [s[[0, -1]] for s in strokes if not np.array_equal(s[0], s[-1])]
+    if not ends:  # closed loops only: no odd node, the bound says nothing
+        return 0.0
+    if 2 * len(ends) > max_nodes:
+        return None
+    pts = np.concatenate(ends)
+    m = len(pts)
+    big = 1e9
+    cost = np.zeros((m + 2, m + 2))  # two free partners: the plan's first and last point
+    cost[:m, :m] = cdist(pts, pts)
+    np.fill_diagonal(cost, big)
+    cost[m:, m:] = big
+    rows, cols = linear_sum_assignment(cost)
+    return float(cost[rows, cols].sum() / 2)
+
+
 def run_vpype(svg_path: str, pipeline: str) -> tuple[float, int, float, float]:
     import vpype as vp
     import vpype_cli
@@ -199,12 +230,15 @@ def bench_case(name: str, d: Drawing, rows: list[dict], long_s: float = 0.0) -> 
             results[f"reference: plan_paths {long_s:g} s"] = (ref.pen_up_length(), len(ref.strokes) - 1,
                                                              time.perf_counter() - t, ref.pen_down_length())
         lb = mst_lower_bound(drawing)
+        lb_match = matching_lower_bound(drawing)
     best_label = min((k for k in results if k.startswith("vpype")), key=lambda k: results[k][0])
     best_up, _, best_t, _ = results[best_label]
     down_in = drawing.pen_down_length()
     print(f"\n## {name}: {len(drawing.strokes)} strokes, pen-down {down_in:.0f} mm, "
           f"input pen-up {drawing.pen_up_length():.0f} mm, MST lower bound {lb:.0f} mm "
-          f"({lb / best_up:.3f} x vpype best)")
+          f"({lb / best_up:.3f} x vpype best), matching lower bound "
+          + ("not computed (too big)" if lb_match is None else "0 (no odd node)" if lb_match == 0
+             else f"{lb_match:.0f} mm ({lb_match / best_up:.3f} x)"))
     print(f"{'':36s} {'pen-up mm':>10s} {'lifts':>6s} {'time s':>8s} {'pen-down':>9s}")
     for label, (up, lifts, t, down) in results.items():
         print(f"{label:36s} {up:10.1f} {lifts:6d} {t:8.3f} {down / down_in:9.4f}")
@@ -214,7 +248,7 @@ def bench_case(name: str, d: Drawing, rows: list[dict], long_s: float = 0.0) -> 
     up, lifts, t, down = results["sketchbot plan_paths"]
     ratio_up, ratio_t = up / best_up, t / best_t
     print(f"ours / vpype best ({best_label[6:]}): pen-up {ratio_up:.3f}, time {ratio_t:.2f}, "
-          f"lifts {lifts}/{results[best_label][1]}; ours / lower bound {up / max(lb, 1e-9):.3f}")
+          f"lifts {lifts}/{results[best_label][1]}; ours / lower bound {up / max(lb, lb_match or 0, 1e-9):.3f}")
     rows.append({"case": name, "up_ratio": ratio_up, "time_ratio": ratio_t, "down_ratio": down / down_in})
 
 
