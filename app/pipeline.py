@@ -291,11 +291,11 @@ class Pipeline:
 
 def _edited_description(description: Description, command: EditCommand) -> Description:
     """The description as an add or remove edit leaves it (other edits keep it as it is)."""
-    if command.kind is EditKind.ADD and command.new_entity is not None:
-        entities: tuple[Entity, ...] = (*description.entities, command.new_entity)
+    if command.kind is EditKind.ADD and command.new_entities:
+        entities: tuple[Entity, ...] = (*description.entities, *command.new_entities)
         frames = description.frames
         if command.relation is not None and command.theme is not None:
-            frames = (*frames, RelationFrame(command.new_entity.id, command.relation, (command.theme,)))
+            frames = (*frames, *(RelationFrame(e.id, command.relation, (command.theme,)) for e in command.new_entities))
         return dataclasses.replace(description, entities=entities, frames=frames)
     if command.kind is EditKind.REMOVE and command.target is not None:
         gone = command.target

@@ -55,6 +55,16 @@ def test_add_and_remove_keep_the_drm_consistent(pipeline):
     assert all(o["label"] != "chair" for o in record["objects"])
 
 
+def test_add_two_objects_adds_two(pipeline):
+    state = pipeline.edit(pipeline.create(REFERENCE, 0), "add two birds above the dog")
+    record = pipeline.record(state)
+    birds = [o for o in record["layout"]["objects"] if o["label"] == "bird"]
+    assert [b["id"] for b in birds] == ["bird_1", "bird_2"] and birds[0]["box"] != birds[1]["box"]
+    assert {"bird_1", "bird_2"} <= set(record["drm"]["ids"])
+    assert sum(r["agent"].startswith("bird") and r["relation"] == "above" for r in record["layout"]["relations"]) == 2
+    assert [i.id for i in state.scene.instances][-2:] == ["bird_1", "bird_2"]
+
+
 def test_label_without_picture_is_reported_not_substituted(pipeline):
     state = pipeline.create("A lion stands next to a dog.", 0)
     assert "lion" in state.scene.missing

@@ -277,23 +277,30 @@ def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequenc
     kinds: dict[str, list[str]] = {}
     for p in new_m.properties:
         kinds.setdefault(lx.property_kind(p), []).append(p)
-    new_entity = Entity(
-        id=f"{new_m.label.replace(' ', '_')}_{n}",
-        label=new_m.label,
-        text=new_m.text,
-        properties=tuple(new_m.properties),
-        property_kinds={k: tuple(v) for k, v in kinds.items()},
+    if new_m.count > lx.MAX_COUNT:
+        raise _fail(text, f"add {new_m.text}", f"at most {lx.MAX_COUNT} objects can be added at once")
+    # "add two birds" / "add birds": the mention's count (a plural without a number is two, as in descriptions)
+    new_entities = tuple(
+        Entity(
+            id=f"{new_m.label.replace(' ', '_')}_{n + k}",
+            label=new_m.label,
+            text=new_m.text,
+            properties=tuple(new_m.properties),
+            property_kinds={kind: tuple(v) for kind, v in kinds.items()},
+        )
+        for k in range(max(1, new_m.count))
     )
+    first = new_entities[0]
     for p in phrases:
         if p.start < new_m.end:
             continue
         theme_m = next((m for m in mentions if m.start >= p.end and m is not new_m), None)
         if theme_m is None:
             continue
-        theme = _resolve(theme_m, doc, entities, text, f"add {new_entity.label}")
-        return EditCommand(kind=EditKind.ADD, text=text, target=new_entity.id, relation=p.relation,
-                           theme=theme, new_entity=new_entity)
-    return EditCommand(kind=EditKind.ADD, text=text, target=new_entity.id, new_entity=new_entity)
+        theme = _resolve(theme_m, doc, entities, text, f"add {first.label}")
+        return EditCommand(kind=EditKind.ADD, text=text, target=first.id, relation=p.relation,
+                           theme=theme, new_entities=new_entities)
+    return EditCommand(kind=EditKind.ADD, text=text, target=first.id, new_entities=new_entities)
 
 
 __all__ = ["EXAMPLES", "parse_edit"]

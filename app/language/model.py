@@ -148,7 +148,7 @@ class EditCommand:
     ``target`` is the label (or entity id) the edit names; ``factor`` scales size for zoom;
     ``offset`` is a move in canvas fractions (dx, dy; y down); ``relation``/``theme`` place the target
     relative to another object ("put the cat on the sofa", "add a bird above the dog");
-    ``new_entity`` carries the object an ``add`` introduces.
+    ``new_entities`` carries the objects an ``add`` introduces ("add two birds": two), ``new_entity`` the first.
     """
 
     kind: EditKind
@@ -158,7 +158,11 @@ class EditCommand:
     offset: tuple[float, float] | None = None
     relation: Relation | None = None
     theme: str | None = None
-    new_entity: Entity | None = None
+    new_entities: tuple[Entity, ...] = ()
+
+    @property
+    def new_entity(self) -> Entity | None:
+        return self.new_entities[0] if self.new_entities else None
 
     def to_dict(self) -> dict[str, object]:
         return {
@@ -170,4 +174,5 @@ class EditCommand:
             "relation": self.relation.value if self.relation else None,
             "theme": self.theme,
             "new_entity": self.new_entity.to_dict() if self.new_entity else None,
+            "new_entities": [e.to_dict() for e in self.new_entities],
         }

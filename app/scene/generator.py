@@ -542,12 +542,21 @@ class SceneGenerator:
     def _edit_add(self, gen: _Generation, rt: SupervisorRuntime, scene: Scene, layout: Layout,
                   description: Description, edit: EditCommand, drawn: list[_Drawn], seed: int,
                   ) -> tuple[Scene, Layout]:
-        entity = edit.new_entity
-        if entity is None:
+        entities = list(edit.new_entities)
+        if not entities:
             if not edit.target:
                 raise SketchbotInputError(f"add what? the edit {edit.text!r} names no object")
-            entity = Entity(id=_fresh_id(edit.target, [o.id for o in layout.objects]), label=edit.target,
-                            text=edit.target)
+            entities = [Entity(id=_fresh_id(edit.target, [o.id for o in layout.objects]), label=edit.target,
+                               text=edit.target)]
+        new_layout, desc = layout, description
+        # one tuning run (add, retrieve_img, resize, merge) per object: "add two birds" places two
+        for entity in entities:
+            new_layout, desc = self._add_one(gen, rt, new_layout, desc, edit, entity, drawn, seed)
+        new_layout = _recheck(new_layout, desc)
+        return self._render(drawn, scene.context, scene.seed, gen.trace, list(scene.missing)), new_layout
+
+    def _add_one(self, gen: _Generation, rt: SupervisorRuntime, layout: Layout, description: Description,
+                 edit: EditCommand, entity: Entity, drawn: list[_Drawn], seed: int) -> tuple[Layout, Description]:
         if any(o.id == entity.id for o in layout.objects):
             entity = replace(entity, id=_fresh_id(entity.label, [o.id for o in layout.objects]))
         gen.obj = entity.id
@@ -574,8 +583,7 @@ class SceneGenerator:
             theme_id = drawn[self._target_index(drawn, edit.theme, edit.text)].instance.id
             frames.append(RelationFrame(agent=entity.id, relation=edit.relation, themes=(theme_id,)))
         desc = replace(description, entities=(*description.entities, entity), frames=tuple(frames))
-        new_layout = _recheck(new_layout, desc)
-        return self._render(drawn, scene.context, scene.seed, gen.trace, list(scene.missing)), new_layout
+        return new_layout, desc
 
 
 # ---------------------------------------------------------------------- box arithmetic (pixels)

@@ -81,6 +81,25 @@ def test_add(entities):
     assert (e.relation, e.theme) == (Relation.NEXT_TO, "chair_1")
 
 
+@pytest.mark.parametrize(("text", "ids"), [
+    ("add two birds above the dog", ["bird_1", "bird_2"]),
+    ("add 3 dogs", ["dog_2", "dog_3", "dog_4"]),
+    ("add a couple of birds", ["bird_1", "bird_2"]),
+    ("add birds", ["bird_1", "bird_2"]),
+    ("add a bird", ["bird_1"]),
+])
+def test_add_several(entities, text, ids):
+    e = parse_edit(text, entities)
+    assert e.kind is EditKind.ADD and [n.id for n in e.new_entities] == ids and e.target == ids[0]
+    assert e.to_dict()["new_entities"][-1]["id"] == ids[-1]
+
+
+def test_add_too_many_is_an_input_error(entities):
+    for text in ("add twenty birds", "add 13 birds", "add a hundred birds"):
+        with pytest.raises(SketchbotInputError, match="at most 12"):
+            parse_edit(text, entities)
+
+
 def test_undo(entities):
     assert parse_edit("undo", entities).kind is EditKind.UNDO
     assert parse_edit("Undo that, please.", entities).kind is EditKind.UNDO

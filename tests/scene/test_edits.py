@@ -134,7 +134,7 @@ def test_add_relative_to_theme(generator: SceneGenerator, dog_sofa) -> None:
     scene = generator.generate(layout, desc, seed=0)
     bird = Entity("bird_1", "bird", "bird")
     edit = EditCommand(EditKind.ADD, "add a bird above the dog", "bird", relation=Relation.ABOVE, theme="dog",
-                       new_entity=bird)
+                       new_entities=(bird,))
     new, new_layout = generator.apply_edit(scene, layout, desc, edit, seed=0)
     _same_except(scene, new, "bird_1")
     b, d = new.instance("bird_1").box_px, new.instance("dog_1").box_px
