@@ -168,7 +168,7 @@ class Pipeline:
         timings: dict[str, float] = {}
         with self._stage("language", report, timings):
             with self._language_lock:
-                command = language.parse_edit(edit_text, state.description.entities)
+                command = language.parse_edit(edit_text, state.description.entities, _previous_target(state))
             if command.kind is EditKind.UNDO:
                 raise SketchbotInputError("'undo' goes back to the previous revision: use the undo action")
             description = _edited_description(state.description, command)
@@ -287,6 +287,16 @@ class Pipeline:
         yield
         timings[name] = time.perf_counter() - start
         report(ProgressEvent("stage_finished", name, {"seconds": round(timings[name], 4)}))
+
+
+def _previous_target(state: SceneState) -> str | None:
+    """The object the last edit changed or added ("it" in the next edit); a removed object is no referent."""
+    for command in reversed(state.edit_commands):
+        if command.kind is EditKind.REMOVE:
+            return None
+        if command.target is not None:
+            return command.target
+    return None
 
 
 def _edited_description(description: Description, command: EditCommand) -> Description:

@@ -65,6 +65,18 @@ def test_add_two_objects_adds_two(pipeline):
     assert [i.id for i in state.scene.instances][-2:] == ["bird_1", "bird_2"]
 
 
+def test_it_in_an_edit_is_the_object_of_the_previous_edit(pipeline):
+    state = pipeline.edit(pipeline.create(REFERENCE, 0), "make the dog bigger")
+    before = {o.id: o.box for o in state.layout.objects}
+    state = pipeline.edit(state, "make it smaller")
+    after = {o.id: o.box for o in state.layout.objects}
+    assert after["dog_1"][2] < before["dog_1"][2]
+    assert all(after[k] == before[k] for k in before if k != "dog_1")
+    state = pipeline.edit(state, "remove the chair")
+    with pytest.raises(SketchbotInputError, match="could be any of the objects"):
+        pipeline.edit(state, "make it bigger")
+
+
 def test_label_without_picture_is_reported_not_substituted(pipeline):
     state = pipeline.create("A lion stands next to a dog.", 0)
     assert "lion" in state.scene.missing

@@ -80,11 +80,13 @@ def _fail(text: str, understood: str, reason: str) -> SketchbotInputError:
     )
 
 
-def parse_edit(text: str, entities: Sequence[Entity]) -> EditCommand:
+def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = None) -> EditCommand:
     """Read one edit against the entities of the current scene (Table 4.1 events plus add/remove/undo).
 
     ``target`` and ``theme`` of the result are entity ids of ``entities``; an ``add`` carries the new
-    :class:`Entity` (id numbered after the scene's entities of that label).
+    :class:`Entity` objects (ids numbered after the scene's entities of that label). ``previous`` is the id of
+    the object the previous edit changed or added: "it" means that object ("make the dog bigger", "now move it
+    to the left"); without it, "it" is understood only in a scene of one object.
     """
     if not isinstance(text, str) or not text.strip():
         raise _fail(str(text), "", "the edit is empty")
@@ -98,10 +100,10 @@ def parse_edit(text: str, entities: Sequence[Entity]) -> EditCommand:
     if flat in _UNDO or flat.split()[:1] == ["undo"]:
         return EditCommand(kind=EditKind.UNDO, text=text)
     doc = load_nlp()(normalise_space(text))
-    return _read(doc, text, entities)
+    return _read(doc, text, entities, previous if previous in {e.id for e in entities} else None)
 
 
-def _read(doc: Doc, text: str, entities: Sequence[Entity]) -> EditCommand:
+def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None) -> EditCommand:
     words = [t.lower_ for t in doc]
     lemmas = [t.lemma_.lower() for t in doc]
     lemma_set = set(lemmas) | set(words)
@@ -124,12 +126,12 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity]) -> EditCommand:
         raise _fail(text, understood, "no edit command found (make bigger/smaller, move, swap, add, remove, undo)")
 
     if kind is EditKind.ADD:
-        return _read_add(doc, text, entities, mentions, phrases)
+        return _read_add(doc, text, entities, mentions, phrases, previous)
 
     target_m = _first_target(mentions, phrases)
     if target_m is None:
         raise _fail(text, kind.value, "it names no object of the scene to change")
-    target = _resolve(target_m, doc, entities, text, kind.value)
+    target = _resolve(target_m, doc, entities, text, kind.value, previous)
 
     if kind in (EditKind.REMOVE, EditKind.CHANGE_IMG):
         return EditCommand(kind=kind, text=text, target=target)
@@ -147,7 +149,7 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity]) -> EditCommand:
         theme_m = next((m for m in mentions if m.start >= p.end and m is not target_m), None)
         if theme_m is None:
             continue
-        theme = _resolve(theme_m, doc, entities, text, f"move {target}")
+        theme = _resolve(theme_m, doc, entities, text, f"move {target}", previous)
         if theme == target:
             continue
         return EditCommand(kind=EditKind.MOVE, text=text, target=target, relation=p.relation, theme=theme)
@@ -240,12 +242,15 @@ def _ordinal(doc: Doc, m: Mention) -> int | None:
     return None
 
 
-def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, understood: str) -> str:
+def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, understood: str,
+             previous: str | None = None) -> str:
     """The entity id a phrase of an edit names, or an error that lists the scene's objects."""
     known = ", ".join(e.id for e in entities) or "none"
     if m.kind == "pronoun":
         if len(entities) == 1:
             return entities[0].id
+        if previous is not None and m.pronoun != "they":  # "them" after "add two birds" is not one bird
+            return previous
         raise _fail(text, understood, f"'{m.text}' could be any of the objects ({known}); name the object")
     # an entity id typed as is ("dog_2")
     for t in doc[m.start : m.end + 2] if m.end + 2 <= len(doc) else doc[m.start :]:
@@ -267,7 +272,7 @@ def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, unders
 
 
 def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequence[Mention],
-              phrases: Sequence[PhraseMatch]) -> EditCommand:
+              phrases: Sequence[PhraseMatch], previous: str | None) -> EditCommand:
     new_m = next((m for m in mentions if m.kind == "object"), None)
     if new_m is None:
         raise _fail(text, "add", "it names no object to add")
@@ -297,7 +302,7 @@ def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequenc
         theme_m = next((m for m in mentions if m.start >= p.end and m is not new_m), None)
         if theme_m is None:
             continue
-        theme = _resolve(theme_m, doc, entities, text, f"add {first.label}")
+        theme = _resolve(theme_m, doc, entities, text, f"add {first.label}", previous)
         return EditCommand(kind=EditKind.ADD, text=text, target=first.id, relation=p.relation,
                            theme=theme, new_entities=new_entities)
     return EditCommand(kind=EditKind.ADD, text=text, target=first.id, new_entities=new_entities)

@@ -100,6 +100,26 @@ def test_add_too_many_is_an_input_error(entities):
             parse_edit(text, entities)
 
 
+@pytest.mark.parametrize(("text", "target", "theme"), [
+    ("make it bigger", "sofa_1", None),
+    ("move it to the left", "sofa_1", None),
+    ("put the chair next to it", "chair_1", "sofa_1"),
+    ("add a bird above it", "bird_1", "sofa_1"),
+])
+def test_it_is_the_object_of_the_previous_edit(entities, text, target, theme):
+    e = parse_edit(text, entities, previous="sofa_1")
+    assert (e.target, e.theme) == (target, theme)
+
+
+def test_it_without_a_previous_edit_or_plural_is_an_input_error(entities):
+    with pytest.raises(SketchbotInputError, match="could be any of the objects"):
+        parse_edit("make it bigger", entities)
+    with pytest.raises(SketchbotInputError, match="could be any of the objects"):
+        parse_edit("make them bigger", entities, previous="sofa_1")
+    with pytest.raises(SketchbotInputError, match="could be any of the objects"):
+        parse_edit("make it bigger", entities, previous="lion_1")  # no longer (or never) in the scene
+
+
 def test_undo(entities):
     assert parse_edit("undo", entities).kind is EditKind.UNDO
     assert parse_edit("Undo that, please.", entities).kind is EditKind.UNDO
