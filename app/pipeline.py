@@ -117,9 +117,11 @@ class Pipeline:
         self._scene_lock = threading.Lock()
 
     def warm_up(self) -> None:
-        """Load what the first request would otherwise wait for (the spaCy pipeline, ~1 s)."""
+        """Load what the first request would otherwise wait for (the spaCy pipeline, ~1 s; the matching
+        solver of the pen-up plan, ~0.5 s)."""
         with self._language_lock:
             language.load_nlp()
+        motion.load_solvers()
 
     # --- single stages, for the CLI commands that stop early -----------------------------------
     def describe(self, text: str) -> Description:

@@ -3,7 +3,7 @@ pen paths (merging, ordering, seams) -> IRB 120 trajectories -> exports and a si
 
 from app.motion.binarize import ExtractParams, binarize
 from app.motion.model import A4_LANDSCAPE_MM, Drawing
-from app.motion.paths import PathParams, TimeModel, drawing_stats, merge_strokes, plan_paths
+from app.motion.paths import PathParams, TimeModel, drawing_stats, load_solvers, merge_strokes, plan_paths
 from app.motion.robot import IRB120, RobotConfig, Trajectory, fit_drawing, plan_trajectory
 from app.motion.strokes import extract_drawing
 
@@ -20,6 +20,7 @@ __all__ = [
     "drawing_stats",
     "extract_drawing",
     "fit_drawing",
+    "load_solvers",
     "merge_strokes",
     "plan_paths",
     "plan_trajectory",

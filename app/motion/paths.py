@@ -7,8 +7,16 @@ speed + pen lifts x lift time. Stages of :func:`plan_paths`:
    stroke's interior (within the tolerance), so crossing strokes form one network. Stroke ends closer than
    ``join_tolerance_mm`` (gaps narrower than the pen) are one node; strokes are the edges of a multigraph. Each
    connected network is drawn with the fewest strokes an Euler decomposition allows: its odd-degree nodes are
-   paired (greedy nearest pairs, kd-tree) by virtual pen-up edges, an Euler circuit (Hierholzer) is cut at those
-   edges. A network with no odd node becomes one closed loop.
+   paired by virtual pen-up edges, an Euler circuit (Hierholzer) is cut at those edges. A network with no odd
+   node becomes one closed loop. Two pairings are tried, each with half the budget, and the faster drawing
+   wins:
+   - **planned pen-up moves** (:func:`_pen_up_pairs`): the moves of the whole drawing at once. Any moves that
+     pair up the odd nodes and leave networks + moves connected make one circuit, alternately pen-down trail
+     and pen-up move, so their length is all the pen-up travel there is: a minimum-weight perfect matching of
+     the odd nodes (sparse blossom, ``pymatching``), patched into one path (Karp) and improved by
+     connectivity-keeping 2-exchanges. It decides where the pen turns at a crossing, which no fixed set of
+     strokes can; the circuit is also the search's start;
+   - **per-network greedy pairs** of nearby odd nodes, the order left to the search.
 2. **Order, directions and seams together.** Greedy nearest neighbour over a kd-tree of every candidate entry
    point: both ends of an open stroke (its direction), every vertex of a closed loop (its seam).
 3. **TSP solver** (optional, ``fast_tsp``, Lin-Kernighan style) on the equivalent symmetric TSP (two nodes per
@@ -31,6 +39,7 @@ never turns at a crossing.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections import deque
@@ -60,6 +69,10 @@ class PathParams:
 
     - ``join_tolerance_mm``: stroke ends this close meet (the gap is drawn through); 0 disables joining.
     - ``merge_networks``: Euler-merge connected line networks (else only end-to-end chaining at degree-2 nodes).
+    - ``plan_pen_up``: choose the pen-up moves of the whole drawing before ordering (a minimum perfect matching
+      of the networks' odd nodes, patched into one pen path: :func:`_pen_up_pairs`, with at most
+      ``pen_up_share`` of the budget), so networks pair their odd nodes the way the path needs; the order
+      search then starts from that circuit or from greedy nearest neighbour, whichever is shorter.
     - ``split_crossings``: strokes that cross (or whose end touches another within the tolerance) are split
       there first, so crossings are nodes of the network and the pen can turn at them (skipped above
       ``max_crossings``: a dense hatch of long lines would become a huge graph).
@@ -79,6 +92,8 @@ class PathParams:
 
     join_tolerance_mm: float = 0.1
     merge_networks: bool = True
+    plan_pen_up: bool = True
+    pen_up_share: float = 0.15
     split_crossings: bool = True
     max_crossings: int = 50_000
     reverse: bool = True
@@ -360,11 +375,299 @@ def _pair_odd_nodes(odd: np.ndarray, comp: np.ndarray, pos: np.ndarray) -> list[
     return pairs
 
 
-def merge_strokes(strokes: list[np.ndarray], tol: float, networks: bool = True) -> list[np.ndarray]:
+# --------------------------------------------------------------------------------------------- pen-up matching
+
+
+def _knn_edges(pos: np.ndarray, k: int) -> np.ndarray:
+    """Undirected edges (i < j) from every point to its ``k`` nearest, plus a chain through the points in x
+    order, so the graph is connected whatever the clusters (a perfect matching then exists on it)."""
+    m = len(pos)
+    kk = min(k + 1, m)
+    _, idx = cKDTree(pos).query(pos, k=kk)
+    idx = np.atleast_2d(idx)
+    a = np.repeat(np.arange(m), kk - 1)
+    b = idx[:, 1:].ravel()
+    chain = np.argsort(pos[:, 0], kind="stable")
+    a = np.concatenate([a, chain[:-1]])
+    b = np.concatenate([b, chain[1:]])
+    e = np.stack([np.minimum(a, b), np.maximum(a, b)], axis=1)
+    e = e[e[:, 0] != e[:, 1]]
+    return np.unique(e, axis=0)
+
+
+def _tiles(pos: np.ndarray, ids: np.ndarray, tile: int, longer_first: bool) -> list[np.ndarray]:
+    """Recursive halving of ``ids`` at even counts until at most ``tile`` points each; the first cut along the
+    longer side of the points' box (or the shorter one), then alternating."""
+    out: list[np.ndarray] = []
+    stack = [(ids, longer_first)]
+    while stack:
+        part, longer = stack.pop()
+        if len(part) <= tile:
+            out.append(part)
+            continue
+        p = pos[part]
+        axis = int((np.ptp(p[:, 1]) > np.ptp(p[:, 0])) == longer)
+        order = part[np.argsort(p[:, axis], kind="stable")]
+        half = (len(part) // 4) * 2  # even, so both halves can be matched within
+        stack += [(order[:half], not longer), (order[half:], not longer)]
+    return out
+
+
+def load_solvers() -> None:
+    """Import the compiled matching solver now (its import pulls in matplotlib: ~0.5 s) rather than on the
+    first drawing."""
+    import pymatching  # noqa: F401
+
+
+def _min_matching(pos: np.ndarray, comp: np.ndarray, same_comp_penalty: float, k: int = 10,
+                  tile: int = 4000) -> np.ndarray:
+    """A near-minimum-weight perfect matching of the points (an even number of them); returns every point's
+    partner. Pairs inside one network count ``same_comp_penalty`` longer (pen-up moves between networks are
+    what joins the drawing into one pen path).
+
+    Exact (sparse blossom, ``pymatching``) on the k-nearest-neighbour graph of each tile of at most ``tile``
+    points: the solver's time grows faster than linearly when every point is a defect. A second pass re-solves
+    the points of other tiles (cut along the other side first) whose partners lie in the same tile, which
+    mends the first pass's borders; then 2-exchanges.
+    """
+    import pymatching  # a compiled dependency used only here
+
+    def solve(ids: np.ndarray) -> np.ndarray:
+        sub = pos[ids]
+        edges = _knn_edges(sub, k)
+        length = np.hypot(*(sub[edges[:, 0]] - sub[edges[:, 1]]).T)
+        weight = length + same_comp_penalty * (comp[ids][edges[:, 0]] == comp[ids][edges[:, 1]])
+        graph = pymatching.Matching()
+        for (u, v), w in zip(edges.tolist(), weight.tolist(), strict=True):
+            graph.add_edge(u, v, weight=max(w, 1e-9))
+        return ids[graph.decode_to_matched_dets_array(np.ones(len(ids), np.uint8))]
+
+    mate = np.full(len(pos), -1, np.int64)
+    everything = np.arange(len(pos))
+    for longer_first in (True, False):
+        for ids in _tiles(pos, everything, tile, longer_first):
+            if longer_first:
+                free = ids
+            else:  # only pairs that lie wholly inside this tile can be re-chosen here
+                inside = np.zeros(len(pos), bool)
+                inside[ids] = True
+                free = ids[inside[mate[ids]]]
+            if len(free) < 2:
+                continue
+            pairs = solve(free)
+            mate[pairs[:, 0]] = pairs[:, 1]
+            mate[pairs[:, 1]] = pairs[:, 0]
+        if len(pos) <= tile:
+            break
+    if len(pos) > tile:
+        mate = _two_exchange(pos, mate, comp, same_comp_penalty, k)
+    return mate
+
+
+def _two_exchange(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, same_comp_penalty: float, k: int,
+                  max_rounds: int = 20) -> np.ndarray:
+    """Plain 2-exchange local search on a perfect matching (no connectivity kept), best gains first."""
+    mate = mate.copy()
+    for _ in range(max_rounds):
+        g_par, g_cross, a, b, c, d = _exchange_candidates(pos, mate, k, comp, same_comp_penalty)
+        gain = np.concatenate([g_par, g_cross])
+        good = np.flatnonzero(gain > 1e-9)
+        if good.size == 0:
+            break
+        quad = np.tile(np.stack([a, b, c, d], axis=1), (2, 1))
+        mate_l = mate.tolist()
+        moved = 0
+        for i in good[np.argsort(-gain[good], kind="stable")].tolist():
+            x, y, u, v = quad[i].tolist()
+            if mate_l[x] == y and mate_l[u] == v and len({x, y, u, v}) == 4:
+                _apply_exchange(mate_l, x, y, u, v, i >= len(a))
+                moved += 1
+        mate = np.asarray(mate_l)
+        if moved == 0:
+            break
+    return mate
+
+
+def _super_components(mate: np.ndarray, comp: np.ndarray, n_comp: int) -> np.ndarray:
+    """The networks joined by the pen-up moves: component label per network."""
+    g = sparse.coo_matrix((np.ones(len(mate)), (comp, comp[mate])), shape=(n_comp, n_comp))
+    return csgraph.connected_components(g, directed=False)[1]
+
+
+def _exchange_candidates(pos: np.ndarray, mate: np.ndarray, k: int, comp: np.ndarray | None = None,
+                         same_comp_penalty: float = 0.0) -> tuple[np.ndarray, ...]:
+    """Every 2-exchange of pen-up moves (a, b), (c, d) with c among a's k nearest: the gains of the two
+    reconnections (a, c) + (b, d) and (a, d) + (b, c), and the four points (lengths with the penalty of
+    :func:`_min_matching` when ``comp`` is given)."""
+    m = len(pos)
+    kk = min(k + 1, m)
+    _, idx = cKDTree(pos).query(pos, k=kk)
+    a = np.repeat(np.arange(m), kk - 1)
+    c = np.atleast_2d(idx)[:, 1:].ravel()
+    b, d = mate[a], mate[c]
+    keep = (c != b) & (a != c)
+    a, b, c, d = a[keep], b[keep], c[keep], d[keep]
+
+    def dist(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        length = np.hypot(*(pos[x] - pos[y]).T)
+        return length if comp is None else length + same_comp_penalty * (comp[x] == comp[y])
+
+    base = dist(a, b) + dist(c, d)
+    return base - dist(a, c) - dist(b, d), base - dist(a, d) - dist(b, c), a, b, c, d
+
+
+def _apply_exchange(mate: list[int], a: int, b: int, c: int, d: int, cross: bool) -> None:
+    if cross:  # (a, d) + (b, c)
+        mate[a], mate[d], mate[b], mate[c] = d, a, c, b
+    else:  # (a, c) + (b, d)
+        mate[a], mate[c], mate[b], mate[d] = c, a, d, b
+
+
+def _patch(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, n_comp: int) -> np.ndarray:
+    """Join the networks into one pen path: cheapest 2-exchanges between moves of different groups first (a
+    2-exchange between two groups always merges them: Karp's patching)."""
+    parent = list(range(n_comp))
+
+    def find(x: int) -> int:
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    mate_l = mate.tolist()
+    comp_l = comp.tolist()
+    for i, j in enumerate(mate_l):
+        ri, rj = find(comp_l[i]), find(comp_l[j])
+        if ri != rj:
+            parent[rj] = ri
+    k = 8
+    while len({find(c) for c in set(comp_l)}) > 1:
+        group = np.array([find(c) for c in comp_l])
+        g_par, g_cross, a, b, c, d = _exchange_candidates(pos, np.asarray(mate_l), k)
+        other = group[a] != group[c]
+        gain = np.concatenate([g_par[other], g_cross[other]])
+        cross = np.r_[np.zeros(int(other.sum()), bool), np.ones(int(other.sum()), bool)]
+        quad = np.tile(np.stack([a[other], b[other], c[other], d[other]], axis=1), (2, 1))
+        merged = 0
+        for i in np.argsort(-gain, kind="stable").tolist():
+            x, y, u, v = quad[i].tolist()
+            if mate_l[x] != y or mate_l[u] != v:
+                continue
+            rx, ru = find(comp_l[x]), find(comp_l[u])
+            if rx == ru:
+                continue
+            _apply_exchange(mate_l, x, y, u, v, bool(cross[i]))
+            parent[ru] = rx
+            merged += 1
+        if merged == 0:
+            if k >= len(pos) - 1:
+                break
+            k = min(4 * k, len(pos) - 1)
+    return np.asarray(mate_l)
+
+
+def _exchange_search(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, n_comp: int, deadline: float,
+                     k: int = 10, max_rounds: int = 20, max_checks: int = 2000) -> np.ndarray:
+    """2-exchange local search on the pen-up moves that keeps the drawing one pen path. Unlike 2-opt on a
+    fixed set of strokes, a move may change how a network's odd nodes pair up, i.e. where the pen turns.
+
+    A move that removes only moves inside one network, or between two networks still joined by another move,
+    keeps the path connected; any other move is checked (at most ``max_checks`` checks: a count, not the
+    clock, bounds the deterministic mode).
+    """
+    mate = mate.copy()
+    joins: dict[tuple[int, int], int] = {}
+    for i, j in enumerate(mate.tolist()):
+        if i < j:
+            key = (min(comp[i], comp[j]), max(comp[i], comp[j]))
+            joins[key] = joins.get(key, 0) + 1
+    checks = 0
+
+    def key_of(x: int, y: int) -> tuple[int, int]:
+        cx, cy = int(comp[x]), int(comp[y])
+        return (cx, cy) if cx <= cy else (cy, cx)
+
+    for _ in range(max_rounds):
+        g_par, g_cross, a, b, c, d = _exchange_candidates(pos, mate, k)
+        gain = np.concatenate([g_par, g_cross])
+        good = np.flatnonzero(gain > 1e-9)
+        if good.size == 0:
+            break
+        quad = np.tile(np.stack([a, b, c, d], axis=1), (2, 1))
+        mate_l = mate.tolist()
+        moved = 0
+        for i in good[np.argsort(-gain[good], kind="stable")].tolist():
+            if time.perf_counter() >= deadline:
+                break
+            x, y, u, v = quad[i].tolist()
+            if mate_l[x] != y or mate_l[u] != v or len({x, y, u, v}) < 4:
+                continue
+            cross = i >= len(a)
+            removed = [key_of(x, y), key_of(u, v)]
+            added = [key_of(x, v), key_of(y, u)] if cross else [key_of(x, u), key_of(y, v)]
+            for key in removed:
+                joins[key] -= 1
+            for key in added:
+                joins[key] = joins.get(key, 0) + 1
+            _apply_exchange(mate_l, x, y, u, v, cross)
+            safe = all(key[0] == key[1] or joins[key] > 0 for key in removed)
+            if not safe and checks < max_checks:
+                checks += 1
+                safe = _super_components(np.asarray(mate_l), comp, n_comp).max() == 0
+            if safe:
+                moved += 1
+                continue
+            mate_l[x], mate_l[y], mate_l[u], mate_l[v] = y, x, v, u  # undo
+            for key in added:
+                joins[key] -= 1
+            for key in removed:
+                joins[key] += 1
+        mate = np.asarray(mate_l)
+        if moved == 0 or time.perf_counter() >= deadline:
+            break
+    return mate
+
+
+def _pen_up_pairs(odd: np.ndarray, comp: np.ndarray, pos: np.ndarray, loop_nodes: np.ndarray,
+                  deadline: float) -> list[tuple[int, int]]:
+    """The pen-up moves as node pairs, chosen for the whole drawing at once.
+
+    Any set of pen-up moves that pairs up the odd nodes and leaves networks + moves connected is drawable:
+    Hierholzer's circuit through networks and moves alternates pen-down trails and pen-up moves, and cost is
+    the moves' length only. So: a minimum-weight perfect matching of the odd nodes (inside-network pairs made
+    slightly dearer), Karp patching until it is connected, then a connectivity-keeping 2-exchange search. A
+    closed network (no odd node) takes part through a pair of points at one of its nodes, matched to each
+    other at no cost until patching opens it. The circuit is closed: the path leaves out its longest move.
+    """
+    port_node = np.concatenate([odd, np.repeat(loop_nodes, 2)]).astype(np.int64)
+    if port_node.size < 2:
+        return []
+    _, port_comp = np.unique(comp[port_node], return_inverse=True)
+    port_comp = port_comp.ravel()
+    n_comp = int(port_comp.max()) + 1
+    port_pos = pos[port_node]
+    n_odd = len(odd)
+    mate = np.empty(len(port_node), np.int64)
+    if n_odd:
+        # pairs inside one network cost a quarter of a typical neighbour distance more (see _min_matching)
+        nn = cKDTree(port_pos[:n_odd]).query(port_pos[:n_odd], k=2)[0][:, 1] if n_odd > 2 else np.ones(1)
+        mate[:n_odd] = _min_matching(port_pos[:n_odd], port_comp[:n_odd], 0.25 * float(np.median(nn)))
+    loops = n_odd + np.arange(2 * len(loop_nodes))
+    mate[loops] = loops ^ 1  # n_odd is even (handshake): pairs (n, n+1), (n+2, n+3), ...
+    mate = _patch(port_pos, mate, port_comp, n_comp)
+    mate = _exchange_search(port_pos, mate, port_comp, n_comp, deadline)
+    return [(int(port_node[i]), int(port_node[mate[i]])) for i in range(len(mate)) if i < mate[i]]
+
+
+def merge_strokes(strokes: list[np.ndarray], tol: float, networks: bool = True, plan_pen_up: bool = False,
+                  deadline: float = math.inf) -> list[np.ndarray]:
     """Join strokes whose ends meet into as few strokes as the networks allow (Euler decomposition).
 
     Every input point is kept; a join adds only the gap (< ``tol``) between the two ends it connects.
-    ``strokes`` must be clean (see :func:`_clean`).
+    ``strokes`` must be clean (see :func:`_clean`). With ``plan_pen_up`` the pen-up moves are chosen for the
+    whole drawing (:func:`_pen_up_pairs`, its search stopping at ``deadline``) and the strokes come back in
+    drawing order: one Euler circuit, pen-up moves between consecutive strokes; else each network's odd nodes
+    pair up greedily and the order is arbitrary.
     """
     if len(strokes) < 2:
         return list(strokes)
@@ -394,7 +697,17 @@ def merge_strokes(strokes: list[np.ndarray], tol: float, networks: bool = True) 
     edge_b = list(b_node.tolist())
     n_real = n
     odd = np.flatnonzero(degree % 2 == 1)
-    for u, v in _pair_odd_nodes(odd, comp, node_pos):
+    if networks and plan_pen_up:
+        used = np.unique(comp[a_node])
+        has_odd = np.zeros(int(comp.max()) + 1, bool)
+        has_odd[comp[odd]] = True
+        loop_comps = used[~has_odd[used]] if len(used) > 1 else np.zeros(0, np.int64)
+        first_edge = np.full(int(comp.max()) + 1, -1)
+        first_edge[comp[a_node][::-1]] = np.arange(n)[::-1]
+        pairs = _pen_up_pairs(odd, comp, node_pos, a_node[first_edge[loop_comps]], deadline)
+    else:
+        pairs = _pair_odd_nodes(odd, comp, node_pos)
+    for u, v in pairs:
         edge_a.append(u)
         edge_b.append(v)
     m = len(edge_a)
@@ -569,6 +882,17 @@ class _Tour:
                         cand = int(first_of[int(np.flatnonzero(np.frombuffer(bytes(alive), np.uint8))[0])])
                     kk *= 4
         self.flip = flip
+
+    def follow(self) -> None:
+        """The items in their given order and direction, cut where the pen-up move is longest (the items came
+        from one circuit: see :func:`merge_strokes`)."""
+        n = self.n
+        starts = np.array([s[0] for s in self.strokes])
+        ends = np.array([s[-1] for s in self.strokes])
+        gaps = np.hypot(*(starts[np.r_[1:n, 0]] - ends).T)
+        cut = int(np.argmax(gaps)) + 1
+        self.order = [(cut + i) % n for i in range(n)]
+        self.flip = [False] * n
 
     # ---------------------------------------------------------------- geometry per item
     def entry_exit(self, k: int) -> tuple[np.ndarray, np.ndarray]:
@@ -1187,6 +1511,14 @@ def _rotate_loop(loop: np.ndarray, seam: np.ndarray) -> np.ndarray:
     return out[keep]
 
 
+def _budget(params: PathParams, n_strokes: int) -> float:
+    """The search's time budget in seconds (see :class:`PathParams`)."""
+    if params.time_budget_s is not None:
+        return params.time_budget_s
+    return min(params.budget_max_s, params.budget_base_s
+               + params.budget_per_stroke_s * n_strokes * (1 + n_strokes / params.budget_growth_strokes))
+
+
 def plan_paths(drawing: Drawing, params: PathParams | None = None) -> Drawing:
     """Reorder, reverse, merge and re-seam the strokes of ``drawing`` to minimise drawing time.
 
@@ -1200,21 +1532,51 @@ def plan_paths(drawing: Drawing, params: PathParams | None = None) -> Drawing:
     strokes = _clean(drawing.strokes)
     if params.split_crossings and params.merge_networks and strokes:
         strokes = node_crossings(strokes, params.join_tolerance_mm, params.max_crossings)
-    if params.join_tolerance_mm > 0 or params.merge_networks:
-        strokes = merge_strokes(strokes, params.join_tolerance_mm, params.merge_networks)
+    tol = params.join_tolerance_mm
+    merging = tol > 0 or params.merge_networks
+    planned = params.plan_pen_up and params.merge_networks and params.reverse and len(strokes) > 1
+    greedy_pairs = merge_strokes(strokes, tol, params.merge_networks) if merging else strokes
+    if not planned:
+        deadline = math.inf if params.deterministic else t0 + _budget(params, len(greedy_pairs))
+        best = _order(greedy_pairs, params, deadline)
+    else:
+        # both pairings of the networks' odd nodes, half the budget (or, deterministic, half the kicks) each;
+        # the faster drawing wins. The planned moves are far ahead on many small networks (scattered or
+        # crossing strokes); the per-network greedy pairing can end ahead on large connected line art
+        budget = _budget(params, len(greedy_pairs))
+        half = dataclasses.replace(params, kicks_per_stroke=max(1, params.kicks_per_stroke // 2),
+                                   max_kicks=max(1, params.max_kicks // 2))
+        search_end = math.inf if params.deterministic else t0 + params.pen_up_share * budget / 2
+        merged = merge_strokes(strokes, tol, True, True, search_end)
+        first = _order(merged, half, t0 + budget / 2, follow=True)
+        second = _order(greedy_pairs, half, t0 + budget)
+        best = min((first, second), key=lambda st: _drawing_seconds(st, params.time_model))
+    return Drawing(drawing.width_mm, drawing.height_mm, best)
+
+
+def _drawing_seconds(strokes: list[np.ndarray], tm: TimeModel) -> float:
+    """The pen-up part of :class:`TimeModel`'s estimate (pen-down is the same for every order)."""
+    up = Drawing(0, 0, strokes).pen_up_length()
+    return up / tm.travel_speed_mm_s + max(0, len(strokes) - 1) * tm.lift_s
+
+
+def _order(strokes: list[np.ndarray], params: PathParams, deadline: float, follow: bool = False
+           ) -> list[np.ndarray]:
+    """Order, directions and seams of ``strokes`` (stages 2-4 of the module docstring) until ``deadline``.
+    ``follow``: the strokes came in drawing order (an Euler circuit); the search starts from that order or
+    from greedy nearest neighbour, whichever is shorter."""
     if len(strokes) < 2:
-        return Drawing(drawing.width_mm, drawing.height_mm, [s.copy() for s in strokes])
-    budget = params.time_budget_s
-    if budget is None:
-        n_st = len(strokes)
-        budget = min(params.budget_max_s, params.budget_base_s
-                     + params.budget_per_stroke_s * n_st * (1 + n_st / params.budget_growth_strokes))
-    deadline = t0 + budget
+        return [s.copy() for s in strokes]
     closed = np.array([len(s) > 2 and s[0][0] == s[-1][0] and s[0][1] == s[-1][1] for s in strokes])
     if not params.seams:
         closed[:] = False
     tour = _Tour(strokes, closed, params.reverse)
     tour.greedy(np.zeros(2))
+    if follow:
+        circuit = _Tour(strokes, closed, params.reverse)
+        circuit.follow()
+        if circuit.cost() < tour.cost():
+            tour = circuit
     use_seams = params.seams and bool(closed.any())
     max_kicks = None
     if params.deterministic:
@@ -1233,4 +1595,4 @@ def plan_paths(drawing: Drawing, params: PathParams | None = None) -> Drawing:
     tour.improve(deadline, params.neighbours, seed=params.seed, kicks=True, max_kicks=max_kicks)
     if use_seams:
         tour.optimise_seams()
-    return Drawing(drawing.width_mm, drawing.height_mm, tour.result())
+    return tour.result()

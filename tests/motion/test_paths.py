@@ -46,16 +46,87 @@ def test_keeps_every_stroke_and_cuts_pen_up(make):
 
 def test_local_search_beats_greedy():
     d = random_segments(600, seed=3)
-    greedy = plan_paths(d, PathParams(time_budget_s=0.0, tsp_solver=False))
-    better = plan_paths(d, PathParams(time_budget_s=1.0, tsp_solver=False))
+    greedy = plan_paths(d, PathParams(time_budget_s=0.0, tsp_solver=False, plan_pen_up=False))
+    better = plan_paths(d, PathParams(time_budget_s=1.0, tsp_solver=False, plan_pen_up=False))
     assert better.pen_up_length() < 0.9 * greedy.pen_up_length()
+
+
+def test_planned_pen_up_moves_start_far_better_than_greedy():
+    d = random_segments(600, seed=3)
+    greedy = plan_paths(d, PathParams(time_budget_s=0.0, tsp_solver=False, plan_pen_up=False))
+    planned = plan_paths(d, PathParams(time_budget_s=0.0, tsp_solver=False))
+    assert planned.pen_up_length() < 0.9 * greedy.pen_up_length()
+    assert abs(planned.pen_down_length() - d.pen_down_length()) < 1e-3 * d.pen_down_length()
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_min_matching_is_exact_on_small_sets(seed):
+    nx = pytest.importorskip("networkx")
+    from app.motion.paths import _min_matching
+
+    rng = np.random.default_rng(seed)
+    pos = rng.uniform(0, 50, size=(14, 2))
+    comp = np.arange(14) // 2
+    mate = _min_matching(pos, comp, 0.0, k=13)
+    assert (mate[mate] == np.arange(14)).all() and (mate != np.arange(14)).all()
+    g = nx.complete_graph(14)
+    for u, v in g.edges:
+        g[u][v]["weight"] = -float(np.hypot(*(pos[u] - pos[v])))
+    exact = sum(np.hypot(*(pos[u] - pos[v])) for u, v in nx.max_weight_matching(g, maxcardinality=True))
+    assert np.hypot(*(pos - pos[mate]).T).sum() / 2 == pytest.approx(exact, rel=1e-9)
+
+
+def test_tiled_matching_is_perfect_and_close():
+    from app.motion.paths import _min_matching
+
+    rng = np.random.default_rng(1)
+    pos = rng.uniform(0, 200, size=(3000, 2))
+    comp = np.arange(3000)
+    whole = _min_matching(pos, comp, 0.0)
+    tiled = _min_matching(pos, comp, 0.0, tile=500)
+    assert (tiled[tiled] == np.arange(3000)).all() and (tiled != np.arange(3000)).all()
+    cost = [np.hypot(*(pos - pos[m]).T).sum() / 2 for m in (whole, tiled)]
+    assert cost[0] <= cost[1] < 1.02 * cost[0]
+
+
+def test_planned_pen_up_moves_join_every_network_once():
+    from scipy import sparse
+    from scipy.sparse import csgraph
+
+    from app.motion.paths import _pen_up_pairs
+
+    # odd nodes of three open networks (two ends each) and one closed network drawn through node 6
+    pos = np.array([[0, 0], [10, 0], [12, 0], [22, 0], [50, 50], [60, 50], [30, 30.0]])
+    comp = np.array([0, 0, 1, 1, 2, 2, 3])
+    pairs = _pen_up_pairs(np.arange(6), comp, pos, np.array([6]), deadline=float("inf"))
+    ends = [u for pair in pairs for u in pair]
+    assert sorted(ends) == [0, 1, 2, 3, 4, 5, 6, 6]  # each odd node once, the loop's node twice
+    g = sparse.coo_matrix((np.ones(len(pairs)), ([comp[u] for u, _ in pairs], [comp[v] for _, v in pairs])),
+                          shape=(4, 4))
+    assert csgraph.connected_components(g, directed=False)[0] == 1
+
+
+def test_the_pen_turns_at_crossings_when_that_saves_travel():
+    # a ruler: one line crossed by nine ticks. Drawn as straight strokes, the pen travels ~10 mm from tick to
+    # tick; turning at each crossing (along the line, up the tick, one 4 mm hop to its other end, back down)
+    # it only hops across the ticks
+    strokes = [np.array([[0.0, 0.0], [100.0, 0.0]])]
+    strokes += [np.array([[x, -2.0], [x, 2.0]]) for x in range(10, 100, 10)]
+    d = Drawing(297, 210, strokes)
+    turned = plan_paths(d, PathParams(deterministic=True))
+    straight = plan_paths(d, PathParams(deterministic=True, split_crossings=False))
+    assert turned.pen_up_length() == pytest.approx(9 * 4.0)
+    assert plan_paths(d).pen_up_length() == pytest.approx(9 * 4.0)
+    assert straight.pen_up_length() > 80.0
+    assert turned.pen_down_length() == pytest.approx(d.pen_down_length(), rel=1e-9)
+    assert covers(d, turned)
 
 
 def test_tsp_solver_start():
     pytest.importorskip("fast_tsp")
     d = random_segments(600, seed=4)
-    ls_only = plan_paths(d, PathParams(time_budget_s=0.4, tsp_solver=False))
-    with_tsp = plan_paths(d, PathParams(time_budget_s=0.4))
+    ls_only = plan_paths(d, PathParams(time_budget_s=0.4, tsp_solver=False, plan_pen_up=False))
+    with_tsp = plan_paths(d, PathParams(time_budget_s=0.4, plan_pen_up=False))
     assert with_tsp.pen_up_length() < ls_only.pen_up_length()
     assert covers(d, with_tsp)
 
@@ -290,8 +361,9 @@ def test_patches_on_a_large_drawing():
     # above tsp_max_nodes the solver works patch by patch; it must beat local search alone in the same time
     pytest.importorskip("fast_tsp")
     d = random_segments(3000, seed=9)
-    ls_only = plan_paths(d, PathParams(time_budget_s=2.0, tsp_solver=False))
-    patches = plan_paths(d, PathParams(time_budget_s=2.0, tsp_max_nodes=2000, tsp_patch_items=400))
+    ls_only = plan_paths(d, PathParams(time_budget_s=2.0, tsp_solver=False, plan_pen_up=False))
+    patches = plan_paths(d, PathParams(time_budget_s=2.0, tsp_max_nodes=2000, tsp_patch_items=400,
+                                       plan_pen_up=False))
     assert patches.pen_up_length() < 0.97 * ls_only.pen_up_length()
     assert patches.pen_down_length() == pytest.approx(d.pen_down_length(), rel=0.005)
     assert covers(d, patches)
