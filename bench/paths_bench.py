@@ -10,12 +10,14 @@ For each: vpype ``linemerge linesort`` and ``linemerge linesort --two-opt`` and 
 lifts, wall time; our ratio to vpype's best pen-up and to its time; and two lower bounds:
 - MST: the minimum spanning tree over stroke ends where each stroke's own ends (every vertex for a closed
   stroke) are joined at zero cost;
-- matching (up to 8,000 odd nodes): the pen-up moves of any plan, plus one free move from its last point back to
-  its first, join up every odd-degree node of the line network (crossings are nodes: the pen may turn there) so
-  they cost at least a minimum perfect matching of those nodes with two free partners, and at least half the
-  assignment problem over them (the matching's LP relaxation; ``scipy.optimize.linear_sum_assignment``). The
-  network is the one ``plan_paths`` draws (:func:`node_crossings` + :func:`merge_strokes`), so the bound holds
-  for vpype's plans (which never turn at a crossing) as well as for ours.
+- matching (up to 8,000 odd nodes; :func:`matching_lower_bound`): the pen-up moves of any plan, plus one
+  free move from its last point back to its first, join up every odd-degree node of the line network
+  (crossings are nodes: the pen may turn there), so they cost at least a minimum perfect matching of those
+  nodes with two free partners, and at least half the assignment problem over them (the matching's LP
+  relaxation; ``scipy.optimize.linear_sum_assignment``). The network is the one ``plan_paths`` draws
+  (:func:`node_crossings` + :func:`merge_strokes`), so the bound holds for vpype's plans (which never turn at a
+  crossing) as well as for ours. Then the matching itself, with two free ends (:func:`open_matching`): tight,
+  but a bound only up to its k-nearest restriction.
 
 Pen-up length is counted the same way for all: vpype's ``pen_up_length`` and ``Drawing.pen_up_length`` both sum
 the moves from each stroke's end to the next stroke's start (the move from the pen's home to the first stroke is
@@ -176,18 +178,22 @@ def mst_lower_bound(d: Drawing) -> float:
     return float(minimum_spanning_tree(coo_matrix((ww, (rows, cols)), shape=(n, n))).sum())
 
 
-def matching_lower_bound(d: Drawing, params: PathParams | None = None, max_nodes: int = 8000) -> float | None:
-    """Half the assignment relaxation of the min perfect matching over the network's odd nodes (see top)."""
+def _odd_nodes(d: Drawing, params: PathParams | None = None) -> np.ndarray:
+    """The odd-degree nodes of the line network ``plan_paths`` draws: every one ends exactly one stroke of the
+    Euler decomposition (closed strokes have none)."""
     p = params or PathParams()
     strokes = [s for s in d.strokes if len(s) > 1]
     strokes = merge_strokes(node_crossings(strokes, p.join_tolerance_mm, p.max_crossings), p.join_tolerance_mm)
-    # every odd node ends exactly one stroke of the Euler decomposition; closed strokes have none
     ends = [s[[0, -1]] for s in strokes if not np.array_equal(s[0], s[-1])]
-    if not ends:  # closed loops only: no odd node, the bound says nothing
+    return np.concatenate(ends) if ends else np.zeros((0, 2))
+
+
+def matching_lower_bound(pts: np.ndarray, max_nodes: int = 8000) -> float | None:
+    """Half the assignment relaxation of the min perfect matching over the odd nodes (see top): a proof."""
+    if len(pts) == 0:  # closed loops only: no odd node, the bound says nothing
         return 0.0
-    if 2 * len(ends) > max_nodes:
+    if len(pts) > max_nodes:
         return None
-    pts = np.concatenate(ends)
     m = len(pts)
     big = 1e9
     cost = np.zeros((m + 2, m + 2))  # two free partners: the plan's first and last point
@@ -196,6 +202,35 @@ def matching_lower_bound(d: Drawing, params: PathParams | None = None, max_nodes
     cost[m:, m:] = big
     rows, cols = linear_sum_assignment(cost)
     return float(cost[rows, cols].sum() / 2)
+
+
+def open_matching(pts: np.ndarray, k: int = 10) -> float | None:
+    """The minimum perfect matching of the odd nodes with two of them left free (the pen path's ends), over
+    each node's k nearest: the Lagrangian bound max_W [g(W) - 2W], g(W) the minimum matching when any node may
+    instead pay W to stay unmatched (``pymatching``'s boundary). Equal to the open matching when some W leaves
+    exactly two unmatched; a lower bound on every plan up to the k-nearest restriction (the bench prints k=10
+    and k=30: equal values mean longer pairs never pay)."""
+    import pymatching
+
+    from app.motion.paths import _knn_edges
+
+    if len(pts) < 4:
+        return None
+    edges = _knn_edges(pts, k)
+    length = np.hypot(*(pts[edges[:, 0]] - pts[edges[:, 1]]).T)
+    nn = float(np.median(np.sort(length)[: len(pts)]))
+    best = 0.0
+    for w in nn * 2.0 ** np.arange(-2, 12, 0.25):
+        graph = pymatching.Matching()
+        for (u, v), x in zip(edges.tolist(), length.tolist(), strict=True):
+            graph.add_edge(u, v, weight=max(x, 1e-9))
+        for u in range(len(pts)):
+            graph.add_boundary_edge(u, weight=float(w))
+        pairs = graph.decode_to_matched_dets_array(np.ones(len(pts), np.uint8))
+        real = (pairs >= 0).all(axis=1)
+        g = np.hypot(*(pts[pairs[real, 0]] - pts[pairs[real, 1]]).T).sum() + w * int((~real).sum())
+        best = max(best, float(g - 2 * w))
+    return best
 
 
 def run_vpype(svg_path: str, pipeline: str) -> tuple[float, int, float, float]:
@@ -230,7 +265,9 @@ def bench_case(name: str, d: Drawing, rows: list[dict], long_s: float = 0.0) -> 
             results[f"reference: plan_paths {long_s:g} s"] = (ref.pen_up_length(), len(ref.strokes) - 1,
                                                              time.perf_counter() - t, ref.pen_down_length())
         lb = mst_lower_bound(drawing)
-        lb_match = matching_lower_bound(drawing)
+        odd = _odd_nodes(drawing)
+        lb_match = matching_lower_bound(odd)
+        om10, om30 = (open_matching(odd, 10), open_matching(odd, 30)) if len(odd) <= 8000 else (None, None)
     best_label = min((k for k in results if k.startswith("vpype")), key=lambda k: results[k][0])
     best_up, _, best_t, _ = results[best_label]
     down_in = drawing.pen_down_length()
@@ -238,7 +275,9 @@ def bench_case(name: str, d: Drawing, rows: list[dict], long_s: float = 0.0) -> 
           f"input pen-up {drawing.pen_up_length():.0f} mm, MST lower bound {lb:.0f} mm "
           f"({lb / best_up:.3f} x vpype best), matching lower bound "
           + ("not computed (too big)" if lb_match is None else "0 (no odd node)" if lb_match == 0
-             else f"{lb_match:.0f} mm ({lb_match / best_up:.3f} x)"))
+             else f"{lb_match:.0f} mm ({lb_match / best_up:.3f} x)")
+          + ("" if om10 is None else f", open min matching (k=10 / 30) {om10:.0f} / {om30:.0f} mm "
+             f"({om10 / best_up:.3f} / {om30 / best_up:.3f} x)"))
     print(f"{'':36s} {'pen-up mm':>10s} {'lifts':>6s} {'time s':>8s} {'pen-down':>9s}")
     for label, (up, lifts, t, down) in results.items():
         print(f"{label:36s} {up:10.1f} {lifts:6d} {t:8.3f} {down / down_in:9.4f}")
