@@ -286,8 +286,9 @@ def bench_case(name: str, d: Drawing, rows: list[dict], long_s: float = 0.0) -> 
             print(f"{label}: pen-up {up / best_up:.3f} x vpype best")
     up, lifts, t, down = results["sketchbot plan_paths"]
     ratio_up, ratio_t = up / best_up, t / best_t
+    tightest = max(lb, lb_match or 0, om30 or 0, 1e-9)
     print(f"ours / vpype best ({best_label[6:]}): pen-up {ratio_up:.3f}, time {ratio_t:.2f}, "
-          f"lifts {lifts}/{results[best_label][1]}; ours / lower bound {up / max(lb, lb_match or 0, 1e-9):.3f}")
+          f"lifts {lifts}/{results[best_label][1]}; ours / lower bound {up / tightest:.3f}")
     rows.append({"case": name, "up_ratio": ratio_up, "time_ratio": ratio_t, "down_ratio": down / down_in})
 
 

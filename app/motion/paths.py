@@ -1536,6 +1536,8 @@ def plan_paths(drawing: Drawing, params: PathParams | None = None) -> Drawing:
     merging = tol > 0 or params.merge_networks
     planned = params.plan_pen_up and params.merge_networks and params.reverse and len(strokes) > 1
     greedy_pairs = merge_strokes(strokes, tol, params.merge_networks) if merging else strokes
+    # only closed loops (no odd node): nothing to pair, the planned moves would only be a slower start
+    planned = planned and any(not np.array_equal(st[0], st[-1]) for st in greedy_pairs)
     if not planned:
         deadline = math.inf if params.deterministic else t0 + _budget(params, len(greedy_pairs))
         best = _order(greedy_pairs, params, deadline)
