@@ -467,20 +467,12 @@ def _min_matching(pos: np.ndarray, comp: np.ndarray, same_comp_penalty: float, k
 def _two_exchange(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, same_comp_penalty: float, k: int,
                   max_rounds: int = 20) -> np.ndarray:
     """Plain 2-exchange local search on a perfect matching (no connectivity kept), best gains first."""
-    mate = mate.copy()
     for _ in range(max_rounds):
-        g_par, g_cross, a, b, c, d = _exchange_candidates(pos, mate, k, comp, same_comp_penalty)
-        gain = np.concatenate([g_par, g_cross])
-        good = np.flatnonzero(gain > 1e-9)
-        if good.size == 0:
-            break
-        quad = np.tile(np.stack([a, b, c, d], axis=1), (2, 1))
         mate_l = mate.tolist()
         moved = 0
-        for i in good[np.argsort(-gain[good], kind="stable")].tolist():
-            x, y, u, v = quad[i].tolist()
+        for x, y, u, v, cross in _ranked_exchanges(pos, mate, k, comp, same_comp_penalty):
             if mate_l[x] == y and mate_l[u] == v and len({x, y, u, v}) == 4:
-                _apply_exchange(mate_l, x, y, u, v, i >= len(a))
+                _apply_exchange(mate_l, x, y, u, v, cross)
                 moved += 1
         mate = np.asarray(mate_l)
         if moved == 0:
@@ -516,6 +508,23 @@ def _exchange_candidates(pos: np.ndarray, mate: np.ndarray, k: int, comp: np.nda
     return base - dist(a, c) - dist(b, d), base - dist(a, d) - dist(b, c), a, b, c, d
 
 
+def _ranked_exchanges(pos: np.ndarray, mate: np.ndarray, k: int, comp: np.ndarray | None = None,
+                      same_comp_penalty: float = 0.0, between: np.ndarray | None = None,
+                      improving: bool = True) -> list[tuple[int, int, int, int, bool]]:
+    """The 2-exchanges of :func:`_exchange_candidates` as (a, b, c, d, cross), best gain first: only those that
+    shorten the moves (``improving``), or only those between different ``between`` groups of points."""
+    g_par, g_cross, a, b, c, d = _exchange_candidates(pos, mate, k, comp, same_comp_penalty)
+    if between is not None:
+        other = between[a] != between[c]
+        g_par, g_cross, a, b, c, d = g_par[other], g_cross[other], a[other], b[other], c[other], d[other]
+    gain = np.concatenate([g_par, g_cross])
+    quad = np.tile(np.stack([a, b, c, d], axis=1), (2, 1))
+    cross = np.r_[np.zeros(len(a), bool), np.ones(len(a), bool)]
+    pick = np.flatnonzero(gain > 1e-9) if improving else np.arange(len(gain))
+    pick = pick[np.argsort(-gain[pick], kind="stable")]
+    return [(x, y, u, v, f) for (x, y, u, v), f in zip(quad[pick].tolist(), cross[pick].tolist(), strict=True)]
+
+
 def _apply_exchange(mate: list[int], a: int, b: int, c: int, d: int, cross: bool) -> None:
     if cross:  # (a, d) + (b, c)
         mate[a], mate[d], mate[b], mate[c] = d, a, c, b
@@ -543,20 +552,14 @@ def _patch(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, n_comp: int) -> 
     k = 8
     while len({find(c) for c in set(comp_l)}) > 1:
         group = np.array([find(c) for c in comp_l])
-        g_par, g_cross, a, b, c, d = _exchange_candidates(pos, np.asarray(mate_l), k)
-        other = group[a] != group[c]
-        gain = np.concatenate([g_par[other], g_cross[other]])
-        cross = np.r_[np.zeros(int(other.sum()), bool), np.ones(int(other.sum()), bool)]
-        quad = np.tile(np.stack([a[other], b[other], c[other], d[other]], axis=1), (2, 1))
         merged = 0
-        for i in np.argsort(-gain, kind="stable").tolist():
-            x, y, u, v = quad[i].tolist()
+        for x, y, u, v, cross in _ranked_exchanges(pos, np.asarray(mate_l), k, between=group, improving=False):
             if mate_l[x] != y or mate_l[u] != v:
                 continue
             rx, ru = find(comp_l[x]), find(comp_l[u])
             if rx == ru:
                 continue
-            _apply_exchange(mate_l, x, y, u, v, bool(cross[i]))
+            _apply_exchange(mate_l, x, y, u, v, cross)
             parent[ru] = rx
             merged += 1
         if merged == 0:
@@ -588,21 +591,13 @@ def _exchange_search(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, n_comp
         return (cx, cy) if cx <= cy else (cy, cx)
 
     for _ in range(max_rounds):
-        g_par, g_cross, a, b, c, d = _exchange_candidates(pos, mate, k)
-        gain = np.concatenate([g_par, g_cross])
-        good = np.flatnonzero(gain > 1e-9)
-        if good.size == 0:
-            break
-        quad = np.tile(np.stack([a, b, c, d], axis=1), (2, 1))
         mate_l = mate.tolist()
         moved = 0
-        for i in good[np.argsort(-gain[good], kind="stable")].tolist():
+        for x, y, u, v, cross in _ranked_exchanges(pos, mate, k):
             if time.perf_counter() >= deadline:
                 break
-            x, y, u, v = quad[i].tolist()
             if mate_l[x] != y or mate_l[u] != v or len({x, y, u, v}) < 4:
                 continue
-            cross = i >= len(a)
             removed = [key_of(x, y), key_of(u, v)]
             added = [key_of(x, v), key_of(y, u)] if cross else [key_of(x, u), key_of(y, v)]
             for key in removed:
