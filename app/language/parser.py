@@ -657,12 +657,17 @@ def _fits(entity: Entity, pronoun: str) -> bool:
 
 def _pronoun_candidates(m: Mention, mentions: Sequence[Mention], previous: Sequence[Mention],
                         state: _State) -> list[str]:
-    """Referents of a pronoun, preferred first: the subject of its own sentence, then most recent first."""
+    """Referents of a pronoun, preferred first: the subject of its own sentence, then the subject of the
+    sentence before (centering: "A cup is on a table. Another cup is next to it." means the first cup), then
+    most recent first."""
     before = [x for x in mentions if x.kind == "object" and x.end <= m.start and x.entity_ids]
     earlier = [x for x in previous if x.kind == "object" and x.entity_ids]
     ordered: list[str] = []
     if before:
         ordered.extend(before[0].entity_ids[:1])
+    if earlier:
+        last_sentence = [x for x in earlier if x.sentence == earlier[-1].sentence]
+        ordered.extend(last_sentence[0].entity_ids[:1])
     for x in reversed(before + earlier):
         ordered.extend(reversed(x.entity_ids))
     seen: list[str] = []

@@ -164,6 +164,13 @@ def test_pronouns_resolve():
     assert triples("A toy horse with a teddy bear on top of it.") == {("teddy_bear_1", "on", "horse_1")}
 
 
+def test_it_prefers_the_subject_of_the_sentence_before():
+    assert triples("A cup is on a table. Another cup is next to it.") == {
+        ("cup_1", "on", "table_1"), ("cup_2", "next_to", "cup_1")}
+    assert triples("A cat is on the sofa. It is next to a dog.") == {
+        ("cat_1", "on", "sofa_1"), ("cat_1", "next_to", "dog_1")}
+
+
 def test_each_other():
     assert triples("a keyboard and a mouse sitting next to each other") == {("mouse_1", "next_to", "keyboard_1")}
 
