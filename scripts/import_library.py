@@ -9,7 +9,7 @@ Sources:
   ``/work/shared/data/abstract-scenes/Pngs``) for objects OpenMoji lacks as a whole body (boy, girl,
   bear) or draws differently; their line art is derived here by edge extraction. Non-commercial only.
 * Line art drawn for sketchbot (MIT, in this file): table, bench, sofa, lamp, fire hydrant, vase, microwave,
-  oven, refrigerator, sink, surfboard, and the five context backgrounds.
+  oven, refrigerator, sink, surfboard, parking meter, snowboard, and the five context backgrounds.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
@@ -251,6 +251,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sink": (["washbasin", "wash basin", "basin", "washstand", "bathroom sink", "kitchen sink"],
              ["indoor", "bathroom", "kitchen"], ["sb:sink"]),
     "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard"]),
+    "parking meter": (["parking metre", "pay station"], ["road", "city", "street"], ["sb:parking meter"]),
+    "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard"]),
 }
 
 NOTES = {
@@ -264,7 +266,7 @@ NOTES = {
     "boat": "the OpenMoji boats (26F5, 1F6A4, 1F6E5) stand in a patch of water; the import removes the water and "
             "closes the hull (BOAT_WATER), so a boat on a road draws no sea. The canoe (1F6F6) is unchanged.",
     "fire hydrant": "drawn for sketchbot (sb:), as are vase, microwave, oven, refrigerator, sink (a pedestal "
-                    "washbasin) and surfboard: OpenMoji has no picture of them.",
+                    "washbasin), surfboard, parking meter and snowboard: OpenMoji has no picture of them.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -406,6 +408,24 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         '<path fill="#ea5a47" d="M33 14l3-4 3 4v47.5c-1 1.5-2 2.3-3 2.5-1-.2-2-1-3-2.5z"/>',
         f'<path {_LINE} d="M36 4c8 10 11 26 10 40-1 10-4 18-10 20-6-2-9-10-10-20-1-14 2-30 10-40z"/>'
         f'<path {_LINE} d="M33 61.5V14l3-4 3 4v47.5"/><path {_LINE} d="M36 64c2 3 8 2 10 5s8 2 10 0"/>',
+    ),
+    "parking meter": (  # a single-head meter on a post: head with a dial window and a coin slot
+        '<path fill="#9b9b9a" d="M28 6h16c3 0 5 2 5 5v12c0 3-2 5-5 5H28c-3 0-5-2-5-5V11c0-3 2-5 5-5z"/>'
+        '<rect x="27" y="10" width="18" height="8" rx="2" fill="#d0cfce"/>'
+        '<rect x="33" y="28" width="6" height="34" fill="#3f3f3f"/><rect x="28" y="62" width="16" height="4" '
+        'fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M28 6h16c3 0 5 2 5 5v12c0 3-2 5-5 5H28c-3 0-5-2-5-5V11c0-3 2-5 5-5z"/>'
+        f'<path {_LINE} d="M29 10h14c1 0 2 1 2 2v4c0 1-1 2-2 2H29c-1 0-2-1-2-2v-4c0-1 1-2 2-2z"/>'
+        f'<path {_LINE} d="M36 17l3-5"/><path {_LINE} d="M33 23h6"/>'
+        f'<path {_LINE} d="M33 28v34M39 28v34"/><path {_LINE} d="M28 62h16v4H28z"/>',
+    ),
+    "snowboard": (  # a board seen from above, two bindings
+        '<path fill="#61b2e4" d="M14 26h44c6 0 10 4 10 10s-4 10-10 10H14C8 46 4 42 4 36s4-10 10-10z"/>'
+        '<rect x="18" y="29" width="10" height="14" rx="2" fill="#3f3f3f"/>'
+        '<rect x="44" y="29" width="10" height="14" rx="2" fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M14 26h44c6 0 10 4 10 10s-4 10-10 10H14C8 46 4 42 4 36s4-10 10-10z"/>'
+        f'<path {_LINE} d="M20 29h6c1 0 2 1 2 2v10c0 1-1 2-2 2h-6c-1 0-2-1-2-2V31c0-1 1-2 2-2z"/>'
+        f'<path {_LINE} d="M46 29h6c1 0 2 1 2 2v10c0 1-1 2-2 2h-6c-1 0-2-1-2-2V31c0-1 1-2 2-2z"/>',
     ),
 }
 
@@ -636,7 +656,7 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "Curation notes (pictures chosen by looking at a contact sheet, `--contact-sheet`):", "",
         *[f"- {k}: {v}" for k, v in NOTES.items()],
         "- not imported (no picture that shows the whole object): lion, frog, fox, wolf (OpenMoji draws faces only),",
-        "  parking meter, snowboard, kite surfer.",
+        "  kite surfer.",
         "",
     ]
     (out / "README.md").write_text("\n".join(readme), encoding="utf-8")

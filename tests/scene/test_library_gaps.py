@@ -25,6 +25,8 @@ DRAWN = {
     "refrigerator": ("fridge", "freezer", "fridges"),
     "sink": ("washbasin", "wash basin", "kitchen sink"),
     "surfboard": ("surf board", "surfboards"),
+    "parking meter": ("parking metre", "parking meters"),
+    "snowboard": ("snow board", "snowboards"),
 }
 
 
