@@ -662,15 +662,17 @@ def _flips(placed: dict[str, _Placed], frames: Sequence[RelationFrame], priors: 
     return out
 
 
-def _centre_horizontally(placed: dict[str, _Placed], aspect: float) -> None:
-    """Shift the whole layout sideways so its objects' union is centred on the canvas (in place).
+def _centre_horizontally(placed: dict[str, _Placed], aspect: float, absent: frozenset[str] = frozenset()) -> None:
+    """Shift the whole layout sideways so the union of its drawn objects (not ``absent``) is centred on the
+    canvas (in place).
 
     Every predicate depends on relative positions only, and the ground band on heights only, so the shift
     keeps every relation; the greedy placement otherwise leaves scenes leaning towards one edge."""
-    if not placed:
+    drawn = [p for k, p in placed.items() if k not in absent] or list(placed.values())
+    if not drawn:
         return
-    x0 = min(float(p.box[0]) for p in placed.values())
-    x1 = max(float(p.box[0] + p.box[2]) for p in placed.values())
+    x0 = min(float(p.box[0]) for p in drawn)
+    x1 = max(float(p.box[0] + p.box[2]) for p in drawn)
     dx = (aspect - (x0 + x1)) / 2
     for p in placed.values():
         p.box = p.box + np.array([dx, 0.0, 0.0, 0.0])
@@ -687,8 +689,10 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     """Lay out every entity of a description (section 4.4.2); deterministic for a given seed.
 
     Raises :class:`SketchbotInputError` for contradictory relations (naming the sentences) or a
-    description without objects. ``has_asset`` only marks labels the scene stage cannot draw
-    (``Layout.missing_assets``); those objects are laid out all the same.
+    description without objects. ``has_asset`` marks labels the scene stage cannot draw
+    (``Layout.missing_assets``): those objects are laid out all the same, but no drawn object is placed by a
+    relation to one ("a dog on a lion" with no lion picture puts the dog on the ground, not in the air where
+    the lion's back would be); the relation stays in ``Layout.relations``, checked as laid out.
     """
     if not description.entities:
         raise SketchbotInputError("the description names no object to lay out")
@@ -699,52 +703,56 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     sd = scene_drm(description)
     context, scores = infer_context([e.label for e in description.entities], description.context, context_prior)
     ents = {e.id: e for e in description.entities}
-    sizes = object_sizes(description.entities, sd.constraints, priors, aspect, params.max_ground_height)
+    missing = [e.id for e in description.entities if has_asset is not None and not has_asset(e.label)]
+    absent = set(missing)
+    constraints = [c for c in sd.constraints if c.agent not in absent and not absent.intersection(c.themes)]
+    sizes = object_sizes(description.entities, constraints, priors, aspect, params.max_ground_height)
     by_agent: dict[str, list[Constraint]] = {}
     related: dict[str, set[str]] = {e: set() for e in ents}
-    for c in sd.constraints:
+    for c in constraints:
         by_agent.setdefault(c.agent, []).append(c)
         if c.relation in OVERLAPPING:  # (an object between two others stands clear of both)
             for t in c.themes:
                 related[c.agent].add(t)
                 related[t].add(c.agent)
-    low_sky = {i for c in sd.constraints if c.relation in LATERAL and len(c.themes) == 1
+    low_sky = {i for c in constraints if c.relation in LATERAL and len(c.themes) == 1
                for i, j in ((c.agent, c.themes[0]), (c.themes[0], c.agent))
                if priors.is_sky(ents[i].label) and not priors.is_sky(ents[j].label)}
     # themes with something below them, or under them that does not fit beneath ("a dog under a cat"), rise
-    lifted = {c.themes[0] for c in sd.constraints if len(c.themes) == 1 and (
+    lifted = {c.themes[0] for c in constraints if len(c.themes) == 1 and (
               c.relation == Relation.BELOW or (c.relation == Relation.UNDER
                                                and sizes[c.agent][1] > 0.6 * sizes[c.themes[0]][1]))}
-    lifted |= {c.agent for c in sd.constraints if c.relation == Relation.ABOVE and len(c.themes) == 1}
+    lifted |= {c.agent for c in constraints if c.relation == Relation.ABOVE and len(c.themes) == 1}
     standing: dict[str, set[str]] = {}  # agent -> themes it stands on ("a boy standing on a horse")
     for fr in description.frames:
         if fr.relation == Relation.ON and fr.verb and fr.verb.lower().startswith("stand"):
             standing.setdefault(fr.agent, set()).update(fr.themes)
     rng = np.random.default_rng(seed)
-    room = room_needed(sd.order, sd.constraints, sizes)
+    room = room_needed(sd.order, constraints, sizes)
     placed: dict[str, _Placed] = {}
     for node in sd.order:
         if node == CONTEXT_NODE:
             continue
         e = ents[node]
         w, h = sizes[node]
-        soft = sibling_constraints(node, sd.constraints, placed, e.label.lower())
+        soft = sibling_constraints(node, constraints, placed, e.label.lower())
         rel = related[node] | {c.themes[0] for c in soft if c.relation in OVERLAPPING}
         # the second theme of "A between B and C" leaves room for A beside the first
-        clear = [(placed[o].box, 1.3 * sizes[c.agent][0]) for c in sd.constraints
+        clear = [(placed[o].box, 1.3 * sizes[c.agent][0]) for c in constraints
                  if c.relation == Relation.BETWEEN and node in c.themes and c.agent not in placed
                  for o in c.themes if o != node and o in placed]
-        box = _place_one(node, e.label, w, h, by_agent.get(node, []), placed, rel, priors, aspect, rng,
+        # a drawn object makes room for drawn objects only (an absent one leaves no hole in the picture)
+        others = placed if node in absent else {k: v for k, v in placed.items() if k not in absent}
+        box = _place_one(node, e.label, w, h, by_agent.get(node, []), others, rel, priors, aspect, rng,
                          params, room[node], soft, ground_band(context, e.label),
                          frozenset(standing.get(node, ())), node in low_sky, clear, node in lifted)
         placed[node] = _Placed(node, e.label, box, priors.is_sky(e.label))
-    _centre_horizontally(placed, aspect)
-    z = _z_order(placed, sd.constraints)
+    _centre_horizontally(placed, aspect, frozenset(absent))
+    z = _z_order(placed, constraints)
     flips = _flips(placed, description.frames, priors)
     objects = [LayoutObject(id=e.id, label=e.label, box=_to_norm(placed[e.id].box, aspect), z=z[e.id],
                             flip=flips[e.id], properties=tuple(e.properties)) for e in description.entities]
     checks = check_relations(objects, description.frames, aspect=aspect)
-    missing = [e.id for e in description.entities if has_asset is not None and not has_asset(e.label)]
     return Layout(text=description.text, context=context, objects=objects, relations=checks, aspect=aspect,
                   drm=sd.drm[1:, 1:].copy(), order=[n for n in sd.order if n != CONTEXT_NODE], context_scores=scores,
                   seed=seed, drm_nodes=list(sd.nodes[1:]), context_drm=sd.drm, missing_assets=missing)

@@ -143,6 +143,27 @@ def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
     assert len(lay.objects) == 3
 
 
+def test_no_drawn_object_is_placed_by_an_absent_one() -> None:
+    # "a dog on a lion" without a lion picture: the dog stands on the ground, not where the lion's back would
+    # be, and the drawn objects are centred on their own
+    d = describe([("dog_1", "dog"), ("lion_1", "lion"), ("cat_1", "cat")],
+                 [("dog_1", Relation.ON, ("lion_1",), 0), ("cat_1", Relation.NEXT_TO, ("dog_1",), 1)])
+    drawn = plan_layout(d, seed=0, has_asset=lambda label: label != "lion")
+    alone = plan_layout(describe([("dog_1", "dog"), ("cat_1", "cat")], [("cat_1", Relation.NEXT_TO, ("dog_1",), 1)]),
+                        seed=0)
+    dog, lion = drawn.object("dog_1"), drawn.object("lion_1")
+    assert dog.box[1] + dog.box[3] > lion.box[1] + 0.5 * lion.box[3]  # feet well below the lion's back
+    assert dog.box[1] + dog.box[3] == pytest.approx(alone.object("dog_1").box[1] + alone.object("dog_1").box[3],
+                                                    abs=0.15)
+    on = next(r for r in drawn.relations if r.agent == "dog_1")
+    assert not on.satisfied  # reported, not drawn
+    assert next(r for r in drawn.relations if r.agent == "cat_1").satisfied
+    boxes = [drawn.object(i).box for i in ("dog_1", "cat_1")]
+    left = min(b[0] for b in boxes)
+    right = max(b[0] + b[2] for b in boxes)
+    assert left + right == pytest.approx(1.0, abs=1e-6)
+
+
 def test_bad_input_is_an_input_error() -> None:
     with pytest.raises(SketchbotInputError, match="no object"):
         plan_layout(describe([], []), seed=0)
