@@ -72,7 +72,9 @@ class PathParams:
     - ``plan_pen_up``: choose the pen-up moves of the whole drawing before ordering (a minimum perfect matching
       of the networks' odd nodes, patched into one pen path: :func:`_pen_up_pairs`, with at most
       ``pen_up_share`` of the budget), so networks pair their odd nodes the way the path needs; the order
-      search then starts from that circuit or from greedy nearest neighbour, whichever is shorter.
+      search then starts from that circuit or from greedy nearest neighbour, whichever is shorter. The
+      per-network greedy pairing runs too, each with half the budget (or half the kicks), and the faster
+      drawing wins.
     - ``split_crossings``: strokes that cross (or whose end touches another within the tolerance) are split
       there first, so crossings are nodes of the network and the pen can turn at them (skipped above
       ``max_crossings``: a dense hatch of long lines would become a huge graph).
