@@ -380,15 +380,19 @@ def _pair_odd_nodes(odd: np.ndarray, comp: np.ndarray, pos: np.ndarray) -> list[
 # --------------------------------------------------------------------------------------------- pen-up matching
 
 
+def _nearest(pos: np.ndarray, k: int) -> np.ndarray:
+    """(m, min(k, m - 1)) indices of every point's k nearest others (kd-tree; the point itself dropped)."""
+    _, idx = cKDTree(pos).query(pos, k=min(k + 1, len(pos)))
+    return np.atleast_2d(idx)[:, 1:]
+
+
 def _knn_edges(pos: np.ndarray, k: int) -> np.ndarray:
     """Undirected edges (i < j) from every point to its ``k`` nearest, plus a chain through the points in x
     order, so the graph is connected whatever the clusters (a perfect matching then exists on it)."""
     m = len(pos)
-    kk = min(k + 1, m)
-    _, idx = cKDTree(pos).query(pos, k=kk)
-    idx = np.atleast_2d(idx)
-    a = np.repeat(np.arange(m), kk - 1)
-    b = idx[:, 1:].ravel()
+    nb = _nearest(pos, k)
+    a = np.repeat(np.arange(m), nb.shape[1])
+    b = nb.ravel()
     chain = np.argsort(pos[:, 0], kind="stable")
     a = np.concatenate([a, chain[:-1]])
     b = np.concatenate([b, chain[1:]])
@@ -469,10 +473,11 @@ def _min_matching(pos: np.ndarray, comp: np.ndarray, same_comp_penalty: float, k
 def _two_exchange(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, same_comp_penalty: float, k: int,
                   max_rounds: int = 20) -> np.ndarray:
     """Plain 2-exchange local search on a perfect matching (no connectivity kept), best gains first."""
+    nb = _nearest(pos, k)
     for _ in range(max_rounds):
         mate_l = mate.tolist()
         moved = 0
-        for x, y, u, v, cross in _ranked_exchanges(pos, mate, k, comp, same_comp_penalty):
+        for x, y, u, v, cross in _ranked_exchanges(pos, mate, nb, comp, same_comp_penalty):
             if mate_l[x] == y and mate_l[u] == v and len({x, y, u, v}) == 4:
                 _apply_exchange(mate_l, x, y, u, v, cross)
                 moved += 1
@@ -488,16 +493,14 @@ def _super_components(mate: np.ndarray, comp: np.ndarray, n_comp: int) -> np.nda
     return csgraph.connected_components(g, directed=False)[1]
 
 
-def _exchange_candidates(pos: np.ndarray, mate: np.ndarray, k: int, comp: np.ndarray | None = None,
+def _exchange_candidates(pos: np.ndarray, mate: np.ndarray, nb: np.ndarray, comp: np.ndarray | None = None,
                          same_comp_penalty: float = 0.0) -> tuple[np.ndarray, ...]:
-    """Every 2-exchange of pen-up moves (a, b), (c, d) with c among a's k nearest: the gains of the two
-    reconnections (a, c) + (b, d) and (a, d) + (b, c), and the four points (lengths with the penalty of
-    :func:`_min_matching` when ``comp`` is given)."""
-    m = len(pos)
-    kk = min(k + 1, m)
-    _, idx = cKDTree(pos).query(pos, k=kk)
-    a = np.repeat(np.arange(m), kk - 1)
-    c = np.atleast_2d(idx)[:, 1:].ravel()
+    """Every 2-exchange of pen-up moves (a, b), (c, d) with c among a's nearest (``nb``, :func:`_nearest`:
+    the points never move, so callers find them once): the gains of the two reconnections (a, c) + (b, d) and
+    (a, d) + (b, c), and the four points (lengths with the penalty of :func:`_min_matching` when ``comp`` is
+    given)."""
+    a = np.repeat(np.arange(len(pos)), nb.shape[1])
+    c = nb.ravel()
     b, d = mate[a], mate[c]
     keep = (c != b) & (a != c)
     a, b, c, d = a[keep], b[keep], c[keep], d[keep]
@@ -510,12 +513,12 @@ def _exchange_candidates(pos: np.ndarray, mate: np.ndarray, k: int, comp: np.nda
     return base - dist(a, c) - dist(b, d), base - dist(a, d) - dist(b, c), a, b, c, d
 
 
-def _ranked_exchanges(pos: np.ndarray, mate: np.ndarray, k: int, comp: np.ndarray | None = None,
+def _ranked_exchanges(pos: np.ndarray, mate: np.ndarray, nb: np.ndarray, comp: np.ndarray | None = None,
                       same_comp_penalty: float = 0.0, between: np.ndarray | None = None,
                       improving: bool = True) -> list[tuple[int, int, int, int, bool]]:
     """The 2-exchanges of :func:`_exchange_candidates` as (a, b, c, d, cross), best gain first: only those that
     shorten the moves (``improving``), or only those between different ``between`` groups of points."""
-    g_par, g_cross, a, b, c, d = _exchange_candidates(pos, mate, k, comp, same_comp_penalty)
+    g_par, g_cross, a, b, c, d = _exchange_candidates(pos, mate, nb, comp, same_comp_penalty)
     if between is not None:
         other = between[a] != between[c]
         g_par, g_cross, a, b, c, d = g_par[other], g_cross[other], a[other], b[other], c[other], d[other]
@@ -552,10 +555,11 @@ def _patch(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, n_comp: int) -> 
         if ri != rj:
             parent[rj] = ri
     k = 8
+    nb = _nearest(pos, k)
     while len({find(c) for c in set(comp_l)}) > 1:
         group = np.array([find(c) for c in comp_l])
         merged = 0
-        for x, y, u, v, cross in _ranked_exchanges(pos, np.asarray(mate_l), k, between=group, improving=False):
+        for x, y, u, v, cross in _ranked_exchanges(pos, np.asarray(mate_l), nb, between=group, improving=False):
             if mate_l[x] != y or mate_l[u] != v:
                 continue
             rx, ru = find(comp_l[x]), find(comp_l[u])
@@ -568,6 +572,7 @@ def _patch(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, n_comp: int) -> 
             if k >= len(pos) - 1:
                 break
             k = min(4 * k, len(pos) - 1)
+            nb = _nearest(pos, k)
     return np.asarray(mate_l)
 
 
@@ -580,22 +585,21 @@ def _exchange_search(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, n_comp
     keeps the path connected; any other move is checked (at most ``max_checks`` checks: a count, not the
     clock, bounds the deterministic mode).
     """
-    mate = mate.copy()
-    joins: dict[tuple[int, int], int] = {}
-    for i, j in enumerate(mate.tolist()):
-        if i < j:
-            key = (min(comp[i], comp[j]), max(comp[i], comp[j]))
-            joins[key] = joins.get(key, 0) + 1
-    checks = 0
-
     def key_of(x: int, y: int) -> tuple[int, int]:
         cx, cy = int(comp[x]), int(comp[y])
         return (cx, cy) if cx <= cy else (cy, cx)
 
+    mate = mate.copy()
+    joins: dict[tuple[int, int], int] = {}
+    for i, j in enumerate(mate.tolist()):
+        if i < j:
+            joins[key_of(i, j)] = joins.get(key_of(i, j), 0) + 1
+    checks = 0
+    nb = _nearest(pos, k)
     for _ in range(max_rounds):
         mate_l = mate.tolist()
         moved = 0
-        for x, y, u, v, cross in _ranked_exchanges(pos, mate, k):
+        for x, y, u, v, cross in _ranked_exchanges(pos, mate, nb):
             if time.perf_counter() >= deadline:
                 break
             if mate_l[x] != y or mate_l[u] != v or len({x, y, u, v}) < 4:
