@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -420,36 +420,10 @@ class Automaton:
         names = list(names)
         if len(names) != self.n_states or len(set(names)) != len(names):
             raise DESError(f"automaton {self.name!r}: need {self.n_states} unique state names")
-        return Automaton(
-            self.name,
-            self.events,
-            self.controllable,
-            self.n_states,
-            self.initial,
-            self.marked,
-            self.src,
-            self.ev,
-            self.dst,
-            names,
-            None,
-            controllability_given=self.controllability_given,
-        )
+        return replace(self, _state_names=names, _namer=None, _cache={})
 
     def renamed(self, name: str) -> Automaton:
-        return Automaton(
-            name,
-            self.events,
-            self.controllable,
-            self.n_states,
-            self.initial,
-            self.marked,
-            self.src,
-            self.ev,
-            self.dst,
-            self._state_names,
-            self._namer,
-            controllability_given=self.controllability_given,
-        )
+        return replace(self, name=name, _cache={})
 
     def with_alphabet(self, events: Sequence[str], controllable: Sequence[bool] | np.ndarray) -> Automaton:
         """The same transition structure over a larger alphabet (event ids remapped; no self-loops added)."""

@@ -395,16 +395,7 @@ def parallel(automata: Sequence[Automaton], *, name: str | None = None) -> Autom
     those components move, the others stay. Σ = ∪ Σi, (x1..xn) ∈ Qm iff every xi ∈ Qm,i. Only the
     accessible part is built (breadth-first from (x0,1..x0,n)). State names are ``"x1|x2|...|xn"``.
     """
-    auts = list(automata)
-    if not auts:
-        raise DESError("parallel composition needs at least one automaton")
-    name = name or "||".join(a.name for a in auts)
-    if len(auts) == 1:
-        return accessible(auts[0]).renamed(name)
-    if not _fits(auts):  # the mixed-radix code would overflow: compose halves first
-        h = len(auts) // 2
-        return parallel([parallel(auts[:h]), parallel(auts[h:])], name=name)
-    return _compose(auts, name, mode="parallel")[0]
+    return _compose_all(automata, name, "parallel")
 
 
 def product(automata: Sequence[Automaton], *, name: str | None = None) -> Automaton:
@@ -412,16 +403,25 @@ def product(automata: Sequence[Automaton], *, name: str | None = None) -> Automa
 
     L(G1 × G2) = L(G1) ∩ L(G2) and Lm(G1 × G2) = Lm(G1) ∩ Lm(G2); Σ = ∩ Σi.
     """
+    return _compose_all(automata, name, "product")
+
+
+_COMPOSITION = {"parallel": ("parallel composition", "||"), "product": ("product", "x")}
+
+
+def _compose_all(automata: Sequence[Automaton], name: str | None, mode: str) -> Automaton:
+    """:func:`parallel` or :func:`product` (``mode``) of any number of automata, named by joining theirs."""
+    what, joiner = _COMPOSITION[mode]
     auts = list(automata)
     if not auts:
-        raise DESError("product needs at least one automaton")
-    name = name or "x".join(a.name for a in auts)
+        raise DESError(f"{what} needs at least one automaton")
+    name = name or joiner.join(a.name for a in auts)
     if len(auts) == 1:
         return accessible(auts[0]).renamed(name)
-    if not _fits(auts):
+    if not _fits(auts):  # the mixed-radix code would overflow: compose halves first
         h = len(auts) // 2
-        return product([product(auts[:h]), product(auts[h:])], name=name)
-    return _compose(auts, name, mode="product")[0]
+        return _compose_all([_compose_all(auts[:h], None, mode), _compose_all(auts[h:], None, mode)], name, mode)
+    return _compose(auts, name, mode=mode)[0]
 
 
 # ============================================================================ controllability, SupCon
