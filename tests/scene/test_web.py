@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from app.scene import EmbeddedLibrary, FetchError, SceneGenerator
+from app.scene import EmbeddedLibrary, FetchError, Scene, SceneGenerator
 from app.scene.segment import GrabCutSegmenter, TitleDetector
 from app.scene.web import OpenverseSource, SafeFetcher, WebSettings, WikimediaSource, web_sources
 from tests.scene.scene_inputs import make_scene_input
@@ -225,12 +225,17 @@ def test_openverse_and_commons_shapes(server: str) -> None:
     assert [s.name for s in web_sources(f.settings, f)] == ["openverse", "wikimedia"]
 
 
-def test_generation_falls_back_past_hostile_results_to_the_library(server: str) -> None:
+def _dog_from_the_web(server: str, max_attempts: int) -> tuple[SceneGenerator, Scene]:
+    """One dog generated from the test server's Openverse results first, the embedded library last."""
     lib = EmbeddedLibrary.default()
     layout, desc = make_scene_input([("dog_1", "dog", (0.3, 0.3, 0.3, 0.4), 0)])
-    g = SceneGenerator([OpenverseSource(fetcher_for(server)), lib], library=lib, max_attempts=3)
+    g = SceneGenerator([OpenverseSource(fetcher_for(server)), lib], library=lib, max_attempts=max_attempts)
     g._first_pick = lambda n, rng: 0  # type: ignore[method-assign]
-    scene = g.generate(layout, desc, seed=0)
+    return g, g.generate(layout, desc, seed=0)
+
+
+def test_generation_falls_back_past_hostile_results_to_the_library(server: str) -> None:
+    g, scene = _dog_from_the_web(server, max_attempts=3)
     inst = scene.instance("dog_1")
     assert inst.asset.source == "openmoji" and inst.verified  # three refusals, S1 gives up, the library serves
     ev = [t.split("(")[0] for t in scene.trace]
@@ -238,11 +243,7 @@ def test_generation_falls_back_past_hostile_results_to_the_library(server: str) 
 
 
 def test_generation_takes_the_next_good_web_image(server: str) -> None:
-    lib = EmbeddedLibrary.default()
-    layout, desc = make_scene_input([("dog_1", "dog", (0.3, 0.3, 0.3, 0.4), 0)])
-    g = SceneGenerator([OpenverseSource(fetcher_for(server)), lib], library=lib, max_attempts=6)
-    g._first_pick = lambda n, rng: 0  # type: ignore[method-assign]
-    scene = g.generate(layout, desc, seed=0)
+    _, scene = _dog_from_the_web(server, max_attempts=6)
     inst = scene.instance("dog_1")
     assert inst.asset.source == "openverse" and inst.asset.asset_id == "id-dog"
     assert not inst.verified  # title detection + GrabCut cut-out: unverified
