@@ -57,3 +57,21 @@ class BusyError(SketchbotError):
     def __init__(self, detail: str, retry_after_s: int = 5) -> None:
         super().__init__(detail)
         self.retry_after_s = retry_after_s
+
+
+class UnavailableError(SketchbotError):
+    """The service cannot do this now, through no fault of the request. HTTP 503 with Retry-After."""
+
+    title = "Service unavailable"
+    status = 503
+    exit_code = 1
+
+    def __init__(self, detail: str, *, title: str | None = None, retry_after_s: int = 30, **extra: object) -> None:
+        super().__init__(detail, title=title, **extra)
+        self.retry_after_s = retry_after_s
+
+
+class StorageUnavailableError(UnavailableError):
+    """The database or the scene files cannot be written or read (disk full, I/O error, read-only)."""
+
+    title = "Storage unavailable"

@@ -29,6 +29,12 @@ class Settings(BaseSettings):
     workers: int = Field(default=2, ge=1, description="Generation worker threads.")
     queue_size: int = Field(default=16, ge=1, description="Generations waiting or running before 429.")
     request_timeout_s: float = Field(default=120.0, gt=0, description="Time limit of one generation.")
+    finished_jobs_kept: int = Field(
+        default=256, ge=1, description="Finished jobs whose progress events stay in memory for late subscribers."
+    )
+    state_cache_mb: int = Field(
+        default=192, ge=0, description="Memory for revision states kept to edit from (others are rebuilt by replay)."
+    )
 
     scene_width_px: int = 1188  # A4 landscape at 4 px/mm
     scene_height_px: int = 840

@@ -86,10 +86,10 @@ function onProgress(event) {
   }
 }
 
-function follow(sceneId) {
-  // Resolves with the final event (done or error) of the scene's current run.
+function follow(eventsUrl) {
+  // Resolves with the final event (done or error) of one job: the events link of its 202 answer.
   return new Promise((resolve) => {
-    const source = new EventSource(`/api/scenes/${sceneId}/events`);
+    const source = new EventSource(eventsUrl);
     const finish = (event) => { source.close(); resolve(event); };
     source.onmessage = (msg) => onProgress(JSON.parse(msg.data));
     for (const kind of ["stage_started", "stage_finished", "stage_skipped", "supervisor_event"]) {
@@ -284,7 +284,7 @@ async function draw(event) {
   resetProgress();
   try {
     const { body } = await api("/api/scenes?wait=false", { method: "POST", body: JSON.stringify({ text, seed }) });
-    const final = await follow(body.id);
+    const final = await follow(body.links.events);
     const { status, body: scene } = await api(`/api/scenes/${body.id}`);
     if (status === 202) throw { detail: "The scene is still being made; try reloading in a moment." };
     if (final.kind === "error") throw final;
@@ -308,10 +308,11 @@ async function applyEdit(event) {
   setBusy(true);
   resetProgress();
   try {
-    await api(current.links.edits + "?wait=false", { method: "POST", body: JSON.stringify({ text }) });
-    const final = await follow(current.id);
+    const { body: accepted } = await api(current.links.edits + "?wait=false", { method: "POST", body: JSON.stringify({ text }) });
+    const final = await follow(accepted.links.events);
     if (final.kind === "error") throw final;
-    const { body } = await api(`/api/scenes/${current.id}`);
+    // the revision this edit made (others may have edited the scene since)
+    const { body } = await api(`/api/scenes/${current.id}/revisions/${final.revision}`);
     $("edit-text").value = "";
     await render(body);
   } catch (problem) {

@@ -16,12 +16,16 @@ from app.settings import Settings
 
 
 @contextmanager
-def live_server(data_dir: Path, start_timeout_s: float = 60.0) -> Iterator[str]:
-    """Serve the app with its data in ``data_dir`` on a free loopback port; yields the base URL."""
+def live_server(
+    data_dir: Path, start_timeout_s: float = 60.0, pipeline: object | None = None, **settings: object
+) -> Iterator[str]:
+    """Serve the app with its data in ``data_dir`` on a free loopback port; yields the base URL.
+
+    ``pipeline``: a stand-in for the real one; ``settings``: more Settings fields."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-    app = create_app(Settings(data_dir=data_dir))
+    app = create_app(Settings(data_dir=data_dir, **settings), pipeline=pipeline)  # type: ignore[arg-type]
     srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
     thread = threading.Thread(target=srv.run, daemon=True)
     thread.start()

@@ -15,7 +15,7 @@ from fastapi.staticfiles import StaticFiles
 from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
-from app.api.routes import health, library, scenes
+from app.api.routes import health, jobs, library, scenes
 from app.api.schemas import Problem
 from app.api.service import SceneService
 from app.pipeline import Pipeline
@@ -28,8 +28,7 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        settings.data_dir.mkdir(parents=True, exist_ok=True)
-        store = SceneStore(settings.data_dir)
+        store = SceneStore(settings.data_dir)  # StorageUnavailableError: the data directory is not writable
         pipe = pipeline or Pipeline(
             library_dir=settings.library_dir,
             data_dir=settings.data_dir,
@@ -37,9 +36,12 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
             height_px=settings.scene_height_px,
             max_objects=settings.max_objects,
         )
-        app.state.service = SceneService(
-            pipe, store, workers=settings.workers, queue_size=settings.queue_size, timeout_s=settings.request_timeout_s
+        service = app.state.service = SceneService(
+            pipe, store, workers=settings.workers, queue_size=settings.queue_size,
+            timeout_s=settings.request_timeout_s, cache_bytes=settings.state_cache_mb * 2**20,
+            keep_finished=settings.finished_jobs_kept,
         )
+        await service.start()  # sweep a crash's leftovers, run again the jobs it cut short
         # off the event loop, so the server answers /api/health meanwhile
         asyncio.get_running_loop().run_in_executor(None, pipe.warm_up)
         try:
@@ -68,6 +70,7 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
     app.include_router(health.router)
     app.include_router(scenes.router)
+    app.include_router(jobs.router)
     app.include_router(library.router)
 
     static_dir = settings.static_dir

@@ -10,7 +10,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from app.errors import BusyError, SketchbotError
+from app.errors import SketchbotError
 
 PROBLEM_JSON = "application/problem+json"
 log = logging.getLogger("sketchbot.api")
@@ -40,7 +40,8 @@ def _describe_validation(exc: RequestValidationError) -> tuple[str, list[dict[st
 def install(app: FastAPI) -> None:
     @app.exception_handler(SketchbotError)
     async def _sketchbot_error(_: Request, exc: SketchbotError) -> JSONResponse:
-        headers = {"Retry-After": str(exc.retry_after_s)} if isinstance(exc, BusyError) else None
+        retry_after = getattr(exc, "retry_after_s", None)  # 429 and 503 say when to come back
+        headers = {"Retry-After": str(retry_after)} if retry_after is not None else None
         return problem_response(exc.status, exc.title, exc.detail, headers, **exc.extra)
 
     @app.exception_handler(RequestValidationError)

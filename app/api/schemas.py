@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -173,3 +173,25 @@ class LibrarySearch(BaseModel):
     query: str
     label: str | None = Field(description="The library label the query resolves to (synonyms, plurals), if any.")
     results: list[AssetOut]
+
+
+class JobAccepted(BaseModel):
+    """The answer to work accepted with ``wait=false`` (202): only links to what exists already."""
+
+    id: str = Field(description="The scene")
+    job: str = Field(description="The job that will make the revision")
+    status: Literal["accepted"]
+    links: dict[str, str]
+
+
+class JobOut(BaseModel):
+    id: str
+    scene_id: str
+    kind: Literal["create", "edit", "undo"]
+    status: Literal["accepted", "running", "done", "failed"]
+    revision: int | None = Field(description="The revision the job made, once done.")
+    problem: dict[str, Any] | None = Field(description="Why it failed (problem details), once failed.")
+    attempts: int = Field(description="Runs started; more than one when a restart cut a run short.")
+    created_at: str
+    updated_at: str
+    links: dict[str, str]

@@ -1,36 +1,97 @@
-"""Scene service: the pipeline behind a bounded worker pool, the store, and progress channels.
+"""Scene service: accepted work as jobs in the store, run one scene at a time on a bounded worker pool.
 
-Generation is CPU work, so it runs in worker threads off the event loop; at most ``queue_size``
-generations wait or run at once, beyond that a request gets 429 with Retry-After. Each scene has a
-progress channel while it is being made or edited: the events are kept, so a subscriber that
-connects late still sees the whole run, and it ends with ``done`` or ``error``.
+Every create, edit and undo is a *job*: recorded in the store before the client hears of it, run
+by the scene's queue (jobs of one scene run one after another, in the order they were accepted;
+jobs of different scenes run side by side on ``workers`` threads), and finished as ``done`` with the
+revision it made or ``failed`` with a problem. At most ``queue_size`` jobs wait or run at once —
+waiting ones count — and beyond that a request gets 429 with Retry-After. After a crash the jobs
+still ``accepted`` are run again at start-up (a job cut short ``max_attempts`` times is failed).
+
+Each job has a progress channel: its events are kept, so a subscriber that connects late still
+sees the whole run, and it ends with ``done`` or ``error``.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
+import logging
 import threading
-from collections import OrderedDict, deque
-from collections.abc import AsyncIterator, Callable, Coroutine, Iterator
+from collections import deque
+from collections.abc import AsyncIterator, Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from typing import Any, TypeVar
+from pathlib import Path
+from typing import Any
 
-from app.errors import BusyError, ConflictError, NotFoundError, SketchbotError, SketchbotInputError
+from app.api.state_cache import ByteBoundedLRU
+from app.errors import (
+    BusyError,
+    ConflictError,
+    NotFoundError,
+    SketchbotError,
+    UnavailableError,
+)
 from app.pipeline import ARTEFACTS, Pipeline, ProgressEvent, SceneState
-from app.store import RevisionRow, SceneStore
+from app.store import JobClosedError, JobRow, RevisionRow, SceneStore
 
-T = TypeVar("T")
+log = logging.getLogger("sketchbot.service")
 
 
 @dataclass
 class Channel:
-    """Progress of one running generation or edit of a scene."""
+    """Progress and outcome of one job."""
 
+    job: JobRow
+    outcome: asyncio.Future[int | SketchbotError]
     events: list[dict[str, Any]] = field(default_factory=list)
+    started: bool = False
     finished: bool = False
     subscribers: list[asyncio.Queue[dict[str, Any] | None]] = field(default_factory=list)
+
+
+class _Abandoned(Exception):
+    """Raised inside a worker whose job was given up (time-out): the run stops at its next event."""
+
+
+class _Guard:
+    """Makes "commit the revision" and "give the job up" exclude each other, so a job that timed out
+    never lands a revision after it was reported failed, and one that landed is never reported failed."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self.abandoned = False
+        self.committed = False
+
+    def abandon(self) -> bool:
+        with self._lock:
+            if self.committed:
+                return False
+            self.abandoned = True
+            return True
+
+    @contextlib.contextmanager
+    def committing(self) -> Iterator[None]:
+        with self._lock:
+            if self.abandoned:
+                raise _Abandoned
+            yield
+            self.committed = True
+
+
+def problem_of(exc: SketchbotError, job: JobRow | None = None) -> dict[str, Any]:
+    problem = {"title": exc.title, "status": exc.status, "detail": exc.detail}
+    if job is not None:
+        problem["job"] = job.id
+    return problem
+
+
+def error_of(problem: dict[str, Any]) -> SketchbotError:
+    """The error a stored problem stands for, to raise again (GET of a failed creation)."""
+    extra = {k: v for k, v in problem.items() if k not in ("title", "status", "detail", "type")}
+    error = SketchbotError(problem["detail"], title=problem["title"], **extra)
+    error.status = int(problem["status"])
+    return error
 
 
 class SceneService:
@@ -42,124 +103,87 @@ class SceneService:
         workers: int = 2,
         queue_size: int = 16,
         timeout_s: float = 120.0,
-        cache_size: int = 32,
+        cache_bytes: int = 192 * 2**20,
+        max_attempts: int = 3,
+        keep_finished: int = 256,
     ) -> None:
         self.pipeline = pipeline
         self.store = store
         self.timeout_s = timeout_s
         self.queue_size = queue_size
+        self.max_attempts = max_attempts
         self._executor = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="sketchbot-gen")
-        self._in_flight = 0
-        self._in_flight_lock = threading.Lock()
-        self._cache: OrderedDict[tuple[str, int], SceneState] = OrderedDict()
-        self._cache_size = cache_size
-        self._cache_lock = threading.Lock()
-        self._channels: dict[str, Channel] = {}
-        self._scene_locks: dict[str, asyncio.Lock] = {}
-        self._failed: dict[str, dict[str, Any]] = {}  # scene id -> problem, for asynchronous creations
+        self._in_flight = 0  # jobs accepted and not finished (touched on the event loop only)
+        self._cache: ByteBoundedLRU[tuple[str, int], SceneState] = ByteBoundedLRU(cache_bytes)
+        self._channels: dict[str, Channel] = {}  # job id -> channel
+        self._current: dict[str, str] = {}  # scene id -> its newest job's id
+        self._queues: dict[str, deque[Channel]] = {}  # scene id -> its jobs waiting or running, oldest first
+        self._drainers: dict[str, asyncio.Task[None]] = {}  # scene id -> the task running its queue
+        # Failures the store could not record (it was unavailable); reported until the channel goes.
+        self._unrecorded: dict[str, dict[str, Any]] = {}
+        self._running: set[_Guard] = set()  # guards of the jobs whose workers run now
         # Finished channels stay a while, so that a late subscriber still sees the run; the oldest go.
         self._finished: deque[str] = deque()
-        self._keep_finished = 256
-        self._tasks: set[asyncio.Task[None]] = set()  # background runs, referenced until they end
+        self._keep_finished = keep_finished
+
+    # --- life cycle ------------------------------------------------------------------------------
+    async def start(self) -> None:
+        """Sweep what a crash left, then run again the jobs it cut short."""
+        await asyncio.to_thread(self.store.sweep)
+        for job in await asyncio.to_thread(self.store.unfinished_jobs):
+            if job.attempts >= self.max_attempts:
+                error = SketchbotError(
+                    f"the server stopped {job.attempts} times while this {job.kind} was running; it was given up",
+                    title="Interrupted",
+                )
+                await asyncio.to_thread(self.store.fail_job, job.id, problem_of(error, job))
+                continue
+            log.info("resuming %s job %s of scene %s", job.kind, job.id, job.scene_id)
+            self._in_flight += 1  # resumed work is admitted whatever the queue holds: it was accepted
+            self._enqueue(job)
 
     def shutdown(self) -> None:
+        """Stop: running workers give up at their next event; their jobs stay accepted, to run again."""
+        for guard in list(self._running):
+            guard.abandon()
+        for task in list(self._drainers.values()):
+            task.cancel()
         self._executor.shutdown(wait=False, cancel_futures=True)
 
-    # --- public operations -----------------------------------------------------------------------
-    async def create(self, text: str, seed: int) -> dict[str, Any]:
-        scene_id = self.store.new_id()
-        return await self._create(scene_id, text, seed)
-
-    def start_create(self, text: str, seed: int) -> str:
-        """Begin a creation and return its id at once; progress goes to the scene's channel."""
-        self._reserve()  # refuse now, with 429, rather than after the 202
-        scene_id = self.store.new_id()
-        self._channels[scene_id] = Channel()
-
-        async def run() -> None:
-            try:
-                await self._create(scene_id, text, seed, reserved=True)
-            except SketchbotError as exc:
-                self._failed[scene_id] = {"title": exc.title, "status": exc.status, "detail": exc.detail}
-
-        self._background(run())
-        return scene_id
-
-    def start_edit(self, scene_id: str, edit_text: str) -> None:
-        """Begin an edit and return at once; progress and the outcome go to the scene's channel."""
-        self.store.get_scene(scene_id)  # 404 now, not on the stream
-        channel = self._channels.get(scene_id)
-        if channel is not None and not channel.finished:
-            raise ConflictError(f"scene {scene_id} is being changed already; wait for that to finish")
+    # --- accepting work --------------------------------------------------------------------------
+    def submit_create(self, text: str, seed: int) -> JobRow:
         self._reserve()
-        self._channels[scene_id] = Channel()
-
-        async def run() -> None:
-            with contextlib.suppress(SketchbotError):  # reported on the channel as an error event
-                await self.edit(scene_id, edit_text, reserved=True)
-
-        self._background(run())
-
-    async def edit(self, scene_id: str, edit_text: str, reserved: bool = False) -> dict[str, Any]:
-        async with self._scene_lock(scene_id):
-            try:
-                with self._failing(scene_id):
-                    row = self.store.get_scene(scene_id)
-                    current = self.store.get_revision(scene_id, row.latest)
-            except BaseException:
-                if reserved:  # _run, which releases the slot, will not run
-                    self._release()
-                raise
-
-            def work(progress: Callable[[ProgressEvent], None]) -> tuple[SceneState, dict[str, bytes]]:
-                state = self._state(scene_id, row.latest, row.text, row.seed, current.edits)
-                new_state = self.pipeline.edit(state, edit_text, progress)
-                return new_state, self.pipeline.artefacts(new_state, progress)
-
-            new_state, files = await self._run(scene_id, work, reserved=reserved)
-            with self._failing(scene_id):
-                n = self.store.add_revision(
-                    scene_id, action="edit", edit_text=edit_text, edits=new_state.edits,
-                    record=self.pipeline.record(new_state), artefacts=files, expected_latest=row.latest,
-                )
-            self._remember(scene_id, n, new_state)
-            self._finish(scene_id, {"kind": "done", "revision": n})
-            return self.get(scene_id, n)
-
-    async def undo(self, scene_id: str) -> dict[str, Any]:
-        """A new revision equal to the one before the latest: same edits, same files, byte for byte."""
-        async with self._scene_lock(scene_id):
-            row = self.store.get_scene(scene_id)
-            latest = self.store.get_revision(scene_id, row.latest)
-            if not latest.edits:
-                raise SketchbotInputError("nothing to undo: no edit is in effect in the latest revision")
-            previous = self._previous_of(scene_id, row.latest)
-            files = {
-                name: self.store.artefact_path(scene_id, previous.n, name).read_bytes()
-                for name in self._artefact_names(scene_id, previous.n)
-            }
-            n = self.store.add_revision(
-                scene_id, action="undo", edit_text=None, edits=previous.edits, record=previous.record,
-                artefacts=files, expected_latest=row.latest,
-            )
-            with self._cache_lock:
-                state = self._cache.get((scene_id, previous.n))
-            if state is not None:
-                self._remember(scene_id, n, state)
-            return self.get(scene_id, n)
-
-    def get(self, scene_id: str, n: int | None = None) -> dict[str, Any]:
-        if scene_id in self._failed:  # an asynchronous creation that failed: its problem, as it was
-            failure = self._failed[scene_id]
-            error = SketchbotError(failure["detail"], title=failure["title"])
-            error.status = failure["status"]
-            raise error
         try:
-            rev = self.store.get_revision(scene_id, n)
-        except NotFoundError:
-            if scene_id in self._channels and not self._channels[scene_id].finished and n is None:
-                raise PendingError(scene_id) from None
+            job = self.store.add_job("create", self.store.new_id(), text=text, seed=seed)
+        except BaseException:
+            self._in_flight -= 1
             raise
+        self._enqueue(job)
+        return job
+
+    def submit_edit(self, scene_id: str, text: str) -> JobRow:
+        self._require_scene(scene_id)
+        return self._submit("edit", scene_id, text)
+
+    def submit_undo(self, scene_id: str) -> JobRow:
+        self._require_scene(scene_id)
+        return self._submit("undo", scene_id, None)
+
+    async def result(self, job: JobRow) -> dict[str, Any]:
+        """Wait for the job; the scene at the revision it made, or its error raised.
+
+        The wait is shielded: a client that goes away does not cancel accepted work."""
+        channel = self._channels.get(job.id)
+        if channel is None:  # finished long ago
+            return self._outcome_of_row(self.store.get_job(job.id))
+        outcome = await asyncio.shield(channel.outcome)
+        if isinstance(outcome, SketchbotError):
+            raise outcome
+        return self.get(job.scene_id, outcome)
+
+    # --- reading ---------------------------------------------------------------------------------
+    def get(self, scene_id: str, n: int | None = None) -> dict[str, Any]:
+        rev = self.store.get_revision(scene_id, n)
         created = self.store.get_scene(scene_id)
         return {
             **rev.record,
@@ -171,108 +195,300 @@ class SceneService:
             "links": links(scene_id, rev.n),
         }
 
-    def has_channel(self, scene_id: str) -> bool:
-        """Whether the scene has a progress channel (a run under way, or one that finished lately)."""
-        return scene_id in self._channels
+    def pending_creation(self, scene_id: str) -> JobRow | None:
+        """The creation job of a scene that has no revision yet; its problem raised if it failed.
+        None when the scene exists (or was never asked for: the caller's read then says 404)."""
+        try:
+            self.store.get_scene(scene_id)
+            return None
+        except NotFoundError:
+            pass
+        job = self.store.latest_job(scene_id)
+        if job is None or job.kind != "create":
+            return None
+        problem = self._problem(job)
+        if problem is not None:
+            raise error_of(problem)
+        return job
 
-    async def events(self, scene_id: str) -> AsyncIterator[dict[str, Any]]:
-        """Progress events of the scene's current run; one ``idle`` event when nothing runs."""
-        channel = self._channels.get(scene_id)
-        if channel is None:
-            row = self.store.get_scene(scene_id)
-            yield {"kind": "idle", "revision": row.latest}
-            return
+    def job(self, job_id: str) -> dict[str, Any]:
+        channel = self._channels.get(job_id)
+        row = self.store.get_job(job_id)
+        status = row.status
+        problem = self._problem(row)
+        if problem is not None:
+            status = "failed"
+        elif status == "accepted" and channel is not None and channel.started:
+            status = "running"
+        out: dict[str, Any] = {
+            "id": row.id, "scene_id": row.scene_id, "kind": row.kind, "status": status,
+            "revision": row.revision, "problem": problem, "attempts": row.attempts,
+            "created_at": row.created_at, "updated_at": row.updated_at, "links": job_links(row),
+        }
+        if row.revision is not None:
+            out["links"]["revision"] = f"/api/scenes/{row.scene_id}/revisions/{row.revision}"
+        return out
+
+    def revisions(self, scene_id: str) -> list[RevisionRow]:
+        return self.store.list_revisions(scene_id)
+
+    def artefact(self, scene_id: str, n: int | None, name: str) -> tuple[int, Path]:
+        if name not in ARTEFACTS:
+            raise NotFoundError(f"no file {name!r}; files are: {', '.join(ARTEFACTS)}")
+        n = self.store.get_scene(scene_id).latest if n is None else n
+        return n, self.store.artefact_path(scene_id, n, name)
+
+    def count_scenes(self) -> int:
+        return self.store.count_scenes()
+
+    def open_events(self, scene_id: str, job_id: str | None = None) -> AsyncIterator[dict[str, Any]]:
+        """The progress events of a job of the scene (its newest by default), as an async iterator.
+
+        Raises NotFoundError now, before any event, for an unknown scene or a job of another scene."""
+        job_id = job_id or self._current.get(scene_id)
+        channel = self._channels.get(job_id) if job_id else None
+        if channel is not None and channel.job.scene_id == scene_id:
+            return self._follow(channel)
+        row: JobRow | None
+        if job_id is not None:
+            row = self.store.get_job(job_id)
+            if row.scene_id != scene_id:
+                raise NotFoundError(f"scene {scene_id} has no job {job_id}")
+        else:
+            row = self.store.latest_job(scene_id)
+            if row is None:
+                row_scene = self.store.get_scene(scene_id)  # 404 for an unknown scene
+                return _once({"kind": "idle", "revision": row_scene.latest})
+        return _once(self._final_event(row))
+
+    # --- internals: admission and queues ---------------------------------------------------------
+    def _require_scene(self, scene_id: str) -> None:
+        if self.pending_creation(scene_id) is not None:
+            raise ConflictError(f"scene {scene_id} is still being made; edit it once it is done")
+        self.store.get_scene(scene_id)  # 404
+
+    def _submit(self, kind: str, scene_id: str, text: str | None) -> JobRow:
+        self._reserve()
+        try:
+            job = self.store.add_job(kind, scene_id, text=text)
+        except BaseException:
+            self._in_flight -= 1
+            raise
+        self._enqueue(job)
+        return job
+
+    def _reserve(self) -> None:
+        if self._in_flight >= self.queue_size:
+            raise BusyError(f"all {self.queue_size} generation slots are taken; try again shortly")
+        self._in_flight += 1
+
+    def _enqueue(self, job: JobRow) -> None:
+        loop = asyncio.get_running_loop()
+        channel = Channel(job, loop.create_future())
+        queue = self._queues.setdefault(job.scene_id, deque())
+        channel.events.append({"kind": "accepted", "job": job.id, "ahead": len(queue)})
+        self._channels[job.id] = channel
+        self._current[job.scene_id] = job.id
+        queue.append(channel)
+        if job.scene_id not in self._drainers:
+            self._drainers[job.scene_id] = loop.create_task(self._drain(job.scene_id))
+
+    async def _drain(self, scene_id: str) -> None:
+        """Run the scene's jobs one after another until its queue is empty.
+
+        Only this task takes jobs off the queue, and it leaves the drainer table in the same step
+        (no await between) as it finds the queue empty, so a job enqueued later starts a new one."""
+        queue = self._queues[scene_id]
+        try:
+            while queue:
+                await self._run_job(queue[0])
+                queue.popleft()
+        finally:
+            self._drainers.pop(scene_id, None)
+            if not queue:
+                self._queues.pop(scene_id, None)
+
+    async def _run_job(self, channel: Channel) -> None:
+        job = channel.job
+        outcome: int | SketchbotError
+        try:
+            try:
+                await asyncio.to_thread(self.store.start_job, job.id)
+                channel.started = True
+                outcome = await self._execute(channel)
+                self._finish(channel, {"kind": "done", "revision": outcome, "job": job.id})
+            except SketchbotError as exc:
+                exc.extra.setdefault("job", job.id)  # the problem says which job it ended
+                outcome = exc
+                await self._record_failure(channel, problem_of(exc, job))
+            except Exception:  # a bug of ours: logged, reported as such, never a lost job
+                log.exception("%s job %s of scene %s failed", job.kind, job.id, job.scene_id)
+                outcome = SketchbotError(f"the {job.kind} failed; it has been logged", title="Internal error",
+                                         job=job.id)
+                await self._record_failure(channel, problem_of(outcome, job))
+        except asyncio.CancelledError:  # shutting down: the job stays accepted and runs after the restart
+            if not channel.outcome.done():
+                channel.outcome.cancel()
+            raise
+        finally:
+            self._in_flight -= 1
+        if not channel.outcome.done():
+            channel.outcome.set_result(outcome)
+
+    async def _record_failure(self, channel: Channel, problem: dict[str, Any]) -> None:
+        try:
+            await asyncio.to_thread(self.store.fail_job, channel.job.id, problem)
+        except SketchbotError as exc:  # the store is unavailable: keep the failure in memory meanwhile
+            log.error("could not record the failure of job %s: %s", channel.job.id, exc.detail)
+            self._unrecorded[channel.job.id] = problem
+        self._finish(channel, {"kind": "error", **problem})
+
+    # --- internals: running a job ----------------------------------------------------------------
+    async def _execute(self, channel: Channel) -> int:
+        loop = asyncio.get_running_loop()
+        guard = _Guard()
+
+        def publish(event: ProgressEvent) -> None:
+            if guard.abandoned:
+                raise _Abandoned
+            loop.call_soon_threadsafe(self._publish, channel, event.to_dict())
+
+        job = channel.job
+        work = {"create": self._make, "edit": self._edit, "undo": self._undo}[job.kind]
+        future = loop.run_in_executor(self._executor, work, job, publish, guard)
+        future.add_done_callback(_retrieve)
+        self._running.add(guard)
+        future.add_done_callback(lambda _: self._running.discard(guard))
+        done, _ = await asyncio.wait({future}, timeout=self.timeout_s)
+        if not done and guard.abandon():
+            raise UnavailableError(
+                f"the {job.kind} took longer than {self.timeout_s:g} s and was abandoned; try again later",
+                title="Generation timed out",
+            )
+        return await future  # done, or committing at this moment (abandon() came too late)
+
+    def _make(self, job: JobRow, publish: Callable[[ProgressEvent], None], guard: _Guard) -> int:
+        assert job.text is not None and job.seed is not None
+        state = self.pipeline.create(job.text, job.seed, publish)
+        files = self.pipeline.artefacts(state, publish)
+        with guard.committing():
+            self.store.create_scene(job.text, job.seed, self.pipeline.record(state), files,
+                                    scene_id=job.scene_id, job_id=job.id)
+        self._cache.put((job.scene_id, 1), state)
+        return 1
+
+    def _edit(self, job: JobRow, publish: Callable[[ProgressEvent], None], guard: _Guard) -> int:
+        assert job.text is not None
+        for _ in range(3):  # another process may edit the same scene: start again on its revision
+            row = self.store.get_scene(job.scene_id)
+            current = self.store.get_revision(job.scene_id, row.latest)
+            state = self._state(job.scene_id, row.latest, row.text, row.seed, current.edits)
+            new_state = self.pipeline.edit(state, job.text, publish)
+            files = self.pipeline.artefacts(new_state, publish)
+            try:
+                with guard.committing():
+                    n = self.store.add_revision(
+                        job.scene_id, action="edit", edit_text=job.text, edits=new_state.edits,
+                        record=self.pipeline.record(new_state), artefacts=files, expected_latest=row.latest,
+                        job_id=job.id,
+                    )
+            except JobClosedError:
+                raise
+            except ConflictError:
+                continue
+            self._cache.put((job.scene_id, n), new_state)
+            return n
+        raise ConflictError(f"scene {job.scene_id} kept changing while this edit was being made; try again")
+
+    def _undo(self, job: JobRow, publish: Callable[[ProgressEvent], None], guard: _Guard) -> int:
+        for _ in range(3):
+            row = self.store.get_scene(job.scene_id)
+            latest = self.store.get_revision(job.scene_id, row.latest)
+            if not latest.edits:
+                raise ConflictError("nothing to undo: no edit is in effect in the latest revision")
+            previous = self._previous_of(job.scene_id, row.latest)
+            try:
+                with guard.committing():
+                    n = self.store.add_revision(
+                        job.scene_id, action="undo", edit_text=None, edits=previous.edits, record=previous.record,
+                        same_files_as=previous.n, expected_latest=row.latest, job_id=job.id,
+                    )
+            except JobClosedError:
+                raise
+            except ConflictError:
+                continue
+            state = self._cache.get((job.scene_id, previous.n))
+            if state is not None:
+                self._cache.put((job.scene_id, n), state)
+            return n
+        raise ConflictError(f"scene {job.scene_id} kept changing while this undo was being made; try again")
+
+    def _state(self, scene_id: str, n: int, text: str, seed: int, edits: list[str]) -> SceneState:
+        state = self._cache.get((scene_id, n))
+        if state is None:
+            state = self.pipeline.replay(text, seed, edits)  # after a restart or eviction: rebuild, deterministically
+            self._cache.put((scene_id, n), state)
+        return state
+
+    def _previous_of(self, scene_id: str, n: int) -> RevisionRow:
+        """The revision an undo of revision ``n`` returns to, following earlier undos back."""
+        revisions = {r.n: r for r in self.store.list_revisions(scene_id)}
+        # Each undo revision restores an earlier edits list; the revision to go back to is the
+        # newest earlier one whose edits are the latest's minus the last.
+        target_edits = revisions[n].edits[:-1]
+        for k in range(n - 1, 0, -1):
+            if revisions[k].edits == target_edits:
+                return self.store.get_revision(scene_id, k)
+        raise ConflictError(f"scene {scene_id}: cannot find the revision before {n}")
+
+    # --- internals: channels ---------------------------------------------------------------------
+    def _problem(self, row: JobRow) -> dict[str, Any] | None:
+        return row.problem if row.status == "failed" else self._unrecorded.get(row.id)
+
+    def _final_event(self, row: JobRow) -> dict[str, Any]:
+        problem = self._problem(row)
+        if problem is not None:
+            return {"kind": "error", **problem}
+        if row.status == "done":
+            return {"kind": "done", "revision": row.revision, "job": row.id}
+        return {"kind": "pending", "job": row.id}  # accepted, run by another process (or not yet resumed)
+
+    def _outcome_of_row(self, row: JobRow) -> dict[str, Any]:
+        problem = self._problem(row)
+        if problem is not None:
+            raise error_of(problem)
+        if row.status != "done" or row.revision is None:
+            raise ConflictError(f"job {row.id} has not finished")
+        return self.get(row.scene_id, row.revision)
+
+    async def _follow(self, channel: Channel) -> AsyncIterator[dict[str, Any]]:
         queue: asyncio.Queue[dict[str, Any] | None] = asyncio.Queue()
         history = list(channel.events)
-        if not channel.finished:
+        # Decided once, with the history taken: a run that finishes while the history is being sent
+        # puts its last events in our queue, and those must still be sent.
+        finished = channel.finished
+        if not finished:
             channel.subscribers.append(queue)
-        for event in history:
-            yield event
-        if channel.finished:
-            return
         try:
+            for event in history:
+                yield event
+            if finished:
+                return
             while (event := await queue.get()) is not None:
                 yield event
         finally:
             if queue in channel.subscribers:
                 channel.subscribers.remove(queue)
 
-    # --- internals -------------------------------------------------------------------------------
-    async def _create(self, scene_id: str, text: str, seed: int, reserved: bool = False) -> dict[str, Any]:
-        self._channels.setdefault(scene_id, Channel())
-
-        def work(progress: Callable[[ProgressEvent], None]) -> tuple[SceneState, dict[str, bytes]]:
-            state = self.pipeline.create(text, seed, progress)
-            return state, self.pipeline.artefacts(state, progress)
-
-        state, files = await self._run(scene_id, work, reserved=reserved)
-        with self._failing(scene_id):
-            self.store.create_scene(text, seed, self.pipeline.record(state), files, scene_id=scene_id)
-        self._remember(scene_id, 1, state)
-        self._finish(scene_id, {"kind": "done", "revision": 1})
-        return self.get(scene_id, 1)
-
-    def _reserve(self) -> None:
-        with self._in_flight_lock:
-            if self._in_flight >= self.queue_size:
-                raise BusyError(f"all {self.queue_size} generation slots are taken; try again shortly")
-            self._in_flight += 1
-
-    def _release(self) -> None:
-        with self._in_flight_lock:
-            self._in_flight -= 1
-
-    async def _run(
-        self,
-        scene_id: str,
-        work: Callable[[Callable[[ProgressEvent], None]], T],
-        reserved: bool = False,
-    ) -> T:
-        if not reserved:
-            self._reserve()
-        loop = asyncio.get_running_loop()
-        channel = self._channels.setdefault(scene_id, Channel())
-        if channel.finished:  # a new run of this scene (an edit after an earlier one)
-            channel = self._channels[scene_id] = Channel()
-
-        def publish(event: ProgressEvent) -> None:
-            loop.call_soon_threadsafe(self._publish, scene_id, event.to_dict())
-
-        try:
-            with self._failing(scene_id, "the generation failed"):
-                future = loop.run_in_executor(self._executor, work, publish)
-                try:
-                    return await asyncio.wait_for(future, self.timeout_s)
-                except TimeoutError:
-                    raise SketchbotError(f"generation took longer than {self.timeout_s:g} s and was abandoned",
-                                         title="Timeout") from None
-        finally:
-            self._release()
-
-    @contextlib.contextmanager
-    def _failing(self, scene_id: str, what: str = "saving the scene failed") -> Iterator[None]:
-        """Report an error raised inside the block on the scene's channel as its final event, then re-raise it."""
-        try:
-            yield
-        except SketchbotError as exc:
-            self._finish(scene_id, {"kind": "error", "status": exc.status, "title": exc.title, "detail": exc.detail})
-            raise
-        except Exception:
-            self._finish(scene_id, {"kind": "error", "status": 500, "title": "Internal error",
-                                    "detail": f"{what}; it has been logged"})
-            raise
-
-    def _publish(self, scene_id: str, event: dict[str, Any]) -> None:
-        channel = self._channels.get(scene_id)
-        if channel is None or channel.finished:
+    def _publish(self, channel: Channel, event: dict[str, Any]) -> None:
+        if channel.finished:
             return
         channel.events.append(event)
         for queue in channel.subscribers:
             queue.put_nowait(event)
 
-    def _finish(self, scene_id: str, event: dict[str, Any]) -> None:
-        channel = self._channels.get(scene_id)
-        if channel is None or channel.finished:
+    def _finish(self, channel: Channel, event: dict[str, Any]) -> None:
+        if channel.finished:
             return
         channel.events.append(event)
         channel.finished = True
@@ -280,69 +496,23 @@ class SceneService:
             queue.put_nowait(event)
             queue.put_nowait(None)
         channel.subscribers.clear()
-        self._finished.append(scene_id)
-        self._forget_old_channels()
-
-    def _background(self, run: Coroutine[Any, Any, None]) -> None:
-        task = asyncio.get_running_loop().create_task(run)
-        self._tasks.add(task)
-        task.add_done_callback(self._tasks.discard)
-
-    def _forget_old_channels(self) -> None:
+        self._finished.append(channel.job.id)
         while len(self._finished) > self._keep_finished:
-            old = self._finished.popleft()
-            channel = self._channels.get(old)
-            if channel is not None and channel.finished:
-                del self._channels[old]
-                self._failed.pop(old, None)
-                lock = self._scene_locks.get(old)
-                if lock is not None and not lock.locked():
-                    del self._scene_locks[old]
-
-    def _scene_lock(self, scene_id: str) -> asyncio.Lock:
-        return self._scene_locks.setdefault(scene_id, asyncio.Lock())
-
-    def _state(self, scene_id: str, n: int, text: str, seed: int, edits: list[str]) -> SceneState:
-        with self._cache_lock:
-            state = self._cache.get((scene_id, n))
-            if state is not None:
-                self._cache.move_to_end((scene_id, n))
-                return state
-        state = self.pipeline.replay(text, seed, edits)  # after a restart: rebuild, deterministically
-        self._remember(scene_id, n, state)
-        return state
-
-    def _remember(self, scene_id: str, n: int, state: SceneState) -> None:
-        with self._cache_lock:
-            self._cache[(scene_id, n)] = state
-            self._cache.move_to_end((scene_id, n))
-            while len(self._cache) > self._cache_size:
-                self._cache.popitem(last=False)
-
-    def _previous_of(self, scene_id: str, n: int) -> RevisionRow:
-        """The revision an undo of revision ``n`` returns to, following earlier undos back."""
-        revisions = {r.n: r for r in self.store.list_revisions(scene_id)}
-        # Walk the undo chain: each undo revision points back to the edits list it restored; the
-        # revision to go back to is the newest earlier one whose edits are the latest's minus one.
-        target_edits = revisions[n].edits[:-1]
-        for k in range(n - 1, 0, -1):
-            if revisions[k].edits == target_edits:
-                return self.store.get_revision(scene_id, k)
-        raise ConflictError(f"scene {scene_id}: cannot find the revision before {n}")
-
-    def _artefact_names(self, scene_id: str, n: int) -> list[str]:
-        return sorted(p.name for p in self.store.revision_dir(scene_id, n).iterdir() if p.is_file())
+            old = self._channels.pop(self._finished.popleft(), None)
+            if old is not None:
+                self._unrecorded.pop(old.job.id, None)
+                if self._current.get(old.job.scene_id) == old.job.id:
+                    del self._current[old.job.scene_id]
 
 
-class PendingError(SketchbotError):
-    """The scene is still being made (asynchronous creation). HTTP 202."""
+def _retrieve(future: asyncio.Future[Any]) -> None:
+    """Fetch an abandoned worker's exception, so asyncio does not log it as never retrieved."""
+    if not future.cancelled():
+        future.exception()
 
-    title = "Pending"
-    status = 202
-    exit_code = 1
 
-    def __init__(self, scene_id: str) -> None:
-        super().__init__(f"scene {scene_id} is still being made; follow its events", scene_id=scene_id)
+async def _once(event: dict[str, Any]) -> AsyncIterator[dict[str, Any]]:
+    yield event
 
 
 def links(scene_id: str, n: int) -> dict[str, str]:
@@ -352,4 +522,13 @@ def links(scene_id: str, n: int) -> dict[str, str]:
            "edits": f"{base}/edits", "undo": f"{base}/undo"}
     for name in ARTEFACTS:
         out[name] = f"{rev}/{name}"
+    return out
+
+
+def job_links(job: JobRow) -> dict[str, str]:
+    """What exists while a job runs: the job, its events, the scene (202 until a creation is done)."""
+    base = f"/api/scenes/{job.scene_id}"
+    out = {"job": f"/api/jobs/{job.id}", "events": f"{base}/events?job={job.id}", "scene": base}
+    if job.kind != "create":
+        out["revisions"] = f"{base}/revisions"
     return out

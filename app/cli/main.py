@@ -9,7 +9,7 @@ from pathlib import Path
 import typer
 
 from app.cli._app import cli, fail, guarded
-from app.errors import SketchbotInputError
+from app.errors import SketchbotInputError, StorageUnavailableError
 
 
 def _pipeline():  # noqa: ANN202 - imported lazily so `--help` stays fast
@@ -35,7 +35,13 @@ def serve(
     import uvicorn
 
     from app.api import create_app
+    from app.settings import Settings
+    from app.store import check_writable
 
+    try:  # one clear line, exit 2, instead of a traceback from the server's start-up
+        check_writable(Settings().data_dir)
+    except StorageUnavailableError as exc:
+        raise fail(exc.detail, 2) from None
     typer.echo(f"sketchbot: serving http://{host}:{port}/", err=True)
     uvicorn.run(create_app(), host=host, port=port, log_level="info")
 

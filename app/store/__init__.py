@@ -1,5 +1,5 @@
-"""Persistence at the edge: SQLite (scenes, revisions) and artefact files in the data directory."""
+"""Persistence at the edge: SQLite (scenes, revisions, jobs) and artefact files in the data directory."""
 
-from app.store.scenes import RevisionRow, SceneRow, SceneStore
+from app.store.scenes import JobClosedError, JobRow, RevisionRow, SceneRow, SceneStore, check_writable
 
-__all__ = ["RevisionRow", "SceneRow", "SceneStore"]
+__all__ = ["JobClosedError", "JobRow", "RevisionRow", "SceneRow", "SceneStore", "check_writable"]

@@ -1,24 +1,46 @@
-"""Scenes and their revisions in SQLite (WAL), artefacts as files beside the database.
+"""Scenes, their revisions and the jobs that make them, in SQLite (WAL); artefacts as files beside it.
 
-A revision is immutable: its artefact files are written to a fresh folder first and the row is
-inserted after, so a row always has its files. ``edits`` is the list of edit texts in effect in
-that revision (after undo), which with the scene's text and seed replays the revision exactly.
+What the store promises, and how:
+
+- **A committed revision never changes.** Its files go to a folder of their own with a name no
+  other write uses (``<n>-<random>``), are flushed to disk, and only then is the revision's row
+  inserted, pointing at that folder. A writer that loses the race for revision ``n`` deletes its own
+  folder; nobody ever deletes or rewrites a folder that a row points at. (Undo points its row at the
+  folder of the revision it returns to, so the files are byte-equal by construction.)
+- **Revision numbers are gapless and claimed in the database.** ``add_revision`` moves
+  ``scenes.latest`` from ``expected_latest`` to ``expected_latest + 1`` inside one ``BEGIN IMMEDIATE``
+  transaction; a stale writer gets :class:`ConflictError` and retries on the new latest.
+- **Accepted work is never forgotten.** A job row is written before the client hears 202; the
+  revision a job makes and the job's ``done`` status are committed in the same transaction, so
+  after a crash a job is either done (with its revision) or still ``accepted`` and is run again.
+- **Leftovers of a crash are swept at start-up** (:meth:`sweep`): ``.tmp`` folders and revision
+  folders that no row points at.
+- **Storage failures are reported, not masked:** a full disk, an I/O error or a read-only folder
+  raises :class:`StorageUnavailableError` (HTTP 503) naming the cause, and the next call starts
+  on a fresh connection, so the store recovers by itself when space returns.
 """
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import json
+import logging
 import os
 import secrets
 import shutil
 import sqlite3
 import threading
-from collections.abc import Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import Any, TypeVar
 
-from app.errors import ConflictError, NotFoundError
+from app.errors import ConflictError, NotFoundError, SketchbotError, StorageUnavailableError
+
+log = logging.getLogger("sketchbot.store")
+T = TypeVar("T")
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS scenes (
@@ -38,7 +60,32 @@ CREATE TABLE IF NOT EXISTS revisions (
     record TEXT NOT NULL,          -- JSON scene record served by the API
     PRIMARY KEY (scene_id, n)
 );
+CREATE TABLE IF NOT EXISTS jobs (
+    id TEXT PRIMARY KEY,
+    scene_id TEXT NOT NULL,
+    kind TEXT NOT NULL,            -- create | edit | undo
+    text TEXT,                     -- the description (create) or the edit's words (edit)
+    seed INTEGER,                  -- create only
+    status TEXT NOT NULL,          -- accepted | done | failed
+    attempts INTEGER NOT NULL DEFAULT 0,  -- runs started, counting runs cut short by a crash
+    revision INTEGER,              -- the revision the job made (done)
+    problem TEXT,                  -- JSON problem details (failed)
+    created_at TEXT NOT NULL,
+    updated_at TEXT NOT NULL
+);
+CREATE INDEX IF NOT EXISTS jobs_by_scene ON jobs (scene_id, created_at);
+CREATE INDEX IF NOT EXISTS jobs_by_status ON jobs (status);
 """
+
+#: The folder of a revision is ``dir`` when set; rows written before folders had unique names have
+#: NULL there and live in ``<n>``.
+_MIGRATIONS = ("ALTER TABLE revisions ADD COLUMN dir TEXT",)
+
+JOB_KINDS = ("create", "edit", "undo")
+JOB_STATUSES = ("accepted", "done", "failed")
+
+#: errno values that mean "the storage cannot take this write now" rather than a bug of ours.
+_STORAGE_ERRNOS = {errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EIO, errno.EACCES, errno.EPERM, errno.EFBIG}
 
 
 @dataclass(frozen=True)
@@ -59,33 +106,173 @@ class RevisionRow:
     edit_text: str | None
     edits: list[str]
     record: dict[str, object]
+    dir: str
+
+
+@dataclass(frozen=True)
+class JobRow:
+    id: str
+    scene_id: str
+    kind: str
+    text: str | None
+    seed: int | None
+    status: str
+    attempts: int
+    revision: int | None
+    problem: dict[str, Any] | None
+    created_at: str
+    updated_at: str
+
+    @property
+    def finished(self) -> bool:
+        return self.status != "accepted"
+
+
+class JobClosedError(ConflictError):
+    """The job is no longer accepted (it was failed meanwhile); what it made must not be committed."""
 
 
 def _now() -> str:
     return datetime.now(UTC).isoformat(timespec="milliseconds")
 
 
+def _storage_error(exc: BaseException) -> StorageUnavailableError | None:
+    """The storage failure ``exc`` stands for, or None when it is something else (a bug)."""
+    if isinstance(exc, StorageUnavailableError):
+        return exc
+    if isinstance(exc, sqlite3.OperationalError | sqlite3.DatabaseError) and not isinstance(
+        exc, sqlite3.IntegrityError | sqlite3.ProgrammingError
+    ):
+        return StorageUnavailableError(f"the database cannot be used: {exc}")
+    if isinstance(exc, OSError) and exc.errno in _STORAGE_ERRNOS:
+        return StorageUnavailableError(f"the scene files cannot be written: {exc.strerror or exc}")
+    return None
+
+
+def check_writable(data_dir: Path) -> None:
+    """Raise :class:`StorageUnavailableError` unless files can be created in ``data_dir`` and ``scenes/``.
+
+    Run before serving, so a read-only data directory stops the server with one clear line instead
+    of a traceback on the first request."""
+    data_dir = Path(data_dir)
+    try:
+        data_dir.mkdir(parents=True, exist_ok=True)
+        for folder in (data_dir, data_dir / "scenes"):
+            folder.mkdir(exist_ok=True)
+            probe = folder / f".write-probe-{secrets.token_hex(4)}"
+            probe.write_bytes(b"")
+            probe.unlink()
+    except OSError as exc:
+        raise StorageUnavailableError(
+            f"the data directory {data_dir} is not writable ({exc.strerror or exc}); "
+            "set SKETCHBOT_DATA_DIR to a folder sketchbot may write to"
+        ) from None
+
+
+def _fsync_dir(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
 class SceneStore:
     """Thread-safe store; one connection guarded by a lock (SQLite serialises writers anyway)."""
 
-    def __init__(self, data_dir: Path) -> None:
+    def __init__(self, data_dir: Path, *, durable: bool = True) -> None:
+        """``durable``: flush files and folders to disk before a revision is committed (tests of the
+        store's logic may turn it off for speed; a kill -9 loses nothing either way, a power cut would)."""
         self.data_dir = Path(data_dir)
         self.artefact_root = self.data_dir / "scenes"
-        self.artefact_root.mkdir(parents=True, exist_ok=True)
+        self.database_path = self.data_dir / "sketchbot.sqlite3"
+        self.durable = durable
+        check_writable(self.data_dir)
         self._lock = threading.Lock()
-        self._db = sqlite3.connect(self.data_dir / "sketchbot.sqlite3", check_same_thread=False, isolation_level=None)
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._db.execute("PRAGMA synchronous=NORMAL")
-        self._db.execute("PRAGMA foreign_keys=ON")
-        self._db.executescript(_SCHEMA)
+        self._db: sqlite3.Connection | None = None
+        self._closed = False
+        with self._lock:
+            self._storage(self._connect)
+
+    # --- connection ------------------------------------------------------------------------
+    def _connect(self) -> sqlite3.Connection:
+        db = sqlite3.connect(self.database_path, check_same_thread=False, isolation_level=None, timeout=30)
+        try:
+            db.execute("PRAGMA journal_mode=WAL")
+            db.execute("PRAGMA synchronous=FULL" if self.durable else "PRAGMA synchronous=NORMAL")
+            db.execute("PRAGMA foreign_keys=ON")
+            db.executescript(_SCHEMA)
+            columns = {row[1] for row in db.execute("PRAGMA table_info(revisions)")}
+            if "dir" not in columns:
+                db.execute(_MIGRATIONS[0])
+        except BaseException:
+            db.close()
+            raise
+        self._db = db
+        return db
+
+    def _storage(self, fn: Callable[[], T]) -> T:
+        """Run ``fn`` (under ``self._lock``), turning storage failures into StorageUnavailableError.
+
+        After such a failure the connection is dropped, so the next call starts afresh: SQLite may
+        have rolled the transaction back on its own, and a connection that hit an I/O error is not
+        to be trusted."""
+        try:
+            return fn()
+        except SketchbotError:
+            raise
+        except Exception as exc:
+            problem = _storage_error(exc)
+            if problem is None:
+                raise
+            log.error("storage unavailable: %s", exc)
+            if self._db is not None:
+                with contextlib.suppress(sqlite3.Error):
+                    self._db.close()
+                self._db = None
+            raise problem from exc
+
+    @property
+    def db(self) -> sqlite3.Connection:
+        if self._closed:  # a worker still running after shutdown must not reopen the database
+            raise StorageUnavailableError("the store is closed (the server is stopping)")
+        return self._db if self._db is not None else self._connect()
+
+    @contextlib.contextmanager
+    def _transaction(self) -> Iterator[sqlite3.Connection]:
+        """BEGIN IMMEDIATE … COMMIT; on failure a rollback that never hides the original error."""
+        db = self.db
+        db.execute("BEGIN IMMEDIATE")
+        try:
+            yield db
+            db.execute("COMMIT")
+        except BaseException:
+            # SQLite rolls back by itself on some errors (a full disk); rolling back again would
+            # raise "cannot rollback - no transaction is active" and mask the real cause.
+            if db.in_transaction:
+                with contextlib.suppress(sqlite3.Error):
+                    db.execute("ROLLBACK")
+            raise
+
+    def _read(self, sql: str, params: tuple[object, ...] = ()) -> list[tuple[Any, ...]]:
+        with self._lock:
+            return self._storage(lambda: self.db.execute(sql, params).fetchall())
 
     def close(self) -> None:
         with self._lock:
-            self._db.close()
+            self._closed = True
+            if self._db is not None:
+                with contextlib.suppress(sqlite3.Error):
+                    self._db.close()
+                self._db = None
+
+    def integrity_check(self) -> str:
+        return str(self._read("PRAGMA integrity_check")[0][0])
 
     # --- artefacts -------------------------------------------------------------------------
     def revision_dir(self, scene_id: str, n: int) -> Path:
-        return self.artefact_root / scene_id / str(n)
+        """The folder of revision ``n``'s files (NotFoundError if there is no such revision)."""
+        return self.artefact_root / scene_id / self.get_revision(scene_id, n).dir
 
     def artefact_path(self, scene_id: str, n: int, name: str) -> Path:
         path = self.revision_dir(scene_id, n) / name
@@ -93,15 +280,49 @@ class SceneStore:
             raise NotFoundError(f"scene {scene_id} revision {n} has no file {name!r}")
         return path
 
-    def _write_artefacts(self, scene_id: str, n: int, artefacts: Mapping[str, bytes]) -> None:
-        final = self.revision_dir(scene_id, n)
-        tmp = final.with_name(f".{n}.{secrets.token_hex(4)}.tmp")
-        tmp.mkdir(parents=True)
-        for name, data in artefacts.items():
-            (tmp / name).write_bytes(data)
-        if final.exists():  # left over from a crash before its row was inserted
-            shutil.rmtree(final)
-        os.replace(tmp, final)
+    def artefact_names(self, scene_id: str, n: int) -> list[str]:
+        return sorted(p.name for p in self.revision_dir(scene_id, n).iterdir() if p.is_file())
+
+    def _write_folder(self, scene_id: str, n: int, artefacts: Mapping[str, bytes]) -> str:
+        """Write the files into a folder no one else writes to; its name, relative to the scene's folder.
+
+        The folder is complete (and, when durable, on disk) before this returns; until a row points
+        at it, it is a leftover that :meth:`sweep` removes."""
+
+        def write() -> str:
+            scene_dir = self.artefact_root / scene_id
+            scene_dir.mkdir(parents=True, exist_ok=True)
+            token = secrets.token_hex(6)
+            tmp = scene_dir / f".{n}-{token}.tmp"
+            tmp.mkdir()
+            try:
+                for name, data in artefacts.items():
+                    with open(tmp / name, "wb") as fh:
+                        fh.write(data)
+                        if self.durable:
+                            fh.flush()
+                            os.fsync(fh.fileno())
+                final = f"{n}-{token}"
+                os.replace(tmp, scene_dir / final)
+                if self.durable:
+                    _fsync_dir(scene_dir)
+                    _fsync_dir(self.artefact_root)
+            except BaseException:
+                shutil.rmtree(tmp, ignore_errors=True)
+                raise
+            return final
+
+        try:
+            return write()
+        except OSError as exc:
+            problem = _storage_error(exc)
+            if problem is None:
+                raise
+            log.error("storage unavailable: %s", exc)
+            raise problem from exc
+
+    def _discard_folder(self, scene_id: str, folder: str) -> None:
+        shutil.rmtree(self.artefact_root / scene_id / folder, ignore_errors=True)
 
     # --- scenes and revisions --------------------------------------------------------------
     @staticmethod
@@ -115,25 +336,37 @@ class SceneStore:
         record: dict[str, object],
         artefacts: Mapping[str, bytes],
         scene_id: str | None = None,
+        *,
+        job_id: str | None = None,
     ) -> tuple[str, int]:
+        """Revision 1 of a new scene; with ``job_id``, that job is marked done in the same transaction."""
         scene_id = scene_id or self.new_id()
-        self._write_artefacts(scene_id, 1, artefacts)
+        folder = self._write_folder(scene_id, 1, artefacts)
         now = _now()
-        with self._lock:
-            self._db.execute("BEGIN IMMEDIATE")
-            try:
-                self._db.execute(
+
+        def insert() -> None:
+            with self._transaction() as db:
+                db.execute(
                     "INSERT INTO scenes (id, created_at, text, seed, latest) VALUES (?, ?, ?, ?, 1)",
                     (scene_id, now, text, seed),
                 )
-                self._db.execute(
-                    "INSERT INTO revisions VALUES (?, 1, ?, 'create', NULL, '[]', ?)",
-                    (scene_id, now, json.dumps(record)),
+                db.execute(
+                    "INSERT INTO revisions (scene_id, n, created_at, action, edit_text, edits, record, dir)"
+                    " VALUES (?, 1, ?, 'create', NULL, '[]', ?, ?)",
+                    (scene_id, now, json.dumps(record), folder),
                 )
-                self._db.execute("COMMIT")
-            except BaseException:
-                self._db.execute("ROLLBACK")
-                raise
+                if job_id is not None:
+                    self._mark_done(db, job_id, 1)
+
+        try:
+            with self._lock:
+                self._storage(insert)
+        except sqlite3.IntegrityError:
+            self._discard_folder(scene_id, folder)
+            raise ConflictError(f"scene {scene_id} exists already") from None
+        except BaseException:
+            self._discard_folder(scene_id, folder)
+            raise
         return scene_id, 1
 
     def add_revision(
@@ -144,63 +377,187 @@ class SceneStore:
         edit_text: str | None,
         edits: list[str],
         record: dict[str, object],
-        artefacts: Mapping[str, bytes],
+        artefacts: Mapping[str, bytes] | None = None,
+        same_files_as: int | None = None,
         expected_latest: int,
+        job_id: str | None = None,
     ) -> int:
-        """Append revision ``expected_latest + 1``; refuses if another edit got there first."""
+        """Append revision ``expected_latest + 1``; ConflictError if another writer got there first.
+
+        The files are either new (``artefacts``) or those of an earlier revision (``same_files_as``,
+        for undo: the new row points at that revision's folder, which is never rewritten)."""
+        if (artefacts is None) == (same_files_as is None):
+            raise ValueError("give either artefacts or same_files_as")
         n = expected_latest + 1
-        self._write_artefacts(scene_id, n, artefacts)
-        with self._lock:
-            self._db.execute("BEGIN IMMEDIATE")
-            try:
-                cur = self._db.execute(
+        if artefacts is not None:
+            folder, fresh = self._write_folder(scene_id, n, artefacts), True
+        else:
+            assert same_files_as is not None
+            folder, fresh = self.get_revision(scene_id, same_files_as).dir, False
+
+        def insert() -> None:
+            with self._transaction() as db:
+                cur = db.execute(
                     "UPDATE scenes SET latest = ? WHERE id = ? AND latest = ?", (n, scene_id, expected_latest)
                 )
                 if cur.rowcount != 1:
                     raise ConflictError(f"scene {scene_id} changed while this edit was being made; try again")
-                self._db.execute(
-                    "INSERT INTO revisions VALUES (?, ?, ?, ?, ?, ?, ?)",
-                    (scene_id, n, _now(), action, edit_text, json.dumps(edits), json.dumps(record)),
+                db.execute(
+                    "INSERT INTO revisions (scene_id, n, created_at, action, edit_text, edits, record, dir)"
+                    " VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                    (scene_id, n, _now(), action, edit_text, json.dumps(edits), json.dumps(record), folder),
                 )
-                self._db.execute("COMMIT")
-            except BaseException:
-                self._db.execute("ROLLBACK")
-                raise
+                if job_id is not None:
+                    self._mark_done(db, job_id, n)
+
+        try:
+            with self._lock:
+                self._storage(insert)
+        except BaseException:
+            if fresh:  # ours alone: no row points at it
+                self._discard_folder(scene_id, folder)
+            raise
         return n
 
     def get_scene(self, scene_id: str) -> SceneRow:
-        with self._lock:
-            row = self._db.execute(
-                "SELECT id, created_at, text, seed, latest FROM scenes WHERE id = ?", (scene_id,)
-            ).fetchone()
-        if row is None:
+        rows = self._read("SELECT id, created_at, text, seed, latest FROM scenes WHERE id = ?", (scene_id,))
+        if not rows:
             raise NotFoundError(f"no scene {scene_id!r}")
-        return SceneRow(*row)
+        return SceneRow(*rows[0])
 
     def get_revision(self, scene_id: str, n: int | None = None) -> RevisionRow:
         scene = self.get_scene(scene_id)
         n = scene.latest if n is None else n
-        with self._lock:
-            row = self._db.execute(
-                "SELECT scene_id, n, created_at, action, edit_text, edits, record FROM revisions"
-                " WHERE scene_id = ? AND n = ?",
-                (scene_id, n),
-            ).fetchone()
-        if row is None:
+        rows = self._read(
+            "SELECT scene_id, n, created_at, action, edit_text, edits, record, dir FROM revisions"
+            " WHERE scene_id = ? AND n = ?",
+            (scene_id, n),
+        )
+        if not rows:
             raise NotFoundError(f"scene {scene_id} has no revision {n} (latest is {scene.latest})")
-        return RevisionRow(row[0], row[1], row[2], row[3], row[4], json.loads(row[5]), json.loads(row[6]))
+        r = rows[0]
+        return RevisionRow(r[0], r[1], r[2], r[3], r[4], json.loads(r[5]), json.loads(r[6]), r[7] or str(r[1]))
 
     def list_revisions(self, scene_id: str) -> list[RevisionRow]:
         self.get_scene(scene_id)
-        with self._lock:
-            rows = self._db.execute(
-                "SELECT scene_id, n, created_at, action, edit_text, edits, '{}' FROM revisions"
-                " WHERE scene_id = ? ORDER BY n",
-                (scene_id,),
-            ).fetchall()
-        return [RevisionRow(r[0], r[1], r[2], r[3], r[4], json.loads(r[5]), {}) for r in rows]
+        rows = self._read(
+            "SELECT scene_id, n, created_at, action, edit_text, edits, dir FROM revisions"
+            " WHERE scene_id = ? ORDER BY n",
+            (scene_id,),
+        )
+        return [RevisionRow(r[0], r[1], r[2], r[3], r[4], json.loads(r[5]), {}, r[6] or str(r[1])) for r in rows]
 
     def count_scenes(self) -> int:
-        with self._lock:
-            return int(self._db.execute("SELECT COUNT(*) FROM scenes").fetchone()[0])
+        return int(self._read("SELECT COUNT(*) FROM scenes")[0][0])
 
+    def scene_ids(self) -> list[str]:
+        return [r[0] for r in self._read("SELECT id FROM scenes ORDER BY created_at")]
+
+    # --- jobs ------------------------------------------------------------------------------
+    _JOB_COLUMNS = "id, scene_id, kind, text, seed, status, attempts, revision, problem, created_at, updated_at"
+
+    @staticmethod
+    def _job(r: tuple[Any, ...]) -> JobRow:
+        return JobRow(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], json.loads(r[8]) if r[8] else None, r[9], r[10])
+
+    def add_job(self, kind: str, scene_id: str, *, text: str | None = None, seed: int | None = None) -> JobRow:
+        """Record accepted work before anyone is told it was accepted."""
+        if kind not in JOB_KINDS:
+            raise ValueError(f"unknown job kind {kind!r}")
+        job_id, now = secrets.token_hex(8), _now()
+
+        def insert() -> None:
+            with self._transaction() as db:
+                db.execute(
+                    "INSERT INTO jobs (id, scene_id, kind, text, seed, status, attempts, created_at, updated_at)"
+                    " VALUES (?, ?, ?, ?, ?, 'accepted', 0, ?, ?)",
+                    (job_id, scene_id, kind, text, seed, now, now),
+                )
+
+        with self._lock:
+            self._storage(insert)
+        return JobRow(job_id, scene_id, kind, text, seed, "accepted", 0, None, None, now, now)
+
+    def get_job(self, job_id: str) -> JobRow:
+        rows = self._read(f"SELECT {self._JOB_COLUMNS} FROM jobs WHERE id = ?", (job_id,))
+        if not rows:
+            raise NotFoundError(f"no job {job_id!r}")
+        return self._job(rows[0])
+
+    def latest_job(self, scene_id: str) -> JobRow | None:
+        rows = self._read(
+            f"SELECT {self._JOB_COLUMNS} FROM jobs WHERE scene_id = ? ORDER BY created_at DESC, rowid DESC LIMIT 1",
+            (scene_id,),
+        )
+        return self._job(rows[0]) if rows else None
+
+    def unfinished_jobs(self) -> list[JobRow]:
+        """Accepted jobs not done or failed, oldest first (to run again after a restart)."""
+        return [
+            self._job(r)
+            for r in self._read(
+                f"SELECT {self._JOB_COLUMNS} FROM jobs WHERE status = 'accepted' ORDER BY created_at, rowid"
+            )
+        ]
+
+    def start_job(self, job_id: str) -> int:
+        """Count one more run of the job; returns how many runs have started, this one included."""
+
+        def bump() -> int:
+            with self._transaction() as db:
+                db.execute(
+                    "UPDATE jobs SET attempts = attempts + 1, updated_at = ? WHERE id = ?", (_now(), job_id)
+                )
+                return int(db.execute("SELECT attempts FROM jobs WHERE id = ?", (job_id,)).fetchone()[0])
+
+        with self._lock:
+            return self._storage(bump)
+
+    def fail_job(self, job_id: str, problem: Mapping[str, Any]) -> None:
+        """Mark an accepted job failed with its problem (a job already done stays done)."""
+
+        def update() -> None:
+            with self._transaction() as db:
+                db.execute(
+                    "UPDATE jobs SET status = 'failed', problem = ?, updated_at = ?"
+                    " WHERE id = ? AND status = 'accepted'",
+                    (json.dumps(dict(problem)), _now(), job_id),
+                )
+
+        with self._lock:
+            self._storage(update)
+
+    @staticmethod
+    def _mark_done(db: sqlite3.Connection, job_id: str, n: int) -> None:
+        cur = db.execute(
+            "UPDATE jobs SET status = 'done', revision = ?, updated_at = ? WHERE id = ? AND status = 'accepted'",
+            (n, _now(), job_id),
+        )
+        if cur.rowcount != 1:  # failed meanwhile (abandoned after a time-out): its revision must not land
+            raise JobClosedError(f"job {job_id} is no longer accepted")
+
+    # --- start-up --------------------------------------------------------------------------
+    def sweep(self) -> list[Path]:
+        """Remove what a crash mid-write leaves: ``.tmp`` folders, and folders no row points at
+        (of a scene with no row and no job waiting to make it, or a revision never committed).
+        Run at start-up, before any job runs; returns what it removed."""
+        referenced: dict[str, set[str]] = {}
+        for scene_id, n, folder in self._read("SELECT scene_id, n, dir FROM revisions"):
+            referenced.setdefault(scene_id, set()).add(folder or str(n))
+        removed: list[Path] = []
+        if not self.artefact_root.is_dir():
+            return removed
+        for scene_dir in sorted(self.artefact_root.iterdir()):
+            if not scene_dir.is_dir():
+                continue
+            keep = referenced.get(scene_dir.name, set())
+            for entry in sorted(scene_dir.iterdir()):
+                if entry.name not in keep:
+                    shutil.rmtree(entry, ignore_errors=True) if entry.is_dir() else entry.unlink(missing_ok=True)
+                    removed.append(entry)
+            if not keep:
+                with contextlib.suppress(OSError):
+                    scene_dir.rmdir()
+        for leftover in removed:
+            log.warning("removed %s, left over from an interrupted write", leftover)
+        return removed

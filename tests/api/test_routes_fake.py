@@ -99,7 +99,7 @@ def test_create_edit_undo_revisions(make_client):
     again = client.post(f"/api/scenes/{sid}/undo").json()
     assert again["revision"] == 5 and again["edits"] == []
     assert client.get(again["links"]["scene.png"]).content == r1_png  # byte-equal to revision 1
-    is_problem(client.post(f"/api/scenes/{sid}/undo"), 422)
+    assert "nothing to undo" in is_problem(client.post(f"/api/scenes/{sid}/undo"), 409)["detail"]  # as documented
 
     revs = client.get(f"/api/scenes/{sid}/revisions").json()
     assert revs["latest"] == 5
@@ -134,7 +134,7 @@ def test_async_create_streams_events(make_client):
     with client.stream("GET", f"/api/scenes/{sid}/events") as stream:
         events = [json.loads(line[6:]) for line in stream.iter_lines() if line.startswith("data: ")]
     kinds = [e["kind"] for e in events]
-    assert kinds[0] == "stage_started" and kinds[-1] == "done"
+    assert kinds[:2] == ["accepted", "stage_started"] and kinds[-1] == "done"
     assert {"event": "retrieve_img(dog_1)", "kind": "supervisor_event", "stage": "scene"} in events
     assert client.get(f"/api/scenes/{sid}").json()["revision"] == 1
 
@@ -190,7 +190,8 @@ def test_finished_progress_channels_are_forgotten(make_client):
     service = client.app.state.service
     service._keep_finished = 2
     ids = [client.post("/api/scenes", json={"text": f"a dog {i}"}).json()["id"] for i in range(5)]
-    assert set(service._channels) == set(ids[-2:])  # only the newest finished runs are kept
-    events = client.get(f"/api/scenes/{ids[0]}/events").text  # an old scene: idle, not an error
-    assert "idle" in events
+    kept = {channel.job.scene_id for channel in service._channels.values()}
+    assert kept == set(ids[-2:])  # only the newest finished runs are kept
+    events = client.get(f"/api/scenes/{ids[0]}/events").text  # an old scene: how its last job ended, from the store
+    assert events.startswith("event: done") and '"revision": 1' in events
     assert client.get(f"/api/scenes/{ids[0]}").status_code == 200

@@ -12,4 +12,4 @@ router = APIRouter(tags=["health"])
 
 @router.get("/api/health", response_model=Health)
 def health(service: SceneService = Depends(get_service)) -> Health:
-    return Health(status="ok", version=__version__, scenes=service.store.count_scenes())
+    return Health(status="ok", version=__version__, scenes=service.count_scenes())

@@ -9,10 +9,10 @@ from fastapi import APIRouter, Depends, Path, Query, Response
 from fastapi.responses import FileResponse, JSONResponse, StreamingResponse
 
 from app.api.deps import get_service
-from app.api.schemas import EditCreate, Problem, RevisionList, RevisionOut, SceneCreate, SceneOut
-from app.api.service import PendingError, SceneService, links
-from app.errors import NotFoundError
+from app.api.schemas import EditCreate, JobAccepted, Problem, RevisionList, RevisionOut, SceneCreate, SceneOut
+from app.api.service import SceneService, job_links, links
 from app.pipeline import ARTEFACTS
+from app.store import JobRow
 
 router = APIRouter(prefix="/api/scenes", tags=["scenes"])
 
@@ -22,15 +22,32 @@ _ERRORS = {
     404: {"model": Problem, "content": {"application/problem+json": {}}},
     422: {"model": Problem, "content": {"application/problem+json": {}}},
     429: {"model": Problem, "content": {"application/problem+json": {}}},
+    503: {"model": Problem, "content": {"application/problem+json": {}},
+          "description": "Storage unavailable, or the generation timed out; see Retry-After"},
 }
 
 
-def _links(*names: str) -> dict[str, dict[str, object]]:
-    """OpenAPI links from a response carrying a scene id to the operations that take it."""
-    return {name: {"operationId": name, "parameters": {"scene_id": "$response.body#/id"}} for name in names}
+def _links(
+    *names: str, operation_id_key: str = "scene_id", pointer: str = "$response.body#/id"
+) -> dict[str, dict[str, object]]:
+    """OpenAPI links from a response carrying an id to the operations that take it."""
+    return {name: {"operationId": name, "parameters": {operation_id_key: pointer}} for name in names}
 
 
 _SCENE_LINKS = _links("get_scene", "list_revisions", "edit_scene", "undo", "latest_drawing")
+
+
+_ACCEPTED = {
+    "description": "Accepted: the job is recorded and will run; follow links.events or poll links.job",
+    "model": JobAccepted,
+    "headers": {"Location": {"description": "The job", "schema": {"type": "string"}}},
+    "links": _links("get_job", operation_id_key="job_id", pointer="$response.body#/job"),
+}
+
+
+def _accepted(job: JobRow) -> JSONResponse:
+    body = JobAccepted(id=job.scene_id, job=job.id, status="accepted", links=job_links(job))
+    return JSONResponse(body.model_dump(), status_code=202, headers={"Location": f"/api/jobs/{job.id}"})
 
 
 @router.post(
@@ -38,7 +55,7 @@ _SCENE_LINKS = _links("get_scene", "list_revisions", "edit_scene", "undo", "late
     status_code=201,
     response_model=SceneOut,
     operation_id="create_scene",
-    responses={**_ERRORS, 201: {"links": _SCENE_LINKS}, 202: {"description": "Accepted", "links": _SCENE_LINKS}},
+    responses={**_ERRORS, 201: {"links": _SCENE_LINKS}, 202: _ACCEPTED},
 )
 async def create_scene(
     body: SceneCreate,
@@ -46,30 +63,29 @@ async def create_scene(
     wait: bool = Query(True, description="false: answer 202 at once and report progress on the events stream"),
     service: SceneService = Depends(get_service),
 ):
+    job = service.submit_create(body.text, body.seed)
     if not wait:
-        scene_id = service.start_create(body.text, body.seed)
-        return JSONResponse(
-            {"id": scene_id, "status": "pending", "links": links(scene_id, 1)},
-            status_code=202,
-            headers={"Location": f"/api/scenes/{scene_id}"},
-        )
-    scene = await service.create(body.text, body.seed)
+        return _accepted(job)
+    scene = await service.result(job)
     response.headers["Location"] = f"/api/scenes/{scene['id']}"
     return scene
 
 
 @router.get("/{scene_id}", response_model=SceneOut, operation_id="get_scene",
-            responses={**_ERRORS, 202: {"description": "Still being made"}})
+            responses={**_ERRORS, 202: {"description": "Still being made: come back after Retry-After seconds",
+                                        "model": JobAccepted}})
 def get_scene(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)):
-    try:
-        return service.get(scene_id)
-    except PendingError:
-        return JSONResponse({"id": scene_id, "status": "pending", "links": links(scene_id, 1)}, status_code=202)
+    job = service.pending_creation(scene_id)
+    if job is not None:  # not ready: say so, and when to ask again
+        response = _accepted(job)
+        response.headers["Retry-After"] = "1"
+        return response
+    return service.get(scene_id)
 
 
 @router.get("/{scene_id}/revisions", response_model=RevisionList, operation_id="list_revisions", responses=_ERRORS)
 def list_revisions(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)) -> RevisionList:
-    rows = service.store.list_revisions(scene_id)
+    rows = service.revisions(scene_id)
     return RevisionList(
         id=scene_id,
         latest=rows[-1].n,
@@ -91,7 +107,7 @@ def get_revision(scene_id: str = SCENE_ID, n: int = REVISION, service: SceneServ
     status_code=201,
     response_model=SceneOut,
     operation_id="edit_scene",
-    responses={**_ERRORS, 409: _ERRORS[404], 202: {"description": "Accepted"}},
+    responses={**_ERRORS, 409: _ERRORS[404], 202: _ACCEPTED},
 )
 async def edit_scene(
     body: EditCreate,
@@ -99,16 +115,19 @@ async def edit_scene(
     wait: bool = Query(True, description="false: answer 202 at once and report progress on the events stream"),
     service: SceneService = Depends(get_service),
 ):
+    """Edits of one scene run one after another, in the order they arrive, each on the revision
+    the one before it made."""
+    job = service.submit_edit(scene_id, body.text)
     if not wait:
-        service.start_edit(scene_id, body.text)
-        return JSONResponse({"id": scene_id, "status": "pending", "links": links(scene_id, 1)}, status_code=202)
-    return await service.edit(scene_id, body.text)
+        return _accepted(job)
+    return await service.result(job)
 
 
 @router.post("/{scene_id}/undo", status_code=201, response_model=SceneOut, operation_id="undo",
              responses={**_ERRORS, 409: _ERRORS[404]})
 async def undo(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)):
-    return await service.undo(scene_id)
+    """A new revision with the last edit in effect taken back (409 when there is none)."""
+    return await service.result(service.submit_undo(scene_id))
 
 
 @router.get(
@@ -116,22 +135,22 @@ async def undo(scene_id: str = SCENE_ID, service: SceneService = Depends(get_ser
     responses={**_ERRORS, 200: {"content": {"text/event-stream": {}}, "description": "Server-sent events"}},
     response_class=StreamingResponse,
 )
-async def events(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)) -> StreamingResponse:
-    if not service.has_channel(scene_id):  # a scene still being made has no row yet; others: 404 now
-        service.store.get_scene(scene_id)
+async def events(
+    scene_id: str = SCENE_ID,
+    job: str | None = Query(None, pattern=r"^[0-9a-f]{16}$", description="A job of the scene (default: its newest)"),
+    service: SceneService = Depends(get_service),
+) -> StreamingResponse:
+    source = service.open_events(scene_id, job)  # 404 now, before the stream starts
 
     async def stream() -> AsyncIterator[bytes]:
-        async for event in service.events(scene_id):
+        async for event in source:
             yield f"event: {event['kind']}\ndata: {json.dumps(event)}\n\n".encode()
 
     return StreamingResponse(stream(), media_type="text/event-stream", headers={"Cache-Control": "no-store"})
 
 
 def _download(service: SceneService, scene_id: str, n: int | None, name: str) -> FileResponse:
-    if name not in ARTEFACTS:
-        raise NotFoundError(f"no file {name!r}; files are: {', '.join(ARTEFACTS)}")
-    n = service.store.get_scene(scene_id).latest if n is None else n
-    path = service.store.artefact_path(scene_id, n, name)
+    n, path = service.artefact(scene_id, n, name)
     stem, _, ext = name.partition(".")
     return FileResponse(
         path,

@@ -1,0 +1,27 @@
+"""Jobs: the creates, edits and undos the service accepted, and how each ended."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Depends, Path
+
+from app.api.deps import get_service
+from app.api.schemas import JobOut, Problem
+from app.api.service import SceneService
+
+router = APIRouter(prefix="/api/jobs", tags=["jobs"])
+
+
+@router.get(
+    "/{job_id}",
+    response_model=JobOut,
+    operation_id="get_job",
+    responses={404: {"model": Problem, "content": {"application/problem+json": {}}},
+               422: {"model": Problem, "content": {"application/problem+json": {}}}},
+)
+def get_job(
+    job_id: str = Path(pattern=r"^[0-9a-f]{16}$", description="Job id"),
+    service: SceneService = Depends(get_service),
+) -> JobOut:
+    """accepted (waiting), running, done (with the revision it made) or failed (with its problem).
+    Jobs are recorded before they are accepted and survive a restart of the server."""
+    return JobOut(**service.job(job_id))
