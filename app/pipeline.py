@@ -220,8 +220,14 @@ class Pipeline:
         }
 
     def artefacts(self, state: SceneState, progress: Progress | None = None) -> dict[str, bytes]:
+        return self.export(state, progress)[1]
+
+    def export(self, state: SceneState, progress: Progress | None = None) -> tuple[dict[str, Any], dict[str, bytes]]:
+        """The record and the files of a revision; ``scene.json`` is that record, byte for byte (so it
+        cannot hold the export stage's own time, which is measured after it was written)."""
         with self._stage("export", progress or _no_progress, state.timings):
-            return self._artefacts(state)
+            files = self._artefacts(state)
+            return json.loads(files["scene.json"]), files
 
     def _artefacts(self, state: SceneState) -> dict[str, bytes]:
         traj = state.trajectory

@@ -12,19 +12,14 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import os
-import signal
-import socket
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
-from pathlib import Path
 
 import httpx
+from _server import free_port, start_server, stop_server
 
-ROOT = Path(__file__).resolve().parent.parent
 TEXTS = [
     "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog.",
     "A cat is sleeping on a bed next to a lamp.",
@@ -35,35 +30,6 @@ TEXTS = [
 ]
 EDITS = ["make the dog bigger", "make the cat smaller", "move the bus to the left", "make the tree bigger",
          "move the boat up a bit", "make the horse bigger"]
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def start_server(data_dir: str, port: int) -> subprocess.Popen[bytes]:
-    env = {**os.environ, "SKETCHBOT_DATA_DIR": data_dir}
-    proc = subprocess.Popen([str(ROOT / ".venv/bin/sketchbot"), "serve", "--port", str(port)], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + 90
-    while time.monotonic() < deadline:
-        try:
-            if httpx.get(f"http://127.0.0.1:{port}/api/health", timeout=1).status_code == 200:
-                return proc
-        except httpx.HTTPError:
-            time.sleep(0.2)
-    proc.kill()
-    sys.exit("server did not start")
-
-
-def stop_server(proc: subprocess.Popen[bytes]) -> None:
-    proc.send_signal(signal.SIGINT)
-    try:
-        proc.wait(30)
-    except subprocess.TimeoutExpired:
-        proc.kill()
 
 
 class Stats:

@@ -370,10 +370,9 @@ class SceneService:
     def _make(self, job: JobRow, publish: Callable[[ProgressEvent], None], guard: _Guard) -> int:
         assert job.text is not None and job.seed is not None
         state = self.pipeline.create(job.text, job.seed, publish)
-        files = self.pipeline.artefacts(state, publish)
+        record, files = self.pipeline.export(state, publish)
         with guard.committing():
-            self.store.create_scene(job.text, job.seed, self.pipeline.record(state), files,
-                                    scene_id=job.scene_id, job_id=job.id)
+            self.store.create_scene(job.text, job.seed, record, files, scene_id=job.scene_id, job_id=job.id)
         self._cache.put((job.scene_id, 1), state)
         return 1
 
@@ -384,12 +383,12 @@ class SceneService:
             current = self.store.get_revision(job.scene_id, row.latest)
             state = self._state(job.scene_id, row.latest, row.text, row.seed, current.edits)
             new_state = self.pipeline.edit(state, job.text, publish)
-            files = self.pipeline.artefacts(new_state, publish)
+            record, files = self.pipeline.export(new_state, publish)
             try:
                 with guard.committing():
                     n = self.store.add_revision(
                         job.scene_id, action="edit", edit_text=job.text, edits=new_state.edits,
-                        record=self.pipeline.record(new_state), artefacts=files, expected_latest=row.latest,
+                        record=record, artefacts=files, expected_latest=row.latest,
                         job_id=job.id,
                     )
             except JobClosedError:

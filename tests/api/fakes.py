@@ -73,6 +73,9 @@ class FakePipeline:
             "timings": {"language": 0.0}, "drawing": {"strokes": 1},
         }
 
+    def export(self, state, progress=None):
+        return self.record(state), self.artefacts(state, progress)
+
     def artefacts(self, state, progress=None):
         body = f"{state.text}|{state.seed}|{'/'.join(state.edits)}".encode()
         return {"scene.png": b"PNG" + body, "drawing.svg": b"<svg>" + body + b"</svg>", "scene.json": b"{}",
