@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from app.api.state_cache import ByteBoundedLRU
+from app.caching import ByteBoundedLRU
 from app.errors import (
     BusyError,
     ConflictError,

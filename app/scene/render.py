@@ -9,9 +9,7 @@ from __future__ import annotations
 
 import io
 import re
-import threading
 import zlib
-from collections import OrderedDict
 from dataclasses import dataclass
 
 import cv2
@@ -19,6 +17,7 @@ import numpy as np
 import resvg_py
 from PIL import Image
 
+from app.caching import ByteBoundedLRU
 from app.scene.sources import Fetched, FetchError
 
 #: Largest raster image decoded (pixels); bigger ones are refused as decompression bombs.
@@ -146,31 +145,33 @@ def derive_line_art(colour: np.ndarray) -> np.ndarray:
 
 class CutoutCache:
     """LRU cache of cut-outs, content-addressed: keyed by (picture key, checksum of its bytes, width, height),
-    so one cache can serve every source and generator of the process."""
+    so one cache can serve every source and generator of the process. Bounded by count and by the bytes
+    of the arrays it holds (a cut-out of a large object is a hundred times one of a small one)."""
 
-    def __init__(self, max_items: int = 512) -> None:
-        self._items: OrderedDict[tuple[str, int, int, int], Cutout] = OrderedDict()
+    def __init__(self, max_items: int = 512, max_bytes: int = 96 * 2**20) -> None:
+        self._items: ByteBoundedLRU[tuple[str, int, int, int], Cutout] = ByteBoundedLRU(max_bytes, max_items)
         self.max_items = max_items
-        self._lock = threading.Lock()
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    @property
+    def bytes(self) -> int:
+        return self._items.bytes
 
     def get(self, key: str, fetched: Fetched, w: int, h: int) -> Cutout:
         digest = zlib.crc32(fetched.line_data or b"", zlib.crc32(fetched.data)) ^ len(fetched.data)
         k = (key, digest, int(w), int(h))
-        with self._lock:
-            hit = self._items.get(k)
-            if hit is not None:
-                self._items.move_to_end(k)
-                return hit
+        hit = self._items.get(k)
+        if hit is not None:
+            return hit
         cut = rasterise(fetched, int(w), int(h))
-        with self._lock:
-            self._items[k] = cut
-            if len(self._items) > self.max_items:
-                self._items.popitem(last=False)
+        self._items.put(k, cut)
         return cut
 
 
 #: The process-wide cut-out cache generators share by default.
-SHARED_CUTOUTS = CutoutCache(max_items=1024)
+SHARED_CUTOUTS = CutoutCache(max_items=1024, max_bytes=128 * 2**20)
 
 
 def rasterise(fetched: Fetched, w: int, h: int) -> Cutout:

@@ -48,3 +48,11 @@ def test_cutout_cache_is_content_addressed() -> None:
     assert (a.colour[:, :, 3] > 0).sum() == 100 and (b.colour[:, :, 3] > 0).sum() == 50
     assert cache.get("same-key", Fetched(svg_a, "image/svg+xml"), 10, 10) is a
     assert not a.colour.flags.writeable  # shared cut-outs are read-only
+
+
+def test_cutout_cache_is_bounded_by_bytes() -> None:
+    svg = b'<svg viewBox="0 0 10 10" xmlns="http://www.w3.org/2000/svg"><rect width="10" height="10"/></svg>'
+    cache = CutoutCache(max_items=1000, max_bytes=2 * 2**20)
+    for size in range(100, 400, 10):  # 30 cut-outs of up to 400 x 400 px, far more than 2 MiB together
+        cache.get("k", Fetched(svg, "image/svg+xml"), size, size)
+    assert cache.bytes <= 2 * 2**20 and 0 < len(cache) < 30

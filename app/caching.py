@@ -1,8 +1,8 @@
-"""An LRU of in-memory revision states, bounded by the bytes they hold rather than by their count.
+"""Caches bounded by the bytes they hold rather than by their count (any stage may use them).
 
-A state of a crowded scene holds tens of megabytes of images and masks while a small one holds a
-few, so a count bound either wastes memory or lets it grow with scene size. A state that falls out
-is rebuilt by :meth:`Pipeline.replay` when it is needed again.
+A revision state of a crowded scene holds tens of megabytes of images and masks while a small one
+holds a few, and a cut-out of a large object is a hundred times one of a small one, so a count
+bound either wastes memory or lets it grow with what users draw.
 """
 
 from __future__ import annotations
@@ -53,8 +53,9 @@ class ByteBoundedLRU(Generic[K, V]):
 
     An entry larger than the whole bound is not kept at all (it would only push out everything else)."""
 
-    def __init__(self, max_bytes: int) -> None:
+    def __init__(self, max_bytes: int, max_items: int | None = None) -> None:
         self.max_bytes = max_bytes
+        self.max_items = max_items
         self._entries: OrderedDict[K, tuple[V, int]] = OrderedDict()
         self._bytes = 0
         self._lock = threading.Lock()
@@ -84,6 +85,6 @@ class ByteBoundedLRU(Generic[K, V]):
                 return
             self._entries[key] = (value, size)
             self._bytes += size
-            while self._bytes > self.max_bytes:
+            while self._bytes > self.max_bytes or (self.max_items is not None and len(self._entries) > self.max_items):
                 _, (_, dropped) = self._entries.popitem(last=False)
                 self._bytes -= dropped
