@@ -23,12 +23,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from spacy.tokens import Doc
-
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
 from app.language.model import EditCommand, EditKind, Entity
-from app.language.nlp import load_nlp
+from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.parser import MAX_TEXT_CHARS, Mention, find_mentions, normalise_space
 from app.language.relations import PhraseMatch, match_phrases
 

@@ -31,12 +31,10 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
-from spacy.tokens import Doc, Span, Token
-
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
 from app.language.model import Description, Entity, Relation, RelationFrame
-from app.language.nlp import load_nlp
+from app.language.nlp import Doc, Span, Token, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.relations import POSSESSIVES, VERB_RELATIONS, PhraseMatch, match_phrases
 
 #: The longest description parsed; longer texts are refused before any parsing.
