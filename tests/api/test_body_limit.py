@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 from collections.abc import Iterator
 
 import anyio
@@ -13,6 +14,7 @@ from app.api import create_app
 from app.api.limits import BodyLimitMiddleware
 from app.settings import Settings
 from tests.api.fakes import FakePipeline
+from tests.api.serve import exchange, serve
 
 
 @pytest.fixture()
@@ -149,34 +151,12 @@ def test_a_client_that_leaves_gets_no_answer():
 
 
 def test_uvicorn_sends_the_408_while_the_body_is_still_open():
-    import socket
-    import threading
-    import time
-
-    import uvicorn
-
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
     app = BodyLimitMiddleware(_echo, max_bytes=1000, read_timeout_s=0.5)
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning", lifespan="off"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    try:
-        deadline = time.monotonic() + 10
-        while not server.started:
-            assert time.monotonic() < deadline and thread.is_alive(), "the test server did not start"
-            time.sleep(0.02)
-        with socket.create_connection(("127.0.0.1", port), timeout=5) as conn:
-            conn.sendall(b"POST / HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n3\r\nabc\r\n")
-            started = time.monotonic()
-            reply = b""
-            while chunk := conn.recv(4096):  # the server closes the connection after the 408
-                reply += chunk
-            waited = time.monotonic() - started
-        assert reply.startswith(b"HTTP/1.1 408"), reply
-        assert b"application/problem+json" in reply
-        assert 0.4 < waited < 3
-    finally:
-        server.should_exit = True
-        thread.join(10)
+    with serve(app, lifespan="off") as (_, port):
+        started = time.monotonic()
+        # three bytes of a chunked body, then nothing; the server closes the connection after the 408
+        reply = exchange(port, b"POST / HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n3\r\nabc\r\n")
+        waited = time.monotonic() - started
+    assert reply.startswith(b"HTTP/1.1 408"), reply
+    assert b"application/problem+json" in reply
+    assert 0.4 < waited < 3
