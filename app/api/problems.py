@@ -15,6 +15,14 @@ from app.errors import BusyError, SketchbotError
 PROBLEM_JSON = "application/problem+json"
 log = logging.getLogger("sketchbot.api")
 
+#: Titles of the statuses the HTTP layer itself answers (not the ones a SketchbotError names).
+TITLES = {400: "Bad request", 404: "Not found", 405: "Method not allowed", 408: "Request timeout",
+          413: "Request too large", 416: "Range not satisfiable"}
+
+
+def title_for(status: int) -> str:
+    return TITLES.get(status, "Error")
+
 
 def problem_response(
     status: int, title: str, detail: str, headers: dict[str, str] | None = None, **extra: Any
@@ -51,9 +59,7 @@ def install(app: FastAPI) -> None:
     @app.exception_handler(StarletteHTTPException)
     async def _http_error(_: Request, exc: StarletteHTTPException) -> JSONResponse:
         detail = exc.detail if isinstance(exc.detail, str) else "request failed"
-        title = {400: "Bad request", 404: "Not found", 405: "Method not allowed",
-                 413: "Request too large"}.get(exc.status_code, "Error")
-        return problem_response(exc.status_code, title, detail, dict(exc.headers or {}))
+        return problem_response(exc.status_code, title_for(exc.status_code), detail, dict(exc.headers or {}))
 
     @app.exception_handler(Exception)
     async def _internal_error(_: Request, exc: Exception) -> JSONResponse:
