@@ -57,6 +57,9 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
         lifespan=lifespan,
         docs_url=None,  # served below from the swagger-ui-bundle-v2 package: the docs work offline, no CDN
         redoc_url=None,
+        # Starlette's trailing-slash redirect builds an absolute Location from the request's Host header (an
+        # open redirect / cache-poisoning vector); the paths are documented, so "/api/scenes/" is a plain 404
+        redirect_slashes=False,
         responses={
             400: {"model": Problem, "description": "The body could not be read (not UTF-8, not JSON)",
                   "content": {"application/problem+json": {}}},
