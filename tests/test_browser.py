@@ -40,6 +40,22 @@ def browser():
         b.close()
 
 
+#: Collects the page's Content-Security-Policy violations into window.__csp (read with csp_violations).
+WATCH_CSP = """window.__csp = [];
+document.addEventListener("securitypolicyviolation",
+  (e) => window.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));"""
+
+
+def new_page(browser, **options):
+    page = browser.new_page(**options)
+    page.add_init_script(WATCH_CSP)
+    return page
+
+
+def csp_violations(page) -> list[str]:
+    return page.evaluate("window.__csp")
+
+
 def box_area(page, label: str) -> float:
     rows = page.locator("#panel-layout table").first.locator("tbody tr")
     for i in range(rows.count()):
@@ -57,7 +73,7 @@ def layout_boxes(page) -> dict[str, list[str]]:
 
 def test_describe_edit_download(server, browser, tmp_path):
     ARTIFACTS.mkdir(exist_ok=True)
-    page = browser.new_page(viewport={"width": 1280, "height": 1000}, accept_downloads=True)
+    page = new_page(browser, viewport={"width": 1280, "height": 1000}, accept_downloads=True)
     page.goto(server + "/")
     page.fill("#text", REFERENCE)
     page.click("#draw")
@@ -87,13 +103,16 @@ def test_describe_edit_download(server, browser, tmp_path):
         data = target.read_text()
         assert (re.search(r"<path\b", data) if suffix == ".svg" else "MODULE" in data), name
 
+    page.click("#play")
+    page.wait_for_function("() => document.querySelector('#play-status').textContent === 'done'", timeout=60_000)
     page.set_viewport_size({"width": 390, "height": 844})
     page.screenshot(path=str(ARTIFACTS / "page-phone.png"), full_page=True)
+    assert csp_violations(page) == []  # the page works under its Content-Security-Policy
     page.close()
 
 
 def test_errors_are_shown_next_to_the_box(server, browser):
-    page = browser.new_page()
+    page = new_page(browser)
     page.goto(server + "/")
     page.fill("#text", "Colourless green ideas sleep furiously.")
     page.click("#draw")
@@ -102,4 +121,15 @@ def test_errors_are_shown_next_to_the_box(server, browser):
     page.fill("#text", "")
     page.click("#draw")
     assert "Describe a scene" in page.inner_text("#describe-error")
+    assert csp_violations(page) == []
+    page.close()
+
+
+def test_docs_work_under_their_csp(server, browser):
+    page = new_page(browser)
+    page.goto(server + "/docs")
+    page.wait_for_selector(".opblock", timeout=30_000)  # the inline script ran and fetched /openapi.json
+    page.locator(".opblock-summary").first.click()
+    page.wait_for_selector(".opblock-body", timeout=10_000)
+    assert csp_violations(page) == []
     page.close()

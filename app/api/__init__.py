@@ -15,7 +15,7 @@ from fastapi.staticfiles import StaticFiles
 from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
-from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware
+from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
 from app.api.routes import health, library, scenes
 from app.api.schemas import Problem
 from app.api.service import SceneService
@@ -71,6 +71,7 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
     problems.install(app)
     app.add_middleware(PlainErrorsAsProblemsMiddleware)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    app.add_middleware(SecurityHeadersMiddleware, inline_script_paths=("/docs",))
     app.add_middleware(HeadAsGetMiddleware)  # added last: outermost, so HEAD gets every header GET gets
     app.include_router(health.router)
     app.include_router(scenes.router)

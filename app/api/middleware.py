@@ -1,8 +1,12 @@
-"""Pure ASGI middleware of the HTTP layer: HEAD as GET without the body, plain-text errors as problem+json."""
+"""Pure ASGI middleware of the HTTP layer: HEAD as GET without the body, plain-text errors as problem+json,
+security headers on every response."""
 
 from __future__ import annotations
 
+import base64
+import hashlib
 import json
+import re
 
 import anyio
 from starlette.datastructures import MutableHeaders
@@ -99,3 +103,72 @@ class PlainErrorsAsProblemsMiddleware:
         headers["content-length"] = str(len(body))
         await send({"type": "http.response.start", "status": status, "headers": headers.raw})
         await send({"type": "http.response.body", "body": body})
+
+
+#: The page and everything else: scripts, styles, pictures and API calls from this origin only, no inline code
+#: (static/app.js sets styles through the CSSOM, which a CSP allows; it injects SVG without style attributes).
+CSP = ("default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self'; connect-src 'self'; "
+       "font-src 'self'; object-src 'none'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'")
+
+#: Swagger UI (/docs): its page starts the bundle with one inline script, allowed by its hash (added per
+#: response), and swagger-ui.css draws its icons from data: URLs.
+DOCS_CSP = ("default-src 'self'; script-src 'self' {hashes}; style-src 'self'; img-src 'self' data:; "
+            "connect-src 'self'; font-src 'self'; object-src 'none'; base-uri 'none'; form-action 'self'; "
+            "frame-ancestors 'none'")
+
+SECURITY_HEADERS = {
+    "X-Content-Type-Options": "nosniff",  # a download is never run as a script or page it was not served as
+    "X-Frame-Options": "DENY",  # for browsers without CSP frame-ancestors: no clickjacking
+    "Referrer-Policy": "no-referrer",  # scene ids in URLs stay private
+}
+
+_INLINE_SCRIPT = re.compile(rb"<script>(.*?)</script>", re.S)
+
+
+class SecurityHeadersMiddleware:
+    """Add the security headers and a Content-Security-Policy to every response the app makes.
+
+    A header the app already set is kept. For the HTML pages of ``inline_script_paths`` the body is read
+    (it is small) and the hash of each inline ``<script>`` goes into script-src, so no 'unsafe-inline' is
+    needed and the hash follows the page if FastAPI changes it.
+    """
+
+    def __init__(self, app: ASGIApp, inline_script_paths: tuple[str, ...] = ("/docs",)) -> None:
+        self.app = app
+        self.inline_script_paths = frozenset(inline_script_paths)
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        hashing = scope["path"] in self.inline_script_paths
+        start: Message | None = None
+        body = b""
+
+        async def send_secured(message: Message) -> None:
+            nonlocal start, body
+            if message["type"] == "http.response.start":
+                headers = MutableHeaders(raw=list(message.get("headers", [])))
+                for name, value in SECURITY_HEADERS.items():
+                    headers.setdefault(name, value)
+                message = {**message, "headers": headers.raw}
+                if hashing and headers.get("content-type", "").startswith("text/html"):
+                    start = message  # held until the body, and so its scripts, are known
+                    return
+                headers.setdefault("Content-Security-Policy", CSP)
+            elif start is not None and message["type"] == "http.response.body":
+                body += message.get("body", b"")
+                if message.get("more_body", False):
+                    return
+                headers = MutableHeaders(raw=list(start["headers"]))
+                hashes = " ".join(
+                    f"'sha256-{base64.b64encode(hashlib.sha256(script).digest()).decode()}'"
+                    for script in _INLINE_SCRIPT.findall(body)
+                )
+                headers.setdefault("Content-Security-Policy", DOCS_CSP.format(hashes=hashes))
+                await send({**start, "headers": headers.raw})
+                start = None
+                message = {**message, "body": body}
+            await send(message)
+
+        await self.app(scope, receive, send_secured)
