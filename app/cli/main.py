@@ -11,6 +11,19 @@ import typer
 from app.cli._app import cli, fail, guarded
 from app.errors import SketchbotInputError
 
+# Limits of `sketchbot serve` against slow and idle clients (uvicorn's defaults leave them unbounded). They
+# belong in app.settings.Settings (SKETCHBOT_*) once that file is free to change; until then, named here.
+#: Connections and requests at once; beyond it uvicorn answers 503 instead of queueing without end.
+LIMIT_CONCURRENCY = 512
+#: Seconds an idle kept-alive connection stays open between requests.
+TIMEOUT_KEEP_ALIVE_S = 5
+#: Seconds for a request line and headers to arrive (app.api.server; uvicorn with h11 has no such limit).
+HEADER_TIMEOUT_S = 10.0
+#: Bytes of request line and headers; h11 answers 400 beyond it (browsers send about 1-2 KiB).
+MAX_HEAD_BYTES = 8 * 1024
+#: Seconds a shutdown waits for open requests (event streams may never end) before it cancels them.
+TIMEOUT_GRACEFUL_SHUTDOWN_S = 10
+
 
 def _pipeline():  # noqa: ANN202 - imported lazily so `--help` stays fast
     from app.pipeline import Pipeline
@@ -35,9 +48,17 @@ def serve(
     import uvicorn
 
     from app.api import create_app
+    from app.api.server import h11_with_header_timeout
 
     typer.echo(f"sketchbot: serving http://{host}:{port}/", err=True)
-    uvicorn.run(create_app(), host=host, port=port, log_level="info")
+    uvicorn.run(
+        create_app(), host=host, port=port, log_level="info",
+        http=h11_with_header_timeout(HEADER_TIMEOUT_S),
+        limit_concurrency=LIMIT_CONCURRENCY,
+        timeout_keep_alive=TIMEOUT_KEEP_ALIVE_S,
+        h11_max_incomplete_event_size=MAX_HEAD_BYTES,
+        timeout_graceful_shutdown=TIMEOUT_GRACEFUL_SHUTDOWN_S,
+    )
 
 
 @cli.command()
