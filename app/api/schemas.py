@@ -4,9 +4,20 @@ from __future__ import annotations
 
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic_core import PydanticCustomError
+
+from app.language.text import control_character_problem
 
 MAX_TEXT = 2000
+
+
+def _no_control_characters(text: str, what: str) -> str:
+    problem = control_character_problem(text, what)
+    if problem is not None:
+        # a custom error: its message is shown as is, without pydantic's "Value error, " prefix
+        raise PydanticCustomError("control_character", problem)
+    return text
 
 
 class SceneOptions(BaseModel):
@@ -20,9 +31,15 @@ class SceneCreate(BaseModel):
         "text": "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog.", "seed": 0,
     }]})
 
-    text: str = Field(min_length=1, max_length=MAX_TEXT, description="The scene, described in plain English.")
+    text: str = Field(min_length=1, max_length=MAX_TEXT, description="The scene, described in plain English "
+                      "(no control characters but tab and line breaks).")
     seed: int = Field(default=0, ge=0, le=2**32 - 1, description="Every random choice flows from this seed.")
     options: SceneOptions | None = None
+
+    @field_validator("text")
+    @classmethod
+    def _text(cls, text: str) -> str:
+        return _no_control_characters(text, "description")
 
 
 class EditCreate(BaseModel):
@@ -30,7 +47,13 @@ class EditCreate(BaseModel):
         extra="forbid", strict=True, json_schema_extra={"examples": [{"text": "make the dog bigger"}]}
     )
 
-    text: str = Field(min_length=1, max_length=MAX_TEXT, description='An edit in words, e.g. "make the dog bigger".')
+    text: str = Field(min_length=1, max_length=MAX_TEXT, description='An edit in words, e.g. "make the dog bigger" '
+                      "(no control characters but tab and line breaks).")
+
+    @field_validator("text")
+    @classmethod
+    def _text(cls, text: str) -> str:
+        return _no_control_characters(text, "edit")
 
 
 class Health(BaseModel):

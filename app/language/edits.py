@@ -31,6 +31,7 @@ from app.language.model import EditCommand, EditKind, Entity
 from app.language.nlp import load_nlp
 from app.language.parser import MAX_TEXT_CHARS, Mention, find_mentions, normalise_space
 from app.language.relations import PhraseMatch, match_phrases
+from app.language.text import control_character_problem
 
 EXAMPLES = ("'make the dog bigger'", "'move the chair to the left'", "'add a bird above the dog'")
 
@@ -92,6 +93,9 @@ def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = Non
         raise _fail(str(text), "", "the edit is empty")
     if len(text) > MAX_TEXT_CHARS:
         raise _fail(text[:40] + "...", "", f"an edit is at most {MAX_TEXT_CHARS} characters")
+    problem = control_character_problem(text, "edit")
+    if problem is not None:
+        raise _fail(text, "", problem)
     flat = " ".join(text.lower().split()).strip(" .!?")
     for prefix in ("please ", "can you ", "could you ", "now ", "ok ", "okay ", "and "):
         if flat.startswith(prefix):

@@ -38,6 +38,7 @@ from app.language import lexicon as lx
 from app.language.model import Description, Entity, Relation, RelationFrame
 from app.language.nlp import load_nlp
 from app.language.relations import POSSESSIVES, VERB_RELATIONS, PhraseMatch, match_phrases
+from app.language.text import control_character_problem
 
 #: The longest description parsed; longer texts are refused before any parsing.
 MAX_TEXT_CHARS = 2000
@@ -124,13 +125,17 @@ class _State:
 
 
 def check_text(text: object) -> str:
-    """The text to parse, or SketchbotInputError for non-text, empty text or text over MAX_TEXT_CHARS."""
+    """The text to parse, or SketchbotInputError for non-text, empty text, text over MAX_TEXT_CHARS or text with
+    a control character."""
     if not isinstance(text, str):
         raise SketchbotInputError(f"a description must be text, not {type(text).__name__}")
     if len(text) > MAX_TEXT_CHARS:
         raise SketchbotInputError(
             f"description is {len(text)} characters long; the limit is {MAX_TEXT_CHARS}. Describe fewer objects."
         )
+    problem = control_character_problem(text, "description")
+    if problem is not None:
+        raise SketchbotInputError(problem)
     if not text.strip():
         raise SketchbotInputError("description is empty: describe a scene, e.g. 'a dog sits in front of a sofa'")
     return text

@@ -1,0 +1,44 @@
+"""Descriptions and edits with control characters are 422 problems at the API, before any parsing."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+from fastapi.testclient import TestClient
+
+from app.api import create_app
+from app.settings import Settings
+from tests.api.fakes import FakePipeline
+
+
+@pytest.fixture()
+def client(tmp_path) -> Iterator[TestClient]:
+    with TestClient(create_app(Settings(data_dir=tmp_path / "data"), pipeline=FakePipeline())) as c:
+        yield c
+
+
+def _problem(resp, status: int) -> dict:
+    assert resp.status_code == status, resp.text
+    assert resp.headers["content-type"] == "application/problem+json"
+    return resp.json()
+
+
+@pytest.mark.parametrize("char", ["\x00", "\x08", "\x1f", "\x7f", "\x9b"])
+def test_a_control_character_in_a_description_is_422(client, char):
+    problem = _problem(client.post("/api/scenes", json={"text": f"a dog{char} sits on a sofa"}), 422)
+    assert problem["errors"][0]["field"] == "text"
+    assert "control character" in problem["detail"] and f"U+{ord(char):04X}" in problem["detail"]
+    assert "Value error" not in problem["detail"]
+
+
+def test_a_control_character_in_an_edit_is_422(client):
+    sid = client.post("/api/scenes", json={"text": "a dog"}).json()["id"]
+    problem = _problem(client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog\x00 bigger"}), 422)
+    assert "control character" in problem["detail"]
+    assert client.get(f"/api/scenes/{sid}").json()["revision"] == 1
+
+
+def test_tabs_and_line_breaks_are_accepted(client):
+    resp = client.post("/api/scenes", json={"text": "a dog\tsits.\r\nA cat sits.\n"})
+    assert resp.status_code == 201, resp.text
