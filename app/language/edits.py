@@ -31,7 +31,7 @@ from app.language.model import EditCommand, EditKind, Entity
 from app.language.nlp import load_nlp
 from app.language.parser import MAX_TEXT_CHARS, Mention, find_mentions, normalise_space
 from app.language.relations import PhraseMatch, match_phrases
-from app.language.text import control_character_problem
+from app.language.text import control_character_problem, read_digits
 
 EXAMPLES = ("'make the dog bigger'", "'move the chair to the left'", "'add a bird above the dog'")
 
@@ -266,7 +266,7 @@ def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, unders
         raise _fail(text, understood, f"there is no {m.label} in the scene (objects: {known})")
     colours = [p for p in m.properties if lx.property_kind(p) == "colour"]
     fitting = [e for e in same if all(c in e.properties for c in colours)] or same
-    number = next((int(t.text) for t in doc[m.end : m.end + 1] if t.text.isdigit()), None)
+    number = next((n for t in doc[m.end : m.end + 1] if (n := read_digits(t.text)) is not None), None)
     if number is not None and 1 <= number <= len(fitting):
         return fitting[number - 1].id
     k = _ordinal(doc, m)

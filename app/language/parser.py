@@ -38,7 +38,7 @@ from app.language import lexicon as lx
 from app.language.model import Description, Entity, Relation, RelationFrame
 from app.language.nlp import load_nlp
 from app.language.relations import POSSESSIVES, VERB_RELATIONS, PhraseMatch, match_phrases
-from app.language.text import control_character_problem
+from app.language.text import control_character_problem, read_digits
 
 #: The longest description parsed; longer texts are refused before any parsing.
 MAX_TEXT_CHARS = 2000
@@ -309,9 +309,8 @@ def _number(tok: Token) -> int | None:
         return lx.NUMBER_WORDS[low]
     if low == "one":
         return 1
-    if re.fullmatch(r"\d{1,6}", low):
-        return int(low)
-    return None
+    # digits are read whatever their length: "1000000 dogs" is refused as too many, like "a thousand dogs"
+    return read_digits(low)
 
 
 def _word_table(doc: Doc) -> tuple[list[str], list[str], list[bool]]:
@@ -491,7 +490,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             j -= 1
             break
         n = _number(t)
-        if n is not None and (t.pos_ == "NUM" or low in lx.NUMBER_WORDS):
+        # a word of digits counts whatever the tagger made of it, as number words do
+        if n is not None and (t.pos_ == "NUM" or low in lx.NUMBER_WORDS or read_digits(low) is not None):
             count = n
             start = j
             j -= 1
@@ -566,8 +566,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
     if count is None:
         count = 2 if plural and not distribute else 1
     if count > lx.MAX_COUNT:
+        written = str(count) if count < 10**15 else "that many"  # a 1500-digit count is not repeated back
         raise SketchbotInputError(
-            f"{count} {label}s is too many to draw: at most {lx.MAX_COUNT} of one object in a description"
+            f"{written} {label}s is too many to draw: at most {lx.MAX_COUNT} of one object in a description"
         )
     if count < 1:
         return None

@@ -24,3 +24,22 @@ def control_character_problem(text: str, what: str) -> str | None:
     pos, char = found
     return (f"the {what} contains a control character (U+{ord(char):04X}) at position {pos}: remove it "
             "(tabs and line breaks are fine)")
+
+
+#: A count in digits: any run of decimal digits (any script: int() reads them all), or thousands grouped with
+#: commas ("1,000,000"). Not "1.5" or "²" (str.isdigit() accepts "²", which int() refuses).
+_DIGITS = re.compile(r"\d+|\d{1,3}(?:,\d{3})+")
+
+
+#: Longer runs of digits read as this number: far too many to draw all the same, and int() is never asked to
+#: convert thousands of digits (it refuses more than 4300).
+_MAX_READ = 10**18
+
+
+def read_digits(word: str) -> int | None:
+    """The number a word of digits writes, however long ("1000000" is a million, a 40-digit run at least
+    10**18), or None for any other word."""
+    if not _DIGITS.fullmatch(word):
+        return None
+    digits = word.replace(",", "")
+    return int(digits) if len(digits) <= 18 else _MAX_READ

@@ -42,3 +42,23 @@ def test_a_control_character_in_an_edit_is_422(client):
 def test_tabs_and_line_breaks_are_accepted(client):
     resp = client.post("/api/scenes", json={"text": "a dog\tsits.\r\nA cat sits.\n"})
     assert resp.status_code == 201, resp.text
+
+
+@pytest.fixture(scope="module")
+def real_client(tmp_path_factory) -> Iterator[TestClient]:
+    from app.pipeline import Pipeline
+
+    data = tmp_path_factory.mktemp("data")
+    with TestClient(create_app(Settings(data_dir=data), pipeline=Pipeline(data_dir=data))) as c:
+        yield c
+
+
+@pytest.mark.parametrize("text", ["1000000 dogs", "a thousand dogs", "31 dogs sit on a sofa"])
+def test_too_many_in_digits_or_words_is_the_same_422(real_client, text):
+    problem = _problem(real_client.post("/api/scenes", json={"text": text}), 422)
+    assert "too many to draw" in problem["detail"]
+
+
+def test_counts_in_digits_add_up_to_the_scene_limit(real_client):
+    problem = _problem(real_client.post("/api/scenes", json={"text": "12 dogs, 12 cats and 7 birds"}), 422)
+    assert "31 objects" in problem["detail"] and "at most 30" in problem["detail"]
