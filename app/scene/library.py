@@ -20,7 +20,7 @@ import sqlite3
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 from app.scene.model import Provenance
@@ -30,6 +30,14 @@ from app.scene.sources import Candidate, Fetched
 DEFAULT_ROOT = Path(__file__).resolve().parents[2] / "data" / "library"
 
 _WORD = re.compile(r"[a-z0-9]+")
+
+# Bounds of the caches: a server lives long and sees every query users type, so nothing grows without end.
+#: Resolved queries kept per library (a label or None each: a few hundred bytes).
+RESOLVE_CACHE_SIZE = 4096
+#: Assets' file bytes kept per library (a few KiB to a few hundred KiB each); a scene uses a handful.
+FETCH_CACHE_SIZE = 128
+#: Backgrounds' file bytes kept per process (one per context and library folder).
+BACKGROUND_CACHE_SIZE = 16
 
 
 def _norm(text: str) -> str:
@@ -96,7 +104,13 @@ class EmbeddedLibrary:
 
     name = "library"
 
-    def __init__(self, root: Path | str = DEFAULT_ROOT) -> None:
+    def __init__(
+        self,
+        root: Path | str = DEFAULT_ROOT,
+        *,
+        resolve_cache_size: int = RESOLVE_CACHE_SIZE,
+        fetch_cache_size: int = FETCH_CACHE_SIZE,
+    ) -> None:
         self.root = Path(root)
         index_path = self.root / "library.json"
         if not index_path.is_file():
@@ -127,7 +141,9 @@ class EmbeddedLibrary:
         self._lock = threading.Lock()
         self._db = self._build_index()
         self._cutouts = CutoutCache()
-        self._resolved: dict[str, str | None] = {}
+        # per instance, so a library's caches go with it (a @cache on a method keeps every instance alive)
+        self._resolve_cached = lru_cache(maxsize=resolve_cache_size)(self._resolve)
+        self._fetch = lru_cache(maxsize=fetch_cache_size)(self._read_asset)
 
     @classmethod
     @cache
@@ -164,12 +180,7 @@ class EmbeddedLibrary:
 
     def resolve(self, query: str) -> str | None:
         """The library label a word or phrase names, or None (see the module docstring for the order)."""
-        q = _norm(query)
-        if q in self._resolved:
-            return self._resolved[q]
-        found = self._resolve(q)
-        self._resolved[q] = found
-        return found
+        return self._resolve_cached(_norm(query))
 
     def _resolve(self, q: str) -> str | None:
         if not q:
@@ -220,8 +231,8 @@ class EmbeddedLibrary:
     def fetch(self, candidate: Candidate) -> Fetched:
         return self._fetch(candidate.key)
 
-    @cache  # noqa: B019 - the library lives for the process; assets are immutable files
-    def _fetch(self, asset_id: str) -> Fetched:
+    def _read_asset(self, asset_id: str) -> Fetched:
+        """An asset's files, read; called through the bounded ``self._fetch`` cache."""
         a = self.assets[asset_id]
         media = "image/svg+xml" if a.format == "svg" else "image/png"
         return Fetched(
@@ -229,6 +240,10 @@ class EmbeddedLibrary:
             line_data=(self.root / a.line_file).read_bytes(), line_media_type=media,
             box=a.box if a.format == "svg" else None, stroke_units=2.0 if a.format == "svg" else None,
         )
+
+    def cache_sizes(self) -> dict[str, int]:
+        """Entries held by this library's caches, by cache (the cut-outs' cache bounds itself)."""
+        return {"resolve": self._resolve_cached.cache_info().currsize, "fetch": self._fetch.cache_info().currsize}
 
     def cutout(self, asset_id: str, width: int, height: int) -> Cutout:
         """The asset rendered at width x height px (cached)."""
@@ -248,7 +263,7 @@ class EmbeddedLibrary:
         return prov, cut
 
 
-@cache
+@lru_cache(maxsize=BACKGROUND_CACHE_SIZE)
 def _background_fetched(root: Path, colour: str, line: str) -> Fetched:
     return Fetched(data=(root / colour).read_bytes(), media_type="image/svg+xml",
                    line_data=(root / line).read_bytes(), line_media_type="image/svg+xml", box=None)
