@@ -63,6 +63,8 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
         responses={
             400: {"model": Problem, "description": "The body could not be read (not UTF-8, not JSON)",
                   "content": {"application/problem+json": {}}},
+            408: {"model": Problem, "description": "The body did not arrive in time",
+                  "content": {"application/problem+json": {}}},
             413: {"model": Problem, "description": "The body is over the limit",
                   "content": {"application/problem+json": {}}},
         },

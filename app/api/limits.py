@@ -14,7 +14,7 @@ import time
 import anyio
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from app.api.problems import PROBLEM_JSON
+from app.api.problems import PROBLEM_JSON, title_for
 
 #: Longest wait for the next piece of a body: a client that sends nothing for this long gets 408.
 BODY_READ_TIMEOUT_S = 30.0
@@ -79,12 +79,12 @@ class BodyLimitMiddleware:
 
     async def _refuse(self, send: Send, status: int) -> None:
         if status == 413:
-            title, detail = "Request too large", f"the request body is over the limit of {self.max_bytes} bytes"
+            detail = f"the request body is over the limit of {self.max_bytes} bytes"
         else:
-            title = "Request timeout"
             detail = (f"the request body did not arrive in time: at most {self.read_timeout_s:g} s between parts "
                       f"and {self.total_timeout_s:g} s in all")
-        body = json.dumps({"type": "about:blank", "title": title, "status": status, "detail": detail}).encode()
+        body = json.dumps({"type": "about:blank", "title": title_for(status), "status": status,
+                           "detail": detail}).encode()
         headers = [
             (b"content-type", PROBLEM_JSON.encode()),
             (b"content-length", str(len(body)).encode()),

@@ -12,6 +12,7 @@ import anyio
 from starlette.datastructures import MutableHeaders
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
+from app.api.headers import CSP, DOCS_CSP, SECURITY_HEADERS
 from app.api.problems import PROBLEM_JSON, title_for
 
 #: The most of a plain-text error body kept as the problem's detail.
@@ -104,23 +105,6 @@ class PlainErrorsAsProblemsMiddleware:
         await send({"type": "http.response.start", "status": status, "headers": headers.raw})
         await send({"type": "http.response.body", "body": body})
 
-
-#: The page and everything else: scripts, styles, pictures and API calls from this origin only, no inline code
-#: (static/app.js sets styles through the CSSOM, which a CSP allows; it injects SVG without style attributes).
-CSP = ("default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self'; connect-src 'self'; "
-       "font-src 'self'; object-src 'none'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'")
-
-#: Swagger UI (/docs): its page starts the bundle with one inline script, allowed by its hash (added per
-#: response), and swagger-ui.css draws its icons from data: URLs.
-DOCS_CSP = ("default-src 'self'; script-src 'self' {hashes}; style-src 'self'; img-src 'self' data:; "
-            "connect-src 'self'; font-src 'self'; object-src 'none'; base-uri 'none'; form-action 'self'; "
-            "frame-ancestors 'none'")
-
-SECURITY_HEADERS = {
-    "X-Content-Type-Options": "nosniff",  # a download is never run as a script or page it was not served as
-    "X-Frame-Options": "DENY",  # for browsers without CSP frame-ancestors: no clickjacking
-    "Referrer-Policy": "no-referrer",  # scene ids in URLs stay private
-}
 
 _INLINE_SCRIPT = re.compile(rb"<script>(.*?)</script>", re.S)
 

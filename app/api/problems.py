@@ -10,6 +10,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from app.api.headers import CSP, SECURITY_HEADERS
 from app.errors import BusyError, SketchbotError
 
 PROBLEM_JSON = "application/problem+json"
@@ -64,4 +65,6 @@ def install(app: FastAPI) -> None:
     @app.exception_handler(Exception)
     async def _internal_error(_: Request, exc: Exception) -> JSONResponse:
         log.exception("internal error", exc_info=exc)
-        return problem_response(500, "Internal error", "the server failed to handle this request; it has been logged")
+        # Starlette sends this from outside every middleware, so the security headers are added here
+        return problem_response(500, "Internal error", "the server failed to handle this request; it has been logged",
+                                {**SECURITY_HEADERS, "Content-Security-Policy": CSP})

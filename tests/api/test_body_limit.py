@@ -160,3 +160,8 @@ def test_uvicorn_sends_the_408_while_the_body_is_still_open():
     assert reply.startswith(b"HTTP/1.1 408"), reply
     assert b"application/problem+json" in reply
     assert 0.4 < waited < 3
+
+
+def test_the_408_is_documented(client):
+    responses = client.get("/openapi.json").json()["paths"]["/api/scenes"]["post"]["responses"]
+    assert "application/problem+json" in responses["408"]["content"]  # declared like the 413

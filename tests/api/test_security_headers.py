@@ -85,3 +85,15 @@ def test_a_header_the_app_sets_itself_is_kept(client):
     resp = TestClient(SecurityHeadersMiddleware(app)).get("/")  # no lifespan: the app answers only HTTP
     assert resp.headers["x-frame-options"] == "SAMEORIGIN"
     assert resp.headers["x-content-type-options"] == "nosniff"
+
+
+def test_an_internal_error_has_the_headers_too(tmp_path):
+    class Broken(FakePipeline):
+        def create(self, text, seed=0, progress=None):  # noqa: ANN001, ANN201
+            raise RuntimeError("a bug")
+
+    app = create_app(Settings(data_dir=tmp_path / "data"), pipeline=Broken())
+    with TestClient(app, raise_server_exceptions=False) as c:
+        resp = c.post("/api/scenes", json={"text": "a dog"})
+    assert resp.status_code == 500 and resp.headers["content-type"] == "application/problem+json"
+    _check(resp)
