@@ -103,9 +103,12 @@ def test_head_of_a_running_event_stream_returns_the_headers_and_stops(live):
 
 
 def test_head_does_not_read_the_file(live, monkeypatch):
-    _, server, port = live
-    sid = _create(port)
-    assert _tasks_finish(server)
+    _, _, port = live
+    # wait=true: the scene and its files exist when the answer comes
+    reply = exchange(port, b'POST /api/scenes HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n'
+                           b'Content-Length: 17\r\nConnection: close\r\n\r\n{"text": "a dog"}')
+    assert reply.startswith(b"HTTP/1.1 201"), reply
+    sid = reply.split(b'"id":"', 1)[1][:16].decode()
     opened = []
     original = FileResponse._open_file
 

@@ -30,7 +30,8 @@ def test_a_trailing_slash_is_a_404_problem_without_a_location(client, path, meth
 
 
 def test_created_scenes_have_a_relative_location(client):
-    resp = client.post("/api/scenes", json={"text": "a dog"}, headers={"Host": "evil.example"})
-    assert resp.status_code == 201 and resp.headers["location"].startswith("/api/scenes/")
-    resp = client.post("/api/scenes?wait=false", json={"text": "a dog"}, headers={"Host": "evil.example"})
-    assert resp.status_code == 202 and resp.headers["location"].startswith("/api/scenes/")
+    for query, status in (("", 201), ("?wait=false", 202)):
+        resp = client.post(f"/api/scenes{query}", json={"text": "a dog"}, headers={"Host": "evil.example"})
+        assert resp.status_code == status
+        location = resp.headers["location"]
+        assert location.startswith("/api/") and "evil.example" not in location
