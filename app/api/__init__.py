@@ -15,6 +15,7 @@ from fastapi.staticfiles import StaticFiles
 from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
+from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
 from app.api.routes import health, jobs, library, scenes
 from app.api.schemas import Problem
 from app.api.service import SceneService
@@ -58,8 +59,13 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
         lifespan=lifespan,
         docs_url=None,  # served below from the swagger-ui-bundle-v2 package: the docs work offline, no CDN
         redoc_url=None,
+        # Starlette's trailing-slash redirect builds an absolute Location from the request's Host header (an
+        # open redirect / cache-poisoning vector); the paths are documented, so "/api/scenes/" is a plain 404
+        redirect_slashes=False,
         responses={
             400: {"model": Problem, "description": "The body could not be read (not UTF-8, not JSON)",
+                  "content": {"application/problem+json": {}}},
+            408: {"model": Problem, "description": "The body did not arrive in time",
                   "content": {"application/problem+json": {}}},
             413: {"model": Problem, "description": "The body is over the limit",
                   "content": {"application/problem+json": {}}},
@@ -67,7 +73,10 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
     )
     app.state.settings = settings
     problems.install(app)
+    app.add_middleware(PlainErrorsAsProblemsMiddleware)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    app.add_middleware(SecurityHeadersMiddleware, inline_script_paths=("/docs",))
+    app.add_middleware(HeadAsGetMiddleware)  # added last: outermost, so HEAD gets every header GET gets
     app.include_router(health.router)
     app.include_router(scenes.router)
     app.include_router(jobs.router)

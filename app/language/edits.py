@@ -29,6 +29,7 @@ from app.language.model import EditCommand, EditKind, Entity
 from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.parser import MAX_TEXT_CHARS, Mention, find_mentions, normalise_space
 from app.language.relations import PhraseMatch, match_phrases
+from app.language.text import control_character_problem, read_digits
 
 EXAMPLES = ("'make the dog bigger'", "'move the chair to the left'", "'add a bird above the dog'")
 
@@ -90,6 +91,9 @@ def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = Non
         raise _fail(str(text), "", "the edit is empty")
     if len(text) > MAX_TEXT_CHARS:
         raise _fail(text[:40] + "...", "", f"an edit is at most {MAX_TEXT_CHARS} characters")
+    problem = control_character_problem(text, "edit")
+    if problem is not None:
+        raise _fail(text, "", problem)
     flat = " ".join(text.lower().split()).strip(" .!?")
     for prefix in ("please ", "can you ", "could you ", "now ", "ok ", "okay ", "and "):
         if flat.startswith(prefix):
@@ -260,7 +264,7 @@ def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, unders
         raise _fail(text, understood, f"there is no {m.label} in the scene (objects: {known})")
     colours = [p for p in m.properties if lx.property_kind(p) == "colour"]
     fitting = [e for e in same if all(c in e.properties for c in colours)] or same
-    number = next((int(t.text) for t in doc[m.end : m.end + 1] if t.text.isdigit()), None)
+    number = next((n for t in doc[m.end : m.end + 1] if (n := read_digits(t.text)) is not None), None)
     if number is not None and 1 <= number <= len(fitting):
         return fitting[number - 1].id
     k = _ordinal(doc, m)
