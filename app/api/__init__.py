@@ -37,6 +37,7 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
             height_px=settings.scene_height_px,
             max_objects=settings.max_objects,
         )
+        app.state.library = pipe.library
         service = app.state.service = SceneService(
             pipe, store, workers=settings.workers, queue_size=settings.queue_size,
             timeout_s=settings.request_timeout_s, cache_bytes=settings.state_cache_mb * 2**20,

@@ -18,11 +18,11 @@ import contextlib
 import logging
 import threading
 from collections import deque
-from collections.abc import AsyncIterator, Callable, Iterator
+from collections.abc import AsyncIterator, Callable, Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol, runtime_checkable
 
 from app.caching import ByteBoundedLRU
 from app.errors import (
@@ -32,10 +32,26 @@ from app.errors import (
     SketchbotError,
     UnavailableError,
 )
-from app.pipeline import ARTEFACTS, Pipeline, ProgressEvent, SceneState
+from app.pipeline import ARTEFACTS, Progress, ProgressEvent
 from app.store import JobClosedError, JobRow, RevisionRow, SceneStore
 
 log = logging.getLogger("sketchbot.service")
+
+
+@runtime_checkable
+class ScenePipeline(Protocol):
+    """What the service needs of the drawing pipeline (:class:`app.pipeline.Pipeline`; the tests' stand-in
+    satisfies it too). A state is whatever ``create`` returns; it is only handed back."""
+
+    def warm_up(self) -> None: ...
+
+    def create(self, text: str, seed: int = 0, progress: Progress | None = None) -> Any: ...
+
+    def edit(self, state: Any, edit_text: str, progress: Progress | None = None) -> Any: ...
+
+    def replay(self, text: str, seed: int, edits: Sequence[str], progress: Progress | None = None) -> Any: ...
+
+    def export(self, state: Any, progress: Progress | None = None) -> tuple[dict[str, Any], dict[str, bytes]]: ...
 
 
 @dataclass
@@ -97,7 +113,7 @@ def error_of(problem: dict[str, Any]) -> SketchbotError:
 class SceneService:
     def __init__(
         self,
-        pipeline: Pipeline,
+        pipeline: ScenePipeline,
         store: SceneStore,
         *,
         workers: int = 2,
@@ -114,7 +130,7 @@ class SceneService:
         self.max_attempts = max_attempts
         self._executor = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="sketchbot-gen")
         self._in_flight = 0  # jobs accepted and not finished (touched on the event loop only)
-        self._cache: ByteBoundedLRU[tuple[str, int], SceneState] = ByteBoundedLRU(cache_bytes)
+        self._cache: ByteBoundedLRU[tuple[str, int], Any] = ByteBoundedLRU(cache_bytes)
         self._channels: dict[str, Channel] = {}  # job id -> channel
         self._current: dict[str, str] = {}  # scene id -> its newest job's id
         self._queues: dict[str, deque[Channel]] = {}  # scene id -> its jobs waiting or running, oldest first
@@ -422,7 +438,7 @@ class SceneService:
             return n
         raise ConflictError(f"scene {job.scene_id} kept changing while this undo was being made; try again")
 
-    def _state(self, scene_id: str, n: int, text: str, seed: int, edits: list[str]) -> SceneState:
+    def _state(self, scene_id: str, n: int, text: str, seed: int, edits: list[str]) -> Any:
         state = self._cache.get((scene_id, n))
         if state is None:
             state = self.pipeline.replay(text, seed, edits)  # after a restart or eviction: rebuild, deterministically

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Depends, Path
+from fastapi import APIRouter, Path
 
-from app.api.deps import get_service
+from app.api.deps import Service
 from app.api.schemas import JobOut, Problem
-from app.api.service import SceneService
 
 router = APIRouter(prefix="/api/jobs", tags=["jobs"])
 
@@ -19,8 +18,8 @@ router = APIRouter(prefix="/api/jobs", tags=["jobs"])
                422: {"model": Problem, "content": {"application/problem+json": {}}}},
 )
 def get_job(
+    service: Service,
     job_id: str = Path(pattern=r"^[0-9a-f]{16}$", description="Job id"),
-    service: SceneService = Depends(get_service),
 ) -> JobOut:
     """accepted (waiting), running, done (with the revision it made) or failed (with its problem).
     Jobs are recorded before they are accepted and survive a restart of the server."""

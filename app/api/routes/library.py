@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Depends, Path, Query
+from fastapi import APIRouter, Path, Query
 from fastapi.responses import FileResponse
 
-from app.api.deps import get_service
+from app.api.deps import Library
 from app.api.schemas import AssetOut, LibrarySearch, Problem
-from app.api.service import SceneService
 from app.errors import NotFoundError
 from app.scene.library import Asset, EmbeddedLibrary
 
@@ -35,19 +34,18 @@ def _asset(library: EmbeddedLibrary, asset_id: str) -> Asset:
 
 @router.get("/search", response_model=LibrarySearch, responses=_ERRORS)
 def search(
+    library: Library,
     q: str = Query(min_length=1, max_length=200, description="Object name, synonym or tag"),
     limit: int = Query(20, ge=1, le=100),
-    service: SceneService = Depends(get_service),
 ) -> LibrarySearch:
-    library = service.pipeline.library
     label = library.resolve(q)
     found = [library.assets[c.key] for c in library.search(q, limit)]
     return LibrarySearch(query=q, label=label, results=[_out(a) for a in found])
 
 
 @router.get("/{asset_id}", response_model=AssetOut, responses=_ERRORS)
-def asset(asset_id: str = ASSET_ID, service: SceneService = Depends(get_service)) -> AssetOut:
-    return _out(_asset(service.pipeline.library, asset_id))
+def asset(library: Library, asset_id: str = ASSET_ID) -> AssetOut:
+    return _out(_asset(library, asset_id))
 
 
 @router.get(
@@ -56,11 +54,10 @@ def asset(asset_id: str = ASSET_ID, service: SceneService = Depends(get_service)
     responses={**_ERRORS, 200: {"content": {"image/svg+xml": {}, "image/png": {}}, "description": "The picture"}},
 )
 def asset_file(
+    library: Library,
     kind: str = Path(pattern="^(line|colour)$", description="line: the black line art; colour: the preview"),
     asset_id: str = ASSET_ID,
-    service: SceneService = Depends(get_service),
 ) -> FileResponse:
-    library = service.pipeline.library
     a = _asset(library, asset_id)
     path = library.root / (a.line_file if kind == "line" else a.colour_file)
     media = "image/svg+xml" if path.suffix == ".svg" else "image/png"

@@ -5,10 +5,10 @@ from __future__ import annotations
 import json
 from collections.abc import AsyncIterator
 
-from fastapi import APIRouter, Depends, Path, Query, Response
+from fastapi import APIRouter, Path, Query, Response
 from fastapi.responses import FileResponse, JSONResponse, StreamingResponse
 
-from app.api.deps import get_service
+from app.api.deps import Service
 from app.api.schemas import EditCreate, JobAccepted, Problem, RevisionList, RevisionOut, SceneCreate, SceneOut
 from app.api.service import SceneService, job_links, links
 from app.pipeline import ARTEFACTS
@@ -58,10 +58,10 @@ def _accepted(job: JobRow) -> JSONResponse:
     responses={**_ERRORS, 201: {"links": _SCENE_LINKS}, 202: _ACCEPTED},
 )
 async def create_scene(
+    service: Service,
     body: SceneCreate,
     response: Response,
     wait: bool = Query(True, description="false: answer 202 at once and report progress on the events stream"),
-    service: SceneService = Depends(get_service),
 ):
     job = service.submit_create(body.text, body.seed)
     if not wait:
@@ -74,7 +74,7 @@ async def create_scene(
 @router.get("/{scene_id}", response_model=SceneOut, operation_id="get_scene",
             responses={**_ERRORS, 202: {"description": "Still being made: come back after Retry-After seconds",
                                         "model": JobAccepted}})
-def get_scene(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)):
+def get_scene(service: Service, scene_id: str = SCENE_ID):
     job = service.pending_creation(scene_id)
     if job is not None:  # not ready: say so, and when to ask again
         response = _accepted(job)
@@ -84,7 +84,7 @@ def get_scene(scene_id: str = SCENE_ID, service: SceneService = Depends(get_serv
 
 
 @router.get("/{scene_id}/revisions", response_model=RevisionList, operation_id="list_revisions", responses=_ERRORS)
-def list_revisions(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)) -> RevisionList:
+def list_revisions(service: Service, scene_id: str = SCENE_ID) -> RevisionList:
     rows = service.revisions(scene_id)
     return RevisionList(
         id=scene_id,
@@ -98,7 +98,7 @@ def list_revisions(scene_id: str = SCENE_ID, service: SceneService = Depends(get
 
 
 @router.get("/{scene_id}/revisions/{n}", response_model=SceneOut, responses=_ERRORS)
-def get_revision(scene_id: str = SCENE_ID, n: int = REVISION, service: SceneService = Depends(get_service)):
+def get_revision(service: Service, scene_id: str = SCENE_ID, n: int = REVISION):
     return service.get(scene_id, n)
 
 
@@ -110,10 +110,10 @@ def get_revision(scene_id: str = SCENE_ID, n: int = REVISION, service: SceneServ
     responses={**_ERRORS, 409: _ERRORS[404], 202: _ACCEPTED},
 )
 async def edit_scene(
+    service: Service,
     body: EditCreate,
     scene_id: str = SCENE_ID,
     wait: bool = Query(True, description="false: answer 202 at once and report progress on the events stream"),
-    service: SceneService = Depends(get_service),
 ):
     """Edits of one scene run one after another, in the order they arrive, each on the revision
     the one before it made."""
@@ -125,7 +125,7 @@ async def edit_scene(
 
 @router.post("/{scene_id}/undo", status_code=201, response_model=SceneOut, operation_id="undo",
              responses={**_ERRORS, 409: _ERRORS[404]})
-async def undo(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)):
+async def undo(service: Service, scene_id: str = SCENE_ID):
     """A new revision with the last edit in effect taken back (409 when there is none)."""
     return await service.result(service.submit_undo(scene_id))
 
@@ -136,9 +136,9 @@ async def undo(scene_id: str = SCENE_ID, service: SceneService = Depends(get_ser
     response_class=StreamingResponse,
 )
 async def events(
+    service: Service,
     scene_id: str = SCENE_ID,
     job: str | None = Query(None, pattern=r"^[0-9a-f]{16}$", description="A job of the scene (default: its newest)"),
-    service: SceneService = Depends(get_service),
 ) -> StreamingResponse:
     source = service.open_events(scene_id, job)  # 404 now, before the stream starts
 
@@ -165,24 +165,24 @@ _FILE_RESPONSES = {**_ERRORS, 200: {"content": {t: {} for t in set(ARTEFACTS.val
 
 @router.get("/{scene_id}/drawing.svg", response_class=FileResponse, operation_id="latest_drawing",
             responses=_FILE_RESPONSES)
-def latest_drawing(scene_id: str = SCENE_ID, service: SceneService = Depends(get_service)) -> FileResponse:
+def latest_drawing(service: Service, scene_id: str = SCENE_ID) -> FileResponse:
     return _download(service, scene_id, None, "drawing.svg")
 
 
 @router.get("/{scene_id}/files/{name}", response_class=FileResponse, responses=_FILE_RESPONSES)
 def latest_file(
+    service: Service,
     name: str = Path(description="One of " + ", ".join(ARTEFACTS)),
     scene_id: str = SCENE_ID,
-    service: SceneService = Depends(get_service),
 ) -> FileResponse:
     return _download(service, scene_id, None, name)
 
 
 @router.get("/{scene_id}/revisions/{n}/{name}", response_class=FileResponse, responses=_FILE_RESPONSES)
 def revision_file(
+    service: Service,
     name: str = Path(description="One of " + ", ".join(ARTEFACTS)),
     scene_id: str = SCENE_ID,
     n: int = REVISION,
-    service: SceneService = Depends(get_service),
 ) -> FileResponse:
     return _download(service, scene_id, n, name)
