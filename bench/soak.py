@@ -50,6 +50,15 @@ class Tally:
     edits_done: int = 0
     lock: threading.Lock = field(default_factory=threading.Lock)
 
+    def expect(self, client: httpx.Client, accepted: httpx.Response, final: str) -> None:
+        """Follow an accepted job (202) to its end; one that ends otherwise than ``final`` counts as lost."""
+        job = accepted.json()["links"]["job"]
+        while (state := client.get(job).json()["status"]) in ("accepted", "running"):
+            time.sleep(0.2)
+        if state != final:
+            with self.lock:
+                self.lost.append(f"{job} ended {state}, not {final}")
+
     def count(self, role: str, resp: httpx.Response) -> None:
         with self.lock:
             self.status[f"{role} {resp.status_code}"] += 1
@@ -65,12 +74,7 @@ def editor(base: str, scene_id: str, index: int, until: float, tally: Tally) -> 
             elif k % 3 == 0:  # accepted with 202: the job must end done or failed, never vanish
                 resp = client.post(f"/api/scenes/{scene_id}/edits?wait=false", json={"text": EDITS[k % len(EDITS)]})
                 if resp.status_code == 202:
-                    job = resp.json()["links"]["job"]
-                    while (state := client.get(job).json()["status"]) in ("accepted", "running"):
-                        time.sleep(0.2)
-                    if state != "done":
-                        with tally.lock:
-                            tally.lost.append(job)
+                    tally.expect(client, resp, "done")
             else:
                 resp = client.post(f"/api/scenes/{scene_id}/edits", json={"text": EDITS[k % len(EDITS)]})
             tally.count("edit", resp)
@@ -99,12 +103,7 @@ def failing(base: str, scene_id: str, index: int, until: float, tally: Tally) ->
             resp = client.request(method, url, **kw)
             tally.count("failing", resp)
             if resp.status_code == 202:  # an accepted create that must fail: its job says so
-                job = resp.json()["links"]["job"]
-                while (state := client.get(job).json()["status"]) in ("accepted", "running"):
-                    time.sleep(0.2)
-                if state != "failed":
-                    with tally.lock:
-                        tally.lost.append(job)
+                tally.expect(client, resp, "failed")
             if resp.status_code == 429:
                 time.sleep(float(resp.headers.get("Retry-After", "1")))
 
