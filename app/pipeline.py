@@ -32,6 +32,7 @@ from app.motion.paths import PathParams
 from app.motion.simulate import simulate_drawing
 from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, sources_from_env
 from app.scene.model import Scene
+from app.settings import Settings
 
 #: Stage names, in order, as the progress stream reports them.
 STAGES: tuple[str, ...] = ("language", "layout", "scene", "strokes", "paths", "robot", "export")
@@ -115,6 +116,17 @@ class Pipeline:
         self.max_objects = max_objects
         self._language_lock = threading.Lock()
         self._scene_lock = threading.Lock()
+
+    @classmethod
+    def from_settings(cls, settings: Settings) -> Pipeline:
+        """The pipeline the settings describe; the API and the CLI both build theirs here."""
+        return cls(
+            library_dir=settings.library_dir,
+            data_dir=settings.data_dir,
+            width_px=settings.scene_width_px,
+            height_px=settings.scene_height_px,
+            max_objects=settings.max_objects,
+        )
 
     def warm_up(self) -> None:
         """Load what the first request would otherwise wait for (the spaCy pipeline, ~1 s; the matching

@@ -38,11 +38,3 @@ class Settings(BaseSettings):
 
     scene_width_px: int = 1188  # A4 landscape at 4 px/mm
     scene_height_px: int = 840
-
-    @property
-    def database_path(self) -> Path:
-        return self.data_dir / "sketchbot.sqlite3"
-
-    @property
-    def artefact_dir(self) -> Path:
-        return self.data_dir / "scenes"

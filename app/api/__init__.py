@@ -30,13 +30,7 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         store = SceneStore(settings.data_dir)  # StorageUnavailableError: the data directory is not writable
-        pipe = pipeline or Pipeline(
-            library_dir=settings.library_dir,
-            data_dir=settings.data_dir,
-            width_px=settings.scene_width_px,
-            height_px=settings.scene_height_px,
-            max_objects=settings.max_objects,
-        )
+        pipe = pipeline or Pipeline.from_settings(settings)
         app.state.library = pipe.library
         service = app.state.service = SceneService(
             pipe, store, workers=settings.workers, queue_size=settings.queue_size,

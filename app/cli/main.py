@@ -29,13 +29,7 @@ def _pipeline():  # noqa: ANN202 - imported lazily so `--help` stays fast
     from app.pipeline import Pipeline
     from app.settings import Settings
 
-    settings = Settings()
-    return Pipeline(
-        library_dir=settings.library_dir,
-        width_px=settings.scene_width_px,
-        height_px=settings.scene_height_px,
-        max_objects=settings.max_objects,
-    )
+    return Pipeline.from_settings(Settings())  # as the server builds it: same library, data folder, canvas
 
 
 @cli.command()
