@@ -33,7 +33,7 @@ class Settings(BaseSettings):
         default=256, ge=1, description="Finished jobs whose progress events stay in memory for late subscribers."
     )
     state_cache_mb: int = Field(
-        default=192, ge=0, description="Memory for revision states kept to edit from (others are rebuilt by replay)."
+        default=128, ge=0, description="Memory for revision states kept to edit from (others are rebuilt by replay)."
     )
 
     scene_width_px: int = 1188  # A4 landscape at 4 px/mm

@@ -119,7 +119,7 @@ class SceneService:
         workers: int = 2,
         queue_size: int = 16,
         timeout_s: float = 120.0,
-        cache_bytes: int = 192 * 2**20,
+        cache_bytes: int = 128 * 2**20,
         max_attempts: int = 3,
         keep_finished: int = 256,
     ) -> None:
