@@ -7,6 +7,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 from pydantic_core import PydanticCustomError
 
+from app.language.model import Relation
 from app.language.text import control_character_problem
 
 MAX_TEXT = 2000
@@ -86,7 +87,7 @@ class FrameOut(BaseModel):
     agent: str
     agent_properties: list[str]
     verb: str | None
-    relation: str
+    relation: Relation = Field(description="One of the closed relation vocabulary (app.language.model.Relation).")
     themes: list[str]
     theme_properties: list[list[str]]
     sentence: int
@@ -108,7 +109,7 @@ class LayoutObjectOut(BaseModel):
 
 class RelationOut(BaseModel):
     agent: str
-    relation: str
+    relation: Relation
     theme: str
     satisfied: bool
     themes: list[str] | None = None

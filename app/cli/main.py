@@ -73,15 +73,14 @@ def draw(
     """Draw a description: writes scene.png, preview.png, drawing.svg, trajectory.json/.csv, program.mod,
     drawing.gcode and scene.json into OUT."""
     pipeline = _pipeline()
-    state = pipeline.create(text, seed)
-    for edit_text in edit:
-        state = pipeline.edit(state, edit_text)
+    state = pipeline.replay(text, seed, edit)  # the revision the server would store for these words
     out.mkdir(parents=True, exist_ok=True)
-    for name, data in pipeline.artefacts(state).items():
+    record, files = pipeline.export(state)
+    for name, data in files.items():
         (out / name).write_bytes(data)
     for warning in state.warnings:
         typer.echo(f"warning: {warning}", err=True)
-    stats = pipeline.record(state)["drawing"]
+    stats = record["drawing"]
     typer.echo(f"wrote {out}/ ({len(state.scene.instances)} objects, {stats.get('strokes', '?')} strokes)")
 
 
