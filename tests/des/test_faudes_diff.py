@@ -20,9 +20,10 @@ from app.des import (
     trim,
 )
 from app.des.io import PLANT, SPEC, load
+from app.des.reference import from_faudes, to_faudes
+from tests.conftest import require_tool
 
-faudes = pytest.importorskip("faudes")
-from app.des.reference import from_faudes, to_faudes  # noqa: E402
+faudes = require_tool("faudes")  # skipped on a developer's machine without it; under CI=true a failure
 
 
 def random_automaton(

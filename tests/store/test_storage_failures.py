@@ -17,6 +17,7 @@ import pytest
 
 from app.errors import StorageUnavailableError
 from app.store import SceneStore, check_writable
+from tests.conftest import skip_or_fail
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -25,15 +26,11 @@ ROOT = Path(__file__).resolve().parents[2]
 def tmpfs(where: Path, size: str) -> Iterator[Path]:
     where.mkdir(parents=True, exist_ok=True)
     if os.geteuid() != 0 or shutil.which("mount") is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("CI runs as root and must be able to mount a tmpfs for the storage-failure tests")
-        pytest.skip("mounting a small file system needs root")
+        skip_or_fail("mounting a small file system needs root (CI runs as root)")
     done = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(where)],
                           capture_output=True, text=True)
     if done.returncode != 0:
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"cannot mount a tmpfs: {done.stderr.strip()}")
-        pytest.skip(f"cannot mount a tmpfs: {done.stderr.strip()}")
+        skip_or_fail(f"cannot mount a tmpfs: {done.stderr.strip()}")
     try:
         yield where
     finally:
@@ -91,7 +88,8 @@ def test_the_sqlite_write_itself_failing_is_reported_and_recovers(tmp_path):
         assert "database" in caught.value.detail and "rollback" not in caught.value.detail
         (mnt / "filler").unlink()
         (mnt / "filler-2").unlink(missing_ok=True)
-        store.add_job("edit", scene_id, text="make the dog smaller")
+        job = store.add_job("edit", scene_id, text="make the dog smaller")
+        assert store.get_job(job.id).text == "make the dog smaller"  # the write after recovery landed
         assert store.integrity_check() == "ok"
         store.close()
 
