@@ -10,18 +10,16 @@ from pathlib import Path
 
 import pytest
 
+from tests.conftest import require_tool
 from tests.live_server import live_server
 
-CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM: Path = require_tool("chromium")  # /usr/bin/chromium: skipped without it, a failure under CI=true
 ARTIFACTS = Path(__file__).resolve().parent / "artifacts"
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 REFERENCE = "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog."
 
-pytestmark = [
-    pytest.mark.browser,
-    pytest.mark.skipif(not CHROMIUM.exists(), reason="Debian's chromium is not installed (dev.py test installs it)"),
-]
+pytestmark = pytest.mark.browser
 
 
 @pytest.fixture(scope="module")
@@ -71,6 +69,35 @@ def layout_boxes(page) -> dict[str, list[str]]:
             for i in range(rows.count())}
 
 
+#: The boxes of the page's parts in page coordinates, and whether a tap at points across each reaches it.
+MEASURE = """(selectors) => {
+  const box = (el) => {
+    const r = el.getBoundingClientRect(), x = window.scrollX, y = window.scrollY;
+    return {left: r.left + x, right: r.right + x, top: r.top + y, bottom: r.bottom + y, width: r.width};
+  };
+  const reachable = (el) => {
+    el.scrollIntoView({block: "center", inline: "nearest"});
+    const r = el.getBoundingClientRect();
+    return [[0.5, 0.5], [0.25, 0.25], [0.75, 0.25], [0.25, 0.75], [0.75, 0.75]].every(([fx, fy]) => {
+      const hit = document.elementFromPoint(r.left + fx * r.width, r.top + fy * r.height);
+      return hit !== null && (hit === el || el.contains(hit));
+    });
+  };
+  const parts = {};
+  for (const sel of selectors) {
+    const el = document.querySelector(sel);
+    parts[sel] = {reachable: reachable(el), ...box(el)};
+  }
+  window.scrollTo(0, 0);
+  return {scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth, parts,
+          panes: [...document.querySelectorAll("#result .panes > .pane")].map(box)};
+}"""
+
+
+def measure(page, *selectors: str) -> dict:
+    return page.evaluate(MEASURE, list(selectors))
+
+
 def test_describe_edit_download(server, browser, tmp_path):
     ARTIFACTS.mkdir(exist_ok=True)
     page = new_page(browser, viewport={"width": 1280, "height": 1000}, accept_downloads=True)
@@ -105,8 +132,25 @@ def test_describe_edit_download(server, browser, tmp_path):
 
     page.click("#play")
     page.wait_for_function("() => document.querySelector('#play-status').textContent === 'done'", timeout=60_000)
+    wide = measure(page)
+    assert len(wide["panes"]) == 2 and wide["panes"][1]["left"] >= wide["panes"][0]["right"]  # side by side
+
     page.set_viewport_size({"width": 390, "height": 844})
     page.screenshot(path=str(ARTIFACTS / "page-phone.png"), full_page=True)
+    phone = measure(page, "#text", "#draw")
+    assert phone["innerWidth"] == 390
+    assert phone["scrollWidth"] <= phone["innerWidth"], "the page scrolls sideways on a phone"
+    for selector in ("#text", "#draw"):
+        part = phone["parts"][selector]
+        assert page.locator(selector).is_visible(), selector
+        assert part["reachable"], f"{selector} is covered by something else"
+        assert part["left"] >= 0 and part["right"] <= phone["innerWidth"], (selector, part)
+    text, draw = phone["parts"]["#text"], phone["parts"]["#draw"]
+    assert draw["top"] >= text["bottom"] or draw["left"] >= text["right"], "the Draw button overlaps the text box"
+    scene_pane, drawing_pane = phone["panes"]
+    assert drawing_pane["top"] >= scene_pane["bottom"], "the scene and the drawing are not stacked"
+    for pane in phone["panes"]:
+        assert pane["left"] >= 0 and pane["right"] <= phone["innerWidth"] and pane["width"] > 0.8 * 390, pane
     assert csp_violations(page) == []  # the page works under its Content-Security-Policy
     page.close()
 
