@@ -31,11 +31,39 @@ def client(pipeline, tmp_path_factory):
         yield c
 
 
+@pytest.fixture()
+def fresh_client(tmp_path):
+    """A client over a pipeline of its own: its verified library is empty, so every object goes through S1."""
+    with TestClient(create_app(Settings(data_dir=tmp_path / "data"), pipeline=Pipeline())) as c:
+        yield c
+
+
 def centre_x(box: list[float]) -> float:
     return box[0] + box[2] / 2
 
 
-def test_reference_sentence_over_http(client):
+#: One object's events (chapter 4, Fig. 4.6): S1 evaluates retrieved images into the verified library,
+#: α (γ δ θ κ)* γ δ η ϑ ρ, then S2 synthesises the object from there, α β ζ.
+S1 = "retrieve_img (?:detect compare negative change_img )*detect compare affirmative segment save"
+S2 = "retrieve_img resize merge"
+OBJECT_EVENTS = re.compile(f"{S1} {S2}")
+
+
+def events_per_object(trace: list[str]) -> list[tuple[str, list[str]]]:
+    """The trace ("event(object_id)" entries) cut into runs of one object each, in the order they ran."""
+    runs: list[tuple[str, list[str]]] = []
+    for entry in trace:
+        match = re.fullmatch(r"(\w+)\((\w+)\)", entry)
+        assert match, f"not an event(object) entry: {entry!r}"
+        event, object_id = match.groups()
+        if not runs or runs[-1][0] != object_id:
+            runs.append((object_id, []))
+        runs[-1][1].append(event)
+    return runs
+
+
+def test_reference_sentence_over_http(fresh_client):
+    client = fresh_client
     resp = client.post("/api/scenes", json={"text": REFERENCE})
     assert resp.status_code == 201, resp.text
     scene = resp.json()
@@ -45,7 +73,12 @@ def test_reference_sentence_over_http(client):
     assert scene["layout"]["context"] == "indoor"
     assert all(r["satisfied"] for r in scene["layout"]["relations"]), scene["layout"]["relations"]
     assert scene["missing"] == []
-    assert scene["trace"], "the supervisors left no event trace"
+    # the supervisors ran object by object, in the DRM order, each object through S1 then S2
+    runs = events_per_object(scene["trace"])
+    assert [object_id for object_id, _ in runs] == scene["drm"]["order"]
+    assert sorted(scene["drm"]["order"]) == sorted(o["id"] for o in scene["layout"]["objects"])
+    for object_id, events in runs:
+        assert OBJECT_EVENTS.fullmatch(" ".join(events)), (object_id, events)
     for obj in scene["objects"]:
         assert obj["asset"]["licence"] and obj["asset"]["attribution"]
 
