@@ -130,7 +130,7 @@ def test_an_accepted_edit_links_what_exists_and_its_own_revision(make_client):
     pipeline = FakePipeline()
     client = make_client(pipeline)
     sid = client.post("/api/scenes", json={"text": "a dog"}).json()["id"]
-    client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"})
+    assert client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"}).status_code == 201
     pipeline.gate.clear()
     resp = client.post(f"/api/scenes/{sid}/edits?wait=false", json={"text": "make the dog smaller"})
     assert resp.status_code == 202 and resp.headers["location"] == resp.json()["links"]["job"]

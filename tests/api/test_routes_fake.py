@@ -167,7 +167,7 @@ def test_scenes_survive_restart_and_edits_replay(tmp_path):
     settings = Settings(data_dir=tmp_path / "data")
     with TestClient(create_app(settings, pipeline=FakePipeline())) as client:
         sid = client.post("/api/scenes", json={"text": "a dog", "seed": 2}).json()["id"]
-        client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"})
+        assert client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"}).status_code == 201
     pipeline = FakePipeline()
     with TestClient(create_app(settings, pipeline=pipeline)) as client:
         assert client.get(f"/api/scenes/{sid}").json()["revision"] == 2
