@@ -23,6 +23,7 @@ VENV = ROOT / ".venv"
 BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
 PYTHON = BIN / ("python.exe" if os.name == "nt" else "python")
 STAMP = VENV / ".sketchbot-installed"
+CHROMIUM = Path("/usr/bin/chromium")  # what tests/test_browser.py drives
 
 
 def say(message: str) -> None:
@@ -52,16 +53,26 @@ def ensure_environment(extras: str) -> None:
 
 
 def ensure_chromium() -> None:
-    """The browser tests drive Debian's chromium; install it when it is missing and we may."""
-    if shutil.which("chromium") or Path("/usr/bin/chromium").exists():
+    """The browser tests drive Debian's chromium (/usr/bin/chromium); install it when it is missing and we may.
+
+    Without it the browser tests are skipped on a developer's machine; under CI=true a chromium that cannot be
+    installed is a failure here, before the suite runs (the tests would fail on it too)."""
+    if CHROMIUM.exists():
         return
-    if os.geteuid() != 0 or not shutil.which("apt-get"):
-        say("chromium is not installed (apt-get install chromium); the browser tests will be skipped")
-        return
-    say("installing Debian's chromium for the browser tests")
-    env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
-    run("apt-get", "update", "-qq", env=env, stdout=subprocess.DEVNULL)
-    run("apt-get", "install", "-y", "-qq", "chromium", env=env, stdout=subprocess.DEVNULL)
+    if os.geteuid() == 0 and shutil.which("apt-get"):
+        say("installing Debian's chromium for the browser tests")
+        env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
+        run("apt-get", "update", "-qq", env=env, stdout=subprocess.DEVNULL)
+        run("apt-get", "install", "-y", "-qq", "chromium", env=env, stdout=subprocess.DEVNULL)
+        if CHROMIUM.exists():
+            return
+        why = f"apt-get installed chromium, yet there is no {CHROMIUM}"
+    else:
+        why = f"{CHROMIUM} is not installed and cannot be (needs root and apt-get: apt-get install chromium)"
+    if os.environ.get("CI") == "true":
+        say(f"CI=true: {why}; the browser tests need it")
+        sys.exit(1)
+    say(f"{why}; the browser tests will be skipped")
 
 
 def main(argv: list[str]) -> None:
