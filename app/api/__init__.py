@@ -16,22 +16,32 @@ from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
 from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
-from app.api.routes import health, jobs, library, scenes
+from app.api.routes import health, jobs, scenes
+from app.api.routes import library as library_routes
 from app.api.schemas import Problem
-from app.api.service import SceneService
+from app.api.service import ScenePipeline, SceneService
 from app.pipeline import Pipeline
+from app.scene import EmbeddedLibrary
 from app.settings import Settings
 from app.store import SceneStore
 
 
-def create_app(settings: Settings | None = None, pipeline: Pipeline | None = None) -> FastAPI:
+def create_app(
+    settings: Settings | None = None, pipeline: ScenePipeline | None = None, library: EmbeddedLibrary | None = None
+) -> FastAPI:
+    """The application; ``pipeline`` (and the ``library`` the library routes show) replace the ones the
+    settings describe (tests give a stand-in pipeline)."""
     settings = settings or Settings()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         store = SceneStore(settings.data_dir)  # StorageUnavailableError: the data directory is not writable
-        pipe = pipeline or Pipeline.from_settings(settings)
-        app.state.library = pipe.library
+        if pipeline is None:
+            real = Pipeline.from_settings(settings)
+            pipe: ScenePipeline = real
+            app.state.library = library or real.library
+        else:
+            pipe, app.state.library = pipeline, library or EmbeddedLibrary(settings.library_dir)
         service = app.state.service = SceneService(
             pipe, store, workers=settings.workers, queue_size=settings.queue_size,
             timeout_s=settings.request_timeout_s, cache_bytes=settings.state_cache_mb * 2**20,
@@ -75,7 +85,7 @@ def create_app(settings: Settings | None = None, pipeline: Pipeline | None = Non
     app.include_router(health.router)
     app.include_router(scenes.router)
     app.include_router(jobs.router)
-    app.include_router(library.router)
+    app.include_router(library_routes.router)
 
     static_dir = settings.static_dir
     app.mount("/static", StaticFiles(directory=static_dir), name="static")

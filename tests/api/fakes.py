@@ -27,7 +27,6 @@ class FakePipeline:
         self.replays = 0
         self.gate = threading.Event()
         self.gate.set()
-        self.library = None
 
     def warm_up(self):
         pass
