@@ -7,28 +7,10 @@ import time
 from collections.abc import Iterator
 
 import anyio
-import pytest
-from fastapi.testclient import TestClient
 
-from app.api import create_app
 from app.api.limits import BodyLimitMiddleware
-from app.settings import Settings
-from tests.api.fakes import FakePipeline
+from tests.api.problems import is_problem
 from tests.api.serve import exchange, serve
-
-
-@pytest.fixture()
-def client(tmp_path) -> Iterator[TestClient]:
-    with TestClient(create_app(Settings(data_dir=tmp_path / "data"), pipeline=FakePipeline())) as c:
-        yield c
-
-
-def _problem(resp, status: int) -> dict:
-    assert resp.status_code == status, resp.text
-    assert resp.headers["content-type"].startswith("application/problem+json")
-    body = resp.json()
-    assert body["status"] == status and body["title"] and body["detail"]
-    return body
 
 
 def _chunks(total: int, size: int = 8192) -> Iterator[bytes]:
@@ -43,7 +25,7 @@ def _chunks(total: int, size: int = 8192) -> Iterator[bytes]:
 def test_chunked_body_over_the_limit_is_413(client):
     resp = client.post("/api/scenes", content=_chunks(70_000), headers={"content-type": "application/json"})
     assert "content-length" not in resp.request.headers
-    problem = _problem(resp, 413)
+    problem = is_problem(resp, 413)
     assert str(64 * 1024) in problem["detail"]
 
 
@@ -55,7 +37,7 @@ def test_chunked_body_under_the_limit_is_read(client):
 
 
 def test_declared_length_over_the_limit_is_413(client):
-    _problem(client.post("/api/scenes", content=b"x" * 70_000, headers={"content-type": "application/json"}), 413)
+    is_problem(client.post("/api/scenes", content=b"x" * 70_000, headers={"content-type": "application/json"}), 413)
 
 
 # --------------------------------------------------------------------------- the middleware alone, over ASGI

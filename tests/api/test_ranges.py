@@ -2,20 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from fastapi.testclient import TestClient
 
-from app.api import create_app
-from app.settings import Settings
-from tests.api.fakes import FakePipeline
-
-
-@pytest.fixture()
-def client(tmp_path) -> Iterator[TestClient]:
-    with TestClient(create_app(Settings(data_dir=tmp_path / "data"), pipeline=FakePipeline())) as c:
-        yield c
+from tests.api.problems import is_problem
 
 
 @pytest.fixture()
@@ -24,11 +13,8 @@ def download(client) -> str:
 
 
 def _problem(resp, status: int) -> dict:
-    assert resp.status_code == status, resp.text
-    assert resp.headers["content-type"] == "application/problem+json"
-    body = resp.json()
-    assert body["status"] == status and body["title"] and body["detail"]
-    assert int(resp.headers["content-length"]) == len(resp.content)
+    body = is_problem(resp, status)
+    assert int(resp.headers["content-length"]) == len(resp.content)  # rewritten, so the length must follow
     return body
 
 

@@ -8,20 +8,14 @@ import threading
 import time
 
 import httpx
-import pytest
 from fastapi.testclient import TestClient
 
 from app.api import create_app
 from app.settings import Settings
 from app.store import SceneStore
 from tests.api.fakes import FakePipeline
+from tests.api.problems import is_problem
 from tests.live_server import live_server
-
-
-def is_problem(resp, status):
-    assert resp.status_code == status, resp.text
-    assert resp.headers["content-type"].startswith("application/problem+json")
-    return resp.json()
 
 
 def events_of(client, url):
@@ -90,22 +84,6 @@ def test_concurrent_edits_with_failing_clients_never_mix_up_revisions(tmp_path):
     bad, count = files_match_records(data, sid)
     assert bad == [] and count == 1 + statuses.count(201)
 
-
-@pytest.fixture()
-def make_client(tmp_path):
-    clients = []
-
-    def make(pipeline=None, data_dir=None, **settings):
-        app = create_app(Settings(data_dir=data_dir or tmp_path / "data", **settings),
-                         pipeline=pipeline or FakePipeline())
-        client = TestClient(app)
-        client.__enter__()
-        clients.append(client)
-        return client
-
-    yield make
-    for c in clients:
-        c.__exit__(None, None, None)
 
 
 def test_waiting_edits_count_against_the_queue(make_client):

@@ -10,30 +10,7 @@ from fastapi.testclient import TestClient
 from app.api import create_app
 from app.settings import Settings
 from tests.api.fakes import FakePipeline
-
-
-@pytest.fixture()
-def make_client(tmp_path):
-    clients = []
-
-    def make(pipeline=None, **settings):
-        app = create_app(Settings(data_dir=tmp_path / "data", **settings), pipeline=pipeline or FakePipeline())
-        client = TestClient(app)
-        client.__enter__()
-        clients.append(client)
-        return client
-
-    yield make
-    for c in clients:
-        c.__exit__(None, None, None)
-
-
-def is_problem(resp, status):
-    assert resp.status_code == status, resp.text
-    assert resp.headers["content-type"].startswith("application/problem+json")
-    body = resp.json()
-    assert body["status"] == status and body["title"] and body["detail"]
-    return body
+from tests.api.problems import is_problem
 
 
 def test_health_and_page(make_client):

@@ -5,9 +5,7 @@ from __future__ import annotations
 import base64
 import hashlib
 import re
-from collections.abc import Iterator
 
-import pytest
 from fastapi.testclient import TestClient
 
 from app.api import create_app
@@ -16,11 +14,6 @@ from tests.api.fakes import FakePipeline
 
 HEADERS = {"x-content-type-options": "nosniff", "x-frame-options": "DENY", "referrer-policy": "no-referrer"}
 
-
-@pytest.fixture()
-def client(tmp_path) -> Iterator[TestClient]:
-    with TestClient(create_app(Settings(data_dir=tmp_path / "data"), pipeline=FakePipeline())) as c:
-        yield c
 
 
 def _directives(csp: str) -> dict[str, list[str]]:

@@ -9,24 +9,12 @@ from fastapi.testclient import TestClient
 
 from app.api import create_app
 from app.settings import Settings
-from tests.api.fakes import FakePipeline
-
-
-@pytest.fixture()
-def client(tmp_path) -> Iterator[TestClient]:
-    with TestClient(create_app(Settings(data_dir=tmp_path / "data"), pipeline=FakePipeline())) as c:
-        yield c
-
-
-def _problem(resp, status: int) -> dict:
-    assert resp.status_code == status, resp.text
-    assert resp.headers["content-type"] == "application/problem+json"
-    return resp.json()
+from tests.api.problems import is_problem
 
 
 @pytest.mark.parametrize("char", ["\x00", "\x08", "\x1f", "\x7f", "\x9b"])
 def test_a_control_character_in_a_description_is_422(client, char):
-    problem = _problem(client.post("/api/scenes", json={"text": f"a dog{char} sits on a sofa"}), 422)
+    problem = is_problem(client.post("/api/scenes", json={"text": f"a dog{char} sits on a sofa"}), 422)
     assert problem["errors"][0]["field"] == "text"
     assert "control character" in problem["detail"] and f"U+{ord(char):04X}" in problem["detail"]
     assert "Value error" not in problem["detail"]
@@ -34,7 +22,7 @@ def test_a_control_character_in_a_description_is_422(client, char):
 
 def test_a_control_character_in_an_edit_is_422(client):
     sid = client.post("/api/scenes", json={"text": "a dog"}).json()["id"]
-    problem = _problem(client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog\x00 bigger"}), 422)
+    problem = is_problem(client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog\x00 bigger"}), 422)
     assert "control character" in problem["detail"]
     assert client.get(f"/api/scenes/{sid}").json()["revision"] == 1
 
@@ -55,10 +43,10 @@ def real_client(tmp_path_factory) -> Iterator[TestClient]:
 
 @pytest.mark.parametrize("text", ["1000000 dogs", "a thousand dogs", "31 dogs sit on a sofa"])
 def test_too_many_in_digits_or_words_is_the_same_422(real_client, text):
-    problem = _problem(real_client.post("/api/scenes", json={"text": text}), 422)
+    problem = is_problem(real_client.post("/api/scenes", json={"text": text}), 422)
     assert "too many to draw" in problem["detail"]
 
 
 def test_counts_in_digits_add_up_to_the_scene_limit(real_client):
-    problem = _problem(real_client.post("/api/scenes", json={"text": "12 dogs, 12 cats and 7 birds"}), 422)
+    problem = is_problem(real_client.post("/api/scenes", json={"text": "12 dogs, 12 cats and 7 birds"}), 422)
     assert "31 objects" in problem["detail"] and "at most 30" in problem["detail"]

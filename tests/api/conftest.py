@@ -1,0 +1,35 @@
+"""Clients of the app over the stand-in pipeline, shared by the API tests."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+
+import pytest
+from fastapi.testclient import TestClient
+
+from app.api import create_app
+from app.settings import Settings
+from tests.api.fakes import FakePipeline
+
+
+@pytest.fixture()
+def make_client(tmp_path) -> Iterator[Callable[..., TestClient]]:
+    """make(pipeline=None, data_dir=None, **settings): a started client; all are closed after the test."""
+    clients: list[TestClient] = []
+
+    def make(pipeline=None, data_dir=None, **settings) -> TestClient:
+        app = create_app(Settings(data_dir=data_dir or tmp_path / "data", **settings),
+                         pipeline=pipeline or FakePipeline())
+        client = TestClient(app)
+        client.__enter__()
+        clients.append(client)
+        return client
+
+    yield make
+    for c in clients:
+        c.__exit__(None, None, None)
+
+
+@pytest.fixture()
+def client(make_client) -> TestClient:
+    return make_client()
