@@ -37,7 +37,7 @@ def test_frames_batch(tmp_path):
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert len(lines) == 4
     assert lines[0]["entities"][0]["label"] == "dog"
-    assert lines[1] == {"text": "", "error": lines[1]["error"]} and "empty" in lines[1]["error"]
+    assert set(lines[1]) == {"text", "error"} and lines[1]["text"] == "" and "empty" in lines[1]["error"]
     assert "error" in lines[2] and lines[2]["text"] == "the sky"
     assert lines[3]["frames"][0]["relation"] == "on"
 

@@ -16,7 +16,7 @@ def _labels(text: str) -> list[str]:
 
 
 @pytest.mark.parametrize("text", ["a thousand dogs", "1000 dogs", "1000000 dogs", "1,000,000 dogs", "31 dogs",
-                                  "13 dogs", "1000000 dogs sit on a sofa", "a sofa and 9999999 cats"])
+                                  f"{MAX_COUNT + 1} dogs", "1000000 dogs sit on a sofa", "a sofa and 9999999 cats"])
 def test_too_many_in_digits_is_refused_like_in_words(text):
     with pytest.raises(SketchbotInputError, match=f"too many to draw: at most {MAX_COUNT} of one object"):
         parse_description(text)
@@ -33,7 +33,9 @@ def test_a_number_of_any_length_is_refused_briefly():
     assert "too many" in info.value.detail and len(info.value.detail) < 200
 
 
-@pytest.mark.parametrize(("text", "n"), [("3 dogs", 3), ("12 dogs", 12), ("007 dogs", 7), ("one dog", 1)])
+@pytest.mark.parametrize(
+    ("text", "n"), [("3 dogs", 3), (f"{MAX_COUNT} dogs", MAX_COUNT), ("007 dogs", 7), ("one dog", 1)]
+)
 def test_small_counts_in_digits_still_draw(text, n):
     assert _labels(text) == ["dog"] * n
 

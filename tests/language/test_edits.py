@@ -6,6 +6,8 @@ import pytest
 
 from app.errors import SketchbotInputError
 from app.language import EditKind, Relation, parse_description, parse_edit
+from app.language.edits import MOVE_LARGE, MOVE_SMALL, MOVE_STEP, ZOOM_LARGE, ZOOM_SMALL, ZOOM_STEP
+from app.language.lexicon import MAX_COUNT
 
 
 @pytest.fixture(scope="module")
@@ -20,11 +22,11 @@ def entities():
 @pytest.mark.parametrize(
     ("text", "kind", "target", "factor"),
     [
-        ("make the dog bigger", EditKind.ZOOM_IN, "dog_1", 1.25),
-        ("make the dog a lot smaller", EditKind.ZOOM_OUT, "dog_1", 1 / 1.6),
-        ("make the dog a bit bigger", EditKind.ZOOM_IN, "dog_1", 1.1),
-        ("enlarge the sofa", EditKind.ZOOM_IN, "sofa_1", 1.25),
-        ("shrink the couch", EditKind.ZOOM_OUT, "sofa_1", 0.8),
+        ("make the dog bigger", EditKind.ZOOM_IN, "dog_1", ZOOM_STEP),
+        ("make the dog a lot smaller", EditKind.ZOOM_OUT, "dog_1", 1 / ZOOM_LARGE),
+        ("make the dog a bit bigger", EditKind.ZOOM_IN, "dog_1", ZOOM_SMALL),
+        ("enlarge the sofa", EditKind.ZOOM_IN, "sofa_1", ZOOM_STEP),
+        ("shrink the couch", EditKind.ZOOM_OUT, "sofa_1", 1 / ZOOM_STEP),
         ("make the puppy twice as big", EditKind.ZOOM_IN, "dog_1", 2.0),
     ],
 )
@@ -35,13 +37,19 @@ def test_zoom(entities, text, kind, target, factor):
     assert (e.factor < 1) == (kind is EditKind.ZOOM_OUT)
 
 
+def test_degree_words_order_the_steps():
+    """"a bit" is a smaller step than none, "a lot" a larger one (the table of the edits module)."""
+    assert 1 < ZOOM_SMALL < ZOOM_STEP < ZOOM_LARGE < 2
+    assert 0 < MOVE_SMALL < MOVE_STEP < MOVE_LARGE < 1
+
+
 @pytest.mark.parametrize(
     ("text", "offset"),
     [
-        ("move the chair to the left", (-0.1, 0.0)),
-        ("move the chair up a bit", (0.0, -0.05)),
-        ("move the chair down", (0.0, 0.1)),
-        ("shift the chair far to the right", (0.25, 0.0)),
+        ("move the chair to the left", (-MOVE_STEP, 0.0)),
+        ("move the chair up a bit", (0.0, -MOVE_SMALL)),
+        ("move the chair down", (0.0, MOVE_STEP)),
+        ("shift the chair far to the right", (MOVE_LARGE, 0.0)),
     ],
 )
 def test_move_offset(entities, text, offset):
@@ -95,8 +103,8 @@ def test_add_several(entities, text, ids):
 
 
 def test_add_too_many_is_an_input_error(entities):
-    for text in ("add twenty birds", "add 13 birds", "add a hundred birds"):
-        with pytest.raises(SketchbotInputError, match="at most 12"):
+    for text in ("add twenty birds", f"add {MAX_COUNT + 1} birds", "add a hundred birds"):
+        with pytest.raises(SketchbotInputError, match=f"at most {MAX_COUNT}"):
             parse_edit(text, entities)
 
 

@@ -243,7 +243,7 @@ def test_too_long_is_refused_unparsed(monkeypatch):
 
     monkeypatch.setattr(parser, "load_nlp", boom)
     with pytest.raises(SketchbotInputError, match=str(MAX_TEXT_CHARS)):
-        parse_description("a dog " * 400)
+        parse_description("a dog " * (MAX_TEXT_CHARS // 5))
 
 
 @pytest.mark.parametrize("text", ["the sky is blue", "it is a beautiful day", "left, right, top!", "42"])
@@ -253,7 +253,7 @@ def test_no_drawable_object(text: str):
 
 
 def test_batch_keeps_order_and_errors_in_place():
-    out = parse_descriptions(["a dog next to a cat", "", "the sky", "a cup on a table", "x" * 2001])
+    out = parse_descriptions(["a dog next to a cat", "", "the sky", "a cup on a table", "x" * (MAX_TEXT_CHARS + 1)])
     assert len(out) == 5
     assert [type(o).__name__ for o in out] == [
         "Description", "SketchbotInputError", "SketchbotInputError", "Description", "SketchbotInputError"

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import contextlib
-
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from app.errors import SketchbotInputError
-from app.language import MAX_TEXT_CHARS, Description, parse_description, parse_edit
+from app.language import MAX_TEXT_CHARS, Description, EditCommand, EditKind, parse_description, parse_edit
 from app.language.model import Entity
 
 words = st.sampled_from(
@@ -38,12 +36,38 @@ def test_only_documented_errors(text):
         assert f.agent in ids and set(f.themes) <= ids and f.agent not in f.themes
 
 
-@settings(max_examples=60, deadline=None)
-@given(texts)
+edit_words = st.one_of(words, st.sampled_from(
+    ["make", "bigger", "smaller", "a", "bit", "move", "up", "right", "add", "remove", "put", "undo", "swap",
+     "another", "twice", "birds", "dog_1", "sofa_1", "them", "please"]
+))
+edit_texts = st.one_of(texts, st.lists(edit_words, min_size=1, max_size=12).map(" ".join))
+
+
+@settings(max_examples=80, deadline=None)
+@given(edit_texts)
 def test_edits_only_documented_errors(text):
     ents = (Entity("dog_1", "dog", "a dog"), Entity("sofa_1", "sofa", "a sofa"))
-    with contextlib.suppress(SketchbotInputError):
-        parse_edit(text, ents)
+    ids = {e.id for e in ents}
+    try:
+        command = parse_edit(text, ents)
+    except SketchbotInputError:
+        return
+    # a command that is read refers only to objects of the scene, or to the objects it adds
+    assert isinstance(command, EditCommand) and command.text == text
+    assert command.theme is None or command.theme in ids
+    assert (command.relation is None) == (command.theme is None)
+    new_ids = [e.id for e in command.new_entities]
+    if command.kind is EditKind.ADD:
+        assert new_ids and command.target == new_ids[0] and not set(new_ids) & ids
+        assert len(set(new_ids)) == len(new_ids)
+    elif command.kind is EditKind.UNDO:
+        assert command.target is None and not new_ids
+    else:
+        assert command.target in ids and not new_ids
+    if command.kind in (EditKind.ZOOM_IN, EditKind.ZOOM_OUT):
+        assert command.factor is not None and (command.factor > 1) == (command.kind is EditKind.ZOOM_IN)
+    if command.kind is EditKind.MOVE:
+        assert (command.offset is None) != (command.theme is None)
 
 
 @pytest.mark.parametrize("filler", ["a dog on a sofa. ", "ø∑ 😀 ", "x"])
