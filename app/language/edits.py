@@ -25,9 +25,10 @@ from collections.abc import Sequence
 
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
+from app.language.mentions import Mention, find_mentions
 from app.language.model import EditCommand, EditKind, Entity
 from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
-from app.language.parser import MAX_TEXT_CHARS, Mention, find_mentions, normalise_space
+from app.language.parser import MAX_TEXT_CHARS, normalise_space
 from app.language.relations import PhraseMatch, match_phrases
 from app.language.text import control_character_problem, read_digits
 

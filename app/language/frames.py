@@ -1,0 +1,356 @@
+"""Passes 3 and 4 of the description parser: relation frames from the relation phrases and the dependency parse.
+
+Relation phrases are matched from :mod:`app.language.relations` (longest match). The theme is the object phrase
+that follows (and every phrase conjoined with it: conjunctions distribute); the agent is found by climbing the
+dependency tree from the phrase: a noun it modifies, else the subject of the verb it modifies (copula, participle,
+relative clause, "there is"), else the nearest object before it. "each other" relates the members of the agent
+group (each to the one before it, so the dependency relation matrix stays acyclic); "between A and B" keeps two
+themes; "A with B on it" makes B the agent. A relation whose theme is a context or backdrop noun gives no frame ("a
+dog in a room"). A verb with a relation of its own and a direct object gives one too ("a boy riding a horse").
+
+Each agent x theme pair gives one (Agent, Agent property, Verb, Relation, Theme, Theme property) frame, Fig. 4.3.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from app.language import lexicon as lx
+from app.language.mentions import NOUN_POS, Mention, lemma
+from app.language.model import Relation, RelationFrame
+from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
+from app.language.reference import Discourse
+from app.language.relations import POSSESSIVES, VERB_RELATIONS, PhraseMatch, match_phrases
+
+_SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "expl"}
+
+
+def _mention_at(mentions: Sequence[Mention], i: int) -> Mention | None:
+    for m in mentions:
+        if m.start <= i < m.end:
+            return m
+    return None
+
+
+def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
+                  stops: frozenset[int] = frozenset()) -> list[Mention]:
+    """The object phrase right after a relation phrase, and the phrases conjoined with it."""
+    i = pos
+    found: list[Mention] = []
+    while i < end:
+        m = _mention_at(mentions, i)
+        if m is not None:
+            found.append(m)
+            i = m.end
+            # conjoined: "A and B", "A, B and C"
+            if i < end and doc[i].lower_ in ("and", "or", ",", "&"):
+                k = i + 1
+                if k < end and doc[k].lower_ in ("and", "or"):
+                    k += 1
+                nxt = _mention_at(mentions, k) or _mention_at(mentions, _skip_pre(doc, k, end))
+                if nxt is not None and doc[nxt.head].dep_ in ("nsubj", "nsubjpass"):
+                    break  # "on the street and a person is standing": a new clause, not a second theme
+                if nxt is not None and nxt.start >= k and nxt.end not in stops:
+                    i = nxt.start
+                    continue
+            break
+        t = doc[i]
+        if i in stops:
+            break
+        if t.pos_ in ("DET", "ADJ", "NUM", "ADV", "PART", "SPACE") or t.lower_ in ("of", "the", "-") or (
+            t.pos_ in NOUN_POS and lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
+        ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.pos_ == "PUNCT" and t.lower_ in "[]\"'`-(*") or (
+            t.pos_ in NOUN_POS and t.dep_ == "compound"  # left over from a part noun: "the exhaust pipe of"
+        ):
+            i += 1
+            continue
+        break
+    return found
+
+
+def _skip_pre(doc: Doc, k: int, end: int) -> int:
+    while k < end and doc[k].pos_ in ("DET", "ADJ", "NUM", "ADV"):
+        k += 1
+    return k
+
+
+def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | None, bool]:
+    """The subject mention of a verb; (mention, found_verb_frame)."""
+    subj = None
+    for c in verb.children:
+        if c.dep_ in _SUBJECT_DEPS:
+            subj = c
+            break
+    if subj is not None:
+        if subj.dep_ == "expl" or subj.lower_ in ("that", "which", "who", "what"):
+            if subj.dep_ == "expl":
+                for c in verb.children:
+                    if c.dep_ in ("attr", "dobj", "nsubj") and c is not subj:
+                        m = _mention_at(mentions, c.i)
+                        if m is not None:
+                            return m, True
+                return None, True
+            # relative pronoun: the noun the relative clause modifies
+            if verb.dep_ == "relcl":
+                return _mention_at(mentions, verb.head.i), True
+            return None, True
+        m = _mention_at(mentions, subj.i)
+        return m, True
+    return None, False
+
+
+def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],
+                mentions: Sequence[Mention], theme_heads: set[int]) -> tuple[Mention | None, Token | None]:
+    """Climb the dependency tree from the relation phrase to the agent (and the verb, if any)."""
+    theme_ids = {id(t) for t in themes}
+    tok = doc[match.start]
+    verb: Token | None = None
+    for _ in range(8):
+        h = tok.head
+        if h is tok:
+            break
+        if h.i >= match.start and h.i < match.end:
+            tok = h
+            continue
+        m = _mention_at(mentions, h.i)
+        if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun") and h.i not in theme_heads:
+            return m, verb
+        if h.pos_ in ("VERB", "AUX"):
+            verb = verb or h
+            subj, _ = _subject_of(h, mentions)
+            if subj is not None and id(subj) not in theme_ids and subj.kind in ("object", "pronoun"):
+                return subj, verb
+            if h.dep_ in ("acl", "relcl"):
+                m = _mention_at(mentions, h.head.i)
+                if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun"):
+                    return m, verb
+            if h.dep_ == "ROOT" and not any(c.dep_ in _SUBJECT_DEPS for c in h.children):
+                for c in h.children:
+                    # "put the cat on the sofa" (object before the phrase); "on the sofa sits a cat",
+                    # "next to the tree is a bench" (phrase fronted, agent after the verb)
+                    fronted = match.start < h.i < c.i and c.dep_ in ("dobj", "attr")
+                    if (c.dep_ == "dobj" and c.i < match.start) or fronted:
+                        m = _mention_at(mentions, c.i)
+                        if m is not None and id(m) not in theme_ids and m.kind == "object":
+                            return m, verb
+        tok = h
+    # fallback: the nearest object before the phrase, preferring one not itself a theme
+    before = [
+        m for m in mentions if m.end <= match.start and m.kind in ("object", "pronoun") and id(m) not in theme_ids
+    ]
+    free = [m for m in before if m.head not in theme_heads]
+    pick = free[0] if free else (before[-1] if before else None)
+    if verb is None:
+        verb = next((t for t in doc[sent.start : match.start] if t.pos_ in ("VERB", "AUX")), None)
+    return pick, verb
+
+
+def _with_clause(
+    doc: Doc, sent: Span, match: PhraseMatch, mentions: Sequence[Mention], *, pronoun_theme: bool = False
+) -> tuple[Mention, Mention] | None:
+    """ "X with Y on it / inside": (agent Y, theme X) for a relation word with no object of its own."""
+    nxt = doc[match.end] if match.end < sent.end else None
+    if not pronoun_theme and nxt is not None and not (nxt.is_punct or nxt.pos_ in ("CCONJ", "SCONJ", "VERB", "AUX")):
+        return None  # "with a bear on the other side": the relation has an object, just not a drawable one
+    for k in range(match.start - 1, sent.start, -1):
+        if doc[k].lower_ == "with":
+            agent = next((m for m in mentions if m.start > k and m.end <= match.start and m.kind == "object"), None)
+            theme = next((m for m in reversed(mentions) if m.end <= k and m.kind == "object"), None)
+            if agent is not None and theme is not None:
+                return agent, theme
+            return None
+    return None
+
+
+def _entities_for(m: Mention) -> list[str]:
+    return list(m.entity_ids)
+
+
+def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse) -> list[RelationFrame]:
+    """Passes 3-4: relation phrases of one sentence -> relation frames."""
+    words = [t.lower_ for t in doc[sent.start : sent.end]]
+    matches = [
+        PhraseMatch(m.start + sent.start, m.end + sent.start, m.relation, m.inverse,
+                    None if m.poss is None else m.poss + sent.start)
+        for m in match_phrases(words)
+    ]
+    frames: list[RelationFrame] = []
+    theme_heads: set[int] = set()
+    planned: list[tuple[PhraseMatch, list[Mention]]] = []
+    starts = frozenset(m.start for m in matches)
+    for match in matches:
+        if _mention_at(mentions, match.start) is not None and match.poss is None:
+            continue  # a relation word inside a noun phrase
+        if match.poss is not None:
+            pm = _mention_at(mentions, match.poss)
+            themes = [pm] if pm is not None else []
+        else:
+            # "between a car and a bus on the road": the second theme may be followed by another relation
+            stops = frozenset() if match.relation is Relation.BETWEEN else starts
+            themes = _themes_after(doc, match.end, sent.end, mentions, stops)
+        planned.append((match, themes))
+        for t in themes:
+            theme_heads.add(t.head)
+    for match, themes in planned:
+        verb: Token | None = None
+        if themes:
+            agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {t.head for t in themes})
+            if len(themes) == 1 and themes[0].kind == "pronoun":
+                pair = _with_clause(doc, sent, match, mentions, pronoun_theme=True)
+                if pair is not None:  # "a toy horse with a teddy bear on top of it"
+                    agent = pair[0]
+        else:
+            pair = _with_clause(doc, sent, match, mentions)
+            if pair is None:
+                continue
+            agent, theme = pair
+            themes = [theme]
+        if agent is None:
+            continue
+        if verb is None:
+            verb = _governing_verb(doc[agent.head], match)
+        group = _conjoined(doc, agent, mentions, themes)
+        frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
+    frames.extend(_verb_frames(doc, sent, mentions, state))
+    return frames
+
+
+def _governing_verb(tok: Token, match: PhraseMatch) -> Token | None:
+    """The verb the agent is the subject or attribute of ("There is a cat on the bed" -> "is")."""
+    h = tok.head
+    if h is not tok and h.pos_ in ("VERB", "AUX") and tok.dep_ in _SUBJECT_DEPS | {"attr", "dobj"}:
+        return h
+    return None
+
+
+def _role(tok: Token) -> str | None:
+    """"subj" or "obj" for a noun's syntactic role (through ``conj`` chains), None when unclear."""
+    for _ in range(6):
+        if tok.dep_ in ("nsubj", "nsubjpass", "expl"):
+            return "subj"
+        if tok.dep_ in ("pobj", "dobj", "attr", "oprd"):
+            return "obj"
+        if tok.dep_ != "conj" or tok.head is tok:
+            return None
+        tok = tok.head
+    return None
+
+
+def _same_role(doc: Doc, a: Mention, b: Mention) -> bool:
+    """Two phrases joined by "and" form one group unless one is a subject and the other an object: "over a
+    cliff, and a boy is standing on the horse" joins two clauses, not the cliff and the boy."""
+    ra, rb = _role(doc[a.head]), _role(doc[b.head])
+    return ra is None or rb is None or ra == rb
+
+
+def _conjoined(doc: Doc, agent: Mention, mentions: Sequence[Mention], themes: Sequence[Mention]) -> list[Mention]:
+    """The agent and the phrases conjoined with it ("a keyboard and a mouse", "the grey and yellow parts")."""
+    group = [agent]
+    if agent.kind != "object":
+        return group
+    theme_ids = {id(t) for t in themes}
+    idx = next((k for k, m in enumerate(mentions) if m is agent), None)
+    if idx is None:
+        return group
+    # to the left: "<m> and <agent>"
+    k = idx
+    while k > 0:
+        prev = mentions[k - 1]
+        between = [t.lower_ for t in doc[prev.end : mentions[k].start]]
+        if prev.kind == "object" and id(prev) not in theme_ids and between and all(
+            w in ("and", ",", "&") for w in between
+        ) and _same_role(doc, prev, mentions[k]):
+            group.insert(0, prev)
+            k -= 1
+        else:
+            break
+    k = idx
+    while k + 1 < len(mentions):
+        nxt = mentions[k + 1]
+        between = [t.lower_ for t in doc[mentions[k].end : nxt.start]]
+        if nxt.kind == "object" and id(nxt) not in theme_ids and between and all(
+            w in ("and", ",", "&") for w in between
+        ) and _same_role(doc, mentions[k], nxt):
+            group.append(nxt)
+            k += 1
+        else:
+            break
+    return group
+
+
+def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequence[Mention],
+                 verb: Token | None, sent: Span, state: Discourse,
+                 group: Sequence[Mention] | None = None) -> list[RelationFrame]:
+    s_index = agent.sentence
+    themes = [t for t in themes if t.kind not in ("context", "backdrop")]
+    if not themes or agent.kind not in ("object", "pronoun"):
+        return []
+    verb_text = verb.text if verb is not None else None
+    agents = [e for m in (group or [agent]) for e in _entities_for(m)]
+    if not agents:
+        return []
+    out: list[RelationFrame] = []
+    if any(t.kind == "each_other" for t in themes):
+        for a, b in zip(agents[1:], agents[:-1], strict=True):
+            out.append(_frame(state, a, relation, (b,), verb_text, s_index))
+        return out
+    theme_groups: list[list[str]] = []
+    for t in themes:
+        if t.kind == "pronoun":
+            cands = [c for c in t.candidates if c not in agents]
+            ids = t.entity_ids if t.pronoun == "they" and len(t.entity_ids) > 1 else cands[:1]
+            ids = [c for c in ids if c not in agents]
+            if ids:
+                theme_groups.append(ids)
+        elif t.kind == "object":
+            theme_groups.append(_entities_for(t))
+    if relation is Relation.BETWEEN:
+        flat = [e for g in theme_groups for e in g]
+        if len(flat) >= 2:
+            for a in agents:
+                if a not in flat[:2]:
+                    out.append(_frame(state, a, relation, (flat[0], flat[1]), verb_text, s_index))
+            return out
+        relation = Relation.NEAR
+    for g in theme_groups:
+        for th in g:
+            for a in agents:
+                if a == th:
+                    continue
+                if inverse:
+                    out.append(_frame(state, th, relation, (a,), verb_text, s_index))
+                else:
+                    out.append(_frame(state, a, relation, (th,), verb_text, s_index))
+    return out
+
+
+def _frame(state: Discourse, agent: str, relation: Relation, themes: tuple[str, ...], verb: str | None,
+           sentence: int) -> RelationFrame:
+    return RelationFrame(
+        agent=agent,
+        relation=relation,
+        themes=themes,
+        verb=verb,
+        agent_properties=state.by_id(agent).properties,
+        theme_properties=tuple(state.by_id(t).properties for t in themes),
+        sentence=sentence,
+    )
+
+
+def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse) -> list[RelationFrame]:
+    """Relations carried by a verb and its direct object ("a boy riding a horse" -> boy on horse)."""
+    out: list[RelationFrame] = []
+    for tok in doc[sent.start : sent.end]:
+        if tok.pos_ != "VERB" or tok.lemma_.lower() not in VERB_RELATIONS:
+            continue
+        obj = next((c for c in tok.children if c.dep_ == "dobj"), None)
+        if obj is None:
+            continue
+        theme = _mention_at(mentions, obj.i)
+        subj, _ = _subject_of(tok, mentions)
+        if subj is None and tok.dep_ in ("acl", "relcl"):
+            subj = _mention_at(mentions, tok.head.i)
+        if theme is None or subj is None or theme.kind != "object":
+            continue
+        out.extend(_make_frames(subj, VERB_RELATIONS[tok.lemma_.lower()], False, [theme], tok, sent, state))
+    return out

@@ -1,0 +1,428 @@
+"""Pass 1 of the description parser: mentions, the noun phrases of a sentence that may name objects.
+
+Noun phrases are chunked from the tags (not from spaCy's noun chunks, which split "the grey and yellow parts"): a
+head noun, multiword labels kept whole ("teddy bear"), its adjectives as properties, its count ("two dogs", "a
+couple of cats"; a plural without a number draws two, "many" four, at most :data:`~app.language.lexicon.MAX_COUNT`
+of one mention). Coordinated colours on a plural head make one entity per colour ("the grey and yellow parts").
+Context nouns (room, beach, road, field, square) set the scene context and are not entities; backdrop nouns (sky,
+grass), abstract nouns (side, top, time) and body parts (eyes, tail) are not entities either; a part noun names its
+whole ("a toilet seat" -> toilet, "the hood of a car" -> car). Pronouns and "each other" are mentions too; what
+they refer to is :mod:`app.language.reference`'s work.
+
+Edits are chunked with the same :func:`find_mentions`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from app.errors import SketchbotInputError
+from app.language import lexicon as lx
+from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
+from app.language.text import read_digits
+
+#: Longest word looked at; longer "words" (random input) are not names of objects.
+_MAX_WORD_CHARS = 40
+
+_PRONOUNS = {
+    "it": "it",
+    "itself": "it",
+    "they": "they",
+    "them": "they",
+    "themselves": "they",
+    "he": "he",
+    "him": "he",
+    "himself": "he",
+    "she": "she",
+    "her": "she",
+    "herself": "she",
+}
+_POSS_PRONOUNS = {"its": "it", "his": "he", "her": "she", "their": "they"}
+_INDEFINITE = {"a", "an", "another", "one", "some", "any", "each", "every"}
+_DEFINITE = {"the", "this", "that", "these", "those", "its", "his", "her", "their", "my", "your", "our", "both"}
+_DEGREE = {"very", "really", "quite", "rather", "extremely", "so", "too", "pretty", "fairly", "super", "slightly"}
+_NOT_PROPERTIES = {"other", "another", "same", "next", "such", "only", "own", "many", "few", "several", "various"}
+NOUN_POS = {"NOUN", "PROPN"}
+_MULTI_KEYS = frozenset(k for k in (*lx.MULTIWORD_LABELS, *lx.SYNONYMS, *lx.CONTEXT_NOUNS) if " " in k)
+
+
+@dataclass
+class Mention:
+    """A noun phrase of the text: tokens ``[start, end)`` of the document, head token ``head``."""
+
+    start: int
+    end: int
+    head: int
+    kind: str  # object | context | backdrop | pronoun | each_other
+    label: str = ""
+    text: str = ""
+    properties: list[str] = field(default_factory=list)
+    distribute: list[str] = field(default_factory=list)  # coordinated colours: one entity each
+    count: int = 1
+    explicit_count: bool = False
+    plural: bool = False
+    definite: bool = False
+    anaphoric_one: bool = False
+    pronoun: str = ""
+    sentence: int = 0
+    entity_ids: list[str] = field(default_factory=list)
+    candidates: list[str] = field(default_factory=list)  # pronoun referents, preferred first
+
+
+def lemma(tok: Token) -> str:
+    low = tok.lower_
+    if low in lx.PLURALS:
+        return lx.PLURALS[low]
+    lem = tok.lemma_.lower()
+    if tok.tag_ in ("NNS", "NNPS") and lem == low and low.endswith("s") and len(low) > 3 and not low.endswith("ss"):
+        lem = low[:-1]  # the small model leaves some plurals unlemmatised
+    return lem if lem and lem.isalpha() else low
+
+
+def _is_plural(tok: Token) -> bool:
+    low = tok.lower_
+    if low in lx.PLURALS and lx.PLURALS[low] != low:
+        return True
+    return tok.tag_ in ("NNS", "NNPS") or (tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
+
+
+def _word_ok(tok: Token) -> bool:
+    return len(tok.text) <= _MAX_WORD_CHARS and any(c.isalpha() for c in tok.text)
+
+
+def _is_property_word(tok: Token) -> bool:
+    return tok.lower_ in lx.PROPERTY_KINDS
+
+
+def _nounish(tok: Token) -> bool:
+    """Can this token head (or be part of) an object name?"""
+    if not _word_ok(tok):
+        return False
+    low = tok.lower_
+    if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones"):
+        return False
+    if _letter_name(tok):
+        return True
+    lem = lemma(tok)
+    if tok.pos_ in NOUN_POS:
+        if (
+            low.endswith("ing")
+            and len(low) > 5
+            and lem not in lx.KNOWN_LABELS
+            and lem not in lx.ING_NOUNS
+            and tok.i > 0
+            and tok.doc[tok.i - 1].pos_ != "DET"
+        ):
+            return False  # "a zebra standing next to": a participle the tagger took for a noun
+        return tok.is_alpha or "-" in tok.text
+    if lem not in lx.KNOWN_LABELS:
+        return False
+    if tok.pos_ in ("VERB", "AUX"):
+        prev = tok.doc[tok.i - 1] if tok.i > 0 else None
+        return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and"))
+    return tok.pos_ not in ("ADP", "DET", "CCONJ", "PRON")
+
+
+#: Dependencies of a single capital letter used as an object's name ("A is on B"), not as the article.
+_LETTER_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "conj", "attr", "appos"})
+
+
+def _letter_name(tok: Token) -> bool:
+    """A single capital letter naming an object ("A is on B. B is on A."): the tagger reads the first "A"
+    as an article, but as a subject or object it is a name."""
+    return len(tok.text) == 1 and "A" <= tok.text <= "Z" and tok.text != "I" and tok.dep_ in _LETTER_DEPS
+
+
+def _number(tok: Token) -> int | None:
+    low = tok.lower_
+    if low in lx.NUMBER_WORDS and low != "one":
+        return lx.NUMBER_WORDS[low]
+    if low == "one":
+        return 1
+    # digits are read whatever their length: "1000000 dogs" is refused as too many, like "a thousand dogs"
+    return read_digits(low)
+
+
+def _word_table(doc: Doc) -> tuple[list[str], list[str], list[bool]]:
+    """Lower-case words, lemmas and is-alpha flags of a document, computed once and kept on the doc."""
+    table = doc.user_data.get("sketchbot_words")
+    if table is None:
+        table = ([t.lower_ for t in doc], [lemma(t) for t in doc], [t.is_alpha for t in doc])
+        doc.user_data["sketchbot_words"] = table
+    return table
+
+
+def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
+    """A multiword label ending at ``head`` (first token index, label), or None."""
+    lows, lemmas, alphas = _word_table(doc)
+    for length in (3, 2):
+        start = head - length + 1
+        if start < lo or not all(alphas[start : head + 1]):
+            continue
+        words = [*lows[start:head], lemmas[head]]
+        key = " ".join(words)
+        if key in _MULTI_KEYS:
+            return start, key
+        # "motorbike" spelt as two words etc: the joined form
+        joined = "".join(words)
+        if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS):
+            return start, joined
+    return None
+
+
+def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention]) -> list[Mention]:
+    """Pass 1: the noun phrases of one sentence, in order."""
+    mentions: list[Mention] = []
+    lo = sent.start
+    i = sent.start
+    floor = sent.start  # first token not yet part of a mention
+    last_label = next((m.label for m in reversed(previous) if m.kind == "object"), "")
+    forced = _multiword_spans(doc, sent)
+    inside = {k for a, b in forced.items() for k in range(b, a)}
+    while i < sent.end:
+        tok = doc[i]
+        low = tok.lower_
+        # "each other", "one another"
+        if low in ("each", "one") and i + 1 < sent.end and doc[i + 1].lower_ in ("other", "another"):
+            mentions.append(Mention(i, i + 2, i + 1, "each_other", text=f"{low} {doc[i + 1].lower_}",
+                                    sentence=s_index))
+            i += 2
+            floor = i
+            continue
+        poss_ref = low in _POSS_PRONOUNS and _poss_of_non_entity(doc, i)
+        if (low in _PRONOUNS and tok.pos_ == "PRON" and not (low == "her" and tok.dep_ == "poss")) or poss_ref:
+            kind = _PRONOUNS.get(low) or _POSS_PRONOUNS[low]
+            mentions.append(Mention(i, i + 1, i, "pronoun", pronoun=kind, text=tok.text, sentence=s_index))
+            i += 1
+            floor = i
+            continue
+        if i in inside:
+            i += 1
+            continue
+        is_head = i in forced or (
+            _nounish(tok) and not (i + 1 < sent.end and _continues_noun(doc, i, sent.end))
+        )
+        if is_head and _is_property_word(tok) and _coordinated_modifier(doc, i, sent.end):
+            is_head = False  # "the grey and yellow parts": "grey" modifies "parts"
+        one_head = low in ("one", "ones") and i > lo and doc[i - 1].pos_ in ("ADJ", "DET") and (
+            doc[i - 1].lower_ not in ("each", "no", "every", "any")
+        ) and not (i + 1 < sent.end and doc[i + 1].lower_ == "of")
+        if not (is_head or one_head):
+            i += 1
+            continue
+        mention = _build_mention(doc, i, max(floor, lo), sent, s_index, last_label if one_head else "")
+        i += 1
+        if mention is None:
+            continue
+        floor = mention.end
+        mentions.append(mention)
+        if mention.kind == "object":
+            last_label = mention.label
+    return mentions
+
+
+def _multiword_spans(doc: Doc, sent: Span) -> dict[int, int]:
+    """Multiword labels in a sentence, whatever their tags: last token index -> first token index."""
+    out: dict[int, int] = {}
+    for end in range(sent.start + 1, sent.end):
+        hit = _multiword(doc, end, sent.start)
+        if hit is not None and " " in hit[1] and hit[1] not in lx.CONTEXT_NOUNS:
+            out[end] = hit[0]
+    return out
+
+
+def _coordinated_modifier(doc: Doc, i: int, end: int) -> bool:
+    """Is the property word at ``i`` followed by ", / and <adjective>... <noun>"?"""
+    k = i + 1
+    if k >= end or not (doc[k].pos_ == "CCONJ" or doc[k].lower_ == ","):
+        return False
+    k += 1
+    if k < end and doc[k].pos_ == "CCONJ":
+        k += 1
+    seen_adj = False
+    while k < end and (doc[k].pos_ == "ADJ" or _is_property_word(doc[k]) or doc[k].pos_ == "CCONJ"):
+        seen_adj = True
+        k += 1
+    return seen_adj and k < end and _nounish(doc[k])
+
+
+def _poss_of_non_entity(doc: Doc, i: int) -> bool:
+    """A possessive pronoun whose noun is a side or part word ("to its left", "on his head") is a reference."""
+    nxt = doc[i + 1] if i + 1 < len(doc) else None
+    if nxt is None:
+        return False
+    word = lemma(nxt)
+    return word in lx.NON_ENTITY_NOUNS or word in lx.BODY_PARTS or word in lx.PART_NOUNS
+
+
+def _continues_noun(doc: Doc, i: int, end: int) -> bool:
+    """Does the noun at ``i`` modify a following noun (a compound: "window sill", "teddy bear")?"""
+    nxt = doc[i + 1]
+    if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
+        return False
+    if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",):
+        # "the dog front" is not a compound, "a bed side" rarely: treat the non-entity noun as separate
+        return False
+    return not (doc[i].tag_ in ("NNS", "NNPS") and doc[i].dep_ != "compound")
+
+
+def _multiword_at(doc: Doc, i: int, end: int) -> bool:
+    return i < end and any(doc[i : j + 1].text.lower() in lx.MULTIWORD_LABELS for j in range(i + 1, min(end, i + 3)))
+
+
+def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, one_label: str) -> Mention | None:
+    tok = doc[head]
+    if one_label:
+        label, name_start = one_label, head
+        mention_kind = "object"
+    else:
+        mw = _multiword(doc, head, floor)
+        if mw is not None:
+            name_start, surface = mw
+        else:
+            name_start, surface = head, lemma(tok)
+        if surface in lx.CONTEXT_NOUNS:
+            mention_kind = "context"
+        elif surface in lx.BACKDROP_NOUNS:
+            mention_kind = "backdrop"
+        elif surface in lx.NON_ENTITY_NOUNS or (
+            surface in lx.GROUP_NOUNS or surface in lx.PART_NOUNS or surface in lx.BACKDROP_NOUNS
+        ) and _followed_by_of(doc, head, sent.end):
+            return None
+        else:
+            mention_kind = "object"
+        label = lx.canonical_label(surface)
+    # walk left over modifiers
+    start = name_start
+    j = name_start - 1
+    props: list[str] = []
+    distribute: list[str] = []
+    count: int | None = None
+    definite = False
+    determiner_seen = False
+    coordinated = False
+    compounds: list[Token] = []
+    while j >= floor:
+        t = doc[j]
+        low = t.lower_
+        if t.pos_ == "DET" or low in _INDEFINITE | _DEFINITE and t.pos_ in ("DET", "PRON", "NUM"):
+            if low in _DEFINITE:
+                definite = True
+            if low == "both":
+                count = 2
+            determiner_seen = True
+            start = j
+            j -= 1
+            break
+        if low in _POSS_PRONOUNS and t.dep_ == "poss":
+            definite = True
+            start = j
+            j -= 1
+            break
+        n = _number(t)
+        # a word of digits counts whatever the tagger made of it, as number words do
+        if n is not None and (t.pos_ == "NUM" or low in lx.NUMBER_WORDS or read_digits(low) is not None):
+            count = n
+            start = j
+            j -= 1
+            continue
+        if t.pos_ == "ADJ" or _is_property_word(t) or (
+            t.pos_ == "VERB" and t.tag_ in ("VBN", "VBG") and t.dep_ in ("amod", "compound")
+        ):
+            if low not in _NOT_PROPERTIES and _word_ok(t):
+                props.insert(0, low)
+            start = j
+            j -= 1
+            continue
+        if low in _DEGREE and t.pos_ == "ADV":
+            start = j
+            j -= 1
+            continue
+        if t.pos_ == "CCONJ" or low == ",":
+            # coordinated adjectives: "large and long", "grey and yellow"
+            if j - 1 >= floor and (doc[j - 1].pos_ == "ADJ" or _is_property_word(doc[j - 1])):
+                coordinated = True
+                start = j
+                j -= 1
+                continue
+            break
+        if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and low not in lx.NON_ENTITY_NOUNS and (
+            t.dep_ == "compound" or doc[j + 1].pos_ in NOUN_POS
+        ):
+            # an unknown compound modifier ("window sill", "cake plate"): keep it as a property
+            props.insert(0, low)
+            compounds.insert(0, t)
+            start = j
+            j -= 1
+            continue
+        if t.pos_ == "PUNCT" and low == "-":
+            start = j
+            j -= 1
+            continue
+        break
+    # group nouns before "of": "a couple of dogs", "two of the cats"
+    if start - 1 >= floor and doc[start - 1].lower_ == "of" and start - 2 >= floor:
+        g = doc[start - 2]
+        g_low = lemma(g)
+        if g_low in lx.GROUP_NOUNS or _number(g) is not None:
+            n = lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g)
+            if n is not None and n > 1 and count is None:
+                count = n
+            start = start - 2
+            k = start - 1
+            while k >= floor and (doc[k].pos_ in ("DET", "ADJ") or _number(doc[k]) is not None):
+                if doc[k].lower_ in _DEFINITE:
+                    definite = True
+                determiner_seen = True
+                start = k
+                k -= 1
+    if mention_kind == "object" and not one_label and (surface in lx.PART_NOUNS or surface in lx.BODY_PARTS):
+        # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole
+        whole = lx.canonical_label(lemma(compounds[-1])) if compounds else ""
+        if whole in lx.KNOWN_LABELS or (compounds and lemma(compounds[-1]) in lx.SYNONYMS):
+            label = whole
+            props = [p for p in props if p != compounds[-1].lower_]
+        elif surface in lx.BODY_PARTS:
+            return None  # "a bird with red eyes": parts of a body are drawn with it
+    if mention_kind != "object":
+        return Mention(start, head + 1, head, mention_kind, label=label, text=doc[start : head + 1].text,
+                       sentence=s_index)
+    colours = [p for p in props if lx.property_kind(p) == "colour"]
+    plural = _is_plural(tok) or (one_label != "" and tok.lower_ == "ones")
+    if coordinated and plural and len(colours) >= 2:
+        distribute = colours
+        props = [p for p in props if p not in colours]
+    explicit = count is not None
+    if count is None:
+        count = 2 if plural and not distribute else 1
+    if count > lx.MAX_COUNT:
+        written = str(count) if count < 10**15 else "that many"  # a 1500-digit count is not repeated back
+        raise SketchbotInputError(
+            f"{written} {label}s is too many to draw: at most {lx.MAX_COUNT} of one object in a description"
+        )
+    if count < 1:
+        return None
+    if not determiner_seen and not explicit and not plural and not distribute:
+        definite = True  # a bare singular ("cat is on the desk") refers back like "the cat"
+    return Mention(
+        start=start,
+        end=head + 1,
+        head=head,
+        kind="object",
+        label=label,
+        text=doc[start : head + 1].text,
+        properties=props,
+        distribute=distribute,
+        count=count,
+        explicit_count=explicit,
+        plural=plural,
+        definite=definite,
+        anaphoric_one=one_label != "",
+        sentence=s_index,
+    )
+
+
+def _followed_by_of(doc: Doc, i: int, end: int) -> bool:
+    return i + 1 < end and doc[i + 1].lower_ == "of"
+

@@ -1,0 +1,149 @@
+"""Pass 2 of the description parser: reference, which entity each mention names.
+
+An indefinite phrase introduces new entities; a definite or bare one refers back to the most recent entity of that
+label with compatible properties ("the dog", "the green workpiece"), else introduces one. "the green one" takes the
+label of the last object named (:mod:`app.language.mentions` gives it that label). Pronouns resolve to a fitting
+entity: first the subject of their own sentence, then the subject of the sentence before, else the most recent one;
+"they" names the last plural phrase or the last phrases joined by "and".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from app.language import lexicon as lx
+from app.language.mentions import Mention
+from app.language.model import Entity
+from app.language.nlp import Doc  # spaCy's types: imported there, torch hidden
+
+
+@dataclass
+class Discourse:
+    """What one description has established so far: its entities, in order of first mention (the ones mentions
+    refer back to, and whose properties relation frames carry), and its scene context."""
+
+    entities: list[Entity] = field(default_factory=list)
+    counters: dict[str, int] = field(default_factory=dict)
+    context: str | None = None
+
+    def new_entity(self, label: str, text: str, properties: Sequence[str], sentence: int) -> Entity:
+        n = self.counters.get(label, 0) + 1
+        self.counters[label] = n
+        kinds: dict[str, list[str]] = {}
+        for p in properties:
+            kinds.setdefault(lx.property_kind(p), []).append(p)
+        ent = Entity(
+            id=f"{label.replace(' ', '_')}_{n}",
+            label=label,
+            text=text,
+            properties=tuple(properties),
+            sentence=sentence,
+            property_kinds={k: tuple(v) for k, v in kinds.items()},
+        )
+        self.entities.append(ent)
+        return ent
+
+    def by_id(self, entity_id: str) -> Entity:
+        for e in self.entities:
+            if e.id == entity_id:
+                return e
+        raise KeyError(entity_id)
+
+
+def _compatible(entity: Entity, properties: Sequence[str]) -> bool:
+    """Can an entity be what a definite phrase with these properties names? Colours must agree."""
+    ent_colours = set(entity.property_kinds.get("colour", ()))
+    want = {p for p in properties if lx.property_kind(p) == "colour"}
+    return not want or want <= ent_colours
+
+
+def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Mention], state: Discourse) -> None:
+    """Pass 2: give each mention its entity ids (new or referred back to)."""
+    for m in mentions:
+        if m.kind == "context":
+            if state.context is None:
+                state.context = lx.CONTEXT_NOUNS.get(m.label)
+            continue
+        if m.kind == "pronoun":
+            m.candidates = _pronoun_candidates(m, mentions, previous, state)
+            m.entity_ids = m.candidates[:1]
+            if m.pronoun == "they":
+                group = _last_group(doc, m, mentions, previous)
+                if group:
+                    m.candidates = group
+                    m.entity_ids = group
+            continue
+        if m.kind != "object":
+            continue
+        if m.distribute:
+            for colour in m.distribute:
+                props = [colour, *m.properties]
+                found = _find_existing(state, m.label, props, exclude=m.entity_ids) if m.definite else None
+                ent = found or state.new_entity(m.label, m.text, props, m.sentence)
+                m.entity_ids.append(ent.id)
+            continue
+        if m.definite:
+            existing = [e for e in state.entities if e.label == m.label and _compatible(e, m.properties)]
+            if existing:
+                if m.plural or m.count > 1:
+                    chosen = existing[-m.count :] if m.explicit_count else existing
+                    m.entity_ids = [e.id for e in chosen]
+                else:
+                    m.entity_ids = [existing[-1].id]
+                continue
+        for _ in range(m.count):
+            m.entity_ids.append(state.new_entity(m.label, m.text, m.properties, m.sentence).id)
+
+
+def _find_existing(state: Discourse, label: str, props: Sequence[str], exclude: Sequence[str]) -> Entity | None:
+    for e in reversed(state.entities):
+        if e.label == label and e.id not in exclude and _compatible(e, props):
+            return e
+    return None
+
+
+def _fits(entity: Entity, pronoun: str) -> bool:
+    if pronoun == "he":
+        return entity.label in lx.MALE_LABELS or entity.label in lx.PERSON_LABELS - lx.FEMALE_LABELS
+    if pronoun == "she":
+        return entity.label in lx.FEMALE_LABELS or entity.label in lx.PERSON_LABELS - lx.MALE_LABELS
+    if pronoun == "it":
+        return entity.label not in lx.PERSON_LABELS
+    return True
+
+
+def _pronoun_candidates(m: Mention, mentions: Sequence[Mention], previous: Sequence[Mention],
+                        state: Discourse) -> list[str]:
+    """Referents of a pronoun, preferred first: the subject of its own sentence, then the subject of the
+    sentence before (centering: "A cup is on a table. Another cup is next to it." means the first cup), then
+    most recent first."""
+    before = [x for x in mentions if x.kind == "object" and x.end <= m.start and x.entity_ids]
+    earlier = [x for x in previous if x.kind == "object" and x.entity_ids]
+    ordered: list[str] = []
+    if before:
+        ordered.extend(before[0].entity_ids[:1])
+    if earlier:
+        last_sentence = [x for x in earlier if x.sentence == earlier[-1].sentence]
+        ordered.extend(last_sentence[0].entity_ids[:1])
+    for x in reversed(before + earlier):
+        ordered.extend(reversed(x.entity_ids))
+    seen: list[str] = []
+    for eid in ordered:
+        if eid not in seen and _fits(state.by_id(eid), m.pronoun):
+            seen.append(eid)
+    return seen
+
+
+def _last_group(doc: Doc, m: Mention, mentions: Sequence[Mention], previous: Sequence[Mention]) -> list[str]:
+    """What "they" names: the last plural phrase, or the last phrases joined by "and"."""
+    objs = [x for x in list(previous) + [x for x in mentions if x.end <= m.start] if x.kind == "object"]
+    for k in range(len(objs) - 1, -1, -1):
+        x = objs[k]
+        if len(x.entity_ids) > 1:
+            return list(x.entity_ids)
+        if k > 0 and objs[k - 1].sentence == x.sentence:
+            between = [t.lower_ for t in doc[objs[k - 1].end : x.start]]
+            if between and all(w in ("and", ",", "&") for w in between):
+                return [*objs[k - 1].entity_ids, *x.entity_ids]
+    return []
