@@ -26,7 +26,7 @@ from collections.abc import Sequence
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
 from app.language.mentions import Mention, find_mentions
-from app.language.model import EditCommand, EditKind, Entity
+from app.language.model import EditCommand, EditKind, Entity, next_entity_id
 from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.parser import MAX_TEXT_CHARS, normalise_space
 from app.language.relations import PhraseMatch, match_phrases
@@ -279,25 +279,21 @@ def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequenc
     new_m = next((m for m in mentions if m.kind == "object"), None)
     if new_m is None:
         raise _fail(text, "add", "it names no object to add")
-    used = [e for e in entities if e.label == new_m.label]
-    numbers = [int(e.id.rsplit("_", 1)[1]) for e in used if e.id.rsplit("_", 1)[-1].isdigit()]
-    n = max(numbers, default=0) + 1
-    kinds: dict[str, list[str]] = {}
-    for p in new_m.properties:
-        kinds.setdefault(lx.property_kind(p), []).append(p)
     if new_m.count > lx.MAX_COUNT:
         raise _fail(text, f"add {new_m.text}", f"at most {lx.MAX_COUNT} objects can be added at once")
     # "add two birds" / "add birds": the mention's count (a plural without a number is two, as in descriptions)
-    new_entities = tuple(
-        Entity(
-            id=f"{new_m.label.replace(' ', '_')}_{n + k}",
+    taken = [e.id for e in entities]
+    added: list[Entity] = []
+    for _ in range(max(1, new_m.count)):
+        added.append(Entity(
+            id=next_entity_id(new_m.label, taken),
             label=new_m.label,
             text=new_m.text,
             properties=tuple(new_m.properties),
-            property_kinds={kind: tuple(v) for kind, v in kinds.items()},
-        )
-        for k in range(max(1, new_m.count))
-    )
+            property_kinds=lx.properties_by_kind(new_m.properties),
+        ))
+        taken.append(added[-1].id)
+    new_entities = tuple(added)
     first = new_entities[0]
     for p in phrases:
         if p.start < new_m.end:

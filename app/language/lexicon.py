@@ -19,6 +19,8 @@ table, not the parser.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 
 def _words(text: str) -> list[str]:
     return text.split()
@@ -475,3 +477,11 @@ def canonical_label(surface: str) -> str:
 def property_kind(adjective: str) -> str:
     """The property kind of an adjective: colour, size, age, mood or other."""
     return PROPERTY_KINDS.get(adjective.lower(), "other")
+
+
+def properties_by_kind(properties: Iterable[str]) -> dict[str, tuple[str, ...]]:
+    """Adjectives grouped by :func:`property_kind`, in their order (an :class:`Entity`'s ``property_kinds``)."""
+    kinds: dict[str, list[str]] = {}
+    for p in properties:
+        kinds.setdefault(property_kind(p), []).append(p)
+    return {kind: tuple(words) for kind, words in kinds.items()}

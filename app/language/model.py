@@ -6,6 +6,7 @@ themes are entity ids, so later stages refer to objects, not to words.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from enum import StrEnum
 
@@ -70,6 +71,21 @@ class Entity:
             "property_kinds": {k: list(v) for k, v in self.property_kinds.items()},
             "sentence": self.sentence,
         }
+
+
+def next_entity_id(label: str, taken: Iterable[str]) -> str:
+    """The id of a new entity of ``label`` beside the ids ``taken``: "dog_1", "dog_2", ... ("teddy_bear_1").
+
+    The number is one more than the highest an id of that label in ``taken`` has, so ids stay in order of
+    creation and an id is not handed out again while a later one of its label stands (a scene with dog_1 and
+    dog_3 gets dog_4). The one scheme for ids of new entities: descriptions, added objects, the scene stage."""
+    base = "_".join(label.lower().split()) or "object"
+    prefix = f"{base}_"
+    numbers = [
+        int(rest) for t in taken
+        if t.startswith(prefix) and (rest := t[len(prefix):]).isascii() and rest.isdigit()
+    ]
+    return f"{prefix}{max(numbers, default=0) + 1}"
 
 
 @dataclass(frozen=True)

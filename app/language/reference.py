@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from app.language import lexicon as lx
 from app.language.mentions import Mention
-from app.language.model import Entity
+from app.language.model import Entity, next_entity_id
 from app.language.nlp import Doc  # spaCy's types: imported there, torch hidden
 
 
@@ -24,22 +24,16 @@ class Discourse:
     refer back to, and whose properties relation frames carry), and its scene context."""
 
     entities: list[Entity] = field(default_factory=list)
-    counters: dict[str, int] = field(default_factory=dict)
     context: str | None = None
 
     def new_entity(self, label: str, text: str, properties: Sequence[str], sentence: int) -> Entity:
-        n = self.counters.get(label, 0) + 1
-        self.counters[label] = n
-        kinds: dict[str, list[str]] = {}
-        for p in properties:
-            kinds.setdefault(lx.property_kind(p), []).append(p)
         ent = Entity(
-            id=f"{label.replace(' ', '_')}_{n}",
+            id=next_entity_id(label, (e.id for e in self.entities)),
             label=label,
             text=text,
             properties=tuple(properties),
             sentence=sentence,
-            property_kinds={k: tuple(v) for k, v in kinds.items()},
+            property_kinds=lx.properties_by_kind(properties),
         )
         self.entities.append(ent)
         return ent
