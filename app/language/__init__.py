@@ -17,7 +17,8 @@ from app.language.model import (
     RelationFrame,
 )
 from app.language.nlp import load_nlp
-from app.language.parser import MAX_TEXT_CHARS, parse_description, parse_descriptions
+from app.language.parser import parse_description, parse_descriptions
+from app.language.text import MAX_TEXT_CHARS
 
 __all__ = [
     "CONTEXTS",

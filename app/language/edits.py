@@ -28,9 +28,9 @@ from app.language import lexicon as lx
 from app.language.mentions import Mention, find_mentions
 from app.language.model import EditCommand, EditKind, Entity, next_entity_id
 from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
-from app.language.parser import MAX_TEXT_CHARS, normalise_space
+from app.language.parser import normalise_space
 from app.language.relations import PhraseMatch, match_phrases
-from app.language.text import control_character_problem, read_digits
+from app.language.text import MAX_TEXT_CHARS, TextFault, read_digits, text_problem
 
 EXAMPLES = ("'make the dog bigger'", "'move the chair to the left'", "'add a bird above the dog'")
 
@@ -80,21 +80,24 @@ def _fail(text: str, understood: str, reason: str) -> SketchbotInputError:
     )
 
 
-def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = None) -> EditCommand:
+def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = None, *,
+               max_chars: int = MAX_TEXT_CHARS) -> EditCommand:
     """Read one edit against the entities of the current scene (Table 4.1 events plus add/remove/undo).
 
     ``target`` and ``theme`` of the result are entity ids of ``entities``; an ``add`` carries the new
     :class:`Entity` objects (ids numbered after the scene's entities of that label). ``previous`` is the id of
     the object the previous edit changed or added: "it" means that object ("make the dog bigger", "now move it
-    to the left"); without it, "it" is understood only in a scene of one object.
+    to the left"); without it, "it" is understood only in a scene of one object. An edit over ``max_chars``
+    characters is refused unread.
     """
-    if not isinstance(text, str) or not text.strip():
+    if not isinstance(text, str):
         raise _fail(str(text), "", "the edit is empty")
-    if len(text) > MAX_TEXT_CHARS:
-        raise _fail(text[:40] + "...", "", f"an edit is at most {MAX_TEXT_CHARS} characters")
-    problem = control_character_problem(text, "edit")
-    if problem is not None:
-        raise _fail(text, "", problem)
+    found = text_problem(text, "edit", max_chars=max_chars)
+    if found is not None:
+        fault, problem = found
+        if fault is TextFault.TOO_LONG:
+            raise _fail(text[:40] + "...", "", f"an edit is at most {max_chars} characters")
+        raise _fail(text, "", f"the {problem}" if fault is TextFault.BLANK else problem)
     flat = " ".join(text.lower().split()).strip(" .!?")
     for prefix in ("please ", "can you ", "could you ", "now ", "ok ", "okay ", "and "):
         if flat.startswith(prefix):

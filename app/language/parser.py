@@ -22,30 +22,25 @@ from app.language.mentions import Mention, find_mentions
 from app.language.model import Description, RelationFrame
 from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
-from app.language.text import control_character_problem
-
-#: The longest description parsed; longer texts are refused before any parsing.
-MAX_TEXT_CHARS = 2000
-
+from app.language.text import MAX_TEXT_CHARS, TextFault, text_problem
 
 # --------------------------------------------------------------------------------------------- checks
 
 
-def check_text(text: object) -> str:
-    """The text to parse, or SketchbotInputError for non-text, empty text, text over MAX_TEXT_CHARS or text with
-    a control character."""
+def check_text(text: object, *, max_chars: int = MAX_TEXT_CHARS) -> str:
+    """The text to parse, or SketchbotInputError for non-text, text over ``max_chars`` characters, text with a
+    control character or empty text (:func:`~app.language.text.text_problem`)."""
     if not isinstance(text, str):
         raise SketchbotInputError(f"a description must be text, not {type(text).__name__}")
-    if len(text) > MAX_TEXT_CHARS:
-        raise SketchbotInputError(
-            f"description is {len(text)} characters long; the limit is {MAX_TEXT_CHARS}. Describe fewer objects."
-        )
-    problem = control_character_problem(text, "description")
-    if problem is not None:
-        raise SketchbotInputError(problem)
-    if not text.strip():
-        raise SketchbotInputError("description is empty: describe a scene, e.g. 'a dog sits in front of a sofa'")
-    return text
+    found = text_problem(text, "description", max_chars=max_chars)
+    if found is None:
+        return text
+    fault, problem = found
+    advice = {
+        TextFault.TOO_LONG: ". Describe fewer objects.",
+        TextFault.BLANK: ": describe a scene, e.g. 'a dog sits in front of a sofa'",
+    }
+    raise SketchbotInputError(problem + advice.get(fault, ""))
 
 
 def _preview(text: str, n: int = 60) -> str:
@@ -56,24 +51,25 @@ def _preview(text: str, n: int = 60) -> str:
 # --------------------------------------------------------------------------------------------- public API
 
 
-def parse_description(text: str) -> Description:
+def parse_description(text: str, *, max_chars: int = MAX_TEXT_CHARS) -> Description:
     """Read one description into entities, relation frames and context (section 4.4.1).
 
-    Raises :class:`SketchbotInputError` for empty text, text over :data:`MAX_TEXT_CHARS` characters (not
-    parsed) or a text that names no drawable object.
+    Raises :class:`SketchbotInputError` for empty text, text over ``max_chars`` characters (not parsed) or a
+    text that names no drawable object.
     """
-    check_text(text)
+    check_text(text, max_chars=max_chars)
     doc = load_nlp()(normalise_space(text))
     return _with_text(description_from_doc(doc), text)
 
 
-def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64) -> list[Description | SketchbotInputError]:
+def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64,
+                       max_chars: int = MAX_TEXT_CHARS) -> list[Description | SketchbotInputError]:
     """Parse many descriptions in one ``nlp.pipe`` batch; a bad text gives its error in its place."""
     out: list[Description | SketchbotInputError | None] = [None] * len(texts)
     good: list[tuple[int, str]] = []
     for i, t in enumerate(texts):
         try:
-            good.append((i, check_text(t)))
+            good.append((i, check_text(t, max_chars=max_chars)))
         except SketchbotInputError as exc:
             out[i] = exc
     nlp = load_nlp()

@@ -1,8 +1,16 @@
-"""Checks of raw input text shared by descriptions, edits and the HTTP API's request validation."""
+"""Checks of raw input text shared by descriptions, edits and the HTTP API's request validation.
+
+:func:`text_problem` is the one check a description or an edit passes before it is parsed; the language stage
+takes the length limit as a parameter (``max_chars``, by default :data:`MAX_TEXT_CHARS`) and reads no settings.
+"""
 
 from __future__ import annotations
 
 import re
+from enum import StrEnum
+
+#: The longest description or edit read when the caller gives no limit of its own.
+MAX_TEXT_CHARS = 2000
 
 #: Control characters (Unicode category Cc: C0, DEL, C1) other than tab, line feed and carriage return. They
 #: are never part of a description; the tokenizer would glue one to the word next to it ("dog\x00"), which then
@@ -24,6 +32,30 @@ def control_character_problem(text: str, what: str) -> str | None:
     pos, char = found
     return (f"the {what} contains a control character (U+{ord(char):04X}) at position {pos}: remove it "
             "(tabs and line breaks are fine)")
+
+
+class TextFault(StrEnum):
+    """Why a text is refused before any parsing, in the order :func:`text_problem` looks for them."""
+
+    TOO_LONG = "too_long"
+    CONTROL_CHARACTER = "control_character"
+    BLANK = "blank"
+
+
+def text_problem(text: str, what: str, *, max_chars: int) -> tuple[TextFault, str] | None:
+    """The first fault of ``text`` (a ``what``: "description", "edit") that keeps it from being parsed, and what
+    is wrong, for the user ("description is 2400 characters long; the limit is 2000"); None if there is none.
+
+    The length comes first, so an over-long text is refused without being scanned. Callers add their own advice
+    (and say it in their own words where they must), hence the fault."""
+    if len(text) > max_chars:
+        return TextFault.TOO_LONG, f"{what} is {len(text)} characters long; the limit is {max_chars}"
+    problem = control_character_problem(text, what)
+    if problem is not None:
+        return TextFault.CONTROL_CHARACTER, problem
+    if not text.strip():
+        return TextFault.BLANK, f"{what} is empty"
+    return None
 
 
 #: A count in digits: any run of decimal digits (any script: int() reads them all), or thousands grouped with
