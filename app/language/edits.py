@@ -27,7 +27,7 @@ from app.errors import SketchbotInputError
 from app.language import lexicon as lx
 from app.language.mentions import Mention, find_mentions
 from app.language.model import EditCommand, EditKind, Entity, next_entity_id
-from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
+from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.parser import normalise_space
 from app.language.relations import PhraseMatch, match_phrases
 from app.language.text import MAX_TEXT_CHARS, TextFault, read_digits, text_problem
@@ -81,14 +81,14 @@ def _fail(text: str, understood: str, reason: str) -> SketchbotInputError:
 
 
 def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = None, *,
-               max_chars: int = MAX_TEXT_CHARS) -> EditCommand:
+               max_chars: int = MAX_TEXT_CHARS, model: str = DEFAULT_MODEL) -> EditCommand:
     """Read one edit against the entities of the current scene (Table 4.1 events plus add/remove/undo).
 
     ``target`` and ``theme`` of the result are entity ids of ``entities``; an ``add`` carries the new
     :class:`Entity` objects (ids numbered after the scene's entities of that label). ``previous`` is the id of
     the object the previous edit changed or added: "it" means that object ("make the dog bigger", "now move it
     to the left"); without it, "it" is understood only in a scene of one object. An edit over ``max_chars``
-    characters is refused unread.
+    characters is refused unread; the edit is read with the spaCy pipeline ``model``, as descriptions are.
     """
     if not isinstance(text, str):
         raise _fail(str(text), "", "the edit is empty")
@@ -105,7 +105,7 @@ def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = Non
     flat = flat.removesuffix(" please")
     if flat in _UNDO or flat.split()[:1] == ["undo"]:
         return EditCommand(kind=EditKind.UNDO, text=text)
-    doc = load_nlp()(normalise_space(text))
+    doc = load_nlp(model)(normalise_space(text))
     return _read(doc, text, entities, previous if previous in {e.id for e in entities} else None)
 
 

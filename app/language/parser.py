@@ -20,7 +20,7 @@ from app.errors import SketchbotInputError
 from app.language.frames import sentence_frames
 from app.language.mentions import Mention, find_mentions
 from app.language.model import Description, RelationFrame
-from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
+from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
 from app.language.text import MAX_TEXT_CHARS, TextFault, text_problem
 
@@ -51,19 +51,20 @@ def _preview(text: str, n: int = 60) -> str:
 # --------------------------------------------------------------------------------------------- public API
 
 
-def parse_description(text: str, *, max_chars: int = MAX_TEXT_CHARS) -> Description:
-    """Read one description into entities, relation frames and context (section 4.4.1).
+def parse_description(text: str, *, max_chars: int = MAX_TEXT_CHARS, model: str = DEFAULT_MODEL) -> Description:
+    """Read one description into entities, relation frames and context (section 4.4.1), with the spaCy pipeline
+    ``model`` (:func:`~app.language.nlp.load_nlp`).
 
     Raises :class:`SketchbotInputError` for empty text, text over ``max_chars`` characters (not parsed) or a
     text that names no drawable object.
     """
     check_text(text, max_chars=max_chars)
-    doc = load_nlp()(normalise_space(text))
+    doc = load_nlp(model)(normalise_space(text))
     return _with_text(description_from_doc(doc), text)
 
 
-def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64,
-                       max_chars: int = MAX_TEXT_CHARS) -> list[Description | SketchbotInputError]:
+def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64, max_chars: int = MAX_TEXT_CHARS,
+                       model: str = DEFAULT_MODEL) -> list[Description | SketchbotInputError]:
     """Parse many descriptions in one ``nlp.pipe`` batch; a bad text gives its error in its place."""
     out: list[Description | SketchbotInputError | None] = [None] * len(texts)
     good: list[tuple[int, str]] = []
@@ -72,7 +73,7 @@ def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64,
             good.append((i, check_text(t, max_chars=max_chars)))
         except SketchbotInputError as exc:
             out[i] = exc
-    nlp = load_nlp()
+    nlp = load_nlp(model)
     docs = nlp.pipe((normalise_space(t) for _, t in good), batch_size=batch_size)
     for (i, t), doc in zip(good, docs, strict=True):
         try:

@@ -5,19 +5,32 @@ from __future__ import annotations
 import pytest
 
 from app.errors import SketchbotError
-from app.language import load_nlp
-from app.language.nlp import MODEL_ENV
+from app.language import DEFAULT_MODEL, load_nlp, parse_description, parse_descriptions, parse_edit
+from app.language import nlp as nlp_module
 
 
-def test_loaded_once_per_process():
-    assert load_nlp() is load_nlp()
+def test_loaded_once_per_process_and_name():
+    assert load_nlp() is load_nlp() is load_nlp(DEFAULT_MODEL)
     assert {"tagger", "parser", "lemmatizer"} <= set(load_nlp().pipe_names)
 
 
-def test_model_name_from_environment(monkeypatch):
-    monkeypatch.setenv(MODEL_ENV, "no_such_spacy_model_xyz")
+def test_the_model_is_named_by_the_caller():
     with pytest.raises(SketchbotError, match="no_such_spacy_model_xyz"):
-        load_nlp.__wrapped__()
+        load_nlp("no_such_spacy_model_xyz")
+
+
+def test_the_entry_points_pass_the_model_name_on():
+    dog = parse_description("a dog").entities
+    for parse in (lambda m: parse_description("a dog", model=m), lambda m: parse_descriptions(["a dog"], model=m),
+                  lambda m: parse_edit("make the dog bigger", dog, model=m)):
+        with pytest.raises(SketchbotError, match="no_such_spacy_model_xyz"):
+            parse("no_such_spacy_model_xyz")
+
+
+def test_the_environment_is_not_read(monkeypatch):
+    """The SKETCHBOT_SPACY_MODEL setting reaches the stage as a parameter, through the pipeline, not from here."""
+    monkeypatch.setenv("SKETCHBOT_SPACY_MODEL", "no_such_spacy_model_xyz")
+    assert "parser" in nlp_module._load.__wrapped__(DEFAULT_MODEL).pipe_names  # a fresh load, not the cached one
 
 
 def test_spacy_loads_without_pulling_in_torch_and_torch_still_imports_after():

@@ -238,7 +238,7 @@ def test_empty_is_input_error(text: str):
 def test_too_long_is_refused_unparsed(monkeypatch):
     import app.language.parser as parser
 
-    def boom():
+    def boom(*_: object) -> None:
         raise AssertionError("the model must not be called for an over-long text")
 
     monkeypatch.setattr(parser, "load_nlp", boom)
