@@ -25,8 +25,8 @@ from collections.abc import Sequence
 
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
-from app.language.mentions import Mention, find_mentions
-from app.language.model import EditCommand, EditKind, Entity, next_entity_id
+from app.language.mentions import Mention, find_mentions, mention_at
+from app.language.model import EditCommand, EditKind, Entity, Relation, next_entity_id
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.parser import normalise_space
 from app.language.relations import PhraseMatch, match_phrases
@@ -117,13 +117,13 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None)
     # entity ids typed as they are ("remove box_2") are object phrases too
     by_id = {e.id: e for e in entities}
     for t in doc:
-        if t.lower_ in by_id and not any(m.start <= t.i < m.end for m in mentions):
+        if t.lower_ in by_id and mention_at(mentions, t.i) is None:
             e = by_id[t.lower_]
             mentions.append(Mention(t.i, t.i + 1, t.i, "object", label=e.label, text=t.text, definite=True))
     mentions.sort(key=lambda m: m.start)
     phrases = match_phrases(words)
     # a relation word inside an object phrase is not a relation
-    phrases = [p for p in phrases if not any(m.start <= p.start < m.end for m in mentions)]
+    phrases = [p for p in phrases if mention_at(mentions, p.start) is None]
     degree = _degree(words)
 
     kind = _kind(words, lemmas, lemma_set, mentions, {e.label for e in entities})
@@ -151,14 +151,9 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None)
         return EditCommand(kind=kind, text=text, target=target, factor=round(factor, 4))
 
     # move: a relation to another object, else a direction offset
-    for p in phrases:
-        theme_m = next((m for m in mentions if m.start >= p.end and m is not target_m), None)
-        if theme_m is None:
-            continue
-        theme = _resolve(theme_m, doc, entities, text, f"move {target}", previous)
-        if theme == target:
-            continue
-        return EditCommand(kind=EditKind.MOVE, text=text, target=target, relation=p.relation, theme=theme)
+    placed = _placed_by(doc, text, entities, mentions, phrases, target_m, target, f"move {target}", previous)
+    if placed is not None:
+        return EditCommand(kind=EditKind.MOVE, text=text, target=target, relation=placed[0], theme=placed[1])
     offset = _offset(words, degree, phrases)
     if offset is None:
         raise _fail(text, f"move {target}", "it says neither where to (left, up, on the sofa...) nor how far")
@@ -298,16 +293,29 @@ def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequenc
         taken.append(added[-1].id)
     new_entities = tuple(added)
     first = new_entities[0]
+    placed = _placed_by(doc, text, entities, mentions, phrases, new_m, first.id, f"add {first.label}", previous,
+                        after=new_m.end)
+    if placed is not None:
+        return EditCommand(kind=EditKind.ADD, text=text, target=first.id, relation=placed[0], theme=placed[1],
+                           new_entities=new_entities)
+    return EditCommand(kind=EditKind.ADD, text=text, target=first.id, new_entities=new_entities)
+
+
+def _placed_by(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequence[Mention],
+               phrases: Sequence[PhraseMatch], target_m: Mention, target: str, understood: str,
+               previous: str | None, *, after: int = 0) -> tuple[Relation, str] | None:
+    """Where an edit puts its target relative to another object ("put the cat on the sofa": on, sofa_1): the
+    first relation phrase from token ``after`` on with an object phrase of the scene after it (not the target)."""
     for p in phrases:
-        if p.start < new_m.end:
+        if p.start < after:
             continue
-        theme_m = next((m for m in mentions if m.start >= p.end and m is not new_m), None)
+        theme_m = next((m for m in mentions if m.start >= p.end and m is not target_m), None)
         if theme_m is None:
             continue
-        theme = _resolve(theme_m, doc, entities, text, f"add {first.label}", previous)
-        return EditCommand(kind=EditKind.ADD, text=text, target=first.id, relation=p.relation,
-                           theme=theme, new_entities=new_entities)
-    return EditCommand(kind=EditKind.ADD, text=text, target=first.id, new_entities=new_entities)
+        theme = _resolve(theme_m, doc, entities, text, understood, previous)
+        if theme != target:
+            return p.relation, theme
+    return None
 
 
 __all__ = ["EXAMPLES", "parse_edit"]

@@ -16,7 +16,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from app.language import lexicon as lx
-from app.language.mentions import NOUN_POS, Mention, lemma
+from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse
@@ -25,20 +25,13 @@ from app.language.relations import POSSESSIVES, VERB_RELATIONS, PhraseMatch, mat
 _SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "expl"}
 
 
-def _mention_at(mentions: Sequence[Mention], i: int) -> Mention | None:
-    for m in mentions:
-        if m.start <= i < m.end:
-            return m
-    return None
-
-
 def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
                   stops: frozenset[int] = frozenset()) -> list[Mention]:
     """The object phrase right after a relation phrase, and the phrases conjoined with it."""
     i = pos
     found: list[Mention] = []
     while i < end:
-        m = _mention_at(mentions, i)
+        m = mention_at(mentions, i)
         if m is not None:
             found.append(m)
             i = m.end
@@ -47,7 +40,7 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
                 k = i + 1
                 if k < end and doc[k].lower_ in ("and", "or"):
                     k += 1
-                nxt = _mention_at(mentions, k) or _mention_at(mentions, _skip_pre(doc, k, end))
+                nxt = mention_at(mentions, k) or mention_at(mentions, _skip_pre(doc, k, end))
                 if nxt is not None and doc[nxt.head].dep_ in ("nsubj", "nsubjpass"):
                     break  # "on the street and a person is standing": a new clause, not a second theme
                 if nxt is not None and nxt.start >= k and nxt.end not in stops:
@@ -86,15 +79,15 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
             if subj.dep_ == "expl":
                 for c in verb.children:
                     if c.dep_ in ("attr", "dobj", "nsubj") and c is not subj:
-                        m = _mention_at(mentions, c.i)
+                        m = mention_at(mentions, c.i)
                         if m is not None:
                             return m, True
                 return None, True
             # relative pronoun: the noun the relative clause modifies
             if verb.dep_ == "relcl":
-                return _mention_at(mentions, verb.head.i), True
+                return mention_at(mentions, verb.head.i), True
             return None, True
-        m = _mention_at(mentions, subj.i)
+        m = mention_at(mentions, subj.i)
         return m, True
     return None, False
 
@@ -112,7 +105,7 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
         if h.i >= match.start and h.i < match.end:
             tok = h
             continue
-        m = _mention_at(mentions, h.i)
+        m = mention_at(mentions, h.i)
         if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun") and h.i not in theme_heads:
             return m, verb
         if h.pos_ in ("VERB", "AUX"):
@@ -121,7 +114,7 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             if subj is not None and id(subj) not in theme_ids and subj.kind in ("object", "pronoun"):
                 return subj, verb
             if h.dep_ in ("acl", "relcl"):
-                m = _mention_at(mentions, h.head.i)
+                m = mention_at(mentions, h.head.i)
                 if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun"):
                     return m, verb
             if h.dep_ == "ROOT" and not any(c.dep_ in _SUBJECT_DEPS for c in h.children):
@@ -130,7 +123,7 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                     # "next to the tree is a bench" (phrase fronted, agent after the verb)
                     fronted = match.start < h.i < c.i and c.dep_ in ("dobj", "attr")
                     if (c.dep_ == "dobj" and c.i < match.start) or fronted:
-                        m = _mention_at(mentions, c.i)
+                        m = mention_at(mentions, c.i)
                         if m is not None and id(m) not in theme_ids and m.kind == "object":
                             return m, verb
         tok = h
@@ -179,10 +172,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     planned: list[tuple[PhraseMatch, list[Mention]]] = []
     starts = frozenset(m.start for m in matches)
     for match in matches:
-        if _mention_at(mentions, match.start) is not None and match.poss is None:
+        if mention_at(mentions, match.start) is not None and match.poss is None:
             continue  # a relation word inside a noun phrase
         if match.poss is not None:
-            pm = _mention_at(mentions, match.poss)
+            pm = mention_at(mentions, match.poss)
             themes = [pm] if pm is not None else []
         else:
             # "between a car and a bus on the road": the second theme may be followed by another relation
@@ -256,10 +249,9 @@ def _conjoined(doc: Doc, agent: Mention, mentions: Sequence[Mention], themes: Se
     k = idx
     while k > 0:
         prev = mentions[k - 1]
-        between = [t.lower_ for t in doc[prev.end : mentions[k].start]]
-        if prev.kind == "object" and id(prev) not in theme_ids and between and all(
-            w in ("and", ",", "&") for w in between
-        ) and _same_role(doc, prev, mentions[k]):
+        if prev.kind == "object" and id(prev) not in theme_ids and joined_by_and(doc, prev, mentions[k]) and (
+            _same_role(doc, prev, mentions[k])
+        ):
             group.insert(0, prev)
             k -= 1
         else:
@@ -267,10 +259,9 @@ def _conjoined(doc: Doc, agent: Mention, mentions: Sequence[Mention], themes: Se
     k = idx
     while k + 1 < len(mentions):
         nxt = mentions[k + 1]
-        between = [t.lower_ for t in doc[mentions[k].end : nxt.start]]
-        if nxt.kind == "object" and id(nxt) not in theme_ids and between and all(
-            w in ("and", ",", "&") for w in between
-        ) and _same_role(doc, mentions[k], nxt):
+        if nxt.kind == "object" and id(nxt) not in theme_ids and joined_by_and(doc, mentions[k], nxt) and (
+            _same_role(doc, mentions[k], nxt)
+        ):
             group.append(nxt)
             k += 1
         else:
@@ -346,10 +337,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         obj = next((c for c in tok.children if c.dep_ == "dobj"), None)
         if obj is None:
             continue
-        theme = _mention_at(mentions, obj.i)
+        theme = mention_at(mentions, obj.i)
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
-            subj = _mention_at(mentions, tok.head.i)
+            subj = mention_at(mentions, tok.head.i)
         if theme is None or subj is None or theme.kind != "object":
             continue
         out.extend(_make_frames(subj, VERB_RELATIONS[tok.lemma_.lower()], False, [theme], tok, sent, state))

@@ -70,6 +70,20 @@ class Mention:
     candidates: list[str] = field(default_factory=list)  # pronoun referents, preferred first
 
 
+
+def mention_at(mentions: Sequence[Mention], i: int) -> Mention | None:
+    """The mention that token ``i`` is part of, or None."""
+    for m in mentions:
+        if m.start <= i < m.end:
+            return m
+    return None
+
+
+def joined_by_and(doc: Doc, left: Mention, right: Mention) -> bool:
+    """Is nothing but "and", "&" or commas between two mentions ("a keyboard and a mouse", "A, B and C")?"""
+    between = [t.lower_ for t in doc[left.end : right.start]]
+    return bool(between) and all(w in ("and", ",", "&") for w in between)
+
 def lemma(tok: Token) -> str:
     low = tok.lower_
     if low in lx.PLURALS:

@@ -73,6 +73,14 @@ class Entity:
         }
 
 
+def entity_with_id(entities: Iterable[Entity], entity_id: str) -> Entity:
+    """The entity of ``entities`` with id ``entity_id``; KeyError if there is none."""
+    for e in entities:
+        if e.id == entity_id:
+            return e
+    raise KeyError(entity_id)
+
+
 def next_entity_id(label: str, taken: Iterable[str]) -> str:
     """The id of a new entity of ``label`` beside the ids ``taken``: "dog_1", "dog_2", ... ("teddy_bear_1").
 
@@ -130,10 +138,7 @@ class Description:
     sentences: tuple[str, ...] = ()
 
     def entity(self, entity_id: str) -> Entity:
-        for e in self.entities:
-            if e.id == entity_id:
-                return e
-        raise KeyError(entity_id)
+        return entity_with_id(self.entities, entity_id)
 
     def to_dict(self) -> dict[str, object]:
         return {

@@ -13,8 +13,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from app.language import lexicon as lx
-from app.language.mentions import Mention
-from app.language.model import Entity, next_entity_id
+from app.language.mentions import Mention, joined_by_and
+from app.language.model import Entity, entity_with_id, next_entity_id
 from app.language.nlp import Doc  # spaCy's types: imported there, torch hidden
 
 
@@ -39,10 +39,7 @@ class Discourse:
         return ent
 
     def by_id(self, entity_id: str) -> Entity:
-        for e in self.entities:
-            if e.id == entity_id:
-                return e
-        raise KeyError(entity_id)
+        return entity_with_id(self.entities, entity_id)
 
 
 def _compatible(entity: Entity, properties: Sequence[str]) -> bool:
@@ -136,8 +133,6 @@ def _last_group(doc: Doc, m: Mention, mentions: Sequence[Mention], previous: Seq
         x = objs[k]
         if len(x.entity_ids) > 1:
             return list(x.entity_ids)
-        if k > 0 and objs[k - 1].sentence == x.sentence:
-            between = [t.lower_ for t in doc[objs[k - 1].end : x.start]]
-            if between and all(w in ("and", ",", "&") for w in between):
-                return [*objs[k - 1].entity_ids, *x.entity_ids]
+        if k > 0 and objs[k - 1].sentence == x.sentence and joined_by_and(doc, objs[k - 1], x):
+            return [*objs[k - 1].entity_ids, *x.entity_ids]
     return []
