@@ -67,7 +67,9 @@ def test_move_relative(entities):
 
 
 @pytest.mark.parametrize(
-    "text", ["swap the sofa", "change the sofa", "replace the couch", "use another picture of the sofa"]
+    "text",
+    ["swap the sofa", "change the sofa", "replace the couch", "use another picture of the sofa",
+     "I want a different sofa", "try another couch", "swap the sofa for another one"],
 )
 def test_change_img(entities, text):
     e = parse_edit(text, entities)
@@ -150,12 +152,6 @@ def test_missing_object_error_says_what_was_understood(entities):
 def test_not_understood(entities, text):
     with pytest.raises(SketchbotInputError, match="Try for example"):
         parse_edit(text, entities)
-
-
-@pytest.mark.parametrize("text", ["I want a different sofa", "try another couch", "swap the sofa for another one"])
-def test_change_img_other_phrasings(entities, text):
-    e = parse_edit(text, entities)
-    assert (e.kind, e.target) == (EditKind.CHANGE_IMG, "sofa_1")
 
 
 def test_add_other_verbs_and_put_new_object(entities):
