@@ -25,11 +25,12 @@ from collections.abc import Sequence
 
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
-from app.language.model import EditCommand, EditKind, Entity
-from app.language.nlp import Doc, load_nlp  # spaCy's types: imported there, torch hidden
-from app.language.parser import MAX_TEXT_CHARS, Mention, find_mentions, normalise_space
+from app.language.mentions import Mention, find_mentions, mention_at
+from app.language.model import EditCommand, EditKind, Entity, Relation, next_entity_id
+from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
+from app.language.parser import normalise_space
 from app.language.relations import PhraseMatch, match_phrases
-from app.language.text import control_character_problem, read_digits
+from app.language.text import MAX_TEXT_CHARS, TextFault, read_digits, text_problem
 
 EXAMPLES = ("'make the dog bigger'", "'move the chair to the left'", "'add a bird above the dog'")
 
@@ -79,21 +80,24 @@ def _fail(text: str, understood: str, reason: str) -> SketchbotInputError:
     )
 
 
-def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = None) -> EditCommand:
+def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = None, *,
+               max_chars: int = MAX_TEXT_CHARS, model: str = DEFAULT_MODEL) -> EditCommand:
     """Read one edit against the entities of the current scene (Table 4.1 events plus add/remove/undo).
 
     ``target`` and ``theme`` of the result are entity ids of ``entities``; an ``add`` carries the new
     :class:`Entity` objects (ids numbered after the scene's entities of that label). ``previous`` is the id of
     the object the previous edit changed or added: "it" means that object ("make the dog bigger", "now move it
-    to the left"); without it, "it" is understood only in a scene of one object.
+    to the left"); without it, "it" is understood only in a scene of one object. An edit over ``max_chars``
+    characters is refused unread; the edit is read with the spaCy pipeline ``model``, as descriptions are.
     """
-    if not isinstance(text, str) or not text.strip():
+    if not isinstance(text, str):
         raise _fail(str(text), "", "the edit is empty")
-    if len(text) > MAX_TEXT_CHARS:
-        raise _fail(text[:40] + "...", "", f"an edit is at most {MAX_TEXT_CHARS} characters")
-    problem = control_character_problem(text, "edit")
-    if problem is not None:
-        raise _fail(text, "", problem)
+    found = text_problem(text, "edit", max_chars=max_chars)
+    if found is not None:
+        fault, problem = found
+        if fault is TextFault.TOO_LONG:
+            raise _fail(text[:40] + "...", "", f"an edit is at most {max_chars} characters")
+        raise _fail(text, "", f"the {problem}" if fault is TextFault.BLANK else problem)
     flat = " ".join(text.lower().split()).strip(" .!?")
     for prefix in ("please ", "can you ", "could you ", "now ", "ok ", "okay ", "and "):
         if flat.startswith(prefix):
@@ -101,7 +105,7 @@ def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = Non
     flat = flat.removesuffix(" please")
     if flat in _UNDO or flat.split()[:1] == ["undo"]:
         return EditCommand(kind=EditKind.UNDO, text=text)
-    doc = load_nlp()(normalise_space(text))
+    doc = load_nlp(model)(normalise_space(text))
     return _read(doc, text, entities, previous if previous in {e.id for e in entities} else None)
 
 
@@ -113,13 +117,13 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None)
     # entity ids typed as they are ("remove box_2") are object phrases too
     by_id = {e.id: e for e in entities}
     for t in doc:
-        if t.lower_ in by_id and not any(m.start <= t.i < m.end for m in mentions):
+        if t.lower_ in by_id and mention_at(mentions, t.i) is None:
             e = by_id[t.lower_]
             mentions.append(Mention(t.i, t.i + 1, t.i, "object", label=e.label, text=t.text, definite=True))
     mentions.sort(key=lambda m: m.start)
     phrases = match_phrases(words)
     # a relation word inside an object phrase is not a relation
-    phrases = [p for p in phrases if not any(m.start <= p.start < m.end for m in mentions)]
+    phrases = [p for p in phrases if mention_at(mentions, p.start) is None]
     degree = _degree(words)
 
     kind = _kind(words, lemmas, lemma_set, mentions, {e.label for e in entities})
@@ -147,14 +151,9 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None)
         return EditCommand(kind=kind, text=text, target=target, factor=round(factor, 4))
 
     # move: a relation to another object, else a direction offset
-    for p in phrases:
-        theme_m = next((m for m in mentions if m.start >= p.end and m is not target_m), None)
-        if theme_m is None:
-            continue
-        theme = _resolve(theme_m, doc, entities, text, f"move {target}", previous)
-        if theme == target:
-            continue
-        return EditCommand(kind=EditKind.MOVE, text=text, target=target, relation=p.relation, theme=theme)
+    placed = _placed_by(doc, text, entities, mentions, phrases, target_m, target, f"move {target}", previous)
+    if placed is not None:
+        return EditCommand(kind=EditKind.MOVE, text=text, target=target, relation=placed[0], theme=placed[1])
     offset = _offset(words, degree, phrases)
     if offset is None:
         raise _fail(text, f"move {target}", "it says neither where to (left, up, on the sofa...) nor how far")
@@ -278,36 +277,45 @@ def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequenc
     new_m = next((m for m in mentions if m.kind == "object"), None)
     if new_m is None:
         raise _fail(text, "add", "it names no object to add")
-    used = [e for e in entities if e.label == new_m.label]
-    numbers = [int(e.id.rsplit("_", 1)[1]) for e in used if e.id.rsplit("_", 1)[-1].isdigit()]
-    n = max(numbers, default=0) + 1
-    kinds: dict[str, list[str]] = {}
-    for p in new_m.properties:
-        kinds.setdefault(lx.property_kind(p), []).append(p)
     if new_m.count > lx.MAX_COUNT:
         raise _fail(text, f"add {new_m.text}", f"at most {lx.MAX_COUNT} objects can be added at once")
     # "add two birds" / "add birds": the mention's count (a plural without a number is two, as in descriptions)
-    new_entities = tuple(
-        Entity(
-            id=f"{new_m.label.replace(' ', '_')}_{n + k}",
+    taken = [e.id for e in entities]
+    added: list[Entity] = []
+    for _ in range(max(1, new_m.count)):
+        added.append(Entity(
+            id=next_entity_id(new_m.label, taken),
             label=new_m.label,
             text=new_m.text,
             properties=tuple(new_m.properties),
-            property_kinds={kind: tuple(v) for kind, v in kinds.items()},
-        )
-        for k in range(max(1, new_m.count))
-    )
+            property_kinds=lx.properties_by_kind(new_m.properties),
+        ))
+        taken.append(added[-1].id)
+    new_entities = tuple(added)
     first = new_entities[0]
+    placed = _placed_by(doc, text, entities, mentions, phrases, new_m, first.id, f"add {first.label}", previous,
+                        after=new_m.end)
+    if placed is not None:
+        return EditCommand(kind=EditKind.ADD, text=text, target=first.id, relation=placed[0], theme=placed[1],
+                           new_entities=new_entities)
+    return EditCommand(kind=EditKind.ADD, text=text, target=first.id, new_entities=new_entities)
+
+
+def _placed_by(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequence[Mention],
+               phrases: Sequence[PhraseMatch], target_m: Mention, target: str, understood: str,
+               previous: str | None, *, after: int = 0) -> tuple[Relation, str] | None:
+    """Where an edit puts its target relative to another object ("put the cat on the sofa": on, sofa_1): the
+    first relation phrase from token ``after`` on with an object phrase of the scene after it (not the target)."""
     for p in phrases:
-        if p.start < new_m.end:
+        if p.start < after:
             continue
-        theme_m = next((m for m in mentions if m.start >= p.end and m is not new_m), None)
+        theme_m = next((m for m in mentions if m.start >= p.end and m is not target_m), None)
         if theme_m is None:
             continue
-        theme = _resolve(theme_m, doc, entities, text, f"add {first.label}", previous)
-        return EditCommand(kind=EditKind.ADD, text=text, target=first.id, relation=p.relation,
-                           theme=theme, new_entities=new_entities)
-    return EditCommand(kind=EditKind.ADD, text=text, target=first.id, new_entities=new_entities)
+        theme = _resolve(theme_m, doc, entities, text, understood, previous)
+        if theme != target:
+            return p.relation, theme
+    return None
 
 
 __all__ = ["EXAMPLES", "parse_edit"]

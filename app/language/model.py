@@ -6,6 +6,7 @@ themes are entity ids, so later stages refer to objects, not to words.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from enum import StrEnum
 
@@ -72,6 +73,29 @@ class Entity:
         }
 
 
+def entity_with_id(entities: Iterable[Entity], entity_id: str) -> Entity:
+    """The entity of ``entities`` with id ``entity_id``; KeyError if there is none."""
+    for e in entities:
+        if e.id == entity_id:
+            return e
+    raise KeyError(entity_id)
+
+
+def next_entity_id(label: str, taken: Iterable[str]) -> str:
+    """The id of a new entity of ``label`` beside the ids ``taken``: "dog_1", "dog_2", ... ("teddy_bear_1").
+
+    The number is one more than the highest an id of that label in ``taken`` has, so ids stay in order of
+    creation and an id is not handed out again while a later one of its label stands (a scene with dog_1 and
+    dog_3 gets dog_4). The one scheme for ids of new entities: descriptions, added objects, the scene stage."""
+    base = "_".join(label.lower().split()) or "object"
+    prefix = f"{base}_"
+    numbers = [
+        int(rest) for t in taken
+        if t.startswith(prefix) and (rest := t[len(prefix):]).isascii() and rest.isdigit()
+    ]
+    return f"{prefix}{max(numbers, default=0) + 1}"
+
+
 @dataclass(frozen=True)
 class RelationFrame:
     """(Agent, Agent property, Verb, Relation, Theme, Theme property), Fig. 4.3.
@@ -114,10 +138,7 @@ class Description:
     sentences: tuple[str, ...] = ()
 
     def entity(self, entity_id: str) -> Entity:
-        for e in self.entities:
-            if e.id == entity_id:
-                return e
-        raise KeyError(entity_id)
+        return entity_with_id(self.entities, entity_id)
 
     def to_dict(self) -> dict[str, object]:
         return {
