@@ -103,6 +103,8 @@ class Pipeline:
         width_px: int = 1188,
         height_px: int = 840,
         max_objects: int = 30,
+        max_text_chars: int = language.MAX_TEXT_CHARS,
+        spacy_model: str = language.DEFAULT_MODEL,
     ) -> None:
         """``data_dir``: where the verified local library (section 4.4.3) persists; in memory without it.
         Image sources follow the environment (``SKETCHBOT_WEB_SEARCH=1``, ``SKETCHBOT_IMAGE_DIR``), the
@@ -114,6 +116,7 @@ class Pipeline:
             height_px=height_px, library=self.library,
         )
         self.max_objects = max_objects
+        self._words = {"max_chars": max_text_chars, "model": spacy_model}  # for every parse of the language stage
         self._language_lock = threading.Lock()
         self._scene_lock = threading.Lock()
 
@@ -126,19 +129,21 @@ class Pipeline:
             width_px=settings.scene_width_px,
             height_px=settings.scene_height_px,
             max_objects=settings.max_objects,
+            max_text_chars=settings.max_text_chars,
+            spacy_model=settings.spacy_model,
         )
 
     def warm_up(self) -> None:
         """Load what the first request would otherwise wait for (the spaCy pipeline, ~1 s; the matching
         solver of the pen-up plan, ~0.5 s)."""
         with self._language_lock:
-            language.load_nlp()
+            language.load_nlp(self._words["model"])
         motion.load_solvers()
 
     # --- single stages, for the CLI commands that stop early -----------------------------------
     def describe(self, text: str) -> Description:
         with self._language_lock:
-            description = language.parse_description(text)
+            description = language.parse_description(text, **self._words)
         self._check_drawable(description)
         return description
 
@@ -149,7 +154,7 @@ class Pipeline:
     def plan_many(self, texts: Sequence[str], seed: int) -> list[Layout | SketchbotInputError]:
         """Layouts of many descriptions, parsed in one batch; a failing one gives its error."""
         with self._language_lock:
-            parsed = language.parse_descriptions(list(texts))
+            parsed = language.parse_descriptions(list(texts), **self._words)
         out: list[Layout | SketchbotInputError] = []
         for item in parsed:
             if isinstance(item, SketchbotInputError):
@@ -168,7 +173,7 @@ class Pipeline:
         timings: dict[str, float] = {}
         with self._stage("language", report, timings):
             with self._language_lock:
-                description = language.parse_description(text)
+                description = language.parse_description(text, **self._words)
             self._check_drawable(description)
         with self._stage("layout", report, timings):
             lay = self._plan_layout(description, seed)
@@ -182,7 +187,9 @@ class Pipeline:
         timings: dict[str, float] = {}
         with self._stage("language", report, timings):
             with self._language_lock:
-                command = language.parse_edit(edit_text, state.description.entities, _previous_target(state))
+                command = language.parse_edit(
+                    edit_text, state.description.entities, _previous_target(state), **self._words
+                )
             if command.kind is EditKind.UNDO:
                 raise SketchbotInputError("'undo' goes back to the previous revision: use the undo action")
             description = _edited_description(state.description, command)

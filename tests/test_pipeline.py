@@ -101,3 +101,17 @@ def test_more_objects_than_a_scene_holds_is_an_input_error():
     state = small.create(REFERENCE, 0)
     with pytest.raises(SketchbotInputError, match="would make it 4 objects; a scene holds at most 3"):
         small.edit(state, "add a bird above the dog")
+
+
+def test_the_settings_reach_the_language_stage(tmp_path):
+    """SKETCHBOT_MAX_TEXT_CHARS and SKETCHBOT_SPACY_MODEL do what they say, through Pipeline.from_settings."""
+    from app.errors import SketchbotError, SketchbotInputError
+    from app.settings import Settings
+
+    short = Pipeline.from_settings(Settings(data_dir=tmp_path, max_text_chars=12))
+    with pytest.raises(SketchbotInputError, match="the limit is 12"):
+        short.describe("a dog sits on a sofa")
+    assert short.describe("a dog").entities[0].label == "dog"
+    other = Pipeline.from_settings(Settings(data_dir=tmp_path, spacy_model="no_such_spacy_model_xyz"))
+    with pytest.raises(SketchbotError, match="no_such_spacy_model_xyz"):
+        other.describe("a dog")

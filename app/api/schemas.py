@@ -10,8 +10,6 @@ from pydantic_core import PydanticCustomError
 from app.language.model import Relation
 from app.language.text import control_character_problem
 
-MAX_TEXT = 2000
-
 
 def _no_control_characters(text: str, what: str) -> str:
     problem = control_character_problem(text, what)
@@ -32,8 +30,9 @@ class SceneCreate(BaseModel):
         "text": "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog.", "seed": 0,
     }]})
 
-    text: str = Field(min_length=1, max_length=MAX_TEXT, description="The scene, described in plain English "
-                      "(no control characters but tab and line breaks).")
+    text: str = Field(min_length=1, description="The scene, described in plain English: at most "
+                      "SKETCHBOT_MAX_TEXT_CHARS characters (2000 by default), no control characters but tab and "
+                      "line breaks.")
     seed: int = Field(default=0, ge=0, le=2**32 - 1, description="Every random choice flows from this seed.")
     options: SceneOptions | None = None
 
@@ -48,8 +47,8 @@ class EditCreate(BaseModel):
         extra="forbid", strict=True, json_schema_extra={"examples": [{"text": "make the dog bigger"}]}
     )
 
-    text: str = Field(min_length=1, max_length=MAX_TEXT, description='An edit in words, e.g. "make the dog bigger" '
-                      "(no control characters but tab and line breaks).")
+    text: str = Field(min_length=1, description='An edit in words, e.g. "make the dog bigger": at most '
+                      "SKETCHBOT_MAX_TEXT_CHARS characters, no control characters but tab and line breaks.")
 
     @field_validator("text")
     @classmethod

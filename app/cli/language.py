@@ -28,11 +28,14 @@ def frames(
 ) -> None:
     """Print the entities, relation frames and context the language stage reads from descriptions."""
     from app.language import parse_description, parse_descriptions
+    from app.settings import Settings
 
+    settings = Settings()
+    words = {"max_chars": settings.max_text_chars, "model": settings.spacy_model}
     if (text is None) == (batch is None):
         raise fail("give either a TEXT or --batch FILE")
     if text is not None:
-        typer.echo(json.dumps(parse_description(text).to_dict(), indent=2, ensure_ascii=False))
+        typer.echo(json.dumps(parse_description(text, **words).to_dict(), indent=2, ensure_ascii=False))
         return
     assert batch is not None
     if str(batch) == "-":
@@ -43,7 +46,7 @@ def frames(
         except UnicodeDecodeError as exc:
             raise SketchbotInputError(f"{batch} is not UTF-8 text: {exc.reason}") from None
     lines = raw.splitlines()
-    for line, result in zip(lines, parse_descriptions(lines), strict=True):
+    for line, result in zip(lines, parse_descriptions(lines, **words), strict=True):
         if isinstance(result, SketchbotInputError):
             record: dict[str, object] = {"text": line, "error": result.detail}
         else:

@@ -11,6 +11,7 @@ import time
 from dataclasses import dataclass, field
 
 from app.errors import SketchbotInputError
+from app.language.text import MAX_TEXT_CHARS, text_problem
 from app.pipeline import ProgressEvent
 
 
@@ -32,12 +33,18 @@ class FakePipeline:
         pass
 
     def create(self, text, seed=0, progress=None):
+        found = text_problem(text, "description", max_chars=MAX_TEXT_CHARS)  # the real stage's check
+        if found is not None:
+            raise SketchbotInputError(found[1])
         if "nothing" in text:
             raise SketchbotInputError(f"no drawable object found in {text!r}")
         self._work(progress)
         return FakeState(text, seed)
 
     def edit(self, state, edit_text, progress=None):
+        found = text_problem(edit_text, "edit", max_chars=MAX_TEXT_CHARS)
+        if found is not None:
+            raise SketchbotInputError(found[1])
         if "gibberish" in edit_text:
             raise SketchbotInputError("could not understand the edit; try 'make the dog bigger'")
         self._work(progress)
