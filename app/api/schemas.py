@@ -7,7 +7,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 from pydantic_core import PydanticCustomError
 
-from app.language.model import Relation
+from app.language.model import Entity, Relation, RelationFrame
 from app.language.text import control_character_problem
 
 
@@ -73,25 +73,6 @@ class Problem(BaseModel):
     detail: str
 
 
-class EntityOut(BaseModel):
-    id: str
-    label: str
-    text: str
-    properties: list[str]
-    property_kinds: dict[str, list[str]] = {}
-    sentence: int
-
-
-class FrameOut(BaseModel):
-    agent: str
-    agent_properties: list[str]
-    verb: str | None
-    relation: Relation = Field(description="One of the closed relation vocabulary (app.language.model.Relation).")
-    themes: list[str]
-    theme_properties: list[list[str]]
-    sentence: int
-
-
 class DRMOut(BaseModel):
     ids: list[str] = Field(description="Row and column objects of the matrix.")
     matrix: list[list[int]] = Field(description="Dependency relation matrix (eq. 4.1-4.3).")
@@ -150,8 +131,8 @@ class SceneOut(BaseModel):
     seed: int
     edits: list[str] = Field(description="The edits in effect in this revision, in order.")
     context: str
-    entities: list[EntityOut]
-    frames: list[FrameOut]
+    entities: list[Entity] = Field(description="The objects to draw, in order of first mention.")
+    frames: list[RelationFrame] = Field(description="Relation frames (agent, verb, relation, themes), Fig. 4.3.")
     drm: DRMOut
     layout: LayoutOut
     objects: list[ObjectOut]

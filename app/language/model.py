@@ -10,6 +10,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from enum import StrEnum
 
+from app.records import record_of
+
 
 class Relation(StrEnum):
     """The closed relation vocabulary shared by parsing, layout placement and the satisfaction check.
@@ -63,14 +65,7 @@ class Entity:
     property_kinds: dict[str, tuple[str, ...]] = field(default_factory=dict, compare=False)
 
     def to_dict(self) -> dict[str, object]:
-        return {
-            "id": self.id,
-            "label": self.label,
-            "text": self.text,
-            "properties": list(self.properties),
-            "property_kinds": {k: list(v) for k, v in self.property_kinds.items()},
-            "sentence": self.sentence,
-        }
+        return record_of(self)
 
 
 def entity_with_id(entities: Iterable[Entity], entity_id: str) -> Entity:
@@ -116,15 +111,7 @@ class RelationFrame:
         return self.themes[0]
 
     def to_dict(self) -> dict[str, object]:
-        return {
-            "agent": self.agent,
-            "agent_properties": list(self.agent_properties),
-            "verb": self.verb,
-            "relation": self.relation.value,
-            "themes": list(self.themes),
-            "theme_properties": [list(p) for p in self.theme_properties],
-            "sentence": self.sentence,
-        }
+        return record_of(self)
 
 
 @dataclass(frozen=True)
