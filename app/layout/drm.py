@@ -27,6 +27,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from graphlib import CycleError, TopologicalSorter
+from itertools import pairwise
 
 import numpy as np
 
@@ -282,41 +284,28 @@ def _sentence_of(description: Description, frame: RelationFrame) -> str:
     return f"sentence {k + 1}"
 
 
-def _find_cycle(n: int, edges: list[tuple[int, int, int]]) -> list[int]:
-    """Frame indices of one directed cycle in the edge list (a, b, frame); [] when acyclic."""
-    adj: dict[int, list[tuple[int, int]]] = {}
-    for a, b, f in edges:
-        adj.setdefault(a, []).append((b, f))
-    colour = [0] * n
-    stack: list[tuple[int, int]] = []  # (node, frame used to reach it)
+def _cycle_frames(n: int, edges: list[tuple[int, int, int]]) -> list[int]:
+    """Frame indices of one directed cycle in the edge list (a, b, frame); [] when acyclic.
 
-    def dfs(u: int) -> list[int]:
-        colour[u] = 1
-        for v, f in adj.get(u, []):
-            if colour[v] == 1:
-                frames = [f]
-                for node, fr in reversed(stack):
-                    if node == v:
-                        break
-                    frames.append(fr)
-                return frames
-            if colour[v] == 0:
-                stack.append((v, f))
-                found = dfs(v)
-                if found:
-                    return found
-                stack.pop()
-        colour[u] = 2
+    graphlib's depth-first search visits the nodes in index order and each node's edges in list order, so
+    the cycle named is the first one met in that order; between two nodes the first frame that relates
+    them stands for the edge.
+    """
+    sorter: TopologicalSorter[int] = TopologicalSorter()
+    for node in range(n):
+        sorter.add(node)
+    for a, b, _ in edges:
+        sorter.add(b, a)  # b after a: the search follows a -> b
+    try:
+        sorter.prepare()
+    except CycleError as err:
+        nodes: list[int] = err.args[1]
+    else:
         return []
-
-    for s in range(n):
-        if colour[s] == 0:
-            stack.clear()
-            stack.append((s, -1))
-            found = dfs(s)
-            if found:
-                return [f for f in found if f >= 0]
-    return []
+    first: dict[tuple[int, int], int] = {}
+    for a, b, frame in edges:
+        first.setdefault((a, b), frame)
+    return [first[edge] for edge in pairwise(nodes)]
 
 
 def _contradiction(description: Description, frames: list[int], what: str) -> SketchbotInputError:
@@ -360,7 +349,7 @@ def check_consistency(description: Description) -> None:
         try:
             close_drm(d)
         except DRMConflict:
-            cyc = _find_cycle(n, edges)
+            cyc = _cycle_frames(n, edges)
             raise _contradiction(description, cyc or [e[2] for e in edges], f"{axis} order") from None
 
 

@@ -28,9 +28,12 @@ to face the object they relate to (learned facing statistics).
 
 from __future__ import annotations
 
+import heapq
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from graphlib import CycleError, TopologicalSorter
+from itertools import pairwise
 
 import numpy as np
 
@@ -609,29 +612,40 @@ def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: di
 
 
 def _z_order(placed: dict[str, _Placed], constraints: Sequence[Constraint]) -> dict[str, int]:
-    """Topological order of the drawn-over constraints; ties by sky first, then foot line (lower = nearer)."""
+    """Topological order of the drawn-over constraints; ties by sky first, then foot line (lower = nearer).
+
+    Among the objects whose drawn-under objects are all drawn, the one first by (sky first, foot line, order
+    of ``placed``) is drawn next. The constraints can form a cycle although the frames are consistent (A behind
+    B, A on C, C in front of B); the cycle is broken at its latest constraint, which then goes unmet.
+    """
     ids = list(placed)
-    after: dict[str, set[str]] = {i: set() for i in ids}  # after[a] = objects drawn before a
-    for c in constraints:
+    drawn_before: dict[str, set[str]] = {i: set() for i in ids}
+    source: dict[tuple[str, str], int] = {}  # (a, b) -> index of the first constraint drawing a over b
+    for k, c in enumerate(constraints):
         sgn = DRAWN_OVER.get(c.relation)
         if sgn is None or c.agent not in placed or c.themes[0] not in placed:
             continue
         a, b = (c.agent, c.themes[0]) if sgn > 0 else (c.themes[0], c.agent)
-        after[a].add(b)
-
-    def key(i: str) -> tuple[int, float, int]:
-        p = placed[i]
-        return (0 if p.sky else 1, float(p.box[1] + p.box[3]), ids.index(i))
-
+        drawn_before[a].add(b)
+        source.setdefault((a, b), k)
+    rank = {i: (0 if p.sky else 1, float(p.box[1] + p.box[3]), k) for k, (i, p) in enumerate(placed.items())}
+    while True:
+        sorter = TopologicalSorter(drawn_before)
+        try:
+            sorter.prepare()
+            break
+        except CycleError as err:
+            cycle: list[str] = err.args[1]  # [n1, ..., nk, n1], each drawn before the next
+            over, under = max(((over, under) for under, over in pairwise(cycle)), key=source.__getitem__)
+            drawn_before[over].discard(under)
     z: dict[str, int] = {}
-    remaining = set(ids)
-    while remaining:
-        ready = [i for i in remaining if not (after[i] & remaining)]
-        if not ready:  # a cycle cannot come from consistent frames; fall back to the key order
-            ready = list(remaining)
-        nxt = min(ready, key=key)
+    ready: list[tuple[tuple[int, float, int], str]] = []
+    while sorter.is_active():
+        for i in sorter.get_ready():
+            heapq.heappush(ready, (rank[i], i))
+        _, nxt = heapq.heappop(ready)
         z[nxt] = len(z) + 1
-        remaining.remove(nxt)
+        sorter.done(nxt)
     return z
 
 

@@ -13,7 +13,7 @@ from app.errors import SketchbotInputError
 from app.language.model import Entity, Relation
 from app.layout import A4_LANDSCAPE_ASPECT, place_relative, plan_layout
 from app.layout.drm import Constraint, scene_drm
-from app.layout.placement import _Placed, room_needed, sibling_constraints
+from app.layout.placement import _Placed, _z_order, room_needed, sibling_constraints
 from tests.layout.layout_helpers import describe
 
 SEEDS = range(8)
@@ -279,3 +279,20 @@ def test_two_themes_overlapped_by_one_agent_stand_together() -> None:
         inter = max(0.0, min(gx + gw, bx + bw) - max(gx, bx)) * max(0.0, min(gy + gh, by + bh) - max(gy, by))
         assert inter < 0.3 * min(gw * gh, bw * bh)
         assert abs((gx + gw / 2) - (bx + bw / 2)) < 0.5  # together
+
+
+def test_a_cycle_of_drawn_over_constraints_is_broken_at_its_latest_constraint() -> None:
+    # consistent frames, cyclic drawing order: A behind B (B over A), A on C (A over C), C in front of B (C over B)
+    placed = {i: _Placed(i, i, np.array([0.3 * k, 0.5, 0.2, 0.2]), False) for k, i in enumerate("ABC")}
+    cons = [Constraint("A", Relation.BEHIND, ("B",), 0), Constraint("A", Relation.ON, ("C",), 1),
+            Constraint("C", Relation.IN_FRONT_OF, ("B",), 2)]
+    z = _z_order(placed, cons)
+    assert z["B"] > z["A"] > z["C"]  # the first two hold, the last gives way
+    assert sorted(z.values()) == [1, 2, 3]
+
+
+def test_z_ties_go_sky_first_then_by_foot_line() -> None:
+    placed = {"near": _Placed("near", "dog", np.array([0.0, 0.5, 0.2, 0.4]), False),
+              "far": _Placed("far", "cat", np.array([0.5, 0.5, 0.2, 0.2]), False),
+              "sun": _Placed("sun", "sun", np.array([0.9, 0.0, 0.1, 0.1]), True)}
+    assert _z_order(placed, []) == {"sun": 1, "far": 2, "near": 3}
