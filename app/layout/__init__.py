@@ -21,10 +21,12 @@ from app.layout.drm import (
     subtask_order,
     task_drm,
 )
+from app.layout.incremental import place_free, place_relative
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
-from app.layout.placement import PlacementParams, place_free, place_relative, plan_layout
+from app.layout.placement import plan_layout
 from app.layout.predicates import check_relations, violation
 from app.layout.priors import SpatialPriors
+from app.layout.sampler import PlacementParams
 
 __all__ = [
     "A4_LANDSCAPE_ASPECT",

@@ -12,8 +12,9 @@ from hypothesis import strategies as st
 from app.errors import SketchbotInputError
 from app.language.model import Entity, Relation
 from app.layout import A4_LANDSCAPE_ASPECT, place_relative, plan_layout
+from app.layout.arrangement import room_needed, sibling_constraints, z_order
 from app.layout.drm import Constraint, scene_drm
-from app.layout.placement import _Placed, _z_order, room_needed, sibling_constraints
+from app.layout.sampler import PlacedObject
 from tests.layout.layout_helpers import describe
 
 SEEDS = range(8)
@@ -226,7 +227,7 @@ def test_two_themes_of_one_agent_are_placed_so_both_relations_can_hold() -> None
     d = describe([("cat", "cat"), ("table", "table"), ("bottle", "bottle")],
                  [("cat", Relation.ON, ("table",), 0), ("cat", Relation.NEXT_TO, ("bottle",), 0)])
     soft = sibling_constraints("bottle", scene_drm(d).constraints,
-                               {"table": _Placed("table", "table", np.array([0.2, 0.5, 0.6, 0.3]), False)})
+                               {"table": PlacedObject("table", "table", np.array([0.2, 0.5, 0.6, 0.3]), False)})
     assert [(c.agent, c.relation, c.themes) for c in soft] == [("bottle", Relation.ON, ("table",))]
     ok = [all(r.satisfied for r in plan_layout(d, seed=s).relations) for s in range(10)]
     assert sum(ok) >= 9
@@ -270,7 +271,7 @@ def test_two_themes_overlapped_by_one_agent_stand_together() -> None:
     d = describe([("girl", "girl"), ("boy", "boy"), ("tree", "tree", ("big",))],
                  [("tree", Relation.BEHIND, ("girl",), 1), ("tree", Relation.BEHIND, ("boy",), 1)])
     soft = sibling_constraints("boy", scene_drm(d).constraints,
-                               {"girl": _Placed("girl", "girl", np.array([0.5, 0.4, 0.2, 0.5]), False)})
+                               {"girl": PlacedObject("girl", "girl", np.array([0.5, 0.4, 0.2, 0.5]), False)})
     assert [(c.agent, c.relation, c.themes) for c in soft] == [("boy", Relation.NEAR, ("girl",))]
     for seed in range(6):
         lay = plan_layout(d, seed=seed)
@@ -283,16 +284,16 @@ def test_two_themes_overlapped_by_one_agent_stand_together() -> None:
 
 def test_a_cycle_of_drawn_over_constraints_is_broken_at_its_latest_constraint() -> None:
     # consistent frames, cyclic drawing order: A behind B (B over A), A on C (A over C), C in front of B (C over B)
-    placed = {i: _Placed(i, i, np.array([0.3 * k, 0.5, 0.2, 0.2]), False) for k, i in enumerate("ABC")}
+    placed = {i: PlacedObject(i, i, np.array([0.3 * k, 0.5, 0.2, 0.2]), False) for k, i in enumerate("ABC")}
     cons = [Constraint("A", Relation.BEHIND, ("B",), 0), Constraint("A", Relation.ON, ("C",), 1),
             Constraint("C", Relation.IN_FRONT_OF, ("B",), 2)]
-    z = _z_order(placed, cons)
+    z = z_order(placed, cons)
     assert z["B"] > z["A"] > z["C"]  # the first two hold, the last gives way
     assert sorted(z.values()) == [1, 2, 3]
 
 
 def test_z_ties_go_sky_first_then_by_foot_line() -> None:
-    placed = {"near": _Placed("near", "dog", np.array([0.0, 0.5, 0.2, 0.4]), False),
-              "far": _Placed("far", "cat", np.array([0.5, 0.5, 0.2, 0.2]), False),
-              "sun": _Placed("sun", "sun", np.array([0.9, 0.0, 0.1, 0.1]), True)}
-    assert _z_order(placed, []) == {"sun": 1, "far": 2, "near": 3}
+    placed = {"near": PlacedObject("near", "dog", np.array([0.0, 0.5, 0.2, 0.4]), False),
+              "far": PlacedObject("far", "cat", np.array([0.5, 0.5, 0.2, 0.2]), False),
+              "sun": PlacedObject("sun", "sun", np.array([0.9, 0.0, 0.1, 0.1]), True)}
+    assert z_order(placed, []) == {"sun": 1, "far": 2, "near": 3}

@@ -10,9 +10,10 @@ import pytest
 from app.language.model import Entity, Relation, RelationFrame
 from app.layout import place_free, plan_layout
 from app.layout.context import infer_context
+from app.layout.ground import ground_band, support_target
 from app.layout.kinds import GROUND_BANDS
-from app.layout.placement import MIN_VISIBLE_SIDE, ground_band, support_target
 from app.layout.priors import SpatialPriors
+from app.layout.sizing import MIN_VISIBLE_SIDE
 
 from .layout_helpers import describe
 

@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 
 from app.language.model import EditCommand, EditKind, Relation, RelationFrame
-from app.layout.placement import ground_band
+from app.layout.ground import ground_band
 from app.scene import SceneGenerator
 from app.scene.generator import _recheck
 from tests.scene.scene_inputs import make_scene_input

@@ -1,0 +1,205 @@
+"""The arrangement around the sampler (section 4.4.2): room left for dependents, soft relations from siblings,
+the drawing order (z) and the facing of animate objects, and the final horizontal centring.
+
+z is a topological order of the "drawn over" constraints (in_front_of, on, in, under, around: agent over
+theme; behind: under), other objects ordered by their foot line (nearer = lower = over). Animate objects are
+mirrored to face the object they relate to (learned facing statistics).
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Sequence
+from graphlib import CycleError, TopologicalSorter
+from itertools import pairwise
+
+import numpy as np
+
+from app.language.model import Relation, RelationFrame
+from app.layout.drm import INVERSE, Constraint
+from app.layout.kinds import RIDEABLE
+from app.layout.priors import SpatialPriors
+from app.layout.relation_groups import DRAWN_OVER, LATERAL
+from app.layout.sampler import PlacedObject
+
+#: Side of the theme a directional agent goes to: (index into (left, right, up, down)).
+_ROOM_SIDE = {Relation.LEFT_OF: 0, Relation.RIGHT_OF: 1, Relation.ABOVE: 2, Relation.ON: 2, Relation.BELOW: 3}
+#: Relations that put the agent's centre over the theme horizontally.
+_CENTRED = frozenset({Relation.ON, Relation.UNDER, Relation.ABOVE, Relation.BELOW, Relation.IN_FRONT_OF,
+                      Relation.BEHIND, Relation.IN, Relation.AROUND})
+
+
+def room_needed(order: Sequence[str], constraints: Sequence[Constraint],
+                sizes: dict[str, tuple[float, float]]) -> dict[str, np.ndarray]:
+    """Room each object must leave on its (left, right, top, bottom) for the objects placed relative to it.
+
+    Computed backwards over the DRM order: an agent left of its theme needs its own width plus the room it
+    needs itself on that side. Placement penalises positions that leave less (it is greedy, so a theme
+    placed against the canvas edge would leave no feasible place for its dependents).
+    """
+    need = {i: np.zeros(4) for i in sizes}
+    by_agent: dict[str, list[Constraint]] = {}
+    for c in constraints:
+        by_agent.setdefault(c.agent, []).append(c)
+    for node in reversed(order):
+        for c in by_agent.get(node, ()):
+            if c.relation == Relation.BETWEEN:  # B .. A .. C: room for A and C right of B, for A and B left of C
+                if len(c.themes) == 2 and all(t in need for t in c.themes):
+                    b, cc = c.themes
+                    wa = sizes[node][0]
+                    need[b][1] = max(need[b][1], 1.3 * wa + 0.8 * sizes[cc][0])
+                    need[cc][0] = max(need[cc][0], 1.3 * wa + 0.8 * sizes[b][0])
+                continue
+            if c.themes[0] not in need:
+                continue
+            t = c.themes[0]
+            w, h = sizes[node]
+            if c.relation in _ROOM_SIDE:
+                side = _ROOM_SIDE[c.relation]
+                extent = (0.8 * w if side < 2 else 0.8 * h) if c.relation != Relation.ON else 0.7 * h
+                need[t][side] = max(need[t][side], extent + need[node][side])
+            if c.relation in _CENTRED:  # a wide agent centred on a narrow theme overhangs it on both sides
+                over = max(0.0, (w - sizes[t][0]) / 2)
+                need[t][0] = max(need[t][0], over + need[node][0])
+                need[t][1] = max(need[t][1], over + need[node][1])
+    return need
+
+
+
+#: Relations that keep the agent close to its theme.
+CLOSE = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.ON, Relation.IN, Relation.UNDER, Relation.IN_FRONT_OF,
+                   Relation.BEHIND})
+#: X r node with r here means node shares X's support or side relations: beside it ("next to a bottle"), or
+#: carrying it ("on a blanket [on a bed]").
+CARRIES = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.ON, Relation.IN})
+#: Relations an object beside X inherits from X: a shared support or side ("on the table", "left of the tree").
+INHERITED = frozenset({Relation.ON, Relation.IN, Relation.UNDER, Relation.LEFT_OF, Relation.RIGHT_OF, Relation.ABOVE,
+                       Relation.BELOW})
+
+
+def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: dict[str, PlacedObject],
+                        node_label: str = "") -> list[Constraint]:
+    """Soft relations for ``node`` from the objects that will be placed relative to it and to another one.
+
+    If an object X, still to be placed, is beside or carried by ``node`` ("X next to / near / on / in
+    node") and has a support or side relation r to an object T already placed, X can only satisfy both when
+    ``node`` is roughly r to T too ("a cat on a table next to a bottle": the bottle had better be on the
+    table; "a cat on a blanket on a bed": the blanket on the bed); when X otherwise overlaps ``node`` ("X in
+    front of / behind / under node") ``node`` should at least be near T ("a tree behind a boy and a girl":
+    the children stand together). Symmetrically when X relates to ``node`` and is close to a placed
+    T (inverse relation). The greedy order of eq. 4.4 would otherwise place two themes of one agent
+    independently and leave the intersection of the agent's regions empty.
+    """
+    out: list[Constraint] = []
+    mine = [c for c in constraints if c.agent not in placed and c.agent != node and len(c.themes) == 1]
+    by_agent: dict[str, list[Constraint]] = {}
+    for c in mine:
+        by_agent.setdefault(c.agent, []).append(c)
+    for cs in by_agent.values():
+        for c2 in cs:
+            if c2.themes[0] != node:
+                continue
+            for c1 in cs:
+                t = c1.themes[0]
+                if c1 is c2 or t == node or t not in placed:
+                    continue
+                if c2.relation in CLOSE:  # X is close to node: node goes where X goes relative to t
+                    rel = c1.relation if c2.relation in CARRIES and c1.relation in INHERITED else Relation.NEAR
+                    if c1.relation == Relation.ON and placed[t].label.lower() in RIDEABLE and c2.relation in LATERAL:
+                        rel = c2.relation  # X rides t and is beside node: node is beside t, not on it
+                    if c2.relation == Relation.ON and node_label in RIDEABLE and c1.relation in LATERAL:
+                        rel = c1.relation  # X rides / sits in node: node is beside t as X is ("a man riding a
+                        # horse next to a tree": the horse is next to the tree)
+                    out.append(Constraint(node, rel, (t,), -1))
+                elif c1.relation in CLOSE and c2.relation in INVERSE:  # X close to t: t is where X is
+                    rel = (INVERSE[c2.relation] if c1.relation in CARRIES and c2.relation in INHERITED
+                           else Relation.NEAR)
+                    out.append(Constraint(node, rel, (t,), -1))
+    return out
+
+
+def z_order(placed: dict[str, PlacedObject], constraints: Sequence[Constraint]) -> dict[str, int]:
+    """Topological order of the drawn-over constraints; ties by sky first, then foot line (lower = nearer).
+
+    Among the objects whose drawn-under objects are all drawn, the one first by (sky first, foot line, order
+    of ``placed``) is drawn next. The constraints can form a cycle although the frames are consistent (A behind
+    B, A on C, C in front of B); the cycle is broken at its latest constraint, which then goes unmet.
+    """
+    ids = list(placed)
+    drawn_before: dict[str, set[str]] = {i: set() for i in ids}
+    source: dict[tuple[str, str], int] = {}  # (a, b) -> index of the first constraint drawing a over b
+    for k, c in enumerate(constraints):
+        sgn = DRAWN_OVER.get(c.relation)
+        if sgn is None or c.agent not in placed or c.themes[0] not in placed:
+            continue
+        a, b = (c.agent, c.themes[0]) if sgn > 0 else (c.themes[0], c.agent)
+        drawn_before[a].add(b)
+        source.setdefault((a, b), k)
+    rank = {i: (0 if p.sky else 1, float(p.box[1] + p.box[3]), k) for k, (i, p) in enumerate(placed.items())}
+    while True:
+        sorter = TopologicalSorter(drawn_before)
+        try:
+            sorter.prepare()
+            break
+        except CycleError as err:
+            cycle: list[str] = err.args[1]  # [n1, ..., nk, n1], each drawn before the next
+            over, under = max(((over, under) for under, over in pairwise(cycle)), key=source.__getitem__)
+            drawn_before[over].discard(under)
+    z: dict[str, int] = {}
+    ready: list[tuple[tuple[int, float, int], str]] = []
+    while sorter.is_active():
+        for i in sorter.get_ready():
+            heapq.heappush(ready, (rank[i], i))
+        _, nxt = heapq.heappop(ready)
+        z[nxt] = len(z) + 1
+        sorter.done(nxt)
+    return z
+
+
+
+
+
+def facing_flips(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame],
+                 priors: SpatialPriors) -> dict[str, bool]:
+    """Mirror an object to face the first object beside it that it relates to (as agent, else as theme).
+
+    Only side-by-side relations count: an object in front of / on / in another has nothing to face.
+    """
+    partner: dict[str, str] = {}
+    lateral = [fr for fr in frames if fr.relation in LATERAL]
+    for fr in lateral:
+        partner.setdefault(fr.agent, fr.themes[0])
+    for fr in lateral:
+        for t in fr.themes:
+            partner.setdefault(t, fr.agent)
+    out = {}
+    for i, p in placed.items():
+        j = partner.get(i)
+        if j is None or j not in placed:
+            out[i] = False
+            continue
+        on_left = bool(placed[j].box[0] + placed[j].box[2] / 2 < p.box[0] + p.box[2] / 2)
+        out[i] = priors.flips_to_face(p.label, on_left)
+    return out
+
+
+def centre_horizontally(placed: dict[str, PlacedObject], aspect: float, absent: frozenset[str] = frozenset()) -> None:
+    """Shift the whole layout sideways so the union of its drawn objects (not ``absent``) is centred on the
+    canvas (in place).
+
+    Every predicate depends on relative positions only, and the ground band on heights only, so the shift
+    keeps every relation; the greedy placement otherwise leaves scenes leaning towards one edge."""
+    drawn = [p for k, p in placed.items() if k not in absent] or list(placed.values())
+    if not drawn:
+        return
+    x0 = min(float(p.box[0]) for p in drawn)
+    x1 = max(float(p.box[0] + p.box[2]) for p in drawn)
+    dx = (aspect - (x0 + x1)) / 2
+    for p in placed.values():
+        p.box = p.box + np.array([dx, 0.0, 0.0, 0.0])
+
+
+def to_norm(box: np.ndarray, aspect: float) -> tuple[float, float, float, float]:
+    x, y, w, h = (float(v) for v in box)
+    return (x / aspect, y, w / aspect, h)
+

@@ -1,0 +1,239 @@
+"""The sampler of one object's box (section 4.4.2).
+
+Candidate centroids are drawn from the learned relative-location priors of each theme (:mod:`app.layout.priors`)
+and from the relation's own region (:mod:`app.layout.proposals`), and scored; the centroid is then sampled
+(seeded) among the candidates that lie in the *intersection* of the regions of all its relations (every
+predicate of :mod:`app.layout.predicates` holds with the placement margin), weighted by the prior likelihood,
+the ground line and a penalty for covering unrelated objects. When the intersection is empty the candidate
+closest to feasible (smallest total violation) is taken and the unmet relation is reported by the
+satisfaction check.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from app.language.model import Relation
+from app.layout.drm import Constraint
+from app.layout.ground import GROUND_SD, ground_band, support_target
+from app.layout.kinds import RIDEABLE, SEATS
+from app.layout.predicates import violation
+from app.layout.priors import SpatialPriors
+from app.layout.proposals import (
+    DIRECTIONS,
+    EDGE_MARGIN,
+    boxes_at,
+    clip_centres,
+    far_proposals,
+    overlap_matrix,
+    relation_proposals,
+)
+from app.layout.relation_groups import DEPTH, VERTICAL
+from app.layout.sizing import MAX_GROUND_HEIGHT
+
+
+@dataclass(frozen=True)
+class PlacementParams:
+    """Knobs of the sampler; defaults are what the bench and tests use."""
+
+    candidates: int = 96  # per relation, plus half as many free candidates
+    overlap_weight: float = 12.0
+    ground_weight: float = 1.0
+    prior_weight: float = 1.0
+    crowd_weight: float = 1.0
+    room_weight: float = 30.0
+    soft_weight: float = 20.0
+    support_weight: float = 3.0
+    max_ground_height: float = MAX_GROUND_HEIGHT
+
+
+@dataclass
+class PlacedObject:
+    """An object placed so far: its box in canvas units (x, y, w, h; x scaled by the aspect)."""
+
+    id: str
+    label: str
+    box: np.ndarray
+    sky: bool
+
+
+@dataclass(frozen=True)
+class PlacementRequest:
+    """One object to place and what constrains it.
+
+    ``constraints`` are the relations it must satisfy; ``soft`` relations (see
+    :func:`app.layout.arrangement.sibling_constraints`) only weigh in the score. ``related``: the objects it
+    may overlap. ``room``: the room (left, right, top, bottom) it must leave for its dependents
+    (:func:`app.layout.arrangement.room_needed`). ``band`` is the ground band (:func:`ground_band`);
+    ``standing`` the themes this object stands on (not rides); ``low_sky``: a sky object beside a ground
+    object ("a dog to the left of a bird") flies low, just above the ground; ``clear`` = (box, gap): keep at
+    least ``gap`` sideways from that box (room for an object between the two); ``lifted``: something goes
+    below / under this object, so it leaves the ground line (its room below counts).
+    """
+
+    label: str
+    width: float
+    height: float
+    constraints: Sequence[Constraint] = ()
+    related: frozenset[str] = frozenset()
+    room: np.ndarray | None = None
+    soft: Sequence[Constraint] = ()
+    band: tuple[float, float, float] | None = None
+    standing: frozenset[str] = frozenset()
+    low_sky: bool = False
+    clear: Sequence[tuple[np.ndarray, float]] = ()
+    lifted: bool = False
+
+
+def _pos(v: np.ndarray) -> np.ndarray:
+    return np.maximum(v, 0.0)
+
+
+def _pos_sum(v: np.ndarray) -> np.ndarray:
+    return np.maximum(v, 0.0).sum(axis=1)
+
+
+def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, priors: SpatialPriors, aspect: float,
+              rng: np.random.Generator, params: PlacementParams) -> np.ndarray:
+    """The box (canvas units) of one object: sample from the intersection of its relation regions."""
+    label, w, h, cons, soft = request.label, request.width, request.height, request.constraints, request.soft
+    related, room, standing, clear, lifted = (request.related, request.room, request.standing, request.clear,
+                                              request.lifted)
+    sky = priors.is_sky(label)
+    ground = not sky
+    cy_mu, cy_sd, _, _ = priors.vertical(label)
+    g_top, g_line, g_bottom = request.band or ground_band(None, label)
+    if sky and request.low_sky:
+        cy_mu, cy_sd = g_top - 0.15, 0.06
+    k = params.candidates
+    vertical_free = not lifted and not any(c.relation in VERTICAL or (c.relation == Relation.BETWEEN
+                                                       and any(placed[t].sky for t in c.themes)) for c in cons)
+    on_ground = ground and vertical_free
+    depth_free = on_ground and any(c.relation in DEPTH for c in cons)
+    supports = [(support_target(label, placed[c.themes[0]].label, h, placed[c.themes[0]].box,
+                                c.themes[0] in standing, priors), placed[c.themes[0]].box)
+                for c in cons if c.relation == Relation.ON]
+    riders = [c.themes[0] not in standing and placed[c.themes[0]].label.lower() in RIDEABLE | SEATS
+              and priors.group(label) == "person" for c in cons if c.relation == Relation.ON]
+    parts = []
+    theme_boxes = [[placed[t].box for t in c.themes] for c in cons]
+    offset_priors = []
+    for c, tb in zip(cons, theme_boxes, strict=True):
+        b = tb[0]
+        g = ground and not placed[c.themes[0]].sky
+        parts.append(relation_proposals(c.relation, w, h, tb, rng, k // 2, g))
+        if c.relation in DIRECTIONS:
+            parts.append(far_proposals(c.relation, w, h, b, rng, k // 4, aspect))
+        if c.relation != Relation.BETWEEN:
+            op = priors.offset_prior(label, placed[c.themes[0]].label)
+            offset_priors.append((op, b))
+            off = op.sample(rng, k // 2)
+            parts.append(np.stack([b[0] + b[2] / 2 + off[:, 0] * (w + b[2]) / 2,
+                                   b[1] + b[3] / 2 + off[:, 1] * (h + b[3]) / 2], 1))
+    for c in soft:
+        tb = [placed[c.themes[0]].box]
+        parts.append(relation_proposals(c.relation, w, h, tb, rng, k // 4, ground and not placed[c.themes[0]].sky))
+    for target, b in supports:  # on: the bottom at the theme's support line
+        parts.append(np.stack([b[0] + b[2] / 2 + rng.normal(0.0, 0.12, k // 4) * b[2],
+                               target + rng.normal(0.0, 0.02, k // 4) * b[3] - h / 2], 1))
+    if on_ground and parts:  # the relation proposals again with the foot on the ground band
+        rel_c = np.concatenate(parts)
+        pick = rel_c[rng.integers(0, len(rel_c), k // 2)]
+        foot = rng.uniform(g_top, g_bottom, k // 2) if depth_free else rng.normal(g_line, GROUND_SD, k // 2)
+        parts.append(np.stack([pick[:, 0], foot - h / 2], 1))
+    # free candidates: anywhere on the canvas at a plausible height
+    kf = max(k // 2, 32)
+    fy = (rng.normal(cy_mu, max(cy_sd, 0.03), kf) if sky
+          else rng.uniform(h / 2, 1.0 - h / 2, kf) if lifted
+          else rng.normal(g_line, GROUND_SD if cons or not placed else 2.0 * GROUND_SD, kf) - h / 2)
+    mx = min(w / 2 + EDGE_MARGIN, aspect / 2)
+    parts.append(np.stack([rng.uniform(mx, aspect - mx, kf), fy], 1))
+    others = np.array([p.box for pid, p in placed.items() if pid not in related]).reshape(-1, 4)
+
+    def violations(boxes: np.ndarray, margin: float) -> np.ndarray:
+        v = np.zeros(len(boxes))
+        if on_ground:  # the foot inside the ground band is a hard constraint like the relations
+            foot = boxes[:, 1] + boxes[:, 3]
+            v += _pos(g_top - foot) + _pos(foot - g_bottom)
+        for c, tb in zip(cons, theme_boxes, strict=True):
+            v += violation(c.relation, boxes, tb, margin=margin, aspect=aspect)
+        return v
+
+    def scores(centres: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+        score = np.zeros(len(boxes))
+        for op, b in offset_priors:
+            dx = (centres[:, 0] - (b[0] + b[2] / 2)) / ((w + b[2]) / 2)
+            dy = (centres[:, 1] - (b[1] + b[3] / 2)) / ((h + b[3]) / 2)
+            score += params.prior_weight * op.log_density(dx, dy)
+        if vertical_free:
+            if sky:  # sky objects: the learned height, and above the ground
+                score -= params.ground_weight * 0.5 * ((centres[:, 1] - cy_mu) / max(cy_sd, 0.05)) ** 2
+                score -= params.ground_weight * 50.0 * _pos(centres[:, 1] + h / 2 - g_top)
+            else:  # ground objects: the foot on the ground line (anywhere in the band with a depth relation)
+                foot = centres[:, 1] + h / 2
+                if not depth_free:  # an unrelated object may step forward / back to stand clear of others
+                    sd = GROUND_SD if cons or not placed else 2.0 * GROUND_SD
+                    score -= params.ground_weight * 0.5 * ((foot - g_line) / sd) ** 2
+                score -= params.ground_weight * 100.0 * (_pos(g_top - foot) + _pos(foot - g_bottom))
+        for (target, b), rider in zip(supports, riders, strict=True):
+            sd = 0.04 * b[3] + 0.005
+            score -= params.support_weight * 0.5 * ((centres[:, 1] + h / 2 - target) / sd) ** 2
+            if rider:  # astride: over the middle of the theme
+                score -= params.support_weight * 0.5 * ((centres[:, 0] - b[0] - b[2] / 2) / (0.12 * b[2])) ** 2
+        if len(others):
+            score -= params.overlap_weight * overlap_matrix(boxes, others).sum(axis=1)
+            d2 = (centres[:, None, 0] - oc[None, :, 0]) ** 2 + (centres[:, None, 1] - oc[None, :, 1]) ** 2
+            score -= params.crowd_weight * np.exp(-d2 * inv_2sig2).sum(axis=1)  # spread, do not pile up
+        if not cons and not placed:
+            score -= 6.0 * ((centres[:, 0] - aspect / 2) / aspect) ** 2  # the first object: a pull to the middle
+        if room is not None and room.any():
+            avail = np.stack([boxes[:, 0], aspect - boxes[:, 0] - w, boxes[:, 1], 1.0 - boxes[:, 1] - h], 1)
+            score -= params.room_weight * _pos_sum(room[None, :] - avail)
+        for c in soft:
+            score -= params.soft_weight * violation(c.relation, boxes, [placed[c.themes[0]].box], aspect=aspect)
+        for b, gap in clear:
+            side_gap = np.maximum(b[0] - (boxes[:, 0] + w), boxes[:, 0] - (b[0] + b[2]))
+            score -= 4.0 * params.room_weight * _pos(gap - side_gap)
+        return score
+
+    def sample(centres: np.ndarray, boxes: np.ndarray, ok: np.ndarray, penalty: np.ndarray | None = None):
+        idx = np.flatnonzero(ok)
+        sc = scores(centres[idx], boxes[idx])
+        if penalty is not None:
+            sc = sc - penalty[idx]
+        p = np.exp(sc - sc.max())
+        return boxes[idx[int(rng.choice(len(idx), p=p / p.sum()))]]
+
+    if len(others):
+        oc = others[:, :2] + others[:, 2:] / 2
+        inv_2sig2 = 1.0 / (2 * (0.5 * (max(w, h) + np.maximum(others[:, 2], others[:, 3])))[None, :] ** 2)
+    centres = clip_centres(np.concatenate(parts), w, h, aspect)
+    boxes = boxes_at(centres, w, h)
+    if not cons:
+        ok = violations(boxes, 0.0) <= 1e-9  # the ground band
+        return sample(centres, boxes, ok if ok.any() else np.ones(len(boxes), dtype=bool))
+    # the intersection of the relation regions (placement margin), else of the plain relations
+    target = violations(boxes, 1.0)
+    if (ok := target <= 1e-9).any():
+        return sample(centres, boxes, ok)
+    check = violations(boxes, 0.0)
+    if (ok := check <= 1e-9).any():
+        return sample(centres, boxes, ok)
+    # empty so far: refine around the least violating candidates, then take the closest feasible one
+    for step in (0.08, 0.03, 0.01):
+        best = np.argsort(check, kind="stable")[:12]
+        jitter = rng.normal(0.0, step, (len(best), 12, 2)).reshape(-1, 2)
+        c2 = clip_centres(np.repeat(centres[best], 12, axis=0) + jitter, w, h, aspect)
+        b2 = boxes_at(c2, w, h)
+        centres, boxes = np.concatenate([centres, c2]), np.concatenate([boxes, b2])
+        check = np.concatenate([check, violations(b2, 0.0)])
+        if (ok := check <= 1e-9).any():
+            return sample(centres, boxes, ok, 10.0 * np.minimum(violations(boxes, 1.0), 1.0))
+    order = np.argsort(check, kind="stable")[:16]
+    closest = order[np.round(check[order], 6) == np.round(check[order[0]], 6)]
+    sc = scores(centres[closest], boxes[closest])
+    return boxes[closest[int(np.argmax(sc))]]
+

@@ -1,0 +1,170 @@
+"""Object sizes on the canvas (section 4.4.2).
+
+Ground objects keep the compressed ratios of their typical sizes in metres (learned clipart sizes, else the
+size table; reshaped to the aspect their picture is drawn in) on one scene scale (:func:`scene_scale`): the
+tallest takes at most :data:`MAX_GROUND_HEIGHT` of the canvas height, chains of objects beside or on top of
+each other fit, a lone object is not blown up. The compression adapts so that the smallest object stays
+recognisable (:data:`MIN_VISIBLE_SIDE`): the large one shrinks instead. Sky objects (sun, cloud, bird,
+airplane, kite...) use picture-relative sizes. Size adjectives scale an object
+(:data:`app.layout.kinds.SIZE_WORDS`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from app.language.model import Entity, Relation
+from app.layout.drm import Constraint
+from app.layout.kinds import SIZE_WORDS
+from app.layout.priors import SpatialPriors
+from app.layout.relation_groups import OVERLAPPING
+
+MAX_GROUND_HEIGHT = 0.62
+#: Hard floor of an object's shorter side (canvas heights), after size adjectives.
+MIN_SIDE = 0.05
+#: The size (geometric mean of the sides, canvas heights) below which a ground object is not recognisable.
+MIN_VISIBLE_SIDE = 0.1
+#: A lone ground object is drawn at most at the scale where an object this tall (metres) takes
+#: MAX_GROUND_HEIGHT: "a dog" alone is dog-sized on the page, not a close-up.
+REFERENCE_HEIGHT_M = 1.2
+#: Objects standing side by side take at most this share of the canvas width together (they may also step
+#: forward or back inside the ground band).
+ROW_FILL = 0.8
+#: Lowest size compression tried to keep the smallest object visible.
+MIN_SIZE_GAMMA = 0.3
+#: Sizes in metres are compressed (each side times sqrt(w h) ** (SIZE_GAMMA - 1)) before scaling: ratios
+#: shrink a little (a cup next to a table stays visible, as in a drawing), their order is kept.
+SIZE_GAMMA = 0.8
+
+
+def size_factor(properties: Sequence[str]) -> float:
+    f = 1.0
+    for p in properties:
+        f *= SIZE_WORDS.get(p.lower(), 1.0)
+    return f
+
+
+def _chain(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constraint], axis: int,
+           forward: frozenset[Relation], backward: frozenset[Relation]) -> float:
+    """Longest chain of extents along one axis through the ordering relations (e.g. a stack of ``on``)."""
+    nxt: dict[str, set[str]] = {k: set() for k in metres}
+    for c in constraints:
+        a, b = c.agent, c.themes[0]
+        if a not in metres or b not in metres:
+            continue
+        if c.relation in forward:
+            nxt[a].add(b)
+        elif c.relation in backward:
+            nxt[b].add(a)
+    memo: dict[str, float] = {}
+
+    def longest(k: str, depth: int = 0) -> float:
+        if k in memo:
+            return memo[k]
+        if depth > len(metres):  # cannot happen for consistent frames
+            return 0.0
+        memo[k] = metres[k][axis] + max((longest(j, depth + 1) for j in nxt[k]), default=0.0)
+        return memo[k]
+
+    return max(longest(k) for k in metres)
+
+
+def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constraint], aspect: float,
+                max_ground_height: float = MAX_GROUND_HEIGHT) -> float:
+    """Canvas units per metre of the ground objects.
+
+    The largest scale at which the tallest object is at most ``max_ground_height``, the widest at most 45 %
+    of the canvas width (when there are several), every chain of objects beside / on top of each other fits
+    (90 % of the canvas), and all objects together cover at most 35 % of the canvas.
+    """
+    hmax = max(v[1] for v in metres.values())
+    wmax = max(v[0] for v in metres.values())
+    lateral = _chain(metres, constraints, 0, frozenset({Relation.LEFT_OF, Relation.NEXT_TO}),
+                     frozenset({Relation.RIGHT_OF}))
+    vertical = _chain(metres, constraints, 1, frozenset({Relation.ON, Relation.ABOVE}),
+                      frozenset({Relation.BELOW, Relation.UNDER}))
+    for c in constraints:  # B, A and C side by side for "A between B and C"
+        if c.relation == Relation.BETWEEN and all(t in metres for t in (c.agent, *c.themes)):
+            lateral = max(lateral, sum(metres[t][0] for t in (c.agent, *c.themes)))
+    area = sum(v[0] * v[1] for v in metres.values())
+    # objects side by side on the ground (not on / in / in front of another one) share the canvas width
+    stacked = {c.agent for c in constraints if c.relation in OVERLAPPING}
+    row = sum(v[0] for k, v in metres.items() if k not in stacked) or wmax
+    s = min(max_ground_height / hmax, 0.9 * aspect / lateral, 0.9 / vertical, math.sqrt(0.35 * aspect / area),
+            ROW_FILL * aspect / row)
+    if len(metres) > 1:
+        s = min(s, 0.45 * aspect / wmax)
+    return s
+
+
+def _ground_sizes(metres_raw: dict[str, tuple[float, float]], factor: dict[str, float],
+                  constraints: Sequence[Constraint], aspect: float, max_ground_height: float,
+                  gamma: float) -> dict[str, tuple[float, float]]:
+    """Canvas (w, h) of the ground objects, without their size adjectives, for one compression ``gamma``."""
+    metres = {}
+    for k, (w, h) in metres_raw.items():
+        g = math.sqrt(w * h) ** (gamma - 1.0) * factor[k]  # keeps the aspect ratio
+        metres[k] = (w * g, h * g)
+    s = scene_scale(metres, constraints, aspect, max_ground_height)
+    # a lone small object is not blown up to the canvas: at most the scale of a REFERENCE_HEIGHT_M object
+    s = min(s, max_ground_height / REFERENCE_HEIGHT_M ** gamma)
+    # the scale comes from the adjusted sizes (so "a big dog" next to a cat stays bigger than it); the
+    # adjective is applied again by the caller (so "a big dog" alone is drawn bigger than "a dog")
+    return {k: (w / factor[k] * s, h / factor[k] * s) for k, (w, h) in metres.items()}
+
+
+def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], priors: SpatialPriors,
+                 aspect: float, max_ground_height: float = MAX_GROUND_HEIGHT) -> dict[str, tuple[float, float]]:
+    """(w, h) in canvas units per entity id (see the module docstring).
+
+    Ground objects: typical sizes in metres, compressed by ``gamma`` (each side times sqrt(w h) ** (gamma - 1))
+    and put on one scene scale. ``gamma`` starts at :data:`SIZE_GAMMA`; when the smallest object would then be
+    drawn smaller than :data:`MIN_VISIBLE_SIDE` (a dog beside a bus, a cup on a table, a castle beside a
+    cup), ``gamma`` is lowered (bisection, down to :data:`MIN_SIZE_GAMMA`) until it is not: the ratios shrink,
+    their order is kept, the large object gives up size rather than the small one becoming a speck.
+    """
+    factor = {e.id: size_factor(e.properties) for e in entities}
+    metres_raw = {e.id: priors.drawn_size(e.label, priors.size_m(e.label)) for e in entities
+                  if not priors.is_sky(e.label)}
+    sizes: dict[str, tuple[float, float]] = {}
+    if metres_raw:
+        def smallest(sz: dict[str, tuple[float, float]]) -> float:  # geometric mean: a bottle may be thin
+            return min(math.sqrt(w * h) for w, h in sz.values())
+
+        args = (metres_raw, factor, constraints, aspect, max_ground_height)
+        sizes = _ground_sizes(*args, SIZE_GAMMA)
+        if smallest(sizes) < MIN_VISIBLE_SIDE:
+            lo_sizes = _ground_sizes(*args, MIN_SIZE_GAMMA)
+            if smallest(lo_sizes) < MIN_VISIBLE_SIDE:
+                sizes = lo_sizes
+            else:
+                lo, hi = MIN_SIZE_GAMMA, SIZE_GAMMA  # invariant: lo visible, hi not
+                for _ in range(8):
+                    mid = (lo + hi) / 2
+                    if smallest(_ground_sizes(*args, mid)) >= MIN_VISIBLE_SIDE:
+                        lo = mid
+                    else:
+                        hi = mid
+                sizes = _ground_sizes(*args, lo)
+    for e in entities:
+        w, h = sizes.get(e.id) or priors.drawn_size(e.label, priors.sky_size(e.label))
+        w, h = w * factor[e.id], h * factor[e.id]
+        # keep inside the canvas, and visible
+        shrink = min(1.0, 0.95 * aspect / w, 0.95 / h)
+        w, h = w * shrink, h * shrink
+        grow = max(1.0, MIN_SIDE / max(min(w, h), 1e-9))
+        grow = min(grow, 0.95 * aspect / w, 0.95 / h)
+        sizes[e.id] = (w * grow, h * grow)
+    # containment needs the sizes to agree: A in B smaller than B, A around B larger
+    for c in constraints:
+        if c.relation == Relation.IN and c.themes[0] in sizes:
+            (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
+            f = min(1.0, 0.7 * wb / w, 0.7 * hb / h)
+            sizes[c.agent] = (w * f, h * f)
+        elif c.relation == Relation.AROUND and c.themes[0] in sizes:
+            (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
+            f = max(1.0, 1.3 * wb / w, 1.3 * hb / h)
+            f = min(f, 0.95 * aspect / w, 0.95 / h)
+            sizes[c.agent] = (w * f, h * f)
+    return sizes
