@@ -7,7 +7,6 @@ determined by (text, seed, edits in effect); :meth:`Pipeline.replay` rebuilds it
 
 from __future__ import annotations
 
-import dataclasses
 import io
 import json
 import threading
@@ -23,8 +22,7 @@ from PIL import Image
 
 from app import language, layout, motion
 from app.errors import SketchbotInputError
-from app.language.model import Description, EditCommand, EditKind, Entity, RelationFrame
-from app.layout.drm import CONTEXT_NODE, scene_drm
+from app.language.model import Description, EditCommand, EditKind
 from app.layout.model import Layout
 from app.motion import export as motion_export
 from app.motion.model import Drawing
@@ -173,7 +171,7 @@ class Pipeline:
                 command = language.parse_edit(edit_text, state.description.entities, _previous_target(state))
             if command.kind is EditKind.UNDO:
                 raise SketchbotInputError("'undo' goes back to the previous revision: use the undo action")
-            description = _edited_description(state.description, command)
+            description = layout.edited_description(state.description, command)
             self._check_object_count(description, "the edit would make it")
         # An edit changes the layout inside the tuning supervisor's run (scene stage), not by replanning.
         report(ProgressEvent("stage_skipped", "layout", {"reason": "the edit moves objects within the scene stage"}))
@@ -182,7 +180,6 @@ class Pipeline:
                 state.scene, state.layout, state.description, command, seed=state.seed,
                 on_event=self._events(report),
             )
-        lay = _with_current_drm(lay, description)
         return self._draw(
             state.text, state.seed, [*state.edits, edit_text], [*state.edit_commands, command],
             description, lay, scene, timings, report,
@@ -305,39 +302,6 @@ def _previous_target(state: SceneState) -> str | None:
         if command.target is not None:
             return command.target
     return None
-
-
-def _edited_description(description: Description, command: EditCommand) -> Description:
-    """The description as an add or remove edit leaves it (other edits keep it as it is)."""
-    if command.kind is EditKind.ADD and command.new_entities:
-        entities: tuple[Entity, ...] = (*description.entities, *command.new_entities)
-        frames = description.frames
-        if command.relation is not None and command.theme is not None:
-            frames = (*frames, *(RelationFrame(e.id, command.relation, (command.theme,)) for e in command.new_entities))
-        return dataclasses.replace(description, entities=entities, frames=frames)
-    if command.kind is EditKind.REMOVE and command.target is not None:
-        gone = command.target
-        return dataclasses.replace(
-            description,
-            entities=tuple(e for e in description.entities if e.id != gone),
-            frames=tuple(f for f in description.frames if f.agent != gone and gone not in f.themes),
-        )
-    return description
-
-
-def _with_current_drm(lay: Layout, description: Description) -> Layout:
-    """The layout with the DRM of the description's current objects (after an add or a remove edit)."""
-    ids = [e.id for e in description.entities]
-    if list(lay.drm_nodes) == ids and lay.drm.shape == (len(ids), len(ids)):
-        return lay
-    sdrm = scene_drm(description)
-    return dataclasses.replace(
-        lay,
-        drm=sdrm.drm[1:, 1:].copy(),
-        drm_nodes=ids,
-        context_drm=sdrm.drm,
-        order=[node for node in sdrm.order if node != CONTEXT_NODE],
-    )
 
 
 def _png(image: np.ndarray) -> bytes:

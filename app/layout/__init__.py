@@ -1,6 +1,6 @@
 """Layout stage: DRM ordering, context inference, learned spatial priors and placement (section 4.4.2).
 
-Entry points: :func:`plan_layout`, :func:`place_relative`, :func:`check_relations`; the task-planner side
+Entry points: :func:`plan_layout`, :func:`apply_edit` (edits), :func:`check_relations`; the task-planner side
 of the DRM (eq. 2.3-2.9) is in :mod:`app.layout.drm`.
 """
 
@@ -21,7 +21,7 @@ from app.layout.drm import (
     subtask_order,
     task_drm,
 )
-from app.layout.incremental import place_free, place_relative
+from app.layout.incremental import apply_edit, edited_description
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.placement import plan_layout
 from app.layout.predicates import check_relations, violation
@@ -41,16 +41,16 @@ __all__ = [
     "RelationCheck",
     "SceneDRM",
     "SpatialPriors",
+    "apply_edit",
     "check_relations",
     "close_drm",
     "drm_error",
     "drm_order",
+    "edited_description",
     "f_drm",
     "infer_context",
     "initial_drm",
     "lyapunov",
-    "place_free",
-    "place_relative",
     "plan_layout",
     "scene_drm",
     "subtask_order",

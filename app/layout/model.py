@@ -10,6 +10,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from app.layout.drm import DEPENDENT, initial_drm
+
 #: A4 landscape, width / height.
 A4_LANDSCAPE_ASPECT = 297.0 / 210.0
 
@@ -80,6 +82,30 @@ class Layout:
     # ``drm`` is this matrix without the context row and column (same order: every object depends on it)
     context_drm: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int8))
     missing_assets: list[str] = field(default_factory=list)  # object ids whose label ``has_asset`` refused
+
+    def __post_init__(self) -> None:
+        """Check that the DRM is the objects' (a stale DRM after an edit is a bug, not a layout).
+
+        A layout made by hand with none of ``drm``, ``drm_nodes`` and ``context_drm`` gets the DRM of mutually
+        independent objects (DRM_init, section 2.5.2.2), each depending on the context only.
+        """
+        ids = [o.id for o in self.objects]
+        n = len(ids)
+        if n and not self.drm_nodes and self.drm.size == 0 and self.context_drm.size == 0:
+            self.drm = initial_drm(n)
+            self.drm_nodes = list(ids)
+            self.context_drm = initial_drm(n + 1)
+            self.context_drm[1:, 0] = DEPENDENT
+            self.context_drm[0, 1:] = -DEPENDENT
+        if list(self.drm_nodes) != ids:
+            raise ValueError(f"the layout's DRM is of {list(self.drm_nodes)}, its objects are {ids}")
+        if self.drm.shape != (n, n):
+            raise ValueError(f"the layout's DRM has shape {self.drm.shape}, not {(n, n)} for {n} objects")
+        if self.context_drm.shape != (n + 1, n + 1):
+            raise ValueError(f"the layout's context DRM has shape {self.context_drm.shape}, not {(n + 1, n + 1)} "
+                             f"for {n} objects and the context")
+        if len(set(self.order)) != len(self.order) or not set(self.order) <= set(ids):
+            raise ValueError(f"the layout's placement order {self.order} is not an order of its objects {ids}")
 
     def object(self, object_id: str) -> LayoutObject:
         for o in self.objects:

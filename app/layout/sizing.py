@@ -14,6 +14,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+import numpy as np
+
 from app.language.model import Entity, Relation
 from app.layout.drm import Constraint
 from app.layout.kinds import SIZE_WORDS
@@ -168,3 +170,39 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             f = min(f, 0.95 * aspect / w, 0.95 / h)
             sizes[c.agent] = (w * f, h * f)
     return sizes
+
+
+def size_beside(entity: Entity, theme_label: str, theme_box: tuple[float, float, float, float],
+                priors: SpatialPriors, aspect: float) -> tuple[float, float]:
+    """(w, h) in canvas units of an object added relative to a theme: on the scale of the theme (its canvas
+    height per metre; a sky theme gives the scale of a person-sized ground object), kept inside the canvas,
+    recognisable (:data:`MIN_VISIBLE_SIDE`) and at least :data:`MIN_SIDE`. Sky objects take their sky size.
+    ``theme_box`` is in canvas units."""
+    if priors.is_sky(entity.label):
+        return priors.drawn_size(entity.label, priors.sky_size(entity.label))
+    tm = priors.drawn_size(theme_label, priors.size_m(theme_label))
+    s = theme_box[3] / tm[1] if not priors.is_sky(theme_label) else MAX_GROUND_HEIGHT / 1.7
+    em = priors.drawn_size(entity.label, priors.size_m(entity.label))
+    f = size_factor(entity.properties)
+    w, h = em[0] * s * f, em[1] * s * f
+    shrink = min(1.0, 0.95 * aspect / w, 0.95 / h)
+    grow = max(1.0, MIN_VISIBLE_SIDE / math.sqrt(w * h * shrink * shrink))
+    grow = min(grow, 0.95 * aspect / (w * shrink), 0.95 / (h * shrink))
+    return max(w * shrink * grow, MIN_SIDE), max(h * shrink * grow, MIN_SIDE)
+
+
+def size_among(entity: Entity, others: Sequence[Entity], heights: dict[str, float], priors: SpatialPriors,
+               aspect: float, max_ground_height: float = MAX_GROUND_HEIGHT) -> tuple[float, float]:
+    """(w, h) in canvas units of an object added with no relation to ``others`` (drawn ``heights`` in canvas
+    units): the size :func:`object_sizes` gives it among them, brought to the scale the scene has now (the median
+    ratio of the present heights of its ground objects to the recomputed ones: edits such as zoom_in may have
+    changed it)."""
+    sizes = object_sizes([*others, entity], [], priors, aspect, max_ground_height)
+    ratios = [heights[o.id] / sizes[o.id][1] for o in others if not priors.is_sky(o.label)]
+    w, h = sizes[entity.id]
+    if not priors.is_sky(entity.label) and ratios:
+        r = float(np.median(ratios))
+        w, h = w * r, h * r
+        shrink = min(1.0, 0.95 * aspect / w, max_ground_height / h)
+        w, h = w * shrink, h * shrink
+    return w, h

@@ -6,17 +6,19 @@ Entry points: :class:`EmbeddedLibrary` (the bundled, offline :class:`ImageSource
 ImageSource protocol, FolderSource), ``library`` (FTS5 label index), ``render`` (resvg / Pillow cut-outs),
 ``compose`` (z-order occlusion), ``verified`` (verified library, detector / segmenter protocols),
 ``segment`` (DeepLabV3 / GrabCut), ``web`` (Openverse, Wikimedia Commons, SSRF-guarded fetcher),
-``generator`` (the supervisor-driven executor).
+``generator`` (the supervisor-driven executor), ``editing`` (the edits under the tuning supervisor),
+``supervision`` (one call's trace and counters), ``boxes`` (pixel box arithmetic).
 """
 
 from __future__ import annotations
 
 from app.scene.compose import Placement, compose, fit_box
-from app.scene.generator import GenerationStats, SceneGenerator, SupervisionError, sources_from_env
+from app.scene.generator import SceneGenerator, sources_from_env
 from app.scene.library import Asset, EmbeddedLibrary
 from app.scene.model import ObjectInstance, Provenance, Scene
 from app.scene.render import Cutout, rasterise
 from app.scene.sources import Candidate, Fetched, FetchError, FolderSource, ImageSource
+from app.scene.supervision import GenerationStats, SupervisionError
 from app.scene.verified import (
     Detection,
     Detector,

@@ -10,56 +10,52 @@ comparison report.
   the attempt bound allows, else stop (the object is reported missing, never substituted).
 - S2, scene synthesis (:func:`~app.des.models.scene.synthesis_supervisor`): retrieve_img (from the verified
   library) -> resize (fit the layout box) -> merge (into the scene, drawn in z order).
-- Tuning (:func:`~app.des.models.scene.tuning_supervisor`) for the edits: zoom_in / zoom_out / move +
-  merge, change_img + resize + merge, add + retrieve_img + resize + merge, remove + merge.
+- Tuning (:func:`~app.des.models.scene.tuning_supervisor`) for the edits (:mod:`app.scene.editing`): zoom_in /
+  zoom_out / move + merge, change_img + resize + merge, add + retrieve_img + resize + merge, remove + merge.
 
 Every executed event is recorded as ``"event(object_id)"`` in ``Scene.trace`` and reported to
 ``on_event(trace_entry, info)``. Generation is deterministic given the seed: the seed picks which of the
-candidate pictures S1 tries first (weighted towards the source's top ranks).
+candidate pictures S1 tries first (weighted towards the source's top ranks). A generator keeps no state of
+a call (that is the call's :class:`~app.scene.supervision.SupervisedRun`): threads may share one.
 """
 
 from __future__ import annotations
 
+import threading
 import zlib
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from app.des import Automaton, SupervisorRuntime
 from app.des.models.scene import (
-    ADD,
     AFFIRMATIVE,
     CHANGE_IMG,
     COMPARE,
     DETECT,
     MERGE,
     MERGED,
-    MOVE,
     NEGATIVE,
-    READY,
-    REMOVE,
     RESIZE,
     RETRIEVE_IMG,
     SAVE,
     SAVED,
     SEGMENT,
     STOP,
-    ZOOM_IN,
-    ZOOM_OUT,
     retrieval_supervisor,
     synthesis_supervisor,
-    tuning_supervisor,
 )
 from app.errors import SketchbotInputError
-from app.language.model import Description, EditCommand, EditKind, Entity, RelationFrame
+from app.language.model import Description, EditCommand
 from app.layout.model import Layout, LayoutObject
 from app.scene.compose import Paper, Placement, colour_of, compose, fit_box, size_factor
+from app.scene.editing import edit_scene
 from app.scene.library import EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
 from app.scene.render import SHARED_CUTOUTS, content_aspect
 from app.scene.segment import DeepLabSegmenter, PhotoSegmenter, TitleDetector
 from app.scene.sources import Candidate, Fetched, FetchError, ImageSource
+from app.scene.supervision import Drawn, EventCallback, GenerationStats, SupervisedRun, SupervisionError, step
 from app.scene.verified import (
     CuratedDetector,
     Detector,
@@ -70,59 +66,8 @@ from app.scene.verified import (
     compare_labels,
 )
 
-EventCallback = Callable[[str, dict], None]
-
-#: default zoom factors when an edit gives none ("make the dog bigger").
-ZOOM_IN_FACTOR = 1.25
-ZOOM_OUT_FACTOR = 0.8
 #: How strongly the first picture tried prefers the layout box's shape (per unit of |log aspect ratio|).
 SHAPE_FIT = 3.0
-
-
-class _Generation:
-    """Book-keeping of one generate / apply_edit call: the trace and the callback."""
-
-    def __init__(self, on_event: EventCallback | None) -> None:
-        self.trace: list[str] = []
-        self.on_event = on_event
-        self.obj = ""
-
-    def callback(self, event: str, info: dict) -> None:
-        entry = f"{event}({self.obj})"
-        self.trace.append(entry)
-        if self.on_event is not None:
-            self.on_event(entry, {**info, "event": event, "object": self.obj})
-
-
-class SupervisionError(RuntimeError):
-    """The supervisor cannot follow what happened (an uncontrollable event it does not admit) or the
-    generation livelocked past the event budget. Never raised under the chapter-4 supervisors, which are
-    controllable and nonblocking; the ablation bench provokes it with weaker models."""
-
-
-def _step(rt: SupervisorRuntime, event: str) -> None:
-    """Fire an event the supervisor enables (the generator checks ψ(x) before acting)."""
-    if event not in rt.enabled():
-        en = ", ".join(sorted(rt.enabled())) or "none"
-        raise SupervisionError(f"{rt.automaton.name}: {event} is not enabled in state {rt.state} (enabled: {en})")
-    rt.fire(event)
-
-
-@dataclass
-class _Drawn:
-    """An object in the scene: its instance record and the picture it was drawn from."""
-
-    instance: ObjectInstance
-    image: VerifiedImage
-
-
-@dataclass
-class GenerationStats:
-    """Counters of the last generation (used by the ablation bench)."""
-
-    attempts: dict[str, int] = field(default_factory=dict)
-    fetch_failures: int = 0
-    rejections: int = 0
 
 
 class SceneGenerator:
@@ -172,8 +117,10 @@ class SceneGenerator:
         self.retrieval_model = retrieval_model
         self.max_events_per_object = max_events_per_object
         self._cutouts = SHARED_CUTOUTS
+        # the papers of the backgrounds drawn so far; the lock keeps two calls from building one twice
         self._papers: dict[str, Paper] = {}
-        self.stats = GenerationStats()
+        self._papers_lock = threading.Lock()
+        self.stats = GenerationStats()  # the counters of the last generate / apply_edit call to finish
 
     # ------------------------------------------------------------------ labels
     def canonical(self, label: str) -> str:
@@ -245,36 +192,36 @@ class SceneGenerator:
                 fit[i] = np.exp(-SHAPE_FIT * abs(np.log((a.box[2] / a.box[3]) / box_aspect)))
         return fit
 
-    def _evaluate(self, gen: _Generation, label: str, order: list[Candidate]) -> VerifiedImage | None:
+    def _evaluate(self, run: SupervisedRun, label: str, order: list[Candidate]) -> VerifiedImage | None:
         """Run S1 over candidates in the given order; the verified image, or None (object missing)."""
-        rt = SupervisorRuntime(self.retrieval_model(self.max_attempts), on_event=gen.callback)
+        rt = SupervisorRuntime(self.retrieval_model(self.max_attempts), on_event=run.callback)
         idx = 0
         fetched: Fetched | None = None
         found = detected_verified = False
         if not order:
-            _step(rt, STOP)
+            step(rt, STOP)
             return None
         steps = 0
         while not rt.is_marked():
             steps += 1
             if steps > self.max_events_per_object:
-                raise SupervisionError(f"{rt.automaton.name}: livelock, {gen.obj} still in state {rt.state} after "
+                raise SupervisionError(f"{rt.automaton.name}: livelock, {run.obj} still in state {rt.state} after "
                                        f"{self.max_events_per_object} steps")
             enabled = rt.enabled()
             if RETRIEVE_IMG in enabled or CHANGE_IMG in enabled:
                 ev = RETRIEVE_IMG if RETRIEVE_IMG in enabled else CHANGE_IMG
                 if ev == CHANGE_IMG:
                     if idx + 1 >= len(order) and STOP in enabled:
-                        _step(rt, STOP)  # no other picture to change to
+                        step(rt, STOP)  # no other picture to change to
                         break
                     idx = (idx + 1) % len(order)  # a model without a stop walks the ranking again
                 try:
                     fetched = self._fetch(order[idx])
                 except FetchError:
                     fetched = None
-                    self.stats.fetch_failures += 1
-                _step(rt, ev)
-                self.stats.attempts[gen.obj] = self.stats.attempts.get(gen.obj, 0) + 1
+                    run.stats.fetch_failures += 1
+                step(rt, ev)
+                run.stats.attempts[run.obj] = run.stats.attempts.get(run.obj, 0) + 1
             elif DETECT in enabled:
                 detection = None
                 if fetched is not None:
@@ -282,33 +229,33 @@ class SceneGenerator:
                         detection = self.detector.detect(label, order[idx], fetched)
                     except FetchError:
                         detection = None
-                _step(rt, DETECT)
+                step(rt, DETECT)
                 found = detection is not None and compare_labels(label, detection, self.same_object)
                 detected_verified = bool(detection is not None and detection.verified)
-                _step(rt, COMPARE)
+                step(rt, COMPARE)
                 if not found:
-                    self.stats.rejections += 1
-                _step(rt, AFFIRMATIVE if found else NEGATIVE)  # uncontrollable: the verdict observed
+                    run.stats.rejections += 1
+                step(rt, AFFIRMATIVE if found else NEGATIVE)  # uncontrollable: the verdict observed
             elif SEGMENT in enabled:
                 assert fetched is not None
                 try:
                     cut, ok = self.segmenter.segment(label, order[idx], fetched)
                 except FetchError:
                     cut, ok = fetched, False
-                _step(rt, SEGMENT)
+                step(rt, SEGMENT)
                 image = VerifiedImage(label=self.canonical(label), candidate=order[idx], fetched=cut,
                                       verified=ok and detected_verified)
                 self.verified.save(image)
-                _step(rt, SAVE)
+                step(rt, SAVE)
             elif STOP in enabled:
-                _step(rt, STOP)
+                step(rt, STOP)
             else:  # pragma: no cover - the supervisor is nonblocking; this would be a model bug
                 raise RuntimeError(f"{rt.automaton.name}: stuck in state {rt.state}")
         if rt.state == SAVED:
             return self.verified.find(self.canonical(label), order[idx].key)
         return None  # MISSING: attempts exhausted or nothing to try
 
-    def _obtain(self, gen: _Generation, label: str, properties: Sequence[str], rng: np.random.Generator,
+    def obtain(self, run: SupervisedRun, label: str, properties: Sequence[str], rng: np.random.Generator,
                 box_aspect: float | None = None) -> VerifiedImage | None:
         """The picture for an object. Per source in order, one bounded S1 run over its candidates (the seed
         picks which of the first source's pictures is tried first); the next source (e.g. the embedded
@@ -327,53 +274,53 @@ class SceneGenerator:
         else:
             groups = [[]]  # S1 still runs: with nothing to retrieve it stops at once (object missing)
         for group in groups:
-            image = self._evaluate(gen, label, group)
+            image = self._evaluate(run, label, group)
             if image is not None:
                 return image
         return None
 
-    def _box_aspect(self, box: tuple[float, float, float, float]) -> float | None:
+    def box_aspect(self, box: tuple[float, float, float, float]) -> float | None:
         """Width / height in pixels of a normalised layout box."""
         w, h = box[2] * self.width, box[3] * self.height
         return w / h if w > 0 and h > 0 else None
 
     # ------------------------------------------------------------------ S2 / tuning helpers
-    def _fit(self, image: VerifiedImage, box: tuple[float, float, float, float], properties: Sequence[str],
+    def fit(self, image: VerifiedImage, box: tuple[float, float, float, float], properties: Sequence[str],
              ) -> tuple[int, int, int, int]:
         x, y, w, h = box
         px = (x * self.width, y * self.height, w * self.width, h * self.height)
         scale = size_factor(properties) if self.apply_size_adjectives else 1.0
         return fit_box(content_aspect(image.fetched), px, scale)
 
-    def _instance(self, obj: LayoutObject, image: VerifiedImage, box_px: tuple[int, int, int, int],
+    def instance(self, obj: LayoutObject, image: VerifiedImage, box_px: tuple[int, int, int, int],
                   properties: Sequence[str]) -> ObjectInstance:
         return ObjectInstance(id=obj.id, label=obj.label, box_px=box_px, z=obj.z, flip=obj.flip,
                               asset=image.candidate.provenance, verified=image.verified, colour=colour_of(properties))
 
-    def _synthesise(self, gen: _Generation, obj: LayoutObject, image: VerifiedImage, properties: Sequence[str],
-                    ) -> _Drawn:
+    def _synthesise(self, run: SupervisedRun, obj: LayoutObject, image: VerifiedImage, properties: Sequence[str],
+                    ) -> Drawn:
         """S2: retrieve_img (verified library) -> resize -> merge."""
-        rt = SupervisorRuntime(synthesis_supervisor(), on_event=gen.callback)
-        _step(rt, RETRIEVE_IMG)
-        box_px = self._fit(image, obj.box, properties)
-        _step(rt, RESIZE)
-        drawn = _Drawn(self._instance(obj, image, box_px, properties), image)
-        _step(rt, MERGE)
+        rt = SupervisorRuntime(synthesis_supervisor(), on_event=run.callback)
+        step(rt, RETRIEVE_IMG)
+        box_px = self.fit(image, obj.box, properties)
+        step(rt, RESIZE)
+        drawn = Drawn(self.instance(obj, image, box_px, properties), image)
+        step(rt, MERGE)
         assert rt.state == MERGED
         return drawn
 
-    def _properties(self, description: Description, obj: LayoutObject) -> tuple[str, ...]:
+    def properties(self, description: Description, obj: LayoutObject) -> tuple[str, ...]:
         try:
             return tuple(description.entity(obj.id).properties)
         except KeyError:
             return tuple(obj.properties)
 
     @staticmethod
-    def _rng(seed: int, object_id: str, salt: str = "") -> np.random.Generator:
+    def object_rng(seed: int, object_id: str, salt: str = "") -> np.random.Generator:
         return np.random.default_rng([int(seed) & 0xFFFFFFFF, zlib.crc32(f"{salt}:{object_id}".encode())])
 
     # ------------------------------------------------------------------ composition
-    def _render(self, drawn: Sequence[_Drawn], context: str, seed: int, trace: list[str],
+    def render(self, drawn: Sequence[Drawn], context: str, seed: int, trace: list[str],
                 missing: list[str]) -> Scene:
         placements = []
         for d in drawn:
@@ -385,9 +332,10 @@ class SceneGenerator:
         bg = self.library.background(context, self.width, self.height)
         paper = None
         if bg is not None:
-            paper = self._papers.get(bg[0].asset_id)
-            if paper is None:
-                paper = self._papers[bg[0].asset_id] = Paper.from_background(bg[1])
+            with self._papers_lock:
+                paper = self._papers.get(bg[0].asset_id)
+                if paper is None:
+                    paper = self._papers[bg[0].asset_id] = Paper.from_background(bg[1])
         raster, preview, masks = compose(self.width, self.height, placements, paper)
         return Scene(width=self.width, height=self.height, context=context, seed=seed,
                      instances=[d.instance for d in drawn], raster=raster, preview=preview, masks=masks,
@@ -398,110 +346,40 @@ class SceneGenerator:
     def generate(self, layout: Layout, description: Description, *, seed: int,
                  on_event: EventCallback | None = None) -> Scene:
         """Generate the scene of a layout: S1 then S2 per object in DRM order, then compose in z order."""
-        gen = _Generation(on_event)
-        self.stats = GenerationStats()
+        run = SupervisedRun(on_event)
         by_id = {o.id: o for o in layout.objects}
         order = [i for i in layout.order if i in by_id] + [o.id for o in layout.objects if o.id not in layout.order]
-        drawn: list[_Drawn] = []
+        drawn: list[Drawn] = []
         missing: list[str] = []
         for oid in order:
             obj = by_id[oid]
-            gen.obj = oid
-            props = self._properties(description, obj)
-            image = self._obtain(gen, obj.label, props, self._rng(seed, oid), self._box_aspect(obj.box))
+            run.obj = oid
+            props = self.properties(description, obj)
+            image = self.obtain(run, obj.label, props, self.object_rng(seed, oid), self.box_aspect(obj.box))
             if image is None:
                 missing.append(obj.label)
                 continue
-            drawn.append(self._synthesise(gen, obj, image, props))
-        return self._render(drawn, layout.context, seed, gen.trace, missing)
+            drawn.append(self._synthesise(run, obj, image, props))
+        self.stats = run.stats
+        return self.render(drawn, layout.context, seed, run.trace, missing)
 
     def apply_edit(self, scene: Scene, layout: Layout, description: Description, edit: EditCommand, *, seed: int,
                    on_event: EventCallback | None = None) -> tuple[Scene, Layout]:
-        """One edit through the tuning supervisor; a new scene and layout (the inputs are not modified).
-
-        Objects the edit does not touch keep their picture and placement exactly.
-        """
-        gen = _Generation(on_event)
-        drawn = self._drawn_of(scene)
-        rt = SupervisorRuntime(tuning_supervisor(), on_event=gen.callback)
-        kind = EditKind(edit.kind)
-        if kind == EditKind.UNDO:
-            raise SketchbotInputError("undo restores the previous revision; it is not an edit of the scene")
-        if kind == EditKind.ADD:
-            return self._edit_add(gen, rt, scene, layout, description, edit, drawn, seed)
-        idx = self._target_index(drawn, edit.target, edit.text)
-        d = drawn[idx]
-        gen.obj = d.instance.id
-        try:
-            obj = layout.object(d.instance.id)
-        except KeyError:
-            raise SketchbotInputError(f"the layout has no object {d.instance.id!r}: scene and layout differ") from None
-        props = self._properties(description, obj)
-        new_layout = layout
-        if kind in (EditKind.ZOOM_IN, EditKind.ZOOM_OUT):
-            factor = edit.factor or (ZOOM_IN_FACTOR if kind == EditKind.ZOOM_IN else ZOOM_OUT_FACTOR)
-            if factor <= 0 or not np.isfinite(factor):
-                raise SketchbotInputError(f"zoom factor must be a positive number, got {factor}")
-            if kind == EditKind.ZOOM_IN and factor < 1:
-                factor = 1.0 / factor
-            if kind == EditKind.ZOOM_OUT and factor > 1:
-                factor = 1.0 / factor
-            _step(rt, ZOOM_IN if kind == EditKind.ZOOM_IN else ZOOM_OUT)
-            box = _scale_box(d.instance.box_px, factor, self.width, self.height)
-            new_obj = replace(obj, box=_scale_norm(obj.box, box[2] / d.instance.box_px[2]))
-            drawn[idx] = _Drawn(replace(d.instance, box_px=box), d.image)
-            new_layout = _replace_object(layout, new_obj)
-            _step(rt, MERGE)
-        elif kind == EditKind.MOVE:
-            _step(rt, MOVE)
-            if edit.relation is not None and edit.theme is not None:
-                theme = self._target_index(drawn, edit.theme, edit.text)
-                theme_id = drawn[theme].instance.id
-                entity = _entity_for(description, obj)
-                new_layout = _place_relative(layout, entity, edit.relation, theme_id, seed)
-                new_obj = new_layout.object(obj.id)
-                box = self._fit(d.image, new_obj.box, props)
-            elif edit.offset is not None:
-                dx, dy = edit.offset
-                box = _shift_box(d.instance.box_px, dx * self.width, dy * self.height, self.width, self.height)
-                ox, oy = (box[0] - d.instance.box_px[0]) / self.width, (box[1] - d.instance.box_px[1]) / self.height
-                x, y, w, h = obj.box
-                new_layout = _replace_object(layout, replace(obj, box=(x + ox, y + oy, w, h)))
-            else:
-                raise SketchbotInputError(f"move of the {obj.label}: say where to (a direction or a relation)")
-            drawn[idx] = _Drawn(replace(d.instance, box_px=box), d.image)
-            _step(rt, MERGE)
-        elif kind == EditKind.CHANGE_IMG:
-            image = self._next_image(gen, obj, props, d.image)
-            if image is None:
-                raise SketchbotInputError(f"there is no other picture of a {obj.label} to change to")
-            gen.obj = obj.id
-            _step(rt, CHANGE_IMG)
-            box = self._fit(image, obj.box, props)
-            _step(rt, RESIZE)
-            drawn[idx] = _Drawn(replace(d.instance, box_px=box, asset=image.candidate.provenance,
-                                        verified=image.verified), image)
-            _step(rt, MERGE)
-        elif kind == EditKind.REMOVE:
-            _step(rt, REMOVE)
-            del drawn[idx]
-            new_layout = _remove_object(layout, obj.id)
-            _step(rt, MERGE)
-        else:  # pragma: no cover - EditKind is closed
-            raise SketchbotInputError(f"unknown edit {edit.kind!r}")
-        assert rt.state == READY
-        new_layout = _recheck(new_layout, description)
-        new_scene = self._render(drawn, scene.context, scene.seed, gen.trace, list(scene.missing))
-        return new_scene, new_layout
+        """One edit through the tuning supervisor (:mod:`app.scene.editing`); a new scene and layout (the inputs
+        are not modified). Objects the edit does not touch keep their picture and placement exactly."""
+        run = SupervisedRun(on_event)
+        edited = edit_scene(self, scene, layout, description, edit, seed=seed, run=run)
+        self.stats = run.stats
+        return edited
 
     # ------------------------------------------------------------------ edit helpers
-    def _drawn_of(self, scene: Scene) -> list[_Drawn]:
+    def drawn_of(self, scene: Scene) -> list[Drawn]:
         """The pictures of a scene's instances (kept on scenes this generator made; library assets re-fetched)."""
         out = []
         for inst in scene.instances:
             kept = scene.pictures.get(inst.id)
             if isinstance(kept, VerifiedImage):
-                out.append(_Drawn(inst, kept))
+                out.append(Drawn(inst, kept))
                 continue
             a = self.library.assets.get(inst.asset.asset_id)
             if a is None:
@@ -509,13 +387,13 @@ class SceneGenerator:
                 if hit is None:
                     raise SketchbotInputError(
                         f"the picture of {inst.id} ({inst.asset.asset_id}) is no longer available")
-                out.append(_Drawn(inst, hit))
+                out.append(Drawn(inst, hit))
                 continue
             cand = self.library.candidate(a, self.canonical(inst.label))
-            out.append(_Drawn(inst, VerifiedImage(self.canonical(inst.label), cand, self.library.fetch(cand))))
+            out.append(Drawn(inst, VerifiedImage(self.canonical(inst.label), cand, self.library.fetch(cand))))
         return out
 
-    def _target_index(self, drawn: Sequence[_Drawn], target: str | None, text: str) -> int:
+    def target_index(self, drawn: Sequence[Drawn], target: str | None, text: str) -> int:
         if not target:
             raise SketchbotInputError(f"which object? the edit {text!r} names none")
         for i, d in enumerate(drawn):
@@ -527,7 +405,7 @@ class SceneGenerator:
         present = ", ".join(d.instance.label for d in drawn) or "nothing"
         raise SketchbotInputError(f"there is no {target} in the scene (it has: {present})")
 
-    def _next_image(self, gen: _Generation, obj: LayoutObject, props: Sequence[str], current: VerifiedImage,
+    def next_image(self, run: SupervisedRun, obj: LayoutObject, props: Sequence[str], current: VerifiedImage,
                     ) -> VerifiedImage | None:
         """The next candidate picture after the current one (rank order, wrapping), verified through S1."""
         cands = self.candidates(obj.label, props)
@@ -537,139 +415,7 @@ class SceneGenerator:
         if not order:
             return None
         hit = self.verified.find(self.canonical(obj.label), order[0].key)
-        return hit if hit is not None else self._evaluate(gen, obj.label, order)
-
-    def _edit_add(self, gen: _Generation, rt: SupervisorRuntime, scene: Scene, layout: Layout,
-                  description: Description, edit: EditCommand, drawn: list[_Drawn], seed: int,
-                  ) -> tuple[Scene, Layout]:
-        entities = list(edit.new_entities)
-        if not entities:
-            if not edit.target:
-                raise SketchbotInputError(f"add what? the edit {edit.text!r} names no object")
-            entities = [Entity(id=_fresh_id(edit.target, [o.id for o in layout.objects]), label=edit.target,
-                               text=edit.target)]
-        new_layout, desc = layout, description
-        # one tuning run (add, retrieve_img, resize, merge) per object: "add two birds" places two
-        for entity in entities:
-            new_layout, desc = self._add_one(gen, rt, new_layout, desc, edit, entity, drawn, seed)
-        new_layout = _recheck(new_layout, desc)
-        return self._render(drawn, scene.context, scene.seed, gen.trace, list(scene.missing)), new_layout
-
-    def _add_one(self, gen: _Generation, rt: SupervisorRuntime, layout: Layout, description: Description,
-                 edit: EditCommand, entity: Entity, drawn: list[_Drawn], seed: int) -> tuple[Layout, Description]:
-        if any(o.id == entity.id for o in layout.objects):
-            entity = replace(entity, id=_fresh_id(entity.label, [o.id for o in layout.objects]))
-        gen.obj = entity.id
-        if edit.relation is not None and edit.theme is not None:
-            theme_id = drawn[self._target_index(drawn, edit.theme, edit.text)].instance.id
-            new_layout = _place_relative(layout, entity, edit.relation, theme_id, seed)
-        else:
-            new_layout = _place_free(layout, entity, seed)
-        obj = new_layout.object(entity.id)
-        image = self._obtain(gen, entity.label, entity.properties, self._rng(seed, entity.id, "add"),
-                             self._box_aspect(obj.box))
-        if image is None:
-            raise SketchbotInputError(f"no picture of a {entity.label} was found to add")
-        gen.obj = entity.id
-        _step(rt, ADD)
-        _step(rt, RETRIEVE_IMG)
-        box = self._fit(image, obj.box, entity.properties)
-        _step(rt, RESIZE)
-        drawn.append(_Drawn(self._instance(obj, image, box, entity.properties), image))
-        _step(rt, MERGE)
-        assert rt.state == READY
-        frames = list(description.frames)
-        if edit.relation is not None and edit.theme is not None:
-            theme_id = drawn[self._target_index(drawn, edit.theme, edit.text)].instance.id
-            frames.append(RelationFrame(agent=entity.id, relation=edit.relation, themes=(theme_id,)))
-        desc = replace(description, entities=(*description.entities, entity), frames=tuple(frames))
-        return new_layout, desc
-
-
-# ---------------------------------------------------------------------- box arithmetic (pixels)
-def _clamp_box(x: float, y: float, w: float, h: float, width: int, height: int) -> tuple[int, int, int, int]:
-    """Shift a box inside the canvas (shrinking it about its bottom centre first if it is larger)."""
-    s = min(1.0, width / w, height / h)
-    if s < 1.0:
-        cx, bottom = x + w / 2, y + h
-        w, h = w * s, h * s
-        x, y = cx - w / 2, bottom - h
-    x = min(max(x, 0.0), width - w)
-    y = min(max(y, 0.0), height - h)
-    return (int(round(x)), int(round(y)), max(1, int(round(w))), max(1, int(round(h))))
-
-
-def _scale_box(box: tuple[int, int, int, int], factor: float, width: int, height: int) -> tuple[int, int, int, int]:
-    """Scale about the bottom centre, clamped to the canvas."""
-    x, y, w, h = box
-    nw, nh = w * factor, h * factor
-    cx, bottom = x + w / 2, y + h
-    return _clamp_box(cx - nw / 2, bottom - nh, nw, nh, width, height)
-
-
-def _shift_box(box: tuple[int, int, int, int], dx: float, dy: float, width: int, height: int,
-               ) -> tuple[int, int, int, int]:
-    x, y, w, h = box
-    return _clamp_box(x + dx, y + dy, w, h, width, height)
-
-
-def _scale_norm(box: tuple[float, float, float, float], factor: float) -> tuple[float, float, float, float]:
-    x, y, w, h = box
-    nw, nh = w * factor, h * factor
-    return (x + w / 2 - nw / 2, y + h - nh, nw, nh)
-
-
-# ---------------------------------------------------------------------- layout helpers
-def _replace_object(layout: Layout, obj: LayoutObject) -> Layout:
-    return replace(layout, objects=[obj if o.id == obj.id else o for o in layout.objects])
-
-
-def _remove_object(layout: Layout, object_id: str) -> Layout:
-    return replace(layout, objects=[o for o in layout.objects if o.id != object_id],
-                   order=[i for i in layout.order if i != object_id],
-                   relations=[r for r in layout.relations if r.agent != object_id and object_id not in r.themes])
-
-
-def _fresh_id(label: str, taken: Sequence[str]) -> str:
-    base = "_".join(label.lower().split()) or "object"
-    n = 1
-    while f"{base}_{n}" in taken:
-        n += 1
-    return f"{base}_{n}"
-
-
-def _entity_for(description: Description, obj: LayoutObject) -> Entity:
-    try:
-        return description.entity(obj.id)
-    except KeyError:
-        return Entity(id=obj.id, label=obj.label, text=obj.label, properties=obj.properties)
-
-
-def _place_relative(layout: Layout, entity: Entity, relation: object, theme_id: str, seed: int) -> Layout:
-    try:
-        from app.layout import place_relative
-    except ImportError as exc:  # the layout stage provides it
-        raise SketchbotInputError("placing an object relative to another needs app.layout.place_relative") from exc
-    return place_relative(layout, entity, relation, theme_id, seed=seed)
-
-
-def _place_free(layout: Layout, entity: Entity, seed: int) -> Layout:
-    """An added object with no relation: placed by the layout stage like an unrelated object of the scene
-    (on its scale, on the context's ground line or at a sky height, away from the others)."""
-    from app.layout import place_free
-
-    return place_free(layout, entity, seed=seed)
-
-
-def _recheck(layout: Layout, description: Description) -> Layout:
-    """Recompute the relation checks of the frames whose objects are all still in the layout."""
-    try:
-        from app.layout import check_relations
-    except ImportError:
-        return layout
-    ids = {o.id for o in layout.objects}
-    frames = [f for f in description.frames if f.agent in ids and all(t in ids for t in f.themes)]
-    return replace(layout, relations=check_relations(layout.objects, frames, aspect=layout.aspect))
+        return hit if hit is not None else self._evaluate(run, obj.label, order)
 
 
 def sources_from_env(env: dict[str, str] | None = None, library: EmbeddedLibrary | None = None) -> list[ImageSource]:

@@ -1,4 +1,4 @@
-"""plan_layout / place_relative: DRM-ordered placement from the learned priors (section 4.4.2)."""
+"""plan_layout: DRM-ordered placement from the learned priors (section 4.4.2)."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from app.errors import SketchbotInputError
-from app.language.model import Entity, Relation
-from app.layout import A4_LANDSCAPE_ASPECT, place_relative, plan_layout
+from app.language.model import Relation
+from app.layout import A4_LANDSCAPE_ASPECT, plan_layout
 from app.layout.arrangement import room_needed, sibling_constraints, z_order
 from app.layout.drm import Constraint, scene_drm
 from app.layout.sampler import PlacedObject
@@ -179,28 +179,6 @@ def test_aspect_is_a4_landscape_by_default(dog_sofa_chair) -> None:
     assert plan_layout(dog_sofa_chair, seed=0).aspect == pytest.approx(A4_LANDSCAPE_ASPECT)
     square = plan_layout(dog_sofa_chair, seed=0, aspect=1.0)
     assert square.aspect == 1.0 and all(inside(o) for o in square.objects)
-
-
-def test_place_relative_adds_and_moves_without_touching_the_rest(dog_sofa_chair) -> None:
-    lay = plan_layout(dog_sofa_chair, seed=0)
-    bird = Entity("bird_1", "bird", "bird")
-    new = place_relative(lay, bird, Relation.ABOVE, "dog_1", seed=1)
-    assert [o.id for o in new.objects] == ["dog_1", "sofa_1", "chair_1", "bird_1"]
-    for o in lay.objects:
-        assert new.object(o.id).box == o.box
-    check = [r for r in new.relations if r.agent == "bird_1"]
-    assert check and check[0].satisfied
-    assert new.object("bird_1").centre[1] < new.object("dog_1").centre[1]
-    # move the chair onto the sofa: it keeps its size, the others keep their boxes, z puts it over the sofa
-    moved = place_relative(new, lay.object("chair_1") and Entity("chair_1", "chair", "chair"), Relation.ON,
-                           "sofa_1", seed=2)
-    chair = moved.object("chair_1")
-    assert chair.box[2:] == pytest.approx(lay.object("chair_1").box[2:])
-    assert moved.object("dog_1").box == lay.object("dog_1").box
-    assert chair.z > moved.object("sofa_1").z
-    assert [r.satisfied for r in moved.relations if r.agent == "chair_1" and r.relation == "on"] == [True]
-    with pytest.raises(SketchbotInputError, match="no object"):
-        place_relative(lay, bird, Relation.ON, "unicorn_1", seed=0)
 
 
 def test_thirty_objects_forty_relations() -> None:

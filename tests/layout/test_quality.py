@@ -7,8 +7,8 @@ import math
 
 import pytest
 
-from app.language.model import Entity, Relation, RelationFrame
-from app.layout import place_free, plan_layout
+from app.language.model import Relation, RelationFrame
+from app.layout import plan_layout
 from app.layout.context import infer_context
 from app.layout.ground import ground_band, support_target
 from app.layout.kinds import GROUND_BANDS
@@ -151,21 +151,6 @@ def test_vehicles_and_farm_animals_are_not_indoors() -> None:
     assert infer_context(["dog", "bus"])[0] != "indoor"
     assert infer_context(["cat", "cow"])[0] != "indoor"
     assert infer_context(["cat", "sofa"])[0] == "indoor"
-
-
-def test_place_free_adds_an_object_on_the_scene_scale() -> None:
-    d = describe([("dog", "dog"), ("sofa", "sofa")], [("dog", Relation.IN_FRONT_OF, ("sofa",), 0)],
-                 context="indoor")
-    lay = plan_layout(d, seed=0)
-    new = place_free(lay, Entity("cat_1", "cat", "cat"), seed=0)
-    assert [o.box for o in new.objects[:2]] == [o.box for o in lay.objects]
-    cat = new.object("cat_1")
-    top, _, bottom = ground_band("indoor", "cat")
-    assert top <= _foot(cat.box) <= bottom
-    assert cat.box[2] * cat.box[3] < lay.object("sofa").box[2] * lay.object("sofa").box[3]
-    assert sorted(o.z for o in new.objects) == [1, 2, 3]
-    with pytest.raises(Exception, match="already"):
-        place_free(new, Entity("cat_1", "cat", "cat"), seed=0)
 
 
 def test_frames_unchanged_types() -> None:

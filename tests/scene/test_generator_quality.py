@@ -9,8 +9,8 @@ import numpy as np
 
 from app.language.model import EditCommand, EditKind, Relation, RelationFrame
 from app.layout.ground import ground_band
+from app.layout.incremental import apply_edit
 from app.scene import SceneGenerator
-from app.scene.generator import _recheck
 from tests.scene.scene_inputs import make_scene_input
 
 
@@ -30,12 +30,13 @@ def test_an_added_object_without_relation_stands_on_the_ground_on_the_scene_scal
     assert int(new.masks["cat_1"].sum()) > 500
 
 
-def test_recheck_uses_the_layout_aspect() -> None:
+def test_edits_recheck_relations_on_the_layout_aspect() -> None:
     # centres 0.25 apart sideways (normalised): near on a narrow canvas, not on a square one
     layout, desc = make_scene_input([("a", "dog", (0.1, 0.5, 0.1, 0.1), 0), ("b", "cat", (0.35, 0.5, 0.1, 0.1), 0)],
                                     (RelationFrame("a", Relation.NEAR, ("b",)),), text="t")
-    square = _recheck(replace(layout, aspect=1.0), desc)
-    narrow = _recheck(replace(layout, aspect=0.5), desc)
+    redraw = EditCommand(EditKind.CHANGE_IMG, "another dog", "a")  # an edit that leaves the boxes as they are
+    square = apply_edit(replace(layout, aspect=1.0), desc, redraw, seed=0)[1]
+    narrow = apply_edit(replace(layout, aspect=0.5), desc, redraw, seed=0)[1]
     assert not square.relations[0].satisfied and narrow.relations[0].satisfied
 
 
