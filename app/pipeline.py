@@ -112,7 +112,6 @@ class Pipeline:
         )
         self.max_objects = max_objects
         self._language_lock = threading.Lock()
-        self._scene_lock = threading.Lock()
 
     def warm_up(self) -> None:
         """Load what the first request would otherwise wait for (the spaCy pipeline, ~1 s; the matching
@@ -158,7 +157,7 @@ class Pipeline:
             self._check_drawable(description)
         with self._stage("layout", report, timings):
             lay = self._plan_layout(description, seed)
-        with self._stage("scene", report, timings), self._scene_lock:
+        with self._stage("scene", report, timings):
             scene = self.generator.generate(lay, description, seed=seed, on_event=self._events(report))
         return self._draw(text, seed, [], [], description, lay, scene, timings, report)
 
@@ -175,7 +174,7 @@ class Pipeline:
             self._check_object_count(description, "the edit would make it")
         # An edit changes the layout inside the tuning supervisor's run (scene stage), not by replanning.
         report(ProgressEvent("stage_skipped", "layout", {"reason": "the edit moves objects within the scene stage"}))
-        with self._stage("scene", report, timings), self._scene_lock:
+        with self._stage("scene", report, timings):
             scene, lay = self.generator.apply_edit(
                 state.scene, state.layout, state.description, command, seed=state.seed,
                 on_event=self._events(report),
