@@ -18,6 +18,7 @@ from __future__ import annotations
 import io
 import os
 import re
+import threading
 from collections.abc import Callable
 from pathlib import Path
 
@@ -141,6 +142,7 @@ class DeepLabSegmenter:
         self.device, self.max_side = device, max_side
         self._model = model
         self._transforms = transforms
+        self._load_lock = threading.Lock()  # generations share a segmenter: the network is loaded once
 
     @staticmethod
     def _weights():
@@ -171,15 +173,16 @@ class DeepLabSegmenter:
         return cls.weights_path()
 
     def _load(self):
-        if self._model is None:
-            if not self.available():
-                raise FetchError("DeepLabV3 weights are not cached; run 'sketchbot models fetch'")
-            from torchvision.models.segmentation import deeplabv3_mobilenet_v3_large
+        with self._load_lock:
+            if self._model is None:
+                if not self.available():
+                    raise FetchError("DeepLabV3 weights are not cached; run 'sketchbot models fetch'")
+                from torchvision.models.segmentation import deeplabv3_mobilenet_v3_large
 
-            w = self._weights()
-            self._model = deeplabv3_mobilenet_v3_large(weights=w).eval().to(self.device)
-            self._transforms = w.transforms()
-        return self._model
+                w = self._weights()
+                self._transforms = w.transforms()
+                self._model = deeplabv3_mobilenet_v3_large(weights=w).eval().to(self.device)
+            return self._model
 
     def label_map(self, rgba: np.ndarray) -> np.ndarray:
         """Per-pixel VOC class index (H x W int), the dissertation's 2-D label matrix."""

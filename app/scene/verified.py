@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import sqlite3
 import threading
 import time
@@ -154,7 +155,8 @@ class SqliteVerifiedLibrary:
         sha = hashlib.sha256(data).hexdigest()
         path = self.root / "images" / sha
         if not path.exists():
-            tmp = path.with_suffix(".tmp")
+            # a temporary file of this writer's own: two generations saving one picture at once each rename theirs
+            tmp = path.with_name(f"{sha}.{os.getpid()}.{threading.get_ident()}.tmp")
             tmp.write_bytes(data)
             tmp.replace(path)
         return sha

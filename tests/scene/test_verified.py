@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 import pytest
 
 from app.scene import EmbeddedLibrary, FetchError, FolderSource, SceneGenerator, SqliteVerifiedLibrary
 from app.scene.generator import sources_from_env
+from app.scene.verified import VerifiedImage
 from tests.scene.scene_inputs import make_scene_input
 
 
@@ -25,6 +28,25 @@ def test_sqlite_verified_library_is_reused_across_generators(tmp_path, dog_sofa)
     assert img.candidate.provenance == first.instance("dog_1").asset and img.verified
     assert img.fetched == lib._fetch(img.key)  # bytes, line art, content box and stroke width round-trip
     assert reopened.find("dog", "no-such-key") is None
+
+
+def test_two_threads_saving_one_picture_both_succeed(tmp_path) -> None:
+    lib = EmbeddedLibrary.default()
+    cand = lib.search("dog")[0]
+    image = VerifiedImage("dog", cand, lib.fetch(cand))
+    store = SqliteVerifiedLibrary(tmp_path / "verified")
+    images = tmp_path / "verified" / "images"
+
+    def save_again_and_again(_: int) -> None:
+        for _ in range(100):
+            for blob in images.iterdir():  # as if it were new: the race is in writing the file
+                if blob.suffix != ".tmp":
+                    blob.unlink(missing_ok=True)
+            store.save(image)
+
+    with ThreadPoolExecutor(2) as pool:
+        list(pool.map(save_again_and_again, range(2)))  # re-raises a worker's error
+    assert store.find("dog", cand.key) is not None and not list(images.glob("*.tmp"))
 
 
 def test_folder_source(tmp_path) -> None:
