@@ -215,10 +215,14 @@ def test_themes_leave_room_for_their_dependents() -> None:
     sizes = {"a": (0.2, 0.3), "b": (0.3, 0.3), "c": (0.1, 0.1)}
     cons = [Constraint("a", Relation.LEFT_OF, ("b",), 0), Constraint("c", Relation.LEFT_OF, ("a",), 1),
             Constraint("c", Relation.ON, ("b",), 2)]
-    need = room_needed(["b", "a", "c"], cons, sizes)
-    assert need["b"][0] == pytest.approx(0.8 * 0.2 + 0.8 * 0.1)  # a, then c, on b's left
-    assert need["a"][0] == pytest.approx(0.08)
-    assert need["b"][2] == pytest.approx(0.07)  # c on top of b
+    need = room_needed(["b", "a", "c"], cons, sizes)  # (left, right, top, bottom)
+    assert need["b"][0] > need["a"][0] > 0  # a on b's left, and c on a's left: b leaves room for both
+    assert need["b"][2] > 0 and need["a"][2] == 0  # c on top of b, nothing on a
+    assert need["b"][1] == need["b"][3] == 0 and not need["c"].any()  # nothing right of / below b, nothing on c
+    # the room adds up along the chain: a wider c needs as much more room left of a as left of b
+    wider = room_needed(["b", "a", "c"], cons, {**sizes, "c": (0.2, 0.1)})
+    assert wider["a"][0] > need["a"][0]
+    assert wider["b"][0] - need["b"][0] == pytest.approx(wider["a"][0] - need["a"][0])
 
 
 @settings(max_examples=60, deadline=None)

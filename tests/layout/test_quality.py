@@ -11,7 +11,7 @@ from app.language.model import Relation, RelationFrame
 from app.layout import plan_layout
 from app.layout.context import infer_context
 from app.layout.ground import ground_band, support_target
-from app.layout.kinds import GROUND_BANDS
+from app.layout.kinds import GROUND_BANDS, SUPPORT_DEPTH
 from app.layout.priors import SpatialPriors
 from app.layout.sizing import MIN_VISIBLE_SIDE
 
@@ -63,7 +63,7 @@ def test_drawn_aspect_shapes_the_box_keeping_the_area() -> None:
     a = priors.drawn_aspect("chair")
     assert a is not None
     w, h = priors.drawn_size("chair", (0.5, 0.9))
-    assert w / h == pytest.approx(a) and w * h == pytest.approx(0.45)
+    assert w / h == pytest.approx(a) and w * h == pytest.approx(0.5 * 0.9)
     assert priors.drawn_size("no such thing", (0.5, 0.9)) == (0.5, 0.9)
 
 
@@ -115,15 +115,16 @@ def test_on_rests_on_the_support_line() -> None:
     lay = plan_layout(d, seed=0)
     assert all(r.satisfied for r in lay.relations)
     table, bed = lay.object("table"), lay.object("bed")
-    assert abs(_foot(lay.object("cup").box) - (table.box[1] + 0.05 * table.box[3])) < 0.03
-    assert bed.box[1] + 0.2 * bed.box[3] < _foot(lay.object("cat").box) < bed.box[1] + 0.6 * bed.box[3]
+    assert abs(_foot(lay.object("cup").box) - (table.box[1] + SUPPORT_DEPTH["table"] * table.box[3])) < 0.03
+    # the cat sits on the mattress: its foot within a fifth of the bed's height of the support line
+    assert abs(_foot(lay.object("cat").box) - (bed.box[1] + SUPPORT_DEPTH["bed"] * bed.box[3])) < 0.2 * bed.box[3]
 
 
 def test_standing_on_a_horse_puts_the_feet_on_its_back() -> None:
     box = (0.2, 0.4, 0.4, 0.5)
     stand = support_target("boy", "horse", 0.4, box, standing=True)
     ride = support_target("boy", "horse", 0.4, box, standing=False)
-    assert stand == pytest.approx(0.4 + 0.2 * 0.5) and ride > stand
+    assert stand == pytest.approx(box[1] + SUPPORT_DEPTH["horse"] * box[3]) and ride > stand
 
 
 def test_several_objects_of_one_kind_are_each_visible() -> None:

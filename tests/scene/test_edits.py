@@ -8,6 +8,7 @@ import pytest
 from app.errors import SketchbotInputError
 from app.language.model import EditCommand, EditKind, Entity, Relation
 from app.scene import SceneGenerator
+from app.scene.editing import ZOOM_IN_FACTOR
 
 
 def _same_except(a, b, target: str) -> None:
@@ -26,8 +27,9 @@ def test_zoom_in_grows_only_the_target(generator: SceneGenerator, dog_sofa) -> N
     (x, y, w, h), (nx, ny, nw, nh) = scene.instance("dog_1").box_px, new.instance("dog_1").box_px
     assert nw > w and nh > h
     assert abs((x + w / 2) - (nx + nw / 2)) <= 1 and abs((y + h) - (ny + nh)) <= 1  # about the bottom centre
+    assert nw == pytest.approx(ZOOM_IN_FACTOR * w, abs=1) and nh == pytest.approx(ZOOM_IN_FACTOR * h, abs=1)
     assert new.instance("dog_1").asset == scene.instance("dog_1").asset
-    assert new_layout.object("dog_1").box[2] > layout.object("dog_1").box[2]
+    assert new_layout.object("dog_1").box[2] == pytest.approx(layout.object("dog_1").box[2] * nw / w)  # as drawn
     assert new_layout.object("sofa_1") == layout.object("sofa_1")
     assert new.trace == ["zoom_in(dog_1)", "merge(dog_1)"]
     assert np.array_equal(scene.raster, raster_before)  # the input revision is untouched
@@ -41,7 +43,7 @@ def test_zoom_is_clamped_to_the_canvas(generator: SceneGenerator, dog_sofa) -> N
     new, _ = generator.apply_edit(scene, layout, desc, EditCommand(EditKind.ZOOM_IN, "much bigger", "dog", 10.0),
                                   seed=0)
     x, y, w, h = new.instance("dog_1").box_px
-    assert x >= 0 and y >= 0 and x + w <= 1188 and y + h <= 840
+    assert x >= 0 and y >= 0 and x + w <= generator.width and y + h <= generator.height
 
 
 def test_zoom_out_shrinks(generator: SceneGenerator, dog_sofa) -> None:
@@ -89,7 +91,8 @@ def test_undo_friendly_same_inputs_give_byte_equal_scenes(library, dog_sofa) -> 
     edited2, _ = g.apply_edit(before, layout, desc, EditCommand(EditKind.ZOOM_IN, "bigger", "dog"), seed=7)
     assert edited2.raster.tobytes() == edited.raster.tobytes()
     # zooming back out restores the placement of the other objects exactly
-    back, _ = g.apply_edit(edited, edited_layout, desc, EditCommand(EditKind.ZOOM_OUT, "smaller", "dog", 0.8), seed=7)
+    zoom_back = EditCommand(EditKind.ZOOM_OUT, "smaller", "dog", 1 / ZOOM_IN_FACTOR)
+    back, _ = g.apply_edit(edited, edited_layout, desc, zoom_back, seed=7)
     _same_except(before, back, "dog_1")
 
 
@@ -99,7 +102,7 @@ def test_move_by_offset(generator: SceneGenerator, dog_sofa) -> None:
     new, new_layout = generator.apply_edit(
         scene, layout, desc, EditCommand(EditKind.MOVE, "move the chair right", "chair", offset=(0.1, 0.0)), seed=0)
     (x, y, w, h), (nx, ny, nw, nh) = scene.instance("chair_1").box_px, new.instance("chair_1").box_px
-    assert abs(nx - (x + 118.8)) <= 1 and (ny, nw, nh) == (y, w, h)
+    assert abs(nx - (x + 0.1 * generator.width)) <= 1 and (ny, nw, nh) == (y, w, h)
     assert new_layout.object("chair_1").box[0] == pytest.approx(layout.object("chair_1").box[0] + 0.1, abs=1e-3)
     _same_except(scene, new, "chair_1")
     with pytest.raises(SketchbotInputError, match="where to"):

@@ -71,8 +71,8 @@ def test_scene_contents(generator: SceneGenerator, dog_sofa) -> None:
         obj = layout.object(inst.id)
         bx, by, bw, bh = obj.box
         # fitted inside the layout box, bottom-aligned (sizes adjectives: none here)
-        assert x >= bx * 1188 - 1 and x + w <= (bx + bw) * 1188 + 1
-        assert abs((y + h) - (by + bh) * 840) <= 1
+        assert x >= bx * scene.width - 1 and x + w <= (bx + bw) * scene.width + 1
+        assert abs((y + h) - (by + bh) * scene.height) <= 1
         assert scene.masks[inst.id].any()
         assert inst.asset.licence
     d = scene.to_dict()
