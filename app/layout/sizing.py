@@ -12,7 +12,7 @@ airplane, kite...) use picture-relative sizes. Size adjectives scale an object
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -40,10 +40,11 @@ MIN_SIZE_GAMMA = 0.3
 SIZE_GAMMA = 0.8
 
 
-def size_factor(properties: Sequence[str]) -> float:
+def size_factor(properties: Sequence[str], factors: Mapping[str, float] = SIZE_WORDS) -> float:
+    """The product of the scale factors of the size adjectives among ``properties`` (others count 1)."""
     f = 1.0
     for p in properties:
-        f *= SIZE_WORDS.get(p.lower(), 1.0)
+        f *= factors.get(p.lower(), 1.0)
     return f
 
 

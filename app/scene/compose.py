@@ -31,7 +31,8 @@ COLOURS: dict[str, tuple[float, float, float]] = {
     "silver": (0.75, 0.75, 0.78),
 }
 
-#: size adjective -> scale factor applied to the fitted picture (about its bottom centre).
+#: size adjective -> scale factor applied to the fitted picture (about its bottom centre), for layouts that did not
+#: scale their boxes (:func:`app.layout.sizing.size_factor` takes the product).
 SIZE_FACTORS: dict[str, float] = {
     "tiny": 0.6, "miniature": 0.65, "mini": 0.7, "little": 0.8, "small": 0.8, "short": 0.85, "medium": 1.0,
     "big": 1.2, "large": 1.2, "tall": 1.15, "huge": 1.35, "giant": 1.4, "enormous": 1.4, "massive": 1.35,
@@ -66,13 +67,6 @@ def fit_box(aspect: float, box: tuple[float, float, float, float], scale: float 
     cx, bottom = bx + bw / 2.0, by + bh
     x0, y0 = cx - w / 2.0, bottom - h
     return (int(round(x0)), int(round(y0)), max(1, int(round(w))), max(1, int(round(h))))
-
-
-def size_factor(properties: Sequence[str]) -> float:
-    f = 1.0
-    for p in properties:
-        f *= SIZE_FACTORS.get(p.lower(), 1.0)
-    return f
 
 
 def colour_of(properties: Sequence[str]) -> str | None:

@@ -48,7 +48,8 @@ from app.des.models.scene import (
 from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand
 from app.layout.model import Layout, LayoutObject
-from app.scene.compose import Paper, Placement, colour_of, compose, fit_box, size_factor
+from app.layout.sizing import size_factor
+from app.scene.compose import SIZE_FACTORS, Paper, Placement, colour_of, compose, fit_box
 from app.scene.editing import edit_scene
 from app.scene.library import EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
@@ -289,7 +290,7 @@ class SceneGenerator:
              ) -> tuple[int, int, int, int]:
         x, y, w, h = box
         px = (x * self.width, y * self.height, w * self.width, h * self.height)
-        scale = size_factor(properties) if self.apply_size_adjectives else 1.0
+        scale = size_factor(properties, SIZE_FACTORS) if self.apply_size_adjectives else 1.0
         return fit_box(content_aspect(image.fetched), px, scale)
 
     def instance(self, obj: LayoutObject, image: VerifiedImage, box_px: tuple[int, int, int, int],

@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from app.layout.sizing import size_factor
 from app.scene import Cutout, Placement, compose, fit_box
-from app.scene.compose import size_factor, tint
+from app.scene.compose import SIZE_FACTORS, tint
 
 
 def square_outline(n: int, colour: tuple[int, int, int] = (200, 40, 40), middle: bool = True) -> Cutout:
@@ -91,5 +92,6 @@ def test_tint_changes_the_preview_only() -> None:
 
 
 def test_size_adjectives() -> None:
-    assert size_factor(("big",)) > 1.0 > size_factor(("small",))
-    assert size_factor(("lovely", "brown")) == 1.0
+    assert size_factor(("big",), SIZE_FACTORS) > 1.0 > size_factor(("small",), SIZE_FACTORS)
+    assert size_factor(("lovely", "brown"), SIZE_FACTORS) == 1.0
+    assert size_factor(("big", "tall"), SIZE_FACTORS) == pytest.approx(SIZE_FACTORS["big"] * SIZE_FACTORS["tall"])
