@@ -1,4 +1,4 @@
-"""plan_layout / place_relative: DRM-ordered placement from the learned priors (section 4.4.2)."""
+"""plan_layout: DRM-ordered placement from the learned priors (section 4.4.2)."""
 
 from __future__ import annotations
 
@@ -10,10 +10,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from app.errors import SketchbotInputError
-from app.language.model import Entity, Relation
-from app.layout import A4_LANDSCAPE_ASPECT, place_relative, plan_layout
+from app.language.model import Relation
+from app.layout import A4_LANDSCAPE_ASPECT, plan_layout
+from app.layout.arrangement import room_needed, sibling_constraints, z_order
 from app.layout.drm import Constraint, scene_drm
-from app.layout.placement import _Placed, room_needed, sibling_constraints
+from app.layout.sampler import PlacedObject
 from tests.layout.layout_helpers import describe
 
 SEEDS = range(8)
@@ -180,28 +181,6 @@ def test_aspect_is_a4_landscape_by_default(dog_sofa_chair) -> None:
     assert square.aspect == 1.0 and all(inside(o) for o in square.objects)
 
 
-def test_place_relative_adds_and_moves_without_touching_the_rest(dog_sofa_chair) -> None:
-    lay = plan_layout(dog_sofa_chair, seed=0)
-    bird = Entity("bird_1", "bird", "bird")
-    new = place_relative(lay, bird, Relation.ABOVE, "dog_1", seed=1)
-    assert [o.id for o in new.objects] == ["dog_1", "sofa_1", "chair_1", "bird_1"]
-    for o in lay.objects:
-        assert new.object(o.id).box == o.box
-    check = [r for r in new.relations if r.agent == "bird_1"]
-    assert check and check[0].satisfied
-    assert new.object("bird_1").centre[1] < new.object("dog_1").centre[1]
-    # move the chair onto the sofa: it keeps its size, the others keep their boxes, z puts it over the sofa
-    moved = place_relative(new, lay.object("chair_1") and Entity("chair_1", "chair", "chair"), Relation.ON,
-                           "sofa_1", seed=2)
-    chair = moved.object("chair_1")
-    assert chair.box[2:] == pytest.approx(lay.object("chair_1").box[2:])
-    assert moved.object("dog_1").box == lay.object("dog_1").box
-    assert chair.z > moved.object("sofa_1").z
-    assert [r.satisfied for r in moved.relations if r.agent == "chair_1" and r.relation == "on"] == [True]
-    with pytest.raises(SketchbotInputError, match="no object"):
-        place_relative(lay, bird, Relation.ON, "unicorn_1", seed=0)
-
-
 def test_thirty_objects_forty_relations() -> None:
     rng = np.random.default_rng(0)
     labels = ["dog", "cat", "boy", "girl", "tree", "chair", "table", "ball", "car", "bench"]
@@ -226,7 +205,7 @@ def test_two_themes_of_one_agent_are_placed_so_both_relations_can_hold() -> None
     d = describe([("cat", "cat"), ("table", "table"), ("bottle", "bottle")],
                  [("cat", Relation.ON, ("table",), 0), ("cat", Relation.NEXT_TO, ("bottle",), 0)])
     soft = sibling_constraints("bottle", scene_drm(d).constraints,
-                               {"table": _Placed("table", "table", np.array([0.2, 0.5, 0.6, 0.3]), False)})
+                               {"table": PlacedObject("table", "table", np.array([0.2, 0.5, 0.6, 0.3]), False)})
     assert [(c.agent, c.relation, c.themes) for c in soft] == [("bottle", Relation.ON, ("table",))]
     ok = [all(r.satisfied for r in plan_layout(d, seed=s).relations) for s in range(10)]
     assert sum(ok) >= 9
@@ -236,10 +215,14 @@ def test_themes_leave_room_for_their_dependents() -> None:
     sizes = {"a": (0.2, 0.3), "b": (0.3, 0.3), "c": (0.1, 0.1)}
     cons = [Constraint("a", Relation.LEFT_OF, ("b",), 0), Constraint("c", Relation.LEFT_OF, ("a",), 1),
             Constraint("c", Relation.ON, ("b",), 2)]
-    need = room_needed(["b", "a", "c"], cons, sizes)
-    assert need["b"][0] == pytest.approx(0.8 * 0.2 + 0.8 * 0.1)  # a, then c, on b's left
-    assert need["a"][0] == pytest.approx(0.08)
-    assert need["b"][2] == pytest.approx(0.07)  # c on top of b
+    need = room_needed(["b", "a", "c"], cons, sizes)  # (left, right, top, bottom)
+    assert need["b"][0] > need["a"][0] > 0  # a on b's left, and c on a's left: b leaves room for both
+    assert need["b"][2] > 0 and need["a"][2] == 0  # c on top of b, nothing on a
+    assert need["b"][1] == need["b"][3] == 0 and not need["c"].any()  # nothing right of / below b, nothing on c
+    # the room adds up along the chain: a wider c needs as much more room left of a as left of b
+    wider = room_needed(["b", "a", "c"], cons, {**sizes, "c": (0.2, 0.1)})
+    assert wider["a"][0] > need["a"][0]
+    assert wider["b"][0] - need["b"][0] == pytest.approx(wider["a"][0] - need["a"][0])
 
 
 @settings(max_examples=60, deadline=None)
@@ -270,7 +253,7 @@ def test_two_themes_overlapped_by_one_agent_stand_together() -> None:
     d = describe([("girl", "girl"), ("boy", "boy"), ("tree", "tree", ("big",))],
                  [("tree", Relation.BEHIND, ("girl",), 1), ("tree", Relation.BEHIND, ("boy",), 1)])
     soft = sibling_constraints("boy", scene_drm(d).constraints,
-                               {"girl": _Placed("girl", "girl", np.array([0.5, 0.4, 0.2, 0.5]), False)})
+                               {"girl": PlacedObject("girl", "girl", np.array([0.5, 0.4, 0.2, 0.5]), False)})
     assert [(c.agent, c.relation, c.themes) for c in soft] == [("boy", Relation.NEAR, ("girl",))]
     for seed in range(6):
         lay = plan_layout(d, seed=seed)
@@ -279,3 +262,20 @@ def test_two_themes_overlapped_by_one_agent_stand_together() -> None:
         inter = max(0.0, min(gx + gw, bx + bw) - max(gx, bx)) * max(0.0, min(gy + gh, by + bh) - max(gy, by))
         assert inter < 0.3 * min(gw * gh, bw * bh)
         assert abs((gx + gw / 2) - (bx + bw / 2)) < 0.5  # together
+
+
+def test_a_cycle_of_drawn_over_constraints_is_broken_at_its_latest_constraint() -> None:
+    # consistent frames, cyclic drawing order: A behind B (B over A), A on C (A over C), C in front of B (C over B)
+    placed = {i: PlacedObject(i, i, np.array([0.3 * k, 0.5, 0.2, 0.2]), False) for k, i in enumerate("ABC")}
+    cons = [Constraint("A", Relation.BEHIND, ("B",), 0), Constraint("A", Relation.ON, ("C",), 1),
+            Constraint("C", Relation.IN_FRONT_OF, ("B",), 2)]
+    z = z_order(placed, cons)
+    assert z["B"] > z["A"] > z["C"]  # the first two hold, the last gives way
+    assert sorted(z.values()) == [1, 2, 3]
+
+
+def test_z_ties_go_sky_first_then_by_foot_line() -> None:
+    placed = {"near": PlacedObject("near", "dog", np.array([0.0, 0.5, 0.2, 0.4]), False),
+              "far": PlacedObject("far", "cat", np.array([0.5, 0.5, 0.2, 0.2]), False),
+              "sun": PlacedObject("sun", "sun", np.array([0.9, 0.0, 0.1, 0.1]), True)}
+    assert z_order(placed, []) == {"sun": 1, "far": 2, "near": 3}

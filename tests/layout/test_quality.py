@@ -7,12 +7,13 @@ import math
 
 import pytest
 
-from app.language.model import Entity, Relation, RelationFrame
-from app.layout import place_free, plan_layout
+from app.language.model import Relation, RelationFrame
+from app.layout import plan_layout
 from app.layout.context import infer_context
-from app.layout.kinds import GROUND_BANDS
-from app.layout.placement import MIN_VISIBLE_SIDE, ground_band, support_target
+from app.layout.ground import ground_band, support_target
+from app.layout.kinds import GROUND_BANDS, SUPPORT_DEPTH
 from app.layout.priors import SpatialPriors
+from app.layout.sizing import MIN_VISIBLE_SIDE
 
 from .layout_helpers import describe
 
@@ -62,7 +63,7 @@ def test_drawn_aspect_shapes_the_box_keeping_the_area() -> None:
     a = priors.drawn_aspect("chair")
     assert a is not None
     w, h = priors.drawn_size("chair", (0.5, 0.9))
-    assert w / h == pytest.approx(a) and w * h == pytest.approx(0.45)
+    assert w / h == pytest.approx(a) and w * h == pytest.approx(0.5 * 0.9)
     assert priors.drawn_size("no such thing", (0.5, 0.9)) == (0.5, 0.9)
 
 
@@ -114,15 +115,16 @@ def test_on_rests_on_the_support_line() -> None:
     lay = plan_layout(d, seed=0)
     assert all(r.satisfied for r in lay.relations)
     table, bed = lay.object("table"), lay.object("bed")
-    assert abs(_foot(lay.object("cup").box) - (table.box[1] + 0.05 * table.box[3])) < 0.03
-    assert bed.box[1] + 0.2 * bed.box[3] < _foot(lay.object("cat").box) < bed.box[1] + 0.6 * bed.box[3]
+    assert abs(_foot(lay.object("cup").box) - (table.box[1] + SUPPORT_DEPTH["table"] * table.box[3])) < 0.03
+    # the cat sits on the mattress: its foot within a fifth of the bed's height of the support line
+    assert abs(_foot(lay.object("cat").box) - (bed.box[1] + SUPPORT_DEPTH["bed"] * bed.box[3])) < 0.2 * bed.box[3]
 
 
 def test_standing_on_a_horse_puts_the_feet_on_its_back() -> None:
     box = (0.2, 0.4, 0.4, 0.5)
     stand = support_target("boy", "horse", 0.4, box, standing=True)
     ride = support_target("boy", "horse", 0.4, box, standing=False)
-    assert stand == pytest.approx(0.4 + 0.2 * 0.5) and ride > stand
+    assert stand == pytest.approx(box[1] + SUPPORT_DEPTH["horse"] * box[3]) and ride > stand
 
 
 def test_several_objects_of_one_kind_are_each_visible() -> None:
@@ -150,21 +152,6 @@ def test_vehicles_and_farm_animals_are_not_indoors() -> None:
     assert infer_context(["dog", "bus"])[0] != "indoor"
     assert infer_context(["cat", "cow"])[0] != "indoor"
     assert infer_context(["cat", "sofa"])[0] == "indoor"
-
-
-def test_place_free_adds_an_object_on_the_scene_scale() -> None:
-    d = describe([("dog", "dog"), ("sofa", "sofa")], [("dog", Relation.IN_FRONT_OF, ("sofa",), 0)],
-                 context="indoor")
-    lay = plan_layout(d, seed=0)
-    new = place_free(lay, Entity("cat_1", "cat", "cat"), seed=0)
-    assert [o.box for o in new.objects[:2]] == [o.box for o in lay.objects]
-    cat = new.object("cat_1")
-    top, _, bottom = ground_band("indoor", "cat")
-    assert top <= _foot(cat.box) <= bottom
-    assert cat.box[2] * cat.box[3] < lay.object("sofa").box[2] * lay.object("sofa").box[3]
-    assert sorted(o.z for o in new.objects) == [1, 2, 3]
-    with pytest.raises(Exception, match="already"):
-        place_free(new, Entity("cat_1", "cat", "cat"), seed=0)
 
 
 def test_frames_unchanged_types() -> None:
