@@ -28,8 +28,9 @@ from app.motion import export as motion_export
 from app.motion.model import Drawing
 from app.motion.paths import PathParams
 from app.motion.simulate import simulate_drawing
-from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, sources_from_env
+from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, image_sources
 from app.scene.model import Scene
+from app.scene.web import WebSettings
 from app.settings import Settings
 
 #: Stage names, in order, as the progress stream reports them.
@@ -103,14 +104,15 @@ class Pipeline:
         max_objects: int = 30,
         max_text_chars: int = language.MAX_TEXT_CHARS,
         spacy_model: str = language.DEFAULT_MODEL,
+        web: WebSettings | None = None,
+        image_dir: Path | None = None,
     ) -> None:
         """``data_dir``: where the verified local library (section 4.4.3) persists; in memory without it.
-        Image sources follow the environment (``SKETCHBOT_WEB_SEARCH=1``, ``SKETCHBOT_IMAGE_DIR``), the
-        embedded library always last."""
+        Image sources: the web when ``web.enabled``, then ``image_dir``, the embedded library always last."""
         self.library = EmbeddedLibrary(library_dir) if library_dir is not None else EmbeddedLibrary.default()
         verified = SqliteVerifiedLibrary(data_dir / "verified") if data_dir is not None else None
         self.generator = SceneGenerator(
-            sources_from_env(library=self.library), verified_library=verified, width_px=width_px,
+            image_sources(self.library, web, image_dir), verified_library=verified, width_px=width_px,
             height_px=height_px, library=self.library,
         )
         self.max_objects = max_objects
@@ -128,6 +130,12 @@ class Pipeline:
             max_objects=settings.max_objects,
             max_text_chars=settings.max_text_chars,
             spacy_model=settings.spacy_model,
+            web=WebSettings(
+                enabled=settings.web_search, allow_loopback=settings.web_allow_loopback, timeout_s=settings.web_timeout,
+                max_bytes=settings.web_max_bytes, cache_dir=settings.data_dir / "cache" / "web",
+                openverse_url=settings.openverse_url, commons_url=settings.commons_url,
+            ),
+            image_dir=settings.image_dir,
         )
 
     def warm_up(self) -> None:

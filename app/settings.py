@@ -38,5 +38,14 @@ class Settings(BaseSettings):
         default=128, ge=0, description="Memory for revision states kept to edit from (others are rebuilt by replay)."
     )
 
+    # Image sources beyond the embedded library (app.scene.web, app.scene.sources.FolderSource).
+    web_search: bool = Field(default=False, description="Search Openverse and Wikimedia Commons for pictures.")
+    web_allow_loopback: bool = Field(default=False, description="Let web fetches reach 127.0.0.1 (tests only).")
+    web_timeout: float = Field(default=10.0, gt=0, description="Seconds per web request.")
+    web_max_bytes: int = Field(default=10_000_000, ge=1, description="Largest picture fetched from the web.")
+    openverse_url: str = "https://api.openverse.org/v1/images/"
+    commons_url: str = "https://commons.wikimedia.org/w/api.php"
+    image_dir: Path | None = Field(default=None, description="A folder of your own pictures, searched first.")
+
     scene_width_px: int = 1188  # A4 landscape at 4 px/mm
     scene_height_px: int = 840

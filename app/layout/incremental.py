@@ -13,13 +13,21 @@ touch keeps its box.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from app.errors import SketchbotInputError
-from app.language.model import Description, EditCommand, EditKind, Entity, Relation, RelationFrame
+from app.language.model import (
+    Description,
+    EditCommand,
+    EditKind,
+    Entity,
+    Relation,
+    RelationFrame,
+    next_entity_id,
+)
 from app.layout.arrangement import to_norm
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
@@ -31,20 +39,6 @@ from app.layout.sampler import PlacedObject, PlacementParams, PlacementRequest, 
 from app.layout.sizing import size_among, size_beside
 
 
-def fresh_object_id(label: str, taken: Iterable[str]) -> str:
-    """``label_n`` with the smallest n >= 1 that is not taken ("teddy bear" -> ``teddy_bear_1``).
-
-    The scene stage's id scheme for objects an edit adds without an id (or with one already taken), in this
-    one place until the language stage's id function replaces it.
-    """
-    used = set(taken)
-    base = "_".join(label.lower().split()) or "object"
-    n = 1
-    while f"{base}_{n}" in used:
-        n += 1
-    return f"{base}_{n}"
-
-
 def _added_entities(description: Description, command: EditCommand) -> tuple[Entity, ...]:
     """The objects an add brings, each with an id the description does not have yet."""
     taken = [e.id for e in description.entities]
@@ -52,11 +46,11 @@ def _added_entities(description: Description, command: EditCommand) -> tuple[Ent
     if not entities:
         if not command.target:
             raise SketchbotInputError(f"add what? the edit {command.text!r} names no object")
-        entities = [Entity(id=fresh_object_id(command.target, taken), label=command.target, text=command.target)]
+        entities = [Entity(id=next_entity_id(command.target, taken), label=command.target, text=command.target)]
     out = []
     for entity in entities:
         if entity.id in taken:
-            entity = replace(entity, id=fresh_object_id(entity.label, taken))
+            entity = replace(entity, id=next_entity_id(entity.label, taken))
         taken.append(entity.id)
         out.append(entity)
     return tuple(out)

@@ -24,6 +24,7 @@ from __future__ import annotations
 import threading
 import zlib
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -55,7 +56,7 @@ from app.scene.library import EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
 from app.scene.render import SHARED_CUTOUTS, content_aspect
 from app.scene.segment import DeepLabSegmenter, PhotoSegmenter, TitleDetector
-from app.scene.sources import Candidate, Fetched, FetchError, ImageSource
+from app.scene.sources import Candidate, Fetched, FetchError, FolderSource, ImageSource
 from app.scene.supervision import Drawn, EventCallback, GenerationStats, SupervisedRun, SupervisionError, step
 from app.scene.verified import (
     CuratedDetector,
@@ -66,6 +67,7 @@ from app.scene.verified import (
     VerifiedLibrary,
     compare_labels,
 )
+from app.scene.web import WebSettings, web_sources
 
 #: How strongly the first picture tried prefers the layout box's shape (per unit of |log aspect ratio|).
 SHAPE_FIT = 3.0
@@ -419,22 +421,16 @@ class SceneGenerator:
         return hit if hit is not None else self._evaluate(run, obj.label, order)
 
 
-def sources_from_env(env: dict[str, str] | None = None, library: EmbeddedLibrary | None = None) -> list[ImageSource]:
-    """The image sources the settings ask for, in order: web (``SKETCHBOT_WEB_SEARCH=1``), a user folder
-    (``SKETCHBOT_IMAGE_DIR``), then the embedded library (always last: the offline fallback)."""
-    import os
-
-    from app.scene.sources import FolderSource
-    from app.scene.web import WebSettings, web_sources
-
-    e = os.environ if env is None else env
-    library = library or EmbeddedLibrary.default()
-    out: list[ImageSource] = list(web_sources(WebSettings.from_env(dict(e))))
-    folder = e.get("SKETCHBOT_IMAGE_DIR")
-    if folder:
-        out.append(FolderSource(folder, resolve=library.resolve))
+def image_sources(
+    library: EmbeddedLibrary, web: WebSettings | None = None, image_dir: Path | None = None
+) -> list[ImageSource]:
+    """The image sources, in order: the web (when ``web.enabled``), a user's folder of pictures
+    (``image_dir``), then the embedded library (always last: the offline fallback)."""
+    out: list[ImageSource] = list(web_sources(web or WebSettings()))
+    if image_dir is not None:
+        out.append(FolderSource(image_dir, resolve=library.resolve))
     out.append(library)
     return out
 
 
-__all__ = ["GenerationStats", "SceneGenerator", "SupervisionError", "sources_from_env"]
+__all__ = ["GenerationStats", "SceneGenerator", "SupervisionError", "image_sources"]

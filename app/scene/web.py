@@ -16,9 +16,10 @@ Everything fetched from the web goes through :class:`SafeFetcher`:
 A refused or failed fetch raises :class:`~app.scene.sources.FetchError` with the reason; the generator takes
 it as a negative verdict and changes the image (S1), falling back to the next source (the library).
 
-Settings (environment, ``SKETCHBOT_`` prefix): ``SKETCHBOT_WEB_SEARCH=1`` turns web search on;
-``SKETCHBOT_WEB_ALLOW_LOOPBACK=1`` (tests only), ``SKETCHBOT_OPENVERSE_URL``, ``SKETCHBOT_COMMONS_URL``,
-``SKETCHBOT_WEB_TIMEOUT``, ``SKETCHBOT_WEB_MAX_BYTES``, ``SKETCHBOT_DATA_DIR`` (cache under ``cache/web``).
+:class:`WebSettings` is this stage's options record; the pipeline fills it from ``app.settings.Settings``
+(``SKETCHBOT_WEB_SEARCH=1`` turns web search on; ``SKETCHBOT_WEB_ALLOW_LOOPBACK``, ``SKETCHBOT_OPENVERSE_URL``,
+``SKETCHBOT_COMMONS_URL``, ``SKETCHBOT_WEB_TIMEOUT``, ``SKETCHBOT_WEB_MAX_BYTES``; the cache under the data
+directory's ``cache/web``). Nothing here reads the environment.
 """
 
 from __future__ import annotations
@@ -27,7 +28,6 @@ import hashlib
 import io
 import ipaddress
 import json
-import os
 import socket
 import time
 from collections.abc import Callable, Sequence
@@ -72,24 +72,6 @@ class WebSettings:
     openverse_url: str = "https://api.openverse.org/v1/images/"
     commons_url: str = "https://commons.wikimedia.org/w/api.php"
 
-    @classmethod
-    def from_env(cls, env: dict[str, str] | None = None) -> WebSettings:
-        e = os.environ if env is None else env
-
-        def flag(name: str) -> bool:
-            return e.get(name, "").strip().lower() in {"1", "true", "yes", "on"}
-
-        data_dir = e.get("SKETCHBOT_DATA_DIR")
-        return cls(
-            enabled=flag("SKETCHBOT_WEB_SEARCH"),
-            allow_loopback=flag("SKETCHBOT_WEB_ALLOW_LOOPBACK"),
-            timeout_s=float(e.get("SKETCHBOT_WEB_TIMEOUT", 10.0)),
-            max_bytes=int(e.get("SKETCHBOT_WEB_MAX_BYTES", 10_000_000)),
-            cache_dir=Path(data_dir) / "cache" / "web" if data_dir else None,
-            openverse_url=e.get("SKETCHBOT_OPENVERSE_URL", cls.openverse_url),
-            commons_url=e.get("SKETCHBOT_COMMONS_URL", cls.commons_url),
-        )
-
 
 def _blocked(addr: str, allow_loopback: bool) -> str | None:
     """Why an address may not be fetched from, or None."""
@@ -110,7 +92,7 @@ class SafeFetcher:
 
     def __init__(self, settings: WebSettings | None = None, *, client: httpx.Client | None = None,
                  resolver: Resolver = system_resolver, sleep: Callable[[float], None] = time.sleep) -> None:
-        self.settings = settings or WebSettings.from_env()
+        self.settings = settings or WebSettings()
         self.client = client or httpx.Client(timeout=self.settings.timeout_s, follow_redirects=False,
                                              headers={"User-Agent": self.settings.user_agent})
         self.resolver = resolver
@@ -354,9 +336,8 @@ class WikimediaSource:
         return self.fetcher.get_image(candidate.key)
 
 
-def web_sources(settings: WebSettings | None = None, fetcher: SafeFetcher | None = None) -> list:
+def web_sources(settings: WebSettings, fetcher: SafeFetcher | None = None) -> list:
     """The web sources when web search is on (settings), else []."""
-    settings = settings or WebSettings.from_env()
     if not settings.enabled:
         return []
     fetcher = fetcher or SafeFetcher(settings)

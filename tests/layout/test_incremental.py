@@ -9,11 +9,10 @@ import numpy as np
 import pytest
 
 from app.errors import SketchbotInputError
-from app.language.model import Description, EditCommand, EditKind, Entity, Relation, RelationFrame
+from app.language.model import Description, EditCommand, EditKind, Entity, Relation, RelationFrame, next_entity_id
 from app.layout import apply_edit, edited_description, plan_layout
 from app.layout.drm import DEPENDENT, scene_drm
 from app.layout.ground import ground_band
-from app.layout.incremental import fresh_object_id
 from app.layout.model import Layout, LayoutObject
 
 
@@ -132,10 +131,13 @@ def test_edits_the_layout_cannot_take_are_input_errors(dog_sofa_chair) -> None:
         apply_edit(lay, dog_sofa_chair, EditCommand(EditKind.UNDO, "undo"), seed=0)
 
 
-def test_fresh_ids_take_the_smallest_free_number() -> None:
-    assert fresh_object_id("teddy bear", []) == "teddy_bear_1"
-    assert fresh_object_id("dog", ["dog_1", "dog_3"]) == "dog_2"
-    assert fresh_object_id("  ", []) == "object_1"
+def test_an_added_object_gets_an_id_of_the_one_scheme(dog_sofa_chair) -> None:
+    """Objects an edit adds are numbered by the language stage's next_entity_id, as the parser numbers them."""
+    lay = plan_layout(dog_sofa_chair, seed=0)
+    command = EditCommand(EditKind.ADD, "add a dog", target="dog")
+    description, _ = apply_edit(lay, dog_sofa_chair, command, seed=0)
+    added = [e.id for e in description.entities if e.id not in {d.id for d in dog_sofa_chair.entities}]
+    assert added == [next_entity_id("dog", [e.id for e in dog_sofa_chair.entities])] == ["dog_2"]
 
 
 def test_a_layout_refuses_a_drm_that_is_not_its_objects(dog_sofa_chair) -> None:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from app.scene import EmbeddedLibrary, FetchError, FolderSource, SceneGenerator, SqliteVerifiedLibrary
-from app.scene.generator import sources_from_env
+from app.scene.generator import image_sources
 from app.scene.verified import VerifiedImage
 from tests.scene.scene_inputs import make_scene_input
 
@@ -76,8 +76,17 @@ def test_folder_source(tmp_path) -> None:
         FolderSource(tmp_path / "missing")
 
 
-def test_sources_from_env(tmp_path) -> None:
-    names = [s.name for s in sources_from_env({})]
-    assert names == ["library"]  # offline by default
-    names = [s.name for s in sources_from_env({"SKETCHBOT_WEB_SEARCH": "1", "SKETCHBOT_IMAGE_DIR": str(tmp_path)})]
-    assert names == ["openverse", "wikimedia", "folder", "library"]
+def test_image_sources_follow_the_settings(tmp_path, monkeypatch) -> None:
+    """Offline by default; SKETCHBOT_WEB_SEARCH and SKETCHBOT_IMAGE_DIR reach the generator through Settings."""
+    from app.pipeline import Pipeline
+    from app.settings import Settings
+
+    def names(pipeline: Pipeline) -> list[str]:
+        return [s.name for s in pipeline.generator.sources]
+
+    assert names(Pipeline.from_settings(Settings(data_dir=tmp_path))) == ["library"]
+    monkeypatch.setenv("SKETCHBOT_WEB_SEARCH", "1")
+    monkeypatch.setenv("SKETCHBOT_IMAGE_DIR", str(tmp_path))
+    settings = Settings(data_dir=tmp_path)
+    assert names(Pipeline.from_settings(settings)) == ["openverse", "wikimedia", "folder", "library"]
+    assert image_sources(EmbeddedLibrary.default(), None, None)[-1].name == "library"
