@@ -33,9 +33,6 @@ from app.scene.model import Scene
 from app.scene.web import WebSettings
 from app.settings import Settings
 
-#: Stage names, in order, as the progress stream reports them.
-STAGES: tuple[str, ...] = ("language", "layout", "scene", "strokes", "paths", "robot", "export")
-
 #: The files every revision has, with their media types.
 ARTEFACTS: dict[str, str] = {
     "scene.png": "image/png",
@@ -66,6 +63,97 @@ Progress = Callable[[ProgressEvent], None]
 
 def _no_progress(_: ProgressEvent) -> None:
     return None
+
+
+@dataclass
+class _Run:
+    """The working record of one create or edit, which the steps fill in, one field each."""
+
+    text: str
+    seed: int
+    edits: list[str]
+    commands: list[EditCommand]
+    report: Progress
+    base: SceneState | None = None  # the revision an edit starts from
+    edit_text: str | None = None
+    command: EditCommand | None = None
+    description: Description | None = None
+    layout: Layout | None = None
+    scene: Scene | None = None
+    drawing: Drawing | None = None
+    trajectory: Any = None
+
+
+@dataclass(frozen=True)
+class Step:
+    """One named step of a run (as spaCy's components): ``run(pipeline, record)``, or skipped, saying why."""
+
+    name: str
+    run: Callable[[Pipeline, _Run], None] | None
+    skipped_because: str = ""
+
+
+def _parse_description(p: Pipeline, r: _Run) -> None:
+    with p._language_lock:
+        r.description = language.parse_description(r.text, **p._words)
+    p._check_drawable(r.description)
+
+
+def _plan(p: Pipeline, r: _Run) -> None:
+    assert r.description is not None
+    r.layout = layout.plan_layout(r.description, seed=r.seed, has_asset=p.library.has_label)
+
+
+def _generate(p: Pipeline, r: _Run) -> None:
+    assert r.description is not None and r.layout is not None
+    r.scene = p.generator.generate(r.layout, r.description, seed=r.seed, on_event=_supervisor_events(r.report))
+
+
+def _parse_edit(p: Pipeline, r: _Run) -> None:
+    assert r.base is not None and r.edit_text is not None
+    with p._language_lock:
+        r.command = language.parse_edit(r.edit_text, r.base.description.entities, _previous_target(r.base), **p._words)
+    if r.command.kind is EditKind.UNDO:
+        raise SketchbotInputError("'undo' goes back to the previous revision: use the undo action")
+    r.description = layout.edited_description(r.base.description, r.command)
+    p._check_object_count(r.description, "the edit would make it")
+
+
+def _apply_edit(p: Pipeline, r: _Run) -> None:
+    assert r.base is not None and r.command is not None
+    r.scene, r.layout = p.generator.apply_edit(
+        r.base.scene, r.base.layout, r.base.description, r.command, seed=r.seed, on_event=_supervisor_events(r.report)
+    )
+
+
+def _strokes(p: Pipeline, r: _Run) -> None:
+    assert r.scene is not None
+    r.drawing = motion.extract_drawing(r.scene.raster)
+
+
+def _paths(p: Pipeline, r: _Run) -> None:
+    assert r.drawing is not None
+    # deterministic mode: an iteration budget, not the clock, so a revision replays byte for byte
+    r.drawing = motion.plan_paths(r.drawing, PathParams(deterministic=True, seed=r.seed))
+
+
+def _robot(p: Pipeline, r: _Run) -> None:
+    assert r.drawing is not None
+    r.trajectory = motion.plan_trajectory(r.drawing)
+
+
+_DRAWING_STEPS = (Step("strokes", _strokes), Step("paths", _paths), Step("robot", _robot))
+#: A new scene: the description parsed, laid out, composed under the supervisors, drawn.
+CREATE_STEPS: tuple[Step, ...] = (
+    Step("language", _parse_description), Step("layout", _plan), Step("scene", _generate), *_DRAWING_STEPS
+)
+#: An edit changes the layout inside the tuning supervisor's run (scene stage), not by replanning.
+EDIT_STEPS: tuple[Step, ...] = (
+    Step("language", _parse_edit), Step("layout", None, "the edit moves objects within the scene stage"),
+    Step("scene", _apply_edit), *_DRAWING_STEPS,
+)
+#: Stage names, in order, as the progress stream reports them (the export is Pipeline.export).
+STAGES: tuple[str, ...] = (*(step.name for step in CREATE_STEPS), "export")
 
 
 @dataclass
@@ -145,16 +233,19 @@ class Pipeline:
             language.load_nlp(self._words["model"])
         motion.load_solvers()
 
-    # --- single stages, for the CLI commands that stop early -----------------------------------
+    #: The stage names a run reports, in order (the page lists them from the job's first event).
+    stages = STAGES
+
+    # --- the first steps alone, for the CLI commands that stop early ---------------------------
     def describe(self, text: str) -> Description:
-        with self._language_lock:
-            description = language.parse_description(text, **self._words)
-        self._check_drawable(description)
-        return description
+        run = self._run(CREATE_STEPS, _Run(text, 0, [], [], _no_progress), {}, until="language")
+        assert run.description is not None
+        return run.description
 
     def plan(self, text: str, seed: int) -> tuple[Description, Layout]:
-        description = self.describe(text)
-        return description, self._plan_layout(description, seed)
+        run = self._run(CREATE_STEPS, _Run(text, seed, [], [], _no_progress), {}, until="layout")
+        assert run.description is not None and run.layout is not None
+        return run.description, run.layout
 
     def plan_many(self, texts: Sequence[str], seed: int) -> list[Layout | SketchbotInputError]:
         """Layouts of many descriptions, parsed in one batch; a failing one gives its error."""
@@ -167,49 +258,29 @@ class Pipeline:
                 continue
             try:
                 self._check_drawable(item)
-                out.append(self._plan_layout(item, seed))
+                run = _Run(item.text, seed, [], [], _no_progress, description=item)
+                _plan(self, run)
+                assert run.layout is not None
+                out.append(run.layout)
             except SketchbotInputError as exc:
                 out.append(exc)
         return out
 
     # --- whole scenes ----------------------------------------------------------------------------
     def create(self, text: str, seed: int = 0, progress: Progress | None = None) -> SceneState:
-        report = progress or _no_progress
         timings: dict[str, float] = {}
-        with self._stage("language", report, timings):
-            with self._language_lock:
-                description = language.parse_description(text, **self._words)
-            self._check_drawable(description)
-        with self._stage("layout", report, timings):
-            lay = self._plan_layout(description, seed)
-        with self._stage("scene", report, timings):
-            scene = self.generator.generate(lay, description, seed=seed, on_event=self._events(report))
-        return self._draw(text, seed, [], [], description, lay, scene, timings, report)
+        return self._state(self._run(CREATE_STEPS, _Run(text, seed, [], [], progress or _no_progress), timings),
+                           timings)
 
     def edit(self, state: SceneState, edit_text: str, progress: Progress | None = None) -> SceneState:
         """Apply one edit in words; returns the next revision's state. Undo is the caller's (revisions)."""
-        report = progress or _no_progress
         timings: dict[str, float] = {}
-        with self._stage("language", report, timings):
-            with self._language_lock:
-                command = language.parse_edit(
-                    edit_text, state.description.entities, _previous_target(state), **self._words
-                )
-            if command.kind is EditKind.UNDO:
-                raise SketchbotInputError("'undo' goes back to the previous revision: use the undo action")
-            description = layout.edited_description(state.description, command)
-            self._check_object_count(description, "the edit would make it")
-        # An edit changes the layout inside the tuning supervisor's run (scene stage), not by replanning.
-        report(ProgressEvent("stage_skipped", "layout", {"reason": "the edit moves objects within the scene stage"}))
-        with self._stage("scene", report, timings):
-            scene, lay = self.generator.apply_edit(
-                state.scene, state.layout, state.description, command, seed=state.seed,
-                on_event=self._events(report),
-            )
-        return self._draw(
-            state.text, state.seed, [*state.edits, edit_text], [*state.edit_commands, command],
-            description, lay, scene, timings, report,
-        )
+        run = _Run(state.text, state.seed, [*state.edits, edit_text], list(state.edit_commands),
+                   progress or _no_progress, base=state, edit_text=edit_text)
+        run = self._run(EDIT_STEPS, run, timings)
+        assert run.command is not None
+        run.commands.append(run.command)
+        return self._state(run, timings)
 
     def replay(self, text: str, seed: int, edits: Sequence[str], progress: Progress | None = None) -> SceneState:
         """Rebuild a revision from its text, seed and the edits in effect (deterministic)."""
@@ -267,29 +338,24 @@ class Pipeline:
         return files
 
     # --- internals -------------------------------------------------------------------------------
-    def _draw(
-        self,
-        text: str,
-        seed: int,
-        edits: list[str],
-        commands: list[EditCommand],
-        description: Description,
-        lay: Layout,
-        scene: Scene,
-        timings: dict[str, float],
-        report: Progress,
-    ) -> SceneState:
-        with self._stage("strokes", report, timings):
-            drawing = motion.extract_drawing(scene.raster)
-        with self._stage("paths", report, timings):
-            # deterministic mode: an iteration budget, not the clock, so a revision replays byte for byte
-            drawing = motion.plan_paths(drawing, PathParams(deterministic=True, seed=seed))
-        with self._stage("robot", report, timings):
-            trajectory = motion.plan_trajectory(drawing)
-        return SceneState(text, seed, edits, description, lay, scene, drawing, trajectory, timings, commands)
+    def _run(self, steps: Sequence[Step], run: _Run, timings: dict[str, float], until: str | None = None) -> _Run:
+        """The one loop that runs steps: each reports started / finished (with its time) or skipped."""
+        for step in steps:
+            if step.run is None:
+                run.report(ProgressEvent("stage_skipped", step.name, {"reason": step.skipped_because}))
+            else:
+                with self._stage(step.name, run.report, timings):
+                    step.run(self, run)
+            if step.name == until:
+                break
+        return run
 
-    def _plan_layout(self, description: Description, seed: int) -> Layout:
-        return layout.plan_layout(description, seed=seed, has_asset=self.library.has_label)
+    @staticmethod
+    def _state(run: _Run, timings: dict[str, float]) -> SceneState:
+        assert run.description is not None and run.layout is not None and run.scene is not None
+        assert run.drawing is not None and run.trajectory is not None
+        return SceneState(run.text, run.seed, run.edits, run.description, run.layout, run.scene, run.drawing,
+                          run.trajectory, timings, run.commands)
 
     def _check_object_count(self, description: Description, what: str) -> None:
         if len(description.entities) > self.max_objects:
@@ -304,13 +370,6 @@ class Pipeline:
             raise SketchbotInputError(f"no drawable object: the library has no picture of {labels}")
 
     @staticmethod
-    def _events(report: Progress) -> Callable[[str, dict[str, Any]], None]:
-        def on_event(name: str, info: dict[str, Any]) -> None:
-            report(ProgressEvent("supervisor_event", "scene", {"event": name, **info}))
-
-        return on_event
-
-    @staticmethod
     @contextmanager
     def _stage(name: str, report: Progress, timings: dict[str, float]) -> Iterator[None]:
         report(ProgressEvent("stage_started", name))
@@ -318,6 +377,15 @@ class Pipeline:
         yield
         timings[name] = time.perf_counter() - start
         report(ProgressEvent("stage_finished", name, {"seconds": round(timings[name], 4)}))
+
+
+def _supervisor_events(report: Progress) -> Callable[[str, dict[str, Any]], None]:
+    """The scene stage's supervisor events, reported as progress."""
+
+    def on_event(name: str, info: dict[str, Any]) -> None:
+        report(ProgressEvent("supervisor_event", "scene", {"event": name, **info}))
+
+    return on_event
 
 
 def _previous_target(state: SceneState) -> str | None:

@@ -1,7 +1,7 @@
 // sketchbot page: describe -> watch the stages -> see scene and drawing -> edit in words -> download.
 "use strict";
 
-const STAGES = ["language", "layout", "scene", "strokes", "paths", "robot", "export"];
+// What each stage is called on the page; which stages run, and in what order, the job's first event says.
 const STAGE_NAMES = {
   language: "Reading the description", layout: "Laying out", scene: "Composing the scene",
   strokes: "Finding strokes", paths: "Planning the pen path", robot: "Planning the arm", export: "Writing files",
@@ -50,17 +50,31 @@ async function api(path, options = {}) {
 
 // --- progress ------------------------------------------------------------------------------
 function resetProgress() {
-  const list = $("stages");
-  list.innerHTML = "";
-  for (const stage of STAGES) {
-    const li = document.createElement("li");
-    li.id = `stage-${stage}`;
-    li.innerHTML = `<span class="name">${STAGE_NAMES[stage]}</span>
-      <progress max="1" value="0" aria-label="${STAGE_NAMES[stage]}"></progress><span class="secs"></span>`;
-    list.appendChild(li);
-  }
+  $("stages").innerHTML = "";
   $("progress").hidden = false;
   $("panel-events").innerHTML = "<ol class='events' id='event-log'></ol>";
+}
+
+function listStages(stages) {
+  // One row per stage, in the order the server runs them (from the job's "accepted" event).
+  const list = $("stages");
+  list.innerHTML = "";
+  for (const stage of stages) {
+    const name = STAGE_NAMES[stage] || stage;
+    const li = document.createElement("li");
+    li.id = `stage-${stage}`;
+    const label = document.createElement("span");
+    label.className = "name";
+    label.textContent = name;
+    const bar = document.createElement("progress");
+    bar.max = 1;
+    bar.value = 0;
+    bar.setAttribute("aria-label", name);
+    const secs = document.createElement("span");
+    secs.className = "secs";
+    li.append(label, bar, secs);
+    list.appendChild(li);
+  }
 }
 
 function onProgress(event) {
@@ -92,6 +106,7 @@ function follow(eventsUrl) {
     const source = new EventSource(eventsUrl);
     const finish = (event) => { source.close(); resolve(event); };
     source.onmessage = (msg) => onProgress(JSON.parse(msg.data));
+    source.addEventListener("accepted", (msg) => listStages(JSON.parse(msg.data).stages || []));
     for (const kind of ["stage_started", "stage_finished", "stage_skipped", "supervisor_event"]) {
       source.addEventListener(kind, (msg) => onProgress(JSON.parse(msg.data)));
     }

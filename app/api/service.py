@@ -43,6 +43,8 @@ class ScenePipeline(Protocol):
     """What the service needs of the drawing pipeline (:class:`app.pipeline.Pipeline`; the tests' stand-in
     satisfies it too). A state is whatever ``create`` returns; it is only handed back."""
 
+    stages: tuple[str, ...]  # the stage names a run reports, in order
+
     def warm_up(self) -> None: ...
 
     def create(self, text: str, seed: int = 0, progress: Progress | None = None) -> Any: ...
@@ -302,7 +304,9 @@ class SceneService:
         loop = asyncio.get_running_loop()
         channel = Channel(job, loop.create_future())
         queue = self._queues.setdefault(job.scene_id, deque())
-        channel.events.append({"kind": "accepted", "job": job.id, "ahead": len(queue)})
+        channel.events.append(
+            {"kind": "accepted", "job": job.id, "ahead": len(queue), "stages": list(self.pipeline.stages)}
+        )
         self._channels[job.id] = channel
         self._current[job.scene_id] = job.id
         queue.append(channel)

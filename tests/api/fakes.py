@@ -23,6 +23,7 @@ class FakeState:
 
 
 class FakePipeline:
+    stages = ("language", "scene")  # what _work reports
     def __init__(self, delay_s: float = 0.0) -> None:
         self.delay_s = delay_s
         self.replays = 0

@@ -112,6 +112,7 @@ def test_async_create_streams_events(make_client):
         events = [json.loads(line[6:]) for line in stream.iter_lines() if line.startswith("data: ")]
     kinds = [e["kind"] for e in events]
     assert kinds[:2] == ["accepted", "stage_started"] and kinds[-1] == "done"
+    assert events[0]["stages"] == ["language", "scene"]  # the page lists the stages from this event
     assert {"event": "retrieve_img(dog_1)", "kind": "supervisor_event", "stage": "scene"} in events
     assert client.get(f"/api/scenes/{sid}").json()["revision"] == 1
 
