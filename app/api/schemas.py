@@ -9,6 +9,7 @@ from pydantic_core import PydanticCustomError
 
 from app.language.model import Entity, Relation, RelationFrame
 from app.language.text import control_character_problem
+from app.scene.model import ObjectInstance
 
 
 def _no_control_characters(text: str, what: str) -> str:
@@ -102,27 +103,6 @@ class LayoutOut(BaseModel):
     relations: list[RelationOut]
 
 
-class ProvenanceOut(BaseModel):
-    source: str
-    asset_id: str
-    title: str
-    licence: str
-    attribution: str
-    url: str | None = None
-    author: str | None = None
-
-
-class ObjectOut(BaseModel):
-    id: str
-    label: str
-    box_px: list[int]
-    z: int
-    flip: bool
-    verified: bool
-    colour: str | None = None
-    asset: ProvenanceOut
-
-
 class SceneOut(BaseModel):
     id: str
     revision: int
@@ -135,7 +115,7 @@ class SceneOut(BaseModel):
     frames: list[RelationFrame] = Field(description="Relation frames (agent, verb, relation, themes), Fig. 4.3.")
     drm: DRMOut
     layout: LayoutOut
-    objects: list[ObjectOut]
+    objects: list[ObjectInstance] = Field(description="The drawn objects, with the picture's provenance and licence.")
     missing: list[str] = Field(description="Labels for which the library has no picture (not drawn).")
     warnings: list[str]
     trace: list[str] = Field(description="Supervisor events executed while generating, in order.")

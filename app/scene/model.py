@@ -9,6 +9,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from app.records import record_of
+
 
 @dataclass(frozen=True)
 class Provenance:
@@ -23,15 +25,7 @@ class Provenance:
     author: str | None = None
 
     def to_dict(self) -> dict[str, object]:
-        return {
-            "source": self.source,
-            "asset_id": self.asset_id,
-            "title": self.title,
-            "licence": self.licence,
-            "attribution": self.attribution,
-            "url": self.url,
-            "author": self.author,
-        }
+        return record_of(self)
 
 
 @dataclass(frozen=True)
@@ -48,16 +42,7 @@ class ObjectInstance:
     colour: str | None = None
 
     def to_dict(self) -> dict[str, object]:
-        return {
-            "id": self.id,
-            "label": self.label,
-            "box_px": list(self.box_px),
-            "z": self.z,
-            "flip": self.flip,
-            "verified": self.verified,
-            "colour": self.colour,
-            "asset": self.asset.to_dict(),
-        }
+        return record_of(self)
 
 
 @dataclass
