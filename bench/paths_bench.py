@@ -212,11 +212,11 @@ def open_matching(pts: np.ndarray, k: int = 10) -> float | None:
     and k=30: equal values mean longer pairs never pay)."""
     import pymatching
 
-    from app.motion.paths import _knn_edges
+    from app.motion.paths.matching import knn_edges
 
     if len(pts) < 4:
         return None
-    edges = _knn_edges(pts, k)
+    edges = knn_edges(pts, k)
     length = np.hypot(*(pts[edges[:, 0]] - pts[edges[:, 1]]).T)
     nn = float(np.median(np.sort(length)[: len(pts)]))
     best = 0.0

@@ -6,7 +6,10 @@ from scipy.spatial import cKDTree
 
 from app.errors import SketchbotInputError
 from app.motion.model import Drawing
-from app.motion.paths import PathParams, _rotate_loop, drawing_stats, merge_strokes, plan_paths
+from app.motion.paths import PathParams, drawing_stats, merge_strokes, plan_paths
+from app.motion.paths.matching import min_matching, pen_up_pairs
+from app.motion.paths.tour import Tour, rotate_loop
+from app.motion.paths.tsp import tsp_patch, tsp_segment
 
 
 def random_segments(n: int, seed: int = 0, length: float = 8.0) -> Drawing:
@@ -60,14 +63,12 @@ def test_planned_pen_up_moves_start_far_better_than_greedy():
 
 
 @pytest.mark.parametrize("seed", range(6))
-def test_min_matching_is_exact_on_small_sets(seed):
+def testmin_matching_is_exact_on_small_sets(seed):
     nx = pytest.importorskip("networkx")
-    from app.motion.paths import _min_matching
-
     rng = np.random.default_rng(seed)
     pos = rng.uniform(0, 50, size=(14, 2))
     comp = np.arange(14) // 2
-    mate = _min_matching(pos, comp, 0.0, k=13)
+    mate = min_matching(pos, comp, 0.0, k=13)
     assert (mate[mate] == np.arange(14)).all() and (mate != np.arange(14)).all()
     g = nx.complete_graph(14)
     for u, v in g.edges:
@@ -77,13 +78,11 @@ def test_min_matching_is_exact_on_small_sets(seed):
 
 
 def test_tiled_matching_is_perfect_and_close():
-    from app.motion.paths import _min_matching
-
     rng = np.random.default_rng(1)
     pos = rng.uniform(0, 200, size=(3000, 2))
     comp = np.arange(3000)
-    whole = _min_matching(pos, comp, 0.0)
-    tiled = _min_matching(pos, comp, 0.0, tile=500)
+    whole = min_matching(pos, comp, 0.0)
+    tiled = min_matching(pos, comp, 0.0, tile=500)
     assert (tiled[tiled] == np.arange(3000)).all() and (tiled != np.arange(3000)).all()
     cost = [np.hypot(*(pos - pos[m]).T).sum() / 2 for m in (whole, tiled)]
     assert cost[0] <= cost[1] < 1.02 * cost[0]
@@ -93,12 +92,11 @@ def test_planned_pen_up_moves_join_every_network_once():
     from scipy import sparse
     from scipy.sparse import csgraph
 
-    from app.motion.paths import _pen_up_pairs
 
     # odd nodes of three open networks (two ends each) and one closed network drawn through node 6
     pos = np.array([[0, 0], [10, 0], [12, 0], [22, 0], [50, 50], [60, 50], [30, 30.0]])
     comp = np.array([0, 0, 1, 1, 2, 2, 3])
-    pairs = _pen_up_pairs(np.arange(6), comp, pos, np.array([6]), deadline=float("inf"))
+    pairs = pen_up_pairs(np.arange(6), comp, pos, np.array([6]), deadline=float("inf"))
     ends = [u for pair in pairs for u in pair]
     assert sorted(ends) == [0, 1, 2, 3, 4, 5, 6, 6]  # each odd node once, the loop's node twice
     g = sparse.coo_matrix((np.ones(len(pairs)), ([comp[u] for u, _ in pairs], [comp[v] for _, v in pairs])),
@@ -133,15 +131,13 @@ def test_tsp_solver_start():
 
 def test_tsp_on_a_piece_with_anchors():
     pytest.importorskip("fast_tsp")
-    from app.motion.paths import _Tour, _tsp_segment
-
     d = random_segments(300, seed=6)
     strokes = [s for s in d.strokes]
-    tour = _Tour(strokes, np.zeros(len(strokes), bool), True)
+    tour = Tour(strokes, np.zeros(len(strokes), bool), True)
     tour.greedy(np.zeros(2))
     before = tour.cost()
     head, tail = tour.order[:100], tour.order[200:]
-    assert _tsp_segment(tour, 100, 200, 0.3, 4000)
+    assert tsp_segment(tour, 100, 200, 0.3, 4000)
     assert tour.order[:100] == head and tour.order[200:] == tail  # only the piece moved
     assert sorted(tour.order) == list(range(300))
     assert tour.cost() < before
@@ -186,11 +182,11 @@ def test_seams_move_to_the_neighbours():
     assert no_seams.pen_up_length() > out.pen_up_length()
 
 
-def test_rotate_loop_keeps_length():
+def testrotate_loop_keeps_length():
     t = np.linspace(0, 2 * np.pi, 9)
     loop = np.stack([np.cos(t), np.sin(t)], axis=1)
     loop[-1] = loop[0]
-    r = _rotate_loop(loop, np.array([0.5, 0.7]))
+    r = rotate_loop(loop, np.array([0.5, 0.7]))
     L = lambda s: np.hypot(*np.diff(s, axis=0).T).sum()  # noqa: E731
     assert L(r) == pytest.approx(L(loop))
     assert np.allclose(r[0], r[-1])
@@ -304,44 +300,41 @@ def test_optimal_on_small_instances(seed):
     assert fixed >= opt - 1e-9
 
 
-def test_tsp_segment_is_exact_with_anchors():
+def testtsp_segment_is_exact_with_anchors():
     pytest.importorskip("fast_tsp")
     import itertools
-
-    from app.motion.paths import _Tour, _tsp_segment
 
     rng = np.random.default_rng(11)
     a = rng.uniform(0, 100, (7, 2))
     b = a + rng.normal(size=(7, 2)) * 10
     strokes = [np.stack([p, q]) for p, q in zip(a, b, strict=True)]
     closed = np.zeros(7, bool)
-    tour = _Tour(strokes, closed, True)
+    tour = Tour(strokes, closed, True)
     tour.order, tour.flip = list(range(7)), [False] * 7
     best = np.inf
     for perm in itertools.permutations(range(1, 6)):
         for flips in itertools.product([False, True], repeat=5):
-            t = _Tour(strokes, closed, True)
+            t = Tour(strokes, closed, True)
             t.order, t.flip = [0, *perm, 6], [False] * 7
             for k, f in zip(perm, flips, strict=True):
                 t.flip[k] = f
             best = min(best, t.cost())
-    _tsp_segment(tour, 1, 6, 0.1, 4000)
+    tsp_segment(tour, 1, 6, 0.1, 4000)
     assert tour.order[0] == 0 and tour.order[-1] == 6 and not tour.flip[0] and not tour.flip[6]
     assert tour.cost() == pytest.approx(best, abs=1e-6)
 
 
-def test_tsp_patch_keeps_the_rest_of_the_tour():
+def testtsp_patch_keeps_the_rest_of_the_tour():
     pytest.importorskip("fast_tsp")
-    from app.motion.paths import _Tour, _tsp_patch
 
     d = random_segments(1200, seed=8)
     strokes = list(d.strokes)
-    tour = _Tour(strokes, np.zeros(len(strokes), bool), True)
+    tour = Tour(strokes, np.zeros(len(strokes), bool), True)
     tour.greedy(np.zeros(2))
     before_order, before_flip, before = list(tour.order), list(tour.flip), tour.cost()
     mid = np.array([(s[0] + s[-1]) / 2 for s in strokes])
     members = (mid[:, 0] < 100) & (mid[:, 1] < 100)
-    assert _tsp_patch(tour, members, 0.5, 4000)
+    assert tsp_patch(tour, members, 0.5, 4000)
     assert sorted(tour.order) == list(range(len(strokes)))
     assert tour.cost() < before
     # every stretch outside the patch is still drawn as before, in one piece (possibly reversed as a whole)

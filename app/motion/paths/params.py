@@ -1,0 +1,103 @@
+"""Parameters of pen-path planning, the drawing-time model it minimises, and the statistics of a drawing."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from app.motion.model import Drawing
+
+
+@dataclass(frozen=True)
+class TimeModel:
+    """Pen kinematics for the time estimate: speeds in mm/s, ``lift_s`` = one pen up + down."""
+
+    draw_speed_mm_s: float = 100.0
+    travel_speed_mm_s: float = 250.0
+    lift_s: float = 0.3
+
+
+@dataclass(frozen=True)
+class PathParams:
+    """Parameters of :func:`plan_paths`.
+
+    - ``join_tolerance_mm``: stroke ends this close meet (the gap is drawn through); 0 disables joining.
+    - ``merge_networks``: Euler-merge connected line networks (else only end-to-end chaining at degree-2 nodes).
+    - ``plan_pen_up``: choose the pen-up moves of the whole drawing before ordering (a minimum perfect matching
+      of the networks' odd nodes, patched into one pen path: :func:`pen_up_pairs`, with at most
+      ``pen_up_share`` of the budget), so networks pair their odd nodes the way the path needs; the order
+      search then starts from that circuit or from greedy nearest neighbour, whichever is shorter. The
+      per-network greedy pairing runs too, each with half the budget (or half the kicks), and the faster
+      drawing wins.
+    - ``split_crossings``: strokes that cross (or whose end touches another within the tolerance) are split
+      there first, so crossings are nodes of the network and the pen can turn at them (skipped above
+      ``max_crossings``: a dense hatch of long lines would become a huge graph).
+    - ``reverse``: strokes may be drawn backwards; ``seams``: closed loops may start anywhere.
+    - ``time_budget_s``: the search's budget; ``None`` scales with the input: ``budget_base_s`` +
+      ``budget_per_stroke_s`` x strokes x (1 + strokes / ``budget_growth_strokes``), at most ``budget_max_s``
+      (1.2 ms a stroke for small drawings, 2.4 ms at 20,000 strokes: vpype's 2-opt grows quadratically).
+    - ``neighbours``: kd-tree neighbour list length of the local search.
+    - ``deterministic``: the same output for the same input and ``seed`` on any machine: no clock-bound TSP
+      solver, no deadline, ``kicks_per_stroke`` x strokes (at most ``max_kicks``) kicks of iterated local search.
+    - ``tsp_solver``: start the local search from a ``fast_tsp`` tour (if installed), with ``tsp_share`` of the
+      budget: the whole tour up to ``tsp_max_nodes`` nodes, else ``tsp_passes`` passes over patches of about
+      ``tsp_patch_items`` strokes.
+    - ``seed``: the iterated local search's random kicks (deterministic for a given seed and budget... up to the
+      wall clock: a slower machine makes fewer kicks).
+    """
+
+    join_tolerance_mm: float = 0.1
+    merge_networks: bool = True
+    plan_pen_up: bool = True
+    pen_up_share: float = 0.15
+    split_crossings: bool = True
+    max_crossings: int = 50_000
+    reverse: bool = True
+    seams: bool = True
+    time_budget_s: float | None = None
+    budget_base_s: float = 0.05
+    budget_per_stroke_s: float = 1.2e-3
+    budget_max_s: float = 60.0
+    budget_growth_strokes: float = 20_000.0
+    neighbours: int = 8
+    seed: int = 0
+    deterministic: bool = False
+    kicks_per_stroke: int = 5
+    max_kicks: int = 5000
+    tsp_solver: bool = True
+    tsp_share: float = 0.8
+    tsp_max_nodes: int = 4000
+    tsp_patch_items: int = 600
+    tsp_passes: int = 2
+    time_model: TimeModel = TimeModel()
+
+
+# --------------------------------------------------------------------------------------------- statistics
+
+
+def drawing_stats(drawing: Drawing, time_model: TimeModel | None = None) -> dict:
+    """Strokes, pen-down / pen-up length (mm), pen lifts (pen-up moves between strokes) and estimated time (s)."""
+    tm = time_model or TimeModel()
+    down = drawing.pen_down_length()
+    up = drawing.pen_up_length()
+    n = len(drawing.strokes)
+    lifts = max(0, n - 1)
+    t_down = down / tm.draw_speed_mm_s
+    t_up = up / tm.travel_speed_mm_s
+    t_lift = lifts * tm.lift_s
+    return {
+        "strokes": n,
+        "pen_down_mm": round(down, 3),
+        "pen_up_mm": round(up, 3),
+        "pen_lifts": lifts,
+        "time_s": round(t_down + t_up + t_lift, 3),
+        "time_parts_s": {"pen_down": round(t_down, 3), "pen_up": round(t_up, 3), "lifts": round(t_lift, 3)},
+    }
+
+
+def search_budget_s(params: PathParams, n_strokes: int) -> float:
+    """The search's time budget in seconds (see :class:`PathParams`)."""
+    if params.time_budget_s is not None:
+        return params.time_budget_s
+    return min(params.budget_max_s, params.budget_base_s
+               + params.budget_per_stroke_s * n_strokes * (1 + n_strokes / params.budget_growth_strokes))
+
