@@ -10,6 +10,8 @@ from scipy import sparse
 from scipy.sparse import csgraph
 from scipy.spatial import cKDTree
 
+from app.motion.paths.disjoint_set import DisjointSet
+
 
 def _nearest(pos: np.ndarray, k: int) -> np.ndarray:
     """(m, min(k, m - 1)) indices of every point's k nearest others (kd-tree; the point itself dropped)."""
@@ -170,34 +172,24 @@ def _apply_exchange(mate: list[int], a: int, b: int, c: int, d: int, cross: bool
 
 def _patch(pos: np.ndarray, mate: np.ndarray, comp: np.ndarray, n_comp: int) -> np.ndarray:
     """Join the networks into one pen path: cheapest 2-exchanges between moves of different groups first (a
-    2-exchange between two groups always merges them: Karp's patching)."""
-    parent = list(range(n_comp))
-
-    def find(x: int) -> int:
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
+    2-exchange between two groups always merges them: Karp's patching). Every label 0..n_comp-1 occurs in
+    ``comp``."""
+    groups = DisjointSet(n_comp)
     mate_l = mate.tolist()
     comp_l = comp.tolist()
     for i, j in enumerate(mate_l):
-        ri, rj = find(comp_l[i]), find(comp_l[j])
-        if ri != rj:
-            parent[rj] = ri
+        groups.union(comp_l[i], comp_l[j])
     k = 8
     nb = _nearest(pos, k)
-    while len({find(c) for c in set(comp_l)}) > 1:
-        group = np.array([find(c) for c in comp_l])
+    while groups.sets > 1:
+        group = groups.roots()[comp]
         merged = 0
         for x, y, u, v, cross in _ranked_exchanges(pos, np.asarray(mate_l), nb, between=group, improving=False):
             if mate_l[x] != y or mate_l[u] != v:
                 continue
-            rx, ru = find(comp_l[x]), find(comp_l[u])
-            if rx == ru:
+            if not groups.union(comp_l[x], comp_l[u]):
                 continue
             _apply_exchange(mate_l, x, y, u, v, cross)
-            parent[ru] = rx
             merged += 1
         if merged == 0:
             if k >= len(pos) - 1:

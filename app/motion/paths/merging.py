@@ -12,6 +12,7 @@ from scipy import sparse
 from scipy.sparse import csgraph
 from scipy.spatial import cKDTree
 
+from app.motion.paths.disjoint_set import DisjointSet
 from app.motion.paths.matching import pen_up_pairs
 
 
@@ -39,28 +40,20 @@ def _endpoint_nodes(strokes: list[np.ndarray], tol: float) -> np.ndarray:
     if len(pairs) == 0:
         return inv
     dist = np.hypot(*(uniq[pairs[:, 0]] - uniq[pairs[:, 1]]).T)
-    parent = list(range(len(uniq)))
+    nodes = DisjointSet(len(uniq))
     box = {i: [float(uniq[i, 0]), float(uniq[i, 1]), float(uniq[i, 0]), float(uniq[i, 1])]
-           for i in np.unique(pairs).tolist()}
-
-    def find(x: int) -> int:
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
+           for i in np.unique(pairs).tolist()}  # per root: the bounding box of its ends
     for a, b in pairs[np.argsort(dist, kind="stable")].tolist():
-        ra, rb = find(a), find(b)
+        ra, rb = nodes.find(a), nodes.find(b)
         if ra == rb:
             continue
         ba, bb = box[ra], box[rb]
         merged = [min(ba[0], bb[0]), min(ba[1], bb[1]), max(ba[2], bb[2]), max(ba[3], bb[3])]
         if merged[2] - merged[0] > tol or merged[3] - merged[1] > tol:
             continue
-        parent[rb] = ra
+        nodes.union(ra, rb)
         box[ra] = merged
-    roots = np.array([find(i) for i in range(len(uniq))])
-    return roots[inv]
+    return nodes.roots()[inv]
 
 
 def _pair_odd_nodes(odd: np.ndarray, comp: np.ndarray, pos: np.ndarray) -> list[tuple[int, int]]:
