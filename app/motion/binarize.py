@@ -110,19 +110,10 @@ def local_binarize(grey: np.ndarray, px_per_mm: float, params: ExtractParams) ->
 
 
 def otsu_threshold(grey: np.ndarray) -> int:
-    """Otsu's global threshold: the grey level maximising the between-class variance of the histogram."""
-    hist = np.bincount(grey.ravel(), minlength=256).astype(np.float64)
-    total = hist.sum()
-    levels = np.arange(256, dtype=np.float64)
-    w0 = np.cumsum(hist)
-    m0 = np.cumsum(hist * levels)
-    w1 = total - w0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        mu0 = m0 / w0
-        mu1 = (m0[-1] - m0) / w1
-        between = w0 * w1 * (mu0 - mu1) ** 2
-    between = np.nan_to_num(between, nan=-1.0)
-    return int(np.argmax(between))
+    """Otsu's global threshold of a uint8 image (OpenCV's): the grey level t maximising the between-class
+    variance of the histogram, the dark class being the levels <= t."""
+    threshold, _ = cv2.threshold(grey, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
+    return int(threshold)
 
 
 def global_binarize(grey: np.ndarray, params: ExtractParams) -> np.ndarray:

@@ -8,12 +8,56 @@ from app.errors import SketchbotInputError
 from app.motion.binarize import ExtractParams, binarize, global_binarize, local_binarize, otsu_threshold, to_grey
 
 
-def test_otsu_matches_opencv():
+def otsu_by_definition(grey: np.ndarray) -> int:
+    """Otsu's threshold from its definition (the code OpenCV's call replaced): the first grey level t that
+    maximises w0 w1 (mu0 - mu1)^2 over the histogram, class 0 = levels <= t; 0 when no t splits the image."""
+    hist = np.bincount(grey.ravel(), minlength=256).astype(np.float64)
+    levels = np.arange(256, dtype=np.float64)
+    w0 = np.cumsum(hist)
+    m0 = np.cumsum(hist * levels)
+    w1 = hist.sum() - w0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        between = w0 * w1 * (m0 / w0 - (m0[-1] - m0) / w1) ** 2
+    return int(np.argmax(np.nan_to_num(between, nan=-1.0)))
+
+
+def _images() -> dict[str, np.ndarray]:
     rng = np.random.default_rng(0)
-    img = np.concatenate([rng.normal(60, 10, 5000), rng.normal(190, 15, 7000)]).clip(0, 255).astype(np.uint8)
-    img = img.reshape(100, 120)
-    cv_t, _ = cv2.threshold(img, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
-    assert abs(otsu_threshold(img) - cv_t) <= 1
+    bimodal = np.concatenate([rng.normal(60, 10, 5000), rng.normal(190, 15, 7000)]).clip(0, 255).astype(np.uint8)
+    few_lines = np.full((300, 400), 250, np.uint8)
+    cv2.line(few_lines, (10, 10), (390, 290), 20, 2)
+    few_lines = (few_lines.astype(int) + rng.integers(-4, 5, few_lines.shape)).clip(0, 255).astype(np.uint8)
+    two_levels = np.where(rng.random((50, 60)) < 0.3, 40, 210).astype(np.uint8)
+    one_dot = np.full((20, 20), 255, np.uint8)
+    one_dot[3, 4] = 0
+    return {
+        "bimodal": bimodal.reshape(100, 120),
+        "uniform noise": rng.integers(0, 256, (80, 90)).astype(np.uint8),
+        "a few lines on paper": few_lines,
+        "two grey levels": two_levels,
+        "one dark pixel": one_dot,
+        "constant black": np.zeros((30, 30), np.uint8),
+        "constant grey": np.full((30, 30), 128, np.uint8),
+        "constant white": np.full((30, 30), 255, np.uint8),
+        "ramp": np.tile(np.arange(256, dtype=np.uint8), (4, 1)),
+    }
+
+
+@pytest.mark.parametrize("name", list(_images()))
+def test_otsu_is_the_definitions_threshold(name):
+    grey = _images()[name]
+    assert otsu_threshold(grey) == otsu_by_definition(grey)
+
+
+def test_otsu_on_two_grey_levels_and_a_constant_image():
+    two = np.where(np.arange(100).reshape(10, 10) < 30, 40, 210).astype(np.uint8)
+    assert otsu_threshold(two) == 40  # the first level of the plateau 40..209: only the dark level is ink
+    assert (global_binarize(two, ExtractParams()) == (two == 40)).all()
+    assert not global_binarize(np.full((10, 10), 90, np.uint8), ExtractParams()).any()  # no contrast, no ink
+
+
+def test_otsu_on_the_line_art(line_art):
+    assert otsu_threshold(line_art) == otsu_by_definition(line_art)
 
 
 def test_local_binarization_finds_a_faint_line_under_uneven_light():
