@@ -121,7 +121,6 @@ def test_the_pen_turns_at_crossings_when_that_saves_travel():
 
 
 def test_tsp_solver_start():
-    pytest.importorskip("fast_tsp")
     d = random_segments(600, seed=4)
     ls_only = plan_paths(d, PathParams(time_budget_s=0.4, tsp_solver=False, plan_pen_up=False))
     with_tsp = plan_paths(d, PathParams(time_budget_s=0.4, plan_pen_up=False))
@@ -130,7 +129,6 @@ def test_tsp_solver_start():
 
 
 def test_tsp_on_a_piece_with_anchors():
-    pytest.importorskip("fast_tsp")
     d = random_segments(300, seed=6)
     strokes = [s for s in d.strokes]
     tour = Tour(strokes, np.zeros(len(strokes), bool), True)
@@ -301,7 +299,6 @@ def test_optimal_on_small_instances(seed):
 
 
 def testtsp_segment_is_exact_with_anchors():
-    pytest.importorskip("fast_tsp")
     import itertools
 
     rng = np.random.default_rng(11)
@@ -325,7 +322,6 @@ def testtsp_segment_is_exact_with_anchors():
 
 
 def testtsp_patch_keeps_the_rest_of_the_tour():
-    pytest.importorskip("fast_tsp")
 
     d = random_segments(1200, seed=8)
     strokes = list(d.strokes)
@@ -352,7 +348,6 @@ def testtsp_patch_keeps_the_rest_of_the_tour():
 
 def test_patches_on_a_large_drawing():
     # above tsp_max_nodes the solver works patch by patch; it must beat local search alone in the same time
-    pytest.importorskip("fast_tsp")
     d = random_segments(3000, seed=9)
     ls_only = plan_paths(d, PathParams(time_budget_s=2.0, tsp_solver=False, plan_pen_up=False))
     patches = plan_paths(d, PathParams(time_budget_s=2.0, tsp_max_nodes=2000, tsp_patch_items=400,
@@ -360,3 +355,30 @@ def test_patches_on_a_large_drawing():
     assert patches.pen_up_length() < 0.97 * ls_only.pen_up_length()
     assert patches.pen_down_length() == pytest.approx(d.pen_down_length(), rel=0.005)
     assert covers(d, patches)
+
+
+def test_a_refusing_tsp_solver_is_logged_and_the_tour_kept(monkeypatch, caplog):
+    import fast_tsp
+
+    from app.motion.paths import tsp
+
+    def refuse(*args, **kwargs):  # as fast_tsp.find_tour does for a matrix it cannot take
+        raise ValueError("Need at least 2 nodes")
+
+    d = random_segments(40, seed=2)
+    tour = Tour(list(d.strokes), np.zeros(40, bool), True)
+    tour.greedy(np.zeros(2))
+    order, flip = list(tour.order), list(tour.flip)
+    monkeypatch.setattr(fast_tsp, "find_tour", refuse)
+    with caplog.at_level("WARNING", logger="sketchbot.motion"):
+        assert not tsp_segment(tour, 0, 40, 0.1, 4000)
+    assert tour.order == order and tour.flip == flip
+    assert any("fast_tsp refused" in r.getMessage() and "Need at least 2 nodes" in r.getMessage()
+               for r in caplog.records)
+
+    def crash(*args, **kwargs):
+        raise RuntimeError("a bug, not a refusal")
+
+    monkeypatch.setattr(tsp.fast_tsp, "find_tour", crash)
+    with pytest.raises(RuntimeError, match="a bug"):
+        tsp_segment(tour, 0, 40, 0.1, 4000)

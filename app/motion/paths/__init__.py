@@ -19,7 +19,7 @@ speed + pen lifts x lift time. Stages of :func:`plan_paths`:
    - **per-network greedy pairs** of nearby odd nodes, the order left to the search.
 2. **Order, directions and seams together.** Greedy nearest neighbour over a kd-tree of every candidate entry
    point: both ends of an open stroke (its direction), every vertex of a closed loop (its seam).
-3. **TSP solver** (optional, ``fast_tsp``, Lin-Kernighan style) on the equivalent symmetric TSP (two nodes per
+3. **TSP solver** (``fast_tsp``, Lin-Kernighan style) on the equivalent symmetric TSP (two nodes per
    stroke joined by a free edge: the order and every direction at once): the whole tour when it has at most
    ``tsp_max_nodes`` nodes, else patch by patch (LKH-style sub-problems on a grid of the page, the rest of the
    tour kept as fixed stretches that the patch may re-connect; see :func:`tsp_order`, :func:`tsp_patch`).

@@ -38,7 +38,7 @@ class PathParams:
     - ``neighbours``: kd-tree neighbour list length of the local search.
     - ``deterministic``: the same output for the same input and ``seed`` on any machine: no clock-bound TSP
       solver, no deadline, ``kicks_per_stroke`` x strokes (at most ``max_kicks``) kicks of iterated local search.
-    - ``tsp_solver``: start the local search from a ``fast_tsp`` tour (if installed), with ``tsp_share`` of the
+    - ``tsp_solver``: start the local search from a ``fast_tsp`` tour, with ``tsp_share`` of the
       budget: the whole tour up to ``tsp_max_nodes`` nodes, else ``tsp_passes`` passes over patches of about
       ``tsp_patch_items`` strokes.
     - ``seed``: the iterated local search's random kicks (deterministic for a given seed and budget... up to the

@@ -3,17 +3,22 @@ or patch by patch (LKH-style sub-problems on a grid of the page)."""
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 
+import fast_tsp
 import numpy as np
+from scipy.spatial.distance import cdist
 
 from app.motion.paths.tour import Tour
+
+log = logging.getLogger("sketchbot.motion")
 
 
 def _tsp_path(ends_a: np.ndarray, ends_b: np.ndarray, start: np.ndarray | None, end: np.ndarray | None,
               seconds: float, *, converge: bool = True) -> list[tuple[int, bool]] | None:
-    """Shortest open path through units with two ends each, by a symmetric TSP (``fast_tsp``, MIT, optional).
+    """Shortest open path through units with two ends each, by a symmetric TSP (``fast_tsp``, MIT).
 
     Unit ``u`` is entered at ``ends_a[u]`` and left at ``ends_b[u]``, or the other way round (``True`` in the
     answer); a unit whose two ends coincide (a closed loop at its seam) is one node. The path starts at
@@ -23,15 +28,10 @@ def _tsp_path(ends_a: np.ndarray, ends_b: np.ndarray, start: np.ndarray | None, 
     with M above every free pair's length, so an optimal tour takes all free edges and the triangle inequality
     holds between real nodes (not through the dummy, which the solver does not need). A tour through all free
     edges costs the path length + (units + 1) M. Distances are quantised to uint16 (the solver's type);
-    callers check the answer's true length. Returns ``[(unit, reversed), ...]`` in path order, or ``None``.
+    callers check the answer's true length. Returns ``[(unit, reversed), ...]`` in path order, or ``None`` when
+    the solver refuses the problem (logged) or its tour does not take every free edge.
     ``converge``: stop early once the solver converges (else use all of ``seconds``).
     """
-    try:
-        import fast_tsp
-    except ImportError:
-        return None
-    from scipy.spatial.distance import cdist
-
     nu = len(ends_a)
     single = np.all(ends_a == ends_b, axis=1)
     size = np.where(single, 1, 2)
@@ -64,7 +64,8 @@ def _tsp_path(ends_a: np.ndarray, ends_b: np.ndarray, start: np.ndarray | None, 
     try:
         nodes = fast_tsp.find_tour(q, duration_seconds=max(0.05, seconds), max_threads=1,
                                    stop_when_converged=converge)
-    except Exception:
+    except ValueError as exc:  # what find_tour raises for a matrix or a duration it cannot take
+        log.warning("fast_tsp refused a %d-node problem (%s); the tour is kept as it is", n_nodes, exc)
         return None
     pos_m = nodes.index(m)
     if n_nodes == m + 1:  # no anchor: cut the cycle at the dummy
@@ -123,8 +124,8 @@ def _units_cost(ends_a: np.ndarray, ends_b: np.ndarray, path: list[tuple[int, bo
 def tsp_segment(tour: Tour, lo: int, hi: int, seconds: float, max_nodes: int) -> bool:
     """Re-solve positions lo..hi-1 of the tour with :func:`_tsp_path` (one unit per stroke; a closed loop is one
     node at its current seam), anchored at the exit of position lo-1 and the entry of position hi when they
-    exist. Returns False (tour unchanged) when the solver is missing, the piece too large or small, or the
-    answer not shorter.
+    exist. Returns False (tour unchanged) when the piece is too large or small, the solver gives no answer or
+    the answer is not shorter.
     """
     items = tour.order[lo:hi]
     n_all = len(tour.order)
@@ -160,7 +161,8 @@ def tsp_patch(tour: Tour, members: np.ndarray, seconds: float, max_nodes: int) -
     sub-problem, entered at its first item's entry and left at its last item's exit (or backwards: the whole
     stretch reversed). :func:`_tsp_path` orders the patch's strokes and these stretches together, so the patch
     is re-routed while it stays connected to the rest of the page wherever that pays. Returns False (tour
-    unchanged) when the sub-problem does not fit in ``max_nodes``, the solver is missing or nothing improved.
+    unchanged) when the sub-problem does not fit in ``max_nodes``, the solver gives no answer or nothing
+    improved.
     """
     order = np.asarray(tour.order)
     inside = members[order]
