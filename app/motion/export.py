@@ -57,9 +57,6 @@ def drawing_to_svg(drawing: Drawing, *, stroke_width_mm: float = 0.5, colour: st
         'stroke-linejoin="round">',
     ]
     for s in drawing.strokes:
-        s = np.asarray(s, float)
-        if len(s) == 0:
-            continue
         if len(s) == 1:
             s = np.concatenate([s, s])
         coords = " ".join(f"{_fmt(x)},{_fmt(y)}" for x, y in s.tolist())
@@ -350,9 +347,6 @@ def drawing_to_gcode(drawing: Drawing, params: GcodeParams | None = None) -> str
     out = [f"; sketchbot drawing {_num(drawing.width_mm)} x {_num(drawing.height_mm)} mm, "
            f"{len(drawing.strokes)} strokes", "G21", "G90", p.pen_up, *dwell]
     for s in drawing.strokes:
-        s = np.asarray(s, float)
-        if len(s) == 0:
-            continue
         out.append(f"G0 {xy(s[0])}")
         out += [p.pen_down, *dwell]
         first = True

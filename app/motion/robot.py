@@ -396,13 +396,11 @@ def fit_drawing(drawing: Drawing, paper_mm: tuple[float, float], margin_mm: floa
     """The drawing scaled uniformly (about its page, aspect kept) and centred to fit the paper inside a margin."""
     pw, ph = paper_mm
     w, h = drawing.width_mm, drawing.height_mm
-    if w <= 0 or h <= 0:
-        raise SketchbotInputError("the drawing has no page size to fit")
     scale = min((pw - 2 * margin_mm) / w, (ph - 2 * margin_mm) / h)
     if scale <= 0:
         raise SketchbotInputError(f"a {margin_mm} mm margin leaves no room on a {pw} x {ph} mm paper")
     off = np.array([(pw - w * scale) / 2, (ph - h * scale) / 2])
-    return Drawing(pw, ph, [np.asarray(st, float) * scale + off for st in drawing.strokes])
+    return Drawing(pw, ph, [st * scale + off for st in drawing.strokes])
 
 
 def _waypoints(drawing: Drawing, config: RobotConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -410,9 +408,6 @@ def _waypoints(drawing: Drawing, config: RobotConfig) -> tuple[np.ndarray, np.nd
     pts, hts, down, sid = [], [], [], []
     up = config.pen_up_mm
     for k, s in enumerate(drawing.strokes):
-        s = np.asarray(s, float)
-        if len(s) == 0:
-            continue
         if len(s) == 1:
             s = np.concatenate([s, s])
         s = _densify(s, config.max_segment_mm)
@@ -532,12 +527,9 @@ def plan_trajectory(drawing: Drawing, config: RobotConfig | None = None) -> Traj
     config.validate()
     pw, ph = config.paper_size_mm
     for k, s in enumerate(drawing.strokes):
-        s = np.asarray(s, float)
-        if len(s) == 0:
-            continue
         outside = (s[:, 0] < -1e-6) | (s[:, 1] < -1e-6) | (s[:, 0] > pw + 1e-6) | (s[:, 1] > ph + 1e-6)
-        if outside.any() or not np.isfinite(s).all():
-            i = int(np.flatnonzero(outside | ~np.isfinite(s).all(axis=1))[0])
+        if outside.any():
+            i = int(np.flatnonzero(outside)[0])
             raise SketchbotInputError(f"point {i} of stroke {k} at ({s[i, 0]:.1f}, {s[i, 1]:.1f}) mm lies outside "
                                       f"the {pw:g} x {ph:g} mm paper")
     robot = _robot(config.urdf_path, config.axis5_limit_deg)

@@ -18,7 +18,6 @@ import numpy as np
 from scipy import sparse
 from scipy.sparse import csgraph
 
-from app.errors import SketchbotInputError
 from app.motion.binarize import ExtractParams, binarize, to_grey
 from app.motion.model import A4_LANDSCAPE_MM, Drawing
 
@@ -239,9 +238,8 @@ def extract_drawing(raster: np.ndarray, *, page_mm: tuple[float, float] = A4_LAN
     """
     params = params or ExtractParams()
     params.validate()
-    width_mm, height_mm = float(page_mm[0]), float(page_mm[1])
-    if not (width_mm > 0 and height_mm > 0 and math.isfinite(width_mm) and math.isfinite(height_mm)):
-        raise SketchbotInputError(f"page size must be positive millimetres, got {page_mm!r}")
+    page = Drawing(float(page_mm[0]), float(page_mm[1]))  # the page is checked before any work
+    width_mm, height_mm = page.width_mm, page.height_mm
     grey = to_grey(raster)
     h, w = grey.shape
     density = w / width_mm

@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from app.errors import SketchbotInputError
 from app.motion.model import Drawing
 from app.motion.paths import PathParams, drawing_stats, merge_strokes, plan_paths
 from app.motion.paths.matching import min_matching, pen_up_pairs
@@ -237,11 +236,13 @@ def test_stats():
     assert s["time_s"] == pytest.approx(sum(s["time_parts_s"].values()), abs=1e-3)
 
 
-def test_bad_strokes():
-    with pytest.raises(SketchbotInputError, match="stroke 0"):
-        plan_paths(Drawing(10, 10, [np.zeros((3, 3))]))
-    with pytest.raises(SketchbotInputError, match="non-finite"):
-        plan_paths(Drawing(10, 10, [np.array([[0.0, np.nan], [1.0, 1.0]])]))
+def test_repeated_points_are_dropped_before_planning():
+    stroke = np.array([[0.0, 0.0], [0.0, 0.0], [5.0, 0.0], [5.0, 0.0], [5.0, 5.0]])
+    other = np.array([[20.0, 20.0], [20.0, 20.0]])  # a dot drawn as two equal points
+    out = plan_paths(Drawing(297, 210, [stroke, other]), PathParams(deterministic=True))
+    assert all(np.any(np.diff(s, axis=0) != 0, axis=1).all() for s in out.strokes)
+    assert out.pen_down_length() == pytest.approx(10.0)
+    assert sorted(len(s) for s in out.strokes) == [1, 3]
 
 
 def test_dots_are_kept():

@@ -91,7 +91,8 @@ def merge_strokes(strokes: list[np.ndarray], tol: float, networks: bool = True, 
     """Join strokes whose ends meet into as few strokes as the networks allow (Euler decomposition).
 
     Every input point is kept; a join adds only the gap (< ``tol``) between the two ends it connects.
-    ``strokes`` must be clean (see :func:`clean_strokes`). With ``plan_pen_up`` the pen-up moves are chosen for the
+    ``strokes`` must have no repeated consecutive points (see
+    :func:`app.motion.paths.noding.drop_repeated_points`). With ``plan_pen_up`` the pen-up moves are chosen for the
     whole drawing (:func:`pen_up_pairs`, its search stopping at ``deadline``) and the strokes come back in
     drawing order: one Euler circuit, pen-up moves between consecutive strokes; else each network's odd nodes
     pair up greedily and the order is arbitrary.

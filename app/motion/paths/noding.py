@@ -1,37 +1,27 @@
-"""Noding: strokes cleaned, then split where they cross or touch, so crossings become shared nodes of one line
-network (the pen may turn there). No ink is added or removed."""
+"""Noding: strokes without repeated points, split where they cross or touch, so crossings become shared nodes
+of one line network (the pen may turn there). No ink is added or removed."""
 
 from __future__ import annotations
 
 import numpy as np
 from scipy.spatial import cKDTree
 
-from app.errors import SketchbotInputError
 
-
-def clean_strokes(strokes: list[np.ndarray]) -> list[np.ndarray]:
-    """Validate strokes as (N, 2) finite arrays; drop empty strokes and repeated consecutive points."""
-    arrays = []
-    for i, st in enumerate(strokes):
-        a = np.asarray(st, dtype=np.float64)
-        if a.ndim != 2 or a.shape[1] != 2:
-            raise SketchbotInputError(f"stroke {i} must be an (N, 2) array of points, got shape {a.shape}")
-        if len(a):
-            arrays.append(a)
-    if not arrays:
+def drop_repeated_points(strokes: list[np.ndarray]) -> list[np.ndarray]:
+    """The strokes (non-empty (N, 2) float arrays, as a :class:`~app.motion.model.Drawing` holds them) without
+    repeated consecutive points: the planner's geometry (crossings, nodes, seams) needs segments of non-zero
+    length. Strokes with nothing to drop are returned as they are."""
+    if not strokes:
         return []
-    allp = np.concatenate(arrays)
-    if not np.isfinite(allp).all():
-        bad = int(np.flatnonzero(~np.isfinite(allp).all(axis=1))[0])
-        raise SketchbotInputError(f"a stroke has a non-finite coordinate (point {bad} of the drawing)")
-    sizes = np.array([len(a) for a in arrays])
+    allp = np.concatenate(strokes)
+    sizes = np.array([len(a) for a in strokes])
     starts = np.cumsum(sizes) - sizes
     keep = np.ones(len(allp), bool)
     keep[1:] = np.any(allp[1:] != allp[:-1], axis=1)
     keep[starts] = True
     if keep.all():
-        return arrays
-    group = np.repeat(np.arange(len(arrays)), sizes)[keep]
+        return list(strokes)
+    group = np.repeat(np.arange(len(strokes)), sizes)[keep]
     kept = allp[keep]
     cuts = np.flatnonzero(np.diff(group)) + 1
     return np.split(kept, cuts)
@@ -161,4 +151,4 @@ def node_crossings(strokes: list[np.ndarray], tol: float = 0.0, max_crossings: i
         piece = c[prev:]
         if len(piece) > 1:
             out.append(piece)
-    return clean_strokes(out)
+    return drop_repeated_points(out)

@@ -10,9 +10,9 @@ import time
 import numpy as np
 
 from app.errors import SketchbotInputError
-from app.motion.model import Drawing
+from app.motion.model import Drawing, pen_up_length
 from app.motion.paths.merging import merge_strokes
-from app.motion.paths.noding import clean_strokes, node_crossings
+from app.motion.paths.noding import drop_repeated_points, node_crossings
 from app.motion.paths.params import PathParams, TimeModel, search_budget_s
 from app.motion.paths.tour import Tour
 from app.motion.paths.tsp import tsp_order
@@ -28,7 +28,7 @@ def plan_paths(drawing: Drawing, params: PathParams | None = None) -> Drawing:
     t0 = time.perf_counter()
     if params.join_tolerance_mm < 0 or params.neighbours < 1:
         raise SketchbotInputError("join_tolerance_mm must be >= 0 and neighbours >= 1")
-    strokes = clean_strokes(drawing.strokes)
+    strokes = drop_repeated_points(drawing.strokes)
     if params.split_crossings and params.merge_networks and strokes:
         strokes = node_crossings(strokes, params.join_tolerance_mm, params.max_crossings)
     tol = params.join_tolerance_mm
@@ -57,7 +57,7 @@ def plan_paths(drawing: Drawing, params: PathParams | None = None) -> Drawing:
 
 def _drawing_seconds(strokes: list[np.ndarray], tm: TimeModel) -> float:
     """The pen-up part of :class:`TimeModel`'s estimate (pen-down is the same for every order)."""
-    up = Drawing(0, 0, strokes).pen_up_length()
+    up = pen_up_length(strokes)
     return up / tm.travel_speed_mm_s + max(0, len(strokes) - 1) * tm.lift_s
 
 
