@@ -56,19 +56,11 @@ def robot(
     pen_up: float = typer.Option(10.0, "--pen-up", help="Pen-up height (mm)."),
     fit: bool = typer.Option(False, "--fit", help="Scale the SVG to fit the paper (else 1:1)."),
 ) -> None:
-    """Write trajectory.json, trajectory.csv, RAPID modules, G-code and a simulated drawing for an SVG."""
-    import cv2
-
-    from app.motion.export import (
-        drawing_to_gcode,
-        drawing_to_svg,
-        trajectory_to_csv,
-        trajectory_to_json,
-        trajectory_to_rapid_modules,
-    )
+    """Write trajectory.json, trajectory.csv, program.mod (ABB RAPID), drawing.gcode, drawing.svg and preview.png
+    (the drawing as the simulated arm draws it) for an SVG: the files the pipeline exports for a scene."""
+    from app.motion.export import export_bundle
     from app.motion.paths import plan_paths
     from app.motion.robot import RobotConfig, fit_drawing, plan_trajectory
-    from app.motion.simulate import simulate_drawing
 
     drawing = _read_svg(svg_in)
     config = RobotConfig(tool_length_mm=tool_length, pen_up_mm=pen_up)
@@ -78,13 +70,8 @@ def robot(
         drawing = plan_paths(drawing)
     traj = plan_trajectory(drawing, config)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "trajectory.json").write_text(json.dumps(trajectory_to_json(traj)), encoding="utf-8")
-    (out / "trajectory.csv").write_text(trajectory_to_csv(traj), encoding="utf-8")
-    for name, text in trajectory_to_rapid_modules(traj).items():
-        (out / name).write_text(text, encoding="utf-8")
-    (out / "drawing.gcode").write_text(drawing_to_gcode(drawing), encoding="utf-8")
-    (out / "drawing.svg").write_text(drawing_to_svg(drawing), encoding="utf-8")
-    cv2.imwrite(str(out / "simulated.png"), simulate_drawing(traj))
+    for name, data in export_bundle(traj).items():
+        (out / name).write_bytes(data)
     s = traj.summary()
     typer.echo(f"{s['waypoints']} waypoints, {s['strokes']} strokes, {s['duration_s']:.1f} s "
                f"(pen down {s['pen_down_s']:.1f} s) -> {out}")

@@ -8,21 +8,27 @@
 - RAPID: one module with tooldata (positive mass), wobjdata for the paper, speeddata, zonedata, ``ConfL \\Off``,
   ``SingArea \\Wrist``, ``MoveAbsJ`` home, one ``MoveL`` per waypoint; :func:`trajectory_to_rapid_modules`
   splits long programs into several modules.
+- :func:`export_bundle`: the files of a drawn trajectory under the names the pipeline serves them by
+  (``preview.png``, ``drawing.svg``, ``trajectory.json``, ``trajectory.csv``, ``program.mod``, ``drawing.gcode``);
+  the pipeline and ``sketchbot robot`` both write this bundle.
 """
 
 from __future__ import annotations
 
 import io
+import json
 import math
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
 import numpy as np
+from PIL import Image
 
 from app.errors import SketchbotInputError
 from app.motion.model import Drawing
 from app.motion.robot import PEN_DOWN_ROTATION, ROBOT_NAME, Trajectory
+from app.motion.simulate import simulate_drawing
 
 MAX_SVG_BYTES = 100 * 1024 * 1024
 
@@ -356,3 +362,34 @@ def drawing_to_gcode(drawing: Drawing, params: GcodeParams | None = None) -> str
         out += [p.pen_up, *dwell]
     out += ["G0 X0 Y0", "M2"]
     return "\n".join(out) + "\n"
+
+
+# --------------------------------------------------------------------------------------------- the bundle
+
+#: The files of :func:`export_bundle`, in its order.
+BUNDLE_FILES: tuple[str, ...] = (
+    "preview.png", "drawing.svg", "trajectory.json", "trajectory.csv", "program.mod", "drawing.gcode",
+)
+
+
+def png_bytes(image: np.ndarray) -> bytes:
+    """A uint8 image as PNG bytes: Pillow's encoder with ``optimize=False`` (the bytes every revision was
+    stored with: other settings compress the same pixels to other bytes)."""
+    buf = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(image)).save(buf, format="PNG", optimize=False)
+    return buf.getvalue()
+
+
+def export_bundle(trajectory: Trajectory, *, preview_px_per_mm: float = 4.0) -> dict[str, bytes]:
+    """The files of a drawn trajectory, ``{name: bytes}`` in :data:`BUNDLE_FILES` order: the simulated drawing
+    (``preview.png``, :func:`~app.motion.simulate.simulate_drawing`), the drawing it was planned from as SVG and
+    G-code, and the trajectory as JSON, CSV and one RAPID module (``program.mod``)."""
+    drawing = trajectory.drawing
+    return {
+        "preview.png": png_bytes(simulate_drawing(trajectory, px_per_mm=preview_px_per_mm)),
+        "drawing.svg": drawing_to_svg(drawing).encode(),
+        "trajectory.json": json.dumps(trajectory_to_json(trajectory)).encode(),
+        "trajectory.csv": trajectory_to_csv(trajectory).encode(),
+        "program.mod": trajectory_to_rapid(trajectory).encode(),
+        "drawing.gcode": drawing_to_gcode(drawing).encode(),
+    }

@@ -7,8 +7,9 @@ from typer.testing import CliRunner
 
 import app.cli.motion  # noqa: F401  (registers the commands)
 from app.cli._app import cli
-from app.motion.export import drawing_to_svg, svg_to_drawing
+from app.motion.export import BUNDLE_FILES, drawing_to_svg, export_bundle, svg_to_drawing
 from app.motion.model import Drawing
+from app.motion.robot import plan_trajectory
 
 runner = CliRunner()
 
@@ -39,10 +40,25 @@ def test_robot_command(tmp_path):
     out = tmp_path / "robot"
     res = runner.invoke(cli, ["robot", str(src), "--out", str(out)])
     assert res.exit_code == 0, res.output
-    names = {p.name for p in out.iterdir()}
-    assert {"trajectory.json", "trajectory.csv", "SketchbotDraw.mod", "drawing.gcode", "simulated.png"} <= names
+    assert sorted(p.name for p in out.iterdir()) == sorted(BUNDLE_FILES)
     doc = json.loads((out / "trajectory.json").read_text())
     assert doc["schema"] == "sketchbot.trajectory/1"
+
+
+def test_robot_command_writes_the_pipelines_bundle(tmp_path):
+    # --keep-order: no clock-bound planning, so the files can be compared byte for byte
+    src, _ = _svg(tmp_path, n=10, seed=3)
+    out = tmp_path / "robot"
+    res = runner.invoke(cli, ["robot", str(src), "--out", str(out), "--keep-order"])
+    assert res.exit_code == 0, res.output
+    expected = export_bundle(plan_trajectory(svg_to_drawing(src.read_bytes())))
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == expected
+
+
+def test_robot_help_names_the_files():
+    res = runner.invoke(cli, ["robot", "--help"])
+    assert res.exit_code == 0
+    assert all(name in res.output for name in BUNDLE_FILES)
 
 
 def test_bad_input_exit_code_2(tmp_path):

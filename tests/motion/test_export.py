@@ -10,9 +10,11 @@ import pytest
 
 from app.errors import SketchbotInputError
 from app.motion.export import (
+    BUNDLE_FILES,
     GcodeParams,
     drawing_to_gcode,
     drawing_to_svg,
+    export_bundle,
     svg_to_drawing,
     trajectory_to_csv,
     trajectory_to_json,
@@ -21,6 +23,7 @@ from app.motion.export import (
 )
 from app.motion.model import Drawing
 from app.motion.robot import plan_trajectory, robot_for
+from app.motion.simulate import simulate_drawing
 
 
 @pytest.fixture(scope="module")
@@ -171,3 +174,24 @@ def test_gcode(drawing):
     assert lines.count("M3 S90") == 2 and lines.count("M3 S0") == 3
     assert "G0 X10 Y190" in lines  # y flipped for a y-up machine
     assert sum(1 for ln in lines if ln.startswith("G1 ")) == sum(len(s) - 1 for s in drawing.strokes)
+
+
+def test_the_bundle_is_the_exports_under_the_pipelines_names(traj, drawing):
+    import io
+
+    from PIL import Image
+
+    bundle = export_bundle(traj)
+    assert tuple(bundle) == BUNDLE_FILES
+    assert bundle["drawing.svg"] == drawing_to_svg(drawing).encode()
+    assert bundle["drawing.gcode"] == drawing_to_gcode(drawing).encode()
+    assert json.loads(bundle["trajectory.json"]) == trajectory_to_json(traj)
+    assert bundle["trajectory.csv"] == trajectory_to_csv(traj).encode()
+    assert bundle["program.mod"] == trajectory_to_rapid(traj).encode()
+    preview = Image.open(io.BytesIO(bundle["preview.png"]))
+    assert preview.size == (297 * 4, 210 * 4) and preview.mode == "L"
+    assert (np.asarray(preview) == simulate_drawing(traj, px_per_mm=4.0)).all()
+    # Pillow without optimisation (the bytes the pipeline has always stored): optimize=True gives other bytes
+    optimised = io.BytesIO()
+    preview.save(optimised, format="PNG", optimize=True)
+    assert optimised.getvalue() != bundle["preview.png"]
