@@ -1,9 +1,7 @@
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -24,6 +22,7 @@ from app.motion.export import (
 from app.motion.model import Drawing
 from app.motion.robot import plan_trajectory, robot_for
 from app.motion.simulate import simulate_drawing
+from tests.motion.conftest import require_tool
 
 
 @pytest.fixture(scope="module")
@@ -50,7 +49,7 @@ def test_svg_round_trip(drawing):
 
 
 def test_svg_readable_by_vpype(drawing, tmp_path):
-    vp = pytest.importorskip("vpype")
+    vp = require_tool("vpype")
     path = tmp_path / "d.svg"
     path.write_text(drawing_to_svg(drawing))
     doc = vp.read_multilayer_svg(str(path), quantization=0.1)
@@ -140,20 +139,10 @@ def test_rapid_split(traj):
     assert all(f"Draw{i + 1};" in main for i in range(len(parts)))
 
 
-def _rapidchecker() -> list[str] | None:
-    exe = shutil.which("rapidchecker")
-    if exe:
-        return [exe]
-    probe = subprocess.run([sys.executable, "-m", "rapidchecker", "--help"], capture_output=True, timeout=60)
-    return [sys.executable, "-m", "rapidchecker"] if probe.returncode == 0 else None
-
-
 @pytest.mark.slow
 def test_rapid_grammar_with_rapidchecker(tmp_path):
     """rapidchecker (AGPL) runs as a separate program; it is slow, so the module checked here is short."""
-    cmd = _rapidchecker()
-    if cmd is None:
-        pytest.skip("rapidchecker is not installed")
+    cmd = require_tool("rapidchecker", program=True)
     d = Drawing(297, 210, [np.array([[10.0, 10.0], [20.0, 10.0], [20.0, 30.0]]),
                            np.array([[50.0, 50.0], [60.0, 70.0]])])
     files = trajectory_to_rapid_modules(plan_trajectory(d), max_moves=8)

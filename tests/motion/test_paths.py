@@ -5,10 +5,10 @@ import pytest
 from scipy.spatial import cKDTree
 
 from app.motion.model import Drawing
-from app.motion.paths import PathParams, drawing_stats, merge_strokes, plan_paths
+from app.motion.paths import PathParams, drawing_stats, merge_strokes, node_crossings, plan_paths
 from app.motion.paths.matching import min_matching, pen_up_pairs
 from app.motion.paths.tour import Tour, rotate_loop
-from app.motion.paths.tsp import tsp_patch, tsp_segment
+from app.motion.paths.tsp import tsp_order, tsp_patch, tsp_segment
 
 
 def random_segments(n: int, seed: int = 0, length: float = 8.0) -> Drawing:
@@ -46,11 +46,29 @@ def test_keeps_every_stroke_and_cuts_pen_up(make):
     assert out.pen_up_length() < 0.3 * d.pen_up_length()
 
 
+def planned_strokes(d: Drawing, params: PathParams | None = None) -> list[np.ndarray]:
+    """The strokes plan_paths orders when it does not plan pen-up moves: crossings noded, ends joined, merged."""
+    p = params or PathParams()
+    noded = node_crossings(list(d.strokes), p.join_tolerance_mm, p.max_crossings)
+    return merge_strokes(noded, p.join_tolerance_mm)
+
+
+def greedy_tour(strokes: list[np.ndarray]) -> Tour:
+    tour = Tour(strokes, np.zeros(len(strokes), bool), True)
+    tour.greedy(np.zeros(2))
+    return tour
+
+
 def test_local_search_beats_greedy():
+    # deterministic: the local search runs to its optimum, then a fixed number of kicks, whatever the machine
     d = random_segments(600, seed=3)
-    greedy = plan_paths(d, PathParams(time_budget_s=0.0, tsp_solver=False, plan_pen_up=False))
-    better = plan_paths(d, PathParams(time_budget_s=1.0, tsp_solver=False, plan_pen_up=False))
-    assert better.pen_up_length() < 0.9 * greedy.pen_up_length()
+    greedy = Drawing(297, 210, greedy_tour(planned_strokes(d)).result()).pen_up_length()
+    plain = dict(deterministic=True, tsp_solver=False, plan_pen_up=False)
+    local_optimum = plan_paths(d, PathParams(**plain, kicks_per_stroke=0))
+    kicked = plan_paths(d, PathParams(**plain, kicks_per_stroke=1))
+    assert local_optimum.pen_up_length() < 0.9 * greedy
+    assert kicked.pen_up_length() < 0.97 * local_optimum.pen_up_length()  # iterated local search pays
+    assert covers(d, kicked)
 
 
 def test_planned_pen_up_moves_start_far_better_than_greedy():
@@ -62,7 +80,7 @@ def test_planned_pen_up_moves_start_far_better_than_greedy():
 
 
 @pytest.mark.parametrize("seed", range(6))
-def testmin_matching_is_exact_on_small_sets(seed):
+def test_min_matching_is_exact_on_small_sets(seed):
     nx = pytest.importorskip("networkx")
     rng = np.random.default_rng(seed)
     pos = rng.uniform(0, 50, size=(14, 2))
@@ -120,10 +138,16 @@ def test_the_pen_turns_at_crossings_when_that_saves_travel():
 
 
 def test_tsp_solver_start():
+    # the same deterministic local search (to its optimum, no kicks) from greedy and from the TSP solver's tour.
+    # fast_tsp has only a wall-clock budget (its convergence test takes far longer than a test may), so that side
+    # keeps one, sized so that a 50 times slower machine still passes: 0.02 s already gives a 4 % shorter path
     d = random_segments(600, seed=4)
-    ls_only = plan_paths(d, PathParams(time_budget_s=0.4, tsp_solver=False, plan_pen_up=False))
-    with_tsp = plan_paths(d, PathParams(time_budget_s=0.4, plan_pen_up=False))
-    assert with_tsp.pen_up_length() < ls_only.pen_up_length()
+    ls_only = plan_paths(d, PathParams(deterministic=True, plan_pen_up=False, kicks_per_stroke=0))
+    tour = greedy_tour(planned_strokes(d))
+    assert tsp_order(tour, 1.0, 4000)
+    tour.improve(float("inf"), PathParams().neighbours, kicks=False)
+    with_tsp = Drawing(297, 210, tour.result())
+    assert with_tsp.pen_up_length() < 0.97 * ls_only.pen_up_length()
     assert covers(d, with_tsp)
 
 
@@ -134,7 +158,7 @@ def test_tsp_on_a_piece_with_anchors():
     tour.greedy(np.zeros(2))
     before = tour.cost()
     head, tail = tour.order[:100], tour.order[200:]
-    assert tsp_segment(tour, 100, 200, 0.3, 4000)
+    assert tsp_segment(tour, 100, 200, 1.0, 4000)
     assert tour.order[:100] == head and tour.order[200:] == tail  # only the piece moved
     assert sorted(tour.order) == list(range(300))
     assert tour.cost() < before
@@ -179,7 +203,7 @@ def test_seams_move_to_the_neighbours():
     assert no_seams.pen_up_length() > out.pen_up_length()
 
 
-def testrotate_loop_keeps_length():
+def test_rotate_loop_keeps_length():
     t = np.linspace(0, 2 * np.pi, 9)
     loop = np.stack([np.cos(t), np.sin(t)], axis=1)
     loop[-1] = loop[0]
@@ -299,7 +323,7 @@ def test_optimal_on_small_instances(seed):
     assert fixed >= opt - 1e-9
 
 
-def testtsp_segment_is_exact_with_anchors():
+def test_tsp_segment_is_exact_with_anchors():
     import itertools
 
     rng = np.random.default_rng(11)
@@ -322,7 +346,7 @@ def testtsp_segment_is_exact_with_anchors():
     assert tour.cost() == pytest.approx(best, abs=1e-6)
 
 
-def testtsp_patch_keeps_the_rest_of_the_tour():
+def test_tsp_patch_keeps_the_rest_of_the_tour():
 
     d = random_segments(1200, seed=8)
     strokes = list(d.strokes)
@@ -331,7 +355,7 @@ def testtsp_patch_keeps_the_rest_of_the_tour():
     before_order, before_flip, before = list(tour.order), list(tour.flip), tour.cost()
     mid = np.array([(s[0] + s[-1]) / 2 for s in strokes])
     members = (mid[:, 0] < 100) & (mid[:, 1] < 100)
-    assert tsp_patch(tour, members, 0.5, 4000)
+    assert tsp_patch(tour, members, 1.0, 4000)
     assert sorted(tour.order) == list(range(len(strokes)))
     assert tour.cost() < before
     # every stretch outside the patch is still drawn as before, in one piece (possibly reversed as a whole)
@@ -348,11 +372,16 @@ def testtsp_patch_keeps_the_rest_of_the_tour():
 
 
 def test_patches_on_a_large_drawing():
-    # above tsp_max_nodes the solver works patch by patch; it must beat local search alone in the same time
+    # above tsp_max_nodes the solver works patch by patch; from its tour the same deterministic local search
+    # (to its optimum, no kicks) must end well below where it ends from greedy. The patches keep a clock budget
+    # (see test_tsp_solver_start): 2 s gives 0.92 here, 0.5 s (a machine 4 times slower) 0.96
     d = random_segments(3000, seed=9)
-    ls_only = plan_paths(d, PathParams(time_budget_s=2.0, tsp_solver=False, plan_pen_up=False))
-    patches = plan_paths(d, PathParams(time_budget_s=2.0, tsp_max_nodes=2000, tsp_patch_items=400,
-                                       plan_pen_up=False))
+    strokes = planned_strokes(d)
+    ls_only = plan_paths(d, PathParams(deterministic=True, plan_pen_up=False, kicks_per_stroke=0))
+    tour = greedy_tour(strokes)
+    assert tsp_order(tour, 2.0, max_nodes=2000, patch_items=400)
+    tour.improve(float("inf"), PathParams().neighbours, kicks=False)
+    patches = Drawing(297, 210, tour.result())
     assert patches.pen_up_length() < 0.97 * ls_only.pen_up_length()
     assert patches.pen_down_length() == pytest.approx(d.pen_down_length(), rel=0.005)
     assert covers(d, patches)
