@@ -1,18 +1,18 @@
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from app.errors import SketchbotInputError
 from app.motion.export import (
+    BUNDLE_FILES,
     GcodeParams,
     drawing_to_gcode,
     drawing_to_svg,
+    export_bundle,
     svg_to_drawing,
     trajectory_to_csv,
     trajectory_to_json,
@@ -21,6 +21,8 @@ from app.motion.export import (
 )
 from app.motion.model import Drawing
 from app.motion.robot import plan_trajectory, robot_for
+from app.motion.simulate import simulate_drawing
+from tests.motion.conftest import require_tool
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +49,7 @@ def test_svg_round_trip(drawing):
 
 
 def test_svg_readable_by_vpype(drawing, tmp_path):
-    vp = pytest.importorskip("vpype")
+    vp = require_tool("vpype")
     path = tmp_path / "d.svg"
     path.write_text(drawing_to_svg(drawing))
     doc = vp.read_multilayer_svg(str(path), quantization=0.1)
@@ -137,20 +139,10 @@ def test_rapid_split(traj):
     assert all(f"Draw{i + 1};" in main for i in range(len(parts)))
 
 
-def _rapidchecker() -> list[str] | None:
-    exe = shutil.which("rapidchecker")
-    if exe:
-        return [exe]
-    probe = subprocess.run([sys.executable, "-m", "rapidchecker", "--help"], capture_output=True, timeout=60)
-    return [sys.executable, "-m", "rapidchecker"] if probe.returncode == 0 else None
-
-
 @pytest.mark.slow
 def test_rapid_grammar_with_rapidchecker(tmp_path):
     """rapidchecker (AGPL) runs as a separate program; it is slow, so the module checked here is short."""
-    cmd = _rapidchecker()
-    if cmd is None:
-        pytest.skip("rapidchecker is not installed")
+    cmd = require_tool("rapidchecker", program=True)
     d = Drawing(297, 210, [np.array([[10.0, 10.0], [20.0, 10.0], [20.0, 30.0]]),
                            np.array([[50.0, 50.0], [60.0, 70.0]])])
     files = trajectory_to_rapid_modules(plan_trajectory(d), max_moves=8)
@@ -171,3 +163,24 @@ def test_gcode(drawing):
     assert lines.count("M3 S90") == 2 and lines.count("M3 S0") == 3
     assert "G0 X10 Y190" in lines  # y flipped for a y-up machine
     assert sum(1 for ln in lines if ln.startswith("G1 ")) == sum(len(s) - 1 for s in drawing.strokes)
+
+
+def test_the_bundle_is_the_exports_under_the_pipelines_names(traj, drawing):
+    import io
+
+    from PIL import Image
+
+    bundle = export_bundle(traj)
+    assert tuple(bundle) == BUNDLE_FILES
+    assert bundle["drawing.svg"] == drawing_to_svg(drawing).encode()
+    assert bundle["drawing.gcode"] == drawing_to_gcode(drawing).encode()
+    assert json.loads(bundle["trajectory.json"]) == trajectory_to_json(traj)
+    assert bundle["trajectory.csv"] == trajectory_to_csv(traj).encode()
+    assert bundle["program.mod"] == trajectory_to_rapid(traj).encode()
+    preview = Image.open(io.BytesIO(bundle["preview.png"]))
+    assert preview.size == (297 * 4, 210 * 4) and preview.mode == "L"
+    assert (np.asarray(preview) == simulate_drawing(traj, px_per_mm=4.0)).all()
+    # Pillow without optimisation (the bytes the pipeline has always stored): optimize=True gives other bytes
+    optimised = io.BytesIO()
+    preview.save(optimised, format="PNG", optimize=True)
+    assert optimised.getvalue() != bundle["preview.png"]

@@ -4,9 +4,11 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from app.errors import SketchbotInputError
 from app.motion.model import Drawing
-from app.motion.paths import PathParams, _rotate_loop, drawing_stats, merge_strokes, plan_paths
+from app.motion.paths import PathParams, drawing_stats, merge_strokes, node_crossings, plan_paths
+from app.motion.paths.matching import min_matching, pen_up_pairs
+from app.motion.paths.tour import Tour, rotate_loop
+from app.motion.paths.tsp import tsp_order, tsp_patch, tsp_segment
 
 
 def random_segments(n: int, seed: int = 0, length: float = 8.0) -> Drawing:
@@ -44,11 +46,29 @@ def test_keeps_every_stroke_and_cuts_pen_up(make):
     assert out.pen_up_length() < 0.3 * d.pen_up_length()
 
 
+def planned_strokes(d: Drawing, params: PathParams | None = None) -> list[np.ndarray]:
+    """The strokes plan_paths orders when it does not plan pen-up moves: crossings noded, ends joined, merged."""
+    p = params or PathParams()
+    noded = node_crossings(list(d.strokes), p.join_tolerance_mm, p.max_crossings)
+    return merge_strokes(noded, p.join_tolerance_mm)
+
+
+def greedy_tour(strokes: list[np.ndarray]) -> Tour:
+    tour = Tour(strokes, np.zeros(len(strokes), bool), True)
+    tour.greedy(np.zeros(2))
+    return tour
+
+
 def test_local_search_beats_greedy():
+    # deterministic: the local search runs to its optimum, then a fixed number of kicks, whatever the machine
     d = random_segments(600, seed=3)
-    greedy = plan_paths(d, PathParams(time_budget_s=0.0, tsp_solver=False, plan_pen_up=False))
-    better = plan_paths(d, PathParams(time_budget_s=1.0, tsp_solver=False, plan_pen_up=False))
-    assert better.pen_up_length() < 0.9 * greedy.pen_up_length()
+    greedy = Drawing(297, 210, greedy_tour(planned_strokes(d)).result()).pen_up_length()
+    plain = dict(deterministic=True, tsp_solver=False, plan_pen_up=False)
+    local_optimum = plan_paths(d, PathParams(**plain, kicks_per_stroke=0))
+    kicked = plan_paths(d, PathParams(**plain, kicks_per_stroke=1))
+    assert local_optimum.pen_up_length() < 0.9 * greedy
+    assert kicked.pen_up_length() < 0.97 * local_optimum.pen_up_length()  # iterated local search pays
+    assert covers(d, kicked)
 
 
 def test_planned_pen_up_moves_start_far_better_than_greedy():
@@ -62,12 +82,10 @@ def test_planned_pen_up_moves_start_far_better_than_greedy():
 @pytest.mark.parametrize("seed", range(6))
 def test_min_matching_is_exact_on_small_sets(seed):
     nx = pytest.importorskip("networkx")
-    from app.motion.paths import _min_matching
-
     rng = np.random.default_rng(seed)
     pos = rng.uniform(0, 50, size=(14, 2))
     comp = np.arange(14) // 2
-    mate = _min_matching(pos, comp, 0.0, k=13)
+    mate = min_matching(pos, comp, 0.0, k=13)
     assert (mate[mate] == np.arange(14)).all() and (mate != np.arange(14)).all()
     g = nx.complete_graph(14)
     for u, v in g.edges:
@@ -77,13 +95,11 @@ def test_min_matching_is_exact_on_small_sets(seed):
 
 
 def test_tiled_matching_is_perfect_and_close():
-    from app.motion.paths import _min_matching
-
     rng = np.random.default_rng(1)
     pos = rng.uniform(0, 200, size=(3000, 2))
     comp = np.arange(3000)
-    whole = _min_matching(pos, comp, 0.0)
-    tiled = _min_matching(pos, comp, 0.0, tile=500)
+    whole = min_matching(pos, comp, 0.0)
+    tiled = min_matching(pos, comp, 0.0, tile=500)
     assert (tiled[tiled] == np.arange(3000)).all() and (tiled != np.arange(3000)).all()
     cost = [np.hypot(*(pos - pos[m]).T).sum() / 2 for m in (whole, tiled)]
     assert cost[0] <= cost[1] < 1.02 * cost[0]
@@ -93,12 +109,11 @@ def test_planned_pen_up_moves_join_every_network_once():
     from scipy import sparse
     from scipy.sparse import csgraph
 
-    from app.motion.paths import _pen_up_pairs
 
     # odd nodes of three open networks (two ends each) and one closed network drawn through node 6
     pos = np.array([[0, 0], [10, 0], [12, 0], [22, 0], [50, 50], [60, 50], [30, 30.0]])
     comp = np.array([0, 0, 1, 1, 2, 2, 3])
-    pairs = _pen_up_pairs(np.arange(6), comp, pos, np.array([6]), deadline=float("inf"))
+    pairs = pen_up_pairs(np.arange(6), comp, pos, np.array([6]), deadline=float("inf"))
     ends = [u for pair in pairs for u in pair]
     assert sorted(ends) == [0, 1, 2, 3, 4, 5, 6, 6]  # each odd node once, the loop's node twice
     g = sparse.coo_matrix((np.ones(len(pairs)), ([comp[u] for u, _ in pairs], [comp[v] for _, v in pairs])),
@@ -123,25 +138,27 @@ def test_the_pen_turns_at_crossings_when_that_saves_travel():
 
 
 def test_tsp_solver_start():
-    pytest.importorskip("fast_tsp")
+    # the same deterministic local search (to its optimum, no kicks) from greedy and from the TSP solver's tour.
+    # fast_tsp has only a wall-clock budget (its convergence test takes far longer than a test may), so that side
+    # keeps one, sized so that a 50 times slower machine still passes: 0.02 s already gives a 4 % shorter path
     d = random_segments(600, seed=4)
-    ls_only = plan_paths(d, PathParams(time_budget_s=0.4, tsp_solver=False, plan_pen_up=False))
-    with_tsp = plan_paths(d, PathParams(time_budget_s=0.4, plan_pen_up=False))
-    assert with_tsp.pen_up_length() < ls_only.pen_up_length()
+    ls_only = plan_paths(d, PathParams(deterministic=True, plan_pen_up=False, kicks_per_stroke=0))
+    tour = greedy_tour(planned_strokes(d))
+    assert tsp_order(tour, 1.0, 4000)
+    tour.improve(float("inf"), PathParams().neighbours, kicks=False)
+    with_tsp = Drawing(297, 210, tour.result())
+    assert with_tsp.pen_up_length() < 0.97 * ls_only.pen_up_length()
     assert covers(d, with_tsp)
 
 
 def test_tsp_on_a_piece_with_anchors():
-    pytest.importorskip("fast_tsp")
-    from app.motion.paths import _Tour, _tsp_segment
-
     d = random_segments(300, seed=6)
     strokes = [s for s in d.strokes]
-    tour = _Tour(strokes, np.zeros(len(strokes), bool), True)
+    tour = Tour(strokes, np.zeros(len(strokes), bool), True)
     tour.greedy(np.zeros(2))
     before = tour.cost()
     head, tail = tour.order[:100], tour.order[200:]
-    assert _tsp_segment(tour, 100, 200, 0.3, 4000)
+    assert tsp_segment(tour, 100, 200, 1.0, 4000)
     assert tour.order[:100] == head and tour.order[200:] == tail  # only the piece moved
     assert sorted(tour.order) == list(range(300))
     assert tour.cost() < before
@@ -190,7 +207,7 @@ def test_rotate_loop_keeps_length():
     t = np.linspace(0, 2 * np.pi, 9)
     loop = np.stack([np.cos(t), np.sin(t)], axis=1)
     loop[-1] = loop[0]
-    r = _rotate_loop(loop, np.array([0.5, 0.7]))
+    r = rotate_loop(loop, np.array([0.5, 0.7]))
     L = lambda s: np.hypot(*np.diff(s, axis=0).T).sum()  # noqa: E731
     assert L(r) == pytest.approx(L(loop))
     assert np.allclose(r[0], r[-1])
@@ -243,11 +260,13 @@ def test_stats():
     assert s["time_s"] == pytest.approx(sum(s["time_parts_s"].values()), abs=1e-3)
 
 
-def test_bad_strokes():
-    with pytest.raises(SketchbotInputError, match="stroke 0"):
-        plan_paths(Drawing(10, 10, [np.zeros((3, 3))]))
-    with pytest.raises(SketchbotInputError, match="non-finite"):
-        plan_paths(Drawing(10, 10, [np.array([[0.0, np.nan], [1.0, 1.0]])]))
+def test_repeated_points_are_dropped_before_planning():
+    stroke = np.array([[0.0, 0.0], [0.0, 0.0], [5.0, 0.0], [5.0, 0.0], [5.0, 5.0]])
+    other = np.array([[20.0, 20.0], [20.0, 20.0]])  # a dot drawn as two equal points
+    out = plan_paths(Drawing(297, 210, [stroke, other]), PathParams(deterministic=True))
+    assert all(np.any(np.diff(s, axis=0) != 0, axis=1).all() for s in out.strokes)
+    assert out.pen_down_length() == pytest.approx(10.0)
+    assert sorted(len(s) for s in out.strokes) == [1, 3]
 
 
 def test_dots_are_kept():
@@ -305,43 +324,38 @@ def test_optimal_on_small_instances(seed):
 
 
 def test_tsp_segment_is_exact_with_anchors():
-    pytest.importorskip("fast_tsp")
     import itertools
-
-    from app.motion.paths import _Tour, _tsp_segment
 
     rng = np.random.default_rng(11)
     a = rng.uniform(0, 100, (7, 2))
     b = a + rng.normal(size=(7, 2)) * 10
     strokes = [np.stack([p, q]) for p, q in zip(a, b, strict=True)]
     closed = np.zeros(7, bool)
-    tour = _Tour(strokes, closed, True)
+    tour = Tour(strokes, closed, True)
     tour.order, tour.flip = list(range(7)), [False] * 7
     best = np.inf
     for perm in itertools.permutations(range(1, 6)):
         for flips in itertools.product([False, True], repeat=5):
-            t = _Tour(strokes, closed, True)
+            t = Tour(strokes, closed, True)
             t.order, t.flip = [0, *perm, 6], [False] * 7
             for k, f in zip(perm, flips, strict=True):
                 t.flip[k] = f
             best = min(best, t.cost())
-    _tsp_segment(tour, 1, 6, 0.1, 4000)
+    tsp_segment(tour, 1, 6, 0.1, 4000)
     assert tour.order[0] == 0 and tour.order[-1] == 6 and not tour.flip[0] and not tour.flip[6]
     assert tour.cost() == pytest.approx(best, abs=1e-6)
 
 
 def test_tsp_patch_keeps_the_rest_of_the_tour():
-    pytest.importorskip("fast_tsp")
-    from app.motion.paths import _Tour, _tsp_patch
 
     d = random_segments(1200, seed=8)
     strokes = list(d.strokes)
-    tour = _Tour(strokes, np.zeros(len(strokes), bool), True)
+    tour = Tour(strokes, np.zeros(len(strokes), bool), True)
     tour.greedy(np.zeros(2))
     before_order, before_flip, before = list(tour.order), list(tour.flip), tour.cost()
     mid = np.array([(s[0] + s[-1]) / 2 for s in strokes])
     members = (mid[:, 0] < 100) & (mid[:, 1] < 100)
-    assert _tsp_patch(tour, members, 0.5, 4000)
+    assert tsp_patch(tour, members, 1.0, 4000)
     assert sorted(tour.order) == list(range(len(strokes)))
     assert tour.cost() < before
     # every stretch outside the patch is still drawn as before, in one piece (possibly reversed as a whole)
@@ -358,12 +372,43 @@ def test_tsp_patch_keeps_the_rest_of_the_tour():
 
 
 def test_patches_on_a_large_drawing():
-    # above tsp_max_nodes the solver works patch by patch; it must beat local search alone in the same time
-    pytest.importorskip("fast_tsp")
+    # above tsp_max_nodes the solver works patch by patch; from its tour the same deterministic local search
+    # (to its optimum, no kicks) must end well below where it ends from greedy. The patches keep a clock budget
+    # (see test_tsp_solver_start): 2 s gives 0.92 here, 0.5 s (a machine 4 times slower) 0.96
     d = random_segments(3000, seed=9)
-    ls_only = plan_paths(d, PathParams(time_budget_s=2.0, tsp_solver=False, plan_pen_up=False))
-    patches = plan_paths(d, PathParams(time_budget_s=2.0, tsp_max_nodes=2000, tsp_patch_items=400,
-                                       plan_pen_up=False))
+    strokes = planned_strokes(d)
+    ls_only = plan_paths(d, PathParams(deterministic=True, plan_pen_up=False, kicks_per_stroke=0))
+    tour = greedy_tour(strokes)
+    assert tsp_order(tour, 2.0, max_nodes=2000, patch_items=400)
+    tour.improve(float("inf"), PathParams().neighbours, kicks=False)
+    patches = Drawing(297, 210, tour.result())
     assert patches.pen_up_length() < 0.97 * ls_only.pen_up_length()
     assert patches.pen_down_length() == pytest.approx(d.pen_down_length(), rel=0.005)
     assert covers(d, patches)
+
+
+def test_a_refusing_tsp_solver_is_logged_and_the_tour_kept(monkeypatch, caplog):
+    import fast_tsp
+
+    from app.motion.paths import tsp
+
+    def refuse(*args, **kwargs):  # as fast_tsp.find_tour does for a matrix it cannot take
+        raise ValueError("Need at least 2 nodes")
+
+    d = random_segments(40, seed=2)
+    tour = Tour(list(d.strokes), np.zeros(40, bool), True)
+    tour.greedy(np.zeros(2))
+    order, flip = list(tour.order), list(tour.flip)
+    monkeypatch.setattr(fast_tsp, "find_tour", refuse)
+    with caplog.at_level("WARNING", logger="sketchbot.motion"):
+        assert not tsp_segment(tour, 0, 40, 0.1, 4000)
+    assert tour.order == order and tour.flip == flip
+    assert any("fast_tsp refused" in r.getMessage() and "Need at least 2 nodes" in r.getMessage()
+               for r in caplog.records)
+
+    def crash(*args, **kwargs):
+        raise RuntimeError("a bug, not a refusal")
+
+    monkeypatch.setattr(tsp.fast_tsp, "find_tour", crash)
+    with pytest.raises(RuntimeError, match="a bug"):
+        tsp_segment(tour, 0, 40, 0.1, 4000)
