@@ -7,7 +7,6 @@ determined by (text, seed, edits in effect); :meth:`Pipeline.replay` rebuilds it
 
 from __future__ import annotations
 
-import io
 import json
 import threading
 import time
@@ -18,7 +17,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from PIL import Image
 
 from app import language, layout, motion
 from app.errors import SketchbotInputError
@@ -27,7 +25,6 @@ from app.layout.model import Layout
 from app.motion import export as motion_export
 from app.motion.model import Drawing
 from app.motion.paths import PathParams
-from app.motion.simulate import simulate_drawing
 from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, image_sources
 from app.scene.model import Scene
 from app.scene.web import WebSettings
@@ -324,16 +321,9 @@ class Pipeline:
             return json.loads(files["scene.json"]), files
 
     def _artefacts(self, state: SceneState) -> dict[str, bytes]:
-        traj = state.trajectory
-        files = {
-            "scene.png": _png(state.scene.preview),
-            "preview.png": _png(simulate_drawing(traj, px_per_mm=4.0)),
-            "drawing.svg": motion_export.drawing_to_svg(state.drawing).encode(),
-            "trajectory.json": json.dumps(motion_export.trajectory_to_json(traj)).encode(),
-            "trajectory.csv": motion_export.trajectory_to_csv(traj).encode(),
-            "program.mod": motion_export.trajectory_to_rapid(traj).encode(),
-            "drawing.gcode": motion_export.drawing_to_gcode(state.drawing).encode(),
-        }
+        # the motion stage's one export bundle (the CLI's robot command writes the same files)
+        files = {"scene.png": motion_export.png_bytes(state.scene.preview),
+                 **motion_export.export_bundle(state.trajectory)}
         files["scene.json"] = json.dumps(self.record(state), indent=2).encode()
         return files
 
@@ -396,9 +386,3 @@ def _previous_target(state: SceneState) -> str | None:
         if command.target is not None:
             return command.target
     return None
-
-
-def _png(image: np.ndarray) -> bytes:
-    buf = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(image)).save(buf, format="PNG", optimize=False)
-    return buf.getvalue()

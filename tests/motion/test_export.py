@@ -22,7 +22,7 @@ from app.motion.export import (
 from app.motion.model import Drawing
 from app.motion.robot import plan_trajectory, robot_for
 from app.motion.simulate import simulate_drawing
-from tests.motion.conftest import require_tool
+from tests.conftest import require_tool
 
 
 @pytest.fixture(scope="module")
@@ -142,7 +142,7 @@ def test_rapid_split(traj):
 @pytest.mark.slow
 def test_rapid_grammar_with_rapidchecker(tmp_path):
     """rapidchecker (AGPL) runs as a separate program; it is slow, so the module checked here is short."""
-    cmd = require_tool("rapidchecker", program=True)
+    cmd = require_tool("rapidchecker")
     d = Drawing(297, 210, [np.array([[10.0, 10.0], [20.0, 10.0], [20.0, 30.0]]),
                            np.array([[50.0, 50.0], [60.0, 70.0]])])
     files = trajectory_to_rapid_modules(plan_trajectory(d), max_moves=8)

@@ -9,6 +9,7 @@ from app.motion.paths import PathParams, drawing_stats, merge_strokes, node_cros
 from app.motion.paths.matching import min_matching, pen_up_pairs
 from app.motion.paths.tour import Tour, rotate_loop
 from app.motion.paths.tsp import tsp_order, tsp_patch, tsp_segment
+from tests.conftest import require_tool
 
 
 def random_segments(n: int, seed: int = 0, length: float = 8.0) -> Drawing:
@@ -81,7 +82,7 @@ def test_planned_pen_up_moves_start_far_better_than_greedy():
 
 @pytest.mark.parametrize("seed", range(6))
 def test_min_matching_is_exact_on_small_sets(seed):
-    nx = pytest.importorskip("networkx")
+    nx = require_tool("networkx")
     rng = np.random.default_rng(seed)
     pos = rng.uniform(0, 50, size=(14, 2))
     comp = np.arange(14) // 2
