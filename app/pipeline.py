@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from app import language, layout, motion
+from app import canvas, language, layout, motion
 from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand, EditKind
 from app.layout.model import Layout
@@ -184,8 +184,8 @@ class Pipeline:
         *,
         library_dir: Path | None = None,
         data_dir: Path | None = None,
-        width_px: int = 1188,
-        height_px: int = 840,
+        width_px: int = canvas.WIDTH_PX,
+        height_px: int = canvas.HEIGHT_PX,
         max_objects: int = 30,
         max_text_chars: int = language.MAX_TEXT_CHARS,
         spacy_model: str = language.DEFAULT_MODEL,

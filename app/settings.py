@@ -11,6 +11,8 @@ from pathlib import Path
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from app import canvas
+
 #: The checkout (or installed tree) that holds ``data/`` and ``static/``.
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
 
@@ -47,5 +49,5 @@ class Settings(BaseSettings):
     commons_url: str = "https://commons.wikimedia.org/w/api.php"
     image_dir: Path | None = Field(default=None, description="A folder of your own pictures, searched first.")
 
-    scene_width_px: int = 1188  # A4 landscape at 4 px/mm
-    scene_height_px: int = 840
+    scene_width_px: int = Field(default=canvas.WIDTH_PX, ge=16, description="Scene canvas width (A4 at 4 px/mm).")
+    scene_height_px: int = Field(default=canvas.HEIGHT_PX, ge=16, description="Scene canvas height.")

@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from app import canvas
 from app.des import Automaton, SupervisorRuntime
 from app.des.models.scene import (
     AFFIRMATIVE,
@@ -86,8 +87,8 @@ class SceneGenerator:
         self,
         sources: Sequence[ImageSource] | None = None,
         verified_library: VerifiedLibrary | None = None,
-        width_px: int = 1188,
-        height_px: int = 840,
+        width_px: int = canvas.WIDTH_PX,
+        height_px: int = canvas.HEIGHT_PX,
         *,
         max_attempts: int = 3,
         detector: Detector | None = None,
