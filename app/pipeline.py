@@ -16,17 +16,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
+from pydantic import BaseModel, Field
 
 from app import canvas, language, layout, motion
 from app.errors import SketchbotInputError
-from app.language.model import Description, EditCommand, EditKind
+from app.language.model import Description, EditCommand, EditKind, Entity, RelationFrame
+from app.layout.contract import DRMRecord, LayoutRecord
 from app.layout.model import Layout
 from app.motion import export as motion_export
 from app.motion.model import Drawing
 from app.motion.paths import PathParams
 from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, image_sources
-from app.scene.model import Scene
+from app.scene.model import ObjectInstance, Scene
 from app.scene.web import WebSettings
 from app.settings import Settings
 
@@ -60,6 +61,26 @@ Progress = Callable[[ProgressEvent], None]
 
 def _no_progress(_: ProgressEvent) -> None:
     return None
+
+
+class SceneRecord(BaseModel):
+    """The scene record: ``scene.json`` of every revision, and the body of the API's scene (which adds the
+    scene's id, revision, creation time and links). Its one definition; the parts are the stages' records."""
+
+    text: str
+    seed: int
+    edits: list[str] = Field(description="The edits in effect in this revision, in order.")
+    context: str
+    entities: list[Entity] = Field(description="The objects to draw, in order of first mention.")
+    frames: list[RelationFrame] = Field(description="Relation frames (agent, verb, relation, themes), Fig. 4.3.")
+    drm: DRMRecord
+    layout: LayoutRecord
+    objects: list[ObjectInstance] = Field(description="The drawn objects, with the picture's provenance and licence.")
+    missing: list[str] = Field(description="Labels for which the library has no picture (not drawn).")
+    warnings: list[str]
+    trace: list[str] = Field(description="Supervisor events executed while generating, in order.")
+    timings: dict[str, float] = Field(description="Seconds per stage.")
+    drawing: dict[str, Any] = Field(description="Strokes, pen-down and pen-up length (mm), pen lifts, time (s).")
 
 
 @dataclass
@@ -288,27 +309,14 @@ class Pipeline:
 
     # --- outputs ---------------------------------------------------------------------------------
     def record(self, state: SceneState) -> dict[str, Any]:
-        """The JSON scene record (the API adds id, revision and links)."""
-        return {
-            "text": state.text,
-            "seed": state.seed,
-            "edits": list(state.edits),
-            "context": state.layout.context,
-            "entities": [e.to_dict() for e in state.description.entities],
-            "frames": [f.to_dict() for f in state.description.frames],
-            "drm": {
-                "ids": list(state.layout.drm_nodes),
-                "matrix": np.asarray(state.layout.drm).astype(int).tolist(),
-                "order": list(state.layout.order),
-            },
-            "layout": state.layout.to_dict(),
-            "objects": [o.to_dict() for o in state.scene.instances],
-            "missing": list(state.scene.missing),
-            "warnings": state.warnings,
-            "trace": list(state.scene.trace),
-            "timings": {k: round(v, 4) for k, v in state.timings.items()},
-            "drawing": motion.drawing_stats(state.drawing),
-        }
+        """The JSON scene record (``scene.json``; the API adds id, revision and links)."""
+        return SceneRecord(
+            text=state.text, seed=state.seed, edits=list(state.edits), context=state.layout.context,
+            entities=list(state.description.entities), frames=list(state.description.frames),
+            drm=state.layout.drm_record(), layout=state.layout.record(), objects=list(state.scene.instances),
+            missing=list(state.scene.missing), warnings=state.warnings, trace=list(state.scene.trace),
+            timings={k: round(v, 4) for k, v in state.timings.items()}, drawing=motion.drawing_stats(state.drawing),
+        ).model_dump(mode="json")
 
     def artefacts(self, state: SceneState, progress: Progress | None = None) -> dict[str, bytes]:
         return self.export(state, progress)[1]

@@ -7,9 +7,8 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 from pydantic_core import PydanticCustomError
 
-from app.language.model import Entity, Relation, RelationFrame
 from app.language.text import control_character_problem
-from app.scene.model import ObjectInstance
+from app.pipeline import SceneRecord
 
 
 def _no_control_characters(text: str, what: str) -> str:
@@ -74,53 +73,12 @@ class Problem(BaseModel):
     detail: str
 
 
-class DRMOut(BaseModel):
-    ids: list[str] = Field(description="Row and column objects of the matrix.")
-    matrix: list[list[int]] = Field(description="Dependency relation matrix (eq. 4.1-4.3).")
-    order: list[str] = Field(description="Placement order, f(DRM) ascending (eq. 4.4).")
+class SceneOut(SceneRecord):
+    """A revision of a scene: its record (``scene.json``) and where it sits."""
 
-
-class LayoutObjectOut(BaseModel):
-    id: str
-    label: str
-    box: list[float] = Field(description="[x, y, w, h] normalised to the canvas, origin top-left, y down.")
-    z: int
-    flip: bool = False
-
-
-class RelationOut(BaseModel):
-    agent: str
-    relation: Relation
-    theme: str
-    satisfied: bool
-    themes: list[str] | None = None
-
-
-class LayoutOut(BaseModel):
-    text: str
-    context: str
-    objects: list[LayoutObjectOut]
-    relations: list[RelationOut]
-
-
-class SceneOut(BaseModel):
     id: str
     revision: int
     created_at: str
-    text: str
-    seed: int
-    edits: list[str] = Field(description="The edits in effect in this revision, in order.")
-    context: str
-    entities: list[Entity] = Field(description="The objects to draw, in order of first mention.")
-    frames: list[RelationFrame] = Field(description="Relation frames (agent, verb, relation, themes), Fig. 4.3.")
-    drm: DRMOut
-    layout: LayoutOut
-    objects: list[ObjectInstance] = Field(description="The drawn objects, with the picture's provenance and licence.")
-    missing: list[str] = Field(description="Labels for which the library has no picture (not drawn).")
-    warnings: list[str]
-    trace: list[str] = Field(description="Supervisor events executed while generating, in order.")
-    timings: dict[str, float] = Field(description="Seconds per stage.")
-    drawing: dict[str, Any] = Field(description="Strokes, pen-down and pen-up length (mm), pen lifts, time (s).")
     links: dict[str, str]
 
 

@@ -10,6 +10,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from app.language.model import Relation
+from app.layout.contract import DRMRecord, LayoutObjectRecord, LayoutRecord, RelationRecord
 from app.layout.drm import DEPENDENT, initial_drm
 
 #: A4 landscape, width / height.
@@ -30,14 +32,12 @@ class LayoutObject:
         x, y, w, h = self.box
         return (x + w / 2.0, y + h / 2.0)
 
+    def record(self) -> LayoutObjectRecord:
+        return LayoutObjectRecord(id=self.id, label=self.label, box=[round(float(v), 6) for v in self.box],
+                                  z=int(self.z), flip=bool(self.flip))
+
     def to_dict(self) -> dict[str, object]:
-        return {
-            "id": self.id,
-            "label": self.label,
-            "box": [round(float(v), 6) for v in self.box],
-            "z": int(self.z),
-            "flip": bool(self.flip),
-        }
+        return self.record().model_dump(mode="json")
 
 
 @dataclass(frozen=True)
@@ -52,16 +52,13 @@ class RelationCheck:
     themes: tuple[str, ...]
     satisfied: bool
 
+    def record(self) -> RelationRecord:
+        both = list(self.themes) if len(self.themes) > 1 else None  # 'between' names two themes
+        return RelationRecord(agent=self.agent, relation=Relation(self.relation), theme=self.themes[0],
+                              satisfied=bool(self.satisfied), themes=both)
+
     def to_dict(self) -> dict[str, object]:
-        d: dict[str, object] = {
-            "agent": self.agent,
-            "relation": self.relation,
-            "theme": self.themes[0],
-            "satisfied": bool(self.satisfied),
-        }
-        if len(self.themes) > 1:
-            d["themes"] = list(self.themes)
-        return d
+        return self.record().model_dump(mode="json")
 
 
 @dataclass
@@ -113,11 +110,14 @@ class Layout:
                 return o
         raise KeyError(object_id)
 
-    def to_dict(self) -> dict[str, object]:
+    def record(self) -> LayoutRecord:
         """The stable layout contract: {text, context, objects, relations}."""
-        return {
-            "text": self.text,
-            "context": self.context,
-            "objects": [o.to_dict() for o in self.objects],
-            "relations": [r.to_dict() for r in self.relations],
-        }
+        return LayoutRecord(text=self.text, context=self.context, objects=[o.record() for o in self.objects],
+                            relations=[r.record() for r in self.relations])
+
+    def to_dict(self) -> dict[str, object]:
+        return self.record().model_dump(mode="json")
+
+    def drm_record(self) -> DRMRecord:
+        return DRMRecord(ids=list(self.drm_nodes), matrix=np.asarray(self.drm).astype(int).tolist(),
+                         order=list(self.order))

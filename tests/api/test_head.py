@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import time
 from collections.abc import Iterator
 from contextlib import asynccontextmanager
@@ -79,7 +80,7 @@ def _create(port: int) -> str:
     reply = exchange(port, b'POST /api/scenes?wait=false HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n'
                            b'Content-Length: 17\r\nConnection: close\r\n\r\n{"text": "a dog"}')
     assert reply.startswith(b"HTTP/1.1 202"), reply
-    return reply.split(b'"id":"', 1)[1][:16].decode()
+    return json.loads(_split(reply)[1])["id"]
 
 
 def _split(reply: bytes) -> tuple[bytes, bytes]:
@@ -108,7 +109,7 @@ def test_head_does_not_read_the_file(live, monkeypatch):
     reply = exchange(port, b'POST /api/scenes HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n'
                            b'Content-Length: 17\r\nConnection: close\r\n\r\n{"text": "a dog"}')
     assert reply.startswith(b"HTTP/1.1 201"), reply
-    sid = reply.split(b'"id":"', 1)[1][:16].decode()
+    sid = json.loads(_split(reply)[1])["id"]
     opened = []
     original = FileResponse._open_file
 

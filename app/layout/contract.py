@@ -1,0 +1,39 @@
+"""The layout object as JSON (DESIGN.md's layout contract): what `sketchbot layout` prints, what the scene
+record and the API carry. One definition, here; :meth:`Layout.to_dict` fills it from the in-memory layout
+(boxes rounded to 6 places, a relation's first theme as ``theme``, ``themes`` only for ``between``)."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, Field
+
+from app.language.model import Relation
+
+
+class LayoutObjectRecord(BaseModel):
+    id: str = Field(description="The entity id of the language stage.")
+    label: str
+    box: list[float] = Field(description="[x, y, w, h] normalised to the canvas, origin top-left, y down.")
+    z: int = Field(description="Drawing order: higher is nearer the viewer, drawn over lower.")
+    flip: bool = False
+
+
+class RelationRecord(BaseModel):
+    agent: str
+    relation: Relation
+    theme: str
+    satisfied: bool = Field(description="Whether the layout satisfies the relation, by the placement's predicate.")
+    themes: list[str] | None = Field(default=None, exclude_if=lambda v: v is None,
+                                     description="Both themes of 'between' (absent otherwise).")
+
+
+class LayoutRecord(BaseModel):
+    text: str
+    context: str
+    objects: list[LayoutObjectRecord]
+    relations: list[RelationRecord]
+
+
+class DRMRecord(BaseModel):
+    ids: list[str] = Field(description="Row and column objects of the matrix.")
+    matrix: list[list[int]] = Field(description="Dependency relation matrix (eq. 4.1-4.3).")
+    order: list[str] = Field(description="Placement order, f(DRM) ascending (eq. 4.4).")
