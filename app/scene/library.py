@@ -24,7 +24,7 @@ from functools import cache, lru_cache
 from pathlib import Path
 
 from app.scene.model import Provenance
-from app.scene.render import Cutout, CutoutCache, rasterise
+from app.scene.render import SHARED_CUTOUTS, Cutout, rasterise
 from app.scene.sources import Candidate, Fetched
 
 DEFAULT_ROOT = Path(__file__).resolve().parents[2] / "data" / "library"
@@ -140,7 +140,7 @@ class EmbeddedLibrary:
                 self._names.setdefault(_norm(n), lab)
         self._lock = threading.Lock()
         self._db = self._build_index()
-        self._cutouts = CutoutCache()
+        self._cutouts = SHARED_CUTOUTS  # the process's one cut-out cache (content-addressed, bounded by bytes)
         # per instance, so a library's caches go with it (a @cache on a method keeps every instance alive)
         self._resolve_cached = lru_cache(maxsize=resolve_cache_size)(self._resolve)
         self._fetch = lru_cache(maxsize=fetch_cache_size)(self._read_asset)
