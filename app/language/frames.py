@@ -110,6 +110,13 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             return m, verb
         if h.pos_ in ("VERB", "AUX"):
             verb = verb or h
+            if h.lemma_.lower() in lx.PLACEMENT_VERBS:
+                # "someone has placed a chair next to a toilet": the thing placed is where the phrase says,
+                # not the one who placed it
+                placed = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, placed.i) if placed is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object":
+                    return m, verb
             subj, _ = _subject_of(h, mentions)
             if subj is not None and id(subj) not in theme_ids and subj.kind in ("object", "pronoun"):
                 return subj, verb

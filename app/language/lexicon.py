@@ -138,6 +138,12 @@ SYNONYMS: dict[str, str] = {
     "children": "child",
     "toddler": "child",
     "people": "person",
+    "someone": "person",
+    "somebody": "person",
+    "anyone": "person",
+    "anybody": "person",
+    "everyone": "person",
+    "everybody": "person",
     "stuffed animal": "teddy bear",
     "teddy": "teddy bear",
     # vehicles
@@ -327,13 +333,23 @@ NON_ENTITY_NOUNS: frozenset[str] = frozenset(
     _words(
         "side front back rear top bottom left right middle center centre edge corner end tip half time day "
         "night morning evening afternoon moment year week winter summer spring autumn fall way lot kind type "
-        "sort number thing something anything nothing everything someone somebody view "
+        "sort number thing something anything nothing everything view "
         "shot closeup close-up look sight color colour size shape direction area place spot "
         "position location one ones other others each all both life fun work job game trip rest while "
         "bit inside outside interior exterior hand attention angle line row set pile stack piece "
-        "slice close shade minute hour second upside inch foot feet meter metre mile yard"
+        "slice close shade minute hour second upside inch foot feet meter metre mile yard "
+        # the picture itself, or a state, not a thing in it: "two buses in the photo", "a cup on display"
+        "photo photograph picture image pic snapshot display custom annoyance trick"
     )
 )
+
+#: Verbs whose location phrase says where their object goes ("she put the cup on the table").
+PLACEMENT_VERBS: frozenset[str] = frozenset(
+    _words("put place set lay hang leave position stand rest park stack pile prop lean mount")
+)
+
+#: Indefinite pronouns that name a person to draw: "someone is sitting on a bench".
+PERSON_PRONOUNS: frozenset[str] = frozenset({"someone", "somebody", "anyone", "anybody", "everyone", "everybody"})
 
 #: Part nouns: "the hood of a car" and "a toilet seat" name the whole object (the car, the toilet).
 PART_NOUNS: frozenset[str] = frozenset(

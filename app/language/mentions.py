@@ -114,6 +114,8 @@ def _nounish(tok: Token) -> bool:
     if not _word_ok(tok):
         return False
     low = tok.lower_
+    if low in lx.PERSON_PRONOUNS:
+        return True  # spaCy tags "someone" PRON, but it names a person to draw
     if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones"):
         return False
     if _letter_name(tok):

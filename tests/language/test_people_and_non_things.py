@@ -1,0 +1,52 @@
+"""Words that name a person, words that name no thing to draw, and what a placement verb places."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language import parse_description
+
+
+def labels(text: str) -> list[str]:
+    return [e.label for e in parse_description(text).entities]
+
+
+def relations(text: str) -> list[tuple[str, str, tuple[str, ...]]]:
+    return [(f.agent, f.relation.value, f.themes) for f in parse_description(text).frames]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Someone is sitting on a bench.", ["person", "bench"]),
+    ("Somebody rides a bicycle.", ["person", "bicycle"]),
+    ("Everyone is looking at a dog.", ["person", "dog"]),
+])
+def test_indefinite_pronouns_name_a_person(text, want):
+    assert labels(text) == want
+
+
+def test_someone_sitting_on_a_bench_is_on_it():
+    assert relations("Someone is sitting on a bench.") == [("person_1", "on", ("bench_1",))]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("There are two buses in the photo.", ["bus", "bus"]),
+    ("This image shows a cat next to a chair.", ["cat", "chair"]),
+    ("A photograph of three horses.", ["horse", "horse", "horse"]),
+    ("A cup on display.", ["cup"]),
+    ("A snapshot of a boat.", ["boat"]),
+])
+def test_the_picture_itself_is_not_a_thing_in_it(text, want):
+    assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A bathroom where someone has placed a chair next to a toilet.", [("chair_1", "next_to", ("toilet_1",))]),
+    ("A man puts a cup on the table.", [("cup_1", "on", ("table_1",))]),
+    ("put the cat on the sofa", [("cat_1", "on", ("sofa_1",))]),
+])
+def test_a_placement_verb_places_its_object_not_its_subject(text, want):
+    assert relations(text) == want
+
+
+def test_a_subject_that_moves_itself_keeps_the_relation():
+    assert relations("A man is standing next to a car.") == [("man_1", "next_to", ("car_1",))]
