@@ -138,6 +138,18 @@ SYNONYMS: dict[str, str] = {
     "children": "child",
     "toddler": "child",
     "people": "person",
+    # people named by what they do: drawn as a person (the library draws people, not each role)
+    **dict.fromkeys(_words(
+        "player batter catcher rider cyclist bicyclist biker motorist driver pedestrian student teacher worker "
+        "officer soldier tourist spectator customer passenger athlete runner jogger hiker skier snowboarder surfer "
+        "skateboarder kiteboarder swimmer dancer chef cook vendor individual human adult teenager teen youngster "
+        "traveler traveller shopper visitor umpire referee coach farmer"
+    ), "person"),
+    "tennis player": "person",
+    "baseball player": "person",
+    "police officer": "person",
+    **dict.fromkeys(_words("policeman fireman businessman fisherman cowboy"), "man"),
+    **dict.fromkeys(_words("policewoman businesswoman waitress"), "woman"),
     "someone": "person",
     "somebody": "person",
     "anyone": "person",
@@ -275,6 +287,14 @@ PLURALS: dict[str, str] = {
     "kitties": "kitty",
     "puppies": "puppy",
     "skis": "skis",
+    # plural-only nouns: one thing
+    "clothes": "clothes",
+    "shorts": "shorts",
+    "pants": "pants",
+    "jeans": "jeans",
+    "trousers": "trousers",
+    "electronics": "electronics",
+    "sprinkles": "sprinkles",
 }
 
 _COLOURS = (
@@ -324,7 +344,7 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
     _words(
         "sky air water snow grass ground floor sand dirt mud distance background foreground wall ceiling "
         "scene weather outdoors outside world sunlight sunshine shadow rain fog mist surface lawn yard "
-        "city town park"
+        "city town park lake river pond stream slope court track curb"
     )
 )
 

@@ -89,8 +89,11 @@ def lemma(tok: Token) -> str:
     if low in lx.PLURALS:
         return lx.PLURALS[low]
     lem = tok.lemma_.lower()
+    sibilant = low.endswith(("ches", "shes", "sses", "xes", "zzes"))
     if tok.tag_ in ("NNS", "NNPS") and lem == low and low.endswith("s") and len(low) > 3 and not low.endswith("ss"):
-        lem = low[:-1]  # the small model leaves some plurals unlemmatised
+        lem = low[:-2] if sibilant else low[:-1]  # the small model leaves some plurals unlemmatised
+    elif sibilant and lem == low[:-1]:
+        lem = low[:-2]  # ... and cuts others one letter short: "bunches" -> "bunche"
     return lem if lem and lem.isalpha() else low
 
 
@@ -217,7 +220,7 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             i += 1
             continue
         is_head = i in forced or (
-            _nounish(tok) and not (i + 1 < sent.end and _continues_noun(doc, i, sent.end))
+            _nounish(tok) and not misread_verb(doc, i) and not (i + 1 < sent.end and _continues_noun(doc, i, sent.end))
         )
         if is_head and _is_property_word(tok) and _coordinated_modifier(doc, i, sent.end):
             is_head = False  # "the grey and yellow parts": "grey" modifies "parts"
@@ -272,9 +275,31 @@ def _poss_of_non_entity(doc: Doc, i: int) -> bool:
     return word in lx.NON_ENTITY_NOUNS or word in lx.BODY_PARTS or word in lx.PART_NOUNS
 
 
+#: Determiners of one thing: "a horse grazes" cannot be one noun "horse grazes".
+_SINGULAR_DETERMINERS = frozenset({"a", "an", "one", "this", "that", "each", "every", "another"})
+
+
+def misread_verb(doc: Doc, k: int) -> bool:
+    """Is the plural "noun" at ``k`` a verb? The small model reads "A horse grazes", "A tennis player swings at
+    the ball" as one noun phrase (the subject a compound of a plural head). A singular determiner before a
+    singular known object, then a plural, is not a noun phrase of English: the plural is the verb."""
+    tok = doc[k]
+    if tok.tag_ != "NNS" or k < 2:
+        return False
+    prev = doc[k - 1]
+    if prev.tag_ != "NN" or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
+        return False
+    j = k - 2
+    while j > 0 and doc[j].pos_ in ("ADJ", "NOUN"):  # over "tennis", "brown"
+        j -= 1
+    return doc[j].lower_ in _SINGULAR_DETERMINERS
+
+
 def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     """Does the noun at ``i`` modify a following noun (a compound: "window sill", "teddy bear")?"""
     nxt = doc[i + 1]
+    if misread_verb(doc, i + 1):
+        return False
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
     if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",):

@@ -50,3 +50,31 @@ def test_a_placement_verb_places_its_object_not_its_subject(text, want):
 
 def test_a_subject_that_moves_itself_keeps_the_relation():
     assert relations("A man is standing next to a car.") == [("man_1", "next_to", ("car_1",))]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A horse grazes.", ["horse"]),
+    ("A brown dog sleeps on a sofa.", ["dog", "sofa"]),
+    ("A man skis down a hill.", ["man", "hill"]),
+])
+def test_a_verb_the_tagger_read_as_a_plural_noun_leaves_the_subject(text, want):
+    """"A horse grazes": a singular article, a known singular noun, then a plural is subject and verb."""
+    assert labels(text) == want
+
+
+def test_a_plural_after_a_plural_subject_is_left_to_the_parse():
+    assert labels("Two cups are on the table.") == ["cup", "cup", "table"]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A skier goes down a hill.", ["person", "hill"]),
+    ("A policeman stands next to a car.", ["man", "car"]),
+    ("A waitress carries a cup.", ["woman", "cup"]),
+])
+def test_people_named_by_what_they_do_are_drawn_as_people(text, want):
+    assert labels(text) == want
+
+
+def test_plurals_of_sibilant_nouns_lose_es():
+    assert labels("Three boxes and two benches.") == ["box", "box", "box", "bench", "bench"]
+    assert labels("Prizes on a table") == ["prize", "prize", "table"]
