@@ -9,7 +9,8 @@ Sources:
   ``/work/shared/data/abstract-scenes/Pngs``) for objects OpenMoji lacks as a whole body (boy, girl,
   bear) or draws differently; their line art is derived here by edge extraction. Non-commercial only.
 * Line art drawn for sketchbot (MIT, in this file): table, bench, sofa, lamp, fire hydrant, vase, microwave,
-  oven, refrigerator, sink, surfboard, parking meter, snowboard, and the five context backgrounds.
+  oven, refrigerator, sink, surfboard, parking meter, snowboard, remote, toaster, hair drier, and the five context
+  backgrounds.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
@@ -253,6 +254,12 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard"]),
     "parking meter": (["parking metre", "pay station"], ["road", "city", "street"], ["sb:parking meter"]),
     "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard"]),
+    "remote": (["remote control", "tv remote", "clicker", "remote controller"], ["indoor", "electronics"],
+               ["sb:remote"]),
+    "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"], ["sb:toaster"]),
+    "hair drier": (["hair dryer", "hairdryer", "hairdrier", "blow dryer", "blow drier", "blowdryer"],
+                   ["bathroom", "indoor"], ["sb:hair drier"]),
+    "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5"]),
 }
 
 NOTES = {
@@ -266,7 +273,8 @@ NOTES = {
     "boat": "the OpenMoji boats (26F5, 1F6A4, 1F6E5) stand in a patch of water; the import removes the water and "
             "closes the hull (BOAT_WATER), so a boat on a road draws no sea. The canoe (1F6F6) is unchanged.",
     "fire hydrant": "drawn for sketchbot (sb:), as are vase, microwave, oven, refrigerator, sink (a pedestal "
-                    "washbasin), surfboard, parking meter and snowboard: OpenMoji has no picture of them.",
+                    "washbasin), surfboard, parking meter, snowboard, remote, toaster and hair drier: OpenMoji has "
+                    "no picture of them.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -426,6 +434,38 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M14 26h44c6 0 10 4 10 10s-4 10-10 10H14C8 46 4 42 4 36s4-10 10-10z"/>'
         f'<path {_LINE} d="M20 29h6c1 0 2 1 2 2v10c0 1-1 2-2 2h-6c-1 0-2-1-2-2V31c0-1 1-2 2-2z"/>'
         f'<path {_LINE} d="M46 29h6c1 0 2 1 2 2v10c0 1-1 2-2 2h-6c-1 0-2-1-2-2V31c0-1 1-2 2-2z"/>',
+    ),
+    "remote": (  # a TV remote control seen from the front: power button, a round pad, rows of buttons
+        '<rect x="26" y="5" width="20" height="62" rx="7" fill="#3f3f3f"/>'
+        '<circle cx="36" cy="13" r="2.5" fill="#ea5a47"/><circle cx="36" cy="28" r="6" fill="#d0cfce"/>'
+        '<g fill="#9b9b9a"><rect x="30" y="40" width="4" height="3" rx="1"/><rect x="38" y="40" width="4" '
+        'height="3" rx="1"/><rect x="30" y="47" width="4" height="3" rx="1"/><rect x="38" y="47" width="4" '
+        'height="3" rx="1"/><rect x="30" y="54" width="4" height="3" rx="1"/><rect x="38" y="54" width="4" '
+        'height="3" rx="1"/></g>',
+        f'<rect {_LINE} x="26" y="5" width="20" height="62" rx="7"/>'
+        f'<circle {_LINE} cx="36" cy="13" r="2.5"/><circle {_LINE} cx="36" cy="28" r="6"/>'
+        f'<circle {_LINE} cx="36" cy="28" r="2"/>'
+        f'<path {_LINE} d="M30 41.5h4M38 41.5h4M30 48.5h4M38 48.5h4M30 55.5h4M38 55.5h4"/>',
+    ),
+    "toaster": (  # a two-slot toaster with its lever, two slices of toast standing up
+        '<path fill="#a57939" d="M22 14c0-2 2-4 5-4h2c3 0 5 2 5 4v10H22zM38 14c0-2 2-4 5-4h2c3 0 5 2 5 4v10H38z"/>'
+        '<rect x="10" y="22" width="52" height="38" rx="9" fill="#d0cfce"/>'
+        '<rect x="62" y="34" width="5" height="5" rx="1" fill="#3f3f3f"/>'
+        '<rect x="15" y="60" width="6" height="3" fill="#3f3f3f"/><rect x="51" y="60" width="6" height="3" '
+        'fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M22 22v-8c0-2 2-4 5-4h2c3 0 5 2 5 4v8M38 22v-8c0-2 2-4 5-4h2c3 0 5 2 5 4v8"/>'
+        f'<rect {_LINE} x="10" y="22" width="52" height="38" rx="9"/><path {_LINE} d="M20 22h16M36 22h16"/>'
+        f'<path {_LINE} d="M62 34h5v5h-5"/><path {_LINE} d="M15 60v3h6v-3M51 60v3h6v-3"/>'
+        f'<path {_LINE} d="M18 50h36"/>',
+    ),
+    "hair drier": (  # side view: barrel with nozzle and air intake, the handle below, a cord
+        '<rect x="14" y="14" width="38" height="20" rx="10" fill="#ea5a47"/>'
+        '<path fill="#3f3f3f" d="M5 18h9v12H5z"/><circle cx="54" cy="24" r="8" fill="#d0cfce"/>'
+        '<path fill="#ea5a47" d="M34 32h10l-2 26c0 2-2 3-4 3h-2c-2 0-3-1-3-3z"/>',
+        f'<rect {_LINE} x="14" y="14" width="38" height="20" rx="10"/><path {_LINE} d="M14 18H5v12h9"/>'
+        f'<circle {_LINE} cx="54" cy="24" r="8"/><path {_LINE} d="M50 20l8 8M50 28l8-8"/>'
+        f'<path {_LINE} d="M34 34l-1 24c0 2 1 3 3 3h2c2 0 4-1 4-3l2-24"/><path {_LINE} d="M36 40h5"/>'
+        f'<path {_LINE} d="M37 61c0 4-4 6-8 6s-9-2-12 0"/>',
     ),
 }
 
