@@ -56,6 +56,9 @@ GOLD_DIRECTIONS = {"left": [(-1.0, 0.0)], "right": [(1.0, 0.0)], "top": [(0.0, -
 NSR_RELATIONS = {"left": {Relation.LEFT_OF}, "right": {Relation.RIGHT_OF},
                  "top": {Relation.ABOVE, Relation.ON}, "bottom": {Relation.BELOW, Relation.UNDER},
                  "next to": {Relation.NEXT_TO, Relation.NEAR, Relation.LEFT_OF, Relation.RIGHT_OF}}
+#: The same fact said from the other object: "a cup left of a plate" is "a plate right of a cup" ("next to" is
+#: symmetric); extraction counts either way of saying it.
+NSR_CONVERSES = {"left": "right", "right": "left", "top": "bottom", "bottom": "top", "next to": "next to"}
 BASELINES = ("random", "category means")
 
 
@@ -169,8 +172,12 @@ def nsr(pipeline: Pipeline, path: Path, limit: int | None) -> dict[str, dict[str
         o1 = pick(lay.objects, names[0])
         o2 = pick(lay.objects, names[1], o1.id if o1 else None)
         # relation extraction: a frame from obj1 to obj2 of the gold kind
-        if o1 and o2 and any(r.agent == o1.id and o2.id in r.themes and Relation(r.relation) in
-                             NSR_RELATIONS[it["relation"]] for r in lay.relations):
+        if o1 and o2 and any(
+            (r.agent == o1.id and o2.id in r.themes and Relation(r.relation) in NSR_RELATIONS[it["relation"]])
+            or (r.agent == o2.id and o1.id in r.themes
+                and Relation(r.relation) in NSR_RELATIONS[NSR_CONVERSES[it["relation"]]])
+            for r in lay.relations
+        ):
             st["sketchbot"]["extracted"] += 1
         candidates = {"sketchbot": [o.box for o in (o1, o2)] if o1 and o2 else None}
         for kind in BASELINES:  # baselines place the gold labels
