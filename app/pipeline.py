@@ -20,7 +20,7 @@ from pydantic import BaseModel, Field
 
 from app import canvas, language, layout, motion
 from app.errors import SketchbotInputError
-from app.language.model import Description, EditCommand, EditKind, Entity, RelationFrame
+from app.language.model import Description, EditCommand, EditKind, Entity, Relation, RelationFrame
 from app.layout.contract import DRMRecord, LayoutRecord
 from app.layout.model import Layout
 from app.motion import export as motion_export
@@ -63,6 +63,66 @@ def _no_progress(_: ProgressEvent) -> None:
     return None
 
 
+class ObjectSeen(BaseModel):
+    id: str
+    label: str
+    visible_share: float = Field(description="Share of the object's silhouette a viewer sees (after occlusion).")
+
+
+class RelationShown(BaseModel):
+    agent: str
+    relation: Relation
+    themes: list[str]
+    satisfied: bool = Field(description="The layout's check, by the placement's own predicate.")
+    shown: bool = Field(description="A viewer sees it: satisfied, every object drawn and mostly visible.")
+    why: str | None = Field(description="Why it is not shown, when it is not.")
+
+
+class WordNotDrawn(BaseModel):
+    word: str
+    why: str
+
+
+class FidelityReport(BaseModel):
+    """Does the drawing show what the sentence says: each stated relation, how much of each object is seen,
+    and each word that names something not drawn, with the reason."""
+
+    objects: list[ObjectSeen]
+    relations: list[RelationShown]
+    not_drawn: list[WordNotDrawn]
+
+
+#: An object less visible than this is "mostly hidden": a viewer may not recognise it.
+MOSTLY_HIDDEN = 0.5
+
+
+def fidelity_report(description: Description, lay: Layout, scene: Scene) -> FidelityReport:
+    drawn = {o.id for o in scene.instances}
+    labels = {e.id: e.label for e in description.entities}
+    seen = {o.id: round(scene.visible_share(o.id), 3) for o in scene.instances}
+    relations = []
+    for check in lay.relations:
+        ids = (check.agent, *check.themes)
+        absent = [labels.get(i, i) for i in ids if i not in drawn]
+        hidden = [f"{labels.get(i, i)} ({seen[i]:.0%} visible)" for i in ids if i in seen and seen[i] < MOSTLY_HIDDEN]
+        if absent:
+            why: str | None = "not drawn: no picture of " + ", ".join(repr(a) for a in absent)
+        elif not check.satisfied:
+            why = "the layout could not place it together with the other relations"
+        elif hidden:
+            why = "holds in the layout, but mostly hidden: " + ", ".join(hidden)
+        else:
+            why = None
+        relations.append(RelationShown(agent=check.agent, relation=Relation(check.relation),
+                                       themes=list(check.themes), satisfied=check.satisfied, shown=why is None,
+                                       why=why))
+    return FidelityReport(
+        objects=[ObjectSeen(id=o.id, label=o.label, visible_share=seen[o.id]) for o in scene.instances],
+        relations=relations,
+        not_drawn=[WordNotDrawn(word=label, why="the library has no picture of it") for label in scene.missing],
+    )
+
+
 class SceneRecord(BaseModel):
     """The scene record: ``scene.json`` of every revision, and the body of the API's scene (which adds the
     scene's id, revision, creation time and links). Its one definition; the parts are the stages' records."""
@@ -81,6 +141,7 @@ class SceneRecord(BaseModel):
     trace: list[str] = Field(description="Supervisor events executed while generating, in order.")
     timings: dict[str, float] = Field(description="Seconds per stage.")
     drawing: dict[str, Any] = Field(description="Strokes, pen-down and pen-up length (mm), pen lifts, time (s).")
+    fidelity: FidelityReport
 
 
 @dataclass
@@ -316,6 +377,7 @@ class Pipeline:
             drm=state.layout.drm_record(), layout=state.layout.record(), objects=list(state.scene.instances),
             missing=list(state.scene.missing), warnings=state.warnings, trace=list(state.scene.trace),
             timings={k: round(v, 4) for k, v in state.timings.items()}, drawing=motion.drawing_stats(state.drawing),
+            fidelity=fidelity_report(state.description, state.layout, state.scene),
         ).model_dump(mode="json")
 
     def artefacts(self, state: SceneState, progress: Progress | None = None) -> dict[str, bytes]:

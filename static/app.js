@@ -142,6 +142,7 @@ async function render(scene) {
   renderFrames(scene);
   renderDRM(scene);
   renderLayout(scene);
+  renderFidelity(scene);
   renderEvents(scene);
   renderDownloads(scene);
   await renderRevisions(scene);
@@ -199,6 +200,22 @@ function renderLayout(scene) {
     scene.layout.objects.map((o) => [o.id, o.label, ...o.box.map((v) => v.toFixed(3)), o.z])));
   panel.appendChild(table(["Agent", "Relation", "Theme", "Satisfied"],
     scene.layout.relations.map((r) => [r.agent, r.relation, (r.themes || [r.theme]).join(" and "), r.satisfied ? "yes" : "no"])));
+}
+
+function renderFidelity(scene) {
+  // Does the drawing show what the sentence says: each relation, how much of each object is seen, words not drawn.
+  const panel = $("panel-fidelity");
+  panel.innerHTML = "";
+  const report = scene.fidelity;
+  if (!report) return;
+  panel.appendChild(table(["Agent", "Relation", "Theme", "Shown", "Why"],
+    report.relations.map((r) => [r.agent, r.relation, r.themes.join(" and "),
+      r.shown ? "yes" : "no", r.why || ""])));
+  panel.appendChild(table(["Object", "Label", "Visible"],
+    report.objects.map((o) => [o.id, o.label, `${Math.round(o.visible_share * 100)} %`])));
+  if (report.not_drawn.length) {
+    panel.appendChild(table(["Not drawn", "Why"], report.not_drawn.map((w) => [w.word, w.why])));
+  }
 }
 
 function renderEvents(scene) {

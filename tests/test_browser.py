@@ -107,6 +107,10 @@ def test_describe_edit_download(server, browser, tmp_path):
     page.wait_for_selector("#drawing-frame svg path", timeout=120_000)
     assert page.locator("#drawing-frame svg path").count() >= 20
     assert page.locator("#stages li.done").count() >= 5
+    page.click("#tab-fidelity")  # one row per relation (the dog in front of the sofa, the chair left of it)
+    assert page.locator("#panel-fidelity table").first.locator("tbody tr").count() == 2
+    assert "%" in page.locator("#panel-fidelity").inner_text()
+    page.click("#tab-frames")
     page.screenshot(path=str(ARTIFACTS / "page-drawn.png"), full_page=True)
 
     before = layout_boxes(page)

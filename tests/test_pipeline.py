@@ -115,3 +115,18 @@ def test_the_settings_reach_the_language_stage(tmp_path):
     other = Pipeline.from_settings(Settings(data_dir=tmp_path, spacy_model="no_such_spacy_model_xyz"))
     with pytest.raises(SketchbotError, match="no_such_spacy_model_xyz"):
         other.describe("a dog")
+
+
+def test_the_fidelity_report_says_what_a_viewer_sees(pipeline):
+    """Each relation shown or not and why, each object's visible share, each word not drawn and why."""
+    record = pipeline.record(pipeline.create("A dog sits on a lion.", 0))
+    report = record["fidelity"]
+    assert report["not_drawn"] == [{"word": "lion", "why": "the library has no picture of it"}]
+    assert report["relations"][0]["shown"] is False and "no picture of 'lion'" in report["relations"][0]["why"]
+    assert [o["label"] for o in report["objects"]] == ["dog"] and report["objects"][0]["visible_share"] > 0.9
+    state = pipeline.create(REFERENCE, 0)
+    shares = {o["id"]: o["visible_share"] for o in pipeline.record(state)["fidelity"]["objects"]}
+    for object_id, share in shares.items():  # the masks after occlusion over the whole silhouettes
+        whole = state.scene.silhouette_px[object_id]
+        assert share == pytest.approx(state.scene.masks[object_id].sum() / whole, abs=1e-3)
+    assert 0 < min(shares.values()) <= max(shares.values()) <= 1

@@ -134,6 +134,11 @@ class Paper:
         return cls(raster, np.clip(preview + 0.5, 0, 255).astype(np.uint8))
 
 
+def silhouette(colour: np.ndarray, line: np.ndarray) -> np.ndarray:
+    """Where a cut-out covers what is behind it: its colour's opaque pixels and its lines (bool, H x W)."""
+    return (colour[:, :, 3] >= 96) | (line >= 96)
+
+
 def compose(
     width: int,
     height: int,
@@ -173,7 +178,7 @@ def compose(
         colour, line = colour[oy, ox], line[oy, ox]
         if p.colour and p.colour in COLOURS:
             colour = tint(colour, p.colour)
-        sil = (colour[:, :, 3] >= 96) | (line >= 96)
+        sil = silhouette(colour, line)
         # raster: paper under the silhouette, then the ink
         r = raster[cy, cx]
         r[sil] = 255

@@ -51,7 +51,7 @@ from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand
 from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
-from app.scene.compose import SIZE_FACTORS, Paper, Placement, colour_of, compose, fit_box
+from app.scene.compose import SIZE_FACTORS, Paper, Placement, colour_of, compose, fit_box, silhouette
 from app.scene.editing import edit_scene
 from app.scene.library import EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
@@ -341,8 +341,10 @@ class SceneGenerator:
                 if paper is None:
                     paper = self._papers[bg[0].asset_id] = Paper.from_background(bg[1])
         raster, preview, masks = compose(self.width, self.height, placements, paper)
+        whole = {p.id: int(silhouette(p.cutout.colour, p.cutout.line).sum()) for p in placements}
         return Scene(width=self.width, height=self.height, context=context, seed=seed,
                      instances=[d.instance for d in drawn], raster=raster, preview=preview, masks=masks,
+                     silhouette_px=whole,
                      trace=trace, missing=missing, background=bg[0] if bg else None,
                      pictures={d.instance.id: d.image for d in drawn})
 

@@ -69,12 +69,21 @@ class Scene:
     #: instance id -> the picture it was drawn from (app.scene.verified.VerifiedImage), so that edits re-use the
     #: exact image; not part of to_dict(). A scene rebuilt without it is edited from its assets' ids.
     pictures: dict[str, object] = field(default_factory=dict, repr=False)
+    #: pixels of each object's whole silhouette, before occlusion and the canvas edge (masks / this = the share
+    #: of the object a viewer sees)
+    silhouette_px: dict[str, int] = field(default_factory=dict)
 
     def instance(self, object_id: str) -> ObjectInstance:
         for o in self.instances:
             if o.id == object_id:
                 return o
         raise KeyError(object_id)
+
+    def visible_share(self, object_id: str) -> float:
+        """The share of the object's silhouette a viewer sees (0 when hidden or off the canvas)."""
+        whole = self.silhouette_px.get(object_id, 0)
+        mask = self.masks.get(object_id)
+        return float(mask.sum()) / whole if whole and mask is not None else 0.0
 
     def to_dict(self) -> dict[str, object]:
         return {

@@ -78,6 +78,7 @@ class FakePipeline:
                        "relations": []},
             "objects": [], "missing": [], "warnings": [], "trace": ["retrieve_img(dog_1)"],
             "timings": {"language": 0.0}, "drawing": {"strokes": 1},
+            "fidelity": {"objects": [], "relations": [], "not_drawn": []},
         }
 
     def export(self, state, progress=None):
