@@ -21,7 +21,7 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
 - under: A's centre below B's and horizontally inside B.
 - in_front_of / behind: A and B overlap (centres closer than their half sizes, each axis); A's bottom edge
   is lower (in front) / higher (behind) on the ground line than B's; when z is known A is drawn over /
-  under B.
+  under B; and the farther one stays recognisable: at most half of its box lies under the nearer one's.
 - next_to: beside B within 45 degrees of horizontal, the gap between the boxes at most half the larger
   width, and not overlapping by more than a quarter of the smaller width.
 - near: centre distance at most the sum of the two boxes' larger sides.
@@ -48,6 +48,8 @@ from app.layout.model import A4_LANDSCAPE_ASPECT, LayoutObject, RelationCheck
 EPS = 1e-9
 TAN45 = 1.0
 TAN_TARGET = float(np.tan(np.radians(28.0)))
+#: in_front_of / behind: the largest share of the farther object's box the nearer one may cover.
+MAX_COVERED = 0.5
 
 
 def _parts(a: np.ndarray) -> tuple:
@@ -146,6 +148,13 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
         v = _overlap_both(pa, pb, margin) + _pos(margin * 0.03 - dfoot)
         if r == Relation.IN_FRONT_OF:  # over the lower part of B
             v = v + tight * _pos(cyb - cya)
+        # the farther one stays recognisable: at most half its box under the nearer one's (a tree behind a house
+        # peeks out); placement aims at a fifth to a third, so that it still reads as behind
+        ix = _pos(np.minimum(xa + wa, xb + wb) - np.maximum(xa, xb))
+        iy = _pos(np.minimum(ya + ha, yb + hb) - np.maximum(ya, yb))
+        far_area = wb * hb if r == Relation.IN_FRONT_OF else wa * ha
+        covered = ix * iy / np.maximum(far_area, EPS)
+        v = v + _pos(covered - (MAX_COVERED - 0.15 * margin)) + _pos(0.2 * margin - covered)  # but truly behind
         if z is not None:
             za, zb = np.asarray(z[0], dtype=float), np.asarray(z[1], dtype=float)
             if zb.ndim == 1 and zb.shape[0] != za.size:  # one theme: z of each theme given as a list

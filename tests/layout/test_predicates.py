@@ -88,3 +88,16 @@ def test_check_relations_reports_every_frame() -> None:
     checks = check_relations(objs, frames)
     assert [c.satisfied for c in checks] == [True, False, False]
     assert checks[0].to_dict() == {"agent": "a", "relation": "left_of", "theme": "b", "satisfied": True}
+
+
+def test_an_object_hidden_behind_another_is_not_behind_it() -> None:
+    """A viewer sees a tree behind a house only if the tree peeks out: at most half of its box under the house's."""
+    house = np.array([0.5, 0.4, 0.4, 0.4])  # bottom at 0.8
+    inside = np.array([0.6, 0.45, 0.15, 0.3])  # foot higher (0.75), box wholly inside the house's
+    peeking = np.array([0.8, 0.2, 0.2, 0.5])  # foot 0.7, less than half of its box under the house
+    assert not holds(Relation.BEHIND, inside, [house])
+    assert holds(Relation.BEHIND, peeking, [house])
+    # in front of: the theme is the farther one, and must stay recognisable in turn
+    small_theme = np.array([0.62, 0.55, 0.1, 0.2])
+    big_front = np.array([0.5, 0.45, 0.4, 0.4])
+    assert not holds(Relation.IN_FRONT_OF, big_front, [small_theme])
