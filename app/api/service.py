@@ -170,14 +170,7 @@ class SceneService:
 
     # --- accepting work --------------------------------------------------------------------------
     def submit_create(self, text: str, seed: int) -> JobRow:
-        self._reserve()
-        try:
-            job = self.store.add_job("create", self.store.new_id(), text=text, seed=seed)
-        except BaseException:
-            self._in_flight -= 1
-            raise
-        self._enqueue(job)
-        return job
+        return self._submit("create", self.store.new_id(), text, seed)
 
     def submit_edit(self, scene_id: str, text: str) -> JobRow:
         self._require_scene(scene_id)
@@ -285,10 +278,11 @@ class SceneService:
             raise ConflictError(f"scene {scene_id} is still being made; edit it once it is done")
         self.store.get_scene(scene_id)  # 404
 
-    def _submit(self, kind: str, scene_id: str, text: str | None) -> JobRow:
+    def _submit(self, kind: str, scene_id: str, text: str | None, seed: int | None = None) -> JobRow:
+        """Admit (429 when the queue is full), record (before anyone hears of it), then queue the job."""
         self._reserve()
         try:
-            job = self.store.add_job(kind, scene_id, text=text)
+            job = self.store.add_job(kind, scene_id, text=text, seed=seed)
         except BaseException:
             self._in_flight -= 1
             raise
