@@ -1,6 +1,7 @@
 """The one module that composes the stages: text -> frames -> layout -> scene -> drawing -> robot.
 
-It reports progress (stage started / finished, each supervisor event) and owns nothing else: the
+It runs the steps of a create or an edit (one loop over named steps), reports progress (stage started /
+finished, each supervisor event), and defines the scene record (``scene.json``) with its fidelity report; the
 API and the CLI are thin wrappers over :class:`Pipeline`. A revision of a scene is fully
 determined by (text, seed, edits in effect); :meth:`Pipeline.replay` rebuilds it from those.
 """
@@ -258,8 +259,8 @@ class SceneState:
 
 
 class Pipeline:
-    """Composes the stages. Safe to share between threads: stages that keep non-thread-safe state
-    (the spaCy pipeline, the library index) run under a lock each."""
+    """Composes the stages. Safe to share between threads: the spaCy pipeline runs under a lock here, the
+    library and the verified library lock themselves, and the scene generator keeps each call's state apart."""
 
     def __init__(
         self,
