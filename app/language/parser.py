@@ -17,6 +17,7 @@ import re
 from collections.abc import Iterable, Sequence
 
 from app.errors import SketchbotInputError
+from app.language.counts import apply_comparisons
 from app.language.frames import sentence_frames
 from app.language.mentions import Mention, find_mentions
 from app.language.model import Description, RelationFrame
@@ -108,6 +109,7 @@ def description_from_doc(doc: Doc) -> Description:
     all_mentions: list[Mention] = []
     for s_index, sent in enumerate(sentences):
         mentions = find_mentions(doc, sent, s_index, all_mentions)
+        apply_comparisons(doc, sent, mentions, all_mentions)  # "twice as many", "more ... than"
         resolve_mentions(doc, mentions, all_mentions, state)
         all_mentions.extend(mentions)
         frames.extend(sentence_frames(doc, sent, mentions, state))
