@@ -363,6 +363,20 @@ NON_ENTITY_NOUNS: frozenset[str] = frozenset(
     )
 )
 
+#: Containers: in "a cup of coffee", "a bowl of fruit salad", "a basket of apples" the container is the thing drawn.
+CONTAINER_NOUNS: frozenset[str] = frozenset(
+    _words("cup mug glass glasses bowl plate bottle jar basket box bag tray pot vase bucket carton can pitcher "
+           "kettle teapot dish pan crate")
+)
+#: What a container holds that is drawn with it, not as an object of its own ("a cup of coffee": one cup).
+CONTENT_NOUNS: frozenset[str] = frozenset(
+    _words("coffee tea water wine beer milk juice soda lemonade soup salad cereal rice pasta noodle fruit food "
+           "cream sugar flour popcorn candy sauce oil ice liquid drink broth stew oatmeal yogurt sand dirt flower "
+           "flowers")
+)
+#: Drinks: "two glasses of wine" are wine glasses, not spectacles.
+DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda lemonade champagne drink liquid"))
+
 #: Verbs whose location phrase says where their object goes ("she put the cup on the table").
 PLACEMENT_VERBS: frozenset[str] = frozenset(
     _words("put place set lay hang leave position stand rest park stack pile prop lean mount")

@@ -99,8 +99,9 @@ def lemma(tok: Token) -> str:
 
 def _is_plural(tok: Token) -> bool:
     low = tok.lower_
-    if low in lx.PLURALS and lx.PLURALS[low] != low:
-        return True
+    if low in lx.PLURALS:
+        # "glasses", "scissors", "sheep", "skis" name one thing (a number word still counts them: "two sheep")
+        return lx.PLURALS[low] != low
     return tok.tag_ in ("NNS", "NNPS") or (tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
 
 
@@ -238,7 +239,7 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
         mentions.append(mention)
         if mention.kind == "object":
             last_label = mention.label
-    return mentions
+    return merge_containers(doc, mentions)
 
 
 def _multiword_spans(doc: Doc, sent: Span) -> dict[int, int]:
@@ -284,15 +285,29 @@ def misread_verb(doc: Doc, k: int) -> bool:
     the ball" as one noun phrase (the subject a compound of a plural head). A singular determiner before a
     singular known object, then a plural, is not a noun phrase of English: the plural is the verb."""
     tok = doc[k]
-    if tok.tag_ != "NNS" or k < 2:
+    if k < 2:
         return False
     prev = doc[k - 1]
-    if prev.tag_ != "NN" or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
+    invariant = lx.PLURALS.get(prev.lower_) == prev.lower_  # "sheep", "fish": the same word for many
+    if tok.tag_ != "NNS" and not (invariant and _verbless_root(tok)):
+        return False
+    if (prev.tag_ != "NN" and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
         return False
     j = k - 2
     while j > 0 and doc[j].pos_ in ("ADJ", "NOUN"):  # over "tennis", "brown"
         j -= 1
-    return doc[j].lower_ in _SINGULAR_DETERMINERS
+    # "Three sheep graze": a number before an invariant noun is its count, the plural after it the verb
+    counted = invariant and (doc[j].pos_ == "NUM" or doc[j].lower_ in lx.NUMBER_WORDS) and (
+        lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS  # "two sheep dogs" stay dogs
+    )
+    return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
+
+
+def _verbless_root(tok: Token) -> bool:
+    """The root of a sentence with no verb, and no object word: "Three sheep graze" (graze, tagged a noun)."""
+    sent = tok.sent
+    return (tok.dep_ == "ROOT" and lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS
+            and not any(t.pos_ in ("VERB", "AUX") for t in sent))
 
 
 def _continues_noun(doc: Doc, i: int, end: int) -> bool:
@@ -329,7 +344,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             mention_kind = "backdrop"
         elif surface in lx.NON_ENTITY_NOUNS or (
             surface in lx.GROUP_NOUNS or surface in lx.PART_NOUNS or surface in lx.BACKDROP_NOUNS
-        ) and _followed_by_of(doc, head, sent.end):
+        ) and _followed_by_of(doc, head, sent.end) and not _holds_contents(doc, head, sent.end, surface):
             return None
         else:
             mention_kind = "object"
@@ -408,6 +423,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         g_low = lemma(g)
         if g_low in lx.GROUP_NOUNS or _number(g) is not None:
             n = lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g)
+            if g_low == "pair" and lx.PLURALS.get(tok.lower_) == tok.lower_:
+                n = 1  # "a pair of scissors", "a pair of glasses": one thing
             if n is not None and n > 1 and count is None:
                 count = n
             start = start - 2
@@ -466,4 +483,42 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
 
 def _followed_by_of(doc: Doc, i: int, end: int) -> bool:
     return i + 1 < end and doc[i + 1].lower_ == "of"
+
+
+def _content_after_of(doc: Doc, i: int, end: int) -> Token | None:
+    """The noun after "of" (over articles and adjectives): "a bowl of (fresh fruit) salad" -> salad."""
+    k = i + 2
+    while k < end and doc[k].pos_ in ("DET", "ADJ", "NUM"):
+        k += 1
+    while k + 1 < end and doc[k + 1].pos_ in NOUN_POS:  # "fruit salad": the last noun of the compound
+        k += 1
+    return doc[k] if k < end and doc[k].pos_ in NOUN_POS else None
+
+
+def _holds_contents(doc: Doc, i: int, end: int, surface: str) -> bool:
+    """ "A bowl of fruit", "a cup of coffee": a container of contents, not "the bowl of a toilet" (a part)."""
+    if surface not in lx.CONTAINER_NOUNS:
+        return False
+    content = _content_after_of(doc, i, end)
+    return content is not None and (lemma(content) in lx.CONTENT_NOUNS or _is_plural(content))
+
+
+def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
+    """ "A cup of coffee" is one cup (the coffee is drawn in it, not as a second object); "two glasses of wine"
+    are wine glasses. Contents that are objects of their own stay ("a basket of apples": the apples too)."""
+    out: list[Mention] = []
+    for m in mentions:
+        prev = out[-1] if out else None
+        if (
+            prev is not None and m.kind == "object" and prev.kind == "object" and prev.end < len(doc)
+            and doc[prev.end].lower_ == "of" and m.start == prev.end + 1 and lemma(doc[prev.head]) in lx.CONTAINER_NOUNS
+            and lemma(doc[m.head]) in lx.CONTENT_NOUNS
+        ):
+            if lemma(doc[prev.head]) in ("glass", "glasses") and lemma(doc[m.head]) in lx.DRINK_NOUNS:
+                prev.label = "wine glass"
+            prev.end = m.end
+            prev.text = doc[prev.start : m.end].text
+            continue
+        out.append(m)
+    return out
 

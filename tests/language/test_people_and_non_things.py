@@ -78,3 +78,27 @@ def test_people_named_by_what_they_do_are_drawn_as_people(text, want):
 def test_plurals_of_sibilant_nouns_lose_es():
     assert labels("Three boxes and two benches.") == ["box", "box", "box", "bench", "bench"]
     assert labels("Prizes on a table") == ["prize", "prize", "table"]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A cup of coffee sits on a desk.", {"cup": 1, "desk": 1}),
+    ("A bowl of fruit salad is on the table.", {"bowl": 1, "table": 1}),
+    ("Two glasses of wine are on a table.", {"wine glass": 2, "table": 1}),
+    ("A basket of apples.", {"basket": 1, "apple": 2}),
+    ("The bowl of a toilet.", {"toilet": 1}),
+])
+def test_a_container_of_contents_is_one_container(text, want):
+    from collections import Counter
+
+    assert dict(Counter(labels(text))) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A man wearing glasses reads a book.", ["man", "glasses", "book"]),
+    ("A large white sheep stands in a field.", ["sheep"]),
+    ("A pair of scissors is next to a book.", ["scissors", "book"]),
+    ("Three sheep graze near a cow.", ["sheep", "sheep", "sheep", "cow"]),
+    ("Two sheep dogs.", ["dog", "dog"]),
+])
+def test_nouns_that_name_one_thing_in_the_plural_form(text, want):
+    assert labels(text) == want
