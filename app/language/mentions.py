@@ -136,6 +136,10 @@ def _nounish(tok: Token) -> bool:
         ):
             return False  # "a zebra standing next to": a participle the tagger took for a noun
         return tok.is_alpha or "-" in tok.text
+    if lem not in lx.KNOWN_LABELS and _known(repaired_plural(lem)) and tok.i > 0 and (
+        tok.doc[tok.i - 1].pos_ == "NUM" or (tok.doc[tok.i - 1].pos_ == "DET" and tok.dep_ in _NOMINAL_DEPS)
+    ):
+        return True  # "two buss": a misspelt plural the tagger took for an adjective
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
@@ -303,6 +307,26 @@ def misread_verb(doc: Doc, k: int) -> bool:
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
 
 
+_NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
+
+
+def _known(word: str) -> bool:
+    return lx.canonical_label(word) in lx.KNOWN_LABELS or word in lx.SYNONYMS
+
+
+def repaired_plural(word: str) -> str:
+    """A misspelt plural read as the obvious word, conservatively: only when the word is unknown and taking off
+    its last one or two letters ("buss", "dogz", "catss") gives a known object. The entity keeps the text as
+    written, so the repair shows in the record (text "two buss", label "bus")."""
+    if len(word) < 4 or _known(word) or not word.isalpha():
+        return word
+    for cut in (1, 2):
+        stem = word[:-cut]
+        if word[-1] in "sz" and len(stem) >= 3 and _known(stem):
+            return stem
+    return word
+
+
 def _verbless_root(tok: Token) -> bool:
     """The root of a sentence with no verb, and no object word: "Three sheep graze" (graze, tagged a noun)."""
     sent = tok.sent
@@ -337,7 +361,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if mw is not None:
             name_start, surface = mw
         else:
-            name_start, surface = head, lemma(tok)
+            name_start, surface = head, repaired_plural(lemma(tok))
         if surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:

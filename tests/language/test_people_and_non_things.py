@@ -102,3 +102,18 @@ def test_a_container_of_contents_is_one_container(text, want):
 ])
 def test_nouns_that_name_one_thing_in_the_plural_form(text, want):
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("There are two buss on the road.", ["bus", "bus"]),
+    ("Three dogz run after a cat.", ["dog", "dog", "dog", "cat"]),
+])
+def test_a_misspelt_plural_is_read_as_the_obvious_word(text, want):
+    description = parse_description(text)
+    assert [e.label for e in description.entities] == want
+    assert any(w in description.entities[0].text for w in ("buss", "dogz"))  # the words as written stay
+
+
+@pytest.mark.parametrize("text", ["A kiss.", "A dress on a chair.", "A bass guitar."])
+def test_words_that_only_end_like_a_plural_are_left_alone(text):
+    assert "bus" not in labels(text) and "bas" not in labels(text)
