@@ -32,6 +32,10 @@ MULTIWORD_LABELS: frozenset[str] = frozenset(
     {
         "teddy bear",
         "potted plant",
+        # things whose last word names something else: a bus stop is no stop sign, flip flops are one pair
+        "bus stop",
+        "flip flops",
+        "flip flop",
         "dining table",
         "fire hydrant",
         "traffic light",
@@ -150,6 +154,8 @@ SYNONYMS: dict[str, str] = {
     "police officer": "person",
     **dict.fromkeys(_words("policeman fireman businessman fisherman cowboy"), "man"),
     **dict.fromkeys(_words("policewoman businesswoman waitress"), "woman"),
+    "flip flop": "flip flops",
+    "flip-flops": "flip flops",
     "someone": "person",
     "somebody": "person",
     "anyone": "person",
@@ -287,6 +293,8 @@ PLURALS: dict[str, str] = {
     "kitties": "kitty",
     "puppies": "puppy",
     "skis": "skis",
+    "broccoli": "broccoli",
+    "flip flops": "flip flops",
     # plural-only nouns: one thing
     "clothes": "clothes",
     "shorts": "shorts",

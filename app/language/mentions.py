@@ -447,9 +447,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         g_low = lemma(g)
         if g_low in lx.GROUP_NOUNS or _number(g) is not None:
             n = lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g)
-            if g_low == "pair" and lx.PLURALS.get(tok.lower_) == tok.lower_:
-                n = 1  # "a pair of scissors", "a pair of glasses": one thing
-            if n is not None and n > 1 and count is None:
+            one_thing = lx.PLURALS.get(tok.lower_) == tok.lower_ or lx.PLURALS.get(label) == label
+            if g_low == "pair" and one_thing and count is None:
+                count = 1  # "a pair of scissors", "a pair of flip flops": one thing
+            elif n is not None and n > 1 and count is None:
                 count = n
             start = start - 2
             k = start - 1

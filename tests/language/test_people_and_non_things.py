@@ -117,3 +117,12 @@ def test_a_misspelt_plural_is_read_as_the_obvious_word(text, want):
 @pytest.mark.parametrize("text", ["A kiss.", "A dress on a chair.", "A bass guitar."])
 def test_words_that_only_end_like_a_plural_are_left_alone(text):
     assert "bus" not in labels(text) and "bas" not in labels(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A man waits at the bus stop.", ["man", "bus stop"]),  # not a stop sign
+    ("A pair of flip flops lies next to a surfboard.", ["flip flops", "surfboard"]),
+    ("A broccoli is underneath an orange.", ["broccoli", "orange"]),
+])
+def test_word_senses_and_mass_nouns(text, want):
+    assert labels(text) == want
