@@ -385,6 +385,15 @@ CONTENT_NOUNS: frozenset[str] = frozenset(
 #: Drinks: "two glasses of wine" are wine glasses, not spectacles.
 DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda lemonade champagne drink liquid"))
 
+#: Clothes a person wears are drawn with the person, not as objects of their own ("a man wearing a red shirt",
+#: "a woman in a blue dress"); worn things COCO counts as objects (tie, backpack, handbag, hat, glasses) stay.
+WORN_NOUNS: frozenset[str] = frozenset(
+    _words("shirt t-shirt tshirt blouse sweater jumper hoodie jacket coat suit uniform dress skirt gown shorts pants "
+           "trousers jeans shoe sneaker boot sock glove scarf cap helmet outfit costume clothes clothing apron vest "
+           "jersey wetsuit bikini swimsuit")
+)
+WEAR_VERBS: frozenset[str] = frozenset(_words("wear dress clothe sport don"))
+
 #: Verbs whose location phrase says where their object goes ("she put the cup on the table").
 PLACEMENT_VERBS: frozenset[str] = frozenset(
     _words("put place set lay hang leave position stand rest park stack pile prop lean mount")

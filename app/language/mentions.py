@@ -310,6 +310,19 @@ def misread_verb(doc: Doc, k: int) -> bool:
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
 
 
+def _worn(tok: Token) -> bool:
+    """Is the clothing noun at ``tok`` worn: the object of "wearing", or "in" / "with" a person ("a woman in a
+    blue dress"), or joined by "and" to something worn ("a suit and shoes")?"""
+    head = tok.head
+    while tok.dep_ == "conj" and head is not tok:  # "a hat and shoes": as the first one
+        tok, head = head, head.head
+    if head.lemma_.lower() in lx.WEAR_VERBS:
+        return True
+    return head.lower_ in ("in", "with") and head.head is not head and (
+        lx.canonical_label(lemma(head.head)) in lx.PERSON_LABELS or head.head.pos_ in ("VERB", "AUX")
+    )
+
+
 def _known(word: str) -> bool:
     return lx.canonical_label(word) in lx.KNOWN_LABELS or word in lx.SYNONYMS
 
@@ -362,6 +375,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             name_start, surface = mw
         else:
             name_start, surface = head, repaired_plural(lemma(tok))
+        if surface in lx.WORN_NOUNS and _worn(tok):
+            return None  # drawn with the person who wears it
         if surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:

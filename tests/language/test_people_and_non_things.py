@@ -126,3 +126,17 @@ def test_words_that_only_end_like_a_plural_are_left_alone(text):
 ])
 def test_word_senses_and_mass_nouns(text, want):
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A man wearing a red shirt stands next to a bus.", ["man", "bus"]),
+    ("A woman in a blue dress sits on a bench.", ["woman", "bench"]),
+    ("A man in a suit and tie.", ["man", "tie"]),  # a tie is one of COCO's objects: it stays
+])
+def test_clothes_a_person_wears_are_drawn_with_the_person(text, want):
+    assert labels(text) == want
+
+
+def test_clothes_nobody_wears_are_things():
+    assert labels("A shirt on a chair.") == ["shirt", "chair"]
+    assert labels("A man in a car.") == ["man", "car"]
