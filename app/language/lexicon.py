@@ -386,7 +386,7 @@ CONTENT_NOUNS: frozenset[str] = frozenset(
 DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda lemonade champagne drink liquid"))
 
 #: Clothes a person wears are drawn with the person, not as objects of their own ("a man wearing a red shirt",
-#: "a woman in a blue dress"); worn things COCO counts as objects (tie, backpack, handbag, hat, glasses) stay.
+#: "a woman in a blue dress"); worn things drawn on their own stay (COCO's tie, backpack, handbag; hat, glasses).
 WORN_NOUNS: frozenset[str] = frozenset(
     _words("shirt t-shirt tshirt blouse sweater jumper hoodie jacket coat suit uniform dress skirt gown shorts pants "
            "trousers jeans shoe sneaker boot sock glove scarf cap helmet outfit costume clothes clothing apron vest "
