@@ -55,6 +55,7 @@ TEST_TOOLS: dict[str, Tool] = {
     "rapidchecker": Tool("python -m", "rapidchecker", "the dev extra: pip install -e '.[dev]'"),
     "fast_tsp": Tool("module", "fast_tsp", "pip install -e ."),
     "networkx": Tool("module", "networkx", "the dev extra: pip install -e '.[dev]'"),
+    "torchvision": Tool("module", "torchvision", "the torch extra: pip install -e '.[torch]' (dev.py test does it)"),
 }
 
 

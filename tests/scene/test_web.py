@@ -21,6 +21,7 @@ from PIL import Image
 from app.scene import EmbeddedLibrary, FetchError, Scene, SceneGenerator
 from app.scene.segment import GrabCutSegmenter, TitleDetector
 from app.scene.web import OpenverseSource, SafeFetcher, WebSettings, WikimediaSource, web_sources
+from tests.conftest import require_tool
 from tests.scene.scene_inputs import make_scene_input
 
 
@@ -267,7 +268,7 @@ def test_grabcut_cuts_the_object_out() -> None:
 @pytest.mark.slow
 def test_deeplab_plumbing_with_an_untrained_network() -> None:
     """The torch extra's code path, on an untrained DeepLabV3-MobileNetV3 (no weights are downloaded)."""
-    pytest.importorskip("torchvision")
+    require_tool("torchvision")
     import torch
     from torchvision.models.segmentation import DeepLabV3_MobileNet_V3_Large_Weights, deeplabv3_mobilenet_v3_large
 
