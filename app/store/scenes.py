@@ -132,6 +132,11 @@ class JobClosedError(ConflictError):
     """The job is no longer accepted (it was failed meanwhile); what it made must not be committed."""
 
 
+def _folder_name(n: int, folder: str | None) -> str:
+    """A revision's folder: its own name, or ``<n>`` for rows written before folders had unique names."""
+    return folder or str(n)
+
+
 def _now() -> str:
     return datetime.now(UTC).isoformat(timespec="milliseconds")
 
@@ -272,7 +277,15 @@ class SceneStore:
     # --- artefacts -------------------------------------------------------------------------
     def revision_dir(self, scene_id: str, n: int) -> Path:
         """The folder of revision ``n``'s files (NotFoundError if there is no such revision)."""
-        return self.artefact_root / scene_id / self.get_revision(scene_id, n).dir
+        return self.artefact_root / scene_id / self._folder(scene_id, n)
+
+    def _folder(self, scene_id: str, n: int) -> str:
+        """The name of revision ``n``'s folder, read without its record (every download asks for it)."""
+        rows = self._read("SELECT n, dir FROM revisions WHERE scene_id = ? AND n = ?", (scene_id, n))
+        if not rows:
+            scene = self.get_scene(scene_id)  # 404 for an unknown scene
+            raise NotFoundError(f"scene {scene_id} has no revision {n} (latest is {scene.latest})")
+        return _folder_name(*rows[0])
 
     def artefact_path(self, scene_id: str, n: int, name: str) -> Path:
         path = self.revision_dir(scene_id, n) / name
@@ -393,7 +406,7 @@ class SceneStore:
             folder, fresh = self._write_folder(scene_id, n, artefacts), True
         else:
             assert same_files_as is not None
-            folder, fresh = self.get_revision(scene_id, same_files_as).dir, False
+            folder, fresh = self._folder(scene_id, same_files_as), False
 
         def insert() -> None:
             with self._transaction() as db:
@@ -436,7 +449,7 @@ class SceneStore:
         if not rows:
             raise NotFoundError(f"scene {scene_id} has no revision {n} (latest is {scene.latest})")
         r = rows[0]
-        return RevisionRow(r[0], r[1], r[2], r[3], r[4], json.loads(r[5]), json.loads(r[6]), r[7] or str(r[1]))
+        return RevisionRow(r[0], r[1], r[2], r[3], r[4], json.loads(r[5]), json.loads(r[6]), _folder_name(r[1], r[7]))
 
     def list_revisions(self, scene_id: str) -> list[RevisionRow]:
         self.get_scene(scene_id)
@@ -445,7 +458,7 @@ class SceneStore:
             " WHERE scene_id = ? ORDER BY n",
             (scene_id,),
         )
-        return [RevisionRow(r[0], r[1], r[2], r[3], r[4], json.loads(r[5]), {}, r[6] or str(r[1])) for r in rows]
+        return [RevisionRow(r[0], r[1], r[2], r[3], r[4], json.loads(r[5]), {}, _folder_name(r[1], r[6])) for r in rows]
 
     def count_scenes(self) -> int:
         return int(self._read("SELECT COUNT(*) FROM scenes")[0][0])
@@ -543,7 +556,7 @@ class SceneStore:
         Run at start-up, before any job runs; returns what it removed."""
         referenced: dict[str, set[str]] = {}
         for scene_id, n, folder in self._read("SELECT scene_id, n, dir FROM revisions"):
-            referenced.setdefault(scene_id, set()).add(folder or str(n))
+            referenced.setdefault(scene_id, set()).add(_folder_name(n, folder))
         removed: list[Path] = []
         if not self.artefact_root.is_dir():
             return removed
