@@ -274,9 +274,13 @@ class SceneService:
 
     # --- internals: admission and queues ---------------------------------------------------------
     def _require_scene(self, scene_id: str) -> None:
-        if self.pending_creation(scene_id) is not None:
-            raise ConflictError(f"scene {scene_id} is still being made; edit it once it is done")
-        self.store.get_scene(scene_id)  # 404
+        """404 for an unknown scene, 409 for one still being made (a failed creation: its problem)."""
+        try:
+            self.store.get_scene(scene_id)
+        except NotFoundError:
+            if self.pending_creation(scene_id) is not None:
+                raise ConflictError(f"scene {scene_id} is still being made; edit it once it is done") from None
+            raise
 
     def _submit(self, kind: str, scene_id: str, text: str | None, seed: int | None = None) -> JobRow:
         """Admit (429 when the queue is full), record (before anyone hears of it), then queue the job."""
