@@ -167,8 +167,7 @@ def nsr(pipeline: Pipeline, path: Path, limit: int | None) -> dict[str, dict[str
             st["sketchbot"]["failed"] += 1
             continue
         got_labels = Counter(category(o.label) for o in lay.objects)
-        p, r, f = f1(gold_labels, got_labels)
-        st["sketchbot"]["f1_sum_x1000"] += round(1000 * f)
+        st["sketchbot"]["f1_sum_x1000"] += round(1000 * f1(gold_labels, got_labels)[2])
         o1 = pick(lay.objects, names[0])
         o2 = pick(lay.objects, names[1], o1.id if o1 else None)
         # relation extraction: a frame from obj1 to obj2 of the gold kind
@@ -240,20 +239,20 @@ def own(pipeline: Pipeline, path: Path, means: dict[str, list[tuple[float, float
                 continue
             got = Counter(category(o.label) for o in lay.objects)
             gold = {category(k): v for k, v in it["objects"].items()}
-            gold_exact = Counter({k: (v if isinstance(v, int) else v[0]) for k, v in gold.items()})
             # a count within a stated range counts as right for F1 too
             gold_for_f1 = Counter({k: (min(max(got[k], v[0]), v[1]) if isinstance(v, list) else v)
                                    for k, v in gold.items()})
-            p, r, f = f1(gold_for_f1, got)
-            st["sketchbot"]["f1_sum_x1000"] += round(1000 * f)
+            st["sketchbot"]["f1_sum_x1000"] += round(1000 * f1(gold_for_f1, got)[2])
             st["sketchbot"]["counts_all_right"] += all(count_ok(v, got[k]) for k, v in gold.items())
             st["sketchbot"]["count_labels"] += len(gold)
             st["sketchbot"]["count_labels_right"] += sum(count_ok(v, got[k]) for k, v in gold.items())
-            del gold_exact
-            words = [w for w in it["not_drawn"]]
+            words = it["not_drawn"]
             st["sketchbot"]["non_things"] += len(words)
-            st["sketchbot"]["non_things_drawn"] += sum(any(category(o.label) == category(w) for o in lay.objects)
-                                                       for w in words)
+            # drawn: in the layout and with a picture (a layout object without one is left out of the drawing)
+            st["sketchbot"]["non_things_drawn"] += sum(
+                any(category(o.label) == category(w) and pipeline.library.has_label(o.label) for o in lay.objects)
+                for w in words
+            )
             # stated relations: between the first objects of the gold labels, by the shared predicates
             frames = []
             for a, rel, b in it["relations"]:

@@ -31,7 +31,9 @@ def apply_comparisons(doc: Doc, sent: Span, mentions: Sequence[Mention], previou
         lo = max(sent.start, m.start - 4, objects[i - 1].end if i else sent.start)
         before = [doc[k].lower_ for k in range(lo, m.head)]
         other = _compared_with(doc, sent, m, mentions)
-        earlier = [o for o in [*previous, *objects[:i]] if o.kind == "object" and other and o.label == other.label]
+        earlier = [] if other is None else [
+            o for o in [*previous, *objects[:i]] if o.kind == "object" and o.label == other.label
+        ]
         if other is not None and earlier:
             other.definite = True  # "three dogs and more cats than dogs": the same dogs, not two more
         reference = earlier[-1] if earlier else other or _last_counted(m, objects, previous)
@@ -95,7 +97,7 @@ def _factor(doc: Doc, sent: Span, m: Mention, lo: int) -> int:
         low = doc[k].lower_
         if low in _FACTORS:
             return _FACTORS[low]
-        if low in ("times",) and k > sent.start:
+        if low == "times" and k > sent.start:
             n = lx.NUMBER_WORDS.get(doc[k - 1].lower_)
             if n is None and doc[k - 1].text.isdigit():
                 n = int(doc[k - 1].text)
