@@ -388,15 +388,12 @@ class Pipeline:
         """The record and the files of a revision; ``scene.json`` is that record, byte for byte (so it
         cannot hold the export stage's own time, which is measured after it was written)."""
         with self._stage("export", progress or _no_progress, state.timings):
-            files = self._artefacts(state)
-            return json.loads(files["scene.json"]), files
-
-    def _artefacts(self, state: SceneState) -> dict[str, bytes]:
-        # the motion stage's one export bundle (the CLI's robot command writes the same files)
-        files = {"scene.png": motion_export.png_bytes(state.scene.preview),
-                 **motion_export.export_bundle(state.trajectory)}
-        files["scene.json"] = json.dumps(self.record(state), indent=2).encode()
-        return files
+            record = self.record(state)
+            # the motion stage's one export bundle (the CLI's robot command writes the same files)
+            files = {"scene.png": motion_export.png_bytes(state.scene.preview),
+                     **motion_export.export_bundle(state.trajectory),
+                     "scene.json": json.dumps(record, indent=2).encode()}
+            return record, files
 
     # --- internals -------------------------------------------------------------------------------
     def _run(self, steps: Sequence[Step], run: _Run, timings: dict[str, float], until: str | None = None) -> _Run:
