@@ -78,17 +78,17 @@ INHERITED = frozenset({Relation.ON, Relation.IN, Relation.UNDER, Relation.LEFT_O
 
 
 def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: dict[str, PlacedObject],
-                        node_label: str = "") -> list[Constraint]:
+                        node_label: str = "", node_size: tuple[float, float] | None = None) -> list[Constraint]:
     """Soft relations for ``node`` from the objects that will be placed relative to it and to another one.
 
     If an object X, still to be placed, is beside or carried by ``node`` ("X next to / near / on / in
     node") and has a support or side relation r to an object T already placed, X can only satisfy both when
     ``node`` is roughly r to T too ("a cat on a table next to a bottle": the bottle had better be on the
-    table; "a cat on a blanket on a bed": the blanket on the bed); when X otherwise overlaps ``node`` ("X in
-    front of / behind / under node") ``node`` should at least be near T ("a tree behind a boy and a girl":
-    the children stand together). Symmetrically when X relates to ``node`` and is close to a placed
-    T (inverse relation). The greedy order of eq. 4.4 would otherwise place two themes of one agent
-    independently and leave the intersection of the agent's regions empty.
+    table, if it fits there (``node_size``); "a cat on a blanket on a bed": the blanket on the bed); when X
+    otherwise overlaps ``node`` ("X in front of / behind / under node") ``node`` should at least be near T
+    ("a tree behind a boy and a girl": the children stand together). Symmetrically when X relates to
+    ``node`` and is close to a placed T (inverse relation). The greedy order of eq. 4.4 would otherwise place
+    two themes of one agent independently and leave the intersection of the agent's regions empty.
     """
     out: list[Constraint] = []
     mine = [c for c in constraints if c.agent not in placed and c.agent != node and len(c.themes) == 1]
@@ -105,6 +105,9 @@ def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: di
                     continue
                 if c2.relation in CLOSE:  # X is close to node: node goes where X goes relative to t
                     rel = c1.relation if c2.relation in CARRIES and c1.relation in INHERITED else Relation.NEAR
+                    carried = rel in (Relation.ON, Relation.IN)
+                    if carried and node_size is not None and not _fits_on(node_size, placed[t]):
+                        rel = Relation.NEAR  # a floor lamp beside a cat on a sofa stands by the sofa, not on it
                     if c1.relation == Relation.ON and placed[t].label.lower() in RIDEABLE and c2.relation in LATERAL:
                         rel = c2.relation  # X rides t and is beside node: node is beside t, not on it
                     if c2.relation == Relation.ON and node_label in RIDEABLE and c1.relation in LATERAL:
@@ -116,6 +119,11 @@ def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: di
                            else Relation.NEAR)
                     out.append(Constraint(node, rel, (t,), -1))
     return out
+
+
+def _fits_on(size: tuple[float, float], support: PlacedObject) -> bool:
+    """Whether an object of ``size`` (w, h) can be carried by ``support`` (narrower and not taller than it)."""
+    return size[0] <= support.box[2] and size[1] <= 0.8 * support.box[3]
 
 
 def z_order(placed: dict[str, PlacedObject], constraints: Sequence[Constraint]) -> dict[str, int]:

@@ -124,6 +124,10 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "pear": (0.07, 0.1), "grapes": (0.12, 0.15), "strawberry": (0.03, 0.04), "watermelon": (0.3, 0.22),
     "bread": (0.3, 0.12), "ice cream": (0.07, 0.18), "teapot": (0.25, 0.18), "camera": (0.12, 0.08),
     "radio": (0.3, 0.18), "guitar": (0.38, 1.0), "broom": (0.3, 1.4),
+    # clipart kinds whose learned size is the clipart world's (see SpatialPriors.size_m): used beside the above
+    "tree": (5.0, 7.0), "pine tree": (3.5, 8.0), "apple tree": (4.0, 5.0), "dog": (0.8, 0.6), "cat": (0.45, 0.3),
+    "bear": (1.8, 1.2), "hot dog": (0.2, 0.06), "pizza": (0.3, 0.2), "hamburger": (0.12, 0.08), "tent": (2.5, 1.3),
+    "table": (1.6, 0.75), "ball": (0.22, 0.22), "duck": (0.4, 0.35), "owl": (0.25, 0.35),
 }  # fmt: skip
 
 #: (width, height) in canvas heights for sky objects without clipart.

@@ -15,11 +15,12 @@ above / under something leave the band.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from app.errors import SketchbotInputError
-from app.language.model import Description, Relation
+from app.language.model import Description, Entity, Relation
 from app.layout.arrangement import (
     centre_horizontally,
     facing_flips,
@@ -32,7 +33,7 @@ from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject
-from app.layout.predicates import check_relations
+from app.layout.predicates import MAX_COVERED, check_relations, visible_shares
 from app.layout.priors import SpatialPriors
 from app.layout.relation_groups import LATERAL, OVERLAPPING, VERTICAL
 from app.layout.sampler import PlacedObject, PlacementParams, PlacementRequest, place_one
@@ -86,33 +87,112 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     for fr in description.frames:
         if fr.relation == Relation.ON and fr.verb and fr.verb.lower().startswith("stand"):
             standing.setdefault(fr.agent, set()).update(fr.themes)
-    rng = np.random.default_rng(seed)
-    room = room_needed(sd.order, constraints, sizes)
-    placed: dict[str, PlacedObject] = {}
-    for node in sd.order:
-        if node == CONTEXT_NODE:
-            continue
-        e = ents[node]
-        w, h = sizes[node]
-        soft = sibling_constraints(node, constraints, placed, e.label.lower())
-        rel = related[node] | {c.themes[0] for c in soft if c.relation in OVERLAPPING}
-        # the second theme of "A between B and C" leaves room for A beside the first
-        clear = [(placed[o].box, 1.3 * sizes[c.agent][0]) for c in constraints
-                 if c.relation == Relation.BETWEEN and node in c.themes and c.agent not in placed
-                 for o in c.themes if o != node and o in placed]
-        # a drawn object makes room for drawn objects only (an absent one leaves no hole in the picture)
-        others = placed if node in absent else {k: v for k, v in placed.items() if k not in absent}
-        request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
-                                   ground_band(context, e.label), frozenset(standing.get(node, ())),
-                                   node in low_sky, clear, node in lifted)
-        box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
-        placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
-    centre_horizontally(placed, aspect, frozenset(absent))
-    z = z_order(placed, constraints)
-    flips = facing_flips(placed, description.frames, priors)
-    objects = [LayoutObject(id=e.id, label=e.label, box=to_norm(placed[e.id].box, aspect), z=z[e.id],
-                            flip=flips[e.id], properties=tuple(e.properties)) for e in description.entities]
-    checks = check_relations(objects, description.frames, aspect=aspect)
+    base = PlacementPlan(ents, constraints, sizes, by_agent, related, low_sky, lifted, standing, context,
+                         frozenset(absent), sd.order)
+    # Explicit relations are hard constraints, the size prior only breaks ties: the greedy placement (eq. 4.4)
+    # can paint itself into a corner (a big theme placed first leaves no room for what goes under or beside
+    # it), so when a relation between drawn objects fails it is tried again with other samples and then with
+    # smaller objects; the first attempt that holds every one and hides no object wins, else the one that fails
+    # least.
+    best: tuple[tuple[int, int], list[LayoutObject], list] | None = None
+    for k, scale in enumerate(ATTEMPT_SCALES):
+        rng = np.random.default_rng(seed if k == 0 else (seed, k))
+        objects = base.scaled(scale).place(description, priors, aspect, rng, params)
+        checks = check_relations(objects, description.frames, aspect=aspect)
+        failed = (sum(not c.satisfied for c in checks if c.agent not in absent and not absent.intersection(c.themes)),
+                  len(hidden_objects(objects, description, absent)) + len(base.off_ground(objects, priors)))
+        # (a relation first, then an object hidden or off its ground band)
+        if best is None or failed < best[0]:
+            best = (failed, objects, checks)
+        if failed == (0, 0):
+            break
+    assert best is not None
+    _, objects, checks = best
     return Layout(text=description.text, context=context, objects=objects, relations=checks, aspect=aspect,
                   drm=sd.drm[1:, 1:].copy(), order=[n for n in sd.order if n != CONTEXT_NODE], context_scores=scores,
                   seed=seed, drm_nodes=list(sd.nodes[1:]), context_drm=sd.drm, missing_assets=missing)
+
+
+def hidden_objects(objects: list[LayoutObject], description: Description, absent: frozenset[str]) -> list[str]:
+    """Drawn objects more than :data:`~app.layout.predicates.MAX_COVERED` hidden under nearer ones, which the
+    text does not put inside or around something (a cat in a box may be hidden; a lamp next to a sofa may not).
+    A missing picture hides nothing."""
+    inside = {fr.agent for fr in description.frames if fr.relation == Relation.IN}
+    inside |= {t for fr in description.frames if fr.relation == Relation.AROUND for t in fr.themes}
+    drawn = [o for o in objects if o.id not in absent]
+    shares = visible_shares(drawn)
+    return [o.id for o in drawn if o.id not in inside and shares[o.id] < 1.0 - MAX_COVERED]
+
+
+#: Size scales of the placement attempts (see :func:`plan_layout`): the prior's sizes, the same again with
+#: other samples, then smaller objects (more room to satisfy the relations).
+ATTEMPT_SCALES = (1.0, 1.0, 0.85, 0.85, 0.7, 0.7, 0.55)
+
+
+@dataclass(frozen=True)
+class PlacementPlan:
+    """What placement needs besides the description: the objects' sizes and the relations sorted for the sampler."""
+
+    entities: dict[str, Entity]
+    constraints: list[Constraint]
+    sizes: dict[str, tuple[float, float]]
+    by_agent: dict[str, list[Constraint]]
+    related: dict[str, set[str]]
+    low_sky: set[str]
+    lifted: set[str]
+    standing: dict[str, set[str]]
+    context: str
+    absent: frozenset[str]
+    order: list[str]
+
+    def scaled(self, factor: float) -> PlacementPlan:
+        """The same plan with every object ``factor`` times its size (1 = as is)."""
+        if factor == 1.0:
+            return self
+        return replace(self, sizes={k: (w * factor, h * factor) for k, (w, h) in self.sizes.items()})
+
+    def off_ground(self, objects: list[LayoutObject], priors: SpatialPriors) -> list[str]:
+        """Ground objects free to stand on the ground (no relation lifts them) whose foot left the ground band."""
+        out = []
+        for o in objects:
+            cons = self.by_agent.get(o.id, [])
+            if priors.is_sky(o.label) or o.id in self.lifted or any(c.relation in VERTICAL for c in cons):
+                continue
+            top, _, bottom = ground_band(self.context, o.label)
+            if not top - 1e-6 <= o.box[1] + o.box[3] <= bottom + 1e-6:
+                out.append(o.id)
+        return out
+
+    def place(self, description: Description, priors: SpatialPriors, aspect: float, rng: np.random.Generator,
+              params: PlacementParams) -> list[LayoutObject]:
+        """Place every object in DRM order (eq. 4.4), then centre, order in depth and face the objects."""
+        ents, constraints, sizes, by_agent, related = (self.entities, self.constraints, self.sizes, self.by_agent,
+                                                      self.related)
+        low_sky, lifted, standing, context, absent = (self.low_sky, self.lifted, self.standing, self.context,
+                                                      self.absent)
+        room = room_needed(self.order, constraints, sizes)
+        placed: dict[str, PlacedObject] = {}
+        for node in self.order:
+            if node == CONTEXT_NODE:
+                continue
+            e = ents[node]
+            w, h = sizes[node]
+            soft = sibling_constraints(node, constraints, placed, e.label.lower(), (w, h))
+            rel = related[node] | {c.themes[0] for c in soft if c.relation in OVERLAPPING}
+            # the second theme of "A between B and C" leaves room for A beside the first
+            clear = [(placed[o].box, 1.3 * sizes[c.agent][0]) for c in constraints
+                     if c.relation == Relation.BETWEEN and node in c.themes and c.agent not in placed
+                     for o in c.themes if o != node and o in placed]
+            # a drawn object makes room for drawn objects only (an absent one leaves no hole in the picture)
+            others = placed if node in absent else {k: v for k, v in placed.items() if k not in absent}
+            request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
+                                       ground_band(context, e.label), frozenset(standing.get(node, ())),
+                                       node in low_sky, clear, node in lifted)
+            box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
+            placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
+        centre_horizontally(placed, aspect, frozenset(absent))
+        z = z_order(placed, constraints)
+        flips = facing_flips(placed, description.frames, priors)
+        objects = [LayoutObject(id=e.id, label=e.label, box=to_norm(placed[e.id].box, aspect), z=z[e.id],
+                                flip=flips[e.id], properties=tuple(e.properties)) for e in description.entities]
+        return objects

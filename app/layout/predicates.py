@@ -18,7 +18,8 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
   horizontally inside B: "a cup on a table" (bottom at the top), "a cat on a sofa" (at the seat half-way
   down), "a man riding a bicycle" (astride it: legs down to the pedals, the body above the saddle).
   Placement aims at the theme's support line (``app.layout.kinds.SUPPORT_DEPTH``).
-- under: A's centre below B's and horizontally inside B.
+- under: A's centre below B's and horizontally inside B, A's top below the top quarter of B (nothing of A
+  sticks up over B: a cat under a table, a bicycle under a clock on the wall).
 - in_front_of / behind: A and B overlap (centres closer than their half sizes, each axis); A's bottom edge
   is lower (in front) / higher (behind) on the ground line than B's; when z is known A is drawn over /
   under B; and the farther one stays recognisable: at most half of its box lies under the nearer one's.
@@ -139,9 +140,10 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
         v = v + tight * _cone(cxa - cxb, cya - cyb, 1, -1.0, TAN_TARGET, aspect)  # clearly on top
     elif r == Relation.UNDER:
         inset = 0.2 * margin * wb
-        v = _pos(cyb + margin * 0.25 * hb - cya) + _interval(cxa, xb + inset, xb + wb - inset)
-        v = v + tight * (_pos(yb + 0.25 * hb - ya)  # clearly under: A's top below B's top quarter
-                         + _cone(cxa - cxb, cya - cyb, 1, 1.0, TAN_TARGET, aspect))
+        # A's top below B's top quarter too: a bed "under" a television drawn over the bed's middle is not under it
+        v = (_pos(cyb + margin * 0.25 * hb - cya) + _interval(cxa, xb + inset, xb + wb - inset)
+             + _pos(yb + 0.25 * hb - ya))
+        v = v + tight * _cone(cxa - cxb, cya - cyb, 1, 1.0, TAN_TARGET, aspect)  # clearly under
     elif r in (Relation.IN_FRONT_OF, Relation.BEHIND):
         sign = 1.0 if r == Relation.IN_FRONT_OF else -1.0
         dfoot = sign * ((ya + ha) - (yb + hb))
@@ -238,3 +240,29 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
         v = violation(rel, boxes[ai], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect)
         ok[ks] = v <= 1e-9
     return [RelationCheck(fr.agent, fr.relation.value, tuple(fr.themes), bool(ok[k])) for k, fr in enumerate(frames)]
+
+
+#: Raster (columns, rows) of :func:`visible_shares`: fine enough for a share to 1 %, cheap enough to run per attempt.
+VISIBILITY_GRID = (96, 68)
+
+
+def visible_shares(objects: Sequence[LayoutObject]) -> dict[str, float]:
+    """Share of each object's box not covered by the boxes drawn over it (higher z), on a raster of the canvas.
+
+    Boxes stand in for the pictures' silhouettes (the scene stage measures those, ``Scene.visible_share``):
+    an object whose box is mostly under nearer ones is hidden beyond recognition in the drawing too."""
+    cols, rows = VISIBILITY_GRID
+    owner = np.full((rows, cols), -1, dtype=int)
+    cells: dict[str, tuple[slice, slice]] = {}
+    order = sorted(range(len(objects)), key=lambda k: objects[k].z)
+    for k in order:  # painter's order: a nearer box overwrites the farther ones under it
+        x, y, w, h = objects[k].box
+        c0, c1 = int(np.floor(max(x, 0.0) * cols)), int(np.ceil(min(x + w, 1.0) * cols))
+        r0, r1 = int(np.floor(max(y, 0.0) * rows)), int(np.ceil(min(y + h, 1.0) * rows))
+        cells[objects[k].id] = (slice(r0, max(r1, r0 + 1)), slice(c0, max(c1, c0 + 1)))
+        owner[cells[objects[k].id]] = k
+    out = {}
+    for k, o in enumerate(objects):
+        own = owner[cells[o.id]]
+        out[o.id] = float(np.count_nonzero(own == k)) / max(own.size, 1)
+    return out

@@ -236,11 +236,21 @@ class SpatialPriors:
     def is_sky(self, label: str) -> bool:
         return self.group(label) == "sky"
 
-    def size_m(self, label: str) -> tuple[float, float]:
-        """(width, height) in metres of a ground object: learned for clipart kinds, else the size table."""
+    def learned_size(self, label: str) -> bool:
+        """Whether the label's size is learned from the clipart scenes (else it comes from the size table)."""
         lab = label.lower()
         kind = label_kind(lab)
-        if lab in REAL_SIZES_M and (kind is None or kind not in self.kinds):
+        return kind in self.kinds and not (lab in REAL_SIZES_M and kind is None)
+
+    def size_m(self, label: str, real: bool = False) -> tuple[float, float]:
+        """(width, height) in metres of a ground object: learned for clipart kinds, else the size table.
+
+        The clipart world compresses large things (its trees are 2.4 m tall beside 1.3 m children): its sizes
+        keep their proportions among clipart kinds only. ``real`` (a scene that also holds objects of the size
+        table: a tree behind a 7 m house) takes the table's size where it has one."""
+        lab = label.lower()
+        kind = label_kind(lab)
+        if lab in REAL_SIZES_M and (real or kind is None or kind not in self.kinds):
             return REAL_SIZES_M[lab]
         if kind in self.kinds:
             w, h = self.kinds[kind]["size_m"]

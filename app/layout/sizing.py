@@ -22,17 +22,23 @@ from app.layout.kinds import SIZE_WORDS
 from app.layout.priors import SpatialPriors
 from app.layout.relation_groups import OVERLAPPING
 
-MAX_GROUND_HEIGHT = 0.62
+MAX_GROUND_HEIGHT = 0.9
 #: Hard floor of an object's shorter side (canvas heights), after size adjectives.
 MIN_SIDE = 0.05
 #: The size (geometric mean of the sides, canvas heights) below which a ground object is not recognisable.
 MIN_VISIBLE_SIDE = 0.1
 #: A lone ground object is drawn at most at the scale where an object this tall (metres) takes
 #: MAX_GROUND_HEIGHT: "a dog" alone is dog-sized on the page, not a close-up.
-REFERENCE_HEIGHT_M = 1.2
+REFERENCE_HEIGHT_M = 0.3
 #: Objects standing side by side take at most this share of the canvas width together (they may also step
 #: forward or back inside the ground band).
-ROW_FILL = 0.8
+ROW_FILL = 0.85
+#: A chain of objects beside or on top of each other spans at most this share of the canvas.
+CHAIN_FILL = 0.9
+#: All ground objects together cover at most this share of the canvas.
+AREA_FILL = 0.8
+#: With several objects, the widest takes at most this share of the canvas width.
+WIDEST_FILL = 0.7
 #: Lowest size compression tried to keep the smallest object visible.
 MIN_SIZE_GAMMA = 0.3
 #: Sizes in metres are compressed (each side times sqrt(w h) ** (SIZE_GAMMA - 1)) before scaling: ratios
@@ -94,10 +100,10 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
     # objects side by side on the ground (not on / in / in front of another one) share the canvas width
     stacked = {c.agent for c in constraints if c.relation in OVERLAPPING}
     row = sum(v[0] for k, v in metres.items() if k not in stacked) or wmax
-    s = min(max_ground_height / hmax, 0.9 * aspect / lateral, 0.9 / vertical, math.sqrt(0.35 * aspect / area),
-            ROW_FILL * aspect / row)
+    s = min(max_ground_height / hmax, CHAIN_FILL * aspect / lateral, CHAIN_FILL / vertical,
+            math.sqrt(AREA_FILL * aspect / area), ROW_FILL * aspect / row)
     if len(metres) > 1:
-        s = min(s, 0.45 * aspect / wmax)
+        s = min(s, WIDEST_FILL * aspect / wmax)
     return s
 
 
@@ -128,8 +134,9 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
     their order is kept, the large object gives up size rather than the small one becoming a speck.
     """
     factor = {e.id: size_factor(e.properties) for e in entities}
-    metres_raw = {e.id: priors.drawn_size(e.label, priors.size_m(e.label)) for e in entities
-                  if not priors.is_sky(e.label)}
+    ground = [e for e in entities if not priors.is_sky(e.label)]
+    real = not all(priors.learned_size(e.label) for e in ground)  # one scale of metres for all (see size_m)
+    metres_raw = {e.id: priors.drawn_size(e.label, priors.size_m(e.label, real)) for e in ground}
     sizes: dict[str, tuple[float, float]] = {}
     if metres_raw:
         def smallest(sz: dict[str, tuple[float, float]]) -> float:  # geometric mean: a bottle may be thin
@@ -181,9 +188,10 @@ def size_beside(entity: Entity, theme_label: str, theme_box: tuple[float, float,
     ``theme_box`` is in canvas units."""
     if priors.is_sky(entity.label):
         return priors.drawn_size(entity.label, priors.sky_size(entity.label))
-    tm = priors.drawn_size(theme_label, priors.size_m(theme_label))
+    real = not (priors.learned_size(theme_label) and priors.learned_size(entity.label))
+    tm = priors.drawn_size(theme_label, priors.size_m(theme_label, real))
     s = theme_box[3] / tm[1] if not priors.is_sky(theme_label) else MAX_GROUND_HEIGHT / 1.7
-    em = priors.drawn_size(entity.label, priors.size_m(entity.label))
+    em = priors.drawn_size(entity.label, priors.size_m(entity.label, real))
     f = size_factor(entity.properties)
     w, h = em[0] * s * f, em[1] * s * f
     shrink = min(1.0, 0.95 * aspect / w, 0.95 / h)

@@ -13,7 +13,7 @@ from app.layout.context import infer_context
 from app.layout.ground import ground_band, support_target
 from app.layout.kinds import GROUND_BANDS, SUPPORT_DEPTH
 from app.layout.priors import SpatialPriors
-from app.layout.sizing import MIN_VISIBLE_SIDE
+from app.layout.sizing import MAX_GROUND_HEIGHT, MIN_VISIBLE_SIDE
 
 from .layout_helpers import describe
 
@@ -39,11 +39,19 @@ def test_small_objects_stay_recognisable_and_smaller(small: str, big: str) -> No
     assert all(r.satisfied for r in lay.relations)
 
 
-@pytest.mark.parametrize("label", ["dog", "cat", "cup"])
-def test_a_lone_small_object_is_not_blown_up(label: str) -> None:
-    d = describe([("a", label), ("bird", "bird")], [("a", Relation.LEFT_OF, ("bird",), 0)])
-    a = plan_layout(d, seed=0).object("a")
-    assert a.box[3] < 0.45 and a.box[2] < 0.4
+@pytest.mark.parametrize(("label", "smaller"), [("dog", "cup"), ("cat", "cup"), ("horse", "dog")])
+def test_a_lone_ground_object_fills_the_picture_and_keeps_proportions(label: str, smaller: str) -> None:
+    """The subject of a picture fills it as in a photo (COCO boxes are about 0.4 of the canvas a side), under
+    the sky that a bird needs; a smaller kind drawn alone is still drawn smaller."""
+    def alone(kind: str) -> tuple[float, ...]:
+        d = describe([("a", kind), ("bird", "bird")], [("a", Relation.LEFT_OF, ("bird",), 0)])
+        lay = plan_layout(d, seed=0)
+        assert all(r.satisfied for r in lay.relations)
+        return lay.object("a").box
+
+    big, small = alone(label), alone(smaller)
+    assert 0.3 <= big[3] <= MAX_GROUND_HEIGHT + 1e-6 and big[2] <= 0.95
+    assert small[2] * small[3] < big[2] * big[3]
 
 
 def test_every_library_label_has_a_size() -> None:
@@ -76,9 +84,9 @@ def test_ground_objects_stand_on_the_ground_band(context: str | None) -> None:
         lay = plan_layout(d, seed=seed)
         for o in lay.objects:
             if o.label == "sun":
-                assert _foot(o.box) < GROUND_BANDS[context][0]
+                assert _foot(o.box) < GROUND_BANDS[lay.context][0]
                 continue
-            top, _, bottom = ground_band(context, o.label)
+            top, _, bottom = ground_band(lay.context, o.label)  # the context the layout settled on
             assert top - 1e-6 <= _foot(o.box) <= bottom + 1e-6, (context, o.label, _foot(o.box))
 
 
