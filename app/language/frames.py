@@ -311,15 +311,30 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
             return out
         relation = Relation.NEAR
     for g in theme_groups:
-        for th in g:
-            for a in agents:
-                if a == th:
-                    continue
-                if inverse:
-                    out.append(_frame(state, th, relation, (a,), verb_text, s_index))
-                else:
-                    out.append(_frame(state, a, relation, (th,), verb_text, s_index))
+        for a, th in _pairs(agents, g, relation):
+            if a == th:
+                continue
+            if inverse:
+                out.append(_frame(state, th, relation, (a,), verb_text, s_index))
+            else:
+                out.append(_frame(state, a, relation, (th,), verb_text, s_index))
     return out
+
+
+#: Relations that order two groups as wholes: "two dogs left of three cats" puts every dog left of every cat.
+_GROUP_ORDER = frozenset({Relation.LEFT_OF, Relation.RIGHT_OF, Relation.ABOVE, Relation.BELOW})
+
+
+def _pairs(agents: Sequence[str], themes: Sequence[str], relation: Relation) -> list[tuple[str, str]]:
+    """Which agent relates to which theme when both are plural.
+
+    "Bikers on bikes", "bananas in buckets", "children next to dogs": each one with its own (round robin over
+    the larger group), not every agent on every bike, which no drawing can show. Ordering relations between
+    groups hold for every pair. One theme ("two cats on a bed") or one agent relates to all."""
+    if len(agents) < 2 or len(themes) < 2 or relation in _GROUP_ORDER:
+        return [(a, th) for th in themes for a in agents]
+    n = max(len(agents), len(themes))
+    return [(agents[k % len(agents)], themes[k % len(themes)]) for k in range(n)]
 
 
 def _frame(state: Discourse, agent: str, relation: Relation, themes: tuple[str, ...], verb: str | None,
