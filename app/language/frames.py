@@ -20,7 +20,14 @@ from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, menti
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse
-from app.language.relations import POSSESSIVES, VERB_RELATIONS, PhraseMatch, match_phrases
+from app.language.relations import (
+    HELD_OVERHEAD,
+    HOLD_VERBS,
+    POSSESSIVES,
+    VERB_RELATIONS,
+    PhraseMatch,
+    match_phrases,
+)
 
 _SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "expl"}
 
@@ -354,7 +361,8 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
     """Relations carried by a verb and its direct object ("a boy riding a horse" -> boy on horse)."""
     out: list[RelationFrame] = []
     for tok in doc[sent.start : sent.end]:
-        if tok.pos_ != "VERB" or tok.lemma_.lower() not in VERB_RELATIONS:
+        lemma = tok.lemma_.lower()
+        if tok.pos_ != "VERB" or (lemma not in VERB_RELATIONS and lemma not in HOLD_VERBS):
             continue
         obj = next((c for c in tok.children if c.dep_ == "dobj"), None)
         if obj is None:
@@ -365,5 +373,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             subj = mention_at(mentions, tok.head.i)
         if theme is None or subj is None or theme.kind != "object":
             continue
-        out.extend(_make_frames(subj, VERB_RELATIONS[tok.lemma_.lower()], False, [theme], tok, sent, state))
+        if lemma in HOLD_VERBS:  # the held thing is placed at its holder: "umbrella above man", "cup next to man"
+            held = state.by_id(theme.entity_ids[0]).label if theme.entity_ids else ""
+            rel = Relation.ABOVE if held in HELD_OVERHEAD else Relation.NEXT_TO
+            out.extend(_make_frames(subj, rel, True, [theme], tok, sent, state))
+            continue
+        out.extend(_make_frames(subj, VERB_RELATIONS[lemma], False, [theme], tok, sent, state))
     return out

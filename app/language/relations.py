@@ -142,6 +142,20 @@ VERB_RELATIONS: dict[str, Relation] = {
     "contain": Relation.AROUND,
 }
 
+#: Verbs of holding: the held thing is drawn at the holder's hand ("a man holds an umbrella"), beside the holder
+#: (next_to, in contact) or, for things held up overhead (:data:`HELD_OVERHEAD`), above it.
+HOLD_VERBS: frozenset[str] = frozenset({"hold", "carry", "grip", "clutch", "grasp", "wield", "clasp", "cradle"})
+HELD_OVERHEAD: frozenset[str] = frozenset({"umbrella", "parasol", "kite", "balloon", "torch", "flag", "sign"})
+
+def is_holding(verb: str | None) -> bool:
+    """Whether a frame's verb (as written: "holds", "carrying", "held") is one of :data:`HOLD_VERBS`."""
+    if not verb:
+        return False
+    v = verb.lower()
+    stems = {v, v[:-1], v[:-2], v[:-3], v[:-4], v[:-3] + "y", "hold" if v == "held" else v}
+    return bool(stems & HOLD_VERBS)
+
+
 #: The reading of one relation word heard alone in an edit ("move it left").
 DIRECTION_WORDS: dict[str, Relation] = {
     "left": Relation.LEFT_OF,

@@ -21,6 +21,7 @@ import numpy as np
 
 from app.errors import SketchbotInputError
 from app.language.model import Description, Entity, Relation
+from app.language.relations import is_holding
 from app.layout.arrangement import (
     centre_horizontally,
     facing_flips,
@@ -83,12 +84,16 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
               c.relation == Relation.BELOW or (c.relation == Relation.UNDER
                                                and sizes[c.agent][1] > 0.6 * sizes[c.themes[0]][1]))}
     lifted |= {c.agent for c in constraints if c.relation == Relation.ABOVE and len(c.themes) == 1}
+    held: dict[str, tuple[str, bool]] = {}  # held object -> (holder, held overhead) ("a man holds an umbrella")
+    for fr in description.frames:
+        if is_holding(fr.verb) and fr.relation in (Relation.NEXT_TO, Relation.ABOVE) and fr.agent not in absent:
+            held.setdefault(fr.agent, (fr.themes[0], fr.relation == Relation.ABOVE))
     standing: dict[str, set[str]] = {}  # agent -> themes it stands on ("a boy standing on a horse")
     for fr in description.frames:
         if fr.relation == Relation.ON and fr.verb and fr.verb.lower().startswith("stand"):
             standing.setdefault(fr.agent, set()).update(fr.themes)
     base = PlacementPlan(ents, constraints, sizes, by_agent, related, low_sky, lifted, standing, context,
-                         frozenset(absent), sd.order)
+                         frozenset(absent), sd.order, held)
     # Explicit relations are hard constraints, the size prior only breaks ties: the greedy placement (eq. 4.4)
     # can paint itself into a corner (a big theme placed first leaves no room for what goes under or beside
     # it), so when a relation between drawn objects fails it is tried again with other samples and then with
@@ -144,6 +149,7 @@ class PlacementPlan:
     context: str
     absent: frozenset[str]
     order: list[str]
+    held: dict[str, tuple[str, bool]]
 
     def scaled(self, factor: float) -> PlacementPlan:
         """The same plan with every object ``factor`` times its size (1 = as is)."""
@@ -156,7 +162,8 @@ class PlacementPlan:
         out = []
         for o in objects:
             cons = self.by_agent.get(o.id, [])
-            if priors.is_sky(o.label) or o.id in self.lifted or any(c.relation in VERTICAL for c in cons):
+            if (priors.is_sky(o.label) or o.id in self.lifted or o.id in self.held
+                    or any(c.relation in VERTICAL for c in cons)):
                 continue
             top, _, bottom = ground_band(self.context, o.label)
             if not top - 1e-6 <= o.box[1] + o.box[3] <= bottom + 1e-6:
@@ -185,9 +192,12 @@ class PlacementPlan:
                      for o in c.themes if o != node and o in placed]
             # a drawn object makes room for drawn objects only (an absent one leaves no hole in the picture)
             others = placed if node in absent else {k: v for k, v in placed.items() if k not in absent}
+            holder = None
+            if node in self.held and self.held[node][0] in placed:
+                holder = (placed[self.held[node][0]].box, self.held[node][1])
             request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
                                        ground_band(context, e.label), frozenset(standing.get(node, ())),
-                                       node in low_sky, clear, node in lifted)
+                                       node in low_sky, clear, node in lifted, holder)
             box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
             placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         centre_horizontally(placed, aspect, frozenset(absent))

@@ -71,7 +71,9 @@ class PlacementRequest:
     ``standing`` the themes this object stands on (not rides); ``low_sky``: a sky object beside a ground
     object ("a dog to the left of a bird") flies low, just above the ground; ``clear`` = (box, gap): keep at
     least ``gap`` sideways from that box (room for an object between the two); ``lifted``: something goes
-    below / under this object, so it leaves the ground line (its room below counts).
+    below / under this object, so it leaves the ground line (its room below counts). ``held`` = (the holder's
+    box, overhead): the object is held, its centre at the holder's hand (beside the body at hand height), or
+    held up overhead with its lower end at the hand (an umbrella).
     """
 
     label: str
@@ -86,6 +88,7 @@ class PlacementRequest:
     low_sky: bool = False
     clear: Sequence[tuple[np.ndarray, float]] = ()
     lifted: bool = False
+    held: tuple[np.ndarray, bool] | None = None
 
 
 def _pos(v: np.ndarray) -> np.ndarray:
@@ -94,6 +97,24 @@ def _pos(v: np.ndarray) -> np.ndarray:
 
 def _pos_sum(v: np.ndarray) -> np.ndarray:
     return np.maximum(v, 0.0).sum(axis=1)
+
+
+#: Spread (canvas heights) of a held object's centre around the holder's hand.
+HAND_SD = 0.02
+#: Where the hand is, as a fraction of the holder's height from its top (a person's hand hangs at the hip).
+HAND_DEPTH = 0.55
+
+
+def _hand_targets(held: tuple[np.ndarray, bool], w: float, h: float) -> np.ndarray:
+    """Centres (x, y) of an object of size (w, h) held by the holder whose box is ``held[0]``: beside the body
+    touching it at hand height, left or right; held overhead (an umbrella), its lower end at the hand and its
+    top over the head."""
+    (bx, by, bw, bh), overhead = held
+    hand_y = by + HAND_DEPTH * bh
+    if overhead:
+        cx = bx + bw / 2
+        return np.array([[cx - 0.2 * bw, hand_y - h / 2], [cx + 0.2 * bw, hand_y - h / 2]])
+    return np.array([[bx - w / 2, hand_y], [bx + bw + w / 2, hand_y]])
 
 
 def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, priors: SpatialPriors, aspect: float,
@@ -109,7 +130,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     if sky and request.low_sky:
         cy_mu, cy_sd = g_top - 0.15, 0.06
     k = params.candidates
-    vertical_free = not lifted and not any(c.relation in VERTICAL or (c.relation == Relation.BETWEEN
+    held = request.held
+    vertical_free = held is None and not lifted and not any(c.relation in VERTICAL or (c.relation == Relation.BETWEEN
                                                        and any(placed[t].sky for t in c.themes)) for c in cons)
     on_ground = ground and vertical_free
     depth_free = on_ground and any(c.relation in DEPTH for c in cons)
@@ -136,6 +158,10 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     for c in soft:
         tb = [placed[c.themes[0]].box]
         parts.append(relation_proposals(c.relation, w, h, tb, rng, k // 4, ground and not placed[c.themes[0]].sky))
+    hands = _hand_targets(held, w, h) if held is not None else None
+    if hands is not None:  # held: at the holder's hand, either side
+        pick = hands[rng.integers(0, len(hands), k // 2)]
+        parts.append(pick + rng.normal(0.0, 0.015, (k // 2, 2)))
     for target, b in supports:  # on: the bottom at the theme's support line
         parts.append(np.stack([b[0] + b[2] / 2 + rng.normal(0.0, 0.12, k // 4) * b[2],
                                target + rng.normal(0.0, 0.02, k // 4) * b[3] - h / 2], 1))
@@ -183,6 +209,9 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             score -= params.support_weight * 0.5 * ((centres[:, 1] + h / 2 - target) / sd) ** 2
             if rider:  # astride: over the middle of the theme
                 score -= params.support_weight * 0.5 * ((centres[:, 0] - b[0] - b[2] / 2) / (0.12 * b[2])) ** 2
+        if hands is not None:  # in contact with the hand: the nearest hand target
+            d2 = ((centres[:, None, :] - hands[None, :, :]) ** 2).sum(axis=2).min(axis=1)
+            score -= params.support_weight * 0.5 * d2 / HAND_SD ** 2
         if len(others):
             score -= params.overlap_weight * overlap_matrix(boxes, others).sum(axis=1)
             d2 = (centres[:, None, 0] - oc[None, :, 0]) ** 2 + (centres[:, None, 1] - oc[None, :, 1]) ** 2
@@ -216,7 +245,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         ok = violations(boxes, 0.0) <= 1e-9  # the ground band
         return sample(centres, boxes, ok if ok.any() else np.ones(len(boxes), dtype=bool))
     # the intersection of the relation regions (placement margin), else of the plain relations
-    target = violations(boxes, 1.0)
+    # a held thing touches its holder: the plain relation, not its clear-of-the-theme placement margin
+    target = violations(boxes, 0.0 if held is not None else 1.0)
     if (ok := target <= 1e-9).any():
         return sample(centres, boxes, ok)
     check = violations(boxes, 0.0)

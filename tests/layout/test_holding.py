@@ -1,0 +1,53 @@
+"""Held things are drawn at the holder's hand, in contact: beside the body at hand height, or overhead."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language import parse_description
+from app.layout import plan_layout
+from app.layout.sampler import HAND_DEPTH
+
+
+def _layout(text: str, seed: int = 0):
+    return plan_layout(parse_description(text), seed=seed)
+
+
+def _by_label(lay, label: str):
+    return next(o for o in lay.objects if o.label == label)
+
+
+@pytest.mark.parametrize(("text", "holder", "thing"), [
+    ("A woman is holding a cup.", "woman", "cup"),
+    ("A boy carries a backpack in the park.", "boy", "backpack"),
+    ("A man holding a cell phone stands in front of a house.", "man", "cell phone"),
+])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_a_held_thing_touches_the_holder_at_hand_height(text, holder, thing, seed):
+    lay = _layout(text, seed)
+    h, t = _by_label(lay, holder), _by_label(lay, thing)
+    hx, hy, hw, hh = h.box
+    tx, ty, tw, th = t.box
+    gap = max(tx - (hx + hw), hx - (tx + tw))  # negative: the boxes overlap sideways
+    assert gap <= 0.02, (h.box, t.box)
+    assert abs((ty + th / 2) - (hy + HAND_DEPTH * hh)) <= 0.12 * hh, (h.box, t.box)
+    assert all(r.satisfied for r in lay.relations)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_an_umbrella_is_held_up_over_the_head(seed):
+    lay = _layout("A man holds an umbrella next to a car.", seed)
+    man, umbrella = _by_label(lay, "man"), _by_label(lay, "umbrella")
+    mx, my, mw, mh = man.box
+    ux, uy, uw, uh = umbrella.box
+    assert uy < my + 0.05 * mh  # its canopy over the head
+    assert my + 0.3 * mh <= uy + uh <= my + 0.75 * mh  # its handle in the hand
+    assert ux < mx + mw and ux + uw > mx  # over the man, not beside him
+    assert all(r.satisfied for r in lay.relations)
+
+
+def test_holding_reads_as_a_relation_of_the_held_thing():
+    d = parse_description("A girl holds an umbrella and a boy holds a ball.")
+    got = {(f.agent, f.relation.value, f.themes) for f in d.frames}
+    assert ("umbrella_1", "above", ("girl_1",)) in got
+    assert ("ball_1", "next_to", ("boy_1",)) in got
