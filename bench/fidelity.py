@@ -50,7 +50,8 @@ COCO_OF = {"man": "person", "woman": "person", "boy": "person", "girl": "person"
            "baby": "person", "old man": "person", "old woman": "person", "table": "dining table",
            "desk": "dining table", "sofa": "couch", "television": "tv", "phone": "cell phone",
            "mobile phone": "cell phone", "plant": "potted plant", "motorbike": "motorcycle", "bike": "bicycle",
-           "aeroplane": "airplane", "plane": "airplane", "puppy": "dog", "kitten": "cat"}
+           "aeroplane": "airplane", "plane": "airplane", "puppy": "dog", "kitten": "cat", "taxi": "car",
+           "police car": "car", "scooter": "motorcycle", "ship": "boat"}
 GOLD_DIRECTIONS = {"left": [(-1.0, 0.0)], "right": [(1.0, 0.0)], "top": [(0.0, -1.0)], "bottom": [(0.0, 1.0)],
                    "next to": [(-1.0, 0.0), (1.0, 0.0)]}
 NSR_RELATIONS = {"left": {Relation.LEFT_OF}, "right": {Relation.RIGHT_OF},

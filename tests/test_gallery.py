@@ -1,4 +1,5 @@
-"""Ten varied descriptions, end to end: the composed scene must show what the sentence says.
+"""Thirty-two varied descriptions (ordinary, odd, crowded, with counts), end to end: the composed scene must
+show what the sentence says.
 
 For each description: every relation is satisfied by the layout, every object is visible in the scene's
 masks (after occlusion) with a minimum area, ground objects stand on the context's ground band (only sky
@@ -17,6 +18,7 @@ from pathlib import Path
 
 import pytest
 
+from app.language.relations import is_holding
 from app.layout.kinds import GROUND_BANDS
 from app.layout.placement import VERTICAL, ground_band
 from app.layout.priors import SpatialPriors
@@ -37,7 +39,43 @@ GALLERY: list[tuple[str, str | None, list[tuple[str, str]]]] = [
     ("A cat is between a car and a bus.", None, [("bus", "cat"), ("car", "cat")]),
     ("A man riding a horse next to a tree.", None, [("horse", "man")]),
     ("A car is racing with a boat. The boat is on the road.", "road", []),
+    # odd: the sentence wins over the prior
+    ("A cat is sitting on top of a hot dog.", None, []),
+    ("A refrigerator stands under a cat.", None, [("refrigerator", "cat")]),
+    ("An elephant is sitting on a chair in the kitchen.", "indoor", []),
+    # occlusion and support
+    ("A tree is behind the house.", None, []),
+    ("Two cats sit on a bed.", "indoor", [("bed", "cat")]),
+    ("A laptop is on a desk next to a lamp.", "indoor", [("desk", "laptop")]),
+    ("A dog sleeps under the table.", "indoor", [("table", "dog")]),
+    ("A clock hangs above the bed.", "indoor", [("bed", "clock")]),
+    ("A cat on a sofa next to a lamp.", "indoor", [("sofa", "cat")]),
+    # holding and riding
+    ("A man holds an umbrella next to a car.", None, [("car", "umbrella")]),
+    ("A girl is holding a teddy bear in the park.", None, [("girl", "teddy bear")]),
+    ("A boy rides a bicycle next to a fire hydrant.", None, []),
+    # proportions
+    ("A giraffe stands next to a man.", None, [("giraffe", "man")]),
+    ("A cup to the left of a remote.", None, []),
+    ("A remote is on top of a book.", None, []),
+    ("A horse is grazing in a field next to a dog.", "rural field", [("horse", "dog")]),
+    # counts and crowds
+    ("There are three dogs and two cats in the park.", None, [("dog", "cat")]),
+    ("A few birds fly over a boat on the sea.", "sea shore", [("boat", "bird")]),
+    ("Two cars, a bus, a taxi and three people are on the street.", "road", [("bus", "person")]),
+    ("A traffic light stands next to a bus on the street.", "road", [("bus", "traffic light")]),
+    ("Four apples and a banana are on the table.", "indoor", [("table", "apple")]),
+    ("A kite flies above a girl on the beach.", "sea shore", []),
 ]
+
+#: Counts the sentence states: (description, {label: count}).
+COUNTS: dict[str, dict[str, int]] = {
+    "Two cats sit on a bed.": {"cat": 2, "bed": 1},
+    "There are three dogs and two cats in the park.": {"dog": 3, "cat": 2},
+    "Two cars, a bus, a taxi and three people are on the street.": {"car": 2, "bus": 1, "taxi": 1, "person": 3},
+    "Four apples and a banana are on the table.": {"apple": 4, "banana": 1, "table": 1},
+    "two dogs and three birds": {"dog": 2, "bird": 3},
+}
 
 MIN_VISIBLE_PX = 1500  # of the 1188 x 840 canvas: about 39 x 39 px
 
@@ -63,11 +101,23 @@ def test_gallery_scene_shows_the_sentence(pipeline: Pipeline, text: str, context
     # every relation of the sentence holds
     assert lay.relations or not state.description.frames
     assert all(r.satisfied for r in lay.relations), [r.to_dict() for r in lay.relations]
-    # every object is visible after occlusion
+    # every object is there as often as the sentence says, and visible after occlusion: at least half of it,
+    # unless it is inside something
+    counts: dict[str, int] = {}
+    for o in lay.objects:
+        counts[o.label] = counts.get(o.label, 0) + 1
+    for label, n in COUNTS.get(text, {}).items():
+        assert counts.get(label, 0) == n, (label, counts)
+    inside = {r.agent for r in lay.relations if r.relation == "in"}
     for o in lay.objects:
         assert int(scene.masks[o.id].sum()) >= MIN_VISIBLE_PX, (o.id, int(scene.masks[o.id].sum()))
+        if o.id not in inside:
+            assert scene.visible_share(o.id) >= 0.5, (o.id, scene.visible_share(o.id))
     # ground objects stand on the ground band; objects of one kind are side by side, not hidden
     lifted = {r.agent for r in lay.relations if r.relation in {v.value for v in VERTICAL}}
+    # what goes under or below something lifts it ("a refrigerator under a cat"); a held thing is in the hand
+    lifted |= {t for r in lay.relations if r.relation in ("under", "below") for t in r.themes}
+    lifted |= {f.agent for f in state.description.frames if is_holding(f.verb)}
     for o in lay.objects:
         if priors.is_sky(o.label) or o.id in lifted:
             continue

@@ -131,9 +131,10 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
 }  # fmt: skip
 
 #: (width, height) in canvas heights for sky objects without clipart.
+#: (Small fliers are drawn larger than life, as a picture shows them: a bird beside a boat stays a bird.)
 SKY_SIZES: dict[str, tuple[float, float]] = {
-    "bird": (0.09, 0.07), "moon": (0.15, 0.15), "star": (0.06, 0.06), "rainbow": (0.8, 0.4),
-    "butterfly": (0.06, 0.05), "kite": (0.16, 0.2), "bee": (0.05, 0.04),
+    "bird": (0.13, 0.1), "moon": (0.15, 0.15), "star": (0.07, 0.07), "rainbow": (0.8, 0.4),
+    "butterfly": (0.09, 0.075), "kite": (0.18, 0.22), "bee": (0.08, 0.065),
 }  # fmt: skip
 
 #: Size adjectives -> scale factor on both sides.
@@ -163,10 +164,12 @@ def label_group(label: str) -> str:
 #: Ground band per context, in canvas heights from the top: (top of the ground, ground line, bottom). Matches
 #: the horizon of each context background of the embedded library (``data/library/backgrounds``: indoor and
 #: road 150 / 210, city plaza 140 / 210, rural field about 138 / 210, sea shore: the sand below 178 / 210).
-#: A ground object's foot stays inside the band; with no depth relation it stands near the ground line.
+#: A ground object's foot stays inside the band; with no depth relation it stands near the ground line, which
+#: sits in the upper part of the band: objects drawn as large as a photo shows them (:mod:`app.layout.sizing`)
+#: then stand about as high as a photo's subjects do (NSR-1K's COCO boxes are centred 0.53 down the picture).
 GROUND_BANDS: dict[str | None, tuple[float, float, float]] = {
-    "indoor": (0.76, 0.88, 0.98), "road": (0.76, 0.88, 0.98), "city plaza": (0.72, 0.87, 0.98),
-    "rural field": (0.72, 0.87, 0.98), "sea shore": (0.88, 0.935, 0.99), None: (0.74, 0.88, 0.98),
+    "indoor": (0.76, 0.84, 0.98), "road": (0.76, 0.84, 0.98), "city plaza": (0.72, 0.83, 0.98),
+    "rural field": (0.72, 0.83, 0.98), "sea shore": (0.88, 0.91, 0.99), None: (0.74, 0.84, 0.98),
 }  # fmt: skip
 #: Objects that float on water: on the sea shore they stand in the sea band, not on the sand.
 WATER_LABELS: frozenset[str] = frozenset(

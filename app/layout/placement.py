@@ -120,13 +120,32 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
 
 def hidden_objects(objects: list[LayoutObject], description: Description, absent: frozenset[str]) -> list[str]:
     """Drawn objects more than :data:`~app.layout.predicates.MAX_COVERED` hidden under nearer ones, which the
-    text does not put inside or around something (a cat in a box may be hidden; a lamp next to a sofa may not).
-    A missing picture hides nothing."""
+    text does not put inside or around something (a cat in a box may be hidden; a lamp next to a sofa may not),
+    and objects piled on one the text does not relate them to. A missing picture hides nothing."""
     inside = {fr.agent for fr in description.frames if fr.relation == Relation.IN}
     inside |= {t for fr in description.frames if fr.relation == Relation.AROUND for t in fr.themes}
     drawn = [o for o in objects if o.id not in absent]
     shares = visible_shares(drawn)
-    return [o.id for o in drawn if o.id not in inside and shares[o.id] < 1.0 - MAX_COVERED]
+    out = [o.id for o in drawn if o.id not in inside and shares[o.id] < 1.0 - MAX_COVERED]
+    # objects the text does not relate stand apart: two cats on a bed piled on one spot read as one cat and a half
+    related = {frozenset((fr.agent, t)) for fr in description.frames for t in fr.themes}
+    for k, a in enumerate(drawn):
+        for b in drawn[k + 1:]:
+            if (a.id not in out and frozenset((a.id, b.id)) not in related
+                    and _overlap(a.box, b.box) > MAX_UNRELATED_OVERLAP):
+                out.append(a.id)
+    return out
+
+
+#: The largest share of the smaller box two objects the text does not relate may overlap.
+MAX_UNRELATED_OVERLAP = 0.25
+
+
+def _overlap(a: tuple[float, ...], b: tuple[float, ...]) -> float:
+    """The area two boxes share, as a share of the smaller one."""
+    ix = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
+    iy = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+    return ix * iy / max(min(a[2] * a[3], b[2] * b[3]), 1e-12)
 
 
 #: Size scales of the placement attempts (see :func:`plan_layout`): the prior's sizes, the same again with

@@ -163,7 +163,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         pick = hands[rng.integers(0, len(hands), k // 2)]
         parts.append(pick + rng.normal(0.0, 0.015, (k // 2, 2)))
     for target, b in supports:  # on: the bottom at the theme's support line
-        parts.append(np.stack([b[0] + b[2] / 2 + rng.normal(0.0, 0.12, k // 4) * b[2],
+        # anywhere along the support, not only its middle: two cats on one bed sit side by side
+        parts.append(np.stack([b[0] + b[2] / 2 + rng.uniform(-0.4, 0.4, k // 4) * b[2],
                                target + rng.normal(0.0, 0.02, k // 4) * b[3] - h / 2], 1))
     if on_ground and parts:  # the relation proposals again with the foot on the ground band
         rel_c = np.concatenate(parts)
@@ -207,8 +208,9 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         for (target, b), rider in zip(supports, riders, strict=True):
             sd = 0.04 * b[3] + 0.005
             score -= params.support_weight * 0.5 * ((centres[:, 1] + h / 2 - target) / sd) ** 2
-            if rider:  # astride: over the middle of the theme
-                score -= params.support_weight * 0.5 * ((centres[:, 0] - b[0] - b[2] / 2) / (0.12 * b[2])) ** 2
+            # astride: over the middle of the theme; else towards the middle, as far as the others on it allow
+            spread = 0.12 if rider else 0.25
+            score -= params.support_weight * 0.5 * ((centres[:, 0] - b[0] - b[2] / 2) / (spread * b[2])) ** 2
         if hands is not None:  # in contact with the hand: the nearest hand target
             d2 = ((centres[:, None, :] - hands[None, :, :]) ** 2).sum(axis=2).min(axis=1)
             score -= params.support_weight * 0.5 * d2 / HAND_SD ** 2

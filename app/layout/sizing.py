@@ -39,6 +39,8 @@ CHAIN_FILL = 0.9
 AREA_FILL = 0.8
 #: With several objects, the widest takes at most this share of the canvas width.
 WIDEST_FILL = 0.7
+#: A support is drawn at least this share of the width of what rests on it.
+SUPPORT_WIDTH_SHARE = 0.8
 #: Lowest size compression tried to keep the smallest object visible.
 MIN_SIZE_GAMMA = 0.3
 #: Sizes in metres are compressed (each side times sqrt(w h) ** (SIZE_GAMMA - 1)) before scaling: ratios
@@ -134,6 +136,7 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
     their order is kept, the large object gives up size rather than the small one becoming a speck.
     """
     factor = {e.id: size_factor(e.properties) for e in entities}
+    entity_label = {e.id: e.label for e in entities}
     ground = [e for e in entities if not priors.is_sky(e.label)]
     real = not all(priors.learned_size(e.label) for e in ground)  # one scale of metres for all (see size_m)
     metres_raw = {e.id: priors.drawn_size(e.label, priors.size_m(e.label, real)) for e in ground}
@@ -166,6 +169,15 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
         grow = max(1.0, MIN_SIDE / max(min(w, h), 1e-9))
         grow = min(grow, 0.95 * aspect / w, 0.95 / h)
         sizes[e.id] = (w * grow, h * grow)
+    # an odd support is drawn anyway, scaled up to carry what the sentence puts on it ("an elephant sitting on a
+    # chair", "a cat on a hot dog"): at least SUPPORT_WIDTH_SHARE of its load's width
+    for c in constraints:
+        if c.relation == Relation.ON and c.themes[0] in sizes and not priors.is_sky(entity_label[c.themes[0]]):
+            (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
+            f = max(1.0, SUPPORT_WIDTH_SHARE * w / wb)
+            f = min(f, 0.95 * aspect / wb, 0.6 / hb)
+            if f > 1.0:
+                sizes[c.themes[0]] = (wb * f, hb * f)
     # containment needs the sizes to agree: A in B smaller than B, A around B larger
     for c in constraints:
         if c.relation == Relation.IN and c.themes[0] in sizes:
