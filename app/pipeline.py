@@ -21,7 +21,7 @@ from pydantic import BaseModel, Field
 
 from app import canvas, language, layout, motion
 from app.errors import SketchbotInputError
-from app.language.model import Description, EditCommand, EditKind, Entity, Relation, RelationFrame
+from app.language.model import CountChoice, Description, EditCommand, EditKind, Entity, Relation, RelationFrame
 from app.layout.contract import DRMRecord, LayoutRecord
 from app.layout.model import Layout
 from app.motion import export as motion_export
@@ -134,6 +134,9 @@ class SceneRecord(BaseModel):
     context: str
     entities: list[Entity] = Field(description="The objects to draw, in order of first mention.")
     frames: list[RelationFrame] = Field(description="Relation frames (agent, verb, relation, themes), Fig. 4.3.")
+    counts: list[CountChoice] = Field(
+        default_factory=list, description="How many of each object the text asks for and how each count was chosen "
+        "(as written, a default, comparisons solved together, capped at the most of one object drawn).")
     drm: DRMRecord
     layout: LayoutRecord
     objects: list[ObjectInstance] = Field(description="The drawn objects, with the picture's provenance and licence.")
@@ -254,7 +257,9 @@ class SceneState:
     @property
     def warnings(self) -> list[str]:
         return [
-            f"no picture of {label!r} in the library; it is left out of the drawing" for label in self.scene.missing
+            *(f"no picture of {label!r} in the library; it is left out of the drawing" for label in self.scene.missing),
+            *(f"more of {c.label!r} than a scene draws: {c.count} drawn ({c.how})"
+              for c in self.description.counts if c.capped),
         ]
 
 
@@ -375,7 +380,8 @@ class Pipeline:
         return SceneRecord(
             text=state.text, seed=state.seed, edits=list(state.edits), context=state.layout.context,
             entities=list(state.description.entities), frames=list(state.description.frames),
-            drm=state.layout.drm_record(), layout=state.layout.record(), objects=list(state.scene.instances),
+            counts=list(state.description.counts), drm=state.layout.drm_record(), layout=state.layout.record(),
+            objects=list(state.scene.instances),
             missing=list(state.scene.missing), warnings=state.warnings, trace=list(state.scene.trace),
             timings={k: round(v, 4) for k, v in state.timings.items()}, drawing=motion.drawing_stats(state.drawing),
             fidelity=fidelity_report(state.description, state.layout, state.scene),

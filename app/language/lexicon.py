@@ -450,6 +450,12 @@ GROUP_NOUNS: dict[str, int] = {
     "collection": 3,
     "array": 3,
     "handful": 3,
+    # "dozens / hundreds of birds": that many, capped where the description's counts are solved (counts.py)
+    "dozen": 12,
+    "score": 20,
+    "hundred": 100,
+    "thousand": 1000,
+    "million": 1_000_000,
     "plenty": 3,
     "mixture": 1,
     "portion": 1,

@@ -17,7 +17,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from app.errors import SketchbotInputError
 from app.language import lexicon as lx
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.text import read_digits
@@ -44,6 +43,8 @@ _DEFINITE = {"the", "this", "that", "these", "those", "its", "his", "her", "thei
 _DEGREE = {"very", "really", "quite", "rather", "extremely", "so", "too", "pretty", "fairly", "super", "slightly"}
 _NOT_PROPERTIES = {"other", "another", "same", "next", "such", "only", "own", "many", "few", "several", "various"}
 NOUN_POS = {"NOUN", "PROPN"}
+#: Verbs of counting the tagger may take for nouns ("Bottles outnumber cups": not one noun phrase).
+_COUNT_VERBS = frozenset({"outnumber", "outnumbers", "outnumbered"})
 _MULTI_KEYS = frozenset(k for k in (*lx.MULTIWORD_LABELS, *lx.SYNONYMS, *lx.CONTEXT_NOUNS) if " " in k)
 
 
@@ -120,7 +121,7 @@ def _nounish(tok: Token) -> bool:
     low = tok.lower_
     if low in lx.PERSON_PRONOUNS:
         return True  # spaCy tags "someone" PRON, but it names a person to draw
-    if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones"):
+    if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones") or low in _COUNT_VERBS:
         return False
     if _letter_name(tok):
         return True
@@ -164,7 +165,7 @@ def _number(tok: Token) -> int | None:
         return lx.NUMBER_WORDS[low]
     if low == "one":
         return 1
-    # digits are read whatever their length: "1000000 dogs" is refused as too many, like "a thousand dogs"
+    # digits are read whatever their length: "1000000 dogs" is too many, like "a thousand dogs"
     return read_digits(low)
 
 
@@ -442,7 +443,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 j -= 1
                 continue
             break
-        if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and low not in lx.NON_ENTITY_NOUNS and (
+        if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and low not in lx.NON_ENTITY_NOUNS | _COUNT_VERBS and (
             t.dep_ == "compound" or doc[j + 1].pos_ in NOUN_POS
         ):
             # an unknown compound modifier ("window sill", "cake plate"): keep it as a property
@@ -494,11 +495,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
     explicit = count is not None
     if count is None:
         count = 2 if plural and not distribute else 1
-    if count > lx.MAX_COUNT:
-        written = str(count) if count < 10**15 else "that many"  # a 1500-digit count is not repeated back
-        raise SketchbotInputError(
-            f"{written} {label}s is too many to draw: at most {lx.MAX_COUNT} of one object in a description"
-        )
+    # a count over lx.MAX_COUNT stays as written: a description caps it (app.language.counts, which records it),
+    # an edit refuses it
     if count < 1:
         return None
     if not determiner_seen and not explicit and not plural and not distribute:

@@ -115,6 +115,22 @@ class RelationFrame:
 
 
 @dataclass(frozen=True)
+class CountChoice:
+    """How many of one object a description draws and how that number was chosen (:mod:`app.language.counts`):
+    as written, a plural's default, a quantity word's range, the solution of the comparisons it is in; ``capped``
+    when the text asks for more than one description draws of one object."""
+
+    label: str
+    count: int
+    ids: tuple[str, ...]
+    how: str
+    capped: bool = False
+
+    def to_dict(self) -> dict[str, object]:
+        return record_of(self)
+
+
+@dataclass(frozen=True)
 class Description:
     """What the language stage reads from one description."""
 
@@ -123,6 +139,7 @@ class Description:
     frames: tuple[RelationFrame, ...]
     context: str | None = None  # an explicitly named context, one of CONTEXTS
     sentences: tuple[str, ...] = ()
+    counts: tuple[CountChoice, ...] = ()
 
     def entity(self, entity_id: str) -> Entity:
         return entity_with_id(self.entities, entity_id)
@@ -134,6 +151,7 @@ class Description:
             "entities": [e.to_dict() for e in self.entities],
             "frames": [f.to_dict() for f in self.frames],
             "sentences": list(self.sentences),
+            "counts": [c.to_dict() for c in self.counts],
         }
 
 

@@ -3,7 +3,8 @@
 The dissertation runs a semantic role labeller and a POS tagger; here one spaCy pipeline gives tokens, tags,
 lemmas and a dependency parse, and four passes over each sentence build the :class:`Description`:
 
-1. **Mentions** (:mod:`app.language.mentions`): the noun phrases, with their labels, properties and counts.
+1. **Mentions** (:mod:`app.language.mentions`): the noun phrases, with their labels, properties and counts;
+   then the counts of the whole description solved together (:mod:`app.language.counts`).
 2. **Reference** (:mod:`app.language.reference`): each mention's entities, new or referred back to; pronouns.
 3. **Relations** and 4. **Frames** (:mod:`app.language.frames`): relation phrases, their agents and themes, and
    one relation frame per agent x theme pair.
@@ -17,7 +18,7 @@ import re
 from collections.abc import Iterable, Sequence
 
 from app.errors import SketchbotInputError
-from app.language.counts import apply_comparisons
+from app.language.counts import solve_counts
 from app.language.frames import sentence_frames
 from app.language.mentions import Mention, find_mentions
 from app.language.model import Description, RelationFrame
@@ -98,7 +99,7 @@ _LETTER_STOP_BACK = re.compile(r"(?<=[a-z] )([A-Z]) \.(?=\s|$)")
 
 def _with_text(desc: Description, text: str) -> Description:
     return Description(text=text, entities=desc.entities, frames=desc.frames, context=desc.context,
-                       sentences=desc.sentences)
+                       sentences=desc.sentences, counts=desc.counts)
 
 
 def description_from_doc(doc: Doc) -> Description:
@@ -107,9 +108,15 @@ def description_from_doc(doc: Doc) -> Description:
     sentences = list(doc.sents)
     frames: list[RelationFrame] = []
     all_mentions: list[Mention] = []
+    by_sentence: list[list[Mention]] = []
     for s_index, sent in enumerate(sentences):
-        mentions = find_mentions(doc, sent, s_index, all_mentions)
-        apply_comparisons(doc, sent, mentions, all_mentions)  # "twice as many", "more ... than"
+        by_sentence.append(find_mentions(doc, sent, s_index, all_mentions))
+        all_mentions.extend(by_sentence[-1])
+    # counts are solved over the whole description before any entity is made: "more cats than dogs; there are
+    # two dogs" counts the dogs of the first sentence in the second
+    counts = solve_counts(doc, sentences, by_sentence)
+    all_mentions = []
+    for sent, mentions in zip(sentences, by_sentence, strict=True):
         resolve_mentions(doc, mentions, all_mentions, state)
         all_mentions.extend(mentions)
         frames.extend(sentence_frames(doc, sent, mentions, state))
@@ -124,6 +131,7 @@ def description_from_doc(doc: Doc) -> Description:
         frames=tuple(_dedupe(frames)),
         context=state.context,
         sentences=tuple(_LETTER_STOP_BACK.sub(r"\1.", s.text.strip()) for s in sentences),
+        counts=counts.choices(),
     )
 
 

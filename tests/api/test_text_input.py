@@ -41,10 +41,11 @@ def real_client(tmp_path_factory) -> Iterator[TestClient]:
         yield c
 
 
-@pytest.mark.parametrize("text", ["1000000 dogs", "a thousand dogs", "31 dogs sit on a sofa"])
-def test_too_many_in_digits_or_words_is_the_same_422(real_client, text):
+@pytest.mark.parametrize("text", ["1000000 dogs, a thousand cats and 31 birds", "a million dogs, 1000 cats, 99 birds"])
+def test_too_many_in_digits_or_words_is_capped_alike_then_held_to_the_scene_limit(real_client, text):
+    # each count is capped at 12 of one object (the record says so), and 36 objects are more than a scene holds
     problem = is_problem(real_client.post("/api/scenes", json={"text": text}), 422)
-    assert "too many to draw" in problem["detail"]
+    assert "36 objects" in problem["detail"] and "at most 30" in problem["detail"]
 
 
 def test_counts_in_digits_add_up_to_the_scene_limit(real_client):

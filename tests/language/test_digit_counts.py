@@ -1,5 +1,6 @@
-"""Counts written in digits are read as numbers, like counts in words: "1000000 dogs" is too many, as
-"a thousand dogs" is, not a plural's two."""
+"""Counts written in digits are read as numbers, like counts in words: "1000000 dogs" is too many to draw all of,
+as "a thousand dogs" is, so both draw the most of one object a description draws (capped, and the record says
+so), not a plural's two."""
 
 from __future__ import annotations
 
@@ -16,21 +17,22 @@ def _labels(text: str) -> list[str]:
 
 
 @pytest.mark.parametrize("text", ["a thousand dogs", "1000 dogs", "1000000 dogs", "1,000,000 dogs", "31 dogs",
-                                  f"{MAX_COUNT + 1} dogs", "1000000 dogs sit on a sofa", "a sofa and 9999999 cats"])
-def test_too_many_in_digits_is_refused_like_in_words(text):
-    with pytest.raises(SketchbotInputError, match=f"too many to draw: at most {MAX_COUNT} of one object"):
-        parse_description(text)
+                                  f"{MAX_COUNT + 1} dogs", "1000000 dogs sit on a sofa", "a sofa and 9999999 dogs"])
+def test_too_many_in_digits_is_capped_like_in_words(text):
+    d = parse_description(text)
+    assert [e.label for e in d.entities if e.label == "dog"] == ["dog"] * MAX_COUNT
+    choice = next(c for c in d.counts if c.label == "dog")
+    assert choice.capped and choice.count == MAX_COUNT and f"at most {MAX_COUNT}" in choice.how
 
 
-def test_the_refusal_names_the_number_written():
-    with pytest.raises(SketchbotInputError, match="^1000000 dogs is too many"):
-        parse_description("1000000 dogs")
+def test_the_record_names_the_number_written():
+    choice = parse_description("1000000 dogs").counts[0]
+    assert "1000000" in choice.how and choice.capped
 
 
-def test_a_number_of_any_length_is_refused_briefly():
-    with pytest.raises(SketchbotInputError) as info:
-        parse_description("9" * 1500 + " dogs")
-    assert "too many" in info.value.detail and len(info.value.detail) < 200
+def test_a_number_of_any_length_is_capped_briefly():
+    choice = parse_description("9" * 1500 + " dogs").counts[0]
+    assert choice.count == MAX_COUNT and len(choice.how) < 300
 
 
 @pytest.mark.parametrize(
@@ -46,7 +48,7 @@ def test_mixed_counts_in_one_description():
 
 def test_an_edit_adding_too_many_in_digits_is_refused():
     dog = parse_description("a dog").entities
-    with pytest.raises(SketchbotInputError, match="too many"):
+    with pytest.raises(SketchbotInputError, match=f"at most {MAX_COUNT}"):
         parse_edit("add 1000000 cats", dog)
     assert len(parse_edit("add 3 cats", dog).new_entities) == 3
 

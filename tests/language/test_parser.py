@@ -6,6 +6,7 @@ import pytest
 
 from app.errors import SketchbotInputError
 from app.language import MAX_TEXT_CHARS, Relation, parse_description, parse_descriptions
+from app.language.lexicon import MAX_COUNT
 
 
 def triples(text: str) -> set[tuple[str, str, str]]:
@@ -138,9 +139,9 @@ def test_counts_make_entities():
     assert len(parse_description("A couple of cats.").entities) == 2
 
 
-def test_too_many_of_one_object_is_input_error():
-    with pytest.raises(SketchbotInputError, match="too many"):
-        parse_description("1000 dogs on a sofa")
+def test_too_many_of_one_object_is_capped():
+    d = parse_description("1000 dogs on a sofa")
+    assert [e.label for e in d.entities].count("dog") == MAX_COUNT and d.counts[0].capped
 
 
 def test_definite_reference_and_new_entities():
