@@ -187,6 +187,7 @@ class Group:
     value: int = 0
     notes: list[str] = field(default_factory=list)
     pinned: set[int] = field(default_factory=set)  # id() of the later mentions that state the count
+    said_by: Mention | None = None  # the mention whose words gave the reading, when not the first
 
 
 @dataclass
@@ -430,7 +431,7 @@ def _a_number(m: re.Match[str], mention: Mention) -> Reading | None:
 @_pattern(r"(?:(?:a|an|the|these|those) )?(\w+) of")
 def _group_noun(m: re.Match[str], mention: Mention) -> Reading | None:
     n = lx.GROUP_NOUNS.get(m[1])
-    if n is None or n < 2 or m[1] == "number":  # "the number of cats is ...": the sentence says (below)
+    if n is None or n < 2 or m[1] in _NUMBER_NOUNS:  # "the number of cats is ...": the sentence says (below)
         return None  # also "a picture of dogs", "a slice of cake": the plural or singular as it stands
     return Reading.span(2, 6, n, f"a {m[1]} of (2-6)", soft=True)
 
@@ -557,8 +558,12 @@ class CountModel:
                 left = [r.mention, *_conjuncts_after(doc, sent, r, reads)]
                 right = _complement(doc, sent, left[-1], objects)
                 if right is None and r.said.op == "=" and r.said.factor == 1 and not r.said.diff:
-                    joined = _joined_next(doc, r, reads)  # "the same number of chairs and couches"
-                    right = [joined] if joined is not None else None
+                    joined = _joined_next(doc, r, reads)
+                    earlier = any(o.mention.end <= r.mention.start for o in reads)
+                    if joined is not None and earlier:
+                        left.append(joined)  # "four bananas and an equal number of apples and oranges"
+                    elif joined is not None:
+                        right = [joined]  # "the same number of chairs and couches"
                 if right is None and _more_of_the_same(r, [*self.previous, *objects]):
                     r.said = _besides(r.said)  # "two cows ... and many more cows": more cows besides
                     continue
@@ -577,8 +582,9 @@ class CountModel:
                 # the object a comparison is about: the comparison sets its count, as small as it allows
                 reading = Reading(1, CAP, None, 2 if m.plural else 1, CAP, how="set by a comparison")
             self._place(m, reading, operand=id(m) in operands, each=r.each)
+        starts = {id(r.mention): min([r.mention.start, *r.zone]) for r in reads}
         for left, comp, right in comparisons:
-            self._compare(left, comp, right, objects)
+            self._compare(doc, starts[id(left[0])], left, comp, right, objects)
         if each_n is not None and not reads:  # "Cups and plates. Three of each."
             for m in self.last_sentence:
                 g = self.group_of.get(id(m))
@@ -609,9 +615,11 @@ class CountModel:
                 return
         if join is not None:
             if stated and join.reading.stated is None:
-                join.notes.append(f"{m.text!r} counts the {m.label}s named before: {reading.how}")
+                first = join.mentions[0]
+                join.notes.append(f"{_short(m.text)!r} counts the {m.label} named before ({_short(first.text)!r})")
                 join.reading = reading
                 join.pinned.add(id(m))
+                join.said_by = m
             join.constrained = join.constrained or operand
             self.group_of[id(m)] = join.index
             join.mentions.append(m)
@@ -628,8 +636,9 @@ class CountModel:
             return self.refs[id(m)][1]
         return (self.group_of[id(m)],) if id(m) in self.group_of else ()
 
-    def _compare(self, left: list[Mention], comp: Comparative, right: list[Mention] | None,
+    def _compare(self, doc: Doc, start: int, left: list[Mention], comp: Comparative, right: list[Mention] | None,
                  objects: Sequence[Mention]) -> None:
+        """Constraints for "<left> <comp> <right>"; ``start`` is where its words begin (for the record)."""
         if right is None:
             before = [o for o in [*self.previous, *objects] if o.end <= left[0].start
                       and o.label != left[0].label and self._term(o)]
@@ -642,8 +651,9 @@ class CountModel:
             lterm = self._term(x)
             if not lterm or not rterm or set(lterm) & set(rterm):
                 continue
-            words = comp.words or comp.op
-            said = f"{words} {x.text} than/as {' and '.join(o.text for o in right)}"
+            end = max(o.end for o in (*left, *right))
+            said = doc[start:end].text if all(o.start >= start for o in right) else (
+                f"{doc[start:max(o.end for o in left)].text} (than {' and '.join(o.text for o in right)})")
             self.constraints.append(Constraint(lterm, comp.op, rterm, comp.factor, comp.diff, said,
                                                len(self.constraints)))
             for g in (*lterm, *rterm):
@@ -775,7 +785,7 @@ class CountModel:
         out = []
         for g in self.groups:
             first = g.mentions[0]
-            how = [f"{_short(first.text)!r}: {g.reading.how}"]
+            how = [f"{_short((g.said_by or first).text)!r}: {g.reading.how}"]
             if g.reading.capped:
                 how.append(f"capped: at most {CAP} of one object are drawn")
             how.extend(f"{c.said!r} ({c.describe()})" for c in self.constraints
@@ -882,6 +892,8 @@ def _relation_words(mid: Sequence[str]) -> Comparative | None:
     return None
 
 
+#: Nouns that name how many there are: "the number / quantity / count of cats".
+_NUMBER_NOUNS = frozenset({"number", "numbers", "quantity", "count", "amount"})
 _MENTION = re.compile(r"@(\d+)")
 _STOPS = frozenset({";", ".", "!", "?", ":"})
 _DETERMINERS = frozenset({"the", "a", "an", "these", "those", "all"})
@@ -901,7 +913,7 @@ def _sentence_comparisons(sk: Sequence[str], where: dict[int, _Read]
         nxt = later[0] if later else None
         mid = list(sk[i + 1 : nxt[0]]) if nxt else list(sk[i + 1 : end])
         before = list(sk[max(0, i - 3) : i])
-        if before[-2:] in (["number", "of"], ["numbers", "of"]) and before[-3:-2] != ["a"]:
+        if before[-1:] == ["of"] and before[-2:-1] and before[-2] in _NUMBER_NOUNS and before[-3:-2] != ["a"]:
             if nxt is not None and mid in (["and"], [","]):
                 # "the number(s) of X and Y is / are equal"
                 tail = [w for w in sk[nxt[0] + 1 : end] if not _MENTION.fullmatch(w)]
@@ -916,6 +928,11 @@ def _sentence_comparisons(sk: Sequence[str], where: dict[int, _Read]
                 if comp is not None:
                     out.append(([ma], comp, [where[b].mention]))
                     break
+            else:
+                comp = _relation_words(mid) if re.match(r"(?:is|are|was|were) (?:also )?(?:the same|equal)\b",
+                                                        " ".join(mid)) else None
+                if comp is not None:  # "... and the number of cakes is the same": as the ones before
+                    out.append(([ma], comp, None))
             continue
         words = [w for w in mid if w not in _DETERMINERS] if nxt else mid
         text = " ".join(words)
@@ -927,7 +944,12 @@ def _sentence_comparisons(sk: Sequence[str], where: dict[int, _Read]
         mb = where[nxt[1]].mention
         if re.fullmatch(r"(?:greatly |far |heavily |easily )?(?:outnumber|outnumbers|outnumbered|exceed|exceeds|"
                         r"exceeded)(?: in number| in count)?", text):
-            out.append(([ma], Comparative(">", words=text), [mb]))
+            tail = " ".join(sk[nxt[0] + 1 : end])
+            ratio = re.match(r"(?:by )?(?:a ratio of )?#(\d+) to #(\d+)", tail)  # "three to one"
+            if ratio and int(ratio[2]) and int(ratio[1]) > int(ratio[2]):
+                out.append(([ma], Comparative("=", Fraction(int(ratio[1]), int(ratio[2])), words=text), [mb]))
+            else:
+                out.append(([ma], Comparative(">", words=text), [mb]))
         elif re.fullmatch(r"(?:is|are|were|was) (?:greatly |far |heavily |easily )?outnumbered by", text):
             out.append(([ma], Comparative("<", words=text), [mb]))
         elif text in ("and", ","):
@@ -973,9 +995,13 @@ def _sentence_counts(sk: Sequence[str], where: dict[int, _Read], reads: Sequence
                 continue  # "a bowl", "two cups": counted already
             if r.mention.plural or isinstance(r.said, Comparative):
                 out.append((r, Reading.exact(n, f"{n} of each")))
-    for got in re.finditer(r"numbers? of @(\d+) (?:is|are|was|were|equals) (?:exactly |only |just )?#(\d+)(?! \w)",
-                           text):
+    for got in re.finditer(r"(?:numbers?|quantity|count) of @(\d+) (?:is|are|was|were|equals) (?:exactly |only |just )?"
+                           r"#(\d+)(?! (?:times|more|less|fewer|greater|larger|smaller|higher|lower|bigger)\b)", text):
         out.append((where[int(got[1])], Reading.exact(int(got[2]), f"the number is {got[2]}")))
+    # "half the number of apples, which is six"
+    for got in re.finditer(r"@(\d+) ,? (?:which|that) (?:is|are|was|were) (?:exactly |only |just )?#(\d+)(?! \w)",
+                           text):
+        out.append((where[int(got[1])], Reading.exact(int(got[2]), f"which is {got[2]}")))
     return out, n
 
 

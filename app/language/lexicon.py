@@ -439,6 +439,7 @@ GROUP_NOUNS: dict[str, int] = {
     "lot": 3,
     "lots": 3,
     "number": 3,
+    "quantity": 3,
     "row": 3,
     "line": 3,
     "pile": 3,

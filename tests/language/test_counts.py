@@ -97,6 +97,26 @@ def test_a_mass_noun_with_some_is_one():
     assert counts("Some broccoli is next to a fork.") == {"broccoli": 1, "fork": 1}
 
 
+@pytest.mark.parametrize(("text", "want"), [
+    ("Two slices of pizza sitting on a plate next to a fork.", {"pizza": 1, "plate": 1, "fork": 1}),
+    ("A couple of pieces of pizza.", {"pizza": 1}),
+    ("Four different kinds of donuts on a plate.", {"donut": 4, "plate": 1}),
+    ("Three cows sitting in piles of hay.", {"cow": 3, "hay": 3}),
+])
+def test_group_nouns_count_parts_or_kinds(text, want):
+    # a slice is part of one pizza; four kinds of donuts are four donuts
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("There are three cats on the sofa and two more cats on the floor.", {"cat": 5, "sofa": 1}),
+    ("Two black and white cows graze on green grass while many more cows and a silo are featured in the "
+     "background.", {"cow": 6, "silo": 1}),
+])
+def test_more_of_the_same_object_is_more_besides(text, want):
+    assert counts(text) == want
+
+
 # --- zero --------------------------------------------------------------------------------------------------------
 @pytest.mark.parametrize(("text", "want"), [
     ("There are no dogs, only two cats.", {"cat": 2}),
@@ -174,6 +194,16 @@ def test_a_count_said_later_anchors_the_comparison(text, want):
 def test_a_comparison_with_objects_counted_before_names_them():
     assert counts("Three dogs and more cats than dogs.") == {"dog": 3, "cat": 4}
     assert counts("There are three boats and fewer surfboards than boats.") == {"boat": 3, "surfboard": 2}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("The number of cats is three and the number of dogs is two.", {"cat": 3, "dog": 2}),
+    ("The number of oranges is half the number of apples, which is six.", {"orange": 3, "apple": 6}),
+    ("There are four pizzas and the quantity of cakes is the same.", {"pizza": 4, "cake": 4}),
+    ("There are four bananas and an equal number of apples and oranges.", {"banana": 4, "apple": 4, "orange": 4}),
+])
+def test_the_number_of_said_as_a_number(text, want):
+    assert counts(text) == want
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -270,9 +300,14 @@ def test_two_differences_chained():
     ("Two tables with a vase on each.", {"table": 2, "vase": 2}),
     ("Two plates with three apples each.", {"plate": 2, "apple": 6}),
     ("There are three apples on each plate, and two plates.", {"apple": 6, "plate": 2}),
+    ("Each cat sits on a chair.", {"cat": 2, "chair": 2}),
 ])
 def test_each(text, want):
     assert counts(text) == want
+
+
+def test_each_of_a_noun_that_is_no_object_distributes_nothing():
+    assert counts("Two bookshelves stand on each side of a doorway.") == {"bookshelf": 2, "doorway": 1}
 
 
 # --- not counts --------------------------------------------------------------------------------------------------
