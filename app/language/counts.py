@@ -596,7 +596,8 @@ class CountModel:
 
     def _place(self, m: Mention, reading: Reading, *, operand: bool, each: bool) -> None:
         """Open a group for ``m`` or join it to an earlier one of its label (module docstring, 1)."""
-        earlier = [g for g in self.groups if g.label == m.label and not g.fixed and g.reading.hi > 0]
+        earlier = [g for g in self.groups if g.label == m.label and g.reading.hi > 0
+                   and _colours(m) <= _colours(g.mentions[0])]  # "red apples ... green apples": two groups
         latest = earlier[-1] if earlier else None
         stated = reading.stated is not None
         join: Group | None = None
@@ -614,7 +615,7 @@ class CountModel:
                     g.constrained = True
                 return
         if join is not None:
-            if stated and join.reading.stated is None:
+            if stated and join.reading.stated is None and not join.fixed:
                 first = join.mentions[0]
                 join.notes.append(f"{_short(m.text)!r} counts the {m.label} named before ({_short(first.text)!r})")
                 join.reading = reading
@@ -766,10 +767,9 @@ class CountModel:
     def write_back(self) -> None:
         """Set every mention's count from its group's (the entities of reference.py follow from them)."""
         for g in self.groups:
-            if g.fixed:
-                continue
             first, *later = g.mentions
-            first.count, first.explicit_count, first.plural = g.value, True, g.value > 1
+            if not g.fixed:  # coordinated colours make their entities as written
+                first.count, first.explicit_count, first.plural = g.value, True, g.value > 1
             for m in later:  # they name the entities the first mention makes
                 if id(m) in g.pinned:  # "... there are two dogs": the last two dogs
                     m.count, m.explicit_count, m.plural = g.value, True, g.value > 1
@@ -819,6 +819,10 @@ def _after_copula(doc: Doc, k: int, start: int) -> bool:
     """Does a copula stand right before token ``k`` ("is twice the number of"), not an existential one ("there
     are twice as many")?"""
     return k > start and doc[k - 1].lower_ in _BE and not (k - 1 > start and doc[k - 2].lower_ in ("there", "here"))
+
+
+def _colours(m: Mention) -> set[str]:
+    return {p for p in m.properties if lx.property_kind(p) == "colour"}
 
 
 def _short(text: str, n: int = 60) -> str:
@@ -924,7 +928,16 @@ def _sentence_comparisons(sk: Sequence[str], where: dict[int, _Read]
             # is more than that of dogs": the dogs, not the sofa)
             for j, b in later:
                 words = [w for w in sk[i + 1 : j] if not _MENTION.fullmatch(w)]
-                comp = _relation_words(words)
+                tail = " ".join(sk[j + 1 : end])
+                plus = re.match(r"(plus|minus|\+|-) #(\d+)", tail)  # "that of vases plus one"
+                if plus is not None:
+                    n_ = int(plus[2]) if plus[1] in ("plus", "+") else -int(plus[2])
+                    comp = Comparative("=", diff=n_, words=" ".join(words))
+                else:
+                    comp = _relation_words(words)
+                by = re.match(r"by #(\d+)", tail)  # "less than that of cups by two"
+                if comp is not None and by is not None and comp.op in (">", "<") and comp.factor == 1:
+                    comp = Comparative("=", diff=int(by[1]) if comp.op == ">" else -int(by[1]), words=comp.words)
                 if comp is not None:
                     out.append(([ma], comp, [where[b].mention]))
                     break

@@ -288,6 +288,29 @@ def test_chains_of_comparisons_all_hold(text):
         assert values == sorted(values, reverse=True) and len(set(values)) == len(values)
 
 
+@pytest.mark.parametrize(("text", "want"), [
+    ("There are five cups, and the number of bowls is less than that of cups by two.", {"cup": 5, "bowl": 3}),
+    ("The number of books equals that of vases plus one; there are two vases.", {"book": 3, "vase": 2}),
+])
+def test_differences_said_after_the_object(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the dogs of two phrases together
+    ("There are two black dogs and three white dogs, and more cats than dogs.", {"dog": 5, "cat": 6}),
+    ("Two dogs sit on a sofa and a dog lies on the floor; there are as many cats as dogs.",
+     {"dog": 3, "sofa": 1, "cat": 3}),
+    # apples of two colours are two groups
+    ("There are twice as many red apples as green apples; there are two green apples.", {"apple": 6}),
+    # one entity per colour named, and the comparison counts them
+    ("The grey and yellow parts are on a table, and there are twice as many cups as parts.",
+     {"workpiece": 2, "table": 1, "cup": 4}),
+])
+def test_comparisons_over_objects_named_in_several_phrases(text, want):
+    assert counts(text) == want
+
+
 def test_two_differences_chained():
     assert counts("There are two more cups than bowls and one more bowl than plates; there are two plates.") == {
         "cup": 5, "bowl": 3, "plate": 2}
