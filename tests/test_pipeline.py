@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from app.errors import SketchbotInputError
+from app.language.lexicon import MAX_COUNT
 from app.pipeline import STAGES, Pipeline, ProgressEvent
 
 REFERENCE = "A lovely dog sits in front of a sofa in a room. A chair is at the left side of the dog."
@@ -130,3 +131,11 @@ def test_the_fidelity_report_says_what_a_viewer_sees(pipeline):
         whole = state.scene.silhouette_px[object_id]
         assert share == pytest.approx(state.scene.masks[object_id].sum() / whole, abs=1e-3)
     assert 0 < min(shares.values()) <= max(shares.values()) <= 1
+
+
+def test_a_count_past_the_cap_is_capped_warned_and_recorded(pipeline):
+    state = pipeline.create("1000 lions stand next to a dog.", 0)
+    assert sum(e.label == "lion" for e in state.description.entities) == MAX_COUNT
+    assert any("'lion'" in w and f"at most {MAX_COUNT}" in w for w in state.warnings)
+    lions = pipeline.record(state)["counts"][0]
+    assert lions["label"] == "lion" and lions["count"] == MAX_COUNT and lions["capped"] and "1000" in lions["how"]

@@ -158,7 +158,7 @@ class Reading:
         capped = lo > CAP
         lo, hi = min(lo, CAP), min(hi, CAP)
         pref = max(lo, min(pref, hi))
-        if soft:
+        if soft:  # any count from one up may be drawn, if a comparison wants it
             return cls(min(1, lo), CAP, pref, lo, hi, how=how, capped=capped)
         return cls(lo, hi, pref, lo, hi, how=how, capped=capped)
 
@@ -222,7 +222,7 @@ class Constraint:
         words = {"=": "as many as", ">": "more than", "<": "fewer than", ">=": "at least as many as",
                  "<=": "at most as many as"}
         if self.op == "=" and self.factor != 1:
-            return f"{self.factor} times as many as"
+            return "half as many as" if self.factor == Fraction(1, 2) else f"{self.factor} times as many as"
         if self.op == "=" and self.diff:
             return f"{abs(self.diff)} {'more' if self.diff > 0 else 'fewer'} than"
         return words[self.op]
@@ -230,11 +230,11 @@ class Constraint:
 
 # ----------------------------------------------------------------------------------------- reading words
 
-#: Words that may stand between a count and its noun, or before a count ("at least", "twice as many").
 def _words(text: str) -> frozenset[str]:
     return frozenset(text.split())
 
 
+#: Words that may stand between a count and its noun, or before a count ("at least", "twice as many").
 _QUANT_WORDS = _words(
     "a an the no not any some several many few fewer less more most least as so twice thrice times half double "
     "triple quadruple at exactly only just about approximately roughly nearly almost up to than same equal similar "
@@ -301,7 +301,7 @@ def _between(m: re.Match[str], _: Mention) -> Reading:
     return Reading.span(lo, hi, lo, f"{lo} to {hi}")
 
 
-@_pattern(rf"(?:about|approximately|roughly|nearly|almost|around|some) {_N}")
+@_pattern(rf"(?:about|approximately|roughly|nearly|almost|some) {_N}")
 def _about(m: re.Match[str], _: Mention) -> Reading:
     n = int(m[1])
     return Reading.span(max(1, n - 1), n + 1, n, f"about {n}", soft=True)
@@ -436,7 +436,7 @@ def _group_noun(m: re.Match[str], mention: Mention) -> Reading | None:
     return Reading.span(2, 6, n, f"a {m[1]} of (2-6)", soft=True)
 
 
-@_pattern(r"(?:a|an|one|a single|single|only one|just one|exactly one|a lone|lone|another|one more)")
+@_pattern(r"(?:a|an|a single|single|a lone|lone|another)")
 def _one(m: re.Match[str], mention: Mention) -> Reading | None:
     return None if mention.plural else Reading.exact(1, "one")
 
