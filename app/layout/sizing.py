@@ -3,10 +3,14 @@
 Ground objects keep the compressed ratios of their typical sizes in metres (learned clipart sizes, else the
 size table; reshaped to the aspect their picture is drawn in) on one scene scale (:func:`scene_scale`): the
 tallest takes at most :data:`MAX_GROUND_HEIGHT` of the canvas height, chains of objects beside or on top of
-each other fit, a lone object is not blown up. The compression adapts so that the smallest object stays
+each other fit. The scene fills the picture as a photo of it would: NSR-1K's COCO boxes are 0.46 x 0.41 of
+the picture on average (two objects together 0.79 x 0.61), about twice what a scale fitted to a whole room
+gave (its objects took 0.23 x 0.27); a lone object becomes the picture's subject, a small one (a cup) still
+drawn smaller than a large one (a dog). The compression adapts so that the smallest object stays
 recognisable (:data:`MIN_VISIBLE_SIDE`): the large one shrinks instead. Sky objects (sun, cloud, bird,
 airplane, kite...) use picture-relative sizes. Size adjectives scale an object
-(:data:`app.layout.kinds.SIZE_WORDS`).
+(:data:`app.layout.kinds.SIZE_WORDS`). Where these sizes leave a stated relation no room, placement
+(:func:`app.layout.placement.plan_layout`) tries again with smaller objects.
 """
 
 from __future__ import annotations
@@ -28,7 +32,7 @@ MIN_SIDE = 0.05
 #: The size (geometric mean of the sides, canvas heights) below which a ground object is not recognisable.
 MIN_VISIBLE_SIDE = 0.1
 #: A lone ground object is drawn at most at the scale where an object this tall (metres) takes
-#: MAX_GROUND_HEIGHT: "a dog" alone is dog-sized on the page, not a close-up.
+#: MAX_GROUND_HEIGHT: "a dog" alone fills the picture, "a cup" alone is a close-up that still reads as small.
 REFERENCE_HEIGHT_M = 0.3
 #: Objects standing side by side take at most this share of the canvas width together (they may also step
 #: forward or back inside the ground band).
@@ -85,9 +89,11 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
                 max_ground_height: float = MAX_GROUND_HEIGHT) -> float:
     """Canvas units per metre of the ground objects.
 
-    The largest scale at which the tallest object is at most ``max_ground_height``, the widest at most 45 %
+    The largest scale at which the tallest object is at most ``max_ground_height``, the widest at most
+    :data:`WIDEST_FILL`
     of the canvas width (when there are several), every chain of objects beside / on top of each other fits
-    (90 % of the canvas), and all objects together cover at most 35 % of the canvas.
+    (:data:`CHAIN_FILL` of the canvas), side by side they take at most :data:`ROW_FILL` of its width, and all
+    objects together cover at most :data:`AREA_FILL` of it.
     """
     hmax = max(v[1] for v in metres.values())
     wmax = max(v[0] for v in metres.values())
