@@ -90,10 +90,9 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
     """Canvas units per metre of the ground objects.
 
     The largest scale at which the tallest object is at most ``max_ground_height``, the widest at most
-    :data:`WIDEST_FILL`
-    of the canvas width (when there are several), every chain of objects beside / on top of each other fits
-    (:data:`CHAIN_FILL` of the canvas), side by side they take at most :data:`ROW_FILL` of its width, and all
-    objects together cover at most :data:`AREA_FILL` of it.
+    :data:`WIDEST_FILL` of the canvas width (when there are several), every chain of objects beside / on top
+    of each other fits (:data:`CHAIN_FILL` of the canvas), side by side they take at most :data:`ROW_FILL` of
+    its width, and all objects together cover at most :data:`AREA_FILL` of it.
     """
     hmax = max(v[1] for v in metres.values())
     wmax = max(v[0] for v in metres.values())
