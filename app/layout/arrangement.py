@@ -54,6 +54,8 @@ def room_needed(order: Sequence[str], constraints: Sequence[Constraint],
                 continue
             t = c.themes[0]
             w, h = sizes[node]
+            if c.relation == Relation.UNDER and h > 0.6 * sizes[t][1]:  # too big to fit beneath: it goes below
+                need[t][3] = max(need[t][3], 0.8 * h + need[node][3])
             if c.relation in _ROOM_SIDE:
                 side = _ROOM_SIDE[c.relation]
                 extent = (0.8 * w if side < 2 else 0.8 * h) if c.relation != Relation.ON else 0.7 * h
@@ -126,8 +128,10 @@ def _fits_on(size: tuple[float, float], support: PlacedObject) -> bool:
     return size[0] <= support.box[2] and size[1] <= 0.8 * support.box[3]
 
 
-def z_order(placed: dict[str, PlacedObject], constraints: Sequence[Constraint]) -> dict[str, int]:
-    """Topological order of the drawn-over constraints; ties by sky first, then foot line (lower = nearer).
+def z_order(placed: dict[str, PlacedObject], constraints: Sequence[Constraint],
+            held: Sequence[tuple[str, str]] = ()) -> dict[str, int]:
+    """Topological order of the drawn-over constraints (and of ``held`` = (thing, holder) pairs); ties by sky
+    first, then foot line (lower = nearer).
 
     Among the objects whose drawn-under objects are all drawn, the one first by (sky first, foot line, order
     of ``placed``) is drawn next. The constraints can form a cycle although the frames are consistent (A behind
@@ -143,6 +147,10 @@ def z_order(placed: dict[str, PlacedObject], constraints: Sequence[Constraint]) 
         a, b = (c.agent, c.themes[0]) if sgn > 0 else (c.themes[0], c.agent)
         drawn_before[a].add(b)
         source.setdefault((a, b), k)
+    for thing, holder in held:  # a held thing is drawn over the hand that holds it (and over what that is over)
+        if thing in placed and holder in placed:
+            drawn_before[thing].add(holder)
+            source.setdefault((thing, holder), -1)
     rank = {i: (0 if p.sky else 1, float(p.box[1] + p.box[3]), k) for k, (i, p) in enumerate(placed.items())}
     while True:
         sorter = TopologicalSorter(drawn_before)

@@ -127,12 +127,26 @@ def hidden_objects(objects: list[LayoutObject], description: Description, absent
     drawn = [o for o in objects if o.id not in absent]
     shares = visible_shares(drawn)
     out = [o.id for o in drawn if o.id not in inside and shares[o.id] < 1.0 - MAX_COVERED]
-    # objects the text does not relate stand apart: two cats on a bed piled on one spot read as one cat and a half
-    related = {frozenset((fr.agent, t)) for fr in description.frames for t in fr.themes}
+    # objects the text does not relate stand apart: two cats on a bed piled on one spot read as one cat and a half.
+    # What rests on or is held by something goes where its carrier goes (a phone in the hand of a man in front of a
+    # house overlaps the house).
+    related: dict[str, set[str]] = {o.id: set() for o in objects}
+    carrier: dict[str, str] = {}
+    for fr in description.frames:
+        for t in fr.themes:
+            if fr.agent in related and t in related:
+                related[fr.agent].add(t)
+                related[t].add(fr.agent)
+        if fr.relation in (Relation.ON, Relation.IN) or is_holding(fr.verb):
+            carrier.setdefault(fr.agent, fr.themes[0])
+    for a, c in carrier.items():
+        if a in related and c in related:
+            related[a] |= related[c]
+            for b in related[c]:
+                related[b].add(a)
     for k, a in enumerate(drawn):
         for b in drawn[k + 1:]:
-            if (a.id not in out and frozenset((a.id, b.id)) not in related
-                    and _overlap(a.box, b.box) > MAX_UNRELATED_OVERLAP):
+            if a.id not in out and b.id not in related[a.id] and _overlap(a.box, b.box) > MAX_UNRELATED_OVERLAP:
                 out.append(a.id)
     return out
 
@@ -214,13 +228,14 @@ class PlacementPlan:
             holder = None
             if node in self.held and self.held[node][0] in placed:
                 holder = (placed[self.held[node][0]].box, self.held[node][1])
+                rel = rel | {self.held[node][0]}  # a held thing overlaps its holder's hand
             request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
                                        ground_band(context, e.label), frozenset(standing.get(node, ())),
                                        node in low_sky, clear, node in lifted, holder)
             box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
             placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         centre_horizontally(placed, aspect, frozenset(absent))
-        z = z_order(placed, constraints)
+        z = z_order(placed, constraints, [(thing, holder) for thing, (holder, _) in self.held.items()])
         flips = facing_flips(placed, description.frames, priors)
         objects = [LayoutObject(id=e.id, label=e.label, box=to_norm(placed[e.id].box, aspect), z=z[e.id],
                                 flip=flips[e.id], properties=tuple(e.properties)) for e in description.entities]

@@ -137,9 +137,7 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
         hi = yb + (1.0 - 0.08 * margin) * hb
         inset = 0.2 * margin * wb
         v = _interval(bottom, lo, hi) + _interval(cxa, xb + inset, xb + wb - inset) + _pos(cya - cyb)
-        # clearly on top of a narrow theme; along a wide one (two cats on a bed, cups on a table) anywhere on it
-        narrow = np.asarray(wb < 2.0 * wa)
-        v = v + (tight & narrow) * _cone(cxa - cxb, cya - cyb, 1, -1.0, TAN_TARGET, aspect)
+        v = v + tight * _cone(cxa - cxb, cya - cyb, 1, -1.0, TAN_TARGET, aspect)  # clearly on top
     elif r == Relation.UNDER:
         inset = 0.2 * margin * wb
         # A's top below B's top quarter too: a bed "under" a television drawn over the bed's middle is not under it

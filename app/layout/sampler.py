@@ -99,6 +99,11 @@ def _pos_sum(v: np.ndarray) -> np.ndarray:
     return np.maximum(v, 0.0).sum(axis=1)
 
 
+#: The share of its box (or the other's, if smaller) an object may overlap an object it is not related to
+#: before placement looks for a place clear of it.
+MAX_OTHERS_OVERLAP = 0.25
+#: Spread of an "on" agent's bottom around its theme's support line, as a share of the theme's height.
+SUPPORT_SD = 0.04
 #: Spread (canvas heights) of a held object's centre around the holder's hand.
 HAND_SD = 0.02
 #: Where the hand is, as a fraction of the holder's height from its top (a person's hand hangs at the hip).
@@ -206,7 +211,7 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
                     score -= params.ground_weight * 0.5 * ((foot - g_line) / sd) ** 2
                 score -= params.ground_weight * 100.0 * (_pos(g_top - foot) + _pos(foot - g_bottom))
         for (target, b), rider in zip(supports, riders, strict=True):
-            sd = 0.04 * b[3] + 0.005
+            sd = SUPPORT_SD * b[3] + 0.005
             score -= params.support_weight * 0.5 * ((centres[:, 1] + h / 2 - target) / sd) ** 2
             # astride: over the middle of the theme; else towards the middle, as far as the others on it allow
             spread = 0.12 if rider else 0.25
@@ -249,11 +254,20 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     # the intersection of the relation regions (placement margin), else of the plain relations
     # a held thing touches its holder: the plain relation, not its clear-of-the-theme placement margin
     target = violations(boxes, 0.0 if held is not None else 1.0)
-    if (ok := target <= 1e-9).any():
-        return sample(centres, boxes, ok)
     check = violations(boxes, 0.0)
-    if (ok := check <= 1e-9).any():
-        return sample(centres, boxes, ok)
+    # the clear cases of the relations (placement margin) first, the plain relations next; either only where the
+    # object stands clear of the others when it can (two cats on one bed: side by side, though the clearest
+    # "on" is the middle of the bed for each)
+    clear_of_others = (overlap_matrix(boxes, others).max(axis=1) <= MAX_OTHERS_OVERLAP if len(others)
+                       else np.ones(len(boxes), dtype=bool))
+    for target_y, b in supports:  # and resting on its support line, not floating over it clear of the others
+        clear_of_others &= np.abs(boxes[:, 1] + h - target_y) <= 3.0 * (SUPPORT_SD * b[3] + 0.005)
+    for ok in (target <= 1e-9, check <= 1e-9):
+        if (ok & clear_of_others).any():
+            return sample(centres, boxes, ok & clear_of_others)
+    for ok in (target <= 1e-9, check <= 1e-9):
+        if ok.any():
+            return sample(centres, boxes, ok)
     # empty so far: refine around the least violating candidates, then take the closest feasible one
     for step in (0.08, 0.03, 0.01):
         best = np.argsort(check, kind="stable")[:12]

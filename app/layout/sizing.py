@@ -177,8 +177,13 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
     # an odd support is drawn anyway, scaled up to carry what the sentence puts on it ("an elephant sitting on a
     # chair", "a cat on a hot dog"): at least SUPPORT_WIDTH_SHARE of its load's width
     for c in constraints:
-        if c.relation == Relation.ON and c.themes[0] in sizes and not priors.is_sky(entity_label[c.themes[0]]):
-            (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
+        if c.relation != Relation.ON or c.themes[0] not in sizes:
+            continue
+        (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
+        if priors.is_sky(entity_label[c.themes[0]]):  # a load on a flier ("a bottle on a bird") is at its scale
+            f = min(1.0, wb / w, hb / h)
+            sizes[c.agent] = (max(w * f, MIN_SIDE), max(h * f, MIN_SIDE))
+        else:
             f = max(1.0, SUPPORT_WIDTH_SHARE * w / wb)
             f = min(f, 0.95 * aspect / wb, 0.6 / hb)
             if f > 1.0:
