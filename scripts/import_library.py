@@ -9,8 +9,10 @@ Sources:
   ``/work/shared/data/abstract-scenes/Pngs``) for objects OpenMoji lacks as a whole body (boy, girl,
   bear) or draws differently; their line art is derived here by edge extraction. Non-commercial only.
 * Line art drawn for sketchbot (MIT, in this file): table, bench, sofa, lamp, fire hydrant, vase, microwave,
-  oven, refrigerator, sink, surfboard, parking meter, snowboard, remote, toaster, hair drier, and the five context
-  backgrounds.
+  oven, refrigerator, sink, surfboard, parking meter, snowboard, remote, toaster, hair drier; plate, pole, pan,
+  shelf, bookshelf, fence, bush, tower, clock tower, tray, carriage, counter, cabinet, curtain, bridge, hay bale,
+  cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net (and second pictures: wall shelf,
+  rail fence, table lamp); and the five context backgrounds.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
@@ -68,9 +70,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "ship": (["steamer", "liner", "ferry"], ["vehicle", "sea"], ["om:1F6A2", "om:1F6F3"]),
     "bottle": (["flask"], ["drink", "kitchen"], ["om:E0CB", "om:E0CC"]),
     "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690"]),
-    "car": (["automobile", "sedan", "auto", "motorcar"], ["vehicle", "road"], ["om:1F697", "om:1F699", "om:1F3CE"]),
-    "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695"]),
-    "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693"]),
+    "car": (["automobile", "sedan", "auto", "motorcar", "station wagon"], ["vehicle", "road"],
+            ["om:1F697", "om:1F699", "om:1F3CE"]),
+    "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696"]),
+    "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694"]),
     "cat": (["kitten", "kitty", "feline", "tomcat"], ["animal", "pet"], ["om:1F408", "om:1F408-200D-2B1B", "as:a_1s"]),
     "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141"]),
     "cow": (["calf", "bull", "ox", "cattle", "heifer"], ["animal", "farm"], ["om:1F404", "om:1F402"]),
@@ -98,8 +101,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s"]),
-    "moon": (["crescent"], ["sky"], ["om:1F319"]),
-    "star": ([], ["sky"], ["om:2B50"]),
+    "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315"]),
+    "star": ([], ["sky"], ["om:2B50", "om:1F31F"]),
     "rainbow": ([], ["sky"], ["om:1F308"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
     "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s"]),
@@ -119,7 +122,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
     "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
-    "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453"]),
+    "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s"]),
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s"]),
@@ -142,7 +145,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s"]),
     # --- COCO scene objects ---
     "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF"]),
-    "lamp": (["floor lamp", "standard lamp", "light"], ["furniture", "indoor"], ["sb:lamp"]),
+    "lamp": (["floor lamp", "standard lamp", "light", "table lamp", "desk lamp"], ["furniture", "indoor"],
+             ["sb:lamp", "sb:table lamp"]),
     "bench": (["park bench"], ["furniture", "park"], ["sb:bench"]),
     "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD"]),
     "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1"]),
@@ -158,9 +162,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "zebra": ([], ["animal", "zoo"], ["om:1F993"]),
     "tiger": ([], ["animal", "zoo"], ["om:1F405"]),
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412"]),
-    "camel": (["dromedary"], ["animal", "zoo"], ["om:1F42A"]),
+    "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998"]),
-    "deer": (["stag", "doe"], ["animal"], ["om:1F98C"]),
+    "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413"]),
@@ -168,8 +172,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422"]),
-    "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420"]),
-    "whale": ([], ["animal", "sea"], ["om:1F40B"]),
+    "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
+    "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433"]),
     "dolphin": ([], ["animal", "sea"], ["om:1F42C"]),
     "shark": ([], ["animal", "sea"], ["om:1F988"]),
     "crab": ([], ["animal", "sea"], ["om:1F980"]),
@@ -181,33 +185,33 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tractor": ([], ["vehicle", "farm"], ["om:1F69C"]),
     "ambulance": ([], ["vehicle", "road"], ["om:1F691"]),
     "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"], ["om:1F692"]),
-    "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A"]),
+    "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B"]),
     "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
     "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9"]),
     "skis": (["ski"], ["sport"], ["om:1F3BF"]),
-    "traffic light": (["traffic signal", "stoplight"], ["road"], ["om:1F6A6"]),
+    "traffic light": (["traffic signal", "stoplight"], ["road"], ["om:1F6A6", "om:1F6A5"]),
     "stop sign": ([], ["road"], ["om:1F6D1"]),
     "fountain": ([], ["city"], ["om:26F2"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
     "cactus": ([], ["plant"], ["om:1F335"]),
-    "mushroom": (["toadstool"], ["plant"], ["om:1F344"]),
+    "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
-    "castle": (["palace", "fortress"], ["building"], ["om:1F3F0"]),
-    "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2"]),
+    "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
+    "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2", "om:1F3EC"]),
     "school": ([], ["building"], ["om:1F3EB"]),
     "hospital": ([], ["building"], ["om:1F3E5"]),
-    "mountain": (["hill"], ["landscape"], ["om:26F0"]),
+    "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4"]),
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8"]),
-    "snowman": ([], ["winter"], ["om:2603"]),
+    "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1"]),
     "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"], ["om:1F392"]),
-    "handbag": (["purse", "bag"], ["clothing", "bag"], ["om:1F45C"]),
+    "handbag": (["purse", "bag"], ["clothing", "bag"], ["om:1F45C", "om:1F45D"]),
     "suitcase": (["luggage"], ["bag"], ["om:1F9F3"]),
     "tie": (["necktie"], ["clothing"], ["om:1F454"]),
     "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7"]),
     "banana": ([], ["food", "fruit"], ["om:1F34C"]),
-    "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A"]),
+    "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0"]),
     "pear": ([], ["food", "fruit"], ["om:1F350"]),
     "grapes": (["grape"], ["food", "fruit"], ["om:1F347"]),
     "strawberry": ([], ["food", "fruit"], ["om:1F353"]),
@@ -216,8 +220,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "carrot": ([], ["food", "vegetable"], ["om:1F955"]),
     "sandwich": ([], ["food"], ["om:1F96A"]),
     "donut": (["doughnut"], ["food"], ["om:1F369"]),
-    "bread": (["loaf"], ["food"], ["om:1F35E"]),
-    "ice cream": (["icecream"], ["food"], ["om:1F368"]),
+    "bread": (["loaf", "baguette"], ["food"], ["om:1F35E", "om:1F956", "om:E0CA"]),
+    "ice cream": (["icecream", "ice cream cone", "soft serve", "waffle cone"], ["food"], ["om:1F368", "om:1F366"]),
     "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375"]),
     "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377"]),
     "teapot": ([], ["kitchen"], ["om:1FAD6"]),
@@ -227,9 +231,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A"]),
     "scissors": ([], ["tool", "office"], ["om:2702"]),
     "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB"]),
-    "keyboard": ([], ["electronics"], ["om:2328"]),
-    "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile"], ["electronics"], ["om:1F4F1"]),
-    "camera": ([], ["electronics"], ["om:1F4F7"]),
+    "keyboard": ([], ["electronics"], ["om:2328", "om:E1D1"]),
+    "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
+                   ["om:1F4F1"]),
+    "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8"]),
     "radio": ([], ["electronics"], ["om:1F4FB"]),
     "guitar": ([], ["music"], ["om:1F3B8"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
@@ -239,7 +244,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2"]),
-    "wheelchair": ([], ["vehicle"], ["om:1F9BD"]),
+    "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
                      ["sb:fire hydrant"]),
@@ -260,6 +265,92 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hair drier": (["hair dryer", "hairdryer", "hairdrier", "blow dryer", "blow drier", "blowdryer"],
                    ["bathroom", "indoor"], ["sb:hair drier"]),
     "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5"]),
+    # --- the "Scene fidelity" issue: nouns of COCO captions that had no picture, most frequent first ---
+    "plate": (["dinner plate", "side plate", "platter", "saucer", "plates"], ["kitchen", "tableware"],
+              ["sb:plate", "om:1F37D"]),
+    "pole": (["post", "flagpole", "flag pole", "metal pole", "signpost pole"], ["street", "city"], ["sb:pole"]),
+    "box": (["cardboard box", "package", "parcel", "carton", "boxes"], ["indoor", "container"], ["om:1F4E6"]),
+    "net": (["tennis net", "volleyball net", "goal net"], ["sport"], ["sb:net", "om:1F945"]),
+    "pan": (["frying pan", "fry pan", "skillet", "cooking pan", "frypan"], ["kitchen"], ["sb:pan", "om:1F373"]),
+    "shelf": (["shelving", "shelving unit", "shelves", "wall shelf"], ["furniture", "indoor"],
+              ["sb:shelf", "sb:wall shelf"]),
+    "bookshelf": (["bookcase", "book shelf", "book case", "bookshelves"], ["furniture", "indoor"], ["sb:bookshelf"]),
+    "fence": (["picket fence", "fencing", "wooden fence", "rail fence"], ["garden", "farm"],
+              ["sb:fence", "sb:rail fence"]),
+    "bush": (["shrub", "shrubbery", "bushes"], ["plant", "garden"], ["sb:bush"]),
+    "flag": (["pennant", "flags"], ["outdoor"], ["om:1F6A9", "om:1F3F3"]),
+    "shoe": (["sneaker", "sneakers", "running shoe", "tennis shoe", "tennis shoes", "shoes"], ["clothing"],
+             ["om:1F45F", "om:1F45E", "om:1F97F"]),
+    "boot": (["boots", "hiking boot", "ankle boot"], ["clothing"], ["om:1F97E", "om:1F462"]),
+    "tower": (["towers", "stone tower", "watchtower", "turret"], ["building"], ["sb:tower", "om:1F5FC", "om:E205"]),
+    "clock tower": (["clocktower", "big ben"], ["building", "city"], ["sb:clock tower"]),
+    "tray": (["serving tray", "trays"], ["kitchen"], ["sb:tray"]),
+    "onion": (["onions", "red onion"], ["food", "vegetable"], ["om:1F9C5"]),
+    "wave": (["waves", "ocean wave", "sea wave"], ["sea"], ["om:1F30A"]),
+    "carriage": (["horse carriage", "horse drawn carriage", "horse-drawn carriage", "buggy", "stagecoach",
+                  "carriages"], ["vehicle", "road"], ["sb:carriage"]),
+    "pitcher": (["jug", "milk jug", "water jug", "water pitcher"], ["kitchen", "drink"], ["om:E153"]),
+    "counter": (["kitchen counter", "countertop", "counter top", "worktop", "counters"], ["kitchen", "indoor"],
+                ["sb:counter"]),
+    "paper": (["sheet of paper", "piece of paper", "papers", "page", "document"], ["office"],
+              ["om:1F4C4", "om:1F4C3"]),
+    "newspaper": (["newspapers", "news paper"], ["office"], ["om:1F4F0", "om:1F5DE"]),
+    "curtain": (["curtains", "drapes", "drape", "drapery", "shower curtain"], ["indoor"], ["sb:curtain"]),
+    "shower": (["shower head", "showerhead"], ["bathroom", "indoor"], ["om:1F6BF"]),
+    "bridge": (["arch bridge", "stone bridge", "footbridge", "bridges"], ["city", "landscape"], ["sb:bridge"]),
+    "hay bale": (["hay", "bale", "bale of hay", "hay bales", "haybale", "round bale"], ["farm"], ["sb:hay bale"]),
+    "cage": (["birdcage", "bird cage", "cages"], ["indoor", "animal"], ["sb:cage"]),
+    "egg": (["eggs", "hen egg"], ["food"], ["om:1F95A"]),
+    "celery": (["celery stalk", "celery stick", "celery sticks"], ["food", "vegetable"], ["sb:celery"]),
+    "toothpaste": (["toothpaste tube", "tube of toothpaste"], ["bathroom"], ["sb:toothpaste"]),
+    "cabinet": (["cupboard", "cabinets", "cabinetry", "kitchen cabinet", "medicine cabinet", "file cabinet",
+                 "filing cabinet"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
+    "wagon": (["toy wagon", "red wagon", "little red wagon", "wagons"], ["toy", "vehicle"], ["sb:wagon"]),
+    "church": (["chapel", "churches"], ["building"], ["om:26EA"]),
+    "traffic cone": (["safety cone", "road cone"], ["road", "street"],
+                     ["sb:traffic cone"]),
+    "sign": (["street sign", "road sign", "signboard", "signs", "signpost", "sign post"], ["road", "street", "city"],
+             ["sb:sign", "om:E094"]),
+    "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost", "light pole"],
+                     ["road", "street", "city"], ["sb:street light"]),
+    "pillow": (["cushion", "pillows", "cushions", "throw pillow"], ["indoor", "furniture"], ["sb:pillow"]),
+    "leaf": (["leaves", "maple leaf", "autumn leaf"], ["plant"], ["om:1F341", "om:1F343"]),
+    "feather": (["feathers", "quill"], ["bird"], ["om:1FAB6"]),
+    "parrot": (["macaw", "parrots"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
+    "flamingo": (["flamingos", "flamingoes"], ["animal", "bird"], ["om:1F9A9"]),
+    "peacock": (["peafowl", "peahen", "peacocks"], ["animal", "bird"], ["om:1F99A"]),
+    "goose": (["geese", "gander"], ["animal", "bird", "farm"], ["om:1FABF"]),
+    "swan": (["swans"], ["animal", "bird"], ["om:1F9A2"]),
+    "lion": (["lioness", "lions"], ["animal", "zoo"], ["om:1F981"]),
+    "frog": (["toad", "frogs"], ["animal"], ["om:1F438"]),
+    "fox": (["foxes"], ["animal"], ["om:1F98A"]),
+    "wolf": (["wolves"], ["animal"], ["om:1F43A"]),
+    "baby": (["infant", "newborn", "babies"], ["people", "person"], ["om:1F476"]),
+    "donkey": (["burro", "donkeys"], ["animal", "farm"], ["om:E001"]),
+    "bin": (["trash can", "garbage can", "trashcan", "trash bin", "garbage bin", "rubbish bin", "waste bin",
+             "wastebasket", "waste basket", "dustbin", "recycling bin"], ["indoor", "street"], ["om:1F5D1"]),
+    "tennis ball": (["tennis balls"], ["sport", "ball"], ["om:1F3BE"]),
+    "rhinoceros": (["rhino", "rhinos"], ["animal", "zoo"], ["om:1F98F"]),
+    "hippopotamus": (["hippo", "hippos"], ["animal", "zoo"], ["om:1F99B"]),
+    "leopard": (["leopards"], ["animal", "zoo"], ["om:1F406"]),
+    "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF"]),
+    "bouquet": (["bouquet of flowers", "flower bouquet", "bunch of flowers"], ["plant", "decoration"], ["om:1F490"]),
+    "cookie": (["biscuit", "cookies"], ["food"], ["om:1F36A"]),
+    "beer": (["beer mug", "beer glass", "pint of beer", "tankard"], ["drink"], ["om:1F37A"]),
+    "pancake": (["pancakes", "hotcake", "flapjack"], ["food"], ["om:1F95E"]),
+    "mango": (["mangoes", "mangos"], ["food", "fruit"], ["om:1F96D"]),
+    "chocolate": (["chocolate bar", "bar of chocolate", "candy bar"], ["food"], ["om:1F36B"]),
+    "spaghetti": (["pasta"], ["food"], ["om:1F35D"]),
+    "microphone": (["mic", "microphones"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
+    "toilet paper": (["toilet roll", "roll of toilet paper", "toilet tissue"], ["bathroom"], ["om:1F9FB"]),
+    "ferris wheel": (["big wheel", "observation wheel"], ["city", "park"], ["om:1F3A1"]),
+    "seal": (["sea lion", "seals", "sea lions"], ["animal", "sea"], ["om:1F9AD"]),
+    "log": (["logs", "firewood", "wood log"], ["camping", "landscape"], ["om:1FAB5"]),
+    "helmet": (["motorcycle helmet", "crash helmet", "helmets"], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
+    "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997"]),
+    "tablet": (["ipad", "tablet computer"], ["electronics"], ["om:E1CC"]),
+    "briefcase": (["attache case", "briefcases"], ["bag", "office"], ["om:1F4BC"]),
+    "hotel": (["hotels"], ["building", "city"], ["om:1F3E8"]),
 }
 
 NOTES = {
@@ -269,12 +360,38 @@ NOTES = {
     "bear": "OpenMoji's bear (1F43B) is a face only, so the whole-body bear comes from Abstract Scenes.",
     "fork": "OpenMoji has fork and knife together.",
     "chicken": "OpenMoji's 'chicken' (1F414) is a head only: the rooster is used.",
-    "lion": "not imported: OpenMoji's lion (1F981) is a face only.",
+    "lion": "OpenMoji's lion (1F981) is a face only and no source has a whole-body lion: the face stands in.",
+    "frog": "OpenMoji's frog (1F438) is a face only and no source has a whole-body frog: the face stands in.",
+    "fox": "OpenMoji's fox (1F98A) is a face only and no source has a whole-body fox: the face stands in.",
+    "wolf": "OpenMoji's wolf (1F43A) is a face only and no source has a whole-body wolf: the face stands in.",
+    "baby": "OpenMoji's baby (1F476) is a swaddled baby, head and shoulders: no source has a whole baby.",
+    "plate": "sb:plate is a plain plate seen at a low angle; om:1F37D is OpenMoji's 'fork and knife with plate' "
+             "(the plate from above, the main thing, with the cutlery beside it).",
+    "pan": "sb:pan is a frying pan from the side; om:1F373 ('cooking') is a frying pan from above with an egg in it.",
+    "net": "sb:net is a tennis net between its posts; om:1F945 is OpenMoji's goal net (the net in a goal frame).",
+    "shelf": "sb:shelf is a free-standing set of empty shelves, sb:wall shelf one board on two brackets.",
+    "tower": "sb:tower is a stone tower; om:1F5FC (Tokyo tower) and om:E205 (Eiffel tower) are particular towers "
+             "standing on a strip of ground.",
+    "pitcher": "om:E153 is OpenMoji's milk jug (a pitcher for pouring; the baseball pitcher is a person).",
+    "shower": "om:1F6BF is a shower head with its spray (no cubicle).",
+    "hay bale": "'hay' and 'bale' find the round bale: a bale shows the hay.",
+    "cabinet": "om:1F5C4 is a file cabinet (a cabinet of drawers).",
+    "sign": "sb:sign is a street sign on its post; om:E094 is OpenMoji's signpost (direction boards on a post). "
+            "'stop sign' keeps its own picture.",
+    "traffic cone": "'cone' alone finds the traffic cone (by word search); 'ice cream cone' is the ice cream and "
+                    "'pine cone' has no picture.",
+    "grasshopper": "om:1F997 is OpenMoji's cricket, drawn as a grasshopper (the two look alike).",
+    "leaf": "om:1F343 ('leaf fluttering in wind') has two short wind lines beside the leaf.",
+    "log": "om:1FAB5 is OpenMoji's 'wood': a cut log.",
     "boat": "the OpenMoji boats (26F5, 1F6A4, 1F6E5) stand in a patch of water; the import removes the water and "
             "closes the hull (BOAT_WATER), so a boat on a road draws no sea. The canoe (1F6F6) is unchanged.",
     "fire hydrant": "drawn for sketchbot (sb:), as are vase, microwave, oven, refrigerator, sink (a pedestal "
                     "washbasin), surfboard, parking meter, snowboard, remote, toaster and hair drier: OpenMoji has "
                     "no picture of them.",
+    "curtain": "drawn for sketchbot (sb:), as are pole, shelf, bookshelf, fence, bush, tower, clock tower, tray, "
+               "carriage (horse-drawn, without its horse), counter (a kitchen counter), cabinet, bridge, hay bale, "
+               "cage (a birdcage), celery, toothpaste, wagon (a little wagon), traffic cone, sign, street light, "
+               "pillow and net: OpenMoji has no whole picture of them.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -466,6 +583,263 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<circle {_LINE} cx="54" cy="24" r="8"/><path {_LINE} d="M50 20l8 8M50 28l8-8"/>'
         f'<path {_LINE} d="M34 34l-1 24c0 2 1 3 3 3h2c2 0 4-1 4-3l2-24"/><path {_LINE} d="M36 40h5"/>'
         f'<path {_LINE} d="M37 61c0 4-4 6-8 6s-9-2-12 0"/>',
+    ),
+    # --- drawn for the "Scene fidelity" issue: common COCO-caption nouns OpenMoji has no whole picture of ---
+    "plate": (  # a dinner plate seen at a low angle: rim, well and the plate's edge
+        '<ellipse cx="36" cy="41" rx="30" ry="10" fill="#9b9b9a"/><ellipse cx="36" cy="38" rx="30" ry="10" '
+        'fill="#ffffff"/><ellipse cx="36" cy="38" rx="18" ry="5.5" fill="#d0cfce"/>',
+        f'<ellipse {_LINE} cx="36" cy="38" rx="30" ry="10"/><path {_LINE} d="M6 38v3c0 5.5 13.4 10 30 10s30-4.5 '
+        f'30-10v-3"/><ellipse {_LINE} cx="36" cy="38" rx="18" ry="5.5"/>',
+    ),
+    "pole": (  # a plain metal pole on a foot, with a cap
+        '<path fill="#9b9b9a" d="M33 9c0-2 1.3-3 3-3s3 1 3 3v52h-6z"/><rect x="28" y="61" width="16" height="5" '
+        'fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M33 61V9c0-2 1.3-3 3-3s3 1 3 3v52"/><path {_LINE} d="M28 61h16v5H28z"/>'
+        f'<path {_LINE} d="M33 14h6"/>',
+    ),
+    "pan": (  # a frying pan, seen from the side and a little above, its handle to the right
+        '<path fill="#3f3f3f" d="M6 31c0 6 1.5 11 4.5 13.5C14.5 48 21 49 28 49s13.5-1 17.5-4.5C48.5 42 50 37 50 31z"/>'
+        '<ellipse cx="28" cy="31" rx="22" ry="7" fill="#9b9b9a"/>'
+        '<path fill="#6a462f" d="M49 34l16.5-6.5c1.5-.6 3 0 3.4 1.4s-.3 2.8-1.8 3.4L51 39z"/>',
+        f'<path {_LINE} d="M6 31c0 6 1.5 11 4.5 13.5C14.5 48 21 49 28 49s13.5-1 17.5-4.5C48.5 42 50 37 50 31"/>'
+        f'<ellipse {_LINE} cx="28" cy="31" rx="22" ry="7"/>'
+        f'<path {_LINE} d="M49.5 34l16-6.5c1.5-.6 3 0 3.4 1.4s-.3 2.8-1.8 3.4L51 39"/>',
+    ),
+    "shelf": (  # a free-standing set of shelves seen from a little above: three open compartments, deep inside
+        '<rect x="15" y="4" width="42" height="58" fill="#a57939"/>'
+        + "".join(f'<path fill="#d0cfce" d="M18 {y}h36l-4 4v7H22v-7z"/><path fill="#9b9b9a" d="M18 {y}l4 4v9l-4 '
+                  f'3zM54 {y}l-4 4v9l4 3z"/>' for y in (7, 25, 43))
+        + '<rect x="17" y="62" width="5" height="3" fill="#3f3f3f"/><rect x="50" y="62" width="5" height="3" '
+        'fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M15 4h42v58H15z"/>'
+        + "".join(f'<path {_LINE} d="M18 {y}h36v14H18zM22 {y + 4}h28v7H22zM18 {y}l4 4M54 {y}l-4 4M18 {y + 14}l4-3M54 '
+                  f'{y + 14}l-4-3"/>' for y in (7, 25, 43))
+        + f'<path {_LINE} d="M17 62v3h5v-3M50 62v3h5v-3"/>',
+    ),
+    "wall shelf": (  # one board on two brackets, as fixed to a wall
+        '<rect x="6" y="28" width="60" height="6" fill="#a57939"/>'
+        '<path fill="#3f3f3f" d="M14 34h5v3l8 8v4h-3L14 39z"/><path fill="#3f3f3f" d="M58 34h-5v3l-8 8v4h3l10-10z"/>',
+        f'<path {_LINE} d="M6 28h60v6H6z"/><path {_LINE} d="M14 34v5l10 10h3v-4l-8-8v-3"/>'
+        f'<path {_LINE} d="M58 34v5L48 49h-3v-4l8-8v-3"/>',
+    ),
+    "bookshelf": (  # a bookcase: three shelves of books
+        '<rect x="12" y="6" width="48" height="54" fill="#a57939"/>'
+        '<rect x="16" y="10" width="40" height="12" fill="#6a462f"/><rect x="16" y="26" width="40" height="12" '
+        'fill="#6a462f"/><rect x="16" y="42" width="40" height="12" fill="#6a462f"/>'
+        '<rect x="17" y="12" width="5" height="10" fill="#d22f27"/><rect x="22" y="13" width="4" height="9" '
+        'fill="#61b2e4"/><rect x="26" y="11" width="5" height="11" fill="#f1b31c"/><rect x="31" y="13" width="4" '
+        'height="9" fill="#b1cc33"/><path fill="#ea5a47" d="M37 13l4-1 3 10-4 1z"/>'
+        '<rect x="17" y="29" width="4" height="9" fill="#1e50a0"/><rect x="21" y="28" width="5" height="10" '
+        'fill="#f1b31c"/><rect x="26" y="30" width="4" height="8" fill="#d22f27"/><rect x="41" y="28" width="5" '
+        'height="10" fill="#b1cc33"/><rect x="46" y="29" width="4" height="9" fill="#61b2e4"/><rect x="50" y="27" '
+        'width="5" height="11" fill="#ea5a47"/>'
+        '<rect x="17" y="44" width="5" height="10" fill="#b1cc33"/><rect x="22" y="45" width="4" height="9" '
+        'fill="#ea5a47"/><rect x="26" y="43" width="5" height="11" fill="#61b2e4"/><rect x="31" y="45" width="4" '
+        'height="9" fill="#f1b31c"/><rect x="35" y="44" width="5" height="10" fill="#d22f27"/><rect x="40" y="45" '
+        'width="4" height="9" fill="#1e50a0"/>'
+        '<rect x="14" y="60" width="5" height="4" fill="#3f3f3f"/><rect x="53" y="60" width="5" height="4" '
+        'fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M12 6h48v54H12z"/><path {_LINE} d="M16 10h40v12H16zM16 26h40v12H16zM16 42h40v12H16z"/>'
+        f'<path {_LINE} d="M17 22V12h5v10M22 22v-9h4v9M26 22V11h5v11M31 22v-9h4v9M37 13l4-1 3 10-4 1z"/>'
+        f'<path {_LINE} d="M17 38v-9h4v9M21 38V28h5v10M26 38v-8h4v8M41 38V28h5v10M46 38v-9h4v9M50 38V27h5v11"/>'
+        f'<path {_LINE} d="M17 54V44h5v10M22 54v-9h4v9M26 54V43h5v11M31 54v-9h4v9M35 54V44h5v10M40 54v-9h4v9"/>'
+        f'<path {_LINE} d="M14 60v4h5v-4M53 60v4h5v-4"/>',
+    ),
+    "fence": (  # a wooden picket fence: five pointed pickets on two rails
+        '<rect x="4" y="28" width="64" height="5" fill="#6a462f"/><rect x="4" y="48" width="64" height="5" '
+        'fill="#6a462f"/>'
+        + "".join(f'<path fill="#a57939" d="M{x} 62V22l4-6 4 6v40z"/>' for x in (6, 19, 32, 45, 58)),
+        "".join(f'<path {_LINE} d="M{x} 62V22l4-6 4 6v40z"/>' for x in (6, 19, 32, 45, 58))
+        + "".join(f'<path {_LINE} d="M{x} 28h5M{x} 33h5M{x} 48h5M{x} 53h5"/>' for x in (14, 27, 40, 53))
+        + f'<path {_LINE} d="M6 28H4v5h2M6 48H4v5h2M66 28h2v5h-2M66 48h2v5h-2"/>',
+    ),
+    "rail fence": (  # a post-and-rail fence: three posts, two rails
+        '<rect x="4" y="26" width="64" height="6" fill="#a57939"/><rect x="4" y="42" width="64" height="6" '
+        'fill="#a57939"/>'
+        + "".join(f'<rect x="{x}" y="18" width="7" height="44" fill="#6a462f"/>' for x in (8, 32.5, 57)),
+        "".join(f'<path {_LINE} d="M{x} 62V18h7v44z"/>' for x in (8, 32.5, 57))
+        + f'<path {_LINE} d="M8 26H4v6h4M8 42H4v6h4M64 26h4v6h-4M64 42h4v6h-4"/>'
+        + f'<path {_LINE} d="M15 26h17.5M15 32h17.5M15 42h17.5M15 48h17.5"/>'
+        + f'<path {_LINE} d="M39.5 26H57M39.5 32H57M39.5 42H57M39.5 48H57"/>',
+    ),
+    "bush": (  # a round leafy shrub: its foliage over a few short stems
+        '<path fill="#6a462f" d="M29 58h14l3 6H26z"/>'
+        '<path fill="#5c9e31" d="M12 59c-5 0-8-4-7-9 1-4 4-6 7-6-2-6 2-12 8-13 1-7 7-12 14-11 4-5 12-5 16 0 6 0 11 '
+        '5 10 11 5 2 8 7 6 12 4 2 5 6 4 9-1 4-4 6-8 6z"/>'
+        '<path fill="#b1cc33" d="M25 34c2-4 6-5 9-4-3 1-5 3-6 6zM45 28c3-2 7-1 9 2-3-1-5 0-7 2zM17 47c1-3 4-4 '
+        '7-4-2 1-4 3-4 5z"/>',
+        f'<path {_LINE} d="M12 59c-5 0-8-4-7-9 1-4 4-6 7-6-2-6 2-12 8-13 1-7 7-12 14-11 4-5 12-5 16 0 6 0 11 5 10 11 '
+        f'5 2 8 7 6 12 4 2 5 6 4 9-1 4-4 6-8 6z"/><path {_LINE} d="M29 59l-3 5h20l-3-5M33 59l-1 5M39 59l1 5"/>'
+        f'<path {_LINE} d="M12 45c2 0 4 1 5 2M20 32c2 0 4 1 5 2M34 21c2 1 3 3 3 5M50 21c1 1 1 3 0 4M60 32c-1 1-2 3-1 '
+        f'5M66 44c-2 0-3 1-4 3M30 48c2-3 6-4 9-3M42 40c2-2 5-2 7 0"/>',
+    ),
+    "tower": (  # a round stone tower with battlements, arrow slits and a door
+        '<path fill="#d0cfce" d="M22 6h6v4h5V6h6v4h5V6h6v12l-4 4v42H26V22l-4-4z"/>'
+        '<path fill="#3f3f3f" d="M34 30c0-1 1-2 2-2s2 1 2 2v6h-4zM34 44c0-1 1-2 2-2s2 1 2 2v6h-4z"/>'
+        '<path fill="#6a462f" d="M31 64V58c0-3 2-5 5-5s5 2 5 5v6z"/>',
+        f'<path {_LINE} d="M22 6h6v4h5V6h6v4h5V6h6v12l-4 4v42H26V22l-4-4z"/><path {_LINE} d="M22 18h28M26 22h20"/>'
+        f'<path {_LINE} d="M34 36v-6c0-1 1-2 2-2s2 1 2 2v6zM34 50v-6c0-1 1-2 2-2s2 1 2 2v6z"/>'
+        f'<path {_LINE} d="M31 64V58c0-3 2-5 5-5s5 2 5 5v6"/><path {_LINE} d="M20 64h32"/>',
+    ),
+    "clock tower": (  # a tall brick clock tower with a spire (Big Ben-like)
+        '<path fill="#6a462f" d="M25 20L36 3l11 17z"/><rect x="24" y="20" width="24" height="5" fill="#a57939"/>'
+        '<rect x="26" y="25" width="20" height="41" fill="#f1b31c"/><circle cx="36" cy="34" r="7" fill="#ffffff"/>'
+        '<path fill="#6a462f" d="M33 66v-9c0-2 1.3-3 3-3s3 1 3 3v9z"/><rect x="33" y="43" width="6" height="6" '
+        'fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M25 20L36 3l11 17"/><path {_LINE} d="M24 20h24v5H24z"/><path {_LINE} d="M26 25v41h20V25"/>'
+        f'<circle {_LINE} cx="36" cy="34" r="7"/><path {_LINE} d="M36 34v-4.5M36 34l3 2"/>'
+        f'<path {_LINE} d="M33 43h6v6h-6z"/><path {_LINE} d="M33 66v-9c0-2 1.3-3 3-3s3 1 3 3v9"/>'
+        f'<path {_LINE} d="M22 66h28"/>',
+    ),
+    "tray": (  # a serving tray seen from the front and above: rim with two handle slots, floor, front edge
+        '<path fill="#9b9b9a" d="M14 26h44l10 16v4H4v-4z"/><path fill="#d0cfce" d="M19 29h34l6.5 10h-47z"/>'
+        '<rect x="4" y="42" width="64" height="4" fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M14 26h44l10 16H4z"/><path {_LINE} d="M19 29h34l6.5 10h-47z"/>'
+        f'<path {_LINE} d="M4 42v4h64v-4"/>'
+        f'<path {_LINE} d="M10 36l2.5-4M62 36l-2.5-4"/>',
+    ),
+    "carriage": (  # a horse-drawn carriage seen from the side (no horse): coach, driver's box, wheels, shafts
+        '<path fill="#1e50a0" d="M26 12h26c2 0 3 1 3 3v27H23V15c0-2 1-3 3-3z"/>'
+        '<rect x="29" y="16" width="8" height="9" fill="#92d3f5"/><rect x="41" y="16" width="9" height="9" '
+        'fill="#92d3f5"/><path fill="#6a462f" d="M10 30h13v12H14z"/><rect x="20" y="42" width="38" height="4" '
+        'fill="#6a462f"/><path fill="#3f3f3f" d="M2 35l12 1.5v3L2 38.5z"/>'
+        '<circle cx="49" cy="52" r="11" fill="#a57939"/><circle cx="20" cy="55" r="8" fill="#a57939"/>'
+        '<circle cx="49" cy="52" r="2.5" fill="#3f3f3f"/><circle cx="20" cy="55" r="2" fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M23 42V15c0-2 1-3 3-3h26c2 0 3 1 3 3v27"/><path {_LINE} d="M29 16h8v9h-8zM41 16h9v9h-9z"/>'
+        f'<path {_LINE} d="M39 12v30"/><path {_LINE} d="M23 30H10l4 12"/><path {_LINE} d="M14 42h44v4H20"/>'
+        f'<path {_LINE} d="M14 36.5L2 35v3.5l12 1.5"/>'
+        f'<circle {_LINE} cx="49" cy="52" r="11"/><circle {_LINE} cx="49" cy="52" r="2.5"/>'
+        f'<path {_LINE} d="M49 41v8.5M49 54.5V63M38 52h8.5M51.5 52H60"/>'
+        f'<circle {_LINE} cx="20" cy="55" r="8"/><circle {_LINE} cx="20" cy="55" r="2"/>'
+        f'<path {_LINE} d="M20 47v6M20 57v6M12 55h6M22 55h6"/>',
+    ),
+    "counter": (  # a kitchen counter: worktop over a row of drawers and cupboard doors
+        '<rect x="4" y="24" width="64" height="6" fill="#d0cfce"/><rect x="7" y="30" width="58" height="32" '
+        'fill="#a57939"/><rect x="9" y="62" width="54" height="3" fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M4 24h64v6H4z"/><path {_LINE} d="M7 30v32h58V30"/><path {_LINE} d="M9 62v3h54v-3"/>'
+        f'<path {_LINE} d="M7 38h58M26.3 30v32M45.6 30v32"/>'
+        f'<path {_LINE} d="M14 34h5M33 34h5M53 34h5M22 45v6M30 45v6M50 45v6"/>',
+    ),
+    "cabinet": (  # a wooden cupboard with two doors on short feet
+        '<rect x="12" y="6" width="48" height="5" fill="#6a462f"/><rect x="14" y="11" width="44" height="49" '
+        'fill="#a57939"/><rect x="16" y="60" width="5" height="4" fill="#3f3f3f"/><rect x="51" y="60" width="5" '
+        'height="4" fill="#3f3f3f"/>',
+        f'<path {_LINE} d="M12 6h48v5H12z"/><path {_LINE} d="M14 11v49h44V11"/><path {_LINE} d="M36 11v49"/>'
+        f'<path {_LINE} d="M18 15h14v41H18zM40 15h14v41H40z"/><path {_LINE} d="M33 33v5M39 33v5"/>'
+        f'<path {_LINE} d="M16 60v4h5v-4M51 60v4h5v-4"/>',
+    ),
+    "curtain": (  # a pair of drapes on a rod, tied back
+        '<rect x="4" y="7" width="64" height="4" fill="#6a462f"/>'
+        '<path fill="#d22f27" d="M7 11h22c-1 6-4 14-8 20 4 8 6 20 8 31H7z"/>'
+        '<path fill="#d22f27" d="M65 11H43c1 6 4 14 8 20-4 8-6 20-8 31h22z"/>'
+        '<rect x="16" y="28" width="8" height="4" rx="1" fill="#f1b31c"/><rect x="48" y="28" width="8" height="4" '
+        'rx="1" fill="#f1b31c"/>',
+        f'<path {_LINE} d="M4 7h64v4H4z"/><path {_LINE} d="M7 11h22c-1 6-4 14-8 20 4 8 6 20 8 31H7z"/>'
+        f'<path {_LINE} d="M65 11H43c1 6 4 14 8 20-4 8-6 20-8 31h22z"/>'
+        f'<path {_LINE} d="M16 28h8v4h-8zM48 28h8v4h-8z"/>'
+        f'<path {_LINE} d="M13 11v17M19 11v17M13 32v30M19 32c1 10 1 20 2 30M59 11v17M53 11v17M59 32v30M53 32c-1 10-1 '
+        f'20-2 30"/>',
+    ),
+    "bridge": (  # a stone arch bridge with a railing
+        '<path fill="#d0cfce" d="M2 30h68v34H60c0-14-10-24-24-24S12 50 12 64H2z"/>'
+        '<rect x="2" y="22" width="68" height="3" fill="#9b9b9a"/>'
+        + "".join(f'<rect x="{x}" y="22" width="3" height="8" fill="#9b9b9a"/>' for x in (2, 18, 34.5, 51, 67)),
+        f'<path {_LINE} d="M2 30h68v34H60c0-14-10-24-24-24S12 50 12 64H2z"/><path {_LINE} d="M2 35h68"/>'
+        f'<path {_LINE} d="M2 30v-8h68v8M2 25h68"/><path {_LINE} d="M18 25v5M21 25v5M34.5 25v5M37.5 25v5M51 25v5M54 '
+        f'25v5"/>',
+    ),
+    "hay bale": (  # a round bale of hay lying on its side: the rolled face in front
+        '<path fill="#f1b31c" d="M30 18h18c10 0 16 10 16 22s-6 22-16 22H30z"/>'
+        '<circle cx="30" cy="40" r="22" fill="#fcea2b"/>',
+        f'<path {_LINE} d="M30 18h18c10 0 16 10 16 22s-6 22-16 22H30"/><circle {_LINE} cx="30" cy="40" r="22"/>'
+        f'<path {_LINE} d="M30 40c0-2 2-3 4-2s3 4 1 6-6 2-8-1-1-8 3-9 10 1 11 6-1 11-6 13-13 1-15-5 0-15 6-17"/>'
+        f'<path {_LINE} d="M40 24h12M44 34h14M42 48h14M40 56h10"/>',
+    ),
+    "cage": (  # a round-topped birdcage: bars, base, hanging ring
+        '<circle cx="36" cy="6" r="3" fill="#f1b31c"/>'
+        '<path fill="#ffffff" d="M16 30c0-11 9-20 20-20s20 9 20 20v26H16z"/>'
+        '<rect x="12" y="56" width="48" height="6" fill="#f1b31c"/><rect x="14" y="29" width="44" height="3" '
+        'fill="#f1b31c"/>',
+        f'<circle {_LINE} cx="36" cy="6" r="3"/><path {_LINE} d="M16 56V30c0-11 9-20 20-20s20 9 20 20v26"/>'
+        f'<path {_LINE} d="M12 56h48v6H12z"/><path {_LINE} d="M14 29h44v3H14z"/>'
+        f'<path {_LINE} d="M23 32v24M29.5 32v24M36 32v24M42.5 32v24M49 32v24"/>'
+        f'<path {_LINE} d="M22 29c0-6 2-12 6-16M36 29V10M50 29c0-6-2-12-6-16"/>',
+    ),
+    "celery": (  # a bunch of celery: three ribbed stalks joined at the root, leafy tops
+        '<path fill="#b1cc33" d="M28 66c-6-1-9-4-9-9l-4-33h8l5 33zM32 66c-2-1-3-3-3-6V20h9v40c0 3-1 5-4 6zM41 66c3-1 '
+        '5-3 5-6l5-36h8l-4 33c0 5-4 8-14 9z"/>'
+        '<path fill="#5c9e31" d="M18 26l-7-2 3-4-5-4 6-2-1-6 6 2 3-5 3 5 5-2-1 6 5 3-5 3 2 5zM33 22l-6-4 4-3-4-5 5-1 '
+        '1-6 4 4 4-4 1 6 5 1-4 5 4 3-6 4zM55 26l-7-1 2-5-5-3 5-3-1-6 5 2 3-5 3 5 6-2-1 6 6 2-5 4 3 4z"/>',
+        f'<path {_LINE} d="M15.1 25L19 57c0 5 3 8 9 9M23.2 25.5L28 57M29 19.5V60c0 3 1 5 3 6M38 21.5V60c0 3-1 5-4 6'
+        f'M50.8 25.2L46 60c0 3-2 5-5 6M58.8 25.2L55 57c0 5-4 8-14 9"/><path {_LINE} d="M28 66h13"/>'
+        f'<path {_LINE} d="M18 26l-7-2 3-4-5-4 6-2-1-6 6 2 3-5 3 5 5-2-1 6 5 3-5 3 2 5zM33 22l-6-4 4-3-4-5 5-1 1-6 4 '
+        f'4 4-4 1 6 5 1-4 5 4 3-6 4zM55 26l-7-1 2-5-5-3 5-3-1-6 5 2 3-5 3 5 6-2-1 6 6 2-5 4 3 4z"/>'
+        f'<path {_LINE} d="M33.5 26v34"/>',
+    ),
+    "toothpaste": (  # a tube of toothpaste with its cap, a striped worm of paste coming out
+        '<rect x="4" y="24" width="6" height="24" fill="#d0cfce"/><path fill="#ffffff" d="M10 24l36 5v14l-36 5z"/>'
+        '<path fill="#61b2e4" d="M10 32l36 2.5v3L10 40z"/><path fill="#ffffff" d="M46 29l6 4v6l-6 4z"/>'
+        '<rect x="52" y="32" width="5" height="8" fill="#d22f27"/>'
+        '<path fill="#ffffff" d="M57 33c6-1 10 1 10 5s-5 5-10 3v-3c4 1 6 0 6-1s-3-1-6-1z"/>',
+        f'<path {_LINE} d="M4 24h6v24H4z"/><path {_LINE} d="M10 24l36 5v14l-36 5"/><path {_LINE} d="M10 32l36 2.5M10 '
+        f'40l36-2.5"/><path {_LINE} d="M46 29l6 4v6l-6 4"/><path {_LINE} d="M52 32h5v8h-5z"/>'
+        f'<path {_LINE} d="M57 33c6-1 10 1 10 5s-5 5-10 3"/><path {_LINE} d="M57 38c3 0 6 0 6-1"/>'
+        f'<path {_LINE} d="M6 28v16"/>',
+    ),
+    "wagon": (  # a little red wagon: an open box bed on four wheels, a pull handle
+        '<path fill="#d22f27" d="M8 26h46l-3 18H11z"/><rect x="6" y="24" width="50" height="4" fill="#ea5a47"/>'
+        '<path fill="#3f3f3f" d="M52 38l10-16 2.6 1.6-10 16z"/><rect x="59" y="18" width="10" height="4" rx="2" '
+        'fill="#3f3f3f"/><circle cx="18" cy="50" r="7" fill="#3f3f3f"/><circle cx="44" cy="50" r="7" '
+        'fill="#3f3f3f"/><circle cx="18" cy="50" r="2.5" fill="#d0cfce"/><circle cx="44" cy="50" r="2.5" '
+        'fill="#d0cfce"/>',
+        f'<path {_LINE} d="M8 28l3 16h40l3-16"/><path {_LINE} d="M6 24h50v4H6z"/>'
+        f'<path {_LINE} d="M52.5 38.5l10-16 2.1 1.3-10 16z"/>'
+        f'<path {_LINE} d="M61 18h6c1 0 2 1 2 2s-1 2-2 2h-6c-1 0-2-1-2-2s1-2 2-2z"/>'
+        f'<circle {_LINE} cx="18" cy="50" r="7"/><circle {_LINE} cx="44" cy="50" r="7"/>'
+        f'<circle {_LINE} cx="18" cy="50" r="2.5"/><circle {_LINE} cx="44" cy="50" r="2.5"/>',
+    ),
+    "traffic cone": (  # an orange traffic cone with two white bands on a square foot
+        '<path fill="#e27022" d="M32 8c0-1 1-2 2-2h4c1 0 2 1 2 2l11 48H21z"/>'
+        '<path fill="#ffffff" d="M28 24h16l2 9H26zM24.4 40h23.2l2 9H22.4z"/><rect x="12" y="56" width="48" height="6" '
+        'rx="1" fill="#e27022"/>',
+        f'<path {_LINE} d="M21 56L32 8c0-1 1-2 2-2h4c1 0 2 1 2 2l11 48"/><path {_LINE} d="M28 24h16M26 33h20M24.4 '
+        f'40h23.2M22.4 49h27.2"/>'
+        f'<path {_LINE} d="M13 56h46c.6 0 1 .4 1 1v4c0 .6-.4 1-1 1H13c-.6 0-1-.4-1-1v-4c0-.6.4-1 1-1z"/>',
+    ),
+    "street light": (  # a street lamp: a tall post, an arm curving over, the lamp hanging from it
+        '<path fill="#3f3f3f" d="M15 62V17c0-8 6-13 14-13h17v6H29c-4 0-7 3-7 7v45z"/>'
+        '<rect x="11" y="62" width="15" height="4" fill="#3f3f3f"/><path fill="#9b9b9a" d="M38 8h16l5 9H33z"/>'
+        '<path fill="#fcea2b" d="M36 17h20c0 3.5-4.5 6-10 6s-10-2.5-10-6z"/>',
+        f'<path {_LINE} d="M15 62V17c0-8 6-13 14-13h17v6H29c-4 0-7 3-7 7v45"/><path {_LINE} d="M11 62h15v4H11z"/>'
+        f'<path {_LINE} d="M38 8h16l5 9H33z"/><path {_LINE} d="M36 17c0 3.5 4.5 6 10 6s10-2.5 10-6"/>',
+    ),
+    "pillow": (  # a plump pillow with its corners pulled out
+        '<path fill="#ffffff" d="M8 20c9 3 47 3 56 0-3 9-3 23 0 32-9-3-47-3-56 0 3-9 3-23 0-32z"/>',
+        f'<path {_LINE} d="M8 20c9 3 47 3 56 0-3 9-3 23 0 32-9-3-47-3-56 0 3-9 3-23 0-32z"/>'
+        f'<path {_LINE} d="M14 26c4 2 7 5 8 8M58 26c-4 2-7 5-8 8M14 46c4-2 7-5 8-8M58 46c-4-2-7-5-8-8"/>',
+    ),
+    "sign": (  # a street sign: a green board with a white border and two lines of lettering, on a post
+        '<rect x="33" y="30" width="6" height="32" fill="#9b9b9a"/><rect x="28" y="62" width="16" height="4" '
+        'fill="#3f3f3f"/><rect x="10" y="8" width="52" height="24" rx="2" fill="#5c9e31"/>'
+        '<rect x="20" y="15" width="32" height="3" fill="#ffffff"/><rect x="24" y="22" width="24" height="3" '
+        'fill="#ffffff"/>',
+        f'<rect {_LINE} x="10" y="8" width="52" height="24" rx="2"/><rect {_LINE} x="13" y="11" width="46" height="18" '
+        f'rx="1"/><path {_LINE} d="M20 16.5h32M24 23.5h24"/><path {_LINE} d="M33 32v30M39 32v30"/>'
+        f'<path {_LINE} d="M28 62h16v4H28z"/>',
+    ),
+    "table lamp": (  # a small lamp for a table: a shade on a short stem and a round foot
+        '<path fill="#fcea2b" d="M24 12h24l8 22H16z"/><rect x="34" y="34" width="4" height="18" fill="#9b9b9a"/>'
+        '<path fill="#3f3f3f" d="M24 60c0-5 5-8 12-8s12 3 12 8z"/>',
+        f'<path {_LINE} d="M24 12h24l8 22H16z"/><path {_LINE} d="M34 34v18M38 34v18"/>'
+        f'<path {_LINE} d="M24 60c0-5 5-8 12-8s12 3 12 8z"/>',
+    ),
+    "net": (  # a tennis net between two posts: white top band over a mesh
+        '<rect x="4" y="22" width="6" height="42" fill="#3f3f3f"/><rect x="62" y="22" width="6" height="42" '
+        'fill="#3f3f3f"/><rect x="10" y="28" width="52" height="22" fill="#ffffff"/><rect x="10" y="23" width="52" '
+        'height="5" fill="#ffffff"/>',
+        f'<path {_LINE} d="M4 64V22h6v42zM62 64V22h6v42z"/><path {_LINE} d="M10 23h52v5H10z"/>'
+        f'<path {_LINE} d="M10 28v22h52V28"/><path {_LINE} d="M10 35.3h52M10 42.6h52"/>'
+        + "".join(f'<path {_LINE} d="M{x} 28v22"/>' for x in (18.7, 27.3, 36, 44.7, 53.3)),
     ),
 }
 
@@ -695,8 +1069,11 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "sketchbot drawings MIT. See ATTRIBUTION.md.", "",
         "Curation notes (pictures chosen by looking at a contact sheet, `--contact-sheet`):", "",
         *[f"- {k}: {v}" for k, v in NOTES.items()],
-        "- not imported (no picture that shows the whole object): lion, frog, fox, wolf (OpenMoji draws faces only),",
-        "  kite surfer.",
+        "- not imported (no picture that shows the whole object): kite surfer.",
+        "- looked at and left out: lettuce (1F96C), green salad (1F957) and stadium (1F3DF), whose line art does not",
+        "  show the thing; the Abstract Scenes tennis ball (t_5s), whose line art is a plain circle; the words tank,",
+        "  trunk, rack and wheel, each of which names several different things (a fish tank or a tank; a steering",
+        "  wheel or a tyre).",
         "",
     ]
     (out / "README.md").write_text("\n".join(readme), encoding="utf-8")
