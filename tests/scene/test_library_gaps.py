@@ -30,7 +30,36 @@ DRAWN = {
     "remote": ("remote control", "tv remote", "remotes"),
     "toaster": ("bread toaster", "toasters"),
     "hair drier": ("hair dryer", "hairdryer", "blow dryer"),
+    # drawn for the "Scene fidelity" issue (nouns of COCO captions that had no picture)
+    "plate": ("dinner plate", "plates", "saucer"),
+    "pole": ("post", "poles", "flagpole"),
+    "pan": ("frying pan", "skillet", "pans"),
+    "shelf": ("shelves", "shelving"),
+    "bookshelf": ("bookcase", "book shelf", "bookshelves"),
+    "fence": ("picket fence", "fences", "fencing"),
+    "bush": ("shrub", "bushes", "shrubs"),
+    "tower": ("towers", "stone tower"),
+    "clock tower": ("clocktower", "big ben", "clock towers"),
+    "tray": ("serving tray", "trays"),
+    "carriage": ("horse drawn carriage", "horse-drawn carriage", "carriages"),
+    "counter": ("kitchen counter", "countertop", "counters"),
+    "cabinet": ("cupboard", "cabinets", "kitchen cabinet"),
+    "curtain": ("curtains", "drapes", "shower curtain"),
+    "bridge": ("bridges", "footbridge"),
+    "hay bale": ("hay", "bale", "hay bales"),
+    "cage": ("birdcage", "bird cage", "cages"),
+    "celery": ("celery stalk", "celery sticks"),
+    "toothpaste": ("toothpaste tube", "tube of toothpaste"),
+    "wagon": ("toy wagon", "red wagon", "wagons"),
+    "traffic cone": ("cone", "traffic cones", "safety cone"),
+    "sign": ("street sign", "road sign", "signs"),
+    "street light": ("streetlight", "lamp post", "lamppost", "street lamp"),
+    "pillow": ("cushion", "pillows", "cushions"),
+    "net": ("tennis net", "nets"),
 }
+#: Second pictures drawn for sketchbot (asset id -> label).
+DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "fence",
+                      "sketchbot-table-lamp": "lamp"}
 
 #: The 80 COCO categories, as COCO names them: every one has a picture (the held-out material is COCO's).
 COCO_CATEGORIES = (
@@ -125,6 +154,18 @@ def test_drawn_pictures_are_closed_line_art_over_a_solid_silhouette(library: Emb
     assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
     assert sil.sum() > 2.0 * ink.sum()  # filled, so an object in front hides what is behind it
     assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+
+
+@pytest.mark.parametrize("aid", sorted(DRAWN_ALTERNATIVES))
+def test_drawn_second_pictures_are_closed_line_art_and_reached_by_replace(library: EmbeddedLibrary, aid: str) -> None:
+    label = DRAWN_ALTERNATIVES[aid]
+    keys = [c.key for c in library.search(label)]
+    assert aid in keys[1:]  # not the default: "replace the ..." walks to it
+    cut = _cutout(library, aid)
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert (ink & ~sil).sum() < 0.02 * ink.sum()
+    assert sil.sum() > 2.0 * ink.sum()
+    assert _outlined_fraction(cut) > 0.97
 
 
 @pytest.mark.parametrize("aid", BOATS)
