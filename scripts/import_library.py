@@ -11,8 +11,8 @@ Sources:
 * Line art drawn for sketchbot (MIT, in this file): table, bench, sofa, lamp, fire hydrant, vase, microwave,
   oven, refrigerator, sink, surfboard, parking meter, snowboard, remote, toaster, hair drier; plate, pole, pan,
   shelf, bookshelf, fence, bush, tower, clock tower, tray, carriage, counter, cabinet, curtain, bridge, hay bale,
-  cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net (and second pictures: wall shelf,
-  rail fence, table lamp); and the five context backgrounds.
+  cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net, pram, license plate, cutting
+  board, urinal (and second pictures: wall shelf, rail fence, table lamp); and the five context backgrounds.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
@@ -287,8 +287,15 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tray": (["serving tray", "trays"], ["kitchen"], ["sb:tray"]),
     "onion": (["onions", "red onion"], ["food", "vegetable"], ["om:1F9C5"]),
     "wave": (["waves", "ocean wave", "sea wave"], ["sea"], ["om:1F30A"]),
-    "carriage": (["horse carriage", "horse drawn carriage", "horse-drawn carriage", "buggy", "stagecoach",
-                  "carriages"], ["vehicle", "road"], ["sb:carriage"]),
+    "carriage": (["horse carriage", "horse drawn carriage", "horse-drawn carriage", "stagecoach", "carriages"],
+                 ["vehicle", "road"], ["sb:carriage"]),
+    "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "baby stroller", "perambulator", "prams"],
+             ["vehicle", "people"], ["sb:pram"]),
+    "license plate": (["licence plate", "number plate", "registration plate", "license plates"], ["vehicle", "road"],
+                      ["sb:license plate"]),
+    "cutting board": (["chopping board", "cutting boards", "breadboard", "bread board"], ["kitchen"],
+                      ["sb:cutting board"]),
+    "urinal": (["urinals"], ["bathroom", "indoor"], ["sb:urinal"]),
     "pitcher": (["jug", "milk jug", "water jug", "water pitcher"], ["kitchen", "drink"], ["om:E153"]),
     "counter": (["kitchen counter", "countertop", "counter top", "worktop", "counters"], ["kitchen", "indoor"],
                 ["sb:counter"]),
@@ -391,7 +398,7 @@ NOTES = {
     "curtain": "drawn for sketchbot (sb:), as are pole, shelf, bookshelf, fence, bush, tower, clock tower, tray, "
                "carriage (horse-drawn, without its horse), counter (a kitchen counter), cabinet, bridge, hay bale, "
                "cage (a birdcage), celery, toothpaste, wagon (a little wagon), traffic cone, sign, street light, "
-               "pillow and net: OpenMoji has no whole picture of them.",
+               "pillow, net, pram, license plate, cutting board and urinal: OpenMoji has no whole picture of them.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -840,6 +847,50 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M4 64V22h6v42zM62 64V22h6v42z"/><path {_LINE} d="M10 23h52v5H10z"/>'
         f'<path {_LINE} d="M10 28v22h52V28"/><path {_LINE} d="M10 35.3h52M10 42.6h52"/>'
         + "".join(f'<path {_LINE} d="M{x} 28v22"/>' for x in (18.7, 27.3, 36, 44.7, 53.3)),
+    ),
+    "cutting board": (  # a wooden chopping board with a handle, seen from the front and a little above
+        '<path fill="#6a462f" d="M4 44h50v2c0 2-1 3-3 3H7c-2 0-3-1-3-3z"/>'
+        '<path fill="#a57939" d="M7 22h44c2 0 3 1 3 3v19H4V25c0-2 1-3 3-3z"/>'
+        '<path fill="#a57939" d="M54 28h8c3 0 5 2 5 5v2c0 3-2 5-5 5h-8z"/>'
+        '<circle cx="61" cy="34" r="2" fill="#ffffff"/>',
+        f'<path {_LINE} d="M7 22h44c2 0 3 1 3 3v21c0 2-1 3-3 3H7c-2 0-3-1-3-3V25c0-2 1-3 3-3z"/>'
+        f'<path {_LINE} d="M4 44h50"/>'
+        f'<path {_LINE} d="M54 28h8c3 0 5 2 5 5v2c0 3-2 5-5 5h-8"/><circle {_LINE} cx="61" cy="34" r="2"/>'
+        f'<path {_LINE} d="M12 29c8-1 18 1 26 0M16 36c8-1 16 1 24 0"/>',
+    ),
+    "license plate": (  # a car's number plate: "AB 123"
+        '<rect x="4" y="22" width="64" height="28" rx="4" fill="#ffffff"/><rect x="7" y="25" width="7" height="22" '
+        'rx="1" fill="#1e50a0"/>',
+        f'<rect {_LINE} x="4" y="22" width="64" height="28" rx="4"/><path {_LINE} d="M14 25v22"/>'
+        f'<path {_LINE} d="M18 43l3.5-14h1l3.5 14M19.5 38h5"/>'
+        f'<path {_LINE} d="M29 29v14h4.5c2 0 3.5-1.5 3.5-3.5S35.5 36 33.5 36H29h4c1.8 0 3-1.3 3-3.5S34.8 29 '
+        f'33 29z"/>'
+        f'<path {_LINE} d="M43 31.5l3-2.5v14"/>'
+        f'<path {_LINE} d="M50 31.5c.5-1.5 2-2.5 3.5-2.5 2 0 3.5 1.5 3.5 3.5 0 4-7 6.5-7 10.5h7"/>'
+        f'<path {_LINE} d="M60 29h6l-3.5 5c2 0 3.5 1.5 3.5 4.5S64.5 43 62.5 43c-1.5 0-2.5-1-3-2"/>',
+    ),
+    "pram": (  # a baby carriage: a deep body with its hood up, a push handle, four wheels (two seen)
+        '<path fill="#61b2e4" d="M10 30h38c0 10-8 16-19 16S10 40 10 30z"/>'
+        '<path fill="#1e50a0" d="M10 30c0-10 7-18 18-18v18z"/>'
+        '<path fill="#3f3f3f" d="M46.6 31.2l10-15 2.5 1.7-10 15zM20 44.5l3 .6-2.4 9-3-.6zM37 44.5l-3 .6 2.4 9 3-.6z"/>'
+        '<rect x="54" y="12" width="10" height="4" rx="2" fill="#3f3f3f"/>'
+        '<circle cx="18" cy="58" r="6" fill="#3f3f3f"/><circle cx="40" cy="58" r="6" fill="#3f3f3f"/>'
+        '<circle cx="18" cy="58" r="2" fill="#d0cfce"/><circle cx="40" cy="58" r="2" fill="#d0cfce"/>',
+        f'<path {_LINE} d="M10 30h38c0 10-8 16-19 16S10 40 10 30z"/><path {_LINE} d="M10 30c0-10 7-18 18-18v18"/>'
+        f'<path {_LINE} d="M46.6 31.2l10-15 2.5 1.7-10 15M20 44.5l-2.4 9.5M23 45.1l-2.4 8.9M37 44.5l2.4 9.5M34 '
+        f'45.1l2.4 8.9"/><path {_LINE} d="M56 12h6c1 0 2 1 2 2s-1 2-2 2h-6c-1 0-2-1-2-2s1-2 2-2z"/>'
+        f'<circle {_LINE} cx="18" cy="58" r="6"/><circle {_LINE} cx="40" cy="58" r="6"/>'
+        f'<circle {_LINE} cx="18" cy="58" r="2"/><circle {_LINE} cx="40" cy="58" r="2"/>',
+    ),
+    "urinal": (  # a wall-hung urinal: a tall white bowl, its basin, the flush pipe above
+        '<rect x="33" y="3" width="6" height="8" fill="#9b9b9a"/><rect x="29" y="5" width="14" height="3" rx="1" '
+        'fill="#9b9b9a"/>'
+        '<path fill="#ffffff" d="M24 11h24c3 0 5 2 5 5v24c0 11-7 21-17 21s-17-10-17-21V16c0-3 2-5 5-5z"/>'
+        '<path fill="#d0cfce" d="M28 30h16c1 0 2 1 2 2v6c0 7-4 13-10 13s-10-6-10-13v-6c0-1 1-2 2-2z"/>',
+        f'<path {_LINE} d="M33 11V3h6v8"/><path {_LINE} d="M29 5h14v3H29z"/>'
+        f'<path {_LINE} d="M24 11h24c3 0 5 2 5 5v24c0 11-7 21-17 21s-17-10-17-21V16c0-3 2-5 5-5z"/>'
+        f'<path {_LINE} d="M28 30h16c1 0 2 1 2 2v6c0 7-4 13-10 13s-10-6-10-13v-6c0-1 1-2 2-2z"/>'
+        f'<circle {_LINE} cx="36" cy="45" r="1.5"/>',
     ),
 }
 

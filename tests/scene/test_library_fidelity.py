@@ -116,6 +116,8 @@ def test_no_new_word_draws_another_object(library: EmbeddedLibrary) -> None:
     assert library.resolve("bookcase") == "bookshelf"
     assert library.resolve("book shelf") == "bookshelf"
     assert library.resolve("microwave oven") == "microwave"
+    assert library.resolve("license plate") == "license plate"  # not a dinner plate
+    assert library.resolve("baby carriage") == "pram"  # not the horse-drawn carriage
     for vague in ("item", "food", "vegetable", "appliance", "vehicle", "equipment", "structure", "store"):
         assert library.resolve(vague) is None, vague
 

@@ -56,6 +56,10 @@ DRAWN = {
     "street light": ("streetlight", "lamp post", "lamppost", "street lamp"),
     "pillow": ("cushion", "pillows", "cushions"),
     "net": ("tennis net", "nets"),
+    "pram": ("baby carriage", "stroller", "pushchair"),
+    "license plate": ("licence plate", "number plate"),
+    "cutting board": ("chopping board", "cutting boards"),
+    "urinal": ("urinals",),
 }
 #: Second pictures drawn for sketchbot (asset id -> label).
 DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "fence",
