@@ -138,7 +138,7 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "hippopotamus": (4.0, 1.5), "leopard": (1.8, 0.7), "fire extinguisher": (0.3, 0.55), "bouquet": (0.3, 0.5),
     "cookie": (0.08, 0.08), "beer": (0.12, 0.16), "pancake": (0.18, 0.1), "mango": (0.1, 0.12),
     "chocolate": (0.08, 0.15), "spaghetti": (0.25, 0.2), "microphone": (0.2, 0.2), "toilet paper": (0.12, 0.11),
-    "ferris wheel": (40.0, 45.0), "seal": (1.6, 1.0), "log": (0.35, 0.45), "helmet": (0.3, 0.25),
+    "seal": (1.6, 1.0), "log": (0.35, 0.45), "helmet": (0.3, 0.25),
     "grasshopper": (0.06, 0.03), "tablet": (0.18, 0.25), "briefcase": (0.45, 0.35), "hotel": (20.0, 25.0),
     "pram": (1.0, 1.05), "license plate": (0.3, 0.15), "cutting board": (0.45, 0.3), "urinal": (0.4, 0.7),
 }  # fmt: skip

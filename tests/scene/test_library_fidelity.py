@@ -36,7 +36,7 @@ FREQUENT = {
     "counter": ("kitchen counter", "countertop"),
     "paper": ("papers", "piece of paper"),
     "curtain": ("curtains", "shower curtain"),
-    "shower": ("shower head",),
+    "shower": ("showerhead",),
     "bridge": ("bridges",),
     "hay bale": ("hay",),
     "cage": ("cages", "birdcage"),
@@ -60,7 +60,7 @@ FREQUENT = {
     "fox": ("foxes",),
     "wolf": ("wolves",),
     "baby": ("babies", "infant"),
-    "bin": ("trash can", "garbage can"),
+    "bin": ("trashcan", "wastebasket", "trash bin"),
     "pillow": ("cushion",),
 }
 
@@ -112,7 +112,10 @@ def test_no_new_word_draws_another_object(library: EmbeddedLibrary) -> None:
     assert library.resolve("sea lion") == "seal"  # not the lion
     assert library.resolve("station wagon") == "car"  # not the little wagon
     assert library.resolve("toilet paper") == "toilet paper"
-    assert library.resolve("ferris wheel") == "ferris wheel"
+    # a word inside a many-word name finds that label by word search: none of these may become a picture
+    for word in ("wheel", "toy", "can", "sheet", "head", "file", "bar", "roll", "wood"):
+        assert library.resolve(word) is None, word
+    assert library.resolve("board") == "surfboard"  # as before, not the cutting board
     assert library.resolve("bookcase") == "bookshelf"
     assert library.resolve("book shelf") == "bookshelf"
     assert library.resolve("microwave oven") == "microwave"

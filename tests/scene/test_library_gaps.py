@@ -48,8 +48,8 @@ DRAWN = {
     "bridge": ("bridges", "footbridge"),
     "hay bale": ("hay", "bale", "hay bales"),
     "cage": ("birdcage", "bird cage", "cages"),
-    "celery": ("celery stalk", "celery sticks"),
-    "toothpaste": ("toothpaste tube", "tube of toothpaste"),
+    "celery": (),
+    "toothpaste": ("tube of toothpaste",),
     "wagon": ("toy wagon", "red wagon", "wagons"),
     "traffic cone": ("cone", "traffic cones", "safety cone"),
     "sign": ("street sign", "road sign", "signs"),
@@ -58,7 +58,7 @@ DRAWN = {
     "net": ("tennis net", "nets"),
     "pram": ("baby carriage", "stroller", "pushchair"),
     "license plate": ("licence plate", "number plate"),
-    "cutting board": ("chopping board", "cutting boards"),
+    "cutting board": ("cutting boards",),
     "urinal": ("urinals",),
 }
 #: Second pictures drawn for sketchbot (asset id -> label).
