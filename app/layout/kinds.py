@@ -125,13 +125,13 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "bread": (0.3, 0.12), "ice cream": (0.07, 0.18), "teapot": (0.25, 0.18), "camera": (0.12, 0.08),
     "radio": (0.3, 0.18), "guitar": (0.38, 1.0), "broom": (0.3, 1.4),
     # labels added for the "Scene fidelity" issue (nouns of COCO captions that had no picture)
-    "plate": (0.27, 0.05), "pole": (0.15, 3.0), "net": (3.0, 1.0), "pan": (0.45, 0.12), "bush": (1.5, 1.0),
+    "plate": (0.27, 0.11), "pole": (0.15, 3.0), "net": (3.0, 1.0), "pan": (0.45, 0.16), "bush": (1.5, 1.0),
     "flag": (0.6, 1.0), "shoe": (0.28, 0.12), "boot": (0.28, 0.3), "tower": (8.0, 20.0),
-    "clock tower": (10.0, 40.0), "tray": (0.45, 0.08), "onion": (0.08, 0.08), "wave": (3.0, 2.0),
+    "clock tower": (10.0, 40.0), "tray": (0.45, 0.14), "onion": (0.08, 0.08), "wave": (3.0, 2.0),
     "carriage": (3.5, 2.2), "pitcher": (0.15, 0.25), "counter": (2.0, 0.9), "paper": (0.21, 0.3),
     "newspaper": (0.3, 0.4), "curtain": (1.5, 2.2), "shower": (0.3, 0.4), "bridge": (30.0, 8.0),
     "hay bale": (1.5, 1.2), "cage": (0.5, 0.6), "egg": (0.045, 0.06), "celery": (0.1, 0.35),
-    "toothpaste": (0.2, 0.05), "cabinet": (0.8, 1.2), "wagon": (1.0, 0.6), "church": (15.0, 20.0),
+    "toothpaste": (0.19, 0.08), "cabinet": (0.8, 1.2), "wagon": (1.0, 0.6), "church": (15.0, 20.0),
     "traffic cone": (0.35, 0.7), "sign": (0.8, 2.5), "street light": (1.5, 6.0), "leaf": (0.1, 0.1),
     "feather": (0.12, 0.2), "parrot": (0.35, 0.45), "flamingo": (0.6, 1.3), "peacock": (1.2, 1.2),
     "goose": (0.7, 0.8), "swan": (1.2, 1.0), "tennis ball": (0.067, 0.067), "rhinoceros": (3.5, 1.7),
@@ -140,7 +140,7 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "chocolate": (0.08, 0.15), "spaghetti": (0.25, 0.2), "microphone": (0.2, 0.2), "toilet paper": (0.12, 0.11),
     "seal": (1.6, 1.0), "log": (0.35, 0.45), "helmet": (0.3, 0.25),
     "grasshopper": (0.06, 0.03), "tablet": (0.18, 0.25), "briefcase": (0.45, 0.35), "hotel": (20.0, 25.0),
-    "pram": (1.0, 1.05), "license plate": (0.3, 0.15), "cutting board": (0.45, 0.3), "urinal": (0.4, 0.7),
+    "pram": (1.0, 1.05), "license plate": (0.3, 0.15), "cutting board": (0.4, 0.17), "urinal": (0.4, 0.7),
 }  # fmt: skip
 
 #: (width, height) in canvas heights for sky objects without clipart.
