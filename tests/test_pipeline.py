@@ -78,15 +78,15 @@ def test_it_in_an_edit_is_the_object_of_the_previous_edit(pipeline):
 
 
 def test_label_without_picture_is_reported_not_substituted(pipeline):
-    state = pipeline.create("A lion stands next to a dog.", 0)
-    assert "lion" in state.scene.missing
-    assert any("lion" in w for w in state.warnings)
+    state = pipeline.create("A unicorn stands next to a dog.", 0)  # OpenMoji's unicorn is a face only
+    assert "unicorn" in state.scene.missing
+    assert any("unicorn" in w for w in state.warnings)
     assert [o.label for o in state.scene.instances] == ["dog"]
 
 
 def test_only_unknown_objects_is_an_input_error(pipeline):
     with pytest.raises(SketchbotInputError, match="no drawable object"):
-        pipeline.create("A lion stands next to a wolf.", 0)
+        pipeline.create("A unicorn stands next to a dragon.", 0)
 
 
 def test_undo_is_not_an_edit(pipeline):
@@ -119,10 +119,10 @@ def test_the_settings_reach_the_language_stage(tmp_path):
 
 def test_the_fidelity_report_says_what_a_viewer_sees(pipeline):
     """Each relation shown or not and why, each object's visible share, each word not drawn and why."""
-    record = pipeline.record(pipeline.create("A dog sits on a lion.", 0))
+    record = pipeline.record(pipeline.create("A dog sits on a unicorn.", 0))
     report = record["fidelity"]
-    assert report["not_drawn"] == [{"word": "lion", "why": "the library has no picture of it"}]
-    assert report["relations"][0]["shown"] is False and "no picture of 'lion'" in report["relations"][0]["why"]
+    assert report["not_drawn"] == [{"word": "unicorn", "why": "the library has no picture of it"}]
+    assert report["relations"][0]["shown"] is False and "no picture of 'unicorn'" in report["relations"][0]["why"]
     assert [o["label"] for o in report["objects"]] == ["dog"] and report["objects"][0]["visible_share"] > 0.9
     state = pipeline.create(REFERENCE, 0)
     shares = {o["id"]: o["visible_share"] for o in pipeline.record(state)["fidelity"]["objects"]}
