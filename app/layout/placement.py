@@ -38,7 +38,7 @@ from app.layout.predicates import MAX_COVERED, check_relations, visible_shares
 from app.layout.priors import SpatialPriors
 from app.layout.relation_groups import LATERAL, OVERLAPPING, VERTICAL
 from app.layout.sampler import PlacedObject, PlacementParams, PlacementRequest, place_one
-from app.layout.sizing import object_sizes
+from app.layout.sizing import SIZE_GAMMA, object_sizes
 
 # VERTICAL and ground_band are read from here by tests/test_gallery.py
 __all__ = ["VERTICAL", "PlacementParams", "ground_band", "plan_layout"]
@@ -96,13 +96,20 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
                          frozenset(absent), sd.order, held)
     # Explicit relations are hard constraints, the size prior only breaks ties: the greedy placement (eq. 4.4)
     # can paint itself into a corner (a big theme placed first leaves no room for what goes under or beside
-    # it), so when a relation between drawn objects fails it is tried again with other samples and then with
-    # smaller objects; the first attempt that holds every one and hides no object wins, else the one that fails
-    # least.
+    # it), so when a relation between drawn objects fails it is tried again with other samples, then with
+    # smaller objects and with sizes compressed towards each other; the first attempt that holds every one and
+    # hides no object wins, else the one that fails least.
     best: tuple[tuple[int, int], list[LayoutObject], list] | None = None
-    for k, scale in enumerate(ATTEMPT_SCALES):
+    compressed: PlacementPlan | None = None
+    for k, (scale, gamma) in enumerate(ATTEMPTS):
         rng = np.random.default_rng(seed if k == 0 else (seed, k))
-        objects = base.scaled(scale).place(description, priors, aspect, rng, params)
+        plan = base
+        if gamma != SIZE_GAMMA:  # sizes closer together: a pair of flip flops beside a surfboard stands level
+            if compressed is None:
+                compressed = replace(base, sizes=object_sizes(description.entities, constraints, priors, aspect,
+                                                              params.max_ground_height, gamma))
+            plan = compressed
+        objects = plan.scaled(scale).place(description, priors, aspect, rng, params)
         checks = check_relations(objects, description.frames, aspect=aspect)
         failed = (sum(not c.satisfied for c in checks if c.agent not in absent and not absent.intersection(c.themes)),
                   len(hidden_objects(objects, description, absent)) + len(base.off_ground(objects, priors)))
@@ -162,9 +169,13 @@ def _overlap(a: tuple[float, ...], b: tuple[float, ...]) -> float:
     return ix * iy / max(min(a[2] * a[3], b[2] * b[3]), 1e-12)
 
 
-#: Size scales of the placement attempts (see :func:`plan_layout`): the prior's sizes, the same again with
-#: other samples, then smaller objects (more room to satisfy the relations).
-ATTEMPT_SCALES = (1.0, 1.0, 0.85, 0.85, 0.7, 0.7, 0.55)
+#: (size scale, size compression) of the placement attempts (see :func:`plan_layout`): the prior's sizes, the
+#: same again with other samples, then smaller objects (more room to satisfy the relations), then sizes closer
+#: to each other (room for relations between a large and a small object).
+#: The size compression of the last placement attempts.
+COMPRESSED_GAMMA = 0.5
+ATTEMPTS = ((1.0, SIZE_GAMMA), (1.0, SIZE_GAMMA), (0.85, SIZE_GAMMA), (0.85, SIZE_GAMMA), (0.7, SIZE_GAMMA),
+            (1.0, COMPRESSED_GAMMA), (0.7, COMPRESSED_GAMMA), (0.55, COMPRESSED_GAMMA))
 
 
 @dataclass(frozen=True)

@@ -131,14 +131,16 @@ def _ground_sizes(metres_raw: dict[str, tuple[float, float]], factor: dict[str, 
 
 
 def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], priors: SpatialPriors,
-                 aspect: float, max_ground_height: float = MAX_GROUND_HEIGHT) -> dict[str, tuple[float, float]]:
+                 aspect: float, max_ground_height: float = MAX_GROUND_HEIGHT,
+                 gamma: float = SIZE_GAMMA) -> dict[str, tuple[float, float]]:
     """(w, h) in canvas units per entity id (see the module docstring).
 
     Ground objects: typical sizes in metres, compressed by ``gamma`` (each side times sqrt(w h) ** (gamma - 1))
-    and put on one scene scale. ``gamma`` starts at :data:`SIZE_GAMMA`; when the smallest object would then be
-    drawn smaller than :data:`MIN_VISIBLE_SIDE` (a dog beside a bus, a cup on a table, a castle beside a
-    cup), ``gamma`` is lowered (bisection, down to :data:`MIN_SIZE_GAMMA`) until it is not: the ratios shrink,
-    their order is kept, the large object gives up size rather than the small one becoming a speck.
+    and put on one scene scale. ``gamma`` starts at :data:`SIZE_GAMMA` (or the ``gamma`` given); when the
+    smallest object would then be drawn smaller than :data:`MIN_VISIBLE_SIDE` (a dog beside a bus, a cup on a
+    table, a castle beside a cup), ``gamma`` is lowered (bisection, down to :data:`MIN_SIZE_GAMMA`) until it is
+    not: the ratios shrink, their order is kept, the large object gives up size rather than the small one
+    becoming a speck.
     """
     factor = {e.id: size_factor(e.properties) for e in entities}
     entity_label = {e.id: e.label for e in entities}
@@ -151,13 +153,13 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             return min(math.sqrt(w * h) for w, h in sz.values())
 
         args = (metres_raw, factor, constraints, aspect, max_ground_height)
-        sizes = _ground_sizes(*args, SIZE_GAMMA)
-        if smallest(sizes) < MIN_VISIBLE_SIDE:
+        sizes = _ground_sizes(*args, gamma)
+        if smallest(sizes) < MIN_VISIBLE_SIDE and gamma > MIN_SIZE_GAMMA:
             lo_sizes = _ground_sizes(*args, MIN_SIZE_GAMMA)
             if smallest(lo_sizes) < MIN_VISIBLE_SIDE:
                 sizes = lo_sizes
             else:
-                lo, hi = MIN_SIZE_GAMMA, SIZE_GAMMA  # invariant: lo visible, hi not
+                lo, hi = MIN_SIZE_GAMMA, gamma  # invariant: lo visible, hi not
                 for _ in range(8):
                     mid = (lo + hi) / 2
                     if smallest(_ground_sizes(*args, mid)) >= MIN_VISIBLE_SIDE:
