@@ -74,9 +74,10 @@ CLOSE = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.ON, Relation.IN, Re
 #: X r node with r here means node shares X's support or side relations: beside it ("next to a bottle"), or
 #: carrying it ("on a blanket [on a bed]").
 CARRIES = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.ON, Relation.IN})
-#: Relations an object beside X inherits from X: a shared support or side ("on the table", "left of the tree").
+#: Relations an object beside X inherits from X: a shared support, side or depth ("on the table", "left of the
+#: tree"; what X rides goes in front of the house with X).
 INHERITED = frozenset({Relation.ON, Relation.IN, Relation.UNDER, Relation.LEFT_OF, Relation.RIGHT_OF, Relation.ABOVE,
-                       Relation.BELOW})
+                       Relation.BELOW, Relation.IN_FRONT_OF, Relation.BEHIND})
 
 
 def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: dict[str, PlacedObject],
