@@ -113,6 +113,8 @@ def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: di
                         rel = Relation.NEAR  # a floor lamp beside a cat on a sofa stands by the sofa, not on it
                     if c1.relation == Relation.ON and placed[t].label.lower() in RIDEABLE and c2.relation in LATERAL:
                         rel = c2.relation  # X rides t and is beside node: node is beside t, not on it
+                    if c1.relation == Relation.ON and c2.relation in (Relation.IN_FRONT_OF, Relation.BEHIND):
+                        rel = INVERSE[c2.relation]  # X on t in front of node: node is behind t, X's carrier
                     if c2.relation == Relation.ON and node_label in RIDEABLE and c1.relation in LATERAL:
                         rel = c1.relation  # X rides / sits in node: node is beside t as X is ("a man riding a
                         # horse next to a tree": the horse is next to the tree)

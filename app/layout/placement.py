@@ -36,7 +36,7 @@ from app.layout.ground import ground_band
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject
 from app.layout.predicates import MAX_COVERED, check_relations, visible_shares
 from app.layout.priors import SpatialPriors
-from app.layout.relation_groups import LATERAL, OVERLAPPING, VERTICAL
+from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
 from app.layout.sampler import PlacedObject, PlacementParams, PlacementRequest, place_one
 from app.layout.sizing import SIZE_GAMMA, object_sizes
 
@@ -76,7 +76,8 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
             for t in c.themes:
                 related[c.agent].add(t)
                 related[t].add(c.agent)
-    low_sky = {i for c in constraints if c.relation in LATERAL and len(c.themes) == 1
+    # a flier beside, in front of or behind a ground object flies low, where it can be beside or over it
+    low_sky = {i for c in constraints if c.relation in LATERAL | DEPTH and len(c.themes) == 1
                for i, j in ((c.agent, c.themes[0]), (c.themes[0], c.agent))
                if priors.is_sky(ents[i].label) and not priors.is_sky(ents[j].label)}
     # themes with something below them, or under them that does not fit beneath ("a dog under a cat"), rise
@@ -127,10 +128,12 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
 
 def hidden_objects(objects: list[LayoutObject], description: Description, absent: frozenset[str]) -> list[str]:
     """Drawn objects more than :data:`~app.layout.predicates.MAX_COVERED` hidden under nearer ones, which the
-    text does not put inside or around something (a cat in a box may be hidden; a lamp next to a sofa may not),
+    text does not put inside, around or under a load (a cat in a box may be hidden, a chair an elephant sits on
+    too; a lamp next to a sofa may not),
     and objects piled on one the text does not relate them to. A missing picture hides nothing."""
     inside = {fr.agent for fr in description.frames if fr.relation == Relation.IN}
     inside |= {t for fr in description.frames if fr.relation == Relation.AROUND for t in fr.themes}
+    inside |= {t for fr in description.frames if fr.relation == Relation.ON for t in fr.themes}  # under its load
     drawn = [o for o in objects if o.id not in absent]
     shares = visible_shares(drawn)
     out = [o.id for o in drawn if o.id not in inside and shares[o.id] < 1.0 - MAX_COVERED]

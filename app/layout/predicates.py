@@ -44,6 +44,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from app.language.model import Relation, RelationFrame
+from app.layout.kinds import label_group
 from app.layout.model import A4_LANDSCAPE_ASPECT, LayoutObject, RelationCheck
 
 EPS = 1e-9
@@ -108,10 +109,15 @@ def _overlap_both(pa: tuple, pb: tuple, margin: np.ndarray | float) -> np.ndarra
 
 def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], margin: np.ndarray | float = 0.0,
               z: tuple[np.ndarray | float, Sequence[float]] | None = None,
-              aspect: float = A4_LANDSCAPE_ASPECT) -> np.ndarray:
+              aspect: float = A4_LANDSCAPE_ASPECT, foot: np.ndarray | float | None = None,
+              grounded: np.ndarray | bool = True) -> np.ndarray:
     """Violation (>= 0; 0 = holds) of ``A relation themes`` for each box of ``a`` (see module docstring).
 
-    ``z`` = (z of A, z of each theme) adds the drawing-order condition of in_front_of / behind.
+    ``z`` = (z of A, z of each theme) adds the drawing-order condition of in_front_of / behind. ``foot``: where
+    A stands on the ground for in_front_of / behind when it rests on something (its carrier's foot: a cat on a
+    chair in front of a sofa is as near as the chair), else A's bottom edge; NaN entries fall back to it.
+    ``grounded`` False: A or B flies (a bus behind an airplane), so depth is the drawing order and the overlap
+    alone, not the feet on the ground.
     ``margin`` is a number or one per box of ``a``. ``themes[0]`` is one box, or one box per row of ``a``
     (the satisfaction check evaluates all frames of a relation in one call; not for ``between``).
     """
@@ -146,10 +152,11 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
         v = v + tight * _cone(cxa - cxb, cya - cyb, 1, 1.0, TAN_TARGET, aspect)  # clearly under
     elif r in (Relation.IN_FRONT_OF, Relation.BEHIND):
         sign = 1.0 if r == Relation.IN_FRONT_OF else -1.0
-        dfoot = sign * ((ya + ha) - (yb + hb))
-        v = _overlap_both(pa, pb, margin) + _pos(margin * 0.03 - dfoot)
+        a_foot = ya + ha if foot is None else np.where(np.isnan(foot), ya + ha, foot)
+        dfoot = sign * (a_foot - (yb + hb))
+        v = _overlap_both(pa, pb, margin) + np.asarray(grounded, dtype=float) * _pos(margin * 0.03 - dfoot)
         if r == Relation.IN_FRONT_OF:  # over the lower part of B
-            v = v + tight * _pos(cyb - cya)
+            v = v + tight * np.asarray(grounded, dtype=float) * _pos(cyb - cya)
         # the farther one stays recognisable: at most half its box under the nearer one's (a tree behind a house
         # peeks out); placement aims at a fifth to a third, so that it still reads as behind
         ix = _pos(np.minimum(xa + wa, xb + wb) - np.maximum(xa, xb))
@@ -221,6 +228,8 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
     """
     by_id = {o.id: k for k, o in enumerate(objects)}
     boxes = np.array([o.box for o in objects], dtype=float).reshape(-1, 4) * [aspect, 1.0, aspect, 1.0]
+    feet = carrier_feet(objects, frames)
+    aloft = np.array([label_group(o.label) == "sky" for o in objects], dtype=bool)
     zs = np.array([o.z for o in objects], dtype=float)
     ok = np.zeros(len(frames), dtype=bool)
     groups: dict[Relation, list[int]] = {}
@@ -237,9 +246,32 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
         ai = np.array([by_id[frames[k].agent] for k in ks])
         ti = np.array([by_id[frames[k].themes[0]] for k in ks])
         # one call per relation: the theme boxes are per row
-        v = violation(rel, boxes[ai], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect)
+        foot = np.array([feet.get(frames[k].agent, np.nan) for k in ks]) if rel in _DEPTH else None
+        grounded = ~(aloft[ai] | aloft[ti])
+        v = violation(rel, boxes[ai], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect, foot=foot, grounded=grounded)
         ok[ks] = v <= 1e-9
     return [RelationCheck(fr.agent, fr.relation.value, tuple(fr.themes), bool(ok[k])) for k, fr in enumerate(frames)]
+
+
+_DEPTH = frozenset({Relation.IN_FRONT_OF, Relation.BEHIND})
+
+
+def carrier_feet(objects: Sequence[LayoutObject], frames: Sequence[RelationFrame]) -> dict[str, float]:
+    """Where each object resting on another stands on the ground: the foot (bottom edge, canvas y) of the first
+    thing it is on, followed down a stack ("a cup on a book on a table": the table's)."""
+    box = {o.id: o.box for o in objects}
+    on = {}
+    for fr in frames:
+        if fr.relation == Relation.ON and fr.agent in box and fr.themes[0] in box:
+            on.setdefault(fr.agent, fr.themes[0])
+    out = {}
+    for a in on:
+        c, seen = on[a], {a}
+        while c in on and c not in seen:
+            seen.add(c)
+            c = on[c]
+        out[a] = float(box[c][1] + box[c][3])
+    return out
 
 
 #: Raster (columns, rows) of :func:`visible_shares`: fine enough for a share to 1 %, cheap enough to run per attempt.
