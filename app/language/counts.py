@@ -338,44 +338,28 @@ def _times_as_many(m: re.Match[str], _: Mention) -> Comparative:
     return Comparative("=", factor, words=m[0].strip())
 
 
-@_pattern(r"(?:at least|no fewer than|no less than) as many")
-def _at_least_as_many(m: re.Match[str], _: Mention) -> Comparative:
-    return Comparative(">=", words=m[0].strip())
+#: Comparison words before a noun that compare its count with another's and carry no number of their own, as
+#: (words, operator): "as many", "more", "no fewer" ... (in order: the first that matches wins).
+_COMPARATIVES: tuple[tuple[str, str], ...] = (
+    (r"(?:at least|no fewer than|no less than) as many", ">="),
+    (r"(?:at most|no more than) as many", "<="),
+    (r"not (?:as|so|quite as) many", "<"),
+    (r"(?:(?:exactly|just) )?(?:as many|(?:(?:the|an|a) )?(?:same|equal|similar) (?:number|numbers|amount) of)", "="),
+    (r"no (?:more)", "<="),
+    (r"no (?:fewer|less)", ">="),
+    (r"(?:many|far|much|a lot|a few|several|some|even|slightly|a bit|a little)? ?more", ">"),
+    (r"(?:many|far|much|a lot|a few|several|even|slightly|a bit|a little)? ?(?:fewer|less)", "<"),
+)
 
 
-@_pattern(r"(?:at most|no more than) as many")
-def _at_most_as_many(m: re.Match[str], _: Mention) -> Comparative:
-    return Comparative("<=", words=m[0].strip())
+def _comparative(op: str) -> Callable[[re.Match[str], Mention], Comparative]:
+    def read(m: re.Match[str], _: Mention) -> Comparative:
+        return Comparative(op, words=m[0].strip())
+    return read
 
 
-@_pattern(r"not (?:as|so|quite as) many")
-def _not_as_many(m: re.Match[str], _: Mention) -> Comparative:
-    return Comparative("<", words=m[0].strip())
-
-
-@_pattern(r"(?:(?:exactly|just) )?(?:as many|(?:(?:the|an|a) )?(?:same|equal|similar) (?:number|numbers|amount) of)")
-def _as_many(m: re.Match[str], _: Mention) -> Comparative:
-    return Comparative("=", words=m[0].strip())
-
-
-@_pattern(r"no (?:more)")
-def _no_more(m: re.Match[str], _: Mention) -> Comparative:
-    return Comparative("<=", words=m[0].strip())
-
-
-@_pattern(r"no (?:fewer|less)")
-def _no_fewer(m: re.Match[str], _: Mention) -> Comparative:
-    return Comparative(">=", words=m[0].strip())
-
-
-@_pattern(r"(?:many|far|much|a lot|a few|several|some|even|slightly|a bit|a little)? ?more")
-def _more(m: re.Match[str], _: Mention) -> Comparative:
-    return Comparative(">", words=m[0].strip())
-
-
-@_pattern(r"(?:many|far|much|a lot|a few|several|even|slightly|a bit|a little)? ?(?:fewer|less)")
-def _fewer(m: re.Match[str], _: Mention) -> Comparative:
-    return Comparative("<", words=m[0].strip())
+for _words, _op in _COMPARATIVES:
+    _pattern(_words)(_comparative(_op))
 
 
 @_pattern(r"(?:a )?few")
