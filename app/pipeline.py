@@ -120,7 +120,9 @@ def fidelity_report(description: Description, lay: Layout, scene: Scene) -> Fide
     return FidelityReport(
         objects=[ObjectSeen(id=o.id, label=o.label, visible_share=seen[o.id]) for o in scene.instances],
         relations=relations,
-        not_drawn=[WordNotDrawn(word=label, why="the library has no picture of it") for label in scene.missing],
+        # words the language stage read but left out (with its reason), then labels without a picture
+        not_drawn=[*(WordNotDrawn(word=n.word, why=n.why) for n in description.not_drawn),
+                   *(WordNotDrawn(word=label, why="the library has no picture of it") for label in scene.missing)],
     )
 
 

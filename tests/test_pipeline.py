@@ -117,6 +117,12 @@ def test_the_settings_reach_the_language_stage(tmp_path):
         other.describe("a dog")
 
 
+def test_the_fidelity_report_gives_the_reason_for_each_word_the_language_stage_left_out(pipeline):
+    report = pipeline.record(pipeline.create("A dog sniffs at some food next to a lion.", 0))["fidelity"]
+    assert report["not_drawn"] == [{"word": "food", "why": "too general to draw: name the food"},
+                                   {"word": "lion", "why": "the library has no picture of it"}]
+
+
 def test_the_fidelity_report_says_what_a_viewer_sees(pipeline):
     """Each relation shown or not and why, each object's visible share, each word not drawn and why."""
     record = pipeline.record(pipeline.create("A dog sits on a lion.", 0))

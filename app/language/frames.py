@@ -280,7 +280,7 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
                  verb: Token | None, sent: Span, state: Discourse,
                  group: Sequence[Mention] | None = None) -> list[RelationFrame]:
     s_index = agent.sentence
-    themes = [t for t in themes if t.kind not in ("context", "backdrop")]
+    themes = [t for t in themes if t.kind in ("object", "pronoun", "each_other")]  # not a setting or a kind
     if not themes or agent.kind not in ("object", "pronoun"):
         return []
     verb_text = verb.text if verb is not None else None

@@ -14,7 +14,13 @@ table, not the parser.
 - :data:`NON_ENTITY_NOUNS`: abstract and part nouns (side, front, top, time, day ...) that never become
   entities; a relation skips over them to their "of" object ("under the back of a car" -> under car).
 - :data:`GROUP_NOUNS`: quantity nouns ("a couple of", "a herd of") whose "of" object is the entity, with the
-  number of entities they stand for.
+  number of entities they stand for; :data:`PEOPLE_GROUPS`: the ones that, with no "of", are people ("a couple").
+- Words read but not drawn, each kind with the reason the fidelity report gives (:data:`NOT_DRAWN_WHY`):
+  :data:`PICTURE_NOUNS` (the picture itself), :data:`ABSTRACT_NOUNS` (no thing at all), :data:`GENERIC_NOUNS`
+  (a class of things, not one: "food", "vehicle"; the kinds each covers, so "the vehicle" can name a car said
+  before), :data:`PLACE_NOUNS` (a place, not an object in it), :data:`BUILDING_PARTS`, :data:`PATTERN_NOUNS`
+  (marks on a thing), :data:`MATERIAL_NOUNS` (what a thing is made of: a property where it modifies a noun,
+  "a plastic cup"), body parts and worn clothes.
 """
 
 from __future__ import annotations
@@ -97,6 +103,12 @@ MULTIWORD_LABELS: frozenset[str] = frozenset(
         "wall clock",
         "park bench",
         "cup cake",
+        # the library's own two-word labels, so their last word is not read alone ("machine", "mower")
+        "washing machine",
+        "lawn mower",
+        "fire engine",
+        "shopping cart",
+        "apple tree",
     }
 )
 
@@ -133,6 +145,9 @@ SYNONYMS: dict[str, str] = {
     "pony": "horse",
     "foal": "horse",
     "birdie": "bird",
+    # kinds of bird drawn as a bird, as breeds are drawn as a dog
+    **dict.fromkeys(_words("goose pigeon dove seagull gull parrot flamingo peacock swan crow raven sparrow pelican "
+                           "heron stork finch robin hawk eagle falcon parakeet"), "bird"),
     "lady": "woman",
     "women": "woman",
     "guy": "man",
@@ -148,12 +163,18 @@ SYNONYMS: dict[str, str] = {
         "officer soldier tourist spectator customer passenger athlete runner jogger hiker skier snowboarder surfer "
         "skateboarder kiteboarder swimmer dancer chef cook vendor individual human adult teenager teen youngster "
         "traveler traveller shopper visitor umpire referee coach farmer"
+        # more roles: what a person is or does, never a picture of its own
+        " jockey knight dweller employee staffer onlooker bystander friend goalie goalkeeper trainer performer"
+        " musician guitarist artist photographer clown pilot sailor captain doctor nurse surgeon baker butcher"
+        " mechanic guard lifeguard resident guest owner member folk contestant competitor participant"
+        " rancher herder shepherd cowhand zookeeper handler groomer batsman"
     ), "person"),
     "tennis player": "person",
     "baseball player": "person",
     "police officer": "person",
-    **dict.fromkeys(_words("policeman fireman businessman fisherman cowboy"), "man"),
-    **dict.fromkeys(_words("policewoman businesswoman waitress"), "woman"),
+    **dict.fromkeys(_words("policeman fireman businessman fisherman cowboy gunman groom bridegroom repairman "
+                           "mailman postman salesman"), "man"),
+    **dict.fromkeys(_words("policewoman businesswoman waitress bride cowgirl saleswoman"), "woman"),
     "flip flop": "flip flops",
     "flip-flops": "flip flops",
     "someone": "person",
@@ -241,6 +262,7 @@ SYNONYMS: dict[str, str] = {
     "hotdog": "hot dog",
     "pizza slice": "pizza",
     "water bottle": "bottle",
+    "gallon": "bottle",  # "a gallon of milk": the jug it comes in
     "wine bottle": "bottle",
     "trash can": "bin",
     "garbage can": "bin",
@@ -295,6 +317,18 @@ PLURALS: dict[str, str] = {
     "skis": "skis",
     "broccoli": "broccoli",
     "flip flops": "flip flops",
+    # singulars ending in -s that the small model cuts ("lens" -> "len")
+    "lens": "lens",
+    "lenses": "lens",
+    "canvas": "canvas",
+    "gas": "gas",
+    "bus": "bus",
+    "cactus": "cactus",
+    "octopus": "octopus",
+    "walrus": "walrus",
+    "series": "series",
+    "species": "species",
+    "news": "news",
     # plural-only nouns: one thing
     "clothes": "clothes",
     "shorts": "shorts",
@@ -352,9 +386,12 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
     _words(
         "sky air water snow grass ground floor sand dirt mud distance background foreground wall ceiling "
         "scene weather outdoors outside world sunlight sunshine shadow rain fog mist surface lawn yard "
-        "city town park lake river pond stream slope court track curb"
+        "city town park lake river pond stream slope court track curb wild wilderness nature"
     )
 )
+
+#: The picture itself, not a thing in it: "two buses in the photo", "a snapshot of a boat".
+PICTURE_NOUNS: frozenset[str] = frozenset(_words("photo photograph picture image pic snapshot"))
 
 #: Abstract and part nouns that never become entities.
 NON_ENTITY_NOUNS: frozenset[str] = frozenset(
@@ -366,8 +403,24 @@ NON_ENTITY_NOUNS: frozenset[str] = frozenset(
         "position location one ones other others each all both life fun work job game trip rest while "
         "bit inside outside interior exterior hand attention angle line row set pile stack piece "
         "slice close shade minute hour second upside inch foot feet meter metre mile yard "
-        # the picture itself, or a state, not a thing in it: "two buses in the photo", "a cup on display"
-        "photo photograph picture image pic snapshot display custom annoyance trick"
+        # a state, not a thing: "a cup on display"
+        "display custom annoyance trick"
+    )
+) | PICTURE_NOUNS
+
+#: Nouns that name no thing at all (a quality, an event, an activity, a measure, a piece of language): never
+#: drawn, never the theme of a relation ("a hill in different languages"). Nouns made from verbs and adjectives
+#: ("the softening of", "brightness") are caught by their form (:func:`abstract_by_form`), not listed.
+ABSTRACT_NOUNS: frozenset[str] = frozenset(
+    _words(
+        "language technology palette neutral signage design intent intention construction section space ascent "
+        "descent motion "
+        "point series action sale price contrast event date dusk dawn video font errand travel process style theme "
+        "idea concept information message activity sport match race meeting celebration ceremony parade festival "
+        "performance competition tournament lesson practice exercise training attempt effort purpose reason "
+        "condition situation state mood atmosphere setting scenery combination detail level distance speed height "
+        "width length weight temperature darkness lighting noise music smell taste fashion culture history "
+        "business service help care use trouble glimpse"
     )
 )
 
@@ -407,13 +460,15 @@ PART_NOUNS: frozenset[str] = frozenset(
     _words(
         "seat hood roof mirror cushion tail tire tyre wheel bumper pipe frame lid handle screen door arm leg "
         "head paw face nose ear eye back edge trunk keyboard bowl top window windshield shelf drawer counter "
-        "rim base surface branch leaf"
+        "rim base surface branch leaf lens strap pedal spoke button pocket knob"
     )
 )
 
 #: Parts of a body: never objects of their own ("a bird with red eyes"), but "a monkey head" is a monkey.
 BODY_PARTS: frozenset[str] = frozenset(
-    _words("head face eye ear nose mouth tooth teeth hair beard hand finger foot feet leg arm paw tail wing beak")
+    _words("head face eye ear nose mouth tooth teeth hair beard hand finger foot feet leg arm paw tail wing beak "
+           "neck mane horn claw tongue shoulder feather fur whisker hoof hooves antler lip knee toe chin cheek belly "
+           "skin tusk hump fin")
 )
 
 #: Nouns ending in -ing that name objects (other -ing words after an adjective or noun are participles).
@@ -466,7 +521,16 @@ GROUP_NOUNS: dict[str, int] = {
     "view": 1,
     "close-up": 1,
     "closeup": 1,
+    "dozen": 12,
+    # a representation of a thing is drawn as the thing: "a statue of a bird", "horse figurines"
+    **dict.fromkeys(_words("statue figurine sculpture carving replica"), 1),
 }
+
+#: Representations: "a statue of a bird", "three horse figurines" are drawn as what they show.
+REPRESENTATION_NOUNS: frozenset[str] = frozenset(_words("statue figurine sculpture carving replica"))
+
+#: Group nouns that, with no "of" after them, are people, and how many: "a smiling couple", "the crowd cheers".
+PEOPLE_GROUPS: dict[str, int] = {"couple": 2, "family": 3, "crowd": 4, "team": 3, "audience": 4, "group": 3}
 
 NUMBER_WORDS: dict[str, int] = {
     "one": 1,
@@ -503,6 +567,7 @@ NUMBER_WORDS: dict[str, int] = {
     "several": 3,
     "some": 2,
     "many": 4,
+    "numerous": 4,
     "multiple": 3,
     "various": 3,
 }
@@ -529,7 +594,10 @@ KNOWN_LABELS: frozenset[str] = frozenset(
         "skateboard surfboard bottle cup fork knife spoon bowl banana apple sandwich orange broccoli carrot "
         "pizza donut cake chair sofa bed toilet tv laptop mouse remote keyboard microwave oven toaster sink "
         "refrigerator book clock vase scissors toothbrush workpiece table desk box lamp ball tree sun moon "
-        "cloud house man woman boy girl child owl duck rocket snake hat glasses sandbox swing slide"
+        "cloud house man woman boy girl child owl duck rocket snake hat glasses sandbox swing slide "
+        # more of the library's pictures, so that a compound naming one is read as that thing ("a camera lens")
+        "camera computer door window flower mountain building candle guitar radio ladder mirror rock fountain "
+        "tent bucket basket bread cactus castle crown fish goat pig rabbit tiger monkey deer camel penguin"
     )
 )
 
@@ -552,3 +620,127 @@ def properties_by_kind(properties: Iterable[str]) -> dict[str, tuple[str, ...]]:
     for p in properties:
         kinds.setdefault(property_kind(p), []).append(p)
     return {kind: tuple(words) for kind, words in kinds.items()}
+
+
+#: Kinds of object, by the class a general word names (labels as :func:`canonical_label` gives them).
+_FOOD = frozenset(_words("banana apple sandwich orange broccoli carrot pizza donut cake bread hamburger pie pear "
+                         "strawberry grapes watermelon mushroom")) | {"hot dog", "ice cream"}
+_FRUIT = frozenset(_words("apple banana orange pear strawberry grapes watermelon"))
+_VEGETABLE = frozenset(_words("broccoli carrot mushroom"))
+_VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplane tractor ambulance taxi tram "
+                            "helicopter scooter ship")) | {"police car", "fire engine"}
+_ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
+                           "rabbit pig goat deer camel kangaroo penguin fish shark whale dolphin turtle crab octopus "
+                           "snail bee butterfly chicken"))
+_FURNITURE = frozenset(_words("chair sofa bed table desk bench lamp")) | {"dining table", "night stand"}
+_APPLIANCE = frozenset(_words("microwave oven toaster refrigerator tv")) | {"washing machine", "hair drier"}
+_DEVICE = frozenset(_words("tv laptop remote keyboard mouse computer camera radio")) | {"cell phone"}
+_UTENSIL = frozenset(_words("fork knife spoon"))
+_TOOL = frozenset(_words("scissors shovel broom ladder wheelbarrow")) | {"lawn mower"}
+_CONTAINER = frozenset(_words("cup bowl bottle vase basket bucket box suitcase handbag backpack teapot"))
+_TOY = frozenset(_words("ball kite frisbee balloon")) | {"teddy bear"}
+_BUILDING = frozenset(_words("building house castle school hospital"))
+
+#: Words for a class of things, not one thing, with the kinds of object each covers (``None``: any kind). "Food"
+#: on its own is too general to draw; "the vehicle" after "a bus" is the bus; "a hot dog confection" is a hot
+#: dog (the compound names the kind).
+GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
+    **dict.fromkeys(_words("food meal dessert sweet treat snack seafood produce grocery cuisine fare "
+                           "breakfast lunch dinner supper"), _FOOD),
+    "fruit": _FRUIT,
+    **dict.fromkeys(_words("vegetable veggie veg"), _VEGETABLE),
+    **dict.fromkeys(_words("vehicle transport transportation traffic"), _VEHICLE),
+    **dict.fromkeys(_words("animal creature critter beast pet wildlife livestock mammal"), _ANIMAL),
+    **dict.fromkeys(_words("furniture furnishing"), _FURNITURE),
+    "appliance": _APPLIANCE,
+    **dict.fromkeys(_words("electronics electronic device gadget"), _DEVICE),
+    **dict.fromkeys(_words("utensil cutlery silverware tableware flatware"), _UTENSIL),
+    **dict.fromkeys(_words("tool equipment gear"), _TOOL),
+    **dict.fromkeys(_words("container receptacle"), _CONTAINER),
+    **dict.fromkeys(_words("toy plaything"), _TOY),
+    "structure": _BUILDING,
+    **dict.fromkeys(_words("item object stuff goods merchandise supplies belongings accessory product decoration "
+                           "decor"), None),
+}
+
+#: Places an object is in, not objects: not drawn, and never the theme of a relation ("a giraffe in the zoo").
+PLACE_NOUNS: frozenset[str] = frozenset(
+    _words(
+        "zoo store shop market supermarket mall bank airport station terminal depot stadium arena museum gallery "
+        "resort carnival fair circus harbor harbour marina port village neighborhood neighbourhood country desert "
+        "forest woods jungle island hotel motel library"
+    )
+)
+
+#: Parts of a building: not drawn on their own.
+BUILDING_PARTS: frozenset[str] = frozenset(
+    _words("entrance entryway doorway archway porch balcony lobby stair stairs staircase stairway facade steeple "
+           "spire chimney")
+)
+
+#: Marks and patterns on a thing, drawn with it or not at all: "a shirt with stripes", "crosses on the neck".
+PATTERN_NOUNS: frozenset[str] = frozenset(
+    _words("stripe dot spot pattern print logo marking lettering writing text word letter symbol emblem decal "
+           "graffiti cross")
+)
+
+#: What things are made of. Before a noun a property ("a plastic cup", "a brick oven", "a metal-frame bed");
+#: alone no object ("covered in plastic").
+MATERIAL_NOUNS: frozenset[str] = frozenset(
+    _words("wood plastic metal steel iron stone brick concrete cement paper cardboard cloth fabric leather wool "
+           "cotton rubber marble granite wicker ceramic porcelain clay bamboo aluminum aluminium tin enamel")
+)
+
+#: Two-word adjectives before a noun ("a run down bus", "a walk in shower"): properties, not a noun and a verb.
+PHRASAL_MODIFIERS: frozenset[tuple[str, str]] = frozenset(
+    tuple(p.split()) for p in (
+        "run down", "broken down", "rusted out", "worn out", "burnt out", "burned out", "beat up", "beaten up",
+        "walk in", "built in", "pop up", "pull out", "fold out", "dried up", "blown up", "stand up"
+    )
+)
+
+#: Suffixes of nouns made from adjectives and verbs, which name a quality or an act ("brightness", "humidity").
+_ABSTRACT_SUFFIXES = ("ness", "ity", "ism", "ship", "hood")
+#: Words with those endings that name things or places.
+_NOT_ABSTRACT = frozenset(_words("city ship township worship"))
+
+
+def abstract_by_form(word: str) -> bool:
+    """Is ``word`` (a lemma no table knows) a noun that by its form names a quality or an act? Only suffixes that
+    make such nouns and nothing else are read ("-ness", "-ity", "-ism", "-ship", "-hood"), on words long enough
+    not to be a root ("city", "ship")."""
+    return len(word) > 6 and word.endswith(_ABSTRACT_SUFFIXES) and word not in _NOT_ABSTRACT
+
+
+class NotDrawnKind:
+    """Why a word read in a description is left out of the scene: the reasons the fidelity report gives."""
+
+    PICTURE = "the picture itself, not a thing in it"
+    ABSTRACT = "names no thing to draw"
+    GENERIC = "too general to draw: name the {word}"
+    PLACE = "names a place, not an object: name what is in it"
+    BUILDING_PART = "a part of a building, not drawn on its own"
+    PATTERN = "a mark or pattern on a thing, not drawn on its own"
+    MATERIAL = "names what a thing is made of, not an object"
+    BODY_PART = "a part of a body, drawn with the whole"
+    PART = "a part of a thing, drawn with the whole"
+    WORN = "worn by a person, not drawn on its own"
+
+
+def not_drawn_why(word: str) -> str | None:
+    """The reason a lemma is never drawn as an object of its own, or None if it may be one."""
+    if word in PICTURE_NOUNS:
+        return NotDrawnKind.PICTURE
+    if word in GENERIC_NOUNS:
+        return NotDrawnKind.GENERIC.format(word=word)
+    if word in PLACE_NOUNS:
+        return NotDrawnKind.PLACE
+    if word in BUILDING_PARTS:
+        return NotDrawnKind.BUILDING_PART
+    if word in PATTERN_NOUNS:
+        return NotDrawnKind.PATTERN
+    if word in MATERIAL_NOUNS:
+        return NotDrawnKind.MATERIAL
+    if word in ABSTRACT_NOUNS or abstract_by_form(word):
+        return NotDrawnKind.ABSTRACT
+    return None

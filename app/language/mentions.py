@@ -54,7 +54,7 @@ class Mention:
     start: int
     end: int
     head: int
-    kind: str  # object | context | backdrop | pronoun | each_other
+    kind: str  # object | context | backdrop | pronoun | each_other | generic ("food": a kind, not one thing)
     label: str = ""
     text: str = ""
     properties: list[str] = field(default_factory=list)
@@ -89,6 +89,8 @@ def lemma(tok: Token) -> str:
     if low in lx.PLURALS:
         return lx.PLURALS[low]
     lem = tok.lemma_.lower()
+    if _capitalised_plural(tok):
+        return low[:-1]  # "Jockeys ride horses": a plural the tagger took for a name, being first
     sibilant = low.endswith(("ches", "shes", "sses", "xes", "zzes"))
     if tok.tag_ in ("NNS", "NNPS") and lem == low and low.endswith("s") and len(low) > 3 and not low.endswith("ss"):
         lem = low[:-2] if sibilant else low[:-1]  # the small model leaves some plurals unlemmatised
@@ -97,12 +99,21 @@ def lemma(tok: Token) -> str:
     return lem if lem and lem.isalpha() else low
 
 
+def _capitalised_plural(tok: Token) -> bool:
+    """A capitalised plural that the tagger read as a proper name ("Jockeys ride horses", "Geese swim"): a word
+    first in its sentence, tagged a name, whose singular is a known object."""
+    low = tok.lower_
+    return (tok.tag_ in ("NNP", "NNPS") and tok.is_sent_start and low.endswith("s") and not low.endswith("ss")
+            and len(low) > 3 and _known(low[:-1]))
+
+
 def _is_plural(tok: Token) -> bool:
     low = tok.lower_
     if low in lx.PLURALS:
         # "glasses", "scissors", "sheep", "skis" name one thing (a number word still counts them: "two sheep")
         return lx.PLURALS[low] != low
-    return tok.tag_ in ("NNS", "NNPS") or (tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
+    return tok.tag_ in ("NNS", "NNPS") or _capitalised_plural(tok) or (
+        tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
 
 
 def _word_ok(tok: Token) -> bool:
@@ -140,6 +151,8 @@ def _nounish(tok: Token) -> bool:
         tok.doc[tok.i - 1].pos_ == "NUM" or (tok.doc[tok.i - 1].pos_ == "DET" and tok.dep_ in _NOMINAL_DEPS)
     ):
         return True  # "two buss": a misspelt plural the tagger took for an adjective
+    if low in lx.PLURALS and lx.PLURALS[low] != low and _known(lem):
+        return True  # "two Canadian geese swim": an irregular plural of an object, whatever its tag
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
@@ -285,10 +298,13 @@ _SINGULAR_DETERMINERS = frozenset({"a", "an", "one", "this", "that", "each", "ev
 
 
 def misread_verb(doc: Doc, k: int) -> bool:
-    """Is the plural "noun" at ``k`` a verb? The small model reads "A horse grazes", "A tennis player swings at
+    """Is the "noun" at ``k`` a verb? The small model reads "A horse grazes", "A tennis player swings at
     the ball" as one noun phrase (the subject a compound of a plural head). A singular determiner before a
-    singular known object, then a plural, is not a noun phrase of English: the plural is the verb."""
+    singular known object, then a plural, is not a noun phrase of English: the plural is the verb. So is a word
+    after its subject that :func:`_verb_after_subject` finds."""
     tok = doc[k]
+    if k >= 1 and _verb_after_subject(doc, k):
+        return True
     if k < 2:
         return False
     prev = doc[k - 1]
@@ -305,6 +321,23 @@ def misread_verb(doc: Doc, k: int) -> bool:
         lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS  # "two sheep dogs" stay dogs
     )
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
+
+
+def _verb_after_subject(doc: Doc, k: int) -> bool:
+    """ "Two giraffes stroll past each other", "geese swim in a pond", "numerous sheep graze", "the couple scoots
+    around town": a word tagged a noun that names no object, heads its sentence and ends its phrase, right
+    after a plural that names objects (or after the subject the parse gives it) is the clause's verb. A noun
+    compound with a plural first ("sports car") has a second word that names a thing, or goes on."""
+    tok, prev = doc[k], doc[k - 1]
+    clause_head = tok.dep_ == "ROOT" or (tok.dep_ == "conj" and tok.head.pos_ in ("VERB", "AUX"))  # "... and X purrs"
+    if tok.tag_ not in ("NN", "NNS") or not clause_head or _known(lemma(tok)) or lemma(tok) in lx.PEOPLE_GROUPS:
+        return False
+    if k + 1 < len(doc) and doc[k + 1].pos_ in NOUN_POS:
+        return False
+    names_things = _known(lemma(prev)) or lemma(prev) in lx.PEOPLE_GROUPS
+    plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev)
+    subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
+    return names_things and (plural or subject)
 
 
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
@@ -376,14 +409,26 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         else:
             name_start, surface = head, repaired_plural(lemma(tok))
         if surface in lx.WORN_NOUNS and _worn(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
             return None  # drawn with the person who wears it
+        of_follows = _followed_by_of(doc, head, sent.end)
+        why = lx.not_drawn_why(surface)
         if surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:
             mention_kind = "backdrop"
         elif surface in lx.NON_ENTITY_NOUNS or (
             surface in lx.GROUP_NOUNS or surface in lx.PART_NOUNS or surface in lx.BACKDROP_NOUNS
-        ) and _followed_by_of(doc, head, sent.end) and not _holds_contents(doc, head, sent.end, surface):
+        ) and of_follows and not _holds_contents(doc, head, sent.end, surface):
+            if surface in lx.PICTURE_NOUNS:
+                note_not_drawn(doc, head, lx.NotDrawnKind.PICTURE, s_index)
+            return None
+        elif surface in lx.PEOPLE_GROUPS:
+            mention_kind = "people"  # "a smiling couple": two people (with "of" it counts what follows)
+        elif surface in lx.GENERIC_NOUNS:
+            mention_kind = "generic"  # unless a compound or an earlier mention names the kind (below, reference)
+        elif why is not None:
+            note_not_drawn(doc, head, why, s_index)
             return None
         else:
             mention_kind = "object"
@@ -475,15 +520,27 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 determiner_seen = True
                 start = k
                 k -= 1
-    if mention_kind == "object" and not one_label and (surface in lx.PART_NOUNS or surface in lx.BODY_PARTS):
-        # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole
-        whole = lx.canonical_label(lemma(compounds[-1])) if compounds else ""
-        if whole in lx.KNOWN_LABELS or (compounds and lemma(compounds[-1]) in lx.SYNONYMS):
-            label = whole
-            props = [p for p in props if p != compounds[-1].lower_]
+    if not one_label and mention_kind in ("object", "generic") and (
+        surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
+        or mention_kind == "generic"
+    ):
+        # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole; "horse figurines" are
+        # drawn as horses; "a hot dog confection" is a hot dog (the compound names the general word's kind)
+        whole = _compound_label(doc, compounds)
+        if whole is not None:
+            label, mention_kind = whole, "object"
+            props = [p for p in props if p not in {t.lower_ for t in compounds}]
         elif surface in lx.BODY_PARTS:
+            note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
-    if mention_kind != "object":
+    if mention_kind == "people":
+        # "a couple", "two couples", "the crowd": that many people
+        count, explicit = lx.PEOPLE_GROUPS[surface] * (count or 1), True
+        label, mention_kind = "person", "object"
+        return Mention(start, head + 1, head, "object", label=label, text=doc[start : head + 1].text,
+                       properties=props, count=min(count, lx.MAX_COUNT), explicit_count=explicit, plural=True,
+                       definite=definite, sentence=s_index)
+    if mention_kind not in ("object", "generic"):
         return Mention(start, head + 1, head, mention_kind, label=label, text=doc[start : head + 1].text,
                        sentence=s_index)
     colours = [p for p in props if lx.property_kind(p) == "colour"]
@@ -507,7 +564,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         start=start,
         end=head + 1,
         head=head,
-        kind="object",
+        kind=mention_kind,
         label=label,
         text=doc[start : head + 1].text,
         properties=props,
@@ -519,6 +576,35 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         anaphoric_one=one_label != "",
         sentence=s_index,
     )
+
+
+def _compound_label(doc: Doc, compounds: Sequence[Token]) -> str | None:
+    """The known object the compound modifiers right before a head name ("hot dog" in "a hot dog confection",
+    "toilet" in "a toilet seat"), or None."""
+    if not compounds:
+        return None
+    last = compounds[-1]
+    mw = _multiword(doc, last.i, compounds[0].i)
+    if mw is not None and mw[1] in lx.MULTIWORD_LABELS | set(lx.SYNONYMS):
+        return lx.canonical_label(mw[1])
+    word = lemma(last)
+    label = lx.canonical_label(word)
+    return label if label in lx.KNOWN_LABELS or word in lx.SYNONYMS else None
+
+
+#: Key of the words read but not drawn in ``doc.user_data``: token index -> (word, why, sentence).
+_NOT_DRAWN_KEY = "sketchbot_not_drawn"
+
+
+def note_not_drawn(doc: Doc, i: int, why: str, sentence: int) -> None:
+    """Keep the word at token ``i`` as read but not drawn, with the reason (the parser reports them)."""
+    doc.user_data.setdefault(_NOT_DRAWN_KEY, {})[i] = (doc[i].lower_, why, sentence)
+
+
+def not_drawn_words(doc: Doc) -> list[tuple[str, str, int]]:
+    """The words :func:`note_not_drawn` kept for ``doc``, in text order: (word, why, sentence)."""
+    notes: dict[int, tuple[str, str, int]] = doc.user_data.get(_NOT_DRAWN_KEY, {})
+    return [notes[i] for i in sorted(notes)]
 
 
 def _followed_by_of(doc: Doc, i: int, end: int) -> bool:

@@ -115,6 +115,20 @@ class RelationFrame:
 
 
 @dataclass(frozen=True)
+class NotDrawn:
+    """A word of a description that names no object to draw, and why, in words for the user ("food": "too
+    general to draw: name the food"). The fidelity report lists these beside the labels without a picture, so
+    a word left out is never silently lost."""
+
+    word: str
+    why: str
+    sentence: int = 0
+
+    def to_dict(self) -> dict[str, object]:
+        return record_of(self)
+
+
+@dataclass(frozen=True)
 class Description:
     """What the language stage reads from one description."""
 
@@ -123,6 +137,7 @@ class Description:
     frames: tuple[RelationFrame, ...]
     context: str | None = None  # an explicitly named context, one of CONTEXTS
     sentences: tuple[str, ...] = ()
+    not_drawn: tuple[NotDrawn, ...] = ()  # words read but left out of the scene, each with its reason
 
     def entity(self, entity_id: str) -> Entity:
         return entity_with_id(self.entities, entity_id)
@@ -134,6 +149,7 @@ class Description:
             "entities": [e.to_dict() for e in self.entities],
             "frames": [f.to_dict() for f in self.frames],
             "sentences": list(self.sentences),
+            "not_drawn": [n.to_dict() for n in self.not_drawn],
         }
 
 

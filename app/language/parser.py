@@ -15,12 +15,13 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable, Sequence
+from dataclasses import replace
 
 from app.errors import SketchbotInputError
 from app.language.counts import apply_comparisons
 from app.language.frames import sentence_frames
-from app.language.mentions import Mention, find_mentions
-from app.language.model import Description, RelationFrame
+from app.language.mentions import Mention, find_mentions, not_drawn_words
+from app.language.model import Description, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
 from app.language.text import MAX_TEXT_CHARS, TextFault, text_problem
@@ -97,8 +98,7 @@ _LETTER_STOP_BACK = re.compile(r"(?<=[a-z] )([A-Z]) \.(?=\s|$)")
 
 
 def _with_text(desc: Description, text: str) -> Description:
-    return Description(text=text, entities=desc.entities, frames=desc.frames, context=desc.context,
-                       sentences=desc.sentences)
+    return replace(desc, text=text)
 
 
 def description_from_doc(doc: Doc) -> Description:
@@ -113,18 +113,44 @@ def description_from_doc(doc: Doc) -> Description:
         resolve_mentions(doc, mentions, all_mentions, state)
         all_mentions.extend(mentions)
         frames.extend(sentence_frames(doc, sent, mentions, state))
+    not_drawn = _not_drawn(doc)
     if not state.entities:
-        raise SketchbotInputError(
-            f"no drawable object found in {_preview(doc.text)!r}: name at least one object, "
-            "e.g. 'a dog sits in front of a sofa'"
-        )
+        raise SketchbotInputError(_nothing_to_draw(doc, all_mentions, not_drawn))
     return Description(
         text=doc.text,
         entities=tuple(state.entities),
         frames=tuple(_dedupe(frames)),
         context=state.context,
         sentences=tuple(_LETTER_STOP_BACK.sub(r"\1.", s.text.strip()) for s in sentences),
+        not_drawn=tuple(not_drawn),
     )
+
+
+def _not_drawn(doc: Doc) -> list[NotDrawn]:
+    """The words read but left out, each once (the first time it is left out, with that reason)."""
+    seen: set[str] = set()
+    out = []
+    for word, why, sentence in not_drawn_words(doc):
+        if word not in seen:
+            seen.add(word)
+            out.append(NotDrawn(word, why, sentence))
+    return out
+
+
+def _nothing_to_draw(doc: Doc, mentions: Sequence[Mention], not_drawn: Sequence[NotDrawn]) -> str:
+    """Why a description gives no object, in its own words: the setting it names, the words left out and why."""
+    found = []
+    settings = list(dict.fromkeys(doc[m.head].lower_ for m in mentions if m.kind in ("context", "backdrop")))
+    if settings:
+        found.append(f"{_quoted(settings)} {'names' if len(settings) == 1 else 'name'} the setting, not an object")
+    found.extend(f"{n.word!r} {n.why}" if n.why.startswith("names") else f"{n.word!r}: {n.why}" for n in not_drawn)
+    why = f" ({'; '.join(found)})" if found else ""
+    return (f"no drawable object found in {_preview(doc.text)!r}{why}: name at least one object, "
+            "e.g. 'a dog sits in front of a sofa'")
+
+
+def _quoted(words: Sequence[str]) -> str:
+    return ", ".join(repr(w) for w in words)
 
 
 def _dedupe(frames: Iterable[RelationFrame]) -> list[RelationFrame]:

@@ -2,7 +2,9 @@
 
 An indefinite phrase introduces new entities; a definite or bare one refers back to the most recent entity of that
 label with compatible properties ("the dog", "the green workpiece"), else introduces one. "the green one" takes the
-label of the last object named (:mod:`app.language.mentions` gives it that label). Pronouns resolve to a fitting
+label of the last object named (:mod:`app.language.mentions` gives it that label). A general word ("the vehicle",
+"the animal") refers back to the last entity of a kind it covers; with none, it names no particular thing and is
+reported as not drawn. Pronouns resolve to a fitting
 entity: first the subject of their own sentence, then the subject of the sentence before, else the most recent one;
 "they" names the last plural phrase or the last phrases joined by "and".
 """
@@ -13,7 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from app.language import lexicon as lx
-from app.language.mentions import Mention, joined_by_and
+from app.language.mentions import Mention, joined_by_and, note_not_drawn
 from app.language.model import Entity, entity_with_id, next_entity_id
 from app.language.nlp import Doc  # spaCy's types: imported there, torch hidden
 
@@ -65,6 +67,9 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
                     m.candidates = group
                     m.entity_ids = group
             continue
+        if m.kind == "generic":
+            _resolve_generic(doc, m, state)
+            continue
         if m.kind != "object":
             continue
         if m.distribute:
@@ -85,6 +90,18 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
                 continue
         for _ in range(m.count):
             m.entity_ids.append(state.new_entity(m.label, m.text, m.properties, m.sentence).id)
+
+
+def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
+    """ "A bus stops. The vehicle is red.": a definite general word names the last entity of a kind it covers
+    (and becomes an object mention); otherwise it names no particular thing and is not drawn."""
+    kinds = lx.GENERIC_NOUNS.get(m.label)
+    fits = [e for e in state.entities if kinds is None or e.label in kinds]
+    if m.definite and fits:
+        m.kind = "object"
+        m.entity_ids = [e.id for e in fits[-m.count:]] if m.plural else [fits[-1].id]
+        return
+    note_not_drawn(doc, m.head, lx.NotDrawnKind.GENERIC.format(word=doc[m.head].lower_), m.sentence)
 
 
 def _find_existing(state: Discourse, label: str, props: Sequence[str], exclude: Sequence[str]) -> Entity | None:

@@ -1,0 +1,103 @@
+"""Words read but not drawn, each with its reason: general words, abstract nouns, places, parts, the picture itself;
+and what a description that names no object at all is told."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.errors import SketchbotInputError
+from app.language import parse_description
+
+
+def labels(text: str) -> list[str]:
+    return [e.label for e in parse_description(text).entities]
+
+
+def not_drawn(text: str) -> dict[str, str]:
+    return {n.word: n.why for n in parse_description(text).not_drawn}
+
+
+def relations(text: str) -> list[tuple[str, str, tuple[str, ...]]]:
+    return [(f.agent, f.relation.value, f.themes) for f in parse_description(text).frames]
+
+
+@pytest.mark.parametrize(("text", "word", "want"), [
+    ("A dog sniffs at some food on the floor.", "food", ["dog"]),
+    ("A truck and other vehicles are parked by a tree.", "vehicles", ["truck", "tree"]),
+    ("A clock hangs above the cutlery.", "cutlery", ["clock"]),
+    ("A chair and some furniture in a corner.", "furniture", ["chair"]),
+    ("Several items sit on a bench.", "items", ["bench"]),
+])
+def test_a_general_word_is_not_drawn_and_says_why(text, word, want):
+    assert labels(text) == want
+    assert not_drawn(text)[word] == f"too general to draw: name the {word}"
+
+
+def test_a_general_word_is_never_the_theme_of_a_relation():
+    assert relations("A cat sleeps next to the equipment.") == []
+    assert relations("A boy sits on an animal.") == []
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A truck is parked on a hill. The vehicle is blue.", ["truck", "hill"]),  # the vehicle is the truck
+    ("A cat naps on a sofa. The animal is asleep.", ["cat", "sofa"]),
+    ("A cheese pizza dessert on a plate.", ["pizza", "plate"]),  # the compound names the kind
+    ("Two horse statues in front of a house.", ["horse", "horse", "house"]),  # a representation shows its thing
+    ("A statue of a dog beside a tree.", ["dog", "tree"]),
+])
+def test_where_the_text_names_the_kind_the_kind_wins(text, want):
+    assert labels(text) == want
+    assert not [w for w, why in not_drawn(text).items() if why.startswith("too general")]
+
+
+def test_a_definite_general_word_names_the_thing_said_before_in_relations_too():
+    assert relations("A bus stands still. A dog sleeps under the vehicle.") == [("dog_1", "under", ("bus_1",))]
+
+
+@pytest.mark.parametrize(("text", "word"), [
+    ("A poster about technology hangs above a desk.", "technology"),
+    ("A road sign in three languages stands next to a car.", "languages"),
+    ("A lamp adds brightness to a desk.", "brightness"),  # a quality, by its form
+])
+def test_abstract_nouns_name_no_thing(text, word):
+    assert not_drawn(text)[word] == "names no thing to draw"
+    assert word.rstrip("s") not in labels(text)
+
+
+def test_an_abstract_noun_takes_no_relation():
+    assert relations("A road sign in three languages.") == []
+
+
+@pytest.mark.parametrize(("text", "word", "why"), [
+    ("A giraffe walks around in the zoo.", "zoo", "names a place, not an object: name what is in it"),
+    ("A bicycle leans against a shop.", "shop", "names a place, not an object: name what is in it"),
+    ("A dog waits at the entrance.", "entrance", "a part of a building, not drawn on its own"),
+    ("A blue vase with white dots.", "dots", "a mark or pattern on a thing, not drawn on its own"),
+    ("A bird with a long neck.", "neck", "a part of a body, drawn with the whole"),
+    ("A pile of wood next to a dog.", "wood", "names what a thing is made of, not an object"),
+    ("There are three cats in the snapshot.", "snapshot", "the picture itself, not a thing in it"),
+    ("A boy in a blue jacket.", "jacket", "worn by a person, not drawn on its own"),
+])
+def test_each_kind_of_word_left_out_has_its_reason(text, word, why):
+    assert not_drawn(text)[word] == why
+
+
+def test_places_take_no_relation():
+    assert relations("A giraffe walks around in the zoo.") == []
+
+
+def test_words_left_out_are_in_the_description_record():
+    record = parse_description("A dog sniffs at some food.").to_dict()
+    assert record["not_drawn"] == [{"word": "food", "why": "too general to draw: name the food", "sentence": 0}]
+
+
+@pytest.mark.parametrize(("text", "says"), [
+    ("The kitchen was tidied and is ready.", "'kitchen' names the setting, not an object"),
+    ("The sand of the beach is wet.", "'sand', 'beach' name the setting, not an object"),
+    ("Some food and a few vegetables.", "'food': too general to draw: name the food"),
+    ("A photo of a nice area.", "'photo': the picture itself"),
+])
+def test_a_description_without_objects_is_told_why(text, says):
+    with pytest.raises(SketchbotInputError, match="no drawable object found") as err:
+        parse_description(text)
+    assert says in str(err.value)

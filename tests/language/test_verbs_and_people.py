@@ -1,0 +1,55 @@
+"""Verbs the tagger reads as nouns leave their subject an object; people named by a role or a group are people."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language import parse_description
+
+
+def labels(text: str) -> list[str]:
+    return [e.label for e in parse_description(text).entities]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Three zebras wander across a field.", ["zebra", "zebra", "zebra"]),
+    ("Two elephants bathe in a river.", ["elephant", "elephant"]),
+    ("Many geese fly over a boat.", ["bird", "bird", "bird", "bird", "boat"]),  # a goose is drawn as a bird
+    ("Numerous cows graze and rest near a tree.", ["cow", "cow", "cow", "cow", "tree"]),
+    ("The couple strolls along the beach.", ["person", "person"]),  # the subject the parse gives "strolls"
+])
+def test_a_verb_read_as_a_noun_after_its_plural_subject(text, want):
+    assert labels(text) == want
+
+
+def test_a_compound_after_a_plural_stays_a_thing():
+    assert labels("Two sports cars.") == ["car", "car"]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A smiling couple on a bench.", ["person", "person", "bench"]),
+    ("Two couples dance next to a table.", ["person"] * 4 + ["table"]),
+    ("A crowd watches a kite.", ["person"] * 4 + ["kite"]),
+    ("A couple of dogs on a sofa.", ["dog", "dog", "sofa"]),  # with "of", the group counts what follows
+])
+def test_a_group_of_people_named_without_of_is_that_many_people(text, want):
+    assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Jockeys ride their horses.", ["person", "person", "horse", "horse"]),  # a capitalised plural, first
+    ("A knight stands next to a horse.", ["person", "horse"]),
+    ("City dwellers wait for a bus.", ["person", "person", "bus"]),
+    ("An employee carries a box.", ["person", "box"]),
+    ("The bride and groom cut a cake.", ["woman", "man", "cake"]),
+])
+def test_people_named_by_a_role_are_drawn_as_people(text, want):
+    assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A camera lens on a table.", ["camera", "table"]),  # "lens" is not the plural of "len"
+    ("A glass with a cactus.", ["wine glass", "cactus"]),
+])
+def test_singulars_that_end_in_s_stay_whole(text, want):
+    assert labels(text) == want
