@@ -33,6 +33,7 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
     while i < end:
         m = mention_at(mentions, i)
         if m is not None:
+            m = _possessed(doc, m, mentions)
             found.append(m)
             i = m.end
             # conjoined: "A and B", "A, B and C"
@@ -59,6 +60,16 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
             continue
         break
     return found
+
+
+def _possessed(doc: Doc, m: Mention, mentions: Sequence[Mention]) -> Mention:
+    """ "On someone's bed", "next to the cat's bowl": the theme is the thing possessed, not its possessor (unless
+    that is no object: "on the man's shoulder" is on the man)."""
+    head = doc[m.head]
+    if head.dep_ != "poss" or head.head.i <= head.i:
+        return m
+    owned = mention_at(mentions, head.head.i)
+    return owned if owned is not None and owned is not m and owned.kind == "object" else m
 
 
 def _skip_pre(doc: Doc, k: int, end: int) -> int:
@@ -155,7 +166,11 @@ def _with_clause(
     for k in range(match.start - 1, sent.start, -1):
         if doc[k].lower_ == "with":
             agent = next((m for m in mentions if m.start > k and m.end <= match.start and m.kind == "object"), None)
-            theme = next((m for m in reversed(mentions) if m.end <= k and m.kind == "object"), None)
+            # the object "with" belongs to in the parse ("a cake on a cake plate with a motorcycle on it": the
+            # cake), else the last object before it
+            owner = mention_at(mentions, doc[k].head.i) if doc[k].head.i < k else None
+            theme = owner if owner is not None and owner.kind == "object" else next(
+                (m for m in reversed(mentions) if m.end <= k and m.kind == "object"), None)
             if agent is not None and theme is not None:
                 return agent, theme
             return None
@@ -197,8 +212,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {t.head for t in themes})
             if len(themes) == 1 and themes[0].kind == "pronoun":
                 pair = _with_clause(doc, sent, match, mentions, pronoun_theme=True)
-                if pair is not None:  # "a toy horse with a teddy bear on top of it"
-                    agent = pair[0]
+                if pair is not None:  # "a toy horse with a teddy bear on top of it": "it" is the horse
+                    agent, themes = pair[0], [pair[1]]
         else:
             pair = _with_clause(doc, sent, match, mentions)
             if pair is None:
@@ -207,12 +222,27 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             themes = [theme]
         if agent is None:
             continue
+        held = _held_object(doc, match, themes, verb, mentions)
+        if held is not None:
+            agent = held
         if verb is None:
             verb = _governing_verb(doc[agent.head], match)
         group = _conjoined(doc, agent, mentions, themes)
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     return frames
+
+
+def _held_object(doc: Doc, match: PhraseMatch, themes: Sequence[Mention], verb: Token | None,
+                 mentions: Sequence[Mention]) -> Mention | None:
+    """ "A cat holding a bird under its paw", "a woman carrying a bag on her shoulder": a relation to the
+    subject's own body (a possessive pronoun standing for its part) places the verb's object, not the subject;
+    the pronoun then names the subject. None where that is not the case."""
+    if verb is None or len(themes) != 1 or themes[0].kind != "pronoun" or doc[themes[0].head].dep_ != "poss":
+        return None
+    obj = next((c for c in verb.children if c.dep_ == "dobj" and c.i < match.start), None)
+    m = mention_at(mentions, obj.i) if obj is not None else None
+    return m if m is not None and m.kind == "object" else None
 
 
 def _governing_verb(tok: Token, match: PhraseMatch) -> Token | None:

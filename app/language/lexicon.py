@@ -426,7 +426,7 @@ ABSTRACT_NOUNS: frozenset[str] = frozenset(
 
 #: Containers: in "a cup of coffee", "a bowl of fruit salad", "a basket of apples" the container is the thing drawn.
 CONTAINER_NOUNS: frozenset[str] = frozenset(
-    _words("cup mug glass glasses bowl plate bottle jar basket box bag tray pot vase bucket carton can pitcher "
+    _words("cup mug glass glasses bowl plate bottle jar basket box bag tray pot vase bucket carton can pitcher gallon "
            "kettle teapot dish pan crate")
 )
 #: What a container holds that is drawn with it, not as an object of its own ("a cup of coffee": one cup).
@@ -460,7 +460,7 @@ PART_NOUNS: frozenset[str] = frozenset(
     _words(
         "seat hood roof mirror cushion tail tire tyre wheel bumper pipe frame lid handle screen door arm leg "
         "head paw face nose ear eye back edge trunk keyboard bowl top window windshield shelf drawer counter "
-        "rim base surface branch leaf lens strap pedal spoke button pocket knob"
+        "rim base surface branch leaf lens strap pedal spoke button pocket knob faucet spout drain"
     )
 )
 
@@ -522,6 +522,8 @@ GROUP_NOUNS: dict[str, int] = {
     "close-up": 1,
     "closeup": 1,
     "dozen": 12,
+    # the usual measure of a food: "a loaf of bread" is bread, "a roll of paper towels" the towels
+    **dict.fromkeys(_words("loaf roll sheet"), 1),
     # a representation of a thing is drawn as the thing: "a statue of a bird", "horse figurines"
     **dict.fromkeys(_words("statue figurine sculpture carving replica"), 1),
 }
@@ -645,7 +647,7 @@ _BUILDING = frozenset(_words("building house castle school hospital"))
 #: on its own is too general to draw; "the vehicle" after "a bus" is the bus; "a hot dog confection" is a hot
 #: dog (the compound names the kind).
 GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
-    **dict.fromkeys(_words("food meal dessert sweet treat snack seafood produce grocery cuisine fare "
+    **dict.fromkeys(_words("food meal dessert confection sweet treat snack seafood produce grocery cuisine fare "
                            "breakfast lunch dinner supper"), _FOOD),
     "fruit": _FRUIT,
     **dict.fromkeys(_words("vegetable veggie veg"), _VEGETABLE),
@@ -699,6 +701,12 @@ PHRASAL_MODIFIERS: frozenset[tuple[str, str]] = frozenset(
     )
 )
 
+#: Verbs after which names are the words written on a thing: "a sign that reads Main St".
+WRITING_VERBS: frozenset[str] = frozenset(_words("read say spell show display state"))
+
+#: Longest quotation read as words written or said (longer ones may well describe things).
+MAX_QUOTED_WORDS = 8
+
 #: Suffixes of nouns made from adjectives and verbs, which name a quality or an act ("brightness", "humidity").
 _ABSTRACT_SUFFIXES = ("ness", "ity", "ism", "ship", "hood")
 #: Words with those endings that name things or places.
@@ -725,6 +733,7 @@ class NotDrawnKind:
     BODY_PART = "a part of a body, drawn with the whole"
     PART = "a part of a thing, drawn with the whole"
     WORN = "worn by a person, not drawn on its own"
+    WRITTEN = "words written or quoted, not a thing to draw"
 
 
 def not_drawn_why(word: str) -> str | None:

@@ -157,7 +157,9 @@ def _nounish(tok: Token) -> bool:
         return False
     if tok.pos_ in ("VERB", "AUX"):
         prev = tok.doc[tok.i - 1] if tok.i > 0 else None
-        return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and"))
+        # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
+        return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
+                                     or lemma(prev) in lx.MATERIAL_NOUNS)
     return tok.pos_ not in ("ADP", "DET", "CCONJ", "PRON")
 
 
@@ -217,6 +219,8 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
     last_label = next((m.label for m in reversed(previous) if m.kind == "object"), "")
     forced = _multiword_spans(doc, sent)
     inside = {k for a, b in forced.items() for k in range(b, a)}
+    written = _written_words(doc, sent, s_index)
+    phrasal = _phrasal_modifiers(doc, sent)
     while i < sent.end:
         tok = doc[i]
         low = tok.lower_
@@ -234,7 +238,7 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             i += 1
             floor = i
             continue
-        if i in inside:
+        if i in inside or i in written or i in phrasal:
             i += 1
             continue
         is_head = i in forced or (
@@ -252,11 +256,69 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
         i += 1
         if mention is None:
             continue
+        prev = mentions[-1] if mentions else None
+        if mention.kind == "generic" and prev is not None and prev.kind == "object" and prev.end == mention.start and (
+            doc[prev.head].dep_ == "compound"
+        ):
+            # "a hot dog confection": the object before the general word is its kind (the multiword label was
+            # read first, as its own mention)
+            prev.end, prev.text = mention.end, doc[prev.start : mention.end].text
+            floor = mention.end
+            continue
         floor = mention.end
         mentions.append(mention)
         if mention.kind == "object":
             last_label = mention.label
     return merge_containers(doc, mentions)
+
+
+_PHRASAL_KEY = "sketchbot_phrasal"
+
+
+def _phrasal_modifiers(doc: Doc, sent: Span) -> frozenset[int]:
+    """Tokens of two-word adjectives before a noun ("a run down bus", "a rusted out bed frame", "a walk in
+    shower"): modifiers of the noun, not a noun and a particle. Kept on the doc for the walk over modifiers."""
+    out: set[int] = set()
+    for k in range(sent.start, sent.end - 2):
+        if (doc[k].lower_, doc[k + 1].lower_) not in lx.PHRASAL_MODIFIERS:
+            continue
+        j = k + 2
+        while j < sent.end and doc[j].pos_ in ("ADJ", "ADV") and doc[j].lower_ not in ("next", "near"):
+            j += 1
+        if j < sent.end and doc[j].pos_ in NOUN_POS:
+            out.update((k, k + 1))
+    found = frozenset(out)
+    doc.user_data.setdefault(_PHRASAL_KEY, set()).update(found)
+    return found
+
+
+def _written_words(doc: Doc, sent: Span, s_index: int) -> set[int]:
+    """Tokens that are words written or quoted, not things: a short quotation ("the book "Money and Finance"", a
+    sign saying "stop"), or the names after a verb of writing ("a sign that reads Bras Basha Rd"). Each such text
+    is noted as not drawn, under its first word."""
+    out: set[int] = set()
+    opened: int | None = None
+    for k in range(sent.start, sent.end):
+        tok = doc[k]
+        if tok.is_quote or tok.text in ("“", "”"):
+            if opened is None:
+                opened = k
+            else:
+                # a quotation in the place of a name, not of a noun: 'a sign saying "stop"', not 'a "dog"'
+                before = doc[opened - 1] if opened > sent.start else None
+                named = before is not None and before.pos_ not in ("DET", "ADJ", "NUM")
+                if named and 0 < k - opened - 1 <= lx.MAX_QUOTED_WORDS:
+                    out.update(range(opened + 1, k))
+                    note_not_drawn(doc, opened + 1, lx.NotDrawnKind.WRITTEN, s_index, doc[opened + 1 : k].text)
+                opened = None
+        elif tok.lemma_.lower() in lx.WRITING_VERBS and tok.pos_ == "VERB":
+            j = k + 1
+            while j < sent.end and doc[j].tag_ in ("NNP", "NNPS"):
+                out.add(j)
+                j += 1
+            if j > k + 1:
+                note_not_drawn(doc, k + 1, lx.NotDrawnKind.WRITTEN, s_index, doc[k + 1 : j].text)
+    return out
 
 
 def _multiword_spans(doc: Doc, sent: Span) -> dict[int, int]:
@@ -428,7 +490,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         elif surface in lx.GENERIC_NOUNS:
             mention_kind = "generic"  # unless a compound or an earlier mention names the kind (below, reference)
         elif why is not None:
-            note_not_drawn(doc, head, why, s_index)
+            if not (tok.dep_ in ("compound", "amod", "npadvmod") and tok.head.i > head):
+                note_not_drawn(doc, head, why, s_index)  # (a modifier, "a plastic cup", is a property of its noun)
             return None
         else:
             mention_kind = "object"
@@ -443,9 +506,18 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
     determiner_seen = False
     coordinated = False
     compounds: list[Token] = []
+    # "a toilet seat": a multiword part that names its whole
+    part_of_named = not one_label and " " in surface and surface.split()[-1] in lx.PART_NOUNS
+    phrasal = doc.user_data.get(_PHRASAL_KEY, ())
     while j >= floor:
         t = doc[j]
         low = t.lower_
+        if j in phrasal:  # "run down": the pair is one property, kept at its second word
+            if j - 1 in phrasal and (doc[j - 1].lower_, low) in lx.PHRASAL_MODIFIERS:
+                props.insert(0, f"{doc[j - 1].lower_} {low}")
+            start = j
+            j -= 1
+            continue
         if t.pos_ == "DET" or low in _INDEFINITE | _DEFINITE and t.pos_ in ("DET", "PRON", "NUM"):
             if low in _DEFINITE:
                 definite = True
@@ -472,6 +544,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         ):
             if low not in _NOT_PROPERTIES and _word_ok(t):
                 props.insert(0, low)
+            if t.pos_ == "ADJ" and not _is_property_word(t) and _known(lemma(t)):
+                compounds.insert(0, t)  # "a sink faucet" with "sink" tagged an adjective: a noun modifier all the same
             start = j
             j -= 1
             continue
@@ -487,9 +561,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 j -= 1
                 continue
             break
-        if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and low not in lx.NON_ENTITY_NOUNS and (
-            t.dep_ == "compound" or doc[j + 1].pos_ in NOUN_POS
-        ):
+        if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and (low not in lx.NON_ENTITY_NOUNS or (
+            t.dep_ == "npadvmod" and doc[j + 1].tag_ in ("VBN", "JJ")  # "a hand held shower head"
+        )) and (t.dep_ in ("compound", "npadvmod") or doc[j + 1].pos_ in NOUN_POS):
             # an unknown compound modifier ("window sill", "cake plate"): keep it as a property
             props.insert(0, low)
             compounds.insert(0, t)
@@ -527,9 +601,18 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole; "horse figurines" are
         # drawn as horses; "a hot dog confection" is a hot dog (the compound names the general word's kind)
         whole = _compound_label(doc, compounds)
+        if whole is None and compounds and mention_kind == "object" and not _known(surface) and (
+            surface not in lx.REPRESENTATION_NOUNS and compounds[-1].i == name_start - 1
+            and compounds[-1].pos_ == "NOUN" and lx.not_drawn_why(lemma(compounds[-1])) is None
+        ):
+            # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard)
+            whole = lx.canonical_label(lemma(compounds[-1]))
         if whole is not None:
             label, mention_kind = whole, "object"
             props = [p for p in props if p not in {t.lower_ for t in compounds}]
+            # "a toilet with a toilet seat", "a shower with a shower head": a part of a thing said before is
+            # that thing, not a second one
+            part_of_named = surface in lx.PART_NOUNS or surface in lx.BODY_PARTS
         elif surface in lx.BODY_PARTS:
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
@@ -560,6 +643,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         return None
     if not determiner_seen and not explicit and not plural and not distribute:
         definite = True  # a bare singular ("cat is on the desk") refers back like "the cat"
+    if part_of_named and not explicit and not plural:
+        definite = True
     return Mention(
         start=start,
         end=head + 1,
@@ -596,9 +681,10 @@ def _compound_label(doc: Doc, compounds: Sequence[Token]) -> str | None:
 _NOT_DRAWN_KEY = "sketchbot_not_drawn"
 
 
-def note_not_drawn(doc: Doc, i: int, why: str, sentence: int) -> None:
-    """Keep the word at token ``i`` as read but not drawn, with the reason (the parser reports them)."""
-    doc.user_data.setdefault(_NOT_DRAWN_KEY, {})[i] = (doc[i].lower_, why, sentence)
+def note_not_drawn(doc: Doc, i: int, why: str, sentence: int, word: str | None = None) -> None:
+    """Keep the word at token ``i`` (or the words ``word`` that start there) as read but not drawn, with the
+    reason (the parser reports them)."""
+    doc.user_data.setdefault(_NOT_DRAWN_KEY, {})[i] = (word or doc[i].lower_, why, sentence)
 
 
 def not_drawn_words(doc: Doc) -> list[tuple[str, str, int]]:
@@ -629,6 +715,12 @@ def _holds_contents(doc: Doc, i: int, end: int, surface: str) -> bool:
     return content is not None and (lemma(content) in lx.CONTENT_NOUNS or _is_plural(content))
 
 
+def _unknown_mass(doc: Doc, m: Mention) -> bool:
+    """ "A bottle of Coke", "a gallon of skim milk", "a bottle of gatorade": a singular after a container's "of"
+    that names no object is what it holds (a plural of unknown things, "a bowl of plums", stays things)."""
+    return not m.plural and not m.explicit_count and not _known(lemma(doc[m.head]))
+
+
 def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
     """ "A cup of coffee" is one cup (the coffee is drawn in it, not as a second object); "two glasses of wine"
     are wine glasses. Contents that are objects of their own stay ("a basket of apples": the apples too)."""
@@ -638,7 +730,7 @@ def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
         if (
             prev is not None and m.kind == "object" and prev.kind == "object" and prev.end < len(doc)
             and doc[prev.end].lower_ == "of" and m.start == prev.end + 1 and lemma(doc[prev.head]) in lx.CONTAINER_NOUNS
-            and lemma(doc[m.head]) in lx.CONTENT_NOUNS
+            and (lemma(doc[m.head]) in lx.CONTENT_NOUNS or _unknown_mass(doc, m))
         ):
             if lemma(doc[prev.head]) in ("glass", "glasses") and lemma(doc[m.head]) in lx.DRINK_NOUNS:
                 prev.label = "wine glass"
