@@ -179,6 +179,8 @@ SYNONYMS: dict[str, str] = {
     "flip-flops": "flip flops",
     "someone": "person",
     "somebody": "person",
+    "male": "man",
+    "female": "woman",
     "anyone": "person",
     "anybody": "person",
     "everyone": "person",
@@ -204,6 +206,7 @@ SYNONYMS: dict[str, str] = {
     "toy car": "car",
     "sail boat": "boat",
     "sailboat": "boat",
+    **dict.fromkeys(_words("kayak canoe yacht ferry raft rowboat"), "boat"),
     "ship": "boat",
     "fire truck": "truck",
     "lorry": "truck",
@@ -221,6 +224,7 @@ SYNONYMS: dict[str, str] = {
     "cellphone": "cell phone",
     "phone": "cell phone",
     "smartphone": "cell phone",
+    "iphone": "cell phone",
     "remote control": "remote",
     "hair dryer": "hair drier",
     "microwave oven": "microwave",
@@ -270,6 +274,9 @@ SYNONYMS: dict[str, str] = {
     "houseplant": "potted plant",
     "plant": "potted plant",
     "flower pot": "potted plant",
+    "bouquet": "flower",
+    "floral arrangement": "flower",
+    "flower arrangement": "flower",
     "palm tree": "tree",
     "christmas tree": "tree",
     "soccer ball": "ball",
@@ -329,6 +336,7 @@ PLURALS: dict[str, str] = {
     "series": "series",
     "species": "species",
     "news": "news",
+    "goods": "goods",
     # plural-only nouns: one thing
     "clothes": "clothes",
     "shorts": "shorts",
@@ -372,7 +380,8 @@ CONTEXT_NOUNS: dict[str, str] = {
     "dining room": "indoor",
     **dict.fromkeys(_words("beach shore seashore seaside coast ocean sea"), "sea shore"),
     "sea shore": "sea shore",
-    **dict.fromkeys(_words("road street highway avenue roadway intersection crosswalk sidewalk"), "road"),
+    **dict.fromkeys(_words("road street highway avenue roadway intersection crosswalk sidewalk freeway motorway lane "
+                           "driveway runway tarmac pavement"), "road"),
     **dict.fromkeys(_words("field farm meadow pasture countryside farmland prairie grassland garden backyard orchard "
                            "park lawn yard"), "rural field"),
     **dict.fromkeys(_words("square plaza piazza downtown"), "city plaza"),
@@ -386,7 +395,8 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
     _words(
         "sky air water snow grass ground floor sand dirt mud distance background foreground wall ceiling "
         "scene weather outdoors outside world sunlight sunshine shadow rain fog mist surface lawn yard "
-        "city town park lake river pond stream slope court track curb wild wilderness nature"
+        "city town park lake river pond stream slope court track curb wild wilderness nature dark darkness "
+        "cement concrete asphalt gravel path walkway trail wave surf"
     )
 )
 
@@ -401,7 +411,7 @@ NON_ENTITY_NOUNS: frozenset[str] = frozenset(
         "sort number thing something anything nothing everything view "
         "shot closeup close-up look sight color colour size shape direction area place spot "
         "position location one ones other others each all both life fun work job game trip rest while "
-        "bit inside outside interior exterior hand attention angle line row set pile stack piece "
+        "bit inside outside interior exterior hand attention angle line row set pile stack piece body "
         "slice close shade minute hour second upside inch foot feet meter metre mile yard "
         # a state, not a thing: "a cup on display"
         "display custom annoyance trick"
@@ -420,7 +430,7 @@ ABSTRACT_NOUNS: frozenset[str] = frozenset(
         "performance competition tournament lesson practice exercise training attempt effort purpose reason "
         "condition situation state mood atmosphere setting scenery combination detail level distance speed height "
         "width length weight temperature darkness lighting noise music smell taste fashion culture history "
-        "business service help care use trouble glimpse"
+        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving"
     )
 )
 
@@ -522,6 +532,7 @@ GROUP_NOUNS: dict[str, int] = {
     "close-up": 1,
     "closeup": 1,
     "dozen": 12,
+    "cluster": 3,
     # the usual measure of a food: "a loaf of bread" is bread, "a roll of paper towels" the towels
     **dict.fromkeys(_words("loaf roll sheet"), 1),
     # a representation of a thing is drawn as the thing: "a statue of a bird", "horse figurines"
@@ -599,7 +610,7 @@ KNOWN_LABELS: frozenset[str] = frozenset(
         "cloud house man woman boy girl child owl duck rocket snake hat glasses sandbox swing slide "
         # more of the library's pictures, so that a compound naming one is read as that thing ("a camera lens")
         "camera computer door window flower mountain building candle guitar radio ladder mirror rock fountain "
-        "tent bucket basket bread cactus castle crown fish goat pig rabbit tiger monkey deer camel penguin"
+        "tent bucket basket bread cactus castle crown fish goat pig rabbit tiger monkey deer camel penguin baby"
     )
 )
 
@@ -689,7 +700,7 @@ PATTERN_NOUNS: frozenset[str] = frozenset(
 #: What things are made of. Before a noun a property ("a plastic cup", "a brick oven", "a metal-frame bed");
 #: alone no object ("covered in plastic").
 MATERIAL_NOUNS: frozenset[str] = frozenset(
-    _words("wood plastic metal steel iron stone brick concrete cement paper cardboard cloth fabric leather wool "
+    _words("wood plastic metal steel iron stone brick paper cardboard cloth fabric leather wool "
            "cotton rubber marble granite wicker ceramic porcelain clay bamboo aluminum aluminium tin enamel")
 )
 
@@ -706,6 +717,25 @@ WRITING_VERBS: frozenset[str] = frozenset(_words("read say spell show display st
 
 #: Longest quotation read as words written or said (longer ones may well describe things).
 MAX_QUOTED_WORDS = 8
+
+#: Nouns that name an act ("takes a bite", "does a kickflip", "a break in the game"): nothing to draw.
+ACT_NOUNS: frozenset[str] = frozenset(
+    _words("bite jump ride fight kickflip serve pitch throw catch hit kick dive splash leap nap walk stroll run "
+           "swim hug kiss laugh smile talk chat turn stunt move break selfie")
+)
+#: Verbs whose object names the act they stand for ("take a nap", "do a trick", "perform a stunt", "give a hug").
+LIGHT_VERBS: frozenset[str] = frozenset(_words("take do perform give"))
+
+#: Collective nouns that, with no "of" after them, name a group of things they do not name ("with the herd").
+COLLECTIVE_NOUNS: frozenset[str] = frozenset(_words("herd flock swarm pack bunch cluster pile stack"))
+
+#: Words that name an object only in a sentence that says so, and the object: "a plan parked near a terminal" is
+#: a plane (a repair the entity's text keeps: text "A plan", label "airplane"). Each with the words of its sentence
+#: (lemmas) that make the reading clear.
+REPAIRS_IN_CONTEXT: dict[str, tuple[str, frozenset[str]]] = {
+    **dict.fromkeys(("plan", "plain"), ("plane", frozenset(_words(
+        "park land fly taxi runway airport tarmac terminal hangar pilot wing jet airline model takeoff take")))),
+}
 
 #: Suffixes of nouns made from adjectives and verbs, which name a quality or an act ("brightness", "humidity").
 _ABSTRACT_SUFFIXES = ("ness", "ity", "ism", "ship", "hood")
@@ -734,6 +764,9 @@ class NotDrawnKind:
     PART = "a part of a thing, drawn with the whole"
     WORN = "worn by a person, not drawn on its own"
     WRITTEN = "words written or quoted, not a thing to draw"
+    ACT = "names an act, not a thing to draw"
+    COLLECTIVE = "names a group, not the things in it"
+    NAME = "a name, not a kind of thing to draw"
 
 
 def not_drawn_why(word: str) -> str | None:
@@ -750,6 +783,8 @@ def not_drawn_why(word: str) -> str | None:
         return NotDrawnKind.PATTERN
     if word in MATERIAL_NOUNS:
         return NotDrawnKind.MATERIAL
+    if word in ACT_NOUNS:
+        return NotDrawnKind.ACT
     if word in ABSTRACT_NOUNS or abstract_by_form(word):
         return NotDrawnKind.ABSTRACT
     return None

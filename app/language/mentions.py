@@ -153,6 +153,13 @@ def _nounish(tok: Token) -> bool:
         return True  # "two buss": a misspelt plural the tagger took for an adjective
     if low in lx.PLURALS and lx.PLURALS[low] != low and _known(lem):
         return True  # "two Canadian geese swim": an irregular plural of an object, whatever its tag
+    prev = tok.doc[tok.i - 1] if tok.i > 0 else None
+    nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)
+    if tok.pos_ == "ADJ" and nominal and tok.is_alpha and (
+        low not in lx.PROPERTY_KINDS and len(low) > 2 and prev is not None and prev.pos_ in ("DET", "ADJ", "NUM")
+        and not (tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].pos_ in NOUN_POS)
+    ):
+        return True  # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
@@ -392,6 +399,10 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     compound with a plural first ("sports car") has a second word that names a thing, or goes on."""
     tok, prev = doc[k], doc[k - 1]
     clause_head = tok.dep_ == "ROOT" or (tok.dep_ == "conj" and tok.head.pos_ in ("VERB", "AUX"))  # "... and X purrs"
+    if tok.dep_ == "conj" and prev.lower_ == "and" and tok.tag_ == "NNS" and not _known(lemma(tok)) and (
+        tok.head.pos_ == "VERB" or (tok.head.i < k and misread_verb(doc, tok.head.i))
+    ):
+        return True  # "a kid swings and misses": a second verb of the same subject
     if tok.tag_ not in ("NN", "NNS") or not clause_head or _known(lemma(tok)) or lemma(tok) in lx.PEOPLE_GROUPS:
         return False
     if k + 1 < len(doc) and doc[k + 1].pos_ in NOUN_POS:
@@ -435,6 +446,52 @@ def repaired_plural(word: str) -> str:
     return word
 
 
+#: Known single words a misspelling may be repaired to (long enough that one slip does not make another word).
+_SPELLING_TARGETS: frozenset[str] = frozenset(
+    w for w in (*lx.KNOWN_LABELS, *lx.SYNONYMS) if " " not in w and len(w) >= 5 and w.isalpha()
+)
+
+
+def _one_slip_from(word: str) -> set[str]:
+    """Known words one slip of the keyboard from ``word``: two neighbouring letters swapped (any word of five
+    letters or more), one letter too many or too few (seven or more). A letter typed for another is not
+    repaired: it too often makes another word ("coaster" is no toaster)."""
+    out = set()
+    for i in range(len(word) - 1):
+        swapped = word[:i] + word[i + 1] + word[i] + word[i + 2 :]
+        if swapped != word and swapped in _SPELLING_TARGETS:
+            out.add(swapped)
+    if len(word) >= 7:
+        out.update(w for i in range(len(word)) if (w := word[:i] + word[i + 1 :]) in _SPELLING_TARGETS)
+    if len(word) >= 6:
+        out.update(t for t in _SPELLING_TARGETS if len(t) == len(word) + 1 and any(
+            t[:i] + t[i + 1 :] == word for i in range(len(t))))
+    return out
+
+
+def repaired_spelling(word: str) -> str:
+    """A misspelt object name read as the one known object one slip away ("elephnat", "umbrela", "sandwhich"),
+    conservatively: only a word no table knows, of five letters or more, with exactly one such object. As with
+    plurals, the entity keeps the text as written, so the repair shows in the record."""
+    if len(word) < 5 or not word.isalpha() or _known(word) or lx.not_drawn_why(word) is not None or (
+        word in lx.NON_ENTITY_NOUNS or word in lx.BACKDROP_NOUNS or word in lx.CONTEXT_NOUNS
+        or word in lx.PROPERTY_KINDS or word in lx.ING_NOUNS or word in lx.PART_NOUNS or word in lx.BODY_PARTS
+    ):
+        return word
+    found = _one_slip_from(word)
+    return found.pop() if len(found) == 1 else word
+
+
+def _repaired_in_context(doc: Doc, head: int, sent: Span, word: str) -> str:
+    """ "A plan parked near a terminal": a word that is an object only where its sentence says so (the
+    :data:`~app.language.lexicon.REPAIRS_IN_CONTEXT` table), else the word as it is."""
+    repair = lx.REPAIRS_IN_CONTEXT.get(word)
+    if repair is None:
+        return word
+    read_as, cues = repair
+    return read_as if any(lemma(t) in cues for t in sent if t.i != head) else word
+
+
 def _verbless_root(tok: Token) -> bool:
     """The root of a sentence with no verb, and no object word: "Three sheep graze" (graze, tagged a noun)."""
     sent = tok.sent
@@ -447,12 +504,22 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     nxt = doc[i + 1]
     if misread_verb(doc, i + 1):
         return False
+    if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)):
+        return False  # "a man water skiing", "a person body surfing": the noun names the activity, not the man
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
     if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",):
         # "the dog front" is not a compound, "a bed side" rarely: treat the non-entity noun as separate
         return False
     return not (doc[i].tag_ in ("NNS", "NNPS") and doc[i].dep_ != "compound")
+
+
+def _activity(tok: Token) -> bool:
+    """An -ing word that names no object (a participle the tagger may call a noun): "skiing", "surfing"."""
+    low = tok.lower_
+    return low.endswith("ing") and len(low) > 5 and low not in lx.ING_NOUNS and not _known(lemma(tok)) and (
+        tok.pos_ in ("VERB", "NOUN")
+    )
 
 
 def _multiword_at(doc: Doc, i: int, end: int) -> bool:
@@ -469,12 +536,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if mw is not None:
             name_start, surface = mw
         else:
-            name_start, surface = head, repaired_plural(lemma(tok))
+            name_start, surface = head, repaired_spelling(repaired_plural(lemma(tok)))
+            surface = _repaired_in_context(doc, head, sent, surface)
         if surface in lx.WORN_NOUNS and _worn(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
             return None  # drawn with the person who wears it
         of_follows = _followed_by_of(doc, head, sent.end)
-        why = lx.not_drawn_why(surface)
+        why = lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
         if surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:
@@ -487,6 +555,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             return None
         elif surface in lx.PEOPLE_GROUPS:
             mention_kind = "people"  # "a smiling couple": two people (with "of" it counts what follows)
+        elif surface in lx.COLLECTIVE_NOUNS and not of_follows:
+            note_not_drawn(doc, head, lx.NotDrawnKind.COLLECTIVE, s_index)  # "an elephant with the herd"
+            return None
+        elif surface in lx.NUMBER_WORDS and surface != "one":
+            return None  # "high fives", "a group of five": a number, not a thing
         elif surface in lx.GENERIC_NOUNS:
             mention_kind = "generic"  # unless a compound or an earlier mention names the kind (below, reference)
         elif why is not None:
@@ -691,6 +764,27 @@ def not_drawn_words(doc: Doc) -> list[tuple[str, str, int]]:
     """The words :func:`note_not_drawn` kept for ``doc``, in text order: (word, why, sentence)."""
     notes: dict[int, tuple[str, str, int]] = doc.user_data.get(_NOT_DRAWN_KEY, {})
     return [notes[i] for i in sorted(notes)]
+
+
+def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | None:
+    """Why a noun no table knows is no thing, from its place in the sentence, or None: the object of a light
+    verb ("taking a nap", "doing a trick"), a verb's noun with "of" ("the softening of the cabinetry"), or a name
+    within a sentence ("a giraffe in Africa", "the Thames")."""
+    if _known(surface) or surface in lx.CONTENT_NOUNS or surface in lx.CONTAINER_NOUNS:
+        return None
+    if tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.LIGHT_VERBS:
+        return lx.NotDrawnKind.ACT
+    if surface.endswith("ing") and of_follows and surface not in lx.ING_NOUNS and tok.i > 0 and (
+        doc[tok.i - 1].lower_ == "the"
+    ):
+        return lx.NotDrawnKind.ACT
+    sent = tok.sent
+    shouting = sum(t.is_upper for t in sent if t.is_alpha) > len(sent) // 2  # "A MAN ON A WINTERY DAY"
+    if tok.tag_ in ("NNP", "NNPS") and not tok.is_sent_start and tok.text[:1].isupper() and not shouting and (
+        tok.dep_ != "compound" and not _letter_name(tok) and len(tok.text) > 1  # "A is on B" names objects A, B
+    ):
+        return lx.NotDrawnKind.NAME
+    return None
 
 
 def _followed_by_of(doc: Doc, i: int, end: int) -> bool:

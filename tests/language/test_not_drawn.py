@@ -101,3 +101,40 @@ def test_a_description_without_objects_is_told_why(text, says):
     with pytest.raises(SketchbotInputError, match="no drawable object found") as err:
         parse_description(text)
     assert says in str(err.value)
+
+
+@pytest.mark.parametrize(("text", "word"), [
+    ("A cat is taking a nap on a rug.", "nap"),  # the object of a light verb
+    ("A skater does a jump over a bench.", "jump"),
+    ("A boy performs a stunt on a bicycle.", "stunt"),
+    ("A dog waits for the throw next to a man.", "throw"),
+])
+def test_a_noun_that_names_an_act_is_no_thing(text, word):
+    assert not_drawn(text)[word] == "names an act, not a thing to draw"
+    assert word not in labels(text)
+
+
+def test_a_light_verb_keeps_a_thing_it_takes():
+    assert labels("A girl takes an apple from a bowl.") == ["girl", "apple", "bowl"]
+
+
+def test_the_noun_of_a_verb_with_of_is_an_act():
+    assert not_drawn("A man watches the cleaning of a bus.")["cleaning"] == "names an act, not a thing to draw"
+
+
+@pytest.mark.parametrize(("text", "word"), [
+    ("A zebra stands apart from the herd.", "herd"),
+    ("Bananas hang in bunches above a bowl.", "bunches"),
+])
+def test_a_collective_noun_alone_names_a_group_not_its_members(text, word):
+    assert not_drawn(text)[word] == "names a group, not the things in it"
+
+
+def test_a_name_in_a_sentence_is_no_kind_of_thing():
+    assert labels("A boat sails on the Danube past a tree.") == ["boat", "tree"]
+    assert not_drawn("A boat sails on the Danube past a tree.")["danube"] == "a name, not a kind of thing to draw"
+    assert labels("A is on B.") == ["a", "b"]  # letters naming objects stay
+
+
+def test_a_number_word_as_a_noun_is_no_thing():
+    assert labels("Two players give each other high fives.") == ["person", "person"]

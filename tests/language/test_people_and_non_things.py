@@ -114,7 +114,7 @@ def test_a_misspelt_plural_is_read_as_the_obvious_word(text, want):
     assert any(w in description.entities[0].text for w in ("buss", "dogz"))  # the words as written stay
 
 
-@pytest.mark.parametrize("text", ["A kiss.", "A dress on a chair.", "A bass guitar."])
+@pytest.mark.parametrize("text", ["A kiss on a bench.", "A dress on a chair.", "A bass guitar."])
 def test_words_that_only_end_like_a_plural_are_left_alone(text):
     assert "bus" not in labels(text) and "bas" not in labels(text)
 

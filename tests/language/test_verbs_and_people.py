@@ -53,3 +53,29 @@ def test_people_named_by_a_role_are_drawn_as_people(text, want):
 ])
 def test_singulars_that_end_in_s_stay_whole(text, want):
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A woman water skiing behind a boat.", ["woman", "boat"]),  # "water skiing" is what she does
+    ("A boy body surfing near a girl.", ["boy", "girl"]),
+])
+def test_a_noun_before_an_activity_names_the_activity_not_the_doer(text, want):
+    assert labels(text) == want
+
+
+def test_a_second_verb_read_as_a_noun_after_and():
+    assert labels("A small boy jumps and laughs.") == ["boy"]
+
+
+def test_a_noun_the_tagger_calls_an_adjective_heads_its_phrase():
+    assert labels("A white urinal attached to a wall.") == ["urinal"]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A canoe and a yacht.", ["boat", "boat"]),
+    ("An iPhone on a desk.", ["cell phone", "desk"]),
+    ("A male rides a horse.", ["man", "horse"]),
+    ("A bouquet in a vase.", ["flower", "vase"]),
+])
+def test_kinds_the_library_draws_under_another_name(text, want):
+    assert labels(text) == want
