@@ -427,7 +427,9 @@ class Pipeline:
         self._check_object_count(description, "the description names")
         if not any(self.library.has_label(e.label) for e in description.entities):
             labels = ", ".join(sorted({repr(e.label) for e in description.entities}))
-            raise SketchbotInputError(f"no drawable object: the library has no picture of {labels}")
+            # and the words the language stage left out, with why, so the user sees every word accounted for
+            left_out = "".join(f"; {n.word!r}: {n.why}" for n in description.not_drawn)
+            raise SketchbotInputError(f"no drawable object: the library has no picture of {labels}{left_out}")
 
     @staticmethod
     @contextmanager

@@ -123,6 +123,13 @@ def test_the_fidelity_report_gives_the_reason_for_each_word_the_language_stage_l
                                    {"word": "lion", "why": "the library has no picture of it"}]
 
 
+def test_a_description_with_nothing_to_draw_accounts_for_every_word(pipeline):
+    [err] = pipeline.plan_many(["A zorblax next to some food."], seed=0)
+    assert isinstance(err, SketchbotInputError)
+    assert str(err) == ("no drawable object: the library has no picture of 'zorblax'; "
+                        "'food': too general to draw: name the food")
+
+
 def test_the_fidelity_report_says_what_a_viewer_sees(pipeline):
     """Each relation shown or not and why, each object's visible share, each word not drawn and why."""
     record = pipeline.record(pipeline.create("A dog sits on a lion.", 0))
