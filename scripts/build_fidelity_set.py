@@ -187,9 +187,59 @@ HAND_WRITTEN = [
 ]
 
 
+#: Reading classes of the language stage (words read but not drawn, verbs read as nouns, people, phrase structure,
+#: spelling): its own block, appended after the others.
+LANGUAGE_READING = [
+    entry("A dog sniffs some food next to a bowl.", "general-word", {"dog": 1, "bowl": 1}, [["dog", "next_to", "bowl"]],
+          ["food"]),
+    entry("A bus and several other vehicles wait near a tree.", "general-word", {"bus": 1, "tree": 1}, [],
+          ["vehicle"]),
+    entry("A cat sits on a table. The animal is asleep.", "general-word", {"cat": 1, "dining table": 1},
+          [["cat", "on", "dining table"]], ["animal"]),
+    entry("A hot dog treat lies next to a cup.", "general-word", {"hot dog": 1, "cup": 1},
+          [["hot dog", "next_to", "cup"]]),
+    entry("Some furniture and a lamp.", "general-word", {"lamp": 1}, [], ["furniture"]),
+    entry("A cat takes a nap on a sofa.", "abstract", {"cat": 1, "couch": 1}, [["cat", "on", "couch"]], ["nap"]),
+    entry("A laptop shows a chart about technology.", "abstract", {"laptop": 1, "chart": 1}, [], ["technology"]),
+    entry("A road sign in two languages stands next to a car.", "abstract", {"sign": 1, "car": 1},
+          [["sign", "next_to", "car"]], ["language"]),
+    entry("A bicycle leans against a shop.", "place", {"bicycle": 1}, [], ["shop"]),
+    entry("A giraffe walks around in the zoo.", "place", {"giraffe": 1}, [], ["zoo"]),
+    entry("A giraffe with a long neck stands by a tree.", "part-pattern", {"giraffe": 1, "tree": 1},
+          [["giraffe", "next_to", "tree"]], ["neck"]),
+    entry("A vase with blue stripes is on a table.", "part-pattern", {"vase": 1, "dining table": 1},
+          [["vase", "on", "dining table"]], ["stripe"]),
+    entry('A book titled "Cats and Dogs" lies on a bed.', "quoted", {"book": 1, "bed": 1}, [["book", "on", "bed"]],
+          ["cat", "dog"]),
+    entry("A sign that reads Main Street Bakery stands next to a bus.", "quoted", {"sign": 1, "bus": 1},
+          [["sign", "next_to", "bus"]]),
+    entry("Two deer leap across a road.", "verb-as-noun", {"deer": 2}),
+    entry("Two geese swim near a boat.", "verb-as-noun", {"bird": 2, "boat": 1}, [["bird", "near", "boat"]]),
+    entry("Numerous cows graze and rest in a field.", "verb-as-noun", {"cow": [3, 6]}),
+    entry("The couple strolls next to a bench.", "verb-as-noun", {"person": 2, "bench": 1},
+          [["person", "next_to", "bench"]]),
+    entry("A smiling couple sits on a bench.", "people-group", {"person": 2, "bench": 1}, [["person", "on", "bench"]]),
+    entry("A crowd watches a kite.", "people-group", {"person": [3, 6], "kite": 1}),
+    entry("A jockey rides a horse.", "people-group", {"person": 1, "horse": 1}, [["person", "on", "horse"]]),
+    entry("Two employees stand next to a truck.", "people-group", {"person": 2, "truck": 1},
+          [["person", "next_to", "truck"]]),
+    entry("A cat sleeps on the woman's bed.", "phrase", {"cat": 1, "person": 1, "bed": 1}, [["cat", "on", "bed"]]),
+    entry("A beat up car is parked next to a run down bus.", "phrase", {"car": 1, "bus": 1},
+          [["car", "next_to", "bus"]]),
+    entry("A bottle of cola stands next to a cup.", "phrase", {"bottle": 1, "cup": 1},
+          [["bottle", "next_to", "cup"]]),
+    entry("A dog sleeps next to a bed with a cat on it.", "phrase", {"dog": 1, "bed": 1, "cat": 1},
+          [["dog", "next_to", "bed"], ["cat", "on", "bed"]]),
+    entry("A cat naps beside a plastic drinking cup.", "phrase", {"cat": 1, "cup": 1}, [["cat", "next_to", "cup"]],
+          ["plastic"]),
+    entry("An elephnat stands next to a tree.", "typo", {"elephant": 1, "tree": 1}, [["elephant", "next_to", "tree"]]),
+    entry("A plan is parked near a terminal.", "typo", {"airplane": 1}, [], ["terminal"]),
+]
+
+
 def main() -> None:
     rng = random.Random(20261217)
-    items = templated(rng) + HAND_WRITTEN
+    items = templated(rng) + HAND_WRITTEN + LANGUAGE_READING
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:
