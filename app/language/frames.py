@@ -306,6 +306,10 @@ def _conjoined(doc: Doc, agent: Mention, mentions: Sequence[Mention], themes: Se
     return group
 
 
+#: Relations that hold a thing in one place: a thing is on, in or under one thing of a plural theme at a time.
+_ONE_PLACE = frozenset({Relation.ON, Relation.IN, Relation.UNDER})
+
+
 def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequence[Mention],
                  verb: Token | None, sent: Span, state: Discourse,
                  group: Sequence[Mention] | None = None) -> list[RelationFrame]:
@@ -331,6 +335,8 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
             if ids:
                 theme_groups.append(ids)
         elif t.kind == "object":
+            if relation is Relation.IN and not inverse and t.label in lx.WEARABLE_LABELS:
+                continue  # "a man in a bowler hat" wears it
             theme_groups.append(_entities_for(t))
     if relation is Relation.BETWEEN:
         flat = [e for g in theme_groups for e in g]
@@ -340,6 +346,17 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
                     out.append(_frame(state, a, relation, (flat[0], flat[1]), verb_text, s_index))
             return out
         relation = Relation.NEAR
+    if relation in _ONE_PLACE and len(theme_groups) == 1 and len(agents) > 1 and len(theme_groups[0]) > 1 and (
+        not set(agents) & set(theme_groups[0])
+    ):
+        # "people riding motorcycles", "three birds on two wires": each is on one of them, not on all at once
+        # (more agents than themes share them in turn; themes left over stay free)
+        ths = theme_groups[0]
+        for k, a in enumerate(agents):
+            th = ths[k % len(ths)]
+            out.append(_frame(state, th, relation, (a,), verb_text, s_index) if inverse
+                       else _frame(state, a, relation, (th,), verb_text, s_index))
+        return out
     for g in theme_groups:
         for th in g:
             for a in agents:

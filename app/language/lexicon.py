@@ -318,6 +318,8 @@ PLURALS: dict[str, str] = {
     "couches": "couch",
     "dishes": "dish",
     "glasses": "glasses",
+    "sunglasses": "sunglasses",
+    "goggles": "goggles",
     "scissors": "scissors",
     "kitties": "kitty",
     "puppies": "puppy",
@@ -386,6 +388,9 @@ CONTEXT_NOUNS: dict[str, str] = {
                            "park lawn yard"), "rural field"),
     **dict.fromkeys(_words("square plaza piazza downtown"), "city plaza"),
     "city square": "city plaza",
+    "parking lot": "road",
+    "parking space": "road",
+    "car park": "road",
     "town square": "city plaza",
     "city plaza": "city plaza",
 }
@@ -456,6 +461,8 @@ WORN_NOUNS: frozenset[str] = frozenset(
            "jersey wetsuit bikini swimsuit")
 )
 WEAR_VERBS: frozenset[str] = frozenset(_words("wear dress clothe sport don"))
+#: Things drawn on their own that are worn: "a man in a hat" wears it (no relation "in"), as "a boy in glasses".
+WEARABLE_LABELS: frozenset[str] = frozenset(_words("hat glasses sunglasses goggles tie crown helmet mask"))
 
 #: Verbs whose location phrase says where their object goes ("she put the cup on the table").
 PLACEMENT_VERBS: frozenset[str] = frozenset(

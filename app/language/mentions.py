@@ -506,6 +506,9 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         return False
     if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)):
         return False  # "a man water skiing", "a person body surfing": the noun names the activity, not the man
+    mw = _multiword(doc, i + 1, doc[i].sent.start)
+    if mw is not None and mw[0] <= i:
+        return True  # "a parking lot", "a living room": the first word of a multiword name
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
     if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",):

@@ -91,3 +91,26 @@ def test_a_thing_held_against_the_body_is_placed_on_the_holder(text, want):
 ])
 def test_a_part_names_its_whole(text, want):
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Two girls ride two ponies.", [("girl_1", "on", ("horse_1",)), ("girl_2", "on", ("horse_2",))]),
+    ("Three cats sleep in two baskets.",
+     [("cat_1", "in", ("basket_1",)), ("cat_2", "in", ("basket_2",)), ("cat_3", "in", ("basket_1",))]),
+])
+def test_many_on_many_is_each_on_one(text, want):
+    assert relations(text) == want
+
+
+def test_many_next_to_many_stays_every_pair():
+    assert len(relations("Two dogs next to two cats.")) == 4
+
+
+@pytest.mark.parametrize("text", ["A woman in sunglasses next to a car.", "A boy in a red hat next to a car."])
+def test_in_a_worn_thing_is_wearing_it(text):
+    assert [r for r in relations(text) if r[1] == "in"] == []
+
+
+def test_a_multiword_setting_is_not_split():
+    d = parse_description("A van waits in a parking lot next to a bus.")
+    assert d.context == "road" and "parking" not in [e.label for e in d.entities]
