@@ -23,6 +23,8 @@ from app.language.reference import Discourse
 from app.language.relations import POSSESSIVES, VERB_RELATIONS, PhraseMatch, match_phrases
 
 _SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "expl"}
+#: Marks passed over between a relation phrase and its object, whatever the tagger calls them ("on a [pillow").
+_STRAY_MARKS = frozenset("[]\"'`-(*{}")
 
 
 def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
@@ -53,7 +55,7 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
             break
         if t.pos_ in ("DET", "ADJ", "NUM", "ADV", "PART", "SPACE") or t.lower_ in ("of", "the", "-") or (
             t.pos_ in NOUN_POS and lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
-        ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.pos_ == "PUNCT" and t.lower_ in "[]\"'`-(*") or (
+        ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.text in _STRAY_MARKS) or (
             t.pos_ in NOUN_POS and t.dep_ == "compound"  # left over from a part noun: "the exhaust pipe of"
         ):
             i += 1

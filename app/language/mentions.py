@@ -670,6 +670,12 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 determiner_seen = True
                 start = k
                 k -= 1
+    if not one_label and compounds and lemma(compounds[-1]) in lx.CONTAINER_NOUNS and surface in lx.CONTENT_NOUNS:
+        # "a cup coffee" (the "of" left out): the cup, as "a cup of coffee"
+        label, mention_kind = lx.canonical_label(lemma(compounds[-1])), "object"  # ("water" alone is backdrop)
+        if lemma(compounds[-1]) in ("glass", "glasses") and surface in lx.DRINK_NOUNS:
+            label = "wine glass"
+        props = [p for p in props if p != compounds[-1].lower_]
     if not one_label and mention_kind in ("object", "generic") and (
         surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
         or mention_kind == "generic"

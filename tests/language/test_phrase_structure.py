@@ -114,3 +114,15 @@ def test_in_a_worn_thing_is_wearing_it(text):
 def test_a_multiword_setting_is_not_split():
     d = parse_description("A van waits in a parking lot next to a bus.")
     assert d.context == "road" and "parking" not in [e.label for e in d.entities]
+
+
+def test_a_stray_bracket_does_not_hide_the_theme():
+    assert relations("A cat sleeps on a [blanket.") == [("cat_1", "on", ("blanket_1",))]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A cup tea next to a book.", ["cup", "book"]),  # "of" left out
+    ("A glass water on a table.", ["wine glass", "table"]),
+])
+def test_a_container_before_its_contents_is_the_container(text, want):
+    assert labels(text) == want
