@@ -234,6 +234,8 @@ LANGUAGE_READING = [
           ["plastic"]),
     entry("An elephnat stands next to a tree.", "typo", {"elephant": 1, "tree": 1}, [["elephant", "next_to", "tree"]]),
     entry("A plan is parked near a terminal.", "typo", {"airplane": 1}, [], ["terminal"]),
+    entry("The kitchen was tidied and is ready.", "setting-only", {"refrigerator": 1, "oven": 1, "sink": 1}),
+    entry("A quiet office on a sunny day.", "setting-only", {"dining table": 1, "chair": 1, "laptop": 1}),
 ]
 
 

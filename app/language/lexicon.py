@@ -395,6 +395,20 @@ CONTEXT_NOUNS: dict[str, str] = {
     "city plaza": "city plaza",
 }
 
+#: Rooms by the objects that make them recognisable, drawn when a description names the room and nothing in it
+#: ("The bathroom has been cleaned and is ready to use": a toilet and a sink, as an illustrator would draw it).
+SETTING_OBJECTS: dict[str, tuple[str, ...]] = {
+    "bathroom": ("toilet", "sink"),
+    "kitchen": ("refrigerator", "oven", "sink"),
+    "bedroom": ("bed", "lamp"),
+    "living room": ("sofa", "tv"),
+    "lounge": ("sofa", "tv"),
+    "dining room": ("dining table", "chair"),
+    "office": ("desk", "chair", "laptop"),
+    "classroom": ("desk", "chair"),
+    "restaurant": ("dining table", "chair"),
+}
+
 #: Backdrop nouns: not drawn as objects, not a context. A relation to them is dropped.
 BACKDROP_NOUNS: frozenset[str] = frozenset(
     _words(
@@ -774,6 +788,7 @@ class NotDrawnKind:
     ACT = "names an act, not a thing to draw"
     COLLECTIVE = "names a group, not the things in it"
     NAME = "a name, not a kind of thing to draw"
+    SETTING_ONLY = "names the room and nothing in it: drawn as its usual objects ({objects})"
 
 
 def not_drawn_why(word: str) -> str | None:

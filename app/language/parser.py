@@ -18,9 +18,10 @@ from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
 from app.errors import SketchbotInputError
+from app.language import lexicon as lx
 from app.language.counts import apply_comparisons
 from app.language.frames import sentence_frames
-from app.language.mentions import Mention, find_mentions, not_drawn_words
+from app.language.mentions import Mention, find_mentions, not_drawn_words, note_not_drawn
 from app.language.model import Description, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
@@ -113,6 +114,8 @@ def description_from_doc(doc: Doc) -> Description:
         resolve_mentions(doc, mentions, all_mentions, state)
         all_mentions.extend(mentions)
         frames.extend(sentence_frames(doc, sent, mentions, state))
+    if not state.entities:
+        _draw_the_room(doc, all_mentions, state)
     not_drawn = _not_drawn(doc)
     if not state.entities:
         raise SketchbotInputError(_nothing_to_draw(doc, all_mentions, not_drawn))
@@ -124,6 +127,20 @@ def description_from_doc(doc: Doc) -> Description:
         sentences=tuple(_LETTER_STOP_BACK.sub(r"\1.", s.text.strip()) for s in sentences),
         not_drawn=tuple(not_drawn),
     )
+
+
+def _draw_the_room(doc: Doc, mentions: Sequence[Mention], state: Discourse) -> None:
+    """A description that names a room and no object in it ("The bathroom has been cleaned") gets the room's
+    usual objects (:data:`~app.language.lexicon.SETTING_OBJECTS`), each with the room's word as its text, and the
+    room word is reported with what it was drawn as. A description with objects never gets any."""
+    room = next((m for m in mentions if m.kind == "context" and m.label in lx.SETTING_OBJECTS), None)
+    if room is None:
+        return
+    objects = lx.SETTING_OBJECTS[room.label]
+    for label in objects:
+        state.new_entity(label, room.text, (), room.sentence)
+    note_not_drawn(doc, room.head, lx.NotDrawnKind.SETTING_ONLY.format(objects=", ".join(objects)), room.sentence,
+                   room.label)
 
 
 def _not_drawn(doc: Doc) -> list[NotDrawn]:

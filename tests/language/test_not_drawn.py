@@ -92,7 +92,7 @@ def test_words_left_out_are_in_the_description_record():
 
 
 @pytest.mark.parametrize(("text", "says"), [
-    ("The kitchen was tidied and is ready.", "'kitchen' names the setting, not an object"),
+    ("A balcony view over the city.", "'city' names the setting, not an object"),
     ("The sand of the beach is wet.", "'sand', 'beach' name the setting, not an object"),
     ("Some food and a few vegetables.", "'food': too general to draw: name the food"),
     ("A photo of a nice area.", "'photo': the picture itself"),
@@ -138,3 +138,18 @@ def test_a_name_in_a_sentence_is_no_kind_of_thing():
 
 def test_a_number_word_as_a_noun_is_no_thing():
     assert labels("Two players give each other high fives.") == ["person", "person"]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("The kitchen was tidied and is ready.", ["refrigerator", "oven", "sink"]),
+    ("A cosy bedroom.", ["bed", "lamp"]),
+])
+def test_a_room_named_with_nothing_in_it_is_drawn_as_its_usual_objects(text, want):
+    d = parse_description(text)
+    assert [e.label for e in d.entities] == want
+    [note] = d.not_drawn
+    assert note.why == f"names the room and nothing in it: drawn as its usual objects ({', '.join(want)})"
+
+
+def test_a_room_with_an_object_named_in_it_gets_only_that_object():
+    assert labels("A bathroom with a towel on the floor.") == ["towel"]
