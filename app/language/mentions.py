@@ -153,6 +153,10 @@ def _nounish(tok: Token) -> bool:
         return True  # "two buss": a misspelt plural the tagger took for an adjective
     if low in lx.PLURALS and lx.PLURALS[low] != low and _known(lem):
         return True  # "two Canadian geese swim": an irregular plural of an object, whatever its tag
+    if tok.is_sent_start and tok.tag_ == "VB" and tok.is_title and tok.i + 1 < len(tok.doc) and (
+        tok.doc[tok.i + 1].lower_ in ("with", "of")
+    ):
+        return True  # "Sign with the number eighty": a caption's first noun, not a command
     prev = tok.doc[tok.i - 1] if tok.i > 0 else None
     nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)
     if tok.pos_ == "ADJ" and nominal and tok.is_alpha and (
@@ -212,7 +216,8 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
             return start, key
         # "motorbike" spelt as two words etc: the joined form
         joined = "".join(words)
-        if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS):
+        if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS or joined in lx.CONTEXT_NOUNS
+                            or joined in lx.BACKDROP_NOUNS):  # "a side walk", "the sea shore"
             return start, joined
     return None
 

@@ -79,3 +79,12 @@ def test_a_noun_the_tagger_calls_an_adjective_heads_its_phrase():
 ])
 def test_kinds_the_library_draws_under_another_name(text, want):
     assert labels(text) == want
+
+
+def test_a_captions_first_noun_tagged_a_command_is_a_noun():
+    assert labels("Clock with a red face on a tower.")[0] == "clock"
+
+
+def test_a_setting_spelt_as_two_words_is_the_setting():
+    d = parse_description("A boy stands on a side walk next to a bench.")
+    assert [e.label for e in d.entities] == ["boy", "bench"] and d.context == "road"
