@@ -352,7 +352,7 @@ PLURALS: dict[str, str] = {
 _COLOURS = (
     "red white black blue green yellow orange purple pink brown grey gray silver gold golden beige tan "
     "violet maroon navy turquoise teal cyan magenta crimson scarlet ivory cream khaki olive lime "
-    "colorful colourful multicolored multicoloured striped spotted dark light pale bright"
+    "colorful colourful multicolored multicoloured striped spotted plaid checkered tartan floral dark light pale bright"
 )
 _SIZES = (
     "big large small little tiny huge giant enormous massive long short tall high low wide narrow thin fat "
@@ -364,12 +364,19 @@ _MOODS = (
     "playful grumpy adorable cheerful nice fluffy furry shaggy scared excited curious lazy calm"
 )
 
+#: How a thing or a place looks by what covers or surrounds it (the tagger takes some for nouns: "a grassy area").
+_LOOKS = (
+    "grassy sandy rocky snowy muddy dusty leafy sunny cloudy rainy foggy windy wintery wintry stormy icy blurry "
+    "shady hazy misty wooded fenced"
+)
+
 #: Adjective -> property kind. Any other adjective the user gives an object is of kind "other".
 PROPERTY_KINDS: dict[str, str] = {
     **{w: "colour" for w in _COLOURS.split()},
     **{w: "size" for w in _SIZES.split()},
     **{w: "age" for w in _AGES.split()},
     **{w: "mood" for w in _MOODS.split()},
+    **{w: "look" for w in _LOOKS.split()},
 }
 
 #: Context noun (lemma or multiword) -> one of :data:`app.language.model.CONTEXTS`.
@@ -415,7 +422,8 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
         "sky air water snow grass ground floor sand dirt mud distance background foreground wall ceiling "
         "scene weather outdoors outside world sunlight sunshine shadow rain fog mist surface lawn yard "
         "city town park lake river pond stream slope court track curb wild wilderness nature dark darkness "
-        "cement concrete asphalt gravel path walkway trail wave surf"
+        "cement concrete asphalt gravel path walkway trail wave surf cliff peak mound incline ledge shoreline puddle "
+        "land dust hillside valley canyon dune"
     )
 )
 
@@ -430,7 +438,8 @@ NON_ENTITY_NOUNS: frozenset[str] = frozenset(
         "sort number thing something anything nothing everything view "
         "shot closeup close-up look sight color colour size shape direction area place spot "
         "position location one ones other others each all both life fun work job game trip rest while "
-        "bit inside outside interior exterior hand attention angle line row set pile stack piece body "
+        "bit inside outside interior exterior hand attention angle line row set pile stack piece body north south "
+        "east west "
         "slice close shade minute hour second upside inch foot feet meter metre mile yard "
         # a state, not a thing: "a cup on display"
         "display custom annoyance trick"
@@ -644,7 +653,7 @@ def canonical_label(surface: str) -> str:
 
 
 def property_kind(adjective: str) -> str:
-    """The property kind of an adjective: colour, size, age, mood or other."""
+    """The property kind of an adjective: colour, size, age, mood, look or other."""
     return PROPERTY_KINDS.get(adjective.lower(), "other")
 
 
@@ -721,7 +730,8 @@ PATTERN_NOUNS: frozenset[str] = frozenset(
 #: What things are made of. Before a noun a property ("a plastic cup", "a brick oven", "a metal-frame bed");
 #: alone no object ("covered in plastic").
 MATERIAL_NOUNS: frozenset[str] = frozenset(
-    _words("wood plastic metal steel iron stone brick paper cardboard cloth fabric leather wool "
+    _words("wood plastic metal steel iron stone brick brass bronze copper chrome paper cardboard cloth fabric "
+           "leather wool "
            "cotton rubber marble granite wicker ceramic porcelain clay bamboo aluminum aluminium tin enamel")
 )
 

@@ -136,10 +136,12 @@ def _nounish(tok: Token) -> bool:
     if _letter_name(tok):
         return True
     lem = lemma(tok)
+    if lx.property_kind(low) == "look" and tok.tag_ == "NN" and not _known(lem):
+        return False  # "in a grassy are(a)", "blurry photograph": an adjective the tagger took for a noun
     if tok.pos_ in NOUN_POS:
         if (
             low.endswith("ing")
-            and len(low) > 5
+            and len(low) > 4  # ("lying", "being")
             and lem not in lx.KNOWN_LABELS
             and lem not in lx.ING_NOUNS
             and tok.i > 0
@@ -385,7 +387,8 @@ def misread_verb(doc: Doc, k: int) -> bool:
     invariant = lx.PLURALS.get(prev.lower_) == prev.lower_  # "sheep", "fish": the same word for many
     if tok.tag_ != "NNS" and not (invariant and _verbless_root(tok)):
         return False
-    if (prev.tag_ != "NN" and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
+    common = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_lower)  # "a red kayak glides": kayak "NNP"
+    if (not common and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
         return False
     j = k - 2
     while j > 0 and doc[j].pos_ in ("ADJ", "NOUN"):  # over "tennis", "brown"
@@ -509,7 +512,9 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     nxt = doc[i + 1]
     if misread_verb(doc, i + 1):
         return False
-    if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)):
+    if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)) and nxt.dep_ == "compound" and (
+        nxt.head.i == i + 2
+    ):
         return False  # "a man water skiing", "a person body surfing": the noun names the activity, not the man
     mw = _multiword(doc, i + 1, doc[i].sent.start)
     if mw is not None and mw[0] <= i:

@@ -126,3 +126,19 @@ def test_a_stray_bracket_does_not_hide_the_theme():
 ])
 def test_a_container_before_its_contents_is_the_container(text, want):
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Two goats in a grassy area near a fence.", ["goat", "goat", "fence"]),  # "grassy" is no noun
+    ("A blurry photograph of a dog.", ["dog"]),
+    ("A brass statue of a horse.", ["horse"]),
+    ("A boy in a plaid shirt eating a cake.", ["boy", "cake"]),
+    ("A cowboy from the old west stands near a horse.", ["man", "horse"]),
+    ("A goat climbs a cliff near a tree.", ["goat", "tree"]),  # landforms are the backdrop
+])
+def test_words_that_describe_or_surround_a_thing_are_not_things(text, want):
+    assert labels(text) == want
+
+
+def test_a_compound_before_a_participle_stays_with_its_noun():
+    assert labels("Three horse figurines standing on a shelf.") == ["horse", "horse", "horse", "shelf"]
