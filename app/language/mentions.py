@@ -9,6 +9,14 @@ grass), abstract nouns (side, top, time) and body parts (eyes, tail) are not ent
 whole ("a toilet seat" -> toilet, "the hood of a car" -> car). Pronouns and "each other" are mentions too; what
 they refer to is :mod:`app.language.reference`'s work.
 
+A word read but left out (a general word, an abstract noun, an act, a place, a pattern, a material, a body part,
+worn clothes, quoted words, a name, the picture itself) is noted on the document with its reason
+(:func:`note_not_drawn`); the parser reports them in :attr:`~app.language.model.Description.not_drawn`. The tagger's
+slips are read around where the sentence shows them: a verb tagged a noun after its subject ("two giraffes stroll"),
+a noun tagged an adjective or a verb ("a white urinal", "a brick oven"), a capitalised plural first ("Jockeys"),
+a misspelt name one slip from a known object ("elephnat"), a real word that the sentence shows is another ("a plan
+parked near a terminal").
+
 Edits are chunked with the same :func:`find_mentions`.
 """
 

@@ -8,7 +8,9 @@ lemmas and a dependency parse, and four passes over each sentence build the :cla
 3. **Relations** and 4. **Frames** (:mod:`app.language.frames`): relation phrases, their agents and themes, and
    one relation frame per agent x theme pair.
 
-This module checks the text, runs the passes sentence by sentence and puts the description together.
+This module checks the text, runs the passes sentence by sentence and puts the description together, with the
+words read but not drawn and why. A description that names a room and nothing in it gets the room's usual objects;
+one that names no object at all is refused with what it named instead (a setting, a general word...).
 """
 
 from __future__ import annotations
