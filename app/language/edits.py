@@ -113,7 +113,8 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None)
     words = [t.lower_ for t in doc]
     lemmas = [t.lemma_.lower() for t in doc]
     lemma_set = set(lemmas) | set(words)
-    mentions = [m for m in find_mentions(doc, doc[:], 0, []) if m.kind in ("object", "pronoun")]
+    # a general word ("the animal") names a scene's object of its kind, as a label does
+    mentions = [m for m in find_mentions(doc, doc[:], 0, []) if m.kind in ("object", "pronoun", "generic")]
     # entity ids typed as they are ("remove box_2") are object phrases too
     by_id = {e.id: e for e in entities}
     for t in doc:
@@ -258,7 +259,14 @@ def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, unders
         for e in entities:
             if t.lower_ == e.id:
                 return e.id
-    same = [e for e in entities if e.label == m.label]
+    if m.kind == "generic":
+        kinds = lx.GENERIC_NOUNS.get(m.label)
+        same = [e for e in entities if kinds is None or e.label in kinds]
+        if len({e.label for e in same}) > 1:
+            which = ", ".join(e.id for e in same)
+            raise _fail(text, understood, f"'{m.text}' could be any of {which}; name the object")
+    else:
+        same = [e for e in entities if e.label == m.label]
     if not same:
         raise _fail(text, understood, f"there is no {m.label} in the scene (objects: {known})")
     colours = [p for p in m.properties if lx.property_kind(p) == "colour"]
@@ -276,6 +284,10 @@ def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequenc
               phrases: Sequence[PhraseMatch], previous: str | None) -> EditCommand:
     new_m = next((m for m in mentions if m.kind == "object"), None)
     if new_m is None:
+        general = next((m for m in mentions if m.kind == "generic"), None)
+        if general is not None:  # "add some food": which food?
+            word = doc[general.head].lower_
+            raise _fail(text, "add", f"'{word}' is {lx.NotDrawnKind.GENERIC.format(word=word)}")
         raise _fail(text, "add", "it names no object to add")
     if new_m.count > lx.MAX_COUNT:
         raise _fail(text, f"add {new_m.text}", f"at most {lx.MAX_COUNT} objects can be added at once")

@@ -166,3 +166,17 @@ def test_pronoun_target_needs_one_object(entities):
         parse_edit("delete it", entities)
     only = tuple(e for e in entities if e.id == "dog_1")
     assert parse_edit("delete it", only).target == "dog_1"
+
+
+def test_a_general_word_in_an_edit_names_the_one_object_of_its_kind():
+    entities = parse_description("A dog next to a chair.").entities
+    assert parse_edit("remove the animal", entities, None).target == "dog_1"
+    assert parse_edit("make the furniture bigger", entities, None).target == "chair_1"
+
+
+def test_a_general_word_in_an_edit_that_fits_several_objects_asks_which():
+    entities = parse_description("A dog next to a cat.").entities
+    with pytest.raises(SketchbotInputError, match="could be any of dog_1, cat_1"):
+        parse_edit("move the animal left", entities, None)
+    with pytest.raises(SketchbotInputError, match="'food' is too general to draw: name the food"):
+        parse_edit("add some food", entities, None)
