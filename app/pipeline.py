@@ -120,7 +120,9 @@ def fidelity_report(description: Description, lay: Layout, scene: Scene) -> Fide
     return FidelityReport(
         objects=[ObjectSeen(id=o.id, label=o.label, visible_share=seen[o.id]) for o in scene.instances],
         relations=relations,
-        not_drawn=[WordNotDrawn(word=label, why="the library has no picture of it") for label in scene.missing],
+        # words the language stage read but left out (with its reason), then labels without a picture
+        not_drawn=[*(WordNotDrawn(word=n.word, why=n.why) for n in description.not_drawn),
+                   *(WordNotDrawn(word=label, why="the library has no picture of it") for label in scene.missing)],
     )
 
 
@@ -431,7 +433,9 @@ class Pipeline:
         self._check_object_count(description, "the description names")
         if not any(self.library.has_label(e.label) for e in description.entities):
             labels = ", ".join(sorted({repr(e.label) for e in description.entities}))
-            raise SketchbotInputError(f"no drawable object: the library has no picture of {labels}")
+            # and the words the language stage left out, with why, so the user sees every word accounted for
+            left_out = "".join(f"; {n.word!r}: {n.why}" for n in description.not_drawn)
+            raise SketchbotInputError(f"no drawable object: the library has no picture of {labels}{left_out}")
 
     @staticmethod
     @contextmanager

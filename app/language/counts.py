@@ -41,7 +41,7 @@ from fractions import Fraction
 from app.language import lexicon as lx
 from app.language.mentions import Mention, lemma
 from app.language.model import CountChoice
-from app.language.nlp import Doc, Span
+from app.language.nlp import Doc, Span, Token
 from app.language.text import read_digits
 
 #: The most of one object (one group) a description draws; larger counts are capped and the record says so.
@@ -562,6 +562,7 @@ class CountModel:
             reading = overrides.get(id(m))
             if reading is None:
                 reading = r.said if isinstance(r.said, Reading) else _base_reading(r)
+                reading = _people_in_groups(doc[m.head], m, reading)
             if id(m) in lefts and reading.stated is None:
                 # the object a comparison is about: the comparison sets its count, as small as it allows
                 reading = Reading(1, CAP, None, 2 if m.plural else 1, CAP, how="set by a comparison")
@@ -811,6 +812,18 @@ def _colours(m: Mention) -> set[str]:
 
 def _short(text: str, n: int = 60) -> str:
     return text if len(text) <= n else text[: n - 3] + "..."
+
+
+def _people_in_groups(noun: Token, m: Mention, reading: Reading) -> Reading:
+    """ "A couple", "two couples", "the crowd" are that many people (:data:`lexicon.PEOPLE_GROUPS`): the
+    number read counts the groups."""
+    word = noun.lemma_.lower()
+    per_group = lx.PEOPLE_GROUPS.get(word)
+    if per_group is None or m.label != "person":
+        return reading
+    plural = noun.tag_ in ("NNS", "NNPS")
+    groups = reading.stated if reading.stated is not None else (PLURAL_DEFAULT if plural else 1)
+    return Reading.exact(groups * per_group, f"{groups} x {word} of {per_group}")
 
 
 def _base_reading(r: _Read) -> Reading:

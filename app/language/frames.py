@@ -7,6 +7,9 @@ relative clause, "there is"), else the nearest object before it. "each other" re
 group (each to the one before it, so the dependency relation matrix stays acyclic); "between A and B" keeps two
 themes; "A with B on it" makes B the agent. A relation whose theme is a context or backdrop noun gives no frame ("a
 dog in a room"). A verb with a relation of its own and a direct object gives one too ("a boy riding a horse").
+The theme is the thing possessed, not its owner ("on someone's bed"); a thing held against the holder's body is
+placed on the holder ("a cat holding a bird under its paw"); many on, in or under many is each on one ("people
+riding motorcycles"); "in a hat" is wearing it. A general word, a place or anything else not drawn is no theme.
 
 Each agent x theme pair gives one (Agent, Agent property, Verb, Relation, Theme, Theme property) frame, Fig. 4.3.
 """
@@ -30,6 +33,8 @@ from app.language.relations import (
 )
 
 _SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "expl"}
+#: Marks passed over between a relation phrase and its object, whatever the tagger calls them ("on a [pillow").
+_STRAY_MARKS = frozenset("[]\"'`-(*{}")
 
 
 def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
@@ -40,6 +45,7 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
     while i < end:
         m = mention_at(mentions, i)
         if m is not None:
+            m = _possessed(doc, m, mentions)
             found.append(m)
             i = m.end
             # conjoined: "A and B", "A, B and C"
@@ -59,13 +65,23 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
             break
         if t.pos_ in ("DET", "ADJ", "NUM", "ADV", "PART", "SPACE") or t.lower_ in ("of", "the", "-") or (
             t.pos_ in NOUN_POS and lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
-        ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.pos_ == "PUNCT" and t.lower_ in "[]\"'`-(*") or (
+        ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.text in _STRAY_MARKS) or (
             t.pos_ in NOUN_POS and t.dep_ == "compound"  # left over from a part noun: "the exhaust pipe of"
         ):
             i += 1
             continue
         break
     return found
+
+
+def _possessed(doc: Doc, m: Mention, mentions: Sequence[Mention]) -> Mention:
+    """ "On someone's bed", "next to the cat's bowl": the theme is the thing possessed, not its possessor (unless
+    that is no object: "on the man's shoulder" is on the man)."""
+    head = doc[m.head]
+    if head.dep_ != "poss" or head.head.i <= head.i:
+        return m
+    owned = mention_at(mentions, head.head.i)
+    return owned if owned is not None and owned is not m and owned.kind == "object" else m
 
 
 def _skip_pre(doc: Doc, k: int, end: int) -> int:
@@ -162,7 +178,11 @@ def _with_clause(
     for k in range(match.start - 1, sent.start, -1):
         if doc[k].lower_ == "with":
             agent = next((m for m in mentions if m.start > k and m.end <= match.start and m.kind == "object"), None)
-            theme = next((m for m in reversed(mentions) if m.end <= k and m.kind == "object"), None)
+            # the object "with" belongs to in the parse ("a cake on a cake plate with a motorcycle on it": the
+            # cake), else the last object before it
+            owner = mention_at(mentions, doc[k].head.i) if doc[k].head.i < k else None
+            theme = owner if owner is not None and owner.kind == "object" else next(
+                (m for m in reversed(mentions) if m.end <= k and m.kind == "object"), None)
             if agent is not None and theme is not None:
                 return agent, theme
             return None
@@ -204,8 +224,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {t.head for t in themes})
             if len(themes) == 1 and themes[0].kind == "pronoun":
                 pair = _with_clause(doc, sent, match, mentions, pronoun_theme=True)
-                if pair is not None:  # "a toy horse with a teddy bear on top of it"
-                    agent = pair[0]
+                if pair is not None:  # "a toy horse with a teddy bear on top of it": "it" is the horse
+                    agent, themes = pair[0], [pair[1]]
         else:
             pair = _with_clause(doc, sent, match, mentions)
             if pair is None:
@@ -214,12 +234,27 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             themes = [theme]
         if agent is None:
             continue
+        held = _held_object(doc, match, themes, verb, mentions)
+        if held is not None:
+            agent = held
         if verb is None:
             verb = _governing_verb(doc[agent.head], match)
         group = _conjoined(doc, agent, mentions, themes)
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     return frames
+
+
+def _held_object(doc: Doc, match: PhraseMatch, themes: Sequence[Mention], verb: Token | None,
+                 mentions: Sequence[Mention]) -> Mention | None:
+    """ "A cat holding a bird under its paw", "a woman carrying a bag on her shoulder": a relation to the
+    subject's own body (a possessive pronoun standing for its part) places the verb's object, not the subject;
+    the pronoun then names the subject. None where that is not the case."""
+    if verb is None or len(themes) != 1 or themes[0].kind != "pronoun" or doc[themes[0].head].dep_ != "poss":
+        return None
+    obj = next((c for c in verb.children if c.dep_ == "dobj" and c.i < match.start), None)
+    m = mention_at(mentions, obj.i) if obj is not None else None
+    return m if m is not None and m.kind == "object" else None
 
 
 def _governing_verb(tok: Token, match: PhraseMatch) -> Token | None:
@@ -283,11 +318,15 @@ def _conjoined(doc: Doc, agent: Mention, mentions: Sequence[Mention], themes: Se
     return group
 
 
+#: Relations that hold a thing in one place: a thing is on, in or under one thing of a plural theme at a time.
+_ONE_PLACE = frozenset({Relation.ON, Relation.IN, Relation.UNDER})
+
+
 def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequence[Mention],
                  verb: Token | None, sent: Span, state: Discourse,
                  group: Sequence[Mention] | None = None) -> list[RelationFrame]:
     s_index = agent.sentence
-    themes = [t for t in themes if t.kind not in ("context", "backdrop")]
+    themes = [t for t in themes if t.kind in ("object", "pronoun", "each_other")]  # not a setting or a kind
     if not themes or agent.kind not in ("object", "pronoun"):
         return []
     verb_text = verb.text if verb is not None else None
@@ -308,6 +347,8 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
             if ids:
                 theme_groups.append(ids)
         elif t.kind == "object":
+            if relation is Relation.IN and not inverse and t.label in lx.WEARABLE_LABELS:
+                continue  # "a man in a bowler hat" wears it
             theme_groups.append(_entities_for(t))
     if relation is Relation.BETWEEN:
         flat = [e for g in theme_groups for e in g]
@@ -336,11 +377,13 @@ def _pairs(agents: Sequence[str], themes: Sequence[str], relation: Relation) -> 
     """Which agent relates to which theme when both are plural.
 
     "Bikers on bikes", "bananas in buckets", "children next to dogs": each one with its own (round robin over
-    the larger group), not every agent on every bike, which no drawing can show. Ordering relations between
+    the larger group; for on / in / under over the agents, each in one place), not every agent on every bike,
+    which no drawing can show. Ordering relations between
     groups hold for every pair. One theme ("two cats on a bed") or one agent relates to all."""
     if len(agents) < 2 or len(themes) < 2 or relation in _GROUP_ORDER:
         return [(a, th) for th in themes for a in agents]
-    n = max(len(agents), len(themes))
+    # a thing is on, in or under one place at a time: themes left over stay free ("two cats on three chairs")
+    n = len(agents) if relation in _ONE_PLACE else max(len(agents), len(themes))
     return [(agents[k % len(agents)], themes[k % len(themes)]) for k in range(n)]
 
 
@@ -355,6 +398,16 @@ def _frame(state: Discourse, agent: str, relation: Relation, themes: tuple[str, 
         theme_properties=tuple(state.by_id(t).properties for t in themes),
         sentence=sentence,
     )
+
+
+def _held_at_own_part(verb: Token, obj: Token) -> bool:
+    """Whether a holding verb says where on the holder the thing is held: a preposition on the verb or its
+    object whose noun is the holder's own ("in its mouth", "on his back", "under her arm")."""
+    for head in (verb, obj):
+        for prep in (c for c in head.children if c.dep_ == "prep"):
+            if any(p.dep_ == "poss" for pobj in prep.children if pobj.dep_ == "pobj" for p in pobj.children):
+                return True
+    return False
 
 
 def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse) -> list[RelationFrame]:
@@ -373,6 +426,8 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             subj = mention_at(mentions, tok.head.i)
         if theme is None or subj is None or theme.kind != "object":
             continue
+        if lemma in HOLD_VERBS and _held_at_own_part(tok, obj):
+            continue  # "a dog holding a ball in its mouth": the phrase says where (the ball in the dog)
         if lemma in HOLD_VERBS:  # the held thing is placed at its holder: "umbrella above man", "cup next to man"
             held = state.by_id(theme.entity_ids[0]).label if theme.entity_ids else ""
             rel = Relation.ABOVE if held in HELD_OVERHEAD else Relation.NEXT_TO

@@ -9,6 +9,14 @@ grass), abstract nouns (side, top, time) and body parts (eyes, tail) are not ent
 whole ("a toilet seat" -> toilet, "the hood of a car" -> car). Pronouns and "each other" are mentions too; what
 they refer to is :mod:`app.language.reference`'s work.
 
+A word read but left out (a general word, an abstract noun, an act, a place, a pattern, a material, a body part,
+worn clothes, quoted words, a name, the picture itself) is noted on the document with its reason
+(:func:`note_not_drawn`); the parser reports them in :attr:`~app.language.model.Description.not_drawn`. The tagger's
+slips are read around where the sentence shows them: a verb tagged a noun after its subject ("two giraffes stroll"),
+a noun tagged an adjective or a verb ("a white urinal", "a brick oven"), a capitalised plural first ("Jockeys"),
+a misspelt name one slip from a known object ("elephnat"), a real word that the sentence shows is another ("a plan
+parked near a terminal").
+
 Edits are chunked with the same :func:`find_mentions`.
 """
 
@@ -55,7 +63,7 @@ class Mention:
     start: int
     end: int
     head: int
-    kind: str  # object | context | backdrop | pronoun | each_other
+    kind: str  # object | context | backdrop | pronoun | each_other | generic ("food": a kind, not one thing)
     label: str = ""
     text: str = ""
     properties: list[str] = field(default_factory=list)
@@ -90,6 +98,8 @@ def lemma(tok: Token) -> str:
     if low in lx.PLURALS:
         return lx.PLURALS[low]
     lem = tok.lemma_.lower()
+    if _capitalised_plural(tok):
+        return low[:-1]  # "Jockeys ride horses": a plural the tagger took for a name, being first
     sibilant = low.endswith(("ches", "shes", "sses", "xes", "zzes"))
     if tok.tag_ in ("NNS", "NNPS") and lem == low and low.endswith("s") and len(low) > 3 and not low.endswith("ss"):
         lem = low[:-2] if sibilant else low[:-1]  # the small model leaves some plurals unlemmatised
@@ -98,12 +108,21 @@ def lemma(tok: Token) -> str:
     return lem if lem and lem.isalpha() else low
 
 
+def _capitalised_plural(tok: Token) -> bool:
+    """A capitalised plural that the tagger read as a proper name ("Jockeys ride horses", "Geese swim"): a word
+    first in its sentence, tagged a name, whose singular is a known object."""
+    low = tok.lower_
+    return (tok.tag_ in ("NNP", "NNPS") and tok.is_sent_start and low.endswith("s") and not low.endswith("ss")
+            and len(low) > 3 and _known(low[:-1]))
+
+
 def _is_plural(tok: Token) -> bool:
     low = tok.lower_
     if low in lx.PLURALS:
         # "glasses", "scissors", "sheep", "skis" name one thing (a number word still counts them: "two sheep")
         return lx.PLURALS[low] != low
-    return tok.tag_ in ("NNS", "NNPS") or (tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
+    return tok.tag_ in ("NNS", "NNPS") or _capitalised_plural(tok) or (
+        tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
 
 
 def _word_ok(tok: Token) -> bool:
@@ -126,10 +145,12 @@ def _nounish(tok: Token) -> bool:
     if _letter_name(tok):
         return True
     lem = lemma(tok)
+    if lx.property_kind(low) == "look" and tok.tag_ == "NN" and not _known(lem):
+        return False  # "in a grassy are(a)", "blurry photograph": an adjective the tagger took for a noun
     if tok.pos_ in NOUN_POS:
         if (
             low.endswith("ing")
-            and len(low) > 5
+            and len(low) > 4  # ("lying", "being")
             and lem not in lx.KNOWN_LABELS
             and lem not in lx.ING_NOUNS
             and tok.i > 0
@@ -141,11 +162,26 @@ def _nounish(tok: Token) -> bool:
         tok.doc[tok.i - 1].pos_ == "NUM" or (tok.doc[tok.i - 1].pos_ == "DET" and tok.dep_ in _NOMINAL_DEPS)
     ):
         return True  # "two buss": a misspelt plural the tagger took for an adjective
+    if low in lx.PLURALS and lx.PLURALS[low] != low and _known(lem):
+        return True  # "two Canadian geese swim": an irregular plural of an object, whatever its tag
+    if tok.is_sent_start and tok.tag_ == "VB" and tok.is_title and tok.i + 1 < len(tok.doc) and (
+        tok.doc[tok.i + 1].lower_ in ("with", "of")
+    ):
+        return True  # "Sign with the number eighty": a caption's first noun, not a command
+    prev = tok.doc[tok.i - 1] if tok.i > 0 else None
+    nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)
+    if tok.pos_ == "ADJ" and nominal and tok.is_alpha and (
+        low not in lx.PROPERTY_KINDS and len(low) > 2 and prev is not None and prev.pos_ in ("DET", "ADJ", "NUM")
+        and not (tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].pos_ in NOUN_POS)
+    ):
+        return True  # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
         prev = tok.doc[tok.i - 1] if tok.i > 0 else None
-        return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and"))
+        # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
+        return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
+                                     or lemma(prev) in lx.MATERIAL_NOUNS)
     return tok.pos_ not in ("ADP", "DET", "CCONJ", "PRON")
 
 
@@ -191,7 +227,8 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
             return start, key
         # "motorbike" spelt as two words etc: the joined form
         joined = "".join(words)
-        if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS):
+        if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS or joined in lx.CONTEXT_NOUNS
+                            or joined in lx.BACKDROP_NOUNS):  # "a side walk", "the sea shore"
             return start, joined
     return None
 
@@ -205,6 +242,8 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
     last_label = next((m.label for m in reversed(previous) if m.kind == "object"), "")
     forced = _multiword_spans(doc, sent)
     inside = {k for a, b in forced.items() for k in range(b, a)}
+    written = _written_words(doc, sent, s_index)
+    phrasal = _phrasal_modifiers(doc, sent)
     while i < sent.end:
         tok = doc[i]
         low = tok.lower_
@@ -222,7 +261,7 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             i += 1
             floor = i
             continue
-        if i in inside:
+        if i in inside or i in written or i in phrasal:
             i += 1
             continue
         is_head = i in forced or (
@@ -240,11 +279,69 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
         i += 1
         if mention is None:
             continue
+        prev = mentions[-1] if mentions else None
+        if mention.kind == "generic" and prev is not None and prev.kind == "object" and prev.end == mention.start and (
+            doc[prev.head].dep_ == "compound"
+        ):
+            # "a hot dog confection": the object before the general word is its kind (the multiword label was
+            # read first, as its own mention)
+            prev.end, prev.text = mention.end, doc[prev.start : mention.end].text
+            floor = mention.end
+            continue
         floor = mention.end
         mentions.append(mention)
         if mention.kind == "object":
             last_label = mention.label
     return merge_containers(doc, mentions)
+
+
+_PHRASAL_KEY = "sketchbot_phrasal"
+
+
+def _phrasal_modifiers(doc: Doc, sent: Span) -> frozenset[int]:
+    """Tokens of two-word adjectives before a noun ("a run down bus", "a rusted out bed frame", "a walk in
+    shower"): modifiers of the noun, not a noun and a particle. Kept on the doc for the walk over modifiers."""
+    out: set[int] = set()
+    for k in range(sent.start, sent.end - 2):
+        if (doc[k].lower_, doc[k + 1].lower_) not in lx.PHRASAL_MODIFIERS:
+            continue
+        j = k + 2
+        while j < sent.end and doc[j].pos_ in ("ADJ", "ADV") and doc[j].lower_ not in ("next", "near"):
+            j += 1
+        if j < sent.end and doc[j].pos_ in NOUN_POS:
+            out.update((k, k + 1))
+    found = frozenset(out)
+    doc.user_data.setdefault(_PHRASAL_KEY, set()).update(found)
+    return found
+
+
+def _written_words(doc: Doc, sent: Span, s_index: int) -> set[int]:
+    """Tokens that are words written or quoted, not things: a short quotation ("the book "Money and Finance"", a
+    sign saying "stop"), or the names after a verb of writing ("a sign that reads Bras Basha Rd"). Each such text
+    is noted as not drawn, under its first word."""
+    out: set[int] = set()
+    opened: int | None = None
+    for k in range(sent.start, sent.end):
+        tok = doc[k]
+        if tok.is_quote or tok.text in ("“", "”"):
+            if opened is None:
+                opened = k
+            else:
+                # a quotation in the place of a name, not of a noun: 'a sign saying "stop"', not 'a "dog"'
+                before = doc[opened - 1] if opened > sent.start else None
+                named = before is not None and before.pos_ not in ("DET", "ADJ", "NUM")
+                if named and 0 < k - opened - 1 <= lx.MAX_QUOTED_WORDS:
+                    out.update(range(opened + 1, k))
+                    note_not_drawn(doc, opened + 1, lx.NotDrawnKind.WRITTEN, s_index, doc[opened + 1 : k].text)
+                opened = None
+        elif tok.lemma_.lower() in lx.WRITING_VERBS and tok.pos_ == "VERB":
+            j = k + 1
+            while j < sent.end and doc[j].tag_ in ("NNP", "NNPS"):
+                out.add(j)
+                j += 1
+            if j > k + 1:
+                note_not_drawn(doc, k + 1, lx.NotDrawnKind.WRITTEN, s_index, doc[k + 1 : j].text)
+    return out
 
 
 def _multiword_spans(doc: Doc, sent: Span) -> dict[int, int]:
@@ -286,17 +383,21 @@ _SINGULAR_DETERMINERS = frozenset({"a", "an", "one", "this", "that", "each", "ev
 
 
 def misread_verb(doc: Doc, k: int) -> bool:
-    """Is the plural "noun" at ``k`` a verb? The small model reads "A horse grazes", "A tennis player swings at
+    """Is the "noun" at ``k`` a verb? The small model reads "A horse grazes", "A tennis player swings at
     the ball" as one noun phrase (the subject a compound of a plural head). A singular determiner before a
-    singular known object, then a plural, is not a noun phrase of English: the plural is the verb."""
+    singular known object, then a plural, is not a noun phrase of English: the plural is the verb. So is a word
+    after its subject that :func:`_verb_after_subject` finds."""
     tok = doc[k]
+    if k >= 1 and _verb_after_subject(doc, k):
+        return True
     if k < 2:
         return False
     prev = doc[k - 1]
     invariant = lx.PLURALS.get(prev.lower_) == prev.lower_  # "sheep", "fish": the same word for many
     if tok.tag_ != "NNS" and not (invariant and _verbless_root(tok)):
         return False
-    if (prev.tag_ != "NN" and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
+    common = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_lower)  # "a red kayak glides": kayak "NNP"
+    if (not common and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
         return False
     j = k - 2
     while j > 0 and doc[j].pos_ in ("ADJ", "NOUN"):  # over "tennis", "brown"
@@ -306,6 +407,27 @@ def misread_verb(doc: Doc, k: int) -> bool:
         lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS  # "two sheep dogs" stay dogs
     )
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
+
+
+def _verb_after_subject(doc: Doc, k: int) -> bool:
+    """ "Two giraffes stroll past each other", "geese swim in a pond", "numerous sheep graze", "the couple scoots
+    around town": a word tagged a noun that names no object, heads its sentence and ends its phrase, right
+    after a plural that names objects (or after the subject the parse gives it) is the clause's verb. A noun
+    compound with a plural first ("sports car") has a second word that names a thing, or goes on."""
+    tok, prev = doc[k], doc[k - 1]
+    clause_head = tok.dep_ == "ROOT" or (tok.dep_ == "conj" and tok.head.pos_ in ("VERB", "AUX"))  # "... and X purrs"
+    if tok.dep_ == "conj" and prev.lower_ == "and" and tok.tag_ == "NNS" and not _known(lemma(tok)) and (
+        tok.head.pos_ == "VERB" or (tok.head.i < k and misread_verb(doc, tok.head.i))
+    ):
+        return True  # "a kid swings and misses": a second verb of the same subject
+    if tok.tag_ not in ("NN", "NNS") or not clause_head or _known(lemma(tok)) or lemma(tok) in lx.PEOPLE_GROUPS:
+        return False
+    if k + 1 < len(doc) and doc[k + 1].pos_ in NOUN_POS:
+        return False
+    names_things = _known(lemma(prev)) or lemma(prev) in lx.PEOPLE_GROUPS
+    plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev)
+    subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
+    return names_things and (plural or subject)
 
 
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
@@ -341,6 +463,52 @@ def repaired_plural(word: str) -> str:
     return word
 
 
+#: Known single words a misspelling may be repaired to (long enough that one slip does not make another word).
+_SPELLING_TARGETS: frozenset[str] = frozenset(
+    w for w in (*lx.KNOWN_LABELS, *lx.SYNONYMS) if " " not in w and len(w) >= 5 and w.isalpha()
+)
+
+
+def _one_slip_from(word: str) -> set[str]:
+    """Known words one slip of the keyboard from ``word``: two neighbouring letters swapped (any word of five
+    letters or more), one letter too many or too few (seven or more). A letter typed for another is not
+    repaired: it too often makes another word ("coaster" is no toaster)."""
+    out = set()
+    for i in range(len(word) - 1):
+        swapped = word[:i] + word[i + 1] + word[i] + word[i + 2 :]
+        if swapped != word and swapped in _SPELLING_TARGETS:
+            out.add(swapped)
+    if len(word) >= 7:
+        out.update(w for i in range(len(word)) if (w := word[:i] + word[i + 1 :]) in _SPELLING_TARGETS)
+    if len(word) >= 6:
+        out.update(t for t in _SPELLING_TARGETS if len(t) == len(word) + 1 and any(
+            t[:i] + t[i + 1 :] == word for i in range(len(t))))
+    return out
+
+
+def repaired_spelling(word: str) -> str:
+    """A misspelt object name read as the one known object one slip away ("elephnat", "umbrela", "sandwhich"),
+    conservatively: only a word no table knows, of five letters or more, with exactly one such object. As with
+    plurals, the entity keeps the text as written, so the repair shows in the record."""
+    if len(word) < 5 or not word.isalpha() or _known(word) or lx.not_drawn_why(word) is not None or (
+        word in lx.NON_ENTITY_NOUNS or word in lx.BACKDROP_NOUNS or word in lx.CONTEXT_NOUNS
+        or word in lx.PROPERTY_KINDS or word in lx.ING_NOUNS or word in lx.PART_NOUNS or word in lx.BODY_PARTS
+    ):
+        return word
+    found = _one_slip_from(word)
+    return found.pop() if len(found) == 1 else word
+
+
+def _repaired_in_context(doc: Doc, head: int, sent: Span, word: str) -> str:
+    """ "A plan parked near a terminal": a word that is an object only where its sentence says so (the
+    :data:`~app.language.lexicon.REPAIRS_IN_CONTEXT` table), else the word as it is."""
+    repair = lx.REPAIRS_IN_CONTEXT.get(word)
+    if repair is None:
+        return word
+    read_as, cues = repair
+    return read_as if any(lemma(t) in cues for t in sent if t.i != head) else word
+
+
 def _verbless_root(tok: Token) -> bool:
     """The root of a sentence with no verb, and no object word: "Three sheep graze" (graze, tagged a noun)."""
     sent = tok.sent
@@ -353,12 +521,27 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     nxt = doc[i + 1]
     if misread_verb(doc, i + 1):
         return False
+    if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)) and nxt.dep_ == "compound" and (
+        nxt.head.i == i + 2
+    ):
+        return False  # "a man water skiing", "a person body surfing": the noun names the activity, not the man
+    mw = _multiword(doc, i + 1, doc[i].sent.start)
+    if mw is not None and mw[0] <= i:
+        return True  # "a parking lot", "a living room": the first word of a multiword name
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
     if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",):
         # "the dog front" is not a compound, "a bed side" rarely: treat the non-entity noun as separate
         return False
     return not (doc[i].tag_ in ("NNS", "NNPS") and doc[i].dep_ != "compound")
+
+
+def _activity(tok: Token) -> bool:
+    """An -ing word that names no object (a participle the tagger may call a noun): "skiing", "surfing"."""
+    low = tok.lower_
+    return low.endswith("ing") and len(low) > 5 and low not in lx.ING_NOUNS and not _known(lemma(tok)) and (
+        tok.pos_ in ("VERB", "NOUN")
+    )
 
 
 def _multiword_at(doc: Doc, i: int, end: int) -> bool:
@@ -375,16 +558,35 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if mw is not None:
             name_start, surface = mw
         else:
-            name_start, surface = head, repaired_plural(lemma(tok))
+            name_start, surface = head, repaired_spelling(repaired_plural(lemma(tok)))
+            surface = _repaired_in_context(doc, head, sent, surface)
         if surface in lx.WORN_NOUNS and _worn(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
             return None  # drawn with the person who wears it
+        of_follows = _followed_by_of(doc, head, sent.end)
+        why = lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
         if surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:
             mention_kind = "backdrop"
         elif surface in lx.NON_ENTITY_NOUNS or (
             surface in lx.GROUP_NOUNS or surface in lx.PART_NOUNS or surface in lx.BACKDROP_NOUNS
-        ) and _followed_by_of(doc, head, sent.end) and not _holds_contents(doc, head, sent.end, surface):
+        ) and of_follows and not _holds_contents(doc, head, sent.end, surface):
+            if surface in lx.PICTURE_NOUNS:
+                note_not_drawn(doc, head, lx.NotDrawnKind.PICTURE, s_index)
+            return None
+        elif surface in lx.PEOPLE_GROUPS:
+            mention_kind = "people"  # "a smiling couple": two people (with "of" it counts what follows)
+        elif surface in lx.COLLECTIVE_NOUNS and not of_follows:
+            note_not_drawn(doc, head, lx.NotDrawnKind.COLLECTIVE, s_index)  # "an elephant with the herd"
+            return None
+        elif surface in lx.NUMBER_WORDS and surface != "one":
+            return None  # "high fives", "a group of five": a number, not a thing
+        elif surface in lx.GENERIC_NOUNS:
+            mention_kind = "generic"  # unless a compound or an earlier mention names the kind (below, reference)
+        elif why is not None:
+            if not (tok.dep_ in ("compound", "amod", "npadvmod") and tok.head.i > head):
+                note_not_drawn(doc, head, why, s_index)  # (a modifier, "a plastic cup", is a property of its noun)
             return None
         else:
             mention_kind = "object"
@@ -399,9 +601,18 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
     determiner_seen = False
     coordinated = False
     compounds: list[Token] = []
+    # "a toilet seat": a multiword part that names its whole
+    part_of_named = not one_label and " " in surface and surface.split()[-1] in lx.PART_NOUNS
+    phrasal = doc.user_data.get(_PHRASAL_KEY, ())
     while j >= floor:
         t = doc[j]
         low = t.lower_
+        if j in phrasal:  # "run down": the pair is one property, kept at its second word
+            if j - 1 in phrasal and (doc[j - 1].lower_, low) in lx.PHRASAL_MODIFIERS:
+                props.insert(0, f"{doc[j - 1].lower_} {low}")
+            start = j
+            j -= 1
+            continue
         if t.pos_ == "DET" or low in _INDEFINITE | _DEFINITE and t.pos_ in ("DET", "PRON", "NUM"):
             if low in _DEFINITE:
                 definite = True
@@ -428,6 +639,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         ):
             if low not in _NOT_PROPERTIES and _word_ok(t):
                 props.insert(0, low)
+            if t.pos_ == "ADJ" and not _is_property_word(t) and _known(lemma(t)):
+                compounds.insert(0, t)  # "a sink faucet" with "sink" tagged an adjective: a noun modifier all the same
             start = j
             j -= 1
             continue
@@ -443,9 +656,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 j -= 1
                 continue
             break
-        if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and low not in lx.NON_ENTITY_NOUNS | _COUNT_VERBS and (
-            t.dep_ == "compound" or doc[j + 1].pos_ in NOUN_POS
-        ):
+        if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and (
+            low not in lx.NON_ENTITY_NOUNS | _COUNT_VERBS
+            or (t.dep_ == "npadvmod" and doc[j + 1].tag_ in ("VBN", "JJ"))  # "a hand held shower head"
+        ) and (t.dep_ in ("compound", "npadvmod") or doc[j + 1].pos_ in NOUN_POS):
             # an unknown compound modifier ("window sill", "cake plate"): keep it as a property
             props.insert(0, low)
             compounds.insert(0, t)
@@ -476,15 +690,42 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 determiner_seen = True
                 start = k
                 k -= 1
-    if mention_kind == "object" and not one_label and (surface in lx.PART_NOUNS or surface in lx.BODY_PARTS):
-        # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole
-        whole = lx.canonical_label(lemma(compounds[-1])) if compounds else ""
-        if whole in lx.KNOWN_LABELS or (compounds and lemma(compounds[-1]) in lx.SYNONYMS):
-            label = whole
-            props = [p for p in props if p != compounds[-1].lower_]
+    if not one_label and compounds and lemma(compounds[-1]) in lx.CONTAINER_NOUNS and surface in lx.CONTENT_NOUNS:
+        # "a cup coffee" (the "of" left out): the cup, as "a cup of coffee"
+        label, mention_kind = lx.canonical_label(lemma(compounds[-1])), "object"  # ("water" alone is backdrop)
+        if lemma(compounds[-1]) in ("glass", "glasses") and surface in lx.DRINK_NOUNS:
+            label = "wine glass"
+        props = [p for p in props if p != compounds[-1].lower_]
+    if not one_label and mention_kind in ("object", "generic") and (
+        surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
+        or mention_kind == "generic"
+    ):
+        # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole; "horse figurines" are
+        # drawn as horses; "a hot dog confection" is a hot dog (the compound names the general word's kind)
+        whole = _compound_label(doc, compounds)
+        if whole is None and compounds and mention_kind == "object" and not _known(surface) and (
+            surface not in lx.REPRESENTATION_NOUNS and compounds[-1].i == name_start - 1
+            and compounds[-1].pos_ == "NOUN" and lx.not_drawn_why(lemma(compounds[-1])) is None
+        ):
+            # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard)
+            whole = lx.canonical_label(lemma(compounds[-1]))
+        if whole is not None:
+            label, mention_kind = whole, "object"
+            props = [p for p in props if p not in {t.lower_ for t in compounds}]
+            # "a toilet with a toilet seat", "a shower with a shower head": a part of a thing said before is
+            # that thing, not a second one
+            part_of_named = surface in lx.PART_NOUNS or surface in lx.BODY_PARTS
         elif surface in lx.BODY_PARTS:
+            note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
-    if mention_kind != "object":
+    if mention_kind == "people":
+        # "a couple", "two couples", "the crowd": that many people
+        count, explicit = lx.PEOPLE_GROUPS[surface] * (count or 1), True
+        label, mention_kind = "person", "object"
+        return Mention(start, head + 1, head, "object", label=label, text=doc[start : head + 1].text,
+                       properties=props, count=min(count, lx.MAX_COUNT), explicit_count=explicit, plural=True,
+                       definite=definite, sentence=s_index)
+    if mention_kind not in ("object", "generic"):
         return Mention(start, head + 1, head, mention_kind, label=label, text=doc[start : head + 1].text,
                        sentence=s_index)
     colours = [p for p in props if lx.property_kind(p) == "colour"]
@@ -501,11 +742,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         return None
     if not determiner_seen and not explicit and not plural and not distribute:
         definite = True  # a bare singular ("cat is on the desk") refers back like "the cat"
+    if part_of_named and not explicit and not plural:
+        definite = True
     return Mention(
         start=start,
         end=head + 1,
         head=head,
-        kind="object",
+        kind=mention_kind,
         label=label,
         text=doc[start : head + 1].text,
         properties=props,
@@ -517,6 +760,57 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         anaphoric_one=one_label != "",
         sentence=s_index,
     )
+
+
+def _compound_label(doc: Doc, compounds: Sequence[Token]) -> str | None:
+    """The known object the compound modifiers right before a head name ("hot dog" in "a hot dog confection",
+    "toilet" in "a toilet seat"), or None."""
+    if not compounds:
+        return None
+    last = compounds[-1]
+    mw = _multiword(doc, last.i, compounds[0].i)
+    if mw is not None and mw[1] in lx.MULTIWORD_LABELS | set(lx.SYNONYMS):
+        return lx.canonical_label(mw[1])
+    word = lemma(last)
+    label = lx.canonical_label(word)
+    return label if label in lx.KNOWN_LABELS or word in lx.SYNONYMS else None
+
+
+#: Key of the words read but not drawn in ``doc.user_data``: token index -> (word, why, sentence).
+_NOT_DRAWN_KEY = "sketchbot_not_drawn"
+
+
+def note_not_drawn(doc: Doc, i: int, why: str, sentence: int, word: str | None = None) -> None:
+    """Keep the word at token ``i`` (or the words ``word`` that start there) as read but not drawn, with the
+    reason (the parser reports them)."""
+    doc.user_data.setdefault(_NOT_DRAWN_KEY, {})[i] = (word or doc[i].lower_, why, sentence)
+
+
+def not_drawn_words(doc: Doc) -> list[tuple[str, str, int]]:
+    """The words :func:`note_not_drawn` kept for ``doc``, in text order: (word, why, sentence)."""
+    notes: dict[int, tuple[str, str, int]] = doc.user_data.get(_NOT_DRAWN_KEY, {})
+    return [notes[i] for i in sorted(notes)]
+
+
+def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | None:
+    """Why a noun no table knows is no thing, from its place in the sentence, or None: the object of a light
+    verb ("taking a nap", "doing a trick"), a verb's noun with "of" ("the softening of the cabinetry"), or a name
+    within a sentence ("a giraffe in Africa", "the Thames")."""
+    if _known(surface) or surface in lx.CONTENT_NOUNS or surface in lx.CONTAINER_NOUNS:
+        return None
+    if tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.LIGHT_VERBS:
+        return lx.NotDrawnKind.ACT
+    if surface.endswith("ing") and of_follows and surface not in lx.ING_NOUNS and tok.i > 0 and (
+        doc[tok.i - 1].lower_ == "the"
+    ):
+        return lx.NotDrawnKind.ACT
+    sent = tok.sent
+    shouting = sum(t.is_upper for t in sent if t.is_alpha) > len(sent) // 2  # "A MAN ON A WINTERY DAY"
+    if tok.tag_ in ("NNP", "NNPS") and not tok.is_sent_start and tok.text[:1].isupper() and not shouting and (
+        tok.dep_ != "compound" and not _letter_name(tok) and len(tok.text) > 1  # "A is on B" names objects A, B
+    ):
+        return lx.NotDrawnKind.NAME
+    return None
 
 
 def _followed_by_of(doc: Doc, i: int, end: int) -> bool:
@@ -541,6 +835,12 @@ def _holds_contents(doc: Doc, i: int, end: int, surface: str) -> bool:
     return content is not None and (lemma(content) in lx.CONTENT_NOUNS or _is_plural(content))
 
 
+def _unknown_mass(doc: Doc, m: Mention) -> bool:
+    """ "A bottle of Coke", "a gallon of skim milk", "a bottle of gatorade": a singular after a container's "of"
+    that names no object is what it holds (a plural of unknown things, "a bowl of plums", stays things)."""
+    return not m.plural and not m.explicit_count and not _known(lemma(doc[m.head]))
+
+
 def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
     """ "A cup of coffee" is one cup (the coffee is drawn in it, not as a second object); "two glasses of wine"
     are wine glasses. Contents that are objects of their own stay ("a basket of apples": the apples too)."""
@@ -550,7 +850,7 @@ def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
         if (
             prev is not None and m.kind == "object" and prev.kind == "object" and prev.end < len(doc)
             and doc[prev.end].lower_ == "of" and m.start == prev.end + 1 and lemma(doc[prev.head]) in lx.CONTAINER_NOUNS
-            and lemma(doc[m.head]) in lx.CONTENT_NOUNS
+            and (lemma(doc[m.head]) in lx.CONTENT_NOUNS or _unknown_mass(doc, m))
         ):
             if lemma(doc[prev.head]) in ("glass", "glasses") and lemma(doc[m.head]) in lx.DRINK_NOUNS:
                 prev.label = "wine glass"
