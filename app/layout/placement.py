@@ -33,7 +33,7 @@ from app.layout.arrangement import (
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
-from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject
+from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import MAX_COVERED, check_relations, visible_shares
 from app.layout.priors import SpatialPriors
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
@@ -95,42 +95,49 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
             standing.setdefault(fr.agent, set()).update(fr.themes)
     base = PlacementPlan(ents, constraints, sizes, by_agent, related, low_sky, lifted, standing, context,
                          frozenset(absent), sd.order, held)
-    # Explicit relations are hard constraints, the size prior only breaks ties: the greedy placement (eq. 4.4)
-    # can paint itself into a corner (a big theme placed first leaves no room for what goes under or beside
-    # it), so when a relation between drawn objects fails it is tried again with other samples, then with
-    # smaller objects and with sizes compressed towards each other; the first attempt that holds every one and
-    # hides no object wins, else the one that fails least.
-    best: tuple[tuple[int, int], list[LayoutObject], list] | None = None
+    objects, checks = _place_with_retries(base, description, priors, aspect, seed, params)
+    return Layout(text=description.text, context=context, objects=objects, relations=checks, aspect=aspect,
+                  drm=sd.drm[1:, 1:].copy(), order=[n for n in sd.order if n != CONTEXT_NODE], context_scores=scores,
+                  seed=seed, drm_nodes=list(sd.nodes[1:]), context_drm=sd.drm, missing_assets=missing)
+
+
+def _place_with_retries(base: PlacementPlan, description: Description, priors: SpatialPriors, aspect: float,
+                        seed: int, params: PlacementParams) -> tuple[list[LayoutObject], list[RelationCheck]]:
+    """The placement of the first of :data:`ATTEMPTS` that holds every relation and hides no object, else of the
+    one that fails least (relations first, then objects hidden or off their ground band).
+
+    Explicit relations are hard constraints, the size prior only breaks ties: the greedy placement (eq. 4.4)
+    can paint itself into a corner (a big theme placed first leaves no room for what goes under or beside it),
+    so a failed attempt is tried again with other samples, then with smaller objects and with sizes compressed
+    towards each other. Attempt 0 uses the layout's seed as it is; attempt k the seed and k."""
+    absent = base.absent
+    best: tuple[tuple[int, int], list[LayoutObject], list[RelationCheck]] | None = None
     compressed: PlacementPlan | None = None
     for k, (scale, gamma) in enumerate(ATTEMPTS):
         rng = np.random.default_rng(seed if k == 0 else (seed, k))
         plan = base
         if gamma != SIZE_GAMMA:  # sizes closer together: a pair of flip flops beside a surfboard stands level
             if compressed is None:
-                compressed = replace(base, sizes=object_sizes(description.entities, constraints, priors, aspect,
-                                                              params.max_ground_height, gamma))
+                compressed = replace(base, sizes=object_sizes(description.entities, base.constraints, priors,
+                                                              aspect, params.max_ground_height, gamma))
             plan = compressed
         objects = plan.scaled(scale).place(description, priors, aspect, rng, params)
         checks = check_relations(objects, description.frames, aspect=aspect)
         failed = (sum(not c.satisfied for c in checks if c.agent not in absent and not absent.intersection(c.themes)),
                   len(hidden_objects(objects, description, absent)) + len(base.off_ground(objects, priors)))
-        # (a relation first, then an object hidden or off its ground band)
         if best is None or failed < best[0]:
             best = (failed, objects, checks)
         if failed == (0, 0):
             break
     assert best is not None
-    _, objects, checks = best
-    return Layout(text=description.text, context=context, objects=objects, relations=checks, aspect=aspect,
-                  drm=sd.drm[1:, 1:].copy(), order=[n for n in sd.order if n != CONTEXT_NODE], context_scores=scores,
-                  seed=seed, drm_nodes=list(sd.nodes[1:]), context_drm=sd.drm, missing_assets=missing)
+    return best[1], best[2]
 
 
 def hidden_objects(objects: list[LayoutObject], description: Description, absent: frozenset[str]) -> list[str]:
     """Drawn objects more than :data:`~app.layout.predicates.MAX_COVERED` hidden under nearer ones, which the
     text does not put inside, around or under a load (a cat in a box may be hidden, a chair an elephant sits on
-    too; a lamp next to a sofa may not),
-    and objects piled on one the text does not relate them to. A missing picture hides nothing."""
+    too; a lamp next to a sofa may not), and objects piled on one the text does not relate them to. A missing
+    picture hides nothing."""
     inside = {fr.agent for fr in description.frames if fr.relation == Relation.IN}
     inside |= {t for fr in description.frames if fr.relation == Relation.AROUND for t in fr.themes}
     inside |= {t for fr in description.frames if fr.relation == Relation.ON for t in fr.themes}  # under its load
