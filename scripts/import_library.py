@@ -12,7 +12,8 @@ Sources:
   oven, refrigerator, sink, surfboard, parking meter, snowboard, remote, toaster, hair drier; plate, pole, pan,
   shelf, bookshelf, fence, bush, tower, clock tower, tray, carriage, counter, cabinet, curtain, bridge, hay bale,
   cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net, pram, license plate, cutting
-  board, urinal (and second pictures: wall shelf, rail fence, table lamp); and the five context backgrounds.
+  board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
+  shelf, rail fence, table lamp); and the five context backgrounds.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
@@ -107,7 +108,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
     "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s"]),
     "palm tree": (["palm"], ["plant", "beach"], ["om:1F334"]),
-    "ball": (["soccer ball", "football ball", "beach ball"], ["toy", "sport"], ["om:26BD", "as:t_2s", "as:t_4s"]),
+    "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
+             ["om:26BD", "as:t_2s", "as:t_4s"]),
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
     "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s"]),
     "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
@@ -221,7 +223,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sandwich": ([], ["food"], ["om:1F96A"]),
     "donut": (["doughnut"], ["food"], ["om:1F369"]),
     "bread": (["loaf", "baguette"], ["food"], ["om:1F35E", "om:1F956", "om:E0CA"]),
-    "ice cream": (["icecream", "ice cream cone"], ["food"], ["om:1F368", "om:1F366"]),
+    "ice cream": (["icecream", "ice cream cone", "sundae"], ["food"], ["om:1F368", "om:1F366"]),
     "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375"]),
     "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377"]),
     "teapot": ([], ["kitchen"], ["om:1FAD6"]),
@@ -354,6 +356,32 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tablet": (["ipad"], ["electronics"], ["om:E1CC"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8"]),
+    # --- second round: nouns of COCO captions still without a picture, most frequent first ---
+    "rope": ([], ["tool"], ["om:1FAA2"]),
+    "salad": ([], ["food", "vegetable"], ["sb:salad"]),
+    "ramp": ([], ["sport", "park"], ["sb:ramp"]),
+    "french fries": (["fries", "fry"], ["food"], ["om:1F35F"]),
+    "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace"]),
+    "olive": ([], ["food", "fruit"], ["om:1FAD2"]),
+    "doll": ([], ["toy"], ["om:1FA86"]),
+    "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge"]),
+    "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch"]),
+    "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock"]),
+    "silo": ([], ["farm", "building"], ["sb:silo"]),
+    "hurdle": ([], ["sport"], ["sb:hurdle"]),
+    "tunnel": ([], ["landscape", "road"], ["sb:tunnel"]),
+    "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
+    "coin": ([], ["money"], ["om:1FA99"]),
+    "gift": (["present"], ["party"], ["om:1F381"]),
+    "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA"]),
+    "bus stop": ([], ["road", "street", "city"], ["om:1F68F"]),
+    "cheese": ([], ["food"], ["om:1F9C0"]),
+    "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
+    "pineapple": ([], ["food", "fruit"], ["om:1F34D"]),
+    "dragon": ([], ["animal"], ["om:1F409"]),
+    "printer": ([], ["office", "electronics"], ["om:1F5A8"]),
+    "ribbon": ([], ["decoration"], ["om:1F380"]),
+    "money": (["cash", "banknote"], ["money"], ["om:1F4B5"]),
 }
 
 NOTES = {
@@ -397,6 +425,17 @@ NOTES = {
                "carriage (horse-drawn, without its horse), counter (a kitchen counter), cabinet, bridge, hay bale, "
                "cage (a birdcage), celery, toothpaste, wagon (a little wagon), traffic cone, sign, street light, "
                "pillow, net, pram, license plate, cutting board and urinal: OpenMoji has no whole picture of them.",
+    "ramp": "drawn for sketchbot (sb:), as are salad, fireplace, hedge, branch, dock, silo, hurdle and tunnel: "
+            "OpenMoji has no picture of them (its green salad, 1F957, has line art that does not show the leaves). "
+            "The ramp is a skateboard quarter pipe.",
+    "dock": "sb:dock is a wooden pier on piles over water; 'pier', 'jetty' and 'wharf' find it.",
+    "rope": "om:1FAA2 is OpenMoji's knot: a rope tied in a knot.",
+    "doll": "om:1FA86 is OpenMoji's nesting dolls (a matryoshka), the only doll there is: it stands in for any doll.",
+    "pottery": "om:1F3FA is OpenMoji's amphora, a piece of pottery ('amphora' itself stays the vase's synonym).",
+    "meat": "om:1F969 is a cut of meat (a steak), om:1F356 meat on a bone.",
+    "bus stop": "om:1F68F is a bus stop sign on its post, without a shelter.",
+    "money": "om:1F4B5 is a dollar banknote ('cash', 'banknote').",
+    "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -890,6 +929,82 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M28 30h16c1 0 2 1 2 2v6c0 7-4 13-10 13s-10-6-10-13v-6c0-1 1-2 2-2z"/>'
         f'<circle {_LINE} cx="36" cy="45" r="1.5"/>',
     ),
+    "branch": (  # a tree branch lying sideways: a bough forking into twigs, a few leaves
+        '<path fill="#6a462f" d="M4 44c10-2 20-4 30-8l12-6 10-10 3 2-9 10 14-2v3l-17 4c-8 6-20 10-42 11z"/>'
+        '<path fill="#5c9e31" d="M56 20c0-5 4-8 9-8 0 5-4 8-9 8zM64 29c3-4 7-4 8-3-2 4-5 5-8 3zM40 36c-1-5 1-9 6-10 '
+        '1 5-2 9-6 10zM22 40c1-4 5-6 9-5-1 4-5 6-9 5z"/>',
+        f'<path {_LINE} d="M4 44c10-2 20-4 30-8l12-6 10-10 3 2-9 10 14-2v3l-17 4c-8 6-20 10-42 11z"/>'
+        f'<path {_LINE} d="M56 20c0-5 4-8 9-8 0 5-4 8-9 8zM64 29c3-4 7-4 8-3-2 4-5 5-8 3zM40 36c-1-5 1-9 6-10 1 5-2 '
+        f'9-6 10zM22 40c1-4 5-6 9-5-1 4-5 6-9 5z"/>',
+    ),
+    "hedge": (  # a trimmed hedge: a long box of foliage with a bumpy top
+        '<path fill="#5c9e31" d="M4 62V26c2-4 6-4 8-1 2-4 7-4 9 0 2-4 7-4 9 0 2-4 7-4 9 0 2-4 7-4 9 0 2-4 7-4 9 0 '
+        '2-3 6-3 7 1v36z"/>',
+        f'<path {_LINE} d="M4 62V26c2-4 6-4 8-1 2-4 7-4 9 0 2-4 7-4 9 0 2-4 7-4 9 0 2-4 7-4 9 0 2-4 7-4 9 0 2-3 6-3 '
+        f'7 1v36z"/><path {_LINE} d="M10 36c2 0 3 1 4 2M24 44c2-1 4-1 5 1M40 34c2 0 3 1 4 2M54 46c2-1 4-1 5 1M16 '
+        f'54c2-1 4-1 5 1M46 56c2-1 4-1 5 1"/>',
+    ),
+    "fireplace": (  # a brick fireplace: mantel shelf, opening with a fire, hearth
+        '<rect x="6" y="14" width="60" height="6" fill="#6a462f"/><rect x="10" y="20" width="52" height="40" '
+        'fill="#d22f27"/><path fill="#3f3f3f" d="M22 60V42c0-8 6-12 14-12s14 4 14 12v18z"/>'
+        '<path fill="#f1b31c" d="M28 58c-2-6 2-9 4-14 2 4 2 6 4 7 1-4 3-7 2-11 5 4 8 10 6 18z"/>'
+        '<rect x="4" y="60" width="64" height="4" fill="#9b9b9a"/>',
+        f'<path {_LINE} d="M6 14h60v6H6z"/><path {_LINE} d="M10 20v40M62 20v40"/>'
+        f'<path {_LINE} d="M22 60V42c0-8 6-12 14-12s14 4 14 12v18"/>'
+        f'<path {_LINE} d="M28 58c-2-6 2-9 4-14 2 4 2 6 4 7 1-4 3-7 2-11 5 4 8 10 6 18z"/>'
+        f'<path {_LINE} d="M4 60h64v4H4z"/><path {_LINE} d="M10 28h10M52 28h10M10 38h10M52 38h10M10 48h10M52 '
+        f'48h10M15 20v8M57 20v8M15 38v10M57 38v10"/>',
+    ),
+    "dock": (  # a wooden dock (pier) over water: a plank deck on piles
+        '<rect x="2" y="28" width="68" height="6" fill="#a57939"/>'
+        + "".join(f'<rect x="{x}" y="34" width="5" height="26" fill="#6a462f"/>' for x in (8, 33.5, 59))
+        + '<path fill="#92d3f5" d="M2 50c5-2 9-2 14 0s9 2 14 0 9-2 14 0 9 2 14 0 9-2 12 0v4H2z"/>',
+        f'<path {_LINE} d="M2 28h68v6H2z"/><path {_LINE} d="M14 28v6M26 28v6M38 28v6M50 28v6M62 28v6"/>'
+        + "".join(f'<path {_LINE} d="M{x} 34v26h5V34"/>' for x in (8, 33.5, 59))
+        + f'<path {_LINE} d="M2 50c2-1 4-1 6-1M13 49c1 0 2 0 3 1 4 2 9 2 14 0 1-1 2-1 3-1M38.5 49c2 0 4 1 5.5 1M64 '
+        f'50c2-1 4-2 6-1"/>',
+    ),
+    "silo": (  # a farm silo: a tall cylinder with a domed top, hoops and a ladder
+        '<path fill="#d0cfce" d="M22 20c0-8 6-14 14-14s14 6 14 14z"/><rect x="22" y="20" width="28" height="44" '
+        'fill="#ea5a47"/>',
+        f'<path {_LINE} d="M22 20c0-8 6-14 14-14s14 6 14 14"/><path {_LINE} d="M22 20h28v44H22z"/>'
+        f'<path {_LINE} d="M22 31h28M22 42h28M22 53h28"/><path {_LINE} d="M41 20v44M46 20v44M41 25h5M41 36h5M41 '
+        f'47h5M41 58h5"/><path {_LINE} d="M16 64h40"/>',
+    ),
+    "ramp": (  # a skateboard ramp: a curved quarter pipe on a wooden frame, a deck on top
+        '<path fill="#a57939" d="M8 62c20 0 34-12 36-40h4v40z"/><rect x="44" y="18" width="20" height="4" '
+        'fill="#6a462f"/><rect x="48" y="22" width="4" height="40" fill="#6a462f"/><rect x="60" y="22" width="4" '
+        'height="40" fill="#6a462f"/>',
+        f'<path {_LINE} d="M8 62c20 0 34-12 36-40h4v40z"/><path {_LINE} d="M44 18h20v4H44z"/>'
+        f'<path {_LINE} d="M48 22v40M52 22v40M60 22v40M64 22v40M52 30l8 10M60 30l-8 10"/><path {_LINE} d="M4 62h64"/>',
+    ),
+    "hurdle": (  # an athletics hurdle: a striped top bar on two uprights with feet
+        '<rect x="10" y="22" width="52" height="8" fill="#ffffff"/><rect x="18" y="22" width="9" height="8" '
+        'fill="#d22f27"/><rect x="45" y="22" width="9" height="8" fill="#d22f27"/><rect x="31.5" y="22" width="9" '
+        'height="8" fill="#d22f27"/><rect x="12" y="30" width="4" height="30" fill="#9b9b9a"/><rect x="56" y="30" '
+        'width="4" height="30" fill="#9b9b9a"/>',
+        f'<path {_LINE} d="M10 22h52v8H10z"/><path {_LINE} d="M18 22v8M27 22v8M31.5 22v8M40.5 22v8M45 22v8M54 22v8"/>'
+        f'<path {_LINE} d="M12 30v30h4V30M56 30v30h4V30"/><path {_LINE} d="M6 60h16M50 60h16"/>',
+    ),
+    "salad": (  # a bowl of salad: lettuce leaves standing up, a tomato slice
+        '<path fill="#5c9e31" d="M12 36c-3-7 0-14 7-17 3 7 0 13-7 17zM22 36c0-9 5-15 12-17 1 8-4 14-12 17z'
+        'M50 36c0-9-5-15-12-17-1 8 4 14 12 17zM60 36c3-7 0-14-7-17-3 7 0 13 7 17z"/>'
+        '<circle cx="36" cy="31" r="4.5" fill="#d22f27"/>'
+        '<path fill="#ffffff" d="M6 36h60c0 14-13 24-30 24S6 50 6 36z"/>',
+        f'<path {_LINE} d="M12 36c-3-7 0-14 7-17 3 7 0 13-7 17zM22 36c0-9 5-15 12-17 1 8-4 14-12 17zM50 36c0-9-5-15-12'
+        f'-17-1 8 4 14 12 17zM60 36c3-7 0-14-7-17-3 7 0 13 7 17z"/>'
+        f'<path {_LINE} d="M12 36l6-14M22 36l10-15M50 36L40 21M60 36l-6-14"/>'
+        f'<circle {_LINE} cx="36" cy="31" r="4.5"/><path {_LINE} d="M36 28v6M33 31h6"/>'
+        f'<path {_LINE} d="M6 36h60c0 14-13 24-30 24S6 50 6 36z"/>',
+    ),
+    "tunnel": (  # a tunnel mouth in a hillside: a stone-framed arch
+        '<path fill="#5c9e31" d="M2 64V40c8-16 20-26 34-26s26 10 34 26v24z"/>'
+        '<path fill="#d0cfce" d="M16 64V42c0-11 9-20 20-20s20 9 20 20v22z"/>'
+        '<path fill="#3f3f3f" d="M22 64V42c0-8 6-14 14-14s14 6 14 14v22z"/>',
+        f'<path {_LINE} d="M2 40c8-16 20-26 34-26s26 10 34 26"/>'
+        f'<path {_LINE} d="M16 64V42c0-11 9-20 20-20s20 9 20 20v22"/>'
+        f'<path {_LINE} d="M22 64V42c0-8 6-14 14-14s14 6 14 14v22"/><path {_LINE} d="M2 64h68"/>',
+    ),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
@@ -1122,6 +1237,10 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "  show the thing; the Abstract Scenes tennis ball (t_5s), whose line art is a plain circle; the words tank,",
         "  trunk, rack and wheel, each of which names several different things (a fish tank or a tank; a steering",
         "  wheel or a tyre), and the ferris wheel (1F3A1), which would make 'wheel' a ferris wheel by word search.",
+        "- second round, left out as naming several things: wire (power lines, a wire cage), chip, can (a drink can",
+        "  would make 'watering can' one), dish (a plate or a meal), gate (an airport gate), sheet, stick, case,",
+        "  trailer, chest, stable, antenna (OpenMoji's is a satellite dish), mask, statue (OpenMoji's are particular",
+        "  statues); and sticker, napkin, bun, blanket, closet, marshmallow and apricot, which no source shows.",
         "- a many-word synonym is kept only where its last word is not the label ('lamp post', 'sea lion'): each of",
         "  its words alone finds the label by word search ('toy wagon' made 'toy' a wagon), and 'X label' finds the",
         "  label by its last word anyway.",
