@@ -149,7 +149,7 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "fireplace": (1.5, 1.2), "olive": (0.025, 0.02), "doll": (0.15, 0.3), "hedge": (3.0, 1.5), "branch": (1.5, 0.6),
     "dock": (10.0, 2.5), "silo": (5.0, 15.0), "hurdle": (1.2, 1.0), "tunnel": (8.0, 7.0), "ticket": (0.15, 0.07),
     "coin": (0.025, 0.025), "gift": (0.3, 0.3), "pottery": (0.3, 0.4), "bus stop": (0.5, 2.5),
-    "cheese": (0.12, 0.08), "meat": (0.2, 0.1), "pineapple": (0.15, 0.3), "dragon": (6.0, 4.0),
+    "cheese": (0.12, 0.08), "meat": (0.2, 0.1), "pineapple": (0.15, 0.3),
     "printer": (0.45, 0.3), "ribbon": (0.15, 0.1), "money": (0.156, 0.066),
 }  # fmt: skip
 
