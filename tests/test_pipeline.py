@@ -119,9 +119,9 @@ def test_the_settings_reach_the_language_stage(tmp_path):
 
 
 def test_the_fidelity_report_gives_the_reason_for_each_word_the_language_stage_left_out(pipeline):
-    report = pipeline.record(pipeline.create("A dog sniffs at some food next to a lion.", 0))["fidelity"]
+    report = pipeline.record(pipeline.create("A dog sniffs at some food next to a unicorn.", 0))["fidelity"]
     assert report["not_drawn"] == [{"word": "food", "why": "too general to draw: name the food"},
-                                   {"word": "lion", "why": "the library has no picture of it"}]
+                                   {"word": "unicorn", "why": "the library has no picture of it"}]
 
 
 def test_a_description_with_nothing_to_draw_accounts_for_every_word(pipeline):
