@@ -64,6 +64,20 @@ FREQUENT = {
     "pillow": ("cushion",),
 }
 
+#: Second round: labels of the still-missing list -> words that must find them.
+SECOND_ROUND = {
+    "rope": ("ropes",), "salad": ("salads", "pasta salad"), "ramp": ("ramps",), "french fries": ("fries", "fry"),
+    "fireplace": ("hearth",), "olive": ("olives",), "doll": ("dolls",), "hedge": ("hedges",),
+    "branch": ("branches", "twig", "tree branch"), "dock": ("docks", "pier", "jetty"), "silo": ("silos",),
+    "hurdle": ("hurdles",), "tunnel": ("train tunnel",), "ticket": ("tickets",), "coin": ("coins",),
+    "gift": ("gifts", "present", "presents"), "pottery": (), "bus stop": (), "cheese": (), "meat": ("steak",),
+    "pineapple": ("pineapples",), "printer": (), "ribbon": (), "money": ("cash", "banknote"),
+}
+
+#: Pictures that stand in for their label, or show it in a particular form: each says so in its note.
+STAND_INS = ("rope", "doll", "pottery", "bus stop", "money")
+
+
 #: Labels that had one picture (or were new) and now have a second, for "replace the ..." to switch to.
 ALTERNATIVES = (
     "plate", "net", "pan", "shelf", "fence", "flag", "shoe", "boot", "tower", "paper", "newspaper", "cabinet", "sign",
@@ -82,6 +96,29 @@ def test_frequent_missing_labels_have_pictures(library: EmbeddedLibrary, label: 
     for word in FREQUENT[label]:
         assert library.resolve(word) == label, word
     assert library.search(label)
+
+
+@pytest.mark.parametrize("label", sorted(SECOND_ROUND))
+def test_second_round_labels_have_pictures(library: EmbeddedLibrary, label: str) -> None:
+    assert library.resolve(label) == label
+    for word in SECOND_ROUND[label]:
+        assert library.resolve(word) == label, word
+    assert library.search(label)
+
+
+@pytest.mark.parametrize("label", STAND_INS)
+def test_second_round_stand_ins_say_so(library: EmbeddedLibrary, label: str) -> None:
+    assert library.labels[label]["note"]
+
+
+def test_second_round_words_draw_nothing_else(library: EmbeddedLibrary) -> None:
+    assert library.resolve("sundae") == "ice cream"
+    assert library.resolve("soccerball") == "ball"
+    assert library.resolve("cheese pizza") == "pizza"  # the head noun, not the cheese
+    assert library.resolve("grilled cheese sandwich") == "sandwich"
+    assert library.resolve("dragon kite") == "kite"
+    for word in ("watering can", "olive oil", "gift shop", "meat sauce", "dish", "wire", "gate", "chest", "dragon"):
+        assert library.resolve(word) is None, word
 
 
 @pytest.mark.parametrize("label", ALTERNATIVES)
