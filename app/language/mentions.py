@@ -416,6 +416,9 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     compound with a plural first ("sports car") has a second word that names a thing, or goes on."""
     tok, prev = doc[k], doc[k - 1]
     clause_head = tok.dep_ == "ROOT" or (tok.dep_ == "conj" and tok.head.pos_ in ("VERB", "AUX"))  # "... and X purrs"
+    # "a cat and a dog sleep on the sofa" parsed with no verb: "dog sleep" a compound joined to "cat"
+    clause_head = clause_head or (tok.dep_ == "conj" and tok.head.dep_ == "ROOT" and prev.dep_ == "compound"
+                                  and prev.head.i == tok.i and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent))
     if tok.dep_ == "conj" and prev.lower_ == "and" and tok.tag_ == "NNS" and not _known(lemma(tok)) and (
         tok.head.pos_ == "VERB" or (tok.head.i < k and misread_verb(doc, tok.head.i))
     ):
@@ -427,7 +430,9 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     names_things = _known(lemma(prev)) or lemma(prev) in lx.PEOPLE_GROUPS
     plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev)
     subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
-    return names_things and (plural or subject)
+    # "a newspaper and a paper lie on the desk": the last of two things joined by "and" is a plural subject too
+    joined = any(t.lower_ == "and" for t in doc[max(prev.i - 3, 0) : prev.i])
+    return names_things and (plural or subject or joined)
 
 
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})

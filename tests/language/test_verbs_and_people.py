@@ -88,3 +88,12 @@ def test_a_captions_first_noun_tagged_a_command_is_a_noun():
 def test_a_setting_spelt_as_two_words_is_the_setting():
     d = parse_description("A boy stands on a side walk next to a bench.")
     assert [e.label for e in d.entities] == ["boy", "bench"] and d.context == "road"
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A cat and a dog sleep on the sofa.", ["cat", "dog", "sofa"]),
+    ("A horse and a cow graze in a field.", ["horse", "cow"]),
+])
+def test_a_verb_after_two_things_joined_by_and_is_their_verb(text, want):
+    # spaCy reads these without a verb ("dog sleep" a compound joined to "cat"): the second thing is kept
+    assert labels(text) == want
