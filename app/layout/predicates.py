@@ -109,13 +109,10 @@ def _overlap_both(pa: tuple, pb: tuple, margin: np.ndarray | float) -> np.ndarra
 
 def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], margin: np.ndarray | float = 0.0,
               z: tuple[np.ndarray | float, Sequence[float]] | None = None,
-              aspect: float = A4_LANDSCAPE_ASPECT, foot: np.ndarray | float | None = None,
-              grounded: np.ndarray | bool = True) -> np.ndarray:
+              aspect: float = A4_LANDSCAPE_ASPECT, grounded: np.ndarray | bool = True) -> np.ndarray:
     """Violation (>= 0; 0 = holds) of ``A relation themes`` for each box of ``a`` (see module docstring).
 
-    ``z`` = (z of A, z of each theme) adds the drawing-order condition of in_front_of / behind. ``foot``: where
-    A stands on the ground for in_front_of / behind when it rests on something (its carrier's foot: a cat on a
-    chair in front of a sofa is as near as the chair), else A's bottom edge; NaN entries fall back to it.
+    ``z`` = (z of A, z of each theme) adds the drawing-order condition of in_front_of / behind.
     ``grounded`` False: A or B flies (a bus behind an airplane), so depth is the drawing order and the overlap
     alone, not the feet on the ground.
     ``margin`` is a number or one per box of ``a``. ``themes[0]`` is one box, or one box per row of ``a``
@@ -152,8 +149,7 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
         v = v + tight * _cone(cxa - cxb, cya - cyb, 1, 1.0, TAN_TARGET, aspect)  # clearly under
     elif r in (Relation.IN_FRONT_OF, Relation.BEHIND):
         sign = 1.0 if r == Relation.IN_FRONT_OF else -1.0
-        a_foot = ya + ha if foot is None else np.where(np.isnan(foot), ya + ha, foot)
-        dfoot = sign * (a_foot - (yb + hb))
+        dfoot = sign * ((ya + ha) - (yb + hb))
         v = _overlap_both(pa, pb, margin) + np.asarray(grounded, dtype=float) * _pos(margin * 0.03 - dfoot)
         if r == Relation.IN_FRONT_OF:  # over the lower part of B
             v = v + tight * np.asarray(grounded, dtype=float) * _pos(cyb - cya)
@@ -228,7 +224,7 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
     """
     by_id = {o.id: k for k, o in enumerate(objects)}
     boxes = np.array([o.box for o in objects], dtype=float).reshape(-1, 4) * [aspect, 1.0, aspect, 1.0]
-    feet = carrier_feet(objects, frames)
+    carrier = {a: by_id[c] for a, c in carriers(objects, frames).items()}
     aloft = np.array([label_group(o.label) == "sky" for o in objects], dtype=bool)
     zs = np.array([o.z for o in objects], dtype=float)
     ok = np.zeros(len(frames), dtype=bool)
@@ -245,10 +241,11 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
             continue
         ai = np.array([by_id[frames[k].agent] for k in ks])
         ti = np.array([by_id[frames[k].themes[0]] for k in ks])
-        # one call per relation: the theme boxes are per row
-        foot = np.array([feet.get(frames[k].agent, np.nan) for k in ks]) if rel in _DEPTH else None
+        # one call per relation: the theme boxes are per row. In front of / behind, a thing resting on another is
+        # where its carrier is ("a cat on a chair in front of a sofa": the chair is in front of it)
+        where = np.array([carrier.get(frames[k].agent, by_id[frames[k].agent]) for k in ks]) if rel in _DEPTH else ai
         grounded = ~(aloft[ai] | aloft[ti])
-        v = violation(rel, boxes[ai], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect, foot=foot, grounded=grounded)
+        v = violation(rel, boxes[where], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect, grounded=grounded)
         ok[ks] = v <= 1e-9
     return [RelationCheck(fr.agent, fr.relation.value, tuple(fr.themes), bool(ok[k])) for k, fr in enumerate(frames)]
 
@@ -256,13 +253,13 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
 _DEPTH = frozenset({Relation.IN_FRONT_OF, Relation.BEHIND})
 
 
-def carrier_feet(objects: Sequence[LayoutObject], frames: Sequence[RelationFrame]) -> dict[str, float]:
-    """Where each object resting on another stands on the ground: the foot (bottom edge, canvas y) of the first
-    thing it is on, followed down a stack ("a cup on a book on a table": the table's)."""
-    box = {o.id: o.box for o in objects}
-    on = {}
+def carriers(objects: Sequence[LayoutObject], frames: Sequence[RelationFrame]) -> dict[str, str]:
+    """The thing each object resting on another stands on the ground with: the first thing it is on, followed
+    down a stack ("a cup on a book on a table": the table)."""
+    ids = {o.id for o in objects}
+    on: dict[str, str] = {}
     for fr in frames:
-        if fr.relation == Relation.ON and fr.agent in box and fr.themes[0] in box:
+        if fr.relation == Relation.ON and fr.agent in ids and fr.themes[0] in ids:
             on.setdefault(fr.agent, fr.themes[0])
     out = {}
     for a in on:
@@ -270,7 +267,7 @@ def carrier_feet(objects: Sequence[LayoutObject], frames: Sequence[RelationFrame
         while c in on and c not in seen:
             seen.add(c)
             c = on[c]
-        out[a] = float(box[c][1] + box[c][3])
+        out[a] = c
     return out
 
 

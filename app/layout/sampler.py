@@ -140,9 +140,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
                                                        and any(placed[t].sky for t in c.themes)) for c in cons)
     on_ground = ground and vertical_free
     depth_free = on_ground and any(c.relation in DEPTH for c in cons)
-    # resting on something, it is as near or far as what carries it (its foot, for in front of / behind)
+    # resting on something, it is in front of or behind things where what carries it is (as the check judges it)
     carrier = next((placed[c.themes[0]] for c in cons if c.relation == Relation.ON), None)
-    carrier_foot = float(carrier.box[1] + carrier.box[3]) if carrier is not None else None
     supports = [(support_target(label, placed[c.themes[0]].label, h, placed[c.themes[0]].box,
                                 c.themes[0] in standing, priors), placed[c.themes[0]].box)
                 for c in cons if c.relation == Relation.ON]
@@ -194,9 +193,10 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             foot = boxes[:, 1] + boxes[:, 3]
             v += _pos(g_top - foot) + _pos(foot - g_bottom)
         for c, tb in zip(cons, theme_boxes, strict=True):
-            foot = carrier_foot if c.relation in DEPTH else None
             grounded = not (sky or placed[c.themes[0]].sky)
-            v += violation(c.relation, boxes, tb, margin=margin, aspect=aspect, foot=foot, grounded=grounded)
+            where = (np.broadcast_to(carrier.box, boxes.shape) if carrier is not None and c.relation in DEPTH
+                     else boxes)
+            v += violation(c.relation, where, tb, margin=margin, aspect=aspect, grounded=grounded)
         return v
 
     def scores(centres: np.ndarray, boxes: np.ndarray) -> np.ndarray:
