@@ -145,7 +145,7 @@ REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "seal": (1.6, 1.0), "log": (0.35, 0.45), "helmet": (0.3, 0.25),
     "grasshopper": (0.06, 0.03), "tablet": (0.18, 0.25), "briefcase": (0.45, 0.35), "hotel": (20.0, 25.0),
     "pram": (1.0, 1.05), "license plate": (0.3, 0.15), "cutting board": (0.4, 0.17), "urinal": (0.4, 0.7),
-    "rope": (0.4, 0.4), "salad": (0.25, 0.15), "ramp": (2.5, 1.5), "french fries": (0.1, 0.14),
+    "rope": (0.4, 0.35), "salad": (0.25, 0.15), "ramp": (2.5, 1.5), "french fries": (0.1, 0.14),
     "fireplace": (1.5, 1.2), "olive": (0.025, 0.02), "doll": (0.15, 0.3), "hedge": (3.0, 1.5), "branch": (1.5, 0.6),
     "dock": (10.0, 2.5), "silo": (5.0, 15.0), "hurdle": (1.2, 1.0), "tunnel": (8.0, 7.0), "ticket": (0.15, 0.07),
     "coin": (0.025, 0.025), "gift": (0.3, 0.3), "pottery": (0.3, 0.4), "bus stop": (0.5, 2.5),
