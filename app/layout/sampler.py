@@ -261,15 +261,15 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     target = violations(boxes, 0.0 if held is not None else 1.0)
     check = violations(boxes, 0.0)
     # the clear cases of the relations (placement margin) first, the plain relations next; either only where the
-    # object stands clear of the others when it can (two cats on one bed: side by side, though the clearest
-    # "on" is the middle of the bed for each)
-    clear_of_others = (overlap_matrix(boxes, others).max(axis=1) <= MAX_OTHERS_OVERLAP if len(others)
-                       else np.ones(len(boxes), dtype=bool))
-    for target_y, b in supports:  # and resting on its support line, not floating over it clear of the others
-        clear_of_others &= np.abs(boxes[:, 1] + h - target_y) <= 3.0 * (SUPPORT_SD * b[3] + 0.005)
+    # object is settled when it can be: clear of the others (two cats on one bed side by side, though the clearest
+    # "on" is the middle of the bed for each) and resting on its support line, not floating over it
+    settled = (overlap_matrix(boxes, others).max(axis=1) <= MAX_OTHERS_OVERLAP if len(others)
+               else np.ones(len(boxes), dtype=bool))
+    for target_y, b in supports:
+        settled &= np.abs(boxes[:, 1] + h - target_y) <= 3.0 * (SUPPORT_SD * b[3] + 0.005)
     for ok in (target <= 1e-9, check <= 1e-9):
-        if (ok & clear_of_others).any():
-            return sample(centres, boxes, ok & clear_of_others)
+        if (ok & settled).any():
+            return sample(centres, boxes, ok & settled)
     for ok in (target <= 1e-9, check <= 1e-9):
         if ok.any():
             return sample(centres, boxes, ok)
