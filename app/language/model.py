@@ -20,7 +20,7 @@ class Relation(StrEnum):
     left_of / right_of: A's centre is left / right of B's, within 45 degrees of horizontal.
     above / below: A's centre is above / below B's, within 45 degrees of vertical.
     on: A rests on top of B: A's bottom edge near B's top part, horizontally overlapping B.
-    under: A is beneath B: A's centre below B's centre, horizontally overlapping B.
+    under: A is beneath B: A's centre below B's centre, its top below B's top, horizontally overlapping B.
     in_front_of: A is nearer the viewer than B (drawn over B, lower on the ground line), overlapping.
     behind: A is farther than B (drawn under B, higher on the ground line), overlapping.
     next_to: A is beside B, left or right, at a gap small relative to their sizes.

@@ -22,7 +22,9 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
   sticks up over B: a cat under a table, a bicycle under a clock on the wall).
 - in_front_of / behind: A and B overlap (centres closer than their half sizes, each axis); A's bottom edge
   is lower (in front) / higher (behind) on the ground line than B's; when z is known A is drawn over /
-  under B; and the farther one stays recognisable: at most half of its box lies under the nearer one's.
+  under B; and the farther one stays recognisable: at most half of its box lies under the nearer one's. A
+  thing resting on another is judged where its carrier is ("a cat on a chair in front of a sofa": the
+  chair); against a flier ("a bus behind an airplane") only the overlap and the drawing order count.
 - next_to: beside B within 45 degrees of horizontal, the gap between the boxes at most half the larger
   width, and not overlapping by more than a quarter of the smaller width.
 - near: centre distance at most the sum of the two boxes' larger sides.
