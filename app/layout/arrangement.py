@@ -17,7 +17,7 @@ import numpy as np
 
 from app.language.model import Relation, RelationFrame
 from app.layout.drm import INVERSE, Constraint
-from app.layout.kinds import RIDEABLE
+from app.layout.kinds import RIDEABLE, ROOM_BENEATH
 from app.layout.priors import SpatialPriors
 from app.layout.relation_groups import DRAWN_OVER, LATERAL
 from app.layout.sampler import PlacedObject
@@ -29,14 +29,21 @@ _CENTRED = frozenset({Relation.ON, Relation.UNDER, Relation.ABOVE, Relation.BELO
                       Relation.BEHIND, Relation.IN, Relation.AROUND})
 
 
+def too_big_beneath(agent_h: float, theme_label: str, theme_h: float) -> bool:
+    """Whether a thing of height ``agent_h`` "under" a theme cannot go beneath it and goes below it instead
+    ("a dog under a cat": the cat on top; "a dog under a table" fits between the legs, sized to fit)."""
+    return theme_label.lower() not in ROOM_BENEATH and agent_h > 0.6 * theme_h
+
+
 def room_needed(order: Sequence[str], constraints: Sequence[Constraint],
-                sizes: dict[str, tuple[float, float]]) -> dict[str, np.ndarray]:
+                sizes: dict[str, tuple[float, float]], labels: dict[str, str] | None = None) -> dict[str, np.ndarray]:
     """Room each object must leave on its (left, right, top, bottom) for the objects placed relative to it.
 
     Computed backwards over the DRM order: an agent left of its theme needs its own width plus the room it
     needs itself on that side. Placement penalises positions that leave less (it is greedy, so a theme
     placed against the canvas edge would leave no feasible place for its dependents).
     """
+    labels = labels or {}
     need = {i: np.zeros(4) for i in sizes}
     by_agent: dict[str, list[Constraint]] = {}
     for c in constraints:
@@ -54,7 +61,7 @@ def room_needed(order: Sequence[str], constraints: Sequence[Constraint],
                 continue
             t = c.themes[0]
             w, h = sizes[node]
-            if c.relation == Relation.UNDER and h > 0.6 * sizes[t][1]:  # too big to fit beneath: it goes below
+            if c.relation == Relation.UNDER and too_big_beneath(h, labels.get(t, ""), sizes[t][1]):  # it goes below
                 need[t][3] = max(need[t][3], 0.8 * h + need[node][3])
             if c.relation in _ROOM_SIDE:
                 side = _ROOM_SIDE[c.relation]

@@ -28,6 +28,7 @@ from app.layout.arrangement import (
     room_needed,
     sibling_constraints,
     to_norm,
+    too_big_beneath,
     z_order,
 )
 from app.layout.context import ContextPrior, infer_context
@@ -82,8 +83,8 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
                if priors.is_sky(ents[i].label) and not priors.is_sky(ents[j].label)}
     # themes with something below them, or under them that does not fit beneath ("a dog under a cat"), rise
     lifted = {c.themes[0] for c in constraints if len(c.themes) == 1 and (
-              c.relation == Relation.BELOW or (c.relation == Relation.UNDER
-                                               and sizes[c.agent][1] > 0.6 * sizes[c.themes[0]][1]))}
+              c.relation == Relation.BELOW or (c.relation == Relation.UNDER and too_big_beneath(
+                  sizes[c.agent][1], ents[c.themes[0]].label, sizes[c.themes[0]][1])))}
     lifted |= {c.agent for c in constraints if c.relation == Relation.ABOVE and len(c.themes) == 1}
     held: dict[str, tuple[str, bool]] = {}  # held object -> (holder, held overhead) ("a man holds an umbrella")
     for fr in description.frames:
@@ -231,7 +232,7 @@ class PlacementPlan:
                                                       self.related)
         low_sky, lifted, standing, context, absent = (self.low_sky, self.lifted, self.standing, self.context,
                                                       self.absent)
-        room = room_needed(self.order, constraints, sizes)
+        room = room_needed(self.order, constraints, sizes, {k: e.label for k, e in ents.items()})
         placed: dict[str, PlacedObject] = {}
         for node in self.order:
             if node == CONTEXT_NODE:

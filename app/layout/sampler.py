@@ -19,7 +19,7 @@ import numpy as np
 from app.language.model import Relation
 from app.layout.drm import Constraint
 from app.layout.ground import GROUND_SD, ground_band, support_target
-from app.layout.kinds import RIDEABLE, SEATS
+from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS
 from app.layout.predicates import violation
 from app.layout.priors import SpatialPriors
 from app.layout.proposals import (
@@ -145,6 +145,9 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     supports = [(support_target(label, placed[c.themes[0]].label, h, placed[c.themes[0]].box,
                                 c.themes[0] in standing, priors), placed[c.themes[0]].box)
                 for c in cons if c.relation == Relation.ON]
+    # under something with room beneath (a table): on the floor between its legs, the foot on the theme's foot line
+    floors = [(float(placed[c.themes[0]].box[1] + placed[c.themes[0]].box[3]), placed[c.themes[0]].box)
+              for c in cons if c.relation == Relation.UNDER and placed[c.themes[0]].label.lower() in ROOM_BENEATH]
     riders = [c.themes[0] not in standing and placed[c.themes[0]].label.lower() in RIDEABLE | SEATS
               and priors.group(label) == "person" for c in cons if c.relation == Relation.ON]
     parts = []
@@ -169,6 +172,9 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     if hands is not None:  # held: at the holder's hand, either side
         pick = hands[rng.integers(0, len(hands), k // 2)]
         parts.append(pick + rng.normal(0.0, 0.015, (k // 2, 2)))
+    for target, b in floors:
+        parts.append(np.stack([b[0] + b[2] / 2 + rng.uniform(-0.35, 0.35, k // 4) * b[2],
+                               np.full(k // 4, target - h / 2)], 1))
     for target, b in supports:  # on: the bottom at the theme's support line
         # anywhere along the support, not only its middle: two cats on one bed sit side by side
         parts.append(np.stack([b[0] + b[2] / 2 + rng.uniform(-0.4, 0.4, k // 4) * b[2],
@@ -221,6 +227,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             # astride: over the middle of the theme; else towards the middle, as far as the others on it allow
             spread = 0.12 if rider else 0.25
             score -= params.support_weight * 0.5 * ((centres[:, 0] - b[0] - b[2] / 2) / (spread * b[2])) ** 2
+        for target, _ in floors:
+            score -= params.support_weight * 0.5 * ((centres[:, 1] + h / 2 - target) / GROUND_SD) ** 2
         if hands is not None:  # in contact with the hand: the nearest hand target
             d2 = ((centres[:, None, :] - hands[None, :, :]) ** 2).sum(axis=2).min(axis=1)
             score -= params.support_weight * 0.5 * d2 / HAND_SD ** 2
@@ -267,6 +275,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
                else np.ones(len(boxes), dtype=bool))
     for target_y, b in supports:
         settled &= np.abs(boxes[:, 1] + h - target_y) <= 3.0 * (SUPPORT_SD * b[3] + 0.005)
+    for target_y, _ in floors:
+        settled &= np.abs(boxes[:, 1] + h - target_y) <= 2.0 * GROUND_SD
     for ok in (target <= 1e-9, check <= 1e-9):
         if (ok & settled).any():
             return sample(centres, boxes, ok & settled)

@@ -22,7 +22,7 @@ import numpy as np
 
 from app.language.model import Entity, Relation
 from app.layout.drm import Constraint
-from app.layout.kinds import SIZE_WORDS
+from app.layout.kinds import ROOM_BENEATH, SIZE_WORDS
 from app.layout.priors import SpatialPriors
 from app.layout.relation_groups import OVERLAPPING
 
@@ -190,9 +190,15 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             f = min(f, 0.95 * aspect / wb, 0.6 / hb)
             if f > 1.0:
                 sizes[c.themes[0]] = (wb * f, hb * f)
-    # containment needs the sizes to agree: A in B smaller than B, A around B larger
+    # containment needs the sizes to agree: A in B smaller than B, A around B larger, A under a table small
+    # enough to fit beneath it
     for c in constraints:
-        if c.relation == Relation.IN and c.themes[0] in sizes:
+        beneath = ROOM_BENEATH.get(entity_label.get(c.themes[0], "").lower()) if c.themes else None
+        if c.relation == Relation.UNDER and beneath is not None and c.themes[0] in sizes:
+            (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
+            f = min(1.0, 0.95 * beneath * hb / h, 0.9 * wb / w)
+            sizes[c.agent] = (max(w * f, MIN_SIDE), max(h * f, MIN_SIDE))
+        elif c.relation == Relation.IN and c.themes[0] in sizes:
             (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
             f = min(1.0, 0.7 * wb / w, 0.7 * hb / h)
             sizes[c.agent] = (w * f, h * f)

@@ -1,4 +1,5 @@
-"""Held things are drawn at the holder's hand, in contact: beside the body at hand height, or overhead."""
+"""Held things are drawn at the holder's hand, in contact: beside the body at hand height, or overhead; a thing under
+a table is between its legs."""
 
 from __future__ import annotations
 
@@ -51,3 +52,21 @@ def test_holding_reads_as_a_relation_of_the_held_thing():
     got = {(f.agent, f.relation.value, f.themes) for f in d.frames}
     assert ("umbrella_1", "above", ("girl_1",)) in got
     assert ("ball_1", "next_to", ("boy_1",)) in got
+
+
+@pytest.mark.parametrize("text", ["A dog sleeps under the table.", "A cat is lying under a bench in the park."])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_under_a_table_is_between_its_legs_on_the_floor(text, seed):
+    """The table stays on the floor (it has room beneath) and the thing under it stands on the same floor
+    line, inside its width, not in front of it or with the table lifted over it."""
+    from app.layout.ground import ground_band
+
+    lay = _layout(text, seed)
+    thing, shelter = lay.objects[0], lay.objects[1]
+    top, _, bottom = ground_band(lay.context, shelter.label)
+    sx, sy, sw, sh = shelter.box
+    tx, ty, tw, th = thing.box
+    assert top - 1e-6 <= sy + sh <= bottom + 1e-6  # the table stands on the ground
+    assert abs((ty + th) - (sy + sh)) <= 0.05  # the dog on the same floor line
+    assert sx <= tx + tw / 2 <= sx + sw and th <= sh  # between the legs, and smaller
+    assert all(r.satisfied for r in lay.relations)
