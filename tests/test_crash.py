@@ -43,6 +43,15 @@ def committed_files(data_dir: Path) -> dict[str, str]:
     return out
 
 
+def unfinished_jobs(data_dir: Path) -> list[str]:
+    """The jobs the store holds as accepted (not done, not failed)."""
+    db = sqlite3.connect(f"file:{data_dir / 'sketchbot.sqlite3'}?mode=ro", uri=True)
+    try:
+        return [row[0] for row in db.execute("SELECT id FROM jobs WHERE status = 'accepted'")]
+    finally:
+        db.close()
+
+
 def integrity(data_dir: Path) -> str:
     db = sqlite3.connect(data_dir / "sketchbot.sqlite3")
     try:
@@ -108,7 +117,9 @@ def test_kill_9_during_creates_and_edits_loses_nothing(tmp_path):
         proc = start_server(data_dir, port, log=tmp_path / "server.log")
         try:
             if before:  # what the previous crash left
-                outcomes.update(wait_finished(base, accepted))
+                # every job the store holds as accepted runs again now, also a synchronous one whose client was
+                # killed before its answer: its .tmp folder is work in progress until it ends, not a leftover
+                outcomes.update(wait_finished(base, sorted({*accepted, *unfinished_jobs(data_dir)})))
                 after = committed_files(data_dir)
                 changed = [k for k, digest in before.items() if after.get(k) != digest]
                 assert changed == [], f"committed files changed or vanished: {changed[:5]}"
