@@ -37,8 +37,9 @@ from app.layout.ground import ground_band
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import MAX_COVERED, check_relations, visible_shares
 from app.layout.priors import SpatialPriors
+from app.layout.proposals import overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
-from app.layout.sampler import PlacedObject, PlacementParams, PlacementRequest, place_one
+from app.layout.sampler import MAX_OTHERS_OVERLAP, PlacedObject, PlacementParams, PlacementRequest, place_one
 from app.layout.sizing import SIZE_GAMMA, object_sizes
 
 # VERTICAL and ground_band are read from here by tests/test_gallery.py
@@ -162,22 +163,13 @@ def hidden_objects(objects: list[LayoutObject], description: Description, absent
             related[a] |= related[c]
             for b in related[c]:
                 related[b].add(a)
+    boxes = np.array([o.box for o in drawn], dtype=float).reshape(-1, 4)
+    overlap = overlap_matrix(boxes, boxes)  # the placement's own measure (a share of the smaller box)
     for k, a in enumerate(drawn):
-        for b in drawn[k + 1:]:
-            if a.id not in out and b.id not in related[a.id] and _overlap(a.box, b.box) > MAX_UNRELATED_OVERLAP:
+        for m in range(k + 1, len(drawn)):
+            if a.id not in out and drawn[m].id not in related[a.id] and overlap[k, m] > MAX_OTHERS_OVERLAP:
                 out.append(a.id)
     return out
-
-
-#: The largest share of the smaller box two objects the text does not relate may overlap.
-MAX_UNRELATED_OVERLAP = 0.25
-
-
-def _overlap(a: tuple[float, ...], b: tuple[float, ...]) -> float:
-    """The area two boxes share, as a share of the smaller one."""
-    ix = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
-    iy = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
-    return ix * iy / max(min(a[2] * a[3], b[2] * b[3]), 1e-12)
 
 
 #: (size scale, size compression) of the placement attempts (see :func:`plan_layout`): the prior's sizes, the

@@ -99,8 +99,8 @@ def _pos_sum(v: np.ndarray) -> np.ndarray:
     return np.maximum(v, 0.0).sum(axis=1)
 
 
-#: The share of its box (or the other's, if smaller) an object may overlap an object it is not related to
-#: before placement looks for a place clear of it.
+#: The share of its box (or the other's, if smaller) an object may overlap an object it is not related to:
+#: placement looks for a place clear of it beyond that, and a layout with such a pile is tried again.
 MAX_OTHERS_OVERLAP = 0.25
 #: Spread of an "on" agent's bottom around its theme's support line, as a share of the theme's height.
 SUPPORT_SD = 0.04
