@@ -35,7 +35,7 @@ from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
-from app.layout.predicates import MAX_COVERED, check_relations, visible_shares
+from app.layout.predicates import MAX_COVERED, carriers, check_relations, visible_shares
 from app.layout.priors import SpatialPriors
 from app.layout.proposals import overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
@@ -96,7 +96,7 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
         if fr.relation == Relation.ON and fr.verb and fr.verb.lower().startswith("stand"):
             standing.setdefault(fr.agent, set()).update(fr.themes)
     base = PlacementPlan(ents, constraints, sizes, by_agent, related, low_sky, lifted, standing, context,
-                         frozenset(absent), sd.order, held)
+                         frozenset(absent), sd.order, held, carriers(ents, description.frames))
     objects, checks = _place_with_retries(base, description, priors, aspect, seed, params)
     return Layout(text=description.text, context=context, objects=objects, relations=checks, aspect=aspect,
                   drm=sd.drm[1:, 1:].copy(), order=[n for n in sd.order if n != CONTEXT_NODE], context_scores=scores,
@@ -197,6 +197,7 @@ class PlacementPlan:
     absent: frozenset[str]
     order: list[str]
     held: dict[str, tuple[str, bool]]
+    carriers: dict[str, str]
 
     def scaled(self, factor: float) -> PlacementPlan:
         """The same plan with every object ``factor`` times its size (1 = as is)."""
@@ -245,7 +246,7 @@ class PlacementPlan:
                 rel = rel | {self.held[node][0]}  # a held thing overlaps its holder's hand
             request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
                                        ground_band(context, e.label), frozenset(standing.get(node, ())),
-                                       node in low_sky, clear, node in lifted, holder)
+                                       node in low_sky, clear, node in lifted, holder, self.carriers.get(node))
             box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
             placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         centre_horizontally(placed, aspect, frozenset(absent))

@@ -41,7 +41,7 @@ the ``margin = 0`` check with room to spare.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 
 import numpy as np
 
@@ -226,7 +226,7 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
     """
     by_id = {o.id: k for k, o in enumerate(objects)}
     boxes = np.array([o.box for o in objects], dtype=float).reshape(-1, 4) * [aspect, 1.0, aspect, 1.0]
-    carrier = {a: by_id[c] for a, c in carriers(objects, frames).items()}
+    carrier = {a: by_id[c] for a, c in carriers(by_id, frames).items()}
     aloft = np.array([label_group(o.label) == "sky" for o in objects], dtype=bool)
     zs = np.array([o.z for o in objects], dtype=float)
     ok = np.zeros(len(frames), dtype=bool)
@@ -255,10 +255,10 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
 _DEPTH = frozenset({Relation.IN_FRONT_OF, Relation.BEHIND})
 
 
-def carriers(objects: Sequence[LayoutObject], frames: Sequence[RelationFrame]) -> dict[str, str]:
+def carriers(ids: Collection[str], frames: Sequence[RelationFrame]) -> dict[str, str]:
     """The thing each object resting on another stands on the ground with: the first thing it is on, followed
-    down a stack ("a cup on a book on a table": the table)."""
-    ids = {o.id for o in objects}
+    down a stack ("a cup on a book on a table": the table). Placement and the check both judge in front of /
+    behind by it."""
     on: dict[str, str] = {}
     for fr in frames:
         if fr.relation == Relation.ON and fr.agent in ids and fr.themes[0] in ids:

@@ -73,7 +73,8 @@ class PlacementRequest:
     least ``gap`` sideways from that box (room for an object between the two); ``lifted``: something goes
     below / under this object, so it leaves the ground line (its room below counts). ``held`` = (the holder's
     box, overhead): the object is held, its centre at the holder's hand (beside the body at hand height), or
-    held up overhead with its lower end at the hand (an umbrella).
+    held up overhead with its lower end at the hand (an umbrella). ``carrier``: what it rests on, down a stack
+    (:func:`app.layout.predicates.carriers`), where in front of / behind judge it.
     """
 
     label: str
@@ -89,6 +90,7 @@ class PlacementRequest:
     clear: Sequence[tuple[np.ndarray, float]] = ()
     lifted: bool = False
     held: tuple[np.ndarray, bool] | None = None
+    carrier: str | None = None
 
 
 def _pos(v: np.ndarray) -> np.ndarray:
@@ -141,7 +143,7 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     on_ground = ground and vertical_free
     depth_free = on_ground and any(c.relation in DEPTH for c in cons)
     # resting on something, it is in front of or behind things where what carries it is (as the check judges it)
-    carrier = next((placed[c.themes[0]] for c in cons if c.relation == Relation.ON), None)
+    carrier = placed.get(request.carrier) if request.carrier is not None else None
     supports = [(support_target(label, placed[c.themes[0]].label, h, placed[c.themes[0]].box,
                                 c.themes[0] in standing, priors), placed[c.themes[0]].box)
                 for c in cons if c.relation == Relation.ON]
