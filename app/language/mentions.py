@@ -172,9 +172,12 @@ def _nounish(tok: Token) -> bool:
     nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)
     if tok.pos_ == "ADJ" and nominal and tok.is_alpha and (
         low not in lx.PROPERTY_KINDS and len(low) > 2 and prev is not None and prev.pos_ in ("DET", "ADJ", "NUM")
-        and not (tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].pos_ in NOUN_POS)
+        and not (tok.i + 1 < len(tok.doc) and (tok.doc[tok.i + 1].pos_ in NOUN_POS
+                                              or tok.doc[tok.i + 1].lower_ in ("to", "of")))
     ):
-        return True  # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head
+        # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head; but "next to",
+        # "close to", "in front of" begin a relation ("an oven next to a chair" with "next" parsed as the head)
+        return True
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):

@@ -215,9 +215,10 @@ RIDEABLE: frozenset[str] = frozenset(
 #: is drawn with the feet on the floor in front of the seat, overlapping it, rather than standing on the seat.
 SEATS: frozenset[str] = frozenset({"chair", "sofa", "couch", "bench", "armchair", "stool"})
 #: Things with room beneath them, as a share of their height: "a dog under the table" goes between the legs
-#: (sized to fit there), it does not lift the table into the air.
+#: (sized to fit there), it does not lift the table into the air. At most 0.75: "under" keeps the agent's top
+#: below the theme's top quarter (app.layout.predicates).
 ROOM_BENEATH: dict[str, float] = {
-    "table": 0.85, "dining table": 0.85, "desk": 0.85, "picnic table": 0.8, "chair": 0.5, "bench": 0.5,
+    "table": 0.7, "dining table": 0.7, "desk": 0.7, "picnic table": 0.7, "chair": 0.5, "bench": 0.5,
     "bed": 0.35, "tree": 0.6, "apple tree": 0.6, "pine tree": 0.5,
     "palm tree": 0.7, "bridge": 0.8, "counter": 0.6, "shelf": 0.3,
 }  # fmt: skip

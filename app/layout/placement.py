@@ -78,8 +78,9 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
             for t in c.themes:
                 related[c.agent].add(t)
                 related[t].add(c.agent)
-    # a flier beside, in front of or behind a ground object flies low, where it can be beside or over it
-    low_sky = {i for c in constraints if c.relation in LATERAL | DEPTH and len(c.themes) == 1
+    # a flier beside, in front of, behind or carrying a ground object flies low, where it can be beside or over
+    # it, or leave it room on top ("a toilet on top of an airplane")
+    low_sky = {i for c in constraints if c.relation in LATERAL | DEPTH | {Relation.ON} and len(c.themes) == 1
                for i, j in ((c.agent, c.themes[0]), (c.themes[0], c.agent))
                if priors.is_sky(ents[i].label) and not priors.is_sky(ents[j].label)}
     # themes with something below them, or under them that does not fit beneath ("a dog under a cat"), rise
@@ -142,7 +143,9 @@ def hidden_objects(objects: list[LayoutObject], description: Description, absent
     picture hides nothing."""
     inside = {fr.agent for fr in description.frames if fr.relation == Relation.IN}
     inside |= {t for fr in description.frames if fr.relation == Relation.AROUND for t in fr.themes}
-    inside |= {t for fr in description.frames if fr.relation == Relation.ON for t in fr.themes}  # under its load
+    # a theme under its load or over what is beneath it is seen around it (a chair an elephant sits on, a table
+    # with a dog beneath)
+    inside |= {t for fr in description.frames if fr.relation in (Relation.ON, Relation.UNDER) for t in fr.themes}
     drawn = [o for o in objects if o.id not in absent]
     shares = visible_shares(drawn)
     out = [o.id for o in drawn if o.id not in inside and shares[o.id] < 1.0 - MAX_COVERED]

@@ -229,8 +229,9 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             # astride: over the middle of the theme; else towards the middle, as far as the others on it allow
             spread = 0.12 if rider else 0.25
             score -= params.support_weight * 0.5 * ((centres[:, 0] - b[0] - b[2] / 2) / (spread * b[2])) ** 2
-        for target, _ in floors:
+        for target, b in floors:  # on the floor beneath, towards the middle as far as the others allow
             score -= params.support_weight * 0.5 * ((centres[:, 1] + h / 2 - target) / GROUND_SD) ** 2
+            score -= params.support_weight * 0.5 * ((centres[:, 0] - b[0] - b[2] / 2) / (0.25 * b[2])) ** 2
         if hands is not None:  # in contact with the hand: the nearest hand target
             d2 = ((centres[:, None, :] - hands[None, :, :]) ** 2).sum(axis=2).min(axis=1)
             score -= params.support_weight * 0.5 * d2 / HAND_SD ** 2

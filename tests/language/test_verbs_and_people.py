@@ -97,3 +97,11 @@ def test_a_setting_spelt_as_two_words_is_the_setting():
 def test_a_verb_after_two_things_joined_by_and_is_their_verb(text, want):
     # spaCy reads these without a verb ("dog sleep" a compound joined to "cat"): the second thing is kept
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("An oven next to a chair.", ["oven", "chair"]),  # spaCy: "oven" an adjective, "next" the phrase's head
+    ("A white urinal mounted to a bathroom wall.", ["urinal"]),
+])
+def test_a_relation_word_tagged_an_adjective_is_no_object(text, want):
+    assert labels(text) == want
