@@ -12,14 +12,9 @@ import pytest
 
 from app.language.lexicon import canonical_label
 from app.pipeline import Pipeline
+from tests.coco import COCO_CATEGORIES
 
-COCO = ("person bicycle car motorcycle airplane bus train truck boat traffic_light fire_hydrant stop_sign "
-        "parking_meter bench bird cat dog horse sheep cow elephant bear zebra giraffe backpack umbrella handbag "
-        "tie suitcase frisbee skis snowboard kite baseball_bat baseball_glove skateboard surfboard tennis_racket "
-        "bottle wine_glass cup fork knife spoon bowl banana apple sandwich orange broccoli carrot hot_dog pizza "
-        "donut cake chair couch potted_plant bed dining_table toilet tv laptop mouse remote keyboard cell_phone "
-        "microwave oven toaster sink refrigerator book clock vase scissors teddy_bear hair_drier toothbrush")
-CATEGORIES = [c.replace("_", " ") for c in COCO.split()]
+CATEGORIES = list(COCO_CATEGORIES)
 TEMPLATES = {(-1.0, 0.0): "{a} {x} to the left of {b} {y}", (1.0, 0.0): "{a} {x} to the right of {b} {y}",
              (0.0, -1.0): "{a} {x} on top of {b} {y}", (0.0, 1.0): "{a} {x} under {b} {y}",
              None: "{a} {x} next to {b} {y}"}

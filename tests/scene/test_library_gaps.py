@@ -12,6 +12,7 @@ import pytest
 
 from app.scene import EmbeddedLibrary
 from app.scene.render import Cutout
+from tests.coco import COCO_CATEGORIES
 
 ROOT = Path(__file__).resolve().parents[2]
 OM_WATER = (146, 211, 245)  # OpenMoji's light blue #92d3f5, the water fill
@@ -65,35 +66,10 @@ DRAWN = {
 DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "fence",
                       "sketchbot-table-lamp": "lamp"}
 
-#: The 80 COCO categories, as COCO names them: every one has a picture (the held-out material is COCO's).
-COCO_CATEGORIES = (
-    "person bicycle car motorcycle airplane bus train truck boat|traffic light|fire hydrant|stop sign|parking meter|"
-    "bench bird cat dog horse sheep cow elephant bear zebra giraffe backpack umbrella handbag tie suitcase frisbee "
-    "skis snowboard|sports ball|kite|baseball bat|baseball glove|skateboard surfboard|tennis racket|bottle|"
-    "wine glass|cup fork knife spoon bowl banana apple sandwich orange broccoli carrot|hot dog|pizza donut cake "
-    "chair couch|potted plant|bed|dining table|toilet tv laptop mouse remote keyboard|cell phone|microwave oven "
-    "toaster sink refrigerator book clock vase scissors|teddy bear|hair drier|toothbrush"
-)
-
-
-def _coco_names() -> list[str]:
-    names: list[str] = []
-    for part in COCO_CATEGORIES.split("|"):
-        words = part.split()
-        # a part is either one multi-word name or several one-word names
-        names.extend([part.strip()] if len(words) == 2 and part.strip() in _MULTI else words)
-    return names
-
-
-_MULTI = {"traffic light", "fire hydrant", "stop sign", "parking meter", "sports ball", "baseball bat",
-          "baseball glove", "tennis racket", "wine glass", "hot dog", "potted plant", "dining table", "cell phone",
-          "teddy bear", "hair drier"}
-
-
 def test_every_coco_category_has_a_picture() -> None:
     library = EmbeddedLibrary.default()
-    names = _coco_names()
-    assert len(names) == 80
+    names = list(COCO_CATEGORIES)
+    assert len(set(names)) == 80
     missing = [name for name in names if library.resolve(name) is None]
     assert missing == []
 
