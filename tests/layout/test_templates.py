@@ -12,23 +12,18 @@ import pytest
 
 from app.language.lexicon import canonical_label
 from app.pipeline import Pipeline
+from bench.fidelity import direction_ok
 from tests.coco import COCO_CATEGORIES
 
 CATEGORIES = list(COCO_CATEGORIES)
-TEMPLATES = {(-1.0, 0.0): "{a} {x} to the left of {b} {y}", (1.0, 0.0): "{a} {x} to the right of {b} {y}",
-             (0.0, -1.0): "{a} {x} on top of {b} {y}", (0.0, 1.0): "{a} {x} under {b} {y}",
-             None: "{a} {x} next to {b} {y}"}
+#: NSR-1K's relation names (the keys of LayoutGPT's direction rule in bench/fidelity.py) and their templates.
+TEMPLATES = {"left": "{a} {x} to the left of {b} {y}", "right": "{a} {x} to the right of {b} {y}",
+             "top": "{a} {x} on top of {b} {y}", "bottom": "{a} {x} under {b} {y}",
+             "next to": "{a} {x} next to {b} {y}"}
 
 
 def _article(word: str) -> str:
     return "an" if word[0] in "aeiou" else "a"
-
-
-def _direction_ok(direction: tuple[float, float] | None, c1: tuple[float, float], c2: tuple[float, float]) -> bool:
-    dx, dy = c1[0] - c2[0], c1[1] - c2[1]
-    norm = (dx * dx + dy * dy) ** 0.5
-    dirs = [(-1.0, 0.0), (1.0, 0.0)] if direction is None else [direction]
-    return norm > 0 and any((dx * gx + dy * gy) / norm >= 0.7071 - 1e-9 for gx, gy in dirs)
 
 
 @pytest.mark.parametrize("seed", [0, 1])
@@ -47,8 +42,8 @@ def test_two_object_templates_never_fail(seed: int) -> None:
             continue
         ox = next((o for o in lay.objects if o.label == canonical_label(x)), None)
         oy = next((o for o in lay.objects if o.label == canonical_label(y) and o is not ox), None)
-        if ox is None or oy is None or not all(r.satisfied for r in lay.relations) or not _direction_ok(
-                direction, ox.centre, oy.centre):
+        held = ox is not None and oy is not None and all(r.satisfied for r in lay.relations)
+        if not held or not direction_ok(direction, ox.centre, oy.centre):
             failures.append((text, [(o.label, o.box) for o in lay.objects]))
     assert not failures, failures
 
