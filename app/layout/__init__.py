@@ -1,7 +1,7 @@
 """Layout stage: DRM ordering, context inference, learned spatial priors and placement (section 4.4.2).
 
 Entry points: :func:`plan_layout`, :func:`apply_edit` (edits), :func:`check_relations`; the task-planner side
-of the DRM (eq. 2.3-2.9) is in :mod:`app.layout.drm`.
+of the DRM (eq. 2.3-2.9) is in :mod:`app.des.drm` (re-exported by :mod:`app.layout.drm`).
 """
 
 from app.layout.context import ContextPrior, infer_context
