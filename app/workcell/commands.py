@@ -254,13 +254,14 @@ def read_command(text: str, *, model: str = DEFAULT_MODEL) -> Command:
 
 
 def _command_verbs(doc: Doc, sent: Span) -> list[Token]:
-    """The imperative command verbs of a sentence: a pick / place verb with no subject, the root or conjoined
+    """The imperative command verbs of a sentence: a pick / place verb with no subject but "you", the root or conjoined
     with a command verb ("pick up the block and put it on the tray"). Its first word too, whatever the tagger
     calls it ("Place the block..." tagged a noun)."""
     out: list[Token] = []
     for tok in sent:
-        if _verb_class(tok) is None or any(c.dep_ in ("nsubj", "nsubjpass", "expl") for c in tok.children):
-            continue
+        subjects = [c for c in tok.children if c.dep_ in ("nsubj", "nsubjpass", "expl")]
+        if _verb_class(tok) is None or any(c.lower_ != "you" for c in subjects):
+            continue  # "you" asks the robot: "can you pick up the red block?"
         first = tok.i == sent.start
         if (tok.pos_ == "VERB" and (tok.dep_ == "ROOT" or (tok.dep_ == "conj" and tok.head in out))) or first:
             out.append(tok)
@@ -357,6 +358,9 @@ def _read_imperative(
                 if own:
                     edges.remove(own[-1])
                     facts = [own[-1].fact()]
+            if not facts and _onto_itself(doc, verb, themes, mentions):
+                what = doc[verb.i + 1 : sent.end].text.strip(" .!?")
+                raise SketchbotInputError(f"an object cannot be put on, in or next to itself ({what!r})")
             if not facts:
                 raise SketchbotInputError(
                     f"where should I {verb.lower_} it? Say where in {sent.text.strip()!r}, e.g. "
@@ -370,6 +374,17 @@ def _read_imperative(
                         )
         theme_of_last = themes[-1]
     return list(dict.fromkeys(frames)), edges
+
+
+def _onto_itself(doc: Doc, verb: Token, themes: Sequence[str], mentions: Sequence[Mention]) -> bool:
+    """ "Put the red block on the red block": the language stage drops a relation of an object to itself, so a
+    place verb is left with an object phrase after a preposition that names its own theme."""
+    for prep in (c for c in verb.subtree if c.dep_ == "prep" and c.i > verb.i):
+        for obj in (c for c in prep.children if c.dep_ == "pobj"):
+            m = next((m for m in mentions if m.start <= obj.i < m.end), None)
+            if m is not None and set(m.entity_ids) & set(themes):
+                return True
+    return False
 
 
 def _themes_of(doc: Doc, verb: Token, mentions: Sequence[Mention], sent: Span) -> list[str]:
@@ -391,7 +406,7 @@ def _themes_of(doc: Doc, verb: Token, mentions: Sequence[Mention], sent: Span) -
             raise SketchbotInputError(
                 f"{m.text!r} in {sent.text.strip()!r} names nothing said before: name the object, e.g. 'the red block'"
             )
-        if m.plural and not m.distribute and not m.explicit_count:
+        if m.plural and not m.distribute and not any(doc[i].like_num for i in range(m.start, m.end)):
             raise SketchbotInputError(
                 f"which ones? {doc[m.start : m.end].text!r} in {sent.text.strip()!r} names "
                 "no particular objects: name each, e.g. 'the red and the blue block'"

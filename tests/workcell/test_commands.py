@@ -85,6 +85,12 @@ def test_the_castle_description_gives_the_seeds_partial_goal() -> None:
         # the later action replaces the goal of the earlier one on the same object
         ("Pick up the red block and put it on the tray.", {"On(red block,tray)"}),
         ("Put the bottle in the cylinder box.", {"In(bottle,cylinder box)"}),
+        ("Can you pick up the red block?", {"In(red block,gripper)", "At(red block,gripper)"}),
+        ("Please grasp the orange block.", {"In(orange block,gripper)", "At(orange block,gripper)"}),
+        (
+            "Put the red block on the blue block. Then put the green block on the red block.",
+            {"On(red block,blue block)", "On(green block,red block)"},
+        ),
         (
             "The red block is on the blue block. The green block is on the red block.",
             {"On(red block,blue block)", "On(green block,red block)"},
@@ -138,6 +144,8 @@ def test_goal_states_are_table_2_2_facts() -> None:
         ),
         ("The red block is on the blue block. The red block is next to the blue block.", "next to"),
         ("grasp it", "names nothing"),
+        ("put the red block on the red block", "itself"),
+        ("Put the blocks on the table.", "which ones"),
         ("put the red block", "where should I put"),
         ("Pick up the red and the blue block.", "one object at a time"),
         ("hello there", "no object to act on"),
