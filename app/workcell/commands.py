@@ -12,7 +12,8 @@ this module adds what a command needs on top of a description:
   ("put X [on the blue one]": a destination) and to a noun when attached to that noun ("the block [on the table]":
   part of the referring expression, an edge of the dialogue graph).
 - **Descriptions** (sentences without a command verb, like the castle of section 2.5.2.2: "A blue workpiece is on
-  top of the green one. ..."): every relation frame is a goal relation.
+  top of the green one. ..."): every relation frame is a goal relation. Beside a command, such a sentence says
+  where things are now ("There is a red block on the tray. Pick it up."): its relations pick objects out.
 
 Relations map to Table 2.2 states: on / on top of / above -> ``On`` (in a stacking task "above" means resting on:
 the seed's castle reads "the green workpiece is above the grey and yellow parts" as ``On(W1,W3) ∧ On(W1,W2)``),
@@ -199,10 +200,8 @@ class Command:
 
     @property
     def kind(self) -> str:
-        """``"action"`` (verbs only), ``"description"`` (no verb) or ``"mixed"``."""
-        if self.frames and not self.described:
-            return "action"
-        return "description" if not self.frames else "mixed"
+        """``"action"`` (a command verb: "grasp the orange block") or ``"description"`` (a goal configuration)."""
+        return "action" if self.frames else "description"
 
 
 # --------------------------------------------------------------------------------------------------- reading
@@ -239,6 +238,11 @@ def read_command(text: str, *, model: str = DEFAULT_MODEL) -> Command:
             edges.extend(e)
         else:
             described.extend(_fact(fr, doc, sent) for fr in relation_frames)
+    if frames and described:
+        # beside a command, a sentence without one says where things are ("There is a red block on the table. Pick
+        # it up."): what picks the objects out, not more of the goal
+        edges.extend(DialogueEdge(f.args[0], f.predicate, f.args[1]) for f in described)
+        described = []
     used = _used_references(frames, described, edges)
     if not used:
         raise SketchbotInputError(
@@ -372,6 +376,11 @@ def _read_imperative(
                         frames.append(
                             ActionFrame("place", verb.lower_, theme, Fact(f.predicate, (theme, f.args[1])), s_index)
                         )
+            if not any(fr.theme in themes for fr in frames):
+                raise SketchbotInputError(
+                    f"I could not tell where to {verb.lower_} the object in {sent.text.strip()!r}: say it as "
+                    f"'{verb.lower_} the red block on the blue block'"
+                )
         theme_of_last = themes[-1]
     return list(dict.fromkeys(frames)), edges
 

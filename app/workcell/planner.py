@@ -25,6 +25,12 @@ operation only moves DRM_temp elements to their goal values, so V falls at every
 abrupt event: stop and replan (:class:`TaskMonitor`). Phase I may raise V on purpose (taking a correctly stacked
 block off an object that must move), so there the monitor compares V with the value the plan predicts. Replanning
 is calling :func:`plan_task` again with the perceived state: the plan is a function of goal and state only.
+
+What the planner expects from perception and gives the controller: an object resting on the table is reported as
+``On(x, table)`` (``table`` being the id of the vision graph's object of shape ``table``), on another object as
+``On(x, y)`` (``Under(y, x)`` is read the same); a ``place`` whose state has several ``On`` facts
+(``place(W1, On(W1,W2) ∧ On(W1,W3))``, the castle's bridge) rests the object on all those supports at once; a
+phase-I ``place(x, On(x,table))`` puts it on any free table place.
 """
 
 from __future__ import annotations

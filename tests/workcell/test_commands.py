@@ -112,6 +112,15 @@ def test_a_relative_clause_is_part_of_the_reference() -> None:
     assert _goal_in_words(c) == {"In(block,gripper)", "At(block,gripper)"}
 
 
+def test_beside_a_command_a_description_says_where_things_are() -> None:
+    c = read_command("There is a red block on the tray. Pick it up.")
+    assert c.kind == "action"
+    assert _goal_in_words(c) == {"In(red block,gripper)", "At(red block,gripper)"}
+    assert [(c.graph.node(e.source).describe(), e.state, c.graph.node(e.target).describe()) for e in c.graph.edges] == [
+        ("red block", "On", "tray")
+    ]
+
+
 def test_goal_states_are_table_2_2_facts() -> None:
     c = read_command("put the red block on the blue one")
     assert all(isinstance(f, Fact) for f in c.goal)
