@@ -23,8 +23,10 @@ DRM_goal row is at least A's (B inherits A's supports by transitivity, and whate
 The monitor (eq. 2.9): ``V(k) = ||DRM_goal - DRM_temp||^2`` after every subtask, from perception. In phase II each
 operation only moves DRM_temp elements to their goal values, so V falls at every step and ``Delta V > 0`` means an
 abrupt event: stop and replan (:class:`TaskMonitor`). Phase I may raise V on purpose (taking a correctly stacked
-block off an object that must move), so there the monitor compares V with the value the plan predicts. Replanning
-is calling :func:`plan_task` again with the perceived state: the plan is a function of goal and state only.
+block off an object that must move), so there the monitor compares V with the value the plan predicts. V sees only
+what the DRM holds (on / in between the goal's objects): a pick or a "next to" goal has V = 0 throughout, and its
+completion is the controller's target state. Replanning is calling :func:`plan_task` again with the perceived state:
+the plan is a function of goal and state only.
 
 What the planner expects from perception and gives the controller: an object resting on the table is reported as
 ``On(x, table)`` (``table`` being the id of the vision graph's object of shape ``table``), on another object as

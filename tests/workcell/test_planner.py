@@ -280,6 +280,14 @@ def test_place_next_to_and_under() -> None:
     assert Operation("place", "B2", (Fact("On", ("B2", "B1")),)) == plan.operations[0]
 
 
+def test_a_goal_that_holds_needs_no_operation() -> None:
+    vision = castle_scene(["On(W2,W5)", "On(W3,W5)", "On(W1,W2)", "On(W1,W3)", "On(W4,W1)"])
+    plan = plan_task(_castle_goal(), vision)
+    assert plan.operations == () and plan.expected_v == (0.0,)
+    held = scene([("B1", "block", "red", None)], ["In(B1,gripper)", "At(B1,gripper)"])
+    assert plan_task([Fact("In", ("B1", "gripper")), Fact("At", ("B1", "gripper"))], held).operations == ()
+
+
 def test_planner_errors() -> None:
     vision = castle_scene()
     with pytest.raises(SketchbotInputError, match="contradictory goal"):
