@@ -43,7 +43,7 @@ from app.language.model import Relation, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, Span, Token, load_nlp
 from app.language.parser import check_text, normalise_space
 from app.language.reference import Discourse, resolve_mentions
-from app.workcell.model import COLOURS, GRIPPER, Fact
+from app.workcell.model import GRIPPER, Fact
 
 #: Verbs whose goal is the theme held in the gripper (Table 2.1 / 2.2: In(x,gripper) ∧ At(x,gripper)).
 PICK_VERBS: frozenset[str] = frozenset({"pick", "grasp", "grab", "take", "lift", "hold", "get", "fetch", "seize"})
@@ -561,7 +561,6 @@ def check_consistent(goal: Sequence[Fact], graph: DialogueGraph, sentences: Sequ
 
 __all__ = [
     "CARRIER_SHAPES",
-    "COLOURS",
     "CONTAINER_SHAPES",
     "FIXED_SHAPES",
     "LABEL_SHAPES",
