@@ -1,0 +1,568 @@
+"""The discrete controller of section 2.4.2 driving the simulated Panda: Table 2.1's events under the supervisor.
+
+The supervisor S = SupCon(G'_robot, spec1 ∥ spec2) (:func:`app.des.models.manipulation.supervisor`) runs in a
+:class:`~app.des.runtime.SupervisorRuntime`. The controller
+
+- executes a controllable event (``move(pose)``, ``open``, ``close``) only when the runtime enables it in its
+  current state, then actuates the robot (IK motion to the pose; finger motors);
+- produces the uncontrollable events from the simulator, never from a script:
+
+  ``reach``          the TCP is within :data:`REACH_TOL` of the commanded pose and the arm has stopped;
+  ``touched``        a finger is in contact with something;
+  ``object_in``      both fingers touch the same object and it moves with the gripper (its pose in the hand
+                     frame stays within :data:`HOLD_DRIFT` over :data:`OBJECT_IN_WINDOW` while the fingers
+                     squeeze it);
+  ``fully_closed``   the finger joints are closed (:data:`~app.workcell.perception.FINGER_CLOSED`);
+  ``fully_open``     the finger joints are open (:data:`~app.workcell.perception.FINGER_OPEN`);
+  ``exception``      the perceived state differs from the expected one: the target moved more than
+                     :data:`TARGET_MOVED_TOL` during the approach, the arm touched something it should not
+                     (an obstacle), the held object left the fingers, or a motion did not arrive in time.
+                     The arm stops, and ``exception:stationary/<gripper>`` (the state the robot is now in,
+                     with the gripper as perceived) is fired.
+
+After an exception the operation replans from wherever it left the system: the DES part by the runtime's
+:meth:`~app.des.runtime.SupervisorRuntime.plan` (shortest event path by backward search), the geometric part
+by perceiving the world again. The task planner calls :meth:`Controller.pick` and :meth:`Controller.place_on`;
+each returns an :class:`Outcome` with the DES events it executed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+
+from app.des.automaton import Automaton
+from app.des.models.manipulation import exception_event, supervisor
+from app.des.runtime import SupervisorRuntime
+from app.errors import SketchbotInputError
+from app.workcell.model import GRIPPER, Fact
+from app.workcell.perception import FINGER_CLOSED, FINGER_OPEN, facts, observe
+from app.workcell.world import TABLE_ID, PandaArm, World
+
+#: 5 mm: the Panda's fingers leave 1.5 cm of play around a 5 cm block, so 5 mm of TCP error still grasps it
+#: centred enough for the lift; tighter costs settling time for nothing.
+REACH_TOL = 0.005
+#: rad/s: below this every arm joint is "stopped" (a moving arm turns its joints at ≥ 0.2 rad/s).
+REACH_JOINT_SPEED = 0.05
+#: m/s of the commanded TCP waypoint: about a third of the Panda's rated Cartesian speed, slow enough that
+#: the position-controlled joints track the straight line within a few mm.
+TCP_SPEED = 0.35
+#: A motion that has not arrived this long after its waypoint did is stuck (pressed against something).
+MOVE_GRACE = 1.5
+#: 1.5 cm: the fingers nudge a block by a few mm when closing; a person moving it shifts it by centimetres.
+TARGET_MOVED_TOL = 0.015
+#: object_in: the object's position in the hand frame drifts at most 1.5 mm over 0.1 s while squeezed.
+HOLD_DRIFT = 0.0015
+OBJECT_IN_WINDOW = 0.1
+#: The gripper takes ~0.3 s for its 4 cm stroke; more than this without a gripper event means it is jammed.
+GRIPPER_TIMEOUT = 2.0
+#: Transit height: this far above the tallest thing on the table (and below the held object), so that moves
+#: between pre-grasp poses pass over every stack.
+TRANSIT_CLEARANCE = 0.08
+MIN_TRANSIT_Z = 0.20
+#: The TCP stops this far above a placing height and the object drops the rest (no pressing a stack).
+PLACE_DROP = 0.004
+#: Grip a tall object (a bottle) this far below its top; short ones at their centre.
+GRASP_DEPTH = 0.03
+#: Lowest TCP height: the finger tips reach ~7 mm below the TCP and must not scrape the table.
+MIN_TCP_Z = 0.012
+#: An obstacle counts as gone when its bounding box is this far from the straight TCP path it blocked
+#: (half the width of the Panda's hand and forearm plus margin).
+OBSTACLE_CLEARANCE = 0.15
+#: How long the arm waits, stationary, for a blocking co-worker to leave before giving up.
+BLOCKED_PATIENCE = 30.0
+#: Attempts per operation (each exception or missed grasp starts a new one from fresh perception).
+MAX_ATTEMPTS = 5
+#: Seconds the world runs after a release before the result is perceived (a dropped block settles in ~0.1 s).
+SETTLE_AFTER_RELEASE = 0.25
+
+Vec3 = tuple[float, float, float]
+
+
+@lru_cache(maxsize=1)
+def robot_supervisor() -> Automaton:
+    """The synthesised supervisor, built once per process (SupCon takes about a second)."""
+    return supervisor()
+
+
+@dataclass(frozen=True)
+class TraceEvent:
+    """One executed DES event: the supervisor state before and after, the simulated time, what it did."""
+
+    event: str
+    source: str
+    target: str
+    time: float
+    detail: str = ""
+
+    def __str__(self) -> str:
+        d = f" {self.detail}" if self.detail else ""
+        return f"{self.time:7.3f}s {self.source} --{self.event}{d}--> {self.target}"
+
+
+@dataclass
+class Outcome:
+    """What an operation did: success or the reason it stopped, the DES events it executed, its exceptions."""
+
+    operation: str
+    success: bool
+    reason: str
+    events: list[TraceEvent] = field(default_factory=list)
+    exceptions: list[str] = field(default_factory=list)
+    sim_seconds: float = 0.0
+    facts: frozenset[Fact] = frozenset()
+
+    @property
+    def event_names(self) -> list[str]:
+        return [e.event for e in self.events]
+
+
+class _Interrupted(Exception):  # noqa: N818 - control flow inside an operation, never escapes the controller
+    def __init__(self, kind: str, detail: str, blocker: str | None = None) -> None:
+        super().__init__(detail)
+        self.kind = kind
+        self.detail = detail
+        self.blocker = blocker
+
+
+@dataclass
+class _Motion:
+    start: np.ndarray
+    goal: np.ndarray
+    yaw: float
+    t0: float
+    duration: float
+
+
+class Controller:
+    """Executes pick / place operations on a :class:`World` through the supervisor's runtime."""
+
+    def __init__(
+        self,
+        world: World,
+        *,
+        automaton: Automaton | None = None,
+        on_event: Callable[[TraceEvent], None] | None = None,
+    ) -> None:
+        self.world = world
+        self.arm: PandaArm = world.arm
+        self.runtime = SupervisorRuntime(automaton if automaton is not None else robot_supervisor())
+        self.trace: list[TraceEvent] = []
+        self.holding: str | None = None
+        self._on_event = on_event
+        self._motion: _Motion | None = None
+        self._home = np.asarray(self.arm.tcp()[0], dtype=float)
+        self._last_reached = self._home.copy()
+
+    # ================================================================== DES bookkeeping
+    @property
+    def arm_state(self) -> str:
+        return self.runtime.state.split("|")[0]
+
+    @property
+    def gripper_state(self) -> str:
+        return self.runtime.state.split("|")[1]
+
+    def _fire(self, event: str, detail: str = "") -> None:
+        source = self.runtime.state
+        self.runtime.fire(event)  # raises EventRefused when ψ(x) does not contain it
+        ev = TraceEvent(event, source, self.runtime.state, round(self.world.time, 6), detail)
+        self.trace.append(ev)
+        if self._on_event is not None:
+            self._on_event(ev)
+
+    def _require_enabled(self, event: str) -> None:
+        if event not in self.runtime.enabled_controllable():
+            en = ", ".join(sorted(self.runtime.enabled_controllable())) or "none"
+            raise SketchbotInputError(
+                f"the supervisor does not enable {event!r} in state {self.runtime.state!r} (enabled: {en})"
+            )
+
+    # ================================================================== sensing
+    def _gripper_perceived(self) -> str:
+        """The gripper's rest state as the sensors read it (for the state an exception throws the robot into)."""
+        f = float(np.min(self.arm.fingers()))
+        if self.holding is not None and self._holds(self.holding):
+            return "grasped"
+        if f >= FINGER_OPEN:
+            return "open"
+        if f <= FINGER_CLOSED:
+            return "closed"
+        return "opening" if self.arm.finger_target >= PandaArm.FINGER_OPEN else "closing"
+
+    def _finger_touch(self) -> tuple[set[str], set[str]]:
+        per: tuple[set[str], set[str]] = (set(), set())
+        for c in self.world.engine.contacts(self.arm.body):
+            if c.link_a in self.arm.FINGER_LINKS and c.b != self.arm.body:
+                per[self.arm.FINGER_LINKS.index(c.link_a)].add(self.world.id_of(c.b) or f"body{c.b}")
+        return per
+
+    def _holds(self, object_id: str) -> bool:
+        left, right = self._finger_touch()
+        return object_id in left and object_id in right and float(np.min(self.arm.fingers())) > FINGER_CLOSED
+
+    def _in_hand(self, object_id: str) -> np.ndarray:
+        """The object's position in the TCP frame."""
+        tcp, orn = self.arm.tcp()
+        rot = np.asarray(_rotation(orn))
+        return rot.T @ (self.world.position(object_id) - np.asarray(tcp))
+
+    # ================================================================== the step loop
+    def _advance(self) -> None:
+        """One fixed step: the commanded waypoint moves along the straight TCP path, then physics steps."""
+        m = self._motion
+        if m is not None:
+            s = min(1.0, (self.world.time - m.t0) / m.duration) if m.duration > 0 else 1.0
+            s = s * s * (3.0 - 2.0 * s)  # smoothstep: zero speed at both ends, no jerk into the contact solver
+            self.arm.command_tcp(tuple(m.start + s * (m.goal - m.start)), m.yaw)  # type: ignore[arg-type]
+        self.world.step()
+
+    def _await(
+        self,
+        *,
+        watch: dict[str, np.ndarray] | None = None,
+        allowed: Iterable[str] = (),
+        timeout: float | None = None,
+    ) -> str:
+        """Step the world until the sensors produce an uncontrollable event enabled in the current state.
+
+        ``watch``: object ids with the positions the current plan assumes (moved -> exception).
+        ``allowed``: ids the robot may touch now (the target while grasping, the held object).
+        Raises :class:`_Interrupted` on an exception (after stopping the arm and firing the exception event).
+        """
+        allowed_set = set(allowed) | ({self.holding} if self.holding else set())
+        dt = self.world.engine.time_step
+        t_start = self.world.time
+        grip_window: list[np.ndarray] = []
+        grip_target: str | None = None
+        while True:
+            self._advance()
+            arm_s, grip_s = self.arm_state, self.gripper_state
+            # ---- exceptions first: a changed world invalidates whatever else the step says
+            if watch:
+                for oid, where in watch.items():
+                    moved = float(np.linalg.norm(self.world.position(oid)[:2] - where[:2]))
+                    if moved > TARGET_MOVED_TOL:
+                        self._exception("moved", f"{oid} moved {moved * 100:.1f} cm from where the plan expects it")
+            if arm_s == "moving":
+                for link, other in self.world.robot_links_touching():
+                    if other in allowed_set or (other == TABLE_ID and link in self.arm.FINGER_LINKS):
+                        continue
+                    self._exception("blocked", f"arm link {link} touched {other}", blocker=other)
+            if self.holding is not None and grip_s == "grasped" and not self._holds(self.holding):
+                self._exception("lost", f"{self.holding} left the fingers")
+            # ---- nominal events, only those the plant can take in this state
+            if arm_s == "moving" and self._motion is not None:
+                m = self._motion
+                arrived_at = m.t0 + m.duration
+                tcp = np.asarray(self.arm.tcp()[0])
+                if (
+                    self.world.time >= arrived_at
+                    and np.linalg.norm(tcp - m.goal) <= REACH_TOL
+                    and float(np.max(np.abs(self.arm.joint_speeds()))) < REACH_JOINT_SPEED
+                ):
+                    return "reach"
+                if self.world.time > arrived_at + MOVE_GRACE:
+                    self._exception("stuck", f"the TCP stopped {np.linalg.norm(tcp - m.goal) * 100:.1f} cm short")
+            fingers = self.arm.fingers()
+            if grip_s in ("closing", "touched"):
+                if float(np.max(fingers)) <= FINGER_CLOSED:
+                    return "fully_closed"
+                left, right = self._finger_touch()
+                if grip_s == "closing" and (left or right):
+                    return "touched"
+                if grip_s == "touched":
+                    both = sorted((left & right) - {TABLE_ID})
+                    if both:
+                        if both[0] != grip_target:
+                            grip_target, grip_window = both[0], []
+                        grip_window.append(self._in_hand(both[0]))
+                        n = max(2, round(OBJECT_IN_WINDOW / dt))
+                        if len(grip_window) >= n:
+                            recent = np.asarray(grip_window[-n:])
+                            if float(np.max(np.linalg.norm(recent - recent[-1], axis=1))) <= HOLD_DRIFT:
+                                self.holding = both[0]
+                                return "object_in"
+                    else:
+                        grip_window = []
+            if grip_s == "opening" and float(np.min(fingers)) >= FINGER_OPEN:
+                return "fully_open"
+            if grip_s in ("closing", "touched", "opening") and self.world.time - t_start > GRIPPER_TIMEOUT:
+                self._exception("jammed", "the gripper did not finish its stroke")
+            if timeout is not None and self.world.time - t_start > timeout:
+                self._exception("timeout", "no event within the time allowed")
+
+    def _exception(self, kind: str, detail: str, blocker: str | None = None) -> None:
+        """Stop the arm, fire ``exception:stationary/<perceived gripper>`` and interrupt the operation."""
+        self._motion = None
+        self.arm.hold()
+        if kind == "lost":
+            self.holding = None
+        grip = self._gripper_perceived()
+        if grip != "grasped" and self.holding is not None and not self._holds(self.holding):
+            self.holding = None
+        event = exception_event("stationary", grip)
+        if self.runtime.can_fire(event):
+            self._fire(event, f"[{kind}] {detail}")
+        raise _Interrupted(kind, detail, blocker)
+
+    # ================================================================== primitive events
+    def _move(
+        self,
+        goal: Iterable[float],
+        yaw: float,
+        *,
+        watch: dict[str, np.ndarray] | None = None,
+        allowed: Iterable[str] = (),
+        label: str = "",
+    ) -> None:
+        """``move(pose)`` then wait for ``reach``."""
+        self._require_enabled("move")
+        start = np.asarray(self.arm.tcp()[0], dtype=float)
+        goal_a = np.asarray(list(goal), dtype=float)
+        goal_a[2] = max(goal_a[2], MIN_TCP_Z)
+        duration = float(np.linalg.norm(goal_a - start)) / TCP_SPEED
+        self._motion = _Motion(start, goal_a, yaw, self.world.time, duration)
+        pose = f"({goal_a[0]:.3f}, {goal_a[1]:.3f}, {goal_a[2]:.3f}, yaw {np.degrees(yaw):.0f}°)"
+        self._fire("move", f"{pose} {label}".strip())
+        event = self._await(watch=watch, allowed=allowed)
+        self._motion = None
+        self._fire(event)
+        self._last_reached = np.asarray(self.arm.tcp()[0], dtype=float)
+
+    def _gripper(self, command: str, *, to: str, allowed: Iterable[str] = ()) -> None:
+        """``open`` / ``close`` then the uncontrollable gripper events, following the runtime's plan to ``to``.
+
+        The plan is the shortest event path (backward search) from the current state to ``reached|<to>`` or
+        ``stationary|<to>``; an observed event other than the planned one is fired as it happened and the
+        remaining path replanned (e.g. ``fully_closed`` instead of ``touched``: nothing was between the fingers).
+        """
+        self._require_enabled(command)
+        self.arm.command_fingers(PandaArm.FINGER_OPEN if command == "open" else 0.0)
+        if command == "open":
+            self.holding = None
+        self._fire(command)
+        targets = {f"{self.arm_state}|{to}"}
+        while self.runtime.state not in targets:
+            plan = self.runtime.plan(to=targets)
+            if self.runtime.automaton.controllable[self.runtime.automaton.event_id(plan[0])]:
+                return  # the gripper came to rest elsewhere (closed on nothing): the caller decides
+            self._fire(self._await(allowed=allowed))
+
+    # ================================================================== helpers over the world
+    def _transit_z(self, exclude: Iterable[str] = ()) -> float:
+        skip = set(exclude) | ({self.holding} if self.holding else set())
+        tops = [self.world.top_z(o) for o in self.world.objects if o not in skip]
+        hang = 0.0
+        if self.holding is not None:
+            hang = float(self.arm.tcp()[0][2] - self.world.bottom_z(self.holding))
+        return max(MIN_TRANSIT_Z, max(tops, default=0.0) + TRANSIT_CLEARANCE + hang)
+
+    def _grasp_yaw(self, object_id: str) -> float:
+        """Blocks: the object's yaw folded into ±45° (a cube's faces repeat every 90°); round things: 0."""
+        if self.world.objects[object_id].geometry.kind != "box":
+            return 0.0
+        y = self.world.yaw(object_id)
+        return float((y + np.pi / 4) % (np.pi / 2) - np.pi / 4)
+
+    def _grasp_point(self, object_id: str) -> np.ndarray:
+        p = self.world.position(object_id)
+        top = self.world.top_z(object_id)
+        return np.array([p[0], p[1], max(p[2], top - GRASP_DEPTH)])
+
+    def _begin(self) -> tuple[int, float]:
+        return len(self.trace), self.world.time
+
+    def _outcome(self, op: str, start: tuple[int, float], ok: bool, reason: str, exc: list[str]) -> Outcome:
+        i, t0 = start
+        return Outcome(op, ok, reason, self.trace[i:], exc, self.world.time - t0, facts(observe(self.world)))
+
+    def _recover(self, interruption: _Interrupted, goal: np.ndarray | None) -> str | None:
+        """After an exception: let the gripper finish (the runtime's plan), back off and wait out an obstacle.
+
+        Returns a reason to give up, or None to replan.
+        """
+        self._settle_gripper()
+        if interruption.kind != "blocked":
+            return None
+        # Forced back to the stationary state: retreat to where the interrupted motion started, then wait.
+        retreat = self._last_reached.copy()
+        try:
+            self._move(retreat, self.arm.tcp_yaw(), allowed={interruption.blocker or ""}, label="(back off)")
+        except _Interrupted as again:
+            return f"could not back off: {again.detail}"
+        if goal is None:
+            return None
+        t0 = self.world.time
+        while not self._path_clear(interruption.blocker, retreat, goal):
+            if self.world.time - t0 > BLOCKED_PATIENCE:
+                return f"blocked by {interruption.blocker} for {BLOCKED_PATIENCE:.0f} s"
+            self.world.step()
+        return None
+
+    def _settle_gripper(self) -> None:
+        """Follow the runtime's plan while it consists of uncontrollable events (a gripper still in transit)."""
+        while self.gripper_state in ("closing", "touched", "opening"):
+            plan = self.runtime.plan()
+            g = self.runtime.automaton
+            if not plan or g.controllable[g.event_id(plan[0])]:
+                return
+            try:
+                self._fire(self._await())
+            except _Interrupted:
+                continue
+
+    def _path_clear(self, blocker: str | None, a: np.ndarray, b: np.ndarray) -> bool:
+        if blocker is None or blocker not in self.world.obstacles:
+            return blocker is None or blocker in self.world.objects or blocker == TABLE_ID
+        lo, hi = self.world.engine.aabb(self.world.obstacles[blocker])
+        lo_a, hi_a = np.asarray(lo), np.asarray(hi)
+        for s in np.linspace(0.0, 1.0, 21):
+            p = a + s * (b - a)
+            if float(np.linalg.norm(p - np.clip(p, lo_a, hi_a))) < OBSTACLE_CLEARANCE:
+                return False
+        return True
+
+    # ================================================================== operations
+    def pick(self, object_id: str) -> Outcome:
+        """Grasp ``object_id`` and lift it: success is In(object,gripper) ∧ At(object,gripper) perceived.
+
+        Pre-grasp above the object at transit height, descend to the grasp point, close, lift. An exception (the
+        object moved, the arm blocked, the grasp lost) stops the arm; the attempt restarts from fresh perception.
+        """
+        op = f"pick({object_id})"
+        self.world.body_of(object_id)
+        if object_id == TABLE_ID or self.world.objects[object_id].attributes.shape == "tray":
+            raise SketchbotInputError(f"the gripper cannot pick up {object_id}")
+        if self.holding is not None and self.holding != object_id:
+            raise SketchbotInputError(f"cannot pick {object_id}: the gripper holds {self.holding}")
+        start = self._begin()
+        exceptions: list[str] = []
+        for _ in range(MAX_ATTEMPTS):
+            goal = None
+            try:
+                if self.holding == object_id and self._holds(object_id):
+                    return self._finish_pick(op, start, exceptions)
+                if self.gripper_state != "open":
+                    self._gripper("open", to="open")
+                where = self.world.position(object_id)
+                yaw = self._grasp_yaw(object_id)
+                grasp = self._grasp_point(object_id)
+                above = np.array([grasp[0], grasp[1], self._transit_z()])
+                goal = above
+                watch = {object_id: where}
+                self._move(above, yaw, watch=watch, label=f"above {object_id}")
+                goal = grasp
+                self._move(grasp, yaw, watch=watch, allowed={object_id}, label=f"grasp {object_id}")
+                self._gripper("close", to="grasped", allowed={object_id})
+                if self.gripper_state != "grasped":
+                    exceptions.append(f"missed the grasp of {object_id} ({self.gripper_state})")
+                    self._gripper("open", to="open")
+                    continue
+                lift = np.array([grasp[0], grasp[1], self._transit_z()])
+                goal = lift
+                self._move(lift, yaw, label=f"lift {object_id}")
+                return self._finish_pick(op, start, exceptions)
+            except _Interrupted as it:
+                exceptions.append(f"[{it.kind}] {it.detail}")
+                why = self._recover(it, goal)
+                if why is not None:
+                    return self._outcome(op, start, False, why, exceptions)
+        return self._outcome(op, start, False, f"gave up after {MAX_ATTEMPTS} attempts", exceptions)
+
+    def _finish_pick(self, op: str, start: tuple[int, float], exceptions: list[str]) -> Outcome:
+        out = self._outcome(op, start, True, "", exceptions)
+        oid = op[5:-1]
+        want = {Fact("In", (oid, GRIPPER)), Fact("At", (oid, GRIPPER))}
+        if not want <= out.facts:
+            out.success = False
+            out.reason = f"perception does not confirm {' ∧ '.join(sorted(map(str, want - out.facts)))}"
+        return out
+
+    def place_on(self, target: str | tuple[float, float]) -> Outcome:
+        """Put the held object on ``target`` (an object id, or a table position (x, y)); success is On(held, target).
+
+        Above the target at transit height, descend until the held object is :data:`PLACE_DROP` above the
+        target's top, open, retreat up. The target moving during the approach raises an exception and a new
+        approach; the held object leaving the fingers ends the operation (the caller picks it up again).
+        """
+        if self.holding is None:
+            raise SketchbotInputError("place_on: the gripper holds nothing")
+        held = self.holding
+        on_table = not isinstance(target, str) or target == TABLE_ID
+        if isinstance(target, str):
+            self.world.body_of(target)
+            if target == held:
+                raise SketchbotInputError(f"cannot place {held} on itself")
+        target_id = TABLE_ID if on_table else str(target)
+        op = f"place_on({held},{target if isinstance(target, str) else f'table@{target[0]:.3f},{target[1]:.3f}'})"
+        start = self._begin()
+        exceptions: list[str] = []
+        for _ in range(MAX_ATTEMPTS):
+            goal = None
+            try:
+                if self.holding is None or not self._holds(held):
+                    self.holding = None
+                    return self._outcome(op, start, False, f"{held} is no longer in the gripper", exceptions)
+                if on_table:
+                    xy = np.asarray(target if not isinstance(target, str) else self.world.free_spot(exclude=(held,)))
+                    top, yaw, watch = 0.0, self.arm.tcp_yaw(), None
+                else:
+                    where = self.world.position(target_id)
+                    xy, top = where[:2], self.world.top_z(target_id)
+                    yaw = self._grasp_yaw(target_id) if self.world.objects[held].geometry.kind == "box" else 0.0
+                    watch = {target_id: where}
+                tcp = np.asarray(self.arm.tcp()[0])
+                offset = self.world.position(held) - tcp  # held object relative to the TCP (world frame)
+                hang = float(tcp[2] - self.world.bottom_z(held))
+                place_xy = xy - offset[:2]
+                above = np.array([place_xy[0], place_xy[1], self._transit_z()])
+                goal = above
+                self._move(above, yaw, watch=watch, label=f"above {target_id}")
+                down = np.array([place_xy[0], place_xy[1], top + hang + PLACE_DROP])
+                goal = down
+                self._move(down, yaw, watch=watch, allowed={target_id}, label=f"place on {target_id}")
+                self._gripper("open", to="open", allowed={held, target_id})
+                for _ in range(round(SETTLE_AFTER_RELEASE / self.world.engine.time_step)):
+                    self._advance()
+                retreat = np.array([down[0], down[1], self._transit_z()])
+                goal = retreat
+                self._move(retreat, yaw, allowed={held, target_id}, label="retreat")
+                out = self._outcome(op, start, True, "", exceptions)
+                if Fact("On", (held, target_id)) not in out.facts:
+                    out.success = False
+                    out.reason = f"perception does not confirm On({held},{target_id})"
+                return out
+            except _Interrupted as it:
+                exceptions.append(f"[{it.kind}] {it.detail}")
+                why = self._recover(it, goal)
+                if why is not None:
+                    return self._outcome(op, start, False, why, exceptions)
+                if it.kind == "lost":
+                    return self._outcome(op, start, False, f"{held} dropped: {it.detail}", exceptions)
+        return self._outcome(op, start, False, f"gave up after {MAX_ATTEMPTS} attempts", exceptions)
+
+    def home(self) -> Outcome:
+        """Move back to the start pose (TCP above the workspace) with whatever the gripper holds."""
+        start = self._begin()
+        try:
+            self._move(self._home, 0.0, label="home")
+        except _Interrupted as it:
+            self._recover(it, self._home)
+            return self._outcome("home", start, False, it.detail, [f"[{it.kind}] {it.detail}"])
+        return self._outcome("home", start, True, "", [])
+
+
+def _rotation(q: tuple[float, float, float, float]) -> np.ndarray:
+    """3×3 rotation matrix of a unit quaternion (x, y, z, w)."""
+    x, y, z, w = q
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
