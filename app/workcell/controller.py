@@ -67,6 +67,8 @@ MIN_TRANSIT_Z = 0.20
 PLACE_DROP = 0.004
 #: Grip a tall object (a bottle) this far below its top; short ones at their centre.
 GRASP_DEPTH = 0.03
+#: How far a finger reaches beyond the held object's side (pad thickness plus play).
+FINGER_PAD = 0.012
 #: Lowest TCP height: the finger tips reach ~7 mm below the TCP and must not scrape the table.
 MIN_TCP_Z = 0.012
 #: An obstacle counts as gone when its bounding box is this far from the straight TCP path it blocked
@@ -368,6 +370,30 @@ class Controller:
         y = self.world.yaw(object_id)
         return float((y + np.pi / 4) % (np.pi / 2) - np.pi / 4)
 
+    def _place_yaw(self, held: str, target_id: str, point: np.ndarray) -> float:
+        """The wrist yaw for placing at ``point``: the target's faces, turned by 90° when that keeps the finger
+        pads farther from the objects already standing near the placing point (two blocks side by side).
+
+        The held block turns with the wrist; a cube is the same after a quarter turn, and a cylinder after any.
+        """
+        base = self._grasp_yaw(target_id) if self.world.objects[target_id].geometry.kind == "box" else 0.0
+        neighbours = [
+            self.world.position(o)[:2]
+            for o in self.world.objects
+            if o not in (held, target_id) and np.linalg.norm(self.world.position(o)[:2] - point) < 0.12
+        ]
+        if not neighbours:
+            return base
+        reach = self.world.objects[held].geometry.half_extents[0] + FINGER_PAD
+        best, best_gap = base, -1.0
+        for yaw in (base, base + np.pi / 2 if base <= 0 else base - np.pi / 2):
+            axis = np.array([-np.sin(yaw), np.cos(yaw)])  # the direction the fingers close along
+            pads = (point + reach * axis, point - reach * axis)
+            gap = min(float(np.linalg.norm(p - n)) for p in pads for n in neighbours)
+            if gap > best_gap + 1e-9:
+                best, best_gap = float(yaw), gap
+        return best
+
     def _grasp_point(self, object_id: str) -> np.ndarray:
         p = self.world.position(object_id)
         top = self.world.top_z(object_id)
@@ -416,8 +442,10 @@ class Controller:
                 continue
 
     def _path_clear(self, blocker: str | None, a: np.ndarray, b: np.ndarray) -> bool:
+        """The blocking obstacle is gone or away from the straight TCP path a -> b (a workpiece or the table
+        that the arm touched is not waited for: the next attempt plans around its new position)."""
         if blocker is None or blocker not in self.world.obstacles:
-            return blocker is None or blocker in self.world.objects or blocker == TABLE_ID
+            return True
         lo, hi = self.world.engine.aabb(self.world.obstacles[blocker])
         lo_a, hi_a = np.asarray(lo), np.asarray(hi)
         for s in np.linspace(0.0, 1.0, 21):
@@ -482,8 +510,11 @@ class Controller:
             out.reason = f"perception does not confirm {' ∧ '.join(sorted(map(str, want - out.facts)))}"
         return out
 
-    def place_on(self, target: str | tuple[float, float]) -> Outcome:
+    def place_on(self, target: str | tuple[float, float], offset: tuple[float, float] = (0.0, 0.0)) -> Outcome:
         """Put the held object on ``target`` (an object id, or a table position (x, y)); success is On(held, target).
+
+        ``offset`` (metres, world x-y) shifts the placing point from the target's centre: two small blocks side
+        by side on one big one (the castle's grey and yellow on the red) go at offsets (0, ∓0.02).
 
         Above the target at transit height, descend until the held object is :data:`PLACE_DROP` above the
         target's top, open, retreat up. The target moving during the approach raises an exception and a new
@@ -513,12 +544,12 @@ class Controller:
                 else:
                     where = self.world.position(target_id)
                     xy, top = where[:2], self.world.top_z(target_id)
-                    yaw = self._grasp_yaw(target_id) if self.world.objects[held].geometry.kind == "box" else 0.0
                     watch = {target_id: where}
+                    yaw = self._place_yaw(held, target_id, xy + np.asarray(offset, dtype=float))
                 tcp = np.asarray(self.arm.tcp()[0])
-                offset = self.world.position(held) - tcp  # held object relative to the TCP (world frame)
+                held_offset = self.world.position(held) - tcp  # held object relative to the TCP (world frame)
                 hang = float(tcp[2] - self.world.bottom_z(held))
-                place_xy = xy - offset[:2]
+                place_xy = xy + np.asarray(offset, dtype=float) - held_offset[:2]
                 above = np.array([place_xy[0], place_xy[1], self._transit_z()])
                 goal = above
                 self._move(above, yaw, watch=watch, label=f"above {target_id}")

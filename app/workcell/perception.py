@@ -7,9 +7,10 @@ function of the observation; :func:`vision_graph` wraps both as a :class:`~app.w
 
 Rules (Table 2.2), with the tolerances as named constants:
 
-- ``On(a,b)``: a's bottom is within :data:`SUPPORT_GAP` of b's top and a's centre lies over b's footprint
-  (b's bounding box in x-y). ``b`` may be the table. ``Under(b,a)`` is stated with every ``On(a,b)``
-  between workpieces (Table 2.2 lists both; they are the two directions of one DRM entry, ±2).
+- ``On(a,b)``: a's bottom is within :data:`SUPPORT_GAP` of b's top and their footprints (bounding boxes in
+  x-y) overlap by at least :data:`MIN_OVERLAP` both ways, so one block bridging two (the castle's green
+  workpiece on the grey and the yellow) is On both. ``b`` may be the table. ``Under(b,a)`` is stated with
+  every ``On(a,b)`` between workpieces (Table 2.2 lists both; they are the two directions of one DRM entry, ±2).
 - ``In(a,b)``: b is a tray, a's centre is inside b's walls and a's bottom is below b's rim. ``Around(b,a)`` is
   stated with it (the ±3 DRM entry).
 - ``InAir(a)``: a touches nothing but the robot and its bottom is more than :data:`AIR_CLEARANCE` above the
@@ -32,6 +33,8 @@ from app.workcell.world import TABLE_ID, World
 #: 1 cm: a resting block sits within ~2 mm of its support (contact penetration), a block tilted on an edge of
 #: the one below by up to ~1 cm; more than that and it is not standing on it.
 SUPPORT_GAP = 0.01
+#: 5 mm of footprint overlap in x and in y: less and a block resting beside another only grazes its edge.
+MIN_OVERLAP = 0.005
 #: 1 cm above the table with no support but the robot: lifted (the controller lifts by 10 cm or more).
 AIR_CLEARANCE = 0.01
 #: 2 cm: the Panda's finger pads are 2 cm wide, so a TCP within 2 cm of the centre has the object between them.
@@ -113,8 +116,16 @@ def observe(world: World) -> Observation:
 
 
 def _over(a: ObjectState, b_lo: np.ndarray, b_hi: np.ndarray) -> bool:
+    """a's centre is inside the x-y rectangle (a tray's walls)."""
     x, y = a.position[0], a.position[1]
     return bool(b_lo[0] <= x <= b_hi[0] and b_lo[1] <= y <= b_hi[1])
+
+
+def _overlap(a: ObjectState, b: ObjectState) -> bool:
+    """The x-y footprints overlap by at least MIN_OVERLAP in both directions."""
+    ox = min(a.hi[0], b.hi[0]) - max(a.lo[0], b.lo[0])
+    oy = min(a.hi[1], b.hi[1]) - max(a.lo[1], b.lo[1])
+    return bool(ox >= MIN_OVERLAP and oy >= MIN_OVERLAP)
 
 
 def held(obs: Observation) -> frozenset[str]:
@@ -150,7 +161,7 @@ def facts(obs: Observation) -> frozenset[Fact]:
                     out.add(Fact("Around", (b.id, a.id)))
                     related.add(frozenset((a.id, b.id)))
                 continue
-            if abs(a.bottom - b.top) <= SUPPORT_GAP and _over(a, b.lo, b.hi):
+            if abs(a.bottom - b.top) <= SUPPORT_GAP and _overlap(a, b):
                 out.add(Fact("On", (a.id, b.id)))
                 out.add(Fact("Under", (b.id, a.id)))
                 related.add(frozenset((a.id, b.id)))

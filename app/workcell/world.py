@@ -44,6 +44,10 @@ RGBA: dict[str, tuple[float, float, float, float]] = {
     "white": (0.92, 0.92, 0.90, 1.0),
 }
 OBSTACLE_RGBA = (0.85, 0.65, 0.55, 1.0)  # skin-ish: the co-worker's arm of Fig. 2.9
+#: The co-worker's forearm: 8 cm along the blocked line, 40 cm across it, 8 cm high, held at 25 cm (the height
+#: the arm passes between pre-grasp poses).
+OBSTACLE_HALF = (0.04, 0.20, 0.04)
+OBSTACLE_Z = 0.25
 
 
 @dataclass(frozen=True)
@@ -366,7 +370,11 @@ class World:
         """Advance n fixed steps; a scheduled disturbance applies at the first step at or after its time."""
         for _ in range(n):
             while self._schedule and self._schedule[0].time <= self.time + 1e-9:
-                self.apply(self._schedule.pop(0).disturbance)
+                d = self._schedule.pop(0).disturbance
+                try:
+                    self.apply(d)
+                except SketchbotInputError as refused:  # the moment made it impossible: recorded, not raised
+                    self.disturbances.append(DisturbanceRecord(self.time, d, f"refused: {refused.detail}"))
             self.engine.step()
 
     def schedule(self, at_time: float, disturbance: Disturbance) -> None:
@@ -398,8 +406,10 @@ class World:
     def move(self, object_id: str, x: float, y: float) -> str:
         return self.apply(Disturbance("move", (object_id, x, y)))
 
-    def push_obstacle(self, x: float, y: float, toward: tuple[float, float] | None = None) -> str:
-        return self.apply(Disturbance("push_obstacle", (x, y) if toward is None else (x, y, *toward)))
+    def push_obstacle(
+        self, x: float, y: float, z: float = OBSTACLE_Z, toward: tuple[float, float] | None = None
+    ) -> str:
+        return self.apply(Disturbance("push_obstacle", (x, y, z) if toward is None else (x, y, z, *toward)))
 
     def remove_obstacle(self, obstacle_id: str | None = None) -> str:
         return self.apply(Disturbance("remove_obstacle", () if obstacle_id is None else (obstacle_id,)))
@@ -440,17 +450,24 @@ class World:
         self._place_on_support(object_id, x, y, 0.0, yaw)
         return f"knocked {object_id} off to ({x:.3f}, {y:.3f})"
 
-    def _do_push_obstacle(self, x: float, y: float, tx: float | None = None, ty: float | None = None) -> str:
-        """A co-worker's arm reaches into the workspace: a fixed slab standing at (x, y), 0–60 cm high.
+    def _do_push_obstacle(
+        self, x: float, y: float, z: float = OBSTACLE_Z, tx: float | None = None, ty: float | None = None
+    ) -> str:
+        """A co-worker's forearm reaches over the table: a fixed bar at (x, y, z), 40 cm long, 8 cm thick.
 
-        With ``toward`` (tx, ty) the slab is turned across the line from (x, y) to it, so it blocks a motion
-        along that line; otherwise it stands across the y axis.
+        With (tx, ty) the bar lies across the line from (x, y) toward that point (so it blocks a motion along
+        it); otherwise along the y axis. A bar that would intersect the robot is refused: a static body inside
+        the arm is no push, and the contact solver could not separate them.
         """
-        angle = 0.0 if tx is None else float(np.arctan2(ty - y, tx - x))  # type: ignore[operator]
+        angle = 0.0 if tx is None or ty is None else float(np.arctan2(ty - y, tx - x))
         name = f"obstacle_{len(self.disturbances) + 1}"
-        body = self.engine.add_box((0.025, 0.15, 0.3), (x, y, 0.3), mass=0.0, rgba=OBSTACLE_RGBA, yaw=angle)
+        body = self.engine.add_box(OBSTACLE_HALF, (x, y, z), mass=0.0, rgba=OBSTACLE_RGBA, yaw=angle)
+        gap = self.engine.closest_distance(body, self.arm.body, 0.01)
+        if gap is not None and gap < 0.0:
+            self.engine.remove(body)
+            raise SketchbotInputError(f"an obstacle at ({x:.2f}, {y:.2f}, {z:.2f}) would be inside the arm")
         self.obstacles[name] = body
-        return f"{name} pushed in at ({x:.3f}, {y:.3f})"
+        return f"{name} pushed in at ({x:.3f}, {y:.3f}, {z:.3f})"
 
     def _do_remove_obstacle(self, obstacle_id: str | None = None) -> str:
         if not self.obstacles:
