@@ -18,7 +18,7 @@ from app.workcell.world import World
 
 #: viewpoint -> (eye, look-at target, field of view in degrees)
 VIEWS: dict[str, tuple[Vec3, Vec3, float]] = {
-    "front": ((1.05, 0.5, 0.55), (0.45, 0.0, 0.14), 48.0),
+    "front": ((1.15, 0.55, 0.68), (0.45, 0.0, 0.22), 52.0),
     "side": ((0.5, -1.0, 0.55), (0.5, 0.0, 0.12), 50.0),
     "top": ((0.5, 0.0, 1.3), (0.5, 0.0, 0.0), 45.0),
 }

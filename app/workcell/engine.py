@@ -73,7 +73,7 @@ class PhysicsEngine(Protocol):
     def velocity(self, body: int) -> tuple[Vec3, Vec3]: ...
     def aabb(self, body: int, link: int = -1) -> tuple[Vec3, Vec3]: ...
     def contacts(self, body: int, other: int | None = None, link: int | None = None) -> list[Contact]: ...
-    def closest_distance(self, body: int, other: int, max_distance: float) -> float | None: ...
+    def closest_distance(self, body: int, other: int, max_distance: float, link: int | None = None) -> float | None: ...
     def joint_positions(self, body: int, joints: Sequence[int]) -> np.ndarray: ...
     def joint_velocities(self, body: int, joints: Sequence[int]) -> np.ndarray: ...
     def reset_joints(self, body: int, joints: Sequence[int], positions: Sequence[float]) -> None: ...
@@ -245,8 +245,16 @@ class BulletEngine:
             for c in self._p.getContactPoints(bodyA=body, **kw)
         ]
 
-    def closest_distance(self, body: int, other: int, max_distance: float) -> float | None:
-        pts = self._p.getClosestPoints(body, other, max_distance, **self._kw())
+    def closest_distance(self, body: int, other: int, max_distance: float, link: int | None = None) -> float | None:
+        """Signed distance between two bodies (``link`` of the first) if within ``max_distance``, else None.
+
+        Unlike :meth:`contacts` (the solver's manifold of the last step) this is geometry now, also right after
+        a teleport.
+        """
+        kw = self._kw()
+        if link is not None:
+            kw["linkIndexA"] = link
+        pts = self._p.getClosestPoints(body, other, max_distance, **kw)
         return min((float(c[8]) for c in pts), default=None)
 
     # ------------------------------------------------------------------ joints

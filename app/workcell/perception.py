@@ -39,6 +39,9 @@ MIN_OVERLAP = 0.005
 AIR_CLEARANCE = 0.01
 #: 2 cm: the Panda's finger pads are 2 cm wide, so a TCP within 2 cm of the centre has the object between them.
 AT_XY_TOL = 0.02
+#: 2 mm: closest points this near count as touching (pybullet reports resting contacts within ~1 mm; a
+#: teleported object is judged by geometry, not by the solver's manifold of the previous step).
+TOUCH_DISTANCE = 0.002
 #: Finger joint at most 2 mm from closed: the fingers have met (nothing between them).
 FINGER_CLOSED = 0.002
 #: Finger joint within 2 mm of its 4 cm stroke: open.
@@ -78,7 +81,11 @@ class Observation:
 
 
 def observe(world: World) -> Observation:
-    """Read poses and contacts off the world (ground truth of the simulator, as a perfect camera sees it)."""
+    """Read poses and contacts off the world (ground truth of the simulator, as a perfect camera sees it).
+
+    Touching is geometric (closest points within :data:`TOUCH_DISTANCE`) for workpieces, the table and the
+    robot's fingers; obstacles are not workpieces and appear in no state.
+    """
     objects: dict[str, ObjectState] = {}
     for oid, obj in world.objects.items():
         (pos, orn) = world.pose(oid)
@@ -87,22 +94,25 @@ def observe(world: World) -> Observation:
             oid, obj.attributes, np.asarray(pos, dtype=float), world.yaw(oid), lo, hi, obj.geometry.half_extents[2]
         )
     engine = world.engine
+    ids = list(world.objects)
+    bodies = {oid: world.body_of(oid) for oid in ids}
+    bodies_and_table = [*ids, TABLE_ID]
     touching: set[frozenset[str]] = set()
-    for a in world.objects:
-        for c in engine.contacts(world.body_of(a)):
-            other = world.id_of(c.b)
-            if other is not None and other != a and (other == TABLE_ID or other in world.objects):
-                touching.add(frozenset((a, other)))
+    for i, a in enumerate(ids):
+        for b in bodies_and_table[i + 1 :]:
+            if engine.closest_distance(bodies[a], world.body_of(b), TOUCH_DISTANCE) is not None:
+                touching.add(frozenset((a, b)))
     arm = world.arm
     robot_touch: set[str] = set()
     per_finger: list[set[str]] = [set(), set()]
-    for c in engine.contacts(arm.body):
-        other = world.id_of(c.b)
-        if other is None:
+    for oid in bodies_and_table:
+        body = world.body_of(oid)
+        if engine.closest_distance(arm.body, body, TOUCH_DISTANCE) is None:
             continue
-        robot_touch.add(other)
-        if c.link_a in arm.FINGER_LINKS:
-            per_finger[arm.FINGER_LINKS.index(c.link_a)].add(other)
+        robot_touch.add(oid)
+        for k, link in enumerate(arm.FINGER_LINKS):
+            if engine.closest_distance(arm.body, body, TOUCH_DISTANCE, link=link) is not None:
+                per_finger[k].add(oid)
     f = arm.fingers()
     return Observation(
         time=world.time,
@@ -147,10 +157,8 @@ def facts(obs: Observation) -> frozenset[Fact]:
     out: set[Fact] = set()
     objs = obs.objects
     related: set[frozenset[str]] = set()
+    supported: set[str] = set()
     for a in objs.values():
-        # On the table: bottom at the table top (z = 0) within the support gap.
-        if abs(a.bottom) <= SUPPORT_GAP:
-            out.add(Fact("On", (a.id, TABLE_ID)))
         for b in objs.values():
             if a.id == b.id:
                 continue
@@ -160,11 +168,17 @@ def facts(obs: Observation) -> frozenset[Fact]:
                     out.add(Fact("In", (a.id, b.id)))
                     out.add(Fact("Around", (b.id, a.id)))
                     related.add(frozenset((a.id, b.id)))
+                    supported.add(a.id)
                 continue
             if abs(a.bottom - b.top) <= SUPPORT_GAP and _overlap(a, b):
                 out.add(Fact("On", (a.id, b.id)))
                 out.add(Fact("Under", (b.id, a.id)))
                 related.add(frozenset((a.id, b.id)))
+                supported.add(a.id)
+        # On the table: bottom at the table top (z = 0) within the support gap, and on nothing else (a block in a
+        # tray is a floor's thickness above the table, well within the gap).
+        if a.id not in supported and abs(a.bottom) <= SUPPORT_GAP:
+            out.add(Fact("On", (a.id, TABLE_ID)))
     for a in objs.values():
         touches_non_robot = any(a.id in pair for pair in obs.touching)
         if not touches_non_robot and a.bottom > AIR_CLEARANCE:

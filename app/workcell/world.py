@@ -436,11 +436,24 @@ class World:
         self._place_on_support(b, pa[0], pa[1], ba, ya)
         return f"swapped {a} ({pa[0]:.3f}, {pa[1]:.3f}) and {b} ({pb[0]:.3f}, {pb[1]:.3f})"
 
+    def support_top(self, x: float, y: float, exclude: Sequence[str] = ()) -> float:
+        """Height something put down at (x, y) comes to rest on: the highest top there (a tray's floor), or 0."""
+        best = 0.0
+        for oid, obj in self.objects.items():
+            if oid in exclude:
+                continue
+            lo, hi = self.aabb(oid)
+            if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1]:
+                top = self.bottom_z(oid) + TRAY_WALL if obj.geometry.kind == "tray" else self.top_z(oid)
+                best = max(best, top)
+        return float(best)
+
     def _do_move(self, object_id: str, x: float, y: float) -> str:
-        """A person puts the object down on the table at (x, y)."""
+        """A person puts the object down at (x, y): on the table, or on whatever stands there (into a tray)."""
         self._check_on_table(x, y)
         old = self.position(object_id)
-        self._place_on_support(object_id, x, y, 0.0, self.yaw(object_id))
+        below = self.support_top(x, y, exclude=(object_id,))
+        self._place_on_support(object_id, x, y, below, self.yaw(object_id))
         return f"moved {object_id} from ({old[0]:.3f}, {old[1]:.3f}) to ({x:.3f}, {y:.3f})"
 
     def _do_knock_off(self, object_id: str) -> str:
