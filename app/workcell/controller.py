@@ -78,6 +78,9 @@ OBSTACLE_CLEARANCE = 0.15
 BLOCKED_PATIENCE = 30.0
 #: Attempts per operation (each exception or missed grasp starts a new one from fresh perception).
 MAX_ATTEMPTS = 5
+#: 1 cm/s: slower than this an object is at rest (a settled block creeps at < 1 mm/s).
+STILL_SPEED = 0.01
+STILL_PATIENCE = 2.0
 #: Seconds the world runs after a release before the result is perceived (a dropped block settles in ~0.1 s).
 SETTLE_AFTER_RELEASE = 0.25
 
@@ -311,6 +314,18 @@ class Controller:
             self._fire(event, f"[{kind}] {detail}")
         raise _Interrupted(kind, detail, blocker)
 
+    def _sync(self) -> None:
+        """At the start of an attempt: if the supervisor believes the gripper holds something the sensors say
+        it does not (taken out of the hand while the arm waited), the perceived state differs from the expected
+        one: fire the exception into the state the robot is really in."""
+        if self.gripper_state == "grasped" and (self.holding is None or not self._holds(self.holding)):
+            self.holding = None
+            grip = self._gripper_perceived()
+            event = exception_event("stationary", grip)
+            if self.runtime.can_fire(event):
+                self._fire(event, "[lost] the gripper holds nothing")
+            self._settle_gripper()
+
     # ================================================================== primitive events
     def _move(
         self,
@@ -364,11 +379,30 @@ class Controller:
         return max(MIN_TRANSIT_Z, max(tops, default=0.0) + TRANSIT_CLEARANCE + hang)
 
     def _grasp_yaw(self, object_id: str) -> float:
-        """Blocks: the object's yaw folded into ±45° (a cube's faces repeat every 90°); round things: 0."""
-        if self.world.objects[object_id].geometry.kind != "box":
+        """Blocks: the object's yaw folded into ±45° (a cube's faces repeat every 90°). Upright cylinders: 0 (any
+        yaw grips them). A cylinder lying on its side: the fingers close across its axis."""
+        kind = self.world.objects[object_id].geometry.kind
+        if kind == "cylinder":
+            axis = _rotation(self.world.pose(object_id)[1])[:, 2]
+            if abs(axis[2]) > 0.7:  # within 45° of upright
+                return 0.0
+            yaw = float(np.arctan2(axis[1], axis[0]))
+            return float((yaw + np.pi / 2) % np.pi - np.pi / 2)
+        if kind != "box":
             return 0.0
         y = self.world.yaw(object_id)
         return float((y + np.pi / 4) % (np.pi / 2) - np.pi / 4)
+
+    def _wait_still(self, object_ids: Iterable[str]) -> None:
+        """Perceive only a world at rest: wait (up to :data:`STILL_PATIENCE`) until the objects stop moving
+        (a dropped block bouncing, a knocked cylinder rolling)."""
+        bodies = [self.world.body_of(o) for o in object_ids]
+        t0 = self.world.time
+        while self.world.time - t0 < STILL_PATIENCE:
+            speeds = [float(np.linalg.norm(self.world.engine.velocity(b)[0])) for b in bodies]
+            if max(speeds, default=0.0) < STILL_SPEED:
+                return
+            self._advance()
 
     def _place_yaw(self, held: str, target_id: str, point: np.ndarray) -> float:
         """The wrist yaw for placing at ``point``: the target's faces, turned by 90° when that keeps the finger
@@ -393,6 +427,22 @@ class Controller:
             if gap > best_gap + 1e-9:
                 best, best_gap = float(yaw), gap
         return best
+
+    def _occupant(self, held: str, target_id: str, point: np.ndarray) -> str | None:
+        """An object already standing on the target's top where the held one would go (their footprints overlap)."""
+        g = self.world.objects[held].geometry.half_extents
+        lo = point - np.array(g[:2])
+        hi = point + np.array(g[:2])
+        top = self.world.top_z(target_id)
+        for oid in self.world.objects:
+            if oid in (held, target_id):
+                continue
+            olo, ohi = self.world.aabb(oid)
+            if ohi[2] <= top + 0.005 or olo[2] > top + 0.05:
+                continue  # below the target's top, or well above it (not standing on it)
+            if min(hi[0], ohi[0]) - max(lo[0], olo[0]) > 0.003 and min(hi[1], ohi[1]) - max(lo[1], olo[1]) > 0.003:
+                return oid
+        return None
 
     def _grasp_point(self, object_id: str) -> np.ndarray:
         p = self.world.position(object_id)
@@ -472,10 +522,12 @@ class Controller:
         for _ in range(MAX_ATTEMPTS):
             goal = None
             try:
+                self._sync()
                 if self.holding == object_id and self._holds(object_id):
                     return self._finish_pick(op, start, exceptions)
                 if self.gripper_state != "open":
                     self._gripper("open", to="open")
+                self._wait_still([object_id])
                 where = self.world.position(object_id)
                 yaw = self._grasp_yaw(object_id)
                 grasp = self._grasp_point(object_id)
@@ -535,9 +587,11 @@ class Controller:
         for _ in range(MAX_ATTEMPTS):
             goal = None
             try:
-                if self.holding is None or not self._holds(held):
-                    self.holding = None
+                self._sync()
+                if self.holding is None:
                     return self._outcome(op, start, False, f"{held} is no longer in the gripper", exceptions)
+                if not on_table:
+                    self._wait_still([target_id])
                 if on_table:
                     xy = np.asarray(target if not isinstance(target, str) else self.world.free_spot(exclude=(held,)))
                     top, yaw, watch = 0.0, self.arm.tcp_yaw(), None
@@ -546,6 +600,12 @@ class Controller:
                     xy, top = where[:2], self.world.top_z(target_id)
                     watch = {target_id: where}
                     yaw = self._place_yaw(held, target_id, xy + np.asarray(offset, dtype=float))
+                if not on_table:
+                    blocker = self._occupant(held, target_id, xy + np.asarray(offset, dtype=float))
+                    if blocker is not None:
+                        return self._outcome(
+                            op, start, False, f"{target_id} is occupied by {blocker} where {held} should go", exceptions
+                        )
                 tcp = np.asarray(self.arm.tcp()[0])
                 held_offset = self.world.position(held) - tcp  # held object relative to the TCP (world frame)
                 hang = float(tcp[2] - self.world.bottom_z(held))
@@ -572,8 +632,15 @@ class Controller:
                 why = self._recover(it, goal)
                 if why is not None:
                     return self._outcome(op, start, False, why, exceptions)
-                if it.kind == "lost":
-                    return self._outcome(op, start, False, f"{held} dropped: {it.detail}", exceptions)
+                if self.holding == held and self._holds(held):
+                    continue  # slipped but still squeezed (object_in again): a new approach from where it hangs now
+                if self.holding is None and self.gripper_state != "open":
+                    try:  # let go of whatever dangles: the caller picks it up again
+                        self._gripper("open", to="open")
+                    except _Interrupted as again:
+                        exceptions.append(f"[{again.kind}] {again.detail}")
+                if self.holding is None:
+                    return self._outcome(op, start, False, f"{held} is no longer in the gripper", exceptions)
         return self._outcome(op, start, False, f"gave up after {MAX_ATTEMPTS} attempts", exceptions)
 
     def home(self) -> Outcome:

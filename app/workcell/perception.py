@@ -56,15 +56,14 @@ class ObjectState:
     yaw: float
     lo: np.ndarray  # axis-aligned bounding box
     hi: np.ndarray
-    half_height: float
 
     @property
     def bottom(self) -> float:
-        return float(self.position[2] - self.half_height)
+        return float(self.lo[2])
 
     @property
     def top(self) -> float:
-        return float(self.position[2] + self.half_height)
+        return float(self.hi[2])
 
 
 @dataclass(frozen=True)
@@ -90,9 +89,7 @@ def observe(world: World) -> Observation:
     for oid, obj in world.objects.items():
         (pos, orn) = world.pose(oid)
         lo, hi = world.aabb(oid)
-        objects[oid] = ObjectState(
-            oid, obj.attributes, np.asarray(pos, dtype=float), world.yaw(oid), lo, hi, obj.geometry.half_extents[2]
-        )
+        objects[oid] = ObjectState(oid, obj.attributes, np.asarray(pos, dtype=float), world.yaw(oid), lo, hi)
     engine = world.engine
     ids = list(world.objects)
     bodies = {oid: world.body_of(oid) for oid in ids}

@@ -353,17 +353,14 @@ class World:
         return np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
 
     def top_z(self, object_id: str) -> float:
-        """Height of the object's top surface (the table's is 0)."""
+        """Height of the object's highest point (its bounding box: right for a block, a bottle that fell over,
+        a tilted piece); the table's top is 0."""
         if object_id == TABLE_ID:
             return 0.0
-        obj = self._obj(object_id)
-        (_, _, z), _ = self.engine.pose(obj.body)
-        return float(z + obj.geometry.half_extents[2])
+        return float(self.aabb(object_id)[1][2])
 
     def bottom_z(self, object_id: str) -> float:
-        obj = self._obj(object_id)
-        (_, _, z), _ = self.engine.pose(obj.body)
-        return float(z - obj.geometry.half_extents[2])
+        return float(self.aabb(object_id)[0][2])
 
     # ------------------------------------------------------------------ time
     def step(self, n: int = 1) -> None:
@@ -403,8 +400,8 @@ class World:
     def swap(self, a: str, b: str) -> str:
         return self.apply(Disturbance("swap", (a, b)))
 
-    def move(self, object_id: str, x: float, y: float) -> str:
-        return self.apply(Disturbance("move", (object_id, x, y)))
+    def move(self, object_id: str, x: float | None = None, y: float | None = None) -> str:
+        return self.apply(Disturbance("move", (object_id,) if x is None or y is None else (object_id, x, y)))
 
     def push_obstacle(
         self, x: float, y: float, z: float = OBSTACLE_Z, toward: tuple[float, float] | None = None
@@ -425,10 +422,24 @@ class World:
         z = support_bottom + obj.geometry.half_extents[2] + 0.001
         self.engine.set_pose(obj.body, (float(x), float(y), float(z)), yaw_quaternion(yaw))
 
+    def held_by_robot(self, object_id: str) -> bool:
+        """Both fingers touch the object: it is in the robot's hand (people take it out only by opening it)."""
+        body = self.body_of(object_id)
+        return all(
+            self.engine.closest_distance(self.arm.body, body, 0.002, link=link) is not None
+            for link in self.arm.FINGER_LINKS
+        )
+
+    def _check_not_held(self, *object_ids: str) -> None:
+        for oid in object_ids:
+            if self.held_by_robot(oid):
+                raise SketchbotInputError(f"{oid} is in the robot's hand (open the gripper to take it)")
+
     def _do_swap(self, a: str, b: str) -> str:
         """A person exchanges two objects: each goes where the other stood, at the height the other stood on."""
         if a == b:
             raise SketchbotInputError(f"cannot swap {a} with itself")
+        self._check_not_held(a, b)
         pa, pb = self.position(a), self.position(b)
         ba, bb = self.bottom_z(a), self.bottom_z(b)
         ya, yb = self.yaw(a), self.yaw(b)
@@ -448,8 +459,12 @@ class World:
                 best = max(best, top)
         return float(best)
 
-    def _do_move(self, object_id: str, x: float, y: float) -> str:
-        """A person puts the object down at (x, y): on the table, or on whatever stands there (into a tray)."""
+    def _do_move(self, object_id: str, x: float | None = None, y: float | None = None) -> str:
+        """A person puts the object down at (x, y) (a free table spot if not given): on the table, or on whatever
+        stands there (into a tray)."""
+        self._check_not_held(object_id)
+        if x is None or y is None:
+            x, y = self.free_spot(exclude=(object_id,))
         self._check_on_table(x, y)
         old = self.position(object_id)
         below = self.support_top(x, y, exclude=(object_id,))
@@ -458,6 +473,7 @@ class World:
 
     def _do_knock_off(self, object_id: str) -> str:
         """Someone knocks the object off whatever it stands on: it lands on a free spot of the table."""
+        self._check_not_held(object_id)
         x, y = self.free_spot(exclude=(object_id,))
         yaw = float(self.engine.rng.uniform(-np.pi / 4, np.pi / 4))
         self._place_on_support(object_id, x, y, 0.0, yaw)
@@ -529,6 +545,38 @@ class World:
 
     def close(self) -> None:
         self.engine.close()
+
+
+def random_disturbances(
+    world: World, rng: np.random.Generator, count: int, window: tuple[float, float]
+) -> list[tuple[float, Disturbance]]:
+    """``count`` disturbances at uniform times in ``window`` (simulated seconds), drawn from ``rng``.
+
+    Kinds are equally likely: swap two workpieces, move one to a free spot, knock one off what it stands on,
+    open the gripper, push an obstacle in over the workspace (taken away again 1–4 s later). Where things land
+    is decided when they happen (free spots from the world's seeded generator), so a seed replays exactly.
+    """
+    ids = sorted(o for o, obj in world.objects.items() if obj.attributes.shape != "tray")
+    if not ids:
+        return []
+    out: list[tuple[float, Disturbance]] = []
+    kinds = ("swap", "move", "knock_off", "open_gripper", "push_obstacle")
+    for _ in range(count):
+        t = float(rng.uniform(*window))
+        kind = kinds[int(rng.integers(len(kinds)))]
+        if kind == "swap" and len(ids) >= 2:
+            a, b = rng.choice(len(ids), size=2, replace=False)
+            out.append((t, Disturbance("swap", (ids[int(a)], ids[int(b)]))))
+        elif kind in ("move", "knock_off", "swap"):
+            out.append((t, Disturbance("move" if kind == "swap" else kind, (ids[int(rng.integers(len(ids)))],))))
+        elif kind == "open_gripper":
+            out.append((t, Disturbance("open_gripper")))
+        else:
+            x = float(rng.uniform(*WORKSPACE_X))
+            y = float(rng.uniform(*WORKSPACE_Y))
+            out.append((t, Disturbance("push_obstacle", (x, y, OBSTACLE_Z))))
+            out.append((t + float(rng.uniform(1.0, 4.0)), Disturbance("remove_obstacle")))
+    return sorted(out, key=lambda td: td[0])
 
 
 @dataclass

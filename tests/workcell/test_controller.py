@@ -294,3 +294,17 @@ def test_the_castle_stands_physically_in_the_seed_order() -> None:
     assert_supervised(c.trace)
     snap(w, "castle_2_built")
     print(f"castle: {w.time:.1f} s simulated, {wall:.2f} s wall")  # noqa: T201 - the measured figure
+
+
+def test_placing_where_something_already_stands_is_refused_with_the_occupant() -> None:
+    w = World(seed_tabletop())
+    c = Controller(w)
+    assert c.pick("blue").success and c.place_on("orange").success
+    assert c.pick("brown_small").success
+    out = c.place_on("orange")
+    assert not out.success and "occupied by blue" in out.reason
+    assert c.holding == "brown_small" and c.runtime.state == "reached|grasped"  # still holding, nothing broken
+    # beside it, on the same block, there is no room either (a 3.5 cm block beside another on a 5 cm top)
+    out = c.place_on("orange", (0.0, 0.02))
+    assert not out.success and "occupied by blue" in out.reason
+    assert_supervised(c.trace)

@@ -16,6 +16,7 @@ from app.workcell.world import (
     ScenarioBuilder,
     World,
     geometry,
+    random_disturbances,
 )
 
 
@@ -41,7 +42,7 @@ def test_scenario_builds_every_object_at_its_start_and_stacked_starts_rest_on_th
         if spec.at is not None:
             assert np.allclose(p[:2], spec.at, atol=0.003), oid
             assert abs(w.bottom_z(oid)) < 0.003, oid  # standing on the table top (z = 0)
-        assert w.top_z(oid) - w.bottom_z(oid) == pytest.approx(2 * half[2])
+        assert w.top_z(oid) - w.bottom_z(oid) == pytest.approx(2 * half[2], abs=0.001)
     # the small blue block stands on the big brown one: its bottom at the other's top, centred on it
     assert w.bottom_z("blue") == pytest.approx(w.top_z("brown_big"), abs=0.003)
     assert np.allclose(w.position("blue")[:2], w.position("brown_big")[:2], atol=0.003)
@@ -177,3 +178,34 @@ def test_engine_is_headless_and_independent_per_world() -> None:
     assert e1.time == pytest.approx(0.1) and e2.time == 0.0
     e1.close()
     e2.close()
+
+
+def test_objects_in_the_robots_hand_are_not_swapped_moved_or_knocked_off() -> None:
+    w = World(tabletop())
+    p = w.position("orange")
+    for _ in range(360):
+        w.arm.command_tcp(tuple(p), 0.0)
+        w.step()
+    w.arm.command_fingers(0.0)
+    w.settle(0.5)
+    assert w.held_by_robot("orange") and not w.held_by_robot("brown_small")
+    for d in (Disturbance("swap", ("orange", "brown_small")), Disturbance("move", ("orange",))):
+        with pytest.raises(SketchbotInputError, match="in the robot's hand"):
+            w.apply(d)
+    with pytest.raises(SketchbotInputError, match="in the robot's hand"):
+        w.knock_off("orange")
+
+
+def test_random_disturbances_are_seeded_sorted_and_obstacles_leave_again() -> None:
+    w = World(tabletop())
+    a = random_disturbances(w, np.random.default_rng(5), 12, (0.5, 6.0))
+    b = random_disturbances(w, np.random.default_rng(5), 12, (0.5, 6.0))
+    assert a == b and [t for t, _ in a] == sorted(t for t, _ in a)
+    kinds = [d.kind for _, d in a]
+    assert kinds.count("push_obstacle") == kinds.count("remove_obstacle")
+    assert len(a) == 12 + kinds.count("remove_obstacle")
+    assert all(t >= 0.5 for t, _ in a)
+    for t, d in a:
+        w.schedule(t, d)
+    w.step(round(11.0 / w.engine.time_step))  # every one applies (or is recorded as refused), none raises
+    assert len(w.disturbances) == len(a) and not w.obstacles
