@@ -69,6 +69,10 @@ PLACE_DROP = 0.004
 GRASP_DEPTH = 0.03
 #: How far a finger reaches beyond the held object's side (pad thickness plus play).
 FINGER_PAD = 0.012
+#: The Panda's hand, seen from above: 10.5 cm either side of the TCP along the finger axis; the fingers are
+#: 5 cm long below it.
+HAND_HALF_LENGTH = 0.105
+FINGER_LENGTH = 0.05
 #: Lowest TCP height: the finger tips reach ~7 mm below the TCP and must not scrape the table.
 MIN_TCP_Z = 0.012
 #: An obstacle counts as gone when its bounding box is this far from the straight TCP path it blocked
@@ -81,6 +85,8 @@ MAX_ATTEMPTS = 5
 #: 1 cm/s: slower than this an object is at rest (a settled block creeps at < 1 mm/s).
 STILL_SPEED = 0.01
 STILL_PATIENCE = 2.0
+#: ... for 50 ms on end: an object just let go of is slow for a step or two before it falls.
+STILL_WINDOW = 0.05
 #: Seconds the world runs after a release before the result is perceived (a dropped block settles in ~0.1 s).
 SETTLE_AFTER_RELEASE = 0.25
 
@@ -398,32 +404,61 @@ class Controller:
         (a dropped block bouncing, a knocked cylinder rolling)."""
         bodies = [self.world.body_of(o) for o in object_ids]
         t0 = self.world.time
+        still_steps = 0
+        need = max(2, round(STILL_WINDOW / self.world.engine.time_step))
         while self.world.time - t0 < STILL_PATIENCE:
             speeds = [float(np.linalg.norm(self.world.engine.velocity(b)[0])) for b in bodies]
-            if max(speeds, default=0.0) < STILL_SPEED:
+            still_steps = still_steps + 1 if max(speeds, default=0.0) < STILL_SPEED else 0
+            if still_steps >= need:
                 return
             self._advance()
 
     def _place_yaw(self, held: str, target_id: str, point: np.ndarray) -> float:
-        """The wrist yaw for placing at ``point``: the target's faces, turned by 90° when that keeps the finger
-        pads farther from the objects already standing near the placing point (two blocks side by side).
-
-        The held block turns with the wrist; a cube is the same after a quarter turn, and a cylinder after any.
-        """
+        """The wrist yaw for placing at ``point``: the target's faces, or a quarter turn from them (see
+        :meth:`_clear_yaw`). The held block turns with the wrist; a cube is the same after a quarter turn, and
+        a cylinder after any."""
         base = self._grasp_yaw(target_id) if self.world.objects[target_id].geometry.kind == "box" else 0.0
-        neighbours = [
-            self.world.position(o)[:2]
-            for o in self.world.objects
-            if o not in (held, target_id) and np.linalg.norm(self.world.position(o)[:2] - point) < 0.12
-        ]
+        reach = self.world.objects[held].geometry.half_extents[0] + FINGER_PAD
+        held_height = self.world.top_z(held) - self.world.bottom_z(held)
+        return self._clear_yaw(base, point, (held, target_id), reach, self.world.top_z(target_id) + held_height)
+
+    def _pick_yaw(self, object_id: str) -> float:
+        """The wrist yaw for grasping: the object's faces (a lying cylinder: across its axis, no alternative), or
+        a quarter turn when the open fingers would come down on a neighbour."""
+        base = self._grasp_yaw(object_id)
+        obj = self.world.objects[object_id]
+        if obj.geometry.kind == "cylinder" and base != 0.0:
+            return base
+        point = self.world.position(object_id)[:2]
+        return self._clear_yaw(base, point, (object_id,), PandaArm.FINGER_OPEN + 0.01, self.world.top_z(object_id))
+
+    def _clear_yaw(self, base: float, point: np.ndarray, exclude: Iterable[str], reach: float, low: float) -> float:
+        """``base`` or ``base ± 90°``, whichever keeps the hand farther from the objects within 15 cm of ``point``.
+
+        Seen from above, the fingers are a segment of half-length ``reach`` through the point along the closing
+        direction; the Panda's hand above them is a longer one (:data:`HAND_HALF_LENGTH`), which only neighbours
+        standing taller than ``low`` (the height the hand's fingers come down to) plus the fingers' length can
+        hit. The clearance of a yaw is the smallest distance from those segments to a neighbour's side.
+        """
+        skip = set(exclude)
+        neighbours = []
+        for o in self.world.objects:
+            c = self.world.position(o)[:2]
+            if o in skip or np.linalg.norm(c - point) > 0.15:
+                continue
+            lo, hi = self.world.aabb(o)
+            radius = float(max(hi[0] - lo[0], hi[1] - lo[1]) / 2.0)
+            tall = hi[2] > low + FINGER_LENGTH
+            neighbours.append((c, radius, HAND_HALF_LENGTH if tall else reach))
         if not neighbours:
             return base
-        reach = self.world.objects[held].geometry.half_extents[0] + FINGER_PAD
-        best, best_gap = base, -1.0
+        best, best_gap = base, -np.inf
         for yaw in (base, base + np.pi / 2 if base <= 0 else base - np.pi / 2):
             axis = np.array([-np.sin(yaw), np.cos(yaw)])  # the direction the fingers close along
-            pads = (point + reach * axis, point - reach * axis)
-            gap = min(float(np.linalg.norm(p - n)) for p in pads for n in neighbours)
+            gap = np.inf
+            for c, radius, half in neighbours:
+                along = float(np.clip(np.dot(c - point, axis), -half, half))
+                gap = min(gap, float(np.linalg.norm(c - (point + along * axis))) - radius)
             if gap > best_gap + 1e-9:
                 best, best_gap = float(yaw), gap
         return best
@@ -466,10 +501,16 @@ class Controller:
             return None
         # Forced back to the stationary state: retreat to where the interrupted motion started, then wait.
         retreat = self._last_reached.copy()
-        try:
-            self._move(retreat, self.arm.tcp_yaw(), allowed={interruption.blocker or ""}, label="(back off)")
-        except _Interrupted as again:
-            return f"could not back off: {again.detail}"
+        for _ in range(3):
+            try:
+                self._move(retreat, self.arm.tcp_yaw(), allowed={interruption.blocker or ""}, label="(back off)")
+                break
+            except _Interrupted as again:  # something else happened on the way back (a drop, a push)
+                self._settle_gripper()
+                if again.kind != "blocked":
+                    return None
+        else:
+            return "could not back off"
         if goal is None:
             return None
         t0 = self.world.time
@@ -481,7 +522,9 @@ class Controller:
 
     def _settle_gripper(self) -> None:
         """Follow the runtime's plan while it consists of uncontrollable events (a gripper still in transit)."""
-        while self.gripper_state in ("closing", "touched", "opening"):
+        for _ in range(4):  # each try ends in a gripper event or, after GRIPPER_TIMEOUT, a jam
+            if self.gripper_state not in ("closing", "touched", "opening"):
+                return
             plan = self.runtime.plan()
             g = self.runtime.automaton
             if not plan or g.controllable[g.event_id(plan[0])]:
@@ -490,6 +533,14 @@ class Controller:
                 self._fire(self._await())
             except _Interrupted:
                 continue
+
+    def _ready(self) -> str | None:
+        """Start of an attempt: the supervisor's state agrees with the sensors and the gripper is at rest."""
+        self._sync()
+        self._settle_gripper()
+        if self.gripper_state in ("closing", "touched", "opening"):
+            return f"the gripper is stuck {self.gripper_state}"
+        return None
 
     def _path_clear(self, blocker: str | None, a: np.ndarray, b: np.ndarray) -> bool:
         """The blocking obstacle is gone or away from the straight TCP path a -> b (a workpiece or the table
@@ -522,14 +573,16 @@ class Controller:
         for _ in range(MAX_ATTEMPTS):
             goal = None
             try:
-                self._sync()
+                stuck = self._ready()
+                if stuck is not None:
+                    return self._outcome(op, start, False, stuck, exceptions)
                 if self.holding == object_id and self._holds(object_id):
                     return self._finish_pick(op, start, exceptions)
                 if self.gripper_state != "open":
                     self._gripper("open", to="open")
                 self._wait_still([object_id])
                 where = self.world.position(object_id)
-                yaw = self._grasp_yaw(object_id)
+                yaw = self._pick_yaw(object_id)
                 grasp = self._grasp_point(object_id)
                 above = np.array([grasp[0], grasp[1], self._transit_z()])
                 goal = above
@@ -587,7 +640,9 @@ class Controller:
         for _ in range(MAX_ATTEMPTS):
             goal = None
             try:
-                self._sync()
+                stuck = self._ready()
+                if stuck is not None:
+                    return self._outcome(op, start, False, stuck, exceptions)
                 if self.holding is None:
                     return self._outcome(op, start, False, f"{held} is no longer in the gripper", exceptions)
                 if not on_table:

@@ -7,6 +7,7 @@ are written as pictures to tests/artifacts/workcell/ (git-ignored) for looking a
 
 from __future__ import annotations
 
+import re
 import time
 from pathlib import Path
 
@@ -214,11 +215,22 @@ def test_placing_target_moved_during_the_approach_is_replanned() -> None:
 def test_controllable_events_run_only_when_the_supervisor_enables_them() -> None:
     w = World(seed_tabletop())
     c = Controller(w)
-    c.runtime.fire("close")  # the supervisor now believes the gripper is closing: open and move are disabled
-    fingers = w.arm.fingers().copy()
-    with pytest.raises(SketchbotInputError, match="does not enable 'open'"):
+    c.runtime.fire("move")  # the supervisor now believes the arm is moving: a new move is not enabled (only reach)
+    joints = w.arm.joints().copy()
+    with pytest.raises(SketchbotInputError, match=re.escape("does not enable 'move' in state 'moving|open'")):
         c.pick("orange")
-    assert c.trace == [] and np.allclose(w.arm.fingers(), fingers)  # nothing fired, nothing actuated
+    assert c.trace == [] and np.allclose(w.arm.joints(), joints)  # nothing fired, nothing actuated
+
+
+def test_a_gripper_the_supervisor_believes_in_transit_is_reconciled_by_an_exception() -> None:
+    """The supervisor says 'closing' but the fingers stay open: no gripper event comes, the jam is an exception
+    into the perceived state (open), and the pick goes on from there."""
+    w = World(seed_tabletop())
+    c = Controller(w)
+    c.runtime.fire("close")
+    out = c.pick("orange")
+    assert out.success, out.reason
+    assert out.event_names[0] == "exception:stationary/open" and "[jammed]" in out.events[0].detail
 
 
 def test_bad_operations_get_clear_errors() -> None:
