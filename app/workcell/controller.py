@@ -396,7 +396,11 @@ class Controller:
             return float((yaw + np.pi / 2) % np.pi - np.pi / 2)
         if kind != "box":
             return 0.0
-        y = self.world.yaw(object_id)
+        # A block that tumbled has another face up: take the yaw of a horizontal edge, not of the body's z axis.
+        rot = _rotation(self.world.pose(object_id)[1])
+        up = int(np.argmax(np.abs(rot[2, :])))
+        edge = rot[:, (up + 1) % 3]
+        y = float(np.arctan2(edge[1], edge[0]))
         return float((y + np.pi / 4) % (np.pi / 2) - np.pi / 4)
 
     def _wait_still(self, object_ids: Iterable[str]) -> None:
@@ -570,6 +574,7 @@ class Controller:
             raise SketchbotInputError(f"cannot pick {object_id}: the gripper holds {self.holding}")
         start = self._begin()
         exceptions: list[str] = []
+        stuck_at: list[np.ndarray] = []
         for _ in range(MAX_ATTEMPTS):
             goal = None
             try:
@@ -601,10 +606,19 @@ class Controller:
                 return self._finish_pick(op, start, exceptions)
             except _Interrupted as it:
                 exceptions.append(f"[{it.kind}] {it.detail}")
-                why = self._recover(it, goal)
+                why = self._recover(it, goal) or self._unreachable(it, goal, stuck_at)
                 if why is not None:
                     return self._outcome(op, start, False, why, exceptions)
         return self._outcome(op, start, False, f"gave up after {MAX_ATTEMPTS} attempts", exceptions)
+
+    def _unreachable(self, it: _Interrupted, goal: np.ndarray | None, stuck_at: list[np.ndarray]) -> str | None:
+        """A motion stuck twice short of the same goal (within 1 cm) meets no obstacle: the pose is out of reach."""
+        if it.kind != "stuck" or goal is None:
+            return None
+        if any(np.linalg.norm(goal - g) < 0.01 for g in stuck_at):
+            return f"out of reach: the TCP cannot get to ({goal[0]:.3f}, {goal[1]:.3f}, {goal[2]:.3f})"
+        stuck_at.append(goal.copy())
+        return None
 
     def _finish_pick(self, op: str, start: tuple[int, float], exceptions: list[str]) -> Outcome:
         out = self._outcome(op, start, True, "", exceptions)
@@ -637,6 +651,7 @@ class Controller:
         op = f"place_on({held},{target if isinstance(target, str) else f'table@{target[0]:.3f},{target[1]:.3f}'})"
         start = self._begin()
         exceptions: list[str] = []
+        stuck_at: list[np.ndarray] = []
         for _ in range(MAX_ATTEMPTS):
             goal = None
             try:
@@ -684,7 +699,7 @@ class Controller:
                 return out
             except _Interrupted as it:
                 exceptions.append(f"[{it.kind}] {it.detail}")
-                why = self._recover(it, goal)
+                why = self._recover(it, goal) or self._unreachable(it, goal, stuck_at)
                 if why is not None:
                     return self._outcome(op, start, False, why, exceptions)
                 if self.holding == held and self._holds(held):

@@ -320,3 +320,42 @@ def test_placing_where_something_already_stands_is_refused_with_the_occupant() -
     out = c.place_on("orange", (0.0, 0.02))
     assert not out.success and "occupied by blue" in out.reason
     assert_supervised(c.trace)
+
+
+def test_an_object_out_of_reach_is_reported_after_two_stuck_motions_not_five() -> None:
+    w = World(seed_tabletop())
+    c = Controller(w)
+    # slid off the workspace's far corner (as a dropped block can): the wrist cannot point down there
+    w.engine.set_pose(w.body_of("orange"), (0.80, -0.25, 0.025), (0.0, 0.0, 0.0, 1.0))
+    w.settle()
+    out = c.pick("orange")
+    assert not out.success and out.reason.startswith("out of reach")
+    assert [e for e in out.exceptions if "[stuck]" in e] == out.exceptions and len(out.exceptions) == 2
+    assert_supervised(c.trace)
+    # the supervisor is at rest and the next operation works
+    assert c.pick("blue").success
+
+
+def test_a_tumbled_block_is_gripped_by_its_faces() -> None:
+    """A cube that fell on a side face, turned 30° on the table: the wrist turns to its edges, not to the yaw
+    of its (now horizontal) body z axis."""
+    w = World(seed_tabletop())
+    c = Controller(w)
+    half = np.radians(90.0) / 2
+    tilt = (float(np.sin(half)), 0.0, 0.0, float(np.cos(half)))  # 90° about x
+    turn = np.radians(30.0) / 2
+    yaw = (0.0, 0.0, float(np.sin(turn)), float(np.cos(turn)))
+    x1, y1, z1, w1 = yaw
+    x2, y2, z2, w2 = tilt
+    q = (  # yaw ⊗ tilt
+        w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+    )
+    w.engine.set_pose(w.body_of("orange"), (0.55, -0.15, 0.026), q)
+    w.settle()
+    out = c.pick("orange")
+    assert out.success, out.reason
+    move = next(e for e in out.events if e.event == "move")
+    assert "yaw 30°" in move.detail or "yaw -60°" in move.detail, move.detail
