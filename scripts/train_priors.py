@@ -9,6 +9,10 @@
   of pairs in front of / behind each other; facing statistics (flip vs. side of the nearest other object).
 - ``context.json`` from ``coco-captions``: count(object in context) and count(context) (eq. 4.6) from the
   context words and object mentions of real captions.
+- ``boxes.json`` from ``nsr1k/spatial.train.json`` (738 prompts, two COCO objects each with their boxes and
+  the relation between them): the typical box (centre, size, spread) of an object in a picture, per category,
+  per (category, role in the relation) and per (category, role, other category), with group and global
+  levels for the back-off of :class:`app.layout.priors.BoxPrior`.
 - ``drawn.json`` from the embedded library's index (``data/library/library.json``, committed): per label the
   width / height of the content box of its first-ranked picture, so that layout boxes have the shape the
   picture is drawn in (a picture is fitted inside its box keeping its aspect; a box of another shape would
@@ -33,7 +37,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from app.language.model import CONTEXTS  # noqa: E402
-from app.layout.kinds import CLIPART_KINDS, REAL_SIZES_M, SKY_SIZES, clipart_group  # noqa: E402
+from app.layout.kinds import CLIPART_KINDS, REAL_SIZES_M, SKY_SIZES, clipart_group, label_group  # noqa: E402
 from app.layout.priors import (  # noqa: E402
     ABS_CANVAS,
     ABS_DEPTH_SCALE,
@@ -41,6 +45,7 @@ from app.layout.priors import (  # noqa: E402
     GRID_HI,
     GRID_LO,
     MIN_PAIR_SAMPLES,
+    BoxPrior,
     parse_abs_scene,
 )
 
@@ -266,6 +271,46 @@ def train_context(path: Path) -> dict:
     }
 
 
+#: NSR-1K's relation of obj1 to obj2 -> the box roles (app.layout.priors.BOX_ROLES) of obj1 and obj2.
+NSR_ROLES: dict[str, tuple[str, str]] = {"left": ("left", "right"), "right": ("right", "left"),
+                                         "top": ("upper", "lower"), "bottom": ("lower", "upper"),
+                                         "next to": ("beside", "beside")}
+
+
+def train_boxes(items: list[dict]) -> dict:
+    """Typical boxes from NSR-1K prompts (``{obj1: [name, [x, y, w, h]], obj2: ..., relation}``, boxes normalised
+    to the picture): per level the count, mean and standard deviation of (cx, cy, w, h); levels keyed by the
+    canonical label of the COCO name (:meth:`BoxPrior.category`), its group, its role and the other object's
+    category. Any items may be given (a fold of them, for a held-out measurement)."""
+    levels: dict[str, dict[str, list[list[float]]]] = {name: defaultdict(list) for name in
+                                                         ("global", "groups", "categories", "roles", "pairs")}
+    for it in items:
+        cats = [BoxPrior.category(it[k][0]) for k in ("obj1", "obj2")]
+        for k, key in enumerate(("obj1", "obj2")):
+            x, y, w, h = (float(v) for v in it[key][1])
+            box = [x + w / 2, y + h / 2, w, h]
+            role = NSR_ROLES[it["relation"]][k]
+            cat, other = cats[k], cats[1 - k]
+            levels["global"]["all"].append(box)
+            levels["groups"][label_group(cat)].append(box)
+            levels["categories"][cat].append(box)
+            levels["roles"][f"{cat}|{role}"].append(box)
+            levels["pairs"][f"{cat}|{role}|{other}"].append(box)
+
+    def summary(boxes: list[list[float]]) -> dict:
+        a = np.asarray(boxes, dtype=float)
+        return {"n": len(a), "mean": [round(float(v), 4) for v in a.mean(axis=0)],
+                "sd": [round(float(v), 4) for v in a.std(axis=0)]}
+
+    out: dict = {"version": 1, "source": "NSR-1K spatial prompts (LayoutGPT), train split, COCO boxes; MIT",
+                 "prompts": len(items), "fields": ["cx", "cy", "w", "h"]}
+    for name, groups in levels.items():
+        # a pair seen once says nothing beyond its role: pairs need two boxes
+        kept = {k: summary(v) for k, v in sorted(groups.items()) if name != "pairs" or len(v) >= 2}
+        out[name] = kept["all"] if name == "global" else kept
+    return out
+
+
 def train_drawn(library_index: Path) -> dict:
     """Per library label: width / height of the content box of its rank-0 picture (see module docstring)."""
     index = json.loads(library_index.read_text())
@@ -298,12 +343,16 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / "spatial.json").write_text(json.dumps(spatial, sort_keys=True, separators=(",", ":")))
     context = train_context(args.data / "coco-captions" / "captions_val2014_fakecap_results.json")
     (args.out / "context.json").write_text(json.dumps(context, sort_keys=True, indent=1))
+    boxes = train_boxes(json.loads((args.data / "nsr1k" / "spatial.train.json").read_text()))
+    (args.out / "boxes.json").write_text(json.dumps(boxes, sort_keys=True, indent=1))
     drawn = train_drawn(args.library)
     (args.out / "drawn.json").write_text(json.dumps(drawn, sort_keys=True, indent=1))
     for f in sorted(args.out.glob("*.json")):
         print(f"{f.name}: {f.stat().st_size / 1024:.0f} KiB")
     print(f"spatial: {spatial['scenes']} scenes, {len(spatial['pairs'])} kind pairs, "
           f"{len(spatial['groups'])} group pairs")
+    print(f"boxes: {boxes['prompts']} prompts, {len(boxes['categories'])} categories, {len(boxes['roles'])} "
+          f"(category, role), {len(boxes['pairs'])} pairs")
     print(f"context: {context['captions_with_context']} of {context['captions']} captions name a context; "
           f"{len(context['object_counts'])} object labels")
     return 0

@@ -36,7 +36,7 @@ from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import MAX_COVERED, carriers, check_relations, visible_shares
-from app.layout.priors import SpatialPriors
+from app.layout.priors import SpatialPriors, box_target
 from app.layout.proposals import overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
 from app.layout.sampler import MAX_OTHERS_OVERLAP, PlacedObject, PlacementParams, PlacementRequest, place_one
@@ -249,7 +249,8 @@ class PlacementPlan:
                 rel = rel | {self.held[node][0]}  # a held thing overlaps its holder's hand
             request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
                                        ground_band(context, e.label), frozenset(standing.get(node, ())),
-                                       node in low_sky, clear, node in lifted, holder, self.carriers.get(node))
+                                       node in low_sky, clear, node in lifted, holder, self.carriers.get(node),
+                                       box_target(priors, node, constraints, {k: v.label for k, v in ents.items()}))
             box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
             placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         centre_horizontally(placed, aspect, frozenset(absent))

@@ -24,6 +24,8 @@ from pathlib import Path
 import numpy as np
 
 from app.errors import SketchbotError
+from app.language.lexicon import canonical_label
+from app.language.model import Relation
 from app.layout.kinds import REAL_SIZES_M, SKY_LABELS, SKY_SIZES, label_group, label_kind
 
 GRID_LO = -4.0
@@ -133,8 +135,11 @@ class OffsetPrior:
 class SpatialPriors:
     """The learned priors of ``data/priors/spatial.json`` with the back-off of the module docstring."""
 
-    def __init__(self, data: dict, drawn: dict | None = None) -> None:
+    def __init__(self, data: dict, drawn: dict | None = None, boxes: dict | None = None) -> None:
         self.data = data
+        #: ``boxes.json``: typical boxes of objects in pictures (None: sizes and places come from the clipart
+        #: priors and the size tables alone)
+        self.boxes: BoxPrior | None = BoxPrior(boxes) if boxes else None
         #: ``drawn.json``: width / height of the picture each label is drawn with (empty: boxes keep the
         #: aspect of the size tables)
         self.drawn_aspects: dict[str, float] = dict((drawn or {}).get("aspects", {}))
@@ -149,8 +154,9 @@ class SpatialPriors:
         path = PRIORS_DIR / "spatial.json"
         if not path.exists():
             raise SketchbotError(f"spatial priors missing: {path}; run scripts/train_priors.py")
-        drawn = PRIORS_DIR / "drawn.json"
-        return cls(json.loads(path.read_text()), json.loads(drawn.read_text()) if drawn.exists() else None)
+        drawn, boxes = PRIORS_DIR / "drawn.json", PRIORS_DIR / "boxes.json"
+        return cls(json.loads(path.read_text()), json.loads(drawn.read_text()) if drawn.exists() else None,
+                   json.loads(boxes.read_text()) if boxes.exists() else None)
 
     def drawn_aspect(self, label: str) -> float | None:
         """Width / height of the picture a label is drawn with (``drawn.json``), None when unknown."""
@@ -302,3 +308,120 @@ class SpatialPriors:
         if f is not None and f["n"] >= 100:
             return (f["flip_when_other_left"] if theme_on_left else f["flip_when_other_right"]) > 0.5
         return bool(theme_on_left) if self.group(label) in ("person", "animal") else False
+
+
+# --- box prior: where and how large an object is in a picture (NSR-1K's COCO boxes) -----------------------
+#: The role an object plays in its relations, for the box prior: the object on the left / right of a side
+#: relation, the upper / lower one of a vertical relation (above, on / below, under), or one of two side by
+#: side ("next to", "near"). Other relations (in front of, in, ...) give no role.
+BOX_ROLES: tuple[str, ...] = ("left", "right", "upper", "lower", "beside")
+#: Role of the agent and of the theme of a relation.
+ROLE_OF: dict[Relation, tuple[str, str]] = {
+    Relation.LEFT_OF: ("left", "right"), Relation.RIGHT_OF: ("right", "left"), Relation.ABOVE: ("upper", "lower"),
+    Relation.ON: ("upper", "lower"), Relation.BELOW: ("lower", "upper"), Relation.UNDER: ("lower", "upper"),
+    Relation.NEXT_TO: ("beside", "beside"), Relation.NEAR: ("beside", "beside"),
+}  # fmt: skip
+#: Pseudo-samples of the next level up when a level's mean box is smoothed towards it (pair -> role ->
+#: category -> group -> global): a level with few boxes keeps close to the one above.
+BOX_BACKOFF_WEIGHT = 4.0
+#: Library labels filed under a COCO category of another name (the box data is keyed by canonical labels).
+BOX_CATEGORY_OF: dict[str, str] = {"table": "dining table", "desk": "dining table", "man": "person",
+                                   "woman": "person", "boy": "person", "girl": "person", "child": "person"}
+
+
+@dataclass(frozen=True)
+class BoxTarget:
+    """The learned typical box of an object: centre and size in picture units (x and w shares of the width),
+    the spread of the centre, and the evidence behind it (``n`` boxes of the category itself, ``level`` the most
+    specific level that had any)."""
+
+    cx: float
+    cy: float
+    w: float
+    h: float
+    sd_cx: float
+    sd_cy: float
+    n: int
+    level: str
+
+
+def box_roles(entity_id: str, constraints: Iterable[object]) -> tuple[str | None, str | None]:
+    """(role, id of the other object) of ``entity_id`` in its first relation with a role (:data:`BOX_ROLES`),
+    as agent first, else as theme; (None, None) without one. ``constraints``: objects with ``agent``,
+    ``relation`` and ``themes`` (:class:`app.layout.drm.Constraint`)."""
+    cons = list(constraints)
+    for c in cons:
+        roles = ROLE_OF.get(c.relation)  # type: ignore[attr-defined]
+        if roles and c.agent == entity_id and c.themes:  # type: ignore[attr-defined]
+            return roles[0], c.themes[0]  # type: ignore[attr-defined]
+    for c in cons:
+        roles = ROLE_OF.get(c.relation)  # type: ignore[attr-defined]
+        if roles and entity_id in c.themes:  # type: ignore[attr-defined]
+            return roles[1], c.agent  # type: ignore[attr-defined]
+    return None, None
+
+
+class BoxPrior:
+    """Typical boxes of ``data/priors/boxes.json`` (see ``scripts/train_priors.py::train_boxes``).
+
+    Levels, each a count ``n``, the mean box ``mean`` = (cx, cy, w, h) and the standard deviation ``sd`` of
+    the same four: ``global``, ``groups`` (person, animal, ...), ``categories`` (a canonical label),
+    ``roles`` (``category|role``) and ``pairs`` (``category|role|other category``). A level's mean and
+    variance are smoothed towards the level above with :data:`BOX_BACKOFF_WEIGHT` pseudo-samples, so a
+    pair seen twice says little and an unknown category gets its group's box.
+    """
+
+    def __init__(self, data: dict) -> None:
+        self.data = data
+        self._cache: dict[tuple[str, str | None, str | None], BoxTarget] = {}
+
+    @staticmethod
+    def category(label: str) -> str:
+        lab = canonical_label(label)  # the language stage's synonyms ("couch" -> "sofa")
+        return BOX_CATEGORY_OF.get(lab, lab)
+
+    @staticmethod
+    def _smooth(entry: dict | None, mean: np.ndarray, var: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
+        if not entry or not entry["n"]:
+            return mean, var, False
+        n, k = float(entry["n"]), BOX_BACKOFF_WEIGHT
+        m = np.asarray(entry["mean"], dtype=float)
+        v = np.asarray(entry["sd"], dtype=float) ** 2
+        new_mean = (n * m + k * mean) / (n + k)
+        # the pooled second moment about the new mean
+        new_var = (n * (v + (m - new_mean) ** 2) + k * (var + (mean - new_mean) ** 2)) / (n + k)
+        return new_mean, new_var, True
+
+    def target(self, label: str, role: str | None = None, other: str | None = None) -> BoxTarget:
+        """The typical box of ``label`` playing ``role`` beside ``other`` (a label), with back-off."""
+        key = (label.lower(), role, other.lower() if other else None)
+        hit = self._cache.get(key)
+        if hit is not None:
+            return hit
+        cat = self.category(label)
+        glob = self.data["global"]
+        mean, var = np.asarray(glob["mean"], dtype=float), np.asarray(glob["sd"], dtype=float) ** 2
+        level = "global"
+        steps = [("group", self.data["groups"].get(label_group(cat))), ("category", self.data["categories"].get(cat))]
+        if role is not None:
+            steps.append(("role", self.data["roles"].get(f"{cat}|{role}")))
+            if other is not None:
+                steps.append(("pair", self.data["pairs"].get(f"{cat}|{role}|{self.category(other)}")))
+        for name, entry in steps:
+            mean, var, used = self._smooth(entry, mean, var)
+            level = name if used else level
+        sd = np.sqrt(var)
+        n = int((self.data["categories"].get(cat) or {"n": 0})["n"])
+        out = BoxTarget(*(float(v) for v in mean), float(sd[0]), float(sd[1]), n, level)
+        self._cache[key] = out
+        return out
+
+
+def box_target(priors: SpatialPriors, entity_id: str, constraints: Iterable[object],
+               labels: dict[str, str]) -> BoxTarget | None:
+    """The learned typical box of one object of a scene, by its first relation's role and the other object
+    (:func:`box_roles`); None without box data. ``labels``: entity id -> label."""
+    if priors.boxes is None:
+        return None
+    role, other = box_roles(entity_id, constraints)
+    return priors.boxes.target(labels[entity_id], role, labels.get(other) if other else None)

@@ -21,7 +21,7 @@ from app.layout.drm import Constraint
 from app.layout.ground import GROUND_SD, ground_band, support_target
 from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS
 from app.layout.predicates import violation
-from app.layout.priors import SpatialPriors
+from app.layout.priors import BOX_BACKOFF_WEIGHT, BoxTarget, SpatialPriors
 from app.layout.proposals import (
     DIRECTIONS,
     EDGE_MARGIN,
@@ -47,6 +47,7 @@ class PlacementParams:
     room_weight: float = 30.0
     soft_weight: float = 20.0
     support_weight: float = 3.0
+    box_weight: float = 1.0  # the learned typical box (a tie-breaker among the places the relations allow)
     max_ground_height: float = MAX_GROUND_HEIGHT
 
 
@@ -74,7 +75,8 @@ class PlacementRequest:
     below / under this object, so it leaves the ground line (its room below counts). ``held`` = (the holder's
     box, overhead): the object is held, its centre at the holder's hand (beside the body at hand height), or
     held up overhead with its lower end at the hand (an umbrella). ``carrier``: what it rests on, down a stack
-    (:func:`app.layout.predicates.carriers`), where in front of / behind judge it.
+    (:func:`app.layout.predicates.carriers`), where in front of / behind judge it. ``box``: its learned
+    typical box in a picture (:class:`app.layout.priors.BoxPrior`), where it goes when nothing else decides.
     """
 
     label: str
@@ -91,6 +93,7 @@ class PlacementRequest:
     lifted: bool = False
     held: tuple[np.ndarray, bool] | None = None
     carrier: str | None = None
+    box: BoxTarget | None = None
 
 
 def _pos(v: np.ndarray) -> np.ndarray:
@@ -136,6 +139,12 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     g_top, g_line, g_bottom = request.band or ground_band(None, label)
     if sky and request.low_sky:
         cy_mu, cy_sd = g_top - 0.15, 0.06
+    box = request.box
+    if box is not None:  # the learned box in canvas units; the foot line moves towards its foot (by evidence)
+        box_c = np.array([box.cx * aspect, box.cy])
+        box_sd = np.array([max(box.sd_cx * aspect, 0.05), max(box.sd_cy, 0.05)])
+        learned_foot = min(max(box.cy + box.h / 2, g_top), g_bottom)
+        g_line += box.n / (box.n + BOX_BACKOFF_WEIGHT) * (learned_foot - g_line)
     k = params.candidates
     held = request.held
     vertical_free = held is None and not lifted and not any(c.relation in VERTICAL or (c.relation == Relation.BETWEEN
@@ -186,6 +195,11 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         pick = rel_c[rng.integers(0, len(rel_c), k // 2)]
         foot = rng.uniform(g_top, g_bottom, k // 2) if depth_free else rng.normal(g_line, GROUND_SD, k // 2)
         parts.append(np.stack([pick[:, 0], foot - h / 2], 1))
+    if box is not None:  # around the learned box (the foot on the ground line when the height is free)
+        near = box_c + rng.normal(0.0, 1.0, (k // 2, 2)) * box_sd
+        if on_ground:
+            near[:, 1] = rng.normal(g_line, GROUND_SD, k // 2) - h / 2
+        parts.append(near)
     # free candidates: anywhere on the canvas at a plausible height
     kf = max(k // 2, 32)
     fy = (rng.normal(cy_mu, max(cy_sd, 0.03), kf) if sky
@@ -235,6 +249,9 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         if hands is not None:  # in contact with the hand: the nearest hand target
             d2 = ((centres[:, None, :] - hands[None, :, :]) ** 2).sum(axis=2).min(axis=1)
             score -= params.support_weight * 0.5 * d2 / HAND_SD ** 2
+        if box is not None:  # the learned centre (across only, when the foot line places it vertically)
+            z2 = ((centres - box_c) / box_sd) ** 2
+            score -= params.box_weight * 0.5 * (z2[:, 0] if on_ground else z2.sum(axis=1))
         if len(others):
             score -= params.overlap_weight * overlap_matrix(boxes, others).sum(axis=1)
             d2 = (centres[:, None, 0] - oc[None, :, 0]) ** 2 + (centres[:, None, 1] - oc[None, :, 1]) ** 2

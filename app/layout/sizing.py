@@ -22,8 +22,8 @@ import numpy as np
 
 from app.language.model import Entity, Relation
 from app.layout.drm import Constraint
-from app.layout.kinds import ROOM_BENEATH, SIZE_WORDS
-from app.layout.priors import SpatialPriors
+from app.layout.kinds import ROOM_BENEATH, SIZE_WORDS, SUPPORT_DEPTH
+from app.layout.priors import BOX_BACKOFF_WEIGHT, SpatialPriors, box_target
 from app.layout.relation_groups import OVERLAPPING
 
 MAX_GROUND_HEIGHT = 0.9
@@ -61,17 +61,23 @@ def size_factor(properties: Sequence[str], factors: Mapping[str, float] = SIZE_W
 
 
 def _chain(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constraint], axis: int,
-           forward: frozenset[Relation], backward: frozenset[Relation]) -> float:
-    """Longest chain of extents along one axis through the ordering relations (e.g. a stack of ``on``)."""
-    nxt: dict[str, set[str]] = {k: set() for k in metres}
+           forward: frozenset[Relation], backward: frozenset[Relation],
+           support_depth: Mapping[str, float] | None = None) -> float:
+    """Longest chain of extents along one axis through the ordering relations (e.g. a stack of ``on``).
+
+    A thing ``on`` a theme rests on its support line (``support_depth``: id -> share of its height from its top,
+    a bed's mattress 0.4 down), so the part of the theme above that line is not added to the stack."""
+    nxt: dict[str, dict[str, float]] = {k: {} for k in metres}
+    depth_of = support_depth or {}
     for c in constraints:
         a, b = c.agent, c.themes[0]
         if a not in metres or b not in metres:
             continue
         if c.relation in forward:
-            nxt[a].add(b)
+            shared = depth_of.get(b, 0.0) * metres[b][axis] if c.relation == Relation.ON else 0.0
+            nxt[a][b] = max(nxt[a].get(b, 0.0), shared)
         elif c.relation in backward:
-            nxt[b].add(a)
+            nxt[b].setdefault(a, 0.0)
     memo: dict[str, float] = {}
 
     def longest(k: str, depth: int = 0) -> float:
@@ -79,14 +85,16 @@ def _chain(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constrain
             return memo[k]
         if depth > len(metres):  # cannot happen for consistent frames
             return 0.0
-        memo[k] = metres[k][axis] + max((longest(j, depth + 1) for j in nxt[k]), default=0.0)
+        memo[k] = metres[k][axis] + max((longest(j, depth + 1) - shared for j, shared in nxt[k].items()),
+                                        default=0.0)
         return memo[k]
 
     return max(longest(k) for k in metres)
 
 
 def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constraint], aspect: float,
-                max_ground_height: float = MAX_GROUND_HEIGHT) -> float:
+                max_ground_height: float = MAX_GROUND_HEIGHT, support_depth: Mapping[str, float] | None = None
+                ) -> float:
     """Canvas units per metre of the ground objects.
 
     The largest scale at which the tallest object is at most ``max_ground_height``, the widest at most
@@ -99,7 +107,7 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
     lateral = _chain(metres, constraints, 0, frozenset({Relation.LEFT_OF, Relation.NEXT_TO}),
                      frozenset({Relation.RIGHT_OF}))
     vertical = _chain(metres, constraints, 1, frozenset({Relation.ON, Relation.ABOVE}),
-                      frozenset({Relation.BELOW, Relation.UNDER}))
+                      frozenset({Relation.BELOW, Relation.UNDER}), support_depth)
     for c in constraints:  # B, A and C side by side for "A between B and C"
         if c.relation == Relation.BETWEEN and all(t in metres for t in (c.agent, *c.themes)):
             lateral = max(lateral, sum(metres[t][0] for t in (c.agent, *c.themes)))
@@ -116,13 +124,13 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
 
 def _ground_sizes(metres_raw: dict[str, tuple[float, float]], factor: dict[str, float],
                   constraints: Sequence[Constraint], aspect: float, max_ground_height: float,
-                  gamma: float) -> dict[str, tuple[float, float]]:
+                  gamma: float, support_depth: Mapping[str, float] | None = None) -> dict[str, tuple[float, float]]:
     """Canvas (w, h) of the ground objects, without their size adjectives, for one compression ``gamma``."""
     metres = {}
     for k, (w, h) in metres_raw.items():
         g = math.sqrt(w * h) ** (gamma - 1.0) * factor[k]  # keeps the aspect ratio
         metres[k] = (w * g, h * g)
-    s = scene_scale(metres, constraints, aspect, max_ground_height)
+    s = scene_scale(metres, constraints, aspect, max_ground_height, support_depth)
     # a lone small object is not blown up to the canvas: at most the scale of a REFERENCE_HEIGHT_M object
     s = min(s, max_ground_height / REFERENCE_HEIGHT_M ** gamma)
     # the scale comes from the adjusted sizes (so "a big dog" next to a cat stays bigger than it); the
@@ -153,20 +161,22 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             return min(math.sqrt(w * h) for w, h in sz.values())
 
         args = (metres_raw, factor, constraints, aspect, max_ground_height)
-        sizes = _ground_sizes(*args, gamma)
+        depth = {e.id: SUPPORT_DEPTH.get(e.label.lower(), 0.0) for e in ground}  # where a load rests on it
+        sizes = _ground_sizes(*args, gamma, depth)
         if smallest(sizes) < MIN_VISIBLE_SIDE and gamma > MIN_SIZE_GAMMA:
-            lo_sizes = _ground_sizes(*args, MIN_SIZE_GAMMA)
+            lo_sizes = _ground_sizes(*args, MIN_SIZE_GAMMA, depth)
             if smallest(lo_sizes) < MIN_VISIBLE_SIDE:
                 sizes = lo_sizes
             else:
                 lo, hi = MIN_SIZE_GAMMA, gamma  # invariant: lo visible, hi not
                 for _ in range(8):
                     mid = (lo + hi) / 2
-                    if smallest(_ground_sizes(*args, mid)) >= MIN_VISIBLE_SIDE:
+                    if smallest(_ground_sizes(*args, mid, depth)) >= MIN_VISIBLE_SIDE:
                         lo = mid
                     else:
                         hi = mid
-                sizes = _ground_sizes(*args, lo)
+                sizes = _ground_sizes(*args, lo, depth)
+    sizes = toward_picture_sizes(sizes, ground, constraints, priors, aspect, max_ground_height)
     for e in entities:
         w, h = sizes.get(e.id) or priors.drawn_size(e.label, priors.sky_size(e.label))
         w, h = w * factor[e.id], h * factor[e.id]
@@ -208,6 +218,45 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             f = min(f, 0.95 * aspect / w, 0.95 / h)
             sizes[c.agent] = (w * f, h * f)
     return sizes
+
+
+def toward_picture_sizes(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity],
+                         constraints: Sequence[Constraint], priors: SpatialPriors, aspect: float,
+                         max_ground_height: float = MAX_GROUND_HEIGHT) -> dict[str, tuple[float, float]]:
+    """Ground sizes (canvas units) brought towards the learned picture sizes of :class:`~app.layout.priors.BoxPrior`.
+
+    Per object with box data of its own category, ``r`` = the linear ratio of its learned box to its size here
+    (its role in its relation and the other object chosen as the box prior backs off); each log ratio weighs
+    ``n / (n + BOX_BACKOFF_WEIGHT)`` by the category's evidence. The whole scene is scaled by the weighted mean
+    ratio (photos fill the picture: two objects in NSR-1K's COCO boxes take 0.79 x 0.61 of it), as far as the
+    size caps of :func:`scene_scale` allow (a lone object is not enlarged: it keeps the close-up cap), and
+    never below the size where the smallest object stops being recognisable. The proportions among the objects
+    stay those of the size tables (a cat photographed close up still draws smaller than a sofa; moving each
+    object towards its own learned size lowered the held-out IoU of ``bench/box_folds.py``), and each box
+    keeps its shape (the drawn picture's aspect)."""
+    if priors.boxes is None or not sizes:
+        return sizes
+    labels = {e.id: e.label for e in ground}
+    logs: dict[str, float] = {}
+    weights: dict[str, float] = {}
+    for e in ground:
+        t = box_target(priors, e.id, constraints, labels)
+        if t is None or t.n == 0 or e.id not in sizes:
+            continue
+        w, h = sizes[e.id]
+        logs[e.id] = 0.5 * math.log(t.w * aspect * t.h / (w * h))
+        weights[e.id] = t.n / (t.n + BOX_BACKOFF_WEIGHT)
+    if not logs:
+        return sizes
+    scene = sum(weights[k] * logs[k] for k in logs) / sum(weights.values())
+    out = dict(sizes)
+    depth = {e.id: SUPPORT_DEPTH.get(e.label.lower(), 0.0) for e in ground}
+    room = scene_scale(out, constraints, aspect, max_ground_height, depth)  # the caps, as a factor on these sizes
+    f = min(math.exp(scene), room, 1.0 if len(out) == 1 else math.inf)
+    smallest = min(math.sqrt(w * h) for w, h in out.values())
+    if f < 1.0:
+        f = max(f, min(1.0, MIN_VISIBLE_SIDE / smallest))
+    return {k: (w * f, h * f) for k, (w, h) in out.items()}
 
 
 def size_beside(entity: Entity, theme_label: str, theme_box: tuple[float, float, float, float],

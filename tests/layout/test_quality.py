@@ -101,7 +101,7 @@ def test_a_sky_object_beside_a_ground_object_flies_low_enough_to_be_beside_it() 
     d = describe([("dog", "dog"), ("bird", "bird")], [("dog", Relation.LEFT_OF, ("bird",), 0)])
     lay = plan_layout(d, seed=0)
     assert lay.relations[0].satisfied
-    top, _, bottom = ground_band(None, "dog")
+    top, _, bottom = ground_band(lay.context, "dog")  # the band of the context it is drawn in
     assert top <= _foot(lay.object("dog").box) <= bottom
 
 

@@ -1,0 +1,105 @@
+"""Held-out figure of the learned box prior: NSR-1K train split in two folds, each laid out with a box prior
+trained on the other fold only (the shipped ``data/priors/boxes.json`` has seen every prompt, so
+``bench/fidelity.py`` is optimistic about it).
+
+    .venv/bin/python bench/box_folds.py [--data ../shared/data] [--without]
+
+Folds by a stable hash of the prompt id (sha1, even / odd). Prints, per prompt type, boxes with IoU > 0.5
+against the COCO boxes, layout direction and vertical order, for sketchbot and for category-mean boxes of
+the other fold (the fair baseline here); ``--without`` lays out without any box prior.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+import time
+from collections import Counter, defaultdict
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from app.errors import SketchbotInputError  # noqa: E402
+from app.layout.priors import BoxPrior, SpatialPriors  # noqa: E402
+from app.pipeline import Pipeline  # noqa: E402
+from bench.fidelity import category, centre, direction_ok, iou, pick  # noqa: E402
+from scripts.train_priors import train_boxes  # noqa: E402
+
+
+def fold_of(item: dict) -> int:
+    return int(hashlib.sha1(str(item["id"]).encode()).hexdigest(), 16) % 2
+
+
+def score(st: Counter[str], relation: str, boxes: list, gold: list) -> None:
+    c1, c2 = centre(boxes[0]), centre(boxes[1])
+    st["n"] += 1
+    st["direction"] += direction_ok(relation, c1, c2)
+    g1, g2 = centre(gold[0]), centre(gold[1])
+    if abs(g1[1] - g2[1]) > 0.05:
+        st["vertical_pairs"] += 1
+        st["vertical_agree"] += (c1[1] - c2[1]) * (g1[1] - g2[1]) > 0
+    st["iou_objects"] += 2
+    st["iou_hits"] += sum(iou(b, g) > 0.5 for b, g in zip(boxes, gold, strict=True))
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
+    parser.add_argument("--without", action="store_true", help="lay out without a box prior")
+    args = parser.parse_args()
+    items = json.loads((args.data / "nsr1k" / "spatial.train.json").read_text())
+    pipeline = Pipeline()
+    priors = SpatialPriors.default()  # the instance placement uses; its box prior is swapped per fold
+    shipped = priors.boxes
+    stats: dict[str, dict[str, Counter[str]]] = {t: defaultdict(Counter) for t in ("template", "natural")}
+    start = time.perf_counter()
+    try:
+        for fold in (0, 1):
+            train = [it for it in items if fold_of(it) != fold]
+            test = [it for it in items if fold_of(it) == fold]
+            priors.boxes = None if args.without else BoxPrior(train_boxes(train))
+            means: dict[str, list] = defaultdict(list)
+            for it in train:
+                for name, box in (it["obj1"], it["obj2"]):
+                    means[category(name)].append(box)
+            overall = np.mean([b for v in means.values() for b in v], axis=0)
+            layouts = pipeline.plan_many([it["prompt"] for it in test], seed=0)
+            for it, lay in zip(test, layouts, strict=True):
+                st = stats[it["type"]]
+                names = [it["obj1"][0], it["obj2"][0]]
+                gold = [tuple(it["obj1"][1]), tuple(it["obj2"][1])]
+                mean_boxes = [
+                    tuple(np.mean(means[category(n)], axis=0)) if means.get(category(n)) else tuple(overall)
+                    for n in names
+                ]
+                score(st["category means (other fold)"], it["relation"], mean_boxes, gold)
+                o1 = o2 = None
+                if not isinstance(lay, SketchbotInputError):
+                    o1 = pick(lay.objects, names[0])
+                    o2 = pick(lay.objects, names[1], o1.id if o1 else None)
+                if o1 is None or o2 is None:
+                    st["sketchbot"]["n"] += 1
+                    st["sketchbot"]["iou_objects"] += 2
+                    continue
+                score(st["sketchbot"], it["relation"], [o1.box, o2.box], gold)
+    finally:
+        priors.boxes = shipped
+    print(f"NSR-1K train, two folds by sha1(id), box prior {'off' if args.without else 'of the other fold'}:")
+    for kind, st in stats.items():
+        print(f" {kind}:")
+        for who, c in st.items():
+            print(
+                f"  {who:<28} IoU>0.5 {c['iou_hits'] / c['iou_objects']:.3f}   direction {c['direction'] / c['n']:.3f}"
+                f"   vertical {c['vertical_agree'] / max(c['vertical_pairs'], 1):.3f}   ({c['n']} prompts)"
+            )
+    print(f"({time.perf_counter() - start:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
