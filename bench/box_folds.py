@@ -2,11 +2,12 @@
 trained on the other fold only (the shipped ``data/priors/boxes.json`` has seen every prompt, so
 ``bench/fidelity.py`` is optimistic about it).
 
-    .venv/bin/python bench/box_folds.py [--data ../shared/data] [--without]
+    .venv/bin/python bench/box_folds.py [--data ../shared/data] [--without] [--seeds 0 1 2]
 
 Folds by a stable hash of the prompt id (sha1, even / odd). Prints, per prompt type, boxes with IoU > 0.5
 against the COCO boxes, layout direction and vertical order, for sketchbot and for category-mean boxes of
-the other fold (the fair baseline here); ``--without`` lays out without any box prior.
+the other fold (the fair baseline here); ``--without`` lays out without any box prior; ``--seeds``: the layout
+seeds to pool (one seed's figure moves by about 0.01 from seed to seed).
 """
 
 from __future__ import annotations
@@ -51,6 +52,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     parser.add_argument("--without", action="store_true", help="lay out without a box prior")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0], help="layout seeds to pool")
     args = parser.parse_args()
     items = json.loads((args.data / "nsr1k" / "spatial.train.json").read_text())
     pipeline = Pipeline()
@@ -68,8 +70,8 @@ def main() -> int:
                 for name, box in (it["obj1"], it["obj2"]):
                     means[category(name)].append(box)
             overall = np.mean([b for v in means.values() for b in v], axis=0)
-            layouts = pipeline.plan_many([it["prompt"] for it in test], seed=0)
-            for it, lay in zip(test, layouts, strict=True):
+            runs = [(seed, pipeline.plan_many([it["prompt"] for it in test], seed=seed)) for seed in args.seeds]
+            for seed, it, lay in ((s, it, lay) for s, layouts in runs for it, lay in zip(test, layouts, strict=True)):
                 st = stats[it["type"]]
                 names = [it["obj1"][0], it["obj2"][0]]
                 gold = [tuple(it["obj1"][1]), tuple(it["obj2"][1])]
@@ -77,7 +79,8 @@ def main() -> int:
                     tuple(np.mean(means[category(n)], axis=0)) if means.get(category(n)) else tuple(overall)
                     for n in names
                 ]
-                score(st["category means (other fold)"], it["relation"], mean_boxes, gold)
+                if seed == args.seeds[0]:
+                    score(st["category means (other fold)"], it["relation"], mean_boxes, gold)
                 o1 = o2 = None
                 if not isinstance(lay, SketchbotInputError):
                     o1 = pick(lay.objects, names[0])
@@ -95,7 +98,7 @@ def main() -> int:
         for who, c in st.items():
             print(
                 f"  {who:<28} IoU>0.5 {c['iou_hits'] / c['iou_objects']:.3f}   direction {c['direction'] / c['n']:.3f}"
-                f"   vertical {c['vertical_agree'] / max(c['vertical_pairs'], 1):.3f}   ({c['n']} prompts)"
+                f"   vertical {c['vertical_agree'] / max(c['vertical_pairs'], 1):.3f}   ({c['n']} layouts)"
             )
     print(f"({time.perf_counter() - start:.0f} s)")
     return 0
