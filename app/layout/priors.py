@@ -10,6 +10,10 @@ and the global one with :data:`PSEUDO_COUNT` per bin.
 Sizes: clipart kinds take their learned typical size (``size_m``: the clipart at its mean depth scale, in
 metres via the children's height); other kinds the table of :mod:`app.layout.kinds`. Sky objects use
 canvas-relative sizes. ``scripts/train_priors.py`` writes ``data/priors/spatial.json``.
+
+Boxes (:class:`BoxPrior`, ``data/priors/boxes.json``): the typical box of an object in a picture, learned from
+NSR-1K's COCO boxes per category, per (category, role in its relation) and per (category, role, other
+category), with back-off to the object's group and to all boxes; placement uses it to break ties.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ import numpy as np
 from app.errors import SketchbotError
 from app.language.lexicon import canonical_label
 from app.language.model import Relation
+from app.layout.drm import Constraint
 from app.layout.kinds import REAL_SIZES_M, SKY_LABELS, SKY_SIZES, label_group, label_kind
 
 GRID_LO = -4.0
@@ -345,19 +350,18 @@ class BoxTarget:
     level: str
 
 
-def box_roles(entity_id: str, constraints: Iterable[object]) -> tuple[str | None, str | None]:
+def box_roles(entity_id: str, constraints: Iterable[Constraint]) -> tuple[str | None, str | None]:
     """(role, id of the other object) of ``entity_id`` in its first relation with a role (:data:`BOX_ROLES`),
-    as agent first, else as theme; (None, None) without one. ``constraints``: objects with ``agent``,
-    ``relation`` and ``themes`` (:class:`app.layout.drm.Constraint`)."""
+    as agent first, else as theme; (None, None) without one."""
     cons = list(constraints)
     for c in cons:
-        roles = ROLE_OF.get(c.relation)  # type: ignore[attr-defined]
-        if roles and c.agent == entity_id and c.themes:  # type: ignore[attr-defined]
-            return roles[0], c.themes[0]  # type: ignore[attr-defined]
+        roles = ROLE_OF.get(c.relation)
+        if roles and c.agent == entity_id and c.themes:
+            return roles[0], c.themes[0]
     for c in cons:
-        roles = ROLE_OF.get(c.relation)  # type: ignore[attr-defined]
-        if roles and entity_id in c.themes:  # type: ignore[attr-defined]
-            return roles[1], c.agent  # type: ignore[attr-defined]
+        roles = ROLE_OF.get(c.relation)
+        if roles and entity_id in c.themes:
+            return roles[1], c.agent
     return None, None
 
 
@@ -417,7 +421,7 @@ class BoxPrior:
         return out
 
 
-def box_target(priors: SpatialPriors, entity_id: str, constraints: Iterable[object],
+def box_target(priors: SpatialPriors, entity_id: str, constraints: Iterable[Constraint],
                labels: dict[str, str]) -> BoxTarget | None:
     """The learned typical box of one object of a scene, by its first relation's role and the other object
     (:func:`box_roles`); None without box data. ``labels``: entity id -> label."""
