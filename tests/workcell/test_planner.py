@@ -96,7 +96,8 @@ def test_castle_from_the_sentence_gives_the_seeds_drm_f_and_order() -> None:
 
 
 def _plot(v: Sequence[float], path: Path, title: str, phase_one: int = 0) -> None:
-    matplotlib = pytest.importorskip("matplotlib")
+    import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import matplotlib.ticker
