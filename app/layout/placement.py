@@ -14,13 +14,13 @@ above / under something leave the band.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from app.errors import SketchbotInputError
-from app.language.model import Description, Entity, Relation
+from app.language.model import Description, Entity, Relation, RelationFrame
 from app.language.relations import is_holding
 from app.layout.arrangement import (
     centre_horizontally,
@@ -34,8 +34,9 @@ from app.layout.arrangement import (
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
+from app.layout.kinds import SUPPORT_DEPTH
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
-from app.layout.predicates import MAX_COVERED, carriers, check_relations, visible_shares
+from app.layout.predicates import MAX_COVERED, carriers, check_relations, violation, visible_shares
 from app.layout.priors import SpatialPriors
 from app.layout.proposals import overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
@@ -97,7 +98,8 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
         if fr.relation == Relation.ON and fr.verb and fr.verb.lower().startswith("stand"):
             standing.setdefault(fr.agent, set()).update(fr.themes)
     base = PlacementPlan(ents, constraints, sizes, by_agent, related, low_sky, lifted, standing, context,
-                         frozenset(absent), sd.order, held, carriers(ents, description.frames))
+                         frozenset(absent), sd.order, held, carriers(ents, description.frames),
+                         [c for c in sd.constraints if c not in constraints])
     objects, checks = _place_with_retries(base, description, priors, aspect, seed, params)
     return Layout(text=description.text, context=context, objects=objects, relations=checks, aspect=aspect,
                   drm=sd.drm[1:, 1:].copy(), order=[n for n in sd.order if n != CONTEXT_NODE], context_scores=scores,
@@ -201,6 +203,7 @@ class PlacementPlan:
     order: list[str]
     held: dict[str, tuple[str, bool]]
     carriers: dict[str, str]
+    unseen_constraints: list[Constraint]  # the constraints naming an object without a picture
 
     def scaled(self, factor: float) -> PlacementPlan:
         """The same plan with every object ``factor`` times its size (1 = as is)."""
@@ -250,11 +253,110 @@ class PlacementPlan:
             request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
                                        ground_band(context, e.label), frozenset(standing.get(node, ())),
                                        node in low_sky, clear, node in lifted, holder, self.carriers.get(node))
+            if node in absent:  # fitted to the drawn objects once they are all placed (below)
+                continue
             box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
             placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
+        for node in self.order:  # objects without a picture go where their relations put them, moving nothing
+            if node in absent:
+                e = ents[node]
+                box = fit_unseen(node, e.label, sizes[node], description.frames, placed, aspect, rng)
+                if box is None:  # related to nothing placed: where the sampler puts a free object
+                    request = PlacementRequest(e.label, *sizes[node], band=ground_band(context, e.label))
+                    box = place_one(request, placed, priors=priors, aspect=aspect, rng=rng, params=params)
+                placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         centre_horizontally(placed, aspect, frozenset(absent))
-        z = z_order(placed, constraints, [(thing, holder) for thing, (holder, _) in self.held.items()])
+        # the drawn objects' drawing order first; an object without a picture slots in where its relations say
+        z = z_order({k: placed[k] for k in self.order if k in placed}, [*constraints, *self.unseen_constraints],
+                    [(thing, holder) for thing, (holder, _) in self.held.items()])
         flips = facing_flips(placed, description.frames, priors)
         objects = [LayoutObject(id=e.id, label=e.label, box=to_norm(placed[e.id].box, aspect), z=z[e.id],
                                 flip=flips[e.id], properties=tuple(e.properties)) for e in description.entities]
         return objects
+
+
+#: Scales of an unseen object's own size tried by :func:`fit_unseen` (it is not drawn: only its relations count).
+UNSEEN_SCALES = (0.15, 0.25, 0.4, 0.6, 0.8, 1.0, 1.3, 1.7, 2.2, 3.0)
+
+
+def fit_unseen(node: str, label: str, size: tuple[float, float], frames: Sequence[RelationFrame],
+               placed: dict[str, PlacedObject], aspect: float, rng: np.random.Generator) -> np.ndarray | None:
+    """The box (canvas units) of an object the library has no picture of, fitted to its relations with the
+    objects placed so far, or None when it relates to none of them.
+
+    Nothing drawn is moved for it (a dog "in a restroom" stands where the drawing needs it; the restroom's box
+    goes around the dog), and since it is not drawn its size is free: it is scaled as far as its relations need
+    (a restroom around two dogs, sprinkles small enough to lie on a donut), staying near its own size when it
+    can. Its relations are judged by the same predicates as every other (:func:`violation`, margin 0, the
+    placement margin preferred); one that no box satisfies is reported unsatisfied by the check."""
+    terms: list[tuple[Relation, str, tuple[str, ...], bool]] = []  # (relation, other ids, node is the agent)
+    for fr in frames:
+        if fr.agent == node and all(t in placed for t in fr.themes):
+            terms.append((fr.relation, fr.agent, fr.themes, True))
+        elif node in fr.themes and fr.agent in placed and fr.relation != Relation.BETWEEN:
+            terms.append((fr.relation, fr.agent, fr.themes, False))
+    if not terms:
+        return None
+    others = sorted({i for _, a, ts, _ in terms for i in (a, *ts) if i != node})
+    rboxes = np.array([placed[i].box for i in others])
+    lo, hi = rboxes[:, :2].min(axis=0), (rboxes[:, :2] + rboxes[:, 2:]).max(axis=0)
+    w0, h0 = size
+    # sizes: its own scaled, the related objects' own, and their union (a room around everything in it)
+    sizes = [(w0 * s, h0 * s) for s in UNSEEN_SCALES]
+    sizes += [(b[2] * s, b[3] * s) for b in rboxes for s in (0.3, 0.6, 1.3)]
+    sizes += [((hi - lo)[0] * s, (hi - lo)[1] * s) for s in (1.05, 1.3)]
+    sizes_a = np.minimum(np.array(sizes), [aspect, 1.0])
+    n = 1200
+    pick_size = sizes_a[rng.integers(0, len(sizes_a), n)]
+    pick_other = rboxes[rng.integers(0, len(rboxes), n)]
+    reach = (pick_other[:, 2:] + pick_size) * 0.75
+    centres = pick_other[:, :2] + pick_other[:, 2:] / 2 + rng.uniform(-1.0, 1.0, (n, 2)) * reach
+    centres = np.concatenate([centres, np.repeat(((lo + hi) / 2)[None, :], len(sizes_a), axis=0)])
+    whs = np.concatenate([pick_size, sizes_a])
+
+    def boxes_of(c: np.ndarray, wh: np.ndarray) -> np.ndarray:
+        xy = np.minimum(np.maximum(c - wh / 2, 0.0), [aspect, 1.0] - wh)
+        return np.concatenate([xy, wh], axis=1)
+
+    def cost(boxes: np.ndarray, margin: float) -> np.ndarray:
+        v = np.zeros(len(boxes))
+        for rel, agent, themes, is_agent in terms:
+            grounded = not any(placed[i].sky for i in (agent, *themes) if i != node)
+            if is_agent:
+                v += violation(rel, boxes, [placed[t].box for t in themes], margin=margin, aspect=aspect,
+                               grounded=grounded)
+            else:
+                agent_boxes = np.broadcast_to(placed[agent].box, boxes.shape)
+                v += violation(rel, agent_boxes, [boxes], margin=margin, aspect=aspect, grounded=grounded)
+        return v
+
+    boxes = boxes_of(centres, whs)
+    check = cost(boxes, 0.0)
+    for step in (0.08, 0.03, 0.01):  # refine around the least violating candidates, in place and size
+        if (check <= 1e-9).sum() >= 8:
+            break
+        best = np.argsort(check, kind="stable")[:12]
+        c2 = np.repeat(centres[best], 12, axis=0) + rng.normal(0.0, step, (len(best) * 12, 2))
+        wh2 = np.repeat(whs[best], 12, axis=0) * np.exp(rng.normal(0.0, 3 * step, (len(best) * 12, 1)))
+        wh2 = np.minimum(wh2, [aspect, 1.0])
+        b2 = boxes_of(c2, wh2)
+        centres, whs, boxes = np.concatenate([centres, c2]), np.concatenate([whs, wh2]), np.concatenate([boxes, b2])
+        check = np.concatenate([check, cost(b2, 0.0)])
+    ok = check <= 1e-9
+    if not ok.any():
+        return boxes[int(np.argmin(check))]
+    idx = np.flatnonzero(ok)
+    # the clear case of each relation first, then what rests on something on its support line, then its own size
+    own = np.abs(np.log(whs[idx, 0] / w0)) + np.abs(np.log(whs[idx, 1] / h0))
+    score = 10.0 * np.minimum(cost(boxes[idx], 1.0), 1.0) + 0.3 * own
+    for rel, agent, themes, is_agent in terms:
+        if rel == Relation.ON:
+            b = boxes[idx]
+            if is_agent:
+                t = placed[themes[0]].box
+                off = b[:, 1] + b[:, 3] - (t[1] + SUPPORT_DEPTH.get(placed[themes[0]].label.lower(), 0.0) * t[3])
+            else:
+                a = placed[agent].box
+                off = a[1] + a[3] - (b[:, 1] + SUPPORT_DEPTH.get(label.lower(), 0.0) * b[:, 3])
+            score = score + 20.0 * np.abs(off)
+    return boxes[idx[int(np.argmin(score))]]

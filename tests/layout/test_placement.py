@@ -138,6 +138,26 @@ def test_an_empty_intersection_gives_the_closest_position_and_reports_it() -> No
     assert all(inside(o) for o in lay.objects)
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_an_object_without_a_picture_goes_where_its_relations_put_it(seed: int) -> None:
+    # "two goats in a pen beside a house, a flag on the house", with no picture of a pen or a flag: the goats
+    # and the house are placed as if the pen were not there (on the ground), the pen's box goes around both
+    # goats and the flag's on the roof; every relation holds by the check's predicates
+    d = describe([("goat_1", "goat"), ("goat_2", "goat"), ("pen_1", "pen"), ("house_1", "house"),
+                  ("flag_1", "flag")],
+                 [("goat_1", Relation.IN, ("pen_1",), 0), ("goat_2", Relation.IN, ("pen_1",), 0),
+                  ("pen_1", Relation.NEXT_TO, ("house_1",), 0), ("flag_1", Relation.ON, ("house_1",), 1)])
+    lay = plan_layout(d, seed=seed, has_asset=lambda label: label not in ("pen", "flag"))
+    assert lay.missing_assets == ["pen_1", "flag_1"]
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    assert all(inside(o) for o in lay.objects)
+    for goat in ("goat_1", "goat_2"):  # standing on the ground, not lifted into a pen drawn nowhere
+        x, y, w, h = lay.object(goat).box
+        assert y + h > 0.7
+    flag, house = lay.object("flag_1"), lay.object("house_1")
+    assert flag.box[1] + flag.box[3] <= house.box[1] + 0.5 * house.box[3]
+
+
 def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
     lay = plan_layout(dog_sofa_chair, seed=0, has_asset=lambda label: label != "sofa")
     assert lay.missing_assets == ["sofa_1"]
@@ -146,18 +166,20 @@ def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
 
 def test_no_drawn_object_is_placed_by_an_absent_one() -> None:
     # "a dog on a lion" without a lion picture: the dog stands on the ground, not where the lion's back would
-    # be, and the drawn objects are centred on their own
+    # be, and the drawn objects are centred on their own; the lion goes where the dog's relation puts it
     d = describe([("dog_1", "dog"), ("lion_1", "lion"), ("cat_1", "cat")],
                  [("dog_1", Relation.ON, ("lion_1",), 0), ("cat_1", Relation.NEXT_TO, ("dog_1",), 1)])
     drawn = plan_layout(d, seed=0, has_asset=lambda label: label != "lion")
     alone = plan_layout(describe([("dog_1", "dog"), ("cat_1", "cat")], [("cat_1", Relation.NEXT_TO, ("dog_1",), 1)]),
                         seed=0)
     dog, lion = drawn.object("dog_1"), drawn.object("lion_1")
-    assert dog.box[1] + dog.box[3] > lion.box[1] + 0.5 * lion.box[3]  # feet well below the lion's back
+    assert lion.box[1] - 0.01 <= dog.box[1] + dog.box[3] <= lion.box[1] + lion.box[3]  # the lion under the feet
     assert dog.box[1] + dog.box[3] == pytest.approx(alone.object("dog_1").box[1] + alone.object("dog_1").box[3],
                                                     abs=0.15)
+    # the lion's box (not drawn) is fitted under the dog, so the layout states the relation; the scene record's
+    # fidelity report says it is not shown (no picture of 'lion')
     on = next(r for r in drawn.relations if r.agent == "dog_1")
-    assert not on.satisfied  # reported, not drawn
+    assert on.satisfied
     assert next(r for r in drawn.relations if r.agent == "cat_1").satisfied
     boxes = [drawn.object(i).box for i in ("dog_1", "cat_1")]
     left = min(b[0] for b in boxes)
