@@ -14,6 +14,7 @@ above / under something leave the band.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
@@ -34,14 +35,14 @@ from app.layout.arrangement import (
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
-from app.layout.kinds import SUPPORT_DEPTH
+from app.layout.kinds import GROUND_BANDS, SUPPORT_DEPTH
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import MAX_COVERED, carriers, check_relations, violation, visible_shares
 from app.layout.priors import SpatialPriors
-from app.layout.proposals import overlap_matrix
+from app.layout.proposals import EDGE_MARGIN, overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
 from app.layout.sampler import MAX_OTHERS_OVERLAP, PlacedObject, PlacementParams, PlacementRequest, place_one
-from app.layout.sizing import SIZE_GAMMA, object_sizes
+from app.layout.sizing import MIN_VISIBLE_SIDE, SIZE_GAMMA, object_sizes
 
 # VERTICAL and ground_band are read from here by tests/test_gallery.py
 __all__ = ["VERTICAL", "PlacementParams", "ground_band", "plan_layout"]
@@ -70,7 +71,7 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     missing = [e.id for e in description.entities if has_asset is not None and not has_asset(e.label)]
     absent = set(missing)
     constraints = [c for c in sd.constraints if c.agent not in absent and not absent.intersection(c.themes)]
-    sizes = object_sizes(description.entities, constraints, priors, aspect, params.max_ground_height)
+    sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA)
     by_agent: dict[str, list[Constraint]] = {}
     related: dict[str, set[str]] = {e: set() for e in ents}
     for c in constraints:
@@ -106,6 +107,57 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
                   seed=seed, drm_nodes=list(sd.nodes[1:]), context_drm=sd.drm, missing_assets=missing)
 
 
+#: What rests side by side on one support needs this share of the sum of its widths on the support's top: the
+#: first load placed goes near the middle (the sampler's pull), and the others need room on either side of it.
+LOAD_ROW_SHARE = 1.5
+#: The stack of a support and its loads fits between the canvas top (less the edge margin) and the highest ground
+#: line of the contexts.
+STACK_HEIGHT = min(line for _, line, _ in GROUND_BANDS.values()) - EDGE_MARGIN
+
+
+def _sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], priors: SpatialPriors, aspect: float,
+           max_ground_height: float, gamma: float) -> dict[str, tuple[float, float]]:
+    """:func:`object_sizes`, then every support made wide enough for all that rests on it (:func:`carry_loads`)."""
+    sizes = object_sizes(entities, constraints, priors, aspect, max_ground_height, gamma)
+    return carry_loads(sizes, constraints, {e.id: e.label for e in entities}, priors, aspect)
+
+
+def carry_loads(sizes: dict[str, tuple[float, float]], constraints: Sequence[Constraint], labels: dict[str, str],
+                priors: SpatialPriors, aspect: float) -> dict[str, tuple[float, float]]:
+    """Sizes where a support carries all its loads side by side ("three horses next to each other on a shelf",
+    "two men on a hill"): :func:`object_sizes` scales a support to each load on its own, so two loads wider
+    together than their support have no place where both centres are over it and neither hides the other. The
+    support grows (as an odd support does: its width within the canvas, its height at most 0.6 of it) and the
+    loads shrink as little as they can so that the support with its loads on top still fits the canvas height,
+    never below recognisable; what still does not fit is reported by the check."""
+    loads: dict[str, list[str]] = {}
+    for c in constraints:
+        if c.relation == Relation.ON and len(c.themes) == 1 and c.agent in sizes and c.themes[0] in sizes:
+            loads.setdefault(c.themes[0], [])
+            if c.agent not in loads[c.themes[0]]:
+                loads[c.themes[0]].append(c.agent)
+    out = dict(sizes)
+    for support, on in loads.items():
+        if len(on) < 2 or priors.is_sky(labels.get(support, "")):
+            continue
+        wb, hb = out[support]
+        need = LOAD_ROW_SHARE * sum(out[a][0] for a in on)
+        if need <= wb:
+            continue
+        tallest = max(out[a][1] for a in on)
+        # the largest load scale s at which a support grown f = need s / wb times carries them: the grown support
+        # within the canvas (its width, 0.6 of its height) and the support with its loads on top no taller than
+        # STACK_HEIGHT; a load is not shrunk below recognisable (MIN_VISIBLE_SIDE)
+        s = min(1.0, STACK_HEIGHT / (hb * need / wb + tallest), min(0.95 * aspect, 0.6 * wb / hb) / need)
+        smallest = min(math.sqrt(out[a][0] * out[a][1]) for a in on)
+        s = max(min(1.0, MIN_VISIBLE_SIDE / smallest), s)
+        f = min(max(1.0, need * s / wb), 0.95 * aspect / wb, max(1.0, 0.6 / hb))
+        out[support] = (wb * f, hb * f)
+        for a in on:
+            out[a] = (out[a][0] * s, out[a][1] * s)
+    return out
+
+
 def _place_with_retries(base: PlacementPlan, description: Description, priors: SpatialPriors, aspect: float,
                         seed: int, params: PlacementParams) -> tuple[list[LayoutObject], list[RelationCheck]]:
     """The placement of the first of :data:`ATTEMPTS` that holds every relation and hides no object, else of the
@@ -123,8 +175,8 @@ def _place_with_retries(base: PlacementPlan, description: Description, priors: S
         plan = base
         if gamma != SIZE_GAMMA:  # sizes closer together: a pair of flip flops beside a surfboard stands level
             if compressed is None:
-                compressed = replace(base, sizes=object_sizes(description.entities, base.constraints, priors,
-                                                              aspect, params.max_ground_height, gamma))
+                compressed = replace(base, sizes=_sizes(description.entities, base.constraints, priors, aspect,
+                                                        params.max_ground_height, gamma))
             plan = compressed
         objects = plan.scaled(scale).place(description, priors, aspect, rng, params)
         checks = check_relations(objects, description.frames, aspect=aspect)

@@ -158,6 +158,28 @@ def test_an_object_without_a_picture_goes_where_its_relations_put_it(seed: int) 
     assert flag.box[1] + flag.box[3] <= house.box[1] + 0.5 * house.box[3]
 
 
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("load", "n", "support"), [("dog", 3, "box"), ("man", 2, "rock"), ("cup", 4, "book")])
+def test_a_support_carries_all_its_loads_side_by_side(load: str, n: int, support: str, seed: int) -> None:
+    # "three dogs next to each other on a box", "two men on a rock", "four cups on a book": each load fits the
+    # support alone but not all together; the support is drawn wide enough (and the loads a little smaller when
+    # the stack would not fit the canvas), each load rests on it and none hides another
+    ids = [f"{load}_{k}" for k in range(1, n + 1)]
+    frames = [(i, Relation.ON, ("s",), 0) for i in ids]
+    frames += [(b, Relation.NEXT_TO, (a,), 0) for a, b in itertools.pairwise(ids)]
+    lay = plan_layout(describe([*((i, load) for i in ids), ("s", support)], frames), seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    assert all(inside(o) for o in lay.objects)
+    boxes = [lay.object(i).box for i in ids]
+    for a, b in itertools.combinations(boxes, 2):
+        ix = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
+        iy = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+        assert ix * iy <= 0.25 * min(a[2] * a[3], b[2] * b[3])
+    s = lay.object("s").box
+    for _, y, _, h in boxes:  # resting on the support's top, not floating over it or sunk into it
+        assert abs(y + h - s[1]) <= 0.15 * s[3]
+
+
 def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
     lay = plan_layout(dog_sofa_chair, seed=0, has_asset=lambda label: label != "sofa")
     assert lay.missing_assets == ["sofa_1"]
