@@ -14,6 +14,8 @@ above / under something leave the band.
 
 from __future__ import annotations
 
+import heapq
+import itertools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
@@ -35,7 +37,7 @@ from app.layout.arrangement import (
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
-from app.layout.kinds import GROUND_BANDS, SUPPORT_DEPTH
+from app.layout.kinds import GROUND_BANDS, RIDEABLE, SUPPORT_DEPTH
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import MAX_COVERED, carriers, check_relations, violation, visible_shares
 from app.layout.priors import SpatialPriors
@@ -72,6 +74,12 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     absent = set(missing)
     constraints = [c for c in sd.constraints if c.agent not in absent and not absent.intersection(c.themes)]
     sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA)
+    stacked = stack_constraints(constraints, sizes, {k: e.label.lower() for k, e in ents.items()})
+    if stacked:  # "a pizza on a plate on a table": the plate goes on the table
+        constraints = [*constraints, *stacked]
+        sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA)
+    after = support_first(constraints)
+    order = dependency_order(sd.order, constraints, after) if stacked or after else list(sd.order)
     by_agent: dict[str, list[Constraint]] = {}
     related: dict[str, set[str]] = {e: set() for e in ents}
     for c in constraints:
@@ -99,12 +107,137 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
         if fr.relation == Relation.ON and fr.verb and fr.verb.lower().startswith("stand"):
             standing.setdefault(fr.agent, set()).update(fr.themes)
     base = PlacementPlan(ents, constraints, sizes, by_agent, related, low_sky, lifted, standing, context,
-                         frozenset(absent), sd.order, held, carriers(ents, description.frames),
+                         frozenset(absent), order, held, carriers(ents, description.frames),
                          [c for c in sd.constraints if c not in constraints])
     objects, checks = _place_with_retries(base, description, priors, aspect, seed, params)
     return Layout(text=description.text, context=context, objects=objects, relations=checks, aspect=aspect,
                   drm=sd.drm[1:, 1:].copy(), order=[n for n in sd.order if n != CONTEXT_NODE], context_scores=scores,
                   seed=seed, drm_nodes=list(sd.nodes[1:]), context_drm=sd.drm, missing_assets=missing)
+
+
+#: Relations that carry their agent: "X on / in T".
+CARRYING = frozenset({Relation.ON, Relation.IN})
+
+
+def stack_constraints(constraints: Sequence[Constraint], sizes: dict[str, tuple[float, float]],
+                      labels: dict[str, str]) -> list[Constraint]:
+    """The supports of a stack the language stage gives as one object's relations: "a pizza on a plate on a
+    table" reads as pizza on plate and pizza on table, "a bottle in a bucket on a table" as bottle in bucket and
+    bottle on table. Both hold only when the smaller carrier rests on (or is in) the larger, as the viewer sees
+    it; placed apart, no position of the pizza is on both. So each of an object's carriers is put on the next
+    larger one, by the relation the object has to that one (on the table: on; in the room: in), unless the two
+    are related already or it would close a dependency cycle. Likewise what a carried object is beside goes on
+    its support when it fits there. These constraints place; the check judges the frames only."""
+    carriers_of: dict[str, list[tuple[str, Relation]]] = {}
+    for c in constraints:
+        if c.relation in CARRYING and len(c.themes) == 1 and c.themes[0] in sizes:
+            carriers_of.setdefault(c.agent, []).append((c.themes[0], c.relation))
+    depends: dict[str, set[str]] = {}
+    linked: set[frozenset[str]] = set()
+    for c in constraints:
+        for t in c.themes:
+            depends.setdefault(c.agent, set()).add(t)
+            linked.add(frozenset((c.agent, t)))
+
+    def reaches(a: str, b: str) -> bool:  # a depends (transitively) on b
+        todo, seen = [a], {a}
+        while todo:
+            for n in depends.get(todo.pop(), ()):
+                if n == b:
+                    return True
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
+        return False
+
+    out: list[Constraint] = []
+    for _, carried_by in carriers_of.items():
+        if len(carried_by) < 2:
+            continue
+        by_size = sorted(dict(carried_by).items(), key=lambda tr: sizes[tr[0]][0] * sizes[tr[0]][1])
+        for (small, _), (large, rel) in itertools.pairwise(by_size):
+            if frozenset((small, large)) in linked or reaches(large, small):
+                continue
+            out.append(Constraint(small, rel, (large,), -1))
+            depends.setdefault(small, set()).add(large)
+            linked.add(frozenset((small, large)))
+    # what a carried object is beside shares its support when it fits there and nothing else holds it up ("a
+    # pizza on a table next to a glass": the glass on the table, not on the floor where the pizza cannot be
+    # beside it; "a cat on a sofa next to a lamp": the floor lamp does not fit on the sofa and stands by it)
+    vertical = {c.agent for c in [*constraints, *out] if c.relation in VERTICAL}
+    for c in constraints:
+        if c.relation not in (Relation.NEXT_TO, Relation.NEAR) or len(c.themes) != 1:
+            continue
+        beside = c.themes[0]
+        for support, rel in carriers_of.get(c.agent, ()):
+            if (beside in vertical or beside not in sizes or support == beside or labels.get(support, "") in RIDEABLE
+                    or frozenset((beside, support)) in linked or reaches(support, beside)):
+                continue
+            (w, h), (ws, hs) = sizes[beside], sizes[support]
+            if w <= ws and h <= 0.8 * hs:  # it fits on the support (arrangement's rule for the soft relation)
+                out.append(Constraint(beside, rel, (support,), -1))
+                depends.setdefault(beside, set()).add(support)
+                linked.add(frozenset((beside, support)))
+                vertical.add(beside)
+    return out
+
+
+def support_first(constraints: Sequence[Constraint]) -> list[tuple[str, str]]:
+    """(y, c) pairs: y is placed after c. What an object carried by c is beside ("a pizza on a table next to a
+    glass") is placed after c, so that it can join it there (the soft relations of
+    :func:`~app.layout.arrangement.sibling_constraints` put the glass on the table when it fits; placed first, the
+    glass stands on the floor and the table could only be under it)."""
+    carried: dict[str, list[str]] = {}
+    for c in constraints:
+        if c.relation in CARRYING and len(c.themes) == 1:
+            carried.setdefault(c.agent, []).append(c.themes[0])
+    out = []
+    for c in constraints:
+        if c.relation in (Relation.NEXT_TO, Relation.NEAR) and len(c.themes) == 1:
+            out += [(c.themes[0], carrier) for carrier in carried.get(c.agent, ()) if carrier != c.themes[0]]
+    return out
+
+
+def dependency_order(order: Sequence[str], constraints: Sequence[Constraint],
+                     after: Sequence[tuple[str, str]] = ()) -> list[str]:
+    """``order`` changed as little as the constraints need: every agent after its themes, and each y of ``after``
+    after its c where that closes no cycle; ties in ``order``'s order (the DRM order of eq. 4.4 already is such
+    an order for the frames' constraints)."""
+    rank = {n: k for k, n in enumerate(order)}
+    needs: dict[str, set[str]] = {n: set() for n in order}
+    for c in constraints:
+        if c.agent in needs:
+            needs[c.agent].update(t for t in c.themes if t in needs)
+
+    def reaches(a: str, b: str) -> bool:  # a is placed after b already
+        todo, seen = [a], {a}
+        while todo:
+            for n in needs[todo.pop()]:
+                if n == b:
+                    return True
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
+        return False
+
+    for y, c in after:
+        if y in needs and c in needs and y != c and not reaches(c, y):
+            needs[y].add(c)
+    out: list[str] = []
+    ready = [(rank[n], n) for n, d in needs.items() if not d]
+    heapq.heapify(ready)
+    users: dict[str, list[str]] = {}
+    for n, d in needs.items():
+        for t in d:
+            users.setdefault(t, []).append(n)
+    while ready:
+        _, n = heapq.heappop(ready)
+        out.append(n)
+        for u in users.get(n, ()):
+            needs[u].discard(n)
+            if not needs[u]:
+                heapq.heappush(ready, (rank[u], u))
+    return out if len(out) == len(order) else list(order)  # a cycle (cannot happen): the order as it was
 
 
 #: What rests side by side on one support needs this share of the sum of its widths on the support's top: the
@@ -312,7 +445,7 @@ class PlacementPlan:
         for node in self.order:  # objects without a picture go where their relations put them, moving nothing
             if node in absent:
                 e = ents[node]
-                box = fit_unseen(node, e.label, sizes[node], description.frames, placed, aspect, rng)
+                box = fit_unseen(node, e.label, sizes[node], description.frames, placed, aspect, rng, self.carriers)
                 if box is None:  # related to nothing placed: where the sampler puts a free object
                     request = PlacementRequest(e.label, *sizes[node], band=ground_band(context, e.label))
                     box = place_one(request, placed, priors=priors, aspect=aspect, rng=rng, params=params)
@@ -332,7 +465,8 @@ UNSEEN_SCALES = (0.15, 0.25, 0.4, 0.6, 0.8, 1.0, 1.3, 1.7, 2.2, 3.0)
 
 
 def fit_unseen(node: str, label: str, size: tuple[float, float], frames: Sequence[RelationFrame],
-               placed: dict[str, PlacedObject], aspect: float, rng: np.random.Generator) -> np.ndarray | None:
+               placed: dict[str, PlacedObject], aspect: float, rng: np.random.Generator,
+               carried_by: dict[str, str] | None = None) -> np.ndarray | None:
     """The box (canvas units) of an object the library has no picture of, fitted to its relations with the
     objects placed so far, or None when it relates to none of them.
 
@@ -340,11 +474,16 @@ def fit_unseen(node: str, label: str, size: tuple[float, float], frames: Sequenc
     goes around the dog), and since it is not drawn its size is free: it is scaled as far as its relations need
     (a restroom around two dogs, sprinkles small enough to lie on a donut), staying near its own size when it
     can. Its relations are judged by the same predicates as every other (:func:`violation`, margin 0, the
-    placement margin preferred); one that no box satisfies is reported unsatisfied by the check."""
+    placement margin preferred); one that no box satisfies is reported unsatisfied by the check. ``carried_by``:
+    each object's carrier (:func:`carriers`): what rests on this one is in front of / behind things where it is."""
+    carried_by = carried_by or {}
     terms: list[tuple[Relation, str, tuple[str, ...], bool]] = []  # (relation, other ids, node is the agent)
     for fr in frames:
         if fr.agent == node and all(t in placed for t in fr.themes):
             terms.append((fr.relation, fr.agent, fr.themes, True))
+        elif (carried_by.get(fr.agent) == node and fr.relation in DEPTH and len(fr.themes) == 1
+              and fr.themes[0] in placed):  # in front of / behind is judged where the carrier is (the check)
+            terms.append((fr.relation, node, fr.themes, True))
         elif node in fr.themes and fr.agent in placed and fr.relation != Relation.BETWEEN:
             terms.append((fr.relation, fr.agent, fr.themes, False))
     if not terms:

@@ -180,6 +180,35 @@ def test_a_support_carries_all_its_loads_side_by_side(load: str, n: int, support
         assert abs(y + h - s[1]) <= 0.15 * s[3]
 
 
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("thing", "inner", "rel", "outer"),
+                         [("cake", "tray", Relation.ON, "table"), ("cat", "basket", Relation.IN, "bench"),
+                          ("apple", "bowl", Relation.IN, "desk")])
+def test_a_stack_given_as_one_objects_relations_is_stacked(thing: str, inner: str, rel: Relation, outer: str,
+                                                           seed: int) -> None:
+    # "a cake on a tray on a table", "a cat in a basket on a bench": the language stage gives both carriers to
+    # the first object; the smaller carrier goes on the larger one so that the thing can be on / in both
+    d = describe([("a", thing), ("b", inner), ("c", outer)],
+                 [("a", rel, ("b",), 0), ("a", Relation.ON, ("c",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    b, c = lay.object("b").box, lay.object("c").box
+    assert c[1] - 0.05 * c[3] <= b[1] + b[3] <= c[1] + 0.5 * c[3]  # the inner carrier rests on the outer one
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("support", "beside"), [("desk", "cup"), ("table", "bottle"), ("bed", "book")])
+def test_what_a_carried_thing_is_beside_shares_its_support(support: str, beside: str, seed: int) -> None:
+    # "a laptop on a desk next to a cup": the cup goes on the desk too (it fits there); on the floor, the laptop
+    # could not be beside it
+    d = describe([("a", "laptop"), ("s", support), ("y", beside)],
+                 [("a", Relation.ON, ("s",), 0), ("a", Relation.NEXT_TO, ("y",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    s_box, y_box = lay.object("s").box, lay.object("y").box
+    assert s_box[1] - 0.05 * s_box[3] <= y_box[1] + y_box[3] <= s_box[1] + 0.5 * s_box[3]
+
+
 def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
     lay = plan_layout(dog_sofa_chair, seed=0, has_asset=lambda label: label != "sofa")
     assert lay.missing_assets == ["sofa_1"]
