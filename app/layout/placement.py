@@ -39,7 +39,16 @@ from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
 from app.layout.kinds import GROUND_BANDS, RIDEABLE, SUPPORT_DEPTH
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
-from app.layout.predicates import MAX_COVERED, carriers, check_relations, violation, visible_shares
+from app.layout.predicates import (
+    GROUPED,
+    MAX_COVERED,
+    carriers,
+    check_relations,
+    together,
+    union_box,
+    violation,
+    visible_shares,
+)
 from app.layout.priors import SpatialPriors
 from app.layout.proposals import EDGE_MARGIN, overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
@@ -435,7 +444,10 @@ class PlacementPlan:
             if node in self.held and self.held[node][0] in placed:
                 holder = (placed[self.held[node][0]].box, self.held[node][1])
                 rel = rel | {self.held[node][0]}  # a held thing overlaps its holder's hand
-            request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
+            # beside a group standing together: beside the group's box, as the check judges it
+            cons, groups = group_constraints(by_agent.get(node, []), others, aspect)
+            others, rel = {**others, **groups}, rel | set(groups)
+            request = PlacementRequest(e.label, w, h, cons, frozenset(rel), room[node], soft,
                                        ground_band(context, e.label), frozenset(standing.get(node, ())),
                                        node in low_sky, clear, node in lifted, holder, self.carriers.get(node))
             if node in absent:  # fitted to the drawn objects once they are all placed (below)
@@ -458,6 +470,27 @@ class PlacementPlan:
         objects = [LayoutObject(id=e.id, label=e.label, box=to_norm(placed[e.id].box, aspect), z=z[e.id],
                                 flip=flips[e.id], properties=tuple(e.properties)) for e in description.entities]
         return objects
+
+
+def group_constraints(constraints: Sequence[Constraint], placed: dict[str, PlacedObject], aspect: float
+                      ) -> tuple[list[Constraint], dict[str, PlacedObject]]:
+    """An agent's next_to / near constraints to two or more placed objects of one kind that stand together, as one
+    constraint to the group's box (:func:`~app.layout.predicates.theme_groups`, as the check judges them: "a
+    horse next to three sheep" stands beside the flock), with the group boxes as placed objects to add."""
+    by_kind: dict[tuple[Relation, str], list[Constraint]] = {}
+    for c in constraints:
+        if c.relation in GROUPED and len(c.themes) == 1 and c.themes[0] in placed:
+            by_kind.setdefault((c.relation, placed[c.themes[0]].label), []).append(c)
+    out, groups = list(constraints), {}
+    for (rel, label), cs in by_kind.items():
+        members = list(dict.fromkeys(c.themes[0] for c in cs))
+        boxes = np.array([placed[m].box for m in members])
+        if len(members) < 2 or not together(boxes, aspect):
+            continue
+        gid = "group of " + ", ".join(members)
+        groups[gid] = PlacedObject(gid, label, union_box(boxes), placed[members[0]].sky)
+        out = [c for c in out if c not in cs] + [Constraint(cs[0].agent, rel, (gid,), cs[0].frame)]
+    return out, groups
 
 
 #: Scales of an unseen object's own size tried by :func:`fit_unseen` (it is not drawn: only its relations count).

@@ -28,6 +28,8 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
 - next_to: beside B within 45 degrees of horizontal, the gap between the boxes at most half the larger
   width, and not overlapping by more than a quarter of the smaller width.
 - near: centre distance at most the sum of the two boxes' larger sides.
+- next_to / near several objects of one kind standing together ("a dog next to three sheep"): judged against
+  the group's box (:func:`theme_groups`).
 - in: A's centre inside B's box, A's area smaller than B's. around: A's box contains B's centre and A's
   area is larger.
 - between: A's centre projects between B's and C's centres (0 <= t <= 1 along B->C) and lies within half
@@ -230,6 +232,22 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
     aloft = np.array([label_group(o.label) == "sky" for o in objects], dtype=bool)
     zs = np.array([o.z for o in objects], dtype=float)
     ok = np.zeros(len(frames), dtype=bool)
+    # beside a group of one kind that stands together ("a horse next to three sheep"): beside the group as a whole,
+    # its union box appended to the boxes (sky like its members)
+    theme_row: dict[tuple[str, Relation, str], int] = {}
+    labels = {o.id: o.label for o in objects}
+    for key, members in theme_groups(frames, labels).items():
+        member_boxes = boxes[[by_id[m] for m in members]]
+        if together(member_boxes, aspect):
+            theme_row[key] = len(boxes)
+            boxes = np.vstack([boxes, union_box(member_boxes)])
+            aloft = np.append(aloft, aloft[by_id[members[0]]])
+            zs = np.append(zs, zs[by_id[members[0]]])
+
+    def theme_index(fr: RelationFrame) -> int:
+        key = (fr.agent, Relation(fr.relation), labels.get(fr.themes[0], ""))
+        return theme_row.get(key, by_id[fr.themes[0]])
+
     groups: dict[Relation, list[int]] = {}
     for k, fr in enumerate(frames):
         if fr.agent in by_id and all(t in by_id for t in fr.themes):
@@ -242,7 +260,7 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
                 ok[k] = v[0] <= 1e-9
             continue
         ai = np.array([by_id[frames[k].agent] for k in ks])
-        ti = np.array([by_id[frames[k].themes[0]] for k in ks])
+        ti = np.array([theme_index(frames[k]) for k in ks])
         # one call per relation: the theme boxes are per row. In front of / behind, a thing resting on another is
         # where its carrier is ("a cat on a chair in front of a sofa": the chair is in front of it)
         where = np.array([carrier.get(frames[k].agent, by_id[frames[k].agent]) for k in ks]) if rel in _DEPTH else ai
@@ -253,6 +271,44 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
 
 
 _DEPTH = frozenset({Relation.IN_FRONT_OF, Relation.BEHIND})
+#: Relations judged against a group as a whole: an agent beside several objects of one kind standing together.
+GROUPED = frozenset({Relation.NEXT_TO, Relation.NEAR})
+
+
+def theme_groups(frames: Sequence[RelationFrame], labels: dict[str, str]) -> dict[tuple[str, Relation, str],
+                                                                                 tuple[str, ...]]:
+    """(agent, relation, label) -> the objects of that label the agent is next to / near, where there are two or
+    more ("a dog next to a group of people": dog next to person 1, 2 and 3). A viewer judges the dog by the group:
+    it is next to the people when it stands beside them, though not beside the farthest of them; the group must
+    stand together (:func:`together`) for that. Placement places the agent by the same rule."""
+    acc: dict[tuple[str, Relation, str], list[str]] = {}
+    for fr in frames:
+        if Relation(fr.relation) in GROUPED and len(fr.themes) == 1 and fr.themes[0] in labels:
+            acc.setdefault((fr.agent, Relation(fr.relation), labels[fr.themes[0]]), []).append(fr.themes[0])
+    return {k: tuple(dict.fromkeys(v)) for k, v in acc.items() if len(set(v)) >= 2}
+
+
+def together(boxes: np.ndarray, aspect: float = A4_LANDSCAPE_ASPECT) -> bool:
+    """Whether boxes (canvas units, (n, 4)) stand together as one group: linked each to the group through
+    neighbours that overlap or are next to each other (the next_to predicate)."""
+    n = len(boxes)
+    linked = np.eye(n, dtype=bool)
+    for k in range(n):
+        beside = violation(Relation.NEXT_TO, boxes, [boxes[k]], aspect=aspect) <= 1e-9
+        ix = np.minimum(boxes[:, 0] + boxes[:, 2], boxes[k, 0] + boxes[k, 2]) - np.maximum(boxes[:, 0], boxes[k, 0])
+        iy = np.minimum(boxes[:, 1] + boxes[:, 3], boxes[k, 1] + boxes[k, 3]) - np.maximum(boxes[:, 1], boxes[k, 1])
+        linked[k] |= beside | ((ix > 0) & (iy > 0))
+    reached = linked[0].copy()
+    for _ in range(n):
+        reached = linked[reached].any(axis=0) | reached
+    return bool(reached.all())
+
+
+def union_box(boxes: np.ndarray) -> np.ndarray:
+    """The box around boxes ((n, 4), x y w h)."""
+    lo = boxes[:, :2].min(axis=0)
+    hi = (boxes[:, :2] + boxes[:, 2:]).max(axis=0)
+    return np.concatenate([lo, hi - lo])
 
 
 def carriers(ids: Collection[str], frames: Sequence[RelationFrame]) -> dict[str, str]:

@@ -14,6 +14,7 @@ from app.language.model import Relation
 from app.layout import A4_LANDSCAPE_ASPECT, plan_layout
 from app.layout.arrangement import room_needed, sibling_constraints, z_order
 from app.layout.drm import Constraint, scene_drm
+from app.layout.predicates import together
 from app.layout.sampler import PlacedObject
 from tests.layout.layout_helpers import describe
 
@@ -207,6 +208,18 @@ def test_what_a_carried_thing_is_beside_shares_its_support(support: str, beside:
     assert all(r.satisfied for r in lay.relations), lay.relations
     s_box, y_box = lay.object("s").box, lay.object("y").box
     assert s_box[1] - 0.05 * s_box[3] <= y_box[1] + y_box[3] <= s_box[1] + 0.5 * s_box[3]
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("agent", "kind", "n"), [("goat", "duck", 4), ("boy", "cat", 3), ("car", "person", 3)])
+def test_beside_a_group_the_group_stands_together_and_the_agent_beside_it(agent: str, kind: str, n: int,
+                                                                           seed: int) -> None:
+    # "a goat next to four ducks": the ducks stand together and the goat beside the group
+    ids = [f"{kind}_{k}" for k in range(1, n + 1)]
+    d = describe([("a", agent), *((i, kind) for i in ids)], [("a", Relation.NEXT_TO, (i,), 0) for i in ids])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    assert together(np.array([lay.object(i).box for i in ids]) * [A4_LANDSCAPE_ASPECT, 1, A4_LANDSCAPE_ASPECT, 1])
 
 
 def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:

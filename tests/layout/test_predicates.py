@@ -101,3 +101,20 @@ def test_an_object_hidden_behind_another_is_not_behind_it() -> None:
     small_theme = np.array([0.62, 0.55, 0.1, 0.2])
     big_front = np.array([0.5, 0.45, 0.4, 0.4])
     assert not holds(Relation.IN_FRONT_OF, big_front, [small_theme])
+
+
+def test_next_to_a_group_standing_together_is_judged_by_the_group() -> None:
+    # "a goat next to three ducks": the goat beside the first of three ducks standing side by side is next to the
+    # ducks (a viewer sees it beside the flock); the same ducks scattered over the canvas are judged one by one
+    def lay(duck_xs: list[float]) -> list[LayoutObject]:
+        goat = LayoutObject("goat", "goat", (0.05, 0.6, 0.15, 0.2), 1)
+        return [goat, *(LayoutObject(f"duck{k}", "duck", (x, 0.68, 0.08, 0.12), 2 + k) for k, x in enumerate(duck_xs))]
+
+    frames = [RelationFrame("goat", Relation.NEXT_TO, (f"duck{k}",)) for k in range(3)]
+    assert all(c.satisfied for c in check_relations(lay([0.21, 0.29, 0.37]), frames))
+    scattered = check_relations(lay([0.21, 0.55, 0.85]), frames)
+    assert [c.satisfied for c in scattered] == [True, False, False]
+    # a theme of another kind is no member: the goat beside a duck is not beside a cow far away
+    frames2 = [*frames, RelationFrame("goat", Relation.NEXT_TO, ("cow",))]
+    objs = [*lay([0.21, 0.29, 0.37]), LayoutObject("cow", "cow", (0.8, 0.55, 0.18, 0.25), 9)]
+    assert [c.satisfied for c in check_relations(objs, frames2)] == [True, True, True, False]
