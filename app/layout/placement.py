@@ -84,8 +84,8 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     constraints = [c for c in sd.constraints if c.agent not in absent and not absent.intersection(c.themes)]
     sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA)
     stacked = stack_constraints(constraints, sizes, {k: e.label.lower() for k, e in ents.items()})
-    if stacked:  # "a pizza on a plate on a table": the plate goes on the table
-        constraints = [*constraints, *stacked]
+    if stacked:  # "a pizza on a plate on a table": the plate goes on the table, the pizza on the plate
+        constraints = [*through_stacks(constraints, stacked), *stacked]
         sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA)
     after = support_first(constraints)
     order = dependency_order(sd.order, constraints, after) if stacked or after else list(sd.order)
@@ -175,10 +175,12 @@ def stack_constraints(constraints: Sequence[Constraint], sizes: dict[str, tuple[
     # beside it; "a cat on a sofa next to a lamp": the floor lamp does not fit on the sofa and stands by it)
     vertical = {c.agent for c in [*constraints, *out] if c.relation in VERTICAL}
     for c in constraints:
-        if c.relation not in (Relation.NEXT_TO, Relation.NEAR) or len(c.themes) != 1:
+        if c.relation not in (Relation.NEXT_TO, Relation.NEAR) or len(c.themes) != 1 or c.agent not in carriers_of:
             continue
         beside = c.themes[0]
-        for support, rel in carriers_of.get(c.agent, ()):
+        # the base of the stack ("a cat on a laptop on a desk next to a cup": the cup on the desk)
+        base = max(carriers_of[c.agent], key=lambda tr: sizes[tr[0]][0] * sizes[tr[0]][1])
+        for support, rel in (base,):
             if (beside in vertical or beside not in sizes or support == beside or labels.get(support, "") in RIDEABLE
                     or frozenset((beside, support)) in linked or reaches(support, beside)):
                 continue
@@ -189,6 +191,17 @@ def stack_constraints(constraints: Sequence[Constraint], sizes: dict[str, tuple[
                 linked.add(frozenset((beside, support)))
                 vertical.add(beside)
     return out
+
+
+def through_stacks(constraints: Sequence[Constraint], stacked: Sequence[Constraint]) -> list[Constraint]:
+    """The constraints without "A on C" where A is on or in B and B is put on C (:func:`stack_constraints`): A is
+    on C through B, as the check judges it (:func:`~app.layout.predicates.check_relations`), and placing it on
+    both would pull it down to C's top through B ("a cat on a laptop on a desk")."""
+    on_top = {(c.agent, c.themes[0]) for c in stacked if c.relation == Relation.ON}
+    carried = {(c.agent, c.themes[0]) for c in constraints if c.relation in CARRYING and len(c.themes) == 1}
+    return [c for c in constraints
+            if not (c.relation == Relation.ON and len(c.themes) == 1
+                    and any((c.agent, b) in carried and (b, c.themes[0]) in on_top for b, _ in on_top))]
 
 
 def support_first(constraints: Sequence[Constraint]) -> list[tuple[str, str]]:

@@ -30,6 +30,8 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
 - near: centre distance at most the sum of the two boxes' larger sides.
 - next_to / near several objects of one kind standing together ("a dog next to three sheep"): judged against
   the group's box (:func:`theme_groups`).
+- on through a stack: A is on C when it is on or in B, B is on C, and the text puts A on both ("a cat on a
+  laptop on a desk").
 - in: A's centre inside B's box, A's area smaller than B's. around: A's box contains B's centre and A's
   area is larger.
 - between: A's centre projects between B's and C's centres (0 <= t <= 1 along B->C) and lies within half
@@ -267,6 +269,17 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
         grounded = ~(aloft[ai] | aloft[ti])
         v = violation(rel, boxes[where], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect, grounded=grounded)
         ok[ks] = v <= 1e-9
+    # on, through what it rests on: "a cat on a laptop on a desk" is on the desk when it is on (or in) the laptop
+    # and the laptop on the desk, however thick the laptop is drawn
+    for k, fr in enumerate(frames):
+        if ok[k] or fr.relation != Relation.ON or fr.agent not in by_id or fr.themes[0] not in by_id:
+            continue
+        y = boxes[by_id[fr.themes[0]]]
+        ok[k] = any(
+            ok[j] and frames[j].relation in (Relation.ON, Relation.IN) and frames[j].agent == fr.agent
+            and frames[j].themes[0] != fr.themes[0]
+            and violation(Relation.ON, boxes[by_id[frames[j].themes[0]]], [y], aspect=aspect)[0] <= 1e-9
+            for j in range(len(frames)))
     return [RelationCheck(fr.agent, fr.relation.value, tuple(fr.themes), bool(ok[k])) for k, fr in enumerate(frames)]
 
 

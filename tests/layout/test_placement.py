@@ -198,6 +198,18 @@ def test_a_stack_given_as_one_objects_relations_is_stacked(thing: str, inner: st
 
 
 @pytest.mark.parametrize("seed", range(4))
+def test_on_a_thick_thing_on_a_support_rests_on_the_thick_thing(seed: int) -> None:
+    # "a dog on a suitcase on a bed": the dog lies on the suitcase's top, not pulled down to the bed's mattress
+    # through it; it is on the bed through the suitcase
+    d = describe([("dog", "dog"), ("case", "suitcase"), ("bed", "bed")],
+                 [("dog", Relation.ON, ("case",), 0), ("dog", Relation.ON, ("bed",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    dog, case = lay.object("dog").box, lay.object("case").box
+    assert abs(dog[1] + dog[3] - case[1]) <= 0.15 * case[3]
+
+
+@pytest.mark.parametrize("seed", range(4))
 @pytest.mark.parametrize(("support", "beside"), [("desk", "cup"), ("table", "bottle"), ("bed", "book")])
 def test_what_a_carried_thing_is_beside_shares_its_support(support: str, beside: str, seed: int) -> None:
     # "a laptop on a desk next to a cup": the cup goes on the desk too (it fits there); on the floor, the laptop

@@ -118,3 +118,17 @@ def test_next_to_a_group_standing_together_is_judged_by_the_group() -> None:
     frames2 = [*frames, RelationFrame("goat", Relation.NEXT_TO, ("cow",))]
     objs = [*lay([0.21, 0.29, 0.37]), LayoutObject("cow", "cow", (0.8, 0.55, 0.18, 0.25), 9)]
     assert [c.satisfied for c in check_relations(objs, frames2)] == [True, True, True, False]
+
+
+def test_on_holds_through_what_the_agent_rests_on() -> None:
+    # "a dog on a suitcase on a bed": the dog on top of a tall suitcase standing on the bed is on the bed too; on
+    # the suitcase alone (no dog on suitcase frame), or with the suitcase beside the bed, it is not
+    bed = LayoutObject("bed", "bed", (0.2, 0.55, 0.6, 0.3), 1)
+    suitcase = LayoutObject("case", "suitcase", (0.4, 0.25, 0.15, 0.32), 2)
+    dog = LayoutObject("dog", "dog", (0.41, 0.1, 0.12, 0.15), 3)
+    on_both = [RelationFrame("dog", Relation.ON, ("case",)), RelationFrame("dog", Relation.ON, ("bed",))]
+    assert [c.satisfied for c in check_relations([bed, suitcase, dog], on_both)] == [True, True]
+    assert not check_relations([bed, suitcase, dog], on_both[1:])[0].satisfied
+    apart = LayoutObject("case", "suitcase", (0.9, 0.53, 0.15, 0.32), 2)
+    dog_apart = LayoutObject("dog", "dog", (0.91, 0.38, 0.12, 0.15), 3)
+    assert [c.satisfied for c in check_relations([bed, apart, dog_apart], on_both)] == [True, False]
