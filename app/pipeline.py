@@ -109,7 +109,7 @@ def fidelity_report(description: Description, lay: Layout, scene: Scene) -> Fide
         if absent:
             why: str | None = "not drawn: no picture of " + ", ".join(repr(a) for a in absent)
         elif not check.satisfied:
-            why = "the layout could not place it together with the other relations"
+            why = check.why or "the layout could not place it together with the other relations"
         elif hidden:
             why = "holds in the layout, but mostly hidden: " + ", ".join(hidden)
         else:

@@ -24,6 +24,8 @@ class RelationRecord(BaseModel):
     satisfied: bool = Field(description="Whether the layout satisfies the relation, by the placement's predicate.")
     themes: list[str] | None = Field(default=None, exclude_if=lambda v: v is None,
                                      description="Both themes of 'between' (absent otherwise).")
+    why: str | None = Field(default=None, exclude_if=lambda v: v is None,
+                            description="Why an unsatisfied relation could not hold (absent when satisfied).")
 
 
 class LayoutRecord(BaseModel):

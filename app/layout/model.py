@@ -51,11 +51,12 @@ class RelationCheck:
     relation: str
     themes: tuple[str, ...]
     satisfied: bool
+    why: str | None = None  # for an unsatisfied relation: why it could not hold (app.layout.predicates.why_unmet)
 
     def record(self) -> RelationRecord:
         both = list(self.themes) if len(self.themes) > 1 else None  # 'between' names two themes
         return RelationRecord(agent=self.agent, relation=Relation(self.relation), theme=self.themes[0],
-                              satisfied=bool(self.satisfied), themes=both)
+                              satisfied=bool(self.satisfied), themes=both, why=self.why)
 
     def to_dict(self) -> dict[str, object]:
         return self.record().model_dump(mode="json")

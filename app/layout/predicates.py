@@ -280,7 +280,42 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
             and frames[j].themes[0] != fr.themes[0]
             and violation(Relation.ON, boxes[by_id[frames[j].themes[0]]], [y], aspect=aspect)[0] <= 1e-9
             for j in range(len(frames)))
-    return [RelationCheck(fr.agent, fr.relation.value, tuple(fr.themes), bool(ok[k])) for k, fr in enumerate(frames)]
+    return [RelationCheck(fr.agent, fr.relation.value, tuple(fr.themes), bool(ok[k]),
+                          None if ok[k] else why_unmet(k, frames, labels)) for k, fr in enumerate(frames)]
+
+
+def _said(fr: RelationFrame, labels: dict[str, str]) -> str:
+    themes = " and ".join(labels.get(t, t) for t in fr.themes)
+    return f"{labels.get(fr.agent, fr.agent)} {Relation(fr.relation).value.replace('_', ' ')} {themes}"
+
+
+def why_unmet(k: int, frames: Sequence[RelationFrame], labels: dict[str, str]) -> str:
+    """Why frame ``k`` does not hold in the layout, for the fidelity report: an object it names was not laid out;
+    it cannot hold together with another relation of the same two objects ("a man in an oven" and "the oven next
+    to the man"); its agent is on / in several things that are not on each other ("sprinkles on three donuts"); or
+    no place was found for the agent where it holds together with its other relations (named), or on its own."""
+    fr = frames[k]
+    missing = [x for x in (fr.agent, *fr.themes) if x not in labels]
+    if missing:
+        return "names an object that is not laid out: " + ", ".join(missing)
+    pair = {fr.agent, *fr.themes}
+    same_pair = [j for j, other in enumerate(frames) if j != k and {other.agent, *other.themes} == pair
+                 and other.relation != fr.relation]
+    if same_pair:
+        return "cannot hold together with " + "; ".join(dict.fromkeys(f"'{_said(frames[j], labels)}'"
+                                                                     for j in same_pair))
+    if fr.relation in (Relation.ON, Relation.IN):
+        carriers_all = [j for j, other in enumerate(frames)
+                        if other.agent == fr.agent and other.relation == fr.relation]
+        if len(carriers_all) > 1:  # stacked carriers hold through the stack: these are apart
+            n = len(carriers_all)
+            return (f"one {labels[fr.agent]} cannot be {Relation(fr.relation).value} {n} things that are not "
+                    f"{Relation(fr.relation).value} each other")
+    others = [j for j, other in enumerate(frames) if j != k and fr.agent in (other.agent, *other.themes)]
+    if others:
+        return "no place found where it holds together with " + "; ".join(
+            dict.fromkeys(f"'{_said(frames[j], labels)}'" for j in others))
+    return "no place found for it on the canvas at these sizes"
 
 
 _DEPTH = frozenset({Relation.IN_FRONT_OF, Relation.BEHIND})

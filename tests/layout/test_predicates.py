@@ -132,3 +132,21 @@ def test_on_holds_through_what_the_agent_rests_on() -> None:
     apart = LayoutObject("case", "suitcase", (0.9, 0.53, 0.15, 0.32), 2)
     dog_apart = LayoutObject("dog", "dog", (0.91, 0.38, 0.12, 0.15), 3)
     assert [c.satisfied for c in check_relations([bed, apart, dog_apart], on_both)] == [True, False]
+
+
+def test_an_unmet_relation_says_why() -> None:
+    # the check names what stands in the way: another relation of the same pair, several carriers apart, or the
+    # agent's other relations; a satisfied relation carries no reason
+    cup = LayoutObject("cup", "cup", (0.1, 0.5, 0.1, 0.1), 2)
+    box_a = LayoutObject("box", "box", (0.5, 0.5, 0.3, 0.3), 1)
+    box_b = LayoutObject("crate", "crate", (0.05, 0.55, 0.2, 0.3), 1)
+    checks = check_relations([cup, box_a], [RelationFrame("cup", Relation.IN, ("box",)),
+                                            RelationFrame("cup", Relation.NEXT_TO, ("box",))])
+    assert not checks[0].satisfied and checks[0].why == "cannot hold together with 'cup next to box'"
+    checks = check_relations([cup, box_a, box_b], [RelationFrame("cup", Relation.ON, ("box",)),
+                                                   RelationFrame("cup", Relation.ON, ("crate",))])
+    assert checks[0].why == "one cup cannot be on 2 things that are not on each other"
+    assert checks[1].satisfied and checks[1].why is None
+    alone = check_relations([cup, box_a], [RelationFrame("cup", Relation.ABOVE, ("box",))])
+    assert alone[0].why == "no place found for it on the canvas at these sizes"
+    assert "why" not in alone[0].to_dict() or alone[0].to_dict()["why"] == alone[0].why
