@@ -81,6 +81,8 @@ CLOSE = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.ON, Relation.IN, Re
 #: X r node with r here means node shares X's support or side relations: beside it ("next to a bottle"), or
 #: carrying it ("on a blanket [on a bed]").
 CARRIES = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.ON, Relation.IN})
+#: Side relations: what is under a thing is beside what the thing is beside.
+SIDEWAYS = frozenset({Relation.LEFT_OF, Relation.RIGHT_OF, Relation.NEXT_TO, Relation.NEAR})
 #: Relations an object beside X inherits from X: a shared support, side or depth ("on the table", "left of the
 #: tree"; what X rides goes in front of the house with X).
 INHERITED = frozenset({Relation.ON, Relation.IN, Relation.UNDER, Relation.LEFT_OF, Relation.RIGHT_OF, Relation.ABOVE,
@@ -118,6 +120,12 @@ def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: di
                     carried = rel in (Relation.ON, Relation.IN)
                     if carried and node_size is not None and not _fits_on(node_size, placed[t]):
                         rel = Relation.NEAR  # a floor lamp beside a cat on a sofa stands by the sofa, not on it
+                    if (rel == Relation.UNDER and c2.relation in SIDEWAYS and node_size is not None
+                            and not _fits_beneath(node_size, placed[t])):
+                        rel = INVERSE[c2.relation]  # a table beside a cat under a chair stands beside the chair
+                    if c2.relation == Relation.UNDER and c1.relation in SIDEWAYS:
+                        rel = c1.relation  # X under node and beside t: node is beside t ("a cat under a chair next
+                        # to a table": the chair next to the table, not over it)
                     if c1.relation == Relation.ON and placed[t].label.lower() in RIDEABLE and c2.relation in LATERAL:
                         rel = c2.relation  # X rides t and is beside node: node is beside t, not on it
                     if c1.relation == Relation.ON and c2.relation in (Relation.IN_FRONT_OF, Relation.BEHIND):
@@ -131,10 +139,16 @@ def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: di
                         # horse next to a tree": the horse is next to the tree)
                     out.append(Constraint(node, rel, (t,), -1))
                 elif c1.relation in CLOSE and c2.relation in INVERSE:  # X close to t: t is where X is
-                    rel = (INVERSE[c2.relation] if c1.relation in CARRIES and c2.relation in INHERITED
-                           else Relation.NEAR)
+                    rel = (INVERSE[c2.relation] if (c1.relation in CARRIES and c2.relation in INHERITED)
+                           or (c1.relation == Relation.UNDER and c2.relation in SIDEWAYS) else Relation.NEAR)
                     out.append(Constraint(node, rel, (t,), -1))
     return out
+
+
+def _fits_beneath(size: tuple[float, float], theme: PlacedObject) -> bool:
+    """Whether an object of ``size`` (w, h) goes beneath ``theme`` (narrower, and lower than its room beneath)."""
+    room = ROOM_BENEATH.get(theme.label.lower(), 0.6)
+    return size[0] <= theme.box[2] and size[1] <= room * theme.box[3]
 
 
 def _fits_on(size: tuple[float, float], support: PlacedObject) -> bool:

@@ -234,6 +234,17 @@ def test_beside_a_group_the_group_stands_together_and_the_agent_beside_it(agent:
     assert together(np.array([lay.object(i).box for i in ids]) * [A4_LANDSCAPE_ASPECT, 1, A4_LANDSCAPE_ASPECT, 1])
 
 
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("low", "over", "beside"), [("cat", "chair", "table"), ("dog", "bench", "sofa"),
+                                                     ("ball", "chair", "bed")])
+def test_under_one_thing_and_beside_another(low: str, over: str, beside: str, seed: int) -> None:
+    # "a cat under a chair next to a table": the table, too big to go under the chair too, stands beside the chair
+    d = describe([("a", low), ("o", over), ("b", beside)],
+                 [("a", Relation.UNDER, ("o",), 0), ("a", Relation.NEXT_TO, ("b",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+
+
 def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
     lay = plan_layout(dog_sofa_chair, seed=0, has_asset=lambda label: label != "sofa")
     assert lay.missing_assets == ["sofa_1"]
