@@ -130,10 +130,10 @@ def sibling_constraints(node: str, constraints: Sequence[Constraint], placed: di
                         rel = c2.relation  # X rides t and is beside node: node is beside t, not on it
                     if c1.relation == Relation.ON and c2.relation in (Relation.IN_FRONT_OF, Relation.BEHIND):
                         rel = INVERSE[c2.relation]  # X on t in front of node: node is behind t, X's carrier
-                    if (c1.relation == c2.relation and c1.relation in (Relation.NEXT_TO, Relation.NEAR)
+                    if (c1.relation == c2.relation and c1.relation in (Relation.NEXT_TO, Relation.NEAR, Relation.ON)
                             and placed[t].label.lower() == node_label):
-                        rel = Relation.NEXT_TO  # X beside node and t of one kind: they stand together, a group X
-                        # is beside ("a horse next to three sheep": the sheep side by side)
+                        rel = Relation.NEXT_TO  # X beside / on node and t of one kind: they stand together, a group
+                        # X is beside or on ("a horse next to three sheep": the sheep side by side; "on rocks")
                     if c2.relation == Relation.ON and node_label in RIDEABLE and c1.relation in LATERAL:
                         rel = c1.relation  # X rides / sits in node: node is beside t as X is ("a man riding a
                         # horse next to a tree": the horse is next to the tree)

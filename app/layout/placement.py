@@ -165,7 +165,8 @@ def stack_constraints(constraints: Sequence[Constraint], sizes: dict[str, tuple[
             continue
         by_size = sorted(dict(carried_by).items(), key=lambda tr: sizes[tr[0]][0] * sizes[tr[0]][1])
         for (small, _), (large, rel) in itertools.pairwise(by_size):
-            if frozenset((small, large)) in linked or reaches(large, small):
+            # carriers of one kind are a group side by side ("a bear on rocks"), not a stack
+            if labels.get(small) == labels.get(large) or frozenset((small, large)) in linked or reaches(large, small):
                 continue
             out.append(Constraint(small, rel, (large,), -1))
             depends.setdefault(small, set()).add(large)
@@ -487,9 +488,9 @@ class PlacementPlan:
 
 def group_constraints(constraints: Sequence[Constraint], placed: dict[str, PlacedObject], aspect: float
                       ) -> tuple[list[Constraint], dict[str, PlacedObject]]:
-    """An agent's next_to / near constraints to two or more placed objects of one kind that stand together, as one
-    constraint to the group's box (:func:`~app.layout.predicates.theme_groups`, as the check judges them: "a
-    horse next to three sheep" stands beside the flock), with the group boxes as placed objects to add."""
+    """An agent's next_to / near / on constraints to two or more placed objects of one kind that stand together,
+    as one constraint to the group's box (:func:`~app.layout.predicates.theme_groups`, as the check judges them:
+    "a horse next to three sheep" stands beside the flock), with the group boxes as placed objects to add."""
     by_kind: dict[tuple[Relation, str], list[Constraint]] = {}
     for c in constraints:
         if c.relation in GROUPED and len(c.themes) == 1 and c.themes[0] in placed:

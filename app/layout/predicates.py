@@ -28,8 +28,8 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
 - next_to: beside B within 45 degrees of horizontal, the gap between the boxes at most half the larger
   width, and not overlapping by more than a quarter of the smaller width.
 - near: centre distance at most the sum of the two boxes' larger sides.
-- next_to / near several objects of one kind standing together ("a dog next to three sheep"): judged against
-  the group's box (:func:`theme_groups`).
+- next_to / near / on several objects of one kind standing together ("a dog next to three sheep", "a bear on
+  rocks"): judged against the group's box (:func:`theme_groups`).
 - on through a stack: A is on C when it is on or in B, B is on C, and the text puts A on both ("a cat on a
   laptop on a desk").
 - in: A's centre inside B's box, A's area smaller than B's. around: A's box contains B's centre and A's
@@ -319,16 +319,18 @@ def why_unmet(k: int, frames: Sequence[RelationFrame], labels: dict[str, str]) -
 
 
 _DEPTH = frozenset({Relation.IN_FRONT_OF, Relation.BEHIND})
-#: Relations judged against a group as a whole: an agent beside several objects of one kind standing together.
-GROUPED = frozenset({Relation.NEXT_TO, Relation.NEAR})
+#: Relations judged against a group as a whole: an agent beside or on several objects of one kind standing
+#: together ("a horse next to three sheep", "a bear standing on rocks").
+GROUPED = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.ON})
 
 
 def theme_groups(frames: Sequence[RelationFrame], labels: dict[str, str]) -> dict[tuple[str, Relation, str],
                                                                                  tuple[str, ...]]:
-    """(agent, relation, label) -> the objects of that label the agent is next to / near, where there are two or
-    more ("a dog next to a group of people": dog next to person 1, 2 and 3). A viewer judges the dog by the group:
-    it is next to the people when it stands beside them, though not beside the farthest of them; the group must
-    stand together (:func:`together`) for that. Placement places the agent by the same rule."""
+    """(agent, relation, label) -> the objects of that label the agent is next to / near / on, where there are two
+    or more ("a dog next to a group of people": dog next to person 1, 2 and 3; "a bear on rocks"). A viewer judges
+    the dog by the group: it is next to the people when it stands beside them, though not beside the farthest of
+    them, and the bear is on the rocks when it stands on them side by side; the group must stand together
+    (:func:`together`) for that. Placement places the agent by the same rule."""
     acc: dict[tuple[str, Relation, str], list[str]] = {}
     for fr in frames:
         if Relation(fr.relation) in GROUPED and len(fr.themes) == 1 and fr.themes[0] in labels:

@@ -14,6 +14,7 @@ from app.language.model import Relation
 from app.layout import A4_LANDSCAPE_ASPECT, plan_layout
 from app.layout.arrangement import room_needed, sibling_constraints, z_order
 from app.layout.drm import Constraint, scene_drm
+from app.layout.placement import ground_band
 from app.layout.predicates import together
 from app.layout.sampler import PlacedObject
 from tests.layout.layout_helpers import describe
@@ -243,6 +244,21 @@ def test_under_one_thing_and_beside_another(low: str, over: str, beside: str, se
                  [("a", Relation.UNDER, ("o",), 0), ("a", Relation.NEXT_TO, ("b",), 0)])
     lay = plan_layout(d, seed=seed)
     assert all(r.satisfied for r in lay.relations), lay.relations
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("agent", "kind"), [("goat", "rock"), ("cat", "box"), ("boy", "bench")])
+def test_on_several_things_of_one_kind_stands_on_the_group(agent: str, kind: str, seed: int) -> None:
+    # "a goat standing on rocks": the rocks lie side by side on the ground, the goat on them; carriers of one kind
+    # are a group, not a stack (no rock floats on another)
+    d = describe([("a", agent), ("r1", kind), ("r2", kind)],
+                 [("a", Relation.ON, ("r1",), 0), ("a", Relation.ON, ("r2",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    top, _, bottom = ground_band(lay.context, kind)
+    for r in ("r1", "r2"):
+        x, y, w, h = lay.object(r).box
+        assert top - 1e-6 <= y + h <= bottom + 1e-6
 
 
 def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
