@@ -14,13 +14,16 @@ above / under something leave the band.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import heapq
+import itertools
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from app.errors import SketchbotInputError
-from app.language.model import Description, Entity, Relation
+from app.language.model import Description, Entity, Relation, RelationFrame
 from app.language.relations import is_holding
 from app.layout.arrangement import (
     centre_horizontally,
@@ -34,13 +37,23 @@ from app.layout.arrangement import (
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
+from app.layout.kinds import RIDEABLE, SUPPORT_DEPTH
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
-from app.layout.predicates import MAX_COVERED, carriers, check_relations, visible_shares
+from app.layout.predicates import (
+    GROUPED,
+    MAX_COVERED,
+    carriers,
+    check_relations,
+    together,
+    union_box,
+    violation,
+    visible_shares,
+)
 from app.layout.priors import SpatialPriors, box_target
 from app.layout.proposals import overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
 from app.layout.sampler import MAX_OTHERS_OVERLAP, PlacedObject, PlacementParams, PlacementRequest, place_one
-from app.layout.sizing import SIZE_GAMMA, object_sizes
+from app.layout.sizing import MIN_VISIBLE_SIDE, SIZE_GAMMA, STACK_FILL, object_sizes
 
 # VERTICAL and ground_band are read from here by tests/test_gallery.py
 __all__ = ["VERTICAL", "PlacementParams", "ground_band", "plan_layout"]
@@ -69,7 +82,13 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     missing = [e.id for e in description.entities if has_asset is not None and not has_asset(e.label)]
     absent = set(missing)
     constraints = [c for c in sd.constraints if c.agent not in absent and not absent.intersection(c.themes)]
-    sizes = object_sizes(description.entities, constraints, priors, aspect, params.max_ground_height)
+    sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA)
+    stacked = stack_constraints(constraints, sizes, {k: e.label.lower() for k, e in ents.items()})
+    if stacked:  # "a pizza on a plate on a table": the plate goes on the table, the pizza on the plate
+        constraints = [*through_stacks(constraints, stacked), *stacked]
+        sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA)
+    after = support_first(constraints)
+    order = dependency_order(sd.order, constraints, after) if stacked or after else list(sd.order)
     by_agent: dict[str, list[Constraint]] = {}
     related: dict[str, set[str]] = {e: set() for e in ents}
     for c in constraints:
@@ -97,11 +116,202 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
         if fr.relation == Relation.ON and fr.verb and fr.verb.lower().startswith("stand"):
             standing.setdefault(fr.agent, set()).update(fr.themes)
     base = PlacementPlan(ents, constraints, sizes, by_agent, related, low_sky, lifted, standing, context,
-                         frozenset(absent), sd.order, held, carriers(ents, description.frames))
+                         frozenset(absent), order, held, carriers(ents, description.frames),
+                         [c for c in sd.constraints if c not in constraints])
     objects, checks = _place_with_retries(base, description, priors, aspect, seed, params)
     return Layout(text=description.text, context=context, objects=objects, relations=checks, aspect=aspect,
                   drm=sd.drm[1:, 1:].copy(), order=[n for n in sd.order if n != CONTEXT_NODE], context_scores=scores,
                   seed=seed, drm_nodes=list(sd.nodes[1:]), context_drm=sd.drm, missing_assets=missing)
+
+
+#: Relations that carry their agent: "X on / in T".
+CARRYING = frozenset({Relation.ON, Relation.IN})
+
+
+def stack_constraints(constraints: Sequence[Constraint], sizes: dict[str, tuple[float, float]],
+                      labels: dict[str, str]) -> list[Constraint]:
+    """The supports of a stack the language stage gives as one object's relations: "a pizza on a plate on a
+    table" reads as pizza on plate and pizza on table, "a bottle in a bucket on a table" as bottle in bucket and
+    bottle on table. Both hold only when the smaller carrier rests on (or is in) the larger, as the viewer sees
+    it; placed apart, no position of the pizza is on both. So each of an object's carriers is put on the next
+    larger one, by the relation the object has to that one (on the table: on; in the room: in), unless the two
+    are related already or it would close a dependency cycle. Likewise what a carried object is beside goes on
+    its support when it fits there. These constraints place; the check judges the frames only."""
+    carriers_of: dict[str, list[tuple[str, Relation]]] = {}
+    for c in constraints:
+        if c.relation in CARRYING and len(c.themes) == 1 and c.themes[0] in sizes:
+            carriers_of.setdefault(c.agent, []).append((c.themes[0], c.relation))
+    depends: dict[str, set[str]] = {}
+    linked: set[frozenset[str]] = set()
+    for c in constraints:
+        for t in c.themes:
+            depends.setdefault(c.agent, set()).add(t)
+            linked.add(frozenset((c.agent, t)))
+
+    def reaches(a: str, b: str) -> bool:  # a depends (transitively) on b
+        todo, seen = [a], {a}
+        while todo:
+            for n in depends.get(todo.pop(), ()):
+                if n == b:
+                    return True
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
+        return False
+
+    out: list[Constraint] = []
+    for _, carried_by in carriers_of.items():
+        if len(carried_by) < 2:
+            continue
+        by_size = sorted(dict(carried_by).items(), key=lambda tr: sizes[tr[0]][0] * sizes[tr[0]][1])
+        for (small, _), (large, rel) in itertools.pairwise(by_size):
+            # carriers of one kind are a group side by side ("a bear on rocks"), not a stack
+            if labels.get(small) == labels.get(large) or frozenset((small, large)) in linked or reaches(large, small):
+                continue
+            out.append(Constraint(small, rel, (large,), -1))
+            depends.setdefault(small, set()).add(large)
+            linked.add(frozenset((small, large)))
+    # what a carried object is beside shares its support when it fits there and nothing else holds it up ("a
+    # pizza on a table next to a glass": the glass on the table, not on the floor where the pizza cannot be
+    # beside it; "a cat on a sofa next to a lamp": the floor lamp does not fit on the sofa and stands by it)
+    vertical = {c.agent for c in [*constraints, *out] if c.relation in VERTICAL}
+    for c in constraints:
+        if c.relation not in (Relation.NEXT_TO, Relation.NEAR) or len(c.themes) != 1 or c.agent not in carriers_of:
+            continue
+        beside = c.themes[0]
+        # the base of the stack ("a cat on a laptop on a desk next to a cup": the cup on the desk)
+        base = max(carriers_of[c.agent], key=lambda tr: sizes[tr[0]][0] * sizes[tr[0]][1])
+        for support, rel in (base,):
+            if (beside in vertical or beside not in sizes or support == beside or labels.get(support, "") in RIDEABLE
+                    or frozenset((beside, support)) in linked or reaches(support, beside)):
+                continue
+            (w, h), (ws, hs) = sizes[beside], sizes[support]
+            if w <= ws and h <= 0.8 * hs:  # it fits on the support (arrangement's rule for the soft relation)
+                out.append(Constraint(beside, rel, (support,), -1))
+                depends.setdefault(beside, set()).add(support)
+                linked.add(frozenset((beside, support)))
+                vertical.add(beside)
+    return out
+
+
+def through_stacks(constraints: Sequence[Constraint], stacked: Sequence[Constraint]) -> list[Constraint]:
+    """The constraints without "A on C" where A is on or in B and B is put on C (:func:`stack_constraints`): A is
+    on C through B, as the check judges it (:func:`~app.layout.predicates.check_relations`), and placing it on
+    both would pull it down to C's top through B ("a cat on a laptop on a desk")."""
+    on_top = {(c.agent, c.themes[0]) for c in stacked if c.relation == Relation.ON}
+    carried = {(c.agent, c.themes[0]) for c in constraints if c.relation in CARRYING and len(c.themes) == 1}
+    return [c for c in constraints
+            if not (c.relation == Relation.ON and len(c.themes) == 1
+                    and any((c.agent, b) in carried and (b, c.themes[0]) in on_top for b, _ in on_top))]
+
+
+def support_first(constraints: Sequence[Constraint]) -> list[tuple[str, str]]:
+    """(y, c) pairs: y is placed after c. What an object carried by c is beside ("a pizza on a table next to a
+    glass") is placed after c, so that it can join it there (the soft relations of
+    :func:`~app.layout.arrangement.sibling_constraints` put the glass on the table when it fits; placed first, the
+    glass stands on the floor and the table could only be under it)."""
+    carried: dict[str, list[str]] = {}
+    for c in constraints:
+        if c.relation in CARRYING and len(c.themes) == 1:
+            carried.setdefault(c.agent, []).append(c.themes[0])
+    out = []
+    for c in constraints:
+        if c.relation in (Relation.NEXT_TO, Relation.NEAR) and len(c.themes) == 1:
+            out += [(c.themes[0], carrier) for carrier in carried.get(c.agent, ()) if carrier != c.themes[0]]
+    return out
+
+
+def dependency_order(order: Sequence[str], constraints: Sequence[Constraint],
+                     after: Sequence[tuple[str, str]] = ()) -> list[str]:
+    """``order`` changed as little as the constraints need: every agent after its themes, and each y of ``after``
+    after its c where that closes no cycle; ties in ``order``'s order (the DRM order of eq. 4.4 already is such
+    an order for the frames' constraints)."""
+    rank = {n: k for k, n in enumerate(order)}
+    needs: dict[str, set[str]] = {n: set() for n in order}
+    for c in constraints:
+        if c.agent in needs:
+            needs[c.agent].update(t for t in c.themes if t in needs)
+
+    def reaches(a: str, b: str) -> bool:  # a is placed after b already
+        todo, seen = [a], {a}
+        while todo:
+            for n in needs[todo.pop()]:
+                if n == b:
+                    return True
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
+        return False
+
+    for y, c in after:
+        if y in needs and c in needs and y != c and not reaches(c, y):
+            needs[y].add(c)
+    out: list[str] = []
+    ready = [(rank[n], n) for n, d in needs.items() if not d]
+    heapq.heapify(ready)
+    users: dict[str, list[str]] = {}
+    for n, d in needs.items():
+        for t in d:
+            users.setdefault(t, []).append(n)
+    while ready:
+        _, n = heapq.heappop(ready)
+        out.append(n)
+        for u in users.get(n, ()):
+            needs[u].discard(n)
+            if not needs[u]:
+                heapq.heappush(ready, (rank[u], u))
+    return out if len(out) == len(order) else list(order)  # a cycle (cannot happen): the order as it was
+
+
+#: What rests side by side on one support needs this share of the sum of its widths on the support's top: the
+#: first load placed goes near the middle (the sampler's pull), and the others need room on either side of it.
+LOAD_ROW_SHARE = 1.5
+#: The stack of a support and its loads fits between the canvas top (less the edge margin) and the highest ground
+#: line of the contexts.
+STACK_HEIGHT = STACK_FILL
+
+
+def _sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], priors: SpatialPriors, aspect: float,
+           max_ground_height: float, gamma: float) -> dict[str, tuple[float, float]]:
+    """:func:`object_sizes`, then every support made wide enough for all that rests on it (:func:`carry_loads`)."""
+    sizes = object_sizes(entities, constraints, priors, aspect, max_ground_height, gamma)
+    return carry_loads(sizes, constraints, {e.id: e.label for e in entities}, priors, aspect)
+
+
+def carry_loads(sizes: dict[str, tuple[float, float]], constraints: Sequence[Constraint], labels: dict[str, str],
+                priors: SpatialPriors, aspect: float) -> dict[str, tuple[float, float]]:
+    """Sizes where a support carries all its loads side by side ("three horses next to each other on a shelf",
+    "two men on a hill"): :func:`object_sizes` scales a support to each load on its own, so two loads wider
+    together than their support have no place where both centres are over it and neither hides the other. The
+    support grows (as an odd support does: its width within the canvas, its height at most 0.6 of it) and the
+    loads shrink as little as they can so that the support with its loads on top still fits the canvas height,
+    never below recognisable; what still does not fit is reported by the check."""
+    loads: dict[str, list[str]] = {}
+    for c in constraints:
+        if c.relation == Relation.ON and len(c.themes) == 1 and c.agent in sizes and c.themes[0] in sizes:
+            loads.setdefault(c.themes[0], [])
+            if c.agent not in loads[c.themes[0]]:
+                loads[c.themes[0]].append(c.agent)
+    out = dict(sizes)
+    for support, on in loads.items():
+        if len(on) < 2 or priors.is_sky(labels.get(support, "")):
+            continue
+        wb, hb = out[support]
+        need = LOAD_ROW_SHARE * sum(out[a][0] for a in on)
+        if need <= wb:
+            continue
+        tallest = max(out[a][1] for a in on)
+        # the largest load scale s at which a support grown f = need s / wb times carries them: the grown support
+        # within the canvas (its width, 0.6 of its height) and the support with its loads on top no taller than
+        # STACK_HEIGHT; a load is not shrunk below recognisable (MIN_VISIBLE_SIDE)
+        s = min(1.0, STACK_HEIGHT / (hb * need / wb + tallest), min(0.95 * aspect, 0.6 * wb / hb) / need)
+        smallest = min(math.sqrt(out[a][0] * out[a][1]) for a in on)
+        s = max(min(1.0, MIN_VISIBLE_SIDE / smallest), s)
+        f = min(max(1.0, need * s / wb), 0.95 * aspect / wb, max(1.0, 0.6 / hb))
+        out[support] = (wb * f, hb * f)
+        for a in on:
+            out[a] = (out[a][0] * s, out[a][1] * s)
+    return out
 
 
 def _place_with_retries(base: PlacementPlan, description: Description, priors: SpatialPriors, aspect: float,
@@ -121,8 +331,8 @@ def _place_with_retries(base: PlacementPlan, description: Description, priors: S
         plan = base
         if gamma != SIZE_GAMMA:  # sizes closer together: a pair of flip flops beside a surfboard stands level
             if compressed is None:
-                compressed = replace(base, sizes=object_sizes(description.entities, base.constraints, priors,
-                                                              aspect, params.max_ground_height, gamma))
+                compressed = replace(base, sizes=_sizes(description.entities, base.constraints, priors, aspect,
+                                                        params.max_ground_height, gamma))
             plan = compressed
         objects = plan.scaled(scale).place(description, priors, aspect, rng, params)
         checks = check_relations(objects, description.frames, aspect=aspect)
@@ -201,6 +411,7 @@ class PlacementPlan:
     order: list[str]
     held: dict[str, tuple[str, bool]]
     carriers: dict[str, str]
+    unseen_constraints: list[Constraint]  # the constraints naming an object without a picture
 
     def scaled(self, factor: float) -> PlacementPlan:
         """The same plan with every object ``factor`` times its size (1 = as is)."""
@@ -247,15 +458,144 @@ class PlacementPlan:
             if node in self.held and self.held[node][0] in placed:
                 holder = (placed[self.held[node][0]].box, self.held[node][1])
                 rel = rel | {self.held[node][0]}  # a held thing overlaps its holder's hand
-            request = PlacementRequest(e.label, w, h, by_agent.get(node, []), frozenset(rel), room[node], soft,
+            # beside a group standing together: beside the group's box, as the check judges it
+            cons, groups = group_constraints(by_agent.get(node, []), others, aspect)
+            others, rel = {**others, **groups}, rel | set(groups)
+            request = PlacementRequest(e.label, w, h, cons, frozenset(rel), room[node], soft,
                                        ground_band(context, e.label), frozenset(standing.get(node, ())),
                                        node in low_sky, clear, node in lifted, holder, self.carriers.get(node),
                                        box_target(priors, node, constraints, {k: v.label for k, v in ents.items()}))
+            if node in absent:  # fitted to the drawn objects once they are all placed (below)
+                continue
             box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
             placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
+        for node in self.order:  # objects without a picture go where their relations put them, moving nothing
+            if node in absent:
+                e = ents[node]
+                box = fit_unseen(node, e.label, sizes[node], description.frames, placed, aspect, rng, self.carriers)
+                if box is None:  # related to nothing placed: where the sampler puts a free object
+                    request = PlacementRequest(e.label, *sizes[node], band=ground_band(context, e.label))
+                    box = place_one(request, placed, priors=priors, aspect=aspect, rng=rng, params=params)
+                placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         centre_horizontally(placed, aspect, frozenset(absent))
-        z = z_order(placed, constraints, [(thing, holder) for thing, (holder, _) in self.held.items()])
+        # the drawn objects' drawing order first; an object without a picture slots in where its relations say
+        z = z_order({k: placed[k] for k in self.order if k in placed}, [*constraints, *self.unseen_constraints],
+                    [(thing, holder) for thing, (holder, _) in self.held.items()])
         flips = facing_flips(placed, description.frames, priors)
         objects = [LayoutObject(id=e.id, label=e.label, box=to_norm(placed[e.id].box, aspect), z=z[e.id],
                                 flip=flips[e.id], properties=tuple(e.properties)) for e in description.entities]
         return objects
+
+
+def group_constraints(constraints: Sequence[Constraint], placed: dict[str, PlacedObject], aspect: float
+                      ) -> tuple[list[Constraint], dict[str, PlacedObject]]:
+    """An agent's next_to / near / on constraints to two or more placed objects of one kind that stand together,
+    as one constraint to the group's box (:func:`~app.layout.predicates.theme_groups`, as the check judges them:
+    "a horse next to three sheep" stands beside the flock), with the group boxes as placed objects to add."""
+    by_kind: dict[tuple[Relation, str], list[Constraint]] = {}
+    for c in constraints:
+        if c.relation in GROUPED and len(c.themes) == 1 and c.themes[0] in placed:
+            by_kind.setdefault((c.relation, placed[c.themes[0]].label), []).append(c)
+    out, groups = list(constraints), {}
+    for (rel, label), cs in by_kind.items():
+        members = list(dict.fromkeys(c.themes[0] for c in cs))
+        boxes = np.array([placed[m].box for m in members])
+        if len(members) < 2 or not together(boxes, aspect):
+            continue
+        gid = "group of " + ", ".join(members)
+        groups[gid] = PlacedObject(gid, label, union_box(boxes), placed[members[0]].sky)
+        out = [c for c in out if c not in cs] + [Constraint(cs[0].agent, rel, (gid,), cs[0].frame)]
+    return out, groups
+
+
+#: Scales of an unseen object's own size tried by :func:`fit_unseen` (it is not drawn: only its relations count).
+UNSEEN_SCALES = (0.15, 0.25, 0.4, 0.6, 0.8, 1.0, 1.3, 1.7, 2.2, 3.0)
+
+
+def fit_unseen(node: str, label: str, size: tuple[float, float], frames: Sequence[RelationFrame],
+               placed: dict[str, PlacedObject], aspect: float, rng: np.random.Generator,
+               carried_by: dict[str, str] | None = None) -> np.ndarray | None:
+    """The box (canvas units) of an object the library has no picture of, fitted to its relations with the
+    objects placed so far, or None when it relates to none of them.
+
+    Nothing drawn is moved for it (a dog "in a restroom" stands where the drawing needs it; the restroom's box
+    goes around the dog), and since it is not drawn its size is free: it is scaled as far as its relations need
+    (a restroom around two dogs, sprinkles small enough to lie on a donut), staying near its own size when it
+    can. Its relations are judged by the same predicates as every other (:func:`violation`, margin 0, the
+    placement margin preferred); one that no box satisfies is reported unsatisfied by the check. ``carried_by``:
+    each object's carrier (:func:`carriers`): what rests on this one is in front of / behind things where it is."""
+    carried_by = carried_by or {}
+    terms: list[tuple[Relation, str, tuple[str, ...], bool]] = []  # (relation, other ids, node is the agent)
+    for fr in frames:
+        if fr.agent == node and all(t in placed for t in fr.themes):
+            terms.append((fr.relation, fr.agent, fr.themes, True))
+        elif (carried_by.get(fr.agent) == node and fr.relation in DEPTH and len(fr.themes) == 1
+              and fr.themes[0] in placed):  # in front of / behind is judged where the carrier is (the check)
+            terms.append((fr.relation, node, fr.themes, True))
+        elif node in fr.themes and fr.agent in placed and fr.relation != Relation.BETWEEN:
+            terms.append((fr.relation, fr.agent, fr.themes, False))
+    if not terms:
+        return None
+    others = sorted({i for _, a, ts, _ in terms for i in (a, *ts) if i != node})
+    rboxes = np.array([placed[i].box for i in others])
+    lo, hi = rboxes[:, :2].min(axis=0), (rboxes[:, :2] + rboxes[:, 2:]).max(axis=0)
+    w0, h0 = size
+    # sizes: its own scaled, the related objects' own, and their union (a room around everything in it)
+    sizes = [(w0 * s, h0 * s) for s in UNSEEN_SCALES]
+    sizes += [(b[2] * s, b[3] * s) for b in rboxes for s in (0.3, 0.6, 1.3)]
+    sizes += [((hi - lo)[0] * s, (hi - lo)[1] * s) for s in (1.05, 1.3)]
+    sizes_a = np.minimum(np.array(sizes), [aspect, 1.0])
+    n = 1200
+    pick_size = sizes_a[rng.integers(0, len(sizes_a), n)]
+    pick_other = rboxes[rng.integers(0, len(rboxes), n)]
+    reach = (pick_other[:, 2:] + pick_size) * 0.75
+    centres = pick_other[:, :2] + pick_other[:, 2:] / 2 + rng.uniform(-1.0, 1.0, (n, 2)) * reach
+    centres = np.concatenate([centres, np.repeat(((lo + hi) / 2)[None, :], len(sizes_a), axis=0)])
+    whs = np.concatenate([pick_size, sizes_a])
+
+    def boxes_of(c: np.ndarray, wh: np.ndarray) -> np.ndarray:
+        xy = np.minimum(np.maximum(c - wh / 2, 0.0), [aspect, 1.0] - wh)
+        return np.concatenate([xy, wh], axis=1)
+
+    def cost(boxes: np.ndarray, margin: float) -> np.ndarray:
+        v = np.zeros(len(boxes))
+        for rel, agent, themes, is_agent in terms:
+            grounded = not any(placed[i].sky for i in (agent, *themes) if i != node)
+            if is_agent:
+                v += violation(rel, boxes, [placed[t].box for t in themes], margin=margin, aspect=aspect,
+                               grounded=grounded)
+            else:
+                agent_boxes = np.broadcast_to(placed[agent].box, boxes.shape)
+                v += violation(rel, agent_boxes, [boxes], margin=margin, aspect=aspect, grounded=grounded)
+        return v
+
+    boxes = boxes_of(centres, whs)
+    check = cost(boxes, 0.0)
+    for step in (0.08, 0.03, 0.01):  # refine around the least violating candidates, in place and size
+        if (check <= 1e-9).sum() >= 8:
+            break
+        best = np.argsort(check, kind="stable")[:12]
+        c2 = np.repeat(centres[best], 12, axis=0) + rng.normal(0.0, step, (len(best) * 12, 2))
+        wh2 = np.repeat(whs[best], 12, axis=0) * np.exp(rng.normal(0.0, 3 * step, (len(best) * 12, 1)))
+        wh2 = np.minimum(wh2, [aspect, 1.0])
+        b2 = boxes_of(c2, wh2)
+        centres, whs, boxes = np.concatenate([centres, c2]), np.concatenate([whs, wh2]), np.concatenate([boxes, b2])
+        check = np.concatenate([check, cost(b2, 0.0)])
+    ok = check <= 1e-9
+    if not ok.any():
+        return boxes[int(np.argmin(check))]
+    idx = np.flatnonzero(ok)
+    # the clear case of each relation first, then what rests on something on its support line, then its own size
+    own = np.abs(np.log(whs[idx, 0] / w0)) + np.abs(np.log(whs[idx, 1] / h0))
+    score = 10.0 * np.minimum(cost(boxes[idx], 1.0), 1.0) + 0.3 * own
+    for rel, agent, themes, is_agent in terms:
+        if rel == Relation.ON:
+            b = boxes[idx]
+            if is_agent:
+                t = placed[themes[0]].box
+                off = b[:, 1] + b[:, 3] - (t[1] + SUPPORT_DEPTH.get(placed[themes[0]].label.lower(), 0.0) * t[3])
+            else:
+                a = placed[agent].box
+                off = a[1] + a[3] - (b[:, 1] + SUPPORT_DEPTH.get(label.lower(), 0.0) * b[:, 3])
+            score = score + 20.0 * np.abs(off)
+    return boxes[idx[int(np.argmin(score))]]

@@ -259,7 +259,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         if not cons and not placed:
             score -= 6.0 * ((centres[:, 0] - aspect / 2) / aspect) ** 2  # the first object: a pull to the middle
         if room is not None and room.any():
-            avail = np.stack([boxes[:, 0], aspect - boxes[:, 0] - w, boxes[:, 1], 1.0 - boxes[:, 1] - h], 1)
+            # the room below ends at the ground line, where what goes beneath stands, not at the canvas bottom
+            avail = np.stack([boxes[:, 0], aspect - boxes[:, 0] - w, boxes[:, 1], g_line - boxes[:, 1] - h], 1)
             score -= params.room_weight * _pos_sum(room[None, :] - avail)
         for c in soft:
             score -= params.soft_weight * violation(c.relation, boxes, [placed[c.themes[0]].box], aspect=aspect)

@@ -14,6 +14,8 @@ from app.language.model import Relation
 from app.layout import A4_LANDSCAPE_ASPECT, plan_layout
 from app.layout.arrangement import room_needed, sibling_constraints, z_order
 from app.layout.drm import Constraint, scene_drm
+from app.layout.placement import ground_band
+from app.layout.predicates import together
 from app.layout.sampler import PlacedObject
 from tests.layout.layout_helpers import describe
 
@@ -138,6 +140,127 @@ def test_an_empty_intersection_gives_the_closest_position_and_reports_it() -> No
     assert all(inside(o) for o in lay.objects)
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_an_object_without_a_picture_goes_where_its_relations_put_it(seed: int) -> None:
+    # "two goats in a pen beside a house, a flag on the house", with no picture of a pen or a flag: the goats
+    # and the house are placed as if the pen were not there (on the ground), the pen's box goes around both
+    # goats and the flag's on the roof; every relation holds by the check's predicates
+    d = describe([("goat_1", "goat"), ("goat_2", "goat"), ("pen_1", "pen"), ("house_1", "house"),
+                  ("flag_1", "flag")],
+                 [("goat_1", Relation.IN, ("pen_1",), 0), ("goat_2", Relation.IN, ("pen_1",), 0),
+                  ("pen_1", Relation.NEXT_TO, ("house_1",), 0), ("flag_1", Relation.ON, ("house_1",), 1)])
+    lay = plan_layout(d, seed=seed, has_asset=lambda label: label not in ("pen", "flag"))
+    assert lay.missing_assets == ["pen_1", "flag_1"]
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    assert all(inside(o) for o in lay.objects)
+    for goat in ("goat_1", "goat_2"):  # standing on the ground, not lifted into a pen drawn nowhere
+        x, y, w, h = lay.object(goat).box
+        assert y + h > 0.7
+    flag, house = lay.object("flag_1"), lay.object("house_1")
+    assert flag.box[1] + flag.box[3] <= house.box[1] + 0.5 * house.box[3]
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("load", "n", "support"), [("dog", 3, "box"), ("man", 2, "rock"), ("cup", 4, "book")])
+def test_a_support_carries_all_its_loads_side_by_side(load: str, n: int, support: str, seed: int) -> None:
+    # "three dogs next to each other on a box", "two men on a rock", "four cups on a book": each load fits the
+    # support alone but not all together; the support is drawn wide enough (and the loads a little smaller when
+    # the stack would not fit the canvas), each load rests on it and none hides another
+    ids = [f"{load}_{k}" for k in range(1, n + 1)]
+    frames = [(i, Relation.ON, ("s",), 0) for i in ids]
+    frames += [(b, Relation.NEXT_TO, (a,), 0) for a, b in itertools.pairwise(ids)]
+    lay = plan_layout(describe([*((i, load) for i in ids), ("s", support)], frames), seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    assert all(inside(o) for o in lay.objects)
+    boxes = [lay.object(i).box for i in ids]
+    for a, b in itertools.combinations(boxes, 2):
+        ix = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
+        iy = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+        assert ix * iy <= 0.25 * min(a[2] * a[3], b[2] * b[3])
+    s = lay.object("s").box
+    for _, y, _, h in boxes:  # resting on the support's top, not floating over it or sunk into it
+        assert abs(y + h - s[1]) <= 0.15 * s[3]
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("thing", "inner", "rel", "outer"),
+                         [("cake", "tray", Relation.ON, "table"), ("cat", "basket", Relation.IN, "bench"),
+                          ("apple", "bowl", Relation.IN, "desk")])
+def test_a_stack_given_as_one_objects_relations_is_stacked(thing: str, inner: str, rel: Relation, outer: str,
+                                                           seed: int) -> None:
+    # "a cake on a tray on a table", "a cat in a basket on a bench": the language stage gives both carriers to
+    # the first object; the smaller carrier goes on the larger one so that the thing can be on / in both
+    d = describe([("a", thing), ("b", inner), ("c", outer)],
+                 [("a", rel, ("b",), 0), ("a", Relation.ON, ("c",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    b, c = lay.object("b").box, lay.object("c").box
+    assert c[1] - 0.05 * c[3] <= b[1] + b[3] <= c[1] + 0.5 * c[3]  # the inner carrier rests on the outer one
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_on_a_thick_thing_on_a_support_rests_on_the_thick_thing(seed: int) -> None:
+    # "a dog on a suitcase on a bed": the dog lies on the suitcase's top, not pulled down to the bed's mattress
+    # through it; it is on the bed through the suitcase
+    d = describe([("dog", "dog"), ("case", "suitcase"), ("bed", "bed")],
+                 [("dog", Relation.ON, ("case",), 0), ("dog", Relation.ON, ("bed",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    dog, case = lay.object("dog").box, lay.object("case").box
+    assert abs(dog[1] + dog[3] - case[1]) <= 0.15 * case[3]
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("support", "beside"), [("desk", "cup"), ("table", "bottle"), ("bed", "book")])
+def test_what_a_carried_thing_is_beside_shares_its_support(support: str, beside: str, seed: int) -> None:
+    # "a laptop on a desk next to a cup": the cup goes on the desk too (it fits there); on the floor, the laptop
+    # could not be beside it
+    d = describe([("a", "laptop"), ("s", support), ("y", beside)],
+                 [("a", Relation.ON, ("s",), 0), ("a", Relation.NEXT_TO, ("y",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    s_box, y_box = lay.object("s").box, lay.object("y").box
+    assert s_box[1] - 0.05 * s_box[3] <= y_box[1] + y_box[3] <= s_box[1] + 0.5 * s_box[3]
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("agent", "kind", "n"), [("goat", "duck", 4), ("boy", "cat", 3), ("car", "person", 3)])
+def test_beside_a_group_the_group_stands_together_and_the_agent_beside_it(agent: str, kind: str, n: int,
+                                                                           seed: int) -> None:
+    # "a goat next to four ducks": the ducks stand together and the goat beside the group
+    ids = [f"{kind}_{k}" for k in range(1, n + 1)]
+    d = describe([("a", agent), *((i, kind) for i in ids)], [("a", Relation.NEXT_TO, (i,), 0) for i in ids])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    assert together(np.array([lay.object(i).box for i in ids]) * [A4_LANDSCAPE_ASPECT, 1, A4_LANDSCAPE_ASPECT, 1])
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("low", "over", "beside"), [("cat", "chair", "table"), ("dog", "bench", "sofa"),
+                                                     ("ball", "chair", "bed")])
+def test_under_one_thing_and_beside_another(low: str, over: str, beside: str, seed: int) -> None:
+    # "a cat under a chair next to a table": the table, too big to go under the chair too, stands beside the chair
+    d = describe([("a", low), ("o", over), ("b", beside)],
+                 [("a", Relation.UNDER, ("o",), 0), ("a", Relation.NEXT_TO, ("b",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize(("agent", "kind"), [("goat", "rock"), ("cat", "box"), ("boy", "bench")])
+def test_on_several_things_of_one_kind_stands_on_the_group(agent: str, kind: str, seed: int) -> None:
+    # "a goat standing on rocks": the rocks lie side by side on the ground, the goat on them; carriers of one kind
+    # are a group, not a stack (no rock floats on another)
+    d = describe([("a", agent), ("r1", kind), ("r2", kind)],
+                 [("a", Relation.ON, ("r1",), 0), ("a", Relation.ON, ("r2",), 0)])
+    lay = plan_layout(d, seed=seed)
+    assert all(r.satisfied for r in lay.relations), lay.relations
+    top, _, bottom = ground_band(lay.context, kind)
+    for r in ("r1", "r2"):
+        x, y, w, h = lay.object(r).box
+        assert top - 1e-6 <= y + h <= bottom + 1e-6
+
+
 def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
     lay = plan_layout(dog_sofa_chair, seed=0, has_asset=lambda label: label != "sofa")
     assert lay.missing_assets == ["sofa_1"]
@@ -146,18 +269,20 @@ def test_missing_assets_are_laid_out_and_listed(dog_sofa_chair) -> None:
 
 def test_no_drawn_object_is_placed_by_an_absent_one() -> None:
     # "a dog on a lion" without a lion picture: the dog stands on the ground, not where the lion's back would
-    # be, and the drawn objects are centred on their own
+    # be, and the drawn objects are centred on their own; the lion goes where the dog's relation puts it
     d = describe([("dog_1", "dog"), ("lion_1", "lion"), ("cat_1", "cat")],
                  [("dog_1", Relation.ON, ("lion_1",), 0), ("cat_1", Relation.NEXT_TO, ("dog_1",), 1)])
     drawn = plan_layout(d, seed=0, has_asset=lambda label: label != "lion")
     alone = plan_layout(describe([("dog_1", "dog"), ("cat_1", "cat")], [("cat_1", Relation.NEXT_TO, ("dog_1",), 1)]),
                         seed=0)
     dog, lion = drawn.object("dog_1"), drawn.object("lion_1")
-    assert dog.box[1] + dog.box[3] > lion.box[1] + 0.5 * lion.box[3]  # feet well below the lion's back
+    assert lion.box[1] - 0.01 <= dog.box[1] + dog.box[3] <= lion.box[1] + lion.box[3]  # the lion under the feet
     assert dog.box[1] + dog.box[3] == pytest.approx(alone.object("dog_1").box[1] + alone.object("dog_1").box[3],
                                                     abs=0.15)
+    # the lion's box (not drawn) is fitted under the dog, so the layout states the relation; the scene record's
+    # fidelity report says it is not shown (no picture of 'lion')
     on = next(r for r in drawn.relations if r.agent == "dog_1")
-    assert not on.satisfied  # reported, not drawn
+    assert on.satisfied
     assert next(r for r in drawn.relations if r.agent == "cat_1").satisfied
     boxes = [drawn.object(i).box for i in ("dog_1", "cat_1")]
     left = min(b[0] for b in boxes)

@@ -101,3 +101,52 @@ def test_an_object_hidden_behind_another_is_not_behind_it() -> None:
     small_theme = np.array([0.62, 0.55, 0.1, 0.2])
     big_front = np.array([0.5, 0.45, 0.4, 0.4])
     assert not holds(Relation.IN_FRONT_OF, big_front, [small_theme])
+
+
+def test_next_to_a_group_standing_together_is_judged_by_the_group() -> None:
+    # "a goat next to three ducks": the goat beside the first of three ducks standing side by side is next to the
+    # ducks (a viewer sees it beside the flock); the same ducks scattered over the canvas are judged one by one
+    def lay(duck_xs: list[float]) -> list[LayoutObject]:
+        goat = LayoutObject("goat", "goat", (0.05, 0.6, 0.15, 0.2), 1)
+        return [goat, *(LayoutObject(f"duck{k}", "duck", (x, 0.68, 0.08, 0.12), 2 + k) for k, x in enumerate(duck_xs))]
+
+    frames = [RelationFrame("goat", Relation.NEXT_TO, (f"duck{k}",)) for k in range(3)]
+    assert all(c.satisfied for c in check_relations(lay([0.21, 0.29, 0.37]), frames))
+    scattered = check_relations(lay([0.21, 0.55, 0.85]), frames)
+    assert [c.satisfied for c in scattered] == [True, False, False]
+    # a theme of another kind is no member: the goat beside a duck is not beside a cow far away
+    frames2 = [*frames, RelationFrame("goat", Relation.NEXT_TO, ("cow",))]
+    objs = [*lay([0.21, 0.29, 0.37]), LayoutObject("cow", "cow", (0.8, 0.55, 0.18, 0.25), 9)]
+    assert [c.satisfied for c in check_relations(objs, frames2)] == [True, True, True, False]
+
+
+def test_on_holds_through_what_the_agent_rests_on() -> None:
+    # "a dog on a suitcase on a bed": the dog on top of a tall suitcase standing on the bed is on the bed too; on
+    # the suitcase alone (no dog on suitcase frame), or with the suitcase beside the bed, it is not
+    bed = LayoutObject("bed", "bed", (0.2, 0.55, 0.6, 0.3), 1)
+    suitcase = LayoutObject("case", "suitcase", (0.4, 0.25, 0.15, 0.32), 2)
+    dog = LayoutObject("dog", "dog", (0.41, 0.1, 0.12, 0.15), 3)
+    on_both = [RelationFrame("dog", Relation.ON, ("case",)), RelationFrame("dog", Relation.ON, ("bed",))]
+    assert [c.satisfied for c in check_relations([bed, suitcase, dog], on_both)] == [True, True]
+    assert not check_relations([bed, suitcase, dog], on_both[1:])[0].satisfied
+    apart = LayoutObject("case", "suitcase", (0.9, 0.53, 0.15, 0.32), 2)
+    dog_apart = LayoutObject("dog", "dog", (0.91, 0.38, 0.12, 0.15), 3)
+    assert [c.satisfied for c in check_relations([bed, apart, dog_apart], on_both)] == [True, False]
+
+
+def test_an_unmet_relation_says_why() -> None:
+    # the check names what stands in the way: another relation of the same pair, several carriers apart, or the
+    # agent's other relations; a satisfied relation carries no reason
+    cup = LayoutObject("cup", "cup", (0.1, 0.5, 0.1, 0.1), 2)
+    box_a = LayoutObject("box", "box", (0.5, 0.5, 0.3, 0.3), 1)
+    box_b = LayoutObject("crate", "crate", (0.05, 0.55, 0.2, 0.3), 1)
+    checks = check_relations([cup, box_a], [RelationFrame("cup", Relation.IN, ("box",)),
+                                            RelationFrame("cup", Relation.NEXT_TO, ("box",))])
+    assert not checks[0].satisfied and checks[0].why == "cannot hold together with 'cup next to box'"
+    checks = check_relations([cup, box_a, box_b], [RelationFrame("cup", Relation.ON, ("box",)),
+                                                   RelationFrame("cup", Relation.ON, ("crate",))])
+    assert checks[0].why == "one cup cannot be on 2 things that are not on each other"
+    assert checks[1].satisfied and checks[1].why is None
+    alone = check_relations([cup, box_a], [RelationFrame("cup", Relation.ABOVE, ("box",))])
+    assert alone[0].why == "no place found for it on the canvas at these sizes"
+    assert "why" not in alone[0].to_dict() or alone[0].to_dict()["why"] == alone[0].why
