@@ -37,7 +37,7 @@ from app.layout.arrangement import (
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
-from app.layout.kinds import RIDEABLE, SUPPORT_DEPTH
+from app.layout.kinds import GROUND_BANDS, RIDEABLE, SUPPORT_DEPTH
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import (
     GROUPED,
@@ -50,10 +50,10 @@ from app.layout.predicates import (
     visible_shares,
 )
 from app.layout.priors import SpatialPriors, box_target
-from app.layout.proposals import overlap_matrix
+from app.layout.proposals import EDGE_MARGIN, overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
 from app.layout.sampler import MAX_OTHERS_OVERLAP, PlacedObject, PlacementParams, PlacementRequest, place_one
-from app.layout.sizing import MIN_VISIBLE_SIDE, SIZE_GAMMA, STACK_FILL, object_sizes
+from app.layout.sizing import MIN_VISIBLE_SIDE, SIZE_GAMMA, object_sizes
 
 # VERTICAL and ground_band are read from here by tests/test_gallery.py
 __all__ = ["VERTICAL", "PlacementParams", "ground_band", "plan_layout"]
@@ -268,7 +268,7 @@ def dependency_order(order: Sequence[str], constraints: Sequence[Constraint],
 LOAD_ROW_SHARE = 1.5
 #: The stack of a support and its loads fits between the canvas top (less the edge margin) and the highest ground
 #: line of the contexts.
-STACK_HEIGHT = STACK_FILL
+STACK_HEIGHT = min(line for _, line, _ in GROUND_BANDS.values()) - EDGE_MARGIN
 
 
 def _sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], priors: SpatialPriors, aspect: float,

@@ -22,16 +22,11 @@ import numpy as np
 
 from app.language.model import Entity, Relation
 from app.layout.drm import Constraint
-from app.layout.kinds import GROUND_BANDS, ROOM_BENEATH, SIZE_WORDS, SUPPORT_DEPTH
+from app.layout.kinds import ROOM_BENEATH, SIZE_WORDS, SUPPORT_DEPTH
 from app.layout.priors import BOX_BACKOFF_WEIGHT, SpatialPriors, box_target
-from app.layout.proposals import EDGE_MARGIN
 from app.layout.relation_groups import OVERLAPPING
 
 MAX_GROUND_HEIGHT = 0.9
-#: A stack of things on top of each other ("a dog on a suitcase on a bed") stands on a ground line, so it fits
-#: between the highest ground line of the contexts and the canvas top (less the edge margin), not in
-#: CHAIN_FILL of the canvas height as a chain of things side by side does.
-STACK_FILL = min(line for _, line, _ in GROUND_BANDS.values()) - EDGE_MARGIN
 #: Hard floor of an object's shorter side (canvas heights), after size adjectives.
 MIN_SIDE = 0.05
 #: The size (geometric mean of the sides, canvas heights) below which a ground object is not recognisable.
@@ -104,7 +99,7 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
 
     The largest scale at which the tallest object is at most ``max_ground_height``, the widest at most
     :data:`WIDEST_FILL` of the canvas width (when there are several), every chain of objects beside / on top
-    of each other fits (:data:`CHAIN_FILL` of the canvas width, :data:`STACK_FILL` of its height), side by
+    of each other fits (:data:`CHAIN_FILL` of the canvas), side by
     side they take at most :data:`ROW_FILL` of its width, and all objects together cover at most
     :data:`AREA_FILL` of it.
     """
@@ -121,7 +116,7 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
     # objects side by side on the ground (not on / in / in front of another one) share the canvas width
     stacked = {c.agent for c in constraints if c.relation in OVERLAPPING}
     row = sum(v[0] for k, v in metres.items() if k not in stacked) or wmax
-    s = min(max_ground_height / hmax, CHAIN_FILL * aspect / lateral, STACK_FILL / vertical,
+    s = min(max_ground_height / hmax, CHAIN_FILL * aspect / lateral, CHAIN_FILL / vertical,
             math.sqrt(AREA_FILL * aspect / area), ROW_FILL * aspect / row)
     if len(metres) > 1:
         s = min(s, WIDEST_FILL * aspect / wmax)

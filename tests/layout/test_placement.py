@@ -207,7 +207,9 @@ def test_on_a_thick_thing_on_a_support_rests_on_the_thick_thing(seed: int) -> No
     lay = plan_layout(d, seed=seed)
     assert all(r.satisfied for r in lay.relations), lay.relations
     dog, case = lay.object("dog").box, lay.object("case").box
-    assert abs(dog[1] + dog[3] - case[1]) <= 0.15 * case[3]
+    # lying on it: the dog's underside at the suitcase's top, sinking into it by at most a quarter of it (a
+    # stack of three as photo-sized as the scale allows may reach the canvas top margin)
+    assert abs(dog[1] + dog[3] - case[1]) <= 0.25 * case[3]
 
 
 @pytest.mark.parametrize("seed", range(4))
