@@ -66,6 +66,8 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
         if t.pos_ in ("DET", "ADJ", "NUM", "ADV", "PART", "SPACE") or t.lower_ in ("of", "the", "-") or (
             t.pos_ in NOUN_POS and lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
         ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.text in _STRAY_MARKS) or (
+            t.dep_ == "poss" and t.head.i > i  # a possessor not drawn: "on someone's bed"
+        ) or (
             t.pos_ in NOUN_POS and t.dep_ == "compound"  # left over from a part noun: "the exhaust pipe of"
         ):
             i += 1

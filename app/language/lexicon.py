@@ -456,7 +456,7 @@ ABSTRACT_NOUNS: frozenset[str] = frozenset(
         "performance competition tournament lesson practice exercise training attempt effort purpose reason "
         "condition situation state mood atmosphere setting scenery combination detail level distance speed height "
         "width length weight temperature darkness lighting noise music smell taste fashion culture history "
-        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving"
+        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving strain bend"
     )
 )
 
@@ -502,11 +502,39 @@ PART_NOUNS: frozenset[str] = frozenset(
     )
 )
 
+#: Parts a thing is built with, so that "X with a <part>" describes X and draws nothing more: "a car with a dirty
+#: roof", "a bed with a wooden headboard", "a mug with a broken handle". Parts that are also things of their own when
+#: held or carried (a cushion, a branch, a strap) are not here: "a dog with a branch" draws the branch.
+ATTACHED_PARTS: frozenset[str] = frozenset(
+    _words("roof hood wheel tire tyre bumper windshield headboard footboard seat lid handle drawer rim base trunk "
+           "screen knob pedal spoke frame armrest backrest awning spout faucet")
+)
+
+#: Parts said with their owner ("a car's side mirror", "the house's door"): drawn with the owner, though some are
+#: pictures of their own ("a mirror", "a window" alone are things).
+OWNED_PARTS: frozenset[str] = ATTACHED_PARTS | frozenset(_words("mirror window door windshield windscreen"))
+
+#: What the person, animal or thing looking at, posing or smiling for names when it is the picture's own camera:
+#: "a cat looking at the camera" shows no camera.
+VIEWER_NOUNS: frozenset[str] = frozenset(_words("camera photographer viewer"))
+#: Verbs of looking and posing whose "at" / "for" / "into" object may be the viewer.
+LOOK_VERBS: frozenset[str] = frozenset(_words("look stare gaze glance peer smile pose grin face watch"))
+
+#: Words after "a <plural>" that show the plural is no owner typed without its apostrophe ("a cats tail" is one
+#: cat's tail, but "a ... s on", "of", "is" is a slip of the article).
+NOT_OWNED_WORDS: frozenset[str] = frozenset(
+    _words("and or of on in at with by near to from for over under behind beside next is are was were that which "
+           "who while as than the a an")
+)
+
+#: Second halves of words typed as two ("under neath"): read with the first, never an object of their own.
+WORD_FRAGMENTS: frozenset[str] = frozenset(_words("neath"))
+
 #: Parts of a body: never objects of their own ("a bird with red eyes"), but "a monkey head" is a monkey.
 BODY_PARTS: frozenset[str] = frozenset(
     _words("head face eye ear nose mouth tooth teeth hair beard hand finger foot feet leg arm paw tail wing beak "
            "neck mane horn claw tongue shoulder feather fur whisker hoof hooves antler lip knee toe chin cheek belly "
-           "skin tusk hump fin")
+           "skin tusk hump fin lap")
 )
 
 #: Nouns ending in -ing that name objects (other -ing words after an adjective or noun are participles).
@@ -802,6 +830,8 @@ class NotDrawnKind:
     ACT = "names an act, not a thing to draw"
     COLLECTIVE = "names a group, not the things in it"
     NAME = "a name, not a kind of thing to draw"
+    VIEWER = "the camera taking the picture, not a thing in it"
+    OWNER = "says whose a thing is, not someone in the picture"
     SETTING_ONLY = "names the room and nothing in it: drawn as its usual objects ({objects})"
 
 

@@ -142,6 +142,8 @@ def _nounish(tok: Token) -> bool:
         return True  # spaCy tags "someone" PRON, but it names a person to draw
     if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones") or low in _COUNT_VERBS:
         return False
+    if len(tok.text) == 1 and (tok.is_lower or (tok.i > 0 and lemma(tok.doc[tok.i - 1]) == "letter")):
+        return False  # "next to the letter k": a written letter, not an object's name ("A is on B" names objects)
     if _letter_name(tok):
         return True
     lem = lemma(tok)
@@ -454,6 +456,52 @@ def _worn(tok: Token) -> bool:
     )
 
 
+def _owner_only(tok: Token) -> bool:
+    """Does the pronoun at ``tok`` ("someone", "somebody") only say whose a thing is ("someone's bed")? Not when
+    what is owned is a part of the body or worn ("on someone's lap", "someone's hand"): then the person is there."""
+    if tok.dep_ != "poss" or tok.head.i <= tok.i:
+        return False
+    owned = lemma(tok.head)
+    return owned not in lx.BODY_PARTS and owned not in lx.WORN_NOUNS
+
+
+def _owned_by_thing(tok: Token) -> bool:
+    """Has the part noun at ``tok`` a possessor that is a thing, not a person ("a car's side mirror", not "the
+    man's mirror")?"""
+    owner = next((c for c in tok.children if c.dep_ == "poss"), None)
+    if owner is None or owner.pos_ not in NOUN_POS:
+        return False
+    label = lx.canonical_label(lemma(owner))
+    return _known(lemma(owner)) and label not in lx.PERSON_LABELS
+
+
+def _part_of_owner(tok: Token) -> bool:
+    """Is the part noun at ``tok`` in a "with" phrase of a thing it is part of ("a car with a dirty roof", "a bed
+    with a wooden headboard and a white sheet")? The owner is an object word, not a setting ("a kitchen with a
+    counter" has a counter in it)."""
+    while tok.dep_ == "conj" and tok.head is not tok:  # "with a dirty roof and a flat tire": as the first one
+        tok = tok.head
+    prep = tok.head
+    if prep.lower_ != "with" or tok.dep_ != "pobj":
+        return False
+    owner = prep.head
+    word = lemma(owner)
+    return owner.i < prep.i and owner.pos_ in NOUN_POS and not _names_setting(word) and lx.not_drawn_why(word) is None
+
+
+def _the_viewer(tok: Token) -> bool:
+    """Is "the camera" at ``tok`` the one taking the picture: the object of looking or posing ("looking at the
+    camera", "smiles for the camera", "facing the camera")? A camera said with "a" is a thing in the scene."""
+    if not any(c.dep_ == "det" and c.lower_ == "the" for c in tok.children):
+        return False
+    head = tok.head
+    if tok.dep_ == "pobj" and head.lower_ in ("at", "into", "for", "toward", "towards", "to"):
+        head = head.head
+    elif tok.dep_ != "dobj":
+        return False
+    return head.pos_ in ("VERB", "AUX", "NOUN") and head.lemma_.lower() in lx.LOOK_VERBS
+
+
 def _known(word: str) -> bool:
     return lx.canonical_label(word) in lx.KNOWN_LABELS or word in lx.SYNONYMS
 
@@ -568,6 +616,20 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         else:
             name_start, surface = head, repaired_spelling(repaired_plural(lemma(tok)))
             surface = _repaired_in_context(doc, head, sent, surface)
+        if tok.lower_ in lx.PERSON_PRONOUNS and _owner_only(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.OWNER, s_index)
+            return None  # "on someone's bed": the bed, with nobody on it
+        if surface in lx.OWNED_PARTS and _owned_by_thing(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            return None  # "a car's side mirror": drawn with the car
+        if surface in lx.ATTACHED_PARTS and not _known(surface) and _part_of_owner(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            return None  # "a car with a dirty roof": drawn with the car
+        if surface in lx.VIEWER_NOUNS and _the_viewer(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.VIEWER, s_index)
+            return None  # "a cat looking at the camera"
+        if surface in lx.WORD_FRAGMENTS and head > sent.start:
+            return None  # "under neath": the relation word is read from "under"
         if surface in lx.WORN_NOUNS and _worn(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
             return None  # drawn with the person who wears it
@@ -714,6 +776,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if whole is None and compounds and mention_kind == "object" and not _known(surface) and (
             surface not in lx.REPRESENTATION_NOUNS and compounds[-1].i == name_start - 1
             and compounds[-1].pos_ == "NOUN" and lx.not_drawn_why(lemma(compounds[-1])) is None
+            and not _names_setting(lemma(compounds[-1]))
         ):
             # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard)
             whole = lx.canonical_label(lemma(compounds[-1]))
@@ -768,6 +831,12 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         anaphoric_one=one_label != "",
         sentence=s_index,
     )
+
+
+def _names_setting(word: str) -> bool:
+    """Does ``word`` name where things are (a room, a road, the backdrop) rather than a thing? Before a part noun
+    it says where the part is, not whose it is: "a kitchen counter" is a counter, not a kitchen."""
+    return word in lx.CONTEXT_NOUNS or word in lx.BACKDROP_NOUNS or word in lx.PLACE_NOUNS
 
 
 def _compound_label(doc: Doc, compounds: Sequence[Token]) -> str | None:

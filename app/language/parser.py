@@ -65,7 +65,7 @@ def parse_description(text: str, *, max_chars: int = MAX_TEXT_CHARS, model: str 
     text that names no drawable object.
     """
     check_text(text, max_chars=max_chars)
-    doc = load_nlp(model)(normalise_space(text))
+    doc = load_nlp(model)(repair_possessives(normalise_space(text)))
     return _with_text(description_from_doc(doc), text)
 
 
@@ -80,7 +80,7 @@ def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64, max_chars:
         except SketchbotInputError as exc:
             out[i] = exc
     nlp = load_nlp(model)
-    docs = nlp.pipe((normalise_space(t) for _, t in good), batch_size=batch_size)
+    docs = nlp.pipe((repair_possessives(normalise_space(t)) for _, t in good), batch_size=batch_size)
     for (i, t), doc in zip(good, docs, strict=True):
         try:
             out[i] = _with_text(description_from_doc(doc), t)
@@ -95,6 +95,40 @@ def normalise_space(text: str) -> str:
     # "on B. B is": a capital letter before a full stop is a name ending a sentence, not an initial
     text = _LETTER_STOP.sub(r"\1 .", text)
     return re.sub(r" ?\n[\s]*", "\n", text).strip()
+
+
+#: "a cats tail", "an elephants trunk": a plural right after "a" / "an" and before another word is a possessive
+#: typed without its apostrophe (one cat, and its tail), not two cats.
+_BARE_POSSESSIVE = re.compile(r"\b(an?) ([a-z]+) (?=([a-z][a-z-]*))", re.IGNORECASE)
+def repair_possessives(text: str) -> str:
+    """ "a cats tail" -> "a cat's tail": a plural of a known object right after "a" / "an" and before a word that
+    may be what it owns is read as a possessive (the description's text keeps what was written). Invariant
+    plurals ("a scissors", "a glasses case") and words that are objects as they stand are left alone."""
+
+    def repaired(m: re.Match[str]) -> str:
+        article, word, following = m.group(1), m.group(2), m.group(3).lower()
+        low = word.lower()
+        invariant = lx.PLURALS.get(low) == low  # "a scissors", "a glasses case": one thing
+        as_written = low in lx.KNOWN_LABELS or low in lx.SYNONYMS  # "a canvas", "a bus": no plural
+        if following in lx.NOT_OWNED_WORDS or following.endswith("ing") or invariant or as_written or (
+            not low.endswith("s") or low.endswith("ss")  # only a plural in -s: "a people carrier" is a carrier
+        ):
+            return m.group(0)
+        stems = [lx.PLURALS[low]] if low in lx.PLURALS else []
+        stems.append(low[:-1])
+        if low.endswith("es"):
+            stems.append(low[:-2])
+        stem = next((st for st in stems if len(st) >= 3 and _is_object_word(st)), None)
+        if stem is None:
+            return m.group(0)
+        written = word[: len(stem)] if word[: len(stem)].lower() == stem else stem  # "knives" -> "knife"
+        return f"{article} {written}'s "
+
+    return _BARE_POSSESSIVE.sub(repaired, text)
+
+
+def _is_object_word(word: str) -> bool:
+    return lx.canonical_label(word) in lx.KNOWN_LABELS or word in lx.SYNONYMS
 
 
 _LETTER_STOP = re.compile(r"(?<=[a-z] )([A-Z])\.(?=\s|$)")  # after a lower-case word: not "Mr. B. Smith"

@@ -1,0 +1,140 @@
+"""Owners, parts and words that only look like things: a possessive typed without its apostrophe, a part said with
+its owner, a setting word before a part, the picture's own camera, a written letter, a word typed in two halves.
+Each case: what is drawn, what is reported as not drawn, and where the relation goes."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language import parse_description
+from app.language.parser import repair_possessives
+
+
+def labels(text: str) -> list[str]:
+    return [e.label for e in parse_description(text).entities]
+
+
+def relations(text: str) -> list[tuple[str, str, tuple[str, ...]]]:
+    return [(f.agent, f.relation.value, f.themes) for f in parse_description(text).frames]
+
+
+def not_drawn(text: str) -> dict[str, str]:
+    return {n.word: n.why for n in parse_description(text).not_drawn}
+
+
+# --- a plural after "a" before another word is a possessive: one owner ------------------------------------------
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a dogs tail hanging over a sofa", ["dog", "sofa"]),
+        ("an elephants trunk next to a tree", ["elephant", "tree"]),
+        ("a horse beside a buses door", ["horse", "bus"]),
+    ],
+)
+def test_a_plural_after_a_is_one_owner(text, want):
+    assert labels(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "same"),
+    [
+        ("a few cats play", True),  # "few" is no plural of an object
+        ("a scissors blade", True),  # an invariant plural names one thing as it is
+        ("a glasses case", True),
+        ("a cats and dogs show", True),  # "and": no owner
+        ("a people carrier", True),  # only plurals in -s
+        ("a canvas bag", True),  # "canvas" is no plural
+        ("a cats tail", False),
+        ("a knives handle", False),
+    ],
+)
+def test_the_possessive_repair_is_conservative(text, same):
+    assert (repair_possessives(text) == text) is same
+
+
+def test_the_repair_keeps_the_description_text_as_written():
+    desc = parse_description("a dogs tail on a sofa")
+    assert desc.text == "a dogs tail on a sofa"
+    assert relations("a dogs tail on a sofa") == [("dog_1", "on", ("sofa_1",))]
+
+
+# --- a part said with its owner is drawn with the owner --------------------------------------------------------
+@pytest.mark.parametrize(
+    ("text", "want", "part"),
+    [
+        ("A van with a dented roof parked by a tree.", ["van", "tree"], "roof"),
+        ("a bed with a tall headboard", ["bed"], "headboard"),
+        ("a mug with a chipped handle and a spoon", ["cup", "spoon"], "handle"),
+        ("a bird on the truck's hood", ["bird", "truck"], "hood"),
+        ("a goat next to a trucks side mirror", ["goat", "truck"], "mirror"),
+    ],
+)
+def test_a_part_with_its_owner_is_not_a_second_object(text, want, part):
+    assert labels(text) == want
+    assert not_drawn(text)[part] == "a part of a thing, drawn with the whole"
+
+
+def test_a_relation_said_of_the_part_is_the_owners():
+    assert relations("A van with a dented roof near a tree.") == [("van_1", "near", ("tree_1",))]
+    assert relations("a goat next to a trucks side mirror") == [("goat_1", "next_to", ("truck_1",))]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a dog with a branch", ["dog", "branch"]),  # a thing carried, not a part of the dog
+        ("a cat next to the girl's mirror", ["cat", "girl", "mirror"]),  # a person's mirror is a mirror
+        ("a dog next to the cat's bowl", ["dog", "cat", "bowl"]),  # a bowl is a thing of its own
+    ],
+)
+def test_things_that_are_not_parts_of_their_owner_stay(text, want):
+    assert labels(text) == want
+
+
+# --- a setting word before a part says where the part is --------------------------------------------------------
+def test_a_setting_word_before_a_part_is_no_object():
+    assert labels("A bird sits on a kitchen counter.") == ["bird", "counter"]
+    assert relations("A bird sits on a kitchen counter.") == [("bird_1", "on", ("counter_1",))]
+
+
+# --- someone's thing ------------------------------------------------------------------------------------------
+def test_someones_thing_draws_no_person():
+    assert labels("a lamp beside somebody's desk") == ["lamp", "desk"]
+    assert relations("a lamp beside somebody's desk") == [("lamp_1", "next_to", ("desk_1",))]
+    assert "somebody" in not_drawn("a lamp beside somebody's desk")
+
+
+def test_someones_lap_is_a_person():
+    assert labels("a cat asleep on someone's lap") == ["cat", "person"]
+
+
+# --- the picture's own camera, written letters, split words ----------------------------------------------------
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a puppy looking at the camera near a chair",
+        "a girl smiles for the camera next to a chair",
+        "a horse staring into the camera by a chair",
+    ],
+)
+def test_the_camera_taking_the_picture_is_not_drawn(text):
+    assert "camera" not in labels(text)
+    assert not_drawn(text)["camera"] == "the camera taking the picture, not a thing in it"
+
+
+def test_a_camera_in_the_scene_is_drawn():
+    assert "camera" in labels("a camera on a table next to a cup")
+
+
+def test_a_written_letter_is_no_object():
+    assert labels("a sofa next to the letter q") == ["sofa"]
+    assert labels("A is on B.") == ["a", "b"]  # capital letters naming objects stay
+
+
+def test_a_word_typed_in_two_halves_is_read_as_one():
+    assert labels("a duck sleeping under neath a bench") == ["duck", "bench"]
+    assert relations("a duck sleeping under neath a bench") == [("duck_1", "under", ("bench_1",))]
+
+
+def test_eye_strain_is_no_thing():
+    assert labels("a book about eye strain on a desk") == ["book", "desk"]
