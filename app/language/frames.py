@@ -20,6 +20,7 @@ from collections.abc import Sequence
 
 from app.language import lexicon as lx
 from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
+from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse
@@ -426,13 +427,23 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
+        if subj is None and tok.dep_ == "ROOT":
+            # "a crate holding two melons": a caption with no finite verb, its noun parsed as a modifier of it
+            before = next((c for c in tok.children if c.i < tok.i and c.dep_ in ("npadvmod", "dep")), None)
+            subj = mention_at(mentions, before.i) if before is not None else None
         if theme is None or subj is None or theme.kind != "object":
             continue
         if lemma in HOLD_VERBS and _held_at_own_part(tok, obj):
             continue  # "a dog holding a ball in its mouth": the phrase says where (the ball in the dog)
         if lemma in HOLD_VERBS:  # the held thing is placed at its holder: "umbrella above man", "cup next to man"
             held = state.by_id(theme.entity_ids[0]).label if theme.entity_ids else ""
-            rel = Relation.ABOVE if held in HELD_OVERHEAD else Relation.NEXT_TO
+            holder = word_lemma(doc[subj.head])
+            if holder in lx.SURFACE_HOLDERS:
+                rel = Relation.ON  # "a plate holding a donut": on it
+            elif holder in lx.CONTAINER_NOUNS:
+                rel = Relation.IN  # "a basket holding three apples": in it
+            else:
+                rel = Relation.ABOVE if held in HELD_OVERHEAD else Relation.NEXT_TO
             out.extend(_make_frames(subj, rel, True, [theme], tok, sent, state))
             continue
         out.extend(_make_frames(subj, VERB_RELATIONS[lemma], False, [theme], tok, sent, state))

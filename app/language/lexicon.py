@@ -471,6 +471,12 @@ CONTENT_NOUNS: frozenset[str] = frozenset(
            "cream sugar flour popcorn candy sauce oil ice liquid drink broth stew oatmeal yogurt sand dirt flower "
            "flowers")
 )
+#: Words between a container and its contents that say it holds them, as "of" does: "a bowl filled with soup",
+#: "a cup full of coffee", "a mug holding hot tea" are one bowl, one cup, one mug.
+FILLED_WORDS: frozenset[str] = frozenset(_words("of with full filled holding holds hold containing contains"))
+#: Holders whose held thing lies on them, not in them: "a plate holding a donut", "a tray carrying cups".
+SURFACE_HOLDERS: frozenset[str] = frozenset(_words("plate tray dish platter board table desk shelf counter stand"))
+
 #: Drinks: "two glasses of wine" are wine glasses, not spectacles.
 DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda lemonade champagne drink liquid"))
 

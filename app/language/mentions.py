@@ -485,6 +485,10 @@ def _part_of_owner(tok: Token) -> bool:
     if prep.lower_ != "with" or tok.dep_ != "pobj":
         return False
     owner = prep.head
+    if owner.pos_ not in NOUN_POS:
+        # "a cat lying on a bed with a wooden headboard": the parse hangs "with" on the verb; the part is the
+        # nearest thing's before it
+        owner = next((t for t in reversed(tok.doc[tok.sent.start : prep.i]) if t.pos_ in NOUN_POS), owner)
     word = lemma(owner)
     return owner.i < prep.i and owner.pos_ in NOUN_POS and not _names_setting(word) and lx.not_drawn_why(word) is None
 
@@ -918,16 +922,29 @@ def _unknown_mass(doc: Doc, m: Mention) -> bool:
     return not m.plural and not m.explicit_count and not _known(lemma(doc[m.head]))
 
 
+def _says_filled(doc: Doc, start: int, end: int) -> bool:
+    """Do the words ``[start, end)`` between a container and a noun say that it holds it ("filled with", "full
+    of", "holding")?"""
+    return 0 < end - start <= 3 and all(doc[k].lower_ in lx.FILLED_WORDS for k in range(start, end)) and (
+        doc[start].lower_ != "with"  # "a cup with coffee beans" may be beside them; "with" alone says little
+    )
+
+
 def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
     """ "A cup of coffee" is one cup (the coffee is drawn in it, not as a second object); "two glasses of wine"
     are wine glasses. Contents that are objects of their own stay ("a basket of apples": the apples too)."""
     out: list[Mention] = []
     for m in mentions:
         prev = out[-1] if out else None
-        if (
-            prev is not None and m.kind == "object" and prev.kind == "object" and prev.end < len(doc)
-            and doc[prev.end].lower_ == "of" and m.start == prev.end + 1 and lemma(doc[prev.head]) in lx.CONTAINER_NOUNS
-            and (lemma(doc[m.head]) in lx.CONTENT_NOUNS or _unknown_mass(doc, m))
+        if prev is not None and m.kind == "object" and prev.kind == "object" and lemma(
+            doc[prev.head]
+        ) in lx.CONTAINER_NOUNS and (
+            (  # "a cup of coffee", "a bottle of Coke"
+                prev.end < len(doc) and doc[prev.end].lower_ == "of" and m.start == prev.end + 1
+                and (lemma(doc[m.head]) in lx.CONTENT_NOUNS or _unknown_mass(doc, m))
+            ) or (  # "a bowl filled with soup", "a mug holding hot tea"
+                _says_filled(doc, prev.end, m.start) and lemma(doc[m.head]) in lx.CONTENT_NOUNS and not m.plural
+            )
         ):
             if lemma(doc[prev.head]) in ("glass", "glasses") and lemma(doc[m.head]) in lx.DRINK_NOUNS:
                 prev.label = "wine glass"

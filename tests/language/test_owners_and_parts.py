@@ -138,3 +138,40 @@ def test_a_word_typed_in_two_halves_is_read_as_one():
 
 def test_eye_strain_is_no_thing():
     assert labels("a book about eye strain on a desk") == ["book", "desk"]
+
+
+# --- a container or a surface holding something -----------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a crate holding two melons", "in"),  # a container holds its things in it
+        ("a wooden bucket holding three fish", "in"),
+        ("a tray holding a teapot", "on"),  # a surface holds them on it
+        ("a plate holding a sandwich", "on"),
+    ],
+)
+def test_a_container_or_surface_holds_things_in_or_on_it(text, want):
+    frames = parse_description(text).frames
+    assert frames and all(f.relation.value == want for f in frames)
+
+
+def test_a_person_holding_a_thing_still_holds_it_at_hand():
+    assert relations("a girl holding a cup") == [("cup_1", "next_to", ("girl_1",))]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a jar full of sugar on a shelf", ["jar", "shelf"]),  # as "a jar of sugar"
+        ("a pot filled with soup next to a spoon", ["pot", "spoon"]),
+        ("A green mug holds hot coffee beside a keyboard.", ["cup", "keyboard"]),
+    ],
+)
+def test_a_container_said_to_be_filled_with_contents_is_one_object(text, want):
+    assert labels(text) == want
+
+
+def test_a_part_hung_on_the_verb_is_the_nearest_things():
+    text = "A puppy resting on a sofa with a frayed armrest."
+    assert labels(text) == ["dog", "sofa"]
+    assert relations(text) == [("dog_1", "on", ("sofa_1",))]
