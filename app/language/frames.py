@@ -245,7 +245,55 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         group = _conjoined(doc, agent, mentions, themes)
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
+    frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     return frames
+
+
+def _companion_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: Discourse,
+                      said: Sequence[RelationFrame]) -> list[RelationFrame]:
+    """ "A man with a dog", "a mare grazing with her foal": an animal or a person "with" another is beside it (no
+    relation word says where). Only where nothing else relates the two ("a man with a dog on his lap" is on)."""
+    out: list[RelationFrame] = []
+    related = {frozenset((f.agent, t)) for f in said for t in f.themes}
+    for tok in doc[sent.start : sent.end]:
+        if tok.lower_ != "with":
+            continue
+        obj = next((c for c in tok.children if c.dep_ == "pobj"), None)
+        companion = mention_at(mentions, obj.i) if obj is not None else None
+        owner = _with_owner(tok, mentions)
+        if companion is None or owner is None or companion is owner:
+            continue
+        if not (_animate(companion, state) and _animate(owner, state)):
+            continue
+        frames = _make_frames(companion, Relation.NEXT_TO, False, [owner], None, sent, state)
+        out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
+    return out
+
+
+def _with_owner(with_tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """Whose "with" it is: the noun it hangs on, or the subject of the verb it hangs on ("a horse grazing ...
+    with a foal")."""
+    head = with_tok.head
+    for _ in range(3):
+        if not (head.i < with_tok.i and head.pos_ in NOUN_POS):
+            break
+        m = mention_at(mentions, head.i)
+        if m is not None and m.kind == "object":
+            return m
+        if head.dep_ != "pobj":
+            return None
+        head = head.head.head  # "resting in a meadow with a calf": a setting's "with" is the one resting there
+    if head.pos_ not in ("VERB", "AUX"):
+        return None
+    subj, _ = _subject_of(head, mentions)
+    if subj is None and head.dep_ in ("acl", "relcl"):
+        subj = mention_at(mentions, head.head.i)
+    return subj
+
+
+def _animate(m: Mention, state: Discourse) -> bool:
+    return m.kind == "object" and bool(m.entity_ids) and all(
+        state.by_id(e).label in lx.ANIMATE_LABELS for e in m.entity_ids)
 
 
 def _held_object(doc: Doc, match: PhraseMatch, themes: Sequence[Mention], verb: Token | None,

@@ -477,6 +477,10 @@ FILLED_WORDS: frozenset[str] = frozenset(_words("of with full filled holding hol
 #: Holders whose held thing lies on them, not in them: "a plate holding a donut", "a tray carrying cups".
 SURFACE_HOLDERS: frozenset[str] = frozenset(_words("plate tray dish platter board table desk shelf counter stand"))
 
+#: Words for a thing packed in a container, before what it holds: "a bottled drink" is a bottle, "a canned soda" a
+#: can, as "a bottle of soda" is.
+PACKED_IN: dict[str, str] = {"bottled": "bottle", "canned": "can", "boxed": "box", "jarred": "jar", "bagged": "bag"}
+
 #: Drinks: "two glasses of wine" are wine glasses, not spectacles.
 DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda lemonade champagne drink liquid"))
 
@@ -713,6 +717,8 @@ _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplan
 _ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
                            "rabbit pig goat deer camel kangaroo penguin fish shark whale dolphin turtle crab octopus "
                            "snail bee butterfly chicken"))
+#: Animals and people: what can be "with" one another as companions ("a man with a dog", "a mare with a foal").
+ANIMATE_LABELS: frozenset[str] = _ANIMAL | PERSON_LABELS
 _FURNITURE = frozenset(_words("chair sofa bed table desk bench lamp")) | {"dining table", "night stand"}
 _APPLIANCE = frozenset(_words("microwave oven toaster refrigerator tv")) | {"washing machine", "hair drier"}
 _DEVICE = frozenset(_words("tv laptop remote keyboard mouse computer camera radio")) | {"cell phone"}

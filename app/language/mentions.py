@@ -770,6 +770,12 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if lemma(compounds[-1]) in ("glass", "glasses") and surface in lx.DRINK_NOUNS:
             label = "wine glass"
         props = [p for p in props if p != compounds[-1].lower_]
+    packed = next((lx.PACKED_IN[p] for p in props if p in lx.PACKED_IN), None)
+    if not one_label and packed is not None and mention_kind == "object" and (
+        surface in lx.CONTENT_NOUNS or not _known(surface)
+    ):
+        label = packed  # "a bottled drink": a bottle, as "a bottle of soda"
+        props = [p for p in props if p not in lx.PACKED_IN]
     if not one_label and mention_kind in ("object", "generic") and (
         surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
         or mention_kind == "generic"

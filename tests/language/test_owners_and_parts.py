@@ -175,3 +175,34 @@ def test_a_part_hung_on_the_verb_is_the_nearest_things():
     text = "A puppy resting on a sofa with a frayed armrest."
     assert labels(text) == ["dog", "sofa"]
     assert relations(text) == [("dog_1", "on", ("sofa_1",))]
+
+
+# --- companions and packed things -----------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("A boy with a puppy.", [("dog_1", "next_to", ("boy_1",))]),
+        ("A cow resting in a meadow with a calf.", [("cow_2", "next_to", ("cow_1",))]),
+    ],
+)
+def test_an_animal_or_person_with_another_is_beside_it(text, want):
+    assert relations(text) == want
+
+
+def test_a_companion_said_elsewhere_keeps_that_relation():
+    assert relations("a girl with a cat on her lap") == [("cat_1", "on", ("girl_1",))]
+
+
+def test_a_thing_with_an_animal_is_no_companion():
+    assert all(f[1] != "next_to" for f in relations("a sofa with a cat"))
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a bottled juice next to a book", ["bottle", "book"]),
+        ("a canned soup on a shelf", ["can", "shelf"]),
+    ],
+)
+def test_a_packed_thing_is_its_container(text, want):
+    assert labels(text) == want
