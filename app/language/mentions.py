@@ -180,6 +180,10 @@ def _nounish(tok: Token) -> bool:
         # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head; but "next to",
         # "close to", "in front of" begin a relation ("an oven next to a chair" with "next" parsed as the head)
         return True
+    if tok.pos_ == "ADJ" and low not in lx.PROPERTY_KINDS and _known(lem) and tok.i + 1 < len(tok.doc) and (
+        misread_verb(tok.doc, tok.i + 1)
+    ):
+        return True  # "a painted parrot perches": the subject tagged an adjective before its verb tagged a noun
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
@@ -402,10 +406,13 @@ def misread_verb(doc: Doc, k: int) -> bool:
     if tok.tag_ != "NNS" and not (invariant and _verbless_root(tok)):
         return False
     common = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_lower)  # "a red kayak glides": kayak "NNP"
+    # "a brightly colored parrot perches": the object word tagged an adjective (a colour is no object here)
+    common = common or (prev.tag_ == "JJ" and prev.lower_ not in lx.PROPERTY_KINDS and _known(lemma(prev)))
     if (not common and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
         return False
     j = k - 2
-    while j > 0 and doc[j].pos_ in ("ADJ", "NOUN"):  # over "tennis", "brown"
+    # over "tennis", "brown", "brightly colored", "well-kept"
+    while j > 0 and (doc[j].pos_ in ("ADJ", "NOUN", "ADV") or doc[j].dep_ in ("amod", "advmod") or doc[j].text == "-"):
         j -= 1
     # "Three sheep graze": a number before an invariant noun is its count, the plural after it the verb
     counted = invariant and (doc[j].pos_ == "NUM" or doc[j].lower_ in lx.NUMBER_WORDS) and (
@@ -623,6 +630,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if tok.lower_ in lx.PERSON_PRONOUNS and _owner_only(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.OWNER, s_index)
             return None  # "on someone's bed": the bed, with nobody on it
+        if (surface in lx.PART_NOUNS or surface in lx.ATTACHED_PARTS) and not _known(surface) and any(
+            c.dep_ == "poss" and c.lower_ in _POSS_PRONOUNS for c in tok.children
+        ):
+            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            return None  # "an elephant lifts its trunk", "a car with its hood up": drawn with its owner
         if surface in lx.OWNED_PARTS and _owned_by_thing(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
             return None  # "a car's side mirror": drawn with the car
@@ -718,7 +730,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             start = j
             j -= 1
             continue
-        if low in _DEGREE and t.pos_ == "ADV":
+        modifies_adjective = t.dep_ == "advmod" and j < t.head.i < head and t.head.dep_ == "amod"
+        if t.pos_ == "ADV" and (low in _DEGREE or modifies_adjective):
+            # "a very old dog", "a brightly coloured bird"
             start = j
             j -= 1
             continue

@@ -206,3 +206,18 @@ def test_a_thing_with_an_animal_is_no_companion():
 )
 def test_a_packed_thing_is_its_container(text, want):
     assert labels(text) == want
+
+
+def test_a_part_of_its_owner_said_with_a_pronoun_is_drawn_with_it():
+    text = "a tractor with its hood raised beside a barn door"
+    assert "hood" not in labels(text)
+    assert not_drawn(text)["hood"] == "a part of a thing, drawn with the whole"
+    assert labels("an elephant raises its trunk") == ["elephant"]
+
+
+def test_a_verb_after_an_adverb_and_its_singular_subject_is_no_plural_noun():
+    # "perches" tagged a plural noun after "a brightly coloured bird": the verb, not two perches
+    assert labels("A vividly painted parrot perches on a fence.") == ["bird", "fence"]
+    assert parse_description("A vividly painted parrot perches on a fence.").entities[0].text == (
+        "A vividly painted parrot"
+    )
