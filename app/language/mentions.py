@@ -230,7 +230,10 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         start = head - length + 1
         if start < lo or not all(alphas[start : head + 1]):
             continue
-        words = [*lows[start:head], lemmas[head]]
+        # the last word as a noun's lemma ("teddy bears" -> "teddy bear"), not a verb's: "a car parked" is no
+        # "car park"
+        last = lows[head] if doc[head].tag_.startswith("VB") else lemmas[head]
+        words = [*lows[start:head], last]
         key = " ".join(words)
         if key in _MULTI_KEYS:
             return start, key

@@ -11,16 +11,16 @@ mapped to the relation whose geometry it describes:
 =================================================================  ==============
 phrasing                                                           relation
 =================================================================  ==============
-in front of, in the front of, at the front of                      in_front_of
-behind, in back of, at the back of, at the rear of                 behind
-(to/at/on) the left (hand) (side) of, left of, to its left         left_of
-(to/at/on) the right (hand) (side) of, right of, to its right      right_of
+in front of, in the front of, at the front of, ahead of           in_front_of
+behind, in back of, at the back of, at the rear of, beyond         behind
+(to/at/on) the left(-hand) (side) of, left of/to, to its left      left_of
+(to/at/on) the right(-hand) (side) of, right of/to, to its right   right_of
 on, on top of, atop, upon, onto, resting on                        on
 above, over, up above                                              above
 below, lower than                                                  below
 under, underneath, beneath, under neath                            under
 next to, beside, by, alongside, at/on/by the side of, adjacent to  next_to
-near, close to, nearby, across from, opposite, in the vicinity of  near
+near, close to, nearby, across from, opposite, among               near
 in, inside, inside of, within, into, in the middle of              in
 around, surrounding, round; surrounded by (inverse)                around
 between, in between                                                between
@@ -37,7 +37,9 @@ from app.language.model import Relation
 POSS_SLOT = "$POSS"
 POSSESSIVES: frozenset[str] = frozenset({"its", "his", "her", "their"})
 
-_SIDE = "(to|at|on|towards|toward|by)? the? {d} (hand)? (side)? of"
+_SIDE = "(to|at|on|towards|toward|by)? the? {d} (-)? (hand)? (side)? of"  # ("left-hand": three tokens)
+#: "further left than", "more to the right than": a comparison of places is the relation itself
+_FURTHER = "(further|farther|more) to? the? {d} than"
 
 #: (pattern, relation, inverse)
 PHRASES: tuple[tuple[str, Relation, bool], ...] = (
@@ -45,6 +47,8 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("in the front of", Relation.IN_FRONT_OF, False),
     ("at the front of", Relation.IN_FRONT_OF, False),
     ("infront of", Relation.IN_FRONT_OF, False),
+    ("in front", Relation.IN_FRONT_OF, False),  # "of" left out: "a cat in front a chair" (not "in" the chair)
+    ("ahead of", Relation.IN_FRONT_OF, False),
     ("in $POSS front", Relation.IN_FRONT_OF, False),
     ("behind", Relation.BEHIND, False),
     ("behind of", Relation.BEHIND, False),
@@ -52,12 +56,17 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("at the back of", Relation.BEHIND, False),
     ("at the rear of", Relation.BEHIND, False),
     ("to the rear of", Relation.BEHIND, False),
+    ("beyond", Relation.BEHIND, False),
     (_SIDE.format(d="left"), Relation.LEFT_OF, False),
     ("(to|at|on) $POSS left (hand)? (side)?", Relation.LEFT_OF, False),
     ("leftward of", Relation.LEFT_OF, False),
+    ("left to", Relation.LEFT_OF, False),  # "the cup is left to the plate"
+    (_FURTHER.format(d="left"), Relation.LEFT_OF, False),
     (_SIDE.format(d="right"), Relation.RIGHT_OF, False),
     ("(to|at|on) $POSS right (hand)? (side)?", Relation.RIGHT_OF, False),
     ("rightward of", Relation.RIGHT_OF, False),
+    ("right to", Relation.RIGHT_OF, False),
+    (_FURTHER.format(d="right"), Relation.RIGHT_OF, False),
     ("on", Relation.ON, False),
     ("on top of", Relation.ON, False),
     ("on the top of", Relation.ON, False),
@@ -99,6 +108,7 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("(racing|race|races|raced|competing|compete|competes) (with|against)", Relation.NEXT_TO, False),
     ("side by side", Relation.NEXT_TO, False),
     ("against", Relation.NEXT_TO, False),
+    ("at the foot of", Relation.NEXT_TO, False),
     ("near", Relation.NEAR, False),
     ("near to", Relation.NEAR, False),
     ("nearby", Relation.NEAR, False),
@@ -111,6 +121,9 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("opposite", Relation.NEAR, False),
     ("opposite to", Relation.NEAR, False),
     ("opposite of", Relation.NEAR, False),
+    ("among", Relation.NEAR, False),
+    ("amongst", Relation.NEAR, False),
+    ("in the shade of", Relation.NEAR, False),  # not "in" what casts the shade
     ("in", Relation.IN, False),
     ("inside", Relation.IN, False),
     ("inside of", Relation.IN, False),

@@ -1,0 +1,54 @@
+"""Relation phrasings people write that the table did not know, and two-word names that a verb only looks like.
+Own sentences, each phrasing between two objects."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language import parse_description
+
+
+def relations(text: str) -> list[tuple[str, str, tuple[str, ...]]]:
+    return [(f.agent, f.relation.value, f.themes) for f in parse_description(text).frames]
+
+
+def labels(text: str) -> list[str]:
+    return [e.label for e in parse_description(text).entities]
+
+
+@pytest.mark.parametrize(
+    ("phrase", "want"),
+    [
+        ("on the left-hand side of", "left_of"),  # the hyphen is a token of its own
+        ("on the right-hand side of", "right_of"),
+        ("left to", "left_of"),  # "the lamp is left to the bed"
+        ("right to", "right_of"),
+        ("further to the left than", "left_of"),
+        ("farther right than", "right_of"),
+        ("ahead of", "in_front_of"),
+        ("in front", "in_front_of"),  # "of" left out: not "in" the other
+        ("beyond", "behind"),
+        ("at the foot of", "next_to"),
+        ("among", "near"),
+        ("in the shade of", "near"),  # not inside what casts the shade
+    ],
+)
+def test_a_phrasing_names_its_relation(phrase, want):
+    assert relations(f"a lamp {phrase} a bed") == [("lamp_1", want, ("bed_1",))]
+
+
+def test_in_front_of_still_wins_over_in_front():
+    assert relations("a goat stands in front of a barn door") == [("goat_1", "in_front_of", ("door_1",))]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("A van parked near a lamp.", ["van", "lamp"]),  # "van parked" ... and "a car parked" is no "car park"
+        ("A car parked beside a bench.", ["car", "bench"]),
+        ("A bus stopped next to a tree.", ["bus", "tree"]),  # no "bus stop"
+        ("Two teddy bears sit on a bed.", ["teddy bear", "teddy bear", "bed"]),  # a plural's lemma still joins
+    ],
+)
+def test_a_verb_after_a_noun_does_not_make_a_two_word_name(text, want):
+    assert labels(text) == want
