@@ -537,6 +537,10 @@ NOT_OWNED_WORDS: frozenset[str] = frozenset(
            "who while as than the a an")
 )
 
+#: Verbs that say what a thing looks like, with "like" / "as" after them: "a cake shaped like a fire hydrant", "a
+#: kite that looks like a dragon" draw the cake and the kite; the likeness is no second thing.
+LIKENESS_VERBS: frozenset[str] = frozenset(_words("shape look resemble design style carve mould mold dress disguise"))
+
 #: Second halves of words typed as two ("under neath"): read with the first, never an object of their own.
 WORD_FRAGMENTS: frozenset[str] = frozenset(_words("neath"))
 
@@ -843,6 +847,7 @@ class NotDrawnKind:
     COLLECTIVE = "names a group, not the things in it"
     NAME = "a name, not a kind of thing to draw"
     VIEWER = "the camera taking the picture, not a thing in it"
+    LIKENESS = "what a thing looks like, not a second thing"
     OWNER = "says whose a thing is, not someone in the picture"
     SETTING_ONLY = "names the room and nothing in it: drawn as its usual objects ({objects})"
 

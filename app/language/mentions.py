@@ -503,6 +503,20 @@ def _part_of_owner(tok: Token) -> bool:
     return owner.i < prep.i and owner.pos_ in NOUN_POS and not _names_setting(word) and lx.not_drawn_why(word) is None
 
 
+def _a_likeness(tok: Token) -> bool:
+    """Is the noun at ``tok`` what another thing is said to look like: the object of "like" / "as" after a
+    verb of looks ("shaped like", "looks a bit like", "dressed as"), or of "resembling"?"""
+    while tok.dep_ == "conj" and tok.head is not tok:
+        tok = tok.head
+    head = tok.head
+    if tok.dep_ == "dobj" and head.lemma_.lower() == "resemble":
+        return True
+    if tok.dep_ != "pobj" or head.lower_ not in ("like", "as"):
+        return False
+    verb = head.head
+    return verb.i < head.i and verb.lemma_.lower() in lx.LIKENESS_VERBS
+
+
 def _the_viewer(tok: Token) -> bool:
     """Is "the camera" at ``tok`` the one taking the picture: the object of looking or posing ("looking at the
     camera", "smiles for the camera", "facing the camera")? A camera said with "a" is a thing in the scene."""
@@ -644,6 +658,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if surface in lx.ATTACHED_PARTS and not _known(surface) and _part_of_owner(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
             return None  # "a car with a dirty roof": drawn with the car
+        if _a_likeness(tok) or (name_start != head and _a_likeness(doc[name_start])):  # (or a multiword's first)
+            note_not_drawn(doc, head, lx.NotDrawnKind.LIKENESS, s_index)
+            return None  # "a cake shaped like a fire hydrant": the cake
         if surface in lx.VIEWER_NOUNS and _the_viewer(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.VIEWER, s_index)
             return None  # "a cat looking at the camera"

@@ -23,6 +23,7 @@ next to, beside, by, alongside, at/on/by the side of, adjacent to  next_to
 near, close to, nearby, across from, opposite, among               near
 in, inside, inside of, within, into, in the middle of              in
 around, surrounding, round; surrounded by (inverse)                around
+filled with, full of, stuffed with (inverse)                       in
 between, in between                                                between
 =================================================================  ==============
 """
@@ -139,6 +140,7 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("topped with", Relation.ON, True),
     ("topped by", Relation.ON, True),
     ("filled with", Relation.IN, True),
+    ("(full|stuffed|packed|crammed) (of|with)", Relation.IN, True),  # "a fridge full of teddy bears"
     ("between", Relation.BETWEEN, False),
     ("in between", Relation.BETWEEN, False),
     ("inbetween", Relation.BETWEEN, False),

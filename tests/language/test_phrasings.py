@@ -52,3 +52,37 @@ def test_in_front_of_still_wins_over_in_front():
 )
 def test_a_verb_after_a_noun_does_not_make_a_two_word_name(text, want):
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a bathtub full of rubber ducks", "in"),
+        ("a suitcase stuffed with books", "in"),
+        ("a van packed with boxes", "in"),
+    ],
+)
+def test_full_of_puts_the_things_inside(text, want):
+    frames = parse_description(text).frames
+    assert frames and all(f.relation.value == want for f in frames)
+    assert all(f.themes == (parse_description(text).entities[0].id,) for f in frames)
+
+
+@pytest.mark.parametrize(
+    ("text", "want", "likeness"),
+    [
+        ("a pillow shaped like a banana on a bed", ["pillow", "bed"], "banana"),
+        ("a cloud that looks like a sheep above a house", ["cloud", "house"], "sheep"),
+        ("a girl dressed as a cat beside a tree", ["girl", "tree"], "cat"),
+        ("a rock resembling an elephant", ["rock"], "elephant"),
+        ("a birthday cake shaped like a teddy bear", ["cake"], "teddy bear"),
+    ],
+)
+def test_what_a_thing_looks_like_is_no_second_thing(text, want, likeness):
+    desc = parse_description(text)
+    assert [e.label for e in desc.entities] == want
+    assert any(n.why == "what a thing looks like, not a second thing" for n in desc.not_drawn)
+
+
+def test_like_alone_is_no_likeness():
+    assert labels("a dog that likes a cat") == ["dog", "cat"]
