@@ -11,7 +11,7 @@ mapped to the relation whose geometry it describes:
 =================================================================  ==============
 phrasing                                                           relation
 =================================================================  ==============
-in front of, in the front of, at the front of, ahead of           in_front_of
+in front of, in the front of, at the front of, ahead of            in_front_of
 behind, in back of, at the back of, at the rear of, beyond         behind
 (to/at/on) the left(-hand) (side) of, left of/to, to its left      left_of
 (to/at/on) the right(-hand) (side) of, right of/to, to its right   right_of
@@ -20,10 +20,11 @@ above, over, up above                                              above
 below, lower than                                                  below
 under, underneath, beneath, under neath                            under
 next to, beside, by, alongside, at/on/by the side of, adjacent to  next_to
+on either side of, at the foot of                                  next_to
 near, close to, nearby, across from, opposite, among               near
 in, inside, inside of, within, into, in the middle of              in
-around, surrounding, round; surrounded by (inverse)                around
 filled with, full of, stuffed with (inverse)                       in
+around, surrounding, round; surrounded by (inverse)                around
 between, in between                                                between
 =================================================================  ==============
 """
@@ -110,6 +111,8 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("side by side", Relation.NEXT_TO, False),
     ("against", Relation.NEXT_TO, False),
     ("at the foot of", Relation.NEXT_TO, False),
+    # "a dog and a cat on either side of a hydrant": beside it, one each side (not on it)
+    ("(on|at) (either|each|both|opposite) (side|sides) of", Relation.NEXT_TO, False),
     ("near", Relation.NEAR, False),
     ("near to", Relation.NEAR, False),
     ("nearby", Relation.NEAR, False),

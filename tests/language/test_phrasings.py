@@ -86,3 +86,22 @@ def test_what_a_thing_looks_like_is_no_second_thing(text, want, likeness):
 
 def test_like_alone_is_no_likeness():
     assert labels("a dog that likes a cat") == ["dog", "cat"]
+
+
+def test_on_either_side_of_is_beside_not_on():
+    assert relations("a goat and a sheep on either side of a bench") == [
+        ("goat_1", "next_to", ("bench_1",)),
+        ("sheep_1", "next_to", ("bench_1",)),
+    ]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("an owl perched on the handlebars of a scooter", ["owl", "scooter"]),  # the part of a thing is the thing
+        ("a frog on the headlight of a truck", ["frog", "truck"]),
+        ("a parrot on a tree limb", ["bird", "tree"]),
+    ],
+)
+def test_a_vehicle_or_tree_part_names_its_whole(text, want):
+    assert labels(text) == want
