@@ -380,6 +380,21 @@ LANGUAGE_READING = [
           [["cake", "on", "plate"], ["plate", "next_to", "cup"]]),
     entry("A bowl filled with soup is next to a spoon.", "x-of-y", {"bowl": 1, "spoon": 1},
           [["bowl", "next_to", "spoon"]]),
+    # phrasings the table lacked, and two-word names a verb only looks like
+    entry("A lamp on the left-hand side of a bed.", "phrasing", {"lamp": 1, "bed": 1}, [["lamp", "left_of", "bed"]]),
+    entry("A bicycle is left to a bench.", "phrasing", {"bicycle": 1, "bench": 1}, [["bicycle", "left_of", "bench"]]),
+    entry("A dog and a cat sit on either side of a bench.", "phrasing", {"dog": 1, "cat": 1, "bench": 1},
+          [["dog", "next_to", "bench"], ["cat", "next_to", "bench"]]),
+    entry("A refrigerator full of bottles.", "phrasing", {"refrigerator": 1, "bottle": [2, 5]},
+          [["bottle", "in", "refrigerator"]]),
+    entry("A car parked next to a fire hydrant.", "verb-as-noun", {"car": 1, "fire hydrant": 1},
+          [["car", "next_to", "fire hydrant"]]),
+    # a likeness is no second thing; a companion is beside; a packed drink is its container
+    entry("A pillow shaped like a banana lies on a couch.", "likeness", {"pillow": 1, "couch": 1},
+          [["pillow", "on", "couch"]], ["banana"]),
+    entry("A woman with a dog stands next to a bus.", "companion", {"person": 1, "dog": 1, "bus": 1},
+          [["person", "next_to", "bus"], ["dog", "next_to", "person"]]),
+    entry("A bottled drink next to a laptop.", "x-of-y", {"bottle": 1, "laptop": 1}, [["bottle", "next_to", "laptop"]]),
     entry("The kitchen was tidied and is ready.", "setting-only", {"refrigerator": 1, "oven": 1, "sink": 1}),
     entry("A quiet office on a sunny day.", "setting-only", {"dining table": 1, "chair": 1, "laptop": 1}),
 ]
