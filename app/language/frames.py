@@ -246,7 +246,28 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
+    frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
+
+
+def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,
+                     said: Sequence[RelationFrame]) -> list[RelationFrame]:
+    """ "A basket of apples", "two plates of donuts": things after a container's "of" that are drawn as things of
+    their own (contents such as coffee are drawn with the container) are in it, or on it for a plate or a tray."""
+    out: list[RelationFrame] = []
+    related = {frozenset((f.agent, t)) for f in said for t in f.themes}
+    for holder, held in zip(mentions, mentions[1:], strict=False):
+        if holder.kind != "object" or held.kind != "object" or holder.end >= len(doc):
+            continue
+        if doc[holder.end].lower_ != "of" or held.start != holder.end + 1:
+            continue
+        word = word_lemma(doc[holder.head])
+        if word not in lx.CONTAINER_NOUNS:
+            continue
+        relation = Relation.ON if word in lx.SURFACE_HOLDERS else Relation.IN
+        frames = _make_frames(held, relation, False, [holder], None, doc[holder.start].sent, state)
+        out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
+    return out
 
 
 def _companion_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: Discourse,

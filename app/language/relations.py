@@ -158,6 +158,8 @@ VERB_RELATIONS: dict[str, Relation] = {
     "encircle": Relation.AROUND,
     "overlook": Relation.ABOVE,
     "contain": Relation.AROUND,
+    # being with a thing to do it: "a woman walking her dog", "a girl petting a horse" are beside it
+    **dict.fromkeys(("walk", "lead", "pet", "feed", "hug", "cuddle", "groom"), Relation.NEXT_TO),
 }
 
 #: Verbs of holding: the held thing is drawn at the holder's hand ("a man holds an umbrella"), beside the holder

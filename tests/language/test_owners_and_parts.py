@@ -221,3 +221,29 @@ def test_a_verb_after_an_adverb_and_its_singular_subject_is_no_plural_noun():
     assert parse_description("A vividly painted parrot perches on a fence.").entities[0].text == (
         "A vividly painted parrot"
     )
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a crate of lemons", "in"),  # things after a container's "of" are in it
+        ("a bucket of fish next to a boat", "in"),
+        ("a tray of cupcakes", "on"),  # ... or on a plate or a tray
+    ],
+)
+def test_things_of_a_container_are_in_or_on_it(text, want):
+    desc = parse_description(text)
+    holder = desc.entities[0].id
+    held = [f for f in desc.frames if f.themes == (holder,)]
+    assert held and all(f.relation.value == want for f in held)
+
+
+def test_contents_drawn_with_their_container_make_no_relation():
+    assert labels("a jar of honey") == ["jar"]
+    assert relations("a jar of honey") == []
+
+
+@pytest.mark.parametrize("text", ["a boy walking his dog", "a woman petting a horse", "a child feeding a goat"])
+def test_walking_petting_feeding_are_beside(text):
+    frames = parse_description(text).frames
+    assert [f.relation.value for f in frames] == ["next_to"]
