@@ -221,9 +221,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         planned.append((match, themes))
         for t in themes:
             theme_heads.add(t.head)
-    for match, themes in planned:
+    for k, (match, themes) in enumerate(planned):
         verb: Token | None = None
-        if themes:
+        holder = _holder_before(doc, match, planned[k - 1] if k else None, state)
+        if themes and holder is not None:
+            agent = holder  # "a cat in a handbag on top of a table": the handbag is on the table
+        elif themes:
             agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {t.head for t in themes})
             if len(themes) == 1 and themes[0].kind == "pronoun":
                 pair = _with_clause(doc, sent, match, mentions, pronoun_theme=True)
@@ -248,6 +251,20 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
+
+
+def _holder_before(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list[Mention]] | None,
+                   state: Discourse) -> Mention | None:
+    """The container that an "on" phrase right after "in <container>" says where it stands: "a cat in a handbag
+    on top of a table", "a kitten in a basket on a sofa" (the cat is in it, not on the table as well)."""
+    if before is None or match.relation is not Relation.ON or before[0].relation is not Relation.IN:
+        return None
+    if before[0].inverse or match.inverse or len(before[1]) != 1:
+        return None
+    holder = before[1][0]
+    if holder.kind != "object" or holder.end != match.start or not holder.entity_ids:
+        return None
+    return holder if all(state.by_id(e).label in lx.HOLDING_LABELS for e in holder.entity_ids) else None
 
 
 def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,

@@ -105,3 +105,19 @@ def test_on_either_side_of_is_beside_not_on():
 )
 def test_a_vehicle_or_tree_part_names_its_whole(text, want):
     assert labels(text) == want
+
+
+def test_on_right_after_in_a_container_places_the_container():
+    assert relations("a puppy in a basket on a sofa") == [
+        ("dog_1", "in", ("basket_1",)),
+        ("basket_1", "on", ("sofa_1",)),
+    ]
+    assert ("box_1", "on", ("shelf_1",)) in relations("a hamster inside a box on a shelf")
+
+
+def test_in_something_that_holds_nothing_keeps_the_agent():
+    # a bed is no container: the bear is in the bed and under the blanket
+    assert relations("a teddy bear in a bed under a quilt") == [
+        ("teddy_bear_1", "in", ("bed_1",)),
+        ("teddy_bear_1", "under", ("quilt_1",)),
+    ]
