@@ -25,6 +25,7 @@ from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse
 from app.language.relations import (
+    AT_AIMED_VERBS,
     HELD_OVERHEAD,
     HOLD_VERBS,
     POSSESSIVES,
@@ -211,6 +212,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     for match in matches:
         if mention_at(mentions, match.start) is not None and match.poss is None:
             continue  # a relation word inside a noun phrase
+        if match.end - match.start == 1 and doc[match.start].lower_ == "at" and _aimed_at(doc[match.start]):
+            continue  # "a dog barking at a cat": where it barks, not where it is
         if match.poss is not None:
             pm = mention_at(mentions, match.poss)
             themes = [pm] if pm is not None else []
@@ -251,6 +254,16 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
+
+
+def _aimed_at(at: Token) -> bool:
+    """Does the "at" hang on a verb of aiming ("looking at", "barking at", "throws a ball at")?"""
+    head = at.head
+    if head.pos_ not in ("VERB", "AUX", "NOUN"):
+        return False
+    word = head.lower_  # the lemma, or the word less its ending where the tagger took it for a noun ("barking")
+    stems = {head.lemma_.lower(), word, word[:-3], word[:-3] + "e", word[:-4], word[:-1], word[:-2]}
+    return bool(stems & AT_AIMED_VERBS)
 
 
 def _holder_before(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list[Mention]] | None,

@@ -421,7 +421,7 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
         "scene weather outdoors outside world sunlight sunshine shadow rain fog mist surface lawn yard "
         "city town park lake river pond stream slope court track curb wild wilderness nature dark darkness "
         "cement concrete asphalt gravel path walkway trail wave surf cliff peak mound incline ledge shoreline puddle "
-        "land dust hillside valley canyon dune"
+        "land dust hillside valley canyon dune pool"
     )
 )
 
@@ -763,7 +763,7 @@ PLACE_NOUNS: frozenset[str] = frozenset(
     _words(
         "zoo store shop market supermarket mall bank airport station terminal depot stadium arena museum gallery "
         "resort carnival fair circus harbor harbour marina port village neighborhood neighbourhood country desert "
-        "forest woods jungle island hotel motel library"
+        "forest woods jungle island hotel motel library stable"
     )
 )
 

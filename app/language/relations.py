@@ -20,7 +20,7 @@ above, over, up above                                              above
 below, lower than                                                  below
 under, underneath, beneath, under neath                            under
 next to, beside, by, alongside, at/on/by the side of, adjacent to  next_to
-on either side of, at the foot of                                  next_to
+on either side of, at the foot of, at (not "looking at")           next_to
 near, close to, nearby, across from, opposite, among               near
 in, inside, inside of, within, into, in the middle of              in
 filled with, full of, stuffed with (inverse)                       in
@@ -111,6 +111,7 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("side by side", Relation.NEXT_TO, False),
     ("against", Relation.NEXT_TO, False),
     ("at the foot of", Relation.NEXT_TO, False),
+    ("at", Relation.NEXT_TO, False),  # "a girl at a table", "a man at the sink" (not "looking at": frames.py)
     # "a dog and a cat on either side of a hydrant": beside it, one each side (not on it)
     ("(on|at) (either|each|both|opposite) (side|sides) of", Relation.NEXT_TO, False),
     ("near", Relation.NEAR, False),
@@ -161,6 +162,13 @@ VERB_RELATIONS: dict[str, Relation] = {
     # being with a thing to do it: "a woman walking her dog", "a girl petting a horse" are beside it
     **dict.fromkeys(("walk", "lead", "pet", "feed", "hug", "cuddle", "groom"), Relation.NEXT_TO),
 }
+
+#: Verbs whose "at" names what they are aimed at, not where the agent is: "a dog barking at a cat".
+AT_AIMED_VERBS: frozenset[str] = frozenset({
+    "look", "stare", "gaze", "glance", "peer", "smile", "grin", "point", "aim", "throw", "toss", "bark", "wave",
+    "yell", "shout", "laugh", "growl", "hiss", "swing", "shoot", "jump", "leap", "lunge", "snap", "sniff", "glare",
+    "kick", "hit", "pitch", "serve", "hurl", "fire", "splash", "spray",
+})
 
 #: Verbs of holding: the held thing is drawn at the holder's hand ("a man holds an umbrella"), beside the holder
 #: (next_to, in contact) or, for things held up overhead (:data:`HELD_OVERHEAD`), above it.

@@ -121,3 +121,20 @@ def test_in_something_that_holds_nothing_keeps_the_agent():
         ("teddy_bear_1", "in", ("bed_1",)),
         ("teddy_bear_1", "under", ("quilt_1",)),
     ]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a boy eating cake at a table", [("boy_1", "next_to", ("table_1",))]),  # where he is
+        ("a woman standing at the sink", [("woman_1", "next_to", ("sink_1",))]),
+        ("a puppy barking at a goat", []),  # where it barks, not where it is
+        ("a child throws a ball at a dog", []),
+    ],
+)
+def test_at_is_where_unless_aimed(text, want):
+    assert relations(text) == want
+
+
+def test_an_aimed_at_theme_keeps_its_own_relation():
+    assert relations("a cat staring at a bird on a fence") == [("bird_1", "on", ("fence_1",))]
