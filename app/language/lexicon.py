@@ -722,6 +722,9 @@ _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplan
 _ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
                            "rabbit pig goat deer camel kangaroo penguin fish shark whale dolphin turtle crab octopus "
                            "snail bee butterfly chicken"))
+#: Words for an animal's young that name the animal itself after its possessive: "a giraffe and its baby" are two
+#: giraffes ("a woman and her baby" is a baby).
+YOUNG_WORDS: frozenset[str] = frozenset(_words("baby young offspring"))
 #: Animals and people: what can be "with" one another as companions ("a man with a dog", "a mare with a foal").
 ANIMATE_LABELS: frozenset[str] = _ANIMAL | PERSON_LABELS
 _FURNITURE = frozenset(_words("chair sofa bed table desk bench lamp")) | {"dining table", "night stand"}

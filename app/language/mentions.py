@@ -475,6 +475,18 @@ def _owner_only(tok: Token) -> bool:
     return owned not in lx.BODY_PARTS and owned not in lx.WORN_NOUNS
 
 
+def _young_of(tok: Token) -> str | None:
+    """The animal whose young the word at ``tok`` names ("its baby", "her young" after "a giraffe"): the nearest
+    animal named before it in its sentence, if a possessive pronoun says the young is someone's; else None."""
+    if not any(c.dep_ == "poss" and c.lower_ in _POSS_PRONOUNS for c in tok.children):
+        return None
+    for t in reversed(tok.doc[tok.sent.start : tok.i]):
+        if t.pos_ in NOUN_POS:
+            label = lx.canonical_label(lemma(t))
+            return lemma(t) if label in lx.ANIMATE_LABELS and label not in lx.PERSON_LABELS else None
+    return None
+
+
 def _owned_by_thing(tok: Token) -> bool:
     """Has the part noun at ``tok`` a possessor that is a thing, not a person ("a car's side mirror", not "the
     man's mirror")?"""
@@ -634,6 +646,7 @@ def _multiword_at(doc: Doc, i: int, end: int) -> bool:
 
 def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, one_label: str) -> Mention | None:
     tok = doc[head]
+    young_of: str | None = None
     if one_label:
         label, name_start = one_label, head
         mention_kind = "object"
@@ -652,6 +665,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         ):
             note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
             return None  # "an elephant lifts its trunk", "a car with its hood up": drawn with its owner
+        young_of = _young_of(tok) if surface in lx.YOUNG_WORDS else None
+        if young_of is not None:
+            surface = young_of  # "a giraffe and its baby": a second giraffe
         if surface in lx.OWNED_PARTS and _owned_by_thing(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
             return None  # "a car's side mirror": drawn with the car
@@ -859,6 +875,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         definite = True  # a bare singular ("cat is on the desk") refers back like "the cat"
     if part_of_named and not explicit and not plural:
         definite = True
+    if young_of is not None:
+        definite = False  # "its baby" is a second animal, not the one "its" names
     return Mention(
         start=start,
         end=head + 1,

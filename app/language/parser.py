@@ -65,7 +65,7 @@ def parse_description(text: str, *, max_chars: int = MAX_TEXT_CHARS, model: str 
     text that names no drawable object.
     """
     check_text(text, max_chars=max_chars)
-    doc = load_nlp(model)(repair_possessives(normalise_space(text)))
+    doc = load_nlp(model)(_prepared(text))
     return _with_text(description_from_doc(doc), text)
 
 
@@ -80,13 +80,19 @@ def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64, max_chars:
         except SketchbotInputError as exc:
             out[i] = exc
     nlp = load_nlp(model)
-    docs = nlp.pipe((repair_possessives(normalise_space(t)) for _, t in good), batch_size=batch_size)
+    docs = nlp.pipe((_prepared(t) for _, t in good), batch_size=batch_size)
     for (i, t), doc in zip(good, docs, strict=True):
         try:
             out[i] = _with_text(description_from_doc(doc), t)
         except SketchbotInputError as exc:
             out[i] = exc
     return [o for o in out if o is not None]
+
+
+def _prepared(text: str) -> str:
+    """The text as the tagger reads it: spaces normalised, apostrophe and possessive slips repaired (the
+    description keeps the text as written)."""
+    return repair_possessives(repair_apostrophes(normalise_space(text)))
 
 
 def normalise_space(text: str) -> str:
@@ -100,6 +106,30 @@ def normalise_space(text: str) -> str:
 #: "a cats tail", "an elephants trunk": a plural right after "a" / "an" and before another word is a possessive
 #: typed without its apostrophe (one cat, and its tail), not two cats.
 _BARE_POSSESSIVE = re.compile(r"\b(an?) ([a-z]+) (?=([a-z][a-z-]*))", re.IGNORECASE)
+#: "it's" before a word that names a thing is the possessive "its" typed with an apostrophe ("a cat licking it's
+#: paw"); "it's a dog", "it's sitting" stay.
+_ITS_TYPO = re.compile(r"\b([Ii])t's (?=([a-z]+)\b)")
+#: "the cat's are sleeping": a plural typed with an apostrophe, before a plural verb.
+_APOSTROPHE_PLURAL = re.compile(r"\b([a-z]+)'s (?=(are|were|have)\b)", re.IGNORECASE)
+
+
+def repair_apostrophes(text: str) -> str:
+    """The two apostrophe slips a caption makes most: "it's paw" for "its paw" (only before a word that names a
+    thing or a part), and "the cat's are" for "the cats are" (only before "are" / "were" / "have")."""
+
+    def its(m: re.Match[str]) -> str:
+        word = m.group(2)
+        names_thing = _is_object_word(word) or word in lx.BODY_PARTS or word in lx.PART_NOUNS or (
+            word in lx.WORN_NOUNS or word in lx.YOUNG_WORDS or word == "own"
+        )
+        return f"{m.group(1)}ts " if names_thing else m.group(0)
+
+    def plural(m: re.Match[str]) -> str:
+        return f"{m.group(1)}s " if _is_object_word(m.group(1).lower()) else m.group(0)
+
+    return _APOSTROPHE_PLURAL.sub(plural, _ITS_TYPO.sub(its, text))
+
+
 def repair_possessives(text: str) -> str:
     """ "a cats tail" -> "a cat's tail": a plural of a known object right after "a" / "an" and before a word that
     may be what it owns is read as a possessive (the description's text keeps what was written). Invariant

@@ -247,3 +247,23 @@ def test_contents_drawn_with_their_container_make_no_relation():
 def test_walking_petting_feeding_are_beside(text):
     frames = parse_description(text).frames
     assert [f.relation.value for f in frames] == ["next_to"]
+
+
+# --- apostrophe slips and an animal's young --------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("a dog scratching it's ear next to a bench", ["dog", "bench"]),  # "it's ear" is "its ear"
+        ("it's a horse next to a barn", ["horse", "barn"]),  # "it's a" stays "it is a"
+        ("the dog's are playing near a tree", ["dog", "dog", "tree"]),  # "dog's are": a plural
+        ("a zebra and its baby near a pond", ["zebra", "zebra"]),  # an animal's baby is that animal
+        ("an elephant with it's baby", ["elephant", "elephant"]),
+        ("a man and his baby on a sofa", ["man", "baby", "sofa"]),  # a person's baby is a baby
+    ],
+)
+def test_apostrophe_slips_and_young(text, want):
+    assert labels(text) == want
+
+
+def test_a_repaired_apostrophe_keeps_the_text():
+    assert parse_description("the dog's are playing near a tree").text == "the dog's are playing near a tree"
