@@ -395,6 +395,16 @@ LANGUAGE_READING = [
     entry("A woman with a dog stands next to a bus.", "companion", {"person": 1, "dog": 1, "bus": 1},
           [["person", "next_to", "bus"], ["dog", "next_to", "person"]]),
     entry("A bottled drink next to a laptop.", "x-of-y", {"bottle": 1, "laptop": 1}, [["bottle", "next_to", "laptop"]]),
+    # "at" as a place, a container placed by the phrase after it, things of a container, apostrophe slips, young
+    entry("A girl eats a sandwich at a table.", "phrasing", {"person": 1, "sandwich": 1, "dining table": 1},
+          [["person", "next_to", "dining table"]]),
+    entry("A kitten in a basket on a sofa.", "holding-container", {"cat": 1, "basket": 1, "couch": 1},
+          [["cat", "in", "basket"], ["basket", "on", "couch"]]),
+    entry("A basket of apples sits on a bench.", "holding-container", {"basket": 1, "apple": [2, 5], "bench": 1},
+          [["apple", "in", "basket"], ["basket", "on", "bench"]]),
+    entry("The dog's are playing next to a tree.", "typo", {"dog": [2, 5], "tree": 1}, [["dog", "next_to", "tree"]]),
+    entry("A zebra and its baby stand near a tree.", "owner", {"zebra": 2, "tree": 1}, [["zebra", "near", "tree"]],
+          ["baby"]),
     entry("The kitchen was tidied and is ready.", "setting-only", {"refrigerator": 1, "oven": 1, "sink": 1}),
     entry("A quiet office on a sunny day.", "setting-only", {"dining table": 1, "chair": 1, "laptop": 1}),
 ]
