@@ -20,10 +20,12 @@ from collections.abc import Sequence
 
 from app.language import lexicon as lx
 from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
+from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse
 from app.language.relations import (
+    AT_AIMED_VERBS,
     HELD_OVERHEAD,
     HOLD_VERBS,
     POSSESSIVES,
@@ -66,6 +68,8 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
         if t.pos_ in ("DET", "ADJ", "NUM", "ADV", "PART", "SPACE") or t.lower_ in ("of", "the", "-") or (
             t.pos_ in NOUN_POS and lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
         ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.text in _STRAY_MARKS) or (
+            t.dep_ == "poss" and t.head.i > i  # a possessor not drawn: "on someone's bed"
+        ) or (
             t.pos_ in NOUN_POS and t.dep_ == "compound"  # left over from a part noun: "the exhaust pipe of"
         ):
             i += 1
@@ -208,6 +212,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     for match in matches:
         if mention_at(mentions, match.start) is not None and match.poss is None:
             continue  # a relation word inside a noun phrase
+        if match.end - match.start == 1 and doc[match.start].lower_ == "at" and _aimed_at(doc[match.start]):
+            continue  # "a dog barking at a cat": where it barks, not where it is
         if match.poss is not None:
             pm = mention_at(mentions, match.poss)
             themes = [pm] if pm is not None else []
@@ -218,9 +224,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         planned.append((match, themes))
         for t in themes:
             theme_heads.add(t.head)
-    for match, themes in planned:
+    for k, (match, themes) in enumerate(planned):
         verb: Token | None = None
-        if themes:
+        holder = _holder_before(doc, match, planned[k - 1] if k else None, state)
+        if themes and holder is not None:
+            agent = holder  # "a cat in a handbag on top of a table": the handbag is on the table
+        elif themes:
             agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {t.head for t in themes})
             if len(themes) == 1 and themes[0].kind == "pronoun":
                 pair = _with_clause(doc, sent, match, mentions, pronoun_theme=True)
@@ -242,7 +251,100 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         group = _conjoined(doc, agent, mentions, themes)
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
+    frames.extend(_companion_frames(doc, sent, mentions, state, frames))
+    frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
+
+
+def _aimed_at(at: Token) -> bool:
+    """Does the "at" hang on a verb of aiming ("looking at", "barking at", "throws a ball at")?"""
+    head = at.head
+    if head.pos_ not in ("VERB", "AUX", "NOUN"):
+        return False
+    word = head.lower_  # the lemma, or the word less its ending where the tagger took it for a noun ("barking")
+    stems = {head.lemma_.lower(), word, word[:-3], word[:-3] + "e", word[:-4], word[:-1], word[:-2]}
+    return bool(stems & AT_AIMED_VERBS)
+
+
+def _holder_before(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list[Mention]] | None,
+                   state: Discourse) -> Mention | None:
+    """The container that an "on" phrase right after "in <container>" says where it stands: "a cat in a handbag
+    on top of a table", "a kitten in a basket on a sofa" (the cat is in it, not on the table as well)."""
+    if before is None or match.relation is not Relation.ON or before[0].relation is not Relation.IN:
+        return None
+    if before[0].inverse or match.inverse or len(before[1]) != 1:
+        return None
+    holder = before[1][0]
+    if holder.kind != "object" or holder.end != match.start or not holder.entity_ids:
+        return None
+    return holder if all(state.by_id(e).label in lx.HOLDING_LABELS for e in holder.entity_ids) else None
+
+
+def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,
+                     said: Sequence[RelationFrame]) -> list[RelationFrame]:
+    """ "A basket of apples", "two plates of donuts": things after a container's "of" that are drawn as things of
+    their own (contents such as coffee are drawn with the container) are in it, or on it for a plate or a tray."""
+    out: list[RelationFrame] = []
+    related = {frozenset((f.agent, t)) for f in said for t in f.themes}
+    for holder, held in zip(mentions, mentions[1:], strict=False):
+        if holder.kind != "object" or held.kind != "object" or holder.end >= len(doc):
+            continue
+        if doc[holder.end].lower_ != "of" or held.start != holder.end + 1:
+            continue
+        word = word_lemma(doc[holder.head])
+        if word not in lx.CONTAINER_NOUNS:
+            continue
+        relation = Relation.ON if word in lx.SURFACE_HOLDERS else Relation.IN
+        frames = _make_frames(held, relation, False, [holder], None, doc[holder.start].sent, state)
+        out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
+    return out
+
+
+def _companion_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: Discourse,
+                      said: Sequence[RelationFrame]) -> list[RelationFrame]:
+    """ "A man with a dog", "a mare grazing with her foal": an animal or a person "with" another is beside it (no
+    relation word says where). Only where nothing else relates the two ("a man with a dog on his lap" is on)."""
+    out: list[RelationFrame] = []
+    related = {frozenset((f.agent, t)) for f in said for t in f.themes}
+    for tok in doc[sent.start : sent.end]:
+        if tok.lower_ != "with":
+            continue
+        obj = next((c for c in tok.children if c.dep_ == "pobj"), None)
+        companion = mention_at(mentions, obj.i) if obj is not None else None
+        owner = _with_owner(tok, mentions)
+        if companion is None or owner is None or companion is owner:
+            continue
+        if not (_animate(companion, state) and _animate(owner, state)):
+            continue
+        frames = _make_frames(companion, Relation.NEXT_TO, False, [owner], None, sent, state)
+        out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
+    return out
+
+
+def _with_owner(with_tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """Whose "with" it is: the noun it hangs on, or the subject of the verb it hangs on ("a horse grazing ...
+    with a foal")."""
+    head = with_tok.head
+    for _ in range(3):
+        if not (head.i < with_tok.i and head.pos_ in NOUN_POS):
+            break
+        m = mention_at(mentions, head.i)
+        if m is not None and m.kind == "object":
+            return m
+        if head.dep_ != "pobj":
+            return None
+        head = head.head.head  # "resting in a meadow with a calf": a setting's "with" is the one resting there
+    if head.pos_ not in ("VERB", "AUX"):
+        return None
+    subj, _ = _subject_of(head, mentions)
+    if subj is None and head.dep_ in ("acl", "relcl"):
+        subj = mention_at(mentions, head.head.i)
+    return subj
+
+
+def _animate(m: Mention, state: Discourse) -> bool:
+    return m.kind == "object" and bool(m.entity_ids) and all(
+        state.by_id(e).label in lx.ANIMATE_LABELS for e in m.entity_ids)
 
 
 def _held_object(doc: Doc, match: PhraseMatch, themes: Sequence[Mention], verb: Token | None,
@@ -424,13 +526,23 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
+        if subj is None and tok.dep_ == "ROOT":
+            # "a crate holding two melons": a caption with no finite verb, its noun parsed as a modifier of it
+            before = next((c for c in tok.children if c.i < tok.i and c.dep_ in ("npadvmod", "dep")), None)
+            subj = mention_at(mentions, before.i) if before is not None else None
         if theme is None or subj is None or theme.kind != "object":
             continue
         if lemma in HOLD_VERBS and _held_at_own_part(tok, obj):
             continue  # "a dog holding a ball in its mouth": the phrase says where (the ball in the dog)
         if lemma in HOLD_VERBS:  # the held thing is placed at its holder: "umbrella above man", "cup next to man"
             held = state.by_id(theme.entity_ids[0]).label if theme.entity_ids else ""
-            rel = Relation.ABOVE if held in HELD_OVERHEAD else Relation.NEXT_TO
+            holder = word_lemma(doc[subj.head])
+            if holder in lx.SURFACE_HOLDERS:
+                rel = Relation.ON  # "a plate holding a donut": on it
+            elif holder in lx.CONTAINER_NOUNS:
+                rel = Relation.IN  # "a basket holding three apples": in it
+            else:
+                rel = Relation.ABOVE if held in HELD_OVERHEAD else Relation.NEXT_TO
             out.extend(_make_frames(subj, rel, True, [theme], tok, sent, state))
             continue
         out.extend(_make_frames(subj, VERB_RELATIONS[lemma], False, [theme], tok, sent, state))

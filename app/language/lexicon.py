@@ -421,7 +421,7 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
         "scene weather outdoors outside world sunlight sunshine shadow rain fog mist surface lawn yard "
         "city town park lake river pond stream slope court track curb wild wilderness nature dark darkness "
         "cement concrete asphalt gravel path walkway trail wave surf cliff peak mound incline ledge shoreline puddle "
-        "land dust hillside valley canyon dune"
+        "land dust hillside valley canyon dune pool"
     )
 )
 
@@ -456,7 +456,7 @@ ABSTRACT_NOUNS: frozenset[str] = frozenset(
         "performance competition tournament lesson practice exercise training attempt effort purpose reason "
         "condition situation state mood atmosphere setting scenery combination detail level distance speed height "
         "width length weight temperature darkness lighting noise music smell taste fashion culture history "
-        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving"
+        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving strain bend"
     )
 )
 
@@ -471,6 +471,16 @@ CONTENT_NOUNS: frozenset[str] = frozenset(
            "cream sugar flour popcorn candy sauce oil ice liquid drink broth stew oatmeal yogurt sand dirt flower "
            "flowers")
 )
+#: Words between a container and its contents that say it holds them, as "of" does: "a bowl filled with soup",
+#: "a cup full of coffee", "a mug holding hot tea" are one bowl, one cup, one mug.
+FILLED_WORDS: frozenset[str] = frozenset(_words("of with full filled holding holds hold containing contains"))
+#: Holders whose held thing lies on them, not in them: "a plate holding a donut", "a tray carrying cups".
+SURFACE_HOLDERS: frozenset[str] = frozenset(_words("plate tray dish platter board table desk shelf counter stand"))
+
+#: Words for a thing packed in a container, before what it holds: "a bottled drink" is a bottle, "a canned soda" a
+#: can, as "a bottle of soda" is.
+PACKED_IN: dict[str, str] = {"bottled": "bottle", "canned": "can", "boxed": "box", "jarred": "jar", "bagged": "bag"}
+
 #: Drinks: "two glasses of wine" are wine glasses, not spectacles.
 DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda lemonade champagne drink liquid"))
 
@@ -498,15 +508,48 @@ PART_NOUNS: frozenset[str] = frozenset(
     _words(
         "seat hood roof mirror cushion tail tire tyre wheel bumper pipe frame lid handle screen door arm leg "
         "head paw face nose ear eye back edge trunk keyboard bowl top window windshield shelf drawer counter "
-        "rim base surface branch leaf lens strap pedal spoke button pocket knob faucet spout drain"
+        "rim base surface branch leaf lens strap pedal spoke button pocket knob faucet spout drain "
+        "handlebar headlight taillight hubcap headboard footboard armrest backrest sill limb bough"
     )
 )
+
+#: Parts a thing is built with, so that "X with a <part>" describes X and draws nothing more: "a car with a dirty
+#: roof", "a bed with a wooden headboard", "a mug with a broken handle". Parts that are also things of their own when
+#: held or carried (a cushion, a branch, a strap) are not here: "a dog with a branch" draws the branch.
+ATTACHED_PARTS: frozenset[str] = frozenset(
+    _words("roof hood wheel tire tyre bumper windshield headboard footboard seat lid handle drawer rim base trunk "
+           "screen knob pedal spoke frame armrest backrest awning spout faucet handlebar headlight taillight hubcap")
+)
+
+#: Parts said with their owner ("a car's side mirror", "the house's door"): drawn with the owner, though some are
+#: pictures of their own ("a mirror", "a window" alone are things).
+OWNED_PARTS: frozenset[str] = ATTACHED_PARTS | frozenset(_words("mirror window door windshield windscreen"))
+
+#: What the person, animal or thing looking at, posing or smiling for names when it is the picture's own camera:
+#: "a cat looking at the camera" shows no camera.
+VIEWER_NOUNS: frozenset[str] = frozenset(_words("camera photographer viewer"))
+#: Verbs of looking and posing whose "at" / "for" / "into" object may be the viewer.
+LOOK_VERBS: frozenset[str] = frozenset(_words("look stare gaze glance peer smile pose grin face watch"))
+
+#: Words after "a <plural>" that show the plural is no owner typed without its apostrophe ("a cats tail" is one
+#: cat's tail, but "a ... s on", "of", "is" is a slip of the article).
+NOT_OWNED_WORDS: frozenset[str] = frozenset(
+    _words("and or of on in at with by near to from for over under behind beside next is are was were that which "
+           "who while as than the a an")
+)
+
+#: Verbs that say what a thing looks like, with "like" / "as" after them: "a cake shaped like a fire hydrant", "a
+#: kite that looks like a dragon" draw the cake and the kite; the likeness is no second thing.
+LIKENESS_VERBS: frozenset[str] = frozenset(_words("shape look resemble design style carve mould mold dress disguise"))
+
+#: Second halves of words typed as two ("under neath"): read with the first, never an object of their own.
+WORD_FRAGMENTS: frozenset[str] = frozenset(_words("neath"))
 
 #: Parts of a body: never objects of their own ("a bird with red eyes"), but "a monkey head" is a monkey.
 BODY_PARTS: frozenset[str] = frozenset(
     _words("head face eye ear nose mouth tooth teeth hair beard hand finger foot feet leg arm paw tail wing beak "
            "neck mane horn claw tongue shoulder feather fur whisker hoof hooves antler lip knee toe chin cheek belly "
-           "skin tusk hump fin")
+           "skin tusk hump fin lap")
 )
 
 #: Nouns ending in -ing that name objects (other -ing words after an adjective or noun are participles).
@@ -679,12 +722,20 @@ _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplan
 _ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
                            "rabbit pig goat deer camel kangaroo penguin fish shark whale dolphin turtle crab octopus "
                            "snail bee butterfly chicken"))
+#: Words for an animal's young that name the animal itself after its possessive: "a giraffe and its baby" are two
+#: giraffes ("a woman and her baby" is a baby).
+YOUNG_WORDS: frozenset[str] = frozenset(_words("baby young offspring"))
+#: Animals and people: what can be "with" one another as companions ("a man with a dog", "a mare with a foal").
+ANIMATE_LABELS: frozenset[str] = _ANIMAL | PERSON_LABELS
 _FURNITURE = frozenset(_words("chair sofa bed table desk bench lamp")) | {"dining table", "night stand"}
 _APPLIANCE = frozenset(_words("microwave oven toaster refrigerator tv")) | {"washing machine", "hair drier"}
 _DEVICE = frozenset(_words("tv laptop remote keyboard mouse computer camera radio")) | {"cell phone"}
 _UTENSIL = frozenset(_words("fork knife spoon"))
 _TOOL = frozenset(_words("scissors shovel broom ladder wheelbarrow")) | {"lawn mower"}
 _CONTAINER = frozenset(_words("cup bowl bottle vase basket bucket box suitcase handbag backpack teapot"))
+#: Labels of things something can be inside and which stand on something themselves: in "a cat in a handbag on a
+#: table" the handbag is on the table (the cat is in it).
+HOLDING_LABELS: frozenset[str] = _CONTAINER | frozenset(_words("bag jar crate pot pan tray cage cart"))
 _TOY = frozenset(_words("ball kite frisbee balloon")) | {"teddy bear"}
 _BUILDING = frozenset(_words("building house castle school hospital"))
 
@@ -715,7 +766,7 @@ PLACE_NOUNS: frozenset[str] = frozenset(
     _words(
         "zoo store shop market supermarket mall bank airport station terminal depot stadium arena museum gallery "
         "resort carnival fair circus harbor harbour marina port village neighborhood neighbourhood country desert "
-        "forest woods jungle island hotel motel library"
+        "forest woods jungle island hotel motel library stable"
     )
 )
 
@@ -802,6 +853,9 @@ class NotDrawnKind:
     ACT = "names an act, not a thing to draw"
     COLLECTIVE = "names a group, not the things in it"
     NAME = "a name, not a kind of thing to draw"
+    VIEWER = "the camera taking the picture, not a thing in it"
+    LIKENESS = "what a thing looks like, not a second thing"
+    OWNER = "says whose a thing is, not someone in the picture"
     SETTING_ONLY = "names the room and nothing in it: drawn as its usual objects ({objects})"
 
 

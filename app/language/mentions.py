@@ -142,6 +142,8 @@ def _nounish(tok: Token) -> bool:
         return True  # spaCy tags "someone" PRON, but it names a person to draw
     if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones") or low in _COUNT_VERBS:
         return False
+    if len(tok.text) == 1 and (tok.is_lower or (tok.i > 0 and lemma(tok.doc[tok.i - 1]) == "letter")):
+        return False  # "next to the letter k": a written letter, not an object's name ("A is on B" names objects)
     if _letter_name(tok):
         return True
     lem = lemma(tok)
@@ -178,6 +180,10 @@ def _nounish(tok: Token) -> bool:
         # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head; but "next to",
         # "close to", "in front of" begin a relation ("an oven next to a chair" with "next" parsed as the head)
         return True
+    if tok.pos_ == "ADJ" and low not in lx.PROPERTY_KINDS and _known(lem) and tok.i + 1 < len(tok.doc) and (
+        misread_verb(tok.doc, tok.i + 1)
+    ):
+        return True  # "a painted parrot perches": the subject tagged an adjective before its verb tagged a noun
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
@@ -224,7 +230,10 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         start = head - length + 1
         if start < lo or not all(alphas[start : head + 1]):
             continue
-        words = [*lows[start:head], lemmas[head]]
+        # the last word as a noun's lemma ("teddy bears" -> "teddy bear"), not a verb's: "a car parked" is no
+        # "car park"
+        last = lows[head] if doc[head].tag_.startswith("VB") else lemmas[head]
+        words = [*lows[start:head], last]
         key = " ".join(words)
         if key in _MULTI_KEYS:
             return start, key
@@ -400,10 +409,13 @@ def misread_verb(doc: Doc, k: int) -> bool:
     if tok.tag_ != "NNS" and not (invariant and _verbless_root(tok)):
         return False
     common = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_lower)  # "a red kayak glides": kayak "NNP"
+    # "a brightly colored parrot perches": the object word tagged an adjective (a colour is no object here)
+    common = common or (prev.tag_ == "JJ" and prev.lower_ not in lx.PROPERTY_KINDS and _known(lemma(prev)))
     if (not common and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
         return False
     j = k - 2
-    while j > 0 and doc[j].pos_ in ("ADJ", "NOUN"):  # over "tennis", "brown"
+    # over "tennis", "brown", "brightly colored", "well-kept"
+    while j > 0 and (doc[j].pos_ in ("ADJ", "NOUN", "ADV") or doc[j].dep_ in ("amod", "advmod") or doc[j].text == "-"):
         j -= 1
     # "Three sheep graze": a number before an invariant noun is its count, the plural after it the verb
     counted = invariant and (doc[j].pos_ == "NUM" or doc[j].lower_ in lx.NUMBER_WORDS) and (
@@ -452,6 +464,82 @@ def _worn(tok: Token) -> bool:
     return head.lower_ in ("in", "with") and head.head is not head and (
         lx.canonical_label(lemma(head.head)) in lx.PERSON_LABELS or head.head.pos_ in ("VERB", "AUX")
     )
+
+
+def _owner_only(tok: Token) -> bool:
+    """Does the pronoun at ``tok`` ("someone", "somebody") only say whose a thing is ("someone's bed")? Not when
+    what is owned is a part of the body or worn ("on someone's lap", "someone's hand"): then the person is there."""
+    if tok.dep_ != "poss" or tok.head.i <= tok.i:
+        return False
+    owned = lemma(tok.head)
+    return owned not in lx.BODY_PARTS and owned not in lx.WORN_NOUNS
+
+
+def _young_of(tok: Token) -> str | None:
+    """The animal whose young the word at ``tok`` names ("its baby", "her young" after "a giraffe"): the nearest
+    animal named before it in its sentence, if a possessive pronoun says the young is someone's; else None."""
+    if not any(c.dep_ == "poss" and c.lower_ in _POSS_PRONOUNS for c in tok.children):
+        return None
+    for t in reversed(tok.doc[tok.sent.start : tok.i]):
+        if t.pos_ in NOUN_POS:
+            label = lx.canonical_label(lemma(t))
+            return lemma(t) if label in lx.ANIMATE_LABELS and label not in lx.PERSON_LABELS else None
+    return None
+
+
+def _owned_by_thing(tok: Token) -> bool:
+    """Has the part noun at ``tok`` a possessor that is a thing, not a person ("a car's side mirror", not "the
+    man's mirror")?"""
+    owner = next((c for c in tok.children if c.dep_ == "poss"), None)
+    if owner is None or owner.pos_ not in NOUN_POS:
+        return False
+    label = lx.canonical_label(lemma(owner))
+    return _known(lemma(owner)) and label not in lx.PERSON_LABELS
+
+
+def _part_of_owner(tok: Token) -> bool:
+    """Is the part noun at ``tok`` in a "with" phrase of a thing it is part of ("a car with a dirty roof", "a bed
+    with a wooden headboard and a white sheet")? The owner is an object word, not a setting ("a kitchen with a
+    counter" has a counter in it)."""
+    while tok.dep_ == "conj" and tok.head is not tok:  # "with a dirty roof and a flat tire": as the first one
+        tok = tok.head
+    prep = tok.head
+    if prep.lower_ != "with" or tok.dep_ != "pobj":
+        return False
+    owner = prep.head
+    if owner.pos_ not in NOUN_POS:
+        # "a cat lying on a bed with a wooden headboard": the parse hangs "with" on the verb; the part is the
+        # nearest thing's before it
+        owner = next((t for t in reversed(tok.doc[tok.sent.start : prep.i]) if t.pos_ in NOUN_POS), owner)
+    word = lemma(owner)
+    return owner.i < prep.i and owner.pos_ in NOUN_POS and not _names_setting(word) and lx.not_drawn_why(word) is None
+
+
+def _a_likeness(tok: Token) -> bool:
+    """Is the noun at ``tok`` what another thing is said to look like: the object of "like" / "as" after a
+    verb of looks ("shaped like", "looks a bit like", "dressed as"), or of "resembling"?"""
+    while tok.dep_ == "conj" and tok.head is not tok:
+        tok = tok.head
+    head = tok.head
+    if tok.dep_ == "dobj" and head.lemma_.lower() == "resemble":
+        return True
+    if tok.dep_ != "pobj" or head.lower_ not in ("like", "as"):
+        return False
+    verb = head.head
+    return verb.i < head.i and verb.lemma_.lower() in lx.LIKENESS_VERBS
+
+
+def _the_viewer(tok: Token) -> bool:
+    """Is "the camera" at ``tok`` the one taking the picture: the object of looking or posing ("looking at the
+    camera", "smiles for the camera", "facing the camera")? A camera said with "a" is a thing in the scene."""
+    if not any(c.dep_ == "det" and c.lower_ == "the" for c in tok.children):
+        return False
+    head = tok.head
+    if tok.dep_ == "pobj" and head.lower_ in ("at", "into", "for", "toward", "towards", "to"):
+        head = head.head
+    elif tok.dep_ != "dobj":
+        return False
+    return head.pos_ in ("VERB", "AUX", "NOUN") and head.lemma_.lower() in lx.LOOK_VERBS
 
 
 def _known(word: str) -> bool:
@@ -558,6 +646,7 @@ def _multiword_at(doc: Doc, i: int, end: int) -> bool:
 
 def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, one_label: str) -> Mention | None:
     tok = doc[head]
+    young_of: str | None = None
     if one_label:
         label, name_start = one_label, head
         mention_kind = "object"
@@ -568,6 +657,31 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         else:
             name_start, surface = head, repaired_spelling(repaired_plural(lemma(tok)))
             surface = _repaired_in_context(doc, head, sent, surface)
+        if tok.lower_ in lx.PERSON_PRONOUNS and _owner_only(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.OWNER, s_index)
+            return None  # "on someone's bed": the bed, with nobody on it
+        if (surface in lx.PART_NOUNS or surface in lx.ATTACHED_PARTS) and not _known(surface) and any(
+            c.dep_ == "poss" and c.lower_ in _POSS_PRONOUNS for c in tok.children
+        ):
+            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            return None  # "an elephant lifts its trunk", "a car with its hood up": drawn with its owner
+        young_of = _young_of(tok) if surface in lx.YOUNG_WORDS else None
+        if young_of is not None:
+            surface = young_of  # "a giraffe and its baby": a second giraffe
+        if surface in lx.OWNED_PARTS and _owned_by_thing(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            return None  # "a car's side mirror": drawn with the car
+        if surface in lx.ATTACHED_PARTS and not _known(surface) and _part_of_owner(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            return None  # "a car with a dirty roof": drawn with the car
+        if _a_likeness(tok) or (name_start != head and _a_likeness(doc[name_start])):  # (or a multiword's first)
+            note_not_drawn(doc, head, lx.NotDrawnKind.LIKENESS, s_index)
+            return None  # "a cake shaped like a fire hydrant": the cake
+        if surface in lx.VIEWER_NOUNS and _the_viewer(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.VIEWER, s_index)
+            return None  # "a cat looking at the camera"
+        if surface in lx.WORD_FRAGMENTS and head > sent.start:
+            return None  # "under neath": the relation word is read from "under"
         if surface in lx.WORN_NOUNS and _worn(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
             return None  # drawn with the person who wears it
@@ -652,7 +766,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             start = j
             j -= 1
             continue
-        if low in _DEGREE and t.pos_ == "ADV":
+        modifies_adjective = t.dep_ == "advmod" and j < t.head.i < head and t.head.dep_ == "amod"
+        if t.pos_ == "ADV" and (low in _DEGREE or modifies_adjective):
+            # "a very old dog", "a brightly coloured bird"
             start = j
             j -= 1
             continue
@@ -704,6 +820,12 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if lemma(compounds[-1]) in ("glass", "glasses") and surface in lx.DRINK_NOUNS:
             label = "wine glass"
         props = [p for p in props if p != compounds[-1].lower_]
+    packed = next((lx.PACKED_IN[p] for p in props if p in lx.PACKED_IN), None)
+    if not one_label and packed is not None and mention_kind == "object" and (
+        surface in lx.CONTENT_NOUNS or not _known(surface)
+    ):
+        label = packed  # "a bottled drink": a bottle, as "a bottle of soda"
+        props = [p for p in props if p not in lx.PACKED_IN]
     if not one_label and mention_kind in ("object", "generic") and (
         surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
         or mention_kind == "generic"
@@ -714,6 +836,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if whole is None and compounds and mention_kind == "object" and not _known(surface) and (
             surface not in lx.REPRESENTATION_NOUNS and compounds[-1].i == name_start - 1
             and compounds[-1].pos_ == "NOUN" and lx.not_drawn_why(lemma(compounds[-1])) is None
+            and not _names_setting(lemma(compounds[-1]))
         ):
             # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard)
             whole = lx.canonical_label(lemma(compounds[-1]))
@@ -752,6 +875,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         definite = True  # a bare singular ("cat is on the desk") refers back like "the cat"
     if part_of_named and not explicit and not plural:
         definite = True
+    if young_of is not None:
+        definite = False  # "its baby" is a second animal, not the one "its" names
     return Mention(
         start=start,
         end=head + 1,
@@ -768,6 +893,12 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         anaphoric_one=one_label != "",
         sentence=s_index,
     )
+
+
+def _names_setting(word: str) -> bool:
+    """Does ``word`` name where things are (a room, a road, the backdrop) rather than a thing? Before a part noun
+    it says where the part is, not whose it is: "a kitchen counter" is a counter, not a kitchen."""
+    return word in lx.CONTEXT_NOUNS or word in lx.BACKDROP_NOUNS or word in lx.PLACE_NOUNS
 
 
 def _compound_label(doc: Doc, compounds: Sequence[Token]) -> str | None:
@@ -849,16 +980,29 @@ def _unknown_mass(doc: Doc, m: Mention) -> bool:
     return not m.plural and not m.explicit_count and not _known(lemma(doc[m.head]))
 
 
+def _says_filled(doc: Doc, start: int, end: int) -> bool:
+    """Do the words ``[start, end)`` between a container and a noun say that it holds it ("filled with", "full
+    of", "holding")?"""
+    return 0 < end - start <= 3 and all(doc[k].lower_ in lx.FILLED_WORDS for k in range(start, end)) and (
+        doc[start].lower_ != "with"  # "a cup with coffee beans" may be beside them; "with" alone says little
+    )
+
+
 def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
     """ "A cup of coffee" is one cup (the coffee is drawn in it, not as a second object); "two glasses of wine"
     are wine glasses. Contents that are objects of their own stay ("a basket of apples": the apples too)."""
     out: list[Mention] = []
     for m in mentions:
         prev = out[-1] if out else None
-        if (
-            prev is not None and m.kind == "object" and prev.kind == "object" and prev.end < len(doc)
-            and doc[prev.end].lower_ == "of" and m.start == prev.end + 1 and lemma(doc[prev.head]) in lx.CONTAINER_NOUNS
-            and (lemma(doc[m.head]) in lx.CONTENT_NOUNS or _unknown_mass(doc, m))
+        if prev is not None and m.kind == "object" and prev.kind == "object" and lemma(
+            doc[prev.head]
+        ) in lx.CONTAINER_NOUNS and (
+            (  # "a cup of coffee", "a bottle of Coke"
+                prev.end < len(doc) and doc[prev.end].lower_ == "of" and m.start == prev.end + 1
+                and (lemma(doc[m.head]) in lx.CONTENT_NOUNS or _unknown_mass(doc, m))
+            ) or (  # "a bowl filled with soup", "a mug holding hot tea"
+                _says_filled(doc, prev.end, m.start) and lemma(doc[m.head]) in lx.CONTENT_NOUNS and not m.plural
+            )
         ):
             if lemma(doc[prev.head]) in ("glass", "glasses") and lemma(doc[m.head]) in lx.DRINK_NOUNS:
                 prev.label = "wine glass"
