@@ -456,6 +456,13 @@ def read_quantity(zone: Sequence[str], mention: Mention) -> Reading | Comparativ
     return None
 
 
+def quantity_of(doc: Doc, m: Mention, floor: int) -> Reading | Comparative | None:
+    """What the quantity words of ``m`` (from ``floor`` on) say of its count, as for an object mention: for a class
+    word drawn as members (:mod:`app.language.members`), which the count model does not count."""
+    zone, _ = _zone(doc, m, floor)
+    return read_quantity([_zone_word(doc, k) for k in zone], m) if zone else None
+
+
 # ----------------------------------------------------------------------------------------- one sentence
 
 

@@ -114,6 +114,14 @@ MULTIWORD_LABELS: frozenset[str] = frozenset(
 
 #: Surface form (lower-case lemma, or a multiword label) -> canonical label. One label per object kind.
 SYNONYMS: dict[str, str] = {
+    # the cars of a train are the train (the library's "car" is a motor car); a street car is a tram
+    **dict.fromkeys(("boxcar", "railcar", "flatcar", "train car", "railroad car", "railway car", "rail car",
+                     "freight car", "passenger car", "tank car", "box car"), "train"),
+    **dict.fromkeys(("streetcar", "street car", "trolley car", "cable car"), "tram"),
+    "lamppost": "street light",
+    "signage": "sign",  # signs, as a mass noun
+    "lamp post": "street light",
+    "street lamp": "street light",
     # furniture
     "couch": "sofa",
     "settee": "sofa",
@@ -449,7 +457,7 @@ NON_ENTITY_NOUNS: frozenset[str] = frozenset(
 #: ("the softening of", "brightness") are caught by their form (:func:`abstract_by_form`), not listed.
 ABSTRACT_NOUNS: frozenset[str] = frozenset(
     _words(
-        "language technology palette neutral signage design intent intention construction section space ascent "
+        "language technology palette neutral design intent intention construction section space ascent "
         "descent motion "
         "point series action sale price contrast event date dusk dawn video font errand travel process style theme "
         "idea concept information message activity sport match race meeting celebration ceremony parade festival "
@@ -721,7 +729,12 @@ _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplan
                             "helicopter scooter ship")) | {"police car", "fire engine"}
 _ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
                            "rabbit pig goat deer camel kangaroo penguin fish shark whale dolphin turtle crab octopus "
-                           "snail bee butterfly chicken"))
+                           "snail bee butterfly chicken lion fox wolf frog donkey leopard rhinoceros hippopotamus "
+                           "goose swan parrot flamingo peacock seal"))
+#: Animals kept at home: what "pets" are drawn as.
+_PET = frozenset(_words("dog cat rabbit bird parrot fish turtle"))
+#: Animals of the sea eaten as food: what "seafood" is drawn as.
+_SEAFOOD = frozenset(_words("fish crab octopus"))
 #: Words for an animal's young that name the animal itself after its possessive: "a giraffe and its baby" are two
 #: giraffes ("a woman and her baby" is a baby).
 YOUNG_WORDS: frozenset[str] = frozenset(_words("baby young offspring"))
@@ -743,12 +756,14 @@ _BUILDING = frozenset(_words("building house castle school hospital"))
 #: on its own is too general to draw; "the vehicle" after "a bus" is the bus; "a hot dog confection" is a hot
 #: dog (the compound names the kind).
 GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
-    **dict.fromkeys(_words("food meal dessert confection sweet treat snack seafood produce grocery cuisine fare "
-                           "breakfast lunch dinner supper"), _FOOD),
+    **dict.fromkeys(_words("food meal dessert confection sweet treat snack produce grocery cuisine fare "
+                           "breakfast lunch dinner supper"), _FOOD | _SEAFOOD),
+    "seafood": _SEAFOOD,
+    "pet": _PET,
     "fruit": _FRUIT,
     **dict.fromkeys(_words("vegetable veggie veg"), _VEGETABLE),
     **dict.fromkeys(_words("vehicle transport transportation traffic"), _VEHICLE),
-    **dict.fromkeys(_words("animal creature critter beast pet wildlife livestock mammal"), _ANIMAL),
+    **dict.fromkeys(_words("animal creature critter beast wildlife livestock mammal"), _ANIMAL),
     **dict.fromkeys(_words("furniture furnishing"), _FURNITURE),
     "appliance": _APPLIANCE,
     **dict.fromkeys(_words("electronics electronic device gadget"), _DEVICE),
@@ -761,14 +776,36 @@ GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
                            "decor"), None),
 }
 
+#: Class words that are mass nouns: bare, with no article, they stand for several things ("with furniture", "a meal
+#: of seafood"); with "a" they are one.
+MASS_CLASS_WORDS: frozenset[str] = frozenset(_words(
+    "furniture furnishing seafood produce wildlife livestock electronics equipment gear cutlery silverware "
+    "tableware flatware food cuisine fare transportation traffic fruit"
+))
+
 #: Places an object is in, not objects: not drawn, and never the theme of a relation ("a giraffe in the zoo").
 PLACE_NOUNS: frozenset[str] = frozenset(
     _words(
         "zoo store shop market supermarket mall bank airport station terminal depot stadium arena museum gallery "
         "resort carnival fair circus harbor harbour marina port village neighborhood neighbourhood country desert "
-        "forest woods jungle island hotel motel library stable"
+        "agency forest woods jungle island hotel motel library stable"
     )
 )
+
+#: What holds a thing up or keeps it: "a clock post", "a clockpost", "a skateboard stand" show the thing they hold
+#: (when the library has no picture of the support itself).
+SUPPORT_NOUNS: frozenset[str] = frozenset(_words("post stand pedestal rack holder mount"))
+
+#: Closed compounds whose last part names a different thing ("a seahorse" is no horse, "an eggplant" no plant):
+#: never read by their last part (:func:`app.language.mentions.split_compound`).
+NOT_SPLIT: frozenset[str] = frozenset(_words(
+    "seahorse sawhorse eggplant horseshoe starfish jellyfish shellfish crayfish cuttlefish silverfish catwalk "
+    "carpet cupboard bookcase firework fireworks footprint pawprint password dragonfly butterfly housefly firefly "
+    "doghouse birdhouse dollhouse henhouse"
+))
+
+#: Adjectives that follow their noun and say how many there are ("gifts galore"): never a noun of their own.
+POSTPOSITIVE_QUANTITY: frozenset[str] = frozenset(_words("galore aplenty"))
 
 #: Parts of a building: not drawn on their own.
 BUILDING_PARTS: frozenset[str] = frozenset(
@@ -857,6 +894,9 @@ class NotDrawnKind:
     LIKENESS = "what a thing looks like, not a second thing"
     OWNER = "says whose a thing is, not someone in the picture"
     SETTING_ONLY = "names the room and nothing in it: drawn as its usual objects ({objects})"
+    DRAWN_AS_MEMBERS = "a class of things, none named: drawn as {members}"
+    MEMBER_NAMED = "a class of things, drawn as the {members} named"
+    NARROWER_NAMED = "a class of things, drawn as the kinds named with it"
 
 
 def not_drawn_why(word: str) -> str | None:

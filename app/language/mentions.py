@@ -26,6 +26,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from app.language import lexicon as lx
+from app.language.members import pictured_labels
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.text import read_digits
 
@@ -140,8 +141,10 @@ def _nounish(tok: Token) -> bool:
     low = tok.lower_
     if low in lx.PERSON_PRONOUNS:
         return True  # spaCy tags "someone" PRON, but it names a person to draw
-    if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones") or low in _COUNT_VERBS:
-        return False
+    if low in _PRONOUNS or low in _POSS_PRONOUNS or low in ("one", "ones") or low in _COUNT_VERBS or (
+        low in lx.POSTPOSITIVE_QUANTITY
+    ):
+        return False  # ("gifts galore": the gifts head the phrase)
     if len(tok.text) == 1 and (tok.is_lower or (tok.i > 0 and lemma(tok.doc[tok.i - 1]) == "letter")):
         return False  # "next to the letter k": a written letter, not an object's name ("A is on B" names objects)
     if _letter_name(tok):
@@ -168,8 +171,10 @@ def _nounish(tok: Token) -> bool:
         return True  # "two Canadian geese swim": an irregular plural of an object, whatever its tag
     if tok.is_sent_start and tok.tag_ == "VB" and tok.is_title and tok.i + 1 < len(tok.doc) and (
         tok.doc[tok.i + 1].lower_ in ("with", "of")
+        or tok.doc[tok.i + 1].pos_ == "ADP" and _known(split_compound(lem))
     ):
-        return True  # "Sign with the number eighty": a caption's first noun, not a command
+        # "Sign with the number eighty", "Clockpost on the sidewalk": a caption's first noun, not a command
+        return True
     prev = tok.doc[tok.i - 1] if tok.i > 0 else None
     nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)
     if tok.pos_ == "ADJ" and nominal and tok.is_alpha and (
@@ -242,6 +247,12 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS or joined in lx.CONTEXT_NOUNS
                             or joined in lx.BACKDROP_NOUNS):  # "a side walk", "the sea shore"
             return start, joined
+        # "a skate board", "a tooth brush", "a little snow boarding": a one-word label spelt as two words (the
+        # activity named by its thing: "snow boarding" is done on a snowboard)
+        if length == 2 and len(words[0]) >= 3 and len(words[1]) >= 3:
+            thing = joined[:-3] if joined.endswith("ing") and joined[:-3] in lx.KNOWN_LABELS else joined
+            if thing in lx.KNOWN_LABELS:
+                return start, thing
     return None
 
 
@@ -361,7 +372,7 @@ def _multiword_spans(doc: Doc, sent: Span) -> dict[int, int]:
     out: dict[int, int] = {}
     for end in range(sent.start + 1, sent.end):
         hit = _multiword(doc, end, sent.start)
-        if hit is not None and " " in hit[1] and hit[1] not in lx.CONTEXT_NOUNS:
+        if hit is not None and (" " in hit[1] or hit[1] in lx.KNOWN_LABELS) and hit[1] not in lx.CONTEXT_NOUNS:
             out[end] = hit[0]
     return out
 
@@ -595,6 +606,25 @@ def repaired_spelling(word: str) -> str:
     return found.pop() if len(found) == 1 else word
 
 
+def split_compound(word: str) -> str:
+    """A closed compound no table knows read by its parts, as an English compound is read: by its last part when
+    that is an object ("a teacup" is a cup, "a firetruck" a truck), by its first when the last is a support the
+    library has no picture of ("a clockpost": a clock on a post). Only for a word of six letters or more, both parts
+    three or more, the word itself without a picture, and not one of :data:`~app.language.lexicon.NOT_SPLIT`
+    ("a seahorse" is no horse). The entity keeps the text as written, so the reading shows in the record."""
+    if len(word) < 6 or not word.isalpha() or _known(word) or word in lx.NOT_SPLIT or (
+        word in pictured_labels() or lx.not_drawn_why(word) is not None
+    ):
+        return word
+    for cut in range(3, len(word) - 2):
+        first, last = word[:cut], word[cut:]
+        if _known(last) and lx.not_drawn_why(first) is None:
+            return lx.canonical_label(last)
+        if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured_labels():
+            return lx.canonical_label(first)
+    return word
+
+
 def _repaired_in_context(doc: Doc, head: int, sent: Span, word: str) -> str:
     """ "A plan parked near a terminal": a word that is an object only where its sentence says so (the
     :data:`~app.language.lexicon.REPAIRS_IN_CONTEXT` table), else the word as it is."""
@@ -655,7 +685,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if mw is not None:
             name_start, surface = mw
         else:
-            name_start, surface = head, repaired_spelling(repaired_plural(lemma(tok)))
+            name_start, surface = head, split_compound(repaired_spelling(repaired_plural(lemma(tok))))
             surface = _repaired_in_context(doc, head, sent, surface)
         if tok.lower_ in lx.PERSON_PRONOUNS and _owner_only(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.OWNER, s_index)
@@ -828,7 +858,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         props = [p for p in props if p not in lx.PACKED_IN]
     if not one_label and mention_kind in ("object", "generic") and (
         surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
-        or mention_kind == "generic"
+        or mention_kind == "generic" or (surface in lx.SUPPORT_NOUNS and surface not in pictured_labels()
+                                         and not _holds_what_is_named(sent, compounds, head))
     ):
         # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole; "horse figurines" are
         # drawn as horses; "a hot dog confection" is a hot dog (the compound names the general word's kind)
@@ -893,6 +924,14 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         anaphoric_one=one_label != "",
         sentence=s_index,
     )
+
+
+def _holds_what_is_named(sent: Span, compounds: Sequence[Token], head: int) -> bool:
+    """Does the sentence name, besides a support's modifier, the thing the support holds ("a skateboard stand holds
+    three skateboards")? Then the support is a thing of its own, not the thing it holds."""
+    held = {lx.canonical_label(lemma(t)) for t in compounds}
+    used = {t.i for t in compounds} | {head}
+    return any(lx.canonical_label(lemma(t)) in held for t in sent if t.i not in used and t.pos_ in NOUN_POS)
 
 
 def _names_setting(word: str) -> bool:

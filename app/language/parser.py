@@ -24,6 +24,7 @@ from app.errors import SketchbotInputError
 from app.language import lexicon as lx
 from app.language.counts import solve_counts
 from app.language.frames import sentence_frames
+from app.language.members import pictured_labels
 from app.language.mentions import Mention, find_mentions, not_drawn_words, note_not_drawn
 from app.language.model import Description, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
@@ -182,12 +183,13 @@ def description_from_doc(doc: Doc) -> Description:
     # counts are solved over the whole description before any entity is made: "more cats than dogs; there are
     # two dogs" counts the dogs of the first sentence in the second
     counts = solve_counts(doc, sentences, by_sentence)
+    _note_what_is_named(state, [m for ms in by_sentence for m in ms])
     all_mentions = []
     for sent, mentions in zip(sentences, by_sentence, strict=True):
         resolve_mentions(doc, mentions, all_mentions, state)
         all_mentions.extend(mentions)
         frames.extend(sentence_frames(doc, sent, mentions, state))
-    if not state.entities:
+    if not any(_pictured(e.label) for e in state.entities):
         _draw_the_room(doc, all_mentions, state)
     not_drawn = _not_drawn(doc)
     if not state.entities:
@@ -203,10 +205,31 @@ def description_from_doc(doc: Doc) -> Description:
     )
 
 
+def _note_what_is_named(state: Discourse, mentions: Sequence[Mention]) -> None:
+    """What the whole description names, before its mentions are resolved: a class word is drawn as members only
+    when no member or narrower class is named anywhere in it, and its members fit the setting, which may be named
+    after it ("animals in a field")."""
+    state.named_labels = frozenset(m.label for m in mentions if m.kind == "object")
+    state.named_classes = tuple(
+        kinds for m in mentions if m.kind == "generic" and (kinds := lx.GENERIC_NOUNS.get(m.label)) is not None
+    )
+    places = [m.label for m in mentions if m.kind == "context"]
+    state.setting = next((lx.CONTEXT_NOUNS[p] for p in places if p in lx.CONTEXT_NOUNS), None)
+    state.room = next((p for p in places if p in lx.SETTING_OBJECTS), None)
+
+
+def _pictured(label: str) -> bool:
+    """Has the library a picture of ``label``? (Every label, when the library index is not there.)"""
+    pictured = pictured_labels()
+    return not pictured or label in pictured
+
+
 def _draw_the_room(doc: Doc, mentions: Sequence[Mention], state: Discourse) -> None:
-    """A description that names a room and no object in it ("The bathroom has been cleaned") gets the room's
-    usual objects (:data:`~app.language.lexicon.SETTING_OBJECTS`), each with the room's word as its text, and the
-    room word is reported with what it was drawn as. A description with objects never gets any."""
+    """A description that names a room and no object in it that can be drawn ("The bathroom has been cleaned", "a
+    kitchen with cords hanging", the library having no cord) gets the room's usual objects
+    (:data:`~app.language.lexicon.SETTING_OBJECTS`), each with the room's word as its text, and the room word is
+    reported with what it was drawn as; the objects without a picture stay, reported missing. A description with
+    an object that can be drawn never gets any."""
     room = next((m for m in mentions if m.kind == "context" and m.label in lx.SETTING_OBJECTS), None)
     if room is None:
         return

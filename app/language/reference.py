@@ -3,18 +3,20 @@
 An indefinite phrase introduces new entities; a definite or bare one refers back to the most recent entity of that
 label with compatible properties ("the dog", "the green workpiece"), else introduces one. "the green one" takes the
 label of the last object named (:mod:`app.language.mentions` gives it that label). A general word ("the vehicle",
-"the animal") refers back to the last entity of a kind it covers; with none, it names no particular thing and is
-reported as not drawn. Pronouns resolve to a fitting
-entity: first the subject of their own sentence, then the subject of the sentence before, else the most recent one;
-"they" names the last plural phrase or the last phrases joined by "and".
+"the animal") refers back to the last entity of a kind it covers; with none, and no member of its class named
+anywhere in the description, it is drawn as representative members (:mod:`app.language.members`). Pronouns
+resolve to a fitting entity: first the subject of their own sentence, then the subject of the sentence before,
+else the most recent one; "they" names the last plural phrase or the last phrases joined by "and".
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from app.language import lexicon as lx
+from app.language import members
+from app.language.counts import Reading, quantity_of
 from app.language.mentions import Mention, joined_by_and, note_not_drawn
 from app.language.model import Entity, entity_with_id, next_entity_id
 from app.language.nlp import Doc  # spaCy's types: imported there, torch hidden
@@ -27,6 +29,13 @@ class Discourse:
 
     entities: list[Entity] = field(default_factory=list)
     context: str | None = None
+    # what the whole description names, known before any mention is resolved: the labels of its object mentions
+    # and the kinds of its class words (a class word with a member or a narrower class named is not drawn), and
+    # its setting (the first context and room named), which chooses the members a class word is drawn as
+    named_labels: frozenset[str] = frozenset()
+    named_classes: tuple[frozenset[str], ...] = ()
+    setting: str | None = None
+    room: str | None = None
 
     def new_entity(self, label: str, text: str, properties: Sequence[str], sentence: int) -> Entity:
         ent = Entity(
@@ -94,14 +103,42 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
 
 def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
     """ "A bus stops. The vehicle is red.": a definite general word names the last entity of a kind it covers
-    (and becomes an object mention); otherwise it names no particular thing and is not drawn."""
+    (and becomes an object mention). Otherwise, when the description names no member of its class and no
+    narrower class ("a bus and other vehicles", "a meal of vegetables"), it is drawn as representative members
+    (:mod:`app.language.members`); else, or when its class has no kinds ("items"), it is not drawn."""
     kinds = lx.GENERIC_NOUNS.get(m.label)
+    word = doc[m.head].lower_
     fits = [e for e in state.entities if kinds is None or e.label in kinds]
     if m.definite and fits:
         m.kind = "object"
         m.entity_ids = [e.id for e in fits[-m.count:]] if m.plural else [fits[-1].id]
         return
-    note_not_drawn(doc, m.head, lx.NotDrawnKind.GENERIC.format(word=doc[m.head].lower_), m.sentence)
+    named = sorted(state.named_labels & kinds) if kinds is not None else []
+    narrower = kinds is not None and any(c < kinds for c in state.named_classes)
+    ranked = members.ranked_members(kinds, state.setting, state.room) if kinds is not None else []
+    if named or narrower or not ranked:
+        why = (lx.NotDrawnKind.MEMBER_NAMED.format(members=", ".join(named)) if named
+               else lx.NotDrawnKind.NARROWER_NAMED if narrower else lx.NotDrawnKind.GENERIC.format(word=word))
+        note_not_drawn(doc, m.head, why, m.sentence)
+        return
+    drawn = members.members_to_draw(ranked, _members_count(doc, m))
+    m.kind = "object"
+    m.entity_ids = [state.new_entity(label, m.text, m.properties, m.sentence).id for label in drawn]
+    note_not_drawn(doc, m.head, lx.NotDrawnKind.DRAWN_AS_MEMBERS.format(members=", ".join(drawn)), m.sentence)
+
+
+def _members_count(doc: Doc, m: Mention) -> int:
+    """How many members a class word stands for: its number, its quantity words' preferred count, a plural's or
+    a bare mass noun's default (:data:`~app.language.members.PLURAL_MEMBERS`), else one."""
+    if m.explicit_count:
+        return m.count
+    mass = m.label in lx.MASS_CLASS_WORDS and not any(
+        t.pos_ == "DET" and t.lower_ in ("a", "an", "one") for t in doc[m.start : m.head])
+    several = m.plural or mass
+    said = quantity_of(doc, replace(m, plural=several), doc[m.head].sent.start)
+    if isinstance(said, Reading) and said.pref is not None:
+        return max(1, said.pref)
+    return members.PLURAL_MEMBERS if several else 1
 
 
 def _find_existing(state: Discourse, label: str, props: Sequence[str], exclude: Sequence[str]) -> Entity | None:

@@ -21,21 +21,21 @@ def relations(text: str) -> list[tuple[str, str, tuple[str, ...]]]:
     return [(f.agent, f.relation.value, f.themes) for f in parse_description(text).frames]
 
 
-@pytest.mark.parametrize(("text", "word", "want"), [
-    ("A dog sniffs at some food on the floor.", "food", ["dog"]),
-    ("A truck and other vehicles are parked by a tree.", "vehicles", ["truck", "tree"]),
-    ("A clock hangs above the cutlery.", "cutlery", ["clock"]),
-    ("A chair and some furniture in a corner.", "furniture", ["chair"]),
-    ("Several items sit on a bench.", "items", ["bench"]),
+@pytest.mark.parametrize(("text", "word", "want", "why"), [
+    ("A truck and other vehicles are parked by a tree.", "vehicles", ["truck", "tree"],
+     "a class of things, drawn as the truck named"),
+    ("A chair and some furniture in a corner.", "furniture", ["chair"], "a class of things, drawn as the chair named"),
+    ("Several items sit on a bench.", "items", ["bench"], "too general to draw: name the items"),
+    ("A dog lies down near some stuff.", "stuff", ["dog"], "too general to draw: name the stuff"),
 ])
-def test_a_general_word_is_not_drawn_and_says_why(text, word, want):
+def test_a_general_word_with_its_kind_named_or_no_kinds_is_not_drawn_and_says_why(text, word, want, why):
     assert labels(text) == want
-    assert not_drawn(text)[word] == f"too general to draw: name the {word}"
+    assert not_drawn(text)[word] == why
 
 
-def test_a_general_word_is_never_the_theme_of_a_relation():
-    assert relations("A cat sleeps next to the equipment.") == []
-    assert relations("A boy sits on an animal.") == []
+def test_a_general_word_is_never_the_theme_of_a_relation_when_its_kind_is_named():
+    assert relations("A cat and other animals sleep next to the stuff.") == []
+    assert relations("A boy rides a horse. Some animals are asleep.") == [("boy_1", "on", ("horse_1",))]
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -87,14 +87,14 @@ def test_places_take_no_relation():
 
 
 def test_words_left_out_are_in_the_description_record():
-    record = parse_description("A dog sniffs at some food.").to_dict()
-    assert record["not_drawn"] == [{"word": "food", "why": "too general to draw: name the food", "sentence": 0}]
+    record = parse_description("A dog sniffs at some stuff.").to_dict()
+    assert record["not_drawn"] == [{"word": "stuff", "why": "too general to draw: name the stuff", "sentence": 0}]
 
 
 @pytest.mark.parametrize(("text", "says"), [
     ("A balcony view over the city.", "'city' names the setting, not an object"),
     ("The sand of the beach is wet.", "'sand', 'beach' name the setting, not an object"),
-    ("Some food and a few vegetables.", "'food': too general to draw: name the food"),
+    ("Some stuff and a few items.", "'stuff': too general to draw: name the stuff"),
     ("A photo of a nice area.", "'photo': the picture itself"),
 ])
 def test_a_description_without_objects_is_told_why(text, says):
@@ -152,4 +152,9 @@ def test_a_room_named_with_nothing_in_it_is_drawn_as_its_usual_objects(text, wan
 
 
 def test_a_room_with_an_object_named_in_it_gets_only_that_object():
-    assert labels("A bathroom with a towel on the floor.") == ["towel"]
+    assert labels("A bathroom with a mirror on the wall.") == ["mirror"]
+
+
+def test_a_room_whose_objects_have_no_picture_gets_its_usual_objects_too():
+    # the towel has no picture in the library: it stays (reported missing), and the bathroom is drawn around it
+    assert labels("A bathroom with a towel on the floor.") == ["towel", "toilet", "sink"]
