@@ -315,8 +315,10 @@ HAND_WRITTEN += COUNT_SENTENCES
 #: Reading classes of the language stage (words read but not drawn, verbs read as nouns, people, phrase structure,
 #: spelling): its own block, appended after the others.
 LANGUAGE_READING = [
-    entry("A dog sniffs some food next to a bowl.", "general-word", {"dog": 1, "bowl": 1}, [["dog", "next_to", "bowl"]],
-          ["food"]),
+    # a class word is not drawn when a member of its class is named (with none named it is drawn as members,
+    # which tests/language/test_class_words.py checks: the set's gold names labels, not classes)
+    entry("A dog sniffs a sandwich and some other food next to a bowl.", "general-word",
+          {"dog": 1, "sandwich": 1, "bowl": 1}, [["dog", "next_to", "bowl"]], ["food"]),
     entry("A bus and several other vehicles wait near a tree.", "general-word", {"bus": 1, "tree": 1}, [],
           ["vehicle"]),
     entry("A cat sits on a table. The animal is asleep.", "general-word", {"cat": 1, "dining table": 1},
@@ -405,6 +407,17 @@ LANGUAGE_READING = [
     entry("The dog's are playing next to a tree.", "typo", {"dog": [2, 5], "tree": 1}, [["dog", "next_to", "tree"]]),
     entry("A zebra and its baby stand near a tree.", "owner", {"zebra": 2, "tree": 1}, [["zebra", "near", "tree"]],
           ["baby"]),
+    entry("A sheep and other animals stand by a fence.", "general-word", {"sheep": 1, "fence": 1},
+          [["sheep", "next_to", "fence"]], ["animal"]),
+    # compounds with no picture read by the part that names their kind, a railway car as the train
+    entry("A teacup sits next to a laptop.", "compound", {"cup": 1, "laptop": 1}, [["cup", "next_to", "laptop"]]),
+    entry("A boy holds a skate board near a bench.", "compound", {"person": 1, "skateboard": 1, "bench": 1},
+          [["person", "near", "bench"]]),
+    entry("A clock post stands next to a bench.", "compound", {"clock": 1, "bench": 1},
+          [["clock", "next_to", "bench"]]),
+    entry("An old railcar sits behind a truck.", "compound", {"train": 1, "truck": 1}, [["train", "behind", "truck"]]),
+    entry("A firetruck is parked next to a fire hydrant.", "compound", {"truck": 1, "fire hydrant": 1},
+          [["truck", "next_to", "fire hydrant"]]),
     entry("The kitchen was tidied and is ready.", "setting-only", {"refrigerator": 1, "oven": 1, "sink": 1}),
     entry("A quiet office on a sunny day.", "setting-only", {"dining table": 1, "chair": 1, "laptop": 1}),
 ]
