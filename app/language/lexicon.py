@@ -120,6 +120,7 @@ SYNONYMS: dict[str, str] = {
     **dict.fromkeys(("streetcar", "street car", "trolley car", "cable car"), "tram"),
     "lamppost": "street light",
     "signage": "sign",  # signs, as a mass noun
+    "aircraft": "airplane",
     "lamp post": "street light",
     "street lamp": "street light",
     # furniture
@@ -392,6 +393,8 @@ CONTEXT_NOUNS: dict[str, str] = {
         "indoor",
     ),
     "living room": "indoor",
+    "living space": "indoor",
+    "living area": "indoor",
     "dining room": "indoor",
     **dict.fromkeys(_words("beach shore seashore seaside coast ocean sea"), "sea shore"),
     "sea shore": "sea shore",
@@ -415,6 +418,8 @@ SETTING_OBJECTS: dict[str, tuple[str, ...]] = {
     "kitchen": ("refrigerator", "oven", "sink"),
     "bedroom": ("bed", "lamp"),
     "living room": ("sofa", "tv"),
+    "living space": ("sofa", "tv"),
+    "living area": ("sofa", "tv"),
     "lounge": ("sofa", "tv"),
     "dining room": ("dining table", "chair"),
     "office": ("desk", "chair", "laptop"),
@@ -722,9 +727,10 @@ def properties_by_kind(properties: Iterable[str]) -> dict[str, tuple[str, ...]]:
 
 #: Kinds of object, by the class a general word names (labels as :func:`canonical_label` gives them).
 _FOOD = frozenset(_words("banana apple sandwich orange broccoli carrot pizza donut cake bread hamburger pie pear "
-                         "strawberry grapes watermelon mushroom")) | {"hot dog", "ice cream"}
-_FRUIT = frozenset(_words("apple banana orange pear strawberry grapes watermelon"))
-_VEGETABLE = frozenset(_words("broccoli carrot mushroom"))
+                         "strawberry grapes watermelon mushroom onion olive cheese meat egg salad spaghetti cookie "
+                         "chocolate pancake mango pineapple celery")) | {"hot dog", "ice cream", "french fries"}
+_FRUIT = frozenset(_words("apple banana orange pear strawberry grapes watermelon mango pineapple"))
+_VEGETABLE = frozenset(_words("broccoli carrot mushroom onion celery olive"))
 _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplane tractor ambulance taxi tram "
                             "helicopter scooter ship")) | {"police car", "fire engine"}
 _ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
@@ -783,6 +789,13 @@ MASS_CLASS_WORDS: frozenset[str] = frozenset(_words(
     "tableware flatware food cuisine fare transportation traffic fruit"
 ))
 
+#: Class words too vague for any member to stand for them ("safety gear", "office equipment", "storage containers"):
+#: never drawn as members (:mod:`app.language.members`), only referring back to a member said before.
+VAGUE_CLASS_WORDS: frozenset[str] = frozenset(_words(
+    "gear equipment tool container receptacle item object stuff goods merchandise supplies belongings accessory "
+    "product decoration decor"
+))
+
 #: Places an object is in, not objects: not drawn, and never the theme of a relation ("a giraffe in the zoo").
 PLACE_NOUNS: frozenset[str] = frozenset(
     _words(
@@ -801,7 +814,7 @@ SUPPORT_NOUNS: frozenset[str] = frozenset(_words("post stand pedestal rack holde
 NOT_SPLIT: frozenset[str] = frozenset(_words(
     "seahorse sawhorse eggplant horseshoe starfish jellyfish shellfish crayfish cuttlefish silverfish catwalk "
     "carpet cupboard bookcase firework fireworks footprint pawprint password dragonfly butterfly housefly firefly "
-    "doghouse birdhouse dollhouse henhouse"
+    "doghouse birdhouse dollhouse henhouse aircraft spacecraft hovercraft snowball"
 ))
 
 #: Adjectives that follow their noun and say how many there are ("gifts galore"): never a noun of their own.

@@ -613,9 +613,9 @@ def split_compound(word: str) -> str:
     three or more, the word itself without a picture, and not one of :data:`~app.language.lexicon.NOT_SPLIT`
     ("a seahorse" is no horse). The entity keeps the text as written, so the reading shows in the record."""
     if len(word) < 6 or not word.isalpha() or _known(word) or word in lx.NOT_SPLIT or (
-        word in pictured_labels() or lx.not_drawn_why(word) is not None
+        word in pictured_labels() or lx.not_drawn_why(word) is not None or _one_slip_from_a_picture(word)
     ):
-        return word
+        return word  # ("pinapple" is a pineapple mistyped, not an apple)
     for cut in range(3, len(word) - 2):
         first, last = word[:cut], word[cut:]
         if _known(last) and lx.not_drawn_why(first) is None:
@@ -623,6 +623,21 @@ def split_compound(word: str) -> str:
         if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured_labels():
             return lx.canonical_label(first)
     return word
+
+
+def _one_slip_from_a_picture(word: str) -> bool:
+    """Is ``word`` one letter too few, too many or two letters swapped from a one-word label with a picture?"""
+    for label in pictured_labels():
+        if " " in label or abs(len(label) - len(word)) > 1:
+            continue
+        if len(label) == len(word) + 1 and any(label[:i] + label[i + 1 :] == word for i in range(len(label))):
+            return True
+        if len(word) == len(label) + 1 and any(word[:i] + word[i + 1 :] == label for i in range(len(word))):
+            return True
+        swapped = sum(a != b for a, b in zip(word, label, strict=False)) == 2
+        if len(word) == len(label) and sorted(word) == sorted(label) and swapped:
+            return True
+    return False
 
 
 def _repaired_in_context(doc: Doc, head: int, sent: Span, word: str) -> str:

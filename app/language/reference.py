@@ -115,7 +115,8 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
         return
     named = sorted(state.named_labels & kinds) if kinds is not None else []
     narrower = kinds is not None and any(c < kinds for c in state.named_classes)
-    ranked = members.ranked_members(kinds, state.setting, state.room) if kinds is not None else []
+    drawable = kinds is not None and m.label not in lx.VAGUE_CLASS_WORDS
+    ranked = members.ranked_members(kinds or (), state.setting, state.room) if drawable else []
     if named or narrower or not ranked:
         why = (lx.NotDrawnKind.MEMBER_NAMED.format(members=", ".join(named)) if named
                else lx.NotDrawnKind.NARROWER_NAMED if narrower else lx.NotDrawnKind.GENERIC.format(word=word))

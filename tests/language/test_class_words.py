@@ -148,3 +148,21 @@ def test_compounds_with_no_picture_are_drawn_as_the_thing_they_name(text, want):
 def test_a_thing_on_another_is_not_that_other_thing():
     # a bed sheet has no picture: reported missing by the scene, never drawn as a bed
     assert labels("A cat naps on a bed sheet.") == ["cat", "sheet"]
+
+
+@pytest.mark.parametrize(
+    ("text", "word"),
+    [
+        ("A hiker with camping gear by a tent.", "gear"),
+        ("A truck full of heavy equipment.", "equipment"),
+        ("Plastic containers on a shelf.", "containers"),
+    ],
+)
+def test_a_class_too_vague_for_a_member_to_stand_for_is_not_drawn(text, word):
+    assert not_drawn(text)[word] == f"too general to draw: name the {word}"
+
+
+@pytest.mark.parametrize("word", ["aircraft", "pinaple", "snowball"])
+def test_a_compound_is_not_split_into_an_unrelated_thing(word):
+    # an aircraft is no boat, a mistyped pineapple no apple, a snowball no sports ball
+    assert split_compound(word) == word
