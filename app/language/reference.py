@@ -104,8 +104,9 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
 def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
     """ "A bus stops. The vehicle is red.": a definite general word names the last entity of a kind it covers
     (and becomes an object mention). Otherwise, when the description names no member of its class and no
-    narrower class ("a bus and other vehicles", "a meal of vegetables"), it is drawn as representative members
-    (:mod:`app.language.members`); else, or when its class has no kinds ("items"), it is not drawn."""
+    narrower class ("a bus and other vehicles", "a meal of vegetables") and no named thing owns it ("its food"),
+    it is drawn as representative members (:mod:`app.language.members`); else, or when its class has no kinds
+    ("items"), it is not drawn."""
     kinds = lx.GENERIC_NOUNS.get(m.label)
     word = doc[m.head].lower_
     fits = [e for e in state.entities if kinds is None or e.label in kinds]
@@ -117,7 +118,10 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
     narrower = kinds is not None and any(c < kinds for c in state.named_classes)
     drawable = kinds is not None and m.label not in lx.VAGUE_CLASS_WORDS
     ranked = members.ranked_members(kinds or (), state.setting, state.room) if drawable else []
-    if named or narrower or not ranked:
+    # a class word owned by a thing the description names is that thing's, not more things to draw ("a giraffe
+    # eating its food", "a man with his gear")
+    owned = bool(state.named_labels) and any(c.dep_ == "poss" for c in doc[m.head].children)
+    if named or narrower or owned or not ranked:
         why = (lx.NotDrawnKind.MEMBER_NAMED.format(members=", ".join(named)) if named
                else lx.NotDrawnKind.NARROWER_NAMED if narrower else lx.NotDrawnKind.GENERIC.format(word=word))
         note_not_drawn(doc, m.head, why, m.sentence)

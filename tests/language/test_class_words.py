@@ -51,6 +51,17 @@ def test_a_class_word_with_no_member_named_is_drawn_as_members(text, word, kinds
     assert sorted(e.label for e in d.entities if e.label in others) == sorted(others)
 
 
+@pytest.mark.parametrize(
+    ("text", "owner", "word"),
+    [("A horse nibbles at its food.", "horse", "food"), ("A diver checks her gear.", "diver", "gear"),
+     ("The boy tidies his toys.", "boy", "toys")],
+)
+def test_a_class_word_a_named_thing_owns_is_not_drawn(text, owner, word):
+    # "its food" is the horse's: the scene is the horse, not a horse with a pizza and a hot dog
+    assert labels(text) == [owner]
+    assert word in not_drawn(text)
+
+
 def test_members_are_the_ones_the_setting_sees_most():
     # from the context priors: the animal seen most often in a field's captions, and in a room's
     seen = json.loads(_CONTEXT_PRIORS.read_text())["object_counts"]
