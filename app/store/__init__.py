@@ -1,5 +1,17 @@
-"""Persistence at the edge: SQLite (scenes, revisions, jobs) and artefact files in the data directory."""
+"""Persistence at the edge: SQLite (scenes, revisions, jobs, workcell runs) and artefact files in the data directory."""
 
 from app.store.scenes import JobClosedError, JobRow, RevisionRow, SceneRow, SceneStore, check_writable
+from app.store.workcell import RequestRow, RunRow, SnapshotRow, WorkcellStore
 
-__all__ = ["JobClosedError", "JobRow", "RevisionRow", "SceneRow", "SceneStore", "check_writable"]
+__all__ = [
+    "JobClosedError",
+    "JobRow",
+    "RequestRow",
+    "RevisionRow",
+    "RunRow",
+    "SceneRow",
+    "SceneStore",
+    "SnapshotRow",
+    "WorkcellStore",
+    "check_writable",
+]
