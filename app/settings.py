@@ -51,3 +51,12 @@ class Settings(BaseSettings):
 
     scene_width_px: int = Field(default=canvas.WIDTH_PX, ge=16, description="Scene canvas width (A4 at 4 px/mm).")
     scene_height_px: int = Field(default=canvas.HEIGHT_PX, ge=16, description="Scene canvas height.")
+
+    # The robot workcell (/api/workcell): each live session is a physics world on a worker thread of its own.
+    workcell_max_sessions: int = Field(default=4, ge=1, description="Live workcell sessions at most (then 429).")
+    workcell_idle_timeout_s: float = Field(
+        default=900.0, gt=0, description="A workcell session idle this long is closed (its run stays recorded)."
+    )
+    workcell_events_kept: int = Field(
+        default=20_000, ge=100, description="Events of one workcell session kept for late subscribers."
+    )

@@ -16,14 +16,15 @@ from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
 from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
-from app.api.routes import health, jobs, scenes
+from app.api.routes import health, jobs, scenes, workcell
 from app.api.routes import library as library_routes
 from app.api.schemas import Problem
 from app.api.service import ScenePipeline, SceneService
+from app.api.workcell_service import WorkcellService, open_session_runner
 from app.pipeline import Pipeline
 from app.scene import EmbeddedLibrary
 from app.settings import Settings
-from app.store import SceneStore
+from app.store import SceneStore, WorkcellStore
 
 
 def create_app(
@@ -48,13 +49,21 @@ def create_app(
             keep_finished=settings.finished_jobs_kept,
         )
         await service.start()  # sweep a crash's leftovers, run again the jobs it cut short
+        cell_store = WorkcellStore(settings.data_dir)
+        cell = app.state.workcell = WorkcellService(
+            cell_store, open_session_runner, max_sessions=settings.workcell_max_sessions,
+            idle_timeout_s=settings.workcell_idle_timeout_s, events_kept=settings.workcell_events_kept,
+        )
+        await cell.start()  # runs a stopped process left live are closed
         # off the event loop, so the server answers /api/health meanwhile
         asyncio.get_running_loop().run_in_executor(None, pipe.warm_up)
         try:
             yield
         finally:
             app.state.service.shutdown()
+            cell.shutdown()
             store.close()
+            cell_store.close()
 
     app = FastAPI(
         title="sketchbot",
@@ -86,6 +95,7 @@ def create_app(
     app.include_router(scenes.router)
     app.include_router(jobs.router)
     app.include_router(library_routes.router)
+    app.include_router(workcell.router)
 
     static_dir = settings.static_dir
     app.mount("/static", StaticFiles(directory=static_dir), name="static")
