@@ -371,8 +371,9 @@ async function undo() {
   }
 }
 
-function setupTabs() {
-  const tabs = [...document.querySelectorAll("[role=tab]")];
+function setupTabs(tablist) {
+  // One group of tabs (the Drawing / Workcell views, the drawing's details): arrow keys move within the group.
+  const tabs = [...tablist.querySelectorAll("[role=tab]")];
   const select = (tab) => {
     for (const t of tabs) {
       const on = t === tab;
@@ -407,5 +408,5 @@ $("play").addEventListener("click", playPenPath);
 $("show-boxes").addEventListener("change", () => $("boxes").classList.toggle("on", $("show-boxes").checked));
 $("text").addEventListener("input", () => { $("count").textContent = `${$("text").value.length} / 2000`; });
 $("text").addEventListener("keydown", (e) => { if (e.key === "Enter" && (e.ctrlKey || e.metaKey)) draw(e); });
-setupTabs();
+for (const tablist of document.querySelectorAll("[role=tablist]")) setupTabs(tablist);
 restore();

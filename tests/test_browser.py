@@ -181,3 +181,55 @@ def test_docs_work_under_their_csp(server, browser):
     page.wait_for_selector(".opblock-body", timeout=10_000)
     assert csp_violations(page) == []
     page.close()
+
+
+def test_workcell_tab_runs_a_pick_and_shows_events_and_the_camera(server, browser):
+    """The Workcell tab on the real physics: a session on Fig. 2.8's table, the pick with the experiment's swap,
+    the event log, plan, V(k) and camera picture as the stream delivers them; a disturbance; the drawing tab intact."""
+    ARTIFACTS.mkdir(exist_ok=True)
+    page = new_page(browser, viewport={"width": 1280, "height": 1100})
+    page.goto(server + "/")
+    page.click("#tab-view-workcell")
+    assert page.locator("#view-drawing").is_hidden() and page.locator("#view-workcell").is_visible()
+    page.wait_for_selector("#wc-scenario option[value=pick_big_brown]", state="attached", timeout=30_000)
+    page.select_option("#wc-scenario", "pick_big_brown")
+    page.click("#wc-start")
+    page.wait_for_selector("#wc-live:not([hidden])", timeout=60_000)
+    page.wait_for_function("() => document.querySelector('#wc-camera').naturalWidth === 320", timeout=30_000)
+    assert page.input_value("#wc-command") == "pick up the big brown block on the table"
+    assert "On(brown_big,table)" in page.inner_text("#wc-facts")
+
+    page.check("#wc-scripted")  # with the swap during the approach
+    page.click("#wc-run")
+    page.wait_for_function("() => document.querySelector('#wc-status').textContent.startsWith('Done')",
+                           timeout=120_000)
+    log = page.inner_text("#wc-log")
+    for word in ("command", "move", "exception", "swap", "plan 1", "object_in", "V(1)", "succeeded"):
+        assert word in log, word
+    assert page.locator("#wc-log li").count() >= 15
+    assert "pick(brown_big" in page.inner_text("#wc-plan")
+    assert page.locator("#wc-vplot circle").count() >= 2
+    assert "In(brown_big,gripper)" in page.inner_text("#wc-facts")
+    page.wait_for_function("() => document.querySelector('#wc-camera').complete "
+                           "&& document.querySelector('#wc-camera').naturalWidth === 320", timeout=30_000)
+    page.screenshot(path=str(ARTIFACTS / "page-workcell.png"), full_page=True)
+
+    page.click("[data-disturb=push_obstacle]")
+    page.wait_for_function("() => document.querySelector('#wc-disturb-note').textContent.includes('pushed in')",
+                           timeout=30_000)
+    page.click("[data-disturb=remove_obstacle]")
+    page.wait_for_function("() => document.querySelector('#wc-disturb-note').textContent.includes('removed')",
+                           timeout=30_000)
+    page.fill("#wc-command", "pick up the purple block")
+    page.click("#wc-run")
+    page.wait_for_selector("#wc-error:not([hidden])", timeout=60_000)
+    assert "purple" in page.inner_text("#wc-error")
+
+    page.set_viewport_size({"width": 390, "height": 844})
+    page.screenshot(path=str(ARTIFACTS / "page-workcell-phone.png"), full_page=True)
+    assert page.evaluate("document.documentElement.scrollWidth") <= 390, "the workcell tab scrolls sideways"
+    page.set_viewport_size({"width": 1280, "height": 1100})
+    page.click("#tab-view-drawing")
+    assert page.locator("#describe-form").is_visible() and page.locator("#view-workcell").is_hidden()
+    assert csp_violations(page) == []
+    page.close()
