@@ -35,6 +35,10 @@ Listener = Callable[[str, dict[str, Any]], None]
 Picture = Callable[[str, bytes], None]
 
 
+class Stopped(Exception):  # noqa: N818 - not an error: the server is stopping
+    """Raised at the next DES event of a command whose session is being shut down (the server stops)."""
+
+
 class ObservedSession(Session):
     """A :class:`Session` that tells a listener what happens while a command runs (module docstring)."""
 
@@ -43,6 +47,7 @@ class ObservedSession(Session):
         self.listener: Listener | None = None
         self.on_picture: Picture | None = None
         self.handed_over: deque[Disturbance] = deque()
+        self.stopping = False  # set from another thread: the running command ends at its next event
         self._rec: RunRecord | None = None
         self._published_plans = 0
         self._published_v = 0
@@ -59,6 +64,8 @@ class ObservedSession(Session):
 
     def _on_event(self, ev: Any) -> None:  # type: ignore[override]
         super()._on_event(ev)
+        if self.stopping:
+            raise Stopped("the server is stopping")
         run = self._run
         while self.handed_over:
             d = self.handed_over.popleft()
@@ -211,6 +218,10 @@ class SessionRunner:
 
     def png(self, view: str) -> bytes:
         return png_bytes(self.session.world, view)
+
+    def stop(self) -> None:
+        """Thread-safe: end the running command at its next DES event (the server is stopping)."""
+        self.session.stopping = True
 
     def close(self) -> None:
         self.session.close()

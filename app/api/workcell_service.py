@@ -82,6 +82,10 @@ class WorkcellRunner(Protocol):
 
     def png(self, view: str) -> bytes: ...
 
+    def stop(self) -> None:
+        """Thread-safe: end the running command soon (the server is stopping)."""
+        ...
+
     def close(self) -> None: ...
 
 
@@ -143,6 +147,7 @@ class WorkcellService:
             self._reaper.cancel()
         for live in list(self._sessions.values()):
             self._end_stream(live, "the server is stopping")
+            live.runner.stop()  # a running command ends at its next event, so the thread ends soon
             live.executor.submit(_quietly, live.runner.close)
             live.executor.shutdown(wait=False)
         self._sessions.clear()
@@ -303,7 +308,8 @@ class WorkcellService:
         except SketchbotError as exc:  # bad input found on the worker: the same answer a record would give
             record = {"status": "refused", "message": exc.detail, "command": live.running or ""}
         except Exception:
-            log.exception("workcell command %d of session %s failed", n, live.id)
+            if not live.closed:  # else: stopped at shutdown, on purpose
+                log.exception("workcell command %d of session %s failed", n, live.id)
             record = {
                 "status": "failed",
                 "message": "the command failed inside the server; it has been logged",

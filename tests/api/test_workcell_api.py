@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import io
 import json
+import threading
 import time
 from collections.abc import Iterator
 
@@ -228,3 +229,35 @@ def test_idle_sessions_are_closed_and_their_runs_survive_a_restart(make_client, 
     while after.get(s["links"]["run"]).status_code != 200 and time.monotonic() < deadline:
         time.sleep(0.1)
     assert after.get(s["links"]["run"]).json()["scenario"] == "pick_big_brown"
+
+
+def test_a_stopped_runner_ends_its_command_at_the_next_event():
+    """At shutdown the service stops each runner: the castle (about 7 s of wall time) ends within a second."""
+    from app.api.workcell_runner import SessionRunner, Stopped
+
+    runner = SessionRunner("castle", 0)
+    events: list[str] = []
+    outcome: list[BaseException] = []
+
+    def run() -> None:
+        try:
+            runner.run(
+                runner.task.command,
+                scripted=False,
+                listener=lambda k, p: events.append(k),
+                on_picture=lambda m, b: None,
+            )
+        except BaseException as exc:  # the thread's end, looked at below
+            outcome.append(exc)
+
+    worker = threading.Thread(target=run)
+    worker.start()
+    deadline = time.monotonic() + 30
+    while events.count("des") < 3 and time.monotonic() < deadline:
+        time.sleep(0.02)
+    t0 = time.monotonic()
+    runner.stop()
+    worker.join(timeout=10)
+    assert not worker.is_alive() and time.monotonic() - t0 < 1.0
+    assert len(outcome) == 1 and isinstance(outcome[0], Stopped)
+    runner.close()
