@@ -150,6 +150,14 @@ class SessionRunner:
         s._published_events = len(s.world.disturbances)
         try:
             record = s.run(text, None if scripted else ())
+            while s.handed_over:  # handed over as the command ended, after its last event: done now
+                d = s.handed_over.popleft()
+                try:
+                    done = self.disturb(d.kind, d.args)
+                    note = f"after the command: {done['note']}"
+                except SketchbotInputError as err:  # the moment made it impossible (the object is in the hand)
+                    done, note = {"time": s.world.time, "disturbance": d.kind, "args": list(d.args)}, err.detail
+                listener("disturbance", {**done, "note": note})
         finally:
             s.listener = s.on_picture = None
         return record.model_dump()

@@ -392,11 +392,8 @@ class WorkcellService:
             self._take_picture(live, loop)
             return done
 
-        live.running = f"disturbance {kind}"  # a command arriving meanwhile gets 409 (it takes a moment)
-        try:
-            outcome = await loop.run_in_executor(live.executor, now)
-        finally:
-            live.running = None
+        # the worker does one thing at a time: a command given meanwhile starts after it, in the same world
+        outcome = await loop.run_in_executor(live.executor, now)
         n = await asyncio.to_thread(self.store.add_request, session_id, "disturbance", body)
         await asyncio.to_thread(self.store.finish_request, session_id, n, outcome)
         live.requests = n
