@@ -637,7 +637,8 @@ class OpenLoopExecutor:
         self.rec.plans.append(_plan_record(0, w.time, "initial", grounded.binding, grounded.goal, plan))
         # where everything is, as the first picture showed it: x, y, bottom, top
         where = {o: [*w.position(o)[:2], w.bottom_z(o), w.top_z(o)] for o in w.objects}
-        yaw = {o: float((w.yaw(o) + np.pi / 4) % (np.pi / 2) - np.pi / 4) for o in w.objects}
+        # the faces' yaw folded into ±45°, turned a quarter: the fingers close along x, across a row of slots
+        yaw = {o: float((w.yaw(o) + np.pi / 4) % (np.pi / 2) - np.pi / 4) + np.pi / 2 for o in w.objects}
         slots = slot_offsets(grounded.goal, w)
         holding: str | None = None
         for k, op in enumerate(plan.operations):
