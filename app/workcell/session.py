@@ -345,6 +345,12 @@ class Session:
             self._snapshot("start")
             seen = vision(w)
             rec.initial_facts = sorted(map(str, seen.facts))
+            if not text.strip():
+                rec.status, rec.message = (
+                    "refused",
+                    "the command is empty: say what to do, e.g. 'pick up the red block'",
+                )
+                return rec
             try:
                 cmd = read_command(text)
             except SketchbotInputError as err:
