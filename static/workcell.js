@@ -84,12 +84,13 @@ const WC_KINDS = ["opened", "command_started", "des", "plan", "v", "disturbance"
   "closed"];
 
 function wcFollow() {
-  const source = new EventSource(wc.session.links.events);
+  const source = new EventSource(`${wc.session.links.events}?follow=true`);
   wc.source = source;
   for (const kind of WC_KINDS) {
     source.addEventListener(kind, (msg) => wcOnEvent(JSON.parse(msg.data)));
   }
-  // EventSource reconnects by itself, resuming after the last event id; a closed session answers 404 and it stops
+  // the stream ends when the session has been quiet for a while: EventSource reconnects by itself and resumes
+  // after the last event id (a closed session answers 404, and it stops)
 }
 
 function wcOnEvent(e) {

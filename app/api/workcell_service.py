@@ -46,6 +46,9 @@ log = logging.getLogger("sketchbot.workcell")
 #: Least wall time between two pictures the worker takes during a command (a 320×240 render is about 0.2 s).
 PICTURE_EVERY_S = 1.0
 VIEWS = ("front", "side", "top")
+#: A followed event stream with nothing running ends after this many quiet seconds (the client reconnects), so
+#: no connection is held for ever and a stream is never silent for long behind a proxy.
+QUIET_S = 10.0
 
 
 class WorkcellRunner(Protocol):
@@ -268,7 +271,8 @@ class WorkcellService:
         loop = asyncio.get_running_loop()
         self._publish(live, "command_started", {"request": n, "text": text, "scripted": scripted})
         future = loop.run_in_executor(live.executor, self._run_command, live, n, text, scripted, loop)
-        task = loop.create_task(self._finish_command(live, n, future))
+        task = loop.create_task(self._finish_command(live, n, text, future))
+        task.add_done_callback(_retrieve)  # with wait=false nobody awaits it: its error is in the record
         return live, n, task
 
     def _run_command(
@@ -302,19 +306,19 @@ class WorkcellService:
         event = {"time": live.state.get("time", 0.0), "moment": moment, "facts": live.state.get("facts", [])}
         loop.call_soon_threadsafe(self._publish, live, "camera", event)
 
-    async def _finish_command(self, live: LiveSession, n: int, future: asyncio.Future) -> dict[str, Any]:
+    async def _finish_command(self, live: LiveSession, n: int, text: str, future: asyncio.Future) -> dict[str, Any]:
+        """Record and publish how the command ended; its run record (or its error raised again, once recorded)."""
+        error: SketchbotError | None = None
         try:
             record = await future
-        except SketchbotError as exc:  # bad input found on the worker: the same answer a record would give
-            record = {"status": "refused", "message": exc.detail, "command": live.running or ""}
+        except SketchbotError as exc:  # refused on the worker (the session answers bad commands in the record)
+            error, record = exc, self._bare_record(live, text, "refused", exc.detail)
         except Exception:
             if not live.closed:  # else: stopped at shutdown, on purpose
                 log.exception("workcell command %d of session %s failed", n, live.id)
-            record = {
-                "status": "failed",
-                "message": "the command failed inside the server; it has been logged",
-                "command": live.running or "",
-            }
+            message = "the command failed inside the server; it has been logged"
+            error = SketchbotError(message, title="Internal error")
+            record = self._bare_record(live, text, "failed", message)
         finally:
             live.running = None
             live.running_request = None
@@ -343,7 +347,22 @@ class WorkcellService:
                 "record": f"/api/workcell/runs/{live.id}",
             },
         )
+        if error is not None:
+            raise error
         return record
+
+    @staticmethod
+    def _bare_record(live: LiveSession, text: str, status: str, message: str) -> dict[str, Any]:
+        """A run record for a command that ended before the session could write its own."""
+        from app.workcell.record import RunRecord
+
+        return RunRecord(
+            scenario=live.scenario,
+            command=text,
+            seed=live.seed,
+            status=status,  # type: ignore[arg-type]
+            message=message,
+        ).model_dump()
 
     def _record_command(self, live: LiveSession, n: int, record: dict[str, Any]) -> None:
         self.store.finish_request(live.id, n, record)
@@ -423,11 +442,14 @@ class WorkcellService:
             live.state = await asyncio.get_running_loop().run_in_executor(live.executor, live.runner.state)
         return live.state
 
-    def events(self, session_id: str, after: int | None) -> AsyncIterator[dict[str, Any]]:
+    def events(self, session_id: str, after: int | None, *, follow: bool) -> AsyncIterator[dict[str, Any]]:
         live = self.get(session_id)
-        return self._follow(live, after)
+        return self._follow(live, after, follow)
 
-    async def _follow(self, live: LiveSession, after: int | None) -> AsyncIterator[dict[str, Any]]:
+    async def _follow(self, live: LiveSession, after: int | None, follow: bool) -> AsyncIterator[dict[str, Any]]:
+        """The events after ``after``, then the live ones: until the running command's ``command_finished``
+        (none running: the stream ends after the history), or with ``follow`` until the session closes or has been
+        quiet (no command, no event) for :data:`QUIET_S` — an EventSource reconnects and resumes by its event id."""
         q: asyncio.Queue[dict[str, Any] | None] = asyncio.Queue()
         history = [e for e in live.events if after is None or e["seq"] > after]
         closed = live.closed
@@ -436,10 +458,21 @@ class WorkcellService:
         try:
             for event in history:
                 yield event
-            if closed:
+            if closed or (not follow and live.running is None):
                 return
-            while (event := await q.get()) is not None:
+            while True:
+                try:
+                    wait = None if live.running is not None or not follow else QUIET_S
+                    event = await asyncio.wait_for(q.get(), timeout=wait)
+                except TimeoutError:
+                    if live.running is None:
+                        return  # quiet: the client reconnects (retry) and resumes after its last event id
+                    continue
+                if event is None:
+                    return
                 yield event
+                if not follow and event["kind"] == "command_finished":
+                    return
         finally:
             if q in live.subscribers:
                 live.subscribers.remove(q)
@@ -492,6 +525,11 @@ def scenario_list() -> list[dict[str, Any]]:
             }
         )
     return out
+
+
+def _retrieve(task: asyncio.Future[Any]) -> None:
+    if not task.cancelled():
+        task.exception()
 
 
 def _quietly(fn: Callable[[], object]) -> None:

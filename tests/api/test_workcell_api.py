@@ -29,11 +29,14 @@ def create(client: TestClient, scenario: str = "pick_big_brown", seed: int = 0) 
     return r.json()
 
 
-def read_events(client: TestClient, session_id: str, until: str, after: int | None = None) -> list[dict]:
-    """The session's server-sent events from the start (or after ``after``) up to the first of kind ``until``."""
+def read_events(
+    client: TestClient, session_id: str, until: str | None, after: int | None = None, follow: bool = True
+) -> list[dict]:
+    """The session's server-sent events from the start (or after ``after``) up to the first of kind ``until``
+    (None: to the end of the stream)."""
     events: list[dict] = []
-    url = f"/api/workcell/sessions/{session_id}/events" + (f"?after={after}" if after is not None else "")
-    with client.stream("GET", url) as r:
+    params = {"follow": str(follow).lower(), **({"after": after} if after is not None else {})}
+    with client.stream("GET", f"/api/workcell/sessions/{session_id}/events", params=params) as r:
         assert r.status_code == 200
         assert r.headers["content-type"].startswith("text/event-stream")
         for event in parse_sse(r.iter_lines()):
@@ -47,7 +50,7 @@ def parse_sse(lines: Iterator[str]) -> Iterator[dict]:
     fields: dict[str, str] = {}
     for line in lines:
         if line == "":
-            if fields:
+            if "data" in fields:
                 event = json.loads(fields["data"])
                 assert event["kind"] == fields["event"] and str(event["seq"]) == fields["id"]
                 yield event
@@ -128,9 +131,30 @@ def test_a_pick_with_the_scripted_swap_streams_every_event_and_is_recorded(clien
     assert names[0] == "start" and f"c{request}-end" in names and any("exception" in n for n in names)
     assert png_size(client.get(run["snapshots"][-1]["link"]).content) == (320, 240)
 
-    # resuming after an event id gives only what came after it
-    later = read_events(client, s["id"], until="command_finished", after=finished["seq"] - 1)
-    assert [e["seq"] for e in later] == [finished["seq"]]
+    # resuming after an event id gives only what came after it; nothing running, a plain read ends after it
+    later = read_events(client, s["id"], until=None, after=finished["seq"] - 1, follow=False)
+    assert [e["kind"] for e in later][0] == "command_finished" and later[0]["seq"] == finished["seq"]
+    whole = read_events(client, s["id"], until=None, follow=False)
+    assert [e["seq"] for e in whole] == list(range(len(whole))) and len(whole) >= len(events)
+
+
+def test_a_followed_stream_ends_when_quiet_and_resumes_by_event_id(client, monkeypatch):
+    from app.api import workcell_service
+
+    monkeypatch.setattr(workcell_service, "QUIET_S", 0.3)
+    s = create(client)
+    t0 = time.monotonic()
+    first = read_events(client, s["id"], until=None, follow=True)  # ends by itself, 0.3 s after the last event
+    assert [e["kind"] for e in first] == ["opened"] and time.monotonic() - t0 < 5
+    client.post(s["links"]["disturbances"], json={"kind": "open_gripper"})
+    with client.stream(
+        "GET", s["links"]["events"], params={"follow": "true"}, headers={"Last-Event-ID": str(first[-1]["seq"])}
+    ) as r:
+        lines = r.iter_lines()
+        assert next(lines) == "retry: 1000"
+        resumed = list(parse_sse(lines))
+    assert resumed and resumed[0]["seq"] == first[-1]["seq"] + 1
+    assert {e["kind"] for e in resumed} <= {"camera", "disturbance"} and "disturbance" in {e["kind"] for e in resumed}
 
 
 def test_bad_commands_get_clear_answers_and_the_session_goes_on(client):

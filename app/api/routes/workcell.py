@@ -165,7 +165,7 @@ async def command(
         return problem_response(
             422, "Which one?", record.get("message", ""), question=record.get("question"), request=n
         )
-    if status == "refused" or "plans" not in record:
+    if status == "refused":
         return problem_response(422, "Command refused", record.get("message", "the command cannot be done"), request=n)
     return CommandOut(session=session_id, request=n, record=record, links=links)
 
@@ -248,14 +248,21 @@ async def events(
     session_id: str = SESSION_ID,
     last_event_id: str | None = Header(None, pattern=r"^\d{1,9}$", description="Resume after this event id"),
     after: int | None = Query(None, ge=-1, le=10**9, description="Send the events after this id (as Last-Event-ID)"),
+    follow: bool = Query(
+        False,
+        description="true: stay open for the next commands too, until the session closes or has been quiet "
+        "(nothing running, no event) for 10 s; the stream says retry: 1000, so an EventSource reconnects and resumes",
+    ),
 ) -> StreamingResponse:
-    """Every event of the session from the start (or after Last-Event-ID), then live until it closes: opened,
-    command_started, des (a DES event with the supervisor states), plan (DRMs, f, order, operations), v (V(k)),
-    disturbance, camera (a new picture), command_finished, closed."""
+    """Every event of the session from the start (or after Last-Event-ID / ``after``), then the live ones until the
+    running command's command_finished (nothing running: the history only). Kinds: opened, command_started, des (a
+    DES event with the supervisor states), plan (DRMs, f, order, operations), v (V(k)), disturbance, camera (a new
+    picture), command_finished, closed."""
     since = after if after is not None else int(last_event_id) if last_event_id is not None else None
-    source = workcell.events(session_id, since)  # 404 now, before the stream starts
+    source = workcell.events(session_id, since, follow=follow)  # 404 now, before the stream starts
 
     async def stream() -> AsyncIterator[bytes]:
+        yield b"retry: 1000\n\n"
         async for event in source:
             yield f"id: {event['seq']}\nevent: {event['kind']}\ndata: {json.dumps(event)}\n\n".encode()
 
