@@ -55,6 +55,8 @@ async function wcStart(event) {
     $("wc-live").hidden = false;
     $("wc-log").innerHTML = "";
     wc.logged = 0;
+    $("wc-disturb-note").textContent = "";
+    showError($("wc-error"), null);
     $("wc-command").value = wc.scenarios[scenario] ? wc.scenarios[scenario].command : "";
     $("wc-session").textContent = `session ${body.id}`;
     $("wc-record").href = body.links.run;
@@ -228,7 +230,7 @@ function wcPlot() {
     svg.appendChild(n);
     return n;
   };
-  const W = 320, H = 120, L = 34, R = 8, T = 8, B = 22;
+  const W = 320, H = 132, L = 34, R = 8, T = 8, B = 34;
   mk("line", { x1: L, y1: H - B, x2: W - R, y2: H - B, class: "axis" });
   mk("line", { x1: L, y1: T, x2: L, y2: H - B, class: "axis" });
   const points = wc.monitor;
@@ -239,7 +241,7 @@ function wcPlot() {
   const y = (v) => H - B - (v / vmax) * (H - T - B);
   mk("text", { x: L - 4, y: T + 8, class: "tick", "text-anchor": "end" }, String(Math.round(vmax)));
   mk("text", { x: L - 4, y: H - B, class: "tick", "text-anchor": "end" }, "0");
-  mk("text", { x: W - R, y: T + 8, class: "tick", "text-anchor": "end" }, "k: subtasks done (a replan starts again at 0)");
+  mk("text", { x: L, y: H - 4, class: "tick" }, "k: subtasks done (a replan starts again at 0)");
   let plan = null, d = "";
   points.forEach((p, i) => {
     if (p.plan !== plan) {

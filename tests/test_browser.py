@@ -225,6 +225,24 @@ def test_workcell_tab_runs_a_pick_and_shows_events_and_the_camera(server, browse
     page.wait_for_selector("#wc-error:not([hidden])", timeout=60_000)
     assert "purple" in page.inner_text("#wc-error")
 
+    # the castle of section 2.5.2.2: DRM_goal, f and the order W5, W2, W3, W1, W4; W5 stays where it is, so four
+    # operations, and V(k) falls 90, 80, 70, 40, 0
+    page.select_option("#wc-scenario", "castle")
+    page.click("#wc-start")
+    page.wait_for_function("() => document.querySelector('#wc-command').value.startsWith('A blue workpiece')",
+                           timeout=60_000)
+    page.uncheck("#wc-scripted")
+    page.click("#wc-run")
+    page.wait_for_function("() => document.querySelector('#wc-status').textContent.startsWith('Done')",
+                           timeout=180_000)
+    assert "Order: W5 → W2 → W3 → W1 → W4" in page.inner_text("#wc-plan")
+    assert page.locator("#wc-plan table tbody tr").count() == 5
+    assert page.locator("#wc-vplot circle").count() == 5  # V(0) .. V(4)
+    log = page.inner_text("#wc-log")
+    assert "V(0) 90" in log and "V(4) 0" in log
+    page.wait_for_timeout(500)  # the last picture
+    page.screenshot(path=str(ARTIFACTS / "page-workcell-castle.png"), full_page=True)
+
     page.set_viewport_size({"width": 390, "height": 844})
     page.screenshot(path=str(ARTIFACTS / "page-workcell-phone.png"), full_page=True)
     assert page.evaluate("document.documentElement.scrollWidth") <= 390, "the workcell tab scrolls sideways"
