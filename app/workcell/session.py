@@ -83,8 +83,8 @@ from app.workcell.world import (
 #: Plans per command (the first and the replans): each replan follows an exception or Delta V > 0, and the
 #: disturbances of an experiment are finite (Lyapunov stability under finitely many exceptions, section 2.4.2).
 MAX_PLANS = 8
-#: The same operation failing this often for the same reason is not a disturbance but something the robot cannot
-#: do (an object out of reach): the run ends with that reason.
+#: The same operation failing this often for the same reason, with no disturbance during it, is not the
+#: environment but something the robot cannot do (an object out of reach): the run ends with that reason.
 MAX_SAME_FAILURE = 2
 #: Simulated seconds a command may take at most (a stuck session is a failed run with a reason, never a hang).
 MAX_COMMAND_SECONDS = 240.0
@@ -411,7 +411,10 @@ class Session:
                 self._snapshot(f"op{op_rec.index}_{op.object}")
                 if not op_rec.success:
                     key = (str(op), op_rec.reason)
-                    failures[key] = failures.get(key, 0) + 1
+                    # a failure a disturbance explains (the block dropped when someone opened the gripper) is the
+                    # environment's and is retried; the same one unexplained again is the robot's limit
+                    disturbed = any(op_rec.start_time <= d.time <= op_rec.end_time for d in w.disturbances)
+                    failures[key] = failures.get(key, 0) + (0 if disturbed else 1)
                     if failures[key] >= MAX_SAME_FAILURE:
                         rec.status, rec.message = "failed", f"{op} failed twice: {op_rec.reason}"
                         return
