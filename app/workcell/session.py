@@ -269,6 +269,10 @@ class Session:
             self._run.by_event.append(sd)
         elif sd.after is not None:
             self.world.schedule(base + sd.after, sd.disturbance)
+        elif self._run is not None:
+            # during a command (the API's button, from another thread): at the next physics step, in the thread that
+            # steps the world, never in the middle of one
+            self.world.schedule(self.world.time, sd.disturbance)
         else:
             self.world.apply(sd.disturbance)
 
