@@ -99,7 +99,7 @@ class SessionOut(BaseModel):
     time: float = Field(description="Simulated seconds since the world was built")
     objects: list[ObjectOut]
     facts: list[str] = Field(description="Table 2.2 states perceived now (vision graph edges)")
-    commands: int = Field(description="Requests (commands and disturbances) the session was given")
+    requests: int = Field(description="Requests (commands and disturbances) the session was given")
     last: RunRecord | None = Field(description="The run record of the last finished command")
     plan: PlanRecord | None = Field(description="The last task plan (with its DRMs, f and order)")
     monitor: list[VRecord] = Field(description="V(k) of the last command")

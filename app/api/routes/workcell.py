@@ -69,7 +69,7 @@ def _session_out(live: LiveSession) -> SessionOut:
         time=float(state.get("time", 0.0)),
         objects=state.get("objects", []),
         facts=state.get("facts", []),
-        commands=live.requests,
+        requests=live.requests,
         last=live.last_record,
         plan=live.last_plan,
         monitor=live.last_monitor,
