@@ -319,10 +319,6 @@ class WorkcellService:
             message = "the command failed inside the server; it has been logged"
             error = SketchbotError(message, title="Internal error")
             record = self._bare_record(live, text, "failed", message)
-        finally:
-            live.running = None
-            live.running_request = None
-            live.last_used = time.monotonic()
         live.last_record = record
         if record.get("plans"):
             live.last_plan = record["plans"][-1]
@@ -331,6 +327,12 @@ class WorkcellService:
             await asyncio.to_thread(self._record_command, live, n, record)
         except SketchbotError as exc:  # the store is unavailable: the session goes on, the client is told
             log.error("could not record command %d of workcell session %s: %s", n, live.id, exc.detail)
+        finally:
+            # not running any more and command_finished published in one step (no await between): a stream
+            # that starts now either has command_finished in its history or sees the command still running
+            live.running = None
+            live.running_request = None
+            live.last_used = time.monotonic()
         self._publish(
             live,
             "command_finished",

@@ -285,3 +285,27 @@ def test_a_stopped_runner_ends_its_command_at_the_next_event():
     assert not worker.is_alive() and time.monotonic() - t0 < 1.0
     assert len(outcome) == 1 and isinstance(outcome[0], Stopped)
     runner.close()
+
+
+def test_physics_runs_off_the_event_loop(client):
+    """While the castle is being built (seconds of physics on the session's worker), the server keeps answering:
+    health, the session's state and its camera picture (the last one the worker took) each within a fraction."""
+    s = create(client, "castle")
+    text = next(
+        c["command"] for c in client.get("/api/workcell/scenarios").json()["scenarios"] if c["name"] == "castle"
+    )
+    assert client.post(s["links"]["commands"] + "?wait=false", json={"text": text}).status_code == 202
+    slowest = 0.0
+    for _ in range(10):
+        for url in ("/api/health", s["links"]["self"], s["links"]["camera"]):
+            t0 = time.monotonic()
+            r = client.get(url)
+            slowest = max(slowest, time.monotonic() - t0)
+            assert r.status_code == 200, (url, r.text)
+        state = client.get(s["links"]["self"]).json()
+        assert state["status"] == "running"
+        time.sleep(0.2)
+    assert slowest < 0.5, slowest
+    is_problem(client.get(s["links"]["camera"], params={"view": "side"}), 409)  # only the front view is kept
+    events = read_events(client, s["id"], until="command_finished", follow=False)
+    assert events[-1]["status"] == "succeeded"
