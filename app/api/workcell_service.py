@@ -12,8 +12,9 @@ picture — runs on that session's one worker thread, never on the event loop. C
 - **Disturbances during a command** are handed to the running simulation (thread-safe) and happen at its next
   step; with no command running they happen at once and the world settles.
 - **Reads during a command** (state, camera) are answered from what the worker last published: the facts and
-  the picture it took at the last DES event it saw (at most one picture per :data:`PICTURE_EVERY_S` of wall time,
-  a render costs about 0.2 s), so a read never waits for a command.
+  the picture of the last key moment (start, exception, after each operation), and, while someone follows the
+  event stream, one taken at a DES event at most every :data:`PICTURE_EVERY_S` of wall time (a render costs
+  about 0.2 s), so a read never waits for a command.
 - **Bounded:** at most ``max_sessions`` live sessions (beyond: 429 with Retry-After).
 
 Every session is a run in :class:`~app.store.WorkcellStore`: the scenario, the seed, every request with its
@@ -282,7 +283,8 @@ class WorkcellService:
 
         def listener(kind: str, payload: dict[str, Any]) -> None:
             loop.call_soon_threadsafe(self._publish, live, kind, payload)
-            if kind == "des" and time.monotonic() - live.picture_at >= PICTURE_EVERY_S:
+            # a live picture between key moments only for someone watching the stream (a render is ~0.2 s)
+            if kind == "des" and live.subscribers and time.monotonic() - live.picture_at >= PICTURE_EVERY_S:
                 self._take_picture(live, loop)
 
         def on_picture(moment: str, png: bytes) -> None:
