@@ -40,7 +40,7 @@ from __future__ import annotations
 import re
 import threading
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -92,6 +92,23 @@ MAX_COMMAND_SECONDS = 240.0
 SLOT_GAP = 0.005
 #: A slot's centre must lie this far inside the support's top edge, or the object would tip off.
 SLOT_MARGIN = 0.004
+
+
+#: Exceptions that change the configuration (an object moved, one left the hand): the task level replans from
+#: perception at once (what the object now stands on or carries decides the next operation), instead of the
+#: controller re-approaching the same object. Exceptions the controller can wait out or retry where it is (the
+#: arm blocked by a co-worker: back off, wait, resume; a stuck motion; a jammed gripper) stay with the controller.
+TASK_LEVEL_EXCEPTIONS = ("[moved]", "[lost]")
+
+
+class _ConfigurationChanged(Exception):  # noqa: N818 - control flow from the controller's event hook to the session
+    """Raised from the controller's event hook on a :data:`TASK_LEVEL_EXCEPTIONS` exception. The controller has
+    already stopped the arm and fired the exception (the supervisor is in the state the robot is in), so leaving
+    the operation here leaves controller and supervisor consistent."""
+
+    def __init__(self, detail: str) -> None:
+        super().__init__(detail)
+        self.detail = detail
 
 
 # ------------------------------------------------------------------------------------------------ perception
@@ -287,6 +304,8 @@ class Session:
             self.world.schedule(self.world.time, sd.disturbance)  # applies at the next physics step
         if ev.event.startswith("exception"):
             self._snapshot(f"exception_{run.events_seen}")
+            if run.operation is not None and ev.detail.startswith(TASK_LEVEL_EXCEPTIONS):
+                raise _ConfigurationChanged(ev.detail)
 
     def _snapshot(self, moment: str) -> None:
         run = self._run
@@ -413,7 +432,9 @@ class Session:
                     VRecord(plan=p, k=step.k, time=w.time, v=step.v, delta_v=step.delta_v, replan=step.replan)
                 )
                 self._snapshot(f"op{op_rec.index}_{op.object}")
-                if not op_rec.success:
+                if not op_rec.success and op_rec.reason.startswith("interrupted: "):
+                    reason = f"exception during {op}: {op_rec.reason.removeprefix('interrupted: ')}"
+                elif not op_rec.success:
                     key = (str(op), op_rec.reason)
                     # a failure a disturbance explains (the block dropped when someone opened the gripper) is the
                     # environment's and is retried; the same one unexplained again is the robot's limit
@@ -463,32 +484,57 @@ class Session:
         assert run is not None
         run.operation = index
         t0 = w.time
-        steps: list[Outcome] = []
+        steps: list[StepRecord] = []
         reason = ""
+        interrupted: list[str] = []
+
+        def call(name: str, fn: Callable[[], Outcome]) -> bool:
+            first, t = len(c.trace), w.time
+            try:
+                o = fn()
+            except _ConfigurationChanged as changed:
+                interrupted.append(changed.detail)
+                steps.append(
+                    StepRecord(
+                        call=name,
+                        success=False,
+                        reason=f"interrupted: {changed.detail}",
+                        exceptions=[changed.detail],
+                        events=len(c.trace) - first,
+                        sim_seconds=w.time - t,
+                    )
+                )
+                return False
+            steps.append(
+                StepRecord(
+                    call=o.operation,
+                    success=o.success,
+                    reason=o.reason,
+                    exceptions=list(o.exceptions),
+                    events=len(o.events),
+                    sim_seconds=o.sim_seconds,
+                )
+            )
+            return o.success
+
         try:
+            ok = True
             if c.holding is not None and c.holding != op.object:
-                steps.append(c.place_on(TABLE_ID))  # something else in the hand: put it down first
-            if not steps or steps[-1].success:
-                if c.holding != op.object:
-                    steps.append(c.pick(op.object))
-                if steps and not steps[-1].success:
-                    reason = steps[-1].reason
-                elif op.name == "place":
-                    target, offset = self._placement(op, goal)
-                    steps.append(c.place_on(target, offset))
-            else:
+                ok = call(f"place_on({c.holding},table)", lambda: c.place_on(TABLE_ID))  # another in the hand first
+            if ok and c.holding != op.object:
+                ok = call(f"pick({op.object})", lambda: c.pick(op.object))
+            if ok and op.name == "place":
+                target, offset = self._placement(op, goal)
+                ok = call(f"place_on({op.object},{target})", lambda: c.place_on(target, offset))
+            if not ok:
                 reason = steps[-1].reason
         except SketchbotError as err:
             reason = err.detail
         finally:
             run.operation = None
-        if not reason and steps and not steps[-1].success:
-            reason = steps[-1].reason
         seen = vision(w)
         return OperationRecord(
-            index=index, plan=plan, operation=_planned(op), start_time=t0, end_time=w.time,
-            steps=[StepRecord(call=o.operation, success=o.success, reason=o.reason, exceptions=list(o.exceptions),
-                              events=len(o.events), sim_seconds=o.sim_seconds) for o in steps],
+            index=index, plan=plan, operation=_planned(op), start_time=t0, end_time=w.time, steps=steps,
             success=not reason and all(o.success for o in steps),
             reason=reason,
             exceptions=[e for o in steps for e in o.exceptions],
