@@ -15,6 +15,8 @@ wall seconds; the failure causes of the supervised runs by class. Targets (issue
     .venv/bin/python bench/workcell_bench.py                       # 100 episodes per task
     .venv/bin/python bench/workcell_bench.py --episodes 5 --tasks pick castle
     .venv/bin/python bench/workcell_bench.py --out bench-workcell.json   # every episode's figures as JSON
+    .venv/bin/python bench/workcell_bench.py --tasks castle --first-seed 50 --episodes 50 --out b.json  # a share
+    .venv/bin/python bench/workcell_bench.py --merge a.json b.json       # the shares' table together
 """
 
 from __future__ import annotations
@@ -125,7 +127,12 @@ def main() -> None:
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--modes", nargs="+", choices=MODES, default=list(MODES))
     ap.add_argument("--out", type=Path, help="write every episode's figures here (JSON)")
+    ap.add_argument("--merge", nargs="+", type=Path, help="only summarise these --out files of earlier runs together")
     args = ap.parse_args()
+    if args.merge:
+        merged = [r for f in args.merge for r in json.loads(f.read_text())["episodes"]]
+        report(merged, [t for t in TASKS if any(r["task"] == t for r in merged)], list(MODES))
+        return
     rows: list[dict] = []
     t_start = time.perf_counter()
     for task in args.tasks:
@@ -140,19 +147,30 @@ def main() -> None:
                     flush=True,
                 )
     print(f"\n{len(rows)} runs in {time.perf_counter() - t_start:.0f} s wall\n")  # noqa: T201
+    summary = report(rows, args.tasks, args.modes)
+    if args.out is not None:
+        args.out.write_text(json.dumps({"summary": summary, "episodes": rows}, indent=1, default=str))
+        print(f"wrote {args.out}")  # noqa: T201
+
+
+def report(rows: list[dict], tasks: list[str], modes: list[str]) -> dict[str, dict]:
+    """Print the table and the verdicts; returns the summary per task/mode."""
     print(f"{'task':7}{'mode':12}{'success':>9}{'events':>8}{'sim s':>8}{'wall mean':>11}{'wall max':>10}")  # noqa: T201
     summary: dict[str, dict] = {}
-    for task in args.tasks:
-        for mode in args.modes:
+    for task in tasks:
+        for mode in modes:
             s = summarise(rows, task, mode)
+            if not s["episodes"]:
+                continue
             summary[f"{task}/{mode}"] = {**s, "failures": dict(s["failures"])}
             ev = "-" if s["events"] is None else f"{s['events']:.1f}"
             sim = "-" if s["sim_seconds"] is None else f"{s['sim_seconds']:.1f}"
             print(  # noqa: T201
                 f"{task:7}{mode:12}{s['success'] * 100:8.1f}%{ev:>8}{sim:>8}{s['wall_mean']:11.2f}{s['wall_max']:10.2f}"
+                f"   ({s['episodes']} episodes)"
             )
     print()  # noqa: T201
-    for task in args.tasks:
+    for task in tasks:
         s = summary.get(f"{task}/supervised")
         if s is None:
             continue
@@ -165,9 +183,7 @@ def main() -> None:
             print(f"{task}: {s['unsupervised_events']} runs had an event S did not enable")  # noqa: T201
         for cause, count in sorted(s["failures"].items(), key=lambda kv: -kv[1]):
             print(f"    supervised failure x{count}: {cause}")  # noqa: T201
-    if args.out is not None:
-        args.out.write_text(json.dumps({"summary": summary, "episodes": rows}, indent=1, default=str))
-        print(f"wrote {args.out}")  # noqa: T201
+    return summary
 
 
 if __name__ == "__main__":
