@@ -35,6 +35,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np  # noqa: E402
 
+from app.language.nlp import load_nlp  # noqa: E402
+from app.workcell.controller import robot_supervisor  # noqa: E402
 from app.workcell.scenarios import Task, castle, random_pick, random_stack  # noqa: E402
 from app.workcell.session import Session  # noqa: E402
 
@@ -134,6 +136,11 @@ def main() -> None:
         report(merged, [t for t in TASKS if any(r["task"] == t for r in merged)], list(MODES))
         return
     rows: list[dict] = []
+    # once per process, not per episode: the spaCy pipeline and the supervisor's synthesis (SupCon)
+    t_setup = time.perf_counter()
+    load_nlp()
+    robot_supervisor()
+    print(f"setup (language model, supervisor synthesis): {time.perf_counter() - t_setup:.1f} s wall", flush=True)  # noqa: T201
     t_start = time.perf_counter()
     for task in args.tasks:
         for seed in range(args.first_seed, args.first_seed + args.episodes):
