@@ -17,7 +17,10 @@ For each command :meth:`Session.run`:
    blocked, the grasp lost), a failed operation or ``Delta V > 0`` stops the plan: the references are **re-grounded
    by their attributes** in the perceived state (the relations the command used to pick them out, "on the table",
    described the start and may no longer hold: the big brown block is in the hand now) and the planner plans again
-   from there (:data:`MAX_PLANS` plans at most).
+   from there (:data:`MAX_PLANS` plans at most). An exception that changes the configuration (an object moved or
+   left the hand, :data:`TASK_LEVEL_EXCEPTIONS`) ends the operation at once, so the planner decides what to do
+   with the new configuration; one the controller can wait out (the arm blocked by a co-worker) it handles itself,
+   backing off and resuming, and the task level replans when the operation returns.
 
 Disturbances come from the task (scheduled at a simulated time after the command starts, or after the K-th DES
 event), from the caller (:meth:`Session.disturb`, :func:`parse_disturbance`) or seeded at random
