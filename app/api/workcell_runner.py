@@ -63,7 +63,13 @@ class ObservedSession(Session):
             self._rec = None
 
     def _on_event(self, ev: Any) -> None:  # type: ignore[override]
-        super()._on_event(ev)
+        try:
+            # may raise to hand the operation back to the task level (an exception that changed the table)
+            super()._on_event(ev)
+        finally:  # the event is published either way, and handed-over disturbances are scheduled
+            self._after_event(ev)
+
+    def _after_event(self, ev: Any) -> None:
         if self.stopping:
             raise Stopped("the server is stopping")
         run = self._run
