@@ -10,6 +10,7 @@ const wc = {
   monitor: [],         // V(k) records of the command running (or the last one)
   pictureTimer: null,
   logged: 0,
+  lastSeq: -1,         // the last event of the stream
 };
 const WC_LOG_MAX = 400;  // lines kept in the event log (the recorded run has everything)
 
@@ -96,6 +97,7 @@ function wcFollow() {
 }
 
 function wcOnEvent(e) {
+  wc.lastSeq = e.seq;
   if (e.kind === "des") {
     wcLog(`${e.time.toFixed(2)} s`, e.event, `${e.source} → ${e.target}${e.detail ? "  " + e.detail : ""}`,
       e.event.startsWith("exception") ? "exception" : e.enabled ? "" : "disabled");
@@ -142,7 +144,8 @@ async function wcFinished(e) {
   $("wc-status").textContent = asked ? `${words[e.status]} (see below).` : `${words[e.status] || e.status}: ${message}${extra}`;
   if (asked) showError($("wc-error"), { detail: e.message });
   wcLog("", e.status, e.message, e.status === "succeeded" ? "ok" : "exception");
-  wcRefreshPicture();
+  $("wc-live").dataset.finished = String(e.seq);
+  wcRefreshPicture(true);
   await wcRefreshState();
 }
 
@@ -190,16 +193,21 @@ function wcRenderFacts(facts) {
   if (adjacent.length) list.appendChild(el("li", { class: "muted" }, `${adjacent.length / 2} Adjacent pairs`));
 }
 
-function wcRefreshPicture() {
-  // at most a picture every 300 ms: events come in bursts
+function wcRefreshPicture(now = false) {
+  // at most a picture every 300 ms: events come in bursts; ``now``: the picture after the command ended, at once
+  if (now && wc.pictureTimer) { clearTimeout(wc.pictureTimer); wc.pictureTimer = null; }
   if (wc.pictureTimer || !wc.session) return;
   wc.pictureTimer = setTimeout(() => {
     wc.pictureTimer = null;
     if (!wc.session) return;
     // during a command the server has the front view only (the worker renders it between events)
     const view = wc.running ? "front" : $("wc-view").value;
-    $("wc-camera").src = `${wc.session.links.camera}?view=${view}&t=${Date.now()}`;
-  }, 300);
+    const img = $("wc-camera");
+    const asked = String(wc.lastSeq);
+    img.dataset.asked = asked;  // the last event seen when the picture was asked for (data-shown: on screen)
+    img.onload = () => { img.dataset.shown = asked; };
+    img.src = `${wc.session.links.camera}?view=${view}&t=${Date.now()}`;
+  }, now ? 0 : 300);
 }
 
 function wcRenderPlan(plan) {
@@ -294,7 +302,7 @@ async function wcDisturb(kind) {
 $("wc-start-form").addEventListener("submit", wcStart);
 $("wc-command-form").addEventListener("submit", wcCommand);
 $("wc-scenario").addEventListener("change", wcShowSummary);
-$("wc-view").addEventListener("change", wcRefreshPicture);
+$("wc-view").addEventListener("change", () => wcRefreshPicture(true));
 for (const button of document.querySelectorAll("[data-disturb]")) {
   button.addEventListener("click", () => wcDisturb(button.dataset.disturb));
 }

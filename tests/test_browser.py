@@ -183,6 +183,14 @@ def test_docs_work_under_their_csp(server, browser):
     page.close()
 
 
+#: The camera picture on screen is the one the page asked for when the command had finished.
+SHOWS_LAST_PICTURE = """() => {
+  const img = document.querySelector('#wc-camera');
+  return img.naturalWidth === 320 && img.dataset.shown === img.dataset.asked
+    && img.dataset.asked === document.querySelector('#wc-live').dataset.finished;
+}"""
+
+
 def test_workcell_tab_runs_a_pick_and_shows_events_and_the_camera(server, browser):
     """The Workcell tab on the real physics: a session on Fig. 2.8's table, the pick with the experiment's swap,
     the event log, plan, V(k) and camera picture as the stream delivers them; a disturbance; the drawing tab intact."""
@@ -210,8 +218,7 @@ def test_workcell_tab_runs_a_pick_and_shows_events_and_the_camera(server, browse
     assert "pick(brown_big" in page.inner_text("#wc-plan")
     assert page.locator("#wc-vplot circle").count() >= 2
     assert "In(brown_big,gripper)" in page.inner_text("#wc-facts")
-    page.wait_for_function("() => document.querySelector('#wc-camera').complete "
-                           "&& document.querySelector('#wc-camera').naturalWidth === 320", timeout=30_000)
+    page.wait_for_function(SHOWS_LAST_PICTURE, timeout=30_000)  # the picture asked for after the command ended
     page.screenshot(path=str(ARTIFACTS / "page-workcell.png"), full_page=True)
 
     page.click("[data-disturb=push_obstacle]")
@@ -240,7 +247,7 @@ def test_workcell_tab_runs_a_pick_and_shows_events_and_the_camera(server, browse
     assert page.locator("#wc-vplot circle").count() == 5  # V(0) .. V(4)
     log = page.inner_text("#wc-log")
     assert "V(0) 90" in log and "V(4) 0" in log
-    page.wait_for_timeout(500)  # the last picture
+    page.wait_for_function(SHOWS_LAST_PICTURE, timeout=30_000)
     page.screenshot(path=str(ARTIFACTS / "page-workcell-castle.png"), full_page=True)
 
     page.set_viewport_size({"width": 390, "height": 844})
