@@ -181,3 +181,80 @@ def test_docs_work_under_their_csp(server, browser):
     page.wait_for_selector(".opblock-body", timeout=10_000)
     assert csp_violations(page) == []
     page.close()
+
+
+#: The camera picture on screen is the one the page asked for when the command had finished.
+SHOWS_LAST_PICTURE = """() => {
+  const img = document.querySelector('#wc-camera');
+  return img.naturalWidth === 320 && img.dataset.shown === img.dataset.asked
+    && img.dataset.asked === document.querySelector('#wc-live').dataset.finished;
+}"""
+
+
+def test_workcell_tab_runs_a_pick_and_shows_events_and_the_camera(server, browser):
+    """The Workcell tab on the real physics: a session on Fig. 2.8's table, the pick with the experiment's swap,
+    the event log, plan, V(k) and camera picture as the stream delivers them; a disturbance; the drawing tab intact."""
+    ARTIFACTS.mkdir(exist_ok=True)
+    page = new_page(browser, viewport={"width": 1280, "height": 1100})
+    page.goto(server + "/")
+    page.click("#tab-view-workcell")
+    assert page.locator("#view-drawing").is_hidden() and page.locator("#view-workcell").is_visible()
+    page.wait_for_selector("#wc-scenario option[value=pick_big_brown]", state="attached", timeout=30_000)
+    page.select_option("#wc-scenario", "pick_big_brown")
+    page.click("#wc-start")
+    page.wait_for_selector("#wc-live:not([hidden])", timeout=60_000)
+    page.wait_for_function("() => document.querySelector('#wc-camera').naturalWidth === 320", timeout=30_000)
+    assert page.input_value("#wc-command") == "pick up the big brown block on the table"
+    assert "On(brown_big,table)" in page.inner_text("#wc-facts")
+
+    page.check("#wc-scripted")  # with the swap during the approach
+    page.click("#wc-run")
+    page.wait_for_function("() => document.querySelector('#wc-status').textContent.startsWith('Done')",
+                           timeout=120_000)
+    log = page.inner_text("#wc-log")
+    for word in ("command", "move", "exception", "swap", "plan 1", "object_in", "V(1)", "succeeded"):
+        assert word in log, word
+    assert page.locator("#wc-log li").count() >= 15
+    assert "pick(brown_big" in page.inner_text("#wc-plan")
+    assert page.locator("#wc-vplot circle").count() >= 2
+    assert "In(brown_big,gripper)" in page.inner_text("#wc-facts")
+    page.wait_for_function(SHOWS_LAST_PICTURE, timeout=30_000)  # the picture asked for after the command ended
+    page.screenshot(path=str(ARTIFACTS / "page-workcell.png"), full_page=True)
+
+    page.click("[data-disturb=push_obstacle]")
+    page.wait_for_function("() => document.querySelector('#wc-disturb-note').textContent.includes('pushed in')",
+                           timeout=30_000)
+    page.click("[data-disturb=remove_obstacle]")
+    page.wait_for_function("() => document.querySelector('#wc-disturb-note').textContent.includes('removed')",
+                           timeout=30_000)
+    page.fill("#wc-command", "pick up the purple block")
+    page.click("#wc-run")
+    page.wait_for_selector("#wc-error:not([hidden])", timeout=60_000)
+    assert "purple" in page.inner_text("#wc-error")
+
+    # the castle of section 2.5.2.2: DRM_goal, f and the order W5, W2, W3, W1, W4; W5 stays where it is, so four
+    # operations, and V(k) falls 90, 80, 70, 40, 0
+    page.select_option("#wc-scenario", "castle")
+    page.click("#wc-start")
+    page.wait_for_function("() => document.querySelector('#wc-command').value.startsWith('A blue workpiece')",
+                           timeout=60_000)
+    page.uncheck("#wc-scripted")
+    page.click("#wc-run")
+    page.wait_for_function("() => document.querySelector('#wc-status').textContent.startsWith('Done')",
+                           timeout=180_000)
+    assert "Order: W5 → W2 → W3 → W1 → W4" in page.inner_text("#wc-plan")
+    assert page.locator("#wc-plan table tbody tr").count() == 5
+    assert page.locator("#wc-vplot circle").count() == 5  # V(0) .. V(4)
+    log = page.inner_text("#wc-log")
+    assert "V(0) 90" in log and "V(4) 0" in log
+    page.wait_for_function(SHOWS_LAST_PICTURE, timeout=30_000)
+    page.screenshot(path=str(ARTIFACTS / "page-workcell-castle.png"), full_page=True)
+
+    page.set_viewport_size({"width": 390, "height": 844})
+    page.screenshot(path=str(ARTIFACTS / "page-workcell-phone.png"), full_page=True)
+    assert page.evaluate("document.documentElement.scrollWidth") <= 390, "the workcell tab scrolls sideways"
+    page.set_viewport_size({"width": 1280, "height": 1100})
+    page.click("#tab-view-drawing")
+    assert page.locator("#describe-form").is_visible() and page.locator("#view-workcell").is_hidden()
+    assert csp_violations(page) == []
+    page.close()
