@@ -204,16 +204,37 @@ def slot_offsets(goal: Sequence[Fact], world: World) -> dict[str, tuple[float, f
         total = sum(widths) + SLOT_GAP * (len(row) - 1)
         y = -total / 2
         half = world.objects[s].geometry.half_extents[1]
-        for o, w in zip(row, widths, strict=True):
+        centres: list[float] = []
+        for w in widths:
             centre = y + w / 2
             if len(row) > 1 and abs(centre) > half - SLOT_MARGIN + 1e-9:
                 raise SketchbotInputError(
                     f"{', '.join(row)} do not fit side by side on {s} ({total * 100:.1f} cm for a "
                     f"{2 * half * 100:.1f} cm top)"
                 )
-            out[o] = (0.0, centre if len(row) > 1 else 0.0)
+            centres.append(centre if len(row) > 1 else 0.0)
             y += w + SLOT_GAP
+        # an object of the row already standing on the support keeps the slot nearest to where it stands (someone
+        # may have put it in another's slot); the others take the free slots in order
+        free = list(range(len(row)))
+        sp = world.position(s)
+        standing = [o for o in row if _stands_on(world, o, s)]
+        for o in standing:
+            dy = float(world.position(o)[1] - sp[1])
+            k = min(free, key=lambda i: abs(centres[i] - dy))
+            free.remove(k)
+            out[o] = (0.0, centres[k])
+        for o in row:
+            if o not in out:
+                out[o] = (0.0, centres[free.pop(0)])
     return out
+
+
+def _stands_on(world: World, obj: str, support: str) -> bool:
+    """``obj`` rests on ``support``'s top (bottom at its top within 1 cm, centre over its footprint)."""
+    lo, hi = world.aabb(support)
+    p = world.position(obj)
+    return abs(world.bottom_z(obj) - hi[2]) < 0.01 and bool(lo[0] <= p[0] <= hi[0] and lo[1] <= p[1] <= hi[1])
 
 
 def _supports(op: Operation) -> list[str]:
