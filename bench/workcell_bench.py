@@ -122,6 +122,30 @@ def summarise(rows: list[dict], task: str, mode: str) -> dict:
     }
 
 
+def read_json(path: Path) -> list[dict]:
+    return json.loads(path.read_text())["episodes"]
+
+
+_LINE = re.compile(
+    r"^(?P<task>\w+)\s+seed\s+(?P<seed>\d+) (?P<mode>\w+)\s+d=(?P<d>\d) (?P<status>\w+)\s+events\s+(?P<events>\d+)"
+    r" sim\s+(?P<sim>[\d.]+) s wall\s+(?P<wall>[\d.]+) s replans (?P<replans>\d+)\s*(?P<message>.*)$"
+)
+
+
+def read_log(path: Path) -> list[dict]:
+    """The episodes of a bench log (a run stopped before it wrote --out: its per-episode lines)."""
+    rows = []
+    for line in path.read_text().splitlines():
+        m = _LINE.match(line)
+        if m:
+            rows.append({
+                "task": m["task"], "seed": int(m["seed"]), "mode": m["mode"], "disturbances": int(m["d"]),
+                "status": m["status"], "events": int(m["events"]), "sim_seconds": float(m["sim"]),
+                "wall_seconds": float(m["wall"]), "replans": int(m["replans"]), "message": m["message"].strip(),
+            })  # fmt: skip
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--episodes", type=int, default=100, help="episodes per task (default 100)")
@@ -129,10 +153,12 @@ def main() -> None:
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--modes", nargs="+", choices=MODES, default=list(MODES))
     ap.add_argument("--out", type=Path, help="write every episode's figures here (JSON)")
-    ap.add_argument("--merge", nargs="+", type=Path, help="only summarise these --out files of earlier runs together")
+    ap.add_argument(
+        "--merge", nargs="+", type=Path, help="only summarise these --out files (or logs) of earlier runs together"
+    )
     args = ap.parse_args()
     if args.merge:
-        merged = [r for f in args.merge for r in json.loads(f.read_text())["episodes"]]
+        merged = [r for f in args.merge for r in (read_log(f) if f.suffix == ".log" else read_json(f))]
         report(merged, [t for t in TASKS if any(r["task"] == t for r in merged)], list(MODES))
         return
     rows: list[dict] = []
