@@ -97,6 +97,8 @@ SLOT_GAP = 0.005
 SLOT_MARGIN = 0.004
 
 
+_OCCUPIED = re.compile(r"is occupied by (\S+) where")
+
 #: Exceptions that change the configuration (an object moved, one left the hand): the task level replans from
 #: perception at once (what the object now stands on or carries decides the next operation), instead of the
 #: controller re-approaching the same object. Exceptions the controller can wait out or retry where it is (the
@@ -550,7 +552,18 @@ class Session:
             if ok and op.name == "place":
                 target, offset = self._placement(op, goal)
                 ok = call(f"place_on({op.object},{target})", lambda: c.place_on(target, offset))
-            if not ok:
+                occupant = _OCCUPIED.search(steps[-1].reason) if not ok else None
+                if occupant is not None and occupant[1] in w.objects and occupant[1] != op.object:
+                    # something the plan did not expect stands where the object goes (it leans there, tilted, so
+                    # perception gives it no support to unstack it from): put the object down, clear the place,
+                    # and let the replan build from there
+                    reason = steps[-1].reason
+                    z = occupant[1]
+                    if call(f"place_on({op.object},table)", lambda: c.place_on(TABLE_ID)) and call(
+                        f"pick({z})", lambda: c.pick(z)
+                    ):
+                        call(f"place_on({z},table)", lambda: c.place_on(TABLE_ID))
+            if not ok and not reason:
                 reason = steps[-1].reason
         except SketchbotError as err:
             reason = err.detail
