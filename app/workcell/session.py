@@ -97,6 +97,8 @@ SLOT_GAP = 0.005
 SLOT_MARGIN = 0.004
 
 
+_OCCUPIED = re.compile(r"is occupied by (\S+) where")
+
 #: Exceptions that change the configuration (an object moved, one left the hand): the task level replans from
 #: perception at once (what the object now stands on or carries decides the next operation), instead of the
 #: controller re-approaching the same object. Exceptions the controller can wait out or retry where it is (the
@@ -204,16 +206,37 @@ def slot_offsets(goal: Sequence[Fact], world: World) -> dict[str, tuple[float, f
         total = sum(widths) + SLOT_GAP * (len(row) - 1)
         y = -total / 2
         half = world.objects[s].geometry.half_extents[1]
-        for o, w in zip(row, widths, strict=True):
+        centres: list[float] = []
+        for w in widths:
             centre = y + w / 2
             if len(row) > 1 and abs(centre) > half - SLOT_MARGIN + 1e-9:
                 raise SketchbotInputError(
                     f"{', '.join(row)} do not fit side by side on {s} ({total * 100:.1f} cm for a "
                     f"{2 * half * 100:.1f} cm top)"
                 )
-            out[o] = (0.0, centre if len(row) > 1 else 0.0)
+            centres.append(centre if len(row) > 1 else 0.0)
             y += w + SLOT_GAP
+        # an object of the row already standing on the support keeps the slot nearest to where it stands (someone
+        # may have put it in another's slot); the others take the free slots in order
+        free = list(range(len(row)))
+        sp = world.position(s)
+        standing = [o for o in row if _stands_on(world, o, s)]
+        for o in standing:
+            dy = float(world.position(o)[1] - sp[1])
+            k = min(free, key=lambda i: abs(centres[i] - dy))
+            free.remove(k)
+            out[o] = (0.0, centres[k])
+        for o in row:
+            if o not in out:
+                out[o] = (0.0, centres[free.pop(0)])
     return out
+
+
+def _stands_on(world: World, obj: str, support: str) -> bool:
+    """``obj`` rests on ``support``'s top (bottom at its top within 1 cm, centre over its footprint)."""
+    lo, hi = world.aabb(support)
+    p = world.position(obj)
+    return abs(world.bottom_z(obj) - hi[2]) < 0.01 and bool(lo[0] <= p[0] <= hi[0] and lo[1] <= p[1] <= hi[1])
 
 
 def _supports(op: Operation) -> list[str]:
@@ -529,7 +552,18 @@ class Session:
             if ok and op.name == "place":
                 target, offset = self._placement(op, goal)
                 ok = call(f"place_on({op.object},{target})", lambda: c.place_on(target, offset))
-            if not ok:
+                occupant = _OCCUPIED.search(steps[-1].reason) if not ok else None
+                if occupant is not None and occupant[1] in w.objects and occupant[1] != op.object:
+                    # something the plan did not expect stands where the object goes (it leans there, tilted, so
+                    # perception gives it no support to unstack it from): put the object down, clear the place,
+                    # and let the replan build from there
+                    reason = steps[-1].reason
+                    z = occupant[1]
+                    if call(f"place_on({op.object},table)", lambda: c.place_on(TABLE_ID)) and call(
+                        f"pick({z})", lambda: c.pick(z)
+                    ):
+                        call(f"place_on({z},table)", lambda: c.place_on(TABLE_ID))
+            if not ok and not reason:
                 reason = steps[-1].reason
         except SketchbotError as err:
             reason = err.detail
