@@ -14,9 +14,12 @@ the workcell uses (scenario jitter, random disturbances), so a run is replayed b
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import os
+import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -111,11 +114,34 @@ def quaternion_yaw(q: Quat) -> float:
     return float(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)))
 
 
+def _import_pybullet() -> Any:
+    """``import pybullet``, without the build-time banner its C code prints (to standard error) on the first import:
+    it would open every ``sketchbot workcell run`` trace and every log line of the service. An import that fails
+    still raises, after both streams are restored."""
+    if "pybullet" in sys.modules:
+        return sys.modules["pybullet"]
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = {fd: os.dup(fd) for fd in (1, 2)}
+    try:
+        with open(os.devnull, "wb") as null:
+            for fd in saved:
+                os.dup2(null.fileno(), fd)
+            import pybullet
+
+            ctypes.CDLL(None).fflush(None)  # what C buffered goes to /dev/null too
+    finally:
+        for fd, copy in saved.items():
+            os.dup2(copy, fd)
+            os.close(copy)
+    return pybullet
+
+
 class BulletEngine:
     """:class:`PhysicsEngine` on pybullet, DIRECT mode, fixed time step, gravity -9.81 m/s² along z."""
 
     def __init__(self, seed: int = 0, *, time_step: float = DEFAULT_TIME_STEP, solver_iterations: int = 50) -> None:
-        import pybullet as p  # imported here: the only module that knows pybullet
+        p = _import_pybullet()  # imported here: the only module that knows pybullet
         import pybullet_data
 
         self._p = p
