@@ -16,6 +16,9 @@ import typer
 
 from app.cli._app import cli, fail, guarded
 
+#: Disturbances whose text arguments are ids of the tabletop's objects (world.World.swap / move / knock_off).
+OBJECT_DISTURBANCES = ("swap", "move", "knock_off")
+
 workcell = typer.Typer(help="The robot workcell of chapter 2: commands under a discrete-event supervisor.",
                        no_args_is_help=True)  # fmt: skip
 cli.add_typer(workcell, name="workcell")
@@ -92,10 +95,11 @@ def run(
 ) -> None:
     """Run a command on a workcell scenario and print its event trace."""
     from app.workcell.scenarios import task
-    from app.workcell.session import RANDOM_SPEC, Session, parse_disturbance
+    from app.workcell.session import RANDOM_SPEC, ScheduledDisturbance, Session, parse_disturbance
 
     t = task(scenario, seed)
-    specs, random_count = [], 0
+    specs: list[ScheduledDisturbance] = []
+    random_count = 0
     for d in disturb or []:
         m = RANDOM_SPEC.match(d)
         if m:
@@ -104,6 +108,16 @@ def run(
             specs.append(parse_disturbance(d))
     if random_count > 20:
         raise fail("random:N takes at most 20 disturbances")
+    # a disturbance that names an object the tabletop lacks is a typo, known before anything moves: refused
+    # here rather than reported as 'refused' in the middle of the trace of a run that then goes on undisturbed
+    ids = [o.id for o in t.scenario.objects]
+    for s in specs:
+        named = s.disturbance.args if s.disturbance.kind in OBJECT_DISTURBANCES else ()
+        unknown = [a for a in named if isinstance(a, str) and a not in ids]
+        if unknown:
+            raise fail(
+                f"{s.disturbance.kind}: no object {unknown[0]!r} on the {t.name} tabletop (objects: {', '.join(ids)})"
+            )
     chosen = [] if calm else (specs if disturb else list(t.disturbances))
     session = Session(t, seed=seed, snapshot_dir=snapshots, mode="open_loop" if open_loop else "supervised")
     try:

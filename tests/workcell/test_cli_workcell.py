@@ -49,6 +49,9 @@ def test_bad_input_exits_2_with_a_clear_message() -> None:
     assert res.exit_code == 2 and "unknown workcell scenario 'nowhere'; known: pick_big_brown" in res.output
     res = runner.invoke(cli, ["workcell", "run", "castle", "-d", "explode(W1)@1"])
     assert res.exit_code == 2 and "bad disturbance 'explode(W1)@1'" in res.output
+    res = runner.invoke(cli, ["workcell", "run", "castle", "-d", "swap(W1,W9)@0.5"])  # before anything moves
+    assert res.exit_code == 2 and "swap: no object 'W9' on the castle tabletop (objects: W1, W2" in res.output
+    assert "PLAN" not in res.output
     res = runner.invoke(cli, ["workcell", "run", "pick_big_brown", "-c", "pick up the brown block"])
     assert res.exit_code == 2 and "which block: the big brown block or the small brown block?" in res.output
     res = runner.invoke(cli, ["workcell", "run", "pick_big_brown", "-c", "put the table on the block"])
