@@ -119,16 +119,20 @@ def test_the_settings_reach_the_language_stage(tmp_path):
 
 
 def test_the_fidelity_report_gives_the_reason_for_each_word_the_language_stage_left_out(pipeline):
-    report = pipeline.record(pipeline.create("A dog sniffs at some food next to a unicorn.", 0))["fidelity"]
-    assert report["not_drawn"] == [{"word": "food", "why": "too general to draw: name the food"},
+    report = pipeline.record(pipeline.create("A dog sniffs at some stuff next to a unicorn.", 0))["fidelity"]
+    assert report["not_drawn"] == [{"word": "stuff", "why": "too general to draw: name the stuff"},
                                    {"word": "unicorn", "why": "the library has no picture of it"}]
+    # a class word with no member named is drawn as members, and the report says which
+    report = pipeline.record(pipeline.create("A dog sniffs at some food.", 0))["fidelity"]
+    [food] = report["not_drawn"]
+    assert food["word"] == "food" and food["why"].startswith("a class of things, none named: drawn as ")
 
 
 def test_a_description_with_nothing_to_draw_accounts_for_every_word(pipeline):
-    [err] = pipeline.plan_many(["A zorblax next to some food."], seed=0)
+    [err] = pipeline.plan_many(["A zorblax next to some stuff."], seed=0)
     assert isinstance(err, SketchbotInputError)
     assert str(err) == ("no drawable object: the library has no picture of 'zorblax'; "
-                        "'food': too general to draw: name the food")
+                        "'stuff': too general to draw: name the stuff")
 
 
 def test_the_fidelity_report_says_what_a_viewer_sees(pipeline):
