@@ -73,6 +73,14 @@ FINGER_PAD = 0.012
 #: 5 cm long below it.
 HAND_HALF_LENGTH = 0.105
 FINGER_LENGTH = 0.05
+#: The hand's box (link 8) measured in pybullet: 3.5 cm either side of the TCP across the finger axis, its
+#: bottom 3.5 cm above the TCP; a finger pad is 2.9 cm wide. A grasp keeps the hand 5 mm above a neighbour's top.
+HAND_HALF_DEPTH = 0.035
+HAND_BOTTOM = 0.035
+FINGER_HALF_WIDTH = 0.0145
+HAND_MARGIN = 0.005
+#: A grasp raised to clear a neighbour still holds this much of the object between the pads.
+MIN_GRIP = 0.012
 #: Lowest TCP height: the finger tips reach ~7 mm below the TCP and must not scrape the table.
 MIN_TCP_Z = 0.012
 #: An obstacle counts as gone when its bounding box is this far from the straight TCP path it blocked
@@ -80,6 +88,10 @@ MIN_TCP_Z = 0.012
 OBSTACLE_CLEARANCE = 0.15
 #: How long the arm waits, stationary, for a blocking co-worker to leave before giving up.
 BLOCKED_PATIENCE = 30.0
+#: 5 cm: an arm forced to the stationary state by a touch backs off this far, up and away from what it touched.
+BACK_OFF = 0.05
+#: An object supports another when its top is within this of the other's bottom (and their footprints overlap).
+SUPPORT_TOL = 0.01
 #: Attempts per operation (each exception or missed grasp starts a new one from fresh perception).
 MAX_ATTEMPTS = 5
 #: 1 cm/s: slower than this an object is at rest (a settled block creeps at < 1 mm/s).
@@ -132,11 +144,12 @@ class Outcome:
 
 
 class _Interrupted(Exception):  # noqa: N818 - control flow inside an operation, never escapes the controller
-    def __init__(self, kind: str, detail: str, blocker: str | None = None) -> None:
+    def __init__(self, kind: str, detail: str, blocker: str | None = None, link: int | None = None) -> None:
         super().__init__(detail)
         self.kind = kind
         self.detail = detail
         self.blocker = blocker
+        self.link = link  # the robot link that touched the blocker
 
 
 @dataclass
@@ -236,15 +249,20 @@ class Controller:
         *,
         watch: dict[str, np.ndarray] | None = None,
         allowed: Iterable[str] = (),
+        finger_allowed: Iterable[str] = (),
         timeout: float | None = None,
     ) -> str:
         """Step the world until the sensors produce an uncontrollable event enabled in the current state.
 
         ``watch``: object ids with the positions the current plan assumes (moved -> exception).
         ``allowed``: ids the robot may touch now (the target while grasping, the held object).
+        ``finger_allowed``: ids only the fingers may touch now (like the table: the block the target stands on,
+        which the open fingers graze when they reach down to the target's sides; the blocks a held object is
+        put down on).
         Raises :class:`_Interrupted` on an exception (after stopping the arm and firing the exception event).
         """
         allowed_set = set(allowed) | ({self.holding} if self.holding else set())
+        finger_ok = set(finger_allowed) | {TABLE_ID}
         dt = self.world.engine.time_step
         t_start = self.world.time
         grip_window: list[np.ndarray] = []
@@ -260,9 +278,9 @@ class Controller:
                         self._exception("moved", f"{oid} moved {moved * 100:.1f} cm from where the plan expects it")
             if arm_s == "moving":
                 for link, other in self.world.robot_links_touching():
-                    if other in allowed_set or (other == TABLE_ID and link in self.arm.FINGER_LINKS):
+                    if other in allowed_set or (other in finger_ok and link in self.arm.FINGER_LINKS):
                         continue
-                    self._exception("blocked", f"arm link {link} touched {other}", blocker=other)
+                    self._exception("blocked", f"arm link {link} touched {other}", blocker=other, link=link)
             if self.holding is not None and grip_s == "grasped" and not self._holds(self.holding):
                 self._exception("lost", f"{self.holding} left the fingers")
             # ---- nominal events, only those the plant can take in this state
@@ -306,7 +324,7 @@ class Controller:
             if timeout is not None and self.world.time - t_start > timeout:
                 self._exception("timeout", "no event within the time allowed")
 
-    def _exception(self, kind: str, detail: str, blocker: str | None = None) -> None:
+    def _exception(self, kind: str, detail: str, blocker: str | None = None, link: int | None = None) -> None:
         """Stop the arm, fire ``exception:stationary/<perceived gripper>`` and interrupt the operation."""
         self._motion = None
         self.arm.hold()
@@ -318,7 +336,7 @@ class Controller:
         event = exception_event("stationary", grip)
         if self.runtime.can_fire(event):
             self._fire(event, f"[{kind}] {detail}")
-        raise _Interrupted(kind, detail, blocker)
+        raise _Interrupted(kind, detail, blocker, link)
 
     def _sync(self) -> None:
         """At the start of an attempt: if the supervisor believes the gripper holds something the sensors say
@@ -340,6 +358,7 @@ class Controller:
         *,
         watch: dict[str, np.ndarray] | None = None,
         allowed: Iterable[str] = (),
+        finger_allowed: Iterable[str] = (),
         label: str = "",
     ) -> None:
         """``move(pose)`` then wait for ``reach``."""
@@ -351,12 +370,14 @@ class Controller:
         self._motion = _Motion(start, goal_a, yaw, self.world.time, duration)
         pose = f"({goal_a[0]:.3f}, {goal_a[1]:.3f}, {goal_a[2]:.3f}, yaw {np.degrees(yaw):.0f}°)"
         self._fire("move", f"{pose} {label}".strip())
-        event = self._await(watch=watch, allowed=allowed)
+        event = self._await(watch=watch, allowed=allowed, finger_allowed=finger_allowed)
         self._motion = None
         self._fire(event)
         self._last_reached = np.asarray(self.arm.tcp()[0], dtype=float)
 
-    def _gripper(self, command: str, *, to: str, allowed: Iterable[str] = ()) -> None:
+    def _gripper(
+        self, command: str, *, to: str, allowed: Iterable[str] = (), finger_allowed: Iterable[str] = ()
+    ) -> None:
         """``open`` / ``close`` then the uncontrollable gripper events, following the runtime's plan to ``to``.
 
         The plan is the shortest event path (backward search) from the current state to ``reached|<to>`` or
@@ -373,7 +394,7 @@ class Controller:
             plan = self.runtime.plan(to=targets)
             if self.runtime.automaton.controllable[self.runtime.automaton.event_id(plan[0])]:
                 return  # the gripper came to rest elsewhere (closed on nothing): the caller decides
-            self._fire(self._await(allowed=allowed))
+            self._fire(self._await(allowed=allowed, finger_allowed=finger_allowed))
 
     # ================================================================== helpers over the world
     def _transit_z(self, exclude: Iterable[str] = ()) -> float:
@@ -426,15 +447,21 @@ class Controller:
         held_height = self.world.top_z(held) - self.world.bottom_z(held)
         return self._clear_yaw(base, point, (held, target_id), reach, self.world.top_z(target_id) + held_height)
 
-    def _pick_yaw(self, object_id: str) -> float:
+    def _pick_yaw(self, object_id: str, *, turn: bool = False) -> float:
         """The wrist yaw for grasping: the object's faces (a lying cylinder: across its axis, no alternative), or
-        a quarter turn when the open fingers would come down on a neighbour."""
+        a quarter turn when the open fingers would come down on a neighbour. ``turn``: the other of the two (the
+        fingers at the chosen one touched a neighbour: the boxes seen from above misjudged the clearance)."""
         base = self._grasp_yaw(object_id)
         obj = self.world.objects[object_id]
         if obj.geometry.kind == "cylinder" and base != 0.0:
             return base
         point = self.world.position(object_id)[:2]
-        return self._clear_yaw(base, point, (object_id,), PandaArm.FINGER_OPEN + 0.01, self.world.top_z(object_id))
+        low = self.world.top_z(object_id)
+        best = self._clear_yaw(base, point, (object_id,), PandaArm.FINGER_OPEN + 0.01, low)
+        if not turn:
+            return best
+        other = base + np.pi / 2 if base <= 0 else base - np.pi / 2
+        return other if abs(best - base) < 1e-9 else base
 
     def _clear_yaw(self, base: float, point: np.ndarray, exclude: Iterable[str], reach: float, low: float) -> float:
         """``base`` or ``base ± 90°``, whichever keeps the hand farther from the objects within 15 cm of ``point``.
@@ -483,10 +510,98 @@ class Controller:
                 return oid
         return None
 
-    def _grasp_point(self, object_id: str) -> np.ndarray:
+    def _supports(self, lo: np.ndarray, hi: np.ndarray, bottom: float, exclude: Iterable[str]) -> set[str]:
+        """The objects whose top is within :data:`SUPPORT_TOL` of ``bottom`` and whose footprint overlaps the
+        footprint ``lo``-``hi`` (x-y): what a thing there stands (or will stand) on."""
+        skip = set(exclude)
+        out: set[str] = set()
+        for oid in self.world.objects:
+            if oid in skip:
+                continue
+            olo, ohi = self.world.aabb(oid)
+            if abs(float(ohi[2]) - bottom) > SUPPORT_TOL:
+                continue
+            if min(hi[0], ohi[0]) - max(lo[0], olo[0]) > 0.003 and min(hi[1], ohi[1]) - max(lo[1], olo[1]) > 0.003:
+                out.add(oid)
+        return out
+
+    def _support_of(self, object_id: str) -> set[str]:
+        """What ``object_id`` stands on now (perceived from the boxes)."""
+        lo, hi = self.world.aabb(object_id)
+        return self._supports(np.asarray(lo), np.asarray(hi), float(lo[2]), (object_id,))
+
+    def _back_off_goal(self, it: _Interrupted) -> np.ndarray:
+        """Where to back off to after a touch: :data:`BACK_OFF` away from the touched body, never down.
+
+        Away is from the nearest point of the body's box to the touching link. A workpiece or the table lies
+        below the hand, so the way off it is up (plus a little away); an obstacle can stand anywhere, so the
+        hand moves straight away from it, but not down (towards the stacks)."""
+        tcp = np.asarray(self.arm.tcp()[0], dtype=float)
+        up = np.array([0.0, 0.0, 1.0])
+        body = None
+        if it.blocker is not None:
+            if it.blocker in self.world.obstacles:
+                body = self.world.obstacles[it.blocker]
+            elif it.blocker in self.world.objects:
+                body = self.world.body_of(it.blocker)
+        if body is None or it.link is None:
+            return tcp + BACK_OFF * up
+        lo, hi = (np.asarray(v, dtype=float) for v in self.world.engine.aabb(body))
+        link = np.asarray(self.world.engine.link_pose(self.arm.body, it.link)[0], dtype=float)
+        away = link - np.clip(link, lo, hi)
+        if float(np.linalg.norm(away)) < 1e-6:
+            away = link - (lo + hi) / 2.0
+        away = away / max(float(np.linalg.norm(away)), 1e-9)
+        if it.blocker in self.world.obstacles:
+            away[2] = max(away[2], 0.0)
+            if float(np.linalg.norm(away)) < 1e-6:
+                away = up
+        else:
+            away = 0.5 * np.array([away[0], away[1], 0.0]) + up
+        away = away / float(np.linalg.norm(away))
+        goal = tcp + BACK_OFF * away
+        goal[2] = max(goal[2], tcp[2])
+        return goal
+
+    def _grasp_point(self, object_id: str, yaw: float) -> np.ndarray:
+        """The TCP's grasp pose: the object's centre (a tall one: :data:`GRASP_DEPTH` below its top), moved
+        clear of the neighbours the hand above the fingers would come down on.
+
+        A neighbour standing taller than the hand's bottom, inside the hand's footprint (seen from above, a
+        rectangle :data:`HAND_HALF_LENGTH` along the finger axis by :data:`HAND_HALF_DEPTH` across it), is met
+        first by a shift across the finger axis, away from it (the pads stay on the object's faces), then by a
+        higher grasp (at least :data:`MIN_GRIP` of the object still between the pads)."""
         p = self.world.position(object_id)
         top = self.world.top_z(object_id)
-        return np.array([p[0], p[1], max(p[2], top - GRASP_DEPTH)])
+        grasp = np.array([p[0], p[1], max(p[2], top - GRASP_DEPTH)])
+        obj = self.world.objects[object_id]
+        if obj.geometry.kind != "box":
+            return grasp
+        axis = np.array([-np.sin(yaw), np.cos(yaw)])
+        across = np.array([np.cos(yaw), np.sin(yaw)])
+        skip = {object_id} | self._support_of(object_id)
+        near: list[tuple[float, float, float]] = []  # (across offset, radius, top) of neighbours under the hand
+        for o in self.world.objects:
+            if o in skip:
+                continue
+            lo, hi = self.world.aabb(o)
+            c = (np.asarray(lo[:2]) + np.asarray(hi[:2])) / 2.0 - grasp[:2]
+            radius = float(max(hi[0] - lo[0], hi[1] - lo[1]) / 2.0)
+            if abs(float(np.dot(c, axis))) > HAND_HALF_LENGTH + radius or float(hi[2]) <= grasp[2] + HAND_BOTTOM:
+                continue
+            if abs(float(np.dot(c, across))) - radius < HAND_HALF_DEPTH + HAND_MARGIN:
+                near.append((float(np.dot(c, across)), radius, float(hi[2])))
+        if not near:
+            return grasp
+        room = max(0.0, float(obj.geometry.half_extents[0]) - FINGER_HALF_WIDTH - 0.002)
+        closest = min(near, key=lambda n: abs(n[0]) - n[1])
+        need = HAND_HALF_DEPTH + HAND_MARGIN - (abs(closest[0]) - closest[1])
+        shift = -np.sign(closest[0] if closest[0] != 0 else 1.0) * min(room, need)
+        grasp[:2] += shift * across
+        still = [t for d, r, t in near if abs(d - shift) - r < HAND_HALF_DEPTH + HAND_MARGIN]
+        if still:
+            grasp[2] = min(max(grasp[2], max(still) + HAND_MARGIN - HAND_BOTTOM), max(grasp[2], top - MIN_GRIP))
+        return grasp
 
     def _begin(self) -> tuple[int, float]:
         return len(self.trace), self.world.time
@@ -503,16 +618,22 @@ class Controller:
         self._settle_gripper()
         if interruption.kind != "blocked":
             return None
-        # Forced back to the stationary state: retreat to where the interrupted motion started, then wait.
-        retreat = self._last_reached.copy()
+        # Forced back to the stationary state: back off up and away from what was touched, then wait. Whatever
+        # the arm touches when it starts backing off is what the back-off moves away from: touching it on the
+        # way is not a new obstacle; a body the arm has not touched yet is.
+        retreat = self._back_off_goal(interruption)
         for _ in range(3):
+            touching = {other for _, other in self.world.robot_links_touching()}
+            allowed = touching | ({interruption.blocker} if interruption.blocker else set())
             try:
-                self._move(retreat, self.arm.tcp_yaw(), allowed={interruption.blocker or ""}, label="(back off)")
+                self._move(retreat, self.arm.tcp_yaw(), allowed=allowed, label="(back off)")
                 break
             except _Interrupted as again:  # something else happened on the way back (a drop, a push)
                 self._settle_gripper()
                 if again.kind != "blocked":
                     return None
+                interruption = again
+                retreat = self._back_off_goal(again)
         else:
             return "could not back off"
         if goal is None:
@@ -575,8 +696,10 @@ class Controller:
         start = self._begin()
         exceptions: list[str] = []
         stuck_at: list[np.ndarray] = []
+        turn = False  # the other of the two grasp yaws, after the fingers came down on a neighbour
         for _ in range(MAX_ATTEMPTS):
             goal = None
+            descending = False
             try:
                 stuck = self._ready()
                 if stuck is not None:
@@ -587,25 +710,32 @@ class Controller:
                     self._gripper("open", to="open")
                 self._wait_still([object_id])
                 where = self.world.position(object_id)
-                yaw = self._pick_yaw(object_id)
-                grasp = self._grasp_point(object_id)
+                yaw = self._pick_yaw(object_id, turn=turn)
+                grasp = self._grasp_point(object_id, yaw)
+                support = self._support_of(object_id)  # the open fingers may graze it, reaching down the sides
                 above = np.array([grasp[0], grasp[1], self._transit_z()])
                 goal = above
                 watch = {object_id: where}
                 self._move(above, yaw, watch=watch, label=f"above {object_id}")
                 goal = grasp
-                self._move(grasp, yaw, watch=watch, allowed={object_id}, label=f"grasp {object_id}")
-                self._gripper("close", to="grasped", allowed={object_id})
+                descending = True
+                self._move(
+                    grasp, yaw, watch=watch, allowed={object_id}, finger_allowed=support, label=f"grasp {object_id}"
+                )
+                descending = False
+                self._gripper("close", to="grasped", allowed={object_id}, finger_allowed=support)
                 if self.gripper_state != "grasped":
                     exceptions.append(f"missed the grasp of {object_id} ({self.gripper_state})")
                     self._gripper("open", to="open")
                     continue
                 lift = np.array([grasp[0], grasp[1], self._transit_z()])
                 goal = lift
-                self._move(lift, yaw, label=f"lift {object_id}")
+                self._move(lift, yaw, finger_allowed=support, label=f"lift {object_id}")
                 return self._finish_pick(op, start, exceptions)
             except _Interrupted as it:
                 exceptions.append(f"[{it.kind}] {it.detail}")
+                if descending and it.kind == "blocked" and it.link in self.arm.FINGER_LINKS:
+                    turn = not turn  # the fingers at this yaw meet a neighbour: come down at the other one
                 why = self._recover(it, goal) or self._unreachable(it, goal, stuck_at)
                 if why is not None:
                     return self._outcome(op, start, False, why, exceptions)
@@ -680,18 +810,27 @@ class Controller:
                 held_offset = self.world.position(held) - tcp  # held object relative to the TCP (world frame)
                 hang = float(tcp[2] - self.world.bottom_z(held))
                 place_xy = xy + np.asarray(offset, dtype=float) - held_offset[:2]
+                # What the held object will stand on (the target, and a second block level with it under a
+                # bridge): the fingers around the held object may graze those, as they graze the table.
+                support: set[str] = set()
+                if not on_table:
+                    g = np.asarray(self.world.objects[held].geometry.half_extents[:2], dtype=float)
+                    point = xy + np.asarray(offset, dtype=float)
+                    support = self._supports(point - g, point + g, top, (held,)) | {target_id}
                 above = np.array([place_xy[0], place_xy[1], self._transit_z()])
                 goal = above
                 self._move(above, yaw, watch=watch, label=f"above {target_id}")
                 down = np.array([place_xy[0], place_xy[1], top + hang + PLACE_DROP])
                 goal = down
-                self._move(down, yaw, watch=watch, allowed={target_id}, label=f"place on {target_id}")
-                self._gripper("open", to="open", allowed={held, target_id})
+                self._move(
+                    down, yaw, watch=watch, allowed={target_id}, finger_allowed=support, label=f"place on {target_id}"
+                )
+                self._gripper("open", to="open", allowed={held, target_id}, finger_allowed=support)
                 for _ in range(round(SETTLE_AFTER_RELEASE / self.world.engine.time_step)):
                     self._advance()
                 retreat = np.array([down[0], down[1], self._transit_z()])
                 goal = retreat
-                self._move(retreat, yaw, allowed={held, target_id}, label="retreat")
+                self._move(retreat, yaw, allowed={held, target_id}, finger_allowed=support, label="retreat")
                 out = self._outcome(op, start, True, "", exceptions)
                 if Fact("On", (held, target_id)) not in out.facts:
                     out.success = False
