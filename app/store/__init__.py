@@ -1,6 +1,7 @@
 """Persistence at the edge: SQLite (scenes, revisions, jobs, workcell runs) and artefact files in the data directory."""
 
-from app.store.scenes import JobClosedError, JobRow, RevisionRow, SceneRow, SceneStore, check_writable
+from app.store.scenes import JobClosedError, JobRow, RevisionRow, SceneRow, SceneStore
+from app.store.sqlite import check_writable
 from app.store.workcell import RequestRow, RunRow, SnapshotRow, WorkcellStore
 
 __all__ = [

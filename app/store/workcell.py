@@ -30,19 +30,16 @@ import os
 import re
 import secrets
 import sqlite3
-import threading
-from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
-from app.errors import ConflictError, NotFoundError, SketchbotError, StorageUnavailableError
-from app.store.scenes import _fsync_dir, _now, _storage_error, check_writable
+from app.errors import ConflictError, NotFoundError, StorageUnavailableError
+from app.store.sqlite import SQLiteStore, _fsync_dir, _now, _storage_error
 
 log = logging.getLogger("sketchbot.store.workcell")
 T = TypeVar("T")
 
-DATABASE_NAME = "sketchbot.sqlite3"  # the scene store's file: one database, one backup
 ARTEFACT_FOLDER = "workcell"
 
 _SCHEMA = """
@@ -111,90 +108,15 @@ class SnapshotRow:
     file: str
 
 
-class WorkcellStore:
-    """Thread-safe; one connection guarded by a lock (SQLite serialises writers, also across processes)."""
+class WorkcellStore(SQLiteStore):
+    """Thread-safe store of workcell runs (the connection discipline of :class:`SQLiteStore`, on the scenes'
+    database file)."""
 
-    def __init__(self, data_dir: Path, *, durable: bool = True) -> None:
-        self.data_dir = Path(data_dir)
-        self.artefact_root = self.data_dir / ARTEFACT_FOLDER
-        self.database_path = self.data_dir / DATABASE_NAME
-        self.durable = durable
-        check_writable(self.data_dir)
-        self._lock = threading.Lock()
-        self._db: sqlite3.Connection | None = None
-        self._closed = False
-        with self._lock:
-            self._storage(self._connect)
+    ARTEFACT_FOLDER = ARTEFACT_FOLDER
+    log = log
 
-    # --- connection (as app.store.scenes) ---------------------------------------------------
-    def _connect(self) -> sqlite3.Connection:
-        db = sqlite3.connect(self.database_path, check_same_thread=False, isolation_level=None, timeout=30)
-        try:
-            db.execute("PRAGMA journal_mode=WAL")
-            db.execute("PRAGMA synchronous=FULL" if self.durable else "PRAGMA synchronous=NORMAL")
-            db.execute("PRAGMA foreign_keys=ON")
-            db.executescript(_SCHEMA)
-        except BaseException:
-            db.close()
-            raise
-        self._db = db
-        return db
-
-    def _storage(self, fn: Callable[[], T]) -> T:
-        """Run ``fn`` (under ``self._lock``), storage failures as StorageUnavailableError on a dropped connection."""
-        try:
-            return fn()
-        except SketchbotError:
-            raise
-        except Exception as exc:
-            problem = _storage_error(exc)
-            if problem is None:
-                raise
-            log.error("storage unavailable: %s", exc)
-            if self._db is not None:
-                with contextlib.suppress(sqlite3.Error):
-                    self._db.close()
-                self._db = None
-            raise problem from exc
-
-    @property
-    def db(self) -> sqlite3.Connection:
-        if self._closed:
-            raise StorageUnavailableError("the store is closed (the server is stopping)")
-        return self._db if self._db is not None else self._connect()
-
-    @contextlib.contextmanager
-    def _transaction(self) -> Iterator[sqlite3.Connection]:
-        db = self.db
-        db.execute("BEGIN IMMEDIATE")
-        try:
-            yield db
-            db.execute("COMMIT")
-        except BaseException:
-            if db.in_transaction:  # SQLite may have rolled back by itself (a full disk)
-                with contextlib.suppress(sqlite3.Error):
-                    db.execute("ROLLBACK")
-            raise
-
-    def _write(self, fn: Callable[[sqlite3.Connection], T]) -> T:
-        def run() -> T:
-            with self._transaction() as db:
-                return fn(db)
-
-        with self._lock:
-            return self._storage(run)
-
-    def _read(self, sql: str, params: tuple[object, ...] = ()) -> list[tuple[Any, ...]]:
-        with self._lock:
-            return self._storage(lambda: self.db.execute(sql, params).fetchall())
-
-    def close(self) -> None:
-        with self._lock:
-            self._closed = True
-            if self._db is not None:
-                with contextlib.suppress(sqlite3.Error):
-                    self._db.close()
-                self._db = None
+    def _prepare(self, db: sqlite3.Connection) -> None:
+        db.executescript(_SCHEMA)
 
     # --- runs -------------------------------------------------------------------------------
     @staticmethod
