@@ -27,6 +27,7 @@ from app.workcell.planner import (
     drm_temp,
     plan_task,
 )
+from tests.workcell.plots import plot_v
 from tests.workcell.symbolic_scenes import CASTLE_SENTENCE, castle_scene, scene
 
 ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "workcell"
@@ -95,29 +96,6 @@ def test_castle_from_the_sentence_gives_the_seeds_drm_f_and_order() -> None:
     ]
 
 
-def _plot(v: Sequence[float], path: Path, title: str, phase_one: int = 0) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import matplotlib.ticker
-
-    fig, ax = plt.subplots(figsize=(5, 3.2), dpi=100)
-    ax.plot(range(len(v)), v, marker="o")
-    if phase_one:
-        ax.axvline(phase_one, color="grey", linestyle="--", linewidth=1)
-        ax.text(phase_one + 0.1, max(v) * 0.95, "phase II", color="grey")
-    ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
-    ax.set_xlabel("subtask k")
-    ax.set_ylabel("V(k) = ||DRM_goal - DRM_temp||²")
-    ax.set_title(title)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    plt.close(fig)
-
-
 def test_castle_from_a_flat_start_converges_to_v_zero() -> None:
     vision = castle_scene()
     goal = _castle_goal()
@@ -126,7 +104,7 @@ def test_castle_from_a_flat_start_converges_to_v_zero() -> None:
     assert _satisfied(goal, facts)
     assert v == [90.0, 80.0, 70.0, 40.0, 0.0] == list(plan.expected_v)
     assert all(b < a for a, b in zip(v, v[1:], strict=False))
-    _plot(v, ARTIFACTS / "castle_v_flat.png", "castle, flat start")
+    plot_v(v, ARTIFACTS / "castle_v_flat.png", "castle, flat start")
     # monitoring the execution with perception's facts: never a replan, done at the end
     monitor = TaskMonitor(plan)
     steps = [monitor.observe(s) for s in plan.expected_facts]
@@ -150,7 +128,7 @@ def test_castle_from_a_stacked_start_takes_two_phases() -> None:
     assert _satisfied(goal, facts) and v[-1] == 0.0 and v == list(plan.expected_v)
     k = len(plan.phase_one)
     assert all(b < a for a, b in zip(v[k:], v[k + 1 :], strict=False))  # phase II: V falls at every subtask
-    _plot(v, ARTIFACTS / "castle_v_stacked.png", "castle, stacked start (two phases)", phase_one=k)
+    plot_v(v, ARTIFACTS / "castle_v_stacked.png", "castle, stacked start (two phases)", phase_one=k)
     monitor = TaskMonitor(plan)
     assert not any(monitor.observe(s).replan for s in plan.expected_facts) and monitor.done
 

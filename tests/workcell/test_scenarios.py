@@ -18,6 +18,7 @@ from app.workcell.model import Fact
 from app.workcell.record import RunRecord
 from app.workcell.scenarios import castle, castle_stacked, grasp_orange, pick_big_brown
 from app.workcell.session import Session
+from tests.workcell.plots import plot_v
 
 ARTIFACTS = Path(__file__).resolve().parent.parent / "artifacts" / "workcell"
 
@@ -48,28 +49,10 @@ def names(rec: RunRecord) -> list[str]:
     return [e.event for e in rec.events]
 
 
-def plot_v(rec: RunRecord, path: Path, title: str) -> None:
-    matplotlib = pytest.importorskip("matplotlib")
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import matplotlib.ticker
-
-    fig, ax = plt.subplots(figsize=(5, 3.2), dpi=100)
-    v = [m.v for m in rec.monitor]
-    ax.plot(range(len(v)), v, marker="o")
+def plot_record_v(rec: RunRecord, path: Path, title: str) -> None:
     phase_one = sum(o.operation.phase == 1 for o in rec.operations)
-    if phase_one:
-        ax.axvline(phase_one, color="grey", linestyle="--", linewidth=1)
-        ax.text(phase_one + 0.1, max(v) * 0.95, "phase II", color="grey")
-    ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
-    ax.set_xlabel("subtask k (perceived on the physics world)")
-    ax.set_ylabel("V(k) = ||DRM_goal - DRM_temp||²")
-    ax.set_title(title)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    plt.close(fig)
+    plot_v([m.v for m in rec.monitor], path, title, phase_one=phase_one,
+           xlabel="subtask k (perceived on the physics world)")
 
 
 def moments(rec: RunRecord) -> Sequence[str]:
@@ -147,7 +130,7 @@ def test_the_castle_from_the_seeds_sentence() -> None:
     assert_trace_on_supervisor(rec)
     # the red block never moved: the castle stands where W5 stood
     assert Fact.parse("On(W5,table)") in {Fact.parse(f) for f in rec.final_facts}
-    plot_v(rec, ARTIFACTS / "castle_v_physical.png", "castle on the physics world, flat start")
+    plot_record_v(rec, ARTIFACTS / "castle_v_physical.png", "castle on the physics world, flat start")
     assert len(rec.snapshots) == 6  # start, after each of the 4 operations, end
 
 
@@ -167,4 +150,4 @@ def test_the_castle_from_a_stacked_start_takes_two_phases() -> None:
     assert v == plan.expected_v  # phase I as predicted (it raises V once on purpose), phase II down to 0
     assert v[-1] == 0.0 and all(b < a for a, b in zip(v[3:], v[4:], strict=False))
     assert_trace_on_supervisor(rec)
-    plot_v(rec, ARTIFACTS / "castle_v_physical_stacked.png", "castle on the physics world, stacked start")
+    plot_record_v(rec, ARTIFACTS / "castle_v_physical_stacked.png", "castle on the physics world, stacked start")
