@@ -17,7 +17,7 @@ from __future__ import annotations
 import heapq
 import itertools
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -149,15 +149,7 @@ def stack_constraints(constraints: Sequence[Constraint], sizes: dict[str, tuple[
             linked.add(frozenset((c.agent, t)))
 
     def reaches(a: str, b: str) -> bool:  # a depends (transitively) on b
-        todo, seen = [a], {a}
-        while todo:
-            for n in depends.get(todo.pop(), ()):
-                if n == b:
-                    return True
-                if n not in seen:
-                    seen.add(n)
-                    todo.append(n)
-        return False
+        return _reaches(depends, a, b)
 
     out: list[Constraint] = []
     for _, carried_by in carriers_of.items():
@@ -221,6 +213,19 @@ def support_first(constraints: Sequence[Constraint]) -> list[tuple[str, str]]:
     return out
 
 
+def _reaches(edges: Mapping[str, Iterable[str]], a: str, b: str) -> bool:
+    """Whether ``b`` is reachable from ``a`` along ``edges`` (node -> its successors; a missing node has none)."""
+    todo, seen = [a], {a}
+    while todo:
+        for n in edges.get(todo.pop(), ()):
+            if n == b:
+                return True
+            if n not in seen:
+                seen.add(n)
+                todo.append(n)
+    return False
+
+
 def dependency_order(order: Sequence[str], constraints: Sequence[Constraint],
                      after: Sequence[tuple[str, str]] = ()) -> list[str]:
     """``order`` changed as little as the constraints need: every agent after its themes, and each y of ``after``
@@ -233,15 +238,7 @@ def dependency_order(order: Sequence[str], constraints: Sequence[Constraint],
             needs[c.agent].update(t for t in c.themes if t in needs)
 
     def reaches(a: str, b: str) -> bool:  # a is placed after b already
-        todo, seen = [a], {a}
-        while todo:
-            for n in needs[todo.pop()]:
-                if n == b:
-                    return True
-                if n not in seen:
-                    seen.add(n)
-                    todo.append(n)
-        return False
+        return _reaches(needs, a, b)
 
     for y, c in after:
         if y in needs and c in needs and y != c and not reaches(c, y):
