@@ -273,6 +273,17 @@ class _Run:
     op_of_event: dict[int, int | None] = field(default_factory=dict)
 
 
+def _ask(rec: RunRecord, question: Question) -> None:
+    """End the run with the question back (an ambiguous or unmatched reference), never a guess."""
+    rec.status, rec.message = "question", question.text
+    rec.question = QuestionOut(
+        kind=question.kind,
+        reference=question.reference,  # type: ignore[arg-type]
+        text=question.text,
+        candidates=list(question.candidates),
+    )
+
+
 class Session:
     """One tabletop (a :class:`~app.workcell.scenarios.Task`'s scenario) and the robot, for one command after
     another. ``snapshot_dir``: where to write camera pictures of key moments (None: no pictures)."""
@@ -408,13 +419,7 @@ class Session:
             rec.command_kind = cmd.kind  # type: ignore[assignment]
             grounded = ground_command(cmd, seen)
             if isinstance(grounded, Question):
-                rec.status, rec.message = "question", grounded.text
-                rec.question = QuestionOut(
-                    kind=grounded.kind,
-                    reference=grounded.reference,  # type: ignore[arg-type]
-                    text=grounded.text,
-                    candidates=list(grounded.candidates),
-                )
+                _ask(rec, grounded)
                 return rec
             rec.goal = [str(g) for g in grounded.goal]
             if self.mode == "open_loop":
@@ -490,13 +495,7 @@ class Session:
             # replan from the perceived state, the references found again by what they look like
             regrounded = reground(cmd, binding, seen)
             if isinstance(regrounded, Question):
-                rec.status, rec.message = "question", regrounded.text
-                rec.question = QuestionOut(
-                    kind=regrounded.kind,
-                    reference=regrounded.reference,  # type: ignore[arg-type]
-                    text=regrounded.text,
-                    candidates=list(regrounded.candidates),
-                )
+                _ask(rec, regrounded)
                 return
             binding = regrounded
             goal = tuple(Fact(f.predicate, tuple(binding.get(a, a) for a in f.args)) for f in cmd.goal)
