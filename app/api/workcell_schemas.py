@@ -6,7 +6,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from app.api.schemas import _no_control_characters
+from app.api.schemas import Problem, _no_control_characters
 from app.workcell.record import PlanRecord, QuestionOut, RunRecord, VRecord
 
 #: What a disturbance button or request may ask for (app.workcell.world.DISTURBANCES).
@@ -164,13 +164,7 @@ class RunOut(BaseModel):
     links: dict[str, str]
 
 
-class QuestionProblem(BaseModel):
+class QuestionProblem(Problem):
     """The 422 answer to an ambiguous or unmatched reference: the question to ask back."""
 
-    model_config = ConfigDict(extra="allow")
-
-    type: str = "about:blank"
-    title: str
-    status: int
-    detail: str
     question: QuestionOut | None = None
