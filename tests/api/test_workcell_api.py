@@ -295,17 +295,22 @@ def test_physics_runs_off_the_event_loop(client):
         c["command"] for c in client.get("/api/workcell/scenarios").json()["scenarios"] if c["name"] == "castle"
     )
     assert client.post(s["links"]["commands"] + "?wait=false", json={"text": text}).status_code == 202
-    slowest = 0.0
-    for _ in range(10):
+    # polled for as long as the castle is being built (the number of rounds depends on the machine's speed: on a
+    # quiet one the castle takes about 4 s), at least 5 rounds while it runs
+    slowest, rounds_running, deadline = 0.0, 0, time.monotonic() + 120.0
+    while time.monotonic() < deadline:
         for url in ("/api/health", s["links"]["self"], s["links"]["camera"]):
             t0 = time.monotonic()
             r = client.get(url)
             slowest = max(slowest, time.monotonic() - t0)
             assert r.status_code == 200, (url, r.text)
-        state = client.get(s["links"]["self"]).json()
-        assert state["status"] == "running"
+        if client.get(s["links"]["self"]).json()["status"] != "running":
+            break
+        rounds_running += 1
+        if rounds_running == 1:  # the side view is refused only while the worker is busy (early: far from its end)
+            is_problem(client.get(s["links"]["camera"], params={"view": "side"}), 409)  # only the front view is kept
         time.sleep(0.2)
+    assert rounds_running >= 5, rounds_running
     assert slowest < 0.5, slowest
-    is_problem(client.get(s["links"]["camera"], params={"view": "side"}), 409)  # only the front view is kept
     events = read_events(client, s["id"], until="command_finished", follow=False)
     assert events[-1]["status"] == "succeeded"
