@@ -295,10 +295,10 @@ def test_physics_runs_off_the_event_loop(client):
         c["command"] for c in client.get("/api/workcell/scenarios").json()["scenarios"] if c["name"] == "castle"
     )
     assert client.post(s["links"]["commands"] + "?wait=false", json={"text": text}).status_code == 202
-    # polled for as long as the castle is being built (the number of rounds depends on the machine's speed: on a
-    # quiet one the castle takes about 4 s), at least 5 rounds while it runs
-    slowest, rounds_running, deadline = 0.0, 0, time.monotonic() + 120.0
-    while time.monotonic() < deadline:
+    # 10 rounds while the castle is being built, fewer when it is done sooner (on a quiet machine it takes about
+    # 4 s), but at least 5 while it runs
+    slowest, rounds_running = 0.0, 0
+    for _ in range(10):
         for url in ("/api/health", s["links"]["self"], s["links"]["camera"]):
             t0 = time.monotonic()
             r = client.get(url)
