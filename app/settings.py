@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Literal
 
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -52,7 +53,13 @@ class Settings(BaseSettings):
     scene_width_px: int = Field(default=canvas.WIDTH_PX, ge=16, description="Scene canvas width (A4 at 4 px/mm).")
     scene_height_px: int = Field(default=canvas.HEIGHT_PX, ge=16, description="Scene canvas height.")
 
-    # The robot workcell (/api/workcell): each live session is a physics world on a worker thread of its own.
+    # The robot workcell (/api/workcell): each live session is a physics world on a worker thread of its own,
+    # simulated in a process of its own (app/api/workcell_process.py says why) or, with "thread", in the server's.
+    workcell_isolation: Literal["process", "thread"] = Field(
+        default="process",
+        description="Where a workcell session's physics runs: its own process (the server keeps answering while "
+        "the physics runs, a crash ends one session) or the server's process (debugging, profiling).",
+    )
     workcell_max_sessions: int = Field(default=4, ge=1, description="Live workcell sessions at most (then 429).")
     workcell_idle_timeout_s: float = Field(
         default=900.0, gt=0, description="A workcell session idle this long is closed (its run stays recorded)."

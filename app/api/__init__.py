@@ -20,6 +20,8 @@ from app.api.routes import health, jobs, scenes, workcell
 from app.api.routes import library as library_routes
 from app.api.schemas import Problem
 from app.api.service import ScenePipeline, SceneService
+from app.api.workcell_process import open_process_runner
+from app.api.workcell_process import warm_up as warm_up_workcell
 from app.api.workcell_service import WorkcellService, open_session_runner
 from app.pipeline import Pipeline
 from app.scene import EmbeddedLibrary
@@ -51,12 +53,16 @@ def create_app(
         await service.start()  # sweep a crash's leftovers, run again the jobs it cut short
         cell_store = WorkcellStore(settings.data_dir)
         cell = app.state.workcell = WorkcellService(
-            cell_store, open_session_runner, max_sessions=settings.workcell_max_sessions,
+            cell_store,
+            open_process_runner if settings.workcell_isolation == "process" else open_session_runner,
+            max_sessions=settings.workcell_max_sessions,
             idle_timeout_s=settings.workcell_idle_timeout_s, events_kept=settings.workcell_events_kept,
         )
         await cell.start()  # runs a stopped process left live are closed
         # off the event loop, so the server answers /api/health meanwhile
         asyncio.get_running_loop().run_in_executor(None, pipe.warm_up)
+        if settings.workcell_isolation == "process":
+            asyncio.get_running_loop().run_in_executor(None, warm_up_workcell)
         try:
             yield
         finally:

@@ -1,4 +1,5 @@
-"""Live workcell sessions behind ``/api/workcell``: one physics world per session, on a worker thread of its own.
+"""Live workcell sessions behind ``/api/workcell``: one physics world per session, driven from a worker thread of
+its own (the world itself lives in a process of its own: :mod:`app.api.workcell_process`).
 
 A session is built from a named scenario (:mod:`app.workcell.scenarios`) and lives until it is closed, or has been
 idle for ``idle_timeout_s``. Physics is CPU-bound for seconds, and pybullet is not to be driven from two threads,
@@ -313,8 +314,10 @@ class WorkcellService:
         error: SketchbotError | None = None
         try:
             record = await future
-        except SketchbotError as exc:  # refused on the worker (the session answers bad commands in the record)
-            error, record = exc, self._bare_record(live, text, "refused", exc.detail)
+        except SketchbotError as exc:  # refused on the worker (the session answers bad commands in the record),
+            # or the session's physics process was lost (5xx): the command failed
+            status = "failed" if exc.status >= 500 else "refused"
+            error, record = exc, self._bare_record(live, text, status, exc.detail)
         except Exception:
             if not live.closed:  # else: stopped at shutdown, on purpose
                 log.exception("workcell command %d of session %s failed", n, live.id)
