@@ -1,0 +1,216 @@
+"""The interaction manager of chapter 3 (Table 3.2): action execution, teaching and learning, query.
+
+A person talks to the workcell one utterance at a time (:meth:`InteractionManager.say`):
+
+- **Action execution.** A command the knowledge base maps to a taught skill is instantiated in the world as it is
+  perceived now (:func:`app.workcell.skills.instantiate`) and handed to the controller as a goal state set; any
+  other command goes to the chapter 2 pipeline (read, ground, plan, supervise). A command neither can map to a
+  goal gets "I don't know how to <command>. Show me step by step?" and the manager waits for the answer (query).
+- **Query.** "yes" starts a lesson for that command; "no" drops it; anything else is a new command. A lesson can
+  also be asked for directly ("let me show you how to sort the bottles"), to teach a command anew.
+- **Teaching and learning.** The configuration is perceived at the start; each instruction runs as a command
+  would (it may use taught skills: the hierarchy); "done" perceives the final configuration and learns the skill
+  (:func:`app.workcell.skills.learn_skill`). A name that exists is replaced only after a "yes"; "cancel" abandons
+  the lesson. A lesson that fails, changes nothing or is abandoned leaves the knowledge base as it was.
+
+The workcell is behind :class:`Workcell` (the session in the server and the CLI), the taught skills behind
+:class:`SkillRepository` (the SQLite store), so this module is pure logic.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal, Protocol
+
+from app.errors import ConflictError, NotFoundError, SketchbotInputError
+from app.workcell.model import Fact, VisionGraph
+from app.workcell.skills import Skill, SkillRecord, instantiate, learn_skill
+
+Mode = Literal["action execution", "teaching and learning", "query"]
+Status = Literal["done", "failed", "question", "learned", "refused", "cancelled"]
+
+YES = frozenset({"yes", "y", "yeah", "yep", "sure", "ok", "okay", "please", "yes please", "go ahead", "replace it"})
+NO = frozenset({"no", "n", "nope", "no thanks", "never mind", "nevermind", "keep it", "keep the old one"})
+DONE = frozenset({"done", "that's it", "thats it", "finished", "i'm done", "im done", "end of lesson", "that is all"})
+CANCEL = frozenset({"cancel", "stop", "abort", "abandon", "forget it", "stop teaching", "cancel the lesson"})
+#: A lesson asked for directly, also for a command the robot knows ("let me show you how to sort the bottles").
+TEACH = re.compile(r"^(?:let me |i will |i'll )?(?:teach|show) (?:you )?(?:how )?to (?P<what>.+)$", re.IGNORECASE)
+
+
+class Outcome(Protocol):
+    """What the workcell says of a command or a goal it ran (the run record's status and message)."""
+
+    status: str
+    message: str
+
+
+class Workcell(Protocol):
+    def perceive(self) -> VisionGraph: ...
+
+    def command(self, text: str) -> Outcome:
+        """Run a command of the chapter 2 pipeline; status "refused" when it cannot be read as a goal."""
+        ...
+
+    def achieve(self, goal: Sequence[Fact], label: str) -> Outcome:
+        """Run the controller on a goal state set (a taught skill instantiated)."""
+        ...
+
+
+class SkillRepository(Protocol):
+    """The knowledge base's taught skills by name (:class:`app.store.skills.SkillStore`)."""
+
+    def put(self, name: str, record: dict[str, Any], *, replace: bool = False) -> Any: ...
+
+    def get(self, name: str) -> Any: ...  # has .record; NotFoundError when absent
+
+
+def command_key(text: str) -> str:
+    """How a command names a skill: lower case, no punctuation, no articles, one spelling of colour."""
+    words = re.findall(r"[a-z0-9']+", text.lower())
+    spelling = {"colour": "color", "colours": "colors", "grey": "gray"}
+    return " ".join(spelling.get(w, w) for w in words if w not in {"the", "a", "an", "please"})
+
+
+@dataclass
+class Reply:
+    mode: Mode
+    status: Status
+    text: str
+    skill: Skill | None = None
+    outcome: Outcome | None = None
+
+
+@dataclass
+class _Lesson:
+    name: str
+    before: VisionGraph
+    steps: list[str] = field(default_factory=list)
+    uses: list[str] = field(default_factory=list)
+    learned: Skill | None = None  # waiting for "replace?" to be answered
+
+
+class InteractionManager:
+    def __init__(self, workcell: Workcell, skills: SkillRepository) -> None:
+        self.workcell = workcell
+        self.skills = skills
+        self.mode: Mode = "action execution"
+        self._asked: str | None = None  # the command "show me step by step?" was asked about
+        self._lesson: _Lesson | None = None
+
+    # --- the conversation -------------------------------------------------------------------
+    def say(self, text: str) -> Reply:
+        utterance = " ".join(text.split())
+        if not utterance:
+            raise SketchbotInputError("say something: a command, or an answer to my question")
+        said = utterance.lower().rstrip(".!")
+        if self.mode == "teaching and learning":
+            return self._teaching(utterance, said)
+        if self.mode == "query" and self._asked is not None:
+            asked, self._asked = self._asked, None
+            self.mode = "action execution"
+            if said in YES:
+                return self._start(asked)
+            if said in NO:
+                return Reply(self.mode, "cancelled", f"All right, I will not learn to {asked}.")
+        if said in YES | NO | DONE | CANCEL:
+            return Reply(self.mode, "refused", f"There is nothing to answer {utterance!r} to: give me a command.")
+        asked_for = TEACH.match(utterance.rstrip(".!"))
+        if asked_for:
+            return self._start(asked_for["what"])
+        return self._execute(utterance)
+
+    def _start(self, what: str) -> Reply:
+        self._asked = None
+        self._lesson = _Lesson(what, self.workcell.perceive())
+        self.mode = "teaching and learning"
+        return Reply(
+            self.mode, "question",
+            f"Show me how to {what}: tell me the steps one at a time, and say 'done' when it is done "
+            "('cancel' to stop).",
+        )  # fmt: skip
+
+    def _execute(self, utterance: str, *, lesson: _Lesson | None = None) -> Reply:
+        skill = self._taught(utterance)
+        if skill is not None:
+            try:
+                goal = instantiate(skill, self.workcell.perceive())
+            except SketchbotInputError as err:
+                return Reply(self.mode, "failed", err.detail, skill=skill)
+            outcome = self.workcell.achieve(goal.goal, skill.name)
+            if lesson is not None:
+                lesson.uses.append(skill.name)
+            status: Status = "done" if outcome.status == "succeeded" else "failed"
+            left = "".join(f" I left the {o} alone: {why}." for o, why in goal.left_alone.items())
+            return Reply(self.mode, status, (outcome.message or f"{skill.name}: {status}") + left, skill, outcome)
+        outcome = self.workcell.command(utterance)
+        if outcome.status == "succeeded":
+            return Reply(self.mode, "done", outcome.message or "Done.", outcome=outcome)
+        if outcome.status == "refused" and lesson is None:
+            self._asked = utterance.rstrip(".!?")
+            self.mode = "query"
+            return Reply(
+                self.mode, "question",
+                f"I don't know how to {self._asked[0].lower() + self._asked[1:]} ({outcome.message}). "
+                "Show me step by step?",
+                outcome=outcome,
+            )  # fmt: skip
+        status = "question" if outcome.status == "question" else "failed"
+        return Reply(self.mode, status, outcome.message, outcome=outcome)
+
+    def _teaching(self, utterance: str, said: str) -> Reply:
+        lesson = self._lesson
+        assert lesson is not None
+        if lesson.learned is not None:  # "a skill with this name exists: replace it?"
+            skill, lesson.learned = lesson.learned, None
+            if said in YES:
+                return self._keep(skill, replace=True)
+            self._end()
+            return Reply(self.mode, "cancelled", f"I kept the skill {skill.name!r} I knew; the lesson is dropped.")
+        if said in CANCEL:
+            self._end()
+            return Reply(self.mode, "cancelled", f"Lesson for {lesson.name!r} abandoned; I learned nothing.")
+        if said in DONE:
+            if not lesson.steps:
+                self._end()
+                return Reply(self.mode, "refused", "The lesson had no steps; I learned nothing.")
+            try:
+                skill = learn_skill(
+                    lesson.name, lesson.before, self.workcell.perceive(), steps=lesson.steps, uses=lesson.uses
+                )
+            except SketchbotInputError as err:
+                self._end()
+                return Reply(self.mode, "refused", f"{err.detail}. I learned nothing.")
+            return self._keep(skill, replace=False)
+        reply = self._execute(utterance, lesson=lesson)
+        if reply.status == "done":
+            lesson.steps.append(utterance)
+        else:  # the step did not happen: it is not part of the lesson; the person may try again or cancel
+            reply.text += " That step is not part of the lesson; try it another way, or say 'cancel'."
+        reply.mode = self.mode
+        return reply
+
+    def _keep(self, skill: Skill, *, replace: bool) -> Reply:
+        lesson = self._lesson
+        assert lesson is not None
+        try:
+            self.skills.put(command_key(skill.name), SkillRecord.of(skill).model_dump(), replace=replace)
+        except ConflictError:
+            lesson.learned = skill
+            return Reply(
+                self.mode, "question", f"I already know how to {skill.name}. Replace it with this lesson?", skill
+            )
+        self._end()
+        return Reply(self.mode, "learned", f"I learned to {skill.name}: {skill.describe()}", skill)
+
+    def _end(self) -> None:
+        self._lesson = None
+        self.mode = "action execution"
+
+    def _taught(self, utterance: str) -> Skill | None:
+        try:
+            row = self.skills.get(command_key(utterance))
+        except (NotFoundError, SketchbotInputError):
+            return None
+        return SkillRecord.model_validate(row.record).skill()
