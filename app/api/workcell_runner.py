@@ -10,7 +10,7 @@ thread. :class:`ObservedSession` is the session with those seams, overriding thr
   event" disturbances);
 - ``_snapshot`` (the session's key moments: start, exceptions, after each operation, end): the picture goes to
   the API (stored as the run's artefacts), the plans and V(k) since are published;
-- ``_supervised``: to see the run record the session fills while it runs.
+- ``_supervise`` (a command's and a taught skill's): to see the run record the session fills while it runs.
 
 Everything here runs on the session's worker thread except :meth:`SessionRunner.inject` (a lock-free deque).
 """
@@ -54,10 +54,10 @@ class ObservedSession(Session):
         self._published_events = 0
 
     # --- hooks of Session -------------------------------------------------------------------
-    def _supervised(self, cmd: Any, grounded: Any, seen: Any, rec: RunRecord) -> None:  # type: ignore[override]
+    def _supervise(self, binding: Any, goal: Any, seen: Any, rec: RunRecord, again: Any, **kw: Any) -> None:  # type: ignore[override]
         self._rec = rec
         try:
-            super()._supervised(cmd, grounded, seen, rec)
+            super()._supervise(binding, goal, seen, rec, again, **kw)
         finally:
             self._flush()
             self._rec = None

@@ -832,9 +832,12 @@ class Controller:
                 goal = retreat
                 self._move(retreat, yaw, allowed={held, target_id}, finger_allowed=support, label="retreat")
                 out = self._outcome(op, start, True, "", exceptions)
-                if Fact("On", (held, target_id)) not in out.facts:
+                # put down on a tray is put in it: perception states In(x,tray) (Table 2.2), not On
+                into = target_id in self.world.objects and self.world.objects[target_id].attributes.shape == "tray"
+                want = Fact("In" if into else "On", (held, target_id))
+                if want not in out.facts:
                     out.success = False
-                    out.reason = f"perception does not confirm On({held},{target_id})"
+                    out.reason = f"perception does not confirm {want}"
                 return out
             except _Interrupted as it:
                 exceptions.append(f"[{it.kind}] {it.detail}")

@@ -156,7 +156,7 @@ class RunRecord(BaseModel):
     status: RunStatus
     message: str = Field("", description="the clear answer: why it failed, was refused, or what was done")
     question: QuestionOut | None = None
-    command_kind: Literal["action", "description"] | None = None
+    command_kind: Literal["action", "description", "skill"] | None = None
     goal: list[str] = Field(default_factory=list, description="grounded goal states (empty before grounding)")
     goal_holds: dict[str, bool] = Field(default_factory=dict, description="each goal state, perceived at the end")
     plans: list[PlanRecord] = Field(default_factory=list)

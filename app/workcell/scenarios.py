@@ -243,12 +243,64 @@ def random_stack(seed: int) -> Task:
     )
 
 
+#: The lesson of section 3.4.2 and Fig. 3.5: "sort the beer bottles by colour" shown with two bottles and two
+#: containers of their colours. The seed's cylinder boxes are trays here: the workcell's container with walls
+#: that perception states In(x, tray) for (a solid cylinder has no inside).
+SORT_COMMAND = "Sort the beer bottles by colour"
+SORT_LESSON = ("put the red bottle in the red tray", "put the green bottle in the green tray")
+
+
+def sort_lesson() -> Task:
+    scenario = (
+        ScenarioBuilder("sort_lesson")
+        .add("bottle_red", "bottle", "red", at=(0.45, 0.15))
+        .add("bottle_green", "bottle", "green", at=(0.45, -0.15))
+        .add("tray_red", "tray", "red", at=(0.62, -0.12))
+        .add("tray_green", "tray", "green", at=(0.62, 0.14))
+        .build()
+    )
+    return Task(
+        "sort_lesson",
+        scenario,
+        SORT_COMMAND,
+        nominal_seconds=2 * PLACE_SECONDS,
+        summary="Fig. 3.5: teach 'sort the beer bottles by colour' with two bottles and two trays",
+    )
+
+
+def sort_new_setup() -> Task:
+    """Section 3.4.3: two bottles, three trays (the yellow one has no bottle); while the robot sorts, a yellow
+    and a red bottle arrive (event 25 and 26 of the command: during the second bottle's transfer)."""
+    scenario = (
+        ScenarioBuilder("sort_new_setup")
+        .add("b1", "bottle", "red", at=(0.40, -0.18))
+        .add("b2", "bottle", "green", at=(0.50, 0.0))
+        .add("t_red", "tray", "red", "small", at=(0.62, 0.2))
+        .add("t_green", "tray", "green", "small", at=(0.38, 0.2))
+        .add("t_yellow", "tray", "yellow", "small", at=(0.62, -0.2))
+        .build()
+    )
+    return Task(
+        "sort_new_setup",
+        scenario,
+        SORT_COMMAND,
+        (
+            ScheduledDisturbance(Disturbance("arrive", ("b3", "bottle", "yellow")), at_event=25),
+            ScheduledDisturbance(Disturbance("arrive", ("b4", "bottle", "red")), at_event=26),
+        ),
+        nominal_seconds=3 * PLACE_SECONDS,
+        summary="Fig. 3.6: the taught sort in a new setup; two more bottles arrive while it runs",
+    )
+
+
 #: Named tasks without a seed.
 TASKS: dict[str, Callable[[], Task]] = {
     "pick_big_brown": pick_big_brown,
     "grasp_orange": grasp_orange,
     "castle": castle,
     "castle_stacked": castle_stacked,
+    "sort_lesson": sort_lesson,
+    "sort_new_setup": sort_new_setup,
 }
 #: Seeded task generators.
 GENERATORS: dict[str, Callable[[int], Task]] = {"random_pick": random_pick, "random_stack": random_stack}

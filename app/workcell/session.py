@@ -43,7 +43,7 @@ from __future__ import annotations
 import re
 import threading
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -71,6 +71,7 @@ from app.workcell.record import (
     VRecord,
 )
 from app.workcell.scenarios import ScheduledDisturbance, Task
+from app.workcell.skills import Instantiation, Skill, instantiate
 from app.workcell.world import (
     DISTURBANCES,
     TABLE_HALF,
@@ -367,13 +368,7 @@ class Session:
         seeded random ones; returns the run record (never raises for a bad command: the record says why)."""
         text = self.task.command if command is None else command
         if not self._lock.acquire(blocking=False):
-            running = self._run.command if self._run is not None else "another command"
-            return RunRecord(
-                scenario=self.task.name, command=text, seed=self.seed, mode=self.mode, status="busy",
-                message=f"refused: the robot is still running {running!r}; give the command again when it is done "
-                "(it would be grounded against a table the running command is still changing)",
-                sim_start=self.world.time,
-            )  # fmt: skip
+            return self._busy(text)
         try:
             return self._run_locked(
                 text, self.task.disturbances if disturbances is None else disturbances, random_count
@@ -382,8 +377,38 @@ class Session:
             self._run = None
             self._lock.release()
 
+    def achieve(
+        self,
+        skill: Skill,
+        bound: Mapping[str, str] | None = None,
+        disturbances: Iterable[ScheduledDisturbance | str] = (),
+    ) -> RunRecord:
+        """Run a taught skill (chapter 3): instantiated in the world as the camera sees it, executed like a
+        command's goal under the supervisor, and instantiated again after every subtask, so its n follows the
+        table (bottles that arrive join the goal, a pair that can no longer be made leaves it)."""
+        if not self._lock.acquire(blocking=False):
+            return self._busy(skill.name)
+        try:
+            return self._run_locked(skill.name, disturbances, 0, skill=(skill, dict(bound or {})))
+        finally:
+            self._run = None
+            self._lock.release()
+
+    def _busy(self, text: str) -> RunRecord:
+        running = self._run.command if self._run is not None else "another command"
+        return RunRecord(
+            scenario=self.task.name, command=text, seed=self.seed, mode=self.mode, status="busy",
+            message=f"refused: the robot is still running {running!r}; give the command again when it is done "
+            "(it would be grounded against a table the running command is still changing)",
+            sim_start=self.world.time,
+        )  # fmt: skip
+
     def _run_locked(
-        self, text: str, disturbances: Iterable[ScheduledDisturbance | str], random_count: int
+        self,
+        text: str,
+        disturbances: Iterable[ScheduledDisturbance | str],
+        random_count: int,
+        skill: tuple[Skill, dict[str, str]] | None = None,
     ) -> RunRecord:
         wall0 = time.perf_counter()
         w = self.world
@@ -405,6 +430,9 @@ class Session:
             self._snapshot("start")
             seen = vision(w)
             rec.initial_facts = sorted(map(str, seen.facts))
+            if skill is not None:
+                self._achieve(*skill, seen, rec)
+                return rec
             if not text.strip():
                 rec.status, rec.message = (
                     "refused",
@@ -433,8 +461,46 @@ class Session:
         return rec
 
     def _supervised(self, cmd: Command, grounded: Grounding, seen: VisionGraph, rec: RunRecord) -> None:
+        """A command's goal, replanned from its references found again by what they look like."""
+
+        def again(seen: VisionGraph, binding: dict[str, str]) -> tuple[dict[str, str], tuple[Fact, ...]] | Question:
+            regrounded = reground(cmd, binding, seen)
+            if isinstance(regrounded, Question):
+                return regrounded
+            return regrounded, tuple(Fact(f.predicate, tuple(regrounded.get(a, a) for a in f.args)) for f in cmd.goal)
+
+        self._supervise(dict(grounded.binding), grounded.goal, seen, rec, again)
+
+    def _achieve(self, skill: Skill, bound: dict[str, str], seen: VisionGraph, rec: RunRecord) -> None:
+        rec.command_kind = "skill"
+        if self.mode == "open_loop":
+            raise SketchbotInputError("a taught skill runs under the supervisor only")
+
+        def again(seen: VisionGraph, binding: dict[str, str]) -> tuple[dict[str, str], tuple[Fact, ...]] | Question:
+            try:
+                got = instantiate(skill, seen, bound)
+            except SketchbotInputError as err:  # nothing left to do it with: the table changed under the task
+                return Question("unmatched", skill.name, err.detail, ())
+            return _binding_of(got), _planned_goal(got)
+
+        first = instantiate(skill, seen, bound)  # SketchbotInputError: refused, with the reason
+        rec.goal = [str(g) for g in first.goal]
+        self._supervise(_binding_of(first), _planned_goal(first), seen, rec, again, follow_the_table=skill.repeated)
+
+    def _supervise(
+        self,
+        binding: dict[str, str],
+        goal: tuple[Fact, ...],
+        seen: VisionGraph,
+        rec: RunRecord,
+        again: Callable[[VisionGraph, dict[str, str]], tuple[dict[str, str], tuple[Fact, ...]] | Question],
+        *,
+        follow_the_table: bool = False,
+    ) -> None:
+        """Plan, execute under the supervisor, monitor V(k), replan (section 2.4): ``again(seen, binding)`` gives
+        the goal anew from what the camera sees. ``follow_the_table``: asked after every subtask too, and a goal
+        that changed (objects arrived or left: a taught skill's n) is a reason to replan."""
         w = self.world
-        binding, goal = dict(grounded.binding), grounded.goal
         reason = "initial"
         failures: dict[tuple[str, str], int] = {}
         for p in range(MAX_PLANS):
@@ -483,6 +549,10 @@ class Session:
                         if op.phase == 2
                         else (f"V = {step.v:g} after {op}, the plan expected {plan.expected_v[step.k]:g}")
                     )
+                elif follow_the_table:
+                    now = again(seen, binding)
+                    if not isinstance(now, Question) and set(now[1]) != set(goal):
+                        reason = f"the goal changed with the table: {' ∧ '.join(map(str, now[1]))}"
                 if reason:
                     break
             if not reason:
@@ -492,13 +562,12 @@ class Session:
                     rec.message = f"done: {' ∧ '.join(holds)}" if holds else "done"
                     return
                 reason = "goal not perceived: " + ", ".join(g for g, ok in holds.items() if not ok)
-            # replan from the perceived state, the references found again by what they look like
-            regrounded = reground(cmd, binding, seen)
-            if isinstance(regrounded, Question):
-                _ask(rec, regrounded)
+            # replan from the perceived state, with the goal found again in it
+            found = again(seen, binding)
+            if isinstance(found, Question):
+                _ask(rec, found)
                 return
-            binding = regrounded
-            goal = tuple(Fact(f.predicate, tuple(binding.get(a, a) for a in f.args)) for f in cmd.goal)
+            binding, goal = found
             rec.goal = [str(g) for g in goal]
         rec.status, rec.message = "failed", f"no success after {MAX_PLANS} plans; last: {reason}"
 
@@ -624,6 +693,17 @@ class Session:
         rec.snapshots = list(run.snapshots)
         rec.sim_seconds = w.time - rec.sim_start
         rec.wall_seconds = time.perf_counter() - wall0
+
+
+def _planned_goal(got: Instantiation) -> tuple[Fact, ...]:
+    """The goal states the task planner works towards: ``Idle`` is not one of them, the controller ends every
+    operation with the gripper open and away (the robot state a lesson ends in)."""
+    return tuple(f for f in got.goal if f.predicate != "Idle")
+
+
+def _binding_of(got: Instantiation) -> dict[str, str]:
+    """A skill's bindings for the run record: ``a1 -> b1, b1 -> x_red, a2 -> ...`` (variable and subtask)."""
+    return {f"{var}{i + 1}": obj for i, b in enumerate(got.bindings) for var, obj in b.items()}
 
 
 def reground(cmd: Command, binding: dict[str, str], seen: VisionGraph) -> dict[str, str] | Question:

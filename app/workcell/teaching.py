@@ -20,12 +20,12 @@ The workcell is behind :class:`Workcell` (the session in the server and the CLI)
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal, Protocol
 
 from app.errors import ConflictError, NotFoundError, SketchbotInputError
-from app.workcell.model import Fact, VisionGraph
+from app.workcell.model import VisionGraph
+from app.workcell.session import Session, vision
 from app.workcell.skills import Skill, SkillRecord, instantiate, learn_skill
 
 Mode = Literal["action execution", "teaching and learning", "query"]
@@ -53,8 +53,8 @@ class Workcell(Protocol):
         """Run a command of the chapter 2 pipeline; status "refused" when it cannot be read as a goal."""
         ...
 
-    def achieve(self, goal: Sequence[Fact], label: str) -> Outcome:
-        """Run the controller on a goal state set (a taught skill instantiated)."""
+    def achieve(self, skill: Skill) -> Outcome:
+        """Run a taught skill: its goal state set on the controller, instantiated anew as the table changes."""
         ...
 
 
@@ -122,6 +122,7 @@ class InteractionManager:
         return self._execute(utterance)
 
     def _start(self, what: str) -> Reply:
+        what = what[0].lower() + what[1:]
         self._asked = None
         self._lesson = _Lesson(what, self.workcell.perceive())
         self.mode = "teaching and learning"
@@ -138,7 +139,7 @@ class InteractionManager:
                 goal = instantiate(skill, self.workcell.perceive())
             except SketchbotInputError as err:
                 return Reply(self.mode, "failed", err.detail, skill=skill)
-            outcome = self.workcell.achieve(goal.goal, skill.name)
+            outcome = self.workcell.achieve(skill)
             if lesson is not None:
                 lesson.uses.append(skill.name)
             status: Status = "done" if outcome.status == "succeeded" else "failed"
@@ -214,3 +215,24 @@ class InteractionManager:
         except (NotFoundError, SketchbotInputError):
             return None
         return SkillRecord.model_validate(row.record).skill()
+
+
+class SessionWorkcell:
+    """:class:`Workcell` on a physics :class:`~app.workcell.session.Session` (the server's and the CLI's)."""
+
+    def __init__(self, session: Session) -> None:
+        self.session = session
+        self.records: list[Any] = []  # the run record of every command and skill, in order
+
+    def perceive(self) -> VisionGraph:
+        return vision(self.session.world)
+
+    def command(self, text: str) -> Outcome:
+        rec = self.session.run(text, ())
+        self.records.append(rec)
+        return rec
+
+    def achieve(self, skill: Skill) -> Outcome:
+        rec = self.session.achieve(skill)
+        self.records.append(rec)
+        return rec

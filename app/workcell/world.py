@@ -147,7 +147,7 @@ class Disturbance:
         return f"{self.kind}({', '.join(map(str, self.args))})"
 
 
-DISTURBANCES = ("swap", "move", "push_obstacle", "remove_obstacle", "knock_off", "open_gripper")
+DISTURBANCES = ("swap", "move", "push_obstacle", "remove_obstacle", "knock_off", "open_gripper", "arrive")
 
 
 @dataclass(frozen=True)
@@ -470,6 +470,23 @@ class World:
         below = self.support_top(x, y, exclude=(object_id,))
         self._place_on_support(object_id, x, y, below, self.yaw(object_id))
         return f"moved {object_id} from ({old[0]:.3f}, {old[1]:.3f}) to ({x:.3f}, {y:.3f})"
+
+    def _do_arrive(self, object_id: str, shape: str, colour: str | None = None, size: str = "big") -> str:
+        """Someone puts a new workpiece on a free spot of the table (section 3.4.3: bottles arrive while the robot
+        sorts; on a conveyor, n keeps changing)."""
+        if object_id in self.objects or object_id == TABLE_ID:
+            raise SketchbotInputError(f"there is an object {object_id!r} already", field="object")
+        if shape in ("table", "tray"):
+            raise SketchbotInputError(f"a {shape} does not arrive during a task; workpieces do", field="shape")
+        try:
+            attributes = Attributes(shape, colour, size)
+        except ValueError as err:
+            raise SketchbotInputError(str(err), field="shape") from None
+        hx, hy, _ = geometry(attributes).half_extents
+        # clear of a small tray's rim (7.5 cm half width) plus the newcomer's own half width
+        x, y = self.free_spot(clearance=0.08 + max(hx, hy) + 0.01)
+        self._build(ObjectSpec(object_id, attributes, at=(x, y)))
+        return f"{attributes.describe()} {object_id} put on the table at ({x:.3f}, {y:.3f})"
 
     def _do_knock_off(self, object_id: str) -> str:
         """Someone knocks the object off whatever it stands on: it lands on a free spot of the table."""

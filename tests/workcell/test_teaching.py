@@ -12,6 +12,7 @@ import pytest
 from app.errors import SketchbotInputError
 from app.store import SkillStore
 from app.workcell.model import Fact
+from app.workcell.skills import instantiate
 from app.workcell.teaching import InteractionManager, command_key
 from tests.workcell.test_skills import world
 
@@ -51,10 +52,11 @@ class TableOfStates:
             return Said("succeeded", f"put {what} in {where}")
         return Said("refused", f"no object to act on in {text!r}")
 
-    def achieve(self, goal, label):
-        self.goals.append((label, tuple(goal)))
+    def achieve(self, skill):
+        goal = instantiate(skill, self.perceive()).goal
+        self.goals.append((skill.name, goal))
         self.relations += [str(f) for f in goal if f.predicate == "In"]
-        return Said("succeeded", f"{label}: every goal state holds")
+        return Said("succeeded", f"{skill.name}: every goal state holds")
 
 
 def _id(words):  # "red bottle" -> bottle_red
