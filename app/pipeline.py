@@ -291,7 +291,10 @@ class Pipeline:
             height_px=height_px, library=self.library,
         )
         self.max_objects = max_objects
-        self._words = {"max_chars": max_text_chars, "model": spacy_model}  # for every parse of the language stage
+        # for every parse of the language stage: its limits, its model, and the labels this scene stage can draw
+        # (passed in, as has_asset is to the layout stage: the language stage reads no library)
+        self._words: dict[str, Any] = {"max_chars": max_text_chars, "model": spacy_model,
+                                       "pictured": frozenset(self.library.label_names())}
         self._language_lock = threading.Lock()
 
     @classmethod

@@ -28,6 +28,7 @@ sys.path.insert(0, str(ROOT))
 from app.language import Description, load_nlp, parse_descriptions  # noqa: E402
 from app.language.lexicon import canonical_label  # noqa: E402
 from app.language.model import Relation  # noqa: E402
+from app.scene import EmbeddedLibrary  # noqa: E402
 
 DEFAULT_PATH = ROOT.parent / "shared" / "data" / "nsr1k" / "spatial.train.json"
 
@@ -89,7 +90,7 @@ def main() -> None:
     t_spacy = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    results = parse_descriptions(texts)
+    results = parse_descriptions(texts, pictured=frozenset(EmbeddedLibrary.default().label_names()))
     t_ours = time.perf_counter() - t0
 
     totals: dict[str, list[int]] = defaultdict(lambda: [0, 0, 0])

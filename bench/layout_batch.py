@@ -40,7 +40,7 @@ def main() -> int:
     full, parse = [], []
     for _ in range(args.runs):
         t0 = time.perf_counter()
-        parse_descriptions(captions)
+        parse_descriptions(captions, pictured=pipeline._words["pictured"])  # as the pipeline parses them
         parse.append(time.perf_counter() - t0)
         t0 = time.perf_counter()
         layouts = pipeline.plan_many(captions, seed=0)

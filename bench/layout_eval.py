@@ -64,10 +64,12 @@ def _find(layout_objects: list[LayoutObject], desc: Description, name: str, othe
 
 def nsr_eval(path: Path, limit: int | None) -> dict[str, object]:
     from app.language import parse_descriptions
+    from app.scene import EmbeddedLibrary
 
     items = json.loads(path.read_text())[:limit]
     t0 = time.perf_counter()
-    descs = parse_descriptions([it["prompt"] for it in items])
+    descs = parse_descriptions([it["prompt"] for it in items],
+                               pictured=frozenset(EmbeddedLibrary.default().label_names()))
     t_parse = time.perf_counter() - t0
     stats: dict[str, Counter] = {"template": Counter(), "natural": Counter()}
     t0 = time.perf_counter()

@@ -133,7 +133,7 @@ class DirtySource:
 def load_descriptions(n: int, library: EmbeddedLibrary) -> list[tuple[object, object]]:
     caps = [c["caption"] for c in json.loads(CAPTIONS.read_text(encoding="utf-8"))]
     out = []
-    for desc in parse_descriptions(caps):
+    for desc in parse_descriptions(caps, pictured=frozenset(library.label_names())):
         if isinstance(desc, Exception) or not desc.entities:
             continue
         if not all(library.has_label(e.label) for e in desc.entities):

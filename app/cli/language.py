@@ -28,10 +28,13 @@ def frames(
 ) -> None:
     """Print the entities, relation frames and context the language stage reads from descriptions."""
     from app.language import parse_description, parse_descriptions
+    from app.scene import EmbeddedLibrary
     from app.settings import Settings
 
     settings = Settings()
-    words = {"max_chars": settings.max_text_chars, "model": settings.spacy_model}
+    # the labels the embedded library draws, as the pipeline passes them: the language stage reads no library
+    pictured = frozenset(EmbeddedLibrary(settings.library_dir).label_names())
+    words = {"max_chars": settings.max_text_chars, "model": settings.spacy_model, "pictured": pictured}
     if (text is None) == (batch is None):
         raise fail("give either a TEXT or --batch FILE")
     if text is not None:

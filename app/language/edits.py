@@ -21,10 +21,11 @@ lacks, raises :class:`SketchbotInputError` saying what was understood and giving
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
+from app.language.members import set_pictured
 from app.language.mentions import Mention, find_mentions, mention_at
 from app.language.model import EditCommand, EditKind, Entity, Relation, next_entity_id
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
@@ -81,14 +82,16 @@ def _fail(text: str, understood: str, reason: str) -> SketchbotInputError:
 
 
 def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = None, *,
-               max_chars: int = MAX_TEXT_CHARS, model: str = DEFAULT_MODEL) -> EditCommand:
+               max_chars: int = MAX_TEXT_CHARS, model: str = DEFAULT_MODEL,
+               pictured: Collection[str] | None = None) -> EditCommand:
     """Read one edit against the entities of the current scene (Table 4.1 events plus add/remove/undo).
 
     ``target`` and ``theme`` of the result are entity ids of ``entities``; an ``add`` carries the new
     :class:`Entity` objects (ids numbered after the scene's entities of that label). ``previous`` is the id of
     the object the previous edit changed or added: "it" means that object ("make the dog bigger", "now move it
     to the left"); without it, "it" is understood only in a scene of one object. An edit over ``max_chars``
-    characters is refused unread; the edit is read with the spaCy pipeline ``model``, as descriptions are.
+    characters is refused unread; the edit is read with the spaCy pipeline ``model`` and the scene stage's
+    ``pictured`` labels, as descriptions are (:func:`~app.language.parser.parse_description`).
     """
     if not isinstance(text, str):
         raise _fail(str(text), "", "the edit is empty")
@@ -106,6 +109,7 @@ def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = Non
     if flat in _UNDO or flat.split()[:1] == ["undo"]:
         return EditCommand(kind=EditKind.UNDO, text=text)
     doc = load_nlp(model)(normalise_space(text))
+    set_pictured(doc, pictured)
     return _read(doc, text, entities, previous if previous in {e.id for e in entities} else None)
 
 

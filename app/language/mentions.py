@@ -26,7 +26,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from app.language import lexicon as lx
-from app.language.members import pictured_labels
+from app.language.members import pictured_of
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.text import read_digits
 
@@ -171,7 +171,7 @@ def _nounish(tok: Token) -> bool:
         return True  # "two Canadian geese swim": an irregular plural of an object, whatever its tag
     if tok.is_sent_start and tok.tag_ == "VB" and tok.is_title and tok.i + 1 < len(tok.doc) and (
         tok.doc[tok.i + 1].lower_ in ("with", "of")
-        or tok.doc[tok.i + 1].pos_ == "ADP" and _known(split_compound(lem))
+        or tok.doc[tok.i + 1].pos_ == "ADP" and _known(split_compound(lem, pictured_of(tok.doc)))
     ):
         # "Sign with the number eighty", "Clockpost on the sidewalk": a caption's first noun, not a command
         return True
@@ -606,28 +606,29 @@ def repaired_spelling(word: str) -> str:
     return found.pop() if len(found) == 1 else word
 
 
-def split_compound(word: str) -> str:
+def split_compound(word: str, pictured: frozenset[str]) -> str:
     """A closed compound no table knows read by its parts, as an English compound is read: by its last part when
     that is an object ("a teacup" is a cup, "a firetruck" a truck), by its first when the last is a support the
-    library has no picture of ("a clockpost": a clock on a post). Only for a word of six letters or more, both parts
-    three or more, the word itself without a picture, and not one of :data:`~app.language.lexicon.NOT_SPLIT`
-    ("a seahorse" is no horse). The entity keeps the text as written, so the reading shows in the record."""
+    library has no picture of ("a clockpost": a clock on a post). ``pictured``: the labels the library has a picture
+    of. Only for a word of six letters or more, both parts three or more, the word itself without a picture, and
+    not one of :data:`~app.language.lexicon.NOT_SPLIT` ("a seahorse" is no horse). The entity keeps the text as
+    written, so the reading shows in the record."""
     if len(word) < 6 or not word.isalpha() or _known(word) or word in lx.NOT_SPLIT or (
-        word in pictured_labels() or lx.not_drawn_why(word) is not None or _one_slip_from_a_picture(word)
+        word in pictured or lx.not_drawn_why(word) is not None or _one_slip_from_a_picture(word, pictured)
     ):
         return word  # ("pinapple" is a pineapple mistyped, not an apple)
     for cut in range(3, len(word) - 2):
         first, last = word[:cut], word[cut:]
         if _known(last) and lx.not_drawn_why(first) is None:
             return lx.canonical_label(last)
-        if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured_labels():
+        if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured:
             return lx.canonical_label(first)
     return word
 
 
-def _one_slip_from_a_picture(word: str) -> bool:
+def _one_slip_from_a_picture(word: str, pictured: frozenset[str]) -> bool:
     """Is ``word`` one letter too few, too many or two letters swapped from a one-word label with a picture?"""
-    for label in pictured_labels():
+    for label in pictured:
         if " " in label or abs(len(label) - len(word)) > 1:
             continue
         if len(label) == len(word) + 1 and any(label[:i] + label[i + 1 :] == word for i in range(len(label))):
@@ -700,7 +701,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if mw is not None:
             name_start, surface = mw
         else:
-            name_start, surface = head, split_compound(repaired_spelling(repaired_plural(lemma(tok))))
+            name_start, surface = head, split_compound(repaired_spelling(repaired_plural(lemma(tok))), pictured_of(doc))
             surface = _repaired_in_context(doc, head, sent, surface)
         if tok.lower_ in lx.PERSON_PRONOUNS and _owner_only(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.OWNER, s_index)
@@ -873,7 +874,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         props = [p for p in props if p not in lx.PACKED_IN]
     if not one_label and mention_kind in ("object", "generic") and (
         surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
-        or mention_kind == "generic" or (surface in lx.SUPPORT_NOUNS and surface not in pictured_labels()
+        or mention_kind == "generic" or (surface in lx.SUPPORT_NOUNS and surface not in pictured_of(doc)
                                          and not _holds_what_is_named(sent, compounds, head))
     ):
         # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole; "horse figurines" are

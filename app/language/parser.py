@@ -17,14 +17,14 @@ one that names no object at all is refused with what it named instead (a setting
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 from dataclasses import replace
 
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
 from app.language.counts import solve_counts
 from app.language.frames import sentence_frames
-from app.language.members import pictured_labels
+from app.language.members import drawable, pictured_of, set_pictured
 from app.language.mentions import Mention, find_mentions, not_drawn_words, note_not_drawn
 from app.language.model import Description, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
@@ -58,21 +58,29 @@ def _preview(text: str, n: int = 60) -> str:
 # --------------------------------------------------------------------------------------------- public API
 
 
-def parse_description(text: str, *, max_chars: int = MAX_TEXT_CHARS, model: str = DEFAULT_MODEL) -> Description:
+def parse_description(text: str, *, max_chars: int = MAX_TEXT_CHARS, model: str = DEFAULT_MODEL,
+                      pictured: Collection[str] | None = None) -> Description:
     """Read one description into entities, relation frames and context (section 4.4.1), with the spaCy pipeline
-    ``model`` (:func:`~app.language.nlp.load_nlp`).
+    ``model`` (:func:`~app.language.nlp.load_nlp`). ``pictured``: the labels the scene stage has a picture of
+    (what a class word is drawn as, which compounds and misspellings are read as a picture's label, whether a room's
+    usual objects stand in for what cannot be drawn); without it every label counts as drawable and no class word is
+    drawn as members.
 
     Raises :class:`SketchbotInputError` for empty text, text over ``max_chars`` characters (not parsed) or a
     text that names no drawable object.
     """
     check_text(text, max_chars=max_chars)
     doc = load_nlp(model)(_prepared(text))
+    set_pictured(doc, pictured)
     return _with_text(description_from_doc(doc), text)
 
 
 def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64, max_chars: int = MAX_TEXT_CHARS,
-                       model: str = DEFAULT_MODEL) -> list[Description | SketchbotInputError]:
-    """Parse many descriptions in one ``nlp.pipe`` batch; a bad text gives its error in its place."""
+                       model: str = DEFAULT_MODEL, pictured: Collection[str] | None = None
+                       ) -> list[Description | SketchbotInputError]:
+    """Parse many descriptions in one ``nlp.pipe`` batch; a bad text gives its error in its place (``pictured`` as
+    for :func:`parse_description`)."""
+    known = frozenset(pictured) if pictured is not None else None
     out: list[Description | SketchbotInputError | None] = [None] * len(texts)
     good: list[tuple[int, str]] = []
     for i, t in enumerate(texts):
@@ -83,6 +91,7 @@ def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64, max_chars:
     nlp = load_nlp(model)
     docs = nlp.pipe((_prepared(t) for _, t in good), batch_size=batch_size)
     for (i, t), doc in zip(good, docs, strict=True):
+        set_pictured(doc, known)
         try:
             out[i] = _with_text(description_from_doc(doc), t)
         except SketchbotInputError as exc:
@@ -189,7 +198,8 @@ def description_from_doc(doc: Doc) -> Description:
         resolve_mentions(doc, mentions, all_mentions, state)
         all_mentions.extend(mentions)
         frames.extend(sentence_frames(doc, sent, mentions, state))
-    if not any(_pictured(e.label) for e in state.entities):
+    pictured = pictured_of(doc)
+    if not any(drawable(pictured, e.label) for e in state.entities):
         _draw_the_room(doc, all_mentions, state)
     not_drawn = _not_drawn(doc)
     if not state.entities:
@@ -216,12 +226,6 @@ def _note_what_is_named(state: Discourse, mentions: Sequence[Mention]) -> None:
     places = [m.label for m in mentions if m.kind == "context"]
     state.setting = next((lx.CONTEXT_NOUNS[p] for p in places if p in lx.CONTEXT_NOUNS), None)
     state.room = next((p for p in places if p in lx.SETTING_OBJECTS), None)
-
-
-def _pictured(label: str) -> bool:
-    """Has the library a picture of ``label``? (Every label, when the library index is not there.)"""
-    pictured = pictured_labels()
-    return not pictured or label in pictured
 
 
 def _draw_the_room(doc: Doc, mentions: Sequence[Mention], state: Discourse) -> None:

@@ -117,7 +117,8 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
     named = sorted(state.named_labels & kinds) if kinds is not None else []
     narrower = kinds is not None and any(c < kinds for c in state.named_classes)
     drawable = kinds is not None and m.label not in lx.VAGUE_CLASS_WORDS
-    ranked = members.ranked_members(kinds or (), state.setting, state.room) if drawable else []
+    pictured = members.pictured_of(doc)
+    ranked = members.ranked_members(kinds or (), state.setting, state.room, pictured) if drawable else []
     # a class word owned by a thing the description names is that thing's, not more things to draw ("a giraffe
     # eating its food", "a man with his gear")
     owned = bool(state.named_labels) and any(c.dep_ == "poss" for c in doc[m.head].children)

@@ -10,18 +10,19 @@ import pytest
 
 from app.language import lexicon as lx
 from app.language import parse_description
-from app.language.members import MAX_MEMBERS, PLURAL_MEMBERS, pictured_labels, ranked_members
+from app.language.members import MAX_MEMBERS, PLURAL_MEMBERS, ranked_members
 from app.language.mentions import split_compound
+from tests.language.library_labels import PICTURED
 
 _CONTEXT_PRIORS = Path(__file__).resolve().parents[2] / "data" / "priors" / "context.json"
 
 
 def labels(text: str) -> list[str]:
-    return [e.label for e in parse_description(text).entities]
+    return [e.label for e in parse_description(text, pictured=PICTURED).entities]
 
 
 def not_drawn(text: str) -> dict[str, str]:
-    return {n.word: n.why for n in parse_description(text).not_drawn}
+    return {n.word: n.why for n in parse_description(text, pictured=PICTURED).not_drawn}
 
 
 # ------------------------------------------------------------------------------------------- class words
@@ -40,12 +41,12 @@ def not_drawn(text: str) -> dict[str, str]:
     ],
 )
 def test_a_class_word_with_no_member_named_is_drawn_as_members(text, word, kinds, others, n):
-    d = parse_description(text)
+    d = parse_description(text, pictured=PICTURED)
     members = [e for e in d.entities if e.label not in others]
     assert len(members) == n
-    assert all(e.label in lx.GENERIC_NOUNS[kinds] and e.label in pictured_labels() for e in members)
+    assert all(e.label in lx.GENERIC_NOUNS[kinds] and e.label in PICTURED for e in members)
     # different kinds first
-    assert len({e.label for e in members}) == min(n, len(ranked_members(lx.GENERIC_NOUNS[kinds], None, None)))
+    assert len({e.label for e in members}) == min(n, len(ranked_members(lx.GENERIC_NOUNS[kinds], None, None, PICTURED)))
     drawn = ", ".join(e.label for e in members)
     assert not_drawn(text)[word] == f"a class of things, none named: drawn as {drawn}"
     assert sorted(e.label for e in d.entities if e.label in others) == sorted(others)
@@ -67,7 +68,7 @@ def test_members_are_the_ones_the_setting_sees_most():
     seen = json.loads(_CONTEXT_PRIORS.read_text())["object_counts"]
 
     def most_seen(context: str) -> str:
-        animals = [a for a in lx.GENERIC_NOUNS["animal"] if a in pictured_labels()]
+        animals = [a for a in lx.GENERIC_NOUNS["animal"] if a in PICTURED]
         return min(animals, key=lambda a: (-seen.get(a, {}).get(context, 0), -sum(seen.get(a, {}).values()), a))
 
     assert labels("An animal in the pasture.") == [most_seen("rural field")]
@@ -112,7 +113,7 @@ def test_a_class_word_whose_member_or_narrower_class_is_named_is_not_drawn(text,
 
 
 def test_a_class_word_drawn_as_members_takes_part_in_relations():
-    d = parse_description("A boy feeds two pets.")
+    d = parse_description("A boy feeds two pets.", pictured=PICTURED)
     pets = [e.id for e in d.entities if e.label != "boy"]
     assert len(pets) == 2
     assert {t for f in d.frames for t in f.themes} >= set(pets[:1])
@@ -136,7 +137,7 @@ def test_a_class_word_drawn_as_members_takes_part_in_relations():
     ],
 )
 def test_a_closed_compound_is_read_by_the_part_that_names_its_kind(word, want):
-    assert split_compound(word) == want
+    assert split_compound(word, PICTURED) == want
 
 
 @pytest.mark.parametrize(
@@ -176,4 +177,16 @@ def test_a_class_too_vague_for_a_member_to_stand_for_is_not_drawn(text, word):
 @pytest.mark.parametrize("word", ["aircraft", "pinaple", "snowball"])
 def test_a_compound_is_not_split_into_an_unrelated_thing(word):
     # an aircraft is no boat, a mistyped pineapple no apple, a snowball no sports ball
-    assert split_compound(word) == word
+    assert split_compound(word, PICTURED) == word
+
+
+def test_members_are_drawn_from_the_pictures_the_scene_stage_passes_in():
+    # the language stage reads no library: what a class word is drawn as comes from the labels it is given
+    few = frozenset({"horse", "cow", "hill"})
+    # three members for a plural, the two kinds with a picture first, then again from the top
+    assert [e.label for e in parse_description("Animals on a hill.", pictured=few).entities] == [
+        "horse", "cow", "horse", "hill"]
+    # given no pictures at all, a class word has no member to stand for it and is reported, not drawn
+    bare = parse_description("Animals near a bench.")
+    assert [e.label for e in bare.entities] == ["bench"]
+    assert "animals" in {n.word for n in bare.not_drawn}

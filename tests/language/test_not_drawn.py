@@ -7,6 +7,7 @@ import pytest
 
 from app.errors import SketchbotInputError
 from app.language import parse_description
+from tests.language.library_labels import PICTURED
 
 
 def labels(text: str) -> list[str]:
@@ -157,4 +158,7 @@ def test_a_room_with_an_object_named_in_it_gets_only_that_object():
 
 def test_a_room_whose_objects_have_no_picture_gets_its_usual_objects_too():
     # the towel has no picture in the library: it stays (reported missing), and the bathroom is drawn around it
-    assert labels("A bathroom with a towel on the floor.") == ["towel", "toilet", "sink"]
+    text = "A bathroom with a towel on the floor."
+    assert [e.label for e in parse_description(text, pictured=PICTURED).entities] == ["towel", "toilet", "sink"]
+    # which pictures there are is the scene stage's to say: told none, the language stage takes the towel as drawable
+    assert labels(text) == ["towel"]
