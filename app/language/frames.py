@@ -16,7 +16,7 @@ Each agent x theme pair gives one (Agent, Agent property, Verb, Relation, Theme,
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from app.language import lexicon as lx
 from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
@@ -193,6 +193,21 @@ def _with_clause(
     return None
 
 
+def _with_setting(doc: Doc, sent: Span, match: PhraseMatch, mentions: Sequence[Mention]) -> bool:
+    """Does the "X with Y <relation> it" before ``match`` hang on an outdoor setting ("a sign next to a street with
+    a car driving over it": over the street)? Then "it" is the setting, and the relation gives no frame. Only for
+    what a setting's ground holds (on, in, over it: "a bench in a park with a dog under it" is under the bench), and
+    not a room: "a table in a kitchen with a cat on it" is on the table (nothing is on a kitchen)."""
+    if match.relation not in (Relation.ON, Relation.IN, Relation.ABOVE):
+        return False
+    for k in range(match.start - 1, sent.start, -1):
+        if doc[k].lower_ == "with":
+            head = doc[k].head
+            owner = mention_at(mentions, head.i) if head.i < k else None
+            return owner is not None and owner.kind in ("context", "backdrop") and owner.label not in lx.SETTING_OBJECTS
+    return False
+
+
 def _entities_for(m: Mention) -> list[str]:
     return list(m.entity_ids)
 
@@ -232,6 +247,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         elif themes:
             agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {t.head for t in themes})
             if len(themes) == 1 and themes[0].kind == "pronoun":
+                if _with_setting(doc, sent, match, mentions):
+                    continue  # "a boat on a lake with a duck swimming in it": in the lake, the setting
                 pair = _with_clause(doc, sent, match, mentions, pronoun_theme=True)
                 if pair is not None:  # "a toy horse with a teddy bear on top of it": "it" is the horse
                     agent, themes = pair[0], [pair[1]]
@@ -311,8 +328,12 @@ def _companion_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: 
             continue
         obj = next((c for c in tok.children if c.dep_ == "pobj"), None)
         companion = mention_at(mentions, obj.i) if obj is not None else None
-        owner = _with_owner(tok, mentions)
-        if companion is None or owner is None or companion is owner:
+        if companion is None or not _animate(companion, state):
+            continue
+        # an animal or a person is with another, not with a thing: "a zebra next to trees with a giraffe" is the
+        # zebra's giraffe, though the parse hangs "with" on the trees
+        owner = _with_owner(tok, mentions, lambda m: _animate(m, state))
+        if owner is None or companion is owner:
             continue
         if not (_animate(companion, state) and _animate(owner, state)):
             continue
@@ -321,19 +342,27 @@ def _companion_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: 
     return out
 
 
-def _with_owner(with_tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+def _with_owner(with_tok: Token, mentions: Sequence[Mention], can_own: Callable[[Mention], bool]) -> Mention | None:
     """Whose "with" it is: the noun it hangs on, or the subject of the verb it hangs on ("a horse grazing ...
-    with a foal")."""
+    with a foal"); a noun whose mention ``can_own`` refuses is passed over as a setting is ("a zebra next to
+    trees with a giraffe": the zebra)."""
     head = with_tok.head
     for _ in range(3):
         if not (head.i < with_tok.i and head.pos_ in NOUN_POS):
             break
         m = mention_at(mentions, head.i)
-        if m is not None and m.kind == "object":
+        if m is None and head.lower_.endswith("ing"):
+            # "a zebra grazing ... with a giraffe" parsed as one noun "zebra grazing": the verb's subject is the
+            # compound before it
+            m = next((found for c in head.children if c.dep_ == "compound"
+                      and (found := mention_at(mentions, c.i)) is not None), None)
+        if m is not None and m.kind == "object" and can_own(m):
             return m
         if head.dep_ != "pobj":
             return None
         head = head.head.head  # "resting in a meadow with a calf": a setting's "with" is the one resting there
+        while head.pos_ in ("ADV", "ADP") and head.dep_ in ("advmod", "prep") and head.head is not head:
+            head = head.head  # "next to trees": up from "next" to the verb it says where
     if head.pos_ not in ("VERB", "AUX"):
         return None
     subj, _ = _subject_of(head, mentions)

@@ -565,6 +565,10 @@ BODY_PARTS: frozenset[str] = frozenset(
            "skin tusk hump fin lap")
 )
 
+#: Parts of a body only a person has, and which a caption names alone when the rest of the person is out of the
+#: picture ("a hand holding a cup", "a pair of feet under a blanket"): with no owner named, a person is drawn.
+HUMAN_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot finger arm leg"))
+
 #: Nouns ending in -ing that name objects (other -ing words after an adjective or noun are participles).
 ING_NOUNS: frozenset[str] = frozenset(
     _words(
@@ -897,6 +901,7 @@ class NotDrawnKind:
     PATTERN = "a mark or pattern on a thing, not drawn on its own"
     MATERIAL = "names what a thing is made of, not an object"
     BODY_PART = "a part of a body, drawn with the whole"
+    BODY_PART_OWNER = "a part of a body with no owner named: drawn as the person it belongs to"
     PART = "a part of a thing, drawn with the whole"
     WORN = "worn by a person, not drawn on its own"
     WRITTEN = "words written or quoted, not a thing to draw"

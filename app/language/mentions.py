@@ -26,7 +26,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from app.language import lexicon as lx
-from app.language.members import pictured_of
+from app.language.members import drawable, pictured_of
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.text import read_digits
 
@@ -693,6 +693,7 @@ def _multiword_at(doc: Doc, i: int, end: int) -> bool:
 def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, one_label: str) -> Mention | None:
     tok = doc[head]
     young_of: str | None = None
+    body_owner = False
     if one_label:
         label, name_start = one_label, head
         mention_kind = "object"
@@ -732,6 +733,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
             return None  # drawn with the person who wears it
         of_follows = _followed_by_of(doc, head, sent.end)
+        if surface in lx.HUMAN_BODY_PARTS and not of_follows and _unowned_part(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART_OWNER, s_index)
+            surface, body_owner = "person", True  # one person, however many hands or feet
         why = lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
         if surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
@@ -739,7 +743,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             mention_kind = "backdrop"
         elif surface in lx.NON_ENTITY_NOUNS or (
             surface in lx.GROUP_NOUNS or surface in lx.PART_NOUNS or surface in lx.BACKDROP_NOUNS
-        ) and of_follows and not _holds_contents(doc, head, sent.end, surface):
+        ) and of_follows and not _holds_contents(doc, head, sent.end, surface) and not _part_of_undrawn_place(
+            doc, head, sent.end, surface
+        ):
             if surface in lx.PICTURE_NOUNS:
                 note_not_drawn(doc, head, lx.NotDrawnKind.PICTURE, s_index)
             return None
@@ -896,6 +902,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         elif surface in lx.BODY_PARTS:
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
+    if body_owner:
+        return Mention(start, head + 1, head, "object", label="person", text=doc[start : head + 1].text,
+                       properties=props, count=1, explicit_count=True, plural=False, definite=False,
+                       sentence=s_index)  # (explicit: "a pair of feet" is one person, as "a pair of scissors")
     if mention_kind == "people":
         # "a couple", "two couples", "the crowd": that many people
         count, explicit = lx.PEOPLE_GROUPS[surface] * (count or 1), True
@@ -1019,6 +1029,47 @@ def _content_after_of(doc: Doc, i: int, end: int) -> Token | None:
     while k + 1 < end and doc[k + 1].pos_ in NOUN_POS:  # "fruit salad": the last noun of the compound
         k += 1
     return doc[k] if k < end and doc[k].pos_ in NOUN_POS else None
+
+
+#: Words that name the owner of a part elsewhere in the sentence ("his hand", "she holds a cup in one hand").
+_OWNER_WORDS = frozenset({"he", "she", "his", "her", "hers", "him", "they", "their", "them", "i", "my", "you", "your",
+                          "we", "our"}) | lx.PERSON_PRONOUNS
+
+
+def _unowned_part(tok: Token) -> bool:
+    """Is the body part at ``tok`` what the sentence is about, with no owner anywhere in it: the subject or the
+    caption's head ("a hand holding a cup"), or what a pair or a close-up is of ("a pair of feet poke out"), and
+    no person or animal, no personal pronoun and no possessive in the description ("a man holding a phone in one
+    hand" is the man's hand)? A measure ("six feet tall", "two feet under") is never one."""
+    if any(c.dep_ == "poss" for c in tok.children) or tok.dep_ == "npadvmod":
+        return False
+    of = tok.head
+    about = tok.dep_ in ("nsubj", "nsubjpass", "ROOT") or (
+        tok.dep_ == "pobj" and of.lower_ == "of" and of.head.dep_ in ("nsubj", "nsubjpass", "ROOT")
+        and (lemma(of.head) in lx.GROUP_NOUNS or lemma(of.head) in lx.NON_ENTITY_NOUNS)
+    )
+    if not about:
+        return False
+    for t in tok.doc:  # the whole description: "A hand reaches for a donut. The man is hungry." is his
+        if t.i == tok.i:
+            continue
+        if t.lower_ in _OWNER_WORDS or lx.canonical_label(lemma(t)) in lx.ANIMATE_LABELS:
+            return False
+    return True
+
+
+def _part_of_undrawn_place(doc: Doc, i: int, end: int, surface: str) -> bool:
+    """ "The windows of the airport", "the door of a kitchen": a part of a place or a setting, which is not drawn
+    (:data:`~app.language.lexicon.PLACE_NOUNS`, a context or a backdrop), is drawn itself when the library has a
+    picture of it, where "the roof of a car" is drawn as the car."""
+    if surface not in lx.PART_NOUNS or not drawable(pictured_of(doc), lx.canonical_label(surface)):
+        return False
+    whole = _content_after_of(doc, i, end)
+    if whole is None:
+        return False
+    word = lemma(whole)
+    return word in lx.PLACE_NOUNS or word in lx.CONTEXT_NOUNS or word in lx.BACKDROP_NOUNS or (
+        word in lx.SETTING_OBJECTS)
 
 
 def _holds_contents(doc: Doc, i: int, end: int, surface: str) -> bool:
