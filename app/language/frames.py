@@ -268,9 +268,47 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         group = _conjoined(doc, agent, mentions, themes)
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
+    frames.extend(_held_side_frames(frames, state))
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
+
+
+#: Relations that say where beside another a thing is: what is in or on a small holder is beside what the holder
+#: is beside, and the other way round.
+_SIDE_RELATIONS = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.LEFT_OF, Relation.RIGHT_OF})
+#: Holders small enough that what is in or on them stands where they stand: containers, and the dishes food is on.
+_SMALL_HOLDERS = lx.HOLDING_LABELS | frozenset({"plate", "saucer", "platter", "dish", "cutting board"})
+
+
+def _held_side_frames(said: Sequence[RelationFrame], state: Discourse) -> list[RelationFrame]:
+    """ "A flower in a vase is next to a lamp": the vase is next to the lamp too; "a slice of cake on a plate next
+    to a spoon" (the plate next to the spoon): so is the cake. A thing in or on a small holder
+    (:data:`_SMALL_HOLDERS`: a vase, a bowl, a bag, a plate...) stands where the holder
+    stands, so a side relation of either is said of both, as a viewer of the drawing would say it. Not for a large
+    support ("a cat on a bed next to a lamp": the bed's far end may be anywhere), nor from a holder to the several
+    things it holds (they spread over it: "a bowl of bottles near a keyboard" need not put each bottle near it)."""
+    held_in: dict[str, set[str]] = {}  # holder -> things in or on it
+    for f in said:
+        if f.relation in (Relation.IN, Relation.ON) and len(f.themes) == 1 and (
+            state.by_id(f.theme).label in _SMALL_HOLDERS
+        ):
+            held_in.setdefault(f.theme, set()).add(f.agent)
+    related = {frozenset((f.agent, t)) for f in said for t in f.themes}
+    out: list[RelationFrame] = []
+    for f in said:
+        if f.relation not in _SIDE_RELATIONS or len(f.themes) != 1:
+            continue
+        partners = {h for h, things in held_in.items() if f.agent in things}  # the agent's holder
+        held = held_in.get(f.agent, set())
+        if len(held) == 1:  # what the agent holds, when it is one thing (several spread over the holder)
+            partners |= held
+        for other in sorted(partners):
+            if other == f.theme or frozenset((other, f.theme)) in related:
+                continue
+            related.add(frozenset((other, f.theme)))
+            out.append(_frame(state, other, f.relation, f.themes, None, f.sentence))
+    return out
 
 
 def _aimed_at(at: Token) -> bool:

@@ -133,3 +133,39 @@ def test_a_relation_a_setting_cannot_hold_keeps_the_thing():
     d = read("A bench in a park with a cat under it.")
     ids = {e.label: e.id for e in d.entities}
     assert (ids["cat"], "under", (ids["bench"],)) in {(f.agent, f.relation.value, f.themes) for f in d.frames}
+
+
+# --- a side relation of a thing in or on a small holder is the holder's too, and the other way round -------------
+def _ids(d):
+    return {e.label: e.id for e in d.entities}
+
+
+@pytest.mark.parametrize(
+    ("text", "holder", "held", "relation", "other"),
+    [
+        ("A candle in a jar stands next to a clock.", "jar", "candle", "next_to", "clock"),  # held -> holder
+        ("A sandwich on a plate to the left of a cup.", "plate", "sandwich", "left_of", "cup"),
+        ("A basket holding a kitten is near a lamp.", "basket", "cat", "near", "lamp"),  # holder -> the one held
+    ],
+)
+def test_a_side_relation_of_a_held_thing_is_its_holders_too(text, holder, held, relation, other):
+    d = read(text)
+    ids = _ids(d)
+    got = {(f.agent, f.relation.value, f.themes) for f in d.frames}
+    assert (ids[holder], relation, (ids[other],)) in got
+    assert (ids[held], relation, (ids[other],)) in got
+
+
+def test_a_large_support_does_not_pass_its_side_relations_on():
+    # the dog is next to the lamp; the bed it lies on need not be
+    d = read("A dog lies on a bed next to a lamp.")
+    ids = _ids(d)
+    assert not any(f.agent == ids["bed"] and ids["lamp"] in f.themes for f in d.frames)
+
+
+def test_several_things_in_a_holder_do_not_each_take_the_holders_side_relation():
+    d = read("A box holding three apples next to a sofa.")
+    ids = {e.id for e in d.entities if e.label == "apple"}
+    assert len(ids) == 3
+    sofa = _ids(d)["sofa"]
+    assert not any(f.agent in ids and f.themes == (sofa,) for f in d.frames)
