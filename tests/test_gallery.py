@@ -1,4 +1,4 @@
-"""Thirty-two varied descriptions (ordinary, odd, crowded, with counts), end to end: the composed scene must
+"""Thirty-four varied descriptions (ordinary, odd, crowded, with counts), end to end: the composed scene must
 show what the sentence says.
 
 For each description: every relation is satisfied by the layout, every object is visible in the scene's
@@ -66,6 +66,9 @@ GALLERY: list[tuple[str, str | None, list[tuple[str, str]]]] = [
     ("A traffic light stands next to a bus on the street.", "road", [("bus", "traffic light")]),
     ("Four apples and a banana are on the table.", "indoor", [("table", "apple")]),
     ("A kite flies above a girl on the beach.", "sea shore", []),
+    # a hand with no owner named is a person; what is in a vase is beside what the vase is beside
+    ("A hand holds a cup next to a laptop.", None, []),
+    ("A flower in a vase stands to the left of a clock.", None, [("vase", "flower")]),
 ]
 
 #: Counts the sentence states: (description, {label: count}).
