@@ -1040,8 +1040,9 @@ def _unowned_part(tok: Token) -> bool:
     """Is the body part at ``tok`` what the sentence is about, with no owner anywhere in it: the subject or the
     caption's head ("a hand holding a cup"), or what a pair or a close-up is of ("a pair of feet poke out"), and
     no person or animal, no personal pronoun and no possessive in the description ("a man holding a phone in one
-    hand" is the man's hand)? A measure ("six feet tall", "two feet under") is never one."""
-    if any(c.dep_ == "poss" for c in tok.children) or tok.dep_ == "npadvmod":
+    hand" is the man's hand)? A measure ("six feet tall", "two feet under") is never one, nor a part a noun before
+    it owns ("the clock hands", "table legs")."""
+    if any(c.dep_ in ("poss", "compound") for c in tok.children) or tok.dep_ == "npadvmod":
         return False
     of = tok.head
     about = tok.dep_ in ("nsubj", "nsubjpass", "ROOT") or (

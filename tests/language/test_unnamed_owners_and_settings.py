@@ -67,6 +67,13 @@ def test_a_body_part_whose_owner_is_named_or_which_is_a_measure_adds_no_person(t
     assert labels(text) == want
 
 
+@pytest.mark.parametrize("text", ["Clock hands show noon on a tower.", "Table legs are next to a dog.",
+                                  "The statue arms point to a tree."])
+def test_a_part_a_noun_before_it_owns_adds_no_person(text):
+    # a clock's hands, a table's legs: the compound names the owner
+    assert "person" not in labels(text)
+
+
 # --- a part of a place that is not drawn: the part ---------------------------------------------------------------
 @pytest.mark.parametrize(
     ("text", "part"),
