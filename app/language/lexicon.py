@@ -786,6 +786,13 @@ GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
                            "decor"), None),
 }
 
+#: Class words whose members are food ("seafood", "a meal", "fruit"): a member drawn for one is a portion of food,
+#: not the live animal (an octopus drawn for "a tray of seafood" is dish-sized, not 0.6 m across).
+FOOD_CLASS_WORDS: frozenset[str] = frozenset(
+    word for word, kinds in GENERIC_NOUNS.items()
+    if kinds is not None and kinds <= _FOOD | _SEAFOOD | _FRUIT | _VEGETABLE
+)
+
 #: Class words that are mass nouns: bare, with no article, they stand for several things ("with furniture", "a meal
 #: of seafood"); with "a" they are one.
 MASS_CLASS_WORDS: frozenset[str] = frozenset(_words(

@@ -83,6 +83,10 @@ LABEL_GROUP: dict[str, str] = {
 #: Sky objects: stay in the upper part of the canvas, no ground line.
 SKY_LABELS: frozenset[str] = frozenset(k for k, g in LABEL_GROUP.items() if g == "sky")
 
+#: Largest side (metres) of a portion of food on a dish or a tray: what a member drawn for a class word of food
+#: ("seafood": fish, crab, octopus) is drawn at, however large the animal (app.layout.sizing.entity_size_m).
+PORTION_MAX_M = 0.3
+
 #: Typical (width, height) in metres, side view, for kinds the clipart lacks (see module docstring).
 REAL_SIZES_M: dict[str, tuple[float, float]] = {
     "person": (0.5, 1.7), "man": (0.5, 1.78), "woman": (0.45, 1.65), "baby": (0.35, 0.7),
@@ -206,6 +210,7 @@ SUPPORT_DEPTH: dict[str, float] = {
     "couch": 0.45, "chair": 0.45, "bench": 0.4, "horse": 0.2, "zebra": 0.2, "donkey": 0.2, "camel": 0.15,
     "elephant": 0.12, "cow": 0.18, "bicycle": 0.15, "motorcycle": 0.3, "scooter": 0.35, "car": 0.02,
     "boat": 0.3, "tractor": 0.2, "sandbox": 0.3, "swing": 0.6, "spring rider": 0.3,
+    "tray": 0.4,  # the library's tray is drawn from above the front: its floor is the middle of the picture
 }  # fmt: skip
 #: Themes a person rides astride ("a man riding a bicycle", "a man on a horse"): the rider's hips are at the
 #: support line and the legs hang down over the theme.

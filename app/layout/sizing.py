@@ -20,9 +20,10 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from app.language.lexicon import FOOD_CLASS_WORDS
 from app.language.model import Entity, Relation
 from app.layout.drm import Constraint
-from app.layout.kinds import ROOM_BENEATH, SIZE_WORDS, SUPPORT_DEPTH
+from app.layout.kinds import PORTION_MAX_M, ROOM_BENEATH, SIZE_WORDS, SUPPORT_DEPTH
 from app.layout.priors import BOX_BACKOFF_WEIGHT, SpatialPriors, box_target
 from app.layout.relation_groups import OVERLAPPING
 
@@ -58,6 +59,24 @@ def size_factor(properties: Sequence[str], factors: Mapping[str, float] = SIZE_W
     for p in properties:
         f *= factors.get(p.lower(), 1.0)
     return f
+
+
+def as_food(entity: Entity) -> bool:
+    """Is ``entity`` drawn for a class word of food ("seafood", "a meal", "fruits": its text is that word)?"""
+    words = entity.text.lower().split()
+    last = words[-1] if words else ""
+    return last in FOOD_CLASS_WORDS or last.removesuffix("s") in FOOD_CLASS_WORDS
+
+
+def entity_size_m(entity: Entity, priors: SpatialPriors, real: bool) -> tuple[float, float]:
+    """(w, h) in metres of a ground object as drawn (its picture's aspect): its kind's typical size, and for a
+    member drawn for a class word of food a portion at most :data:`~app.layout.kinds.PORTION_MAX_M` across (the
+    octopus of "a tray of seafood" is food on the tray, not the 0.6 m animal)."""
+    w, h = priors.drawn_size(entity.label, priors.size_m(entity.label, real))
+    if as_food(entity) and max(w, h) > PORTION_MAX_M:
+        f = PORTION_MAX_M / max(w, h)
+        w, h = w * f, h * f
+    return w, h
 
 
 def _chain(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constraint], axis: int,
@@ -155,7 +174,7 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
     entity_label = {e.id: e.label for e in entities}
     ground = [e for e in entities if not priors.is_sky(e.label)]
     real = not all(priors.learned_size(e.label) for e in ground)  # one scale of metres for all (see size_m)
-    metres_raw = {e.id: priors.drawn_size(e.label, priors.size_m(e.label, real)) for e in ground}
+    metres_raw = {e.id: entity_size_m(e, priors, real) for e in ground}
     sizes: dict[str, tuple[float, float]] = {}
     if metres_raw:
         def smallest(sz: dict[str, tuple[float, float]]) -> float:  # geometric mean: a bottle may be thin
@@ -271,7 +290,7 @@ def size_beside(entity: Entity, theme_label: str, theme_box: tuple[float, float,
     real = not (priors.learned_size(theme_label) and priors.learned_size(entity.label))
     tm = priors.drawn_size(theme_label, priors.size_m(theme_label, real))
     s = theme_box[3] / tm[1] if not priors.is_sky(theme_label) else MAX_GROUND_HEIGHT / 1.7
-    em = priors.drawn_size(entity.label, priors.size_m(entity.label, real))
+    em = entity_size_m(entity, priors, real)
     f = size_factor(entity.properties)
     w, h = em[0] * s * f, em[1] * s * f
     shrink = min(1.0, 0.95 * aspect / w, 0.95 / h)

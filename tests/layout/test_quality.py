@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from app.language.model import Relation, RelationFrame
+from app.language.model import Description, Entity, Relation, RelationFrame
 from app.layout import plan_layout
 from app.layout.context import infer_context
 from app.layout.ground import ground_band, support_target
@@ -170,3 +170,28 @@ def test_frames_unchanged_types() -> None:
     lay = plan_layout(d, seed=0)
     boy, horse = lay.object("a"), lay.object("b")
     assert _foot(boy.box) < horse.centre[1]  # standing on its back, not astride
+
+
+def _on_a_tray(octopus_text: str):
+    ents = (Entity("tray", "tray", "a tray"), Entity("fish", "fish", "seafood"),
+            Entity("octopus", "octopus", octopus_text))
+    frames = (RelationFrame("fish", Relation.ON, ("tray",)), RelationFrame("octopus", Relation.ON, ("tray",)))
+    return plan_layout(Description(text="t", entities=ents, frames=frames, context=None, sentences=()), seed=0)
+
+
+def test_a_member_drawn_for_a_food_word_is_a_portion_not_the_animal() -> None:
+    # "a tray of seafood": the octopus is food on the tray, at most a portion across (not the 0.6 m animal, which
+    # scaled the tray up to carry it); "an octopus on a tray" is the animal
+    food, animal = _on_a_tray("seafood"), _on_a_tray("an octopus")
+    assert all(r.satisfied for r in food.relations)
+    octo, fish, tray = (food.object(k).box for k in ("octopus", "fish", "tray"))
+    assert octo[2] * octo[3] < 2.0 * fish[2] * fish[3]  # a portion, about the fish's size
+    assert octo[2] < 0.5 * tray[2]
+    a_octo, a_tray = animal.object("octopus").box, animal.object("tray").box
+    assert octo[2] / tray[2] < a_octo[2] / a_tray[2]
+
+
+def test_a_portion_rests_on_the_trays_floor() -> None:
+    lay = _on_a_tray("seafood")
+    tray = lay.object("tray").box
+    assert abs(_foot(lay.object("fish").box) - (tray[1] + SUPPORT_DEPTH["tray"] * tray[3])) < 0.03
