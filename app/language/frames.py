@@ -16,7 +16,7 @@ Each agent x theme pair gives one (Agent, Agent property, Verb, Relation, Theme,
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from app.language import lexicon as lx
 from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
@@ -193,6 +193,21 @@ def _with_clause(
     return None
 
 
+def _with_setting(doc: Doc, sent: Span, match: PhraseMatch, mentions: Sequence[Mention]) -> bool:
+    """Does the "X with Y <relation> it" before ``match`` hang on an outdoor setting ("a sign next to a street with
+    a car driving over it": over the street)? Then "it" is the setting, and the relation gives no frame. Only for
+    what a setting's ground holds (on, in, over it: "a bench in a park with a dog under it" is under the bench), and
+    not a room: "a table in a kitchen with a cat on it" is on the table (nothing is on a kitchen)."""
+    if match.relation not in (Relation.ON, Relation.IN, Relation.ABOVE):
+        return False
+    for k in range(match.start - 1, sent.start, -1):
+        if doc[k].lower_ == "with":
+            head = doc[k].head
+            owner = mention_at(mentions, head.i) if head.i < k else None
+            return owner is not None and owner.kind in ("context", "backdrop") and owner.label not in lx.SETTING_OBJECTS
+    return False
+
+
 def _entities_for(m: Mention) -> list[str]:
     return list(m.entity_ids)
 
@@ -232,6 +247,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         elif themes:
             agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {t.head for t in themes})
             if len(themes) == 1 and themes[0].kind == "pronoun":
+                if _with_setting(doc, sent, match, mentions):
+                    continue  # "a boat on a lake with a duck swimming in it": in the lake, the setting
                 pair = _with_clause(doc, sent, match, mentions, pronoun_theme=True)
                 if pair is not None:  # "a toy horse with a teddy bear on top of it": "it" is the horse
                     agent, themes = pair[0], [pair[1]]
@@ -251,9 +268,47 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         group = _conjoined(doc, agent, mentions, themes)
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
+    frames.extend(_held_side_frames(frames, state))
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
+
+
+#: Relations that say where beside another a thing is: what is in or on a small holder is beside what the holder
+#: is beside, and the other way round.
+_SIDE_RELATIONS = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.LEFT_OF, Relation.RIGHT_OF})
+#: Holders small enough that what is in or on them stands where they stand: containers, and the dishes food is on.
+_SMALL_HOLDERS = lx.HOLDING_LABELS | frozenset({"plate", "saucer", "platter", "dish", "cutting board"})
+
+
+def _held_side_frames(said: Sequence[RelationFrame], state: Discourse) -> list[RelationFrame]:
+    """ "A flower in a vase is next to a lamp": the vase is next to the lamp too; "a slice of cake on a plate next
+    to a spoon" (the plate next to the spoon): so is the cake. A thing in or on a small holder
+    (:data:`_SMALL_HOLDERS`: a vase, a bowl, a bag, a plate...) stands where the holder
+    stands, so a side relation of either is said of both, as a viewer of the drawing would say it. Not for a large
+    support ("a cat on a bed next to a lamp": the bed's far end may be anywhere), nor from a holder to the several
+    things it holds (they spread over it: "a bowl of bottles near a keyboard" need not put each bottle near it)."""
+    held_in: dict[str, set[str]] = {}  # holder -> things in or on it
+    for f in said:
+        if f.relation in (Relation.IN, Relation.ON) and len(f.themes) == 1 and (
+            state.by_id(f.theme).label in _SMALL_HOLDERS
+        ):
+            held_in.setdefault(f.theme, set()).add(f.agent)
+    related = {frozenset((f.agent, t)) for f in said for t in f.themes}
+    out: list[RelationFrame] = []
+    for f in said:
+        if f.relation not in _SIDE_RELATIONS or len(f.themes) != 1:
+            continue
+        partners = {h for h, things in held_in.items() if f.agent in things}  # the agent's holder
+        held = held_in.get(f.agent, set())
+        if len(held) == 1:  # what the agent holds, when it is one thing (several spread over the holder)
+            partners |= held
+        for other in sorted(partners):
+            if other == f.theme or frozenset((other, f.theme)) in related:
+                continue
+            related.add(frozenset((other, f.theme)))
+            out.append(_frame(state, other, f.relation, f.themes, None, f.sentence))
+    return out
 
 
 def _aimed_at(at: Token) -> bool:
@@ -311,8 +366,12 @@ def _companion_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: 
             continue
         obj = next((c for c in tok.children if c.dep_ == "pobj"), None)
         companion = mention_at(mentions, obj.i) if obj is not None else None
-        owner = _with_owner(tok, mentions)
-        if companion is None or owner is None or companion is owner:
+        if companion is None or not _animate(companion, state):
+            continue
+        # an animal or a person is with another, not with a thing: "a zebra next to trees with a giraffe" is the
+        # zebra's giraffe, though the parse hangs "with" on the trees
+        owner = _with_owner(tok, mentions, lambda m: _animate(m, state))
+        if owner is None or companion is owner:
             continue
         if not (_animate(companion, state) and _animate(owner, state)):
             continue
@@ -321,19 +380,27 @@ def _companion_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: 
     return out
 
 
-def _with_owner(with_tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+def _with_owner(with_tok: Token, mentions: Sequence[Mention], can_own: Callable[[Mention], bool]) -> Mention | None:
     """Whose "with" it is: the noun it hangs on, or the subject of the verb it hangs on ("a horse grazing ...
-    with a foal")."""
+    with a foal"); a noun whose mention ``can_own`` refuses is passed over as a setting is ("a zebra next to
+    trees with a giraffe": the zebra)."""
     head = with_tok.head
     for _ in range(3):
         if not (head.i < with_tok.i and head.pos_ in NOUN_POS):
             break
         m = mention_at(mentions, head.i)
-        if m is not None and m.kind == "object":
+        if m is None and head.lower_.endswith("ing"):
+            # "a zebra grazing ... with a giraffe" parsed as one noun "zebra grazing": the verb's subject is the
+            # compound before it
+            m = next((found for c in head.children if c.dep_ == "compound"
+                      and (found := mention_at(mentions, c.i)) is not None), None)
+        if m is not None and m.kind == "object" and can_own(m):
             return m
         if head.dep_ != "pobj":
             return None
         head = head.head.head  # "resting in a meadow with a calf": a setting's "with" is the one resting there
+        while head.pos_ in ("ADV", "ADP") and head.dep_ in ("advmod", "prep") and head.head is not head:
+            head = head.head  # "next to trees": up from "next" to the verb it says where
     if head.pos_ not in ("VERB", "AUX"):
         return None
     subj, _ = _subject_of(head, mentions)

@@ -26,7 +26,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from app.language import lexicon as lx
-from app.language.members import pictured_labels
+from app.language.members import drawable, pictured_of
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
 from app.language.text import read_digits
 
@@ -171,7 +171,7 @@ def _nounish(tok: Token) -> bool:
         return True  # "two Canadian geese swim": an irregular plural of an object, whatever its tag
     if tok.is_sent_start and tok.tag_ == "VB" and tok.is_title and tok.i + 1 < len(tok.doc) and (
         tok.doc[tok.i + 1].lower_ in ("with", "of")
-        or tok.doc[tok.i + 1].pos_ == "ADP" and _known(split_compound(lem))
+        or tok.doc[tok.i + 1].pos_ == "ADP" and _known(split_compound(lem, pictured_of(tok.doc)))
     ):
         # "Sign with the number eighty", "Clockpost on the sidewalk": a caption's first noun, not a command
         return True
@@ -606,28 +606,29 @@ def repaired_spelling(word: str) -> str:
     return found.pop() if len(found) == 1 else word
 
 
-def split_compound(word: str) -> str:
+def split_compound(word: str, pictured: frozenset[str]) -> str:
     """A closed compound no table knows read by its parts, as an English compound is read: by its last part when
     that is an object ("a teacup" is a cup, "a firetruck" a truck), by its first when the last is a support the
-    library has no picture of ("a clockpost": a clock on a post). Only for a word of six letters or more, both parts
-    three or more, the word itself without a picture, and not one of :data:`~app.language.lexicon.NOT_SPLIT`
-    ("a seahorse" is no horse). The entity keeps the text as written, so the reading shows in the record."""
+    library has no picture of ("a clockpost": a clock on a post). ``pictured``: the labels the library has a picture
+    of. Only for a word of six letters or more, both parts three or more, the word itself without a picture, and
+    not one of :data:`~app.language.lexicon.NOT_SPLIT` ("a seahorse" is no horse). The entity keeps the text as
+    written, so the reading shows in the record."""
     if len(word) < 6 or not word.isalpha() or _known(word) or word in lx.NOT_SPLIT or (
-        word in pictured_labels() or lx.not_drawn_why(word) is not None or _one_slip_from_a_picture(word)
+        word in pictured or lx.not_drawn_why(word) is not None or _one_slip_from_a_picture(word, pictured)
     ):
         return word  # ("pinapple" is a pineapple mistyped, not an apple)
     for cut in range(3, len(word) - 2):
         first, last = word[:cut], word[cut:]
         if _known(last) and lx.not_drawn_why(first) is None:
             return lx.canonical_label(last)
-        if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured_labels():
+        if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured:
             return lx.canonical_label(first)
     return word
 
 
-def _one_slip_from_a_picture(word: str) -> bool:
+def _one_slip_from_a_picture(word: str, pictured: frozenset[str]) -> bool:
     """Is ``word`` one letter too few, too many or two letters swapped from a one-word label with a picture?"""
-    for label in pictured_labels():
+    for label in pictured:
         if " " in label or abs(len(label) - len(word)) > 1:
             continue
         if len(label) == len(word) + 1 and any(label[:i] + label[i + 1 :] == word for i in range(len(label))):
@@ -692,6 +693,7 @@ def _multiword_at(doc: Doc, i: int, end: int) -> bool:
 def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, one_label: str) -> Mention | None:
     tok = doc[head]
     young_of: str | None = None
+    body_owner = False
     if one_label:
         label, name_start = one_label, head
         mention_kind = "object"
@@ -700,7 +702,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if mw is not None:
             name_start, surface = mw
         else:
-            name_start, surface = head, split_compound(repaired_spelling(repaired_plural(lemma(tok))))
+            name_start, surface = head, split_compound(repaired_spelling(repaired_plural(lemma(tok))), pictured_of(doc))
             surface = _repaired_in_context(doc, head, sent, surface)
         if tok.lower_ in lx.PERSON_PRONOUNS and _owner_only(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.OWNER, s_index)
@@ -731,6 +733,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
             return None  # drawn with the person who wears it
         of_follows = _followed_by_of(doc, head, sent.end)
+        if surface in lx.HUMAN_BODY_PARTS and not of_follows and _unowned_part(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART_OWNER, s_index)
+            surface, body_owner = "person", True  # one person, however many hands or feet
         why = lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
         if surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
@@ -738,7 +743,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             mention_kind = "backdrop"
         elif surface in lx.NON_ENTITY_NOUNS or (
             surface in lx.GROUP_NOUNS or surface in lx.PART_NOUNS or surface in lx.BACKDROP_NOUNS
-        ) and of_follows and not _holds_contents(doc, head, sent.end, surface):
+        ) and of_follows and not _holds_contents(doc, head, sent.end, surface) and not _part_of_undrawn_place(
+            doc, head, sent.end, surface
+        ):
             if surface in lx.PICTURE_NOUNS:
                 note_not_drawn(doc, head, lx.NotDrawnKind.PICTURE, s_index)
             return None
@@ -873,7 +880,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         props = [p for p in props if p not in lx.PACKED_IN]
     if not one_label and mention_kind in ("object", "generic") and (
         surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
-        or mention_kind == "generic" or (surface in lx.SUPPORT_NOUNS and surface not in pictured_labels()
+        or mention_kind == "generic" or (surface in lx.SUPPORT_NOUNS and surface not in pictured_of(doc)
                                          and not _holds_what_is_named(sent, compounds, head))
     ):
         # "a toilet seat", "a couch cushion", "a cats tail": the part names its whole; "horse figurines" are
@@ -895,6 +902,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         elif surface in lx.BODY_PARTS:
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
+    if body_owner:
+        return Mention(start, head + 1, head, "object", label="person", text=doc[start : head + 1].text,
+                       properties=props, count=1, explicit_count=True, plural=False, definite=False,
+                       sentence=s_index)  # (explicit: "a pair of feet" is one person, as "a pair of scissors")
     if mention_kind == "people":
         # "a couple", "two couples", "the crowd": that many people
         count, explicit = lx.PEOPLE_GROUPS[surface] * (count or 1), True
@@ -1018,6 +1029,48 @@ def _content_after_of(doc: Doc, i: int, end: int) -> Token | None:
     while k + 1 < end and doc[k + 1].pos_ in NOUN_POS:  # "fruit salad": the last noun of the compound
         k += 1
     return doc[k] if k < end and doc[k].pos_ in NOUN_POS else None
+
+
+#: Words that name the owner of a part elsewhere in the sentence ("his hand", "she holds a cup in one hand").
+_OWNER_WORDS = frozenset({"he", "she", "his", "her", "hers", "him", "they", "their", "them", "i", "my", "you", "your",
+                          "we", "our"}) | lx.PERSON_PRONOUNS
+
+
+def _unowned_part(tok: Token) -> bool:
+    """Is the body part at ``tok`` what the sentence is about, with no owner anywhere in it: the subject or the
+    caption's head ("a hand holding a cup"), or what a pair or a close-up is of ("a pair of feet poke out"), and
+    no person or animal, no personal pronoun and no possessive in the description ("a man holding a phone in one
+    hand" is the man's hand)? A measure ("six feet tall", "two feet under") is never one, nor a part a noun before
+    it owns ("the clock hands", "table legs")."""
+    if any(c.dep_ in ("poss", "compound") for c in tok.children) or tok.dep_ == "npadvmod":
+        return False
+    of = tok.head
+    about = tok.dep_ in ("nsubj", "nsubjpass", "ROOT") or (
+        tok.dep_ == "pobj" and of.lower_ == "of" and of.head.dep_ in ("nsubj", "nsubjpass", "ROOT")
+        and (lemma(of.head) in lx.GROUP_NOUNS or lemma(of.head) in lx.NON_ENTITY_NOUNS)
+    )
+    if not about:
+        return False
+    for t in tok.doc:  # the whole description: "A hand reaches for a donut. The man is hungry." is his
+        if t.i == tok.i:
+            continue
+        if t.lower_ in _OWNER_WORDS or lx.canonical_label(lemma(t)) in lx.ANIMATE_LABELS:
+            return False
+    return True
+
+
+def _part_of_undrawn_place(doc: Doc, i: int, end: int, surface: str) -> bool:
+    """ "The windows of the airport", "the door of a kitchen": a part of a place or a setting, which is not drawn
+    (:data:`~app.language.lexicon.PLACE_NOUNS`, a context or a backdrop), is drawn itself when the library has a
+    picture of it, where "the roof of a car" is drawn as the car."""
+    if surface not in lx.PART_NOUNS or not drawable(pictured_of(doc), lx.canonical_label(surface)):
+        return False
+    whole = _content_after_of(doc, i, end)
+    if whole is None:
+        return False
+    word = lemma(whole)
+    return word in lx.PLACE_NOUNS or word in lx.CONTEXT_NOUNS or word in lx.BACKDROP_NOUNS or (
+        word in lx.SETTING_OBJECTS)
 
 
 def _holds_contents(doc: Doc, i: int, end: int, surface: str) -> bool:
