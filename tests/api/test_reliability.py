@@ -51,12 +51,17 @@ def test_concurrent_edits_with_failing_clients_never_mix_up_revisions(tmp_path):
             sid = client.post("/api/scenes", json={"text": "a dog"}).json()["id"]
         statuses: list[int] = []
         lock = threading.Lock()
-        stop = time.monotonic() + 4
+        start = time.monotonic()
+
+        def going() -> bool:
+            """4 s of traffic, longer on a loaded machine until more than 20 edits are stored (at most 60 s)."""
+            now = time.monotonic() - start
+            return now < 4 or (statuses.count(201) <= 20 and now < 60)
 
         def editor(i: int) -> None:
             with httpx.Client(base_url=url, timeout=60) as c:
                 k = 0
-                while time.monotonic() < stop:
+                while going():
                     k += 1
                     if k % 4 == 0:
                         resp = c.post(f"/api/scenes/{sid}/undo")
@@ -68,7 +73,7 @@ def test_concurrent_edits_with_failing_clients_never_mix_up_revisions(tmp_path):
 
         def failing() -> None:
             with httpx.Client(base_url=url, timeout=60) as c:
-                while time.monotonic() < stop:
+                while going():
                     c.post("/api/scenes", json={"text": "nothing here"})
                     c.post("/api/scenes?wait=false", json={"text": "nothing at all"})
 

@@ -256,7 +256,8 @@ def test_idle_sessions_are_closed_and_their_runs_survive_a_restart(make_client, 
 
 
 def test_a_stopped_runner_ends_its_command_at_the_next_event():
-    """At shutdown the service stops each runner: the castle (about 7 s of wall time) ends within a second."""
+    """At shutdown the service stops each runner: the castle (about 7 s of wall time) ends at its next DES event
+    (counted, not timed: on a loaded machine an event can take a second)."""
     from app.api.workcell_runner import SessionRunner, Stopped
 
     runner = SessionRunner("castle", 0)
@@ -279,10 +280,11 @@ def test_a_stopped_runner_ends_its_command_at_the_next_event():
     deadline = time.monotonic() + 30
     while events.count("des") < 3 and time.monotonic() < deadline:
         time.sleep(0.02)
-    t0 = time.monotonic()
+    published = events.count("des")
     runner.stop()
-    worker.join(timeout=10)
-    assert not worker.is_alive() and time.monotonic() - t0 < 1.0
+    worker.join(timeout=30)
+    assert not worker.is_alive()
+    assert events.count("des") - published <= 1  # the one in flight at most
     assert len(outcome) == 1 and isinstance(outcome[0], Stopped)
     runner.close()
 

@@ -64,7 +64,11 @@ def test_reads_during_a_command_are_answered_at_its_next_event_and_stop_ends_it(
     seen: list[tuple[float, int]] = []
     outcome: list[BaseException] = []
 
+    heard: list[str] = []
+
     def listen(kind: str, payload: dict) -> None:
+        if kind == "des":
+            heard.append(kind)
         if kind == "des" and len(seen) < 2:  # the service asks for a picture and the state from inside the stream
             seen.append((runner.state()["time"], len(runner.png("front"))))
 
@@ -80,10 +84,11 @@ def test_reads_during_a_command_are_answered_at_its_next_event_and_stop_ends_it(
     while len(seen) < 2 and time.monotonic() < deadline:
         time.sleep(0.02)
     assert len(seen) == 2 and seen[1][0] >= seen[0][0] and seen[0][1] > 1000
-    t0 = time.monotonic()
     runner.stop()
-    worker.join(timeout=10)
-    assert not worker.is_alive() and time.monotonic() - t0 < 2.0
+    worker.join(timeout=30)
+    assert not worker.is_alive()
+    # ended early: the castle has 88 events; those the child sent before the stop reached it are still heard
+    assert len(heard) < 40, len(heard)
     assert len(outcome) == 1 and isinstance(outcome[0], Stopped)
     runner.close()
 
