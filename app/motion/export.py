@@ -196,8 +196,8 @@ def trajectory_to_json(traj: Trajectory) -> dict:
         "paper": {"origin": [round(v * 1000.0, 4) for v in c.paper_origin_m], "size": list(c.paper_size_mm),
                   "x_axis": [1.0, 0.0, 0.0], "y_axis": [0.0, -1.0, 0.0]},
         "speeds": {"draw_mm_s": c.draw_speed_mm_s, "travel_mm_s": c.travel_speed_mm_s,
-                   "pen_mm_s": c.pen_speed_mm_s, "accel_mm_s2": c.accel_mm_s2,
-                   "joint_deg_s": list(c.joint_speed_deg_s)},
+                   "pen_mm_s": c.pen_speed_mm_s, "joint_deg_s": list(c.joint_speed_deg_s),
+                   "joint_accel_deg_s2": list(c.joint_accel_deg_s2)},
         "duration_s": round(traj.duration_s, 4),
         "waypoints": [{"t": t[i], "q": q[i], "tcp": tcp[i], "pen": pens[i]} for i in range(len(t))],
     }

@@ -12,11 +12,9 @@ lies on the plane z = ``paper_origin_m[2]``; drawing x (mm, right) runs along ba
 page) along base -y, so a drawing seen from above reads the right way round with base x to the right. The pen
 points straight down (tool0 z = -base z); tool0 x = -base x.
 
-Time parameterisation (assumptions, documented in docs/motion.md): the pen tip moves along straight segments
-between waypoints at a nominal speed (drawing, travel, pen up/down), limited per segment so that no joint exceeds
-its speed limit (linear joint interpolation over short segments); the tip accelerates at most
-``accel_mm_s2`` (assumed 2 m/s^2; the URDF has no acceleration limits), stops where the pen goes up or down, and
-slows at corners as a GRBL-style junction-deviation planner does.
+Timing: time-optimal along the planned joint path (TOPP-RA, :mod:`app.motion.timing`) under the per-joint
+velocity limits of the URDF, the per-joint acceleration limits :data:`JOINT_ACCEL_DEG_S2` and pen-tip speed caps
+(pen down, vertical pen moves, pen-up travel); the arm is at rest where the pen meets or leaves the paper.
 """
 
 from __future__ import annotations
@@ -32,11 +30,18 @@ import numpy as np
 
 from app.errors import SketchbotInputError
 from app.motion.model import Drawing
+from app.motion.timing import TimingLimits, time_optimal, time_parts
 
 URDF_PATH = Path(__file__).with_name("data") / "irb120_3_58.urdf"
 ROBOT_NAME = "ABB IRB 120-3/0.58"
 JOINT_SPEED_DEG_S = (250.0, 250.0, 250.0, 320.0, 320.0, 420.0)
 AXIS5_LIMIT_DEG = 115.0  # ABB's product specification (the URDF says 120)
+# Joint acceleration limits (deg/s^2), the one place they are set. ABB's product data for the IRB 120 gives the
+# axis speeds (the URDF's velocities above) but no joint accelerations, and the URDF has none, so these are
+# assumed: each axis reaches its rated speed from rest in 0.25 s (rated speed / 0.25 s). They are meant to be
+# conservative (the controller's own dynamic model allows more with a 0.3 kg pen); replace them with measured
+# values for a real cell.
+JOINT_ACCEL_DEG_S2 = tuple(v / 0.25 for v in JOINT_SPEED_DEG_S)
 
 
 @dataclass(frozen=True)
@@ -112,25 +117,34 @@ class RobotConfig:
     tool_mass_kg: float = 0.3
     tool_cog_mm: tuple[float, float, float] = (0.0, 0.0, 60.0)
     pen_up_mm: float = 10.0  # pen-up height above the paper
-    draw_speed_mm_s: float = 100.0
-    travel_speed_mm_s: float = 250.0
-    pen_speed_mm_s: float = 50.0  # vertical pen up / down moves
-    accel_mm_s2: float = 2000.0  # assumed TCP acceleration limit
-    junction_deviation_mm: float = 0.05
+    draw_speed_mm_s: float = 100.0  # pen-down pen-tip speed cap, for the ink (a felt pen lays a line at ~100 mm/s)
+    travel_speed_mm_s: float = 1000.0  # pen-up travel cap; short hops are bound by the joints long before it
+    pen_speed_mm_s: float = 100.0  # vertical pen up / down moves (the pen is at rest where it touches the paper)
+    corner_stop_deg: float = 30.0  # the arm stops at sharper corners of a stroke (keeps the pen on the polyline)
     max_segment_mm: float = 5.0  # longer moves are subdivided (joint interpolation stays near the line)
     home_deg: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 90.0, 0.0)
     axis5_limit_deg: float = AXIS5_LIMIT_DEG
     joint_speed_deg_s: tuple[float, ...] = JOINT_SPEED_DEG_S
+    joint_accel_deg_s2: tuple[float, ...] = JOINT_ACCEL_DEG_S2
     urdf_path: str = str(URDF_PATH)
 
     def validate(self) -> None:
         for name in ("tool_length_mm", "pen_up_mm", "draw_speed_mm_s", "travel_speed_mm_s", "pen_speed_mm_s",
-                     "accel_mm_s2", "max_segment_mm", "tool_mass_kg"):
+                     "corner_stop_deg", "max_segment_mm", "tool_mass_kg"):
             v = getattr(self, name)
             if not (isinstance(v, int | float) and v > 0 and math.isfinite(v)):
                 raise SketchbotInputError(f"robot setting {name} must be a positive number, got {v!r}")
-        if len(self.home_deg) != 6 or len(self.joint_speed_deg_s) != 6:
-            raise SketchbotInputError("home_deg and joint_speed_deg_s need 6 values")
+        if len(self.home_deg) != 6 or len(self.joint_speed_deg_s) != 6 or len(self.joint_accel_deg_s2) != 6:
+            raise SketchbotInputError("home_deg, joint_speed_deg_s and joint_accel_deg_s2 need 6 values")
+        for name in ("joint_speed_deg_s", "joint_accel_deg_s2"):
+            if not all(isinstance(v, int | float) and v > 0 and math.isfinite(v) for v in getattr(self, name)):
+                raise SketchbotInputError(f"robot setting {name} must be 6 positive numbers")
+
+    def timing_limits(self) -> TimingLimits:
+        return TimingLimits(joint_speed_rad_s=np.radians(np.asarray(self.joint_speed_deg_s, float)),
+                            joint_accel_rad_s2=np.radians(np.asarray(self.joint_accel_deg_s2, float)),
+                            draw_speed_mm_s=self.draw_speed_mm_s, pen_speed_mm_s=self.pen_speed_mm_s,
+                            travel_speed_mm_s=self.travel_speed_mm_s, corner_stop_deg=self.corner_stop_deg)
 
 
 @dataclass
@@ -163,6 +177,8 @@ class Trajectory:
             "duration_s": round(self.duration_s, 3),
             "pen_down_s": round(float(dt[down].sum()), 3),
             "pen_up_s": round(float(dt[~down].sum()), 3),
+            **{f"{k}_s": round(v, 3) for k, v in time_parts(self.t, self.tcp, self.pen_down).items()
+               if k != "pen_down"},  # lift_s + travel_s = pen_up_s
             "pen_down_mm": round(float(seg[down].sum()), 3),
             "pen_up_mm": round(float(seg[~down].sum()), 3),
             "strokes": int(len(self.drawing.strokes)),
@@ -458,66 +474,6 @@ def _densify(s: np.ndarray, max_len: float) -> np.ndarray:
     return np.concatenate([out, s[-1:]])
 
 
-def time_parameterise(tcp: np.ndarray, q: np.ndarray, pen_down: np.ndarray, config: RobotConfig,
-                      joint_speed_rad_s: np.ndarray) -> np.ndarray:
-    """Waypoint times (s): per-segment speed caps, junction limits, and a forward-backward acceleration pass.
-
-    Segment cap v_i = min(nominal, L_i / max_j(|dq_ij| / vmax_j)) keeps every joint within its speed limit;
-    junction speed (GRBL): v^2 <= a * delta * sin(theta/2) / (1 - sin(theta/2)); v = 0 where the pen moves
-    vertically into or out of a stroke, at the start and at the end; v_{k+1}^2 <= v_k^2 + 2 a L_k both ways.
-    """
-    n = len(tcp)
-    if n < 2:
-        return np.zeros(n)
-    d = np.diff(tcp * 1000.0, axis=0)
-    length = np.linalg.norm(d, axis=1)
-    vertical = np.abs(d[:, 2]) > 1e-9
-    both_down = pen_down[:-1] & pen_down[1:]
-    nominal = np.where(both_down, config.draw_speed_mm_s,
-                       np.where(vertical, config.pen_speed_mm_s, config.travel_speed_mm_s))
-    dq = np.abs(np.diff(q, axis=0)) / joint_speed_rad_s
-    t_joint = dq.max(axis=1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        v_joint = np.where(t_joint > 0, length / np.maximum(t_joint, 1e-300), np.inf)
-    cap = np.minimum(nominal, v_joint)
-    acc = config.accel_mm_s2
-    # junction limits
-    vj = np.zeros(n)
-    u = d / np.maximum(length, 1e-12)[:, None]
-    cos_t = np.clip(-(u[:-1] * u[1:]).sum(axis=1), -1.0, 1.0)  # angle between reversed incoming and outgoing
-    sin_half = np.sqrt(np.maximum(0.0, (1.0 - cos_t) / 2.0))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        v_corner = np.sqrt(acc * config.junction_deviation_mm * sin_half / np.maximum(1.0 - sin_half, 1e-12))
-    vj[1:-1] = np.minimum(np.minimum(cap[:-1], cap[1:]), v_corner)
-    stop = vertical[:-1] | vertical[1:] | (length[:-1] < 1e-9) | (length[1:] < 1e-9)
-    vj[1:-1][stop] = 0.0
-    vj[0] = vj[-1] = 0.0
-    # forward and backward acceleration passes (sequential; plain floats)
-    v = vj.tolist()
-    lens = length.tolist()
-    for k in range(n - 1):
-        lim = math.sqrt(v[k] * v[k] + 2 * acc * lens[k])
-        if v[k + 1] > lim:
-            v[k + 1] = lim
-    for k in range(n - 2, -1, -1):
-        lim = math.sqrt(v[k + 1] * v[k + 1] + 2 * acc * lens[k])
-        if v[k] > lim:
-            v[k] = lim
-    v0 = np.array(v[:-1])
-    v1 = np.array(v[1:])
-    vmax = np.maximum(cap, np.maximum(v0, v1))
-    # trapezoid: accelerate v0 -> vp, cruise, decelerate vp -> v1; vp <= vmax, limited by the length
-    vp = np.minimum(vmax, np.sqrt(np.maximum(0.0, (2 * acc * length + v0**2 + v1**2) / 2.0)))
-    d_acc = (vp**2 - v0**2) / (2 * acc)
-    d_dec = (vp**2 - v1**2) / (2 * acc)
-    cruise = np.maximum(0.0, length - d_acc - d_dec)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        dt = (vp - v0) / acc + (vp - v1) / acc + np.where(vp > 0, cruise / np.maximum(vp, 1e-12), 0.0)
-    dt = np.maximum(dt, t_joint)  # never faster than the joints allow
-    dt = np.where(length > 0, dt, np.maximum(t_joint, 0.0))
-    return np.concatenate([[0.0], np.cumsum(dt)])
-
-
 def plan_trajectory(drawing: Drawing, config: RobotConfig | None = None) -> Trajectory:
     """Waypoints, joint angles (closed-form IK, continuous branch) and times for drawing ``drawing`` 1:1 on paper.
 
@@ -547,7 +503,7 @@ def plan_trajectory(drawing: Drawing, config: RobotConfig | None = None) -> Traj
         return f"waypoint {i} ({lab}, paper ({pts[i, 0]:.1f}, {pts[i, 1]:.1f}) mm, {hts[i]:.0f} mm up)"
 
     q, branch = robot.solve_path(tool0, np.radians(config.home_deg), speeds, describe)
-    t = time_parameterise(tcp, q, down, config, speeds)
+    t = time_optimal(tcp, q, down, config.timing_limits())
     return Trajectory(t=t, q=q, tcp=tcp, pen_down=down, stroke=sid, config=config, drawing=drawing, branch=branch)
 
 

@@ -1,0 +1,201 @@
+"""Time-optimal timing of the planned joint path: TOPP-RA (``toppra``, MIT) per motion segment.
+
+The waypoints (joint angles from the IK, pen-tip positions) are cut into segments the arm starts and ends at
+rest: each pen-down stroke, each lift and each lowering of the pen (vertical moves), each pen-up travel, and
+within a stroke at corners sharper than ``corner_stop_deg`` (an interpolated path through a sharp corner would
+swing the pen off the line between waypoints; stopping there keeps it on the polyline). A pen at rest where it
+meets or leaves the paper is what a controller's ``fine`` point does.
+
+Each segment is a path in joint space through its waypoints, parametrised by the pen tip's arc length s (mm):
+a modified Akima interpolant (C1, local, no overshoot on straight runs) of the six joint angles plus s itself as
+a seventh coordinate, so that TOPP-RA's joint-velocity constraint on that coordinate caps the pen-tip speed
+(pen-down, vertical and travel caps). Constraints: per-joint velocity (URDF) and acceleration limits
+(:data:`app.motion.robot.JOINT_ACCEL_DEG_S2`), enforced at the waypoints and ``GRID_PER_INTERVAL - 1`` points
+between each pair (TOPP-RA's interpolation scheme also checks the constant-acceleration step between grid
+points). Times at the waypoints follow from the path velocities at the grid points: over a grid step of length
+ds the path acceleration is constant, so dt = 2 ds / (sd_k + sd_k+1).
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import Akima1DInterpolator
+
+from app.errors import SketchbotInputError
+
+#: grid points per waypoint interval (TOPP-RA enforces its constraints at grid points)
+GRID_PER_INTERVAL = 4
+#: a zero-length move (a dot: one point drawn) keeps the pen on the paper for this long
+DOT_DWELL_S = 0.05
+
+SEGMENT_DOWN, SEGMENT_VERTICAL, SEGMENT_TRAVEL = 0, 1, 2
+SEGMENT_NAMES = ("pen_down", "lift", "travel")
+
+# toppra logs a warning per retried numerical step; the result is checked here instead
+logging.getLogger("toppra").setLevel(logging.ERROR)
+
+
+@dataclass(frozen=True)
+class TimingLimits:
+    """Per-joint limits (rad/s, rad/s^2) and pen-tip speed caps (mm/s) by kind of move."""
+
+    joint_speed_rad_s: np.ndarray
+    joint_accel_rad_s2: np.ndarray
+    draw_speed_mm_s: float
+    pen_speed_mm_s: float
+    travel_speed_mm_s: float
+    corner_stop_deg: float
+
+
+class _JointPath:
+    """toppra's geometric-path interface over a piecewise cubic (scipy PPoly-like) interpolant."""
+
+    def __init__(self, s: np.ndarray, values: np.ndarray):
+        self._s = s
+        if len(s) == 2:  # a straight joint-space move: linear in s
+            slope = (values[1] - values[0]) / (s[1] - s[0])
+            self._f = lambda x, nu=0: _linear(values[0], slope, s[0], x, nu)
+        else:
+            akima = Akima1DInterpolator(s, values, axis=0, method="makima")
+            self._f = lambda x, nu=0: akima(x, nu)
+        self._dof = values.shape[1]
+
+    def __call__(self, path_positions, order: int = 0) -> np.ndarray:
+        return np.asarray(self._f(np.asarray(path_positions, float), order))
+
+    def eval(self, s):
+        return self(s, 0)
+
+    def evald(self, s):
+        return self(s, 1)
+
+    def evaldd(self, s):
+        return self(s, 2)
+
+    @property
+    def dof(self) -> int:
+        return self._dof
+
+    @property
+    def path_interval(self) -> np.ndarray:
+        return np.array([self._s[0], self._s[-1]])
+
+    @property
+    def waypoints(self):
+        return None
+
+
+def _linear(v0: np.ndarray, slope: np.ndarray, s0: float, x: np.ndarray, nu: int) -> np.ndarray:
+    x = np.atleast_1d(x)
+    if nu == 0:
+        out = v0 + (x - s0)[:, None] * slope
+    elif nu == 1:
+        out = np.broadcast_to(slope, (len(x), len(slope))).copy()
+    else:
+        out = np.zeros((len(x), len(slope)))
+    return out
+
+
+def segment_kinds(tcp_mm: np.ndarray, pen_down: np.ndarray) -> np.ndarray:
+    """Kind of each move between consecutive waypoints: pen-down, vertical (lift / lowering) or travel."""
+    both_down = pen_down[:-1] & pen_down[1:]
+    changes = pen_down[:-1] != pen_down[1:]
+    d = np.diff(tcp_mm, axis=0)
+    vertical = changes | ((np.abs(d[:, 2]) > 1e-6) & ~both_down)
+    return np.where(both_down, SEGMENT_DOWN, np.where(vertical, SEGMENT_VERTICAL, SEGMENT_TRAVEL))
+
+
+def stop_points(tcp_mm: np.ndarray, kinds: np.ndarray, corner_stop_deg: float) -> np.ndarray:
+    """Waypoints where the arm is at rest: the ends, every change of kind, around zero-length moves, and
+    corners sharper than ``corner_stop_deg``."""
+    n = len(tcp_mm)
+    stop = np.zeros(n, bool)
+    stop[0] = stop[-1] = True
+    d = np.diff(tcp_mm, axis=0)
+    length = np.linalg.norm(d, axis=1)
+    stop[1:-1] |= kinds[:-1] != kinds[1:]
+    zero = length < 1e-9
+    stop[:-1] |= zero
+    stop[1:] |= zero
+    u = d / np.maximum(length, 1e-12)[:, None]
+    cos_turn = (u[:-1] * u[1:]).sum(axis=1)
+    stop[1:-1] |= cos_turn < np.cos(np.radians(corner_stop_deg))
+    return stop
+
+
+def _constraints(cap_mm_s: float, limits: TimingLimits) -> list:
+    """TOPP-RA's joint velocity and acceleration constraints over the 7 coordinates (the joints, then s)."""
+    import toppra.constraint as constraint
+
+    vlim = np.append(limits.joint_speed_rad_s, cap_mm_s)
+    # the arc-length coordinate's acceleration is left to the joints (a bound far above what they allow)
+    alim = np.append(limits.joint_accel_rad_s2, 1e7)
+    return [constraint.JointVelocityConstraint(np.stack([-vlim, vlim], axis=1)),
+            constraint.JointAccelerationConstraint(np.stack([-alim, alim], axis=1),
+                                                   discretization_scheme=constraint.DiscretizationType.Interpolation)]
+
+
+def _time_segment(s: np.ndarray, q: np.ndarray, constraints: list) -> np.ndarray:
+    """Waypoint times (from 0) of one rest-to-rest segment with arc lengths ``s`` (mm) and joint angles ``q``."""
+    import toppra.algorithm as algo
+
+    path = _JointPath(s, np.concatenate([q, s[:, None]], axis=1))
+    sub = np.linspace(0.0, 1.0, GRID_PER_INTERVAL, endpoint=False)
+    grid = np.append((s[:-1, None] + np.diff(s)[:, None] * sub).ravel(), s[-1])
+    instance = algo.TOPPRA(constraints, path, gridpoints=grid, solver_wrapper="seidel",
+                           parametrizer="ParametrizeConstAccel")
+    _, sd, _ = instance.compute_parameterization(0.0, 0.0)
+    if sd is None or not np.isfinite(sd).all():
+        raise SketchbotInputError(f"TOPP-RA found no timing for a {s[-1] - s[0]:.1f} mm move "
+                                  f"(the joint path is not controllable)")
+    sd = np.maximum(sd, 0.0)
+    dt = 2.0 * np.diff(grid) / np.maximum(sd[:-1] + sd[1:], 1e-12)
+    t_grid = np.concatenate([[0.0], np.cumsum(dt)])
+    return t_grid[::GRID_PER_INTERVAL]
+
+
+def straight_move_s(length_mm: float, dq: np.ndarray, cap_mm_s: float, limits: TimingLimits) -> float:
+    """Time-optimal rest-to-rest duration of a move linear in joint space (what TOPP-RA gives on such a path,
+    in closed form: the path's derivatives are constant, so every limit is a bound on s' or s'')."""
+    slope = np.abs(dq) / length_mm  # rad per mm of the path
+    with np.errstate(divide="ignore"):
+        v = min(cap_mm_s, float(np.min(limits.joint_speed_rad_s / slope)))
+        a = float(np.min(limits.joint_accel_rad_s2 / slope))
+    if v * v / a >= length_mm:  # triangle: never reaches v
+        return 2.0 * float(np.sqrt(length_mm / a))
+    return length_mm / v + v / a
+
+
+def time_optimal(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits: TimingLimits) -> np.ndarray:
+    """Waypoint times (s) along the planned joint path: time-optimal per rest-to-rest segment (TOPP-RA)."""
+    n = len(tcp_m)
+    if n < 2:
+        return np.zeros(n)
+    tcp_mm = np.asarray(tcp_m, float) * 1000.0
+    kinds = segment_kinds(tcp_mm, pen_down)
+    stops = np.flatnonzero(stop_points(tcp_mm, kinds, limits.corner_stop_deg))
+    length = np.linalg.norm(np.diff(tcp_mm, axis=0), axis=1)
+    caps = (limits.draw_speed_mm_s, limits.pen_speed_mm_s, limits.travel_speed_mm_s)
+    constraints = [_constraints(c, limits) for c in caps]
+    t = np.zeros(n)
+    for a, b in zip(stops[:-1], stops[1:], strict=True):
+        if length[a:b].sum() < 1e-9:  # a dot: the pen dwells (every move in between has zero length)
+            t[a + 1:b + 1] = t[a] + DOT_DWELL_S * np.arange(1, b - a + 1)
+            continue
+        kind = int(kinds[a])
+        if b == a + 1:  # one move: linear joint interpolation, timed in closed form
+            t[b] = t[a] + straight_move_s(float(length[a]), q[b] - q[a], caps[kind], limits)
+            continue
+        s = np.concatenate([[0.0], np.cumsum(length[a:b])])
+        t[a:b + 1] = t[a] + _time_segment(s, q[a:b + 1], constraints[kind])
+    return t
+
+
+def time_parts(t: np.ndarray, tcp_m: np.ndarray, pen_down: np.ndarray) -> dict[str, float]:
+    """Time (s) spent in pen-down moves, lifts / lowerings and pen-up travel."""
+    kinds = segment_kinds(np.asarray(tcp_m, float) * 1000.0, pen_down)
+    dt = np.diff(t)
+    return {name: float(dt[kinds == k].sum()) for k, name in enumerate(SEGMENT_NAMES)}
