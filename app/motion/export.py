@@ -183,9 +183,9 @@ def _pen_labels(traj: Trajectory) -> list[str]:
 def trajectory_to_json(traj: Trajectory) -> dict:
     """The ``sketchbot.trajectory/1`` document: waypoints with t (s), q (deg, controller), tcp (mm, base), pen."""
     c = traj.config
-    q = np.round(np.degrees(traj.q), 4).tolist()
+    q = np.round(np.degrees(traj.q), 6).tolist()
     tcp = np.round(traj.tcp * 1000.0, 4).tolist()
-    t = np.round(traj.t, 4).tolist()
+    t = np.round(traj.t, 6).tolist()  # microseconds: finite differences of the samples stay meaningful
     pens = _pen_labels(traj)
     return {
         "schema": TRAJECTORY_SCHEMA,
@@ -209,8 +209,7 @@ def trajectory_to_csv(traj: Trajectory) -> str:
     q = np.degrees(traj.q)
     tcp = traj.tcp * 1000.0
     for i, pen in enumerate(_pen_labels(traj)):
-        vals = [traj.t[i], *q[i], *tcp[i]]
-        lines.append(",".join(f"{v:.4f}" for v in vals) + f",{pen}")
+        lines.append(f"{traj.t[i]:.6f}," + ",".join(f"{v:.4f}" for v in [*q[i], *tcp[i]]) + f",{pen}")
     return "\n".join(lines) + "\n"
 
 

@@ -6,7 +6,7 @@ within a stroke at corners sharper than ``corner_stop_deg`` (an interpolated pat
 swing the pen off the line between waypoints; stopping there keeps it on the polyline). A pen at rest where it
 meets or leaves the paper is what a controller's ``fine`` point does.
 
-Each segment is a path in joint space through its waypoints, parametrised by the pen tip's arc length s (mm):
+Each segment is a path in joint space through its waypoints, parametrised by the pen tip's arc length s (m):
 a modified Akima interpolant (C1, local, no overshoot on straight runs) of the six joint angles plus s itself as
 a seventh coordinate, so that TOPP-RA's joint-velocity constraint on that coordinate caps the pen-tip speed
 (pen-down, vertical and travel caps). Constraints: per-joint velocity (URDF) and acceleration limits
@@ -130,9 +130,10 @@ def _constraints(cap_mm_s: float, limits: TimingLimits) -> list:
     """TOPP-RA's joint velocity and acceleration constraints over the 7 coordinates (the joints, then s)."""
     import toppra.constraint as constraint
 
-    vlim = np.append(limits.joint_speed_rad_s, cap_mm_s)
+    # the path runs in metres: in mm, path velocities squared reach 1e6 and TOPP-RA's controllable sets fail
+    vlim = np.append(limits.joint_speed_rad_s, cap_mm_s / 1000.0)
     # the arc-length coordinate's acceleration is left to the joints (a bound far above what they allow)
-    alim = np.append(limits.joint_accel_rad_s2, 1e7)
+    alim = np.append(limits.joint_accel_rad_s2, 1e4)
     return [constraint.JointVelocityConstraint(np.stack([-vlim, vlim], axis=1)),
             constraint.JointAccelerationConstraint(np.stack([-alim, alim], axis=1),
                                                    discretization_scheme=constraint.DiscretizationType.Interpolation)]
@@ -142,19 +143,20 @@ def _time_segment(s: np.ndarray, q: np.ndarray, constraints: list) -> np.ndarray
     """Waypoint times (from 0) of one rest-to-rest segment with arc lengths ``s`` (mm) and joint angles ``q``."""
     import toppra.algorithm as algo
 
+    s = s / 1000.0  # metres (see _constraints)
     path = _JointPath(s, np.concatenate([q, s[:, None]], axis=1))
-    sub = np.linspace(0.0, 1.0, GRID_PER_INTERVAL, endpoint=False)
-    grid = np.append((s[:-1, None] + np.diff(s)[:, None] * sub).ravel(), s[-1])
-    instance = algo.TOPPRA(constraints, path, gridpoints=grid, solver_wrapper="seidel",
-                           parametrizer="ParametrizeConstAccel")
-    _, sd, _ = instance.compute_parameterization(0.0, 0.0)
-    if sd is None or not np.isfinite(sd).all():
-        raise SketchbotInputError(f"TOPP-RA found no timing for a {s[-1] - s[0]:.1f} mm move "
-                                  f"(the joint path is not controllable)")
-    sd = np.maximum(sd, 0.0)
-    dt = 2.0 * np.diff(grid) / np.maximum(sd[:-1] + sd[1:], 1e-12)
-    t_grid = np.concatenate([[0.0], np.cumsum(dt)])
-    return t_grid[::GRID_PER_INTERVAL]
+    for per in (GRID_PER_INTERVAL, 2 * GRID_PER_INTERVAL):  # a finer grid when the solver's sets fail numerically
+        sub = np.linspace(0.0, 1.0, per, endpoint=False)
+        grid = np.append((s[:-1, None] + np.diff(s)[:, None] * sub).ravel(), s[-1])
+        instance = algo.TOPPRA(constraints, path, gridpoints=grid, solver_wrapper="seidel",
+                               parametrizer="ParametrizeConstAccel")
+        _, sd, _ = instance.compute_parameterization(0.0, 0.0)
+        if sd is not None and np.isfinite(sd).all():
+            sd = np.maximum(sd, 0.0)
+            dt = 2.0 * np.diff(grid) / np.maximum(sd[:-1] + sd[1:], 1e-12)
+            return np.concatenate([[0.0], np.cumsum(dt)])[::per]
+    raise SketchbotInputError(f"TOPP-RA found no timing for a {(s[-1] - s[0]) * 1000:.1f} mm move "
+                              f"(the joint path is not controllable)")
 
 
 def straight_move_s(length_mm: float, dq: np.ndarray, cap_mm_s: float, limits: TimingLimits) -> float:

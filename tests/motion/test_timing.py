@@ -1,0 +1,138 @@
+"""An independent check of the timed trajectory: finite differences of the exported ``trajectory.json``.
+
+Nothing here reuses the timing code. For a trajectory with a Lipschitz velocity, the first divided difference of
+the samples is the mean of q' over the interval, and twice the second divided difference is a weighted mean of
+q'' over the two intervals, so samples that break a limit mean the trajectory breaks it. The tolerance covers
+TOPP-RA's discretisation (limits enforced on a grid of 4 points per waypoint interval) and the file's rounding
+(t to 1 us, q to 1e-6 deg).
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from app.motion.export import trajectory_to_json
+from app.motion.model import Drawing
+from app.motion.robot import JOINT_ACCEL_DEG_S2, RobotConfig, base_to_paper, load_urdf_chain, plan_trajectory, robot_for
+
+VEL_TOL = 0.005  # relative
+ACC_TOL = 0.03  # relative (measured: at most 0.5 % over on these drawings)
+STROKE_TOL_MM = 0.05
+# velocity limits straight from the URDF file (not the config the planner used)
+URDF_SPEED_DEG_S = np.degrees([j.velocity for j in load_urdf_chain() if j.type == "revolute"])
+
+
+def _drawings() -> dict[str, Drawing]:
+    rng = np.random.default_rng(3)
+    t = np.linspace(0, 2 * np.pi, 60)
+    circles = [np.stack([c[0] + r * np.cos(t), c[1] + r * np.sin(t)], axis=1)
+               for c, r in zip(rng.uniform([30, 30], [267, 180], size=(6, 2)), rng.uniform(3, 25, 6), strict=True)]
+    frame = np.array([[0.0, 0.0], [297.0, 0.0], [297.0, 210.0], [0.0, 210.0], [0.0, 0.0]])
+    # random walks: gentle turns (no stop) and sharp ones (stops), short and long steps
+    walks = []
+    for _ in range(6):
+        p = rng.uniform([60, 60], [237, 150])
+        pts = [p]
+        heading = rng.uniform(0, 2 * np.pi)
+        for _ in range(40):
+            heading += rng.choice([rng.normal(0, 0.2), rng.uniform(-2.5, 2.5)], p=[0.8, 0.2])
+            p = np.clip(p + rng.uniform(0.2, 8.0) * np.array([np.cos(heading), np.sin(heading)]), 5, [292, 205])
+            pts.append(p)
+        walks.append(np.array(pts))
+    dots = [np.array([[100.0, 100.0]]), np.array([[150.0, 60.0]])]
+    return {"frame+circles+dots": Drawing(297, 210, [frame, *circles, *dots]),
+            "walks": Drawing(297, 210, walks)}
+
+
+DRAWINGS = _drawings()
+
+
+@pytest.fixture(scope="module", params=sorted(DRAWINGS))
+def planned(request):
+    traj = plan_trajectory(DRAWINGS[request.param])
+    doc = json.loads(json.dumps(trajectory_to_json(traj)))
+    return traj, doc
+
+
+def _samples(doc: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    wp = doc["waypoints"]
+    t = np.array([w["t"] for w in wp])
+    q = np.array([w["q"] for w in wp])
+    tcp = np.array([w["tcp"] for w in wp])
+    down = np.array([w["pen"] == "down" for w in wp])
+    return t, q, tcp, down
+
+
+def limit_violations(t: np.ndarray, q_deg: np.ndarray, vel_deg_s: np.ndarray, acc_deg_s2: np.ndarray
+                     ) -> tuple[float, float]:
+    """Worst |velocity| / limit and |acceleration| / limit over all joints and samples, by finite differences."""
+    dt = np.diff(t)
+    assert (dt > 0).all(), "time stamps must increase"
+    v = np.diff(q_deg, axis=0) / dt[:, None]
+    a = 2.0 * np.diff(v, axis=0) / (dt[1:] + dt[:-1])[:, None]
+    return float((np.abs(v) / vel_deg_s).max()), float((np.abs(a) / acc_deg_s2).max())
+
+
+def test_joints_within_velocity_and_acceleration_limits(planned):
+    _, doc = planned
+    t, q, _, _ = _samples(doc)
+    vel, acc = limit_violations(t, q, URDF_SPEED_DEG_S, np.array(JOINT_ACCEL_DEG_S2))
+    assert vel <= 1 + VEL_TOL
+    assert acc <= 1 + ACC_TOL
+    # time-optimal: some joint uses (nearly) all of its acceleration somewhere
+    assert acc > 0.9
+
+
+def test_the_check_can_fail(planned):
+    """The same samples played 10 % faster break the acceleration limit (and would break a velocity one)."""
+    _, doc = planned
+    t, q, _, _ = _samples(doc)
+    _, acc = limit_violations(t / 1.1, q, URDF_SPEED_DEG_S, np.array(JOINT_ACCEL_DEG_S2))
+    assert acc > 1 + ACC_TOL
+
+
+def test_pen_down_speed_within_the_cap(planned):
+    _, doc = planned
+    t, _, tcp, down = _samples(doc)
+    cap = doc["speeds"]["draw_mm_s"]
+    both = down[:-1] & down[1:]
+    speed = np.linalg.norm(np.diff(tcp, axis=0), axis=1) / np.diff(t)
+    assert speed[both].max() <= cap * (1 + VEL_TOL)
+    # the cap is what binds on long straight strokes
+    assert speed[both].max() > 0.95 * cap
+
+
+def test_every_waypoint_lies_on_its_planned_stroke(planned):
+    """FK of the exported joint angles (not the exported tcp) against the drawing's stroke polylines."""
+    traj, doc = planned
+    _, q, _, down = _samples(doc)
+    c: RobotConfig = traj.config
+    tip = robot_for(c).tcp(np.radians(q), c.tool_length_mm / 1000.0)
+    paper = base_to_paper(tip, c)
+    assert np.abs(paper[down, 2]).max() < STROKE_TOL_MM  # on the paper
+    assert np.abs(paper[~down, 2] - c.pen_up_mm).max() < STROKE_TOL_MM  # lifted
+    worst = 0.0
+    for k, stroke in enumerate(traj.drawing.strokes):
+        pts = paper[down & (traj.stroke == k), :2]
+        assert len(pts) >= 1
+        if len(stroke) == 1:
+            d = np.linalg.norm(pts - stroke[0], axis=1)
+        else:
+            a, b = stroke[:-1], stroke[1:]
+            ab = b - a
+            u = np.clip(((pts[:, None] - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12), 0, 1)
+            d = np.linalg.norm(pts[:, None] - (a + u[..., None] * ab), axis=2).min(axis=1)
+        worst = max(worst, float(d.max()))
+    assert worst < STROKE_TOL_MM
+
+
+def test_time_parts_add_up_and_lifts_are_timed(planned):
+    traj, doc = planned
+    s = traj.summary()
+    assert s["lift_s"] + s["travel_s"] == pytest.approx(s["pen_up_s"], abs=2e-3)
+    assert s["pen_down_s"] + s["pen_up_s"] == pytest.approx(doc["waypoints"][-1]["t"], abs=2e-3)
+    lifts = 2 * len(traj.drawing.strokes)
+    assert s["lift_s"] / lifts > 10.0 / traj.config.pen_speed_mm_s  # 10 mm at the vertical cap, plus accelerating
