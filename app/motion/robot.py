@@ -120,7 +120,8 @@ class RobotConfig:
     draw_speed_mm_s: float = 100.0  # pen-down pen-tip speed cap, for the ink (a felt pen lays a line at ~100 mm/s)
     travel_speed_mm_s: float = 1000.0  # pen-up travel cap; short hops are bound by the joints long before it
     pen_speed_mm_s: float = 100.0  # vertical pen up / down moves (the pen is at rest where it touches the paper)
-    corner_stop_deg: float = 30.0  # the arm stops at sharper corners of a stroke (keeps the pen on the polyline)
+    corner_stop_deg: float = 90.0  # the arm stops at sharper corners of a stroke
+    path_tolerance_mm: float = 0.05  # ... and wherever the timed joint path would take the pen farther off a move
     max_segment_mm: float = 5.0  # longer moves are subdivided (joint interpolation stays near the line)
     home_deg: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 90.0, 0.0)
     axis5_limit_deg: float = AXIS5_LIMIT_DEG
@@ -130,7 +131,7 @@ class RobotConfig:
 
     def validate(self) -> None:
         for name in ("tool_length_mm", "pen_up_mm", "draw_speed_mm_s", "travel_speed_mm_s", "pen_speed_mm_s",
-                     "corner_stop_deg", "max_segment_mm", "tool_mass_kg"):
+                     "corner_stop_deg", "path_tolerance_mm", "max_segment_mm", "tool_mass_kg"):
             v = getattr(self, name)
             if not (isinstance(v, int | float) and v > 0 and math.isfinite(v)):
                 raise SketchbotInputError(f"robot setting {name} must be a positive number, got {v!r}")
@@ -144,7 +145,8 @@ class RobotConfig:
         return TimingLimits(joint_speed_rad_s=np.radians(np.asarray(self.joint_speed_deg_s, float)),
                             joint_accel_rad_s2=np.radians(np.asarray(self.joint_accel_deg_s2, float)),
                             draw_speed_mm_s=self.draw_speed_mm_s, pen_speed_mm_s=self.pen_speed_mm_s,
-                            travel_speed_mm_s=self.travel_speed_mm_s, corner_stop_deg=self.corner_stop_deg)
+                            travel_speed_mm_s=self.travel_speed_mm_s, corner_stop_deg=self.corner_stop_deg,
+                            path_tolerance_mm=self.path_tolerance_mm)
 
 
 @dataclass
@@ -503,7 +505,7 @@ def plan_trajectory(drawing: Drawing, config: RobotConfig | None = None) -> Traj
         return f"waypoint {i} ({lab}, paper ({pts[i, 0]:.1f}, {pts[i, 1]:.1f}) mm, {hts[i]:.0f} mm up)"
 
     q, branch = robot.solve_path(tool0, np.radians(config.home_deg), speeds, describe)
-    t = time_optimal(tcp, q, down, config.timing_limits())
+    t = time_optimal(tcp, q, down, config.timing_limits(), lambda qq: robot.tcp(qq, tool_len_m))
     return Trajectory(t=t, q=q, tcp=tcp, pen_down=down, stroke=sid, config=config, drawing=drawing, branch=branch)
 
 

@@ -2,9 +2,10 @@
 
 The waypoints (joint angles from the IK, pen-tip positions) are cut into segments the arm starts and ends at
 rest: each pen-down stroke, each lift and each lowering of the pen (vertical moves), each pen-up travel, and
-within a stroke at corners sharper than ``corner_stop_deg`` (an interpolated path through a sharp corner would
-swing the pen off the line between waypoints; stopping there keeps it on the polyline). A pen at rest where it
-meets or leaves the paper is what a controller's ``fine`` point does.
+within a stroke at corners sharper than ``corner_stop_deg`` and wherever the interpolated path (below) would take
+the pen more than ``path_tolerance_mm`` off the straight move between two waypoints (an interpolant swings wide
+through a sharp corner; stopping there keeps the pen on the polyline). A pen at rest where it meets or leaves
+the paper is what a controller's ``fine`` point does.
 
 Each segment is a path in joint space through its waypoints, parametrised by the pen tip's arc length s (m):
 a modified Akima interpolant (C1, local, no overshoot on straight runs) of the six joint angles plus s itself as
@@ -19,10 +20,10 @@ ds the path acceleration is constant, so dt = 2 ds / (sd_k + sd_k+1).
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import Akima1DInterpolator
 
 from app.errors import SketchbotInputError
 
@@ -48,23 +49,50 @@ class TimingLimits:
     pen_speed_mm_s: float
     travel_speed_mm_s: float
     corner_stop_deg: float
+    path_tolerance_mm: float = 0.05
+
+
+def _makima_slopes(s: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Derivatives at the knots of the modified Akima interpolant (as scipy's ``method="makima"``), (n, d)."""
+    m = np.diff(y, axis=0) / np.diff(s)[:, None]
+    if len(m) == 1:
+        return np.repeat(m, 2, axis=0)
+    m = np.concatenate([3 * m[:1] - 2 * m[1:2], 2 * m[:1] - m[1:2], m, 2 * m[-1:] - m[-2:-1],
+                        3 * m[-1:] - 2 * m[-2:-1]])
+    dm = np.abs(np.diff(m, axis=0))
+    pm = np.abs(m[1:] + m[:-1])
+    f1 = dm[2:] + 0.5 * pm[2:]
+    f2 = dm[:-2] + 0.5 * pm[:-2]
+    m1, m2 = m[1:-2], m[2:-1]
+    den = f1 + f2
+    return np.where(den > 1e-300, (f1 * m1 + f2 * m2) / np.where(den > 1e-300, den, 1.0), 0.5 * (m1 + m2))
 
 
 class _JointPath:
-    """toppra's geometric-path interface over a piecewise cubic (scipy PPoly-like) interpolant."""
+    """A C1 path through waypoints: cubic Hermite pieces with modified-Akima slopes (local, no overshoot on
+    straight runs; linear for two waypoints), in toppra's geometric-path interface."""
 
     def __init__(self, s: np.ndarray, values: np.ndarray):
         self._s = s
-        if len(s) == 2:  # a straight joint-space move: linear in s
-            slope = (values[1] - values[0]) / (s[1] - s[0])
-            self._f = lambda x, nu=0: _linear(values[0], slope, s[0], x, nu)
-        else:
-            akima = Akima1DInterpolator(s, values, axis=0, method="makima")
-            self._f = lambda x, nu=0: akima(x, nu)
+        self._y = values
+        self._t = _makima_slopes(s, values)
         self._dof = values.shape[1]
 
     def __call__(self, path_positions, order: int = 0) -> np.ndarray:
-        return np.asarray(self._f(np.asarray(path_positions, float), order))
+        x = np.atleast_1d(np.asarray(path_positions, float))
+        i = np.clip(np.searchsorted(self._s, x, side="right") - 1, 0, len(self._s) - 2)
+        h = (self._s[i + 1] - self._s[i])[:, None]
+        u = (x - self._s[i])[:, None] / h
+        y0, y1, t0, t1 = self._y[i], self._y[i + 1], self._t[i] * h, self._t[i + 1] * h
+        if order == 0:
+            out = ((2 * u**3 - 3 * u**2 + 1) * y0 + (u**3 - 2 * u**2 + u) * t0 + (-2 * u**3 + 3 * u**2) * y1
+                   + (u**3 - u**2) * t1)
+        elif order == 1:
+            out = ((6 * u**2 - 6 * u) * y0 + (3 * u**2 - 4 * u + 1) * t0 + (-6 * u**2 + 6 * u) * y1
+                   + (3 * u**2 - 2 * u) * t1) / h
+        else:
+            out = ((12 * u - 6) * y0 + (6 * u - 4) * t0 + (-12 * u + 6) * y1 + (6 * u - 2) * t1) / h**2
+        return out if np.ndim(path_positions) else out[0]
 
     def eval(self, s):
         return self(s, 0)
@@ -86,17 +114,6 @@ class _JointPath:
     @property
     def waypoints(self):
         return None
-
-
-def _linear(v0: np.ndarray, slope: np.ndarray, s0: float, x: np.ndarray, nu: int) -> np.ndarray:
-    x = np.atleast_1d(x)
-    if nu == 0:
-        out = v0 + (x - s0)[:, None] * slope
-    elif nu == 1:
-        out = np.broadcast_to(slope, (len(x), len(slope))).copy()
-    else:
-        out = np.zeros((len(x), len(slope)))
-    return out
 
 
 def segment_kinds(tcp_mm: np.ndarray, pen_down: np.ndarray) -> np.ndarray:
@@ -171,14 +188,59 @@ def straight_move_s(length_mm: float, dq: np.ndarray, cap_mm_s: float, limits: T
     return length_mm / v + v / a
 
 
-def time_optimal(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits: TimingLimits) -> np.ndarray:
-    """Waypoint times (s) along the planned joint path: time-optimal per rest-to-rest segment (TOPP-RA)."""
+def _off_chord_stops(tcp_mm: np.ndarray, q: np.ndarray, runs: list[tuple[int, int]],
+                     tip_mm: Callable[[np.ndarray], np.ndarray], tol_mm: float) -> np.ndarray:
+    """Waypoints to stop at because the interpolated joint path of their run takes the pen farther than
+    ``tol_mm`` off the straight move between two waypoints (checked at the quarter points of each move)."""
+    extra = np.zeros(len(tcp_mm), bool)
+    fr = np.array([0.25, 0.5, 0.75])
+    qs, first = [], []
+    for a, b in runs:
+        if b - a < 2:
+            continue
+        length = np.linalg.norm(np.diff(tcp_mm[a:b + 1], axis=0), axis=1)
+        s = np.concatenate([[0.0], np.cumsum(length)])
+        qs.append(_JointPath(s, q[a:b + 1])((s[:-1, None] + length[:, None] * fr).ravel()))
+        first.append(np.arange(a, b))
+    if not qs:
+        return extra
+    i = np.concatenate(first)  # the move from waypoint i to i + 1
+    p = tip_mm(np.concatenate(qs)).reshape(len(i), len(fr), 3)
+    p0, p1 = tcp_mm[i][:, None], tcp_mm[i + 1][:, None]
+    d = p1 - p0
+    u = np.clip(((p - p0) * d).sum(-1) / np.maximum((d * d).sum(-1), 1e-12), 0.0, 1.0)
+    off = np.linalg.norm(p - (p0 + u[..., None] * d), axis=2).max(axis=1)
+    bad = i[off > tol_mm]
+    extra[bad] = True
+    extra[bad + 1] = True
+    return extra
+
+
+def time_optimal(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits: TimingLimits,
+                 tip_m: Callable[[np.ndarray], np.ndarray] | None = None) -> np.ndarray:
+    """Waypoint times (s) along the planned joint path: time-optimal per rest-to-rest segment (TOPP-RA).
+
+    ``tip_m`` (joint angles (N, 6) -> pen tip (N, 3) m) lets pen-down runs keep the interpolated path within
+    ``limits.path_tolerance_mm`` of the straight moves: where it strays farther, the arm stops at the waypoints.
+    """
     n = len(tcp_m)
     if n < 2:
         return np.zeros(n)
     tcp_mm = np.asarray(tcp_m, float) * 1000.0
     kinds = segment_kinds(tcp_mm, pen_down)
-    stops = np.flatnonzero(stop_points(tcp_mm, kinds, limits.corner_stop_deg))
+    stop = stop_points(tcp_mm, kinds, limits.corner_stop_deg)
+    if tip_m is not None:
+        def tip_mm(qq: np.ndarray) -> np.ndarray:
+            return tip_m(qq) * 1000.0
+
+        for _ in range(4):  # the interpolant is local: a new stop changes its neighbours' moves only
+            idx = np.flatnonzero(stop)
+            runs = [(int(a), int(b)) for a, b in zip(idx[:-1], idx[1:], strict=True) if kinds[a] == SEGMENT_DOWN]
+            extra = _off_chord_stops(tcp_mm, q, runs, tip_mm, limits.path_tolerance_mm) & ~stop
+            if not extra.any():
+                break
+            stop |= extra
+    stops = np.flatnonzero(stop)
     length = np.linalg.norm(np.diff(tcp_mm, axis=0), axis=1)
     caps = (limits.draw_speed_mm_s, limits.pen_speed_mm_s, limits.travel_speed_mm_s)
     constraints = [_constraints(c, limits) for c in caps]
