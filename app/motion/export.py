@@ -265,6 +265,16 @@ def _rapid_header(traj: Trajectory, name: str) -> list[str]:
     ]
 
 
+def rapid_move_speeds(traj: Trajectory) -> np.ndarray:
+    """The pen-tip speed (mm/s) of the move into each waypoint that reproduces the trajectory's timing: its length
+    over its duration (the first waypoint's, the approach from home, is not timed: 0). Zero-length moves give
+    0; their time is a ``WaitTime``."""
+    seg = np.linalg.norm(np.diff(traj.tcp, axis=0), axis=1) * 1000.0
+    dt = np.diff(traj.t)
+    v = np.where(seg > 1e-9, seg / np.maximum(dt, 1e-12), 0.0)
+    return np.concatenate([[0.0], v])
+
+
 def _rapid_moves(traj: Trajectory, lo: int, hi: int) -> list[str]:
     c = traj.config
     paper = (traj.tcp[lo:hi] - np.asarray(c.paper_origin_m)) @ _WOBJ_ROTATION * 1000.0  # rows: R^T p
@@ -274,6 +284,7 @@ def _rapid_moves(traj: Trajectory, lo: int, hi: int) -> list[str]:
     cf = np.floor(qd[:, [0, 3, 5]] / 90.0).astype(int)
     branch = traj.branch[lo:hi] if len(traj.branch) == len(traj.t) else np.zeros(hi - lo, int)
     down = traj.pen_down
+    speeds = rapid_move_speeds(traj)
     lines = []
     for k in range(hi - lo):
         i = lo + k
@@ -282,9 +293,14 @@ def _rapid_moves(traj: Trajectory, lo: int, hi: int) -> list[str]:
         moving_pen = down[i] != (down[i - 1] if i > 0 else False)
         speed, zone = ("vDraw", "zDraw") if both_down else (("vPen", "fine") if moving_pen or (
             i + 1 < len(down) and down[i + 1]) else ("vTravel", "zTravel"))
+        # \V: the move's speed in the timed trajectory (its length over its duration), so the program's
+        # speeddata reproduce trajectory.json's time stamps; the named speeddata are the caps
+        v = f"\\V:={_num(max(float(speeds[i]), 0.01), 2)}" if i > 0 and speeds[i] > 0 else ""
         lines.append(f"    MoveL [[{_num(x)}, {_num(y)}, {_num(z)}], [{rq}], "
                      f"[{cf[k, 0]}, {cf[k, 1]}, {cf[k, 2]}, {int(branch[k])}], "
-                     f"[9E9, 9E9, 9E9, 9E9, 9E9, 9E9]], {speed}, {zone}, tPen \\WObj:=wPaper;")
+                     f"[9E9, 9E9, 9E9, 9E9, 9E9, 9E9]], {speed}{v}, {zone}, tPen \\WObj:=wPaper;")
+        if i > 0 and speeds[i] == 0 and traj.t[i] > traj.t[i - 1]:  # a dot: the pen rests on the paper
+            lines.append(f"    WaitTime {_num(float(traj.t[i] - traj.t[i - 1]), 4)};")
     return lines
 
 

@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 
 import numpy as np
@@ -139,13 +140,55 @@ def test_rapid_split(traj):
     assert all(f"Draw{i + 1};" in main for i in range(len(parts)))
 
 
+_MOVEL_TARGET = re.compile(r"MoveL \[\[([^,\]]+), ([^,\]]+), ([^,\]]+)\]")
+_MOVEL_SPEED = re.compile(r"\\V:=([0-9.eE+-]+)")
+
+
+def rapid_implied_time_s(text: str) -> float:
+    """The drawing time a RAPID program implies: each MoveL's length (from the previous target, paper frame)
+    over its ``\\V`` speed, plus ``WaitTime``; the first MoveL (the approach from home) is not counted."""
+    total, prev = 0.0, None
+    for line in text.splitlines():
+        line = line.strip()
+        if line.startswith("WaitTime "):
+            total += float(line.removeprefix("WaitTime ").rstrip(";"))
+            continue
+        m = _MOVEL_TARGET.match(line)
+        if m is None:
+            continue
+        p = np.array([float(v) for v in m.groups()])
+        speed = _MOVEL_SPEED.search(line)
+        if prev is not None:
+            dist = float(np.linalg.norm(p - prev))
+            assert speed is not None or dist < 1e-3, line  # only a move that goes nowhere has no speed
+            total += dist / float(speed.group(1)) if speed is not None else 0.0
+        prev = p
+    return total
+
+
+def test_rapid_speeds_reproduce_the_trajectory_time(traj):
+    text = trajectory_to_rapid(traj)
+    implied = rapid_implied_time_s(text)
+    assert implied == pytest.approx(traj.t[-1], rel=0.05)
+    assert abs(implied / traj.t[-1] - 1) < 0.005  # in fact only the file's rounding separates them
+    # a dot (one-point stroke) is a WaitTime; the split modules imply the same time
+    dotted = plan_trajectory(Drawing(297, 210, [np.array([[10.0, 10.0], [60.0, 10.0]]), np.array([[80.0, 40.0]])]))
+    text = trajectory_to_rapid(dotted)
+    assert "WaitTime" in text
+    assert rapid_implied_time_s(text) == pytest.approx(dotted.t[-1], rel=0.005)
+    parts = trajectory_to_rapid_modules(dotted, max_moves=4)
+    joined = "\n".join(v for k, v in sorted(parts.items(), key=lambda kv: (len(kv[0]), kv[0])) if "Part" in k)
+    assert rapid_implied_time_s(joined) == pytest.approx(dotted.t[-1], rel=0.005)
+
+
 @pytest.mark.slow
 def test_rapid_grammar_with_rapidchecker(tmp_path):
     """rapidchecker (AGPL) runs as a separate program; it is slow, so the module checked here is short."""
     cmd = require_tool("rapidchecker")
     d = Drawing(297, 210, [np.array([[10.0, 10.0], [20.0, 10.0], [20.0, 30.0]]),
-                           np.array([[50.0, 50.0], [60.0, 70.0]])])
+                           np.array([[50.0, 50.0], [60.0, 70.0]]), np.array([[80.0, 40.0]])])
     files = trajectory_to_rapid_modules(plan_trajectory(d), max_moves=8)
+    assert "\\V:=" in files["SketchbotDrawPart1.mod"] and any("WaitTime" in v for v in files.values())
     for name, text in files.items():
         (tmp_path / name).write_text(text)
     res = subprocess.run([*cmd, *[str(tmp_path / n) for n in files]], capture_output=True, text=True, timeout=120)
