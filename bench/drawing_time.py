@@ -10,11 +10,14 @@ For each scene, on the same waypoints and joint angles (``plan_trajectory``):
   acceleration, 0.05 mm junction deviation; no joint acceleration limit, so it may also break limits the new
   timing keeps: the bench prints the old timing's worst joint acceleration over the limit);
 - **new**: ``plan_trajectory``'s TOPP-RA timing under joint velocity and acceleration limits and tip caps;
-- **bound**: a lower bound on any rest-to-rest timing of the same drawing under the same limits: pen-down length
-  at the pen-down cap, plus per vertical pen move and per pen-up hop the larger of its distance at the tip cap
-  and its slowest joint's minimal rest-to-rest time for its joint change (bang-coast-bang at that joint's
-  velocity and acceleration limits; no path between those two configurations is faster).
-Time is split into pen-down / pen-up travel / lifts (vertical pen moves, both ways).
+- **bound**: a lower bound on any timing through the same waypoints under the same limits that is at rest where
+  the pen meets and leaves the paper: pen-down length at the pen-down cap, plus per pen-up run (stroke end to
+  next stroke start: the lift, the travel and the lowering, one move when lifts are blended) the larger of its
+  waypoint polyline at the tip caps (contact moves at the vertical cap) and its slowest joint's minimal
+  rest-to-rest time for its joint change (bang-coast-bang at that joint's velocity and acceleration limits;
+  no path between those two configurations is faster). It ignores curvature, so on pen-down it is loose.
+Time is split into pen-down / pen-up travel / lifts (vertical pen moves, both ways) and pen-up = travel + lifts.
+With lift blending (the default) the waypoints include the clearance points 1 mm above each stroke end.
 
     .venv/bin/python bench/drawing_time.py [--scenes 3] [--count 12]
 """
@@ -36,7 +39,7 @@ from app.motion.model import Drawing  # noqa: E402
 from app.motion.paths import PathParams, plan_paths  # noqa: E402
 from app.motion.robot import RobotConfig, Trajectory, plan_trajectory  # noqa: E402
 from app.motion.strokes import extract_drawing  # noqa: E402
-from app.motion.timing import SEGMENT_DOWN, SEGMENT_TRAVEL, SEGMENT_VERTICAL, segment_kinds, time_parts  # noqa: E402
+from app.motion.timing import SEGMENT_DOWN, SEGMENT_VERTICAL, segment_kinds, time_parts  # noqa: E402
 
 # the previous model's defaults (RobotConfig before TOPP-RA)
 OLD = {"draw_speed_mm_s": 100.0, "travel_speed_mm_s": 250.0, "pen_speed_mm_s": 50.0, "accel_mm_s2": 2000.0,
@@ -114,31 +117,45 @@ def _rest_to_rest_s(dist: np.ndarray, vmax: np.ndarray, amax: np.ndarray) -> np.
     return np.where(tri, 2.0 * np.sqrt(dist / amax), dist / vmax + vmax / amax)
 
 
+def _from_rest_s(dist: np.ndarray, vmax: np.ndarray, amax: np.ndarray) -> np.ndarray:
+    """Minimal time to cover ``dist`` starting at rest (any end speed) under |v| <= vmax, |a| <= amax."""
+    return np.where(dist <= vmax**2 / (2 * amax), np.sqrt(2 * dist / amax), dist / vmax + vmax / (2 * amax))
+
+
 def lower_bound(traj: Trajectory) -> dict[str, float]:
-    """Per part, a lower bound on the time of any rest-to-rest timing of the drawing (see the module doc)."""
+    """Lower bounds (s) on any timing of the drawing through the planned waypoints under the same limits that
+    starts and ends each pen-up run at rest on the paper (see the module doc): ``pen_down`` and ``pen_up``
+    (lifts + travel; with lift blending the two are one move, so the bound is for both)."""
     c: RobotConfig = traj.config
     tcp_mm = traj.tcp * 1000.0
-    kinds = segment_kinds(tcp_mm, traj.pen_down)
+    down = traj.pen_down
+    kinds = segment_kinds(tcp_mm, down)
     length = np.linalg.norm(np.diff(tcp_mm, axis=0), axis=1)
+    contact = down[:-1] != down[1:]
     vmax = np.radians(np.asarray(c.joint_speed_deg_s, float))
     amax = np.radians(np.asarray(c.joint_accel_deg_s2, float))
-    out = {"pen_down": float(length[kinds == SEGMENT_DOWN].sum() / c.draw_speed_mm_s)}
-    # runs of consecutive moves of one kind are one rest-to-rest move (a hop, a lift, a lowering)
-    change = np.flatnonzero(np.diff(kinds) != 0) + 1
-    starts, ends = np.r_[0, change], np.r_[change, len(kinds)]
-    for kind, name, cap in ((SEGMENT_VERTICAL, "lift", c.pen_speed_mm_s),
-                            (SEGMENT_TRAVEL, "travel", c.travel_speed_mm_s)):
-        total = 0.0
-        for a, b in zip(starts, ends, strict=True):
-            if kinds[a] != kind:
-                continue
-            # each vertical move is one waypoint pair (a lift or a lowering); a hop is the whole run
-            moves = [(i, i + 1) for i in range(a, b)] if kind == SEGMENT_VERTICAL else [(a, b)]
-            for i, j in moves:
-                dist = float(np.linalg.norm(tcp_mm[j] - tcp_mm[i]))
-                joints = _rest_to_rest_s(np.abs(traj.q[j] - traj.q[i]), vmax, amax).max()
-                total += max(dist / cap, float(joints))
-        out[name] = total
+    out = {"pen_down": float(length[kinds == SEGMENT_DOWN].sum() / c.draw_speed_mm_s), "pen_up": 0.0}
+    height = tcp_mm[:, 2] - c.paper_origin_m[2] * 1000.0
+    up = kinds != SEGMENT_DOWN
+    change = np.flatnonzero(np.diff(up.astype(int)) != 0) + 1
+    for a, b in zip(np.r_[0, change], np.r_[change, len(kinds)], strict=True):
+        if not up[a]:
+            continue
+        # moves a..b-1: one pen-up run from waypoint a to b; the arm is at rest at its ends on the paper
+        vertical_cap = c.pen_speed_mm_s if not c.blend_lifts else c.travel_speed_mm_s
+        cap = np.where(contact[a:b], c.pen_speed_mm_s,
+                       np.where(kinds[a:b] == SEGMENT_VERTICAL, vertical_cap, c.travel_speed_mm_s))
+        tip = float((length[a:b] / cap).sum())
+        joints = float(_rest_to_rest_s(np.abs(traj.q[b] - traj.q[a]), vmax, amax).max())
+        # and: from rest on the paper up to the first pen-up waypoint, along the pen-up polyline at the cap, and
+        # from the last pen-up waypoint down to rest (three disjoint stretches of the run, in this order)
+        high = a + np.flatnonzero(np.abs(height[a:b + 1] - c.pen_up_mm) < 1e-6)
+        if len(high):
+            u1, u2 = int(high[0]), int(high[-1])
+            rise = _from_rest_s(np.abs(traj.q[u1] - traj.q[a]), vmax, amax).max() if up[a] and down[a] else 0.0
+            fall = _from_rest_s(np.abs(traj.q[b] - traj.q[u2]), vmax, amax).max() if down[b] else 0.0
+            joints = max(joints, float(rise + length[u1:u2].sum() / c.travel_speed_mm_s + fall))
+        out["pen_up"] += max(tip, joints)
     return out
 
 
@@ -160,7 +177,7 @@ def main() -> None:
     cfg = RobotConfig()
     amax = np.radians(np.asarray(cfg.joint_accel_deg_s2, float))
     head = (f"{'scene':>6} {'strokes':>7} {'down mm':>8} {'model':>6} {'total s':>8} {'pen-down':>9} "
-            f"{'travel':>7} {'lifts':>7} {'acc/lim':>8} {'timing s':>8}")
+            f"{'travel':>7} {'lifts':>7} {'pen-up':>7} {'acc/lim':>8} {'timing s':>8}")
     print(head)
     ratios_old, ratios_bound = [], []
     for k in range(args.scenes):
@@ -179,15 +196,16 @@ def main() -> None:
                  t_new_wall)]
         for name, t, parts, acc, wall in rows:
             print(f"{k:>6} {s['strokes']:>7} {s['pen_down_mm']:>8.0f} {name:>6} {t[-1]:>8.2f} "
-                  f"{parts['pen_down']:>9.2f} {parts['travel']:>7.2f} {parts['lift']:>7.2f} {acc:>8.2f} {wall:>8.2f}")
+                  f"{parts['pen_down']:>9.2f} {parts['travel']:>7.2f} {parts['lift']:>7.2f} "
+                  f"{parts['travel'] + parts['lift']:>7.2f} {acc:>8.2f} {wall:>8.2f}")
         total_bound = sum(bound.values())
         print(f"{k:>6} {'':>7} {'':>8} {'bound':>6} {total_bound:>8.2f} {bound['pen_down']:>9.2f} "
-              f"{bound['travel']:>7.2f} {bound['lift']:>7.2f}")
+              f"{'':>7} {'':>7} {bound['pen_up']:>7.2f}")
         ro, rb = traj.t[-1] / t_old[-1], traj.t[-1] / total_bound
         ratios_old.append(ro)
         ratios_bound.append(rb)
         print(f"{k:>6}   new / old = {ro:.3f}   new / bound = {rb:.3f}   "
-              f"lifts: {2 * s['strokes']} vertical moves, new {s['lift_s'] / (2 * s['strokes']):.3f} s each")
+              f"pen-up runs: {s['strokes']}, new {s['pen_up_s'] / s['strokes']:.3f} s each")
     print(f"\nnew / old: {', '.join(f'{r:.3f}' for r in ratios_old)} (mean {np.mean(ratios_old):.3f});"
           f" new / lower bound: {', '.join(f'{r:.3f}' for r in ratios_bound)} (mean {np.mean(ratios_bound):.3f})")
     print("acc/lim: worst joint acceleration over its limit (finite differences of the waypoints); the old model "

@@ -122,6 +122,10 @@ class RobotConfig:
     pen_speed_mm_s: float = 100.0  # vertical pen up / down moves (the pen is at rest where it touches the paper)
     corner_stop_deg: float = 90.0  # the arm stops at sharper corners of a stroke
     path_tolerance_mm: float = 0.05  # ... and wherever the timed joint path would take the pen farther off a move
+    # lift blending: the pen leaves (meets) the paper straight up (down) to clearance_mm and at rest on the paper;
+    # from there the arm travels while the pen rises / falls, without stopping at the pen-up height
+    blend_lifts: bool = True
+    clearance_mm: float = 1.0
     max_segment_mm: float = 5.0  # longer moves are subdivided (joint interpolation stays near the line)
     home_deg: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 90.0, 0.0)
     axis5_limit_deg: float = AXIS5_LIMIT_DEG
@@ -131,10 +135,12 @@ class RobotConfig:
 
     def validate(self) -> None:
         for name in ("tool_length_mm", "pen_up_mm", "draw_speed_mm_s", "travel_speed_mm_s", "pen_speed_mm_s",
-                     "corner_stop_deg", "path_tolerance_mm", "max_segment_mm", "tool_mass_kg"):
+                     "corner_stop_deg", "path_tolerance_mm", "clearance_mm", "max_segment_mm", "tool_mass_kg"):
             v = getattr(self, name)
             if not (isinstance(v, int | float) and v > 0 and math.isfinite(v)):
                 raise SketchbotInputError(f"robot setting {name} must be a positive number, got {v!r}")
+        if self.clearance_mm >= self.pen_up_mm:
+            raise SketchbotInputError(f"clearance_mm ({self.clearance_mm}) must be below pen_up_mm ({self.pen_up_mm})")
         if len(self.home_deg) != 6 or len(self.joint_speed_deg_s) != 6 or len(self.joint_accel_deg_s2) != 6:
             raise SketchbotInputError("home_deg, joint_speed_deg_s and joint_accel_deg_s2 need 6 values")
         for name in ("joint_speed_deg_s", "joint_accel_deg_s2"):
@@ -146,7 +152,8 @@ class RobotConfig:
                             joint_accel_rad_s2=np.radians(np.asarray(self.joint_accel_deg_s2, float)),
                             draw_speed_mm_s=self.draw_speed_mm_s, pen_speed_mm_s=self.pen_speed_mm_s,
                             travel_speed_mm_s=self.travel_speed_mm_s, corner_stop_deg=self.corner_stop_deg,
-                            path_tolerance_mm=self.path_tolerance_mm)
+                            path_tolerance_mm=self.path_tolerance_mm, blend_lifts=self.blend_lifts,
+                            clearance_mm=self.clearance_mm)
 
 
 @dataclass
@@ -429,10 +436,17 @@ def _waypoints(drawing: Drawing, config: RobotConfig) -> tuple[np.ndarray, np.nd
         if len(s) == 1:
             s = np.concatenate([s, s])
         s = _densify(s, config.max_segment_mm)
-        pts += [s[:1], s, s[-1:]]
-        hts += [np.array([up]), np.zeros(len(s)), np.array([up])]
-        down += [np.array([False]), np.ones(len(s), bool), np.array([False])]
-        sid += [np.full(1, -1), np.full(len(s), k), np.full(1, -1)]
+        if config.blend_lifts:  # straight up to the clearance height, then the arm may travel while rising
+            c = config.clearance_mm
+            pts += [s[:1], s[:1], s, s[-1:], s[-1:]]
+            hts += [np.array([up]), np.array([c]), np.zeros(len(s)), np.array([c]), np.array([up])]
+            down += [np.array([False, False]), np.ones(len(s), bool), np.array([False, False])]
+            sid += [np.full(2, -1), np.full(len(s), k), np.full(2, -1)]
+        else:
+            pts += [s[:1], s, s[-1:]]
+            hts += [np.array([up]), np.zeros(len(s)), np.array([up])]
+            down += [np.array([False]), np.ones(len(s), bool), np.array([False])]
+            sid += [np.full(1, -1), np.full(len(s), k), np.full(1, -1)]
     if not pts:
         raise SketchbotInputError("the drawing has no strokes to draw")
     p = np.concatenate(pts)
@@ -441,7 +455,8 @@ def _waypoints(drawing: Drawing, config: RobotConfig) -> tuple[np.ndarray, np.nd
     st = np.concatenate(sid)
     # densify pen-up travel between strokes too (joint interpolation must stay near the straight line)
     out_p, out_h, out_d, out_s = [p[:1]], [h[:1]], [d[:1]], [st[:1]]
-    travel = (~d[:-1]) & (~d[1:]) & (np.linalg.norm(np.diff(p, axis=0), axis=1) > config.max_segment_mm)
+    travel = ((~d[:-1]) & (~d[1:]) & (h[:-1] == up) & (h[1:] == up)
+              & (np.linalg.norm(np.diff(p, axis=0), axis=1) > config.max_segment_mm))
     if travel.any():
         idx = np.flatnonzero(travel)
         prev = 0

@@ -50,6 +50,8 @@ class TimingLimits:
     travel_speed_mm_s: float
     corner_stop_deg: float
     path_tolerance_mm: float = 0.05
+    blend_lifts: bool = False
+    clearance_mm: float = 1.0
 
 
 def _makima_slopes(s: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -143,29 +145,45 @@ def stop_points(tcp_mm: np.ndarray, kinds: np.ndarray, corner_stop_deg: float) -
     return stop
 
 
-def _constraints(cap_mm_s: float, limits: TimingLimits) -> list:
-    """TOPP-RA's joint velocity and acceleration constraints over the 7 coordinates (the joints, then s)."""
+def _acceleration_constraint(limits: TimingLimits):
+    """TOPP-RA's joint acceleration constraint over the 7 coordinates (the joints, then s)."""
     import toppra.constraint as constraint
 
-    # the path runs in metres: in mm, path velocities squared reach 1e6 and TOPP-RA's controllable sets fail
-    vlim = np.append(limits.joint_speed_rad_s, cap_mm_s / 1000.0)
     # the arc-length coordinate's acceleration is left to the joints (a bound far above what they allow)
     alim = np.append(limits.joint_accel_rad_s2, 1e4)
-    return [constraint.JointVelocityConstraint(np.stack([-vlim, vlim], axis=1)),
-            constraint.JointAccelerationConstraint(np.stack([-alim, alim], axis=1),
-                                                   discretization_scheme=constraint.DiscretizationType.Interpolation)]
+    return constraint.JointAccelerationConstraint(np.stack([-alim, alim], axis=1),
+                                                  discretization_scheme=constraint.DiscretizationType.Interpolation)
 
 
-def _time_segment(s: np.ndarray, q: np.ndarray, constraints: list) -> np.ndarray:
-    """Waypoint times (from 0) of one rest-to-rest segment with arc lengths ``s`` (mm) and joint angles ``q``."""
+def _velocity_bound(xmax: np.ndarray):
+    """A TOPP-RA velocity constraint given directly as the bound on x = s'^2 at each grid point (a joint
+    velocity limit with a pen-tip cap that changes along the path)."""
+    import toppra.constraint as constraint
+
+    class _Bound(constraint.JointVelocityConstraintVarying):
+        def compute_constraint_params(self, path, gridpoints):
+            return None, None, None, None, None, None, np.stack([np.zeros(len(xmax)), xmax], axis=1)
+
+    return _Bound(lambda _s: np.zeros((7, 2)))
+
+
+def _time_segment(s: np.ndarray, q: np.ndarray, cap_mm_s: np.ndarray, acc, limits: TimingLimits) -> np.ndarray:
+    """Waypoint times (from 0) of one rest-to-rest segment with arc lengths ``s`` (mm), joint angles ``q`` and
+    the pen-tip cap of each move (mm/s)."""
     import toppra.algorithm as algo
 
-    s = s / 1000.0  # metres (see _constraints)
+    # the path runs in metres: in mm, path velocities squared reach 1e6 and TOPP-RA's controllable sets fail
+    s = s / 1000.0
     path = _JointPath(s, np.concatenate([q, s[:, None]], axis=1))
     for per in (GRID_PER_INTERVAL, 2 * GRID_PER_INTERVAL):  # a finer grid when the solver's sets fail numerically
         sub = np.linspace(0.0, 1.0, per, endpoint=False)
         grid = np.append((s[:-1, None] + np.diff(s)[:, None] * sub).ravel(), s[-1])
-        instance = algo.TOPPRA(constraints, path, gridpoints=grid, solver_wrapper="seidel",
+        cap = np.append(np.repeat(cap_mm_s, per), cap_mm_s[-1]) / 1000.0
+        cap[per:-1:per] = np.minimum(cap_mm_s[:-1], cap_mm_s[1:]) / 1000.0  # a knot: the lower of its moves' caps
+        qs = np.abs(path(grid, 1)[:, :6])
+        ratio = np.where(qs > 1e-12, limits.joint_speed_rad_s / np.maximum(qs, 1e-12), np.inf).min(axis=1)
+        xmax = np.minimum(ratio, cap) ** 2
+        instance = algo.TOPPRA([_velocity_bound(xmax), acc], path, gridpoints=grid, solver_wrapper="seidel",
                                parametrizer="ParametrizeConstAccel")
         _, sd, _ = instance.compute_parameterization(0.0, 0.0)
         if sd is not None and np.isfinite(sd).all():
@@ -189,7 +207,7 @@ def straight_move_s(length_mm: float, dq: np.ndarray, cap_mm_s: float, limits: T
 
 
 def _off_chord_stops(tcp_mm: np.ndarray, q: np.ndarray, runs: list[tuple[int, int]],
-                     tip_mm: Callable[[np.ndarray], np.ndarray], tol_mm: float) -> np.ndarray:
+                     tip_mm: Callable[[np.ndarray], np.ndarray], tol_mm: float, checked: np.ndarray) -> np.ndarray:
     """Waypoints to stop at because the interpolated joint path of their run takes the pen farther than
     ``tol_mm`` off the straight move between two waypoints (checked at the quarter points of each move)."""
     extra = np.zeros(len(tcp_mm), bool)
@@ -210,9 +228,28 @@ def _off_chord_stops(tcp_mm: np.ndarray, q: np.ndarray, runs: list[tuple[int, in
     d = p1 - p0
     u = np.clip(((p - p0) * d).sum(-1) / np.maximum((d * d).sum(-1), 1e-12), 0.0, 1.0)
     off = np.linalg.norm(p - (p0 + u[..., None] * d), axis=2).max(axis=1)
-    bad = i[off > tol_mm]
+    bad = i[(off > tol_mm) & checked[i]]
     extra[bad] = True
     extra[bad + 1] = True
+    return extra
+
+
+def _low_air_stops(tcp_mm: np.ndarray, q: np.ndarray, stop: np.ndarray, kinds: np.ndarray, contact: np.ndarray,
+                   tip_mm: Callable[[np.ndarray], np.ndarray], clearance_mm: float, paper_z_mm: float) -> np.ndarray:
+    """Stops that undo a blend wherever the interpolated path of a blended lift / travel / lowering dips below
+    half the clearance height (checked at the quarter points of each move)."""
+    extra = np.zeros(len(tcp_mm), bool)
+    idx = np.flatnonzero(stop)
+    fr = np.array([0.25, 0.5, 0.75])
+    for a, b in zip(idx[:-1], idx[1:], strict=True):
+        air = ~contact[a:b] & (kinds[a:b] != SEGMENT_DOWN)  # the contact moves are held to the straight line
+        if b - a < 2 or not air.any():
+            continue
+        length = np.linalg.norm(np.diff(tcp_mm[a:b + 1], axis=0), axis=1)
+        s = np.concatenate([[0.0], np.cumsum(length)])
+        z = tip_mm(_JointPath(s, q[a:b + 1])((s[:-1, None] + length[:, None] * fr).ravel()))[:, 2]
+        if (z.reshape(len(length), len(fr))[air] - paper_z_mm).min() < 0.5 * clearance_mm:
+            extra[a:b + 1] = True  # this hop as before: at rest at every waypoint of it
     return extra
 
 
@@ -228,33 +265,57 @@ def time_optimal(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits:
         return np.zeros(n)
     tcp_mm = np.asarray(tcp_m, float) * 1000.0
     kinds = segment_kinds(tcp_mm, pen_down)
+    contact = pen_down[:-1] != pen_down[1:]  # the moves where the pen meets or leaves the paper
     stop = stop_points(tcp_mm, kinds, limits.corner_stop_deg)
+    if limits.blend_lifts:
+        # at rest only around the contact moves (and where stop_points says so inside strokes): the lifts above
+        # the clearance height and the travel are one move
+        air = stop.copy()
+        air[1:-1] = False
+        on_paper = np.flatnonzero(contact) + np.where(pen_down[:-1][contact], 0, 1)
+        air[on_paper] = True
+        idx = np.arange(1, n - 1)
+        inner = (kinds[:-1] == SEGMENT_DOWN) & (kinds[1:] == SEGMENT_DOWN)
+        air[idx[inner]] |= stop[idx[inner]]
+        zero = np.linalg.norm(np.diff(tcp_mm, axis=0), axis=1) < 1e-9
+        air[:-1] |= zero
+        air[1:] |= zero
+        stop = air
+        if tip_m is not None:
+            stop |= _low_air_stops(tcp_mm, q, stop, kinds, contact, lambda qq: tip_m(qq) * 1000.0,
+                                   limits.clearance_mm, tcp_mm[pen_down, 2].mean() if pen_down.any() else 0.0)
     if tip_m is not None:
         def tip_mm(qq: np.ndarray) -> np.ndarray:
             return tip_m(qq) * 1000.0
 
         for _ in range(4):  # the interpolant is local: a new stop changes its neighbours' moves only
             idx = np.flatnonzero(stop)
-            runs = [(int(a), int(b)) for a, b in zip(idx[:-1], idx[1:], strict=True) if kinds[a] == SEGMENT_DOWN]
-            extra = _off_chord_stops(tcp_mm, q, runs, tip_mm, limits.path_tolerance_mm) & ~stop
+            runs = [(int(a), int(b)) for a, b in zip(idx[:-1], idx[1:], strict=True)
+                    if kinds[a] == SEGMENT_DOWN or contact[a:b].any()]
+            # on the paper and on the way to / from it: the pen stays on the straight move
+            checked = (kinds == SEGMENT_DOWN) | contact
+            extra = _off_chord_stops(tcp_mm, q, runs, tip_mm, limits.path_tolerance_mm, checked) & ~stop
             if not extra.any():
                 break
             stop |= extra
     stops = np.flatnonzero(stop)
     length = np.linalg.norm(np.diff(tcp_mm, axis=0), axis=1)
     caps = (limits.draw_speed_mm_s, limits.pen_speed_mm_s, limits.travel_speed_mm_s)
-    constraints = [_constraints(c, limits) for c in caps]
+    acc = _acceleration_constraint(limits)
+    # each move's cap: pen down, contact (where the pen meets or leaves the paper, and unblended lifts), travel
+    move_cap = np.array(caps)[kinds]
+    if limits.blend_lifts:
+        move_cap[(kinds == SEGMENT_VERTICAL) & ~contact] = limits.travel_speed_mm_s
     t = np.zeros(n)
     for a, b in zip(stops[:-1], stops[1:], strict=True):
         if length[a:b].sum() < 1e-9:  # a dot: the pen dwells (every move in between has zero length)
             t[a + 1:b + 1] = t[a] + DOT_DWELL_S * np.arange(1, b - a + 1)
             continue
-        kind = int(kinds[a])
         if b == a + 1:  # one move: linear joint interpolation, timed in closed form
-            t[b] = t[a] + straight_move_s(float(length[a]), q[b] - q[a], caps[kind], limits)
+            t[b] = t[a] + straight_move_s(float(length[a]), q[b] - q[a], float(move_cap[a]), limits)
             continue
         s = np.concatenate([[0.0], np.cumsum(length[a:b])])
-        t[a:b + 1] = t[a] + _time_segment(s, q[a:b + 1], constraints[kind])
+        t[a:b + 1] = t[a] + _time_segment(s, q[a:b + 1], move_cap[a:b], acc, limits)
     return t
 
 

@@ -61,7 +61,11 @@ def test_trajectory_round_trip_and_paper_plane(traj, robot):
     paper = base_to_paper(traj.tcp[traj.pen_down], traj.config)
     assert np.abs(paper[:, 2]).max() < 1e-9
     up = base_to_paper(traj.tcp[~traj.pen_down], traj.config)
-    assert np.allclose(up[:, 2], traj.config.pen_up_mm)
+    c = traj.config
+    # pen-up waypoints: at the pen-up height, or (lift blending) at the clearance height above a stroke's end
+    at_up = np.isclose(up[:, 2], c.pen_up_mm)
+    assert (at_up | np.isclose(up[:, 2], c.clearance_mm)).all()
+    assert (~at_up).sum() == 2 * len(traj.drawing.strokes)
 
 
 def test_joint_limits_and_speeds(traj, robot):

@@ -113,7 +113,8 @@ def test_every_waypoint_lies_on_its_planned_stroke(planned):
     tip = robot_for(c).tcp(np.radians(q), c.tool_length_mm / 1000.0)
     paper = base_to_paper(tip, c)
     assert np.abs(paper[down, 2]).max() < STROKE_TOL_MM  # on the paper
-    assert np.abs(paper[~down, 2] - c.pen_up_mm).max() < STROKE_TOL_MM  # lifted
+    lifted = np.minimum(np.abs(paper[~down, 2] - c.pen_up_mm), np.abs(paper[~down, 2] - c.clearance_mm))
+    assert lifted.max() < STROKE_TOL_MM  # at the pen-up height or (blended lifts) the clearance height
     worst = 0.0
     for k, stroke in enumerate(traj.drawing.strokes):
         pts = paper[down & (traj.stroke == k), :2]
@@ -134,5 +135,22 @@ def test_time_parts_add_up_and_lifts_are_timed(planned):
     s = traj.summary()
     assert s["lift_s"] + s["travel_s"] == pytest.approx(s["pen_up_s"], abs=2e-3)
     assert s["pen_down_s"] + s["pen_up_s"] == pytest.approx(doc["waypoints"][-1]["t"], abs=2e-3)
+    c = traj.config
     lifts = 2 * len(traj.drawing.strokes)
-    assert s["lift_s"] / lifts > 10.0 / traj.config.pen_speed_mm_s  # 10 mm at the vertical cap, plus accelerating
+    # each lift and lowering: at least the clearance at the vertical cap, the rest at the travel cap
+    rise = c.clearance_mm / c.pen_speed_mm_s + (c.pen_up_mm - c.clearance_mm) / c.travel_speed_mm_s
+    assert s["lift_s"] / lifts > rise
+
+
+def test_blended_lifts_are_faster_and_leave_the_paper_straight(planned):
+    traj, doc = planned
+    unblended = plan_trajectory(traj.drawing, RobotConfig(blend_lifts=False))
+    assert unblended.summary()["pen_up_s"] > 1.05 * traj.summary()["pen_up_s"]  # 1.09 and 1.14 here
+    assert unblended.summary()["pen_down_s"] == pytest.approx(traj.summary()["pen_down_s"], rel=1e-6)
+    # the moves between the paper and the clearance height are vertical (the pen does not smear)
+    t, _, tcp, down = _samples(doc)
+    contact = down[:-1] != down[1:]
+    d = np.diff(tcp, axis=0)[contact]
+    assert np.abs(d[:, :2]).max() < 1e-3 and np.allclose(np.abs(d[:, 2]), traj.config.clearance_mm, atol=1e-3)
+    # at rest on the paper at each contact: the move in and the move out take their closed-form minimum or more
+    assert (np.diff(t)[contact] >= traj.config.clearance_mm / traj.config.pen_speed_mm_s).all()
