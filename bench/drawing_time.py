@@ -4,12 +4,15 @@ Inputs: OpenMoji line art from the embedded library (``data/library``, ``source 
 A4 scenes (resvg raster -> sketchbot stroke extraction -> ``plan_paths``, deterministic), like
 ``bench/paths_bench.py``'s OpenMoji scene; scene k uses seed k.
 
-For each scene, on the same waypoints and joint angles (``plan_trajectory``):
+For each scene, on the waypoints and joint angles of ``plan_trajectory``:
 - **old**: the hand-rolled tool-tip model sketchbot used before TOPP-RA (re-implemented here as the baseline,
   :func:`old_time_parameterise`, with its defaults: draw 100, travel 250, vertical 50 mm/s, 2 m/s^2 tip
   acceleration, 0.05 mm junction deviation; no joint acceleration limit, so it may also break limits the new
   timing keeps: the bench prints the old timing's worst joint acceleration over the limit);
-- **new**: ``plan_trajectory``'s TOPP-RA timing under joint velocity and acceleration limits and tip caps;
+- **toppra**: ``plan_trajectory``'s TOPP-RA timing under joint velocity and acceleration limits and tip caps,
+  without lift blending (the same waypoints as old);
+- **+blend**: the same with lift blending (the default: clearance points 1 mm above each stroke end, the arm at
+  rest only on the paper), the "new" of the ratios;
 - **bound**: a lower bound on any timing through the same waypoints under the same limits that is at rest where
   the pen meets and leaves the paper: pen-down length at the pen-down cap, plus per pen-up run (stroke end to
   next stroke start: the lift, the travel and the lowering, one move when lifts are blended) the larger of its
@@ -19,7 +22,7 @@ For each scene, on the same waypoints and joint angles (``plan_trajectory``):
 Time is split into pen-down / pen-up travel / lifts (vertical pen moves, both ways) and pen-up = travel + lifts.
 With lift blending (the default) the waypoints include the clearance points 1 mm above each stroke end.
 
-    .venv/bin/python bench/drawing_time.py [--scenes 3] [--count 12]
+    .venv/bin/python bench/drawing_time.py [--scenes 3] [--count 12] [--svg DRAWING.svg ...]
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ import io
 import math
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -173,6 +177,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--scenes", type=int, default=3)
     ap.add_argument("--count", type=int, default=12, help="OpenMoji pictures per scene")
+    ap.add_argument("--svg", action="append", default=[], help="also an SVG drawing (e.g. a revision's drawing.svg)")
     args = ap.parse_args()
     cfg = RobotConfig()
     amax = np.radians(np.asarray(cfg.joint_accel_deg_s2, float))
@@ -180,21 +185,27 @@ def main() -> None:
             f"{'travel':>7} {'lifts':>7} {'pen-up':>7} {'acc/lim':>8} {'timing s':>8}")
     print(head)
     ratios_old, ratios_bound = [], []
-    for k in range(args.scenes):
-        drawing = plan_paths(openmoji_scene(k, args.count), PathParams(deterministic=True, seed=0))
+    from app.motion.export import svg_to_drawing
+
+    inputs = [(str(k), lambda k=k: openmoji_scene(k, args.count)) for k in range(args.scenes)]
+    inputs += [(Path(f).parent.name or f, lambda f=f: svg_to_drawing(Path(f).read_bytes())) for f in args.svg]
+    for k, make in inputs:
+        drawing = plan_paths(make(), PathParams(deterministic=True, seed=0))
         t0 = time.perf_counter()
         traj = plan_trajectory(drawing, cfg)
         t_new_wall = time.perf_counter() - t0
+        # the previous waypoints (no clearance points) for the old model and for TOPP-RA without blending
+        plain = plan_trajectory(drawing, replace(cfg, blend_lifts=False))
         t0 = time.perf_counter()
-        t_old = old_time_parameterise(traj.tcp, traj.q, traj.pen_down, np.radians(cfg.joint_speed_deg_s))
+        t_old = old_time_parameterise(plain.tcp, plain.q, plain.pen_down, np.radians(cfg.joint_speed_deg_s))
         t_old_wall = time.perf_counter() - t0
         s = traj.summary()
         bound = lower_bound(traj)
-        rows = [("old", t_old, time_parts(t_old, traj.tcp, traj.pen_down), max_accel_ratio(t_old, traj.q, amax),
-                 t_old_wall),
-                ("new", traj.t, time_parts(traj.t, traj.tcp, traj.pen_down), max_accel_ratio(traj.t, traj.q, amax),
-                 t_new_wall)]
-        for name, t, parts, acc, wall in rows:
+        rows = [("old", plain, t_old, t_old_wall), ("toppra", plain, plain.t, float("nan")),
+                ("+blend", traj, traj.t, t_new_wall)]
+        for name, tr, t, wall in rows:
+            parts = time_parts(t, tr.tcp, tr.pen_down)
+            acc = max_accel_ratio(t, tr.q, amax)
             print(f"{k:>6} {s['strokes']:>7} {s['pen_down_mm']:>8.0f} {name:>6} {t[-1]:>8.2f} "
                   f"{parts['pen_down']:>9.2f} {parts['travel']:>7.2f} {parts['lift']:>7.2f} "
                   f"{parts['travel'] + parts['lift']:>7.2f} {acc:>8.2f} {wall:>8.2f}")
