@@ -74,4 +74,4 @@ def robot(
         (out / name).write_bytes(data)
     s = traj.summary()
     typer.echo(f"{s['waypoints']} waypoints, {s['strokes']} strokes, {s['duration_s']:.1f} s "
-               f"(pen down {s['pen_down_s']:.1f} s) -> {out}")
+               f"(pen down {s['pen_down_s']:.1f} s, lifts {s['lift_s']:.1f} s, travel {s['travel_s']:.1f} s) -> {out}")

@@ -120,5 +120,9 @@ def test_joint_limit_violations_name_the_joint():
 def test_bad_config():
     with pytest.raises(SketchbotInputError, match="tool_length_mm"):
         plan_trajectory(Drawing(297, 210, [np.array([[1.0, 1.0], [2.0, 2.0]])]), RobotConfig(tool_length_mm=0))
+    with pytest.raises(SketchbotInputError, match="clearance_mm"):
+        plan_trajectory(Drawing(297, 210, [np.array([[1.0, 1.0], [2.0, 2.0]])]), RobotConfig(pen_up_mm=0.5))
+    with pytest.raises(SketchbotInputError, match="joint_accel_deg_s2"):
+        RobotConfig(joint_accel_deg_s2=(1.0, 1.0, 1.0, 1.0, 1.0, 0.0)).validate()
     with pytest.raises(SketchbotInputError, match="no strokes"):
         plan_trajectory(Drawing(297, 210, []))
