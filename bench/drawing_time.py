@@ -22,7 +22,7 @@ For each scene, on the waypoints and joint angles of ``plan_trajectory``:
 Time is split into pen-down / pen-up travel / lifts (vertical pen moves, both ways) and pen-up = travel + lifts.
 With lift blending (the default) the waypoints include the clearance points 1 mm above each stroke end.
 
-    .venv/bin/python bench/drawing_time.py [--scenes 3] [--count 12] [--svg DRAWING.svg ...]
+    .venv/bin/python bench/drawing_time.py [--scenes 3] [--count 12] [--svg DRAWING.svg ...] [--accel-scale 2]
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from app.motion.model import Drawing  # noqa: E402
 from app.motion.paths import PathParams, plan_paths  # noqa: E402
-from app.motion.robot import RobotConfig, Trajectory, plan_trajectory  # noqa: E402
+from app.motion.robot import JOINT_ACCEL_DEG_S2, RobotConfig, Trajectory, plan_trajectory  # noqa: E402
 from app.motion.strokes import extract_drawing  # noqa: E402
 from app.motion.timing import SEGMENT_DOWN, SEGMENT_VERTICAL, segment_kinds, time_parts  # noqa: E402
 
@@ -178,8 +178,10 @@ def main() -> None:
     ap.add_argument("--scenes", type=int, default=3)
     ap.add_argument("--count", type=int, default=12, help="OpenMoji pictures per scene")
     ap.add_argument("--svg", action="append", default=[], help="also an SVG drawing (e.g. a revision's drawing.svg)")
+    ap.add_argument("--accel-scale", type=float, default=1.0,
+                    help="joint acceleration limits as this multiple of the assumed ones (a sensitivity check)")
     args = ap.parse_args()
-    cfg = RobotConfig()
+    cfg = RobotConfig(joint_accel_deg_s2=tuple(v * args.accel_scale for v in JOINT_ACCEL_DEG_S2))
     amax = np.radians(np.asarray(cfg.joint_accel_deg_s2, float))
     head = (f"{'scene':>6} {'strokes':>7} {'down mm':>8} {'model':>6} {'total s':>8} {'pen-down':>9} "
             f"{'travel':>7} {'lifts':>7} {'pen-up':>7} {'acc/lim':>8} {'timing s':>8}")
