@@ -9,9 +9,10 @@ the paper is what a controller's ``fine`` point does.
 
 Each segment is a path in joint space through its waypoints, parametrised by the pen tip's arc length s (m):
 a modified Akima interpolant (C1, local, no overshoot on straight runs) of the six joint angles plus s itself as
-a seventh coordinate, so that TOPP-RA's joint-velocity constraint on that coordinate caps the pen-tip speed
-(pen-down, vertical and travel caps). Constraints: per-joint velocity (URDF) and acceleration limits
-(:data:`app.motion.robot.JOINT_ACCEL_DEG_S2`), enforced at the waypoints and ``GRID_PER_INTERVAL - 1`` points
+a seventh coordinate. The velocity constraint is given to TOPP-RA as its bound on s'^2 at each grid point: the
+joints' velocity limits (URDF) and the pen-tip cap of the move there (pen down; contact moves and unblended
+lifts; travel and blended lifts), since |ds/ds| = 1. The acceleration constraint is per joint
+(:data:`app.motion.robot.JOINT_ACCEL_DEG_S2`). Both are enforced at the waypoints and ``GRID_PER_INTERVAL - 1`` points
 between each pair (TOPP-RA's interpolation scheme also checks the constant-acceleration step between grid
 points). Times at the waypoints follow from the path velocities at the grid points: over a grid step of length
 ds the path acceleration is constant, so dt = 2 ds / (sd_k + sd_k+1).
