@@ -183,9 +183,9 @@ def _pen_labels(traj: Trajectory) -> list[str]:
 def trajectory_to_json(traj: Trajectory) -> dict:
     """The ``sketchbot.trajectory/1`` document: waypoints with t (s), q (deg, controller), tcp (mm, base), pen."""
     c = traj.config
-    q = np.round(np.degrees(traj.q), 4).tolist()
+    q = np.round(np.degrees(traj.q), 6).tolist()
     tcp = np.round(traj.tcp * 1000.0, 4).tolist()
-    t = np.round(traj.t, 4).tolist()
+    t = np.round(traj.t, 6).tolist()  # microseconds: finite differences of the samples stay meaningful
     pens = _pen_labels(traj)
     return {
         "schema": TRAJECTORY_SCHEMA,
@@ -196,8 +196,8 @@ def trajectory_to_json(traj: Trajectory) -> dict:
         "paper": {"origin": [round(v * 1000.0, 4) for v in c.paper_origin_m], "size": list(c.paper_size_mm),
                   "x_axis": [1.0, 0.0, 0.0], "y_axis": [0.0, -1.0, 0.0]},
         "speeds": {"draw_mm_s": c.draw_speed_mm_s, "travel_mm_s": c.travel_speed_mm_s,
-                   "pen_mm_s": c.pen_speed_mm_s, "accel_mm_s2": c.accel_mm_s2,
-                   "joint_deg_s": list(c.joint_speed_deg_s)},
+                   "pen_mm_s": c.pen_speed_mm_s, "joint_deg_s": list(c.joint_speed_deg_s),
+                   "joint_accel_deg_s2": list(c.joint_accel_deg_s2)},
         "duration_s": round(traj.duration_s, 4),
         "waypoints": [{"t": t[i], "q": q[i], "tcp": tcp[i], "pen": pens[i]} for i in range(len(t))],
     }
@@ -209,8 +209,7 @@ def trajectory_to_csv(traj: Trajectory) -> str:
     q = np.degrees(traj.q)
     tcp = traj.tcp * 1000.0
     for i, pen in enumerate(_pen_labels(traj)):
-        vals = [traj.t[i], *q[i], *tcp[i]]
-        lines.append(",".join(f"{v:.4f}" for v in vals) + f",{pen}")
+        lines.append(f"{traj.t[i]:.6f}," + ",".join(f"{v:.4f}" for v in [*q[i], *tcp[i]]) + f",{pen}")
     return "\n".join(lines) + "\n"
 
 
@@ -266,6 +265,16 @@ def _rapid_header(traj: Trajectory, name: str) -> list[str]:
     ]
 
 
+def rapid_move_speeds(traj: Trajectory) -> np.ndarray:
+    """The pen-tip speed (mm/s) of the move into each waypoint that reproduces the trajectory's timing: its length
+    over its duration (the first waypoint's, the approach from home, is not timed: 0). Zero-length moves give
+    0; their time is a ``WaitTime``."""
+    seg = np.linalg.norm(np.diff(traj.tcp, axis=0), axis=1) * 1000.0
+    dt = np.diff(traj.t)
+    v = np.where(seg > 1e-9, seg / np.maximum(dt, 1e-12), 0.0)
+    return np.concatenate([[0.0], v])
+
+
 def _rapid_moves(traj: Trajectory, lo: int, hi: int) -> list[str]:
     c = traj.config
     paper = (traj.tcp[lo:hi] - np.asarray(c.paper_origin_m)) @ _WOBJ_ROTATION * 1000.0  # rows: R^T p
@@ -275,6 +284,7 @@ def _rapid_moves(traj: Trajectory, lo: int, hi: int) -> list[str]:
     cf = np.floor(qd[:, [0, 3, 5]] / 90.0).astype(int)
     branch = traj.branch[lo:hi] if len(traj.branch) == len(traj.t) else np.zeros(hi - lo, int)
     down = traj.pen_down
+    speeds = rapid_move_speeds(traj)
     lines = []
     for k in range(hi - lo):
         i = lo + k
@@ -283,9 +293,14 @@ def _rapid_moves(traj: Trajectory, lo: int, hi: int) -> list[str]:
         moving_pen = down[i] != (down[i - 1] if i > 0 else False)
         speed, zone = ("vDraw", "zDraw") if both_down else (("vPen", "fine") if moving_pen or (
             i + 1 < len(down) and down[i + 1]) else ("vTravel", "zTravel"))
+        # \V: the move's speed in the timed trajectory (its length over its duration), so the program's
+        # speeddata reproduce trajectory.json's time stamps; the named speeddata are the caps
+        v = f"\\V:={_num(max(float(speeds[i]), 0.01), 2)}" if i > 0 and speeds[i] > 0 else ""
         lines.append(f"    MoveL [[{_num(x)}, {_num(y)}, {_num(z)}], [{rq}], "
                      f"[{cf[k, 0]}, {cf[k, 1]}, {cf[k, 2]}, {int(branch[k])}], "
-                     f"[9E9, 9E9, 9E9, 9E9, 9E9, 9E9]], {speed}, {zone}, tPen \\WObj:=wPaper;")
+                     f"[9E9, 9E9, 9E9, 9E9, 9E9, 9E9]], {speed}{v}, {zone}, tPen \\WObj:=wPaper;")
+        if i > 0 and speeds[i] == 0 and traj.t[i] > traj.t[i - 1]:  # a dot: the pen rests on the paper
+            lines.append(f"    WaitTime {_num(float(traj.t[i] - traj.t[i - 1]), 4)};")
     return lines
 
 

@@ -61,7 +61,11 @@ def test_trajectory_round_trip_and_paper_plane(traj, robot):
     paper = base_to_paper(traj.tcp[traj.pen_down], traj.config)
     assert np.abs(paper[:, 2]).max() < 1e-9
     up = base_to_paper(traj.tcp[~traj.pen_down], traj.config)
-    assert np.allclose(up[:, 2], traj.config.pen_up_mm)
+    c = traj.config
+    # pen-up waypoints: at the pen-up height, or (lift blending) at the clearance height above a stroke's end
+    at_up = np.isclose(up[:, 2], c.pen_up_mm)
+    assert (at_up | np.isclose(up[:, 2], c.clearance_mm)).all()
+    assert (~at_up).sum() == 2 * len(traj.drawing.strokes)
 
 
 def test_joint_limits_and_speeds(traj, robot):
@@ -116,5 +120,9 @@ def test_joint_limit_violations_name_the_joint():
 def test_bad_config():
     with pytest.raises(SketchbotInputError, match="tool_length_mm"):
         plan_trajectory(Drawing(297, 210, [np.array([[1.0, 1.0], [2.0, 2.0]])]), RobotConfig(tool_length_mm=0))
+    with pytest.raises(SketchbotInputError, match="clearance_mm"):
+        plan_trajectory(Drawing(297, 210, [np.array([[1.0, 1.0], [2.0, 2.0]])]), RobotConfig(pen_up_mm=0.5))
+    with pytest.raises(SketchbotInputError, match="joint_accel_deg_s2"):
+        RobotConfig(joint_accel_deg_s2=(1.0, 1.0, 1.0, 1.0, 1.0, 0.0)).validate()
     with pytest.raises(SketchbotInputError, match="no strokes"):
         plan_trajectory(Drawing(297, 210, []))
