@@ -1,4 +1,4 @@
-"""``sketchbot workcell run | list``: a workcell scenario from the shell (issue 13).
+"""``sketchbot workcell run | list | teach | skills``: a workcell scenario from the shell (issues 13, 14).
 
 ``run`` builds the scenario's physics world, gives the command (the scenario's own unless ``--command``) with the
 scenario's disturbances (or those of ``--disturb``), and prints the trace: plans, every DES event with the
@@ -151,3 +151,89 @@ def list_scenarios() -> None:
         typer.echo(f"{name:16} {t.summary}\n{'':16} command: {t.command!r}")
     for name, gen in GENERATORS.items():
         typer.echo(f"{name:16} seeded (--seed N), e.g. seed 0: {gen(0).command!r}")
+
+
+@workcell.command("teach")
+@guarded
+def teach(
+    lesson: Annotated[Path, typer.Argument(help="a text file: one utterance a line (blank lines, # comments skipped)")],
+    scenario: Annotated[str, typer.Option("--scenario", "-s", help="the tabletop of the lesson")] = "sort_lesson",
+    seed: Annotated[int, typer.Option("--seed", min=0, help="world seed")] = 0,
+    snapshots: Annotated[Path | None, typer.Option("--snapshots", help="write camera PNGs of key moments here")] = None,
+) -> None:
+    """A scripted conversation (chapter 3): commands, "yes", the lesson's steps, "done"; what the robot learns is
+    kept in the knowledge base under SKETCHBOT_DATA_DIR and used by later runs. Exit 2 when a lesson ends without
+    a skill learned (refused, cancelled) or a command fails."""
+    from app.settings import Settings
+    from app.store import SkillStore
+    from app.workcell.scenarios import task
+    from app.workcell.session import Session
+    from app.workcell.teaching import InteractionManager, SessionWorkcell
+
+    utterances = [u.strip() for u in lesson.read_text(encoding="utf-8").splitlines()]
+    utterances = [u for u in utterances if u and not u.startswith("#")]
+    if not utterances:
+        raise fail(f"{lesson}: no utterance in it (one a line)")
+    t = task(scenario, seed)
+    store = SkillStore(Settings().data_dir)
+    session = Session(t, seed=seed, snapshot_dir=snapshots)
+    worst = 0
+    try:
+        manager = InteractionManager(SessionWorkcell(session), store)
+        for u in utterances:
+            reply = manager.say(u)
+            typer.echo(f"> {u}\n< [{reply.mode}] {reply.text}")
+            if reply.status in ("failed", "refused", "cancelled"):
+                worst = 2
+        if manager.mode != "action execution":
+            typer.echo(f"(the conversation ends in {manager.mode} mode: nothing more is learned)")
+            worst = 2
+    finally:
+        session.close()
+        store.close()
+    if worst:
+        raise typer.Exit(worst)
+
+
+@workcell.command("skills")
+@guarded
+def skills(
+    export: Annotated[Path | None, typer.Option("--export", help="write every taught skill to this JSON file")] = None,
+    load: Annotated[Path | None, typer.Option("--import", help="add the skills of this JSON file (a list)")] = None,
+    replace: Annotated[bool, typer.Option("--replace", help="with --import: replace skills of the same name")] = False,
+    delete: Annotated[str | None, typer.Option("--delete", help="forget the skill of this name")] = None,
+) -> None:
+    """The knowledge base's taught skills: list them (precondition → postcondition), export, import, delete."""
+    import json
+
+    from pydantic import ValidationError
+
+    from app.settings import Settings
+    from app.store import SkillStore
+    from app.workcell.skills import SkillRecord
+    from app.workcell.teaching import command_key
+
+    store = SkillStore(Settings().data_dir)
+    try:
+        if delete is not None:
+            store.delete(command_key(delete))
+            typer.echo(f"forgot {delete!r}")
+        if load is not None:
+            try:
+                records = [SkillRecord.model_validate(r) for r in json.loads(load.read_text(encoding="utf-8"))]
+            except (json.JSONDecodeError, TypeError, ValidationError) as err:
+                raise fail(f"{load}: not a list of skill records ({str(err).splitlines()[0]})") from None
+            for r in records:
+                r.skill()  # every state is Table 2.2 over the skill's variables, before anything is stored
+            for r in records:
+                store.put(command_key(r.name), {**r.model_dump(), "source": "imported"}, replace=replace)
+            typer.echo(f"imported {len(records)} skill(s)")
+        rows = store.all()
+        if export is not None:
+            export.write_text(json.dumps([row.record for row in rows], indent=2, ensure_ascii=False), encoding="utf-8")
+            typer.echo(f"wrote {len(rows)} skill(s) to {export}")
+        for row in rows:
+            skill = SkillRecord.model_validate(row.record).skill()
+            typer.echo(f"{row.name}: {skill.describe()}  [{skill.source}, {len(skill.steps)} step(s)]")
+    finally:
+        store.close()

@@ -69,3 +69,49 @@ def test_list_names_every_scenario() -> None:
     assert res.exit_code == 0
     for name in ("pick_big_brown", "grasp_orange", "castle", "castle_stacked", "random_pick", "random_stack"):
         assert name in res.output
+
+
+def test_teach_a_scripted_lesson_then_list_export_import_and_delete_skills(tmp_path: Path) -> None:
+    import json
+
+    from app.workcell.scenarios import SORT_COMMAND, SORT_LESSON
+
+    env = {"SKETCHBOT_DATA_DIR": str(tmp_path / "data")}
+    lesson = tmp_path / "lesson.txt"
+    lesson.write_text("\n".join(["# sort by colour, as in Fig. 3.5", SORT_COMMAND, "yes", *SORT_LESSON, "done"]))
+    res = runner.invoke(cli, ["workcell", "teach", str(lesson)], env=env)
+    assert res.exit_code == 0, res.output
+    assert "< [query] I don't know how to sort the beer bottles by colour" in res.output
+    assert "< [action execution] I learned to sort the beer bottles by colour:" in res.output
+
+    listed = runner.invoke(cli, ["workcell", "skills", "--export", str(tmp_path / "kb.json")], env=env)
+    assert listed.exit_code == 0, listed.output
+    assert "sort beer bottles by color: ∧ᵢ (Adjacent(a,b) ∧ On(a,table)) ∧ Idle → ∧ᵢ (In(a,b)) ∧ Idle" in listed.output
+    exported = json.loads((tmp_path / "kb.json").read_text())
+    assert [r["steps"] for r in exported] == [list(SORT_LESSON)]
+
+    other = {"SKETCHBOT_DATA_DIR": str(tmp_path / "other")}
+    imported = runner.invoke(cli, ["workcell", "skills", "--import", str(tmp_path / "kb.json")], env=other)
+    assert imported.exit_code == 0 and "imported 1 skill(s)" in imported.output and "[imported," in imported.output
+    again = runner.invoke(cli, ["workcell", "skills", "--import", str(tmp_path / "kb.json")], env=other)
+    assert again.exit_code != 0 and "exists already" in again.output  # replace only with --replace
+    gone = runner.invoke(cli, ["workcell", "skills", "--delete", SORT_COMMAND], env=other)
+    assert gone.exit_code == 0 and "sort beer bottles" not in gone.output.split("\n", 1)[1]
+
+
+def test_teach_and_skills_refuse_bad_files(tmp_path: Path) -> None:
+    env = {"SKETCHBOT_DATA_DIR": str(tmp_path / "data")}
+    empty = tmp_path / "empty.txt"
+    empty.write_text("# nothing\n\n")
+    res = runner.invoke(cli, ["workcell", "teach", str(empty)], env=env)
+    assert res.exit_code == 2 and "no utterance" in res.output
+    bad = tmp_path / "bad.json"
+    bad.write_text('[{"name": "x", "precondition": ["Near(a,b)"], "postcondition": ["In(a,b)"], '
+                   '"pairing": {"variables": {"a": null, "b": null}}}]')
+    res = runner.invoke(cli, ["workcell", "skills", "--import", str(bad)], env=env)
+    assert res.exit_code == 2 and "unknown state 'Near'" in res.output
+    bad.write_text("{not json")
+    res = runner.invoke(cli, ["workcell", "skills", "--import", str(bad)], env=env)
+    assert res.exit_code == 2 and "not a list of skill records" in res.output
+    res = runner.invoke(cli, ["workcell", "skills", "--delete", "juggle"], env=env)
+    assert res.exit_code == 2 and "no skill named" in res.output
