@@ -293,6 +293,51 @@ def sort_new_setup() -> Task:
     )
 
 
+#: Colours the random sorting setups draw from (the bottles' and trays' colours of one setup are distinct).
+SORT_COLOURS = ("red", "green", "blue", "yellow", "orange", "brown", "grey")
+#: Centre to centre between any two objects of a sorting setup: two small trays (15 cm) 1 cm apart.
+SORT_CLEARANCE = 0.16
+
+
+def random_sort(seed: int) -> Task:
+    """A new setup for the taught "sort by colour" (section 3.4.3, randomised): 1-3 bottle/tray pairs of distinct
+    colours at random places, 0-1 distractor (a tray no bottle matches, or a bottle no tray matches), and 0-2
+    disturbances while it runs (two bottles swapped; a bottle of a tray's colour, or of no tray's, arriving). The
+    40 × 60 cm workspace holds about seven 15 cm trays and bottles at once, hence at most 3 pairs and a distractor."""
+    rng = np.random.default_rng([seed, 0x5047])
+    n = int(rng.integers(1, 4))
+    colours = [str(c) for c in rng.permutation(SORT_COLOURS)]
+    pairs, spare = colours[:n], colours[n:]
+    distractor = str(rng.choice(["none", "tray", "bottle"]))
+    spots = iter(_random_spots(rng, 2 * n + (distractor != "none"), clearance=SORT_CLEARANCE))
+    b = ScenarioBuilder(f"random_sort_{seed}")
+    for k, c in enumerate(pairs):
+        b.add(f"bottle_{k + 1}", "bottle", c, at=next(spots))
+        b.add(f"tray_{c}", "tray", c, "small", at=next(spots))
+    if distractor == "tray":
+        b.add(f"tray_{spare[0]}", "tray", spare[0], "small", at=next(spots))
+    elif distractor == "bottle":
+        b.add("bottle_x", "bottle", spare[0], at=next(spots))
+    disturbances: list[ScheduledDisturbance] = []
+    for k in range(int(rng.integers(0, 3))):
+        at_event = int(rng.integers(5, 40))
+        if rng.random() < 0.5 and n >= 2:
+            a, c = rng.choice(n, size=2, replace=False)
+            d = Disturbance("swap", (f"bottle_{a + 1}", f"bottle_{c + 1}"))
+        else:
+            colour = str(rng.choice(pairs + spare[1:2]))  # one with a tray (if it is free then) or one without
+            d = Disturbance("arrive", (f"arrival_{k + 1}", "bottle", colour))
+        disturbances.append(ScheduledDisturbance(d, at_event=at_event))
+    return Task(
+        f"random_sort_{seed}",
+        b.build(),
+        SORT_COMMAND,
+        tuple(disturbances),
+        nominal_seconds=n * PLACE_SECONDS,
+        summary=f"{n} pair(s) {pairs}, distractor {distractor}, {len(disturbances)} disturbance(s)",
+    )
+
+
 #: Named tasks without a seed.
 TASKS: dict[str, Callable[[], Task]] = {
     "pick_big_brown": pick_big_brown,
@@ -303,7 +348,11 @@ TASKS: dict[str, Callable[[], Task]] = {
     "sort_new_setup": sort_new_setup,
 }
 #: Seeded task generators.
-GENERATORS: dict[str, Callable[[int], Task]] = {"random_pick": random_pick, "random_stack": random_stack}
+GENERATORS: dict[str, Callable[[int], Task]] = {
+    "random_pick": random_pick,
+    "random_stack": random_stack,
+    "random_sort": random_sort,
+}
 
 
 def task(name: str, seed: int = 0) -> Task:

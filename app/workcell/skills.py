@@ -30,11 +30,13 @@ Learning (:func:`learn_skill`), from the configurations perceived before and aft
    as constraints of a single variable: a "pick up" shown on a red bottle picks up bottles, not red ones.
 
 Instantiating (:func:`instantiate`): every way of binding a subtask's variables to distinct perceived objects of the
-right shapes that obey the pairing rule, and whose precondition holds now or whose postcondition holds already (a
-pair packed before stays in the goal: it is part of the task), chosen so that as many subtasks as possible are
-made, pairs already done first, then the nearest objects (one assignment problem, exact). Objects left without a
-partner are reported with the reason. The goal is the chosen subtasks' postconditions plus the skill's robot
-state at the end.
+right shapes that obey the pairing rule, chosen so that as many subtasks as possible are made (one assignment
+problem, exact): pairs already done first (a pair packed before stays in the goal: it is part of the task), then
+bindings whose precondition holds now, then the nearest objects. A binding whose precondition does not hold (a
+person put the bottle into another tray) is still a subtask: the chapter 2 planner reaches the postcondition from
+any start; the precondition is what the lesson started from, not a fence. Objects left without a partner are
+reported with the reason. The goal is the chosen subtasks' postconditions plus the skill's robot state at the
+end.
 """
 
 from __future__ import annotations
@@ -56,6 +58,9 @@ TABLE = "table"
 CONSTANTS = frozenset({GRIPPER, TABLE})
 #: Attributes a pairing rule may compare (shape is the variable's own kind).
 PAIRING_ATTRIBUTES = ("colour", "size")
+#: Added to a binding's spread (metres) when its precondition does not hold now: such bindings are taken only
+#: where no binding that fits the lesson's start can be.
+UNPREPARED_PENALTY = 10.0
 #: A subtask binds at most this many objects when the lesson's groups differ (the matching is exhaustive).
 MAX_SUBTASK_OBJECTS = 6
 
@@ -316,10 +321,12 @@ def instantiate(skill: Skill, seen: VisionGraph, bound: Mapping[str, str] | None
         if any(len({getattr(a, attr) for a in attrs}) != 1 for attr in skill.pairing):
             continue
         done = _holds(facts, skill.postcondition, binding) and bool(skill.postcondition)
-        if not done and not _holds(facts, skill.precondition, binding):
-            continue
         positions = np.array([seen.objects[o].position for o in combo], dtype=float)
         spread = float(np.linalg.norm(np.diff(positions, axis=0), axis=1).sum())
+        if not done and not _holds(facts, skill.precondition, binding):
+            # not where the lesson started (a disturbance put the bottle in another tray): still a subtask, the
+            # planner gets there from any start (chapter 2), but the last choice after those that fit
+            spread += UNPREPARED_PENALTY
         candidates.append((binding, done, spread))
     chosen = _choose(candidates, repeated=skill.repeated and not bound)
     if not chosen:
