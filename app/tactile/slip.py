@@ -11,16 +11,18 @@ Two correlation methods, as in section 5.2:
 
 Beyond the seed (``SlipParams.subtaxel=True``, the default):
 
-* the peak of the cross-correlation is refined to a fraction of a taxel by a fit through the peak and its two
-  neighbours on each axis (parabolic or Gaussian, ``peak_fit``), so the error is no longer bounded by the pitch;
-* the images are correlated with their means removed, so a sensor's offset and polarity do not matter (a
-  voltage that falls under contact peaks the same way as a pressure that rises) and the zero padding of eq. 5.3
-  matches the background;
+* each image has its minimum removed (a sensor's offset does not matter) and the correlation is divided by the
+  energies of the two images' overlapping parts (normalised cross-correlation): with the zero padding of
+  eq. 5.3 the raw peak is pulled towards zero lag when the pad's edge cuts the patch;
+* the peak is refined to a fraction of a taxel by a fit through the peak and its two neighbours on each axis
+  (``peak_fit``: a Gaussian, i.e. a parabola through the logs, measured better than a parabola on Gaussian and
+  flat-topped patches);
 * the displacement is accumulated against a *key frame* instead of the first frame: each frame is correlated
-  with the current key, and the key is re-keyed to the last well-matching frame when the normalised peak
-  (the cosine similarity of the two centred images at the best shift) falls under ``rekey_rho``, i.e. when the
-  contact patch has changed shape or moved out of the pad. Between re-keys the estimate does not integrate
-  small frame-to-frame steps, so the fit's bias towards whole taxels is paid once per re-key, not once per frame.
+  with the current key, and the key moves to the last frame that still matched when the patch has moved
+  ``rekey_taxels`` from the key or the normalised peak (the cosine similarity of the two images at the best
+  shift) falls under ``rekey_rho`` (the patch changed shape). Small lags keep both images cut alike by the
+  pad's edges; re-keying on distance, not on every frame, means the fit's error is paid once per half taxel,
+  not once per frame (frame-to-frame integration drifts under noise: bench/tactile_subtaxel.py).
 
 The seed's exact method stays available (``subtaxel=False``): raw images, the first non-zero frame as the only
 reference, the integer peak.
@@ -73,7 +75,7 @@ class SlipParams:
     rekey_rho: float = 0.9
     #: Re-key also when the patch has moved this many taxels from the key (only with ``subtaxel``; 0 = never):
     #: small lags keep the two images' truncation by the pad's edges alike, which biases large lags.
-    rekey_taxels: float = 1.0
+    rekey_taxels: float = 0.5
     #: The velocity's window (eq. 5.5): N_sample = max(1, round(velocity_window_s * f_sample)).
     velocity_window_s: float = 0.1
     #: A frame is "non-zero" (in contact) when some taxel's |value| exceeds this.
