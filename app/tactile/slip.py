@@ -27,7 +27,7 @@ Beyond the seed (``SlipParams.subtaxel=True``, the default):
 The seed's exact method stays available (``subtaxel=False``): raw images, the first non-zero frame as the only
 reference, the integer peak.
 
-Both methods are vectorised over frames (numpy, ``scipy.signal.fftconvolve`` over a stack), so a 10-minute
+Both methods are vectorised over frames (eq. 5.3 at every lag as one matrix product per batch), so a 10-minute
 recording at 1 kHz runs in seconds; :class:`StreamingDetector` runs the same method one frame at a time for the
 controller and gives the same numbers.
 
@@ -44,7 +44,6 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
-import scipy.signal
 
 from app.errors import SketchbotInputError
 
@@ -178,8 +177,13 @@ def _check_time(time_s: np.ndarray | None, t: int, rate_hz: float) -> np.ndarray
     return ts
 
 
+def _amax(flat: np.ndarray) -> np.ndarray:
+    """max |value| of each row, without an |flat| temporary (it is a 400 MB one for 10 minutes at 1 kHz)."""
+    return np.maximum(flat.max(axis=1), -flat.min(axis=1))
+
+
 def _contact_mask(flat: np.ndarray, contact: float) -> np.ndarray:
-    mask = np.abs(flat).max(axis=1) > contact
+    mask = _amax(flat) > contact
     if not mask.any():
         raise SketchbotInputError(
             f"every frame is zero (no taxel above {contact}): eq. 5.1 needs a first non-zero frame"
@@ -195,7 +199,7 @@ def _patternless(flat: np.ndarray, spread: np.ndarray) -> np.ndarray:
 
     Relative to the signal's own magnitude, so counts in the thousands and pascals in the 1e5 alike.
     """
-    return spread <= 1e-12 * np.maximum(1.0, np.abs(flat).max(axis=1)) * math.sqrt(flat.shape[1])
+    return spread <= 1e-12 * np.maximum(1.0, _amax(flat)) * math.sqrt(flat.shape[1])
 
 
 def correlation_coefficient(flat: np.ndarray, reference: np.ndarray) -> np.ndarray:
@@ -229,47 +233,93 @@ def first_frequency_component(r: np.ndarray, k: int) -> np.ndarray:
 # ------------------------------------------------------------------------------------------ eq. 5.3 and 5.4
 
 
-def cross_correlation(y: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """Eq. 5.3 of every frame of ``y`` (B, M, N) against ``x`` (M, N): (B, 2M-1, 2N-1), FFT-based.
+def shift_matrix(x: np.ndarray) -> np.ndarray:
+    """(M*N, (2M-1)(2N-1)): column (M-1+k)(2N-1) + (N-1+l) is X shifted by k rows and l columns (zero fill),
+    flattened, so that ``Y.ravel() @ shift_matrix(X)`` is eq. 5.3 at every lag at once.
 
-    Index (M-1+k, N-1+l) holds C(k, l): Y shifted by k rows and l columns from X peaks there. Real signals, so
-    the conjugate of eq. 5.3 is the signal itself; the correlation is the convolution with X reversed.
+    Why a matrix and not an FFT: for a pad of 14 x 6 taxels a batched FFT costs ~25 us a frame (pocketfft's
+    per-transform overhead dominates) while one BLAS product of the whole batch costs ~1 us (bench).
     """
-    return scipy.signal.fftconvolve(y, x[None, ::-1, ::-1], mode="full", axes=(1, 2))
+    m, n = x.shape
+    pad = np.zeros((3 * m - 2, 3 * n - 2))
+    pad[m - 1 : 2 * m - 1, n - 1 : 2 * n - 1] = x
+    windows = np.lib.stride_tricks.sliding_window_view(pad, (m, n))  # windows[i, j] = pad[i:i+m, j:j+n]
+    return np.ascontiguousarray(windows[::-1, ::-1].reshape((2 * m - 1) * (2 * n - 1), m * n).T)
 
 
-def overlap_energy(y: np.ndarray) -> np.ndarray:
-    """For every lag (k, l) of eq. 5.3, the energy sum(Y^2) of the part of each frame of ``y`` (B, M, N) that
-    overlaps the shifted reference: (B, 2M-1, 2N-1), by a summed-area table (no FFT)."""
+def cross_correlation(y: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Eq. 5.3 of every frame of ``y`` (B, M, N) against ``x`` (M, N): (B, 2M-1, 2N-1).
+
+    Index (M-1+k, N-1+l) holds C(k, l): Y shifted by k rows and l columns from X peaks there (real signals, so
+    the conjugate of eq. 5.3 is the signal itself). Equal to ``scipy.signal.correlate(Y, X, "full")``.
+    """
     b, m, n = y.shape
-    sat = np.zeros((b, m + 1, n + 1))
-    sat[:, 1:, 1:] = np.cumsum(np.cumsum(y * y, axis=1), axis=2)
-    k = np.arange(-(m - 1), m)
-    l_ = np.arange(-(n - 1), n)
-    r0, r1 = np.maximum(0, k)[:, None], np.minimum(m, m + k)[:, None]
-    c0, c1 = np.maximum(0, l_)[None, :], np.minimum(n, n + l_)[None, :]
-    return sat[:, r1, c1] - sat[:, r0, c1] - sat[:, r1, c0] + sat[:, r0, c0]
+    return (y.reshape(b, m * n) @ shift_matrix(x)).reshape(b, 2 * m - 1, 2 * n - 1)
 
 
 #: Lags at which either image keeps less than this share of its energy in the overlap are not candidates.
 _MIN_OVERLAP = 0.5
 
 
-def normalised_correlation(c: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Eq. 5.3 divided by the energies of the overlapping parts (normalised cross-correlation; 0 where there is
-    no overlap), and the lags that may be the peak: those whose overlap holds at least half of both images.
+#: Lags (taxels, each axis) searched around the key first; a peak on this window's border is searched again
+#: over every lag. The key moves every ``rekey_taxels``, so the true lag is rarely beyond it; 7 x 7 lags instead
+#: of 27 x 11 make the search ~5x cheaper on a 14 x 6 pad.
+_LAG_RADIUS = 3
 
-    Why: with zero padding, eq. 5.3 sums fewer products at larger lags, so a patch truncated by the pad's edge
-    pulls the raw peak towards zero lag; on the overlap alone, a pure shift of the same signal gives exactly 1.
-    """
-    ey = overlap_energy(y)
-    ex = overlap_energy(x[None])[:, ::-1, ::-1]  # the reference's part: the same window at the opposite lag
-    tx = float(np.sum(x * x))
-    ty = np.sum(y * y, axis=(1, 2))[:, None, None]
-    candidates = (ex >= _MIN_OVERLAP * tx) & (ey >= _MIN_OVERLAP * ty)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ncc = np.where((ex > 0) & (ey > 0), c / np.sqrt(ex * ey), 0.0)
-    return ncc, candidates
+
+class _Key:
+    """A reference image (the key frame) with what every frame's correlation against it needs."""
+
+    def __init__(self, x: np.ndarray) -> None:
+        m, n = x.shape
+        rv, rh = min(_LAG_RADIUS, m - 1), min(_LAG_RADIUS, n - 1)
+        full = {
+            "s": shift_matrix(x),
+            "window": shift_matrix(np.ones_like(x)),  # Y^2 @ window: Y's energy in the overlap at each lag
+            "ex": shift_matrix(x * x).sum(axis=0),  # X's energy in the overlap at each lag
+        }
+        lags = np.arange((2 * m - 1) * (2 * n - 1)).reshape(2 * m - 1, 2 * n - 1)
+        near = lags[m - 1 - rv : m + rv, n - 1 - rh : n + rh].ravel()
+        self.full = (full["s"], full["window"], full["ex"], (2 * m - 1, 2 * n - 1))
+        self.near = (full["s"][:, near], full["window"][:, near], full["ex"][near], (2 * rv + 1, 2 * rh + 1))
+        self.narrower = rv < m - 1 or rh < n - 1
+        self.tx = float(np.sum(x * x))
+        self.nx = math.sqrt(self.tx)
+
+    def _search(self, y: np.ndarray, y2: np.ndarray, ty: np.ndarray, lags: tuple, fit: PeakFit) -> tuple:
+        s, window, ex, shape = lags
+        c = y @ s
+        ey = y2 @ window
+        candidates = (ex >= _MIN_OVERLAP * self.tx) & (ey >= _MIN_OVERLAP * ty[:, None])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ncc = np.where((ex > 0) & (ey > 0), c / np.sqrt(ex * ey), 0.0)
+        b = y.shape[0]
+        lag, _ = correlation_peaks(ncc.reshape(b, *shape), True, fit, candidates.reshape(b, *shape))
+        return lag, c.max(axis=1)
+
+    def refined(self, y: np.ndarray, fit: PeakFit) -> tuple[np.ndarray, np.ndarray]:
+        """Sub-taxel lags (B, 2) of ``y`` (B, MN) and the normalised peak rho (B,).
+
+        The lag is the refined peak of eq. 5.3 divided by the energies of the two overlapping parts
+        (normalised cross-correlation), the peak sought among lags whose overlap holds at least half of both
+        images. Why: with zero padding, eq. 5.3 sums fewer products at larger lags, so a patch cut by the pad's
+        edge pulls the raw peak towards zero lag; on the overlap alone a pure shift gives exactly 1. rho is the
+        raw peak over the full norms (the cosine similarity at the best shift), which falls when the patch
+        changes shape *or* leaves the pad.
+        """
+        y2 = y * y
+        ty = y2.sum(axis=1)
+        lag, peak = self._search(y, y2, ty, self.near, fit)
+        if self.narrower:
+            rv, rh = (self.near[3][0] - 1) // 2, (self.near[3][1] - 1) // 2
+            m, n = (self.full[3][0] + 1) // 2, (self.full[3][1] + 1) // 2
+            edge = ((np.abs(np.round(lag[:, 0])) >= rv) & (rv < m - 1)) | (
+                (np.abs(np.round(lag[:, 1])) >= rh) & (rh < n - 1)
+            )
+            if edge.any():
+                i = np.flatnonzero(edge)
+                lag[i], peak[i] = self._search(y[i], y2[i], ty[i], self.full, fit)
+        return lag, peak / (self.nx * np.sqrt(ty))
 
 
 def _fit_offset(cm: np.ndarray, c0: np.ndarray, cp: np.ndarray, fit: PeakFit) -> np.ndarray:
@@ -321,27 +371,15 @@ def correlation_peaks(
 
 def _seed_displacement(frames: np.ndarray, usable: np.ndarray, x: np.ndarray) -> np.ndarray:
     """The seed's eq. 5.3-5.4: raw images against the first non-zero frame, integer peak (in taxels)."""
-    lag = np.zeros((frames.shape[0], 2))
+    t, m, n = frames.shape
+    lag = np.zeros((t, 2))
     idx = np.flatnonzero(usable)
+    s_x = shift_matrix(x)
     for s in range(0, idx.size, _MAX_BLOCK):
         sel = idx[s : s + _MAX_BLOCK]
-        lag[sel] = correlation_peaks(cross_correlation(frames[sel], x), refine=False)[0]
+        c = frames[sel].reshape(sel.size, m * n) @ s_x
+        lag[sel] = correlation_peaks(c.reshape(sel.size, 2 * m - 1, 2 * n - 1), refine=False)[0]
     return lag
-
-
-def _refined(
-    y: np.ndarray, x: np.ndarray, ny: np.ndarray, nx: float, fit: PeakFit
-) -> tuple[np.ndarray, np.ndarray]:
-    """Sub-taxel lags of ``y`` (B, M, N) against the key ``x`` and the normalised peak (rho) of each frame.
-
-    The lag is the refined peak of the overlap-normalised correlation; rho is the raw peak over the full norms
-    (the cosine similarity at the best shift), which falls when the patch changes shape *or* leaves the pad.
-    """
-    c = cross_correlation(y, x)
-    ncc, candidates = normalised_correlation(c, x, y)
-    lag, _ = correlation_peaks(ncc, refine=True, fit=fit, candidates=candidates)
-    rho = c.reshape(c.shape[0], -1).max(axis=1) / (nx * ny)
-    return lag, rho
 
 
 def _rekey(lag: np.ndarray, rho: np.ndarray, p: SlipParams) -> np.ndarray:
@@ -350,15 +388,19 @@ def _rekey(lag: np.ndarray, rho: np.ndarray, p: SlipParams) -> np.ndarray:
     return (rho < p.rekey_rho) | far
 
 
-def _keyed_segment(z: np.ndarray, norm: np.ndarray, a: int, b: int, offset: np.ndarray, p: SlipParams) -> np.ndarray:
-    """Key-frame accumulation over the contiguous usable frames [a, b) (in taxels, starting at ``offset``)."""
+def _keyed_segment(z: np.ndarray, a: int, b: int, offset: np.ndarray, p: SlipParams) -> np.ndarray:
+    """Key-frame accumulation over the contiguous usable frames [a, b) of ``z`` (T, M, N), in taxels, starting
+    at ``offset``."""
+    t, m, n = z.shape
+    zf = z.reshape(t, m * n)
     out = np.empty((b - a, 2))
     key, dk = a, offset.copy()
+    ref = _Key(z[key])
     out[0] = dk
     s, block = a + 1, _MIN_BLOCK
     while s < b:
         e = min(b, s + block)
-        lag, rho = _refined(z[s:e], z[key], norm[s:e], norm[key], p.peak_fit)
+        lag, rho = ref.refined(zf[s:e], p.peak_fit)
         bad = np.flatnonzero(_rekey(lag, rho, p))
         if bad.size == 0:
             out[s - a : e - a] = dk + lag
@@ -375,6 +417,7 @@ def _keyed_segment(z: np.ndarray, norm: np.ndarray, a: int, b: int, offset: np.n
             out[s - a] = dk + lag[0]
             key, dk = s, out[s - a].copy()
             s += 1
+        ref = _Key(z[key])
         block = _MIN_BLOCK
     return out
 
@@ -442,7 +485,7 @@ def detect(
         lag = np.zeros((t, 2))
         offset = np.zeros(2)
         for s, e in _segments(usable):
-            lag[s:e] = _keyed_segment(z, norm, s, e, offset, p)
+            lag[s:e] = _keyed_segment(z, s, e, offset, p)
             offset = lag[e - 1]  # held over the gap; the next run starts from it
     else:
         usable = contact
@@ -476,8 +519,8 @@ class StreamingDetector:
         self._d: deque[np.ndarray] = deque(maxlen=self._n + 1)
         self._lag = np.zeros(2)
         # (centred image, its norm, its lag in taxels) of the key and of the last usable frame.
-        self._key: tuple[np.ndarray, float, np.ndarray] | None = None
-        self._prev: tuple[np.ndarray, float, np.ndarray] | None = None
+        self._key: tuple[_Key, np.ndarray] | None = None
+        self._prev: tuple[np.ndarray, np.ndarray] | None = None
         self._prev_is_key = False
         self.coefficient = 1.0
         self.f1 = 0.0
@@ -525,29 +568,27 @@ class StreamingDetector:
         if not contact or _patternless(y.reshape(1, -1), np.array([norm]))[0]:
             self._key = self._prev = None  # the lag is held; the next usable frame is a new key
             return
-        here = (z, norm, self._lag.copy())
         if self._key is None:
-            self._key = self._prev = here
-            self._prev_is_key = True
+            self._key, self._prev, self._prev_is_key = (_Key(z), self._lag.copy()), (z, self._lag.copy()), True
             return
-        lag, bad = self._against_key(z, norm)
+        lag, bad = self._against_key(z)
         if bad:
             if not self._prev_is_key:  # re-key on the last frame that still matched, as detect() does
-                self._key, self._prev_is_key = self._prev, True
-                lag, bad = self._against_key(z, norm)
+                assert self._prev is not None
+                self._key, self._prev_is_key = (_Key(self._prev[0]), self._prev[1]), True
+                lag, bad = self._against_key(z)
             if bad:  # decorrelated right after the key: take the estimate, key on this frame
                 self._lag = lag
-                self._key = self._prev = (z, norm, lag.copy())
-                self._prev_is_key = True
+                self._key, self._prev, self._prev_is_key = (_Key(z), lag.copy()), (z, lag.copy()), True
                 return
         self._lag = lag
-        self._prev, self._prev_is_key = (z, norm, lag.copy()), False
+        self._prev, self._prev_is_key = (z, lag.copy()), False
 
-    def _against_key(self, z: np.ndarray, norm: float) -> tuple[np.ndarray, bool]:
+    def _against_key(self, z: np.ndarray) -> tuple[np.ndarray, bool]:
         """The lag from the key plus the key's lag, and whether this frame is too far from the key."""
         assert self._key is not None
-        kz, kn, klag = self._key
-        lag, rho = _refined(z[None], kz, np.array([norm]), kn, self.params.peak_fit)
+        ref, klag = self._key
+        lag, rho = ref.refined(z.reshape(1, -1), self.params.peak_fit)
         return klag + lag[0], bool(_rekey(lag, rho, self.params)[0])
 
 
