@@ -5,7 +5,7 @@ Each module of this package registers its commands on :data:`app.cli._app.cli` w
 
 from __future__ import annotations
 
-from app.cli import des, language, main, motion, workcell  # noqa: F401 - imported for their registrations
+from app.cli import des, language, main, motion, tactile, workcell  # noqa: F401 - imported for their registrations
 from app.cli._app import cli
 
 __all__ = ["cli", "run"]
