@@ -31,6 +31,14 @@ class SketchbotInputError(SketchbotError):
     exit_code = 2
 
 
+class TooLargeError(SketchbotInputError):
+    """An input file over its size limit (a tactile recording). HTTP 413, CLI exit code 2."""
+
+    title = "Payload too large"
+    status = 413
+    exit_code = 2
+
+
 class NotFoundError(SketchbotError):
     """A scene, revision or asset that does not exist. HTTP 404, CLI exit code 2."""
 

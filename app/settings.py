@@ -52,6 +52,11 @@ class Settings(BaseSettings):
     scene_width_px: int = Field(default=canvas.WIDTH_PX, ge=16, description="Scene canvas width (A4 at 4 px/mm).")
     scene_height_px: int = Field(default=canvas.HEIGHT_PX, ge=16, description="Scene canvas height.")
 
+    # Tactile slip detection on uploaded recordings (/api/tactile).
+    tactile_max_upload_bytes: int = Field(
+        default=32 * 1024 * 1024, ge=1, description="Largest tactile recording uploaded to /api/tactile/detect."
+    )
+
     # The robot workcell (/api/workcell): each live session is a physics world on a worker thread of its own.
     workcell_max_sessions: int = Field(default=4, ge=1, description="Live workcell sessions at most (then 429).")
     workcell_idle_timeout_s: float = Field(

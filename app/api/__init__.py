@@ -16,7 +16,7 @@ from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
 from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
-from app.api.routes import health, jobs, scenes, workcell
+from app.api.routes import health, jobs, scenes, tactile, workcell
 from app.api.routes import library as library_routes
 from app.api.schemas import Problem
 from app.api.service import ScenePipeline, SceneService
@@ -88,7 +88,10 @@ def create_app(
     app.state.settings = settings
     problems.install(app)
     app.add_middleware(PlainErrorsAsProblemsMiddleware)
-    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    app.add_middleware(
+        BodyLimitMiddleware, max_bytes=settings.max_body_bytes,
+        path_limits={"/api/tactile/detect": settings.tactile_max_upload_bytes + tactile.MULTIPART_SLACK},
+    )
     app.add_middleware(SecurityHeadersMiddleware, inline_script_paths=("/docs",))
     app.add_middleware(HeadAsGetMiddleware)  # added last: outermost, so HEAD gets every header GET gets
     app.include_router(health.router)
@@ -96,6 +99,7 @@ def create_app(
     app.include_router(jobs.router)
     app.include_router(library_routes.router)
     app.include_router(workcell.router)
+    app.include_router(tactile.router)
 
     static_dir = settings.static_dir
     app.mount("/static", StaticFiles(directory=static_dir), name="static")

@@ -1,7 +1,8 @@
 """Request body limit as pure ASGI middleware: 413 for a body over the limit, 408 for a body that stalls.
 
 The body is read here, up to the limit, before the app sees the request, and then replayed to it. Bodies are
-small (64 KiB at most), so holding one in memory costs little, and it is the only way to answer a chunked
+small (64 KiB at most, but for the upload paths given in ``path_limits``: a tactile recording, 32 MB by
+default), so holding one in memory costs little, and it is the only way to answer a chunked
 body (no Content-Length) over the limit with a 413: an exception raised inside ``receive`` while FastAPI reads
 the body would be turned into a 400 "error parsing the body".
 """
@@ -29,9 +30,12 @@ class BodyLimitMiddleware:
         max_bytes: int,
         read_timeout_s: float = BODY_READ_TIMEOUT_S,
         total_timeout_s: float = BODY_TOTAL_TIMEOUT_S,
+        path_limits: dict[str, int] | None = None,
     ) -> None:
         self.app = app
         self.max_bytes = max_bytes
+        # Paths that take an upload (a tactile recording) and their own, larger, limit.
+        self.path_limits = dict(path_limits or {})
         self.read_timeout_s = read_timeout_s
         self.total_timeout_s = total_timeout_s
 
@@ -39,9 +43,10 @@ class BodyLimitMiddleware:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
+        limit = self.path_limits.get(scope.get("path", ""), self.max_bytes)
         for name, value in scope.get("headers", []):
-            if name == b"content-length" and value.isdigit() and int(value) > self.max_bytes:
-                await self._refuse(send, 413)  # refused before a byte of the body is read
+            if name == b"content-length" and value.isdigit() and int(value) > limit:
+                await self._refuse(send, 413, limit)  # refused before a byte of the body is read
                 return
         chunks: list[bytes] = []
         size = 0
@@ -58,8 +63,8 @@ class BodyLimitMiddleware:
                 return  # the client left: there is nobody to answer
             body = message.get("body", b"")
             size += len(body)
-            if size > self.max_bytes:
-                await self._refuse(send, 413)
+            if size > limit:
+                await self._refuse(send, 413, limit)
                 return
             chunks.append(body)
             if not message.get("more_body", False):
@@ -77,9 +82,9 @@ class BodyLimitMiddleware:
 
         await self.app(scope, replay, send)
 
-    async def _refuse(self, send: Send, status: int) -> None:
+    async def _refuse(self, send: Send, status: int, limit: int | None = None) -> None:
         if status == 413:
-            detail = f"the request body is over the limit of {self.max_bytes} bytes"
+            detail = f"the request body is over the limit of {limit or self.max_bytes} bytes"
         else:
             detail = (f"the request body did not arrive in time: at most {self.read_timeout_s:g} s between parts "
                       f"and {self.total_timeout_s:g} s in all")

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.errors import SketchbotInputError
+from app.errors import SketchbotInputError, TooLargeError
 from app.tactile.slip import check_frames, check_rate
 
 #: The pad of the seed (Weiss Robotics, 14 x 6 taxels): the shape of a CSV's frames unless told otherwise.
@@ -50,7 +50,7 @@ def _make(frames: np.ndarray, rate_hz: float | None, time_s: np.ndarray | None, 
         if rate_hz is None:
             if t < 2:
                 raise SketchbotInputError(f"{what}: one frame gives no rate; pass the rate in Hz")
-            rate_hz = 1.0 / float(np.median(np.diff(ts)))
+            rate_hz = (t - 1) / float(ts[-1] - ts[0])  # the mean interval: exact for a uniform clock
     if rate_hz is None:
         raise SketchbotInputError(f"{what}: a .npy recording has no time column; pass the rate in Hz")
     rate = check_rate(rate_hz)
@@ -68,9 +68,7 @@ def read_recording(
 ) -> Recording:
     """A recording from the bytes of a file called ``name`` (its suffix says the format)."""
     if len(data) > max_bytes:
-        raise SketchbotInputError(
-            f"{name}: {len(data)} bytes is over the limit of {max_bytes} bytes", title="Recording too large"
-        )
+        raise TooLargeError(f"{name}: {len(data)} bytes is over the limit of {max_bytes} bytes")
     suffix = Path(name).suffix.lower()
     if suffix == ".npy":
         try:
@@ -134,9 +132,7 @@ def load_recording(
     if not p.is_file():
         raise SketchbotInputError(f"{p}: not a file")
     if size > max_bytes:
-        raise SketchbotInputError(
-            f"{p}: {size} bytes is over the limit of {max_bytes} bytes", title="Recording too large"
-        )
+        raise TooLargeError(f"{p}: {size} bytes is over the limit of {max_bytes} bytes")
     return read_recording(p.read_bytes(), str(p), rate_hz, shape, max_bytes)
 
 
