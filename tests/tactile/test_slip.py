@@ -93,3 +93,139 @@ def test_streaming_gives_the_batch_numbers() -> None:
 def test_bad_input_is_a_clear_error(frames: np.ndarray, rate: float, params: dict) -> None:
     with pytest.raises(SketchbotInputError):
         detect(frames, rate, SlipParams(**params))
+
+
+def test_eq_5_2_of_a_linear_ramp() -> None:
+    # r falling by s a frame: F[1] = s * sum(i * e^{-j pi i / 2}) = s (-2 + 2j) for K = 4, so |F[1]| = 2 sqrt(2) s.
+    s = 1e-3
+    f1 = first_frequency_component(1.0 - s * np.arange(20), 4)
+    np.testing.assert_allclose(f1[3:], 2 * np.sqrt(2) * s, rtol=1e-9)
+
+
+def test_an_all_zero_start_then_contact() -> None:
+    frames = np.zeros((40, *PAD))
+    frames[10:] = gaussian_patch(PAD, (6.0, 2.5))
+    frames[10:13] *= np.array([0.0, 0.0, 1.0])[:, None, None] + 1.0  # the same pattern, the same from frame 10
+    tr = detect(frames, 20.0)
+    np.testing.assert_allclose(tr.coefficient, 1.0, atol=1e-12)
+    assert not tr.slip.any()
+    np.testing.assert_allclose(tr.displacement_mm, 0.0, atol=1e-9)
+
+
+def _ellipse(angle: float, shape: tuple[int, int] = PAD) -> np.ndarray:
+    m, n = shape
+    y, x = np.mgrid[0:m, 0:n]
+    y, x = y - (m - 1) / 2, x - (n - 1) / 2
+    c, s = np.cos(angle), np.sin(angle)
+    u, v = c * y + s * x, -s * y + c * x
+    return np.exp(-0.5 * ((u / 3.0) ** 2 + (v / 0.9) ** 2))
+
+
+def test_a_rotation_drops_the_coefficient_and_is_flagged() -> None:
+    angles = np.concatenate([np.zeros(20), np.linspace(0, np.pi / 3, 30), np.full(10, np.pi / 3)])
+    frames = np.stack([_ellipse(a) for a in angles])
+    tr = detect(frames, 20.0)
+    assert tr.coefficient[:20].min() > 0.999999
+    assert tr.coefficient[49] < 0.8  # the elongated patch turned by 60 degrees
+    assert not tr.slip[:20].any() and tr.slip[21:50].any()
+    assert tr.onset_s is not None and 1.0 <= tr.onset_s <= 1.2
+    # a rotation about the centre moves the patch nowhere
+    assert np.abs(tr.displacement_mm).max() < 0.1 * 3.4
+
+
+def test_other_signal_scales_give_the_same_answer() -> None:
+    # Counts with an offset against pressure: eq. 5.1 is Pearson's r (scale- and offset-free), so eps means the
+    # same; our displacement removes each frame's minimum and normalises the correlation.
+    t = np.arange(120) / 47.0
+    prog = np.clip((t - 0.5) / 1.5, 0, 1)
+    pressure = slide(PAD, (3.0, 2.5), np.stack([prog * 5.0, prog * 0.4], 1), noise=0.01, seed=5)
+    counts = 4000.0 * pressure + 512.0
+    a, b = detect(pressure, 47.0), detect(counts, 47.0)
+    np.testing.assert_allclose(a.coefficient, b.coefficient, atol=1e-9)
+    np.testing.assert_allclose(a.f1, b.f1, atol=1e-9)
+    np.testing.assert_array_equal(a.slip, b.slip)
+    np.testing.assert_allclose(a.displacement_mm, b.displacement_mm, atol=1e-6)
+
+
+@pytest.mark.parametrize("shape", [(20, 8), (6, 14), (9, 9), (16, 4), (5, 5)])
+def test_non_square_arrays(shape: tuple[int, int]) -> None:
+    m, n = shape
+    path = np.array([[0.0, 0.0], [0.37, -0.21], [1.12, 0.46]])
+    start = ((m - 1) / 2 - 0.5, (n - 1) / 2)
+    frames = slide(shape, start, path, sigma=1.0)
+    tr = detect(frames, 10.0, SlipParams(taxel_mm=2.0))
+    # A pad 4 taxels across cuts a patch of sigma = 1 taxel hard: the horizontal error grows (0.15 taxel here).
+    np.testing.assert_allclose(tr.displacement_mm / 2.0, path, atol=0.05 if min(shape) >= 5 else 0.2)
+
+
+def test_velocity_is_displacement_over_n_samples_over_the_rate() -> None:
+    rate, speed_taxels = 50.0, 2.0  # 2 taxels/s = 6.8 mm/s
+    t = np.arange(150) / rate
+    prog = np.clip(t - 0.5, 0, 2.0)
+    frames = slide(PAD, (3.0, 2.5), np.stack([prog * speed_taxels, 0 * prog], 1), sigma=1.0)
+    p = SlipParams(velocity_window_s=0.1)
+    tr = detect(frames, rate, p)
+    n = p.n_sample(rate)
+    assert n == 5
+    i = 75  # mid-slide
+    want = (tr.displacement_mm[i] - tr.displacement_mm[i - n]) / (n / rate)
+    np.testing.assert_allclose(tr.velocity_mm_s[i], want)
+    assert tr.velocity_mm_s[i, 0] == pytest.approx(speed_taxels * 3.4, rel=0.03)
+
+
+def test_key_frames_do_not_drift_where_frame_to_frame_does() -> None:
+    # A patch that slides 6 taxels while it widens (the grip relaxes), under sensor noise, at 47 Hz.
+    rate = 47.0
+    t = np.arange(int(12 * rate)) / rate
+    prog = np.clip((t - 1.0) / 10.0, 0, 1)
+    path = np.stack([prog * 6.0, prog * 0.3], 1)
+    keyed, frame_to_frame = [], []
+    for seed in range(5):
+        frames = slide(PAD, (3.5, 2.5), path, sigma=np.linspace(1.0, 1.4, t.size), noise=0.02, seed=seed)
+        keyed.append(np.linalg.norm(detect(frames, rate).displacement_mm[-1] / 3.4 - path[-1]))
+        f2f = detect(frames, rate, SlipParams(rekey_rho=2.0))  # re-keyed on every frame
+        frame_to_frame.append(np.linalg.norm(f2f.displacement_mm[-1] / 3.4 - path[-1]))
+    assert np.mean(keyed) < 0.05  # taxels, after 6 taxels of slide
+    assert np.mean(frame_to_frame) > 2 * np.mean(keyed)
+
+
+def test_frames_without_contact_hold_the_displacement() -> None:
+    path = np.stack([np.linspace(0, 2.0, 30), np.zeros(30)], 1)
+    frames = slide(PAD, (4.0, 2.5), path, sigma=1.0)
+    frames[15:18] = 0.0  # the object leaves the pad for three frames
+    tr = detect(frames, 20.0)
+    np.testing.assert_allclose(tr.displacement_mm[15:18], tr.displacement_mm[14][None].repeat(3, 0))
+    assert tr.coefficient[15] == 0.0  # the pattern vanished: r = 0, a slip
+    assert tr.slip[15]
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "word"),
+    [({"k": 1}, "K"), ({"k": 2.5}, "K"), ({"eps": 0}, "eps"), ({"taxel_mm": -3.4}, "taxel_mm"),
+     ({"eps": float("nan")}, "eps"), ({"peak_fit": "cubic"}, "peak_fit"), ({"rekey_rho": -1}, "rekey_rho")],
+)
+def test_bad_parameters_say_which(kwargs: dict, word: str) -> None:
+    with pytest.raises(SketchbotInputError, match=word):
+        SlipParams(**kwargs)
+
+
+def test_more_bad_input() -> None:
+    good = np.ones((5, *PAD))
+    bad = good.copy()
+    bad[3, 2, 1] = np.inf
+    with pytest.raises(SketchbotInputError, match="frame 3"):
+        detect(bad, 20.0)
+    for rate in (-1.0, float("nan"), float("inf"), "fast"):
+        with pytest.raises(SketchbotInputError, match="rate"):
+            detect(good, rate)  # type: ignore[arg-type]
+    with pytest.raises(SketchbotInputError, match="time_s"):
+        detect(good, 20.0, time_s=np.arange(4.0))
+    with pytest.raises(SketchbotInputError, match="at least 2 taxels"):
+        detect(np.ones((5, 1, 1)), 20.0)
+    with pytest.raises(SketchbotInputError, match="numbers"):
+        detect(np.array([[["a"]]]), 20.0)
+    sd = StreamingDetector(PAD, 20.0)
+    with pytest.raises(SketchbotInputError, match="shape"):
+        sd.push(np.ones((6, 14)))
+    with pytest.raises(SketchbotInputError, match="finite"):
+        sd.push(np.full(PAD, np.nan))
