@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import io
 import re
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -84,8 +85,9 @@ def read_recording(
 
 
 def _numeric(line: str) -> bool:
+    """Does the line start with a number (a frame's time)? If not, it is a header."""
     try:
-        [float(v) for v in line.split(",")]
+        float(line.split(",", 1)[0])
     except ValueError:
         return False
     return True
@@ -101,7 +103,9 @@ def _read_csv(data: bytes, name: str, rate_hz: float | None, shape: tuple[int, i
     m, n = shape
     width = 1 + m * n
     try:
-        table = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=skip, ndmin=2, dtype=np.float64)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # "input contained no data": answered below
+            table = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=skip, ndmin=2, dtype=np.float64)
     except ValueError as exc:
         raise SketchbotInputError(f"{name}: not a CSV of numbers ({exc})") from None
     if table.shape[0] == 0:
