@@ -44,6 +44,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from app.errors import SketchbotInputError
 
@@ -262,9 +263,11 @@ _MIN_OVERLAP = 0.5
 
 
 #: Lags (taxels, each axis) searched around the key first; a peak on this window's border is searched again
-#: over every lag. The key moves every ``rekey_taxels``, so the true lag is rarely beyond it; 7 x 7 lags instead
+#: over every lag. The key moves every ``rekey_taxels``, so the true lag is rarely beyond it; 5 x 5 lags instead
 #: of 27 x 11 make the search ~5x cheaper on a 14 x 6 pad.
-_LAG_RADIUS = 3
+_LAG_RADIUS = 2
+#: The type of the key-frame search's products (the images are cast once per recording).
+_DTYPE = np.float32
 
 
 class _Key:
@@ -280,8 +283,10 @@ class _Key:
         }
         lags = np.arange((2 * m - 1) * (2 * n - 1)).reshape(2 * m - 1, 2 * n - 1)
         near = lags[m - 1 - rv : m + rv, n - 1 - rh : n + rh].ravel()
-        self.full = (full["s"], full["window"], full["ex"], (2 * m - 1, 2 * n - 1))
-        self.near = (full["s"][:, near], full["window"][:, near], full["ex"][near], (2 * rv + 1, 2 * rh + 1))
+        # float32 products: 3.5x faster than float64 here, and ~1e-6 taxel on the refined lag (bench).
+        f32 = {k: v.astype(_DTYPE) for k, v in full.items()}
+        self.full = (f32["s"], f32["window"], f32["ex"], (2 * m - 1, 2 * n - 1))
+        self.near = (f32["s"][:, near], f32["window"][:, near], f32["ex"][near], (2 * rv + 1, 2 * rh + 1))
         self.narrower = rv < m - 1 or rh < n - 1
         self.tx = float(np.sum(x * x))
         self.nx = math.sqrt(self.tx)
@@ -290,15 +295,22 @@ class _Key:
         s, window, ex, shape = lags
         c = y @ s
         ey = y2 @ window
-        candidates = (ex >= _MIN_OVERLAP * self.tx) & (ey >= _MIN_OVERLAP * ty[:, None])
-        with np.errstate(invalid="ignore", divide="ignore"):
-            ncc = np.where((ex > 0) & (ey > 0), c / np.sqrt(ex * ey), 0.0)
+        # NCC = C / sqrt(ex ey); the key's part (per lag) is folded into one vector, so a frame costs few passes.
+        with np.errstate(divide="ignore"):
+            rx = np.where(ex > 0, 1.0 / np.sqrt(np.maximum(ex, 1e-30)), 0.0)
+            ncc = c * rx
+            ncc /= np.sqrt(np.maximum(ey, 1e-30))
+        ok_x = ex >= _MIN_OVERLAP * self.tx
+        candidates = (ey >= _MIN_OVERLAP * ty[:, None]) & ok_x
         b = y.shape[0]
         lag, _ = correlation_peaks(ncc.reshape(b, *shape), True, fit, candidates.reshape(b, *shape))
         return lag, c.max(axis=1)
 
-    def refined(self, y: np.ndarray, fit: PeakFit) -> tuple[np.ndarray, np.ndarray]:
-        """Sub-taxel lags (B, 2) of ``y`` (B, MN) and the normalised peak rho (B,).
+    def refined(
+        self, y: np.ndarray, y2: np.ndarray, ty: np.ndarray, fit: PeakFit
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Sub-taxel lags (B, 2) of ``y`` (B, MN, of type ``_DTYPE``; ``y2`` its square, ``ty`` the sum of that
+        over each frame) and the normalised peak rho (B,).
 
         The lag is the refined peak of eq. 5.3 divided by the energies of the two overlapping parts
         (normalised cross-correlation), the peak sought among lags whose overlap holds at least half of both
@@ -307,8 +319,6 @@ class _Key:
         raw peak over the full norms (the cosine similarity at the best shift), which falls when the patch
         changes shape *or* leaves the pad.
         """
-        y2 = y * y
-        ty = y2.sum(axis=1)
         lag, peak = self._search(y, y2, ty, self.near, fit)
         if self.narrower:
             rv, rh = (self.near[3][0] - 1) // 2, (self.near[3][1] - 1) // 2
@@ -388,19 +398,32 @@ def _rekey(lag: np.ndarray, rho: np.ndarray, p: SlipParams) -> np.ndarray:
     return (rho < p.rekey_rho) | far
 
 
-def _keyed_segment(z: np.ndarray, a: int, b: int, offset: np.ndarray, p: SlipParams) -> np.ndarray:
-    """Key-frame accumulation over the contiguous usable frames [a, b) of ``z`` (T, M, N), in taxels, starting
-    at ``offset``."""
-    t, m, n = z.shape
-    zf = z.reshape(t, m * n)
+@dataclass
+class _Frames:
+    """The images of a recording as the key-frame search reads them (cast and squared once, not per batch)."""
+
+    z: np.ndarray  # (T, M, N) float64, each frame's minimum removed
+    y: np.ndarray  # (T, MN) _DTYPE
+    y2: np.ndarray  # (T, MN) _DTYPE
+    ty: np.ndarray  # (T,) _DTYPE
+
+    @classmethod
+    def of(cls, z: np.ndarray) -> _Frames:
+        y = z.reshape(z.shape[0], -1).astype(_DTYPE)
+        y2 = y * y
+        return cls(z=z, y=y, y2=y2, ty=y2.sum(axis=1))
+
+
+def _keyed_segment(f: _Frames, a: int, b: int, offset: np.ndarray, p: SlipParams) -> np.ndarray:
+    """Key-frame accumulation over the contiguous usable frames [a, b), in taxels, starting at ``offset``."""
     out = np.empty((b - a, 2))
     key, dk = a, offset.copy()
-    ref = _Key(z[key])
+    ref = _Key(f.z[key])
     out[0] = dk
     s, block = a + 1, _MIN_BLOCK
     while s < b:
         e = min(b, s + block)
-        lag, rho = ref.refined(zf[s:e], p.peak_fit)
+        lag, rho = ref.refined(f.y[s:e], f.y2[s:e], f.ty[s:e], p.peak_fit)
         bad = np.flatnonzero(_rekey(lag, rho, p))
         if bad.size == 0:
             out[s - a : e - a] = dk + lag
@@ -408,6 +431,7 @@ def _keyed_segment(z: np.ndarray, a: int, b: int, offset: np.ndarray, p: SlipPar
             continue
         j = int(bad[0])
         out[s - a : s + j - a] = dk + lag[:j]
+        old = key
         if s + j - 1 != key:
             key = s + j - 1  # the last frame that still matched: its displacement is well determined
             dk = out[key - a].copy()
@@ -417,8 +441,9 @@ def _keyed_segment(z: np.ndarray, a: int, b: int, offset: np.ndarray, p: SlipPar
             out[s - a] = dk + lag[0]
             key, dk = s, out[s - a].copy()
             s += 1
-        ref = _Key(z[key])
-        block = _MIN_BLOCK
+        ref = _Key(f.z[key])
+        # The next key is likely as far as this one was: a batch a little longer wastes little past it.
+        block = max(_MIN_BLOCK, min(_MAX_BLOCK, (key - old) * 5 // 4))
     return out
 
 
@@ -484,9 +509,13 @@ def detect(
         usable = contact & ~_patternless(flat, norm)
         lag = np.zeros((t, 2))
         offset = np.zeros(2)
-        for s, e in _segments(usable):
-            lag[s:e] = _keyed_segment(z, s, e, offset, p)
-            offset = lag[e - 1]  # held over the gap; the next run starts from it
+        images = _Frames.of(z)
+        # One BLAS thread: the products are small (B x 84 by 84 x 25), and on a shared 2-core machine threads
+        # that wait for each other made the key-frame search ~3x slower (bench/tactile_speed.py).
+        with threadpool_limits(1, user_api="blas"):
+            for s, e in _segments(usable):
+                lag[s:e] = _keyed_segment(images, s, e, offset, p)
+                offset = lag[e - 1]  # held over the gap; the next run starts from it
     else:
         usable = contact
         lag = _seed_displacement(a, usable, a[first])
@@ -588,7 +617,8 @@ class StreamingDetector:
         """The lag from the key plus the key's lag, and whether this frame is too far from the key."""
         assert self._key is not None
         ref, klag = self._key
-        lag, rho = ref.refined(z.reshape(1, -1), self.params.peak_fit)
+        f = _Frames.of(z[None])
+        lag, rho = ref.refined(f.y, f.y2, f.ty, self.params.peak_fit)
         return klag + lag[0], bool(_rekey(lag, rho, self.params)[0])
 
 

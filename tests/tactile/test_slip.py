@@ -62,8 +62,8 @@ def test_a_constant_array_neither_slips_nor_moves() -> None:
             tr = detect(frames, 20.0, p)
             assert not tr.slip.any() and tr.onset_s is None
             np.testing.assert_allclose(tr.coefficient, 1.0, atol=1e-12)
-            np.testing.assert_allclose(tr.displacement_mm, 0.0, atol=1e-9)
-            np.testing.assert_allclose(tr.velocity_mm_s, 0.0, atol=1e-9)
+            np.testing.assert_allclose(tr.displacement_mm, 0.0, atol=1e-5)  # float32 products
+            np.testing.assert_allclose(tr.velocity_mm_s, 0.0, atol=1e-3)
 
 
 def test_streaming_gives_the_batch_numbers() -> None:
@@ -76,8 +76,8 @@ def test_streaming_gives_the_batch_numbers() -> None:
         for i, f in enumerate(frames):
             slip, d, v = sd.push(f)
             assert slip == tr.slip[i]
-            np.testing.assert_allclose(d, tr.displacement_mm[i], atol=1e-9)
-            np.testing.assert_allclose(v, tr.velocity_mm_s[i], atol=1e-6)
+            np.testing.assert_allclose(d, tr.displacement_mm[i], atol=1e-4)  # float32 products: ~1e-6 taxel
+            np.testing.assert_allclose(v, tr.velocity_mm_s[i], atol=1e-2)
 
 
 @pytest.mark.parametrize(
@@ -109,7 +109,7 @@ def test_an_all_zero_start_then_contact() -> None:
     tr = detect(frames, 20.0)
     np.testing.assert_allclose(tr.coefficient, 1.0, atol=1e-12)
     assert not tr.slip.any()
-    np.testing.assert_allclose(tr.displacement_mm, 0.0, atol=1e-9)
+    np.testing.assert_allclose(tr.displacement_mm, 0.0, atol=1e-5)
 
 
 def _ellipse(angle: float, shape: tuple[int, int] = PAD) -> np.ndarray:
@@ -144,7 +144,7 @@ def test_other_signal_scales_give_the_same_answer() -> None:
     np.testing.assert_allclose(a.coefficient, b.coefficient, atol=1e-9)
     np.testing.assert_allclose(a.f1, b.f1, atol=1e-9)
     np.testing.assert_array_equal(a.slip, b.slip)
-    np.testing.assert_allclose(a.displacement_mm, b.displacement_mm, atol=1e-6)
+    np.testing.assert_allclose(a.displacement_mm, b.displacement_mm, atol=1e-4)  # float32 products: 0.1 um
 
 
 @pytest.mark.parametrize("shape", [(20, 8), (6, 14), (9, 9), (16, 4), (5, 5)])
