@@ -5,9 +5,9 @@ at constant speed for 2 minutes while it widens, held again, plus sensor noise (
 run, best of ``--repeat``:
   * ours: ``detect`` with the defaults (sub-taxel peak, key frames);
   * seed: ``detect`` with ``subtaxel=False`` (the seed's integer peak against the first frame);
-  * numpy pass: eq. 5.1 alone (Pearson's r of every frame against the first: one centring, one matrix-vector
-    product), the floor of any method that reads every taxel of every frame once.
-Printed: the seconds of each, and ours / seed and ours / numpy pass.
+  * numpy pass: ``frames.sum(axis=(1, 2))``, one plain read of every taxel of every frame (the floor of any
+    method), and eq. 5.1 alone (Pearson's r of every frame against the first, unchunked).
+Printed: the seconds of each, and ours / seed and ours / numpy pass. The machine is shared: read the ratios.
 
     .venv/bin/python bench/tactile_speed.py              # the full 600 000 frames
     .venv/bin/python bench/tactile_speed.py --minutes 1  # a quick look
@@ -16,6 +16,7 @@ Printed: the seconds of each, and ours / seed and ours / numpy pass.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -66,15 +67,19 @@ def main() -> None:
     t, m, n = frames.shape
     print(f"recording: {t} frames of {m}x{n} at 1000 Hz ({args.minutes:g} min, {frames.nbytes / 1e6:.0f} MB)")
     flat = frames.reshape(t, m * n)
-    t_numpy = best(lambda: correlation_coefficient(flat, flat[0]), args.repeat)
+    t_numpy = best(lambda: frames.sum(axis=(1, 2)), args.repeat)
+    t_eq51 = best(lambda: correlation_coefficient(flat, flat[0]), args.repeat)
     t_seed = best(lambda: detect(frames, 1000.0, SlipParams(subtaxel=False)), args.repeat)
     t_ours = best(lambda: detect(frames, 1000.0), args.repeat)
     track = detect(frames, 1000.0)
-    print(f"numpy pass (eq. 5.1 only): {t_numpy:7.3f} s")
+    print(f"numpy pass (sum):          {t_numpy:7.3f} s")
+    print(f"eq. 5.1 alone:             {t_eq51:7.3f} s")
     print(f"seed (integer peak):       {t_seed:7.3f} s")
     print(f"ours (sub-taxel, keyed):   {t_ours:7.3f} s   target < 5 s: {'met' if t_ours < 5 else 'MISSED'}")
     print(f"ratio ours / seed:       {t_ours / t_seed:6.2f}")
     print(f"ratio ours / numpy pass: {t_ours / t_numpy:6.2f}")
+    print(f"ratio ours / eq. 5.1:    {t_ours / t_eq51:6.2f}")
+    print(f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
     print(f"(check: onset {track.onset_s} s, final displacement [v, h] = "
           f"[{track.displacement_mm[-1, 0]:.2f}, {track.displacement_mm[-1, 1]:.2f}] mm for [36.90, 1.02])")
 

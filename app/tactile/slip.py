@@ -183,8 +183,8 @@ def _amax(flat: np.ndarray) -> np.ndarray:
     return np.maximum(flat.max(axis=1), -flat.min(axis=1))
 
 
-def _contact_mask(flat: np.ndarray, contact: float) -> np.ndarray:
-    mask = _amax(flat) > contact
+def _contact_mask(flat: np.ndarray, contact: float, amax: np.ndarray | None = None) -> np.ndarray:
+    mask = (_amax(flat) if amax is None else amax) > contact
     if not mask.any():
         raise SketchbotInputError(
             f"every frame is zero (no taxel above {contact}): eq. 5.1 needs a first non-zero frame"
@@ -195,29 +195,44 @@ def _contact_mask(flat: np.ndarray, contact: float) -> np.ndarray:
 # ------------------------------------------------------------------------------------------ eq. 5.1 and 5.2
 
 
-def _patternless(flat: np.ndarray, spread: np.ndarray) -> np.ndarray:
-    """Rows of ``flat`` (T, MN) whose centred norm ``spread`` is rounding noise: a uniform image, no pattern.
+def uniform_rows(fmax: np.ndarray, fmin: np.ndarray) -> np.ndarray:
+    """Frames whose taxels all read the same (max == min up to rounding): an image with no pattern.
 
     Relative to the signal's own magnitude, so counts in the thousands and pascals in the 1e5 alike.
     """
-    return spread <= 1e-12 * np.maximum(1.0, _amax(flat)) * math.sqrt(flat.shape[1])
+    return (fmax - fmin) <= 1e-12 * np.maximum(1.0, np.maximum(fmax, -fmin))
 
 
-def correlation_coefficient(flat: np.ndarray, reference: np.ndarray) -> np.ndarray:
+def correlation_coefficient(
+    flat: np.ndarray, reference: np.ndarray, fmax: np.ndarray | None = None, fmin: np.ndarray | None = None
+) -> np.ndarray:
     """Eq. 5.1 for each row of ``flat`` (T, MN) against ``reference`` (MN,): Pearson's r.
 
     r is invariant to the signal's offset and (positive) scale, which is why one eps serves pressure, voltage
     and counts. Where a frame or the reference has no variance r is undefined; we take r = 1 when both are flat
-    (no pattern to disagree about) and r = 0 when only one is (a pattern appeared or vanished).
+    (no pattern to disagree about) and r = 0 when only one is (a pattern appeared or vanished). ``fmax`` and
+    ``fmin`` (each row's max and min) may be given when already known.
     """
+    n = flat.shape[1]
     xc = reference - reference.mean()
-    yc = flat - flat.mean(axis=1, keepdims=True)
     sx = float(np.sqrt(xc @ xc))
-    sy = np.sqrt(np.einsum("ij,ij->i", yc, yc))
-    flat_x = bool(_patternless(reference[None], np.array([sx]))[0])
-    flat_y = _patternless(flat, sy)
+    flat_x = bool(uniform_rows(reference.max(keepdims=True), reference.min(keepdims=True))[0])
+    fmax = flat.max(axis=1) if fmax is None else fmax
+    fmin = flat.min(axis=1) if fmin is None else fmin
+    flat_y = uniform_rows(fmax, fmin)
+    # Without a centred copy of the frames: sum(yc xc) = sum(y xc) as sum(xc) = 0, and the variance by sums.
+    num = flat @ xc
+    s1 = flat.sum(axis=1)
+    s2 = np.einsum("ij,ij->i", flat, flat)
+    var = s2 - s1 * s1 / n
+    # Where the variance is small against the offset the sums cancel: those rows again with a centred copy.
+    close = ~flat_y & (var <= 1e-6 * s2)
+    if close.any():
+        yc = flat[close] - flat[close].mean(axis=1, keepdims=True)
+        var[close] = np.einsum("ij,ij->i", yc, yc)
+        num[close] = yc @ xc
     with np.errstate(invalid="ignore", divide="ignore"):
-        r = (yc @ xc) / (sx * sy)
+        r = num / (sx * np.sqrt(np.maximum(var, 0.0)))
     r = np.where(flat_y, 1.0, 0.0) if flat_x else np.where(flat_y, 0.0, r)
     return np.clip(r, -1.0, 1.0)
 
@@ -226,9 +241,10 @@ def first_frequency_component(r: np.ndarray, k: int) -> np.ndarray:
     """Eq. 5.2: |F[1]| of the last K coefficients at every frame (the first K-1 frames padded with r[0])."""
     padded = np.concatenate([np.full(k - 1, r[0]), r])
     windows = np.lib.stride_tricks.sliding_window_view(padded, k)
-    w1 = np.exp(-2j * np.pi * np.arange(k) / k)
+    phase = 2 * np.pi * np.arange(k) / k
     # A constant offset only moves F[0]; removing the window's first value makes a still window exactly 0.
-    return np.abs((windows - windows[:, :1]) @ w1)
+    d = windows - windows[:, :1]
+    return np.hypot(d @ np.cos(phase), d @ np.sin(phase))
 
 
 # ------------------------------------------------------------------------------------------ eq. 5.3 and 5.4
@@ -398,32 +414,44 @@ def _rekey(lag: np.ndarray, rho: np.ndarray, p: SlipParams) -> np.ndarray:
     return (rho < p.rekey_rho) | far
 
 
+#: Frames per pass of the per-frame work (eq. 5.1, each frame's minimum): ~11 MB of a 14 x 6 pad, so a long
+#: recording is read in cache-sized pieces instead of through 400 MB temporaries.
+_CHUNK = 16384
+
+
+def _search_rows(z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """What the key-frame search reads of images ``z`` (B, MN) (minimum removed): them as ``_DTYPE``, their
+    squares and the sums of those."""
+    y = z.astype(_DTYPE)
+    y2 = y * y
+    return y, y2, y2.sum(axis=1)
+
+
 @dataclass
 class _Frames:
-    """The images of a recording as the key-frame search reads them (cast and squared once, not per batch)."""
+    """A recording's images as the key-frame search reads them, made batch by batch (not 400 MB at once)."""
 
-    z: np.ndarray  # (T, M, N) float64, each frame's minimum removed
-    y: np.ndarray  # (T, MN) _DTYPE
-    y2: np.ndarray  # (T, MN) _DTYPE
-    ty: np.ndarray  # (T,) _DTYPE
+    flat: np.ndarray  # (T, MN) float64, as recorded
+    mins: np.ndarray  # (T,) each frame's minimum
+    shape: tuple[int, int]
 
-    @classmethod
-    def of(cls, z: np.ndarray) -> _Frames:
-        y = z.reshape(z.shape[0], -1).astype(_DTYPE)
-        y2 = y * y
-        return cls(z=z, y=y, y2=y2, ty=y2.sum(axis=1))
+    def image(self, i: int) -> np.ndarray:
+        return (self.flat[i] - self.mins[i]).reshape(self.shape)
+
+    def rows(self, s: int, e: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        return _search_rows(self.flat[s:e] - self.mins[s:e, None])
 
 
 def _keyed_segment(f: _Frames, a: int, b: int, offset: np.ndarray, p: SlipParams) -> np.ndarray:
     """Key-frame accumulation over the contiguous usable frames [a, b), in taxels, starting at ``offset``."""
     out = np.empty((b - a, 2))
     key, dk = a, offset.copy()
-    ref = _Key(f.z[key])
+    ref = _Key(f.image(key))
     out[0] = dk
     s, block = a + 1, _MIN_BLOCK
     while s < b:
         e = min(b, s + block)
-        lag, rho = ref.refined(f.y[s:e], f.y2[s:e], f.ty[s:e], p.peak_fit)
+        lag, rho = ref.refined(*f.rows(s, e), p.peak_fit)
         bad = np.flatnonzero(_rekey(lag, rho, p))
         if bad.size == 0:
             out[s - a : e - a] = dk + lag
@@ -441,7 +469,7 @@ def _keyed_segment(f: _Frames, a: int, b: int, offset: np.ndarray, p: SlipParams
             out[s - a] = dk + lag[0]
             key, dk = s, out[s - a].copy()
             s += 1
-        ref = _Key(f.z[key])
+        ref = _Key(f.image(key))
         # The next key is likely as far as this one was: a batch a little longer wastes little past it.
         block = max(_MIN_BLOCK, min(_MAX_BLOCK, (key - old) * 5 // 4))
     return out
@@ -494,22 +522,24 @@ def detect(
     ts = _check_time(time_s, a.shape[0], rate)
     t, m, n = a.shape
     flat = a.reshape(t, m * n)
-    contact = _contact_mask(flat, p.contact)
+    fmax, fmin = flat.max(axis=1), flat.min(axis=1)
+    contact = _contact_mask(flat, p.contact, np.maximum(fmax, -fmin))
     first = int(np.argmax(contact))
 
-    r = correlation_coefficient(flat, flat[first])
+    r = np.empty(t)
+    for s in range(0, t, _CHUNK):
+        c = slice(s, s + _CHUNK)
+        r[c] = correlation_coefficient(flat[c], flat[first], fmax[c], fmin[c])
     r[:first] = 1.0  # nothing touches the pad yet: nothing to slip
     f1 = first_frequency_component(r, p.k)
     slip = f1 > p.eps
 
     if p.subtaxel:
-        z = a - a.min(axis=(1, 2), keepdims=True)
-        norm = np.sqrt(np.einsum("tij,tij->t", z, z))
         # A frame with contact but no pattern (uniform) says nothing about where the patch is.
-        usable = contact & ~_patternless(flat, norm)
+        usable = contact & ~uniform_rows(fmax, fmin)
         lag = np.zeros((t, 2))
         offset = np.zeros(2)
-        images = _Frames.of(z)
+        images = _Frames(flat, fmin, (m, n))
         # One BLAS thread: the products are small (B x 84 by 84 x 25), and on a shared 2-core machine threads
         # that wait for each other made the key-frame search ~3x slower (bench/tactile_speed.py).
         with threadpool_limits(1, user_api="blas"):
@@ -518,7 +548,8 @@ def detect(
                 offset = lag[e - 1]  # held over the gap; the next run starts from it
     else:
         usable = contact
-        lag = _seed_displacement(a, usable, a[first])
+        with threadpool_limits(1, user_api="blas"):  # as above
+            lag = _seed_displacement(a, usable, a[first])
     lag = _hold(lag, usable)
     d_mm = lag * p.taxel_mm
     v = _velocity(d_mm, rate, p.n_sample(rate))
@@ -593,8 +624,7 @@ class StreamingDetector:
                 self._lag = correlation_peaks(c, refine=False)[0][0]
             return
         z = y - y.min()
-        norm = float(np.sqrt(np.sum(z * z)))
-        if not contact or _patternless(y.reshape(1, -1), np.array([norm]))[0]:
+        if not contact or uniform_rows(y.max(keepdims=True), y.min(keepdims=True))[0]:
             self._key = self._prev = None  # the lag is held; the next usable frame is a new key
             return
         if self._key is None:
@@ -617,8 +647,7 @@ class StreamingDetector:
         """The lag from the key plus the key's lag, and whether this frame is too far from the key."""
         assert self._key is not None
         ref, klag = self._key
-        f = _Frames.of(z[None])
-        lag, rho = ref.refined(f.y, f.y2, f.ty, self.params.peak_fit)
+        lag, rho = ref.refined(*_search_rows(z.reshape(1, -1)), self.params.peak_fit)
         return klag + lag[0], bool(_rekey(lag, rho, self.params)[0])
 
 
