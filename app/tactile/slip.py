@@ -15,8 +15,11 @@ Beyond the seed (``SlipParams.subtaxel=True``, the default):
   energies of the two images' overlapping parts (normalised cross-correlation): with the zero padding of
   eq. 5.3 the raw peak is pulled towards zero lag when the pad's edge cuts the patch;
 * the peak is refined to a fraction of a taxel by a fit through the peak and its two neighbours on each axis
-  (``peak_fit``: a Gaussian, i.e. a parabola through the logs, measured better than a parabola on Gaussian and
-  flat-topped patches);
+  (``peak_fit``: a Gaussian, i.e. a parabola through the logs, or a parabola). Measured (bench/tactile_subtaxel.py,
+  tests/tactile): the Gaussian fit is better on one shift against one frame (mean of max errors 0.076 against
+  0.086 taxel), on the velocity of a steady slide and on the drift of a widening patch; the parabola is better
+  only at the end of a slide from one edge of the pad to the other (p95 0.25 against 0.34 mm), where its bias
+  towards whole taxels happens to offset the pad edge's: the Gaussian is the default;
 * the displacement is accumulated against a *key frame* instead of the first frame: each frame is correlated
   with the current key, and the key moves to the last frame that still matched when the patch has moved
   ``rekey_taxels`` from the key or the normalised peak (the cosine similarity of the two images at the best
@@ -374,7 +377,13 @@ def correlation_peaks(
     """
     b, p, q = c.shape
     flat = c.reshape(b, p * q)
-    i = (flat if candidates is None else np.where(candidates.reshape(b, p * q), flat, -np.inf)).argmax(axis=1)
+    if candidates is None:
+        i = flat.argmax(axis=1)
+    else:
+        cand = candidates.reshape(b, p * q)
+        i = np.where(cand, flat, -np.inf).argmax(axis=1)
+        none = ~cand.any(axis=1)  # no lag overlaps half of both images (the patch crossed the pad): any lag
+        i[none] = flat[none].argmax(axis=1)
     rows, cols = np.divmod(i, q)
     rng = np.arange(b)
     peak = flat[rng, i]
