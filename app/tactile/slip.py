@@ -53,6 +53,9 @@ from app.errors import SketchbotInputError
 
 PeakFit = Literal["parabolic", "gaussian"]
 
+#: Largest |value| of a taxel: the squares and sums of eq. 5.1-5.3 stay finite below it (any sensor's unit does).
+MAX_MAGNITUDE = 1e100
+
 #: Frames per FFT batch at most (a 14 x 6 pad: 27 x 11 lags x 8 bytes x 8192 frames ~ 20 MB).
 _MAX_BLOCK = 8192
 #: The first batch after a (re-)key is small, so a re-key soon after wastes little work; it doubles after.
@@ -87,10 +90,10 @@ class SlipParams:
     def __post_init__(self) -> None:
         if isinstance(self.k, bool) or not isinstance(self.k, int | np.integer) or self.k < 2:
             raise SketchbotInputError(f"K must be an integer of at least 2 (eq. 5.2 needs F[1]); got {self.k!r}")
-        for name in ("eps", "taxel_mm", "velocity_window_s"):
+        for name, most in (("eps", 1e6), ("taxel_mm", 1e3), ("velocity_window_s", 3600.0)):
             v = getattr(self, name)
-            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
-                raise SketchbotInputError(f"{name} must be a finite number above 0; got {v!r}")
+            if not (isinstance(v, int | float) and math.isfinite(v) and 0 < v <= most):
+                raise SketchbotInputError(f"{name} must be a number above 0 and at most {most:g}; got {v!r}")
         if not (math.isfinite(self.rekey_rho) and self.rekey_rho >= 0):
             raise SketchbotInputError(f"rekey_rho must be a finite number of at least 0; got {self.rekey_rho!r}")
         if not (math.isfinite(self.rekey_taxels) and self.rekey_taxels >= 0):
@@ -155,6 +158,9 @@ def check_frames(frames: object) -> np.ndarray:
     if not np.isfinite(a).all():
         bad = int(np.argmax(~np.isfinite(a).reshape(t, -1).all(axis=1)))
         raise SketchbotInputError(f"tactile frames must be finite; frame {bad} holds NaN or inf")
+    big = np.maximum(a.max(), -a.min())
+    if big > MAX_MAGNITUDE:  # squares and sums of larger values overflow to inf
+        raise SketchbotInputError(f"tactile values must lie within +-{MAX_MAGNITUDE:g}; got {big:g}")
     return a
 
 
@@ -163,8 +169,8 @@ def check_rate(rate_hz: object) -> float:
         r = float(rate_hz)  # type: ignore[arg-type]
     except (TypeError, ValueError):
         raise SketchbotInputError(f"the sampling rate must be a number in Hz; got {rate_hz!r}") from None
-    if not (math.isfinite(r) and r > 0):
-        raise SketchbotInputError(f"the sampling rate must be above 0 Hz; got {rate_hz!r}")
+    if not (math.isfinite(r) and 0 < r <= 1e7):
+        raise SketchbotInputError(f"the sampling rate must be above 0 Hz and at most 10 MHz; got {rate_hz!r}")
     return r
 
 

@@ -231,3 +231,14 @@ def test_more_bad_input() -> None:
         sd.push(np.ones((6, 14)))
     with pytest.raises(SketchbotInputError, match="finite"):
         sd.push(np.full(PAD, np.nan))
+
+
+def test_values_that_would_overflow_are_refused() -> None:
+    frames = np.ones((5, *PAD))
+    frames[2, 3, 3] = 1e200
+    with pytest.raises(SketchbotInputError, match="within"):
+        detect(frames, 20.0)
+    with pytest.raises(SketchbotInputError, match="taxel_mm"):
+        SlipParams(taxel_mm=1e300)
+    with pytest.raises(SketchbotInputError, match="rate"):
+        detect(np.ones((5, *PAD)), 1e300)

@@ -55,10 +55,12 @@ class TactileTrackOut(BaseModel):
 def detect(
     settings: Annotated[Settings, Depends(get_settings)],
     file: Annotated[UploadFile, File(description=".npy (T, M, N) or .csv (a time column and M·N values per row)")],
-    rate: Annotated[float | None, Query(gt=0, description="Sampling rate in Hz (a CSV's time column gives it)")] = None,
+    rate: Annotated[
+        float | None, Query(gt=0, le=1e7, description="Sampling rate in Hz (a CSV's time column gives it)")
+    ] = None,
     k: Annotated[int, Query(ge=2, le=1024, description="Coefficients per FFT, K (eq. 5.2)")] = 4,
-    eps: Annotated[float, Query(gt=0, description="Threshold on |F[1]| (eq. 5.2)")] = 5e-3,
-    taxel_mm: Annotated[float, Query(gt=0, description="Taxel pitch in mm (eq. 5.4)")] = 3.4,
+    eps: Annotated[float, Query(gt=0, le=1e6, description="Threshold on |F[1]| (eq. 5.2)")] = 5e-3,
+    taxel_mm: Annotated[float, Query(gt=0, le=1e3, description="Taxel pitch in mm (eq. 5.4)")] = 3.4,
     shape: Annotated[str, Query(pattern=r"^\d{1,4}[xX]\d{1,4}$", description="A CSV's pad shape MxN")] = "14x6",
     method: Annotated[TactileMethod, Query(description="Ours, the seed's integer peak, or a baseline")] = (
         TactileMethod.correlation
