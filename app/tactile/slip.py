@@ -31,8 +31,8 @@ The seed's exact method stays available (``subtaxel=False``): raw images, the fi
 reference, the integer peak.
 
 Both methods are vectorised over frames (eq. 5.3 at every lag as one matrix product per batch), so a 10-minute
-recording at 1 kHz runs in seconds; :class:`StreamingDetector` runs the same method one frame at a time for the
-controller and gives the same numbers.
+recording at 1 kHz runs in seconds (bench/tactile_speed.py); :class:`StreamingDetector` runs the same method one
+frame at a time for the controller and gives the same numbers (to float32 rounding, ~1e-6 taxel).
 
 Baselines with the same output: :func:`detect_force_change` (a threshold on the change of the total force) and
 :func:`detect_optical_flow` (a pressure-weighted OpenCV Farnebaeck flow over the tactile image, standing in for
@@ -56,7 +56,7 @@ PeakFit = Literal["parabolic", "gaussian"]
 #: Largest |value| of a taxel: the squares and sums of eq. 5.1-5.3 stay finite below it (any sensor's unit does).
 MAX_MAGNITUDE = 1e100
 
-#: Frames per FFT batch at most (a 14 x 6 pad: 27 x 11 lags x 8 bytes x 8192 frames ~ 20 MB).
+#: Frames per batch of the correlation at most (a 14 x 6 pad, all 27 x 11 lags in float64: ~20 MB).
 _MAX_BLOCK = 8192
 #: The first batch after a (re-)key is small, so a re-key soon after wastes little work; it doubles after.
 _MIN_BLOCK = 64
@@ -72,7 +72,7 @@ class SlipParams:
     eps: float = 5e-3
     #: d_taxel, the pitch of the taxels in mm (eq. 5.4).
     taxel_mm: float = 3.4
-    #: Sub-taxel peak fit, centred images and key-frame accumulation; False is the seed's integer-peak method.
+    #: Sub-taxel peak fit, normalised correlation and key frames; False is the seed's integer-peak method.
     subtaxel: bool = True
     #: The fit through the correlation peak and its neighbours (only with ``subtaxel``).
     peak_fit: PeakFit = "gaussian"
@@ -740,6 +740,7 @@ def detect_optical_flow(
     v = _velocity(d_mm, rate, p.n_sample(rate))
     speed = np.hypot(v[:, 0], v[:, 1])
     slip = speed > threshold_mm_s
+    slip[: p.n_sample(rate)] = False  # a window shorter than N_sample is one noisy flow step, not a speed
     return SlipTrack(
         time_s=ts, coefficient=np.hypot(step[:, 0], step[:, 1]), f1=speed, slip=slip, displacement_mm=d_mm,
         velocity_mm_s=v, onset_s=_onset(slip, ts), method="optical-flow", threshold=threshold_mm_s,

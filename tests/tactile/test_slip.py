@@ -242,3 +242,24 @@ def test_values_that_would_overflow_are_refused() -> None:
         SlipParams(taxel_mm=1e300)
     with pytest.raises(SketchbotInputError, match="rate"):
         detect(np.ones((5, *PAD)), 1e300)
+
+
+def test_the_baselines() -> None:
+    from app.tactile.slip import detect_force_change, detect_optical_flow
+
+    rate = 47.0
+    t = np.arange(200) / rate
+    prog = np.clip((t - 1.0) / 2.0, 0, 1)
+    moving = slide(PAD, (3.0, 2.5), np.stack([prog * 5.0, 0 * prog], 1), sigma=1.2, noise=0.005, seed=9)
+    release = np.clip((t - 1.0) / 0.3, 0, 1)  # the grip lets go of half its force in 0.3 s
+    loosening = slide(PAD, (6.0, 2.5), np.zeros((200, 2)), sigma=1.2, amplitude=1.0 - 0.5 * release, seed=9)
+    # The total force does not change when the patch only moves; it does when the grip relaxes.
+    assert not detect_force_change(moving, rate).slip.any()
+    force = detect_force_change(loosening, rate)
+    assert force.onset_s is not None and 1.0 <= force.onset_s <= 1.2
+    assert np.all(force.displacement_mm == 0)
+    flow = detect_optical_flow(moving, rate)
+    assert flow.onset_s is not None and 1.0 <= flow.onset_s <= 1.3
+    assert not flow.slip[t < 0.9].any()
+    assert flow.displacement_mm[-1, 0] > 0.5 * 5.0 * 3.4  # down the long side, if short of the truth
+    assert abs(flow.displacement_mm[-1, 1]) < 0.2 * 5.0 * 3.4
