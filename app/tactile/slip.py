@@ -291,6 +291,8 @@ _MIN_OVERLAP = 0.5
 #: over every lag. The key moves every ``rekey_taxels``, so the true lag is rarely beyond it; 5 x 5 lags instead
 #: of 27 x 11 make the search ~5x cheaper on a 14 x 6 pad.
 _LAG_RADIUS = 2
+#: A best match near the key under this cosine similarity sends the frame to the search over every lag.
+_FAR = 0.5
 #: The type of the key-frame search's products (the images are cast once per recording).
 _DTYPE = np.float32
 
@@ -351,6 +353,8 @@ class _Key:
             edge = ((np.abs(np.round(lag[:, 0])) >= rv) & (rv < m - 1)) | (
                 (np.abs(np.round(lag[:, 1])) >= rh) & (rh < n - 1)
             )
+            # A poor match near the key may mean the patch is far from it (a key kept too long): look everywhere.
+            edge |= peak < _FAR * self.nx * np.sqrt(ty)
             if edge.any():
                 i = np.flatnonzero(edge)
                 lag[i], peak[i] = self._search(y[i], y2[i], ty[i], self.full, fit)
