@@ -70,6 +70,7 @@ def detect_cmd(
     track, rec = run_detect(frames, rate, taxel_mm, k, eps, shape, method, int(max_mb * 1e6))
     doc = track.to_json()
     doc["rate_hz"] = rec.rate_hz
+    doc["shape"] = list(rec.frames.shape[1:])  # as the API's answer
     if json_out is not None:
         text = json.dumps(doc)
         if str(json_out) == "-":
