@@ -605,6 +605,15 @@ class StreamingDetector:
         self.f1 = 0.0
         self.onset_frame: int | None = None
 
+    def rearm(self) -> None:
+        """Take the next non-zero frame as eq. 5.1's reference again, as after a regrasp: the seed compares
+        every frame with the first one, so once a slip has moved the patch r stays low and noise can keep
+        |F[1]| above eps after the object is held again. The displacement goes on from where it is."""
+        self._x = None
+        self._r.clear()
+        self._key = self._prev = None
+        self.onset_frame = None
+
     def push(self, frame: np.ndarray) -> tuple[bool, np.ndarray, np.ndarray]:
         """One frame (M, N) in; (slip, displacement_mm [v, h], velocity_mm_s [v, h]) out."""
         y = check_frames(np.asarray(frame, dtype=np.float64)[None])[0]

@@ -263,3 +263,22 @@ def test_the_baselines() -> None:
     assert not flow.slip[t < 0.9].any()
     assert flow.displacement_mm[-1, 0] > 0.5 * 5.0 * 3.4  # down the long side, if short of the truth
     assert abs(flow.displacement_mm[-1, 1]) < 0.2 * 5.0 * 3.4
+
+
+def test_rearm_takes_a_new_reference_after_a_slip() -> None:
+    rate = 47.0
+    t = np.arange(300) / rate
+    prog = np.clip((t - 1.0) / 1.5, 0, 1)  # slides 5 taxels from 1 s to 2.5 s, then is held
+    frames = slide(PAD, (3.0, 2.5), np.stack([prog * 5.0, 0 * prog], 1), sigma=1.2, noise=0.01, seed=10)
+    plain, rearmed = StreamingDetector(PAD, rate), StreamingDetector(PAD, rate)
+    late_plain, late_rearmed, last = 0, 0, np.zeros(2)
+    for i, f in enumerate(frames):
+        if i == int(3.0 * rate):
+            rearmed.rearm()  # the controller regrasped
+        a, _, _ = plain.push(f)
+        b, last, _ = rearmed.push(f)
+        if t[i] > 3.2:
+            late_plain += a
+            late_rearmed += b
+    assert late_rearmed == 0 < late_plain  # the held object no longer reads as slipping
+    assert last[0] == pytest.approx(5.0 * 3.4, abs=0.3)  # and the displacement went on
