@@ -32,15 +32,11 @@ def run_detect(
     max_bytes: int,
 ):  # type: ignore[no-untyped-def] # noqa: ANN201 - a SlipTrack (imported lazily: --help stays fast)
     from app.tactile.recording import load_recording, parse_shape
-    from app.tactile.slip import SlipParams, detect, detect_force_change, detect_optical_flow
+    from app.tactile.slip import SlipParams, detect_with
 
-    params = SlipParams(k=k, eps=eps, taxel_mm=taxel_mm, subtaxel=method is not Method.integer)
+    params = SlipParams(k=k, eps=eps, taxel_mm=taxel_mm)
     rec = load_recording(frames_path, rate_hz=rate, shape=parse_shape(shape), max_bytes=max_bytes)
-    if method is Method.force:
-        return detect_force_change(rec.frames, rec.rate_hz, k=k, time_s=rec.time_s), rec
-    if method is Method.flow:
-        return detect_optical_flow(rec.frames, rec.rate_hz, taxel_mm=taxel_mm, time_s=rec.time_s), rec
-    return detect(rec.frames, rec.rate_hz, params, time_s=rec.time_s), rec
+    return detect_with(method.value, rec.frames, rec.rate_hz, params, time_s=rec.time_s), rec
 
 
 @tactile.command("detect")

@@ -13,6 +13,7 @@ from app.tactile.slip import (
     detect,
     detect_force_change,
     detect_optical_flow,
+    detect_with,
     first_frequency_component,
 )
 
@@ -24,5 +25,6 @@ __all__ = [
     "detect",
     "detect_force_change",
     "detect_optical_flow",
+    "detect_with",
     "first_frequency_component",
 ]

@@ -41,6 +41,7 @@ the seed's reference [1]).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import deque
 from dataclasses import dataclass, field
@@ -758,3 +759,22 @@ def detect_optical_flow(
         time_s=ts, coefficient=np.hypot(step[:, 0], step[:, 1]), f1=speed, slip=slip, displacement_mm=d_mm,
         velocity_mm_s=v, onset_s=_onset(slip, ts), method="optical-flow", threshold=threshold_mm_s,
     )
+
+
+#: The methods by name, as the CLI's and the API's ``method`` option gives them.
+METHODS = ("correlation", "integer", "force", "flow")
+
+
+def detect_with(
+    method: str, frames: np.ndarray, rate_hz: float, params: SlipParams | None = None,
+    time_s: np.ndarray | None = None,
+) -> SlipTrack:
+    """One of :data:`METHODS` with ``params`` (K, eps, taxel pitch; ``subtaxel`` follows from the method)."""
+    p = params or SlipParams()
+    if method == "force":
+        return detect_force_change(frames, rate_hz, k=p.k, time_s=time_s)
+    if method == "flow":
+        return detect_optical_flow(frames, rate_hz, taxel_mm=p.taxel_mm, time_s=time_s)
+    if method not in ("correlation", "integer"):
+        raise SketchbotInputError(f"the method must be one of {', '.join(METHODS)}; got {method!r}")
+    return detect(frames, rate_hz, dataclasses.replace(p, subtaxel=method == "correlation"), time_s=time_s)

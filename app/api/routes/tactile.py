@@ -72,8 +72,7 @@ def detect(
     A plain ``def``: FastAPI runs it on its thread pool, so the detection does not block the event loop.
     """
     from app.tactile import recording
-    from app.tactile.slip import SlipParams, detect_force_change, detect_optical_flow
-    from app.tactile.slip import detect as detect_slip
+    from app.tactile.slip import SlipParams, detect_with
 
     limit = settings.tactile_max_upload_bytes
     data = file.file.read(limit + 1)
@@ -82,13 +81,8 @@ def detect(
     rec = recording.read_recording(
         data, file.filename or "recording.npy", rate, recording.parse_shape(shape), max_bytes=limit
     )
-    if method is TactileMethod.force:
-        track = detect_force_change(rec.frames, rec.rate_hz, k=k, time_s=rec.time_s)
-    elif method is TactileMethod.flow:
-        track = detect_optical_flow(rec.frames, rec.rate_hz, taxel_mm=taxel_mm, time_s=rec.time_s)
-    else:
-        params = SlipParams(k=k, eps=eps, taxel_mm=taxel_mm, subtaxel=method is TactileMethod.correlation)
-        track = detect_slip(rec.frames, rec.rate_hz, params, time_s=rec.time_s)
+    track = detect_with(method.value, rec.frames, rec.rate_hz, SlipParams(k=k, eps=eps, taxel_mm=taxel_mm),
+                        time_s=rec.time_s)
     doc: dict[str, Any] = track.to_json()
     doc["rate_hz"] = rec.rate_hz
     doc["shape"] = list(rec.frames.shape[1:])
