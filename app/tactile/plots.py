@@ -60,7 +60,7 @@ def plot_track(track: SlipTrack, truth: Truth | None = None, title: str | None =
 
     k = _stride(track.time_s.size)
     t = track.time_s[::k]
-    has_motion = bool(np.abs(track.displacement_mm).max() > 0) or truth is not None
+    has_motion = bool(np.abs(track.displacement_mm).max() > 1e-6) or truth is not None  # 1 nm: rounding
     rows = 4 if has_motion else 2
     fig, axes = plt.subplots(rows, 1, figsize=(7.5, 2.0 * rows + 0.6), sharex=True, squeeze=False)
     ax = axes[:, 0]

@@ -294,6 +294,10 @@ _MIN_OVERLAP = 0.5
 _LAG_RADIUS = 2
 #: A best match near the key under this cosine similarity sends the frame to the search over every lag.
 _FAR = 0.5
+#: Weight of the raw cosine added to the NCC (see Key._search). Measured (bench/tactile_subtaxel.py): 0 lets a
+#: still line contact drift 30 mm in 30 frames; 0.05 gives the best end of a 36.9 mm slide of 0, 0.05, 0.1,
+#: 0.25 and 0.5 (median 0.05 mm over 12 runs, against 0.28, 0.25, 0.71, 1.1).
+_RAW_WEIGHT = 0.05
 #: The type of the key-frame search's products (the images are cast once per recording).
 _DTYPE = np.float32
 
@@ -328,6 +332,10 @@ class _Key:
             rx = np.where(ex > 0, 1.0 / np.sqrt(np.maximum(ex, 1e-30)), 0.0)
             ncc = c * rx
             ncc /= np.sqrt(np.maximum(ey, 1e-30))
+        if _RAW_WEIGHT:
+            # NCC is 1 at every shift along a straight ridge (a line contact sliding along itself looks the same
+            # on the overlap): a little of the raw cosine breaks the tie towards the largest overlap, no motion.
+            ncc += (_RAW_WEIGHT / (self.nx * np.sqrt(np.maximum(ty, 1e-30))))[:, None] * c
         ok_x = ex >= _MIN_OVERLAP * self.tx
         candidates = (ey >= _MIN_OVERLAP * ty[:, None]) & ok_x
         b = y.shape[0]

@@ -282,3 +282,15 @@ def test_rearm_takes_a_new_reference_after_a_slip() -> None:
             late_rearmed += b
     assert late_rearmed == 0 < late_plain  # the held object no longer reads as slipping
     assert last[0] == pytest.approx(5.0 * 3.4, abs=0.3)  # and the displacement went on
+
+
+def test_a_still_line_contact_does_not_move() -> None:
+    # A cylinder along the pad, or a diagonal ridge, looks the same shifted along itself on the overlap: the
+    # normalised correlation alone ties at every such shift (it drifted 30 mm in 30 frames); it must read 0.
+    m, n = PAD
+    _, x = np.mgrid[0:m, 0:n]
+    line = np.exp(-0.5 * ((x - 2.5) / 0.8) ** 2)
+    for image in (line, np.eye(m, n) + 1.0):
+        noisy = np.repeat(image[None], 30, axis=0) + np.random.default_rng(0).normal(0, 1e-3, (30, m, n))
+        for frames in (np.repeat(image[None], 30, axis=0), noisy):
+            assert np.abs(detect(frames, 20.0).displacement_mm).max() < 0.05 * 3.4
