@@ -13,13 +13,12 @@ Beyond the seed (``SlipParams.subtaxel=True``, the default):
 
 * each image has its minimum removed (a sensor's offset does not matter) and the correlation is divided by the
   energies of the two images' overlapping parts (normalised cross-correlation): with the zero padding of
-  eq. 5.3 the raw peak is pulled towards zero lag when the pad's edge cuts the patch;
+  eq. 5.3 the raw peak is pulled towards zero lag when the pad's edge cuts the patch; a little of the raw
+  cosine is added, since the normalised one alone ties at every shift of a line contact along itself;
 * the peak is refined to a fraction of a taxel by a fit through the peak and its two neighbours on each axis
-  (``peak_fit``: a Gaussian, i.e. a parabola through the logs, or a parabola). Measured (bench/tactile_subtaxel.py,
-  tests/tactile): the Gaussian fit is better on one shift against one frame (mean of max errors 0.076 against
-  0.086 taxel), on the velocity of a steady slide and on the drift of a widening patch; the parabola is better
-  only at the end of a slide from one edge of the pad to the other (p95 0.25 against 0.34 mm), where its bias
-  towards whole taxels happens to offset the pad edge's: the Gaussian is the default;
+  (``peak_fit``: a Gaussian, i.e. a parabola through the logs, or a parabola). Measured (bench/tactile_subtaxel.py):
+  the Gaussian fit is better both on one shift against one frame (mean of the max errors 0.062 against 0.073
+  taxel) and at the end of a 36.9 mm slide (p95 0.22 against 0.38 mm): it is the default;
 * the displacement is accumulated against a *key frame* instead of the first frame: each frame is correlated
   with the current key, and the key moves to the last frame that still matched when the patch has moved
   ``rekey_taxels`` from the key or the normalised peak (the cosine similarity of the two images at the best
