@@ -1,0 +1,787 @@
+"""Slip occurrence and slip velocity from any M x N tactile array (chapter 5, eq. 5.1-5.6).
+
+Two correlation methods, as in section 5.2:
+
+* slip occurrence (5.2.1): the correlation coefficient ``r`` of each frame against the first non-zero frame
+  (eq. 5.1), an FFT over every K coefficients (eq. 5.2) and a slip when the first frequency component
+  ``|F[1]| > eps``;
+* slip displacement and velocity (5.2.2): the 2-D cross-correlation of two tactile images (eq. 5.3), its peak
+  times the taxel pitch as the displacement (eq. 5.4, vertical along the pad's long side M) and the displacement
+  over ``dt = N_sample / f_sample`` as the velocity (eq. 5.5-5.6).
+
+Beyond the seed (``SlipParams.subtaxel=True``, the default):
+
+* each image has its minimum removed (a sensor's offset does not matter) and the correlation is divided by the
+  energies of the two images' overlapping parts (normalised cross-correlation): with the zero padding of
+  eq. 5.3 the raw peak is pulled towards zero lag when the pad's edge cuts the patch; a little of the raw
+  cosine is added, since the normalised one alone ties at every shift of a line contact along itself;
+* the peak is refined to a fraction of a taxel by a fit through the peak and its two neighbours on each axis
+  (``peak_fit``: a Gaussian, i.e. a parabola through the logs, or a parabola). Measured (bench/tactile_subtaxel.py):
+  the Gaussian fit is better both on one shift against one frame (mean of the max errors 0.062 against 0.073
+  taxel) and at the end of a 36.9 mm slide (p95 0.22 against 0.38 mm): it is the default;
+* the displacement is accumulated against a *key frame* instead of the first frame: each frame is correlated
+  with the current key, and the key moves to the last frame that still matched when the patch has moved
+  ``rekey_taxels`` from the key or the normalised peak (the cosine similarity of the two images at the best
+  shift) falls under ``rekey_rho`` (the patch changed shape). Small lags keep both images cut alike by the
+  pad's edges; re-keying on distance, not on every frame, means the fit's error is paid once per half taxel,
+  not once per frame (frame-to-frame integration drifts under noise: bench/tactile_subtaxel.py).
+
+The seed's exact method stays available (``subtaxel=False``): raw images, the first non-zero frame as the only
+reference, the integer peak.
+
+Both methods are vectorised over frames (eq. 5.3 at every lag as one matrix product per batch), so a 10-minute
+recording at 1 kHz runs in seconds (bench/tactile_speed.py); :class:`StreamingDetector` runs the same method one
+frame at a time for the controller and gives the same numbers (to float32 rounding, ~1e-6 taxel).
+
+Baselines with the same output: :func:`detect_force_change` (a threshold on the change of the total force) and
+:func:`detect_optical_flow` (a pressure-weighted OpenCV Farnebaeck flow over the tactile image, standing in for
+the seed's reference [1]).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+from threadpoolctl import threadpool_limits
+
+from app.errors import SketchbotInputError
+
+PeakFit = Literal["parabolic", "gaussian"]
+
+#: Largest |value| of a taxel: the squares and sums of eq. 5.1-5.3 stay finite below it (any sensor's unit does).
+MAX_MAGNITUDE = 1e100
+
+#: Frames per batch of the correlation at most (a 14 x 6 pad, all 27 x 11 lags in float64: ~20 MB).
+_MAX_BLOCK = 8192
+#: The first batch after a (re-)key is small, so a re-key soon after wastes little work; it doubles after.
+_MIN_BLOCK = 64
+
+
+@dataclass(frozen=True)
+class SlipParams:
+    """Parameters of :func:`detect`; defaults as in the seed (K = 4, eps = 5e-3, 3.4 mm taxels)."""
+
+    #: K, coefficients per FFT (eq. 5.2).
+    k: int = 4
+    #: The threshold on ``|F[1]|`` (eq. 5.2); the coefficient is scale-free, so eps is too.
+    eps: float = 5e-3
+    #: d_taxel, the pitch of the taxels in mm (eq. 5.4).
+    taxel_mm: float = 3.4
+    #: Sub-taxel peak fit, normalised correlation and key frames; False is the seed's integer-peak method.
+    subtaxel: bool = True
+    #: The fit through the correlation peak and its neighbours (only with ``subtaxel``).
+    peak_fit: PeakFit = "gaussian"
+    #: Re-key when the normalised correlation peak against the key falls under this (only with ``subtaxel``):
+    #: 0 never re-keys (always the first frame), above 1 re-keys on every frame (frame-to-frame integration).
+    rekey_rho: float = 0.9
+    #: Re-key also when the patch has moved this many taxels from the key (only with ``subtaxel``; 0 = never):
+    #: small lags keep the two images' truncation by the pad's edges alike, which biases large lags.
+    rekey_taxels: float = 0.5
+    #: The velocity's window (eq. 5.5): N_sample = max(1, round(velocity_window_s * f_sample)).
+    velocity_window_s: float = 0.1
+    #: A frame is "non-zero" (in contact) when some taxel's |value| exceeds this.
+    contact: float = 0.0
+
+    def __post_init__(self) -> None:
+        if isinstance(self.k, bool) or not isinstance(self.k, int | np.integer) or self.k < 2:
+            raise SketchbotInputError(f"K must be an integer of at least 2 (eq. 5.2 needs F[1]); got {self.k!r}")
+        for name, most in (("eps", 1e6), ("taxel_mm", 1e3), ("velocity_window_s", 3600.0)):
+            v = getattr(self, name)
+            if not (isinstance(v, int | float) and math.isfinite(v) and 0 < v <= most):
+                raise SketchbotInputError(f"{name} must be a number above 0 and at most {most:g}; got {v!r}")
+        if not (math.isfinite(self.rekey_rho) and self.rekey_rho >= 0):
+            raise SketchbotInputError(f"rekey_rho must be a finite number of at least 0; got {self.rekey_rho!r}")
+        if not (math.isfinite(self.rekey_taxels) and self.rekey_taxels >= 0):
+            raise SketchbotInputError(f"rekey_taxels must be a finite number of at least 0; got {self.rekey_taxels!r}")
+        if not (math.isfinite(self.contact) and self.contact >= 0):
+            raise SketchbotInputError(f"contact must be a finite number of at least 0; got {self.contact!r}")
+        if self.peak_fit not in ("parabolic", "gaussian"):
+            raise SketchbotInputError(f"peak_fit must be 'parabolic' or 'gaussian'; got {self.peak_fit!r}")
+
+    def n_sample(self, rate_hz: float) -> int:
+        """N_sample of eq. 5.5 for this rate."""
+        return max(1, round(self.velocity_window_s * rate_hz))
+
+
+@dataclass
+class SlipTrack:
+    """Per-frame output of every detector (the DESIGN.md contract of ``tactile detect --json``)."""
+
+    time_s: np.ndarray  # (T,)
+    coefficient: np.ndarray  # (T,) r of eq. 5.1 (baselines: their own statistic)
+    f1: np.ndarray  # (T,) |F[1]| of eq. 5.2 (baselines: the value compared with their threshold)
+    slip: np.ndarray  # (T,) bool
+    displacement_mm: np.ndarray  # (T, 2) cumulative [vertical (along M), horizontal (along N)]
+    velocity_mm_s: np.ndarray  # (T, 2) [vertical, horizontal]
+    onset_s: float | None
+    method: str = "correlation"
+    threshold: float = 5e-3  # what f1 is compared with
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        """Columns per frame (one list per quantity: ~5x smaller than one object per frame) plus the onset."""
+        return {
+            "schema": "sketchbot.tactile/1",
+            "method": self.method,
+            "frames": int(self.time_s.shape[0]),
+            "threshold": float(self.threshold),
+            "onset_s": None if self.onset_s is None else float(self.onset_s),
+            "time_s": self.time_s.tolist(),
+            "coefficient": self.coefficient.tolist(),
+            "f1": self.f1.tolist(),
+            "slip": self.slip.astype(bool).tolist(),
+            "displacement_mm": self.displacement_mm.tolist(),
+            "velocity_mm_s": self.velocity_mm_s.tolist(),
+            **self.extra,
+        }
+
+
+# --------------------------------------------------------------------------------------------------- validation
+
+
+def check_frames(frames: object) -> np.ndarray:
+    """The frames as a float64 (T, M, N) array, or a :class:`SketchbotInputError` saying what is wrong."""
+    try:
+        a = np.asarray(frames, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise SketchbotInputError(f"tactile frames must be numbers: {exc}") from None
+    if a.ndim != 3:
+        raise SketchbotInputError(f"tactile frames must have shape (T, M, N); got {a.ndim} dimension(s) {a.shape}")
+    t, m, n = a.shape
+    if t < 1 or m < 1 or n < 1 or m * n < 2:
+        raise SketchbotInputError(f"tactile frames need at least 1 frame of at least 2 taxels; got shape {a.shape}")
+    if not np.isfinite(a).all():
+        bad = int(np.argmax(~np.isfinite(a).reshape(t, -1).all(axis=1)))
+        raise SketchbotInputError(f"tactile frames must be finite; frame {bad} holds NaN or inf")
+    big = np.maximum(a.max(), -a.min())
+    if big > MAX_MAGNITUDE:  # squares and sums of larger values overflow to inf
+        raise SketchbotInputError(f"tactile values must lie within +-{MAX_MAGNITUDE:g}; got {big:g}")
+    return a
+
+
+def check_rate(rate_hz: object) -> float:
+    try:
+        r = float(rate_hz)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise SketchbotInputError(f"the sampling rate must be a number in Hz; got {rate_hz!r}") from None
+    if not (math.isfinite(r) and 0 < r <= 1e7):
+        raise SketchbotInputError(f"the sampling rate must be above 0 Hz and at most 10 MHz; got {rate_hz!r}")
+    return r
+
+
+def _check_time(time_s: np.ndarray | None, t: int, rate_hz: float) -> np.ndarray:
+    if time_s is None:
+        return np.arange(t, dtype=np.float64) / rate_hz
+    ts = np.asarray(time_s, dtype=np.float64)
+    if ts.shape != (t,):
+        raise SketchbotInputError(f"time_s must have one value per frame ({t}); got shape {ts.shape}")
+    if not np.isfinite(ts).all():
+        raise SketchbotInputError("time_s must be finite")
+    if t > 1 and not (np.diff(ts) > 0).all():
+        raise SketchbotInputError("time_s must increase strictly")
+    return ts
+
+
+def _amax(flat: np.ndarray) -> np.ndarray:
+    """max |value| of each row, without an |flat| temporary (it is a 400 MB one for 10 minutes at 1 kHz)."""
+    return np.maximum(flat.max(axis=1), -flat.min(axis=1))
+
+
+def _contact_mask(flat: np.ndarray, contact: float, amax: np.ndarray | None = None) -> np.ndarray:
+    mask = (_amax(flat) if amax is None else amax) > contact
+    if not mask.any():
+        raise SketchbotInputError(
+            f"every frame is zero (no taxel above {contact}): eq. 5.1 needs a first non-zero frame"
+        )
+    return mask
+
+
+# ------------------------------------------------------------------------------------------ eq. 5.1 and 5.2
+
+
+def uniform_rows(fmax: np.ndarray, fmin: np.ndarray) -> np.ndarray:
+    """Frames whose taxels all read the same (max == min up to rounding): an image with no pattern.
+
+    Relative to the signal's own magnitude, so counts in the thousands and pascals in the 1e5 alike.
+    """
+    return (fmax - fmin) <= 1e-12 * np.maximum(1.0, np.maximum(fmax, -fmin))
+
+
+def correlation_coefficient(
+    flat: np.ndarray, reference: np.ndarray, fmax: np.ndarray | None = None, fmin: np.ndarray | None = None
+) -> np.ndarray:
+    """Eq. 5.1 for each row of ``flat`` (T, MN) against ``reference`` (MN,): Pearson's r.
+
+    r is invariant to the signal's offset and (positive) scale, which is why one eps serves pressure, voltage
+    and counts. Where a frame or the reference has no variance r is undefined; we take r = 1 when both are flat
+    (no pattern to disagree about) and r = 0 when only one is (a pattern appeared or vanished). ``fmax`` and
+    ``fmin`` (each row's max and min) may be given when already known.
+    """
+    n = flat.shape[1]
+    xc = reference - reference.mean()
+    sx = float(np.sqrt(xc @ xc))
+    flat_x = bool(uniform_rows(reference.max(keepdims=True), reference.min(keepdims=True))[0])
+    fmax = flat.max(axis=1) if fmax is None else fmax
+    fmin = flat.min(axis=1) if fmin is None else fmin
+    flat_y = uniform_rows(fmax, fmin)
+    # Without a centred copy of the frames: sum(yc xc) = sum(y xc) as sum(xc) = 0, and the variance by sums.
+    num = flat @ xc
+    s1 = flat.sum(axis=1)
+    s2 = np.einsum("ij,ij->i", flat, flat)
+    var = s2 - s1 * s1 / n
+    # Where the variance is small against the offset the sums cancel: those rows again with a centred copy.
+    close = ~flat_y & (var <= 1e-6 * s2)
+    if close.any():
+        yc = flat[close] - flat[close].mean(axis=1, keepdims=True)
+        var[close] = np.einsum("ij,ij->i", yc, yc)
+        num[close] = yc @ xc
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = num / (sx * np.sqrt(np.maximum(var, 0.0)))
+    r = np.where(flat_y, 1.0, 0.0) if flat_x else np.where(flat_y, 0.0, r)
+    return np.clip(r, -1.0, 1.0)
+
+
+def first_frequency_component(r: np.ndarray, k: int) -> np.ndarray:
+    """Eq. 5.2: |F[1]| of the last K coefficients at every frame (the first K-1 frames padded with r[0])."""
+    padded = np.concatenate([np.full(k - 1, r[0]), r])
+    windows = np.lib.stride_tricks.sliding_window_view(padded, k)
+    phase = 2 * np.pi * np.arange(k) / k
+    # A constant offset only moves F[0]; removing the window's first value makes a still window exactly 0.
+    d = windows - windows[:, :1]
+    return np.hypot(d @ np.cos(phase), d @ np.sin(phase))
+
+
+# ------------------------------------------------------------------------------------------ eq. 5.3 and 5.4
+
+
+def shift_matrix(x: np.ndarray) -> np.ndarray:
+    """(M*N, (2M-1)(2N-1)): column (M-1+k)(2N-1) + (N-1+l) is X shifted by k rows and l columns (zero fill),
+    flattened, so that ``Y.ravel() @ shift_matrix(X)`` is eq. 5.3 at every lag at once.
+
+    Why a matrix and not an FFT: for a pad of 14 x 6 taxels a batched FFT costs ~25 us a frame (pocketfft's
+    per-transform overhead dominates) while one BLAS product of the whole batch costs ~1 us (bench).
+    """
+    m, n = x.shape
+    pad = np.zeros((3 * m - 2, 3 * n - 2))
+    pad[m - 1 : 2 * m - 1, n - 1 : 2 * n - 1] = x
+    windows = np.lib.stride_tricks.sliding_window_view(pad, (m, n))  # windows[i, j] = pad[i:i+m, j:j+n]
+    return np.ascontiguousarray(windows[::-1, ::-1].reshape((2 * m - 1) * (2 * n - 1), m * n).T)
+
+
+def cross_correlation(y: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Eq. 5.3 of every frame of ``y`` (B, M, N) against ``x`` (M, N): (B, 2M-1, 2N-1).
+
+    Index (M-1+k, N-1+l) holds C(k, l): Y shifted by k rows and l columns from X peaks there (real signals, so
+    the conjugate of eq. 5.3 is the signal itself). Equal to ``scipy.signal.correlate(Y, X, "full")``.
+    """
+    b, m, n = y.shape
+    return (y.reshape(b, m * n) @ shift_matrix(x)).reshape(b, 2 * m - 1, 2 * n - 1)
+
+
+#: Lags at which either image keeps less than this share of its energy in the overlap are not candidates.
+_MIN_OVERLAP = 0.5
+
+
+#: Lags (taxels, each axis) searched around the key first; a peak on this window's border is searched again
+#: over every lag. The key moves every ``rekey_taxels``, so the true lag is rarely beyond it; 5 x 5 lags instead
+#: of 27 x 11 make the search ~5x cheaper on a 14 x 6 pad.
+_LAG_RADIUS = 2
+#: A best match near the key under this cosine similarity sends the frame to the search over every lag.
+_FAR = 0.5
+#: Weight of the raw cosine added to the NCC (see Key._search). Measured (bench/tactile_subtaxel.py): 0 lets a
+#: still line contact drift 30 mm in 30 frames; 0.05 gives the best end of a 36.9 mm slide of 0, 0.05, 0.1,
+#: 0.25 and 0.5 (median 0.05 mm over 12 runs, against 0.28, 0.25, 0.71, 1.1).
+_RAW_WEIGHT = 0.05
+#: The type of the key-frame search's products (the images are cast once per recording).
+_DTYPE = np.float32
+
+
+class _Key:
+    """A reference image (the key frame) with what every frame's correlation against it needs."""
+
+    def __init__(self, x: np.ndarray) -> None:
+        m, n = x.shape
+        rv, rh = min(_LAG_RADIUS, m - 1), min(_LAG_RADIUS, n - 1)
+        full = {
+            "s": shift_matrix(x),
+            "window": shift_matrix(np.ones_like(x)),  # Y^2 @ window: Y's energy in the overlap at each lag
+            "ex": shift_matrix(x * x).sum(axis=0),  # X's energy in the overlap at each lag
+        }
+        lags = np.arange((2 * m - 1) * (2 * n - 1)).reshape(2 * m - 1, 2 * n - 1)
+        near = lags[m - 1 - rv : m + rv, n - 1 - rh : n + rh].ravel()
+        # float32 products: 3.5x faster than float64 here, and ~1e-6 taxel on the refined lag (bench).
+        f32 = {k: v.astype(_DTYPE) for k, v in full.items()}
+        self.full = (f32["s"], f32["window"], f32["ex"], (2 * m - 1, 2 * n - 1))
+        self.near = (f32["s"][:, near], f32["window"][:, near], f32["ex"][near], (2 * rv + 1, 2 * rh + 1))
+        self.narrower = rv < m - 1 or rh < n - 1
+        self.tx = float(np.sum(x * x))
+        self.nx = math.sqrt(self.tx)
+
+    def _search(self, y: np.ndarray, y2: np.ndarray, ty: np.ndarray, lags: tuple, fit: PeakFit) -> tuple:
+        s, window, ex, shape = lags
+        c = y @ s
+        ey = y2 @ window
+        # NCC = C / sqrt(ex ey); the key's part (per lag) is folded into one vector, so a frame costs few passes.
+        with np.errstate(divide="ignore"):
+            rx = np.where(ex > 0, 1.0 / np.sqrt(np.maximum(ex, 1e-30)), 0.0)
+            ncc = c * rx
+            ncc /= np.sqrt(np.maximum(ey, 1e-30))
+        if _RAW_WEIGHT:
+            # NCC is 1 at every shift along a straight ridge (a line contact sliding along itself looks the same
+            # on the overlap): a little of the raw cosine breaks the tie towards the largest overlap, no motion.
+            ncc += (_RAW_WEIGHT / (self.nx * np.sqrt(np.maximum(ty, 1e-30))))[:, None] * c
+        ok_x = ex >= _MIN_OVERLAP * self.tx
+        candidates = (ey >= _MIN_OVERLAP * ty[:, None]) & ok_x
+        b = y.shape[0]
+        lag, _ = correlation_peaks(ncc.reshape(b, *shape), True, fit, candidates.reshape(b, *shape))
+        return lag, c.max(axis=1)
+
+    def refined(
+        self, y: np.ndarray, y2: np.ndarray, ty: np.ndarray, fit: PeakFit
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Sub-taxel lags (B, 2) of ``y`` (B, MN, of type ``_DTYPE``; ``y2`` its square, ``ty`` the sum of that
+        over each frame) and the normalised peak rho (B,).
+
+        The lag is the refined peak of eq. 5.3 divided by the energies of the two overlapping parts
+        (normalised cross-correlation), the peak sought among lags whose overlap holds at least half of both
+        images. Why: with zero padding, eq. 5.3 sums fewer products at larger lags, so a patch cut by the pad's
+        edge pulls the raw peak towards zero lag; on the overlap alone a pure shift gives exactly 1. rho is the
+        raw peak over the full norms (the cosine similarity at the best shift), which falls when the patch
+        changes shape *or* leaves the pad.
+        """
+        lag, peak = self._search(y, y2, ty, self.near, fit)
+        if self.narrower:
+            rv, rh = (self.near[3][0] - 1) // 2, (self.near[3][1] - 1) // 2
+            m, n = (self.full[3][0] + 1) // 2, (self.full[3][1] + 1) // 2
+            edge = ((np.abs(np.round(lag[:, 0])) >= rv) & (rv < m - 1)) | (
+                (np.abs(np.round(lag[:, 1])) >= rh) & (rh < n - 1)
+            )
+            # A poor match near the key may mean the patch is far from it (a key kept too long): look everywhere.
+            edge |= peak < _FAR * self.nx * np.sqrt(ty)
+            if edge.any():
+                i = np.flatnonzero(edge)
+                lag[i], peak[i] = self._search(y[i], y2[i], ty[i], self.full, fit)
+        return lag, peak / (self.nx * np.sqrt(ty))
+
+
+def _fit_offset(cm: np.ndarray, c0: np.ndarray, cp: np.ndarray, fit: PeakFit) -> np.ndarray:
+    """Sub-sample offset of a peak from its value c0 and its neighbours cm (at -1) and cp (at +1)."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        den = cm - 2.0 * c0 + cp
+        off = np.where(den < 0, 0.5 * (cm - cp) / den, 0.0)
+        if fit == "gaussian":
+            # A parabola through the logs: exact for a Gaussian peak; needs the three values above 0.
+            ok = (cm > 0) & (c0 > 0) & (cp > 0)
+            lm, l0, lp = (np.log(np.where(ok, v, 1.0)) for v in (cm, c0, cp))
+            lden = lm - 2.0 * l0 + lp
+            goff = np.where(ok & (lden < 0), 0.5 * (lm - lp) / lden, np.nan)
+            off = np.where(np.isfinite(goff), goff, off)
+    return np.clip(np.nan_to_num(off), -0.5, 0.5)
+
+
+def correlation_peaks(
+    c: np.ndarray, refine: bool, fit: PeakFit = "gaussian", candidates: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The (k, l) lag of the maximum of each map in ``c`` (B, P, Q) (eq. 5.4 without the pitch) and its value,
+    the maximum taken over ``candidates`` when given (the neighbours of the fit need not be candidates).
+
+    With ``refine`` the lag is refined on each axis by :func:`_fit_offset`; a peak on the border of the map
+    keeps its integer lag on that axis (no neighbour to fit).
+    """
+    b, p, q = c.shape
+    flat = c.reshape(b, p * q)
+    if candidates is None:
+        i = flat.argmax(axis=1)
+    else:
+        cand = candidates.reshape(b, p * q)
+        i = np.where(cand, flat, -np.inf).argmax(axis=1)
+        none = ~cand.any(axis=1)  # no lag overlaps half of both images (the patch crossed the pad): any lag
+        i[none] = flat[none].argmax(axis=1)
+    rows, cols = np.divmod(i, q)
+    rng = np.arange(b)
+    peak = flat[rng, i]
+    lag = np.stack([rows - (p - 1) // 2, cols - (q - 1) // 2], axis=1).astype(np.float64)
+    if refine:
+        for axis, (idx, size) in enumerate(((rows, p), (cols, q))):
+            inner = (idx > 0) & (idx < size - 1)
+            lo = np.where(inner, idx - 1, idx)
+            hi = np.where(inner, idx + 1, idx)
+            if axis == 0:
+                cm, cp = c[rng, lo, cols], c[rng, hi, cols]
+            else:
+                cm, cp = c[rng, rows, lo], c[rng, rows, hi]
+            lag[:, axis] += np.where(inner, _fit_offset(cm, peak, cp, fit), 0.0)
+    return lag, peak
+
+
+# ------------------------------------------------------------------------------------------- displacement
+
+
+def _seed_displacement(frames: np.ndarray, usable: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """The seed's eq. 5.3-5.4: raw images against the first non-zero frame, integer peak (in taxels)."""
+    t, m, n = frames.shape
+    lag = np.zeros((t, 2))
+    idx = np.flatnonzero(usable)
+    s_x = shift_matrix(x)
+    for s in range(0, idx.size, _MAX_BLOCK):
+        sel = idx[s : s + _MAX_BLOCK]
+        c = frames[sel].reshape(sel.size, m * n) @ s_x
+        lag[sel] = correlation_peaks(c.reshape(sel.size, 2 * m - 1, 2 * n - 1), refine=False)[0]
+    return lag
+
+
+def _rekey(lag: np.ndarray, rho: np.ndarray, p: SlipParams) -> np.ndarray:
+    """Frames too far from their key to trust: decorrelated, or moved ``rekey_taxels`` or more."""
+    far = np.hypot(lag[:, 0], lag[:, 1]) >= p.rekey_taxels if p.rekey_taxels > 0 else False
+    return (rho < p.rekey_rho) | far
+
+
+#: Frames per pass of the per-frame work (eq. 5.1, each frame's minimum): ~11 MB of a 14 x 6 pad, so a long
+#: recording is read in cache-sized pieces instead of through 400 MB temporaries.
+_CHUNK = 16384
+
+
+def _search_rows(z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """What the key-frame search reads of images ``z`` (B, MN) (minimum removed): them as ``_DTYPE``, their
+    squares and the sums of those."""
+    y = z.astype(_DTYPE)
+    y2 = y * y
+    return y, y2, y2.sum(axis=1)
+
+
+@dataclass
+class _Frames:
+    """A recording's images as the key-frame search reads them, made batch by batch (not 400 MB at once)."""
+
+    flat: np.ndarray  # (T, MN) float64, as recorded
+    mins: np.ndarray  # (T,) each frame's minimum
+    shape: tuple[int, int]
+
+    def image(self, i: int) -> np.ndarray:
+        return (self.flat[i] - self.mins[i]).reshape(self.shape)
+
+    def rows(self, s: int, e: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        return _search_rows(self.flat[s:e] - self.mins[s:e, None])
+
+
+def _keyed_segment(f: _Frames, a: int, b: int, offset: np.ndarray, p: SlipParams) -> np.ndarray:
+    """Key-frame accumulation over the contiguous usable frames [a, b), in taxels, starting at ``offset``."""
+    out = np.empty((b - a, 2))
+    key, dk = a, offset.copy()
+    ref = _Key(f.image(key))
+    out[0] = dk
+    s, block = a + 1, _MIN_BLOCK
+    while s < b:
+        e = min(b, s + block)
+        lag, rho = ref.refined(*f.rows(s, e), p.peak_fit)
+        bad = np.flatnonzero(_rekey(lag, rho, p))
+        if bad.size == 0:
+            out[s - a : e - a] = dk + lag
+            s, block = e, min(2 * block, _MAX_BLOCK)
+            continue
+        j = int(bad[0])
+        out[s - a : s + j - a] = dk + lag[:j]
+        old = key
+        if s + j - 1 != key:
+            key = s + j - 1  # the last frame that still matched: its displacement is well determined
+            dk = out[key - a].copy()
+            s += j
+        else:
+            # Decorrelated right after the key (a sudden change): take the estimate and key on this frame.
+            out[s - a] = dk + lag[0]
+            key, dk = s, out[s - a].copy()
+            s += 1
+        ref = _Key(f.image(key))
+        # The next key is likely as far as this one was: a batch a little longer wastes little past it.
+        block = max(_MIN_BLOCK, min(_MAX_BLOCK, (key - old) * 5 // 4))
+    return out
+
+
+def _segments(usable: np.ndarray) -> list[tuple[int, int]]:
+    """Runs [a, b) of consecutive usable frames."""
+    d = np.diff(np.concatenate([[0], usable.astype(np.int8), [0]]))
+    return list(zip(np.flatnonzero(d == 1).tolist(), np.flatnonzero(d == -1).tolist(), strict=True))
+
+
+def _hold(values: np.ndarray, known: np.ndarray) -> np.ndarray:
+    """Forward-fill rows where ``known`` is False with the last known row (zeros before the first)."""
+    idx = np.where(known, np.arange(known.size), -1)
+    np.maximum.accumulate(idx, out=idx)
+    held = np.where((idx >= 0)[:, None], values[np.maximum(idx, 0)], 0.0)
+    return held
+
+
+def _velocity(d_mm: np.ndarray, rate_hz: float, n_sample: int) -> np.ndarray:
+    """Eq. 5.5-5.6: (d[t] - d[t - N]) / (N / f), with the window shortened to t samples at the start."""
+    t = d_mm.shape[0]
+    back = np.maximum(np.arange(t) - n_sample, 0)
+    n = (np.arange(t) - back).astype(np.float64)
+    v = np.zeros_like(d_mm)
+    ok = n > 0
+    v[ok] = (d_mm[ok] - d_mm[back[ok]]) / (n[ok, None] / rate_hz)
+    return v
+
+
+def _onset(slip: np.ndarray, time_s: np.ndarray) -> float | None:
+    return float(time_s[int(np.argmax(slip))]) if slip.any() else None
+
+
+def detect(
+    frames: np.ndarray,
+    rate_hz: float,
+    params: SlipParams | None = None,
+    time_s: np.ndarray | None = None,
+) -> SlipTrack:
+    """Slip flag (eq. 5.1-5.2), cumulative displacement (eq. 5.3-5.4) and velocity (eq. 5.5-5.6) per frame.
+
+    ``frames`` is (T, M, N) in any signal unit, M the pad's long side ("vertical"). Frames before the first
+    non-zero one have r = 1 and no displacement; a later frame with no contact (or no pattern) holds the last
+    displacement, and the next frame with contact becomes a new key.
+    """
+    p = params or SlipParams()
+    a = check_frames(frames)
+    rate = check_rate(rate_hz)
+    ts = _check_time(time_s, a.shape[0], rate)
+    t, m, n = a.shape
+    flat = a.reshape(t, m * n)
+    fmax, fmin = flat.max(axis=1), flat.min(axis=1)
+    contact = _contact_mask(flat, p.contact, np.maximum(fmax, -fmin))
+    first = int(np.argmax(contact))
+
+    r = np.empty(t)
+    for s in range(0, t, _CHUNK):
+        c = slice(s, s + _CHUNK)
+        r[c] = correlation_coefficient(flat[c], flat[first], fmax[c], fmin[c])
+    r[:first] = 1.0  # nothing touches the pad yet: nothing to slip
+    f1 = first_frequency_component(r, p.k)
+    slip = f1 > p.eps
+
+    if p.subtaxel:
+        # A frame with contact but no pattern (uniform) says nothing about where the patch is.
+        usable = contact & ~uniform_rows(fmax, fmin)
+        lag = np.zeros((t, 2))
+        offset = np.zeros(2)
+        images = _Frames(flat, fmin, (m, n))
+        # One BLAS thread: the products are small (B x 84 by 84 x 25), and on a shared 2-core machine threads
+        # that wait for each other made the key-frame search ~3x slower (bench/tactile_speed.py).
+        with threadpool_limits(1, user_api="blas"):
+            for s, e in _segments(usable):
+                lag[s:e] = _keyed_segment(images, s, e, offset, p)
+                offset = lag[e - 1]  # held over the gap; the next run starts from it
+    else:
+        usable = contact
+        with threadpool_limits(1, user_api="blas"):  # as above
+            lag = _seed_displacement(a, usable, a[first])
+    lag = _hold(lag, usable)
+    d_mm = lag * p.taxel_mm
+    v = _velocity(d_mm, rate, p.n_sample(rate))
+    return SlipTrack(
+        time_s=ts, coefficient=r, f1=f1, slip=slip, displacement_mm=d_mm, velocity_mm_s=v,
+        onset_s=_onset(slip, ts), method="correlation" if p.subtaxel else "correlation-integer",
+        threshold=p.eps,
+    )
+
+
+# ---------------------------------------------------------------------------------------------- streaming
+
+
+class StreamingDetector:
+    """:func:`detect` one frame at a time (for the controller's loop); the same numbers as the batch call."""
+
+    def __init__(self, shape: tuple[int, int], rate_hz: float, params: SlipParams | None = None) -> None:
+        if len(shape) != 2 or shape[0] < 1 or shape[1] < 1 or shape[0] * shape[1] < 2:
+            raise SketchbotInputError(f"the pad's shape must be (M, N) with at least 2 taxels; got {shape!r}")
+        self.shape = (int(shape[0]), int(shape[1]))
+        self.rate_hz = check_rate(rate_hz)
+        self.params = params or SlipParams()
+        self._n = self.params.n_sample(self.rate_hz)
+        self.frames_seen = 0
+        self._x: np.ndarray | None = None  # eq. 5.1's reference (raw), the first non-zero frame
+        self._r: deque[float] = deque(maxlen=self.params.k)
+        self._d: deque[np.ndarray] = deque(maxlen=self._n + 1)
+        self._lag = np.zeros(2)
+        # (centred image, its norm, its lag in taxels) of the key and of the last usable frame.
+        self._key: tuple[_Key, np.ndarray] | None = None
+        self._prev: tuple[np.ndarray, np.ndarray] | None = None
+        self._prev_is_key = False
+        self.coefficient = 1.0
+        self.f1 = 0.0
+        self.onset_frame: int | None = None
+
+    def rearm(self) -> None:
+        """Take the next non-zero frame as eq. 5.1's reference again, as after a regrasp: the seed compares
+        every frame with the first one, so once a slip has moved the patch r stays low and noise can keep
+        |F[1]| above eps after the object is held again. The displacement goes on from where it is."""
+        self._x = None
+        self._r.clear()
+        self._key = self._prev = None
+        self.onset_frame = None
+
+    def push(self, frame: np.ndarray) -> tuple[bool, np.ndarray, np.ndarray]:
+        """One frame (M, N) in; (slip, displacement_mm [v, h], velocity_mm_s [v, h]) out."""
+        y = check_frames(np.asarray(frame, dtype=np.float64)[None])[0]
+        if y.shape != self.shape:
+            raise SketchbotInputError(f"frame shape {y.shape} differs from the pad's {self.shape}")
+        p = self.params
+        flat = y.reshape(-1)
+        contact = bool(np.abs(flat).max() > p.contact)
+        if self._x is None and contact:
+            self._x = flat.copy()
+        r = 1.0 if self._x is None else float(correlation_coefficient(flat[None], self._x)[0])
+        if not self._r:
+            self._r.extend([r] * (p.k - 1))
+        self._r.append(r)
+        w = np.asarray(self._r)
+        f1 = float(np.abs((w - w[0]) @ np.exp(-2j * np.pi * np.arange(p.k) / p.k)))
+        slip = f1 > p.eps
+        if self._x is not None:
+            self._track(y, contact)
+        d_mm = self._lag * p.taxel_mm
+        self._d.append(d_mm.copy())
+        back = len(self._d) - 1
+        v = (d_mm - self._d[0]) / (back / self.rate_hz) if back > 0 else np.zeros(2)
+        self.coefficient, self.f1 = r, f1
+        if slip and self.onset_frame is None:
+            self.onset_frame = self.frames_seen
+        self.frames_seen += 1
+        return slip, d_mm, v
+
+    def _track(self, y: np.ndarray, contact: bool) -> None:
+        p = self.params
+        if not p.subtaxel:
+            if contact:
+                assert self._x is not None
+                c = cross_correlation(y[None], self._x.reshape(self.shape))
+                self._lag = correlation_peaks(c, refine=False)[0][0]
+            return
+        z = y - y.min()
+        if not contact or uniform_rows(y.max(keepdims=True), y.min(keepdims=True))[0]:
+            self._key = self._prev = None  # the lag is held; the next usable frame is a new key
+            return
+        if self._key is None:
+            self._key, self._prev, self._prev_is_key = (_Key(z), self._lag.copy()), (z, self._lag.copy()), True
+            return
+        lag, bad = self._against_key(z)
+        if bad:
+            if not self._prev_is_key:  # re-key on the last frame that still matched, as detect() does
+                assert self._prev is not None
+                self._key, self._prev_is_key = (_Key(self._prev[0]), self._prev[1]), True
+                lag, bad = self._against_key(z)
+            if bad:  # decorrelated right after the key: take the estimate, key on this frame
+                self._lag = lag
+                self._key, self._prev, self._prev_is_key = (_Key(z), lag.copy()), (z, lag.copy()), True
+                return
+        self._lag = lag
+        self._prev, self._prev_is_key = (z, lag.copy()), False
+
+    def _against_key(self, z: np.ndarray) -> tuple[np.ndarray, bool]:
+        """The lag from the key plus the key's lag, and whether this frame is too far from the key."""
+        assert self._key is not None
+        ref, klag = self._key
+        lag, rho = ref.refined(*_search_rows(z.reshape(1, -1)), self.params.peak_fit)
+        return klag + lag[0], bool(_rekey(lag, rho, self.params)[0])
+
+
+# ---------------------------------------------------------------------------------------------- baselines
+
+
+def detect_force_change(
+    frames: np.ndarray,
+    rate_hz: float,
+    threshold: float = 0.05,
+    k: int = 4,
+    time_s: np.ndarray | None = None,
+    contact: float = 0.0,
+) -> SlipTrack:
+    """Baseline: slip when the total force changes by more than ``threshold`` (a fraction of the total force
+    at first contact) over the last K frames. ``coefficient`` holds F(t) / F_ref, ``f1`` the relative change;
+    it measures no displacement (zeros)."""
+    SlipParams(k=k, eps=threshold)  # the same checks of K and the threshold
+    a = check_frames(frames)
+    rate = check_rate(rate_hz)
+    ts = _check_time(time_s, a.shape[0], rate)
+    t = a.shape[0]
+    flat = a.reshape(t, -1)
+    first = int(np.argmax(_contact_mask(flat, contact)))
+    total = flat.sum(axis=1)
+    ref = abs(total[first]) or float(np.abs(flat[first]).sum())
+    back = np.maximum(np.arange(t) - (k - 1), 0)
+    change = np.abs(total - total[back]) / ref
+    change[:first] = 0.0
+    slip = change > threshold
+    zeros = np.zeros((t, 2))
+    return SlipTrack(
+        time_s=ts, coefficient=total / ref, f1=change, slip=slip, displacement_mm=zeros, velocity_mm_s=zeros.copy(),
+        onset_s=_onset(slip, ts), method="force-change", threshold=threshold,
+    )
+
+
+def detect_optical_flow(
+    frames: np.ndarray,
+    rate_hz: float,
+    taxel_mm: float = 3.4,
+    threshold_mm_s: float = 2.0,
+    upsample: int = 8,
+    velocity_window_s: float = 0.1,
+    time_s: np.ndarray | None = None,
+) -> SlipTrack:
+    """Baseline: a slip vector from OpenCV's Farnebaeck optical flow between consecutive tactile images.
+
+    The images are scaled to 8 bits over the recording's range and upsampled ``upsample`` times (Farnebaeck's
+    polynomial expansion needs more than 6 pixels across); the slip vector is the flow averaged with the
+    pressure as weight, integrated over frames. Slip when the speed over the velocity window (eq. 5.5-5.6)
+    exceeds ``threshold_mm_s``. ``coefficient`` holds the slip vector's length in taxels per frame.
+    """
+    import cv2  # only this baseline needs OpenCV
+
+    p = SlipParams(taxel_mm=taxel_mm, eps=threshold_mm_s, velocity_window_s=velocity_window_s)
+    a = check_frames(frames)
+    rate = check_rate(rate_hz)
+    ts = _check_time(time_s, a.shape[0], rate)
+    t, m, n = a.shape
+    lo, hi = float(a.min()), float(a.max())
+    scale = 255.0 / (hi - lo) if hi > lo else 0.0
+    img = np.round((a - lo) * scale).astype(np.uint8)
+    size = (n * upsample, m * upsample)  # cv2 sizes are (width, height)
+    big = [cv2.resize(f, size, interpolation=cv2.INTER_CUBIC) for f in img]
+    step = np.zeros((t, 2))
+    for i in range(1, t):
+        flow = cv2.calcOpticalFlowFarneback(big[i - 1], big[i], None, 0.5, 1, 2 * upsample + 1, 3, 5, 1.1, 0)
+        w = big[i].astype(np.float64) + big[i - 1]
+        sw = w.sum()
+        if sw > 0:
+            # flow[..., 0] is along the columns (horizontal), flow[..., 1] along the rows (vertical).
+            step[i] = [(flow[..., 1] * w).sum() / sw / upsample, (flow[..., 0] * w).sum() / sw / upsample]
+    d_mm = np.cumsum(step, axis=0) * taxel_mm
+    v = _velocity(d_mm, rate, p.n_sample(rate))
+    speed = np.hypot(v[:, 0], v[:, 1])
+    slip = speed > threshold_mm_s
+    slip[: p.n_sample(rate)] = False  # a window shorter than N_sample is one noisy flow step, not a speed
+    return SlipTrack(
+        time_s=ts, coefficient=np.hypot(step[:, 0], step[:, 1]), f1=speed, slip=slip, displacement_mm=d_mm,
+        velocity_mm_s=v, onset_s=_onset(slip, ts), method="optical-flow", threshold=threshold_mm_s,
+    )
+
+
+#: The methods by name, as the CLI's and the API's ``method`` option gives them.
+METHODS = ("correlation", "integer", "force", "flow")
+
+
+def detect_with(
+    method: str, frames: np.ndarray, rate_hz: float, params: SlipParams | None = None,
+    time_s: np.ndarray | None = None,
+) -> SlipTrack:
+    """One of :data:`METHODS` with ``params`` (K, eps, taxel pitch; ``subtaxel`` follows from the method)."""
+    p = params or SlipParams()
+    if method == "force":
+        return detect_force_change(frames, rate_hz, k=p.k, time_s=time_s)
+    if method == "flow":
+        return detect_optical_flow(frames, rate_hz, taxel_mm=p.taxel_mm, time_s=time_s)
+    if method not in ("correlation", "integer"):
+        raise SketchbotInputError(f"the method must be one of {', '.join(METHODS)}; got {method!r}")
+    return detect(frames, rate_hz, dataclasses.replace(p, subtaxel=method == "correlation"), time_s=time_s)
