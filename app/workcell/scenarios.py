@@ -295,8 +295,32 @@ def sort_new_setup() -> Task:
 
 #: Colours the random sorting setups draw from (the bottles' and trays' colours of one setup are distinct).
 SORT_COLOURS = ("red", "green", "blue", "yellow", "orange", "brown", "grey")
-#: Centre to centre between any two objects of a sorting setup: two small trays (15 cm) 1 cm apart.
-SORT_CLEARANCE = 0.16
+#: Half widths (m) of a small tray and a bottle, plus the gap kept between two footprints (trays are square: the
+#: gap is kept along x or y, not along the line between centres).
+_SORT_HALF = {"tray": 0.075, "bottle": 0.03}
+_SORT_GAP = 0.025
+
+
+def _sort_spots(rng: np.random.Generator, kinds: list[str]) -> list[tuple[float, float]]:
+    """Table positions for ``kinds`` ("tray" / "bottle") whose square footprints keep :data:`_SORT_GAP` apart."""
+    xs = np.arange(WORKSPACE_X[0] + 0.02, WORKSPACE_X[1] - 0.03 + 1e-9, 0.01)
+    ys = np.arange(WORKSPACE_Y[0] + 0.03, WORKSPACE_Y[1] - 0.03 + 1e-9, 0.01)
+    for _ in range(200):
+        spots: list[tuple[float, float]] = []
+        for kind in kinds:
+            for _ in range(200):
+                p = (round(float(rng.choice(xs)), 3), round(float(rng.choice(ys)), 3))
+                if all(
+                    max(abs(p[0] - q[0]), abs(p[1] - q[1])) >= _SORT_HALF[kind] + _SORT_HALF[k] + _SORT_GAP
+                    for q, k in zip(spots, kinds, strict=False)
+                ):
+                    spots.append(p)
+                    break
+            else:
+                break
+        if len(spots) == len(kinds):
+            return spots
+    raise SketchbotInputError(f"no room for {len(kinds)} trays and bottles")  # pragma: no cover
 
 
 def random_sort(seed: int) -> Task:
@@ -309,7 +333,8 @@ def random_sort(seed: int) -> Task:
     colours = [str(c) for c in rng.permutation(SORT_COLOURS)]
     pairs, spare = colours[:n], colours[n:]
     distractor = str(rng.choice(["none", "tray", "bottle"]))
-    spots = iter(_random_spots(rng, 2 * n + (distractor != "none"), clearance=SORT_CLEARANCE))
+    kinds = ["bottle", "tray"] * n + ([] if distractor == "none" else [distractor])
+    spots = iter(_sort_spots(rng, kinds))
     b = ScenarioBuilder(f"random_sort_{seed}")
     for k, c in enumerate(pairs):
         b.add(f"bottle_{k + 1}", "bottle", c, at=next(spots))
