@@ -15,10 +15,14 @@ from __future__ import annotations
 
 import contextlib
 import ctypes
+import functools
+import hashlib
 import os
 import sys
-from collections.abc import Sequence
+import tempfile
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
@@ -40,6 +44,9 @@ class Contact:
     link_b: int
     normal_force: float  # N
     distance: float  # m, negative when penetrating
+    position_a: Vec3 = (0.0, 0.0, 0.0)  # world, on body a's surface (a tactile pad reads it in its own frame)
+    position_b: Vec3 = (0.0, 0.0, 0.0)  # world, on body b's surface
+    normal_b: Vec3 = (0.0, 0.0, 1.0)  # world, the contact normal on b, pointing from b towards a
 
 
 class PhysicsEngine(Protocol):
@@ -68,7 +75,10 @@ class PhysicsEngine(Protocol):
         rgba: Sequence[float],
         friction: float,
     ) -> int: ...
-    def load_robot(self, urdf: str, base: Vec3) -> int: ...
+    def load_robot(
+        self, urdf: str, base: Vec3, *, link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]] | None = None
+    ) -> int: ...
+    def push(self, body: int, force: Vec3 = (0.0, 0.0, 0.0), torque: Vec3 = (0.0, 0.0, 0.0)) -> None: ...
     def remove(self, body: int) -> None: ...
     def exists(self, body: int) -> bool: ...
     def pose(self, body: int) -> tuple[Vec3, Quat]: ...
@@ -112,6 +122,43 @@ def quaternion_yaw(q: Quat) -> float:
     """Yaw (rotation about z) of a quaternion, radians in (-pi, pi]."""
     x, y, z, w = q
     return float(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)))
+
+
+@functools.lru_cache(maxsize=8)
+def _derived_urdf(source: str, boxes: tuple[tuple[str, tuple[tuple[Vec3, Vec3], ...]], ...]) -> str:
+    """Write (once per process) a copy of the URDF at ``source`` with extra ``<collision>`` boxes in named links;
+    mesh paths are made absolute so the copy loads from a temporary folder."""
+    src = Path(source)
+    text = src.read_text(encoding="utf-8").replace("package://", f"{src.parent.as_posix()}/")
+    for link, parts in boxes:
+        marker = f'<link name="{link}">'
+        if marker not in text:
+            raise ValueError(f"{src.name} has no link {link!r}")
+        extra = "".join(
+            f'\n    <collision><origin rpy="0 0 0" xyz="{o[0]:.6f} {o[1]:.6f} {o[2]:.6f}"/>'
+            + (
+                f'<geometry><sphere radius="{h[0]:.6f}"/></geometry></collision>'
+                if h[1] == 0.0 and h[2] == 0.0  # (r, 0, 0): a sphere of radius r
+                else f'<geometry><box size="{2 * h[0]:.6f} {2 * h[1]:.6f} {2 * h[2]:.6f}"/></geometry></collision>'
+            )
+            for h, o in parts
+        )
+        text = text.replace(marker, marker + extra, 1)
+    digest = hashlib.sha256(text.encode()).hexdigest()[:16]
+    out = Path(tempfile.gettempdir()) / f"sketchbot-{src.stem}-{digest}.urdf"
+    if not out.exists():
+        tmp = out.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text, encoding="utf-8")
+        tmp.replace(out)  # atomic: concurrent workers never load a half-written file
+    return str(out)
+
+
+def _with_link_boxes(source: Path, link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]]) -> str:
+    key = tuple(
+        (link, tuple((tuple(map(float, h)), tuple(map(float, o))) for h, o in parts))
+        for link, parts in sorted(link_boxes.items())
+    )
+    return _derived_urdf(str(source), key)  # type: ignore[arg-type]
 
 
 def _import_pybullet() -> Any:
@@ -231,10 +278,33 @@ class BulletEngine:
         body = p.createMultiBody(mass, col, vis, list(position), **self._kw())
         return self._finish(body, friction)
 
-    def load_robot(self, urdf: str, base: Vec3) -> int:
-        body = self._p.loadURDF(urdf, list(base), useFixedBase=True, **self._kw())
+    def load_robot(
+        self, urdf: str, base: Vec3, *, link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]] | None = None
+    ) -> int:
+        """Load a fixed-base robot; ``link_boxes`` adds collision boxes ``(half_extents, offset)`` (metres, link
+        frame; half extents ``(r, 0, 0)`` make a sphere of radius r) to named links, e.g. the tactile pads on the
+        fingers. They join the link's own collision shape (the link indices and everything else in the URDF stay
+        as they are)."""
+        path = _with_link_boxes(self._find(urdf), link_boxes) if link_boxes else urdf
+        body = self._p.loadURDF(path, list(base), useFixedBase=True, **self._kw())
         self._bodies.add(body)
         return body
+
+    def _find(self, urdf: str) -> Path:
+        import pybullet_data
+
+        path = Path(urdf)
+        return path if path.is_absolute() else Path(pybullet_data.getDataPath()) / urdf
+
+    def push(self, body: int, force: Vec3 = (0.0, 0.0, 0.0), torque: Vec3 = (0.0, 0.0, 0.0)) -> None:
+        """Apply a force (at the centre of mass) and a torque, world frame, for the next step only (a hand on
+        the object): pybullet clears external forces after every step."""
+        p = self._p
+        if any(force):
+            pos, _ = p.getBasePositionAndOrientation(body, **self._kw())
+            p.applyExternalForce(body, -1, list(force), list(pos), p.WORLD_FRAME, **self._kw())
+        if any(torque):
+            p.applyExternalTorque(body, -1, list(torque), p.WORLD_FRAME, **self._kw())
 
     def remove(self, body: int) -> None:
         self._p.removeBody(body, **self._kw())
@@ -267,7 +337,17 @@ class BulletEngine:
         if link is not None:
             kw["linkIndexA"] = link
         return [
-            Contact(a=c[1], b=c[2], link_a=c[3], link_b=c[4], normal_force=float(c[9]), distance=float(c[8]))
+            Contact(
+                a=c[1],
+                b=c[2],
+                link_a=c[3],
+                link_b=c[4],
+                normal_force=float(c[9]),
+                distance=float(c[8]),
+                position_a=tuple(c[5]),
+                position_b=tuple(c[6]),
+                normal_b=tuple(c[7]),
+            )
             for c in self._p.getContactPoints(bodyA=body, **kw)
         ]
 

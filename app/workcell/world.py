@@ -181,10 +181,16 @@ class PandaArm:
     ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)  # N·m, the URDF's effort limits
     FINGER_OPEN = 0.04  # m per finger: the URDF's upper limit
     FINGER_FORCE = 20.0  # N per finger: the URDF's effort limit
+    #: Extra collision boxes per link name (a subclass's finger pads); None: the URDF as it is.
+    LINK_BOXES: dict[str, tuple[tuple[Vec3, Vec3], ...]] | None = None
 
     def __init__(self, engine: PhysicsEngine, base: Vec3 = (0.0, 0.0, 0.0)) -> None:
         self.engine = engine
-        self.body = engine.load_robot(self.URDF, base)
+        self.finger_force = self.FINGER_FORCE  # the grip force the finger motors squeeze with, N per finger
+        if self.LINK_BOXES:
+            self.body = engine.load_robot(self.URDF, base, link_boxes=self.LINK_BOXES)
+        else:
+            self.body = engine.load_robot(self.URDF, base)
         engine.reset_joints(self.body, self.ARM_JOINTS, self.REST)
         engine.reset_joints(self.body, self.FINGER_JOINTS, (self.FINGER_OPEN, self.FINGER_OPEN))
         engine.couple_joints(self.body, self.FINGER_JOINTS[0], self.FINGER_JOINTS[1], ratio=1.0, max_force=50.0)
@@ -234,9 +240,14 @@ class PandaArm:
 
     def command_fingers(self, per_finger: float) -> None:
         self.finger_target = float(per_finger)
-        self.engine.drive_joints(
-            self.body, self.FINGER_JOINTS, (per_finger, per_finger), (self.FINGER_FORCE, self.FINGER_FORCE)
-        )
+        f = self.finger_force
+        self.engine.drive_joints(self.body, self.FINGER_JOINTS, (per_finger, per_finger), (f, f))
+
+    def set_grip_force(self, newtons: float) -> None:
+        """Squeeze with ``newtons`` per finger from now on (the finger motors' force limit: a closing finger
+        blocked by the object pushes it with this force)."""
+        self.finger_force = float(newtons)
+        self.command_fingers(self.finger_target)
 
 
 @dataclass
@@ -249,7 +260,14 @@ class _Scheduled:
 class World:
     """A scenario built in a physics engine, with stable object ids and disturbances as operations."""
 
-    def __init__(self, scenario: Scenario, *, seed: int = 0, engine: PhysicsEngine | None = None) -> None:
+    def __init__(
+        self,
+        scenario: Scenario,
+        *,
+        seed: int = 0,
+        engine: PhysicsEngine | None = None,
+        arm_type: type[PandaArm] | None = None,
+    ) -> None:
         self.scenario = scenario
         self.seed = seed
         self.engine: PhysicsEngine = engine if engine is not None else BulletEngine(seed)
@@ -257,7 +275,7 @@ class World:
         self.table_body = e.add_box(
             TABLE_HALF, (TABLE_HALF[0], 0.0, -TABLE_HALF[2]), mass=0.0, rgba=RGBA["white"], friction=FRICTION
         )
-        self.arm = PandaArm(e)
+        self.arm = (arm_type or PandaArm)(e)
         self.objects: dict[str, WorldObject] = {}
         self.obstacles: dict[str, int] = {}
         self.disturbances: list[DisturbanceRecord] = []

@@ -1,0 +1,246 @@
+"""Tactile pads on the workcell's gripper (section 5.3): the seed's 14 × 6 pressure arrays, read from the contacts.
+
+Which gripper: the issue names the seed's WSG-50; the workcell's arm is the Franka Panda (see
+:class:`~app.workcell.world.PandaArm` for why), so the pads go on the Panda's two fingers, with the seed's
+geometry. A Panda finger is 21 mm wide and 54 mm long, shorter than the seed's 24.4 × 51.4 × 5.4 mm pad, and a
+pad flush with the finger would leave no room between the palm and the fingertip for a 2 kg cylinder to slide
+37 mm down the pad (Fig. 5.17). So :class:`TactilePanda` carries each pad on a finger extension, as custom
+fingertips on a real Panda hand: a collision box of the pad's outline on each finger link, its sensing face
+3 mm proud of the finger's inner face, reaching 32 mm past the original fingertip. The box belongs to the finger
+link (it moves with it, no constraint), and it takes the link's contact parameters from the URDF (a soft contact,
+30 kN/m with damping: the silicone cover's compliance).
+
+Reading: every contact point pybullet reports on a finger link is carried into that pad's frame; its normal force
+is spread over the taxels by :func:`app.tactile.pad.pressure_image` and the reading gets the sensor's noise
+(:func:`app.tactile.pad.add_noise`). A pad frame has ``u`` along the pad's long side (from the palm towards the
+fingertip: "vertical" in the seed, the rows) and ``v`` along the short side (the columns), millimetres, origin at
+the sensing area's centre.
+
+Sampling: :class:`TactileSensor` samples at its rate (20 Hz as in the seed's detection experiments, 47 Hz as in its
+velocity experiment, any other settable); :func:`physics_step_for` picks a physics step that divides the sample
+period, so every sample is taken at its exact instant.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from app.errors import SketchbotInputError
+from app.tactile.pad import DEFAULT_KERNEL_SIGMA_MM, DEFAULT_NOISE_KPA, PadGeometry, add_noise, pressure_image
+from app.workcell.engine import Vec3
+from app.workcell.world import PandaArm, World
+
+#: The pad on a finger link (metres, the link's frame: x across the finger, z towards the tip; the finger's inner face
+#: is its y = 0 plane, the inside is -y for the left finger and +y for the right one, whose mesh the URDF turns by
+#: 180° inside an unrotated link frame). Sensing face 3 mm proud of the inner face; the sensing area spans
+#: z 35.9 … 83.5 mm, 32 mm past the original fingertip (z = 54 mm).
+PAD_PROUD = 0.003
+PAD_GEOMETRY = PadGeometry()
+PAD_CENTRE_Z = 0.0597
+INWARD = {"left": -1.0, "right": 1.0}
+#: The pad's surface is a grid of soft cells (boxes of one link, each its own contact in the solver), two per taxel
+#: along the long side: pybullet reports one contact point per pair of convex shapes, so one box per pad would
+#: turn the cylinder's line contact into a single point at an arbitrary place on the line. With a cell grid every
+#: cell the cylinder presses gets its own point and force, and the soft contact (30 kN/m per point) lets the
+#: neighbouring rows share the load: a contact patch of a few millimetres, as a silicone cover gives.
+CELLS_PER_TAXEL_U = 1
+CELL_SHAPE = "sphere"
+
+
+def _pad_cells(side: str) -> tuple[tuple[Vec3, Vec3], ...]:
+    g = PAD_GEOMETRY
+    pitch = g.pitch_mm / 1000.0
+    du = pitch / CELLS_PER_TAXEL_U
+    half_t = g.thickness_mm / 2000.0
+    y = INWARD[side] * (PAD_PROUD - half_t)  # the cell's centre: its face PAD_PROUD inside the finger's face
+    us = (np.arange(g.rows * CELLS_PER_TAXEL_U) - (g.rows * CELLS_PER_TAXEL_U - 1) / 2.0) * du
+    vs = g.col_centres() / 1000.0
+    if CELL_SHAPE == "sphere":  # a ball whose top is the sensing face
+        r = du / 2.0
+        y = INWARD[side] * (PAD_PROUD - r)
+        return tuple(((r, 0.0, 0.0), (float(v), float(y), float(PAD_CENTRE_Z + u))) for u in us for v in vs)
+    half: Vec3 = (pitch / 2.0, half_t, du / 2.0)
+    return tuple((half, (float(v), float(y), float(PAD_CENTRE_Z + u))) for u in us for v in vs)
+
+
+#: Contacts farther than this from the sensing face are not on the pad (the finger's own body behind it).
+ON_PAD_TOL = 0.0015
+PADS = ("left", "right")
+
+
+class TactilePanda(PandaArm):
+    """The Panda with a tactile pad on each finger, and a grip force up to the Franka Hand's 70 N continuous.
+
+    The stock Panda squeezes with the URDF's 20 N per finger; a 2 kg metal cylinder (the seed's) needs more on a
+    steel-on-silicone friction of ~0.6 (2 × 0.6 × F ≥ 19.6 N, F ≥ 16.4 N with no margin), as the seed's WSG-50
+    (up to 80 N) gave it.
+    """
+
+    LINK_BOXES = {"panda_leftfinger": _pad_cells("left"), "panda_rightfinger": _pad_cells("right")}
+    FINGER_FORCE = 40.0
+    MAX_GRIP = 70.0
+
+    def set_grip_force(self, newtons: float) -> None:
+        super().set_grip_force(float(np.clip(newtons, 0.0, self.MAX_GRIP)))
+
+
+#: 120 Hz physics for the tactile scenarios: the pads' ~170 cell-object pairs cost ~3 ms a step, and the soft
+#: contact (30 kN/m, 2 kg) is stable at this step; half of pybullet's default 240 Hz halves the cost.
+TACTILE_TIME_STEP = 1.0 / 120.0
+
+
+def physics_step_for(rate_hz: float, base: float = TACTILE_TIME_STEP) -> float:
+    """A physics step near ``base`` that divides the sample period 1/rate: 1/120 s at 20 Hz, 1/141 s at 47 Hz."""
+    if not rate_hz > 0:
+        raise SketchbotInputError(f"the sample rate must be > 0 Hz, not {rate_hz}")
+    per = max(1, round(1.0 / (base * rate_hz)))
+    return 1.0 / (rate_hz * per)
+
+
+def _rotation(q: tuple[float, float, float, float]) -> np.ndarray:
+    x, y, z, w = q
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def pad_frame(world: World, pad: str) -> tuple[np.ndarray, np.ndarray]:
+    """(origin, R) of a pad in the world: origin at the sensing face's centre (m); R's columns are the pad's
+    u (long side, towards the tip), v (short side) and n (the face's outward normal) in world coordinates."""
+    arm = world.arm
+    link = arm.FINGER_LINKS[PADS.index(pad)]
+    pos, orn = world.engine.link_pose(arm.body, link)
+    r = _rotation(orn)
+    inward = INWARD[pad]
+    origin = np.asarray(pos) + r @ np.array([0.0, inward * PAD_PROUD, PAD_CENTRE_Z])
+    # v along the finger's x on both pads: the same column of both pads sees the same line across the object
+    return origin, np.column_stack([r[:, 2], r[:, 0], inward * r[:, 1]])
+
+
+def to_pad(world: World, pad: str, points: np.ndarray) -> np.ndarray:
+    """World points (P, 3, m) in the pad frame: (P, 3) = (u, v, n) millimetres."""
+    origin, r = pad_frame(world, pad)
+    return (np.asarray(points, dtype=float).reshape(-1, 3) - origin) @ r * 1000.0
+
+
+@dataclass
+class PadContacts:
+    """One pad's contact points now: positions (P, 2) = (u, v) mm on the pad, normal forces (P,) N."""
+
+    points_mm: np.ndarray
+    forces_n: np.ndarray
+
+    @property
+    def total_n(self) -> float:
+        return float(self.forces_n.sum())
+
+
+def pad_contacts(
+    world: World, pad: str, other: int | None = None, frame: tuple[np.ndarray, np.ndarray] | None = None
+) -> PadContacts:
+    """The contact points of the engine's last step on ``pad`` (with body ``other`` only, if given).
+
+    ``frame``: the pad's frame (:func:`pad_frame`) *before* that step. pybullet finds contacts at the start of a
+    step, with the poses before it, and reports their world positions; carrying them into the frame of the
+    pad after the step would shift them by the pad's own motion in one step (5 mm at the 0.6 m/s of an arm
+    turning about its base at 120 Hz): an image moving with the arm, not with the object. Without ``frame`` the
+    pad's current frame is used (right for an arm at rest).
+
+    The pad's total normal force is the solver's (the sum over its contact points); how it is shared among the
+    points follows the cover's local indentation (a Winkler foundation: pressure ∝ penetration depth), not the
+    solver's own split. A rigid-body solver shares the load of a line contact among its points arbitrarily (one
+    point of a straight row carries 20 N, its neighbours 0.2 N), which no silicone cover would do; the penetration
+    depths are the contact geometry and vary smoothly as the object moves.
+    """
+    arm = world.arm
+    link = arm.FINGER_LINKS[PADS.index(pad)]
+    cs = [c for c in world.engine.contacts(arm.body, other, link=link) if c.b != arm.body]
+    if not cs:
+        return PadContacts(np.zeros((0, 2)), np.zeros(0))
+    origin, r = frame if frame is not None else pad_frame(world, pad)
+    local = (np.array([c.position_a for c in cs]) - origin) @ r * 1000.0
+    g = PAD_GEOMETRY
+    on = (np.abs(local[:, 2]) <= ON_PAD_TOL * 1000.0) & (np.abs(local[:, 0]) <= g.length_mm / 2)
+    on &= np.abs(local[:, 1]) <= g.width_mm / 2
+    force = np.array([c.normal_force for c in cs])[on]
+    depth = np.maximum(0.0, -np.array([c.distance for c in cs]))[on]
+    total = float(force.sum())
+    if total <= 0.0:
+        return PadContacts(np.zeros((0, 2)), np.zeros(0))
+    share = depth / depth.sum() if depth.sum() > 0 else force / total
+    keep = share > 0
+    return PadContacts(local[on][keep, :2], total * share[keep])
+
+
+@dataclass
+class TactileSensor:
+    """Both pads of a :class:`TactilePanda`, sampled at ``rate_hz`` with the pad model's kernel and noise.
+
+    :meth:`step` steps the world one physics step and takes a sample when the clock reaches the next sample
+    instant, keeping it (``frames[pad]`` (T, 14, 6) kPa, ``times`` (T,) s); :meth:`read` reads the pads now.
+    """
+
+    world: World
+    rate_hz: float = 20.0
+    kernel_sigma_mm: float = DEFAULT_KERNEL_SIGMA_MM
+    noise_kpa: float = DEFAULT_NOISE_KPA
+    rng: np.random.Generator = field(default_factory=lambda: np.random.default_rng(0))
+    geometry: PadGeometry = PAD_GEOMETRY
+    times: list[float] = field(default_factory=list)
+    frames: dict[str, list[np.ndarray]] = field(default_factory=lambda: {p: [] for p in PADS})
+    forces: dict[str, list[float]] = field(default_factory=lambda: {p: [] for p in PADS})
+    _next: int = 0
+    _t0: float | None = None
+    _before: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if not self.rate_hz > 0:
+            raise SketchbotInputError(f"the sample rate must be > 0 Hz, not {self.rate_hz}")
+        if not isinstance(self.world.arm, TactilePanda):
+            raise SketchbotInputError("the workcell's arm has no tactile pads (build the World with TactilePanda)")
+
+    def read(self, pad: str) -> tuple[np.ndarray, float]:
+        """One noisy reading of ``pad`` now (14 × 6, kPa) and the total normal force on it (N)."""
+        c = pad_contacts(self.world, pad, frame=self._before.get(pad))
+        img = pressure_image(c.points_mm, c.forces_n, self.geometry, self.kernel_sigma_mm)
+        return add_noise(img, self.rng, self.noise_kpa) if self.noise_kpa > 0 else img, c.total_n
+
+    def start(self) -> None:
+        """Sample from now on: the first sample is taken at once, the next ones every 1/rate s."""
+        self._t0 = self.world.time
+        self._next = 0
+
+    def step(self, step: Callable[[], None] | None = None) -> bool:
+        """One physics step (``step``, default ``world.step``), then :meth:`poll`: True if a sample was taken.
+        The pads' frames before the step are kept: the contacts the step reports were found in them."""
+        self._before = {p: pad_frame(self.world, p) for p in PADS}
+        (step or self.world.step)()
+        return self.poll()
+
+    def poll(self) -> bool:
+        """Take a sample if its instant has come; True if one was taken."""
+        if self._t0 is None:
+            return False
+        due = self._t0 + self._next / self.rate_hz
+        if self.world.time + 1e-9 < due:
+            return False
+        self.times.append(self.world.time)
+        for p in PADS:
+            img, total = self.read(p)
+            self.frames[p].append(img)
+            self.forces[p].append(total)
+        self._next += 1
+        return True
+
+    def array(self, pad: str = "left") -> np.ndarray:
+        """The frames of ``pad`` so far, (T, rows, cols)."""
+        if not self.frames[pad]:
+            return np.zeros((0, *self.geometry.shape))
+        return np.stack(self.frames[pad])
