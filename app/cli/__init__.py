@@ -5,7 +5,15 @@ Each module of this package registers its commands on :data:`app.cli._app.cli` w
 
 from __future__ import annotations
 
-from app.cli import des, language, main, motion, workcell  # noqa: F401 - imported for their registrations
+from app.cli import (  # noqa: F401 - imported for their registrations
+    des,
+    language,
+    main,
+    motion,
+    tactile,
+    tactile_simulate,
+    workcell,
+)
 from app.cli._app import cli
 
 __all__ = ["cli", "run"]

@@ -21,6 +21,8 @@ VIEWS: dict[str, tuple[Vec3, Vec3, float]] = {
     "front": ((1.15, 0.55, 0.68), (0.45, 0.0, 0.22), 52.0),
     "side": ((0.5, -1.0, 0.55), (0.5, 0.0, 0.12), 50.0),
     "top": ((0.5, 0.0, 1.3), (0.5, 0.0, 0.0), 45.0),
+    # close to the hand held at ~(0.5, 0, 0.35): the tactile scenarios' cylinder between the pads
+    "gripper": ((0.78, -0.42, 0.46), (0.48, 0.0, 0.32), 34.0),
 }
 DEFAULT_SIZE = (320, 240)
 

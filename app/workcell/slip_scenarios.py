@@ -239,7 +239,8 @@ class SlipRun:
     pad_force_n: np.ndarray  # (T,) total normal force on the left pad
     truth: Truth
     parameters: dict = field(default_factory=dict)
-    world: World | None = None  # kept open when asked (pictures), else closed
+    world: World | None = None  # kept open when asked, else closed
+    pictures: dict[str, np.ndarray] = field(default_factory=dict)  # moment -> RGB camera picture
 
     def truth_json(self) -> dict:
         return {
@@ -261,8 +262,12 @@ class SlipRun:
 class _Experiment:
     """The cylinder in the tactile gripper, stepped with a grip-force program, a torque and an arm motion."""
 
-    def __init__(self, sc: SlipScenario, seed: int, rate_hz: float, noise_kpa: float) -> None:
+    def __init__(
+        self, sc: SlipScenario, seed: int, rate_hz: float, noise_kpa: float, picture_view: str | None = None
+    ) -> None:
         self.sc = sc
+        self.picture_view = picture_view
+        self.pictures: dict[str, np.ndarray] = {}
         rng = np.random.default_rng(seed)
         self.rng = rng
         self.engine = BulletEngine(seed, time_step=physics_step_for(rate_hz))
@@ -405,11 +410,20 @@ class _Experiment:
             if sampled:
                 sample_idx.append(k)
                 grips.append(self.arm.finger_force)
+            if self.picture_view is not None:
+                self._picture(k, steps, float(np.linalg.norm(d)))
         return self._finish(np.asarray(fine_t), np.asarray(fine_d), np.asarray(fine_a), sample_idx, grips)
 
-    def _finish(
-        self, ft: np.ndarray, fd: np.ndarray, fa: np.ndarray, idx: list[int], grips: list[float]
-    ) -> SlipRun:
+    def _picture(self, k: int, steps: int, slid_mm: float) -> None:
+        from app.workcell.camera import snapshot  # PIL and the renderer only when pictures are asked for
+
+        moments = {"start": k == 0, "end": k == steps, "mid_slide": slid_mm >= SLIDE_MM / 2}
+        moments["mid_motion"] = self.sc.moving and abs(k * self.engine.time_step - QUIET_S - MOTION_S / 2) < 1e-6
+        for moment, now in moments.items():
+            if now and moment not in self.pictures:
+                self.pictures[moment] = snapshot(self.world, self.picture_view, (480, 360))
+
+    def _finish(self, ft: np.ndarray, fd: np.ndarray, fa: np.ndarray, idx: list[int], grips: list[float]) -> SlipRun:
         sensor = self.sensor
         n = len(sensor.times)
         idx = idx[:n]
@@ -448,21 +462,29 @@ class _Experiment:
             truth=truth,
             parameters=self.parameters,
             world=self.world,
+            pictures=self.pictures,
         )
 
 
 def simulate(
-    name: str, *, seed: int = 0, rate_hz: float = 20.0, noise_kpa: float = 0.5, keep_world: bool = False
+    name: str,
+    *,
+    seed: int = 0,
+    rate_hz: float = 20.0,
+    noise_kpa: float = 0.5,
+    keep_world: bool = False,
+    picture_view: str | None = None,
 ) -> SlipRun:
     """Run the slip scenario ``name`` with ``seed``; frames at ``rate_hz`` and their ground truth.
 
-    ``keep_world``: leave the engine open in :attr:`SlipRun.world` (for camera pictures; close it after)."""
+    ``keep_world``: leave the engine open in :attr:`SlipRun.world` (close it after). ``picture_view``: take camera
+    pictures (:mod:`app.workcell.camera` view) at the start, mid-slide, mid-motion and the end."""
     sc = scenario(name)
     if not 1.0 <= rate_hz <= 1000.0:
         raise SketchbotInputError(f"the sample rate must be within 1 … 1000 Hz, not {rate_hz}")
     if noise_kpa < 0:
         raise SketchbotInputError("the sensor noise must be ≥ 0 kPa")
-    run = _Experiment(sc, seed, rate_hz, noise_kpa).run()
+    run = _Experiment(sc, seed, rate_hz, noise_kpa, picture_view).run()
     if not keep_world and run.world is not None:
         run.world.close()
         run.world = None
