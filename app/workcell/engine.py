@@ -87,6 +87,7 @@ class PhysicsEngine(Protocol):
     def aabb(self, body: int, link: int = -1) -> tuple[Vec3, Vec3]: ...
     def contacts(self, body: int, other: int | None = None, link: int | None = None) -> list[Contact]: ...
     def closest_distance(self, body: int, other: int, max_distance: float, link: int | None = None) -> float | None: ...
+    def closest_points(self, body: int, other: int, max_distance: float, link: int | None = None) -> list[Contact]: ...
     def joint_positions(self, body: int, joints: Sequence[int]) -> np.ndarray: ...
     def joint_velocities(self, body: int, joints: Sequence[int]) -> np.ndarray: ...
     def reset_joints(self, body: int, joints: Sequence[int], positions: Sequence[float]) -> None: ...
@@ -362,6 +363,28 @@ class BulletEngine:
             kw["linkIndexA"] = link
         pts = self._p.getClosestPoints(body, other, max_distance, **kw)
         return min((float(c[8]) for c in pts), default=None)
+
+    def closest_points(self, body: int, other: int, max_distance: float, link: int | None = None) -> list[Contact]:
+        """The closest points between two bodies now (one per pair of convex parts within ``max_distance``), as
+        :class:`Contact` records with no force: geometry computed afresh, where :meth:`contacts` gives the
+        solver's persistent manifold, whose points stay where they were made while a contact slides."""
+        kw = self._kw()
+        if link is not None:
+            kw["linkIndexA"] = link
+        return [
+            Contact(
+                a=c[1],
+                b=c[2],
+                link_a=c[3],
+                link_b=c[4],
+                normal_force=0.0,
+                distance=float(c[8]),
+                position_a=tuple(c[5]),
+                position_b=tuple(c[6]),
+                normal_b=tuple(c[7]),
+            )
+            for c in self._p.getClosestPoints(body, other, max_distance, **kw)
+        ]
 
     # ------------------------------------------------------------------ joints
     def joint_positions(self, body: int, joints: Sequence[int]) -> np.ndarray:

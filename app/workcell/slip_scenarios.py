@@ -24,12 +24,13 @@ How the slips happen — physics, not a script's intent:
   slip (the grip relaxes during the motion, as in Figs. 5.13-5.16).
 
 Ground truth: at every physics step the simulated cylinder's pose is carried into the left pad's frame; the
-material point of the cylinder that touched the pad's contact centre at the start is followed (its displacement
-[u, v] in mm: u "vertical", along the pad's long side, v "horizontal"), and the turn of the cylinder's axis in the
-pad's plane. The slip's magnitude is the largest displacement of the cylinder's surface under the sensing area
-(|d| + 10 mm · |θ|); the onset is the first instant it exceeds :data:`ONSET_MM`, the end the last instant the
-surface moves faster than :data:`SLIP_SPEED_MM_S` (the onset needs both: a settled grasp creeps by tenths of a
-millimetre at well under 1 mm/s, which is no slip). Nothing here reads a script's plan.
+point of the cylinder's axis under the pad's contact centre at the start is followed (its displacement [u, v] in
+mm: u "vertical", along the pad's long side, v "horizontal"; like the seed's camera, which followed markers on the
+cylinder), and the turn of the cylinder's axis in the pad's plane. The slip's magnitude is the largest
+displacement of the cylinder's surface under the sensing area (|d| + 10 mm · |θ|); the onset is the first instant
+it exceeds :data:`ONSET_MM` while the surface moves faster than :data:`SLIP_SPEED_MM_S` (a settled grasp creeps by
+tenths of a millimetre at well under 1 mm/s, which is no slip), the end the last instant it moves that fast.
+Nothing here reads a script's plan.
 """
 
 from __future__ import annotations
@@ -369,7 +370,11 @@ class _Experiment:
             raise RuntimeError(f"slip scenario {sc.name}: the cylinder is not on the left pad after the grasp")
         cu, cv = (c.points_mm * c.forces_n[:, None]).sum(axis=0) / c.total_n
         anchor_world = o + r[:, 0] * cu / 1000.0 + r[:, 1] * cv / 1000.0
-        anchor = ro.T @ (anchor_world - p)  # the material point under the contact centre, object frame
+        # the point of the cylinder's axis under the contact centre (object frame): the line the cylinder presses on
+        # the pad lies over its axis, and a point on the axis does not move when the cylinder turns about it
+        anchor = ro.T @ (anchor_world - p)
+        anchor[:2] = 0.0
+        ref = ((p + ro @ anchor) - o) @ r[:, :2] * 1000.0
         axis0 = ro[:, 2]
         ang0 = float(np.arctan2(axis0 @ r[:, 0], axis0 @ r[:, 1]))
         fine_t: list[float] = []
@@ -382,21 +387,12 @@ class _Experiment:
         torque = 0.0
         self.sensor.start()
         steps = round(sc.duration_s / e.time_step)
+        # state j is the world after j steps; the sample taken after step k shows state k + 1
+        sample_idx.append(0)
+        grips.append(self.arm.finger_force)
         for k in range(steps + 1):
-            t = w.time - self.t0
-            if k > 0:
-                g = self.grip(t, caught)
-                if abs(g - self.arm.finger_force) > 1e-9:
-                    self.arm.set_grip_force(g)
-                self.motion_targets(t)
-                if turning and t >= self.release_at:
-                    torque += TWIST_RATE * e.time_step  # a hand twisting the cylinder harder and harder
-                    e.push(self.body, torque=tuple(float(x) for x in -r[:, 2] * torque))
-                sampled = self.sensor.step()
-            else:
-                sampled = self.sensor.poll()
             o, r, p, ro = self._pad_state()
-            d = ((p + ro @ anchor) - o) @ r[:, :2] * 1000.0 - np.array([cu, cv])
+            d = ((p + ro @ anchor) - o) @ r[:, :2] * 1000.0 - ref
             ax = ro[:, 2]
             ang = float(np.arctan2(ax @ r[:, 0], ax @ r[:, 1])) - ang0
             ang = float((ang + np.pi / 2) % np.pi - np.pi / 2)  # a cylinder's axis has no sign
@@ -407,11 +403,21 @@ class _Experiment:
                 caught = True
             if turning and abs(ang) >= self.turn_target:
                 turning = False
-            if sampled:
-                sample_idx.append(k)
-                grips.append(self.arm.finger_force)
             if self.picture_view is not None:
                 self._picture(k, steps, float(np.linalg.norm(d)))
+            if k == steps:
+                break
+            t = w.time - self.t0
+            g = self.grip(t, caught)
+            if abs(g - self.arm.finger_force) > 1e-9:
+                self.arm.set_grip_force(g)
+            self.motion_targets(t)
+            if turning and t >= self.release_at:
+                torque += TWIST_RATE * e.time_step  # a hand twisting the cylinder harder and harder
+                e.push(self.body, torque=tuple(float(x) for x in -r[:, 2] * torque))
+            if self.sensor.step():
+                sample_idx.append(k + 1)
+                grips.append(self.arm.finger_force)
         return self._finish(np.asarray(fine_t), np.asarray(fine_d), np.asarray(fine_a), sample_idx, grips)
 
     def _picture(self, k: int, steps: int, slid_mm: float) -> None:

@@ -66,6 +66,10 @@ def _pad_cells(side: str) -> tuple[tuple[Vec3, Vec3], ...]:
     return tuple((half, (float(v), float(y), float(PAD_CENTRE_Z + u))) for u in us for v in vs)
 
 
+#: The silicone cover's compliance as a reach above the rigid cells: a surface within 0.5 mm of a cell presses the
+#: cover there. Against the 25 mm cylinder it loads ±5 mm of the pad (about three rows), a line's footprint under a
+#: few millimetres of silicone.
+COVER_REACH = 0.0005
 #: Contacts farther than this from the sensing face are not on the pad (the finger's own body behind it).
 ON_PAD_TOL = 0.0015
 PADS = ("left", "right")
@@ -142,49 +146,53 @@ class PadContacts:
         return float(self.forces_n.sum())
 
 
-def pad_contacts(
-    world: World, pad: str, other: int | None = None, frame: tuple[np.ndarray, np.ndarray] | None = None
-) -> PadContacts:
-    """The contact points of the engine's last step on ``pad`` (with body ``other`` only, if given).
+def pad_contacts(world: World, pad: str, other: int | None = None) -> PadContacts:
+    """What ``pad`` touches now (bodies ``other`` only, if given): contact points on the pad and normal forces.
 
-    ``frame``: the pad's frame (:func:`pad_frame`) *before* that step. pybullet finds contacts at the start of a
-    step, with the poses before it, and reports their world positions; carrying them into the frame of the
-    pad after the step would shift them by the pad's own motion in one step (5 mm at the 0.6 m/s of an arm
-    turning about its base at 120 Hz): an image moving with the arm, not with the object. Without ``frame`` the
-    pad's current frame is used (right for an arm at rest).
-
-    The pad's total normal force is the solver's (the sum over its contact points); how it is shared among the
-    points follows the cover's local indentation (a Winkler foundation: pressure ∝ penetration depth), not the
-    solver's own split. A rigid-body solver shares the load of a line contact among its points arbitrarily (one
-    point of a straight row carries 20 N, its neighbours 0.2 N), which no silicone cover would do; the penetration
-    depths are the contact geometry and vary smoothly as the object moves.
+    How hard: the solver's normal forces of the last step, summed per touching body. Where, and how the load is
+    shared: the pad cells' closest points to that body now, each carrying a share proportional to how far the
+    body's surface presses into the cover there (a Winkler foundation: the cover's pressure follows its local
+    indentation; the cover reaches :data:`COVER_REACH` above the rigid cells, so a cell the surface passes within
+    that distance of is loaded). Two things the solver's contact
+    points do not give: it shares a line contact's load among its points arbitrarily (one point of a straight row
+    carries 20 N, its neighbours 0.2 N), and its persistent points stay where they were made while a contact
+    slides, so an image made from them lags a sliding cylinder by a millimetre or two.
     """
-    arm = world.arm
+    arm, e = world.arm, world.engine
     link = arm.FINGER_LINKS[PADS.index(pad)]
-    cs = [c for c in world.engine.contacts(arm.body, other, link=link) if c.b != arm.body]
-    if not cs:
+    load: dict[int, float] = {}
+    for c in e.contacts(arm.body, other, link=link):
+        if c.b != arm.body and c.normal_force > 0:
+            load[c.b] = load.get(c.b, 0.0) + c.normal_force
+    if not load:
         return PadContacts(np.zeros((0, 2)), np.zeros(0))
-    origin, r = frame if frame is not None else pad_frame(world, pad)
-    local = (np.array([c.position_a for c in cs]) - origin) @ r * 1000.0
+    origin, r = pad_frame(world, pad)
     g = PAD_GEOMETRY
-    on = (np.abs(local[:, 2]) <= ON_PAD_TOL * 1000.0) & (np.abs(local[:, 0]) <= g.length_mm / 2)
-    on &= np.abs(local[:, 1]) <= g.width_mm / 2
-    force = np.array([c.normal_force for c in cs])[on]
-    depth = np.maximum(0.0, -np.array([c.distance for c in cs]))[on]
-    total = float(force.sum())
-    if total <= 0.0:
+    pts: list[np.ndarray] = []
+    forces: list[np.ndarray] = []
+    for body, total in sorted(load.items()):
+        cs = e.closest_points(arm.body, body, COVER_REACH, link=link)
+        if not cs:
+            continue
+        local = (np.array([c.position_a for c in cs]) - origin) @ r * 1000.0
+        on = (np.abs(local[:, 2]) <= ON_PAD_TOL * 1000.0) & (np.abs(local[:, 0]) <= g.length_mm / 2)
+        on &= np.abs(local[:, 1]) <= g.width_mm / 2
+        depth = np.maximum(0.0, COVER_REACH - np.array([c.distance for c in cs]))[on]
+        if depth.sum() <= 0:
+            continue
+        pts.append(local[on, :2])
+        forces.append(total * depth / depth.sum())
+    if not pts:
         return PadContacts(np.zeros((0, 2)), np.zeros(0))
-    share = depth / depth.sum() if depth.sum() > 0 else force / total
-    keep = share > 0
-    return PadContacts(local[on][keep, :2], total * share[keep])
+    return PadContacts(np.concatenate(pts), np.concatenate(forces))
 
 
 @dataclass
 class TactileSensor:
     """Both pads of a :class:`TactilePanda`, sampled at ``rate_hz`` with the pad model's kernel and noise.
 
-    :meth:`step` steps the world one physics step and takes a sample when the clock reaches the next sample
-    instant, keeping it (``frames[pad]`` (T, 14, 6) kPa, ``times`` (T,) s); :meth:`read` reads the pads now.
+    :meth:`step` steps the world one physics step and takes a sample when the clock is at the next sample instant,
+    keeping it (``frames[pad]`` (T, 14, 6) kPa, ``times`` (T,) s); :meth:`read` reads the pads now.
     """
 
     world: World
@@ -198,7 +206,6 @@ class TactileSensor:
     forces: dict[str, list[float]] = field(default_factory=lambda: {p: [] for p in PADS})
     _next: int = 0
     _t0: float | None = None
-    _before: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if not self.rate_hz > 0:
@@ -208,36 +215,31 @@ class TactileSensor:
 
     def read(self, pad: str) -> tuple[np.ndarray, float]:
         """One noisy reading of ``pad`` now (14 × 6, kPa) and the total normal force on it (N)."""
-        c = pad_contacts(self.world, pad, frame=self._before.get(pad))
+        c = pad_contacts(self.world, pad)
         img = pressure_image(c.points_mm, c.forces_n, self.geometry, self.kernel_sigma_mm)
         return add_noise(img, self.rng, self.noise_kpa) if self.noise_kpa > 0 else img, c.total_n
 
     def start(self) -> None:
-        """Sample from now on: the first sample is taken at once, the next ones every 1/rate s."""
+        """Sample from now on: the first sample now, the next ones every 1/rate s."""
         self._t0 = self.world.time
         self._next = 0
+        self._sample()
 
     def step(self, step: Callable[[], None] | None = None) -> bool:
-        """One physics step (``step``, default ``world.step``), then :meth:`poll`: True if a sample was taken.
-        The pads' frames before the step are kept: the contacts the step reports were found in them."""
-        self._before = {p: pad_frame(self.world, p) for p in PADS}
+        """One physics step (``step``, default ``world.step``), then a sample if one is due: True if taken."""
         (step or self.world.step)()
-        return self.poll()
+        if self._t0 is None or self.world.time + 1e-9 < self._t0 + self._next / self.rate_hz:
+            return False
+        self._sample()
+        return True
 
-    def poll(self) -> bool:
-        """Take a sample if its instant has come; True if one was taken."""
-        if self._t0 is None:
-            return False
-        due = self._t0 + self._next / self.rate_hz
-        if self.world.time + 1e-9 < due:
-            return False
+    def _sample(self) -> None:
         self.times.append(self.world.time)
         for p in PADS:
             img, total = self.read(p)
             self.frames[p].append(img)
             self.forces[p].append(total)
         self._next += 1
-        return True
 
     def array(self, pad: str = "left") -> np.ndarray:
         """The frames of ``pad`` so far, (T, rows, cols)."""
