@@ -88,6 +88,10 @@ class SlipScenario:
     slip: str | None = None
     motion: str | None = None
     duration_s: float = 5.0
+    #: The grip relaxes to ``relax · relax_scale`` of the force that holds the full weight by friction: type III
+    #: turns the pads towards horizontal, where the lower pad carries part of the weight and a grip that would let
+    #: the vertical cylinder slide still holds it.
+    relax_scale: float = 1.0
 
     @property
     def moving(self) -> bool:
@@ -118,7 +122,12 @@ def _scenarios() -> dict[str, SlipScenario]:
         s.append(SlipScenario(f"{motion}_static", f"Fig. 5.11/5.12: {what}, the cylinder held", posture, None, motion))
         s.append(
             SlipScenario(
-                f"{motion}_slip", f"Figs. 5.13-5.16: {what} while the grip relaxes", posture, "translational", motion
+                f"{motion}_slip",
+                f"Figs. 5.13-5.16: {what} while the grip relaxes",
+                posture,
+                "translational",
+                motion,
+                relax_scale=0.4 if motion == "rotation_III" else 1.0,
             )
         )
     return {x.name: x for x in s}
@@ -279,7 +288,7 @@ class _Experiment:
         self.friction = CYLINDER_FRICTION * float(rng.uniform(0.99, 1.01))
         self.start_u = START_U_MM + float(rng.uniform(-1.0, 1.0))
         self.release_at = QUIET_S + float(rng.uniform(0.0, 1.0))
-        self.relax = float(rng.uniform(0.88, 0.92))
+        self.relax = float(rng.uniform(0.85, 0.90))
         self.turn_target = float(np.radians(rng.uniform(15.0, 30.0)))
         self.parameters = {
             "friction": round(self.friction, 5),
@@ -331,7 +340,7 @@ class _Experiment:
     def grip(self, t: float, caught: bool) -> float:
         if self.sc.slip not in ("translational", "combined") or caught or t < self.release_at:
             return GRIP_HOLD
-        low = self.relax * self.critical_force()
+        low = self.relax * self.sc.relax_scale * self.critical_force()
         return max(low, GRIP_HOLD - RELEASE_RATE * (t - self.release_at))
 
     def motion_targets(self, t: float) -> Callable[[], None] | None:

@@ -1,0 +1,195 @@
+"""Benchmark: slip detection on the workcell's simulated tactile pads (issue 15), four methods in the same run.
+
+Every seeded run of every slip scenario (app.workcell.slip_scenarios: the 2 kg cylinder held still, translational,
+rotational, combined and horizontal slip, Fig. 5.11's four arm motions with and without slip) is simulated once at
+20 Hz (the seed's detection rate) and its left pad's frames go through, side by side:
+
+- ``ours``     app.tactile.slip.detect, sub-taxel peak fit and key-frame accumulation (the defaults);
+- ``seed``     the seed's exact method: detect with SlipParams(subtaxel=False), the integer peak;
+- ``force``    the force-change baseline (detect_force_change, its defaults);
+- ``flow``     the optical-flow baseline (detect_optical_flow, OpenCV Farnebäck, its defaults).
+
+The translational scenario also runs at 47 Hz (``translational@47Hz``: the seed's velocity experiment, Fig. 5.17) for
+the displacement at the end of the 36.9 mm slide and the velocity error.
+
+Ground truth is the simulator's (the cylinder's pose relative to the pad). Per method:
+
+- delay: frames from the true onset to the first slip flag at or after it (median, p95), over runs that slip
+  (the truth's slide reaches :data:`SLIP_EVENT_MM`); ``missed``: no flag from the onset to :data:`MISS_WINDOW_S`
+  after the slip ended;
+- false alarms per minute: flag episodes (rising edges) that start in frames where the truth is not slipping
+  (outside [onset, end + K frames], the FFT's window), per minute of such frames; pooled over the static-arm
+  scenarios and over the moving-arm scenarios (Fig. 5.11's);
+- displacement error at the end of the slide: |detected − true| of the vertical displacement on the last frame
+  of the 47 Hz translational runs (median, p95, max);
+- velocity RMSE (mm/s, vertical) over the frames where the truth slips, 47 Hz translational runs.
+
+    .venv/bin/python bench/tactile_bench.py                         # 50 runs per scenario
+    .venv/bin/python bench/tactile_bench.py --runs 5 --scenarios static translational
+    .venv/bin/python bench/tactile_bench.py --out bench-tactile.json  # every run's figures as JSON
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import numpy as np  # noqa: E402
+
+from app.tactile.slip import SlipParams, detect, detect_force_change, detect_optical_flow  # noqa: E402
+from app.workcell.slip_scenarios import SCENARIOS, SlipRun, simulate  # noqa: E402
+
+METHODS = ("ours", "seed", "force", "flow")
+#: A run slips when its truth slides at least this far (a third of a taxel); below it is creep, not a slip event.
+SLIP_EVENT_MM = 1.0
+MISS_WINDOW_S = 0.5
+K = SlipParams().k
+VELOCITY_ROW = "translational@47Hz"
+
+
+def run_methods(frames: np.ndarray, rate: float, time_s: np.ndarray) -> dict:
+    return {
+        "ours": detect(frames, rate, time_s=time_s),
+        "seed": detect(frames, rate, SlipParams(subtaxel=False), time_s=time_s),
+        "force": detect_force_change(frames, rate, time_s=time_s),
+        "flow": detect_optical_flow(frames, rate, time_s=time_s),
+    }
+
+
+def score(run: SlipRun, tracks: dict) -> dict:
+    """One run's figures per method."""
+    tr, t = run.truth, run.time_s
+    dt = 1.0 / run.rate_hz
+    slips = tr.onset_s is not None and float(tr.slip_mm.max()) >= SLIP_EVENT_MM
+    onset = int(np.searchsorted(t, tr.onset_s - 1e-9)) if tr.onset_s is not None else None
+    end = int(np.searchsorted(t, tr.end_s + 1e-9)) if tr.end_s is not None else None
+    quiet = ~tr.slipping.copy()
+    if onset is not None and end is not None:
+        quiet[onset : min(len(t), end + K)] = False  # the FFT window still holds slip frames after the end
+    out: dict = {
+        "scenario": run.scenario.name,
+        "seed": run.seed,
+        "rate_hz": run.rate_hz,
+        "moving": run.scenario.moving,
+        "slips": slips,
+        "quiet_s": float(quiet.sum() * dt),
+        "truth_end_mm": tr.displacement_mm[-1].tolist(),
+        "truth_max_slip_mm": float(tr.slip_mm.max()),
+        "dropped": tr.dropped,
+        "methods": {},
+    }
+    for name, tk in tracks.items():
+        flag = np.asarray(tk.slip, dtype=bool)
+        rising = flag & ~np.concatenate([[False], flag[:-1]])
+        m = {"false_alarms": int((rising & quiet).sum())}
+        if slips and onset is not None and end is not None:
+            last = min(len(t), end + 1 + round(MISS_WINDOW_S / dt))
+            hit = np.flatnonzero(flag[onset:last])
+            m["delay_frames"] = int(hit[0]) if hit.size else None
+        if run.rate_hz != 20.0 or run.scenario.name == "translational":
+            m["end_error_mm"] = float(abs(tk.displacement_mm[-1, 0] - tr.displacement_mm[-1, 0]))
+            sl = tr.slipping
+            if sl.any() and name != "force":
+                m["velocity_rmse"] = float(np.sqrt(np.mean((tk.velocity_mm_s[sl, 0] - tr.velocity_mm_s[sl, 0]) ** 2)))
+        out["methods"][name] = m
+    return out
+
+
+def one(name: str, seed: int, rate: float) -> dict:
+    t0 = time.perf_counter()
+    run = simulate(name, seed=seed, rate_hz=rate)
+    sim_s = time.perf_counter() - t0
+    rec = score(run, run_methods(run.frames["left"], rate, run.time_s))
+    rec["row"] = name if rate == 20.0 else f"{name}@{rate:g}Hz"
+    rec["wall_s"] = round(sim_s, 3)
+    return rec
+
+
+def pct(values: list[float], q: float) -> float:
+    return float(np.percentile(values, q)) if values else float("nan")
+
+
+def table(records: list[dict]) -> list[str]:
+    rows = sorted({r["row"] for r in records}, key=lambda x: (list(SCENARIOS) + [VELOCITY_ROW]).index(x))
+    lines = [f"{'scenario':24s} {'runs':>4s} {'slip':>4s} " + " ".join(f"{m:>34s}" for m in METHODS)]
+    lines.append(f"{'':24s} {'':4s} {'':4s} " + " ".join(f"{'delay med/p95 | missed | FA':>34s}" for _ in METHODS))
+    for row in rows:
+        rs = [r for r in records if r["row"] == row]
+        slipping = [r for r in rs if r["slips"]]
+        cells = []
+        for m in METHODS:
+            delays = [r["methods"][m].get("delay_frames") for r in slipping]
+            got = [d for d in delays if d is not None]
+            missed = sum(d is None for d in delays)
+            fa = sum(r["methods"][m]["false_alarms"] for r in rs)
+            dl = f"{pct(got, 50):.0f}/{pct(got, 95):.1f}" if got else "-"
+            cells.append(f"{dl:>13s} | {missed:>3d}/{len(slipping):<3d} | {fa:>4d}")
+        lines.append(f"{row:24s} {len(rs):4d} {len(slipping):4d} " + " ".join(f"{c:>34s}" for c in cells))
+    lines.append("")
+    lines.append("false alarms per minute of non-slipping frames (episodes starting outside the truth's slip):")
+    for label, pick in (("static arm", lambda r: not r["moving"]), ("moving arm", lambda r: r["moving"])):
+        rs = [r for r in records if pick(r) and r["rate_hz"] == 20.0]
+        minutes = sum(r["quiet_s"] for r in rs) / 60.0
+        figs = []
+        for m in METHODS:
+            fa = sum(r["methods"][m]["false_alarms"] for r in rs)
+            figs.append(f"{m} {fa / minutes if minutes else float('nan'):.2f} ({fa} in {minutes:.1f} min)")
+        lines.append(f"  {label:10s}: " + "; ".join(figs))
+    slips = [r for r in records if r["slips"]]
+    lines.append("")
+    lines.append("missed slips (all slipping runs at 20 Hz): " + "; ".join(
+        f"{m} {sum(r['methods'][m].get('delay_frames') is None for r in slips if r['rate_hz'] == 20.0)}"
+        f"/{sum(r['rate_hz'] == 20.0 for r in slips)}" for m in METHODS
+    ))  # fmt: skip
+    vel = [r for r in records if r["row"] == VELOCITY_ROW]
+    if vel:
+        ends = [r["truth_end_mm"][0] for r in vel]
+        lines.append("")
+        lines.append(
+            f"end of the slide ({len(vel)} runs at 47 Hz; true vertical slide {np.mean(ends):.2f} mm mean, "
+            f"{min(ends):.2f}-{max(ends):.2f}):"
+        )
+        for m in METHODS:
+            err = [r["methods"][m]["end_error_mm"] for r in vel]
+            rm = [r["methods"][m]["velocity_rmse"] for r in vel if "velocity_rmse" in r["methods"][m]]
+            v = f"velocity RMSE {np.sqrt(np.mean(np.square(rm))):.1f} mm/s" if rm else "no velocity"
+            lines.append(
+                f"  {m:6s} displacement error median {pct(err, 50):.3f} mm, p95 {pct(err, 95):.3f}, "
+                f"max {max(err):.3f}; {v}"
+            )
+    return lines
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=50, help="seeded runs per scenario")
+    ap.add_argument("--first-seed", type=int, default=0)
+    ap.add_argument("--scenarios", nargs="*", default=list(SCENARIOS) + [VELOCITY_ROW])
+    ap.add_argument("--out", type=Path, help="every run's figures as JSON")
+    ap.add_argument("--merge", nargs="*", type=Path, help="print the table of earlier --out files together")
+    args = ap.parse_args()
+    if args.merge:
+        records = [r for p in args.merge for r in json.loads(p.read_text())["records"]]
+        print("\n".join(table(records)))
+        return
+    records: list[dict] = []
+    t0 = time.perf_counter()
+    for row in args.scenarios:
+        name, rate = (row.split("@")[0], float(row.split("@")[1][:-2])) if "@" in row else (row, 20.0)
+        for seed in range(args.first_seed, args.first_seed + args.runs):
+            records.append(one(name, seed, rate))
+        done = [r for r in records if r["row"] == row]
+        print(f"# {row}: {len(done)} runs, {sum(r['wall_s'] for r in done):.0f} s simulated wall", file=sys.stderr)
+        if args.out:
+            args.out.write_text(json.dumps({"records": records}))
+    print(f"# {len(records)} runs in {time.perf_counter() - t0:.0f} s wall", file=sys.stderr)
+    print("\n".join(table(records)))
+
+
+if __name__ == "__main__":
+    main()
