@@ -105,3 +105,26 @@ def test_manipulation_counts_and_properties() -> None:
     assert s.delta(q, "close") is None and p.delta(p.state_id("moving|open"), "close") is not None
     q = s.state_id("reached|closing")
     assert s.delta(q, "move") is None and s.delta(q, "open") is None
+
+
+def test_slip_supervisor_answers_a_slip_with_a_regrasp_and_stays_controllable_and_nonblocking() -> None:
+    g = manipulation.gripper_with_slip()
+    assert (g.n_states, g.n_transitions) == (7, 14)
+    assert not g.controllable[g.event_id("slip")] and g.controllable[g.event_id("regrasp")]
+    p = manipulation.robot_with_exceptions(slip=True)
+    assert p.n_states == 21
+    s = manipulation.slip_supervisor()
+    assert s.n_states == 21
+    assert is_controllable(p, s).controllable and is_nonblocking(s)
+    for arm_state in manipulation.ARM_STATES:
+        # a slip can come whenever the gripper holds something, moving or not: it stays enabled
+        assert s.delta(s.state_id(f"{arm_state}|grasped"), "slip") == s.state_id(f"{arm_state}|slipping")
+        q = s.state_id(f"{arm_state}|slipping")
+        assert s.delta(q, "regrasp") == s.state_id(f"{arm_state}|grasped")
+        assert s.delta(q, "move") is None  # specification 3: the slip is answered first
+        if arm_state != "moving":  # (the plant could)
+            assert p.delta(p.state_id(f"{arm_state}|slipping"), "move") is not None
+    # regrasp is no open/close command: it may come while the arm moves, opening may not
+    assert s.delta(s.state_id("moving|slipping"), "open") is None
+    # the original supervisor is untouched
+    assert manipulation.supervisor().n_states == 18 and "slip" not in manipulation.supervisor().events

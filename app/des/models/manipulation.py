@@ -28,6 +28,14 @@ Marker states: the rest configurations (arm ``stationary`` or ``reached``; gripp
 18 states and 339 transitions (the 306 exceptions must all stay enabled, so every state remains
 reachable; the dissertation's 15 states / 27 transitions come from a sparser exception model). It is
 controllable, nonblocking and, with the exceptions as disturbances, converges (check_stability).
+
+Slip (chapter 5, issue 15): :func:`slip_supervisor` extends the gripper with the tactile pads' verdict. A slip is
+uncontrollable (``grasped -slip-> slipping``); the controller's answer is a controllable ``regrasp`` (a higher grip
+force: ``slipping -regrasp-> grasped``), or letting go (``slipping -open-> opening``). Specification 3: a slip is
+answered first: in ``slipping`` no ``move`` (an arm already moving goes on; the slip does not stop it). ``regrasp``
+changes the grip force, not the gripper's open/close status, so specifications 1 and 2 do not restrict it (it may
+come while the arm moves). G'_robot with slip: 21 states; the supervisor stays controllable and nonblocking
+(tests/des/test_models.py), and :func:`supervisor` is unchanged.
 """
 
 from __future__ import annotations
@@ -44,8 +52,10 @@ __all__ = [
     "gripper",
     "robot",
     "robot_with_exceptions",
+    "slip_supervisor",
     "spec_asynchronous",
     "spec_gripper_status",
+    "spec_slip_first",
     "supervisor",
 ]
 
@@ -60,6 +70,8 @@ EVENTS: dict[str, bool] = {
     "fully_closed": False,
     "fully_open": False,
 }
+#: Chapter 5's addition: the pads' slip verdict and the controller's answer to it.
+SLIP_EVENTS: dict[str, bool] = {"slip": False, "regrasp": True}
 ARM_STATES = ("stationary", "moving", "reached")
 GRIPPER_STATES = ("open", "closing", "touched", "grasped", "closed", "opening")
 _GRIPPER_TRANSIT = {"closing", "touched", "opening"}
@@ -67,7 +79,7 @@ _GRIPPER_COMMANDS = {"open", "close"}
 
 
 def _ev(names: list[str]) -> dict[str, bool]:
-    return {n: EVENTS[n] for n in names}
+    return {n: {**EVENTS, **SLIP_EVENTS}[n] for n in names}
 
 
 def arm() -> Automaton:
@@ -107,8 +119,23 @@ def gripper() -> Automaton:
     )
 
 
-def robot() -> Automaton:
-    """G_robot = G_arm ∥ G_gripper (shuffle: no shared events): 18 states, 51 transitions."""
+def gripper_with_slip() -> Automaton:
+    """G_gripper plus ``grasped -slip-> slipping``, ``slipping -regrasp-> grasped``, ``slipping -open-> opening``
+    (and the object may still drop from ``slipping``: an exception). 7 states, 14 transitions."""
+    g = gripper()
+    names = list(g.states)
+    arcs = zip(g.src.tolist(), g.ev.tolist(), g.dst.tolist(), strict=True)
+    tr = [(names[a], g.events[e], names[b]) for a, e, b in arcs]
+    tr += [("grasped", "slip", "slipping"), ("slipping", "regrasp", "grasped"), ("slipping", "open", "opening")]
+    events = _ev(["open", "close", "touched", "object_in", "fully_closed", "fully_open", "slip", "regrasp"])
+    return Automaton.from_transitions("G_gripper_slip", events, [*names, "slipping"], "open", g.marked_states, tr)
+
+
+def robot(*, slip: bool = False) -> Automaton:
+    """G_robot = G_arm ∥ G_gripper (shuffle: no shared events): 18 states, 51 transitions; with ``slip`` the
+    gripper of :func:`gripper_with_slip`: 21 states."""
+    if slip:
+        return parallel([arm(), gripper_with_slip()], name="G_robot_slip")
     return parallel([arm(), gripper()], name="G_robot")
 
 
@@ -117,9 +144,10 @@ def exception_event(arm_state: str, gripper_state: str) -> str:
     return f"exception:{arm_state}/{gripper_state}"
 
 
-def robot_with_exceptions() -> Automaton:
-    """G'_robot: G_robot plus ``exception:<a>/<g>`` from every other state. 18 states, 357 transitions."""
-    g = robot()
+def robot_with_exceptions(*, slip: bool = False) -> Automaton:
+    """G'_robot: G_robot plus ``exception:<a>/<g>`` from every other state. 18 states, 357 transitions (with
+    ``slip``: 21 states)."""
+    g = robot(slip=slip)
     names = list(g.states)
     events = {e: bool(c) for e, c in zip(g.events, g.controllable, strict=True)}
     tr = [
@@ -158,6 +186,21 @@ def spec_asynchronous(plant: Automaton | None = None) -> Automaton:
         "spec2_asynchronous",
         lambda a, g, e: (e in _GRIPPER_COMMANDS and a == "moving") or (e == "move" and g in _GRIPPER_TRANSIT),
     )
+
+
+def spec_slip_first(plant: Automaton) -> Automaton:
+    """Specification 3: no ``move`` while the gripper is slipping (the slip is answered first)."""
+    return _restrict(plant, "spec3_slip_first", lambda a, g, e: e == "move" and g == "slipping")
+
+
+def slip_supervisor() -> Automaton:
+    """SupCon(G'_robot with slip, spec1 ∥ spec2 ∥ spec3): the supervisor of the tactile workcell (21 states)."""
+    plant = robot_with_exceptions(slip=True)
+    spec = parallel(
+        [spec_gripper_status(plant), spec_asynchronous(plant), spec_slip_first(plant)], name="spec1||spec2||spec3"
+    )
+    sup = supcon(plant, spec, name="S_robot_slip")
+    return sup.with_state_names(["|".join(n.split("|")[:2]) for n in sup.states])
 
 
 def supervisor() -> Automaton:
