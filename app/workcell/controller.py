@@ -31,6 +31,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import Protocol
 
 import numpy as np
 
@@ -159,6 +160,24 @@ class _Motion:
     yaw: float
     t0: float
     duration: float
+    #: A motion that is no straight TCP line (:meth:`Controller.follow`): drives the joints for s in [0, 1].
+    drive: Callable[[float], None] | None = None
+
+
+class SlipSensing(Protocol):
+    """What the controller asks of a tactile slip monitor (:class:`app.workcell.tactile.SlipMonitor`)."""
+
+    def after_step(self) -> None:
+        """The world made a step: sample the pads if due, run the detector."""
+        ...
+
+    def slipping(self) -> bool:
+        """The detector flags a slip not answered yet."""
+        ...
+
+    def regrasp(self) -> float:
+        """Squeeze harder (the answer to a slip); returns the new grip force per finger, N."""
+        ...
 
 
 class Controller:
@@ -170,8 +189,16 @@ class Controller:
         *,
         automaton: Automaton | None = None,
         on_event: Callable[[TraceEvent], None] | None = None,
+        slip: SlipSensing | None = None,
+        on_step: Callable[[], None] | None = None,
     ) -> None:
+        """``slip``: the tactile pads' slip monitor; with it (and an automaton that has the ``slip`` event, e.g.
+        :func:`app.des.models.manipulation.slip_supervisor`) a slip of the held object fires the uncontrollable
+        ``slip`` and the controller answers with ``regrasp`` (a higher grip force) while the task goes on.
+        ``on_step``: called after every physics step the controller makes (a disturbance acting over time)."""
         self.world = world
+        self.slip = slip
+        self._on_step = on_step
         self.arm: PandaArm = world.arm
         self.runtime = SupervisorRuntime(automaton if automaton is not None else robot_supervisor())
         self.trace: list[TraceEvent] = []
@@ -241,8 +268,22 @@ class Controller:
         if m is not None:
             s = min(1.0, (self.world.time - m.t0) / m.duration) if m.duration > 0 else 1.0
             s = s * s * (3.0 - 2.0 * s)  # smoothstep: zero speed at both ends, no jerk into the contact solver
-            self.arm.command_tcp(tuple(m.start + s * (m.goal - m.start)), m.yaw)  # type: ignore[arg-type]
+            if m.drive is not None:
+                m.drive(s)
+            else:
+                self.arm.command_tcp(tuple(m.start + s * (m.goal - m.start)), m.yaw)  # type: ignore[arg-type]
         self.world.step()
+        if self.slip is not None:
+            self.slip.after_step()
+        if self._on_step is not None:
+            self._on_step()
+
+    def _answer_slip(self) -> None:
+        """The pads say the held object slips: fire ``slip``, squeeze harder, fire ``regrasp`` (the supervisor
+        enables nothing else in ``slipping``: specification 3)."""
+        self._fire("slip", f"{self.holding} slips in the pads")
+        force = self.slip.regrasp()  # type: ignore[union-attr]
+        self._fire("regrasp", f"grip {force:.0f} N per finger")
 
     def _await(
         self,
@@ -283,6 +324,8 @@ class Controller:
                     self._exception("blocked", f"arm link {link} touched {other}", blocker=other, link=link)
             if self.holding is not None and grip_s == "grasped" and not self._holds(self.holding):
                 self._exception("lost", f"{self.holding} left the fingers")
+            if self.slip is not None and grip_s == "grasped" and self.slip.slipping() and self.runtime.can_fire("slip"):
+                self._answer_slip()
             # ---- nominal events, only those the plant can take in this state
             if arm_s == "moving" and self._motion is not None:
                 m = self._motion
@@ -290,7 +333,7 @@ class Controller:
                 tcp = np.asarray(self.arm.tcp()[0])
                 if (
                     self.world.time >= arrived_at
-                    and np.linalg.norm(tcp - m.goal) <= REACH_TOL
+                    and (m.drive is not None or np.linalg.norm(tcp - m.goal) <= REACH_TOL)
                     and float(np.max(np.abs(self.arm.joint_speeds()))) < REACH_JOINT_SPEED
                 ):
                     return "reach"
@@ -371,6 +414,20 @@ class Controller:
         pose = f"({goal_a[0]:.3f}, {goal_a[1]:.3f}, {goal_a[2]:.3f}, yaw {np.degrees(yaw):.0f}°)"
         self._fire("move", f"{pose} {label}".strip())
         event = self._await(watch=watch, allowed=allowed, finger_allowed=finger_allowed)
+        self._motion = None
+        self._fire(event)
+        self._last_reached = np.asarray(self.arm.tcp()[0], dtype=float)
+
+    def follow(self, drive: Callable[[float], None], duration: float, label: str = "") -> None:
+        """``move`` along any path, then ``reach``: ``drive(s)`` commands the joints for s from 0 to 1 (smoothstep
+        over ``duration`` seconds); reach when the time is up and the joints have stopped. For motions the straight
+        TCP line of :meth:`_move` cannot make (Fig. 5.11: turning the wrist, the arm about its base, the gripper
+        to horizontal). Exceptions as for any motion (the held object may touch only the fingers)."""
+        self._require_enabled("move")
+        tcp = np.asarray(self.arm.tcp()[0], dtype=float)
+        self._motion = _Motion(tcp, tcp, 0.0, self.world.time, float(duration), drive)
+        self._fire("move", label)
+        event = self._await()
         self._motion = None
         self._fire(event)
         self._last_reached = np.asarray(self.arm.tcp()[0], dtype=float)

@@ -30,6 +30,7 @@ import numpy as np
 
 from app.errors import SketchbotInputError
 from app.tactile.pad import DEFAULT_KERNEL_SIGMA_MM, DEFAULT_NOISE_KPA, PadGeometry, add_noise, pressure_image
+from app.tactile.slip import SlipParams, StreamingDetector
 from app.workcell.engine import Vec3
 from app.workcell.world import PandaArm, World
 
@@ -228,6 +229,10 @@ class TactileSensor:
     def step(self, step: Callable[[], None] | None = None) -> bool:
         """One physics step (``step``, default ``world.step``), then a sample if one is due: True if taken."""
         (step or self.world.step)()
+        return self.after_step()
+
+    def after_step(self) -> bool:
+        """Take a sample if one is due now (after a physics step made elsewhere): True if taken."""
         if self._t0 is None or self.world.time + 1e-9 < self._t0 + self._next / self.rate_hz:
             return False
         self._sample()
@@ -246,3 +251,51 @@ class TactileSensor:
         if not self.frames[pad]:
             return np.zeros((0, *self.geometry.shape))
         return np.stack(self.frames[pad])
+
+
+@dataclass
+class SlipMonitor:
+    """The closed loop's sensing (chapter 5 → chapter 2): the left pad's frames into the streaming slip detector.
+
+    :meth:`after_step` samples the pads at the sensor's rate and pushes each frame into
+    :class:`app.tactile.slip.StreamingDetector`; :meth:`slipping` is its verdict, not yet answered. With
+    ``feedback`` False the detector still runs (its verdicts are counted) but the controller is never told: the
+    open-loop baseline. :meth:`regrasp` is the grasp-force loop's step: the grip force times ``gain`` (up to the
+    hand's limit), and a fresh detector, whose reference is the new grasp.
+    """
+
+    sensor: TactileSensor
+    params: SlipParams = field(default_factory=SlipParams)
+    feedback: bool = True
+    gain: float = 1.5
+    pad: str = "left"
+    detections: int = 0
+    regrasps: int = 0
+    _pending: bool = False
+    _detector: StreamingDetector | None = None
+
+    def __post_init__(self) -> None:
+        self._detector = self._fresh()
+
+    def _fresh(self) -> StreamingDetector:
+        return StreamingDetector(self.sensor.geometry.shape, self.sensor.rate_hz, self.params)
+
+    def after_step(self) -> None:
+        if not self.sensor.after_step():
+            return
+        assert self._detector is not None
+        slip, _, _ = self._detector.push(self.sensor.frames[self.pad][-1])
+        if slip and not self._pending:
+            self.detections += 1
+        self._pending = self._pending or slip
+
+    def slipping(self) -> bool:
+        return self.feedback and self._pending
+
+    def regrasp(self) -> float:
+        arm = self.sensor.world.arm
+        arm.set_grip_force(arm.finger_force * self.gain)
+        self.regrasps += 1
+        self._pending = False
+        self._detector = self._fresh()
+        return arm.finger_force

@@ -103,3 +103,29 @@ def test_cli_simulate_writes_frames_csv_and_truth(tmp_path) -> None:  # noqa: AN
     assert abs(truth["rotation_deg"][-1]) > 10.0  # turned by the hand
     bad = CliRunner().invoke(cli, ["tactile", "simulate", "wobble", "--out", str(tmp_path)])
     assert bad.exit_code == 2 and "unknown slip scenario" in bad.output
+
+
+def test_closed_loop_a_slip_is_answered_with_a_regrasp_and_the_carry_goes_on() -> None:
+    from app.workcell.controller import robot_supervisor
+    from app.workcell.tactile_loop import _supervisor, carry
+
+    with_feedback = carry(1, feedback=True)
+    assert not with_feedback.dropped, with_feedback.reason
+    ev = with_feedback.events
+    assert ev.count("move") == 5 and ev.count("reach") == 5  # the four motions (type III after turning horizontal)
+    assert "slip" in ev and ev.count("regrasp") == ev.count("slip") == with_feedback.regrasps
+    for i, name in enumerate(ev):
+        if name == "slip":
+            assert ev[i + 1] == "regrasp"  # answered at once: the supervisor enables nothing else in slipping
+    assert with_feedback.final_grip_n > 20.0  # the grasp-force loop squeezed harder than the relaxed grip
+    # every event of the trace was enabled by the slip supervisor, replayed from its initial state
+    g = _supervisor()
+    q = g.initial
+    for name in ev:
+        q = g.delta(q, name)
+        assert q is not None, name
+    assert "slip" not in robot_supervisor().events  # the pick/place supervisor is the original one
+
+    without = carry(1, feedback=False)
+    assert without.dropped and "left the fingers" in without.reason
+    assert without.detections >= 1 and without.regrasps == 0 and "slip" not in without.events
