@@ -27,6 +27,12 @@ Ground truth is the simulator's (the cylinder's pose relative to the pad). Per m
     .venv/bin/python bench/tactile_bench.py                         # 50 runs per scenario
     .venv/bin/python bench/tactile_bench.py --runs 5 --scenarios static translational
     .venv/bin/python bench/tactile_bench.py --out bench-tactile.json  # every run's figures as JSON
+    .venv/bin/python bench/tactile_bench.py --loop 50 --loop-open 20 --scenarios   # the closed loop only
+
+The closed loop (``--loop N``): app.workcell.tactile_loop.carry, the cylinder through Fig. 5.11's four motions under
+the slip supervisor with a grip that relaxes at a random moment, N seeded runs with slip feedback (regrasp) and
+``--loop-open`` runs without (the same detector, nobody listening): the share carried without a drop, the slips
+and regrasps per run. Target: >= 98 % with feedback.
 """
 
 from __future__ import annotations
@@ -165,6 +171,48 @@ def table(records: list[dict]) -> list[str]:
     return lines
 
 
+def run_loop(args: argparse.Namespace) -> None:
+    from app.workcell.tactile_loop import carry
+
+    carries: list[dict] = []
+    t0 = time.perf_counter()
+    n_open = args.loop if args.loop_open is None else args.loop_open
+    for feedback, n in ((True, args.loop), (False, n_open)):
+        for seed in range(args.first_seed, args.first_seed + n):
+            t = time.perf_counter()
+            r = carry(seed, feedback=feedback)
+            carries.append({
+                "seed": seed, "feedback": feedback, "dropped": r.dropped, "reason": r.reason, "slips": r.slips,
+                "regrasps": r.regrasps, "detections": r.detections, "relax_at_s": round(r.relax_at_s, 3),
+                "final_grip_n": round(r.final_grip_n, 2), "sim_s": round(r.sim_s, 3),
+                "wall_s": round(time.perf_counter() - t, 2), "events": r.events,
+            })  # fmt: skip
+            if args.out:
+                args.out.write_text(json.dumps({"carries": carries}))
+    print(f"# {len(carries)} carries in {time.perf_counter() - t0:.0f} s wall", file=sys.stderr)
+    print("\n".join(loop_table(carries)))
+
+
+def loop_table(carries: list[dict]) -> list[str]:
+    lines = ["closed loop: the cylinder through rotation I, II, the translation and rotation III, a relaxing grip"]
+    for feedback in (True, False):
+        cs = [c for c in carries if c["feedback"] == feedback]
+        if not cs:
+            continue
+        kept = sum(not c["dropped"] for c in cs)
+        label = "with slip feedback" if feedback else "without feedback  "
+        lines.append(
+            f"  {label}: carried without a drop {kept}/{len(cs)} = {100 * kept / len(cs):.1f} %, dropped "
+            f"{100 * (len(cs) - kept) / len(cs):.1f} %; slip events per run {np.mean([c['slips'] for c in cs]):.2f}, "
+            f"detector verdicts per run {np.mean([c['detections'] for c in cs]):.2f}, "
+            f"mean final grip {np.mean([c['final_grip_n'] for c in cs]):.1f} N"
+        )
+        for c in cs:
+            if c["dropped"] and feedback:
+                lines.append(f"    seed {c['seed']} dropped: {c['reason'] or 'not on both pads at the end'}")
+    return lines
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=50, help="seeded runs per scenario")
@@ -172,10 +220,20 @@ def main() -> None:
     ap.add_argument("--scenarios", nargs="*", default=list(SCENARIOS) + [VELOCITY_ROW])
     ap.add_argument("--out", type=Path, help="every run's figures as JSON")
     ap.add_argument("--merge", nargs="*", type=Path, help="print the table of earlier --out files together")
+    ap.add_argument("--loop", type=int, default=0, help="closed-loop carries with slip feedback")
+    ap.add_argument("--loop-open", type=int, default=None, help="closed-loop carries without (default: --loop)")
     args = ap.parse_args()
     if args.merge:
-        records = [r for p in args.merge for r in json.loads(p.read_text())["records"]]
-        print("\n".join(table(records)))
+        data = [json.loads(p.read_text()) for p in args.merge]
+        records = [r for d in data for r in d.get("records", [])]
+        carries = [c for d in data for c in d.get("carries", [])]
+        if records:
+            print("\n".join(table(records)))
+        if carries:
+            print("\n".join(loop_table(carries)))
+        return
+    if args.loop:
+        run_loop(args)
         return
     records: list[dict] = []
     t0 = time.perf_counter()
