@@ -20,14 +20,6 @@ from app.cli._app import guarded
 from app.cli.tactile import tactile
 
 
-def write_csv(path: Path, time_s: np.ndarray, frames: np.ndarray) -> None:
-    """One row per frame: the time (s), then the M·N taxels row by row (row-major, as ``frames[t].ravel()``)."""
-    t, m, n = frames.shape
-    header = ",".join(["time_s"] + [f"r{i}c{j}" for i in range(m) for j in range(n)])
-    rows = np.column_stack([np.asarray(time_s, dtype=float).reshape(t, 1), frames.reshape(t, m * n)])
-    np.savetxt(path, rows, delimiter=",", header=header, comments="", fmt="%.6g")
-
-
 def pressure_strip(frames: np.ndarray, times: np.ndarray, count: int = 12, scale: int = 14) -> np.ndarray:
     """RGB picture of ``count`` frames spread over the run, side by side (long side vertical, row 0 on top;
     black = no pressure, through red to yellow-white at the run's largest reading)."""
@@ -63,13 +55,16 @@ def simulate(
     """Simulate a slip scenario: tactile frames (.npy, .csv) and the simulator's ground truth (truth.json)."""
     from PIL import Image
 
+    from app.tactile.recording import Recording, save_csv, save_npy
     from app.workcell.slip_scenarios import simulate as run_scenario
 
     run = run_scenario(scenario, seed=seed, rate_hz=rate, noise_kpa=noise, picture_view="gripper" if pictures else None)
     out.mkdir(parents=True, exist_ok=True)
-    np.save(out / "frames.npy", run.frames["left"])
-    np.save(out / "frames_right.npy", run.frames["right"])
-    write_csv(out / "frames.csv", run.time_s, run.frames["left"])
+    for pad, name in (("left", "frames"), ("right", "frames_right")):
+        rec = Recording(frames=run.frames[pad], rate_hz=run.rate_hz, time_s=run.time_s)
+        save_npy(out / f"{name}.npy", rec)
+        if pad == "left":
+            save_csv(out / f"{name}.csv", rec)  # the format `tactile detect` reads
     (out / "truth.json").write_text(json.dumps(run.truth_json(), indent=1), encoding="utf-8")
     if pictures:
         for moment, rgb in run.pictures.items():

@@ -101,6 +101,11 @@ def test_cli_simulate_writes_frames_csv_and_truth(tmp_path) -> None:  # noqa: AN
     assert np.allclose(rows[:, 1:].reshape(frames.shape), frames, rtol=1e-5, atol=1e-3)
     assert truth["scenario"] == "rotational" and truth["onset_s"] is not None
     assert abs(truth["rotation_deg"][-1]) > 10.0  # turned by the hand
+    # the simulated recording is what `tactile detect` reads: it finds the hand's twist
+    args = ["tactile", "detect", str(tmp_path / "frames.csv"), "--json", str(tmp_path / "d.json")]
+    det = CliRunner().invoke(cli, args)
+    assert det.exit_code == 0, det.output
+    assert json.loads((tmp_path / "d.json").read_text())["onset_s"] is not None
     bad = CliRunner().invoke(cli, ["tactile", "simulate", "wobble", "--out", str(tmp_path)])
     assert bad.exit_code == 2 and "unknown slip scenario" in bad.output
 
