@@ -76,7 +76,12 @@ class PhysicsEngine(Protocol):
         friction: float,
     ) -> int: ...
     def load_robot(
-        self, urdf: str, base: Vec3, *, link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]] | None = None
+        self,
+        urdf: str,
+        base: Vec3,
+        *,
+        link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]] | None = None,
+        link_visuals: Mapping[str, Sequence[tuple[Vec3, Vec3]]] | None = None,
     ) -> int: ...
     def push(self, body: int, force: Vec3 = (0.0, 0.0, 0.0), torque: Vec3 = (0.0, 0.0, 0.0)) -> None: ...
     def remove(self, body: int) -> None: ...
@@ -126,7 +131,11 @@ def quaternion_yaw(q: Quat) -> float:
 
 
 @functools.lru_cache(maxsize=8)
-def _derived_urdf(source: str, boxes: tuple[tuple[str, tuple[tuple[Vec3, Vec3], ...]], ...]) -> str:
+def _derived_urdf(
+    source: str,
+    boxes: tuple[tuple[str, tuple[tuple[Vec3, Vec3], ...]], ...],
+    visuals: tuple[tuple[str, tuple[tuple[Vec3, Vec3], ...]], ...] = (),
+) -> str:
     """Write (once per process) a copy of the URDF at ``source`` with extra ``<collision>`` boxes in named links;
     mesh paths are made absolute so the copy loads from a temporary folder."""
     src = Path(source)
@@ -145,6 +154,17 @@ def _derived_urdf(source: str, boxes: tuple[tuple[str, tuple[tuple[Vec3, Vec3], 
             for h, o in parts
         )
         text = text.replace(marker, marker + extra, 1)
+    for link, parts in visuals:
+        marker = f'<link name="{link}">'
+        if marker not in text:
+            raise ValueError(f"{src.name} has no link {link!r}")
+        extra = "".join(
+            f'\n    <visual><origin rpy="0 0 0" xyz="{o[0]:.6f} {o[1]:.6f} {o[2]:.6f}"/>'
+            f'<geometry><box size="{2 * h[0]:.6f} {2 * h[1]:.6f} {2 * h[2]:.6f}"/></geometry>'
+            '<material name="pad_grey"><color rgba="0.25 0.25 0.27 1"/></material></visual>'
+            for h, o in parts
+        )
+        text = text.replace(marker, marker + extra, 1)
     digest = hashlib.sha256(text.encode()).hexdigest()[:16]
     out = Path(tempfile.gettempdir()) / f"sketchbot-{src.stem}-{digest}.urdf"
     if not out.exists():
@@ -154,12 +174,18 @@ def _derived_urdf(source: str, boxes: tuple[tuple[str, tuple[tuple[Vec3, Vec3], 
     return str(out)
 
 
-def _with_link_boxes(source: Path, link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]]) -> str:
-    key = tuple(
-        (link, tuple((tuple(map(float, h)), tuple(map(float, o))) for h, o in parts))
-        for link, parts in sorted(link_boxes.items())
-    )
-    return _derived_urdf(str(source), key)  # type: ignore[arg-type]
+def _with_link_boxes(
+    source: Path,
+    link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]],
+    link_visuals: Mapping[str, Sequence[tuple[Vec3, Vec3]]],
+) -> str:
+    def key(m: Mapping[str, Sequence[tuple[Vec3, Vec3]]]) -> tuple:
+        return tuple(
+            (link, tuple((tuple(map(float, h)), tuple(map(float, o))) for h, o in parts))
+            for link, parts in sorted(m.items())
+        )
+
+    return _derived_urdf(str(source), key(link_boxes), key(link_visuals))
 
 
 def _import_pybullet() -> Any:
@@ -280,13 +306,19 @@ class BulletEngine:
         return self._finish(body, friction)
 
     def load_robot(
-        self, urdf: str, base: Vec3, *, link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]] | None = None
+        self,
+        urdf: str,
+        base: Vec3,
+        *,
+        link_boxes: Mapping[str, Sequence[tuple[Vec3, Vec3]]] | None = None,
+        link_visuals: Mapping[str, Sequence[tuple[Vec3, Vec3]]] | None = None,
     ) -> int:
         """Load a fixed-base robot; ``link_boxes`` adds collision boxes ``(half_extents, offset)`` (metres, link
         frame; half extents ``(r, 0, 0)`` make a sphere of radius r) to named links, e.g. the tactile pads on the
         fingers. They join the link's own collision shape (the link indices and everything else in the URDF stay
-        as they are)."""
-        path = _with_link_boxes(self._find(urdf), link_boxes) if link_boxes else urdf
+        as they are). ``link_visuals``: boxes the camera sees on named links (dark grey, no collision)."""
+        extra = bool(link_boxes or link_visuals)
+        path = _with_link_boxes(self._find(urdf), link_boxes or {}, link_visuals or {}) if extra else urdf
         body = self._p.loadURDF(path, list(base), useFixedBase=True, **self._kw())
         self._bodies.add(body)
         return body

@@ -76,6 +76,16 @@ ON_PAD_TOL = 0.0015
 PADS = ("left", "right")
 
 
+def _pad_outline(side: str) -> tuple[Vec3, Vec3]:
+    """The pad as the camera sees it: its 24.4 × 51.4 × 5.4 mm outline, the face flush with the cells' tops."""
+    g = PAD_GEOMETRY
+    half_t = g.thickness_mm / 2000.0
+    return (
+        (g.width_mm / 2000.0, half_t, g.length_mm / 2000.0),
+        (0.0, INWARD[side] * (PAD_PROUD - half_t), PAD_CENTRE_Z),
+    )
+
+
 class TactilePanda(PandaArm):
     """The Panda with a tactile pad on each finger, and a grip force up to the Franka Hand's 70 N continuous.
 
@@ -85,6 +95,7 @@ class TactilePanda(PandaArm):
     """
 
     LINK_BOXES = {"panda_leftfinger": _pad_cells("left"), "panda_rightfinger": _pad_cells("right")}
+    LINK_VISUALS = {"panda_leftfinger": (_pad_outline("left"),), "panda_rightfinger": (_pad_outline("right"),)}
     FINGER_FORCE = 40.0
     MAX_GRIP = 70.0
 

@@ -183,12 +183,13 @@ class PandaArm:
     FINGER_FORCE = 20.0  # N per finger: the URDF's effort limit
     #: Extra collision boxes per link name (a subclass's finger pads); None: the URDF as it is.
     LINK_BOXES: dict[str, tuple[tuple[Vec3, Vec3], ...]] | None = None
+    LINK_VISUALS: dict[str, tuple[tuple[Vec3, Vec3], ...]] | None = None
 
     def __init__(self, engine: PhysicsEngine, base: Vec3 = (0.0, 0.0, 0.0)) -> None:
         self.engine = engine
         self.finger_force = self.FINGER_FORCE  # the grip force the finger motors squeeze with, N per finger
-        if self.LINK_BOXES:
-            self.body = engine.load_robot(self.URDF, base, link_boxes=self.LINK_BOXES)
+        if self.LINK_BOXES or self.LINK_VISUALS:
+            self.body = engine.load_robot(self.URDF, base, link_boxes=self.LINK_BOXES, link_visuals=self.LINK_VISUALS)
         else:
             self.body = engine.load_robot(self.URDF, base)
         engine.reset_joints(self.body, self.ARM_JOINTS, self.REST)
