@@ -218,6 +218,7 @@ class ProcessRunner:
         self._waiting: dict[int, Future[Any]] = {}
         self._lock = threading.Lock()
         self._send_lock = threading.Lock()
+        self._join_lock = threading.Lock()
         self._command: queue.Queue[tuple[Any, ...]] | None = None  # the running command's events
         self._dead: str | None = None
         try:
@@ -261,8 +262,16 @@ class ProcessRunner:
                 self._died("closed")
                 return
 
+    def _join(self, timeout: float) -> None:
+        """Wait for the process to end. One thread at a time: a fork server's child reports its exit code once,
+        over a pipe, and a second thread waiting meanwhile reads nothing and records 255 (the reader thread seeing
+        the pipe close and :meth:`close` both wait)."""
+        with self._join_lock:
+            self._process.join(timeout=timeout)
+
     def _died(self, why: str | None = None) -> None:
-        self._process.join(timeout=1.0)
+        if why is None:  # the pipe broke: the process ended, or is ending; its exit code says how
+            self._join(1.0)
         code = self._process.exitcode
         self._dead = why or f"the physics process of this workcell session ended (exit code {code})"
         with self._lock:
@@ -358,11 +367,11 @@ class ProcessRunner:
         self._end_process()
 
     def _end_process(self) -> None:
-        self._process.join(timeout=CLOSE_TIMEOUT_S)
+        self._join(CLOSE_TIMEOUT_S)
         if self._process.is_alive():
             log.warning("workcell process %s did not close in %g s: killed", self._process.pid, CLOSE_TIMEOUT_S)
             self._process.kill()
-            self._process.join(timeout=CLOSE_TIMEOUT_S)
+            self._join(CLOSE_TIMEOUT_S)
         with contextlib.suppress(OSError):
             self._conn.close()
 
