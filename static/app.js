@@ -150,6 +150,19 @@ async function render(scene) {
   $("play-status").textContent = "";
 }
 
+function svgPen(svg) {
+  // draws into an <svg>: mk(tag, attrs, text) appends a new SVG element and returns it (the Workcell and Tactile
+  // tabs' plots; the page's Content-Security-Policy allows no data: images, so plots are SVG drawn here)
+  const ns = "http://www.w3.org/2000/svg";
+  return (tag, attrs, text) => {
+    const n = document.createElementNS(ns, tag);
+    for (const [k, v] of Object.entries(attrs)) n.setAttribute(k, v);
+    if (text !== undefined) n.textContent = text;
+    svg.appendChild(n);
+    return n;
+  };
+}
+
 function el(tag, attrs = {}, text = "") {
   const node = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, v);

@@ -1,6 +1,6 @@
 // sketchbot page, Tactile tab: upload a recording (.npy or .csv) -> POST /api/tactile/detect -> the onset and the
 // plots of Fig. 5.6-5.17 (coefficient, |F[1]| against eps, displacement, velocity) drawn here as SVG (the page's
-// Content-Security-Policy allows no data: images). Uses $, el, api, showError of app.js.
+// Content-Security-Policy allows no data: images). Uses $, el, api, showError, svgPen of app.js.
 "use strict";
 
 const TC_POINTS = 1500;  // points per curve at most (every k-th frame of a long recording)
@@ -8,14 +8,7 @@ const TC_POINTS = 1500;  // points per curve at most (every k-th frame of a long
 function tcChart(svg, t, series, opts = {}) {
   // series: [{ values, cls, label }]; opts: { threshold, marks (bool per point: red dots), ylabel }
   svg.innerHTML = "";
-  const ns = "http://www.w3.org/2000/svg";
-  const mk = (tag, attrs, text) => {
-    const n = document.createElementNS(ns, tag);
-    for (const [k, v] of Object.entries(attrs)) n.setAttribute(k, v);
-    if (text !== undefined) n.textContent = text;
-    svg.appendChild(n);
-    return n;
-  };
+  const mk = svgPen(svg);
   const W = 480, H = 120, L = 46, R = 8, T = 8, B = 22;
   const all = series.flatMap((s) => s.values).concat(opts.threshold !== undefined ? [opts.threshold] : []);
   let lo = Math.min(...all), hi = Math.max(...all);

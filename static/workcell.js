@@ -230,14 +230,7 @@ function wcPlot() {
   // V(k) of the running (or last) command, as a step line over k; one colour per plan (a replan starts a new one)
   const svg = $("wc-vplot");
   svg.innerHTML = "";
-  const ns = "http://www.w3.org/2000/svg";
-  const mk = (tag, attrs, text) => {
-    const n = document.createElementNS(ns, tag);
-    for (const [k, v] of Object.entries(attrs)) n.setAttribute(k, v);
-    if (text !== undefined) n.textContent = text;
-    svg.appendChild(n);
-    return n;
-  };
+  const mk = svgPen(svg);
   const W = 320, H = 132, L = 34, R = 8, T = 8, B = 34;
   mk("line", { x1: L, y1: H - B, x2: W - R, y2: H - B, class: "axis" });
   mk("line", { x1: L, y1: T, x2: L, y2: H - B, class: "axis" });

@@ -39,6 +39,7 @@ from app.des.automaton import Automaton
 from app.des.models.manipulation import exception_event, supervisor
 from app.des.runtime import SupervisorRuntime
 from app.errors import SketchbotInputError
+from app.workcell.engine import quaternion_matrix
 from app.workcell.model import GRIPPER, Fact
 from app.workcell.perception import FINGER_CLOSED, FINGER_OPEN, facts, observe
 from app.workcell.world import TABLE_ID, PandaArm, World
@@ -258,7 +259,7 @@ class Controller:
     def _in_hand(self, object_id: str) -> np.ndarray:
         """The object's position in the TCP frame."""
         tcp, orn = self.arm.tcp()
-        rot = np.asarray(_rotation(orn))
+        rot = np.asarray(quaternion_matrix(orn))
         return rot.T @ (self.world.position(object_id) - np.asarray(tcp))
 
     # ================================================================== the step loop
@@ -467,7 +468,7 @@ class Controller:
         yaw grips them). A cylinder lying on its side: the fingers close across its axis."""
         kind = self.world.objects[object_id].geometry.kind
         if kind == "cylinder":
-            axis = _rotation(self.world.pose(object_id)[1])[:, 2]
+            axis = quaternion_matrix(self.world.pose(object_id)[1])[:, 2]
             if abs(axis[2]) > 0.7:  # within 45° of upright
                 return 0.0
             yaw = float(np.arctan2(axis[1], axis[0]))
@@ -475,7 +476,7 @@ class Controller:
         if kind != "box":
             return 0.0
         # A block that tumbled has another face up: take the yaw of a horizontal edge, not of the body's z axis.
-        rot = _rotation(self.world.pose(object_id)[1])
+        rot = quaternion_matrix(self.world.pose(object_id)[1])
         up = int(np.argmax(np.abs(rot[2, :])))
         edge = rot[:, (up + 1) % 3]
         y = float(np.arctan2(edge[1], edge[0]))
@@ -923,13 +924,3 @@ class Controller:
         return self._outcome("home", start, True, "", [])
 
 
-def _rotation(q: tuple[float, float, float, float]) -> np.ndarray:
-    """3×3 rotation matrix of a unit quaternion (x, y, z, w)."""
-    x, y, z, w = q
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )

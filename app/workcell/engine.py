@@ -130,6 +130,18 @@ def quaternion_yaw(q: Quat) -> float:
     return float(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)))
 
 
+def quaternion_matrix(q: Quat) -> np.ndarray:
+    """3×3 rotation matrix of a unit quaternion (x, y, z, w)."""
+    x, y, z, w = q
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
 @functools.lru_cache(maxsize=8)
 def _derived_urdf(
     source: str,
@@ -186,6 +198,21 @@ def _with_link_boxes(
         )
 
     return _derived_urdf(str(source), key(link_boxes), key(link_visuals))
+
+
+def _contact(c: Sequence[Any], normal_force: float) -> Contact:
+    """A pybullet contact / closest point tuple as a :class:`Contact` (its force: the solver's, or none)."""
+    return Contact(
+        a=c[1],
+        b=c[2],
+        link_a=c[3],
+        link_b=c[4],
+        normal_force=normal_force,
+        distance=float(c[8]),
+        position_a=tuple(c[5]),
+        position_b=tuple(c[6]),
+        normal_b=tuple(c[7]),
+    )
 
 
 def _import_pybullet() -> Any:
@@ -369,20 +396,7 @@ class BulletEngine:
             kw["bodyB"] = other
         if link is not None:
             kw["linkIndexA"] = link
-        return [
-            Contact(
-                a=c[1],
-                b=c[2],
-                link_a=c[3],
-                link_b=c[4],
-                normal_force=float(c[9]),
-                distance=float(c[8]),
-                position_a=tuple(c[5]),
-                position_b=tuple(c[6]),
-                normal_b=tuple(c[7]),
-            )
-            for c in self._p.getContactPoints(bodyA=body, **kw)
-        ]
+        return [_contact(c, float(c[9])) for c in self._p.getContactPoints(bodyA=body, **kw)]
 
     def closest_distance(self, body: int, other: int, max_distance: float, link: int | None = None) -> float | None:
         """Signed distance between two bodies (``link`` of the first) if within ``max_distance``, else None.
@@ -403,20 +417,7 @@ class BulletEngine:
         kw = self._kw()
         if link is not None:
             kw["linkIndexA"] = link
-        return [
-            Contact(
-                a=c[1],
-                b=c[2],
-                link_a=c[3],
-                link_b=c[4],
-                normal_force=0.0,
-                distance=float(c[8]),
-                position_a=tuple(c[5]),
-                position_b=tuple(c[6]),
-                normal_b=tuple(c[7]),
-            )
-            for c in self._p.getClosestPoints(body, other, max_distance, **kw)
-        ]
+        return [_contact(c, 0.0) for c in self._p.getClosestPoints(body, other, max_distance, **kw)]
 
     # ------------------------------------------------------------------ joints
     def joint_positions(self, body: int, joints: Sequence[int]) -> np.ndarray:

@@ -31,7 +31,7 @@ import numpy as np
 from app.errors import SketchbotInputError
 from app.tactile.pad import DEFAULT_KERNEL_SIGMA_MM, DEFAULT_NOISE_KPA, PadGeometry, add_noise, pressure_image
 from app.tactile.slip import SlipParams, StreamingDetector
-from app.workcell.engine import Vec3
+from app.workcell.engine import Vec3, quaternion_matrix
 from app.workcell.world import PandaArm, World
 
 #: The pad on a finger link (metres, the link's frame: x across the finger, z towards the tip; the finger's inner face
@@ -116,24 +116,13 @@ def physics_step_for(rate_hz: float, base: float = TACTILE_TIME_STEP) -> float:
     return 1.0 / (rate_hz * per)
 
 
-def _rotation(q: tuple[float, float, float, float]) -> np.ndarray:
-    x, y, z, w = q
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-
-
 def pad_frame(world: World, pad: str) -> tuple[np.ndarray, np.ndarray]:
     """(origin, R) of a pad in the world: origin at the sensing face's centre (m); R's columns are the pad's
     u (long side, towards the tip), v (short side) and n (the face's outward normal) in world coordinates."""
     arm = world.arm
     link = arm.FINGER_LINKS[PADS.index(pad)]
     pos, orn = world.engine.link_pose(arm.body, link)
-    r = _rotation(orn)
+    r = quaternion_matrix(orn)
     inward = INWARD[pad]
     origin = np.asarray(pos) + r @ np.array([0.0, inward * PAD_PROUD, PAD_CENTRE_Z])
     # v along the finger's x on both pads: the same column of both pads sees the same line across the object
