@@ -484,8 +484,9 @@ class Session:
             return _binding_of(got), _planned_goal(got)
 
         first = instantiate(skill, seen, bound)  # SketchbotInputError: refused, with the reason
-        rec.goal = [str(g) for g in first.goal]
-        self._supervise(_binding_of(first), _planned_goal(first), seen, rec, again, follow_the_table=skill.repeated)
+        goal = _planned_goal(first)
+        rec.goal = [str(g) for g in goal]
+        self._supervise(_binding_of(first), goal, seen, rec, again, follow_the_table=skill.repeated)
 
     def _supervise(
         self,
