@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.errors import SketchbotInputError
-from app.workcell.engine import BulletEngine, Quat
+from app.workcell.engine import BulletEngine, Quat, quaternion_matrix
 from app.workcell.tactile import (
     PAD_GEOMETRY,
     PADS,
@@ -170,17 +170,6 @@ def _z_to(direction: np.ndarray) -> Quat:
         return (0.0, 0.0, 0.0, 1.0) if c > 0 else (1.0, 0.0, 0.0, 0.0)
     ang = float(np.arctan2(s, c))
     return _about(tuple(v / s), ang)  # type: ignore[arg-type]
-
-
-def _rot(q: Quat) -> np.ndarray:
-    x, y, z, w = q
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 def posture_pose(posture: str) -> tuple[tuple[float, float, float], Quat]:
@@ -369,7 +358,7 @@ class _Experiment:
     def _pad_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         o, r = pad_frame(self.world, "left")
         p, q = self.engine.pose(self.body)
-        return o, r, np.asarray(p), _rot(q)
+        return o, r, np.asarray(p), quaternion_matrix(q)
 
     def run(self) -> SlipRun:
         sc, w, e = self.sc, self.world, self.engine
