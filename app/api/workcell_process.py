@@ -276,10 +276,8 @@ class ProcessRunner:
         self._dead = why or f"the physics process of this workcell session ended (exit code {code})"
         with self._lock:
             waiting, self._waiting = list(self._waiting.values()), {}
-        for waiter in waiting:
+        for waiter in waiting:  # a running command's too: its run() ends with this error
             waiter.set_exception(self._gone())
-        if self._command is not None:
-            self._command.put(("gone",))
 
     def _gone(self) -> SketchbotError:
         return UnavailableError(
@@ -295,13 +293,14 @@ class ProcessRunner:
         except (OSError, ValueError):
             raise self._gone() from None
 
-    def _ask(self, method: str, *args: Any) -> Future[Any]:
+    def _ask(self, kind: str, *body: Any) -> Future[Any]:
+        """Send ``(kind, call id, *body)``; the future of its answer ("call": a method's, "run": a command's)."""
         call_id = next(self._ids)
         waiter: Future[Any] = Future()
         with self._lock:
             self._waiting[call_id] = waiter
         try:
-            self._send(("call", call_id, method, args))
+            self._send((kind, call_id, *body))
         except SketchbotError:
             with self._lock:
                 self._waiting.pop(call_id, None)
@@ -310,7 +309,7 @@ class ProcessRunner:
 
     def _call(self, method: str, *args: Any) -> Any:
         try:
-            return self._ask(method, *args).result(timeout=ANSWER_TIMEOUT_S)
+            return self._ask("call", method, args).result(timeout=ANSWER_TIMEOUT_S)
         except FutureTimeout:
             raise UnavailableError(f"the physics process did not answer {method} in {ANSWER_TIMEOUT_S:g} s") from None
 
@@ -319,28 +318,17 @@ class ProcessRunner:
         events: queue.Queue[tuple[Any, ...]] = queue.Queue()
         self._command = events
         try:
-            call_id = next(self._ids)
-            done: Future[Any] = Future()
-            with self._lock:
-                self._waiting[call_id] = done
+            done = self._ask("run", text, scripted)
+            # the reader thread queues the command's events and then resolves its answer (or, the process lost,
+            # its error), in the pipe's order: "done" comes after the last event
             done.add_done_callback(lambda _: events.put(("done",)))
-            self._send(("run", call_id, text, scripted))
             while True:
-                message = events.get()
-                kind = message[0]
+                kind, *body = events.get()
                 if kind == "event":
-                    listener(message[1], message[2])
+                    listener(*body)
                 elif kind == "picture":
-                    on_picture(message[1], message[2])
-                elif kind == "gone":
-                    raise self._gone()
-                elif kind == "done":
-                    while not events.empty():  # events the command sent before its answer
-                        late = events.get_nowait()
-                        if late[0] == "event":
-                            listener(late[1], late[2])
-                        elif late[0] == "picture":
-                            on_picture(late[1], late[2])
+                    on_picture(*body)
+                else:
                     return done.result()
         finally:
             self._command = None
