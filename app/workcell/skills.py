@@ -197,8 +197,7 @@ def learn_skill(
             rb = _renamed((f for f in robot_b if set(f.args) & objs), names)
             ra = _renamed((f for f in robot_a if set(f.args) & objs), names)
             key = repr((sorted(map(str, pre)), sorted(map(str, post)), sorted(map(str, rb)), sorted(map(str, ra))))
-            shapes = tuple(before.objects[o].attributes.shape if o in before.objects else "" for o in perm)
-            key += repr(shapes)
+            key += repr(_shapes(before, perm))
             if best is None or key < best[0]:
                 best = (key, list(perm), pre, post)
         assert best is not None
