@@ -55,6 +55,9 @@ async function wcStart(event) {
     wc.monitor = [];
     $("wc-live").hidden = false;
     $("wc-log").innerHTML = "";
+    $("wc-talk").innerHTML = "";  // a new session has a conversation of its own
+    $("wc-mode").textContent = "action execution";
+    $("wc-mode").className = "wc-mode";
     wc.logged = 0;
     $("wc-disturb-note").textContent = "";
     showError($("wc-error"), null);
@@ -119,6 +122,7 @@ function wcOnEvent(e) {
     wc.monitor = [];
     wcPlot();
     wcLog("", "command", `“${e.text}”`, "command");
+    wcTalk("you", e.text, "you");
     $("wc-status").textContent = `Running “${e.text}”…`;
     wcBusy(true);
   } else if (e.kind === "command_finished") {
@@ -136,6 +140,7 @@ function wcOnEvent(e) {
 
 async function wcFinished(e) {
   wcBusy(false);
+  if (e.reply) { await wcReplied(e); return; }
   const words = { succeeded: "Done", failed: "Failed", question: "Question", refused: "Refused", busy: "Busy" };
   const extra = e.status === "succeeded" || e.status === "failed"
     ? ` (${e.sim_seconds.toFixed(1)} s simulated, ${e.replans} replans, ${e.exceptions} exceptions)` : "";
@@ -147,6 +152,90 @@ async function wcFinished(e) {
   $("wc-live").dataset.finished = String(e.seq);
   wcRefreshPicture(true);
   await wcRefreshState();
+}
+
+// --- the conversation and the knowledge base (chapter 3) ----------------------------------------
+async function wcReplied(e) {
+  const r = e.reply;
+  wcTalk("robot", r.text, `robot ${r.status}`);
+  const mode = $("wc-mode");
+  mode.textContent = r.mode;
+  mode.className = `wc-mode ${r.mode === "teaching and learning" ? "teaching" : r.mode === "query" ? "query" : ""}`;
+  const extra = e.sim_seconds ? ` (${e.sim_seconds.toFixed(1)} s simulated)` : "";
+  const words = { done: "Done", learned: "Learned", question: "Question", failed: "Failed", refused: "Refused",
+    cancelled: "Cancelled" };
+  $("wc-status").textContent = `${words[r.status] || r.status}: ${r.text}${r.status === "done" ? extra : ""}`;
+  // a reference the camera cannot match, a step that failed: an error; "show me step by step?" is a question
+  const wrong = r.status === "failed" || r.status === "refused" || (r.status === "question" && e.status === "question");
+  showError($("wc-error"), wrong ? { detail: r.text } : null);
+  wcLog("", r.status, r.text, r.status === "done" || r.status === "learned" ? "ok" : "exception");
+  $("wc-live").dataset.finished = String(e.seq);
+  if (r.status === "learned") await wcLoadSkills();
+  wcRefreshPicture(true);
+  await wcRefreshState();
+}
+
+function wcTalk(who, text, cls) {
+  const talk = $("wc-talk");
+  const li = el("li", { class: cls });
+  li.appendChild(el("b", {}, who === "you" ? "You: " : "Robot: "));
+  li.appendChild(document.createTextNode(text));
+  talk.appendChild(li);
+  while (talk.children.length > WC_LOG_MAX) talk.removeChild(talk.firstChild);
+  talk.scrollTop = talk.scrollHeight;
+}
+
+async function wcLoadSkills() {
+  try {
+    const { body } = await api("/api/workcell/skills");
+    const rows = $("wc-skills");
+    rows.innerHTML = "";
+    for (const s of [...body.taught, ...body.primitives]) {
+      const tr = el("tr", { "data-key": s.key });
+      tr.appendChild(el("td", {}, s.name));
+      tr.appendChild(el("td", { class: "states" }, s.describe));
+      const from = s.source === "primitive" ? "pre-programmed"
+        : `${s.source}${s.record.steps.length ? `: ${s.record.steps.join("; ")}` : ""}`;
+      tr.appendChild(el("td", {}, from));
+      const actions = tr.appendChild(el("td"));
+      if (s.source !== "primitive") {
+        const rename = actions.appendChild(el("button", { type: "button", "aria-label": `Rename ${s.name}` }, "Rename"));
+        rename.addEventListener("click", () => wcRenameSkill(s));
+        const forget = actions.appendChild(el("button", { type: "button", "aria-label": `Delete ${s.name}` }, "Delete"));
+        forget.addEventListener("click", () => wcDeleteSkill(s));
+      }
+      rows.appendChild(tr);
+    }
+    $("wc-kb-note").textContent = body.taught.length ? ""
+      : "Nothing taught yet: give a command the robot does not know, answer “yes”, and show it step by step.";
+  } catch (problem) {
+    $("wc-kb-note").textContent = problem.detail || "The knowledge base cannot be read.";
+  }
+}
+
+async function wcRenameSkill(s) {
+  const name = window.prompt(`New name for “${s.name}” (a command asks for it by this name):`, s.name);
+  if (name === null || name.trim() === s.name) return;
+  try {
+    await api(s.links.self, { method: "PATCH", body: JSON.stringify({ name }) });
+    $("wc-kb-note").textContent = `Renamed to “${name.trim()}”.`;
+  } catch (problem) {
+    $("wc-kb-note").textContent = problem.detail || "Not renamed.";
+    return;
+  }
+  await wcLoadSkills();
+}
+
+async function wcDeleteSkill(s) {
+  if (!window.confirm(`Forget the skill “${s.name}”?`)) return;
+  try {
+    await api(s.links.self, { method: "DELETE" });
+  } catch (problem) {
+    $("wc-kb-note").textContent = problem.detail || "Not deleted.";
+    return;
+  }
+  await wcLoadSkills();
+  $("wc-kb-note").textContent = `Forgot “${s.name}”.`;
 }
 
 function wcLog(when, what, text, cls) {
@@ -267,7 +356,8 @@ async function wcCommand(event) {
   if (!text) { showError($("wc-error"), { detail: "Say what the robot should do, e.g. “grasp the orange block”." }); return; }
   wcBusy(true);
   try {
-    await api(`${wc.session.links.commands}?wait=false`, {
+    // said to the interaction manager (chapter 3): taught skills, chapter 2 commands, primitives, and lessons
+    await api(`${wc.session.links.say}?wait=false`, {
       method: "POST", body: JSON.stringify({ text, scripted: $("wc-scripted").checked }),
     });
     // the outcome arrives as the command_finished event
@@ -300,4 +390,5 @@ for (const button of document.querySelectorAll("[data-disturb]")) {
   button.addEventListener("click", () => wcDisturb(button.dataset.disturb));
 }
 $("tab-view-workcell").addEventListener("click", wcLoadScenarios);
+$("tab-view-workcell").addEventListener("click", wcLoadSkills);
 if (location.hash === "#workcell") { $("tab-view-workcell").click(); }

@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
+from functools import partial
 
 import swagger_ui_bundle
 from fastapi import FastAPI
@@ -16,7 +17,7 @@ from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
 from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
-from app.api.routes import health, jobs, scenes, tactile, workcell
+from app.api.routes import health, jobs, scenes, skills, tactile, workcell
 from app.api.routes import library as library_routes
 from app.api.schemas import Problem
 from app.api.service import ScenePipeline, SceneService
@@ -26,7 +27,7 @@ from app.api.workcell_service import WorkcellService, open_session_runner
 from app.pipeline import Pipeline
 from app.scene import EmbeddedLibrary
 from app.settings import Settings
-from app.store import SceneStore, WorkcellStore
+from app.store import SceneStore, SkillStore, WorkcellStore
 
 
 def create_app(
@@ -52,9 +53,13 @@ def create_app(
         )
         await service.start()  # sweep a crash's leftovers, run again the jobs it cut short
         cell_store = WorkcellStore(settings.data_dir)
+        app.state.skills = SkillStore(settings.data_dir)  # the knowledge base the sessions' lessons write
         cell = app.state.workcell = WorkcellService(
             cell_store,
-            open_process_runner if settings.workcell_isolation == "process" else open_session_runner,
+            partial(
+                open_process_runner if settings.workcell_isolation == "process" else open_session_runner,
+                skills_dir=settings.data_dir,
+            ),
             max_sessions=settings.workcell_max_sessions,
             idle_timeout_s=settings.workcell_idle_timeout_s, events_kept=settings.workcell_events_kept,
         )
@@ -70,6 +75,7 @@ def create_app(
             cell.shutdown()
             store.close()
             cell_store.close()
+            app.state.skills.close()
 
     app = FastAPI(
         title="sketchbot",
@@ -104,6 +110,7 @@ def create_app(
     app.include_router(scenes.router)
     app.include_router(jobs.router)
     app.include_router(library_routes.router)
+    app.include_router(skills.router)  # before workcell's: /api/workcell/skills is not a session path
     app.include_router(workcell.router)
     app.include_router(tactile.router)
 

@@ -43,6 +43,7 @@ from collections.abc import Callable
 from concurrent.futures import Future
 from concurrent.futures import TimeoutError as FutureTimeout
 from multiprocessing.connection import Connection
+from pathlib import Path
 from typing import Any
 
 from app.errors import SketchbotError, UnavailableError
@@ -104,7 +105,7 @@ def _unpack_error(packed: tuple[Any, ...]) -> Exception:
 
 
 # --- the child --------------------------------------------------------------------------------------
-def _serve(conn: Connection, scenario: str, seed: int) -> None:
+def _serve(conn: Connection, scenario: str, seed: int, skills_dir: Path | None = None) -> None:
     """The physics process: one :class:`SessionRunner`, driven by the messages of the server (module docstring)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the server's to handle: it stops and closes us
     from app.api.workcell_runner import SessionRunner
@@ -116,7 +117,7 @@ def _serve(conn: Connection, scenario: str, seed: int) -> None:
             conn.send(message)
 
     try:
-        runner = SessionRunner(scenario, seed)
+        runner = SessionRunner(scenario, seed, skills_dir)
     except BaseException as exc:  # an unknown scenario (422), or a world that cannot be built
         send(("failed", 0, _pack_error(exc)))
         return
@@ -176,7 +177,7 @@ def _serve(conn: Connection, scenario: str, seed: int) -> None:
         if kind == "call":
             answer(message)
             continue
-        _, call_id, text, scripted = message  # "run"
+        _, call_id, text, scripted, conversation = message  # "run"
 
         def listener(event_kind: str, payload: dict[str, Any]) -> None:
             send(("event", event_kind, payload))
@@ -189,7 +190,9 @@ def _serve(conn: Connection, scenario: str, seed: int) -> None:
         with running_lock:
             running = True
         try:
-            result = runner.run(text, scripted=scripted, listener=listener, on_picture=on_picture)
+            result = runner.run(
+                text, scripted=scripted, listener=listener, on_picture=on_picture, conversation=conversation
+            )
             done: tuple[Any, ...] = ("reply", call_id, result)
         except BaseException as exc:
             done = ("failed", call_id, _pack_error(exc))
@@ -204,13 +207,20 @@ def _serve(conn: Connection, scenario: str, seed: int) -> None:
 class ProcessRunner:
     """A :class:`~app.api.workcell_service.WorkcellRunner` whose world lives in a process of its own."""
 
-    def __init__(self, scenario: str, seed: int, *, context: multiprocessing.context.BaseContext | None = None):
+    def __init__(
+        self,
+        scenario: str,
+        seed: int,
+        *,
+        skills_dir: Path | None = None,
+        context: multiprocessing.context.BaseContext | None = None,
+    ):
         self.scenario = scenario
         self.seed = seed
         ctx = context or _context()
         self._conn, child_end = ctx.Pipe()
         self._process = ctx.Process(
-            target=_serve, args=(child_end, scenario, seed), name=f"workcell-{scenario}", daemon=True
+            target=_serve, args=(child_end, scenario, seed, skills_dir), name=f"workcell-{scenario}", daemon=True
         )
         self._process.start()
         child_end.close()
@@ -314,11 +324,13 @@ class ProcessRunner:
             raise UnavailableError(f"the physics process did not answer {method} in {ANSWER_TIMEOUT_S:g} s") from None
 
     # --- WorkcellRunner -----------------------------------------------------------------------
-    def run(self, text: str, *, scripted: bool, listener: Listener, on_picture: Picture) -> dict[str, Any]:
+    def run(
+        self, text: str, *, scripted: bool, listener: Listener, on_picture: Picture, conversation: bool = False
+    ) -> dict[str, Any]:
         events: queue.Queue[tuple[Any, ...]] = queue.Queue()
         self._command = events
         try:
-            done = self._ask("run", text, scripted)
+            done = self._ask("run", text, scripted, conversation)
             # the reader thread queues the command's events and then resolves its answer (or, the process lost,
             # its error), in the pipe's order: "done" comes after the last event
             done.add_done_callback(lambda _: events.put(("done",)))
@@ -364,8 +376,8 @@ class ProcessRunner:
             self._conn.close()
 
 
-def open_process_runner(scenario: str, seed: int) -> ProcessRunner:
-    return ProcessRunner(scenario, seed)
+def open_process_runner(scenario: str, seed: int, skills_dir: Path | None = None) -> ProcessRunner:
+    return ProcessRunner(scenario, seed, skills_dir=skills_dir)
 
 
 def warm_up() -> None:

@@ -19,15 +19,19 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from app.errors import SketchbotInputError
+from app.store.skills import SkillStore
 from app.workcell.camera import png_bytes
 from app.workcell.record import EventRecord, RunRecord
 from app.workcell.scenarios import ScheduledDisturbance, Task, task
 from app.workcell.session import Session, replay_on_supervisor, vision
+from app.workcell.skills import SkillRecord
+from app.workcell.teaching import InteractionManager, SessionWorkcell
 from app.workcell.world import OBSTACLE_Z, TABLE_ID, WORKSPACE_X, WORKSPACE_Y, Disturbance, DisturbanceRecord
 
 Listener = Callable[[str, dict[str, Any]], None]
@@ -143,18 +147,31 @@ class ObservedSession(Session):
 class SessionRunner:
     """:class:`app.api.workcell_service.WorkcellRunner` over an :class:`ObservedSession`."""
 
-    def __init__(self, scenario: str, seed: int) -> None:
+    def __init__(self, scenario: str, seed: int, skills_dir: Path | None = None) -> None:
+        """``skills_dir``: the data directory whose knowledge base (:class:`~app.store.SkillStore`) the session's
+        conversation learns into and uses; None: the conversation is not offered."""
         self.task = task(scenario, seed)  # SketchbotInputError (422) for an unknown name
         self.scenario = scenario
         self.seed = seed
         self.session = ObservedSession(self.task, seed=seed)
+        self.skills_dir = skills_dir
+        self._cell: SessionWorkcell | None = None
+        self._manager: InteractionManager | None = None
+        self._skills: SkillStore | None = None
 
-    def run(self, text: str, *, scripted: bool, listener: Listener, on_picture: Picture) -> dict[str, Any]:
+    def run(
+        self, text: str, *, scripted: bool, listener: Listener, on_picture: Picture, conversation: bool = False
+    ) -> dict[str, Any]:
+        """A command (the chapter 2 pipeline), or with ``conversation`` an utterance to the interaction manager
+        (chapter 3): its record is that of the command or skill the utterance ran (a bare one when it ran none:
+        "yes", "done"), with the manager's ``reply`` (mode, status, text, the skill learned or used)."""
         s = self.session
         s.listener, s.on_picture = listener, on_picture
         s._published_plans = s._published_v = 0
         s._published_events = len(s.world.disturbances)
         try:
+            if conversation:
+                return self._converse(text, scripted)
             record = s.run(text, None if scripted else ())
             while s.handed_over:  # handed over as the command ended, after its last event: done now
                 d = s.handed_over.popleft()
@@ -167,6 +184,34 @@ class SessionRunner:
         finally:
             s.listener = s.on_picture = None
         return record.model_dump()
+
+    def _converse(self, text: str, scripted: bool) -> dict[str, Any]:
+        if self.skills_dir is None:
+            raise SketchbotInputError("this session has no knowledge base to talk to: give commands instead")
+        if self._manager is None:
+            self._skills = SkillStore(self.skills_dir)
+            self._cell = SessionWorkcell(self.session)
+            self._manager = InteractionManager(self._cell, self._skills)
+        cell = self._cell
+        assert cell is not None
+        cell.disturbances = None if scripted else ()
+        ran = len(cell.records)
+        reply = self._manager.say(text)  # SketchbotInputError (empty): refused, as a command would be
+        if len(cell.records) > ran:
+            record = cell.records[-1].model_dump()
+        else:
+            status = {"question": "question", "refused": "refused", "failed": "failed"}.get(reply.status, "succeeded")
+            record = RunRecord(
+                scenario=self.scenario, command=text, seed=self.seed, status=status,  # type: ignore[arg-type]
+                message=reply.text, sim_start=self.session.world.time,
+            ).model_dump()  # fmt: skip
+        record["reply"] = {
+            "mode": reply.mode,
+            "status": reply.status,
+            "text": reply.text,
+            "skill": SkillRecord.of(reply.skill).model_dump() if reply.skill is not None else None,
+        }
+        return record
 
     def inject(self, kind: str, args: tuple[Any, ...]) -> None:
         """Thread-safe (no engine call): checked now, done by the worker at the running command's next event."""
@@ -239,3 +284,5 @@ class SessionRunner:
 
     def close(self) -> None:
         self.session.close()
+        if self._skills is not None:
+            self._skills.close()

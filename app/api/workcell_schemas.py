@@ -8,6 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from app.api.schemas import Problem, _no_control_characters
 from app.workcell.record import PlanRecord, QuestionOut, RunRecord, VRecord
+from app.workcell.skills import SkillRecord
 
 #: What a disturbance button or request may ask for (app.workcell.world.DISTURBANCES).
 DisturbanceKind = Literal["swap", "move", "push_obstacle", "remove_obstacle", "knock_off", "open_gripper"]
@@ -122,6 +123,60 @@ class CommandOut(BaseModel):
     request: int
     record: RunRecord
     links: dict[str, str]
+
+
+class ReplyOut(BaseModel):
+    """What the interaction manager (chapter 3, Table 3.2) answered an utterance."""
+
+    mode: Literal["action execution", "teaching and learning", "query"] = Field(
+        description="The mode the conversation is in after the utterance"
+    )
+    status: Literal["done", "failed", "question", "learned", "refused", "cancelled"]
+    text: str = Field(description="The robot's answer, e.g. \"I don't know how to sort ... Show me step by step?\"")
+    skill: SkillRecord | None = Field(description="The skill learned, or the taught skill the utterance ran")
+
+
+class SayOut(BaseModel):
+    """An utterance's outcome: the reply, and the run record of the command or skill it ran (a bare record, with
+    no events, when it ran none: "yes", "done")."""
+
+    session: str
+    request: int
+    reply: ReplyOut
+    record: RunRecord
+    links: dict[str, str]
+
+
+class SkillOut(BaseModel):
+    """One skill of the knowledge base: its record, and the key a command finds it by."""
+
+    key: str = Field(description="What a command asks for: its action frame without the objects ('sort by color')")
+    name: str
+    source: Literal["primitive", "taught", "imported"]
+    describe: str = Field(description="precondition → postcondition, as the dissertation writes a skill")
+    record: SkillRecord
+    created_at: str | None = None
+    updated_at: str | None = None
+    version: int | None = Field(None, description="Bumped by every change (taught skills only)")
+    links: dict[str, str] = Field(default_factory=dict)
+
+
+class SkillList(BaseModel):
+    primitives: list[SkillOut] = Field(description="Pre-programmed: what the robot can do untaught")
+    taught: list[SkillOut] = Field(description="Taught in lessons or imported, by key")
+
+
+class SkillRename(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field(min_length=1, max_length=200, description="The new name, as a command would say it")
+
+    @field_validator("name")
+    @classmethod
+    def _name(cls, name: str) -> str:
+        if not name.strip():
+            raise ValueError("a skill needs a name")
+        return _no_control_characters(name, "name")
 
 
 class DisturbanceDone(BaseModel):

@@ -38,6 +38,7 @@ from collections import deque
 from collections.abc import AsyncIterator, Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Protocol
 
 from app.errors import BusyError, ConflictError, NotFoundError, SketchbotError, SketchbotInputError
@@ -67,10 +68,12 @@ class WorkcellRunner(Protocol):
         scripted: bool,
         listener: Callable[[str, dict[str, Any]], None],
         on_picture: Callable[[str, bytes], None],
+        conversation: bool = False,
     ) -> dict[str, Any]:
         """Run one command to its end; the run record as JSON. ``listener(kind, payload)`` hears each
         ``des`` / ``plan`` / ``v`` / ``disturbance`` as it happens, ``on_picture(moment, png)`` gets the pictures
-        of its key moments (start, exceptions, after each operation, end); both on the worker thread."""
+        of its key moments (start, exceptions, after each operation, end); both on the worker thread.
+        ``conversation``: the text goes to the interaction manager (chapter 3); the record has its ``reply``."""
         ...
 
     def inject(self, kind: str, args: tuple[Any, ...]) -> None:
@@ -251,8 +254,11 @@ class WorkcellService:
         self._end_stream(live, reason)
 
     # --- commands ---------------------------------------------------------------------------
-    async def submit(self, session_id: str, text: str, *, scripted: bool) -> tuple[LiveSession, int, asyncio.Future]:
-        """Start a command (409 if one runs); its request number and a future of its run record."""
+    async def submit(
+        self, session_id: str, text: str, *, scripted: bool, conversation: bool = False
+    ) -> tuple[LiveSession, int, asyncio.Future]:
+        """Start a command (409 if one runs); its request number and a future of its run record. ``conversation``:
+        the text is said to the session's interaction manager (chapter 3), the record carries its ``reply``."""
         live = self.get(session_id)
         if live.running is not None:
             raise ConflictError(
@@ -262,9 +268,8 @@ class WorkcellService:
             )
         live.running = text  # claimed before the first await: a second command now gets 409
         try:
-            n = await asyncio.to_thread(
-                self.store.add_request, session_id, "command", {"text": text, "scripted": scripted}
-            )
+            body = {"text": text, "scripted": scripted, **({"conversation": True} if conversation else {})}
+            n = await asyncio.to_thread(self.store.add_request, session_id, "command", body)
         except BaseException:
             live.running = None
             raise
@@ -272,13 +277,13 @@ class WorkcellService:
         live.requests = n
         loop = asyncio.get_running_loop()
         self._publish(live, "command_started", {"request": n, "text": text, "scripted": scripted})
-        future = loop.run_in_executor(live.executor, self._run_command, live, n, text, scripted, loop)
+        future = loop.run_in_executor(live.executor, self._run_command, live, n, text, scripted, conversation, loop)
         task = loop.create_task(self._finish_command(live, n, text, future))
         task.add_done_callback(_retrieve)  # with wait=false nobody awaits it: its error is in the record
         return live, n, task
 
     def _run_command(
-        self, live: LiveSession, n: int, text: str, scripted: bool, loop: asyncio.AbstractEventLoop
+        self, live: LiveSession, n: int, text: str, scripted: bool, conversation: bool, loop: asyncio.AbstractEventLoop
     ) -> dict[str, Any]:
         """On the worker thread: the command, with every event published as it happens."""
 
@@ -295,7 +300,9 @@ class WorkcellService:
             except SketchbotError as exc:
                 log.error("could not keep a snapshot of workcell session %s: %s", live.id, exc.detail)
 
-        record = live.runner.run(text, scripted=scripted, listener=listener, on_picture=on_picture)
+        record = live.runner.run(
+            text, scripted=scripted, listener=listener, on_picture=on_picture, conversation=conversation
+        )
         live.state = live.runner.state()
         return record
 
@@ -352,6 +359,7 @@ class WorkcellService:
                 "replans": record.get("replans", 0),
                 "exceptions": record.get("exceptions", 0),
                 "record": f"/api/workcell/runs/{live.id}",
+                **({"reply": record["reply"]} if "reply" in record else {}),
             },
         )
         if error is not None:
@@ -508,11 +516,11 @@ class WorkcellService:
         live.subscribers.clear()
 
 
-def open_session_runner(scenario: str, seed: int) -> WorkcellRunner:
+def open_session_runner(scenario: str, seed: int, skills_dir: Path | None = None) -> WorkcellRunner:
     """The real runner; imported here so that the app starts without loading the physics engine."""
     from app.api.workcell_runner import SessionRunner
 
-    return SessionRunner(scenario, seed)
+    return SessionRunner(scenario, seed, skills_dir)
 
 
 def scenario_list() -> list[dict[str, Any]]:

@@ -45,7 +45,14 @@ def trace_lines(rec) -> list[str]:  # type: ignore[no-untyped-def] # noqa: ANN00
             line = f"{m.time:8.3f}s   replan: V({m.k}) = {m.v:g}, Delta V = {m.delta_v:+g}"
             rows.append((m.time, before.get(m.plan, 0) + m.k - 1, 3.5, line))
     for o in rec.operations:
-        rows.append((o.start_time, o.index, 1, f"{o.start_time:8.3f}s OPERATION {o.index}: {o.operation.text}"))
+        rows.append(
+            (
+                o.start_time,
+                o.index,
+                1,
+                f"{o.start_time:8.3f}s OPERATION {o.index}: {o.operation.text if o.operation else o.steps[0].call}",
+            )
+        )
         status = "done" if o.success else f"failed: {o.reason}"
         v = "" if o.v is None else f", V = {o.v:g}"
         rows.append((o.end_time, o.index, 3, f"{o.end_time:8.3f}s   -> {status}{v}"))
@@ -203,13 +210,15 @@ def skills(
     replace: Annotated[bool, typer.Option("--replace", help="with --import: replace skills of the same name")] = False,
     delete: Annotated[str | None, typer.Option("--delete", help="forget the skill of this name")] = None,
 ) -> None:
-    """The knowledge base's taught skills: list them (precondition → postcondition), export, import, delete."""
+    """The knowledge base: the primitive skills and the taught ones (precondition → postcondition); export, import
+    and delete taught ones."""
     import json
 
     from pydantic import ValidationError
 
     from app.settings import Settings
     from app.store import SkillStore
+    from app.workcell.primitives import PRIMITIVE_SKILLS
     from app.workcell.skills import SkillRecord
     from app.workcell.teaching import command_key
 
@@ -232,8 +241,11 @@ def skills(
         if export is not None:
             export.write_text(json.dumps([row.record for row in rows], indent=2, ensure_ascii=False), encoding="utf-8")
             typer.echo(f"wrote {len(rows)} skill(s) to {export}")
+        for primitive in PRIMITIVE_SKILLS:
+            typer.echo(f"{primitive.name}: {primitive.describe()}  [primitive]")
         for row in rows:
             skill = SkillRecord.model_validate(row.record).skill()
-            typer.echo(f"{row.name}: {skill.describe()}  [{skill.source}, {len(skill.steps)} step(s)]")
+            asked = f" (asked for as {row.name!r})" if row.name != skill.name.lower() else ""
+            typer.echo(f"{skill.name}{asked}: {skill.describe()}  [{skill.source}, {len(skill.steps)} step(s)]")
     finally:
         store.close()

@@ -86,6 +86,38 @@ class SkillStore(SQLiteStore):
 
         return self._write(write)
 
+    def put_many(self, records: list[tuple[str, dict[str, Any]]], *, replace: bool = False) -> list[SkillRow]:
+        """Store every ``(name, record)`` in one transaction: all, or (a name that exists and no ``replace``, two
+        of one name) none, with :class:`ConflictError`."""
+        keys = [skill_key(n) for n, _ in records]
+        twice = sorted({k for k in keys if keys.count(k) > 1})
+        if twice:
+            raise ConflictError(f"two skills are named {twice[0]!r} in one import")
+        now = _now()
+
+        def write(db: sqlite3.Connection) -> list[SkillRow]:
+            out = []
+            for key, (_, record) in zip(keys, records, strict=True):
+                row = db.execute("SELECT created_at, version FROM skills WHERE name = ?", (key,)).fetchone()
+                body = json.dumps(record, sort_keys=True)
+                if row is None:
+                    db.execute(
+                        "INSERT INTO skills (name, created_at, updated_at, record, version) VALUES (?, ?, ?, ?, 1)",
+                        (key, now, now, body),
+                    )
+                    out.append(SkillRow(key, now, now, record, 1))
+                elif not replace:
+                    raise ConflictError(f"a skill named {key!r} exists already; import with replace", name=key)
+                else:
+                    db.execute(
+                        "UPDATE skills SET updated_at = ?, record = ?, version = version + 1 WHERE name = ?",
+                        (now, body, key),
+                    )
+                    out.append(SkillRow(key, row[0], now, record, row[1] + 1))
+            return out
+
+        return self._write(write)
+
     def get(self, name: str) -> SkillRow:
         key = skill_key(name)
         rows = self._read("SELECT name, created_at, updated_at, record, version FROM skills WHERE name = ?", (key,))
@@ -107,9 +139,11 @@ class SkillStore(SQLiteStore):
 
         self._write(remove)
 
-    def rename(self, name: str, new_name: str) -> SkillRow:
-        """Move a skill to a free name (its record's ``name`` follows); ConflictError if the new name is taken."""
-        key, new_key = skill_key(name), skill_key(new_name)
+    def rename(self, name: str, new_name: str, *, new_key: str | None = None) -> SkillRow:
+        """Move a skill to a free name (its record's ``name`` follows); ConflictError if the new name is taken.
+        ``new_key``: the name it is stored under from now on, when that is not ``new_name`` itself (a command's
+        key: "sort by color" for "Sort the bottles by colour")."""
+        key, new_key = skill_key(name), skill_key(new_key if new_key is not None else new_name)
         now = _now()
 
         def move(db: sqlite3.Connection) -> SkillRow:

@@ -923,4 +923,156 @@ class Controller:
             return self._outcome("home", start, False, it.detail, [f"[{it.kind}] {it.detail}"])
         return self._outcome("home", start, True, "", [])
 
+    # ================================================================== primitive skills (chapter 3)
+    # The knowledge base's pre-programmed skills (Fig. 3.3, left): one motion or one gripper stroke each, under
+    # the supervisor like every operation, for a person who teaches step by step. Unlike pick and place_on they
+    # do not retry after an exception: the arm stops and backs off, and the person says what to do next.
+    def _primitive(self, op: str, body: Callable[[], str | None]) -> Outcome:
+        start = self._begin()
+        stuck = self._ready()
+        if stuck is not None:
+            return self._outcome(op, start, False, stuck, [])
+        try:
+            why = body()
+        except _Interrupted as it:
+            self._recover(it, None)
+            return self._outcome(op, start, False, f"[{it.kind}] {it.detail}", [f"[{it.kind}] {it.detail}"])
+        return self._outcome(op, start, why is None, why or "", [])
+
+    def _touching(self) -> set[str]:
+        """What the robot touches now: leaving it (the fingers around an object, a held object on its support)
+        is no exception."""
+        return {other for _, other in self.world.robot_links_touching()}
+
+    def _rise(self) -> None:
+        """Up to transit height where the TCP is, when below it (before any sideways motion)."""
+        tcp = np.asarray(self.arm.tcp()[0], dtype=float)
+        z = self._transit_z()
+        if tcp[2] < z - REACH_TOL:
+            near = self._touching()
+            self._move([tcp[0], tcp[1], z], self.arm.tcp_yaw(), allowed=near, finger_allowed=near, label="up")
+
+    def move_to(self, object_id: str) -> Outcome:
+        """``move to <object>``: with the gripper empty, the grasp pose at it, fingers open around it
+        (At(x,gripper)); holding something, above it at transit height (where the held object would go down)."""
+        self.world.body_of(object_id)
+        if object_id == TABLE_ID:
+            raise SketchbotInputError("move to where on the table? Name an object, or a point such as (0.45, 0.10)")
+        if object_id == self.holding:
+            raise SketchbotInputError(f"the gripper holds {object_id}: it is there already")
+
+        def body() -> str | None:
+            self._rise()
+            if self.holding is not None:
+                tcp = np.asarray(self.arm.tcp()[0], dtype=float)
+                hang = self.world.position(self.holding)[:2] - tcp[:2]
+                xy = self.world.position(object_id)[:2] - hang
+                self._move([xy[0], xy[1], self._transit_z()], self.arm.tcp_yaw(), label=f"above {object_id}")
+                return None
+            if self.gripper_state != "open":
+                self._gripper("open", to="open")
+            self._wait_still([object_id])
+            watch = {object_id: self.world.position(object_id)}
+            yaw = self._pick_yaw(object_id)
+            grasp = self._grasp_point(object_id, yaw)
+            support = self._support_of(object_id)
+            self._move([grasp[0], grasp[1], self._transit_z()], yaw, watch=watch, label=f"above {object_id}")
+            self._move(grasp, yaw, watch=watch, allowed={object_id}, finger_allowed=support, label=f"at {object_id}")
+            return None
+
+        return self._primitive(f"move_to({object_id})", body)
+
+    def move_to_point(self, x: float, y: float) -> Outcome:
+        """``move to (x, y)``: above that point of the table at transit height, with whatever the gripper holds."""
+
+        def body() -> str | None:
+            self._rise()
+            self._move([x, y, self._transit_z()], self.arm.tcp_yaw(), label=f"above ({x:.3f}, {y:.3f})")
+            return None
+
+        return self._primitive(f"move_to({x:.3f},{y:.3f})", body)
+
+    def retract(self) -> Outcome:
+        """``retract`` / ``go home``: up, then back to the start pose, with whatever the gripper holds."""
+
+        def body() -> str | None:
+            self._rise()
+            self._move(self._home, self.arm.tcp_yaw(), label="home")
+            return None
+
+        return self._primitive("retract", body)
+
+    def close_gripper(self) -> Outcome:
+        """``close the gripper``: until an object between the fingers is grasped (In(x,gripper)), or until they
+        meet when there is none."""
+
+        def body() -> str | None:
+            between = sorted(f.args[0] for f in facts(observe(self.world)) if f.predicate == "At")
+            support = set().union(*(self._support_of(o) for o in between)) if between else set()
+            self._gripper("close", to="grasped", allowed=set(between), finger_allowed=support)
+            if self.gripper_state == "grasped" or not between:
+                return None
+            return f"the fingers closed without grasping {between[0]} ({self.gripper_state})"
+
+        return self._primitive("close", body)
+
+    def open_gripper(self) -> Outcome:
+        """``open the gripper``: let go of what it holds (it falls onto what is below it) and wait for it to
+        settle."""
+
+        def body() -> str | None:
+            held = self.holding
+            near = self._touching() | ({held} if held else set())
+            self._gripper("open", to="open", allowed=near, finger_allowed=near)
+            if held is not None:
+                for _ in range(round(SETTLE_AFTER_RELEASE / self.world.engine.time_step)):
+                    self._advance()
+            return None
+
+        return self._primitive("open", body)
+
+    def lift(self) -> Outcome:
+        """``lift``: straight up to transit height, with the held object (InAir(x)) or empty."""
+
+        def body() -> str | None:
+            tcp = np.asarray(self.arm.tcp()[0], dtype=float)
+            z = max(self._transit_z(), tcp[2] + TRANSIT_CLEARANCE / 2)
+            near = self._touching()
+            self._move([tcp[0], tcp[1], z], self.arm.tcp_yaw(), allowed=near, finger_allowed=near, label="lift")
+            return None
+
+        return self._primitive("lift", body)
+
+    def lower(self) -> Outcome:
+        """``lower``: straight down until the held object rests :data:`PLACE_DROP` above what is below it (the
+        table, a block, a tray's floor), or with the gripper empty to the grasp height of what is below it."""
+
+        def body() -> str | None:
+            tcp = np.asarray(self.arm.tcp()[0], dtype=float)
+            if self.holding is not None:
+                held = self.holding
+                hang = float(tcp[2] - self.world.bottom_z(held))
+                x, y = self.world.position(held)[:2]
+                below = self.world.support_top(float(x), float(y), exclude=(held,))
+                z = below + hang + PLACE_DROP
+                under = self._below(float(x), float(y), (held,))
+                self._move([tcp[0], tcp[1], z], self.arm.tcp_yaw(), allowed=under, finger_allowed=under, label="lower")
+                return None
+            below = self.world.support_top(float(tcp[0]), float(tcp[1]))
+            under = self._below(float(tcp[0]), float(tcp[1]))
+            z = max(below - GRASP_DEPTH, MIN_TCP_Z) if below > 0.0 else MIN_TCP_Z + 0.01
+            self._move([tcp[0], tcp[1], z], self.arm.tcp_yaw(), allowed=under, finger_allowed=under, label="lower")
+            return None
+
+        return self._primitive("lower", body)
+
+    def _below(self, x: float, y: float, exclude: Iterable[str] = ()) -> set[str]:
+        """The objects whose footprint holds the point (x, y): what a thing lowered there comes down on or into."""
+        out = set()
+        for oid in self.world.objects:
+            lo, hi = self.world.aabb(oid)
+            if oid not in exclude and lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1]:
+                out.add(oid)
+        return out
+
 

@@ -143,7 +143,8 @@ def drm_temp(objects: Sequence[str], facts: Iterable[Fact]) -> np.ndarray:
 
 
 def _support_facts(facts: Iterable[Fact], obj: str) -> list[Fact]:
-    return [f for f in facts if f.predicate in ("On", "In") and f.args[0] == obj]
+    """What ``obj`` stands on or in (the gripper holding it is no support to unstack it from)."""
+    return [f for f in facts if f.predicate in ("On", "In") and f.args[0] == obj and f.args[1] != GRIPPER]
 
 
 def _on_top(facts: Iterable[Fact], obj: str) -> list[str]:
@@ -206,9 +207,15 @@ def _targets(goal: Sequence[Fact], obj: str) -> tuple[Fact, ...]:
     return tuple(f for f in goal if f.args and f.args[0] == obj)
 
 
+def _held_up(fact: Fact) -> bool:
+    """A goal state only a pick makes: ``In(x,gripper)``, ``At(x,gripper)``, or ``InAir(x)`` (nothing but the
+    gripper holds a workpiece up; a taught "pick up" ends in it)."""
+    return fact.args[1:] == (GRIPPER,) or fact.predicate == "InAir"
+
+
 def _operation(goal: Sequence[Fact], obj: str, phase: int = 2) -> Operation:
     state = _targets(goal, obj)
-    name = "pick" if any(f.args[1:] == (GRIPPER,) for f in state) else "place"
+    name = "pick" if any(_held_up(f) for f in state) else "place"
     return Operation(name, obj, state, phase)
 
 
@@ -234,7 +241,7 @@ def plan_task(goal: Sequence[Fact], vision: VisionGraph) -> TaskPlan:
     unstack: set[str] = set()
     for m in movers:
         unstack |= _above(facts, m)
-        picked = any(f.args[1] == GRIPPER for f in _targets(goal, m))  # a pick takes it from where it is
+        picked = any(_held_up(f) for f in _targets(goal, m))  # a pick takes it from where it is
         if not picked and any(f.args[1] not in fixed for f in _support_facts(facts, m)):
             unstack.add(m)
     supports = {f.args[1] for f in goal if f.predicate in ("On", "In") and f.args[1] not in fixed}
@@ -244,9 +251,10 @@ def plan_task(goal: Sequence[Fact], vision: VisionGraph) -> TaskPlan:
                 unstack |= {z} | _above(facts, z)
     for u in list(unstack):
         unstack |= _above(facts, u)
-    # an object in the gripper that the goal does not want held is put down first
+    # an object in the gripper that the goal does not want held is put down first, unless the goal moves it
+    # anyway (it goes straight to its place: "pick it up", then "put it in the red tray")
     wanted = {f.args[0] for f in goal if f.predicate == "In" and f.args[1] == GRIPPER}
-    held = {f.args[0] for f in facts if f.predicate == "In" and f.args[1] == GRIPPER} - wanted
+    held = {f.args[0] for f in facts if f.predicate == "In" and f.args[1] == GRIPPER} - wanted - set(movers)
     if movers or unstack:
         unstack |= held
     heights = {u: _height(facts, u) for u in unstack}
@@ -269,6 +277,8 @@ def plan_task(goal: Sequence[Fact], vision: VisionGraph) -> TaskPlan:
         if not targets or _holds(states[-1], targets):
             continue
         for s in targets:
+            if len(s.args) < 2:
+                continue
             carrier = s.args[1]
             if carrier in objects and _targets(goal, carrier) and not _holds(states[-1], _targets(goal, carrier)):
                 raise AssertionError(f"f(DRM_error) ordered {obj} before its support {carrier}")  # see docstring

@@ -105,7 +105,7 @@ class OperationRecord(BaseModel):
 
     index: int
     plan: int
-    operation: OperationPlanned
+    operation: OperationPlanned | None = Field(description="None for a primitive skill (no planner operation)")
     start_time: float
     end_time: float
     steps: list[StepRecord]
@@ -156,7 +156,7 @@ class RunRecord(BaseModel):
     status: RunStatus
     message: str = Field("", description="the clear answer: why it failed, was refused, or what was done")
     question: QuestionOut | None = None
-    command_kind: Literal["action", "description", "skill"] | None = None
+    command_kind: Literal["action", "description", "skill", "primitive"] | None = None
     goal: list[str] = Field(default_factory=list, description="grounded goal states (empty before grounding)")
     goal_holds: dict[str, bool] = Field(default_factory=dict, description="each goal state, perceived at the end")
     plans: list[PlanRecord] = Field(default_factory=list)

@@ -57,6 +57,7 @@ from app.workcell.grounding import Grounding, Question, canonical, ground_comman
 from app.workcell.model import Attributes, Fact, ObjectNode, VisionGraph
 from app.workcell.perception import vision_graph
 from app.workcell.planner import Operation, PlanningError, TaskMonitor, TaskPlan, plan_task
+from app.workcell.primitives import PrimitiveCommand, read_primitive
 from app.workcell.record import (
     DisturbanceOut,
     EventRecord,
@@ -99,6 +100,7 @@ SLOT_MARGIN = 0.004
 
 
 _OCCUPIED = re.compile(r"is occupied by (\S+) where")
+_IT = re.compile(r"\bit\b", re.IGNORECASE)
 
 #: Exceptions that change the configuration (an object moved, one left the hand): the task level replans from
 #: perception at once (what the object now stands on or carries decides the next operation), instead of the
@@ -306,6 +308,7 @@ class Session:
         self._lock = threading.Lock()
         self._run: _Run | None = None
         self._disturbances_seen = 0
+        self.last_object: str | None = None  # what the last command acted on: what "it" names in the next one
 
     def close(self) -> None:
         self.world.close()
@@ -439,8 +442,12 @@ class Session:
                     "the command is empty: say what to do, e.g. 'pick up the red block'",
                 )
                 return rec
+            primitive = read_primitive(text)
+            if primitive is not None:
+                self._primitive(primitive, seen, rec)
+                return rec
             try:
-                cmd = read_command(text)
+                cmd = read_command(self.resolve_it(text))
             except SketchbotInputError as err:
                 rec.status, rec.message = "refused", err.detail
                 return rec
@@ -459,6 +466,79 @@ class Session:
         finally:
             self._finish(rec, run, first_disturbance, wall0)
         return rec
+
+    def resolve_it(self, text: str) -> str:
+        """The word "it" in a command given after another ("move to the red bottle", "pick it up", "put it in the red
+        tray") names the object in the gripper, else the one the last command acted on; it is read as that
+        object's description ("the red bottle"), which grounding then finds, or asks about when two fit."""
+        held = self.controller.holding
+        referent = held if held is not None else self.last_object
+        if referent is None or referent not in self.world.objects or not _IT.search(text):
+            return text
+        return _IT.sub(f"the {self.world.objects[referent].attributes.describe()}", text)
+
+    def _primitive(self, primitive: PrimitiveCommand, seen: VisionGraph, rec: RunRecord) -> None:
+        """A pre-programmed skill (:mod:`app.workcell.primitives`) on the controller, under the supervisor: one
+        motion or gripper stroke, no planning and no retry; the record shows its events and the states after it."""
+        rec.command_kind = "primitive"
+        if self.mode == "open_loop":
+            raise SketchbotInputError("the primitive skills run under the supervisor only")
+        c = self.controller
+        call: Callable[[], Outcome]
+        if primitive.kind == "move_to":
+            target = ground_phrase(primitive.target or "", seen)
+            if isinstance(target, Question):
+                _ask(rec, target)
+                return
+            self.last_object = target
+            if c.holding is None:  # holding something, the gripper goes above the object: no Table 2.2 state
+                rec.goal = [f"At({target},gripper)"]
+            call = lambda: c.move_to(target)  # noqa: E731
+        elif primitive.kind == "move_to_point":
+            x, y = primitive.point or (0.0, 0.0)
+            if not (WORKSPACE_X[0] - 0.1 <= x <= WORKSPACE_X[1] + 0.1 and abs(y) <= TABLE_HALF[1]):
+                raise SketchbotInputError(
+                    f"({x:.3f}, {y:.3f}) is off the workspace: x from {WORKSPACE_X[0] - 0.1:.2f} to "
+                    f"{WORKSPACE_X[1] + 0.1:.2f} m, y within ±{TABLE_HALF[1]:.2f} m"
+                )
+            call = lambda: c.move_to_point(x, y)  # noqa: E731
+        else:
+            call = {
+                "retract": c.retract, "open": c.open_gripper, "close": c.close_gripper, "lift": c.lift,
+                "lower": c.lower,
+            }[primitive.kind]  # fmt: skip
+        t0 = self.world.time
+        try:
+            out = call()
+            step = StepRecord(
+                call=out.operation, success=out.success, reason=out.reason, exceptions=list(out.exceptions),
+                events=len(out.events), sim_seconds=out.sim_seconds,
+            )  # fmt: skip
+        except _ConfigurationChanged as changed:  # someone changed the table during the motion
+            step = StepRecord(
+                call=primitive.kind, success=False, reason=f"interrupted: {changed.detail}",
+                exceptions=[changed.detail], events=0, sim_seconds=self.world.time - t0,
+            )  # fmt: skip
+        after = vision(self.world)
+        rec.operations.append(
+            OperationRecord(
+                index=0,
+                plan=0,
+                operation=None,
+                start_time=t0,
+                end_time=self.world.time,
+                steps=[step],
+                success=step.success,
+                reason=step.reason,
+                exceptions=step.exceptions,
+                facts_after=sorted(map(str, after.facts)),
+            )  # fmt: skip
+        )
+        self._snapshot("op0_primitive")
+        if step.success:
+            rec.status, rec.message = "succeeded", f"{primitive.describe()}: done"
+        else:
+            rec.status, rec.message = "failed", f"{primitive.describe()}: {step.reason}"
 
     def _supervised(self, cmd: Command, grounded: Grounding, seen: VisionGraph, rec: RunRecord) -> None:
         """A command's goal, replanned from its references found again by what they look like."""
@@ -578,6 +658,7 @@ class Session:
         run = self._run
         assert run is not None
         run.operation = index
+        self.last_object = op.object
         t0 = w.time
         steps: list[StepRecord] = []
         reason = ""
@@ -705,6 +786,24 @@ def _planned_goal(got: Instantiation) -> tuple[Fact, ...]:
 def _binding_of(got: Instantiation) -> dict[str, str]:
     """A skill's bindings for the run record: ``a1 -> b1, b1 -> x_red, a2 -> ...`` (variable and subtask)."""
     return {f"{var}{i + 1}": obj for i, b in enumerate(got.bindings) for var, obj in b.items()}
+
+
+def ground_phrase(phrase: str, seen: VisionGraph) -> str | Question:
+    """The object a noun phrase names ("the red bottle", "the bottle next to the green tray"), grounded as the
+    theme of a command is: the language stage reads a referring expression best inside the imperative it was
+    trained on, so the phrase is read as the object of "pick up"."""
+    if phrase.split()[-1:] in (["table"], ["desk"]):
+        raise SketchbotInputError("move to where on the table? Name an object, or a point such as (0.45, 0.10)")
+    try:
+        cmd = read_command(f"pick up {phrase}")
+    except SketchbotInputError as err:
+        raise SketchbotInputError(f"which object is {phrase!r}? {err.detail}") from None
+    if len(cmd.frames) != 1:
+        raise SketchbotInputError(f"move to one object at a time, not {phrase!r}")
+    grounded = ground_command(cmd, seen)
+    if isinstance(grounded, Question):
+        return grounded
+    return grounded.binding[cmd.frames[0].theme]
 
 
 def reground(cmd: Command, binding: dict[str, str], seen: VisionGraph) -> dict[str, str] | Question:
@@ -901,6 +1000,7 @@ class OpenLoopExecutor:
 
 __all__ = [
     "MAX_PLANS",
+    "ground_phrase",
     "OpenLoopExecutor",
     "Session",
     "goal_holds",

@@ -257,7 +257,7 @@ def learn_skill(
         pairing=pairing,
         repeated=repeated,
         steps=tuple(steps),
-        uses=tuple(uses),
+        uses=tuple(dict.fromkeys(uses)),  # each skill the lesson used, once
     )
 
 
@@ -322,7 +322,7 @@ def instantiate(skill: Skill, seen: VisionGraph, bound: Mapping[str, str] | None
         done = _holds(facts, skill.postcondition, binding) and bool(skill.postcondition)
         positions = np.array([seen.objects[o].position for o in combo], dtype=float)
         spread = float(np.linalg.norm(np.diff(positions, axis=0), axis=1).sum())
-        if not done and not _holds(facts, skill.precondition, binding):
+        if not done and not _holds(facts, (*skill.precondition, *skill.robot_before), binding):
             # not where the lesson started (a disturbance put the bottle in another tray): still a subtask, the
             # planner gets there from any start (chapter 2), but the last choice after those that fit
             spread += UNPREPARED_PENALTY
@@ -375,7 +375,13 @@ def _choose(
         return []
     order = sorted(candidates, key=lambda c: (not c[1], c[2], sorted(c[0].items())))
     if not repeated:
-        return order[:1]
+        # one subtask: the binding the skill can start from now ("pick up": the bottle the gripper is at), else
+        # one already done (nothing to do), else one to reach from elsewhere; a binding that does not fit the
+        # lesson's start carries UNPREPARED_PENALTY, more than any spread on the table
+        def rank(c: tuple[dict[str, str], bool, float]) -> tuple[int, float, list[tuple[str, str]]]:
+            return (1 if c[1] else 2 if c[2] >= UNPREPARED_PENALTY else 0), c[2], sorted(c[0].items())
+
+        return sorted(candidates, key=rank)[:1]
     if all(len(c[0]) == 2 for c in candidates):
         graph: nx.Graph = nx.Graph()
         scale = max(c[2] for c in candidates) + 1.0

@@ -24,7 +24,10 @@ from dataclasses import dataclass, field
 from typing import Any, Literal, Protocol
 
 from app.errors import ConflictError, NotFoundError, SketchbotInputError
-from app.workcell.model import VisionGraph
+from app.language.nlp import load_nlp
+from app.workcell.commands import LABEL_SHAPES, read_command
+from app.workcell.grounding import Question, ground_command
+from app.workcell.model import COLOURS, SIZES, VisionGraph
 from app.workcell.session import Session, vision
 from app.workcell.skills import Skill, SkillRecord, instantiate, learn_skill
 
@@ -53,8 +56,14 @@ class Workcell(Protocol):
         """Run a command of the chapter 2 pipeline; status "refused" when it cannot be read as a goal."""
         ...
 
-    def achieve(self, skill: Skill) -> Outcome:
-        """Run a taught skill: its goal state set on the controller, instantiated anew as the table changes."""
+    def achieve(self, skill: Skill, bound: dict[str, str]) -> Outcome:
+        """Run a taught skill: its goal state set on the controller, instantiated anew as the table changes;
+        ``bound``: variables the command fixed to objects."""
+        ...
+
+    def named(self, text: str) -> list[str]:
+        """The objects a command's themes name, grounded in the world now ("pick up the green bottle"); empty when
+        it names none, or not each one unambiguously (then the skill's own preferences choose)."""
         ...
 
 
@@ -66,11 +75,35 @@ class SkillRepository(Protocol):
     def get(self, name: str) -> Any: ...  # has .record; NotFoundError when absent
 
 
+#: Head nouns of the phrases that name workcell objects: such a phrase is an argument of a command, not part of
+#: its name ("pick up the red bottle" is "pick up" done to a bottle; "the beer bottles" of a sort name its objects).
+OBJECT_NOUNS = frozenset(
+    {*LABEL_SHAPES, "block", "part", "object", "thing", "item", "one", "workpiece", "container", "cylinder_box"}
+)
+
+
 def command_key(text: str) -> str:
-    """How a command names a skill: lower case, no punctuation, no articles, one spelling of colour."""
-    words = re.findall(r"[a-z0-9']+", text.lower())
+    """How a command names a skill in the knowledge base: its action frame without its arguments (section 3.2:
+    "the knowledge base uses action frames as query items"). The phrases that name objects ("it", "the red
+    bottle", "the beer bottles") are dropped, so "pick it up" and "pick up the green bottle" ask for the skill
+    taught as "pick up", and "sort the bottles by colour" for "sort the beer bottles by color"; what is left is
+    lower case, without punctuation or articles, with one spelling of colour."""
+    said = re.sub(r"^(?:please|now|then|and|ok|okay|next)[, ]+", "", " ".join(text.split()), flags=re.IGNORECASE)
+    # an imperative as a sentence begins: the tagger reads a lower-case "sort the bottles" as a noun phrase
+    doc = load_nlp()(said[:1].upper() + said[1:])
+    drop: set[int] = set()
+    for chunk in doc.noun_chunks:
+        if chunk.root.pos_ == "PRON" or chunk.root.lemma_.lower() in OBJECT_NOUNS or chunk.root.lower_ in OBJECT_NOUNS:
+            drop.update(range(max(chunk.start, 1), chunk.end))  # the first word is the command's verb
+    drop.update(t.i for t in doc if t.lower_ in _PRONOUN_ARGUMENTS)
+    words = [t.lower_ for t in doc if t.i not in drop and not t.is_punct]
     spelling = {"colour": "color", "colours": "colors", "grey": "gray"}
-    return " ".join(spelling.get(w, w) for w in words if w not in {"the", "a", "an", "please"})
+    key = " ".join(spelling.get(w, w) for w in words if w not in {"the", "a", "an", "please"})
+    return key or " ".join(spelling.get(w, w) for w in re.findall(r"[a-z0-9']+", text.lower()))
+
+
+#: Words that are an object's argument wherever the parse puts them ("the blue one" is not always a noun chunk).
+_PRONOUN_ARGUMENTS = frozenset({"it", "them", "this", "that", "these", "those", "one", "ones", *COLOURS, *SIZES})
 
 
 @dataclass
@@ -135,11 +168,13 @@ class InteractionManager:
     def _execute(self, utterance: str, *, lesson: _Lesson | None = None) -> Reply:
         skill = self._taught(utterance)
         if skill is not None:
+            seen = self.workcell.perceive()
+            bound = {} if skill.repeated else _bind_named(skill, self.workcell.named(utterance), seen)
             try:
-                goal = instantiate(skill, self.workcell.perceive())
+                goal = instantiate(skill, seen, bound)
             except SketchbotInputError as err:
                 return Reply(self.mode, "failed", err.detail, skill=skill)
-            outcome = self.workcell.achieve(skill)
+            outcome = self.workcell.achieve(skill, bound)
             if lesson is not None:
                 lesson.uses.append(skill.name)
             status: Status = "done" if outcome.status == "succeeded" else "failed"
@@ -217,22 +252,47 @@ class InteractionManager:
         return SkillRecord.model_validate(row.record).skill()
 
 
+def _bind_named(skill: Skill, named: list[str], seen: VisionGraph) -> dict[str, str]:
+    """Each object the command named to the first free variable of its kind ("pick up the green bottle": the
+    bottle variable); one of no kind the skill has to a free variable all the same, so that instantiating says
+    why it cannot be done with it."""
+    bound: dict[str, str] = {}
+    for oid in named:
+        free = [v for v in skill.variables if v.name not in bound]
+        shape = seen.objects[oid].attributes.shape if oid in seen.objects else None
+        fits = [v for v in free if v.shape in (None, shape)] or free
+        if fits:
+            bound[fits[0].name] = oid
+    return bound
+
+
 class SessionWorkcell:
     """:class:`Workcell` on a physics :class:`~app.workcell.session.Session` (the server's and the CLI's)."""
 
     def __init__(self, session: Session) -> None:
         self.session = session
         self.records: list[Any] = []  # the run record of every command and skill, in order
+        self.disturbances: tuple[Any, ...] | None = ()  # a command's: None, the task's own (the experiment's)
 
     def perceive(self) -> VisionGraph:
         return vision(self.session.world)
 
     def command(self, text: str) -> Outcome:
-        rec = self.session.run(text, ())
+        rec = self.session.run(text, self.disturbances)
         self.records.append(rec)
         return rec
 
-    def achieve(self, skill: Skill) -> Outcome:
-        rec = self.session.achieve(skill)
+    def achieve(self, skill: Skill, bound: dict[str, str]) -> Outcome:
+        rec = self.session.achieve(skill, bound)
         self.records.append(rec)
         return rec
+
+    def named(self, text: str) -> list[str]:
+        try:
+            cmd = read_command(self.session.resolve_it(text))
+        except SketchbotInputError:
+            return []
+        grounded = ground_command(cmd, self.perceive())
+        if isinstance(grounded, Question):
+            return []
+        return list(dict.fromkeys(grounded.binding[f.theme] for f in cmd.frames))

@@ -86,7 +86,11 @@ def test_teach_a_scripted_lesson_then_list_export_import_and_delete_skills(tmp_p
 
     listed = runner.invoke(cli, ["workcell", "skills", "--export", str(tmp_path / "kb.json")], env=env)
     assert listed.exit_code == 0, listed.output
-    assert "sort beer bottles by color: ∧ᵢ (Adjacent(a,b) ∧ On(a,table)) ∧ Idle → ∧ᵢ (In(a,b)) ∧ Idle" in listed.output
+    assert (
+        "sort the beer bottles by colour (asked for as 'sort by color'): "
+        "∧ᵢ (Adjacent(a,b) ∧ On(a,table)) ∧ Idle → ∧ᵢ (In(a,b)) ∧ Idle  [taught, 2 step(s)]"
+    ) in listed.output
+    assert "close the gripper: At(a,gripper) → In(a,gripper)  [primitive]" in listed.output
     exported = json.loads((tmp_path / "kb.json").read_text())
     assert [r["steps"] for r in exported] == [list(SORT_LESSON)]
 
@@ -96,7 +100,7 @@ def test_teach_a_scripted_lesson_then_list_export_import_and_delete_skills(tmp_p
     again = runner.invoke(cli, ["workcell", "skills", "--import", str(tmp_path / "kb.json")], env=other)
     assert again.exit_code != 0 and "exists already" in again.output  # replace only with --replace
     gone = runner.invoke(cli, ["workcell", "skills", "--delete", SORT_COMMAND], env=other)
-    assert gone.exit_code == 0 and "sort beer bottles" not in gone.output.split("\n", 1)[1]
+    assert gone.exit_code == 0 and "sort the beer bottles" not in gone.output.split("\n", 1)[1]
 
 
 def test_teach_and_skills_refuse_bad_files(tmp_path: Path) -> None:

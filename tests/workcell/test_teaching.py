@@ -52,11 +52,14 @@ class TableOfStates:
             return Said("succeeded", f"put {what} in {where}")
         return Said("refused", f"no object to act on in {text!r}")
 
-    def achieve(self, skill):
-        goal = instantiate(skill, self.perceive()).goal
+    def achieve(self, skill, bound):
+        goal = instantiate(skill, self.perceive(), bound).goal
         self.goals.append((skill.name, goal))
         self.relations += [str(f) for f in goal if f.predicate == "In"]
         return Said("succeeded", f"{skill.name}: every goal state holds")
+
+    def named(self, text):
+        return []
 
 
 def _id(words):  # "red bottle" -> bottle_red

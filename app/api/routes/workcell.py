@@ -21,8 +21,10 @@ from app.api.workcell_schemas import (
     DisturbanceCreate,
     DisturbanceDone,
     QuestionProblem,
+    ReplyOut,
     RequestOut,
     RunOut,
+    SayOut,
     ScenarioList,
     SessionCreate,
     SessionOut,
@@ -50,6 +52,7 @@ def _links(session_id: str) -> dict[str, str]:
     return {
         "self": base,
         "commands": f"{base}/commands",
+        "say": f"{base}/say",
         "disturbances": f"{base}/disturbances",
         "events": f"{base}/events",
         "camera": f"{base}/camera.png",
@@ -168,6 +171,43 @@ async def command(
     if status == "refused":
         return problem_response(422, "Command refused", record.get("message", "the command cannot be done"), request=n)
     return CommandOut(session=session_id, request=n, record=record, links=links)
+
+
+@router.post(
+    "/sessions/{session_id}/say",
+    status_code=200,
+    response_model=SayOut,
+    operation_id="workcell_say",
+    responses={
+        **_ERRORS,
+        **_BUSY,
+        202: {
+            "model": CommandAccepted,
+            "description": "Accepted (wait=false): the reply is the command_finished event's 'reply'",
+        },
+    },
+)
+async def say(
+    workcell: Workcell,
+    body: CommandCreate,
+    session_id: str = SESSION_ID,
+    wait: bool = Query(True, description="false: answer 202 at once; the reply comes with command_finished"),
+):
+    """Say something to the robot (chapter 3's interaction manager, Table 3.2): a command it knows runs (a taught
+    skill first, else the chapter 2 pipeline, else a primitive skill); one it does not know gets "I don't know how
+    to ... Show me step by step?"; "yes" starts a lesson whose steps run one by one; "done" learns the skill into
+    the knowledge base. Every answer is a reply with the mode, 200 — a question back is part of the conversation,
+    not an error; only bad input (an empty utterance) is a 422 problem."""
+    live, n, finished = await workcell.submit(session_id, body.text, scripted=body.scripted, conversation=True)
+    links = {**_links(session_id), "request": f"/api/workcell/runs/{session_id}", "skills": "/api/workcell/skills"}
+    if not wait:
+        accepted = CommandAccepted(session=session_id, request=n, status="accepted", links=links)
+        return JSONResponse(accepted.model_dump(), status_code=202)
+    record = dict(await asyncio.shield(finished))
+    if record.get("status") == "busy":
+        return problem_response(409, "Busy", record.get("message", "another command is running"), request=n)
+    reply = ReplyOut.model_validate(record.pop("reply"))
+    return SayOut(session=session_id, request=n, reply=reply, record=record, links=links)
 
 
 def _disturbance_args(body: DisturbanceCreate) -> tuple[Any, ...]:
