@@ -1,9 +1,12 @@
 """Benchmark: a taught skill in new setups (issue 14), the state-based skill vs a macro that replays the lesson.
 
-The skill is taught once, as a person would, on the physics world: "Sort the beer bottles by colour" is unknown,
-"yes", the two steps of Fig. 3.5 (put the red bottle in the red tray, the green one in the green tray), "done"
-(app.workcell.teaching). Then, on each seeded new setup (app.workcell.scenarios.random_sort: 1-3 pairs of distinct
-colours at random places, 0-1 distractor, 0-2 disturbances while it runs: swapped bottles, bottles arriving):
+The skill is taught once, as a person would, on the physics world and from the bottom of the hierarchy
+(app.workcell.teaching, section 3.4.2): with the gripper moved to the red bottle, "pick up" is unknown, "yes",
+"close the gripper", "lift", "done"; the bottle is put back ("lower it", "open the gripper", "retract"); then "Sort
+the beer bottles by colour" is unknown, "yes", and the steps of Fig. 3.5 using the taught "pick up" (move to the
+red bottle, pick it up, put it in the red tray; the same for green), "done". Then, on each seeded new setup
+(app.workcell.scenarios.random_sort: 1-6 pairs of distinct colours at random places within the arm's reach, 0-1
+distractor, 0-2 disturbances while it runs: swapped bottles, bottles arriving):
 
 - **state-based**: the learned skill instantiated in the world and run by the supervised controller
   (Session.achieve), instantiated again after every subtask;
@@ -31,12 +34,23 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from app.store import SkillStore  # noqa: E402
-from app.workcell.scenarios import SORT_COMMAND, SORT_LESSON, random_sort, task  # noqa: E402
+from app.workcell.scenarios import SORT_COMMAND, random_sort, task  # noqa: E402
 from app.workcell.session import Session, vision  # noqa: E402
 from app.workcell.skills import Skill  # noqa: E402
 from app.workcell.teaching import InteractionManager, SessionWorkcell  # noqa: E402
 
 TARGET = 0.95
+
+
+#: The conversation that teaches "pick up" from the primitive skills, then the sort with it.
+LESSONS = (
+    "move to the red bottle", "pick up", "yes", "close the gripper", "lift", "done",
+    "lower it", "open the gripper", "retract",
+    SORT_COMMAND, "yes",
+    "move to the red bottle", "pick it up", "put it in the red tray",
+    "move to the green bottle", "pick it up", "put it in the green tray",
+    "done",
+)  # fmt: skip
 
 
 def teach() -> Skill:
@@ -45,7 +59,10 @@ def teach() -> Skill:
         session = Session(task("sort_lesson"), seed=0)
         try:
             manager = InteractionManager(SessionWorkcell(session), store)
-            replies = [manager.say(u) for u in (SORT_COMMAND, "yes", *SORT_LESSON, "done")]
+            replies = [manager.say(u) for u in LESSONS]
+            failed = [(u, r.text) for u, r in zip(LESSONS, replies, strict=True) if r.status in ("failed", "refused")]
+            if failed:
+                raise SystemExit(f"the lesson went wrong: {failed}")
         finally:
             session.close()
             store.close()

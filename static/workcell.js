@@ -168,7 +168,7 @@ async function wcReplied(e) {
   // a reference the camera cannot match, a step that failed: an error; "show me step by step?" is a question
   const wrong = r.status === "failed" || r.status === "refused" || (r.status === "question" && e.status === "question");
   showError($("wc-error"), wrong ? { detail: r.text } : null);
-  wcLog("", r.status, r.text, r.status === "done" || r.status === "learned" ? "ok" : "exception");
+  wcLog("", r.status, r.text, r.status === "done" || r.status === "learned" ? "ok" : wrong ? "exception" : "");
   $("wc-live").dataset.finished = String(e.seq);
   if (r.status === "learned") await wcLoadSkills();
   wcRefreshPicture(true);

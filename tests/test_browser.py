@@ -258,3 +258,51 @@ def test_workcell_tab_runs_a_pick_and_shows_events_and_the_camera(server, browse
     assert page.locator("#describe-form").is_visible() and page.locator("#view-workcell").is_hidden()
     assert csp_violations(page) == []
     page.close()
+
+
+def _say(page, text: str, replies: int) -> str:
+    """Type ``text`` into the Workcell tab's command box and wait for the robot's ``replies``-th answer."""
+    page.fill("#wc-command", text)
+    page.click("#wc-run")
+    page.wait_for_function(
+        f"() => document.querySelectorAll('#wc-talk li.robot').length >= {replies}"
+        " && !document.querySelector('#wc-run').disabled",
+        timeout=120_000,
+    )
+    return page.locator("#wc-talk li.robot").nth(replies - 1).inner_text()
+
+
+def test_workcell_tab_teaches_a_skill_in_a_conversation_and_shows_the_knowledge_base(server, browser):
+    """Chapter 3 on the page: "pick up" is unknown, taught step by step from the primitive skills, shown with its
+    precondition and postcondition in the knowledge base, renamed and deleted there."""
+    page = new_page(browser, viewport={"width": 1280, "height": 1400})
+    page.on("dialog", lambda d: d.accept("grab it") if d.type == "prompt" else d.accept())
+    page.goto(server + "/#workcell")
+    page.wait_for_selector("#wc-scenario option[value=sort_lesson]", state="attached", timeout=30_000)
+    page.select_option("#wc-scenario", "sort_lesson")
+    page.click("#wc-start")
+    page.wait_for_selector("#wc-live:not([hidden])", timeout=60_000)
+    page.wait_for_selector("#wc-skills tr", timeout=30_000)
+    assert "close the gripper" in page.inner_text("#wc-skills")  # the primitives are listed from the start
+    assert "Done" in (said := _say(page, "move to the red bottle", 1)) or "done" in said
+    assert "Show me step by step?" in _say(page, "pick up", 2)
+    assert page.inner_text("#wc-mode") == "query"
+    _say(page, "yes", 3)
+    assert page.inner_text("#wc-mode") == "teaching and learning"
+    _say(page, "close the gripper", 4)
+    _say(page, "lift", 5)
+    learned = _say(page, "done", 6)
+    assert learned.startswith("Robot: I learned to pick up") and page.inner_text("#wc-mode") == "action execution"
+    page.wait_for_selector("#wc-skills tr[data-key='pick up']", timeout=10_000)
+    row = page.locator("#wc-skills tr[data-key='pick up']").inner_text()
+    assert "On(a,table) ∧ At(a,gripper) → InAir(a) ∧ In(a,gripper)" in row and "close the gripper; lift" in row
+    assert page.locator("#wc-error").is_hidden()  # "show me step by step?" is a question, not an error
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / "page-workcell-teaching.png"), full_page=True)
+    page.click("#wc-skills tr[data-key='pick up'] button:has-text('Rename')")
+    page.wait_for_selector("#wc-skills tr[data-key='grab']", timeout=10_000)
+    page.click("#wc-skills tr[data-key='grab'] button:has-text('Delete')")
+    page.wait_for_function("() => document.querySelector('#wc-kb-note').textContent.startsWith('Forgot')")
+    assert page.locator("#wc-skills tr[data-key='grab']").count() == 0
+    assert csp_violations(page) == []
+    page.close()

@@ -26,7 +26,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.errors import SketchbotInputError
-from app.workcell.world import WORKSPACE_X, WORKSPACE_Y, Disturbance, Scenario, ScenarioBuilder
+from app.workcell.world import (
+    REACH,
+    WORKSPACE_X,
+    WORKSPACE_Y,
+    Disturbance,
+    Scenario,
+    ScenarioBuilder,
+    within_reach,
+)
 
 CASTLE_SENTENCE = (
     "A blue workpiece is on top of the green one. The grey and yellow parts are on the red workpiece. "
@@ -298,38 +306,52 @@ SORT_COLOURS = ("red", "green", "blue", "yellow", "orange", "brown", "grey")
 #: Half widths (m) of a small tray and a bottle, plus the gap kept between two footprints (trays are square: the
 #: gap is kept along x or y, not along the line between centres).
 _SORT_HALF = {"tray": 0.075, "bottle": 0.03}
-_SORT_GAP = 0.025
+_SORT_GAP = 0.02
+#: The sorting setups use the whole table the arm reaches (world.REACH), not just the 40 × 60 cm workspace of
+#: chapter 2: six 15 cm trays and seven bottles need about 2,300 cm² with their gaps.
+SORT_X = (0.25, 0.76)
+SORT_Y = (-0.46, 0.46)
+
+
+def _reachable(p: tuple[float, float], half: float) -> bool:
+    return p[0] - half >= REACH[0] and within_reach(*p)
 
 
 def _sort_spots(rng: np.random.Generator, kinds: list[str]) -> list[tuple[float, float]]:
-    """Table positions for ``kinds`` ("tray" / "bottle") whose square footprints keep :data:`_SORT_GAP` apart."""
-    xs = np.arange(WORKSPACE_X[0] + 0.02, WORKSPACE_X[1] - 0.03 + 1e-9, 0.01)
-    ys = np.arange(WORKSPACE_Y[0] + 0.03, WORKSPACE_Y[1] - 0.03 + 1e-9, 0.01)
+    """Table positions for ``kinds`` ("tray" / "bottle") whose square footprints keep :data:`_SORT_GAP` apart, all
+    within the arm's reach; the trays (the big footprints) are placed first, then the bottles in what is left."""
+    xs = np.arange(SORT_X[0], SORT_X[1] + 1e-9, 0.01)
+    ys = np.arange(SORT_Y[0], SORT_Y[1] + 1e-9, 0.01)
+    grid = [(round(float(x), 3), round(float(y), 3)) for x in xs for y in ys]
+    order = sorted(range(len(kinds)), key=lambda i: -_SORT_HALF[kinds[i]])
     for _ in range(200):
-        spots: list[tuple[float, float]] = []
-        for kind in kinds:
-            for _ in range(200):
-                p = (round(float(rng.choice(xs)), 3), round(float(rng.choice(ys)), 3))
-                if all(
-                    max(abs(p[0] - q[0]), abs(p[1] - q[1])) >= _SORT_HALF[kind] + _SORT_HALF[k] + _SORT_GAP
-                    for q, k in zip(spots, kinds, strict=False)
-                ):
-                    spots.append(p)
-                    break
-            else:
+        spots: dict[int, tuple[float, float]] = {}
+        for i in order:
+            kind = kinds[i]
+            free = [
+                p
+                for p in grid
+                if _reachable(p, _SORT_HALF[kind])
+                and all(
+                    max(abs(p[0] - q[0]), abs(p[1] - q[1])) >= _SORT_HALF[kind] + _SORT_HALF[kinds[j]] + _SORT_GAP
+                    for j, q in spots.items()
+                )
+            ]
+            if not free:
                 break
+            spots[i] = free[int(rng.integers(len(free)))]
         if len(spots) == len(kinds):
-            return spots
+            return [spots[i] for i in range(len(kinds))]
     raise SketchbotInputError(f"no room for {len(kinds)} trays and bottles")  # pragma: no cover
 
 
 def random_sort(seed: int) -> Task:
-    """A new setup for the taught "sort by colour" (section 3.4.3, randomised): 1-3 bottle/tray pairs of distinct
-    colours at random places, 0-1 distractor (a tray no bottle matches, or a bottle no tray matches), and 0-2
-    disturbances while it runs (two bottles swapped; a bottle of a tray's colour, or of no tray's, arriving). The
-    40 × 60 cm workspace holds about seven 15 cm trays and bottles at once, hence at most 3 pairs and a distractor."""
+    """A new setup for the taught "sort by colour" (section 3.4.3, randomised): 1-6 bottle/tray pairs of distinct
+    colours at random places within the arm's reach, 0-1 distractor (a tray no bottle matches, or a bottle no tray
+    matches), and 0-2 disturbances while it runs (two bottles swapped; a bottle of a tray's colour, or of no
+    tray's, arriving)."""
     rng = np.random.default_rng([seed, 0x5047])
-    n = int(rng.integers(1, 4))
+    n = int(rng.integers(1, 7))
     colours = [str(c) for c in rng.permutation(SORT_COLOURS)]
     pairs, spare = colours[:n], colours[n:]
     distractor = str(rng.choice(["none", "tray", "bottle"]))
@@ -345,7 +367,7 @@ def random_sort(seed: int) -> Task:
         b.add("bottle_x", "bottle", spare[0], at=next(spots))
     disturbances: list[ScheduledDisturbance] = []
     for k in range(int(rng.integers(0, 3))):
-        at_event = int(rng.integers(5, 40))
+        at_event = int(rng.integers(5, 5 + 35 * n))  # during the run: a pair takes about 35 DES events
         if rng.random() < 0.5 and n >= 2:
             a, c = rng.choice(n, size=2, replace=False)
             d = Disturbance("swap", (f"bottle_{a + 1}", f"bottle_{c + 1}"))

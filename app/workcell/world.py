@@ -32,6 +32,15 @@ TABLE_HALF = (0.45, 0.6, 0.02)
 #: from the shoulder at z = 0.333 m; beyond ~0.72 m on the table the wrist cannot point straight down).
 WORKSPACE_X = (0.30, 0.70)
 WORKSPACE_Y = (-0.30, 0.30)
+#: Where an object's centre may stand beyond the workspace (the sorting setups use the whole table the arm
+#: reaches): at least REACH[0] in front of the base and at most REACH[1] from it. Measured with the controller's
+#: move_to_point at transit height, the TCP gets to 0.79 m from the base and stops short beyond; 0.70 keeps a
+#: 15 cm tray's far corner within 0.76 m.
+REACH = (0.25, 0.70)
+
+
+def within_reach(x: float, y: float) -> bool:
+    return x >= REACH[0] and float(np.hypot(x, y)) <= REACH[1]
 
 RGBA: dict[str, tuple[float, float, float, float]] = {
     "brown": (0.45, 0.27, 0.12, 1.0),
@@ -118,10 +127,11 @@ class Scenario:
                 )
             if o.at is not None:
                 x, y = o.at
-                if not (WORKSPACE_X[0] <= x <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= y <= WORKSPACE_Y[1]):
+                in_workspace = WORKSPACE_X[0] <= x <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= y <= WORKSPACE_Y[1]
+                if not (in_workspace or within_reach(x, y)):
                     raise SketchbotInputError(
                         f"scenario {self.name!r}: {o.id} at ({x:.2f}, {y:.2f}) is outside the workspace "
-                        f"x {WORKSPACE_X}, y {WORKSPACE_Y}"
+                        f"x {WORKSPACE_X}, y {WORKSPACE_Y} and out of the arm's reach ({REACH[1]:.2f} m)"
                     )
             seen.add(o.id)
 
