@@ -2,9 +2,12 @@
 
 A person talks to the workcell one utterance at a time (:meth:`InteractionManager.say`):
 
-- **Action execution.** A command the knowledge base maps to a taught skill is instantiated in the world as it is
-  perceived now (:func:`app.workcell.skills.instantiate`) and handed to the controller as a goal state set; any
-  other command goes to the chapter 2 pipeline (read, ground, plan, supervise). A command neither can map to a
+- **Action execution.** A command the knowledge base maps to a taught skill (looked up by its action frame without
+  the phrases that name objects, :func:`command_key`; the objects it names bind the skill's variables) is
+  instantiated in the world as it is perceived now (:func:`app.workcell.skills.instantiate`) and handed to the
+  controller as a goal state set; any other command goes to the session: a primitive skill
+  (:mod:`app.workcell.primitives`: move to, close, open, lift, lower, retract) or the chapter 2 pipeline (read,
+  ground, plan, supervise). A command neither can map to a
   goal gets "I don't know how to <command>. Show me step by step?" and the manager waits for the answer (query).
 - **Query.** "yes" starts a lesson for that command; "no" drops it; anything else is a new command. A lesson can
   also be asked for directly ("let me show you how to sort the bottles"), to teach a command anew.
