@@ -1,7 +1,9 @@
 """Settings: environment variables with the ``SKETCHBOT_`` prefix (pydantic-settings).
 
 ``SKETCHBOT_DATA_DIR`` is where the SQLite database and the artefact files live; by default a
-``var/`` folder inside the checkout, so the embedded run needs no configuration.
+``var/`` folder inside the checkout, so the embedded run needs no configuration. ``SKETCHBOT_STORE`` selects
+where scenes, revisions and jobs are kept: ``sqlite`` (the default: the embedded database in the data directory)
+or a ``postgresql://`` URL (the scaled deployment; the data directory then holds only a cache of downloads).
 """
 
 from __future__ import annotations
@@ -9,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from app import canvas
@@ -22,6 +24,12 @@ class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="SKETCHBOT_", extra="ignore")
 
     data_dir: Path = Field(default=PROJECT_ROOT / "var", description="Database and artefact files.")
+    store: str = Field(
+        default="sqlite",
+        description="Where scenes, revisions and jobs live: 'sqlite' (embedded, in the data directory) or a "
+        "postgresql://user@host:port/database URL.",
+    )
+    store_pool_size: int = Field(default=8, ge=1, description="Database connections per process (PostgreSQL).")
     library_dir: Path = Field(default=PROJECT_ROOT / "data" / "library", description="Embedded asset library.")
     static_dir: Path = Field(default=PROJECT_ROOT / "static", description="The web page.")
 
@@ -72,3 +80,15 @@ class Settings(BaseSettings):
     workcell_events_kept: int = Field(
         default=20_000, ge=100, description="Events of one workcell session kept for late subscribers."
     )
+
+    @field_validator("store")
+    @classmethod
+    def _known_store(cls, value: str) -> str:
+        value = value.strip()
+        if value == "sqlite" or value.startswith(("postgresql://", "postgres://")):
+            return value
+        raise ValueError("SKETCHBOT_STORE must be 'sqlite' or a postgresql:// URL")
+
+    @property
+    def store_is_postgresql(self) -> bool:
+        return self.store != "sqlite"

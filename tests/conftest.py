@@ -8,6 +8,13 @@ reference tools of the dev extra. Tests get them with :func:`require_tool`: on a
 missing tool skips the test; under ``CI=true`` (CI runs the suite as root on a clean clone) it is a failure,
 so that a broken install cannot pass as green. Independently, the session guard below turns any skip whose
 reason names a declared tool into a failing exit status under CI, whoever wrote the skip.
+
+Services: ``pg_dsn`` is a PostgreSQL database of the test's own (created on a server, dropped after), and
+``redis_url`` with ``redis_prefix`` a Redis server and a key prefix of the test's own (its keys deleted after).
+The server is the one ``dev.py test`` names in SKETCHBOT_TEST_PG_DSN / SKETCHBOT_TEST_REDIS_URL (the machine's
+on 127.0.0.1:5432 / :6379, or one it installed and started); without those, the machine's if it answers, else
+one started here for the session (:mod:`tests.services`). ``own_postgres`` is a whole server of the test's own,
+to stop and start (the machine's shared server is never restarted by a test).
 """
 
 from __future__ import annotations
@@ -22,6 +29,8 @@ from pathlib import Path
 from typing import Any, Literal
 
 import pytest
+
+from tests import services
 
 ROOT = Path(__file__).resolve().parent.parent
 SHARED_DIR = Path(os.environ.get("SKETCHBOT_SHARED_DIR", ROOT.parent / "shared"))
@@ -56,6 +65,14 @@ TEST_TOOLS: dict[str, Tool] = {
     "fast_tsp": Tool("module", "fast_tsp", "pip install -e ."),
     "networkx": Tool("module", "networkx", "the dev extra: pip install -e '.[dev]'"),
     "torchvision": Tool("module", "torchvision", "the torch extra: pip install -e '.[torch]' (dev.py test does it)"),
+    # The scaled deployment's services; dev.py test installs them as root and starts them when none runs.
+    "postgresql": Tool(
+        "program", str((services.postgres_bin_dir() or Path("/usr/lib/postgresql/15/bin")) / "initdb"),
+        "apt-get install postgresql (dev.py test does it as root)",
+    ),
+    "redis": Tool("program", "redis-server", "apt-get install redis-server (dev.py test does it as root)"),
+    "psycopg": Tool("module", "psycopg", "pip install -e ."),
+    "redis_client": Tool("module", "redis", "the dev extra: pip install -e '.[dev]'"),
 }
 
 
@@ -144,3 +161,105 @@ def pytest_terminal_summary(terminalreporter: Any) -> None:
         terminalreporter.section("declared test tools skipped under CI=true: a failure", red=True)
         for line in TOOL_SKIPS:
             terminalreporter.line(line)
+
+
+# ---------------------------------------------------------------------------------------------- services
+#: What dev.py test passes: the servers it found or started.
+PG_DSN_VAR = "SKETCHBOT_TEST_PG_DSN"
+REDIS_URL_VAR = "SKETCHBOT_TEST_REDIS_URL"
+MACHINE_PG = "postgresql://postgres@127.0.0.1:5432/postgres"
+MACHINE_REDIS = "redis://127.0.0.1:6379/0"
+
+
+@pytest.fixture(scope="session")
+def pg_server() -> Any:
+    """The DSN of a PostgreSQL server's ``postgres`` database, to create test databases on."""
+    require_tool("psycopg")
+    dsn = os.environ.get(PG_DSN_VAR)
+    if dsn:
+        yield dsn
+        return
+    if services.port_open(5432):
+        yield MACHINE_PG
+        return
+    initdb = require_tool("postgresql")
+    server = services.LocalPostgres.create(Path(initdb).parent)
+    try:
+        server.start()
+        yield server.dsn
+    finally:
+        server.destroy()
+
+
+def _with_database(dsn: str, database: str) -> str:
+    """``dsn`` (a postgresql:// URL) naming ``database`` instead."""
+    from urllib.parse import urlsplit, urlunsplit
+
+    parts = urlsplit(dsn)
+    return urlunsplit((parts.scheme, parts.netloc, "/" + database, parts.query, parts.fragment))
+
+
+@pytest.fixture()
+def pg_dsn(pg_server: str) -> Any:
+    """A fresh database of this test's own on ``pg_server``; dropped after the test (its connections cut)."""
+    import secrets
+
+    import psycopg
+
+    name = f"sketchbot_test_{secrets.token_hex(6)}"
+    with psycopg.connect(pg_server, autocommit=True) as admin:
+        admin.execute(f'CREATE DATABASE "{name}"')
+    try:
+        yield _with_database(pg_server, name)
+    finally:
+        with psycopg.connect(pg_server, autocommit=True) as admin:
+            admin.execute(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
+
+
+@pytest.fixture()
+def own_postgres() -> Any:
+    """A PostgreSQL server of this test's own (started; :class:`tests.services.LocalPostgres`), to stop, start
+    or crash; removed after the test."""
+    initdb = require_tool("postgresql")
+    server = services.LocalPostgres.create(Path(initdb).parent)
+    try:
+        server.start()
+        yield server
+    finally:
+        server.destroy()
+
+
+@pytest.fixture(scope="session")
+def redis_url() -> Any:
+    """The URL of a Redis server (dev.py's, the machine's on 6379, or one started here for the session)."""
+    url = os.environ.get(REDIS_URL_VAR)
+    if url:
+        yield url
+        return
+    if services.redis_ping(6379):
+        yield MACHINE_REDIS
+        return
+    program = require_tool("redis")
+    server = services.LocalRedis(Path(program))
+    try:
+        server.start()
+        yield server.url
+    finally:
+        server.stop()
+
+
+@pytest.fixture()
+def redis_prefix(redis_url: str) -> Any:
+    """A key prefix of this test's own on ``redis_url``; every key under it is deleted after the test."""
+    import secrets
+
+    redis = require_tool("redis_client")
+    prefix = f"sketchbot-test:{secrets.token_hex(6)}:"
+    yield prefix
+    client = redis.Redis.from_url(redis_url)
+    try:
+        keys = list(client.scan_iter(match=prefix + "*"))
+        if keys:
+            client.delete(*keys)
+    finally:
+        client.close()

@@ -26,7 +26,7 @@ from app.api.workcell_service import WorkcellService, open_session_runner
 from app.pipeline import Pipeline
 from app.scene import EmbeddedLibrary
 from app.settings import Settings
-from app.store import SceneStore, WorkcellStore
+from app.store import WorkcellStore, open_scene_store
 
 
 def create_app(
@@ -38,7 +38,8 @@ def create_app(
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        store = SceneStore(settings.data_dir)  # StorageUnavailableError: the data directory is not writable
+        # StorageUnavailableError: the data directory is not writable, or the database cannot be reached
+        store = open_scene_store(settings.store, settings.data_dir, pool_size=settings.store_pool_size)
         if pipeline is None:
             real = Pipeline.from_settings(settings)
             pipe: ScenePipeline = real

@@ -33,7 +33,7 @@ from app.errors import (
     UnavailableError,
 )
 from app.pipeline import ARTEFACTS, Progress, ProgressEvent
-from app.store import JobClosedError, JobRow, RevisionRow, SceneStore
+from app.store import JobClosedError, JobRow, RevisionRow, SceneStorage
 
 log = logging.getLogger("sketchbot.service")
 
@@ -116,7 +116,7 @@ class SceneService:
     def __init__(
         self,
         pipeline: ScenePipeline,
-        store: SceneStore,
+        store: SceneStorage,
         *,
         workers: int = 2,
         queue_size: int = 16,

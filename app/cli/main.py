@@ -44,11 +44,13 @@ def serve(
     from app.api import create_app
     from app.api.server import h11_with_header_timeout
     from app.settings import Settings
-    from app.store import check_writable
+    from app.store import check_writable, open_scene_store
 
     settings = Settings()
     try:  # one clear line, exit 2, instead of a traceback from the server's start-up
         check_writable(settings.data_dir)
+        if settings.store_is_postgresql:  # reachable (and migrated) before the server says it serves
+            open_scene_store(settings.store, settings.data_dir, pool_size=1).close()
     except StorageUnavailableError as exc:
         raise fail(exc.detail, 2) from None
     typer.echo(f"sketchbot: serving http://{host}:{port}/", err=True)

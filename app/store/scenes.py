@@ -30,11 +30,11 @@ import secrets
 import shutil
 import sqlite3
 from collections.abc import Mapping
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
 from app.errors import ConflictError, NotFoundError
+from app.store.rows import JOB_KINDS, JobClosedError, JobRow, RevisionRow, SceneRow
 from app.store.sqlite import SQLiteStore, _fsync_dir, _now, _storage_error
 
 log = logging.getLogger("sketchbot.store")
@@ -78,53 +78,6 @@ CREATE INDEX IF NOT EXISTS jobs_by_status ON jobs (status);
 #: The folder of a revision is ``dir`` when set; rows written before folders had unique names have
 #: NULL there and live in ``<n>``.
 _MIGRATIONS = ("ALTER TABLE revisions ADD COLUMN dir TEXT",)
-
-JOB_KINDS = ("create", "edit", "undo")
-JOB_STATUSES = ("accepted", "done", "failed")
-
-@dataclass(frozen=True)
-class SceneRow:
-    id: str
-    created_at: str
-    text: str
-    seed: int
-    latest: int
-
-
-@dataclass(frozen=True)
-class RevisionRow:
-    scene_id: str
-    n: int
-    created_at: str
-    action: str
-    edit_text: str | None
-    edits: list[str]
-    record: dict[str, object]
-    dir: str
-
-
-@dataclass(frozen=True)
-class JobRow:
-    id: str
-    scene_id: str
-    kind: str
-    text: str | None
-    seed: int | None
-    status: str
-    attempts: int
-    revision: int | None
-    problem: dict[str, Any] | None
-    created_at: str
-    updated_at: str
-
-    @property
-    def finished(self) -> bool:
-        return self.status != "accepted"
-
-
-class JobClosedError(ConflictError):
-    """The job is no longer accepted (it was failed meanwhile); what it made must not be committed."""
-
 
 def _folder_name(n: int, folder: str | None) -> str:
     """A revision's folder: its own name, or ``<n>`` for rows written before folders had unique names."""
