@@ -1,0 +1,118 @@
+"""The service on the PostgreSQL store (SKETCHBOT_STORE=postgresql://…), over the stand-in pipeline: the same
+routes and answers as on the embedded SQLite store, and a server outage that is a 503 and then passes."""
+
+from __future__ import annotations
+
+import sqlite3
+
+from app.pipeline import ARTEFACTS
+from app.settings import Settings
+from tests.api.problems import is_problem
+from tests.services import LocalPostgres
+
+
+def session(client) -> tuple[str, list[dict]]:
+    """Create, edit twice, undo: the scene id and every answer."""
+    created = client.post("/api/scenes", json={"text": "a dog", "seed": 7})
+    assert created.status_code == 201, created.text
+    sid = created.json()["id"]
+    answers = [created.json()]
+    for path, body in ((f"/api/scenes/{sid}/edits", {"text": "make the dog bigger"}),
+                       (f"/api/scenes/{sid}/edits", {"text": "make the dog bigger"}),
+                       (f"/api/scenes/{sid}/undo", None)):
+        resp = client.post(path, json=body) if body is not None else client.post(path)
+        assert resp.status_code == 201, resp.text
+        answers.append(resp.json())
+    return sid, answers
+
+
+def downloads(client, sid: str, revisions: int) -> dict[tuple[int, str], bytes]:
+    out = {}
+    for n in range(1, revisions + 1):
+        for name in ARTEFACTS:
+            resp = client.get(f"/api/scenes/{sid}/revisions/{n}/{name}")
+            assert resp.status_code == 200, (n, name, resp.text)
+            out[(n, name)] = resp.content
+    return out
+
+
+def comparable(answer: dict) -> dict:
+    return {k: v for k, v in answer.items() if k not in ("id", "created_at", "links")}
+
+
+def test_settings_select_the_store():
+    assert Settings().store == "sqlite" and not Settings().store_is_postgresql
+    assert Settings(store="postgresql://u@h:5/db").store_is_postgresql
+    for bad in ("mysql://x", "sqlite:///x", ""):
+        try:
+            Settings(store=bad)
+        except ValueError:
+            continue
+        raise AssertionError(f"{bad!r} was accepted")
+
+
+def test_the_service_on_postgresql_answers_as_on_sqlite(make_client, pg_dsn, tmp_path):
+    pg = make_client(store=pg_dsn, data_dir=tmp_path / "pg-node")
+    lite = make_client(data_dir=tmp_path / "sqlite-node")
+    pg_sid, pg_answers = session(pg)
+    lite_sid, lite_answers = session(lite)
+    assert [comparable(a) for a in pg_answers] == [comparable(a) for a in lite_answers]
+    assert [a["revision"] for a in pg_answers] == [1, 2, 3, 4]
+    pg_files, lite_files = downloads(pg, pg_sid, 4), downloads(lite, lite_sid, 4)
+    assert pg_files == lite_files
+    assert pg_files[(4, "scene.png")] == pg_files[(2, "scene.png")]  # the undo shows revision 2's files
+    revs = pg.get(f"/api/scenes/{pg_sid}/revisions").json()["revisions"]
+    assert [r["action"] for r in revs] == ["create", "edit", "edit", "undo"]
+    latest = pg.get(f"/api/scenes/{pg_sid}/drawing.svg")
+    assert latest.status_code == 200 and latest.content == pg_files[(4, "drawing.svg")]
+    assert pg.get("/api/health").json()["scenes"] == 1
+    # nothing of the scenes is in the node's data directory but the download cache (the workcell runs stay in
+    # its SQLite file)
+    node = tmp_path / "pg-node"
+    with sqlite3.connect(node / "sketchbot.sqlite3") as db:
+        assert not db.execute("SELECT name FROM sqlite_master WHERE name IN ('scenes', 'revisions', 'jobs')").fetchall()
+    assert not any((node / "scenes").iterdir())
+    assert any((node / "postgres-cache").rglob("scene.png"))
+
+
+def test_two_nodes_on_one_database_share_scenes(make_client, pg_dsn, tmp_path):
+    """Create on one, edit on the other, undo on the first (each node its own data directory)."""
+    a = make_client(store=pg_dsn, data_dir=tmp_path / "a")
+    b = make_client(store=pg_dsn, data_dir=tmp_path / "b")
+    sid = a.post("/api/scenes", json={"text": "a dog"}).json()["id"]
+    edited = b.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"})
+    assert edited.status_code == 201 and edited.json()["revision"] == 2
+    undone = a.post(f"/api/scenes/{sid}/undo")
+    assert undone.status_code == 201 and undone.json()["revision"] == 3 and undone.json()["edits"] == []
+    assert b.get(f"/api/scenes/{sid}").json()["revision"] == 3
+    assert (a.get(f"/api/scenes/{sid}/revisions/3/scene.png").content
+            == b.get(f"/api/scenes/{sid}/revisions/1/scene.png").content)
+
+
+def test_postgres_outage_is_503_then_recovers_with_every_revision(make_client, own_postgres, tmp_path):
+    server: LocalPostgres = own_postgres
+    client = make_client(store=server.dsn)
+    sid, answers = session(client)
+    before = downloads(client, sid, 4)
+
+    server.stop("immediate")  # the database crashes
+    for resp in (client.get(f"/api/scenes/{sid}"),
+                 client.get(f"/api/scenes/{sid}/revisions/2/scene.png"),
+                 client.post("/api/scenes", json={"text": "a cat"}),
+                 client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"}),
+                 client.get("/api/health")):
+        problem = is_problem(resp, 503)
+        assert problem["title"] == "Storage unavailable" and "database" in problem["detail"]
+        assert resp.headers.get("retry-after")
+
+    server.start()  # back, and nobody touches the service
+    assert client.get("/api/health").status_code == 200
+    assert client.get(f"/api/scenes/{sid}").json()["revision"] == 4
+    assert downloads(client, sid, 4) == before
+    again = client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"})
+    assert again.status_code == 201 and again.json()["revision"] == 5
+
+    server.stop("fast")  # a clean restart between two requests: not even one 503
+    server.start()
+    assert client.get(f"/api/scenes/{sid}/revisions/5/drawing.svg").status_code == 200
+    assert downloads(client, sid, 4) == before
