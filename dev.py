@@ -4,18 +4,26 @@
     python3 dev.py serve [--host H] [--port P]   virtualenv + install, then the web service on the embedded defaults
     python3 dev.py test [PYTEST ARGS]            virtualenv + install with the test extras, then the whole test suite
 
+The test command also provides the services the scaled deployment's tests use: PostgreSQL and Redis. It uses the
+machine's (127.0.0.1:5432 and :6379) when they answer; otherwise, as root with apt-get, it installs Debian's
+packages when missing, starts a server of its own on a free loopback port in a temporary folder and removes it
+after the suite. The tests find them in SKETCHBOT_TEST_PG_DSN and SKETCHBOT_TEST_REDIS_URL. Under CI=true a
+service that cannot be had is a failure here, before the suite runs.
+
 The virtual environment lives in .venv/ inside the checkout; it is created when missing and
 (re)installed when pyproject.toml changed since the last install.
 """
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 import shutil
 import subprocess
 import sys
 import venv
+from collections.abc import Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
@@ -75,6 +83,64 @@ def ensure_chromium() -> None:
     say(f"{why}; the browser tests will be skipped")
 
 
+def _unavailable(why: str, tests: str) -> None:
+    if os.environ.get("CI") == "true":
+        say(f"CI=true: {why}; {tests} need it")
+        sys.exit(1)
+    say(f"{why}; {tests} will be skipped")
+
+
+@contextlib.contextmanager
+def services_for_tests() -> Iterator[dict[str, str]]:
+    """The environment naming the PostgreSQL and Redis servers of the suite; servers started here stop after it."""
+    sys.path.insert(0, str(ROOT))  # tests/services.py: standard library only, usable before the venv
+    from tests import services
+
+    env: dict[str, str] = {}
+    # asked before any install: Debian's package starts a cluster of its own on 5432 (password authentication,
+    # not the trust the tests assume of a developer's server), which the tests must not take for the machine's
+    machine_pg, machine_redis = services.port_open(5432), services.redis_ping(6379)
+    with contextlib.ExitStack() as stack:
+        # PostgreSQL's programs are needed even when the machine's server runs: the restart tests start their own
+        bin_dir = services.postgres_bin_dir()
+        if bin_dir is None:
+            say("installing Debian's postgresql for the scene store's tests")
+            _, why = services.apt_install("postgresql")
+            bin_dir = services.postgres_bin_dir()
+            if bin_dir is None:
+                _unavailable(why or "apt-get installed postgresql, yet there is no initdb", "the PostgreSQL tests")
+        if os.environ.get("SKETCHBOT_TEST_PG_DSN"):
+            pass  # given: used as it is
+        elif machine_pg:
+            env["SKETCHBOT_TEST_PG_DSN"] = "postgresql://postgres@127.0.0.1:5432/postgres"
+        elif bin_dir is not None:
+            pg = services.LocalPostgres.create(bin_dir)
+            stack.callback(pg.destroy)
+            pg.start()
+            say(f"started PostgreSQL on 127.0.0.1:{pg.port} in {pg.root} (removed after the tests)")
+            env["SKETCHBOT_TEST_PG_DSN"] = pg.dsn
+
+        if os.environ.get("SKETCHBOT_TEST_REDIS_URL"):
+            pass
+        elif machine_redis:
+            env["SKETCHBOT_TEST_REDIS_URL"] = "redis://127.0.0.1:6379/0"
+        else:
+            program = services.redis_server_program()
+            if program is None:
+                say("installing Debian's redis-server for the broker's tests")
+                _, why = services.apt_install("redis-server")
+                program = services.redis_server_program()
+                if program is None:
+                    _unavailable(why or "apt-get installed redis-server, yet there is none", "the Redis tests")
+            if program is not None:
+                redis = services.LocalRedis(program)
+                stack.callback(redis.stop)
+                redis.start()
+                say(f"started Redis on 127.0.0.1:{redis.port} (stopped after the tests)")
+                env["SKETCHBOT_TEST_REDIS_URL"] = redis.url
+        yield env
+
+
 def main(argv: list[str]) -> None:
     if not argv or argv[0] not in ("serve", "test"):
         sys.exit(__doc__)
@@ -86,7 +152,8 @@ def main(argv: list[str]) -> None:
     ensure_chromium()
     # The suite writes the pictures it checks (scenes, drawings, page screenshots) to tests/artifacts/ to be looked at.
     env = {**os.environ, "SKETCHBOT_TEST_ARTIFACTS": os.environ.get("SKETCHBOT_TEST_ARTIFACTS", "1")}
-    result = subprocess.run([str(PYTHON), "-m", "pytest", *rest], cwd=ROOT, env=env)  # noqa: S603
+    with services_for_tests() as service_env:
+        result = subprocess.run([str(PYTHON), "-m", "pytest", *rest], cwd=ROOT, env={**env, **service_env})  # noqa: S603
     if result.returncode == 5:
         say("pytest collected no test: that is a failure")
         sys.exit(1)

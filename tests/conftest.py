@@ -179,7 +179,7 @@ def pg_server() -> Any:
     if dsn:
         yield dsn
         return
-    if services.port_open(5432):
+    if services.port_open(5432) and _can_connect(MACHINE_PG):
         yield MACHINE_PG
         return
     initdb = require_tool("postgresql")
@@ -189,6 +189,17 @@ def pg_server() -> Any:
         yield server.dsn
     finally:
         server.destroy()
+
+
+def _can_connect(dsn: str) -> bool:
+    """Does ``dsn`` let us in (a fresh Debian cluster on 5432 asks for a password: then we start our own)?"""
+    import psycopg
+
+    try:
+        psycopg.connect(dsn, connect_timeout=3).close()
+        return True
+    except psycopg.Error:
+        return False
 
 
 def _with_database(dsn: str, database: str) -> str:
