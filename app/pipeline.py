@@ -27,7 +27,7 @@ from app.layout.model import Layout
 from app.motion import export as motion_export
 from app.motion.model import Drawing
 from app.motion.paths import PathParams
-from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, image_sources
+from app.scene import EmbeddedLibrary, SceneGenerator, SqliteVerifiedLibrary, VerifiedLibrary, image_sources
 from app.scene.model import ObjectInstance, Scene
 from app.scene.web import WebSettings
 from app.settings import Settings
@@ -281,11 +281,15 @@ class Pipeline:
         spacy_model: str = language.DEFAULT_MODEL,
         web: WebSettings | None = None,
         image_dir: Path | None = None,
+        verified_library: VerifiedLibrary | None = None,
     ) -> None:
-        """``data_dir``: where the verified local library (section 4.4.3) persists; in memory without it.
+        """``data_dir``: where the verified local library (section 4.4.3) persists; in memory without it, unless
+        ``verified_library`` is given (the scaled deployment's, in PostgreSQL).
         Image sources: the web when ``web.enabled``, then ``image_dir``, the embedded library always last."""
         self.library = EmbeddedLibrary(library_dir) if library_dir is not None else EmbeddedLibrary.default()
-        verified = SqliteVerifiedLibrary(data_dir / "verified") if data_dir is not None else None
+        verified = verified_library
+        if verified is None and data_dir is not None:
+            verified = SqliteVerifiedLibrary(data_dir / "verified")
         self.generator = SceneGenerator(
             image_sources(self.library, web, image_dir), verified_library=verified, width_px=width_px,
             height_px=height_px, library=self.library,
@@ -299,8 +303,15 @@ class Pipeline:
 
     @classmethod
     def from_settings(cls, settings: Settings) -> Pipeline:
-        """The pipeline the settings describe; the API and the CLI both build theirs here."""
+        """The pipeline the settings describe; the API and the CLI both build theirs here. With a PostgreSQL
+        scene store (``SKETCHBOT_STORE``) the verified library is in that database too, shared by every node."""
+        verified: VerifiedLibrary | None = None
+        if settings.store_is_postgresql:
+            from app.store.postgres_verified import PostgresVerifiedLibrary  # the embedded default never loads it
+
+            verified = PostgresVerifiedLibrary(settings.store)
         return cls(
+            verified_library=verified,
             library_dir=settings.library_dir,
             data_dir=settings.data_dir,
             width_px=settings.scene_width_px,

@@ -3,7 +3,8 @@
 Images that pass S1 (retrieve_img -> detect -> compare -> affirmative -> segment -> save) are saved here
 with their cut-out and provenance, and S2 takes them from here. :class:`MemoryVerifiedLibrary` keeps them
 for the life of a generator; :class:`SqliteVerifiedLibrary` keeps them on disk (SQLite + files) across
-scenes and processes, behind the same :class:`VerifiedLibrary` protocol.
+scenes and processes, and :class:`app.store.postgres_verified.PostgresVerifiedLibrary` in PostgreSQL across
+nodes (selected with the scene store, ``SKETCHBOT_STORE``), behind the same :class:`VerifiedLibrary` protocol.
 
 Detection for curated library assets is the label match itself (they were verified by hand when the
 library was curated); :class:`FingerprintDetector` recognises pictures of the embedded library by content
@@ -21,7 +22,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol
+from typing import Any, Protocol
 
 from app.scene.model import Provenance
 from app.scene.sources import Candidate, Fetched
@@ -131,6 +132,25 @@ def compare_labels(wanted: str, detection: Detection, same: Callable[[str, str],
     return any(same(wanted, d) for d in detection.labels)
 
 
+def candidate_to_dict(c: Candidate) -> dict[str, object]:
+    """A candidate as stored by a persistent verified library (JSON)."""
+    return {"label": c.label, "key": c.key, "rank": c.rank, "provenance": c.provenance.to_dict(),
+            "media_type": c.media_type, "claimed_label": c.claimed_label, "curated": c.curated}
+
+
+def image_from_parts(
+    label: str, candidate: dict[str, Any], data: bytes, media_type: str, line_data: bytes | None,
+    line_media_type: str | None, box: list[float] | None, stroke_units: float | None, verified: bool,
+) -> VerifiedImage:
+    """The image a persistent verified library's row stands for (the inverse of :func:`candidate_to_dict` and
+    the picture's columns)."""
+    c = dict(candidate)
+    prov = Provenance(**c.pop("provenance"))
+    fetched = Fetched(data=data, media_type=media_type, line_data=line_data, line_media_type=line_media_type,
+                      box=tuple(box) if box else None, stroke_units=stroke_units)  # type: ignore[arg-type]
+    return VerifiedImage(label=label, candidate=Candidate(provenance=prov, **c), fetched=fetched, verified=verified)
+
+
 class SqliteVerifiedLibrary:
     """The verified local library on disk: an SQLite index plus content-addressed picture files.
 
@@ -168,9 +188,7 @@ class SqliteVerifiedLibrary:
         f = image.fetched
         data_sha = self._put(f.data)
         line_sha = self._put(f.line_data) if f.line_data is not None else None
-        c = image.candidate
-        cand = {"label": c.label, "key": c.key, "rank": c.rank, "provenance": c.provenance.to_dict(),
-                "media_type": c.media_type, "claimed_label": c.claimed_label, "curated": c.curated}
+        cand = candidate_to_dict(image.candidate)
         with self._lock, self._db:
             self._db.execute(
                 "INSERT OR REPLACE INTO images VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
@@ -181,13 +199,9 @@ class SqliteVerifiedLibrary:
 
     def _row(self, row: tuple) -> VerifiedImage:
         label, _key, cand, media, data_sha, line_media, line_sha, box, stroke, verified = row
-        c = json.loads(cand)
-        prov = Provenance(**c.pop("provenance"))
-        candidate = Candidate(provenance=prov, **c)
-        fetched = Fetched(data=self._get(data_sha), media_type=media,
-                          line_data=self._get(line_sha) if line_sha else None, line_media_type=line_media,
-                          box=tuple(json.loads(box)) if box else None, stroke_units=stroke)
-        return VerifiedImage(label=label, candidate=candidate, fetched=fetched, verified=bool(verified))
+        return image_from_parts(label, json.loads(cand), self._get(data_sha), media,
+                                self._get(line_sha) if line_sha else None, line_media,
+                                json.loads(box) if box else None, stroke, bool(verified))
 
     _COLS = "label, key, candidate, media_type, data_sha, line_media_type, line_sha, box, stroke_units, verified"
 

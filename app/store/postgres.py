@@ -179,24 +179,15 @@ def _close(conn: psycopg.Connection[Any]) -> None:
         conn.close()
 
 
-# ---------------------------------------------------------------------------------------------- the store
-class PostgresSceneStore:
-    """Thread-safe store of scenes, revisions (with their artefacts) and jobs in one PostgreSQL database.
+# ---------------------------------------------------------------------------------------------- the database
+class PostgresDatabase:
+    """One PostgreSQL database, migrated when opened, used through a pool: the base of the PostgreSQL stores.
 
-    ``dsn``: a libpq connection string or ``postgresql://`` URL. ``cache_dir``: where this process copies
-    artefacts it serves (see the module's docstring)."""
+    ``dsn``: a libpq connection string or ``postgresql://`` URL."""
 
     log = log
 
-    def __init__(
-        self,
-        dsn: str,
-        cache_dir: Path,
-        *,
-        pool_size: int = 8,
-        wait_s: float = 10.0,
-        connect_timeout_s: float = 5.0,
-    ) -> None:
+    def __init__(self, dsn: str, *, pool_size: int = 8, wait_s: float = 10.0, connect_timeout_s: float = 5.0) -> None:
         self.dsn = dsn
         self._pool = ConnectionPool(dsn, max_size=pool_size, wait_s=wait_s, connect_timeout_s=connect_timeout_s)
 
@@ -204,18 +195,9 @@ class PostgresSceneStore:
             migrate(conn)
             return str(conn.execute("SELECT token FROM store_identity").fetchone()[0])  # type: ignore[index]
 
-        token = self._run(open_)
-        self.cache_root = Path(cache_dir) / token
-        try:
-            self.cache_root.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            self._pool.close()
-            raise StorageUnavailableError(
-                f"the artefact cache {self.cache_root} cannot be made ({exc.strerror or exc}); "
-                "set SKETCHBOT_DATA_DIR to a folder sketchbot may write to"
-            ) from None
+        #: Names this database (two databases may hold the same ids).
+        self.token = self._run(open_)
 
-    # --- connection ------------------------------------------------------------------------
     def _run(self, fn: Callable[[psycopg.Connection[Any]], T], *, transaction: bool = False) -> T:
         """``fn(conn)`` on a pooled connection (in one transaction if asked), a lost or refused connection
         turned into StorageUnavailableError. The broken connection is not pooled again, so the next call starts
@@ -242,6 +224,33 @@ class PostgresSceneStore:
 
     def schema_versions(self) -> list[int]:
         return [int(r[0]) for r in self._read("SELECT version FROM schema_migrations ORDER BY version")]
+
+
+# ---------------------------------------------------------------------------------------------- the store
+class PostgresSceneStore(PostgresDatabase):
+    """Thread-safe store of scenes, revisions (with their artefacts) and jobs in one PostgreSQL database.
+
+    ``cache_dir``: where this process copies the artefacts it serves (see the module's docstring)."""
+
+    def __init__(
+        self,
+        dsn: str,
+        cache_dir: Path,
+        *,
+        pool_size: int = 8,
+        wait_s: float = 10.0,
+        connect_timeout_s: float = 5.0,
+    ) -> None:
+        super().__init__(dsn, pool_size=pool_size, wait_s=wait_s, connect_timeout_s=connect_timeout_s)
+        self.cache_root = Path(cache_dir) / self.token
+        try:
+            self.cache_root.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            self.close()
+            raise StorageUnavailableError(
+                f"the artefact cache {self.cache_root} cannot be made ({exc.strerror or exc}); "
+                "set SKETCHBOT_DATA_DIR to a folder sketchbot may write to"
+            ) from None
 
     # --- artefacts -------------------------------------------------------------------------
     def _files_of(self, scene_id: str, n: int) -> int:

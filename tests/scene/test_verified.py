@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import numpy as np
 import pytest
@@ -13,14 +15,38 @@ from app.scene.verified import VerifiedImage
 from tests.scene.scene_inputs import make_scene_input
 
 
-def test_sqlite_verified_library_is_reused_across_generators(tmp_path, dog_sofa) -> None:
+@pytest.fixture(params=["sqlite", "postgresql"])
+def open_verified(request, tmp_path) -> Iterator[Callable[[], Any]]:
+    """open() -> a persistent verified library on this test's storage (SQLite files, or a PostgreSQL database)."""
+    opened: list[Any] = []
+    if request.param == "sqlite":
+        def make() -> Any:
+            return SqliteVerifiedLibrary(tmp_path / "verified")
+    else:
+        from app.store.postgres_verified import PostgresVerifiedLibrary
+
+        dsn = request.getfixturevalue("pg_dsn")
+
+        def make() -> Any:
+            return PostgresVerifiedLibrary(dsn)
+
+    def open_() -> Any:
+        opened.append(make())
+        return opened[-1]
+
+    yield open_
+    for store in opened:
+        store.close()
+
+
+def test_persistent_verified_library_is_reused_across_generators(open_verified, dog_sofa) -> None:
     lib = EmbeddedLibrary.default()
     layout, desc = dog_sofa
-    store = SqliteVerifiedLibrary(tmp_path / "verified")
+    store = open_verified()
     first = SceneGenerator([lib], store, library=lib).generate(layout, desc, seed=4)
     assert len(store) == 3
     store.close()
-    reopened = SqliteVerifiedLibrary(tmp_path / "verified")  # another process, later
+    reopened = open_verified()  # another process, later
     second = SceneGenerator([lib], reopened, library=lib).generate(layout, desc, seed=4)
     assert [t for t in second.trace if t.startswith(("detect", "save"))] == []  # S2 only
     assert second.raster.tobytes() == first.raster.tobytes()

@@ -144,3 +144,28 @@ def test_a_closed_store_does_not_reconnect(pg_dsn, tmp_path: Path):
     store.close()
     with pytest.raises(StorageUnavailableError, match="closed"):
         store.count_scenes()
+
+
+def test_the_verified_library_in_postgresql_takes_one_picture_saved_at_once_twice(pg_dsn):
+    from concurrent.futures import ThreadPoolExecutor
+
+    from app.scene import EmbeddedLibrary
+    from app.scene.verified import VerifiedImage
+    from app.store.postgres_verified import PostgresVerifiedLibrary
+
+    lib = EmbeddedLibrary.default()
+    cand = lib.search("dog")[0]
+    image = VerifiedImage("dog", cand, lib.fetch(cand))
+    stores = [PostgresVerifiedLibrary(pg_dsn) for _ in range(2)]  # two nodes
+    try:
+        with ThreadPoolExecutor(2) as pool:
+            list(pool.map(lambda s: [s.save(image) for _ in range(20)], stores))  # re-raises a worker's error
+        assert len(stores[0]) == 1
+        found = stores[1].find("dog", cand.key)
+        assert found is not None and found.fetched == image.fetched and found.candidate == image.candidate
+        with psycopg.connect(pg_dsn) as conn:  # the picture and its line art, once each
+            assert conn.execute("SELECT count(*) FROM verified_blobs").fetchone() == (
+                1 + (image.fetched.line_data is not None),)
+    finally:
+        for s in stores:
+            s.close()
