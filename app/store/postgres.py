@@ -195,10 +195,10 @@ class PostgresDatabase:
             migrate(conn)
             return str(conn.execute("SELECT token FROM store_identity").fetchone()[0])  # type: ignore[index]
 
-        #: Names this database (two databases may hold the same ids).
-        self.token = self._run(open_)
+        #: Names this database (two databases may hold the same ids). Not logged: whoever opens reports it.
+        self.token = self._run(open_, quiet=True)
 
-    def _run(self, fn: Callable[[psycopg.Connection[Any]], T], *, transaction: bool = False) -> T:
+    def _run(self, fn: Callable[[psycopg.Connection[Any]], T], *, transaction: bool = False, quiet: bool = False) -> T:
         """``fn(conn)`` on a pooled connection (in one transaction if asked), a lost or refused connection
         turned into StorageUnavailableError. The broken connection is not pooled again, so the next call starts
         on a fresh one."""
@@ -213,7 +213,8 @@ class PostgresDatabase:
         except (psycopg.OperationalError, psycopg.InterfaceError) as exc:
             # OperationalError: refused, lost, the server shutting down (AdminShutdown), a full disk (DiskFull)
             detail = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            self.log.error("storage unavailable: %s", detail)
+            if not quiet:
+                self.log.error("storage unavailable: %s", detail)
             raise StorageUnavailableError(f"the database cannot be used: {detail}") from exc
 
     def _read(self, sql: str, params: tuple[object, ...] = ()) -> list[tuple[Any, ...]]:

@@ -169,3 +169,18 @@ def test_the_verified_library_in_postgresql_takes_one_picture_saved_at_once_twic
     finally:
         for s in stores:
             s.close()
+
+
+def test_serve_refuses_an_unreachable_database_in_one_line(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    dsn = f"postgresql://postgres@127.0.0.1:{services.free_port()}/postgres"  # nothing listens there
+    env = {**os.environ, "SKETCHBOT_DATA_DIR": str(tmp_path / "data"), "SKETCHBOT_STORE": dsn}
+    done = subprocess.run([sys.executable, "-m", "app.cli", "serve", "--port", "1"], cwd=root, env=env,
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2, done.stderr
+    lines = [line for line in done.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and "database cannot be used" in lines[0] and "Traceback" not in done.stderr, done.stderr
