@@ -40,13 +40,19 @@ def serve(
 ) -> None:
     """Run the web service and its page (SKETCHBOT_DATA_DIR holds the database and files)."""
     import uvicorn
+    from pydantic import ValidationError
 
     from app.api import create_app
     from app.api.server import h11_with_header_timeout
     from app.settings import Settings
     from app.store import check_writable, open_scene_store
 
-    settings = Settings()
+    try:
+        settings = Settings()
+    except ValidationError as exc:  # a bad SKETCHBOT_* value: say which, exit 2
+        first = exc.errors()[0]
+        name = "SKETCHBOT_" + "_".join(str(part) for part in first["loc"]).upper()
+        raise fail(f"{name}: {first['msg']}", 2) from None
     try:  # one clear line, exit 2, instead of a traceback from the server's start-up
         check_writable(settings.data_dir)
         if settings.store_is_postgresql:  # reachable (and migrated) before the server says it serves

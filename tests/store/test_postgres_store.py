@@ -184,3 +184,17 @@ def test_serve_refuses_an_unreachable_database_in_one_line(tmp_path):
     assert done.returncode == 2, done.stderr
     lines = [line for line in done.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and "database cannot be used" in lines[0] and "Traceback" not in done.stderr, done.stderr
+
+
+def test_serve_refuses_a_store_that_is_neither_sqlite_nor_postgresql(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    env = {**os.environ, "SKETCHBOT_DATA_DIR": str(tmp_path / "data"), "SKETCHBOT_STORE": "mysql://db/x"}
+    done = subprocess.run([sys.executable, "-m", "app.cli", "serve", "--port", "1"], cwd=root, env=env,
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2, done.stderr
+    lines = [line for line in done.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and "SKETCHBOT_STORE" in lines[0] and "Traceback" not in done.stderr, done.stderr
