@@ -7,6 +7,7 @@ import sqlite3
 
 from app.pipeline import ARTEFACTS
 from app.settings import Settings
+from tests.api.fakes import FakePipeline, FakeState
 from tests.api.problems import is_problem
 from tests.services import LocalPostgres
 
@@ -34,6 +35,15 @@ def downloads(client, sid: str, revisions: int) -> dict[tuple[int, str], bytes]:
             assert resp.status_code == 200, (n, name, resp.text)
             out[(n, name)] = resp.content
     return out
+
+
+def assert_replays(client, sid: str, files: dict[tuple[int, str], bytes]) -> None:
+    """Every stored revision's files are those its replay makes (the stand-in pipeline is deterministic)."""
+    scene = client.get(f"/api/scenes/{sid}").json()
+    for rev in client.get(f"/api/scenes/{sid}/revisions").json()["revisions"]:
+        state = FakeState(scene["text"], scene["seed"], rev["edits"])
+        expected = FakePipeline().artefacts(state)
+        assert {name: files[(rev["revision"], name)] for name in ARTEFACTS} == expected, rev
 
 
 def comparable(answer: dict) -> dict:
@@ -109,10 +119,13 @@ def test_postgres_outage_is_503_then_recovers_with_every_revision(make_client, o
     assert client.get("/api/health").status_code == 200
     assert client.get(f"/api/scenes/{sid}").json()["revision"] == 4
     assert downloads(client, sid, 4) == before
+    assert_replays(client, sid, before)
     again = client.post(f"/api/scenes/{sid}/edits", json={"text": "make the dog bigger"})
     assert again.status_code == 201 and again.json()["revision"] == 5
 
     server.stop("fast")  # a clean restart between two requests: not even one 503
     server.start()
     assert client.get(f"/api/scenes/{sid}/revisions/5/drawing.svg").status_code == 200
-    assert downloads(client, sid, 4) == before
+    after = downloads(client, sid, 5)
+    assert {k: v for k, v in after.items() if k[0] <= 4} == before
+    assert_replays(client, sid, after)
