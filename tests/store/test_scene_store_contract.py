@@ -268,3 +268,24 @@ def test_sweep_removes_what_an_interrupted_write_left(open_store):
     again = open_store()
     assert again.sweep() == [leftover]
     assert not leftover.exists() and read(again, scene_id, 1, "scene.png") == b"png-1"
+
+
+def test_both_back_ends_have_the_interface_s_signatures():
+    """One interface: every method of SceneStorage exists on both stores with the same parameters (names, kinds,
+    defaults, annotations) and return annotation, so code typed against it cannot call something only one back-end
+    has, or call it differently."""
+    import inspect
+
+    from app.store.postgres import PostgresSceneStore
+
+    methods = [name for name, value in vars(SceneStorage).items() if callable(value) and not name.startswith("_")]
+    assert {"create_scene", "add_revision", "artefact_path", "add_job", "sweep", "close"} <= set(methods)
+    for name in methods:
+        wanted = inspect.signature(getattr(SceneStorage, name))
+        for cls in (SceneStore, PostgresSceneStore):
+            got = inspect.signature(getattr(cls, name))
+            have = list(got.parameters.values())
+            want = list(wanted.parameters.values())
+            if isinstance(inspect.getattr_static(cls, name), staticmethod):
+                want = want[1:]  # no self
+            assert have == want and got.return_annotation == wanted.return_annotation, (cls.__name__, name)
