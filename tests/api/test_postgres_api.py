@@ -3,7 +3,9 @@ routes and answers as on the embedded SQLite store, and a server outage that is 
 
 from __future__ import annotations
 
+import json
 import sqlite3
+import time
 
 from app.pipeline import ARTEFACTS
 from app.settings import Settings
@@ -129,3 +131,46 @@ def test_postgres_outage_is_503_then_recovers_with_every_revision(make_client, o
     after = downloads(client, sid, 5)
     assert {k: v for k, v in after.items() if k[0] <= 4} == before
     assert_replays(client, sid, after)
+
+
+def events_of(client, url: str) -> list[dict]:
+    with client.stream("GET", url) as stream:
+        return [json.loads(line[6:]) for line in stream.iter_lines() if line.startswith("data: ")]
+
+
+def test_an_edit_whose_commit_meets_the_outage_fails_503_and_runs_again_on_the_next_start(
+    make_client, own_postgres, tmp_path
+):
+    """The database goes away while an edit is being generated: the job ends with a 503 problem (what it made is
+    not stored), and since its failure could not be recorded it is still accepted in the database, so the next
+    node to start runs it again: accepted work is not lost."""
+    server: LocalPostgres = own_postgres
+    pipeline = FakePipeline()
+    client = make_client(pipeline, store=server.dsn, data_dir=tmp_path / "a")
+    sid = client.post("/api/scenes", json={"text": "a dog"}).json()["id"]
+    pipeline.gate.clear()  # the edit's generation waits here
+    accepted = client.post(f"/api/scenes/{sid}/edits?wait=false", json={"text": "make the dog bigger"})
+    assert accepted.status_code == 202
+    job_url, events_url = accepted.json()["links"]["job"], accepted.json()["links"]["events"]
+    deadline = time.monotonic() + 10
+    while client.get(job_url).json()["status"] != "running":  # started (its run counted) before the outage
+        assert time.monotonic() < deadline
+        time.sleep(0.02)
+    server.stop("fast")
+    pipeline.gate.set()
+    last = events_of(client, events_url)[-1]
+    assert last["kind"] == "error" and last["status"] == 503 and last["title"] == "Storage unavailable"
+
+    server.start()
+    job = client.get(job_url).json()
+    assert job["status"] == "failed" and job["problem"]["status"] == 503
+    assert client.get(f"/api/scenes/{sid}").json()["revision"] == 1  # nothing half-stored
+
+    other = make_client(FakePipeline(), store=server.dsn, data_dir=tmp_path / "b")  # the next node to start
+    deadline = time.monotonic() + 10
+    while (resumed := other.get(job_url).json())["status"] != "done":
+        assert time.monotonic() < deadline, resumed
+        time.sleep(0.05)
+    assert resumed["revision"] == 2 and resumed["attempts"] == 2
+    assert other.get(f"/api/scenes/{sid}").json()["edits"] == ["make the dog bigger"]
+    assert_replays(other, sid, downloads(other, sid, 2))
