@@ -129,11 +129,26 @@ class ConnectionPool:
         self._idle: list[psycopg.Connection[Any]] = []
         self._lock = threading.Lock()
         self._closed = False
+        self._pid = os.getpid()
+
+    def _after_fork(self) -> None:
+        """In a forked child (a worker process of the generation pool): the parent's connections share its
+        sockets, so they must be neither used nor closed here (closing sends the server a Terminate that ends the
+        parent's session); they are kept referenced for the child's life, and the child opens its own."""
+        with self._lock:
+            if self._pid == os.getpid():
+                return
+            _INHERITED.extend(self._idle)
+            self._idle = []
+            self._slots = threading.BoundedSemaphore(self.max_size)
+            self._pid = os.getpid()
 
     @contextlib.contextmanager
     def connection(self) -> Iterator[psycopg.Connection[Any]]:
         if self._closed:  # a worker still running after shutdown must not reconnect
             raise StorageUnavailableError("the store is closed (the server is stopping)")
+        if self._pid != os.getpid():
+            self._after_fork()
         if not self._slots.acquire(timeout=self.wait_s):
             raise StorageUnavailableError(f"all {self.max_size} database connections stayed busy for {self.wait_s:g} s")
         conn: psycopg.Connection[Any] | None = None
@@ -172,6 +187,10 @@ class ConnectionPool:
             idle, self._idle = self._idle, []
         for conn in idle:
             _close(conn)
+
+
+#: Connections a forked child inherited from its parent: never used, never closed (see ConnectionPool._after_fork).
+_INHERITED: list[psycopg.Connection[Any]] = []
 
 
 def _close(conn: psycopg.Connection[Any]) -> None:

@@ -198,3 +198,39 @@ def test_serve_refuses_a_store_that_is_neither_sqlite_nor_postgresql(tmp_path):
     assert done.returncode == 2, done.stderr
     lines = [line for line in done.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and "SKETCHBOT_STORE" in lines[0] and "Traceback" not in done.stderr, done.stderr
+
+
+def _backend(store: PostgresSceneStore) -> int:
+    """The server process that served this call (each connection has its own)."""
+    return int(store._read("SELECT pg_backend_pid()")[0][0])
+
+
+def _child_uses(store: PostgresSceneStore, scene_id: str, out) -> None:
+    try:
+        job = store.add_job("edit", scene_id, text="from the child")
+        out.put((_backend(store), store.get_scene(scene_id).latest, job.id))
+    except BaseException as exc:
+        out.put(repr(exc))
+
+
+def test_a_forked_worker_opens_its_own_connections_and_leaves_the_parents_alone(pg_dsn, tmp_path):
+    """A generation worker forked from a process that used the store must not talk on the parent's connections
+    (the same sockets: two processes' messages would interleave), and the parent's still work after."""
+    import multiprocessing
+
+    store = PostgresSceneStore(pg_dsn, tmp_path)
+    scene_id, _ = store.create_scene("a dog", 0, {}, FILES)
+    parent = _backend(store)  # the connection now idle in the pool, which the child inherits
+    ctx = multiprocessing.get_context("fork")
+    out = ctx.Queue()
+    for _ in range(2):
+        child = ctx.Process(target=_child_uses, args=(store, scene_id, out))
+        child.start()
+        got = out.get(timeout=30)
+        child.join(30)
+        assert isinstance(got, tuple), got
+        backend, latest, job_id = got
+        assert backend != parent and latest == 1
+        assert store.get_job(job_id).text == "from the child"
+    assert _backend(store) == parent  # the parent's session was neither used nor ended by the children
+    store.close()
