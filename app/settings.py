@@ -31,7 +31,12 @@ class Settings(BaseSettings):
     max_objects: int = 30
     max_body_bytes: int = 64 * 1024
 
-    workers: int = Field(default=2, ge=1, description="Generation worker threads.")
+    workers: int = Field(default=2, ge=1, description="Generations run at once (worker processes or threads).")
+    # Where generation runs (app/api/generation.py): worker processes, each with a warmed pipeline, so that N
+    # workers use N cores; or threads of the server's process (debugging, profiling: they share one core).
+    generation: Literal["process", "thread"] = Field(
+        default="process", description="Run generations in worker processes (default) or in the server's threads."
+    )
     queue_size: int = Field(default=16, ge=1, description="Generations waiting or running before 429.")
     request_timeout_s: float = Field(default=120.0, gt=0, description="Time limit of one generation.")
     finished_jobs_kept: int = Field(

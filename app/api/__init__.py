@@ -14,6 +14,7 @@ from fastapi.staticfiles import StaticFiles
 
 from app import __version__
 from app.api import problems
+from app.api.generation import GenerationExecutor, ProcessExecutor, ThreadExecutor, settings_factory
 from app.api.limits import BodyLimitMiddleware
 from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
 from app.api.routes import health, jobs, scenes, tactile, workcell
@@ -23,7 +24,7 @@ from app.api.service import ScenePipeline, SceneService
 from app.api.workcell_process import open_process_runner
 from app.api.workcell_process import warm_up as warm_up_workcell
 from app.api.workcell_service import WorkcellService, open_session_runner
-from app.pipeline import Pipeline
+from app.pipeline import STAGES, Pipeline
 from app.scene import EmbeddedLibrary
 from app.settings import Settings
 from app.store import SceneStore, WorkcellStore
@@ -39,14 +40,19 @@ def create_app(
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         store = SceneStore(settings.data_dir)  # StorageUnavailableError: the data directory is not writable
-        if pipeline is None:
-            real = Pipeline.from_settings(settings)
-            pipe: ScenePipeline = real
-            app.state.library = library or real.library
+        generation: GenerationExecutor
+        if pipeline is not None:  # a pipeline object given (tests' stand-ins): it runs in this process's threads
+            generation = ThreadExecutor(pipeline)
+            app.state.library = library or EmbeddedLibrary(settings.library_dir)
+        elif settings.generation == "process":  # each worker process builds its own from the settings
+            generation = ProcessExecutor(settings_factory(settings), settings.workers, STAGES)
+            app.state.library = library or EmbeddedLibrary(settings.library_dir)
         else:
-            pipe, app.state.library = pipeline, library or EmbeddedLibrary(settings.library_dir)
+            real = Pipeline.from_settings(settings)
+            generation = ThreadExecutor(real)
+            app.state.library = library or real.library
         service = app.state.service = SceneService(
-            pipe, store, workers=settings.workers, queue_size=settings.queue_size,
+            generation, store, workers=settings.workers, queue_size=settings.queue_size,
             timeout_s=settings.request_timeout_s, cache_bytes=settings.state_cache_mb * 2**20,
             keep_finished=settings.finished_jobs_kept,
         )
@@ -59,8 +65,8 @@ def create_app(
             idle_timeout_s=settings.workcell_idle_timeout_s, events_kept=settings.workcell_events_kept,
         )
         await cell.start()  # runs a stopped process left live are closed
-        # off the event loop, so the server answers /api/health meanwhile
-        asyncio.get_running_loop().run_in_executor(None, pipe.warm_up)
+        # off the event loop, so the server answers /api/health meanwhile (models loaded, or workers started)
+        asyncio.get_running_loop().run_in_executor(None, generation.start)
         if settings.workcell_isolation == "process":
             asyncio.get_running_loop().run_in_executor(None, warm_up_workcell)
         try:

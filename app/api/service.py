@@ -14,16 +14,15 @@ sees the whole run, and it ends with ``done`` or ``error``.
 from __future__ import annotations
 
 import asyncio
-import contextlib
 import logging
-import threading
 from collections import deque
-from collections.abc import AsyncIterator, Callable, Iterator, Sequence
+from collections.abc import AsyncIterator, Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
+from app.api.generation import GenerationExecutor, GenerationTask, Guard, WorkerLostError
 from app.caching import ByteBoundedLRU
 from app.errors import (
     BusyError,
@@ -32,7 +31,7 @@ from app.errors import (
     SketchbotError,
     UnavailableError,
 )
-from app.pipeline import ARTEFACTS, Progress, ProgressEvent
+from app.pipeline import ARTEFACTS, Progress
 from app.store import JobClosedError, JobRow, RevisionRow, SceneStore
 
 log = logging.getLogger("sketchbot.service")
@@ -68,35 +67,6 @@ class Channel:
     subscribers: list[asyncio.Queue[dict[str, Any] | None]] = field(default_factory=list)
 
 
-class _Abandoned(Exception):
-    """Raised inside a worker whose job was given up (time-out): the run stops at its next event."""
-
-
-class _Guard:
-    """Makes "commit the revision" and "give the job up" exclude each other, so a job that timed out
-    never lands a revision after it was reported failed, and one that landed is never reported failed."""
-
-    def __init__(self) -> None:
-        self._lock = threading.Lock()
-        self.abandoned = False
-        self.committed = False
-
-    def abandon(self) -> bool:
-        with self._lock:
-            if self.committed:
-                return False
-            self.abandoned = True
-            return True
-
-    @contextlib.contextmanager
-    def committing(self) -> Iterator[None]:
-        with self._lock:
-            if self.abandoned:
-                raise _Abandoned
-            yield
-            self.committed = True
-
-
 def problem_of(exc: SketchbotError, job: JobRow | None = None) -> dict[str, Any]:
     problem = {"title": exc.title, "status": exc.status, "detail": exc.detail}
     if job is not None:
@@ -115,7 +85,7 @@ def error_of(problem: dict[str, Any]) -> SketchbotError:
 class SceneService:
     def __init__(
         self,
-        pipeline: ScenePipeline,
+        generation: GenerationExecutor,
         store: SceneStore,
         *,
         workers: int = 2,
@@ -125,13 +95,16 @@ class SceneService:
         max_attempts: int = 3,
         keep_finished: int = 256,
     ) -> None:
-        self.pipeline = pipeline
+        self.generation = generation  # where the pipeline runs: these threads, or worker processes
         self.store = store
         self.timeout_s = timeout_s
         self.queue_size = queue_size
         self.max_attempts = max_attempts
-        self._executor = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="sketchbot-gen")
+        # The job threads: each runs one job (store reads, the generation on ``generation``, the commit), so
+        # at most ``workers`` generations run at once, one per worker process in the process executor.
+        self._executor = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="sketchbot-job")
         self._in_flight = 0  # jobs accepted and not finished (touched on the event loop only)
+        # revision states to edit from, as the executor keeps them (objects, or pickles of the worker processes)
         self._cache: ByteBoundedLRU[tuple[str, int], Any] = ByteBoundedLRU(cache_bytes)
         self._channels: dict[str, Channel] = {}  # job id -> channel
         self._current: dict[str, str] = {}  # scene id -> its newest job's id
@@ -139,7 +112,7 @@ class SceneService:
         self._drainers: dict[str, asyncio.Task[None]] = {}  # scene id -> the task running its queue
         # Failures the store could not record (it was unavailable); reported until the channel goes.
         self._unrecorded: dict[str, dict[str, Any]] = {}
-        self._running: set[_Guard] = set()  # guards of the jobs whose workers run now
+        self._running: set[Guard] = set()  # guards of the jobs whose workers run now
         # Finished channels stay a while, so that a late subscriber still sees the run; the oldest go.
         self._finished: deque[str] = deque()
         self._keep_finished = keep_finished
@@ -167,6 +140,7 @@ class SceneService:
         for task in list(self._drainers.values()):
             task.cancel()
         self._executor.shutdown(wait=False, cancel_futures=True)
+        self.generation.shutdown()
 
     # --- accepting work --------------------------------------------------------------------------
     def submit_create(self, text: str, seed: int) -> JobRow:
@@ -303,7 +277,7 @@ class SceneService:
         channel = Channel(job, loop.create_future())
         queue = self._queues.setdefault(job.scene_id, deque())
         channel.events.append(
-            {"kind": "accepted", "job": job.id, "ahead": len(queue), "stages": list(self.pipeline.stages)}
+            {"kind": "accepted", "job": job.id, "ahead": len(queue), "stages": list(self.generation.stages)}
         )
         self._channels[job.id] = channel
         self._current[job.scene_id] = job.id
@@ -331,9 +305,7 @@ class SceneService:
         outcome: int | SketchbotError
         try:
             try:
-                await asyncio.to_thread(self.store.start_job, job.id)
-                channel.started = True
-                outcome = await self._execute(channel)
+                outcome = await self._attempts(channel)
                 self._finish(channel, {"kind": "done", "revision": outcome, "job": job.id})
             except SketchbotError as exc:
                 exc.extra.setdefault("job", job.id)  # the problem says which job it ended
@@ -362,14 +334,31 @@ class SceneService:
         self._finish(channel, {"kind": "error", **problem})
 
     # --- internals: running a job ----------------------------------------------------------------
+    async def _attempts(self, channel: Channel) -> int:
+        """Run the job; again, while it has runs left, when the worker process running it was lost (a crash
+        there, a kill): the run is deterministic, so a second run makes the revision the first would have."""
+        job = channel.job
+        while True:
+            attempts = await asyncio.to_thread(self.store.start_job, job.id)
+            channel.started = True
+            try:
+                return await self._execute(channel)
+            except WorkerLostError as exc:
+                if attempts >= self.max_attempts:
+                    exc.detail = f"{exc.detail}; given up after {attempts} runs"
+                    exc.args = (exc.detail,)
+                    raise
+                log.warning("%s job %s of scene %s: %s; running it again", job.kind, job.id, job.scene_id,
+                            exc.detail)
+                self._publish(channel, {"kind": "retrying", "job": job.id, "attempt": attempts + 1,
+                                        "reason": exc.detail})
+
     async def _execute(self, channel: Channel) -> int:
         loop = asyncio.get_running_loop()
-        guard = _Guard()
+        guard = Guard()
 
-        def publish(event: ProgressEvent) -> None:
-            if guard.abandoned:
-                raise _Abandoned
-            loop.call_soon_threadsafe(self._publish, channel, event.to_dict())
+        def publish(event: dict[str, Any]) -> None:
+            loop.call_soon_threadsafe(self._publish, channel, event)
 
         job = channel.job
         work = {"create": self._make, "edit": self._edit, "undo": self._undo}[job.kind]
@@ -385,39 +374,44 @@ class SceneService:
             )
         return await future  # done, or committing at this moment (abandon() came too late)
 
-    def _make(self, job: JobRow, publish: Callable[[ProgressEvent], None], guard: _Guard) -> int:
+    # The job thread reads what the run needs from the store, has the executor generate (here, or in a worker
+    # process: app/api/generation.py says why the worker computes and this thread commits), then commits under
+    # the guard. This is the one commit path, whichever executor made the revision.
+    def _make(self, job: JobRow, publish: Callable[[dict[str, Any]], None], guard: Guard) -> int:
         assert job.text is not None and job.seed is not None
-        state = self.pipeline.create(job.text, job.seed, publish)
-        record, files = self.pipeline.export(state, publish)
+        made = self.generation.run(GenerationTask("create", job.text, job.seed), publish, guard)
         with guard.committing():
-            self.store.create_scene(job.text, job.seed, record, files, scene_id=job.scene_id, job_id=job.id)
-        self._cache.put((job.scene_id, 1), state)
+            self.store.create_scene(job.text, job.seed, made.record, made.files, scene_id=job.scene_id,
+                                    job_id=job.id)
+        self._cache.put((job.scene_id, 1), made.state)
         return 1
 
-    def _edit(self, job: JobRow, publish: Callable[[ProgressEvent], None], guard: _Guard) -> int:
+    def _edit(self, job: JobRow, publish: Callable[[dict[str, Any]], None], guard: Guard) -> int:
         assert job.text is not None
         for _ in range(3):  # another process may edit the same scene: start again on its revision
             row = self.store.get_scene(job.scene_id)
             current = self.store.get_revision(job.scene_id, row.latest)
-            state = self._state(job.scene_id, row.latest, row.text, row.seed, current.edits)
-            new_state = self.pipeline.edit(state, job.text, publish)
-            record, files = self.pipeline.export(new_state, publish)
+            # the base state by value when cached; None: the executor replays it from text, seed and edits
+            task = GenerationTask("edit", row.text, row.seed, tuple(current.edits), job.text,
+                                  base=self._cache.get((job.scene_id, row.latest)))
+            made = self.generation.run(task, publish, guard)
             try:
                 with guard.committing():
                     n = self.store.add_revision(
-                        job.scene_id, action="edit", edit_text=job.text, edits=new_state.edits,
-                        record=record, artefacts=files, expected_latest=row.latest,
+                        job.scene_id, action="edit", edit_text=job.text, edits=made.edits,
+                        record=made.record, artefacts=made.files, expected_latest=row.latest,
                         job_id=job.id,
                     )
             except JobClosedError:
                 raise
             except ConflictError:
                 continue
-            self._cache.put((job.scene_id, n), new_state)
+            self._cache.put((job.scene_id, n), made.state)
             return n
         raise ConflictError(f"scene {job.scene_id} kept changing while this edit was being made; try again")
 
-    def _undo(self, job: JobRow, publish: Callable[[ProgressEvent], None], guard: _Guard) -> int:
+    def _undo(self, job: JobRow, publish: Callable[[dict[str, Any]], None], guard: Guard) -> int:
+        """No generation: the revision undone to is stored, with its files (and its state, when cached)."""
         for _ in range(3):
             row = self.store.get_scene(job.scene_id)
             latest = self.store.get_revision(job.scene_id, row.latest)
@@ -439,13 +433,6 @@ class SceneService:
                 self._cache.put((job.scene_id, n), state)
             return n
         raise ConflictError(f"scene {job.scene_id} kept changing while this undo was being made; try again")
-
-    def _state(self, scene_id: str, n: int, text: str, seed: int, edits: list[str]) -> Any:
-        state = self._cache.get((scene_id, n))
-        if state is None:
-            state = self.pipeline.replay(text, seed, edits)  # after a restart or eviction: rebuild, deterministically
-            self._cache.put((scene_id, n), state)
-        return state
 
     def _previous_of(self, scene_id: str, n: int) -> RevisionRow:
         """The revision an undo of revision ``n`` returns to, following earlier undos back."""

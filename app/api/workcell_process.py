@@ -23,8 +23,8 @@ again in the server as the same :class:`~app.errors.SketchbotError` class (a que
 error crosses as its traceback text and is raised as :class:`PhysicsProcessError`.
 
 Processes start from a fork server that has imported the workcell and loaded the language model once
-(:mod:`app.api.workcell_preload`), so a session starts in a fraction of a second; where there is no fork server
-(Windows) they are spawned.
+(:mod:`app.api.workcell_preload`; the one fork server of :mod:`app.api.forkserver`, shared with the generation
+workers), so a session starts in a fraction of a second; where there is no fork server (Windows) they are spawned.
 """
 
 from __future__ import annotations
@@ -45,6 +45,7 @@ from concurrent.futures import TimeoutError as FutureTimeout
 from multiprocessing.connection import Connection
 from typing import Any
 
+from app.api.forkserver import ensure_running, process_context
 from app.errors import SketchbotError, UnavailableError
 
 log = logging.getLogger("sketchbot.workcell")
@@ -65,12 +66,7 @@ class PhysicsProcessError(SketchbotError):
 
 
 def _context() -> multiprocessing.context.BaseContext:
-    methods = multiprocessing.get_all_start_methods()
-    if "forkserver" in methods:
-        ctx = multiprocessing.get_context("forkserver")
-        ctx.set_forkserver_preload(["app.api.workcell_preload"])
-        return ctx
-    return multiprocessing.get_context("spawn")
+    return process_context()  # the fork server shared with the generation workers, with both preloads
 
 
 # --- errors across the pipe -----------------------------------------------------------------------
@@ -371,11 +367,7 @@ def open_process_runner(scenario: str, seed: int) -> ProcessRunner:
 def warm_up() -> None:
     """Start the fork server now (it imports the workcell and loads the language model, about 6 s), so that the
     first session opened does not wait for it. Blocking: call it off the event loop."""
-    if "forkserver" in multiprocessing.get_all_start_methods():
-        from multiprocessing import forkserver
-
-        _context()
-        forkserver.ensure_running()
+    ensure_running()
 
 
 __all__ = ["PhysicsProcessError", "ProcessRunner", "open_process_runner", "warm_up"]

@@ -34,7 +34,7 @@ def client(tmp_path) -> Iterator[TestClient]:
 def _paths(client: TestClient) -> list[str]:
     scene = client.post("/api/scenes", json={"text": "a dog"}).json()
     sid = scene["id"]
-    asset = next(iter(client.app.state.service.pipeline.library.assets))
+    asset = next(iter(client.app.state.library.assets))
     return [
         "/", "/docs", "/openapi.json", "/static/app.js", "/docs-assets/swagger-ui.css", "/api/health",
         f"/api/scenes/{sid}", f"/api/scenes/{sid}/revisions", f"/api/scenes/{sid}/revisions/1",
