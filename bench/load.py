@@ -1,21 +1,32 @@
-"""Load benchmark: N concurrent clients on 127.0.0.1, each creating a scene and editing it, for T seconds.
+"""Load benchmark: N concurrent clients on 127.0.0.1, each creating a scene and editing it, for T seconds,
+against the server in each of several deployment modes, in one run.
 
-    .venv/bin/python bench/load.py [--clients 30] [--seconds 60]
+    .venv/bin/python bench/load.py [--clients 30] [--seconds 60] [--modes threads,process]
 
-Starts `sketchbot serve` on a free port with a fresh data directory, measures a single client first
-(the baseline of this run), then the concurrent load. Prints throughput, p50/p95 latency and their
-ratio to the single-client baseline, counts 429s (clients honour Retry-After) and 5xx (must be 0),
-then restarts the server and checks that every scene that got a 201 is still there.
+Modes (``MODES``): ``threads`` runs generation in the server's threads (``SKETCHBOT_GENERATION=thread``, the
+mode before worker processes), ``process`` in its pool of worker processes (the default). A mode is a name, the
+settings it runs the server with and what it brings up around it (a context manager), so a distributed mode with
+its own services fits beside them.
+
+For each mode: starts `sketchbot serve` on a free port with a fresh data directory, warms it up (one creation per
+worker, at once), measures a single client (the baseline of this run), then the concurrent load. Prints
+throughput (answered requests/s), p50/p95 latency and their ratio to the single-client baseline, the share of
+429s (clients honour Retry-After) and 5xx (must be 0), then restarts the server and checks that every scene that
+got a 201 is still there. Last, the throughput and latency of each mode against the first.
 """
 
 from __future__ import annotations
 
 import argparse
 import asyncio
+import contextlib
+import os
 import statistics
 import sys
 import tempfile
 import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
 
 import httpx
 from _server import free_port, start_server, stop_server
@@ -80,49 +91,124 @@ def pct(values: list[float], q: float) -> float:
     return statistics.quantiles(values, n=100)[int(q) - 1] if len(values) > 1 else (values[0] if values else 0.0)
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--clients", type=int, default=30)
-    parser.add_argument("--seconds", type=float, default=60.0)
-    args = parser.parse_args()
+@dataclass(frozen=True)
+class Mode:
+    """One way to deploy the service: the settings of its server, and what runs around it while measured."""
 
-    with tempfile.TemporaryDirectory(prefix="sketchbot-load-") as data_dir:
+    name: str
+    env: dict[str, str]
+    around: Callable[[], contextlib.AbstractContextManager[dict[str, str]]] = field(
+        default=lambda: contextlib.nullcontext({})
+    )  # brings up what the mode needs (services, workers) and yields more settings for the server
+
+
+MODES: dict[str, Mode] = {
+    "threads": Mode("threads", {"SKETCHBOT_GENERATION": "thread"}),
+    "process": Mode("process", {"SKETCHBOT_GENERATION": "process"}),
+}
+
+
+@dataclass
+class Result:
+    mode: str
+    base_p50: float
+    elapsed: float
+    stats: Stats
+    lost: list[str]
+
+    @property
+    def answered(self) -> int:
+        return len(self.stats.latencies)
+
+    @property
+    def rate(self) -> float:
+        return self.answered / self.elapsed
+
+    @property
+    def share_429(self) -> float:
+        total = sum(self.stats.status.values())
+        return self.stats.status.get(429, 0) / total if total else 0.0
+
+    @property
+    def five_xx(self) -> int:
+        return sum(n for s, n in self.stats.status.items() if s >= 500)
+
+
+async def warm_up(base: str, workers: int) -> None:
+    """One creation per worker at once, so that every worker process (or thread) has drawn once."""
+    async with httpx.AsyncClient(base_url=base, timeout=300) as client:
+        await asyncio.gather(*(client.post("/api/scenes", json={"text": TEXTS[0], "seed": 100 + i})
+                               for i in range(workers)))
+
+
+def measure(mode: Mode, clients: int, seconds: float, workers: int) -> Result:
+    with tempfile.TemporaryDirectory(prefix=f"sketchbot-load-{mode.name}-") as data_dir, mode.around() as extra:
+        env = {**mode.env, **extra, "SKETCHBOT_WORKERS": str(workers)}
         port = free_port()
         base = f"http://127.0.0.1:{port}"
-        proc = start_server(data_dir, port)
+        proc = start_server(data_dir, port, env=env)
         try:
-            # warm up, then the single-client baseline of this run: the reference sentence, 5 times
-            httpx.post(f"{base}/api/scenes", json={"text": TEXTS[0]}, timeout=300)
-            single = []
+            asyncio.run(warm_up(base, workers))
+            single = []  # the single-client baseline of this run: the reference sentence, 5 times
             for seed in range(5):
                 t = time.perf_counter()
                 r = httpx.post(f"{base}/api/scenes", json={"text": TEXTS[0], "seed": seed}, timeout=300)
                 single.append(time.perf_counter() - t)
                 assert r.status_code == 201, r.text
             base_p50 = statistics.median(single)
-            stats, elapsed = asyncio.run(run_load(base, args.clients, args.seconds))
+            stats, elapsed = asyncio.run(run_load(base, clients, seconds))
         finally:
             stop_server(proc)
 
-        proc = start_server(data_dir, port)
+        proc = start_server(data_dir, port, env=env)
         try:
             lost = [
                 sid for sid in stats.created if httpx.get(f"{base}/api/scenes/{sid}", timeout=30).status_code != 200
             ]
         finally:
             stop_server(proc)
+    return Result(mode.name, base_p50, elapsed, stats, lost)
 
-    p50, p95 = pct(stats.latencies, 50), pct(stats.latencies, 95)
-    five_xx = sum(n for s, n in stats.status.items() if s >= 500)
-    print(f"reference sentence, warm, single client: p50 {base_p50:.3f} s "
-          f"(target < 1.5 s: {base_p50 / 1.5:.2f} x target)")
-    print(f"load: {args.clients} clients for {elapsed:.0f} s: {stats.operations} create+edit pairs, "
-          f"{len(stats.latencies) / elapsed:.2f} requests/s")
-    print(f"latency under load: p50 {p50:.3f} s ({p50 / base_p50:.1f} x single-client), "
-          f"p95 {p95:.3f} s ({p95 / base_p50:.1f} x single-client)")
-    print(f"status codes: {dict(sorted(stats.status.items()))}; 5xx: {five_xx}")
-    print(f"scenes created: {len(stats.created)}; lost after restart: {len(lost)}")
-    if five_xx or lost:
+
+def report(r: Result, clients: int) -> None:
+    p50, p95 = pct(r.stats.latencies, 50), pct(r.stats.latencies, 95)
+    print(f"[{r.mode}] reference sentence, warm, single client: p50 {r.base_p50:.3f} s "
+          f"(target < 1.5 s: {r.base_p50 / 1.5:.2f} x target)")
+    print(f"[{r.mode}] load: {clients} clients for {r.elapsed:.0f} s: {r.stats.operations} create+edit pairs, "
+          f"{r.rate:.2f} requests/s")
+    print(f"[{r.mode}] latency under load: p50 {p50:.3f} s ({p50 / r.base_p50:.1f} x single-client), "
+          f"p95 {p95:.3f} s ({p95 / r.base_p50:.1f} x single-client)")
+    print(f"[{r.mode}] status codes: {dict(sorted(r.stats.status.items()))}; 429 share {r.share_429:.1%}; "
+          f"5xx: {r.five_xx}")
+    print(f"[{r.mode}] scenes created: {len(r.stats.created)}; lost after restart: {len(r.lost)}", flush=True)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--clients", type=int, default=30)
+    parser.add_argument("--seconds", type=float, default=60.0)
+    parser.add_argument("--workers", type=int, default=2, help="SKETCHBOT_WORKERS of every mode")
+    parser.add_argument("--modes", default="threads,process", help=f"comma-separated, of {', '.join(MODES)}")
+    args = parser.parse_args()
+    names = [m.strip() for m in args.modes.split(",") if m.strip()]
+    unknown = [m for m in names if m not in MODES]
+    if unknown or not names:
+        parser.error(f"unknown modes {unknown}; the modes are {', '.join(MODES)}")
+
+    print(f"machine: {os.cpu_count()} CPUs; load average before: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    results = []
+    for name in names:
+        result = measure(MODES[name], args.clients, args.seconds, args.workers)
+        report(result, args.clients)
+        print(f"load average after {name}: {', '.join(f'{x:.2f}' for x in os.getloadavg())}", flush=True)
+        results.append(result)
+
+    first = results[0]
+    for r in results[1:]:
+        print(f"{r.mode} / {first.mode}: throughput {r.rate / first.rate:.2f} x, "
+              f"p50 {pct(r.stats.latencies, 50) / pct(first.stats.latencies, 50):.2f} x, "
+              f"p95 {pct(r.stats.latencies, 95) / pct(first.stats.latencies, 95):.2f} x")
+    if any(r.five_xx or r.lost for r in results):
         sys.exit(1)
 
 

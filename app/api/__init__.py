@@ -31,28 +31,30 @@ from app.store import SceneStore, WorkcellStore
 
 
 def create_app(
-    settings: Settings | None = None, pipeline: ScenePipeline | None = None, library: EmbeddedLibrary | None = None
+    settings: Settings | None = None, pipeline: ScenePipeline | None = None, library: EmbeddedLibrary | None = None,
+    generation: GenerationExecutor | None = None,
 ) -> FastAPI:
-    """The application; ``pipeline`` (and the ``library`` the library routes show) replace the ones the
-    settings describe (tests give a stand-in pipeline)."""
+    """The application; ``pipeline`` (run in the server's threads) or ``generation`` (an executor, e.g. worker
+    processes over a stand-in's factory), and the ``library`` the library routes show, replace the ones the
+    settings describe (tests give stand-ins)."""
     settings = settings or Settings()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         store = SceneStore(settings.data_dir)  # StorageUnavailableError: the data directory is not writable
-        generation: GenerationExecutor
-        if pipeline is not None:  # a pipeline object given (tests' stand-ins): it runs in this process's threads
-            generation = ThreadExecutor(pipeline)
-            app.state.library = library or EmbeddedLibrary(settings.library_dir)
+        executor: GenerationExecutor
+        if generation is not None:
+            executor, app.state.library = generation, library or EmbeddedLibrary(settings.library_dir)
+        elif pipeline is not None:  # a pipeline object given (tests' stand-ins): it runs in this process's threads
+            executor, app.state.library = ThreadExecutor(pipeline), library or EmbeddedLibrary(settings.library_dir)
         elif settings.generation == "process":  # each worker process builds its own from the settings
-            generation = ProcessExecutor(settings_factory(settings), settings.workers, STAGES)
+            executor = ProcessExecutor(settings_factory(settings), settings.workers, STAGES)
             app.state.library = library or EmbeddedLibrary(settings.library_dir)
         else:
             real = Pipeline.from_settings(settings)
-            generation = ThreadExecutor(real)
-            app.state.library = library or real.library
+            executor, app.state.library = ThreadExecutor(real), library or real.library
         service = app.state.service = SceneService(
-            generation, store, workers=settings.workers, queue_size=settings.queue_size,
+            executor, store, workers=settings.workers, queue_size=settings.queue_size,
             timeout_s=settings.request_timeout_s, cache_bytes=settings.state_cache_mb * 2**20,
             keep_finished=settings.finished_jobs_kept,
         )
@@ -66,7 +68,7 @@ def create_app(
         )
         await cell.start()  # runs a stopped process left live are closed
         # off the event loop, so the server answers /api/health meanwhile (models loaded, or workers started)
-        asyncio.get_running_loop().run_in_executor(None, generation.start)
+        asyncio.get_running_loop().run_in_executor(None, executor.start)
         if settings.workcell_isolation == "process":
             asyncio.get_running_loop().run_in_executor(None, warm_up_workcell)
         try:

@@ -228,12 +228,24 @@ def _unpack_error(packed: tuple[Any, ...]) -> Exception:
     return RuntimeError(f"{name} in a generation worker process:\n{text}")
 
 
+def _one_core() -> None:
+    """One thread for OpenBLAS and OpenCV in a worker. Each worker is one core's worth of work; their own pools
+    start a thread per core in every worker, and on a busy machine those threads wait for cores the other
+    workers hold (measured here, 2 workers on 2 shared cores: a creation's stages took 1.4 times as long)."""
+    import cv2
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
+    cv2.setNumThreads(1)
+
+
 def _serve(conn: Connection, factory: PipelineFactory) -> None:
     """A worker process: one warmed pipeline, one task at a time. Messages are tuples over the pipe:
     in ("run", task) / ("close",); out ("ready", pid) or ("start_failed", error), then per task
     ("event", dict)* and ("done", Generated) or ("failed", error)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the server's to handle: it closes us
     try:
+        _one_core()
         pipeline = factory()
         pipeline.warm_up()
     except BaseException as exc:
@@ -286,6 +298,10 @@ class _Worker:
     @property
     def pid(self) -> int | None:
         return self._process.pid
+
+    @property
+    def busy(self) -> bool:
+        return self._job is not None and not self.dead
 
     def run(self, task: GenerationTask, publish: Publish, guard: Guard) -> Generated:
         answer: Future[Generated] = Future()
@@ -424,6 +440,11 @@ class ProcessExecutor:
         with self._lock:
             return [w.pid for w in self._all if not w.dead and w.pid is not None]
 
+    def busy_pids(self) -> list[int]:
+        """The process ids of the workers running a job now."""
+        with self._lock:
+            return [w.pid for w in self._all if w.busy and w.pid is not None]
+
     # --- running ----------------------------------------------------------------------------------
     def run(self, task: GenerationTask, publish: Publish, guard: Guard) -> Generated:
         if guard.abandoned:
@@ -461,7 +482,11 @@ class ProcessExecutor:
             self._start_failed(None, UnavailableError(f"could not start a generation worker: {exc}"))
             return
         with self._lock:
-            self._all.append(worker)
+            stray = self._closed  # the pool was shut down while this one started: it must not outlive it
+            if not stray:
+                self._all.append(worker)
+        if stray:
+            worker.kill()
 
     def _ready(self, worker: _Worker) -> None:
         log.info("generation worker %s ready", worker.pid)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import threading
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from app.errors import SketchbotInputError
 from app.language.text import MAX_TEXT_CHARS, text_problem
@@ -89,3 +90,28 @@ class FakePipeline:
         return {"scene.png": b"PNG" + body, "drawing.svg": b"<svg>" + body + b"</svg>", "scene.json": b"{}",
                 "preview.png": b"P", "trajectory.json": b"{}", "trajectory.csv": b"t", "program.mod": b"MODULE",
                 "drawing.gcode": b"G0"}
+
+
+class WorkerFake(FakePipeline):
+    """The stand-in for a generation worker process (made there by a picklable factory, e.g.
+    ``functools.partial(WorkerFake, hold=path)``): while the file ``hold`` exists each stage waits, and with
+    ``spin`` it waits busy, in pure Python, as the real stages hold a core (a thread of the server doing that
+    would hold the server's GIL)."""
+
+    def __init__(self, delay_s: float = 0.0, hold: str | None = None, spin: bool = False) -> None:
+        super().__init__(delay_s)
+        self.hold = Path(hold) if hold is not None else None
+        self.spin = spin
+
+    def _work(self, progress):
+        for stage in ("language", "scene"):
+            if progress:
+                progress(ProgressEvent("stage_started", stage))
+            while self.hold is not None and self.hold.exists():
+                if self.spin:
+                    sum(i * i for i in range(20_000))
+                else:
+                    time.sleep(0.01)
+            time.sleep(self.delay_s)
+            if progress:
+                progress(ProgressEvent("stage_finished", stage, {"seconds": self.delay_s}))
