@@ -4,6 +4,8 @@
 ``var/`` folder inside the checkout, so the embedded run needs no configuration. ``SKETCHBOT_STORE`` selects
 where scenes, revisions and jobs are kept: ``sqlite`` (the default: the embedded database in the data directory)
 or a ``postgresql://`` URL (the scaled deployment; the data directory then holds only a cache of downloads).
+``SKETCHBOT_BROKER`` (a ``redis://`` URL) makes a node of the distributed deployment (docs/deploy.md): API nodes
+enqueue generations as Celery tasks, ``sketchbot worker`` nodes run them, progress crosses nodes over Redis.
 """
 
 from __future__ import annotations
@@ -50,6 +52,25 @@ class Settings(BaseSettings):
     finished_jobs_kept: int = Field(
         default=256, ge=1, description="Finished jobs whose progress events stay in memory for late subscribers."
     )
+    # The distributed deployment (app/api/distributed.py, docs/deploy.md): set, generation runs on Celery worker
+    # nodes (`sketchbot worker`) instead of this process's executor; meant with a postgresql:// store.
+    broker: str | None = Field(
+        default=None, description="redis://host:port/db of the Celery broker and the progress events; unset: embedded."
+    )
+    redis_prefix: str = Field(
+        default="sketchbot:", min_length=1,
+        description="Prefix of every Redis key and channel of this deployment (the broker's queues included).",
+    )
+    broker_visibility_timeout_s: float = Field(
+        default=600.0, gt=0,
+        description="A job taken by a worker node that then vanished (kill -9 of the node, a lost machine) is "
+        "handed to another after this long; longer than any generation, or a slow one runs twice.",
+    )
+    pipeline_factory: str | None = Field(
+        default=None,
+        description="module:function(settings) making the pipeline a worker builds, instead of the real one "
+        "(tests' stand-ins, experiments).",
+    )
     state_cache_mb: int = Field(
         default=128, ge=0, description="Memory for revision states kept to edit from (others are rebuilt by replay)."
     )
@@ -93,6 +114,26 @@ class Settings(BaseSettings):
         if value == "sqlite" or value.startswith(("postgresql://", "postgres://")):
             return value
         raise ValueError("SKETCHBOT_STORE must be 'sqlite' or a postgresql:// URL")
+
+    @field_validator("broker")
+    @classmethod
+    def _known_broker(cls, value: str | None) -> str | None:
+        if value is None or not value.strip():
+            return None
+        value = value.strip()
+        if value.startswith(("redis://", "rediss://", "unix://")):
+            return value
+        raise ValueError("SKETCHBOT_BROKER must be a redis:// URL (or unset for the embedded mode)")
+
+    @field_validator("pipeline_factory")
+    @classmethod
+    def _factory_form(cls, value: str | None) -> str | None:
+        if value is None or not value.strip():
+            return None
+        module, _, name = value.strip().partition(":")
+        if not module or not name:
+            raise ValueError("SKETCHBOT_PIPELINE_FACTORY must be module:function")
+        return value.strip()
 
     @property
     def store_is_postgresql(self) -> bool:

@@ -45,10 +45,17 @@ def create_app(
         # StorageUnavailableError: the data directory is not writable, or the database cannot be reached
         store = open_scene_store(settings.store, settings.data_dir, pool_size=settings.store_pool_size)
         executor: GenerationExecutor
+        mirror = None  # the distributed deployment's copy of the events in Redis
         if generation is not None:
             executor, app.state.library = generation, library or EmbeddedLibrary(settings.library_dir)
         elif pipeline is not None:  # a pipeline object given (tests' stand-ins): it runs in this process's threads
             executor, app.state.library = ThreadExecutor(pipeline), library or EmbeddedLibrary(settings.library_dir)
+        elif settings.broker is not None:  # the distributed deployment: Celery worker nodes generate
+            from app.api.distributed import CeleryExecutor, EventMirror, stages_of
+
+            executor = CeleryExecutor(settings, stages_of(settings))
+            mirror = EventMirror(settings.broker, settings.redis_prefix)
+            app.state.library = library or EmbeddedLibrary(settings.library_dir)
         elif settings.generation == "process":  # each worker process builds its own from the settings
             executor = ProcessExecutor(settings_factory(settings), settings.workers, STAGES)
             app.state.library = library or EmbeddedLibrary(settings.library_dir)
@@ -59,6 +66,7 @@ def create_app(
             executor, store, workers=settings.workers, queue_size=settings.queue_size,
             timeout_s=settings.request_timeout_s, cache_bytes=settings.state_cache_mb * 2**20,
             keep_finished=settings.finished_jobs_kept,
+            events=mirror, admit=getattr(executor, "check", None),
         )
         await service.start()  # sweep a crash's leftovers, run again the jobs it cut short
         cell_store = WorkcellStore(settings.data_dir)
@@ -81,6 +89,8 @@ def create_app(
             yield
         finally:
             app.state.service.shutdown()
+            if mirror is not None:
+                mirror.close()
             cell.shutdown()
             store.close()
             cell_store.close()

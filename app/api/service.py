@@ -16,11 +16,11 @@ from __future__ import annotations
 import asyncio
 import logging
 from collections import deque
-from collections.abc import AsyncIterator, Callable, Sequence
+from collections.abc import AsyncIterator, Awaitable, Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from app.api.generation import GenerationExecutor, GenerationTask, Guard, WorkerLostError
 from app.caching import ByteBoundedLRU
@@ -33,6 +33,9 @@ from app.errors import (
 )
 from app.pipeline import ARTEFACTS, Progress
 from app.store import JobClosedError, JobRow, RevisionRow, SceneStorage
+
+if TYPE_CHECKING:
+    from app.api.distributed import EventMirror
 
 log = logging.getLogger("sketchbot.service")
 
@@ -94,8 +97,14 @@ class SceneService:
         cache_bytes: int = 128 * 2**20,
         max_attempts: int = 3,
         keep_finished: int = 256,
+        events: EventMirror | None = None,
+        admit: Callable[[], None] | None = None,
     ) -> None:
         self.generation = generation  # where the pipeline runs: these threads, or worker processes
+        # The distributed deployment (app/api/distributed.py): every event copied to Redis, so that any API node
+        # streams any job; and ``admit`` raising UnavailableError (503) while the broker is away.
+        self.events = events
+        self.admit = admit
         self.store = store
         self.timeout_s = timeout_s
         self.queue_size = queue_size
@@ -244,7 +253,20 @@ class SceneService:
             if row is None:
                 row_scene = self.store.get_scene(scene_id)  # 404 for an unknown scene
                 return _once({"kind": "idle", "revision": row_scene.latest})
-        return _once(self._final_event(row))
+        final = self._final_event(row)
+        if final["kind"] == "pending" and self.events is not None:  # running on another node: its copy
+            return self.events.follow(row.id, self._final_of(row.id))
+        return _once(final)
+
+    def _final_of(self, job_id: str) -> Callable[[], Awaitable[dict[str, Any] | None]]:
+        async def final() -> dict[str, Any] | None:
+            try:
+                event = self._final_event(await asyncio.to_thread(self.store.get_job, job_id))
+            except SketchbotError:  # the store is away a moment: ask again later
+                return None
+            return None if event["kind"] == "pending" else event
+
+        return final
 
     # --- internals: admission and queues ---------------------------------------------------------
     def _require_scene(self, scene_id: str) -> None:
@@ -258,6 +280,8 @@ class SceneService:
 
     def _submit(self, kind: str, scene_id: str, text: str | None, seed: int | None = None) -> JobRow:
         """Admit (429 when the queue is full), record (before anyone hears of it), then queue the job."""
+        if self.admit is not None:
+            self.admit()
         self._reserve()
         try:
             job = self.store.add_job(kind, scene_id, text=text, seed=seed)
@@ -276,9 +300,10 @@ class SceneService:
         loop = asyncio.get_running_loop()
         channel = Channel(job, loop.create_future())
         queue = self._queues.setdefault(job.scene_id, deque())
-        channel.events.append(
-            {"kind": "accepted", "job": job.id, "ahead": len(queue), "stages": list(self.generation.stages)}
-        )
+        accepted = {"kind": "accepted", "job": job.id, "ahead": len(queue), "stages": list(self.generation.stages)}
+        channel.events.append(accepted)
+        if self.events is not None:
+            self.events.append(job.id, accepted)
         self._channels[job.id] = channel
         self._current[job.scene_id] = job.id
         queue.append(channel)
@@ -488,6 +513,8 @@ class SceneService:
         if channel.finished:
             return
         channel.events.append(event)
+        if self.events is not None:
+            self.events.append(channel.job.id, event)
         for queue in channel.subscribers:
             queue.put_nowait(event)
 
@@ -495,6 +522,8 @@ class SceneService:
         if channel.finished:
             return
         channel.events.append(event)
+        if self.events is not None:
+            self.events.append(channel.job.id, event)
         channel.finished = True
         for queue in channel.subscribers:
             queue.put_nowait(event)

@@ -13,6 +13,7 @@ from app.cli import (  # noqa: F401 - imported for their registrations
     tactile,
     tactile_simulate,
     workcell,
+    worker,
 )
 from app.cli._app import cli
 
