@@ -18,21 +18,27 @@ A run is addressed by its run id (one per :meth:`CeleryExecutor.run`); its Redis
   fails instead of running again.
 - ``abandoned``: set by the API node when it gave the job up (time-out): the run stops at its next event.
 - ``worker``: ``hostname:pid`` of the worker process running it now (operators, and the kill -9 test).
+- ``alive``: kept fresh by the worker process running it (``HEARTBEAT_TTL_S``).
 
 Delivery: ``acks_late`` (a message is acknowledged when the run ended, not when it was taken), one message
 prefetched per worker process, ``task_reject_on_worker_lost`` (a worker process that dies mid-run, e.g. kill -9,
-puts its message back at once for another process or node). A whole node that vanishes leaves its message
-unacknowledged; Redis hands it to another node after ``broker_visibility_timeout_s``.
+puts its message back at once for another process or node). A whole node that vanishes (kill -9 of the node, a
+lost machine) leaves its message unacknowledged, and Redis hands it on only after ``broker_visibility_timeout_s``
+(kombu looks for such messages every 100 s): so the API node waiting for the run watches its ``alive`` key, and
+when it lapses before a result, sends the run again under the same run id. Whichever delivery comes second finds
+the result (or the run going on, by its ``alive`` key) and does nothing but report it.
 """
 
 from __future__ import annotations
 
 import base64
+import contextlib
 import importlib
 import logging
 import os
 import pickle
 import socket
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -57,6 +63,10 @@ QUEUE = "sketchbot.generate"
 MAX_ATTEMPTS = 3
 #: Seconds a run's keys stay in Redis (the API node reads its result within moments of ("done",)).
 RUN_KEYS_TTL_S = 3600
+#: The worker running a run keeps its ``alive`` key this fresh (refreshed three times as often): a key gone
+#: before the result means the worker is gone, and the API node sends the run again (module docstring).
+HEARTBEAT_TTL_S = 5.0
+HEARTBEAT_MS = int(HEARTBEAT_TTL_S * 1000)
 
 
 @dataclass(frozen=True)
@@ -86,6 +96,10 @@ class RunKeys:
     @property
     def worker(self) -> str:
         return self._key("worker")
+
+    @property
+    def alive(self) -> str:
+        return self._key("alive")
 
 
 def redis_client(url: str, *, timeout_s: float = 5.0) -> redis.Redis:
@@ -148,6 +162,12 @@ def make_celery(settings: Settings) -> Celery:
     return app
 
 
+def _heartbeat(r: redis.Redis, keys: RunKeys, stop: threading.Event) -> None:
+    while not stop.wait(HEARTBEAT_TTL_S / 3):
+        with contextlib.suppress(Exception):  # Redis away a moment: the next beat tries again
+            r.set(keys.alive, os.getpid(), px=HEARTBEAT_MS)
+
+
 def task_message(task: GenerationTask) -> dict[str, Any]:
     """A GenerationTask as a JSON message; the base state (a pickle of a worker's) as base64."""
     return {"kind": task.kind, "text": task.text, "seed": task.seed, "edits": list(task.edits),
@@ -187,8 +207,15 @@ class _WorkerSide:
         return self._pipeline, self._redis
 
     def run(self, run_id: str, task: GenerationTask) -> str:
-        pipeline, r = self._ready()
         keys = RunKeys(self.settings.redis_prefix, run_id)
+        try:
+            pipeline, r = self._ready()
+        except Exception as exc:  # the pipeline cannot be made here (a setting, a missing model): say so
+            log.exception("the pipeline could not be made")
+            assert self.settings.broker is not None
+            with contextlib.suppress(Exception):
+                redis_client(self.settings.broker).publish(keys.channel, pickle.dumps(("failed", _pack_error(exc))))
+            raise
 
         def send(message: tuple[Any, ...]) -> None:
             r.publish(keys.channel, pickle.dumps(message, protocol=pickle.HIGHEST_PROTOCOL))
@@ -198,6 +225,20 @@ class _WorkerSide:
             return "already done"
         if r.exists(keys.abandoned):
             return "abandoned"
+        # a live worker runs it already (the API node sent it again while the first delivery waited in a queue)
+        if not r.set(keys.alive, os.getpid(), px=HEARTBEAT_MS, nx=True):
+            return "running elsewhere"
+        stop = threading.Event()
+        threading.Thread(target=_heartbeat, args=(r, keys, stop), name="sketchbot-heartbeat", daemon=True).start()
+        try:
+            return self._run(pipeline, r, keys, task, send)
+        finally:
+            stop.set()
+            with contextlib.suppress(Exception):
+                r.delete(keys.alive)
+
+    def _run(self, pipeline: ScenePipeline, r: redis.Redis, keys: RunKeys, task: GenerationTask,
+             send: Callable[[tuple[Any, ...]], None]) -> str:
         attempt = int(r.incr(keys.attempts))
         r.expire(keys.attempts, RUN_KEYS_TTL_S)
         r.set(keys.worker, f"{socket.gethostname()}:{os.getpid()}", ex=RUN_KEYS_TTL_S)

@@ -31,8 +31,16 @@ import uuid
 from collections.abc import AsyncIterator, Awaitable, Callable
 from typing import TYPE_CHECKING, Any
 
-from app.api.celery_app import TASK_NAME, RunKeys, make_celery, redis_client, task_message
-from app.api.generation import Abandoned, Generated, GenerationTask, Guard, Publish, _unpack_error
+from app.api.celery_app import (
+    HEARTBEAT_TTL_S,
+    MAX_ATTEMPTS,
+    TASK_NAME,
+    RunKeys,
+    make_celery,
+    redis_client,
+    task_message,
+)
+from app.api.generation import Abandoned, Generated, GenerationTask, Guard, Publish, WorkerLostError, _unpack_error
 from app.errors import UnavailableError
 
 if TYPE_CHECKING:
@@ -108,7 +116,7 @@ class CeleryExecutor:
                         raise UnavailableError("the broker did not confirm a subscription", retry_after_s=5)
                 self.celery.send_task(TASK_NAME, args=(keys.run_id, task_message(task)), task_id=keys.run_id)
                 guard.when_abandoned(lambda: self._abandon(keys))
-                return self._wait(pubsub, keys, publish, guard)
+                return self._wait(pubsub, keys, task, publish, guard)
             finally:
                 with contextlib.suppress(*self._errors):
                     pubsub.close()
@@ -118,20 +126,30 @@ class CeleryExecutor:
                 raise Abandoned from None
             raise _broker_down(exc) from None
 
-    def _wait(self, pubsub: Any, keys: RunKeys, publish: Publish, guard: Guard) -> Generated:
-        quiet_since = time.monotonic()
+    def _wait(self, pubsub: Any, keys: RunKeys, task: GenerationTask, publish: Publish, guard: Guard) -> Generated:
+        checked = time.monotonic()
+        seen_alive = False  # a worker took the run (until then it waits in the queue, for as long as it takes)
+        sent = 1
         while True:
             if guard.abandoned:
                 raise Abandoned
             message = pubsub.get_message(timeout=0.5)
+            if time.monotonic() - checked > HEARTBEAT_TTL_S / 5:
+                checked = time.monotonic()
+                if self._redis.exists(keys.alive):
+                    seen_alive = True
+                elif seen_alive:  # its worker is gone (or just ended: then its result is there)
+                    data = self._redis.get(keys.result)
+                    if data is not None:
+                        return pickle.loads(data)  # noqa: S301
+                    if sent >= MAX_ATTEMPTS:
+                        raise WorkerLostError(f"the workers running this job were lost {sent} times; given up",
+                                              title="Generation worker lost", retry_after_s=1)
+                    log.warning("the worker running %s is gone; sending it again", keys.run_id)
+                    self.celery.send_task(TASK_NAME, args=(keys.run_id, task_message(task)), task_id=keys.run_id)
+                    seen_alive, sent = False, sent + 1
             if message is None or message.get("type") != "message":
-                # a run quiet for a while: look for its result too, in case its ("done",) was not heard
-                if time.monotonic() - quiet_since > 5.0:
-                    quiet_since = time.monotonic()
-                    if self._redis.exists(keys.result):
-                        return pickle.loads(self._redis.get(keys.result))  # noqa: S301
                 continue
-            quiet_since = time.monotonic()
             kind, *rest = pickle.loads(message["data"])  # noqa: S301 - our workers' messages
             if kind == "event":
                 publish(rest[0])
