@@ -72,7 +72,7 @@ TEST_TOOLS: dict[str, Tool] = {
     ),
     "redis": Tool("program", "redis-server", "apt-get install redis-server (dev.py test does it as root)"),
     "psycopg": Tool("module", "psycopg", "pip install -e ."),
-    "redis_client": Tool("module", "redis", "the dev extra: pip install -e '.[dev]'"),
+    "redis_client": Tool("module", "redis", "a main dependency: pip install -e ."),
 }
 
 

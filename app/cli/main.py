@@ -59,6 +59,13 @@ def serve(
             open_scene_store(settings.store, settings.data_dir, pool_size=1).close()
     except StorageUnavailableError as exc:
         raise fail(exc.detail, 2) from None
+    if settings.broker is not None:  # the distributed deployment: the broker too, in one line
+        from app.api.celery_app import redis_client
+
+        try:
+            redis_client(settings.broker, timeout_s=3.0).ping()
+        except Exception as exc:  # noqa: BLE001 - redis raises several kinds; each means "not reachable"
+            raise fail(f"the broker {settings.broker} cannot be reached: {exc}", 2) from None
     typer.echo(f"sketchbot: serving http://{host}:{port}/", err=True)
     uvicorn.run(
         create_app(settings), host=host, port=port, log_level="info",

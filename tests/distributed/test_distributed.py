@@ -181,7 +181,7 @@ def test_a_redis_restart_is_a_503_and_then_passes(pg_dsn, tmp_path):
             assert down.status_code == 503, down.text
             assert down.headers["content-type"].startswith("application/problem+json")
             assert "Retry-After" in down.headers
-            assert api.get(f"/api/scenes/{sid}/scene.png").status_code == 200  # the store still serves
+            assert api.get(f"/api/scenes/{sid}/files/scene.png").status_code == 200  # the store still serves
             server = LocalRedis(Path(program), port=server.port)
             server.start()
             deadline = time.monotonic() + 90
