@@ -1,7 +1,7 @@
 """Load benchmark: N concurrent clients on 127.0.0.1, each creating a scene and editing it, for T seconds,
 against the server in each of several deployment modes, in one run.
 
-    .venv/bin/python bench/load.py [--clients 30] [--seconds 60] [--modes threads,process]
+    .venv/bin/python bench/load.py [--clients 30] [--seconds 60] [--modes threads,process,celery-1,celery-2]
 
 Modes (``MODES``): ``threads`` runs generation in the server's threads (``SKETCHBOT_GENERATION=thread``, the
 mode before worker processes), ``process`` in its pool of worker processes (the default). A mode is a name, the
@@ -29,6 +29,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import httpx
+from _distributed import celery_around
 from _server import free_port, start_server, stop_server
 
 TEXTS = [
@@ -105,6 +106,9 @@ class Mode:
 MODES: dict[str, Mode] = {
     "threads": Mode("threads", {"SKETCHBOT_GENERATION": "thread"}),
     "process": Mode("process", {"SKETCHBOT_GENERATION": "process"}),
+    # 1 API node + 1 or 2 Celery worker nodes (one process each) on PostgreSQL + Redis (bench/_distributed.py)
+    "celery-1": Mode("celery-1", {}, celery_around(1)),
+    "celery-2": Mode("celery-2", {}, celery_around(2)),
 }
 
 
