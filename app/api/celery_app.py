@@ -47,6 +47,7 @@ from celery import Celery
 from celery.signals import worker_process_init
 
 from app.api.generation import Abandoned, Generated, GenerationTask, WorkerLostError, _pack_error, generate
+from app.errors import UnavailableError
 
 if TYPE_CHECKING:
     import redis
@@ -191,8 +192,13 @@ class _WorkerSide:
         self._redis: redis.Redis | None = None
 
     def on_process_init(self, **_: Any) -> None:
-        """Celery's prefork child starting: warm the pipeline now, not in the first run."""
-        self._ready()
+        """Celery's prefork child starting: warm the pipeline now, not in the first run. A failure is logged
+        here and reported by each run (as a failed job with the reason), rather than a child that dies at start
+        and is started again for ever."""
+        try:
+            self._ready()
+        except Exception:
+            log.exception("the pipeline could not be made; each job this process takes will fail with why")
 
     def _ready(self) -> tuple[ScenePipeline, redis.Redis]:
         if self._pid != os.getpid() or self._pipeline is None or self._redis is None:
@@ -214,7 +220,9 @@ class _WorkerSide:
             log.exception("the pipeline could not be made")
             assert self.settings.broker is not None
             with contextlib.suppress(Exception):
-                redis_client(self.settings.broker).publish(keys.channel, pickle.dumps(("failed", _pack_error(exc))))
+                error = UnavailableError(f"a generation worker could not make its pipeline: {exc}",
+                                         title="Generation unavailable")
+                redis_client(self.settings.broker).publish(keys.channel, pickle.dumps(("failed", _pack_error(error))))
             raise
 
         def send(message: tuple[Any, ...]) -> None:

@@ -129,6 +129,7 @@ class CeleryExecutor:
     def _wait(self, pubsub: Any, keys: RunKeys, task: GenerationTask, publish: Publish, guard: Guard) -> Generated:
         checked = time.monotonic()
         seen_alive = False  # a worker took the run (until then it waits in the queue, for as long as it takes)
+        missing_since: float | None = None
         sent = 1
         while True:
             if guard.abandoned:
@@ -137,8 +138,10 @@ class CeleryExecutor:
             if time.monotonic() - checked > HEARTBEAT_TTL_S / 5:
                 checked = time.monotonic()
                 if self._redis.exists(keys.alive):
-                    seen_alive = True
-                elif seen_alive:  # its worker is gone (or just ended: then its result is there)
+                    seen_alive, missing_since = True, None
+                elif seen_alive and missing_since is None:  # gone, or just ended: its last message may be on its way
+                    missing_since = checked
+                elif seen_alive and missing_since is not None and checked - missing_since >= 1.0:  # its worker is gone
                     data = self._redis.get(keys.result)
                     if data is not None:
                         return pickle.loads(data)  # noqa: S301
@@ -147,7 +150,7 @@ class CeleryExecutor:
                                               title="Generation worker lost", retry_after_s=1)
                     log.warning("the worker running %s is gone; sending it again", keys.run_id)
                     self.celery.send_task(TASK_NAME, args=(keys.run_id, task_message(task)), task_id=keys.run_id)
-                    seen_alive, sent = False, sent + 1
+                    seen_alive, missing_since, sent = False, None, sent + 1
             if message is None or message.get("type") != "message":
                 continue
             kind, *rest = pickle.loads(message["data"])  # noqa: S301 - our workers' messages

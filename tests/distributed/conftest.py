@@ -44,6 +44,7 @@ class Cluster:
     stack: contextlib.ExitStack
     nodes: list[Node] = field(default_factory=list)
     visibility_timeout_s: float = 600.0
+    factory: str = "tests.distributed.fakes:pipeline"
 
     @property
     def worker_dir(self) -> Path:
@@ -53,13 +54,12 @@ class Cluster:
     def settings(self) -> dict[str, object]:
         return {"store": self.store, "broker": self.broker, "redis_prefix": self.prefix,
                 "broker_visibility_timeout_s": self.visibility_timeout_s,
-                "pipeline_factory": "tests.distributed.fakes:pipeline"}
+                "pipeline_factory": self.factory}
 
     def worker(self, name: str, concurrency: int = 1, wait_s: float = 60.0) -> Node:
         """Start ``sketchbot worker`` (a process group of its own) and wait until Celery says it is ready."""
         self.worker_dir.mkdir(parents=True, exist_ok=True)
-        env = {**os.environ, "PYTHONPATH": str(ROOT), "SKETCHBOT_DATA_DIR": str(self.worker_dir)}
-        env.update({f"SKETCHBOT_{k.upper()}": str(v) for k, v in self.settings().items()})
+        env = self.env(self.worker_dir)
         log = self.root / f"{name}.log"
         with open(log, "wb") as out:
             process = subprocess.Popen(  # noqa: S603 - our own command
@@ -75,6 +75,31 @@ class Cluster:
                 raise RuntimeError(f"worker {name} did not start:\n{log.read_text(errors='replace')}")
             time.sleep(0.1)
         return node
+
+    def env(self, data_dir: Path) -> dict[str, str]:
+        env = {**os.environ, "PYTHONPATH": str(ROOT), "SKETCHBOT_DATA_DIR": str(data_dir)}
+        env.update({f"SKETCHBOT_{k.upper()}": str(v) for k, v in self.settings().items()})
+        return env
+
+    def api_process(self, name: str, port: int, wait_s: float = 60.0) -> Node:
+        """An API node as a `sketchbot serve` process of its own (to kill -9 and start again)."""
+        log = self.root / f"{name}.log"
+        with open(log, "ab") as out:
+            process = subprocess.Popen(  # noqa: S603 - our own command
+                [sys.executable, "-m", "app.cli", "serve", "--port", str(port)],
+                cwd=ROOT, env=self.env(self.root / name), stdout=out, stderr=subprocess.STDOUT,
+                start_new_session=True,
+            )
+        node = Node(name, process, log)
+        self.nodes.append(node)
+        deadline = time.monotonic() + wait_s
+        while True:
+            with contextlib.suppress(httpx.HTTPError):
+                if httpx.get(f"http://127.0.0.1:{port}/api/health", timeout=1).status_code == 200:
+                    return node
+            if process.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError(f"API node {name} did not start:\n{log.read_text(errors='replace')}")
+            time.sleep(0.1)
 
     def api(self, name: str) -> httpx.Client:
         """An API node (a live server of its own, its own data directory) and a client of it."""

@@ -16,3 +16,11 @@ def pipeline(settings: Settings) -> WorkerFake:
 
 
 pipeline.stages = FakePipeline.stages  # type: ignore[attr-defined] - read by app.api.distributed.stages_of
+
+
+def broken(settings: Settings) -> WorkerFake:
+    """A worker whose pipeline cannot be made (a model not installed, a wrong setting)."""
+    raise RuntimeError(f"no such model: {settings.spacy_model}")
+
+
+broken.stages = FakePipeline.stages  # type: ignore[attr-defined]

@@ -200,3 +200,61 @@ def test_a_redis_restart_is_a_503_and_then_passes(pg_dsn, tmp_path):
             stack.close()
             cluster.close()
             server.stop()
+
+
+def test_an_api_node_restarted_mid_stream_the_client_reconnects_and_sees_the_result(cluster: Cluster):
+    """kill -9 of the API node that accepted a job while it runs: the client's stream breaks; it reconnects to
+    the other node, and once the first node is started again (it runs the job again) the stream ends with the
+    revision, stored once."""
+    from tests.services import free_port
+
+    cluster.worker("w1")
+    other = cluster.api("api2")
+    port = free_port()
+    node = cluster.api_process("api1", port)
+    first = httpx.Client(base_url=f"http://127.0.0.1:{port}", timeout=60)
+    created = first.post("/api/scenes", json={"text": "a dog", "seed": 5})
+    assert created.status_code == 201, created.text
+    sid = created.json()["id"]
+    hold = cluster.worker_dir / HOLD
+    hold.touch()
+    accepted = first.post(f"/api/scenes/{sid}/edits", params={"wait": "false"}, json={"text": "add a cat"})
+    assert accepted.status_code == 202, accepted.text
+    job = accepted.json()
+    broken: list[dict] = []
+    reader = background(_quiet, follow, first, job["links"]["events"], broken)
+    deadline = time.monotonic() + 30
+    while not any(e["kind"] == "stage_started" for e in broken) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert any(e["kind"] == "stage_started" for e in broken), broken
+    node.kill()
+    reader.join(30)
+    assert not reader.is_alive() and broken[-1]["kind"] not in ("done", "error"), broken
+    resumed: list[dict] = []
+    reader = background(follow, other, job["links"]["events"], resumed)  # the client reconnects, elsewhere
+    hold.unlink()
+    cluster.api_process("api1", port)  # back: it runs the job again
+    reader.join(60)
+    assert not reader.is_alive(), resumed
+    assert resumed[0]["kind"] == "accepted" and resumed[-1]["kind"] == "done", resumed
+    assert resumed[-1]["revision"] == 2
+    revs = other.get(f"/api/scenes/{sid}/revisions").json()["revisions"]
+    assert [r["revision"] for r in revs] == [1, 2] and revs[1]["edits"] == ["add a cat"], revs  # stored once
+    assert_replays(other, sid)
+    first.close()
+
+
+def _quiet(function, *args) -> None:
+    """``function(*args)``, a broken connection ending it quietly (the node was killed under it)."""
+    with contextlib.suppress(httpx.HTTPError):
+        function(*args)
+
+
+def test_a_worker_that_cannot_make_its_pipeline_fails_jobs_with_why(cluster: Cluster):
+    cluster.factory = "tests.distributed.fakes:broken"
+    cluster.worker("w1")
+    api = cluster.api("api")
+    answer = api.post("/api/scenes", json={"text": "a dog"})
+    assert answer.status_code == 503, answer.text
+    assert answer.headers["content-type"].startswith("application/problem+json")
+    assert "could not make its pipeline" in answer.json()["detail"] and "no such model" in answer.json()["detail"]
