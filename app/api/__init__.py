@@ -17,7 +17,7 @@ from app import __version__
 from app.api import problems
 from app.api.limits import BodyLimitMiddleware
 from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
-from app.api.routes import health, jobs, scenes, skills, tactile, workcell
+from app.api.routes import health, jobs, robot, scenes, skills, tactile, workcell
 from app.api.routes import library as library_routes
 from app.api.schemas import Problem
 from app.api.service import ScenePipeline, SceneService
@@ -113,6 +113,7 @@ def create_app(
     app.include_router(skills.router)  # before workcell's: /api/workcell/skills is not a session path
     app.include_router(workcell.router)
     app.include_router(tactile.router)
+    app.include_router(robot.router)
 
     static_dir = settings.static_dir
     app.mount("/static", StaticFiles(directory=static_dir), name="static")
