@@ -148,6 +148,9 @@ async function render(scene) {
   await renderRevisions(scene);
   $("undo").disabled = busy || !scene.edits.length;
   $("play-status").textContent = "";
+  // the 3-D arm (arm3d.js, a module that may load after this script) plays this revision's trajectory
+  window.sketchbotScene = scene;
+  document.dispatchEvent(new CustomEvent("sketchbot:scene", { detail: scene }));
 }
 
 function svgPen(svg) {
@@ -286,6 +289,8 @@ async function renderRevisions(scene) {
 }
 
 function playPenPath() {
+  // With a trajectory loaded, arm3d.js plays the pen path on the arm's clock; this is the fallback without it.
+  if (window.sketchbotArm && window.sketchbotArm.ready) return;
   const svg = $("drawing-frame").querySelector("svg");
   if (!svg) return;
   const paths = [...svg.querySelectorAll("path, polyline")];
