@@ -183,7 +183,8 @@ class ArmView {
 
   setWorkcell(traj) {
     // the table under the arm and the paper, and a fresh ink texture for the paper
-    for (const o of this.workcell || []) { this.scene.remove(o); o.geometry.dispose(); }
+    for (const o of this.workcell || []) { this.scene.remove(o); o.geometry.dispose(); o.material.dispose(); }
+    if (this.inkTexture) this.inkTexture.dispose();
     const [ox, oy, oz] = traj.paper.origin.map((v) => v / 1000);
     const [pw, ph] = traj.paper.size.map((v) => v / 1000);
     const table = new THREE.Mesh(new THREE.BoxGeometry(0.82, 0.62, 0.04),
@@ -288,8 +289,8 @@ class ArmView {
     const w = Math.max(1, this.host.clientWidth), h = Math.max(1, this.host.clientHeight);
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
-    // a narrow view (a phone) steps back so the arm and the paper stay in the picture
-    this.fit = w / h < 1.2 ? 1.25 : 1;
+    // a view narrower than 4:3 steps back so the arm and the paper stay in the picture's width
+    this.fit = Math.max(1, (4 / 3) / (w / h));
     this.camera.updateProjectionMatrix();
   }
 
@@ -309,6 +310,7 @@ class ArmView {
     let drag = null;
     el.addEventListener("pointerdown", (e) => { drag = { x: e.clientX, y: e.clientY }; el.setPointerCapture(e.pointerId); });
     el.addEventListener("pointerup", () => { drag = null; });
+    el.addEventListener("pointercancel", () => { drag = null; });  // a phone took the swipe to scroll the page
     el.addEventListener("pointermove", (e) => {
       if (!drag) return;
       this.orbit.azimuth -= (e.clientX - drag.x) * 0.008;
@@ -317,6 +319,7 @@ class ArmView {
       this.render();
     });
     el.addEventListener("wheel", (e) => {
+      if (document.activeElement !== el) return;  // the wheel scrolls the page until the view is clicked
       e.preventDefault();
       this.orbit.distance = Math.min(4, Math.max(0.5, this.orbit.distance * Math.exp(e.deltaY * 0.001)));
       this.render();

@@ -306,3 +306,132 @@ def test_workcell_tab_teaches_a_skill_in_a_conversation_and_shows_the_knowledge_
     assert page.locator("#wc-skills tr[data-key='grab']").count() == 0
     assert csp_violations(page) == []
     page.close()
+
+
+#: The SVG paths of the drawing pane drawn in full now (no dash offset left), and those not begun.
+PEN_PATH_SHOWN = """() => {
+  const paths = [...document.querySelectorAll('#drawing-frame svg path')];
+  const offset = (p) => parseFloat(p.style.strokeDashoffset || '0');
+  const length = (p) => parseFloat(p.style.strokeDasharray || '0');
+  return {full: paths.filter((p) => offset(p) === 0).length,
+          hidden: paths.filter((p) => length(p) > 0 && offset(p) >= length(p) - 0.1).length, total: paths.length};
+}"""
+
+
+def _state(page) -> dict:
+    return page.evaluate("window.sketchbotArm.state()")
+
+
+def test_the_arm_draws_the_reference_scene_in_3d(server, browser):
+    """Issue 18's arm on the page: the IRB 120 in 3-D plays trajectory.json on the drawing pane's clock; its FK
+    agrees with app/motion/robot.py's; pause, scrub and speed; a screenshot mid-drawing; a phone's width."""
+    import json
+    import urllib.request
+
+    import numpy as np
+
+    from app.motion.robot import RobotConfig, robot_for
+    from app.motion.timing import time_parts
+
+    ARTIFACTS.mkdir(exist_ok=True)
+    page = new_page(browser, viewport={"width": 1280, "height": 1000})
+    page.goto(server + "/")
+    page.fill("#text", REFERENCE)
+    page.click("#draw")
+    page.wait_for_function("() => window.sketchbotArm && window.sketchbotArm.ready", timeout=120_000)
+    assert page.evaluate("window.sketchbotArm.webgl"), "no WebGL: the 3-D view is not drawn"
+    link = page.evaluate("window.sketchbotScene.links['trajectory.json']")
+    with urllib.request.urlopen(server + link) as resp:
+        doc = json.load(resp)
+    wp = doc["waypoints"]
+    t = np.array([w["t"] for w in wp])
+    tcp = np.array([w["tcp"] for w in wp])
+    down = np.array([w["pen"] == "down" for w in wp])
+    state = _state(page)
+    assert state["waypoints"] == len(wp) and abs(state["duration"] - t[-1]) < 1e-9
+
+    # the page's forward kinematics (from /api/robot's chain) against the planner's, at random joint angles
+    robot = robot_for(RobotConfig())
+    rng = np.random.default_rng(18)
+    lo, hi = np.degrees(robot.lower), np.degrees(robot.upper)
+    for q in rng.uniform(lo, hi, size=(12, 6)):
+        ours = np.array(page.evaluate("(q) => window.sketchbotArm.fk(q, 150)", q.tolist()))
+        assert np.allclose(ours, robot.tcp(np.radians(q), 0.150)[0] * 1000.0, atol=1e-6), q
+    # ... and against trajectory.json's own TCP positions, at every 25th waypoint and the last
+    samples = [*range(0, len(wp), 25), len(wp) - 1]
+    assert page.evaluate("(i) => window.sketchbotArm.tcpError(i)", samples) < 0.5
+
+    # the drawing time's parts, computed on the page from the pen states, are the planner's segment kinds
+    parts = time_parts(t, tcp / 1000.0, down)
+    for ours, theirs in (("pen_down", "pen_down"), ("lift", "lift"), ("travel", "travel")):
+        assert abs(state["parts"][ours] - parts[theirs]) < 1e-6, (ours, state["parts"], parts)
+    runs = int((down[1:] & ~down[:-1]).sum() + down[0])
+    assert state["strokes"] == runs == page.locator("#drawing-frame svg path").count()
+    table = page.inner_text("#arm-parts")
+    for word in ("Drawing time", "Pen down", "Lifts and lowerings", "Pen-up travel", f"{t[-1]:.1f} s"):
+        assert word in table, word
+    assert f"{t[-1]:.1f} s to draw" in page.inner_text("#drawing-stats")
+
+    # speed: the clock runs at the chosen multiple of the wall clock
+    for rate in ("2", "10"):
+        page.select_option("#arm-speed", rate)
+        page.evaluate("window.sketchbotArm.seek(0)")
+        page.click("#play")
+        start = page.evaluate("[performance.now(), window.sketchbotArm.state().t]")
+        page.wait_for_timeout(1200)
+        end = page.evaluate("[performance.now(), window.sketchbotArm.state().t]")
+        page.click("#arm-pause")
+        wall = (end[0] - start[0]) / 1000.0
+        assert 0.6 * int(rate) * wall <= end[1] - start[1] <= 1.05 * int(rate) * wall + 0.1, (rate, wall, start, end)
+
+    # play at 10x and pause mid-drawing: the arm, the 3-D ink and the drawing pane all stand at the same time
+    page.evaluate("window.sketchbotArm.seek(0)")
+    page.click("#play")
+    page.wait_for_function(f"() => window.sketchbotArm.state().t > {0.55 * t[-1]}", timeout=60_000)
+    page.click("#arm-pause")
+    paused = _state(page)
+    page.wait_for_timeout(400)
+    assert _state(page)["t"] == paused["t"] and not paused["playing"] and page.inner_text("#play-status") == "paused"
+    i = int(np.searchsorted(t, paused["t"], side="right") - 1)
+    assert 0 < paused["inkedUpTo"] <= i < len(wp) - 1
+    starts = np.flatnonzero(down & ~np.r_[False, down[:-1]])
+    ends = np.flatnonzero(down & ~np.r_[down[1:], False])
+    shown = page.evaluate(PEN_PATH_SHOWN)
+    assert shown["full"] == int((ends <= i).sum()), (shown, i)  # strokes finished by now, no more
+    assert shown["hidden"] == int((starts > i).sum()), (shown, i)  # strokes not begun, all hidden
+    assert 0 < shown["full"] < shown["total"]
+    tip = np.array(page.evaluate("window.sketchbotArm.shownTip()"))
+    clock_tcp = np.array(page.evaluate(f"window.sketchbotArm.sample({paused['t']}).tcp"))
+    assert np.linalg.norm(tip - clock_tcp) < 0.5  # the marker's point is where the clock says the pen is
+    assert f"{paused['t']:.1f} s / {t[-1]:.1f} s" in page.inner_text("#arm-clock")
+    page.locator("#arm3d").scroll_into_view_if_needed()
+    page.locator("#arm3d").screenshot(path=str(ARTIFACTS / "arm3d-mid-drawing.png"))
+    page.screenshot(path=str(ARTIFACTS / "page-arm3d.png"), full_page=True)
+
+    # scrub back to a quarter: the clock, the arm and the ink follow; the pen path shows fewer strokes
+    quarter = round(0.25 * t[-1], 2)
+    page.evaluate(f"""() => {{ const s = document.querySelector('#arm-scrub'); s.value = '{quarter}';
+                             s.dispatchEvent(new Event('input', {{bubbles: true}})); }}""")
+    scrubbed = _state(page)
+    assert abs(scrubbed["t"] - quarter) <= float(page.get_attribute("#arm-scrub", "step")) and not scrubbed["playing"]
+    assert scrubbed["inkedUpTo"] < paused["inkedUpTo"]
+    assert page.evaluate(PEN_PATH_SHOWN)["full"] < shown["full"]
+
+    # to the end: the whole drawing is shown again
+    page.select_option("#arm-speed", "10")
+    page.click("#play")
+    page.wait_for_function("() => document.querySelector('#play-status').textContent === 'done'", timeout=60_000)
+    assert page.locator("#drawing-frame svg path[style*='dashoffset']").count() == 0
+    assert _state(page)["t"] == t[-1]
+
+    page.set_viewport_size({"width": 390, "height": 844})
+    page.locator("#arm3d").scroll_into_view_if_needed()
+    page.screenshot(path=str(ARTIFACTS / "page-arm3d-phone.png"), full_page=True)
+    phone = measure(page, "#arm-view", "#play", "#arm-scrub")
+    assert phone["scrollWidth"] <= phone["innerWidth"] == 390, "the page scrolls sideways on a phone"
+    for selector in ("#arm-view", "#play", "#arm-scrub"):
+        part = phone["parts"][selector]
+        assert part["left"] >= 0 and part["right"] <= 390 and part["reachable"], (selector, part)
+    assert phone["parts"]["#arm-view"]["width"] > 0.8 * 390
+    assert csp_violations(page) == []
+    page.close()

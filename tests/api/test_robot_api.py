@@ -63,3 +63,17 @@ def test_robot_model_is_cacheable_and_secured(client):
     assert "max-age" in resp.headers["cache-control"]
     assert resp.headers["x-content-type-options"] == "nosniff"
     assert client.post("/api/robot").status_code == 405
+
+
+def test_the_3d_view_s_modules_are_served_as_javascript(client):
+    """Module scripts need a JavaScript MIME type (nosniff is on), from this origin: the vendored three.js too."""
+    for path in ("/static/arm3d.js", "/static/vendor/three/three.module.min.js",
+                 "/static/vendor/three/three.core.min.js"):
+        resp = client.get(path)
+        assert resp.status_code == 200, path
+        assert resp.headers["content-type"].split(";")[0] in ("text/javascript", "application/javascript"), path
+    assert "MIT" in client.get("/static/vendor/three/LICENSE").text
+    page = client.get("/")
+    assert '<script type="module" src="/static/arm3d.js"></script>' in page.text
+    csp = page.headers["content-security-policy"]
+    assert "script-src 'self';" in csp and "unsafe" not in csp
