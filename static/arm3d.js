@@ -201,7 +201,31 @@ class ArmView {
       new THREE.MeshBasicMaterial({ map: this.inkTexture }));  // unlit: white paper, black ink
     // drawing x along base +x, drawing y along base -y: the page's top edge is at base y = oy
     paper.position.set(ox + pw / 2, oy - ph / 2, oz + 0.0004);
-    this.workcell = [table, paper];
+    // the ink also as lines just above the paper: a 1-pixel line stays dark where the paper is small on screen
+    // (the texture's mipmaps grey a thin line out), the texture gives the line its width close up
+    const inkZ = oz + 0.0009;
+    const downSegments = [];
+    this.inkBefore = new Uint32Array(traj.n);  // pen-down moves before waypoint i
+    for (let i = 0; i + 1 < traj.n; i++) {
+      this.inkBefore[i + 1] = this.inkBefore[i] + (traj.kind[i] === KIND_DOWN ? 1 : 0);
+      if (traj.kind[i] === KIND_DOWN) downSegments.push(i);
+    }
+    const pos = new Float32Array(downSegments.length * 6);
+    downSegments.forEach((i, k) => {
+      pos.set([traj.tcp[i * 3] / 1000, traj.tcp[i * 3 + 1] / 1000, inkZ,
+        traj.tcp[i * 3 + 3] / 1000, traj.tcp[i * 3 + 4] / 1000, inkZ], k * 6);
+    });
+    const inkMaterial = new THREE.LineBasicMaterial({ color: 0x15151a });
+    const lines = new THREE.LineSegments(new THREE.BufferGeometry(), inkMaterial);
+    lines.geometry.setAttribute("position", new THREE.BufferAttribute(pos, 3));
+    lines.geometry.setDrawRange(0, 0);
+    lines.frustumCulled = false;
+    const tail = new THREE.LineSegments(new THREE.BufferGeometry(), inkMaterial.clone());
+    tail.geometry.setAttribute("position", new THREE.BufferAttribute(new Float32Array(6), 3));
+    tail.frustumCulled = false;
+    tail.visible = false;
+    this.inkLines = { lines, tail, z: inkZ };
+    this.workcell = [table, paper, lines, tail];
     for (const o of this.workcell) this.scene.add(o);
     this.traj = traj;
     this.clearInk();
@@ -250,6 +274,15 @@ class ArmView {
       drew = true;
     }
     if (drew) { ctx.stroke(); this.inkTexture.needsUpdate = true; }
+    const { lines, tail, z } = this.inkLines;
+    lines.geometry.setDrawRange(0, 2 * this.inkBefore[s.i]);
+    tail.visible = s.down && s.a > 0;
+    if (tail.visible) {
+      const p = tail.geometry.attributes.position;
+      p.setXYZ(0, traj.tcp[s.i * 3] / 1000, traj.tcp[s.i * 3 + 1] / 1000, z);
+      p.setXYZ(1, s.tcp[0] / 1000, s.tcp[1] / 1000, z);
+      p.needsUpdate = true;
+    }
   }
 
   pose(qDeg) {
