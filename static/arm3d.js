@@ -404,18 +404,23 @@ class PenPathView {
         else frac = (run.cum[s.i - run.start] + s.a * (run.cum[s.i - run.start + 1] - run.cum[s.i - run.start]))
           / Math.max(run.length, 1e-9);
       }
-      const value = Math.round((1 - frac) * this.lengths[k] * 10) / 10;
+      // not begun: hidden (a dash scaled a little short would leave a round cap's dot); done: plain; under way:
+      // a dash as long as the part drawn
+      const value = frac <= 0 ? -1 : frac >= 1 ? 0 : Math.round((1 - frac) * this.lengths[k] * 10) / 10;
       if (this.shown[k] === value) continue;
       const p = this.paths[k];
       p.style.transition = "none";
-      p.style.strokeDasharray = `${this.lengths[k]}`;
-      p.style.strokeDashoffset = `${value}`;
+      p.style.visibility = value < 0 ? "hidden" : "";
+      p.style.strokeDasharray = value > 0 ? `${this.lengths[k]}` : "";
+      p.style.strokeDashoffset = value > 0 ? `${value}` : "";
       this.shown[k] = value;
     }
   }
 
   full() {
-    for (const p of this.paths) { p.style.strokeDasharray = ""; p.style.strokeDashoffset = ""; p.style.transition = ""; }
+    for (const p of this.paths) {
+      p.style.strokeDasharray = ""; p.style.strokeDashoffset = ""; p.style.transition = ""; p.style.visibility = "";
+    }
     this.shown.fill(null);
   }
 }

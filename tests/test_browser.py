@@ -308,13 +308,12 @@ def test_workcell_tab_teaches_a_skill_in_a_conversation_and_shows_the_knowledge_
     page.close()
 
 
-#: The SVG paths of the drawing pane drawn in full now (no dash offset left), and those not begun.
+#: The SVG paths of the drawing pane drawn in full now (shown, no dash), and those not begun (hidden).
 PEN_PATH_SHOWN = """() => {
   const paths = [...document.querySelectorAll('#drawing-frame svg path')];
-  const offset = (p) => parseFloat(p.style.strokeDashoffset || '0');
-  const length = (p) => parseFloat(p.style.strokeDasharray || '0');
-  return {full: paths.filter((p) => offset(p) === 0).length,
-          hidden: paths.filter((p) => length(p) > 0 && offset(p) >= length(p) - 0.1).length, total: paths.length};
+  const hidden = (p) => getComputedStyle(p).visibility === 'hidden';
+  return {full: paths.filter((p) => !hidden(p) && !p.style.strokeDasharray).length,
+          hidden: paths.filter(hidden).length, total: paths.length};
 }"""
 
 
@@ -384,8 +383,10 @@ def test_the_arm_draws_the_reference_scene_in_3d(server, browser):
         wall = (end[0] - start[0]) / 1000.0
         assert 0.6 * int(rate) * wall <= end[1] - start[1] <= 1.05 * int(rate) * wall + 0.1, (rate, wall, start, end)
 
-    # play at 10x and pause mid-drawing: the arm, the 3-D ink and the drawing pane all stand at the same time
-    page.evaluate("window.sketchbotArm.seek(0)")
+    # play from 45 % at 2x and pause mid-drawing (a slow speed: a busy machine's click still lands before the
+    # end): the arm, the 3-D ink and the drawing pane all stand at the same time
+    page.select_option("#arm-speed", "2")
+    page.evaluate(f"window.sketchbotArm.seek({0.45 * t[-1]})")
     page.click("#play")
     page.wait_for_function(f"() => window.sketchbotArm.state().t > {0.55 * t[-1]}", timeout=60_000)
     page.click("#arm-pause")
@@ -421,7 +422,7 @@ def test_the_arm_draws_the_reference_scene_in_3d(server, browser):
     page.select_option("#arm-speed", "10")
     page.click("#play")
     page.wait_for_function("() => document.querySelector('#play-status').textContent === 'done'", timeout=60_000)
-    assert page.locator("#drawing-frame svg path[style*='dashoffset']").count() == 0
+    assert page.evaluate(PEN_PATH_SHOWN)["full"] == runs
     assert _state(page)["t"] == t[-1]
 
     page.set_viewport_size({"width": 390, "height": 844})
