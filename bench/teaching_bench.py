@@ -2,9 +2,9 @@
 
 The skill is taught once, as a person would, on the physics world and from the bottom of the hierarchy
 (app.workcell.teaching, section 3.4.2): with the gripper moved to the red bottle, "pick up" is unknown, "yes",
-"close the gripper", "lift", "done"; the bottle is put back ("lower it", "open the gripper", "retract"); then "Sort
-the beer bottles by colour" is unknown, "yes", and the steps of Fig. 3.5 using the taught "pick up" (move to the
-red bottle, pick it up, put it in the red tray; the same for green), "done". Then, on each seeded new setup
+"close the gripper", "lift", "done"; "put" likewise ("lower it", "open the gripper", "retract"); then "Sort the
+beer bottles by colour" is unknown, "yes", and the steps of Fig. 3.5 using the taught "pick up" and "put" (move to
+the red bottle, pick it up, put it in the red tray; the same for green), "done". Then, on each seeded new setup
 (app.workcell.scenarios.random_sort: 1-6 pairs of distinct colours at random places within the arm's reach, 0-1
 distractor, 0-2 disturbances while it runs: swapped bottles, bottles arriving):
 
@@ -45,7 +45,7 @@ TARGET = 0.95
 #: The conversation that teaches "pick up" from the primitive skills, then the sort with it.
 LESSONS = (
     "move to the red bottle", "pick up", "yes", "close the gripper", "lift", "done",
-    "lower it", "open the gripper", "retract",
+    "put", "yes", "lower it", "open the gripper", "retract", "done",
     SORT_COMMAND, "yes",
     "move to the red bottle", "pick it up", "put it in the red tray",
     "move to the green bottle", "pick it up", "put it in the green tray",
@@ -66,8 +66,8 @@ def teach() -> Skill:
         finally:
             session.close()
             store.close()
-    if replies[-1].skill is None:
-        raise SystemExit(f"the lesson taught nothing: {replies[-1].text}")
+    if replies[-1].skill is None or replies[-1].skill.uses != ("pick up", "put"):
+        raise SystemExit(f"the lesson did not teach the sort with pick up and put: {replies[-1].text}")
     return replies[-1].skill
 
 

@@ -23,16 +23,16 @@ The workcell is behind :class:`Workcell` (the session in the server and the CLI)
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal, Protocol
 
 from app.errors import ConflictError, NotFoundError, SketchbotInputError
 from app.language.nlp import load_nlp
 from app.workcell.commands import LABEL_SHAPES, read_command
 from app.workcell.grounding import Question, ground_command
-from app.workcell.model import COLOURS, SIZES, VisionGraph
+from app.workcell.model import COLOURS, SIZES, Fact, VisionGraph
 from app.workcell.session import Session, vision
-from app.workcell.skills import Skill, SkillRecord, instantiate, learn_skill
+from app.workcell.skills import TABLE, Skill, SkillRecord, instantiate, learn_skill
 
 Mode = Literal["action execution", "teaching and learning", "query"]
 Status = Literal["done", "failed", "question", "learned", "refused", "cancelled"]
@@ -67,6 +67,11 @@ class Workcell(Protocol):
     def named(self, text: str) -> list[str]:
         """The objects a command's themes name, grounded in the world now ("pick up the green bottle"); empty when
         it names none, or not each one unambiguously (then the skill's own preferences choose)."""
+        ...
+
+    def destination(self, text: str) -> str | None:
+        """The object a command puts its theme on or in ("put it in the red tray": the red tray), grounded in the
+        world now; None when it names none, or not unambiguously."""
         ...
 
 
@@ -105,6 +110,9 @@ def command_key(text: str) -> str:
     return key or " ".join(spelling.get(w, w) for w in re.findall(r"[a-z0-9']+", text.lower()))
 
 
+#: The prepositions of a destination ("put it in the red tray"): without them a command asks for a taught skill
+#: that puts down ("put"), with the destination in the place of the lesson's table.
+PLACE_PREPOSITIONS = frozenset({"in", "into", "inside", "on", "onto", "upon", "to", "at"})
 #: Words that are an object's argument wherever the parse puts them ("the blue one" is not always a noun chunk).
 _PRONOUN_ARGUMENTS = frozenset({"it", "them", "this", "that", "these", "those", "one", "ones", *COLOURS, *SIZES})
 
@@ -170,8 +178,10 @@ class InteractionManager:
 
     def _execute(self, utterance: str, *, lesson: _Lesson | None = None) -> Reply:
         skill = self._taught(utterance)
-        if skill is not None:
-            seen = self.workcell.perceive()
+        seen = self.workcell.perceive() if skill is not None else None
+        if skill is None:
+            skill, seen = self._taught_with_destination(utterance)
+        if skill is not None and seen is not None:
             bound = {} if skill.repeated else _bind_named(skill, self.workcell.named(utterance), seen)
             try:
                 goal = instantiate(skill, seen, bound)
@@ -247,6 +257,33 @@ class InteractionManager:
         self._lesson = None
         self.mode = "action execution"
 
+    def _taught_with_destination(self, utterance: str) -> tuple[Skill | None, VisionGraph | None]:
+        """A taught skill that puts something down on the table, asked for with a destination ("put it in the red
+        tray" after "put" was taught): the table of its postcondition is where the lesson happened to put the
+        object, the destination the command names replaces it (``In`` for a tray, as perception states it).
+        (None, None) when the command has no destination, no such skill is known, or it puts nothing down."""
+        words = command_key(utterance).split()
+        bare = " ".join(w for w in words if w not in PLACE_PREPOSITIONS)
+        if bare == " ".join(words) or not bare:
+            return None, None
+        try:
+            row = self.skills.get(bare)
+        except (NotFoundError, SketchbotInputError):
+            return None, None
+        skill = SkillRecord.model_validate(row.record).skill()
+        if skill.repeated or not any(f.args[1:] == (TABLE,) for f in skill.postcondition):
+            return None, None
+        destination = self.workcell.destination(utterance)
+        seen = self.workcell.perceive()
+        if destination is None or destination not in seen.objects:
+            return None, None
+        into = "In" if seen.objects[destination].attributes.shape == "tray" else "On"
+        post = tuple(
+            Fact(into, (f.args[0], destination)) if f.args[1:] == (TABLE,) and f.predicate == "On" else f
+            for f in skill.postcondition
+        )
+        return replace(skill, postcondition=post), seen
+
     def _taught(self, utterance: str) -> Skill | None:
         try:
             row = self.skills.get(command_key(utterance))
@@ -299,3 +336,16 @@ class SessionWorkcell:
         if isinstance(grounded, Question):
             return []
         return list(dict.fromkeys(grounded.binding[f.theme] for f in cmd.frames))
+
+    def destination(self, text: str) -> str | None:
+        try:
+            cmd = read_command(self.session.resolve_it(text))
+        except SketchbotInputError:
+            return None
+        places = [f.destination for f in cmd.frames if f.destination is not None]
+        if len(places) != 1:
+            return None
+        grounded = ground_command(cmd, self.perceive())
+        if isinstance(grounded, Question):
+            return None
+        return grounded.binding.get(places[0].args[1])

@@ -61,6 +61,9 @@ class TableOfStates:
     def named(self, text):
         return []
 
+    def destination(self, text):
+        return None
+
 
 def _id(words):  # "red bottle" -> bottle_red
     return f"{words[-1]}_{words[0]}" if len(words) == 2 else words[-1]

@@ -1,6 +1,7 @@
 """Section 3.4.2 on the physics world, from the primitive skills up: "pick up" taught with the gripper at a
 bottle (close, lift), "put" taught with a bottle in the air (lower, open, retract), then "sort the beer bottles
-by colour" taught with the taught "pick up" (the hierarchy). Each step runs on the supervised controller."""
+by colour" taught with the taught "pick up" and "put" (the hierarchy). Each step runs on the supervised
+controller."""
 
 from __future__ import annotations
 
@@ -71,14 +72,16 @@ def test_put_is_taught_from_lower_open_and_retract(lessons):
     assert Fact.parse("On(bottle_red,table)") in facts and Fact.parse("Idle") in facts
 
 
-def test_sort_is_taught_with_the_taught_pick_up(lessons):
+def test_sort_is_taught_with_the_taught_pick_up_and_put(lessons):
     store, cell, _, _, sort, _ = lessons
     assert [r.status for r in sort] == ["question", "question", *["done"] * 6, "learned"]
     skill = sort[-1].skill
     assert skill.describe() == "∧ᵢ (Adjacent(a,b) ∧ On(a,table)) ∧ Idle → ∧ᵢ (In(a,b)) ∧ Idle"
-    assert skill.pairing == ("colour",) and skill.uses == ("pick up",)
+    # "put it in the red tray": the taught "put", the tray in the place of the table the lesson put the bottle on
+    assert skill.pairing == ("colour",) and skill.uses == ("pick up", "put")
     kinds = [r.command_kind for r in cell.records[-6:]]
-    assert kinds == ["primitive", "skill", "action", "primitive", "skill", "action"]
+    assert kinds == ["primitive", "skill", "skill", "primitive", "skill", "skill"]
+    assert cell.records[-4].goal == ["In(bottle_red,tray_red)"]
     for rec in cell.records:
         assert rec.supervised_ok, rec.command
     assert_trace_on_supervisor(cell.records[0])
