@@ -48,7 +48,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 
 from app.tactile.slip import SlipParams, detect, detect_force_change, detect_optical_flow  # noqa: E402
-from app.workcell.slip_scenarios import SCENARIOS, SlipRun, simulate  # noqa: E402
+from app.workcell.slip_scenarios import SCENARIOS, SlipRun, Truth, simulate  # noqa: E402
 
 METHODS = ("ours", "seed", "force", "flow")
 #: A run slips when its truth slides at least this far (a third of a taxel); below it is creep, not a slip event.
@@ -106,9 +106,39 @@ def score(run: SlipRun, tracks: dict) -> dict:
     return out
 
 
-def one(name: str, seed: int, rate: float) -> dict:
-    t0 = time.perf_counter()
+def _cached_run(name: str, seed: int, rate: float, cache: Path | None) -> SlipRun:
+    """The simulated run, from ``cache`` (a directory of .npz, one per run) when it holds it: the physics is
+    deterministic per seed, so a re-measure of the detectors need not simulate again."""
+    if cache is None:
+        return simulate(name, seed=seed, rate_hz=rate)
+    path = cache / f"{name}_{seed}_{rate:g}.npz"
+    if path.exists():
+        z = np.load(path)
+        truth = Truth(
+            displacement_mm=z["displacement_mm"], velocity_mm_s=z["velocity_mm_s"], rotation_deg=z["rotation_deg"],
+            slip_mm=z["slip_mm"], slipping=z["slipping"], onset_s=float(z["onset_s"][0]) if z["onset_s"].size else None,
+            end_s=float(z["end_s"][0]) if z["end_s"].size else None, dropped=bool(z["dropped"]),
+        )  # fmt: skip
+        return SlipRun(
+            scenario=SCENARIOS[name], seed=seed, rate_hz=rate, time_s=z["time_s"], frames={"left": z["left"]},
+            grip_force_n=z["grip_force_n"], pad_force_n=z["pad_force_n"], truth=truth,
+        )  # fmt: skip
     run = simulate(name, seed=seed, rate_hz=rate)
+    cache.mkdir(parents=True, exist_ok=True)
+    tr = run.truth
+    np.savez_compressed(
+        path, left=run.frames["left"], time_s=run.time_s, grip_force_n=run.grip_force_n, pad_force_n=run.pad_force_n,
+        displacement_mm=tr.displacement_mm, velocity_mm_s=tr.velocity_mm_s, rotation_deg=tr.rotation_deg,
+        slip_mm=tr.slip_mm, slipping=tr.slipping, dropped=tr.dropped,
+        onset_s=np.array([] if tr.onset_s is None else [tr.onset_s]),
+        end_s=np.array([] if tr.end_s is None else [tr.end_s]),
+    )  # fmt: skip
+    return run
+
+
+def one(name: str, seed: int, rate: float, cache: Path | None = None) -> dict:
+    t0 = time.perf_counter()
+    run = _cached_run(name, seed, rate, cache)
     sim_s = time.perf_counter() - t0
     rec = score(run, run_methods(run.frames["left"], rate, run.time_s))
     rec["row"] = name if rate == 20.0 else f"{name}@{rate:g}Hz"
@@ -219,6 +249,7 @@ def main() -> None:
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--scenarios", nargs="*", default=list(SCENARIOS) + [VELOCITY_ROW])
     ap.add_argument("--out", type=Path, help="every run's figures as JSON")
+    ap.add_argument("--cache", type=Path, help="keep (and reuse) the simulated runs here, one .npz per run")
     ap.add_argument("--merge", nargs="*", type=Path, help="print the table of earlier --out files together")
     ap.add_argument("--loop", type=int, default=0, help="closed-loop carries with slip feedback")
     ap.add_argument("--loop-open", type=int, default=None, help="closed-loop carries without (default: --loop)")
@@ -240,7 +271,7 @@ def main() -> None:
     for row in args.scenarios:
         name, rate = (row.split("@")[0], float(row.split("@")[1][:-2])) if "@" in row else (row, 20.0)
         for seed in range(args.first_seed, args.first_seed + args.runs):
-            records.append(one(name, seed, rate))
+            records.append(one(name, seed, rate, args.cache))
         done = [r for r in records if r["row"] == row]
         print(f"# {row}: {len(done)} runs, {sum(r['wall_s'] for r in done):.0f} s simulated wall", file=sys.stderr)
         if args.out:

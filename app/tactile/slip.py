@@ -86,6 +86,25 @@ class SlipParams:
     velocity_window_s: float = 0.1
     #: A frame is "non-zero" (in contact) when some taxel's |value| exceeds this.
     contact: float = 0.0
+    #: The sensor's noise, one taxel's standard deviation in the signal's unit; None: estimated from the
+    #: recording (:func:`estimate_noise`). Only with ``subtaxel`` (the seed's method takes every non-zero frame).
+    noise: float | None = None
+    #: With ``subtaxel``, a frame is in contact only when its range (max - min) exceeds this many ``noise``: the
+    #: range of 84 taxels of pure noise is ~5 sigma, so a frame of noise alone (the object off the pad for a
+    #: frame) is neither eq. 5.1's reference nor a key frame whose "patch" the tracker would follow.
+    contact_snr: float = 10.0
+    #: With ``subtaxel``, when a slip episode ends (the flag falls) eq. 5.1's reference moves to the next frame
+    #: in contact, as a controller's re-arm after a regrasp does. Why: against the first frame, once the patch has
+    #: moved, r is low, and where r is low its sensitivity to sensor noise is first order (dr ~ sigma sqrt(1 - r^2)
+    #: / |y - mean|; at r = 1 it is second order), so noise alone kept |F[1]| near eps after every slip.
+    rereference: bool = True
+    #: With ``subtaxel``, a slip is flagged only when eq. 5.2 flags it *and* the displacement of eq. 5.3-5.4 has
+    #: moved at least this many taxels between two frames of the F[1] window (0 = eq. 5.2 alone). Why: a slip is
+    #: motion of the object over the pad, but r also falls when the grasp's load shifts without sliding (the arm
+    #: accelerating rocks the cylinder by ~0.1 mm, and the pressure moves under it); at r ~ 1, 1 - r grows with
+    #: the square of a shift, so eps = 5e-3 is crossed by a few tenths of a millimetre on a sharp line contact.
+    #: Half a taxel is what the seed's integer peak cannot see and what the key frames re-key on.
+    confirm_taxels: float = 0.5
 
     def __post_init__(self) -> None:
         if isinstance(self.k, bool) or not isinstance(self.k, int | np.integer) or self.k < 2:
@@ -100,6 +119,14 @@ class SlipParams:
             raise SketchbotInputError(f"rekey_taxels must be a finite number of at least 0; got {self.rekey_taxels!r}")
         if not (math.isfinite(self.contact) and self.contact >= 0):
             raise SketchbotInputError(f"contact must be a finite number of at least 0; got {self.contact!r}")
+        if self.noise is not None and not (math.isfinite(self.noise) and self.noise >= 0):
+            raise SketchbotInputError(f"noise must be a finite number of at least 0 (or None); got {self.noise!r}")
+        if not (math.isfinite(self.confirm_taxels) and self.confirm_taxels >= 0):
+            raise SketchbotInputError(
+                f"confirm_taxels must be a finite number of at least 0; got {self.confirm_taxels!r}"
+            )
+        if not (math.isfinite(self.contact_snr) and self.contact_snr >= 0):
+            raise SketchbotInputError(f"contact_snr must be a finite number of at least 0; got {self.contact_snr!r}")
         if self.peak_fit not in ("parabolic", "gaussian"):
             raise SketchbotInputError(f"peak_fit must be 'parabolic' or 'gaussian'; got {self.peak_fit!r}")
 
@@ -199,6 +226,42 @@ def _contact_mask(flat: np.ndarray, contact: float, amax: np.ndarray | None = No
             f"every frame is zero (no taxel above {contact}): eq. 5.1 needs a first non-zero frame"
         )
     return mask
+
+
+# ------------------------------------------------------------------------------------------ the sensor's noise
+
+#: Fewer frames than this do not estimate the noise (a few frames that all move would read as noise).
+NOISE_MIN_FRAMES = 16
+
+
+
+def estimate_noise(flat: np.ndarray) -> float:
+    """One taxel's noise (standard deviation) from a recording (T, MN): the median absolute change from frame to
+    frame of the taxels that read above their floor in both frames, over 0.6745 (the MAD of a Gaussian) and
+    sqrt(2) (a difference holds two samples' noise).
+
+    Why these taxels: an unloaded resistive cell is clipped at its floor (half its noise reads 0), which makes its
+    changes look quieter than they are; a loaded one changes by noise alone while the object is still, which a
+    recording is most of the time (the median ignores the slips). The floor is each taxel's own minimum, so an
+    offset (a voltage's bias) does not matter. 0 (no noise known) for a recording of fewer than
+    :data:`NOISE_MIN_FRAMES` frames, too short to tell noise from motion, or with no such pairs.
+    """
+    if flat.shape[0] < NOISE_MIN_FRAMES:
+        return 0.0
+    floor = flat.min(axis=0)
+    d = np.abs(np.diff(flat, axis=0))
+    above = (flat[1:] > floor) & (flat[:-1] > floor)
+    if not above.any():
+        return 0.0
+    return float(np.median(d[above]) / (0.6745 * math.sqrt(2.0)))
+
+
+def _noise_contact(fmax: np.ndarray, fmin: np.ndarray, sigma: float, p: SlipParams) -> np.ndarray:
+    """Frames whose pattern stands out of the sensor's noise (range above ``contact_snr`` sigma); with no noise
+    known (sigma 0) every frame does, and a frame without pattern is eq. 5.1's flat case."""
+    if sigma <= 0:
+        return np.ones(fmax.shape, dtype=bool)
+    return (fmax - fmin) > p.contact_snr * sigma
 
 
 # ------------------------------------------------------------------------------------------ eq. 5.1 and 5.2
@@ -441,6 +504,9 @@ def _rekey(lag: np.ndarray, rho: np.ndarray, p: SlipParams) -> np.ndarray:
     return (rho < p.rekey_rho) | far
 
 
+#: Frames over which :class:`StreamingDetector` estimates the sensor's noise when it is not given.
+_NOISE_FRAMES = 64
+
 #: Frames per pass of the per-frame work (eq. 5.1, each frame's minimum): ~11 MB of a 14 x 6 pad, so a long
 #: recording is read in cache-sized pieces instead of through 400 MB temporaries.
 _CHUNK = 16384
@@ -469,9 +535,12 @@ class _Frames:
         return _search_rows(self.flat[s:e] - self.mins[s:e, None])
 
 
-def _keyed_segment(f: _Frames, a: int, b: int, offset: np.ndarray, p: SlipParams) -> np.ndarray:
-    """Key-frame accumulation over the contiguous usable frames [a, b), in taxels, starting at ``offset``."""
+def _keyed_segment(f: _Frames, a: int, b: int, offset: np.ndarray, p: SlipParams) -> tuple[np.ndarray, np.ndarray]:
+    """Key-frame accumulation over the contiguous usable frames [a, b), in taxels, starting at ``offset``; and
+    each frame's match (rho) against the key it first met (1 for the segment's first frame)."""
     out = np.empty((b - a, 2))
+    first_rho = np.ones(b - a)
+    done = a + 1  # frames before this one have their first match
     key, dk = a, offset.copy()
     ref = _Key(f.image(key))
     out[0] = dk
@@ -480,6 +549,11 @@ def _keyed_segment(f: _Frames, a: int, b: int, offset: np.ndarray, p: SlipParams
         e = min(b, s + block)
         lag, rho = ref.refined(*f.rows(s, e), p.peak_fit)
         bad = np.flatnonzero(_rekey(lag, rho, p))
+        # Frames after the first bad one meet a new key (as in StreamingDetector): their first match comes later.
+        met = e if bad.size == 0 else s + int(bad[0]) + 1
+        if met > done:
+            first_rho[done - a : met - a] = rho[done - s : met - s]
+            done = met
         if bad.size == 0:
             out[s - a : e - a] = dk + lag
             s, block = e, min(2 * block, _MAX_BLOCK)
@@ -499,7 +573,15 @@ def _keyed_segment(f: _Frames, a: int, b: int, offset: np.ndarray, p: SlipParams
         ref = _Key(f.image(key))
         # The next key is likely as far as this one was: a batch a little longer wastes little past it.
         block = max(_MIN_BLOCK, min(_MAX_BLOCK, (key - old) * 5 // 4))
-    return out
+    return out, first_rho
+
+
+def _across_gap(before: np.ndarray, after: np.ndarray, p: SlipParams) -> np.ndarray:
+    """The shift (taxels) from the last image before a gap (frames without contact or pattern) to the first
+    after it when they still match (the object bounced off the pad for a frame and slid on meanwhile), else 0
+    (a new contact: the displacement is held)."""
+    lag, rho = _Key(before).refined(*_search_rows(after.reshape(1, -1)), p.peak_fit)
+    return lag[0] if rho[0] >= p.rekey_rho else np.zeros(2)
 
 
 def _segments(usable: np.ndarray) -> list[tuple[int, int]]:
@@ -531,6 +613,104 @@ def _onset(slip: np.ndarray, time_s: np.ndarray) -> float | None:
     return float(time_s[int(np.argmax(slip))]) if slip.any() else None
 
 
+def orientation(z: np.ndarray, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each image's (B, MN, minimum removed) principal axis angle (rad, from the rows' axis towards the
+    columns'), the arm of a turn about it in taxels and its anisotropy (lambda_max - lambda_min) /
+    (lambda_max + lambda_min) of the second moments. The arm is sqrt(3 lambda_max) (the half-length of a uniform
+    line with those moments) times the anisotropy: a round patch turns unseen (r does not change either), so its
+    ill-defined angle weighs nothing."""
+    m, n = shape
+    rows, cols = np.divmod(np.arange(m * n), n)
+    w = z.sum(axis=1)
+    safe = np.where(w > 0, w, 1.0)
+    cu, cv = (z @ rows) / safe, (z @ cols) / safe
+    muu = (z @ (rows * rows)) / safe - cu * cu
+    mvv = (z @ (cols * cols)) / safe - cv * cv
+    muv = (z @ (rows * cols)) / safe - cu * cv
+    half = np.hypot(0.5 * (muu - mvv), muv)
+    lmax, lmin = 0.5 * (muu + mvv) + half, 0.5 * (muu + mvv) - half
+    with np.errstate(invalid="ignore", divide="ignore"):
+        aniso = np.where(lmax + lmin > 0, (lmax - lmin) / (lmax + lmin), 0.0)
+    aniso = np.where(w > 0, aniso, 0.0)
+    arm = np.sqrt(3.0 * np.maximum(lmax, 0.0)) * aniso
+    return 0.5 * np.arctan2(2.0 * muv, muu - mvv), arm, aniso
+
+
+def pose_motion(
+    lag: np.ndarray, angle: np.ndarray, arm: np.ndarray, aniso: np.ndarray, i: np.ndarray, j: np.ndarray
+) -> np.ndarray:
+    """How far the patch moved from frame j to frame i (taxels): the shift, with its part along an elongated
+    patch's axis weighed by 1 - anisotropy (a line contact looks the same shifted along itself, so eq. 5.3 cannot
+    tell that part: a straight ridge leaves it to the noise), plus the arc its end turned."""
+    d = lag[i] - lag[j]
+    a = angle[i]
+    along = d[:, 0] * np.cos(a) + d[:, 1] * np.sin(a)
+    across = -d[:, 0] * np.sin(a) + d[:, 1] * np.cos(a)
+    weight = 1.0 - np.minimum(aniso[i], aniso[j])
+    turn = np.abs((angle[i] - angle[j] + np.pi / 2) % np.pi - np.pi / 2)  # an axis has no sign
+    return np.hypot(across, weight * along) + np.minimum(arm[i], arm[j]) * turn
+
+
+def window_motion(lag: np.ndarray, k: int, angle: np.ndarray, arm: np.ndarray, aniso: np.ndarray) -> np.ndarray:
+    """Per frame, the largest :func:`pose_motion` between it and one of the K - 1 frames before it."""
+    t = lag.shape[0]
+    out = np.zeros(t)
+    i = np.arange(t)
+    for q in range(1, k):
+        np.maximum(out, pose_motion(lag, angle, arm, aniso, i, np.maximum(i - q, 0)), out=out)
+    return out
+
+
+def window_any(flag: np.ndarray, k: int) -> np.ndarray:
+    """Per frame, whether ``flag`` holds in it or one of the K - 1 frames before it."""
+    c = np.concatenate([[0], np.cumsum(flag.astype(np.int64))])
+    i = np.arange(flag.shape[0])
+    return (c[i + 1] - c[np.maximum(i + 1 - k, 0)]) > 0
+
+
+def _slip_flags(
+    flat: np.ndarray, fmax: np.ndarray, fmin: np.ndarray, contact: np.ndarray, first: int, p: SlipParams
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[int]]:
+    """Eq. 5.1-5.2 per frame: r, |F[1]|, the flag, and the frames eq. 5.1 took as its reference.
+
+    The reference is the first frame in contact; with ``p.rereference`` (and ``p.subtaxel``) it moves, when a
+    slip episode has ended (a frame not flagged after one flagged since the reference), to the first such frame
+    in contact, and the F[1] window starts afresh there, as :meth:`StreamingDetector.rearm` does. Frames are
+    done in blocks that grow while no re-reference comes, so a long quiet recording costs what one pass does.
+    """
+    t = flat.shape[0]
+    r = np.ones(t)
+    f1 = np.zeros(t)
+    slip = np.zeros(t, dtype=bool)
+    again = p.subtaxel and p.rereference
+    refs = [first]
+    ref, s = first, first  # the reference; frames [ref, s) are done
+    seen = False  # a flagged frame since the reference
+    block = _MIN_BLOCK if again else _CHUNK
+    while s < t:
+        e = min(t, s + block)
+        r[s:e] = correlation_coefficient(flat[s:e], flat[ref], fmax[s:e], fmin[s:e])
+        # The window of eq. 5.2 reaches K - 1 frames back, never before the reference (padded with r[ref]).
+        lo = max(ref, s - (p.k - 1))
+        w = first_frequency_component(np.concatenate([np.full(p.k - 1 - (s - lo), r[ref]), r[lo:e]]), p.k)
+        f1[s:e] = w[p.k - 1 :]
+        slip[s:e] = f1[s:e] > p.eps
+        if again:
+            flagged_before = seen | np.concatenate([[False], np.logical_or.accumulate(slip[s : e - 1])])
+            hit = np.flatnonzero(flagged_before & ~slip[s:e] & contact[s:e])
+            if hit.size:
+                ref = s + int(hit[0])
+                refs.append(ref)
+                seen = False
+                s = ref  # this frame again, against itself: r = 1, |F[1]| = 0
+                block = _MIN_BLOCK
+                continue
+            seen = seen or bool(slip[s:e].any())
+        s = e
+        block = min(2 * block, _CHUNK)
+    return r, f1, slip, refs
+
+
 def detect(
     frames: np.ndarray,
     rate_hz: float,
@@ -553,37 +733,57 @@ def detect(
     contact = _contact_mask(flat, p.contact, np.maximum(fmax, -fmin))
     first = int(np.argmax(contact))
 
-    r = np.empty(t)
-    for s in range(0, t, _CHUNK):
-        c = slice(s, s + _CHUNK)
-        r[c] = correlation_coefficient(flat[c], flat[first], fmax[c], fmin[c])
-    r[:first] = 1.0  # nothing touches the pad yet: nothing to slip
-    f1 = first_frequency_component(r, p.k)
-    slip = f1 > p.eps
+    if p.subtaxel:
+        sigma = estimate_noise(flat) if p.noise is None else p.noise
+        clear = contact & _noise_contact(fmax, fmin, sigma, p)
+        if clear.any():  # else (a very light touch, or a wrong estimate) every non-zero frame, as the seed
+            contact = clear
+            first = int(np.argmax(contact))
+    r, f1, slip, refs = _slip_flags(flat, fmax, fmin, contact, first, p)
 
     if p.subtaxel:
         # A frame with contact but no pattern (uniform) says nothing about where the patch is.
         usable = contact & ~uniform_rows(fmax, fmin)
         lag = np.zeros((t, 2))
+        match = np.ones(t)
         offset = np.zeros(2)
         images = _Frames(flat, fmin, (m, n))
         # One BLAS thread: the products are small (B x 84 by 84 x 25), and on a shared 2-core machine threads
         # that wait for each other made the key-frame search ~3x slower (bench/tactile_speed.py).
         with threadpool_limits(1, user_api="blas"):
+            last = -1
             for s, e in _segments(usable):
-                lag[s:e] = _keyed_segment(images, s, e, offset, p)
-                offset = lag[e - 1]  # held over the gap; the next run starts from it
+                if last >= 0:
+                    offset = offset + _across_gap(images.image(last), images.flat[s] - images.mins[s], p)
+                lag[s:e], match[s:e] = _keyed_segment(images, s, e, offset, p)
+                offset, last = lag[e - 1], e - 1  # held over the gap; the next run starts from it
     else:
         usable = contact
         with threadpool_limits(1, user_api="blas"):  # as above
             lag = _seed_displacement(a, usable, a[first])
     lag = _hold(lag, usable)
+    decorrelated = slip
+    if p.subtaxel and p.confirm_taxels > 0:
+        # Changed beyond a shift: a frame the key matched under rekey_rho (a turn, a new shape), or no pattern
+        # at all after the first contact (the object left the pad).
+        changed = (match < p.rekey_rho) | (~usable & (np.arange(t) >= first))
+        angle, arm, aniso = np.zeros(t), np.zeros(t), np.zeros(t)
+        for s in range(0, t, _CHUNK):
+            c = slice(s, s + _CHUNK)
+            angle[c], arm[c], aniso[c] = orientation(flat[c] - fmin[c, None], (m, n))
+        arm[~usable] = aniso[~usable] = 0.0
+        # Moved within the window (a fast slip), or since eq. 5.1's reference (a slow one: the window of a slip at
+        # 1 mm/s holds a fraction of a taxel, but its motion from the grasp's rest grows until it is seen).
+        ref = np.asarray(refs)[np.searchsorted(refs, np.arange(t), side="right") - 1]
+        since = pose_motion(lag, angle, arm, aniso, np.arange(t), ref)
+        moved = np.maximum(window_motion(lag, p.k, angle, arm, aniso), since) >= p.confirm_taxels
+        slip = slip & (moved | window_any(changed, p.k))
     d_mm = lag * p.taxel_mm
     v = _velocity(d_mm, rate, p.n_sample(rate))
     return SlipTrack(
         time_s=ts, coefficient=r, f1=f1, slip=slip, displacement_mm=d_mm, velocity_mm_s=v,
         onset_s=_onset(slip, ts), method="correlation" if p.subtaxel else "correlation-integer",
-        threshold=p.eps,
+        threshold=p.eps, extra={"reference_frames": refs, "decorrelated": decorrelated.tolist()},
     )
 
 
@@ -612,6 +812,16 @@ class StreamingDetector:
         self.coefficient = 1.0
         self.f1 = 0.0
         self.onset_frame: int | None = None
+        self._seen = False  # a flagged frame since eq. 5.1's reference (re-reference when the episode ends)
+        # Without a given noise, the last frames estimate it (detect() estimates it over the whole recording, so
+        # the two agree exactly only when SlipParams.noise is given).
+        self._recent: deque[np.ndarray] = deque(maxlen=_NOISE_FRAMES)
+        # (lag, angle, arm, anisotropy) of the frames of eq. 5.2's window, for the motion that confirms a slip
+        self._lags: deque[tuple[np.ndarray, float, float, float]] = deque(maxlen=self.params.k)
+        self._changed: deque[bool] = deque(maxlen=self.params.k)  # and whether each changed beyond a shift
+        self._frame_changed = False
+        self._gap_from: np.ndarray | None = None  # the last image before frames without contact
+        self._ref_pose: tuple[np.ndarray, float, float, float] | None = None  # eq. 5.1's reference's pose
 
     def rearm(self) -> None:
         """Take the next non-zero frame as eq. 5.1's reference again, as after a regrasp: the seed compares
@@ -621,6 +831,14 @@ class StreamingDetector:
         self._r.clear()
         self._key = self._prev = None
         self.onset_frame = None
+        self._seen = False
+        self._ref_pose = None
+
+    def noise(self) -> float:
+        """The sensor noise this detector uses: the given one, else the estimate over the last frames."""
+        if self.params.noise is not None:
+            return self.params.noise
+        return estimate_noise(np.asarray(self._recent))
 
     def push(self, frame: np.ndarray) -> tuple[bool, np.ndarray, np.ndarray]:
         """One frame (M, N) in; (slip, displacement_mm [v, h], velocity_mm_s [v, h]) out."""
@@ -630,6 +848,11 @@ class StreamingDetector:
         p = self.params
         flat = y.reshape(-1)
         contact = bool(np.abs(flat).max() > p.contact)
+        if p.subtaxel:
+            if p.noise is None:
+                self._recent.append(flat.copy())
+            fmax, fmin = flat.max(keepdims=True), flat.min(keepdims=True)
+            contact = contact and bool(_noise_contact(fmax, fmin, self.noise(), p)[0])
         if self._x is None and contact:
             self._x = flat.copy()
         r = 1.0 if self._x is None else float(correlation_coefficient(flat[None], self._x)[0])
@@ -639,8 +862,35 @@ class StreamingDetector:
         w = np.asarray(self._r)
         f1 = float(np.abs((w - w[0]) @ np.exp(-2j * np.pi * np.arange(p.k) / p.k)))
         slip = f1 > p.eps
+        if p.subtaxel and p.rereference:
+            if self._seen and not slip and contact:
+                # The episode has ended: this frame is eq. 5.1's reference from now on (as detect() does).
+                self._x = flat.copy()
+                self._r.clear()
+                self._r.extend([1.0] * p.k)
+                r, f1, self._seen = 1.0, 0.0, False
+                self._ref_pose = None
+            elif slip:
+                self._seen = True
         if self._x is not None:
             self._track(y, contact)
+        if p.subtaxel and p.confirm_taxels > 0:
+            usable = contact and not uniform_rows(y.max(keepdims=True), y.min(keepdims=True))[0]
+            ang, arm, aniso = orientation((flat - flat.min())[None], self.shape)
+            self._lags.append(
+                (self._lag.copy(), float(ang[0]), float(arm[0]) if usable else 0.0, float(aniso[0]) if usable else 0.0)
+            )
+            self._changed.append(self._x is not None and self._frame_changed)
+            if self._ref_pose is None and self._x is not None:
+                self._ref_pose = self._lags[-1]  # this frame is eq. 5.1's reference
+            if slip and self._ref_pose is not None:
+                poses = (self._ref_pose, *self._lags)
+                lags = np.asarray([x[0] for x in poses])
+                angles, arms, anisos = (np.asarray([x[q] for x in poses]) for q in (1, 2, 3))
+                window = window_motion(lags[1:], p.k, angles[1:], arms[1:], anisos[1:])[-1]
+                last = np.array([len(poses) - 1])
+                since = pose_motion(lags, angles, arms, anisos, last, np.array([0]))[0]
+                slip = bool(max(window, since) >= p.confirm_taxels or any(self._changed))
         d_mm = self._lag * p.taxel_mm
         self._d.append(d_mm.copy())
         back = len(self._d) - 1
@@ -660,18 +910,26 @@ class StreamingDetector:
                 self._lag = correlation_peaks(c, refine=False)[0][0]
             return
         z = y - y.min()
+        self._frame_changed = False
         if not contact or uniform_rows(y.max(keepdims=True), y.min(keepdims=True))[0]:
+            if self._prev is not None:
+                self._gap_from = self._prev[0]  # the last image before the gap
             self._key = self._prev = None  # the lag is held; the next usable frame is a new key
+            self._frame_changed = True
             return
         if self._key is None:
+            if self._gap_from is not None:  # as detect(): matched across the gap when it still matches
+                self._lag = self._lag + _across_gap(self._gap_from, z.reshape(-1), p)
+                self._gap_from = None
             self._key, self._prev, self._prev_is_key = (_Key(z), self._lag.copy()), (z, self._lag.copy()), True
             return
-        lag, bad = self._against_key(z)
+        lag, bad, rho = self._against_key(z)
+        self._frame_changed = rho < p.rekey_rho
         if bad:
             if not self._prev_is_key:  # re-key on the last frame that still matched, as detect() does
                 assert self._prev is not None
                 self._key, self._prev_is_key = (_Key(self._prev[0]), self._prev[1]), True
-                lag, bad = self._against_key(z)
+                lag, bad, _ = self._against_key(z)
             if bad:  # decorrelated right after the key: take the estimate, key on this frame
                 self._lag = lag
                 self._key, self._prev, self._prev_is_key = (_Key(z), lag.copy()), (z, lag.copy()), True
@@ -679,12 +937,12 @@ class StreamingDetector:
         self._lag = lag
         self._prev, self._prev_is_key = (z, lag.copy()), False
 
-    def _against_key(self, z: np.ndarray) -> tuple[np.ndarray, bool]:
-        """The lag from the key plus the key's lag, and whether this frame is too far from the key."""
+    def _against_key(self, z: np.ndarray) -> tuple[np.ndarray, bool, float]:
+        """The lag from the key plus the key's lag, whether this frame is too far from the key, and the match."""
         assert self._key is not None
         ref, klag = self._key
         lag, rho = ref.refined(*_search_rows(z.reshape(1, -1)), self.params.peak_fit)
-        return klag + lag[0], bool(_rekey(lag, rho, self.params)[0])
+        return klag + lag[0], bool(_rekey(lag, rho, self.params)[0]), float(rho[0])
 
 
 # ---------------------------------------------------------------------------------------------- baselines

@@ -23,6 +23,7 @@ period, so every sample is taken at its exact instant.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -275,6 +276,8 @@ class SlipMonitor:
     _detector: StreamingDetector | None = None
 
     def __post_init__(self) -> None:
+        if self.params.noise is None:  # the sensor's own noise (its datasheet figure), not an estimate
+            self.params = dataclasses.replace(self.params, noise=self.sensor.noise_kpa)
         self._detector = self._fresh()
 
     def _fresh(self) -> StreamingDetector:

@@ -23,7 +23,8 @@ def test_eq_5_1_is_pearson_against_the_first_non_zero_frame() -> None:
     rng = np.random.default_rng(0)
     frames = rng.random((5, *PAD))
     frames[0] = 0.0
-    r = detect(frames, 20.0).coefficient
+    # Random frames change wholly every frame: no noise estimate or re-reference can be asked of them.
+    r = detect(frames, 20.0, SlipParams(noise=0.0, rereference=False)).coefficient
     assert r[0] == 1.0  # before contact
     for t in range(1, 5):
         assert r[t] == pytest.approx(np.corrcoef(frames[1].ravel(), frames[t].ravel())[0, 1], abs=1e-12)
@@ -270,7 +271,10 @@ def test_rearm_takes_a_new_reference_after_a_slip() -> None:
     t = np.arange(300) / rate
     prog = np.clip((t - 1.0) / 1.5, 0, 1)  # slides 5 taxels from 1 s to 2.5 s, then is held
     frames = slide(PAD, (3.0, 2.5), np.stack([prog * 5.0, 0 * prog], 1), sigma=1.2, noise=0.01, seed=10)
-    plain, rearmed = StreamingDetector(PAD, rate), StreamingDetector(PAD, rate)
+    # With eq. 5.1-5.2 alone (the seed's reference, the first frame; no motion confirming a flag), only the
+    # controller's rearm() stops the late flags.
+    once = SlipParams(rereference=False, confirm_taxels=0.0)
+    plain, rearmed = StreamingDetector(PAD, rate, once), StreamingDetector(PAD, rate, once)
     late_plain, late_rearmed, last = 0, 0, np.zeros(2)
     for i, f in enumerate(frames):
         if i == int(3.0 * rate):
