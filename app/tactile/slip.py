@@ -232,6 +232,8 @@ def _contact_mask(flat: np.ndarray, contact: float, amax: np.ndarray | None = No
 
 #: Fewer frames than this do not estimate the noise (a few frames that all move would read as noise).
 NOISE_MIN_FRAMES = 16
+#: Pairs of consecutive frames the noise estimate reads at most.
+_NOISE_PAIRS = 8192
 
 
 
@@ -249,8 +251,12 @@ def estimate_noise(flat: np.ndarray) -> float:
     if flat.shape[0] < NOISE_MIN_FRAMES:
         return 0.0
     floor = flat.min(axis=0)
-    d = np.abs(np.diff(flat, axis=0))
-    above = (flat[1:] > floor) & (flat[:-1] > floor)
+    # A median needs no more than some thousands of pairs: evenly spread ones (a long recording's 50 M would cost
+    # seconds and gigabytes of temporaries).
+    i = np.unique(np.linspace(0, flat.shape[0] - 2, min(flat.shape[0] - 1, _NOISE_PAIRS)).astype(np.int64))
+    a, b = flat[i], flat[i + 1]
+    d = np.abs(b - a)
+    above = (a > floor) & (b > floor)
     if not above.any():
         return 0.0
     return float(np.median(d[above]) / (0.6745 * math.sqrt(2.0)))
@@ -767,16 +773,20 @@ def detect(
         # Changed beyond a shift: a frame the key matched under rekey_rho (a turn, a new shape), or no pattern
         # at all after the first contact (the object left the pad).
         changed = (match < p.rekey_rho) | (~usable & (np.arange(t) >= first))
+        # The patch's pose only where eq. 5.2 flags (and the frames the motion is measured from): few frames.
+        flagged = np.flatnonzero(slip)
+        ref = np.asarray(refs)[np.searchsorted(refs, flagged, side="right") - 1]
+        need = np.unique(np.concatenate([ref, *(np.maximum(flagged - q, 0) for q in range(p.k))]))
         angle, arm, aniso = np.zeros(t), np.zeros(t), np.zeros(t)
-        for s in range(0, t, _CHUNK):
-            c = slice(s, s + _CHUNK)
-            angle[c], arm[c], aniso[c] = orientation(flat[c] - fmin[c, None], (m, n))
+        angle[need], arm[need], aniso[need] = orientation(flat[need] - fmin[need, None], (m, n))
         arm[~usable] = aniso[~usable] = 0.0
         # Moved within the window (a fast slip), or since eq. 5.1's reference (a slow one: the window of a slip at
         # 1 mm/s holds a fraction of a taxel, but its motion from the grasp's rest grows until it is seen).
-        ref = np.asarray(refs)[np.searchsorted(refs, np.arange(t), side="right") - 1]
-        since = pose_motion(lag, angle, arm, aniso, np.arange(t), ref)
-        moved = np.maximum(window_motion(lag, p.k, angle, arm, aniso), since) >= p.confirm_taxels
+        motion = pose_motion(lag, angle, arm, aniso, flagged, ref)
+        for q in range(1, p.k):
+            np.maximum(motion, pose_motion(lag, angle, arm, aniso, flagged, np.maximum(flagged - q, 0)), out=motion)
+        moved = np.zeros(t, dtype=bool)
+        moved[flagged] = motion >= p.confirm_taxels
         slip = slip & (moved | window_any(changed, p.k))
     d_mm = lag * p.taxel_mm
     v = _velocity(d_mm, rate, p.n_sample(rate))
