@@ -29,12 +29,12 @@ class Method(StrEnum):
 
 def run_detect(
     frames_path: Path, rate: float | None, taxel_mm: float, k: int, eps: float, shape: str, method: Method,
-    max_bytes: int,
+    max_bytes: int, noise: float | None = None,
 ):  # type: ignore[no-untyped-def] # noqa: ANN201 - a SlipTrack (imported lazily: --help stays fast)
     from app.tactile.recording import load_recording, parse_shape
     from app.tactile.slip import SlipParams, detect_with
 
-    params = SlipParams(k=k, eps=eps, taxel_mm=taxel_mm)
+    params = SlipParams(k=k, eps=eps, taxel_mm=taxel_mm, noise=noise)
     rec = load_recording(frames_path, rate_hz=rate, shape=parse_shape(shape), max_bytes=max_bytes)
     return detect_with(method.value, rec.frames, rec.rate_hz, params, time_s=rec.time_s), rec
 
@@ -61,9 +61,13 @@ def detect_cmd(
         Path | None, typer.Option("--truth", help="JSON with time_s, displacement_mm, velocity_mm_s, onset_s to plot.")
     ] = None,
     max_mb: Annotated[float, typer.Option("--max-mb", help="Largest recording read, in MB.")] = 1024.0,
+    noise: Annotated[
+        float | None,
+        typer.Option("--noise", help="The sensor's noise per taxel, in the signal's unit (default: estimated)."),
+    ] = None,
 ) -> None:
     """Detect slip (eq. 5.1-5.2), slip displacement and velocity (eq. 5.3-5.6) in a tactile recording."""
-    track, rec = run_detect(frames, rate, taxel_mm, k, eps, shape, method, int(max_mb * 1e6))
+    track, rec = run_detect(frames, rate, taxel_mm, k, eps, shape, method, int(max_mb * 1e6), noise)
     doc = track.to_json()
     doc["rate_hz"] = rec.rate_hz
     doc["shape"] = list(rec.frames.shape[1:])  # as the API's answer

@@ -266,7 +266,12 @@ class SlipMonitor:
     """
 
     sensor: TactileSensor
-    params: SlipParams = field(default_factory=SlipParams)
+    #: eq. 5.2's flag without the motion that confirms it (SlipParams.confirm_taxels): for a controller a false
+    #: alarm costs a squeeze and a miss the object. A grasp turned horizontal slides along its line contact,
+    #: which the pressure image cannot see as motion; eq. 5.2 sees its shape change a few frames before the
+    #: tracker reads half a taxel (bench/tactile_bench.py --loop: 49/50 carried with the confirmation, 50/50
+    #: without). Recordings (detect, the bench's false alarms) use the confirmed flag.
+    params: SlipParams = field(default_factory=lambda: SlipParams(confirm_taxels=0.0))
     feedback: bool = True
     gain: float = 1.5
     pad: str = "left"

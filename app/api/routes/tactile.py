@@ -44,6 +44,12 @@ class TactileTrackOut(BaseModel):
     slip: list[bool]
     displacement_mm: list[list[float]] = Field(description="Cumulative [vertical, horizontal] per frame (mm)")
     velocity_mm_s: list[list[float]] = Field(description="[vertical, horizontal] per frame (mm/s)")
+    decorrelated: list[bool] | None = Field(
+        None, description="Eq. 5.2's flag alone per frame (correlation methods): slip also needs the patch to move"
+    )
+    reference_frames: list[int] | None = Field(
+        None, description="Frames eq. 5.1 took as its reference (correlation methods): it moves after each slip"
+    )
     plot_png: str | None = Field(None, description="The plots as a data: URL (PNG) when plot=true")
 
 
@@ -65,6 +71,10 @@ def detect(
     method: Annotated[TactileMethod, Query(description="Ours, the seed's integer peak, or a baseline")] = (
         TactileMethod.correlation
     ),
+    noise: Annotated[
+        float | None,
+        Query(ge=0, le=1e100, description="The sensor's noise per taxel in the signal's unit (default: estimated)"),
+    ] = None,
     plot: Annotated[bool, Query(description="Add the plots (PNG data: URL) to the answer")] = False,
 ) -> JSONResponse:
     """Slip flag (eq. 5.1-5.2), cumulative displacement (eq. 5.3-5.4) and velocity (eq. 5.5-5.6) per frame.
@@ -81,7 +91,7 @@ def detect(
     rec = recording.read_recording(
         data, file.filename or "recording.npy", rate, recording.parse_shape(shape), max_bytes=limit
     )
-    track = detect_with(method.value, rec.frames, rec.rate_hz, SlipParams(k=k, eps=eps, taxel_mm=taxel_mm),
+    track = detect_with(method.value, rec.frames, rec.rate_hz, SlipParams(k=k, eps=eps, taxel_mm=taxel_mm, noise=noise),
                         time_s=rec.time_s)
     doc: dict[str, Any] = track.to_json()
     doc["rate_hz"] = rec.rate_hz
