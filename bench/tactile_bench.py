@@ -4,7 +4,9 @@ Every seeded run of every slip scenario (app.workcell.slip_scenarios: the 2 kg c
 rotational, combined and horizontal slip, Fig. 5.11's four arm motions with and without slip) is simulated once at
 20 Hz (the seed's detection rate) and its left pad's frames go through, side by side:
 
-- ``ours``     app.tactile.slip.detect, sub-taxel peak fit and key-frame accumulation (the defaults);
+- ``ours``     app.tactile.slip.detect with its defaults: sub-taxel peak fit, key frames, eq. 5.1 re-referenced after
+               each slip, frames of noise alone not contact, a flag confirmed by half a taxel of motion;
+- ``unconfirmed`` the same, with eq. 5.2's flag alone (``confirm_taxels=0``: no motion needed to confirm a slip);
 - ``seed``     the seed's exact method: detect with SlipParams(subtaxel=False), the integer peak;
 - ``force``    the force-change baseline (detect_force_change, its defaults);
 - ``flow``     the optical-flow baseline (detect_optical_flow, OpenCV Farnebäck, its defaults).
@@ -50,7 +52,7 @@ import numpy as np  # noqa: E402
 from app.tactile.slip import SlipParams, detect, detect_force_change, detect_optical_flow  # noqa: E402
 from app.workcell.slip_scenarios import SCENARIOS, SlipRun, Truth, simulate  # noqa: E402
 
-METHODS = ("ours", "seed", "force", "flow")
+METHODS = ("ours", "unconfirmed", "seed", "force", "flow")
 #: A run slips when its truth slides at least this far (a third of a taxel); below it is creep, not a slip event.
 SLIP_EVENT_MM = 1.0
 MISS_WINDOW_S = 0.5
@@ -61,6 +63,8 @@ VELOCITY_ROW = "translational@47Hz"
 def run_methods(frames: np.ndarray, rate: float, time_s: np.ndarray) -> dict:
     return {
         "ours": detect(frames, rate, time_s=time_s),
+        # eq. 5.2's flag without the motion that confirms it (what the workcell's SlipMonitor acts on)
+        "unconfirmed": detect(frames, rate, SlipParams(confirm_taxels=0.0), time_s=time_s),
         "seed": detect(frames, rate, SlipParams(subtaxel=False), time_s=time_s),
         "force": detect_force_change(frames, rate, time_s=time_s),
         "flow": detect_optical_flow(frames, rate, time_s=time_s),

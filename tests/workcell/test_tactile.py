@@ -134,3 +134,23 @@ def test_closed_loop_a_slip_is_answered_with_a_regrasp_and_the_carry_goes_on() -
     without = carry(1, feedback=False)
     assert without.dropped and "left the fingers" in without.reason
     assert without.detections >= 1 and without.regrasps == 0 and "slip" not in without.events
+
+
+def test_the_arms_rocking_is_no_slip_and_a_bounce_off_the_pad_does_not_break_the_track() -> None:
+    # Issue 15's unmet targets, on the runs that showed them. Rotation type I, seed 0: the cylinder rocks by
+    # ~0.1 mm as the wrist turns and eq. 5.2 alone crosses eps (the seed's method flags it); ours needs motion.
+    from app.tactile.slip import SlipParams, detect
+
+    run = simulate("rotation_I_static", seed=0, rate_hz=20.0)
+    assert run.truth.onset_s is None and run.truth.slip_mm.max() < 0.3
+    frames = run.frames["left"]
+    assert detect(frames, 20.0, SlipParams(subtaxel=False)).slip.any()
+    ours = detect(frames, 20.0)
+    assert np.asarray(ours.extra["decorrelated"]).any() and not ours.slip.any()
+    # Translational at 47 Hz, seed 43: the cylinder leaves the pad for one frame mid-slide (a frame of noise
+    # alone); the track once followed that noise and ended 6.5 mm off.
+    run = simulate("translational", seed=43, rate_hz=47.0)
+    track = detect(run.frames["left"], 47.0)
+    end = track.displacement_mm[-1] - run.truth.displacement_mm[-1]
+    assert abs(end[0]) < 0.3 and abs(end[1]) < 1.5
+    assert track.onset_s is not None and not track.slip[run.time_s > run.truth.end_s + 0.2].any()
