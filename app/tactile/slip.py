@@ -624,9 +624,15 @@ def orientation(z: np.ndarray, shape: tuple[int, int]) -> tuple[np.ndarray, np.n
     columns'), the arm of a turn about it in taxels and its anisotropy (lambda_max - lambda_min) /
     (lambda_max + lambda_min) of the second moments. The arm is sqrt(3 lambda_max) (the half-length of a uniform
     line with those moments) times the anisotropy: a round patch turns unseen (r does not change either), so its
-    ill-defined angle weighs nothing."""
+    ill-defined angle weighs nothing.
+
+    The moments weigh each taxel by its squared reading: weighed by the reading, the noise of the unloaded taxels
+    (all of them above the image's minimum) spreads the moments towards the pad's own outline, and a round patch
+    on a 14 x 6 pad looked elongated along the pad; squared, that floor is ~1e-4 of a contact's weight.
+    """
     m, n = shape
     rows, cols = np.divmod(np.arange(m * n), n)
+    z = z * z
     w = z.sum(axis=1)
     safe = np.where(w > 0, w, 1.0)
     cu, cv = (z @ rows) / safe, (z @ cols) / safe
@@ -657,16 +663,6 @@ def pose_motion(
     return np.hypot(across, weight * along) + np.minimum(arm[i], arm[j]) * turn
 
 
-def window_motion(lag: np.ndarray, k: int, angle: np.ndarray, arm: np.ndarray, aniso: np.ndarray) -> np.ndarray:
-    """Per frame, the largest :func:`pose_motion` between it and one of the K - 1 frames before it."""
-    t = lag.shape[0]
-    out = np.zeros(t)
-    i = np.arange(t)
-    for q in range(1, k):
-        np.maximum(out, pose_motion(lag, angle, arm, aniso, i, np.maximum(i - q, 0)), out=out)
-    return out
-
-
 def window_any(flag: np.ndarray, k: int) -> np.ndarray:
     """Per frame, whether ``flag`` holds in it or one of the K - 1 frames before it."""
     c = np.concatenate([[0], np.cumsum(flag.astype(np.int64))])
@@ -674,24 +670,67 @@ def window_any(flag: np.ndarray, k: int) -> np.ndarray:
     return (c[i + 1] - c[np.maximum(i + 1 - k, 0)]) > 0
 
 
-def _slip_flags(
-    flat: np.ndarray, fmax: np.ndarray, fmin: np.ndarray, contact: np.ndarray, first: int, p: SlipParams
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[int]]:
-    """Eq. 5.1-5.2 per frame: r, |F[1]|, the flag, and the frames eq. 5.1 took as its reference.
+class _Confirm:
+    """Whether flagged frames moved enough to be a slip (``SlipParams.confirm_taxels``), from the track."""
 
-    The reference is the first frame in contact; with ``p.rereference`` (and ``p.subtaxel``) it moves, when a
-    slip episode has ended (a frame not flagged after one flagged since the reference), to the first such frame
-    in contact, and the F[1] window starts afresh there, as :meth:`StreamingDetector.rearm` does. Frames are
-    done in blocks that grow while no re-reference comes, so a long quiet recording costs what one pass does.
+    def __init__(
+        self, flat: np.ndarray, fmin: np.ndarray, shape: tuple[int, int], lag: np.ndarray, usable: np.ndarray,
+        match: np.ndarray, first: int, p: SlipParams,
+    ) -> None:
+        t = flat.shape[0]
+        self.flat, self.fmin, self.shape, self.lag, self.usable, self.p = flat, fmin, shape, lag, usable, p
+        # Changed beyond a shift: a frame the key matched under rekey_rho (a turn, a new shape), or no pattern
+        # at all after the first contact (the object left the pad); any such frame in eq. 5.2's window.
+        self.changed = window_any((match < p.rekey_rho) | (~usable & (np.arange(t) >= first)), p.k)
+        self.angle, self.arm, self.aniso = np.zeros(t), np.zeros(t), np.zeros(t)
+        self.known = np.zeros(t, dtype=bool)
+
+    def _poses(self, idx: np.ndarray) -> None:
+        """The patch's pose, computed only for the frames asked (where eq. 5.2 flags, and their windows)."""
+        need = np.unique(idx[~self.known[idx]])
+        if need.size:
+            z = self.flat[need] - self.fmin[need, None]
+            self.angle[need], self.arm[need], self.aniso[need] = orientation(z, self.shape)
+            bad = need[~self.usable[need]]
+            self.arm[bad] = self.aniso[bad] = 0.0
+            self.known[need] = True
+
+    def __call__(self, flagged: np.ndarray, ref: int) -> np.ndarray:
+        """Of frames ``flagged`` (indices), those that moved ``confirm_taxels`` within the window of eq. 5.2 (a fast
+        slip) or since eq. 5.1's reference ``ref`` (a slow one: the window of a slip at 1 mm/s holds a fraction
+        of a taxel, but its motion from the grasp's rest grows until it is seen), or changed beyond a shift."""
+        k = self.p.k
+        backs = [np.full(flagged.shape, ref), *(np.maximum(flagged - q, ref) for q in range(1, k))]
+        self._poses(np.concatenate([flagged, *backs]))
+        pose = (self.lag, self.angle, self.arm, self.aniso)
+        motion = np.zeros(flagged.shape)
+        for j in backs:
+            np.maximum(motion, pose_motion(*pose, flagged, j), out=motion)
+        return (motion >= self.p.confirm_taxels) | self.changed[flagged]
+
+
+def _slip_flags(
+    flat: np.ndarray, fmax: np.ndarray, fmin: np.ndarray, contact: np.ndarray, first: int, p: SlipParams,
+    confirm: _Confirm | None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[int]]:
+    """Eq. 5.1-5.2 per frame: r, |F[1]|, the flag, eq. 5.2's flag alone, and eq. 5.1's reference frames.
+
+    A flag is eq. 5.2's flag that ``confirm`` (when given) confirms. The reference is the first frame in
+    contact; with ``p.rereference`` (and ``p.subtaxel``) it moves, when a slip episode has ended (a frame eq. 5.2
+    does not flag after a slip was flagged since the reference), to the first such frame in contact, and the F[1]
+    window starts afresh there, as :meth:`StreamingDetector.rearm` does. An episode eq. 5.2 alone flagged (no
+    motion) keeps the reference: the motion since the grasp's rest goes on adding up. Frames are done in blocks
+    that grow while no re-reference comes, so a long quiet recording costs what one pass does.
     """
     t = flat.shape[0]
     r = np.ones(t)
     f1 = np.zeros(t)
+    raw = np.zeros(t, dtype=bool)
     slip = np.zeros(t, dtype=bool)
     again = p.subtaxel and p.rereference
     refs = [first]
     ref, s = first, first  # the reference; frames [ref, s) are done
-    seen = False  # a flagged frame since the reference
+    seen = False  # a slip flagged since the reference
     block = _MIN_BLOCK if again else _CHUNK
     while s < t:
         e = min(t, s + block)
@@ -700,10 +739,14 @@ def _slip_flags(
         lo = max(ref, s - (p.k - 1))
         w = first_frequency_component(np.concatenate([np.full(p.k - 1 - (s - lo), r[ref]), r[lo:e]]), p.k)
         f1[s:e] = w[p.k - 1 :]
-        slip[s:e] = f1[s:e] > p.eps
+        raw[s:e] = f1[s:e] > p.eps
+        slip[s:e] = raw[s:e]
+        if confirm is not None:
+            flagged = s + np.flatnonzero(raw[s:e])
+            slip[flagged] = confirm(flagged, ref)
         if again:
             flagged_before = seen | np.concatenate([[False], np.logical_or.accumulate(slip[s : e - 1])])
-            hit = np.flatnonzero(flagged_before & ~slip[s:e] & contact[s:e])
+            hit = np.flatnonzero(flagged_before & ~raw[s:e] & contact[s:e])
             if hit.size:
                 ref = s + int(hit[0])
                 refs.append(ref)
@@ -714,7 +757,7 @@ def _slip_flags(
             seen = seen or bool(slip[s:e].any())
         s = e
         block = min(2 * block, _CHUNK)
-    return r, f1, slip, refs
+    return r, f1, slip, raw, refs
 
 
 def detect(
@@ -745,8 +788,6 @@ def detect(
         if clear.any():  # else (a very light touch, or a wrong estimate) every non-zero frame, as the seed
             contact = clear
             first = int(np.argmax(contact))
-    r, f1, slip, refs = _slip_flags(flat, fmax, fmin, contact, first, p)
-
     if p.subtaxel:
         # A frame with contact but no pattern (uniform) says nothing about where the patch is.
         usable = contact & ~uniform_rows(fmax, fmin)
@@ -765,29 +806,14 @@ def detect(
                 offset, last = lag[e - 1], e - 1  # held over the gap; the next run starts from it
     else:
         usable = contact
+        match = np.ones(t)
         with threadpool_limits(1, user_api="blas"):  # as above
             lag = _seed_displacement(a, usable, a[first])
     lag = _hold(lag, usable)
-    decorrelated = slip
+    confirm = None
     if p.subtaxel and p.confirm_taxels > 0:
-        # Changed beyond a shift: a frame the key matched under rekey_rho (a turn, a new shape), or no pattern
-        # at all after the first contact (the object left the pad).
-        changed = (match < p.rekey_rho) | (~usable & (np.arange(t) >= first))
-        # The patch's pose only where eq. 5.2 flags (and the frames the motion is measured from): few frames.
-        flagged = np.flatnonzero(slip)
-        ref = np.asarray(refs)[np.searchsorted(refs, flagged, side="right") - 1]
-        need = np.unique(np.concatenate([ref, *(np.maximum(flagged - q, 0) for q in range(p.k))]))
-        angle, arm, aniso = np.zeros(t), np.zeros(t), np.zeros(t)
-        angle[need], arm[need], aniso[need] = orientation(flat[need] - fmin[need, None], (m, n))
-        arm[~usable] = aniso[~usable] = 0.0
-        # Moved within the window (a fast slip), or since eq. 5.1's reference (a slow one: the window of a slip at
-        # 1 mm/s holds a fraction of a taxel, but its motion from the grasp's rest grows until it is seen).
-        motion = pose_motion(lag, angle, arm, aniso, flagged, ref)
-        for q in range(1, p.k):
-            np.maximum(motion, pose_motion(lag, angle, arm, aniso, flagged, np.maximum(flagged - q, 0)), out=motion)
-        moved = np.zeros(t, dtype=bool)
-        moved[flagged] = motion >= p.confirm_taxels
-        slip = slip & (moved | window_any(changed, p.k))
+        confirm = _Confirm(flat, fmin, (m, n), lag, usable, match, first, p)
+    r, f1, slip, decorrelated, refs = _slip_flags(flat, fmax, fmin, contact, first, p, confirm)
     d_mm = lag * p.taxel_mm
     v = _velocity(d_mm, rate, p.n_sample(rate))
     return SlipTrack(
@@ -843,6 +869,7 @@ class StreamingDetector:
         self.onset_frame = None
         self._seen = False
         self._ref_pose = None
+        self._lags.clear()
 
     def noise(self) -> float:
         """The sensor noise this detector uses: the given one, else the estimate over the last frames."""
@@ -872,35 +899,35 @@ class StreamingDetector:
         w = np.asarray(self._r)
         f1 = float(np.abs((w - w[0]) @ np.exp(-2j * np.pi * np.arange(p.k) / p.k)))
         slip = f1 > p.eps
-        if p.subtaxel and p.rereference:
-            if self._seen and not slip and contact:
-                # The episode has ended: this frame is eq. 5.1's reference from now on (as detect() does).
-                self._x = flat.copy()
-                self._r.clear()
-                self._r.extend([1.0] * p.k)
-                r, f1, self._seen = 1.0, 0.0, False
-                self._ref_pose = None
-            elif slip:
-                self._seen = True
+        if p.subtaxel and p.rereference and self._seen and not slip and contact:
+            # The slip episode has ended: this frame is eq. 5.1's reference from now on (as detect() does).
+            self._x = flat.copy()
+            self._r.clear()
+            self._r.extend([1.0] * p.k)
+            r, f1, self._seen = 1.0, 0.0, False
+            self._ref_pose = None
+            self._lags.clear()  # eq. 5.2's window starts afresh at the reference
         if self._x is not None:
             self._track(y, contact)
         if p.subtaxel and p.confirm_taxels > 0:
-            usable = contact and not uniform_rows(y.max(keepdims=True), y.min(keepdims=True))[0]
-            ang, arm, aniso = orientation((flat - flat.min())[None], self.shape)
-            self._lags.append(
-                (self._lag.copy(), float(ang[0]), float(arm[0]) if usable else 0.0, float(aniso[0]) if usable else 0.0)
-            )
             self._changed.append(self._x is not None and self._frame_changed)
-            if self._ref_pose is None and self._x is not None:
-                self._ref_pose = self._lags[-1]  # this frame is eq. 5.1's reference
+            if self._x is not None:
+                usable = contact and not uniform_rows(y.max(keepdims=True), y.min(keepdims=True))[0]
+                ang, arm, aniso = orientation((flat - flat.min())[None], self.shape)
+                pose = (self._lag.copy(), float(ang[0]), *((float(arm[0]), float(aniso[0])) if usable else (0.0, 0.0)))
+                self._lags.append(pose)
+                if self._ref_pose is None:
+                    self._ref_pose = pose  # this frame is eq. 5.1's reference
             if slip and self._ref_pose is not None:
+                # As _Confirm: the largest motion from the reference or a frame of the window to this one.
                 poses = (self._ref_pose, *self._lags)
                 lags = np.asarray([x[0] for x in poses])
                 angles, arms, anisos = (np.asarray([x[q] for x in poses]) for q in (1, 2, 3))
-                window = window_motion(lags[1:], p.k, angles[1:], arms[1:], anisos[1:])[-1]
-                last = np.array([len(poses) - 1])
-                since = pose_motion(lags, angles, arms, anisos, last, np.array([0]))[0]
-                slip = bool(max(window, since) >= p.confirm_taxels or any(self._changed))
+                last = np.full(len(poses) - 1, len(poses) - 1)
+                motion = pose_motion(lags, angles, arms, anisos, last, np.arange(len(poses) - 1)).max()
+                slip = bool(motion >= p.confirm_taxels or any(self._changed))
+        if slip:
+            self._seen = True
         d_mm = self._lag * p.taxel_mm
         self._d.append(d_mm.copy())
         back = len(self._d) - 1

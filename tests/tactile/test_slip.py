@@ -129,7 +129,11 @@ def test_a_rotation_drops_the_coefficient_and_is_flagged() -> None:
     assert tr.coefficient[:20].min() > 0.999999
     assert tr.coefficient[49] < 0.8  # the elongated patch turned by 60 degrees
     assert not tr.slip[:20].any() and tr.slip[21:50].any()
-    assert tr.onset_s is not None and 1.0 <= tr.onset_s <= 1.2
+    # Turning 2 degrees a frame, the patch's end (~3 taxels out) moves ~0.1 taxel a frame: a slip once it has
+    # moved half a taxel (SlipParams.confirm_taxels), 5 frames in; eq. 5.2 alone flags it 1-2 frames in.
+    assert tr.onset_s is not None and 1.0 <= tr.onset_s <= 1.25
+    alone = detect(frames, 20.0, SlipParams(confirm_taxels=0.0))
+    assert alone.onset_s is not None and 1.0 <= alone.onset_s <= 1.1
     # a rotation about the centre moves the patch nowhere
     assert np.abs(tr.displacement_mm).max() < 0.1 * 3.4
 

@@ -43,7 +43,8 @@ def test_tactile_tab_uploads_and_plots(tmp_path) -> None:
         page.click("#tc-run")
         page.wait_for_selector("#tc-result:not([hidden])")
         summary = page.inner_text("#tc-summary")
-        assert "slip onset at 2.0" in summary and "300 frames of 14×6" in summary
+        # The slide starts at 2.0 s at 2 taxels/s; a slip is flagged once it has moved half a taxel (0.25 s).
+        assert "slip onset at 2.2" in summary and "300 frames of 14×6" in summary
         assert page.locator("#tc-f1 circle.tc-slip").count() > 50
         assert page.locator("#tc-disp polyline").count() == 2
         assert page.evaluate("window.__csp") == []

@@ -139,7 +139,7 @@ def test_closed_loop_a_slip_is_answered_with_a_regrasp_and_the_carry_goes_on() -
 def test_the_arms_rocking_is_no_slip_and_a_bounce_off_the_pad_does_not_break_the_track() -> None:
     # Issue 15's unmet targets, on the runs that showed them. Rotation type I, seed 0: the cylinder rocks by
     # ~0.1 mm as the wrist turns and eq. 5.2 alone crosses eps (the seed's method flags it); ours needs motion.
-    from app.tactile.slip import SlipParams, detect
+    from app.tactile.slip import SlipParams, StreamingDetector, detect
 
     run = simulate("rotation_I_static", seed=0, rate_hz=20.0)
     assert run.truth.onset_s is None and run.truth.slip_mm.max() < 0.3
@@ -154,3 +154,13 @@ def test_the_arms_rocking_is_no_slip_and_a_bounce_off_the_pad_does_not_break_the
     end = track.displacement_mm[-1] - run.truth.displacement_mm[-1]
     assert abs(end[0]) < 0.3 and abs(end[1]) < 1.5
     assert track.onset_s is not None and not track.slip[run.time_s > run.truth.end_s + 0.2].any()
+    # The controller's streaming detector gives the batch's numbers through the gap, the re-references and the
+    # confirmation (given the sensor's noise: the batch would estimate it over the whole recording).
+    p = SlipParams(noise=0.5)
+    batch = detect(run.frames["left"], 47.0, p)
+    assert len(batch.extra["reference_frames"]) >= 2
+    sd = StreamingDetector((14, 6), 47.0, p)
+    for i, f in enumerate(run.frames["left"]):
+        slip, d, _ = sd.push(f)
+        assert slip == batch.slip[i]
+        np.testing.assert_allclose(d, batch.displacement_mm[i], atol=1e-3)
