@@ -14,6 +14,7 @@ from app.tactile.slip import (
     detect_force_change,
     detect_optical_flow,
     detect_with,
+    estimate_noise,
     first_frequency_component,
 )
 
@@ -26,5 +27,6 @@ __all__ = [
     "detect_force_change",
     "detect_optical_flow",
     "detect_with",
+    "estimate_noise",
     "first_frequency_component",
 ]

@@ -26,8 +26,14 @@ Beyond the seed (``SlipParams.subtaxel=True``, the default):
   pad's edges; re-keying on distance, not on every frame, means the fit's error is paid once per half taxel,
   not once per frame (frame-to-frame integration drifts under noise: bench/tactile_subtaxel.py).
 
+With ``subtaxel``, three guards keep eq. 5.1-5.2 from false alarms (docs/tactile.md, "Methods"): the sensor's noise
+(given, or :func:`estimate_noise`) decides which frames are in contact at all; eq. 5.1's reference moves to the
+held object when a slip episode ends (against the first frame a low r is first-order sensitive to noise); and a
+flag needs the patch to have moved half a taxel (``confirm_taxels``: a shift across a line contact, a turn, a new
+shape), since a grasp's load also shifts without sliding when the arm accelerates.
+
 The seed's exact method stays available (``subtaxel=False``): raw images, the first non-zero frame as the only
-reference, the integer peak.
+reference, the integer peak, eq. 5.2's flag alone.
 
 Both methods are vectorised over frames (eq. 5.3 at every lag as one matrix product per batch), so a 10-minute
 recording at 1 kHz runs in seconds (bench/tactile_speed.py); :class:`StreamingDetector` runs the same method one
