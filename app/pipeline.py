@@ -79,6 +79,16 @@ class RelationShown(BaseModel):
     why: str | None = Field(description="Why it is not shown, when it is not.")
 
 
+class FacingShown(BaseModel):
+    agent: str
+    toward: str | None = Field(description="The object it is turned towards (or away from, when away).")
+    away: bool
+    side: str | None = Field(description="The side the text or the layout asks it to face: left or right.")
+    drawn: str | None = Field(description="The side it faces as drawn; null: its picture faces the viewer.")
+    shown: bool = Field(description="A viewer sees it turned the way the text says.")
+    why: str | None = Field(description="Why it is not shown, when it is not.")
+
+
 class WordNotDrawn(BaseModel):
     word: str
     why: str
@@ -91,6 +101,7 @@ class FidelityReport(BaseModel):
     objects: list[ObjectSeen]
     relations: list[RelationShown]
     not_drawn: list[WordNotDrawn]
+    facings: list[FacingShown] = Field(default_factory=list, description="Each way the text turns an object.")
 
 
 #: An object less visible than this is "mostly hidden": a viewer may not recognise it.
@@ -118,12 +129,37 @@ def fidelity_report(description: Description, lay: Layout, scene: Scene) -> Fide
                                        themes=list(check.themes), satisfied=check.satisfied, shown=why is None,
                                        why=why))
     return FidelityReport(
+        facings=_facings_shown(description, lay, scene, labels),
         objects=[ObjectSeen(id=o.id, label=o.label, visible_share=seen[o.id]) for o in scene.instances],
         relations=relations,
         # words the language stage read but left out (with its reason), then labels without a picture
         not_drawn=[*(WordNotDrawn(word=n.word, why=n.why) for n in description.not_drawn),
                    *(WordNotDrawn(word=label, why="the library has no picture of it") for label in scene.missing)],
     )
+
+
+def _facings_shown(description: Description, lay: Layout, scene: Scene, labels: dict[str, str]) -> list[FacingShown]:
+    drawn = {o.id: o for o in scene.instances}
+    wanted = {o.id: o.facing for o in lay.objects}
+    out = []
+    for f in description.facings:
+        inst = drawn.get(f.agent)
+        side = wanted.get(f.agent)
+        if inst is None:
+            why: str | None = f"not drawn: no picture of {labels.get(f.agent, f.agent)!r}"
+        elif f.toward is not None and f.toward not in drawn:
+            why = f"not drawn: no picture of {labels.get(f.toward, f.toward)!r}"
+        elif side is None:
+            why = f"the {labels.get(f.toward or '', 'other object')} is straight in front of it or behind it"
+        elif inst.facing is None:
+            why = f"the picture of the {inst.label} faces the viewer: it cannot be turned to a side"
+        elif inst.facing != side:
+            why = f"drawn facing {inst.facing}"
+        else:
+            why = None
+        out.append(FacingShown(agent=f.agent, toward=f.toward, away=f.away, side=side,
+                               drawn=inst.facing if inst is not None else None, shown=why is None, why=why))
+    return out
 
 
 class SceneRecord(BaseModel):

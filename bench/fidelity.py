@@ -133,7 +133,7 @@ def frames_of(layout: Layout) -> list[RelationFrame]:
 
 
 def with_boxes(layout: Layout, boxes: list[tuple[float, float, float, float]]) -> list[LayoutObject]:
-    return [LayoutObject(o.id, o.label, b, o.z, o.flip) for o, b in zip(layout.objects, boxes, strict=True)]
+    return [LayoutObject(o.id, o.label, b, o.z, o.facing) for o, b in zip(layout.objects, boxes, strict=True)]
 
 
 def satisfied_share(objects: list[LayoutObject], frames: list[RelationFrame]) -> tuple[int, int]:

@@ -15,6 +15,7 @@ from app.language.model import (
     EditCommand,
     EditKind,
     Entity,
+    Facing,
     Relation,
     RelationFrame,
 )
@@ -30,6 +31,7 @@ __all__ = [
     "EditCommand",
     "EditKind",
     "Entity",
+    "Facing",
     "Relation",
     "RelationFrame",
     "load_nlp",

@@ -537,6 +537,10 @@ class CountModel:
             zone, q_end = _zone(doc, m, floor)
             words = [_zone_word(doc, k) for k in zone]
             said = None if m.distribute else read_quantity(words, m)
+            if m.parts_of:
+                # a person drawn for parts with no owner: the number counted the parts ("two hands": one person)
+                said = Reading.exact(m.count, f"{m.parts_of} {doc[m.head].lower_}: the parts of {m.count} "
+                                     f"{'person' if m.count == 1 else 'people'}")
             if isinstance(said, Comparative) and zone and _after_copula(doc, zone[0], sent.start):
                 said = None  # "the number of cups is twice the number of chairs": the sentence's (below)
             each = bool(words) and (words[-1] in ("each", "every", "per") or words[:2] == ["each", "of"])

@@ -568,6 +568,8 @@ BODY_PARTS: frozenset[str] = frozenset(
 #: Parts of a body only a person has, and which a caption names alone when the rest of the person is out of the
 #: picture ("a hand holding a cup", "a pair of feet under a blanket"): with no owner named, a person is drawn.
 HUMAN_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot finger arm leg"))
+#: Body parts that come two to a body: "two hands" are one person's, "four feet" two people's.
+PAIRED_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot arm leg"))
 
 #: Nouns ending in -ing that name objects (other -ing words after an adjective or noun are participles).
 ING_NOUNS: frozenset[str] = frozenset(

@@ -74,6 +74,7 @@ class Mention:
     plural: bool = False
     definite: bool = False
     anaphoric_one: bool = False
+    parts_of: int = 0  # a person drawn for body parts with no owner named: how many parts were said ("two hands")
     pronoun: str = ""
     sentence: int = 0
     entity_ids: list[str] = field(default_factory=list)
@@ -422,7 +423,19 @@ def misread_verb(doc: Doc, k: int) -> bool:
     common = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_lower)  # "a red kayak glides": kayak "NNP"
     # "a brightly colored parrot perches": the object word tagged an adjective (a colour is no object here)
     common = common or (prev.tag_ == "JJ" and prev.lower_ not in lx.PROPERTY_KINDS and _known(lemma(prev)))
-    if (not common and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
+    if not common and not invariant:
+        return False
+    # an object word the lexicon does not know ("a fox stares", "a red scarf lifts") is as much a subject, when
+    # nothing else in the sentence is a verb and the plural names no object: a measure or group word before a
+    # plural is its quantity ("a dozen eggs", "a herd elephants"), so it is not read so
+    unknown_subject = (
+        common and prev.is_alpha and lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS
+        and lemma(prev) not in lx.GROUP_NOUNS and lemma(prev) not in lx.CONTAINER_NOUNS
+        and lemma(prev) not in lx.NUMBER_WORDS and lemma(prev) not in lx.NON_ENTITY_NOUNS
+        and lemma(prev) not in lx.COLLECTIVE_NOUNS
+        and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != k)
+    )
+    if lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS and not unknown_subject:
         return False
     j = k - 2
     # over "tennis", "brown", "brightly colored", "well-kept"
@@ -442,9 +455,12 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     compound with a plural first ("sports car") has a second word that names a thing, or goes on."""
     tok, prev = doc[k], doc[k - 1]
     clause_head = tok.dep_ == "ROOT" or (tok.dep_ == "conj" and tok.head.pos_ in ("VERB", "AUX"))  # "... and X purrs"
-    # "a cat and a dog sleep on the sofa" parsed with no verb: "dog sleep" a compound joined to "cat"
-    clause_head = clause_head or (tok.dep_ == "conj" and tok.head.dep_ == "ROOT" and prev.dep_ == "compound"
-                                  and prev.head.i == tok.i and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent))
+    # "a cat and a dog sleep on the sofa" parsed with no verb: "dog sleep" a compound joined to "cat" (or to a
+    # later item of the list: "a cat, a dog and a goat stare")
+    clause_head = clause_head or (
+        tok.dep_ == "conj" and tok.head.dep_ in ("ROOT", "appos", "conj") and prev.dep_ == "compound"
+        and prev.head.i == tok.i and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent)
+    )
     if tok.dep_ == "conj" and prev.lower_ == "and" and tok.tag_ == "NNS" and not _known(lemma(tok)) and (
         tok.head.pos_ == "VERB" or (tok.head.i < k and misread_verb(doc, tok.head.i))
     ):
@@ -496,6 +512,17 @@ def _young_of(tok: Token) -> str | None:
             label = lx.canonical_label(lemma(t))
             return lemma(t) if label in lx.ANIMATE_LABELS and label not in lx.PERSON_LABELS else None
     return None
+
+
+def _part_kind(tok: Token, surface: str) -> str:
+    """The reason a part word is not drawn on its own: a part of a body when its owner is a person or an animal
+    ("the elephant's trunk", "its tail" of a part of a body), else a part of a thing ("the car's trunk")."""
+    owner = next((c for c in tok.children if c.dep_ == "poss"), None)
+    if owner is not None and owner.pos_ in NOUN_POS:
+        animate = lx.canonical_label(lemma(owner)) in lx.ANIMATE_LABELS
+    else:
+        animate = surface in lx.BODY_PARTS
+    return lx.NotDrawnKind.BODY_PART if animate else lx.NotDrawnKind.PART
 
 
 def _owned_by_thing(tok: Token) -> bool:
@@ -710,13 +737,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if (surface in lx.PART_NOUNS or surface in lx.ATTACHED_PARTS) and not _known(surface) and any(
             c.dep_ == "poss" and c.lower_ in _POSS_PRONOUNS for c in tok.children
         ):
-            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            note_not_drawn(doc, head, _part_kind(tok, surface), s_index)
             return None  # "an elephant lifts its trunk", "a car with its hood up": drawn with its owner
         young_of = _young_of(tok) if surface in lx.YOUNG_WORDS else None
         if young_of is not None:
             surface = young_of  # "a giraffe and its baby": a second giraffe
         if surface in lx.OWNED_PARTS and _owned_by_thing(tok):
-            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            note_not_drawn(doc, head, _part_kind(tok, surface), s_index)
             return None  # "a car's side mirror": drawn with the car
         if surface in lx.ATTACHED_PARTS and not _known(surface) and _part_of_owner(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
@@ -748,6 +775,12 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         ):
             if surface in lx.PICTURE_NOUNS:
                 note_not_drawn(doc, head, lx.NotDrawnKind.PICTURE, s_index)
+            elif surface in lx.BODY_PARTS and _a_body_part(tok):
+                # "in his right hand", "puts her feet up": a part of its owner's body (not a measure, "six feet
+                # tall", nor "on the other hand"), drawn with the owner: said so, never silently lost
+                note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
+            elif any(c.dep_ == "poss" and c.pos_ in NOUN_POS for c in tok.children):
+                note_not_drawn(doc, head, _part_kind(tok, surface), s_index)  # "the lamp's shade", "the car's side"
             return None
         elif surface in lx.PEOPLE_GROUPS:
             mention_kind = "people"  # "a smiling couple": two people (with "of" it counts what follows)
@@ -903,9 +936,12 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
     if body_owner:
+        parts = count if count is not None else (2 if _is_plural(tok) else 1)
+        owners = -(-parts // 2) if lemma(tok) in lx.PAIRED_BODY_PARTS else parts  # two hands are one person's
         return Mention(start, head + 1, head, "object", label="person", text=doc[start : head + 1].text,
-                       properties=props, count=1, explicit_count=True, plural=False, definite=False,
-                       sentence=s_index)  # (explicit: "a pair of feet" is one person, as "a pair of scissors")
+                       properties=props, count=min(owners, lx.MAX_COUNT), explicit_count=True, plural=owners > 1,
+                       definite=False, parts_of=parts, sentence=s_index)
+        # (explicit: "a pair of feet" is one person, as "a pair of scissors")
     if mention_kind == "people":
         # "a couple", "two couples", "the crowd": that many people
         count, explicit = lx.PEOPLE_GROUPS[surface] * (count or 1), True
@@ -1052,11 +1088,32 @@ def _unowned_part(tok: Token) -> bool:
     if not about:
         return False
     for t in tok.doc:  # the whole description: "A hand reaches for a donut. The man is hungry." is his
-        if t.i == tok.i:
-            continue
-        if t.lower_ in _OWNER_WORDS or lx.canonical_label(lemma(t)) in lx.ANIMATE_LABELS:
+        if t.i == tok.i or (t.dep_ in ("compound", "amod") and t.head.pos_ in NOUN_POS):
+            continue  # ("a baby bird" names a bird)
+        # a person's part is owned by a person: "two hands cup a bird" names no owner in the bird
+        if t.lower_ in _OWNER_WORDS or lx.canonical_label(lemma(t)) in lx.PERSON_LABELS:
             return False
     return True
+
+
+#: Words after a body-part word that make it a measure: "six feet tall", "a foot long", "two feet away".
+_MEASURED = frozenset({"tall", "long", "high", "deep", "wide", "away", "apart", "under", "above", "below", "of",
+                       "off", "from", "across", "thick", "square"})
+
+
+def _a_body_part(tok: Token) -> bool:
+    """Is the word at ``tok`` ("hand", "foot", which also name a measure or sit in idioms) a part of a body here:
+    owned ("his hand", "the man's feet") or a noun of its own with a determiner, and neither a measure ("six feet
+    tall", "a foot of snow") nor "the other hand"."""
+    doc = tok.doc
+    nxt = doc[tok.i + 1].lower_ if tok.i + 1 < len(doc) else ""
+    if tok.dep_ == "npadvmod" or nxt in _MEASURED or any(c.pos_ == "NUM" for c in tok.children) and nxt in _MEASURED:
+        return False
+    if any(c.dep_ == "poss" for c in tok.children):
+        return True
+    det = next((c for c in tok.children if c.dep_ in ("det", "nummod")), None)
+    other = tok.i > 0 and doc[tok.i - 1].lower_ == "other"
+    return det is not None and not other and tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj", "conj")
 
 
 def _part_of_undrawn_place(doc: Doc, i: int, end: int, surface: str) -> bool:

@@ -145,6 +145,24 @@ class NotDrawn:
 
 
 @dataclass(frozen=True)
+class Facing:
+    """Which way the text turns one object (:mod:`app.language.facing`): towards the entity ``toward`` ("a horse
+    faces the boy"), away from it when ``away`` ("a cat turned away from the dog"), or to a ``side`` of the
+    picture, "left" or "right" ("a man looking to the left"). Not a place: the layout keeps it by the side the
+    object is drawn facing."""
+
+    agent: str
+    toward: str | None = None
+    away: bool = False
+    side: str | None = None
+    verb: str | None = None
+    sentence: int = 0
+
+    def to_dict(self) -> dict[str, object]:
+        return record_of(self)
+
+
+@dataclass(frozen=True)
 class Description:
     """What the language stage reads from one description."""
 
@@ -155,6 +173,7 @@ class Description:
     sentences: tuple[str, ...] = ()
     counts: tuple[CountChoice, ...] = ()
     not_drawn: tuple[NotDrawn, ...] = ()  # words read but left out of the scene, each with its reason
+    facings: tuple[Facing, ...] = ()  # which way the text turns objects (towards, away from, a side)
 
     def entity(self, entity_id: str) -> Entity:
         return entity_with_id(self.entities, entity_id)
@@ -168,6 +187,7 @@ class Description:
             "sentences": list(self.sentences),
             "counts": [c.to_dict() for c in self.counts],
             "not_drawn": [n.to_dict() for n in self.not_drawn],
+            "facings": [f.to_dict() for f in self.facings],
         }
 
 

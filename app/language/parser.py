@@ -7,7 +7,8 @@ lemmas and a dependency parse, and four passes over each sentence build the :cla
    then the counts of the whole description solved together (:mod:`app.language.counts`).
 2. **Reference** (:mod:`app.language.reference`): each mention's entities, new or referred back to; pronouns.
 3. **Relations** and 4. **Frames** (:mod:`app.language.frames`): relation phrases, their agents and themes, and
-   one relation frame per agent x theme pair.
+   one relation frame per agent x theme pair; beside them the way the text turns objects
+   (:mod:`app.language.facing`).
 
 This module checks the text, runs the passes sentence by sentence and puts the description together, with the
 words read but not drawn and why. A description that names a room and nothing in it gets the room's usual objects;
@@ -23,10 +24,11 @@ from dataclasses import replace
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
 from app.language.counts import solve_counts
+from app.language.facing import sentence_facings
 from app.language.frames import sentence_frames
 from app.language.members import drawable, pictured_of, set_pictured
 from app.language.mentions import Mention, find_mentions, not_drawn_words, note_not_drawn
-from app.language.model import Description, NotDrawn, RelationFrame
+from app.language.model import Description, Facing, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
 from app.language.text import MAX_TEXT_CHARS, TextFault, text_problem
@@ -194,10 +196,12 @@ def description_from_doc(doc: Doc) -> Description:
     counts = solve_counts(doc, sentences, by_sentence)
     _note_what_is_named(state, [m for ms in by_sentence for m in ms])
     all_mentions = []
-    for sent, mentions in zip(sentences, by_sentence, strict=True):
+    facings: list[Facing] = []
+    for s_index, (sent, mentions) in enumerate(zip(sentences, by_sentence, strict=True)):
         resolve_mentions(doc, mentions, all_mentions, state)
         all_mentions.extend(mentions)
         frames.extend(sentence_frames(doc, sent, mentions, state))
+        facings.extend(sentence_facings(sent, mentions, s_index))
     pictured = pictured_of(doc)
     if not any(drawable(pictured, e.label) for e in state.entities):
         _draw_the_room(doc, all_mentions, state)
@@ -212,6 +216,7 @@ def description_from_doc(doc: Doc) -> Description:
         sentences=tuple(_LETTER_STOP_BACK.sub(r"\1.", s.text.strip()) for s in sentences),
         counts=counts.choices(),
         not_drawn=tuple(not_drawn),
+        facings=tuple(f for f in facings if f.agent in {e.id for e in state.entities}),
     )
 
 

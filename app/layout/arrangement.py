@@ -2,8 +2,9 @@
 the drawing order (z) and the facing of animate objects, and the final horizontal centring.
 
 z is a topological order of the "drawn over" constraints (in_front_of, on, in, under, around: agent over
-theme; behind: under), other objects ordered by their foot line (nearer = lower = over). Animate objects are
-mirrored to face the object they relate to (learned facing statistics).
+theme; behind: under), other objects ordered by their foot line (nearer = lower = over). Each object gets the
+side it faces: the one the text says, else animate objects face the object they relate to (learned facing
+statistics).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from itertools import pairwise
 
 import numpy as np
 
-from app.language.model import Relation, RelationFrame
+from app.language.model import Facing, Relation, RelationFrame
 from app.layout.drm import INVERSE, Constraint
 from app.layout.kinds import RIDEABLE, ROOM_BENEATH
 from app.layout.priors import SpatialPriors
@@ -210,11 +211,15 @@ def z_order(placed: dict[str, PlacedObject], constraints: Sequence[Constraint],
 
 
 
-def facing_flips(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame],
-                 priors: SpatialPriors) -> dict[str, bool]:
-    """Mirror an object to face the first object beside it that it relates to (as agent, else as theme).
+def facing_sides(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame], facings: Sequence[Facing],
+                 priors: SpatialPriors) -> dict[str, str | None]:
+    """The side ("left" / "right") each object is drawn facing, or None where nothing asks for one.
 
-    Only side-by-side relations count: an object in front of / on / in another has nothing to face.
+    What the text says first (:class:`~app.language.model.Facing`: towards or away from another object, by where
+    that object is placed, or to a side of the picture); else a kind that turns to what it relates to
+    (:meth:`~app.layout.priors.SpatialPriors.turns_to_face`) faces the first object beside it that it relates to
+    (as agent, else as theme). Only side-by-side relations count: an object in front of / on / in another has
+    nothing to face. The scene stage mirrors a picture drawn facing the other way.
     """
     partner: dict[str, str] = {}
     lateral = [fr for fr in frames if fr.relation in LATERAL]
@@ -223,14 +228,25 @@ def facing_flips(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame
     for fr in lateral:
         for t in fr.themes:
             partner.setdefault(t, fr.agent)
-    out = {}
+    said = {f.agent: f for f in facings}
+    out: dict[str, str | None] = {}
     for i, p in placed.items():
-        j = partner.get(i)
-        if j is None or j not in placed:
-            out[i] = False
+        f = said.get(i)
+        if f is not None and f.side is not None:
+            out[i] = f.side
             continue
-        on_left = bool(placed[j].box[0] + placed[j].box[2] / 2 < p.box[0] + p.box[2] / 2)
-        out[i] = priors.flips_to_face(p.label, on_left)
+        if f is not None and f.toward is not None and f.toward in placed:
+            j, away = f.toward, f.away
+        elif priors.turns_to_face(p.label) and partner.get(i) in placed:
+            j, away = partner[i], False
+        else:
+            out[i] = None
+            continue
+        dx = (placed[j].box[0] + placed[j].box[2] / 2) - (p.box[0] + p.box[2] / 2)
+        if abs(dx) < 1e-9:
+            out[i] = None  # straight in front or behind: neither side
+            continue
+        out[i] = "left" if (dx < 0) != away else "right"
     return out
 
 

@@ -4,6 +4,8 @@ record and the API carry. One definition, here; :meth:`Layout.to_dict` fills it 
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import BaseModel, Field
 
 from app.language.model import Relation
@@ -14,7 +16,9 @@ class LayoutObjectRecord(BaseModel):
     label: str
     box: list[float] = Field(description="[x, y, w, h] normalised to the canvas, origin top-left, y down.")
     z: int = Field(description="Drawing order: higher is nearer the viewer, drawn over lower.")
-    flip: bool = False
+    facing: Literal["left", "right"] | None = Field(
+        default=None, description="The side the object is drawn facing (the scene mirrors a picture drawn facing the "
+        "other way); null: drawn as its picture is (nothing to face, or the text and the relations ask for no side).")
 
 
 class RelationRecord(BaseModel):

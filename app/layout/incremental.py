@@ -249,7 +249,7 @@ def _place_relative(objects: Sequence[LayoutObject], entity: Entity, relation: R
     znew = {i: k + 1 for k, i in enumerate(ranked)}
     on_left = canvas[theme_id][0] + canvas[theme_id][2] / 2 < box[0] + box[2] / 2
     moved = LayoutObject(id=entity.id, label=entity.label, box=to_norm(box, aspect), z=znew[entity.id],
-                         flip=priors.flips_to_face(entity.label, bool(on_left)),
+                         facing=("left" if on_left else "right") if priors.turns_to_face(entity.label) else None,
                          properties=tuple(entity.properties) or (existing.properties if existing else ()))
     out = [moved if o.id == entity.id else replace(o, z=znew[o.id]) for o in objects]
     if existing is None:

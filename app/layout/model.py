@@ -24,7 +24,7 @@ class LayoutObject:
     label: str
     box: tuple[float, float, float, float]
     z: int
-    flip: bool = False
+    facing: str | None = None  # "left" / "right": the side the object is drawn facing; None: as its picture is
     properties: tuple[str, ...] = ()
 
     @property
@@ -34,7 +34,7 @@ class LayoutObject:
 
     def record(self) -> LayoutObjectRecord:
         return LayoutObjectRecord(id=self.id, label=self.label, box=[round(float(v), 6) for v in self.box],
-                                  z=int(self.z), flip=bool(self.flip))
+                                  z=int(self.z), facing=self.facing)
 
     def to_dict(self) -> dict[str, object]:
         return self.record().model_dump(mode="json")

@@ -27,7 +27,7 @@ from app.language.model import Description, Entity, Relation, RelationFrame
 from app.language.relations import is_holding
 from app.layout.arrangement import (
     centre_horizontally,
-    facing_flips,
+    facing_sides,
     room_needed,
     sibling_constraints,
     to_norm,
@@ -478,9 +478,9 @@ class PlacementPlan:
         # the drawn objects' drawing order first; an object without a picture slots in where its relations say
         z = z_order({k: placed[k] for k in self.order if k in placed}, [*constraints, *self.unseen_constraints],
                     [(thing, holder) for thing, (holder, _) in self.held.items()])
-        flips = facing_flips(placed, description.frames, priors)
+        sides = facing_sides(placed, description.frames, description.facings, priors)
         objects = [LayoutObject(id=e.id, label=e.label, box=to_norm(placed[e.id].box, aspect), z=z[e.id],
-                                flip=flips[e.id], properties=tuple(e.properties)) for e in description.entities]
+                                facing=sides[e.id], properties=tuple(e.properties)) for e in description.entities]
         return objects
 
 

@@ -304,15 +304,21 @@ class SpatialPriors:
         """Ground-line statistics of overlapping pairs where A is in front of B (``dfoot`` in canvas heights)."""
         return self.data["depth"]["in_front"]
 
-    def flips_to_face(self, label: str, theme_on_left: bool) -> bool:
-        """Whether an object of this kind is mirrored when the object it relates to is on its left/right
-        (learned P(flip | side of the nearest object) > 0.5; kinds without data face the theme by default,
-        assuming right-facing artwork)."""
+    def turns_to_face(self, label: str) -> bool:
+        """Whether an object of this kind is drawn turned towards the object it relates to. Learned where the
+        clipart scenes have 100 or more of the kind: the artists mirrored it by the side of the nearest other
+        object (P(flip | other on the left) clearly above P(flip | other on the right): the owl, drawn from the
+        front, is not); people and animals without data do."""
         kind = label_kind(label)
         f = self.data["facing"].get(kind) if kind else None
         if f is not None and f["n"] >= 100:
-            return (f["flip_when_other_left"] if theme_on_left else f["flip_when_other_right"]) > 0.5
-        return bool(theme_on_left) if self.group(label) in ("person", "animal") else False
+            return f["flip_when_other_left"] - f["flip_when_other_right"] > TURNS_TO_FACE_MARGIN
+        return self.group(label) in ("person", "animal")
+
+
+#: How much more often a clipart kind is mirrored with the other object on its left than on its right for it to
+#: count as turning to face what it relates to (the owl's -0.05 is noise; the people's 0.2 and more are not).
+TURNS_TO_FACE_MARGIN = 0.1
 
 
 # --- box prior: where and how large an object is in a picture (NSR-1K's COCO boxes) -----------------------

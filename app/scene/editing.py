@@ -136,7 +136,10 @@ def _move(edit: SceneEdit) -> Layout:
         new_layout = edit.layout_after(replace(command, target=t.obj.id, offset=offset))
     else:
         raise SketchbotInputError(f"move of the {t.obj.label}: say where to (a direction or a relation)")
-    edit.drawn[t.index] = Drawn(replace(t.drawn.instance, box_px=box), t.drawn.image)
+    # a move beside another object turns it to face that one (the new layout says which side)
+    flip = g.mirrored(new_layout.object(t.obj.id), t.drawn.image)
+    edit.drawn[t.index] = Drawn(replace(t.drawn.instance, box_px=box, flip=flip,
+                                        facing=g.drawn_facing(t.drawn.image, flip)), t.drawn.image)
     step(edit.rt, MERGE)
     return new_layout
 
@@ -151,8 +154,11 @@ def _change_img(edit: SceneEdit) -> Layout:
     step(edit.rt, CHANGE_IMG)
     box = g.fit(image, t.obj.box, t.properties)
     step(edit.rt, RESIZE)
+    # the new picture may be drawn facing the other way: mirrored to the side the layout asks for
+    flip = g.mirrored(t.obj, image)
     edit.drawn[t.index] = Drawn(replace(t.drawn.instance, box_px=box, asset=image.candidate.provenance,
-                                        verified=image.verified), image)
+                                        verified=image.verified, flip=flip, facing=g.drawn_facing(image, flip)),
+                                image)
     step(edit.rt, MERGE)
     return edit.layout_after(replace(edit.command, target=t.obj.id))
 

@@ -260,14 +260,20 @@ class SceneGenerator:
         return None  # MISSING: attempts exhausted or nothing to try
 
     def obtain(self, run: SupervisedRun, label: str, properties: Sequence[str], rng: np.random.Generator,
-                box_aspect: float | None = None) -> VerifiedImage | None:
+                box_aspect: float | None = None, turned: bool = False) -> VerifiedImage | None:
         """The picture for an object. Per source in order, one bounded S1 run over its candidates (the seed
         picks which of the first source's pictures is tried first); the next source (e.g. the embedded
         library after a web source) only when S1 ends in ``missing``. A seeded pick already in the verified
-        library is taken from there directly (S2 alone)."""
+        library is taken from there directly (S2 alone). ``turned``: the text says which way the object faces,
+        so the first pick is a picture drawn in profile when the source has one (one facing the viewer cannot
+        show it)."""
         groups = self.candidates_by_source(label, properties)
         if groups:
             fit = self._shape_fit(groups[0], box_aspect)
+            if turned:
+                profile = np.array([self.picture_facing(c) is not None for c in groups[0]], dtype=np.float64)
+                if profile.any():
+                    fit = (fit if fit is not None else np.ones(len(groups[0]))) * profile
             first = (self._first_pick(len(groups[0]), rng) if fit is None or bool(np.all(fit == 1.0))
                      else self._first_pick_shaped(len(groups[0]), rng, fit))
             g0 = groups[0]
@@ -296,9 +302,28 @@ class SceneGenerator:
         scale = size_factor(properties, SIZE_FACTORS) if self.apply_size_adjectives else 1.0
         return fit_box(content_aspect(image.fetched), px, scale)
 
+    def picture_facing(self, candidate: Candidate) -> str | None:
+        """The side a picture's subject faces as drawn: the library's own record of it; None for a picture from
+        elsewhere (a web photo: not known) or one that faces the viewer."""
+        asset = self.library.assets.get(candidate.key)
+        return asset.facing if asset is not None and asset.id == candidate.provenance.asset_id else None
+
+    def mirrored(self, obj: LayoutObject, image: VerifiedImage) -> bool:
+        """Whether the picture is drawn mirrored: when the layout asks the object to face one side and the picture
+        faces the other (a picture facing the viewer, or of unknown facing, is drawn as it is)."""
+        drawn = self.picture_facing(image.candidate)
+        return obj.facing is not None and drawn is not None and drawn != obj.facing
+
+    def drawn_facing(self, image: VerifiedImage, flip: bool) -> str | None:
+        """The side the object faces as drawn: its picture's, the other one when mirrored."""
+        side = self.picture_facing(image.candidate)
+        return None if side is None else ({"left": "right", "right": "left"}[side] if flip else side)
+
     def instance(self, obj: LayoutObject, image: VerifiedImage, box_px: tuple[int, int, int, int],
                   properties: Sequence[str]) -> ObjectInstance:
-        return ObjectInstance(id=obj.id, label=obj.label, box_px=box_px, z=obj.z, flip=obj.flip,
+        flip = self.mirrored(obj, image)
+        return ObjectInstance(id=obj.id, label=obj.label, box_px=box_px, z=obj.z, flip=flip,
+                              facing=self.drawn_facing(image, flip),
                               asset=image.candidate.provenance, verified=image.verified, colour=colour_of(properties))
 
     def _synthesise(self, run: SupervisedRun, obj: LayoutObject, image: VerifiedImage, properties: Sequence[str],
@@ -361,7 +386,8 @@ class SceneGenerator:
             obj = by_id[oid]
             run.obj = oid
             props = self.properties(description, obj)
-            image = self.obtain(run, obj.label, props, self.object_rng(seed, oid), self.box_aspect(obj.box))
+            turned = obj.facing is not None and any(f.agent == oid for f in description.facings)
+            image = self.obtain(run, obj.label, props, self.object_rng(seed, oid), self.box_aspect(obj.box), turned)
             if image is None:
                 missing.append(obj.label)
                 continue

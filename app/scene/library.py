@@ -80,6 +80,7 @@ class Asset:
     colour_file: str
     format: str  # "svg" or "png"
     box: tuple[float, float, float, float]
+    facing: str | None = None  # "left" / "right": the way the subject looks or travels as drawn; None: no side
 
     @property
     def label(self) -> str:
@@ -125,6 +126,7 @@ class EmbeddedLibrary:
                 licence=a["licence"], author=a.get("author") or "", attribution=a["attribution"], url=a.get("url"),
                 tags=tuple(a.get("tags", ())), line_file=a["files"]["line"], colour_file=a["files"]["colour"],
                 format=a["format"], box=tuple(float(v) for v in a["box"]),  # type: ignore[arg-type]
+                facing=a.get("facing"),
             )
             self.assets[asset.id] = asset
             for lab in asset.labels:

@@ -40,6 +40,7 @@ class ObjectInstance:
     asset: Provenance
     verified: bool  # passed S1 (detect + compare affirmative) or is a curated library asset
     colour: str | None = None
+    facing: str | None = None  # the side the object faces as drawn (its picture's, mirrored by flip); None: no side
 
     def to_dict(self) -> dict[str, object]:
         return record_of(self)

@@ -111,8 +111,9 @@ def test_facing_and_depth_order() -> None:
     for seed in range(4):
         lay = plan_layout(d, seed=seed)
         boy, dog, tree = (lay.object(i) for i in ("boy", "dog", "tree"))
-        assert dog.flip  # the dog, right of the boy, is mirrored to face him (artwork faces right)
-        assert not boy.flip
+        assert dog.facing == "left"  # the dog, right of the boy, faces him; the boy faces the dog
+        assert boy.facing == "right"
+        assert tree.facing is None  # a tree has no side to face
         assert tree.z < boy.z
         assert all(r.satisfied for r in lay.relations)
 

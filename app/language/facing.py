@@ -1,0 +1,146 @@
+"""Which way the text turns an object: towards another ("a horse faces the boy", "a girl looking at a kite",
+"a dog runs toward the ball"), away from one ("a cat turned away from the dog"), or to a side of the picture
+("a man looking to the left", "a bus facing right").
+
+A facing is no place: it says nothing of where the object stands, so it is kept apart from the relation frames
+(:class:`~app.language.model.Facing`). The layout turns it into the side the object faces on the canvas, and the
+scene stage mirrors a picture drawn facing the other way.
+
+Read from the dependency parse: a verb of looking or turning (:data:`FACE_VERBS`) with its direct object ("faces
+the boy", "watches a bird") or its "at" / "toward" / "to" / "into" object; any verb with a "toward(s)" object (a
+heading: "runs toward the kite"); "away from" after such a verb; "left" / "right" after one, bare or in "to the
+left". The agent is the verb's subject, or the noun a participle modifies ("a chair facing the window").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from spacy.tokens import Doc, Span, Token
+
+from app.language.mentions import Mention, mention_at
+from app.language.model import Facing
+
+#: Verbs whose object or "at"/"to" object is what the agent is turned towards.
+FACE_VERBS: frozenset[str] = frozenset({
+    "face", "look", "stare", "gaze", "glance", "peer", "watch", "eye", "observe", "turn", "glare", "point", "aim",
+    "bark", "growl", "hiss", "wave", "smile", "grin", "sniff", "admire", "study", "view",
+})
+#: Of those, the verbs whose direct object is what is looked at ("watches a bird"; "points a gun" is not).
+_OBJECT_FACED: frozenset[str] = frozenset({"face", "watch", "eye", "observe", "admire", "study", "view"})
+_AT_WORDS = frozenset({"at", "to", "into", "toward", "towards"})
+_HEADING_WORDS = frozenset({"toward", "towards"})
+_SIDES = {"left": "left", "right": "right", "leftward": "left", "rightward": "right", "leftwards": "left",
+          "rightwards": "right"}
+_SUBJECTS = frozenset({"nsubj", "nsubjpass"})
+
+
+def _lemma(tok: Token) -> str:
+    # the small model tags "stares" after a noun a plural noun now and then: the word less its ending as well
+    low = tok.lower_
+    return next((w for w in (tok.lemma_.lower(), low, low[:-1], low[:-2], low[:-3], low[:-3] + "e")
+                 if w in FACE_VERBS), tok.lemma_.lower())
+
+
+def _agent(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The subject of ``verb``; a participle's noun ("a chair facing the window"); a relative clause's noun; the
+    first conjunct's subject ("a dog sits and watches a bird")."""
+    for c in verb.children:
+        if c.dep_ in _SUBJECTS:
+            if c.lower_ in ("that", "which", "who") and verb.dep_ == "relcl":
+                return mention_at(mentions, verb.head.i)
+            return mention_at(mentions, c.i)
+    if verb.dep_ in ("acl", "relcl", "advcl") and verb.head.pos_ in ("NOUN", "PROPN"):
+        return mention_at(mentions, verb.head.i)
+    if verb.dep_ == "conj" and verb.head.pos_ in ("VERB", "AUX"):
+        return _agent(verb.head, mentions)
+    if verb.dep_ == "advcl" and verb.head.pos_ in ("VERB", "AUX"):
+        return _agent(verb.head, mentions)
+    return None
+
+
+def _with_conjuncts(doc: Doc, agent: Mention, mentions: Sequence[Mention]) -> list[str]:
+    """The agent's entities and those of the subjects joined to it by "and" ("a boy and his dog run toward ...")."""
+    ids = list(agent.entity_ids)
+    stack = [c for c in doc[agent.head].children if c.dep_ == "conj"]
+    while stack:
+        c = stack.pop(0)
+        m = mention_at(mentions, c.i)
+        if m is not None and m.kind == "object" and m is not agent:
+            ids.extend(e for e in m.entity_ids if e not in ids)
+        stack.extend(g for g in c.children if g.dep_ == "conj")
+    return ids
+
+
+def _object(tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+    m = mention_at(mentions, tok.i)
+    return m if m is not None and m.kind in ("object", "pronoun") and m.entity_ids else None  # ("away from it")
+
+
+def _side_word(tok: Token) -> str | None:
+    """ "left" / "right" as an adverb or object of the verb, bare or in "to the left" / "towards the right"."""
+    for c in tok.children:
+        if c.lower_ in _SIDES and c.dep_ not in ("nsubj", "nsubjpass", "prep", "conj", "cc") and not any(
+            g.lower_ == "of" for g in c.children
+        ):  # ("faces left" may be parsed a participle: "left" an adverbial clause)
+            return _SIDES[c.lower_]
+        if c.dep_ == "prep" and c.lower_ in _AT_WORDS:
+            obj = next((g for g in c.children if g.dep_ == "pobj"), None)
+            if obj is not None and obj.lower_ in _SIDES and not any(g.lower_ == "of" for g in obj.children):
+                return _SIDES[obj.lower_]  # ("to the left of the tree" is a place, read by the frames)
+    return None
+
+
+def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> list[Facing]:
+    """The facings one sentence states, at most one per agent entity (the first)."""
+    out: list[Facing] = []
+    for tok in sent:
+        if tok.pos_ not in ("VERB", "AUX", "NOUN"):
+            continue
+        word = _lemma(tok)
+        facing_verb = word in FACE_VERBS
+        agent = _agent(tok, mentions) if tok.pos_ != "NOUN" else None
+        if agent is None and tok.pos_ == "NOUN" and facing_verb and tok.i > sent.start:
+            # "A fox stares at a rabbit" tagged a noun after its subject: the subject is the mention before it
+            agent = mention_at(mentions, tok.i - 1)
+        if agent is None or agent.kind != "object" or not agent.entity_ids:
+            continue
+        toward: Mention | None = None
+        away = False
+        side = _side_word(tok) if facing_verb else None
+        for c in tok.children:
+            if facing_verb and c.dep_ == "dobj" and word in _OBJECT_FACED:
+                toward = toward or _object(c, mentions)
+            if c.dep_ == "prep" and (c.lower_ in _HEADING_WORDS or (facing_verb and c.lower_ in _AT_WORDS)):
+                obj = next((g for g in c.children if g.dep_ == "pobj"), None)
+                if obj is not None:
+                    toward = toward or _object(obj, mentions)
+            if c.lower_ == "away" and c.dep_ in ("advmod", "prt"):
+                frm = next((g for g in c.children if g.dep_ == "prep" and g.lower_ == "from"), None)
+                if frm is None:
+                    frm = next((g for g in tok.children if g.dep_ == "prep" and g.lower_ == "from"), None)
+                obj = next((g for g in frm.children if g.dep_ == "pobj"), None) if frm is not None else None
+                if obj is not None and _object(obj, mentions) is not None:
+                    toward, away = _object(obj, mentions), True
+        if toward is None and side is None:
+            continue
+        theme = toward.entity_ids[0] if toward is not None else None
+        if toward is not None and toward.kind == "pronoun" and theme in agent.entity_ids:
+            # "a cat beside a dog, turned away from it": "it" is not the cat itself ("itself" would be)
+            theme = next((c for c in toward.candidates if c not in agent.entity_ids), None)
+            if theme is None and side is None:
+                continue
+        agents = _with_conjuncts(sent.doc, agent, mentions)
+        if tok.pos_ == "NOUN":
+            # the verb tagged a noun and hung in the subjects' list ("a cat, a dog and a goat stare"): the list
+            up = tok
+            while up.dep_ in ("conj", "appos") and up.head.i != up.i:
+                up = up.head
+                m = mention_at(mentions, up.i)
+                if m is not None and m.kind == "object":
+                    agents.extend(e for e in m.entity_ids if e not in agents)
+        for agent_id in agents:
+            if agent_id == theme or any(f.agent == agent_id for f in out):
+                continue
+            out.append(Facing(agent=agent_id, toward=theme, away=away, side=side, verb=tok.text, sentence=s_index))
+    return out
