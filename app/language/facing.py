@@ -20,12 +20,15 @@ from spacy.tokens import Doc, Span, Token
 
 from app.language.mentions import Mention, mention_at
 from app.language.model import Facing
+from app.language.relations import AT_AIMED_VERBS
 
 #: Verbs whose object or "at"/"to" object is what the agent is turned towards.
 FACE_VERBS: frozenset[str] = frozenset({
     "face", "look", "stare", "gaze", "glance", "peer", "watch", "eye", "observe", "turn", "glare", "point", "aim",
     "bark", "growl", "hiss", "wave", "smile", "grin", "sniff", "admire", "study", "view",
 })
+#: Verbs aimed at their "at" object ("sprays water at a boy", "barks at the mailman") face it too.
+_AIMED: frozenset[str] = AT_AIMED_VERBS | FACE_VERBS
 #: Of those, the verbs whose direct object is what is looked at ("watches a bird"; "points a gun" is not).
 _OBJECT_FACED: frozenset[str] = frozenset({"face", "watch", "eye", "observe", "admire", "study", "view"})
 _AT_WORDS = frozenset({"at", "to", "into", "toward", "towards"})
@@ -39,7 +42,7 @@ def _lemma(tok: Token) -> str:
     # the small model tags "stares" after a noun a plural noun now and then: the word less its ending as well
     low = tok.lower_
     return next((w for w in (tok.lemma_.lower(), low, low[:-1], low[:-2], low[:-3], low[:-3] + "e")
-                 if w in FACE_VERBS), tok.lemma_.lower())
+                 if w in _AIMED), tok.lemma_.lower())
 
 
 def _agent(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
@@ -57,6 +60,30 @@ def _agent(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
     if verb.dep_ == "advcl" and verb.head.pos_ in ("VERB", "AUX"):
         return _agent(verb.head, mentions)
     return None
+
+
+def _agents(tok: Token, agent: Mention, sent: Span, mentions: Sequence[Mention]) -> list[str]:
+    """The entities the verb at ``tok`` turns: its subject's and those joined to it; for a verb tagged a noun and
+    hung in the subjects' list ("a cat, a dog and a goat stare"), the list's."""
+    agents = _with_conjuncts(sent.doc, agent, mentions)
+    if tok.pos_ == "NOUN":
+        up = tok
+        while up.dep_ in ("conj", "appos") and up.head.i != up.i:
+            up = up.head
+            m = mention_at(mentions, up.i)
+            if m is not None and m.kind == "object":
+                agents.extend(e for e in m.entity_ids if e not in agents)
+    return agents
+
+
+def _at_each_other(verb: Token, mentions: Sequence[Mention]) -> bool:
+    for c in verb.children:
+        if c.dep_ == "prep" and c.lower_ in _AT_WORDS:
+            for g in c.children:
+                m = mention_at(mentions, g.i)
+                if m is not None and m.kind == "each_other":
+                    return True
+    return False
 
 
 def _with_conjuncts(doc: Doc, agent: Mention, mentions: Sequence[Mention]) -> list[str]:
@@ -98,7 +125,7 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
         if tok.pos_ not in ("VERB", "AUX", "NOUN"):
             continue
         word = _lemma(tok)
-        facing_verb = word in FACE_VERBS
+        facing_verb = word in _AIMED
         agent = _agent(tok, mentions) if tok.pos_ != "NOUN" else None
         if agent is None and tok.pos_ == "NOUN" and facing_verb and tok.i > sent.start:
             # "A fox stares at a rabbit" tagged a noun after its subject: the subject is the mention before it
@@ -108,6 +135,14 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
         toward: Mention | None = None
         away = False
         side = _side_word(tok) if facing_verb else None
+        agents = _agents(tok, agent, sent, mentions)
+        if facing_verb and _at_each_other(tok, mentions):
+            # "a pig and a sheep look at each other": each faces the next of them, the last the first
+            for k, a in enumerate(agents if len(agents) > 1 else ()):
+                if not any(f.agent == a for f in out):
+                    out.append(Facing(agent=a, toward=agents[(k + 1) % len(agents)], verb=tok.text,
+                                      sentence=s_index))
+            continue
         for c in tok.children:
             if facing_verb and c.dep_ == "dobj" and word in _OBJECT_FACED:
                 toward = toward or _object(c, mentions)
@@ -130,15 +165,6 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
             theme = next((c for c in toward.candidates if c not in agent.entity_ids), None)
             if theme is None and side is None:
                 continue
-        agents = _with_conjuncts(sent.doc, agent, mentions)
-        if tok.pos_ == "NOUN":
-            # the verb tagged a noun and hung in the subjects' list ("a cat, a dog and a goat stare"): the list
-            up = tok
-            while up.dep_ in ("conj", "appos") and up.head.i != up.i:
-                up = up.head
-                m = mention_at(mentions, up.i)
-                if m is not None and m.kind == "object":
-                    agents.extend(e for e in m.entity_ids if e not in agents)
         for agent_id in agents:
             if agent_id == theme or any(f.agent == agent_id for f in out):
                 continue

@@ -177,13 +177,20 @@ SYNONYMS: dict[str, str] = {
         " musician guitarist artist photographer clown pilot sailor captain doctor nurse surgeon baker butcher"
         " mechanic guard lifeguard resident guest owner member folk contestant competitor participant"
         " rancher herder shepherd cowhand zookeeper handler groomer batsman"
+        " astronaut firefighter scientist gardener painter carpenter plumber janitor librarian cashier mayor tailor"
+        " parent grandparent cousin sibling neighbour neighbor stranger"
     ), "person"),
     "tennis player": "person",
     "baseball player": "person",
     "police officer": "person",
     **dict.fromkeys(_words("policeman fireman businessman fisherman cowboy gunman groom bridegroom repairman "
-                           "mailman postman salesman"), "man"),
-    **dict.fromkeys(_words("policewoman businesswoman waitress bride cowgirl saleswoman"), "woman"),
+                           "mailman postman salesman"
+                           # kin and titles: a man of a relation to someone, drawn as a man
+                           " grandfather grandpa granddad grandad uncle brother nephew king prince monk priest waiter"
+                           " actor"), "man"),
+    **dict.fromkeys(_words("policewoman businesswoman waitress bride cowgirl saleswoman"
+                           " grandmother grandma granny nana aunt auntie sister niece queen princess nun actress"),
+                    "woman"),
     "flip flop": "flip flops",
     "flip-flops": "flip flops",
     "someone": "person",
@@ -568,8 +575,8 @@ BODY_PARTS: frozenset[str] = frozenset(
 #: Parts of a body only a person has, and which a caption names alone when the rest of the person is out of the
 #: picture ("a hand holding a cup", "a pair of feet under a blanket"): with no owner named, a person is drawn.
 HUMAN_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot finger arm leg"))
-#: Body parts that come two to a body: "two hands" are one person's, "four feet" two people's.
-PAIRED_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot arm leg"))
+#: How many of a body part one person has: "two hands" are one person's, "four feet" two people's.
+BODY_PARTS_PER_PERSON: dict[str, int] = {**dict.fromkeys(_words("hand foot arm leg"), 2), "finger": 10}
 
 #: Nouns ending in -ing that name objects (other -ing words after an adjective or noun are participles).
 ING_NOUNS: frozenset[str] = frozenset(

@@ -936,8 +936,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
     if body_owner:
-        parts = count if count is not None else (2 if _is_plural(tok) else 1)
-        owners = -(-parts // 2) if lemma(tok) in lx.PAIRED_BODY_PARTS else parts  # two hands are one person's
+        # a number counts the parts: "two hands" are one person's, "four feet" two people's; parts with no number
+        # ("hands clapping", "fingers") are one person's
+        parts = count if count is not None else 1
+        per_body = lx.BODY_PARTS_PER_PERSON.get(lemma(tok), 1)
+        owners = max(1, -(-parts // per_body))
         return Mention(start, head + 1, head, "object", label="person", text=doc[start : head + 1].text,
                        properties=props, count=min(owners, lx.MAX_COUNT), explicit_count=True, plural=owners > 1,
                        definite=False, parts_of=parts, sentence=s_index)

@@ -37,6 +37,12 @@ def not_drawn(text: str) -> dict[str, str]:
         # every subject of the verb turns
         ("A horse and a donkey look at the farmer.",
          {("horse_1", "person_1", False, None), ("donkey_1", "person_1", False, None)}),
+        # a verb aimed at its "at" object turns the agent to it
+        ("A goose hisses at a jogger.", {("bird_1", "person_1", False, None)}),
+        ("A boy throws a ball at a puppy.", {("boy_1", "dog_1", False, None)}),
+        # each faces the other
+        ("A goat and a cow stare at each other.", {("goat_1", "cow_1", False, None), ("cow_1", "goat_1", False, None)}),
+        ("Two dogs sniff at each other.", {("dog_1", "dog_2", False, None), ("dog_2", "dog_1", False, None)}),
     ],
 )
 def test_facing_is_read(text, want):
@@ -61,6 +67,19 @@ def test_a_facing_is_no_relation_frame():
     assert d.frames == ()  # the rabbit may be anywhere; only its turn is said
     assert [(f.agent, f.toward) for f in d.facings] == [("rabbit_1", "carrot_1")]
     assert d.to_dict()["facings"][0]["toward"] == "carrot_1"
+
+
+@pytest.mark.parametrize(
+    ("text", "label"),
+    [
+        ("A grandmother knits beside a fireplace.", "woman"),
+        ("A grandfather sits on a sofa.", "man"),
+        ("A waiter carries a tray.", "man"),
+        ("An astronaut stands next to a rocket.", "person"),
+    ],
+)
+def test_kin_and_role_words_are_people(text, label):
+    assert labels(text)[0] == label
 
 
 # --- a verb read as a plural noun after a subject the lexicon does not know ------------------------------------
