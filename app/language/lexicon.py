@@ -702,6 +702,14 @@ PERSON_LABELS: frozenset[str] = (
     )
 )
 
+#: Words that put a scene outside whatever its objects: the weather, the open air ("a girl in the rain").
+OUTDOOR_WORDS: frozenset[str] = frozenset(_words(
+    "rain raining rainy rainfall drizzle snow snowing snowy snowfall snowflake fog foggy mist misty storm stormy "
+    "thunderstorm wind windy sunny sunset sunrise outdoors outdoor hail blizzard"
+    # (not "outside", "sunlight": a cat looks outside, sunlight falls through a window, in a room)
+))
+
+
 #: Words the tagger may call something else but which name an object when they head a phrase.
 KNOWN_LABELS: frozenset[str] = frozenset(
     _words(

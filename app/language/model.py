@@ -174,6 +174,7 @@ class Description:
     counts: tuple[CountChoice, ...] = ()
     not_drawn: tuple[NotDrawn, ...] = ()  # words read but left out of the scene, each with its reason
     facings: tuple[Facing, ...] = ()  # which way the text turns objects (towards, away from, a side)
+    outdoors: bool = False  # the text says the scene is outside (the weather, "outdoors"): not a room
 
     def entity(self, entity_id: str) -> Entity:
         return entity_with_id(self.entities, entity_id)
@@ -188,6 +189,7 @@ class Description:
             "counts": [c.to_dict() for c in self.counts],
             "not_drawn": [n.to_dict() for n in self.not_drawn],
             "facings": [f.to_dict() for f in self.facings],
+            "outdoors": self.outdoors,
         }
 
 

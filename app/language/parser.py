@@ -217,6 +217,8 @@ def description_from_doc(doc: Doc) -> Description:
         counts=counts.choices(),
         not_drawn=tuple(not_drawn),
         facings=tuple(f for f in facings if f.agent in {e.id for e in state.entities}),
+        outdoors=any((t.lower_ in lx.OUTDOOR_WORDS or t.lemma_.lower() in lx.OUTDOOR_WORDS) and t.dep_ != "compound"
+                     for t in doc),  # ("a snow globe" is a thing, not the weather)
     )
 
 

@@ -34,7 +34,8 @@ OUTDOOR_ONLY: frozenset[str] = frozenset({
     "pine tree", "apple tree", "mountain", "elephant", "giraffe", "cow", "horse", "sheep", "zebra", "camel",
     "kangaroo", "whale", "dolphin", "shark", "deer", "lion", "tiger", "bear", "goat", "pig", "donkey",
     "traffic light", "stop sign", "fire hydrant", "parking meter", "fountain", "tent", "cloud", "sun", "moon",
-    "rainbow", "kite",
+    "rainbow", "kite", "bridge", "bus stop", "snowman", "barn", "tower", "lighthouse", "rocket", "frog", "crocodile",
+    "penguin", "polar bear", "swing", "slide", "sandbox",
 })
 OUTDOOR_INDOOR_FACTOR = 0.05
 
@@ -65,9 +66,13 @@ class ContextPrior:
         n = sum(counts.values())
         return {c: (counts.get(c, 0) + self.alpha * pc[c]) / (n + self.alpha) for c in CONTEXTS}
 
-    def scores(self, labels: Iterable[str]) -> dict[str, float]:
-        """Normalised log P(context | objects) (eq. 4.5) for every context."""
+    def scores(self, labels: Iterable[str], outdoors: bool = False) -> dict[str, float]:
+        """Normalised log P(context | objects) (eq. 4.5) for every context. ``outdoors``: the text says the scene
+        is outside (the weather): indoor gets the factor an outdoor object gives it (a sofa still outweighs the
+        rain: "a cat sleeps on a sofa while it rains" is in a room)."""
         logp = dict.fromkeys(CONTEXTS, 0.0)
+        if outdoors:
+            logp["indoor"] += math.log(OUTDOOR_INDOOR_FACTOR)
         for lab in labels:
             p = self.p_context_given_object(lab)
             for c in CONTEXTS:
@@ -80,12 +85,13 @@ class ContextPrior:
 
 
 def infer_context(labels: Iterable[str], explicit: str | None = None,
-                  prior: ContextPrior | None = None) -> tuple[str, dict[str, float]]:
+                  prior: ContextPrior | None = None, outdoors: bool = False) -> tuple[str, dict[str, float]]:
     """The context of a scene and log P(context | objects) per context (eq. 4.5).
 
     ``explicit`` (the description's own context) wins when given; the scores are reported either way.
+    ``outdoors``: the text says the scene is outside (the weather, "outdoors"), so it is not a room.
     """
-    scores = (prior or ContextPrior.default()).scores(labels)
+    scores = (prior or ContextPrior.default()).scores(labels, outdoors)
     if explicit is not None:
         return explicit, scores
     best = max(CONTEXTS, key=lambda c: (scores[c], -CONTEXTS.index(c)))
