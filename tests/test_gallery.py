@@ -1,4 +1,4 @@
-"""Thirty-four varied descriptions (ordinary, odd, crowded, with counts), end to end: the composed scene must
+"""Thirty-seven varied descriptions (ordinary, odd, crowded, with counts), end to end: the composed scene must
 show what the sentence says.
 
 For each description: every relation is satisfied by the layout, every object is visible in the scene's
@@ -69,7 +69,18 @@ GALLERY: list[tuple[str, str | None, list[tuple[str, str]]]] = [
     # a hand with no owner named is a person; what is in a vase is beside what the vase is beside
     ("A hand holds a cup next to a laptop.", None, []),
     ("A flower in a vase stands to the left of a clock.", None, [("vase", "flower")]),
+    # facing: what the text turns towards something is drawn turned to it (mirrored where its picture faces away)
+    ("A horse faces a boy who stands to its left.", None, [("horse", "boy")]),
+    ("A dog sits to the right of a cat and looks at it.", None, []),
+    ("Two ducks swim toward a girl on the beach.", "sea shore", []),
 ]
+
+#: Descriptions whose every stated facing must be seen (their pictures are drawn in profile).
+FACING_SHOWN = frozenset({
+    "A horse faces a boy who stands to its left.",
+    "A dog sits to the right of a cat and looks at it.",
+    "Two ducks swim toward a girl on the beach.",
+})
 
 #: Counts the sentence states: (description, {label: count}).
 COUNTS: dict[str, dict[str, int]] = {
@@ -134,6 +145,12 @@ def test_gallery_scene_shows_the_sentence(pipeline: Pipeline, text: str, context
                 bx, by, bw, bh = b.box
                 inter = max(0, min(ax + aw, bx + bw) - max(ax, bx)) * max(0, min(ay + ah, by + bh) - max(ay, by))
                 assert inter < 0.25 * min(aw * ah, bw * bh), (a.id, b.id)
+    # a stated facing is drawn wherever the picture has a side to turn; these sentences' pictures all have one
+    report = pipeline.record(state)["fidelity"]
+    for f in report["facings"]:
+        assert f["shown"] or f["drawn"] is None, f
+    if text in FACING_SHOWN:
+        assert report["facings"] and all(f["shown"] for f in report["facings"]), report["facings"]
     # plausible sizes: the larger kind has the larger box
     area = {}
     for o in lay.objects:

@@ -242,6 +242,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     for k, (match, themes) in enumerate(planned):
         verb: Token | None = None
         holder = _holder_before(doc, match, planned[k - 1] if k else None, state)
+        if holder is None:
+            holder = _support_of_what_is_below(doc, match, planned[k - 1] if k else None)
         if themes and holder is not None:
             agent = holder  # "a cat in a handbag on top of a table": the handbag is on the table
         elif themes:
@@ -268,6 +270,7 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         group = _conjoined(doc, agent, mentions, themes)
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
+    frames.extend(_beside_what_the_setting_holds(doc, sent, planned, mentions, state, frames, theme_heads))
     frames.extend(_held_side_frames(frames, state))
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
@@ -333,6 +336,64 @@ def _holder_before(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list
     if holder.kind != "object" or holder.end != match.start or not holder.entity_ids:
         return None
     return holder if all(state.by_id(e).label in lx.HOLDING_LABELS for e in holder.entity_ids) else None
+
+
+#: Relations that say where beside another a thing is: what is beside a street is beside what is on the street.
+_BESIDE = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.LEFT_OF, Relation.RIGHT_OF, Relation.IN_FRONT_OF,
+                     Relation.BEHIND})
+
+
+def _beside_what_the_setting_holds(doc: Doc, sent: Span, planned: Sequence[tuple[PhraseMatch, list[Mention]]],
+                                   mentions: Sequence[Mention], state: Discourse, said: Sequence[RelationFrame],
+                                   theme_heads: set[int]) -> list[RelationFrame]:
+    """ "A stop sign next to a street with a car driving over it", "a train next to the highway with a truck":
+    the setting is the backdrop, not an object, and what it holds is on it, so the thing beside the setting is
+    beside what the setting holds (the nearest drawable reading of the phrase)."""
+    out: list[RelationFrame] = []
+    related = {frozenset((f.agent, t)) for f in said for t in f.themes}
+    for match, themes in planned:
+        if match.relation not in _BESIDE or match.inverse or len(themes) != 1:
+            continue
+        setting = themes[0]
+        if setting.kind not in ("context", "backdrop") or setting.label in lx.SETTING_OBJECTS:
+            continue
+        # the "with" right after the setting, wherever the parse hangs it (on the setting, or on the thing
+        # before: "a train next to the highway with a truck"); what it holds: the next object phrase
+        if setting.end >= sent.end or doc[setting.end].lower_ != "with":
+            continue
+        held = next((m for m in mentions if m.start > setting.end and m.kind == "object"), None)
+        if held is not None and any(doc[k].pos_ in ("VERB", "ADP") and doc[k].dep_ not in ("amod", "compound")
+                                    for k in range(setting.end + 1, held.start)):
+            held = None  # "next to a road with, in the distance, a tree": not what the road holds
+        if held is None or held.kind != "object" or not held.entity_ids:
+            continue
+        agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {setting.head})
+        if agent is None or agent is held or agent.kind not in ("object", "pronoun"):
+            continue
+        frames = _make_frames(agent, match.relation, False, [held], verb, sent, state)
+        out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
+    return out
+
+
+def _support_of_what_is_below(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list[Mention]] | None,
+                              ) -> Mention | None:
+    """The thing an "on" phrase right after "above <thing>" stands on, when the parse hangs the phrase on that
+    thing: "balloons float over a cake on a table", "a lamp hangs above a bowl on a table" (the cake and the bowl
+    are on the table; what hovers above them is on nothing)."""
+    if before is None or match.relation is not Relation.ON or before[0].relation is not Relation.ABOVE:
+        return None
+    if before[0].inverse or match.inverse or len(before[1]) != 1:
+        return None
+    below = before[1][0]
+    if below.kind != "object" or below.end != match.start or not below.entity_ids:
+        return None
+    head = doc[match.start].head
+    # (or on the verb of a thing in the air: what floats or flies over a teapot is on no table)
+    return below if head.i == below.head or head.lemma_.lower() in _AIRBORNE_VERBS else None
+
+
+#: Verbs of a thing held up by the air, which rests on nothing.
+_AIRBORNE_VERBS = frozenset({"float", "hover", "fly", "soar", "glide", "drift", "flutter"})
 
 
 def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,

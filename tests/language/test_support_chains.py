@@ -1,0 +1,46 @@
+"""An "on" phrase hung on the thing something hovers above: that thing stands on the support, the hovering one
+on nothing ("balloons over a cake on a table"). Sentences of our own."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language import parse_description
+
+
+def relations(text: str) -> set[tuple[str, str, tuple[str, ...]]]:
+    return {(f.agent, f.relation.value, f.themes) for f in parse_description(text).frames}
+
+
+@pytest.mark.parametrize(
+    ("text", "on", "above"),
+    [
+        ("A paper lantern hangs above a vase on a shelf.", ("vase_1", "on", ("shelf_1",)),
+         ("lantern_1", "above", ("vase_1",))),
+        ("Two balloons float over a teapot on a table.", ("teapot_1", "on", ("table_1",)),
+         ("balloon_1", "above", ("teapot_1",))),
+    ],
+)
+def test_the_thing_below_stands_on_the_support(text, on, above):
+    got = relations(text)
+    assert on in got and above in got
+    assert not any(a == above[0] and r == "on" for a, r, _ in got)  # what hovers is on nothing
+
+
+def test_a_support_of_the_agent_itself_stays():
+    got = relations("A cat on a sofa sits above a rug.")
+    assert ("cat_1", "on", ("sofa_1",)) in got
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # beside a setting (not drawn) with something on it: beside that thing
+        ("A dog sits next to a road with a parked van.", ("dog_1", "next_to", ("van_1",))),
+        ("A fire hydrant beside a street with a taxi driving along it.", ("fire_hydrant_1", "next_to", ("taxi_1",))),
+        ("A heron stands next to a pond with a rowing boat.", ("bird_1", "next_to", ("boat_1",))),
+    ],
+)
+def test_beside_a_setting_is_beside_what_it_holds(text, want):
+    assert want in relations(text)
+
