@@ -14,8 +14,9 @@ Three sets of public material, each through the layout stage as `sketchbot layou
    sketchbot itself extracts satisfied in its own layout.
 3. Our own annotated sentences (``bench/data/fidelity_sentences.jsonl``, built by
    ``scripts/build_fidelity_set.py``, every failure class of the "Scene fidelity" issue): object label F1,
-   count accuracy (every label's count right) and precision of counts, stated relations satisfied, words that
-   name no thing kept out, descriptions failing completely; per class.
+   count accuracy (every label's count right) and precision of counts, stated relations satisfied, stated
+   facings (the side the layout turns an object to: towards or away from another, or a side; against a coin
+   toss), words that name no thing kept out, descriptions failing completely; per class.
 
 Baselines, on the same labels: **random** boxes (uniform position, side 0.1-0.5 of the canvas) and
 **category means** (each COCO category's mean NSR-1K box, leave-one-out). Every figure is printed for
@@ -221,6 +222,18 @@ def coco(pipeline: Pipeline, path: Path, limit: int | None) -> dict[str, Counter
 
 
 # --- 3. Our own sentences ------------------------------------------------------------------------------------
+def facing_wanted(agent: LayoutObject | None, theme: LayoutObject | None, said: list[str]) -> str | None:
+    """The side a stated facing asks for, by where the layout put the two objects (None: not answerable)."""
+    if agent is None:
+        return None
+    if len(said) == 2:
+        return said[1]
+    if theme is None or abs(theme.centre[0] - agent.centre[0]) < 1e-9:
+        return None
+    toward = "left" if theme.centre[0] < agent.centre[0] else "right"
+    return toward if said[1] == "toward" else ("right" if toward == "left" else "left")
+
+
 def count_ok(want: object, got: int) -> bool:
     return want[0] <= got <= want[1] if isinstance(want, list) else got == want
 
@@ -266,6 +279,15 @@ def own(pipeline: Pipeline, path: Path, means: dict[str, list[tuple[float, float
             st["sketchbot"]["stated_n"] += len(it["relations"])
             ok, _ = satisfied_share(list(lay.objects), frames)
             st["sketchbot"]["stated_ok"] += ok
+            # stated facings: the side the layout turns the object to (the scene mirrors its picture to it)
+            for fa in it.get("facings", []):
+                oa = pick(list(lay.objects), fa[0])
+                ob = pick(list(lay.objects), fa[2], oa.id if oa else None) if len(fa) == 3 else None
+                want = facing_wanted(oa, ob, fa)
+                st["sketchbot"]["facing_n"] += 1
+                st["random"]["facing_n"] += 1
+                st["sketchbot"]["facing_ok"] += want is not None and oa is not None and oa.facing == want
+                st["random"]["facing_ok"] += want is not None and bool(base.rng.integers(2)) == (want == "left")
             for kind in BASELINES:
                 boxes = base.boxes(kind, [o.label for o in lay.objects])
                 ok, _ = satisfied_share(with_boxes(lay, boxes), frames)
@@ -328,6 +350,8 @@ def main() -> int:
               f"{st['sketchbot']['non_things_drawn']}/{st['sketchbot']['non_things']}")
         if st["sketchbot"]["stated_n"]:
             row("stated relations satisfied", st, "stated_ok", "stated_n", "0.95" if cls == "all" else "")
+        if st["sketchbot"]["facing_n"]:
+            row("stated facings turned right", st, "facing_ok", "facing_n")
     print(f"({time.perf_counter() - start:.0f} s)")
     return 0
 

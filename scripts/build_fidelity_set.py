@@ -57,8 +57,11 @@ ANIMALS = ["dog", "cat", "horse", "cow", "bird", "elephant", "bear", "zebra", "g
 
 
 def entry(text: str, cls: str, objects: dict[str, object], relations: list[list[str]] | None = None,
-          not_drawn: list[str] | None = None) -> dict[str, object]:
-    return {"text": text, "class": cls, "objects": objects, "relations": relations or [], "not_drawn": not_drawn or []}
+          not_drawn: list[str] | None = None, facings: list[list[str]] | None = None) -> dict[str, object]:
+    out = {"text": text, "class": cls, "objects": objects, "relations": relations or [], "not_drawn": not_drawn or []}
+    if facings:
+        out["facings"] = facings  # [agent label, "toward" | "away", theme label] or [agent label, "left" | "right"]
+    return out
 
 
 def article(word: str) -> str:
@@ -423,9 +426,44 @@ LANGUAGE_READING = [
 ]
 
 
+#: Which way the text turns things (the layout's side for each), body parts counted as their owners, and owned
+#: parts reported as drawn with the owner.
+FACING_AND_PARTS = [
+    entry("A dog looks at a cat.", "facing", {"dog": 1, "cat": 1}, facings=[["dog", "toward", "cat"]]),
+    entry("A horse stares at a bicycle.", "facing", {"horse": 1, "bicycle": 1},
+          facings=[["horse", "toward", "bicycle"]]),
+    entry("A cow faces a red truck.", "facing", {"cow": 1, "truck": 1}, facings=[["cow", "toward", "truck"]]),
+    entry("A girl waves at a bus.", "facing", {"person": 1, "bus": 1}, facings=[["person", "toward", "bus"]]),
+    entry("A sheep walks towards a bench.", "facing", {"sheep": 1, "bench": 1},
+          facings=[["sheep", "toward", "bench"]]),
+    entry("A bear watches a bird on a rock.", "facing", {"bear": 1, "bird": 1, "rock": 1},
+          [["bird", "on", "rock"]], facings=[["bear", "toward", "bird"]]),
+    entry("An elephant sprays water at a zebra.", "facing", {"elephant": 1, "zebra": 1},
+          facings=[["elephant", "toward", "zebra"]]),
+    entry("A cat sits next to a dog, turned away from it.", "facing", {"cat": 1, "dog": 1},
+          [["cat", "next_to", "dog"]], facings=[["cat", "away", "dog"]]),
+    entry("A giraffe and a zebra look at each other.", "facing", {"giraffe": 1, "zebra": 1},
+          facings=[["giraffe", "toward", "zebra"], ["zebra", "toward", "giraffe"]]),
+    entry("A man on a bench looks to the left.", "facing", {"person": 1, "bench": 1}, [["person", "on", "bench"]],
+          facings=[["person", "left"]]),
+    entry("The car faces right.", "facing", {"car": 1}, facings=[["car", "right"]]),
+    entry("A boy and his dog run toward a kite.", "facing", {"person": 1, "dog": 1, "kite": 1},
+          facings=[["person", "toward", "kite"], ["dog", "toward", "kite"]]),
+    entry("Two hands hold a cup of coffee.", "body-count", {"person": 1, "cup": 1}, not_drawn=["hands"]),
+    entry("Four hands reach for a pizza.", "body-count", {"person": 2, "pizza": 1}, not_drawn=["hands"]),
+    entry("Two hands are holding a baby bird.", "body-count", {"person": 1, "bird": 1}, not_drawn=["hands"]),
+    entry("A pair of feet stick out from under a bed.", "body-count", {"person": 1, "bed": 1}, not_drawn=["feet"]),
+    entry("A man holds a phone in his left hand.", "owned-part", {"person": 1, "cell phone": 1}, not_drawn=["hand"]),
+    entry("The dog's tail hangs over a couch.", "owned-part", {"dog": 1, "couch": 1}, not_drawn=["tail"]),
+    entry("A cat licks its paw beside a bowl.", "owned-part", {"cat": 1, "bowl": 1}, [["cat", "next_to", "bowl"]],
+          ["paw"]),
+    entry("She rests her feet on a chair.", "owned-part", {"person": 1, "chair": 1}, not_drawn=["feet"]),
+]
+
+
 def main() -> None:
     rng = random.Random(20261217)
-    items = templated(rng) + HAND_WRITTEN + LANGUAGE_READING
+    items = templated(rng) + HAND_WRITTEN + LANGUAGE_READING + FACING_AND_PARTS
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:

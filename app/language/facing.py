@@ -25,12 +25,14 @@ from app.language.relations import AT_AIMED_VERBS
 #: Verbs whose object or "at"/"to" object is what the agent is turned towards.
 FACE_VERBS: frozenset[str] = frozenset({
     "face", "look", "stare", "gaze", "glance", "peer", "watch", "eye", "observe", "turn", "glare", "point", "aim",
-    "bark", "growl", "hiss", "wave", "smile", "grin", "sniff", "admire", "study", "view",
+    "bark", "growl", "hiss", "wave", "smile", "grin", "sniff", "admire", "study", "view", "see", "spot", "notice",
+    "photograph", "film",
 })
 #: Verbs aimed at their "at" object ("sprays water at a boy", "barks at the mailman") face it too.
 _AIMED: frozenset[str] = AT_AIMED_VERBS | FACE_VERBS
 #: Of those, the verbs whose direct object is what is looked at ("watches a bird"; "points a gun" is not).
-_OBJECT_FACED: frozenset[str] = frozenset({"face", "watch", "eye", "observe", "admire", "study", "view"})
+_OBJECT_FACED: frozenset[str] = frozenset({"face", "watch", "eye", "observe", "admire", "study", "view", "see", "spot",
+                                           "notice", "photograph", "film"})
 _AT_WORDS = frozenset({"at", "to", "into", "toward", "towards"})
 _HEADING_WORDS = frozenset({"toward", "towards"})
 _SIDES = {"left": "left", "right": "right", "leftward": "left", "rightward": "right", "leftwards": "left",

@@ -119,6 +119,11 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
     return None, False
 
 
+#: Verbs of seeing: their object is somewhere the seer need not be.
+_SEEING_VERBS = frozenset({"watch", "see", "observe", "eye", "view", "admire", "study", "spot", "notice", "photograph",
+                           "film", "paint", "draw", "sketch"})
+
+
 def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],
                 mentions: Sequence[Mention], theme_heads: set[int]) -> tuple[Mention | None, Token | None]:
     """Climb the dependency tree from the relation phrase to the agent (and the verb, if any)."""
@@ -137,6 +142,13 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             return m, verb
         if h.pos_ in ("VERB", "AUX"):
             verb = verb or h
+            if h.lemma_.lower() in _SEEING_VERBS:
+                # "a cat watches a goldfish in a bowl": a place right after what is seen says where that is (the
+                # one who watches is not in the bowl)
+                seen = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, seen.i) if seen is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
+                    return m, verb
             if h.lemma_.lower() in lx.PLACEMENT_VERBS:
                 # "someone has placed a chair next to a toilet": the thing placed is where the phrase says,
                 # not the one who placed it

@@ -178,7 +178,9 @@ SYNONYMS: dict[str, str] = {
         " mechanic guard lifeguard resident guest owner member folk contestant competitor participant"
         " rancher herder shepherd cowhand zookeeper handler groomer batsman"
         " astronaut firefighter scientist gardener painter carpenter plumber janitor librarian cashier mayor tailor"
-        " parent grandparent cousin sibling neighbour neighbor stranger"
+        " parent grandparent cousin sibling neighbour neighbor stranger pirate ninja robber thief hunter boxer"
+        " wrestler golfer gymnast magician juggler acrobat explorer detective judge lawyer professor singer drummer"
+        " pianist violinist camper climber diver sculptor writer commuter passerby villager prisoner patient"
     ), "person"),
     "tennis player": "person",
     "baseball player": "person",
@@ -187,9 +189,10 @@ SYNONYMS: dict[str, str] = {
                            "mailman postman salesman"
                            # kin and titles: a man of a relation to someone, drawn as a man
                            " grandfather grandpa granddad grandad uncle brother nephew king prince monk priest waiter"
-                           " actor"), "man"),
+                           " actor wizard lumberjack"), "man"),
     **dict.fromkeys(_words("policewoman businesswoman waitress bride cowgirl saleswoman"
-                           " grandmother grandma granny nana aunt auntie sister niece queen princess nun actress"),
+                           " grandmother grandma granny nana aunt auntie sister niece queen princess nun actress"
+                           " witch ballerina"),
                     "woman"),
     "flip flop": "flip flops",
     "flip-flops": "flip flops",

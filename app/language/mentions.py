@@ -435,7 +435,7 @@ def misread_verb(doc: Doc, k: int) -> bool:
         and lemma(prev) not in lx.COLLECTIVE_NOUNS
         and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != k)
     )
-    if lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS and not unknown_subject:
+    if not _names_object(doc, prev) and not unknown_subject:
         return False
     j = k - 2
     # over "tennis", "brown", "brightly colored", "well-kept"
@@ -446,6 +446,13 @@ def misread_verb(doc: Doc, k: int) -> bool:
         lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS  # "two sheep dogs" stay dogs
     )
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
+
+
+def _names_object(doc: Doc, tok: Token) -> bool:
+    """Does the word name an object: one the lexicon knows, or one the library given to this parse has a picture
+    of ("a turtle", "a parrot": the lexicon's fixed list does not hold every pictured label)?"""
+    word = lemma(tok)
+    return _known(word) or lx.canonical_label(word) in pictured_of(doc)
 
 
 def _verb_after_subject(doc: Doc, k: int) -> bool:
@@ -469,7 +476,7 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
         return False
     if k + 1 < len(doc) and doc[k + 1].pos_ in NOUN_POS:
         return False
-    names_things = _known(lemma(prev)) or lemma(prev) in lx.PEOPLE_GROUPS
+    names_things = _names_object(doc, prev) or lemma(prev) in lx.PEOPLE_GROUPS
     plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev)
     subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
     # "a newspaper and a paper lie on the desk": the last of two things joined by "and" is a plural subject too

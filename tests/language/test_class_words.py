@@ -54,11 +54,11 @@ def test_a_class_word_with_no_member_named_is_drawn_as_members(text, word, kinds
 
 @pytest.mark.parametrize(
     ("text", "owner", "word"),
-    [("A horse nibbles at its food.", "horse", "food"), ("A diver checks her gear.", "diver", "gear"),
+    [("A horse nibbles at its food.", "horse", "food"), ("A diver checks her gear.", "person", "gear"),
      ("The boy tidies his toys.", "boy", "toys")],
 )
 def test_a_class_word_a_named_thing_owns_is_not_drawn(text, owner, word):
-    # "its food" is the horse's: the scene is the horse, not a horse with a pizza and a hot dog
+    # "its food" is the horse's: the scene is the horse, not a horse with a pizza and a hot dog (a diver is a person)
     assert labels(text) == [owner]
     assert word in not_drawn(text)
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 
 from app.language import parse_description
+from tests.language.library_labels import PICTURED
 
 
 def relations(text: str) -> set[tuple[str, str, tuple[str, ...]]]:
@@ -44,3 +45,28 @@ def test_a_support_of_the_agent_itself_stays():
 def test_beside_a_setting_is_beside_what_it_holds(text, want):
     assert want in relations(text)
 
+
+
+@pytest.mark.parametrize(
+    ("text", "want", "not_want"),
+    [
+        # a place right after what is seen says where that is, not where the one who sees is
+        ("A dog watches a hamster in a cage.", ("hamster_1", "in", ("cage_1",)), ("dog_1", "in", ("cage_1",))),
+        ("A girl photographs a duck on a rock.", ("duck_1", "on", ("rock_1",)), ("girl_1", "on", ("rock_1",))),
+    ],
+)
+def test_a_place_after_what_is_seen_is_its_place(text, want, not_want):
+    got = relations(text)
+    assert want in got and not_want not in got
+
+
+@pytest.mark.parametrize(
+    ("text", "labels"),
+    [
+        # the verb after a subject the library pictures, though the lexicon's fixed list lacks it
+        ("A turtle and a crab crawl along the sand.", ["turtle", "crab"]),
+        ("A donkey and a goat graze near a fence.", ["donkey", "goat", "fence"]),
+    ],
+)
+def test_a_verb_after_a_pictured_subject_is_a_verb(text, labels):
+    assert [e.label for e in parse_description(text, pictured=PICTURED).entities] == labels
