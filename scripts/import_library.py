@@ -411,6 +411,11 @@ FACING: dict[str, str] = {
     ), "right"),
 }
 
+#: Pictures that show only the head of what they stand for (the library notes: no source has the whole lion, frog,
+#: fox or wolf): drawn at this share of the layout box, about a head's size beside the body the box is sized for,
+#: so the scene holds a fox's head, not a fox-sized head.
+DRAWN_SCALE: dict[str, float] = dict.fromkeys(("om:1F981", "om:1F438", "om:1F98A", "om:1F43A"), 0.5)
+
 
 NOTES = {
     "sofa": "om:1F6CB is OpenMoji's 'couch and lamp': a sofa with a small lamp beside it; sb:sofa is a plain sofa.",
@@ -1212,6 +1217,8 @@ def build(source: Path, out: Path, as_dir: Path) -> dict[str, object]:
             entry["labels"] = [label]
             entry["rank"] = rank
             entry["facing"] = FACING.get(cand)
+            if cand in DRAWN_SCALE:
+                entry["scale"] = DRAWN_SCALE[cand]
             seen[cand] = entry
             assets.append(entry)
     backgrounds = {}
@@ -1258,7 +1265,8 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "attribution, url, tags, files (`line` = black line art for drawing, `colour` = preview and silhouette),",
         "format (svg or png), `box` (content box in the file's own units: viewBox units for svg, px for png) and",
         "`facing` (left or right: the way the picture's subject looks or travels as drawn; null when it faces the",
-        "viewer or has no front), which the scene stage mirrors to the facing its layout asks for.",
+        "viewer or has no front), which the scene stage mirrors to the facing its layout asks for; `scale` (only",
+        "for pictures of a head alone) the share of the layout box the picture is drawn at.",
         "`backgrounds/` holds sparse line-art backgrounds for the five contexts (297 x 210 viewBox, A4 in mm).",
         "", "Licences: OpenMoji CC BY-SA 4.0; Abstract Scenes clipart CC BY-NC 4.0 (non-commercial only);",
         "sketchbot drawings MIT. See ATTRIBUTION.md.", "",

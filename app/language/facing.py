@@ -132,7 +132,7 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
         if agent is None and tok.pos_ == "NOUN" and facing_verb and tok.i > sent.start:
             # "A fox stares at a rabbit" tagged a noun after its subject: the subject is the mention before it
             agent = mention_at(mentions, tok.i - 1)
-        if agent is None or agent.kind != "object" or not agent.entity_ids:
+        if agent is None or agent.kind not in ("object", "pronoun") or not agent.entity_ids:
             continue
         toward: Mention | None = None
         away = False

@@ -36,6 +36,8 @@ class Discourse:
     named_classes: tuple[frozenset[str], ...] = ()
     setting: str | None = None
     room: str | None = None
+    # the person a "she" / "he" with nobody to refer to names ("She rests her feet on a chair"), by pronoun
+    implied: dict[str, str] = field(default_factory=dict)
 
     def new_entity(self, label: str, text: str, properties: Sequence[str], sentence: int) -> Entity:
         ent = Entity(
@@ -70,6 +72,8 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
         if m.kind == "pronoun":
             m.candidates = _pronoun_candidates(m, mentions, previous, state)
             m.entity_ids = m.candidates[:1]
+            if not m.entity_ids and m.pronoun in _IMPLIED_PERSON:
+                m.candidates = m.entity_ids = _implied_person(m, state)
             if m.pronoun == "they":
                 group = _last_group(doc, m, mentions, previous)
                 if group:
@@ -99,6 +103,22 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
                 continue
         for _ in range(m.count):
             m.entity_ids.append(state.new_entity(m.label, m.text, m.properties, m.sentence).id)
+
+
+#: A "she" or "he" with no one to refer to names a person of its own: drawn as a woman or a man.
+_IMPLIED_PERSON = {"she": "woman", "he": "man"}
+
+
+def _implied_person(m: Mention, state: Discourse) -> list[str]:
+    """The person an unresolved "she" / "he" names, made once per pronoun; none when the description has a person
+    or an animal it may name ("a dog wags his tail": the dog's)."""
+    if m.pronoun in state.implied:
+        return [state.implied[m.pronoun]]
+    if any(e.label in lx.ANIMATE_LABELS for e in state.entities):
+        return []
+    ent = state.new_entity(_IMPLIED_PERSON[m.pronoun], m.text, (), m.sentence)
+    state.implied[m.pronoun] = ent.id
+    return [ent.id]
 
 
 def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:

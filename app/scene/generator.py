@@ -300,6 +300,9 @@ class SceneGenerator:
         x, y, w, h = box
         px = (x * self.width, y * self.height, w * self.width, h * self.height)
         scale = size_factor(properties, SIZE_FACTORS) if self.apply_size_adjectives else 1.0
+        asset = self.library.assets.get(image.candidate.key)
+        if asset is not None and asset.id == image.candidate.provenance.asset_id:
+            scale *= asset.scale  # a picture of a head alone is drawn at a head's size
         return fit_box(content_aspect(image.fetched), px, scale)
 
     def picture_facing(self, candidate: Candidate) -> str | None:

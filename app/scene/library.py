@@ -81,6 +81,7 @@ class Asset:
     format: str  # "svg" or "png"
     box: tuple[float, float, float, float]
     facing: str | None = None  # "left" / "right": the way the subject looks or travels as drawn; None: no side
+    scale: float = 1.0  # the share of the layout box the picture is drawn at (a picture of a head alone: 0.5)
 
     @property
     def label(self) -> str:
@@ -126,7 +127,7 @@ class EmbeddedLibrary:
                 licence=a["licence"], author=a.get("author") or "", attribution=a["attribution"], url=a.get("url"),
                 tags=tuple(a.get("tags", ())), line_file=a["files"]["line"], colour_file=a["files"]["colour"],
                 format=a["format"], box=tuple(float(v) for v in a["box"]),  # type: ignore[arg-type]
-                facing=a.get("facing"),
+                facing=a.get("facing"), scale=float(a.get("scale", 1.0)),
             )
             self.assets[asset.id] = asset
             for lab in asset.labels:

@@ -162,3 +162,32 @@ def test_a_part_is_said_to_be_of_a_body_or_of_a_thing(text, why):
 def test_measures_and_idioms_are_no_body_parts(text):
     assert "person" not in labels(text)
     assert not any(w in ("feet", "hand") for w in not_drawn(text))
+
+
+# --- a "she" or "he" with no one to refer to is a person of its own -----------------------------------------------
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("She puts her feet up on a stool.", ["woman", "chair"]),  # (a stool is drawn as a chair)
+        ("He leans against a lamp post.", ["man", "street light"]),
+        ("A teapot sits on a tray. She pours from it.", ["teapot", "tray", "woman"]),
+    ],
+)
+def test_a_pronoun_with_nobody_to_name_is_a_person(text, want):
+    assert labels(text) == want
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "A horse shakes his mane.",  # the horse's
+        "A hen sits with her chicks.",
+        "A boy runs. He is happy.",  # the boy
+    ],
+)
+def test_a_pronoun_that_names_someone_adds_nobody(text):
+    assert "man" not in labels(text) and "woman" not in labels(text)
+
+
+def test_an_implied_person_turns():
+    assert facings("She glances at a clock.") == {("woman_1", "clock_1", False, None)}

@@ -123,3 +123,16 @@ def test_layout_sides() -> None:
 def test_the_layout_record_carries_the_side() -> None:
     rec = LayoutObject("a", "dog", (0.1, 0.1, 0.2, 0.2), 1, facing="left").to_dict()
     assert rec["facing"] == "left"
+
+
+def test_a_picture_of_a_head_alone_is_drawn_at_a_heads_size(pipeline: Pipeline) -> None:
+    _, lay, scene = scene_of(pipeline, "A wolf stands beside a sheep.")
+    wolf, box = scene.instance("wolf_1"), lay.object("wolf_1").box
+    assert wolf.box_px[3] <= 0.55 * box[3] * pipeline.generator.height  # the face, not a wolf-sized face
+    spec = importlib.util.spec_from_file_location("import_library", ROOT / "scripts" / "import_library.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    index = json.loads((ROOT / "data" / "library" / "library.json").read_text())
+    scaled = {a["id"]: a["scale"] for a in index["assets"] if "scale" in a}
+    assert scaled == {"openmoji-" + c.split(":", 1)[1]: v for c, v in mod.DRAWN_SCALE.items()}
