@@ -298,7 +298,8 @@ _SMALL_HOLDERS = lx.HOLDING_LABELS | frozenset({"plate", "saucer", "platter", "d
 
 def _held_side_frames(said: Sequence[RelationFrame], state: Discourse) -> list[RelationFrame]:
     """ "A flower in a vase is next to a lamp": the vase is next to the lamp too; "a slice of cake on a plate next
-    to a spoon" (the plate next to the spoon): so is the cake. A thing in or on a small holder
+    to a spoon" (the plate next to the spoon): so is the cake; "a bowl next to a plate holding a cake" is next to the
+    cake. A thing in or on a small holder
     (:data:`_SMALL_HOLDERS`: a vase, a bowl, a bag, a plate...) stands where the holder
     stands, so a side relation of either is said of both, as a viewer of the drawing would say it. Not for a large
     support ("a cat on a bed next to a lamp": the bed's far end may be anywhere), nor from a holder to the several
@@ -323,6 +324,16 @@ def _held_side_frames(said: Sequence[RelationFrame], state: Discourse) -> list[R
                 continue
             related.add(frozenset((other, f.theme)))
             out.append(_frame(state, other, f.relation, f.themes, None, f.sentence))
+        # and the theme's side: "a bowl next to a plate holding a cake" is next to the cake too
+        theme_partners = {h for h, things in held_in.items() if f.theme in things}
+        theme_held = held_in.get(f.theme, set())
+        if len(theme_held) == 1:
+            theme_partners |= theme_held
+        for other in sorted(theme_partners):
+            if other == f.agent or frozenset((f.agent, other)) in related:
+                continue
+            related.add(frozenset((f.agent, other)))
+            out.append(_frame(state, f.agent, f.relation, (other,), None, f.sentence))
     return out
 
 

@@ -875,7 +875,8 @@ MATERIAL_NOUNS: frozenset[str] = frozenset(
 PHRASAL_MODIFIERS: frozenset[tuple[str, str]] = frozenset(
     tuple(p.split()) for p in (
         "run down", "broken down", "rusted out", "worn out", "burnt out", "burned out", "beat up", "beaten up",
-        "walk in", "built in", "pop up", "pull out", "fold out", "dried up", "blown up", "stand up"
+        "walk in", "built in", "pop up", "pull out", "fold out", "dried up", "blown up", "stand up", "upside down",
+        "inside out"
     )
 )
 

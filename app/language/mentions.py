@@ -695,6 +695,9 @@ def _verbless_root(tok: Token) -> bool:
 def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     """Does the noun at ``i`` modify a following noun (a compound: "window sill", "teddy bear")?"""
     nxt = doc[i + 1]
+    phrasal = doc.user_data.get(_PHRASAL_KEY, ())
+    if i + 1 in phrasal and i + 2 in phrasal and i + 3 < end and _nounish(doc[i + 3]):
+        return True  # "a plum upside down cake": a two-word adjective between the noun and the one it modifies
     if misread_verb(doc, i + 1):
         return False
     if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)) and nxt.dep_ == "compound" and (
@@ -875,7 +878,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and (
             low not in lx.NON_ENTITY_NOUNS | _COUNT_VERBS
             or (t.dep_ == "npadvmod" and doc[j + 1].tag_ in ("VBN", "JJ"))  # "a hand held shower head"
-        ) and (t.dep_ in ("compound", "npadvmod") or doc[j + 1].pos_ in NOUN_POS):
+        ) and (t.dep_ in ("compound", "npadvmod") or doc[j + 1].pos_ in NOUN_POS or j + 1 in phrasal):
             # an unknown compound modifier ("window sill", "cake plate"): keep it as a property
             props.insert(0, low)
             compounds.insert(0, t)

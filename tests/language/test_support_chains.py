@@ -70,3 +70,21 @@ def test_a_place_after_what_is_seen_is_its_place(text, want, not_want):
 )
 def test_a_verb_after_a_pictured_subject_is_a_verb(text, labels):
     assert [e.label for e in parse_description(text, pictured=PICTURED).entities] == labels
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a two-word adjective between a noun and the noun it modifies: one thing ("upside down", "run down")
+        ("A fork lies next to a dish holding an apple upside down cake.", ("fork_1", "next_to", ("cake_1",))),
+        # beside a small holder is beside the one thing it holds
+        ("A candle stands next to a vase with a tulip in it.", ("candle_1", "next_to", ("tulip_1",))),
+    ],
+)
+def test_beside_a_holder_is_beside_what_it_holds(text, want):
+    assert want in relations(text)
+
+
+def test_an_upside_down_thing_is_one_thing():
+    d = parse_description("A pear upside down tart sits on a plate.", pictured=PICTURED)
+    assert [e.label for e in d.entities] == ["tart", "plate"]  # the pear names the tart's kind
