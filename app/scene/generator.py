@@ -24,6 +24,7 @@ from __future__ import annotations
 import threading
 import zlib
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -72,6 +73,11 @@ from app.scene.web import WebSettings, web_sources
 
 #: How strongly the first picture tried prefers the layout box's shape (per unit of |log aspect ratio|).
 SHAPE_FIT = 3.0
+
+
+#: How far a thing resting on a support's picture sinks into it, as a share of its own height (a cat sits in a
+#: cushion a little; a plate's rim is not a knife edge).
+RESTING_SINK = 0.04
 
 
 class SceneGenerator:
@@ -396,7 +402,57 @@ class SceneGenerator:
                 continue
             drawn.append(self._synthesise(run, obj, image, props))
         self.stats = run.stats
-        return self.render(drawn, layout.context, seed, run.trace, missing)
+        return self.render(self.rest_on_supports(drawn, layout), layout.context, seed, run.trace, missing)
+
+    def rest_on_supports(self, drawn: list[Drawn], layout: Layout) -> list[Drawn]:
+        """What is "on" something is drawn resting on the support's picture, not on its box: the top of a
+        mountain's, a bed's or a rock's picture is lower than its box's top away from its highest point (a goat
+        "on a hill" beside the peak, a cat on a bed's mattress beside its headboard would float). An object
+        drawn above the highest point of its support's silhouette under the middle of it is lowered onto it
+        (sunk by :data:`RESTING_SINK` of its height, as a thing sits on a surface); one already touching or
+        sunk in is left where it is. Supports are settled before what is on them."""
+        at = {d.instance.id: k for k, d in enumerate(drawn)}
+        supports: dict[str, list[str]] = {}
+        for r in layout.relations:
+            if r.relation == "on" and len(r.themes) == 1 and r.agent in at and r.themes[0] in at:
+                supports.setdefault(r.agent, []).append(r.themes[0])
+        out = list(drawn)
+        pending = list(supports)
+        while pending:
+            ready = [a for a in pending if not any(t in pending for t in supports[a])] or pending[:1]  # (a cycle)
+            for agent in ready:
+                pending.remove(agent)
+                out[at[agent]] = self._rested(out[at[agent]], [out[at[t]] for t in supports[agent]])
+        return out
+
+    def _rested(self, thing: Drawn, supports: Sequence[Drawn]) -> Drawn:
+        """``thing`` lowered onto the highest of its supports' pictures under it (said on two: "a cup on a book
+        on a table" read both ways, it rests on the book, the higher)."""
+        ax, ay, aw, ah = thing.instance.box_px
+        surfaces = [y for y in (self._surface_under(thing, s) for s in supports) if y is not None]
+        if not surfaces:
+            return thing
+        shift = min(surfaces) + int(round(RESTING_SINK * ah)) - (ay + ah)
+        if shift <= max(2, int(0.02 * ah)):
+            return thing  # touching or sunk in already
+        y = min(ay + shift, self.height - ah)
+        return Drawn(replace(thing.instance, box_px=(ax, y, aw, ah)), thing.image)
+
+    def _surface_under(self, thing: Drawn, support: Drawn) -> int | None:
+        """The highest row of the support's silhouette under the middle half of the thing (px), or None."""
+        ax, _, aw, _ = thing.instance.box_px
+        sx, sy, sw, sh = support.instance.box_px
+        lo, hi = max(ax + aw // 4, sx), min(ax + aw - aw // 4, sx + sw)
+        if hi <= lo or sw <= 0 or sh <= 0:
+            return None
+        cut = self._cutouts.get(f"{support.image.candidate.provenance.source}:{support.image.key}",
+                                support.image.fetched, sw, sh)
+        sil = silhouette(cut.colour, cut.line)
+        if support.instance.flip:
+            sil = sil[:, ::-1]
+        cols = sil[:, lo - sx : hi - sx]
+        filled = cols.any(axis=0)
+        return sy + int(np.argmax(cols, axis=0)[filled].min()) if filled.any() else None
 
     def apply_edit(self, scene: Scene, layout: Layout, description: Description, edit: EditCommand, *, seed: int,
                    on_event: EventCallback | None = None) -> tuple[Scene, Layout]:

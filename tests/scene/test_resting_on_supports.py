@@ -1,0 +1,60 @@
+"""What is "on" something rests on the support's picture, not on its box: the top of a mountain's or a bed's
+picture is lower than its box's top away from its highest point. Sentences of our own."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app.pipeline import Pipeline
+from app.scene.compose import fit_box, silhouette
+from app.scene.generator import RESTING_SINK
+from app.scene.render import content_aspect
+
+
+@pytest.fixture(scope="module")
+def pipeline() -> Pipeline:
+    return Pipeline()
+
+
+def surface_under(pipeline: Pipeline, scene, thing: str, support: str) -> int:
+    """The highest row of the support's drawn silhouette under the middle half of the thing (px)."""
+    ax, _, aw, _ = scene.instance(thing).box_px
+    sx, sy, sw, sh = scene.instance(support).box_px
+    image = scene.pictures[support]
+    cut = pipeline.generator._cutouts.get(f"{image.candidate.provenance.source}:{image.key}", image.fetched, sw, sh)
+    sil = silhouette(cut.colour, cut.line)
+    if scene.instance(support).flip:
+        sil = sil[:, ::-1]
+    cols = sil[:, max(ax + aw // 4, sx) - sx : min(ax + aw - aw // 4, sx + sw) - sx]
+    filled = cols.any(axis=0)
+    return sy + int(np.argmax(cols, axis=0)[filled].min())
+
+
+@pytest.mark.parametrize(
+    ("text", "thing", "support"),
+    [
+        ("A goat stands on a mountain.", "goat_1", "mountain_1"),
+        ("Two sparrows sit on a big rock.", "bird_2", "rock_1"),
+        ("A puppy naps on a bed.", "dog_1", "bed_1"),
+    ],
+)
+@pytest.mark.parametrize("seed", range(3))
+def test_a_thing_on_a_support_touches_its_picture(pipeline: Pipeline, text: str, thing: str, support: str,
+                                                  seed: int) -> None:
+    d, lay = pipeline.plan(text, seed)
+    scene = pipeline.generator.generate(lay, d, seed=seed)
+    x, y, w, h = scene.instance(thing).box_px
+    gap = surface_under(pipeline, scene, thing, support) - (y + h)
+    assert gap <= max(2, int(0.02 * h)), gap  # not floating above the support's picture
+
+
+def test_a_thing_on_a_flat_top_keeps_its_place(pipeline: Pipeline) -> None:
+    d, lay = pipeline.plan("A laptop sits on a desk.", 0)
+    scene = pipeline.generator.generate(lay, d, seed=0)
+    laptop = scene.instance("laptop_1")
+    image = scene.pictures["laptop_1"]
+    x, y, w, h = lay.object("laptop_1").box
+    g = pipeline.generator
+    want = fit_box(content_aspect(image.fetched), (x * g.width, y * g.height, w * g.width, h * g.height))
+    assert abs(laptop.box_px[1] - want[1]) <= max(2, int((0.02 + RESTING_SINK) * want[3]))
