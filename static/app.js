@@ -216,7 +216,8 @@ function renderLayout(scene) {
 }
 
 function renderFidelity(scene) {
-  // Does the drawing show what the sentence says: each relation, how much of each object is seen, words not drawn.
+  // Does the drawing show what the sentence says: each relation, how much of each object is seen, each facing,
+  // words not drawn.
   const panel = $("panel-fidelity");
   panel.innerHTML = "";
   const report = scene.fidelity;
@@ -226,6 +227,12 @@ function renderFidelity(scene) {
       r.shown ? "yes" : "no", r.why || ""])));
   panel.appendChild(table(["Object", "Label", "Visible"],
     report.objects.map((o) => [o.id, o.label, `${Math.round(o.visible_share * 100)} %`])));
+  if (report.facings && report.facings.length) {
+    // which way the text turns each object, and whether the drawing shows it (a picture facing the viewer cannot)
+    panel.appendChild(table(["Agent", "Turned", "Toward", "Faces", "Shown", "Why"],
+      report.facings.map((f) => [f.agent, f.away ? "away from" : "towards", f.toward || f.side || "",
+        f.drawn || "the viewer", f.shown ? "yes" : "no", f.why || ""])));
+  }
   if (report.not_drawn.length) {
     panel.appendChild(table(["Not drawn", "Why"], report.not_drawn.map((w) => [w.word, w.why])));
   }

@@ -55,12 +55,16 @@ def _agent(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
             if c.lower_ in ("that", "which", "who") and verb.dep_ == "relcl":
                 return mention_at(mentions, verb.head.i)
             return mention_at(mentions, c.i)
-    if verb.dep_ in ("acl", "relcl", "advcl") and verb.head.pos_ in ("NOUN", "PROPN"):
+    if verb.dep_ in ("acl", "relcl", "advcl") and verb.head.pos_ in ("NOUN", "PROPN") and (
+        mention_at(mentions, verb.head.i) is not None
+    ):
         return mention_at(mentions, verb.head.i)
-    if verb.dep_ == "conj" and verb.head.pos_ in ("VERB", "AUX"):
-        return _agent(verb.head, mentions)
-    if verb.dep_ == "advcl" and verb.head.pos_ in ("VERB", "AUX"):
-        return _agent(verb.head, mentions)
+    head = verb.head
+    if verb.dep_ in ("conj", "advcl", "xcomp") and head.i != verb.i:
+        if head.pos_ in ("VERB", "AUX"):
+            return _agent(head, mentions)  # ("bends down to look at a boy": the one who bends)
+        if head.pos_ == "NOUN" and mention_at(mentions, head.i) is None and head.i > 0:
+            return mention_at(mentions, head.i - 1)  # (that verb tagged a noun after its subject: "a giraffe bends")
     return None
 
 
@@ -76,6 +80,19 @@ def _agents(tok: Token, agent: Mention, sent: Span, mentions: Sequence[Mention])
             if m is not None and m.kind == "object":
                 agents.extend(e for e in m.entity_ids if e not in agents)
     return agents
+
+
+def _face_to_face(verb: Token) -> bool:
+    """ "Two horses stand face to face", "nose to nose": the verb's subjects face each other."""
+    doc = verb.doc
+    for k in range(verb.i + 1, min(verb.i + 5, len(doc) - 2)):
+        if doc[k].lower_ in _MUTUAL and doc[k + 1].lower_ == "to" and doc[k + 2].lower_ == doc[k].lower_:
+            return True
+    return False
+
+
+#: Body words of "X to X" that say two face each other.
+_MUTUAL = frozenset({"face", "nose", "eye", "head"})
 
 
 def _at_each_other(verb: Token, mentions: Sequence[Mention]) -> bool:
@@ -138,7 +155,7 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
         away = False
         side = _side_word(tok) if facing_verb else None
         agents = _agents(tok, agent, sent, mentions)
-        if facing_verb and _at_each_other(tok, mentions):
+        if (facing_verb and _at_each_other(tok, mentions)) or _face_to_face(tok):
             # "a pig and a sheep look at each other": each faces the next of them, the last the first
             for k, a in enumerate(agents if len(agents) > 1 else ()):
                 if not any(f.agent == a for f in out):

@@ -191,3 +191,14 @@ def test_a_pronoun_that_names_someone_adds_nobody(text):
 
 def test_an_implied_person_turns():
     assert facings("She glances at a clock.") == {("woman_1", "clock_1", False, None)}
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("A giraffe bends down to look at a small boy.", {("giraffe_1", "boy_1", False, None)}),
+        ("Two cows stand face to face.", {("cow_1", "cow_2", False, None), ("cow_2", "cow_1", False, None)}),
+    ],
+)
+def test_facing_through_another_verb_and_face_to_face(text, want):
+    assert facings(text) == want
