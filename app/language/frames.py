@@ -400,10 +400,10 @@ def _beside_what_the_setting_holds(doc: Doc, sent: Span, planned: Sequence[tuple
 
 def _support_of_what_is_below(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list[Mention]] | None,
                               ) -> Mention | None:
-    """The thing an "on" phrase right after "above <thing>" or "on <thing>" stands on, when the parse hangs the
-    phrase on that thing: "balloons float over a cake on a table", "a lamp hangs above a bowl on a table" (the cake
-    and the bowl are on the table; what hovers above them is on nothing), "a cup on a book on a table"."""
-    if before is None or match.relation is not Relation.ON or before[0].relation not in (Relation.ABOVE, Relation.ON):
+    """The thing an "on" phrase right after "above <thing>" stands on, when the parse hangs the phrase on that
+    thing: "balloons float over a cake on a table", "a lamp hangs above a bowl on a table" (the cake and the bowl
+    are on the table; what hovers above them is on nothing)."""
+    if before is None or match.relation is not Relation.ON or before[0].relation is not Relation.ABOVE:
         return None
     if before[0].inverse or match.inverse or len(before[1]) != 1:
         return None
@@ -411,9 +411,7 @@ def _support_of_what_is_below(doc: Doc, match: PhraseMatch, before: tuple[Phrase
     if below.kind != "object" or below.end != match.start or not below.entity_ids:
         return None
     head = doc[match.start].head
-    if before[0].relation is Relation.ON:
-        # "a cup on a book on a table": the book is on the table where the parse says so (the cup rests on one)
-        return below if head.i == below.head else None
+    # ("a dog on a pillow on a couch" keeps the dog on both: the pillow lies flat, the dog is on the couch too)
     # (or on the verb of a thing in the air: what floats or flies over a teapot is on no table)
     return below if head.i == below.head or head.lemma_.lower() in _AIRBORNE_VERBS else None
 

@@ -153,6 +153,24 @@ SYNONYMS: dict[str, str] = {
     "lamb": "sheep",
     "pony": "horse",
     "foal": "horse",
+    "colt": "horse",
+    # an animal's sex or role is the animal, sized as it (the library draws them so too)
+    "mare": "horse",
+    "stallion": "horse",
+    "ewe": "sheep",
+    "ram": "sheep",
+    "bull": "cow",
+    "ox": "cow",
+    "hen": "chicken",
+    "rooster": "chicken",
+    "doe": "deer",
+    "stag": "deer",
+    # the young of animals drawn with the adult's picture (the layout draws them smaller: app.layout.kinds)
+    "duckling": "duck",
+    "chick": "chicken",
+    "piglet": "pig",
+    "fawn": "deer",
+    "joey": "kangaroo",
     "birdie": "bird",
     # kinds of bird drawn as a bird, as breeds are drawn as a dog
     **dict.fromkeys(_words("goose pigeon dove seagull gull parrot flamingo peacock swan crow raven sparrow pelican "
@@ -768,6 +786,12 @@ _SEAFOOD = frozenset(_words("fish crab octopus"))
 #: Words for an animal's young that name the animal itself after its possessive: "a giraffe and its baby" are two
 #: giraffes ("a woman and her baby" is a baby).
 YOUNG_WORDS: frozenset[str] = frozenset(_words("baby young offspring"))
+#: Words for the young of an animal, drawn with the adult's picture ("a puppy" is a dog; the layout draws it smaller).
+#: "its foal" is a second animal, not the one "its" names.
+YOUNG_ANIMAL_WORDS: frozenset[str] = frozenset(_words(
+    "puppy puppies pup pups kitten kittens kitty kitties calf calves lamb lambs foal foals colt colts duckling "
+    "ducklings chick chicks cub cubs piglet piglets fawn fawns joey joeys"
+))
 #: Animals and people: what can be "with" one another as companions ("a man with a dog", "a mare with a foal").
 ANIMATE_LABELS: frozenset[str] = _ANIMAL | PERSON_LABELS
 _FURNITURE = frozenset(_words("chair sofa bed table desk bench lamp")) | {"dining table", "night stand"}

@@ -465,7 +465,8 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     # "a cat and a dog sleep on the sofa" parsed with no verb: "dog sleep" a compound joined to "cat" (or to a
     # later item of the list: "a cat, a dog and a goat stare")
     clause_head = clause_head or (
-        tok.dep_ == "conj" and tok.head.dep_ in ("ROOT", "appos", "conj") and prev.dep_ == "compound"
+        tok.dep_ == "conj" and tok.head.dep_ in ("ROOT", "appos", "conj")
+        and (prev.dep_ == "compound" or (prev.dep_ == "amod" and not _is_property_word(prev)))  # ("kitten" an ADJ)
         and prev.head.i == tok.i and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent)
     )
     if tok.dep_ == "conj" and prev.lower_ == "and" and tok.tag_ == "NNS" and not _known(lemma(tok)) and (
@@ -981,8 +982,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         definite = True  # a bare singular ("cat is on the desk") refers back like "the cat"
     if part_of_named and not explicit and not plural:
         definite = True
-    if young_of is not None:
-        definite = False  # "its baby" is a second animal, not the one "its" names
+    if young_of is not None or (tok.lower_ in lx.YOUNG_ANIMAL_WORDS and not one_label and (
+        any(c.dep_ == "poss" and c.lower_ in _POSS_PRONOUNS for c in tok.children)
+        or (head > 0 and doc[head - 1].lower_ in _POSS_PRONOUNS)  # (the parse may hang "its" elsewhere)
+    )):
+        definite = False  # "its baby", "a mare with her foal": a second animal, not the one "its" names
     return Mention(
         start=start,
         end=head + 1,

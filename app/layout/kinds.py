@@ -165,6 +165,10 @@ SKY_SIZES: dict[str, tuple[float, float]] = {
 }  # fmt: skip
 
 #: Size adjectives -> scale factor on both sides.
+#: The share of the adult's size a young animal drawn with the adult's picture is drawn at
+#: (:data:`app.language.lexicon.YOUNG_ANIMAL_WORDS`: a mare's foal, a duck's ducklings are smaller than she is).
+YOUNG_SIZE = 0.55
+
 SIZE_WORDS: dict[str, float] = {
     "tiny": 0.55, "little": 0.75, "small": 0.75, "miniature": 0.6, "mini": 0.6, "short": 0.85,
     "big": 1.3, "large": 1.3, "tall": 1.2, "huge": 1.6, "giant": 1.7, "enormous": 1.7, "massive": 1.6,

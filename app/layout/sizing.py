@@ -20,10 +20,10 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from app.language.lexicon import FOOD_CLASS_WORDS
+from app.language.lexicon import FOOD_CLASS_WORDS, YOUNG_ANIMAL_WORDS
 from app.language.model import Entity, Relation
 from app.layout.drm import Constraint
-from app.layout.kinds import PORTION_MAX_M, ROOM_BENEATH, SIZE_WORDS, SUPPORT_DEPTH
+from app.layout.kinds import PORTION_MAX_M, ROOM_BENEATH, SIZE_WORDS, SUPPORT_DEPTH, YOUNG_SIZE
 from app.layout.priors import BOX_BACKOFF_WEIGHT, SpatialPriors, box_target
 from app.layout.relation_groups import OVERLAPPING
 
@@ -71,11 +71,15 @@ def as_food(entity: Entity) -> bool:
 def entity_size_m(entity: Entity, priors: SpatialPriors, real: bool) -> tuple[float, float]:
     """(w, h) in metres of a ground object as drawn (its picture's aspect): its kind's typical size, and for a
     member drawn for a class word of food a portion at most :data:`~app.layout.kinds.PORTION_MAX_M` across (the
-    octopus of "a tray of seafood" is food on the tray, not the 0.6 m animal)."""
+    octopus of "a tray of seafood" is food on the tray, not the 0.6 m animal); a young animal drawn with the adult's
+    picture ("a puppy") at :data:`~app.layout.kinds.YOUNG_SIZE` of it."""
     w, h = priors.drawn_size(entity.label, priors.size_m(entity.label, real))
     if as_food(entity) and max(w, h) > PORTION_MAX_M:
         f = PORTION_MAX_M / max(w, h)
         w, h = w * f, h * f
+    words = entity.text.lower().split()
+    if words and words[-1] in YOUNG_ANIMAL_WORDS:
+        w, h = w * YOUNG_SIZE, h * YOUNG_SIZE  # "a puppy" is drawn as a dog, a young one's size
     return w, h
 
 
