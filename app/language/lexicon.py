@@ -113,6 +113,15 @@ MULTIWORD_LABELS: frozenset[str] = frozenset(
 )
 
 #: Surface form (lower-case lemma, or a multiword label) -> canonical label. One label per object kind.
+#: Words for an animal's sex or role, drawn as the animal. They also end longer words ("kitchen", "program",
+#: "nightmare"), so a closed compound is never read by one of them (:func:`app.language.mentions.split_compound`).
+_SEX_WORDS: dict[str, tuple[str, ...]] = {
+    "horse": ("mare", "stallion"), "sheep": ("ewe", "ram"), "cow": ("bull", "ox"), "chicken": ("hen", "rooster"),
+    "deer": ("doe", "stag"),
+}
+ANIMAL_SEX_WORDS: frozenset[str] = frozenset(w for ws in _SEX_WORDS.values() for w in ws) | {
+    "colt", "chick", "fawn", "joey", "piglet", "duckling"}
+
 SYNONYMS: dict[str, str] = {
     # the cars of a train are the train (the library's "car" is a motor car); a street car is a tram
     **dict.fromkeys(("boxcar", "railcar", "flatcar", "train car", "railroad car", "railway car", "rail car",
@@ -155,16 +164,7 @@ SYNONYMS: dict[str, str] = {
     "foal": "horse",
     "colt": "horse",
     # an animal's sex or role is the animal, sized as it (the library draws them so too)
-    "mare": "horse",
-    "stallion": "horse",
-    "ewe": "sheep",
-    "ram": "sheep",
-    "bull": "cow",
-    "ox": "cow",
-    "hen": "chicken",
-    "rooster": "chicken",
-    "doe": "deer",
-    "stag": "deer",
+    **{w: a for a, ws in _SEX_WORDS.items() for w in ws},
     # the young of animals drawn with the adult's picture (the layout draws them smaller: app.layout.kinds)
     "duckling": "duck",
     "chick": "chicken",

@@ -650,10 +650,12 @@ def split_compound(word: str, pictured: frozenset[str]) -> str:
     written, so the reading shows in the record."""
     if len(word) < 6 or not word.isalpha() or _known(word) or word in lx.NOT_SPLIT or (
         word in pictured or lx.not_drawn_why(word) is not None or _one_slip_from_a_picture(word, pictured)
-    ):
-        return word  # ("pinapple" is a pineapple mistyped, not an apple)
+    ) or word in lx.CONTEXT_NOUNS or word in lx.BACKDROP_NOUNS or word in lx.NON_ENTITY_NOUNS:
+        return word  # ("pinapple" is a pineapple mistyped, not an apple; "kitchen" is a room, not a hen)
     for cut in range(3, len(word) - 2):
         first, last = word[:cut], word[cut:]
+        if last in lx.ANIMAL_SEX_WORDS:
+            continue  # ("a program", "a nightmare": no ram, no mare)
         if _known(last) and lx.not_drawn_why(first) is None:
             return lx.canonical_label(last)
         if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured:

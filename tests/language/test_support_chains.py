@@ -88,3 +88,10 @@ def test_beside_a_holder_is_beside_what_it_holds(text, want):
 def test_an_upside_down_thing_is_one_thing():
     d = parse_description("A pear upside down tart sits on a plate.", pictured=PICTURED)
     assert [e.label for e in d.entities] == ["tart", "plate"]  # the pear names the tart's kind
+
+
+@pytest.mark.parametrize(("text", "label"), [("A dog naps in the kitchen.", "dog"), ("A mare grazes.", "horse"),
+                                             ("A cat watches a program on a tv.", "cat")])
+def test_a_room_or_a_long_word_is_no_compound_of_an_animal_word(text, label):
+    labels = [e.label for e in parse_description(text, pictured=PICTURED).entities]
+    assert labels[0] == label and "chicken" not in labels and "sheep" not in labels
