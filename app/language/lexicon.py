@@ -113,6 +113,15 @@ MULTIWORD_LABELS: frozenset[str] = frozenset(
 )
 
 #: Surface form (lower-case lemma, or a multiword label) -> canonical label. One label per object kind.
+#: Words for an animal's sex or role, drawn as the animal. They also end longer words ("kitchen", "program",
+#: "nightmare"), so a closed compound is never read by one of them (:func:`app.language.mentions.split_compound`).
+_SEX_WORDS: dict[str, tuple[str, ...]] = {
+    "horse": ("mare", "stallion"), "sheep": ("ewe", "ram"), "cow": ("bull", "ox"), "chicken": ("hen", "rooster"),
+    "deer": ("doe", "stag"),
+}
+ANIMAL_SEX_WORDS: frozenset[str] = frozenset(w for ws in _SEX_WORDS.values() for w in ws) | {
+    "colt", "chick", "fawn", "joey", "piglet", "duckling"}
+
 SYNONYMS: dict[str, str] = {
     # the cars of a train are the train (the library's "car" is a motor car); a street car is a tram
     **dict.fromkeys(("boxcar", "railcar", "flatcar", "train car", "railroad car", "railway car", "rail car",
@@ -153,6 +162,15 @@ SYNONYMS: dict[str, str] = {
     "lamb": "sheep",
     "pony": "horse",
     "foal": "horse",
+    "colt": "horse",
+    # an animal's sex or role is the animal, sized as it (the library draws them so too)
+    **{w: a for a, ws in _SEX_WORDS.items() for w in ws},
+    # the young of animals drawn with the adult's picture (the layout draws them smaller: app.layout.kinds)
+    "duckling": "duck",
+    "chick": "chicken",
+    "piglet": "pig",
+    "fawn": "deer",
+    "joey": "kangaroo",
     "birdie": "bird",
     # kinds of bird drawn as a bird, as breeds are drawn as a dog
     **dict.fromkeys(_words("goose pigeon dove seagull gull parrot flamingo peacock swan crow raven sparrow pelican "
@@ -177,13 +195,23 @@ SYNONYMS: dict[str, str] = {
         " musician guitarist artist photographer clown pilot sailor captain doctor nurse surgeon baker butcher"
         " mechanic guard lifeguard resident guest owner member folk contestant competitor participant"
         " rancher herder shepherd cowhand zookeeper handler groomer batsman"
+        " astronaut firefighter scientist gardener painter carpenter plumber janitor librarian cashier mayor tailor"
+        " parent grandparent cousin sibling neighbour neighbor stranger pirate ninja robber thief hunter boxer"
+        " wrestler golfer gymnast magician juggler acrobat explorer detective judge lawyer professor singer drummer"
+        " pianist violinist camper climber diver sculptor writer commuter passerby villager prisoner patient"
     ), "person"),
     "tennis player": "person",
     "baseball player": "person",
     "police officer": "person",
     **dict.fromkeys(_words("policeman fireman businessman fisherman cowboy gunman groom bridegroom repairman "
-                           "mailman postman salesman"), "man"),
-    **dict.fromkeys(_words("policewoman businesswoman waitress bride cowgirl saleswoman"), "woman"),
+                           "mailman postman salesman"
+                           # kin and titles: a man of a relation to someone, drawn as a man
+                           " grandfather grandpa granddad grandad uncle brother nephew king prince monk priest waiter"
+                           " actor wizard lumberjack"), "man"),
+    **dict.fromkeys(_words("policewoman businesswoman waitress bride cowgirl saleswoman"
+                           " grandmother grandma granny nana aunt auntie sister niece queen princess nun actress"
+                           " witch ballerina"),
+                    "woman"),
     "flip flop": "flip flops",
     "flip-flops": "flip flops",
     "someone": "person",
@@ -568,6 +596,8 @@ BODY_PARTS: frozenset[str] = frozenset(
 #: Parts of a body only a person has, and which a caption names alone when the rest of the person is out of the
 #: picture ("a hand holding a cup", "a pair of feet under a blanket"): with no owner named, a person is drawn.
 HUMAN_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot finger arm leg"))
+#: How many of a body part one person has: "two hands" are one person's, "four feet" two people's.
+BODY_PARTS_PER_PERSON: dict[str, int] = {**dict.fromkeys(_words("hand foot arm leg"), 2), "finger": 10}
 
 #: Nouns ending in -ing that name objects (other -ing words after an adjective or noun are participles).
 ING_NOUNS: frozenset[str] = frozenset(
@@ -693,6 +723,14 @@ PERSON_LABELS: frozenset[str] = (
     )
 )
 
+#: Words that put a scene outside whatever its objects: the weather, the open air ("a girl in the rain").
+OUTDOOR_WORDS: frozenset[str] = frozenset(_words(
+    "rain raining rainy rainfall drizzle snow snowing snowy snowfall snowflake fog foggy mist misty storm stormy "
+    "thunderstorm wind windy sunny sunset sunrise outdoors outdoor hail blizzard"
+    # (not "outside", "sunlight": a cat looks outside, sunlight falls through a window, in a room)
+))
+
+
 #: Words the tagger may call something else but which name an object when they head a phrase.
 KNOWN_LABELS: frozenset[str] = frozenset(
     _words(
@@ -748,6 +786,12 @@ _SEAFOOD = frozenset(_words("fish crab octopus"))
 #: Words for an animal's young that name the animal itself after its possessive: "a giraffe and its baby" are two
 #: giraffes ("a woman and her baby" is a baby).
 YOUNG_WORDS: frozenset[str] = frozenset(_words("baby young offspring"))
+#: Words for the young of an animal, drawn with the adult's picture ("a puppy" is a dog; the layout draws it smaller).
+#: "its foal" is a second animal, not the one "its" names.
+YOUNG_ANIMAL_WORDS: frozenset[str] = frozenset(_words(
+    "puppy puppies pup pups kitten kittens kitty kitties calf calves lamb lambs foal foals colt colts duckling "
+    "ducklings chick chicks cub cubs piglet piglets fawn fawns joey joeys"
+))
 #: Animals and people: what can be "with" one another as companions ("a man with a dog", "a mare with a foal").
 ANIMATE_LABELS: frozenset[str] = _ANIMAL | PERSON_LABELS
 _FURNITURE = frozenset(_words("chair sofa bed table desk bench lamp")) | {"dining table", "night stand"}
@@ -855,7 +899,8 @@ MATERIAL_NOUNS: frozenset[str] = frozenset(
 PHRASAL_MODIFIERS: frozenset[tuple[str, str]] = frozenset(
     tuple(p.split()) for p in (
         "run down", "broken down", "rusted out", "worn out", "burnt out", "burned out", "beat up", "beaten up",
-        "walk in", "built in", "pop up", "pull out", "fold out", "dried up", "blown up", "stand up"
+        "walk in", "built in", "pop up", "pull out", "fold out", "dried up", "blown up", "stand up", "upside down",
+        "inside out"
     )
 )
 

@@ -24,6 +24,7 @@ from __future__ import annotations
 import threading
 import zlib
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -72,6 +73,11 @@ from app.scene.web import WebSettings, web_sources
 
 #: How strongly the first picture tried prefers the layout box's shape (per unit of |log aspect ratio|).
 SHAPE_FIT = 3.0
+
+
+#: How far a thing resting on a support's picture sinks into it, as a share of its own height (a cat sits in a
+#: cushion a little; a plate's rim is not a knife edge).
+RESTING_SINK = 0.04
 
 
 class SceneGenerator:
@@ -260,14 +266,20 @@ class SceneGenerator:
         return None  # MISSING: attempts exhausted or nothing to try
 
     def obtain(self, run: SupervisedRun, label: str, properties: Sequence[str], rng: np.random.Generator,
-                box_aspect: float | None = None) -> VerifiedImage | None:
+                box_aspect: float | None = None, turned: bool = False) -> VerifiedImage | None:
         """The picture for an object. Per source in order, one bounded S1 run over its candidates (the seed
         picks which of the first source's pictures is tried first); the next source (e.g. the embedded
         library after a web source) only when S1 ends in ``missing``. A seeded pick already in the verified
-        library is taken from there directly (S2 alone)."""
+        library is taken from there directly (S2 alone). ``turned``: the text says which way the object faces,
+        so the first pick is a picture drawn in profile when the source has one (one facing the viewer cannot
+        show it)."""
         groups = self.candidates_by_source(label, properties)
         if groups:
             fit = self._shape_fit(groups[0], box_aspect)
+            if turned:
+                profile = np.array([self.picture_facing(c) is not None for c in groups[0]], dtype=np.float64)
+                if profile.any():
+                    fit = (fit if fit is not None else np.ones(len(groups[0]))) * profile
             first = (self._first_pick(len(groups[0]), rng) if fit is None or bool(np.all(fit == 1.0))
                      else self._first_pick_shaped(len(groups[0]), rng, fit))
             g0 = groups[0]
@@ -294,11 +306,33 @@ class SceneGenerator:
         x, y, w, h = box
         px = (x * self.width, y * self.height, w * self.width, h * self.height)
         scale = size_factor(properties, SIZE_FACTORS) if self.apply_size_adjectives else 1.0
+        asset = self.library.assets.get(image.candidate.key)
+        if asset is not None and asset.id == image.candidate.provenance.asset_id:
+            scale *= asset.scale  # a picture of a head alone is drawn at a head's size
         return fit_box(content_aspect(image.fetched), px, scale)
+
+    def picture_facing(self, candidate: Candidate) -> str | None:
+        """The side a picture's subject faces as drawn: the library's own record of it; None for a picture from
+        elsewhere (a web photo: not known) or one that faces the viewer."""
+        asset = self.library.assets.get(candidate.key)
+        return asset.facing if asset is not None and asset.id == candidate.provenance.asset_id else None
+
+    def mirrored(self, obj: LayoutObject, image: VerifiedImage) -> bool:
+        """Whether the picture is drawn mirrored: when the layout asks the object to face one side and the picture
+        faces the other (a picture facing the viewer, or of unknown facing, is drawn as it is)."""
+        drawn = self.picture_facing(image.candidate)
+        return obj.facing is not None and drawn is not None and drawn != obj.facing
+
+    def drawn_facing(self, image: VerifiedImage, flip: bool) -> str | None:
+        """The side the object faces as drawn: its picture's, the other one when mirrored."""
+        side = self.picture_facing(image.candidate)
+        return None if side is None else ({"left": "right", "right": "left"}[side] if flip else side)
 
     def instance(self, obj: LayoutObject, image: VerifiedImage, box_px: tuple[int, int, int, int],
                   properties: Sequence[str]) -> ObjectInstance:
-        return ObjectInstance(id=obj.id, label=obj.label, box_px=box_px, z=obj.z, flip=obj.flip,
+        flip = self.mirrored(obj, image)
+        return ObjectInstance(id=obj.id, label=obj.label, box_px=box_px, z=obj.z, flip=flip,
+                              facing=self.drawn_facing(image, flip),
                               asset=image.candidate.provenance, verified=image.verified, colour=colour_of(properties))
 
     def _synthesise(self, run: SupervisedRun, obj: LayoutObject, image: VerifiedImage, properties: Sequence[str],
@@ -361,13 +395,64 @@ class SceneGenerator:
             obj = by_id[oid]
             run.obj = oid
             props = self.properties(description, obj)
-            image = self.obtain(run, obj.label, props, self.object_rng(seed, oid), self.box_aspect(obj.box))
+            turned = obj.facing is not None and any(f.agent == oid for f in description.facings)
+            image = self.obtain(run, obj.label, props, self.object_rng(seed, oid), self.box_aspect(obj.box), turned)
             if image is None:
                 missing.append(obj.label)
                 continue
             drawn.append(self._synthesise(run, obj, image, props))
         self.stats = run.stats
-        return self.render(drawn, layout.context, seed, run.trace, missing)
+        return self.render(self.rest_on_supports(drawn, layout), layout.context, seed, run.trace, missing)
+
+    def rest_on_supports(self, drawn: list[Drawn], layout: Layout) -> list[Drawn]:
+        """What is "on" something is drawn resting on the support's picture, not on its box: the top of a
+        mountain's, a bed's or a rock's picture is lower than its box's top away from its highest point (a goat
+        "on a hill" beside the peak, a cat on a bed's mattress beside its headboard would float). An object
+        drawn above the highest point of its support's silhouette under the middle of it is lowered onto it
+        (sunk by :data:`RESTING_SINK` of its height, as a thing sits on a surface); one already touching or
+        sunk in is left where it is. Supports are settled before what is on them."""
+        at = {d.instance.id: k for k, d in enumerate(drawn)}
+        supports: dict[str, list[str]] = {}
+        for r in layout.relations:
+            if r.relation == "on" and len(r.themes) == 1 and r.agent in at and r.themes[0] in at:
+                supports.setdefault(r.agent, []).append(r.themes[0])
+        out = list(drawn)
+        pending = list(supports)
+        while pending:
+            ready = [a for a in pending if not any(t in pending for t in supports[a])] or pending[:1]  # (a cycle)
+            for agent in ready:
+                pending.remove(agent)
+                out[at[agent]] = self._rested(out[at[agent]], [out[at[t]] for t in supports[agent]])
+        return out
+
+    def _rested(self, thing: Drawn, supports: Sequence[Drawn]) -> Drawn:
+        """``thing`` lowered onto the highest of its supports' pictures under it (said on two: "a cup on a book
+        on a table" read both ways, it rests on the book, the higher)."""
+        ax, ay, aw, ah = thing.instance.box_px
+        surfaces = [y for y in (self._surface_under(thing, s) for s in supports) if y is not None]
+        if not surfaces:
+            return thing
+        shift = min(surfaces) + int(round(RESTING_SINK * ah)) - (ay + ah)
+        if shift <= max(2, int(0.02 * ah)):
+            return thing  # touching or sunk in already
+        y = min(ay + shift, self.height - ah)
+        return Drawn(replace(thing.instance, box_px=(ax, y, aw, ah)), thing.image)
+
+    def _surface_under(self, thing: Drawn, support: Drawn) -> int | None:
+        """The highest row of the support's silhouette under the middle half of the thing (px), or None."""
+        ax, _, aw, _ = thing.instance.box_px
+        sx, sy, sw, sh = support.instance.box_px
+        lo, hi = max(ax + aw // 4, sx), min(ax + aw - aw // 4, sx + sw)
+        if hi <= lo or sw <= 0 or sh <= 0:
+            return None
+        cut = self._cutouts.get(f"{support.image.candidate.provenance.source}:{support.image.key}",
+                                support.image.fetched, sw, sh)
+        sil = silhouette(cut.colour, cut.line)
+        if support.instance.flip:
+            sil = sil[:, ::-1]
+        cols = sil[:, lo - sx : hi - sx]
+        filled = cols.any(axis=0)
+        return sy + int(np.argmax(cols, axis=0)[filled].min()) if filled.any() else None
 
     def apply_edit(self, scene: Scene, layout: Layout, description: Description, edit: EditCommand, *, seed: int,
                    on_event: EventCallback | None = None) -> tuple[Scene, Layout]:
