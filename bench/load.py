@@ -11,8 +11,10 @@ its own services fits beside them.
 For each mode: starts `sketchbot serve` on a free port with a fresh data directory, warms it up (one creation per
 worker, at once), measures a single client (the baseline of this run), then the concurrent load. Prints
 throughput (answered requests/s), p50/p95 latency and their ratio to the single-client baseline, the share of
-429s (clients honour Retry-After) and 5xx (must be 0), then restarts the server and checks that every scene that
-got a 201 is still there. Last, the throughput and latency of each mode against the first.
+429s (clients honour Retry-After) and 5xx (must be 0), the CPU time the server's processes used during the load
+(in cores: on a machine others share, whether the mode could use more than one), then restarts the server and
+checks that every scene that got a 201 is still there. Last, the throughput and latency of each mode against the
+first.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import httpx
 from _server import free_port, start_server, stop_server
@@ -108,6 +111,22 @@ MODES: dict[str, Mode] = {
 }
 
 
+def tree_cpu_s(pid: int) -> float:
+    """CPU seconds (user + system) used so far by a process and its descendants alive now (Linux /proc): the
+    server, and its fork server's worker processes. On a machine others share, the cores the server got is the
+    figure beside the throughput that says whether it could use more than one."""
+    total, todo, tick = 0.0, [pid], os.sysconf("SC_CLK_TCK")
+    while todo:
+        p = todo.pop()
+        with contextlib.suppress(OSError):
+            fields = Path(f"/proc/{p}/stat").read_text().rsplit(")", 1)[1].split()
+            total += (int(fields[11]) + int(fields[12])) / tick
+            for task in Path(f"/proc/{p}/task").iterdir():
+                children = Path(f"/proc/{p}/task/{task.name}/children").read_text().split()
+                todo.extend(int(c) for c in children)
+    return total
+
+
 @dataclass
 class Result:
     mode: str
@@ -115,6 +134,7 @@ class Result:
     elapsed: float
     stats: Stats
     lost: list[str]
+    cpu_s: float  # the server's processes during the load
 
     @property
     def answered(self) -> int:
@@ -156,7 +176,9 @@ def measure(mode: Mode, clients: int, seconds: float, workers: int) -> Result:
                 single.append(time.perf_counter() - t)
                 assert r.status_code == 201, r.text
             base_p50 = statistics.median(single)
+            cpu_before = tree_cpu_s(proc.pid)
             stats, elapsed = asyncio.run(run_load(base, clients, seconds))
+            cpu_s = tree_cpu_s(proc.pid) - cpu_before
         finally:
             stop_server(proc)
 
@@ -167,7 +189,7 @@ def measure(mode: Mode, clients: int, seconds: float, workers: int) -> Result:
             ]
         finally:
             stop_server(proc)
-    return Result(mode.name, base_p50, elapsed, stats, lost)
+    return Result(mode.name, base_p50, elapsed, stats, lost, cpu_s)
 
 
 def report(r: Result, clients: int) -> None:
@@ -180,6 +202,8 @@ def report(r: Result, clients: int) -> None:
           f"p95 {p95:.3f} s ({p95 / r.base_p50:.1f} x single-client)")
     print(f"[{r.mode}] status codes: {dict(sorted(r.stats.status.items()))}; 429 share {r.share_429:.1%}; "
           f"5xx: {r.five_xx}")
+    print(f"[{r.mode}] server CPU during the load: {r.cpu_s:.1f} s = {r.cpu_s / r.elapsed:.2f} cores, "
+          f"{r.cpu_s / max(r.answered, 1):.2f} CPU-s per answered request")
     print(f"[{r.mode}] scenes created: {len(r.stats.created)}; lost after restart: {len(r.lost)}", flush=True)
 
 
@@ -206,6 +230,7 @@ def main() -> None:
     first = results[0]
     for r in results[1:]:
         print(f"{r.mode} / {first.mode}: throughput {r.rate / first.rate:.2f} x, "
+              f"cores used {r.cpu_s / r.elapsed / (first.cpu_s / first.elapsed):.2f} x, "
               f"p50 {pct(r.stats.latencies, 50) / pct(first.stats.latencies, 50):.2f} x, "
               f"p95 {pct(r.stats.latencies, 95) / pct(first.stats.latencies, 95):.2f} x")
     if any(r.five_xx or r.lost for r in results):

@@ -245,22 +245,33 @@ def _serve(conn: Connection, factory: PipelineFactory) -> None:
     ("event", dict)* and ("done", Generated) or ("failed", error)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the server's to handle: it closes us
     try:
+        _serve_tasks(conn, factory)
+    except (_ServerGone, OSError, EOFError, ValueError):  # the pipe broke: the server is gone (killed)
+        return
+
+
+class _ServerGone(BaseException):
+    """An event could not be sent: the server is gone. A BaseException, so that no stage's handler takes it."""
+
+
+def _serve_tasks(conn: Connection, factory: PipelineFactory) -> None:
+    try:
         _one_core()
         pipeline = factory()
         pipeline.warm_up()
-    except BaseException as exc:
+    except Exception as exc:
         conn.send(("start_failed", _pack_error(exc)))
         return
     conn.send(("ready", os.getpid()))
 
     def progress(event: ProgressEvent) -> None:
-        conn.send(("event", event.to_dict()))
+        try:
+            conn.send(("event", event.to_dict()))
+        except (OSError, ValueError) as exc:
+            raise _ServerGone from exc
 
     while True:
-        try:
-            message = conn.recv()
-        except (EOFError, OSError):  # the server is gone
-            return
+        message = conn.recv()
         if message[0] == "close":
             return
         task: GenerationTask = message[1]
@@ -269,12 +280,9 @@ def _serve(conn: Connection, factory: PipelineFactory) -> None:
             state, record, files = generate(pipeline, task, base, progress)
             made = Generated(pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL), list(state.edits), record, files)
             reply: tuple[Any, ...] = ("done", made)
-        except BaseException as exc:
+        except Exception as exc:
             reply = ("failed", _pack_error(exc))
-        try:
-            conn.send(reply)
-        except (OSError, ValueError):
-            return
+        conn.send(reply)
 
 
 # --- the server's side ------------------------------------------------------------------------------

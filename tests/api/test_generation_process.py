@@ -88,8 +88,10 @@ def test_fake_pipeline_makes_the_same_revisions_in_processes_and_threads(tmp_pat
         with TestClient(app) as client:
             sid = create_edit_undo(client, "a dog", 4, ["make the dog bigger", "make the dog bigger"])
             if generation is not None:
-                assert len(generation.pids()) == 2 and os.getpid() not in generation.pids()
+                pids = generation.pids()
+                assert len(pids) == 2 and os.getpid() not in pids
         made[mode] = revisions_of(data, sid)
+    wait_for(lambda: not any(Path(f"/proc/{pid}").exists() for pid in pids), 10)  # shut down with the server
     assert len(made["process"]) == 5
     assert made["process"] == made["thread"]
 
