@@ -8,8 +8,8 @@ mode before worker processes), ``process`` in its pool of worker processes (the 
 settings it runs the server with and what it brings up around it (a context manager), so a distributed mode with
 its own services fits beside them.
 
-For each mode: starts `sketchbot serve` on a free port with a fresh data directory, warms it up (one creation per
-worker, at once), measures a single client (the baseline of this run), then the concurrent load. Prints
+For each mode: starts `sketchbot serve` on a free port with a fresh data directory, warms it up (each sentence,
+one creation per worker at once), measures a single client (the baseline of this run), then the concurrent load. Prints
 throughput (answered requests/s), p50/p95 latency and their ratio to the single-client baseline, the share of
 429s (clients honour Retry-After) and 5xx (must be 0), the CPU time the server's processes used during the load
 (in cores: on a machine others share, whether the mode could use more than one), then restarts the server and
@@ -155,10 +155,13 @@ class Result:
 
 
 async def warm_up(base: str, workers: int) -> None:
-    """One creation per worker at once, so that every worker process (or thread) has drawn once."""
+    """Each sentence of the load, ``workers`` creations at once, so that every worker process (or thread) has
+    drawn each once: the load measures the steady state, not each worker process filling its own caches
+    (pictures read from the library, backgrounds), which one process fills once for all its threads."""
     async with httpx.AsyncClient(base_url=base, timeout=300) as client:
-        await asyncio.gather(*(client.post("/api/scenes", json={"text": TEXTS[0], "seed": 100 + i})
-                               for i in range(workers)))
+        for k, text in enumerate(TEXTS):
+            await asyncio.gather(*(client.post("/api/scenes", json={"text": text, "seed": 100 + k * workers + i})
+                                   for i in range(workers)))
 
 
 def measure(mode: Mode, clients: int, seconds: float, workers: int) -> Result:

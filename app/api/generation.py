@@ -77,6 +77,10 @@ class WorkerLostError(UnavailableError):
     """The worker process running the job ended before answering (a crash, a kill): the job may be run again."""
 
 
+def _lost(detail: str) -> WorkerLostError:
+    return WorkerLostError(detail, title="Generation worker lost", retry_after_s=1)
+
+
 class Guard:
     """Makes "commit the revision" and "give the job up" exclude each other, so a job that timed out never lands
     a revision after it was reported failed, and one that landed is never reported failed. An executor registers
@@ -315,13 +319,14 @@ class _Worker:
         answer: Future[Generated] = Future()
         with self._lock:
             if self.dead:
-                raise WorkerLostError("the generation worker ended before the job reached it", retry_after_s=1)
+                raise _lost("the generation worker process ended before the job reached it")
             self._job = (publish, answer)
         try:
             try:
                 self._conn.send(("run", task))
             except (OSError, ValueError):
-                raise WorkerLostError("the generation worker ended as the job was sent", retry_after_s=1) from None
+                self.dead = True  # unusable; its reader thread sees the pipe close and has it replaced
+                raise _lost("the generation worker process ended as the job was sent to it") from None
             # a run that stopped sending events can only be stopped this way
             guard.when_abandoned(functools.partial(self._stop, answer))
             try:
@@ -365,7 +370,8 @@ class _Worker:
                 continue
             kind = message[0]
             if kind == "event":
-                job[0](message[1])
+                with contextlib.suppress(RuntimeError):  # the server's event loop closed: it is stopping
+                    job[0](message[1])
             elif kind == "done":
                 job[1].set_result(message[1])
             elif kind == "failed":
@@ -379,10 +385,9 @@ class _Worker:
             self.dead = True
             job = self._job
         if job is not None and not job[1].done():
-            job[1].set_exception(WorkerLostError(
-                f"the generation worker process ended while running the job (exit code {self._process.exitcode})",
-                title="Generation worker lost", retry_after_s=1,
-            ))
+            job[1].set_exception(
+                _lost(f"the generation worker process ended while running the job (exit code {self._process.exitcode})")
+            )
 
     def join(self, timeout: float) -> None:
         """One thread at a time: a fork server's child reports its exit code once (see workcell_process)."""

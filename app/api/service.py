@@ -2,10 +2,14 @@
 
 Every create, edit and undo is a *job*: recorded in the store before the client hears of it, run
 by the scene's queue (jobs of one scene run one after another, in the order they were accepted;
-jobs of different scenes run side by side on ``workers`` threads), and finished as ``done`` with the
+jobs of different scenes run side by side, ``workers`` at once), and finished as ``done`` with the
 revision it made or ``failed`` with a problem. At most ``queue_size`` jobs wait or run at once —
 waiting ones count — and beyond that a request gets 429 with Retry-After. After a crash the jobs
 still ``accepted`` are run again at start-up (a job cut short ``max_attempts`` times is failed).
+
+The pipeline itself runs on the service's :class:`~app.api.generation.GenerationExecutor`: worker processes by
+default (N workers, N cores), or these threads; a job thread reads what a run needs, has the executor generate,
+and commits what it made. A job whose worker process was lost runs again, up to ``max_attempts`` runs.
 
 Each job has a progress channel: its events are kept, so a subscriber that connects late still
 sees the whole run, and it ends with ``done`` or ``error``.

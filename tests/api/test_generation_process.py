@@ -214,3 +214,14 @@ def test_a_timed_out_job_is_abandoned_and_lands_no_revision(tmp_path):
         assert store.count_scenes() == 1  # the cat's; the dog's run never landed
     finally:
         store.close()
+
+
+def test_workers_that_cannot_start_fail_the_jobs_with_the_reason(tmp_path):
+    """A setting every worker trips on (a spaCy model not installed): jobs fail with why, not wait for ever."""
+    settings = Settings(data_dir=tmp_path / "data", spacy_model="no_such_spacy_model_xyz")
+    with TestClient(create_app(settings)) as client:
+        assert isinstance(client.app.state.service.generation, ProcessExecutor)
+        problem = is_problem(client.post("/api/scenes", json={"text": "a dog"}), 503)
+        assert problem["title"] == "Generation unavailable"
+        assert "no_such_spacy_model_xyz" in problem["detail"] and "not installed" in problem["detail"]
+        assert client.get("/api/health").status_code == 200
