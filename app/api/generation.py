@@ -10,14 +10,15 @@
 Who writes the revision: **the worker computes, the server commits.** A worker gets a
 :class:`GenerationTask` (text, seed, the edits in effect, the base revision's state by value) and returns a
 :class:`Generated` (the new state, the scene record, the files); the service's job thread then commits it
-through its one commit path (``SceneService._make`` / ``_edit``), under the job's :class:`Guard`. Why:
+through the one commit path (:func:`app.api.service.commit`), under the job's :class:`Guard`. Why:
 
 - "the job timed out and was reported failed" and "its revision landed" must exclude each other. The guard that
   decides it lives beside the commit in one process; a worker writing would need that decision across processes.
   (The store also refuses a revision for a job no longer accepted, :class:`app.store.JobClosedError`.)
-- SQLite stays single-writer-process, and a worker killed mid-job holds no database handle or half-written folder.
-- The future Celery executor reuses the same two halves: its task body is :func:`generate` on a worker node, and
-  the node then runs the same commit code against the shared store (the job row's status standing in for the
+- The scene store stays written by the server's process alone, and a worker killed mid-job holds no database
+  handle or half-written revision folder. (The workers do write the verified library, which is made for that.)
+- A distributed executor (Celery) can reuse the same two halves: its task body is :func:`generate` on a worker
+  node, which then calls the same ``commit`` against the shared store (the job row's status standing in for the
   in-memory guard, as ``JobClosedError`` already does).
 
 States cross the process boundary by value, as pickles: the worker pickles the state it made, the server keeps
@@ -165,8 +166,8 @@ class GenerationExecutor(Protocol):
     stages: tuple[str, ...]
 
     def start(self) -> None:
-        """Get ready (load models, start workers). Blocking: the server calls it off the event loop. A run asked
-        for before it is done waits for it."""
+        """Get ready (load the models, start the workers). Blocking: the server calls it off the event loop. A run
+        asked for meanwhile waits for a worker (process) or loads what it needs itself (thread)."""
 
     def run(self, task: GenerationTask, publish: Publish, guard: Guard) -> Generated:
         """Run ``task``, reporting its events to ``publish``; Abandoned once ``guard`` is given up."""

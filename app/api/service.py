@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
-from app.api.generation import GenerationExecutor, GenerationTask, Guard, WorkerLostError
+from app.api.generation import Generated, GenerationExecutor, GenerationTask, Guard, WorkerLostError
 from app.caching import ByteBoundedLRU
 from app.errors import (
     BusyError,
@@ -380,13 +380,12 @@ class SceneService:
 
     # The job thread reads what the run needs from the store, has the executor generate (here, or in a worker
     # process: app/api/generation.py says why the worker computes and this thread commits), then commits under
-    # the guard. This is the one commit path, whichever executor made the revision.
+    # the guard through commit(), the one commit path whichever executor made the revision.
     def _make(self, job: JobRow, publish: Callable[[dict[str, Any]], None], guard: Guard) -> int:
         assert job.text is not None and job.seed is not None
         made = self.generation.run(GenerationTask("create", job.text, job.seed), publish, guard)
         with guard.committing():
-            self.store.create_scene(job.text, job.seed, made.record, made.files, scene_id=job.scene_id,
-                                    job_id=job.id)
+            commit(self.store, job, made, expected_latest=0)
         self._cache.put((job.scene_id, 1), made.state)
         return 1
 
@@ -401,11 +400,7 @@ class SceneService:
             made = self.generation.run(task, publish, guard)
             try:
                 with guard.committing():
-                    n = self.store.add_revision(
-                        job.scene_id, action="edit", edit_text=job.text, edits=made.edits,
-                        record=made.record, artefacts=made.files, expected_latest=row.latest,
-                        job_id=job.id,
-                    )
+                    n = commit(self.store, job, made, expected_latest=row.latest)
             except JobClosedError:
                 raise
             except ConflictError:
@@ -511,6 +506,22 @@ class SceneService:
                 self._unrecorded.pop(old.job.id, None)
                 if self._current.get(old.job.scene_id) == old.job.id:
                     del self._current[old.job.scene_id]
+
+
+def commit(store: SceneStore, job: JobRow, made: Generated, *, expected_latest: int) -> int:
+    """Store what a create or edit job made, and mark the job done, in one transaction; the revision's number.
+
+    The one commit path of a generation, whichever executor made it (a worker node of a distributed executor
+    would call it against the shared store). ConflictError when the scene moved past ``expected_latest``;
+    JobClosedError when the job is no longer accepted (it was failed meanwhile)."""
+    if job.kind == "create":
+        assert job.text is not None and job.seed is not None
+        store.create_scene(job.text, job.seed, made.record, made.files, scene_id=job.scene_id, job_id=job.id)
+        return 1
+    return store.add_revision(
+        job.scene_id, action="edit", edit_text=job.text, edits=made.edits, record=made.record,
+        artefacts=made.files, expected_latest=expected_latest, job_id=job.id,
+    )
 
 
 def _retrieve(future: asyncio.Future[Any]) -> None:
