@@ -233,6 +233,13 @@ def _unpack_error(packed: tuple[Any, ...]) -> Exception:
     return RuntimeError(f"{name} in a generation worker process:\n{text}")
 
 
+#: How much lower the workers' CPU priority is than the server's (nice). A worker is busy for seconds; the
+#: server's process answers in milliseconds when it gets a core: on a machine with fewer free cores than busy
+#: workers, the scheduler then gives it one first, so health, downloads and progress streams stay quick (the
+#: workers' throughput is the same: they get every cycle the server leaves).
+WORKER_NICENESS = 10
+
+
 def _one_core() -> None:
     """One thread for OpenBLAS and OpenCV in a worker. Each worker is one core's worth of work; their own pools
     start a thread per core in every worker, and on a busy machine those threads wait for cores the other
@@ -261,6 +268,7 @@ class _ServerGone(BaseException):
 
 def _serve_tasks(conn: Connection, factory: PipelineFactory) -> None:
     try:
+        os.nice(WORKER_NICENESS)
         _one_core()
         pipeline = factory()
         pipeline.warm_up()

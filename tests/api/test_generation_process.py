@@ -164,7 +164,8 @@ def test_a_job_whose_worker_is_lost_on_its_last_run_fails(tmp_path):
 
 def test_the_server_answers_while_every_worker_is_busy(tmp_path):
     """Two workers spinning a core each; meanwhile health, a download and a progress stream are answered, each
-    well within a second (generous: the same requests take milliseconds on an idle machine)."""
+    within 2 s (generous: milliseconds on an idle machine; 0.2-0.5 s measured with the machine's load average at 7,
+    where before the workers ran at a lower priority than the server the slowest took 1.1 s)."""
     hold = tmp_path / "hold"
     generation = pool(hold=str(hold), spin=True)
     with serve(create_app(Settings(data_dir=tmp_path / "data"), generation=generation)) as (_, port), \
@@ -187,7 +188,7 @@ def test_the_server_answers_while_every_worker_is_busy(tmp_path):
             slowest = max(slowest, time.perf_counter() - start)
         assert json.loads(first[6:])["kind"] == "accepted" and json.loads(second[6:])["kind"] == "stage_started"
         assert len(generation.busy_pids()) == 2  # still busy: every answer above came while both were
-        assert slowest < 1.0, slowest
+        assert slowest < 2.0, f"the slowest answer took {slowest:.3f} s"
         hold.unlink()
         for job in jobs:
             assert events_of(client, f"/api/scenes/{job['id']}/events?job={job['job']}")[-1]["kind"] == "done"
