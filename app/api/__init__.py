@@ -15,6 +15,7 @@ from fastapi.staticfiles import StaticFiles
 
 from app import __version__
 from app.api import problems
+from app.api.generation import GenerationExecutor, ProcessExecutor, ThreadExecutor, settings_factory
 from app.api.limits import BodyLimitMiddleware
 from app.api.middleware import HeadAsGetMiddleware, PlainErrorsAsProblemsMiddleware, SecurityHeadersMiddleware
 from app.api.routes import health, jobs, robot, scenes, skills, tactile, workcell
@@ -24,31 +25,38 @@ from app.api.service import ScenePipeline, SceneService
 from app.api.workcell_process import open_process_runner
 from app.api.workcell_process import warm_up as warm_up_workcell
 from app.api.workcell_service import WorkcellService, open_session_runner
-from app.pipeline import Pipeline
+from app.pipeline import STAGES, Pipeline
 from app.scene import EmbeddedLibrary
 from app.settings import Settings
 from app.store import SkillStore, WorkcellStore, open_scene_store
 
 
 def create_app(
-    settings: Settings | None = None, pipeline: ScenePipeline | None = None, library: EmbeddedLibrary | None = None
+    settings: Settings | None = None, pipeline: ScenePipeline | None = None, library: EmbeddedLibrary | None = None,
+    generation: GenerationExecutor | None = None,
 ) -> FastAPI:
-    """The application; ``pipeline`` (and the ``library`` the library routes show) replace the ones the
-    settings describe (tests give a stand-in pipeline)."""
+    """The application; ``pipeline`` (run in the server's threads) or ``generation`` (an executor, e.g. worker
+    processes over a stand-in's factory), and the ``library`` the library routes show, replace the ones the
+    settings describe (tests give stand-ins)."""
     settings = settings or Settings()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         # StorageUnavailableError: the data directory is not writable, or the database cannot be reached
         store = open_scene_store(settings.store, settings.data_dir, pool_size=settings.store_pool_size)
-        if pipeline is None:
-            real = Pipeline.from_settings(settings)
-            pipe: ScenePipeline = real
-            app.state.library = library or real.library
+        executor: GenerationExecutor
+        if generation is not None:
+            executor, app.state.library = generation, library or EmbeddedLibrary(settings.library_dir)
+        elif pipeline is not None:  # a pipeline object given (tests' stand-ins): it runs in this process's threads
+            executor, app.state.library = ThreadExecutor(pipeline), library or EmbeddedLibrary(settings.library_dir)
+        elif settings.generation == "process":  # each worker process builds its own from the settings
+            executor = ProcessExecutor(settings_factory(settings), settings.workers, STAGES)
+            app.state.library = library or EmbeddedLibrary(settings.library_dir)
         else:
-            pipe, app.state.library = pipeline, library or EmbeddedLibrary(settings.library_dir)
+            real = Pipeline.from_settings(settings)
+            executor, app.state.library = ThreadExecutor(real), library or real.library
         service = app.state.service = SceneService(
-            pipe, store, workers=settings.workers, queue_size=settings.queue_size,
+            executor, store, workers=settings.workers, queue_size=settings.queue_size,
             timeout_s=settings.request_timeout_s, cache_bytes=settings.state_cache_mb * 2**20,
             keep_finished=settings.finished_jobs_kept,
         )
@@ -65,8 +73,8 @@ def create_app(
             idle_timeout_s=settings.workcell_idle_timeout_s, events_kept=settings.workcell_events_kept,
         )
         await cell.start()  # runs a stopped process left live are closed
-        # off the event loop, so the server answers /api/health meanwhile
-        asyncio.get_running_loop().run_in_executor(None, pipe.warm_up)
+        # off the event loop, so the server answers /api/health meanwhile (models loaded, or workers started)
+        asyncio.get_running_loop().run_in_executor(None, executor.start)
         if settings.workcell_isolation == "process":
             asyncio.get_running_loop().run_in_executor(None, warm_up_workcell)
         try:
