@@ -148,6 +148,9 @@ async function render(scene) {
   await renderRevisions(scene);
   $("undo").disabled = busy || !scene.edits.length;
   $("play-status").textContent = "";
+  // the 3-D arm (arm3d.js, a module that may load after this script) plays this revision's trajectory
+  window.sketchbotScene = scene;
+  document.dispatchEvent(new CustomEvent("sketchbot:scene", { detail: scene }));
 }
 
 function svgPen(svg) {
@@ -216,7 +219,8 @@ function renderLayout(scene) {
 }
 
 function renderFidelity(scene) {
-  // Does the drawing show what the sentence says: each relation, how much of each object is seen, words not drawn.
+  // Does the drawing show what the sentence says: each relation, how much of each object is seen, each facing,
+  // words not drawn.
   const panel = $("panel-fidelity");
   panel.innerHTML = "";
   const report = scene.fidelity;
@@ -226,6 +230,12 @@ function renderFidelity(scene) {
       r.shown ? "yes" : "no", r.why || ""])));
   panel.appendChild(table(["Object", "Label", "Visible"],
     report.objects.map((o) => [o.id, o.label, `${Math.round(o.visible_share * 100)} %`])));
+  if (report.facings && report.facings.length) {
+    // which way the text turns each object, and whether the drawing shows it (a picture facing the viewer cannot)
+    panel.appendChild(table(["Agent", "Turned", "Toward", "Faces", "Shown", "Why"],
+      report.facings.map((f) => [f.agent, f.away ? "away from" : "towards", f.toward || f.side || "",
+        f.drawn || "the viewer", f.shown ? "yes" : "no", f.why || ""])));
+  }
   if (report.not_drawn.length) {
     panel.appendChild(table(["Not drawn", "Why"], report.not_drawn.map((w) => [w.word, w.why])));
   }
@@ -286,6 +296,8 @@ async function renderRevisions(scene) {
 }
 
 function playPenPath() {
+  // With a trajectory loaded, arm3d.js plays the pen path on the arm's clock; this is the fallback without it.
+  if (window.sketchbotArm && window.sketchbotArm.ready) return;
   const svg = $("drawing-frame").querySelector("svg");
   if (!svg) return;
   const paths = [...svg.querySelectorAll("path, polyline")];

@@ -10,14 +10,15 @@
 Who writes the revision: **the worker computes, the server commits.** A worker gets a
 :class:`GenerationTask` (text, seed, the edits in effect, the base revision's state by value) and returns a
 :class:`Generated` (the new state, the scene record, the files); the service's job thread then commits it
-through its one commit path (``SceneService._make`` / ``_edit``), under the job's :class:`Guard`. Why:
+through the one commit path (:func:`app.api.service.commit`), under the job's :class:`Guard`. Why:
 
 - "the job timed out and was reported failed" and "its revision landed" must exclude each other. The guard that
   decides it lives beside the commit in one process; a worker writing would need that decision across processes.
   (The store also refuses a revision for a job no longer accepted, :class:`app.store.JobClosedError`.)
-- SQLite stays single-writer-process, and a worker killed mid-job holds no database handle or half-written folder.
-- The future Celery executor reuses the same two halves: its task body is :func:`generate` on a worker node, and
-  the node then runs the same commit code against the shared store (the job row's status standing in for the
+- The scene store stays written by the server's process alone, and a worker killed mid-job holds no database
+  handle or half-written revision folder. (The workers do write the verified library, which is made for that.)
+- A distributed executor (Celery) can reuse the same two halves: its task body is :func:`generate` on a worker
+  node, which then calls the same ``commit`` against the shared store (the job row's status standing in for the
   in-memory guard, as ``JobClosedError`` already does).
 
 States cross the process boundary by value, as pickles: the worker pickles the state it made, the server keeps
@@ -75,6 +76,10 @@ class Abandoned(Exception):
 
 class WorkerLostError(UnavailableError):
     """The worker process running the job ended before answering (a crash, a kill): the job may be run again."""
+
+
+def _lost(detail: str) -> WorkerLostError:
+    return WorkerLostError(detail, title="Generation worker lost", retry_after_s=1)
 
 
 class Guard:
@@ -161,8 +166,8 @@ class GenerationExecutor(Protocol):
     stages: tuple[str, ...]
 
     def start(self) -> None:
-        """Get ready (load models, start workers). Blocking: the server calls it off the event loop. A run asked
-        for before it is done waits for it."""
+        """Get ready (load the models, start the workers). Blocking: the server calls it off the event loop. A run
+        asked for meanwhile waits for a worker (process) or loads what it needs itself (thread)."""
 
     def run(self, task: GenerationTask, publish: Publish, guard: Guard) -> Generated:
         """Run ``task``, reporting its events to ``publish``; Abandoned once ``guard`` is given up."""
@@ -228,6 +233,13 @@ def _unpack_error(packed: tuple[Any, ...]) -> Exception:
     return RuntimeError(f"{name} in a generation worker process:\n{text}")
 
 
+#: How much lower the workers' CPU priority is than the server's (nice). A worker is busy for seconds; the
+#: server's process answers in milliseconds when it gets a core: on a machine with fewer free cores than busy
+#: workers, the scheduler then gives it one first, so health, downloads and progress streams stay quick (the
+#: workers' throughput is the same: they get every cycle the server leaves).
+WORKER_NICENESS = 10
+
+
 def _one_core() -> None:
     """One thread for OpenBLAS and OpenCV in a worker. Each worker is one core's worth of work; their own pools
     start a thread per core in every worker, and on a busy machine those threads wait for cores the other
@@ -245,22 +257,34 @@ def _serve(conn: Connection, factory: PipelineFactory) -> None:
     ("event", dict)* and ("done", Generated) or ("failed", error)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the server's to handle: it closes us
     try:
+        _serve_tasks(conn, factory)
+    except (_ServerGone, OSError, EOFError, ValueError):  # the pipe broke: the server is gone (killed)
+        return
+
+
+class _ServerGone(BaseException):
+    """An event could not be sent: the server is gone. A BaseException, so that no stage's handler takes it."""
+
+
+def _serve_tasks(conn: Connection, factory: PipelineFactory) -> None:
+    try:
+        os.nice(WORKER_NICENESS)
         _one_core()
         pipeline = factory()
         pipeline.warm_up()
-    except BaseException as exc:
+    except Exception as exc:
         conn.send(("start_failed", _pack_error(exc)))
         return
     conn.send(("ready", os.getpid()))
 
     def progress(event: ProgressEvent) -> None:
-        conn.send(("event", event.to_dict()))
+        try:
+            conn.send(("event", event.to_dict()))
+        except (OSError, ValueError) as exc:
+            raise _ServerGone from exc
 
     while True:
-        try:
-            message = conn.recv()
-        except (EOFError, OSError):  # the server is gone
-            return
+        message = conn.recv()
         if message[0] == "close":
             return
         task: GenerationTask = message[1]
@@ -269,12 +293,9 @@ def _serve(conn: Connection, factory: PipelineFactory) -> None:
             state, record, files = generate(pipeline, task, base, progress)
             made = Generated(pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL), list(state.edits), record, files)
             reply: tuple[Any, ...] = ("done", made)
-        except BaseException as exc:
+        except Exception as exc:
             reply = ("failed", _pack_error(exc))
-        try:
-            conn.send(reply)
-        except (OSError, ValueError):
-            return
+        conn.send(reply)
 
 
 # --- the server's side ------------------------------------------------------------------------------
@@ -307,13 +328,14 @@ class _Worker:
         answer: Future[Generated] = Future()
         with self._lock:
             if self.dead:
-                raise WorkerLostError("the generation worker ended before the job reached it", retry_after_s=1)
+                raise _lost("the generation worker process ended before the job reached it")
             self._job = (publish, answer)
         try:
             try:
                 self._conn.send(("run", task))
             except (OSError, ValueError):
-                raise WorkerLostError("the generation worker ended as the job was sent", retry_after_s=1) from None
+                self.dead = True  # unusable; its reader thread sees the pipe close and has it replaced
+                raise _lost("the generation worker process ended as the job was sent to it") from None
             # a run that stopped sending events can only be stopped this way
             guard.when_abandoned(functools.partial(self._stop, answer))
             try:
@@ -357,7 +379,8 @@ class _Worker:
                 continue
             kind = message[0]
             if kind == "event":
-                job[0](message[1])
+                with contextlib.suppress(RuntimeError):  # the server's event loop closed: it is stopping
+                    job[0](message[1])
             elif kind == "done":
                 job[1].set_result(message[1])
             elif kind == "failed":
@@ -371,10 +394,9 @@ class _Worker:
             self.dead = True
             job = self._job
         if job is not None and not job[1].done():
-            job[1].set_exception(WorkerLostError(
-                f"the generation worker process ended while running the job (exit code {self._process.exitcode})",
-                title="Generation worker lost", retry_after_s=1,
-            ))
+            job[1].set_exception(
+                _lost(f"the generation worker process ended while running the job (exit code {self._process.exitcode})")
+            )
 
     def join(self, timeout: float) -> None:
         """One thread at a time: a fork server's child reports its exit code once (see workcell_process)."""

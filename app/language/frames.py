@@ -119,6 +119,11 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
     return None, False
 
 
+#: Verbs of seeing: their object is somewhere the seer need not be.
+_SEEING_VERBS = frozenset({"watch", "see", "observe", "eye", "view", "admire", "study", "spot", "notice", "photograph",
+                           "film", "paint", "draw", "sketch"})
+
+
 def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],
                 mentions: Sequence[Mention], theme_heads: set[int]) -> tuple[Mention | None, Token | None]:
     """Climb the dependency tree from the relation phrase to the agent (and the verb, if any)."""
@@ -137,6 +142,13 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             return m, verb
         if h.pos_ in ("VERB", "AUX"):
             verb = verb or h
+            if h.lemma_.lower() in _SEEING_VERBS:
+                # "a cat watches a goldfish in a bowl": a place right after what is seen says where that is (the
+                # one who watches is not in the bowl)
+                seen = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, seen.i) if seen is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
+                    return m, verb
             if h.lemma_.lower() in lx.PLACEMENT_VERBS:
                 # "someone has placed a chair next to a toilet": the thing placed is where the phrase says,
                 # not the one who placed it
@@ -242,6 +254,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     for k, (match, themes) in enumerate(planned):
         verb: Token | None = None
         holder = _holder_before(doc, match, planned[k - 1] if k else None, state)
+        if holder is None:
+            holder = _support_of_what_is_below(doc, match, planned[k - 1] if k else None)
         if themes and holder is not None:
             agent = holder  # "a cat in a handbag on top of a table": the handbag is on the table
         elif themes:
@@ -268,6 +282,7 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         group = _conjoined(doc, agent, mentions, themes)
         frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
+    frames.extend(_beside_what_the_setting_holds(doc, sent, planned, mentions, state, frames, theme_heads))
     frames.extend(_held_side_frames(frames, state))
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
@@ -283,7 +298,8 @@ _SMALL_HOLDERS = lx.HOLDING_LABELS | frozenset({"plate", "saucer", "platter", "d
 
 def _held_side_frames(said: Sequence[RelationFrame], state: Discourse) -> list[RelationFrame]:
     """ "A flower in a vase is next to a lamp": the vase is next to the lamp too; "a slice of cake on a plate next
-    to a spoon" (the plate next to the spoon): so is the cake. A thing in or on a small holder
+    to a spoon" (the plate next to the spoon): so is the cake; "a bowl next to a plate holding a cake" is next to the
+    cake. A thing in or on a small holder
     (:data:`_SMALL_HOLDERS`: a vase, a bowl, a bag, a plate...) stands where the holder
     stands, so a side relation of either is said of both, as a viewer of the drawing would say it. Not for a large
     support ("a cat on a bed next to a lamp": the bed's far end may be anywhere), nor from a holder to the several
@@ -308,6 +324,16 @@ def _held_side_frames(said: Sequence[RelationFrame], state: Discourse) -> list[R
                 continue
             related.add(frozenset((other, f.theme)))
             out.append(_frame(state, other, f.relation, f.themes, None, f.sentence))
+        # and the theme's side: "a bowl next to a plate holding a cake" is next to the cake too
+        theme_partners = {h for h, things in held_in.items() if f.theme in things}
+        theme_held = held_in.get(f.theme, set())
+        if len(theme_held) == 1:
+            theme_partners |= theme_held
+        for other in sorted(theme_partners):
+            if other == f.agent or frozenset((f.agent, other)) in related:
+                continue
+            related.add(frozenset((f.agent, other)))
+            out.append(_frame(state, f.agent, f.relation, (other,), None, f.sentence))
     return out
 
 
@@ -333,6 +359,65 @@ def _holder_before(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list
     if holder.kind != "object" or holder.end != match.start or not holder.entity_ids:
         return None
     return holder if all(state.by_id(e).label in lx.HOLDING_LABELS for e in holder.entity_ids) else None
+
+
+#: Relations that say where beside another a thing is: what is beside a street is beside what is on the street.
+_BESIDE = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.LEFT_OF, Relation.RIGHT_OF, Relation.IN_FRONT_OF,
+                     Relation.BEHIND})
+
+
+def _beside_what_the_setting_holds(doc: Doc, sent: Span, planned: Sequence[tuple[PhraseMatch, list[Mention]]],
+                                   mentions: Sequence[Mention], state: Discourse, said: Sequence[RelationFrame],
+                                   theme_heads: set[int]) -> list[RelationFrame]:
+    """ "A stop sign next to a street with a car driving over it", "a train next to the highway with a truck":
+    the setting is the backdrop, not an object, and what it holds is on it, so the thing beside the setting is
+    beside what the setting holds (the nearest drawable reading of the phrase)."""
+    out: list[RelationFrame] = []
+    related = {frozenset((f.agent, t)) for f in said for t in f.themes}
+    for match, themes in planned:
+        if match.relation not in _BESIDE or match.inverse or len(themes) != 1:
+            continue
+        setting = themes[0]
+        if setting.kind not in ("context", "backdrop") or setting.label in lx.SETTING_OBJECTS:
+            continue
+        # the "with" right after the setting, wherever the parse hangs it (on the setting, or on the thing
+        # before: "a train next to the highway with a truck"); what it holds: the next object phrase
+        if setting.end >= sent.end or doc[setting.end].lower_ != "with":
+            continue
+        held = next((m for m in mentions if m.start > setting.end and m.kind == "object"), None)
+        if held is not None and any(doc[k].pos_ in ("VERB", "ADP") and doc[k].dep_ not in ("amod", "compound")
+                                    for k in range(setting.end + 1, held.start)):
+            held = None  # "next to a road with, in the distance, a tree": not what the road holds
+        if held is None or held.kind != "object" or not held.entity_ids:
+            continue
+        agent, verb = _find_agent(doc, sent, match, themes, mentions, theme_heads - {setting.head})
+        if agent is None or agent is held or agent.kind not in ("object", "pronoun"):
+            continue
+        frames = _make_frames(agent, match.relation, False, [held], verb, sent, state)
+        out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
+    return out
+
+
+def _support_of_what_is_below(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list[Mention]] | None,
+                              ) -> Mention | None:
+    """The thing an "on" phrase right after "above <thing>" stands on, when the parse hangs the phrase on that
+    thing: "balloons float over a cake on a table", "a lamp hangs above a bowl on a table" (the cake and the bowl
+    are on the table; what hovers above them is on nothing)."""
+    if before is None or match.relation is not Relation.ON or before[0].relation is not Relation.ABOVE:
+        return None
+    if before[0].inverse or match.inverse or len(before[1]) != 1:
+        return None
+    below = before[1][0]
+    if below.kind != "object" or below.end != match.start or not below.entity_ids:
+        return None
+    head = doc[match.start].head
+    # ("a dog on a pillow on a couch" keeps the dog on both: the pillow lies flat, the dog is on the couch too)
+    # (or on the verb of a thing in the air: what floats or flies over a teapot is on no table)
+    return below if head.i == below.head or head.lemma_.lower() in _AIRBORNE_VERBS else None
+
+
+#: Verbs of a thing held up by the air, which rests on nothing.
+_AIRBORNE_VERBS = frozenset({"float", "hover", "fly", "soar", "glide", "drift", "flutter"})
 
 
 def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,

@@ -74,6 +74,7 @@ class Mention:
     plural: bool = False
     definite: bool = False
     anaphoric_one: bool = False
+    parts_of: int = 0  # a person drawn for body parts with no owner named: how many parts were said ("two hands")
     pronoun: str = ""
     sentence: int = 0
     entity_ids: list[str] = field(default_factory=list)
@@ -422,7 +423,19 @@ def misread_verb(doc: Doc, k: int) -> bool:
     common = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_lower)  # "a red kayak glides": kayak "NNP"
     # "a brightly colored parrot perches": the object word tagged an adjective (a colour is no object here)
     common = common or (prev.tag_ == "JJ" and prev.lower_ not in lx.PROPERTY_KINDS and _known(lemma(prev)))
-    if (not common and not invariant) or lx.canonical_label(lemma(prev)) not in lx.KNOWN_LABELS:
+    if not common and not invariant:
+        return False
+    # an object word the lexicon does not know ("a fox stares", "a red scarf lifts") is as much a subject, when
+    # nothing else in the sentence is a verb and the plural names no object: a measure or group word before a
+    # plural is its quantity ("a dozen eggs", "a herd elephants"), so it is not read so
+    unknown_subject = (
+        common and prev.is_alpha and lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS
+        and lemma(prev) not in lx.GROUP_NOUNS and lemma(prev) not in lx.CONTAINER_NOUNS
+        and lemma(prev) not in lx.NUMBER_WORDS and lemma(prev) not in lx.NON_ENTITY_NOUNS
+        and lemma(prev) not in lx.COLLECTIVE_NOUNS
+        and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != k)
+    )
+    if not _names_object(doc, prev) and not unknown_subject:
         return False
     j = k - 2
     # over "tennis", "brown", "brightly colored", "well-kept"
@@ -435,6 +448,13 @@ def misread_verb(doc: Doc, k: int) -> bool:
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
 
 
+def _names_object(doc: Doc, tok: Token) -> bool:
+    """Does the word name an object: one the lexicon knows, or one the library given to this parse has a picture
+    of ("a turtle", "a parrot": the lexicon's fixed list does not hold every pictured label)?"""
+    word = lemma(tok)
+    return _known(word) or lx.canonical_label(word) in pictured_of(doc)
+
+
 def _verb_after_subject(doc: Doc, k: int) -> bool:
     """ "Two giraffes stroll past each other", "geese swim in a pond", "numerous sheep graze", "the couple scoots
     around town": a word tagged a noun that names no object, heads its sentence and ends its phrase, right
@@ -442,9 +462,13 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     compound with a plural first ("sports car") has a second word that names a thing, or goes on."""
     tok, prev = doc[k], doc[k - 1]
     clause_head = tok.dep_ == "ROOT" or (tok.dep_ == "conj" and tok.head.pos_ in ("VERB", "AUX"))  # "... and X purrs"
-    # "a cat and a dog sleep on the sofa" parsed with no verb: "dog sleep" a compound joined to "cat"
-    clause_head = clause_head or (tok.dep_ == "conj" and tok.head.dep_ == "ROOT" and prev.dep_ == "compound"
-                                  and prev.head.i == tok.i and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent))
+    # "a cat and a dog sleep on the sofa" parsed with no verb: "dog sleep" a compound joined to "cat" (or to a
+    # later item of the list: "a cat, a dog and a goat stare")
+    clause_head = clause_head or (
+        tok.dep_ == "conj" and tok.head.dep_ in ("ROOT", "appos", "conj")
+        and (prev.dep_ == "compound" or (prev.dep_ == "amod" and not _is_property_word(prev)))  # ("kitten" an ADJ)
+        and prev.head.i == tok.i and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent)
+    )
     if tok.dep_ == "conj" and prev.lower_ == "and" and tok.tag_ == "NNS" and not _known(lemma(tok)) and (
         tok.head.pos_ == "VERB" or (tok.head.i < k and misread_verb(doc, tok.head.i))
     ):
@@ -453,7 +477,7 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
         return False
     if k + 1 < len(doc) and doc[k + 1].pos_ in NOUN_POS:
         return False
-    names_things = _known(lemma(prev)) or lemma(prev) in lx.PEOPLE_GROUPS
+    names_things = _names_object(doc, prev) or lemma(prev) in lx.PEOPLE_GROUPS
     plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev)
     subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
     # "a newspaper and a paper lie on the desk": the last of two things joined by "and" is a plural subject too
@@ -496,6 +520,17 @@ def _young_of(tok: Token) -> str | None:
             label = lx.canonical_label(lemma(t))
             return lemma(t) if label in lx.ANIMATE_LABELS and label not in lx.PERSON_LABELS else None
     return None
+
+
+def _part_kind(tok: Token, surface: str) -> str:
+    """The reason a part word is not drawn on its own: a part of a body when its owner is a person or an animal
+    ("the elephant's trunk", "its tail" of a part of a body), else a part of a thing ("the car's trunk")."""
+    owner = next((c for c in tok.children if c.dep_ == "poss"), None)
+    if owner is not None and owner.pos_ in NOUN_POS:
+        animate = lx.canonical_label(lemma(owner)) in lx.ANIMATE_LABELS
+    else:
+        animate = surface in lx.BODY_PARTS
+    return lx.NotDrawnKind.BODY_PART if animate else lx.NotDrawnKind.PART
 
 
 def _owned_by_thing(tok: Token) -> bool:
@@ -615,10 +650,12 @@ def split_compound(word: str, pictured: frozenset[str]) -> str:
     written, so the reading shows in the record."""
     if len(word) < 6 or not word.isalpha() or _known(word) or word in lx.NOT_SPLIT or (
         word in pictured or lx.not_drawn_why(word) is not None or _one_slip_from_a_picture(word, pictured)
-    ):
-        return word  # ("pinapple" is a pineapple mistyped, not an apple)
+    ) or word in lx.CONTEXT_NOUNS or word in lx.BACKDROP_NOUNS or word in lx.NON_ENTITY_NOUNS:
+        return word  # ("pinapple" is a pineapple mistyped, not an apple; "kitchen" is a room, not a hen)
     for cut in range(3, len(word) - 2):
         first, last = word[:cut], word[cut:]
+        if last in lx.ANIMAL_SEX_WORDS:
+            continue  # ("a program", "a nightmare": no ram, no mare)
         if _known(last) and lx.not_drawn_why(first) is None:
             return lx.canonical_label(last)
         if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured:
@@ -661,6 +698,9 @@ def _verbless_root(tok: Token) -> bool:
 def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     """Does the noun at ``i`` modify a following noun (a compound: "window sill", "teddy bear")?"""
     nxt = doc[i + 1]
+    phrasal = doc.user_data.get(_PHRASAL_KEY, ())
+    if i + 1 in phrasal and i + 2 in phrasal and i + 3 < end and _nounish(doc[i + 3]):
+        return True  # "a plum upside down cake": a two-word adjective between the noun and the one it modifies
     if misread_verb(doc, i + 1):
         return False
     if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)) and nxt.dep_ == "compound" and (
@@ -710,13 +750,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if (surface in lx.PART_NOUNS or surface in lx.ATTACHED_PARTS) and not _known(surface) and any(
             c.dep_ == "poss" and c.lower_ in _POSS_PRONOUNS for c in tok.children
         ):
-            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            note_not_drawn(doc, head, _part_kind(tok, surface), s_index)
             return None  # "an elephant lifts its trunk", "a car with its hood up": drawn with its owner
         young_of = _young_of(tok) if surface in lx.YOUNG_WORDS else None
         if young_of is not None:
             surface = young_of  # "a giraffe and its baby": a second giraffe
         if surface in lx.OWNED_PARTS and _owned_by_thing(tok):
-            note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
+            note_not_drawn(doc, head, _part_kind(tok, surface), s_index)
             return None  # "a car's side mirror": drawn with the car
         if surface in lx.ATTACHED_PARTS and not _known(surface) and _part_of_owner(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.PART, s_index)
@@ -748,6 +788,12 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         ):
             if surface in lx.PICTURE_NOUNS:
                 note_not_drawn(doc, head, lx.NotDrawnKind.PICTURE, s_index)
+            elif surface in lx.BODY_PARTS and _a_body_part(tok):
+                # "in his right hand", "puts her feet up": a part of its owner's body (not a measure, "six feet
+                # tall", nor "on the other hand"), drawn with the owner: said so, never silently lost
+                note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
+            elif any(c.dep_ == "poss" and c.pos_ in NOUN_POS for c in tok.children):
+                note_not_drawn(doc, head, _part_kind(tok, surface), s_index)  # "the lamp's shade", "the car's side"
             return None
         elif surface in lx.PEOPLE_GROUPS:
             mention_kind = "people"  # "a smiling couple": two people (with "of" it counts what follows)
@@ -835,7 +881,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if t.pos_ in NOUN_POS and _word_ok(t) and t.is_alpha and (
             low not in lx.NON_ENTITY_NOUNS | _COUNT_VERBS
             or (t.dep_ == "npadvmod" and doc[j + 1].tag_ in ("VBN", "JJ"))  # "a hand held shower head"
-        ) and (t.dep_ in ("compound", "npadvmod") or doc[j + 1].pos_ in NOUN_POS):
+        ) and (t.dep_ in ("compound", "npadvmod") or doc[j + 1].pos_ in NOUN_POS or j + 1 in phrasal):
             # an unknown compound modifier ("window sill", "cake plate"): keep it as a property
             props.insert(0, low)
             compounds.insert(0, t)
@@ -903,9 +949,15 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
     if body_owner:
+        # a number counts the parts: "two hands" are one person's, "four feet" two people's; parts with no number
+        # ("hands clapping", "fingers") are one person's
+        parts = count if count is not None else 1
+        per_body = lx.BODY_PARTS_PER_PERSON.get(lemma(tok), 1)
+        owners = max(1, -(-parts // per_body))
         return Mention(start, head + 1, head, "object", label="person", text=doc[start : head + 1].text,
-                       properties=props, count=1, explicit_count=True, plural=False, definite=False,
-                       sentence=s_index)  # (explicit: "a pair of feet" is one person, as "a pair of scissors")
+                       properties=props, count=min(owners, lx.MAX_COUNT), explicit_count=True, plural=owners > 1,
+                       definite=False, parts_of=parts, sentence=s_index)
+        # (explicit: "a pair of feet" is one person, as "a pair of scissors")
     if mention_kind == "people":
         # "a couple", "two couples", "the crowd": that many people
         count, explicit = lx.PEOPLE_GROUPS[surface] * (count or 1), True
@@ -932,8 +984,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         definite = True  # a bare singular ("cat is on the desk") refers back like "the cat"
     if part_of_named and not explicit and not plural:
         definite = True
-    if young_of is not None:
-        definite = False  # "its baby" is a second animal, not the one "its" names
+    if young_of is not None or (tok.lower_ in lx.YOUNG_ANIMAL_WORDS and not one_label and (
+        any(c.dep_ == "poss" and c.lower_ in _POSS_PRONOUNS for c in tok.children)
+        or (head > 0 and doc[head - 1].lower_ in _POSS_PRONOUNS)  # (the parse may hang "its" elsewhere)
+    )):
+        definite = False  # "its baby", "a mare with her foal": a second animal, not the one "its" names
     return Mention(
         start=start,
         end=head + 1,
@@ -1052,11 +1107,32 @@ def _unowned_part(tok: Token) -> bool:
     if not about:
         return False
     for t in tok.doc:  # the whole description: "A hand reaches for a donut. The man is hungry." is his
-        if t.i == tok.i:
-            continue
-        if t.lower_ in _OWNER_WORDS or lx.canonical_label(lemma(t)) in lx.ANIMATE_LABELS:
+        if t.i == tok.i or (t.dep_ in ("compound", "amod") and t.head.pos_ in NOUN_POS):
+            continue  # ("a baby bird" names a bird)
+        # a person's part is owned by a person: "two hands cup a bird" names no owner in the bird
+        if t.lower_ in _OWNER_WORDS or lx.canonical_label(lemma(t)) in lx.PERSON_LABELS:
             return False
     return True
+
+
+#: Words after a body-part word that make it a measure: "six feet tall", "a foot long", "two feet away".
+_MEASURED = frozenset({"tall", "long", "high", "deep", "wide", "away", "apart", "under", "above", "below", "of",
+                       "off", "from", "across", "thick", "square"})
+
+
+def _a_body_part(tok: Token) -> bool:
+    """Is the word at ``tok`` ("hand", "foot", which also name a measure or sit in idioms) a part of a body here:
+    owned ("his hand", "the man's feet") or a noun of its own with a determiner, and neither a measure ("six feet
+    tall", "a foot of snow") nor "the other hand"."""
+    doc = tok.doc
+    nxt = doc[tok.i + 1].lower_ if tok.i + 1 < len(doc) else ""
+    if tok.dep_ == "npadvmod" or nxt in _MEASURED or any(c.pos_ == "NUM" for c in tok.children) and nxt in _MEASURED:
+        return False
+    if any(c.dep_ == "poss" for c in tok.children):
+        return True
+    det = next((c for c in tok.children if c.dep_ in ("det", "nummod")), None)
+    other = tok.i > 0 and doc[tok.i - 1].lower_ == "other"
+    return det is not None and not other and tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj", "conj")
 
 
 def _part_of_undrawn_place(doc: Doc, i: int, end: int, surface: str) -> bool:

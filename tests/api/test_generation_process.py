@@ -88,8 +88,10 @@ def test_fake_pipeline_makes_the_same_revisions_in_processes_and_threads(tmp_pat
         with TestClient(app) as client:
             sid = create_edit_undo(client, "a dog", 4, ["make the dog bigger", "make the dog bigger"])
             if generation is not None:
-                assert len(generation.pids()) == 2 and os.getpid() not in generation.pids()
+                pids = generation.pids()
+                assert len(pids) == 2 and os.getpid() not in pids
         made[mode] = revisions_of(data, sid)
+    wait_for(lambda: not any(Path(f"/proc/{pid}").exists() for pid in pids), 10)  # shut down with the server
     assert len(made["process"]) == 5
     assert made["process"] == made["thread"]
 
@@ -162,7 +164,8 @@ def test_a_job_whose_worker_is_lost_on_its_last_run_fails(tmp_path):
 
 def test_the_server_answers_while_every_worker_is_busy(tmp_path):
     """Two workers spinning a core each; meanwhile health, a download and a progress stream are answered, each
-    well within a second (generous: the same requests take milliseconds on an idle machine)."""
+    within 2 s (generous: milliseconds on an idle machine; 0.2-0.5 s measured with the machine's load average at 7,
+    where before the workers ran at a lower priority than the server the slowest took 1.1 s)."""
     hold = tmp_path / "hold"
     generation = pool(hold=str(hold), spin=True)
     with serve(create_app(Settings(data_dir=tmp_path / "data"), generation=generation)) as (_, port), \
@@ -185,7 +188,7 @@ def test_the_server_answers_while_every_worker_is_busy(tmp_path):
             slowest = max(slowest, time.perf_counter() - start)
         assert json.loads(first[6:])["kind"] == "accepted" and json.loads(second[6:])["kind"] == "stage_started"
         assert len(generation.busy_pids()) == 2  # still busy: every answer above came while both were
-        assert slowest < 1.0, slowest
+        assert slowest < 2.0, f"the slowest answer took {slowest:.3f} s"
         hold.unlink()
         for job in jobs:
             assert events_of(client, f"/api/scenes/{job['id']}/events?job={job['job']}")[-1]["kind"] == "done"
@@ -212,3 +215,14 @@ def test_a_timed_out_job_is_abandoned_and_lands_no_revision(tmp_path):
         assert store.count_scenes() == 1  # the cat's; the dog's run never landed
     finally:
         store.close()
+
+
+def test_workers_that_cannot_start_fail_the_jobs_with_the_reason(tmp_path):
+    """A setting every worker trips on (a spaCy model not installed): jobs fail with why, not wait for ever."""
+    settings = Settings(data_dir=tmp_path / "data", spacy_model="no_such_spacy_model_xyz")
+    with TestClient(create_app(settings)) as client:
+        assert isinstance(client.app.state.service.generation, ProcessExecutor)
+        problem = is_problem(client.post("/api/scenes", json={"text": "a dog"}), 503)
+        assert problem["title"] == "Generation unavailable"
+        assert "no_such_spacy_model_xyz" in problem["detail"] and "not installed" in problem["detail"]
+        assert client.get("/api/health").status_code == 200
