@@ -6,6 +6,10 @@ escapes a stage is ours (HTTP 500 / exit code 1) and is a bug to fix.
 
 from __future__ import annotations
 
+import importlib
+import traceback
+from typing import Any
+
 
 class SketchbotError(Exception):
     """Base of all errors sketchbot raises on purpose."""
@@ -83,3 +87,30 @@ class StorageUnavailableError(UnavailableError):
     """The database or the scene files cannot be written or read (disk full, I/O error, read-only)."""
 
     title = "Storage unavailable"
+
+
+# --- errors across a process boundary ------------------------------------------------------------------
+def pack_error(exc: BaseException) -> tuple[Any, ...]:
+    """An error as picklable plain data, to cross a pipe or a broker from a worker process: a
+    :class:`SketchbotError` as (class, detail, attributes), so the other side raises the same class again (a
+    question stays a 422 question); anything else as its traceback text (a bug, to be logged there)."""
+    if isinstance(exc, SketchbotError):
+        return ("sketchbot", type(exc).__module__, type(exc).__qualname__, exc.detail, dict(vars(exc)))
+    return ("internal", type(exc).__name__, "".join(traceback.format_exception(exc)))
+
+
+def unpack_error(packed: tuple[Any, ...]) -> SketchbotError | None:
+    """The :class:`SketchbotError` :func:`pack_error` packed, as its own class; None for an ``"internal"`` one
+    (the caller says what a bug in its worker becomes: ``packed[1]`` is its class name, ``packed[2]`` the
+    traceback)."""
+    if packed[0] != "sketchbot":
+        return None
+    _, module, name, detail, attributes = packed
+    cls = getattr(importlib.import_module(module), name, None)
+    if isinstance(cls, type) and issubclass(cls, SketchbotError):
+        err = cls.__new__(cls)
+        Exception.__init__(err, detail)
+        vars(err).update(attributes)
+        return err
+    return SketchbotError(detail)
+

@@ -46,8 +46,8 @@ from typing import TYPE_CHECKING, Any
 from celery import Celery
 from celery.signals import worker_process_init
 
-from app.api.generation import Abandoned, Generated, GenerationTask, WorkerLostError, _pack_error, generate
-from app.errors import UnavailableError
+from app.api.generation import Abandoned, Generated, GenerationTask, WorkerLostError, generate
+from app.errors import UnavailableError, pack_error
 
 if TYPE_CHECKING:
     import redis
@@ -222,7 +222,7 @@ class _WorkerSide:
             with contextlib.suppress(Exception):
                 error = UnavailableError(f"a generation worker could not make its pipeline: {exc}",
                                          title="Generation unavailable")
-                redis_client(self.settings.broker).publish(keys.channel, pickle.dumps(("failed", _pack_error(error))))
+                redis_client(self.settings.broker).publish(keys.channel, pickle.dumps(("failed", pack_error(error))))
             raise
 
         def send(message: tuple[Any, ...]) -> None:
@@ -251,7 +251,7 @@ class _WorkerSide:
         r.expire(keys.attempts, RUN_KEYS_TTL_S)
         r.set(keys.worker, f"{socket.gethostname()}:{os.getpid()}", ex=RUN_KEYS_TTL_S)
         if attempt > MAX_ATTEMPTS:
-            send(("failed", _pack_error(WorkerLostError(
+            send(("failed", pack_error(WorkerLostError(
                 f"the generation worker running this job was lost {attempt - 1} times; given up",
                 title="Generation worker lost", retry_after_s=1,
             ))))
@@ -274,7 +274,7 @@ class _WorkerSide:
         except Abandoned:
             return "abandoned"
         except Exception as exc:  # the words were bad (422), or a bug: the API node reports it
-            send(("failed", _pack_error(exc)))
+            send(("failed", pack_error(exc)))
             return "failed"
         send(("done",))
         return "done"

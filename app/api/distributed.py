@@ -40,7 +40,15 @@ from app.api.celery_app import (
     redis_client,
     task_message,
 )
-from app.api.generation import Abandoned, Generated, GenerationTask, Guard, Publish, WorkerLostError, _unpack_error
+from app.api.generation import (
+    Abandoned,
+    Generated,
+    GenerationTask,
+    Guard,
+    Publish,
+    WorkerLostError,
+    unpack_worker_error,
+)
 from app.errors import UnavailableError
 
 if TYPE_CHECKING:
@@ -164,7 +172,7 @@ class CeleryExecutor:
                 made: Generated = pickle.loads(data)  # noqa: S301
                 return made
             elif kind == "failed":
-                raise _unpack_error(rest[0])
+                raise unpack_worker_error(rest[0])
 
     def _abandon(self, keys: RunKeys) -> None:
         """Given up (time-out): the worker stops at its run's next event, and a re-delivery runs nothing."""

@@ -36,21 +36,19 @@ from __future__ import annotations
 
 import contextlib
 import functools
-import importlib
 import logging
 import os
 import pickle
 import queue
 import signal
 import threading
-import traceback
 from collections.abc import Callable, Iterator
 from concurrent.futures import Future
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
 from typing import TYPE_CHECKING, Any, Literal, Protocol
 
-from app.errors import SketchbotError, UnavailableError
+from app.errors import SketchbotError, UnavailableError, pack_error, unpack_error
 from app.pipeline import ProgressEvent
 
 if TYPE_CHECKING:
@@ -211,24 +209,12 @@ def settings_factory(settings: Settings) -> PipelineFactory:
     return functools.partial(pipeline_from_settings, settings)
 
 
-def _pack_error(exc: BaseException) -> tuple[Any, ...]:
-    if isinstance(exc, SketchbotError):
-        return ("sketchbot", type(exc).__module__, type(exc).__qualname__, exc.detail, dict(vars(exc)))
-    return ("internal", type(exc).__name__, "".join(traceback.format_exception(exc)))
-
-
-def _unpack_error(packed: tuple[Any, ...]) -> Exception:
+def unpack_worker_error(packed: tuple[Any, ...]) -> Exception:
     """The worker's error as the same SketchbotError class (a 422 stays a 422); a bug as RuntimeError with the
     worker's traceback, which the service logs and reports as an internal error."""
-    if packed[0] == "sketchbot":
-        _, module, name, detail, attributes = packed
-        cls = getattr(importlib.import_module(module), name, None)
-        if isinstance(cls, type) and issubclass(cls, SketchbotError):
-            err = cls.__new__(cls)
-            Exception.__init__(err, detail)
-            vars(err).update(attributes)
-            return err
-        return SketchbotError(detail)
+    err = unpack_error(packed)
+    if err is not None:
+        return err
     _, name, text = packed
     return RuntimeError(f"{name} in a generation worker process:\n{text}")
 
@@ -273,7 +259,7 @@ def _serve_tasks(conn: Connection, factory: PipelineFactory) -> None:
         pipeline = factory()
         pipeline.warm_up()
     except Exception as exc:
-        conn.send(("start_failed", _pack_error(exc)))
+        conn.send(("start_failed", pack_error(exc)))
         return
     conn.send(("ready", os.getpid()))
 
@@ -294,7 +280,7 @@ def _serve_tasks(conn: Connection, factory: PipelineFactory) -> None:
             made = Generated(pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL), list(state.edits), record, files)
             reply: tuple[Any, ...] = ("done", made)
         except Exception as exc:
-            reply = ("failed", _pack_error(exc))
+            reply = ("failed", pack_error(exc))
         conn.send(reply)
 
 
@@ -366,7 +352,7 @@ class _Worker:
             first = ("start_failed", None)
         if first[0] != "ready":
             self._died()
-            self._pool._start_failed(self, _unpack_error(first[1]) if first[1] is not None else None)
+            self._pool._start_failed(self, unpack_worker_error(first[1]) if first[1] is not None else None)
             return
         self._pool._ready(self)
         while True:
@@ -384,7 +370,7 @@ class _Worker:
             elif kind == "done":
                 job[1].set_result(message[1])
             elif kind == "failed":
-                job[1].set_exception(_unpack_error(message[1]))
+                job[1].set_exception(unpack_worker_error(message[1]))
         self._died()
         self._pool._lost(self)
 

@@ -30,14 +30,12 @@ workers), so a session starts in a fraction of a second; where there is no fork 
 from __future__ import annotations
 
 import contextlib
-import importlib
 import itertools
 import logging
 import multiprocessing
 import queue
 import signal
 import threading
-import traceback
 from collections import deque
 from collections.abc import Callable
 from concurrent.futures import Future
@@ -47,7 +45,7 @@ from pathlib import Path
 from typing import Any
 
 from app.api.forkserver import ensure_running, process_context
-from app.errors import SketchbotError, UnavailableError
+from app.errors import SketchbotError, UnavailableError, pack_error, unpack_error
 
 log = logging.getLogger("sketchbot.workcell")
 
@@ -76,9 +74,7 @@ def _pack_error(exc: BaseException) -> tuple[Any, ...]:
 
     if isinstance(exc, Stopped):  # the server is stopping: not an error to log
         return ("stopped", str(exc))
-    if isinstance(exc, SketchbotError):
-        return ("sketchbot", type(exc).__module__, type(exc).__qualname__, exc.detail, dict(vars(exc)))
-    return ("internal", type(exc).__name__, "".join(traceback.format_exception(exc)))
+    return pack_error(exc)
 
 
 def _unpack_error(packed: tuple[Any, ...]) -> Exception:
@@ -86,15 +82,9 @@ def _unpack_error(packed: tuple[Any, ...]) -> Exception:
         from app.api.workcell_runner import Stopped
 
         return Stopped(packed[1])
-    if packed[0] == "sketchbot":
-        _, module, name, detail, attributes = packed
-        cls = getattr(importlib.import_module(module), name, None)
-        if isinstance(cls, type) and issubclass(cls, SketchbotError):
-            err = cls.__new__(cls)
-            Exception.__init__(err, detail)
-            vars(err).update(attributes)
-            return err
-        return SketchbotError(detail)
+    err = unpack_error(packed)
+    if err is not None:
+        return err
     _, name, text = packed
     log.error("the physics process of a workcell session failed:\n%s", text)
     return PhysicsProcessError(f"{name} inside the physics process", title="Internal error")
