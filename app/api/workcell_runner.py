@@ -171,8 +171,9 @@ class SessionRunner:
         s._published_events = len(s.world.disturbances)
         try:
             if conversation:
-                return self._converse(text, scripted)
-            record = s.run(text, None if scripted else ())
+                result = self._converse(text, scripted)
+            else:
+                result = s.run(text, None if scripted else ()).model_dump()
             while s.handed_over:  # handed over as the command ended, after its last event: done now
                 d = s.handed_over.popleft()
                 try:
@@ -183,7 +184,7 @@ class SessionRunner:
                 listener("disturbance", {**done, "note": note})
         finally:
             s.listener = s.on_picture = None
-        return record.model_dump()
+        return result
 
     def _converse(self, text: str, scripted: bool) -> dict[str, Any]:
         if self.skills_dir is None:
