@@ -212,8 +212,10 @@ def test_workcell_tab_runs_a_pick_and_shows_events_and_the_camera(server, browse
     page.wait_for_function("() => document.querySelector('#wc-status').textContent.startsWith('Done')",
                            timeout=120_000)
     log = page.inner_text("#wc-log")
-    for word in ("command", "move", "exception", "swap", "plan 1", "object_in", "V(1)", "succeeded"):
+    for word in ("command", "move", "exception", "swap", "plan 1", "object_in", "V(1)"):
         assert word in log, word
+    # the command box talks to the interaction manager (chapter 3): a command it knows is done, with its goal
+    assert "done: In(brown_big,gripper)" in log
     assert page.locator("#wc-log li").count() >= 15
     assert "pick(brown_big" in page.inner_text("#wc-plan")
     assert page.locator("#wc-vplot circle").count() >= 2

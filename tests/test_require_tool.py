@@ -73,7 +73,10 @@ def test_an_undeclared_tool_is_a_mistake():
 
 
 def test_the_declared_tools():
-    assert set(TEST_TOOLS) == {"chromium", "faudes", "vpype", "rapidchecker", "fast_tsp", "networkx", "torchvision"}
+    assert set(TEST_TOOLS) == {
+        "chromium", "faudes", "vpype", "rapidchecker", "fast_tsp", "networkx", "torchvision",
+        "postgresql", "psycopg", "redis", "redis_client",  # the scaled deployment's services and their clients
+    }  # fmt: skip
     assert TEST_TOOLS["chromium"].target == "/usr/bin/chromium"  # the browser tests drive Debian's chromium
     assert TEST_TOOLS["rapidchecker"].kind == "python -m"  # AGPL: a separate program, never imported
     assert names_a_tool("could not import 'networkx': No module named 'networkx'")
