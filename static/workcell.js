@@ -164,7 +164,8 @@ async function wcReplied(e) {
   const extra = e.sim_seconds ? ` (${e.sim_seconds.toFixed(1)} s simulated)` : "";
   const words = { done: "Done", learned: "Learned", question: "Question", failed: "Failed", refused: "Refused",
     cancelled: "Cancelled" };
-  $("wc-status").textContent = `${words[r.status] || r.status}: ${r.text}${r.status === "done" ? extra : ""}`;
+  const said = r.text.replace(/^done:?\s*/, "");  // "done: In(x,gripper) ∧ ..." -> the goal states
+  $("wc-status").textContent = `${words[r.status] || r.status}: ${said}${r.status === "done" ? extra : ""}`;
   // a reference the camera cannot match, a step that failed: an error; "show me step by step?" is a question
   const wrong = r.status === "failed" || r.status === "refused" || (r.status === "question" && e.status === "question");
   showError($("wc-error"), wrong ? { detail: r.text } : null);
