@@ -216,7 +216,8 @@ class SceneService:
         problem = self._problem(row)
         if problem is not None:
             status = "failed"
-        elif status == "accepted" and channel is not None and channel.started:
+        elif status == "accepted" and (channel.started if channel is not None else row.attempts > 0):
+            # a run began (start_job counts it in the store): here, or on another API node of a shared store
             status = "running"
         out: dict[str, Any] = {
             "id": row.id, "scene_id": row.scene_id, "kind": row.kind, "status": status,

@@ -232,3 +232,24 @@ def test_unknown_jobs_and_jobs_of_other_scenes_are_404(make_client):
     is_problem(client.get("/api/jobs/0123456789abcdef"), 404)
     is_problem(client.get("/api/jobs/nope"), 422)
     is_problem(client.get(f"/api/scenes/{a}/events?job={b['job']}"), 404)
+
+
+def test_a_job_running_on_another_node_of_the_store_is_reported_running(make_client, tmp_path):
+    """Two API nodes on one store: the node that did not accept the job reads its state from the store (a run was
+    started), not from a channel of its own, so it says running, not accepted."""
+    data = tmp_path / "shared"
+    other = make_client(data_dir=data)
+    held = FakePipeline()
+    node = make_client(pipeline=held, data_dir=data)
+    held.gate.clear()
+    created = node.post("/api/scenes?wait=false", json={"text": "a cat"}).json()
+    deadline = time.monotonic() + 30
+    while node.get(f"/api/jobs/{created['job']}").json()["status"] != "running":
+        assert time.monotonic() < deadline, "the job never started"
+        time.sleep(0.05)
+    assert other.get(f"/api/jobs/{created['job']}").json()["status"] == "running"
+    held.gate.set()
+    while other.get(f"/api/jobs/{created['job']}").json()["status"] != "done":
+        assert time.monotonic() < deadline, "the job never finished"
+        time.sleep(0.05)
+
