@@ -9,11 +9,14 @@ from __future__ import annotations
 import functools
 import sys
 from collections.abc import Callable
-from typing import ParamSpec, TypeVar
+from typing import TYPE_CHECKING, ParamSpec, TypeVar
 
 import typer
 
 from app.errors import SketchbotError
+
+if TYPE_CHECKING:
+    from app.settings import Settings
 
 cli = typer.Typer(
     name="sketchbot",
@@ -31,6 +34,21 @@ def fail(message: str, code: int = 2) -> typer.Exit:
     """Print ``message`` to stderr and return the Exit to raise."""
     typer.echo(f"error: {message}", err=True)
     return typer.Exit(code)
+
+
+def load_settings() -> Settings:
+    """The one validated :class:`~app.settings.Settings` of a command; a bad ``SKETCHBOT_*`` value is bad input:
+    one line naming it, exit 2 (not an internal error from whichever command read it first)."""
+    from pydantic import ValidationError
+
+    from app.settings import Settings
+
+    try:
+        return Settings()
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        name = "SKETCHBOT_" + "_".join(str(part) for part in first["loc"]).upper()
+        raise fail(f"{name}: {first['msg']}", 2) from None
 
 
 def guarded(fn: Callable[P, R]) -> Callable[P, R]:

@@ -14,7 +14,7 @@ from typing import Annotated
 
 import typer
 
-from app.cli._app import cli, fail, guarded
+from app.cli._app import cli, fail, guarded, load_settings
 from app.errors import SketchbotInputError
 
 
@@ -29,9 +29,8 @@ def frames(
     """Print the entities, relation frames and context the language stage reads from descriptions."""
     from app.language import parse_description, parse_descriptions
     from app.scene import EmbeddedLibrary
-    from app.settings import Settings
 
-    settings = Settings()
+    settings = load_settings()
     # the labels the embedded library draws, as the pipeline passes them: the language stage reads no library
     pictured = frozenset(EmbeddedLibrary(settings.library_dir).label_names())
     words = {"max_chars": settings.max_text_chars, "model": settings.spacy_model, "pictured": pictured}

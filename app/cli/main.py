@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from app.cli._app import cli, fail, guarded
+from app.cli._app import cli, fail, guarded, load_settings
 from app.errors import SketchbotInputError, StorageUnavailableError
 
 # Limits of `sketchbot serve` against slow and idle clients (uvicorn's defaults leave them unbounded). They
@@ -27,9 +27,8 @@ TIMEOUT_GRACEFUL_SHUTDOWN_S = 10
 
 def _pipeline():  # noqa: ANN202 - imported lazily so `--help` stays fast
     from app.pipeline import Pipeline
-    from app.settings import Settings
 
-    return Pipeline.from_settings(Settings())  # as the server builds it: same library, data folder, canvas
+    return Pipeline.from_settings(load_settings())  # as the server builds it: same library, data folder, canvas
 
 
 @cli.command()
@@ -40,19 +39,12 @@ def serve(
 ) -> None:
     """Run the web service and its page (SKETCHBOT_DATA_DIR holds the database and files)."""
     import uvicorn
-    from pydantic import ValidationError
 
     from app.api import create_app
     from app.api.server import h11_with_header_timeout
-    from app.settings import Settings
     from app.store import check_writable, open_scene_store
 
-    try:
-        settings = Settings()
-    except ValidationError as exc:  # a bad SKETCHBOT_* value: say which, exit 2
-        first = exc.errors()[0]
-        name = "SKETCHBOT_" + "_".join(str(part) for part in first["loc"]).upper()
-        raise fail(f"{name}: {first['msg']}", 2) from None
+    settings = load_settings()
     try:  # one clear line, exit 2, instead of a traceback from the server's start-up
         check_writable(settings.data_dir)
         if settings.store_is_postgresql:  # reachable (and migrated) before the server says it serves

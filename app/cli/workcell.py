@@ -14,7 +14,7 @@ from typing import Annotated
 
 import typer
 
-from app.cli._app import cli, fail, guarded
+from app.cli._app import cli, fail, guarded, load_settings
 
 #: Disturbances whose text arguments are ids of the tabletop's objects (world.World.swap / move / knock_off).
 OBJECT_DISTURBANCES = ("swap", "move", "knock_off")
@@ -171,7 +171,6 @@ def teach(
     """A scripted conversation (chapter 3): commands, "yes", the lesson's steps, "done"; what the robot learns is
     kept in the knowledge base under SKETCHBOT_DATA_DIR and used by later runs. Exit 2 when a lesson ends without
     a skill learned (refused, cancelled) or a command fails."""
-    from app.settings import Settings
     from app.store import SkillStore
     from app.workcell.scenarios import task
     from app.workcell.session import Session
@@ -182,7 +181,7 @@ def teach(
     if not utterances:
         raise fail(f"{lesson}: no utterance in it (one a line)")
     t = task(scenario, seed)
-    store = SkillStore(Settings().data_dir)
+    store = SkillStore(load_settings().data_dir)
     session = Session(t, seed=seed, snapshot_dir=snapshots)
     worst = 0
     try:
@@ -216,13 +215,12 @@ def skills(
 
     from pydantic import ValidationError
 
-    from app.settings import Settings
     from app.store import SkillStore
     from app.workcell.primitives import PRIMITIVE_SKILLS
     from app.workcell.skills import SkillRecord
     from app.workcell.teaching import command_key
 
-    store = SkillStore(Settings().data_dir)
+    store = SkillStore(load_settings().data_dir)
     try:
         if delete is not None:
             store.delete(command_key(delete))

@@ -6,7 +6,7 @@ import socket
 
 import typer
 
-from app.cli._app import cli, fail, guarded
+from app.cli._app import cli, fail, guarded, load_settings
 
 
 @cli.command()
@@ -20,16 +20,7 @@ def worker(
 ) -> None:
     """Run a worker node: each of its processes warms one pipeline and runs the generations API nodes enqueue on
     SKETCHBOT_BROKER (redis://…); the API node that enqueued a job stores its revision in SKETCHBOT_STORE."""
-    from pydantic import ValidationError
-
-    from app.settings import Settings
-
-    try:
-        settings = Settings()
-    except ValidationError as exc:  # a bad SKETCHBOT_* value: say which, exit 2
-        first = exc.errors()[0]
-        setting = "SKETCHBOT_" + "_".join(str(part) for part in first["loc"]).upper()
-        raise fail(f"{setting}: {first['msg']}", 2) from None
+    settings = load_settings()
     if settings.broker is None:
         raise fail("SKETCHBOT_BROKER is not set: a worker node takes its jobs from a redis:// broker", 2)
     from app.api.celery_app import QUEUE, make_celery, redis_client

@@ -119,3 +119,9 @@ def test_teach_and_skills_refuse_bad_files(tmp_path: Path) -> None:
     assert res.exit_code == 2 and "not a list of skill records" in res.output
     res = runner.invoke(cli, ["workcell", "skills", "--delete", "juggle"], env=env)
     assert res.exit_code == 2 and "no skill named" in res.output
+
+
+def test_a_bad_setting_is_bad_input_for_every_command(tmp_path: Path) -> None:
+    env = {"SKETCHBOT_DATA_DIR": str(tmp_path), "SKETCHBOT_WORKERS": "0"}
+    res = runner.invoke(cli, ["workcell", "skills"], env=env)
+    assert res.exit_code == 2 and "SKETCHBOT_WORKERS" in res.output
