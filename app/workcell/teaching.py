@@ -23,6 +23,7 @@ The workcell is behind :class:`Workcell` (the session in the server and the CLI)
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal, Protocol
 
@@ -52,6 +53,14 @@ class Outcome(Protocol):
     message: str
 
 
+@dataclass(frozen=True)
+class Named:
+    """What a command's phrases name, grounded: the objects it acts on, and the one it puts them on or in."""
+
+    themes: tuple[str, ...] = ()
+    destination: str | None = None
+
+
 class Workcell(Protocol):
     def perceive(self) -> VisionGraph: ...
 
@@ -64,14 +73,10 @@ class Workcell(Protocol):
         ``bound``: variables the command fixed to objects."""
         ...
 
-    def named(self, text: str) -> list[str]:
-        """The objects a command's themes name, grounded in the world now ("pick up the green bottle"); empty when
-        it names none, or not each one unambiguously (then the skill's own preferences choose)."""
-        ...
-
-    def destination(self, text: str) -> str | None:
-        """The object a command puts its theme on or in ("put it in the red tray": the red tray), grounded in the
-        world now; None when it names none, or not unambiguously."""
+    def named(self, text: str) -> Named:
+        """The objects a command names, grounded in the world now: its themes ("pick up the green bottle") and
+        where it puts them ("put it in the red tray"). Empty when it names none, or not each one unambiguously
+        (then the skill's own preferences choose)."""
         ...
 
 
@@ -177,12 +182,16 @@ class InteractionManager:
         )  # fmt: skip
 
     def _execute(self, utterance: str, *, lesson: _Lesson | None = None) -> Reply:
-        skill = self._taught(utterance)
-        seen = self.workcell.perceive() if skill is not None else None
+        key = command_key(utterance)
+        skill, named, seen = self._taught(key), None, None
         if skill is None:
-            skill, seen = self._taught_with_destination(utterance)
-        if skill is not None and seen is not None:
-            bound = {} if skill.repeated else _bind_named(skill, self.workcell.named(utterance), seen)
+            skill, named, seen = self._taught_with_destination(key, utterance)
+        if skill is not None:
+            seen = seen or self.workcell.perceive()
+            if skill.repeated:
+                bound: dict[str, str] = {}
+            else:
+                bound = _bind_named(skill, (named or self.workcell.named(utterance)).themes, seen)
             try:
                 goal = instantiate(skill, seen, bound)
             except SketchbotInputError as err:
@@ -257,42 +266,43 @@ class InteractionManager:
         self._lesson = None
         self.mode = "action execution"
 
-    def _taught_with_destination(self, utterance: str) -> tuple[Skill | None, VisionGraph | None]:
+    def _taught_with_destination(
+        self, key: str, utterance: str
+    ) -> tuple[Skill | None, Named | None, VisionGraph | None]:
         """A taught skill that puts something down on the table, asked for with a destination ("put it in the red
         tray" after "put" was taught): the table of its postcondition is where the lesson happened to put the
         object, the destination the command names replaces it (``In`` for a tray, as perception states it).
-        (None, None) when the command has no destination, no such skill is known, or it puts nothing down."""
-        words = command_key(utterance).split()
+        (None, None, None) when the command has no destination, no such skill is known, or it puts nothing down;
+        else the skill, what the command names and the world it was grounded in."""
+        words = key.split()
         bare = " ".join(w for w in words if w not in PLACE_PREPOSITIONS)
-        if bare == " ".join(words) or not bare:
-            return None, None
-        try:
-            row = self.skills.get(bare)
-        except (NotFoundError, SketchbotInputError):
-            return None, None
-        skill = SkillRecord.model_validate(row.record).skill()
-        if skill.repeated or not any(f.args[1:] == (TABLE,) for f in skill.postcondition):
-            return None, None
-        destination = self.workcell.destination(utterance)
+        if bare == key or not bare:
+            return None, None, None
+        skill = self._taught(bare)
+        if skill is None or skill.repeated or not any(f.args[1:] == (TABLE,) for f in skill.postcondition):
+            return None, None, None
+        named = self.workcell.named(utterance)
         seen = self.workcell.perceive()
-        if destination is None or destination not in seen.objects:
-            return None, None
+        if named.destination is None or named.destination not in seen.objects:
+            return None, None, None
+        destination = named.destination
         into = "In" if seen.objects[destination].attributes.shape == "tray" else "On"
         post = tuple(
             Fact(into, (f.args[0], destination)) if f.args[1:] == (TABLE,) and f.predicate == "On" else f
             for f in skill.postcondition
         )
-        return replace(skill, postcondition=post), seen
+        return replace(skill, postcondition=post), named, seen
 
-    def _taught(self, utterance: str) -> Skill | None:
+    def _taught(self, key: str) -> Skill | None:
+        """The taught skill stored under ``key`` (a :func:`command_key`), or None."""
         try:
-            row = self.skills.get(command_key(utterance))
+            row = self.skills.get(key)
         except (NotFoundError, SketchbotInputError):
             return None
         return SkillRecord.model_validate(row.record).skill()
 
 
-def _bind_named(skill: Skill, named: list[str], seen: VisionGraph) -> dict[str, str]:
+def _bind_named(skill: Skill, named: Sequence[str], seen: VisionGraph) -> dict[str, str]:
     """Each object the command named to the first free variable of its kind ("pick up the green bottle": the
     bottle variable); one of no kind the skill has to a free variable all the same, so that instantiating says
     why it cannot be done with it."""
@@ -327,25 +337,16 @@ class SessionWorkcell:
         self.records.append(rec)
         return rec
 
-    def named(self, text: str) -> list[str]:
+    def named(self, text: str) -> Named:
         try:
             cmd = read_command(self.session.resolve_it(text))
         except SketchbotInputError:
-            return []
+            return Named()
         grounded = ground_command(cmd, self.perceive())
         if isinstance(grounded, Question):
-            return []
-        return list(dict.fromkeys(grounded.binding[f.theme] for f in cmd.frames))
-
-    def destination(self, text: str) -> str | None:
-        try:
-            cmd = read_command(self.session.resolve_it(text))
-        except SketchbotInputError:
-            return None
+            return Named()
         places = [f.destination for f in cmd.frames if f.destination is not None]
-        if len(places) != 1:
-            return None
-        grounded = ground_command(cmd, self.perceive())
-        if isinstance(grounded, Question):
-            return None
-        return grounded.binding.get(places[0].args[1])
+        return Named(
+            themes=tuple(dict.fromkeys(grounded.binding[f.theme] for f in cmd.frames)),
+            destination=grounded.binding.get(places[0].args[1]) if len(places) == 1 else None,
+        )

@@ -13,7 +13,7 @@ from app.errors import SketchbotInputError
 from app.store import SkillStore
 from app.workcell.model import Fact
 from app.workcell.skills import instantiate
-from app.workcell.teaching import InteractionManager, command_key
+from app.workcell.teaching import InteractionManager, Named, command_key
 from tests.workcell.test_skills import world
 
 SORT = "Sort the beer bottles by colour"
@@ -59,10 +59,7 @@ class TableOfStates:
         return Said("succeeded", f"{skill.name}: every goal state holds")
 
     def named(self, text):
-        return []
-
-    def destination(self, text):
-        return None
+        return Named()
 
 
 def _id(words):  # "red bottle" -> bottle_red
