@@ -23,14 +23,16 @@ import shutil
 import subprocess
 import sys
 import venv
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import TypeVar
 
 ROOT = Path(__file__).resolve().parent
 VENV = ROOT / ".venv"
 BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
 PYTHON = BIN / ("python.exe" if os.name == "nt" else "python")
 STAMP = VENV / ".sketchbot-installed"
+T = TypeVar("T")
 CHROMIUM = Path("/usr/bin/chromium")  # what tests/test_browser.py drives
 
 
@@ -77,17 +79,30 @@ def ensure_chromium() -> None:
         why = f"apt-get installed chromium, yet there is no {CHROMIUM}"
     else:
         why = f"{CHROMIUM} is not installed and cannot be (needs root and apt-get: apt-get install chromium)"
-    if os.environ.get("CI") == "true":
-        say(f"CI=true: {why}; the browser tests need it")
-        sys.exit(1)
-    say(f"{why}; the browser tests will be skipped")
+    _unavailable(why, "the browser tests")
 
 
 def _unavailable(why: str, tests: str) -> None:
+    """A test tool that is missing: under CI=true a failure now, before the suite runs; elsewhere its tests skip."""
     if os.environ.get("CI") == "true":
         say(f"CI=true: {why}; {tests} need it")
         sys.exit(1)
     say(f"{why}; {tests} will be skipped")
+
+
+def _installed(find: Callable[[], T | None], package: str, tests: str) -> T | None:
+    """``find()``; when it finds nothing, Debian's ``package`` installed with apt (as root) and ``find()`` again;
+    still nothing is :func:`_unavailable`."""
+    from tests import services
+
+    found = find()
+    if found is None:
+        say(f"installing Debian's {package} for {tests}")
+        _, why = services.apt_install(package)
+        found = find()
+        if found is None:
+            _unavailable(why or f"apt-get installed {package}, yet it is not there", tests)
+    return found
 
 
 @contextlib.contextmanager
@@ -102,13 +117,7 @@ def services_for_tests() -> Iterator[dict[str, str]]:
     machine_pg, machine_redis = services.port_open(5432), services.redis_ping(6379)
     with contextlib.ExitStack() as stack:
         # PostgreSQL's programs are needed even when the machine's server runs: the restart tests start their own
-        bin_dir = services.postgres_bin_dir()
-        if bin_dir is None:
-            say("installing Debian's postgresql for the scene store's tests")
-            _, why = services.apt_install("postgresql")
-            bin_dir = services.postgres_bin_dir()
-            if bin_dir is None:
-                _unavailable(why or "apt-get installed postgresql, yet there is no initdb", "the PostgreSQL tests")
+        bin_dir = _installed(services.postgres_bin_dir, "postgresql", "the PostgreSQL tests")
         if os.environ.get("SKETCHBOT_TEST_PG_DSN"):
             pass  # given: used as it is
         elif machine_pg:
@@ -125,13 +134,7 @@ def services_for_tests() -> Iterator[dict[str, str]]:
         elif machine_redis:
             env["SKETCHBOT_TEST_REDIS_URL"] = "redis://127.0.0.1:6379/0"
         else:
-            program = services.redis_server_program()
-            if program is None:
-                say("installing Debian's redis-server for the broker's tests")
-                _, why = services.apt_install("redis-server")
-                program = services.redis_server_program()
-                if program is None:
-                    _unavailable(why or "apt-get installed redis-server, yet there is none", "the Redis tests")
+            program = _installed(services.redis_server_program, "redis-server", "the Redis tests")
             if program is not None:
                 redis = services.LocalRedis(program)
                 stack.callback(redis.stop)
