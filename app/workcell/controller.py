@@ -681,8 +681,7 @@ class Controller:
         # way is not a new obstacle; a body the arm has not touched yet is.
         retreat = self._back_off_goal(interruption)
         for _ in range(3):
-            touching = {other for _, other in self.world.robot_links_touching()}
-            allowed = touching | ({interruption.blocker} if interruption.blocker else set())
+            allowed = self._touching() | ({interruption.blocker} if interruption.blocker else set())
             try:
                 self._move(retreat, self.arm.tcp_yaw(), allowed=allowed, label="(back off)")
                 break
@@ -1055,24 +1054,13 @@ class Controller:
                 x, y = self.world.position(held)[:2]
                 below = self.world.support_top(float(x), float(y), exclude=(held,))
                 z = below + hang + PLACE_DROP
-                under = self._below(float(x), float(y), (held,))
+                under = set(self.world.objects_at(float(x), float(y), (held,)))
                 self._move([tcp[0], tcp[1], z], self.arm.tcp_yaw(), allowed=under, finger_allowed=under, label="lower")
                 return None
             below = self.world.support_top(float(tcp[0]), float(tcp[1]))
-            under = self._below(float(tcp[0]), float(tcp[1]))
+            under = set(self.world.objects_at(float(tcp[0]), float(tcp[1])))
             z = max(below - GRASP_DEPTH, MIN_TCP_Z) if below > 0.0 else MIN_TCP_Z + 0.01
             self._move([tcp[0], tcp[1], z], self.arm.tcp_yaw(), allowed=under, finger_allowed=under, label="lower")
             return None
 
         return self._primitive("lower", body)
-
-    def _below(self, x: float, y: float, exclude: Iterable[str] = ()) -> set[str]:
-        """The objects whose footprint holds the point (x, y): what a thing lowered there comes down on or into."""
-        out = set()
-        for oid in self.world.objects:
-            lo, hi = self.world.aabb(oid)
-            if oid not in exclude and lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1]:
-                out.add(oid)
-        return out
-
-

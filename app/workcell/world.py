@@ -476,16 +476,21 @@ class World:
         self._place_on_support(b, pa[0], pa[1], ba, ya)
         return f"swapped {a} ({pa[0]:.3f}, {pa[1]:.3f}) and {b} ({pb[0]:.3f}, {pb[1]:.3f})"
 
+    def objects_at(self, x: float, y: float, exclude: Sequence[str] = ()) -> list[str]:
+        """The objects whose footprint (bounding box seen from above) holds the point (x, y)."""
+        out = []
+        for oid in self.objects:
+            lo, hi = self.aabb(oid)
+            if oid not in exclude and lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1]:
+                out.append(oid)
+        return out
+
     def support_top(self, x: float, y: float, exclude: Sequence[str] = ()) -> float:
         """Height something put down at (x, y) comes to rest on: the highest top there (a tray's floor), or 0."""
         best = 0.0
-        for oid, obj in self.objects.items():
-            if oid in exclude:
-                continue
-            lo, hi = self.aabb(oid)
-            if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1]:
-                top = self.bottom_z(oid) + TRAY_WALL if obj.geometry.kind == "tray" else self.top_z(oid)
-                best = max(best, top)
+        for oid in self.objects_at(x, y, exclude):
+            tray = self.objects[oid].geometry.kind == "tray"
+            best = max(best, self.bottom_z(oid) + TRAY_WALL if tray else self.top_z(oid))
         return float(best)
 
     def _do_move(self, object_id: str, x: float | None = None, y: float | None = None) -> str:
