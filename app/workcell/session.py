@@ -75,6 +75,7 @@ from app.workcell.scenarios import ScheduledDisturbance, Task
 from app.workcell.skills import Instantiation, Skill, instantiate
 from app.workcell.world import (
     DISTURBANCES,
+    REACH,
     TABLE_HALF,
     TABLE_ID,
     WORKSPACE_X,
@@ -82,6 +83,7 @@ from app.workcell.world import (
     Disturbance,
     PandaArm,
     World,
+    on_the_workcell,
     random_disturbances,
 )
 
@@ -496,10 +498,10 @@ class Session:
             call = lambda: c.move_to(target)  # noqa: E731
         elif primitive.kind == "move_to_point":
             x, y = primitive.point or (0.0, 0.0)
-            if not (WORKSPACE_X[0] - 0.1 <= x <= WORKSPACE_X[1] + 0.1 and abs(y) <= TABLE_HALF[1]):
+            if not on_the_workcell(x, y):
                 raise SketchbotInputError(
-                    f"({x:.3f}, {y:.3f}) is off the workspace: x from {WORKSPACE_X[0] - 0.1:.2f} to "
-                    f"{WORKSPACE_X[1] + 0.1:.2f} m, y within ±{TABLE_HALF[1]:.2f} m"
+                    f"({x:.3f}, {y:.3f}) is off the workspace: x {WORKSPACE_X}, y {WORKSPACE_Y}, or within "
+                    f"{REACH[1]:.2f} m of the robot's base"
                 )
             call = lambda: c.move_to_point(x, y)  # noqa: E731
         else:

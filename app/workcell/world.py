@@ -42,6 +42,11 @@ REACH = (0.25, 0.70)
 def within_reach(x: float, y: float) -> bool:
     return x >= REACH[0] and float(np.hypot(x, y)) <= REACH[1]
 
+
+def on_the_workcell(x: float, y: float) -> bool:
+    """Where an object may stand and the gripper may be sent: the workspace, or anywhere else within reach."""
+    return (WORKSPACE_X[0] <= x <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= y <= WORKSPACE_Y[1]) or within_reach(x, y)
+
 RGBA: dict[str, tuple[float, float, float, float]] = {
     "brown": (0.45, 0.27, 0.12, 1.0),
     "orange": (1.0, 0.5, 0.05, 1.0),
@@ -127,8 +132,7 @@ class Scenario:
                 )
             if o.at is not None:
                 x, y = o.at
-                in_workspace = WORKSPACE_X[0] <= x <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= y <= WORKSPACE_Y[1]
-                if not (in_workspace or within_reach(x, y)):
+                if not on_the_workcell(x, y):
                     raise SketchbotInputError(
                         f"scenario {self.name!r}: {o.id} at ({x:.2f}, {y:.2f}) is outside the workspace "
                         f"x {WORKSPACE_X}, y {WORKSPACE_Y} and out of the arm's reach ({REACH[1]:.2f} m)"
