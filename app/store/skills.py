@@ -61,30 +61,11 @@ class SkillStore(SQLiteStore):
     ) -> SkillRow:
         """Store ``record`` under ``name``. A name that exists: :class:`ConflictError` unless ``replace`` (and, with
         ``expected_version``, unless the stored version is that one)."""
-        key = skill_key(name)
-        now = _now()
-        body = json.dumps(record, sort_keys=True)
-
-        def write(db: sqlite3.Connection) -> SkillRow:
-            row = db.execute("SELECT created_at, version FROM skills WHERE name = ?", (key,)).fetchone()
-            if row is None:
-                db.execute(
-                    "INSERT INTO skills (name, created_at, updated_at, record, version) VALUES (?, ?, ?, ?, 1)",
-                    (key, now, now, body),
-                )
-                return SkillRow(key, now, now, record, 1)
-            if not replace:
-                raise ConflictError(
-                    f"a skill named {key!r} exists already; replace it or choose another name", name=key
-                )
-            if expected_version is not None and row[1] != expected_version:
-                raise ConflictError(f"skill {key!r} changed meanwhile (version {row[1]}, not {expected_version})")
-            db.execute(
-                "UPDATE skills SET updated_at = ?, record = ?, version = version + 1 WHERE name = ?", (now, body, key)
-            )
-            return SkillRow(key, row[0], now, record, row[1] + 1)
-
-        return self._write(write)
+        key, now = skill_key(name), _now()
+        return self._write(
+            lambda db: _put_row(db, key, record, now, replace=replace, expected_version=expected_version,
+                                advice="replace it or choose another name")
+        )  # fmt: skip
 
     def put_many(self, records: list[tuple[str, dict[str, Any]]], *, replace: bool = False) -> list[SkillRow]:
         """Store every ``(name, record)`` in one transaction: all, or (a name that exists and no ``replace``, two
@@ -94,29 +75,12 @@ class SkillStore(SQLiteStore):
         if twice:
             raise ConflictError(f"two skills are named {twice[0]!r} in one import")
         now = _now()
-
-        def write(db: sqlite3.Connection) -> list[SkillRow]:
-            out = []
-            for key, (_, record) in zip(keys, records, strict=True):
-                row = db.execute("SELECT created_at, version FROM skills WHERE name = ?", (key,)).fetchone()
-                body = json.dumps(record, sort_keys=True)
-                if row is None:
-                    db.execute(
-                        "INSERT INTO skills (name, created_at, updated_at, record, version) VALUES (?, ?, ?, ?, 1)",
-                        (key, now, now, body),
-                    )
-                    out.append(SkillRow(key, now, now, record, 1))
-                elif not replace:
-                    raise ConflictError(f"a skill named {key!r} exists already; import with replace", name=key)
-                else:
-                    db.execute(
-                        "UPDATE skills SET updated_at = ?, record = ?, version = version + 1 WHERE name = ?",
-                        (now, body, key),
-                    )
-                    out.append(SkillRow(key, row[0], now, record, row[1] + 1))
-            return out
-
-        return self._write(write)
+        return self._write(
+            lambda db: [
+                _put_row(db, key, record, now, replace=replace, advice="import with replace")
+                for key, (_, record) in zip(keys, records, strict=True)
+            ]
+        )
 
     def get(self, name: str) -> SkillRow:
         key = skill_key(name)
@@ -161,3 +125,31 @@ class SkillStore(SQLiteStore):
             return SkillRow(new_key, row[0], now, record, row[2] + 1)
 
         return self._write(move)
+
+
+def _put_row(
+    db: sqlite3.Connection,
+    key: str,
+    record: dict[str, Any],
+    now: str,
+    *,
+    replace: bool,
+    expected_version: int | None = None,
+    advice: str,
+) -> SkillRow:
+    """Insert or (``replace``, at ``expected_version`` when given) update one skill inside a transaction."""
+    body = json.dumps(record, sort_keys=True)
+    row = db.execute("SELECT created_at, version FROM skills WHERE name = ?", (key,)).fetchone()
+    if row is None:
+        db.execute(
+            "INSERT INTO skills (name, created_at, updated_at, record, version) VALUES (?, ?, ?, ?, 1)",
+            (key, now, now, body),
+        )
+        return SkillRow(key, now, now, record, 1)
+    if not replace:
+        raise ConflictError(f"a skill named {key!r} exists already; {advice}", name=key)
+    if expected_version is not None and row[1] != expected_version:
+        raise ConflictError(f"skill {key!r} changed meanwhile (version {row[1]}, not {expected_version})")
+    db.execute("UPDATE skills SET updated_at = ?, record = ?, version = version + 1 WHERE name = ?", (now, body, key))
+    return SkillRow(key, row[0], now, record, row[1] + 1)
+
