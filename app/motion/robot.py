@@ -31,7 +31,7 @@ import numpy as np
 from app.errors import SketchbotInputError
 from app.motion.model import Drawing
 from app.motion.paths.params import TimeModel
-from app.motion.timing import TimingLimits, time_parts, timed_path
+from app.motion.timing import TANGENT_AFTER, TANGENT_AKIMA, TANGENT_BEFORE, TimingLimits, time_parts, timed_path
 
 URDF_PATH = Path(__file__).with_name("data") / "irb120_3_58.urdf"
 ROBOT_NAME = "ABB IRB 120-3/0.58"
@@ -438,13 +438,20 @@ def fit_drawing(drawing: Drawing, paper_mm: tuple[float, float], margin_mm: floa
     return Drawing(pw, ph, [st * scale + off for st in drawing.strokes])
 
 
-def _waypoints(drawing: Drawing, config: RobotConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Paper points (N, 2) mm, heights (N,) mm, pen-down flags and stroke ids for a drawing, densified."""
-    pts, hts, down, sid = [], [], [], []
+def _waypoints(drawing: Drawing, config: RobotConfig
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Paper points (N, 2) mm, heights (N,) mm, pen-down flags, stroke ids and tangents (:func:`_cut_corners`)
+    for a drawing, corners cut and densified."""
+    pts, hts, down, sid, tan = [], [], [], [], []
     up = config.pen_up_mm
     strokes = [np.concatenate([s, s]) if len(s) == 1 else s for s in drawing.strokes]
+
+    def akima(m: int) -> np.ndarray:
+        return np.zeros(m, np.int8)
+
     for k, s in enumerate(strokes):
-        s = _densify(s, config.max_segment_mm)
+        cut, cut_tan = _cut_corners(s, config.path_tolerance_mm, config.corner_stop_deg)
+        s, s_tan = _densify(cut, config.max_segment_mm, cut_tan)
         if config.blend_lifts:  # straight up to the clearance height, then the arm travels while rising
             c = config.clearance_mm
             if k == 0:
@@ -452,46 +459,46 @@ def _waypoints(drawing: Drawing, config: RobotConfig) -> tuple[np.ndarray, np.nd
                 hts.append(np.array([up]))
                 down.append(np.array([False]))
                 sid.append(np.full(1, -1))
+                tan.append(akima(1))
             air = _air_points(s[-1], strokes[k + 1][0], config) if k + 1 < len(strokes) else s[-1:]
             pts += [s[:1], s, s[-1:], air]
             hts += [np.array([c]), np.zeros(len(s)), np.array([c]), np.full(len(air), up)]
             down += [np.array([False]), np.ones(len(s), bool), np.full(1 + len(air), False)]
             sid += [np.full(1, -1), np.full(len(s), k), np.full(1 + len(air), -1)]
+            tan += [akima(1), s_tan, akima(1 + len(air))]
         else:
             pts += [s[:1], s, s[-1:]]
             hts += [np.array([up]), np.zeros(len(s)), np.array([up])]
             down += [np.array([False]), np.ones(len(s), bool), np.array([False])]
             sid += [np.full(1, -1), np.full(len(s), k), np.full(1, -1)]
+            tan += [akima(1), s_tan, akima(1)]
     if not pts:
         raise SketchbotInputError("the drawing has no strokes to draw")
     p = np.concatenate(pts)
     h = np.concatenate(hts)
     d = np.concatenate(down)
     st = np.concatenate(sid)
+    tg = np.concatenate(tan)
     # densify pen-up travel between strokes too (joint interpolation must stay near the straight line)
-    out_p, out_h, out_d, out_s = [p[:1]], [h[:1]], [d[:1]], [st[:1]]
     travel = ((~d[:-1]) & (~d[1:]) & (h[:-1] == up) & (h[1:] == up)
               & (np.linalg.norm(np.diff(p, axis=0), axis=1) > config.max_segment_mm))
-    if travel.any():
-        idx = np.flatnonzero(travel)
-        prev = 0
-        for i in idx:
-            out_p.append(p[prev + 1:i + 1])
-            out_h.append(h[prev + 1:i + 1])
-            out_d.append(d[prev + 1:i + 1])
-            out_s.append(st[prev + 1:i + 1])
-            seg = _densify(np.stack([p[i], p[i + 1]]), config.max_segment_mm)[1:-1]
-            out_p.append(seg)
-            out_h.append(np.full(len(seg), up))
-            out_d.append(np.zeros(len(seg), bool))
-            out_s.append(np.full(len(seg), -1))
-            prev = i
-        out_p.append(p[prev + 1:])
-        out_h.append(h[prev + 1:])
-        out_d.append(d[prev + 1:])
-        out_s.append(st[prev + 1:])
-        return np.concatenate(out_p), np.concatenate(out_h), np.concatenate(out_d), np.concatenate(out_s)
-    return p, h, d, st
+    if not travel.any():
+        return p, h, d, st, tg
+    out_p, out_h, out_d, out_s, out_t = [p[:1]], [h[:1]], [d[:1]], [st[:1]], [tg[:1]]
+    prev = 0
+    for i in np.flatnonzero(travel):
+        for out, a in ((out_p, p), (out_h, h), (out_d, d), (out_s, st), (out_t, tg)):
+            out.append(a[prev + 1:i + 1])
+        seg = _densify(np.stack([p[i], p[i + 1]]), config.max_segment_mm)[1:-1]
+        out_p.append(seg)
+        out_h.append(np.full(len(seg), up))
+        out_d.append(np.zeros(len(seg), bool))
+        out_s.append(np.full(len(seg), -1))
+        out_t.append(akima(len(seg)))
+        prev = i
+    for out, a in ((out_p, p), (out_h, h), (out_d, d), (out_s, st), (out_t, tg)):
+        out.append(a[prev + 1:])
+    return tuple(np.concatenate(out) for out in (out_p, out_h, out_d, out_s, out_t))
 
 
 def _air_points(end: np.ndarray, start: np.ndarray, config: RobotConfig) -> np.ndarray:
@@ -512,16 +519,56 @@ def _air_points(end: np.ndarray, start: np.ndarray, config: RobotConfig) -> np.n
     return np.stack([end + run * u, start - run * u]).astype(float)
 
 
-def _densify(s: np.ndarray, max_len: float) -> np.ndarray:
-    """Insert points so no segment of the polyline is longer than ``max_len``."""
+def _cut_corners(s: np.ndarray, tol_mm: float, stop_deg: float, share: float = 0.8) -> tuple[np.ndarray, np.ndarray]:
+    """The stroke ``s`` with each corner the arm passes without stopping (a turn below ``stop_deg``) cut, as a
+    controller's zone cuts it, and the waypoints' tangents (:data:`app.motion.timing.TANGENT_AKIMA` ...).
+
+    The vertex gives way to two points on its two moves, ``e`` before and after it, with the cut's middle
+    ``share * tol_mm`` off the vertex (``e sin(turn / 2)``) and ``e`` at most 0.4 of either move. The joint path
+    is straight along the moves up to the two points (their tangents are the moves') and turns in one Hermite
+    arc between them, inside the triangle of the two points and the vertex: within ``share * tol_mm`` of the
+    stroke. Why: through a vertex, the interpolated path strays off the two straight moves (by about a move's
+    length x turn / 8), so the timing stopped the arm at almost every vertex of a curve drawn as a polyline
+    (3,796 stops in 5,005 pen-down waypoints of the photo-contour bench input); through a cut it flies by at the
+    speed the arc's curvature allows under the joint limits."""
+    tangent = np.zeros(len(s), np.int8)
+    if len(s) < 3:
+        return s, tangent
+    d = np.diff(s, axis=0)
+    length = np.linalg.norm(d, axis=1)
+    u = d / np.maximum(length, 1e-12)[:, None]
+    half = 0.5 * np.arccos(np.clip((u[:-1] * u[1:]).sum(axis=1), -1.0, 1.0))
+    with np.errstate(divide="ignore"):
+        e = share * tol_mm / np.sin(half)
+    e = np.minimum(e, 0.4 * np.minimum(length[:-1], length[1:]))
+    # nearly straight (the interpolant stays on the moves anyway) or sharp (the arm stops there) corners stay
+    cut = (half > np.radians(0.25)) & (2 * half < np.radians(stop_deg)) & (e > 1e-3)
+    if not cut.any():
+        return s, tangent
+    v = s[1:-1]
+    pair = np.stack([v - e[:, None] * u[:-1], v + e[:, None] * u[1:]], axis=1)
+    pair[~cut] = v[~cut, None]
+    keep = np.ones((len(v), 2), bool)
+    keep[~cut, 1] = False
+    side = np.zeros((len(v), 2), np.int8)
+    side[cut] = (TANGENT_BEFORE, TANGENT_AFTER)
+    return (np.concatenate([s[:1], pair[keep], s[-1:]]),
+            np.concatenate([tangent[:1], side[keep], tangent[-1:]]))
+
+
+def _densify(s: np.ndarray, max_len: float, tangent: np.ndarray | None = None) -> np.ndarray | tuple:
+    """Insert points so no segment of the polyline is longer than ``max_len``; with ``tangent`` (per point),
+    also the tangents of the result (the inserted points: Akima, they lie on a straight move)."""
     seg = np.linalg.norm(np.diff(s, axis=0), axis=1)
     parts = np.maximum(1, np.ceil(seg / max_len).astype(int))
     if (parts == 1).all():
-        return s
+        return s if tangent is None else (s, tangent)
     t = np.concatenate([np.arange(m) / m for m in parts])
     i = np.repeat(np.arange(len(seg)), parts)
-    out = s[i] + (s[i + 1] - s[i]) * t[:, None]
-    return np.concatenate([out, s[-1:]])
+    out = np.concatenate([s[i] + (s[i + 1] - s[i]) * t[:, None], s[-1:]])
+    if tangent is None:
+        return out
+    return out, np.concatenate([np.where(t == 0, tangent[i], TANGENT_AKIMA), tangent[-1:]]).astype(np.int8)
 
 
 def plan_trajectory(drawing: Drawing, config: RobotConfig | None = None) -> Trajectory:
@@ -539,7 +586,7 @@ def plan_trajectory(drawing: Drawing, config: RobotConfig | None = None) -> Traj
             raise SketchbotInputError(f"point {i} of stroke {k} at ({s[i, 0]:.1f}, {s[i, 1]:.1f}) mm lies outside "
                                       f"the {pw:g} x {ph:g} mm paper")
     robot = _robot(config.urdf_path, config.axis5_limit_deg)
-    pts, hts, down, sid = _waypoints(drawing, config)
+    pts, hts, down, sid, tangent = _waypoints(drawing, config)
     tcp = paper_to_base(pts, config, hts)
     tool0 = np.broadcast_to(np.eye(4), (len(tcp), 4, 4)).copy()
     tool0[:, :3, :3] = PEN_DOWN_ROTATION
@@ -553,7 +600,7 @@ def plan_trajectory(drawing: Drawing, config: RobotConfig | None = None) -> Traj
         return f"waypoint {i} ({lab}, paper ({pts[i, 0]:.1f}, {pts[i, 1]:.1f}) mm, {hts[i]:.0f} mm up)"
 
     q, branch = robot.solve_path(tool0, np.radians(config.home_deg), speeds, describe)
-    t, at_rest = timed_path(tcp, q, down, config.timing_limits(), lambda qq: robot.tcp(qq, tool_len_m))
+    t, at_rest = timed_path(tcp, q, down, config.timing_limits(), lambda qq: robot.tcp(qq, tool_len_m), tangent)
     return Trajectory(t=t, q=q, tcp=tcp, pen_down=down, stroke=sid, config=config, drawing=drawing, branch=branch,
                       at_rest=at_rest)
 

@@ -1,10 +1,12 @@
 """Time-optimal timing of the planned joint path: TOPP-RA (``toppra``, MIT) per motion segment.
 
-The waypoints (joint angles from the IK, pen-tip positions) are cut into segments the arm starts and ends at
-rest: each pen-down stroke, each lift and each lowering of the pen (vertical moves), each pen-up travel, and
-within a stroke at corners sharper than ``corner_stop_deg`` and wherever the interpolated path (below) would take
-the pen more than ``path_tolerance_mm`` off the straight move between two waypoints (an interpolant swings wide
-through a sharp corner; stopping there keeps the pen on the polyline). A pen at rest where it meets or leaves
+The waypoints (joint angles from the IK, pen-tip positions; the corners of a stroke already cut by
+:func:`app.motion.robot._cut_corners`, whose two waypoints carry the tangents of their moves) are cut into
+segments the arm starts and ends at rest: each pen-down stroke, each lift and each lowering of the pen
+(vertical moves), each pen-up travel, and within a stroke at corners sharper than ``corner_stop_deg`` and
+wherever the interpolated path (below) would take the pen more than ``path_tolerance_mm`` off the straight move
+between two waypoints (an interpolant swings wide through a sharp corner; stopping there keeps the pen on the
+polyline). A pen at rest where it meets or leaves
 the paper is what a controller's ``fine`` point does.
 
 Each segment is a path in joint space through its waypoints, parametrised by the pen tip's arc length s (m):
@@ -71,14 +73,27 @@ def _makima_slopes(s: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.where(den > 1e-300, (f1 * m1 + f2 * m2) / np.where(den > 1e-300, den, 1.0), 0.5 * (m1 + m2))
 
 
+#: a waypoint's tangent: from the modified-Akima slopes (0), or the slope of the move before it (-1) / after it
+#: (+1): the two ends of a cut corner (app.motion.robot), so the moves either side stay straight and the turn
+#: is one Hermite arc between them
+TANGENT_AKIMA, TANGENT_BEFORE, TANGENT_AFTER = 0, -1, 1
+
+
 class _JointPath:
     """A C1 path through waypoints: cubic Hermite pieces with modified-Akima slopes (local, no overshoot on
-    straight runs; linear for two waypoints), in toppra's geometric-path interface."""
+    straight runs; linear for two waypoints), in toppra's geometric-path interface. ``tangent`` (per waypoint,
+    :data:`TANGENT_AKIMA` ...) fixes a waypoint's slope to that of its move before or after it instead."""
 
-    def __init__(self, s: np.ndarray, values: np.ndarray):
+    def __init__(self, s: np.ndarray, values: np.ndarray, tangent: np.ndarray | None = None):
         self._s = s
         self._y = values
         self._t = _makima_slopes(s, values)
+        if tangent is not None and len(s) > 2:
+            m = np.diff(values, axis=0) / np.diff(s)[:, None]
+            before = np.flatnonzero(tangent[1:] == TANGENT_BEFORE) + 1
+            after = np.flatnonzero(tangent[:-1] == TANGENT_AFTER)
+            self._t[before] = m[before - 1]
+            self._t[after] = m[after]
         self._dof = values.shape[1]
 
     def __call__(self, path_positions, order: int = 0) -> np.ndarray:
@@ -168,14 +183,15 @@ def _velocity_bound(xmax: np.ndarray):
     return _Bound(lambda _s: np.zeros((7, 2)))
 
 
-def _time_segment(s: np.ndarray, q: np.ndarray, cap_mm_s: np.ndarray, acc, limits: TimingLimits) -> np.ndarray:
-    """Waypoint times (from 0) of one rest-to-rest segment with arc lengths ``s`` (mm), joint angles ``q`` and
-    the pen-tip cap of each move (mm/s)."""
+def _time_segment(s: np.ndarray, q: np.ndarray, cap_mm_s: np.ndarray, acc, limits: TimingLimits,
+                  tangent: np.ndarray | None = None) -> np.ndarray:
+    """Waypoint times (from 0) of one rest-to-rest segment with arc lengths ``s`` (mm), joint angles ``q``,
+    the pen-tip cap of each move (mm/s) and the waypoints' tangents (:class:`_JointPath`)."""
     import toppra.algorithm as algo
 
     # the path runs in metres: in mm, path velocities squared reach 1e6 and TOPP-RA's controllable sets fail
     s = s / 1000.0
-    path = _JointPath(s, np.concatenate([q, s[:, None]], axis=1))
+    path = _JointPath(s, np.concatenate([q, s[:, None]], axis=1), tangent)
     for per in (GRID_PER_INTERVAL, 2 * GRID_PER_INTERVAL):  # a finer grid when the solver's sets fail numerically
         sub = np.linspace(0.0, 1.0, per, endpoint=False)
         grid = np.append((s[:-1, None] + np.diff(s)[:, None] * sub).ravel(), s[-1])
@@ -208,7 +224,8 @@ def straight_move_s(length_mm: float, dq: np.ndarray, cap_mm_s: float, limits: T
 
 
 def _off_chord_stops(tcp_mm: np.ndarray, q: np.ndarray, runs: list[tuple[int, int]],
-                     tip_mm: Callable[[np.ndarray], np.ndarray], tol_mm: float, checked: np.ndarray) -> np.ndarray:
+                     tip_mm: Callable[[np.ndarray], np.ndarray], tol_mm: float, checked: np.ndarray,
+                     tangent: np.ndarray | None = None) -> np.ndarray:
     """Waypoints to stop at because the interpolated joint path of their run takes the pen farther than
     ``tol_mm`` off the straight move between two waypoints (checked at the quarter points of each move)."""
     extra = np.zeros(len(tcp_mm), bool)
@@ -219,7 +236,8 @@ def _off_chord_stops(tcp_mm: np.ndarray, q: np.ndarray, runs: list[tuple[int, in
             continue
         length = np.linalg.norm(np.diff(tcp_mm[a:b + 1], axis=0), axis=1)
         s = np.concatenate([[0.0], np.cumsum(length)])
-        qs.append(_JointPath(s, q[a:b + 1])((s[:-1, None] + length[:, None] * fr).ravel()))
+        tan = None if tangent is None else tangent[a:b + 1]
+        qs.append(_JointPath(s, q[a:b + 1], tan)((s[:-1, None] + length[:, None] * fr).ravel()))
         first.append(np.arange(a, b))
     if not qs:
         return extra
@@ -255,19 +273,22 @@ def _low_air_stops(tcp_mm: np.ndarray, q: np.ndarray, stop: np.ndarray, kinds: n
 
 
 def time_optimal(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits: TimingLimits,
-                 tip_m: Callable[[np.ndarray], np.ndarray] | None = None) -> np.ndarray:
+                 tip_m: Callable[[np.ndarray], np.ndarray] | None = None,
+                 tangent: np.ndarray | None = None) -> np.ndarray:
     """Waypoint times (s) along the planned joint path: time-optimal per rest-to-rest segment (TOPP-RA).
 
     ``tip_m`` (joint angles (N, 6) -> pen tip (N, 3) m) lets pen-down runs keep the interpolated path within
     ``limits.path_tolerance_mm`` of the straight moves: where it strays farther, the arm stops at the waypoints.
     """
-    return timed_path(tcp_m, q, pen_down, limits, tip_m)[0]
+    return timed_path(tcp_m, q, pen_down, limits, tip_m, tangent)[0]
 
 
 def timed_path(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits: TimingLimits,
-               tip_m: Callable[[np.ndarray], np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+               tip_m: Callable[[np.ndarray], np.ndarray] | None = None,
+               tangent: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """:func:`time_optimal`'s waypoint times and where the arm is at rest (bool per waypoint): the segment ends,
-    which a controller program reproduces as stop points (RAPID ``fine``) and passes everything else flying by."""
+    which a controller program reproduces as stop points (RAPID ``fine``) and passes everything else flying by.
+    ``tangent``: per waypoint, how the joint path's slope there is chosen (:class:`_JointPath`; None: Akima)."""
     n = len(tcp_m)
     if n < 2:
         return np.zeros(n), np.ones(n, bool)
@@ -302,7 +323,7 @@ def timed_path(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits: T
                     if kinds[a] == SEGMENT_DOWN or contact[a:b].any()]
             # on the paper and on the way to / from it: the pen stays on the straight move
             checked = (kinds == SEGMENT_DOWN) | contact
-            extra = _off_chord_stops(tcp_mm, q, runs, tip_mm, limits.path_tolerance_mm, checked) & ~stop
+            extra = _off_chord_stops(tcp_mm, q, runs, tip_mm, limits.path_tolerance_mm, checked, tangent) & ~stop
             if not extra.any():
                 break
             stop |= extra
@@ -323,7 +344,8 @@ def timed_path(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits: T
             t[b] = t[a] + straight_move_s(float(length[a]), q[b] - q[a], float(move_cap[a]), limits)
             continue
         s = np.concatenate([[0.0], np.cumsum(length[a:b])])
-        t[a:b + 1] = t[a] + _time_segment(s, q[a:b + 1], move_cap[a:b], acc, limits)
+        tan = None if tangent is None else tangent[a:b + 1]
+        t[a:b + 1] = t[a] + _time_segment(s, q[a:b + 1], move_cap[a:b], acc, limits, tan)
     return _hold_sampled_limits(t, q, stops, limits), stop
 
 

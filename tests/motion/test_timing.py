@@ -130,6 +130,58 @@ def test_every_waypoint_lies_on_its_planned_stroke(planned):
     assert worst < STROKE_TOL_MM
 
 
+def _distance_to_polyline(pts: np.ndarray, line: np.ndarray) -> np.ndarray:
+    if len(line) == 1:
+        return np.linalg.norm(pts - line[0], axis=1)
+    a, b = line[:-1], line[1:]
+    ab = b - a
+    u = np.clip(((pts[:, None] - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12), 0, 1)
+    return np.linalg.norm(pts[:, None] - (a + u[..., None] * ab), axis=2).min(axis=1)
+
+
+def test_the_moves_between_waypoints_follow_the_stroke_both_ways(planned):
+    """What a controller draws between the exported waypoints (the straight moves, FK of the exported joint
+    angles at both ends) stays within the tolerance of the stroke, and the stroke within it of what is drawn:
+    a corner may be cut (as a zone cuts it), by no more than the tolerance."""
+    traj, doc = planned
+    _, q, _, down = _samples(doc)
+    c: RobotConfig = traj.config
+    paper = base_to_paper(robot_for(c).tcp(np.radians(q), c.tool_length_mm / 1000.0), c)[:, :2]
+    for k, stroke in enumerate(traj.drawing.strokes):
+        drawn = paper[down & (traj.stroke == k)]
+        if len(stroke) == 1:
+            continue
+        along = np.concatenate([drawn[:-1] + f * (drawn[1:] - drawn[:-1]) for f in (0.25, 0.5, 0.75)])
+        assert _distance_to_polyline(along, stroke).max() < STROKE_TOL_MM
+        assert _distance_to_polyline(stroke, drawn).max() < STROKE_TOL_MM
+
+
+def test_a_polygon_is_drawn_flying_by_its_corners():
+    """A 24-gon (15 degree turns, 10.5 mm sides): the interpolated path through an uncut vertex strays
+    ~0.3 mm off the sides, so the arm stopped at every vertex (57 stops, 3.6 s against 2.51 s at the cap);
+    with the corners cut it draws the ring without stopping, at the cap."""
+    t = np.linspace(0, 2 * np.pi, 25)
+    ring = np.stack([148 + 40 * np.cos(t), 105 + 40 * np.sin(t)], axis=1)
+    traj = plan_trajectory(Drawing(297, 210, [ring]))
+    down = traj.pen_down
+    inner = np.zeros(len(down), bool)
+    inner[1:-1] = down[1:-1] & down[:-2] & down[2:]
+    assert not (traj.at_rest & inner).any()
+    on_paper = np.flatnonzero(down)
+    length = float(np.linalg.norm(np.diff(ring, axis=0), axis=1).sum())
+    pen_down_s = traj.t[on_paper[-1]] - traj.t[on_paper[0]]
+    assert pen_down_s < 1.02 * length / traj.config.draw_speed_mm_s
+    # and a corner sharper than corner_stop_deg is still a stop
+    square = np.array([[100.0, 50.0], [160.0, 50.0], [160.0, 110.0], [100.0, 110.0], [100.0, 50.0]])
+    traj = plan_trajectory(Drawing(297, 210, [square]))
+    down = traj.pen_down
+    inner = np.zeros(len(down), bool)
+    inner[1:-1] = down[1:-1] & down[:-2] & down[2:]
+    corners = inner & (np.linalg.norm(base_to_paper(traj.tcp, traj.config)[:, None, :2] - square[1:4], axis=2)
+                       .min(axis=1) < 1e-6)
+    assert corners.sum() == 3 and traj.at_rest[corners].all()
+
+
 def test_time_parts_add_up_and_lifts_are_timed(planned):
     traj, doc = planned
     s = traj.summary()
