@@ -6,8 +6,7 @@ segments the arm starts and ends at rest: each pen-down stroke, each lift and ea
 (vertical moves), each pen-up travel, and within a stroke at corners sharper than ``corner_stop_deg`` and
 wherever the interpolated path (below) would take the pen more than ``path_tolerance_mm`` off the straight move
 between two waypoints (an interpolant swings wide through a sharp corner; stopping there keeps the pen on the
-polyline). A pen at rest where it meets or leaves
-the paper is what a controller's ``fine`` point does.
+polyline). A pen at rest where it meets or leaves the paper is what a controller's ``fine`` point does.
 
 Each segment is a path in joint space through its waypoints, parametrised by the pen tip's arc length s (m):
 a modified Akima interpolant (C1, local, no overshoot on straight runs) of the six joint angles plus s itself as
