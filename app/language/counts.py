@@ -442,7 +442,11 @@ def read_quantity(zone: Sequence[str], mention: Mention) -> Reading | Comparativ
     words = list(zone)
     while words[-2:-1] and words[-1] == "of" and words[-2] in _KIND_GROUPS:
         words = words[:-2]
-    if words[-2:-1] and words[-1] == "of" and words[-2] in _PART_GROUPS:
+    if words[-2:-1] and words[-1] == "of" and words[-2] == "piece" and mention.label not in lx.FOOD_LABELS and (
+        lx.canonical_label(mention.label) in lx.KNOWN_LABELS
+    ):
+        words = words[:-2]  # "a few pieces of luggage": a piece of luggage is a whole suitcase (of cake, a part)
+    elif words[-2:-1] and words[-1] == "of" and words[-2] in _PART_GROUPS:
         return None  # "two slices of pizza", "a couple of pieces of cake": counts of parts, the thing is one
     while words and words[-1] in ("other", "additional", "extra", "different"):
         words.pop()  # "many other technologies", "several other elephants"

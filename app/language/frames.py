@@ -789,13 +789,18 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
             return out
         relation = Relation.NEAR
     for g in theme_groups:
-        for a, th in _pairs(agents, g, relation):
+        rel = relation
+        if relation is Relation.AROUND and len(g if inverse else agents) > 1:
+            # "people sitting around a table", "a tower surrounded by trees": many things round one are each
+            # near it (one box cannot enclose it for each of them)
+            rel = Relation.NEAR
+        for a, th in _pairs(agents, g, rel):
             if a == th:
                 continue
             if inverse:
-                out.append(_frame(state, th, relation, (a,), verb_text, s_index))
+                out.append(_frame(state, th, rel, (a,), verb_text, s_index))
             else:
-                out.append(_frame(state, a, relation, (th,), verb_text, s_index))
+                out.append(_frame(state, a, rel, (th,), verb_text, s_index))
     return out
 
 

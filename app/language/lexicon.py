@@ -372,6 +372,7 @@ PLURALS: dict[str, str] = {
     "puppies": "puppy",
     "skis": "skis",
     "broccoli": "broccoli",
+    "spaghetti": "spaghetti",  # a mass, though tagged a plural: "a plate of spaghetti" is one helping
     "flip flops": "flip flops",
     # singulars ending in -s that the small model cuts ("lens" -> "len")
     "lens": "lens",
@@ -491,7 +492,7 @@ NON_ENTITY_NOUNS: frozenset[str] = frozenset(
         "side front back rear top bottom left right middle center centre edge corner end tip half time day "
         "night morning evening afternoon moment year week winter summer spring autumn fall way lot kind type "
         "sort number quantity amount same thing something anything nothing everything view "
-        "shot closeup close-up look sight color colour size shape direction area place spot "
+        "shot closeup close-up look sight color colour size shape form guise likeness direction area place spot "
         "position location one ones other others each all both life fun work job game trip rest while "
         "bit inside outside interior exterior hand attention angle line row set pile stack piece body north south "
         "east west "
@@ -602,6 +603,10 @@ NOT_OWNED_WORDS: frozenset[str] = frozenset(
 #: Verbs that say what a thing looks like, with "like" / "as" after them: "a cake shaped like a fire hydrant", "a
 #: kite that looks like a dragon" draw the cake and the kite; the likeness is no second thing.
 LIKENESS_VERBS: frozenset[str] = frozenset(_words("shape look resemble design style carve mould mold dress disguise"))
+#: Adjectives whose "to" names what a thing looks like ("similar to a banana plant"), and nouns whose "of" does after
+#: "in" ("in the shape of a vase"): a likeness, not a second thing.
+LIKENESS_ADJECTIVES: frozenset[str] = frozenset(_words("similar identical alike comparable"))
+SHAPE_NOUNS: frozenset[str] = frozenset(_words("shape form likeness guise"))
 
 #: Second halves of words typed as two ("under neath"): read with the first, never an object of their own.
 WORD_FRAGMENTS: frozenset[str] = frozenset(_words("neath"))
@@ -687,7 +692,9 @@ GROUP_NOUNS: dict[str, int] = {
 REPRESENTATION_NOUNS: frozenset[str] = frozenset(_words("statue figurine sculpture carving replica"))
 
 #: Group nouns that, with no "of" after them, are people, and how many: "a smiling couple", "the crowd cheers".
-PEOPLE_GROUPS: dict[str, int] = {"couple": 2, "family": 3, "crowd": 4, "team": 3, "audience": 4, "group": 3}
+PEOPLE_GROUPS: dict[str, int] = {"couple": 2, "family": 3, "crowd": 4, "team": 3, "audience": 4, "group": 3,
+                                 # "everyone sits around a table": the people of the scene, a few of them
+                                 "everyone": 3, "everybody": 3}
 
 NUMBER_WORDS: dict[str, int] = {
     "one": 1,
@@ -791,6 +798,8 @@ def properties_by_kind(properties: Iterable[str]) -> dict[str, tuple[str, ...]]:
 _FOOD = frozenset(_words("banana apple sandwich orange broccoli carrot pizza donut cake bread hamburger pie pear "
                          "strawberry grapes watermelon mushroom onion olive cheese meat egg salad spaghetti cookie "
                          "chocolate pancake mango pineapple celery")) | {"hot dog", "ice cream", "french fries"}
+#: Labels of food: a piece or a slice of one is a part of it, not one of many.
+FOOD_LABELS: frozenset[str] = _FOOD
 _FRUIT = frozenset(_words("apple banana orange pear strawberry grapes watermelon mango pineapple"))
 _VEGETABLE = frozenset(_words("broccoli carrot mushroom onion celery olive"))
 _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplane tractor ambulance taxi tram "
@@ -826,6 +835,10 @@ HOLDING_LABELS: frozenset[str] = _CONTAINER | frozenset(
     _words("bag jar crate pot pan tray cage cart pitcher kettle can carton")) | {"wine glass"}
 _TOY = frozenset(_words("ball kite frisbee balloon")) | {"teddy bear"}
 _BUILDING = frozenset(_words("building house castle school hospital"))
+#: Things that have shelves or counters as parts ("a refrigerator shelf" is the refrigerator's): before any other
+#: word a shelf is the thing that holds it ("a book shelf", "a wine shelf", "a shoe shelf" are shelves).
+HOLDER_PART_OWNERS: frozenset[str] = _FURNITURE | _APPLIANCE | _BUILDING | _VEHICLE | frozenset(
+    _words("closet cabinet cupboard bookcase wardrobe wall kitchen bar store shop"))
 
 #: Words for a class of things, not one thing, with the kinds of object each covers (``None``: any kind). "Food"
 #: on its own is too general to draw; "the vehicle" after "a bus" is the bus; "a hot dog confection" is a hot
@@ -953,6 +966,11 @@ COLLECTIVE_NOUNS: frozenset[str] = frozenset(_words("herd flock swarm pack bunch
 REPAIRS_IN_CONTEXT: dict[str, tuple[str, frozenset[str]]] = {
     **dict.fromkeys(("plan", "plain"), ("plane", frozenset(_words(
         "park land fly taxi runway airport tarmac terminal hangar pilot wing jet airline model takeoff take")))),
+    # a word of two senses read by its sentence: in a game of baseball a bat and a glove are the game's
+    "bat": ("baseball bat", frozenset(_words(
+        "baseball player batter swing pitch pitcher catcher umpire ball game hit base inning"))),
+    "glove": ("baseball glove", frozenset(_words(
+        "baseball player batter pitch pitcher catcher umpire ball game catch base inning"))),
 }
 
 #: Suffixes of nouns made from adjectives and verbs, which name a quality or an act ("brightness", "humidity").

@@ -472,7 +472,12 @@ def misread_verb(doc: Doc, k: int) -> bool:
     while j > 0 and (doc[j].pos_ in ("ADJ", "NOUN", "ADV") or doc[j].dep_ in ("amod", "advmod") or doc[j].text == "-"):
         j -= 1
     # "Three sheep graze": a number before an invariant noun is its count, the plural after it the verb
-    counted = invariant and (doc[j].pos_ == "NUM" or doc[j].lower_ in lx.NUMBER_WORDS) and (
+    # and so is a group's or quantity's "of" ("a herd of sheep grazes", "a couple of fish swim")
+    grouped = doc[j].lower_ == "of" and j > 0 and (
+        lemma(doc[j - 1]) in lx.GROUP_NOUNS or lemma(doc[j - 1]) in lx.COLLECTIVE_NOUNS
+        or lemma(doc[j - 1]) in lx.NUMBER_WORDS
+    )
+    counted = invariant and (doc[j].pos_ == "NUM" or doc[j].lower_ in lx.NUMBER_WORDS or grouped) and (
         lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS  # "two sheep dogs" stay dogs
     )
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
@@ -507,12 +512,24 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
         return False
     if k + 1 < len(doc) and doc[k + 1].pos_ in NOUN_POS:
         return False
-    names_things = _names_object(doc, prev) or lemma(prev) in lx.PEOPLE_GROUPS
-    plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev)
+    # a plural typed with a slip ("three bananass lie", "a few horsess graze") is as much a plural subject
+    mended = repaired_plural(prev.lower_) if prev.is_alpha else prev.lower_
+    names_things = _names_object(doc, prev) or lemma(prev) in lx.PEOPLE_GROUPS or (
+        mended != prev.lower_ and _known(mended)
+    )
+    plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev) or (
+        mended != prev.lower_
+    )
     subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
     # "a newspaper and a paper lie on the desk": the last of two things joined by "and" is a plural subject too
     joined = any(t.lower_ == "and" for t in doc[max(prev.i - 3, 0) : prev.i])
-    return names_things and (plural or subject or joined)
+    # "somebody waves at a bus": a pronoun modifies no noun, so the word after it is its verb
+    pronoun = prev.lower_ in lx.PERSON_PRONOUNS and prev.dep_ == "compound"
+    # "two pieces of luggage lie on a bed", "a herd of cattle graze": a noun counted by a quantity's "of" is a
+    # plural subject, though its own word is singular
+    before = lemma(doc[prev.i - 2]) if prev.i >= 2 and doc[prev.i - 1].lower_ == "of" else ""
+    quantified = before in lx.GROUP_NOUNS or before in lx.COLLECTIVE_NOUNS or before in lx.NUMBER_WORDS
+    return names_things and (plural or subject or joined or pronoun or quantified)
 
 
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
@@ -609,6 +626,14 @@ def _a_likeness(tok: Token) -> bool:
         tok = tok.head
     head = tok.head
     if tok.dep_ == "dobj" and head.lemma_.lower() == "resemble":
+        return True
+    # "a plant similar to a banana plant", "a cake identical to a car"
+    if tok.dep_ == "pobj" and head.lower_ == "to" and head.head.lower_ in lx.LIKENESS_ADJECTIVES:
+        return True
+    # "a cat in the shape of a vase", "a cake in the form of a bus": the shape's "of" names the likeness
+    if tok.dep_ == "pobj" and head.lower_ == "of" and head.head.lemma_.lower() in lx.SHAPE_NOUNS and (
+        head.head.dep_ == "pobj" and head.head.head.lower_ == "in"
+    ):
         return True
     if tok.dep_ != "pobj" or head.lower_ not in ("like", "as"):
         return False
@@ -1019,6 +1044,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             surface not in lx.BODY_PARTS and _known(surface)
         ):
             whole = None  # "a dog bowl", "a cat cushion": what the animal uses, not a part of it (its tail is)
+        if whole is not None and surface in lx.PART_NOUNS and surface in lx.SURFACE_HOLDERS and (
+            whole not in lx.HOLDER_PART_OWNERS
+        ):
+            whole = None  # "a book shelf", "a spice shelf": the shelf holding them, not a part of a book
         if whole is not None:
             label, mention_kind = whole, "object"
             props = [p for p in props if p not in {t.lower_ for t in compounds}]
@@ -1237,13 +1266,19 @@ def _holds_contents(doc: Doc, i: int, end: int, surface: str) -> bool:
     if surface not in lx.CONTAINER_NOUNS:
         return False
     content = _content_after_of(doc, i, end)
-    return content is not None and (lemma(content) in lx.CONTENT_NOUNS or _is_plural(content))
+    if content is None:
+        return False
+    # a part's whole is a counted thing said with its article or owner ("the bowl of a toilet", "the bowl of its
+    # pipe"); contents are said bare, as a mass or a plural is: "a bowl of bread and newspaper", "a bowl of ice
+    # cream sundae", "a bowl of banana's" (the plural the model misses, read as a name)
+    bare = not any(c.dep_ in ("det", "poss") or c.lower_ in lx.NUMBER_WORDS for c in content.children)
+    return lemma(content) in lx.CONTENT_NOUNS or _is_plural(content) or bare
 
 
 def _unknown_mass(doc: Doc, m: Mention) -> bool:
     """ "A bottle of Coke", "a gallon of skim milk", "a bottle of gatorade": a singular after a container's "of"
     that names no object is what it holds (a plural of unknown things, "a bowl of plums", stays things)."""
-    return not m.plural and not m.explicit_count and not _known(lemma(doc[m.head]))
+    return not m.plural and not m.explicit_count and not _names_object(doc, doc[m.head])
 
 
 def _says_filled(doc: Doc, start: int, end: int) -> bool:

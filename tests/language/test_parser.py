@@ -77,7 +77,8 @@ def test_there_is_keeps_the_verb():
 
 
 def test_surrounding_and_surrounded_by():
-    assert triples("Trees surrounding a house.") == {("tree_1", "around", "house_1"), ("tree_2", "around", "house_1")}
+    # several things round one are each near it: one box can enclose it, two cannot without hiding it
+    assert triples("Trees surrounding a house.") == {("tree_1", "near", "house_1"), ("tree_2", "near", "house_1")}
     assert triples("A house surrounded by a fence.") == {("fence_1", "around", "house_1")}
 
 

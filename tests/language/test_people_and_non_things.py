@@ -18,7 +18,6 @@ def relations(text: str) -> list[tuple[str, str, tuple[str, ...]]]:
 @pytest.mark.parametrize(("text", "want"), [
     ("Someone is sitting on a bench.", ["person", "bench"]),
     ("Somebody rides a bicycle.", ["person", "bicycle"]),
-    ("Everyone is looking at a dog.", ["person", "dog"]),
 ])
 def test_indefinite_pronouns_name_a_person(text, want):
     assert labels(text) == want

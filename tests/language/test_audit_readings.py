@@ -1,0 +1,94 @@
+"""Readings a careful reader of odd captions expects (the language audit of issue 12): containers of bare contents,
+verbs after counted or misspelt subjects, likenesses, everyone, many things round one, pieces of a whole thing,
+holders named by what they hold, mass nouns and word senses by context. Own sentences, each read wrongly before."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+
+from app.language import parse_description
+
+
+def counts(text: str) -> Counter[str]:
+    return Counter(e.label for e in parse_description(text).entities)
+
+
+def relations(text: str) -> set[tuple[str, str, str]]:
+    d = parse_description(text)
+    label = {e.id: e.label for e in d.entities}
+    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
+
+
+def not_drawn(text: str) -> dict[str, str]:
+    return {n.word: n.why for n in parse_description(text).not_drawn}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a container "of" a bare noun holds it: the container is drawn (before, it was read as the noun's part)
+    ("A bowl of banana and ice cream sits on a bench.", {"bowl": 1, "banana": 1, "ice cream": 1, "bench": 1}),
+    ("A bowl of carrot and cheese is on a table.", {"bowl": 1, "carrot": 1, "cheese": 1, "table": 1}),
+])
+def test_a_container_of_bare_contents_is_drawn(text, want):
+    assert counts(text) == Counter(want)
+
+
+def test_a_part_said_with_its_whole_is_still_the_whole():
+    assert counts("The bowl of the toilet is white.") == Counter({"toilet": 1})
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the verb after a group's "of" and an invariant noun, or after a plural typed with a slip, is no object
+    ("A flock of sheep grazes on a hill.", {"sheep": 3, "hill": 1}),
+    ("Three applesz lie on a plate.", {"apple": 3, "plate": 1}),
+    ("A few cowss graze near a tree.", {"cow": 3, "tree": 1}),
+    ("Somebody waves at a car.", {"person": 1, "car": 1}),
+    ("Two pieces of luggage stand by a door.", {"suitcase": 2, "door": 1}),
+])
+def test_the_verb_after_its_subject_is_no_object(text, want):
+    assert counts(text) == Counter(want)
+
+
+@pytest.mark.parametrize(("text", "drawn", "likeness"), [
+    ("A lamp similar to a giraffe stands next to a bed.", {"lamp": 1, "bed": 1}, "giraffe"),
+    ("A cake in the form of a car sits on a plate.", {"cake": 1, "plate": 1}, "car"),
+])
+def test_a_likeness_is_no_second_thing(text, drawn, likeness):
+    assert counts(text) == Counter(drawn)
+    assert likeness in not_drawn(text)
+
+
+def test_everyone_is_a_few_people():
+    assert counts("Everyone is looking at a dog.") == Counter({"person": 3, "dog": 1})
+    assert counts("Everybody claps next to a bus.") == Counter({"person": 3, "bus": 1})
+
+
+def test_many_things_round_one_are_each_near_it():
+    assert relations("Four chairs stand around a table.") == {("chair", "near", "table")}
+    assert len(parse_description("Four chairs stand around a table.").frames) == 4
+    assert relations("A fence around a horse.") == {("fence", "around", "horse")}  # one thing can enclose it
+
+
+def test_pieces_count_whole_things_but_not_food():
+    assert counts("A man carries three pieces of luggage.")["suitcase"] == 3
+    assert counts("Two pieces of pie are on a plate.")["pie"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A shoe shelf next to a bed.", {"shelf": 1, "bed": 1}),
+    ("A cat sleeps on a bottle shelf.", {"cat": 1, "shelf": 1}),
+    ("A refrigerator shelf holds a cup.", {"refrigerator": 1, "cup": 1}),  # a refrigerator's shelf is its part
+])
+def test_a_shelf_is_named_by_what_it_holds(text, want):
+    assert counts(text) == Counter(want)
+
+
+def test_spaghetti_is_a_mass():
+    assert counts("Spaghetti and a fork lie on a table.") == Counter({"spaghetti": 1, "fork": 1, "table": 1})
+
+
+def test_bat_and_glove_in_a_ball_game_are_the_game_s():
+    assert counts("The pitcher throws a ball at a batter holding a bat.")["baseball bat"] == 1
+    assert counts("A catcher with a glove crouches.")["baseball glove"] == 1
+    assert counts("A bat hangs from a tree.")["bat"] == 1  # no game: the animal
