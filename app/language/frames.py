@@ -148,7 +148,10 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             h.i not in theme_heads or (match.inverse and m.end == match.start and verb is None)
         ):
             # (an inverse phrase right after a noun says what that noun holds, though it is another phrase's
-            # theme: "a person in a bathtub full of oranges" - the bathtub is full of them)
+            # theme: "a person in a bathtub full of oranges" - the bathtub is full of them; and it is that noun's,
+            # not what the noun comes with: "a table with a bowl filled with apples" has the apples in the bowl)
+            if match.inverse and m.end == match.start:
+                return m, verb
             return _with_owner_instead(doc, m, themes, mentions, theme_heads), verb
         if h.pos_ in ("VERB", "AUX"):
             verb = verb or h
@@ -274,6 +277,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             # "between a car and a bus on the road": the second theme may be followed by another relation
             stops = frozenset() if match.relation is Relation.BETWEEN else starts
             themes = _themes_after(doc, match.end, sent.end, mentions, stops)
+            if match.inverse:
+                # "a shelf full of stuff": a class word after an inverse phrase that stands for things named
+                # elsewhere (maybe that very shelf) says what fills or rings the thing, not a second thing to place;
+                # one drawn as members of its own ("a fridge full of food") is placed as they are
+                named = {e for m in mentions if m.label not in lx.GENERIC_NOUNS for e in m.entity_ids}
+                themes = [t for t in themes if t.label not in lx.GENERIC_NOUNS or not set(t.entity_ids) & named]
         planned.append((match, themes))
         for t in themes:
             theme_heads.add(t.head)
@@ -293,7 +302,9 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
                 if pair is not None:  # "a toy horse with a teddy bear on top of it": "it" is the horse
                     agent, themes = pair[0], [pair[1]]
         else:
-            pair = _with_clause(doc, sent, match, mentions)
+            # "a toilet and a shelf full of stuff": an inverse phrase with nothing drawn after it names what the
+            # thing before it holds or is ringed by, which is not drawn; no relation to another thing
+            pair = None if match.inverse else _with_clause(doc, sent, match, mentions)
             if pair is None:
                 continue
             agent, theme = pair

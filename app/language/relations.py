@@ -111,6 +111,12 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("side by side with", Relation.NEXT_TO, False),
     ("(racing|race|races|raced|competing|compete|competes) (with|against)", Relation.NEXT_TO, False),
     ("side by side", Relation.NEXT_TO, False),
+    # eating from a thing or gripping it is being at it, not on top of it: "a goat feeding on a carrot", "a boy
+    # holding on to a pole" (the preposition belongs to the verb)
+    ("(feed|feeds|feeding|fed|munch|munches|munching|munched|nibble|nibbles|nibbling|nibbled|chew|chews|chewing"
+     "|chewed|gnaw|gnaws|gnawing|gnawed|snack|snacks|snacking|snacked) on", Relation.NEXT_TO, False),
+    ("(hold|holds|holding|held|hang|hangs|hanging|hung|cling|clings|clinging|clung) on (to)?", Relation.NEXT_TO,
+     False),
     ("against", Relation.NEXT_TO, False),
     ("at the foot of", Relation.NEXT_TO, False),
     ("at", Relation.NEXT_TO, False),  # "a girl at a table", "a man at the sink" (not "looking at": frames.py)

@@ -92,3 +92,21 @@ def test_bat_and_glove_in_a_ball_game_are_the_game_s():
     assert counts("The pitcher throws a ball at a batter holding a bat.")["baseball bat"] == 1
     assert counts("A catcher with a glove crouches.")["baseball glove"] == 1
     assert counts("A bat hangs from a tree.")["bat"] == 1  # no game: the animal
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the preposition belongs to the verb: eating from a thing or gripping it is being at it, not on top of it
+    ("A goat munching on a carrot.", {("goat", "next_to", "carrot")}),
+    ("A boy holding on to a pole.", {("boy", "next_to", "pole")}),
+])
+def test_on_of_a_verb_of_eating_or_gripping_is_beside(text, want):
+    assert relations(text) == want
+
+
+def test_full_of_a_class_word_for_named_things_places_nothing():
+    assert relations("A sink and a shelf full of stuff.") == set()
+
+
+def test_filled_right_after_a_noun_fills_that_noun():
+    assert ("pen", "in", "box") in relations("A desk with a box full of pens.")
+    assert ("pen", "in", "desk") not in relations("A desk with a box full of pens.")
