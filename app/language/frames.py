@@ -756,7 +756,14 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
                  verb: Token | None, sent: Span, state: Discourse,
                  group: Sequence[Mention] | None = None) -> list[RelationFrame]:
     s_index = agent.sentence
+    # "an elephant in some grass and some trees", "motorcycles on the grass and trees": in or on the ground
+    # named first, and among the things joined to it (not inside a tree, not on top of one)
+    among = relation in (Relation.IN, Relation.ON) and not inverse and bool(themes) and (
+        themes[0].kind in ("backdrop", "context")
+    )
     themes = [t for t in themes if t.kind in ("object", "pronoun", "each_other")]  # not a setting or a kind
+    if among:
+        relation = Relation.NEAR
     if not themes or agent.kind not in ("object", "pronoun"):
         return []
     verb_text = verb.text if verb is not None else None

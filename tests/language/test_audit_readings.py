@@ -110,3 +110,9 @@ def test_full_of_a_class_word_for_named_things_places_nothing():
 def test_filled_right_after_a_noun_fills_that_noun():
     assert ("pen", "in", "box") in relations("A desk with a box full of pens.")
     assert ("pen", "in", "desk") not in relations("A desk with a box full of pens.")
+
+
+def test_in_the_ground_and_things_joined_to_it_is_among_them():
+    assert relations("A horse stands in the snow and some bushes.") == {("horse", "near", "bush")}
+    assert relations("Bicycles parked on the sand and rocks.") == {("bicycle", "near", "rock")}
+    assert relations("A cat on a bed and a chair.") == {("cat", "on", "bed"), ("cat", "on", "chair")}
