@@ -971,6 +971,9 @@ REPAIRS_IN_CONTEXT: dict[str, tuple[str, frozenset[str]]] = {
         "baseball player batter swing pitch pitcher catcher umpire ball game hit base inning"))),
     "glove": ("baseball glove", frozenset(_words(
         "baseball player batter pitch pitcher catcher umpire ball game catch base inning"))),
+    # ... and the pitcher is a player, not a jug (one "of" water or beer is the jug)
+    "pitcher": ("person", frozenset(_words(
+        "baseball batter bat mound throw throws threw pitch pitches catcher umpire inning glove game"))),
 }
 
 #: Suffixes of nouns made from adjectives and verbs, which name a quality or an act ("brightness", "humidity").

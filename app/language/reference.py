@@ -55,10 +55,31 @@ class Discourse:
         return entity_with_id(self.entities, entity_id)
 
 
-def _compatible(entity: Entity, properties: Sequence[str]) -> bool:
-    """Can an entity be what a definite phrase with these properties names? Colours must agree."""
+#: Words that name a person by a role ("pitcher", "catcher", "surfer"): two different ones are two people. General
+#: words for a person ("the player", "the man") may refer back to anyone.
+_ROLE_WORDS = frozenset(w for w, label in lx.SYNONYMS.items() if label == "person" and " " not in w) - frozenset(
+    {"person", "people", "individual", "human", "adult", "player", "someone", "somebody", "anyone", "anybody"})
+
+
+def _role_word(text: str) -> str | None:
+    words = text.lower().split()
+    word = words[-1] if words else ""
+    for w in (word, word[:-1], word[:-2]):  # "the catchers", "the coaches"
+        if w in _ROLE_WORDS:
+            return w
+    ctx = lx.REPAIRS_IN_CONTEXT.get(word)  # "the pitcher" of a ball game
+    return word if ctx is not None and ctx[0] == "person" else None
+
+
+def _compatible(entity: Entity, properties: Sequence[str], text: str | None = None) -> bool:
+    """Can an entity be what a definite phrase with these properties (and words, ``text``) names? Colours must
+    agree, and a role must: "the catcher" is not the pitcher said before."""
     ent_colours = set(entity.property_kinds.get("colour", ()))
     want = {p for p in properties if lx.property_kind(p) == "colour"}
+    if text is not None:
+        mine, theirs = _role_word(text), _role_word(entity.text)
+        if mine is not None and theirs is not None and mine != theirs:
+            return False
     return not want or want <= ent_colours
 
 
@@ -93,7 +114,7 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
                 m.entity_ids.append(ent.id)
             continue
         if m.definite:
-            existing = [e for e in state.entities if e.label == m.label and _compatible(e, m.properties)]
+            existing = [e for e in state.entities if e.label == m.label and _compatible(e, m.properties, m.text)]
             if existing:
                 if m.plural or m.count > 1:
                     chosen = existing[-m.count :] if m.explicit_count else existing

@@ -116,3 +116,13 @@ def test_in_the_ground_and_things_joined_to_it_is_among_them():
     assert relations("A horse stands in the snow and some bushes.") == {("horse", "near", "bush")}
     assert relations("Bicycles parked on the sand and rocks.") == {("bicycle", "near", "rock")}
     assert relations("A cat on a bed and a chair.") == {("cat", "on", "bed"), ("cat", "on", "chair")}
+
+
+def test_the_pitcher_of_a_ball_game_is_a_player():
+    assert counts("The pitcher throws to the catcher near a batter.")["person"] == 3
+    assert counts("A pitcher of lemonade stands on a table.")["pitcher"] == 1  # no game: the jug
+
+
+def test_a_different_role_is_a_different_person():
+    assert counts("A surfer waves at the swimmer.")["person"] == 2  # "the swimmer" is not the surfer
+    assert counts("A skier stands on a hill. The skier waves.")["person"] == 1
