@@ -128,6 +128,7 @@ SYNONYMS: dict[str, str] = {
                      "freight car", "passenger car", "tank car", "box car"), "train"),
     **dict.fromkeys(("streetcar", "street car", "trolley car", "cable car"), "tram"),
     "lamppost": "street light",
+    **dict.fromkeys(("traffic signal", "stop light", "stoplight", "traffic signal light"), "traffic light"),
     "signage": "sign",  # signs, as a mass noun
     "aircraft": "airplane",
     "lamp post": "street light",
@@ -591,7 +592,7 @@ VIEW_NOUNS: frozenset[str] = PICTURE_NOUNS | frozenset(_words("view shot scene c
 #: Verbs (as participles) of a picture taken or seen: "a boat seen from a bridge", "a street photographed from a bus".
 SEEN_FROM_VERBS: frozenset[str] = frozenset(_words("see view take shoot photograph film capture observe"))
 #: Verbs of looking and posing whose "at" / "for" / "into" object may be the viewer.
-LOOK_VERBS: frozenset[str] = frozenset(_words("look stare gaze glance peer smile pose grin face watch"))
+LOOK_VERBS: frozenset[str] = frozenset(_words("look stare gaze glance peer smile pose grin face watch point wave"))
 
 #: Words after "a <plural>" that show the plural is no owner typed without its apostrophe ("a cats tail" is one
 #: cat's tail, but "a ... s on", "of", "is" is a slip of the article).

@@ -196,6 +196,8 @@ def _nounish(tok: Token) -> bool:
         return False
     if tok.pos_ in ("VERB", "AUX"):
         prev = tok.doc[tok.i - 1] if tok.i > 0 else None
+        if prev is not None and prev.lower_ == "to" and prev.dep_ == "aux" and tok.tag_ == "VB":
+            return False  # "ready to fish", "going to ski": an infinitive, not the object
         # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
         return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
                                      or lemma(prev) in lx.MATERIAL_NOUNS)

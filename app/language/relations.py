@@ -135,6 +135,7 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("opposite to", Relation.NEAR, False),
     ("opposite of", Relation.NEAR, False),
     ("among", Relation.NEAR, False),
+    ("past", Relation.NEAR, False),  # "a boat sailing past a lighthouse": going by it
     ("amongst", Relation.NEAR, False),
     ("in the shade of", Relation.NEAR, False),  # not "in" what casts the shade
     ("in", Relation.IN, False),

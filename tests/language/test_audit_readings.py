@@ -126,3 +126,20 @@ def test_the_pitcher_of_a_ball_game_is_a_player():
 def test_a_different_role_is_a_different_person():
     assert counts("A surfer waves at the swimmer.")["person"] == 2  # "the swimmer" is not the surfer
     assert counts("A skier stands on a hill. The skier waves.")["person"] == 1
+
+
+def test_an_infinitive_is_no_object():
+    assert counts("Two boys wait on a dock ready to fish.")["fish"] == 0
+
+
+def test_waving_at_the_camera_shows_no_camera():
+    assert counts("A girl waves at the camera next to a horse.") == Counter({"girl": 1, "horse": 1})
+    assert "camera" in not_drawn("A girl waves at the camera next to a horse.")
+
+
+def test_a_stop_light_is_a_traffic_light():
+    assert counts("A stop light hangs over a taxi.")["traffic light"] == 1
+
+
+def test_going_past_a_thing_is_near_it():
+    assert ("person", "near", "bench") in relations("A jogger runs past a bench.")
