@@ -196,8 +196,11 @@ def _nounish(tok: Token) -> bool:
         return False
     if tok.pos_ in ("VERB", "AUX"):
         prev = tok.doc[tok.i - 1] if tok.i > 0 else None
-        if prev is not None and prev.lower_ == "to" and prev.dep_ == "aux" and tok.tag_ == "VB":
-            return False  # "ready to fish", "going to ski": an infinitive, not the object
+        before = tok.doc[tok.i - 2] if tok.i > 1 else None
+        if prev is not None and prev.lower_ == "to" and prev.dep_ == "aux" and tok.tag_ == "VB" and (
+            before is not None and before.pos_ in ("VERB", "AUX", "ADJ") and before.lower_ not in _TO_RELATIONS
+        ):
+            return False  # "ready to fish", "going to ski": an infinitive, not the object ("next to laptop" is)
         # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
         return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
                                      or lemma(prev) in lx.MATERIAL_NOUNS)
@@ -534,6 +537,8 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     return names_things and (plural or subject or joined or pronoun or quantified)
 
 
+#: Words that make a relation with "to" ("close to laptop", tagged as an infinitive without its article).
+_TO_RELATIONS = frozenset({"next", "close", "closer", "near", "nearer", "adjacent", "right", "left", "up"})
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
 
 

@@ -130,6 +130,7 @@ def test_a_different_role_is_a_different_person():
 
 def test_an_infinitive_is_no_object():
     assert counts("Two boys wait on a dock ready to fish.")["fish"] == 0
+    assert counts("A cat resting next to laptop.")["laptop"] == 1  # tagged an infinitive too, but a relation's
 
 
 def test_waving_at_the_camera_shows_no_camera():
