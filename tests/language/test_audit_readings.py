@@ -144,3 +144,7 @@ def test_a_stop_light_is_a_traffic_light():
 
 def test_going_past_a_thing_is_near_it():
     assert ("person", "near", "bench") in relations("A jogger runs past a bench.")
+
+
+def test_a_thing_hanging_on_a_post_is_on_it():
+    assert relations("A clock hangs on a pole.") == {("clock", "on", "pole")}  # gripping needs "on to"
