@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, replace
 from app.language import lexicon as lx
 from app.language import members
 from app.language.counts import Reading, quantity_of
-from app.language.mentions import Mention, joined_by_and, note_not_drawn
+from app.language.mentions import Mention, joined_by_and, lemma, note_not_drawn
 from app.language.model import Entity, entity_with_id, next_entity_id
 from app.language.nlp import Doc  # spaCy's types: imported there, torch hidden
 
@@ -156,6 +156,7 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
         m.entity_ids = [e.id for e in fits[-m.count:]] if m.plural else [fits[-1].id]
         return
     named = sorted(state.named_labels & kinds) if kinds is not None else []
+    named = named or _examples(doc, m, state)
     narrower = kinds is not None and any(c < kinds for c in state.named_classes)
     drawable = kinds is not None and m.label not in lx.VAGUE_CLASS_WORDS
     pictured = members.pictured_of(doc)
@@ -172,6 +173,31 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
     m.kind = "object"
     m.entity_ids = [state.new_entity(label, m.text, m.properties, m.sentence).id for label in drawn]
     note_not_drawn(doc, m.head, lx.NotDrawnKind.DRAWN_AS_MEMBERS.format(members=", ".join(drawn)), m.sentence)
+
+
+#: Words after a class word that name its members one by one: "furnishings including a plant", "fruit such as
+#: apples", "animals like cows": the things named are the class's members, whatever kinds the lexicon gives it.
+_EXAMPLE_WORDS = frozenset({"including", "like", "especially", "incl"})
+
+
+def _examples(doc: Doc, m: Mention, state: Discourse) -> list[str]:
+    """The labels of the things named as examples right after the class word ``m`` (:data:`_EXAMPLE_WORDS`,
+    "such as"), in the order written, or []."""
+    k = m.end
+    if k < len(doc) and doc[k].lower_ in _EXAMPLE_WORDS:
+        k += 1
+    elif k + 1 < len(doc) and doc[k].lower_ == "such" and doc[k + 1].lower_ == "as":
+        k += 2
+    else:
+        return []
+    out: list[str] = []
+    for t in doc[k : doc[k].sent.end if k < len(doc) else k]:
+        if t.pos_ in ("VERB", "AUX", "ADP") and t.lower_ not in ("of",):
+            break  # the list of examples ends at the next verb or place
+        label = lx.canonical_label(lemma(t))
+        if t.pos_ in ("NOUN", "PROPN") and label in state.named_labels and label not in out:
+            out.append(label)
+    return out
 
 
 def _members_count(doc: Doc, m: Mention) -> int:

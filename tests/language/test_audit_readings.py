@@ -9,6 +9,7 @@ from collections import Counter
 import pytest
 
 from app.language import parse_description
+from tests.language.library_labels import PICTURED
 
 
 def counts(text: str) -> Counter[str]:
@@ -148,3 +149,13 @@ def test_going_past_a_thing_is_near_it():
 
 def test_a_thing_hanging_on_a_post_is_on_it():
     assert relations("A clock hangs on a pole.") == {("clock", "on", "pole")}  # gripping needs "on to"
+
+
+def test_a_class_word_with_examples_is_drawn_as_them():
+    def pictured(text: str) -> Counter[str]:
+        return Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
+
+    assert pictured("A living room with furniture including a television.") == Counter({"tv": 1})
+    assert "furniture" in {n.word for n in parse_description(
+        "A living room with furniture including a television.", pictured=PICTURED).not_drawn}
+    assert sum(pictured("A living room with furniture next to a television.").values()) > 1  # no examples: members
