@@ -224,6 +224,8 @@ SYNONYMS: dict[str, str] = {
     "everyone": "person",
     "everybody": "person",
     "stuffed animal": "teddy bear",
+    # a soft toy is drawn as the soft toy the library has ("toy" alone is any toy)
+    **dict.fromkeys(("soft toy", "stuffed toy", "plush toy", "cuddly toy", "plushie"), "teddy bear"),
     # what COCO files a thing under: "a flying disc" is a frisbee, luggage is suitcases, a potty a (small) toilet;
     # "on horseback" is on a horse
     "flying disc": "frisbee",
@@ -932,6 +934,11 @@ MATERIAL_NOUNS: frozenset[str] = frozenset(
            "leather wool "
            "cotton rubber marble granite wicker ceramic porcelain clay bamboo aluminum aluminium tin enamel")
 )
+
+#: Things that are also what things are made of: before another noun, the material ("a glass tank", "glass items").
+MATERIAL_MODIFIERS: frozenset[str] = frozenset(_words("glass"))
+#: Words before "glass" that say it is a drinking glass ("a wine glass", "a beer glass", "a shot glass").
+GLASS_KINDS: frozenset[str] = frozenset(_words("wine beer drinking shot champagne cocktail water juice pint"))
 
 #: Two-word adjectives before a noun ("a run down bus", "a walk in shower"): properties, not a noun and a verb.
 PHRASAL_MODIFIERS: frozenset[tuple[str, str]] = frozenset(

@@ -1026,6 +1026,16 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if lemma(compounds[-1]) in ("glass", "glasses") and surface in lx.DRINK_NOUNS:
             label = "wine glass"
         props = [p for p in props if p != compounds[-1].lower_]
+    if not one_label and mention_kind == "object" and tok.lower_ == "glass" and compounds and (
+        lemma(compounds[-1]) not in lx.DRINK_NOUNS and lemma(compounds[-1]) not in lx.GLASS_KINDS
+    ):
+        # "shower glass", "window glass": the pane of a thing, drawn with it (not a drinking glass)
+        whole = lx.canonical_label(lemma(compounds[-1]))
+        if not _names_object(doc, compounds[-1]):
+            note_not_drawn(doc, head, lx.NotDrawnKind.MATERIAL, s_index)
+            return None
+        label = whole
+        props = [p for p in props if p != compounds[-1].lower_]
     packed = next((lx.PACKED_IN[p] for p in props if p in lx.PACKED_IN), None)
     if not one_label and packed is not None and mention_kind == "object" and (
         surface in lx.CONTENT_NOUNS or not _known(surface)
@@ -1147,6 +1157,8 @@ def _compound_label(doc: Doc, compounds: Sequence[Token]) -> str | None:
     if mw is not None and mw[1] in lx.MULTIWORD_LABELS | set(lx.SYNONYMS):
         return lx.canonical_label(mw[1])
     word = lemma(last)
+    if last.lower_ in lx.MATERIAL_MODIFIERS:
+        return None  # "glass items", "a glass tank": made of glass, not wine glasses
     label = lx.canonical_label(word)
     return label if label in lx.KNOWN_LABELS or word in lx.SYNONYMS else None
 

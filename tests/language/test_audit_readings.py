@@ -159,3 +159,13 @@ def test_a_class_word_with_examples_is_drawn_as_them():
     assert "furniture" in {n.word for n in parse_description(
         "A living room with furniture including a television.", pictured=PICTURED).not_drawn}
     assert sum(pictured("A living room with furniture next to a television.").values()) > 1  # no examples: members
+
+
+def test_glass_as_a_pane_or_a_material_is_no_drinking_glass():
+    assert counts("A dog looks through the window glass.") == Counter({"dog": 1, "window": 1})
+    assert counts("A goldfish swims in a glass bowl.")["wine glass"] == 0
+    assert counts("A beer glass stands next to a plate.")["wine glass"] == 1  # a drinking glass by its kind
+
+
+def test_a_soft_toy_is_a_teddy_bear():
+    assert counts("A baby hugs a plush toy on a bed.") == Counter({"baby": 1, "teddy bear": 1, "bed": 1})
