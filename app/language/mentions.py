@@ -196,6 +196,11 @@ def _nounish(tok: Token) -> bool:
         return False
     if tok.pos_ in ("VERB", "AUX"):
         prev = tok.doc[tok.i - 1] if tok.i > 0 else None
+        before = tok.doc[tok.i - 2] if tok.i > 1 else None
+        if prev is not None and prev.lower_ == "to" and prev.dep_ == "aux" and tok.tag_ == "VB" and (
+            before is not None and before.pos_ in ("VERB", "AUX", "ADJ") and before.lower_ not in _TO_RELATIONS
+        ):
+            return False  # "ready to fish", "going to ski": an infinitive, not the object ("next to laptop" is)
         # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
         return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
                                      or lemma(prev) in lx.MATERIAL_NOUNS)
@@ -472,7 +477,12 @@ def misread_verb(doc: Doc, k: int) -> bool:
     while j > 0 and (doc[j].pos_ in ("ADJ", "NOUN", "ADV") or doc[j].dep_ in ("amod", "advmod") or doc[j].text == "-"):
         j -= 1
     # "Three sheep graze": a number before an invariant noun is its count, the plural after it the verb
-    counted = invariant and (doc[j].pos_ == "NUM" or doc[j].lower_ in lx.NUMBER_WORDS) and (
+    # and so is a group's or quantity's "of" ("a herd of sheep grazes", "a couple of fish swim")
+    grouped = doc[j].lower_ == "of" and j > 0 and (
+        lemma(doc[j - 1]) in lx.GROUP_NOUNS or lemma(doc[j - 1]) in lx.COLLECTIVE_NOUNS
+        or lemma(doc[j - 1]) in lx.NUMBER_WORDS
+    )
+    counted = invariant and (doc[j].pos_ == "NUM" or doc[j].lower_ in lx.NUMBER_WORDS or grouped) and (
         lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS  # "two sheep dogs" stay dogs
     )
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
@@ -507,14 +517,28 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
         return False
     if k + 1 < len(doc) and doc[k + 1].pos_ in NOUN_POS:
         return False
-    names_things = _names_object(doc, prev) or lemma(prev) in lx.PEOPLE_GROUPS
-    plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev)
+    # a plural typed with a slip ("three bananass lie", "a few horsess graze") is as much a plural subject
+    mended = repaired_plural(prev.lower_) if prev.is_alpha else prev.lower_
+    names_things = _names_object(doc, prev) or lemma(prev) in lx.PEOPLE_GROUPS or (
+        mended != prev.lower_ and _known(mended)
+    )
+    plural = prev.tag_ in ("NNS", "NNPS") or prev.lower_ in lx.PLURALS or _capitalised_plural(prev) or (
+        mended != prev.lower_
+    )
     subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
     # "a newspaper and a paper lie on the desk": the last of two things joined by "and" is a plural subject too
     joined = any(t.lower_ == "and" for t in doc[max(prev.i - 3, 0) : prev.i])
-    return names_things and (plural or subject or joined)
+    # "somebody waves at a bus": a pronoun modifies no noun, so the word after it is its verb
+    pronoun = prev.lower_ in lx.PERSON_PRONOUNS and prev.dep_ == "compound"
+    # "two pieces of luggage lie on a bed", "a herd of cattle graze": a noun counted by a quantity's "of" is a
+    # plural subject, though its own word is singular
+    before = lemma(doc[prev.i - 2]) if prev.i >= 2 and doc[prev.i - 1].lower_ == "of" else ""
+    quantified = before in lx.GROUP_NOUNS or before in lx.COLLECTIVE_NOUNS or before in lx.NUMBER_WORDS
+    return names_things and (plural or subject or joined or pronoun or quantified)
 
 
+#: Words that make a relation with "to" ("close to laptop", tagged as an infinitive without its article).
+_TO_RELATIONS = frozenset({"next", "close", "closer", "near", "nearer", "adjacent", "right", "left", "up"})
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
 
 
@@ -609,6 +633,14 @@ def _a_likeness(tok: Token) -> bool:
         tok = tok.head
     head = tok.head
     if tok.dep_ == "dobj" and head.lemma_.lower() == "resemble":
+        return True
+    # "a plant similar to a banana plant", "a cake identical to a car"
+    if tok.dep_ == "pobj" and head.lower_ == "to" and head.head.lower_ in lx.LIKENESS_ADJECTIVES:
+        return True
+    # "a cat in the shape of a vase", "a cake in the form of a bus": the shape's "of" names the likeness
+    if tok.dep_ == "pobj" and head.lower_ == "of" and head.head.lemma_.lower() in lx.SHAPE_NOUNS and (
+        head.head.dep_ == "pobj" and head.head.head.lower_ == "in"
+    ):
         return True
     if tok.dep_ != "pobj" or head.lower_ not in ("like", "as"):
         return False
@@ -994,6 +1026,16 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if lemma(compounds[-1]) in ("glass", "glasses") and surface in lx.DRINK_NOUNS:
             label = "wine glass"
         props = [p for p in props if p != compounds[-1].lower_]
+    if not one_label and mention_kind == "object" and tok.lower_ == "glass" and compounds and (
+        lemma(compounds[-1]) not in lx.DRINK_NOUNS and lemma(compounds[-1]) not in lx.GLASS_KINDS
+    ):
+        # "shower glass", "window glass": the pane of a thing, drawn with it (not a drinking glass)
+        whole = lx.canonical_label(lemma(compounds[-1]))
+        if not _names_object(doc, compounds[-1]):
+            note_not_drawn(doc, head, lx.NotDrawnKind.MATERIAL, s_index)
+            return None
+        label = whole
+        props = [p for p in props if p != compounds[-1].lower_]
     packed = next((lx.PACKED_IN[p] for p in props if p in lx.PACKED_IN), None)
     if not one_label and packed is not None and mention_kind == "object" and (
         surface in lx.CONTENT_NOUNS or not _known(surface)
@@ -1019,6 +1061,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             surface not in lx.BODY_PARTS and _known(surface)
         ):
             whole = None  # "a dog bowl", "a cat cushion": what the animal uses, not a part of it (its tail is)
+        if whole is not None and surface in lx.PART_NOUNS and surface in lx.SURFACE_HOLDERS and (
+            whole not in lx.HOLDER_PART_OWNERS
+        ):
+            whole = None  # "a book shelf", "a spice shelf": the shelf holding them, not a part of a book
         if whole is not None:
             label, mention_kind = whole, "object"
             props = [p for p in props if p not in {t.lower_ for t in compounds}]
@@ -1111,6 +1157,8 @@ def _compound_label(doc: Doc, compounds: Sequence[Token]) -> str | None:
     if mw is not None and mw[1] in lx.MULTIWORD_LABELS | set(lx.SYNONYMS):
         return lx.canonical_label(mw[1])
     word = lemma(last)
+    if last.lower_ in lx.MATERIAL_MODIFIERS:
+        return None  # "glass items", "a glass tank": made of glass, not wine glasses
     label = lx.canonical_label(word)
     return label if label in lx.KNOWN_LABELS or word in lx.SYNONYMS else None
 
@@ -1237,13 +1285,19 @@ def _holds_contents(doc: Doc, i: int, end: int, surface: str) -> bool:
     if surface not in lx.CONTAINER_NOUNS:
         return False
     content = _content_after_of(doc, i, end)
-    return content is not None and (lemma(content) in lx.CONTENT_NOUNS or _is_plural(content))
+    if content is None:
+        return False
+    # a part's whole is a counted thing said with its article or owner ("the bowl of a toilet", "the bowl of its
+    # pipe"); contents are said bare, as a mass or a plural is: "a bowl of bread and newspaper", "a bowl of ice
+    # cream sundae", "a bowl of banana's" (the plural the model misses, read as a name)
+    bare = not any(c.dep_ in ("det", "poss") or c.lower_ in lx.NUMBER_WORDS for c in content.children)
+    return lemma(content) in lx.CONTENT_NOUNS or _is_plural(content) or bare
 
 
 def _unknown_mass(doc: Doc, m: Mention) -> bool:
     """ "A bottle of Coke", "a gallon of skim milk", "a bottle of gatorade": a singular after a container's "of"
     that names no object is what it holds (a plural of unknown things, "a bowl of plums", stays things)."""
-    return not m.plural and not m.explicit_count and not _known(lemma(doc[m.head]))
+    return not m.plural and not m.explicit_count and not _names_object(doc, doc[m.head])
 
 
 def _says_filled(doc: Doc, start: int, end: int) -> bool:

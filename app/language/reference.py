@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, replace
 from app.language import lexicon as lx
 from app.language import members
 from app.language.counts import Reading, quantity_of
-from app.language.mentions import Mention, joined_by_and, note_not_drawn
+from app.language.mentions import Mention, joined_by_and, lemma, note_not_drawn
 from app.language.model import Entity, entity_with_id, next_entity_id
 from app.language.nlp import Doc  # spaCy's types: imported there, torch hidden
 
@@ -55,10 +55,31 @@ class Discourse:
         return entity_with_id(self.entities, entity_id)
 
 
-def _compatible(entity: Entity, properties: Sequence[str]) -> bool:
-    """Can an entity be what a definite phrase with these properties names? Colours must agree."""
+#: Words that name a person by a role ("pitcher", "catcher", "surfer"): two different ones are two people. General
+#: words for a person ("the player", "the man") may refer back to anyone.
+_ROLE_WORDS = frozenset(w for w, label in lx.SYNONYMS.items() if label == "person" and " " not in w) - frozenset(
+    {"person", "people", "individual", "human", "adult", "player", "someone", "somebody", "anyone", "anybody"})
+
+
+def _role_word(text: str) -> str | None:
+    words = text.lower().split()
+    word = words[-1] if words else ""
+    for w in (word, word[:-1], word[:-2]):  # "the catchers", "the coaches"
+        if w in _ROLE_WORDS:
+            return w
+    ctx = lx.REPAIRS_IN_CONTEXT.get(word)  # "the pitcher" of a ball game
+    return word if ctx is not None and ctx[0] == "person" else None
+
+
+def _compatible(entity: Entity, properties: Sequence[str], text: str | None = None) -> bool:
+    """Can an entity be what a definite phrase with these properties (and words, ``text``) names? Colours must
+    agree, and a role must: "the catcher" is not the pitcher said before."""
     ent_colours = set(entity.property_kinds.get("colour", ()))
     want = {p for p in properties if lx.property_kind(p) == "colour"}
+    if text is not None:
+        mine, theirs = _role_word(text), _role_word(entity.text)
+        if mine is not None and theirs is not None and mine != theirs:
+            return False
     return not want or want <= ent_colours
 
 
@@ -93,7 +114,7 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
                 m.entity_ids.append(ent.id)
             continue
         if m.definite:
-            existing = [e for e in state.entities if e.label == m.label and _compatible(e, m.properties)]
+            existing = [e for e in state.entities if e.label == m.label and _compatible(e, m.properties, m.text)]
             if existing:
                 if m.plural or m.count > 1:
                     chosen = existing[-m.count :] if m.explicit_count else existing
@@ -135,6 +156,7 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
         m.entity_ids = [e.id for e in fits[-m.count:]] if m.plural else [fits[-1].id]
         return
     named = sorted(state.named_labels & kinds) if kinds is not None else []
+    named = named or _examples(doc, m, state)
     narrower = kinds is not None and any(c < kinds for c in state.named_classes)
     drawable = kinds is not None and m.label not in lx.VAGUE_CLASS_WORDS
     pictured = members.pictured_of(doc)
@@ -151,6 +173,31 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
     m.kind = "object"
     m.entity_ids = [state.new_entity(label, m.text, m.properties, m.sentence).id for label in drawn]
     note_not_drawn(doc, m.head, lx.NotDrawnKind.DRAWN_AS_MEMBERS.format(members=", ".join(drawn)), m.sentence)
+
+
+#: Words after a class word that name its members one by one: "furnishings including a plant", "fruit such as
+#: apples", "animals like cows": the things named are the class's members, whatever kinds the lexicon gives it.
+_EXAMPLE_WORDS = frozenset({"including", "like", "especially", "incl"})
+
+
+def _examples(doc: Doc, m: Mention, state: Discourse) -> list[str]:
+    """The labels of the things named as examples right after the class word ``m`` (:data:`_EXAMPLE_WORDS`,
+    "such as"), in the order written, or []."""
+    k = m.end
+    if k < len(doc) and doc[k].lower_ in _EXAMPLE_WORDS:
+        k += 1
+    elif k + 1 < len(doc) and doc[k].lower_ == "such" and doc[k + 1].lower_ == "as":
+        k += 2
+    else:
+        return []
+    out: list[str] = []
+    for t in doc[k : doc[k].sent.end if k < len(doc) else k]:
+        if t.pos_ in ("VERB", "AUX", "ADP") and t.lower_ not in ("of",):
+            break  # the list of examples ends at the next verb or place
+        label = lx.canonical_label(lemma(t))
+        if t.pos_ in ("NOUN", "PROPN") and label in state.named_labels and label not in out:
+            out.append(label)
+    return out
 
 
 def _members_count(doc: Doc, m: Mention) -> int:
