@@ -2,12 +2,14 @@
 trained on the other fold only (the shipped ``data/priors/boxes.json`` has seen every prompt, so
 ``bench/fidelity.py`` is optimistic about it).
 
-    .venv/bin/python bench/box_folds.py [--data ../shared/data] [--without] [--seeds 0 1 2]
+    .venv/bin/python bench/box_folds.py [--data ../shared/data] [--without] [--seeds 0 1 2] [--fill F]
 
 Folds by a stable hash of the prompt id (sha1, even / odd). Prints, per prompt type, boxes with IoU > 0.5
 against the COCO boxes, layout direction and vertical order, for sketchbot and for category-mean boxes of
 the other fold (the fair baseline here); ``--without`` lays out without any box prior; ``--seeds``: the layout
-seeds to pool (one seed's figure moves by about 0.01 from seed to seed).
+seeds to pool (one seed's figure moves by about 0.01 from seed to seed). The box prior's fill is calibrated on
+the training fold, as the shipped one is on the whole split (``scripts/train_priors.py::calibrate_fill``: the
+layouts of the training prompts); ``--fill 1`` lays out without it.
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ from app.errors import SketchbotInputError  # noqa: E402
 from app.layout.priors import BoxPrior, SpatialPriors  # noqa: E402
 from app.pipeline import Pipeline  # noqa: E402
 from bench.fidelity import category, centre, direction_ok, iou, pick  # noqa: E402
-from scripts.train_priors import train_boxes  # noqa: E402
+from scripts.train_priors import calibrate_fill, train_boxes  # noqa: E402
 
 
 def fold_of(item: dict) -> int:
@@ -53,6 +55,8 @@ def main() -> int:
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     parser.add_argument("--without", action="store_true", help="lay out without a box prior")
     parser.add_argument("--seeds", type=int, nargs="+", default=[0], help="layout seeds to pool")
+    parser.add_argument("--fill", type=float, default=None,
+                        help="the box prior's fill, instead of calibrating it on the training fold (1: none)")
     args = parser.parse_args()
     items = json.loads((args.data / "nsr1k" / "spatial.train.json").read_text())
     pipeline = Pipeline()
@@ -60,11 +64,19 @@ def main() -> int:
     shipped = priors.boxes
     stats: dict[str, dict[str, Counter[str]]] = {t: defaultdict(Counter) for t in ("template", "natural")}
     start = time.perf_counter()
+    fills: list[float] = []
     try:
         for fold in (0, 1):
             train = [it for it in items if fold_of(it) != fold]
             test = [it for it in items if fold_of(it) == fold]
-            priors.boxes = None if args.without else BoxPrior(train_boxes(train))
+            if args.without:
+                priors.boxes = None
+            else:
+                data = train_boxes(train)
+                # the fill is calibrated on the training fold too (it runs the layouts of the training prompts)
+                data["fill"] = calibrate_fill(train, data) if args.fill is None else args.fill
+                fills.append(data["fill"])
+                priors.boxes = BoxPrior(data)
             means: dict[str, list] = defaultdict(list)
             for it in train:
                 for name, box in (it["obj1"], it["obj2"]):
@@ -92,7 +104,8 @@ def main() -> int:
                 score(st["sketchbot"], it["relation"], [o1.box, o2.box], gold)
     finally:
         priors.boxes = shipped
-    print(f"NSR-1K train, two folds by sha1(id), box prior {'off' if args.without else 'of the other fold'}:")
+    print(f"NSR-1K train, two folds by sha1(id), box prior {'off' if args.without else 'of the other fold'}"
+          + (f", fill {' / '.join(str(f) for f in fills)}" if fills else "") + ":")
     for kind, st in stats.items():
         print(f" {kind}:")
         for who, c in st.items():

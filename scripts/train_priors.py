@@ -311,6 +311,43 @@ def train_boxes(items: list[dict]) -> dict:
     return out
 
 
+#: Layout seeds the fill is calibrated on (one seed's IoU share moves by about 0.01).
+FILL_SEEDS: tuple[int, ...] = (0, 1)
+
+
+def calibrate_fill(items: list[dict], boxes: dict, seeds: tuple[int, ...] = FILL_SEEDS) -> float:
+    """The fill of :data:`app.layout.priors.FILL_GRID` whose layouts of the ``items``' prompts (the layout stage as
+    ``sketchbot layout --batch`` runs it, with the box prior ``boxes`` trained on the same items) have the most
+    boxes with IoU > 0.5 against their COCO boxes; ties go to the smaller fill. A calibration of the layout
+    engine against the pictures, so it runs the pipeline; ``bench/box_folds.py`` calibrates it on one fold and
+    measures it on the other."""
+    from app.errors import SketchbotInputError
+    from app.layout.priors import FILL_GRID, SpatialPriors
+    from app.pipeline import Pipeline
+    from bench.fidelity import iou, pick
+
+    pipeline = Pipeline()
+    priors = SpatialPriors.default()  # the instance placement uses; its box prior is swapped per candidate
+    shipped = priors.boxes
+    prompts = [it["prompt"] for it in items]
+    hits: dict[float, int] = {}
+    try:
+        for fill in FILL_GRID:
+            priors.boxes = BoxPrior({**boxes, "fill": fill})
+            hits[fill] = 0
+            for seed in seeds:
+                for it, lay in zip(items, pipeline.plan_many(prompts, seed=seed), strict=True):
+                    if isinstance(lay, SketchbotInputError):
+                        continue
+                    o1 = pick(lay.objects, it["obj1"][0])
+                    o2 = pick(lay.objects, it["obj2"][0], o1.id if o1 else None)
+                    hits[fill] += sum(o is not None and iou(o.box, tuple(it[k][1])) > 0.5
+                                      for o, k in ((o1, "obj1"), (o2, "obj2")))
+    finally:
+        priors.boxes = shipped
+    return max(FILL_GRID, key=lambda f: (hits[f], -f))
+
+
 def train_drawn(library_index: Path) -> dict:
     """Per library label: width / height of the content box of its rank-0 picture (see module docstring)."""
     index = json.loads(library_index.read_text())
@@ -343,7 +380,9 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / "spatial.json").write_text(json.dumps(spatial, sort_keys=True, separators=(",", ":")))
     context = train_context(args.data / "coco-captions" / "captions_val2014_fakecap_results.json")
     (args.out / "context.json").write_text(json.dumps(context, sort_keys=True, indent=1))
-    boxes = train_boxes(json.loads((args.data / "nsr1k" / "spatial.train.json").read_text()))
+    nsr = json.loads((args.data / "nsr1k" / "spatial.train.json").read_text())
+    boxes = train_boxes(nsr)
+    boxes["fill"] = calibrate_fill(nsr, boxes)
     (args.out / "boxes.json").write_text(json.dumps(boxes, sort_keys=True, indent=1))
     drawn = train_drawn(args.library)
     (args.out / "drawn.json").write_text(json.dumps(drawn, sort_keys=True, indent=1))
@@ -352,7 +391,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"spatial: {spatial['scenes']} scenes, {len(spatial['pairs'])} kind pairs, "
           f"{len(spatial['groups'])} group pairs")
     print(f"boxes: {boxes['prompts']} prompts, {len(boxes['categories'])} categories, {len(boxes['roles'])} "
-          f"(category, role), {len(boxes['pairs'])} pairs")
+          f"(category, role), {len(boxes['pairs'])} pairs, fill {boxes['fill']}")
     print(f"context: {context['captions_with_context']} of {context['captions']} captions name a context; "
           f"{len(context['object_counts'])} object labels")
     return 0

@@ -336,6 +336,9 @@ ROLE_OF: dict[Relation, tuple[str, str]] = {
 #: Pseudo-samples of the next level up when a level's mean box is smoothed towards it (pair -> role ->
 #: category -> group -> global): a level with few boxes keeps close to the one above.
 BOX_BACKOFF_WEIGHT = 4.0
+#: The scene fills calibrated among (``scripts/train_priors.py::calibrate_fill``): 1 is the learned typical
+#: boxes as they are; beyond 1.4 two objects would no longer fit the canvas side by side or stacked.
+FILL_GRID: tuple[float, ...] = (1.0, 1.1, 1.2, 1.3, 1.4)
 #: Library labels filed under a COCO category of another name (the box data is keyed by canonical labels).
 BOX_CATEGORY_OF: dict[str, str] = {"table": "dining table", "desk": "dining table", "man": "person",
                                    "woman": "person", "boy": "person", "girl": "person", "child": "person"}
@@ -385,6 +388,16 @@ class BoxPrior:
     def __init__(self, data: dict) -> None:
         self.data = data
         self._cache: dict[tuple[str, str | None, str | None], BoxTarget] = {}
+        fill = float(data.get("fill", 1.0))
+        if not (FILL_GRID[0] <= fill <= FILL_GRID[-1]):
+            raise SketchbotError(f"box prior fill {fill} is outside {FILL_GRID[0]} .. {FILL_GRID[-1]}")
+        #: How much larger than the learned typical boxes a scene is drawn (with the stack and widest caps of
+        #: :func:`app.layout.sizing.scene_scale` let out as far): calibrated by ``scripts/train_priors.py::
+        #: calibrate_fill`` as the factor of :data:`FILL_GRID` whose layouts overlap the training pictures' boxes
+        #: most often. A point estimate for IoU, not the mean: where the centre is uncertain (a cat "next to" a
+        #: laptop may be on either side), a box a little larger than the typical one overlaps the true one more
+        #: often. Old data without it: 1 (the typical boxes as they are).
+        self.fill = fill
 
     @staticmethod
     def category(label: str) -> str:

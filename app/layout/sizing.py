@@ -127,7 +127,7 @@ def _chain(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constrain
 
 def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constraint], aspect: float,
                 max_ground_height: float = MAX_GROUND_HEIGHT, support_depth: Mapping[str, float] | None = None,
-                beneath: Mapping[str, float] | None = None) -> float:
+                beneath: Mapping[str, float] | None = None, fill: float = 1.0) -> float:
     """Canvas units per metre of the ground objects.
 
     The largest scale at which the tallest object is at most ``max_ground_height``, the widest at most
@@ -135,6 +135,12 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
     of each other fits (:data:`CHAIN_FILL` of the canvas), side by
     side they take at most :data:`ROW_FILL` of its width, and all objects together cover at most
     :data:`AREA_FILL` of it.
+
+    ``fill`` (the box prior's calibrated fill, :attr:`~app.layout.priors.BoxPrior.fill`) lets the widest and the
+    vertical chain out by that factor, the chain to the full canvas height at most and the widest to
+    :data:`CHAIN_FILL`: photos stack a cat on a chair with the two boxes overlapping, where the chain counts the
+    cat's whole height above the seat. The row and area caps stay: objects side by side must keep room to stand
+    apart (letting them out too made more relations of crowded COCO captions fail, 0.982 -> 0.976).
     """
     hmax = max(v[1] for v in metres.values())
     wmax = max(v[0] for v in metres.values())
@@ -152,10 +158,10 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
     stacked |= {c.agent for c in constraints if c.relation == Relation.ABOVE}
     stacked |= {c.themes[0] for c in constraints if c.relation == Relation.BELOW}
     row = sum(v[0] for k, v in metres.items() if k not in stacked) or wmax
-    s = min(max_ground_height / hmax, CHAIN_FILL * aspect / lateral, CHAIN_FILL / vertical,
+    s = min(max_ground_height / hmax, CHAIN_FILL * aspect / lateral, min(fill * CHAIN_FILL, 1.0) / vertical,
             math.sqrt(AREA_FILL * aspect / area), ROW_FILL * aspect / row)
     if len(metres) > 1:
-        s = min(s, WIDEST_FILL * aspect / wmax)
+        s = min(s, min(fill * WIDEST_FILL, CHAIN_FILL) * aspect / wmax)
     return s
 
 
@@ -272,7 +278,9 @@ def toward_picture_sizes(sizes: dict[str, tuple[float, float]], ground: Sequence
     never below the size where the smallest object stops being recognisable. The proportions among the objects
     stay those of the size tables (a cat photographed close up still draws smaller than a sofa; moving each
     object towards its own learned size lowered the held-out IoU of ``bench/box_folds.py``), and each box
-    keeps its shape (the drawn picture's aspect)."""
+    keeps its shape (the drawn picture's aspect). The learned sizes and the caps are both taken times the prior's
+    calibrated fill (:attr:`~app.layout.priors.BoxPrior.fill`): the size that overlaps a picture's box most often
+    under the uncertainty of where it is, a little above the typical one."""
     if priors.boxes is None or not sizes:
         return sizes
     labels = {e.id: e.label for e in ground}
@@ -290,8 +298,10 @@ def toward_picture_sizes(sizes: dict[str, tuple[float, float]], ground: Sequence
     scene = sum(weights[k] * logs[k] for k in logs) / sum(weights.values())
     out = dict(sizes)
     depth = {e.id: SUPPORT_DEPTH.get(e.label.lower(), 0.0) for e in ground}
-    room = scene_scale(out, constraints, aspect, max_ground_height, depth, hang_room(ground))  # the caps, as a factor
-    f = min(math.exp(scene), room, 1.0 if len(out) == 1 else math.inf)
+    fill = priors.boxes.fill
+    # the caps, as a factor
+    room = scene_scale(out, constraints, aspect, max_ground_height, depth, hang_room(ground), fill)
+    f = min(fill * math.exp(scene), room, 1.0 if len(out) == 1 else math.inf)
     smallest = min(math.sqrt(w * h) for w, h in out.values())
     if f < 1.0:
         f = max(f, min(1.0, MIN_VISIBLE_SIDE / smallest))
