@@ -49,7 +49,7 @@ from app.layout.predicates import (
     violation,
     visible_shares,
 )
-from app.layout.priors import SpatialPriors, box_target
+from app.layout.priors import BOX_BACKOFF_WEIGHT, BoxTarget, SpatialPriors, box_target
 from app.layout.proposals import EDGE_MARGIN, overlap_matrix
 from app.layout.relation_groups import DEPTH, LATERAL, OVERLAPPING, VERTICAL
 from app.layout.sampler import MAX_OTHERS_OVERLAP, PlacedObject, PlacementParams, PlacementRequest, place_one
@@ -448,13 +448,18 @@ class PlacementPlan:
             return self
         return replace(self, sizes={k: (w * factor, h * factor) for k, (w, h) in self.sizes.items()})
 
+    def ground_bound(self, priors: SpatialPriors) -> set[str]:
+        """Ground objects free to stand on the ground (no relation lifts them): their foot stays in the band."""
+        return {k for k, e in self.entities.items()
+                if not (priors.is_sky(e.label) or k in self.lifted or k in self.held
+                        or any(c.relation in VERTICAL for c in self.by_agent.get(k, [])))}
+
     def off_ground(self, objects: list[LayoutObject], priors: SpatialPriors) -> list[str]:
         """Ground objects free to stand on the ground (no relation lifts them) whose foot left the ground band."""
         out = []
+        bound = self.ground_bound(priors)
         for o in objects:
-            cons = self.by_agent.get(o.id, [])
-            if (priors.is_sky(o.label) or o.id in self.lifted or o.id in self.held
-                    or any(c.relation in VERTICAL for c in cons)):
+            if o.id not in bound:
                 continue
             top, _, bottom = ground_band(self.context, o.label)
             if not top - 1e-6 <= o.box[1] + o.box[3] <= bottom + 1e-6:
@@ -470,6 +475,7 @@ class PlacementPlan:
                                                       self.absent)
         room = room_needed(self.order, constraints, sizes, {k: e.label for k, e in ents.items()})
         placed: dict[str, PlacedObject] = {}
+        targets: dict[str, BoxTarget] = {}
         for node in self.order:
             if node == CONTEXT_NODE:
                 continue
@@ -496,6 +502,8 @@ class PlacementPlan:
                                        box_target(priors, node, constraints, {k: v.label for k, v in ents.items()}))
             if node in absent:  # fitted to the drawn objects once they are all placed (below)
                 continue
+            if request.box is not None:
+                targets[node] = request.box
             box = place_one(request, others, priors=priors, aspect=aspect, rng=rng, params=params)
             placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         for node in self.order:  # objects without a picture go where their relations put them, moving nothing
@@ -507,6 +515,7 @@ class PlacementPlan:
                     box = place_one(request, placed, priors=priors, aspect=aspect, rng=rng, params=params)
                 placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         centre_horizontally(placed, aspect, frozenset(absent))
+        toward_learned_height(placed, targets, self.ground_bound(priors), context, frozenset(absent))
         # the drawn objects' drawing order first; an object without a picture slots in where its relations say
         z = z_order({k: placed[k] for k in self.order if k in placed}, [*constraints, *self.unseen_constraints],
                     [(thing, holder) for thing, (holder, _) in self.held.items()])
@@ -514,6 +523,47 @@ class PlacementPlan:
         objects = [LayoutObject(id=e.id, label=e.label, box=to_norm(placed[e.id].box, aspect), z=z[e.id],
                                 facing=sides[e.id], properties=tuple(e.properties)) for e in description.entities]
         return objects
+
+
+def toward_learned_height(placed: dict[str, PlacedObject], targets: Mapping[str, BoxTarget],
+                          ground_bound: Collection[str], context: str, absent: frozenset[str] = frozenset()) -> float:
+    """Shift the whole layout up or down (in place) towards the height the box prior gives its objects in a
+    picture, as far as the ground band and the canvas allow; the shift (canvas heights) is returned.
+
+    The shift wanted is the mean of ``target.cy - centre y`` over the drawn objects with a learned box
+    (``targets``), each weighted by its category's evidence ``n / (n + BOX_BACKOFF_WEIGHT)`` as the sizes are
+    (:func:`~app.layout.sizing.toward_picture_sizes`). It keeps every relation (the predicates judge relative
+    positions only, like :func:`~app.layout.arrangement.centre_horizontally`), every foot of ``ground_bound``
+    inside its ground band, a sky object above the band it was above, and every drawn object on the canvas. Why:
+    the greedy placement stands a stack's base on the ground line and puts its load on top, where a photo of "a
+    cat on top of a chair" has the pair in the middle of the picture (NSR-1K's COCO boxes): the pair's centre sat
+    0.1 - 0.15 canvas heights above the pictures'."""
+    num = den = 0.0
+    for k, t in targets.items():
+        if k in placed and k not in absent and t.n > 0:
+            w = t.n / (t.n + BOX_BACKOFF_WEIGHT)
+            b = placed[k].box
+            num += w * (t.cy - float(b[1] + b[3] / 2))
+            den += w
+    if den == 0.0:
+        return 0.0
+    lo, hi = -math.inf, math.inf  # the shifts allowed
+    for k, p in placed.items():
+        if k in absent:
+            continue
+        y, h = float(p.box[1]), float(p.box[3])
+        lo, hi = max(lo, -y), min(hi, 1.0 - (y + h))
+        top, _, bottom = ground_band(context, p.label)
+        if k in ground_bound:
+            lo, hi = max(lo, top - (y + h)), min(hi, bottom - (y + h))
+        elif p.sky and y + h <= top:
+            hi = min(hi, top - (y + h))
+    if lo > hi:  # already outside what is allowed (a relation won over the band): leave it as it is
+        return 0.0
+    dy = min(max(num / den, lo), hi)
+    for p in placed.values():
+        p.box = p.box + np.array([0.0, dy, 0.0, 0.0])
+    return dy
 
 
 def group_constraints(constraints: Sequence[Constraint], placed: dict[str, PlacedObject], aspect: float
