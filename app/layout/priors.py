@@ -391,7 +391,7 @@ class BoxPrior:
         fill = float(data.get("fill", 1.0))
         if not (FILL_GRID[0] <= fill <= FILL_GRID[-1]):
             raise SketchbotError(f"box prior fill {fill} is outside {FILL_GRID[0]} .. {FILL_GRID[-1]}")
-        #: How much larger than the learned typical boxes a scene is drawn (with the stack and widest caps of
+        #: How much larger than the learned typical boxes a scene is drawn (with the widest cap of
         #: :func:`app.layout.sizing.scene_scale` let out as far): calibrated by ``scripts/train_priors.py::
         #: calibrate_fill`` as the factor of :data:`FILL_GRID` whose layouts overlap the training pictures' boxes
         #: most often. A point estimate for IoU, not the mean: where the centre is uncertain (a cat "next to" a

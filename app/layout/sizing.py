@@ -136,11 +136,12 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
     side they take at most :data:`ROW_FILL` of its width, and all objects together cover at most
     :data:`AREA_FILL` of it.
 
-    ``fill`` (the box prior's calibrated fill, :attr:`~app.layout.priors.BoxPrior.fill`) lets the widest and the
-    vertical chain out by that factor, the chain to the full canvas height at most and the widest to
-    :data:`CHAIN_FILL`: photos stack a cat on a chair with the two boxes overlapping, where the chain counts the
-    cat's whole height above the seat. The row and area caps stay: objects side by side must keep room to stand
-    apart (letting them out too made more relations of crowded COCO captions fail, 0.982 -> 0.976).
+    ``fill`` (the box prior's calibrated fill, :attr:`~app.layout.priors.BoxPrior.fill`) lets the widest out by
+    that factor, to :data:`CHAIN_FILL` at most: a photo's sofa beside a cat takes more of the width than a third
+    of the canvas. The other caps stay. Objects side by side must keep room to stand apart (letting the row cap
+    out too made more relations of crowded COCO captions fail, 0.982 -> 0.976), and a stack must fit between its
+    foot and the canvas top (letting the vertical chain out sank a boy standing on a horse into its back and a
+    dog into the suitcase it lies on).
     """
     hmax = max(v[1] for v in metres.values())
     wmax = max(v[0] for v in metres.values())
@@ -158,7 +159,7 @@ def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Cons
     stacked |= {c.agent for c in constraints if c.relation == Relation.ABOVE}
     stacked |= {c.themes[0] for c in constraints if c.relation == Relation.BELOW}
     row = sum(v[0] for k, v in metres.items() if k not in stacked) or wmax
-    s = min(max_ground_height / hmax, CHAIN_FILL * aspect / lateral, min(fill * CHAIN_FILL, 1.0) / vertical,
+    s = min(max_ground_height / hmax, CHAIN_FILL * aspect / lateral, CHAIN_FILL / vertical,
             math.sqrt(AREA_FILL * aspect / area), ROW_FILL * aspect / row)
     if len(metres) > 1:
         s = min(s, min(fill * WIDEST_FILL, CHAIN_FILL) * aspect / wmax)

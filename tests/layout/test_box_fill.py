@@ -15,7 +15,7 @@ from app.layout.ground import ground_band
 from app.layout.placement import plan_layout, toward_learned_height
 from app.layout.priors import FILL_GRID, BoxPrior, BoxTarget, SpatialPriors
 from app.layout.sampler import PlacedObject
-from app.layout.sizing import scene_scale
+from app.layout.sizing import ROW_FILL, WIDEST_FILL, scene_scale
 from scripts.train_priors import calibrate_fill, train_boxes
 from tests.layout.layout_helpers import describe
 
@@ -60,20 +60,24 @@ def test_a_larger_fill_draws_the_scene_larger_and_keeps_the_relation() -> None:
     assert areas[1.3] > 1.2 * areas[1.0]
 
 
-def test_fill_lets_out_the_stack_but_not_the_row() -> None:
-    # metres of a cat on a chair: the vertical chain (cat on the seat) is the cap that binds
-    metres = {"c": (0.45, 0.6), "ch": (0.5, 0.9)}
-    on = [Constraint("c", Relation.ON, ("ch",), 0)]
-    depth = {"ch": 0.45}
-    base = scene_scale(metres, on, 1.414, support_depth=depth)
-    assert scene_scale(metres, on, 1.414, support_depth=depth, fill=1.1) == pytest.approx(1.1 * base, rel=1e-6)
-    # never beyond the canvas height: the chain at most 1.0
-    h = scene_scale(metres, on, 1.414, support_depth=depth, fill=1.4) * (0.6 + 0.9 * (1 - 0.45))
-    assert h == pytest.approx(1.0, abs=1e-6)
+def test_fill_lets_out_the_widest_but_not_the_row_or_the_stack() -> None:
+    # a small cat on a wide sofa: the widest cap (WIDEST_FILL of the width) is the one that binds
+    wide = {"s": (2.0, 0.85), "c": (0.45, 0.3)}
+    on_sofa = [Constraint("c", Relation.ON, ("s",), 0)]
+    base = scene_scale(wide, on_sofa, 1.414)
+    assert base == pytest.approx(WIDEST_FILL * 1.414 / 2.0)
+    assert scene_scale(wide, on_sofa, 1.414, fill=1.2) == pytest.approx(1.2 * base, rel=1e-6)
+    # as far as the other caps allow (here the row cap binds next)
+    assert scene_scale(wide, on_sofa, 1.414, fill=1.4) == pytest.approx(ROW_FILL * 1.414 / 2.0, rel=1e-6)
     # two wide things side by side: the row cap binds and stays (they must keep room to stand apart)
     row = {"a": (3.0, 0.5), "b": (3.0, 0.5)}
     left = [Constraint("a", Relation.LEFT_OF, ("b",), 0)]
     assert scene_scale(row, left, 1.414, fill=1.3) == pytest.approx(scene_scale(row, left, 1.414), rel=1e-9)
+    # a tall stack: the vertical chain binds and stays (the stack must fit above its foot)
+    stack = {"c": (0.45, 0.6), "ch": (0.5, 0.9)}
+    on = [Constraint("c", Relation.ON, ("ch",), 0)]
+    tall = scene_scale(stack, on, 1.414, support_depth={"ch": 0.45})
+    assert scene_scale(stack, on, 1.414, support_depth={"ch": 0.45}, fill=1.3) == pytest.approx(tall, rel=1e-9)
 
 
 def _target(cy: float, n: int = 100) -> BoxTarget:
