@@ -318,23 +318,26 @@ FILL_SEEDS: tuple[int, ...] = (0, 1)
 def calibrate_fill(items: list[dict], boxes: dict, seeds: tuple[int, ...] = FILL_SEEDS) -> float:
     """The fill of :data:`app.layout.priors.FILL_GRID` whose layouts of the ``items``' prompts (the layout stage as
     ``sketchbot layout --batch`` runs it, with the box prior ``boxes`` trained on the same items) have the most
-    boxes with IoU > 0.5 against their COCO boxes; ties go to the smaller fill. A calibration of the layout
-    engine against the pictures, so it runs the pipeline; ``bench/box_folds.py`` calibrates it on one fold and
-    measures it on the other."""
+    boxes with IoU > 0.5 against their COCO boxes, among the fills whose layouts get the vertical order of the
+    two objects right (against the COCO boxes, where they are more than 0.05 apart) at least as often as fill 1
+    does: a larger scene must not buy overlap with a worse picture. Ties go to the smaller fill. A calibration of
+    the layout engine against the pictures, so it runs the pipeline; ``bench/box_folds.py`` calibrates it on one
+    fold and measures it on the other."""
     from app.errors import SketchbotInputError
     from app.layout.priors import FILL_GRID, SpatialPriors
     from app.pipeline import Pipeline
-    from bench.fidelity import iou, pick
+    from bench.fidelity import centre, iou, pick
 
     pipeline = Pipeline()
     priors = SpatialPriors.default()  # the instance placement uses; its box prior is swapped per candidate
     shipped = priors.boxes
     prompts = [it["prompt"] for it in items]
     hits: dict[float, int] = {}
+    vertical: dict[float, int] = {}  # pairs in the COCO boxes' vertical order
     try:
         for fill in FILL_GRID:
             priors.boxes = BoxPrior({**boxes, "fill": fill})
-            hits[fill] = 0
+            hits[fill] = vertical[fill] = 0
             for seed in seeds:
                 for it, lay in zip(items, pipeline.plan_many(prompts, seed=seed), strict=True):
                     if isinstance(lay, SketchbotInputError):
@@ -343,9 +346,20 @@ def calibrate_fill(items: list[dict], boxes: dict, seeds: tuple[int, ...] = FILL
                     o2 = pick(lay.objects, it["obj2"][0], o1.id if o1 else None)
                     hits[fill] += sum(o is not None and iou(o.box, tuple(it[k][1])) > 0.5
                                       for o, k in ((o1, "obj1"), (o2, "obj2")))
+                    g1, g2 = centre(tuple(it["obj1"][1])), centre(tuple(it["obj2"][1]))
+                    if o1 is not None and o2 is not None and abs(g1[1] - g2[1]) > 0.05:
+                        vertical[fill] += (o1.centre[1] - o2.centre[1]) * (g1[1] - g2[1]) > 0
     finally:
         priors.boxes = shipped
-    return max(FILL_GRID, key=lambda f: (hits[f], -f))
+    return choose_fill(hits, vertical)
+
+
+def choose_fill(hits: dict[float, int], vertical: dict[float, int]) -> float:
+    """The fill with the most IoU hits among those with at least the vertical-order agreement of the smallest
+    fill (1: the typical boxes as they are), ties to the smaller (see :func:`calibrate_fill`)."""
+    base = min(hits)
+    keep = [f for f in sorted(hits) if vertical[f] >= vertical[base]]
+    return max(keep, key=lambda f: (hits[f], -f))
 
 
 def train_drawn(library_index: Path) -> dict:

@@ -16,7 +16,7 @@ from app.layout.placement import plan_layout, toward_learned_height
 from app.layout.priors import FILL_GRID, BoxPrior, BoxTarget, SpatialPriors
 from app.layout.sampler import PlacedObject
 from app.layout.sizing import ROW_FILL, WIDEST_FILL, scene_scale
-from scripts.train_priors import calibrate_fill, train_boxes
+from scripts.train_priors import calibrate_fill, choose_fill, train_boxes
 from tests.layout.layout_helpers import describe
 
 
@@ -142,3 +142,12 @@ def test_calibration_ties_go_to_the_smallest_fill() -> None:
                    "a cat to the left of a dog")]
     assert calibrate_fill(items, train_boxes(items), seeds=(0,)) == 1.0
     assert not math.isnan(SpatialPriors.default().boxes.fill)  # the shipped instance is restored
+
+
+def test_the_fill_chosen_does_not_cost_vertical_order() -> None:
+    hits = {1.0: 100, 1.1: 110, 1.2: 130, 1.3: 130}
+    # the most hits, ties to the smaller fill
+    assert choose_fill(hits, dict.fromkeys(hits, 50)) == 1.2
+    # 1.2 and 1.3 get the vertical order of fewer pairs right than 1.0: not taken
+    assert choose_fill(hits, {1.0: 50, 1.1: 50, 1.2: 49, 1.3: 40}) == 1.1
+    assert choose_fill(hits, {1.0: 50, 1.1: 49, 1.2: 49, 1.3: 49}) == 1.0
