@@ -175,7 +175,7 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             if h.dep_ in ("acl", "relcl"):
                 m = mention_at(mentions, h.head.i)
                 if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun"):
-                    return m, verb
+                    return _actor_instead(doc, h, m, mentions, theme_ids), verb
             if h.dep_ == "ROOT" and not any(c.dep_ in _SUBJECT_DEPS for c in h.children):
                 for c in h.children:
                     # "put the cat on the sofa" (object before the phrase); "on the sofa sits a cat",
@@ -195,6 +195,45 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
     if verb is None:
         verb = next((t for t in doc[sent.start : match.start] if t.pos_ in ("VERB", "AUX")), None)
     return pick, verb
+
+
+def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[Mention],
+                   theme_ids: set[int]) -> Mention:
+    """ "a cat on a desk lying next to a keyboard", "men sitting by tables working on laptops": the tagger hangs an
+    active participle on the nearest noun, but a thing (the desk, the tables) does not lie or work; when that noun
+    is the object of a preposition whose own holder is a person or an animal, the participle is that one's. A
+    passive participle stays ("a cat on a desk covered with papers": the desk is covered), and so does an active
+    one on a thing whose holder is a thing too ("a car on a road leading to a town")."""
+    if participle.tag_ != "VBG" or _animate_word(doc, m) or doc[m.head].dep_ != "pobj":
+        return m
+    prep = doc[m.head].head
+    if any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):  # ("inside of a bag")
+        return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
+    holder = prep.head
+    for _ in range(4):  # up through the verbs the preposition hangs from ("men sitting by tables ...")
+        found = mention_at(mentions, holder.i)
+        if found is not None:
+            ok = found.kind == "object" and id(found) not in theme_ids and _animate_word(doc, found)
+            return found if ok else m
+        if holder.pos_ not in ("VERB", "AUX"):
+            return m
+        subj, _ = _subject_of(holder, mentions)
+        if subj is not None:
+            ok = subj.kind == "object" and id(subj) not in theme_ids and _animate_word(doc, subj)
+            return subj if ok else m
+        if holder.head.i == holder.i:
+            return m
+        holder = holder.head
+    return m
+
+
+_INSIDE_WORDS = frozenset({"in", "inside", "into", "within"})
+
+
+def _animate_word(doc: Doc, m: Mention) -> bool:
+    """Is the mention a person or an animal, by its label (or its head word's)?"""
+    label = m.label or lx.canonical_label(lemma(doc[m.head]))
+    return lx.canonical_label(label) in lx.ANIMATE_LABELS
 
 
 def _with_owner_instead(doc: Doc, m: Mention, themes: Sequence[Mention], mentions: Sequence[Mention],
@@ -317,7 +356,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         if verb is None:
             verb = _governing_verb(doc[agent.head], match)
         group = _conjoined(doc, agent, mentions, themes)
-        frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
+        relation = match.relation
+        if relation is Relation.ON and verb is not None and word_lemma(verb) in _WORKING_ON_VERBS and (
+            doc[match.start].head.i == verb.i and match.start == verb.i + 1
+        ):
+            relation = Relation.NEXT_TO  # "a woman typing on a laptop": at it, her hands on it, not sitting on it
+        frames.extend(_make_frames(agent, relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     frames.extend(_beside_what_the_setting_holds(doc, sent, planned, mentions, state, frames, theme_heads))
     frames.extend(_had_with_frames(doc, sent, mentions, state, frames))
@@ -325,6 +369,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
+
+
+#: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
+#: on a computer", "a dog chewing on a bone" are beside it.
+_WORKING_ON_VERBS = frozenset({"type", "work", "chew", "gnaw", "nibble", "munch", "tap", "click", "knit", "sew",
+                               "paint", "draw", "write", "scribble", "text"})
 
 
 #: Relations that say where beside another a thing is: what is in or on a small holder is beside what the holder

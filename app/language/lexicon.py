@@ -1014,6 +1014,7 @@ class NotDrawnKind:
     WORN = "worn by a person, not drawn on its own"
     WRITTEN = "words written or quoted, not a thing to draw"
     ACT = "names an act, not a thing to draw"
+    GAME = "names a game, not a thing to draw"
     COLLECTIVE = "names a group, not the things in it"
     NAME = "a name, not a kind of thing to draw"
     VIEWER = "the camera taking the picture, not a thing in it"
@@ -1024,6 +1025,18 @@ class NotDrawnKind:
     DRAWN_AS_MEMBERS = "a class of things, none named: drawn as {members}"
     MEMBER_NAMED = "a class of things, drawn as the {members} named"
     NARROWER_NAMED = "a class of things, drawn as the kinds named with it"
+
+
+#: Names of ball games, some also the name of the ball ("a baseball"): the game where the word is what is played
+#: or watched ("playing tennis", "a baseball game"), not a thing (see ``mentions._names_a_game``).
+GAME_NAMES: frozenset[str] = frozenset(_words(
+    "baseball football basketball tennis soccer volleyball softball golf hockey rugby cricket polo lacrosse "
+    "badminton handball"))
+#: Nouns a game's name before them makes an event of the game, not a thing: "a baseball game", "a tennis match".
+GAME_EVENT_NOUNS: frozenset[str] = frozenset(_words(
+    "game match tournament practice season league championship lesson training session"))
+#: Verbs whose bare object is a game when it is one: "playing baseball", "watching tennis".
+GAME_VERBS: frozenset[str] = frozenset(_words("play watch practice practise coach referee"))
 
 
 def not_drawn_why(word: str) -> str | None:

@@ -509,6 +509,16 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
         and (prev.dep_ == "compound" or (prev.dep_ == "amod" and not _is_property_word(prev)))  # ("kitten" an ADJ)
         and prev.head.i == tok.i and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent)
     )
+    # "a herd of cattle graze near a barn" parsed as the group "of" a compound "cattle graze": a compound's first
+    # word is not a plural in English ("banana peels", not "bananas peels"), so after a group's "of" a plural that
+    # names things, then a singular word that names none, is the subject and its verb
+    of = tok.head
+    clause_head = clause_head or (
+        tok.dep_ == "pobj" and tok.tag_ == "NN" and of.lower_ == "of" and of.head.i != of.i
+        and (lemma(of.head) in lx.GROUP_NOUNS or lemma(of.head) in lx.COLLECTIVE_NOUNS)
+        and prev.dep_ == "compound" and prev.head.i == tok.i and prev.i == of.i + 1
+        and (prev.tag_ == "NNS" or lx.PLURALS.get(prev.lower_) == prev.lower_)
+    )
     if tok.dep_ == "conj" and prev.lower_ == "and" and tok.tag_ == "NNS" and not _known(lemma(tok)) and (
         tok.head.pos_ == "VERB" or (tok.head.i < k and misread_verb(doc, tok.head.i))
     ):
@@ -872,6 +882,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if surface in lx.VIEWER_NOUNS and _the_viewer(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.VIEWER, s_index)
             return None  # "a cat looking at the camera"
+        if (surface in lx.GAME_NAMES or lemma(tok) in lx.GAME_NAMES) and _names_a_game(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.GAME, s_index)
+            return None  # "two women playing tennis", "a baseball game": the game, not a ball
         if _the_vantage(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.VANTAGE, s_index)
             return None  # "a view of a dog from the window": the window is where the viewer is
@@ -1177,6 +1190,18 @@ def not_drawn_words(doc: Doc) -> list[tuple[str, str, int]]:
     """The words :func:`note_not_drawn` kept for ``doc``, in text order: (word, why, sentence)."""
     notes: dict[int, tuple[str, str, int]] = doc.user_data.get(_NOT_DRAWN_KEY, {})
     return [notes[i] for i in sorted(notes)]
+
+
+def _names_a_game(tok: Token) -> bool:
+    """Is a game's name (:data:`~app.language.lexicon.GAME_NAMES`) the game here: before an event of it ("a
+    baseball game", "a tennis match"), after "a game of", or the bare object of playing or watching ("playing
+    baseball": no article, number or adjective, so not "playing with a baseball" nor "holding a football")?"""
+    if tok.dep_ == "compound" and lemma(tok.head) in lx.GAME_EVENT_NOUNS:
+        return True
+    if tok.dep_ == "pobj" and tok.head.lower_ == "of" and lemma(tok.head.head) in lx.GAME_EVENT_NOUNS:
+        return True
+    bare = not any(c.dep_ in ("det", "nummod", "amod", "poss") for c in tok.children)
+    return bare and tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.GAME_VERBS
 
 
 def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | None:

@@ -32,6 +32,7 @@ from app.language.mentions import Mention, find_mentions, not_drawn_words, note_
 from app.language.model import Description, Facing, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
+from app.language.relations import repair_phrase_slips
 from app.language.text import MAX_TEXT_CHARS, TextFault, text_problem
 
 # --------------------------------------------------------------------------------------------- checks
@@ -103,9 +104,9 @@ def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64, max_chars:
 
 
 def _prepared(text: str) -> str:
-    """The text as the tagger reads it: spaces normalised, apostrophe and possessive slips repaired (the
-    description keeps the text as written)."""
-    return repair_possessives(repair_apostrophes(normalise_space(text)))
+    """The text as the tagger reads it: spaces normalised, apostrophe, possessive and relation-phrase slips repaired
+    (the description keeps the text as written)."""
+    return repair_phrase_slips(repair_possessives(repair_apostrophes(normalise_space(text))))
 
 
 def normalise_space(text: str) -> str:

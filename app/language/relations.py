@@ -32,6 +32,7 @@ hangs / hanging / dangling / suspended / swinging from, hanging off   hanging_fr
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from itertools import product
 
@@ -300,3 +301,72 @@ def phrase_for(relation: Relation) -> str:
         Relation.IN_FRONT_OF: "in front of",
         Relation.NEXT_TO: "next to",
     }.get(relation, relation.value.replace("_", " "))
+
+
+#: The words of the relation phrases of two words or more, of four letters or more: the ones a slip of the keyboard
+#: is repaired to inside such a phrase ("net to" -> "next to", "in font of" -> "in front of"). Short words ("in",
+#: "of", "to") are never repaired: one slip makes another of them.
+_PHRASE_WORDS: frozenset[str] = frozenset(
+    w for k in PHRASE_TABLE if len(k) >= 2 for w in k if len(w) >= 4 and w.isalpha())
+_ALL_PHRASE_WORDS: frozenset[str] = frozenset(w for k in PHRASE_TABLE for w in k)
+_MULTI_WORD_PHRASES: frozenset[tuple[str, ...]] = frozenset(
+    k for k in PHRASE_TABLE if len(k) >= 2 and POSS_SLOT not in k)
+
+
+def _slips_of(word: str) -> set[str]:
+    """Phrase words one slip from ``word``: a letter too few or too many, or two neighbours swapped."""
+    out = {w for w in _PHRASE_WORDS if len(w) == len(word) + 1 and any(
+        w[:i] + w[i + 1 :] == word for i in range(len(w)))}
+    out.update(w for i in range(len(word)) if (w := word[:i] + word[i + 1 :]) in _PHRASE_WORDS)
+    out.update(w for i in range(len(word) - 1)
+               if (w := word[:i] + word[i + 1] + word[i] + word[i + 2 :]) != word and w in _PHRASE_WORDS)
+    return out
+
+
+_WORD = re.compile(r"[A-Za-z]+")
+_DETERMINERS = frozenset({"a", "an", "the", "this", "that", "these", "those", "my", "his", "her", "its", "our",
+                          "their", "your", "some", "one", "two", "three"})
+
+
+def repair_phrase_slips(text: str) -> str:
+    """ "a cup net to a laptop", "a dog in font of a sofa": one word of a relation phrase of two words or more
+    mistyped by one letter (too few, too many, two swapped) is read as the phrase, conservatively: only when the
+    other words of the phrase stand as written around it, the mistyped word (three letters or more) is no word of
+    any relation phrase itself, and exactly one phrase fits. The description keeps the text as written."""
+    spans = [(m.start(), m.end(), m.group(0).lower()) for m in _WORD.finditer(text)]
+    words = [w for _, _, w in spans]
+    fixes: dict[int, str] = {}
+    exact = match_phrases(words)  # ("a net to the left of a man": a net, and "to the left of" as written)
+    for i, w in enumerate(words):
+        if len(w) < 3 or w in _ALL_PHRASE_WORDS or (i > 0 and words[i - 1] in _DETERMINERS):
+            continue  # (a word after "a" / "the" / "his" is a noun: "a dog at the net to his left")
+        slips = _slips_of(w)
+        if not slips:
+            continue
+        fits: set[str] = set()
+        for phrase in _MULTI_WORD_PHRASES:
+            for j, pw in enumerate(phrase):
+                if pw not in slips:
+                    continue
+                start = i - j
+                if start < 0 or start + len(phrase) >= len(words):  # (a phrase ends before its theme)
+                    continue
+                window = words[start : start + len(phrase)]
+                end = start + len(phrase)
+                # (a phrase as written that runs out of the window is what was meant, not the repair)
+                overlaps = any(m.start < end and start < m.end and not start <= m.start < m.end <= end
+                               for m in exact)
+                if not overlaps and all(window[k] == phrase[k] for k in range(len(phrase)) if k != j):
+                    fits.add(pw)
+        if len(fits) == 1:
+            fixes[i] = fits.pop()
+    if not fixes:
+        return text
+    out, last = [], 0
+    for i, fixed in sorted(fixes.items()):
+        a, b, _ = spans[i]
+        out.append(text[last:a])
+        out.append(fixed.capitalize() if text[a].isupper() else fixed)
+        last = b
+    out.append(text[last:])
+    return "".join(out)

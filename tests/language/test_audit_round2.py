@@ -1,0 +1,113 @@
+"""Readings of the second round of the issue-12 language audit: participles hung on the wrong noun, "on" of
+working hands, slips inside relation phrases, a group's verb read as a compound, names of games. Own sentences,
+each read wrongly before."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+
+from app.language import parse_description
+
+
+def counts(text: str) -> Counter[str]:
+    return Counter(e.label for e in parse_description(text).entities)
+
+
+def relations(text: str) -> set[tuple[str, str, str]]:
+    d = parse_description(text)
+    label = {e.id: e.label for e in d.entities}
+    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
+
+
+def not_drawn(text: str) -> dict[str, str]:
+    return {n.word: n.why for n in parse_description(text).not_drawn}
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # an active participle the tagger hangs on a thing is the person's or animal's the thing's phrase hangs from
+    ("A dog on a rug sleeping next to a lamp.", ("dog", "next_to", "lamp"), ("rug", "next_to", "lamp")),
+    ("Two girls sat at benches reading under a tree.", ("girl", "under", "tree"), ("bench", "under", "tree")),
+    ("Some boys sitting by desks working on computers.", ("boy", "next_to", "computer"),
+     ("desk", "next_to", "computer")),
+])
+def test_a_participle_is_the_actors_not_the_things(text, want, not_want):
+    got = relations(text)
+    assert want in got
+    assert not_want not in got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # ... but a passive one stays on the thing, and so does one after a container the actor is in
+    ("A cat on a shelf covered with books.", ("cat", "on", "shelf")),
+    ("A puppy curled up inside a basket sitting on a chair.", ("basket", "on", "chair")),
+])
+def test_a_participle_that_is_the_things_stays(text, want):
+    assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # working, typing, chewing "on" a thing is at it, not on top of it
+    ("A boy typing on a keyboard.", ("boy", "next_to", "keyboard"), ("boy", "on", "keyboard")),
+    ("A woman works on a laptop.", ("woman", "next_to", "laptop"), ("woman", "on", "laptop")),
+])
+def test_working_on_a_thing_is_beside_it(text, want, not_want):
+    got = relations(text)
+    assert want in got
+    assert not_want not in got
+
+
+def test_sitting_on_a_thing_stays_on_it():
+    assert ("cat", "on", "laptop") in relations("A cat sitting on a laptop.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # one letter too few, too many, or two swapped in a word of a relation phrase of two words or more
+    ("A lamp nex to a bed.", ("lamp", "next_to", "bed")),
+    ("A bike in fornt of a house.", ("bicycle", "in_front_of", "house")),
+    ("A dog in frotn of a door.", ("dog", "in_front_of", "door")),
+])
+def test_a_slip_in_a_relation_phrase_is_the_phrase(text, want):
+    assert want in relations(text)
+
+
+def test_a_phrase_slip_is_repaired_conservatively():
+    # "net" after an article is the net, and "to the left of" is the phrase as written
+    assert counts("A girl at a net to the left of a boy.") == Counter({"girl": 1, "net": 1, "boy": 1})
+    assert ("girl", "left_of", "boy") in relations("A girl at a net to the left of a boy.")
+
+
+def test_the_text_keeps_a_phrase_slip_as_written():
+    assert parse_description("A lamp nex to a bed.").text == "A lamp nex to a bed."
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # after a group's "of", a plural then a singular word that names nothing is the subject and its verb
+    ("A herd of cattle graze by a fence.", {"cow": 3, "fence": 1}),
+    ("A herd of goats graze near a barn.", {"goat": 3, "barn": 1}),
+])
+def test_a_groups_verb_is_no_compound(text, want):
+    got = counts(text)
+    assert got == Counter(want), got
+
+
+@pytest.mark.parametrize(("text", "drawn", "game"), [
+    ("Three kids are playing basketball.", {"child": 3}, "basketball"),
+    ("An old man on a sofa watches football.", {"man": 1, "sofa": 1}, "football"),
+    ("A girl having a game of tennis.", {"girl": 1}, "tennis"),
+])
+def test_a_game_is_not_drawn_as_a_thing(text, drawn, game):
+    got = counts(text)
+    # (what the game is played with may be drawn with the players: "playing basketball" has a ball at hand)
+    assert {k: v for k, v in got.items() if k != "ball"} == drawn
+    assert game not in got
+    assert not_drawn(text)[game] == "names a game, not a thing to draw"
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A boy plays with a basketball.", "ball"),
+    ("A dog carrying a football.", "ball"),
+])
+def test_a_ball_named_after_its_game_is_still_drawn(text, want):
+    assert counts(text)[want] == 1
