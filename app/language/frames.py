@@ -130,6 +130,10 @@ _SEEING_VERBS = frozenset({"watch", "see", "observe", "eye", "view", "admire", "
                            "film", "paint", "draw", "sketch"})
 
 
+#: Verbs of moving a thing along with oneself: the path phrase after the thing moved is the thing's.
+_CONVEYING_VERBS = frozenset({"drive", "steer", "push", "pull", "tow", "wheel", "roll", "drag"})
+
+
 def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],
                 mentions: Sequence[Mention], theme_heads: set[int]) -> tuple[Mention | None, Token | None]:
     """Climb the dependency tree from the relation phrase to the agent (and the verb, if any)."""
@@ -161,6 +165,15 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                 seen = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
                 m = mention_at(mentions, seen.i) if seen is not None else None
                 if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
+                    return m, verb
+            if h.lemma_.lower() in _CONVEYING_VERBS and not match.inverse:
+                # "a dog drives a truck past a hydrant", "a man pushes a cart through a door": the way the
+                # vehicle goes is the vehicle's (its driver goes with it, in or beside it)
+                moved = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, moved.i) if moved is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object" and (
+                    doc[match.start].head.i == h.i
+                ):
                     return m, verb
             if h.lemma_.lower() in lx.PLACEMENT_VERBS:
                 # "someone has placed a chair next to a toilet": the thing placed is where the phrase says,

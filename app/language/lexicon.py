@@ -1034,7 +1034,7 @@ GAME_NAMES: frozenset[str] = frozenset(_words(
     "badminton handball"))
 #: Nouns a game's name before them makes an event of the game, not a thing: "a baseball game", "a tennis match".
 GAME_EVENT_NOUNS: frozenset[str] = frozenset(_words(
-    "game match tournament practice season league championship lesson training session"))
+    "game match tournament practice season league championship lesson training session serve"))
 #: Verbs whose bare object is a game when it is one: "playing baseball", "watching tennis".
 GAME_VERBS: frozenset[str] = frozenset(_words("play watch practice practise coach referee"))
 

@@ -636,9 +636,27 @@ def _part_of_owner(tok: Token) -> bool:
     return owner.i < prep.i and owner.pos_ in NOUN_POS and not _names_setting(word) and lx.not_drawn_why(word) is None
 
 
+#: "Shaped" as typed, with the slips captions make in it.
+_SHAPED = frozenset({"shaped", "shapped", "shapeed"})
+
+
+def _shape_before_noun(tok: Token) -> bool:
+    """ "A mouse head shaped pizza", "a heart-shaped cake": the nouns right before "shaped" (and its hyphen) that
+    go on to another noun name the shape of that noun, not a thing of their own."""
+    doc, j = tok.doc, tok.i + 1
+    while j < len(doc) and doc[j].pos_ in ("NOUN", "PROPN") and doc[j].lower_ not in _SHAPED:
+        j += 1  # over the rest of the shape's name ("mouse head")
+    if j < len(doc) and doc[j].text == "-":
+        j += 1
+    return j + 1 < len(doc) and doc[j].lower_ in _SHAPED and (
+        doc[j + 1].pos_ in ("NOUN", "PROPN", "ADJ") or doc[j + 1].tag_ == "NN")
+
+
 def _a_likeness(tok: Token) -> bool:
     """Is the noun at ``tok`` what another thing is said to look like: the object of "like" / "as" after a
     verb of looks ("shaped like", "looks a bit like", "dressed as"), or of "resembling"?"""
+    if _shape_before_noun(tok):
+        return True
     while tok.dep_ == "conj" and tok.head is not tok:
         tok = tok.head
     head = tok.head
@@ -664,6 +682,10 @@ def _the_viewer(tok: Token) -> bool:
     if not any(c.dep_ == "det" and c.lower_ == "the" for c in tok.children):
         return False
     head = tok.head
+    if tok.dep_ == "pobj" and head.lower_ == "of" and head.head.lower_ == "front" and head.head.dep_ == "pobj" and (
+        head.head.head.lower_ == "in"
+    ):
+        return True  # "a bird standing in front of the camera": before the one taking the picture, facing it
     if tok.dep_ == "pobj" and head.lower_ in ("at", "into", "for", "toward", "towards", "to"):
         head = head.head
     elif tok.dep_ != "dobj":
@@ -882,6 +904,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if surface in lx.VIEWER_NOUNS and _the_viewer(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.VIEWER, s_index)
             return None  # "a cat looking at the camera"
+        if surface == "sun" and _in_the_light(tok):
+            surface = "sunlight"  # "a girl reading in the sun": in the sunshine, no sun to draw (a backdrop)
+        if tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.LIGHT_VERBS and any(
+            c.dep_ == "prep" and c.lower_ == "at" for c in tok.head.children
+        ) and not any(c.dep_ in ("nummod", "poss") for c in tok.children):
+            note_not_drawn(doc, head, lx.NotDrawnKind.ACT, s_index)
+            return None  # "taking a swing at a ball", "takes a shot at the goal": an act aimed at a thing
         if (surface in lx.GAME_NAMES or lemma(tok) in lx.GAME_NAMES) and _names_a_game(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.GAME, s_index)
             return None  # "two women playing tennis", "a baseball game": the game, not a ball
@@ -1190,6 +1219,13 @@ def not_drawn_words(doc: Doc) -> list[tuple[str, str, int]]:
     """The words :func:`note_not_drawn` kept for ``doc``, in text order: (word, why, sentence)."""
     notes: dict[int, tuple[str, str, int]] = doc.user_data.get(_NOT_DRAWN_KEY, {})
     return [notes[i] for i in sorted(notes)]
+
+
+def _in_the_light(tok: Token) -> bool:
+    """ "In the sun", "under the sun": the light a thing is in (the sunshine), not the sun in the sky."""
+    return tok.dep_ == "pobj" and tok.head.lower_ in ("in", "under") and any(
+        c.dep_ == "det" and c.lower_ == "the" for c in tok.children) and not any(
+        c.dep_ in ("amod", "compound") for c in tok.children)
 
 
 def _names_a_game(tok: Token) -> bool:

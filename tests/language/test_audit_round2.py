@@ -111,3 +111,33 @@ def test_a_game_is_not_drawn_as_a_thing(text, drawn, game):
 ])
 def test_a_ball_named_after_its_game_is_still_drawn(text, want):
     assert counts(text)[want] == 1
+
+
+@pytest.mark.parametrize(("text", "drawn", "word", "why"), [
+    # the camera a thing stands before is the one taking the picture
+    ("A goat posing in front of the camera.", {"goat": 1}, "camera",
+     "the camera taking the picture, not a thing in it"),
+    # "X shaped Y" is a Y in the shape of an X
+    ("A star shaped cookie on a plate.", {"cookie": 1, "plate": 1}, "star",
+     "what a thing looks like, not a second thing"),
+    ("A dog head shaped cake on a table.", {"cake": 1, "table": 1}, "head",
+     "what a thing looks like, not a second thing"),
+    # a light verb's object aimed "at" a thing is an act
+    ("A girl takes a swing at a piñata near a tree.", {"girl": 1, "tree": 1}, "swing",
+     "names an act, not a thing to draw"),
+])
+def test_words_that_are_no_thing_here(text, drawn, word, why):
+    got = counts(text)
+    assert {k: v for k, v in got.items() if k in drawn} == drawn and word not in got, got
+    assert not_drawn(text).get(word) == why
+
+
+def test_in_the_sun_is_sunshine_not_the_sun():
+    assert "sun" not in counts("A dog sleeping in the sun next to a bench.")
+    assert counts("The sun above a small house.")["sun"] == 1
+
+
+def test_the_way_a_driven_vehicle_goes_is_the_vehicles():
+    got = relations("A bear drives a bus past a bench.")
+    assert ("bus", "near", "bench") in got
+    assert ("bear", "near", "bench") not in got
