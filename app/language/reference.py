@@ -156,11 +156,16 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
         m.entity_ids = [e.id for e in fits[-m.count:]] if m.plural else [fits[-1].id]
         return
     named = sorted(state.named_labels & kinds) if kinds is not None else []
+    others: frozenset[str] = frozenset()
+    if named and _another_thing_than(doc, m, named):
+        # "a white vehicle being towed by a tow truck": the vehicle is not the truck, nor one of its kind
+        others, named = frozenset(named), []
     named = named or _examples(doc, m, state)
     narrower = kinds is not None and any(c < kinds for c in state.named_classes)
     drawable = kinds is not None and m.label not in lx.VAGUE_CLASS_WORDS
     pictured = members.pictured_of(doc)
     ranked = members.ranked_members(kinds or (), state.setting, state.room, pictured) if drawable else []
+    ranked = [r for r in ranked if r not in others] if others else ranked
     # a class word owned by a thing the description names is that thing's, not more things to draw ("a giraffe
     # eating its food", "a man with his gear")
     owned = bool(state.named_labels) and any(c.dep_ == "poss" for c in doc[m.head].children)
@@ -173,6 +178,44 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
     m.kind = "object"
     m.entity_ids = [state.new_entity(label, m.text, m.properties, m.sentence).id for label in drawn]
     note_not_drawn(doc, m.head, lx.NotDrawnKind.DRAWN_AS_MEMBERS.format(members=", ".join(drawn)), m.sentence)
+
+
+#: Verbs that say what a thing is, not what it does to another: "a bus is a large vehicle".
+_BEING_VERBS = frozenset({"be", "become", "seem", "look", "appear", "remain"})
+
+
+def _another_thing_than(doc: Doc, m: Mention, named: list[str]) -> bool:
+    """Is the class word ``m`` ("a vehicle") a thing of its own, not the member of its class named with it: said
+    with "a" / "an", and tied to every such member by a verb or a preposition, of which the two are different
+    parts ("a vehicle being towed by a truck", "a truck pulling a vehicle", "a vehicle parked next to a bus";
+    not "a bus and other vehicles", "vehicles such as a bus")."""
+    head = doc[m.head]
+    if not any(c.dep_ == "det" and c.lower_ in ("a", "an") for c in head.children):
+        return False
+    found = False
+    for t in head.sent:
+        if t.i == head.i or t.pos_ not in ("NOUN", "PROPN") or lx.canonical_label(lemma(t)) not in named:
+            continue
+        up_head = [head, *head.ancestors]
+        up_t = [t, *t.ancestors]
+        common = next((a for a in up_head if any(a.i == b.i for b in up_t)), None)
+        if common is None:
+            return False
+        between = [a for a in up_head if a.i != common.i][: next(
+            k for k, a in enumerate(up_head) if a.i == common.i)]
+        between += up_t[: next(k for k, b in enumerate(up_t) if b.i == common.i)]
+        between = [a for a in between if a.i not in (head.i, t.i)]
+        if any(a.dep_ in ("conj", "appos") for a in (head, t, *between)):
+            return False  # ("a bus and other vehicles")
+        # tied by a verb that is no "be" ("a bus is a vehicle", "a truck, a vehicle that looks new") or a preposition
+        ties = [a for a in (*between, common) if a.i not in (head.i, t.i)]
+        if not any((a.pos_ in ("VERB", "AUX") and a.lemma_.lower() not in _BEING_VERBS) or a.pos_ == "ADP"
+                   for a in ties):
+            return False
+        if common.pos_ in ("VERB", "AUX") and common.lemma_.lower() in _BEING_VERBS:
+            return False
+        found = True
+    return found
 
 
 #: Words after a class word that name its members one by one: "furnishings including a plant", "fruit such as

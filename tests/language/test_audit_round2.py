@@ -9,6 +9,7 @@ from collections import Counter
 import pytest
 
 from app.language import parse_description
+from tests.language.library_labels import PICTURED
 
 
 def counts(text: str) -> Counter[str]:
@@ -141,3 +142,23 @@ def test_the_way_a_driven_vehicle_goes_is_the_vehicles():
     got = relations("A bear drives a bus past a bench.")
     assert ("bus", "near", "bench") in got
     assert ("bear", "near", "bench") not in got
+
+
+@pytest.mark.parametrize(("text", "member"), [
+    # a class word tied to the member named by a verb or a preposition is another thing than that member
+    ("An animal being chased by a dog.", "dog"),
+    ("A bus overtaking a vehicle.", "bus"),
+])
+def test_a_class_word_tied_to_its_member_is_another_thing(text, member):
+    d = parse_description(text, pictured=PICTURED)  # (with the library's labels a class word is drawn as members)
+    assert len(d.entities) == 2
+    assert Counter(e.label for e in d.entities)[member] == 1
+    assert any(n.word in ("animal", "vehicle") and "none named: drawn as" in n.why for n in d.not_drawn)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A bus and two other vehicles.", {"bus": 1}),
+    ("A bus is a big vehicle.", {"bus": 1}),
+])
+def test_a_class_word_that_is_its_member_stays_the_member(text, want):
+    assert Counter(e.label for e in parse_description(text, pictured=PICTURED).entities) == Counter(want)
