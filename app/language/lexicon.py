@@ -405,6 +405,8 @@ _COLOURS = (
     "violet maroon navy turquoise teal cyan magenta crimson scarlet ivory cream khaki olive lime "
     "colorful colourful multicolored multicoloured striped spotted plaid checkered tartan floral dark light pale bright"
 )
+#: The colours that are hues, not lightness: "a green house" is a house painted green, "a light house" a lighthouse.
+HUE_WORDS: frozenset[str] = frozenset(_COLOURS.split()) - {"light", "dark", "pale", "bright"}
 _SIZES = (
     "big large small little tiny huge giant enormous massive long short tall high low wide narrow thin fat "
     "thick miniature mini medium"
@@ -1015,6 +1017,7 @@ class NotDrawnKind:
     WRITTEN = "words written or quoted, not a thing to draw"
     ACT = "names an act, not a thing to draw"
     GAME = "names a game, not a thing to draw"
+    MANNER = "says how a thing was made, not a thing of its own"
     COLLECTIVE = "names a group, not the things in it"
     NAME = "a name, not a kind of thing to draw"
     VIEWER = "the camera taking the picture, not a thing in it"

@@ -255,6 +255,10 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS or joined in lx.CONTEXT_NOUNS
                             or joined in lx.BACKDROP_NOUNS):  # "a side walk", "the sea shore"
             return start, joined
+        # "a light house", "a dog house", "a sea horse": a closed compound that is no kind of its last part, spelt
+        # as two words, is that compound (a lighthouse is no house), but a colour stays one ("a green house")
+        if length == 2 and joined in lx.NOT_SPLIT and words[0] not in lx.HUE_WORDS:
+            return start, joined
         # "a skate board", "a tooth brush", "a little snow boarding": a one-word label spelt as two words (the
         # activity named by its thing: "snow boarding" is done on a snowboard)
         if length == 2 and len(words[0]) >= 3 and len(words[1]) >= 3:
@@ -904,6 +908,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if surface in lx.VIEWER_NOUNS and _the_viewer(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.VIEWER, s_index)
             return None  # "a cat looking at the camera"
+        if _manner_before_participle(tok, surface):
+            note_not_drawn(doc, head, lx.NotDrawnKind.MANNER, s_index)
+            return None  # "a spray painted wall", "hand made cups": how the thing was made
         if surface == "sun" and _in_the_light(tok):
             surface = "sunlight"  # "a girl reading in the sun": in the sunshine, no sun to draw (a backdrop)
         if tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.LIGHT_VERBS and any(
@@ -1219,6 +1226,23 @@ def not_drawn_words(doc: Doc) -> list[tuple[str, str, int]]:
     """The words :func:`note_not_drawn` kept for ``doc``, in text order: (word, why, sentence)."""
     notes: dict[int, tuple[str, str, int]] = doc.user_data.get(_NOT_DRAWN_KEY, {})
     return [notes[i] for i in sorted(notes)]
+
+
+def _manner_before_participle(tok: Token, surface: str) -> bool:
+    """ "A spray painted wall", "a hand carved bench", "sun dried tomatoes": a noun right after the article (or
+    first), right before a past participle in -ed that goes on to a noun, is how that noun was made (an adjective
+    written without its hyphen), not a thing; a person or an animal stays ("a horse drawn carriage"), and so does
+    any object the lexicon knows but a body part ("a truck carried boxes": the truck did)."""
+    doc, k = tok.doc, tok.i
+    if k + 2 >= len(doc) or lx.canonical_label(surface) in lx.ANIMATE_LABELS or (
+        _known(surface) and surface not in lx.BODY_PARTS  # ("a truck carried boxes": the truck did)
+    ):
+        return False
+    before_ok = k == tok.sent.start or doc[k - 1].dep_ == "det" or doc[k - 1].pos_ == "ADJ"
+    part, nxt = doc[k + 1], doc[k + 2]
+    return before_ok and tok.tag_ == "NN" and part.tag_ in ("VBN", "VBD") and part.lower_.endswith("ed") and (
+        nxt.pos_ in ("NOUN", "ADJ") and nxt.tag_ != "PRP$"
+    ) and not any(c.dep_ == "dobj" for c in part.children if c.i != nxt.i and c.i > nxt.i)
 
 
 def _in_the_light(tok: Token) -> bool:

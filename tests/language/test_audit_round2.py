@@ -162,3 +162,22 @@ def test_a_class_word_tied_to_its_member_is_another_thing(text, member):
 ])
 def test_a_class_word_that_is_its_member_stays_the_member(text, want):
     assert Counter(e.label for e in parse_description(text, pictured=PICTURED).entities) == Counter(want)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a closed compound that is no kind of its last part, written as two words, is the compound
+    ("A light house by the sea with a boat.", {"lighthouse": 1, "boat": 1}),
+    ("A puppy sleeping in a dog house.", {"dog": 1, "doghouse": 1}),
+    # ... but a hue before the noun is its colour
+    ("A green house behind a fence.", {"house": 1, "fence": 1}),
+])
+def test_a_closed_compound_written_apart(text, want):
+    assert counts(text) == Counter(want)
+
+
+def test_a_noun_before_a_participle_says_how_a_thing_was_made():
+    text = "A spray painted truck next to a bench."
+    assert counts(text) == Counter({"truck": 1, "bench": 1})
+    assert not_drawn(text)["spray"] == "says how a thing was made, not a thing of its own"
+    # an object the lexicon knows before a verb in -ed is the subject of it
+    assert counts("A truck carried boxes.")["truck"] == 1
