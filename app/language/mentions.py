@@ -125,6 +125,10 @@ def _is_plural(tok: Token) -> bool:
     if low in lx.PLURALS:
         # "glasses", "scissors", "sheep", "skis" name one thing (a number word still counts them: "two sheep")
         return lx.PLURALS[low] != low
+    if tok.tag_ == "NNS" and not low.endswith("s") and any(
+        c.dep_ == "det" and c.lower_ in ("a", "an") for c in tok.children
+    ):
+        return False  # "a tennis racquet" tagged a plural: "a" and no plural ending say one
     return tok.tag_ in ("NNS", "NNPS") or _capitalised_plural(tok) or (
         tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
 

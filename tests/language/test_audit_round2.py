@@ -181,3 +181,9 @@ def test_a_noun_before_a_participle_says_how_a_thing_was_made():
     assert not_drawn(text)["spray"] == "says how a thing was made, not a thing of its own"
     # an object the lexicon knows before a verb in -ed is the subject of it
     assert counts("A truck carried boxes.")["truck"] == 1
+
+
+@pytest.mark.parametrize("text", ["A small boy holding a huge tennis racquet.", "A tall man holding a giant racquet."])
+def test_a_singular_tagged_plural_after_a_is_one(text):
+    # the tagger calls "racquet" a plural here; "a" and no plural ending say one
+    assert counts(text)["tennis racket"] == 1
