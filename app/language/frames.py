@@ -338,9 +338,15 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         planned.append((match, themes))
         for t in themes:
             theme_heads.add(t.head)
+    worked_on: Mention | None = None  # the thing of a "working on" phrase just read ("typing on a laptop")
     for k, (match, themes) in enumerate(planned):
         verb: Token | None = None
         holder = _holder_before(doc, match, planned[k - 1] if k else None, state)
+        if holder is None and worked_on is not None and match.relation is Relation.ON and not match.inverse and (
+            worked_on.end == match.start
+        ):
+            holder = worked_on  # "typing on a laptop on a table": the laptop is on the table, not the typist
+        worked_on = None
         if holder is None:
             holder = _support_of_what_is_below(doc, match, planned[k - 1] if k else None)
         if themes and holder is not None:
@@ -374,6 +380,7 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             doc[match.start].head.i == verb.i and match.start == verb.i + 1
         ):
             relation = Relation.NEXT_TO  # "a woman typing on a laptop": at it, her hands on it, not sitting on it
+            worked_on = themes[-1] if len(themes) == 1 else None
         frames.extend(_make_frames(agent, relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     frames.extend(_beside_what_the_setting_holds(doc, sent, planned, mentions, state, frames, theme_heads))

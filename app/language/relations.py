@@ -313,10 +313,16 @@ _MULTI_WORD_PHRASES: frozenset[tuple[str, ...]] = frozenset(
     k for k in PHRASE_TABLE if len(k) >= 2 and POSS_SLOT not in k)
 
 
+#: Each phrase word with one letter left out -> the phrase words it comes from (a word typed a letter short).
+_SHORT_BY_ONE: dict[str, frozenset[str]] = {}
+for _w in _PHRASE_WORDS:
+    for _i in range(len(_w)):
+        _SHORT_BY_ONE[_w[:_i] + _w[_i + 1 :]] = _SHORT_BY_ONE.get(_w[:_i] + _w[_i + 1 :], frozenset()) | {_w}
+
+
 def _slips_of(word: str) -> set[str]:
     """Phrase words one slip from ``word``: a letter too few or too many, or two neighbours swapped."""
-    out = {w for w in _PHRASE_WORDS if len(w) == len(word) + 1 and any(
-        w[:i] + w[i + 1 :] == word for i in range(len(w)))}
+    out = set(_SHORT_BY_ONE.get(word, ()))
     out.update(w for i in range(len(word)) if (w := word[:i] + word[i + 1 :]) in _PHRASE_WORDS)
     out.update(w for i in range(len(word) - 1)
                if (w := word[:i] + word[i + 1] + word[i] + word[i + 2 :]) != word and w in _PHRASE_WORDS)

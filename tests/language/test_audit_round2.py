@@ -187,3 +187,9 @@ def test_a_noun_before_a_participle_says_how_a_thing_was_made():
 def test_a_singular_tagged_plural_after_a_is_one(text):
     # the tagger calls "racquet" a plural here; "a" and no plural ending say one
     assert counts(text)["tennis racket"] == 1
+
+
+def test_what_is_worked_on_stands_on_the_support_after_it():
+    got = relations("A boy typing on a keyboard on a desk.")
+    assert ("keyboard", "on", "desk") in got
+    assert ("boy", "on", "desk") not in got
