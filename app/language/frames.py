@@ -140,6 +140,15 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
     theme_ids = {id(t) for t in themes}
     tok = doc[match.start]
     verb: Token | None = None
+    before = doc[match.start - 1] if match.start > sent.start else None
+    held_by = mention_at(mentions, before.i) if before is not None else None
+    if match.inverse and before is not None and before.pos_ == "NOUN" and (
+        (held_by is None and lx.not_drawn_why(lemma(before)) is not None)
+        or (held_by is not None and held_by.kind in ("context", "backdrop"))
+    ):
+        # "a player in a stadium full of people", "a man in a room full of boxes": they fill the place, which is
+        # not drawn, not the one in it
+        return None, None
     for _ in range(8):
         h = tok.head
         if h is tok:

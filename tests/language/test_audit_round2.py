@@ -193,3 +193,15 @@ def test_what_is_worked_on_stands_on_the_support_after_it():
     got = relations("A boy typing on a keyboard on a desk.")
     assert ("keyboard", "on", "desk") in got
     assert ("boy", "on", "desk") not in got
+
+
+@pytest.mark.parametrize(("text", "inside"), [
+    ("A cook in a kitchen full of cats.", ("cat", "in", "person")),
+    ("A singer on stage in an arena full of people.", ("person", "in", "person")),
+])
+def test_what_fills_a_place_not_drawn_is_not_in_the_one_there(text, inside):
+    assert inside not in relations(text)
+
+
+def test_what_fills_a_thing_is_in_it():
+    assert ("plate", "in", "table") in relations("A table full of plates.")
