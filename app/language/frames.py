@@ -385,6 +385,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             verb = _governing_verb(doc[agent.head], match)
         group = _conjoined(doc, agent, mentions, themes)
         relation = match.relation
+        if relation is Relation.IN and match.end - match.start == 1 and verb is not None and (
+            doc[match.start].head.i == verb.i and word_lemma(verb) in _PEERING_VERBS
+        ):
+            relation = Relation.NEXT_TO  # "a man looks in the oven", "peering into a fridge": at it, not inside
         if relation is Relation.ON and verb is not None and word_lemma(verb) in _WORKING_ON_VERBS and (
             doc[match.start].head.i == verb.i and match.start == verb.i + 1
         ):
@@ -399,6 +403,9 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
 
+
+#: Verbs of looking whose "in" / "into" names where the look goes, not where the one looking is.
+_PEERING_VERBS = frozenset({"look", "peer", "peek", "peep", "stare", "gaze", "glance"})
 
 #: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
 #: on a computer", "a dog chewing on a bone" are beside it.

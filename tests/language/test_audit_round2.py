@@ -205,3 +205,16 @@ def test_what_fills_a_place_not_drawn_is_not_in_the_one_there(text, inside):
 
 def test_what_fills_a_thing_is_in_it():
     assert ("plate", "in", "table") in relations("A table full of plates.")
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    ("A boy peeks into a fridge.", ("boy", "next_to", "refrigerator"), ("boy", "in", "refrigerator")),
+    ("A cat looking in a bag.", ("cat", "next_to", "bag"), ("cat", "in", "bag")),
+])
+def test_looking_into_a_thing_is_beside_it(text, want, not_want):
+    got = relations(text)
+    assert want in got and not_want not in got
+
+
+def test_sitting_in_a_thing_stays_in_it():
+    assert ("cat", "in", "bag") in relations("A cat sitting in a bag.")
