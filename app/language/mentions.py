@@ -1244,8 +1244,9 @@ def _manner_before_participle(tok: Token, surface: str) -> bool:
         return False
     before_ok = k == tok.sent.start or doc[k - 1].dep_ == "det" or doc[k - 1].pos_ == "ADJ"
     part, nxt = doc[k + 1], doc[k + 2]
-    return before_ok and tok.tag_ == "NN" and part.tag_ in ("VBN", "VBD") and part.lower_.endswith("ed") and (
-        nxt.pos_ in ("NOUN", "ADJ") and nxt.tag_ != "PRP$"
+    common = tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_lower)  # ("spray" tagged a name)
+    return before_ok and common and part.tag_ in ("VBN", "VBD") and part.lower_.endswith("ed") and (
+        (nxt.pos_ in ("NOUN", "ADJ") or (nxt.pos_ == "PROPN" and nxt.is_lower)) and nxt.tag_ != "PRP$"
     ) and not any(c.dep_ == "dobj" for c in part.children if c.i != nxt.i and c.i > nxt.i)
 
 

@@ -218,3 +218,9 @@ def test_looking_into_a_thing_is_beside_it(text, want, not_want):
 
 def test_sitting_in_a_thing_stays_in_it():
     assert ("cat", "in", "bag") in relations("A cat sitting in a bag.")
+
+
+def test_how_a_mark_was_made_is_no_thing():
+    text = "A van with green spray painted graffiti."
+    assert "spray" not in counts(text)
+    assert not_drawn(text)["spray"] == "says how a thing was made, not a thing of its own"
