@@ -130,12 +130,25 @@ _SEEING_VERBS = frozenset({"watch", "see", "observe", "eye", "view", "admire", "
                            "film", "paint", "draw", "sketch"})
 
 
+#: Verbs of moving a thing along with oneself: the path phrase after the thing moved is the thing's.
+_CONVEYING_VERBS = frozenset({"drive", "steer", "push", "pull", "tow", "wheel", "roll", "drag"})
+
+
 def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],
                 mentions: Sequence[Mention], theme_heads: set[int]) -> tuple[Mention | None, Token | None]:
     """Climb the dependency tree from the relation phrase to the agent (and the verb, if any)."""
     theme_ids = {id(t) for t in themes}
     tok = doc[match.start]
     verb: Token | None = None
+    before = doc[match.start - 1] if match.start > sent.start else None
+    held_by = mention_at(mentions, before.i) if before is not None else None
+    if match.inverse and before is not None and before.pos_ == "NOUN" and (
+        (held_by is None and lx.not_drawn_why(lemma(before)) is not None)
+        or (held_by is not None and held_by.kind in ("context", "backdrop"))
+    ):
+        # "a player in a stadium full of people", "a man in a room full of boxes": they fill the place, which is
+        # not drawn, not the one in it
+        return None, None
     for _ in range(8):
         h = tok.head
         if h is tok:
@@ -162,6 +175,15 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                 m = mention_at(mentions, seen.i) if seen is not None else None
                 if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
                     return m, verb
+            if h.lemma_.lower() in _CONVEYING_VERBS and not match.inverse:
+                # "a dog drives a truck past a hydrant", "a man pushes a cart through a door": the way the
+                # vehicle goes is the vehicle's (its driver goes with it, in or beside it)
+                moved = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, moved.i) if moved is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object" and (
+                    doc[match.start].head.i == h.i
+                ):
+                    return m, verb
             if h.lemma_.lower() in lx.PLACEMENT_VERBS:
                 # "someone has placed a chair next to a toilet": the thing placed is where the phrase says,
                 # not the one who placed it
@@ -175,7 +197,7 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             if h.dep_ in ("acl", "relcl"):
                 m = mention_at(mentions, h.head.i)
                 if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun"):
-                    return m, verb
+                    return _actor_instead(doc, h, m, mentions, theme_ids), verb
             if h.dep_ == "ROOT" and not any(c.dep_ in _SUBJECT_DEPS for c in h.children):
                 for c in h.children:
                     # "put the cat on the sofa" (object before the phrase); "on the sofa sits a cat",
@@ -195,6 +217,45 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
     if verb is None:
         verb = next((t for t in doc[sent.start : match.start] if t.pos_ in ("VERB", "AUX")), None)
     return pick, verb
+
+
+def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[Mention],
+                   theme_ids: set[int]) -> Mention:
+    """ "a cat on a desk lying next to a keyboard", "men sitting by tables working on laptops": the tagger hangs an
+    active participle on the nearest noun, but a thing (the desk, the tables) does not lie or work; when that noun
+    is the object of a preposition whose own holder is a person or an animal, the participle is that one's. A
+    passive participle stays ("a cat on a desk covered with papers": the desk is covered), and so does an active
+    one on a thing whose holder is a thing too ("a car on a road leading to a town")."""
+    if participle.tag_ != "VBG" or _animate_word(doc, m) or doc[m.head].dep_ != "pobj":
+        return m
+    prep = doc[m.head].head
+    if any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):  # ("inside of a bag")
+        return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
+    holder = prep.head
+    for _ in range(4):  # up through the verbs the preposition hangs from ("men sitting by tables ...")
+        found = mention_at(mentions, holder.i)
+        if found is not None:
+            ok = found.kind == "object" and id(found) not in theme_ids and _animate_word(doc, found)
+            return found if ok else m
+        if holder.pos_ not in ("VERB", "AUX"):
+            return m
+        subj, _ = _subject_of(holder, mentions)
+        if subj is not None:
+            ok = subj.kind == "object" and id(subj) not in theme_ids and _animate_word(doc, subj)
+            return subj if ok else m
+        if holder.head.i == holder.i:
+            return m
+        holder = holder.head
+    return m
+
+
+_INSIDE_WORDS = frozenset({"in", "inside", "into", "within"})
+
+
+def _animate_word(doc: Doc, m: Mention) -> bool:
+    """Is the mention a person or an animal, by its label (or its head word's)?"""
+    label = m.label or lx.canonical_label(lemma(doc[m.head]))
+    return lx.canonical_label(label) in lx.ANIMATE_LABELS
 
 
 def _with_owner_instead(doc: Doc, m: Mention, themes: Sequence[Mention], mentions: Sequence[Mention],
@@ -286,9 +347,15 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         planned.append((match, themes))
         for t in themes:
             theme_heads.add(t.head)
+    worked_on: Mention | None = None  # the thing of a "working on" phrase just read ("typing on a laptop")
     for k, (match, themes) in enumerate(planned):
         verb: Token | None = None
         holder = _holder_before(doc, match, planned[k - 1] if k else None, state)
+        if holder is None and worked_on is not None and match.relation is Relation.ON and not match.inverse and (
+            worked_on.end == match.start
+        ):
+            holder = worked_on  # "typing on a laptop on a table": the laptop is on the table, not the typist
+        worked_on = None
         if holder is None:
             holder = _support_of_what_is_below(doc, match, planned[k - 1] if k else None)
         if themes and holder is not None:
@@ -317,7 +384,17 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         if verb is None:
             verb = _governing_verb(doc[agent.head], match)
         group = _conjoined(doc, agent, mentions, themes)
-        frames.extend(_make_frames(agent, match.relation, match.inverse, themes, verb, sent, state, group))
+        relation = match.relation
+        if relation is Relation.IN and match.end - match.start == 1 and verb is not None and (
+            doc[match.start].head.i == verb.i and word_lemma(verb) in _PEERING_VERBS
+        ):
+            relation = Relation.NEXT_TO  # "a man looks in the oven", "peering into a fridge": at it, not inside
+        if relation is Relation.ON and verb is not None and word_lemma(verb) in _WORKING_ON_VERBS and (
+            doc[match.start].head.i == verb.i and match.start == verb.i + 1
+        ):
+            relation = Relation.NEXT_TO  # "a woman typing on a laptop": at it, her hands on it, not sitting on it
+            worked_on = themes[-1] if len(themes) == 1 else None
+        frames.extend(_make_frames(agent, relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     frames.extend(_beside_what_the_setting_holds(doc, sent, planned, mentions, state, frames, theme_heads))
     frames.extend(_had_with_frames(doc, sent, mentions, state, frames))
@@ -325,6 +402,15 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
     return frames
+
+
+#: Verbs of looking whose "in" / "into" names where the look goes, not where the one looking is.
+_PEERING_VERBS = frozenset({"look", "peer", "peek", "peep", "stare", "gaze", "glance"})
+
+#: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
+#: on a computer", "a dog chewing on a bone" are beside it.
+_WORKING_ON_VERBS = frozenset({"type", "work", "chew", "gnaw", "nibble", "munch", "tap", "click", "knit", "sew",
+                               "paint", "draw", "write", "scribble", "text"})
 
 
 #: Relations that say where beside another a thing is: what is in or on a small holder is beside what the holder

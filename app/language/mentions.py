@@ -125,6 +125,10 @@ def _is_plural(tok: Token) -> bool:
     if low in lx.PLURALS:
         # "glasses", "scissors", "sheep", "skis" name one thing (a number word still counts them: "two sheep")
         return lx.PLURALS[low] != low
+    if tok.tag_ == "NNS" and not low.endswith("s") and any(
+        c.dep_ == "det" and c.lower_ in ("a", "an") for c in tok.children
+    ):
+        return False  # "a tennis racquet" tagged a plural: "a" and no plural ending say one
     return tok.tag_ in ("NNS", "NNPS") or _capitalised_plural(tok) or (
         tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
 
@@ -254,6 +258,10 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         joined = "".join(words)
         if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS or joined in lx.CONTEXT_NOUNS
                             or joined in lx.BACKDROP_NOUNS):  # "a side walk", "the sea shore"
+            return start, joined
+        # "a light house", "a dog house", "a sea horse": a closed compound that is no kind of its last part, spelt
+        # as two words, is that compound (a lighthouse is no house), but a colour stays one ("a green house")
+        if length == 2 and joined in lx.NOT_SPLIT and words[0] not in lx.HUE_WORDS:
             return start, joined
         # "a skate board", "a tooth brush", "a little snow boarding": a one-word label spelt as two words (the
         # activity named by its thing: "snow boarding" is done on a snowboard)
@@ -509,6 +517,16 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
         and (prev.dep_ == "compound" or (prev.dep_ == "amod" and not _is_property_word(prev)))  # ("kitten" an ADJ)
         and prev.head.i == tok.i and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent)
     )
+    # "a herd of cattle graze near a barn" parsed as the group "of" a compound "cattle graze": a compound's first
+    # word is not a plural in English ("banana peels", not "bananas peels"), so after a group's "of" a plural that
+    # names things, then a singular word that names none, is the subject and its verb
+    of = tok.head
+    clause_head = clause_head or (
+        tok.dep_ == "pobj" and tok.tag_ == "NN" and of.lower_ == "of" and of.head.i != of.i
+        and (lemma(of.head) in lx.GROUP_NOUNS or lemma(of.head) in lx.COLLECTIVE_NOUNS)
+        and prev.dep_ == "compound" and prev.head.i == tok.i and prev.i == of.i + 1
+        and (prev.tag_ == "NNS" or lx.PLURALS.get(prev.lower_) == prev.lower_)
+    )
     if tok.dep_ == "conj" and prev.lower_ == "and" and tok.tag_ == "NNS" and not _known(lemma(tok)) and (
         tok.head.pos_ == "VERB" or (tok.head.i < k and misread_verb(doc, tok.head.i))
     ):
@@ -626,9 +644,27 @@ def _part_of_owner(tok: Token) -> bool:
     return owner.i < prep.i and owner.pos_ in NOUN_POS and not _names_setting(word) and lx.not_drawn_why(word) is None
 
 
+#: "Shaped" as typed, with the slips captions make in it.
+_SHAPED = frozenset({"shaped", "shapped", "shapeed"})
+
+
+def _shape_before_noun(tok: Token) -> bool:
+    """ "A mouse head shaped pizza", "a heart-shaped cake": the nouns right before "shaped" (and its hyphen) that
+    go on to another noun name the shape of that noun, not a thing of their own."""
+    doc, j = tok.doc, tok.i + 1
+    while j < len(doc) and doc[j].pos_ in ("NOUN", "PROPN") and doc[j].lower_ not in _SHAPED:
+        j += 1  # over the rest of the shape's name ("mouse head")
+    if j < len(doc) and doc[j].text == "-":
+        j += 1
+    return j + 1 < len(doc) and doc[j].lower_ in _SHAPED and (
+        doc[j + 1].pos_ in ("NOUN", "PROPN", "ADJ") or doc[j + 1].tag_ == "NN")
+
+
 def _a_likeness(tok: Token) -> bool:
     """Is the noun at ``tok`` what another thing is said to look like: the object of "like" / "as" after a
     verb of looks ("shaped like", "looks a bit like", "dressed as"), or of "resembling"?"""
+    if _shape_before_noun(tok):
+        return True
     while tok.dep_ == "conj" and tok.head is not tok:
         tok = tok.head
     head = tok.head
@@ -654,6 +690,10 @@ def _the_viewer(tok: Token) -> bool:
     if not any(c.dep_ == "det" and c.lower_ == "the" for c in tok.children):
         return False
     head = tok.head
+    if tok.dep_ == "pobj" and head.lower_ == "of" and head.head.lower_ == "front" and head.head.dep_ == "pobj" and (
+        head.head.head.lower_ == "in"
+    ):
+        return True  # "a bird standing in front of the camera": before the one taking the picture, facing it
     if tok.dep_ == "pobj" and head.lower_ in ("at", "into", "for", "toward", "towards", "to"):
         head = head.head
     elif tok.dep_ != "dobj":
@@ -872,6 +912,19 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if surface in lx.VIEWER_NOUNS and _the_viewer(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.VIEWER, s_index)
             return None  # "a cat looking at the camera"
+        if _manner_before_participle(tok, surface):
+            note_not_drawn(doc, head, lx.NotDrawnKind.MANNER, s_index)
+            return None  # "a spray painted wall", "hand made cups": how the thing was made
+        if surface == "sun" and _in_the_light(tok):
+            surface = "sunlight"  # "a girl reading in the sun": in the sunshine, no sun to draw (a backdrop)
+        if tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.LIGHT_VERBS and any(
+            c.dep_ == "prep" and c.lower_ == "at" for c in tok.head.children
+        ) and not any(c.dep_ in ("nummod", "poss") for c in tok.children):
+            note_not_drawn(doc, head, lx.NotDrawnKind.ACT, s_index)
+            return None  # "taking a swing at a ball", "takes a shot at the goal": an act aimed at a thing
+        if (surface in lx.GAME_NAMES or lemma(tok) in lx.GAME_NAMES) and _names_a_game(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.GAME, s_index)
+            return None  # "two women playing tennis", "a baseball game": the game, not a ball
         if _the_vantage(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.VANTAGE, s_index)
             return None  # "a view of a dog from the window": the window is where the viewer is
@@ -1177,6 +1230,43 @@ def not_drawn_words(doc: Doc) -> list[tuple[str, str, int]]:
     """The words :func:`note_not_drawn` kept for ``doc``, in text order: (word, why, sentence)."""
     notes: dict[int, tuple[str, str, int]] = doc.user_data.get(_NOT_DRAWN_KEY, {})
     return [notes[i] for i in sorted(notes)]
+
+
+def _manner_before_participle(tok: Token, surface: str) -> bool:
+    """ "A spray painted wall", "a hand carved bench", "sun dried tomatoes": a noun right after the article (or
+    first), right before a past participle in -ed that goes on to a noun, is how that noun was made (an adjective
+    written without its hyphen), not a thing; a person or an animal stays ("a horse drawn carriage"), and so does
+    any object the lexicon knows but a body part ("a truck carried boxes": the truck did)."""
+    doc, k = tok.doc, tok.i
+    if k + 2 >= len(doc) or lx.canonical_label(surface) in lx.ANIMATE_LABELS or (
+        _known(surface) and surface not in lx.BODY_PARTS  # ("a truck carried boxes": the truck did)
+    ):
+        return False
+    before_ok = k == tok.sent.start or doc[k - 1].dep_ == "det" or doc[k - 1].pos_ == "ADJ"
+    part, nxt = doc[k + 1], doc[k + 2]
+    common = tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_lower)  # ("spray" tagged a name)
+    return before_ok and common and part.tag_ in ("VBN", "VBD") and part.lower_.endswith("ed") and (
+        (nxt.pos_ in ("NOUN", "ADJ") or (nxt.pos_ == "PROPN" and nxt.is_lower)) and nxt.tag_ != "PRP$"
+    ) and not any(c.dep_ == "dobj" for c in part.children if c.i != nxt.i and c.i > nxt.i)
+
+
+def _in_the_light(tok: Token) -> bool:
+    """ "In the sun", "under the sun": the light a thing is in (the sunshine), not the sun in the sky."""
+    return tok.dep_ == "pobj" and tok.head.lower_ in ("in", "under") and any(
+        c.dep_ == "det" and c.lower_ == "the" for c in tok.children) and not any(
+        c.dep_ in ("amod", "compound") for c in tok.children)
+
+
+def _names_a_game(tok: Token) -> bool:
+    """Is a game's name (:data:`~app.language.lexicon.GAME_NAMES`) the game here: before an event of it ("a
+    baseball game", "a tennis match"), after "a game of", or the bare object of playing or watching ("playing
+    baseball": no article, number or adjective, so not "playing with a baseball" nor "holding a football")?"""
+    if tok.dep_ == "compound" and lemma(tok.head) in lx.GAME_EVENT_NOUNS:
+        return True
+    if tok.dep_ == "pobj" and tok.head.lower_ == "of" and lemma(tok.head.head) in lx.GAME_EVENT_NOUNS:
+        return True
+    bare = not any(c.dep_ in ("det", "nummod", "amod", "poss") for c in tok.children)
+    return bare and tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.GAME_VERBS
 
 
 def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | None:
