@@ -13,7 +13,8 @@ Sources:
   shelf, bookshelf, fence, bush, tower, clock tower, tray, carriage, counter, cabinet, curtain, bridge, hay bale,
   cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net, pram, license plate, cutting
   board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
-  shelf, rail fence, table lamp); and the five context backgrounds.
+  shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
+  that had one (the NOTES of 'bicycle' list them); and the five context backgrounds.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
@@ -64,7 +65,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- PASCAL VOC classes ---
     "airplane": (["aeroplane", "plane", "jet", "aircraft", "airliner"], ["vehicle", "sky"],
                  ["om:2708", "om:1F6E9", "as:s_7s"]),
-    "bicycle": (["bike", "cycle"], ["vehicle", "road"], ["om:1F6B2"]),
+    "bicycle": (["bike", "cycle"], ["vehicle", "road"], ["om:1F6B2", "sb:bicycle"]),
     "bird": (["birdie", "pigeon", "dove", "sparrow"], ["animal", "sky"], ["om:1F426", "om:1F54A", "om:E009"]),
     "boat": (["sailboat", "yacht", "speedboat", "canoe", "motorboat", "dinghy"], ["vehicle", "sea"],
              ["om:26F5", "om:1F6A4", "om:1F6E5", "om:1F6F6"]),
@@ -82,8 +83,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
               ["sb:table", "as:p_6s"]),
     "dog": (["puppy", "doggy", "doggie", "hound", "pup", "pooch"], ["animal", "pet"],
             ["om:1F415", "om:1F429", "as:a_2s", "om:1F9AE"]),
-    "horse": (["pony", "stallion", "mare", "foal"], ["animal", "farm"], ["om:1F40E"]),
-    "motorcycle": (["motorbike", "motor bike", "motor cycle"], ["vehicle", "road"], ["om:1F3CD"]),
+    "horse": (["pony", "stallion", "mare", "foal"], ["animal", "farm"], ["om:1F40E", "sb:horse"]),
+    "motorcycle": (["motorbike", "motor bike", "motor cycle"], ["vehicle", "road"], ["om:1F3CD", "sb:motorcycle"]),
     "person": (["human", "pedestrian", "someone", "people", "adult"], ["people"], ["om:1F9CD", "om:1F6B6"]),
     "man": (["guy", "gentleman", "father", "dad", "husband"], ["people", "person"],
             ["om:1F9CD-200D-2642-FE0F", "om:1F6B6-200D-2642-FE0F"]),
@@ -93,11 +94,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "girl": (["daughter", "lass"], ["people", "person", "child"], ["as:hb1_0s", "as:hb1_5s"]),
     "child": (["kid", "toddler", "youngster"], ["people", "person"], ["as:hb0_11s", "as:hb1_11s"]),
     "potted plant": (["houseplant", "pot plant", "plant pot", "pottedplant", "plant"], ["plant", "indoor"],
-                     ["om:1FAB4"]),
+                     ["om:1FAB4", "sb:potted plant"]),
     "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F"]),
     "sofa": (["couch", "settee", "loveseat", "divan"], ["furniture", "indoor"], ["sb:sofa", "om:1F6CB"]),
     "train": (["locomotive", "railway", "engine", "railroad"], ["vehicle"], ["om:1F686", "om:1F682", "om:1F684"]),
-    "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"], ["om:1F4FA"]),
+    "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"], ["om:1F4FA", "sb:old tv"]),
     "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5"]),
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
@@ -113,9 +114,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
     "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s"]),
     "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
-    "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s"]),
-    "baseball bat": (["bat"], ["sport"], ["as:t_8s"]),
-    "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s"]),
+    "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s", "sb:tennis racket"]),
+    "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat"]),
+    "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s", "sb:baseball mitt"]),
     "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s"]),
     "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s"]),
     "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
@@ -132,8 +133,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
     "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s"]),
     "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F"]),
-    "bear": (["grizzly"], ["animal"], ["as:a_0s"]),
-    "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"], ["om:1F9F8"]),
+    "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F"]),
+    "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"], ["om:1F9F8", "sb:sitting teddy bear"]),
     "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s"]),
@@ -146,11 +147,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
     "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s"]),
     # --- COCO scene objects ---
-    "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF"]),
+    "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed"]),
     "lamp": (["floor lamp", "standard lamp", "light", "table lamp", "desk lamp"], ["furniture", "indoor"],
              ["sb:lamp", "sb:table lamp"]),
-    "bench": (["park bench"], ["furniture", "park"], ["sb:bench"]),
-    "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD"]),
+    "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench"]),
+    "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet"]),
     "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1"]),
     "door": (["doorway"], ["indoor", "building"], ["om:1F6AA"]),
     "window": ([], ["indoor", "building"], ["om:1FA9F"]),
@@ -159,9 +160,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0"]),
     "candle": ([], ["indoor"], ["om:1F56F"]),
     "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF"]),
-    "elephant": ([], ["animal", "zoo"], ["om:1F418"]),
-    "giraffe": ([], ["animal", "zoo"], ["om:1F992"]),
-    "zebra": ([], ["animal", "zoo"], ["om:1F993"]),
+    "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant"]),
+    "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe"]),
+    "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra"]),
     "tiger": ([], ["animal", "zoo"], ["om:1F405"]),
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
@@ -170,7 +171,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413"]),
-    "mouse": (["mice"], ["animal"], ["om:1F401"]),
+    "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422"]),
@@ -189,10 +190,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"], ["om:1F692"]),
     "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B"]),
     "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
-    "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9"]),
-    "skis": (["ski"], ["sport"], ["om:1F3BF"]),
+    "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9", "sb:red skateboard"]),
+    "skis": (["ski"], ["sport"], ["om:1F3BF", "sb:skis"]),
     "traffic light": (["traffic signal", "stoplight"], ["road"], ["om:1F6A6", "om:1F6A5"]),
-    "stop sign": ([], ["road"], ["om:1F6D1"]),
+    "stop sign": ([], ["road"], ["om:1F6D1", "sb:stop sign"]),
     "fountain": ([], ["city"], ["om:26F2"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
@@ -207,35 +208,35 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1"]),
-    "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"], ["om:1F392"]),
+    "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"], ["om:1F392", "sb:backpack"]),
     "handbag": (["purse", "bag"], ["clothing", "bag"], ["om:1F45C", "om:1F45D"]),
-    "suitcase": (["luggage"], ["bag"], ["om:1F9F3"]),
-    "tie": (["necktie"], ["clothing"], ["om:1F454"]),
+    "suitcase": (["luggage"], ["bag"], ["om:1F9F3", "sb:trolley suitcase"]),
+    "tie": (["necktie"], ["clothing"], ["om:1F454", "sb:striped tie"]),
     "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7"]),
-    "banana": ([], ["food", "fruit"], ["om:1F34C"]),
+    "banana": ([], ["food", "fruit"], ["om:1F34C", "sb:bananas"]),
     "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0"]),
     "pear": ([], ["food", "fruit"], ["om:1F350"]),
     "grapes": (["grape"], ["food", "fruit"], ["om:1F347"]),
     "strawberry": ([], ["food", "fruit"], ["om:1F353"]),
     "watermelon": ([], ["food", "fruit"], ["om:1F349"]),
-    "broccoli": ([], ["food", "vegetable"], ["om:1F966"]),
-    "carrot": ([], ["food", "vegetable"], ["om:1F955"]),
-    "sandwich": ([], ["food"], ["om:1F96A"]),
-    "donut": (["doughnut"], ["food"], ["om:1F369"]),
+    "broccoli": ([], ["food", "vegetable"], ["om:1F966", "sb:broccoli"]),
+    "carrot": ([], ["food", "vegetable"], ["om:1F955", "sb:carrot"]),
+    "sandwich": ([], ["food"], ["om:1F96A", "sb:club sandwich"]),
+    "donut": (["doughnut"], ["food"], ["om:1F369", "sb:iced donut"]),
     "bread": (["loaf", "baguette"], ["food"], ["om:1F35E", "om:1F956", "om:E0CA"]),
     "ice cream": (["icecream", "ice cream cone", "sundae"], ["food"], ["om:1F368", "om:1F366"]),
     "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375"]),
-    "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377"]),
+    "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377", "sb:wine glass"]),
     "teapot": ([], ["kitchen"], ["om:1FAD6"]),
-    "bowl": ([], ["kitchen"], ["om:1F963"]),
-    "spoon": ([], ["kitchen"], ["om:1F944"]),
-    "fork": (["cutlery"], ["kitchen"], ["om:1F374"]),
-    "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A"]),
-    "scissors": ([], ["tool", "office"], ["om:2702"]),
-    "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB"]),
+    "bowl": ([], ["kitchen"], ["om:1F963", "sb:bowl"]),
+    "spoon": ([], ["kitchen"], ["om:1F944", "sb:teaspoon"]),
+    "fork": (["cutlery"], ["kitchen"], ["om:1F374", "sb:fork"]),
+    "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A", "sb:table knife"]),
+    "scissors": ([], ["tool", "office"], ["om:2702", "sb:scissors"]),
+    "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB", "sb:laptop"]),
     "keyboard": ([], ["electronics"], ["om:2328", "om:E1D1"]),
     "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
-                   ["om:1F4F1"]),
+                   ["om:1F4F1", "sb:flip phone"]),
     "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8"]),
     "radio": ([], ["electronics"], ["om:1F4FB"]),
     "guitar": ([], ["music"], ["om:1F3B8"]),
@@ -249,24 +250,25 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
-                     ["sb:fire hydrant"]),
-    "vase": (["flower vase", "amphora"], ["indoor", "decoration"], ["sb:vase"]),
-    "microwave": (["microwave oven"], ["kitchen", "appliance", "indoor"], ["sb:microwave"]),
+                     ["sb:fire hydrant", "sb:yellow hydrant"]),
+    "vase": (["flower vase", "amphora"], ["indoor", "decoration"], ["sb:vase", "sb:vase of flowers"]),
+    "microwave": (["microwave oven"], ["kitchen", "appliance", "indoor"], ["sb:microwave", "sb:white microwave"]),
     "oven": (["stove", "cooker", "kitchen stove", "gas stove", "stovetop", "stove top"],
-             ["kitchen", "appliance", "indoor"], ["sb:oven"]),
+             ["kitchen", "appliance", "indoor"], ["sb:oven", "sb:gas stove"]),
     "refrigerator": (["fridge", "freezer", "icebox", "fridge freezer"], ["kitchen", "appliance", "indoor"],
-                     ["sb:refrigerator"]),
+                     ["sb:refrigerator", "sb:side-by-side fridge"]),
     "sink": (["washbasin", "wash basin", "basin", "washstand", "bathroom sink", "kitchen sink"],
-             ["indoor", "bathroom", "kitchen"], ["sb:sink"]),
-    "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard"]),
-    "parking meter": (["parking metre", "pay station"], ["road", "city", "street"], ["sb:parking meter"]),
-    "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard"]),
+             ["indoor", "bathroom", "kitchen"], ["sb:sink", "sb:kitchen sink"]),
+    "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard", "sb:longboard"]),
+    "parking meter": (["parking metre", "pay station"], ["road", "city", "street"],
+                      ["sb:parking meter", "sb:double parking meter"]),
+    "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard", "sb:upright snowboard"]),
     "remote": (["remote control", "tv remote", "clicker", "remote controller"], ["indoor", "electronics"],
-               ["sb:remote"]),
-    "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"], ["sb:toaster"]),
+               ["sb:remote", "sb:slim remote"]),
+    "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"], ["sb:toaster", "sb:chrome toaster"]),
     "hair drier": (["hair dryer", "hairdryer", "hairdrier", "blow dryer", "blow drier", "blowdryer"],
-                   ["bathroom", "indoor"], ["sb:hair drier"]),
-    "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5"]),
+                   ["bathroom", "indoor"], ["sb:hair drier", "sb:blue hair drier"]),
+    "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5", "sb:toothbrush"]),
     # --- the "Scene fidelity" issue: nouns of COCO captions that had no picture, most frequent first ---
     "plate": (["platter", "saucer"], ["kitchen", "tableware"],
               ["sb:plate", "om:1F37D"]),
@@ -328,10 +330,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A"]),
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF"]),
     "swan": ([], ["animal", "bird"], ["om:1F9A2"]),
-    "lion": (["lioness"], ["animal", "zoo"], ["om:1F981"]),
-    "frog": (["toad"], ["animal"], ["om:1F438"]),
-    "fox": ([], ["animal"], ["om:1F98A"]),
-    "wolf": ([], ["animal"], ["om:1F43A"]),
+    "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981"]),
+    "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
+    "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
+    "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["om:1F476"]),
     "donkey": (["burro"], ["animal", "farm"], ["om:E001"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1"]),
@@ -404,6 +406,9 @@ FACING: dict[str, str] = {
         "om:1F6F5", "om:1F9BD", "om:E327", "as:s_6s", "om:1F6BD",
         # the bicycle's fork and handlebar and the motorcycle's headlight are on the left of their pictures
         "om:1F6B2", "om:1F3CD",
+        # drawn for sketchbot in profile, head or front on the left like OpenMoji's (the polar bear is OpenMoji's)
+        "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
+        "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -413,9 +418,9 @@ FACING: dict[str, str] = {
     ), "right"),
 }
 
-#: Pictures that show only the head of what they stand for (the library notes: no source has the whole lion, frog,
-#: fox or wolf): drawn at this share of the layout box, about a head's size beside the body the box is sized for,
-#: so the scene holds a fox's head, not a fox-sized head.
+#: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
+#: whole bodies drawn for sketchbot): drawn at this share of the layout box, about a head's size beside the body
+#: the box is sized for, so the scene holds a fox's head, not a fox-sized head.
 DRAWN_SCALE: dict[str, float] = dict.fromkeys(("om:1F981", "om:1F438", "om:1F98A", "om:1F43A"), 0.5)
 
 
@@ -423,13 +428,30 @@ NOTES = {
     "sofa": "om:1F6CB is OpenMoji's 'couch and lamp': a sofa with a small lamp beside it; sb:sofa is a plain sofa.",
     "chair": "om:E141 is an armchair.",
     "child": "Abstract Scenes boy/girl in another pose.",
-    "bear": "OpenMoji's bear (1F43B) is a face only, so the whole-body bear comes from Abstract Scenes.",
+    "bear": "OpenMoji's bear (1F43B) is a face only, so the whole-body bear comes from Abstract Scenes; the second "
+            "picture is OpenMoji's polar bear (1F43B-200D-2744-FE0F), a whole body.",
+    "bowl": "sb:bowl is an empty bowl (OpenMoji's cooked rice, 1F35A, was looked at: its line art does not show a "
+            "bowl).",
+    "mouse": "the animal; sb:mouse is a whole-body mouse drawn for sketchbot (the computer mouse is not a picture "
+             "of it).",
+    "bicycle": "second pictures drawn for sketchbot (sb:) for the COCO categories that had one picture, so that "
+               "'replace the X' has one to change to: bicycle, motorcycle, fire hydrant (yellow), stop sign, parking "
+               "meter (two heads), bench (with armrests), horse, elephant, zebra, giraffe, backpack, tie, suitcase "
+               "(trolley), skis, snowboard, baseball bat, baseball glove, skateboard, surfboard (a longboard lying "
+               "flat), tennis racket, wine glass, fork (alone), knife, spoon, bowl, banana (a bunch), sandwich, "
+               "broccoli, carrot, donut, potted plant, bed, toilet, tv (an old set with an aerial), laptop, mouse, "
+               "remote, cell phone (a flip phone), microwave, oven (a gas stove), toaster, sink (a kitchen sink), "
+               "refrigerator (side by side), vase (with flowers), scissors, teddy bear, hair drier and toothbrush.",
     "fork": "OpenMoji has fork and knife together.",
     "chicken": "OpenMoji's 'chicken' (1F414) is a head only: the rooster is used.",
-    "lion": "OpenMoji's lion (1F981) is a face only and no source has a whole-body lion: the face stands in.",
-    "frog": "OpenMoji's frog (1F438) is a face only and no source has a whole-body frog: the face stands in.",
-    "fox": "OpenMoji's fox (1F98A) is a face only and no source has a whole-body fox: the face stands in.",
-    "wolf": "OpenMoji's wolf (1F43A) is a face only and no source has a whole-body wolf: the face stands in.",
+    "lion": "sb:lion is drawn for sketchbot (no source has a whole-body lion); OpenMoji's lion (1F981), a face "
+            "only, is the second picture, drawn at half the box.",
+    "frog": "sb:frog is drawn for sketchbot, seen from above (no source has a whole-body frog); OpenMoji's frog "
+            "(1F438), a face only, is the second picture, drawn at half the box.",
+    "fox": "sb:fox is drawn for sketchbot (no source has a whole-body fox); OpenMoji's fox (1F98A), a face only, "
+           "is the second picture, drawn at half the box.",
+    "wolf": "sb:wolf is drawn for sketchbot (no source has a whole-body wolf); OpenMoji's wolf (1F43A), a face "
+            "only, is the second picture, drawn at half the box.",
     "baby": "OpenMoji's baby (1F476) is a swaddled baby, head and shoulders: no source has a whole baby.",
     "plate": "sb:plate is a plain plate seen at a low angle; om:1F37D is OpenMoji's 'fork and knife with plate' "
              "(the plate from above, the main thing, with the cutlery beside it).",
@@ -506,6 +528,27 @@ def strip_water(hexcode: str, line: str, colour: str) -> tuple[str, str]:
 
 # --- line art drawn for sketchbot: (72 x 72 viewBox, stroke #000 width 2, OpenMoji style) -----------------
 _LINE = 'fill="none" stroke="#000" stroke-linecap="round" stroke-linejoin="round" stroke-width="2"'
+
+
+def _art(parts: list[tuple[str, str]], details: str = "", transform: str = "") -> tuple[str, str]:
+    """(colour layer, line layer) from filled shapes, each outlined by the same element in the line layer.
+
+    parts: (fill, element without its paint), e.g. ("#d22f27", 'circle cx="16" cy="46" r="11"'); drawn in
+    order, later on top. details: inner lines of the line layer (elements without paint, drawn with _LINE).
+    Outlining every fill with its own element is what keeps the pen's outlines closed around the silhouette.
+    """
+    col = "".join(f'<{el} fill="{fill}"/>' for fill, el in parts)
+    lin = "".join(f'<{el} {_LINE}/>' for _, el in parts)
+    elements = [el for el in details.split("|") if el.strip()]
+    for el in (*(el for _, el in parts), *elements):
+        if el.count('"') % 2:
+            raise ValueError(f"unbalanced quotes in {el!r}")
+    lin += "".join(f"<{el} {_LINE}/>" for el in elements)
+    if transform:
+        col, lin = (f'<g transform="{transform}">{t}</g>' for t in (col, lin))
+    return col, lin
+
+
 SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
     # name: (colour-layer shapes, line-layer shapes)
     "table": (
@@ -1040,6 +1083,328 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M16 64V42c0-11 9-20 20-20s20 9 20 20v22"/>'
         f'<path {_LINE} d="M22 64V42c0-8 6-14 14-14s14 6 14 14v22"/><path {_LINE} d="M2 64h68"/>',
     ),
+    # --- second pictures for the "Scene fidelity" issue: COCO categories that had one picture only ---
+    "bicycle": _art(  # a bicycle from the side, front wheel, fork and handlebar on the left
+        [("#3f3f3f", 'circle cx="16" cy="46" r="12"'), ("#d0cfce", 'circle cx="16" cy="46" r="8"'),
+         ("#3f3f3f", 'circle cx="56" cy="46" r="12"'), ("#d0cfce", 'circle cx="56" cy="46" r="8"'),
+         ("#3f3f3f", 'path d="M36 22h10c1 0 2 1 2 2s-1 2-2 2H38c-1 0-2-1-2-2z"')],
+        'path d="M56 46L35 46L40 26L56 46M35 46L21 29L40 28M21 29L16 46M21 29l2-7M17 20l6 2 5-2"|'
+        'circle cx="35" cy="46" r="3"|path d="M35 46l3 5"'),
+    "motorcycle": _art(  # a motorcycle from the side, front wheel and headlight on the left
+        [("#3f3f3f", 'circle cx="15" cy="49" r="11"'), ("#9b9b9a", 'circle cx="15" cy="49" r="4"'),
+         ("#3f3f3f", 'circle cx="57" cy="49" r="11"'), ("#9b9b9a", 'circle cx="57" cy="49" r="4"'),
+         ("#9b9b9a", 'path d="M30 37h14v12H30z"'),
+         ("#d0cfce", 'path d="M38 48h20c1.5 0 2.5 1 2.5 2.5S59.5 53 58 53H38z"'),
+         ("#d22f27", 'path d="M27 28h15c3 0 5 2 5 5v4H26c-1-4-1-7 1-9z"'),
+         ("#3f3f3f", 'path d="M47 31h12c2 0 3 1 3 3v2H47z"'),
+         ("#fcea2b", 'circle cx="20" cy="29" r="3.5"')],
+        'path d="M24 24L15 49M24 24l-2-5M20 19h6"|path d="M47 37L57 49M59 36l5 6"'),
+    "stop sign": (  # an octagonal stop sign on its post
+        '<rect x="34" y="40.6" width="4" height="25" fill="#9b9b9a"/>'
+        '<path fill="#d22f27" d="M29.1 7.4h13.8l9.7 9.7v13.8l-9.7 9.7H29.1l-9.7-9.7V17.1z"/>',
+        f'<path {_LINE} d="M34 40.6v25h4v-25"/>'
+        f'<path {_LINE} d="M29.1 7.4h13.8l9.7 9.7v13.8l-9.7 9.7H29.1l-9.7-9.7V17.1z"/>'
+        f'<path {_LINE} d="M30.3 10.3h11.4l8 8v11.4l-8 8H30.3l-8-8V18.3z"/>'
+        '<path fill="none" stroke="#000" stroke-linecap="round" stroke-linejoin="round" stroke-width="1.5" '
+        'd="M27 21.5c-.5-.7-1.3-1-2.2-1-1.3 0-2.3.8-2.3 1.8 0 2.4 4.8 1.4 4.8 3.6 0 1.1-1 1.9-2.4 1.9-1 '
+        '0-1.9-.4-2.4-1.1'
+        'M29 20.5h5M31.5 20.5v7M43 27.5v-7h2.2c1.3 0 2.3.9 2.3 2s-1 2-2.3 2H43"/>'
+        '<ellipse fill="none" stroke="#000" stroke-width="1.5" cx="38.5" cy="24" rx="2.3" ry="3.5"/>',
+    ),
+    "garden bench": _art(  # a bench with armrests and a slatted back, seen from the front
+        [("#a57939", 'path d="M10 14h52v18H10z"'), ("#6a462f", 'path d="M10 40h4v18h-4zM58 40h4v18h-4z"'),
+         ("#a57939", 'path d="M6 34h60v6H6z"'),
+         ("#6a462f", 'path d="M4 27h10v4H4zM58 27h10v4H58z"')],
+        'path d="M18 14v18M26 14v18M34 14v18M42 14v18M50 14v18"|path d="M7 31v3M65 31v3"'),
+    "backpack": _art(  # a school backpack from the front: top loop, a front pocket, straps at the sides
+        [("#61b2e4", 'path d="M18 22c0-8 8-14 18-14s18 6 18 14v36c0 3-2 5-5 5H23c-3 0-5-2-5-5z"'),
+         ("#1e50a0", 'path d="M24 42h24v14c0 2-1 3-3 3H27c-2 0-3-1-3-3z"')],
+        'path d="M31 9c0-4 10-4 10 0"|path d="M24 47h24"|path d="M22 27c6-4 22-4 28 0"|'
+        'path d="M18 26c-4 10-4 22 0 32M54 26c4 10 4 22 0 32"'),
+    "striped tie": _art(  # a striped necktie: the knot and the blade
+        [("#1e50a0", 'path d="M31 10h10l-2 7h-6z"'), ("#1e50a0", 'path d="M33 17h6l6 36-9 9-9-9z"')],
+        'path d="M33 24.5l6-3M31.5 32l9-4M30.5 40l11-5M29 48l14-7"'),
+    "trolley suitcase": _art(  # an upright suitcase with its pull-out handle and wheels
+        [("#ea5a47", 'rect x="18" y="22" width="36" height="38" rx="4"'),
+         ("#3f3f3f", 'circle cx="23" cy="62.5" r="2.5"'), ("#3f3f3f", 'circle cx="49" cy="62.5" r="2.5"')],
+        'path d="M26 24v34M36 24v34M46 24v34"|path d="M29 22V7h14v15"'),
+    "skis": _art(  # a pair of skis standing up with two ski poles
+        [("#d22f27", 'path d="M25 64V16c0-5 1-9 4-11 1.5 2 2 4 2 7v52z"'),
+         ("#d22f27", 'path d="M41 64V16c0-5 1-9 4-11 1.5 2 2 4 2 7v52z"'),
+         ("#3f3f3f", 'path d="M24 36h8v6h-8zM40 36h8v6h-8z"')],
+        'path d="M15 6l4 58M57 6l-4 58"|path d="M14 6h3M55 6h3"|circle cx="18.6" cy="58" r="2"|'
+        'circle cx="53.4" cy="58" r="2"'),
+    "baseball bat": _art(  # a wooden baseball bat, seen lying at a slant
+        [("#a57939", 'path d="M34.5 62l-.5-24c0-6-2-10-2-20 0-6 2-10 4-10s4 4 4 10c0 10-2 14-2 20l-.5 24z"'),
+         ("#6a462f", 'path d="M32.5 62h7v3h-7z"')],
+        'path d="M34 52h4"', transform="rotate(40 36 36)"),
+    "tennis racket": _art(  # a tennis racket standing up: strung head, throat and grip
+        [("#d22f27", 'ellipse cx="36" cy="24" rx="15" ry="19"'), ("#ffffff", 'ellipse cx="36" cy="24" rx="12" ry="16"'),
+         ("#d22f27", 'path d="M32 42.5l2 7.5h4l2-7.5z"'),
+         ("#3f3f3f", 'rect x="33.5" y="50" width="5" height="16" rx="1.5"')],
+        'path d="M28 12.1v23.8M32 8.9v30.2M36 8v32M40 8.9v30.2M44 12.1v23.8"|'
+        'path d="M27.3 13h17.4M24.7 18.5h22.6M24 24h24M24.7 29.5h22.6M27.3 35h17.4"'),
+    "wine glass": _art(  # a wine glass with red wine
+        [("#ffffff", 'path d="M24 8h24c0 14-4 24-12 24S24 22 24 8z"'),
+         ("#d22f27", 'path d="M24.6 17h22.8c-1 9-5 15-11.4 15S25.6 26 24.6 17z"'),
+         ("#d0cfce", 'path d="M26 60c0-3 4-4 10-4s10 1 10 4z"')],
+        'path d="M36 32v24"'),
+    "fork": _art(  # a table fork, four tines up
+        [("#d0cfce", 'path d="M27 6h3v12h2V6h3v12h2V6h3v12h2V6h3v14c0 5-4 8-9 8s-9-3-9-8z"'),
+         ("#d0cfce", 'path d="M34 28h4l1 34c0 2-1 3-3 3s-3-1-3-3z"')]),
+    "table knife": _art(  # a table knife, blade up
+        [("#d0cfce", 'path d="M34 38V10c0-2 1-4 3-4 2 2 3 8 3 16 0 6-1 12-2 16z"'),
+         ("#6a462f", 'path d="M33 38h6v26c0 1.5-1 2.5-3 2.5s-3-1-3-2.5z"')],
+        'path d="M36 45h0M36 52h0M36 59h0"'),
+    "teaspoon": _art(  # a spoon, bowl up
+        [("#d0cfce", 'path d="M34.5 25c0 4-.5 8-.5 14l-.5 22c0 2 1 3 2.5 3s2.5-1 2.5-3l-.5-22c0-6-.5-10-.5-14z"'),
+         ("#d0cfce", 'ellipse cx="36" cy="16" rx="7" ry="10"')],
+        'ellipse cx="36" cy="17" rx="4" ry="6.5"'),
+    "bowl": _art(  # an empty bowl, seen from the side and a little above
+        [("#1e50a0", 'path d="M27 54h18l-2 6H29z"'),
+         ("#61b2e4", 'path d="M8 32c0 14 12 24 28 24s28-10 28-24z"'),
+         ("#92d3f5", 'ellipse cx="36" cy="32" rx="28" ry="7"')]),
+    "bananas": _art(  # a bunch of three bananas, stems together on the left
+        [("#a57939", 'path d="M10 21l5 7 3-2-5-7z"'),
+         ("#fcea2b", 'path d="M17 25c12 12 30 12 40 0 1-2-1-3-2-2-8 5-22 2-36-2z"'),
+         ("#fcea2b", 'path d="M16 27c10 18 34 22 46 10 1-2 0-4-2-3-10 6-26 0-42-10z"'),
+         ("#fcea2b", 'path d="M15 29c7 24 34 32 49 19 1-2 0-4-2-3-12 8-30 0-45-19z"')],
+        'path d="M56 24l2-1M61 37l2-1M63 49l2-1"'),
+    "club sandwich": _art(  # a sandwich of two square slices seen from above at a corner: bread, lettuce, ham
+        [("#f4aa41", 'path d="M10 39v5l22 10 32-10v-5l-32 10z"'),
+         ("#ea5a47", 'path d="M10 36v3l22 10 32-10v-3l-32 10z"'),
+         ("#5c9e31", 'path d="M10 32v4l22 10 32-10v-4l-32 10z"'),
+         ("#f4aa41", 'path d="M10 27v5l22 10 32-10v-5l-32 10z"'),
+         ("#f4aa41", 'path d="M10 27L42 17L64 27L32 37z"'), ("#fcea2b", 'path d="M16 27L42 19.5L58 27L32 34.5z"')]),
+    "broccoli": _art(  # a head of broccoli: a pale stalk under a bumpy green crown
+        [("#b1cc33", 'path d="M26 36h20l-6 8-1 18h-6l-1-18z"'),
+         ("#5c9e31", 'path d="M16 38c-5-2-7-8-4-13 2-4 7-5 10-4 1-6 7-10 13-9 5 1 8 5 9 9 4-1 9 1 10 5 2 5-1 10-5 '
+                     '12z"')],
+        'path d="M26 28c2-2 5-2 7 0M38 25c2-2 5-2 7 0M22 33c2-1 4-1 5 1M46 32c2-1 4-1 5 1"|'
+        'path d="M36 38v10"'),
+    "carrot": _art(  # a carrot with its leaves, tip down to the left
+        [("#5c9e31", 'path d="M47 21c0-6 2-12 6-16 1 5 0 11-3 15z"'),
+         ("#5c9e31", 'path d="M51 25c5-3 11-4 16-2-4 4-10 5-15 4z"'),
+         ("#5c9e31", 'path d="M50 23c3-5 8-8 13-9-1 5-6 9-11 10z"'),
+         ("#f4aa41", 'path d="M12 61L41 21c3-3 8-3 11 0s3 8 0 11z"')],
+        'path d="M22 50l4 2M29 41l4 2M36 32l4 2"'),
+    "iced donut": _art(  # a ring doughnut with pink icing and sprinkles, seen a little from above
+        [("#f4aa41", 'ellipse cx="36" cy="38" rx="28" ry="18"'), ("#ffa7c0", 'ellipse cx="36" cy="35" rx="23" ry="13"'),
+         ("#ffffff", 'ellipse cx="36" cy="35" rx="8" ry="4.5"')],
+        'path d="M20 30l3-1M27 25l2 2M44 25l3 1M52 32l-2 2M48 41l3-1M24 40l2 2M36 45h3M36 25h3"'),
+    "potted plant": _art(  # a plant with broad leaves in a flower pot
+        [("#5c9e31", 'path d="M36 42c-2-10-10-16-22-16 2 9 10 15 22 16z"'),
+         ("#5c9e31", 'path d="M36 42c2-10 10-16 22-16-2 9-10 15-22 16z"'),
+         ("#b1cc33", 'path d="M36 42c-6-8-6-22 0-32 6 10 6 24 0 32z"'),
+         ("#ea5a47", 'path d="M23 46h26l-3 18H26z"'), ("#d22f27", 'path d="M20 41h32v5H20z"')],
+        'path d="M36 40V16M34 40c-5-6-10-9-16-10M38 40c5-6 10-9 16-10"'),
+    "bed": _art(  # a bed from the side: headboard on the left, pillow, blanket, footboard
+        [("#a57939", 'path d="M12 44h48v8H12z"'), ("#ffffff", 'path d="M12 37h48v7H12z"'),
+         ("#ffffff", 'path d="M14 29c0-1.5 1-2.5 2.5-2.5h8c1.5 0 2.5 1 2.5 2.5v8H14z"'),
+         ("#61b2e4", 'path d="M25 33h36v13H25z"'),
+         ("#6a462f", 'path d="M6 14h6v48H6z"'), ("#6a462f", 'path d="M60 30h6v32h-6z"')],
+        'path d="M25 40h36"'),
+    "toilet": _art(  # a toilet from the side: bowl on the left, cistern on the right
+        [("#ffffff", 'rect x="46" y="10" width="14" height="24" rx="2"'), ("#d0cfce", 'path d="M44 7h18v4H44z"'),
+         ("#ffffff", 'path d="M12 37h48c0 10-8 16-18 16h-2l2 10H26l2-10c-10-2-16-8-16-16z"'),
+         ("#d0cfce", 'path d="M10 33h40v4H10z"')],
+        'path d="M50 16h5"|path d="M22 63h24"'),
+    "old tv": _art(  # a television set with a curved screen, two knobs and an aerial
+        [("#a57939", 'rect x="8" y="22" width="56" height="38" rx="4"'),
+         ("#61b2e4", 'rect x="13" y="27" width="36" height="28" rx="5"'),
+         ("#3f3f3f", 'circle cx="57" cy="33" r="3"'), ("#3f3f3f", 'circle cx="57" cy="43" r="3"')],
+        'path d="M36 22L24 6M36 22L48 6"|path d="M16 60v4M56 60v4"|path d="M54 51h6"'),
+    "laptop": _art(  # an open laptop seen from the front: screen, keyboard deck
+        [("#3f3f3f", 'path d="M14 10h44c1 0 2 1 2 2v32H12V12c0-1 1-2 2-2z"'), ("#92d3f5", 'path d="M16 14h40v26H16z"'),
+         ("#d0cfce", 'path d="M12 44h48l8 12H4z"')],
+        'path d="M13 47.5h46M10.5 51h51"|path d="M30 53.5h12"'),
+    "slim remote": _art(  # a light remote control lying at a slant: power button, round pad, keys
+        [("#d0cfce", 'rect x="29" y="4" width="14" height="64" rx="5"'), ("#d22f27", 'circle cx="36" cy="10" r="2"'),
+         ("#9b9b9a", 'circle cx="36" cy="22" r="5"')],
+        'circle cx="36" cy="22" r="1.5"|path d="M32.5 33h0M36 33h0M39.5 33h0M32.5 38h0M36 38h0M39.5 38h0'
+        'M32.5 43h0M36 43h0M39.5 43h0M32.5 48h0M36 48h0M39.5 48h0"|path d="M33 56h6M33 60h6"',
+        transform="rotate(35 36 36)"),
+    "flip phone": _art(  # an opened flip phone: screen above the hinge, keypad below
+        [("#9b9b9a", 'rect x="24" y="4" width="24" height="30" rx="4"'),
+         ("#92d3f5", 'rect x="28" y="9" width="16" height="20"'),
+         ("#3f3f3f", 'rect x="26" y="34" width="20" height="4"'),
+         ("#9b9b9a", 'rect x="24" y="38" width="24" height="30" rx="4"')],
+        'path d="M30 44h3M35 44h2M39 44h3M30 49h3M35 49h2M39 49h3M30 54h3M35 54h2M39 54h3M30 59h3M35 59h2M39 59h3"|'
+        'path d="M33 6.5h6"'),
+    "white microwave": _art(  # a white microwave oven: glass door with a handle, two dials
+        [("#ffffff", 'rect x="6" y="16" width="60" height="40" rx="3"'),
+         ("#92d3f5", 'rect x="11" y="21" width="36" height="30" rx="2"'),
+         ("#d0cfce", 'circle cx="59" cy="27" r="3.5"'), ("#d0cfce", 'circle cx="59" cy="39" r="3.5"'),
+         ("#3f3f3f", 'path d="M10 56h6v3h-6zM56 56h6v3h-6z"')],
+        'path d="M52 16v40"|path d="M49.5 24v24"|path d="M59 27l2-2M59 39l2-2"'),
+    "gas stove": _art(  # a kitchen range: four burners on top, knobs, the oven door with its window
+        [("#9b9b9a", 'path d="M10 20h52l4 8H6z"'), ("#ffffff", 'path d="M6 28h60v34H6z"'),
+         ("#3f3f3f", 'rect x="12" y="39" width="48" height="20" rx="2"'),
+         ("#f1b31c", 'rect x="18" y="43" width="36" height="11"')],
+        'ellipse cx="20" cy="24" rx="5" ry="1.8"|ellipse cx="52" cy="24" rx="5" ry="1.8"|'
+        'ellipse cx="31" cy="22" rx="4" ry="1.2"|'
+        'ellipse cx="41" cy="22" rx="4" ry="1.2"|circle cx="12" cy="32" r="1.8"|circle cx="60" cy="32" r="1.8"|'
+        'path d="M18 35h36"|path d="M8 62v2M64 62v2"'),
+    "chrome toaster": _art(  # a toaster from the side with one slice of toast up, its lever and dial
+        [("#f4aa41", 'path d="M26 28V14c0-3 2-5 5-5h10c3 0 5 2 5 5v14z"'),
+         ("#d0cfce", 'rect x="8" y="26" width="56" height="32" rx="12"'),
+         ("#3f3f3f", 'rect x="62" y="34" width="6" height="4"'),
+         ("#9b9b9a", 'circle cx="20" cy="44" r="3"')],
+        'path d="M14 58v4M58 58v4"|path d="M30 34h20"'),
+    "kitchen sink": _art(  # a kitchen sink set in a counter: basin, gooseneck tap, cupboard doors below
+        [("#a57939", 'path d="M8 44h56v20H8z"'), ("#d0cfce", 'path d="M10 32h52l4 8H6z"'),
+         ("#9b9b9a", 'path d="M4 40h64v4H4z"'), ("#61b2e4", 'path d="M20 33.5h32l2 5H18z"'),
+         ("#9b9b9a", 'path d="M36 33V20c0-5 8-5 8 0v4h-2.5v-3.5c0-2-3-2-3 0V33z"')],
+        'path d="M36 44v20"|path d="M32 50v4M40 50v4"'),
+    "side-by-side fridge": _art(  # a tall two-door refrigerator: ice dispenser in the left door
+        [("#ffffff", 'rect x="14" y="4" width="44" height="60" rx="3"'),
+         ("#3f3f3f", 'rect x="18" y="14" width="10" height="12" rx="1"'),
+         ("#9b9b9a", 'rect x="31" y="22" width="2.5" height="18"'),
+         ("#9b9b9a", 'rect x="38.5" y="22" width="2.5" height="18"')],
+        'path d="M36 4v60"|path d="M17 64v3M55 64v3"'),
+    "vase of flowers": _art(  # a blue vase holding three flowers
+        [("#ea5a47", 'circle cx="27" cy="13" r="5"'), ("#fcea2b", 'circle cx="36" cy="8" r="5"'),
+         ("#ea5a47", 'circle cx="45" cy="13" r="5"'),
+         ("#1e50a0", 'path d="M30 26h12l-1 4c5 5 9 12 9 20 0 6-3 11-6 14H28c-3-3-6-8-6-14 0-8 4-15 9-20z"')],
+        'path d="M36 26V13M33 26l-5-8M39 26l5-8"|circle cx="27" cy="13" r="1.5"|circle cx="36" cy="8" r="1.5"|'
+        'circle cx="45" cy="13" r="1.5"|path d="M24 44h24"'),
+    "scissors": _art(  # a pair of scissors, open, blades up
+        [("#d0cfce", 'path d="M38 36L49 5c-3 0-6 2-8 5L33 33z"'),
+         ("#d22f27", 'path d="M33 35l-7 11h5l5-9z"'), ("#d22f27", 'path d="M39 35l7 11h-5l-5-9z"'),
+         ("#d22f27", 'ellipse cx="26" cy="54" rx="7" ry="9"'), ("#ffffff", 'ellipse cx="26" cy="54" rx="4" ry="6"'),
+         ("#d22f27", 'ellipse cx="46" cy="54" rx="7" ry="9"'), ("#ffffff", 'ellipse cx="46" cy="54" rx="4" ry="6"'),
+         ("#d0cfce", 'path d="M34 36L23 5c3 0 6 2 8 5L39 33z"'), ("#3f3f3f", 'circle cx="36" cy="33" r="2"')]),
+    "sitting teddy bear": _art(  # a teddy bear sitting, with a bow tie
+        [("#a57939", 'circle cx="25" cy="10" r="5"'), ("#a57939", 'circle cx="47" cy="10" r="5"'),
+         ("#a57939", 'ellipse cx="36" cy="46" rx="14" ry="15"'), ("#a57939", 'ellipse cx="20" cy="42" rx="5" ry="8"'),
+         ("#a57939", 'ellipse cx="52" cy="42" rx="5" ry="8"'), ("#a57939", 'ellipse cx="25" cy="60" rx="8" ry="6"'),
+         ("#a57939", 'ellipse cx="47" cy="60" rx="8" ry="6"'), ("#f4aa41", 'ellipse cx="36" cy="49" rx="8" ry="9"'),
+         ("#a57939", 'circle cx="36" cy="20" r="12"'), ("#f4aa41", 'ellipse cx="36" cy="25" rx="5.5" ry="4"'),
+         ("#d22f27", 'path d="M30 31l6 3 6-3v6l-6-3-6 3z"')],
+        'path d="M31 17h0M41 17h0"|path d="M35 23h2"|ellipse cx="25" cy="61" rx="4" ry="3"|'
+        'ellipse cx="47" cy="61" rx="4" ry="3"'),
+    "blue hair drier": _art(  # a hair drier from the side, nozzle to the left, handle below
+        [("#3f3f3f", 'path d="M6 17h14v12H6z"'), ("#61b2e4", 'rect x="18" y="13" width="42" height="20" rx="10"'),
+         ("#d0cfce", 'circle cx="56" cy="23" r="7"'),
+         ("#61b2e4", 'path d="M32 31h10l-1 27c0 2-2 3-4 3h-2c-2 0-3-1-3-3z"')],
+        'path d="M52 19l8 8M52 27l8-8"|path d="M34 39h5"|path d="M37 61c0 4 4 6 8 6s9-2 12 0"'),
+    "toothbrush": _art(  # a toothbrush at a slant, white bristles on its head
+        [("#61b2e4", 'path d="M33 66c-1 0-2-1-2-2l1-40h8l1 40c0 1-1 2-2 2z"'),
+         ("#61b2e4", 'path d="M33 24l1-8h4l1 8z"'),
+         ("#61b2e4", 'rect x="32" y="3" width="7" height="14" rx="2"'),
+         ("#ffffff", 'rect x="25" y="4" width="7" height="12"')],
+        'path d="M25 7h7M25 10h7M25 13h7"', transform="rotate(30 36 36)"),
+    "yellow hydrant": _art(  # a squat yellow fire hydrant: domed cap, side outlets, a big front outlet
+        [("#f1b31c", 'rect x="33" y="6" width="6" height="5"'),
+         ("#fcea2b", 'path d="M24 21c0-6 5-10 12-10s12 4 12 10z"'),
+         ("#f1b31c", 'rect x="16" y="30" width="8" height="9"'), ("#f1b31c", 'rect x="48" y="30" width="8" height="9"'),
+         ("#fcea2b", 'rect x="24" y="21" width="24" height="36"'),
+         ("#f1b31c", 'rect x="20" y="21" width="32" height="4"'),
+         ("#f1b31c", 'circle cx="36" cy="38" r="6"'), ("#f1b31c", 'rect x="20" y="57" width="32" height="6"')],
+        'circle cx="36" cy="38" r="2"'),
+    "double parking meter": _art(  # two parking meter heads on one post
+        [("#3f3f3f", 'rect x="33" y="34" width="6" height="28"'),
+         ("#3f3f3f", 'rect x="28" y="62" width="16" height="4"'),
+         ("#3f3f3f", 'rect x="14" y="30" width="44" height="5"'),
+         ("#9b9b9a", 'path d="M14 30V16c0-5 3-8 8-8s8 3 8 8v14z"'),
+         ("#9b9b9a", 'path d="M42 30V16c0-5 3-8 8-8s8 3 8 8v14z"'),
+         ("#ffffff", 'rect x="17" y="14" width="10" height="7" rx="2"'),
+         ("#ffffff", 'rect x="45" y="14" width="10" height="7" rx="2"')],
+        'path d="M20 25h4M48 25h4"'),
+    "upright snowboard": _art(  # a red snowboard standing up, two bindings
+        [("#d22f27", 'path d="M26 10c0-4 4-6 10-6s10 2 10 6v52c0 4-4 6-10 6s-10-2-10-6z"'),
+         ("#3f3f3f", 'rect x="29" y="17" width="14" height="9" rx="2"'),
+         ("#3f3f3f", 'rect x="29" y="46" width="14" height="9" rx="2"')],
+        'path d="M26 36h20"'),
+    "longboard": _art(  # a long surfboard lying flat, seen from the side, its fin under the tail
+        [("#1e50a0", 'path d="M52 41l7 9 2-10z"'),
+         ("#61b2e4", 'path d="M4 36c10-8 40-10 56-6 6 1 8 4 8 6s-2 5-8 6c-16 4-46 2-56-6z"')],
+        'path d="M10 36h56"'),
+    "red skateboard": _art(  # a skateboard from the side, tilted: kicked-up ends, trucks, yellow wheels
+        [("#3f3f3f", 'path d="M14 40h10l-2 3h-6zM48 40h10l-2 3h-6z"'),
+         ("#fcea2b", 'circle cx="19" cy="46" r="4"'), ("#fcea2b", 'circle cx="53" cy="46" r="4"'),
+         ("#ea5a47", 'path d="M4 33c2 4 5 7 10 7h44c5 0 8-3 10-7l-2-1c-2 3-4 4-8 4H14c-4 0-6-1-8-4z"')],
+        transform="rotate(-12 36 36)"),
+    "baseball mitt": _art(  # a baseball glove: four fingers up, the thumb and its web on the left
+        [("#a57939", 'path d="M22 62c-8-6-12-16-12-26 0-6 2-9 5-9s4 3 4 6V15c0-4 2-6 5-6s5 2 5 6v-2c0-4 2-6 5-6s5 '
+                     '2 5 6v2'
+                     'c0-4 2-6 5-6s5 2 5 6v4c0-3 2-5 4-5s4 2 4 5v18c0 12-6 22-12 28z"'),
+         ("#6a462f", 'path d="M19 33c2 6 6 10 10 12V30c-4 0-8 1-10 3z"'), ("#6a462f", 'path d="M20 58h26v6H20z"')],
+        'path d="M29 15v20M39 13v22M49 19v18"|path d="M21 38l6 2M21 43l6 1"'),
+    # animals drawn whole, in profile with the head on the left (facing "left", as OpenMoji's animals)
+    "horse": _art(  # a horse standing, head up on the left, mane and tail dark
+        [("#6a462f", 'path d="M57 30c6 2 8 10 6 22-3-4-5-10-6-16z"'),
+         ("#a57939", 'path d="M25 40h4l-1 20h-3zM31 41h4v19h-3zM46 41h4v19h-3zM52 40h4l-1 20h-3z"'),
+         ("#a57939", 'path d="M14 18L22 8L34 26L25 38z"'), ("#a57939", 'ellipse cx="40" cy="34" rx="18" ry="10"'),
+         ("#a57939", 'path d="M21 9l-3-5-1 5c-4 2-8 6-11 11-1 2 0 4 2 4h4c3-2 6-4 10-5z"'),
+         ("#6a462f", 'path d="M22 8c4 4 8 12 11 19l-4 2c-2-8-5-14-8-18z"'),
+         ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
+        'path d="M14 13h0"|path d="M7 22h2"'),
+    "zebra": _art(  # a zebra standing, head on the left: white with black stripes, a short upright mane
+        [("#3f3f3f", 'path d="M57 30c4 2 5 8 4 16l-3-1c0-5-1-10-2-13z"'),
+         ("#ffffff", 'path d="M25 40h4l-1 20h-3zM31 41h4v19h-3zM46 41h4v19h-3zM52 40h4l-1 20h-3z"'),
+         ("#ffffff", 'path d="M14 18L22 8L34 26L25 38z"'), ("#ffffff", 'ellipse cx="40" cy="34" rx="18" ry="10"'),
+         ("#ffffff", 'path d="M21 9l-3-5-1 5c-4 2-8 6-11 11-1 2 0 4 2 4h4c3-2 6-4 10-5z"'),
+         ("#3f3f3f", 'path d="M22 7l3-1 10 20-4 2z"'),
+         ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
+        'path d="M14 13h0"|path d="M7 22h2"|path d="M17 15l5 2M19 20l6 2M21 25l7 2M23 30l7 1"|'
+        'path d="M36 25c-1 6-1 12 1 19M42 24c-1 7-1 13 1 20M48 25c-1 6-1 12 1 18M54 28c-1 4-1 8 0 12"|'
+        'path d="M25 46h4M25 52h4M31 47h4M31 53h4M46 47h4M46 53h4M52 46h4M52 52h4"'),
+    "giraffe": _art(  # a giraffe standing, long neck up on the left, patches on a yellow coat
+        [("#f1b31c", 'path d="M28 40h3l-1 24h-3zM34 41h3v23h-3zM48 41h3v23h-3zM53 40h3l-1 24h-3z"'),
+         ("#f1b31c", 'path d="M16 12L22 8L36 30L28 38z"'), ("#f1b31c", 'ellipse cx="42" cy="34" rx="15" ry="9"'),
+         ("#f1b31c", 'path d="M21 7l-1-4h-2l1 4c-4 1-9 3-13 7-1 2 0 3 2 3h5c3-1 6-3 10-4z"'),
+         ("#a57939", 'circle cx="38" cy="31" r="3"'), ("#a57939", 'circle cx="46" cy="30" r="2.5"'),
+         ("#a57939", 'circle cx="44" cy="37" r="2.5"'), ("#a57939", 'circle cx="51" cy="35" r="2.5"'),
+         ("#a57939", 'circle cx="24" cy="20" r="2"'), ("#a57939", 'circle cx="29" cy="27" r="2"'),
+         ("#3f3f3f", 'path d="M27 64h3v2h-3zM34 64h3v2h-3zM48 64h3v2h-3zM52 64h3v2h-3z"')],
+        'path d="M14 10h0"|path d="M56 32c3 2 4 6 4 12"|path d="M23 6l2-4"'),
+    "elephant": _art(  # an elephant standing, trunk down on the left, a big ear, a tusk
+        [("#9b9b9a", 'path d="M24 40h8v22h-8zM34 42h8v20h-8zM46 42h8v20h-8zM55 40h7v22h-7z"'),
+         ("#9b9b9a", 'ellipse cx="43" cy="32" rx="20" ry="15"'), ("#9b9b9a", 'circle cx="21" cy="27" r="11"'),
+         ("#9b9b9a", 'path d="M12 30c-4 6-6 14-4 22 1 3 5 3 5 0-1-6 0-11 4-16z"'),
+         ("#ffffff", 'path d="M16 36c-2 2-5 3-8 2l1 2c3 1 6 0 8-2z"'),
+         ("#d0cfce", 'path d="M24 17c8-3 15 3 13 14-2 7-8 9-13 7z"')],
+        'path d="M17 23h0"|path d="M63 30c3 2 4 6 3 10"|path d="M24 62h8M34 62h8M46 62h8M55 62h7"'),
+    "mouse": _art(  # a mouse in profile, nose on the left: round ear, long tail
+        [("#9b9b9a", 'path d="M8 48c2-9 10-17 22-17 12 0 22 7 24 17z"'),
+         ("#d0cfce", 'circle cx="27" cy="30" r="7"'), ("#ffa7c0", 'circle cx="27" cy="30" r="4"'),
+         ("#ffa7c0", 'ellipse cx="22" cy="49" rx="3" ry="1.5"'),
+         ("#ffa7c0", 'ellipse cx="44" cy="49" rx="3" ry="1.5"')],
+        'path d="M17 40h0"|path d="M8 48h0"|path d="M54 47c8 1 13-3 12-10"|path d="M11 44l-6-2M11 46l-6 1"'),
+    "lion": _art(  # a lion standing, head on the left in its mane, tufted tail
+        [("#f1b31c", 'path d="M27 40h4v20h-4zM33 41h4v19h-4zM49 41h4v19h-4zM55 40h4v20h-4z"'),
+         ("#f1b31c", 'ellipse cx="43" cy="35" rx="18" ry="10"'),
+         ("#a57939", 'path d="M19 11l4 3 4-2 1 4 5 1-2 4 3 3-4 2 1 5-5 0-1 5-4-2-3 4-3-3-4 2-1-4-5-1 2-4-3-3 3-3-2-4 '
+                     '4-1 1-4 4 1z"'),
+         ("#f1b31c", 'circle cx="20" cy="25" r="8"'), ("#f4aa41", 'ellipse cx="15" cy="28" rx="4" ry="3"'),
+         ("#a57939", 'circle cx="64" cy="23" r="3"')],
+        'path d="M17 22h0M23 22h0"|path d="M14 27h2"|path d="M61 33c4-1 4-5 3-8"|'
+        'path d="M27 60h4M33 60h4M49 60h4M55 60h4"'),
+    "fox": _art(  # a fox standing, pointed snout on the left, white chest, bushy white-tipped tail
+        [("#f4aa41", 'path d="M52 36c9-4 17 0 17 9-1 6-9 9-16 5z"'),
+         ("#ffffff", 'path d="M66 50c3-2 4-4 3-7-2 3-5 4-8 5z"'),
+         ("#3f3f3f", 'path d="M26 42h3v18h-3zM31 43h3v17h-3zM45 43h3v17h-3zM50 42h3v18h-3z"'),
+         ("#f4aa41", 'ellipse cx="40" cy="37" rx="15" ry="9"'),
+         ("#f4aa41", 'path d="M5 34l14-6 2-11 6 8 3 10-8 4z"'), ("#ffffff", 'path d="M5 34l11 2 6 4-6 1z"'),
+         ("#ffffff", 'path d="M22 40l5-4 3 7-5 2z"')],
+        'path d="M18 29h0"|path d="M5 34h0"'),
+    "wolf": _art(  # a grey wolf standing, long snout on the left, ears up, tail hanging
+        [("#9b9b9a", 'path d="M53 34c6 2 9 8 9 16-1 3-4 3-5 0-1-6-3-10-6-13z"'),
+         ("#9b9b9a", 'path d="M24 40h4v22h-4zM30 41h4v21h-4zM46 41h4v21h-4zM52 40h4v22h-4z"'),
+         ("#9b9b9a", 'ellipse cx="39" cy="35" rx="17" ry="9"'),
+         ("#9b9b9a", 'path d="M3 30l14-6 4-11 5 9 2 12-9 5z"'), ("#d0cfce", 'path d="M3 30l12 2 5 4-7 1z"'),
+         ("#d0cfce", 'path d="M20 38l6-4 3 8-6 2z"')],
+        'path d="M17 24h0"|path d="M3 30h0"|path d="M24 62h4M30 62h4M46 62h4M52 62h4"'),
+    "frog": _art(  # a frog seen from above: bulging eyes, folded hind legs, splayed front feet
+        [("#5c9e31", 'path d="M24 42c-10 0-16 8-14 16 2 3 6 3 8 1l6-8z"'),
+         ("#5c9e31", 'path d="M48 42c10 0 16 8 14 16-2 3-6 3-8 1l-6-8z"'),
+         ("#5c9e31", 'path d="M26 32l-10 6 2 3 10-4zM46 32l10 6-2 3-10-4z"'),
+         ("#5c9e31", 'ellipse cx="36" cy="40" rx="13" ry="16"'), ("#5c9e31", 'ellipse cx="36" cy="24" rx="13" ry="9"'),
+         ("#ffffff", 'circle cx="28" cy="17" r="5"'), ("#ffffff", 'circle cx="44" cy="17" r="5"'),
+         ("#b1cc33", 'ellipse cx="36" cy="42" rx="7" ry="9"')],
+        'circle cx="28" cy="17" r="1.5"|circle cx="44" cy="17" r="1.5"|path d="M30 28c4 2 8 2 12 0"|'
+        'path d="M12 58l-4 3M16 59l-2 4M60 58l4 3M56 59l2 4M16 40l-4 1M56 40l4 1"'),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -73,10 +73,35 @@ def test_replace_changes_only_that_picture(generator: SceneGenerator, dog_sofa) 
 def test_change_img_without_alternative_is_a_clear_error(generator: SceneGenerator) -> None:
     from tests.scene.scene_inputs import make_scene_input
 
-    layout, desc = make_scene_input([("bicycle_1", "bicycle", (0.3, 0.3, 0.3, 0.3), 0)])
+    assert len(generator.library.search("rainbow")) == 1  # the library has one rainbow
+    layout, desc = make_scene_input([("rainbow_1", "rainbow", (0.3, 0.3, 0.3, 0.3), 0)])
     scene = generator.generate(layout, desc, seed=0)
     with pytest.raises(SketchbotInputError, match="no other picture"):
-        generator.apply_edit(scene, layout, desc, EditCommand(EditKind.CHANGE_IMG, "replace the bike", "bike"), seed=0)
+        generator.apply_edit(scene, layout, desc, EditCommand(EditKind.CHANGE_IMG, "replace the rainbow", "rainbow"),
+                             seed=0)
+
+
+@pytest.mark.parametrize(("label", "word", "second"), [
+    ("bicycle", "bike", "sketchbot-bicycle"),  # one picture each until the second round of drawings
+    ("toothbrush", "toothbrush", "sketchbot-toothbrush"),
+    ("giraffe", "giraffe", "sketchbot-giraffe"),
+    ("teddy bear", "teddy", "sketchbot-sitting-teddy-bear"),
+    ("lion", "lion", "openmoji-1F981"),  # the whole lion first, then OpenMoji's face
+])
+def test_replace_switches_to_the_second_picture(generator: SceneGenerator, label: str, word: str,
+                                                second: str) -> None:
+    from tests.scene.scene_inputs import make_scene_input
+
+    layout, desc = make_scene_input([(f"{label.replace(' ', '_')}_1", label, (0.3, 0.3, 0.3, 0.3), 0)])
+    oid = layout.objects[0].id
+    scene = generator.generate(layout, desc, seed=0)
+    first = scene.instance(oid).asset.asset_id
+    new, new_layout = generator.apply_edit(scene, layout, desc,
+                                           EditCommand(EditKind.CHANGE_IMG, f"replace the {word}", word), seed=0)
+    assert first != second and new.instance(oid).asset.asset_id == second
+    assert new.instance(oid).label == label
+    back, _ = generator.apply_edit(new, new_layout, desc, EditCommand(EditKind.CHANGE_IMG, "another", word), seed=0)
+    assert back.instance(oid).asset.asset_id == first  # two pictures: replacing again wraps to the first
 
 
 def test_undo_friendly_same_inputs_give_byte_equal_scenes(library, dog_sofa) -> None:

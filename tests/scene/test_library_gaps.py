@@ -64,7 +64,32 @@ DRAWN = {
 }
 #: Second pictures drawn for sketchbot (asset id -> label).
 DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "fence",
-                      "sketchbot-table-lamp": "lamp"}
+                      "sketchbot-table-lamp": "lamp",
+                      # second pictures of the COCO categories that had one
+                      **{f"sketchbot-{name}": label for name, label in (
+                          ("bicycle", "bicycle"), ("motorcycle", "motorcycle"), ("yellow-hydrant", "fire hydrant"),
+                          ("stop-sign", "stop sign"), ("double-parking-meter", "parking meter"),
+                          ("garden-bench", "bench"), ("horse", "horse"), ("elephant", "elephant"), ("zebra", "zebra"),
+                          ("giraffe", "giraffe"), ("backpack", "backpack"), ("striped-tie", "tie"),
+                          ("trolley-suitcase", "suitcase"), ("skis", "skis"), ("upright-snowboard", "snowboard"),
+                          ("baseball-bat", "baseball bat"), ("baseball-mitt", "baseball glove"),
+                          ("red-skateboard", "skateboard"), ("longboard", "surfboard"),
+                          ("tennis-racket", "tennis racket"), ("wine-glass", "wine glass"), ("fork", "fork"),
+                          ("table-knife", "knife"), ("teaspoon", "spoon"), ("bowl", "bowl"), ("bananas", "banana"),
+                          ("club-sandwich", "sandwich"), ("broccoli", "broccoli"), ("carrot", "carrot"),
+                          ("iced-donut", "donut"), ("potted-plant", "potted plant"), ("bed", "bed"),
+                          ("toilet", "toilet"), ("old-tv", "tv"), ("laptop", "laptop"), ("mouse", "mouse"),
+                          ("slim-remote", "remote"), ("flip-phone", "cell phone"), ("white-microwave", "microwave"),
+                          ("gas-stove", "oven"), ("chrome-toaster", "toaster"), ("kitchen-sink", "sink"),
+                          ("side-by-side-fridge", "refrigerator"), ("vase-of-flowers", "vase"),
+                          ("scissors", "scissors"), ("sitting-teddy-bear", "teddy bear"),
+                          ("blue-hair-drier", "hair drier"), ("toothbrush", "toothbrush"))}}
+#: Pictures of thin things (a fork, skis, a bicycle's frame) or of a patterned coat (a zebra's stripes, a giraffe's
+#: patches): the 2-unit pen's outlines are much of their area, so they are filled to 1.5 x their ink, not 2 x.
+THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
+        "sketchbot-scissors", "sketchbot-red-skateboard", "sketchbot-zebra", "sketchbot-giraffe"}
+#: Whole-body animals drawn for sketchbot where OpenMoji has a face only (the face is their second picture).
+WHOLE_BODIES = {"lion": "openmoji-1F981", "fox": "openmoji-1F98A", "wolf": "openmoji-1F43A", "frog": "openmoji-1F438"}
 
 def test_every_coco_category_has_a_picture() -> None:
     library = EmbeddedLibrary.default()
@@ -72,6 +97,24 @@ def test_every_coco_category_has_a_picture() -> None:
     assert len(set(names)) == 80
     missing = [name for name in names if library.resolve(name) is None]
     assert missing == []
+
+
+def test_every_coco_category_has_a_second_picture_to_change_to(library: EmbeddedLibrary) -> None:
+    """"replace the X" needs another picture of X: every COCO category has at least two."""
+    counts = {name: len(library.search(name, limit=50)) for name in COCO_CATEGORIES}
+    assert {name: n for name, n in counts.items() if n < 2} == {}
+
+
+@pytest.mark.parametrize("label", sorted(WHOLE_BODIES))
+def test_whole_animals_come_before_their_faces(library: EmbeddedLibrary, label: str) -> None:
+    keys = [c.key for c in library.search(label)]
+    assert keys == [f"sketchbot-{label}", WHOLE_BODIES[label]]
+    assert library.assets[keys[0]].scale == 1.0  # drawn at the box's size, the face at a head's
+    assert library.assets[keys[1]].scale < 1.0
+    cut = _cutout(library, keys[0])
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert sil.sum() > 2.0 * ink.sum()
+    assert _outlined_fraction(cut) > 0.97
 
 
 @pytest.fixture(scope="module")
@@ -144,7 +187,7 @@ def test_drawn_second_pictures_are_closed_line_art_and_reached_by_replace(librar
     cut = _cutout(library, aid)
     sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
     assert (ink & ~sil).sum() < 0.02 * ink.sum()
-    assert sil.sum() > 2.0 * ink.sum()
+    assert sil.sum() > (1.5 if aid in THIN else 2.0) * ink.sum()
     assert _outlined_fraction(cut) > 0.97
 
 

@@ -126,9 +126,14 @@ def test_the_layout_record_carries_the_side() -> None:
 
 
 def test_a_picture_of_a_head_alone_is_drawn_at_a_heads_size(pipeline: Pipeline) -> None:
-    _, lay, scene = scene_of(pipeline, "A wolf stands beside a sheep.")
-    wolf, box = scene.instance("wolf_1"), lay.object("wolf_1").box
-    assert wolf.box_px[3] <= 0.55 * box[3] * pipeline.generator.height  # the face, not a wolf-sized face
+    state = pipeline.create("A wolf stands beside a sheep.", seed=0)
+    body, box = state.scene.instance("wolf_1"), state.layout.object("wolf_1").box
+    assert body.asset.asset_id == "sketchbot-wolf"  # the whole wolf is the first picture, drawn at the box's size
+    assert body.box_px[3] > 0.55 * box[3] * pipeline.generator.height
+    after = pipeline.edit(state, "replace the wolf")
+    face, box = after.scene.instance("wolf_1"), after.layout.object("wolf_1").box
+    assert face.asset.asset_id == "openmoji-1F43A"
+    assert face.box_px[3] <= 0.55 * box[3] * pipeline.generator.height  # the face, not a wolf-sized face
     spec = importlib.util.spec_from_file_location("import_library", ROOT / "scripts" / "import_library.py")
     assert spec is not None and spec.loader is not None
     mod = importlib.util.module_from_spec(spec)
