@@ -70,7 +70,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "boat": (["sailboat", "yacht", "speedboat", "canoe", "motorboat", "dinghy"], ["vehicle", "sea"],
              ["om:26F5", "om:1F6A4", "om:1F6E5", "om:1F6F6"]),
     "ship": (["steamer", "liner", "ferry"], ["vehicle", "sea"], ["om:1F6A2", "om:1F6F3"]),
-    "bottle": (["flask"], ["drink", "kitchen"], ["om:E0CB", "om:E0CC"]),
+    "bottle": (["flask"], ["drink", "kitchen"], ["om:E0CB", "om:E0CC", "as:e_3s"]),
     "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690"]),
     "car": (["automobile", "sedan", "auto", "motorcar", "station wagon"], ["vehicle", "road"],
             ["om:1F697", "om:1F699", "om:1F3CE"]),
@@ -99,16 +99,16 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sofa": (["couch", "settee", "loveseat", "divan"], ["furniture", "indoor"], ["sb:sofa", "om:1F6CB"]),
     "train": (["locomotive", "railway", "engine", "railroad"], ["vehicle"], ["om:1F686", "om:1F682", "om:1F684"]),
     "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"], ["om:1F4FA", "sb:old tv"]),
-    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5"]),
+    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5", "sb:desktop pc"]),
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
-    "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s"]),
+    "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
     "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315"]),
     "star": ([], ["sky"], ["om:2B50", "om:1F31F"]),
     "rainbow": ([], ["sky"], ["om:1F308"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
     "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s"]),
-    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334"]),
+    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
@@ -139,7 +139,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
-    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s"]),
+    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s"]),
     "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
@@ -152,13 +152,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
              ["sb:lamp", "sb:table lamp"]),
     "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench"]),
     "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet"]),
-    "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1"]),
-    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA"]),
-    "window": ([], ["indoor", "building"], ["om:1FA9F"]),
-    "mirror": ([], ["indoor"], ["om:1FA9E"]),
+    "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1", "sb:clawfoot bathtub"]),
+    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
+    "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window"]),
+    "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror"]),
     "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0"]),
-    "candle": ([], ["indoor"], ["om:1F56F"]),
+    "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
     "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF"]),
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe"]),
@@ -168,11 +168,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003"]),
-    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410"]),
+    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416"]),
-    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413"]),
+    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse"]),
-    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407"]),
+    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
@@ -205,7 +205,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "school": ([], ["building"], ["om:1F3EB"]),
     "hospital": ([], ["building"], ["om:1F3E5"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4"]),
-    "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8"]),
+    "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1"]),
     "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"], ["om:1F392", "sb:backpack"]),
@@ -241,7 +241,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "radio": ([], ["electronics"], ["om:1F4FB"]),
     "guitar": ([], ["music"], ["om:1F3B8"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
-    "basket": ([], ["indoor"], ["om:1F9FA"]),
+    "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket"]),
     "ladder": ([], ["tool"], ["om:1FA9C"]),
     "broom": ([], ["tool"], ["om:1F9F9"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344"]),
@@ -272,8 +272,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- the "Scene fidelity" issue: nouns of COCO captions that had no picture, most frequent first ---
     "plate": (["platter", "saucer"], ["kitchen", "tableware"],
               ["sb:plate", "om:1F37D"]),
-    "pole": (["post", "flagpole", "flag pole"], ["street", "city"], ["sb:pole"]),
-    "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6"]),
+    "pole": (["post", "flagpole", "flag pole"], ["street", "city"], ["sb:pole", "sb:wooden pole"]),
+    "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box"]),
     "net": ([], ["sport"], ["sb:net", "om:1F945"]),
     "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373"]),
     "shelf": (["shelving"], ["furniture", "indoor"],
@@ -281,7 +281,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bookshelf": (["bookcase", "book shelf"], ["furniture", "indoor"], ["sb:bookshelf"]),
     "fence": (["fencing"], ["garden", "farm"],
               ["sb:fence", "sb:rail fence"]),
-    "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush"]),
+    "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush", "sb:berry bush"]),
     "flag": (["pennant"], ["outdoor"], ["om:1F6A9", "om:1F3F3"]),
     "shoe": (["sneaker"], ["clothing"], ["om:1F45F", "om:1F45E", "om:1F97F"]),
     "boot": ([], ["clothing"], ["om:1F97E", "om:1F462"]),
@@ -299,15 +299,15 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cutting board": ([], ["kitchen"],
                       ["sb:cutting board"]),
     "urinal": ([], ["bathroom", "indoor"], ["sb:urinal"]),
-    "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153"]),
+    "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
                 ["sb:counter"]),
     "paper": (["page", "document"], ["office"],
               ["om:1F4C4", "om:1F4C3"]),
     "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
     "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain"]),
-    "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF"]),
-    "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge"]),
+    "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle"]),
+    "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage"]),
     "egg": ([], ["food"], ["om:1F95A"]),
@@ -315,13 +315,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon"]),
-    "church": (["chapel"], ["building"], ["om:26EA"]),
+    "church": (["chapel"], ["building"], ["om:26EA", "om:1F492"]),
     "traffic cone": (["safety cone"], ["road", "street"],
                      ["sb:traffic cone"]),
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
              ["sb:sign", "om:E094"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
-                     ["road", "street", "city"], ["sb:street light"]),
+                     ["road", "street", "city"], ["sb:street light", "sb:lantern street light"]),
     "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow"]),
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
     "feather": (["quill"], ["bird"], ["om:1FAB6"]),
@@ -408,7 +408,7 @@ FACING: dict[str, str] = {
         "om:1F6B2", "om:1F3CD",
         # drawn for sketchbot in profile, head or front on the left like OpenMoji's (the polar bear is OpenMoji's)
         "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
-        "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard",
+        "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard", "sb:hen", "sb:goat", "sb:rabbit",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -432,6 +432,15 @@ NOTES = {
             "picture is OpenMoji's polar bear (1F43B-200D-2744-FE0F), a whole body.",
     "bowl": "sb:bowl is an empty bowl (OpenMoji's cooked rice, 1F35A, was looked at: its line art does not show a "
             "bowl).",
+    "computer": "second pictures drawn for sketchbot (sb:) for frequent nouns of COCO captions that had one: "
+                "computer (a desktop with its tower), pole (a wooden utility pole), door, shower (a cubicle), window, "
+                "bathtub (on feet), rock (two boulders), swing (a swing set), mirror (a standing oval), candle (in a "
+                "candlestick), box (a taped cardboard box), pitcher (a water jug), street light (a lantern on a "
+                "post), basket (a picnic basket), bush (with berries), bridge (a stone arch), chicken (a hen), goat, "
+                "rabbit and palm tree.",
+    "church": "om:1F492 is OpenMoji's 'wedding': a church with a heart over its door.",
+    "bottle": "as:e_3s is the Abstract Scenes ketchup bottle (a squeeze bottle).",
+    "cloud": "as:s_5s is the Abstract Scenes rain cloud, raindrops under it.",
     "mouse": "the animal; sb:mouse is a whole-body mouse drawn for sketchbot (the computer mouse is not a picture "
              "of it).",
     "bicycle": "second pictures drawn for sketchbot (sb:) for the COCO categories that had one picture, so that "
@@ -1333,23 +1342,23 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         'path d="M29 15v20M39 13v22M49 19v18"|path d="M21 38l6 2M21 43l6 1"'),
     # animals drawn whole, in profile with the head on the left (facing "left", as OpenMoji's animals)
     "horse": _art(  # a horse standing, head up on the left, mane and tail dark
-        [("#6a462f", 'path d="M57 30c6 2 8 10 6 22-3-4-5-10-6-16z"'),
-         ("#a57939", 'path d="M25 40h4l-1 20h-3zM31 41h4v19h-3zM46 41h4v19h-3zM52 40h4l-1 20h-3z"'),
-         ("#a57939", 'path d="M14 18L22 8L34 26L25 38z"'), ("#a57939", 'ellipse cx="40" cy="34" rx="18" ry="10"'),
-         ("#a57939", 'path d="M21 9l-3-5-1 5c-4 2-8 6-11 11-1 2 0 4 2 4h4c3-2 6-4 10-5z"'),
-         ("#6a462f", 'path d="M22 8c4 4 8 12 11 19l-4 2c-2-8-5-14-8-18z"'),
+        [("#6a462f", 'path d="M61 30c5 2 7 10 5 20-3-4-5-10-6-15z"'),
+         ("#a57939", 'path d="M25 43h4l-1 17h-3zM31 43h4v17h-3zM46 43h4v17h-3zM52 43h4l-1 17h-3z"'),
+         ("#a57939", 'path d="M7 24c-2 0-2-2-1-4 3-5 7-9 11-11l1-5 3 5c3 0 5 2 6 4l10 14c4-2 10-3 16-3 6 0 9 4 9 10 '
+                     '0 6-4 10-10 10H30c-5 0-8-4-8-9l-4-8-5-2z"'),
+         ("#6a462f", 'path d="M21 9c3 0 5 2 6 4l10 14-4 2-10-13z"'),
          ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
-        'path d="M14 13h0"|path d="M7 22h2"'),
+        'path d="M13 14h0"|path d="M7 21h2"'),
     "zebra": _art(  # a zebra standing, head on the left: white with black stripes, a short upright mane
-        [("#3f3f3f", 'path d="M57 30c4 2 5 8 4 16l-3-1c0-5-1-10-2-13z"'),
-         ("#ffffff", 'path d="M25 40h4l-1 20h-3zM31 41h4v19h-3zM46 41h4v19h-3zM52 40h4l-1 20h-3z"'),
-         ("#ffffff", 'path d="M14 18L22 8L34 26L25 38z"'), ("#ffffff", 'ellipse cx="40" cy="34" rx="18" ry="10"'),
-         ("#ffffff", 'path d="M21 9l-3-5-1 5c-4 2-8 6-11 11-1 2 0 4 2 4h4c3-2 6-4 10-5z"'),
-         ("#3f3f3f", 'path d="M22 7l3-1 10 20-4 2z"'),
+        [("#3f3f3f", 'path d="M61 30c4 2 5 8 4 16l-3-1c0-5-1-10-2-13z"'),
+         ("#ffffff", 'path d="M25 43h4l-1 17h-3zM31 43h4v17h-3zM46 43h4v17h-3zM52 43h4l-1 17h-3z"'),
+         ("#ffffff", 'path d="M7 24c-2 0-2-2-1-4 3-5 7-9 11-11l1-5 3 5c3 0 5 2 6 4l10 14c4-2 10-3 16-3 6 0 9 4 9 10 '
+                     '0 6-4 10-10 10H30c-5 0-8-4-8-9l-4-8-5-2z"'),
+         ("#3f3f3f", 'path d="M21 9l3-1c2 1 3 3 4 5l10 14-3 2-11-15z"'),
          ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
-        'path d="M14 13h0"|path d="M7 22h2"|path d="M17 15l5 2M19 20l6 2M21 25l7 2M23 30l7 1"|'
-        'path d="M36 25c-1 6-1 12 1 19M42 24c-1 7-1 13 1 20M48 25c-1 6-1 12 1 18M54 28c-1 4-1 8 0 12"|'
-        'path d="M25 46h4M25 52h4M31 47h4M31 53h4M46 47h4M46 53h4M52 46h4M52 52h4"'),
+        'path d="M13 14h0"|path d="M7 21h2"|path d="M15 12l4 3M14 17l7 2M17 22l7 3M21 28l6 2"|'
+        'path d="M38 27c-1 6-1 11 1 17M44 25c-1 7-1 13 1 19M50 24c-1 7-1 13 1 20M56 26c-1 5-1 10 0 15"|'
+        'path d="M25 48h4M25 54h4M31 48h4M31 54h4M46 48h4M46 54h4M52 48h4M52 54h4"'),
     "giraffe": _art(  # a giraffe standing, long neck up on the left, patches on a yellow coat
         [("#f1b31c", 'path d="M28 40h3l-1 24h-3zM34 41h3v23h-3zM48 41h3v23h-3zM53 40h3l-1 24h-3z"'),
          ("#f1b31c", 'path d="M16 12L22 8L36 30L28 38z"'), ("#f1b31c", 'ellipse cx="42" cy="34" rx="15" ry="9"'),
@@ -1405,6 +1414,120 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#b1cc33", 'ellipse cx="36" cy="42" rx="7" ry="9"')],
         'circle cx="28" cy="17" r="1.5"|circle cx="44" cy="17" r="1.5"|path d="M30 28c4 2 8 2 12 0"|'
         'path d="M12 58l-4 3M16 59l-2 4M60 58l4 3M56 59l2 4M16 40l-4 1M56 40l4 1"'),
+    # --- second pictures for frequent labels of COCO captions that had one picture ---
+    "desktop pc": _art(  # a desktop computer: monitor on its foot, keyboard, the tower beside it
+        [("#d0cfce", 'rect x="6" y="8" width="40" height="30" rx="2"'),
+         ("#61b2e4", 'rect x="10" y="12" width="32" height="22"'),
+         ("#9b9b9a", 'path d="M22 38h8v6h-8z"'), ("#9b9b9a", 'path d="M16 44h20v3H16z"'),
+         ("#d0cfce", 'rect x="50" y="10" width="16" height="42" rx="2"'), ("#9b9b9a", 'path d="M6 52h40l4 10H2z"')],
+        'path d="M54 16h8M54 20h8"|circle cx="58" cy="44" r="2"|path d="M8 55.5h36M6 59h40"'),
+    "wooden pole": _art(  # a wooden utility pole with a crossarm and insulators
+        [("#a57939", 'rect x="33" y="6" width="6" height="58"'),
+         ("#6a462f", 'rect x="16" y="13" width="40" height="4"'),
+         ("#d0cfce", 'path d="M19 9h4v4h-4zM28 9h4v4h-4zM40 9h4v4h-4zM49 9h4v4h-4z"')],
+        'path d="M26 64h20"|path d="M36 17l-6 6M36 17l6 6"'),
+    "panelled door": _art(  # a wooden door in its frame: four panels and a knob
+        [("#6a462f", 'rect x="16" y="4" width="40" height="62"'),
+         ("#a57939", 'rect x="20" y="8" width="32" height="58"'),
+         ("#f4aa41", 'rect x="24" y="12" width="11" height="20"'),
+         ("#f4aa41", 'rect x="37" y="12" width="11" height="20"'),
+         ("#f4aa41", 'rect x="24" y="36" width="11" height="25"'),
+         ("#f4aa41", 'rect x="37" y="36" width="11" height="25"'),
+         ("#fcea2b", 'circle cx="49.5" cy="34" r="1.8"')]),
+    "shower cubicle": _art(  # a shower cubicle: glass walls on a tray, the shower head spraying inside
+        [("#92d3f5", 'rect x="12" y="8" width="48" height="50"'), ("#d0cfce", 'path d="M8 58h56v6H8z"'),
+         ("#9b9b9a", 'path d="M30 16h10l2 4H28z"')],
+        'path d="M36 8v50"|path d="M52 48V12H35v4"|path d="M31 24l-2 8M35 24v10M39 24l2 8"|circle cx="52" cy="40" '
+        'r="2"'),
+    "sash window": _art(  # a window of four panes over a sill, curtains drawn to the sides
+        [("#ffffff", 'rect x="14" y="8" width="44" height="50"'),
+         ("#92d3f5", 'rect x="18" y="12" width="36" height="42"'),
+         ("#ea5a47", 'path d="M10 6h10c-2 14-2 34 2 52H10z"'), ("#ea5a47", 'path d="M62 6H52c2 14 2 34-2 52h12z"'),
+         ("#d0cfce", 'path d="M8 58h56v5H8z"')],
+        'path d="M36 12v42M18 33h36"|path d="M8 6h56"'),
+    "clawfoot bathtub": _art(  # a free-standing bathtub on four feet, a tap on its end
+        [("#f1b31c", 'path d="M16 48l-3 10h4l3-8zM56 48l3 10h-4l-3-8z"'),
+         ("#ffffff", 'path d="M8 30h56c0 12-6 20-16 20H24c-10 0-16-8-16-20z"'), ("#d0cfce", 'path d="M6 26h60v4H6z"'),
+         ("#9b9b9a", 'path d="M54 26v-9h8v3h-4v6z"')]),
+    "boulders": _art(  # a big rock and a small one beside it
+        [("#9b9b9a", 'path d="M8 60c-2-10 4-20 12-24 6-10 18-12 26-6 10 0 18 8 18 18 0 4-1 8-2 12z"'),
+         ("#d0cfce", 'path d="M50 60c0-6 4-9 8-9s8 3 8 9z"')],
+        'path d="M24 40l6 6-2 6M40 34l-4 8"|path d="M4 60h64"'),
+    "swing set": _art(  # a playground swing: an A-frame at each end, a top bar, one seat on two ropes
+        [("#d22f27", 'path d="M10 64l7-52h3l-7 52zM26 64l-7-52h3l7 52z"'),
+         ("#d22f27", 'path d="M46 64l7-52h3l-7 52zM62 64'
+                     'l-7-52h3l7 52z"'),
+         ("#d22f27", 'rect x="14" y="8" width="44" height="4"'),
+         ("#a57939", 'rect x="27" y="46" width="18" height="4"')],
+        'path d="M30 12v34M42 12v34"'),
+    "cheval mirror": _art(  # an oval standing mirror in a wooden frame on a stand
+        [("#a57939", 'ellipse cx="36" cy="28" rx="16" ry="22"'),
+         ("#92d3f5", 'ellipse cx="36" cy="28" rx="12" ry="18"')],
+        'path d="M28 20l7-7M29 28l12-12"|path d="M36 50v8M30 58h12M36 58l-8 6M36 58l8 6"'),
+    "candlestick": _art(  # a lit candle in a brass candlestick
+        [("#fcea2b", 'path d="M36 5c4 5 5 9 3 12-1 2-5 2-6 0-2-3-1-7 3-12z"'),
+         ("#ffffff", 'rect x="31" y="21" width="10" height="29"'),
+         ("#f1b31c", 'path d="M22 50h28c0 4-4 6-8 6H30c-4 0-8-2-8-6z"'),
+         ("#f1b31c", 'rect x="33" y="56" width="6" height="4"'),
+         ("#f1b31c", 'ellipse cx="36" cy="62" rx="15" ry="3.5"')],
+        'path d="M36 17v4"|path d="M33 21v6"'),
+    "cardboard box": _art(  # a closed cardboard box seen at a corner, taped across the top
+        [("#a57939", 'path d="M10 28h36v32H10z"'), ("#6a462f", 'path d="M46 28l14-10v32L46 60z"'),
+         ("#f4aa41", 'path d="M10 28l14-10h36L46 28z"')],
+        'path d="M28 28l14-10M28 28v8"'),
+    "water jug": _art(  # a glass jug of water with a spout and a handle
+        [("#92d3f5", 'path d="M50 24c9 0 12 6 12 12s-3 12-12 12v-4c6 0 8-4 8-8s-2-8-8-8z"'),
+         ("#92d3f5", 'path d="M22 14l-7-4 3 9z"'),
+         ("#92d3f5", 'path d="M22 14h24l-2 6c4 4 6 10 6 18v18c0 4-3 6-6 6H24c-3 0-6-2-6-6V38c0-8 2-14 6-18z"')],
+        'path d="M19 32h30"'),
+    "lantern street light": _art(  # an old street lamp: a lantern on a cast post
+        [("#3f3f3f", 'rect x="34" y="20" width="4" height="42"'), ("#3f3f3f", 'path d="M28 62h16v4H28z"'),
+         ("#fcea2b", 'path d="M28 8h16l-2 12H30z"'), ("#3f3f3f", 'path d="M26 8l10-5 10 5z"')],
+        'path d="M28 26h16"|path d="M36 8v12"'),
+    "picnic basket": _art(  # a wicker picnic basket with its lid and a handle
+        [("#f1b31c", 'path d="M10 34h52l-5 26H15z"'), ("#a57939", 'path d="M8 29h56v5H8z"')],
+        'path d="M20 29c0-22 32-22 32 0"|path d="M12 41h48M13.5 48h45M15 55h42M22 34l2 26M36 34v26M50 34l-2 26"'),
+    "berry bush": _art(  # a round bush with red berries
+        [("#5c9e31", 'path d="M10 60c-6-4-6-14 0-18-2-8 6-14 12-12 2-8 12-10 18-6 6-4 16 0 16 8 8 0 12 10 6 16 4 6 0 '
+                     '12-4 '
+                     '12z"'),
+         ("#d22f27", 'circle cx="24" cy="40" r="2.5"'), ("#d22f27", 'circle cx="40" cy="32" r="2.5"'),
+         ("#d22f27", 'circle cx="50" cy="46" r="2.5"'), ("#d22f27", 'circle cx="32" cy="50" r="2.5"')],
+        'path d="M6 60h60"|path d="M36 60v-6"'),
+    "arch bridge": _art(  # a stone bridge on one arch, a railing on top
+        [("#d0cfce", 'path d="M4 36h64v28H58c0-10-10-18-22-18s-22 8-22 18H4z"'), ("#9b9b9a", 'path d="M2 32h68v4H2z"')],
+        'path d="M6 32V22h60v10M16 22v10M26 22v10M36 22v10M46 22v10M56 22v10"|path d="M14 42l4 4M54 42l-4 4"'),
+    "hen": _art(  # a hen in profile, head on the left: red comb and wattle, a tail up behind
+        [("#ffffff", 'path d="M17 22c1-5 5-8 10-7 5 1 7 6 6 11l-1 4c6 2 14 2 20-2l4-8c3-4 7-6 10-5-1 6-2 12-4 16-1 '
+                     '10-10 18-22 18-12 0-20-8-21-18-1-3-2-6-2-9z"'),
+         ("#d22f27", 'path d="M20 16c0-3 2-4 4-2 1-3 4-3 4 0 2-2 4 0 2 3z"'), ("#f4aa41", 'path d="M17 21l-6 2 6 3z"'),
+         ("#d22f27", 'ellipse cx="17" cy="29" rx="2" ry="3"')],
+        'path d="M22 20h0"|path d="M32 38c4 6 12 8 18 4"|path d="M36 51v9l-4 2M36 60l4 2M44 50v10l-4 2M44 60l4 2"'),
+    "goat": _art(  # a white goat standing, head on the left: horns curving back, a beard, a short tail up
+        [("#ffffff", 'path d="M58 28l5-5 2 2-5 5z"'),
+         ("#ffffff", 'path d="M26 41h4v20h-4zM32 41h4v20h-4zM46 41h4v20h-4zM52 41h4v20h-4z"'),
+         ("#ffffff", 'path d="M10 26c-2 0-3-2-2-4l8-8c2-2 5-3 8-2l4 2 6 10c4-1 8-1 14-1 8 0 12 4 12 10 0 5-4 9-10 '
+                     '9H30c-5 0-8-4-8-9l-2-6-5-1z"'),
+         ("#9b9b9a", 'path d="M22 12c2-6 8-8 13-6-4 1-7 4-8 8z"'), ("#d0cfce", 'path d="M10 26l1 7 4-6z"'),
+         ("#3f3f3f", 'path d="M26 61h4v3h-4zM32 61h4v3h-4zM46 61h4v3h-4zM52 61h4v3h-4z"')],
+        'path d="M16 18h0"|path d="M25 16l6 3"'),
+    "rabbit": _art(  # a grey rabbit sitting, head on the left, long ears up, a white tail
+        [("#d0cfce", 'path d="M21 25c-2-10 0-18 4-20 3 4 2 12-1 20z"'),
+         ("#d0cfce", 'path d="M25 26c1-10 5-16 9-17 2 5-1 '
+                     '12-5 18z"'),
+         ("#ffffff", 'circle cx="56" cy="46" r="4"'), ("#d0cfce", 'ellipse cx="40" cy="44" rx="16" ry="14"'),
+         ("#d0cfce", 'circle cx="22" cy="32" r="9"'), ("#d0cfce", 'ellipse cx="46" cy="57" rx="10" ry="4"'),
+         ("#d0cfce", 'ellipse cx="28" cy="57" rx="5" ry="3"')],
+        'path d="M19 29h0"|path d="M13 33h1"|path d="M23 21c-1-5 0-10 2-13M27 22c1-5 3-9 5-10"'),
+    "palm tree": _art(  # a palm tree: a leaning trunk, fronds and coconuts
+        [("#a57939", 'path d="M30 64c2-12 4-24 6-38h4c-1 14-3 26-4 38z"'),
+         ("#5c9e31", 'path d="M38 26c-8-6-18-6-26 2 8-2 16 0 26-2z"'),
+         ("#5c9e31", 'path d="M38 26c8-6 18-6 26 2-8-2-16 0-26-2z"'),
+         ("#5c9e31", 'path d="M38 26c-4-8-12-14-20-12 6 2 14 8 20 12z"'),
+         ("#5c9e31", 'path d="M38 26c4-8 12-14 20-12-6 2-14 '
+                     '8-20 12z"'),
+         ("#6a462f", 'circle cx="35" cy="29" r="2.5"'), ("#6a462f", 'circle cx="41" cy="29" r="2.5"')],
+        'path d="M33 40h5M32 48h5M31 56h5"|path d="M24 64h20"'),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

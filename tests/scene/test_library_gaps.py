@@ -83,11 +83,20 @@ DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "
                           ("gas-stove", "oven"), ("chrome-toaster", "toaster"), ("kitchen-sink", "sink"),
                           ("side-by-side-fridge", "refrigerator"), ("vase-of-flowers", "vase"),
                           ("scissors", "scissors"), ("sitting-teddy-bear", "teddy bear"),
-                          ("blue-hair-drier", "hair drier"), ("toothbrush", "toothbrush"))}}
+                          ("blue-hair-drier", "hair drier"), ("toothbrush", "toothbrush"),
+                          # and of frequent nouns of COCO captions that had one
+                          ("desktop-pc", "computer"), ("wooden-pole", "pole"), ("panelled-door", "door"),
+                          ("shower-cubicle", "shower"), ("sash-window", "window"), ("clawfoot-bathtub", "bathtub"),
+                          ("boulders", "rock"), ("swing-set", "swing"), ("cheval-mirror", "mirror"),
+                          ("candlestick", "candle"), ("cardboard-box", "box"), ("water-jug", "pitcher"),
+                          ("lantern-street-light", "street light"), ("picnic-basket", "basket"),
+                          ("berry-bush", "bush"), ("arch-bridge", "bridge"), ("hen", "chicken"), ("goat", "goat"),
+                          ("rabbit", "rabbit"), ("palm-tree", "palm tree"))}}
 #: Pictures of thin things (a fork, skis, a bicycle's frame) or of a patterned coat (a zebra's stripes, a giraffe's
 #: patches): the 2-unit pen's outlines are much of their area, so they are filled to 1.5 x their ink, not 2 x.
 THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
-        "sketchbot-scissors", "sketchbot-red-skateboard", "sketchbot-zebra", "sketchbot-giraffe"}
+        "sketchbot-scissors", "sketchbot-red-skateboard", "sketchbot-zebra", "sketchbot-giraffe",
+        "sketchbot-wooden-pole", "sketchbot-swing-set", "sketchbot-lantern-street-light", "sketchbot-palm-tree"}
 #: Whole-body animals drawn for sketchbot where OpenMoji has a face only (the face is their second picture).
 WHOLE_BODIES = {"lion": "openmoji-1F981", "fox": "openmoji-1F98A", "wolf": "openmoji-1F43A", "frog": "openmoji-1F438"}
 
