@@ -91,12 +91,18 @@ DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "
                           ("candlestick", "candle"), ("cardboard-box", "box"), ("water-jug", "pitcher"),
                           ("lantern-street-light", "street light"), ("picnic-basket", "basket"),
                           ("berry-bush", "bush"), ("arch-bridge", "bridge"), ("hen", "chicken"), ("goat", "goat"),
-                          ("rabbit", "rabbit"), ("palm-tree", "palm tree"))}}
+                          ("rabbit", "rabbit"), ("palm-tree", "palm tree"), ("tennis-ball-seam", "tennis ball"),
+                          ("egg-in-an-egg-cup", "egg"), ("brown-onion", "onion"), ("chocolate-bar", "chocolate"),
+                          ("cushion", "pillow"), ("wooden-tray", "tray"), ("pet-cage", "cage"),
+                          ("leafy-branch", "branch"), ("tied-curtains", "curtain"), ("toothpaste-tube", "toothpaste"),
+                          ("bookcase", "bookshelf"), ("spire-clock-tower", "clock tower"),
+                          ("breaking-wave", "wave"))}}
 #: Pictures of thin things (a fork, skis, a bicycle's frame) or of a patterned coat (a zebra's stripes, a giraffe's
 #: patches): the 2-unit pen's outlines are much of their area, so they are filled to 1.5 x their ink, not 2 x.
 THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
         "sketchbot-scissors", "sketchbot-red-skateboard", "sketchbot-zebra", "sketchbot-giraffe",
-        "sketchbot-wooden-pole", "sketchbot-swing-set", "sketchbot-lantern-street-light", "sketchbot-palm-tree"}
+        "sketchbot-wooden-pole", "sketchbot-swing-set", "sketchbot-lantern-street-light", "sketchbot-palm-tree",
+        "sketchbot-leafy-branch"}
 #: Whole-body animals drawn for sketchbot where OpenMoji has a face only (the face is their second picture).
 WHOLE_BODIES = {"lion": "openmoji-1F981", "fox": "openmoji-1F98A", "wolf": "openmoji-1F43A", "frog": "openmoji-1F438"}
 
@@ -121,6 +127,15 @@ def test_whole_animals_come_before_their_faces(library: EmbeddedLibrary, label: 
     assert library.assets[keys[0]].scale == 1.0  # drawn at the box's size, the face at a head's
     assert library.assets[keys[1]].scale < 1.0
     cut = _cutout(library, keys[0])
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert sil.sum() > 2.0 * ink.sum()
+    assert _outlined_fraction(cut) > 0.97
+
+
+def test_a_whole_baby_comes_before_the_swaddled_head_and_shoulders(library: EmbeddedLibrary) -> None:
+    assert [c.key for c in library.search("baby")] == ["sketchbot-sitting-baby", "openmoji-1F476"]
+    assert library.resolve("infant") == "baby"
+    cut = _cutout(library, "sketchbot-sitting-baby")
     sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
     assert sil.sum() > 2.0 * ink.sum()
     assert _outlined_fraction(cut) > 0.97
