@@ -77,10 +77,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696"]),
     "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694"]),
     "cat": (["kitten", "kitty", "feline", "tomcat"], ["animal", "pet"], ["om:1F408", "om:1F408-200D-2B1B", "as:a_1s"]),
-    "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141"]),
-    "cow": (["calf", "bull", "ox", "cattle", "heifer"], ["animal", "farm"], ["om:1F404", "om:1F402"]),
+    "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141", "sb:kitchen chair"]),
+    "cow": (["calf", "bull", "ox", "cattle", "heifer"], ["animal", "farm"],
+            ["om:1F404", "om:1F402", "sb:holstein cow"]),
     "table": (["dining table", "diningtable", "desk", "kitchen table", "picnic table"], ["furniture", "indoor"],
-              ["sb:table", "as:p_6s"]),
+              ["sb:table", "as:p_6s", "sb:round table"]),
     "dog": (["puppy", "doggy", "doggie", "hound", "pup", "pooch"], ["animal", "pet"],
             ["om:1F415", "om:1F429", "as:a_2s", "om:1F9AE"]),
     "horse": (["pony", "stallion", "mare", "foal"], ["animal", "farm"], ["om:1F40E", "sb:horse"]),
@@ -94,11 +95,12 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "girl": (["daughter", "lass"], ["people", "person", "child"], ["as:hb1_0s", "as:hb1_5s"]),
     "child": (["kid", "toddler", "youngster"], ["people", "person"], ["as:hb0_11s", "as:hb1_11s"]),
     "potted plant": (["houseplant", "pot plant", "plant pot", "pottedplant", "plant"], ["plant", "indoor"],
-                     ["om:1FAB4", "sb:potted plant"]),
-    "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F"]),
+                     ["om:1FAB4", "sb:potted plant", "sb:flower pot"]),
+    "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F", "sb:woolly sheep"]),
     "sofa": (["couch", "settee", "loveseat", "divan"], ["furniture", "indoor"], ["sb:sofa", "om:1F6CB"]),
     "train": (["locomotive", "railway", "engine", "railroad"], ["vehicle"], ["om:1F686", "om:1F682", "om:1F684"]),
-    "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"], ["om:1F4FA", "sb:old tv"]),
+    "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"],
+           ["om:1F4FA", "sb:old tv", "sb:flat tv"]),
     "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5", "sb:desktop pc"]),
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
@@ -118,7 +120,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat"]),
     "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s", "sb:baseball mitt"]),
     "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s"]),
-    "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s"]),
+    "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
     "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
     "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s"]),
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s"]),
@@ -127,7 +129,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
     "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s"]),
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
-    "pizza": ([], ["food"], ["om:1F355", "as:e_1s"]),
+    "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s"]),
     "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
     "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
@@ -225,13 +227,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "donut": (["doughnut"], ["food"], ["om:1F369", "sb:iced donut"]),
     "bread": (["loaf", "baguette"], ["food"], ["om:1F35E", "om:1F956", "om:E0CA"]),
     "ice cream": (["icecream", "ice cream cone", "sundae"], ["food"], ["om:1F368", "om:1F366"]),
-    "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375"]),
+    "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375", "sb:paper coffee cup"]),
     "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377", "sb:wine glass"]),
     "teapot": ([], ["kitchen"], ["om:1FAD6"]),
     "bowl": ([], ["kitchen"], ["om:1F963", "sb:bowl"]),
-    "spoon": ([], ["kitchen"], ["om:1F944", "sb:teaspoon"]),
+    "spoon": ([], ["kitchen"], ["om:1F944", "sb:teaspoon", "sb:wooden spoon"]),
     "fork": (["cutlery"], ["kitchen"], ["om:1F374", "sb:fork"]),
-    "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A", "sb:table knife"]),
+    "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A", "sb:table knife", "sb:kitchen knife"]),
     "scissors": ([], ["tool", "office"], ["om:2702", "sb:scissors"]),
     "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB", "sb:laptop"]),
     "keyboard": ([], ["electronics"], ["om:2328", "om:E1D1"]),
@@ -256,7 +258,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "oven": (["stove", "cooker", "kitchen stove", "gas stove", "stovetop", "stove top"],
              ["kitchen", "appliance", "indoor"], ["sb:oven", "sb:gas stove"]),
     "refrigerator": (["fridge", "freezer", "icebox", "fridge freezer"], ["kitchen", "appliance", "indoor"],
-                     ["sb:refrigerator", "sb:side-by-side fridge"]),
+                     ["sb:refrigerator", "sb:side-by-side fridge", "sb:retro fridge"]),
     "sink": (["washbasin", "wash basin", "basin", "washstand", "bathroom sink", "kitchen sink"],
              ["indoor", "bathroom", "kitchen"], ["sb:sink", "sb:kitchen sink"]),
     "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard", "sb:longboard"]),
@@ -268,7 +270,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"], ["sb:toaster", "sb:chrome toaster"]),
     "hair drier": (["hair dryer", "hairdryer", "hairdrier", "blow dryer", "blow drier", "blowdryer"],
                    ["bathroom", "indoor"], ["sb:hair drier", "sb:blue hair drier"]),
-    "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5", "sb:toothbrush"]),
+    "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5", "sb:toothbrush", "sb:electric toothbrush"]),
     # --- the "Scene fidelity" issue: nouns of COCO captions that had no picture, most frequent first ---
     "plate": (["platter", "saucer"], ["kitchen", "tableware"],
               ["sb:plate", "om:1F37D"]),
@@ -409,6 +411,7 @@ FACING: dict[str, str] = {
         # drawn for sketchbot in profile, head or front on the left like OpenMoji's (the polar bear is OpenMoji's)
         "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
         "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard", "sb:hen", "sb:goat", "sb:rabbit",
+        "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
     ), "left"),
@@ -471,6 +474,10 @@ NOTES = {
                    "wave. Looked at and left out: a cheese wheel, which looked like a cake tin.",
     "person": "third pictures of people: OpenMoji's running person, man and woman (1F3C3), whole bodies in profile.",
     "bus": "om:1F68D is OpenMoji's oncoming bus, seen from the front.",
+    "cup": "third pictures drawn for sketchbot (sb:) for COCO categories: cup (a paper coffee cup), spoon (a wooden "
+           "spoon), knife (a kitchen knife), chair (a kitchen chair from the side), table (round, on a pedestal), tv "
+           "(a flat screen), refrigerator (a round-topped one), toothbrush (electric), kite (a diamond kite), pizza "
+           "(a slice), potted plant (a flower in a pot), sheep and cow.",
     "umbrella": "om:1F302 is OpenMoji's closed umbrella.",
     "cake": "om:1F370 is OpenMoji's shortcake: a slice of cake.",
     "clock": "om:1F552 is a clock face (three o'clock), as a wall clock.",
@@ -1616,6 +1623,76 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
                      '16 0-1 '
                      '8-6 14-12 14z"')],
         'path d="M42 16c10 0 18 4 22 10M12 48c4-8 10-14 18-18"|path d="M2 62h68"'),
+    # --- third pictures for COCO categories ---
+    "paper coffee cup": _art(  # a takeaway coffee cup with its lid and a cardboard sleeve
+        [("#ffffff", 'path d="M22 16h28l-4 46H26z"'), ("#9b9b9a", 'path d="M20 10h32l-1 6H21z"'),
+         ("#9b9b9a", 'path d="M30 7h12v3H30z"'), ("#a57939", 'path d="M23.5 30h25l-1.4 16H24.9z"')]),
+    "wooden spoon": _art(  # a wooden cooking spoon at a slant
+        [("#f4aa41", 'path d="M34.5 24l-1 38c0 2 1 3 2.5 3s2.5-1 2.5-3l-1-38z"'),
+         ("#f4aa41", 'ellipse cx="36" cy="14" rx="8" ry="11"')],
+        'ellipse cx="36" cy="14" rx="5" ry="7"', transform="rotate(30 36 36)"),
+    "kitchen knife": _art(  # a large kitchen knife at a slant: a broad blade, a dark handle
+        [("#d0cfce", 'path d="M30 42V12c0-3 1-5 3-6 5 2 9 10 9 20v16z"'), ("#9b9b9a", 'path d="M29 42h14v3H29z"'),
+         ("#3f3f3f", 'path d="M30 45h12v18c0 2-2 3-6 3s-6-1-6-3z"')], transform="rotate(-40 36 36)"),
+    "kitchen chair": _art(  # a wooden chair from the side: the seat opens to the left, the back on the right
+        [("#a57939", 'path d="M44 8h4v56h-4z"'), ("#a57939", 'path d="M16 36h32v5H16z"'),
+         ("#a57939", 'path d="M18 41h4v23h-4z"'),
+         ("#6a462f", 'path d="M43 10h6v10h-6z"')],
+        'path d="M22 54h22"'),
+    "round table": _art(  # a round dining table on a pedestal
+        [("#6a462f", 'path d="M33 38h6v18h-6z"'), ("#6a462f", 'path d="M22 58c0-2 6-4 14-4s14 2 14 4v2H22z"'),
+         ("#6a462f", 'path d="M8 28v4c0 4 12 8 28 8s28-4 28-8v-4z"'),
+         ("#a57939", 'ellipse cx="36" cy="28" rx="28" ry="8"')]),
+    "flat tv": _art(  # a flat-screen television on its stand
+        [("#3f3f3f", 'rect x="6" y="12" width="60" height="36" rx="2"'),
+         ("#61b2e4", 'rect x="9" y="15" width="54" height="30"'),
+         ("#9b9b9a", 'path d="M32 48h8v6h-8z"'), ("#9b9b9a", 'path d="M20 54h32v4H20z"')],
+        'path d="M14 38l14-18M20 40l10-13"'),
+    "retro fridge": _art(  # a round-topped refrigerator of the fifties: freezer door above, chrome handles
+        [("#61b2e4", 'path d="M20 14c0-6 4-10 16-10s16 4 16 10v48H20z"'),
+         ("#d0cfce", 'rect x="45" y="14" width="3" height="7"'),
+         ("#d0cfce", 'rect x="45" y="31" width="3" height="13"')],
+        'path d="M20 25h32"|path d="M22 62v3M50 62v3"|path d="M30 56h12"'),
+    "electric toothbrush": _art(  # an electric toothbrush standing on its charger
+        [("#ffffff", 'path d="M30 30h12v28c0 3-3 5-6 5s-6-2-6-5z"'), ("#ffffff", 'path d="M33 14h6v16h-6z"'),
+         ("#ffffff", 'rect x="32" y="5" width="8" height="10" rx="3"'),
+         ("#61b2e4", 'rect x="33.5" y="6.5" width="5" height="6" rx="1"'),
+         ("#61b2e4", 'circle cx="36" cy="40" r="3"'), ("#d0cfce", 'path d="M26 60h20v6H26z"')]),
+    "diamond kite": _art(  # a diamond kite with crossed spars and a tail of bows
+        [("#d22f27", 'path d="M36 4L56 24L36 52L16 24z"'), ("#fcea2b", 'path d="M36 4L56 24H36z"'),
+         ("#fcea2b", 'path d="M36 24H16l20 28z"'), ("#1e50a0", 'path d="M31 58l5 2-5 2zM41 58l-5 2 5 2z"'),
+         ("#1e50a0", 'path d="M31 66l5 2-5 2zM41 66l-5 2 5 2z"')],
+        'path d="M36 4v48M16 24h40"|path d="M36 52c-3 3 3 5 0 8s3 5 0 8"'),
+    "pizza slice": _art(  # a slice of pizza, crust up: cheese and pepperoni
+        [("#fcea2b", 'path d="M36 64L10 14c16-6 36-6 52 0z"'),
+         ("#f4aa41", 'path d="M10 14c16-6 36-6 52 0l-3 6c-14-5-32-5-46 0z"'),
+         ("#d22f27", 'circle cx="29" cy="29" r="4"'), ("#d22f27", 'circle cx="43" cy="29" r="4"'),
+         ("#d22f27", 'circle cx="36" cy="43" r="3.5"')]),
+    "flower pot": _art(  # a flowering plant in a pot
+        [("#5c9e31", 'path d="M36 34c-6-2-10 0-12 4 6 2 10 0 12-4z"'),
+         ("#5c9e31", 'path d="M36 30c6-2 10 0 12 4-6 2-10 0-12-4z"'),
+         ("#ffa7c0", 'circle cx="36" cy="8" r="4"'), ("#ffa7c0", 'circle cx="42" cy="14" r="4"'),
+         ("#ffa7c0", 'circle cx="36" cy="20" r="4"'), ("#ffa7c0", 'circle cx="30" cy="14" r="4"'),
+         ("#fcea2b", 'circle cx="36" cy="14" r="3"'),
+         ("#ea5a47", 'path d="M24 46h24l-3 18H27z"'), ("#d22f27", 'path d="M22 42h28v5H22z"')],
+        'path d="M36 42V24"'),
+    "woolly sheep": _art(  # a sheep in profile, head on the left: a woolly body, dark face and legs
+        [("#3f3f3f", 'path d="M22 44h3v16h-3zM28 44h3v16h-3zM44 44h3v16h-3zM50 44h3v16h-3z"'),
+         ("#ffffff", 'path d="M18 40c-4-4-2-10 3-11 0-6 7-9 11-6 3-4 10-4 12 0 4-3 10-1 10 4 5 1 7 7 3 11 2 5-3 9-7 '
+                     '7-2 '
+                     '4-9 5-12 2-3 3-10 3-12-1-5 1-9-3-8-6z"'),
+         ("#3f3f3f", 'path d="M11 25l-6-1 3 4z"'), ("#3f3f3f", 'ellipse cx="14" cy="31" rx="6" ry="8"')]),
+    "holstein cow": _art(  # a black-and-white cow in profile, head on the left
+        [("#ffffff", 'path d="M24 44h4v18h-4zM30 44h4v18h-4zM48 44h4v18h-4zM54 44h4v18h-4z"'),
+         ("#ffffff", 'path d="M22 24h30c6 0 10 4 10 10v6c0 4-3 6-6 6H26c-4 0-6-3-6-6z"'),
+         ("#ffa7c0", 'path d="M40 46c0 3 2 5 4 5s4-2 4-5z"'),
+         ("#3f3f3f", 'path d="M30 26c4 0 6 3 5 6s-5 4-8 2-1-8 3-8z"'),
+         ("#3f3f3f", 'path d="M45 30c3-1 7 1 7 4s-4 5-7 3-3-6 0-7z"'),
+         ("#d0cfce", 'path d="M13 15l-2-5 3 1 1 4zM19 15l1-5 2 2-1 3z"'), ("#ffffff", 'path d="M23 19l6-3-1 5z"'),
+         ("#ffffff", 'path d="M8 22c0-4 3-7 7-7h4c3 0 5 3 5 6v6c0 3-2 5-5 5h-8c-2 0-3-2-3-4z"'),
+         ("#ffa7c0", 'ellipse cx="10" cy="29" rx="4" ry="3.5"'),
+         ("#3f3f3f", 'path d="M24 62h4v2h-4zM30 62h4v2h-4zM48 62h4v2h-4zM54 62h4v2h-4z"')],
+        'path d="M14 21h0"|path d="M62 30c3 2 3 10 2 14"'),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -100,8 +100,12 @@ def test_replace_switches_to_the_second_picture(generator: SceneGenerator, label
                                            EditCommand(EditKind.CHANGE_IMG, f"replace the {word}", word), seed=0)
     assert first != second and new.instance(oid).asset.asset_id == second
     assert new.instance(oid).label == label
-    back, _ = generator.apply_edit(new, new_layout, desc, EditCommand(EditKind.CHANGE_IMG, "another", word), seed=0)
-    assert back.instance(oid).asset.asset_id == first  # two pictures: replacing again wraps to the first
+    seen = [first, second]
+    for _ in range(len(generator.library.search(label)) - 1):  # replacing on walks every picture, then wraps
+        new, new_layout = generator.apply_edit(new, new_layout, desc,
+                                               EditCommand(EditKind.CHANGE_IMG, "another", word), seed=0)
+        seen.append(new.instance(oid).asset.asset_id)
+    assert seen[-1] == first and set(seen) == {c.key for c in generator.library.search(label)}
 
 
 def test_undo_friendly_same_inputs_give_byte_equal_scenes(library, dog_sofa) -> None:

@@ -96,13 +96,19 @@ DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "
                           ("cushion", "pillow"), ("wooden-tray", "tray"), ("pet-cage", "cage"),
                           ("leafy-branch", "branch"), ("tied-curtains", "curtain"), ("toothpaste-tube", "toothpaste"),
                           ("bookcase", "bookshelf"), ("spire-clock-tower", "clock tower"),
-                          ("breaking-wave", "wave"))}}
+                          ("breaking-wave", "wave"),
+                          # third pictures of COCO categories
+                          ("paper-coffee-cup", "cup"), ("wooden-spoon", "spoon"), ("kitchen-knife", "knife"),
+                          ("kitchen-chair", "chair"), ("round-table", "table"), ("flat-tv", "tv"),
+                          ("retro-fridge", "refrigerator"), ("electric-toothbrush", "toothbrush"),
+                          ("diamond-kite", "kite"), ("pizza-slice", "pizza"), ("flower-pot", "potted plant"),
+                          ("woolly-sheep", "sheep"), ("holstein-cow", "cow"))}}
 #: Pictures of thin things (a fork, skis, a bicycle's frame) or of a patterned coat (a zebra's stripes, a giraffe's
 #: patches): the 2-unit pen's outlines are much of their area, so they are filled to 1.5 x their ink, not 2 x.
 THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
         "sketchbot-scissors", "sketchbot-red-skateboard", "sketchbot-zebra", "sketchbot-giraffe",
         "sketchbot-wooden-pole", "sketchbot-swing-set", "sketchbot-lantern-street-light", "sketchbot-palm-tree",
-        "sketchbot-leafy-branch"}
+        "sketchbot-leafy-branch", "sketchbot-kitchen-chair"}
 #: Whole-body animals drawn for sketchbot where OpenMoji has a face only (the face is their second picture).
 WHOLE_BODIES = {"lion": "openmoji-1F981", "fox": "openmoji-1F98A", "wolf": "openmoji-1F43A", "frog": "openmoji-1F438"}
 

@@ -50,8 +50,14 @@ def test_a_thing_on_a_support_touches_its_picture(pipeline: Pipeline, text: str,
 
 
 def test_a_thing_on_a_flat_top_keeps_its_place(pipeline: Pipeline) -> None:
-    d, lay = pipeline.plan("A laptop sits on a desk.", 0)
-    scene = pipeline.generator.generate(lay, d, seed=0)
+    # the flat-topped table drawn for sketchbot (the seed picks among the table's pictures; the Abstract Scenes
+    # table is seen from above, its top lower than its box's, and a thing on it sinks to that top)
+    for seed in range(8):
+        d, lay = pipeline.plan("A laptop sits on a desk.", seed)
+        scene = pipeline.generator.generate(lay, d, seed=seed)
+        if scene.instance("desk_1").asset.asset_id == "sketchbot-table":
+            break
+    assert scene.instance("desk_1").asset.asset_id == "sketchbot-table"
     laptop = scene.instance("laptop_1")
     image = scene.pictures["laptop_1"]
     x, y, w, h = lay.object("laptop_1").box
