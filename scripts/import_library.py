@@ -559,14 +559,18 @@ def strip_water(hexcode: str, line: str, colour: str) -> tuple[str, str]:
 _LINE = 'fill="none" stroke="#000" stroke-linecap="round" stroke-linejoin="round" stroke-width="2"'
 
 
-def _art(parts: list[tuple[str, str]], details: str = "", transform: str = "") -> tuple[str, str]:
+def _art(parts: list[tuple[str, str]], details: str = "", transform: str = "",
+         fills: tuple[tuple[str, str], ...] = ()) -> tuple[str, str]:
     """(colour layer, line layer) from filled shapes, each outlined by the same element in the line layer.
 
     parts: (fill, element without its paint), e.g. ("#d22f27", 'circle cx="16" cy="46" r="11"'); drawn in
     order, later on top. details: inner lines of the line layer (elements without paint, drawn with _LINE).
     Outlining every fill with its own element is what keeps the pen's outlines closed around the silhouette.
+    fills: shapes of the colour layer alone, under the parts, whose outline is drawn in the details as an open
+    line where they show (a body whose edge runs on under a mane or a leg's top under the body): the pen does
+    not draw edges a viewer cannot see.
     """
-    col = "".join(f'<{el} fill="{fill}"/>' for fill, el in parts)
+    col = "".join(f'<{el} fill="{fill}"/>' for fill, el in (*fills, *parts))
     lin = "".join(f'<{el} {_LINE}/>' for _, el in parts)
     elements = [el for el in details.split("|") if el.strip()]
     for el in (*(el for _, el in parts), *elements):
@@ -1389,12 +1393,16 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#3f3f3f", 'path d="M27 64h3v2h-3zM34 64h3v2h-3zM48 64h3v2h-3zM52 64h3v2h-3z"')],
         'path d="M14 10h0"|path d="M56 32c3 2 4 6 4 12"|path d="M23 6l2-4"'),
     "elephant": _art(  # an elephant standing, trunk down on the left, a big ear, a tusk
-        [("#9b9b9a", 'path d="M24 40h8v22h-8zM34 42h8v20h-8zM46 42h8v20h-8zM55 40h7v22h-7z"'),
-         ("#9b9b9a", 'ellipse cx="43" cy="32" rx="20" ry="15"'), ("#9b9b9a", 'circle cx="21" cy="27" r="11"'),
-         ("#9b9b9a", 'path d="M12 30c-4 6-6 14-4 22 1 3 5 3 5 0-1-6 0-11 4-16z"'),
-         ("#ffffff", 'path d="M16 36c-2 2-5 3-8 2l1 2c3 1 6 0 8-2z"'),
-         ("#d0cfce", 'path d="M24 17c8-3 15 3 13 14-2 7-8 9-13 7z"')],
-        'path d="M17 23h0"|path d="M63 30c3 2 4 6 3 10"|path d="M24 62h8M34 62h8M46 62h8M55 62h7"'),
+        [("#d0cfce", 'path d="M24 17c8-3 15 3 13 14-2 7-8 9-13 7z"'), ("#ffffff", 'path d="M16 36c-2 2-5 3-8 2l1 2c3 1 '
+                                                                               '6 0 8-2z"')],
+        'path d="M32 19.47A20 15 0 1 1 25 38.5"|path d="M24 16.4A11 11 0 1 0 24 37.6"|'
+        'path d="M12 30c-4 6-6 14-4 22 1 3 5 3 5 0-1-6 0-11 4-16"|'
+        'path d="M24 38.5V62h8V44.5M34 45.4V62h8V47M46 46.8V62h8V44.5M55 44V62h7V36.7"|path d="M17 23h0"|'
+        'path d="M63 30c3 2 4 6 3 10"',
+        fills=(("#9b9b9a", 'path d="M24 36h8v26h-8zM34 36h8v26h-8zM46 36h8v26h-8zM55 36h7v26h-7z"'),
+               ("#9b9b9a", 'ellipse cx="43" cy="32" rx="20" ry="15"'),
+               ("#9b9b9a", 'path d="M12 30c-4 6-6 14-4 22 1 3 5 3 5 0-1-6 0-11 4-16z"'),
+               ("#9b9b9a", 'circle cx="21" cy="27" r="11"'))),
     "mouse": _art(  # a mouse in profile, nose on the left: round ear, long tail
         [("#9b9b9a", 'path d="M8 48c2-9 10-17 22-17 12 0 22 7 24 17z"'),
          ("#d0cfce", 'circle cx="27" cy="30" r="7"'), ("#ffa7c0", 'circle cx="27" cy="30" r="4"'),
@@ -1402,29 +1410,28 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#ffa7c0", 'ellipse cx="44" cy="49" rx="3" ry="1.5"')],
         'path d="M17 40h0"|path d="M8 48h0"|path d="M54 47c8 1 13-3 12-10"|path d="M11 44l-6-2M11 46l-6 1"'),
     "lion": _art(  # a lion standing, head on the left in its mane, tufted tail
-        [("#f1b31c", 'path d="M27 40h4v20h-4zM33 41h4v19h-4zM49 41h4v19h-4zM55 40h4v20h-4z"'),
-         ("#f1b31c", 'ellipse cx="43" cy="35" rx="18" ry="10"'),
-         ("#a57939", 'path d="M19 11l4 3 4-2 1 4 5 1-2 4 3 3-4 2 1 5-5 0-1 5-4-2-3 4-3-3-4 2-1-4-5-1 2-4-3-3 3-3-2-4 '
+        [("#a57939", 'path d="M19 11l4 3 4-2 1 4 5 1-2 4 3 3-4 2 1 5-5 0-1 5-4-2-3 4-3-3-4 2-1-4-5-1 2-4-3-3 3-3-2-4 '
                      '4-1 1-4 4 1z"'),
          ("#f1b31c", 'circle cx="20" cy="25" r="8"'), ("#f4aa41", 'ellipse cx="15" cy="28" rx="4" ry="3"'),
          ("#a57939", 'circle cx="64" cy="23" r="3"')],
-        'path d="M17 22h0M23 22h0"|path d="M14 27h2"|path d="M61 33c4-1 4-5 3-8"|'
-        'path d="M27 60h4M33 60h4M49 60h4M55 60h4"'),
-    "fox": _art(  # a fox standing, pointed snout on the left, white chest, bushy white-tipped tail
-        [("#f4aa41", 'path d="M52 36c9-4 17 0 17 9-1 6-9 9-16 5z"'),
-         ("#ffffff", 'path d="M66 50c3-2 4-4 3-7-2 3-5 4-8 5z"'),
-         ("#3f3f3f", 'path d="M26 42h3v18h-3zM31 43h3v17h-3zM45 43h3v17h-3zM50 42h3v18h-3z"'),
-         ("#f4aa41", 'ellipse cx="40" cy="37" rx="15" ry="9"'),
-         ("#f4aa41", 'path d="M5 34l14-6 2-11 6 8 3 10-8 4z"'), ("#ffffff", 'path d="M5 34l11 2 6 4-6 1z"'),
-         ("#ffffff", 'path d="M22 40l5-4 3 7-5 2z"')],
-        'path d="M18 29h0"|path d="M5 34h0"'),
+        'path d="M31 27.55A18 10 0 1 1 25.2 36.5"|path d="M27 41.5V60h4V41.5M33 44v16h4V44M49 44v16h4V44M55 41.5V60h4'
+        'V41.5"|path d="M17 22h0M23 22h0"|path d="M14 27h2"|path d="M61 33c4-1 4-5 3-8"',
+        fills=(("#f1b31c", 'path d="M27 38h4v22h-4zM33 38h4v22h-4zM49 38h4v22h-4zM55 38h4v22h-4z"'),
+               ("#f1b31c", 'ellipse cx="43" cy="35" rx="18" ry="10"'))),
+    "fox": _art(  # a fox standing, pointed snout on the left, white chin, bushy white-tipped tail
+        [("#f4aa41", 'path d="M4 33l13-6 3-11 6 8c6 2 14 2 22 2 6 0 11 4 11 9s-5 9-11 9H28c-4 0-6-3-6-6l-4-2z"'),
+         ("#ffffff", 'path d="M4 33l14 3-3-4z"'), ("#ffffff", 'path d="M66 46c2-1 4-3 4-5-2 2-4 3-6 3z"')],
+        'path d="M58 32c6-4 12-2 12 6 0 6-8 8-16 5"|path d="M26 43v17h3V43M31 44v16h3V44M45 44v16h3V44M50 43.5V60h3'
+        'V43"|path d="M18 30h0"',
+        fills=(("#3f3f3f", 'path d="M26 40h3v20h-3zM31 40h3v20h-3zM45 40h3v20h-3zM50 40h3v20h-3z"'),
+               ("#f4aa41", 'path d="M58 32c6-4 12-2 12 6 0 6-8 8-16 5L50 38z"'))),
     "wolf": _art(  # a grey wolf standing, long snout on the left, ears up, tail hanging
-        [("#9b9b9a", 'path d="M53 34c6 2 9 8 9 16-1 3-4 3-5 0-1-6-3-10-6-13z"'),
-         ("#9b9b9a", 'path d="M24 40h4v22h-4zM30 41h4v21h-4zM46 41h4v21h-4zM52 40h4v22h-4z"'),
-         ("#9b9b9a", 'ellipse cx="39" cy="35" rx="17" ry="9"'),
-         ("#9b9b9a", 'path d="M3 30l14-6 4-11 5 9 2 12-9 5z"'), ("#d0cfce", 'path d="M3 30l12 2 5 4-7 1z"'),
-         ("#d0cfce", 'path d="M20 38l6-4 3 8-6 2z"')],
-        'path d="M17 24h0"|path d="M3 30h0"|path d="M24 62h4M30 62h4M46 62h4M52 62h4"'),
+        [("#9b9b9a", 'path d="M3 30l15-5 4-11 5 9c6 2 14 2 20 2 7 0 11 4 11 9s-4 9-11 9H28c-4 0-6-3-6-6l-6-2z"'),
+         ("#d0cfce", 'path d="M3 30l12 2 5 3-6 1z"')],
+        'path d="M57 31c5 3 8 9 7 17-1 3-4 3-5 0-1-5-2-9-4-12"|path d="M24 42v20h4V42.5M30 43v19h4V43M45 43v19h4V43M51 '
+        '42.5V62h4V42"|path d="M17 26h0"',
+        fills=(("#9b9b9a", 'path d="M24 39h4v23h-4zM30 39h4v23h-4zM45 39h4v23h-4zM51 39h4v23h-4z"'),
+               ("#9b9b9a", 'path d="M57 31c5 3 8 9 7 17-1 3-4 3-5 0-1-5-2-9-4-12L52 33z"'))),
     "frog": _art(  # a frog seen from above: bulging eyes, folded hind legs, splayed front feet
         [("#5c9e31", 'path d="M24 42c-10 0-16 8-14 16 2 3 6 3 8 1l6-8z"'),
          ("#5c9e31", 'path d="M48 42c10 0 16 8 14 16-2 3-6 3-8 1l-6-8z"'),
