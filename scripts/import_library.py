@@ -158,7 +158,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
     "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window"]),
     "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror"]),
-    "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142"]),
+    "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142", "sb:framed landscape"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
     "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
     "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF"]),
@@ -171,11 +171,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
-    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416"]),
+    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit"]),
-    "penguin": ([], ["animal", "bird"], ["om:1F427"]),
+    "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
     "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433"]),
@@ -185,7 +185,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "octopus": ([], ["animal", "sea"], ["om:1F419"]),
     "butterfly": ([], ["animal", "insect"], ["om:1F98B"]),
     "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D"]),
-    "snail": ([], ["animal"], ["om:1F40C"]),
+    "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
     "tractor": ([], ["vehicle", "farm"], ["om:1F69C"]),
     "ambulance": ([], ["vehicle", "road"], ["om:1F691"]),
@@ -217,10 +217,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7", "om:1F370"]),
     "banana": ([], ["food", "fruit"], ["om:1F34C", "sb:bananas"]),
     "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0"]),
-    "pear": ([], ["food", "fruit"], ["om:1F350"]),
-    "grapes": (["grape"], ["food", "fruit"], ["om:1F347"]),
-    "strawberry": ([], ["food", "fruit"], ["om:1F353"]),
-    "watermelon": ([], ["food", "fruit"], ["om:1F349"]),
+    "pear": ([], ["food", "fruit"], ["om:1F350", "sb:pear"]),
+    "grapes": (["grape"], ["food", "fruit"], ["om:1F347", "sb:bunch of grapes"]),
+    "strawberry": ([], ["food", "fruit"], ["om:1F353", "sb:strawberry"]),
+    "watermelon": ([], ["food", "fruit"], ["om:1F349", "sb:whole watermelon"]),
     "broccoli": ([], ["food", "vegetable"], ["om:1F966", "sb:broccoli"]),
     "carrot": ([], ["food", "vegetable"], ["om:1F955", "sb:carrot"]),
     "sandwich": ([], ["food"], ["om:1F96A", "sb:club sandwich"]),
@@ -229,7 +229,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "ice cream": (["icecream", "ice cream cone", "sundae"], ["food"], ["om:1F368", "om:1F366"]),
     "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375", "sb:paper coffee cup"]),
     "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377", "sb:wine glass"]),
-    "teapot": ([], ["kitchen"], ["om:1FAD6"]),
+    "teapot": ([], ["kitchen"], ["om:1FAD6", "sb:blue teapot"]),
     "bowl": ([], ["kitchen"], ["om:1F963", "sb:bowl"]),
     "spoon": ([], ["kitchen"], ["om:1F944", "sb:teaspoon", "sb:wooden spoon"]),
     "fork": (["cutlery"], ["kitchen"], ["om:1F374", "sb:fork"]),
@@ -244,8 +244,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "guitar": ([], ["music"], ["om:1F3B8"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket"]),
-    "ladder": ([], ["tool"], ["om:1FA9C"]),
-    "broom": ([], ["tool"], ["om:1F9F9"]),
+    "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
+    "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2"]),
@@ -338,14 +338,14 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476"]),
     "donkey": (["burro"], ["animal", "farm"], ["om:E001"]),
-    "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1"]),
+    "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406"]),
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490"]),
-    "cookie": (["biscuit"], ["food"], ["om:1F36A"]),
+    "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E"]),
     "mango": ([], ["food", "fruit"], ["om:1F96D"]),
@@ -376,7 +376,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99"]),
-    "gift": (["present"], ["party"], ["om:1F381"]),
+    "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F"]),
     "cheese": ([], ["food"], ["om:1F9C0"]),
@@ -411,7 +411,7 @@ FACING: dict[str, str] = {
         # drawn for sketchbot in profile, head or front on the left like OpenMoji's (the polar bear is OpenMoji's)
         "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
         "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard", "sb:hen", "sb:goat", "sb:rabbit",
-        "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow",
+        "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow", "sb:pig", "sb:garden snail",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
     ), "left"),
@@ -472,6 +472,10 @@ NOTES = {
                    "chocolate (a bar), pillow (a cushion), tray, cage (a pet cage), branch (with leaves), curtain "
                    "(tied back), toothpaste (a tube), bookshelf (with books), clock tower (under a spire), baby and "
                    "wave. Looked at and left out: a cheese wheel, which looked like a cake tin.",
+    "picture": "second pictures drawn for sketchbot (sb:) for less frequent labels: picture (a framed landscape), "
+               "grapes, strawberry, pear, watermelon (whole), cookie, gift, ladder (a step ladder), broom (a push "
+               "broom), pig, penguin, snail, teapot and bin (a pedal bin). Looked at and left out: a stack of coins, "
+               "which looked like a roll of tape.",
     "person": "third pictures of people: OpenMoji's running person, man and woman (1F3C3), whole bodies in profile.",
     "bus": "om:1F68D is OpenMoji's oncoming bus, seen from the front.",
     "cup": "third pictures drawn for sketchbot (sb:) for COCO categories: cup (a paper coffee cup), spoon (a wooden "
@@ -1700,6 +1704,80 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#ffa7c0", 'ellipse cx="10" cy="29" rx="4" ry="3.5"'),
          ("#3f3f3f", 'path d="M24 62h4v2h-4zM30 62h4v2h-4zM48 62h4v2h-4zM54 62h4v2h-4z"')],
         'path d="M14 21h0"|path d="M62 30c3 2 3 10 2 14"'),
+    # --- second pictures for less frequent labels ---
+    "framed landscape": _art(  # a framed picture of hills and the sun, hung on a wire
+        [("#a57939", 'rect x="8" y="12" width="56" height="44"'),
+         ("#92d3f5", 'rect x="13" y="17" width="46" height="34"'),
+         ("#5c9e31", 'path d="M13 51l14-18 8 10 6-6 18 14z"'), ("#fcea2b", 'circle cx="48" cy="26" r="4"')],
+        'path d="M20 12l16-8 16 8"'),
+    "bunch of grapes": _art(  # a bunch of purple grapes with a leaf
+        [("#5c9e31", 'path d="M36 10c4-6 12-6 16-2-4 4-12 4-16 2z"'),
+         ("#b399c8", 'circle cx="27" cy="20" r="5.5"'), ("#b399c8", 'circle cx="36" cy="20" r="5.5"'),
+         ("#b399c8", 'circle cx="45" cy="20" r="5.5"'), ("#b399c8", 'circle cx="31.5" cy="29" r="5.5"'),
+         ("#b399c8", 'circle cx="40.5" cy="29" r="5.5"'), ("#b399c8", 'circle cx="27" cy="38" r="5.5"'),
+         ("#b399c8", 'circle cx="36" cy="38" r="5.5"'), ("#b399c8", 'circle cx="45" cy="38" r="5.5"'),
+         ("#b399c8", 'circle cx="31.5" cy="47" r="5.5"'), ("#b399c8", 'circle cx="40.5" cy="47" r="5.5"'),
+         ("#b399c8", 'circle cx="36" cy="56" r="5.5"')],
+        'path d="M36 14V6"'),
+    "strawberry": _art(  # a strawberry with its green leaves and seeds
+        [("#d22f27", 'path d="M36 62c-12-6-20-18-20-30 0-6 6-10 20-10s20 4 20 10c0 12-8 24-20 30z"'),
+         ("#5c9e31", 'path d="M22 22l6-8 4 6 4-8 4 8 4-6 6 8c-4 3-10 4-14 4s-10-1-14-4z"')],
+        'path d="M28 33h0M36 31h0M44 33h0M30 41h0M40 41h0M35 49h0M42 48h0M26 40h0"'),
+    "pear": _art(  # a green pear with its stalk and a leaf
+        [("#5c9e31", 'path d="M38 8c4-4 9-4 12-1-4 3-8 3-12 1z"'),
+         ("#b1cc33", 'path d="M36 10c4 0 5 6 6 12 2 8 12 14 12 26 0 10-8 16-18 16s-18-6-18-16c0-12 10-18 12-26 1-6 '
+                     '2-12 '
+                     '6-12z"')],
+        'path d="M36 10c0-3 1-5 3-6"'),
+    "whole watermelon": _art(  # a whole striped watermelon
+        [("#5c9e31", 'ellipse cx="36" cy="38" rx="28" ry="20"')],
+        'path d="M20 22c-4 10-4 22 0 32M30 18.5c-2 12-2 27 0 39M42 18.5c2 12 2 27 0 39M52 22c4 10 4 22 0 32"|'
+        'path d="M36 18v-4"'),
+    "chocolate chip cookie": _art(  # a round cookie with chocolate chips
+        [("#f4aa41", 'circle cx="36" cy="36" r="24"'), ("#6a462f", 'circle cx="28" cy="28" r="2.5"'),
+         ("#6a462f", 'circle cx="42" cy="26" r="2.5"'), ("#6a462f", 'circle cx="46" cy="40" r="2.5"'),
+         ("#6a462f", 'circle cx="30" cy="45" r="2.5"'), ("#6a462f", 'circle cx="38" cy="36" r="2.5"')]),
+    "wrapped gift": _art(  # a gift box wrapped with a ribbon and a bow
+        [("#d22f27", 'rect x="12" y="30" width="48" height="32"'),
+         ("#ea5a47", 'rect x="9" y="22" width="54" height="9"'),
+         ("#fcea2b", 'rect x="32" y="22" width="8" height="40"'),
+         ("#fcea2b", 'path d="M36 22c-8-10-18-8-14-2 2 3 8 3 14 2z"'),
+         ("#fcea2b", 'path d="M36 22c8-10 18-8 14-2-2 3-8 3-14 2z"')]),
+    "step ladder": _art(  # a step ladder seen from the front, narrowing to its top
+        [("#9b9b9a", 'path d="M18 64L26 6h4l-6 58z"'), ("#9b9b9a", 'path d="M54 64L46 6h-4l6 58z"'),
+         ("#d0cfce", 'path d="M28.8 17h14.4v3H28.8zM27.5 29h17v3h-17zM26.3 41h19.4v3H26.3zM25 53h22v3H25z"'),
+         ("#d22f27", 'path d="M24 3h24v5H24z"')]),
+    "push broom": _art(  # a push broom: a long handle on a wide head of bristles
+        [("#f4aa41", 'path d="M34 50L46 4h4L40 50z"'), ("#a57939", 'rect x="10" y="50" width="52" height="8"'),
+         ("#3f3f3f", 'rect x="12" y="58" width="48" height="6"')],
+        'path d="M18 58v6M24 58v6M30 58v6M36 58v6M42 58v6M48 58v6M54 58v6"'),
+    "pig": _art(  # a pink pig in profile, snout on the left, a curly tail
+        [("#ffa7c0", 'path d="M20 22l6-8 3 9z"'), ("#ffa7c0", 'circle cx="20" cy="32" r="10"'),
+         ("#ffa7c0", 'ellipse cx="11" cy="34" rx="4" ry="5"')],
+        'path d="M27 26.1A20 13 0 1 1 22 41.7"|path d="M26 45.3V60h4V47.3M32 47.9V60h4V48.7M46 48.4V60h4V47.3M52 '
+        '46.4V60h4V43.8"|path d="M18 28h0"|path d="M10 32v3M13 32v3"|path d="M60 32c4-2 6 2 3 4-3 1-2-5 2-4"',
+        fills=(("#ffa7c0", 'path d="M26 40h4v20h-4zM32 40h4v20h-4zM46 40h4v20h-4zM52 40h4v20h-4z"'),
+               ("#ffa7c0", 'ellipse cx="40" cy="36" rx="20" ry="13"'))),
+    "penguin": _art(  # a penguin standing, seen from the front
+        [("#3f3f3f", 'ellipse cx="36" cy="38" rx="16" ry="24"'), ("#ffffff", 'ellipse cx="36" cy="43" rx="10" ry="18"'),
+         ("#ffffff", 'circle cx="31" cy="22" r="2.5"'), ("#ffffff", 'circle cx="41" cy="22" r="2.5"'),
+         ("#f4aa41", 'path d="M33 27h6l-3 4z"'), ("#f4aa41", 'path d="M26 61h8l-2 3h-6zM38 61h8l2 3h-6z"')],
+        'path d="M20 34c-6 6-8 14-6 18 3-2 6-8 7-14M52 34c6 6 8 14 6 18-3-2-6-8-7-14"|path d="M31 22h0M41 22h0"',
+        fills=(("#3f3f3f", 'path d="M20 34c-6 6-8 14-6 18 3-2 6-8 7-14zM52 34c6 6 8 14 6 18-3-2-6-8-7-14z"'),)),
+    "garden snail": _art(  # a snail crawling to the left, a spiral shell on its back
+        [("#d0cfce", 'path d="M4 54c2-6 8-8 14-8h30c6 0 10 3 12 8z"'), ("#f4aa41", 'circle cx="38" cy="30" r="16"')],
+        'path d="M38 30c0-3 4-3 4 0 0 5-8 6-9 0-1-8 10-11 14-4 4 8-4 16-12 14"|path d="M9 46L6 36M13 46l1-10"|'
+        'circle cx="6" cy="35" r="1.5"|circle cx="14" cy="35" r="1.5"'),
+    "blue teapot": _art(  # a round teapot: spout on the left, handle on the right, a lid with a knob
+        [("#1e50a0", 'path d="M54 28c8 0 10 6 10 10s-4 10-10 12v-4c4-1 6-4 6-8s-2-6-6-6z"'),
+         ("#61b2e4", 'path d="M18 30c0-8 8-12 18-12s18 4 18 12v14c0 8-8 14-18 14s-18-6-18-14z"'),
+         ("#1e50a0", 'path d="M28 18c0-4 4-6 8-6s8 2 8 6z"'), ("#1e50a0", 'circle cx="36" cy="10" r="2.5"')],
+        'path d="M18 36l-12-8 2 6 10 10"',
+        fills=(("#61b2e4", 'path d="M18 36l-12-8 2 6 10 10z"'),)),
+    "pedal bin": _art(  # a pedal bin with its lid shut
+        [("#9b9b9a", 'path d="M20 20h32l-3 42H23z"'), ("#3f3f3f", 'path d="M18 14h36v6H18z"'),
+         ("#3f3f3f", 'path d="M30 62h12v3H30z"')],
+        'path d="M32 14c0-3 8-3 8 0"|path d="M30 26v30M36 26v30M42 26v30"'),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -102,13 +102,19 @@ DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "
                           ("kitchen-chair", "chair"), ("round-table", "table"), ("flat-tv", "tv"),
                           ("retro-fridge", "refrigerator"), ("electric-toothbrush", "toothbrush"),
                           ("diamond-kite", "kite"), ("pizza-slice", "pizza"), ("flower-pot", "potted plant"),
-                          ("woolly-sheep", "sheep"), ("holstein-cow", "cow"))}}
+                          ("woolly-sheep", "sheep"), ("holstein-cow", "cow"),
+                          # and of less frequent labels
+                          ("framed-landscape", "picture"), ("bunch-of-grapes", "grapes"),
+                          ("strawberry", "strawberry"), ("pear", "pear"), ("whole-watermelon", "watermelon"),
+                          ("chocolate-chip-cookie", "cookie"), ("wrapped-gift", "gift"), ("step-ladder", "ladder"),
+                          ("push-broom", "broom"), ("pig", "pig"), ("penguin", "penguin"), ("garden-snail", "snail"),
+                          ("blue-teapot", "teapot"), ("pedal-bin", "bin"))}}
 #: Pictures of thin things (a fork, skis, a bicycle's frame) or of a patterned coat (a zebra's stripes, a giraffe's
 #: patches): the 2-unit pen's outlines are much of their area, so they are filled to 1.5 x their ink, not 2 x.
 THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
         "sketchbot-scissors", "sketchbot-red-skateboard", "sketchbot-zebra", "sketchbot-giraffe",
         "sketchbot-wooden-pole", "sketchbot-swing-set", "sketchbot-lantern-street-light", "sketchbot-palm-tree",
-        "sketchbot-leafy-branch", "sketchbot-kitchen-chair"}
+        "sketchbot-leafy-branch", "sketchbot-kitchen-chair", "sketchbot-step-ladder"}
 #: Whole-body animals drawn for sketchbot where OpenMoji has a face only (the face is their second picture).
 WHOLE_BODIES = {"lion": "openmoji-1F981", "fox": "openmoji-1F98A", "wolf": "openmoji-1F43A", "frog": "openmoji-1F438"}
 
