@@ -122,7 +122,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s"]),
     "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
     "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
-    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s"]),
+    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon"]),
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s"]),
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
@@ -161,7 +161,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142", "sb:framed landscape"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
     "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
-    "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF"]),
+    "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF", "sb:front-loading washer"]),
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe"]),
     "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra"]),
@@ -183,7 +183,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "shark": ([], ["animal", "sea"], ["om:1F988"]),
     "crab": ([], ["animal", "sea"], ["om:1F980"]),
     "octopus": ([], ["animal", "sea"], ["om:1F419"]),
-    "butterfly": ([], ["animal", "insect"], ["om:1F98B"]),
+    "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
     "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D"]),
     "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
@@ -199,7 +199,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fountain": ([], ["city"], ["om:26F2"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
-    "cactus": ([], ["plant"], ["om:1F335"]),
+    "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
@@ -240,7 +240,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
                    ["om:1F4F1", "sb:flip phone"]),
     "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8"]),
-    "radio": ([], ["electronics"], ["om:1F4FB"]),
+    "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
     "guitar": ([], ["music"], ["om:1F3B8"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket"]),
@@ -346,7 +346,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie"]),
-    "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A"]),
+    "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E"]),
     "mango": ([], ["food", "fruit"], ["om:1F96D"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar"]),
@@ -354,11 +354,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
     "toilet paper": ([], ["bathroom"], ["om:1F9FB"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD"]),
-    "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5"]),
+    "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997"]),
-    "tablet": (["ipad"], ["electronics"], ["om:E1CC"]),
-    "briefcase": ([], ["bag", "office"], ["om:1F4BC"]),
+    "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
+    "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2"]),
@@ -375,14 +375,14 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hurdle": ([], ["sport"], ["sb:hurdle"]),
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
-    "coin": ([], ["money"], ["om:1FA99"]),
+    "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F"]),
     "cheese": ([], ["food"], ["om:1F9C0"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D"]),
-    "printer": ([], ["office", "electronics"], ["om:1F5A8"]),
+    "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
     "ribbon": ([], ["decoration"], ["om:1F380"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5"]),
 }
@@ -474,8 +474,9 @@ NOTES = {
                    "wave. Looked at and left out: a cheese wheel, which looked like a cake tin.",
     "picture": "second pictures drawn for sketchbot (sb:) for less frequent labels: picture (a framed landscape), "
                "grapes, strawberry, pear, watermelon (whole), cookie, gift, ladder (a step ladder), broom (a push "
-               "broom), pig, penguin, snail, teapot and bin (a pedal bin). Looked at and left out: a stack of coins, "
-               "which looked like a roll of tape.",
+               "broom), pig, penguin, snail, teapot, bin (a pedal bin), cactus (in a pot), butterfly, beer (a pint), "
+               "briefcase, coin, log (a pile), hot air balloon, tablet, radio, washing machine and printer. Looked at "
+               "and left out: a stack of coins, which looked like a roll of tape.",
     "person": "third pictures of people: OpenMoji's running person, man and woman (1F3C3), whole bodies in profile.",
     "bus": "om:1F68D is OpenMoji's oncoming bus, seen from the front.",
     "cup": "third pictures drawn for sketchbot (sb:) for COCO categories: cup (a paper coffee cup), spoon (a wooden "
@@ -1778,6 +1779,65 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         [("#9b9b9a", 'path d="M20 20h32l-3 42H23z"'), ("#3f3f3f", 'path d="M18 14h36v6H18z"'),
          ("#3f3f3f", 'path d="M30 62h12v3H30z"')],
         'path d="M32 14c0-3 8-3 8 0"|path d="M30 26v30M36 26v30M42 26v30"'),
+    "potted cactus": _art(  # a cactus with two arms in a flower pot
+        [("#5c9e31", 'path d="M30 34h-4c-2 0-3-1-3-3v-8c0-2 1-3 2-3s2 1 2 3v6h3z"'),
+         ("#5c9e31", 'path d="M42 28h4v-6c0-2 1-3 2-3s2 1 2 3v8c0 2-1 3-3 3h-5z"'),
+         ("#5c9e31", 'path d="M30 44V18c0-4 3-6 6-6s6 2 6 6v26z"'),
+         ("#ea5a47", 'path d="M24 48h24l-3 16H27z"'), ("#d22f27", 'path d="M22 44h28v5H22z"')],
+        'path d="M34 20v4M38 28v4M34 36v4"'),
+    "spread butterfly": _art(  # a butterfly seen from above, wings spread
+        [("#f4aa41", 'path d="M36 30c-6-12-20-18-26-12-4 6 4 16 26 16z"'),
+         ("#f4aa41", 'path d="M36 30c6-12 20-18 26-12 4 6-4 '
+                                                                               '16-26 16z"'),
+         ("#fcea2b", 'path d="M36 34c-14 0-22 6-18 14 4 6 12 2 18-10z"'),
+         ("#fcea2b", 'path d="M36 34c14 0 22 6 18 14-4 6-12 '
+                                                                              '2-18-10z"'),
+         ("#3f3f3f", 'ellipse cx="36" cy="34" rx="2.5" ry="12"')],
+        'path d="M35 23c-2-5-5-8-8-9M37 23c2-5 5-8 8-9"|circle cx="20" cy="22" r="2.5"|circle cx="52" cy="22" r="2.5"'),
+    "pint of beer": _art(  # a pint glass of beer with a head of foam
+        [("#f1b31c", 'path d="M22 14h28l-3 48H25z"'),
+         ("#ffffff", 'path d="M21 18c-2-6 3-9 8-7 2-4 9-4 11 0 5-2 10 1 11 7z"')],
+        'path d="M32 30h0M38 38h0M34 46h0M40 52h0"'),
+    "leather briefcase": _art(  # a brown leather briefcase with brass clasps
+        [("#3f3f3f", 'path d="M28 24v-6c0-2 2-3 4-3h8c2 0 4 1 4 3v6h-3v-5H31v5z"'),
+         ("#6a462f", 'rect x="8" y="24" width="56" height="36" rx="4"'),
+         ("#f1b31c", 'rect x="20" y="34" width="6" height="5"'),
+         ("#f1b31c", 'rect x="46" y="34" width="6" height="5"')],
+        'path d="M8 36h12M26 36h20M52 36h12"'),
+    "gold coin": _art(  # a gold coin with a star on it
+        [("#f1b31c", 'circle cx="36" cy="36" r="24"'), ("#fcea2b", 'circle cx="36" cy="36" r="19"'),
+         ("#f1b31c", 'path d="M36 24l3.5 7 7.5 1-5.5 5 1.5 7.5-7-3.5-7 3.5 1.5-7.5-5.5-5 7.5-1z"')]),
+    "log pile": _art(  # three logs stacked, seen from their cut ends
+        [("#6a462f", 'circle cx="22" cy="50" r="11"'), ("#f4aa41", 'circle cx="22" cy="50" r="8.5"'),
+         ("#6a462f", 'circle cx="48" cy="50" r="11"'), ("#f4aa41", 'circle cx="48" cy="50" r="8.5"'),
+         ("#6a462f", 'circle cx="35" cy="30" r="11"'), ("#f4aa41", 'circle cx="35" cy="30" r="8.5"')],
+        'circle cx="22" cy="50" r="4.5"|circle cx="48" cy="50" r="4.5"|circle cx="35" cy="30" r="4.5"|'
+        'path d="M22 50h0M48 50h0M35 30h0"'),
+    "striped balloon": _art(  # a hot air balloon: a striped envelope over a basket on ropes
+        [("#d22f27", 'path d="M36 4c14 0 22 10 22 22 0 10-10 18-16 24H30c-6-6-16-14-16-24 0-12 8-22 22-22z"'),
+         ("#fcea2b", 'path d="M36 4c-5 6-7 18-6 46h12c1-28-1-40-6-46z"'),
+         ("#a57939", 'rect x="30" y="58" width="12" height="8"')],
+        'path d="M30 50l1 8M42 50l-1 8"|path d="M30 61h12"'),
+    "upright tablet": _art(  # a tablet computer standing upright
+        [("#3f3f3f", 'rect x="14" y="6" width="44" height="60" rx="4"'),
+         ("#92d3f5", 'rect x="18" y="11" width="36" height="48"')],
+        'circle cx="36" cy="62.5" r="1.5"'),
+    "retro radio": _art(  # an old radio: a round speaker, a dial, two knobs and an aerial
+        [("#a57939", 'rect x="8" y="22" width="56" height="38" rx="6"'), ("#d0cfce", 'circle cx="26" cy="41" r="11"'),
+         ("#fcea2b", 'rect x="42" y="30" width="16" height="8"'), ("#3f3f3f", 'circle cx="46" cy="50" r="3"'),
+         ("#3f3f3f", 'circle cx="56" cy="50" r="3"')],
+        'path d="M19 37h14M17 41h18M19 45h14"|path d="M46 30v8M50 34h0"|path d="M52 22l10-16"|path d="M20 22v-4h32v4"'),
+    "front-loading washer": _art(  # a washing machine: a round glass door with clothes inside, the control panel
+        [("#ffffff", 'rect x="12" y="6" width="48" height="60" rx="3"'),
+         ("#d0cfce", 'rect x="18" y="10" width="14" height="5"'),
+         ("#9b9b9a", 'circle cx="36" cy="42" r="16"'), ("#92d3f5", 'circle cx="36" cy="42" r="12"'),
+         ("#ea5a47", 'path d="M26 46c4-4 10 0 14-2s6 2 6 4c-4 5-16 5-20-2z"')],
+        'path d="M12 18h48"|circle cx="50" cy="12" r="3"'),
+    "office printer": _art(  # a printer: a sheet going in at the back, a printed sheet coming out at the front
+        [("#ffffff", 'path d="M22 22V8h28v14z"'), ("#9b9b9a", 'path d="M16 22h40v8H16z"'),
+         ("#d0cfce", 'path d="M10 30h52v22H10z"'),
+         ("#ffffff", 'path d="M20 52h32l-2 12H22z"'), ("#5c9e31", 'circle cx="54" cy="38" r="2"')],
+        'path d="M16 46h40"|path d="M27 56h18M26 60h14"'),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

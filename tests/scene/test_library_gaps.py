@@ -108,7 +108,12 @@ DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "
                           ("strawberry", "strawberry"), ("pear", "pear"), ("whole-watermelon", "watermelon"),
                           ("chocolate-chip-cookie", "cookie"), ("wrapped-gift", "gift"), ("step-ladder", "ladder"),
                           ("push-broom", "broom"), ("pig", "pig"), ("penguin", "penguin"), ("garden-snail", "snail"),
-                          ("blue-teapot", "teapot"), ("pedal-bin", "bin"))}}
+                          ("blue-teapot", "teapot"), ("pedal-bin", "bin"), ("potted-cactus", "cactus"),
+                          ("spread-butterfly", "butterfly"), ("pint-of-beer", "beer"),
+                          ("leather-briefcase", "briefcase"), ("gold-coin", "coin"), ("log-pile", "log"),
+                          ("striped-balloon", "hot air balloon"), ("upright-tablet", "tablet"),
+                          ("retro-radio", "radio"), ("front-loading-washer", "washing machine"),
+                          ("office-printer", "printer"))}}
 #: Pictures of thin things (a fork, skis, a bicycle's frame) or of a patterned coat (a zebra's stripes, a giraffe's
 #: patches): the 2-unit pen's outlines are much of their area, so they are filled to 1.5 x their ink, not 2 x.
 THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
