@@ -184,7 +184,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "crab": ([], ["animal", "sea"], ["om:1F980"]),
     "octopus": ([], ["animal", "sea"], ["om:1F419"]),
     "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
-    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D"]),
+    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
     "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
     "tractor": ([], ["vehicle", "farm"], ["om:1F69C"]),
@@ -241,7 +241,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                    ["om:1F4F1", "sb:flip phone"]),
     "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8"]),
     "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
-    "guitar": ([], ["music"], ["om:1F3B8"]),
+    "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket"]),
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
@@ -343,16 +343,16 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406"]),
-    "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF"]),
+    "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer"]),
-    "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E"]),
+    "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack"]),
     "mango": ([], ["food", "fruit"], ["om:1F96D"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
-    "toilet paper": ([], ["bathroom"], ["om:1F9FB"]),
+    "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
@@ -364,7 +364,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rope": ([], ["tool"], ["om:1FAA2"]),
     "salad": ([], ["food", "vegetable"], ["sb:salad"]),
     "ramp": ([], ["sport", "park"], ["sb:ramp"]),
-    "french fries": (["fries", "fry"], ["food"], ["om:1F35F"]),
+    "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries"]),
     "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace"]),
     "olive": ([], ["food", "fruit"], ["om:1FAD2"]),
     "doll": ([], ["toy"], ["om:1FA86"]),
@@ -381,7 +381,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F"]),
     "cheese": ([], ["food"], ["om:1F9C0"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
-    "pineapple": ([], ["food", "fruit"], ["om:1F34D"]),
+    "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
     "ribbon": ([], ["decoration"], ["om:1F380"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5"]),
@@ -411,7 +411,7 @@ FACING: dict[str, str] = {
         # drawn for sketchbot in profile, head or front on the left like OpenMoji's (the polar bear is OpenMoji's)
         "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
         "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard", "sb:hen", "sb:goat", "sb:rabbit",
-        "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow", "sb:pig", "sb:garden snail",
+        "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow", "sb:pig", "sb:garden snail", "sb:bee",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
     ), "left"),
@@ -476,7 +476,9 @@ NOTES = {
                "grapes, strawberry, pear, watermelon (whole), cookie, gift, ladder (a step ladder), broom (a push "
                "broom), pig, penguin, snail, teapot, bin (a pedal bin), cactus (in a pot), butterfly, beer (a pint), "
                "briefcase, coin, log (a pile), hot air balloon, tablet, radio, washing machine and printer. Looked at "
-               "and left out: a stack of coins, which looked like a roll of tape.",
+               "and left out: a stack of coins, which looked like a roll of tape. And toilet paper (a roll), fire "
+               "extinguisher (with its hose), pineapple, pancake (a stack), french fries (in a carton), bee and guitar "
+               "(acoustic); a mango was left out: it looked like an orange.",
     "person": "third pictures of people: OpenMoji's running person, man and woman (1F3C3), whole bodies in profile.",
     "bus": "om:1F68D is OpenMoji's oncoming bus, seen from the front.",
     "cup": "third pictures drawn for sketchbot (sb:) for COCO categories: cup (a paper coffee cup), spoon (a wooden "
@@ -1838,6 +1840,50 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#d0cfce", 'path d="M10 30h52v22H10z"'),
          ("#ffffff", 'path d="M20 52h32l-2 12H22z"'), ("#5c9e31", 'circle cx="54" cy="38" r="2"')],
         'path d="M16 46h40"|path d="M27 56h18M26 60h14"'),
+    "toilet roll": _art(  # a roll of toilet paper, its loose end hanging
+        [("#ffffff", 'path d="M14 24v30c0 5 8 8 18 8s18-3 18-8V24z"'),
+         ("#ffffff", 'ellipse cx="32" cy="24" rx="18" ry="7"'),
+         ("#d0cfce", 'ellipse cx="32" cy="24" rx="6" ry="2.5"'),
+         ("#ffffff", 'path d="M50 30v26c3 0 6 1 8 3V33c-2-2-5-3-8-3z"')]),
+    "extinguisher with hose": _art(  # a red fire extinguisher: valve and handle on top, a hose and nozzle
+        [("#d22f27", 'path d="M26 22c0-4 4-6 10-6s10 2 10 6v38c0 2-2 4-4 4H30c-2 0-4-2-4-4z"'),
+         ("#ffffff", 'rect x="29" y="34" width="14" height="12"'), ("#3f3f3f", 'path d="M32 10h8v6h-8z"'),
+         ("#3f3f3f", 'path d="M40 10l10-4v3l-10 4z"'), ("#3f3f3f", 'rect x="18" y="36" width="4" height="6"')],
+        'path d="M32 12c-8 0-12 6-12 14v10"|path d="M32 38h8M32 42h6"'),
+    "pineapple": _art(  # a pineapple: a criss-crossed yellow body under a crown of leaves
+        [("#5c9e31", 'path d="M36 26c-2-8-1-16 0-22 2 6 3 14 0 22z"'),
+         ("#5c9e31", 'path d="M34 26c-6-4-10-10-10-16 5 3 9 8 10 16z"'),
+         ("#5c9e31", 'path d="M38 26c6-4 10-10 10-16-5 3-9 8-10 16z"'),
+         ("#f1b31c", 'ellipse cx="36" cy="44" rx="14" ry="19"')],
+        'path d="M27 31l18 22M24 41l14 17M33 27l15 18M45 31L27 53M48 41L34 58M39 27L24 45"'),
+    "pancake stack": _art(  # a stack of pancakes with butter and syrup
+        [("#ffffff", 'ellipse cx="36" cy="56" rx="28" ry="6"'),
+         ("#f4aa41", 'path d="M12 28v22c0 3 11 5 24 5s24-2 24-5V28z"'),
+         ("#f1b31c", 'ellipse cx="36" cy="28" rx="24" ry="5"'),
+         ("#a57939", 'path d="M28 30c0 6 2 8 3 8s1-4 1-8z"'), ("#fcea2b", 'path d="M32 23h8l2 4H30z"')],
+        'path d="M12 35.5c0 3 11 5 24 5s24-2 24-5M12 43c0 3 11 5 24 5s24-2 24-5"'),
+    "carton of fries": _art(  # french fries standing in a red carton
+        [("#fcea2b", 'path d="M22 12h4v22h-4zM27 8h4v26h-4zM32 11h4v23h-4zM37 6h4v28h-4zM42 10h4v24h-4zM47 '
+                     '14h4v20h-4z"'),
+         ("#d22f27", 'path d="M18 30c6 4 30 4 36 0l-4 34H22z"')],
+        'path d="M32 44c0 3 4 3 4 0"'),
+    "bee": _art(  # a bee flying, head on the left: a striped body and two wings
+        [("#fcea2b", 'ellipse cx="38" cy="40" rx="16" ry="11"'),
+         ("#3f3f3f", 'path d="M33 30c-2 7-2 14 0 21h5c-2-7-2-14 0-21z"'),
+         ("#3f3f3f", 'path d="M43 30c-2 7-2 14 0 21h5c-2-7-2-14 0'
+                                                                                '-21z"'),
+         ("#3f3f3f", 'circle cx="21" cy="38" r="7"'), ("#3f3f3f", 'path d="M54 39l5 1-5 2z"'),
+         ("#92d3f5", 'ellipse cx="32" cy="22" rx="6" ry="10" transform="rotate(-20 32 22)"'),
+         ("#92d3f5", 'ellipse cx="44" cy="22" rx="6" ry="10" transform="rotate(20 44 22)"')],
+        'path d="M18 32c-2-4-4-6-7-6M22 31c0-4-1-7-3-9"'),
+    "acoustic guitar": _art(  # an acoustic guitar at a slant: the body, its sound hole, the neck
+        [("#f4aa41", 'path d="M36 20c6 0 10 4 10 10 0 3-1 5-2 6 6 2 10 8 10 14 0 9-8 16-18 16s-18-7-18-16c0-6 4-12 '
+                     '10-14-1-1-2-3-2-6 '
+                     '0-6 4-10 10-10z"'),
+         ("#3f3f3f", 'circle cx="36" cy="44" r="4.5"'), ("#6a462f", 'rect x="33.5" y="6" width="5" height="32"'),
+         ("#6a462f", 'rect x="32" y="0" width="8" height="7" rx="1"'),
+         ("#6a462f", 'rect x="30" y="54" width="12" height="3"')],
+        'path d="M35 4v51M37 4v51"', transform="rotate(30 36 36)"),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
