@@ -180,7 +180,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
     "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433"]),
     "dolphin": ([], ["animal", "sea"], ["om:1F42C"]),
-    "shark": ([], ["animal", "sea"], ["om:1F988"]),
+    "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark"]),
     "crab": ([], ["animal", "sea"], ["om:1F980"]),
     "octopus": ([], ["animal", "sea"], ["om:1F419"]),
     "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
@@ -246,9 +246,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket"]),
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
     "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
-    "wheelbarrow": ([], ["tool", "garden"], ["om:E344"]),
+    "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343"]),
-    "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2"]),
+    "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley"]),
     "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
@@ -326,7 +326,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                      ["road", "street", "city"], ["sb:street light", "sb:lantern street light"]),
     "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion"]),
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
-    "feather": (["quill"], ["bird"], ["om:1FAB6"]),
+    "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
     "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
     "flamingo": ([], ["animal", "bird"], ["om:1F9A9"]),
     "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A"]),
@@ -337,7 +337,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
     "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476"]),
-    "donkey": (["burro"], ["animal", "farm"], ["om:E001"]),
+    "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F"]),
@@ -383,7 +383,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
-    "ribbon": ([], ["decoration"], ["om:1F380"]),
+    "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5"]),
 }
 
@@ -411,7 +411,8 @@ FACING: dict[str, str] = {
         # drawn for sketchbot in profile, head or front on the left like OpenMoji's (the polar bear is OpenMoji's)
         "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
         "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard", "sb:hen", "sb:goat", "sb:rabbit",
-        "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow", "sb:pig", "sb:garden snail", "sb:bee",
+        "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow", "sb:pig", "sb:garden snail", "sb:bee", "sb:donkey",
+        "sb:shark",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
     ), "left"),
@@ -420,6 +421,7 @@ FACING: dict[str, str] = {
         "om:1F41D",
         "as:hb0_0s", "as:hb1_0s", "as:hb0_11s", "as:hb1_11s",
         "om:2708", "om:1F6E9", "as:s_7s", "om:1F681", "as:s_0s", "om:1F680", "om:1FA91",
+        "sb:blue wheelbarrow",  # it goes the way of its wheel
     ), "right"),
 }
 
@@ -478,7 +480,8 @@ NOTES = {
                "briefcase, coin, log (a pile), hot air balloon, tablet, radio, washing machine and printer. Looked at "
                "and left out: a stack of coins, which looked like a roll of tape. And toilet paper (a roll), fire "
                "extinguisher (with its hose), pineapple, pancake (a stack), french fries (in a carton), bee and guitar "
-               "(acoustic); a mango was left out: it looked like an orange.",
+               "(acoustic); a mango was left out: it looked like an orange. And donkey, shark, shopping cart (a "
+               "trolley), wheelbarrow, feather and ribbon (a bow); a swan was left out: its neck did not read.",
     "person": "third pictures of people: OpenMoji's running person, man and woman (1F3C3), whole bodies in profile.",
     "bus": "om:1F68D is OpenMoji's oncoming bus, seen from the front.",
     "cup": "third pictures drawn for sketchbot (sb:) for COCO categories: cup (a paper coffee cup), spoon (a wooden "
@@ -1884,6 +1887,38 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#6a462f", 'rect x="32" y="0" width="8" height="7" rx="1"'),
          ("#6a462f", 'rect x="30" y="54" width="12" height="3"')],
         'path d="M35 4v51M37 4v51"', transform="rotate(30 36 36)"),
+    "donkey": _art(  # a grey donkey standing, head on the left: long ears, a pale muzzle, a tufted tail
+        [("#9b9b9a", 'path d="M61 30c3 3 4 10 3 16l-2-1c0-5 0-10-1-13z"'), ("#3f3f3f", 'path d="M62 45l3 1-1 5-3-1z"'),
+         ("#9b9b9a", 'path d="M25 43h4l-1 17h-3zM31 43h4v17h-3zM46 43h4v17h-3zM52 43h4l-1 17h-3z"'),
+         ("#9b9b9a", 'path d="M7 24c-2 0-2-2-1-4 3-5 7-9 11-11l1-5 3 5c3 0 5 2 6 4l10 14c4-2 10-3 16-3 6 0 9 4 9 10 '
+                     '0 6-4 '
+                     '10-10 10H30c-5 0-8-4-8-9l-4-8-5-2z"'),
+         ("#9b9b9a", 'path d="M19 9l-3-8 3 1 3 7z"'), ("#3f3f3f", 'path d="M21 9l3 0 12 18-2 1z"'),
+         ("#d0cfce", 'ellipse cx="8.5" cy="22" rx="3.5" ry="2.5"'),
+         ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
+        'path d="M13 14h0"'),
+    "shark": _art(  # a shark swimming to the left: dorsal fin, tail, a pale belly
+        [("#9b9b9a", 'path d="M4 38c8-8 24-12 40-10l6-12 4 13c6 1 10 4 14 6l4-8v20l-4-6c-8 6-24 8-40 6l2 '
+                     '6-8-6c-8-1-14-4-18'
+                     '-9z"'),
+         ("#ffffff", 'path d="M8 40c10 4 24 6 36 4-12 6-28 6-36-4z"')],
+        'path d="M14 35h0"|path d="M22 34v6M25.5 33v7"'),
+    "shopping trolley": _art(  # a supermarket trolley: wire basket, push handle on the left, four wheels
+        [("#d0cfce", 'path d="M12 20h48l-6 24H20z"'), ("#3f3f3f", 'circle cx="22" cy="58" r="4"'),
+         ("#3f3f3f", 'circle cx="48" cy="58" r="4"')],
+        'path d="M12 20L8 10H2"|path d="M20 44l-2 8h36"|path d="M24 20l2 24M36 20v24M48 20l-2 24M14 28h44M16 36h40"'),
+    "blue wheelbarrow": _art(  # a wheelbarrow: a blue tray, the wheel in front on the right, handles on the left
+        [("#61b2e4", 'path d="M16 30h44l-8 16H24z"'), ("#3f3f3f", 'circle cx="52" cy="54" r="8"'),
+         ("#9b9b9a", 'circle cx="52" cy="54" r="3"')],
+        'path d="M18 34L4 28"|path d="M26 46v12h4"|path d="M44 46l8 8"'),
+    "blue feather": _art(  # a feather: its vane on a long quill
+        [("#61b2e4", 'path d="M52 8c-16 2-30 16-34 36 6 2 14 0 20-6 8-8 14-20 14-30z"')],
+        'path d="M52 8L12 62"|path d="M44 18l4 4M38 24l6 5M32 31l6 5M26 38l5 4M40 16l-6-1M34 22l-8-1M28 29l-7 0"'),
+    "ribbon bow": _art(  # a red ribbon tied in a bow, its two ends hanging
+        [("#ea5a47", 'path d="M33 36l-8 24 6-3 5 4 1-25zM39 36l8 24-6-3-5 4-1-25z"'),
+         ("#ea5a47", 'path d="M36 34c-10-12-26-12-26-2s16 8 26 2z"'),
+         ("#ea5a47", 'path d="M36 34c10-12 26-12 26-2s-16 8-26 2z"'),
+         ("#d22f27", 'circle cx="36" cy="34" r="5"')]),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

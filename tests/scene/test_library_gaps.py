@@ -116,7 +116,9 @@ DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "
                           ("office-printer", "printer"), ("toilet-roll", "toilet paper"),
                           ("extinguisher-with-hose", "fire extinguisher"), ("pineapple", "pineapple"),
                           ("pancake-stack", "pancake"), ("carton-of-fries", "french fries"), ("bee", "bee"),
-                          ("acoustic-guitar", "guitar"))}}
+                          ("acoustic-guitar", "guitar"), ("donkey", "donkey"), ("shark", "shark"),
+                          ("shopping-trolley", "shopping cart"), ("blue-wheelbarrow", "wheelbarrow"),
+                          ("blue-feather", "feather"), ("ribbon-bow", "ribbon"))}}
 #: Pictures of thin things (a fork, skis, a bicycle's frame) or of a patterned coat (a zebra's stripes, a giraffe's
 #: patches): the 2-unit pen's outlines are much of their area, so they are filled to 1.5 x their ink, not 2 x.
 THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
