@@ -13,7 +13,8 @@ Sources:
   shelf, bookshelf, fence, bush, tower, clock tower, tray, carriage, counter, cabinet, curtain, bridge, hay bale,
   cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net, pram, license plate, cutting
   board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
-  shelf, rail fence, table lamp); and the five context backgrounds.
+  shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
+  that had one (the NOTES of 'bicycle' list them); and the five context backgrounds.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
@@ -64,81 +65,83 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- PASCAL VOC classes ---
     "airplane": (["aeroplane", "plane", "jet", "aircraft", "airliner"], ["vehicle", "sky"],
                  ["om:2708", "om:1F6E9", "as:s_7s"]),
-    "bicycle": (["bike", "cycle"], ["vehicle", "road"], ["om:1F6B2"]),
+    "bicycle": (["bike", "cycle"], ["vehicle", "road"], ["om:1F6B2", "sb:bicycle"]),
     "bird": (["birdie", "pigeon", "dove", "sparrow"], ["animal", "sky"], ["om:1F426", "om:1F54A", "om:E009"]),
     "boat": (["sailboat", "yacht", "speedboat", "canoe", "motorboat", "dinghy"], ["vehicle", "sea"],
              ["om:26F5", "om:1F6A4", "om:1F6E5", "om:1F6F6"]),
     "ship": (["steamer", "liner", "ferry"], ["vehicle", "sea"], ["om:1F6A2", "om:1F6F3"]),
-    "bottle": (["flask"], ["drink", "kitchen"], ["om:E0CB", "om:E0CC"]),
-    "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690"]),
+    "bottle": (["flask"], ["drink", "kitchen"], ["om:E0CB", "om:E0CC", "as:e_3s"]),
+    "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690", "om:1F68D"]),
     "car": (["automobile", "sedan", "auto", "motorcar", "station wagon"], ["vehicle", "road"],
             ["om:1F697", "om:1F699", "om:1F3CE"]),
     "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696"]),
     "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694"]),
     "cat": (["kitten", "kitty", "feline", "tomcat"], ["animal", "pet"], ["om:1F408", "om:1F408-200D-2B1B", "as:a_1s"]),
-    "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141"]),
-    "cow": (["calf", "bull", "ox", "cattle", "heifer"], ["animal", "farm"], ["om:1F404", "om:1F402"]),
+    "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141", "sb:kitchen chair"]),
+    "cow": (["calf", "bull", "ox", "cattle", "heifer"], ["animal", "farm"],
+            ["om:1F404", "om:1F402", "sb:holstein cow"]),
     "table": (["dining table", "diningtable", "desk", "kitchen table", "picnic table"], ["furniture", "indoor"],
-              ["sb:table", "as:p_6s"]),
+              ["sb:table", "as:p_6s", "sb:round table"]),
     "dog": (["puppy", "doggy", "doggie", "hound", "pup", "pooch"], ["animal", "pet"],
             ["om:1F415", "om:1F429", "as:a_2s", "om:1F9AE"]),
-    "horse": (["pony", "stallion", "mare", "foal"], ["animal", "farm"], ["om:1F40E"]),
-    "motorcycle": (["motorbike", "motor bike", "motor cycle"], ["vehicle", "road"], ["om:1F3CD"]),
-    "person": (["human", "pedestrian", "someone", "people", "adult"], ["people"], ["om:1F9CD", "om:1F6B6"]),
+    "horse": (["pony", "stallion", "mare", "foal"], ["animal", "farm"], ["om:1F40E", "sb:horse"]),
+    "motorcycle": (["motorbike", "motor bike", "motor cycle"], ["vehicle", "road"], ["om:1F3CD", "sb:motorcycle"]),
+    "person": (["human", "pedestrian", "someone", "people", "adult"], ["people"], ["om:1F9CD", "om:1F6B6", "om:1F3C3"]),
     "man": (["guy", "gentleman", "father", "dad", "husband"], ["people", "person"],
-            ["om:1F9CD-200D-2642-FE0F", "om:1F6B6-200D-2642-FE0F"]),
+            ["om:1F9CD-200D-2642-FE0F", "om:1F6B6-200D-2642-FE0F", "om:1F3C3-200D-2642-FE0F"]),
     "woman": (["lady", "mother", "mom", "wife"], ["people", "person"],
-              ["om:1F9CD-200D-2640-FE0F", "om:1F6B6-200D-2640-FE0F"]),
+              ["om:1F9CD-200D-2640-FE0F", "om:1F6B6-200D-2640-FE0F", "om:1F3C3-200D-2640-FE0F"]),
     "boy": (["son", "lad"], ["people", "person", "child"], ["as:hb0_0s", "as:hb0_5s"]),
     "girl": (["daughter", "lass"], ["people", "person", "child"], ["as:hb1_0s", "as:hb1_5s"]),
     "child": (["kid", "toddler", "youngster"], ["people", "person"], ["as:hb0_11s", "as:hb1_11s"]),
     "potted plant": (["houseplant", "pot plant", "plant pot", "pottedplant", "plant"], ["plant", "indoor"],
-                     ["om:1FAB4"]),
-    "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F"]),
+                     ["om:1FAB4", "sb:potted plant", "sb:flower pot"]),
+    "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F", "sb:woolly sheep"]),
     "sofa": (["couch", "settee", "loveseat", "divan"], ["furniture", "indoor"], ["sb:sofa", "om:1F6CB"]),
     "train": (["locomotive", "railway", "engine", "railroad"], ["vehicle"], ["om:1F686", "om:1F682", "om:1F684"]),
-    "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"], ["om:1F4FA"]),
-    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5"]),
+    "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"],
+           ["om:1F4FA", "sb:old tv", "sb:flat tv"]),
+    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5", "sb:desktop pc"]),
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
-    "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s"]),
+    "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
     "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315"]),
     "star": ([], ["sky"], ["om:2B50", "om:1F31F"]),
     "rainbow": ([], ["sky"], ["om:1F308"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
     "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s"]),
-    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334"]),
+    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
     "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s"]),
     "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
-    "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s"]),
-    "baseball bat": (["bat"], ["sport"], ["as:t_8s"]),
-    "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s"]),
+    "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s", "sb:tennis racket"]),
+    "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat"]),
+    "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s", "sb:baseball mitt"]),
     "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s"]),
-    "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s"]),
+    "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
     "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
-    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s"]),
+    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon"]),
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s"]),
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
     "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
     "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s"]),
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
-    "pizza": ([], ["food"], ["om:1F355", "as:e_1s"]),
+    "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s"]),
     "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
     "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
     "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s"]),
     "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F"]),
-    "bear": (["grizzly"], ["animal"], ["as:a_0s"]),
-    "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"], ["om:1F9F8"]),
+    "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F"]),
+    "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"], ["om:1F9F8", "sb:sitting teddy bear"]),
     "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
-    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s"]),
+    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s"]),
     "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
@@ -146,57 +149,57 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
     "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s"]),
     # --- COCO scene objects ---
-    "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF"]),
+    "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed"]),
     "lamp": (["floor lamp", "standard lamp", "light", "table lamp", "desk lamp"], ["furniture", "indoor"],
              ["sb:lamp", "sb:table lamp"]),
-    "bench": (["park bench"], ["furniture", "park"], ["sb:bench"]),
-    "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD"]),
-    "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1"]),
-    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA"]),
-    "window": ([], ["indoor", "building"], ["om:1FA9F"]),
-    "mirror": ([], ["indoor"], ["om:1FA9E"]),
-    "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142"]),
-    "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0"]),
-    "candle": ([], ["indoor"], ["om:1F56F"]),
-    "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF"]),
-    "elephant": ([], ["animal", "zoo"], ["om:1F418"]),
-    "giraffe": ([], ["animal", "zoo"], ["om:1F992"]),
-    "zebra": ([], ["animal", "zoo"], ["om:1F993"]),
+    "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench"]),
+    "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet"]),
+    "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1", "sb:clawfoot bathtub"]),
+    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
+    "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window"]),
+    "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror"]),
+    "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142", "sb:framed landscape"]),
+    "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
+    "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
+    "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF", "sb:front-loading washer"]),
+    "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant"]),
+    "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe"]),
+    "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra"]),
     "tiger": ([], ["animal", "zoo"], ["om:1F405"]),
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003"]),
-    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410"]),
-    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416"]),
-    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413"]),
-    "mouse": (["mice"], ["animal"], ["om:1F401"]),
-    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407"]),
-    "penguin": ([], ["animal", "bird"], ["om:1F427"]),
+    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
+    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
+    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
+    "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse"]),
+    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit"]),
+    "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
     "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433"]),
     "dolphin": ([], ["animal", "sea"], ["om:1F42C"]),
-    "shark": ([], ["animal", "sea"], ["om:1F988"]),
+    "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark"]),
     "crab": ([], ["animal", "sea"], ["om:1F980"]),
     "octopus": ([], ["animal", "sea"], ["om:1F419"]),
-    "butterfly": ([], ["animal", "insect"], ["om:1F98B"]),
-    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D"]),
-    "snail": ([], ["animal"], ["om:1F40C"]),
+    "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
+    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
+    "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
     "tractor": ([], ["vehicle", "farm"], ["om:1F69C"]),
     "ambulance": ([], ["vehicle", "road"], ["om:1F691"]),
     "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"], ["om:1F692"]),
     "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B"]),
     "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
-    "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9"]),
-    "skis": (["ski"], ["sport"], ["om:1F3BF"]),
+    "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9", "sb:red skateboard"]),
+    "skis": (["ski"], ["sport"], ["om:1F3BF", "sb:skis"]),
     "traffic light": (["traffic signal", "stoplight"], ["road"], ["om:1F6A6", "om:1F6A5"]),
-    "stop sign": ([], ["road"], ["om:1F6D1"]),
+    "stop sign": ([], ["road"], ["om:1F6D1", "sb:stop sign"]),
     "fountain": ([], ["city"], ["om:26F2"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
-    "cactus": ([], ["plant"], ["om:1F335"]),
+    "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
@@ -204,90 +207,91 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "school": ([], ["building"], ["om:1F3EB"]),
     "hospital": ([], ["building"], ["om:1F3E5"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4"]),
-    "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8"]),
+    "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
-    "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1"]),
-    "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"], ["om:1F392"]),
-    "handbag": (["purse", "bag"], ["clothing", "bag"], ["om:1F45C", "om:1F45D"]),
-    "suitcase": (["luggage"], ["bag"], ["om:1F9F3"]),
-    "tie": (["necktie"], ["clothing"], ["om:1F454"]),
-    "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7"]),
-    "banana": ([], ["food", "fruit"], ["om:1F34C"]),
+    "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1", "om:1F302"]),
+    "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"], ["om:1F392", "sb:backpack"]),
+    "handbag": (["purse", "bag"], ["clothing", "bag"], ["om:1F45C", "om:1F45D", "om:1F45B"]),
+    "suitcase": (["luggage"], ["bag"], ["om:1F9F3", "sb:trolley suitcase"]),
+    "tie": (["necktie"], ["clothing"], ["om:1F454", "sb:striped tie"]),
+    "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7", "om:1F370"]),
+    "banana": ([], ["food", "fruit"], ["om:1F34C", "sb:bananas"]),
     "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0"]),
-    "pear": ([], ["food", "fruit"], ["om:1F350"]),
-    "grapes": (["grape"], ["food", "fruit"], ["om:1F347"]),
-    "strawberry": ([], ["food", "fruit"], ["om:1F353"]),
-    "watermelon": ([], ["food", "fruit"], ["om:1F349"]),
-    "broccoli": ([], ["food", "vegetable"], ["om:1F966"]),
-    "carrot": ([], ["food", "vegetable"], ["om:1F955"]),
-    "sandwich": ([], ["food"], ["om:1F96A"]),
-    "donut": (["doughnut"], ["food"], ["om:1F369"]),
+    "pear": ([], ["food", "fruit"], ["om:1F350", "sb:pear"]),
+    "grapes": (["grape"], ["food", "fruit"], ["om:1F347", "sb:bunch of grapes"]),
+    "strawberry": ([], ["food", "fruit"], ["om:1F353", "sb:strawberry"]),
+    "watermelon": ([], ["food", "fruit"], ["om:1F349", "sb:whole watermelon"]),
+    "broccoli": ([], ["food", "vegetable"], ["om:1F966", "sb:broccoli"]),
+    "carrot": ([], ["food", "vegetable"], ["om:1F955", "sb:carrot"]),
+    "sandwich": ([], ["food"], ["om:1F96A", "sb:club sandwich"]),
+    "donut": (["doughnut"], ["food"], ["om:1F369", "sb:iced donut"]),
     "bread": (["loaf", "baguette"], ["food"], ["om:1F35E", "om:1F956", "om:E0CA"]),
     "ice cream": (["icecream", "ice cream cone", "sundae"], ["food"], ["om:1F368", "om:1F366"]),
-    "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375"]),
-    "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377"]),
-    "teapot": ([], ["kitchen"], ["om:1FAD6"]),
-    "bowl": ([], ["kitchen"], ["om:1F963"]),
-    "spoon": ([], ["kitchen"], ["om:1F944"]),
-    "fork": (["cutlery"], ["kitchen"], ["om:1F374"]),
-    "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A"]),
-    "scissors": ([], ["tool", "office"], ["om:2702"]),
-    "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB"]),
+    "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375", "sb:paper coffee cup"]),
+    "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377", "sb:wine glass"]),
+    "teapot": ([], ["kitchen"], ["om:1FAD6", "sb:blue teapot"]),
+    "bowl": ([], ["kitchen"], ["om:1F963", "sb:bowl"]),
+    "spoon": ([], ["kitchen"], ["om:1F944", "sb:teaspoon", "sb:wooden spoon"]),
+    "fork": (["cutlery"], ["kitchen"], ["om:1F374", "sb:fork"]),
+    "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A", "sb:table knife", "sb:kitchen knife"]),
+    "scissors": ([], ["tool", "office"], ["om:2702", "sb:scissors"]),
+    "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB", "sb:laptop"]),
     "keyboard": ([], ["electronics"], ["om:2328", "om:E1D1"]),
     "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
-                   ["om:1F4F1"]),
+                   ["om:1F4F1", "sb:flip phone"]),
     "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8"]),
-    "radio": ([], ["electronics"], ["om:1F4FB"]),
-    "guitar": ([], ["music"], ["om:1F3B8"]),
+    "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
+    "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
-    "basket": ([], ["indoor"], ["om:1F9FA"]),
-    "ladder": ([], ["tool"], ["om:1FA9C"]),
-    "broom": ([], ["tool"], ["om:1F9F9"]),
-    "wheelbarrow": ([], ["tool", "garden"], ["om:E344"]),
+    "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket"]),
+    "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
+    "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
+    "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343"]),
-    "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2"]),
+    "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley"]),
     "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
-                     ["sb:fire hydrant"]),
-    "vase": (["flower vase", "amphora"], ["indoor", "decoration"], ["sb:vase"]),
-    "microwave": (["microwave oven"], ["kitchen", "appliance", "indoor"], ["sb:microwave"]),
+                     ["sb:fire hydrant", "sb:yellow hydrant"]),
+    "vase": (["flower vase", "amphora"], ["indoor", "decoration"], ["sb:vase", "sb:vase of flowers"]),
+    "microwave": (["microwave oven"], ["kitchen", "appliance", "indoor"], ["sb:microwave", "sb:white microwave"]),
     "oven": (["stove", "cooker", "kitchen stove", "gas stove", "stovetop", "stove top"],
-             ["kitchen", "appliance", "indoor"], ["sb:oven"]),
+             ["kitchen", "appliance", "indoor"], ["sb:oven", "sb:gas stove"]),
     "refrigerator": (["fridge", "freezer", "icebox", "fridge freezer"], ["kitchen", "appliance", "indoor"],
-                     ["sb:refrigerator"]),
+                     ["sb:refrigerator", "sb:side-by-side fridge", "sb:retro fridge"]),
     "sink": (["washbasin", "wash basin", "basin", "washstand", "bathroom sink", "kitchen sink"],
-             ["indoor", "bathroom", "kitchen"], ["sb:sink"]),
-    "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard"]),
-    "parking meter": (["parking metre", "pay station"], ["road", "city", "street"], ["sb:parking meter"]),
-    "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard"]),
+             ["indoor", "bathroom", "kitchen"], ["sb:sink", "sb:kitchen sink"]),
+    "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard", "sb:longboard"]),
+    "parking meter": (["parking metre", "pay station"], ["road", "city", "street"],
+                      ["sb:parking meter", "sb:double parking meter"]),
+    "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard", "sb:upright snowboard"]),
     "remote": (["remote control", "tv remote", "clicker", "remote controller"], ["indoor", "electronics"],
-               ["sb:remote"]),
-    "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"], ["sb:toaster"]),
+               ["sb:remote", "sb:slim remote"]),
+    "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"], ["sb:toaster", "sb:chrome toaster"]),
     "hair drier": (["hair dryer", "hairdryer", "hairdrier", "blow dryer", "blow drier", "blowdryer"],
-                   ["bathroom", "indoor"], ["sb:hair drier"]),
-    "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5"]),
+                   ["bathroom", "indoor"], ["sb:hair drier", "sb:blue hair drier"]),
+    "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5", "sb:toothbrush", "sb:electric toothbrush"]),
     # --- the "Scene fidelity" issue: nouns of COCO captions that had no picture, most frequent first ---
     "plate": (["platter", "saucer"], ["kitchen", "tableware"],
               ["sb:plate", "om:1F37D"]),
-    "pole": (["post", "flagpole", "flag pole"], ["street", "city"], ["sb:pole"]),
-    "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6"]),
+    "pole": (["post", "flagpole", "flag pole"], ["street", "city"], ["sb:pole", "sb:wooden pole"]),
+    "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box"]),
     "net": ([], ["sport"], ["sb:net", "om:1F945"]),
     "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373"]),
     "shelf": (["shelving"], ["furniture", "indoor"],
               ["sb:shelf", "sb:wall shelf"]),
-    "bookshelf": (["bookcase", "book shelf"], ["furniture", "indoor"], ["sb:bookshelf"]),
+    "bookshelf": (["bookcase", "book shelf"], ["furniture", "indoor"], ["sb:bookshelf", "sb:bookcase"]),
     "fence": (["fencing"], ["garden", "farm"],
               ["sb:fence", "sb:rail fence"]),
-    "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush"]),
+    "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush", "sb:berry bush"]),
     "flag": (["pennant"], ["outdoor"], ["om:1F6A9", "om:1F3F3"]),
     "shoe": (["sneaker"], ["clothing"], ["om:1F45F", "om:1F45E", "om:1F97F"]),
     "boot": ([], ["clothing"], ["om:1F97E", "om:1F462"]),
     "tower": (["watchtower", "turret"], ["building"], ["sb:tower", "om:1F5FC", "om:E205"]),
-    "clock tower": (["clocktower", "big ben"], ["building", "city"], ["sb:clock tower"]),
-    "tray": ([], ["kitchen"], ["sb:tray"]),
-    "onion": ([], ["food", "vegetable"], ["om:1F9C5"]),
-    "wave": ([], ["sea"], ["om:1F30A"]),
+    "clock tower": (["clocktower", "big ben"], ["building", "city"], ["sb:clock tower", "sb:spire clock tower"]),
+    "tray": ([], ["kitchen"], ["sb:tray", "sb:wooden tray"]),
+    "onion": ([], ["food", "vegetable"], ["om:1F9C5", "sb:brown onion"]),
+    "wave": ([], ["sea"], ["om:1F30A", "sb:breaking wave"]),
     "carriage": (["horse drawn carriage", "horse-drawn carriage", "stagecoach"],
                  ["vehicle", "road"], ["sb:carriage"]),
     "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "perambulator"],
@@ -297,89 +301,89 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cutting board": ([], ["kitchen"],
                       ["sb:cutting board"]),
     "urinal": ([], ["bathroom", "indoor"], ["sb:urinal"]),
-    "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153"]),
+    "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
                 ["sb:counter"]),
     "paper": (["page", "document"], ["office"],
               ["om:1F4C4", "om:1F4C3"]),
     "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
-    "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain"]),
-    "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF"]),
-    "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge"]),
+    "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains"]),
+    "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle"]),
+    "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale"]),
-    "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage"]),
-    "egg": ([], ["food"], ["om:1F95A"]),
+    "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage"]),
+    "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup"]),
     "celery": ([], ["food", "vegetable"], ["sb:celery"]),
-    "toothpaste": ([], ["bathroom"], ["sb:toothpaste"]),
+    "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon"]),
-    "church": (["chapel"], ["building"], ["om:26EA"]),
+    "church": (["chapel"], ["building"], ["om:26EA", "om:1F492"]),
     "traffic cone": (["safety cone"], ["road", "street"],
                      ["sb:traffic cone"]),
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
              ["sb:sign", "om:E094"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
-                     ["road", "street", "city"], ["sb:street light"]),
-    "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow"]),
+                     ["road", "street", "city"], ["sb:street light", "sb:lantern street light"]),
+    "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion"]),
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
-    "feather": (["quill"], ["bird"], ["om:1FAB6"]),
+    "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
     "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
     "flamingo": ([], ["animal", "bird"], ["om:1F9A9"]),
     "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A"]),
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF"]),
     "swan": ([], ["animal", "bird"], ["om:1F9A2"]),
-    "lion": (["lioness"], ["animal", "zoo"], ["om:1F981"]),
-    "frog": (["toad"], ["animal"], ["om:1F438"]),
-    "fox": ([], ["animal"], ["om:1F98A"]),
-    "wolf": ([], ["animal"], ["om:1F43A"]),
-    "baby": (["infant", "newborn"], ["people", "person"], ["om:1F476"]),
-    "donkey": (["burro"], ["animal", "farm"], ["om:E001"]),
-    "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1"]),
-    "tennis ball": ([], ["sport", "ball"], ["om:1F3BE"]),
+    "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981"]),
+    "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
+    "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
+    "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
+    "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476"]),
+    "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey"]),
+    "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
+    "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406"]),
-    "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF"]),
+    "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490"]),
-    "cookie": (["biscuit"], ["food"], ["om:1F36A"]),
-    "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A"]),
-    "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E"]),
+    "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie"]),
+    "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer"]),
+    "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack"]),
     "mango": ([], ["food", "fruit"], ["om:1F96D"]),
-    "chocolate": ([], ["food"], ["om:1F36B"]),
+    "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
-    "toilet paper": ([], ["bathroom"], ["om:1F9FB"]),
+    "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD"]),
-    "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5"]),
+    "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997"]),
-    "tablet": (["ipad"], ["electronics"], ["om:E1CC"]),
-    "briefcase": ([], ["bag", "office"], ["om:1F4BC"]),
+    "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
+    "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2"]),
     "salad": ([], ["food", "vegetable"], ["sb:salad"]),
     "ramp": ([], ["sport", "park"], ["sb:ramp"]),
-    "french fries": (["fries", "fry"], ["food"], ["om:1F35F"]),
+    "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries"]),
     "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace"]),
     "olive": ([], ["food", "fruit"], ["om:1FAD2"]),
     "doll": ([], ["toy"], ["om:1FA86"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge"]),
-    "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch"]),
+    "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock"]),
     "silo": ([], ["farm", "building"], ["sb:silo"]),
     "hurdle": ([], ["sport"], ["sb:hurdle"]),
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
-    "coin": ([], ["money"], ["om:1FA99"]),
-    "gift": (["present"], ["party"], ["om:1F381"]),
+    "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
+    "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F"]),
     "cheese": ([], ["food"], ["om:1F9C0"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
-    "pineapple": ([], ["food", "fruit"], ["om:1F34D"]),
-    "printer": ([], ["office", "electronics"], ["om:1F5A8"]),
-    "ribbon": ([], ["decoration"], ["om:1F380"]),
+    "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
+    "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
+    "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5"]),
 }
 
@@ -404,18 +408,26 @@ FACING: dict[str, str] = {
         "om:1F6F5", "om:1F9BD", "om:E327", "as:s_6s", "om:1F6BD",
         # the bicycle's fork and handlebar and the motorcycle's headlight are on the left of their pictures
         "om:1F6B2", "om:1F3CD",
+        # drawn for sketchbot in profile, head or front on the left like OpenMoji's (the polar bear is OpenMoji's)
+        "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
+        "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard", "sb:hen", "sb:goat", "sb:rabbit",
+        "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow", "sb:pig", "sb:garden snail", "sb:bee", "sb:donkey",
+        "sb:shark",
+        # Unicode's running person runs to the left, as the walking one walks
+        "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
         "om:1F41D",
         "as:hb0_0s", "as:hb1_0s", "as:hb0_11s", "as:hb1_11s",
         "om:2708", "om:1F6E9", "as:s_7s", "om:1F681", "as:s_0s", "om:1F680", "om:1FA91",
+        "sb:blue wheelbarrow",  # it goes the way of its wheel
     ), "right"),
 }
 
-#: Pictures that show only the head of what they stand for (the library notes: no source has the whole lion, frog,
-#: fox or wolf): drawn at this share of the layout box, about a head's size beside the body the box is sized for,
-#: so the scene holds a fox's head, not a fox-sized head.
+#: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
+#: whole bodies drawn for sketchbot): drawn at this share of the layout box, about a head's size beside the body
+#: the box is sized for, so the scene holds a fox's head, not a fox-sized head.
 DRAWN_SCALE: dict[str, float] = dict.fromkeys(("om:1F981", "om:1F438", "om:1F98A", "om:1F43A"), 0.5)
 
 
@@ -423,14 +435,63 @@ NOTES = {
     "sofa": "om:1F6CB is OpenMoji's 'couch and lamp': a sofa with a small lamp beside it; sb:sofa is a plain sofa.",
     "chair": "om:E141 is an armchair.",
     "child": "Abstract Scenes boy/girl in another pose.",
-    "bear": "OpenMoji's bear (1F43B) is a face only, so the whole-body bear comes from Abstract Scenes.",
+    "bear": "OpenMoji's bear (1F43B) is a face only, so the whole-body bear comes from Abstract Scenes; the second "
+            "picture is OpenMoji's polar bear (1F43B-200D-2744-FE0F), a whole body.",
+    "bowl": "sb:bowl is an empty bowl (OpenMoji's cooked rice, 1F35A, was looked at: its line art does not show a "
+            "bowl).",
+    "computer": "second pictures drawn for sketchbot (sb:) for frequent nouns of COCO captions that had one: "
+                "computer (a desktop with its tower), pole (a wooden utility pole), door, shower (a cubicle), window, "
+                "bathtub (on feet), rock (two boulders), swing (a swing set), mirror (a standing oval), candle (in a "
+                "candlestick), box (a taped cardboard box), pitcher (a water jug), street light (a lantern on a "
+                "post), basket (a picnic basket), bush (with berries), bridge (a stone arch), chicken (a hen), goat, "
+                "rabbit and palm tree.",
+    "church": "om:1F492 is OpenMoji's 'wedding': a church with a heart over its door.",
+    "bottle": "as:e_3s is the Abstract Scenes ketchup bottle (a squeeze bottle).",
+    "cloud": "as:s_5s is the Abstract Scenes rain cloud, raindrops under it.",
+    "mouse": "the animal; sb:mouse is a whole-body mouse drawn for sketchbot (the computer mouse is not a picture "
+             "of it).",
+    "bicycle": "second pictures drawn for sketchbot (sb:) for the COCO categories that had one picture, so that "
+               "'replace the X' has one to change to: bicycle, motorcycle, fire hydrant (yellow), stop sign, parking "
+               "meter (two heads), bench (with armrests), horse, elephant, zebra, giraffe, backpack, tie, suitcase "
+               "(trolley), skis, snowboard, baseball bat, baseball glove, skateboard, surfboard (a longboard lying "
+               "flat), tennis racket, wine glass, fork (alone), knife, spoon, bowl, banana (a bunch), sandwich, "
+               "broccoli, carrot, donut, potted plant, bed, toilet, tv (an old set with an aerial), laptop, mouse, "
+               "remote, cell phone (a flip phone), microwave, oven (a gas stove), toaster, sink (a kitchen sink), "
+               "refrigerator (side by side), vase (with flowers), scissors, teddy bear, hair drier and toothbrush.",
     "fork": "OpenMoji has fork and knife together.",
     "chicken": "OpenMoji's 'chicken' (1F414) is a head only: the rooster is used.",
-    "lion": "OpenMoji's lion (1F981) is a face only and no source has a whole-body lion: the face stands in.",
-    "frog": "OpenMoji's frog (1F438) is a face only and no source has a whole-body frog: the face stands in.",
-    "fox": "OpenMoji's fox (1F98A) is a face only and no source has a whole-body fox: the face stands in.",
-    "wolf": "OpenMoji's wolf (1F43A) is a face only and no source has a whole-body wolf: the face stands in.",
-    "baby": "OpenMoji's baby (1F476) is a swaddled baby, head and shoulders: no source has a whole baby.",
+    "lion": "sb:lion is drawn for sketchbot (no source has a whole-body lion); OpenMoji's lion (1F981), a face "
+            "only, is the second picture, drawn at half the box.",
+    "frog": "sb:frog is drawn for sketchbot, seen from above (no source has a whole-body frog); OpenMoji's frog "
+            "(1F438), a face only, is the second picture, drawn at half the box.",
+    "fox": "sb:fox is drawn for sketchbot (no source has a whole-body fox); OpenMoji's fox (1F98A), a face only, "
+           "is the second picture, drawn at half the box.",
+    "wolf": "sb:wolf is drawn for sketchbot (no source has a whole-body wolf); OpenMoji's wolf (1F43A), a face "
+            "only, is the second picture, drawn at half the box.",
+    "baby": "sb:sitting baby is a whole baby drawn for sketchbot; OpenMoji's baby (1F476), a swaddled baby, head "
+            "and shoulders, is the second picture.",
+    "tennis ball": "more second pictures drawn for sketchbot (sb:): tennis ball, egg (in an egg cup), onion, "
+                   "chocolate (a bar), pillow (a cushion), tray, cage (a pet cage), branch (with leaves), curtain "
+                   "(tied back), toothpaste (a tube), bookshelf (with books), clock tower (under a spire), baby and "
+                   "wave. Looked at and left out: a cheese wheel, which looked like a cake tin.",
+    "picture": "second pictures drawn for sketchbot (sb:) for less frequent labels: picture (a framed landscape), "
+               "grapes, strawberry, pear, watermelon (whole), cookie, gift, ladder (a step ladder), broom (a push "
+               "broom), pig, penguin, snail, teapot, bin (a pedal bin), cactus (in a pot), butterfly, beer (a pint), "
+               "briefcase, coin, log (a pile), hot air balloon, tablet, radio, washing machine and printer. Looked at "
+               "and left out: a stack of coins, which looked like a roll of tape. And toilet paper (a roll), fire "
+               "extinguisher (with its hose), pineapple, pancake (a stack), french fries (in a carton), bee and guitar "
+               "(acoustic); a mango was left out: it looked like an orange. And donkey, shark, shopping cart (a "
+               "trolley), wheelbarrow, feather and ribbon (a bow); a swan was left out: its neck did not read.",
+    "person": "third pictures of people: OpenMoji's running person, man and woman (1F3C3), whole bodies in profile.",
+    "bus": "om:1F68D is OpenMoji's oncoming bus, seen from the front.",
+    "cup": "third pictures drawn for sketchbot (sb:) for COCO categories: cup (a paper coffee cup), spoon (a wooden "
+           "spoon), knife (a kitchen knife), chair (a kitchen chair from the side), table (round, on a pedestal), tv "
+           "(a flat screen), refrigerator (a round-topped one), toothbrush (electric), kite (a diamond kite), pizza "
+           "(a slice), potted plant (a flower in a pot), sheep and cow.",
+    "umbrella": "om:1F302 is OpenMoji's closed umbrella.",
+    "cake": "om:1F370 is OpenMoji's shortcake: a slice of cake.",
+    "clock": "om:1F552 is a clock face (three o'clock), as a wall clock.",
+    "handbag": "om:1F45B is OpenMoji's purse, a small clasp bag.",
     "plate": "sb:plate is a plain plate seen at a low angle; om:1F37D is OpenMoji's 'fork and knife with plate' "
              "(the plate from above, the main thing, with the cutlery beside it).",
     "pan": "sb:pan is a frying pan from the side; om:1F373 ('cooking') is a frying pan from above with an egg in it.",
@@ -506,6 +567,31 @@ def strip_water(hexcode: str, line: str, colour: str) -> tuple[str, str]:
 
 # --- line art drawn for sketchbot: (72 x 72 viewBox, stroke #000 width 2, OpenMoji style) -----------------
 _LINE = 'fill="none" stroke="#000" stroke-linecap="round" stroke-linejoin="round" stroke-width="2"'
+
+
+def _art(parts: list[tuple[str, str]], details: str = "", transform: str = "",
+         fills: tuple[tuple[str, str], ...] = ()) -> tuple[str, str]:
+    """(colour layer, line layer) from filled shapes, each outlined by the same element in the line layer.
+
+    parts: (fill, element without its paint), e.g. ("#d22f27", 'circle cx="16" cy="46" r="11"'); drawn in
+    order, later on top. details: inner lines of the line layer (elements without paint, drawn with _LINE).
+    Outlining every fill with its own element is what keeps the pen's outlines closed around the silhouette.
+    fills: shapes of the colour layer alone, under the parts, whose outline is drawn in the details as an open
+    line where they show (a body whose edge runs on under a mane or a leg's top under the body): the pen does
+    not draw edges a viewer cannot see.
+    """
+    col = "".join(f'<{el} fill="{fill}"/>' for fill, el in (*fills, *parts))
+    lin = "".join(f'<{el} {_LINE}/>' for _, el in parts)
+    elements = [el for el in details.split("|") if el.strip()]
+    for el in (*(el for _, el in parts), *elements):
+        if el.count('"') % 2:
+            raise ValueError(f"unbalanced quotes in {el!r}")
+    lin += "".join(f"<{el} {_LINE}/>" for el in elements)
+    if transform:
+        col, lin = (f'<g transform="{transform}">{t}</g>' for t in (col, lin))
+    return col, lin
+
+
 SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
     # name: (colour-layer shapes, line-layer shapes)
     "table": (
@@ -1040,6 +1126,799 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M16 64V42c0-11 9-20 20-20s20 9 20 20v22"/>'
         f'<path {_LINE} d="M22 64V42c0-8 6-14 14-14s14 6 14 14v22"/><path {_LINE} d="M2 64h68"/>',
     ),
+    # --- second pictures for the "Scene fidelity" issue: COCO categories that had one picture only ---
+    "bicycle": _art(  # a bicycle from the side, front wheel, fork and handlebar on the left
+        [("#3f3f3f", 'circle cx="16" cy="46" r="12"'), ("#d0cfce", 'circle cx="16" cy="46" r="8"'),
+         ("#3f3f3f", 'circle cx="56" cy="46" r="12"'), ("#d0cfce", 'circle cx="56" cy="46" r="8"'),
+         ("#3f3f3f", 'path d="M36 22h10c1 0 2 1 2 2s-1 2-2 2H38c-1 0-2-1-2-2z"')],
+        'path d="M56 46L35 46L40 26L56 46M35 46L21 29L40 28M21 29L16 46M21 29l2-7M17 20l6 2 5-2"|'
+        'circle cx="35" cy="46" r="3"|path d="M35 46l3 5"'),
+    "motorcycle": _art(  # a motorcycle from the side, front wheel and headlight on the left
+        [("#3f3f3f", 'circle cx="15" cy="49" r="11"'), ("#9b9b9a", 'circle cx="15" cy="49" r="4"'),
+         ("#3f3f3f", 'circle cx="57" cy="49" r="11"'), ("#9b9b9a", 'circle cx="57" cy="49" r="4"'),
+         ("#9b9b9a", 'path d="M30 37h14v12H30z"'),
+         ("#d0cfce", 'path d="M38 48h20c1.5 0 2.5 1 2.5 2.5S59.5 53 58 53H38z"'),
+         ("#d22f27", 'path d="M27 28h15c3 0 5 2 5 5v4H26c-1-4-1-7 1-9z"'),
+         ("#3f3f3f", 'path d="M47 31h12c2 0 3 1 3 3v2H47z"'),
+         ("#fcea2b", 'circle cx="20" cy="29" r="3.5"')],
+        'path d="M24 24L15 49M24 24l-2-5M20 19h6"|path d="M47 37L57 49M59 36l5 6"'),
+    "stop sign": (  # an octagonal stop sign on its post
+        '<rect x="34" y="40.6" width="4" height="25" fill="#9b9b9a"/>'
+        '<path fill="#d22f27" d="M29.1 7.4h13.8l9.7 9.7v13.8l-9.7 9.7H29.1l-9.7-9.7V17.1z"/>',
+        f'<path {_LINE} d="M34 40.6v25h4v-25"/>'
+        f'<path {_LINE} d="M29.1 7.4h13.8l9.7 9.7v13.8l-9.7 9.7H29.1l-9.7-9.7V17.1z"/>'
+        f'<path {_LINE} d="M30.3 10.3h11.4l8 8v11.4l-8 8H30.3l-8-8V18.3z"/>'
+        '<path fill="none" stroke="#000" stroke-linecap="round" stroke-linejoin="round" stroke-width="1.5" '
+        'd="M27 21.5c-.5-.7-1.3-1-2.2-1-1.3 0-2.3.8-2.3 1.8 0 2.4 4.8 1.4 4.8 3.6 0 1.1-1 1.9-2.4 1.9-1 '
+        '0-1.9-.4-2.4-1.1'
+        'M29 20.5h5M31.5 20.5v7M43 27.5v-7h2.2c1.3 0 2.3.9 2.3 2s-1 2-2.3 2H43"/>'
+        '<ellipse fill="none" stroke="#000" stroke-width="1.5" cx="38.5" cy="24" rx="2.3" ry="3.5"/>',
+    ),
+    "garden bench": _art(  # a bench with armrests and a slatted back, seen from the front
+        [("#a57939", 'path d="M10 14h52v18H10z"'), ("#6a462f", 'path d="M10 40h4v18h-4zM58 40h4v18h-4z"'),
+         ("#a57939", 'path d="M6 34h60v6H6z"'),
+         ("#6a462f", 'path d="M4 27h10v4H4zM58 27h10v4H58z"')],
+        'path d="M18 14v18M26 14v18M34 14v18M42 14v18M50 14v18"|path d="M7 31v3M65 31v3"'),
+    "backpack": _art(  # a school backpack from the front: top loop, a front pocket, straps at the sides
+        [("#61b2e4", 'path d="M18 22c0-8 8-14 18-14s18 6 18 14v36c0 3-2 5-5 5H23c-3 0-5-2-5-5z"'),
+         ("#1e50a0", 'path d="M24 42h24v14c0 2-1 3-3 3H27c-2 0-3-1-3-3z"')],
+        'path d="M31 9c0-4 10-4 10 0"|path d="M24 47h24"|path d="M22 27c6-4 22-4 28 0"|'
+        'path d="M18 26c-4 10-4 22 0 32M54 26c4 10 4 22 0 32"'),
+    "striped tie": _art(  # a striped necktie: the knot and the blade
+        [("#1e50a0", 'path d="M31 10h10l-2 7h-6z"'), ("#1e50a0", 'path d="M33 17h6l6 36-9 9-9-9z"')],
+        'path d="M33 24.5l6-3M31.5 32l9-4M30.5 40l11-5M29 48l14-7"'),
+    "trolley suitcase": _art(  # an upright suitcase with its pull-out handle and wheels
+        [("#ea5a47", 'rect x="18" y="22" width="36" height="38" rx="4"'),
+         ("#3f3f3f", 'circle cx="23" cy="62.5" r="2.5"'), ("#3f3f3f", 'circle cx="49" cy="62.5" r="2.5"')],
+        'path d="M26 24v34M36 24v34M46 24v34"|path d="M29 22V7h14v15"'),
+    "skis": _art(  # a pair of skis standing up with two ski poles
+        [("#d22f27", 'path d="M25 64V16c0-5 1-9 4-11 1.5 2 2 4 2 7v52z"'),
+         ("#d22f27", 'path d="M41 64V16c0-5 1-9 4-11 1.5 2 2 4 2 7v52z"'),
+         ("#3f3f3f", 'path d="M24 36h8v6h-8zM40 36h8v6h-8z"')],
+        'path d="M15 6l4 58M57 6l-4 58"|path d="M14 6h3M55 6h3"|circle cx="18.6" cy="58" r="2"|'
+        'circle cx="53.4" cy="58" r="2"'),
+    "baseball bat": _art(  # a wooden baseball bat, seen lying at a slant
+        [("#a57939", 'path d="M34.5 62l-.5-24c0-6-2-10-2-20 0-6 2-10 4-10s4 4 4 10c0 10-2 14-2 20l-.5 24z"'),
+         ("#6a462f", 'path d="M32.5 62h7v3h-7z"')],
+        'path d="M34 52h4"', transform="rotate(40 36 36)"),
+    "tennis racket": _art(  # a tennis racket standing up: strung head, throat and grip
+        [("#d22f27", 'ellipse cx="36" cy="24" rx="15" ry="19"'), ("#ffffff", 'ellipse cx="36" cy="24" rx="12" ry="16"'),
+         ("#d22f27", 'path d="M32 42.5l2 7.5h4l2-7.5z"'),
+         ("#3f3f3f", 'rect x="33.5" y="50" width="5" height="16" rx="1.5"')],
+        'path d="M28 12.1v23.8M32 8.9v30.2M36 8v32M40 8.9v30.2M44 12.1v23.8"|'
+        'path d="M27.3 13h17.4M24.7 18.5h22.6M24 24h24M24.7 29.5h22.6M27.3 35h17.4"'),
+    "wine glass": _art(  # a wine glass with red wine
+        [("#ffffff", 'path d="M24 8h24c0 14-4 24-12 24S24 22 24 8z"'),
+         ("#d22f27", 'path d="M24.6 17h22.8c-1 9-5 15-11.4 15S25.6 26 24.6 17z"'),
+         ("#d0cfce", 'path d="M26 60c0-3 4-4 10-4s10 1 10 4z"')],
+        'path d="M36 32v24"'),
+    "fork": _art(  # a table fork, four tines up
+        [("#d0cfce", 'path d="M27 6h3v12h2V6h3v12h2V6h3v12h2V6h3v14c0 5-4 8-9 8s-9-3-9-8z"'),
+         ("#d0cfce", 'path d="M34 28h4l1 34c0 2-1 3-3 3s-3-1-3-3z"')]),
+    "table knife": _art(  # a table knife, blade up
+        [("#d0cfce", 'path d="M34 38V10c0-2 1-4 3-4 2 2 3 8 3 16 0 6-1 12-2 16z"'),
+         ("#6a462f", 'path d="M33 38h6v26c0 1.5-1 2.5-3 2.5s-3-1-3-2.5z"')],
+        'path d="M36 45h0M36 52h0M36 59h0"'),
+    "teaspoon": _art(  # a spoon, bowl up
+        [("#d0cfce", 'path d="M34.5 25c0 4-.5 8-.5 14l-.5 22c0 2 1 3 2.5 3s2.5-1 2.5-3l-.5-22c0-6-.5-10-.5-14z"'),
+         ("#d0cfce", 'ellipse cx="36" cy="16" rx="7" ry="10"')],
+        'ellipse cx="36" cy="17" rx="4" ry="6.5"'),
+    "bowl": _art(  # an empty bowl, seen from the side and a little above
+        [("#1e50a0", 'path d="M27 54h18l-2 6H29z"'),
+         ("#61b2e4", 'path d="M8 32c0 14 12 24 28 24s28-10 28-24z"'),
+         ("#92d3f5", 'ellipse cx="36" cy="32" rx="28" ry="7"')]),
+    "bananas": _art(  # a bunch of three bananas, stems together on the left
+        [("#a57939", 'path d="M10 21l5 7 3-2-5-7z"'),
+         ("#fcea2b", 'path d="M17 25c12 12 30 12 40 0 1-2-1-3-2-2-8 5-22 2-36-2z"'),
+         ("#fcea2b", 'path d="M16 27c10 18 34 22 46 10 1-2 0-4-2-3-10 6-26 0-42-10z"'),
+         ("#fcea2b", 'path d="M15 29c7 24 34 32 49 19 1-2 0-4-2-3-12 8-30 0-45-19z"')],
+        'path d="M56 24l2-1M61 37l2-1M63 49l2-1"'),
+    "club sandwich": _art(  # a sandwich of two square slices seen from above at a corner: bread, lettuce, ham
+        [("#f4aa41", 'path d="M10 39v5l22 10 32-10v-5l-32 10z"'),
+         ("#ea5a47", 'path d="M10 36v3l22 10 32-10v-3l-32 10z"'),
+         ("#5c9e31", 'path d="M10 32v4l22 10 32-10v-4l-32 10z"'),
+         ("#f4aa41", 'path d="M10 27v5l22 10 32-10v-5l-32 10z"'),
+         ("#f4aa41", 'path d="M10 27L42 17L64 27L32 37z"'), ("#fcea2b", 'path d="M16 27L42 19.5L58 27L32 34.5z"')]),
+    "broccoli": _art(  # a head of broccoli: a pale stalk under a bumpy green crown
+        [("#b1cc33", 'path d="M26 36h20l-6 8-1 18h-6l-1-18z"'),
+         ("#5c9e31", 'path d="M16 38c-5-2-7-8-4-13 2-4 7-5 10-4 1-6 7-10 13-9 5 1 8 5 9 9 4-1 9 1 10 5 2 5-1 10-5 '
+                     '12z"')],
+        'path d="M26 28c2-2 5-2 7 0M38 25c2-2 5-2 7 0M22 33c2-1 4-1 5 1M46 32c2-1 4-1 5 1"|'
+        'path d="M36 38v10"'),
+    "carrot": _art(  # a carrot with its leaves, tip down to the left
+        [("#5c9e31", 'path d="M47 21c0-6 2-12 6-16 1 5 0 11-3 15z"'),
+         ("#5c9e31", 'path d="M51 25c5-3 11-4 16-2-4 4-10 5-15 4z"'),
+         ("#5c9e31", 'path d="M50 23c3-5 8-8 13-9-1 5-6 9-11 10z"'),
+         ("#f4aa41", 'path d="M12 61L41 21c3-3 8-3 11 0s3 8 0 11z"')],
+        'path d="M22 50l4 2M29 41l4 2M36 32l4 2"'),
+    "iced donut": _art(  # a ring doughnut with pink icing and sprinkles, seen a little from above
+        [("#f4aa41", 'ellipse cx="36" cy="38" rx="28" ry="18"'), ("#ffa7c0", 'ellipse cx="36" cy="35" rx="23" ry="13"'),
+         ("#ffffff", 'ellipse cx="36" cy="35" rx="8" ry="4.5"')],
+        'path d="M20 30l3-1M27 25l2 2M44 25l3 1M52 32l-2 2M48 41l3-1M24 40l2 2M36 45h3M36 25h3"'),
+    "potted plant": _art(  # a plant with broad leaves in a flower pot
+        [("#5c9e31", 'path d="M36 42c-2-10-10-16-22-16 2 9 10 15 22 16z"'),
+         ("#5c9e31", 'path d="M36 42c2-10 10-16 22-16-2 9-10 15-22 16z"'),
+         ("#b1cc33", 'path d="M36 42c-6-8-6-22 0-32 6 10 6 24 0 32z"'),
+         ("#ea5a47", 'path d="M23 46h26l-3 18H26z"'), ("#d22f27", 'path d="M20 41h32v5H20z"')],
+        'path d="M36 40V16M34 40c-5-6-10-9-16-10M38 40c5-6 10-9 16-10"'),
+    "bed": _art(  # a bed from the side: headboard on the left, pillow, blanket, footboard
+        [("#a57939", 'path d="M12 44h48v8H12z"'), ("#ffffff", 'path d="M12 37h48v7H12z"'),
+         ("#ffffff", 'path d="M14 29c0-1.5 1-2.5 2.5-2.5h8c1.5 0 2.5 1 2.5 2.5v8H14z"'),
+         ("#61b2e4", 'path d="M25 33h36v13H25z"'),
+         ("#6a462f", 'path d="M6 14h6v48H6z"'), ("#6a462f", 'path d="M60 30h6v32h-6z"')],
+        'path d="M25 40h36"'),
+    "toilet": _art(  # a toilet from the side: bowl on the left, cistern on the right
+        [("#ffffff", 'rect x="46" y="10" width="14" height="24" rx="2"'), ("#d0cfce", 'path d="M44 7h18v4H44z"'),
+         ("#ffffff", 'path d="M12 37h48c0 10-8 16-18 16h-2l2 10H26l2-10c-10-2-16-8-16-16z"'),
+         ("#d0cfce", 'path d="M10 33h40v4H10z"')],
+        'path d="M50 16h5"|path d="M22 63h24"'),
+    "old tv": _art(  # a television set with a curved screen, two knobs and an aerial
+        [("#a57939", 'rect x="8" y="22" width="56" height="38" rx="4"'),
+         ("#61b2e4", 'rect x="13" y="27" width="36" height="28" rx="5"'),
+         ("#3f3f3f", 'circle cx="57" cy="33" r="3"'), ("#3f3f3f", 'circle cx="57" cy="43" r="3"')],
+        'path d="M36 22L24 6M36 22L48 6"|path d="M16 60v4M56 60v4"|path d="M54 51h6"'),
+    "laptop": _art(  # an open laptop seen from the front: screen, keyboard deck
+        [("#3f3f3f", 'path d="M14 10h44c1 0 2 1 2 2v32H12V12c0-1 1-2 2-2z"'), ("#92d3f5", 'path d="M16 14h40v26H16z"'),
+         ("#d0cfce", 'path d="M12 44h48l8 12H4z"')],
+        'path d="M13 47.5h46M10.5 51h51"|path d="M30 53.5h12"'),
+    "slim remote": _art(  # a light remote control lying at a slant: power button, round pad, keys
+        [("#d0cfce", 'rect x="29" y="4" width="14" height="64" rx="5"'), ("#d22f27", 'circle cx="36" cy="10" r="2"'),
+         ("#9b9b9a", 'circle cx="36" cy="22" r="5"')],
+        'circle cx="36" cy="22" r="1.5"|path d="M32.5 33h0M36 33h0M39.5 33h0M32.5 38h0M36 38h0M39.5 38h0'
+        'M32.5 43h0M36 43h0M39.5 43h0M32.5 48h0M36 48h0M39.5 48h0"|path d="M33 56h6M33 60h6"',
+        transform="rotate(35 36 36)"),
+    "flip phone": _art(  # an opened flip phone: screen above the hinge, keypad below
+        [("#9b9b9a", 'rect x="24" y="4" width="24" height="30" rx="4"'),
+         ("#92d3f5", 'rect x="28" y="9" width="16" height="20"'),
+         ("#3f3f3f", 'rect x="26" y="34" width="20" height="4"'),
+         ("#9b9b9a", 'rect x="24" y="38" width="24" height="30" rx="4"')],
+        'path d="M30 44h3M35 44h2M39 44h3M30 49h3M35 49h2M39 49h3M30 54h3M35 54h2M39 54h3M30 59h3M35 59h2M39 59h3"|'
+        'path d="M33 6.5h6"'),
+    "white microwave": _art(  # a white microwave oven: glass door with a handle, two dials
+        [("#ffffff", 'rect x="6" y="16" width="60" height="40" rx="3"'),
+         ("#92d3f5", 'rect x="11" y="21" width="36" height="30" rx="2"'),
+         ("#d0cfce", 'circle cx="59" cy="27" r="3.5"'), ("#d0cfce", 'circle cx="59" cy="39" r="3.5"'),
+         ("#3f3f3f", 'path d="M10 56h6v3h-6zM56 56h6v3h-6z"')],
+        'path d="M52 16v40"|path d="M49.5 24v24"|path d="M59 27l2-2M59 39l2-2"'),
+    "gas stove": _art(  # a kitchen range: four burners on top, knobs, the oven door with its window
+        [("#9b9b9a", 'path d="M10 20h52l4 8H6z"'), ("#ffffff", 'path d="M6 28h60v34H6z"'),
+         ("#3f3f3f", 'rect x="12" y="39" width="48" height="20" rx="2"'),
+         ("#f1b31c", 'rect x="18" y="43" width="36" height="11"')],
+        'ellipse cx="20" cy="24" rx="5" ry="1.8"|ellipse cx="52" cy="24" rx="5" ry="1.8"|'
+        'ellipse cx="31" cy="22" rx="4" ry="1.2"|'
+        'ellipse cx="41" cy="22" rx="4" ry="1.2"|circle cx="12" cy="32" r="1.8"|circle cx="60" cy="32" r="1.8"|'
+        'path d="M18 35h36"|path d="M8 62v2M64 62v2"'),
+    "chrome toaster": _art(  # a toaster from the side with one slice of toast up, its lever and dial
+        [("#f4aa41", 'path d="M26 28V14c0-3 2-5 5-5h10c3 0 5 2 5 5v14z"'),
+         ("#d0cfce", 'rect x="8" y="26" width="56" height="32" rx="12"'),
+         ("#3f3f3f", 'rect x="62" y="34" width="6" height="4"'),
+         ("#9b9b9a", 'circle cx="20" cy="44" r="3"')],
+        'path d="M14 58v4M58 58v4"|path d="M30 34h20"'),
+    "kitchen sink": _art(  # a kitchen sink set in a counter: basin, gooseneck tap, cupboard doors below
+        [("#a57939", 'path d="M8 44h56v20H8z"'), ("#d0cfce", 'path d="M10 32h52l4 8H6z"'),
+         ("#9b9b9a", 'path d="M4 40h64v4H4z"'), ("#61b2e4", 'path d="M20 33.5h32l2 5H18z"'),
+         ("#9b9b9a", 'path d="M36 33V20c0-5 8-5 8 0v4h-2.5v-3.5c0-2-3-2-3 0V33z"')],
+        'path d="M36 44v20"|path d="M32 50v4M40 50v4"'),
+    "side-by-side fridge": _art(  # a tall two-door refrigerator: ice dispenser in the left door
+        [("#ffffff", 'rect x="14" y="4" width="44" height="60" rx="3"'),
+         ("#3f3f3f", 'rect x="18" y="14" width="10" height="12" rx="1"'),
+         ("#9b9b9a", 'rect x="31" y="22" width="2.5" height="18"'),
+         ("#9b9b9a", 'rect x="38.5" y="22" width="2.5" height="18"')],
+        'path d="M36 4v60"|path d="M17 64v3M55 64v3"'),
+    "vase of flowers": _art(  # a blue vase holding three flowers
+        [("#ea5a47", 'circle cx="27" cy="13" r="5"'), ("#fcea2b", 'circle cx="36" cy="8" r="5"'),
+         ("#ea5a47", 'circle cx="45" cy="13" r="5"'),
+         ("#1e50a0", 'path d="M30 26h12l-1 4c5 5 9 12 9 20 0 6-3 11-6 14H28c-3-3-6-8-6-14 0-8 4-15 9-20z"')],
+        'path d="M36 26V13M33 26l-5-8M39 26l5-8"|circle cx="27" cy="13" r="1.5"|circle cx="36" cy="8" r="1.5"|'
+        'circle cx="45" cy="13" r="1.5"|path d="M24 44h24"'),
+    "scissors": _art(  # a pair of scissors, open, blades up
+        [("#d0cfce", 'path d="M38 36L49 5c-3 0-6 2-8 5L33 33z"'),
+         ("#d22f27", 'path d="M33 35l-7 11h5l5-9z"'), ("#d22f27", 'path d="M39 35l7 11h-5l-5-9z"'),
+         ("#d22f27", 'ellipse cx="26" cy="54" rx="7" ry="9"'), ("#ffffff", 'ellipse cx="26" cy="54" rx="4" ry="6"'),
+         ("#d22f27", 'ellipse cx="46" cy="54" rx="7" ry="9"'), ("#ffffff", 'ellipse cx="46" cy="54" rx="4" ry="6"'),
+         ("#d0cfce", 'path d="M34 36L23 5c3 0 6 2 8 5L39 33z"'), ("#3f3f3f", 'circle cx="36" cy="33" r="2"')]),
+    "sitting teddy bear": _art(  # a teddy bear sitting, with a bow tie
+        [("#a57939", 'circle cx="25" cy="10" r="5"'), ("#a57939", 'circle cx="47" cy="10" r="5"'),
+         ("#a57939", 'ellipse cx="36" cy="46" rx="14" ry="15"'), ("#a57939", 'ellipse cx="20" cy="42" rx="5" ry="8"'),
+         ("#a57939", 'ellipse cx="52" cy="42" rx="5" ry="8"'), ("#a57939", 'ellipse cx="25" cy="60" rx="8" ry="6"'),
+         ("#a57939", 'ellipse cx="47" cy="60" rx="8" ry="6"'), ("#f4aa41", 'ellipse cx="36" cy="49" rx="8" ry="9"'),
+         ("#a57939", 'circle cx="36" cy="20" r="12"'), ("#f4aa41", 'ellipse cx="36" cy="25" rx="5.5" ry="4"'),
+         ("#d22f27", 'path d="M30 31l6 3 6-3v6l-6-3-6 3z"')],
+        'path d="M31 17h0M41 17h0"|path d="M35 23h2"|ellipse cx="25" cy="61" rx="4" ry="3"|'
+        'ellipse cx="47" cy="61" rx="4" ry="3"'),
+    "blue hair drier": _art(  # a hair drier from the side, nozzle to the left, handle below
+        [("#3f3f3f", 'path d="M6 17h14v12H6z"'), ("#61b2e4", 'rect x="18" y="13" width="42" height="20" rx="10"'),
+         ("#d0cfce", 'circle cx="56" cy="23" r="7"'),
+         ("#61b2e4", 'path d="M32 31h10l-1 27c0 2-2 3-4 3h-2c-2 0-3-1-3-3z"')],
+        'path d="M52 19l8 8M52 27l8-8"|path d="M34 39h5"|path d="M37 61c0 4 4 6 8 6s9-2 12 0"'),
+    "toothbrush": _art(  # a toothbrush at a slant, white bristles on its head
+        [("#61b2e4", 'path d="M33 66c-1 0-2-1-2-2l1-40h8l1 40c0 1-1 2-2 2z"'),
+         ("#61b2e4", 'path d="M33 24l1-8h4l1 8z"'),
+         ("#61b2e4", 'rect x="32" y="3" width="7" height="14" rx="2"'),
+         ("#ffffff", 'rect x="25" y="4" width="7" height="12"')],
+        'path d="M25 7h7M25 10h7M25 13h7"', transform="rotate(30 36 36)"),
+    "yellow hydrant": _art(  # a squat yellow fire hydrant: domed cap, side outlets, a big front outlet
+        [("#f1b31c", 'rect x="33" y="6" width="6" height="5"'),
+         ("#fcea2b", 'path d="M24 21c0-6 5-10 12-10s12 4 12 10z"'),
+         ("#f1b31c", 'rect x="16" y="30" width="8" height="9"'), ("#f1b31c", 'rect x="48" y="30" width="8" height="9"'),
+         ("#fcea2b", 'rect x="24" y="21" width="24" height="36"'),
+         ("#f1b31c", 'rect x="20" y="21" width="32" height="4"'),
+         ("#f1b31c", 'circle cx="36" cy="38" r="6"'), ("#f1b31c", 'rect x="20" y="57" width="32" height="6"')],
+        'circle cx="36" cy="38" r="2"'),
+    "double parking meter": _art(  # two parking meter heads on one post
+        [("#3f3f3f", 'rect x="33" y="34" width="6" height="28"'),
+         ("#3f3f3f", 'rect x="28" y="62" width="16" height="4"'),
+         ("#3f3f3f", 'rect x="14" y="30" width="44" height="5"'),
+         ("#9b9b9a", 'path d="M14 30V16c0-5 3-8 8-8s8 3 8 8v14z"'),
+         ("#9b9b9a", 'path d="M42 30V16c0-5 3-8 8-8s8 3 8 8v14z"'),
+         ("#ffffff", 'rect x="17" y="14" width="10" height="7" rx="2"'),
+         ("#ffffff", 'rect x="45" y="14" width="10" height="7" rx="2"')],
+        'path d="M20 25h4M48 25h4"'),
+    "upright snowboard": _art(  # a red snowboard standing up, two bindings
+        [("#d22f27", 'path d="M26 10c0-4 4-6 10-6s10 2 10 6v52c0 4-4 6-10 6s-10-2-10-6z"'),
+         ("#3f3f3f", 'rect x="29" y="17" width="14" height="9" rx="2"'),
+         ("#3f3f3f", 'rect x="29" y="46" width="14" height="9" rx="2"')],
+        'path d="M26 36h20"'),
+    "longboard": _art(  # a long surfboard lying flat, seen from the side, its fin under the tail
+        [("#1e50a0", 'path d="M52 41l7 9 2-10z"'),
+         ("#61b2e4", 'path d="M4 36c10-8 40-10 56-6 6 1 8 4 8 6s-2 5-8 6c-16 4-46 2-56-6z"')],
+        'path d="M10 36h56"'),
+    "red skateboard": _art(  # a skateboard from the side, tilted: kicked-up ends, trucks, yellow wheels
+        [("#3f3f3f", 'path d="M14 40h10l-2 3h-6zM48 40h10l-2 3h-6z"'),
+         ("#fcea2b", 'circle cx="19" cy="46" r="4"'), ("#fcea2b", 'circle cx="53" cy="46" r="4"'),
+         ("#ea5a47", 'path d="M4 33c2 4 5 7 10 7h44c5 0 8-3 10-7l-2-1c-2 3-4 4-8 4H14c-4 0-6-1-8-4z"')],
+        transform="rotate(-12 36 36)"),
+    "baseball mitt": _art(  # a baseball glove: four fingers up, the thumb and its web on the left
+        [("#a57939", 'path d="M22 62c-8-6-12-16-12-26 0-6 2-9 5-9s4 3 4 6V15c0-4 2-6 5-6s5 2 5 6v-2c0-4 2-6 5-6s5 '
+                     '2 5 6v2'
+                     'c0-4 2-6 5-6s5 2 5 6v4c0-3 2-5 4-5s4 2 4 5v18c0 12-6 22-12 28z"'),
+         ("#6a462f", 'path d="M19 33c2 6 6 10 10 12V30c-4 0-8 1-10 3z"'), ("#6a462f", 'path d="M20 58h26v6H20z"')],
+        'path d="M29 15v20M39 13v22M49 19v18"|path d="M21 38l6 2M21 43l6 1"'),
+    # animals drawn whole, in profile with the head on the left (facing "left", as OpenMoji's animals)
+    "horse": _art(  # a horse standing, head up on the left, mane and tail dark
+        [("#6a462f", 'path d="M61 30c5 2 7 10 5 20-3-4-5-10-6-15z"'),
+         ("#a57939", 'path d="M25 43h4l-1 17h-3zM31 43h4v17h-3zM46 43h4v17h-3zM52 43h4l-1 17h-3z"'),
+         ("#a57939", 'path d="M7 24c-2 0-2-2-1-4 3-5 7-9 11-11l1-5 3 5c3 0 5 2 6 4l10 14c4-2 10-3 16-3 6 0 9 4 9 10 '
+                     '0 6-4 10-10 10H30c-5 0-8-4-8-9l-4-8-5-2z"'),
+         ("#6a462f", 'path d="M21 9c3 0 5 2 6 4l10 14-4 2-10-13z"'),
+         ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
+        'path d="M13 14h0"|path d="M7 21h2"'),
+    "zebra": _art(  # a zebra standing, head on the left: white with black stripes, a short upright mane
+        [("#3f3f3f", 'path d="M61 30c4 2 5 8 4 16l-3-1c0-5-1-10-2-13z"'),
+         ("#ffffff", 'path d="M25 43h4l-1 17h-3zM31 43h4v17h-3zM46 43h4v17h-3zM52 43h4l-1 17h-3z"'),
+         ("#ffffff", 'path d="M7 24c-2 0-2-2-1-4 3-5 7-9 11-11l1-5 3 5c3 0 5 2 6 4l10 14c4-2 10-3 16-3 6 0 9 4 9 10 '
+                     '0 6-4 10-10 10H30c-5 0-8-4-8-9l-4-8-5-2z"'),
+         ("#3f3f3f", 'path d="M21 9l3-1c2 1 3 3 4 5l10 14-3 2-11-15z"'),
+         ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
+        'path d="M13 14h0"|path d="M7 21h2"|path d="M15 12l4 3M14 17l7 2M17 22l7 3M21 28l6 2"|'
+        'path d="M38 27c-1 6-1 11 1 17M44 25c-1 7-1 13 1 19M50 24c-1 7-1 13 1 20M56 26c-1 5-1 10 0 15"|'
+        'path d="M25 48h4M25 54h4M31 48h4M31 54h4M46 48h4M46 54h4M52 48h4M52 54h4"'),
+    "giraffe": _art(  # a giraffe standing, long neck up on the left, patches on a yellow coat
+        [("#f1b31c", 'path d="M28 40h3l-1 24h-3zM34 41h3v23h-3zM48 41h3v23h-3zM53 40h3l-1 24h-3z"'),
+         ("#f1b31c", 'path d="M16 12L22 8L36 30L28 38z"'), ("#f1b31c", 'ellipse cx="42" cy="34" rx="15" ry="9"'),
+         ("#f1b31c", 'path d="M21 7l-1-4h-2l1 4c-4 1-9 3-13 7-1 2 0 3 2 3h5c3-1 6-3 10-4z"'),
+         ("#a57939", 'circle cx="38" cy="31" r="3"'), ("#a57939", 'circle cx="46" cy="30" r="2.5"'),
+         ("#a57939", 'circle cx="44" cy="37" r="2.5"'), ("#a57939", 'circle cx="51" cy="35" r="2.5"'),
+         ("#a57939", 'circle cx="24" cy="20" r="2"'), ("#a57939", 'circle cx="29" cy="27" r="2"'),
+         ("#3f3f3f", 'path d="M27 64h3v2h-3zM34 64h3v2h-3zM48 64h3v2h-3zM52 64h3v2h-3z"')],
+        'path d="M14 10h0"|path d="M56 32c3 2 4 6 4 12"|path d="M23 6l2-4"'),
+    "elephant": _art(  # an elephant standing, trunk down on the left, a big ear, a tusk
+        [("#d0cfce", 'path d="M24 17c8-3 15 3 13 14-2 7-8 9-13 7z"'), ("#ffffff", 'path d="M16 36c-2 2-5 3-8 2l1 2c3 1 '
+                                                                               '6 0 8-2z"')],
+        'path d="M32 19.47A20 15 0 1 1 25 38.5"|path d="M24 16.4A11 11 0 1 0 24 37.6"|'
+        'path d="M12 30c-4 6-6 14-4 22 1 3 5 3 5 0-1-6 0-11 4-16"|'
+        'path d="M24 38.5V62h8V44.5M34 45.4V62h8V47M46 46.8V62h8V44.5M55 44V62h7V36.7"|path d="M17 23h0"|'
+        'path d="M63 30c3 2 4 6 3 10"',
+        fills=(("#9b9b9a", 'path d="M24 36h8v26h-8zM34 36h8v26h-8zM46 36h8v26h-8zM55 36h7v26h-7z"'),
+               ("#9b9b9a", 'ellipse cx="43" cy="32" rx="20" ry="15"'),
+               ("#9b9b9a", 'path d="M12 30c-4 6-6 14-4 22 1 3 5 3 5 0-1-6 0-11 4-16z"'),
+               ("#9b9b9a", 'circle cx="21" cy="27" r="11"'))),
+    "mouse": _art(  # a mouse in profile, nose on the left: round ear, long tail
+        [("#9b9b9a", 'path d="M8 48c2-9 10-17 22-17 12 0 22 7 24 17z"'),
+         ("#d0cfce", 'circle cx="27" cy="30" r="7"'), ("#ffa7c0", 'circle cx="27" cy="30" r="4"'),
+         ("#ffa7c0", 'ellipse cx="22" cy="49" rx="3" ry="1.5"'),
+         ("#ffa7c0", 'ellipse cx="44" cy="49" rx="3" ry="1.5"')],
+        'path d="M17 40h0"|path d="M8 48h0"|path d="M54 47c8 1 13-3 12-10"|path d="M11 44l-6-2M11 46l-6 1"'),
+    "lion": _art(  # a lion standing, head on the left in its mane, tufted tail
+        [("#a57939", 'path d="M19 11l4 3 4-2 1 4 5 1-2 4 3 3-4 2 1 5-5 0-1 5-4-2-3 4-3-3-4 2-1-4-5-1 2-4-3-3 3-3-2-4 '
+                     '4-1 1-4 4 1z"'),
+         ("#f1b31c", 'circle cx="20" cy="25" r="8"'), ("#f4aa41", 'ellipse cx="15" cy="28" rx="4" ry="3"'),
+         ("#a57939", 'circle cx="64" cy="23" r="3"')],
+        'path d="M31 27.55A18 10 0 1 1 25.2 36.5"|path d="M27 41.5V60h4V41.5M33 44v16h4V44M49 44v16h4V44M55 41.5V60h4'
+        'V41.5"|path d="M17 22h0M23 22h0"|path d="M14 27h2"|path d="M61 33c4-1 4-5 3-8"',
+        fills=(("#f1b31c", 'path d="M27 38h4v22h-4zM33 38h4v22h-4zM49 38h4v22h-4zM55 38h4v22h-4z"'),
+               ("#f1b31c", 'ellipse cx="43" cy="35" rx="18" ry="10"'))),
+    "fox": _art(  # a fox standing, pointed snout on the left, white chin, bushy white-tipped tail
+        [("#f4aa41", 'path d="M4 33l13-6 3-11 6 8c6 2 14 2 22 2 6 0 11 4 11 9s-5 9-11 9H28c-4 0-6-3-6-6l-4-2z"'),
+         ("#ffffff", 'path d="M4 33l14 3-3-4z"'), ("#ffffff", 'path d="M66 46c2-1 4-3 4-5-2 2-4 3-6 3z"')],
+        'path d="M58 32c6-4 12-2 12 6 0 6-8 8-16 5"|path d="M26 43v17h3V43M31 44v16h3V44M45 44v16h3V44M50 43.5V60h3'
+        'V43"|path d="M18 30h0"',
+        fills=(("#3f3f3f", 'path d="M26 40h3v20h-3zM31 40h3v20h-3zM45 40h3v20h-3zM50 40h3v20h-3z"'),
+               ("#f4aa41", 'path d="M58 32c6-4 12-2 12 6 0 6-8 8-16 5L50 38z"'))),
+    "wolf": _art(  # a grey wolf standing, long snout on the left, ears up, tail hanging
+        [("#9b9b9a", 'path d="M3 30l15-5 4-11 5 9c6 2 14 2 20 2 7 0 11 4 11 9s-4 9-11 9H28c-4 0-6-3-6-6l-6-2z"'),
+         ("#d0cfce", 'path d="M3 30l12 2 5 3-6 1z"')],
+        'path d="M57 31c5 3 8 9 7 17-1 3-4 3-5 0-1-5-2-9-4-12"|path d="M24 42v20h4V42.5M30 43v19h4V43M45 43v19h4V43M51 '
+        '42.5V62h4V42"|path d="M17 26h0"',
+        fills=(("#9b9b9a", 'path d="M24 39h4v23h-4zM30 39h4v23h-4zM45 39h4v23h-4zM51 39h4v23h-4z"'),
+               ("#9b9b9a", 'path d="M57 31c5 3 8 9 7 17-1 3-4 3-5 0-1-5-2-9-4-12L52 33z"'))),
+    "frog": _art(  # a frog seen from above: bulging eyes, folded hind legs, splayed front feet
+        [("#5c9e31", 'path d="M24 42c-10 0-16 8-14 16 2 3 6 3 8 1l6-8z"'),
+         ("#5c9e31", 'path d="M48 42c10 0 16 8 14 16-2 3-6 3-8 1l-6-8z"'),
+         ("#5c9e31", 'path d="M26 32l-10 6 2 3 10-4zM46 32l10 6-2 3-10-4z"'),
+         ("#5c9e31", 'ellipse cx="36" cy="40" rx="13" ry="16"'), ("#5c9e31", 'ellipse cx="36" cy="24" rx="13" ry="9"'),
+         ("#ffffff", 'circle cx="28" cy="17" r="5"'), ("#ffffff", 'circle cx="44" cy="17" r="5"'),
+         ("#b1cc33", 'ellipse cx="36" cy="42" rx="7" ry="9"')],
+        'circle cx="28" cy="17" r="1.5"|circle cx="44" cy="17" r="1.5"|path d="M30 28c4 2 8 2 12 0"|'
+        'path d="M12 58l-4 3M16 59l-2 4M60 58l4 3M56 59l2 4M16 40l-4 1M56 40l4 1"'),
+    # --- second pictures for frequent labels of COCO captions that had one picture ---
+    "desktop pc": _art(  # a desktop computer: monitor on its foot, keyboard, the tower beside it
+        [("#d0cfce", 'rect x="6" y="8" width="40" height="30" rx="2"'),
+         ("#61b2e4", 'rect x="10" y="12" width="32" height="22"'),
+         ("#9b9b9a", 'path d="M22 38h8v6h-8z"'), ("#9b9b9a", 'path d="M16 44h20v3H16z"'),
+         ("#d0cfce", 'rect x="50" y="10" width="16" height="42" rx="2"'), ("#9b9b9a", 'path d="M6 52h40l4 10H2z"')],
+        'path d="M54 16h8M54 20h8"|circle cx="58" cy="44" r="2"|path d="M8 55.5h36M6 59h40"'),
+    "wooden pole": _art(  # a wooden utility pole with a crossarm and insulators
+        [("#a57939", 'rect x="33" y="6" width="6" height="58"'),
+         ("#6a462f", 'rect x="16" y="13" width="40" height="4"'),
+         ("#d0cfce", 'path d="M19 9h4v4h-4zM28 9h4v4h-4zM40 9h4v4h-4zM49 9h4v4h-4z"')],
+        'path d="M26 64h20"|path d="M36 17l-6 6M36 17l6 6"'),
+    "panelled door": _art(  # a wooden door in its frame: four panels and a knob
+        [("#6a462f", 'rect x="16" y="4" width="40" height="62"'),
+         ("#a57939", 'rect x="20" y="8" width="32" height="58"'),
+         ("#f4aa41", 'rect x="24" y="12" width="11" height="20"'),
+         ("#f4aa41", 'rect x="37" y="12" width="11" height="20"'),
+         ("#f4aa41", 'rect x="24" y="36" width="11" height="25"'),
+         ("#f4aa41", 'rect x="37" y="36" width="11" height="25"'),
+         ("#fcea2b", 'circle cx="49.5" cy="34" r="1.8"')]),
+    "shower cubicle": _art(  # a shower cubicle: glass walls on a tray, the shower head spraying inside
+        [("#92d3f5", 'rect x="12" y="8" width="48" height="50"'), ("#d0cfce", 'path d="M8 58h56v6H8z"'),
+         ("#9b9b9a", 'path d="M30 16h10l2 4H28z"')],
+        'path d="M36 8v50"|path d="M52 48V12H35v4"|path d="M31 24l-2 8M35 24v10M39 24l2 8"|circle cx="52" cy="40" '
+        'r="2"'),
+    "sash window": _art(  # a window of four panes over a sill, curtains drawn to the sides
+        [("#ffffff", 'rect x="14" y="8" width="44" height="50"'),
+         ("#92d3f5", 'rect x="18" y="12" width="36" height="42"'),
+         ("#ea5a47", 'path d="M10 6h10c-2 14-2 34 2 52H10z"'), ("#ea5a47", 'path d="M62 6H52c2 14 2 34-2 52h12z"'),
+         ("#d0cfce", 'path d="M8 58h56v5H8z"')],
+        'path d="M36 12v42M18 33h36"|path d="M8 6h56"'),
+    "clawfoot bathtub": _art(  # a free-standing bathtub on four feet, a tap on its end
+        [("#f1b31c", 'path d="M16 48l-3 10h4l3-8zM56 48l3 10h-4l-3-8z"'),
+         ("#ffffff", 'path d="M8 30h56c0 12-6 20-16 20H24c-10 0-16-8-16-20z"'), ("#d0cfce", 'path d="M6 26h60v4H6z"'),
+         ("#9b9b9a", 'path d="M54 26v-9h8v3h-4v6z"')]),
+    "boulders": _art(  # a big rock and a small one beside it
+        [("#9b9b9a", 'path d="M8 60c-2-10 4-20 12-24 6-10 18-12 26-6 10 0 18 8 18 18 0 4-1 8-2 12z"'),
+         ("#d0cfce", 'path d="M50 60c0-6 4-9 8-9s8 3 8 9z"')],
+        'path d="M24 40l6 6-2 6M40 34l-4 8"|path d="M4 60h64"'),
+    "swing set": _art(  # a playground swing: an A-frame at each end, a top bar, one seat on two ropes
+        [("#d22f27", 'path d="M10 64l7-52h3l-7 52zM26 64l-7-52h3l7 52z"'),
+         ("#d22f27", 'path d="M46 64l7-52h3l-7 52zM62 64'
+                     'l-7-52h3l7 52z"'),
+         ("#d22f27", 'rect x="14" y="8" width="44" height="4"'),
+         ("#a57939", 'rect x="27" y="46" width="18" height="4"')],
+        'path d="M30 12v34M42 12v34"'),
+    "cheval mirror": _art(  # an oval standing mirror in a wooden frame on a stand
+        [("#a57939", 'ellipse cx="36" cy="28" rx="16" ry="22"'),
+         ("#92d3f5", 'ellipse cx="36" cy="28" rx="12" ry="18"')],
+        'path d="M28 20l7-7M29 28l12-12"|path d="M36 50v8M30 58h12M36 58l-8 6M36 58l8 6"'),
+    "candlestick": _art(  # a lit candle in a brass candlestick
+        [("#fcea2b", 'path d="M36 5c4 5 5 9 3 12-1 2-5 2-6 0-2-3-1-7 3-12z"'),
+         ("#ffffff", 'rect x="31" y="21" width="10" height="29"'),
+         ("#f1b31c", 'path d="M22 50h28c0 4-4 6-8 6H30c-4 0-8-2-8-6z"'),
+         ("#f1b31c", 'rect x="33" y="56" width="6" height="4"'),
+         ("#f1b31c", 'ellipse cx="36" cy="62" rx="15" ry="3.5"')],
+        'path d="M36 17v4"|path d="M33 21v6"'),
+    "cardboard box": _art(  # a closed cardboard box seen at a corner, taped across the top
+        [("#a57939", 'path d="M10 28h36v32H10z"'), ("#6a462f", 'path d="M46 28l14-10v32L46 60z"'),
+         ("#f4aa41", 'path d="M10 28l14-10h36L46 28z"')],
+        'path d="M28 28l14-10M28 28v8"'),
+    "water jug": _art(  # a glass jug of water with a spout and a handle
+        [("#92d3f5", 'path d="M50 24c9 0 12 6 12 12s-3 12-12 12v-4c6 0 8-4 8-8s-2-8-8-8z"'),
+         ("#92d3f5", 'path d="M22 14l-7-4 3 9z"'),
+         ("#92d3f5", 'path d="M22 14h24l-2 6c4 4 6 10 6 18v18c0 4-3 6-6 6H24c-3 0-6-2-6-6V38c0-8 2-14 6-18z"')],
+        'path d="M19 32h30"'),
+    "lantern street light": _art(  # an old street lamp: a lantern on a cast post
+        [("#3f3f3f", 'rect x="34" y="20" width="4" height="42"'), ("#3f3f3f", 'path d="M28 62h16v4H28z"'),
+         ("#fcea2b", 'path d="M28 8h16l-2 12H30z"'), ("#3f3f3f", 'path d="M26 8l10-5 10 5z"')],
+        'path d="M28 26h16"|path d="M36 8v12"'),
+    "picnic basket": _art(  # a wicker picnic basket with its lid and a handle
+        [("#f1b31c", 'path d="M10 34h52l-5 26H15z"'), ("#a57939", 'path d="M8 29h56v5H8z"')],
+        'path d="M20 29c0-22 32-22 32 0"|path d="M12 41h48M13.5 48h45M15 55h42M22 34l2 26M36 34v26M50 34l-2 26"'),
+    "berry bush": _art(  # a round bush with red berries
+        [("#5c9e31", 'path d="M10 60c-6-4-6-14 0-18-2-8 6-14 12-12 2-8 12-10 18-6 6-4 16 0 16 8 8 0 12 10 6 16 4 6 0 '
+                     '12-4 '
+                     '12z"'),
+         ("#d22f27", 'circle cx="24" cy="40" r="2.5"'), ("#d22f27", 'circle cx="40" cy="32" r="2.5"'),
+         ("#d22f27", 'circle cx="50" cy="46" r="2.5"'), ("#d22f27", 'circle cx="32" cy="50" r="2.5"')],
+        'path d="M6 60h60"|path d="M36 60v-6"'),
+    "arch bridge": _art(  # a stone bridge on one arch, a railing on top
+        [("#d0cfce", 'path d="M4 36h64v28H58c0-10-10-18-22-18s-22 8-22 18H4z"'), ("#9b9b9a", 'path d="M2 32h68v4H2z"')],
+        'path d="M6 32V22h60v10M16 22v10M26 22v10M36 22v10M46 22v10M56 22v10"|path d="M14 42l4 4M54 42l-4 4"'),
+    "hen": _art(  # a hen in profile, head on the left: red comb and wattle, a tail up behind
+        [("#ffffff", 'path d="M17 22c1-5 5-8 10-7 5 1 7 6 6 11l-1 4c6 2 14 2 20-2l4-8c3-4 7-6 10-5-1 6-2 12-4 16-1 '
+                     '10-10 18-22 18-12 0-20-8-21-18-1-3-2-6-2-9z"'),
+         ("#d22f27", 'path d="M20 16c0-3 2-4 4-2 1-3 4-3 4 0 2-2 4 0 2 3z"'), ("#f4aa41", 'path d="M17 21l-6 2 6 3z"'),
+         ("#d22f27", 'ellipse cx="17" cy="29" rx="2" ry="3"')],
+        'path d="M22 20h0"|path d="M32 38c4 6 12 8 18 4"|path d="M36 51v9l-4 2M36 60l4 2M44 50v10l-4 2M44 60l4 2"'),
+    "goat": _art(  # a white goat standing, head on the left: horns curving back, a beard, a short tail up
+        [("#ffffff", 'path d="M58 28l5-5 2 2-5 5z"'),
+         ("#ffffff", 'path d="M26 41h4v20h-4zM32 41h4v20h-4zM46 41h4v20h-4zM52 41h4v20h-4z"'),
+         ("#ffffff", 'path d="M10 26c-2 0-3-2-2-4l8-8c2-2 5-3 8-2l4 2 6 10c4-1 8-1 14-1 8 0 12 4 12 10 0 5-4 9-10 '
+                     '9H30c-5 0-8-4-8-9l-2-6-5-1z"'),
+         ("#9b9b9a", 'path d="M22 12c2-6 8-8 13-6-4 1-7 4-8 8z"'), ("#d0cfce", 'path d="M10 26l1 7 4-6z"'),
+         ("#3f3f3f", 'path d="M26 61h4v3h-4zM32 61h4v3h-4zM46 61h4v3h-4zM52 61h4v3h-4z"')],
+        'path d="M16 18h0"|path d="M25 16l6 3"'),
+    "rabbit": _art(  # a grey rabbit sitting, head on the left, long ears up, a white tail
+        [("#d0cfce", 'path d="M21 25c-2-10 0-18 4-20 3 4 2 12-1 20z"'),
+         ("#d0cfce", 'path d="M25 26c1-10 5-16 9-17 2 5-1 '
+                     '12-5 18z"'),
+         ("#ffffff", 'circle cx="56" cy="46" r="4"'), ("#d0cfce", 'ellipse cx="40" cy="44" rx="16" ry="14"'),
+         ("#d0cfce", 'circle cx="22" cy="32" r="9"'), ("#d0cfce", 'ellipse cx="46" cy="57" rx="10" ry="4"'),
+         ("#d0cfce", 'ellipse cx="28" cy="57" rx="5" ry="3"')],
+        'path d="M19 29h0"|path d="M13 33h1"|path d="M23 21c-1-5 0-10 2-13M27 22c1-5 3-9 5-10"'),
+    "palm tree": _art(  # a palm tree: a leaning trunk, fronds and coconuts
+        [("#a57939", 'path d="M30 64c2-12 4-24 6-38h4c-1 14-3 26-4 38z"'),
+         ("#5c9e31", 'path d="M38 26c-8-6-18-6-26 2 8-2 16 0 26-2z"'),
+         ("#5c9e31", 'path d="M38 26c8-6 18-6 26 2-8-2-16 0-26-2z"'),
+         ("#5c9e31", 'path d="M38 26c-4-8-12-14-20-12 6 2 14 8 20 12z"'),
+         ("#5c9e31", 'path d="M38 26c4-8 12-14 20-12-6 2-14 '
+                     '8-20 12z"'),
+         ("#6a462f", 'circle cx="35" cy="29" r="2.5"'), ("#6a462f", 'circle cx="41" cy="29" r="2.5"')],
+        'path d="M33 40h5M32 48h5M31 56h5"|path d="M24 64h20"'),
+    # --- more second pictures: less frequent nouns of COCO captions ---
+    "tennis ball seam": _art(  # a tennis ball with its curved seam
+        [("#b1cc33", 'circle cx="36" cy="36" r="22"')], 'path d="M19 22c8 6 8 22 0 28M53 22c-8 6-8 22 0 28"'),
+    "egg in an egg cup": _art(  # a boiled egg standing in an egg cup
+        [("#ffffff", 'path d="M25 36c0-10 5-22 11-22s11 12 11 22z"'),
+         ("#ea5a47", 'path d="M23 36h26c0 8-6 13-13 13s-13-5-13-13z"'), ("#ea5a47", 'path d="M33 49h6v6h-6z"'),
+         ("#ea5a47", 'ellipse cx="36" cy="58" rx="10" ry="3"')]),
+    "brown onion": _art(  # a brown onion bulb with its sprout and roots
+        [("#b1cc33", 'path d="M34 14c0-4 1-8 2-10 1 2 2 6 2 10z"'),
+         ("#f4aa41", 'path d="M36 14c-2 6-16 12-16 26 0 10 7 18 16 18s16-8 16-18c0-14-14-20-16-26z"')],
+        'path d="M32 58l-2 4M36 58v5M40 58l2 4"|path d="M31 24c-6 8-6 22 0 32M41 24c6 8 6 22 0 32"'),
+    "chocolate bar": _art(  # a bar of chocolate half out of its red wrapper
+        [("#6a462f", 'path d="M14 10h44v28H14z"'), ("#d22f27", 'path d="M14 36l4-2 4 2 4-2 4 2 4-2 4 2 4-2 4 2 4-2 4 2 '
+                     '4-2 4 2v26H14z"')],
+        'path d="M28.7 10v25M43.3 10v25M14 19h44M14 28h44"|path d="M22 48h28"', transform="rotate(-10 36 36)"),
+    "cushion": _art(  # a square cushion, puffed up, a button in the middle
+        [("#61b2e4", 'path d="M12 14c8 2 40 2 48 0-2 8-2 36 0 44-8-2-40-2-48 0 2-8 2-36 0-44z"')],
+        'circle cx="36" cy="36" r="2"|path d="M16 18l16 14M56 18L40 32M16 54l16-14M56 54L40 40"'),
+    "wooden tray": _art(  # a wooden serving tray seen from above at a slant, with its rim
+        [("#6a462f", 'path d="M6 36v5h60v-5z"'), ("#a57939", 'path d="M6 36l9-14h42l9 14z"')],
+        'path d="M12 34l6-9h36l6 9z"|path d="M20 23.5h6M46 23.5h6"'),
+    "pet cage": _art(  # a small animal cage: barred box on a red base, a handle and a door
+        [("#ffffff", 'rect x="12" y="16" width="48" height="40"'), ("#d22f27", 'path d="M10 56h52v8H10z"'),
+         ("#d22f27", 'path d="M10 12h52v4H10z"')],
+        'path d="M18 16v40M24 16v40M48 16v40M54 16v40"|path d="M30 12c0-5 12-5 12 0"|'
+        'path d="M30 30h12v22H30zM36 30v22"'),
+    "leafy branch": _art(  # a branch with green leaves
+        [("#a57939", 'path d="M6 52c16-6 36-18 60-34l1 2c-22 16-42 28-60 34z"'),
+         ("#5c9e31", 'path d="M24 44c-2-8 2-14 8-16 1 7-2 13-8 16z"'),
+         ("#5c9e31", 'path d="M38 36c0-8 5-13 11-14 0 7-4 12-11 14z"'),
+         ("#5c9e31", 'path d="M50 28c1-7 6-11 12-11-1 6-6 10-12 11z"'),
+         ("#5c9e31", 'path d="M28 47c6 5 14 5 18 1-6-5-13-5-18-1z"'),
+         ("#5c9e31", 'path d="M43 39c6 3 13 2 17-3-6-3-13-2-17 3z"')]),
+    "tied curtains": _art(  # a pair of curtains on a rail, tied back
+        [("#d22f27", 'path d="M8 9h20c-2 14-4 24-10 30 4 8 6 16 6 24H8z"'),
+         ("#d22f27", 'path d="M64 9H44c2 14 4 24 10 30-4 8-6 16-6 '
+                     '24h16z"'),
+         ("#6a462f", 'rect x="4" y="6" width="64" height="3"')],
+        'path d="M12 39h8M52 39h8"|path d="M14 9v28M20 9c0 8-1 14-3 20M58 9v28M52 9c0 8 1 14 3 20"'),
+    "toothpaste tube": _art(  # a tube of toothpaste lying down, its cap on the right
+        [("#d0cfce", 'path d="M8 28h4v16H8z"'), ("#ffffff", 'path d="M12 28l38 2v12l-38 2z"'),
+         ("#61b2e4", 'path d="M22 28.5l16 .8v13.4l-16 .8z"'), ("#ffffff", 'path d="M50 31h6v10h-6z"'),
+         ("#1e50a0", 'path d="M56 32h8v8h-8z"')]),
+    "bookcase": _art(  # a bookcase of three shelves holding books
+        [("#a57939", 'rect x="12" y="4" width="48" height="62"'),
+         ("#6a462f", 'rect x="16" y="8" width="40" height="16"'),
+         ("#6a462f", 'rect x="16" y="28" width="40" height="16"'),
+         ("#6a462f", 'rect x="16" y="48" width="40" height="14"'),
+         ("#d22f27", 'rect x="17" y="11" width="4" height="13"'),
+         ("#1e50a0", 'rect x="21" y="10" width="5" height="14"'),
+         ("#fcea2b", 'rect x="26" y="12" width="4" height="12"'),
+         ("#5c9e31", 'rect x="30" y="11" width="5" height="13"'),
+         ("#ea5a47", 'path d="M37 24l6-12 3 1.5-6 10.5z"'),
+         ("#61b2e4", 'rect x="40" y="31" width="5" height="13"'),
+         ("#d22f27", 'rect x="45" y="30" width="4" height="14"'),
+         ("#f1b31c", 'rect x="49" y="32" width="6" height="12"'),
+         ("#5c9e31", 'rect x="18" y="51" width="5" height="11"'),
+         ("#1e50a0", 'rect x="23" y="50" width="4" height="12"'),
+         ("#ea5a47", 'rect x="27" y="52" width="5" height="10"')]),
+    "spire clock tower": _art(  # a slim clock tower under a pointed spire
+        [("#d0cfce", 'rect x="26" y="24" width="20" height="40"'), ("#6a462f", 'path d="M24 24l12-18 12 18z"'),
+         ("#ffffff", 'circle cx="36" cy="34" r="7"'), ("#3f3f3f", 'path d="M32 64v-6c0-2 2-3 4-3s4 1 4 3v6z"')],
+        'path d="M36 34v-4M36 34l3 2"|path d="M31 44h10v6H31z"|path d="M20 64h32"'),
+    "sitting baby": _art(  # a baby sitting up: a big head, a romper and a nappy
+        [("#fadcbc", 'path d="M25 35c-6 2-9 6-9 11l4 1c0-4 2-7 6-8zM47 35c6 2 9 6 9 11l-4 1c0-4-2-7-6-8z"'),
+         ("#92d3f5", 'path d="M24 44c0-7 5-11 12-11s12 4 12 11v4H24z"'),
+         ("#ffffff", 'path d="M22 46h28c0 6-6 10-14 10s-14-4-14-10z"'),
+         ("#fadcbc", 'ellipse cx="21" cy="57" rx="7" ry="4"'), ("#fadcbc", 'ellipse cx="51" cy="57" rx="7" ry="4"'),
+         ("#fadcbc", 'circle cx="36" cy="20" r="12"')],
+        'path d="M36 8c-2-3 1-5 3-3"|path d="M31 19h0M41 19h0"|path d="M33 25c2 1.5 4 1.5 6 0"'),
+    "breaking wave": _art(  # a big wave curling over, foam on its crest
+        [("#61b2e4", 'path d="M4 62c2-22 16-42 38-46 12-2 24 4 26 14 1 5-3 9-7 7-1-5-6-8-11-6-7 3-7 13 0 17 5 3 12 2 '
+                     '16 0-1 '
+                     '8-6 14-12 14z"')],
+        'path d="M42 16c10 0 18 4 22 10M12 48c4-8 10-14 18-18"|path d="M2 62h68"'),
+    # --- third pictures for COCO categories ---
+    "paper coffee cup": _art(  # a takeaway coffee cup with its lid and a cardboard sleeve
+        [("#ffffff", 'path d="M22 16h28l-4 46H26z"'), ("#9b9b9a", 'path d="M20 10h32l-1 6H21z"'),
+         ("#9b9b9a", 'path d="M30 7h12v3H30z"'), ("#a57939", 'path d="M23.5 30h25l-1.4 16H24.9z"')]),
+    "wooden spoon": _art(  # a wooden cooking spoon at a slant
+        [("#f4aa41", 'path d="M34.5 24l-1 38c0 2 1 3 2.5 3s2.5-1 2.5-3l-1-38z"'),
+         ("#f4aa41", 'ellipse cx="36" cy="14" rx="8" ry="11"')],
+        'ellipse cx="36" cy="14" rx="5" ry="7"', transform="rotate(30 36 36)"),
+    "kitchen knife": _art(  # a large kitchen knife at a slant: a broad blade, a dark handle
+        [("#d0cfce", 'path d="M30 42V12c0-3 1-5 3-6 5 2 9 10 9 20v16z"'), ("#9b9b9a", 'path d="M29 42h14v3H29z"'),
+         ("#3f3f3f", 'path d="M30 45h12v18c0 2-2 3-6 3s-6-1-6-3z"')], transform="rotate(-40 36 36)"),
+    "kitchen chair": _art(  # a wooden chair from the side: the seat opens to the left, the back on the right
+        [("#a57939", 'path d="M44 8h4v56h-4z"'), ("#a57939", 'path d="M16 36h32v5H16z"'),
+         ("#a57939", 'path d="M18 41h4v23h-4z"'),
+         ("#6a462f", 'path d="M43 10h6v10h-6z"')],
+        'path d="M22 54h22"'),
+    "round table": _art(  # a round dining table on a pedestal
+        [("#6a462f", 'path d="M33 38h6v18h-6z"'), ("#6a462f", 'path d="M22 58c0-2 6-4 14-4s14 2 14 4v2H22z"'),
+         ("#6a462f", 'path d="M8 28v4c0 4 12 8 28 8s28-4 28-8v-4z"'),
+         ("#a57939", 'ellipse cx="36" cy="28" rx="28" ry="8"')]),
+    "flat tv": _art(  # a flat-screen television on its stand
+        [("#3f3f3f", 'rect x="6" y="12" width="60" height="36" rx="2"'),
+         ("#61b2e4", 'rect x="9" y="15" width="54" height="30"'),
+         ("#9b9b9a", 'path d="M32 48h8v6h-8z"'), ("#9b9b9a", 'path d="M20 54h32v4H20z"')],
+        'path d="M14 38l14-18M20 40l10-13"'),
+    "retro fridge": _art(  # a round-topped refrigerator of the fifties: freezer door above, chrome handles
+        [("#61b2e4", 'path d="M20 14c0-6 4-10 16-10s16 4 16 10v48H20z"'),
+         ("#d0cfce", 'rect x="45" y="14" width="3" height="7"'),
+         ("#d0cfce", 'rect x="45" y="31" width="3" height="13"')],
+        'path d="M20 25h32"|path d="M22 62v3M50 62v3"|path d="M30 56h12"'),
+    "electric toothbrush": _art(  # an electric toothbrush standing on its charger
+        [("#ffffff", 'path d="M30 30h12v28c0 3-3 5-6 5s-6-2-6-5z"'), ("#ffffff", 'path d="M33 14h6v16h-6z"'),
+         ("#ffffff", 'rect x="32" y="5" width="8" height="10" rx="3"'),
+         ("#61b2e4", 'rect x="33.5" y="6.5" width="5" height="6" rx="1"'),
+         ("#61b2e4", 'circle cx="36" cy="40" r="3"'), ("#d0cfce", 'path d="M26 60h20v6H26z"')]),
+    "diamond kite": _art(  # a diamond kite with crossed spars and a tail of bows
+        [("#d22f27", 'path d="M36 4L56 24L36 52L16 24z"'), ("#fcea2b", 'path d="M36 4L56 24H36z"'),
+         ("#fcea2b", 'path d="M36 24H16l20 28z"'), ("#1e50a0", 'path d="M31 58l5 2-5 2zM41 58l-5 2 5 2z"'),
+         ("#1e50a0", 'path d="M31 66l5 2-5 2zM41 66l-5 2 5 2z"')],
+        'path d="M36 4v48M16 24h40"|path d="M36 52c-3 3 3 5 0 8s3 5 0 8"'),
+    "pizza slice": _art(  # a slice of pizza, crust up: cheese and pepperoni
+        [("#fcea2b", 'path d="M36 64L10 14c16-6 36-6 52 0z"'),
+         ("#f4aa41", 'path d="M10 14c16-6 36-6 52 0l-3 6c-14-5-32-5-46 0z"'),
+         ("#d22f27", 'circle cx="29" cy="29" r="4"'), ("#d22f27", 'circle cx="43" cy="29" r="4"'),
+         ("#d22f27", 'circle cx="36" cy="43" r="3.5"')]),
+    "flower pot": _art(  # a flowering plant in a pot
+        [("#5c9e31", 'path d="M36 34c-6-2-10 0-12 4 6 2 10 0 12-4z"'),
+         ("#5c9e31", 'path d="M36 30c6-2 10 0 12 4-6 2-10 0-12-4z"'),
+         ("#ffa7c0", 'circle cx="36" cy="8" r="4"'), ("#ffa7c0", 'circle cx="42" cy="14" r="4"'),
+         ("#ffa7c0", 'circle cx="36" cy="20" r="4"'), ("#ffa7c0", 'circle cx="30" cy="14" r="4"'),
+         ("#fcea2b", 'circle cx="36" cy="14" r="3"'),
+         ("#ea5a47", 'path d="M24 46h24l-3 18H27z"'), ("#d22f27", 'path d="M22 42h28v5H22z"')],
+        'path d="M36 42V24"'),
+    "woolly sheep": _art(  # a sheep in profile, head on the left: a woolly body, dark face and legs
+        [("#3f3f3f", 'path d="M22 44h3v16h-3zM28 44h3v16h-3zM44 44h3v16h-3zM50 44h3v16h-3z"'),
+         ("#ffffff", 'path d="M18 40c-4-4-2-10 3-11 0-6 7-9 11-6 3-4 10-4 12 0 4-3 10-1 10 4 5 1 7 7 3 11 2 5-3 9-7 '
+                     '7-2 '
+                     '4-9 5-12 2-3 3-10 3-12-1-5 1-9-3-8-6z"'),
+         ("#3f3f3f", 'path d="M11 25l-6-1 3 4z"'), ("#3f3f3f", 'ellipse cx="14" cy="31" rx="6" ry="8"')]),
+    "holstein cow": _art(  # a black-and-white cow in profile, head on the left
+        [("#ffffff", 'path d="M24 44h4v18h-4zM30 44h4v18h-4zM48 44h4v18h-4zM54 44h4v18h-4z"'),
+         ("#ffffff", 'path d="M22 24h30c6 0 10 4 10 10v6c0 4-3 6-6 6H26c-4 0-6-3-6-6z"'),
+         ("#ffa7c0", 'path d="M40 46c0 3 2 5 4 5s4-2 4-5z"'),
+         ("#3f3f3f", 'path d="M30 26c4 0 6 3 5 6s-5 4-8 2-1-8 3-8z"'),
+         ("#3f3f3f", 'path d="M45 30c3-1 7 1 7 4s-4 5-7 3-3-6 0-7z"'),
+         ("#d0cfce", 'path d="M13 15l-2-5 3 1 1 4zM19 15l1-5 2 2-1 3z"'), ("#ffffff", 'path d="M23 19l6-3-1 5z"'),
+         ("#ffffff", 'path d="M8 22c0-4 3-7 7-7h4c3 0 5 3 5 6v6c0 3-2 5-5 5h-8c-2 0-3-2-3-4z"'),
+         ("#ffa7c0", 'ellipse cx="10" cy="29" rx="4" ry="3.5"'),
+         ("#3f3f3f", 'path d="M24 62h4v2h-4zM30 62h4v2h-4zM48 62h4v2h-4zM54 62h4v2h-4z"')],
+        'path d="M14 21h0"|path d="M62 30c3 2 3 10 2 14"'),
+    # --- second pictures for less frequent labels ---
+    "framed landscape": _art(  # a framed picture of hills and the sun, hung on a wire
+        [("#a57939", 'rect x="8" y="12" width="56" height="44"'),
+         ("#92d3f5", 'rect x="13" y="17" width="46" height="34"'),
+         ("#5c9e31", 'path d="M13 51l14-18 8 10 6-6 18 14z"'), ("#fcea2b", 'circle cx="48" cy="26" r="4"')],
+        'path d="M20 12l16-8 16 8"'),
+    "bunch of grapes": _art(  # a bunch of purple grapes with a leaf
+        [("#5c9e31", 'path d="M36 10c4-6 12-6 16-2-4 4-12 4-16 2z"'),
+         ("#b399c8", 'circle cx="27" cy="20" r="5.5"'), ("#b399c8", 'circle cx="36" cy="20" r="5.5"'),
+         ("#b399c8", 'circle cx="45" cy="20" r="5.5"'), ("#b399c8", 'circle cx="31.5" cy="29" r="5.5"'),
+         ("#b399c8", 'circle cx="40.5" cy="29" r="5.5"'), ("#b399c8", 'circle cx="27" cy="38" r="5.5"'),
+         ("#b399c8", 'circle cx="36" cy="38" r="5.5"'), ("#b399c8", 'circle cx="45" cy="38" r="5.5"'),
+         ("#b399c8", 'circle cx="31.5" cy="47" r="5.5"'), ("#b399c8", 'circle cx="40.5" cy="47" r="5.5"'),
+         ("#b399c8", 'circle cx="36" cy="56" r="5.5"')],
+        'path d="M36 14V6"'),
+    "strawberry": _art(  # a strawberry with its green leaves and seeds
+        [("#d22f27", 'path d="M36 62c-12-6-20-18-20-30 0-6 6-10 20-10s20 4 20 10c0 12-8 24-20 30z"'),
+         ("#5c9e31", 'path d="M22 22l6-8 4 6 4-8 4 8 4-6 6 8c-4 3-10 4-14 4s-10-1-14-4z"')],
+        'path d="M28 33h0M36 31h0M44 33h0M30 41h0M40 41h0M35 49h0M42 48h0M26 40h0"'),
+    "pear": _art(  # a green pear with its stalk and a leaf
+        [("#5c9e31", 'path d="M38 8c4-4 9-4 12-1-4 3-8 3-12 1z"'),
+         ("#b1cc33", 'path d="M36 10c4 0 5 6 6 12 2 8 12 14 12 26 0 10-8 16-18 16s-18-6-18-16c0-12 10-18 12-26 1-6 '
+                     '2-12 '
+                     '6-12z"')],
+        'path d="M36 10c0-3 1-5 3-6"'),
+    "whole watermelon": _art(  # a whole striped watermelon
+        [("#5c9e31", 'ellipse cx="36" cy="38" rx="28" ry="20"')],
+        'path d="M20 22c-4 10-4 22 0 32M30 18.5c-2 12-2 27 0 39M42 18.5c2 12 2 27 0 39M52 22c4 10 4 22 0 32"|'
+        'path d="M36 18v-4"'),
+    "chocolate chip cookie": _art(  # a round cookie with chocolate chips
+        [("#f4aa41", 'circle cx="36" cy="36" r="24"'), ("#6a462f", 'circle cx="28" cy="28" r="2.5"'),
+         ("#6a462f", 'circle cx="42" cy="26" r="2.5"'), ("#6a462f", 'circle cx="46" cy="40" r="2.5"'),
+         ("#6a462f", 'circle cx="30" cy="45" r="2.5"'), ("#6a462f", 'circle cx="38" cy="36" r="2.5"')]),
+    "wrapped gift": _art(  # a gift box wrapped with a ribbon and a bow
+        [("#d22f27", 'rect x="12" y="30" width="48" height="32"'),
+         ("#ea5a47", 'rect x="9" y="22" width="54" height="9"'),
+         ("#fcea2b", 'rect x="32" y="22" width="8" height="40"'),
+         ("#fcea2b", 'path d="M36 22c-8-10-18-8-14-2 2 3 8 3 14 2z"'),
+         ("#fcea2b", 'path d="M36 22c8-10 18-8 14-2-2 3-8 3-14 2z"')]),
+    "step ladder": _art(  # a step ladder seen from the front, narrowing to its top
+        [("#9b9b9a", 'path d="M18 64L26 6h4l-6 58z"'), ("#9b9b9a", 'path d="M54 64L46 6h-4l6 58z"'),
+         ("#d0cfce", 'path d="M28.8 17h14.4v3H28.8zM27.5 29h17v3h-17zM26.3 41h19.4v3H26.3zM25 53h22v3H25z"'),
+         ("#d22f27", 'path d="M24 3h24v5H24z"')]),
+    "push broom": _art(  # a push broom: a long handle on a wide head of bristles
+        [("#f4aa41", 'path d="M34 50L46 4h4L40 50z"'), ("#a57939", 'rect x="10" y="50" width="52" height="8"'),
+         ("#3f3f3f", 'rect x="12" y="58" width="48" height="6"')],
+        'path d="M18 58v6M24 58v6M30 58v6M36 58v6M42 58v6M48 58v6M54 58v6"'),
+    "pig": _art(  # a pink pig in profile, snout on the left, a curly tail
+        [("#ffa7c0", 'path d="M20 22l6-8 3 9z"'), ("#ffa7c0", 'circle cx="20" cy="32" r="10"'),
+         ("#ffa7c0", 'ellipse cx="11" cy="34" rx="4" ry="5"')],
+        'path d="M27 26.1A20 13 0 1 1 22 41.7"|path d="M26 45.3V60h4V47.3M32 47.9V60h4V48.7M46 48.4V60h4V47.3M52 '
+        '46.4V60h4V43.8"|path d="M18 28h0"|path d="M10 32v3M13 32v3"|path d="M60 32c4-2 6 2 3 4-3 1-2-5 2-4"',
+        fills=(("#ffa7c0", 'path d="M26 40h4v20h-4zM32 40h4v20h-4zM46 40h4v20h-4zM52 40h4v20h-4z"'),
+               ("#ffa7c0", 'ellipse cx="40" cy="36" rx="20" ry="13"'))),
+    "penguin": _art(  # a penguin standing, seen from the front
+        [("#3f3f3f", 'ellipse cx="36" cy="38" rx="16" ry="24"'), ("#ffffff", 'ellipse cx="36" cy="43" rx="10" ry="18"'),
+         ("#ffffff", 'circle cx="31" cy="22" r="2.5"'), ("#ffffff", 'circle cx="41" cy="22" r="2.5"'),
+         ("#f4aa41", 'path d="M33 27h6l-3 4z"'), ("#f4aa41", 'path d="M26 61h8l-2 3h-6zM38 61h8l2 3h-6z"')],
+        'path d="M20 34c-6 6-8 14-6 18 3-2 6-8 7-14M52 34c6 6 8 14 6 18-3-2-6-8-7-14"|path d="M31 22h0M41 22h0"',
+        fills=(("#3f3f3f", 'path d="M20 34c-6 6-8 14-6 18 3-2 6-8 7-14zM52 34c6 6 8 14 6 18-3-2-6-8-7-14z"'),)),
+    "garden snail": _art(  # a snail crawling to the left, a spiral shell on its back
+        [("#d0cfce", 'path d="M4 54c2-6 8-8 14-8h30c6 0 10 3 12 8z"'), ("#f4aa41", 'circle cx="38" cy="30" r="16"')],
+        'path d="M38 30c0-3 4-3 4 0 0 5-8 6-9 0-1-8 10-11 14-4 4 8-4 16-12 14"|path d="M9 46L6 36M13 46l1-10"|'
+        'circle cx="6" cy="35" r="1.5"|circle cx="14" cy="35" r="1.5"'),
+    "blue teapot": _art(  # a round teapot: spout on the left, handle on the right, a lid with a knob
+        [("#1e50a0", 'path d="M54 28c8 0 10 6 10 10s-4 10-10 12v-4c4-1 6-4 6-8s-2-6-6-6z"'),
+         ("#61b2e4", 'path d="M18 30c0-8 8-12 18-12s18 4 18 12v14c0 8-8 14-18 14s-18-6-18-14z"'),
+         ("#1e50a0", 'path d="M28 18c0-4 4-6 8-6s8 2 8 6z"'), ("#1e50a0", 'circle cx="36" cy="10" r="2.5"')],
+        'path d="M18 36l-12-8 2 6 10 10"',
+        fills=(("#61b2e4", 'path d="M18 36l-12-8 2 6 10 10z"'),)),
+    "pedal bin": _art(  # a pedal bin with its lid shut
+        [("#9b9b9a", 'path d="M20 20h32l-3 42H23z"'), ("#3f3f3f", 'path d="M18 14h36v6H18z"'),
+         ("#3f3f3f", 'path d="M30 62h12v3H30z"')],
+        'path d="M32 14c0-3 8-3 8 0"|path d="M30 26v30M36 26v30M42 26v30"'),
+    "potted cactus": _art(  # a cactus with two arms in a flower pot
+        [("#5c9e31", 'path d="M30 34h-4c-2 0-3-1-3-3v-8c0-2 1-3 2-3s2 1 2 3v6h3z"'),
+         ("#5c9e31", 'path d="M42 28h4v-6c0-2 1-3 2-3s2 1 2 3v8c0 2-1 3-3 3h-5z"'),
+         ("#5c9e31", 'path d="M30 44V18c0-4 3-6 6-6s6 2 6 6v26z"'),
+         ("#ea5a47", 'path d="M24 48h24l-3 16H27z"'), ("#d22f27", 'path d="M22 44h28v5H22z"')],
+        'path d="M34 20v4M38 28v4M34 36v4"'),
+    "spread butterfly": _art(  # a butterfly seen from above, wings spread
+        [("#f4aa41", 'path d="M36 30c-6-12-20-18-26-12-4 6 4 16 26 16z"'),
+         ("#f4aa41", 'path d="M36 30c6-12 20-18 26-12 4 6-4 '
+                                                                               '16-26 16z"'),
+         ("#fcea2b", 'path d="M36 34c-14 0-22 6-18 14 4 6 12 2 18-10z"'),
+         ("#fcea2b", 'path d="M36 34c14 0 22 6 18 14-4 6-12 '
+                                                                              '2-18-10z"'),
+         ("#3f3f3f", 'ellipse cx="36" cy="34" rx="2.5" ry="12"')],
+        'path d="M35 23c-2-5-5-8-8-9M37 23c2-5 5-8 8-9"|circle cx="20" cy="22" r="2.5"|circle cx="52" cy="22" r="2.5"'),
+    "pint of beer": _art(  # a pint glass of beer with a head of foam
+        [("#f1b31c", 'path d="M22 14h28l-3 48H25z"'),
+         ("#ffffff", 'path d="M21 18c-2-6 3-9 8-7 2-4 9-4 11 0 5-2 10 1 11 7z"')],
+        'path d="M32 30h0M38 38h0M34 46h0M40 52h0"'),
+    "leather briefcase": _art(  # a brown leather briefcase with brass clasps
+        [("#3f3f3f", 'path d="M28 24v-6c0-2 2-3 4-3h8c2 0 4 1 4 3v6h-3v-5H31v5z"'),
+         ("#6a462f", 'rect x="8" y="24" width="56" height="36" rx="4"'),
+         ("#f1b31c", 'rect x="20" y="34" width="6" height="5"'),
+         ("#f1b31c", 'rect x="46" y="34" width="6" height="5"')],
+        'path d="M8 36h12M26 36h20M52 36h12"'),
+    "gold coin": _art(  # a gold coin with a star on it
+        [("#f1b31c", 'circle cx="36" cy="36" r="24"'), ("#fcea2b", 'circle cx="36" cy="36" r="19"'),
+         ("#f1b31c", 'path d="M36 24l3.5 7 7.5 1-5.5 5 1.5 7.5-7-3.5-7 3.5 1.5-7.5-5.5-5 7.5-1z"')]),
+    "log pile": _art(  # three logs stacked, seen from their cut ends
+        [("#6a462f", 'circle cx="22" cy="50" r="11"'), ("#f4aa41", 'circle cx="22" cy="50" r="8.5"'),
+         ("#6a462f", 'circle cx="48" cy="50" r="11"'), ("#f4aa41", 'circle cx="48" cy="50" r="8.5"'),
+         ("#6a462f", 'circle cx="35" cy="30" r="11"'), ("#f4aa41", 'circle cx="35" cy="30" r="8.5"')],
+        'circle cx="22" cy="50" r="4.5"|circle cx="48" cy="50" r="4.5"|circle cx="35" cy="30" r="4.5"|'
+        'path d="M22 50h0M48 50h0M35 30h0"'),
+    "striped balloon": _art(  # a hot air balloon: a striped envelope over a basket on ropes
+        [("#d22f27", 'path d="M36 4c14 0 22 10 22 22 0 10-10 18-16 24H30c-6-6-16-14-16-24 0-12 8-22 22-22z"'),
+         ("#fcea2b", 'path d="M36 4c-5 6-7 18-6 46h12c1-28-1-40-6-46z"'),
+         ("#a57939", 'rect x="30" y="58" width="12" height="8"')],
+        'path d="M30 50l1 8M42 50l-1 8"|path d="M30 61h12"'),
+    "upright tablet": _art(  # a tablet computer standing upright
+        [("#3f3f3f", 'rect x="14" y="6" width="44" height="60" rx="4"'),
+         ("#92d3f5", 'rect x="18" y="11" width="36" height="48"')],
+        'circle cx="36" cy="62.5" r="1.5"'),
+    "retro radio": _art(  # an old radio: a round speaker, a dial, two knobs and an aerial
+        [("#a57939", 'rect x="8" y="22" width="56" height="38" rx="6"'), ("#d0cfce", 'circle cx="26" cy="41" r="11"'),
+         ("#fcea2b", 'rect x="42" y="30" width="16" height="8"'), ("#3f3f3f", 'circle cx="46" cy="50" r="3"'),
+         ("#3f3f3f", 'circle cx="56" cy="50" r="3"')],
+        'path d="M19 37h14M17 41h18M19 45h14"|path d="M46 30v8M50 34h0"|path d="M52 22l10-16"|path d="M20 22v-4h32v4"'),
+    "front-loading washer": _art(  # a washing machine: a round glass door with clothes inside, the control panel
+        [("#ffffff", 'rect x="12" y="6" width="48" height="60" rx="3"'),
+         ("#d0cfce", 'rect x="18" y="10" width="14" height="5"'),
+         ("#9b9b9a", 'circle cx="36" cy="42" r="16"'), ("#92d3f5", 'circle cx="36" cy="42" r="12"'),
+         ("#ea5a47", 'path d="M26 46c4-4 10 0 14-2s6 2 6 4c-4 5-16 5-20-2z"')],
+        'path d="M12 18h48"|circle cx="50" cy="12" r="3"'),
+    "office printer": _art(  # a printer: a sheet going in at the back, a printed sheet coming out at the front
+        [("#ffffff", 'path d="M22 22V8h28v14z"'), ("#9b9b9a", 'path d="M16 22h40v8H16z"'),
+         ("#d0cfce", 'path d="M10 30h52v22H10z"'),
+         ("#ffffff", 'path d="M20 52h32l-2 12H22z"'), ("#5c9e31", 'circle cx="54" cy="38" r="2"')],
+        'path d="M16 46h40"|path d="M27 56h18M26 60h14"'),
+    "toilet roll": _art(  # a roll of toilet paper, its loose end hanging
+        [("#ffffff", 'path d="M14 24v30c0 5 8 8 18 8s18-3 18-8V24z"'),
+         ("#ffffff", 'ellipse cx="32" cy="24" rx="18" ry="7"'),
+         ("#d0cfce", 'ellipse cx="32" cy="24" rx="6" ry="2.5"'),
+         ("#ffffff", 'path d="M50 30v26c3 0 6 1 8 3V33c-2-2-5-3-8-3z"')]),
+    "extinguisher with hose": _art(  # a red fire extinguisher: valve and handle on top, a hose and nozzle
+        [("#d22f27", 'path d="M26 22c0-4 4-6 10-6s10 2 10 6v38c0 2-2 4-4 4H30c-2 0-4-2-4-4z"'),
+         ("#ffffff", 'rect x="29" y="34" width="14" height="12"'), ("#3f3f3f", 'path d="M32 10h8v6h-8z"'),
+         ("#3f3f3f", 'path d="M40 10l10-4v3l-10 4z"'), ("#3f3f3f", 'rect x="18" y="36" width="4" height="6"')],
+        'path d="M32 12c-8 0-12 6-12 14v10"|path d="M32 38h8M32 42h6"'),
+    "pineapple": _art(  # a pineapple: a criss-crossed yellow body under a crown of leaves
+        [("#5c9e31", 'path d="M36 26c-2-8-1-16 0-22 2 6 3 14 0 22z"'),
+         ("#5c9e31", 'path d="M34 26c-6-4-10-10-10-16 5 3 9 8 10 16z"'),
+         ("#5c9e31", 'path d="M38 26c6-4 10-10 10-16-5 3-9 8-10 16z"'),
+         ("#f1b31c", 'ellipse cx="36" cy="44" rx="14" ry="19"')],
+        'path d="M27 31l18 22M24 41l14 17M33 27l15 18M45 31L27 53M48 41L34 58M39 27L24 45"'),
+    "pancake stack": _art(  # a stack of pancakes with butter and syrup
+        [("#ffffff", 'ellipse cx="36" cy="56" rx="28" ry="6"'),
+         ("#f4aa41", 'path d="M12 28v22c0 3 11 5 24 5s24-2 24-5V28z"'),
+         ("#f1b31c", 'ellipse cx="36" cy="28" rx="24" ry="5"'),
+         ("#a57939", 'path d="M28 30c0 6 2 8 3 8s1-4 1-8z"'), ("#fcea2b", 'path d="M32 23h8l2 4H30z"')],
+        'path d="M12 35.5c0 3 11 5 24 5s24-2 24-5M12 43c0 3 11 5 24 5s24-2 24-5"'),
+    "carton of fries": _art(  # french fries standing in a red carton
+        [("#fcea2b", 'path d="M22 12h4v22h-4zM27 8h4v26h-4zM32 11h4v23h-4zM37 6h4v28h-4zM42 10h4v24h-4zM47 '
+                     '14h4v20h-4z"'),
+         ("#d22f27", 'path d="M18 30c6 4 30 4 36 0l-4 34H22z"')],
+        'path d="M32 44c0 3 4 3 4 0"'),
+    "bee": _art(  # a bee flying, head on the left: a striped body and two wings
+        [("#fcea2b", 'ellipse cx="38" cy="40" rx="16" ry="11"'),
+         ("#3f3f3f", 'path d="M33 30c-2 7-2 14 0 21h5c-2-7-2-14 0-21z"'),
+         ("#3f3f3f", 'path d="M43 30c-2 7-2 14 0 21h5c-2-7-2-14 0'
+                                                                                '-21z"'),
+         ("#3f3f3f", 'circle cx="21" cy="38" r="7"'), ("#3f3f3f", 'path d="M54 39l5 1-5 2z"'),
+         ("#92d3f5", 'ellipse cx="32" cy="22" rx="6" ry="10" transform="rotate(-20 32 22)"'),
+         ("#92d3f5", 'ellipse cx="44" cy="22" rx="6" ry="10" transform="rotate(20 44 22)"')],
+        'path d="M18 32c-2-4-4-6-7-6M22 31c0-4-1-7-3-9"'),
+    "acoustic guitar": _art(  # an acoustic guitar at a slant: the body, its sound hole, the neck
+        [("#f4aa41", 'path d="M36 20c6 0 10 4 10 10 0 3-1 5-2 6 6 2 10 8 10 14 0 9-8 16-18 16s-18-7-18-16c0-6 4-12 '
+                     '10-14-1-1-2-3-2-6 '
+                     '0-6 4-10 10-10z"'),
+         ("#3f3f3f", 'circle cx="36" cy="44" r="4.5"'), ("#6a462f", 'rect x="33.5" y="6" width="5" height="32"'),
+         ("#6a462f", 'rect x="32" y="0" width="8" height="7" rx="1"'),
+         ("#6a462f", 'rect x="30" y="54" width="12" height="3"')],
+        'path d="M35 4v51M37 4v51"', transform="rotate(30 36 36)"),
+    "donkey": _art(  # a grey donkey standing, head on the left: long ears, a pale muzzle, a tufted tail
+        [("#9b9b9a", 'path d="M61 30c3 3 4 10 3 16l-2-1c0-5 0-10-1-13z"'), ("#3f3f3f", 'path d="M62 45l3 1-1 5-3-1z"'),
+         ("#9b9b9a", 'path d="M25 43h4l-1 17h-3zM31 43h4v17h-3zM46 43h4v17h-3zM52 43h4l-1 17h-3z"'),
+         ("#9b9b9a", 'path d="M7 24c-2 0-2-2-1-4 3-5 7-9 11-11l1-5 3 5c3 0 5 2 6 4l10 14c4-2 10-3 16-3 6 0 9 4 9 10 '
+                     '0 6-4 '
+                     '10-10 10H30c-5 0-8-4-8-9l-4-8-5-2z"'),
+         ("#9b9b9a", 'path d="M19 9l-3-8 3 1 3 7z"'), ("#3f3f3f", 'path d="M21 9l3 0 12 18-2 1z"'),
+         ("#d0cfce", 'ellipse cx="8.5" cy="22" rx="3.5" ry="2.5"'),
+         ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
+        'path d="M13 14h0"'),
+    "shark": _art(  # a shark swimming to the left: dorsal fin, tail, a pale belly
+        [("#9b9b9a", 'path d="M4 38c8-8 24-12 40-10l6-12 4 13c6 1 10 4 14 6l4-8v20l-4-6c-8 6-24 8-40 6l2 '
+                     '6-8-6c-8-1-14-4-18'
+                     '-9z"'),
+         ("#ffffff", 'path d="M8 40c10 4 24 6 36 4-12 6-28 6-36-4z"')],
+        'path d="M14 35h0"|path d="M22 34v6M25.5 33v7"'),
+    "shopping trolley": _art(  # a supermarket trolley: wire basket, push handle on the left, four wheels
+        [("#d0cfce", 'path d="M12 20h48l-6 24H20z"'), ("#3f3f3f", 'circle cx="22" cy="58" r="4"'),
+         ("#3f3f3f", 'circle cx="48" cy="58" r="4"')],
+        'path d="M12 20L8 10H2"|path d="M20 44l-2 8h36"|path d="M24 20l2 24M36 20v24M48 20l-2 24M14 28h44M16 36h40"'),
+    "blue wheelbarrow": _art(  # a wheelbarrow: a blue tray, the wheel in front on the right, handles on the left
+        [("#61b2e4", 'path d="M16 30h44l-8 16H24z"'), ("#3f3f3f", 'circle cx="52" cy="54" r="8"'),
+         ("#9b9b9a", 'circle cx="52" cy="54" r="3"')],
+        'path d="M18 34L4 28"|path d="M26 46v12h4"|path d="M44 46l8 8"'),
+    "blue feather": _art(  # a feather: its vane on a long quill
+        [("#61b2e4", 'path d="M52 8c-16 2-30 16-34 36 6 2 14 0 20-6 8-8 14-20 14-30z"')],
+        'path d="M52 8L12 62"|path d="M44 18l4 4M38 24l6 5M32 31l6 5M26 38l5 4M40 16l-6-1M34 22l-8-1M28 29l-7 0"'),
+    "ribbon bow": _art(  # a red ribbon tied in a bow, its two ends hanging
+        [("#ea5a47", 'path d="M33 36l-8 24 6-3 5 4 1-25zM39 36l8 24-6-3-5 4-1-25z"'),
+         ("#ea5a47", 'path d="M36 34c-10-12-26-12-26-2s16 8 26 2z"'),
+         ("#ea5a47", 'path d="M36 34c10-12 26-12 26-2s-16 8-26 2z"'),
+         ("#d22f27", 'circle cx="36" cy="34" r="5"')]),
 }
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -64,7 +64,69 @@ DRAWN = {
 }
 #: Second pictures drawn for sketchbot (asset id -> label).
 DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "fence",
-                      "sketchbot-table-lamp": "lamp"}
+                      "sketchbot-table-lamp": "lamp",
+                      # second pictures of the COCO categories that had one
+                      **{f"sketchbot-{name}": label for name, label in (
+                          ("bicycle", "bicycle"), ("motorcycle", "motorcycle"), ("yellow-hydrant", "fire hydrant"),
+                          ("stop-sign", "stop sign"), ("double-parking-meter", "parking meter"),
+                          ("garden-bench", "bench"), ("horse", "horse"), ("elephant", "elephant"), ("zebra", "zebra"),
+                          ("giraffe", "giraffe"), ("backpack", "backpack"), ("striped-tie", "tie"),
+                          ("trolley-suitcase", "suitcase"), ("skis", "skis"), ("upright-snowboard", "snowboard"),
+                          ("baseball-bat", "baseball bat"), ("baseball-mitt", "baseball glove"),
+                          ("red-skateboard", "skateboard"), ("longboard", "surfboard"),
+                          ("tennis-racket", "tennis racket"), ("wine-glass", "wine glass"), ("fork", "fork"),
+                          ("table-knife", "knife"), ("teaspoon", "spoon"), ("bowl", "bowl"), ("bananas", "banana"),
+                          ("club-sandwich", "sandwich"), ("broccoli", "broccoli"), ("carrot", "carrot"),
+                          ("iced-donut", "donut"), ("potted-plant", "potted plant"), ("bed", "bed"),
+                          ("toilet", "toilet"), ("old-tv", "tv"), ("laptop", "laptop"), ("mouse", "mouse"),
+                          ("slim-remote", "remote"), ("flip-phone", "cell phone"), ("white-microwave", "microwave"),
+                          ("gas-stove", "oven"), ("chrome-toaster", "toaster"), ("kitchen-sink", "sink"),
+                          ("side-by-side-fridge", "refrigerator"), ("vase-of-flowers", "vase"),
+                          ("scissors", "scissors"), ("sitting-teddy-bear", "teddy bear"),
+                          ("blue-hair-drier", "hair drier"), ("toothbrush", "toothbrush"),
+                          # and of frequent nouns of COCO captions that had one
+                          ("desktop-pc", "computer"), ("wooden-pole", "pole"), ("panelled-door", "door"),
+                          ("shower-cubicle", "shower"), ("sash-window", "window"), ("clawfoot-bathtub", "bathtub"),
+                          ("boulders", "rock"), ("swing-set", "swing"), ("cheval-mirror", "mirror"),
+                          ("candlestick", "candle"), ("cardboard-box", "box"), ("water-jug", "pitcher"),
+                          ("lantern-street-light", "street light"), ("picnic-basket", "basket"),
+                          ("berry-bush", "bush"), ("arch-bridge", "bridge"), ("hen", "chicken"), ("goat", "goat"),
+                          ("rabbit", "rabbit"), ("palm-tree", "palm tree"), ("tennis-ball-seam", "tennis ball"),
+                          ("egg-in-an-egg-cup", "egg"), ("brown-onion", "onion"), ("chocolate-bar", "chocolate"),
+                          ("cushion", "pillow"), ("wooden-tray", "tray"), ("pet-cage", "cage"),
+                          ("leafy-branch", "branch"), ("tied-curtains", "curtain"), ("toothpaste-tube", "toothpaste"),
+                          ("bookcase", "bookshelf"), ("spire-clock-tower", "clock tower"),
+                          ("breaking-wave", "wave"),
+                          # third pictures of COCO categories
+                          ("paper-coffee-cup", "cup"), ("wooden-spoon", "spoon"), ("kitchen-knife", "knife"),
+                          ("kitchen-chair", "chair"), ("round-table", "table"), ("flat-tv", "tv"),
+                          ("retro-fridge", "refrigerator"), ("electric-toothbrush", "toothbrush"),
+                          ("diamond-kite", "kite"), ("pizza-slice", "pizza"), ("flower-pot", "potted plant"),
+                          ("woolly-sheep", "sheep"), ("holstein-cow", "cow"),
+                          # and of less frequent labels
+                          ("framed-landscape", "picture"), ("bunch-of-grapes", "grapes"),
+                          ("strawberry", "strawberry"), ("pear", "pear"), ("whole-watermelon", "watermelon"),
+                          ("chocolate-chip-cookie", "cookie"), ("wrapped-gift", "gift"), ("step-ladder", "ladder"),
+                          ("push-broom", "broom"), ("pig", "pig"), ("penguin", "penguin"), ("garden-snail", "snail"),
+                          ("blue-teapot", "teapot"), ("pedal-bin", "bin"), ("potted-cactus", "cactus"),
+                          ("spread-butterfly", "butterfly"), ("pint-of-beer", "beer"),
+                          ("leather-briefcase", "briefcase"), ("gold-coin", "coin"), ("log-pile", "log"),
+                          ("striped-balloon", "hot air balloon"), ("upright-tablet", "tablet"),
+                          ("retro-radio", "radio"), ("front-loading-washer", "washing machine"),
+                          ("office-printer", "printer"), ("toilet-roll", "toilet paper"),
+                          ("extinguisher-with-hose", "fire extinguisher"), ("pineapple", "pineapple"),
+                          ("pancake-stack", "pancake"), ("carton-of-fries", "french fries"), ("bee", "bee"),
+                          ("acoustic-guitar", "guitar"), ("donkey", "donkey"), ("shark", "shark"),
+                          ("shopping-trolley", "shopping cart"), ("blue-wheelbarrow", "wheelbarrow"),
+                          ("blue-feather", "feather"), ("ribbon-bow", "ribbon"))}}
+#: Pictures of thin things (a fork, skis, a bicycle's frame) or of a patterned coat (a zebra's stripes, a giraffe's
+#: patches): the 2-unit pen's outlines are much of their area, so they are filled to 1.5 x their ink, not 2 x.
+THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
+        "sketchbot-scissors", "sketchbot-red-skateboard", "sketchbot-zebra", "sketchbot-giraffe",
+        "sketchbot-wooden-pole", "sketchbot-swing-set", "sketchbot-lantern-street-light", "sketchbot-palm-tree",
+        "sketchbot-leafy-branch", "sketchbot-kitchen-chair", "sketchbot-step-ladder"}
+#: Whole-body animals drawn for sketchbot where OpenMoji has a face only (the face is their second picture).
+WHOLE_BODIES = {"lion": "openmoji-1F981", "fox": "openmoji-1F98A", "wolf": "openmoji-1F43A", "frog": "openmoji-1F438"}
 
 def test_every_coco_category_has_a_picture() -> None:
     library = EmbeddedLibrary.default()
@@ -72,6 +134,33 @@ def test_every_coco_category_has_a_picture() -> None:
     assert len(set(names)) == 80
     missing = [name for name in names if library.resolve(name) is None]
     assert missing == []
+
+
+def test_every_coco_category_has_a_second_picture_to_change_to(library: EmbeddedLibrary) -> None:
+    """"replace the X" needs another picture of X: every COCO category has at least two."""
+    counts = {name: len(library.search(name, limit=50)) for name in COCO_CATEGORIES}
+    assert {name: n for name, n in counts.items() if n < 2} == {}
+
+
+@pytest.mark.parametrize("label", sorted(WHOLE_BODIES))
+def test_whole_animals_come_before_their_faces(library: EmbeddedLibrary, label: str) -> None:
+    keys = [c.key for c in library.search(label)]
+    assert keys == [f"sketchbot-{label}", WHOLE_BODIES[label]]
+    assert library.assets[keys[0]].scale == 1.0  # drawn at the box's size, the face at a head's
+    assert library.assets[keys[1]].scale < 1.0
+    cut = _cutout(library, keys[0])
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert sil.sum() > 2.0 * ink.sum()
+    assert _outlined_fraction(cut) > 0.97
+
+
+def test_a_whole_baby_comes_before_the_swaddled_head_and_shoulders(library: EmbeddedLibrary) -> None:
+    assert [c.key for c in library.search("baby")] == ["sketchbot-sitting-baby", "openmoji-1F476"]
+    assert library.resolve("infant") == "baby"
+    cut = _cutout(library, "sketchbot-sitting-baby")
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert sil.sum() > 2.0 * ink.sum()
+    assert _outlined_fraction(cut) > 0.97
 
 
 @pytest.fixture(scope="module")
@@ -144,7 +233,7 @@ def test_drawn_second_pictures_are_closed_line_art_and_reached_by_replace(librar
     cut = _cutout(library, aid)
     sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
     assert (ink & ~sil).sum() < 0.02 * ink.sum()
-    assert sil.sum() > 2.0 * ink.sum()
+    assert sil.sum() > (1.5 if aid in THIN else 2.0) * ink.sum()
     assert _outlined_fraction(cut) > 0.97
 
 
