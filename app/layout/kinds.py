@@ -237,9 +237,11 @@ HANG_TOP_MIN = 0.3
 
 
 #: Where the underside a thing hangs from is, as a share of the support's height from its top, where it is not the
-#: top of the room beneath: a tree's crown comes down lower than the room kept under it (the library's trees end
-#: their crowns at about 0.6 of their height; a palm's fronds at the top).
-HANG_LINE: dict[str, float] = {"tree": 0.6, "apple tree": 0.6, "pine tree": 0.75, "palm tree": 0.35}
+#: top of the room beneath. A tree's: a branch inside the lower crown (the library's trees end their crowns at
+#: about 0.6 of their height; a palm's fronds at the top). At the crown's rim (0.6) a monkey the size of a
+#: monkey reached down to the horizon of the field and looked as if it walked there; from inside the crown it
+#: hangs off the ground, drawn over the leaves.
+HANG_LINE: dict[str, float] = {"tree": 0.45, "apple tree": 0.45, "pine tree": 0.75, "palm tree": 0.35}
 #: What hangs from a person (a bag from the shoulder, keys from a belt) has its top at the chest: the highest the
 #: predicate's lower part allows, drawn over the body.
 PERSON_HANG_LINE = 0.4

@@ -36,7 +36,7 @@ def test_what_does_not_touch_the_lower_part_from_below_does_not_hang(box: np.nda
 
 def test_the_hang_line_of_a_tree_is_under_its_crown() -> None:
     assert hang_line("branch") == 1.0  # the underside of a thing without room beneath is its bottom edge
-    assert 0.5 <= hang_line("tree") < 0.8  # under the crown, above the trunk's foot
+    assert 0.3 <= hang_line("tree") < 0.6  # from a branch in the lower crown, well above the trunk's foot
     assert hang_line("table") < 0.5  # under the table top
     assert hang_line("woman") < 0.5  # a bag hanging from her shoulder is at her side, not under her feet
 
@@ -53,6 +53,20 @@ def test_placement_hangs_it_from_the_hang_line(agent: str, theme: str, seed: int
     assert abs(a.box[1] - line) <= 0.03, (a.box, b.box, line)  # its top where the support's underside is
     assert a.z > b.z  # drawn over what it hangs from
     assert a.box[1] + a.box[3] <= 1.0 + 1e-6
+
+
+@pytest.mark.parametrize("agent", ["monkey", "sloth", "lantern"])
+def test_what_hangs_from_a_tree_is_off_the_ground(agent: str) -> None:
+    """A viewer reads a thing as hanging only if it is clear of the ground it would stand on: its bottom well
+    above the field's lowest foot line (at the crown's rim a monkey's feet reached the field)."""
+    from app.layout.kinds import GROUND_BANDS
+
+    d = describe([("a", agent), ("b", "tree")], [("a", Relation.HANGING_FROM, ("b",), 0)], context="rural field")
+    for seed in range(4):
+        lay = plan_layout(d, seed=seed)
+        a = lay.object("a")
+        assert lay.relations[0].satisfied
+        assert a.box[1] + a.box[3] < GROUND_BANDS["rural field"][0] - 0.1, (seed, a.box, lay.object("b").box)
 
 
 def test_what_a_swing_hangs_from_rises_to_leave_it_room() -> None:
