@@ -248,6 +248,22 @@ def stroke_lengths(strokes: list[np.ndarray]) -> np.ndarray:
     return np.add.reduceat(seg, starts) * (sizes > 1)
 
 
+def _drop_junction_cores(core: np.ndarray, pen_px: float) -> np.ndarray:
+    """The region cores (ink farther than the region radius from the paper) without those spanning no more than
+    two pen widths. Where lines meet (a T, a cross, a corner), the ink around the meeting point reaches past the
+    radius over a few pixels although every line is thin: such a core became a tiny region whose outline the pen
+    drew as a small circle at the junction (9 in the reference scene, each ~1.5 mm; their cores spanned 1-3 px,
+    the pen 2 px). A region worth its outline is thick over more than two pen widths; a smaller blob is drawn
+    along its centreline."""
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(core.astype(np.uint8), connectivity=8)
+    if n <= 1:
+        return core
+    extent = np.maximum(stats[:, cv2.CC_STAT_WIDTH], stats[:, cv2.CC_STAT_HEIGHT])
+    keep = extent > max(1.0, 2.0 * pen_px)
+    keep[0] = False
+    return keep[labels]
+
+
 def extract_drawing(raster: np.ndarray, *, page_mm: tuple[float, float] = A4_LANDSCAPE_MM,
                     params: ExtractParams | None = None) -> Drawing:
     """Strokes in millimetres from a scene raster (white paper, dark ink), section 4.4.4.
@@ -276,7 +292,7 @@ def extract_drawing(raster: np.ndarray, *, page_mm: tuple[float, float] = A4_LAN
     region = np.zeros_like(ink)
     if core_radius >= 1.0 and ink.any():
         dist = cv2.distanceTransform(ink.astype(np.uint8), cv2.DIST_L2, 3)
-        core = dist > core_radius
+        core = _drop_junction_cores(dist > core_radius, params.pen_width_mm * px_per_mm)
         if core.any():
             k = int(math.ceil(core_radius)) * 2 + 1
             kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))

@@ -108,3 +108,26 @@ def test_smooth_chain_takes_out_the_pixel_staircase():
     assert np.array_equal(smooth_chain(steps[:2], 3), steps[:2])
     with pytest.raises(SketchbotInputError):
         ExtractParams(smooth_passes=-1).validate()
+
+
+def test_lines_meeting_leave_no_small_circles_at_the_junction():
+    """Thin lines (1.5 mm, under the region width) meeting in a T, a cross and an L: around the meeting point the
+    ink reaches past the region radius over a few pixels; that must not make a region whose outline the pen
+    draws as a small circle there. A genuinely thick blob still gets its outline."""
+    img = np.full((840, 1188), 255, np.uint8)
+    cv2.line(img, (100, 100), (500, 100), 0, 6)  # T
+    cv2.line(img, (300, 100), (300, 400), 0, 6)
+    cv2.line(img, (600, 300), (1000, 300), 0, 6)  # cross
+    cv2.line(img, (800, 100), (800, 500), 0, 6)
+    cv2.line(img, (100, 600), (500, 600), 0, 5)  # L of two widths
+    cv2.line(img, (100, 600), (100, 800), 0, 7)
+    d = extract_drawing(img)
+    loops = [s for s in d.strokes if len(s) > 2 and np.allclose(s[0], s[-1])]
+    assert not loops, [float(np.hypot(*np.diff(s, axis=0).T).sum()) for s in loops]
+    # the lines' lengths at 4 px/mm: T 100 + 75, cross 100 + 100, L 100 + 50 mm
+    assert d.pen_down_length() == pytest.approx(100 + 75 + 100 + 100 + 100 + 50, rel=0.03)
+    blob = np.full((840, 1188), 255, np.uint8)
+    cv2.circle(blob, (600, 400), 16, 0, -1)  # an 8 mm dot
+    loops = [s for s in extract_drawing(blob).strokes if np.allclose(s[0], s[-1])]
+    assert len(loops) == 1 and float(np.hypot(*np.diff(loops[0], axis=0).T).sum()) == pytest.approx(
+        math.pi * 8, rel=0.1)
