@@ -10,20 +10,7 @@ import pytest
 
 from app.language import parse_description
 from tests.language.library_labels import PICTURED
-
-
-def counts(text: str) -> Counter[str]:
-    return Counter(e.label for e in parse_description(text).entities)
-
-
-def relations(text: str) -> set[tuple[str, str, str]]:
-    d = parse_description(text)
-    label = {e.id: e.label for e in d.entities}
-    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
-
-
-def not_drawn(text: str) -> dict[str, str]:
-    return {n.word: n.why for n in parse_description(text).not_drawn}
+from tests.language.readings import counts, not_drawn, relations
 
 
 @pytest.mark.parametrize(("text", "want"), [
