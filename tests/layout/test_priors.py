@@ -96,5 +96,7 @@ def test_training_script_rebuilds_the_shipped_priors(tmp_path: Path, shared_dir:
                           str(shared_dir / "data"), "--out", str(tmp_path)], capture_output=True, text=True,
                          timeout=300)
     assert out.returncode == 0, out.stderr
-    for name in ("spatial.json", "context.json", "boxes.json"):
+    # drawn.json follows the library's rank-0 pictures: a new first picture (a whole lion before its face) must
+    # come with its aspect, or the layout sizes the lion's box for the face
+    for name in ("spatial.json", "context.json", "boxes.json", "drawn.json"):
         assert json.loads((tmp_path / name).read_text()) == json.loads((PRIORS_DIR / name).read_text())
