@@ -247,6 +247,20 @@ HANG_LINE: dict[str, float] = {"tree": 0.45, "apple tree": 0.45, "pine tree": 0.
 PERSON_HANG_LINE = 0.4
 
 
+#: hanging_from a tree: how far below its hang line a hanging thing's top may be (a share of the tree's height).
+#: Below it the top would be at the crown's rim and the thing would reach down to the horizon, where a viewer
+#: sees it standing in the field, not hanging.
+HANG_SLACK = 0.05
+
+
+def hang_lowest(label: str) -> float:
+    """The lowest a thing hanging from ``label`` may have its top, as a share of the support's height from its top:
+    a tree's hang line in its crown plus :data:`HANG_SLACK`; else the bottom (1: what hangs from a branch, a beam,
+    a table may touch any of its lower part)."""
+    key = label.lower()
+    return HANG_LINE[key] + HANG_SLACK if key in HANG_LINE else 1.0
+
+
 def hang_line(label: str) -> float:
     """Where a thing hanging from ``label`` touches it, as a share of its height from its top: a tree's crown
     (:data:`HANG_LINE`), the underside of what has room beneath (a table's top: 1 - ROOM_BENEATH), else the bottom

@@ -37,7 +37,7 @@ from app.layout.arrangement import (
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
-from app.layout.kinds import GROUND_BANDS, RIDEABLE, SUPPORT_DEPTH, hang_line
+from app.layout.kinds import GROUND_BANDS, RIDEABLE, SUPPORT_DEPTH, hang_line, hang_lowest
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import (
     GROUPED,
@@ -642,10 +642,11 @@ def fit_unseen(node: str, label: str, size: tuple[float, float], frames: Sequenc
             grounded = not any(placed[i].sky for i in (agent, *themes) if i != node)
             if is_agent:
                 v += violation(rel, boxes, [placed[t].box for t in themes], margin=margin, aspect=aspect,
-                               grounded=grounded)
+                               grounded=grounded, hang_lowest=hang_lowest(placed[themes[0]].label))
             else:
                 agent_boxes = np.broadcast_to(placed[agent].box, boxes.shape)
-                v += violation(rel, agent_boxes, [boxes], margin=margin, aspect=aspect, grounded=grounded)
+                v += violation(rel, agent_boxes, [boxes], margin=margin, aspect=aspect, grounded=grounded,
+                               hang_lowest=hang_lowest(label))
         return v
 
     boxes = boxes_of(centres, whs)

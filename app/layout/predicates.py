@@ -34,8 +34,9 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
   laptop on a desk").
 - hanging_from: A's top touches B's lower part: between B's top less HANG_TOP_MIN of its height and B's bottom
   (a gap of at most HANG_GAP), and A's centre horizontally inside B ("a swing hangs from a branch", "a monkey hanging
-  from a tree": from the crown's underside). Placement aims A's top at the theme's hang line
-  (``app.layout.kinds.hang_line``).
+  from a tree"); from a tree, the top inside its crown, at most HANG_SLACK below the hang line
+  (``app.layout.kinds.hang_lowest``): lower, a monkey reaches the horizon and stands in the field. Placement aims
+  A's top at the theme's hang line (``app.layout.kinds.hang_line``).
 - in: A's centre inside B's box, A's area smaller than B's. around: A's box contains B's centre and A's
   area is larger.
 - between: A's centre projects between B's and C's centres (0 <= t <= 1 along B->C) and lies within half
@@ -54,7 +55,7 @@ from collections.abc import Collection, Sequence
 import numpy as np
 
 from app.language.model import Relation, RelationFrame
-from app.layout.kinds import HANG_TOP_MIN, label_group
+from app.layout.kinds import HANG_TOP_MIN, hang_lowest, label_group
 from app.layout.model import A4_LANDSCAPE_ASPECT, LayoutObject, RelationCheck
 
 EPS = 1e-9
@@ -122,12 +123,15 @@ def _overlap_both(pa: tuple, pb: tuple, margin: np.ndarray | float) -> np.ndarra
 
 def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], margin: np.ndarray | float = 0.0,
               z: tuple[np.ndarray | float, Sequence[float]] | None = None,
-              aspect: float = A4_LANDSCAPE_ASPECT, grounded: np.ndarray | bool = True) -> np.ndarray:
+              aspect: float = A4_LANDSCAPE_ASPECT, grounded: np.ndarray | bool = True,
+              hang_lowest: np.ndarray | float = 1.0) -> np.ndarray:
     """Violation (>= 0; 0 = holds) of ``A relation themes`` for each box of ``a`` (see module docstring).
 
     ``z`` = (z of A, z of each theme) adds the drawing-order condition of in_front_of / behind.
     ``grounded`` False: A or B flies (a bus behind an airplane), so depth is the drawing order and the overlap
     alone, not the feet on the ground.
+    ``hang_lowest`` (hanging_from; a number or one per row): the lowest A's top may be, as a share of B's height
+    from its top (:func:`app.layout.kinds.hang_lowest`: a tree's crown; 1 = B's bottom).
     ``margin`` is a number or one per box of ``a``. ``themes[0]`` is one box, or one box per row of ``a``
     (the satisfaction check evaluates all frames of a relation in one call; not for ``between``).
     """
@@ -192,7 +196,8 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
     elif r == Relation.HANGING_FROM:
         inset = 0.2 * margin * wb
         top_lo = yb + (HANG_TOP_MIN + 0.05 * margin) * hb
-        v = _interval(ya, top_lo, yb + hb + (1.0 - margin) * HANG_GAP) + _interval(cxa, xb + inset, xb + wb - inset)
+        top_hi = yb + np.asarray(hang_lowest, dtype=float) * hb + (1.0 - margin) * HANG_GAP
+        v = _interval(ya, top_lo, top_hi) + _interval(cxa, xb + inset, xb + wb - inset)
     elif r == Relation.IN:
         inset_x, inset_y = 0.15 * margin * wb, 0.15 * margin * hb
         v = (_interval(cxa, xb + inset_x, xb + wb - inset_x) + _interval(cya, yb + inset_y, yb + hb - inset_y)
@@ -278,7 +283,9 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
         # where its carrier is ("a cat on a chair in front of a sofa": the chair is in front of it)
         where = np.array([carrier.get(frames[k].agent, by_id[frames[k].agent]) for k in ks]) if rel in _DEPTH else ai
         grounded = ~(aloft[ai] | aloft[ti])
-        v = violation(rel, boxes[where], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect, grounded=grounded)
+        lowest = np.array([hang_lowest(labels.get(frames[k].themes[0], "")) for k in ks])
+        v = violation(rel, boxes[where], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect, grounded=grounded,
+                      hang_lowest=lowest)
         ok[ks] = v <= 1e-9
     # on, through what it rests on: "a cat on a laptop on a desk" is on the desk when it is on (or in) the laptop
     # and the laptop on the desk, however thick the laptop is drawn

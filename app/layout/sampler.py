@@ -19,7 +19,7 @@ import numpy as np
 from app.language.model import Relation
 from app.layout.drm import Constraint
 from app.layout.ground import GROUND_SD, ground_band, support_target
-from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS, hang_line
+from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS, hang_line, hang_lowest
 from app.layout.predicates import violation
 from app.layout.priors import BOX_BACKOFF_WEIGHT, BoxTarget, SpatialPriors
 from app.layout.proposals import (
@@ -224,7 +224,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             grounded = not (sky or placed[c.themes[0]].sky)
             where = (np.broadcast_to(carrier.box, boxes.shape) if carrier is not None and c.relation in DEPTH
                      else boxes)
-            v += violation(c.relation, where, tb, margin=margin, aspect=aspect, grounded=grounded)
+            v += violation(c.relation, where, tb, margin=margin, aspect=aspect, grounded=grounded,
+                           hang_lowest=hang_lowest(placed[c.themes[0]].label))
         return v
 
     def scores(centres: np.ndarray, boxes: np.ndarray) -> np.ndarray:
@@ -272,7 +273,8 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             avail = np.stack([boxes[:, 0], aspect - boxes[:, 0] - w, boxes[:, 1], g_line - boxes[:, 1] - h], 1)
             score -= params.room_weight * _pos_sum(room[None, :] - avail)
         for c in soft:
-            score -= params.soft_weight * violation(c.relation, boxes, [placed[c.themes[0]].box], aspect=aspect)
+            score -= params.soft_weight * violation(c.relation, boxes, [placed[c.themes[0]].box], aspect=aspect,
+                                                    hang_lowest=hang_lowest(placed[c.themes[0]].label))
         for b, gap in clear:
             side_gap = np.maximum(b[0] - (boxes[:, 0] + w), boxes[:, 0] - (b[0] + b[2]))
             score -= 4.0 * params.room_weight * _pos(gap - side_gap)

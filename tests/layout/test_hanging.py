@@ -69,6 +69,29 @@ def test_what_hangs_from_a_tree_is_off_the_ground(agent: str) -> None:
         assert a.box[1] + a.box[3] < GROUND_BANDS["rural field"][0] - 0.1, (seed, a.box, lay.object("b").box)
 
 
+def test_what_hangs_from_a_tree_next_to_a_thing_on_the_ground_stays_in_the_crown() -> None:
+    """"Next to" (within 45 degrees of horizontal) pulls the hanging thing towards its neighbour's height; the
+    predicate keeps its top inside the crown, so the neighbour's side moves instead (a monkey next to a lion had
+    slid down to the crown's rim, its feet on the field's horizon)."""
+    from app.layout.kinds import GROUND_BANDS, hang_lowest
+
+    d = describe([("a", "monkey"), ("b", "tree"), ("c", "lion")],
+                 [("a", Relation.HANGING_FROM, ("b",), 0), ("a", Relation.NEXT_TO, ("c",), 0)], context="rural field")
+    for seed in range(4):
+        lay = plan_layout(d, seed=seed)
+        a, b = lay.object("a"), lay.object("b")
+        assert all(r.satisfied for r in lay.relations), (seed, [r.to_dict() for r in lay.relations])
+        assert a.box[1] <= b.box[1] + hang_lowest("tree") * b.box[3] + HANG_GAP, (seed, a.box, b.box)
+        assert a.box[1] + a.box[3] < GROUND_BANDS["rural field"][0] - 0.1, (seed, a.box, b.box)
+
+
+def test_a_top_below_the_crown_does_not_hang_from_the_tree() -> None:
+    tree = np.array([0.3, 0.0, 0.6, 0.9])
+    assert holds(Relation.HANGING_FROM, _box(0.5, 0.40, 0.1, 0.15), [tree], hang_lowest=0.5)[0]
+    assert not holds(Relation.HANGING_FROM, _box(0.5, 0.52, 0.1, 0.15), [tree], hang_lowest=0.5)[0]  # at the rim
+    assert holds(Relation.HANGING_FROM, _box(0.5, 0.52, 0.1, 0.15), [tree])[0]  # a branch's whole lower part
+
+
 def test_what_a_swing_hangs_from_rises_to_leave_it_room() -> None:
     d = describe([("a", "swing"), ("b", "branch"), ("c", "dog")],
                  [("a", Relation.HANGING_FROM, ("b",), 0), ("c", Relation.NEXT_TO, ("a",), 1)])
