@@ -119,14 +119,7 @@ def test_every_waypoint_lies_on_its_planned_stroke(planned):
     for k, stroke in enumerate(traj.drawing.strokes):
         pts = paper[down & (traj.stroke == k), :2]
         assert len(pts) >= 1
-        if len(stroke) == 1:
-            d = np.linalg.norm(pts - stroke[0], axis=1)
-        else:
-            a, b = stroke[:-1], stroke[1:]
-            ab = b - a
-            u = np.clip(((pts[:, None] - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12), 0, 1)
-            d = np.linalg.norm(pts[:, None] - (a + u[..., None] * ab), axis=2).min(axis=1)
-        worst = max(worst, float(d.max()))
+        worst = max(worst, float(_distance_to_polyline(pts, stroke).max()))
     assert worst < STROKE_TOL_MM
 
 
@@ -137,6 +130,13 @@ def _distance_to_polyline(pts: np.ndarray, line: np.ndarray) -> np.ndarray:
     ab = b - a
     u = np.clip(((pts[:, None] - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12), 0, 1)
     return np.linalg.norm(pts[:, None] - (a + u[..., None] * ab), axis=2).min(axis=1)
+
+
+def _inside_strokes(down: np.ndarray) -> np.ndarray:
+    """Pen-down waypoints with pen-down neighbours on both sides (not where the pen meets or leaves the paper)."""
+    inner = np.zeros(len(down), bool)
+    inner[1:-1] = down[1:-1] & down[:-2] & down[2:]
+    return inner
 
 
 def test_the_moves_between_waypoints_follow_the_stroke_both_ways(planned):
@@ -163,22 +163,16 @@ def test_a_polygon_is_drawn_flying_by_its_corners():
     t = np.linspace(0, 2 * np.pi, 25)
     ring = np.stack([148 + 40 * np.cos(t), 105 + 40 * np.sin(t)], axis=1)
     traj = plan_trajectory(Drawing(297, 210, [ring]))
-    down = traj.pen_down
-    inner = np.zeros(len(down), bool)
-    inner[1:-1] = down[1:-1] & down[:-2] & down[2:]
-    assert not (traj.at_rest & inner).any()
-    on_paper = np.flatnonzero(down)
+    assert not (traj.at_rest & _inside_strokes(traj.pen_down)).any()
+    on_paper = np.flatnonzero(traj.pen_down)
     length = float(np.linalg.norm(np.diff(ring, axis=0), axis=1).sum())
     pen_down_s = traj.t[on_paper[-1]] - traj.t[on_paper[0]]
     assert pen_down_s < 1.02 * length / traj.config.draw_speed_mm_s
     # and a corner sharper than corner_stop_deg is still a stop
     square = np.array([[100.0, 50.0], [160.0, 50.0], [160.0, 110.0], [100.0, 110.0], [100.0, 50.0]])
     traj = plan_trajectory(Drawing(297, 210, [square]))
-    down = traj.pen_down
-    inner = np.zeros(len(down), bool)
-    inner[1:-1] = down[1:-1] & down[:-2] & down[2:]
-    corners = inner & (np.linalg.norm(base_to_paper(traj.tcp, traj.config)[:, None, :2] - square[1:4], axis=2)
-                       .min(axis=1) < 1e-6)
+    on_a_corner = np.linalg.norm(base_to_paper(traj.tcp, traj.config)[:, None, :2] - square[1:4], axis=2).min(axis=1)
+    corners = _inside_strokes(traj.pen_down) & (on_a_corner < 1e-6)
     assert corners.sum() == 3 and traj.at_rest[corners].all()
 
 
