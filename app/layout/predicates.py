@@ -283,7 +283,8 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
         # where its carrier is ("a cat on a chair in front of a sofa": the chair is in front of it)
         where = np.array([carrier.get(frames[k].agent, by_id[frames[k].agent]) for k in ks]) if rel in _DEPTH else ai
         grounded = ~(aloft[ai] | aloft[ti])
-        lowest = np.array([hang_lowest(labels.get(frames[k].themes[0], "")) for k in ks])
+        lowest = (np.array([hang_lowest(labels.get(frames[k].themes[0], "")) for k in ks])
+                  if rel == Relation.HANGING_FROM else 1.0)
         v = violation(rel, boxes[where], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect, grounded=grounded,
                       hang_lowest=lowest)
         ok[ks] = v <= 1e-9

@@ -166,6 +166,9 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
               and priors.group(label) == "person" for c in cons if c.relation == Relation.ON]
     parts = []
     theme_boxes = [[placed[t].box for t in c.themes] for c in cons]
+    # hanging_from: how low the top may reach on each theme (its label's), looked up once, not per candidate batch
+    theme_lowest = [hang_lowest(placed[c.themes[0]].label) for c in cons]
+    soft_lowest = [hang_lowest(placed[c.themes[0]].label) for c in soft]
     offset_priors = []
     for c, tb in zip(cons, theme_boxes, strict=True):
         b = tb[0]
@@ -220,12 +223,12 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         if on_ground:  # the foot inside the ground band is a hard constraint like the relations
             foot = boxes[:, 1] + boxes[:, 3]
             v += _pos(g_top - foot) + _pos(foot - g_bottom)
-        for c, tb in zip(cons, theme_boxes, strict=True):
+        for c, tb, lowest in zip(cons, theme_boxes, theme_lowest, strict=True):
             grounded = not (sky or placed[c.themes[0]].sky)
             where = (np.broadcast_to(carrier.box, boxes.shape) if carrier is not None and c.relation in DEPTH
                      else boxes)
             v += violation(c.relation, where, tb, margin=margin, aspect=aspect, grounded=grounded,
-                           hang_lowest=hang_lowest(placed[c.themes[0]].label))
+                           hang_lowest=lowest)
         return v
 
     def scores(centres: np.ndarray, boxes: np.ndarray) -> np.ndarray:
@@ -272,9 +275,9 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             # the room below ends at the ground line, where what goes beneath stands, not at the canvas bottom
             avail = np.stack([boxes[:, 0], aspect - boxes[:, 0] - w, boxes[:, 1], g_line - boxes[:, 1] - h], 1)
             score -= params.room_weight * _pos_sum(room[None, :] - avail)
-        for c in soft:
+        for c, lowest in zip(soft, soft_lowest, strict=True):
             score -= params.soft_weight * violation(c.relation, boxes, [placed[c.themes[0]].box], aspect=aspect,
-                                                    hang_lowest=hang_lowest(placed[c.themes[0]].label))
+                                                    hang_lowest=lowest)
         for b, gap in clear:
             side_gap = np.maximum(b[0] - (boxes[:, 0] + w), boxes[:, 0] - (b[0] + b[2]))
             score -= 4.0 * params.room_weight * _pos(gap - side_gap)
