@@ -465,7 +465,16 @@ def _waypoints(drawing: Drawing, config: RobotConfig
             hts += [np.array([c]), np.zeros(len(s)), np.array([c]), np.full(len(air), up)]
             down += [np.array([False]), np.ones(len(s), bool), np.full(1 + len(air), False)]
             sid += [np.full(1, -1), np.full(len(s), k), np.full(1 + len(air), -1)]
-            tan += [akima(1), s_tan, akima(1 + len(air))]
+            # the clearance points take their contact moves' slopes (straight up / down): the joint path
+            # stays on the vertical contact move and bends towards the hop above the clearance, so the arm flies
+            # through them (with Akima slopes the contact move bowed sideways past the path tolerance on hops
+            # over about 10 mm, and the arm stopped there)
+            # and so do the stroke's ends for the hop's run that ends (starts) there: a run's end point takes
+            # the slope of its move inside the run only (the stroke's own run reads these flags as Akima)
+            s_tan = s_tan.copy()
+            s_tan[0], s_tan[-1] = TANGENT_BEFORE, TANGENT_AFTER
+            tan += [np.array([TANGENT_AFTER], np.int8), s_tan,
+                    np.concatenate([[TANGENT_BEFORE], akima(len(air))]).astype(np.int8)]
         else:
             pts += [s[:1], s, s[-1:]]
             hts += [np.array([up]), np.zeros(len(s)), np.array([up])]

@@ -253,7 +253,8 @@ def _off_chord_stops(tcp_mm: np.ndarray, q: np.ndarray, runs: list[tuple[int, in
 
 
 def _low_air_stops(tcp_mm: np.ndarray, q: np.ndarray, stop: np.ndarray, kinds: np.ndarray, contact: np.ndarray,
-                   tip_mm: Callable[[np.ndarray], np.ndarray], clearance_mm: float, paper_z_mm: float) -> np.ndarray:
+                   tip_mm: Callable[[np.ndarray], np.ndarray], clearance_mm: float, paper_z_mm: float,
+                   tangent: np.ndarray | None = None) -> np.ndarray:
     """Stops that undo a blend wherever the interpolated path of a blended lift / travel / lowering dips below
     half the clearance height (checked at the quarter points of each move)."""
     extra = np.zeros(len(tcp_mm), bool)
@@ -265,7 +266,8 @@ def _low_air_stops(tcp_mm: np.ndarray, q: np.ndarray, stop: np.ndarray, kinds: n
             continue
         length = np.linalg.norm(np.diff(tcp_mm[a:b + 1], axis=0), axis=1)
         s = np.concatenate([[0.0], np.cumsum(length)])
-        z = tip_mm(_JointPath(s, q[a:b + 1])((s[:-1, None] + length[:, None] * fr).ravel()))[:, 2]
+        tan = None if tangent is None else tangent[a:b + 1]
+        z = tip_mm(_JointPath(s, q[a:b + 1], tan)((s[:-1, None] + length[:, None] * fr).ravel()))[:, 2]
         if (z.reshape(len(length), len(fr))[air] - paper_z_mm).min() < 0.5 * clearance_mm:
             extra[a:b + 1] = True  # this hop as before: at rest at every waypoint of it
     return extra
@@ -311,7 +313,8 @@ def timed_path(tcp_m: np.ndarray, q: np.ndarray, pen_down: np.ndarray, limits: T
         stop = air
         if tip_m is not None:
             stop |= _low_air_stops(tcp_mm, q, stop, kinds, contact, lambda qq: tip_m(qq) * 1000.0,
-                                   limits.clearance_mm, tcp_mm[pen_down, 2].mean() if pen_down.any() else 0.0)
+                                   limits.clearance_mm, tcp_mm[pen_down, 2].mean() if pen_down.any() else 0.0,
+                                   tangent)
     if tip_m is not None:
         def tip_mm(qq: np.ndarray) -> np.ndarray:
             return tip_m(qq) * 1000.0

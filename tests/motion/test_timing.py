@@ -229,3 +229,27 @@ def test_segments_over_a_limit_by_finite_differences_are_stretched():
     # the first segment is slower by about sqrt(1.3); the second keeps its durations
     assert fixed[10] == pytest.approx(0.1 * np.sqrt(1.3), rel=0.1)
     assert np.diff(fixed)[10:] == pytest.approx(np.diff(t)[10:])
+
+
+def _hop_s_and_rests(d_mm: float, along: np.ndarray) -> tuple[float, int]:
+    """Time (s) of the pen-up run between two short strokes ``d_mm`` apart at the page centre, and how many of
+    its waypoints above the paper the arm is at rest at."""
+    p = np.array([148.5, 105.0])
+    a, b = np.stack([p - 3 * along, p]), np.stack([p + d_mm * along, p + (d_mm + 3) * along])
+    traj = plan_trajectory(Drawing(297, 210, [a, b]))
+    end1, start2 = np.flatnonzero(traj.stroke == 0)[-1], np.flatnonzero(traj.stroke == 1)[0]
+    return float(traj.t[start2] - traj.t[end1]), int(traj.at_rest[end1 + 1:start2].sum())
+
+
+@pytest.mark.parametrize("along", [(1.0, 0.0), (0.0, 1.0)])
+def test_a_hop_flies_through_its_clearance_points(along):
+    """The arm is at rest only on the paper: it passes the clearance points above each stroke end flying by,
+    on hops of every length (with Akima slopes there, the contact move bowed sideways past the path tolerance on
+    hops over ~10 mm and the arm stopped at both clearance points: a 12 mm hop took 0.23 s against 0.18 s for
+    2 mm). The contact moves stay vertical: test_blended_lifts_are_faster_and_leave_the_paper_straight."""
+    u = np.array(along)
+    short_s, _ = _hop_s_and_rests(2.0, u)
+    for d in (12.0, 16.0, 30.0, 60.0):
+        hop_s, rests = _hop_s_and_rests(d, u)
+        assert rests == 0, d
+    assert _hop_s_and_rests(12.0, u)[0] - short_s < 0.03
