@@ -20,7 +20,7 @@ class TimeModel:
     Concave in d and 0 at d = 0, so it is a metric on the page like length (the TSP's triangle inequality holds).
     The defaults are :func:`app.motion.robot.fit_time_model` for the default :class:`RobotConfig`: a least-squares
     fit of this form to TOPP-RA's times (:mod:`app.motion.timing`, the same joint limits and caps, lifts blended)
-    of pen-up runs of 0.5-200 mm in three directions at five places on the page (rms error 25 ms over 109 runs,
+    of pen-up runs of 0.5-200 mm in three directions at five places on the page (rms error 26 ms over 109 runs,
     most of it where on the page the run is; a test keeps the two in step). ``draw_speed_mm_s`` only serves
     :func:`drawing_stats`' pen-down estimate: pen-down time does not depend on the order.
 
@@ -31,10 +31,10 @@ class TimeModel:
     """
 
     draw_speed_mm_s: float = 100.0
-    lift_s: float = 0.141
-    travel_accel_mm_s2: float = 5180.0
-    travel_speed_mm_s: float = 604.0
-    length_s_per_mm: float = 1.0 / 604.0
+    lift_s: float = 0.170
+    travel_accel_mm_s2: float = 34150.0
+    travel_speed_mm_s: float = 510.0
+    length_s_per_mm: float = 1.0 / 510.0
 
     @property
     def knee_mm(self) -> float:
