@@ -227,7 +227,9 @@ def _plan(p: Pipeline, r: _Run) -> None:
 
 def _generate(p: Pipeline, r: _Run) -> None:
     assert r.description is not None and r.layout is not None
-    r.scene = p.generator.generate(r.layout, r.description, seed=r.seed, on_event=_supervisor_events(r.report))
+    # the layout as drawn: a held thing slid onto its holder's hand moves its box (app.scene.holding)
+    r.scene, r.layout = p.generator.generate_with_layout(r.layout, r.description, seed=r.seed,
+                                                         on_event=_supervisor_events(r.report))
 
 
 def _parse_edit(p: Pipeline, r: _Run) -> None:

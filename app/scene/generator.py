@@ -54,6 +54,7 @@ from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
 from app.scene.compose import SIZE_FACTORS, Paper, Placement, colour_of, compose, fit_box, silhouette
 from app.scene.editing import edit_scene
+from app.scene.holding import hold_in_hands
 from app.scene.library import EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
 from app.scene.render import SHARED_CUTOUTS, content_aspect
@@ -386,6 +387,12 @@ class SceneGenerator:
     def generate(self, layout: Layout, description: Description, *, seed: int,
                  on_event: EventCallback | None = None) -> Scene:
         """Generate the scene of a layout: S1 then S2 per object in DRM order, then compose in z order."""
+        return self.generate_with_layout(layout, description, seed=seed, on_event=on_event)[0]
+
+    def generate_with_layout(self, layout: Layout, description: Description, *, seed: int,
+                             on_event: EventCallback | None = None) -> tuple[Scene, Layout]:
+        """:meth:`generate`, and the layout as drawn: a held thing slid onto the hand that holds it moves its
+        layout box too, and its holding relation is judged on the drawing (:mod:`app.scene.holding`)."""
         run = SupervisedRun(on_event)
         by_id = {o.id: o for o in layout.objects}
         order = [i for i in layout.order if i in by_id] + [o.id for o in layout.objects if o.id not in layout.order]
@@ -404,7 +411,16 @@ class SceneGenerator:
                 continue
             drawn.append(self._synthesise(run, obj, image, props))
         self.stats = run.stats
-        return self.render(self.rest_on_supports(drawn, layout), layout.context, seed, run.trace, missing)
+        drawn, layout = hold_in_hands(self.rest_on_supports(drawn, layout), layout, description, self.silhouette,
+                                      self.width)
+        return self.render(drawn, layout.context, seed, run.trace, missing), layout
+
+    def silhouette(self, d: Drawn) -> np.ndarray:
+        """The silhouette of a drawn object's picture at its drawn size, as drawn (mirrored when flipped)."""
+        x, y, w, h = d.instance.box_px
+        cut = self._cutouts.get(f"{d.image.candidate.provenance.source}:{d.image.key}", d.image.fetched, w, h)
+        sil = silhouette(cut.colour, cut.line)
+        return sil[:, ::-1] if d.instance.flip else sil
 
     def rest_on_supports(self, drawn: list[Drawn], layout: Layout) -> list[Drawn]:
         """What is "on" something is drawn resting on the support's picture, not on its box: the top of a

@@ -1,0 +1,185 @@
+"""A held or carried thing is drawn touching the hand that holds it (issue 12, "interactions that need contact").
+
+The layout puts a held thing's centre beside its holder's *box* at hand height (``app.layout.sampler``); a picture
+is narrower than its box where its body is (a walking figure's box is as wide as its stride, its hip half as wide),
+so the cup floated beside the woman. Which picture a label gets is only known here, after the layout (seeded, by
+shape, possibly a web photo or a user's folder), so the contact is made here, on the ink actually drawn: the
+held thing slides sideways (at its hand height) until its silhouette overlaps the holder's by a grip, and what
+rests on or is held by it slides with it. Per-picture data computed ahead (a width profile per library picture)
+would cover the library's pictures only, and the layout would have to guess which one the scene takes.
+
+The slide keeps every other stated relation the layout satisfied: the layout boxes move with the pictures and
+all relations are checked again with the layout's own predicate (``check_relations``); a slide that would break
+one, or hide an object, is not made. A holding relation is then judged on the drawing: it holds when the held
+thing's silhouette touches its holder's (within :data:`CONTACT_PX`), and for "in its mouth" also inside its box as
+the layout judges "in". So the fidelity report says what is drawn.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Collection, Sequence
+from dataclasses import replace
+
+import numpy as np
+
+from app.language.model import Description, Relation, RelationFrame
+from app.language.relations import is_holding
+from app.layout.model import Layout, RelationCheck
+from app.layout.placement import hidden_objects
+from app.layout.predicates import check_relations
+from app.scene.supervision import Drawn
+
+#: Silhouettes this close (px, along a row) touch: within 2 px, a viewer sees the hand on the thing.
+CONTACT_PX = 2
+#: How far a held thing overlaps its holder's silhouette once slid to it, as a share of its width (a hand grips
+#: the handle; a bare touch of the outlines reads as "placed beside").
+GRIP = 0.12
+#: Relations of a holding frame judged by contact: held beside the body at hand height, or in the mouth (a dog
+#: with a ball). Held overhead (an umbrella) is the layout's: its handle at the hand, its canopy over the head.
+CONTACT_RELATIONS = frozenset({Relation.NEXT_TO, Relation.IN})
+
+Silhouette = Callable[[Drawn], np.ndarray]
+
+
+def held_pairs(frames: Sequence[RelationFrame]) -> list[tuple[str, str, Relation]]:
+    """(held thing, holder, relation) of each holding frame judged by contact, in the frames' order."""
+    return [(fr.agent, fr.themes[0], Relation(fr.relation)) for fr in frames
+            if is_holding(fr.verb) and Relation(fr.relation) in CONTACT_RELATIONS and len(fr.themes) == 1]
+
+
+def _window(thing: Drawn, holder: Drawn, sil: Silhouette) -> tuple[np.ndarray, np.ndarray, int] | None:
+    """The two silhouettes on the rows both boxes cover, across the columns of both boxes: (thing, holder, x0)
+    boolean arrays of one shape and the canvas column of their first column; None when no row is shared."""
+    tx, ty, tw, th = thing.instance.box_px
+    hx, hy, hw, hh = holder.instance.box_px
+    y0, y1 = max(ty, hy), min(ty + th, hy + hh)
+    if y1 <= y0:
+        return None
+    x0, x1 = min(tx, hx), max(tx + tw, hx + hw)
+    t = np.zeros((y1 - y0, x1 - x0), bool)
+    h = np.zeros_like(t)
+    t[:, tx - x0:tx - x0 + tw] = sil(thing)[y0 - ty:y1 - ty]
+    h[:, hx - x0:hx - x0 + hw] = sil(holder)[y0 - hy:y1 - hy]
+    return t, h, x0
+
+
+def _slide_to_touch(t: np.ndarray, h: np.ndarray, leftwards: bool) -> int | None:
+    """How far (px) the thing ``t`` slides along its rows towards ``h`` until a pixel of it lands on one of ``h``
+    (0: they overlap already); None when no row of the thing has a pixel of ``h`` on that side."""
+    if not leftwards:
+        t, h = t[:, ::-1], h[:, ::-1]
+    cols = np.arange(t.shape[1])
+    last = np.maximum.accumulate(np.where(h, cols[None, :], -1), axis=1)  # the nearest holder pixel at or left
+    d = np.where(t & (last >= 0), cols[None, :] - last, np.iinfo(np.int64).max)
+    best = int(d.min()) if d.size else np.iinfo(np.int64).max
+    return None if best == np.iinfo(np.int64).max else best
+
+
+def touching(thing: Drawn, holder: Drawn, sil: Silhouette) -> bool:
+    """Whether the two silhouettes as drawn overlap or come within :data:`CONTACT_PX` of each other along a row."""
+    win = _window(thing, holder, sil)
+    if win is None:
+        return False
+    t, h, _ = win
+    return any(s is not None and s <= CONTACT_PX for s in (_slide_to_touch(t, h, True), _slide_to_touch(t, h, False)))
+
+
+def _slide(thing: Drawn, holder: Drawn, sil: Silhouette, width: int) -> list[int]:
+    """The sideways shifts (px, best first) that bring the thing onto its holder's silhouette from where it is
+    drawn: overlapping it by a grip, else just touching; [] when it touches already or cannot (no shared row)."""
+    win = _window(thing, holder, sil)
+    if win is None:
+        return []
+    t, h, _ = win
+    tx, _, tw, _ = thing.instance.box_px
+    hx, _, hw, _ = holder.instance.box_px
+    leftwards = tx + tw / 2 >= hx + hw / 2  # on the holder's right: towards it is leftwards
+    s = _slide_to_touch(t, h, leftwards)
+    if s is None or s <= CONTACT_PX:
+        return []
+    sign = -1 if leftwards else 1
+    out = []
+    for dx in (sign * (s + max(CONTACT_PX, int(round(GRIP * tw)))), sign * s):
+        dx = int(np.clip(tx + dx, 0, max(0, width - tw)) - tx)  # on the canvas
+        if dx != 0 and dx not in out:
+            out.append(dx)
+    return out
+
+
+def _riders(thing: str, frames: Sequence[RelationFrame], ids: Collection[str]) -> list[str]:
+    """What rests on, is in or is held by the thing, down the chain (a cup on a tray the woman holds): it moves
+    with the thing."""
+    out: list[str] = []
+    todo = [thing]
+    while todo:
+        cur = todo.pop()
+        for fr in frames:
+            if (fr.themes and fr.themes[0] == cur and fr.agent in ids and fr.agent != thing and fr.agent not in out
+                    and (Relation(fr.relation) in (Relation.ON, Relation.IN) or is_holding(fr.verb))):
+                out.append(fr.agent)
+                todo.append(fr.agent)
+    return out
+
+
+def _checks(layout: Layout, frames: Sequence[RelationFrame], description: Description) -> tuple[
+        list[RelationCheck], set[str]]:
+    """The layout's relation checks (its own predicate) and the objects it hides."""
+    return (check_relations(layout.objects, frames, aspect=layout.aspect),
+            set(hidden_objects(layout.objects, description, frozenset(layout.missing_assets))))
+
+
+def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, sil: Silhouette, width: int,
+                  movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
+    """Slide each held thing of ``movable`` (all, when None) that its holder's picture does not touch onto it,
+    with what rides on it, where that keeps every other relation the layout satisfies and hides nothing more;
+    then judge every holding relation on the drawing (see the module docstring). Returns the drawn objects and the
+    layout with the boxes moved and the checks redone; the inputs are not modified."""
+    pairs = held_pairs(description.frames)
+    if not pairs:
+        return drawn, layout
+    frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
+    out = list(drawn)
+    at = {d.instance.id: k for k, d in enumerate(out)}
+    # the held thing's own "next to" its holder is judged on the drawing below (boxes overlapping more than beside
+    # boxes do is how a hand holds a cup); "in its mouth" must stay inside the box as the layout judges it
+    held_frames = {(a, h, rel) for a, h, rel in pairs if rel == Relation.NEXT_TO}
+    checks, hidden = _checks(layout, frames, description)
+    for thing, holder, _rel in pairs:
+        if thing not in at or holder not in at or (movable is not None and thing not in movable):
+            continue
+        moving = [thing, *_riders(thing, frames, at)]
+        if holder in moving:
+            continue
+        for dx in _slide(out[at[thing]], out[at[holder]], sil, width):
+            objects = [replace(o, box=(o.box[0] + dx / width, *o.box[1:])) if o.id in moving else o
+                       for o in layout.objects]
+            trial = replace(layout, objects=objects)
+            new_checks, new_hidden = _checks(trial, frames, description)
+            kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0], Relation(o.relation)) in held_frames
+                       for o, n in zip(checks, new_checks, strict=True))
+            if kept and new_hidden <= hidden:
+                for m in moving:
+                    if m in at:
+                        x, y, w, h = out[at[m]].instance.box_px
+                        out[at[m]] = Drawn(replace(out[at[m]].instance, box_px=(x + dx, y, w, h)), out[at[m]].image)
+                layout, checks, hidden = trial, new_checks, new_hidden
+                break
+    return out, replace(layout, relations=judged_on_drawing(checks, out, pairs, sil))
+
+
+def judged_on_drawing(checks: Sequence[RelationCheck], drawn: Sequence[Drawn],
+                      pairs: Sequence[tuple[str, str, Relation]], sil: Silhouette) -> list[RelationCheck]:
+    """The checks with each holding relation judged on the drawing: the thing touches its holder as drawn (for
+    "in", also inside its box by the layout's check)."""
+    at = {d.instance.id: d for d in drawn}
+    by_pair = {(a, h, rel) for a, h, rel in pairs}
+    out = []
+    for c in checks:
+        key = (c.agent, c.themes[0] if c.themes else "", Relation(c.relation))
+        if key in by_pair and c.agent in at and c.themes[0] in at:
+            ok = touching(at[c.agent], at[c.themes[0]], sil) and (key[2] != Relation.IN or c.satisfied)
+            why = None if ok else (c.why or f"drawn apart from the {at[c.themes[0]].instance.label}: the "
+                                   f"{at[c.agent].instance.label} does not touch it")
+            c = replace(c, satisfied=ok, why=why)
+        out.append(c)
+    return out
