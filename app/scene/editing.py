@@ -39,6 +39,7 @@ from app.language.model import Description, EditCommand, EditKind
 from app.layout import incremental
 from app.layout.model import Layout, LayoutObject
 from app.scene.boxes import scale_box, shift_box
+from app.scene.holding import held_pairs
 from app.scene.model import Scene
 from app.scene.supervision import Drawn, SupervisedRun, step
 
@@ -86,8 +87,19 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     handler = SCENE_EDITS.get(EditKind(command.kind))
     if handler is None:
         raise SketchbotInputError("undo restores the previous revision; it is not an edit of the scene")
+    # a new picture or size of a holder (or of a held thing) is slid into contact again; after any edit the holding
+    # relations are judged on the drawing, as generation judges them (app.scene.holding)
+    movable: set[str] = set()
+    if EditKind(command.kind) in (EditKind.CHANGE_IMG, EditKind.ZOOM_IN, EditKind.ZOOM_OUT) and command.target:
+        try:
+            target = drawn[generator.target_index(drawn, command.target, command.text)].instance.id
+        except SketchbotInputError:
+            target = None  # the handler reports it
+        if target is not None:
+            movable = {target} | {a for a, h, _ in held_pairs(description.frames) if h == target}
     new_layout = handler(SceneEdit(generator, run, rt, layout, description, command, drawn, seed))
     assert rt.state == READY
+    drawn, new_layout = generator.held_in_hands(drawn, new_layout, description, movable)
     return generator.render(drawn, scene.context, scene.seed, run.trace, list(scene.missing)), new_layout
 
 

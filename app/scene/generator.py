@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import threading
 import zlib
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -411,9 +411,14 @@ class SceneGenerator:
                 continue
             drawn.append(self._synthesise(run, obj, image, props))
         self.stats = run.stats
-        drawn, layout = hold_in_hands(self.rest_on_supports(drawn, layout), layout, description, self.silhouette,
-                                      self.width)
+        drawn, layout = self.held_in_hands(self.rest_on_supports(drawn, layout), layout, description)
         return self.render(drawn, layout.context, seed, run.trace, missing), layout
+
+    def held_in_hands(self, drawn: list[Drawn], layout: Layout, description: Description,
+                      movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
+        """Held things slid onto the pictures of the hands that hold them (those of ``movable``, all when None),
+        and the holding relations judged on the drawing (:func:`app.scene.holding.hold_in_hands`)."""
+        return hold_in_hands(drawn, layout, description, self.silhouette, self.width, movable)
 
     def silhouette(self, d: Drawn) -> np.ndarray:
         """The silhouette of a drawn object's picture at its drawn size, as drawn (mirrored when flipped)."""
