@@ -5,9 +5,13 @@ is drawn apart)."""
 
 from __future__ import annotations
 
+import os
+import re
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
+from PIL import Image
 from scipy import ndimage
 
 from app.language import parse_description
@@ -34,6 +38,8 @@ SENTENCES = [
     "A woman holds a tray. A cup is on the tray.",
     "A dog carries a ball in its mouth.",
 ]
+#: With ``SKETCHBOT_TEST_ARTIFACTS=1`` the scene raster and colour preview of each sentence and seed go here.
+ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "held"
 #: At least this share of a held thing's silhouette is seen (it is drawn over the hand, not hidden by it).
 MOSTLY_VISIBLE = 0.75
 
@@ -57,6 +63,11 @@ def test_a_held_thing_touches_its_holder_as_drawn(generator: SceneGenerator, tex
     assert pairs, d.frames
     lay = plan_layout(d, seed=seed)
     scene = generator.generate(lay, d, seed=seed)
+    if os.environ.get("SKETCHBOT_TEST_ARTIFACTS") == "1":
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        stem = f"{SENTENCES.index(text):02d}_{re.sub(r'[^a-z]+', '-', text.lower()).strip('-')}_s{seed}"
+        Image.fromarray(scene.raster).save(ARTIFACTS / f"{stem}_scene.png")
+        Image.fromarray(scene.preview).save(ARTIFACTS / f"{stem}_preview.png")
     for thing, holder in pairs:
         assert _gap_px(scene, thing, holder) <= CONTACT_PX, (thing, holder, scene.instance(holder).asset.asset_id)
         assert scene.visible_share(thing) >= MOSTLY_VISIBLE, (thing, scene.visible_share(thing))
