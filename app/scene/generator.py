@@ -418,7 +418,7 @@ class SceneGenerator:
                       movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
         """Held things slid onto the pictures of the hands that hold them (those of ``movable``, all when None),
         and the holding relations judged on the drawing (:func:`app.scene.holding.hold_in_hands`)."""
-        return hold_in_hands(drawn, layout, description, self.silhouette, self.width, movable)
+        return hold_in_hands(drawn, layout, description, self.silhouette, (self.width, self.height), movable)
 
     def silhouette(self, d: Drawn) -> np.ndarray:
         """The silhouette of a drawn object's picture at its drawn size, as drawn (mirrored when flipped)."""

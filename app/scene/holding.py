@@ -24,6 +24,7 @@ import numpy as np
 
 from app.language.model import Description, Relation, RelationFrame
 from app.language.relations import is_holding
+from app.layout.kinds import label_group
 from app.layout.model import Layout, RelationCheck
 from app.layout.placement import hidden_objects
 from app.layout.predicates import check_relations
@@ -106,6 +107,54 @@ def _slide(thing: Drawn, holder: Drawn, sil: Silhouette, width: int) -> list[int
     return out
 
 
+#: How far inside the snout tip (or the hand) the centre of a thing held in the mouth (in the hand) goes, as shares
+#: of its width, best first: it sits in the mouth, partly in front of it, its centre inside the holder's box.
+INSET = (0.1, 0.25, 0.5)
+
+
+def _in_mouth_or_hand(thing: Drawn, holder: Drawn, sil: Silhouette, width: int, height: int) -> list[tuple[int, int]]:
+    """The shifts (dx, dy px, best first) that put a thing held *in* its holder ("a dog carries a ball in its
+    mouth", "a woman carries an apple in her hand"; the layout put it in the middle of the holder's box, over the
+    belly) at the mouth of an animal drawn facing a side: the frontmost point of the upper half of its silhouette;
+    or at a person's hand: the outermost point of the silhouette on the thing's side, at the thing's height. []
+    when neither is known (an animal facing the viewer)."""
+    tx, ty, tw, th = thing.instance.box_px
+    hx, hy, hw, hh = holder.instance.box_px
+    h = sil(holder)
+    rows = np.flatnonzero(h.any(axis=1))
+    if not len(rows):
+        return []
+    facing = holder.instance.facing
+    if label_group(holder.instance.label) == "person":
+        r0, r1 = max(ty - hy, 0), min(ty + th - hy, hh)
+        band = h[r0:r1]
+        if r1 <= r0 or not band.any():
+            return []
+        right = tx + tw / 2 >= hx + hw / 2 if facing is None else facing == "right"
+        cols = np.flatnonzero(band.any(axis=0))
+        edge_x, edge_y = hx + (cols.max() if right else cols.min()), ty + th / 2
+        inward = -1.0 if right else 1.0
+    elif facing in ("left", "right"):
+        top = h[rows[0]:rows[0] + max(1, (rows[-1] - rows[0]) // 2)]
+        filled = np.flatnonzero(top.any(axis=1))
+        front = (np.where(top.any(axis=1), top.argmax(axis=1), h.shape[1]) if facing == "left"
+                 else np.where(top.any(axis=1), h.shape[1] - 1 - top[:, ::-1].argmax(axis=1), -1))
+        k = filled[np.argmin(front[filled])] if facing == "left" else filled[np.argmax(front[filled])]
+        tips = filled[front[filled] == front[k]]
+        edge_x, edge_y = hx + int(front[k]), hy + rows[0] + int(tips.max())  # the lowest row at the tip: the mouth
+        inward = 1.0 if facing == "left" else -1.0
+    else:
+        return []
+    out = []
+    for inset in INSET:
+        cx, cy = edge_x + inward * inset * tw, edge_y
+        dx = int(np.clip(round(cx - tw / 2), 0, max(0, width - tw)) - tx)
+        dy = int(np.clip(round(cy - th / 2), 0, max(0, height - th)) - ty)
+        if (dx, dy) != (0, 0) and (dx, dy) not in out:
+            out.append((dx, dy))
+    return out
+
+
 def _riders(thing: str, frames: Sequence[RelationFrame], ids: Collection[str]) -> list[str]:
     """What rests on, is in or is held by the thing, down the chain (a cup on a tray the woman holds): it moves
     with the thing."""
@@ -128,8 +177,8 @@ def _checks(layout: Layout, frames: Sequence[RelationFrame], description: Descri
             set(hidden_objects(layout.objects, description, frozenset(layout.missing_assets))))
 
 
-def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, sil: Silhouette, width: int,
-                  movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
+def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, sil: Silhouette,
+                  size: tuple[int, int], movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
     """Slide each held thing of ``movable`` (all, when None) that its holder's picture does not touch onto it,
     with what rides on it, where that keeps every other relation the layout satisfies and hides nothing more;
     then judge every holding relation on the drawing (see the module docstring). Returns the drawn objects and the
@@ -137,6 +186,7 @@ def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, 
     pairs = held_pairs(description.frames)
     if not pairs:
         return drawn, layout
+    width, height = size
     frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
     out = list(drawn)
     at = {d.instance.id: k for k, d in enumerate(out)}
@@ -144,15 +194,17 @@ def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, 
     # boxes do is how a hand holds a cup); "in its mouth" must stay inside the box as the layout judges it
     held_frames = {(a, h, rel) for a, h, rel in pairs if rel == Relation.NEXT_TO}
     checks, hidden = _checks(layout, frames, description)
-    for thing, holder, _rel in pairs:
+    for thing, holder, rel in pairs:
         if thing not in at or holder not in at or (movable is not None and thing not in movable):
             continue
         moving = [thing, *_riders(thing, frames, at)]
         if holder in moving:
             continue
-        for dx in _slide(out[at[thing]], out[at[holder]], sil, width):
-            objects = [replace(o, box=(o.box[0] + dx / width, *o.box[1:])) if o.id in moving else o
-                       for o in layout.objects]
+        shifts = (_in_mouth_or_hand(out[at[thing]], out[at[holder]], sil, width, height) if rel == Relation.IN
+                  else [(dx, 0) for dx in _slide(out[at[thing]], out[at[holder]], sil, width)])
+        for dx, dy in shifts:
+            objects = [replace(o, box=(o.box[0] + dx / width, o.box[1] + dy / height, *o.box[2:]))
+                       if o.id in moving else o for o in layout.objects]
             trial = replace(layout, objects=objects)
             new_checks, new_hidden = _checks(trial, frames, description)
             kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0], Relation(o.relation)) in held_frames
@@ -161,7 +213,8 @@ def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, 
                 for m in moving:
                     if m in at:
                         x, y, w, h = out[at[m]].instance.box_px
-                        out[at[m]] = Drawn(replace(out[at[m]].instance, box_px=(x + dx, y, w, h)), out[at[m]].image)
+                        out[at[m]] = Drawn(replace(out[at[m]].instance, box_px=(x + dx, y + dy, w, h)),
+                                           out[at[m]].image)
                 layout, checks, hidden = trial, new_checks, new_hidden
                 break
     return out, replace(layout, relations=judged_on_drawing(checks, out, pairs, sil))

@@ -10,6 +10,7 @@ import re
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 from PIL import Image
 from scipy import ndimage
@@ -37,6 +38,8 @@ SENTENCES = [
     "A person carries a backpack.",
     "A woman holds a tray. A cup is on the tray.",
     "A dog carries a ball in its mouth.",
+    "A cat holds a mouse in its mouth.",
+    "A lady carries an apple in her hand.",
 ]
 #: With ``SKETCHBOT_TEST_ARTIFACTS=1`` the scene raster and colour preview of each sentence and seed go here.
 ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "held"
@@ -85,6 +88,38 @@ def test_the_layout_as_drawn_moves_with_the_picture_and_reports_the_truth(genera
         inst = scene.instance(o.id)
         fitted = generator.fit(scene.pictures[o.id], o.box, ())
         assert abs(fitted[0] - inst.box_px[0]) <= 1, (o.id, fitted, inst.box_px)
+
+
+@pytest.mark.parametrize("text", ["A dog carries a ball in its mouth.", "A cat holds a mouse in its mouth."])
+@pytest.mark.parametrize("seed", range(5))
+def test_in_its_mouth_is_at_the_front_of_the_head(generator: SceneGenerator, text: str, seed: int) -> None:
+    """The layout puts a thing "in" an animal in the middle of its box (over the belly): drawn, it is at the
+    mouth, the upper front of the animal as its picture faces."""
+    d = parse_description(text)
+    (thing, holder), = _held(d)
+    scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
+    tx, ty, tw, th = scene.instance(thing).box_px
+    hx, hy, hw, hh = scene.instance(holder).box_px
+    facing = scene.instance(holder).facing
+    assert facing in ("left", "right")
+    cx, cy = tx + tw / 2, ty + th / 2
+    assert cy <= hy + 0.5 * hh, (scene.instance(thing).box_px, scene.instance(holder).box_px)
+    assert (cx <= hx + 0.35 * hw) if facing == "left" else (cx >= hx + 0.65 * hw), (facing, cx, hx, hw)
+    assert _gap_px(scene, thing, holder) <= CONTACT_PX
+    assert all(r.satisfied for r in lay.relations)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_in_her_hand_is_at_the_side_of_the_body(generator: SceneGenerator, seed: int) -> None:
+    d = parse_description("A lady carries an apple in her hand.")
+    scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
+    body = scene.masks["woman_1"]
+    tx, ty, tw, th = scene.instance("apple_1").box_px
+    row = body[ty + th // 2]
+    cols = np.flatnonzero(row)
+    cx = tx + tw / 2
+    assert min(abs(cx - cols.min()), abs(cx - cols.max())) <= 0.6 * tw, (cx, cols.min(), cols.max())
+    assert all(r.satisfied for r in lay.relations)
 
 
 def _drawn_with(generator: SceneGenerator, lay: Layout, d: Description, pictures: dict[str, str]) -> list[Drawn]:
