@@ -206,3 +206,17 @@ def test_moving_the_held_thing_away_is_reported_not_undone(generator: SceneGener
     assert _gap_px(new, "teddy_bear_1", "girl_1") > CONTACT_PX
     held = next(r for r in new_lay.relations if r.agent == "teddy_bear_1")
     assert not held.satisfied and "does not touch" in (held.why or "")
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_two_things_held_by_one_holder_both_touch(generator: SceneGenerator, seed: int) -> None:
+    """One in each hand. The frames are made here: the parser gives "a child holds a bottle and a banana" a
+    holding frame for the bottle only."""
+    d = parse_description("A woman, a cup and a cell phone.")
+    d = replace(d, frames=(RelationFrame("cup_1", Relation.NEXT_TO, ("woman_1",), verb="holds"),
+                           RelationFrame("cell_phone_1", Relation.NEXT_TO, ("woman_1",), verb="holds")))
+    scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
+    for thing in ("cup_1", "cell_phone_1"):
+        assert _gap_px(scene, thing, "woman_1") <= CONTACT_PX, thing
+        assert scene.visible_share(thing) >= MOSTLY_VISIBLE, thing
+    assert all(r.satisfied for r in lay.relations)
