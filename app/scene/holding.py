@@ -110,6 +110,8 @@ def _slide(thing: Drawn, holder: Drawn, sil: Silhouette, width: int) -> list[int
 #: How far inside the snout tip (or the hand) the centre of a thing held in the mouth (in the hand) goes, as shares
 #: of its width, best first: it sits in the mouth, partly in front of it, its centre inside the holder's box.
 INSET = (0.1, 0.25, 0.5)
+#: How far below the mouth the centre of what an animal carries in it hangs, as a share of the thing's height.
+HANG = 0.25
 
 
 def _in_mouth_or_hand(thing: Drawn, holder: Drawn, sil: Silhouette, width: int, height: int) -> list[tuple[int, int]]:
@@ -141,7 +143,9 @@ def _in_mouth_or_hand(thing: Drawn, holder: Drawn, sil: Silhouette, width: int, 
                  else np.where(top.any(axis=1), h.shape[1] - 1 - top[:, ::-1].argmax(axis=1), -1))
         k = filled[np.argmin(front[filled])] if facing == "left" else filled[np.argmax(front[filled])]
         tips = filled[front[filled] == front[k]]
-        edge_x, edge_y = hx + int(front[k]), hy + rows[0] + int(tips.max())  # the lowest row at the tip: the mouth
+        # the lowest row at the tip is the mouth; what it carries hangs from it (its upper part in the mouth), so a
+        # ball as big as the head is held below the snout rather than drawn over the head
+        edge_x, edge_y = hx + int(front[k]), hy + rows[0] + int(tips.max()) + HANG * th
         inward = 1.0 if facing == "left" else -1.0
     else:
         return []
