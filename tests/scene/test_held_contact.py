@@ -94,7 +94,7 @@ def test_the_layout_as_drawn_moves_with_the_picture_and_reports_the_truth(genera
 @pytest.mark.parametrize("seed", range(5))
 def test_in_its_mouth_is_at_the_front_of_the_head(generator: SceneGenerator, text: str, seed: int) -> None:
     """The layout puts a thing "in" an animal in the middle of its box (over the belly): drawn, it is at the
-    mouth, the upper front of the animal as its picture faces."""
+    mouth, the upper front of the animal as its picture faces, hanging from it."""
     d = parse_description(text)
     (thing, holder), = _held(d)
     scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
@@ -102,8 +102,8 @@ def test_in_its_mouth_is_at_the_front_of_the_head(generator: SceneGenerator, tex
     hx, hy, hw, hh = scene.instance(holder).box_px
     facing = scene.instance(holder).facing
     assert facing in ("left", "right")
-    cx, cy = tx + tw / 2, ty + th / 2
-    assert cy <= hy + 0.5 * hh, (scene.instance(thing).box_px, scene.instance(holder).box_px)
+    cx = tx + tw / 2
+    assert ty <= hy + 0.5 * hh, (scene.instance(thing).box_px, scene.instance(holder).box_px)  # held up there
     assert (cx <= hx + 0.35 * hw) if facing == "left" else (cx >= hx + 0.65 * hw), (facing, cx, hx, hw)
     assert _gap_px(scene, thing, holder) <= CONTACT_PX
     assert all(r.satisfied for r in lay.relations)
