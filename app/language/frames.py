@@ -17,8 +17,10 @@ Each agent x theme pair gives one (Agent, Agent property, Verb, Relation, Theme,
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 from app.language import lexicon as lx
+from app.language.instruments import RIDDEN
 from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
 from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
@@ -27,6 +29,7 @@ from app.language.reference import Discourse
 from app.language.relations import (
     AT_AIMED_VERBS,
     AT_HAND_VERBS,
+    CARRIED_PEOPLE,
     HELD_OVERHEAD,
     HOLD_VERBS,
     POSSESSIVES,
@@ -973,6 +976,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
+        if subj is None and tok.dep_ == "conj":
+            # "a girl holds a kite and a boy holds a ball": the tagger may take the second clause's subject for a
+            # conjunct of the first clause's object; it is this verb's own subject, right before it
+            subj = _clause_subject_before(doc, tok, mentions)
         if subj is None and tok.dep_ in ("conj", "advcl", "xcomp") and tok.head.pos_ in ("VERB", "AUX"):
             # "a giraffe wearing a tie and holding a remote", "a bear sitting on a toilet reading a book": the
             # subject of the verb it is joined to or says more of
@@ -988,16 +995,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             continue
         if lemma in HOLD_VERBS and _held_at_own_part(tok, obj):
             continue  # "a dog holding a ball in its mouth": the phrase says where (the ball in the dog)
-        if lemma in HOLD_VERBS:  # the held thing is placed at its holder: "umbrella above man", "cup next to man"
-            held = state.by_id(theme.entity_ids[0]).label if theme.entity_ids else ""
-            holder = word_lemma(doc[subj.head])
-            if holder in lx.SURFACE_HOLDERS or holder in lx.SUPPORT_NOUNS:
-                rel = Relation.ON  # "a plate holding a donut", "a rack holding two surfboards": on it
-            elif holder in lx.CONTAINER_NOUNS:
-                rel = Relation.IN  # "a basket holding three apples": in it
-            else:
-                rel = Relation.ABOVE if held in HELD_OVERHEAD else Relation.NEXT_TO
-            out.extend(_make_frames(subj, rel, True, [theme], tok, sent, state))
+        if lemma in HOLD_VERBS:
+            if tok.dep_ == "acl" and subj is mention_at(mentions, tok.head.i):
+                subj = _holder_with_hands(doc, tok, subj, mentions)
+            out.extend(_holding_frames(doc, tok, subj, theme, mentions, sent, state))
             continue
         made = _make_frames(subj, VERB_RELATIONS[lemma], False, [theme], tok, sent, state)
         if lemma in AT_HAND_VERBS and len(theme.entity_ids) > 1:
@@ -1005,4 +1006,100 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             # where the text puts them, not all crowded beside the one using them)
             made = [f for f in made if f.themes[0] == theme.entity_ids[0]]
         out.extend(made)
+    return out
+
+
+def _clause_subject_before(doc: Doc, verb: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The subject of a verb joined to an earlier one that the tagger gave none: the object phrase right before it
+    (its auxiliaries and adverbs aside), itself after a conjunction or a comma that follows the earlier verb ("a
+    girl holds a kite and a boy holds a ball", "... and a boy is also holding a ball"). None when there is none."""
+    k = verb.i
+    while k > 0 and doc[k - 1].head.i == verb.i and doc[k - 1].dep_ in ("aux", "auxpass", "advmod", "neg"):
+        k -= 1
+    m = mention_at(mentions, k - 1) if k > 0 else None
+    if m is None or m.kind != "object" or m.end != k or m.start < 1 or m.start <= verb.head.i:
+        return None
+    joined = doc[m.start - 1].dep_ == "cc" or doc[m.start - 1].lower_ in (",", ";", "while", "whereas")
+    return m if joined else None
+
+
+def _holder_with_hands(doc: Doc, participle: Token, m: Mention, mentions: Sequence[Mention]) -> Mention:
+    """ "A woman sitting in a car holding a dog", "a man on a bench holding a cup": the tagger hangs a holding
+    participle on the nearest noun, but a thing with no hands does not hold what a person or an animal beside it
+    does: when that noun is the object of a preposition of a person's or an animal's (the noun it modifies, or the
+    subject of the verb it hangs from), the participle is that one's. A container, a surface or a rack holds what
+    is in or on it ("a man next to a basket holding apples"), and so does a thing beside a thing."""
+    if participle.tag_ != "VBG" or _animate_word(doc, m) or doc[m.head].dep_ != "pobj" or word_lemma(doc[m.head]) in (
+        lx.CONTAINER_NOUNS | lx.SURFACE_HOLDERS | lx.SUPPORT_NOUNS | lx.HOLDING_LABELS
+    ):
+        return m
+    up = doc[m.head].head.head  # what the preposition belongs to
+    found = mention_at(mentions, up.i)
+    if found is None and up.pos_ in ("VERB", "AUX"):
+        found, _ = _subject_of(up, mentions)
+        if found is None and up.dep_ in ("acl", "relcl"):
+            found = mention_at(mentions, up.head.i)
+    ok = found is not None and found is not m and found.kind == "object" and _animate_word(doc, found)
+    return found if ok else m
+
+
+def _starts_clause(doc: Doc, m: Mention) -> bool:
+    """Whether a phrase is followed by a verb of its own ("and a boy holds a ball", "and a woman sitting on a
+    bench"): the subject of what comes next, not one more thing of the verb before. A passive participle describes
+    it ("and a bag filled with apples"); a verb with a subject elsewhere is another's ("a girl holding an apple and
+    a banana smiles")."""
+    k = m.end
+    while k < len(doc) and doc[k].pos_ in ("AUX", "ADV", "PART"):
+        k += 1
+    if k >= len(doc) or doc[k].pos_ != "VERB" or (doc[k].tag_ == "VBN" and doc[k].dep_ != "conj"):
+        return False
+    return not any(c.dep_ in _SUBJECT_DEPS and not m.start <= c.i < m.end for c in doc[k].children)
+
+
+def _held_things(doc: Doc, theme: Mention, mentions: Sequence[Mention], hands: bool) -> list[Mention]:
+    """The object of a holding verb and every phrase conjoined with it: "a child holds a bottle and a banana" holds
+    both. A phrase that begins a clause of its own is not held, nor, by a holder with hands (not a horse or a
+    bus), a grown person: "a woman holding a cup and a man" has the man beside her, a child may be carried."""
+    out = [theme]
+    k = next((i for i, m in enumerate(mentions) if m is theme), len(mentions))
+    while k + 1 < len(mentions):
+        prev, nxt = mentions[k], mentions[k + 1]
+        if nxt.kind != "object" or not joined_by_and(doc, prev, nxt) or not _same_role(doc, prev, nxt) or (
+            _starts_clause(doc, nxt)
+        ):
+            break
+        if hands and nxt.label in lx.PERSON_LABELS and nxt.label not in CARRIED_PEOPLE:
+            break
+        out.append(nxt)
+        k += 1
+    return out
+
+
+def _holding_frames(doc: Doc, verb: Token, subj: Mention, theme: Mention, mentions: Sequence[Mention], sent: Span,
+                    state: Discourse) -> list[RelationFrame]:
+    """A holding verb's frames: each thing held (the object and the phrases conjoined with it) is placed at its
+    holder: "umbrella above man", "cup next to man"; on a surface or a rack, in a container. What a ridden animal
+    carries, or a vehicle holds or carries (:data:`~app.language.instruments.RIDDEN`), is on it: a person or an
+    animal rides it, as "a man rides a horse" reads ("a horse carries a man"; "a camel carrying bags": on its
+    back)."""
+    holder_labels = [state.by_id(e).label for e in subj.entity_ids]
+    # a vehicle has no hands; an animal that holds a thing holds it as a person would ("a zebra holding a spoon"),
+    # what it carries is on its back
+    ridden = bool(holder_labels) and all(lab in RIDDEN for lab in holder_labels) and (
+        word_lemma(verb) == "carry" or not any(lab in lx.ANIMATE_LABELS for lab in holder_labels))
+    holder = word_lemma(doc[subj.head])
+    out: list[RelationFrame] = []
+    for held in _held_things(doc, theme, mentions, hands=not ridden):
+        labels = [state.by_id(e).label for e in held.entity_ids]
+        if ridden and labels and all(lab in lx.ANIMATE_LABELS for lab in labels):
+            out.extend(replace(f, verb="riding")
+                       for f in _make_frames(held, VERB_RELATIONS["ride"], False, [subj], verb, sent, state))
+            continue
+        if ridden or holder in lx.SURFACE_HOLDERS or holder in lx.SUPPORT_NOUNS:
+            rel = Relation.ON  # "a plate holding a donut", "a rack holding two surfboards": on it
+        elif holder in lx.CONTAINER_NOUNS:
+            rel = Relation.IN  # "a basket holding three apples": in it
+        else:
+            rel = Relation.ABOVE if labels and labels[0] in HELD_OVERHEAD else Relation.NEXT_TO
+        out.extend(_make_frames(subj, rel, True, [held], verb, sent, state))
     return out

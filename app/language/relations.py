@@ -196,6 +196,9 @@ AT_AIMED_VERBS: frozenset[str] = frozenset({
 #: (next_to, in contact) or, for things held up overhead (:data:`HELD_OVERHEAD`), above it.
 HOLD_VERBS: frozenset[str] = frozenset({"hold", "carry", "grip", "clutch", "grasp", "wield", "clasp", "cradle"})
 HELD_OVERHEAD: frozenset[str] = frozenset({"umbrella", "parasol", "kite", "balloon", "torch", "flag", "sign"})
+#: People a grown person may carry with something else ("a woman carries a bag and a baby"); any other person
+#: joined to a held thing is beside the holder ("a man holding a surfboard and a woman").
+CARRIED_PEOPLE: frozenset[str] = frozenset({"child", "baby", "kid", "boy", "girl", "son", "daughter"})
 
 def is_holding(verb: str | None) -> bool:
     """Whether a frame's verb (as written: "holds", "carrying", "held") is one of :data:`HOLD_VERBS`."""
