@@ -208,15 +208,28 @@ def test_moving_the_held_thing_away_is_reported_not_undone(generator: SceneGener
     assert not held.satisfied and "does not touch" in (held.why or "")
 
 
+#: Two things held by one holder (one in each hand), or each clause's holder holding its own: as the parser reads
+#: them (app.language.frames), every held thing with a holding frame of its own.
+TWO_HELD = {
+    "A woman holds a cup and a cell phone.": {"cup_1": "woman_1", "cell_phone_1": "woman_1"},
+    "A boy carries a book and a bottle.": {"book_1": "boy_1", "bottle_1": "boy_1"},
+    "A man carries a bag and a boy carries a book.": {"bag_1": "man_1", "book_1": "boy_1"},
+}
+
+
+@pytest.mark.parametrize("text", list(TWO_HELD))
 @pytest.mark.parametrize("seed", range(5))
-def test_two_things_held_by_one_holder_both_touch(generator: SceneGenerator, seed: int) -> None:
-    """One in each hand. The frames are made here: the parser gives "a child holds a bottle and a banana" a
-    holding frame for the bottle only."""
-    d = parse_description("A woman, a cup and a cell phone.")
-    d = replace(d, frames=(RelationFrame("cup_1", Relation.NEXT_TO, ("woman_1",), verb="holds"),
-                           RelationFrame("cell_phone_1", Relation.NEXT_TO, ("woman_1",), verb="holds")))
+def test_two_things_held_by_one_holder_both_touch(generator: SceneGenerator, text: str, seed: int) -> None:
+    """One in each hand; two holders, each with its own. The frames are the parser's ("a child holds a bottle and
+    a banana" gave the banana none; "... and a boy holds a ball" gave the ball to the girl)."""
+    d = parse_description(text)
+    assert dict(_held(d)) == TWO_HELD[text], d.frames
     scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
-    for thing in ("cup_1", "cell_phone_1"):
-        assert _gap_px(scene, thing, "woman_1") <= CONTACT_PX, thing
+    if os.environ.get("SKETCHBOT_TEST_ARTIFACTS") == "1":
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        stem = f"two_{re.sub(r'[^a-z]+', '-', text.lower()).strip('-')}_s{seed}"
+        Image.fromarray(scene.raster).save(ARTIFACTS / f"{stem}_scene.png")
+    for thing, holder in TWO_HELD[text].items():
+        assert _gap_px(scene, thing, holder) <= CONTACT_PX, (thing, holder)
         assert scene.visible_share(thing) >= MOSTLY_VISIBLE, thing
-    assert all(r.satisfied for r in lay.relations)
+    assert all(r.satisfied for r in lay.relations), [r.to_dict() for r in lay.relations]
