@@ -389,6 +389,13 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             doc[match.start].head.i == verb.i and word_lemma(verb) in _PEERING_VERBS
         ):
             relation = Relation.NEXT_TO  # "a man looks in the oven", "peering into a fridge": at it, not inside
+        into_head = doc[match.start].head
+        if relation is Relation.IN and match.end - match.start == 1 and doc[match.start].lower_ == "into" and (
+            word_lemma(into_head) in _INTO_AT_VERBS and mention_at(mentions, into_head.i) is None
+        ):
+            # "biting into an apple", "speaking into a microphone": at it, not inside (also where the tagger calls
+            # the verb a plural noun: "a singer sings into a microphone")
+            relation = Relation.NEXT_TO
         if relation is Relation.ON and verb is not None and word_lemma(verb) in _WORKING_ON_VERBS and (
             doc[match.start].head.i == verb.i and match.start == verb.i + 1
         ):
@@ -406,6 +413,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
 
 #: Verbs of looking whose "in" / "into" names where the look goes, not where the one looking is.
 _PEERING_VERBS = frozenset({"look", "peer", "peek", "peep", "stare", "gaze", "glance"})
+
+#: Verbs whose "into" names what the mouth, the voice or a blow reaches, not a place the one doing it goes inside:
+#: "a girl biting into an apple", "a man speaking into a microphone", "a car crashed into a tree" are at it.
+_INTO_AT_VERBS = frozenset({"bite", "chomp", "dig", "tuck", "cut", "slice", "speak", "talk", "sing", "shout", "yell",
+                            "scream", "whisper", "cough", "sneeze", "blow", "bark", "crash", "bump", "slam", "smash",
+                            "collide", "plow", "plough", "back", "punch", "kick", "tap"})
 
 #: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
 #: on a computer", "a dog chewing on a bone" are beside it.

@@ -800,6 +800,8 @@ def split_compound(word: str, pictured: frozenset[str]) -> str:
         first, last = word[:cut], word[cut:]
         if last in lx.ANIMAL_SEX_WORDS:
             continue  # ("a program", "a nightmare": no ram, no mare)
+        if last.endswith("ing") and not _known(first):
+            continue  # a verb's -ing form ("a parking spot", "a bearing"): no king, no ring; "a keyring" is a ring
         if _known(last) and lx.not_drawn_why(first) is None:
             return lx.canonical_label(last)
         if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured:
