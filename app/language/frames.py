@@ -191,6 +191,21 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                 m = mention_at(mentions, placed.i) if placed is not None else None
                 if m is not None and id(m) not in theme_ids and m.kind == "object":
                     return m, verb
+                if placed is not None and (m is None or m.kind != "object") and placed.pos_ == "NOUN" and (
+                    doc[match.start].head.i in (h.i, placed.i) and lemma(placed) not in lx.BODY_PARTS
+                ):
+                    # "putting a decoration on a meter": what is put is not drawn, and the one putting it is not on
+                    # the meter (a body part put somewhere is its owner's: "a cat resting its head on a book")
+                    return None, verb
+            if match.relation is Relation.ON and not match.inverse and themes and all(
+                t.label in _WORK_SURFACES for t in themes
+            ):
+                # "a man cutting a cake on a table", "a cook stirring a pot on a stove": what the hands work on
+                # stands on the table or the stove, which the one working does not get on
+                worked = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, worked.i) if worked is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
+                    return m, verb
             subj, _ = _subject_of(h, mentions)
             if subj is not None and id(subj) not in theme_ids and subj.kind in ("object", "pronoun"):
                 return subj, verb
@@ -413,6 +428,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
 
 #: Verbs of looking whose "in" / "into" names where the look goes, not where the one looking is.
 _PEERING_VERBS = frozenset({"look", "peer", "peek", "peep", "stare", "gaze", "glance"})
+
+#: Things a hand works on stand on, which the one working does not get on ("a woman slicing bread on a cutting
+#: board", "a man cutting a cake on a table").
+_WORK_SURFACES = lx.SURFACE_HOLDERS - {"board", "stand"} | frozenset({
+    "dining table", "cutting board", "stove", "oven", "grill", "pan", "countertop", "kitchen counter", "workbench",
+    "microwave"})
 
 #: Verbs whose "into" names what the mouth, the voice or a blow reaches, not a place the one doing it goes inside:
 #: "a girl biting into an apple", "a man speaking into a microphone", "a car crashed into a tree" are at it.

@@ -41,3 +41,31 @@ def test_into_of_a_verb_that_does_not_go_inside(text, want, not_want):
 ])
 def test_into_that_goes_inside_stays(text, want):
     assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # what the hands work on stands on the table, the counter or the stove named right after it; the one working
+    # does not get on it
+    ("A woman chopping carrots on a counter.", ("carrot", "on", "counter"), ("woman", "on", "counter")),
+    ("A girl decorating cookies on a tray.", ("cookie", "on", "tray"), ("girl", "on", "tray")),
+    ("The baker is cutting the bread on the desk.", ("bread", "on", "desk"), ("person", "on", "desk")),
+    ("A man slicing a tomato on a plate.", ("tomato", "on", "plate"), ("man", "on", "plate")),
+])
+def test_what_is_worked_on_stands_on_the_work_surface(text, want, not_want):
+    got = relations(text)
+    assert want in got
+    assert not_want not in got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # ... a seat or a bed is the one's who works there, and a body part put somewhere is its owner's
+    ("A man eats a donut on a bench.", ("man", "on", "bench")),
+    ("A dog rests its head on a pillow.", ("dog", "on", "pillow")),
+])
+def test_the_one_working_stays_on_a_seat(text, want):
+    assert want in relations(text)
+
+
+def test_what_is_put_and_not_drawn_leaves_the_one_putting_it_off_the_thing():
+    # "a man hangs a decoration on a fence": the decoration is on the fence, not the man
+    assert ("man", "on", "fence") not in relations("A man is hanging a decoration on a fence.")
