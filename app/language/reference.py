@@ -85,7 +85,7 @@ def _compatible(entity: Entity, properties: Sequence[str], text: str | None = No
 
 def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Mention], state: Discourse) -> None:
     """Pass 2: give each mention its entity ids (new or referred back to)."""
-    for m in mentions:
+    for k, m in enumerate(mentions):
         if m.kind == "context":
             if state.context is None:
                 state.context = lx.CONTEXT_NOUNS.get(m.label)
@@ -114,7 +114,13 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
                 m.entity_ids.append(ent.id)
             continue
         if m.definite:
-            existing = [e for e in state.entities if e.label == m.label and _compatible(e, m.properties, m.text)]
+            # "a big dog and small dog", "an adult elephant and baby elephant", "a cow and calf": a bare noun
+            # joined by "and" to a thing of its kind is another one, not that one again
+            coordinated = _conjoined_before(doc, mentions, k) if not m.plural and m.count == 1 and (
+                doc[m.start].pos_ not in ("DET", "PRON")
+            ) else set()
+            existing = [e for e in state.entities if e.label == m.label and _compatible(e, m.properties, m.text)
+                        and e.id not in coordinated]
             if existing:
                 if m.plural or m.count > 1:
                     chosen = existing[-m.count :] if m.explicit_count else existing
@@ -124,6 +130,18 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
                 continue
         for _ in range(m.count):
             m.entity_ids.append(state.new_entity(m.label, m.text, m.properties, m.sentence).id)
+
+
+def _conjoined_before(doc: Doc, mentions: Sequence[Mention], k: int) -> set[str]:
+    """The entities of the mentions that "and" or commas alone join to mention ``k`` before it ("A, B and C")."""
+    out: set[str] = set()
+    j = k
+    while j > 0 and mentions[j - 1].sentence == mentions[k].sentence and (
+        joined_by_and(doc, mentions[j - 1], mentions[j])
+    ):
+        out.update(mentions[j - 1].entity_ids)
+        j -= 1
+    return out
 
 
 #: A "she" or "he" with no one to refer to names a person of its own: drawn as a woman or a man.

@@ -69,3 +69,27 @@ def test_the_one_working_stays_on_a_seat(text, want):
 def test_what_is_put_and_not_drawn_leaves_the_one_putting_it_off_the_thing():
     # "a man hangs a decoration on a fence": the decoration is on the fence, not the man
     assert ("man", "on", "fence") not in relations("A man is hanging a decoration on a fence.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a bare noun joined by "and" to a thing of its kind is another one ("a big dog and small dog"), also where
+    # the words for size or age do not conflict the way colours do, and for a young animal's name
+    ("A big dog and small dog play on the grass.", {"dog": 2}),
+    ("An old goat and young goat stand by a fence.", {"goat": 2, "fence": 1}),
+    ("A mother duck and baby duck swim in a pond.", {"duck": 2}),
+    ("A horse and foal graze in a meadow.", {"horse": 2}),
+])
+def test_a_bare_noun_joined_to_its_kind_is_another_one(text, want):
+    got = counts(text)
+    assert all(got[k] == v for k, v in want.items()), got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # ... while "the" after a comma still refers back, and plurals keep their count
+    ("A dog lies on a cat, the cat is asleep.", {"dog": 1, "cat": 1}),
+    ("There are more cups than plates and more plates than bowls; there is one bowl and two plates.",
+     {"bowl": 1, "plate": 2}),
+])
+def test_a_definite_or_plural_conjunct_still_refers_back(text, want):
+    got = counts(text)
+    assert all(got[k] == v for k, v in want.items()), got
