@@ -865,6 +865,35 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     return not (doc[i].tag_ in ("NNS", "NNPS") and doc[i].dep_ != "compound")
 
 
+#: Where a picture is a thing in the scene: a place beside or below it ("a bed under a picture"), or where it hangs
+#: ("a picture on the wall", "a photo above the fireplace").
+_BESIDE_A_PICTURE = frozenset({"under", "underneath", "below", "beneath", "above", "over", "beside", "by", "near",
+                               "behind"})
+_PICTURE_HOLDERS = frozenset({"wall", "fireplace", "mantel", "mantle", "door", "easel"})
+
+
+def _a_hung_picture(tok: Token) -> bool:
+    """Is a picture word a picture hanging in the scene (not the picture itself, "two buses in the photo")? Where
+    another thing is beside or under it, where it hangs or is framed, or where it is on a wall."""
+    prep = tok.head
+    if tok.dep_ == "pobj" and (
+        prep.lower_ in _BESIDE_A_PICTURE or (prep.lower_ == "to" and prep.head.lower_ == "next")
+    ):
+        return True
+    if any(c.dep_ == "amod" and c.lower_ in ("framed", "hanging") for c in tok.children):
+        return True
+    if tok.dep_ in ("nsubj", "nsubjpass") and lemma(prep) == "hang":
+        return True
+    for c in tok.children:
+        if c.dep_ == "acl" and lemma(c) == "hang":
+            return True
+        if c.dep_ == "prep" and c.lower_ in ("on", "above", "over") and any(
+            g.dep_ == "pobj" and lemma(g) in _PICTURE_HOLDERS for g in c.children
+        ):
+            return True
+    return False
+
+
 def _activity(tok: Token) -> bool:
     """An -ing word that names no object (a participle the tagger may call a noun): "skiing", "surfing"."""
     low = tok.lower_
@@ -939,8 +968,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if surface in lx.HUMAN_BODY_PARTS and not of_follows and _unowned_part(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART_OWNER, s_index)
             surface, body_owner = "person", True  # one person, however many hands or feet
-        why = lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
-        if surface in lx.CONTEXT_NOUNS:
+        hung = surface in lx.PICTURE_NOUNS and not of_follows and _a_hung_picture(tok)
+        if hung:
+            surface = "picture"  # "a toilet under a picture", "photos hanging on a wall": a framed picture
+        why = None if hung else lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
+        if hung:
+            mention_kind = "object"
+        elif surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:
             mention_kind = "backdrop"

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.language.readings import counts, relations
+from tests.language.readings import counts, not_drawn, relations
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -93,3 +93,25 @@ def test_a_bare_noun_joined_to_its_kind_is_another_one(text, want):
 def test_a_definite_or_plural_conjunct_still_refers_back(text, want):
     got = counts(text)
     assert all(got[k] == v for k, v in want.items()), got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a picture another thing stands beside or under, or that hangs on a wall, is a thing in the scene
+    ("A framed photo hangs above the fireplace.", {"picture": 1}),
+    ("A lamp stands beside a large picture.", {"lamp": 1, "picture": 1}),
+    ("Three pictures on the wall over a bed.", {"picture": 3, "bed": 1}),
+])
+def test_a_picture_that_hangs_in_the_scene_is_drawn(text, want):
+    got = counts(text)
+    assert all(got[k] == v for k, v in want.items()), got
+
+
+@pytest.mark.parametrize(("text", "word"), [
+    # ... the picture itself, or one taken, is not
+    ("Two horses in a black and white photo.", "photo"),
+    ("A girl smiles for a picture next to a car.", "picture"),
+    ("A picture of a goat on a hill.", "picture"),
+])
+def test_the_picture_itself_is_not_drawn(text, word):
+    assert "picture" not in counts(text)
+    assert word in not_drawn(text)
