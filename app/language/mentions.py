@@ -545,7 +545,8 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     )
     subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
     # "a newspaper and a paper lie on the desk": the last of two things joined by "and" is a plural subject too
-    joined = any(t.lower_ == "and" for t in doc[max(prev.i - 3, 0) : prev.i])
+    # (an "and" between two things: "a blue and white shower curtain" joins colours, and the curtain is no verb)
+    joined = any(t.lower_ == "and" and t.head.pos_ in NOUN_POS for t in doc[max(prev.i - 3, 0) : prev.i])
     # "somebody waves at a bus": a pronoun modifies no noun, so the word after it is its verb
     pronoun = prev.lower_ in lx.PERSON_PRONOUNS and prev.dep_ == "compound"
     # "two pieces of luggage lie on a bed", "a herd of cattle graze": a noun counted by a quantity's "of" is a
@@ -850,7 +851,7 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     if misread_verb(doc, i + 1):
         return False
     if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)) and nxt.dep_ == "compound" and (
-        nxt.head.i == i + 2
+        nxt.head.i == i + 2 and lx.canonical_label(lemma(nxt)) not in pictured_of(doc)
     ):
         return False  # "a man water skiing", "a person body surfing": the noun names the activity, not the man
     mw = _multiword(doc, i + 1, doc[i].sent.start)

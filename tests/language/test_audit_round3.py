@@ -4,8 +4,12 @@ slices, a picture that hangs somewhere. Own sentences, each read wrongly before.
 
 from __future__ import annotations
 
+from collections import Counter
+
 import pytest
 
+from app.language import parse_description
+from tests.language.library_labels import PICTURED
 from tests.language.readings import counts, not_drawn, relations
 
 
@@ -115,3 +119,20 @@ def test_a_picture_that_hangs_in_the_scene_is_drawn(text, want):
 def test_the_picture_itself_is_not_drawn(text, word):
     assert "picture" not in counts(text)
     assert word in not_drawn(text)
+
+
+def _pictured_counts(text: str) -> Counter[str]:
+    return Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # a noun compound after colours joined by "and" is one thing: the "and" joins the colours, not two things
+    # whose second word would be their verb; and a compound's last noun the library draws is no activity
+    ("A green and yellow shower curtain in a bathroom.", "curtain", "shower"),
+    ("A bathroom with a striped shower curtain hanging.", "curtain", "shower"),
+    ("A brown and white dog bed.", "bed", "dog"),
+    ("A pink and white bath towel on a rack.", "towel", "bath"),
+])
+def test_a_compound_after_joined_colours_is_one_thing(text, want, not_want):
+    got = _pictured_counts(text)
+    assert got[want] == 1 and not_want not in got, got
