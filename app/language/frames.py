@@ -235,16 +235,17 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
 
 
 def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[Mention],
-                   theme_ids: set[int]) -> Mention:
+                   theme_ids: set[int], *, from_inside: bool = False) -> Mention:
     """ "a cat on a desk lying next to a keyboard", "men sitting by tables working on laptops": the tagger hangs an
     active participle on the nearest noun, but a thing (the desk, the tables) does not lie or work; when that noun
     is the object of a preposition whose own holder is a person or an animal, the participle is that one's. A
     passive participle stays ("a cat on a desk covered with papers": the desk is covered), and so does an active
-    one on a thing whose holder is a thing too ("a car on a road leading to a town")."""
+    one on a thing whose holder is a thing too ("a car on a road leading to a town"). ``from_inside``: also when
+    the holder is inside the thing (a car does not hold a cat: "a woman in a car holding a cat")."""
     if participle.tag_ != "VBG" or _animate_word(doc, m) or doc[m.head].dep_ != "pobj":
         return m
     prep = doc[m.head].head
-    if any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):  # ("inside of a bag")
+    if not from_inside and any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):
         return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
     holder = prep.head
     for _ in range(4):  # up through the verbs the preposition hangs from ("men sitting by tables ...")
@@ -993,6 +994,13 @@ def _held_at_own_part(verb: Token, obj: Token) -> bool:
     return False
 
 
+def _can_hold(doc: Doc, m: Mention) -> bool:
+    """Can the thing hold another, as a person, an animal, a surface, a support or a container does?"""
+    word = word_lemma(doc[m.head])
+    return _animate_word(doc, m) or word in lx.SURFACE_HOLDERS or word in lx.SUPPORT_NOUNS or (
+        word in lx.CONTAINER_NOUNS or m.label in lx.HOLDING_LABELS)
+
+
 def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse) -> list[RelationFrame]:
     """Relations carried by a verb and its direct object ("a boy riding a horse" -> boy on horse)."""
     out: list[RelationFrame] = []
@@ -1007,6 +1015,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
+            if subj is not None and subj.kind == "object" and lemma in HOLD_VERBS and not _can_hold(doc, subj):
+                # "a woman in a car holding a cat": the tagger hangs the participle on the car, which holds
+                # nothing in hands; the one in it does
+                subj = _actor_instead(doc, tok, subj, mentions, set(), from_inside=True)
         if subj is None and tok.dep_ in ("conj", "advcl", "xcomp") and tok.head.pos_ in ("VERB", "AUX"):
             # "a giraffe wearing a tie and holding a remote", "a bear sitting on a toilet reading a book": the
             # subject of the verb it is joined to or says more of

@@ -136,3 +136,23 @@ def _pictured_counts(text: str) -> Counter[str]:
 def test_a_compound_after_joined_colours_is_one_thing(text, want, not_want):
     got = _pictured_counts(text)
     assert got[want] == 1 and not_want not in got, got
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # a participle of holding the tagger hangs on a vehicle or a room's thing is the one's who is in it
+    ("A boy in a truck holding a puppy.", ("dog", "next_to", "boy"), ("dog", "next_to", "truck")),
+    ("A woman in a car holding a phone.", ("cell phone", "next_to", "woman"), ("cell phone", "next_to", "car")),
+    ("A boy sitting in a car holding a dog.", ("dog", "next_to", "boy"), ("dog", "next_to", "car")),
+])
+def test_what_is_held_is_at_the_one_in_the_vehicle(text, want, not_want):
+    got = relations(text)
+    assert want in got and not_want not in got, got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # ... a container or a surface still holds what it holds
+    ("A basket holding four eggs.", ("egg", "in", "basket")),
+    ("A tray holding two cups.", ("cup", "on", "tray")),
+])
+def test_a_container_holding_things_still_holds_them(text, want):
+    assert want in relations(text)
