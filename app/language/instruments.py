@@ -13,7 +13,10 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
+from app.language.frames import _subject_of as subject_of
+from app.language.mentions import Mention, mention_at
 from app.language.model import Entity, Relation, RelationFrame
+from app.language.nlp import Doc, Span
 from app.language.reference import Discourse
 
 #: role word -> (instrument label, relation of the person to it, verb of the frame). The verb says the contact:
@@ -46,6 +49,40 @@ SAID_AS: dict[str, frozenset[str]] = {
 }  # fmt: skip
 
 
+#: Activities that imply the same thing as a role does: "a man skiing down a slope" is a skier.
+ACTIVITY_ROLES: dict[str, str] = {
+    "skiing": "skier", "snowboarding": "snowboarder", "skateboarding": "skateboarder", "surfing": "surfer",
+    "kitesurfing": "kitesurfer", "kiteboarding": "kiteboarder", "biking": "cyclist", "cycling": "cyclist",
+    "bicycling": "cyclist",
+}  # fmt: skip
+
+
+def activity_roles(doc: Doc, sentences: Sequence[Span], mentions: Sequence[Sequence[Mention]]) -> dict[str, str]:
+    """Entity id -> the role an activity the text gives it implies: "a person skiing across the snow", "a boy who
+    is skateboarding", "two men surf" (not "body surfing", which needs no board, nor a sign "prohibiting skating")."""
+    out: dict[str, str] = {}
+    for sent, ms in zip(sentences, mentions, strict=True):
+        for tok in doc[sent.start : sent.end]:
+            role = ACTIVITY_ROLES.get(tok.lower_)
+            if role is None or tok.dep_ == "compound" or any(c.lower_ == "body" for c in tok.children) or (
+                tok.i > sent.start and doc[tok.i - 1].lower_ == "body"
+            ):
+                continue
+            verb, who = tok, None
+            for _ in range(3):  # "a man smiles ... while skiing": up through the verbs it says more of
+                who, _found = subject_of(verb, ms)
+                if who is None and verb.dep_ in ("acl", "relcl"):
+                    who = mention_at(ms, verb.head.i)
+                if who is not None or verb.dep_ not in ("advcl", "conj", "xcomp") or verb.head is verb:
+                    break
+                verb = verb.head
+            if who is None or who.kind not in ("object", "pronoun"):
+                continue
+            for e in who.entity_ids:
+                out.setdefault(e, role)
+    return out
+
+
 def role_word(entity: Entity) -> str | None:
     """The role word an entity was named by ("two cyclists" -> "cyclist"), if it is one of :data:`ROLE_INSTRUMENTS`."""
     words = entity.text.lower().split()
@@ -58,17 +95,18 @@ def role_word(entity: Entity) -> str | None:
     return None
 
 
-def implied_instruments(state: Discourse, frames: Sequence[RelationFrame], drawable: frozenset[str] | None = None
-                        ) -> list[RelationFrame]:
+def implied_instruments(state: Discourse, frames: Sequence[RelationFrame], drawable: frozenset[str] | None = None,
+                        roles: dict[str, str] | None = None) -> list[RelationFrame]:
     """Adds to ``state`` an instrument entity for each person named by a role of :data:`ROLE_INSTRUMENTS` (one per
     person: two cyclists ride two bicycles) and returns the frames that relate the person to it. ``drawable``: the
-    labels the library pictures (None: all); an instrument without a picture is not implied."""
+    labels the library pictures (None: all); an instrument without a picture is not implied. ``roles``: entity id
+    -> the role its activity implies (:func:`activity_roles`), for a person not named by a role word."""
     labels = {e.id: e.label for e in state.entities}
     named = set(labels.values())
     riding = {f.agent for f in frames if f.relation in _CARRIED and labels.get(f.themes[0]) in RIDDEN}
     out: list[RelationFrame] = []
     for person in list(state.entities):
-        role = role_word(person)
+        role = role_word(person) or (roles or {}).get(person.id)
         if role is None or person.id in riding:
             continue
         for label, relation, verb in ROLE_INSTRUMENTS[role]:

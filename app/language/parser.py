@@ -26,7 +26,7 @@ from app.language import lexicon as lx
 from app.language.counts import solve_counts
 from app.language.facing import sentence_facings
 from app.language.frames import sentence_frames
-from app.language.instruments import implied_instruments
+from app.language.instruments import activity_roles, implied_instruments
 from app.language.members import drawable, pictured_of, set_pictured
 from app.language.mentions import Mention, find_mentions, not_drawn_words, note_not_drawn
 from app.language.model import Description, Facing, NotDrawn, RelationFrame
@@ -205,7 +205,8 @@ def description_from_doc(doc: Doc) -> Description:
         frames.extend(sentence_frames(doc, sent, mentions, state))
         facings.extend(sentence_facings(sent, mentions, s_index))
     pictured = pictured_of(doc)
-    frames.extend(implied_instruments(state, frames, pictured or None))  # "a cyclist": on a bicycle
+    roles = activity_roles(doc, sentences, by_sentence)  # "a man skiing down a hill" is a skier
+    frames.extend(implied_instruments(state, frames, pictured or None, roles))  # "a cyclist": on a bicycle
     if not any(drawable(pictured, e.label) for e in state.entities):
         _draw_the_room(doc, all_mentions, state)
     not_drawn = _not_drawn(doc)

@@ -156,3 +156,32 @@ def test_what_is_held_is_at_the_one_in_the_vehicle(text, want, not_want):
 ])
 def test_a_container_holding_things_still_holds_them(text, want):
     assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "thing", "n"), [
+    # an activity implies the thing it is done on, as the role word does ("a skier"): skiing on skis
+    ("A woman skiing down a steep hill.", "skis", 1),
+    ("Two boys who are skateboarding in a park.", "skateboard", 2),
+    ("A girl laughs while snowboarding.", "snowboard", 1),
+])
+def test_an_activity_implies_its_thing(text, thing, n):
+    got = _pictured_counts(text)
+    assert got[thing] == n, got
+
+
+@pytest.mark.parametrize(("text", "thing"), [
+    # ... not a second one when the text names it
+    ("A man skiing on red skis.", "skis"),
+    ("A kid surfing on a surfboard.", "surfboard"),
+])
+def test_a_named_thing_is_not_doubled(text, thing):
+    assert _pictured_counts(text)[thing] == 1
+
+
+@pytest.mark.parametrize(("text", "thing"), [
+    # ... nor a board for body surfing, nor one for an activity no one in the picture does
+    ("A boy body surfing near the shore.", "surfboard"),
+    ("A sign prohibiting skateboarding next to a bench.", "skateboard"),
+])
+def test_no_thing_without_one_doing_the_activity(text, thing):
+    assert thing not in _pictured_counts(text)
