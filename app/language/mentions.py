@@ -1320,9 +1320,11 @@ def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | 
         return lx.NotDrawnKind.ACT
     sent = tok.sent
     shouting = sum(t.is_upper for t in sent if t.is_alpha) > len(sent) // 2  # "A MAN ON A WINTERY DAY"
+    # "A Pole with street signs": a word the library draws after "a" is that thing capitalised (a name takes no "a")
+    a_thing = tok.i > 0 and doc[tok.i - 1].lower_ in ("a", "an") and surface in pictured_of(doc)
     if tok.tag_ in ("NNP", "NNPS") and not tok.is_sent_start and tok.text[:1].isupper() and not shouting and (
         tok.dep_ != "compound" and not _letter_name(tok) and len(tok.text) > 1  # "A is on B" names objects A, B
-    ):
+    ) and not a_thing:
         return lx.NotDrawnKind.NAME
     return None
 

@@ -185,3 +185,18 @@ def test_a_named_thing_is_not_doubled(text, thing):
 ])
 def test_no_thing_without_one_doing_the_activity(text, thing):
     assert thing not in _pictured_counts(text)
+
+
+@pytest.mark.parametrize(("text", "thing"), [
+    # a word the library draws after "a", capitalised as a caption's first noun, is that thing, not a name
+    ("A Pole with two signs on a street.", "pole"),
+    ("A Broom next to a door.", "broom"),
+])
+def test_a_capitalised_thing_after_an_article_is_no_name(text, thing):
+    assert _pictured_counts(text)[thing] == 1
+    assert thing not in {n.word for n in parse_description(text, pictured=PICTURED).not_drawn}
+
+
+def test_a_name_stays_a_name():
+    d = parse_description("A man drives a Honda past a giraffe in Africa.", pictured=PICTURED)
+    assert {n.word for n in d.not_drawn} >= {"honda", "africa"}
