@@ -690,6 +690,9 @@ GROUP_NOUNS: dict[str, int] = {
     "close-up": 1,
     "closeup": 1,
     "cluster": 3,
+    # what a group of things is gathered, carried or born as: "a heap of apples", "a fleet of buses", "a litter of
+    # puppies", "a truck with a load of melons" (the things, not a heap or a load to draw)
+    **dict.fromkeys(_words("heap batch bundle load truckload shipment fleet swarm litter"), 3),
     # the usual measure of a food: "a loaf of bread" is bread, "a roll of paper towels" the towels
     **dict.fromkeys(_words("loaf roll sheet"), 1),
     # a representation of a thing is drawn as the thing: "a statue of a bird", "horse figurines"

@@ -200,3 +200,16 @@ def test_a_capitalised_thing_after_an_article_is_no_name(text, thing):
 def test_a_name_stays_a_name():
     d = parse_description("A man drives a Honda past a giraffe in Africa.", pictured=PICTURED)
     assert {n.word for n in d.not_drawn} >= {"honda", "africa"}
+
+
+@pytest.mark.parametrize(("text", "gathered", "group"), [
+    # a heap, a batch, a load, a fleet, a litter of things is the things (several), not one more thing to draw
+    ("A heap of oranges lies on a table.", "orange", "heap"),
+    ("A batch of cookies on a tray.", "cookie", "batch"),
+    ("A fleet of buses in a depot.", "bus", "fleet"),
+    ("A litter of kittens on a blanket.", "cat", "litter"),
+    ("A truck with a load of watermelons.", "watermelon", "load"),
+])
+def test_a_group_noun_is_the_things_it_gathers(text, gathered, group):
+    got = counts(text)
+    assert group not in got and got[gathered] >= 3, got
