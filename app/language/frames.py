@@ -1041,6 +1041,12 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
                 rel = Relation.ON  # "a plate holding a donut", "a rack holding two surfboards": on it
             elif holder in lx.CONTAINER_NOUNS:
                 rel = Relation.IN  # "a basket holding three apples": in it
+            elif subj.label in lx.CARRYING_VEHICLES:
+                # "a truck carrying cows", "a boat carrying people across a lake": in it; its cargo on it ("a car
+                # carrying surfboards", "a truck carrying logs")
+                rel = Relation.IN if held in lx.ANIMATE_LABELS else Relation.ON
+            elif subj.label in lx.RIDDEN_CARRIERS and held in lx.PERSON_LABELS:
+                rel = Relation.ON  # "a motorcycle carrying two people", "an elephant carrying a man": on it
             else:
                 rel = Relation.ABOVE if held in HELD_OVERHEAD else Relation.NEXT_TO
             out.extend(_make_frames(subj, rel, True, [theme], tok, sent, state))

@@ -815,6 +815,10 @@ _FRUIT = frozenset(_words("apple banana orange pear strawberry grapes watermelon
 _VEGETABLE = frozenset(_words("broccoli carrot mushroom onion celery olive"))
 _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplane tractor ambulance taxi tram "
                             "helicopter scooter ship")) | {"police car", "fire engine"}
+#: Vehicles that carry what they carry inside them ("a truck carrying cows", "a boat carrying people"), and those
+#: a carried person sits on ("a motorcycle carrying two people").
+CARRYING_VEHICLES: frozenset[str] = _VEHICLE - {"motorcycle", "bicycle", "scooter"} | {"van", "wagon", "cart"}
+RIDDEN_CARRIERS: frozenset[str] = frozenset(_words("motorcycle bicycle scooter horse elephant camel donkey"))
 _ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
                            "rabbit pig goat deer camel kangaroo penguin fish shark whale dolphin turtle crab octopus "
                            "snail bee butterfly chicken lion fox wolf frog donkey leopard rhinoceros hippopotamus "

@@ -213,3 +213,20 @@ def test_a_name_stays_a_name():
 def test_a_group_noun_is_the_things_it_gathers(text, gathered, group):
     got = counts(text)
     assert group not in got and got[gathered] >= 3, got
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # what a vehicle carries is in it (people, animals) or on it (cargo); a person a motorcycle or a camel carries
+    # sits on it; not beside it, as a held thing is beside the person holding it
+    ("A van carrying three sheep.", ("sheep", "in", "van"), ("sheep", "next_to", "van")),
+    ("A small boat carries two fishermen.", ("man", "in", "boat"), ("man", "next_to", "boat")),
+    ("A truck carrying boxes down a road.", ("box", "on", "truck"), ("box", "next_to", "truck")),
+    ("A camel carrying a woman across the sand.", ("woman", "on", "camel"), ("woman", "next_to", "camel")),
+])
+def test_what_a_vehicle_carries_is_in_or_on_it(text, want, not_want):
+    got = relations(text)
+    assert want in got and not_want not in got, got
+
+
+def test_what_a_person_or_an_animal_carries_is_at_hand():
+    assert ("bag", "next_to", "dog") in relations("A dog carrying a bag.")
