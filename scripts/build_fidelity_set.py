@@ -612,10 +612,82 @@ AUDIT_SENTENCES = [
 ]
 
 
+#: Round 3 of the language audit of issue 12 (the classes it fixed: "into" of verbs that do not go inside, what the
+#: hands work on resting on the work surface, a bare noun joined to its kind, a picture that hangs in the scene,
+#: a compound after colours joined by "and", what is held by the one in a vehicle, an activity's thing, a capitalised
+#: thing after "a", group nouns, what a vehicle carries, a verb's -ing form in a compound): own sentences, labelled
+#: as a careful reader would draw them.
+AUDIT3_SENTENCES = [
+    entry("A boy bites into a cookie.", "into", {"boy": 1, "cookie": 1}, [["boy", "next_to", "cookie"]]),
+    entry("A man speaks into a microphone next to a chair.", "into", {"man": 1, "microphone": 1, "chair": 1},
+          [["man", "next_to", "microphone"]]),
+    entry("A bus crashed into a pole.", "into", {"bus": 1, "pole": 1}, [["bus", "next_to", "pole"]]),
+    entry("A cat bumps into a vase.", "into", {"cat": 1, "vase": 1}, [["cat", "next_to", "vase"]]),
+    entry("A woman cutting a watermelon on a table.", "work-surface",
+          {"woman": 1, "watermelon": 1, "dining table": 1}, [["watermelon", "on", "dining table"]]),
+    entry("A man is slicing a pizza on the counter.", "work-surface", {"man": 1, "pizza": 1, "counter": 1},
+          [["pizza", "on", "counter"]]),
+    entry("A girl frosting a cake on a desk.", "work-surface", {"girl": 1, "cake": 1, "desk": 1},
+          [["cake", "on", "desk"]]),
+    entry("A boy peeling an orange on a plate.", "work-surface", {"boy": 1, "orange": 1, "plate": 1},
+          [["orange", "on", "plate"]]),
+    entry("A big cat and small cat sleep on a sofa.", "coordinated-kind", {"cat": 2, "sofa": 1},
+          [["cat", "on", "sofa"]]),
+    entry("An adult giraffe and baby giraffe near a tree.", "coordinated-kind", {"giraffe": 2, "tree": 1},
+          [["giraffe", "near", "tree"]]),
+    entry("A mother sheep and baby sheep in a field.", "coordinated-kind", {"sheep": 2}),
+    entry("A cow and calf stand by a fence.", "coordinated-kind", {"cow": 2, "fence": 1},
+          [["cow", "next_to", "fence"]]),
+    entry("A sofa under a large picture.", "picture-hung", {"sofa": 1, "picture": 1}, [["sofa", "under", "picture"]]),
+    entry("A framed picture above a desk.", "picture-hung", {"picture": 1, "desk": 1}, [["picture", "above", "desk"]]),
+    entry("Two photos hang on the wall next to a clock.", "picture-hung", {"picture": 2, "clock": 1},
+          [["picture", "next_to", "clock"]]),
+    entry("A cat sits on a chair in this photo.", "picture-hung", {"cat": 1, "chair": 1}, [["cat", "on", "chair"]],
+          ["photo"]),
+    entry("A red and white shower curtain next to a toilet.", "compound", {"curtain": 1, "toilet": 1},
+          [["curtain", "next_to", "toilet"]]),
+    entry("A black and white dog bed by a sofa.", "compound", {"bed": 1, "sofa": 1}, [["bed", "next_to", "sofa"]]),
+    entry("A bathroom with a striped shower curtain hanging.", "compound", {"curtain": 1}),
+    entry("A blue and yellow beach umbrella on the sand.", "compound", {"umbrella": 1}),
+    entry("A man sitting in a truck holding a puppy.", "held-in-vehicle", {"man": 1, "truck": 1, "dog": 1},
+          [["man", "in", "truck"], ["dog", "next_to", "man"]]),
+    entry("A woman in a taxi holding a bag.", "held-in-vehicle", {"woman": 1, "taxi": 1, "bag": 1},
+          [["woman", "in", "taxi"], ["bag", "next_to", "woman"]]),
+    entry("A girl skiing down a snowy hill.", "activity-instrument", {"girl": 1, "skis": 1, "hill": 1},
+          [["girl", "on", "skis"]]),
+    entry("Two men snowboarding next to a tree.", "activity-instrument", {"man": 2, "snowboard": 2, "tree": 1},
+          [["man", "on", "snowboard"], ["man", "next_to", "tree"]]),
+    entry("A boy is skateboarding past a bench.", "activity-instrument", {"boy": 1, "skateboard": 1, "bench": 1},
+          [["boy", "on", "skateboard"]]),
+    entry("A man cycling along a river.", "activity-instrument", {"man": 1, "bicycle": 1}, [["man", "on", "bicycle"]]),
+    entry("A Ladder next to a house.", "capitalised", {"ladder": 1, "house": 1}, [["ladder", "next_to", "house"]]),
+    entry("A Pole beside a car.", "capitalised", {"pole": 1, "car": 1}, [["pole", "next_to", "car"]]),
+    entry("A Broom leans against a wall.", "capitalised", {"broom": 1}),
+    entry("A heap of apples next to a basket.", "quantity", {"apple": [2, 6], "basket": 1},
+          [["apple", "next_to", "basket"]]),
+    entry("A fleet of buses next to a building.", "quantity", {"bus": [2, 6], "building": 1},
+          [["bus", "next_to", "building"]]),
+    entry("A litter of puppies sleeps in a basket.", "quantity", {"dog": [2, 6], "basket": 1},
+          [["dog", "in", "basket"]]),
+    entry("A batch of donuts on a plate.", "quantity", {"donut": [2, 6], "plate": 1}, [["donut", "on", "plate"]]),
+    entry("A bus carrying children down a street.", "carried", {"bus": 1, "child": [2, 6]},
+          [["child", "in", "bus"]]),
+    entry("A boat carrying three dogs.", "carried", {"boat": 1, "dog": 3}, [["dog", "in", "boat"]]),
+    entry("A truck carrying boxes.", "carried", {"truck": 1, "box": [2, 6]}, [["box", "on", "truck"]]),
+    entry("An elephant carrying a boy through a river.", "carried", {"elephant": 1, "boy": 1},
+          [["boy", "on", "elephant"]]),
+    entry("A car in a parking spot next to a tree.", "ing-compound", {"car": 1, "tree": 1},
+          [["car", "next_to", "tree"]]),
+    entry("A van waits in the parking near a fence.", "ing-compound", {"van": 1, "fence": 1},
+          [["van", "near", "fence"]]),
+    entry("A motorcycle in a parking area.", "ing-compound", {"motorcycle": 1}),
+]
+
+
 def main() -> None:
     rng = random.Random(20261217)
     items = (templated(rng) + HAND_WRITTEN + LANGUAGE_READING + FACING_AND_PARTS + HANGING_AND_ROLES
-             + AUDIT_SENTENCES)
+             + AUDIT_SENTENCES + AUDIT3_SENTENCES)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:

@@ -454,6 +454,7 @@ CONTEXT_NOUNS: dict[str, str] = {
     "parking lot": "road",
     "parking space": "road",
     "parking spot": "road",
+    "parking": "road",  # "a van in the parking": the parking lot
     "parking area": "road",
     "parking garage": "road",
     "car park": "road",

@@ -18,10 +18,11 @@ from tests.language.readings import counts, not_drawn, relations
     ("A van waits in a parking spot.", {"van": 1}),
     ("A motorcycle stands in the parking area near a tree.", {"motorcycle": 1, "tree": 1}),
     ("Two cars wait in the parking near a tree.", {"car": 2, "tree": 1}),
+    ("A truck stands in the parking.", {"truck": 1}),
 ])
 def test_an_ing_form_is_not_split_into_a_compound(text, want):
     got = counts(text)
-    assert "man" not in got and "king" not in got and "ring" not in got
+    assert "man" not in got and "king" not in got and "ring" not in got and "parking" not in got
     assert all(got[k] == v for k, v in want.items())
 
 
