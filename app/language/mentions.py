@@ -254,6 +254,12 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         key = " ".join(words)
         if key in _MULTI_KEYS:
             return start, key
+        # a label of two or three words the library has a picture of ("a fire extinguisher", "a traffic cone",
+        # "french fries"): that thing, not its last word
+        pictured = pictured_of(doc)
+        for said in (key, " ".join(lows[start : head + 1])):
+            if said in pictured:
+                return start, said
         # "motorbike" spelt as two words etc: the joined form
         joined = "".join(words)
         if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS or joined in lx.CONTEXT_NOUNS
@@ -1009,6 +1015,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         else:
             mention_kind = "object"
         label = lx.canonical_label(surface)
+        if " " in surface and surface in pictured_of(doc):
+            label = surface  # "a palm tree", "a tennis ball": a picture of its own, not the general tree or ball
     # walk left over modifiers
     start = name_start
     j = name_start - 1

@@ -231,3 +231,18 @@ def test_what_a_vehicle_carries_is_in_or_on_it(text, want, not_want):
 
 def test_what_a_person_or_an_animal_carries_is_at_hand():
     assert ("bag", "next_to", "dog") in relations("A dog carrying a bag.")
+
+
+@pytest.mark.parametrize(("text", "label"), [
+    # a label of two or three words the library has a picture of is that thing, not its last word
+    ("A fire extinguisher hangs next to a door.", "fire extinguisher"),
+    ("Three traffic cones in front of a truck.", "traffic cone"),
+    ("A boy eats french fries at a table.", "french fries"),
+    ("An old clock tower behind a bridge.", "clock tower"),
+    ("A palm tree next to a hut.", "palm tree"),
+    ("A dog chases a tennis ball across the grass.", "tennis ball"),
+])
+def test_a_pictured_compound_is_one_thing(text, label):
+    got = _pictured_counts(text)
+    assert got[label] >= 1, got
+    assert not {"fire", "extinguisher", "cone", "fry", "tower"} & set(got), got
