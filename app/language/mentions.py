@@ -1015,8 +1015,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         else:
             mention_kind = "object"
         label = lx.canonical_label(surface)
-        if " " in surface and surface in pictured_of(doc):
-            label = surface  # "a palm tree", "a tennis ball": a picture of its own, not the general tree or ball
+        if surface in pictured_of(doc):
+            # "a palm tree", "a tennis ball", "two parrots": a picture of its own, not the general tree, ball, bird
+            label = surface
     # walk left over modifiers
     start = name_start
     j = name_start - 1

@@ -246,3 +246,13 @@ def test_a_pictured_compound_is_one_thing(text, label):
     got = _pictured_counts(text)
     assert got[label] >= 1, got
     assert not {"fire", "extinguisher", "cone", "fry", "tower"} & set(got), got
+
+
+@pytest.mark.parametrize(("text", "label"), [
+    # ... and so is a one-word kind the library has a picture of, not the general class a synonym folds it into
+    ("Two swans glide across a lake.", "swan"),
+    ("A parrot sits on a branch.", "parrot"),
+])
+def test_a_pictured_kind_keeps_its_own_picture(text, label):
+    got = _pictured_counts(text)
+    assert got[label] >= 1 and "bird" not in got, got
