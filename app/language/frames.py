@@ -1012,6 +1012,11 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         if obj is None:
             continue
         theme = mention_at(mentions, obj.i)
+        if theme is None or theme.kind != "object":
+            # "a truck carries a large amount of items and a few people": the first object drawn is the one joined
+            # to an object that is not ("amount"), which the verb governs as much
+            joined = next((c for c in obj.children if c.dep_ == "conj"), None)
+            theme = mention_at(mentions, joined.i) if joined is not None else theme
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)

@@ -256,3 +256,9 @@ def test_a_pictured_compound_is_one_thing(text, label):
 def test_a_pictured_kind_keeps_its_own_picture(text, label):
     got = _pictured_counts(text)
     assert got[label] >= 1 and "bird" not in got, got
+
+
+def test_a_verbs_object_joined_to_a_word_not_drawn_is_still_its_object():
+    # "carries a pile of stuff and two goats": the goats are what the truck carries, in it
+    got = relations("A truck carries a pile of stuff and two goats.")
+    assert ("goat", "in", "truck") in got, got
