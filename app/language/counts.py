@@ -506,6 +506,8 @@ def _zone(doc: Doc, m: Mention, floor: int) -> tuple[list[int], int]:
     ):
         q_end += 1
     inside = [k for k in range(m.start, q_end) if doc[k].lower_ not in _DEGREE]
+    if inside and doc[inside[0]].lower_ == "no" and m.start > 0 and doc[m.start - 1].lower_ in ("a", "an", "the"):
+        inside.pop(0)  # "a no parking sign", "the no smoking sign": a sign that says so, one sign
     group_of = next((j for j in range(m.head - 1, q_end, -1) if doc[j].lower_ == "of"
                      and lemma(doc[j - 1]) in lx.GROUP_NOUNS), None)
     if group_of is not None:

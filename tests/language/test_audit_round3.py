@@ -262,3 +262,16 @@ def test_a_verbs_object_joined_to_a_word_not_drawn_is_still_its_object():
     # "carries a pile of stuff and two goats": the goats are what the truck carries, in it
     got = relations("A truck carries a pile of stuff and two goats.")
     assert ("goat", "in", "truck") in got, got
+
+
+@pytest.mark.parametrize("text", [
+    # "a no parking sign" is one sign that says so, not no sign
+    "A no parking sign stands next to a car.",
+    "The no entry sign is on a pole.",
+])
+def test_a_no_x_sign_is_one_sign(text):
+    assert counts(text)["sign"] == 1
+
+
+def test_no_still_means_none():
+    assert "dog" not in counts("There is no dog on the sofa.")
