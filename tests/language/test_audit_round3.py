@@ -275,3 +275,13 @@ def test_a_no_x_sign_is_one_sign(text):
 
 def test_no_still_means_none():
     assert "dog" not in counts("There is no dog on the sofa.")
+
+
+@pytest.mark.parametrize(("text", "who"), [
+    # what is seen "in" a mirror is its reflection: the one reflected stands in front of the mirror, not inside it
+    ("A girl brushing her hair in a mirror.", "girl"),
+    ("A man shaving in the bathroom mirror.", "man"),
+])
+def test_in_a_mirror_is_in_front_of_it(text, who):
+    got = relations(text)
+    assert (who, "in", "mirror") not in got and (who, "in_front_of", "mirror") in got, got
