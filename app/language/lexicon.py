@@ -139,6 +139,7 @@ SYNONYMS: dict[str, str] = {
     "loveseat": "sofa",
     "love seat": "sofa",
     "armchair": "chair",
+    "recliner": "chair",
     "arm chair": "chair",
     "rocking chair": "chair",
     "office chair": "chair",

@@ -285,3 +285,7 @@ def test_no_still_means_none():
 def test_in_a_mirror_is_in_front_of_it(text, who):
     got = relations(text)
     assert (who, "in", "mirror") not in got and (who, "in_front_of", "mirror") in got, got
+
+
+def test_a_recliner_is_a_chair():
+    assert counts("A cat naps on a recliner next to a lamp.")["chair"] == 1
