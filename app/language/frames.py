@@ -116,8 +116,15 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
                         if m is not None:
                             return m, True
                 return None, True
-            # relative pronoun: the noun the relative clause modifies
+            # relative pronoun: the noun the relative clause modifies, the one right before the pronoun where
+            # the parse hangs the clause further back ("a man petting his dog that is sitting on a couch": the
+            # dog sits there; "who" only for a person or an animal)
             if verb.dep_ == "relcl":
+                near = mention_at(mentions, subj.i - 1) if subj.i > 0 else None
+                if near is not None and near.kind == "object" and (
+                    subj.lower_ != "who" or lx.canonical_label(near.label) in lx.ANIMATE_LABELS
+                ):
+                    return near, True
                 return mention_at(mentions, verb.head.i), True
             return None, True
         m = mention_at(mentions, subj.i)

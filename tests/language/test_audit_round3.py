@@ -289,3 +289,13 @@ def test_in_a_mirror_is_in_front_of_it(text, who):
 
 def test_a_recliner_is_a_chair():
     assert counts("A cat naps on a recliner next to a lamp.")["chair"] == 1
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # a relative clause right after a noun says more of that noun, where the parse hangs it further back
+    ("A girl hugging her dog that is lying on a rug.", ("dog", "on", "rug"), ("girl", "on", "rug")),
+    ("A man feeding his horse that is standing in a barn.", ("horse", "in", "barn"), ("man", "in", "barn")),
+])
+def test_a_relative_clause_is_the_nearest_nouns(text, want, not_want):
+    got = relations(text)
+    assert want in got and not_want not in got, got
