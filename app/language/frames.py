@@ -419,6 +419,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             # "biting into an apple", "speaking into a microphone": at it, not inside (also where the tagger calls
             # the verb a plural noun: "a singer sings into a microphone")
             relation = Relation.NEXT_TO
+        if relation is Relation.IN and match.inverse and word_lemma(doc[agent.head]) in lx.SURFACE_HOLDERS:
+            relation = Relation.ON  # "a plate full of cookies", "a tray filled with cups": on it, not in it
         if relation is Relation.IN and not match.inverse and themes and all(t.label == "mirror" for t in themes):
             relation = Relation.IN_FRONT_OF  # "a man taking a selfie in a mirror": his reflection; he is before it
         if relation is Relation.ON and verb is not None and word_lemma(verb) in _WORKING_ON_VERBS and (

@@ -202,9 +202,11 @@ def _nounish(tok: Token) -> bool:
         prev = tok.doc[tok.i - 1] if tok.i > 0 else None
         before = tok.doc[tok.i - 2] if tok.i > 1 else None
         if prev is not None and prev.lower_ == "to" and prev.dep_ == "aux" and tok.tag_ == "VB" and (
-            before is not None and before.pos_ in ("VERB", "AUX", "ADJ") and before.lower_ not in _TO_RELATIONS
+            before is not None and (before.pos_ in ("VERB", "AUX", "ADJ") or before.lower_ == "about")
+            and before.lower_ not in _TO_RELATIONS
         ):
-            return False  # "ready to fish", "going to ski": an infinitive, not the object ("next to laptop" is)
+            # "ready to fish", "going to ski", "about to swing": an infinitive, not the object ("next to laptop" is)
+            return False
         # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
         return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
                                      or lemma(prev) in lx.MATERIAL_NOUNS)

@@ -299,3 +299,22 @@ def test_a_recliner_is_a_chair():
 def test_a_relative_clause_is_the_nearest_nouns(text, want, not_want):
     got = relations(text)
     assert want in got and not_want not in got, got
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # what fills a plate, a tray or a table lies on it; what fills a bowl is in it
+    ("A plate full of cookies next to a cup.", ("cookie", "on", "plate"), ("cookie", "in", "plate")),
+    ("A tray filled with glasses of juice.", ("wine glass", "on", "tray"), ("wine glass", "in", "tray")),
+])
+def test_what_fills_a_surface_lies_on_it(text, want, not_want):
+    got = relations(text)
+    assert want in got and not_want not in got, got
+
+
+def test_what_fills_a_bowl_is_in_it():
+    assert ("apple", "in", "bowl") in relations("A bowl full of apples.")
+
+
+def test_about_to_is_an_infinitive():
+    # "about to swing a racket": the swing is what the person does, not a playground swing
+    assert "swing" not in _pictured_counts("A girl about to swing a bat at a ball.")
