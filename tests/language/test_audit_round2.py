@@ -191,7 +191,9 @@ def test_what_fills_a_place_not_drawn_is_not_in_the_one_there(text, inside):
 
 
 def test_what_fills_a_thing_is_in_it():
-    assert ("plate", "in", "table") in relations("A table full of plates.")
+    # (a table, like a plate or a tray, holds what fills it on its top: round 3)
+    assert ("plate", "on", "table") in relations("A table full of plates.")
+    assert ("apple", "in", "basket") in relations("A basket full of apples.")
 
 
 @pytest.mark.parametrize(("text", "want", "not_want"), [
