@@ -811,6 +811,7 @@ def properties_by_kind(properties: Iterable[str]) -> dict[str, tuple[str, ...]]:
 _FOOD = frozenset(_words("banana apple sandwich orange broccoli carrot pizza donut cake bread hamburger pie pear "
                          "strawberry grapes watermelon mushroom onion olive cheese meat egg salad spaghetti cookie "
                          "chocolate pancake mango pineapple celery")) | {"hot dog", "ice cream", "french fries"}
+_SWEET = frozenset(_words("cake donut cookie chocolate pie pancake")) | {"ice cream"}
 #: Labels of food: a piece or a slice of one is a part of it, not one of many.
 FOOD_LABELS: frozenset[str] = _FOOD
 _FRUIT = frozenset(_words("apple banana orange pear strawberry grapes watermelon mango pineapple"))
@@ -861,8 +862,10 @@ HOLDER_PART_OWNERS: frozenset[str] = _FURNITURE | _APPLIANCE | _BUILDING | _VEHI
 #: on its own is too general to draw; "the vehicle" after "a bus" is the bus; "a hot dog confection" is a hot
 #: dog (the compound names the kind).
 GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
-    **dict.fromkeys(_words("food meal dessert confection sweet treat snack produce grocery cuisine fare "
-                           "breakfast lunch dinner supper"), _FOOD | _SEAFOOD),
+    **dict.fromkeys(_words("food meal snack produce grocery cuisine fare breakfast lunch dinner supper"),
+                    _FOOD | _SEAFOOD),
+    # sweet food: "a plate of chocolate desserts" is cakes and cookies, not a pizza and a hot dog
+    **dict.fromkeys(_words("dessert confection sweet treat"), _SWEET),
     "seafood": _SEAFOOD,
     "pet": _PET,
     "fruit": _FRUIT,

@@ -318,3 +318,9 @@ def test_what_fills_a_bowl_is_in_it():
 def test_about_to_is_an_infinitive():
     # "about to swing a racket": the swing is what the person does, not a playground swing
     assert "swing" not in _pictured_counts("A girl about to swing a bat at a ball.")
+
+
+def test_desserts_are_drawn_as_sweet_food():
+    got = _pictured_counts("A tray of desserts on a counter.")
+    assert not {"pizza", "hot dog", "orange", "fish", "crab"} & set(got), got
+    assert {"cake", "donut", "pie", "cookie", "ice cream", "chocolate", "pancake"} & set(got), got
