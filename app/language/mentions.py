@@ -903,6 +903,23 @@ def _a_hung_picture(tok: Token) -> bool:
     return False
 
 
+_EATING_VERBS = frozenset({"eat", "munch", "chew", "nibble", "graze", "devour", "lick", "sniff"})
+
+
+def _an_animals_food(tok: Token) -> bool:
+    """Is a food word what an animal eats ("a giraffe is eating its food", "a dog eating food from a bowl")?"""
+    verb = tok.head
+    if tok.dep_ != "dobj" or lemma(verb) not in _EATING_VERBS:
+        return False
+    eater = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if eater is None and verb.dep_ in ("acl", "relcl"):
+        eater = verb.head
+    if eater is None:
+        return False
+    label = lx.canonical_label(lemma(eater))
+    return label in lx.ANIMATE_LABELS and label not in lx.PERSON_LABELS
+
+
 def _activity(tok: Token) -> bool:
     """An -ing word that names no object (a participle the tagger may call a noun): "skiing", "surfing"."""
     low = tok.lower_
@@ -1008,6 +1025,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             return None
         elif surface in lx.NUMBER_WORDS and surface != "one":
             return None  # "high fives", "a group of five": a number, not a thing
+        elif surface in lx.FOOD_CLASS_WORDS and _an_animals_food(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.GENERIC.format(word=tok.lower_), s_index)
+            return None  # "a dog eating food from a bowl": not a pizza and a hot dog (no dish the library has)
         elif surface in lx.GENERIC_NOUNS:
             mention_kind = "generic"  # unless a compound or an earlier mention names the kind (below, reference)
         elif why is not None:

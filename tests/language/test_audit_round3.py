@@ -324,3 +324,18 @@ def test_desserts_are_drawn_as_sweet_food():
     got = _pictured_counts("A tray of desserts on a counter.")
     assert not {"pizza", "hot dog", "orange", "fish", "crab"} & set(got), got
     assert {"cake", "donut", "pie", "cookie", "ice cream", "chocolate", "pancake"} & set(got), got
+
+
+@pytest.mark.parametrize("text", [
+    # what an animal eats is no dish of the library's food: not drawn, with its reason
+    "A dog eating food from a bowl.",
+    "Two horses munching their food near a barn.",
+])
+def test_an_animals_food_is_not_a_dish(text):
+    got = _pictured_counts(text)
+    assert not {"pizza", "hot dog", "orange"} & set(got), got
+    assert "food" in {n.word for n in parse_description(text, pictured=PICTURED).not_drawn}
+
+
+def test_a_persons_food_is_still_drawn_as_food():
+    assert {"pizza", "hot dog", "orange"} & set(_pictured_counts("A man eating food at a table."))
