@@ -903,6 +903,10 @@ def _a_hung_picture(tok: Token) -> bool:
     return False
 
 
+#: Quantity words that give a plural its number, whatever colours it has ("several black and white cows").
+_SOME_MANY = frozenset({"several", "many", "some", "few", "numerous", "multiple", "various", "lots", "dozens",
+                        "plenty", "bunch", "group", "herd", "flock", "row", "pile"})
+
 _EATING_VERBS = frozenset({"eat", "munch", "chew", "nibble", "graze", "devour", "lick", "sniff"})
 
 
@@ -1217,7 +1221,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                        sentence=s_index)
     colours = [p for p in props if lx.property_kind(p) == "colour"]
     plural = _is_plural(tok) or (one_label != "" and tok.lower_ == "ones")
-    if coordinated and plural and len(colours) >= 2:
+    # "black and white cows" are one cow of each colour, but "three black and white cows", "several black and
+    # white cows" are that many, each of both colours (their number is not the colours')
+    counted = (count is not None and count != len(colours)) or any(
+        doc[k].lower_ in _SOME_MANY for k in range(max(start - 3, floor), head))
+    if coordinated and plural and len(colours) >= 2 and not counted:
         distribute = colours
         props = [p for p in props if p not in colours]
     explicit = count is not None

@@ -339,3 +339,17 @@ def test_an_animals_food_is_not_a_dish(text):
 
 def test_a_persons_food_is_still_drawn_as_food():
     assert {"pizza", "hot dog", "orange"} & set(_pictured_counts("A man eating food at a table."))
+
+
+@pytest.mark.parametrize(("text", "label", "n"), [
+    # a number or a quantity word before colours joined by "and" counts the things, each of both colours
+    ("Four black and white cows graze on a hill.", "cow", 4),
+    ("Three brown and white dogs on a porch.", "dog", 3),
+    ("Several red and yellow kites over a beach.", "kite", 3),
+])
+def test_a_count_before_joined_colours_is_the_things_count(text, label, n):
+    assert counts(text)[label] == n
+
+
+def test_joined_colours_alone_are_one_thing_of_each():
+    assert counts("Black and white cats on a sofa.")["cat"] == 2
