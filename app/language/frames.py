@@ -423,9 +423,11 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             relation = Relation.ON  # "a plate full of cookies", "a tray filled with cups": on it, not in it
         if relation is Relation.IN and not match.inverse and themes and all(t.label == "mirror" for t in themes):
             relation = Relation.IN_FRONT_OF  # "a man taking a selfie in a mirror": his reflection; he is before it
-        if relation is Relation.ON and verb is not None and word_lemma(verb) in _WORKING_ON_VERBS and (
-            doc[match.start].head.i == verb.i and match.start == verb.i + 1
+        on_head = doc[match.start].head
+        if relation is Relation.ON and word_lemma(on_head) in _WORKING_ON_VERBS and match.start == on_head.i + 1 and (
+            (verb is not None and on_head.i == verb.i) or mention_at(mentions, on_head.i) is None
         ):
+            # (also where the tagger calls the verb a plural noun: "a man chats on his cell phone")
             relation = Relation.NEXT_TO  # "a woman typing on a laptop": at it, her hands on it, not sitting on it
             worked_on = themes[-1] if len(themes) == 1 else None
         frames.extend(_make_frames(agent, relation, match.inverse, themes, verb, sent, state, group))
@@ -456,7 +458,9 @@ _INTO_AT_VERBS = frozenset({"bite", "chomp", "dig", "tuck", "cut", "slice", "spe
 #: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
 #: on a computer", "a dog chewing on a bone" are beside it.
 _WORKING_ON_VERBS = frozenset({"type", "work", "chew", "gnaw", "nibble", "munch", "tap", "click", "knit", "sew",
-                               "paint", "draw", "write", "scribble", "text"})
+                               "paint", "draw", "write", "scribble", "text",
+                               # "a man talking on a cell phone": the phone at his ear
+                               "talk", "chat", "speak", "call", "gossip"})
 
 
 #: Relations that say where beside another a thing is: what is in or on a small holder is beside what the holder

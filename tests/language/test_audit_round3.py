@@ -353,3 +353,13 @@ def test_a_count_before_joined_colours_is_the_things_count(text, label, n):
 
 def test_joined_colours_alone_are_one_thing_of_each():
     assert counts("Black and white cats on a sofa.")["cat"] == 2
+
+
+@pytest.mark.parametrize(("text", "who"), [
+    # talking or chatting "on" a phone holds it at the ear, not standing on it
+    ("A girl talking on a phone next to a tree.", "girl"),
+    ("A man chats on his cell phone.", "man"),
+])
+def test_talking_on_a_phone_is_at_it(text, who):
+    got = relations(text)
+    assert (who, "on", "cell phone") not in got and (who, "next_to", "cell phone") in got, got
