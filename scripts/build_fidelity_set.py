@@ -681,6 +681,30 @@ AUDIT3_SENTENCES = [
     entry("A van waits in the parking near a fence.", "ing-compound", {"van": 1, "fence": 1},
           [["van", "near", "fence"]]),
     entry("A motorcycle in a parking area.", "ing-compound", {"motorcycle": 1}),
+    # (the classes fixed later in the round: labels of two words the library pictures, a thing seen in a mirror, a
+    # relative clause on the nearest noun, what fills a surface, a count before joined colours, talking on a
+    # phone, a "no parking" sign)
+    entry("A fire extinguisher hangs next to a sink.", "pictured-compound", {"fire extinguisher": 1, "sink": 1},
+          [["fire extinguisher", "next_to", "sink"]]),
+    entry("Two traffic cones stand in front of a bus.", "pictured-compound", {"traffic cone": 2, "bus": 1},
+          [["traffic cone", "in_front_of", "bus"]]),
+    entry("A clock tower behind a tree.", "pictured-compound", {"clock tower": 1, "tree": 1},
+          [["clock tower", "behind", "tree"]]),
+    entry("A man shaving in a mirror.", "mirror", {"man": 1, "mirror": 1}, [["man", "in_front_of", "mirror"]]),
+    entry("A boy petting his cat that is sleeping on a pillow.", "relative-clause",
+          {"boy": 1, "cat": 1, "pillow": 1}, [["cat", "on", "pillow"]]),
+    entry("A plate full of strawberries next to a cup.", "fills-surface", {"plate": 1, "strawberry": [2, 6], "cup": 1},
+          [["strawberry", "on", "plate"], ["plate", "next_to", "cup"]]),
+    entry("A tray filled with cookies on a table.", "fills-surface",
+          {"tray": 1, "cookie": [2, 6], "dining table": 1}, [["cookie", "on", "tray"], ["tray", "on", "dining table"]]),
+    entry("Five black and white cows stand near a barn.", "colours-count", {"cow": 5, "barn": 1},
+          [["cow", "near", "barn"]]),
+    entry("Several brown and white dogs play on a lawn.", "colours-count", {"dog": [3, 6]}),
+    entry("A woman talking on a phone next to a car.", "phone", {"woman": 1, "cell phone": 1, "car": 1},
+          [["woman", "next_to", "car"]]),
+    entry("A no parking sign next to a bicycle.", "no-sign", {"sign": 1, "bicycle": 1},
+          [["sign", "next_to", "bicycle"]]),
+    entry("A no smoking sign above a bench.", "no-sign", {"sign": 1, "bench": 1}, [["sign", "above", "bench"]]),
 ]
 
 
