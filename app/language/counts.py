@@ -442,6 +442,8 @@ def read_quantity(zone: Sequence[str], mention: Mention) -> Reading | Comparativ
     words = list(zone)
     while words[-2:-1] and words[-1] == "of" and words[-2] in _KIND_GROUPS:
         words = words[:-2]
+        if words[-2:-1] == ["of"] and words[-1] in ("various", "assorted", "different"):
+            words.pop()  # "a pile of various types of scissors": the pile's count, not that of "various"
     if words[-2:-1] and words[-1] == "of" and words[-2] == "piece" and mention.label not in lx.FOOD_LABELS and (
         lx.canonical_label(mention.label) in lx.KNOWN_LABELS
     ):

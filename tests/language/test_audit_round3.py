@@ -363,3 +363,8 @@ def test_joined_colours_alone_are_one_thing_of_each():
 def test_talking_on_a_phone_is_at_it(text, who):
     got = relations(text)
     assert (who, "on", "cell phone") not in got and (who, "next_to", "cell phone") in got, got
+
+
+def test_a_groups_count_over_various_kinds():
+    # "a pile of various types of pens": the pile's several pens (the kinds and "various" count nothing)
+    assert counts("A pile of various types of scissors on a desk.")["scissors"] >= 3
