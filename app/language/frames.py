@@ -20,7 +20,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
-from app.language.instruments import RIDDEN
 from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
 from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
@@ -119,8 +118,15 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
                         if m is not None:
                             return m, True
                 return None, True
-            # relative pronoun: the noun the relative clause modifies
+            # relative pronoun: the noun the relative clause modifies, the one right before the pronoun where
+            # the parse hangs the clause further back ("a man petting his dog that is sitting on a couch": the
+            # dog sits there; "who" only for a person or an animal)
             if verb.dep_ == "relcl":
+                near = mention_at(mentions, subj.i - 1) if subj.i > 0 else None
+                if near is not None and near.kind == "object" and (
+                    subj.lower_ != "who" or lx.canonical_label(near.label) in lx.ANIMATE_LABELS
+                ):
+                    return near, True
                 return mention_at(mentions, verb.head.i), True
             return None, True
         m = mention_at(mentions, subj.i)
@@ -194,6 +200,21 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                 m = mention_at(mentions, placed.i) if placed is not None else None
                 if m is not None and id(m) not in theme_ids and m.kind == "object":
                     return m, verb
+                if placed is not None and (m is None or m.kind != "object") and placed.pos_ == "NOUN" and (
+                    doc[match.start].head.i in (h.i, placed.i) and lemma(placed) not in lx.BODY_PARTS
+                ):
+                    # "putting a decoration on a meter": what is put is not drawn, and the one putting it is not on
+                    # the meter (a body part put somewhere is its owner's: "a cat resting its head on a book")
+                    return None, verb
+            if match.relation is Relation.ON and not match.inverse and themes and all(
+                t.label in _WORK_SURFACES for t in themes
+            ):
+                # "a man cutting a cake on a table", "a cook stirring a pot on a stove": what the hands work on
+                # stands on the table or the stove, which the one working does not get on
+                worked = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, worked.i) if worked is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
+                    return m, verb
             subj, _ = _subject_of(h, mentions)
             if subj is not None and id(subj) not in theme_ids and subj.kind in ("object", "pronoun"):
                 return subj, verb
@@ -232,7 +253,7 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
     if participle.tag_ != "VBG" or _animate_word(doc, m) or doc[m.head].dep_ != "pobj":
         return m
     prep = doc[m.head].head
-    if any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):  # ("inside of a bag")
+    if any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):
         return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
     holder = prep.head
     for _ in range(4):  # up through the verbs the preposition hangs from ("men sitting by tables ...")
@@ -392,9 +413,22 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             doc[match.start].head.i == verb.i and word_lemma(verb) in _PEERING_VERBS
         ):
             relation = Relation.NEXT_TO  # "a man looks in the oven", "peering into a fridge": at it, not inside
-        if relation is Relation.ON and verb is not None and word_lemma(verb) in _WORKING_ON_VERBS and (
-            doc[match.start].head.i == verb.i and match.start == verb.i + 1
+        into_head = doc[match.start].head
+        if relation is Relation.IN and match.end - match.start == 1 and doc[match.start].lower_ == "into" and (
+            word_lemma(into_head) in _INTO_AT_VERBS and mention_at(mentions, into_head.i) is None
         ):
+            # "biting into an apple", "speaking into a microphone": at it, not inside (also where the tagger calls
+            # the verb a plural noun: "a singer sings into a microphone")
+            relation = Relation.NEXT_TO
+        if relation is Relation.IN and match.inverse and word_lemma(doc[agent.head]) in lx.SURFACE_HOLDERS:
+            relation = Relation.ON  # "a plate full of cookies", "a tray filled with cups": on it, not in it
+        if relation is Relation.IN and not match.inverse and themes and all(t.label == "mirror" for t in themes):
+            relation = Relation.IN_FRONT_OF  # "a man taking a selfie in a mirror": his reflection; he is before it
+        on_head = doc[match.start].head
+        if relation is Relation.ON and word_lemma(on_head) in _WORKING_ON_VERBS and match.start == on_head.i + 1 and (
+            (verb is not None and on_head.i == verb.i) or mention_at(mentions, on_head.i) is None
+        ):
+            # (also where the tagger calls the verb a plural noun: "a man chats on his cell phone")
             relation = Relation.NEXT_TO  # "a woman typing on a laptop": at it, her hands on it, not sitting on it
             worked_on = themes[-1] if len(themes) == 1 else None
         frames.extend(_make_frames(agent, relation, match.inverse, themes, verb, sent, state, group))
@@ -410,10 +444,24 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
 #: Verbs of looking whose "in" / "into" names where the look goes, not where the one looking is.
 _PEERING_VERBS = frozenset({"look", "peer", "peek", "peep", "stare", "gaze", "glance"})
 
+#: Things a hand works on stand on, which the one working does not get on ("a woman slicing bread on a cutting
+#: board", "a man cutting a cake on a table").
+_WORK_SURFACES = lx.SURFACE_HOLDERS - {"board", "stand"} | frozenset({
+    "dining table", "cutting board", "stove", "oven", "grill", "pan", "countertop", "kitchen counter", "workbench",
+    "microwave"})
+
+#: Verbs whose "into" names what the mouth, the voice or a blow reaches, not a place the one doing it goes inside:
+#: "a girl biting into an apple", "a man speaking into a microphone", "a car crashed into a tree" are at it.
+_INTO_AT_VERBS = frozenset({"bite", "chomp", "dig", "tuck", "cut", "slice", "speak", "talk", "sing", "shout", "yell",
+                            "scream", "whisper", "cough", "sneeze", "blow", "bark", "crash", "bump", "slam", "smash",
+                            "collide", "plow", "plough", "back", "punch", "kick", "tap"})
+
 #: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
 #: on a computer", "a dog chewing on a bone" are beside it.
 _WORKING_ON_VERBS = frozenset({"type", "work", "chew", "gnaw", "nibble", "munch", "tap", "click", "knit", "sew",
-                               "paint", "draw", "write", "scribble", "text"})
+                               "paint", "draw", "write", "scribble", "text",
+                               # "a man talking on a cell phone": the phone at his ear
+                               "talk", "chat", "speak", "call", "gossip"})
 
 
 #: Relations that say where beside another a thing is: what is in or on a small holder is beside what the holder
@@ -962,6 +1010,13 @@ def _held_at_own_part(verb: Token, obj: Token) -> bool:
     return False
 
 
+def _can_hold(doc: Doc, m: Mention) -> bool:
+    """Can the thing hold another, as a person, an animal, a surface, a support or a container does?"""
+    word = word_lemma(doc[m.head])
+    return _animate_word(doc, m) or word in lx.SURFACE_HOLDERS or word in lx.SUPPORT_NOUNS or (
+        word in lx.CONTAINER_NOUNS or m.label in lx.HOLDING_LABELS)
+
+
 def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse) -> list[RelationFrame]:
     """Relations carried by a verb and its direct object ("a boy riding a horse" -> boy on horse)."""
     out: list[RelationFrame] = []
@@ -973,6 +1028,11 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         if obj is None:
             continue
         theme = mention_at(mentions, obj.i)
+        if theme is None or theme.kind != "object":
+            # "a truck carries a large amount of items and a few people": the first object drawn is the one joined
+            # to an object that is not ("amount"), which the verb governs as much
+            joined = next((c for c in obj.children if c.dep_ == "conj"), None)
+            theme = mention_at(mentions, joined.i) if joined is not None else theme
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
@@ -1082,6 +1142,9 @@ def _holding_frames(doc: Doc, verb: Token, subj: Mention, theme: Mention, mentio
     carries, or a vehicle holds or carries (:data:`~app.language.instruments.RIDDEN`), is on it: a person or an
     animal rides it, as "a man rides a horse" reads ("a horse carries a man"; "a camel carrying bags": on its
     back)."""
+    # instruments reads frames (an instrument's user is a verb's subject): its data is imported here, not above
+    from app.language.instruments import RIDDEN
+
     holder_labels = [state.by_id(e).label for e in subj.entity_ids]
     # a vehicle has no hands; an animal that holds a thing holds it as a person would ("a zebra holding a spoon"),
     # what it carries is on its back
@@ -1091,7 +1154,13 @@ def _holding_frames(doc: Doc, verb: Token, subj: Mention, theme: Mention, mentio
     out: list[RelationFrame] = []
     for held in _held_things(doc, theme, mentions, hands=not ridden):
         labels = [state.by_id(e).label for e in held.entity_ids]
-        if ridden and labels and all(lab in lx.ANIMATE_LABELS for lab in labels):
+        animate = bool(labels) and all(lab in lx.ANIMATE_LABELS for lab in labels)
+        if holder_labels and all(lab in lx.CARRYING_VEHICLES for lab in holder_labels):
+            # "a truck carrying cows", "a boat carrying people across a lake": in it; its cargo on it ("a car
+            # carrying surfboards", "a truck carrying logs")
+            out.extend(_make_frames(subj, Relation.IN if animate else Relation.ON, True, [held], verb, sent, state))
+            continue
+        if ridden and animate:
             out.extend(replace(f, verb="riding")
                        for f in _make_frames(held, VERB_RELATIONS["ride"], False, [subj], verb, sent, state))
             continue

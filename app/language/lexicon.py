@@ -139,6 +139,7 @@ SYNONYMS: dict[str, str] = {
     "loveseat": "sofa",
     "love seat": "sofa",
     "armchair": "chair",
+    "recliner": "chair",
     "arm chair": "chair",
     "rocking chair": "chair",
     "office chair": "chair",
@@ -453,6 +454,10 @@ CONTEXT_NOUNS: dict[str, str] = {
     "city square": "city plaza",
     "parking lot": "road",
     "parking space": "road",
+    "parking spot": "road",
+    "parking": "road",  # "a van in the parking": the parking lot
+    "parking area": "road",
+    "parking garage": "road",
     "car park": "road",
     "town square": "city plaza",
     "city plaza": "city plaza",
@@ -687,6 +692,9 @@ GROUP_NOUNS: dict[str, int] = {
     "close-up": 1,
     "closeup": 1,
     "cluster": 3,
+    # what a group of things is gathered, carried or born as: "a heap of apples", "a fleet of buses", "a litter of
+    # puppies", "a truck with a load of melons" (the things, not a heap or a load to draw)
+    **dict.fromkeys(_words("heap batch bundle load truckload shipment fleet swarm litter"), 3),
     # the usual measure of a food: "a loaf of bread" is bread, "a roll of paper towels" the towels
     **dict.fromkeys(_words("loaf roll sheet"), 1),
     # a representation of a thing is drawn as the thing: "a statue of a bird", "horse figurines"
@@ -803,12 +811,17 @@ def properties_by_kind(properties: Iterable[str]) -> dict[str, tuple[str, ...]]:
 _FOOD = frozenset(_words("banana apple sandwich orange broccoli carrot pizza donut cake bread hamburger pie pear "
                          "strawberry grapes watermelon mushroom onion olive cheese meat egg salad spaghetti cookie "
                          "chocolate pancake mango pineapple celery")) | {"hot dog", "ice cream", "french fries"}
+_SWEET = frozenset(_words("cake donut cookie chocolate pie pancake")) | {"ice cream"}
 #: Labels of food: a piece or a slice of one is a part of it, not one of many.
 FOOD_LABELS: frozenset[str] = _FOOD
 _FRUIT = frozenset(_words("apple banana orange pear strawberry grapes watermelon mango pineapple"))
 _VEGETABLE = frozenset(_words("broccoli carrot mushroom onion celery olive"))
 _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplane tractor ambulance taxi tram "
                             "helicopter scooter ship")) | {"police car", "fire engine"}
+#: Vehicles that carry what they carry inside them ("a truck carrying cows", "a boat carrying people"), and those
+#: a carried person sits on ("a motorcycle carrying two people").
+CARRYING_VEHICLES: frozenset[str] = _VEHICLE - {"motorcycle", "bicycle", "scooter"} | {"van", "wagon", "cart"}
+RIDDEN_CARRIERS: frozenset[str] = frozenset(_words("motorcycle bicycle scooter horse elephant camel donkey"))
 _ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
                            "rabbit pig goat deer camel kangaroo penguin fish shark whale dolphin turtle crab octopus "
                            "snail bee butterfly chicken lion fox wolf frog donkey leopard rhinoceros hippopotamus "
@@ -849,8 +862,10 @@ HOLDER_PART_OWNERS: frozenset[str] = _FURNITURE | _APPLIANCE | _BUILDING | _VEHI
 #: on its own is too general to draw; "the vehicle" after "a bus" is the bus; "a hot dog confection" is a hot
 #: dog (the compound names the kind).
 GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
-    **dict.fromkeys(_words("food meal dessert confection sweet treat snack produce grocery cuisine fare "
-                           "breakfast lunch dinner supper"), _FOOD | _SEAFOOD),
+    **dict.fromkeys(_words("food meal snack produce grocery cuisine fare breakfast lunch dinner supper"),
+                    _FOOD | _SEAFOOD),
+    # sweet food: "a plate of chocolate desserts" is cakes and cookies, not a pizza and a hot dog
+    **dict.fromkeys(_words("dessert confection sweet treat"), _SWEET),
     "seafood": _SEAFOOD,
     "pet": _PET,
     "fruit": _FRUIT,

@@ -202,9 +202,11 @@ def _nounish(tok: Token) -> bool:
         prev = tok.doc[tok.i - 1] if tok.i > 0 else None
         before = tok.doc[tok.i - 2] if tok.i > 1 else None
         if prev is not None and prev.lower_ == "to" and prev.dep_ == "aux" and tok.tag_ == "VB" and (
-            before is not None and before.pos_ in ("VERB", "AUX", "ADJ") and before.lower_ not in _TO_RELATIONS
+            before is not None and (before.pos_ in ("VERB", "AUX", "ADJ") or before.lower_ == "about")
+            and before.lower_ not in _TO_RELATIONS
         ):
-            return False  # "ready to fish", "going to ski": an infinitive, not the object ("next to laptop" is)
+            # "ready to fish", "going to ski", "about to swing": an infinitive, not the object ("next to laptop" is)
+            return False
         # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
         return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
                                      or lemma(prev) in lx.MATERIAL_NOUNS)
@@ -254,6 +256,12 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         key = " ".join(words)
         if key in _MULTI_KEYS:
             return start, key
+        # a label of two or three words the library has a picture of ("a fire extinguisher", "a traffic cone",
+        # "french fries"): that thing, not its last word
+        pictured = pictured_of(doc)
+        for said in (key, " ".join(lows[start : head + 1])):
+            if said in pictured:
+                return start, said
         # "motorbike" spelt as two words etc: the joined form
         joined = "".join(words)
         if length == 2 and (joined in lx.SYNONYMS or joined in lx.MULTIWORD_LABELS or joined in lx.CONTEXT_NOUNS
@@ -545,7 +553,8 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     )
     subject = prev.head.i == tok.i and prev.dep_ in ("nsubj", "nsubjpass")
     # "a newspaper and a paper lie on the desk": the last of two things joined by "and" is a plural subject too
-    joined = any(t.lower_ == "and" for t in doc[max(prev.i - 3, 0) : prev.i])
+    # (an "and" between two things: "a blue and white shower curtain" joins colours, and the curtain is no verb)
+    joined = any(t.lower_ == "and" and t.head.pos_ in NOUN_POS for t in doc[max(prev.i - 3, 0) : prev.i])
     # "somebody waves at a bus": a pronoun modifies no noun, so the word after it is its verb
     pronoun = prev.lower_ in lx.PERSON_PRONOUNS and prev.dep_ == "compound"
     # "two pieces of luggage lie on a bed", "a herd of cattle graze": a noun counted by a quantity's "of" is a
@@ -800,6 +809,8 @@ def split_compound(word: str, pictured: frozenset[str]) -> str:
         first, last = word[:cut], word[cut:]
         if last in lx.ANIMAL_SEX_WORDS:
             continue  # ("a program", "a nightmare": no ram, no mare)
+        if last.endswith("ing") and not _known(first):
+            continue  # a verb's -ing form ("a parking spot", "a bearing"): no king, no ring; "a keyring" is a ring
         if _known(last) and lx.not_drawn_why(first) is None:
             return lx.canonical_label(last)
         if _known(first) and last in lx.SUPPORT_NOUNS and last not in pictured:
@@ -848,7 +859,7 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     if misread_verb(doc, i + 1):
         return False
     if i + 2 < end and _activity(doc[i + 2]) and not _known(lemma(nxt)) and nxt.dep_ == "compound" and (
-        nxt.head.i == i + 2
+        nxt.head.i == i + 2 and lx.canonical_label(lemma(nxt)) not in pictured_of(doc)
     ):
         return False  # "a man water skiing", "a person body surfing": the noun names the activity, not the man
     mw = _multiword(doc, i + 1, doc[i].sent.start)
@@ -861,6 +872,56 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         # train yard", "a school yard" name a setting, as "a train station" does)
         return False
     return not (doc[i].tag_ in ("NNS", "NNPS") and doc[i].dep_ != "compound")
+
+
+#: Where a picture is a thing in the scene: a place beside or below it ("a bed under a picture"), or where it hangs
+#: ("a picture on the wall", "a photo above the fireplace").
+_BESIDE_A_PICTURE = frozenset({"under", "underneath", "below", "beneath", "above", "over", "beside", "by", "near",
+                               "behind"})
+_PICTURE_HOLDERS = frozenset({"wall", "fireplace", "mantel", "mantle", "door", "easel"})
+
+
+def _a_hung_picture(tok: Token) -> bool:
+    """Is a picture word a picture hanging in the scene (not the picture itself, "two buses in the photo")? Where
+    another thing is beside or under it, where it hangs or is framed, or where it is on a wall."""
+    prep = tok.head
+    if tok.dep_ == "pobj" and (
+        prep.lower_ in _BESIDE_A_PICTURE or (prep.lower_ == "to" and prep.head.lower_ == "next")
+    ):
+        return True
+    if any(c.dep_ == "amod" and c.lower_ in ("framed", "hanging") for c in tok.children):
+        return True
+    if tok.dep_ in ("nsubj", "nsubjpass") and lemma(prep) == "hang":
+        return True
+    for c in tok.children:
+        if c.dep_ == "acl" and lemma(c) == "hang":
+            return True
+        if c.dep_ == "prep" and c.lower_ in ("on", "above", "over") and any(
+            g.dep_ == "pobj" and lemma(g) in _PICTURE_HOLDERS for g in c.children
+        ):
+            return True
+    return False
+
+
+#: Quantity words that give a plural its number, whatever colours it has ("several black and white cows").
+_SOME_MANY = frozenset({"several", "many", "some", "few", "numerous", "multiple", "various", "lots", "dozens",
+                        "plenty", "bunch", "group", "herd", "flock", "row", "pile"})
+
+_EATING_VERBS = frozenset({"eat", "munch", "chew", "nibble", "graze", "devour", "lick", "sniff"})
+
+
+def _an_animals_food(tok: Token) -> bool:
+    """Is a food word what an animal eats ("a giraffe is eating its food", "a dog eating food from a bowl")?"""
+    verb = tok.head
+    if tok.dep_ != "dobj" or lemma(verb) not in _EATING_VERBS:
+        return False
+    eater = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if eater is None and verb.dep_ in ("acl", "relcl"):
+        eater = verb.head
+    if eater is None:
+        return False
+    label = lx.canonical_label(lemma(eater))
+    return label in lx.ANIMATE_LABELS and label not in lx.PERSON_LABELS
 
 
 def _activity(tok: Token) -> bool:
@@ -937,8 +998,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if surface in lx.HUMAN_BODY_PARTS and not of_follows and _unowned_part(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART_OWNER, s_index)
             surface, body_owner = "person", True  # one person, however many hands or feet
-        why = lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
-        if surface in lx.CONTEXT_NOUNS:
+        hung = surface in lx.PICTURE_NOUNS and not of_follows and _a_hung_picture(tok)
+        if hung:
+            surface = "picture"  # "a toilet under a picture", "photos hanging on a wall": a framed picture
+        why = None if hung else lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
+        if hung:
+            mention_kind = "object"
+        elif surface in lx.CONTEXT_NOUNS:
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:
             mention_kind = "backdrop"
@@ -963,6 +1029,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             return None
         elif surface in lx.NUMBER_WORDS and surface != "one":
             return None  # "high fives", "a group of five": a number, not a thing
+        elif surface in lx.FOOD_CLASS_WORDS and _an_animals_food(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.GENERIC.format(word=tok.lower_), s_index)
+            return None  # "a dog eating food from a bowl": not a pizza and a hot dog (no dish the library has)
         elif surface in lx.GENERIC_NOUNS:
             mention_kind = "generic"  # unless a compound or an earlier mention names the kind (below, reference)
         elif why is not None:
@@ -972,6 +1041,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         else:
             mention_kind = "object"
         label = lx.canonical_label(surface)
+        if surface in pictured_of(doc):
+            # "a palm tree", "a tennis ball", "two parrots": a picture of its own, not the general tree, ball, bird
+            label = surface
     # walk left over modifiers
     start = name_start
     j = name_start - 1
@@ -1149,7 +1221,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                        sentence=s_index)
     colours = [p for p in props if lx.property_kind(p) == "colour"]
     plural = _is_plural(tok) or (one_label != "" and tok.lower_ == "ones")
-    if coordinated and plural and len(colours) >= 2:
+    # "black and white cows" are one cow of each colour, but "three black and white cows", "several black and
+    # white cows" are that many, each of both colours (their number is not the colours')
+    counted = (count is not None and count != len(colours)) or any(
+        doc[k].lower_ in _SOME_MANY for k in range(max(start - 3, floor), head))
+    if coordinated and plural and len(colours) >= 2 and not counted:
         distribute = colours
         props = [p for p in props if p not in colours]
     explicit = count is not None
@@ -1283,9 +1359,11 @@ def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | 
         return lx.NotDrawnKind.ACT
     sent = tok.sent
     shouting = sum(t.is_upper for t in sent if t.is_alpha) > len(sent) // 2  # "A MAN ON A WINTERY DAY"
+    # "A Pole with street signs": a word the library draws after "a" is that thing capitalised (a name takes no "a")
+    a_thing = tok.i > 0 and doc[tok.i - 1].lower_ in ("a", "an") and surface in pictured_of(doc)
     if tok.tag_ in ("NNP", "NNPS") and not tok.is_sent_start and tok.text[:1].isupper() and not shouting and (
         tok.dep_ != "compound" and not _letter_name(tok) and len(tok.text) > 1  # "A is on B" names objects A, B
-    ):
+    ) and not a_thing:
         return lx.NotDrawnKind.NAME
     return None
 
