@@ -28,7 +28,7 @@ makes them (``--photo`` / ``--random N``; 0 leaves them out). The summary prints
 over vpype's order (a), over the old timing model of our plan (b) and over the bound.
 
     .venv/bin/python bench/drawing_time.py [--scenes 3] [--count 12] [--photo 1] [--random 300]
-        [--svg DRAWING.svg ...] [--accel-scale 2]
+        [--svg DRAWING.svg ...] [--accel-scale 2] [--order-bound]
 """
 
 from __future__ import annotations
@@ -42,6 +42,9 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import minimum_spanning_tree
+from scipy.spatial import Delaunay
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -197,6 +200,159 @@ def lower_bound(traj: Trajectory) -> dict[str, float]:
     return out
 
 
+def _stroke_spans(drawing: Drawing, cfg: RobotConfig) -> tuple[Trajectory, np.ndarray, np.ndarray]:
+    """The timed trajectory of ``drawing`` and each stroke's first and last pen-down waypoint index."""
+    traj = plan_trajectory(drawing, cfg)
+    idx = np.flatnonzero(traj.stroke >= 0)
+    k = traj.stroke[idx]
+    first, last = np.full(len(drawing.strokes), -1), np.full(len(drawing.strokes), -1)
+    ids, at = np.unique(k, return_index=True)
+    first[ids] = idx[at]
+    ids, at = np.unique(k[::-1], return_index=True)
+    last[ids] = idx[len(idx) - 1 - at]
+    return traj, first, last
+
+
+def order_bound(drawing: Drawing, cfg: RobotConfig, hop_mm: float = 0.1, chunk: int = 600) -> dict[str, float]:
+    """A lower bound (s) on the drawing time of ``drawing``'s strokes in any order, direction and seam, under the
+    same trajectory code (:func:`plan_trajectory`), which holds the arm at rest on the paper where each stroke
+    starts and ends. So a drawing's time is exactly the sum of its strokes' pen-down times, each fixed by the
+    stroke, its direction and its seam alone, plus the pen-up runs, each fixed by its two end points (and the
+    descent to the first stroke and the last lift). The bound is
+
+    - per stroke: its fastest pen-down time over both directions and (a closed stroke) its seams, each variant
+      timed by :func:`plan_trajectory`. A closed stroke with a corner sharper than ``corner_stop_deg`` is timed
+      with its seam there: the arm rests at that corner anyway, so the seam adds no rest, and a seam anywhere
+      else splits one rest-to-rest stretch in two, which is never faster (TOPP-RA is time-optimal along the
+      path). Without such a corner: every vertex as the seam (64 evenly spaced ones on longer strokes);
+    - per stroke but the first: its fastest pen-up run in, over every start it can have, from ``hop_mm`` away in
+      four directions (a run's time grows with its length: measured, ``docs/motion.md``, so a longer run into
+      the same start is not faster; a measured floor, not a proof).
+
+    The sum of the per-stroke minima bounds the minimum of the sum. ``pen_down``, ``pen_up`` and ``total``;
+    ``pen_up_spread`` and ``total_spread`` add what the runs' lengths cost at least (:func:`run_length_cost`):
+    the strokes of a drawing are some way apart, and a run of length d takes at least ``inc(d)`` more than the
+    floor at its end, so the runs cost at least ``inc`` summed over a minimum spanning tree of the strokes by
+    their distances (the runs join the strokes up in a path, which is a spanning tree, and ``inc`` grows with d)."""
+    pw, ph = drawing.width_mm, drawing.height_mm
+    variants, variant_of, starts, start_of = [], [], [], []
+    for k, st in enumerate(drawing.strokes):
+        if len(st) > 2 and np.array_equal(st[0], st[-1]):
+            ring = st[:-1]
+            into, out = ring - np.roll(ring, 1, axis=0), np.roll(ring, -1, axis=0) - ring
+            cos_turn = (into * out).sum(axis=1) / np.maximum(
+                np.linalg.norm(into, axis=1) * np.linalg.norm(out, axis=1), 1e-12)
+            stops = np.flatnonzero(cos_turn < math.cos(math.radians(cfg.corner_stop_deg)))
+            spread = np.unique(np.linspace(0, len(ring) - 1, min(len(ring), 64)).astype(int))
+            seams = stops[:1] if len(stops) else spread
+            for i in seams:
+                loop = np.concatenate([np.roll(ring, -i, axis=0), ring[i:i + 1]])
+                variants += [loop, loop[::-1]]
+                variant_of += [k, k]
+            starts += list(ring)
+            start_of += [k] * len(ring)
+        else:
+            variants += [st, st[::-1]]
+            variant_of += [k, k]
+            starts += [st[0], st[-1]]
+            start_of += [k, k]
+    pen_down = np.empty(len(variants))
+    c0 = 0
+    while c0 < len(variants):  # chunks of about 20 x chunk waypoints
+        c1 = c0 + 1 + int(np.searchsorted(np.cumsum([len(v) for v in variants[c0 + 1:]]), 20 * chunk))
+        traj, first, last = _stroke_spans(Drawing(pw, ph, variants[c0:c1]), cfg)
+        pen_down[c0:c1] = traj.t[last] - traj.t[first]
+        c0 = c1
+    size = np.array([pw, ph])
+    dirs = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+    runs = [(j, u) for j in range(len(starts)) for u in dirs]
+    run_in = np.full(len(starts), np.inf)
+    for c0 in range(0, len(runs), chunk):
+        part = runs[c0:c0 + chunk]
+        pairs = []
+        for j, u in part:
+            s = starts[j]
+            p = s + hop_mm * u if ((s + hop_mm * u >= 0) & (s + hop_mm * u <= size)).all() else s - hop_mm * u
+            back = p + 0.3 * u if ((p + 0.3 * u >= 0) & (p + 0.3 * u <= size)).all() else p - 0.3 * u
+            side = np.array([u[1], -u[0]]) * 0.3
+            on = s + side if ((s + side >= 0) & (s + side <= size)).all() else s - side
+            pairs += [np.stack([back, p]), np.stack([s, on])]  # a short stroke ending at p, one starting at s
+        traj, first, last = _stroke_spans(Drawing(pw, ph, pairs), cfg)
+        t_run = traj.t[first[1::2]] - traj.t[last[0::2]]
+        for (j, _), t in zip(part, t_run, strict=True):
+            run_in[j] = min(run_in[j], t)
+    variant_of, start_of = np.asarray(variant_of), np.asarray(start_of)
+    n = len(drawing.strokes)
+    down = np.array([pen_down[variant_of == k].min() for k in range(n)])
+    into = np.array([run_in[start_of == k].min() for k in range(n)])
+    up = float(into.sum() - into.max()) if n else 0.0
+    spread = up + run_length_cost(drawing, cfg)
+    return {"pen_down": float(down.sum()), "pen_up": up, "total": float(down.sum()) + up,
+            "pen_up_spread": spread, "total_spread": float(down.sum()) + spread}
+
+
+#: Run lengths (mm) at which :func:`run_length_cost` measures the least extra time of a run over its floor.
+RUN_LENGTHS_MM = (0.1, 1.0, 2.0, 5.0, 8.0, 12.0, 16.0, 20.0, 30.0, 40.0, 60.0, 100.0, 150.0, 200.0)
+
+
+def run_length_cost(drawing: Drawing, cfg: RobotConfig, spacing_mm: float = 0.5) -> float:
+    """The least time (s) the pen-up runs of any order of ``drawing``'s strokes spend beyond their floors because
+    the strokes lie apart: ``inc(d)`` = the least extra time of a run of length d over a 0.1 mm run ending at the
+    same place, over five places on the page (centre, four corners at 20 / 80 %), four directions, and the
+    lengths of :data:`RUN_LENGTHS_MM` (``inc`` of the largest listed length <= d: the run's time grows with its
+    length, measured), summed over the edges of a minimum spanning tree of the strokes by their distances (the
+    strokes sampled every ``spacing_mm`` and each edge shortened by ``spacing_mm``, so no distance is
+    overestimated)."""
+    pw, ph = drawing.width_mm, drawing.height_mm
+    lengths = np.asarray(RUN_LENGTHS_MM)
+    inc = np.full(len(lengths), np.inf)
+    dirs = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+    for cx, cy in ((0.5, 0.5), (0.2, 0.2), (0.8, 0.2), (0.2, 0.8), (0.8, 0.8)):
+        end = np.array([cx * pw, cy * ph])
+        times = np.full((len(dirs), len(lengths)), np.inf)
+        for i, u in enumerate(dirs):
+            pairs, fits = [], []
+            for j, d in enumerate(lengths):
+                p = end - d * u  # the run comes from p, d away, and ends at the place
+                if ((p >= 0) & (p <= [pw, ph])).all() and ((p - 0.3 * u >= 0) & (p - 0.3 * u <= [pw, ph])).all():
+                    pairs += [np.stack([p - 0.3 * u, p]), np.stack([end, end + 0.3 * np.array([u[1], -u[0]])])]
+                    fits.append(j)
+            if fits:
+                traj, first, last = _stroke_spans(Drawing(pw, ph, pairs), cfg)
+                times[i, fits] = traj.t[first[1::2]] - traj.t[last[0::2]]
+        floor = times[:, 0].min()
+        inc = np.minimum(inc, (times - floor).min(axis=0))
+    inc = np.maximum(np.minimum.accumulate(inc[::-1])[::-1], 0.0)  # the least over this and every longer length
+    pts, grp = [], []
+    for k, st in enumerate(drawing.strokes):
+        step = np.linalg.norm(np.diff(st, axis=0), axis=1)
+        for a, b, m in zip(st[:-1], st[1:], np.ceil(step / spacing_mm).astype(int), strict=True):
+            pts.append(a + np.linspace(0.0, 1.0, max(m, 1), endpoint=False)[:, None] * (b - a))
+            grp.append(np.full(max(m, 1), k))
+        pts.append(st[-1:])
+        grp.append(np.full(1, k))
+    p_all, g_all = np.concatenate(pts), np.concatenate(grp)
+    p_all, at = np.unique(p_all + 0.0, axis=0, return_index=True)
+    g_all = g_all[at]
+    if len(np.unique(g_all)) < 2 or len(p_all) < 3:
+        return 0.0
+    tri = Delaunay(p_all + np.random.default_rng(0).normal(scale=1e-9, size=p_all.shape))
+    e = np.concatenate([tri.simplices[:, [0, 1]], tri.simplices[:, [1, 2]], tri.simplices[:, [0, 2]]])
+    e = np.unique(np.sort(e, axis=1), axis=0)
+    e = e[g_all[e[:, 0]] != g_all[e[:, 1]]]
+    w = np.hypot(*(p_all[e[:, 0]] - p_all[e[:, 1]]).T) + 1e-9
+    order = np.argsort(g_all, kind="stable")  # zero-cost chains join the points of each stroke
+    same = g_all[order][1:] == g_all[order][:-1]
+    z = np.stack([order[:-1][same], order[1:][same]], axis=1)
+    n = len(p_all)
+    tree = minimum_spanning_tree(coo_matrix((np.concatenate([w, np.full(len(z), 1e-12)]),
+                                             (np.concatenate([e[:, 0], z[:, 0]]), np.concatenate([e[:, 1], z[:, 1]]))),
+                                            shape=(n, n))).tocoo()
+    d = tree.data[tree.data > 1e-6] - spacing_mm
+    step_at = np.searchsorted(lengths, d, side="right") - 1  # the largest listed length <= d
+    return float(np.where(step_at >= 0, inc[np.maximum(step_at, 0)], 0.0).sum())
+
+
 def vpype_best(drawing: Drawing) -> Drawing:
     """vpype's best order of ``drawing`` (the better pen-up length of ``linemerge linesort`` with and without
     ``--two-opt``, as ``bench/paths_bench.py`` runs them), read back as a drawing in mm."""
@@ -260,6 +416,9 @@ def main() -> None:
     ap.add_argument("--svg", action="append", default=[], help="also an SVG drawing (e.g. a revision's drawing.svg)")
     ap.add_argument("--accel-scale", type=float, default=1.0,
                     help="joint acceleration limits as this multiple of the assumed ones (a sensitivity check)")
+    ap.add_argument("--order-bound", action="store_true",
+                    help="also bound any order of our strokes under the same trajectory code (order_bound; slow: "
+                         "minutes per input)")
     args = ap.parse_args()
     cfg = RobotConfig(joint_accel_deg_s2=tuple(v * args.accel_scale for v in JOINT_ACCEL_DEG_S2))
     amax = np.radians(np.asarray(cfg.joint_accel_deg_s2, float))
@@ -267,6 +426,11 @@ def main() -> None:
             f"{'travel':>7} {'lifts':>7} {'pen-up':>7} {'acc/lim':>8} {'timing s':>8}")
     print(head)
     summary = []
+    order_rows = []
+
+    def new_parts(tr: Trajectory) -> dict[str, float]:
+        return time_parts(tr.t, tr.tcp, tr.pen_down)
+
     for k, kind, make in _inputs(args):
         raw = make()
         t0 = time.perf_counter()
@@ -297,6 +461,9 @@ def main() -> None:
             print(f"{k:>8} {n_strokes:>7} {tr.drawing.pen_down_length():>8.0f} {name:>6} {t[-1]:>8.2f} "
                   f"{parts['pen_down']:>9.2f} {parts['travel']:>7.2f} {parts['lift']:>7.2f} "
                   f"{parts['travel'] + parts['lift']:>7.2f} {acc:>8.2f} {wall:>8.2f}")
+        if args.order_bound and kind != "random":
+            ob = order_bound(drawing, cfg)
+            order_rows.append((k, ob, traj.t[-1], vp_traj.t[-1], new_parts(traj)))
         total_bound = bound["pen_down"] + bound["pen_up"]
         total_joint = bound["pen_down_joint"] + bound["pen_up_joint"]
         print(f"{k:>8} {'':>7} {'':>8} {'bound':>6} {total_bound:>8.2f} {bound['pen_down']:>9.2f} "
@@ -331,6 +498,18 @@ def main() -> None:
           "chain (joint_run_bound)")
     print("acc/lim: worst joint acceleration over its limit (finite differences of the waypoints) of the TOPP-RA "
           "timings; the old model has no joint acceleration limit")
+    if order_rows:
+        print("\n## any order, direction and seams of our strokes, under the same trajectory code (order_bound)")
+        print(f"{'input':>8} {'ours s':>8} {'bound s':>8} {'pen-down':>17} {'pen-up':>15} {'bound / vpype':>13} "
+              f"{'+ spread s':>10} {'/ vpype':>8} {'0.97 x vpype':>12}")
+        for k, ob, ours, vpp, parts in order_rows:
+            up = parts["travel"] + parts["lift"]
+            print(f"{k:>8} {ours:>8.2f} {ob['total']:>8.2f} {ob['pen_down']:>8.2f} / {parts['pen_down']:>6.2f} "
+                  f"{ob['pen_up']:>6.2f} / {up:>6.2f} {ob['total'] / vpp:>13.5f} {ob['total_spread']:>10.2f} "
+                  f"{ob['total_spread'] / vpp:>8.5f} {0.97 * vpp:>12.2f}")
+        print("bound s: the strokes' fastest pen-down times plus their fastest pen-up runs in (module doc of "
+              "order_bound), against ours (bound / ours per part); + spread: and what the runs' lengths cost at "
+              "least (run_length_cost); above 0.97 x vpype: no order of these strokes meets (a)")
 
 
 if __name__ == "__main__":
