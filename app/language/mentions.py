@@ -184,9 +184,13 @@ def _nounish(tok: Token) -> bool:
         return True
     prev = tok.doc[tok.i - 1] if tok.i > 0 else None
     nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)
+    # "A puppy playing with a ball": the subject tagged an adjective of its verb's -ing form tagged a noun
+    nominal = nominal or (tok.dep_ == "amod" and tok.head.i == tok.i + 1 and _participle_as_noun(tok.head)
+                          and _names_object(tok.doc, tok))
     if tok.pos_ == "ADJ" and nominal and tok.is_alpha and (
         low not in lx.PROPERTY_KINDS and len(low) > 2 and prev is not None and prev.pos_ in ("DET", "ADJ", "NUM")
-        and not (tok.i + 1 < len(tok.doc) and (tok.doc[tok.i + 1].pos_ in NOUN_POS
+        and not (tok.i + 1 < len(tok.doc) and ((tok.doc[tok.i + 1].pos_ in NOUN_POS
+                                               and not _participle_as_noun(tok.doc[tok.i + 1]))
                                               or tok.doc[tok.i + 1].lower_ in ("to", "of")))
     ):
         # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head; but "next to",
@@ -562,6 +566,17 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     before = lemma(doc[prev.i - 2]) if prev.i >= 2 and doc[prev.i - 1].lower_ == "of" else ""
     quantified = before in lx.GROUP_NOUNS or before in lx.COLLECTIVE_NOUNS or before in lx.NUMBER_WORDS
     return names_things and (plural or subject or joined or pronoun or quantified)
+
+
+def _participle_as_noun(tok: Token) -> bool:
+    """Is the "noun" an -ing form of a verb the tagger took for a noun ("A puppy playing with a ball": "puppy" an
+    adjective, "playing" a noun): no object, no noun in -ing the lexicon knows, no noun after it?"""
+    low = tok.lower_
+    return (
+        tok.pos_ in NOUN_POS and low.endswith("ing") and len(low) > 4 and tok.is_alpha
+        and lemma(tok) not in lx.KNOWN_LABELS and lemma(tok) not in lx.ING_NOUNS and low not in lx.ING_NOUNS
+        and not _known(low) and not (tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].pos_ in NOUN_POS)
+    )
 
 
 #: Words that make a relation with "to" ("close to laptop", tagged as an infinitive without its article).
