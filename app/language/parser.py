@@ -106,7 +106,24 @@ def parse_descriptions(texts: Sequence[str], *, batch_size: int = 64, max_chars:
 def _prepared(text: str) -> str:
     """The text as the tagger reads it: spaces normalised, apostrophe, possessive and relation-phrase slips repaired
     (the description keeps the text as written)."""
-    return repair_phrase_slips(repair_possessives(repair_apostrophes(normalise_space(text))))
+    return repair_phrase_slips(repair_possessives(repair_apostrophes(lower_shouting(normalise_space(text)))))
+
+
+#: A line written in capitals: at least three words, and most of its letters upper case.
+_MIN_SHOUTED_WORDS = 3
+
+
+def lower_shouting(text: str) -> str:
+    """A line written in capitals ("A WOMAN IS STANDING LOOKING AT SOMETHING") in lower case, its first letter a
+    capital: the tagger reads every capitalised word as a name ("AT" a proper noun, drawn as an object), and in
+    capitals no name can be told from a common word anyway. Other lines stay as written."""
+
+    def lowered(line: str) -> str:
+        letters = [c for c in line if c.isalpha()]
+        shouted = len(line.split()) >= _MIN_SHOUTED_WORDS and sum(c.isupper() for c in letters) > 0.8 * len(letters)
+        return line.lower().capitalize() if shouted else line
+
+    return "\n".join(lowered(line) for line in text.split("\n"))
 
 
 def normalise_space(text: str) -> str:

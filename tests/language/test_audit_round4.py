@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.language.readings import counts
+from tests.language.readings import counts, not_drawn
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -22,3 +22,33 @@ def test_a_subject_tagged_an_adjective_before_an_ing_form(text, want):
 
 def test_a_place_before_an_ing_form_stays_a_place():
     assert counts("Two deer in a sanctuary standing near a wall.").get("sanctuary") is None
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a sentence in capitals: the tagger read each capitalised word as a name ("AT" drawn as an object)
+    ("A BOY IS SITTING LOOKING AT SOMETHING", {"boy": 1}),
+    ("A GIRL STARING AT SOMETHING ON A TABLE", {"girl": 1, "table": 1}),
+    ("TWO DOGS RUNNING AMONG THE TREES", {"dog": 2, "tree": 2}),
+])
+def test_a_sentence_written_in_capitals(text, want):
+    assert counts(text) == want
+
+
+def test_capitals_in_a_sentence_in_lower_case_stay_names():
+    # (a guard: only a line in capitals is read in lower case)
+    assert "honda" in {w.lower() for w in not_drawn("A man rides a Honda next to a dog.")}
+
+
+@pytest.mark.parametrize("text", [
+    # "with X on" at the end of a phrase: worn, though "with" hangs from the board, not the person
+    "A boy on a bike with a red helmet on.",
+    "A girl on a scooter with colorful shoes on.",
+])
+def test_with_clothing_on_is_worn(text):
+    got = counts(text)
+    assert not set(got) & {"helmet", "shoe", "sneaker"}, got
+
+
+def test_the_woods_are_a_place_not_a_material():
+    assert not_drawn("A boy walks through the woods with a dog.")["woods"].startswith("names a place")
+    assert not_drawn("A table made of wood.")["wood"].startswith("names what a thing is made of")
