@@ -358,6 +358,7 @@ PLURALS: dict[str, str] = {
     "feet": "foot",
     "sheep": "sheep",
     "fish": "fish",
+    "woods": "woods",  # a forest, a place ("walking through the woods"), not the material wood
     "deer": "deer",
     "knives": "knife",
     "leaves": "leaf",
