@@ -592,6 +592,11 @@ def _worn(tok: Token) -> bool:
         tok, head = head, head.head
     if head.lemma_.lower() in lx.WEAR_VERBS:
         return True
+    after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
+    if head.lower_ == "with" and after is not None and after.lower_ == "on" and (
+        after.i + 1 == len(tok.doc) or tok.doc[after.i + 1].is_punct or tok.doc[after.i + 1].pos_ == "CCONJ"
+    ):
+        return True  # "a man on a skateboard with his tennis shoes on": worn, whatever "with" hangs from
     return head.lower_ in ("in", "with") and head.head is not head and (
         lx.canonical_label(lemma(head.head)) in lx.PERSON_LABELS or head.head.pos_ in ("VERB", "AUX")
         or lemma(head.head) in lx.PEOPLE_GROUPS  # "a couple in wedding attire"
