@@ -147,6 +147,9 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                 mentions: Sequence[Mention], theme_heads: set[int]) -> tuple[Mention | None, Token | None]:
     """Climb the dependency tree from the relation phrase to the agent (and the verb, if any)."""
     theme_ids = {id(t) for t in themes}
+    fronted = None if match.inverse else _fronted_agent(doc, sent, match, themes, mentions, theme_ids)
+    if fronted is not None:
+        return fronted
     tok = doc[match.start]
     verb: Token | None = None
     before = doc[match.start - 1] if match.start > sent.start else None
@@ -241,6 +244,38 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
     if verb is None:
         verb = next((t for t in doc[sent.start : match.start] if t.pos_ in ("VERB", "AUX")), None)
     return pick, verb
+
+
+#: Verbs that say where a thing is, after a relation phrase put first ("next to it is a clock", "on the rug
+#: sleeps a cat").
+_THERE_VERBS = frozenset({"be", "stand", "sit", "lie", "lay", "hang", "rest", "sleep", "wait", "perch", "grow",
+                          "float", "hover", "fly", "sprawl"})
+
+
+def _fronted_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],
+                   mentions: Sequence[Mention], theme_ids: set[int]) -> tuple[Mention, Token] | None:
+    """The thing a relation phrase put first locates, read off the words: "a vase stands on a shelf and next to
+    it is a clock", "... and near it are two books", "Behind the house stands a tree": the phrase begins the
+    sentence or a clause ("and", a comma), its theme is followed right away by a verb of being somewhere and
+    then by the thing (after its article, number or adjectives). The small model often parses the clause after
+    "and" wrongly ("near" joined to the first clause's "on", "it" the subject of "are"), so the parse is not
+    asked; an agent found so is the thing after the verb, not the first clause's subject."""
+    prev = doc[match.start - 1] if match.start > sent.start else None
+    if not themes or (prev is not None and prev.lower_ not in ("and", ",", ";")):
+        return None
+    end = max(t.end for t in themes)
+    if end >= sent.end:
+        return None
+    verb = doc[end]
+    if verb.pos_ not in ("VERB", "AUX") or verb.lemma_.lower() not in _THERE_VERBS:
+        return None
+    k = end + 1
+    while k < sent.end and (doc[k].pos_ in ("DET", "ADJ", "NUM", "ADV") and mention_at(mentions, k) is None):
+        k += 1
+    m = mention_at(mentions, k) if k < sent.end else None
+    if m is None or m.kind != "object" or id(m) in theme_ids or m.start < end + 1:
+        return None
+    return m, verb
 
 
 def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[Mention],

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.language.readings import counts, not_drawn
+from tests.language.readings import counts, not_drawn, relations
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -52,3 +52,21 @@ def test_with_clothing_on_is_worn(text):
 def test_the_woods_are_a_place_not_a_material():
     assert not_drawn("A boy walks through the woods with a dog.")["woods"].startswith("names a place")
     assert not_drawn("A table made of wood.")["wood"].startswith("names what a thing is made of")
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # a relation phrase put first in a clause after "and", about "it": the thing after the verb is where it says
+    ("A vase stands on a shelf and next to it is a clock.", ("clock", "next_to", "vase"), ("vase", "next_to", "shelf")),
+    ("A lamp is on the desk and near it are two books.", ("book", "near", "lamp"), ("lamp", "near", "desk")),
+    ("A man sits on a bench and next to him is a dog.", ("dog", "next_to", "man"), ("man", "next_to", "bench")),
+    ("A dog sleeps on a rug and beside it is a cat.", ("cat", "next_to", "dog"), ("dog", "next_to", "rug")),
+])
+def test_a_fronted_phrase_after_and_places_the_thing_after_the_verb(text, want, not_want):
+    got = relations(text)
+    assert want in got, got
+    assert not_want not in got
+
+
+def test_a_fronted_phrase_at_the_start_still_places_the_thing_after_the_verb():
+    assert relations("Behind the house stands a tall tree.") == {("tree", "behind", "house")}
+    assert relations("On the table are two cups.") == {("cup", "on", "table")}
