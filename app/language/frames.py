@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
-from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
+from app.language.mentions import NOUN_POS, Mention, joined_by_and, layer_of, lemma, mention_at
 from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
@@ -73,7 +73,8 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
         if i in stops or (t.pos_ in NOUN_POS and t.lower_ in _NO_PLACE_NOUNS):
             break  # "in the direction of the toilet", "on the way to a bus": no place of the agent
         if t.pos_ in ("DET", "ADJ", "NUM", "ADV", "PART", "SPACE") or t.lower_ in ("of", "the", "-") or (
-            t.pos_ in NOUN_POS and lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
+            t.pos_ in NOUN_POS and (lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
+                                    or layer_of(doc, i))
         ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.text in _STRAY_MARKS) or (
             t.dep_ == "poss" and t.head.i > i  # a possessor not drawn: "on someone's bed"
         ) or (

@@ -702,6 +702,10 @@ GROUP_NOUNS: dict[str, int] = {
     **dict.fromkeys(_words("statue figurine sculpture carving replica"), 1),
 }
 
+#: Layers things lie on, before "of" and a bare noun: "a hot dog on a bed of lettuce", "a bed of flowers", "a layer
+#: of snow" are the lettuce, the flowers, the snow (several for a plural); "the bed of a truck" stays a bed.
+LAYER_NOUNS: frozenset[str] = frozenset(_words("bed layer"))
+
 #: Representations: "a statue of a bird", "three horse figurines" are drawn as what they show.
 REPRESENTATION_NOUNS: frozenset[str] = frozenset(_words("statue figurine sculpture carving replica"))
 

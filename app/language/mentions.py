@@ -1030,6 +1030,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             mention_kind = "backdrop"
         elif surface in lx.NON_ENTITY_NOUNS or (
             surface in lx.GROUP_NOUNS or surface in lx.PART_NOUNS or surface in lx.BACKDROP_NOUNS
+            or layer_of(doc, head)
         ) and of_follows and not _holds_contents(doc, head, sent.end, surface) and not _part_of_undrawn_place(
             doc, head, sent.end, surface
         ):
@@ -1150,8 +1151,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
     if start - 1 >= floor and doc[start - 1].lower_ == "of" and start - 2 >= floor:
         g = doc[start - 2]
         g_low = lemma(g)
-        if g_low in lx.GROUP_NOUNS or _number(g) is not None:
-            n = lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g)
+        layer = layer_of(doc, g.i)  # "a bed of lettuce": the lettuce; "a bed of roses": several roses
+        if g_low in lx.GROUP_NOUNS or _number(g) is not None or layer:
+            n = (3 if tok.tag_ == "NNS" else None) if layer else (
+                lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g))
             one_thing = lx.PLURALS.get(tok.lower_) == tok.lower_ or lx.PLURALS.get(label) == label
             if g_low == "pair" and one_thing and count is None:
                 count = 1  # "a pair of scissors", "a pair of flip flops": one thing
@@ -1386,6 +1389,16 @@ def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | 
     ) and not a_thing:
         return lx.NotDrawnKind.NAME
     return None
+
+
+def layer_of(doc: Doc, i: int) -> bool:
+    """Is the word at ``i`` a layer of what follows its "of" ("a bed of lettuce", "a bed of red roses"), not a
+    thing of its own? Only before a bare noun: "the bed of a truck", "the bed of his pickup" are the truck's."""
+    return (
+        lemma(doc[i]) in lx.LAYER_NOUNS and doc[i].pos_ in NOUN_POS and i + 2 < len(doc)
+        and doc[i + 1].lower_ == "of" and doc[i + 2].pos_ not in ("DET", "PRON")
+        and doc[i + 2].lower_ not in _POSS_PRONOUNS
+    )
 
 
 def _followed_by_of(doc: Doc, i: int, end: int) -> bool:

@@ -70,3 +70,19 @@ def test_a_fronted_phrase_after_and_places_the_thing_after_the_verb(text, want, 
 def test_a_fronted_phrase_at_the_start_still_places_the_thing_after_the_verb():
     assert relations("Behind the house stands a tall tree.") == {("tree", "behind", "house")}
     assert relations("On the table are two cups.") == {("cup", "on", "table")}
+
+
+@pytest.mark.parametrize(("text", "want", "rel"), [
+    # "a bed of" a bare noun is a layer of it, not a bed to sleep in
+    ("A steak on a bed of lettuce.", {"steak": 1, "lettuce": 1}, ("steak", "on", "lettuce")),
+    ("Grilled fish served on a bed of rice on a plate.", {"fish": 1, "rice": 1, "plate": 1}, ("fish", "on", "rice")),
+    ("A bed of red roses next to a bench.", {"rose": 2, "bench": 1}, ("rose", "next_to", "bench")),
+])
+def test_a_bed_of_a_bare_noun_is_a_layer(text, want, rel):
+    assert counts(text) == want
+    assert rel in relations(text)
+
+
+def test_a_bed_with_an_article_after_of_stays_a_bed():
+    assert counts("A cat sleeping on the bed of a child.")["bed"] == 1
+    assert counts("A cat sleeps on a bed.") == {"cat": 1, "bed": 1}
