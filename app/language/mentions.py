@@ -1244,6 +1244,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                        sentence=s_index)
     colours = [p for p in props if lx.property_kind(p) == "colour"]
     plural = _is_plural(tok) or (one_label != "" and tok.lower_ == "ones")
+    after = doc[head + 1] if head + 1 < len(doc) else None
+    if after is not None and after.pos_ in NOUN_POS and lemma(after) in _SHOWN_WORDS and (
+        mention_kind == "object" and lx.canonical_label(label) in lx.FOOD_LABELS
+    ):
+        plural = True  # "a banana display", "a donut display case": the bananas, several, as "a display of bananas"
     # "black and white cows" are one cow of each colour, but "three black and white cows", "several black and
     # white cows" are that many, each of both colours (their number is not the colours')
     counted = (count is not None and count != len(colours)) or any(
@@ -1283,6 +1288,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         anaphoric_one=one_label != "",
         sentence=s_index,
     )
+
+
+#: Nouns after a food's name that show many of it: "a banana display", "a donut display" (the display itself is
+#: no thing, :data:`~app.language.lexicon.NON_ENTITY_NOUNS`).
+_SHOWN_WORDS = frozenset({"display", "exhibit"})
 
 
 def _holds_what_is_named(sent: Span, compounds: Sequence[Token], head: int) -> bool:

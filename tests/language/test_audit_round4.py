@@ -86,3 +86,17 @@ def test_a_bed_of_a_bare_noun_is_a_layer(text, want, rel):
 def test_a_bed_with_an_article_after_of_stays_a_bed():
     assert counts("A cat sleeping on the bed of a child.")["bed"] == 1
     assert counts("A cat sleeps on a bed.") == {"cat": 1, "bed": 1}
+
+
+@pytest.mark.parametrize(("text", "label"), [
+    # a food's name before "display" shows many of it, as "a display of donuts" does
+    ("A donut display in a bakery.", "donut"),
+    ("An apple display at a market.", "apple"),
+    ("A cake display next to a window.", "cake"),
+])
+def test_a_food_display_shows_several(text, label):
+    assert counts(text)[label] >= 2
+
+
+def test_a_screen_display_stays_one():
+    assert counts("A tv display on a wall.")["tv"] == 1
