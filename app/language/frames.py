@@ -135,6 +135,10 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
     return None, False
 
 
+#: Relation phrases that relate the things of their clause to one another ("two cups side by side").
+_RECIPROCAL_PHRASES = frozenset({"side by side"})
+
+
 #: Verbs of seeing: their object is somewhere the seer need not be.
 _SEEING_VERBS = frozenset({"watch", "see", "observe", "eye", "view", "admire", "study", "spot", "notice", "photograph",
                            "film", "paint", "draw", "sketch"})
@@ -431,7 +435,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         else:
             # "a toilet and a shelf full of stuff": an inverse phrase with nothing drawn after it names what the
             # thing before it holds or is ringed by, which is not drawn; no relation to another thing
-            pair = None if match.inverse else _with_clause(doc, sent, match, mentions)
+            # "a shelf with cups standing side by side": a phrase that relates things among themselves, said
+            # with no thing after it, does not put them beside what they come with
+            reciprocal = doc[match.start : match.end].text.lower() in _RECIPROCAL_PHRASES
+            pair = None if match.inverse or reciprocal else _with_clause(doc, sent, match, mentions)
             if pair is None:
                 continue
             agent, theme = pair

@@ -100,3 +100,18 @@ def test_a_food_display_shows_several(text, label):
 
 def test_a_screen_display_stays_one():
     assert counts("A tv display on a wall.")["tv"] == 1
+
+
+@pytest.mark.parametrize(("text", "holder", "held"), [
+    # "side by side" with nothing after it relates the things to one another, not to what they come with
+    ("A shelf with cups standing side by side.", "shelf", "cup"),
+    ("A tray topped with cookies lying side by side.", "tray", "cookie"),
+])
+def test_side_by_side_does_not_put_things_beside_their_holder(text, holder, held):
+    got = relations(text)
+    assert (held, "next_to", holder) not in got, got
+    assert (held, "on", holder) in got
+
+
+def test_side_by_side_with_a_thing_is_beside_it():
+    assert ("man", "next_to", "woman") in relations("A man side by side with a woman.")
