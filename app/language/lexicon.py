@@ -1001,6 +1001,10 @@ REPAIRS_IN_CONTEXT: dict[str, tuple[str, frozenset[str]]] = {
         "baseball player batter swing pitch pitcher catcher umpire ball game hit base inning"))),
     "glove": ("baseball glove", frozenset(_words(
         "baseball player batter pitch pitcher catcher umpire ball game catch base inning"))),
+    # a meter by a car, a street or a curb, or one that takes coins, is a parking meter, not a measure
+    "meter": ("parking meter", frozenset(_words(
+        "car truck van taxi bus street road curb kerb sidewalk pavement coin coins money pay parked park parking "
+        "expire expired quarter"))),
     # ... and the pitcher is a player, not a jug (one "of" water or beer is the jug)
     "pitcher": ("person", frozenset(_words(
         "baseball batter bat mound throw throws threw pitch pitches catcher umpire inning glove game"))),

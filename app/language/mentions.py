@@ -860,7 +860,22 @@ def _repaired_in_context(doc: Doc, head: int, sent: Span, word: str) -> str:
     if repair is None:
         return word
     read_as, cues = repair
+    if word in _MEASURES and _a_measure(doc, head):
+        return word  # "a snake one meter long", "two meters from a car": a length, not a parking meter
     return read_as if any(lemma(t) in cues for t in sent if t.i != head) else word
+
+
+#: Words of measure that the repairs in context may read as a thing ("a meter" by a car: a parking meter).
+_MEASURES = frozenset({"meter", "metre"})
+_DIMENSIONS = frozenset({"long", "tall", "high", "wide", "deep", "away", "across", "thick", "square", "from", "off",
+                         "apart"})
+
+
+def _a_measure(doc: Doc, i: int) -> bool:
+    """Is the word at ``i`` a length: after a number, or before a dimension ("one meter long", "a meter away")?"""
+    prev = doc[i - 1] if i > 0 else None
+    nxt = doc[i + 1] if i + 1 < len(doc) else None
+    return (prev is not None and prev.pos_ == "NUM") or (nxt is not None and nxt.lower_ in _DIMENSIONS)
 
 
 def _verbless_root(tok: Token) -> bool:
@@ -887,7 +902,9 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         return True  # "a parking lot", "a living room": the first word of a multiword name
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
-    if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",) and not _names_setting(nxt.lower_):
+    if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",) and not _names_setting(nxt.lower_) and (
+        _repaired_in_context(doc, i + 1, doc[i].sent, nxt.lower_) == nxt.lower_  # "a coin meter": a parking meter
+    ):
         # "the dog front" is not a compound, "a bed side" rarely: treat the non-entity noun as separate (but "a
         # train yard", "a school yard" name a setting, as "a train station" does)
         return False

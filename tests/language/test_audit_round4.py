@@ -115,3 +115,17 @@ def test_side_by_side_does_not_put_things_beside_their_holder(text, holder, held
 
 def test_side_by_side_with_a_thing_is_beside_it():
     assert ("man", "next_to", "woman") in relations("A man side by side with a woman.")
+
+
+@pytest.mark.parametrize(("text", "other"), [
+    # a meter by a car or a street, or one taking coins, is a parking meter (it was a measure, or a coin)
+    ("A cow near a coin meter.", "cow"),
+    ("A truck parked next to a meter.", "truck"),
+    ("A woman standing by a meter on the street.", "woman"),
+])
+def test_a_meter_by_the_road_is_a_parking_meter(text, other):
+    assert counts(text) == {other: 1, "parking meter": 1}
+
+
+def test_a_meter_as_a_measure_stays_no_thing():
+    assert "parking meter" not in counts("A snake one meter long on a rock near a car.")
