@@ -708,10 +708,74 @@ AUDIT3_SENTENCES = [
 ]
 
 
+#: Round 4 of the language audit of issue 12 (the classes it fixed: a subject the tagger calls an adjective before
+#: its verb's -ing form, a sentence in capitals, clothing "with ... on", "the woods" a place, a relation phrase put
+#: first after "and", "a bed of", a food's display, "side by side" with nothing after it, a parking meter called a
+#: meter): own sentences, labelled as a careful reader would draw them.
+AUDIT4_SENTENCES = [
+    entry("A puppy playing with a frisbee.", "adjective-subject", {"dog": 1, "frisbee": 1}),
+    entry("A kitten playing with a ball under a chair.", "adjective-subject", {"cat": 1, "ball": 1, "chair": 1}),
+    entry("A puppy chasing a ball near a fence.", "adjective-subject", {"dog": 1, "ball": 1, "fence": 1}),
+    entry("A kitten sleeping on a pillow.", "adjective-subject", {"cat": 1, "pillow": 1}, [["cat", "on", "pillow"]]),
+    entry("A lamb standing next to a sheep.", "adjective-subject", {"sheep": 2}),
+    entry("A MAN IS STANDING NEXT TO A HORSE", "capitals", {"person": 1, "horse": 1},
+          [["person", "next_to", "horse"]]),
+    entry("A GIRL LOOKING AT SOMETHING ON A DESK", "capitals", {"person": 1, "desk": 1}),
+    entry("THREE BIRDS SITTING ON A FENCE", "capitals", {"bird": 3, "fence": 1}, [["bird", "on", "fence"]]),
+    entry("A DOG LYING UNDER A TABLE", "capitals", {"dog": 1, "dining table": 1},
+          [["dog", "under", "dining table"]]),
+    entry("TWO CATS AMONG THE TREES", "capitals", {"cat": 2, "tree": 2}),
+    entry("A boy on a skateboard with a helmet on.", "worn-on", {"person": 1, "skateboard": 1},
+          [["person", "on", "skateboard"]], ["helmet"]),
+    entry("A girl on a bicycle with her sneakers on.", "worn-on", {"person": 1, "bicycle": 1},
+          [["person", "on", "bicycle"]], ["sneakers"]),
+    entry("A woman on a horse with a scarf on.", "worn-on", {"person": 1, "horse": 1}, [["person", "on", "horse"]],
+          ["scarf"]),
+    entry("A deer walking through the woods.", "woods-place", {"deer": 1}, [], ["woods"]),
+    entry("A man with a dog in the woods.", "woods-place", {"person": 1, "dog": 1}, [], ["woods"]),
+    entry("A bench stands by a tree and next to it is a bicycle.", "fronted-and",
+          {"bench": 1, "tree": 1, "bicycle": 1}, [["bicycle", "next_to", "bench"]]),
+    entry("A cup is on the table and near it are three apples.", "fronted-and",
+          {"cup": 1, "dining table": 1, "apple": 3}, [["cup", "on", "dining table"], ["apple", "near", "cup"]]),
+    entry("A girl sits on a chair and beside her is a dog.", "fronted-and", {"person": 1, "chair": 1, "dog": 1},
+          [["person", "on", "chair"], ["dog", "next_to", "person"]]),
+    entry("A car is parked on the road and behind it is a truck.", "fronted-and", {"car": 1, "truck": 1},
+          [["truck", "behind", "car"]]),
+    entry("A clock hangs on the wall and under it is a sofa.", "fronted-and", {"clock": 1, "couch": 1},
+          [["couch", "under", "clock"]]),
+    entry("A fish on a bed of rice.", "layer", {"fish": 1, "rice": 1}, [["fish", "on", "rice"]], ["bed"]),
+    entry("A sandwich on a bed of lettuce on a plate.", "layer", {"sandwich": 1, "lettuce": 1, "plate": 1},
+          [["sandwich", "on", "plate"]], ["bed"]),
+    entry("A bed of tulips next to a fence.", "layer", {"tulip": [2, 6], "fence": 1}, [], ["bed"]),
+    entry("A cat asleep on the bed of a child.", "layer", {"cat": 1, "bed": 1, "person": 1}, [["cat", "on", "bed"]]),
+    entry("A donut display in a shop window.", "display", {"donut": [2, 6], "window": 1}, [["donut", "in", "window"]]),
+    entry("An orange display at a market.", "display", {"orange": [2, 6]}),
+    entry("A cake display next to a chair.", "display", {"cake": [2, 6], "chair": 1}, [["cake", "next_to", "chair"]]),
+    entry("A tv display on a desk.", "display", {"tv": 1, "desk": 1}, [["tv", "on", "desk"]]),
+    entry("A shelf with books standing side by side.", "reciprocal", {"shelf": 1, "book": [2, 6]},
+          [["book", "on", "shelf"]]),
+    entry("A plate topped with pancakes lying side by side.", "reciprocal", {"plate": 1, "pancake": [2, 6]},
+          [["pancake", "on", "plate"]]),
+    entry("Two cows standing side by side in a field.", "reciprocal", {"cow": 2}),
+    entry("A dog side by side with a cat.", "reciprocal", {"dog": 1, "cat": 1}, [["dog", "next_to", "cat"]]),
+    entry("A dog sitting near a coin meter.", "meter", {"dog": 1, "parking meter": 1},
+          [["dog", "near", "parking meter"]]),
+    entry("A bus parked next to a meter.", "meter", {"bus": 1, "parking meter": 1},
+          [["bus", "next_to", "parking meter"]]),
+    entry("A man paying at a meter on the street.", "meter", {"person": 1, "parking meter": 1}),
+    entry("A bicycle locked to a meter near a car.", "meter", {"bicycle": 1, "parking meter": 1, "car": 1}),
+    entry("A snake two meters long next to a rock.", "meter", {"snake": 1, "rock": 1}, [["snake", "next_to", "rock"]]),
+    entry("A KITTEN SLEEPING ON A BED", "capitals", {"cat": 1, "bed": 1}, [["cat", "on", "bed"]]),
+    entry("A puppy sleeping on a rug and next to it is a shoe.", "fronted-and", {"dog": 1, "rug": 1, "shoe": 1},
+          [["dog", "on", "rug"], ["shoe", "next_to", "dog"]]),
+    entry("A cup of tea on a bed of napkins.", "layer", {"cup": 1, "napkin": [2, 6]}, [], ["bed"]),
+]
+
+
 def main() -> None:
     rng = random.Random(20261217)
     items = (templated(rng) + HAND_WRITTEN + LANGUAGE_READING + FACING_AND_PARTS + HANGING_AND_ROLES
-             + AUDIT_SENTENCES + AUDIT3_SENTENCES)
+             + AUDIT_SENTENCES + AUDIT3_SENTENCES + AUDIT4_SENTENCES)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:
