@@ -897,6 +897,12 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         nxt.head.i == i + 2 and lx.canonical_label(lemma(nxt)) not in pictured_of(doc)
     ):
         return False  # "a man water skiing", "a person body surfing": the noun names the activity, not the man
+    if i + 2 < end and _activity(doc[i + 2]) and lx.canonical_label(lemma(doc[i])) in lx.ANIMATE_LABELS and (
+        nxt.head.i == i + 2
+    ):
+        # "a man kite surfing", "a girl horse riding", "a woman wind surfing": the one doing it, then the thing it
+        # is done with (or a word of the activity's name), not a "man kite"
+        return False
     mw = _multiword(doc, i + 1, doc[i].sent.start)
     if mw is not None and mw[0] <= i:
         return True  # "a parking lot", "a living room": the first word of a multiword name
@@ -1403,6 +1409,10 @@ def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | 
         return None
     if tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.LIGHT_VERBS:
         return lx.NotDrawnKind.ACT
+    if tok.i + 1 < len(doc) and _activity(doc[tok.i + 1]) and tok.head.i == tok.i + 1 and (
+        surface not in pictured_of(doc) and tok.i > 0 and _names_object(doc, doc[tok.i - 1])
+    ):
+        return lx.NotDrawnKind.ACT  # "a man para sailing": part of the activity's name, after the one doing it
     if surface.endswith("ing") and of_follows and surface not in lx.ING_NOUNS and tok.i > 0 and (
         doc[tok.i - 1].lower_ == "the"
     ):

@@ -129,3 +129,21 @@ def test_a_meter_by_the_road_is_a_parking_meter(text, other):
 
 def test_a_meter_as_a_measure_stays_no_thing():
     assert "parking meter" not in counts("A snake one meter long on a rock near a car.")
+
+
+@pytest.mark.parametrize(("text", "person", "thing"), [
+    # a noun between a person and an activity's -ing word is the activity's, not a compound that swallows the person
+    ("A man kite surfing near a boat.", "man", "kite"),
+    ("A girl horse riding on a beach.", "girl", "horse"),
+    ("A woman wind surfing near a pier.", "woman", None),
+])
+def test_the_one_doing_a_compound_activity_is_kept(text, person, thing):
+    got = counts(text)
+    assert got[person] == 1, got
+    if thing is not None:
+        assert got[thing] == 1
+    assert "wind" not in got
+
+
+def test_an_unknown_word_of_an_activity_is_not_drawn():
+    assert counts("A man para sailing over the sea.") == {"man": 1}
