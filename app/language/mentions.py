@@ -1236,6 +1236,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             whole not in lx.HOLDER_PART_OWNERS
         ):
             whole = None  # "a book shelf", "a spice shelf": the shelf holding them, not a part of a book
+        if whole is not None and surface in lx.BODY_PARTS and whole not in lx.PERSON_LABELS and (
+            _part_of_a_person(doc, tok)
+        ):
+            whole = None  # "a woman with a pony tail", "a girl with bunny ears": her hair, no pony to draw
         if whole is not None:
             label, mention_kind = whole, "object"
             props = [p for p in props if p not in {t.lower_ for t in compounds}]
@@ -1426,6 +1430,15 @@ def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | 
     ) and not a_thing:
         return lx.NotDrawnKind.NAME
     return None
+
+
+def _part_of_a_person(doc: Doc, tok: Token) -> bool:
+    """Is the body part at ``tok`` had "with" by a person ("a woman with a pony tail", "a girl with pig tails")? Then
+    an animal's name before it says how it looks."""
+    head = tok.head
+    return head.lower_ == "with" and head.head is not head and (
+        lx.canonical_label(lemma(head.head)) in lx.PERSON_LABELS
+    )
 
 
 def layer_of(doc: Doc, i: int) -> bool:

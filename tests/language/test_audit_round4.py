@@ -147,3 +147,17 @@ def test_the_one_doing_a_compound_activity_is_kept(text, person, thing):
 
 def test_an_unknown_word_of_an_activity_is_not_drawn():
     assert counts("A man para sailing over the sea.") == {"man": 1}
+
+
+@pytest.mark.parametrize("text", [
+    # an animal's name before a body part a person has is how the hair looks, no animal to draw
+    "A woman with a pony tail next to a car.",
+    "A girl with pig tails on a bench.",
+])
+def test_a_persons_pony_tail_is_no_pony(text):
+    got = counts(text)
+    assert not set(got) & {"horse", "pig"}, got
+
+
+def test_an_animals_tail_still_names_the_animal():
+    assert counts("A cat's tail on a rug.") == {"cat": 1, "rug": 1}
