@@ -1225,8 +1225,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             surface not in lx.REPRESENTATION_NOUNS and compounds[-1].i == name_start - 1
             and compounds[-1].pos_ == "NOUN" and lx.not_drawn_why(lemma(compounds[-1])) is None
             and not _names_setting(lemma(compounds[-1]))
+            and not (surface in lx.BODY_PARTS and _had_with_by(tok, lx.ANIMATE_LABELS))
         ):
-            # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard)
+            # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard); but a
+            # body part an animal or a person has "with" is its ("a cow with halo hair": how the hair looks)
             whole = lx.canonical_label(lemma(compounds[-1]))
         if whole is not None and whole in lx.ANIMATE_LABELS and surface in lx.PART_NOUNS and (
             surface not in lx.BODY_PARTS and _known(surface)
@@ -1237,7 +1239,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         ):
             whole = None  # "a book shelf", "a spice shelf": the shelf holding them, not a part of a book
         if whole is not None and surface in lx.BODY_PARTS and whole not in lx.PERSON_LABELS and (
-            _part_of_a_person(doc, tok)
+            _had_with_by(tok, lx.PERSON_LABELS)
         ):
             whole = None  # "a woman with a pony tail", "a girl with bunny ears": her hair, no pony to draw
         if whole is not None:
@@ -1432,13 +1434,11 @@ def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | 
     return None
 
 
-def _part_of_a_person(doc: Doc, tok: Token) -> bool:
-    """Is the body part at ``tok`` had "with" by a person ("a woman with a pony tail", "a girl with pig tails")? Then
-    an animal's name before it says how it looks."""
+def _had_with_by(tok: Token, labels: frozenset[str]) -> bool:
+    """Is the body part at ``tok`` had "with" by one of ``labels`` ("a woman with a pony tail", "a girl with pig
+    tails", "a cow with halo hair")? Then a word before it says how it looks, not whose it is."""
     head = tok.head
-    return head.lower_ == "with" and head.head is not head and (
-        lx.canonical_label(lemma(head.head)) in lx.PERSON_LABELS
-    )
+    return head.lower_ == "with" and head.head is not head and lx.canonical_label(lemma(head.head)) in labels
 
 
 def layer_of(doc: Doc, i: int) -> bool:

@@ -161,3 +161,16 @@ def test_a_persons_pony_tail_is_no_pony(text):
 
 def test_an_animals_tail_still_names_the_animal():
     assert counts("A cat's tail on a rug.") == {"cat": 1, "rug": 1}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # an unknown word before hair an animal or a person has "with" says how it looks: no thing of its own
+    ("A goat with halo hair in a pen.", {"goat": 1, "pen": 1}),
+    ("A horse with mohawk hair next to a fence.", {"horse": 1, "fence": 1}),
+])
+def test_a_word_before_hair_had_with_is_how_it_looks(text, want):
+    assert counts(text) == want
+
+
+def test_a_part_named_after_its_thing_still_draws_the_thing():
+    assert counts("A shower head above a bathtub.") == {"shower": 1, "bathtub": 1}
