@@ -711,7 +711,8 @@ AUDIT3_SENTENCES = [
 #: Round 4 of the language audit of issue 12 (the classes it fixed: a subject the tagger calls an adjective before
 #: its verb's -ing form, a sentence in capitals, clothing "with ... on", "the woods" a place, a relation phrase put
 #: first after "and", "a bed of", a food's display, "side by side" with nothing after it, a parking meter called a
-#: meter): own sentences, labelled as a careful reader would draw them.
+#: meter, a noun between a person and an activity, hair with an animal's or an unknown word before it): own
+#: sentences, labelled as a careful reader would draw them.
 AUDIT4_SENTENCES = [
     entry("A puppy playing with a frisbee.", "adjective-subject", {"dog": 1, "frisbee": 1}),
     entry("A kitten playing with a ball under a chair.", "adjective-subject", {"cat": 1, "ball": 1, "chair": 1}),
@@ -756,19 +757,21 @@ AUDIT4_SENTENCES = [
           [["book", "on", "shelf"]]),
     entry("A plate topped with pancakes lying side by side.", "reciprocal", {"plate": 1, "pancake": [2, 6]},
           [["pancake", "on", "plate"]]),
-    entry("Two cows standing side by side in a field.", "reciprocal", {"cow": 2}),
+    entry("A girl with a pony tail next to a horse.", "hair-look", {"person": 1, "horse": 1},
+          [["person", "next_to", "horse"]]),
     entry("A dog side by side with a cat.", "reciprocal", {"dog": 1, "cat": 1}, [["dog", "next_to", "cat"]]),
     entry("A dog sitting near a coin meter.", "meter", {"dog": 1, "parking meter": 1},
           [["dog", "near", "parking meter"]]),
     entry("A bus parked next to a meter.", "meter", {"bus": 1, "parking meter": 1},
           [["bus", "next_to", "parking meter"]]),
-    entry("A man paying at a meter on the street.", "meter", {"person": 1, "parking meter": 1}),
+    entry("A dog with mohawk hair on a sofa.", "hair-look", {"dog": 1, "couch": 1}, [["dog", "on", "couch"]]),
     entry("A bicycle locked to a meter near a car.", "meter", {"bicycle": 1, "parking meter": 1, "car": 1}),
     entry("A snake two meters long next to a rock.", "meter", {"snake": 1, "rock": 1}, [["snake", "next_to", "rock"]]),
-    entry("A KITTEN SLEEPING ON A BED", "capitals", {"cat": 1, "bed": 1}, [["cat", "on", "bed"]]),
+    entry("A boy horse riding near a barn.", "activity-compound", {"person": 1, "horse": 1, "barn": 1}),
     entry("A puppy sleeping on a rug and next to it is a shoe.", "fronted-and", {"dog": 1, "rug": 1, "shoe": 1},
           [["dog", "on", "rug"], ["shoe", "next_to", "dog"]]),
-    entry("A cup of tea on a bed of napkins.", "layer", {"cup": 1, "napkin": [2, 6]}, [], ["bed"]),
+    entry("A woman wind surfing near a boat.", "activity-compound", {"person": 1, "surfboard": 1, "boat": 1}, [],
+          ["wind"]),
 ]
 
 
