@@ -155,6 +155,15 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
     fronted = None if match.inverse else _fronted_agent(doc, sent, match, themes, mentions, theme_ids)
     if fronted is not None:
         return fronted
+    said_of = doc[match.start - 1] if match.start > sent.start else None
+    if said_of is not None and said_of.pos_ == "NOUN" and mention_at(mentions, said_of.i) is None and (
+        lx.not_drawn_why(word_lemma(said_of)) in (lx.NotDrawnKind.PICTURE, lx.NotDrawnKind.ABSTRACT)
+        and said_of.dep_ == "pobj" and said_of.head.lower_ in ("at", "to", "toward", "towards")
+        and said_of.head.head.lemma_.lower() in lx.LOOK_VERBS
+    ):
+        # "a man pointing to a baby's picture on a board", "looking at the price on a sign": the phrase right after
+        # what is looked or pointed at, which is not drawn, says where that is, not where the one looking is
+        return None, None
     tok = doc[match.start]
     verb: Token | None = None
     before = doc[match.start - 1] if match.start > sent.start else None

@@ -174,3 +174,16 @@ def test_a_word_before_hair_had_with_is_how_it_looks(text, want):
 
 def test_a_part_named_after_its_thing_still_draws_the_thing():
     assert counts("A shower head above a bathtub.") == {"shower": 1, "bathtub": 1}
+
+
+@pytest.mark.parametrize(("text", "not_want"), [
+    # the phrase right after a picture or an abstract thing looked or pointed at says where that is
+    ("A boy looking at the price on a sign.", ("boy", "on", "sign")),
+    ("A girl points to a photo on a shelf.", ("girl", "on", "shelf")),
+])
+def test_where_a_thing_looked_at_is_not_where_the_looker_is(text, not_want):
+    assert not_want not in relations(text)
+
+
+def test_a_photo_taken_on_a_bench_is_taken_there():
+    assert ("man", "on", "bench") in relations("A man taking a photo on a bench.")
