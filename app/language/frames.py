@@ -665,8 +665,20 @@ def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,
         if word not in lx.CONTAINER_NOUNS:
             continue
         relation = Relation.ON if word in lx.SURFACE_HOLDERS else Relation.IN
-        frames = _make_frames(held, relation, False, [holder], None, doc[holder.start].sent, state)
-        out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
+        # and the things of its kind joined to it by "and", bare as it is: "a bowl of apples and oranges" holds
+        # both ("a bowl of apples and a dog", "a plate of donuts and a cup of coffee": the dog, the cup beside it)
+        contents = [held]
+        food = lx.canonical_label(held.label) in lx.FOOD_LABELS
+        for nxt in mentions[mentions.index(held) + 1 :]:
+            if nxt.kind != "object" or not joined_by_and(doc, contents[-1], nxt) or (
+                doc[nxt.start].pos_ in ("DET", "NUM", "PRON") or word_lemma(doc[nxt.head]) in lx.CONTAINER_NOUNS
+                or (lx.canonical_label(nxt.label) in lx.FOOD_LABELS) != food
+            ):
+                break
+            contents.append(nxt)
+        for content in contents:
+            frames = _make_frames(content, relation, False, [holder], None, doc[holder.start].sent, state)
+            out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
     return out
 
 

@@ -187,3 +187,20 @@ def test_where_a_thing_looked_at_is_not_where_the_looker_is(text, not_want):
 
 def test_a_photo_taken_on_a_bench_is_taken_there():
     assert ("man", "on", "bench") in relations("A man taking a photo on a bench.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the things of its kind joined by "and" after a container's "of" are all in it (the second was beside it)
+    ("A bowl of apples and oranges next to a cup.", {("apple", "in", "bowl"), ("orange", "in", "bowl")}),
+    ("A basket of pears and bananas on a table.", {("pear", "in", "basket"), ("banana", "in", "basket")}),
+])
+def test_joined_contents_of_a_container_are_all_in_it(text, want):
+    assert want <= relations(text)
+
+
+@pytest.mark.parametrize(("text", "not_want"), [
+    ("A bowl of apples and a dog.", ("dog", "in", "bowl")),
+    ("A plate of donuts and a cup of coffee.", ("cup", "on", "plate")),
+])
+def test_a_thing_with_its_article_after_the_contents_is_not_in_the_container(text, not_want):
+    assert not_want not in relations(text)
