@@ -8,7 +8,7 @@ one's own sentences), the objects the stage extracts with their counts (``(no pi
 none), the relation frames, the words not drawn with their reasons, and the refusal when nothing can be drawn. No
 score: the reader labels what a person would draw (missed, spurious, wrong count, wrong relation, wrong reason)
 and tallies the errors by class. The issue-12 audit used the defaults (seed 1212, 200 captions); its third
-round a sample the earlier rounds never saw (``--seed 5656``).
+round a sample the earlier rounds never saw (``--seed 5656``), its fourth another one (``--seed 7878``).
 """
 
 from __future__ import annotations
