@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
-from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at
+from app.language.mentions import NOUN_POS, Mention, joined_by_and, layer_of, lemma, mention_at
 from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
@@ -73,7 +73,8 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
         if i in stops or (t.pos_ in NOUN_POS and t.lower_ in _NO_PLACE_NOUNS):
             break  # "in the direction of the toilet", "on the way to a bus": no place of the agent
         if t.pos_ in ("DET", "ADJ", "NUM", "ADV", "PART", "SPACE") or t.lower_ in ("of", "the", "-") or (
-            t.pos_ in NOUN_POS and lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
+            t.pos_ in NOUN_POS and (lemma(t) in lx.NON_ENTITY_NOUNS | set(lx.GROUP_NOUNS) | lx.PART_NOUNS
+                                    or layer_of(doc, i))
         ) or (t.pos_ == "PRON" and t.lower_ in POSSESSIVES) or (t.text in _STRAY_MARKS) or (
             t.dep_ == "poss" and t.head.i > i  # a possessor not drawn: "on someone's bed"
         ) or (
@@ -134,6 +135,10 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
     return None, False
 
 
+#: Relation phrases that relate the things of their clause to one another ("two cups side by side").
+_RECIPROCAL_PHRASES = frozenset({"side by side"})
+
+
 #: Verbs of seeing: their object is somewhere the seer need not be.
 _SEEING_VERBS = frozenset({"watch", "see", "observe", "eye", "view", "admire", "study", "spot", "notice", "photograph",
                            "film", "paint", "draw", "sketch"})
@@ -147,6 +152,18 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                 mentions: Sequence[Mention], theme_heads: set[int]) -> tuple[Mention | None, Token | None]:
     """Climb the dependency tree from the relation phrase to the agent (and the verb, if any)."""
     theme_ids = {id(t) for t in themes}
+    fronted = None if match.inverse else _fronted_agent(doc, sent, match, themes, mentions, theme_ids)
+    if fronted is not None:
+        return fronted
+    said_of = doc[match.start - 1] if match.start > sent.start else None
+    if said_of is not None and said_of.pos_ == "NOUN" and mention_at(mentions, said_of.i) is None and (
+        lx.not_drawn_why(word_lemma(said_of)) in (lx.NotDrawnKind.PICTURE, lx.NotDrawnKind.ABSTRACT)
+        and said_of.dep_ == "pobj" and said_of.head.lower_ in ("at", "to", "toward", "towards")
+        and said_of.head.head.lemma_.lower() in lx.LOOK_VERBS
+    ):
+        # "a man pointing to a baby's picture on a board", "looking at the price on a sign": the phrase right after
+        # what is looked or pointed at, which is not drawn, says where that is, not where the one looking is
+        return None, None
     tok = doc[match.start]
     verb: Token | None = None
     before = doc[match.start - 1] if match.start > sent.start else None
@@ -241,6 +258,38 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
     if verb is None:
         verb = next((t for t in doc[sent.start : match.start] if t.pos_ in ("VERB", "AUX")), None)
     return pick, verb
+
+
+#: Verbs that say where a thing is, after a relation phrase put first ("next to it is a clock", "on the rug
+#: sleeps a cat").
+_THERE_VERBS = frozenset({"be", "stand", "sit", "lie", "lay", "hang", "rest", "sleep", "wait", "perch", "grow",
+                          "float", "hover", "fly", "sprawl"})
+
+
+def _fronted_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],
+                   mentions: Sequence[Mention], theme_ids: set[int]) -> tuple[Mention, Token] | None:
+    """The thing a relation phrase put first locates, read off the words: "a vase stands on a shelf and next to
+    it is a clock", "... and near it are two books", "Behind the house stands a tree": the phrase begins the
+    sentence or a clause ("and", a comma), its theme is followed right away by a verb of being somewhere and
+    then by the thing (after its article, number or adjectives). The small model often parses the clause after
+    "and" wrongly ("near" joined to the first clause's "on", "it" the subject of "are"), so the parse is not
+    asked; an agent found so is the thing after the verb, not the first clause's subject."""
+    prev = doc[match.start - 1] if match.start > sent.start else None
+    if not themes or (prev is not None and prev.lower_ not in ("and", ",", ";")):
+        return None
+    end = max(t.end for t in themes)
+    if end >= sent.end:
+        return None
+    verb = doc[end]
+    if verb.pos_ not in ("VERB", "AUX") or verb.lemma_.lower() not in _THERE_VERBS:
+        return None
+    k = end + 1
+    while k < sent.end and (doc[k].pos_ in ("DET", "ADJ", "NUM", "ADV") and mention_at(mentions, k) is None):
+        k += 1
+    m = mention_at(mentions, k) if k < sent.end else None
+    if m is None or m.kind != "object" or id(m) in theme_ids or m.start < end + 1:
+        return None
+    return m, verb
 
 
 def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[Mention],
@@ -395,7 +444,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         else:
             # "a toilet and a shelf full of stuff": an inverse phrase with nothing drawn after it names what the
             # thing before it holds or is ringed by, which is not drawn; no relation to another thing
-            pair = None if match.inverse else _with_clause(doc, sent, match, mentions)
+            # "a shelf with cups standing side by side": a phrase that relates things among themselves, said
+            # with no thing after it, does not put them beside what they come with
+            reciprocal = doc[match.start : match.end].text.lower() in _RECIPROCAL_PHRASES
+            pair = None if match.inverse or reciprocal else _with_clause(doc, sent, match, mentions)
             if pair is None:
                 continue
             agent, theme = pair
@@ -613,8 +665,20 @@ def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,
         if word not in lx.CONTAINER_NOUNS:
             continue
         relation = Relation.ON if word in lx.SURFACE_HOLDERS else Relation.IN
-        frames = _make_frames(held, relation, False, [holder], None, doc[holder.start].sent, state)
-        out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
+        # and the things of its kind joined to it by "and", bare as it is: "a bowl of apples and oranges" holds
+        # both ("a bowl of apples and a dog", "a plate of donuts and a cup of coffee": the dog, the cup beside it)
+        contents = [held]
+        food = lx.canonical_label(held.label) in lx.FOOD_LABELS
+        for nxt in mentions[mentions.index(held) + 1 :]:
+            if nxt.kind != "object" or not joined_by_and(doc, contents[-1], nxt) or (
+                doc[nxt.start].pos_ in ("DET", "NUM", "PRON") or word_lemma(doc[nxt.head]) in lx.CONTAINER_NOUNS
+                or (lx.canonical_label(nxt.label) in lx.FOOD_LABELS) != food
+            ):
+                break
+            contents.append(nxt)
+        for content in contents:
+            frames = _make_frames(content, relation, False, [holder], None, doc[holder.start].sent, state)
+            out.extend(f for f in frames if not any(frozenset((f.agent, t)) in related for t in f.themes))
     return out
 
 

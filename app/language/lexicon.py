@@ -358,6 +358,7 @@ PLURALS: dict[str, str] = {
     "feet": "foot",
     "sheep": "sheep",
     "fish": "fish",
+    "woods": "woods",  # a forest, a place ("walking through the woods"), not the material wood
     "deer": "deer",
     "knives": "knife",
     "leaves": "leaf",
@@ -701,6 +702,10 @@ GROUP_NOUNS: dict[str, int] = {
     **dict.fromkeys(_words("statue figurine sculpture carving replica"), 1),
 }
 
+#: Layers things lie on, before "of" and a bare noun: "a hot dog on a bed of lettuce", "a bed of flowers", "a layer
+#: of snow" are the lettuce, the flowers, the snow (several for a plural); "the bed of a truck" stays a bed.
+LAYER_NOUNS: frozenset[str] = frozenset(_words("bed layer"))
+
 #: Representations: "a statue of a bird", "three horse figurines" are drawn as what they show.
 REPRESENTATION_NOUNS: frozenset[str] = frozenset(_words("statue figurine sculpture carving replica"))
 
@@ -996,6 +1001,10 @@ REPAIRS_IN_CONTEXT: dict[str, tuple[str, frozenset[str]]] = {
         "baseball player batter swing pitch pitcher catcher umpire ball game hit base inning"))),
     "glove": ("baseball glove", frozenset(_words(
         "baseball player batter pitch pitcher catcher umpire ball game catch base inning"))),
+    # a meter by a car, a street or a curb, or one that takes coins, is a parking meter, not a measure
+    "meter": ("parking meter", frozenset(_words(
+        "car truck van taxi bus street road curb kerb sidewalk pavement coin coins money pay parked park parking "
+        "expire expired quarter"))),
     # ... and the pitcher is a player, not a jug (one "of" water or beer is the jug)
     "pitcher": ("person", frozenset(_words(
         "baseball batter bat mound throw throws threw pitch pitches catcher umpire inning glove game"))),

@@ -184,9 +184,13 @@ def _nounish(tok: Token) -> bool:
         return True
     prev = tok.doc[tok.i - 1] if tok.i > 0 else None
     nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)
+    # "A puppy playing with a ball": the subject tagged an adjective of its verb's -ing form tagged a noun
+    nominal = nominal or (tok.dep_ == "amod" and tok.head.i == tok.i + 1 and _participle_as_noun(tok.head)
+                          and _names_object(tok.doc, tok))
     if tok.pos_ == "ADJ" and nominal and tok.is_alpha and (
         low not in lx.PROPERTY_KINDS and len(low) > 2 and prev is not None and prev.pos_ in ("DET", "ADJ", "NUM")
-        and not (tok.i + 1 < len(tok.doc) and (tok.doc[tok.i + 1].pos_ in NOUN_POS
+        and not (tok.i + 1 < len(tok.doc) and ((tok.doc[tok.i + 1].pos_ in NOUN_POS
+                                               and not _participle_as_noun(tok.doc[tok.i + 1]))
                                               or tok.doc[tok.i + 1].lower_ in ("to", "of")))
     ):
         # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head; but "next to",
@@ -564,6 +568,17 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     return names_things and (plural or subject or joined or pronoun or quantified)
 
 
+def _participle_as_noun(tok: Token) -> bool:
+    """Is the "noun" an -ing form of a verb the tagger took for a noun ("A puppy playing with a ball": "puppy" an
+    adjective, "playing" a noun): no object, no noun in -ing the lexicon knows, no noun after it?"""
+    low = tok.lower_
+    return (
+        tok.pos_ in NOUN_POS and low.endswith("ing") and len(low) > 4 and tok.is_alpha
+        and lemma(tok) not in lx.KNOWN_LABELS and lemma(tok) not in lx.ING_NOUNS and low not in lx.ING_NOUNS
+        and not _known(low) and not (tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].pos_ in NOUN_POS)
+    )
+
+
 #: Words that make a relation with "to" ("close to laptop", tagged as an infinitive without its article).
 _TO_RELATIONS = frozenset({"next", "close", "closer", "near", "nearer", "adjacent", "right", "left", "up"})
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
@@ -577,6 +592,11 @@ def _worn(tok: Token) -> bool:
         tok, head = head, head.head
     if head.lemma_.lower() in lx.WEAR_VERBS:
         return True
+    after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
+    if head.lower_ == "with" and after is not None and after.lower_ == "on" and (
+        after.i + 1 == len(tok.doc) or tok.doc[after.i + 1].is_punct or tok.doc[after.i + 1].pos_ == "CCONJ"
+    ):
+        return True  # "a man on a skateboard with his tennis shoes on": worn, whatever "with" hangs from
     return head.lower_ in ("in", "with") and head.head is not head and (
         lx.canonical_label(lemma(head.head)) in lx.PERSON_LABELS or head.head.pos_ in ("VERB", "AUX")
         or lemma(head.head) in lx.PEOPLE_GROUPS  # "a couple in wedding attire"
@@ -840,7 +860,22 @@ def _repaired_in_context(doc: Doc, head: int, sent: Span, word: str) -> str:
     if repair is None:
         return word
     read_as, cues = repair
+    if word in _MEASURES and _a_measure(doc, head):
+        return word  # "a snake one meter long", "two meters from a car": a length, not a parking meter
     return read_as if any(lemma(t) in cues for t in sent if t.i != head) else word
+
+
+#: Words of measure that the repairs in context may read as a thing ("a meter" by a car: a parking meter).
+_MEASURES = frozenset({"meter", "metre"})
+_DIMENSIONS = frozenset({"long", "tall", "high", "wide", "deep", "away", "across", "thick", "square", "from", "off",
+                         "apart"})
+
+
+def _a_measure(doc: Doc, i: int) -> bool:
+    """Is the word at ``i`` a length: after a number, or before a dimension ("one meter long", "a meter away")?"""
+    prev = doc[i - 1] if i > 0 else None
+    nxt = doc[i + 1] if i + 1 < len(doc) else None
+    return (prev is not None and prev.pos_ == "NUM") or (nxt is not None and nxt.lower_ in _DIMENSIONS)
 
 
 def _verbless_root(tok: Token) -> bool:
@@ -862,12 +897,20 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         nxt.head.i == i + 2 and lx.canonical_label(lemma(nxt)) not in pictured_of(doc)
     ):
         return False  # "a man water skiing", "a person body surfing": the noun names the activity, not the man
+    if i + 2 < end and _activity(doc[i + 2]) and lx.canonical_label(lemma(doc[i])) in lx.ANIMATE_LABELS and (
+        nxt.head.i == i + 2
+    ):
+        # "a man kite surfing", "a girl horse riding", "a woman wind surfing": the one doing it, then the thing it
+        # is done with (or a word of the activity's name), not a "man kite"
+        return False
     mw = _multiword(doc, i + 1, doc[i].sent.start)
     if mw is not None and mw[0] <= i:
         return True  # "a parking lot", "a living room": the first word of a multiword name
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
-    if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",) and not _names_setting(nxt.lower_):
+    if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",) and not _names_setting(nxt.lower_) and (
+        _repaired_in_context(doc, i + 1, doc[i].sent, nxt.lower_) == nxt.lower_  # "a coin meter": a parking meter
+    ):
         # "the dog front" is not a compound, "a bed side" rarely: treat the non-entity noun as separate (but "a
         # train yard", "a school yard" name a setting, as "a train station" does)
         return False
@@ -1010,6 +1053,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             mention_kind = "backdrop"
         elif surface in lx.NON_ENTITY_NOUNS or (
             surface in lx.GROUP_NOUNS or surface in lx.PART_NOUNS or surface in lx.BACKDROP_NOUNS
+            or layer_of(doc, head)
         ) and of_follows and not _holds_contents(doc, head, sent.end, surface) and not _part_of_undrawn_place(
             doc, head, sent.end, surface
         ):
@@ -1130,8 +1174,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
     if start - 1 >= floor and doc[start - 1].lower_ == "of" and start - 2 >= floor:
         g = doc[start - 2]
         g_low = lemma(g)
-        if g_low in lx.GROUP_NOUNS or _number(g) is not None:
-            n = lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g)
+        layer = layer_of(doc, g.i)  # "a bed of lettuce": the lettuce; "a bed of roses": several roses
+        if g_low in lx.GROUP_NOUNS or _number(g) is not None or layer:
+            n = (3 if tok.tag_ == "NNS" else None) if layer else (
+                lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g))
             one_thing = lx.PLURALS.get(tok.lower_) == tok.lower_ or lx.PLURALS.get(label) == label
             if g_low == "pair" and one_thing and count is None:
                 count = 1  # "a pair of scissors", "a pair of flip flops": one thing
@@ -1179,8 +1225,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             surface not in lx.REPRESENTATION_NOUNS and compounds[-1].i == name_start - 1
             and compounds[-1].pos_ == "NOUN" and lx.not_drawn_why(lemma(compounds[-1])) is None
             and not _names_setting(lemma(compounds[-1]))
+            and not (surface in lx.BODY_PARTS and _had_with_by(tok, lx.ANIMATE_LABELS))
         ):
-            # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard)
+            # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard); but a
+            # body part an animal or a person has "with" is its ("a cow with halo hair": how the hair looks)
             whole = lx.canonical_label(lemma(compounds[-1]))
         if whole is not None and whole in lx.ANIMATE_LABELS and surface in lx.PART_NOUNS and (
             surface not in lx.BODY_PARTS and _known(surface)
@@ -1190,6 +1238,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             whole not in lx.HOLDER_PART_OWNERS
         ):
             whole = None  # "a book shelf", "a spice shelf": the shelf holding them, not a part of a book
+        if whole is not None and surface in lx.BODY_PARTS and whole not in lx.PERSON_LABELS and (
+            _had_with_by(tok, lx.PERSON_LABELS)
+        ):
+            whole = None  # "a woman with a pony tail", "a girl with bunny ears": her hair, no pony to draw
         if whole is not None:
             label, mention_kind = whole, "object"
             props = [p for p in props if p not in {t.lower_ for t in compounds}]
@@ -1221,6 +1273,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                        sentence=s_index)
     colours = [p for p in props if lx.property_kind(p) == "colour"]
     plural = _is_plural(tok) or (one_label != "" and tok.lower_ == "ones")
+    after = doc[head + 1] if head + 1 < len(doc) else None
+    if after is not None and after.pos_ in NOUN_POS and lemma(after) in _SHOWN_WORDS and (
+        mention_kind == "object" and lx.canonical_label(label) in lx.FOOD_LABELS
+    ):
+        plural = True  # "a banana display", "a donut display case": the bananas, several, as "a display of bananas"
     # "black and white cows" are one cow of each colour, but "three black and white cows", "several black and
     # white cows" are that many, each of both colours (their number is not the colours')
     counted = (count is not None and count != len(colours)) or any(
@@ -1260,6 +1317,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         anaphoric_one=one_label != "",
         sentence=s_index,
     )
+
+
+#: Nouns after a food's name that show many of it: "a banana display", "a donut display" (the display itself is
+#: no thing, :data:`~app.language.lexicon.NON_ENTITY_NOUNS`).
+_SHOWN_WORDS = frozenset({"display", "exhibit"})
 
 
 def _holds_what_is_named(sent: Span, compounds: Sequence[Token], head: int) -> bool:
@@ -1353,6 +1415,10 @@ def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | 
         return None
     if tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.LIGHT_VERBS:
         return lx.NotDrawnKind.ACT
+    if tok.i + 1 < len(doc) and _activity(doc[tok.i + 1]) and tok.head.i == tok.i + 1 and (
+        surface not in pictured_of(doc) and tok.i > 0 and _names_object(doc, doc[tok.i - 1])
+    ):
+        return lx.NotDrawnKind.ACT  # "a man para sailing": part of the activity's name, after the one doing it
     if surface.endswith("ing") and of_follows and surface not in lx.ING_NOUNS and tok.i > 0 and (
         doc[tok.i - 1].lower_ == "the"
     ):
@@ -1366,6 +1432,23 @@ def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | 
     ) and not a_thing:
         return lx.NotDrawnKind.NAME
     return None
+
+
+def _had_with_by(tok: Token, labels: frozenset[str]) -> bool:
+    """Is the body part at ``tok`` had "with" by one of ``labels`` ("a woman with a pony tail", "a girl with pig
+    tails", "a cow with halo hair")? Then a word before it says how it looks, not whose it is."""
+    head = tok.head
+    return head.lower_ == "with" and head.head is not head and lx.canonical_label(lemma(head.head)) in labels
+
+
+def layer_of(doc: Doc, i: int) -> bool:
+    """Is the word at ``i`` a layer of what follows its "of" ("a bed of lettuce", "a bed of red roses"), not a
+    thing of its own? Only before a bare noun: "the bed of a truck", "the bed of his pickup" are the truck's."""
+    return (
+        lemma(doc[i]) in lx.LAYER_NOUNS and doc[i].pos_ in NOUN_POS and i + 2 < len(doc)
+        and doc[i + 1].lower_ == "of" and doc[i + 2].pos_ not in ("DET", "PRON")
+        and doc[i + 2].lower_ not in _POSS_PRONOUNS
+    )
 
 
 def _followed_by_of(doc: Doc, i: int, end: int) -> bool:
