@@ -38,6 +38,13 @@ OUTDOOR_ONLY: frozenset[str] = frozenset({
     "penguin", "polar bear", "swing", "slide", "sandbox",
 })
 OUTDOOR_INDOOR_FACTOR = 0.05
+#: Things that are only ever on or in water: of the contexts only the sea shore draws water, so eq. 4.5's product
+#: gets WATER_FACTOR on every other context per such thing (COCO's few captions of boats put them in cities and
+#: fields as often as at sea: "a boat" was drawn on a meadow, "a boat next to a tree" too with 0.05). A fish may
+#: be in a bowl, a surfboard carried down a street: not listed. A context the text names still wins.
+WATER_ONLY: frozenset[str] = frozenset({"boat", "ship", "sailboat", "canoe", "kayak", "whale", "dolphin", "shark"})
+WATER_CONTEXT = "sea shore"
+WATER_FACTOR = 0.01
 
 
 @dataclass(frozen=True)
@@ -79,6 +86,10 @@ class ContextPrior:
                 logp[c] += math.log(p[c])
             if lab.lower() in OUTDOOR_ONLY:  # a bus, a cow, a castle do not fit in a room
                 logp["indoor"] += math.log(OUTDOOR_INDOOR_FACTOR)
+            if lab.lower() in WATER_ONLY:  # a boat, a whale need water
+                for c in CONTEXTS:
+                    if c != WATER_CONTEXT:
+                        logp[c] += math.log(WATER_FACTOR)
         m = max(logp.values())
         z = m + math.log(sum(math.exp(v - m) for v in logp.values()))
         return {c: logp[c] - z for c in CONTEXTS}

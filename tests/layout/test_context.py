@@ -46,3 +46,16 @@ def test_priors_were_trained_from_captions() -> None:
     prior = ContextPrior.default()
     assert sum(prior.context_counts.values()) > 200
     assert len(prior.object_counts) > 40
+
+
+@pytest.mark.parametrize("labels", [["boat"], ["man", "boat"], ["whale", "dolphin"], ["kayak", "person"],
+                                    ["duck", "canoe"], ["shark"]])
+def test_what_needs_water_is_drawn_at_the_sea(labels: list[str]) -> None:
+    # COCO's few captions of boats put them in cities and fields as often as at sea: a boat was drawn on a meadow
+    assert infer_context(labels)[0] == "sea shore"
+
+
+def test_water_does_not_overrule_a_named_setting_or_things_that_live_elsewhere() -> None:
+    assert infer_context(["boat", "man"], explicit="road")[0] == "road"
+    assert infer_context(["fish", "bowl", "table"])[0] == "indoor"  # a fish may be in a bowl
+    assert infer_context(["surfboard", "car", "bus"])[0] == "road"  # a board carried on a car's roof
