@@ -1018,6 +1018,10 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
                 continue
             if inverse:
                 out.append(_frame(state, th, rel, (a,), verb_text, s_index))
+            elif rel is Relation.ON and state.by_id(th).label in _ABOARD and state.by_id(a).label in lx.PERSON_LABELS:
+                # "a man on a boat", "people on a bus": aboard it, drawn as "in a boat" is (on its deck, in its
+                # cabin), not standing on its mast or its roof
+                out.append(_frame(state, a, Relation.IN, (th,), verb_text, s_index))
             else:
                 out.append(_frame(state, a, rel, (th,), verb_text, s_index))
     return out
@@ -1025,6 +1029,8 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
 
 #: Seats one is "in" by sitting or lying on them: "in a chair", "in an armchair", "in bed".
 _SAT_IN = frozenset({"chair", "sofa", "bench", "bed", "toilet"})
+#: Vehicles a person "on" them is aboard: a deck or a cabin (a person "on" a car, a truck, a horse is on top).
+_ABOARD = frozenset({"boat", "ship", "sailboat", "ferry", "yacht", "bus", "train", "tram", "airplane"})
 #: Relations whose theme is rarely an animal or a person (a pronoun theme prefers a thing).
 _INSIDE_OR_UNDER = frozenset({Relation.IN, Relation.UNDER})
 
