@@ -57,7 +57,7 @@ from app.scene.editing import edit_scene
 from app.scene.holding import hold_in_hands
 from app.scene.library import EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
-from app.scene.render import SHARED_CUTOUTS, content_aspect
+from app.scene.render import SHARED_CUTOUTS, Cutout, content_aspect
 from app.scene.segment import DeepLabSegmenter, PhotoSegmenter, TitleDetector
 from app.scene.sources import Candidate, Fetched, FetchError, FolderSource, ImageSource
 from app.scene.supervision import Drawn, EventCallback, GenerationStats, SupervisedRun, SupervisionError, step
@@ -364,10 +364,8 @@ class SceneGenerator:
         placements = []
         for d in drawn:
             inst = d.instance
-            cut = self._cutouts.get(f"{d.image.candidate.provenance.source}:{d.image.key}", d.image.fetched,
-                                    inst.box_px[2], inst.box_px[3])
-            placements.append(Placement(id=inst.id, box_px=inst.box_px, z=inst.z, flip=inst.flip, cutout=cut,
-                                        colour=inst.colour))
+            placements.append(Placement(id=inst.id, box_px=inst.box_px, z=inst.z, flip=inst.flip,
+                                        cutout=self._cutout(d), colour=inst.colour))
         bg = self.library.background(context, self.width, self.height)
         paper = None
         if bg is not None:
@@ -420,10 +418,14 @@ class SceneGenerator:
         and the holding relations judged on the drawing (:func:`app.scene.holding.hold_in_hands`)."""
         return hold_in_hands(drawn, layout, description, self.silhouette, (self.width, self.height), movable)
 
+    def _cutout(self, d: Drawn) -> Cutout:
+        """The drawn object's picture cut out at its drawn size (cached)."""
+        _, _, w, h = d.instance.box_px
+        return self._cutouts.get(f"{d.image.candidate.provenance.source}:{d.image.key}", d.image.fetched, w, h)
+
     def silhouette(self, d: Drawn) -> np.ndarray:
         """The silhouette of a drawn object's picture at its drawn size, as drawn (mirrored when flipped)."""
-        x, y, w, h = d.instance.box_px
-        cut = self._cutouts.get(f"{d.image.candidate.provenance.source}:{d.image.key}", d.image.fetched, w, h)
+        cut = self._cutout(d)
         sil = silhouette(cut.colour, cut.line)
         return sil[:, ::-1] if d.instance.flip else sil
 
@@ -468,12 +470,7 @@ class SceneGenerator:
         lo, hi = max(ax + aw // 4, sx), min(ax + aw - aw // 4, sx + sw)
         if hi <= lo or sw <= 0 or sh <= 0:
             return None
-        cut = self._cutouts.get(f"{support.image.candidate.provenance.source}:{support.image.key}",
-                                support.image.fetched, sw, sh)
-        sil = silhouette(cut.colour, cut.line)
-        if support.instance.flip:
-            sil = sil[:, ::-1]
-        cols = sil[:, lo - sx : hi - sx]
+        cols = self.silhouette(support)[:, lo - sx : hi - sx]
         filled = cols.any(axis=0)
         return sy + int(np.argmax(cols, axis=0)[filled].min()) if filled.any() else None
 
