@@ -42,11 +42,11 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import minimum_spanning_tree
-from scipy.spatial import Delaunay
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import paths_bench  # noqa: E402
 
 from app.motion.model import Drawing  # noqa: E402
 from app.motion.paths import PathParams, plan_paths  # noqa: E402
@@ -213,6 +213,17 @@ def _stroke_spans(drawing: Drawing, cfg: RobotConfig) -> tuple[Trajectory, np.nd
     return traj, first, last
 
 
+def _inside(p: np.ndarray, size: np.ndarray) -> bool:
+    return bool(((p >= 0) & (p <= size)).all())
+
+
+def _run_s(size: np.ndarray, pairs: list[np.ndarray], cfg: RobotConfig) -> np.ndarray:
+    """The pen-up run times (s) of ``pairs`` = [stroke, next stroke, ...]: from each pair's first stroke's end to
+    its second's start, all timed in one drawing (each run is from rest to rest on the paper)."""
+    traj, first, last = _stroke_spans(Drawing(float(size[0]), float(size[1]), pairs), cfg)
+    return traj.t[first[1::2]] - traj.t[last[0::2]]
+
+
 def order_bound(drawing: Drawing, cfg: RobotConfig, hop_mm: float = 0.1, chunk: int = 600) -> dict[str, float]:
     """A lower bound (s) on the drawing time of ``drawing``'s strokes in any order, direction and seam, under the
     same trajectory code (:func:`plan_trajectory`), which holds the arm at rest on the paper where each stroke
@@ -272,14 +283,12 @@ def order_bound(drawing: Drawing, cfg: RobotConfig, hop_mm: float = 0.1, chunk: 
         pairs = []
         for j, u in part:
             s = starts[j]
-            p = s + hop_mm * u if ((s + hop_mm * u >= 0) & (s + hop_mm * u <= size)).all() else s - hop_mm * u
-            back = p + 0.3 * u if ((p + 0.3 * u >= 0) & (p + 0.3 * u <= size)).all() else p - 0.3 * u
+            p = s + hop_mm * u if _inside(s + hop_mm * u, size) else s - hop_mm * u
+            back = p + 0.3 * u if _inside(p + 0.3 * u, size) else p - 0.3 * u
             side = np.array([u[1], -u[0]]) * 0.3
-            on = s + side if ((s + side >= 0) & (s + side <= size)).all() else s - side
+            on = s + side if _inside(s + side, size) else s - side
             pairs += [np.stack([back, p]), np.stack([s, on])]  # a short stroke ending at p, one starting at s
-        traj, first, last = _stroke_spans(Drawing(pw, ph, pairs), cfg)
-        t_run = traj.t[first[1::2]] - traj.t[last[0::2]]
-        for (j, _), t in zip(part, t_run, strict=True):
+        for (j, _), t in zip(part, _run_s(size, pairs, cfg), strict=True):
             run_in[j] = min(run_in[j], t)
     variant_of, start_of = np.asarray(variant_of), np.asarray(start_of)
     n = len(drawing.strokes)
@@ -304,6 +313,7 @@ def run_length_cost(drawing: Drawing, cfg: RobotConfig, spacing_mm: float = 0.5)
     strokes sampled every ``spacing_mm`` and each edge shortened by ``spacing_mm``, so no distance is
     overestimated)."""
     pw, ph = drawing.width_mm, drawing.height_mm
+    size = np.array([pw, ph])
     lengths = np.asarray(RUN_LENGTHS_MM)
     inc = np.full(len(lengths), np.inf)
     dirs = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
@@ -314,12 +324,11 @@ def run_length_cost(drawing: Drawing, cfg: RobotConfig, spacing_mm: float = 0.5)
             pairs, fits = [], []
             for j, d in enumerate(lengths):
                 p = end - d * u  # the run comes from p, d away, and ends at the place
-                if ((p >= 0) & (p <= [pw, ph])).all() and ((p - 0.3 * u >= 0) & (p - 0.3 * u <= [pw, ph])).all():
+                if _inside(p, size) and _inside(p - 0.3 * u, size):
                     pairs += [np.stack([p - 0.3 * u, p]), np.stack([end, end + 0.3 * np.array([u[1], -u[0]])])]
                     fits.append(j)
             if fits:
-                traj, first, last = _stroke_spans(Drawing(pw, ph, pairs), cfg)
-                times[i, fits] = traj.t[first[1::2]] - traj.t[last[0::2]]
+                times[i, fits] = _run_s(size, pairs, cfg)
         floor = times[:, 0].min()
         inc = np.minimum(inc, (times - floor).min(axis=0))
     inc = np.maximum(np.minimum.accumulate(inc[::-1])[::-1], 0.0)  # the least over this and every longer length
@@ -331,24 +340,10 @@ def run_length_cost(drawing: Drawing, cfg: RobotConfig, spacing_mm: float = 0.5)
             grp.append(np.full(max(m, 1), k))
         pts.append(st[-1:])
         grp.append(np.full(1, k))
-    p_all, g_all = np.concatenate(pts), np.concatenate(grp)
-    p_all, at = np.unique(p_all + 0.0, axis=0, return_index=True)
-    g_all = g_all[at]
-    if len(np.unique(g_all)) < 2 or len(p_all) < 3:
+    tree = paths_bench.stroke_spanning_tree(np.concatenate(pts), np.concatenate(grp))
+    if tree is None:
         return 0.0
-    tri = Delaunay(p_all + np.random.default_rng(0).normal(scale=1e-9, size=p_all.shape))
-    e = np.concatenate([tri.simplices[:, [0, 1]], tri.simplices[:, [1, 2]], tri.simplices[:, [0, 2]]])
-    e = np.unique(np.sort(e, axis=1), axis=0)
-    e = e[g_all[e[:, 0]] != g_all[e[:, 1]]]
-    w = np.hypot(*(p_all[e[:, 0]] - p_all[e[:, 1]]).T) + 1e-9
-    order = np.argsort(g_all, kind="stable")  # zero-cost chains join the points of each stroke
-    same = g_all[order][1:] == g_all[order][:-1]
-    z = np.stack([order[:-1][same], order[1:][same]], axis=1)
-    n = len(p_all)
-    tree = minimum_spanning_tree(coo_matrix((np.concatenate([w, np.full(len(z), 1e-12)]),
-                                             (np.concatenate([e[:, 0], z[:, 0]]), np.concatenate([e[:, 1], z[:, 1]]))),
-                                            shape=(n, n))).tocoo()
-    d = tree.data[tree.data > 1e-6] - spacing_mm
+    d = tree.data[tree.data > 1e-6] - spacing_mm  # the edges between strokes
     step_at = np.searchsorted(lengths, d, side="right") - 1  # the largest listed length <= d
     return float(np.where(step_at >= 0, inc[np.maximum(step_at, 0)], 0.0).sum())
 
@@ -394,9 +389,6 @@ def max_accel_ratio(t: np.ndarray, q: np.ndarray, amax: np.ndarray) -> float:
 def _inputs(args: argparse.Namespace) -> list[tuple[str, str, object]]:
     """(name, kind, maker) per input: kind "art" (line art), "photo" or "random"."""
     from app.motion.export import svg_to_drawing
-
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import paths_bench
 
     out: list[tuple[str, str, object]] = [(f"om{k}", "art", lambda k=k: openmoji_scene(k, args.count))
                                           for k in range(args.scenes)]

@@ -155,13 +155,20 @@ def mst_lower_bound(d: Drawing) -> float:
         p = s[:-1] if closed else s[[0, -1]]
         pts.append(p)
         groups.append(np.full(len(p), k))
-    pts_a = np.concatenate(pts)
-    grp = np.concatenate(groups)
-    pts_a, idx = np.unique(pts_a + 0.0, axis=0, return_index=True)
-    grp = grp[idx]
+    tree = stroke_spanning_tree(np.concatenate(pts), np.concatenate(groups))
+    return 0.0 if tree is None else float(tree.sum())
+
+
+def stroke_spanning_tree(points: np.ndarray, group: np.ndarray) -> coo_matrix | None:
+    """The minimum spanning tree (a sparse matrix of edge lengths) over ``points`` (N, 2) where the points of
+    one ``group`` (a stroke) are joined at zero cost (1e-12: chains along each group), so its other edges join
+    the strokes up by their distances; from the Delaunay edges (the Euclidean MST is among them). None below
+    three distinct points."""
+    pts_a, idx = np.unique(points + 0.0, axis=0, return_index=True)
+    grp = group[idx]
     n = len(pts_a)
     if n < 3:
-        return 0.0
+        return None
     jitter = pts_a + np.random.default_rng(0).normal(scale=1e-9, size=pts_a.shape)
     tri = Delaunay(jitter)
     e = np.concatenate([tri.simplices[:, [0, 1]], tri.simplices[:, [1, 2]], tri.simplices[:, [0, 2]]])
@@ -175,7 +182,7 @@ def mst_lower_bound(d: Drawing) -> float:
     rows = np.concatenate([e[:, 0], z[:, 0]])
     cols = np.concatenate([e[:, 1], z[:, 1]])
     ww = np.concatenate([w, np.full(len(z), 1e-12)])
-    return float(minimum_spanning_tree(coo_matrix((ww, (rows, cols)), shape=(n, n))).sum())
+    return minimum_spanning_tree(coo_matrix((ww, (rows, cols)), shape=(n, n))).tocoo()
 
 
 def _odd_nodes(d: Drawing, params: PathParams | None = None) -> np.ndarray:
