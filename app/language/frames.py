@@ -293,16 +293,17 @@ def _fronted_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Me
 
 
 def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[Mention],
-                   theme_ids: set[int]) -> Mention:
+                   theme_ids: set[int], *, from_inside: bool = False) -> Mention:
     """ "a cat on a desk lying next to a keyboard", "men sitting by tables working on laptops": the tagger hangs an
     active participle on the nearest noun, but a thing (the desk, the tables) does not lie or work; when that noun
     is the object of a preposition whose own holder is a person or an animal, the participle is that one's. A
     passive participle stays ("a cat on a desk covered with papers": the desk is covered), and so does an active
-    one on a thing whose holder is a thing too ("a car on a road leading to a town")."""
+    one on a thing whose holder is a thing too ("a car on a road leading to a town"). ``from_inside``: also when
+    the holder is inside the thing (a car does not hold a dog: "a woman sitting in a car holding a dog")."""
     if participle.tag_ != "VBG" or _animate_word(doc, m) or doc[m.head].dep_ != "pobj":
         return m
     prep = doc[m.head].head
-    if any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):
+    if not from_inside and any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):
         return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
     holder = prep.head
     for _ in range(4):  # up through the verbs the preposition hangs from ("men sitting by tables ...")
@@ -1158,19 +1159,11 @@ def _holder_with_hands(doc: Doc, participle: Token, m: Mention, mentions: Sequen
     participle on the nearest noun, but a thing with no hands does not hold what a person or an animal beside it
     does: when that noun is the object of a preposition of a person's or an animal's (the noun it modifies, or the
     subject of the verb it hangs from), the participle is that one's. A container, a surface or a rack holds what
-    is in or on it ("a man next to a basket holding apples"), and so does a thing beside a thing."""
-    if participle.tag_ != "VBG" or _animate_word(doc, m) or doc[m.head].dep_ != "pobj" or word_lemma(doc[m.head]) in (
-        lx.CONTAINER_NOUNS | lx.SURFACE_HOLDERS | lx.SUPPORT_NOUNS | lx.HOLDING_LABELS
-    ):
+    is in or on it ("a man next to a basket holding apples"), and so does a thing beside a thing. The climb to the
+    one with hands is :func:`_actor_instead`'s, the one inside the thing included."""
+    if word_lemma(doc[m.head]) in lx.CONTAINER_NOUNS | lx.SURFACE_HOLDERS | lx.SUPPORT_NOUNS | lx.HOLDING_LABELS:
         return m
-    up = doc[m.head].head.head  # what the preposition belongs to
-    found = mention_at(mentions, up.i)
-    if found is None and up.pos_ in ("VERB", "AUX"):
-        found, _ = _subject_of(up, mentions)
-        if found is None and up.dep_ in ("acl", "relcl"):
-            found = mention_at(mentions, up.head.i)
-    ok = found is not None and found is not m and found.kind == "object" and _animate_word(doc, found)
-    return found if ok else m
+    return _actor_instead(doc, participle, m, mentions, {id(m)}, from_inside=True)
 
 
 def _starts_clause(doc: Doc, m: Mention) -> bool:
