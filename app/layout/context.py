@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 from app.errors import SketchbotError
 from app.language.model import CONTEXTS
+from app.layout.kinds import WATER_LABELS
 from app.layout.priors import PRIORS_DIR
 
 #: Objects that do not fit indoors whatever the captions say (a handful of captions cannot tell that a bus is
@@ -41,8 +42,9 @@ OUTDOOR_INDOOR_FACTOR = 0.05
 #: Things that are only ever on or in water: of the contexts only the sea shore draws water, so eq. 4.5's product
 #: gets WATER_FACTOR on every other context per such thing (COCO's few captions of boats put them in cities and
 #: fields as often as at sea: "a boat" was drawn on a meadow, "a boat next to a tree" too with 0.05). A fish may
-#: be in a bowl, a surfboard carried down a street: not listed. A context the text names still wins.
-WATER_ONLY: frozenset[str] = frozenset({"boat", "ship", "sailboat", "canoe", "kayak", "whale", "dolphin", "shark"})
+#: be in a bowl or an aquarium, a surfboard carried down a street: the floating things of the sea band but those.
+#: A context the text names still wins.
+WATER_ONLY: frozenset[str] = WATER_LABELS - {"surfboard", "fish", "octopus"}
 WATER_CONTEXT = "sea shore"
 WATER_FACTOR = 0.01
 
