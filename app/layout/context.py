@@ -41,7 +41,7 @@ OUTDOOR_ONLY: frozenset[str] = frozenset({
 OUTDOOR_INDOOR_FACTOR = 0.05
 #: Things that are only ever on or in water: of the contexts only the sea shore draws water, so eq. 4.5's product
 #: gets WATER_FACTOR on every other context per such thing (COCO's few captions of boats put them in cities and
-#: fields as often as at sea: "a boat" was drawn on a meadow, "a boat next to a tree" too with 0.05). A fish may
+#: fields as often as at sea: "a boat" was drawn on a meadow; a tree's prior still outweighs it). A fish may
 #: be in a bowl or an aquarium, a surfboard carried down a street: the floating things of the sea band but those.
 #: A context the text names still wins.
 WATER_ONLY: frozenset[str] = WATER_LABELS - {"surfboard", "fish", "octopus"}
