@@ -451,7 +451,9 @@ CONTEXT_NOUNS: dict[str, str] = {
                            "driveway runway tarmac pavement"), "road"),
     **dict.fromkeys(_words("field farm meadow pasture countryside farmland prairie grassland garden backyard orchard "
                            "park lawn yard"), "rural field"),
-    **dict.fromkeys(_words("square plaza piazza downtown"), "city plaza"),
+    # "a man on a bench in the city", "walking in town": the town's streets and squares (its buildings are drawn
+    # where the text names them)
+    **dict.fromkeys(_words("square plaza piazza downtown city town marketplace"), "city plaza"),
     "city square": "city plaza",
     "parking lot": "road",
     "parking space": "road",

@@ -83,11 +83,27 @@ def _compatible(entity: Entity, properties: Sequence[str], text: str | None = No
     return not want or want <= ent_colours
 
 
+#: Prepositions that put a place elsewhere: "boats on the water outside the city", "a farm away from the town"
+#: are not drawn in the city or the town.
+_ELSEWHERE = frozenset({"outside", "beyond", "away", "out"})
+
+
+def _outside_of(doc: Doc, m: Mention) -> bool:
+    """Whether a place is named as somewhere the scene is not ("outside (of) the city", "away from town")."""
+    head = doc[m.head]
+    while head.dep_ == "compound" and head.head.i != head.i:  # "outside the city area"
+        head = head.head
+    if head.dep_ != "pobj":
+        return False
+    prep = head.head
+    return prep.lower_ in _ELSEWHERE or (prep.lower_ in ("of", "from") and prep.head.lower_ in _ELSEWHERE)
+
+
 def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Mention], state: Discourse) -> None:
     """Pass 2: give each mention its entity ids (new or referred back to)."""
     for k, m in enumerate(mentions):
         if m.kind == "context":
-            if state.context is None:
+            if state.context is None and not _outside_of(doc, m):
                 state.context = lx.CONTEXT_NOUNS.get(m.label)
             continue
         if m.kind == "pronoun":

@@ -197,6 +197,8 @@ def test_conjunctions_distribute():
         ("A cow on a farm.", "rural field"),
         ("A man in a city square.", "city plaza"),
         ("A man on a plaza.", "city plaza"),
+        ("A woman shopping in town.", "city plaza"),
+        ("A policeman in the city.", "city plaza"),
         ("A man next to a dog.", None),
     ],
 )
@@ -205,6 +207,21 @@ def test_contexts_are_not_entities(text: str, context: str | None):
     assert d.context == context
     assert len(d.entities) == (1 if context else 2)
     assert d.frames == () or context is None
+
+
+@pytest.mark.parametrize(
+    ("text", "context"),
+    [
+        # a place named as elsewhere is not the setting: the next one named is, or none
+        ("A sheep grazing on a hill outside the town.", None),
+        ("A horse on a meadow far outside of the city.", "rural field"),
+        ("A canoe on a lake away from the city.", None),
+        ("A tractor driving out of town.", None),
+        ("A tram in the city outside a museum.", "city plaza"),
+    ],
+)
+def test_a_place_named_as_elsewhere_is_not_the_setting(text: str, context: str | None):
+    assert parse_description(text).context == context
 
 
 def test_object_container_is_a_relation_not_a_context():
