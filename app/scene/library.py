@@ -82,6 +82,15 @@ class Asset:
     box: tuple[float, float, float, float]
     facing: str | None = None  # "left" / "right": the way the subject looks or travels as drawn; None: no side
     scale: float = 1.0  # the share of the layout box the picture is drawn at (a picture of a head alone: 0.5)
+    # A picture of a person in a pose ("seated"), offered by ``posed`` and never by ``search``; None: ordinary.
+    pose: str | None = None
+    # Seated pictures: the point (x, y), in the units of ``box``, where the figure rests on its seat (the
+    # underside of the buttocks at the seat bone), and the height the same figure has standing, so the picture
+    # is drawn at the size of the person's standing layout box (scale = standing box height / stature).
+    hip: tuple[float, float] | None = None
+    stature: float | None = None
+    # Seats and mounts: the top of the surface one sits on as drawn, (x0, x1, y) in the units of ``box``.
+    seat: tuple[float, float, float] | None = None
 
     @property
     def label(self) -> str:
@@ -121,18 +130,26 @@ class EmbeddedLibrary:
         self.labels: dict[str, dict] = index["labels"]
         self.assets: dict[str, Asset] = {}
         self._by_label: dict[str, list[Asset]] = {}
+        self._posed: dict[tuple[str, str], list[Asset]] = {}  # (label, pose) -> its posed pictures
         for a in index["assets"]:
             asset = Asset(
                 id=a["id"], labels=tuple(a["labels"]), rank=int(a["rank"]), title=a["title"], source=a["source"],
                 licence=a["licence"], author=a.get("author") or "", attribution=a["attribution"], url=a.get("url"),
                 tags=tuple(a.get("tags", ())), line_file=a["files"]["line"], colour_file=a["files"]["colour"],
                 format=a["format"], box=tuple(float(v) for v in a["box"]),  # type: ignore[arg-type]
-                facing=a.get("facing"), scale=float(a.get("scale", 1.0)),
+                facing=a.get("facing"), scale=float(a.get("scale", 1.0)), pose=a.get("pose"),
+                hip=_floats(a.get("hip")), stature=float(a["stature"]) if a.get("stature") is not None else None,
+                seat=_floats(a.get("seat")),
             )
             self.assets[asset.id] = asset
             for lab in asset.labels:
-                self._by_label.setdefault(lab, []).append(asset)
-        for lst in self._by_label.values():
+                # posed pictures stay out of the ordinary lists: a standing or unspecified person is never
+                # drawn seated, and change_img walks the standing pictures only
+                if asset.pose is None:
+                    self._by_label.setdefault(lab, []).append(asset)
+                else:
+                    self._posed.setdefault((lab, asset.pose), []).append(asset)
+        for lst in (*self._by_label.values(), *self._posed.values()):
             lst.sort(key=lambda a: (a.rank, a.id))
         self.backgrounds: dict[str, dict] = index.get("backgrounds", {})
         self._names: dict[str, str] = {}
@@ -226,6 +243,14 @@ class EmbeddedLibrary:
             return []
         return [self.candidate(a, lab) for a in self._by_label[lab][:limit]]
 
+    def posed(self, label: str, pose: str) -> list[Asset]:
+        """The pictures in pose ``pose`` ("seated") of the label ``label`` resolves to, in rank order.
+
+        [] for an unknown label or one without such pictures; ``candidate(asset, label)`` makes them candidates.
+        """
+        lab = self.resolve(label)
+        return list(self._posed.get((lab, pose), ())) if lab is not None else []
+
     def candidate(self, asset: Asset, label: str | None = None) -> Candidate:
         media = "image/svg+xml" if asset.format == "svg" else "image/png"
         return Candidate(label=label or asset.label, key=asset.id, rank=asset.rank, provenance=asset.provenance(),
@@ -264,6 +289,10 @@ class EmbeddedLibrary:
         prov = Provenance(source=info["source"], asset_id=key, title=info["title"], licence=info["licence"],
                           attribution=info["attribution"], author=info.get("author"))
         return prov, cut
+
+
+def _floats(values: Sequence[float] | None) -> tuple[float, ...] | None:
+    return tuple(float(v) for v in values) if values is not None else None  # type: ignore[return-value]
 
 
 @lru_cache(maxsize=BACKGROUND_CACHE_SIZE)
