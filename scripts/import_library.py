@@ -14,7 +14,9 @@ Sources:
   cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net, pram, license plate, cutting
   board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
   shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
-  that had one (the NOTES of 'bicycle' list them); and the five context backgrounds.
+  that had one (the NOTES of 'bicycle' list them); and the five context backgrounds. Seated people in profile
+  (issue 12, the POSED table): OpenMoji's person, man and woman seated, and the Abstract Scenes boy and girl
+  seated (also the child's), drawn in sketchbot's line style.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
@@ -415,6 +417,8 @@ FACING: dict[str, str] = {
         "sb:shark",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
+        # the seated people look left, the way the mounts face, so most of them need no mirroring
+        "sb:seated person", "sb:seated man", "sb:seated woman", "sb:seated boy", "sb:seated girl",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -423,6 +427,50 @@ FACING: dict[str, str] = {
         "om:2708", "om:1F6E9", "as:s_7s", "om:1F681", "as:s_0s", "om:1F680", "om:1FA91",
         "sb:blue wheelbarrow",  # it goes the way of its wheel
     ), "right"),
+}
+
+#: Pictures of a person in a pose, by label: the scene stage swaps a person's standing picture for one of these
+#: when the person is seated on a seat or a mount (issue 12); ``search`` never offers them, so a standing or
+#: unspecified person keeps a standing picture. The child's are the boy's and the girl's, as its standing ones are.
+POSED: dict[str, list[str]] = {
+    "person": ["sb:seated person"], "man": ["sb:seated man"], "woman": ["sb:seated woman"],
+    "boy": ["sb:seated boy"], "girl": ["sb:seated girl"], "child": ["sb:seated boy", "sb:seated girl"],
+}
+
+#: The seated pictures (all of them side views): (hip, stature). hip: the point (x, y) where the figure rests on
+#: its seat, the underside of the buttocks at the seat bone, to be put on a seat's line (SEAT). stature: the
+#: height the same figure has standing, in the same units; a candidate name means the picture is drawn at the
+#: scale of that standing picture (OpenMoji's person, man and woman), so its box height is the stature.
+SEATED_HIP = (40.0, 44.0)  # the drawings' flat underside of the buttocks and thigh, on the outline's outer edge
+CHILD_HIP = (40.0, 47.0)
+SEATED: dict[str, tuple[tuple[float, float], float | str]] = {
+    "sb:seated person": (SEATED_HIP, "om:1F9CD"),
+    "sb:seated man": (SEATED_HIP, "om:1F9CD-200D-2642-FE0F"),
+    "sb:seated woman": (SEATED_HIP, "om:1F9CD-200D-2640-FE0F"),
+    # drawn a child's height of 57 units from crown to sole (margins included): the head is a bigger share
+    "sb:seated boy": (CHILD_HIP, 57.0),
+    "sb:seated girl": (CHILD_HIP, 57.0),
+}
+
+#: The seat line of every picture of the seats and mounts (app.layout.kinds.SEATS and RIDEABLE, and the toilet):
+#: (x0, x1, y) in the file's units, the top of the surface one sits on as the picture shows it (the outer edge
+#: of its outline), read off each picture rendered large on a grid and checked against the top edge of the
+#: outline in the rendered line art. A seat seen from the front spans its cushion between the arms; a mount
+#: spans the stretch of its back a saddle goes on (behind the withers, before the rump; a camel's hump, between
+#: a bactrian camel's two); a cycle its saddle. The kick scooter has no seat: its line is the deck one stands on.
+SEAT: dict[str, tuple[float, float, float]] = {
+    "sb:bench": (6.0, 66.0, 41.0), "sb:garden bench": (14.0, 58.0, 33.0),
+    "sb:sofa": (15.0, 57.0, 36.0), "om:1F6CB": (13.0, 52.0, 45.5),
+    "om:1FA91": (24.0, 54.0, 33.0), "om:E141": (21.0, 52.0, 34.0), "sb:kitchen chair": (16.0, 44.0, 35.0),
+    "om:1F6BD": (15.0, 42.0, 29.0), "sb:toilet": (10.0, 46.0, 32.0),
+    "om:1F40E": (28.0, 46.0, 25.5), "sb:horse": (39.0, 55.0, 23.5),
+    "om:1F993": (30.0, 48.0, 25.5), "sb:zebra": (39.0, 55.0, 23.5),
+    "om:E001": (27.0, 46.0, 25.5), "sb:donkey": (39.0, 55.0, 23.5),
+    "om:1F42A": (41.0, 54.0, 15.0), "om:1F42B": (40.0, 50.0, 21.0),
+    "om:1F418": (32.0, 50.0, 19.5), "sb:elephant": (34.0, 52.0, 16.5),
+    "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0),
+    "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0),
+    "om:1F6F4": (28.0, 50.0, 51.0), "om:1F6F5": (40.0, 57.0, 28.5),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -1921,6 +1969,98 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#d22f27", 'circle cx="36" cy="34" r="5"')]),
 }
 
+# --- seated people (issue 12): one side-view pose, facing left like the mounts, that reads right both on a
+# chair or bench and astride a horse or a bicycle: thighs forward, lower legs hanging, hands forward at the
+# height of reins or a handlebar. Proportions of a seated adult: seat to crown about 0.52 of the stature, seat
+# to sole about 0.25. The adults are drawn at the scale of OpenMoji's standing person (stature = its box
+# height), so that they are recognisably the same figures; their seat point is SEATED_HIP.
+SKIN = "#fcea2b"  # OpenMoji's default skin
+
+
+def _num(v: float) -> str:
+    return f"{v:.2f}".rstrip("0").rstrip(".")
+
+
+def _limb(points: list[tuple[float, float]], width: float) -> str:
+    """The outline of a limb along a polyline, ``width`` thick with round ends (an element without paint).
+
+    Joins are mitred (the bends drawn here are gentle), so the outline is one closed path the pen draws round.
+    """
+    r = width / 2
+    dirs = []
+    for (x0, y0), (x1, y1) in zip(points, points[1:], strict=False):
+        n = ((x1 - x0) ** 2 + (y1 - y0) ** 2) ** 0.5
+        dirs.append(((x1 - x0) / n, (y1 - y0) / n))
+    normals = [(-dy, dx) for dx, dy in dirs]
+
+    def offset(side: float) -> list[tuple[float, float]]:
+        out = []
+        for i, (x, y) in enumerate(points):
+            if i == 0 or i == len(points) - 1:
+                nx, ny = normals[min(i, len(normals) - 1)]
+                out.append((x + side * r * nx, y + side * r * ny))
+            else:  # the two offset lines meet at the vertex plus r times the mean normal over cos(half angle)
+                (ax, ay), (bx, by) = normals[i - 1], normals[i]
+                k = side * r / (1 + ax * bx + ay * by)
+                out.append((x + k * (ax + bx), y + k * (ay + by)))
+        return out
+
+    left, right = offset(1.0), offset(-1.0)[::-1]
+    pts = " ".join(f"L{_num(x)} {_num(y)}" for x, y in left[1:])
+    back = " ".join(f"L{_num(x)} {_num(y)}" for x, y in right[1:])
+    arc = f"A{_num(r)} {_num(r)} 0 0 0"
+    return (f'path d="M{_num(left[0][0])} {_num(left[0][1])} {pts} {arc} {_num(right[0][0])} {_num(right[0][1])} '
+            f'{back} {arc} {_num(left[0][0])} {_num(left[0][1])}z"')
+
+
+def _seated_adult(woman: bool) -> tuple[str, str]:
+    """OpenMoji's standing person (or woman), seated in profile facing left, hip at SEATED_HIP."""
+    # The torso, the near thigh and the hanging lower leg are one outline; the woman's front curves in at the
+    # waist, as the inner lines of OpenMoji's standing woman do.
+    front = "V37c.9-1.6.9-3.4 0-5-.5-1-.6-2.2-.3-3.3A4 4 0 0 1 39 24" if woman else "V28a4 4 0 0 1 4-4"
+    body = ('path d="M41 24a4 4 0 0 1 4 4V39a4 4 0 0 1-4 4H30V57.5h-5.5a1.5 1.5 0 0 1 0-3H25V40a3 3 0 0 1 3-3H35'
+            f'{front}z"')
+    arm = _limb([(40.5, 27.5), (39.5, 35.5), (29.5, 34.5)], 3.8)
+    details = ""
+    if woman:  # OpenMoji's woman's ponytail at the back of the head; the hem of her skirt above the knee
+        details = "path d=\"M42.2 14.1s.6-.3.9 0c.4.3.7 1.6 1.2 2.1a3.3 3.3 0 0 0 1.8 1.1\"|path d=\"M30.5 37.3v5.7\""
+    return _art([(SKIN, body), (SKIN, 'circle cx="38.5" cy="17" r="2.97"'), (SKIN, arm)], details)
+
+
+def _seated_child(girl: bool) -> tuple[str, str]:
+    """The Abstract Scenes boy (or girl) in sketchbot's line style, seated in profile facing left, hip at CHILD_HIP.
+
+    A child's head is a bigger share of its height; the colours are the clipart's, so the seated child reads
+    as the standing one (dark hair, blue shirt and mint shorts; blond pigtails and a pink dress).
+    """
+    skin, hair, shirt, shoe = (("#e2b49b", "#edd524", "#fd79aa", "#3f3f3f") if girl
+                               else ("#b58270", "#1f0f00", "#4e96d6", "#4e96d6"))
+    legs = 'path d="M28 44V58.5h4V44z"'  # the lower leg, hanging from the knee
+    foot = 'path d="M32.5 57.5V61H24.5a2 2 0 0 1 0-3.5z"'
+    # the shirt or dress over the torso; the shorts or the skirt over the hips and thigh to above the knee
+    torso = 'path d="M39 30.5h3a4 4 0 0 1 4 4V40H35V34.5a4 4 0 0 1 4-4z"'
+    lap = ('path d="M46 40V43a3 3 0 0 1-3 3H28a3 3 0 0 1 0-6z"' if girl
+           else 'path d="M46 40V43a3 3 0 0 1-3 3H32.5V40z"')
+    thigh = 'path d="M34 40H28a3 3 0 0 0 0 6H34z"'
+    head = 'circle cx="39" cy="23" r="6"'
+    # the hair caps the top and the back of the head (the face looks left)
+    hair_path = ('path d="M33.1 22A6 6 0 0 1 45 23.4V27.6C43.2 27.2 42 25.2 42.2 23 39.6 21.8 36.2 21.6 33.1 22z"')
+    parts = [(skin, legs), (shoe, foot), (skin, thigh), (shirt, torso), ("#96d6d4" if not girl else shirt, lap),
+             (skin, head), (hair, hair_path)]
+    if girl:  # a pigtail at the back of the head
+        parts.append((hair, 'path d="M45 21c3 0 4.5 2 4 5-.3 1.6-1.6 2.6-3 2.4l-1.6-1.8c.8-1.8.8-3.6.6-5.6z"'))
+    parts.append((skin, _limb([(41, 33), (40, 38.5), (30.5, 37.5)], 3.6)))
+    return _art(parts, 'path d="M34.8 22.4h0"')  # the eye
+
+
+SKETCHBOT_SVGS.update({
+    "seated person": _seated_adult(woman=False),  # OpenMoji's person and man are one drawing, as here
+    "seated man": _seated_adult(woman=False),
+    "seated woman": _seated_adult(woman=True),
+    "seated boy": _seated_child(girl=False),
+    "seated girl": _seated_child(girl=True),
+})
+
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
 _BG = 'fill="none" stroke="#000" stroke-linecap="round" stroke-width="0.8"'
 
@@ -2041,9 +2181,14 @@ def build(source: Path, out: Path, as_dir: Path) -> dict[str, object]:
     assets: list[dict[str, object]] = []
     labels: dict[str, dict[str, object]] = {}
     seen: dict[str, dict[str, object]] = {}
-    for label, (synonyms, tags, candidates) in CURATION.items():
+    for label, (synonyms, tags, _candidates) in CURATION.items():
         labels[label] = {"synonyms": synonyms, "tags": tags, "note": NOTES.get(label)}
-        for rank, cand in enumerate(candidates):
+    # the posed pictures come after every ordinary one, ranked after their label's ordinary pictures, so the
+    # ordinary ranks and the order of the index stay as they were
+    placements = [(label, 0, candidates) for label, (_s, _t, candidates) in CURATION.items()]
+    placements += [(label, len(CURATION[label][2]), candidates) for label, candidates in POSED.items()]
+    for label, first, candidates in placements:
+        for rank, cand in enumerate(candidates, start=first):
             kind, key = cand.split(":", 1)
             if cand in seen:  # one picture serving two labels (none now; keep the rule explicit)
                 seen[cand]["labels"].append(label)  # type: ignore[union-attr]
@@ -2100,6 +2245,16 @@ def build(source: Path, out: Path, as_dir: Path) -> dict[str, object]:
             entry["facing"] = FACING.get(cand)
             if cand in DRAWN_SCALE:
                 entry["scale"] = DRAWN_SCALE[cand]
+            if cand in SEAT:
+                entry["seat"] = list(SEAT[cand])
+            if cand in SEATED:
+                hip, stature = SEATED[cand]
+                if entry["facing"] is None:
+                    raise ValueError(f"{cand}: a seated picture needs a facing (the scene mirrors it to its mount)")
+                entry["pose"] = "seated"
+                entry["hip"] = list(hip)
+                # a name: drawn at the scale of that standing picture, whose box is the standing figure's height
+                entry["stature"] = seen[stature]["box"][3] if isinstance(stature, str) else stature  # type: ignore[index]
             seen[cand] = entry
             assets.append(entry)
     backgrounds = {}
@@ -2148,6 +2303,11 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "`facing` (left or right: the way the picture's subject looks or travels as drawn; null when it faces the",
         "viewer or has no front), which the scene stage mirrors to the facing its layout asks for; `scale` (only",
         "for pictures of a head alone) the share of the layout box the picture is drawn at.",
+        "`seat` (the pictures of seats and mounts: sofa, chair, bench, toilet, horse, bicycle, ...) is [x0, x1, y]",
+        "in the same units: the top of the surface one sits on as drawn (a cushion, the back where a saddle goes, a",
+        "saddle). `pose` (`seated`) marks a picture of a person in a pose, offered only by `EmbeddedLibrary.posed`",
+        "and ranked after the label's ordinary pictures; a seated picture also has `hip` [x, y], the point that rests",
+        "on the seat, and `stature`, the height the same figure has standing (scale = standing box height / stature).",
         "`backgrounds/` holds sparse line-art backgrounds for the five contexts (297 x 210 viewBox, A4 in mm).",
         "", "Licences: OpenMoji CC BY-SA 4.0; Abstract Scenes clipart CC BY-NC 4.0 (non-commercial only);",
         "sketchbot drawings MIT. See ATTRIBUTION.md.", "",
@@ -2166,6 +2326,11 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "  its words alone finds the label by word search ('toy wagon' made 'toy' a wagon), and 'X label' finds the",
         "  label by its last word anyway.",
         "- not imported (no picture that shows the whole object): kite surfer.",
+        "- seated people (issue 12): one side-view pose facing left, thighs forward, lower legs hanging and hands",
+        "  forward, that reads right on a chair or a bench and astride a horse or a bicycle; the adults are drawn at",
+        "  the scale of OpenMoji's standing person. The Abstract Scenes sitting poses (hb0_25s, hb1_25s ...) sit on",
+        "  the ground with the legs stretched out, which does not sit a chair or a horse, so the boy and girl are",
+        "  drawn in the clipart's colours. The kick scooter (1F6F4) has no seat: its seat line is its deck.",
         "",
     ]
     (out / "README.md").write_text("\n".join(readme), encoding="utf-8")
