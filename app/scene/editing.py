@@ -90,15 +90,22 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     # a new picture or size of a holder (or of a held thing) is slid into contact again; after any edit the holding
     # relations are judged on the drawing, as generation judges them (app.scene.holding)
     movable: set[str] = set()
-    if EditKind(command.kind) in (EditKind.CHANGE_IMG, EditKind.ZOOM_IN, EditKind.ZOOM_OUT) and command.target:
+    target: str | None = None
+    if command.target:
         try:
             target = drawn[generator.target_index(drawn, command.target, command.text)].instance.id
         except SketchbotInputError:
             target = None  # the handler reports it
-        if target is not None:
-            movable = {target} | {a for a, h, _ in held_pairs(description.frames) if h == target}
+    if EditKind(command.kind) in (EditKind.CHANGE_IMG, EditKind.ZOOM_IN, EditKind.ZOOM_OUT) and target is not None:
+        movable = {target} | {a for a, h, _ in held_pairs(description.frames) if h == target}
     new_layout = handler(SceneEdit(generator, run, rt, layout, description, command, drawn, seed))
     assert rt.state == READY
+    # a seated person, or the seat or mount under one, that the edit changed is seated again (a bigger horse, a
+    # horse moved: its rider goes along); one the edit moved, or the text no longer seats, stands up where it is
+    # (app.scene.seating)
+    moved = {target} if target is not None and EditKind(command.kind) == EditKind.MOVE else set()
+    drawn, new_layout = generator.stand_up(run, drawn, new_layout, description, seed, moved)
+    drawn, new_layout = generator.seated(drawn, new_layout, description, seed, {target} if target else set())
     drawn, new_layout = generator.held_in_hands(drawn, new_layout, description, movable)
     return generator.render(drawn, scene.context, scene.seed, run.trace, list(scene.missing)), new_layout
 

@@ -55,9 +55,10 @@ from app.layout.sizing import size_factor
 from app.scene.compose import SIZE_FACTORS, Paper, Placement, colour_of, compose, fit_box, silhouette
 from app.scene.editing import edit_scene
 from app.scene.holding import hold_in_hands
-from app.scene.library import EmbeddedLibrary
+from app.scene.library import Asset, EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
 from app.scene.render import SHARED_CUTOUTS, Cutout, content_aspect
+from app.scene.seating import SEATED, seat_people, seated_pairs, standing_box
 from app.scene.segment import DeepLabSegmenter, PhotoSegmenter, TitleDetector
 from app.scene.sources import Candidate, Fetched, FetchError, FolderSource, ImageSource
 from app.scene.supervision import Drawn, EventCallback, GenerationStats, SupervisedRun, SupervisionError, step
@@ -409,8 +410,71 @@ class SceneGenerator:
                 continue
             drawn.append(self._synthesise(run, obj, image, props))
         self.stats = run.stats
-        drawn, layout = self.held_in_hands(self.rest_on_supports(drawn, layout), layout, description)
+        drawn, layout = self.seated(self.rest_on_supports(drawn, layout), layout, description, seed)
+        drawn, layout = self.held_in_hands(drawn, layout, description)
         return self.render(drawn, layout.context, seed, run.trace, missing), layout
+
+    def seated(self, drawn: list[Drawn], layout: Layout, description: Description, seed: int,
+               movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
+        """People sitting on a seat or riding a mount drawn seated, hips on the seat, and the seated relations
+        judged on the drawing (:func:`app.scene.seating.seat_people`). ``movable`` (after an edit): only those
+        of it drawn seated, and those drawn seated on a seat or mount of it, are seated again; all when None."""
+        return seat_people(drawn, layout, description, asset_of=self.library_asset,
+                           posed_picture=lambda d: self.posed_picture(d, seed), sil=self.silhouette,
+                           size=(self.width, self.height), movable=movable, reseat_only=movable is not None)
+
+    def library_asset(self, d: Drawn) -> Asset | None:
+        """The library asset a drawn object's picture is, or None for a picture from elsewhere."""
+        asset = self.library.assets.get(d.image.candidate.key)
+        return asset if asset is not None and asset.id == d.image.candidate.provenance.asset_id else None
+
+    def posed_picture(self, d: Drawn, seed: int, pose: str = SEATED) -> tuple[Asset, VerifiedImage] | None:
+        """The library's seated picture for a drawn person: the one it has when already seated, else one of its
+        label's, picked by the object's seeded rng. None for a person drawn from another source (a user's own
+        picture is kept) or a label the library has no seated picture of."""
+        current = self.library_asset(d)
+        if current is None:
+            return None
+        posed = self.library.posed(d.instance.label, pose)
+        if not posed:
+            return None
+        asset = current if current in posed else posed[int(self.object_rng(seed, d.instance.id, pose).integers(
+            len(posed)))]
+        return asset, self.library_image(asset, d.instance.label)
+
+    def library_image(self, asset: Asset, label: str) -> VerifiedImage:
+        """A library asset as the verified picture of ``label`` (curated: verified by hand)."""
+        cand = self.library.candidate(asset, self.canonical(label))
+        return VerifiedImage(self.canonical(label), cand, self.library.fetch(cand))
+
+    def stand_up(self, run: SupervisedRun, drawn: list[Drawn], layout: Layout, description: Description,
+                 seed: int, moved: Collection[str] = ()) -> tuple[list[Drawn], Layout]:
+        """People drawn seated whom the text (after an edit) no longer sits on anything, or whom the edit moved
+        (``moved``: off the seat, where the user put them), get a standing picture again, as generation would pick
+        it, standing where they sat."""
+        sitting = {p for p, _ in seated_pairs(layout, description, {d.instance.id: d.instance.label for d in drawn})}
+        out, boxes = list(drawn), {}
+        for k, d in enumerate(drawn):
+            asset = self.library_asset(d)
+            if asset is None or asset.pose != SEATED or (d.instance.id in sitting and d.instance.id not in moved):
+                continue
+            try:
+                obj = layout.object(d.instance.id)
+            except KeyError:
+                continue
+            props = self.properties(description, obj)
+            image = self.obtain(run, obj.label, props, self.object_rng(seed, obj.id), None, obj.facing is not None)
+            if image is None:
+                continue
+            box = fit_box(content_aspect(image.fetched), standing_box(d, asset))
+            flip = self.mirrored(obj, image)
+            out[k] = Drawn(replace(d.instance, box_px=box, asset=image.candidate.provenance, verified=image.verified,
+                                   flip=flip, facing=self.drawn_facing(image, flip)), image)
+            boxes[obj.id] = (box[0] / self.width, box[1] / self.height, box[2] / self.width, box[3] / self.height)
+        if not boxes:
+            return drawn, layout
+        return out, replace(layout, objects=[replace(o, box=boxes[o.id]) if o.id in boxes else o
+                                             for o in layout.objects])
 
     def held_in_hands(self, drawn: list[Drawn], layout: Layout, description: Description,
                       movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
@@ -518,7 +582,13 @@ class SceneGenerator:
 
     def next_image(self, run: SupervisedRun, obj: LayoutObject, props: Sequence[str], current: VerifiedImage,
                     ) -> VerifiedImage | None:
-        """The next candidate picture after the current one (rank order, wrapping), verified through S1."""
+        """The next candidate picture after the current one (rank order, wrapping), verified through S1; for a
+        person drawn seated, the next seated picture of its label."""
+        asset = self.library.assets.get(current.key)
+        if asset is not None and asset.pose is not None and asset.id == current.candidate.provenance.asset_id:
+            posed = [a for a in self.library.posed(obj.label, asset.pose) if a.id != asset.id]
+            nxt = [a for a in posed if a.rank > asset.rank] + [a for a in posed if a.rank <= asset.rank]
+            return self.library_image(nxt[0], obj.label) if nxt else None
         cands = self.candidates(obj.label, props)
         keys = [c.key for c in cands]
         start = keys.index(current.key) + 1 if current.key in keys else 0

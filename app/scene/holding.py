@@ -159,7 +159,7 @@ def _in_mouth_or_hand(thing: Drawn, holder: Drawn, sil: Silhouette, width: int, 
     return out
 
 
-def _riders(thing: str, frames: Sequence[RelationFrame], ids: Collection[str]) -> list[str]:
+def carried_along(thing: str, frames: Sequence[RelationFrame], ids: Collection[str]) -> list[str]:
     """What rests on, is in or is held by the thing, down the chain (a cup on a tray the woman holds): it moves
     with the thing."""
     out: list[str] = []
@@ -201,7 +201,7 @@ def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, 
     for thing, holder, rel in pairs:
         if thing not in at or holder not in at or (movable is not None and thing not in movable):
             continue
-        moving = [thing, *_riders(thing, frames, at)]
+        moving = [thing, *carried_along(thing, frames, at)]
         if holder in moving:
             continue
         shifts = (_in_mouth_or_hand(out[at[thing]], out[at[holder]], sil, width, height) if rel == Relation.IN

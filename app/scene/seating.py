@@ -1,0 +1,366 @@
+"""A person sitting on a seat or riding a mount is drawn seated, the hips on the seat (issue 12, "interactions
+that need contact: riding, sitting on").
+
+The layout places a seated person's *standing* box against the seat (``app.layout.ground.support_target``: the
+feet on the floor in front of a bench, the legs hanging down a horse's flank), because the box is all it knows;
+drawn with a standing picture, "a woman sitting on a bench" stood in front of it and "a man riding a horse" stood
+in the middle of the horse. Which picture each object gets is only known here, after the layout, so the seating
+is done here, on the pictures drawn: the person's picture is swapped for a seated one of the same label (the
+library's ``pose == "seated"`` pictures, never offered for a standing person), drawn at the size of the person's
+standing picture (the seated picture's ``stature`` is the height that figure would stand), facing the way its
+mount or chair faces, with its ``hip`` on the seat line of the seat's picture (the library's ``seat`` of each
+picture of a seat or mount; a picture from elsewhere has the label's :data:`~app.layout.kinds.SUPPORT_DEPTH`
+across the middle of its box). The people on one seat share its span evenly, in the order the layout put them
+from left to right (one rider in the middle of the horse's back, two men side by side on a bench). What the
+person holds or carries moves along.
+
+The swap is kept only if every other stated relation the layout satisfied still holds by the layout's own
+predicate (``check_relations``) with the person's layout box made its drawn box, and nothing more is hidden;
+otherwise the person stays standing, as before. The seated relation is then judged on the drawing: the hip
+on the seat as drawn.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Collection, Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from app.language.model import Description, Relation, RelationFrame
+from app.layout.kinds import RIDEABLE, SEATS, SUPPORT_DEPTH, label_group
+from app.layout.model import Layout, RelationCheck
+from app.layout.placement import hidden_objects
+from app.layout.predicates import check_relations
+from app.scene.holding import GRIP, Silhouette, carried_along, held_pairs
+from app.scene.library import Asset
+from app.scene.supervision import Drawn
+from app.scene.verified import VerifiedImage
+
+SEATED = "seated"
+#: What a person sits on or rides astride: the layout's seats and mounts, and a toilet. Not the library's scooter:
+#: it is a kick scooter, ridden standing on its deck.
+SEATED_ON: frozenset[str] = (SEATS | RIDEABLE | {"toilet"}) - {"scooter"}
+#: Verbs of an "on" frame that are not sitting on it: one stands on a chair or lies on a bench ("a boy standing on a
+#: horse", "a man sleeping on a bench" stay drawn as they are).
+NOT_SEATED_VERBS = ("stand", "lie", "lay", "lying", "sleep", "nap", "jump", "walk", "run", "climb", "dance")
+#: How far (px) the drawn hip may be from the seat line and its span and still be on it.
+ON_SEAT_PX = 2
+#: The share of a seat's box a picture from elsewhere (no seat line of its own) offers along its seat line.
+DEFAULT_SPAN = 0.6
+
+#: The picture a seated person gets (a library asset of pose "seated" for the object, chosen by the generator's
+#: seeded rng), or None when the library has none for its label or the person's picture is not the library's.
+PosedPicture = Callable[[Drawn], "tuple[Asset, VerifiedImage] | None"]
+
+
+@dataclass(frozen=True)
+class Seat:
+    """The top of the surface one sits on, as drawn: px from ``x0`` to ``x1`` at row ``y``."""
+
+    x0: float
+    x1: float
+    y: float
+
+
+def seated_pairs(layout: Layout, description: Description, labels: dict[str, str]) -> list[tuple[str, str]]:
+    """(person, seat) of each "on" relation of the layout that sits a person on a seat or a mount ("a woman sitting
+    on a bench", "a man riding a horse", "a girl on a sofa"), the person's first such relation only, in the
+    layout's order (after an edit, the layout's relations are the edited text's). ``labels``: the drawn objects'
+    labels by id; the verbs are the description's frames'."""
+    verbs = {(fr.agent, fr.themes[0]): fr.verb for fr in description.frames
+             if Relation(fr.relation) == Relation.ON and fr.themes}
+    out: list[tuple[str, str]] = []
+    seen: set[str] = set()
+    for r in layout.relations:
+        if Relation(r.relation) != Relation.ON or len(r.themes) != 1:
+            continue
+        person, seat = r.agent, r.themes[0]
+        if person in seen or person not in labels or seat not in labels:
+            continue
+        if label_group(labels[person]) != "person" or labels[seat].lower() not in SEATED_ON:
+            continue
+        verb = verbs.get((person, seat))
+        if verb and verb.lower().startswith(NOT_SEATED_VERBS):
+            continue
+        seen.add(person)
+        out.append((person, seat))
+    return out
+
+
+def _point(drawn: Drawn, box: Sequence[float], x: float, y: float) -> tuple[float, float]:
+    """A point given in a picture's own units (``box`` its content box) as drawn, in canvas px (mirrored when the
+    picture is)."""
+    px, py, pw, ph = drawn.instance.box_px
+    fx, fy = (x - box[0]) / box[2], (y - box[1]) / box[3]
+    if drawn.instance.flip:
+        fx = 1.0 - fx
+    return px + fx * pw, py + fy * ph
+
+
+def seat_of(seat: Drawn, asset: Asset | None) -> Seat:
+    """The seat line of a seat's or a mount's picture as drawn: the library's for its own pictures, else the
+    label's support depth across the middle of the box."""
+    if asset is not None and asset.seat is not None:
+        x0, x1, y = asset.seat
+        (a, sy), (b, _) = _point(seat, asset.box, x0, y), _point(seat, asset.box, x1, y)
+        return Seat(min(a, b), max(a, b), sy)
+    bx, by, bw, bh = seat.instance.box_px
+    depth = SUPPORT_DEPTH.get(seat.instance.label.lower(), 0.4)
+    return Seat(bx + (1 - DEFAULT_SPAN) / 2 * bw, bx + (1 + DEFAULT_SPAN) / 2 * bw, by + depth * bh)
+
+
+def hip_of(person: Drawn, asset: Asset) -> tuple[float, float]:
+    """The seated picture's hip as drawn (canvas px)."""
+    assert asset.hip is not None
+    return _point(person, asset.box, *asset.hip)
+
+
+def on_seat(person: Drawn, asset: Asset | None, seat: Seat) -> bool:
+    """Whether the person is drawn seated with the hip on the seat line, within its span."""
+    if asset is None or asset.pose != SEATED or asset.hip is None:
+        return False
+    hx, hy = hip_of(person, asset)
+    return seat.x0 - ON_SEAT_PX <= hx <= seat.x1 + ON_SEAT_PX and abs(hy - seat.y) <= ON_SEAT_PX
+
+
+def facing_for(seat: Drawn, person: Drawn, wanted: str | None) -> str | None:
+    """The side a seated person faces: the way the mount or chair faces as drawn (a rider looks where the horse
+    goes, a sitter where the chair's seat opens), else the side the layout turns the person to, else as drawn."""
+    return seat.instance.facing or wanted or person.instance.facing
+
+
+def seated_scale(person: Drawn, posed: Asset, current: Asset | None, stature_px: float) -> float:
+    """Canvas px per unit of the seated picture ``posed`` drawn for ``person``: the person's stature in px (its
+    layout box's height: a standing picture may be drawn smaller in it, narrower than its box) over the picture's,
+    or the size of its seated picture when it is drawn seated already."""
+    assert posed.stature is not None
+    if current is not None and current.pose == SEATED:
+        return person.instance.box_px[3] / current.box[3]
+    return stature_px / posed.stature
+
+
+def placed_seated(person: Drawn, posed: Asset, image: VerifiedImage, seat: Seat, tx: float,
+                  facing: str | None, size: tuple[int, int], current: Asset | None, stature_px: float
+                  ) -> Drawn | None:
+    """The seated picture ``image`` (of the library asset ``posed``) drawn in place of ``person``
+    (:func:`seated_scale`), the hip on the seat line at column ``tx``, facing ``facing``; None when it does not
+    fit on the canvas. ``current``: the person's picture's library asset."""
+    assert posed.hip is not None
+    scale = seated_scale(person, posed, current, stature_px)
+    w, h = max(1, round(posed.box[2] * scale)), max(1, round(posed.box[3] * scale))
+    flip = facing is not None and posed.facing is not None and facing != posed.facing
+    fx = (posed.hip[0] - posed.box[0]) / posed.box[2]
+    fx = 1.0 - fx if flip else fx
+    fy = (posed.hip[1] - posed.box[1]) / posed.box[3]
+    x, y = round(tx - fx * w), round(seat.y - fy * h)
+    width, height = size
+    if x < 0 or y < 0 or x + w > width or y + h > height:
+        return None
+    drawn_facing = posed.facing if not flip or posed.facing is None else {"left": "right", "right": "left"}[
+        posed.facing]
+    inst = replace(person.instance, box_px=(x, y, w, h), flip=flip, facing=drawn_facing,
+                   asset=image.candidate.provenance, verified=image.verified)
+    return Drawn(inst, image)
+
+
+def _checks(layout: Layout, frames: Sequence[RelationFrame], description: Description
+            ) -> tuple[list[RelationCheck], set[str]]:
+    return (check_relations(layout.objects, frames, aspect=layout.aspect),
+            set(hidden_objects(layout.objects, description, frozenset(layout.missing_assets))))
+
+
+def _as_layout_box(d: Drawn, size: tuple[int, int]) -> tuple[float, float, float, float]:
+    x, y, w, h = d.instance.box_px
+    return (x / size[0], y / size[1], w / size[0], h / size[1])
+
+
+#: People on one seat sit at least this share of a seated picture's width apart: the one behind on a motorcycle,
+#: or beside another on a sofa, stays recognisable (more than half of it is seen).
+SPACING = 0.6
+
+
+def hip_columns(pairs: Sequence[tuple[str, str]], drawn: Sequence[Drawn], at: dict[str, int],
+                seats: dict[str, Seat], widths: dict[str, float]) -> dict[str, float]:
+    """The column (px) of each seated person's hip: the people drawn seated on one seat (those of ``widths``, their
+    seated pictures' widths in px) spread evenly along its span, in the order they are drawn from left to right,
+    at least :data:`SPACING` of a picture's width apart (beyond the span's ends when it is short: a pillion
+    rider), around its middle (one rider in the middle of the horse's back)."""
+    out: dict[str, float] = {}
+    for seat_id in dict.fromkeys(s for _, s in pairs):
+        on = sorted((p for p, s in pairs if s == seat_id and p in widths), key=lambda p: _centre_x(drawn[at[p]]))
+        if not on:
+            continue
+        seat = seats[seat_id]
+        gap = max((seat.x1 - seat.x0) / len(on), SPACING * max(widths[p] for p in on))
+        middle = (seat.x0 + seat.x1) / 2
+        out.update({p: middle + (i - (len(on) - 1) / 2) * gap for i, p in enumerate(on)})
+    return out
+
+
+def _centre_x(d: Drawn) -> float:
+    x, _, w, _ = d.instance.box_px
+    return x + w / 2
+
+
+def hand_of(person: Drawn, asset: Asset, sil: Silhouette) -> tuple[float, float] | None:
+    """The hand of a seated picture as drawn (canvas px): its frontmost ink between the shoulders and the lap (the
+    arms reach forward over the thighs), on the side it faces; None when it faces no side or shows no ink there."""
+    facing = person.instance.facing
+    if facing not in ("left", "right") or asset.hip is None:
+        return None
+    x, y, _, h = person.instance.box_px
+    s = sil(person)
+    hip_row = int(hip_of(person, asset)[1]) - y
+    band = s[int(0.25 * h):max(int(0.25 * h) + 1, hip_row - int(0.06 * h))]
+    rows = np.flatnonzero(band.any(axis=1))
+    if not len(rows):
+        return None
+    cols = band[rows].argmax(axis=1) if facing == "left" else band.shape[1] - 1 - band[rows][:, ::-1].argmax(axis=1)
+    k = int(np.argmin(cols)) if facing == "left" else int(np.argmax(cols))
+    tips = rows[cols == cols[k]]
+    return x + float(cols[k]), y + int(0.25 * h) + float(tips.mean())
+
+
+def _at_hand(thing: Drawn, person: Drawn, hand: tuple[float, float], size: tuple[int, int]) -> Drawn:
+    """``thing`` held out at the hand: its centre beyond the hand by half its width less a grip, at hand height."""
+    tx, ty, tw, th = thing.instance.box_px
+    out = -1.0 if person.instance.facing == "left" else 1.0
+    cx = hand[0] + out * (0.5 - GRIP) * tw
+    x = min(max(round(cx - tw / 2), 0), max(0, size[0] - tw))
+    y = min(max(round(hand[1] - th / 2), 0), max(0, size[1] - th))
+    return Drawn(replace(thing.instance, box_px=(x, y, tw, th)), thing.image)
+
+
+def _kept_relative(thing: Drawn, before: Drawn, after: Drawn, size: tuple[int, int]) -> Drawn:
+    """``thing`` moved so that its centre keeps its place relative to the person's box from ``before`` to
+    ``after`` (mirrored across the box when the person is drawn turned the other way)."""
+    tx, ty, tw, th = thing.instance.box_px
+    bx, by, bw, bh = before.instance.box_px
+    ax, ay, aw, ah = after.instance.box_px
+    u, v = (tx + tw / 2 - bx) / bw, (ty + th / 2 - by) / bh
+    if before.instance.facing and after.instance.facing and before.instance.facing != after.instance.facing:
+        u = 1.0 - u
+    x = min(max(round(ax + u * aw - tw / 2), 0), max(0, size[0] - tw))
+    y = min(max(round(ay + v * ah - th / 2), 0), max(0, size[1] - th))
+    return Drawn(replace(thing.instance, box_px=(x, y, tw, th)), thing.image)
+
+
+#: Where else along its seat a person is tried when the first place breaks another relation (shares of the span):
+#: "a man on a bench next to a dog" sits at the end away from the dog, facing away from it.
+OTHER_PLACES = (0.15, 0.85, 0.3, 0.7, 0.5)
+
+
+def _tries(seat: Seat, column: float, facing: str | None, seat_facing: str | None
+           ) -> list[tuple[float, str | None]]:
+    """(hip column, facing) to try in order: the spread place facing as preferred; then, on a seat that faces no
+    side (a bench, a sofa seen from the front), facing the other way; then the other places along the span. A
+    rider faces where the mount goes, a sitter where the chair opens, whatever else holds."""
+    sides: list[str | None] = [facing]
+    if seat_facing is None and facing in ("left", "right"):
+        sides.append({"left": "right", "right": "left"}[facing])
+    columns = [column, *(seat.x0 + f * (seat.x1 - seat.x0) for f in OTHER_PLACES)]
+    return [(c, side) for c in columns for side in sides]
+
+
+def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
+                asset_of: Callable[[Drawn], Asset | None], posed_picture: PosedPicture, sil: Silhouette,
+                size: tuple[int, int], movable: Collection[str] | None = None, reseat_only: bool = False
+                ) -> tuple[list[Drawn], Layout]:
+    """Each seated person of ``movable`` (all, when None) drawn seated on its seat (see the module docstring),
+    where that keeps every other relation the layout satisfies and hides nothing more; then every seated relation
+    judged on the drawing. ``asset_of``: a drawn object's library asset (None for a picture from elsewhere);
+    ``posed_picture``: the seated picture for a person; ``reseat_only``: only people drawn seated already are
+    seated again (after an edit: one an edit stood up stays standing where it was moved). Returns the drawn
+    objects and the layout with the seated people's boxes made their drawn boxes and the checks redone; the
+    inputs are not modified."""
+    at = {d.instance.id: k for k, d in enumerate(drawn)}
+    pairs = seated_pairs(layout, description, {d.instance.id: d.instance.label for d in drawn})
+    if not pairs:
+        return drawn, layout
+    out = list(drawn)
+    frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
+    seated_frames = set(pairs)
+    checks, hidden = _checks(layout, frames, description)
+    by_id = {o.id: o for o in layout.objects}
+    todo = [(p, s) for p, s in pairs if (movable is None or p in movable or s in movable)
+            and not (reseat_only and not _drawn_seated(out[at[p]], asset_of))]
+    picks = {p: pick for p, _ in todo if (pick := posed_picture(out[at[p]])) is not None}
+    seats = {s: seat_of(out[at[s]], asset_of(out[at[s]])) for _, s in pairs}
+    stature = {p: (by_id[p].box[3] * size[1] if p in by_id else out[at[p]].instance.box_px[3]) for p in picks}
+    widths = {p: picks[p][0].box[2] * seated_scale(out[at[p]], picks[p][0], asset_of(out[at[p]]), stature[p])
+              for p in picks}
+    columns = hip_columns(pairs, out, at, seats, widths)
+    held = {a: h for a, h, rel in held_pairs(description.frames) if rel == Relation.NEXT_TO}
+    for person, seat_id in todo:
+        if person not in picks:
+            continue
+        posed, image = picks[person]
+        current = asset_of(out[at[person]])
+        wanted = by_id[person].facing if person in by_id else None
+        facing = facing_for(out[at[seat_id]], out[at[person]], wanted)
+        for column, side in _tries(seats[seat_id], columns[person], facing, out[at[seat_id]].instance.facing):
+            new = placed_seated(out[at[person]], posed, image, seats[seat_id], column, side, size, current,
+                                stature[person])
+            if new is None:
+                continue
+            # what the person holds beside the body goes to the seated picture's hand; what else it carries keeps
+            # its place relative to the person's box (a flag held up), mirrored when the person turns round
+            along = [m for m in carried_along(person, description.frames, at) if m != seat_id]
+            hand = hand_of(new, posed, sil)
+            moved = {m: (_at_hand(out[at[m]], new, hand, size) if held.get(m) == person and hand is not None
+                         else _kept_relative(out[at[m]], out[at[person]], new, size)) for m in along}
+            boxes = {person: _as_layout_box(new, size), **{m: _as_layout_box(d, size) for m, d in moved.items()}}
+            trial = replace(layout, objects=[replace(o, box=boxes[o.id]) if o.id in boxes else o
+                                             for o in layout.objects])
+            new_checks, new_hidden = _checks(trial, frames, description)
+            # the seated relation is judged on the drawing below, and so is a held thing's "next to" its holder, by
+            # touch (app.scene.holding): boxes overlapping more than beside boxes do is how a hand holds a cup
+            kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0]) in seated_frames
+                       or (held.get(o.agent) == o.themes[0] and Relation(o.relation) == Relation.NEXT_TO)
+                       for o, n in zip(checks, new_checks, strict=True))
+            if kept and new_hidden <= hidden:
+                out[at[person]] = new
+                for m, d in moved.items():
+                    out[at[m]] = d
+                layout, checks, hidden = trial, new_checks, new_hidden
+                break
+    return out, replace(layout, relations=judged_seated(checks, out, pairs, asset_of))
+
+
+def _drawn_seated(d: Drawn, asset_of: Callable[[Drawn], Asset | None]) -> bool:
+    asset = asset_of(d)
+    return asset is not None and asset.pose == SEATED
+
+
+def judged_seated(checks: Sequence[RelationCheck], drawn: Sequence[Drawn], pairs: Sequence[tuple[str, str]],
+                  asset_of: Callable[[Drawn], Asset | None]) -> list[RelationCheck]:
+    """The checks with each seated relation of a person drawn seated judged on the drawing: the hip on the seat.
+    A person still drawn standing (no seated picture, or seating would break another relation) keeps the
+    layout's judgement."""
+    at = {d.instance.id: d for d in drawn}
+    pair_set = set(pairs)
+    out = []
+    for c in checks:
+        if (Relation(c.relation) == Relation.ON and c.themes and (c.agent, c.themes[0]) in pair_set
+                and c.agent in at and c.themes[0] in at):
+            person, seat = at[c.agent], at[c.themes[0]]
+            asset = asset_of(person)
+            if asset is not None and asset.pose == SEATED:
+                ok = on_seat(person, asset, seat_of(seat, asset_of(seat)))
+                c = replace(c, satisfied=ok, why=None if ok else (
+                    f"drawn seated off the {seat.instance.label}: the hip is not on its seat"))
+        out.append(c)
+    return out
+
+
+def standing_box(person: Drawn, asset: Asset) -> tuple[int, int, int, int]:
+    """Where a person drawn seated with ``asset`` stands up: a box as tall as its stature at this size, on the
+    seated picture's bottom centre (the standing picture is fitted into it)."""
+    assert asset.stature is not None
+    x, y, w, h = person.instance.box_px
+    tall = max(1, round(h * asset.stature / asset.box[3]))
+    return (round(x + w / 2 - tall / 2), max(0, y + h - tall), tall, min(tall, y + h))
+
+
+__all__ = ["SEATED", "Seat", "hip_of", "on_seat", "seat_of", "seat_people", "seated_pairs", "standing_box"]
