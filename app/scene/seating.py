@@ -184,8 +184,9 @@ def hip_columns(pairs: Sequence[tuple[str, str]], drawn: Sequence[Drawn], at: di
                 seats: dict[str, Seat], widths: dict[str, float]) -> dict[str, float]:
     """The column (px) of each seated person's hip: the people drawn seated on one seat (those of ``widths``, their
     seated pictures' widths in px) spread evenly along its span, in the order they are drawn from left to right,
-    at least :data:`SPACING` of a picture's width apart (beyond the span's ends when it is short: a pillion
-    rider), around its middle (one rider in the middle of the horse's back)."""
+    at least :data:`SPACING` of a picture's width apart (a pillion rider close behind the rider), around its
+    middle (one rider in the middle of the horse's back), never off the span (a third man on a motorcycle may
+    find no room and stay standing)."""
     out: dict[str, float] = {}
     for seat_id in dict.fromkeys(s for _, s in pairs):
         on = sorted((p for p, s in pairs if s == seat_id and p in widths), key=lambda p: _centre_x(drawn[at[p]]))
@@ -194,7 +195,8 @@ def hip_columns(pairs: Sequence[tuple[str, str]], drawn: Sequence[Drawn], at: di
         seat = seats[seat_id]
         gap = max((seat.x1 - seat.x0) / len(on), SPACING * max(widths[p] for p in on))
         middle = (seat.x0 + seat.x1) / 2
-        out.update({p: middle + (i - (len(on) - 1) / 2) * gap for i, p in enumerate(on)})
+        out.update({p: min(max(middle + (i - (len(on) - 1) / 2) * gap, seat.x0), seat.x1)
+                    for i, p in enumerate(on)})
     return out
 
 
