@@ -168,7 +168,8 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
 #: Verbs whose object is the theme of a relation without a preposition ("a boy riding a horse").
 #: Verbs of using a thing, which is at hand: "a bear reading a book", "a dog eating a sandwich" (one at a time).
 AT_HAND_VERBS: frozenset[str] = frozenset(
-    {"read", "eat", "use", "play", "brush", "wash", "push", "pull", "kick", "lick", "chew", "bite"})
+    {"read", "eat", "use", "play", "brush", "wash", "push", "pull", "kick", "lick", "chew", "bite",
+     "drink", "sip", "swing", "wave", "text"})  # "a woman sipping a beer", "a boy waving a flag": in the hand
 
 VERB_RELATIONS: dict[str, Relation] = {
     "ride": Relation.ON,

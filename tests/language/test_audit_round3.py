@@ -28,9 +28,9 @@ def test_an_ing_form_is_not_split_into_a_compound(text, want):
 
 @pytest.mark.parametrize(("text", "want", "not_want"), [
     # "into" after a verb of the mouth, the voice or a blow is where it reaches: at the thing, not inside it
-    ("A boy bites into an apple.", ("boy", "next_to", "apple"), ("boy", "in", "apple")),
+    ("A boy bites into an apple.", ("apple", "next_to", "boy"), ("boy", "in", "apple")),  # in his hand
     ("A girl sings into a hairbrush on a bed.", ("girl", "next_to", "hairbrush"), ("girl", "in", "hairbrush")),
-    ("A woman is talking into her phone.", ("woman", "next_to", "cell phone"), ("woman", "in", "cell phone")),
+    ("A woman is talking into her phone.", ("cell phone", "next_to", "woman"), ("woman", "in", "cell phone")),
     ("A van crashed into a tree.", ("van", "next_to", "tree"), ("van", "in", "tree")),
 ])
 def test_into_of_a_verb_that_does_not_go_inside(text, want, not_want):
@@ -362,7 +362,8 @@ def test_joined_colours_alone_are_one_thing_of_each():
 ])
 def test_talking_on_a_phone_is_at_it(text, who):
     got = relations(text)
-    assert (who, "on", "cell phone") not in got and (who, "next_to", "cell phone") in got, got
+    # held in the hand (app.language.in_hand): the phone next to the one talking, as "holding" places it
+    assert (who, "on", "cell phone") not in got and ("cell phone", "next_to", who) in got, got
 
 
 def test_a_groups_count_over_various_kinds():

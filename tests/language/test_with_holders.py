@@ -232,8 +232,9 @@ def test_a_container_of_contents_joined_to_another_thing_is_what_stands_on_the_s
 
 def test_one_thing_used_is_at_hand_not_every_one():
     got = relations("A boy eating four cookies.")
-    beside = [th for a, r, th in got if a == "boy_1" and r == "next_to"]
-    assert len(beside) == 1 and beside[0][0].startswith("cookie_")
+    # the one eaten is held (app.language.in_hand): it is next to the boy, the others are not
+    held = [a for a, r, th in got if th == ("boy_1",) and r == "next_to"]
+    assert len(held) == 1 and held[0].startswith("cookie_"), got
 
 
 @pytest.mark.parametrize(
