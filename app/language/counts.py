@@ -376,6 +376,9 @@ def _couple(m: re.Match[str], _: Mention) -> Reading:
 def _pair(m: re.Match[str], mention: Mention) -> Reading:
     if mention.explicit_count and mention.count == 1:
         return Reading.exact(1, "a pair of a thing that is one ('a pair of scissors')")
+    if mention.explicit_count and mention.count is not None and mention.count > 2:
+        # (the mention counts the pairs of a thing that is one: "three pairs of skis" are three)
+        return Reading.exact(mention.count, "pairs of a thing that is one ('three pairs of skis')")
     return Reading.exact(2, "a pair")
 
 

@@ -191,6 +191,9 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             # not what the noun comes with: "a table with a bowl filled with apples" has the apples in the bowl)
             if match.inverse and m.end == match.start:
                 return m, verb
+            wearer = _wearer_instead(doc, tok, m, mentions, theme_ids)
+            if wearer is not None:
+                return wearer, verb or tok  # (the -ing form is the wearer's verb, though tagged a noun)
             return _with_owner_instead(doc, m, themes, mentions, theme_heads), verb
         if h.pos_ in ("VERB", "AUX"):
             verb = verb or h
@@ -238,7 +241,8 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             if h.dep_ in ("acl", "relcl"):
                 m = mention_at(mentions, h.head.i)
                 if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun"):
-                    return _actor_instead(doc, h, m, mentions, theme_ids), verb
+                    return _wearer_instead(doc, h, m, mentions, theme_ids) or _actor_instead(
+                        doc, h, m, mentions, theme_ids), verb
             if h.dep_ == "ROOT" and not any(c.dep_ in _SUBJECT_DEPS for c in h.children):
                 for c in h.children:
                     # "put the cat on the sofa" (object before the phrase); "on the sofa sits a cat",
@@ -324,6 +328,31 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
 
 
 _INSIDE_WORDS = frozenset({"in", "inside", "into", "within"})
+
+
+def _wearer_instead(doc: Doc, via: Token, m: Mention, mentions: Sequence[Mention],
+                    theme_ids: set[int]) -> Mention | None:
+    """ "A man wearing a tie typing on a laptop", "a dog with a hat skateboarding down a street": the parse hangs
+    the -ing form on the worn thing, but a hat does not type or skate; the one wearing it (the subject of "wearing",
+    or the thing "with" it) does. ``via``: the word the climb came up from to the worn thing. None when the
+    thing is not worn so or the climb did not come through an -ing form."""
+    worn = doc[m.head]
+    if m.label not in lx.WEARABLE_LABELS or via.head.i != worn.i or not via.lower_.endswith("ing") or (
+        via.dep_ not in ("acl", "relcl")
+    ):
+        return None
+    by = worn.head
+    if worn.dep_ == "dobj" and by.lemma_.lower() in lx.WEAR_VERBS:
+        wearer = by.head if by.dep_ in ("acl", "relcl") else next(
+            (c for c in by.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    elif worn.dep_ == "pobj" and by.lower_ == "with":
+        wearer = by.head
+    else:
+        return None
+    found = mention_at(mentions, wearer.i) if wearer is not None else None
+    if found is None or found.kind not in ("object", "pronoun") or id(found) in theme_ids:
+        return None
+    return found
 
 
 def _animate_word(doc: Doc, m: Mention) -> bool:
@@ -478,7 +507,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         if relation is Relation.IN and not match.inverse and themes and all(t.label == "mirror" for t in themes):
             relation = Relation.IN_FRONT_OF  # "a man taking a selfie in a mirror": his reflection; he is before it
         on_head = doc[match.start].head
-        if relation is Relation.ON and word_lemma(on_head) in _WORKING_ON_VERBS and match.start == on_head.i + 1 and (
+        # (an -ing form tagged a noun has itself as its lemma: "typing" is the verb "type" all the same)
+        working = word_lemma(on_head) in _WORKING_ON_VERBS or (on_head.pos_ in NOUN_POS and any(
+            on_head.lower_.endswith("ing") and on_head.lower_[:-3] + e in _WORKING_ON_VERBS for e in ("", "e")))
+        if relation is Relation.ON and working and match.start == on_head.i + 1 and (
             (verb is not None and on_head.i == verb.i) or mention_at(mentions, on_head.i) is None
         ):
             # (also where the tagger calls the verb a plural noun: "a man chats on his cell phone")

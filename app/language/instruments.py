@@ -14,6 +14,7 @@ from dataclasses import replace
 
 from app.language import lexicon as lx
 from app.language.frames import _subject_of as subject_of
+from app.language.frames import _wearer_instead as wearer_instead
 from app.language.mentions import Mention, mention_at
 from app.language.model import Entity, Relation, RelationFrame
 from app.language.nlp import Doc, Span
@@ -73,11 +74,20 @@ def activity_roles(doc: Doc, sentences: Sequence[Span], mentions: Sequence[Seque
                 who, _found = subject_of(verb, ms)
                 if who is None and verb.dep_ in ("acl", "relcl"):
                     who = mention_at(ms, verb.head.i)
+                    noun = verb.head
+                    # "a man in a red suit skiing": the -ing form hangs from the worn thing, which is no mention;
+                    # the one in it skis
+                    while who is None and noun.dep_ == "pobj" and noun.head.dep_ == "prep" and (
+                        noun.head.head is not noun.head
+                    ):
+                        noun = noun.head.head
+                        who = mention_at(ms, noun.i)
                 if who is not None or verb.dep_ not in ("advcl", "conj", "xcomp") or verb.head is verb:
                     break
                 verb = verb.head
             if who is None or who.kind not in ("object", "pronoun"):
                 continue
+            who = wearer_instead(doc, verb, who, ms, set()) or who  # "a dog with a hat skateboarding": the dog
             for e in who.entity_ids:
                 out.setdefault(e, role)
     return out

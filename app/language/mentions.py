@@ -120,8 +120,21 @@ def _capitalised_plural(tok: Token) -> bool:
             and len(low) > 3 and _known(low[:-1]))
 
 
+def _singular_in_compound(tok: Token) -> str | None:
+    """The singular of a word read as one thing on its own that is a plural in a compound: "glasses" alone are
+    spectacles, but "wine glasses" are several wine glasses (the compound names the singular). None otherwise."""
+    low = tok.lower_
+    if lx.PLURALS.get(low) != low or not low.endswith("es") or tok.lemma_.lower() == low:
+        return None
+    return tok.lemma_.lower()
+
+
 def _is_plural(tok: Token) -> bool:
     low = tok.lower_
+    if low in lx.PLURALS and _singular_in_compound(tok) is not None and tok.i > 0 and (
+        f"{tok.nbor(-1).lower_} {tok.lemma_.lower()}" in _MULTI_KEYS
+    ):
+        return True  # "two wine glasses": several, though "glasses" alone name one pair
     if low in lx.PLURALS:
         # "glasses", "scissors", "sheep", "skis" name one thing (a number word still counts them: "two sheep")
         return lx.PLURALS[low] != low
@@ -129,6 +142,8 @@ def _is_plural(tok: Token) -> bool:
         c.dep_ == "det" and c.lower_ in ("a", "an") for c in tok.children
     ):
         return False  # "a tennis racquet" tagged a plural: "a" and no plural ending say one
+    if tok.i > 0 and _counted_modifier(tok.doc[tok.i - 1], tok):
+        return True  # "two race microwaves": the plural the tagger read as a verb
     return tok.tag_ in ("NNS", "NNPS") or _capitalised_plural(tok) or (
         tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
 
@@ -213,8 +228,19 @@ def _nounish(tok: Token) -> bool:
             return False
         # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
         return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
-                                     or lemma(prev) in lx.MATERIAL_NOUNS)
+                                     or lemma(prev) in lx.MATERIAL_NOUNS or _counted_modifier(prev, tok))
     return tok.pos_ not in ("ADP", "DET", "CCONJ", "PRON")
+
+
+
+def _counted_modifier(prev: Token, tok: Token) -> bool:
+    """ "Two race microwaves", "three toy trucks": a number of more than one, then a singular noun, then a known
+    object's plural the tagger read as a verb ("microwaves" as "it microwaves"). English counts no singular noun
+    so: the singular modifies the plural, which is the thing counted."""
+    if tok.tag_ != "VBZ" or not tok.lower_.endswith("s") or prev.tag_ != "NN" or prev.i == 0:
+        return False
+    n = _number(tok.doc[prev.i - 1])
+    return n is not None and n > 1
 
 
 #: Dependencies of a single capital letter used as an object's name ("A is on B"), not as the article.
@@ -260,6 +286,9 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         key = " ".join(words)
         if key in _MULTI_KEYS:
             return start, key
+        singular = _singular_in_compound(doc[head])
+        if singular is not None and " ".join([*lows[start:head], singular]) in _MULTI_KEYS:
+            return start, " ".join([*lows[start:head], singular])
         # a label of two or three words the library has a picture of ("a fire extinguisher", "a traffic cone",
         # "french fries"): that thing, not its last word
         pictured = pictured_of(doc)
@@ -490,7 +519,9 @@ def misread_verb(doc: Doc, k: int) -> bool:
         and lemma(prev) not in lx.COLLECTIVE_NOUNS
         and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != k)
     )
-    if not _names_object(doc, prev) and not unknown_subject:
+    # the last word of a multiword name is as much an object's ("a hair dryer sits": "dryer" alone names none)
+    ends_name = _multiword(doc, prev.i, prev.sent.start) is not None
+    if not _names_object(doc, prev) and not unknown_subject and not ends_name:
         return False
     j = k - 2
     # over "tennis", "brown", "brightly colored", "well-kept"
@@ -597,10 +628,15 @@ def _worn(tok: Token) -> bool:
         after.i + 1 == len(tok.doc) or tok.doc[after.i + 1].is_punct or tok.doc[after.i + 1].pos_ == "CCONJ"
     ):
         return True  # "a man on a skateboard with his tennis shoes on": worn, whatever "with" hangs from
-    return head.lower_ in ("in", "with") and head.head is not head and (
-        lx.canonical_label(lemma(head.head)) in lx.PERSON_LABELS or head.head.pos_ in ("VERB", "AUX")
-        or lemma(head.head) in lx.PEOPLE_GROUPS  # "a couple in wedding attire"
-    )
+    if head.lower_ not in ("in", "with") or head.head is head:
+        return False
+    wearer = head.head
+    # "a dog in a red sweater", "a bird in a white shirt", and in a sentence of the unexpected a thing dressed as
+    # a person ("a sandwich in a winter suit skiing"): a thing is "in" clothes only by wearing them; "with" them
+    # only a person wears them ("a cat with a shoe" has one by it, "a bed with a dress on it" one lying on it)
+    return lx.canonical_label(lemma(wearer)) in lx.PERSON_LABELS or wearer.pos_ in ("VERB", "AUX") or (
+        lemma(wearer) in lx.PEOPLE_GROUPS  # "a couple in wedding attire"
+    ) or (head.lower_ == "in" and wearer.pos_ in NOUN_POS and _names_object(tok.doc, wearer))
 
 
 def _whose_room(tok: Token) -> bool:
@@ -1180,7 +1216,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g))
             one_thing = lx.PLURALS.get(tok.lower_) == tok.lower_ or lx.PLURALS.get(label) == label
             if g_low == "pair" and one_thing and count is None:
-                count = 1  # "a pair of scissors", "a pair of flip flops": one thing
+                # "a pair of scissors", "a pair of flip flops": one thing; "three pairs of skis" three of them, and
+                # "pairs of skis" with no number more than one
+                before = _number(doc[g.i - 1]) if g.i - 1 >= floor else None
+                count = before if before is not None and before > 1 else 2 if g.lower_ == "pairs" else 1
             elif n is not None and n > 1 and count is None:
                 count = n
             start = start - 2

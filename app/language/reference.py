@@ -17,9 +17,9 @@ from dataclasses import dataclass, field, replace
 from app.language import lexicon as lx
 from app.language import members
 from app.language.counts import Reading, quantity_of
-from app.language.mentions import Mention, joined_by_and, lemma, note_not_drawn
+from app.language.mentions import Mention, joined_by_and, lemma, mention_at, note_not_drawn
 from app.language.model import Entity, entity_with_id, next_entity_id
-from app.language.nlp import Doc  # spaCy's types: imported there, torch hidden
+from app.language.nlp import Doc, Token  # spaCy's types: imported there, torch hidden
 
 
 @dataclass
@@ -94,7 +94,7 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
             m.candidates = _pronoun_candidates(m, mentions, previous, state)
             m.entity_ids = m.candidates[:1]
             if not m.entity_ids and m.pronoun in _IMPLIED_PERSON:
-                m.candidates = m.entity_ids = _implied_person(m, state)
+                m.candidates = m.entity_ids = _implied_person(doc, m, mentions, state)
             if m.pronoun == "they":
                 group = _last_group(doc, m, mentions, previous)
                 if group:
@@ -148,16 +148,35 @@ def _conjoined_before(doc: Doc, mentions: Sequence[Mention], k: int) -> set[str]
 _IMPLIED_PERSON = {"she": "woman", "he": "man"}
 
 
-def _implied_person(m: Mention, state: Discourse) -> list[str]:
+def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Discourse) -> list[str]:
     """The person an unresolved "she" / "he" names, made once per pronoun; none when the description has a person
-    or an animal it may name ("a dog wags his tail": the dog's)."""
+    or an animal it may name ("a dog wags his tail": the dog's), nor for a possessive that has the sentence's
+    subject to be the owner: in a sentence of the unexpected a thing does what a person does ("the toaster is
+    brushing her teeth", "a lamp combing his hair": the toaster's teeth, no woman to draw)."""
     if m.pronoun in state.implied:
         return [state.implied[m.pronoun]]
     if any(e.label in lx.ANIMATE_LABELS for e in state.entities):
         return []
+    tok = doc[m.head]
+    if tok.dep_ == "poss" and _acting_subject(doc, tok, mentions):
+        return []
     ent = state.new_entity(_IMPLIED_PERSON[m.pronoun], m.text, (), m.sentence)
     state.implied[m.pronoun] = ent.id
     return [ent.id]
+
+
+def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> bool:
+    """Is there, before the possessive ``tok``, a drawn thing that is the subject of the verb the possessive's noun
+    hangs from ("the toaster is brushing her teeth": "teeth" the object of "brushing", whose subject is the
+    toaster), or that the verb describes ("a lamp combing his hair")?"""
+    verb = tok.head.head
+    if verb.pos_ not in ("VERB", "AUX"):
+        return False
+    doer = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if doer is None and verb.dep_ in ("acl", "relcl"):
+        doer = verb.head
+    found = mention_at(mentions, doer.i) if doer is not None and doer.i < tok.i else None
+    return found is not None and found.kind == "object"
 
 
 def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
