@@ -506,6 +506,11 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             relation = Relation.ON  # "a plate full of cookies", "a tray filled with cups": on it, not in it
         if relation is Relation.IN and not match.inverse and themes and all(t.label == "mirror" for t in themes):
             relation = Relation.IN_FRONT_OF  # "a man taking a selfie in a mirror": his reflection; he is before it
+        if relation is Relation.IN and doc[match.start : match.end].text.lower() == "out of" and verb is not None:
+            if word_lemma(verb) in _MAKING_VERBS:
+                continue  # "a hat made out of bananas": what it is made of, no place
+            if word_lemma(verb) in _OUT_OF_AT_VERBS:
+                relation = Relation.NEXT_TO  # "a dog eating out of a bowl": at it, not in it
         on_head = doc[match.start].head
         # (an -ing form tagged a noun has itself as its lemma: "typing" is the verb "type" all the same)
         working = word_lemma(on_head) in _WORKING_ON_VERBS or (on_head.pos_ in NOUN_POS and any(
@@ -540,6 +545,12 @@ _WORK_SURFACES = lx.SURFACE_HOLDERS - {"board", "stand"} | frozenset({
 _INTO_AT_VERBS = frozenset({"bite", "chomp", "dig", "tuck", "cut", "slice", "speak", "talk", "sing", "shout", "yell",
                             "scream", "whisper", "cough", "sneeze", "blow", "bark", "crash", "bump", "slam", "smash",
                             "collide", "plow", "plough", "back", "punch", "kick", "tap"})
+
+#: Verbs whose "out of" names what a thing is made of: no place ("a hat made out of bananas").
+_MAKING_VERBS = frozenset({"make", "build", "carve", "construct", "craft", "form", "sculpt", "shape", "fashion"})
+#: Verbs whose "out of" names what the mouth or the hand takes from: beside it ("a dog drinking out of a cup").
+_OUT_OF_AT_VERBS = frozenset({"eat", "drink", "sip", "lick", "feed", "scoop", "pour", "take", "pull", "grab", "pick",
+                              "fish", "read", "cut"})
 
 #: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
 #: on a computer", "a dog chewing on a bone" are beside it.

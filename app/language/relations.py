@@ -22,7 +22,7 @@ under, underneath, beneath, under neath                            under
 next to, beside, by, alongside, at/on/by the side of, adjacent to  next_to
 on either side of, at the foot of, at (not "looking at")           next_to
 near, close to, nearby, across from, opposite, among               near
-in, inside, inside of, within, into, in the middle of              in
+in, inside, inside of, within, into, in the middle of, out of      in
 filled with, full of, stuffed with (inverse)                       in
 around, surrounding, round; surrounded by (inverse)                around
 between, in between                                                between
@@ -144,6 +144,9 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     ("inside of", Relation.IN, False),
     ("within", Relation.IN, False),
     ("into", Relation.IN, False),
+    # "a dog looking out of a car window", "a tree growing out of a rock", "a cat peeking out of a bag": partly in
+    # it (what is eaten "out of" a bowl, or made "out of" a thing, is not: app.language.frames)
+    ("out of", Relation.IN, False),
     ("in the (middle|center|centre) of", Relation.IN, False),
     ("around", Relation.AROUND, False),
     ("round", Relation.AROUND, False),

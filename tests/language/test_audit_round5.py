@@ -115,3 +115,24 @@ def test_counted_pairs_of_a_thing_that_is_one(text, want):
 
 def test_one_pair_of_a_thing_that_is_one_stays_one():
     assert counts("A pair of skis on a car.")["skis"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "out of" said no relation: what looks, grows or peeks out of a thing is partly in it
+    ("A giraffe peeking out of a refrigerator.", ("giraffe", "in", "refrigerator")),
+    ("A banana sticking out of a boot.", ("banana", "in", "boot")),
+    ("A flower growing out of a teapot.", ("flower", "in", "teapot")),
+])
+def test_out_of_puts_the_thing_partly_in_the_other(text, want):
+    assert want in relations(text), relations(text)
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # (guards) what is eaten or drunk out of is beside the one eating; what a thing is made out of is no place
+    ("A horse drinking out of a bucket.", ("horse", "next_to", "bucket"), ("horse", "in", "bucket")),
+    ("A chair made out of apples.", None, ("chair", "in", "apple")),
+])
+def test_out_of_after_eating_or_making(text, want, not_want):
+    got = relations(text)
+    assert want is None or want in got, got
+    assert not_want not in got
