@@ -226,8 +226,8 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                     # "putting a decoration on a meter": what is put is not drawn, and the one putting it is not on
                     # the meter (a body part put somewhere is its owner's: "a cat resting its head on a book")
                     return None, verb
-            if match.relation is Relation.ON and not match.inverse and themes and all(
-                t.label in _WORK_SURFACES for t in themes
+            if match.relation is Relation.ON and not match.inverse and themes and (
+                all(t.label in _WORK_SURFACES for t in themes) or h.lemma_.lower() in _CUTTING_VERBS
             ):
                 # "a man cutting a cake on a table", "a cook stirring a pot on a stove": what the hands work on
                 # stands on the table or the stove, which the one working does not get on
@@ -539,6 +539,10 @@ _PEERING_VERBS = frozenset({"look", "peer", "peek", "peep", "stare", "gaze", "gl
 _WORK_SURFACES = lx.SURFACE_HOLDERS - {"board", "stand"} | frozenset({
     "dining table", "cutting board", "stove", "oven", "grill", "pan", "countertop", "kitchen counter", "workbench",
     "microwave"})
+
+#: Verbs of cutting a thing up: what is cut lies on the thing the phrase after it names, whatever that is ("a man
+#: slicing an orange on a suitcase", in a sentence of the unexpected); the one cutting stands at it.
+_CUTTING_VERBS = frozenset({"cut", "slice", "chop", "dice", "carve", "peel", "mince", "frost", "butter"})
 
 #: Verbs whose "into" names what the mouth, the voice or a blow reaches, not a place the one doing it goes inside:
 #: "a girl biting into an apple", "a man speaking into a microphone", "a car crashed into a tree" are at it.

@@ -136,3 +136,18 @@ def test_out_of_after_eating_or_making(text, want, not_want):
     got = relations(text)
     assert want is None or want in got, got
     assert not_want not in got
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # what is cut lies on the thing the phrase names, even one no kitchen has; the one cutting is not on it
+    ("A woman slicing a banana on a skateboard.", ("banana", "on", "skateboard"), ("woman", "on", "skateboard")),
+    ("A bear chopping carrots on a suitcase.", ("carrot", "on", "suitcase"), ("bear", "on", "suitcase")),
+    ("A boy cutting a sandwich on a laptop.", ("sandwich", "on", "laptop"), ("boy", "on", "laptop")),
+])
+def test_what_is_cut_lies_on_the_thing_named(text, want, not_want):
+    got = relations(text)
+    assert want in got and not_want not in got, got
+
+
+def test_the_one_cutting_keeps_the_seat_said_before():
+    assert relations("A man sitting on a bench cutting a pizza.") == {("man", "on", "bench")}
