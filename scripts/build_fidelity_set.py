@@ -775,10 +775,85 @@ AUDIT4_SENTENCES = [
 ]
 
 
+#: Round 5 of the language audit of issue 12, on descriptions of the unexpected (ordinary caption syntax with an
+#: object word swapped for another COCO category: "a cat on a hot dog"; the classes it fixed: a compound's plural
+#: read as one pair of glasses, a counted plural the tagger calls a verb, a verb after a multiword name, clothes
+#: worn by an animal or a thing, an -ing form hung on a worn thing, a possessive of a thing acting, counted pairs,
+#: "out of", what is cut on an odd thing) and physically odd supports the sentence still wins over: own sentences,
+#: labelled as a careful reader would draw them.
+AUDIT5_SENTENCES = [
+    entry("Four wine glasses next to a teddy bear.", "compound-plural", {"wine glass": 4, "teddy bear": 1},
+          [["wine glass", "next_to", "teddy bear"]]),
+    entry("A dog sleeping beside two wine glasses.", "compound-plural", {"dog": 1, "wine glass": 2},
+          [["dog", "next_to", "wine glass"]]),
+    entry("Wine glasses on top of a toaster.", "compound-plural", {"wine glass": [2, 6], "toaster": 1},
+          [["wine glass", "on", "toaster"]]),
+    entry("Three race microwaves near a bench.", "verb-tagged-plural", {"microwave": 3, "bench": 1},
+          [["microwave", "near", "bench"]]),
+    entry("Two race microwaves on a street.", "verb-tagged-plural", {"microwave": 2}),
+    entry("A baseball glove lies displayed in a store.", "verb-after-name", {"baseball glove": 1}),
+    entry("A hair dryer stands displayed in a window.", "verb-after-name", {"hair drier": 1, "window": 1}),
+    entry("A cat in a yellow coat sitting on a bench.", "worn-by-thing", {"cat": 1, "bench": 1},
+          [["cat", "on", "bench"]], ["coat"]),
+    entry("A toaster in a tiny suit on a counter.", "worn-by-thing", {"toaster": 1, "counter": 1},
+          [["toaster", "on", "counter"]], ["suit"]),
+    entry("A horse in a striped sweater next to a car.", "worn-by-thing", {"horse": 1, "car": 1},
+          [["horse", "next_to", "car"]], ["sweater"]),
+    entry("A cat in a pink jacket skateboarding near a bench.", "worn-by-thing",
+          {"cat": 1, "skateboard": 1, "bench": 1}, [["cat", "on", "skateboard"]], ["jacket"]),
+    entry("A cat wearing a hat typing on a keyboard.", "worn-then-ing", {"cat": 1, "hat": 1, "keyboard": 1},
+          [["cat", "next_to", "keyboard"]]),
+    entry("A bear wearing a tie sitting on a suitcase.", "worn-then-ing", {"bear": 1, "tie": 1, "suitcase": 1},
+          [["bear", "on", "suitcase"]]),
+    entry("A dog with a crown skateboarding down a road.", "worn-then-ing", {"dog": 1, "crown": 1, "skateboard": 1},
+          [["dog", "on", "skateboard"]]),
+    entry("A giraffe wearing glasses sitting on a couch.", "worn-then-ing", {"giraffe": 1, "glasses": 1, "couch": 1},
+          [["giraffe", "on", "couch"]]),
+    entry("A toaster brushing her teeth at a sink.", "thing-possessive", {"toaster": 1, "sink": 1}, [], ["teeth"]),
+    entry("A vase combing his hair next to a clock.", "thing-possessive", {"vase": 1, "clock": 1},
+          [["vase", "next_to", "clock"]], ["hair"]),
+    entry("The umbrella is washing her face.", "thing-possessive", {"umbrella": 1}, [], ["face"]),
+    entry("Three pairs of skis leaning on a fence.", "counted-pairs", {"skis": 3, "fence": 1}),
+    entry("Five pairs of scissors in a box.", "counted-pairs", {"scissors": 5, "box": 1}, [["scissors", "in", "box"]]),
+    entry("A pair of skis on a car.", "counted-pairs", {"skis": 1, "car": 1}, [["skis", "on", "car"]]),
+    entry("A giraffe peeking out of a refrigerator.", "out-of", {"giraffe": 1, "refrigerator": 1},
+          [["giraffe", "in", "refrigerator"]]),
+    entry("A banana sticking out of a boot.", "out-of", {"banana": 1, "boot": 1}, [["banana", "in", "boot"]]),
+    entry("A flower growing out of a teapot.", "out-of", {"flower": 1, "teapot": 1}, [["flower", "in", "teapot"]]),
+    entry("A horse drinking out of a bucket.", "out-of", {"horse": 1, "bucket": 1}, [["horse", "next_to", "bucket"]]),
+    entry("A woman slicing a banana on a skateboard.", "cut-on", {"person": 1, "banana": 1, "skateboard": 1},
+          [["banana", "on", "skateboard"]]),
+    entry("A boy cutting a sandwich on a laptop.", "cut-on", {"person": 1, "sandwich": 1, "laptop": 1},
+          [["sandwich", "on", "laptop"]]),
+    entry("An elephant standing on a donut.", "odd-support", {"elephant": 1, "donut": 1},
+          [["elephant", "on", "donut"]]),
+    entry("A bus parked on a slice of cake.", "odd-support", {"bus": 1, "cake": 1}, [["bus", "on", "cake"]]),
+    entry("A giraffe lying on a cell phone.", "odd-support", {"giraffe": 1, "cell phone": 1},
+          [["giraffe", "on", "cell phone"]]),
+    entry("Two cows sitting on a banana.", "odd-support", {"cow": 2, "banana": 1}, [["cow", "on", "banana"]]),
+    entry("A truck on top of a wine glass.", "odd-support", {"truck": 1, "wine glass": 1},
+          [["truck", "on", "wine glass"]]),
+    entry("A refrigerator balanced on a spoon.", "odd-support", {"refrigerator": 1, "spoon": 1},
+          [["refrigerator", "on", "spoon"]]),
+    entry("A horse inside a microwave.", "odd-support", {"horse": 1, "microwave": 1}, [["horse", "in", "microwave"]]),
+    entry("An airplane parked in a bowl.", "odd-support", {"airplane": 1, "bowl": 1}, [["airplane", "in", "bowl"]]),
+    entry("A sheep riding a skateboard past a fire hydrant.", "animal-acting",
+          {"sheep": 1, "skateboard": 1, "fire hydrant": 1}, [["sheep", "on", "skateboard"]]),
+    entry("A zebra holding an umbrella next to a bus.", "animal-acting", {"zebra": 1, "umbrella": 1, "bus": 1},
+          [["zebra", "next_to", "bus"]]),
+    entry("A dog reading a book on a bed.", "animal-acting", {"dog": 1, "book": 1, "bed": 1},
+          [["dog", "on", "bed"]]),
+    entry("Six oranges lying on a skateboard.", "odd-count", {"orange": 6, "skateboard": 1},
+          [["orange", "on", "skateboard"]]),
+    entry("Three toothbrushes standing in a pizza.", "odd-count", {"toothbrush": 3, "pizza": 1},
+          [["toothbrush", "in", "pizza"]]),
+]
+
+
 def main() -> None:
     rng = random.Random(20261217)
     items = (templated(rng) + HAND_WRITTEN + LANGUAGE_READING + FACING_AND_PARTS + HANGING_AND_ROLES
-             + AUDIT_SENTENCES + AUDIT3_SENTENCES + AUDIT4_SENTENCES)
+             + AUDIT_SENTENCES + AUDIT3_SENTENCES + AUDIT4_SENTENCES + AUDIT5_SENTENCES)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:
