@@ -204,6 +204,15 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                 m = mention_at(mentions, seen.i) if seen is not None else None
                 if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
                     return m, verb
+            if h.lemma_.lower() == "ride" and match.relation is Relation.ON and not match.inverse and (
+                doc[match.start].head.i == h.i
+            ):
+                # "a man riding a skateboard on a ramp", "a vase riding a sandwich on a ramp": what is ridden is on
+                # the surface, the rider on it (the ridden thing is right before the phrase)
+                ridden = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, ridden.i) if ridden is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
+                    return m, verb
             if h.lemma_.lower() in _CONVEYING_VERBS and not match.inverse:
                 # "a dog drives a truck past a hydrant", "a man pushes a cart through a door": the way the
                 # vehicle goes is the vehicle's (its driver goes with it, in or beside it)

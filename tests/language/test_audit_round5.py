@@ -151,3 +151,13 @@ def test_what_is_cut_lies_on_the_thing_named(text, want, not_want):
 
 def test_the_one_cutting_keeps_the_seat_said_before():
     assert relations("A man sitting on a bench cutting a pizza.") == {("man", "on", "bench")}
+
+
+@pytest.mark.parametrize(("text", "want", "not_want"), [
+    # what is ridden is on the surface the phrase after it names, the rider on what is ridden
+    ("A cat riding a toaster on a bench.", ("toaster", "on", "bench"), ("cat", "on", "bench")),
+    ("A girl riding a scooter on a bridge.", ("scooter", "on", "bridge"), ("girl", "on", "bridge")),
+])
+def test_what_is_ridden_is_on_the_surface(text, want, not_want):
+    got = relations(text)
+    assert want in got and not_want not in got, got
