@@ -172,8 +172,12 @@ def _nounish(tok: Token) -> bool:
     if _letter_name(tok):
         return True
     lem = lemma(tok)
-    if lx.property_kind(low) == "look" and tok.tag_ == "NN" and not _known(lem):
-        return False  # "in a grassy are(a)", "blurry photograph": an adjective the tagger took for a noun
+    if lx.property_kind(low) == "look" and (tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_sent_start)) and (
+        not _known(lem)
+    ):
+        # "in a grassy are(a)", "blurry photograph": an adjective the tagger took for a noun (or for a name, first
+        # in the sentence: "Blurry photo of a dog")
+        return False
     if tok.pos_ in NOUN_POS:
         if (
             low.endswith("ing")

@@ -161,3 +161,12 @@ def test_the_one_cutting_keeps_the_seat_said_before():
 def test_what_is_ridden_is_on_the_surface(text, want, not_want):
     got = relations(text)
     assert want in got and not_want not in got, got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a look adjective first in the sentence, tagged a name, is no thing ("Blurry" was drawn)
+    ("Blurry photo of a toaster on a bed.", {"toaster": 1, "bed": 1}),
+    ("Blurry image of two giraffes.", {"giraffe": 2}),
+])
+def test_a_look_word_first_is_no_thing(text, want):
+    assert counts(text) == want
