@@ -15,7 +15,7 @@ from dataclasses import replace
 from app.language import lexicon as lx
 from app.language.frames import _subject_of as subject_of
 from app.language.frames import _wearer_instead as wearer_instead
-from app.language.mentions import Mention, mention_at
+from app.language.mentions import NOUN_POS, Mention, mention_at
 from app.language.model import Entity, Relation, RelationFrame
 from app.language.nlp import Doc, Span
 from app.language.reference import Discourse
@@ -72,6 +72,12 @@ def activity_roles(doc: Doc, sentences: Sequence[Span], mentions: Sequence[Seque
             verb, who = tok, None
             for _ in range(3):  # "a man smiles ... while skiing": up through the verbs it says more of
                 who, _found = subject_of(verb, ms)
+                if who is None and verb.pos_ in NOUN_POS and verb.i > sent.start:
+                    # "a keyboard skiing and a carrot snowboarding": the -ing form tagged a noun, the one doing it
+                    # its compound right before it
+                    before = doc[verb.i - 1]
+                    found = mention_at(ms, before.i) if before.dep_ == "compound" and before.head.i == verb.i else None
+                    who = found if found is not None and found.kind == "object" else None
                 if who is None and verb.dep_ in ("acl", "relcl"):
                     who = mention_at(ms, verb.head.i)
                     noun = verb.head

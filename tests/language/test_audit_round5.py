@@ -170,3 +170,12 @@ def test_what_is_ridden_is_on_the_surface(text, want, not_want):
 ])
 def test_a_look_word_first_is_no_thing(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # an activity's -ing form tagged a noun, the thing before it its compound: that thing does it
+    ("A toaster skiing and a lamp snowboarding down a hill.", {("toaster", "on", "skis"), ("lamp", "on", "snowboard")}),
+    ("A pizza skateboarding and a donut skiing.", {("pizza", "on", "skateboard"), ("donut", "on", "skis")}),
+])
+def test_a_thing_before_an_activity_tagged_a_noun_does_it(text, want):
+    assert relations(text) >= want, relations(text)
