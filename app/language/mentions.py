@@ -640,7 +640,18 @@ def _worn(tok: Token) -> bool:
     # only a person wears them ("a cat with a shoe" has one by it, "a bed with a dress on it" one lying on it)
     return lx.canonical_label(lemma(wearer)) in lx.PERSON_LABELS or wearer.pos_ in ("VERB", "AUX") or (
         lemma(wearer) in lx.PEOPLE_GROUPS  # "a couple in wedding attire"
-    ) or (head.lower_ == "in" and wearer.pos_ in NOUN_POS and _names_object(tok.doc, wearer))
+    ) or (head.lower_ == "in" and wearer.pos_ in NOUN_POS and _names_a_wearer(wearer))
+
+
+def _names_a_wearer(tok: Token) -> bool:
+    """Does the noun before "in" name a thing that may wear what it is in: an object, the last word of a multiword
+    name ("a baseball glove in an orange shirt"), or a quantity of things ("a pair of scissors in a wetsuit")?"""
+    doc = tok.doc
+    if _names_object(doc, tok) or _multiword(doc, tok.i, tok.sent.start) is not None:
+        return True
+    counted = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    inner = next((c for c in counted.children if c.dep_ == "pobj"), None) if counted is not None else None
+    return lemma(tok) in lx.GROUP_NOUNS and inner is not None and _names_object(doc, inner)
 
 
 def _whose_room(tok: Token) -> bool:

@@ -55,6 +55,9 @@ def test_a_verb_after_a_multiword_name_is_no_thing(text):
     ("A cat in a yellow coat sitting on a bench.", "cat", "coat"),
     ("A toaster in a tiny suit on a counter.", "toaster", "suit"),
     ("A horse in a striped sweater next to a car.", "horse", "sweater"),
+    # a multiword name or a pair of a thing wears them as much
+    ("A tennis racket in a blue shirt next to a bench.", "tennis racket", "shirt"),
+    ("A pair of skis in a wetsuit on a beach.", "skis", "wetsuit"),
 ])
 def test_clothes_an_animal_or_a_thing_is_in_are_worn(text, wearer, worn):
     d = parse_description(text)
