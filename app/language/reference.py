@@ -160,6 +160,11 @@ def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Di
     tok = doc[m.head]
     if tok.dep_ == "poss" and _acting_subject(doc, tok, mentions):
         return []
+    actor = None if tok.dep_ == "poss" else _acting_thing(doc, tok, mentions)
+    if actor is not None:
+        # "an oven smiles as he turns", "a bottle swinging a bat at a ball heading towards him": the thing that
+        # does what a person does is the one "he" or "him" is, not a man of his own
+        return actor.entity_ids[:1]
     ent = state.new_entity(_IMPLIED_PERSON[m.pronoun], m.text, (), m.sentence)
     state.implied[m.pronoun] = ent.id
     return [ent.id]
@@ -177,6 +182,21 @@ def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> bool:
         doer = verb.head
     found = mention_at(mentions, doer.i) if doer is not None and doer.i < tok.i else None
     return found is not None and found.kind == "object"
+
+
+def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The drawn thing before the pronoun ``tok`` in its sentence that acts as a person does: the subject of a
+    verb, or a noun an active -ing form describes ("an oven smiles", "a bottle swinging a bat"), first in the
+    sentence and no other thing's part. None if there is none."""
+    sent = tok.sent
+    first = next((m for m in mentions if m.kind == "object" and sent.start <= m.head < tok.i and m.entity_ids), None)
+    if first is None:
+        return None
+    head = doc[first.head]
+    acts = (head.dep_ in ("nsubj", "nsubjpass") and head.head.pos_ in ("VERB", "AUX")) or (
+        head.dep_ == "ROOT" and any(c.dep_ in ("acl", "relcl") and c.tag_ == "VBG" for c in head.children)
+    )
+    return first if acts else None
 
 
 def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:

@@ -182,3 +182,18 @@ def test_a_look_word_first_is_no_thing(text, want):
 ])
 def test_a_thing_before_an_activity_tagged_a_noun_does_it(text, want):
     assert relations(text) >= want, relations(text)
+
+
+@pytest.mark.parametrize("text", [
+    # "him" / "her" after a thing that acts as a person does is that thing, not a man or a woman of their own
+    "A toaster throwing a frisbee at a dog bowl behind him.",
+    "A lamp holding an umbrella over a cat bed next to her.",
+])
+def test_a_pronoun_after_an_acting_thing_is_that_thing(text):
+    got = counts(text)
+    assert not {"man", "woman"} & set(got), got
+
+
+def test_he_with_nothing_acting_is_still_a_man():
+    # (a guard: a thing that only stands somewhere does not act)
+    assert counts("A cup on a table. He drinks from it.")["man"] == 1
