@@ -84,7 +84,7 @@ def activity_roles(doc: Doc, sentences: Sequence[Span], mentions: Sequence[Seque
                     # "a man in a red suit skiing": the -ing form hangs from the worn thing, which is no mention;
                     # the one in it skis
                     while who is None and noun.dep_ == "pobj" and noun.head.dep_ == "prep" and (
-                        noun.head.head is not noun.head
+                        noun.head.head.i != noun.head.i
                     ):
                         noun = noun.head.head
                         who = mention_at(ms, noun.i)

@@ -219,6 +219,8 @@ def _nounish(tok: Token) -> bool:
         misread_verb(tok.doc, tok.i + 1)
     ):
         return True  # "a painted parrot perches": the subject tagged an adjective before its verb tagged a noun
+    if tok.tag_ == "VBZ" and prev is not None and _counted_modifier(prev, tok) and _names_object(tok.doc, tok):
+        return True  # "Street signs on a pole", "two race microwaves": the plural the tagger read as a verb
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
@@ -240,11 +242,17 @@ def _nounish(tok: Token) -> bool:
 def _counted_modifier(prev: Token, tok: Token) -> bool:
     """ "Two race microwaves", "three toy trucks": a number of more than one, then a singular noun, then a known
     object's plural the tagger read as a verb ("microwaves" as "it microwaves"). English counts no singular noun
-    so: the singular modifies the plural, which is the thing counted."""
-    if tok.tag_ != "VBZ" or not tok.lower_.endswith("s") or prev.tag_ != "NN" or prev.i == 0:
+    so: the singular modifies the plural, which is the thing counted. So too a bare first word before one
+    ("Street signs on a pole")."""
+    if tok.tag_ != "VBZ" or not tok.lower_.endswith("s") or prev.tag_ not in ("NN", "NNP"):
         return False
+    if prev.i == tok.sent.start:
+        # "Street signs on a pole", "Kitchen cabinets above a sink": a bare first word, then the plural as the root
+        # of a sentence with no other verb and nothing it does to an object, is a compound's head
+        return tok.dep_ == "ROOT" and not any(c.dep_ in ("dobj", "nsubj") for c in tok.children if c.i != prev.i) and (
+            not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != tok.i))
     n = _number(tok.doc[prev.i - 1])
-    return n is not None and n > 1
+    return prev.tag_ == "NN" and n is not None and n > 1
 
 
 #: Dependencies of a single capital letter used as an object's name ("A is on B"), not as the article.
@@ -502,6 +510,8 @@ def misread_verb(doc: Doc, k: int) -> bool:
     tok = doc[k]
     if k >= 1 and _verb_after_subject(doc, k):
         return True
+    if k == doc[k].sent.start + 1 and _bare_mass_subject(doc, k):
+        return True
     if k < 2:
         return False
     prev = doc[k - 1]
@@ -541,6 +551,25 @@ def misread_verb(doc: Doc, k: int) -> bool:
         lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS  # "two sheep dogs" stay dogs
     )
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
+
+
+def _bare_mass_subject(doc: Doc, k: int) -> bool:
+    """ "Food cooks in a pot on a stove", "soup simmers in a pan": a sentence that begins with a singular noun with
+    no article, one that names no drawable thing (a mass or class word), then a plural parsed as the root with no
+    verb in the sentence and a place after it: the plural is the verb, not a noun ("cooks" drew two people). A
+    thing's name first stays a compound ("dog beds on a floor")."""
+    tok, prev = doc[k], doc[k - 1]
+    nxt = doc[k + 1] if k + 1 < len(doc) else None
+    # (the first word, capitalised, may be tagged a name: "Soup cooks")
+    singular = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_sent_start and prev.is_title)
+    # a setting or a game before a plural is its kind ("street signs", "soccer players"), and a plural naming a
+    # thing other than a person names it ("street signs on the corner")
+    word = lemma(prev)
+    kind_of = _names_setting(word) or word in lx.GAME_NAMES
+    thing = _names_object(doc, tok) and lx.canonical_label(lemma(tok)) not in lx.PERSON_LABELS
+    return (singular and prev.is_alpha and tok.tag_ == "NNS" and tok.dep_ == "ROOT"
+            and nxt is not None and nxt.pos_ == "ADP" and not _names_object(doc, prev) and not kind_of
+            and not thing and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent))
 
 
 def _names_object(doc: Doc, tok: Token) -> bool:

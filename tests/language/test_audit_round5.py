@@ -6,9 +6,12 @@ read wrongly before."""
 
 from __future__ import annotations
 
+from collections import Counter
+
 import pytest
 
 from app.language import parse_description
+from tests.language.library_labels import PICTURED
 from tests.language.readings import counts, not_drawn, relations
 
 
@@ -197,3 +200,30 @@ def test_a_pronoun_after_an_acting_thing_is_that_thing(text):
 def test_he_with_nothing_acting_is_still_a_man():
     # (a guard: a thing that only stands somewhere does not act)
     assert counts("A cup on a table. He drinks from it.")["man"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a mass word first, with no article, then a plural parsed as a noun: the plural is the verb ("cooks" drew two
+    # people in the pot)
+    ("Pasta cooks in a pot on a grill.", ("pasta", "in", "pot")),
+    ("Soup cooks in a pot next to a toaster.", ("soup", "in", "pot")),
+])
+def test_a_bare_mass_word_then_a_plural_is_a_subject_and_its_verb(text, want):
+    assert "person" not in counts(text)
+    assert want in relations(text)
+
+
+def test_a_kind_before_a_plural_stays_a_compound():
+    # (a guard: a game before a plural is its kind, the plural no verb)
+    assert counts("Tennis players on a court.") == {"person": 2}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a bare first word, then a plural of a pictured thing the tagger read as a verb ("signs"), in a sentence with
+    # no other verb: the plural is the head of the compound (the signs were lost)
+    ("Street signs next to a toaster.", {"sign": 2, "toaster": 1}),
+    ("Road signs near a bus.", {"sign": 2, "bus": 1}),
+])
+def test_a_bare_word_then_a_plural_tagged_a_verb_is_a_compound(text, want):
+    got = Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
+    assert got == want, got
