@@ -779,8 +779,9 @@ AUDIT4_SENTENCES = [
 #: object word swapped for another COCO category: "a cat on a hot dog"; the classes it fixed: a compound's plural
 #: read as one pair of glasses, a counted plural the tagger calls a verb, a verb after a multiword name, clothes
 #: worn by an animal or a thing, an -ing form hung on a worn thing, a possessive of a thing acting, counted pairs,
-#: "out of", what is cut on an odd thing) and physically odd supports the sentence still wins over: own sentences,
-#: labelled as a careful reader would draw them.
+#: "out of", what is cut on an odd thing, what is ridden on a surface, a look word first, a thing before an activity,
+#: a pronoun of an acting thing, a bare mass word and its verb) and physically odd supports the sentence still wins
+#: over: own sentences, labelled as a careful reader would draw them.
 AUDIT5_SENTENCES = [
     entry("Four wine glasses next to a teddy bear.", "compound-plural", {"wine glass": 4, "teddy bear": 1},
           [["wine glass", "next_to", "teddy bear"]]),
@@ -847,6 +848,16 @@ AUDIT5_SENTENCES = [
           [["orange", "on", "skateboard"]]),
     entry("Three toothbrushes standing in a pizza.", "odd-count", {"toothbrush": 3, "pizza": 1},
           [["toothbrush", "in", "pizza"]]),
+    entry("A giraffe riding a suitcase on a bridge.", "ridden-on", {"giraffe": 1, "suitcase": 1, "bridge": 1},
+          [["giraffe", "on", "suitcase"], ["suitcase", "on", "bridge"]]),
+    entry("Blurry picture of a toaster on a chair.", "look-first", {"toaster": 1, "chair": 1},
+          [["toaster", "on", "chair"]], ["picture"]),
+    entry("A spoon skiing and a fork snowboarding.", "activity-thing", {"spoon": 1, "fork": 1, "skis": 1,
+                                                                          "snowboard": 1},
+          [["spoon", "on", "skis"], ["fork", "on", "snowboard"]]),
+    entry("A vase kicking a ball toward him.", "thing-pronoun", {"vase": 1, "ball": 1}),
+    entry("Soup cooks in a pot next to a clock.", "mass-subject", {"soup": 1, "pot": 1, "clock": 1},
+          [["soup", "in", "pot"]]),
 ]
 
 
