@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
-from app.language.mentions import NOUN_POS, Mention, joined_by_and, layer_of, lemma, mention_at
+from app.language.mentions import NOUN_POS, Mention, joined_by_and, layer_of, lemma, mention_at, misread_verb
 from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
@@ -1160,6 +1160,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             # to an object that is not ("amount"), which the verb governs as much
             joined = next((c for c in obj.children if c.dep_ == "conj"), None)
             theme = mention_at(mentions, joined.i) if joined is not None else theme
+        if theme is None and obj.i > sent.start and misread_verb(doc, obj.i):
+            # "a man riding a donkey travels between two mountains": the object parsed as a compound of the next
+            # clause's verb ("donkey travels"), which is no noun; the thing right before it is what is ridden
+            theme = mention_at(mentions, obj.i - 1)
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)

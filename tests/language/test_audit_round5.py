@@ -227,3 +227,8 @@ def test_a_kind_before_a_plural_stays_a_compound():
 def test_a_bare_word_then_a_plural_tagged_a_verb_is_a_compound(text, want):
     got = Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
     assert got == want, got
+
+
+def test_what_is_ridden_before_a_verb_read_as_a_noun_is_ridden():
+    # "zebra travels" parsed as one noun, the object of "riding": the zebra is still ridden
+    assert ("bear", "on", "zebra") in relations("A bear riding a zebra travels through a field.")
