@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
-from app.language.mentions import NOUN_POS, Mention, joined_by_and, layer_of, lemma, mention_at
+from app.language.mentions import NOUN_POS, Mention, joined_by_and, layer_of, lemma, mention_at, misread_verb
 from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token  # spaCy's types: imported there, torch hidden
@@ -191,6 +191,9 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             # not what the noun comes with: "a table with a bowl filled with apples" has the apples in the bowl)
             if match.inverse and m.end == match.start:
                 return m, verb
+            wearer = _wearer_instead(doc, tok, m, mentions, theme_ids)
+            if wearer is not None:
+                return wearer, verb or tok  # (the -ing form is the wearer's verb, though tagged a noun)
             return _with_owner_instead(doc, m, themes, mentions, theme_heads), verb
         if h.pos_ in ("VERB", "AUX"):
             verb = verb or h
@@ -199,6 +202,15 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                 # one who watches is not in the bowl)
                 seen = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
                 m = mention_at(mentions, seen.i) if seen is not None else None
+                if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
+                    return m, verb
+            if h.lemma_.lower() == "ride" and match.relation is Relation.ON and not match.inverse and (
+                doc[match.start].head.i == h.i
+            ):
+                # "a man riding a skateboard on a ramp", "a vase riding a sandwich on a ramp": what is ridden is on
+                # the surface, the rider on it (the ridden thing is right before the phrase)
+                ridden = next((c for c in h.children if c.dep_ == "dobj" and c.i < match.start), None)
+                m = mention_at(mentions, ridden.i) if ridden is not None else None
                 if m is not None and id(m) not in theme_ids and m.kind == "object" and m.end == match.start:
                     return m, verb
             if h.lemma_.lower() in _CONVEYING_VERBS and not match.inverse:
@@ -223,8 +235,8 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
                     # "putting a decoration on a meter": what is put is not drawn, and the one putting it is not on
                     # the meter (a body part put somewhere is its owner's: "a cat resting its head on a book")
                     return None, verb
-            if match.relation is Relation.ON and not match.inverse and themes and all(
-                t.label in _WORK_SURFACES for t in themes
+            if match.relation is Relation.ON and not match.inverse and themes and (
+                all(t.label in _WORK_SURFACES for t in themes) or h.lemma_.lower() in _CUTTING_VERBS
             ):
                 # "a man cutting a cake on a table", "a cook stirring a pot on a stove": what the hands work on
                 # stands on the table or the stove, which the one working does not get on
@@ -238,7 +250,8 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             if h.dep_ in ("acl", "relcl"):
                 m = mention_at(mentions, h.head.i)
                 if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun"):
-                    return _actor_instead(doc, h, m, mentions, theme_ids), verb
+                    return _wearer_instead(doc, h, m, mentions, theme_ids) or _actor_instead(
+                        doc, h, m, mentions, theme_ids), verb
             if h.dep_ == "ROOT" and not any(c.dep_ in _SUBJECT_DEPS for c in h.children):
                 for c in h.children:
                     # "put the cat on the sofa" (object before the phrase); "on the sofa sits a cat",
@@ -324,6 +337,31 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
 
 
 _INSIDE_WORDS = frozenset({"in", "inside", "into", "within"})
+
+
+def _wearer_instead(doc: Doc, via: Token, m: Mention, mentions: Sequence[Mention],
+                    theme_ids: set[int]) -> Mention | None:
+    """ "A man wearing a tie typing on a laptop", "a dog with a hat skateboarding down a street": the parse hangs
+    the -ing form on the worn thing, but a hat does not type or skate; the one wearing it (the subject of "wearing",
+    or the thing "with" it) does. ``via``: the word the climb came up from to the worn thing. None when the
+    thing is not worn so or the climb did not come through an -ing form."""
+    worn = doc[m.head]
+    if m.label not in lx.WEARABLE_LABELS or via.head.i != worn.i or not via.lower_.endswith("ing") or (
+        via.dep_ not in ("acl", "relcl")
+    ):
+        return None
+    by = worn.head
+    if worn.dep_ == "dobj" and by.lemma_.lower() in lx.WEAR_VERBS:
+        wearer = by.head if by.dep_ in ("acl", "relcl") else next(
+            (c for c in by.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    elif worn.dep_ == "pobj" and by.lower_ == "with":
+        wearer = by.head
+    else:
+        return None
+    found = mention_at(mentions, wearer.i) if wearer is not None else None
+    if found is None or found.kind not in ("object", "pronoun") or id(found) in theme_ids:
+        return None
+    return found
 
 
 def _animate_word(doc: Doc, m: Mention) -> bool:
@@ -477,8 +515,16 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             relation = Relation.ON  # "a plate full of cookies", "a tray filled with cups": on it, not in it
         if relation is Relation.IN and not match.inverse and themes and all(t.label == "mirror" for t in themes):
             relation = Relation.IN_FRONT_OF  # "a man taking a selfie in a mirror": his reflection; he is before it
+        if relation is Relation.IN and doc[match.start : match.end].text.lower() == "out of" and verb is not None:
+            if word_lemma(verb) in _MAKING_VERBS:
+                continue  # "a hat made out of bananas": what it is made of, no place
+            if word_lemma(verb) in _OUT_OF_AT_VERBS:
+                relation = Relation.NEXT_TO  # "a dog eating out of a bowl": at it, not in it
         on_head = doc[match.start].head
-        if relation is Relation.ON and word_lemma(on_head) in _WORKING_ON_VERBS and match.start == on_head.i + 1 and (
+        # (an -ing form tagged a noun has itself as its lemma: "typing" is the verb "type" all the same)
+        working = word_lemma(on_head) in _WORKING_ON_VERBS or (on_head.pos_ in NOUN_POS and any(
+            on_head.lower_.endswith("ing") and on_head.lower_[:-3] + e in _WORKING_ON_VERBS for e in ("", "e")))
+        if relation is Relation.ON and working and match.start == on_head.i + 1 and (
             (verb is not None and on_head.i == verb.i) or mention_at(mentions, on_head.i) is None
         ):
             # (also where the tagger calls the verb a plural noun: "a man chats on his cell phone")
@@ -503,11 +549,21 @@ _WORK_SURFACES = lx.SURFACE_HOLDERS - {"board", "stand"} | frozenset({
     "dining table", "cutting board", "stove", "oven", "grill", "pan", "countertop", "kitchen counter", "workbench",
     "microwave"})
 
+#: Verbs of cutting a thing up: what is cut lies on the thing the phrase after it names, whatever that is ("a man
+#: slicing an orange on a suitcase", in a sentence of the unexpected); the one cutting stands at it.
+_CUTTING_VERBS = frozenset({"cut", "slice", "chop", "dice", "carve", "peel", "mince", "frost", "butter"})
+
 #: Verbs whose "into" names what the mouth, the voice or a blow reaches, not a place the one doing it goes inside:
 #: "a girl biting into an apple", "a man speaking into a microphone", "a car crashed into a tree" are at it.
 _INTO_AT_VERBS = frozenset({"bite", "chomp", "dig", "tuck", "cut", "slice", "speak", "talk", "sing", "shout", "yell",
                             "scream", "whisper", "cough", "sneeze", "blow", "bark", "crash", "bump", "slam", "smash",
                             "collide", "plow", "plough", "back", "punch", "kick", "tap"})
+
+#: Verbs whose "out of" names what a thing is made of: no place ("a hat made out of bananas").
+_MAKING_VERBS = frozenset({"make", "build", "carve", "construct", "craft", "form", "sculpt", "shape", "fashion"})
+#: Verbs whose "out of" names what the mouth or the hand takes from: beside it ("a dog drinking out of a cup").
+_OUT_OF_AT_VERBS = frozenset({"eat", "drink", "sip", "lick", "feed", "scoop", "pour", "take", "pull", "grab", "pick",
+                              "fish", "read", "cut"})
 
 #: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
 #: on a computer", "a dog chewing on a bone" are beside it.
@@ -1104,6 +1160,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             # to an object that is not ("amount"), which the verb governs as much
             joined = next((c for c in obj.children if c.dep_ == "conj"), None)
             theme = mention_at(mentions, joined.i) if joined is not None else theme
+        if theme is None and obj.i > sent.start and misread_verb(doc, obj.i):
+            # "a man riding a donkey travels between two mountains": the object parsed as a compound of the next
+            # clause's verb ("donkey travels"), which is no noun; the thing right before it is what is ridden
+            theme = mention_at(mentions, obj.i - 1)
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)

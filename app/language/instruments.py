@@ -14,7 +14,8 @@ from dataclasses import replace
 
 from app.language import lexicon as lx
 from app.language.frames import _subject_of as subject_of
-from app.language.mentions import Mention, mention_at
+from app.language.frames import _wearer_instead as wearer_instead
+from app.language.mentions import NOUN_POS, Mention, mention_at
 from app.language.model import Entity, Relation, RelationFrame
 from app.language.nlp import Doc, Span
 from app.language.reference import Discourse
@@ -71,13 +72,28 @@ def activity_roles(doc: Doc, sentences: Sequence[Span], mentions: Sequence[Seque
             verb, who = tok, None
             for _ in range(3):  # "a man smiles ... while skiing": up through the verbs it says more of
                 who, _found = subject_of(verb, ms)
+                if who is None and verb.pos_ in NOUN_POS and verb.i > sent.start:
+                    # "a keyboard skiing and a carrot snowboarding": the -ing form tagged a noun, the one doing it
+                    # its compound right before it
+                    before = doc[verb.i - 1]
+                    found = mention_at(ms, before.i) if before.dep_ == "compound" and before.head.i == verb.i else None
+                    who = found if found is not None and found.kind == "object" else None
                 if who is None and verb.dep_ in ("acl", "relcl"):
                     who = mention_at(ms, verb.head.i)
+                    noun = verb.head
+                    # "a man in a red suit skiing": the -ing form hangs from the worn thing, which is no mention;
+                    # the one in it skis
+                    while who is None and noun.dep_ == "pobj" and noun.head.dep_ == "prep" and (
+                        noun.head.head.i != noun.head.i
+                    ):
+                        noun = noun.head.head
+                        who = mention_at(ms, noun.i)
                 if who is not None or verb.dep_ not in ("advcl", "conj", "xcomp") or verb.head is verb:
                     break
                 verb = verb.head
             if who is None or who.kind not in ("object", "pronoun"):
                 continue
+            who = wearer_instead(doc, verb, who, ms, set()) or who  # "a dog with a hat skateboarding": the dog
             for e in who.entity_ids:
                 out.setdefault(e, role)
     return out

@@ -120,8 +120,21 @@ def _capitalised_plural(tok: Token) -> bool:
             and len(low) > 3 and _known(low[:-1]))
 
 
+def _singular_in_compound(tok: Token) -> str | None:
+    """The singular of a word read as one thing on its own that is a plural in a compound: "glasses" alone are
+    spectacles, but "wine glasses" are several wine glasses (the compound names the singular). None otherwise."""
+    low = tok.lower_
+    if lx.PLURALS.get(low) != low or not low.endswith("es") or tok.lemma_.lower() == low:
+        return None
+    return tok.lemma_.lower()
+
+
 def _is_plural(tok: Token) -> bool:
     low = tok.lower_
+    if low in lx.PLURALS and _singular_in_compound(tok) is not None and tok.i > 0 and (
+        f"{tok.nbor(-1).lower_} {tok.lemma_.lower()}" in _MULTI_KEYS
+    ):
+        return True  # "two wine glasses": several, though "glasses" alone name one pair
     if low in lx.PLURALS:
         # "glasses", "scissors", "sheep", "skis" name one thing (a number word still counts them: "two sheep")
         return lx.PLURALS[low] != low
@@ -129,6 +142,8 @@ def _is_plural(tok: Token) -> bool:
         c.dep_ == "det" and c.lower_ in ("a", "an") for c in tok.children
     ):
         return False  # "a tennis racquet" tagged a plural: "a" and no plural ending say one
+    if tok.i > 0 and _counted_modifier(tok.doc[tok.i - 1], tok):
+        return True  # "two race microwaves": the plural the tagger read as a verb
     return tok.tag_ in ("NNS", "NNPS") or _capitalised_plural(tok) or (
         tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
 
@@ -157,8 +172,12 @@ def _nounish(tok: Token) -> bool:
     if _letter_name(tok):
         return True
     lem = lemma(tok)
-    if lx.property_kind(low) == "look" and tok.tag_ == "NN" and not _known(lem):
-        return False  # "in a grassy are(a)", "blurry photograph": an adjective the tagger took for a noun
+    if lx.property_kind(low) == "look" and (tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_sent_start)) and (
+        not _known(lem)
+    ):
+        # "in a grassy are(a)", "blurry photograph": an adjective the tagger took for a noun (or for a name, first
+        # in the sentence: "Blurry photo of a dog")
+        return False
     if tok.pos_ in NOUN_POS:
         if (
             low.endswith("ing")
@@ -200,6 +219,8 @@ def _nounish(tok: Token) -> bool:
         misread_verb(tok.doc, tok.i + 1)
     ):
         return True  # "a painted parrot perches": the subject tagged an adjective before its verb tagged a noun
+    if tok.tag_ == "VBZ" and prev is not None and _counted_modifier(prev, tok) and _names_object(tok.doc, tok):
+        return True  # "Street signs on a pole", "two race microwaves": the plural the tagger read as a verb
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
@@ -213,8 +234,25 @@ def _nounish(tok: Token) -> bool:
             return False
         # "a brick oven": a material before a known object is its modifier, whatever the tag of the object
         return prev is not None and (prev.pos_ in ("DET", "ADJ", "NUM") or prev.lower_ in ("to", "of", "and")
-                                     or lemma(prev) in lx.MATERIAL_NOUNS)
+                                     or lemma(prev) in lx.MATERIAL_NOUNS or _counted_modifier(prev, tok))
     return tok.pos_ not in ("ADP", "DET", "CCONJ", "PRON")
+
+
+
+def _counted_modifier(prev: Token, tok: Token) -> bool:
+    """ "Two race microwaves", "three toy trucks": a number of more than one, then a singular noun, then a known
+    object's plural the tagger read as a verb ("microwaves" as "it microwaves"). English counts no singular noun
+    so: the singular modifies the plural, which is the thing counted. So too a bare first word before one
+    ("Street signs on a pole")."""
+    if tok.tag_ != "VBZ" or not tok.lower_.endswith("s") or prev.tag_ not in ("NN", "NNP"):
+        return False
+    if prev.i == tok.sent.start:
+        # "Street signs on a pole", "Kitchen cabinets above a sink": a bare first word, then the plural as the root
+        # of a sentence with no other verb and nothing it does to an object, is a compound's head
+        return tok.dep_ == "ROOT" and not any(c.dep_ in ("dobj", "nsubj") for c in tok.children if c.i != prev.i) and (
+            not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != tok.i))
+    n = _number(tok.doc[prev.i - 1])
+    return prev.tag_ == "NN" and n is not None and n > 1
 
 
 #: Dependencies of a single capital letter used as an object's name ("A is on B"), not as the article.
@@ -260,6 +298,9 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         key = " ".join(words)
         if key in _MULTI_KEYS:
             return start, key
+        singular = _singular_in_compound(doc[head])
+        if singular is not None and " ".join([*lows[start:head], singular]) in _MULTI_KEYS:
+            return start, " ".join([*lows[start:head], singular])
         # a label of two or three words the library has a picture of ("a fire extinguisher", "a traffic cone",
         # "french fries"): that thing, not its last word
         pictured = pictured_of(doc)
@@ -469,6 +510,8 @@ def misread_verb(doc: Doc, k: int) -> bool:
     tok = doc[k]
     if k >= 1 and _verb_after_subject(doc, k):
         return True
+    if k == doc[k].sent.start + 1 and _bare_mass_subject(doc, k):
+        return True
     if k < 2:
         return False
     prev = doc[k - 1]
@@ -490,7 +533,9 @@ def misread_verb(doc: Doc, k: int) -> bool:
         and lemma(prev) not in lx.COLLECTIVE_NOUNS
         and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != k)
     )
-    if not _names_object(doc, prev) and not unknown_subject:
+    # the last word of a multiword name is as much an object's ("a hair dryer sits": "dryer" alone names none)
+    ends_name = _multiword(doc, prev.i, prev.sent.start) is not None
+    if not _names_object(doc, prev) and not unknown_subject and not ends_name:
         return False
     j = k - 2
     # over "tennis", "brown", "brightly colored", "well-kept"
@@ -506,6 +551,25 @@ def misread_verb(doc: Doc, k: int) -> bool:
         lx.canonical_label(lemma(tok)) not in lx.KNOWN_LABELS  # "two sheep dogs" stay dogs
     )
     return doc[j].lower_ in _SINGULAR_DETERMINERS or counted
+
+
+def _bare_mass_subject(doc: Doc, k: int) -> bool:
+    """ "Food cooks in a pot on a stove", "soup simmers in a pan": a sentence that begins with a singular noun with
+    no article, one that names no drawable thing (a mass or class word), then a plural parsed as the root with no
+    verb in the sentence and a place after it: the plural is the verb, not a noun ("cooks" drew two people). A
+    thing's name first stays a compound ("dog beds on a floor")."""
+    tok, prev = doc[k], doc[k - 1]
+    nxt = doc[k + 1] if k + 1 < len(doc) else None
+    # (the first word, capitalised, may be tagged a name: "Soup cooks")
+    singular = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_sent_start and prev.is_title)
+    # a setting or a game before a plural is its kind ("street signs", "soccer players"), and a plural naming a
+    # thing other than a person names it ("street signs on the corner")
+    word = lemma(prev)
+    kind_of = _names_setting(word) or word in lx.GAME_NAMES
+    thing = _names_object(doc, tok) and lx.canonical_label(lemma(tok)) not in lx.PERSON_LABELS
+    return (singular and prev.is_alpha and tok.tag_ == "NNS" and tok.dep_ == "ROOT"
+            and nxt is not None and nxt.pos_ == "ADP" and not _names_object(doc, prev) and not kind_of
+            and not thing and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent))
 
 
 def _names_object(doc: Doc, tok: Token) -> bool:
@@ -597,10 +661,26 @@ def _worn(tok: Token) -> bool:
         after.i + 1 == len(tok.doc) or tok.doc[after.i + 1].is_punct or tok.doc[after.i + 1].pos_ == "CCONJ"
     ):
         return True  # "a man on a skateboard with his tennis shoes on": worn, whatever "with" hangs from
-    return head.lower_ in ("in", "with") and head.head is not head and (
-        lx.canonical_label(lemma(head.head)) in lx.PERSON_LABELS or head.head.pos_ in ("VERB", "AUX")
-        or lemma(head.head) in lx.PEOPLE_GROUPS  # "a couple in wedding attire"
-    )
+    if head.lower_ not in ("in", "with") or head.head is head:
+        return False
+    wearer = head.head
+    # "a dog in a red sweater", "a bird in a white shirt", and in a sentence of the unexpected a thing dressed as
+    # a person ("a sandwich in a winter suit skiing"): a thing is "in" clothes only by wearing them; "with" them
+    # only a person wears them ("a cat with a shoe" has one by it, "a bed with a dress on it" one lying on it)
+    return lx.canonical_label(lemma(wearer)) in lx.PERSON_LABELS or wearer.pos_ in ("VERB", "AUX") or (
+        lemma(wearer) in lx.PEOPLE_GROUPS  # "a couple in wedding attire"
+    ) or (head.lower_ == "in" and wearer.pos_ in NOUN_POS and _names_a_wearer(wearer))
+
+
+def _names_a_wearer(tok: Token) -> bool:
+    """Does the noun before "in" name a thing that may wear what it is in: an object, the last word of a multiword
+    name ("a baseball glove in an orange shirt"), or a quantity of things ("a pair of scissors in a wetsuit")?"""
+    doc = tok.doc
+    if _names_object(doc, tok) or _multiword(doc, tok.i, tok.sent.start) is not None:
+        return True
+    counted = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    inner = next((c for c in counted.children if c.dep_ == "pobj"), None) if counted is not None else None
+    return lemma(tok) in lx.GROUP_NOUNS and inner is not None and _names_object(doc, inner)
 
 
 def _whose_room(tok: Token) -> bool:
@@ -1180,7 +1260,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 lx.GROUP_NOUNS.get(g_low) if g_low in lx.GROUP_NOUNS else _number(g))
             one_thing = lx.PLURALS.get(tok.lower_) == tok.lower_ or lx.PLURALS.get(label) == label
             if g_low == "pair" and one_thing and count is None:
-                count = 1  # "a pair of scissors", "a pair of flip flops": one thing
+                # "a pair of scissors", "a pair of flip flops": one thing; "three pairs of skis" three of them, and
+                # "pairs of skis" with no number more than one
+                before = _number(doc[g.i - 1]) if g.i - 1 >= floor else None
+                count = before if before is not None and before > 1 else 2 if g.lower_ == "pairs" else 1
             elif n is not None and n > 1 and count is None:
                 count = n
             start = start - 2
