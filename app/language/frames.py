@@ -530,6 +530,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             # (also where the tagger calls the verb a plural noun: "a man chats on his cell phone")
             relation = Relation.NEXT_TO  # "a woman typing on a laptop": at it, her hands on it, not sitting on it
             worked_on = themes[-1] if len(themes) == 1 else None
+            if verb is None:
+                # the word is the verb all the same: its frame says what is done ("chats": a phone in the hand)
+                frames.extend(_make_frames(agent, relation, match.inverse, themes, on_head, sent, state, group))
+                continue
         frames.extend(_make_frames(agent, relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     frames.extend(_beside_what_the_setting_holds(doc, sent, planned, mentions, state, frames, theme_heads))
