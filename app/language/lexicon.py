@@ -580,7 +580,7 @@ PART_NOUNS: frozenset[str] = frozenset(
         "seat hood roof mirror cushion tail tire tyre wheel bumper pipe frame lid handle screen door arm leg "
         "head paw face nose ear eye back edge trunk keyboard bowl top window windshield shelf drawer counter "
         "rim base surface branch leaf lens strap pedal spoke button pocket knob faucet spout drain "
-        "handlebar headlight taillight hubcap headboard footboard armrest backrest sill limb bough"
+        "handlebar headlight taillight hubcap headboard footboard armrest backrest sill limb bough mattress"
     )
 )
 
@@ -589,7 +589,8 @@ PART_NOUNS: frozenset[str] = frozenset(
 #: held or carried (a cushion, a branch, a strap) are not here: "a dog with a branch" draws the branch.
 ATTACHED_PARTS: frozenset[str] = frozenset(
     _words("roof hood wheel tire tyre bumper windshield headboard footboard seat lid handle drawer rim base trunk "
-           "screen knob pedal spoke frame armrest backrest awning spout faucet handlebar headlight taillight hubcap")
+           "screen knob pedal spoke frame armrest backrest awning spout faucet handlebar headlight taillight hubcap "
+           "mattress")
 )
 
 #: Parts said with their owner ("a car's side mirror", "the house's door"): drawn with the owner, though some are

@@ -240,6 +240,9 @@ def test_abstract_nouns_are_not_entities():
 def test_part_nouns_name_their_whole():
     assert triples("A cat laying on top of the hood of a car.") == {("cat_1", "on", "car_1")}
     assert triples("A cat sitting on a toilet seat.") == {("cat_1", "on", "toilet_1")}
+    # the mattress of a bed is the bed (the library has no mattress: the laptops were laid out on an undrawn box)
+    assert triples("Three laptops lie on the mattress of a bunk bed.") == {
+        ("laptop_1", "on", "bed_1"), ("laptop_2", "on", "bed_1"), ("laptop_3", "on", "bed_1")}
 
 
 def test_relation_to_backdrop_is_dropped():
