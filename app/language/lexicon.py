@@ -892,6 +892,11 @@ GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
                            "decor"), None),
 }
 
+#: The members an illustrator draws first for a class word, before the setting's and the captions' frequencies
+#: (which put the kite first for "a toy": kites are seen in captions of kite flying, not of toys): "a dog with a
+#: toy", "a child playing with toys" start with a ball and a teddy bear.
+CLASS_PROTOTYPES: dict[str, tuple[str, ...]] = dict.fromkeys(("toy", "plaything"), ("ball", "teddy bear"))
+
 #: Class words whose members are food ("seafood", "a meal", "fruit"): a member drawn for one is a portion of food,
 #: not the live animal (an octopus drawn for "a tray of seafood" is dish-sized, not 0.6 m across).
 FOOD_CLASS_WORDS: frozenset[str] = frozenset(

@@ -76,18 +76,19 @@ def _seen_in_context() -> dict[str, dict[str, int]]:
     return counts
 
 
-def ranked_members(kinds: Iterable[str], context: str | None, room: str | None, pictured: frozenset[str]
-                   ) -> list[str]:
+def ranked_members(kinds: Iterable[str], context: str | None, room: str | None, pictured: frozenset[str],
+                   prototypes: tuple[str, ...] = ()) -> list[str]:
     """The kinds a class covers that the library draws (``pictured``), most fitting first for the setting (module
-    docstring): the named room's usual objects in their order, then seen in ``context``, then seen at all, then by
-    name."""
+    docstring): the class word's ``prototypes`` (:data:`~app.language.lexicon.CLASS_PROTOTYPES`) in their order,
+    the named room's usual objects in their order, then seen in ``context``, then seen at all, then by name."""
     usual = lx.SETTING_OBJECTS.get(room or "", ())
     seen = _seen_in_context()
 
-    def preference(label: str) -> tuple[int, int, int, str]:
+    def preference(label: str) -> tuple[int, int, int, int, str]:
+        first = prototypes.index(label) if label in prototypes else len(prototypes)
         in_room = usual.index(label) if label in usual else len(usual)
         counts = seen.get(label, {})
-        return in_room, -(counts.get(context, 0) if context else 0), -sum(counts.values()), label
+        return first, in_room, -(counts.get(context, 0) if context else 0), -sum(counts.values()), label
 
     return sorted((k for k in set(kinds) if k in pictured), key=preference)
 

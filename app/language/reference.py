@@ -237,7 +237,8 @@ def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
     narrower = kinds is not None and any(c < kinds for c in state.named_classes)
     drawable = kinds is not None and m.label not in lx.VAGUE_CLASS_WORDS
     pictured = members.pictured_of(doc)
-    ranked = members.ranked_members(kinds or (), state.setting, state.room, pictured) if drawable else []
+    ranked = members.ranked_members(kinds or (), state.setting, state.room, pictured,
+                                    lx.CLASS_PROTOTYPES.get(m.label, ())) if drawable else []
     ranked = [r for r in ranked if r not in others] if others else ranked
     # a class word owned by a thing the description names is that thing's, not more things to draw ("a giraffe
     # eating its food", "a man with his gear")

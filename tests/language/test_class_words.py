@@ -80,6 +80,17 @@ def test_a_named_room_puts_its_usual_objects_first():
     assert labels("Furniture in a bedroom.")[:2] == list(lx.SETTING_OBJECTS["bedroom"])
 
 
+@pytest.mark.parametrize(("text", "first"), [
+    ("A puppy chasing a toy in the yard.", "ball"),
+    ("Two toys on a bed.", "ball"),
+    ("A baby surrounded by toys.", "ball"),
+])
+def test_a_class_word_with_prototypes_starts_with_them(text, first):
+    """'a toy' is a ball or a teddy bear, not the kite the captions see most (of kite flying, not of toys)."""
+    got = labels(text)
+    assert first in got and "kite" not in got[:2], got
+
+
 def test_members_are_the_same_every_time():
     text = "Various animals in a field near a fence."
     assert labels(text) == labels(text)
