@@ -152,8 +152,9 @@ def repair_apostrophes(text: str) -> str:
     def its(m: re.Match[str]) -> str:
         word = m.group(2)
         names_thing = _is_object_word(word) or word in lx.BODY_PARTS or word in lx.PART_NOUNS or (
-            word in lx.WORN_NOUNS or word in lx.YOUNG_WORDS or word == "own"
-        )
+            word in lx.WORN_NOUNS or word in lx.YOUNG_WORDS or word == "own" or (
+                word in lx.GENERIC_NOUNS or word.removesuffix("s") in lx.GENERIC_NOUNS)
+        )  # (a class word too: "a giraffe eating it's food" drew a pizza, a hot dog and an orange)
         return f"{m.group(1)}ts " if names_thing else m.group(0)
 
     def plural(m: re.Match[str]) -> str:

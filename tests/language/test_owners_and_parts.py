@@ -8,6 +8,7 @@ import pytest
 
 from app.language import parse_description
 from app.language.parser import repair_possessives
+from tests.language.library_labels import PICTURED
 
 
 def labels(text: str) -> list[str]:
@@ -263,6 +264,15 @@ def test_walking_petting_feeding_are_beside(text):
 )
 def test_apostrophe_slips_and_young(text, want):
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "it's" before a class word is "its": the animal's own food or toys, not members drawn for the class
+    ("a horse eating it's food next to a barn", ["horse", "barn"]),
+    ("a parrot guarding it's toys", ["parrot"]),
+])
+def test_its_typed_with_an_apostrophe_before_a_class_word(text, want):
+    assert [e.label for e in parse_description(text, pictured=PICTURED).entities] == want
 
 
 def test_a_repaired_apostrophe_keeps_the_text():
