@@ -1013,6 +1013,11 @@ REPAIRS_IN_CONTEXT: dict[str, tuple[str, frozenset[str]]] = {
     "meter": ("parking meter", frozenset(_words(
         "car truck van taxi bus street road curb kerb sidewalk pavement coin coins money pay parked park parking "
         "expire expired quarter"))),
+    # chicken cooked or served with other food is its meat, not the live bird ("a plate of chicken and broccoli";
+    # a chicken walking by a bowl or eating corn is the bird: a dish or "eat" alone does not say it)
+    "chicken": ("meat", frozenset(_words(
+        "soup salad sandwich rice meal dinner lunch fry fried grill grilled roast roasted bake baked cook cooked "
+        "serve served broccoli carrot onion potato pasta noodle vegetable sauce skewer nugget breast"))),
     # ... and the pitcher is a player, not a jug (one "of" water or beer is the jug)
     "pitcher": ("person", frozenset(_words(
         "baseball batter bat mound throw throws threw pitch pitches catcher umpire inning glove game"))),

@@ -111,6 +111,18 @@ def test_the_pitcher_of_a_ball_game_is_a_player():
     assert counts("A pitcher of lemonade stands on a table.")["pitcher"] == 1  # no game: the jug
 
 
+@pytest.mark.parametrize(("text", "meat", "bird"), [
+    # chicken cooked or served with other food is meat; a chicken that walks or eats is the bird
+    ("Grilled chicken with potatoes on a tray.", 1, 0),
+    ("A bowl of noodle soup with chicken.", 1, 0),
+    ("A hen and a chicken pecking near a barn.", 0, 2),
+    ("A chicken eating seeds next to a bowl.", 0, 1),
+])
+def test_chicken_with_food_is_meat(text, meat, bird):
+    got = counts(text)
+    assert (got["meat"], got["chicken"]) == (meat, bird), got
+
+
 def test_a_different_role_is_a_different_person():
     assert counts("A surfer waves at the swimmer.")["person"] == 2  # "the swimmer" is not the surfer
     assert counts("A skier stands on a hill. The skier waves.")["person"] == 1
