@@ -377,6 +377,9 @@ def _pair(m: re.Match[str], mention: Mention) -> Reading:
     if mention.explicit_count and mention.count == 1:
         return Reading.exact(1, "a pair of a thing that is one ('a pair of scissors')")
     if mention.explicit_count and mention.count is not None and mention.count > 2:
+        if mention.count % 2 == 0 and lx.PLURALS.get(mention.label) != mention.label:
+            # (the mention counts the things of every pair: "three pairs of shoes" are six shoes)
+            return Reading.exact(mention.count, f"{mention.count // 2} pairs, two in each")
         # (the mention counts the pairs of a thing that is one: "three pairs of skis" are three)
         return Reading.exact(mention.count, "pairs of a thing that is one ('three pairs of skis')")
     return Reading.exact(2, "a pair")

@@ -1264,6 +1264,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 # "pairs of skis" with no number more than one
                 before = _number(doc[g.i - 1]) if g.i - 1 >= floor else None
                 count = before if before is not None and before > 1 else 2 if g.lower_ == "pairs" else 1
+            elif g_low == "pair" and count is None:
+                # "three pairs of shoes": every pair is two of the things, so six shoes; "pairs of socks" with no
+                # number at least two pairs
+                before = _number(doc[g.i - 1]) if g.i - 1 >= floor else None
+                count = 2 * (before if before is not None and before > 1 else 2 if g.lower_ == "pairs" else 1)
             elif n is not None and n > 1 and count is None:
                 count = n
             start = start - 2
@@ -1648,6 +1653,15 @@ def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
     out: list[Mention] = []
     for m in mentions:
         prev = out[-1] if out else None
+        if prev is not None and prev.kind == "object" and lemma(doc[prev.head]) in ("glass", "glasses") and (
+            prev.end < len(doc) and doc[prev.end].lower_ == "of" and m.start == prev.end + 1
+            and lemma(doc[m.head]) in lx.DRINK_NOUNS
+        ):
+            # "glasses of wine", "two glasses of water" (water a backdrop, so not merged below): drinking glasses,
+            # one for each counted or, said bare, several (the word alone counted one pair of spectacles)
+            prev.label = "wine glass"
+            if doc[prev.head].lower_ == "glasses" and not prev.explicit_count:
+                prev.plural = True
         if prev is not None and m.kind == "object" and prev.kind == "object" and lemma(
             doc[prev.head]
         ) in lx.CONTAINER_NOUNS and (
