@@ -672,6 +672,22 @@ def _worn(tok: Token) -> bool:
     ) or (head.lower_ == "in" and wearer.pos_ in NOUN_POS and _names_a_wearer(wearer))
 
 
+def _out_of_a_state(doc: Doc, tok: Token, surface: str) -> bool:
+    """Is the noun at ``tok`` a state a thing is "out of" ("out of focus", "out of order", "out of reach")? Such a
+    noun is said bare, singular, with no article, owner, number or adjective, and names nothing the scene can draw
+    (a thing is out of a thing said with its article: "out of a bag"; "out of water" names the water)."""
+    if tok.i < 2 or doc[tok.i - 1].lower_ != "of" or doc[tok.i - 2].lower_ != "out" or tok.tag_ != "NN":
+        return False
+    if any(c.dep_ in ("det", "poss", "nummod", "amod", "compound") for c in tok.children):
+        return False
+    if _known(surface) or lx.canonical_label(surface) in pictured_of(doc):
+        return False
+    return not (
+        surface in lx.CONTENT_NOUNS or surface in lx.BACKDROP_NOUNS or surface in lx.MATERIAL_NOUNS
+        or surface in lx.PLACE_NOUNS or surface in lx.CONTEXT_NOUNS
+    )
+
+
 def _names_a_wearer(tok: Token) -> bool:
     """Does the noun before "in" name a thing that may wear what it is in: an object, the last word of a multiword
     name ("a baseball glove in an orange shirt"), or a quantity of things ("a pair of scissors in a wetsuit")?"""
@@ -1114,6 +1130,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             return None  # "a view of a dog from the window": the window is where the viewer is
         if surface in lx.WORD_FRAGMENTS and head > sent.start:
             return None  # "under neath": the relation word is read from "under"
+        if _out_of_a_state(doc, tok, surface):
+            note_not_drawn(doc, head, lx.NotDrawnKind.ABSTRACT, s_index)
+            return None  # "a photo out of focus", "a sign out of order": how a thing is, not a place it is out of
         if surface in lx.WORN_NOUNS and _worn(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
             return None  # drawn with the person who wears it

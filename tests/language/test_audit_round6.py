@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.language.readings import counts
+from tests.language.readings import counts, not_drawn
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -38,4 +38,24 @@ def test_pairs_of_a_thing_that_is_one_stay_one_each(text, want):
     ("Three glasses of water beside a keyboard.", {"wine glass": 3, "keyboard": 1}),
 ])
 def test_plural_glasses_of_a_drink_are_one_glass_each(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "word", "want"), [
+    # a bare noun after "out of" that names nothing drawable is how a thing is, not a thing it is out of
+    ("A blurry shot of a zebra on a bench, out of focus.", "focus", {"zebra": 1, "bench": 1}),
+    ("A microwave out of order next to a sink.", "order", {"microwave": 1, "sink": 1}),
+    ("A cake just out of reach of a dog.", "reach", {"cake": 1, "dog": 1}),
+])
+def test_a_bare_state_after_out_of_is_no_thing(text, word, want):
+    assert counts(text) == want
+    assert not_drawn(text)[word] == "names no thing to draw"
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a thing said with its article, or a drawable thing, is still what one is out of
+    ("A pizza falling out of a toaster.", {"pizza": 1, "toaster": 1}),
+    ("A kite rising out of a bowl.", {"kite": 1, "bowl": 1}),
+])
+def test_a_thing_after_out_of_stays_a_thing(text, want):
     assert counts(text) == want
