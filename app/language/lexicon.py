@@ -560,7 +560,8 @@ DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda 
 WORN_NOUNS: frozenset[str] = frozenset(
     _words("shirt t-shirt tshirt blouse sweater jumper hoodie jacket coat suit uniform dress skirt gown shorts pants "
            "trousers jeans shoe sneaker boot sock glove scarf cap helmet outfit costume clothes clothing apron vest "
-           "jersey wetsuit bikini swimsuit attire pajama pyjama robe tuxedo sweatshirt piercing")
+           "jersey wetsuit bikini swimsuit attire pajama pyjama robe tuxedo sweatshirt piercing raincoat overcoat "
+           "parka windbreaker tracksuit nightgown cardigan")
 )
 WEAR_VERBS: frozenset[str] = frozenset(_words("wear dress clothe sport don"))
 #: Things drawn on their own that are worn: "a man in a hat" wears it (no relation "in"), as "a boy in glasses".
@@ -1039,7 +1040,7 @@ class NotDrawnKind:
     BODY_PART = "a part of a body, drawn with the whole"
     BODY_PART_OWNER = "a part of a body with no owner named: drawn as the person it belongs to"
     PART = "a part of a thing, drawn with the whole"
-    WORN = "worn by a person, not drawn on its own"
+    WORN = "worn by {wearer}, not drawn on its own"
     WRITTEN = "words written or quoted, not a thing to draw"
     ACT = "names an act, not a thing to draw"
     GAME = "names a game, not a thing to draw"

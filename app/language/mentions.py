@@ -672,6 +672,38 @@ def _worn(tok: Token) -> bool:
     ) or (head.lower_ == "in" and wearer.pos_ in NOUN_POS and _names_a_wearer(wearer))
 
 
+def _wearer_named(tok: Token) -> str:
+    """Who wears the worn thing at ``tok``, as its reason names them: "the boy" of "a boy in a blue jacket", "the
+    dog" of "a dog wearing a sweater", "the toaster" of "a toaster in a tiny suit"; "its wearer" when a pronoun or
+    nothing the parse shows is the wearer."""
+    head = tok.head
+    while tok.dep_ == "conj" and head is not tok:  # "a hat and shoes": as the first one
+        tok, head = head, head.head
+    wearer: Token | None = head.head if head.lower_ in ("in", "with") and head.head is not head else head
+    for _ in range(2):  # "a dog wearing a sweater", "a man dressed in a suit": the verb's subject or its noun
+        if wearer is None or wearer.pos_ not in ("VERB", "AUX"):
+            break
+        subject = next((c for c in wearer.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+        wearer = subject if subject is not None else (
+            wearer.head if wearer.dep_ in ("acl", "relcl") and wearer.head is not wearer else None)
+    if wearer is not None and wearer.lower_ in _OBJECT_PRONOUNS:
+        return _OBJECT_PRONOUNS[wearer.lower_]  # "she is wearing a dress": worn by her
+    if wearer is None or wearer.pos_ not in NOUN_POS:
+        return "its wearer"
+    counted = next((c for c in wearer.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    inner = next((c for c in counted.children if c.dep_ == "pobj"), None) if counted is not None else None
+    if lemma(wearer) in lx.GROUP_NOUNS and inner is not None:
+        wearer = inner  # "a pair of scissors in a wetsuit", "a group of men in suits": the things counted
+    if wearer.tag_ == "NNS" or _is_plural(wearer):
+        return f"the {wearer.lower_}"  # "two donuts wearing snow suits": the donuts, as written
+    mw = _multiword(tok.doc, wearer.i, tok.sent.start)
+    return f"the {mw[1] if mw is not None else lx.canonical_label(lemma(wearer))}"
+
+
+#: The object forms of the pronouns a wearer is named by ("worn by her").
+_OBJECT_PRONOUNS = {"she": "her", "he": "him", "they": "them", "we": "us", "i": "me", "you": "you"}
+
+
 def _out_of_a_state(doc: Doc, tok: Token, surface: str) -> bool:
     """Is the noun at ``tok`` a state a thing is "out of" ("out of focus", "out of order", "out of reach")? Such a
     noun is said bare, singular, with no article, owner, number or adjective, and names nothing the scene can draw
@@ -1134,7 +1166,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             note_not_drawn(doc, head, lx.NotDrawnKind.ABSTRACT, s_index)
             return None  # "a photo out of focus", "a sign out of order": how a thing is, not a place it is out of
         if surface in lx.WORN_NOUNS and _worn(tok):
-            note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
+            note_not_drawn(doc, head, lx.NotDrawnKind.WORN.format(wearer=_wearer_named(tok)), s_index)
             return None  # drawn with the person who wears it
         of_follows = _followed_by_of(doc, head, sent.end)
         if surface in lx.HUMAN_BODY_PARTS and not of_follows and _unowned_part(tok):

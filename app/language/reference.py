@@ -174,8 +174,10 @@ def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Di
     if any(e.label in lx.ANIMATE_LABELS for e in state.entities):
         return []
     tok = doc[m.head]
-    if tok.dep_ == "poss" and _acting_subject(doc, tok, mentions):
-        return []
+    owner = _acting_subject(doc, tok, mentions) if tok.dep_ == "poss" else None
+    if owner is not None:
+        # "a lamp holds a bag over her shoulder": the lamp's shoulder, so the bag is above the lamp
+        return owner.entity_ids[:1]
     actor = None if tok.dep_ == "poss" else _acting_thing(doc, tok, mentions)
     if actor is not None:
         # "an oven smiles as he turns", "a bottle swinging a bat at a ball heading towards him": the thing that
@@ -186,18 +188,22 @@ def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Di
     return [ent.id]
 
 
-def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> bool:
-    """Is there, before the possessive ``tok``, a drawn thing that is the subject of the verb the possessive's noun
+def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The drawn thing before the possessive ``tok`` that is the subject of the verb the possessive's noun
     hangs from ("the toaster is brushing her teeth": "teeth" the object of "brushing", whose subject is the
-    toaster), or that the verb describes ("a lamp combing his hair")?"""
+    toaster), or that the verb describes ("a lamp combing his hair"); None if there is none."""
     verb = tok.head.head
+    for _ in range(3):  # "a lamp holds a bag over her shoulder": the phrase hangs from the verb or its object
+        if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj") or verb.head is verb:
+            break
+        verb = verb.head
     if verb.pos_ not in ("VERB", "AUX"):
-        return False
+        return None
     doer = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
     if doer is None and verb.dep_ in ("acl", "relcl"):
         doer = verb.head
     found = mention_at(mentions, doer.i) if doer is not None and doer.i < tok.i else None
-    return found is not None and found.kind == "object"
+    return found if found is not None and found.kind == "object" and found.entity_ids else None
 
 
 def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mention | None:
@@ -211,8 +217,19 @@ def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mention 
     head = doc[first.head]
     acts = (head.dep_ in ("nsubj", "nsubjpass") and head.head.pos_ in ("VERB", "AUX")) or (
         head.dep_ == "ROOT" and any(c.dep_ in ("acl", "relcl") and c.tag_ == "VBG" for c in head.children)
-    )
+    ) or _dressed(head)
     return first if acts else None
+
+
+def _dressed(tok: Token) -> bool:
+    """Is the thing at ``tok`` dressed as a person is: "in" clothes or a hat ("a toaster in a red hat with a
+    clock behind her": the toaster is the one "her" is)?"""
+    for prep in tok.children:
+        if prep.dep_ == "prep" and prep.lower_ == "in":
+            worn = next((c for c in prep.children if c.dep_ == "pobj"), None)
+            if worn is not None and (lemma(worn) in lx.WORN_NOUNS or lemma(worn) in lx.WEARABLE_LABELS):
+                return True
+    return False
 
 
 def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:

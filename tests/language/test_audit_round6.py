@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.language.readings import counts, not_drawn
+from tests.language.readings import counts, not_drawn, relations
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -59,3 +59,48 @@ def test_a_bare_state_after_out_of_is_no_thing(text, word, want):
 ])
 def test_a_thing_after_out_of_stays_a_thing(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want", "relation"), [
+    # "her" / "his" of a body part in a phrase hanging from the verb's object: the subject's, no person of its own
+    ("A fire hydrant carries a backpack over her shoulder.", {"fire hydrant": 1, "backpack": 1},
+     ("backpack", "above", "fire hydrant")),
+    ("A microwave holds an umbrella over his head.", {"microwave": 1, "umbrella": 1},
+     ("umbrella", "above", "microwave")),
+])
+def test_a_possessive_in_a_phrase_on_the_object_is_the_subjects(text, want, relation):
+    assert counts(text) == want
+    assert relation in relations(text)
+
+
+def test_a_possessive_of_a_person_stays_the_persons():
+    assert ("umbrella", "above", "woman") in relations("A woman holds an umbrella over her head.")
+
+
+@pytest.mark.parametrize(("text", "want", "relation"), [
+    # a thing dressed as a person ("in" clothes or a hat) is who "her" / "him" is, with no verb in the sentence
+    ("A toaster in a red hat with a clock behind her.", {"toaster": 1, "hat": 1, "clock": 1},
+     ("clock", "behind", "toaster")),
+    ("A bottle in a yellow raincoat and a bench behind him.", {"bottle": 1, "bench": 1},
+     ("bench", "behind", "bottle")),
+])
+def test_a_pronoun_after_a_dressed_thing_is_that_thing(text, want, relation):
+    assert counts(text) == want
+    assert relation in relations(text)
+
+
+def test_a_pronoun_after_an_undressed_thing_still_names_a_person():
+    assert counts("A bench with a clock behind her.")["woman"] == 1
+
+
+@pytest.mark.parametrize(("text", "word", "why"), [
+    # a worn thing's reason says who wears it: a person, an animal or a thing of the unexpected
+    ("A girl in a green raincoat next to a bus.", "raincoat", "worn by the girl, not drawn on its own"),
+    ("A horse wearing a sweater beside a fence.", "sweater", "worn by the horse, not drawn on its own"),
+    ("A laptop in a tiny tuxedo on a desk.", "tuxedo", "worn by the laptop, not drawn on its own"),
+    ("Two bananas dressed in jackets.", "jackets", "worn by the bananas, not drawn on its own"),
+    ("A pair of skis in a cardigan.", "cardigan", "worn by the skis, not drawn on its own"),
+    ("He is wearing a coat.", "coat", "worn by him, not drawn on its own"),
+])
+def test_a_worn_things_reason_names_its_wearer(text, word, why):
+    assert not_drawn(text)[word] == why

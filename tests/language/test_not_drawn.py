@@ -77,7 +77,7 @@ def test_an_abstract_noun_takes_no_relation():
     ("A bird with a long neck.", "neck", "a part of a body, drawn with the whole"),
     ("A pile of wood next to a dog.", "wood", "names what a thing is made of, not an object"),
     ("There are three cats in the snapshot.", "snapshot", "the picture itself, not a thing in it"),
-    ("A boy in a blue jacket.", "jacket", "worn by a person, not drawn on its own"),
+    ("A boy in a blue jacket.", "jacket", "worn by the boy, not drawn on its own"),
 ])
 def test_each_kind_of_word_left_out_has_its_reason(text, word, why):
     assert not_drawn(text)[word] == why
