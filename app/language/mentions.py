@@ -521,6 +521,10 @@ def misread_verb(doc: Doc, k: int) -> bool:
     common = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_lower)  # "a red kayak glides": kayak "NNP"
     # "a brightly colored parrot perches": the object word tagged an adjective (a colour is no object here)
     common = common or (prev.tag_ == "JJ" and prev.lower_ not in lx.PROPERTY_KINDS and _known(lemma(prev)))
+    # the last word of a multiword name is as much an object's ("a hair dryer sits": "dryer" alone names none),
+    # tagged an adjective too ("a fire hydrant begs": "hydrant" read as one, "begs" as the noun it describes)
+    ends_name = _multiword(doc, prev.i, prev.sent.start) is not None
+    common = common or (prev.tag_ == "JJ" and prev.is_alpha and prev.is_lower and ends_name)
     if not common and not invariant:
         return False
     # an object word the lexicon does not know ("a fox stares", "a red scarf lifts") is as much a subject, when
@@ -533,8 +537,6 @@ def misread_verb(doc: Doc, k: int) -> bool:
         and lemma(prev) not in lx.COLLECTIVE_NOUNS
         and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != k)
     )
-    # the last word of a multiword name is as much an object's ("a hair dryer sits": "dryer" alone names none)
-    ends_name = _multiword(doc, prev.i, prev.sent.start) is not None
     if not _names_object(doc, prev) and not unknown_subject and not ends_name:
         return False
     j = k - 2
@@ -680,12 +682,16 @@ def _wearer_named(tok: Token) -> str:
     while tok.dep_ == "conj" and head is not tok:  # "a hat and shoes": as the first one
         tok, head = head, head.head
     wearer: Token | None = head.head if head.lower_ in ("in", "with") and head.head is not head else head
-    for _ in range(2):  # "a dog wearing a sweater", "a man dressed in a suit": the verb's subject or its noun
+    after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
+    if head.lower_ == "with" and after is not None and after.lower_ == "on":
+        wearer = tok.sent.root  # "a man on a skateboard with his shoes on": the one the sentence is about
+    for _ in range(3):  # "a dog wearing a sweater", "a man dressed in a suit": the verb's subject or its noun
         if wearer is None or wearer.pos_ not in ("VERB", "AUX"):
             break
         subject = next((c for c in wearer.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+        # (a verb of its own, "a man eating while wearing a suit": the subject of the verb it hangs from)
         wearer = subject if subject is not None else (
-            wearer.head if wearer.dep_ in ("acl", "relcl") and wearer.head is not wearer else None)
+            wearer.head if wearer.dep_ in ("acl", "relcl", "advcl") and wearer.head is not wearer else None)
     if wearer is not None and wearer.lower_ in _OBJECT_PRONOUNS:
         return _OBJECT_PRONOUNS[wearer.lower_]  # "she is wearing a dress": worn by her
     if wearer is None or wearer.pos_ not in NOUN_POS:
@@ -1537,12 +1543,15 @@ def _in_the_light(tok: Token) -> bool:
 def _names_a_game(tok: Token) -> bool:
     """Is a game's name (:data:`~app.language.lexicon.GAME_NAMES`) the game here: before an event of it ("a
     baseball game", "a tennis match"), after "a game of", or the bare object of playing or watching ("playing
-    baseball": no article, number or adjective, so not "playing with a baseball" nor "holding a football")?"""
+    baseball", "playing indoor tennis": no article or number, so not "playing with a baseball" nor "holding a
+    football")?"""
     if tok.dep_ == "compound" and lemma(tok.head) in lx.GAME_EVENT_NOUNS:
         return True
     if tok.dep_ == "pobj" and tok.head.lower_ == "of" and lemma(tok.head.head) in lx.GAME_EVENT_NOUNS:
         return True
-    bare = not any(c.dep_ in ("det", "nummod", "amod", "poss") for c in tok.children)
+    # (an adjective says what kind of game it is, as a compound does: "playing indoor tennis", "watching
+    # professional baseball"; one plays with a ball, so an article or a number makes it the ball)
+    bare = not any(c.dep_ in ("det", "nummod", "poss") for c in tok.children)
     return bare and tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.GAME_VERBS
 
 

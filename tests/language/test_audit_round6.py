@@ -104,3 +104,26 @@ def test_a_pronoun_after_an_undressed_thing_still_names_a_person():
 ])
 def test_a_worn_things_reason_names_its_wearer(text, word, why):
     assert not_drawn(text)[word] == why
+
+
+@pytest.mark.parametrize(("text", "game", "want"), [
+    # an adjective before a game played or watched says what kind of game it is: still no ball to draw
+    ("A toaster playing indoor tennis.", "tennis", {"toaster": 1}),
+    ("Two giraffes watching professional baseball on a tv.", "baseball", {"giraffe": 2, "tv": 1}),
+])
+def test_a_game_with_an_adjective_is_still_a_game(text, game, want):
+    assert counts(text) == want
+    assert not_drawn(text)[game] == "names a game, not a thing to draw"
+
+
+def test_a_ball_played_with_its_article_is_drawn():
+    assert counts("A horse playing with a red football.")["ball"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a verb after a multiword name whose last word the tagger read as an adjective is no plural noun
+    ("A lonely fire hydrant begs for a sandwich.", {"fire hydrant": 1, "sandwich": 1}),
+    ("A fire hydrant sings beside a zebra.", {"fire hydrant": 1, "zebra": 1}),
+])
+def test_a_verb_after_a_name_tagged_an_adjective_is_no_thing(text, want):
+    assert counts(text) == want
