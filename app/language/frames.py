@@ -478,6 +478,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
                 if _with_setting(doc, sent, match, mentions):
                     continue  # "a boat on a lake with a duck swimming in it": in the lake, the setting
                 pair = _with_clause(doc, sent, match, mentions, pronoun_theme=True)
+                if pair is not None and themes[0].pronoun in ("he", "she") and pair[1].label in lx.WEARABLE_LABELS:
+                    pair = None  # "a bus in a tiny hat with a kite above him": "him" is the bus, not its hat
                 if pair is not None:  # "a toy horse with a teddy bear on top of it": "it" is the horse
                     agent, themes = pair[0], [pair[1]]
         else:

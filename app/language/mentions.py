@@ -1552,7 +1552,17 @@ def _names_a_game(tok: Token) -> bool:
     # (an adjective says what kind of game it is, as a compound does: "playing indoor tennis", "watching
     # professional baseball"; one plays with a ball, so an article or a number makes it the ball)
     bare = not any(c.dep_ in ("det", "nummod", "poss") for c in tok.children)
-    return bare and tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.GAME_VERBS
+    if bare and tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.GAME_VERBS:
+        return True
+    # the parse may hang the verb on the game as its adjective ("a motorcycle playing outdoor volleyball"): the
+    # words right before it, over adjectives only (so no article of its own), still say the game is played
+    j = tok.i - 1
+    while j > tok.sent.start and tok.doc[j].tag_ == "JJ":
+        j -= 1
+    before, low = tok.doc[j], tok.doc[j].lower_
+    # (the -ing form tagged a noun keeps itself as its lemma: "playing")
+    ing = low.endswith("ing") and (low[:-3] in lx.GAME_VERBS or f"{low[:-3]}e" in lx.GAME_VERBS)
+    return j < tok.i and (ing or (before.tag_.startswith("VB") and before.lemma_.lower() in lx.GAME_VERBS))
 
 
 def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | None:

@@ -171,13 +171,18 @@ def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Di
     brushing her teeth", "a lamp combing his hair": the toaster's teeth, no woman to draw)."""
     if m.pronoun in state.implied:
         return [state.implied[m.pronoun]]
-    if any(e.label in lx.ANIMATE_LABELS for e in state.entities):
-        return []
     tok = doc[m.head]
     owner = _acting_subject(doc, tok, mentions) if tok.dep_ == "poss" else None
     if owner is not None:
-        # "a lamp holds a bag over her shoulder": the lamp's shoulder, so the bag is above the lamp
+        # "a lamp holds a bag over her shoulder": the lamp's shoulder, so the bag is above the lamp; and an
+        # animal's ("a giraffe holds a cup over her head": above the giraffe)
         return owner.entity_ids[:1]
+    dressed = None if tok.dep_ == "poss" else _acting_thing(doc, tok, mentions, dressed_only=True)
+    if dressed is not None:
+        # "a train in a tiny hat with a bird above him": the one dressed as a person, though an animal is named
+        return dressed.entity_ids[:1]
+    if any(e.label in lx.ANIMATE_LABELS for e in state.entities):
+        return []
     actor = None if tok.dep_ == "poss" else _acting_thing(doc, tok, mentions)
     if actor is not None:
         # "an oven smiles as he turns", "a bottle swinging a bat at a ball heading towards him": the thing that
@@ -206,15 +211,19 @@ def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mentio
     return found if found is not None and found.kind == "object" and found.entity_ids else None
 
 
-def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention], *, dressed_only: bool = False
+                  ) -> Mention | None:
     """The drawn thing before the pronoun ``tok`` in its sentence that acts as a person does: the subject of a
     verb, or a noun an active -ing form describes ("an oven smiles", "a bottle swinging a bat"), first in the
-    sentence and no other thing's part. None if there is none."""
+    sentence and no other thing's part (with ``dressed_only``, only one dressed as a person is). None if there is
+    none."""
     sent = tok.sent
     first = next((m for m in mentions if m.kind == "object" and sent.start <= m.head < tok.i and m.entity_ids), None)
     if first is None:
         return None
     head = doc[first.head]
+    if dressed_only:
+        return first if _dressed(head) else None
     acts = (head.dep_ in ("nsubj", "nsubjpass") and head.head.pos_ in ("VERB", "AUX")) or (
         head.dep_ == "ROOT" and any(c.dep_ in ("acl", "relcl") and c.tag_ == "VBG" for c in head.children)
     ) or _dressed(head)

@@ -127,3 +127,18 @@ def test_a_ball_played_with_its_article_is_drawn():
 ])
 def test_a_verb_after_a_name_tagged_an_adjective_is_no_thing(text, want):
     assert counts(text) == want
+
+
+def test_an_animals_possessive_in_a_phrase_on_the_object_is_the_animals():
+    # with an animal in the description the possessive was left unresolved: no relation at all
+    assert ("kite", "above", "zebra") in relations("A zebra lifts a kite over his head.")
+
+
+def test_a_pronoun_after_a_thing_in_a_hat_is_the_thing_not_the_hat():
+    assert relations("A train in a tiny hat with a bird above him.") == {("bird", "above", "train")}
+
+
+def test_a_game_the_parse_reads_as_described_by_its_verb_is_still_a_game():
+    # the tagger hangs "playing" on the game as an adjective, and the article with it
+    text = "A refrigerator playing outdoor volleyball near a boat."
+    assert counts(text) == {"refrigerator": 1, "boat": 1}
