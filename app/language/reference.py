@@ -198,8 +198,10 @@ def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mentio
     hangs from ("the toaster is brushing her teeth": "teeth" the object of "brushing", whose subject is the
     toaster), or that the verb describes ("a lamp combing his hair"); None if there is none."""
     verb = tok.head.head
-    for _ in range(3):  # "a lamp holds a bag over her shoulder": the phrase hangs from the verb or its object
-        if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj") or verb.head is verb:
+    # "a lamp holds a bag over her shoulder", "a vase walking with a cup in her hand": the phrase hangs from the
+    # verb, its object or a phrase of its own
+    for _ in range(4):
+        if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj", "pobj") or verb.head is verb:
             break
         verb = verb.head
     if verb.pos_ not in ("VERB", "AUX"):
@@ -231,12 +233,15 @@ def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention], *, dressed_
 
 
 def _dressed(tok: Token) -> bool:
-    """Is the thing at ``tok`` dressed as a person is: "in" clothes or a hat ("a toaster in a red hat with a
-    clock behind her": the toaster is the one "her" is)?"""
+    """Is the thing at ``tok`` dressed as a person is: "in" clothes or a hat, or "with" a hat or glasses ("a
+    toaster in a red hat with a clock behind her": the toaster is the one "her" is)?"""
     for prep in tok.children:
-        if prep.dep_ == "prep" and prep.lower_ == "in":
+        if prep.dep_ == "prep" and prep.lower_ in ("in", "with"):
             worn = next((c for c in prep.children if c.dep_ == "pobj"), None)
-            if worn is not None and (lemma(worn) in lx.WORN_NOUNS or lemma(worn) in lx.WEARABLE_LABELS):
+            # ("with" clothes may lie beside it, "a bed with a dress"; a hat or glasses it has are worn)
+            if worn is not None and (lemma(worn) in lx.WEARABLE_LABELS or (
+                prep.lower_ == "in" and lemma(worn) in lx.WORN_NOUNS
+            )):
                 return True
     return False
 

@@ -142,3 +142,14 @@ def test_a_game_the_parse_reads_as_described_by_its_verb_is_still_a_game():
     # the tagger hangs "playing" on the game as an adjective, and the article with it
     text = "A refrigerator playing outdoor volleyball near a boat."
     assert counts(text) == {"refrigerator": 1, "boat": 1}
+
+
+def test_a_possessive_in_a_phrase_of_a_phrase_is_the_acting_things():
+    # "her hand" hangs from the phone, the phone from "with", "with" from the -ing verb of the vase
+    assert counts("A vase strolling down a road with a cell phone in her hand.") == {"vase": 1, "cell phone": 1}
+
+
+def test_a_pronoun_after_a_thing_with_glasses_is_that_thing():
+    text = "A kite with sunglasses and a cow behind her."
+    assert counts(text) == {"kite": 1, "glasses": 1, "cow": 1}
+    assert ("cow", "behind", "kite") in relations(text)
