@@ -150,6 +150,6 @@ def test_a_possessive_in_a_phrase_of_a_phrase_is_the_acting_things():
 
 
 def test_a_pronoun_after_a_thing_with_glasses_is_that_thing():
-    text = "A kite with sunglasses and a cow behind her."
-    assert counts(text) == {"kite": 1, "glasses": 1, "cow": 1}
-    assert ("cow", "behind", "kite") in relations(text)
+    text = "A kite with sunglasses with a bench behind her."
+    assert counts(text) == {"kite": 1, "glasses": 1, "bench": 1}
+    assert ("bench", "behind", "kite") in relations(text)
