@@ -861,10 +861,72 @@ AUDIT5_SENTENCES = [
 ]
 
 
+#: Round 6 of the language audit of issue 12, on a fresh sample of the unexpected and errors known before it: counted
+#: pairs of things two to a pair, bare plural drinking glasses of a drink, a bare state after "out of", a possessive
+#: in a phrase on the verb's object or a phrase of it, a pronoun after a thing dressed as a person, a game with an
+#: adjective or after its -ing verb, a verb after a multiword name tagged an adjective: own sentences, labelled as a
+#: careful reader would draw them.
+AUDIT6_SENTENCES = [
+    entry("Two pairs of shoes beside a cat.", "counted-pairs", {"shoe": 4, "cat": 1}, [["shoe", "next_to", "cat"]]),
+    entry("Three pairs of socks on a suitcase.", "counted-pairs", {"sock": 6, "suitcase": 1},
+          [["sock", "on", "suitcase"]]),
+    entry("A pair of boots under a bench.", "counted-pairs", {"boot": 2, "bench": 1}, [["boot", "under", "bench"]]),
+    entry("Two pairs of skis against a truck.", "counted-pairs", {"skis": 2, "truck": 1}),
+    entry("Glasses of wine next to a skateboard.", "drink-glasses", {"wine glass": [2, 6], "skateboard": 1},
+          [["wine glass", "next_to", "skateboard"]]),
+    entry("Three glasses of water on a toilet.", "drink-glasses", {"wine glass": 3, "toilet": 1},
+          [["wine glass", "on", "toilet"]]),
+    entry("Some glasses of beer in front of a horse.", "drink-glasses", {"wine glass": [2, 6], "horse": 1},
+          [["wine glass", "in_front_of", "horse"]]),
+    entry("A blurry shot of a bus, out of focus.", "out-of-state", {"bus": 1}, [], ["shot", "focus"]),
+    entry("A toaster out of order on a bed.", "out-of-state", {"toaster": 1, "bed": 1}, [["toaster", "on", "bed"]],
+          ["order"]),
+    entry("A donut just out of reach of a cat.", "out-of-state", {"donut": 1, "cat": 1}, [], ["reach"]),
+    entry("A bird flying out of sight above a boat.", "out-of-state", {"bird": 1, "boat": 1},
+          [["bird", "above", "boat"]], ["sight"]),
+    entry("A kite peeking out of a handbag.", "out-of-state", {"kite": 1, "handbag": 1}, [["kite", "in", "handbag"]]),
+    entry("A chair holds an umbrella over her head.", "thing-possessive", {"chair": 1, "umbrella": 1},
+          [["umbrella", "above", "chair"]], ["head"]),
+    entry("A cow carries a backpack over his shoulder.", "thing-possessive", {"cow": 1, "backpack": 1},
+          [["backpack", "above", "cow"]], ["shoulder"]),
+    entry("A sink walking with a cup in her hand.", "thing-possessive", {"sink": 1, "cup": 1}, [], ["hand"]),
+    entry("A broccoli in a red hat with a clock behind her.", "dressed-pronoun", {"broccoli": 1, "hat": 1,
+                                                                                  "clock": 1},
+          [["clock", "behind", "broccoli"]]),
+    entry("A suitcase in a yellow raincoat and a chair behind him.", "dressed-pronoun", {"suitcase": 1, "chair": 1},
+          [["chair", "behind", "suitcase"]], ["raincoat"]),
+    entry("A bottle with glasses with a bench behind her.", "dressed-pronoun", {"bottle": 1, "glasses": 1,
+                                                                               "bench": 1},
+          [["bench", "behind", "bottle"]]),
+    entry("A car in a tiny hat with a bird above him.", "dressed-pronoun", {"car": 1, "hat": 1, "bird": 1},
+          [["bird", "above", "car"]]),
+    entry("A sheep playing indoor tennis.", "game-adjective", {"sheep": 1}, [], ["tennis"]),
+    entry("Two bears watching professional baseball on a tv.", "game-adjective", {"bear": 2, "tv": 1}, [],
+          ["baseball"]),
+    entry("A toilet playing outdoor volleyball near a tree.", "game-adjective", {"toilet": 1, "tree": 1},
+          [["toilet", "near", "tree"]], ["volleyball"]),
+    entry("A dog playing with a red football.", "game-adjective", {"dog": 1, "ball": 1}),
+    entry("A lonely fire hydrant begs for a donut.", "verb-after-name", {"fire hydrant": 1, "donut": 1}),
+    entry("A fire hydrant dances beside an elephant.", "verb-after-name", {"fire hydrant": 1, "elephant": 1},
+          [["fire hydrant", "next_to", "elephant"]]),
+    entry("A horse wearing a cardigan next to a car.", "worn-by-thing", {"horse": 1, "car": 1},
+          [["horse", "next_to", "car"]], ["cardigan"]),
+    entry("A laptop in a parka on a bench.", "worn-by-thing", {"laptop": 1, "bench": 1}, [["laptop", "on", "bench"]],
+          ["parka"]),
+    entry("A pizza in a tracksuit rides a bicycle.", "worn-by-thing", {"pizza": 1, "bicycle": 1},
+          [["pizza", "on", "bicycle"]], ["tracksuit"]),
+    entry("Four glasses of milk beside a keyboard.", "drink-glasses", {"wine glass": 4, "keyboard": 1},
+          [["wine glass", "next_to", "keyboard"]]),
+    entry("A zebra lifts a frisbee over her head.", "thing-possessive", {"zebra": 1, "frisbee": 1},
+          [["frisbee", "above", "zebra"]], ["head"]),
+]
+
+
 def main() -> None:
     rng = random.Random(20261217)
     items = (templated(rng) + HAND_WRITTEN + LANGUAGE_READING + FACING_AND_PARTS + HANGING_AND_ROLES
-             + AUDIT_SENTENCES + AUDIT3_SENTENCES + AUDIT4_SENTENCES + AUDIT5_SENTENCES)
+             + AUDIT_SENTENCES + AUDIT3_SENTENCES + AUDIT4_SENTENCES + AUDIT5_SENTENCES
+             + AUDIT6_SENTENCES)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:
