@@ -694,6 +694,13 @@ def _wearer_named(tok: Token) -> str:
             wearer.head if wearer.dep_ in ("acl", "relcl", "advcl") and wearer.head is not wearer else None)
     if wearer is not None and wearer.lower_ in _OBJECT_PRONOUNS:
         return _OBJECT_PRONOUNS[wearer.lower_]  # "she is wearing a dress": worn by her
+    if wearer is not None and (lemma(wearer) in lx.WORN_NOUNS or lemma(wearer) in lx.WEARABLE_LABELS):
+        # "a person tying another person's tie wearing a suit": the parse hangs "wearing" on the tie, which wears
+        # nothing; the one the sentence is about does
+        root = tok.sent.root
+        if root.pos_ in ("VERB", "AUX"):  # "a woman tying a tie wearing a dress": the verb's subject
+            root = next((c for c in root.children if c.dep_ in ("nsubj", "nsubjpass")), root)
+        wearer = root if root.pos_ in NOUN_POS and root.i != wearer.i else None
     if wearer is None or wearer.pos_ not in NOUN_POS:
         return "its wearer"
     counted = next((c for c in wearer.children if c.dep_ == "prep" and c.lower_ == "of"), None)

@@ -101,6 +101,8 @@ def test_a_pronoun_after_an_undressed_thing_still_names_a_person():
     ("Two bananas dressed in jackets.", "jackets", "worn by the bananas, not drawn on its own"),
     ("A pair of skis in a cardigan.", "cardigan", "worn by the skis, not drawn on its own"),
     ("He is wearing a coat.", "coat", "worn by him, not drawn on its own"),
+    # the parse hangs "wearing" on the tie, which wears nothing: the one the sentence is about wears the dress
+    ("A woman tying a neck tie wearing a dress.", "dress", "worn by the woman, not drawn on its own"),
 ])
 def test_a_worn_things_reason_names_its_wearer(text, word, why):
     assert not_drawn(text)[word] == why
