@@ -1739,7 +1739,10 @@ def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
             prev.label = "wine glass"
             if doc[prev.head].lower_ == "glasses" and not prev.explicit_count:
                 prev.plural = True
-        if prev is not None and m.kind == "object" and prev.kind == "object" and lemma(
+        # (contents the lexicon calls a backdrop are contents here too: "a cup of water and a spoon on a bench" is
+        # one cup, which shares the spoon's place as "a cup of coffee" does)
+        contents = m.kind == "object" or (m.kind == "backdrop" and lemma(doc[m.head]) in lx.CONTENT_NOUNS)
+        if prev is not None and contents and prev.kind == "object" and lemma(
             doc[prev.head]
         ) in lx.CONTAINER_NOUNS and (
             (  # "a cup of coffee", "a bottle of Coke"

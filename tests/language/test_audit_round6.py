@@ -155,3 +155,15 @@ def test_a_pronoun_after_a_thing_with_glasses_is_that_thing():
     text = "A kite with sunglasses with a bench behind her."
     assert counts(text) == {"kite": 1, "glasses": 1, "bench": 1}
     assert ("bench", "behind", "kite") in relations(text)
+
+
+@pytest.mark.parametrize(("text", "container"), [
+    # contents the lexicon calls a backdrop ("water", "sand") are a container's contents all the same: the
+    # container then shares the place of what "and" joins it to, as "a cup of coffee and a spoon" does
+    ("Two glasses of water and a fork on a suitcase.", "wine glass"),
+    ("A bottle of water and a banana on a chair.", "bottle"),
+    ("A bucket of sand and a frisbee under a bench.", "bucket"),
+])
+def test_a_container_of_a_backdrop_word_shares_the_place_of_what_it_is_joined_to(text, container):
+    place = {"suitcase", "chair", "bench"}
+    assert any(a == container and t in place for a, _, t in relations(text)), relations(text)
