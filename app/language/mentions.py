@@ -521,6 +521,10 @@ def misread_verb(doc: Doc, k: int) -> bool:
     common = prev.tag_ == "NN" or (prev.tag_ == "NNP" and prev.is_lower)  # "a red kayak glides": kayak "NNP"
     # "a brightly colored parrot perches": the object word tagged an adjective (a colour is no object here)
     common = common or (prev.tag_ == "JJ" and prev.lower_ not in lx.PROPERTY_KINDS and _known(lemma(prev)))
+    # the last word of a multiword name is as much an object's ("a hair dryer sits": "dryer" alone names none),
+    # tagged an adjective too ("a fire hydrant begs": "hydrant" read as one, "begs" as the noun it describes)
+    ends_name = _multiword(doc, prev.i, prev.sent.start) is not None
+    common = common or (prev.tag_ == "JJ" and prev.is_alpha and prev.is_lower and ends_name)
     if not common and not invariant:
         return False
     # an object word the lexicon does not know ("a fox stares", "a red scarf lifts") is as much a subject, when
@@ -533,8 +537,6 @@ def misread_verb(doc: Doc, k: int) -> bool:
         and lemma(prev) not in lx.COLLECTIVE_NOUNS
         and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent if t.i != k)
     )
-    # the last word of a multiword name is as much an object's ("a hair dryer sits": "dryer" alone names none)
-    ends_name = _multiword(doc, prev.i, prev.sent.start) is not None
     if not _names_object(doc, prev) and not unknown_subject and not ends_name:
         return False
     j = k - 2
@@ -670,6 +672,65 @@ def _worn(tok: Token) -> bool:
     return lx.canonical_label(lemma(wearer)) in lx.PERSON_LABELS or wearer.pos_ in ("VERB", "AUX") or (
         lemma(wearer) in lx.PEOPLE_GROUPS  # "a couple in wedding attire"
     ) or (head.lower_ == "in" and wearer.pos_ in NOUN_POS and _names_a_wearer(wearer))
+
+
+def _wearer_named(tok: Token) -> str:
+    """Who wears the worn thing at ``tok``, as its reason names them: "the boy" of "a boy in a blue jacket", "the
+    dog" of "a dog wearing a sweater", "the toaster" of "a toaster in a tiny suit"; "its wearer" when a pronoun or
+    nothing the parse shows is the wearer."""
+    head = tok.head
+    while tok.dep_ == "conj" and head is not tok:  # "a hat and shoes": as the first one
+        tok, head = head, head.head
+    wearer: Token | None = head.head if head.lower_ in ("in", "with") and head.head is not head else head
+    after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
+    if head.lower_ == "with" and after is not None and after.lower_ == "on":
+        wearer = tok.sent.root  # "a man on a skateboard with his shoes on": the one the sentence is about
+    for _ in range(3):  # "a dog wearing a sweater", "a man dressed in a suit": the verb's subject or its noun
+        if wearer is None or wearer.pos_ not in ("VERB", "AUX"):
+            break
+        subject = next((c for c in wearer.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+        # (a verb of its own, "a man eating while wearing a suit": the subject of the verb it hangs from)
+        wearer = subject if subject is not None else (
+            wearer.head if wearer.dep_ in ("acl", "relcl", "advcl") and wearer.head is not wearer else None)
+    if wearer is not None and wearer.lower_ in _OBJECT_PRONOUNS:
+        return _OBJECT_PRONOUNS[wearer.lower_]  # "she is wearing a dress": worn by her
+    if wearer is not None and (lemma(wearer) in lx.WORN_NOUNS or lemma(wearer) in lx.WEARABLE_LABELS):
+        # "a person tying another person's tie wearing a suit": the parse hangs "wearing" on the tie, which wears
+        # nothing; the one the sentence is about does
+        root = tok.sent.root
+        if root.pos_ in ("VERB", "AUX"):  # "a woman tying a tie wearing a dress": the verb's subject
+            root = next((c for c in root.children if c.dep_ in ("nsubj", "nsubjpass")), root)
+        wearer = root if root.pos_ in NOUN_POS and root.i != wearer.i else None
+    if wearer is None or wearer.pos_ not in NOUN_POS:
+        return "its wearer"
+    counted = next((c for c in wearer.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    inner = next((c for c in counted.children if c.dep_ == "pobj"), None) if counted is not None else None
+    if lemma(wearer) in lx.GROUP_NOUNS and inner is not None:
+        wearer = inner  # "a pair of scissors in a wetsuit", "a group of men in suits": the things counted
+    if wearer.tag_ == "NNS" or _is_plural(wearer):
+        return f"the {wearer.lower_}"  # "two donuts wearing snow suits": the donuts, as written
+    mw = _multiword(tok.doc, wearer.i, tok.sent.start)
+    return f"the {mw[1] if mw is not None else lx.canonical_label(lemma(wearer))}"
+
+
+#: The object forms of the pronouns a wearer is named by ("worn by her").
+_OBJECT_PRONOUNS = {"she": "her", "he": "him", "they": "them", "we": "us", "i": "me", "you": "you"}
+
+
+def _out_of_a_state(doc: Doc, tok: Token, surface: str) -> bool:
+    """Is the noun at ``tok`` a state a thing is "out of" ("out of focus", "out of order", "out of reach")? Such a
+    noun is said bare, singular, with no article, owner, number or adjective, and names nothing the scene can draw
+    (a thing is out of a thing said with its article: "out of a bag"; "out of water" names the water)."""
+    if tok.i < 2 or doc[tok.i - 1].lower_ != "of" or doc[tok.i - 2].lower_ != "out" or tok.tag_ != "NN":
+        return False
+    if any(c.dep_ in ("det", "poss", "nummod", "amod", "compound") for c in tok.children):
+        return False
+    if _known(surface) or lx.canonical_label(surface) in pictured_of(doc):
+        return False
+    return not (
+        surface in lx.CONTENT_NOUNS or surface in lx.BACKDROP_NOUNS or surface in lx.MATERIAL_NOUNS
+        or surface in lx.PLACE_NOUNS or surface in lx.CONTEXT_NOUNS
+    )
 
 
 def _names_a_wearer(tok: Token) -> bool:
@@ -1114,8 +1175,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             return None  # "a view of a dog from the window": the window is where the viewer is
         if surface in lx.WORD_FRAGMENTS and head > sent.start:
             return None  # "under neath": the relation word is read from "under"
+        if _out_of_a_state(doc, tok, surface):
+            note_not_drawn(doc, head, lx.NotDrawnKind.ABSTRACT, s_index)
+            return None  # "a photo out of focus", "a sign out of order": how a thing is, not a place it is out of
         if surface in lx.WORN_NOUNS and _worn(tok):
-            note_not_drawn(doc, head, lx.NotDrawnKind.WORN, s_index)
+            note_not_drawn(doc, head, lx.NotDrawnKind.WORN.format(wearer=_wearer_named(tok)), s_index)
             return None  # drawn with the person who wears it
         of_follows = _followed_by_of(doc, head, sent.end)
         if surface in lx.HUMAN_BODY_PARTS and not of_follows and _unowned_part(tok):
@@ -1264,6 +1328,11 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 # "pairs of skis" with no number more than one
                 before = _number(doc[g.i - 1]) if g.i - 1 >= floor else None
                 count = before if before is not None and before > 1 else 2 if g.lower_ == "pairs" else 1
+            elif g_low == "pair" and count is None:
+                # "three pairs of shoes": every pair is two of the things, so six shoes; "pairs of socks" with no
+                # number at least two pairs
+                before = _number(doc[g.i - 1]) if g.i - 1 >= floor else None
+                count = 2 * (before if before is not None and before > 1 else 2 if g.lower_ == "pairs" else 1)
             elif n is not None and n > 1 and count is None:
                 count = n
             start = start - 2
@@ -1481,13 +1550,26 @@ def _in_the_light(tok: Token) -> bool:
 def _names_a_game(tok: Token) -> bool:
     """Is a game's name (:data:`~app.language.lexicon.GAME_NAMES`) the game here: before an event of it ("a
     baseball game", "a tennis match"), after "a game of", or the bare object of playing or watching ("playing
-    baseball": no article, number or adjective, so not "playing with a baseball" nor "holding a football")?"""
+    baseball", "playing indoor tennis": no article or number, so not "playing with a baseball" nor "holding a
+    football")?"""
     if tok.dep_ == "compound" and lemma(tok.head) in lx.GAME_EVENT_NOUNS:
         return True
     if tok.dep_ == "pobj" and tok.head.lower_ == "of" and lemma(tok.head.head) in lx.GAME_EVENT_NOUNS:
         return True
-    bare = not any(c.dep_ in ("det", "nummod", "amod", "poss") for c in tok.children)
-    return bare and tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.GAME_VERBS
+    # (an adjective says what kind of game it is, as a compound does: "playing indoor tennis", "watching
+    # professional baseball"; one plays with a ball, so an article or a number makes it the ball)
+    bare = not any(c.dep_ in ("det", "nummod", "poss") for c in tok.children)
+    if bare and tok.dep_ == "dobj" and tok.head.lemma_.lower() in lx.GAME_VERBS:
+        return True
+    # the parse may hang the verb on the game as its adjective ("a motorcycle playing outdoor volleyball"): the
+    # words right before it, over adjectives only (so no article of its own), still say the game is played
+    j = tok.i - 1
+    while j > tok.sent.start and tok.doc[j].tag_ == "JJ":
+        j -= 1
+    before, low = tok.doc[j], tok.doc[j].lower_
+    # (the -ing form tagged a noun keeps itself as its lemma: "playing")
+    ing = low.endswith("ing") and (low[:-3] in lx.GAME_VERBS or f"{low[:-3]}e" in lx.GAME_VERBS)
+    return j < tok.i and (ing or (before.tag_.startswith("VB") and before.lemma_.lower() in lx.GAME_VERBS))
 
 
 def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | None:
@@ -1648,7 +1730,19 @@ def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
     out: list[Mention] = []
     for m in mentions:
         prev = out[-1] if out else None
-        if prev is not None and m.kind == "object" and prev.kind == "object" and lemma(
+        if prev is not None and prev.kind == "object" and lemma(doc[prev.head]) in ("glass", "glasses") and (
+            prev.end < len(doc) and doc[prev.end].lower_ == "of" and m.start == prev.end + 1
+            and lemma(doc[m.head]) in lx.DRINK_NOUNS
+        ):
+            # "glasses of wine", "two glasses of water" (water a backdrop, so not merged below): drinking glasses,
+            # one for each counted or, said bare, several (the word alone counted one pair of spectacles)
+            prev.label = "wine glass"
+            if doc[prev.head].lower_ == "glasses" and not prev.explicit_count:
+                prev.plural = True
+        # (contents the lexicon calls a backdrop are contents here too: "a cup of water and a spoon on a bench" is
+        # one cup, which shares the spoon's place as "a cup of coffee" does)
+        contents = m.kind == "object" or (m.kind == "backdrop" and lemma(doc[m.head]) in lx.CONTENT_NOUNS)
+        if prev is not None and contents and prev.kind == "object" and lemma(
             doc[prev.head]
         ) in lx.CONTAINER_NOUNS and (
             (  # "a cup of coffee", "a bottle of Coke"

@@ -171,10 +171,17 @@ def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Di
     brushing her teeth", "a lamp combing his hair": the toaster's teeth, no woman to draw)."""
     if m.pronoun in state.implied:
         return [state.implied[m.pronoun]]
-    if any(e.label in lx.ANIMATE_LABELS for e in state.entities):
-        return []
     tok = doc[m.head]
-    if tok.dep_ == "poss" and _acting_subject(doc, tok, mentions):
+    owner = _acting_subject(doc, tok, mentions) if tok.dep_ == "poss" else None
+    if owner is not None:
+        # "a lamp holds a bag over her shoulder": the lamp's shoulder, so the bag is above the lamp; and an
+        # animal's ("a giraffe holds a cup over her head": above the giraffe)
+        return owner.entity_ids[:1]
+    dressed = None if tok.dep_ == "poss" else _acting_thing(doc, tok, mentions, dressed_only=True)
+    if dressed is not None:
+        # "a train in a tiny hat with a bird above him": the one dressed as a person, though an animal is named
+        return dressed.entity_ids[:1]
+    if any(e.label in lx.ANIMATE_LABELS for e in state.entities):
         return []
     actor = None if tok.dep_ == "poss" else _acting_thing(doc, tok, mentions)
     if actor is not None:
@@ -186,33 +193,57 @@ def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Di
     return [ent.id]
 
 
-def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> bool:
-    """Is there, before the possessive ``tok``, a drawn thing that is the subject of the verb the possessive's noun
+def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The drawn thing before the possessive ``tok`` that is the subject of the verb the possessive's noun
     hangs from ("the toaster is brushing her teeth": "teeth" the object of "brushing", whose subject is the
-    toaster), or that the verb describes ("a lamp combing his hair")?"""
+    toaster), or that the verb describes ("a lamp combing his hair"); None if there is none."""
     verb = tok.head.head
+    # "a lamp holds a bag over her shoulder", "a vase walking with a cup in her hand": the phrase hangs from the
+    # verb, its object or a phrase of its own
+    for _ in range(4):
+        if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj", "pobj") or verb.head is verb:
+            break
+        verb = verb.head
     if verb.pos_ not in ("VERB", "AUX"):
-        return False
+        return None
     doer = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
     if doer is None and verb.dep_ in ("acl", "relcl"):
         doer = verb.head
     found = mention_at(mentions, doer.i) if doer is not None and doer.i < tok.i else None
-    return found is not None and found.kind == "object"
+    return found if found is not None and found.kind == "object" and found.entity_ids else None
 
 
-def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention], *, dressed_only: bool = False
+                  ) -> Mention | None:
     """The drawn thing before the pronoun ``tok`` in its sentence that acts as a person does: the subject of a
     verb, or a noun an active -ing form describes ("an oven smiles", "a bottle swinging a bat"), first in the
-    sentence and no other thing's part. None if there is none."""
+    sentence and no other thing's part (with ``dressed_only``, only one dressed as a person is). None if there is
+    none."""
     sent = tok.sent
     first = next((m for m in mentions if m.kind == "object" and sent.start <= m.head < tok.i and m.entity_ids), None)
     if first is None:
         return None
     head = doc[first.head]
+    if dressed_only:
+        return first if _dressed(head) else None
     acts = (head.dep_ in ("nsubj", "nsubjpass") and head.head.pos_ in ("VERB", "AUX")) or (
         head.dep_ == "ROOT" and any(c.dep_ in ("acl", "relcl") and c.tag_ == "VBG" for c in head.children)
-    )
+    ) or _dressed(head)
     return first if acts else None
+
+
+def _dressed(tok: Token) -> bool:
+    """Is the thing at ``tok`` dressed as a person is: "in" clothes or a hat, or "with" a hat or glasses ("a
+    toaster in a red hat with a clock behind her": the toaster is the one "her" is)?"""
+    for prep in tok.children:
+        if prep.dep_ == "prep" and prep.lower_ in ("in", "with"):
+            worn = next((c for c in prep.children if c.dep_ == "pobj"), None)
+            # ("with" clothes may lie beside it, "a bed with a dress"; a hat or glasses it has are worn)
+            if worn is not None and (lemma(worn) in lx.WEARABLE_LABELS or (
+                prep.lower_ == "in" and lemma(worn) in lx.WORN_NOUNS
+            )):
+                return True
+    return False
 
 
 def _resolve_generic(doc: Doc, m: Mention, state: Discourse) -> None:
