@@ -18,6 +18,8 @@ Sources:
   (issue 12, the POSED table): OpenMoji's person, man and woman seated, and the Abstract Scenes boy and girl
   seated (also the child's), drawn in sketchbot's line style.
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
+* Seat lines (``SEAT``) and window rectangles (``WINDOWS``: the panes a passenger is seen through, issue 12)
+  are measured by hand on the rendered pictures and written into the entries.
 
 Every asset is chosen by hand (the CURATION table) after looking at a contact sheet
 (``--contact-sheet out.png``); a label with no asset is simply absent and the scene reports it missing.
@@ -471,6 +473,37 @@ SEAT: dict[str, tuple[float, float, float]] = {
     "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0),
     "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0),
     "om:1F6F4": (28.0, 50.0, 51.0), "om:1F6F5": (40.0, 57.0, 28.5),
+}
+
+#: The windows of every picture of a vehicle one rides inside (car, taxi, police car, bus, truck, train, tram,
+#: ambulance, fire engine, tractor; issue 12): rectangles (x, y, w, h) in the file's units, left to right, each the
+#: inside of one pane a passenger's head and shoulders would be seen through, as the picture draws it. Measured on
+#: the colour picture rendered at 20 px a unit: the biggest rectangle, edges on a quarter unit, that is at least
+#: 97 % of the pane's fill (line ink excluded), then each edge whose quarter-unit strip was under 75 % fill moved
+#: in; so a slanted pane's rectangle keeps to its upright part. A vehicle seen from the front lists its windscreen
+#: (the driver is seen through it). A bus's glass band is split by its door; the locomotive's (1F682) cab window
+#: is a pane filled in ink. Left out: the racing car (1F3CE), an open cockpit with no glass.
+WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
+    "om:1F697": ((31, 33.5, 23, 5.25),),
+    "om:1F699": ((36, 29.25, 9, 6.25),),
+    "om:1F695": ((31, 34, 23, 5.5),),
+    "om:1F696": ((25.75, 28.25, 19.5, 8),),
+    "om:1F693": ((31.25, 33.25, 22.75, 5.25),),
+    "om:1F694": ((25.5, 28.25, 19.75, 8),),
+    "om:1F68C": ((13, 38, 26.5, 3.75), (46.5, 38, 19.25, 4)),
+    "om:1F690": ((23, 35.5, 6, 4.25), (34.25, 32, 24.75, 7.5)),
+    "om:1F68D": ((20, 21, 30, 11.75),),
+    "om:1F69A": ((24.75, 37, 8, 4),),
+    "om:1F6FB": ((27.5, 30.75, 5.5, 5.5), (36.25, 29.5, 4, 6.75)),
+    "om:1F69B": ((11.5, 34.25, 3.25, 5.75),),
+    "om:1F686": ((25, 18, 21, 8.75),),
+    "om:1F682": ((49.5, 20.5, 8.5, 10),),
+    "om:1F684": ((28.5, 28.5, 6.25, 3.75), (49.25, 28.75, 18.75, 6.75)),
+    "om:1F68A": ((25, 19, 21, 13),),
+    "om:1F68B": ((22.5, 33.25, 4.25, 8.5), (35.5, 33.25, 4, 8.5), (48.25, 33.5, 4.25, 8.25), (61.5, 33.5, 4, 8.25)),
+    "om:1F691": ((21.5, 33, 4.25, 4.25),),
+    "om:1F692": ((11.5, 35.25, 4, 4), (23.25, 35.75, 8, 4.5)),
+    "om:1F69C": ((38.5, 25, 9, 5.25),),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -2247,6 +2280,8 @@ def build(source: Path, out: Path, as_dir: Path) -> dict[str, object]:
                 entry["scale"] = DRAWN_SCALE[cand]
             if cand in SEAT:
                 entry["seat"] = list(SEAT[cand])
+            if cand in WINDOWS:
+                entry["windows"] = [list(r) for r in WINDOWS[cand]]
             if cand in SEATED:
                 hip, stature = SEATED[cand]
                 if entry["facing"] is None:
@@ -2308,6 +2343,9 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "saddle). `pose` (`seated`) marks a picture of a person in a pose, offered only by `EmbeddedLibrary.posed`",
         "and ranked after the label's ordinary pictures; a seated picture also has `hip` [x, y], the point that rests",
         "on the seat, and `stature`, the height the same figure has standing (scale = standing box height / stature).",
+        "`windows` (the pictures of vehicles one rides inside: car, bus, train, tram, truck, ...) is a list of",
+        "[x, y, w, h] in the same units, left to right: the inside of each pane a passenger is seen through (a",
+        "vehicle seen from the front: its windscreen).",
         "`backgrounds/` holds sparse line-art backgrounds for the five contexts (297 x 210 viewBox, A4 in mm).",
         "", "Licences: OpenMoji CC BY-SA 4.0; Abstract Scenes clipart CC BY-NC 4.0 (non-commercial only);",
         "sketchbot drawings MIT. See ATTRIBUTION.md.", "",
@@ -2331,6 +2369,9 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "  the scale of OpenMoji's standing person. The Abstract Scenes sitting poses (hb0_25s, hb1_25s ...) sit on",
         "  the ground with the legs stretched out, which does not sit a chair or a horse, so the boy and girl are",
         "  drawn in the clipart's colours. The kick scooter (1F6F4) has no seat: its seat line is its deck.",
+        "- windows (issue 12): measured on each picture rendered large, the biggest rectangle inside each pane's fill;",
+        "  a bus's glass band is split at its door; the locomotive's (1F682) cab window is a pane filled in ink; the",
+        "  racing car (1F3CE) has an open cockpit and no window.",
         "",
     ]
     (out / "README.md").write_text("\n".join(readme), encoding="utf-8")

@@ -91,6 +91,9 @@ class Asset:
     stature: float | None = None
     # Seats and mounts: the top of the surface one sits on as drawn, (x0, x1, y) in the units of ``box``.
     seat: tuple[float, float, float] | None = None
+    # Vehicles one rides inside: the inside of each pane a passenger is seen through, (x, y, w, h) in the units
+    # of ``box``, left to right (a vehicle seen from the front: its windscreen); None: no windows recorded.
+    windows: tuple[tuple[float, float, float, float], ...] | None = None
 
     @property
     def label(self) -> str:
@@ -140,6 +143,7 @@ class EmbeddedLibrary:
                 facing=a.get("facing"), scale=float(a.get("scale", 1.0)), pose=a.get("pose"),
                 hip=_floats(a.get("hip")), stature=float(a["stature"]) if a.get("stature") is not None else None,
                 seat=_floats(a.get("seat")),
+                windows=_rects(a.get("windows")),
             )
             self.assets[asset.id] = asset
             for lab in asset.labels:
@@ -293,6 +297,10 @@ class EmbeddedLibrary:
 
 def _floats(values: Sequence[float] | None) -> tuple[float, ...] | None:
     return tuple(float(v) for v in values) if values is not None else None  # type: ignore[return-value]
+
+
+def _rects(values: Sequence[Sequence[float]] | None) -> tuple[tuple[float, float, float, float], ...] | None:
+    return tuple(tuple(float(v) for v in r) for r in values) if values is not None else None  # type: ignore[misc]
 
 
 @lru_cache(maxsize=BACKGROUND_CACHE_SIZE)
