@@ -482,7 +482,7 @@ SEAT: dict[str, tuple[float, float, float]] = {
 #: 97 % of the pane's fill (line ink excluded), then each edge whose quarter-unit strip was under 75 % fill moved
 #: in; so a slanted pane's rectangle keeps to its upright part. A vehicle seen from the front lists its windscreen
 #: (the driver is seen through it). A bus's glass band is split by its door; the locomotive's (1F682) cab window
-#: is a pane filled in ink. Left out: the racing car (1F3CE), an open cockpit with no glass.
+#: is filled black, inside its frame lines. Left out: the racing car (1F3CE), an open cockpit with no glass.
 WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
     "om:1F697": ((31, 33.5, 23, 5.25),),
     "om:1F699": ((36, 29.25, 9, 6.25),),
@@ -497,7 +497,7 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
     "om:1F6FB": ((27.5, 30.75, 5.5, 5.5), (36.25, 29.5, 4, 6.75)),
     "om:1F69B": ((11.5, 34.25, 3.25, 5.75),),
     "om:1F686": ((25, 18, 21, 8.75),),
-    "om:1F682": ((49.5, 20.5, 8.5, 10),),
+    "om:1F682": ((49.5, 20.5, 6.5, 8.25),),
     "om:1F684": ((28.5, 28.5, 6.25, 3.75), (49.25, 28.75, 18.75, 6.75)),
     "om:1F68A": ((25, 19, 21, 13),),
     "om:1F68B": ((22.5, 33.25, 4.25, 8.5), (35.5, 33.25, 4, 8.5), (48.25, 33.5, 4.25, 8.25), (61.5, 33.5, 4, 8.25)),
@@ -2370,7 +2370,7 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "  the ground with the legs stretched out, which does not sit a chair or a horse, so the boy and girl are",
         "  drawn in the clipart's colours. The kick scooter (1F6F4) has no seat: its seat line is its deck.",
         "- windows (issue 12): measured on each picture rendered large, the biggest rectangle inside each pane's fill;",
-        "  a bus's glass band is split at its door; the locomotive's (1F682) cab window is a pane filled in ink; the",
+        "  a bus's glass band is split at its door; the locomotive's (1F682) cab window is filled black; the",
         "  racing car (1F3CE) has an open cockpit and no window.",
         "",
     ]
