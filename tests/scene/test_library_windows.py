@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -81,8 +82,10 @@ def test_a_window_lies_on_glass(library: EmbeddedLibrary) -> None:
         colour = _render(library, a.colour_file)
         ink = _render(library, a.line_file)[:, :, 3] > 100
         for rect in a.windows:
-            x, y, w, h = (round(v * PX) for v in rect)
-            region = colour[y:y + h, x:x + w]
+            # the pixels wholly inside the rectangle (an edge on a quarter unit falls mid-pixel)
+            x0, y0 = math.ceil(rect[0] * PX), math.ceil(rect[1] * PX)
+            x1, y1 = math.floor((rect[0] + rect[2]) * PX), math.floor((rect[1] + rect[3]) * PX)
+            region = colour[y0:y1, x0:x1]
             rgb = [tuple(int(c) for c in p) for p in region[:, :, :3].reshape(-1, 3)]
             fill = max(set(rgb), key=rgb.count)
             assert fill in GLASS, (a.id, rect, fill)
@@ -90,8 +93,13 @@ def test_a_window_lies_on_glass(library: EmbeddedLibrary) -> None:
             glass = np.zeros(region.shape[:2], bool)
             for shade in GLASS:
                 glass |= np.abs(region[:, :, :3] - np.array(shade)).max(axis=2) <= 6
-            pane = glass & (region[:, :, 3] > 250) & ~ink[y:y + h, x:x + w]
+            pane = glass & (region[:, :, 3] > 250) & ~ink[y0:y1, x0:x1]
             assert pane.mean() >= 0.8, (a.id, rect, float(pane.mean()))
+            # and no edge runs over the frame: the quarter unit along each edge is glass too
+            q = PX // 4
+            for side, strip in (("left", pane[:, :q]), ("right", pane[:, -q:]), ("top", pane[:q]),
+                                ("bottom", pane[-q:])):
+                assert strip.mean() >= 0.6, (a.id, rect, side, float(strip.mean()))
 
 
 def test_no_other_picture_has_windows(library: EmbeddedLibrary) -> None:
