@@ -51,6 +51,26 @@ class Placement:
     colour: str | None = None
 
 
+def clipped(cutout: Cutout, box_px: tuple[int, int, int, int], flip: bool, clip: tuple[int, int, int, int]
+            ) -> Cutout:
+    """The cut-out with everything outside the canvas rectangle ``clip`` made transparent and ink-free (the picture
+    drawn at ``box_px``, mirrored when ``flip``): an occupant seen only through a window."""
+    bx, by, bw, bh = box_px
+    cx, cy, cw, ch = clip
+    rows = np.zeros(bh, bool)
+    rows[max(0, cy - by):max(0, min(bh, cy + ch - by))] = True
+    lo, hi = max(0, cx - bx), max(0, min(bw, cx + cw - bx))
+    cols = np.zeros(bw, bool)
+    if flip:  # picture column j is drawn at canvas column bx + bw - 1 - j
+        cols[bw - hi:bw - lo] = True
+    else:
+        cols[lo:hi] = True
+    keep = rows[:, None] & cols[None, :]
+    colour = cutout.colour.copy()
+    colour[..., 3] = np.where(keep, colour[..., 3], 0)
+    return Cutout(colour=colour, line=np.where(keep, cutout.line, 0).astype(cutout.line.dtype))
+
+
 def fit_box(aspect: float, box: tuple[float, float, float, float], scale: float = 1.0) -> tuple[int, int, int, int]:
     """The largest box of the given width/height ``aspect`` inside ``box`` (px), bottom-aligned and centred
     horizontally, then scaled by ``scale`` about its bottom centre. Returns integer (x, y, w, h), w, h >= 1."""

@@ -104,6 +104,10 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     # horse moved: its rider goes along); one the edit moved, or the text no longer seats, stands up where it is
     # (app.scene.seating)
     moved = {target} if target is not None and EditKind(command.kind) == EditKind.MOVE else set()
+    # an occupant moved out of its vehicle is seen whole where it was put; one whose vehicle changed is placed in a
+    # window again (app.scene.occupants)
+    drawn = [Drawn(replace(d.instance, clip_px=None), d.image) if d.instance.id in moved else d for d in drawn]
+    drawn, new_layout = generator.in_windows(drawn, new_layout, description, {target} - moved if target else set())
     drawn, new_layout = generator.stand_up(run, drawn, new_layout, description, seed, moved)
     drawn, new_layout = generator.seated(drawn, new_layout, description, seed, {target} if target else set())
     drawn, new_layout = generator.held_in_hands(drawn, new_layout, description, movable)

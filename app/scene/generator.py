@@ -52,11 +52,12 @@ from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand
 from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
-from app.scene.compose import SIZE_FACTORS, Paper, Placement, colour_of, compose, fit_box, silhouette
+from app.scene.compose import SIZE_FACTORS, Paper, Placement, clipped, colour_of, compose, fit_box, silhouette
 from app.scene.editing import edit_scene
 from app.scene.holding import hold_in_hands
 from app.scene.library import Asset, EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
+from app.scene.occupants import seat_occupants
 from app.scene.render import SHARED_CUTOUTS, Cutout, content_aspect
 from app.scene.seating import SEATED, seat_people, seated_pairs, standing_box
 from app.scene.segment import DeepLabSegmenter, PhotoSegmenter, TitleDetector
@@ -410,7 +411,8 @@ class SceneGenerator:
                 continue
             drawn.append(self._synthesise(run, obj, image, props))
         self.stats = run.stats
-        drawn, layout = self.seated(self.rest_on_supports(drawn, layout), layout, description, seed)
+        drawn, layout = self.in_windows(self.rest_on_supports(drawn, layout), layout, description)
+        drawn, layout = self.seated(drawn, layout, description, seed)
         drawn, layout = self.held_in_hands(drawn, layout, description)
         return self.render(drawn, layout.context, seed, run.trace, missing), layout
 
@@ -422,6 +424,13 @@ class SceneGenerator:
         return seat_people(drawn, layout, description, asset_of=self.library_asset,
                            posed_picture=lambda d: self.posed_picture(d, seed), sil=self.silhouette,
                            size=(self.width, self.height), movable=movable, reseat_only=movable is not None)
+
+    def in_windows(self, drawn: list[Drawn], layout: Layout, description: Description,
+                   movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
+        """People and animals in a vehicle drawn seen through its windows (:func:`app.scene.occupants.
+        seat_occupants`); ``movable`` as for :meth:`seated`."""
+        return seat_occupants(drawn, layout, description, asset_of=self.library_asset, size=(self.width, self.height),
+                              movable=movable)
 
     def library_asset(self, d: Drawn) -> Asset | None:
         """The library asset a drawn object's picture is, or None for a picture from elsewhere."""
@@ -483,9 +492,11 @@ class SceneGenerator:
         return hold_in_hands(drawn, layout, description, self.silhouette, (self.width, self.height), movable)
 
     def _cutout(self, d: Drawn) -> Cutout:
-        """The drawn object's picture cut out at its drawn size (cached)."""
+        """The drawn object's picture cut out at its drawn size (cached), clipped to what is seen of it."""
         _, _, w, h = d.instance.box_px
-        return self._cutouts.get(f"{d.image.candidate.provenance.source}:{d.image.key}", d.image.fetched, w, h)
+        cut = self._cutouts.get(f"{d.image.candidate.provenance.source}:{d.image.key}", d.image.fetched, w, h)
+        clip = d.instance.clip_px
+        return cut if clip is None else clipped(cut, d.instance.box_px, d.instance.flip, clip)
 
     def silhouette(self, d: Drawn) -> np.ndarray:
         """The silhouette of a drawn object's picture at its drawn size, as drawn (mirrored when flipped)."""

@@ -41,6 +41,9 @@ class ObjectInstance:
     verified: bool  # passed S1 (detect + compare affirmative) or is a curated library asset
     colour: str | None = None
     facing: str | None = None  # the side the object faces as drawn (its picture's, mirrored by flip); None: no side
+    # the canvas rectangle (x, y, w, h px) the picture is seen in, None: all of it (an occupant seen through a
+    # vehicle's window, app.scene.occupants)
+    clip_px: tuple[int, int, int, int] | None = None
 
     def to_dict(self) -> dict[str, object]:
         return record_of(self)
