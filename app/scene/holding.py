@@ -201,6 +201,8 @@ def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, 
     for thing, holder, rel in pairs:
         if thing not in at or holder not in at or (movable is not None and thing not in movable):
             continue
+        if out[at[thing]].instance.clip_px is not None:
+            continue  # seen through a window of what carries it ("a truck carrying people"): it is in it, not held
         moving = [thing, *carried_along(thing, frames, at)]
         if holder in moving:
             continue
@@ -233,7 +235,7 @@ def judged_on_drawing(checks: Sequence[RelationCheck], drawn: Sequence[Drawn],
     out = []
     for c in checks:
         key = (c.agent, c.themes[0] if c.themes else "", Relation(c.relation))
-        if key in by_pair and c.agent in at and c.themes[0] in at:
+        if key in by_pair and c.agent in at and c.themes[0] in at and at[c.agent].instance.clip_px is None:
             ok = touching(at[c.agent], at[c.themes[0]], sil) and (key[2] != Relation.IN or c.satisfied)
             why = None if ok else (c.why or f"drawn apart from the {at[c.themes[0]].instance.label}: the "
                                    f"{at[c.agent].instance.label} does not touch it")

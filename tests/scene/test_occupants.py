@@ -27,6 +27,7 @@ SENTENCES = [
     "Two people on a bus.",
     "A driver in his truck on the road.",
     "A boy on a tram.",
+    "A bus carrying two women.",  # carried by a vehicle: in it, not held in a hand
 ]
 ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "occupants"
 
