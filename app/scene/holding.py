@@ -174,9 +174,10 @@ def carried_along(thing: str, frames: Sequence[RelationFrame], ids: Collection[s
     return out
 
 
-def _checks(layout: Layout, frames: Sequence[RelationFrame], description: Description) -> tuple[
+def relation_checks(layout: Layout, frames: Sequence[RelationFrame], description: Description) -> tuple[
         list[RelationCheck], set[str]]:
-    """The layout's relation checks (its own predicate) and the objects it hides."""
+    """The layout's relation checks (its own predicate) and the objects it hides: what a change made on the drawing
+    (a held thing slid, a person seated, an occupant in a window) is kept only if it breaks none and hides none."""
     return (check_relations(layout.objects, frames, aspect=layout.aspect),
             set(hidden_objects(layout.objects, description, frozenset(layout.missing_assets))))
 
@@ -197,7 +198,7 @@ def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, 
     # the held thing's own "next to" its holder is judged on the drawing below (boxes overlapping more than beside
     # boxes do is how a hand holds a cup); "in its mouth" must stay inside the box as the layout judges it
     held_frames = {(a, h, rel) for a, h, rel in pairs if rel == Relation.NEXT_TO}
-    checks, hidden = _checks(layout, frames, description)
+    checks, hidden = relation_checks(layout, frames, description)
     for thing, holder, rel in pairs:
         if thing not in at or holder not in at or (movable is not None and thing not in movable):
             continue
@@ -212,7 +213,7 @@ def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, 
             objects = [replace(o, box=(o.box[0] + dx / width, o.box[1] + dy / height, *o.box[2:]))
                        if o.id in moving else o for o in layout.objects]
             trial = replace(layout, objects=objects)
-            new_checks, new_hidden = _checks(trial, frames, description)
+            new_checks, new_hidden = relation_checks(trial, frames, description)
             kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0], Relation(o.relation)) in held_frames
                        for o, n in zip(checks, new_checks, strict=True))
             if kept and new_hidden <= hidden:

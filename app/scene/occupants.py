@@ -23,9 +23,8 @@ from dataclasses import replace
 
 from app.language.model import Description, Relation, RelationFrame
 from app.layout.kinds import label_group
-from app.layout.model import Layout, RelationCheck
-from app.layout.placement import hidden_objects
-from app.layout.predicates import check_relations
+from app.layout.model import Layout
+from app.scene.holding import relation_checks
 from app.scene.library import Asset
 from app.scene.supervision import Drawn
 
@@ -125,12 +124,6 @@ def _intersect(a: Rect, b: Rect) -> Rect:
     return (x0, y0, max(0, x1 - x0), max(0, y1 - y0))
 
 
-def _checks(layout: Layout, frames: Sequence[RelationFrame], description: Description
-            ) -> tuple[list[RelationCheck], set[str]]:
-    return (check_relations(layout.objects, frames, aspect=layout.aspect),
-            set(hidden_objects(layout.objects, description, frozenset(layout.missing_assets))))
-
-
 def seat_occupants(drawn: list[Drawn], layout: Layout, description: Description, *,
                    asset_of: Callable[[Drawn], Asset | None], size: tuple[int, int],
                    movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
@@ -149,7 +142,7 @@ def seat_occupants(drawn: list[Drawn], layout: Layout, description: Description,
         return drawn, layout
     out = list(drawn)
     frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
-    checks, hidden = _checks(layout, frames, description)
+    checks, hidden = relation_checks(layout, frames, description)
     for vehicle in dict.fromkeys(v for _, v in pairs):
         riders = sorted((w for w, v in pairs if v == vehicle), key=lambda w: out[at[w]].instance.box_px[0])
         asset = asset_of(out[at[vehicle]])
@@ -172,7 +165,7 @@ def seat_occupants(drawn: list[Drawn], layout: Layout, description: Description,
                 cx, cy, cw, ch = new.instance.clip_px
                 box = (cx / size[0], cy / size[1], cw / size[0], ch / size[1])
                 trial = replace(layout, objects=[replace(o, box=box) if o.id == who else o for o in layout.objects])
-                new_checks, new_hidden = _checks(trial, frames, description)
+                new_checks, new_hidden = relation_checks(trial, frames, description)
                 kept = all(n.satisfied or not o.satisfied for o, n in zip(checks, new_checks, strict=True))
                 if kept and new_hidden <= hidden:
                     out[at[who]] = new

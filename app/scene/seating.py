@@ -30,9 +30,7 @@ import numpy as np
 from app.language.model import Description, Relation, RelationFrame
 from app.layout.kinds import RIDEABLE, SEATS, SUPPORT_DEPTH, label_group
 from app.layout.model import Layout, RelationCheck
-from app.layout.placement import hidden_objects
-from app.layout.predicates import check_relations
-from app.scene.holding import GRIP, Silhouette, carried_along, held_pairs
+from app.scene.holding import GRIP, Silhouette, carried_along, held_pairs, relation_checks
 from app.scene.library import Asset
 from app.scene.supervision import Drawn
 from app.scene.verified import VerifiedImage
@@ -164,12 +162,6 @@ def placed_seated(person: Drawn, posed: Asset, image: VerifiedImage, seat: Seat,
     return Drawn(inst, image)
 
 
-def _checks(layout: Layout, frames: Sequence[RelationFrame], description: Description
-            ) -> tuple[list[RelationCheck], set[str]]:
-    return (check_relations(layout.objects, frames, aspect=layout.aspect),
-            set(hidden_objects(layout.objects, description, frozenset(layout.missing_assets))))
-
-
 def _as_layout_box(d: Drawn, size: tuple[int, int]) -> tuple[float, float, float, float]:
     x, y, w, h = d.instance.box_px
     return (x / size[0], y / size[1], w / size[0], h / size[1])
@@ -283,7 +275,7 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
     out = list(drawn)
     frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
     seated_frames = set(pairs)
-    checks, hidden = _checks(layout, frames, description)
+    checks, hidden = relation_checks(layout, frames, description)
     by_id = {o.id: o for o in layout.objects}
     todo = [(p, s) for p, s in pairs if (movable is None or p in movable or s in movable)
             and not (reseat_only and not _drawn_seated(out[at[p]], asset_of))]
@@ -315,7 +307,7 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
             boxes = {person: _as_layout_box(new, size), **{m: _as_layout_box(d, size) for m, d in moved.items()}}
             trial = replace(layout, objects=[replace(o, box=boxes[o.id]) if o.id in boxes else o
                                              for o in layout.objects])
-            new_checks, new_hidden = _checks(trial, frames, description)
+            new_checks, new_hidden = relation_checks(trial, frames, description)
             # the seated relation is judged on the drawing below, and so is a held thing's "next to" its holder, by
             # touch (app.scene.holding): boxes overlapping more than beside boxes do is how a hand holds a cup
             kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0]) in seated_frames
