@@ -100,14 +100,14 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
         movable = {target} | {a for a, h, _ in held_pairs(description.frames) if h == target}
     new_layout = handler(SceneEdit(generator, run, rt, layout, description, command, drawn, seed))
     assert rt.state == READY
-    # a seated person, or the seat or mount under one, that the edit changed is seated again (a bigger horse, a
-    # horse moved: its rider goes along); one the edit moved, or the text no longer seats, stands up where it is
-    # (app.scene.seating)
     moved = {target} if target is not None and EditKind(command.kind) == EditKind.MOVE else set()
     # an occupant moved out of its vehicle is seen whole where it was put; one whose vehicle changed is placed in a
     # window again (app.scene.occupants)
     drawn = [Drawn(replace(d.instance, clip_px=None), d.image) if d.instance.id in moved else d for d in drawn]
     drawn, new_layout = generator.in_windows(drawn, new_layout, description, {target} - moved if target else set())
+    # a seated person, or the seat or mount under one, that the edit changed is seated again (a bigger horse, a
+    # horse moved: its rider goes along); one the edit moved, or the text no longer seats, stands up where it is
+    # (app.scene.seating)
     drawn, new_layout = generator.stand_up(run, drawn, new_layout, description, seed, moved)
     drawn, new_layout = generator.seated(drawn, new_layout, description, seed, {target} if target else set())
     drawn, new_layout = generator.held_in_hands(drawn, new_layout, description, movable)
