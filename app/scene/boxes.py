@@ -28,3 +28,28 @@ def shift_box(box: tuple[int, int, int, int], dx: float, dy: float, width: int, 
     """Moved by (dx, dy) px, clamped to the canvas."""
     x, y, w, h = box
     return clamp_box(x + dx, y + dy, w, h, width, height)
+
+
+def layout_box(box: tuple[int, int, int, int], width: int, height: int) -> tuple[float, float, float, float]:
+    """A canvas box as a layout box (shares of the canvas width and height): what the layout says of a thing drawn
+    there."""
+    x, y, w, h = box
+    return (x / width, y / height, w / width, h / height)
+
+
+def intersection(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
+    """The part of box ``a`` inside box ``b`` (zero width or height when they do not overlap)."""
+    x0, y0 = max(a[0], b[0]), max(a[1], b[1])
+    x1, y1 = min(a[0] + a[2], b[0] + b[2]), min(a[1] + a[3], b[1] + b[3])
+    return (x0, y0, max(0, x1 - x0), max(0, y1 - y0))
+
+
+def picture_point(box: tuple[int, int, int, int], flip: bool, content: tuple[float, float, float, float],
+                  x: float, y: float) -> tuple[float, float]:
+    """A point given in a picture's own units (``content`` its content box) as drawn at canvas box ``box``
+    (mirrored when ``flip``), in canvas px."""
+    px, py, pw, ph = box
+    fx, fy = (x - content[0]) / content[2], (y - content[1]) / content[3]
+    if flip:
+        fx = 1.0 - fx
+    return px + fx * pw, py + fy * ph

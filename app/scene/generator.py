@@ -52,6 +52,7 @@ from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand
 from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
+from app.scene.boxes import layout_box
 from app.scene.compose import SIZE_FACTORS, Paper, Placement, clipped, colour_of, compose, fit_box, silhouette
 from app.scene.editing import edit_scene
 from app.scene.holding import hold_in_hands
@@ -479,7 +480,7 @@ class SceneGenerator:
             flip = self.mirrored(obj, image)
             out[k] = Drawn(replace(d.instance, box_px=box, asset=image.candidate.provenance, verified=image.verified,
                                    flip=flip, facing=self.drawn_facing(image, flip)), image)
-            boxes[obj.id] = (box[0] / self.width, box[1] / self.height, box[2] / self.width, box[3] / self.height)
+            boxes[obj.id] = layout_box(box, self.width, self.height)
         if not boxes:
             return drawn, layout
         return out, replace(layout, objects=[replace(o, box=boxes[o.id]) if o.id in boxes else o

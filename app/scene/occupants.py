@@ -24,6 +24,7 @@ from dataclasses import replace
 from app.language.model import Description, Relation, RelationFrame
 from app.layout.kinds import label_group
 from app.layout.model import Layout
+from app.scene.boxes import intersection, layout_box, picture_point
 from app.scene.holding import relation_checks
 from app.scene.library import Asset
 from app.scene.supervision import Drawn
@@ -69,15 +70,11 @@ def occupant_pairs(layout: Layout, labels: dict[str, str], has_windows: Callable
 def windows_px(vehicle: Drawn, asset: Asset) -> list[Rect]:
     """The vehicle picture's windows as drawn (canvas px, mirrored when the picture is), left to right."""
     assert asset.windows is not None
-    px, py, pw, ph = vehicle.instance.box_px
-    ax, ay, aw, ah = asset.box
+    box, flip = vehicle.instance.box_px, vehicle.instance.flip
     out = []
     for x, y, w, h in asset.windows:
-        fx0, fx1 = (x - ax) / aw, (x + w - ax) / aw
-        if vehicle.instance.flip:
-            fx0, fx1 = 1.0 - fx1, 1.0 - fx0
-        x0, y0 = round(px + fx0 * pw), round(py + (y - ay) / ah * ph)
-        x1, y1 = round(px + fx1 * pw), round(py + (y + h - ay) / ah * ph)
+        (ax, y0), (bx, y1) = (picture_point(box, flip, asset.box, px, py) for px, py in ((x, y), (x + w, y + h)))
+        x0, x1, y0, y1 = round(min(ax, bx)), round(max(ax, bx)), round(y0), round(y1)
         if x1 > x0 and y1 > y0:
             out.append((x0, y0, x1 - x0, y1 - y0))
     return sorted(out)
@@ -114,14 +111,8 @@ def in_window(occupant: Drawn, window: Rect, facing: str | None, person: bool, s
     if facing is not None and drawn_facing is not None and drawn_facing != facing:
         flip, drawn_facing = not flip, facing
     inst = replace(occupant.instance, box_px=(x, y, w, h), flip=flip, facing=drawn_facing,
-                   clip_px=_intersect((x, y, w, h), window))
+                   clip_px=intersection((x, y, w, h), window))
     return Drawn(inst, occupant.image)
-
-
-def _intersect(a: Rect, b: Rect) -> Rect:
-    x0, y0 = max(a[0], b[0]), max(a[1], b[1])
-    x1, y1 = min(a[0] + a[2], b[0] + b[2]), min(a[1] + a[3], b[1] + b[3])
-    return (x0, y0, max(0, x1 - x0), max(0, y1 - y0))
 
 
 def seat_occupants(drawn: list[Drawn], layout: Layout, description: Description, *,
@@ -162,8 +153,7 @@ def seat_occupants(drawn: list[Drawn], layout: Layout, description: Description,
                 new = in_window(out[at[who]], window, facing, person, size)
                 if new is None or new.instance.clip_px is None:
                     continue
-                cx, cy, cw, ch = new.instance.clip_px
-                box = (cx / size[0], cy / size[1], cw / size[0], ch / size[1])
+                box = layout_box(new.instance.clip_px, *size)
                 trial = replace(layout, objects=[replace(o, box=box) if o.id == who else o for o in layout.objects])
                 new_checks, new_hidden = relation_checks(trial, frames, description)
                 kept = all(n.satisfied or not o.satisfied for o, n in zip(checks, new_checks, strict=True))
@@ -180,7 +170,7 @@ def _window_of(d: Drawn, windows: Sequence[Rect]) -> Rect | None:
     clip = d.instance.clip_px
     if clip is None:
         return None
-    return next((w for w in windows if _intersect(w, clip) == clip), None)
+    return next((w for w in windows if intersection(w, clip) == clip), None)
 
 
 __all__ = ["occupant_pairs", "seat_occupants", "windows_px"]

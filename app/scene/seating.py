@@ -30,6 +30,7 @@ import numpy as np
 from app.language.model import Description, Relation, RelationFrame
 from app.layout.kinds import RIDEABLE, SEATS, SUPPORT_DEPTH, label_group
 from app.layout.model import Layout, RelationCheck
+from app.scene.boxes import layout_box, picture_point
 from app.scene.holding import GRIP, Silhouette, carried_along, held_pairs, relation_checks
 from app.scene.library import Asset
 from app.scene.supervision import Drawn
@@ -86,14 +87,9 @@ def seated_pairs(layout: Layout, description: Description, labels: dict[str, str
     return out
 
 
-def _point(drawn: Drawn, box: Sequence[float], x: float, y: float) -> tuple[float, float]:
-    """A point given in a picture's own units (``box`` its content box) as drawn, in canvas px (mirrored when the
-    picture is)."""
-    px, py, pw, ph = drawn.instance.box_px
-    fx, fy = (x - box[0]) / box[2], (y - box[1]) / box[3]
-    if drawn.instance.flip:
-        fx = 1.0 - fx
-    return px + fx * pw, py + fy * ph
+def _point(drawn: Drawn, box: tuple[float, float, float, float], x: float, y: float) -> tuple[float, float]:
+    """A point given in a picture's own units (``box`` its content box) as drawn, in canvas px."""
+    return picture_point(drawn.instance.box_px, drawn.instance.flip, box, x, y)
 
 
 def seat_of(seat: Drawn, asset: Asset | None) -> Seat:
@@ -160,11 +156,6 @@ def placed_seated(person: Drawn, posed: Asset, image: VerifiedImage, seat: Seat,
     inst = replace(person.instance, box_px=(x, y, w, h), flip=flip, facing=drawn_facing,
                    asset=image.candidate.provenance, verified=image.verified)
     return Drawn(inst, image)
-
-
-def _as_layout_box(d: Drawn, size: tuple[int, int]) -> tuple[float, float, float, float]:
-    x, y, w, h = d.instance.box_px
-    return (x / size[0], y / size[1], w / size[0], h / size[1])
 
 
 #: People on one seat sit at least this share of a seated picture's width apart: the one behind on a motorcycle,
@@ -304,7 +295,7 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
             hand = hand_of(new, posed, sil)
             moved = {m: (_at_hand(out[at[m]], new, hand, size) if held.get(m) == person and hand is not None
                          else _kept_relative(out[at[m]], out[at[person]], new, size)) for m in along}
-            boxes = {person: _as_layout_box(new, size), **{m: _as_layout_box(d, size) for m, d in moved.items()}}
+            boxes = {m: layout_box(d.instance.box_px, *size) for m, d in {person: new, **moved}.items()}
             trial = replace(layout, objects=[replace(o, box=boxes[o.id]) if o.id in boxes else o
                                              for o in layout.objects])
             new_checks, new_hidden = relation_checks(trial, frames, description)
@@ -339,9 +330,8 @@ def judged_seated(checks: Sequence[RelationCheck], drawn: Sequence[Drawn], pairs
         if (Relation(c.relation) == Relation.ON and c.themes and (c.agent, c.themes[0]) in pair_set
                 and c.agent in at and c.themes[0] in at):
             person, seat = at[c.agent], at[c.themes[0]]
-            asset = asset_of(person)
-            if asset is not None and asset.pose == SEATED:
-                ok = on_seat(person, asset, seat_of(seat, asset_of(seat)))
+            if _drawn_seated(person, asset_of):
+                ok = on_seat(person, asset_of(person), seat_of(seat, asset_of(seat)))
                 c = replace(c, satisfied=ok, why=None if ok else (
                     f"drawn seated off the {seat.instance.label}: the hip is not on its seat"))
         out.append(c)
