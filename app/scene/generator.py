@@ -310,16 +310,22 @@ class SceneGenerator:
         x, y, w, h = box
         px = (x * self.width, y * self.height, w * self.width, h * self.height)
         scale = size_factor(properties, SIZE_FACTORS) if self.apply_size_adjectives else 1.0
-        asset = self.library.assets.get(image.candidate.key)
-        if asset is not None and asset.id == image.candidate.provenance.asset_id:
+        asset = self.candidate_asset(image.candidate)
+        if asset is not None:
             scale *= asset.scale  # a picture of a head alone is drawn at a head's size
         return fit_box(content_aspect(image.fetched), px, scale)
 
     def picture_facing(self, candidate: Candidate) -> str | None:
         """The side a picture's subject faces as drawn: the library's own record of it; None for a picture from
         elsewhere (a web photo: not known) or one that faces the viewer."""
+        asset = self.candidate_asset(candidate)
+        return asset.facing if asset is not None else None
+
+    def candidate_asset(self, candidate: Candidate) -> Asset | None:
+        """The library asset a candidate picture is, or None for a picture from elsewhere (a folder's file or a web
+        photo may share a library asset's key, not its provenance)."""
         asset = self.library.assets.get(candidate.key)
-        return asset.facing if asset is not None and asset.id == candidate.provenance.asset_id else None
+        return asset if asset is not None and asset.id == candidate.provenance.asset_id else None
 
     def mirrored(self, obj: LayoutObject, image: VerifiedImage) -> bool:
         """Whether the picture is drawn mirrored: when the layout asks the object to face one side and the picture
@@ -435,8 +441,7 @@ class SceneGenerator:
 
     def library_asset(self, d: Drawn) -> Asset | None:
         """The library asset a drawn object's picture is, or None for a picture from elsewhere."""
-        asset = self.library.assets.get(d.image.candidate.key)
-        return asset if asset is not None and asset.id == d.image.candidate.provenance.asset_id else None
+        return self.candidate_asset(d.image.candidate)
 
     def posed_picture(self, d: Drawn, seed: int, pose: str = SEATED) -> tuple[Asset, VerifiedImage] | None:
         """The library's seated picture for a drawn person: the one it has when already seated, else one of its
@@ -596,8 +601,8 @@ class SceneGenerator:
                     ) -> VerifiedImage | None:
         """The next candidate picture after the current one (rank order, wrapping), verified through S1; for a
         person drawn seated, the next seated picture of its label."""
-        asset = self.library.assets.get(current.key)
-        if asset is not None and asset.pose is not None and asset.id == current.candidate.provenance.asset_id:
+        asset = self.candidate_asset(current.candidate)
+        if asset is not None and asset.pose is not None:
             posed = [a for a in self.library.posed(obj.label, asset.pose) if a.id != asset.id]
             nxt = [a for a in posed if a.rank > asset.rank] + [a for a in posed if a.rank <= asset.rank]
             return self.library_image(nxt[0], obj.label) if nxt else None

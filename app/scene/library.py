@@ -139,7 +139,7 @@ class EmbeddedLibrary:
                 id=a["id"], labels=tuple(a["labels"]), rank=int(a["rank"]), title=a["title"], source=a["source"],
                 licence=a["licence"], author=a.get("author") or "", attribution=a["attribution"], url=a.get("url"),
                 tags=tuple(a.get("tags", ())), line_file=a["files"]["line"], colour_file=a["files"]["colour"],
-                format=a["format"], box=tuple(float(v) for v in a["box"]),  # type: ignore[arg-type]
+                format=a["format"], box=_floats(a["box"]),  # type: ignore[arg-type]
                 facing=a.get("facing"), scale=float(a.get("scale", 1.0)), pose=a.get("pose"),
                 hip=_floats(a.get("hip")), stature=float(a["stature"]) if a.get("stature") is not None else None,
                 seat=_floats(a.get("seat")),
@@ -300,7 +300,7 @@ def _floats(values: Sequence[float] | None) -> tuple[float, ...] | None:
 
 
 def _rects(values: Sequence[Sequence[float]] | None) -> tuple[tuple[float, float, float, float], ...] | None:
-    return tuple(tuple(float(v) for v in r) for r in values) if values is not None else None  # type: ignore[misc]
+    return tuple(_floats(r) for r in values) if values is not None else None  # type: ignore[misc]
 
 
 @lru_cache(maxsize=BACKGROUND_CACHE_SIZE)
