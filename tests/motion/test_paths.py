@@ -161,7 +161,9 @@ def test_tsp_on_a_piece_with_anchors():
     tour.greedy(np.zeros(2))
     before = tour.cost()
     head, tail = tour.order[:100], tour.order[200:]
-    assert tsp_segment(tour, 100, 200, 1.0, 4000)
+    # a budget far above the solve's need: the solver stops once converged, and a tight wall-clock budget made
+    # this fail under load (the tour not taking every free edge in time is the product's kept-tour case)
+    assert tsp_segment(tour, 100, 200, 20.0, 4000)
     assert tour.order[:100] == head and tour.order[200:] == tail  # only the piece moved
     assert sorted(tour.order) == list(range(300))
     assert tour.cost() < before
@@ -365,7 +367,7 @@ def test_tsp_patch_keeps_the_rest_of_the_tour():
     before_order, before_flip, before = list(tour.order), list(tour.flip), tour.cost()
     mid = np.array([(s[0] + s[-1]) / 2 for s in strokes])
     members = (mid[:, 0] < 100) & (mid[:, 1] < 100)
-    assert tsp_patch(tour, members, 1.0, 4000)
+    assert tsp_patch(tour, members, 20.0, 4000)  # converges long before; see test_tsp_on_a_piece_with_anchors
     assert sorted(tour.order) == list(range(len(strokes)))
     assert tour.cost() < before
     # every stretch outside the patch is still drawn as before, in one piece (possibly reversed as a whole)
