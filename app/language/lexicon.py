@@ -451,6 +451,15 @@ CONTEXT_NOUNS: dict[str, str] = {
                            "driveway runway tarmac pavement"), "road"),
     **dict.fromkeys(_words("field farm meadow pasture countryside farmland prairie grassland garden backyard orchard "
                            "park lawn yard"), "rural field"),
+    # open ground with no backdrop of its own is drawn on the field's grass, water on the shore's: "a dog in the
+    # woods" or "geese in a pond" had been set indoors by the objects' prior (not "hill", "mountain", "pier" or
+    # "dock": the library draws them, and "birds above a mountain" shows one)
+    **dict.fromkeys(_words("forest woods woodland jungle hillside valley zoo savanna savannah ranch "
+                           "vineyard campsite campground"), "rural field"),
+    **dict.fromkeys(("tennis court", "baseball field", "ball field", "soccer field", "football field", "golf course",
+                     "ski slope"), "rural field"),
+    **dict.fromkeys(_words("lake river pond lagoon bay harbor harbour marina waterfront"), "sea shore"),
+    **dict.fromkeys(("skate park", "basketball court"), "city plaza"),
     # "a man on a bench in the city", "walking in town": the town's streets and squares (its buildings are drawn
     # where the text names them)
     **dict.fromkeys(_words("square plaza piazza downtown city town marketplace"), "city plaza"),
@@ -674,6 +683,11 @@ GROUP_NOUNS: dict[str, int] = {
     "collection": 3,
     "array": 3,
     "handful": 3,
+    # a setting word as a great many: "a sea of people", "a mountain of books" (with no "of" it is the setting)
+    "sea": 4,
+    "ocean": 4,
+    "mountain": 4,
+    "forest": 4,
     # "dozens / hundreds of birds": that many, capped where the description's counts are solved (counts.py)
     "dozen": 12,
     "score": 20,

@@ -1191,7 +1191,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         why = None if hung else lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
         if hung:
             mention_kind = "object"
-        elif surface in lx.CONTEXT_NOUNS:
+        elif surface in lx.CONTEXT_NOUNS and not (of_follows and surface in lx.GROUP_NOUNS):
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:
             mention_kind = "backdrop"

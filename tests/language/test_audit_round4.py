@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import pytest
 
+from app.language import parse_description
 from tests.language.readings import counts, not_drawn, relations
 
 
@@ -50,7 +51,9 @@ def test_with_clothing_on_is_worn(text):
 
 
 def test_the_woods_are_a_place_not_a_material():
-    assert not_drawn("A boy walks through the woods with a dog.")["woods"].startswith("names a place")
+    # the setting now (the field's backdrop), never "what a thing is made of"
+    assert parse_description("A boy walks through the woods with a dog.").context == "rural field"
+    assert "woods" not in not_drawn("A boy walks through the woods with a dog.")
     assert not_drawn("A table made of wood.")["wood"].startswith("names what a thing is made of")
 
 

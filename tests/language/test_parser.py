@@ -199,6 +199,14 @@ def test_conjunctions_distribute():
         ("A man on a plaza.", "city plaza"),
         ("A woman shopping in town.", "city plaza"),
         ("A policeman in the city.", "city plaza"),
+        # open ground and water with no backdrop of their own: the field's grass, the shore's water
+        ("A fox in the woods.", "rural field"),
+        ("A monkey in the jungle.", "rural field"),
+        ("An elephant at the zoo.", "rural field"),
+        ("A girl on a tennis court.", "rural field"),
+        ("A swan on a pond.", "sea shore"),
+        ("A ferry in the harbour.", "sea shore"),
+        ("A boy in a skate park.", "city plaza"),
         ("A man next to a dog.", None),
     ],
 )
@@ -215,13 +223,35 @@ def test_contexts_are_not_entities(text: str, context: str | None):
         # a place named as elsewhere is not the setting: the next one named is, or none
         ("A sheep grazing on a hill outside the town.", None),
         ("A horse on a meadow far outside of the city.", "rural field"),
-        ("A canoe on a lake away from the city.", None),
+        ("A canoe on a lake away from the city.", "sea shore"),
         ("A tractor driving out of town.", None),
         ("A tram in the city outside a museum.", "city plaza"),
     ],
 )
 def test_a_place_named_as_elsewhere_is_not_the_setting(text: str, context: str | None):
     assert parse_description(text).context == context
+
+
+@pytest.mark.parametrize(
+    ("text", "label", "count"),
+    [
+        # a setting word as a great many is no setting: "a sea of", "a mountain of"
+        ("A sea of umbrellas.", "umbrella", 4),
+        ("A mountain of books on a desk.", "book", 4),
+        ("A forest of flags.", "flag", 4),
+    ],
+)
+def test_a_setting_word_as_a_great_many_is_a_count(text: str, label: str, count: int):
+    d = parse_description(text)
+    assert d.context is None
+    assert sum(e.label == label for e in d.entities) == count
+
+
+def test_drawn_hills_and_mountains_stay_objects():
+    # the library draws them: "birds above a mountain" shows the mountain, not only a backdrop
+    d = parse_description("A flock of birds above a mountain.")
+    assert "mountain" in [e.label for e in d.entities]
+    assert "hill" in [e.label for e in parse_description("Two cows on a hill.").entities]
 
 
 def test_object_container_is_a_relation_not_a_context():
