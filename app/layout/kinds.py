@@ -216,6 +216,9 @@ SUPPORT_DEPTH: dict[str, float] = {
     "boat": 0.3, "tractor": 0.2, "sandbox": 0.3, "swing": 0.6, "spring rider": 0.3,
     "tray": 0.4,  # the library's tray is drawn from above the front: its floor is the middle of the picture
 }  # fmt: skip
+#: Boards one stands on, drawn lying flat under the feet when something is on them ("a man on a surfboard"); their
+#: first pictures stand upright, as a board is carried ("a surfer holding his board"), so the box would be tall.
+FLAT_WHEN_STOOD_ON: frozenset[str] = frozenset({"surfboard", "snowboard", "skateboard", "skis"})
 #: Themes a person rides astride ("a man riding a bicycle", "a man on a horse"): the rider's hips are at the
 #: support line and the legs hang down over the theme.
 RIDEABLE: frozenset[str] = frozenset(

@@ -23,7 +23,15 @@ import numpy as np
 from app.language.lexicon import FOOD_CLASS_WORDS, YOUNG_ANIMAL_WORDS
 from app.language.model import Entity, Relation
 from app.layout.drm import Constraint
-from app.layout.kinds import PORTION_MAX_M, ROOM_BENEATH, SIZE_WORDS, SUPPORT_DEPTH, YOUNG_SIZE, hang_line
+from app.layout.kinds import (
+    FLAT_WHEN_STOOD_ON,
+    PORTION_MAX_M,
+    ROOM_BENEATH,
+    SIZE_WORDS,
+    SUPPORT_DEPTH,
+    YOUNG_SIZE,
+    hang_line,
+)
 from app.layout.priors import BOX_BACKOFF_WEIGHT, SpatialPriors, box_target
 from app.layout.relation_groups import OVERLAPPING
 
@@ -200,6 +208,10 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
     ground = [e for e in entities if not priors.is_sky(e.label)]
     real = not all(priors.learned_size(e.label) for e in ground)  # one scale of metres for all (see size_m)
     metres_raw = {e.id: entity_size_m(e, priors, real) for e in ground}
+    stood_on = {c.themes[0] for c in constraints if c.relation == Relation.ON and len(c.themes) == 1}
+    for e in ground:  # a board something stands on lies flat: its box wide, so its lying picture is drawn
+        if e.id in stood_on and e.label.lower() in FLAT_WHEN_STOOD_ON and metres_raw[e.id][1] > metres_raw[e.id][0]:
+            metres_raw[e.id] = metres_raw[e.id][::-1]
     sizes: dict[str, tuple[float, float]] = {}
     if metres_raw:
         def smallest(sz: dict[str, tuple[float, float]]) -> float:  # geometric mean: a bottle may be thin
