@@ -473,6 +473,12 @@ SEAT: dict[str, tuple[float, float, float]] = {
     "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0),
     "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0),
     "om:1F6F4": (28.0, 50.0, 51.0), "om:1F6F5": (40.0, 57.0, 28.5),
+    # boats and ships: the deck what is on them stands on, the same way (the top of the hull's outline between
+    # the bow and the stern, clear of a mast, a cabin or a superstructure; a canoe's gunwale); a thing "on a boat"
+    # rests there, not on the top of its sail (app.scene.generator's rest_on_supports)
+    # (a sloping deck: the stretch near one height, the speedboat's behind its windscreen, the motor boat's middle)
+    "om:26F5": (18.0, 56.0, 39.3), "om:1F6A4": (12.0, 36.0, 36.6), "om:1F6E5": (20.0, 44.0, 40.2),
+    "om:1F6F6": (10.0, 62.0, 26.4), "om:1F6A2": (33.0, 45.0, 24.6), "om:1F6F3": (16.0, 56.0, 30.0),
 }
 
 #: The windows of every picture of a vehicle one rides inside (car, taxi, police car, bus, truck, train, tram,

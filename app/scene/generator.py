@@ -50,6 +50,7 @@ from app.des.models.scene import (
 )
 from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand
+from app.layout.kinds import label_group
 from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
 from app.scene.boxes import layout_box
@@ -60,7 +61,7 @@ from app.scene.library import Asset, EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
 from app.scene.occupants import seat_occupants
 from app.scene.render import SHARED_CUTOUTS, Cutout, content_aspect
-from app.scene.seating import SEATED, seat_people, seated_pairs, standing_box
+from app.scene.seating import SEATED, SEATED_ON, seat_of, seat_people, seated_pairs, standing_box
 from app.scene.segment import DeepLabSegmenter, PhotoSegmenter, TitleDetector
 from app.scene.sources import Candidate, Fetched, FetchError, FolderSource, ImageSource
 from app.scene.supervision import Drawn, EventCallback, GenerationStats, SupervisedRun, SupervisionError, step
@@ -516,11 +517,18 @@ class SceneGenerator:
         "on a hill" beside the peak, a cat on a bed's mattress beside its headboard would float). An object
         drawn above the highest point of its support's silhouette under the middle of it is lowered onto it
         (sunk by :data:`RESTING_SINK` of its height, as a thing sits on a surface); one already touching or
-        sunk in is left where it is. Supports are settled before what is on them."""
+        sunk in is left where it is. A support whose picture records the surface things stand on (a seat, a
+        saddle, a boat's deck: ``Asset.seat``) carries them there when it is under the thing's middle: a dog "on
+        a boat" stands on the deck, not on the top of the sail, which is the silhouette's highest point above
+        it. Supports are settled before what is on them."""
         at = {d.instance.id: k for k, d in enumerate(drawn)}
         supports: dict[str, list[str]] = {}
         for r in layout.relations:
-            if r.relation == "on" and len(r.themes) == 1 and r.agent in at and r.themes[0] in at:
+            if len(r.themes) != 1 or r.agent not in at or r.themes[0] not in at:
+                continue
+            # "in" too where the picture records the surface: "a man in a boat" stands on its deck, "a cat in an
+            # armchair" on its seat (a container, a vehicle seen through its windows, a room records none)
+            if r.relation == "on" or (r.relation == "in" and self._recorded_surface(drawn[at[r.themes[0]]])):
                 supports.setdefault(r.agent, []).append(r.themes[0])
         out = list(drawn)
         pending = list(supports)
@@ -528,32 +536,51 @@ class SceneGenerator:
             ready = [a for a in pending if not any(t in pending for t in supports[a])] or pending[:1]  # (a cycle)
             for agent in ready:
                 pending.remove(agent)
-                out[at[agent]] = self._rested(out[at[agent]], [out[at[t]] for t in supports[agent]])
+                thing = out[at[agent]]
+                # a person on a seat or a mount is seated after this (app.scene.seating), or left standing with
+                # the feet on the floor in front of it: never stood up on the seat or the horse's back
+                sits = label_group(thing.instance.label) == "person"
+                out[at[agent]] = self._rested(thing, [out[at[t]] for t in supports[agent]],
+                                              recorded=lambda s, sits=sits: not (
+                                                  sits and s.instance.label.lower() in SEATED_ON))
         return out
 
-    def _rested(self, thing: Drawn, supports: Sequence[Drawn]) -> Drawn:
+    def _rested(self, thing: Drawn, supports: Sequence[Drawn],
+                recorded: Callable[[Drawn], bool] = lambda s: True) -> Drawn:
         """``thing`` lowered onto the highest of its supports' pictures under it (said on two: "a cup on a book
-        on a table" read both ways, it rests on the book, the higher)."""
+        on a table" read both ways, it rests on the book, the higher); onto a recorded surface (a deck, a seat)
+        raised too, when the layout sank it below: "a man in a boat" stands on the deck, not inside the hull."""
         ax, ay, aw, ah = thing.instance.box_px
-        surfaces = [y for y in (self._surface_under(thing, s) for s in supports) if y is not None]
+        surfaces = [got for got in (self._surface_under(thing, s, recorded(s)) for s in supports) if got is not None]
         if not surfaces:
             return thing
-        shift = min(surfaces) + int(round(RESTING_SINK * ah)) - (ay + ah)
-        if shift <= max(2, int(0.02 * ah)):
-            return thing  # touching or sunk in already
-        y = min(ay + shift, self.height - ah)
+        top, recorded = min(surfaces)
+        shift = top + int(round(RESTING_SINK * ah)) - (ay + ah)
+        if shift <= max(2, int(0.02 * ah)) and not (recorded and -shift > max(2, int(0.02 * ah))):
+            return thing  # touching or sunk in already (as a thing sinks into a cushion: not into a deck)
+        y = max(0, min(ay + shift, self.height - ah))
         return Drawn(replace(thing.instance, box_px=(ax, y, aw, ah)), thing.image)
 
-    def _surface_under(self, thing: Drawn, support: Drawn) -> int | None:
-        """The highest row of the support's silhouette under the middle half of the thing (px), or None."""
+    def _recorded_surface(self, support: Drawn) -> bool:
+        asset = self.library_asset(support)
+        return asset is not None and asset.seat is not None
+
+    def _surface_under(self, thing: Drawn, support: Drawn, recorded: bool = True) -> tuple[int, bool] | None:
+        """(row px, recorded): the support's recorded surface under the thing's middle (True; when ``recorded``),
+        else the highest row of the support's silhouette under the middle half of the thing (False), or None."""
         ax, _, aw, _ = thing.instance.box_px
         sx, sy, sw, sh = support.instance.box_px
+        asset = self.library_asset(support) if recorded else None
+        if asset is not None and asset.seat is not None:
+            surface = seat_of(support, asset)
+            if surface.x0 <= ax + aw / 2 <= surface.x1:
+                return int(round(surface.y)), True
         lo, hi = max(ax + aw // 4, sx), min(ax + aw - aw // 4, sx + sw)
         if hi <= lo or sw <= 0 or sh <= 0:
             return None
         cols = self.silhouette(support)[:, lo - sx : hi - sx]
         filled = cols.any(axis=0)
-        return sy + int(np.argmax(cols, axis=0)[filled].min()) if filled.any() else None
+        return (sy + int(np.argmax(cols, axis=0)[filled].min()), False) if filled.any() else None
 
     def apply_edit(self, scene: Scene, layout: Layout, description: Description, edit: EditCommand, *, seed: int,
                    on_event: EventCallback | None = None) -> tuple[Scene, Layout]:

@@ -1,4 +1,5 @@
-"""Seated people and the seat lines of seats and mounts (issue 12): the data the seating stage puts together."""
+"""Seated people and the seat lines of seats, mounts and boats' decks (issue 12): the data the seating stage and
+the resting of things on their supports put together."""
 
 from __future__ import annotations
 
@@ -19,8 +20,10 @@ PX = 10  # rendered pixels per file unit: fine enough to find an outline's edge 
 
 
 def _seat_labels(library: EmbeddedLibrary) -> list[str]:
-    """The library labels of everything one sits on or rides (a toilet is sat on too)."""
-    return sorted({lab for w in SEATS | RIDEABLE | {"toilet"} if (lab := library.resolve(w)) is not None})
+    """The library labels of everything one sits on or rides (a toilet is sat on too), and the boats and ships
+    whose decks one stands on."""
+    return sorted({lab for w in SEATS | RIDEABLE | {"toilet", "boat", "ship"}
+                   if (lab := library.resolve(w)) is not None})
 
 
 def _pictures(library: EmbeddedLibrary, label: str) -> list[Asset]:

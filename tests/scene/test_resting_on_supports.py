@@ -10,6 +10,7 @@ from app.pipeline import Pipeline
 from app.scene.compose import fit_box, silhouette
 from app.scene.generator import RESTING_SINK
 from app.scene.render import content_aspect
+from app.scene.seating import seat_of
 
 
 @pytest.fixture(scope="module")
@@ -64,3 +65,28 @@ def test_a_thing_on_a_flat_top_keeps_its_place(pipeline: Pipeline) -> None:
     g = pipeline.generator
     want = fit_box(content_aspect(image.fetched), (x * g.width, y * g.height, w * g.width, h * g.height))
     assert abs(laptop.box_px[1] - want[1]) <= max(2, int((0.02 + RESTING_SINK) * want[3]))
+
+
+@pytest.mark.parametrize(
+    ("text", "thing", "support"),
+    [
+        ("A terrier stands on a small boat.", "dog_1", "boat_1"),
+        ("A sailor standing on his boat.", "person_1", "boat_1"),
+    ],
+)
+@pytest.mark.parametrize("seed", range(4))
+def test_a_thing_on_a_boat_stands_on_its_deck(pipeline: Pipeline, text: str, thing: str, support: str,
+                                              seed: int) -> None:
+    # the deck recorded with each boat's picture, not the top of a sail or a cabin above it
+    d, lay = pipeline.plan(text, seed)
+    scene = pipeline.generator.generate(lay, d, seed=seed)
+    g = pipeline.generator
+    drawn = {x.instance.id: x for x in g.drawn_of(scene)}
+    asset = g.library_asset(drawn[support])
+    assert asset is not None and asset.seat is not None
+    deck = seat_of(drawn[support], asset)
+    x, y, w, h = scene.instance(thing).box_px
+    if deck.x0 <= x + w / 2 <= deck.x1:
+        assert abs((y + h) - (deck.y + RESTING_SINK * h)) <= max(3, int(0.03 * h))
+    # and never floating above the boat's picture
+    assert surface_under(pipeline, scene, thing, support) - (y + h) <= max(2, int(0.02 * h))
