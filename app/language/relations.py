@@ -183,6 +183,8 @@ VERB_RELATIONS: dict[str, Relation] = {
     "overlook": Relation.ABOVE,
     "contain": Relation.AROUND,
     "drive": Relation.IN,  # "a teddy bear driving a bus": at the wheel, inside it
+    # and who works a boat is in it: "a man rowing a canoe", "two men sailing a boat" (they had stood beside it)
+    **dict.fromkeys(("row", "paddle", "sail", "pilot"), Relation.IN),
     # being with a thing to do it: "a woman walking her dog", "a girl petting a horse" are beside it
     **dict.fromkeys(("walk", "lead", "pet", "feed", "hug", "cuddle", "groom"), Relation.NEXT_TO),
     # ... or using it: "a bear reading a book", "a dog eating a sandwich", "a horse pulling a cart"

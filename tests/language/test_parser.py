@@ -247,6 +247,18 @@ def test_a_setting_word_as_a_great_many_is_a_count(text: str, label: str, count:
     assert sum(e.label == label for e in d.entities) == count
 
 
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("A fisherman rowing a small boat.", ("man_1", "in", "boat_1")),
+        ("A girl paddles her kayak.", ("girl_1", "in", "boat_1")),
+        ("Three sailors sail a ship.", ("person_3", "in", "ship_1")),
+    ],
+)
+def test_who_works_a_boat_is_in_it(text: str, want: tuple[str, str, str]):
+    assert want in triples(text)
+
+
 def test_drawn_hills_and_mountains_stay_objects():
     # the library draws them: "birds above a mountain" shows the mountain, not only a backdrop
     d = parse_description("A flock of birds above a mountain.")
