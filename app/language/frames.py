@@ -20,6 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
+from app.language.in_hand import WITH_HELD, WITH_IN_MOUTH
 from app.language.mentions import NOUN_POS, Mention, joined_by_and, layer_of, lemma, mention_at, misread_verb
 from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
@@ -792,10 +793,12 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
     """ "A table with a laptop", "a vase with tulips", "a boy with a kite": a thing "with" another, where no
     relation word says where, is where the owner keeps it: on a support (:data:`_WITH_SUPPORTS`), in a container
     (:data:`~app.language.lexicon.HOLDING_LABELS`), held by an animal or a person (beside it, or above it for what
-    is held up: an umbrella, a kite). The owner is the noun "with" hangs on when that can keep a thing, else the
-    one the sentence is about ("a dog lying next to a window with a bone": the dog's bone). Animals and people with
-    one another are companions (:func:`_companion_frames`); what is worn, a part, or a thing already placed ("a
-    table with a cup on it") gets nothing here; nor a thing with an owner that keeps nothing ("a truck with oil")."""
+    is held up: an umbrella, a kite), in the hand or the mouth as "holding" reads for what is used there
+    (:data:`~app.language.in_hand.WITH_HELD`, :data:`~app.language.in_hand.WITH_IN_MOUTH`). The owner is the
+    noun "with" hangs on when that can keep a thing, else the one the sentence is about ("a dog lying next to a
+    window with a bone": the dog's bone). Animals and people with one another are companions
+    (:func:`_companion_frames`); what is worn, a part, or a thing already placed ("a table with a cup on it") gets
+    nothing here; nor a thing with an owner that keeps nothing ("a truck with oil")."""
     out: list[RelationFrame] = []
     related = {frozenset((f.agent, t)) for f in said for t in f.themes}
     placed = {f.agent for f in said if f.relation in _PLACED}
@@ -851,7 +854,14 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
                 if any(x in lx.ANIMATE_LABELS for x in things):
                     continue  # companions
                 rel = Relation.ABOVE if all(x in HELD_OVERHEAD for x in things) else Relation.NEXT_TO
-                out.extend(_make_frames(owner, rel, True, [m], None, sent, state))
+                made = _make_frames(owner, rel, True, [m], None, sent, state)
+                held = WITH_HELD if all(x in lx.PERSON_LABELS for x in kind) else WITH_IN_MOUTH
+                if all(x in held for x in things):
+                    # in the hand (or the mouth), as "holding" reads: "a lady with a racket", "a dog with a frisbee";
+                    # not what the text says is in the air ("people on a beach with a flying frisbee")
+                    made = [f if _AIRBORNE.intersection(f.agent_properties) else replace(f, verb="holding")
+                            for f in made]
+                out.extend(made)
                 continue
             if any(x in lx.ANIMATE_LABELS for x in things) and not all(x in _SEATS or x in lx.HOLDING_LABELS
                                                                        for x in kind):
@@ -861,6 +871,8 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
     return out
 
 
+#: Properties of a thing in the air, out of anyone's hand: "with a flying frisbee".
+_AIRBORNE = frozenset({"flying", "airborne", "thrown", "tossed", "midair", "mid-air"})
 #: Verbs of a thing's surface being covered: "cages covered with tarps", "a table piled with books" (on it).
 _COVERING_VERBS = frozenset({"cover", "top", "decorate", "coat", "drape", "pile", "stack", "load", "heap"})
 

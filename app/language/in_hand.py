@@ -48,6 +48,22 @@ HANDHELD: dict[str, frozenset[str]] = {
 }
 
 
+#: What a person "with" it holds (issue 12): "a lady on a tennis court with a racket" holds it, as "a lady holding a
+#: racket" reads; read as only beside her (no verb), it was drawn on the ground next to her. What a verb uses in the
+#: hand (:data:`HANDHELD`) and what else is carried in one: a sports implement, a remote, cutlery, a briefcase or a
+#: handbag by its handle, a teddy bear, an umbrella (over the head: held, its handle is drawn at the hand, where
+#: beside her it floated far above). Not what stands or rolls beside its owner (a suitcase, a bicycle, a skateboard, a
+#: laptop), what is worn (a backpack), nor what is drawn wrong in the hand: a kite or a balloon (they fly on their
+#: string above, held they are drawn over the chest or the face), a sign (a signpost over the person).
+WITH_HELD: frozenset[str] = frozenset().union(*HANDHELD.values()) | frozenset(
+    {"tennis racket", "baseball bat", "baseball glove", "golf club", "frisbee", "remote", "knife", "fork", "spoon",
+     "toothbrush", "hair drier", "scissors", "camera", "microphone", "umbrella", "parasol", "briefcase", "handbag",
+     "teddy bear", "doll", "bouquet", "ticket", "surfboard"})
+#: What an animal "with" it carries in its mouth, as "a dog holding a frisbee" reads (held: drawn touching its
+#: snout): "a dog with a frisbee", "a puppy with a bone". A ball stays beside it (at its paws as often).
+WITH_IN_MOUTH: frozenset[str] = frozenset({"frisbee", "bone", "stick"})
+
+
 def verb_lemma(verb: str | None) -> str | None:
     """The lemma of a frame's verb as written ("reading", "eats", "talked", "waving") among :data:`HANDHELD`'s."""
     if not verb:

@@ -253,3 +253,57 @@ def test_a_relation_after_what_comes_with_a_thing_is_said_of_the_thing(text, wan
 
 def test_the_owners_own_part_keeps_the_thing_with_it():
     assert ("ball_1", "in", ("dog_1",)) in relations("A puppy with a ball in its mouth.")
+
+
+def held(text: str) -> set[tuple[str, str, tuple[str, ...], str | None]]:
+    return {(f.agent, f.relation.value, f.themes, f.verb) for f in parse_description(text).frames}
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a person "with" a thing used in the hand holds it, as "holding" reads (app.language.in_hand.WITH_HELD)
+        ("A girl on a tennis court with a racket.", ("tennis_racket_1", "next_to", ("girl_1",), "holding")),
+        ("A batter with a baseball bat on the field.", ("baseball_bat_1", "next_to", ("person_1",), "holding")),
+        ("An old man with a cell phone sits on a bench.", ("cell_phone_1", "next_to", ("man_1",), "holding")),
+        ("A woman with a glass of wine.", ("wine_glass_1", "next_to", ("woman_1",), "holding")),
+        ("A boy with a toothbrush in the bathroom.", ("toothbrush_1", "next_to", ("boy_1",), "holding")),
+        # held up: the holding frame "holding an umbrella" gives, its handle at the hand
+        ("A man with an umbrella crosses the street.", ("umbrella_1", "above", ("man_1",), "holding")),
+        # an animal "with" what it carries in its mouth holds it, as "a dog holding a frisbee" reads
+        ("A puppy with a frisbee on the lawn.", ("frisbee_1", "next_to", ("dog_1",), "holding")),
+    ],
+)
+def test_a_thing_used_in_the_hand_is_held(text, want):
+    assert want in held(text)
+
+
+def test_each_of_two_holders_holds_its_own():
+    got = held("Two kids with baseball bats.")
+    assert {("baseball_bat_1", "next_to", ("child_1",), "holding"),
+            ("baseball_bat_2", "next_to", ("child_2",), "holding")} <= got, got
+
+
+@pytest.mark.parametrize(
+    ("text", "thing", "holder", "rel"),
+    [
+        # what stands or rolls beside its owner stays beside, unheld
+        ("A boy with a suitcase waits at the gate.", "suitcase_1", "boy_1", "next_to"),
+        ("A man with a bicycle on a bridge.", "bicycle_1", "man_1", "next_to"),
+        ("A man with a skateboard in the street.", "skateboard_1", "man_1", "next_to"),
+        # a kite flies on its string, far above
+        ("A girl with a kite on the beach.", "kite_1", "girl_1", "above"),
+        # in the air, in no one's hand
+        ("Two men in a park with a flying frisbee.", "frisbee_1", "man_1", "next_to"),
+        # a dog's ball is at its paws as often as in its mouth
+        ("A dog with a ball.", "ball_1", "dog_1", "next_to"),
+    ],
+)
+def test_what_is_not_carried_in_the_hand_stays_beside(text, thing, holder, rel):
+    got = held(text)
+    assert (thing, rel, (holder,), None) in got, got
+
+
+def test_an_animal_with_a_companion_is_no_holder():
+    got = held("A woman with a dog.")
+    assert ("dog_1", "next_to", ("woman_1",), None) in got

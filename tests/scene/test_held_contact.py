@@ -26,7 +26,7 @@ from app.scene.supervision import Drawn
 from app.scene.verified import VerifiedImage
 from tests.scene.scene_inputs import make_scene_input
 
-#: Our own sentences: people, a baby, an animal, plural holders, a thing with something on it, a mouth.
+#: Our own sentences: people, a baby, an animal, plural holders, a thing with something on it, a mouth, "with".
 SENTENCES = [
     "A girl is holding a teddy bear.",
     "An old man carries a suitcase.",
@@ -40,6 +40,10 @@ SENTENCES = [
     "A dog carries a ball in its mouth.",
     "A cat holds a mouse in its mouth.",
     "A lady carries an apple in her hand.",
+    # "with" a thing used in the hand is holding it (app.language.in_hand.WITH_HELD, WITH_IN_MOUTH)
+    "A girl on a tennis court with a racket.",
+    "An old man with a cell phone waits at a bus stop.",
+    "A puppy with a frisbee.",
 ]
 #: With ``SKETCHBOT_TEST_ARTIFACTS=1`` the scene raster and colour preview of each sentence and seed go here.
 ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "held"
