@@ -115,7 +115,7 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
         if subj.dep_ == "expl" or subj.lower_ in ("that", "which", "who", "what"):
             if subj.dep_ == "expl":
                 for c in verb.children:
-                    if c.dep_ in ("attr", "dobj", "nsubj") and c is not subj:
+                    if c.dep_ in ("attr", "dobj", "nsubj") and c.i != subj.i:
                         m = mention_at(mentions, c.i)
                         if m is not None:
                             return m, True
@@ -178,7 +178,7 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
         return None, None
     for _ in range(8):
         h = tok.head
-        if h is tok:
+        if h.i == tok.i:  # the root is its own head
             break
         if h.i >= match.start and h.i < match.end:
             tok = h
@@ -928,7 +928,7 @@ def _with_owner(with_tok: Token, mentions: Sequence[Mention], can_own: Callable[
         if head.dep_ != "pobj":
             return None
         head = head.head.head  # "resting in a meadow with a calf": a setting's "with" is the one resting there
-        while head.pos_ in ("ADV", "ADP") and head.dep_ in ("advmod", "prep") and head.head is not head:
+        while head.pos_ in ("ADV", "ADP") and head.dep_ in ("advmod", "prep") and head.head.i != head.i:
             head = head.head  # "next to trees": up from "next" to the verb it says where
     if head.pos_ not in ("VERB", "AUX"):
         return None
@@ -958,7 +958,7 @@ def _held_object(doc: Doc, match: PhraseMatch, themes: Sequence[Mention], verb: 
 def _governing_verb(tok: Token, match: PhraseMatch) -> Token | None:
     """The verb the agent is the subject or attribute of ("There is a cat on the bed" -> "is")."""
     h = tok.head
-    if h is not tok and h.pos_ in ("VERB", "AUX") and tok.dep_ in _SUBJECT_DEPS | {"attr", "dobj"}:
+    if h.i != tok.i and h.pos_ in ("VERB", "AUX") and tok.dep_ in _SUBJECT_DEPS | {"attr", "dobj"}:
         return h
     return None
 
@@ -970,7 +970,7 @@ def _role(tok: Token) -> str | None:
             return "subj"
         if tok.dep_ in ("pobj", "dobj", "attr", "oprd"):
             return "obj"
-        if tok.dep_ != "conj" or tok.head is tok:
+        if tok.dep_ != "conj" or tok.head.i == tok.i:
             return None
         tok = tok.head
     return None

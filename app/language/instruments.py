@@ -88,7 +88,7 @@ def activity_roles(doc: Doc, sentences: Sequence[Span], mentions: Sequence[Seque
                     ):
                         noun = noun.head.head
                         who = mention_at(ms, noun.i)
-                if who is not None or verb.dep_ not in ("advcl", "conj", "xcomp") or verb.head is verb:
+                if who is not None or verb.dep_ not in ("advcl", "conj", "xcomp") or verb.head.i == verb.i:
                     break
                 verb = verb.head
             if who is None or who.kind not in ("object", "pronoun"):

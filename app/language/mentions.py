@@ -654,7 +654,7 @@ def _worn(tok: Token) -> bool:
     """Is the clothing noun at ``tok`` worn: the object of "wearing", or "in" / "with" a person ("a woman in a
     blue dress"), or joined by "and" to something worn ("a suit and shoes")?"""
     head = tok.head
-    while tok.dep_ == "conj" and head is not tok:  # "a hat and shoes": as the first one
+    while tok.dep_ == "conj" and head.i != tok.i:  # "a hat and shoes": as the first one
         tok, head = head, head.head
     if head.lemma_.lower() in lx.WEAR_VERBS:
         return True
@@ -663,7 +663,7 @@ def _worn(tok: Token) -> bool:
         after.i + 1 == len(tok.doc) or tok.doc[after.i + 1].is_punct or tok.doc[after.i + 1].pos_ == "CCONJ"
     ):
         return True  # "a man on a skateboard with his tennis shoes on": worn, whatever "with" hangs from
-    if head.lower_ not in ("in", "with") or head.head is head:
+    if head.lower_ not in ("in", "with") or head.head.i == head.i:
         return False
     wearer = head.head
     # "a dog in a red sweater", "a bird in a white shirt", and in a sentence of the unexpected a thing dressed as
@@ -679,9 +679,9 @@ def _wearer_named(tok: Token) -> str:
     dog" of "a dog wearing a sweater", "the toaster" of "a toaster in a tiny suit"; "its wearer" when a pronoun or
     nothing the parse shows is the wearer."""
     head = tok.head
-    while tok.dep_ == "conj" and head is not tok:  # "a hat and shoes": as the first one
+    while tok.dep_ == "conj" and head.i != tok.i:  # "a hat and shoes": as the first one
         tok, head = head, head.head
-    wearer: Token | None = head.head if head.lower_ in ("in", "with") and head.head is not head else head
+    wearer: Token | None = head.head if head.lower_ in ("in", "with") and head.head.i != head.i else head
     after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
     if head.lower_ == "with" and after is not None and after.lower_ == "on":
         wearer = tok.sent.root  # "a man on a skateboard with his shoes on": the one the sentence is about
@@ -691,7 +691,7 @@ def _wearer_named(tok: Token) -> str:
         subject = next((c for c in wearer.children if c.dep_ in ("nsubj", "nsubjpass")), None)
         # (a verb of its own, "a man eating while wearing a suit": the subject of the verb it hangs from)
         wearer = subject if subject is not None else (
-            wearer.head if wearer.dep_ in ("acl", "relcl", "advcl") and wearer.head is not wearer else None)
+            wearer.head if wearer.dep_ in ("acl", "relcl", "advcl") and wearer.head.i != wearer.i else None)
     if wearer is not None and wearer.lower_ in _OBJECT_PRONOUNS:
         return _OBJECT_PRONOUNS[wearer.lower_]  # "she is wearing a dress": worn by her
     if wearer is not None and (lemma(wearer) in lx.WORN_NOUNS or lemma(wearer) in lx.WEARABLE_LABELS):
@@ -800,7 +800,7 @@ def _part_of_owner(tok: Token) -> bool:
     """Is the part noun at ``tok`` in a "with" phrase of a thing it is part of ("a car with a dirty roof", "a bed
     with a wooden headboard and a white sheet")? The owner is an object word, not a setting ("a kitchen with a
     counter" has a counter in it)."""
-    while tok.dep_ == "conj" and tok.head is not tok:  # "with a dirty roof and a flat tire": as the first one
+    while tok.dep_ == "conj" and tok.head.i != tok.i:  # "with a dirty roof and a flat tire": as the first one
         tok = tok.head
     prep = tok.head
     if prep.lower_ != "with" or tok.dep_ != "pobj":
@@ -835,7 +835,7 @@ def _a_likeness(tok: Token) -> bool:
     verb of looks ("shaped like", "looks a bit like", "dressed as"), or of "resembling"?"""
     if _shape_before_noun(tok):
         return True
-    while tok.dep_ == "conj" and tok.head is not tok:
+    while tok.dep_ == "conj" and tok.head.i != tok.i:
         tok = tok.head
     head = tok.head
     if tok.dep_ == "dobj" and head.lemma_.lower() == "resemble":
@@ -886,10 +886,10 @@ def _the_vantage(tok: Token) -> bool:
     harbour from the pier"), on what a view is of ("a view of a dog from the window"), or on a participle of seeing
     or taking ("a boat seen from a bridge", "a photo taken from a car")? Not "a dog looking from a window" or "a cat
     jumps from a car": the one looking or jumping is in the picture, and so is the window or the car."""
-    while tok.dep_ == "conj" and tok.head is not tok:
+    while tok.dep_ == "conj" and tok.head.i != tok.i:
         tok = tok.head
     prep = tok.head
-    if tok.dep_ != "pobj" or prep.lower_ != "from" or prep.head is prep:
+    if tok.dep_ != "pobj" or prep.lower_ != "from" or prep.head.i == prep.i:
         return False
     on = prep.head
     if on.tag_ == "VBN" and on.lemma_.lower() in lx.SEEN_FROM_VERBS:
@@ -899,7 +899,7 @@ def _the_vantage(tok: Token) -> bool:
     if lemma(on) in lx.VIEW_NOUNS:
         return True
     of = on.head  # "a view of a dog from the window": "from" hung on what the view is of
-    return on.dep_ == "pobj" and of.lower_ == "of" and of.head is not of and lemma(of.head) in lx.VIEW_NOUNS
+    return on.dep_ == "pobj" and of.lower_ == "of" and of.head.i != of.i and lemma(of.head) in lx.VIEW_NOUNS
 
 
 def _known(word: str) -> bool:
@@ -1603,7 +1603,7 @@ def _had_with_by(tok: Token, labels: frozenset[str]) -> bool:
     """Is the body part at ``tok`` had "with" by one of ``labels`` ("a woman with a pony tail", "a girl with pig
     tails", "a cow with halo hair")? Then a word before it says how it looks, not whose it is."""
     head = tok.head
-    return head.lower_ == "with" and head.head is not head and lx.canonical_label(lemma(head.head)) in labels
+    return head.lower_ == "with" and head.head.i != head.i and lx.canonical_label(lemma(head.head)) in labels
 
 
 def layer_of(doc: Doc, i: int) -> bool:

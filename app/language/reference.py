@@ -201,7 +201,7 @@ def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mentio
     # "a lamp holds a bag over her shoulder", "a vase walking with a cup in her hand": the phrase hangs from the
     # verb, its object or a phrase of its own
     for _ in range(4):
-        if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj", "pobj") or verb.head is verb:
+        if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj", "pobj") or verb.head.i == verb.i:
             break
         verb = verb.head
     if verb.pos_ not in ("VERB", "AUX"):
