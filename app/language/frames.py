@@ -20,6 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
+from app.language.in_hand import WITH_HELD, WITH_IN_MOUTH
 from app.language.mentions import NOUN_POS, Mention, joined_by_and, layer_of, lemma, mention_at, misread_verb
 from app.language.mentions import lemma as word_lemma  # (where a local "lemma" names a verb's lemma)
 from app.language.model import Relation, RelationFrame
@@ -114,7 +115,7 @@ def _subject_of(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention | Non
         if subj.dep_ == "expl" or subj.lower_ in ("that", "which", "who", "what"):
             if subj.dep_ == "expl":
                 for c in verb.children:
-                    if c.dep_ in ("attr", "dobj", "nsubj") and c is not subj:
+                    if c.dep_ in ("attr", "dobj", "nsubj") and c.i != subj.i:
                         m = mention_at(mentions, c.i)
                         if m is not None:
                             return m, True
@@ -177,7 +178,7 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
         return None, None
     for _ in range(8):
         h = tok.head
-        if h is tok:
+        if h.i == tok.i:  # the root is its own head
             break
         if h.i >= match.start and h.i < match.end:
             tok = h
@@ -792,10 +793,12 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
     """ "A table with a laptop", "a vase with tulips", "a boy with a kite": a thing "with" another, where no
     relation word says where, is where the owner keeps it: on a support (:data:`_WITH_SUPPORTS`), in a container
     (:data:`~app.language.lexicon.HOLDING_LABELS`), held by an animal or a person (beside it, or above it for what
-    is held up: an umbrella, a kite). The owner is the noun "with" hangs on when that can keep a thing, else the
-    one the sentence is about ("a dog lying next to a window with a bone": the dog's bone). Animals and people with
-    one another are companions (:func:`_companion_frames`); what is worn, a part, or a thing already placed ("a
-    table with a cup on it") gets nothing here; nor a thing with an owner that keeps nothing ("a truck with oil")."""
+    is held up: an umbrella, a kite), in the hand or the mouth as "holding" reads for what is used there
+    (:data:`~app.language.in_hand.WITH_HELD`, :data:`~app.language.in_hand.WITH_IN_MOUTH`). The owner is the
+    noun "with" hangs on when that can keep a thing, else the one the sentence is about ("a dog lying next to a
+    window with a bone": the dog's bone). Animals and people with one another are companions
+    (:func:`_companion_frames`); what is worn, a part, or a thing already placed ("a table with a cup on it") gets
+    nothing here; nor a thing with an owner that keeps nothing ("a truck with oil")."""
     out: list[RelationFrame] = []
     related = {frozenset((f.agent, t)) for f in said for t in f.themes}
     placed = {f.agent for f in said if f.relation in _PLACED}
@@ -851,7 +854,14 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
                 if any(x in lx.ANIMATE_LABELS for x in things):
                     continue  # companions
                 rel = Relation.ABOVE if all(x in HELD_OVERHEAD for x in things) else Relation.NEXT_TO
-                out.extend(_make_frames(owner, rel, True, [m], None, sent, state))
+                made = _make_frames(owner, rel, True, [m], None, sent, state)
+                held = WITH_HELD if all(x in lx.PERSON_LABELS for x in kind) else WITH_IN_MOUTH
+                if all(x in held for x in things):
+                    # in the hand (or the mouth), as "holding" reads: "a lady with a racket", "a dog with a frisbee";
+                    # not what the text says is in the air ("people on a beach with a flying frisbee")
+                    made = [f if _AIRBORNE.intersection(f.agent_properties) else replace(f, verb="holding")
+                            for f in made]
+                out.extend(made)
                 continue
             if any(x in lx.ANIMATE_LABELS for x in things) and not all(x in _SEATS or x in lx.HOLDING_LABELS
                                                                        for x in kind):
@@ -861,6 +871,8 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
     return out
 
 
+#: Properties of a thing in the air, out of anyone's hand: "with a flying frisbee".
+_AIRBORNE = frozenset({"flying", "airborne", "thrown", "tossed", "midair", "mid-air"})
 #: Verbs of a thing's surface being covered: "cages covered with tarps", "a table piled with books" (on it).
 _COVERING_VERBS = frozenset({"cover", "top", "decorate", "coat", "drape", "pile", "stack", "load", "heap"})
 
@@ -916,7 +928,7 @@ def _with_owner(with_tok: Token, mentions: Sequence[Mention], can_own: Callable[
         if head.dep_ != "pobj":
             return None
         head = head.head.head  # "resting in a meadow with a calf": a setting's "with" is the one resting there
-        while head.pos_ in ("ADV", "ADP") and head.dep_ in ("advmod", "prep") and head.head is not head:
+        while head.pos_ in ("ADV", "ADP") and head.dep_ in ("advmod", "prep") and head.head.i != head.i:
             head = head.head  # "next to trees": up from "next" to the verb it says where
     if head.pos_ not in ("VERB", "AUX"):
         return None
@@ -946,7 +958,7 @@ def _held_object(doc: Doc, match: PhraseMatch, themes: Sequence[Mention], verb: 
 def _governing_verb(tok: Token, match: PhraseMatch) -> Token | None:
     """The verb the agent is the subject or attribute of ("There is a cat on the bed" -> "is")."""
     h = tok.head
-    if h is not tok and h.pos_ in ("VERB", "AUX") and tok.dep_ in _SUBJECT_DEPS | {"attr", "dobj"}:
+    if h.i != tok.i and h.pos_ in ("VERB", "AUX") and tok.dep_ in _SUBJECT_DEPS | {"attr", "dobj"}:
         return h
     return None
 
@@ -958,7 +970,7 @@ def _role(tok: Token) -> str | None:
             return "subj"
         if tok.dep_ in ("pobj", "dobj", "attr", "oprd"):
             return "obj"
-        if tok.dep_ != "conj" or tok.head is tok:
+        if tok.dep_ != "conj" or tok.head.i == tok.i:
             return None
         tok = tok.head
     return None
