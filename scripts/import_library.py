@@ -16,7 +16,7 @@ Sources:
   shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
   that had one (the NOTES of 'bicycle' list them); and the five context backgrounds. Seated people in profile
   (issue 12, the POSED table): OpenMoji's person, man and woman seated, and the Abstract Scenes boy and girl
-  seated (also the child's), drawn in sketchbot's line style.
+  seated (also the child's), drawn in sketchbot's line style; and the same five lying on their backs (LYING).
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 * Seat lines (``SEAT``) and window rectangles (``WINDOWS``: the panes a passenger is seen through, issue 12)
   are measured by hand on the rendered pictures and written into the entries.
@@ -421,6 +421,8 @@ FACING: dict[str, str] = {
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
         "sb:seated person", "sb:seated man", "sb:seated woman", "sb:seated boy", "sb:seated girl",
+        # the lying people have the head on the left, at the headboard and pillow of the library's beds
+        "sb:lying person", "sb:lying man", "sb:lying woman", "sb:lying boy", "sb:lying girl",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -432,11 +434,14 @@ FACING: dict[str, str] = {
 }
 
 #: Pictures of a person in a pose, by label: the scene stage swaps a person's standing picture for one of these
-#: when the person is seated on a seat or a mount (issue 12); ``search`` never offers them, so a standing or
-#: unspecified person keeps a standing picture. The child's are the boy's and the girl's, as its standing ones are.
+#: when the person is seated on a seat or a mount, or lies on a bed, a sofa or a bench (issue 12); ``search``
+#: never offers them, so a standing or unspecified person keeps a standing picture. The child's are the boy's and
+#: the girl's, as its standing ones are.
 POSED: dict[str, list[str]] = {
-    "person": ["sb:seated person"], "man": ["sb:seated man"], "woman": ["sb:seated woman"],
-    "boy": ["sb:seated boy"], "girl": ["sb:seated girl"], "child": ["sb:seated boy", "sb:seated girl"],
+    "person": ["sb:seated person", "sb:lying person"], "man": ["sb:seated man", "sb:lying man"],
+    "woman": ["sb:seated woman", "sb:lying woman"], "boy": ["sb:seated boy", "sb:lying boy"],
+    "girl": ["sb:seated girl", "sb:lying girl"],
+    "child": ["sb:seated boy", "sb:seated girl", "sb:lying boy", "sb:lying girl"],
 }
 
 #: The seated pictures (all of them side views): (hip, stature). hip: the point (x, y) where the figure rests on
@@ -453,6 +458,21 @@ SEATED: dict[str, tuple[tuple[float, float], float | str]] = {
     "sb:seated boy": (CHILD_HIP, 57.0),
     "sb:seated girl": (CHILD_HIP, 57.0),
 }
+#: The lying pictures (side views, on the back, head on the left): (hip, stature) as for SEATED. hip: the
+#: underside of the body at the hip, where it rests on a bed's or a seat's line (SEAT); the body from shoulder to
+#: heel lies along that line. stature: as SEATED's (the adults drawn at the scale of the standing pictures, so the
+#: length from crown to heel is about the box height of the standing figure).
+LYING_HIP = (38.0, 43.0)  # the adults' flat back and legs, on the outline's outer edge
+CHILD_LYING_HIP = (37.0, 45.5)
+LYING: dict[str, tuple[tuple[float, float], float | str]] = {
+    "sb:lying person": (LYING_HIP, "om:1F9CD"),
+    "sb:lying man": (LYING_HIP, "om:1F9CD-200D-2642-FE0F"),
+    "sb:lying woman": (LYING_HIP, "om:1F9CD-200D-2640-FE0F"),
+    "sb:lying boy": (CHILD_LYING_HIP, 57.0),
+    "sb:lying girl": (CHILD_LYING_HIP, 57.0),
+}
+#: The pose of each table's pictures, as the library entries name it.
+POSES: dict[str, dict[str, tuple[tuple[float, float], float | str]]] = {"seated": SEATED, "lying": LYING}
 
 #: The seat line of every picture of the seats and mounts (app.layout.kinds.SEATS and RIDEABLE, and the toilet):
 #: (x0, x1, y) in the file's units, the top of the surface one sits on as the picture shows it (the outer edge
@@ -473,6 +493,9 @@ SEAT: dict[str, tuple[float, float, float]] = {
     "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0),
     "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0),
     "om:1F6F4": (28.0, 50.0, 51.0), "om:1F6F5": (40.0, 57.0, 28.5),
+    # a bed's line is the top of its blanket between the headboard and the footboard, where one lies on the bed
+    # (the pillow at the headboard end is a little higher: the lying figures' heads are too)
+    "om:1F6CF": (8.0, 65.0, 29.7), "sb:bed": (13.0, 60.0, 32.0),
 }
 
 #: The windows of every picture of a vehicle one rides inside (car, taxi, police car, bus, truck, train, tram,
@@ -2094,6 +2117,65 @@ SKETCHBOT_SVGS.update({
     "seated girl": _seated_child(girl=True),
 })
 
+
+# --- lying people (issue 12, "a man lying on a bed"): the same figures on their backs in profile, head on the
+# left (the pillow end of the library's beds) and face up, the body straight along the surface and the feet
+# turned up; drawn at the scale of the seated ones, so that the length from crown to heel is the figure's
+# stature. Their rest point (LYING: ``hip``) is the underside of the body at the hip, to be put on a seat's or a
+# bed's line (SEAT).
+
+
+def _head_turned_up(cx: float, cy: float, sx: float, sy: float) -> str:
+    """A transform that lays a head drawn upright and looking left at (sx, sy) on its back at (cx, cy): the
+    crown to the left, the face up (mirrored to look right, then turned a quarter anticlockwise)."""
+    return f'transform="translate({_num(cx)} {_num(cy)}) rotate(-90) scale(-1 1) translate({_num(-sx)} {_num(-sy)})"'
+
+
+def _lying_adult(woman: bool) -> tuple[str, str]:
+    """OpenMoji's standing person (or woman) lying on the back in profile, head on the left, hip at LYING_HIP."""
+    # The torso and the legs are one outline along the back, the feet turned up at the right; the woman's
+    # front dips at the waist, as the inner lines of OpenMoji's standing woman do.
+    front = ("H20c1.8.5 3.6.5 5.4 0 1.8-.5 3.6-.7 5.4-.2 1.8.5 3.8 1 6.2.7" if woman else "H37")
+    body = (f'path d="M18 34{front}L41 36.5H60.5V32a1.5 1.5 0 0 1 3 0V40a2 2 0 0 1-2 2H18a4 4 0 0 1 '
+            '0-8z"')
+    arm = _limb([(19.5, 37.4), (27, 38.4), (34, 37.6)], 3.8)
+    details = "path d=\"M41 36.9v4.7\""  # the hip: where the legs part from the torso
+    if woman:  # OpenMoji's woman's ponytail at the back of the head, under it on the pillow; her skirt's hem
+        details = ("path d=\"M9.2 39.9s-.3.6 0 .9c.3.4 1.6.7 2.1 1.2a3.3 3.3 0 0 1 1.1 1.8\"|"
+                   "path d=\"M46.5 36.9v4.7\"")
+    return _art([(SKIN, body), (SKIN, 'circle cx="11" cy="37.2" r="2.97"'), (SKIN, arm)], details)
+
+
+def _lying_child(girl: bool) -> tuple[str, str]:
+    """The Abstract Scenes boy (or girl) of the seated pictures lying on the back, head on the left, hip at
+    CHILD_LYING_HIP; the clipart's colours."""
+    skin, hair, shirt, shoe = (("#e2b49b", "#edd524", "#fd79aa", "#3f3f3f") if girl
+                               else ("#b58270", "#1f0f00", "#4e96d6", "#4e96d6"))
+    legs = 'path d="M44 40H56V44.5H44z"'  # the lower legs along the surface
+    foot = 'path d="M55 44.5H59.5V37a2.25 2.25 0 0 0-4.5 0z"'  # turned up
+    torso = 'path d="M21 34.5H33V44.5H21a4 4 0 0 1-4-4V38.5a4 4 0 0 1 4-4z"'
+    lap = ('path d="M33 34.5H41a3 3 0 0 1 3 3V44.5H33z"' if girl else 'path d="M33 34.5H40a3 3 0 0 1 3 3V44.5H33z"')
+    thigh = 'path d="M40 39.5H46V44.5H40z"'
+    turn = _head_turned_up(13.0, 38.0, 39.0, 23.0)
+    head = 'circle cx="13" cy="38" r="6"'
+    hair_path = (f'path {turn} d="M33.1 22A6 6 0 0 1 45 23.4V27.6C43.2 27.2 42 25.2 42.2 23 39.6 21.8 36.2 21.6 '
+                 '33.1 22z"')
+    parts = [(skin, legs), (shoe, foot), (skin, thigh), ("#96d6d4" if not girl else shirt, lap), (shirt, torso),
+             (skin, head), (hair, hair_path)]
+    if girl:  # the pigtail at the back of the head, on the pillow
+        parts.append((hair, f'path {turn} d="M45 21c3 0 4.5 2 4 5-.3 1.6-1.6 2.6-3 2.4l-1.6-1.8c.8-1.8.8-3.6.6-5.6z"'))
+    parts.append((skin, _limb([(21.5, 39.2), (28, 40), (34, 39.2)], 3.4)))
+    return _art(parts, f'path {turn} d="M34.8 22.4h0"')  # the eye
+
+
+SKETCHBOT_SVGS.update({
+    "lying person": _lying_adult(woman=False),
+    "lying man": _lying_adult(woman=False),
+    "lying woman": _lying_adult(woman=True),
+    "lying boy": _lying_child(girl=False),
+    "lying girl": _lying_child(girl=True),
+})
+
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
 _BG = 'fill="none" stroke="#000" stroke-linecap="round" stroke-width="0.8"'
 
@@ -2282,11 +2364,12 @@ def build(source: Path, out: Path, as_dir: Path) -> dict[str, object]:
                 entry["seat"] = list(SEAT[cand])
             if cand in WINDOWS:
                 entry["windows"] = [list(r) for r in WINDOWS[cand]]
-            if cand in SEATED:
-                hip, stature = SEATED[cand]
+            pose = next((name for name, table in POSES.items() if cand in table), None)
+            if pose is not None:
+                hip, stature = POSES[pose][cand]
                 if entry["facing"] is None:
-                    raise ValueError(f"{cand}: a seated picture needs a facing (the scene mirrors it to its mount)")
-                entry["pose"] = "seated"
+                    raise ValueError(f"{cand}: a {pose} picture needs a facing (the scene mirrors it to its seat)")
+                entry["pose"] = pose
                 entry["hip"] = list(hip)
                 # a name: drawn at the scale of that standing picture, whose box is the standing figure's height
                 entry["stature"] = seen[stature]["box"][3] if isinstance(stature, str) else stature  # type: ignore[index]
@@ -2340,9 +2423,10 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "for pictures of a head alone) the share of the layout box the picture is drawn at.",
         "`seat` (the pictures of seats and mounts: sofa, chair, bench, toilet, horse, bicycle, ...) is [x0, x1, y]",
         "in the same units: the top of the surface one sits on as drawn (a cushion, the back where a saddle goes, a",
-        "saddle). `pose` (`seated`) marks a picture of a person in a pose, offered only by `EmbeddedLibrary.posed`",
-        "and ranked after the label's ordinary pictures; a seated picture also has `hip` [x, y], the point that rests",
-        "on the seat, and `stature`, the height the same figure has standing (scale = standing box height / stature).",
+        "saddle; a bed's blanket). `pose` (`seated`, `lying`) marks a picture of a person in a pose, offered only",
+        "by `EmbeddedLibrary.posed` and ranked after the label's ordinary pictures; a posed picture also has `hip`",
+        "[x, y], the point that rests on the seat (a lying figure's underside at the hip), and `stature`, the height",
+        "the same figure has standing (scale = standing box height / stature).",
         "`windows` (the pictures of vehicles one rides inside: car, bus, train, tram, truck, ...) is a list of",
         "[x, y, w, h] in the same units, left to right: the inside of each pane a passenger is seen through (a",
         "vehicle seen from the front: its windscreen).",
@@ -2372,6 +2456,8 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "  the scale of OpenMoji's standing person. The Abstract Scenes sitting poses (hb0_25s, hb1_25s ...) sit on",
         "  the ground with the legs stretched out, which does not sit a chair or a horse, so the boy and girl are",
         "  drawn in the clipart's colours. The kick scooter (1F6F4) has no seat: its seat line is its deck.",
+        "- lying people: the same figures on their backs in profile, head on the left (the beds' pillow end), feet",
+        "  turned up, crown to heel about the standing figure's height; a bed's seat line is its blanket's top.",
         "",
     ]
     (out / "README.md").write_text("\n".join(readme), encoding="utf-8")

@@ -82,7 +82,7 @@ class Asset:
     box: tuple[float, float, float, float]
     facing: str | None = None  # "left" / "right": the way the subject looks or travels as drawn; None: no side
     scale: float = 1.0  # the share of the layout box the picture is drawn at (a picture of a head alone: 0.5)
-    # A picture of a person in a pose ("seated"), offered by ``posed`` and never by ``search``; None: ordinary.
+    # A picture of a person in a pose ("seated", "lying"), offered by ``posed`` and never by ``search``; None: ordinary.
     pose: str | None = None
     # Seated pictures: the point (x, y), in the units of ``box``, where the figure rests on its seat (the
     # underside of the buttocks at the seat bone), and the height the same figure has standing, so the picture
@@ -248,7 +248,7 @@ class EmbeddedLibrary:
         return [self.candidate(a, lab) for a in self._by_label[lab][:limit]]
 
     def posed(self, label: str, pose: str) -> list[Asset]:
-        """The pictures in pose ``pose`` ("seated") of the label ``label`` resolves to, in rank order.
+        """The pictures in pose ``pose`` ("seated", "lying") of the label ``label`` resolves to, in rank order.
 
         [] for an unknown label or one without such pictures; ``candidate(asset, label)`` makes them candidates.
         """

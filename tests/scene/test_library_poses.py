@@ -1,4 +1,5 @@
-"""Seated people and the seat lines of seats and mounts (issue 12): the data the seating stage puts together."""
+"""Seated and lying people and the seat lines of seats, mounts and beds (issue 12): the data the seating stage puts
+together."""
 
 from __future__ import annotations
 
@@ -19,8 +20,8 @@ PX = 10  # rendered pixels per file unit: fine enough to find an outline's edge 
 
 
 def _seat_labels(library: EmbeddedLibrary) -> list[str]:
-    """The library labels of everything one sits on or rides (a toilet is sat on too)."""
-    return sorted({lab for w in SEATS | RIDEABLE | {"toilet"} if (lab := library.resolve(w)) is not None})
+    """The library labels of everything one sits on, rides or lies on (a toilet is sat on too, a bed lain on)."""
+    return sorted({lab for w in SEATS | RIDEABLE | {"toilet", "bed"} if (lab := library.resolve(w)) is not None})
 
 
 def _pictures(library: EmbeddedLibrary, label: str) -> list[Asset]:
@@ -42,7 +43,8 @@ def _inside(asset: Asset, x: float, y: float) -> bool:
 
 def test_the_seats_and_mounts_the_library_has_are_the_expected_ones(library: EmbeddedLibrary) -> None:
     labels = _seat_labels(library)
-    for lab in ("bench", "chair", "sofa", "toilet", "horse", "zebra", "camel", "elephant", "bicycle", "motorcycle"):
+    for lab in ("bench", "chair", "sofa", "toilet", "horse", "zebra", "camel", "elephant", "bicycle", "motorcycle",
+                "bed"):
         assert lab in labels
 
 
@@ -102,7 +104,11 @@ def test_every_person_label_has_a_seated_picture(library: EmbeddedLibrary, label
 
 
 def _seated(library: EmbeddedLibrary) -> list[Asset]:
-    return [a for a in library.assets.values() if a.pose is not None]
+    return [a for a in library.assets.values() if a.pose == "seated"]
+
+
+def _lying(library: EmbeddedLibrary) -> list[Asset]:
+    return [a for a in library.assets.values() if a.pose == "lying"]
 
 
 def test_a_seated_picture_carries_its_hip_stature_and_facing(library: EmbeddedLibrary) -> None:
@@ -192,3 +198,50 @@ def test_entries_without_the_new_keys_load_as_none(tmp_path: Path) -> None:
     assert lib.assets["y"].hip == (30.0, 40.0) and lib.assets["y"].stature == 60.0
     assert [c.key for c in lib.search("box")] == ["x"]
     assert [p.id for p in lib.posed("box", "seated")] == ["y"]
+
+
+@pytest.mark.parametrize("label", SEATED_LABELS)
+def test_every_person_label_has_a_lying_picture_after_its_seated_ones(library: EmbeddedLibrary, label: str) -> None:
+    lying = library.posed(label, "lying")
+    assert lying and all(a.pose == "lying" for a in lying)
+    assert min(a.rank for a in lying) > max(a.rank for a in library.posed(label, "seated"))
+
+
+def test_the_library_knows_only_the_seated_and_lying_poses(library: EmbeddedLibrary) -> None:
+    assert {a.pose for a in library.assets.values()} == {None, "seated", "lying"}
+    assert len(_lying(library)) == 5
+
+
+def test_a_lying_picture_carries_its_hip_stature_and_facing(library: EmbeddedLibrary) -> None:
+    for a in _lying(library):
+        assert a.hip is not None and _inside(a, *a.hip), (a.id, a.hip, a.box)
+        assert a.stature is not None and a.facing == "left" and a.seat is None, a.id
+
+
+def test_a_lying_figures_hip_is_its_underside_and_the_body_lies_along_it(library: EmbeddedLibrary) -> None:
+    # the lowest ink in the hip's column is the back's underside; from the shoulders to the heels (the box from
+    # 30 % to 80 % of its length: a child's head is big) the underside is on that row: the body rests flat on the
+    # line, none of it below
+    for a in _lying(library):
+        ink = _ink(library, a)
+        hx, hy = a.hip  # type: ignore[misc]
+        assert abs(np.nonzero(ink[:, int(hx * PX)])[0].max() / PX - hy) <= 0.5, a.id
+        x0, _, w, _ = a.box
+        bottoms = [np.nonzero(ink[:, int(x * PX)])[0].max() / PX for x in np.linspace(x0 + 0.3 * w, x0 + 0.8 * w, 11)]
+        assert all(abs(b - hy) <= 0.5 for b in bottoms), (a.id, bottoms)
+        assert ink[: int((a.box[1] + 0.5) * PX)].sum() == 0  # nothing drawn above the box
+
+
+def test_lying_proportions_are_a_lying_persons(library: EmbeddedLibrary) -> None:
+    # crown to heel is the stature (the box has a unit of margin at each end); the figure is low, a third of its
+    # length at most (the turned-up feet, a child's head, a woman's ponytail)
+    for a in _lying(library):
+        _, _, w, h = a.box
+        assert 0.92 <= (w - 2) / a.stature <= 1.02, (a.id, w, a.stature)  # type: ignore[operator]
+        assert h <= 0.36 * a.stature, a.id  # type: ignore[operator]
+
+
+def test_an_adults_lying_stature_is_its_standing_pictures_height(library: EmbeddedLibrary) -> None:
+    for label in ("person", "man", "woman"):
+        standing = library.assets[library.search(label)[0].key]
+        assert [a.stature for a in library.posed(label, "lying")] == [standing.box[3]]
