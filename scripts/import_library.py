@@ -2450,14 +2450,14 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "- windows (issue 12): measured on each picture rendered large, the biggest rectangle inside each pane's fill;",
         "  a bus's glass band is split at its door; the locomotive's (1F682) cab window is filled black; the",
         "  racing car (1F3CE) has an open cockpit and no window.",
+        "- lying people: the same figures on their backs in profile, head on the left (the beds' pillow end), feet",
+        "  turned up, crown to heel about the standing figure's height; a bed's seat line is its blanket's top.",
         "- not imported (no picture that shows the whole object): kite surfer.",
         "- seated people (issue 12): one side-view pose facing left, thighs forward, lower legs hanging and hands",
         "  forward, that reads right on a chair or a bench and astride a horse or a bicycle; the adults are drawn at",
         "  the scale of OpenMoji's standing person. The Abstract Scenes sitting poses (hb0_25s, hb1_25s ...) sit on",
         "  the ground with the legs stretched out, which does not sit a chair or a horse, so the boy and girl are",
         "  drawn in the clipart's colours. The kick scooter (1F6F4) has no seat: its seat line is its deck.",
-        "- lying people: the same figures on their backs in profile, head on the left (the beds' pillow end), feet",
-        "  turned up, crown to heel about the standing figure's height; a bed's seat line is its blanket's top.",
         "",
     ]
     (out / "README.md").write_text("\n".join(readme), encoding="utf-8")
