@@ -60,7 +60,7 @@ from app.scene.library import Asset, EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
 from app.scene.occupants import seat_occupants
 from app.scene.render import SHARED_CUTOUTS, Cutout, content_aspect
-from app.scene.seating import SEATED, seat_people, seated_pairs, standing_box
+from app.scene.seating import SEATED, posed_pairs, seat_people, standing_box
 from app.scene.segment import DeepLabSegmenter, PhotoSegmenter, TitleDetector
 from app.scene.sources import Candidate, Fetched, FetchError, FolderSource, ImageSource
 from app.scene.supervision import Drawn, EventCallback, GenerationStats, SupervisedRun, SupervisionError, step
@@ -425,11 +425,12 @@ class SceneGenerator:
 
     def seated(self, drawn: list[Drawn], layout: Layout, description: Description, seed: int,
                movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
-        """People sitting on a seat or riding a mount drawn seated, hips on the seat, and the seated relations
-        judged on the drawing (:func:`app.scene.seating.seat_people`). ``movable`` (after an edit): only those
-        of it drawn seated, and those drawn seated on a seat or mount of it, are seated again; all when None."""
+        """People sitting on a seat or riding a mount drawn seated, hips on the seat, people lying on a bed, a sofa
+        or a bench drawn lying on it, and those relations judged on the drawing
+        (:func:`app.scene.seating.seat_people`). ``movable`` (after an edit): only those of it drawn seated or
+        lying, and those drawn so on a seat, mount or bed of it, are posed again; all when None."""
         return seat_people(drawn, layout, description, asset_of=self.library_asset,
-                           posed_picture=lambda d: self.posed_picture(d, seed), sil=self.silhouette,
+                           posed_picture=lambda d, pose: self.posed_picture(d, seed, pose), sil=self.silhouette,
                            size=(self.width, self.height), movable=movable, reseat_only=movable is not None)
 
     def in_windows(self, drawn: list[Drawn], layout: Layout, description: Description,
@@ -444,9 +445,9 @@ class SceneGenerator:
         return self.candidate_asset(d.image.candidate)
 
     def posed_picture(self, d: Drawn, seed: int, pose: str = SEATED) -> tuple[Asset, VerifiedImage] | None:
-        """The library's seated picture for a drawn person: the one it has when already seated, else one of its
-        label's, picked by the object's seeded rng. None for a person drawn from another source (a user's own
-        picture is kept) or a label the library has no seated picture of."""
+        """The library's picture in pose ``pose`` (seated, lying) for a drawn person: the one it has when already
+        drawn so, else one of its label's, picked by the object's seeded rng. None for a person drawn from another
+        source (a user's own picture is kept) or a label the library has no picture in that pose of."""
         current = self.library_asset(d)
         if current is None:
             return None
@@ -464,14 +465,15 @@ class SceneGenerator:
 
     def stand_up(self, run: SupervisedRun, drawn: list[Drawn], layout: Layout, description: Description,
                  seed: int, moved: Collection[str] = ()) -> tuple[list[Drawn], Layout]:
-        """People drawn seated whom the text (after an edit) no longer sits on anything, or whom the edit moved
-        (``moved``: off the seat, where the user put them), get a standing picture again, as generation would pick
-        it, standing where they sat."""
-        sitting = {p for p, _ in seated_pairs(layout, description, {d.instance.id: d.instance.label for d in drawn})}
+        """People drawn seated or lying whom the text (after an edit) no longer sits or lays on anything, or whom
+        the edit moved (``moved``: off the seat or the bed, where the user put them), get a standing picture again,
+        as generation would pick it, standing where they sat or lay."""
+        sitting = {p for p, _, _ in posed_pairs(layout, description,
+                                                {d.instance.id: d.instance.label for d in drawn})}
         out, boxes = list(drawn), {}
         for k, d in enumerate(drawn):
             asset = self.library_asset(d)
-            if asset is None or asset.pose != SEATED or (d.instance.id in sitting and d.instance.id not in moved):
+            if asset is None or asset.pose is None or (d.instance.id in sitting and d.instance.id not in moved):
                 continue
             try:
                 obj = layout.object(d.instance.id)

@@ -18,6 +18,15 @@ The swap is kept only if every other stated relation the layout satisfied still 
 predicate (``check_relations``) with the person's layout box made its drawn box, and nothing more is hidden;
 otherwise the person stays standing, as before. The seated relation is then judged on the drawing: the hip
 on the seat as drawn.
+
+A person lying, sleeping or napping on a bed, a sofa or a bench ("a man lying on a bed", "a boy sleeping on a
+sofa") is drawn the same way in the other pose the library has, ``pose == "lying"``: the lying picture of the
+label, its length the person's standing stature (shortened to the span when the bed is shorter: the whole body
+lies on it), its underside at the hip on the seat line and the body centred on the span, the head first at the
+end the picture draws it (the library's beds have their pillow at that end). People lying on one bed lie side
+by side, the one further back on a line a little higher (:data:`LYING_ROW`), as a bed seen from the side shows
+them. The same tries, keep-or-leave rule and judgement on the drawing apply; a person lying on a chair or a horse
+stays as drawn.
 """
 
 from __future__ import annotations
@@ -37,20 +46,31 @@ from app.scene.supervision import Drawn
 from app.scene.verified import VerifiedImage
 
 SEATED = "seated"
+LYING = "lying"
 #: What a person sits on or rides astride: the layout's seats and mounts, and a toilet. Not the library's scooter:
 #: it is a kick scooter, ridden standing on its deck.
 SEATED_ON: frozenset[str] = (SEATS | RIDEABLE | {"toilet"}) - {"scooter"}
 #: Verbs of an "on" frame that are not sitting on it: one stands on a chair or lies on a bench ("a boy standing on a
 #: horse", "a man sleeping on a bench" stay drawn as they are).
 NOT_SEATED_VERBS = ("stand", "lie", "lay", "lying", "sleep", "nap", "jump", "walk", "run", "climb", "dance")
+#: What a person lies on at full length: a bed, a sofa or a bench (the layout's "couch" is drawn as a sofa).
+LYING_ON: frozenset[str] = frozenset({"bed", "sofa", "couch", "bench"})
+#: Verbs of an "on" frame that lay the person down on it ("lying", "laying", "lies", "sleeping", "napping",
+#: "dozing"). Not "resting" nor "relaxing": "an old man resting on a bench" sits on it.
+LYING_VERBS = ("lie", "lay", "lying", "sleep", "asleep", "nap", "doze", "dozing", "snooz", "sprawl", "reclin")
+#: The share of a lying picture's drawn height by which each person further back on one bed lies higher: the
+#: people on it are side by side, and each one behind is seen above the one in front of it, more than half of it
+#: in sight (the layout's measure of a hidden object, ``app.layout.predicates.MAX_COVERED``, on its box).
+LYING_ROW = 0.55
 #: How far (px) the drawn hip may be from the seat line and its span and still be on it.
 ON_SEAT_PX = 2
 #: The share of a seat's box a picture from elsewhere (no seat line of its own) offers along its seat line.
 DEFAULT_SPAN = 0.6
 
-#: The picture a seated person gets (a library asset of pose "seated" for the object, chosen by the generator's
-#: seeded rng), or None when the library has none for its label or the person's picture is not the library's.
-PosedPicture = Callable[[Drawn], "tuple[Asset, VerifiedImage] | None"]
+#: The picture a seated or lying person gets (a library asset of the pose, "seated" or "lying", for the object,
+#: chosen by the generator's seeded rng), or None when the library has none for its label or the person's picture
+#: is not the library's.
+PosedPicture = Callable[[Drawn, str], "tuple[Asset, VerifiedImage] | None"]
 
 
 @dataclass(frozen=True)
@@ -62,14 +82,27 @@ class Seat:
     y: float
 
 
-def seated_pairs(layout: Layout, description: Description, labels: dict[str, str]) -> list[tuple[str, str]]:
-    """(person, seat) of each "on" relation of the layout that sits a person on a seat or a mount ("a woman sitting
-    on a bench", "a man riding a horse", "a girl on a sofa"), the person's first such relation only, in the
-    layout's order (after an edit, the layout's relations are the edited text's). ``labels``: the drawn objects'
-    labels by id; the verbs are the description's frames'."""
+def pose_on(verb: str | None, seat_label: str) -> str | None:
+    """The pose of a person "on" a thing of ``seat_label`` by the frame's verb: lying on a bed, a sofa or a bench
+    with a lying verb, seated on a seat or a mount unless the verb is another (standing, lying, jumping on it);
+    None: drawn as it is."""
+    verb, seat_label = (verb or "").lower(), seat_label.lower()
+    if verb.startswith(LYING_VERBS):
+        return LYING if seat_label in LYING_ON else None
+    if seat_label in SEATED_ON and not verb.startswith(NOT_SEATED_VERBS):
+        return SEATED
+    return None
+
+
+def posed_pairs(layout: Layout, description: Description, labels: dict[str, str]) -> list[tuple[str, str, str]]:
+    """(person, seat, pose) of each "on" relation of the layout that sits a person on a seat or a mount ("a woman
+    sitting on a bench", "a man riding a horse", "a girl on a sofa": pose "seated") or lays one on a bed, a sofa or
+    a bench ("a man lying on a bed": "lying"), the person's first such relation only, in the layout's order (after
+    an edit, the layout's relations are the edited text's). ``labels``: the drawn objects' labels by id; the verbs
+    are the description's frames'."""
     verbs = {(fr.agent, fr.themes[0]): fr.verb for fr in description.frames
              if Relation(fr.relation) == Relation.ON and fr.themes}
-    out: list[tuple[str, str]] = []
+    out: list[tuple[str, str, str]] = []
     seen: set[str] = set()
     for r in layout.relations:
         if Relation(r.relation) != Relation.ON or len(r.themes) != 1:
@@ -77,13 +110,13 @@ def seated_pairs(layout: Layout, description: Description, labels: dict[str, str
         person, seat = r.agent, r.themes[0]
         if person in seen or person not in labels or seat not in labels:
             continue
-        if label_group(labels[person]) != "person" or labels[seat].lower() not in SEATED_ON:
+        if label_group(labels[person]) != "person":
             continue
-        verb = verbs.get((person, seat))
-        if verb and verb.lower().startswith(NOT_SEATED_VERBS):
+        pose = pose_on(verbs.get((person, seat)), labels[seat])
+        if pose is None:
             continue
         seen.add(person)
-        out.append((person, seat))
+        out.append((person, seat, pose))
     return out
 
 
@@ -110,12 +143,21 @@ def hip_of(person: Drawn, asset: Asset) -> tuple[float, float]:
     return _point(person, asset.box, *asset.hip)
 
 
-def on_seat(person: Drawn, asset: Asset | None, seat: Seat) -> bool:
-    """Whether the person is drawn seated with the hip on the seat line, within its span."""
-    if asset is None or asset.pose != SEATED or asset.hip is None:
+def on_seat(person: Drawn, asset: Asset | None, seat: Seat, rows: int = 1) -> bool:
+    """Whether the person is drawn seated with the hip on the seat line, within its span; or drawn lying with the
+    hip on it and the whole body within the span, on the line or, one of ``rows`` people lying on it side by
+    side, on a row behind (:data:`LYING_ROW`)."""
+    if asset is None or asset.pose not in (SEATED, LYING) or asset.hip is None:
         return False
     hx, hy = hip_of(person, asset)
-    return seat.x0 - ON_SEAT_PX <= hx <= seat.x1 + ON_SEAT_PX and abs(hy - seat.y) <= ON_SEAT_PX
+    if not seat.x0 - ON_SEAT_PX <= hx <= seat.x1 + ON_SEAT_PX:
+        return False
+    if asset.pose == SEATED:
+        return abs(hy - seat.y) <= ON_SEAT_PX
+    x, _, w, h = person.instance.box_px
+    behind = LYING_ROW * h * (max(rows, 1) - 1)
+    return (seat.x0 - ON_SEAT_PX <= x and x + w <= seat.x1 + ON_SEAT_PX
+            and seat.y - behind - ON_SEAT_PX <= hy <= seat.y + ON_SEAT_PX)
 
 
 def facing_for(seat: Drawn, person: Drawn, wanted: str | None) -> str | None:
@@ -124,28 +166,36 @@ def facing_for(seat: Drawn, person: Drawn, wanted: str | None) -> str | None:
     return seat.instance.facing or wanted or person.instance.facing
 
 
-def seated_scale(person: Drawn, posed: Asset, current: Asset | None, stature_px: float) -> float:
-    """Canvas px per unit of the seated picture ``posed`` drawn for ``person``: the person's stature in px (its
-    layout box's height: a standing picture may be drawn smaller in it, narrower than its box) over the picture's,
-    or the size of its seated picture when it is drawn seated already."""
+def seated_scale(person: Drawn, posed: Asset, current: Asset | None, stature_px: float,
+                 seat: Seat | None = None) -> float:
+    """Canvas px per unit of the seated (or lying) picture ``posed`` drawn for ``person``: the person's stature in
+    px (its layout box's height: a standing picture may be drawn smaller in it, narrower than its box) over the
+    picture's, or the size of its picture in that pose when it is drawn so already. A lying picture is shortened
+    to the span of ``seat`` when it is longer: the whole body lies on the bed."""
     assert posed.stature is not None
-    if current is not None and current.pose == SEATED:
-        return person.instance.box_px[3] / current.box[3]
-    return stature_px / posed.stature
+    if current is not None and current.pose == posed.pose:
+        scale = person.instance.box_px[3] / current.box[3]
+    else:
+        scale = stature_px / posed.stature
+    if posed.pose == LYING and seat is not None:
+        scale = min(scale, (seat.x1 - seat.x0) / posed.box[2])
+    return scale
 
 
 def placed_seated(person: Drawn, posed: Asset, image: VerifiedImage, seat: Seat, tx: float,
-                  facing: str | None, size: tuple[int, int], current: Asset | None, stature_px: float
-                  ) -> Drawn | None:
+                  facing: str | None, size: tuple[int, int], current: Asset | None, stature_px: float,
+                  span: Seat | None = None) -> Drawn | None:
     """The seated picture ``image`` (of the library asset ``posed``) drawn in place of ``person``
-    (:func:`seated_scale`), the hip on the seat line at column ``tx``, facing ``facing``; None when it does not
-    fit on the canvas. ``current``: the person's picture's library asset."""
+    (:func:`seated_scale`), the hip on the seat line at column ``tx``, facing ``facing``; a lying picture with
+    the hip on the line and the body's middle at column ``tx``. None when it does not fit on the canvas.
+    ``current``: the person's picture's library asset; ``span``: the seat's own line when ``seat`` is a row
+    behind it (a lying picture is shortened to its span)."""
     assert posed.hip is not None
-    scale = seated_scale(person, posed, current, stature_px)
+    scale = seated_scale(person, posed, current, stature_px, span or seat)
     w, h = max(1, round(posed.box[2] * scale)), max(1, round(posed.box[3] * scale))
     flip = facing is not None and posed.facing is not None and facing != posed.facing
     fx = (posed.hip[0] - posed.box[0]) / posed.box[2]
-    fx = 1.0 - fx if flip else fx
+    fx = 0.5 if posed.pose == LYING else 1.0 - fx if flip else fx
     fy = (posed.hip[1] - posed.box[1]) / posed.box[3]
     x, y = round(tx - fx * w), round(seat.y - fy * h)
     width, height = size
@@ -190,9 +240,10 @@ def _centre_x(d: Drawn) -> float:
 
 def hand_of(person: Drawn, asset: Asset, sil: Silhouette) -> tuple[float, float] | None:
     """The hand of a seated picture as drawn (canvas px): its frontmost ink between the shoulders and the lap (the
-    arms reach forward over the thighs), on the side it faces; None when it faces no side or shows no ink there."""
+    arms reach forward over the thighs), on the side it faces; None when it faces no side or shows no ink there,
+    or for a lying picture (its hands lie along the body: what it has stays where it was beside it)."""
     facing = person.instance.facing
-    if facing not in ("left", "right") or asset.hip is None:
+    if facing not in ("left", "right") or asset.hip is None or asset.pose != SEATED:
         return None
     x, y, _, h = person.instance.box_px
     s = sil(person)
@@ -236,57 +287,90 @@ def _kept_relative(thing: Drawn, before: Drawn, after: Drawn, size: tuple[int, i
 OTHER_PLACES = (0.15, 0.85, 0.3, 0.7, 0.5)
 
 
-def _tries(seat: Seat, column: float, facing: str | None, seat_facing: str | None
+def _tries(seat: Seat, column: float, facing: str | None, seat_facing: str | None, length: float | None = None
            ) -> list[tuple[float, str | None]]:
     """(hip column, facing) to try in order: the spread place facing as preferred; then, on a seat that faces no
     side (a bench, a sofa seen from the front), facing the other way; then the other places along the span. A
-    rider faces where the mount goes, a sitter where the chair opens, whatever else holds."""
+    rider faces where the mount goes, a sitter where the chair opens, whatever else holds. A lying body
+    (``length``: its drawn length, px) is placed by its middle: the other places are those where all of it stays
+    on the span (a child on a long bed), none when it fills it."""
     sides: list[str | None] = [facing]
     if seat_facing is None and facing in ("left", "right"):
         sides.append({"left": "right", "right": "left"}[facing])
-    columns = [column, *(seat.x0 + f * (seat.x1 - seat.x0) for f in OTHER_PLACES)]
+    if length is None:
+        columns = [column, *(seat.x0 + f * (seat.x1 - seat.x0) for f in OTHER_PLACES)]
+    else:
+        room = max(0.0, seat.x1 - seat.x0 - length)
+        columns = list(dict.fromkeys([column, *(round(seat.x0 + length / 2 + f * room, 1) for f in OTHER_PLACES
+                                                if room >= 1)]))
     return [(c, side) for c in columns for side in sides]
+
+
+def lying_rows(pairs: Sequence[tuple[str, str, str]], z: dict[str, int]) -> dict[str, tuple[int, int]]:
+    """(row, rows) of each person lying on a seat: the people lying on one bed side by side, the nearest (the
+    highest ``z``, drawn over the others) on its line (row 0), each farther one a row further back."""
+    out: dict[str, tuple[int, int]] = {}
+    for seat_id in dict.fromkeys(s for _, s, pose in pairs if pose == LYING):
+        on = sorted((p for p, s, pose in pairs if s == seat_id and pose == LYING and p in z), key=lambda p: -z[p])
+        out.update({p: (i, len(on)) for i, p in enumerate(on)})
+    return out
 
 
 def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
                 asset_of: Callable[[Drawn], Asset | None], posed_picture: PosedPicture, sil: Silhouette,
                 size: tuple[int, int], movable: Collection[str] | None = None, reseat_only: bool = False
                 ) -> tuple[list[Drawn], Layout]:
-    """Each seated person of ``movable`` (all, when None) drawn seated on its seat (see the module docstring),
-    where that keeps every other relation the layout satisfies and hides nothing more; then every seated relation
-    judged on the drawing. ``asset_of``: a drawn object's library asset (None for a picture from elsewhere);
-    ``posed_picture``: the seated picture for a person; ``reseat_only``: only people drawn seated already are
-    seated again (after an edit: one an edit stood up stays standing where it was moved). Returns the drawn
-    objects and the layout with the seated people's boxes made their drawn boxes and the checks redone; the
-    inputs are not modified."""
+    """Each seated or lying person of ``movable`` (all, when None) drawn seated on its seat or lying on it (see
+    the module docstring), where that keeps every other relation the layout satisfies and hides nothing more; then
+    every seated and lying relation judged on the drawing. ``asset_of``: a drawn object's library asset (None for
+    a picture from elsewhere); ``posed_picture``: the picture in a pose for a person; ``reseat_only``: only people
+    drawn in a pose already are posed again (after an edit: one an edit stood up stays standing where it was
+    moved). Returns the drawn objects and the layout with the posed people's boxes made their drawn boxes and the
+    checks redone; the inputs are not modified."""
     at = {d.instance.id: k for k, d in enumerate(drawn)}
-    pairs = seated_pairs(layout, description, {d.instance.id: d.instance.label for d in drawn})
-    if not pairs:
+    posed_on = posed_pairs(layout, description, {d.instance.id: d.instance.label for d in drawn})
+    if not posed_on:
         return drawn, layout
     out = list(drawn)
     frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
-    seated_frames = set(pairs)
+    posed_frames = {(p, s) for p, s, _ in posed_on}
     checks, hidden = relation_checks(layout, frames, description)
     by_id = {o.id: o for o in layout.objects}
-    todo = [(p, s) for p, s in pairs if (movable is None or p in movable or s in movable)
-            and not (reseat_only and not _drawn_seated(out[at[p]], asset_of))]
-    picks = {p: pick for p, _ in todo if (pick := posed_picture(out[at[p]])) is not None}
-    seats = {s: seat_of(out[at[s]], asset_of(out[at[s]])) for _, s in pairs}
+    todo = [(p, s, pose) for p, s, pose in posed_on if (movable is None or p in movable or s in movable)
+            and not (reseat_only and not _drawn_posed(out[at[p]], asset_of))]
+    picks = {p: pick for p, _, pose in todo if (pick := posed_picture(out[at[p]], pose)) is not None}
+    seats = {s: seat_of(out[at[s]], asset_of(out[at[s]])) for _, s, _ in posed_on}
     stature = {p: (by_id[p].box[3] * size[1] if p in by_id else out[at[p]].instance.box_px[3]) for p in picks}
-    widths = {p: picks[p][0].box[2] * seated_scale(out[at[p]], picks[p][0], asset_of(out[at[p]]), stature[p])
-              for p in picks}
-    columns = hip_columns(pairs, out, at, seats, widths)
+    scales = {p: seated_scale(out[at[p]], picks[p][0], asset_of(out[at[p]]), stature[p], seats[s])
+              for p, s, _ in posed_on if p in picks}
+    widths = {p: picks[p][0].box[2] * scales[p] for p in picks}
+    seated_on = [(p, s) for p, s, pose in posed_on if pose == SEATED]
+    columns = hip_columns(seated_on, out, at, seats, {p: widths[p] for p, _ in seated_on if p in widths})
+    rows = lying_rows(posed_on, {d.instance.id: d.instance.z for d in out})
     held = {a: h for a, h, rel in held_pairs(description.frames) if rel == Relation.NEXT_TO}
-    for person, seat_id in todo:
+    for person, seat_id, pose in todo:
         if person not in picks:
             continue
         posed, image = picks[person]
         current = asset_of(out[at[person]])
         wanted = by_id[person].facing if person in by_id else None
-        facing = facing_for(out[at[seat_id]], out[at[person]], wanted)
-        for column, side in _tries(seats[seat_id], columns[person], facing, out[at[seat_id]].instance.facing):
-            new = placed_seated(out[at[person]], posed, image, seats[seat_id], column, side, size, current,
-                                stature[person])
+        seat = seats[seat_id]
+        if pose == LYING:
+            # the head at the end the picture draws it, the pillow end of the library's beds; on a sofa or a bench
+            # as the layout turns the person; the body's middle in the middle of the span, each person behind
+            # another on a row a little higher
+            facing = posed.facing if out[at[seat_id]].instance.label.lower() == "bed" else (
+                facing_for(out[at[seat_id]], out[at[person]], wanted))
+            row, _ = rows[person]
+            line = replace(seat, y=seat.y - row * LYING_ROW * posed.box[3] * scales[person])
+            tries = _tries(seat, (seat.x0 + seat.x1) / 2, facing, out[at[seat_id]].instance.facing, widths[person])
+        else:
+            facing = facing_for(out[at[seat_id]], out[at[person]], wanted)
+            line = seat
+            tries = _tries(seat, columns[person], facing, out[at[seat_id]].instance.facing)
+        for column, side in tries:
+            new = placed_seated(out[at[person]], posed, image, line, column, side, size, current, stature[person],
+                                seat)
             if new is None:
                 continue
             # what the person holds beside the body goes to the seated picture's hand; what else it carries keeps
@@ -301,7 +385,7 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
             new_checks, new_hidden = relation_checks(trial, frames, description)
             # the seated relation is judged on the drawing below, and so is a held thing's "next to" its holder, by
             # touch (app.scene.holding): boxes overlapping more than beside boxes do is how a hand holds a cup
-            kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0]) in seated_frames
+            kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0]) in posed_frames
                        or (held.get(o.agent) == o.themes[0] and Relation(o.relation) == Relation.NEXT_TO)
                        for o, n in zip(checks, new_checks, strict=True))
             if kept and new_hidden <= hidden:
@@ -310,30 +394,33 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
                     out[at[m]] = d
                 layout, checks, hidden = trial, new_checks, new_hidden
                 break
-    return out, replace(layout, relations=judged_seated(checks, out, pairs, asset_of))
+    return out, replace(layout, relations=judged_seated(checks, out, posed_on, asset_of))
 
 
-def _drawn_seated(d: Drawn, asset_of: Callable[[Drawn], Asset | None]) -> bool:
+def _drawn_posed(d: Drawn, asset_of: Callable[[Drawn], Asset | None], pose: str | None = None) -> bool:
+    """Whether ``d`` is drawn with a posed picture (of ``pose``; any pose when None)."""
     asset = asset_of(d)
-    return asset is not None and asset.pose == SEATED
+    return asset is not None and asset.pose is not None and (pose is None or asset.pose == pose)
 
 
-def judged_seated(checks: Sequence[RelationCheck], drawn: Sequence[Drawn], pairs: Sequence[tuple[str, str]],
+def judged_seated(checks: Sequence[RelationCheck], drawn: Sequence[Drawn], posed_on: Sequence[tuple[str, str, str]],
                   asset_of: Callable[[Drawn], Asset | None]) -> list[RelationCheck]:
-    """The checks with each seated relation of a person drawn seated judged on the drawing: the hip on the seat.
-    A person still drawn standing (no seated picture, or seating would break another relation) keeps the
-    layout's judgement."""
+    """The checks with each seated (lying) relation of a person drawn seated (lying) judged on the drawing: the hip
+    on the seat, a lying body all on it. A person still drawn standing (no picture in the pose, or the pose would
+    break another relation) keeps the layout's judgement."""
     at = {d.instance.id: d for d in drawn}
-    pair_set = set(pairs)
+    poses = {(p, s): pose for p, s, pose in posed_on}
+    rows = lying_rows(posed_on, {d.instance.id: d.instance.z for d in drawn})
     out = []
     for c in checks:
-        if (Relation(c.relation) == Relation.ON and c.themes and (c.agent, c.themes[0]) in pair_set
-                and c.agent in at and c.themes[0] in at):
+        pose = poses.get((c.agent, c.themes[0])) if c.themes else None
+        if Relation(c.relation) == Relation.ON and pose is not None and c.agent in at and c.themes[0] in at:
             person, seat = at[c.agent], at[c.themes[0]]
-            if _drawn_seated(person, asset_of):
-                ok = on_seat(person, asset_of(person), seat_of(seat, asset_of(seat)))
+            if _drawn_posed(person, asset_of, pose):
+                ok = on_seat(person, asset_of(person), seat_of(seat, asset_of(seat)), rows.get(c.agent, (0, 1))[1])
                 c = replace(c, satisfied=ok, why=None if ok else (
-                    f"drawn seated off the {seat.instance.label}: the hip is not on its seat"))
+                    f"drawn {pose} off the {seat.instance.label}: the hip is not on its "
+                    f"{'seat' if pose == SEATED else 'top, or the body is off it'}"))
         out.append(c)
     return out
 
@@ -347,4 +434,5 @@ def standing_box(person: Drawn, asset: Asset) -> tuple[int, int, int, int]:
     return (round(x + w / 2 - tall / 2), max(0, y + h - tall), tall, min(tall, y + h))
 
 
-__all__ = ["SEATED", "Seat", "hip_of", "on_seat", "seat_of", "seat_people", "seated_pairs", "standing_box"]
+__all__ = ["LYING", "SEATED", "Seat", "hip_of", "on_seat", "pose_on", "posed_pairs", "seat_of", "seat_people",
+           "standing_box"]

@@ -90,13 +90,16 @@ def test_a_seated_person_keeps_a_standing_persons_size(generator: SceneGenerator
     assert drawn_h == pytest.approx(standing_h * asset.box[3] / asset.stature, abs=2)
 
 
-@pytest.mark.parametrize("text", ["A boy standing on a chair.", "A man lying on a bench.",
-                                  "A girl jumping on a sofa.", "A boy riding a scooter."])
-def test_standing_or_lying_on_it_is_not_sitting(generator: SceneGenerator, text: str) -> None:
+@pytest.mark.parametrize(("text", "pose"), [("A boy standing on a chair.", None), ("A man lying on a bench.", "lying"),
+                                           ("A girl jumping on a sofa.", None), ("A boy riding a scooter.", None),
+                                           ("A man lying on a horse.", None)])
+def test_standing_or_lying_on_it_is_not_sitting(generator: SceneGenerator, text: str, pose: str | None) -> None:
+    """Standing or jumping on a seat is drawn standing; lying on a bench is drawn lying (tests/scene/test_lying.py),
+    lying on what one does not lie at full length on (a horse) as it is."""
     d = parse_description(text)
     scene = generator.generate(plan_layout(d, seed=0), d, seed=0)
     person = next(e.id for e in d.entities if e.label in {"boy", "man", "girl"})
-    assert _seated(scene, generator, person).pose is None
+    assert _seated(scene, generator, person).pose == pose
 
 
 @pytest.mark.parametrize("seed", range(3))
