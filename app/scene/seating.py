@@ -25,8 +25,9 @@ label, its length the person's standing stature (shortened to the span when the 
 lies on it), its underside at the hip on the seat line and the body centred on the span, the head first at the
 end the picture draws it (the library's beds have their pillow at that end). People lying on one bed lie side
 by side, the one further back on a line a little higher (:data:`LYING_ROW`), as a bed seen from the side shows
-them. The same tries, keep-or-leave rule and judgement on the drawing apply; a person lying on a chair or a horse
-stays as drawn.
+them. What a lying person holds is at its hands over the body (a book read in bed); nothing else may be drawn
+across the body (:data:`LYING_COVER`: a pillow on the bed over the sleeper's chest). The same tries, keep-or-leave
+rule and judgement on the drawing apply; a person lying on a chair or a horse stays as drawn.
 """
 
 from __future__ import annotations
@@ -62,6 +63,11 @@ LYING_VERBS = ("lie", "lay", "lying", "sleep", "asleep", "nap", "doze", "dozing"
 #: people on it are side by side, and each one behind is seen above the one in front of it, more than half of it
 #: in sight (the layout's measure of a hidden object, ``app.layout.predicates.MAX_COVERED``, on its box).
 LYING_ROW = 0.55
+#: The share of a lying body's drawn box another object drawn over it (not one it carries, nor a person lying beside
+#: it) may cover: a pillow
+#: on the bed drawn across the sleeper's chest reads as a pillow on top of the person, so the person lies
+#: elsewhere on the bed, or stays as drawn.
+LYING_COVER = 0.1
 #: How far (px) the drawn hip may be from the seat line and its span and still be on it.
 ON_SEAT_PX = 2
 #: The share of a seat's box a picture from elsewhere (no seat line of its own) offers along its seat line.
@@ -240,13 +246,19 @@ def _centre_x(d: Drawn) -> float:
 
 def hand_of(person: Drawn, asset: Asset, sil: Silhouette) -> tuple[float, float] | None:
     """The hand of a seated picture as drawn (canvas px): its frontmost ink between the shoulders and the lap (the
-    arms reach forward over the thighs), on the side it faces; None when it faces no side or shows no ink there,
-    or for a lying picture (its hands lie along the body: what it has stays where it was beside it)."""
+    arms reach forward over the thighs), on the side it faces; None when it faces no side or shows no ink there.
+    A lying picture's hands lie on the body at the hip: the top of its ink in the hip's column (a book read in bed
+    is held over the body, towards the head)."""
     facing = person.instance.facing
-    if facing not in ("left", "right") or asset.hip is None or asset.pose != SEATED:
+    if facing not in ("left", "right") or asset.hip is None:
         return None
     x, y, _, h = person.instance.box_px
     s = sil(person)
+    if asset.pose == LYING:
+        hx = hip_of(person, asset)[0]
+        col = s[:, min(max(int(hx) - x, 0), s.shape[1] - 1)]
+        ink = np.flatnonzero(col)
+        return (hx, y + float(ink[0])) if len(ink) else None
     hip_row = int(hip_of(person, asset)[1]) - y
     band = s[int(0.25 * h):max(int(0.25 * h) + 1, hip_row - int(0.06 * h))]
     rows = np.flatnonzero(band.any(axis=1))
@@ -376,6 +388,10 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
             # what the person holds beside the body goes to the seated picture's hand; what else it carries keeps
             # its place relative to the person's box (a flag held up), mirrored when the person turns round
             along = [m for m in carried_along(person, description.frames, at) if m != seat_id]
+            # the people lying beside it on the bed are meant to overlap it, a row in front
+            beside = [q for q, b, pz in posed_on if b == seat_id and pz == LYING]
+            if pose == LYING and _covered(new, out, [*along, *beside]):
+                continue
             hand = hand_of(new, posed, sil)
             moved = {m: (_at_hand(out[at[m]], new, hand, size) if held.get(m) == person and hand is not None
                          else _kept_relative(out[at[m]], out[at[person]], new, size)) for m in along}
@@ -395,6 +411,20 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
                 layout, checks, hidden = trial, new_checks, new_hidden
                 break
     return out, replace(layout, relations=judged_seated(checks, out, posed_on, asset_of))
+
+
+def _covered(person: Drawn, drawn: Sequence[Drawn], own: Collection[str]) -> bool:
+    """Whether objects drawn over ``person`` (a higher z), other than those of ``own``, cover more than
+    :data:`LYING_COVER` of its drawn box (each one's box: the layout's measure, on the pictures as drawn)."""
+    x, y, w, h = person.instance.box_px
+    for d in drawn:
+        if d.instance.id in own or d.instance.id == person.instance.id or d.instance.z <= person.instance.z:
+            continue
+        ox, oy, ow, oh = d.instance.box_px
+        iw, ih = min(x + w, ox + ow) - max(x, ox), min(y + h, oy + oh) - max(y, oy)
+        if iw > 0 and ih > 0 and iw * ih > LYING_COVER * w * h:
+            return True
+    return False
 
 
 def _drawn_posed(d: Drawn, asset_of: Callable[[Drawn], Asset | None], pose: str | None = None) -> bool:

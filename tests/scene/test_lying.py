@@ -12,13 +12,15 @@ from pathlib import Path
 
 import pytest
 from PIL import Image
+from scipy import ndimage
 
 from app.errors import SketchbotInputError
 from app.language import parse_description
 from app.layout import plan_layout
 from app.pipeline import Pipeline
 from app.scene import SceneGenerator
-from app.scene.seating import LYING, LYING_ROW, SEATED, on_seat, pose_on, seat_of
+from app.scene.holding import CONTACT_PX
+from app.scene.seating import LYING, LYING_COVER, LYING_ROW, SEATED, on_seat, pose_on, seat_of
 
 #: Our own sentences: a bed, a couch, a sofa and a bench; each lying verb; every label with a lying picture.
 SENTENCES = [
@@ -133,6 +135,35 @@ def test_lying_is_left_when_it_would_break_what_else_is_said(generator: SceneGen
     assert _asset(scene, generator, "woman_1").pose in (None, LYING)
     assert all(r.satisfied for r in lay.relations), [r.to_dict() for r in lay.relations]
     assert scene.visible_share("dog_1") >= 0.5
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_nothing_else_lies_across_the_sleeper(generator: SceneGenerator, seed: int) -> None:
+    """The pillow on the bed is not drawn over a woman lying on it (it would read as a pillow on top of her): she
+    lies where it does not cover her, else stays as drawn."""
+    d = parse_description("A woman lies on a bed with a pillow.")
+    scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
+    if _asset(scene, generator, "woman_1").pose == LYING:
+        woman, pillow = scene.instance("woman_1"), scene.instance("pillow_1")
+        if pillow.z > woman.z:
+            x, y, w, h = woman.box_px
+            px, py, pw, ph = pillow.box_px
+            overlap = max(0, min(x + w, px + pw) - max(x, px)) * max(0, min(y + h, py + ph) - max(y, py))
+            assert overlap <= LYING_COVER * w * h
+    assert all(r.satisfied for r in lay.relations), [r.to_dict() for r in lay.relations]
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_what_a_lying_person_holds_is_at_the_hands_over_the_body(generator: SceneGenerator, seed: int) -> None:
+    d = parse_description("A person reading a book while lying in a bed.")
+    scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
+    assert _asset(scene, generator, "person_1").pose == LYING
+    dist = ndimage.distance_transform_edt(~scene.masks["person_1"])
+    assert float(dist[scene.masks["book_1"]].min()) <= CONTACT_PX
+    x, y, w, h = scene.instance("person_1").box_px
+    bx, by, bw, bh = scene.instance("book_1").box_px
+    assert x <= bx + bw / 2 <= x + w and by < y + h / 2  # over the body, not beside the bed
+    assert all(r.satisfied for r in lay.relations), [r.to_dict() for r in lay.relations]
 
 
 @pytest.fixture(scope="module")
