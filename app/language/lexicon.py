@@ -457,7 +457,7 @@ CONTEXT_NOUNS: dict[str, str] = {
     **dict.fromkeys(_words("forest woods woodland jungle hillside valley zoo savanna savannah ranch "
                            "vineyard campsite campground"), "rural field"),
     **dict.fromkeys(("tennis court", "baseball field", "ball field", "soccer field", "football field", "golf course",
-                     "ski slope"), "rural field"),
+                     "ski slope", "grass"), "rural field"),
     **dict.fromkeys(_words("lake river pond lagoon bay harbor harbour marina waterfront"), "sea shore"),
     **dict.fromkeys(("skate park", "basketball court"), "city plaza"),
     # "a man on a bench in the city", "walking in town": the town's streets and squares (its buildings are drawn
@@ -474,6 +474,10 @@ CONTEXT_NOUNS: dict[str, str] = {
     "town square": "city plaza",
     "city plaza": "city plaza",
 }
+
+#: Setting words that name the setting only as a place a thing is at ("a girl lying in the grass", "a dog on the
+#: grass"); as what is eaten or done with ("zebras eating grass") they are the backdrop's.
+SETTING_ONLY_AS_PLACE: frozenset[str] = frozenset({"grass"})
 
 #: Rooms by the objects that make them recognisable, drawn when a description names the room and nothing in it
 #: ("The bathroom has been cleaned and is ready to use": a toilet and a sink, as an illustrator would draw it).

@@ -751,7 +751,8 @@ def _whose_room(tok: Token) -> bool:
     if tok.dep_ != "poss" or tok.head.i <= tok.i:
         return False
     owned = lemma(tok.head)
-    return owned in lx.CONTEXT_NOUNS or owned in lx.PLACE_NOUNS
+    # (not grass: "three zebra's eating grass" is the zebras' misspelt plural, grass no one's room)
+    return (owned in lx.CONTEXT_NOUNS and owned not in lx.SETTING_ONLY_AS_PLACE) or owned in lx.PLACE_NOUNS
 
 
 def _owner_only(tok: Token) -> bool:
@@ -1191,7 +1192,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         why = None if hung else lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
         if hung:
             mention_kind = "object"
-        elif surface in lx.CONTEXT_NOUNS and not (of_follows and surface in lx.GROUP_NOUNS):
+        elif surface in lx.CONTEXT_NOUNS and not (of_follows and surface in lx.GROUP_NOUNS) and not (
+            surface in lx.SETTING_ONLY_AS_PLACE and tok.dep_ != "pobj"
+        ):
             mention_kind = "context"
         elif surface in lx.BACKDROP_NOUNS:
             mention_kind = "backdrop"

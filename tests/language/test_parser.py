@@ -207,6 +207,7 @@ def test_conjunctions_distribute():
         ("A swan on a pond.", "sea shore"),
         ("A ferry in the harbour.", "sea shore"),
         ("A boy in a skate park.", "city plaza"),
+        ("A puppy rolling in the grass.", "rural field"),
         ("A man next to a dog.", None),
     ],
 )
@@ -257,6 +258,12 @@ def test_a_setting_word_as_a_great_many_is_a_count(text: str, label: str, count:
 )
 def test_who_works_a_boat_is_in_it(text: str, want: tuple[str, str, str]):
     assert want in triples(text)
+
+
+def test_grass_eaten_is_no_setting():
+    # grass is the field's where a thing is in it or on it, not where it is what is eaten
+    assert parse_description("Two goats eating grass.").context is None
+    assert [e.label for e in parse_description("Three zebra's eating grass.").entities] == ["zebra"] * 3
 
 
 def test_drawn_hills_and_mountains_stay_objects():
