@@ -49,6 +49,7 @@ from app.des.models.scene import (
     synthesis_supervisor,
 )
 from app.errors import SketchbotInputError
+from app.language.lexicon import NUMBER_WORDS
 from app.language.model import Description, EditCommand
 from app.layout.kinds import label_group
 from app.layout.model import Layout, LayoutObject
@@ -83,6 +84,11 @@ SHAPE_FIT = 3.0
 #: How far a thing resting on a support's picture sinks into it, as a share of its own height (a cat sits in a
 #: cushion a little; a plate's rim is not a knife edge).
 RESTING_SINK = 0.04
+
+
+#: Words before a noun that are no part of the kind it names ("the", "two").
+_DETERMINERS = frozenset({"a", "an", "the", "this", "that", "these", "those", "some", "his", "her", "their", "its",
+                          "my", "our", "your", "another", "other", "one"})
 
 
 class SceneGenerator:
@@ -271,16 +277,23 @@ class SceneGenerator:
         return None  # MISSING: attempts exhausted or nothing to try
 
     def obtain(self, run: SupervisedRun, label: str, properties: Sequence[str], rng: np.random.Generator,
-                box_aspect: float | None = None, turned: bool = False) -> VerifiedImage | None:
+                box_aspect: float | None = None, turned: bool = False, named: Sequence[str] = ()
+                ) -> VerifiedImage | None:
         """The picture for an object. Per source in order, one bounded S1 run over its candidates (the seed
         picks which of the first source's pictures is tried first); the next source (e.g. the embedded
         library after a web source) only when S1 ends in ``missing``. A seeded pick already in the verified
         library is taken from there directly (S2 alone). ``turned``: the object is to face a side (the text says
         which, or the layout turns it to what it relates to), so the first pick is a picture drawn in profile when
-        the source has one (one facing the viewer cannot show it)."""
+        the source has one (one facing the viewer cannot show it). ``named``: the names the text gives the object
+        where they are narrower than the label it is drawn as ("a canoe", drawn with a boat's picture; see
+        :meth:`named_kind`): the first pick is a picture of that kind when the source has one (the library's
+        canoe, not its sailboat)."""
         groups = self.candidates_by_source(label, properties)
         if groups:
             fit = self._shape_fit(groups[0], box_aspect)
+            kind = np.array([bool(named) and self._pictures_kind(c, named) for c in groups[0]], np.float64)
+            if kind.any():
+                fit = (fit if fit is not None else np.ones(len(groups[0]))) * kind
             if turned:
                 profile = np.array([self.picture_facing(c) is not None for c in groups[0]], dtype=np.float64)
                 if profile.any():
@@ -299,6 +312,29 @@ class SceneGenerator:
             if image is not None:
                 return image
         return None
+
+    def named_kind(self, description: Description, obj: LayoutObject) -> tuple[str, ...]:
+        """The names the text gives an object that may be narrower than the library label it is drawn as: its label
+        ("speedboat", drawn as a boat), the last two words and the last word of its text ("a guide dog", "a red
+        canoe"); () when they are all the library label."""
+        try:
+            words = [w for w in description.entity(obj.id).text.lower().split()
+                     if w not in _DETERMINERS and w not in NUMBER_WORDS]
+        except KeyError:
+            words = []
+        drawn_as = (self.library.resolve(obj.label) or obj.label).lower()
+        names = [obj.label.lower(), " ".join(words[-2:]), words[-1] if words else ""]
+        return tuple(dict.fromkeys(n for n in names if n and n not in (drawn_as, drawn_as + "s")))
+
+    def _pictures_kind(self, candidate: Candidate, names: Sequence[str]) -> bool:
+        """Whether a candidate is a library picture of a kind one of ``names`` names (or its plural): its title, or
+        the title's words run together ("motorboat" of "motor boat")."""
+        asset = self.candidate_asset(candidate)
+        if asset is None:
+            return False
+        title = asset.title.lower()
+        forms = {f for w in names for f in (w, w[:-1] if w.endswith("s") else w, w[:-2] if w.endswith("es") else w)}
+        return bool(forms & {title, title.replace(" ", "")})
 
     def box_aspect(self, box: tuple[float, float, float, float]) -> float | None:
         """Width / height in pixels of a normalised layout box."""
@@ -413,7 +449,8 @@ class SceneGenerator:
             # a side to face, said by the text or given by the layout (a woman beside the horse she relates to,
             # two dogs facing each other): a picture in profile shows it, one facing the viewer cannot
             turned = obj.facing is not None
-            image = self.obtain(run, obj.label, props, self.object_rng(seed, oid), self.box_aspect(obj.box), turned)
+            image = self.obtain(run, obj.label, props, self.object_rng(seed, oid), self.box_aspect(obj.box), turned,
+                                named=self.named_kind(description, obj))
             if image is None:
                 missing.append(obj.label)
                 continue
