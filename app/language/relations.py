@@ -116,8 +116,9 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     # holding on to a pole" (the preposition belongs to the verb)
     ("(feed|feeds|feeding|fed|munch|munches|munching|munched|nibble|nibbles|nibbling|nibbled|chew|chews|chewing"
      "|chewed|gnaw|gnaws|gnawing|gnawed|snack|snacks|snacking|snacked) on", Relation.NEXT_TO, False),
-    # ("hangs on a post" without "to" is on it: a sign mounted there)
+    # ("hangs on a post" without "to" is on it: a sign mounted there); "holding onto" is the same grip, spelt as one
     ("(hold|holds|holding|held|hang|hangs|hanging|hung|cling|clings|clinging|clung) on to", Relation.NEXT_TO, False),
+    ("(hold|holds|holding|held|hang|hangs|hanging|hung|cling|clings|clinging|clung) onto", Relation.NEXT_TO, False),
     ("against", Relation.NEXT_TO, False),
     ("at the foot of", Relation.NEXT_TO, False),
     ("at", Relation.NEXT_TO, False),  # "a girl at a table", "a man at the sink" (not "looking at": frames.py)
