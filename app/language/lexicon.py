@@ -450,7 +450,7 @@ CONTEXT_NOUNS: dict[str, str] = {
     **dict.fromkeys(_words("road street highway avenue roadway intersection crosswalk sidewalk freeway motorway lane "
                            "driveway runway tarmac pavement"), "road"),
     **dict.fromkeys(_words("field farm meadow pasture countryside farmland prairie grassland garden backyard orchard "
-                           "park lawn yard"), "rural field"),
+                           "park lawn yard playground schoolyard"), "rural field"),
     # open ground with no backdrop of its own is drawn on the field's grass, water on the shore's: "a dog in the
     # woods" or "geese in a pond" had been set indoors by the objects' prior (not "hill", "mountain", "pier" or
     # "dock": the library draws them, and "birds above a mountain" shows one)

@@ -1026,6 +1026,11 @@ def _verbless_root(tok: Token) -> bool:
             and not any(t.pos_ in ("VERB", "AUX") for t in sent))
 
 
+#: Nouns of a region that a noun before them names by its use ("a seating area", "a boarding area"): the two words
+#: name where things are, not a thing.
+_REGION_NOUNS = frozenset({"area", "areas"})
+
+
 def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     """Does the noun at ``i`` modify a following noun (a compound: "window sill", "teddy bear")?"""
     nxt = doc[i + 1]
@@ -1049,6 +1054,10 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         return True  # "a parking lot", "a living room": the first word of a multiword name
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
+    if nxt.lower_ in _REGION_NOUNS and not _known(lemma(doc[i])) and not _names_setting(lemma(doc[i])) and (
+        lx.canonical_label(lemma(doc[i])) not in pictured_of(doc)
+    ):
+        return True  # "a seating area", "a boarding area", "a picnic area": a region named by its use, no seating
     if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",) and not _names_setting(nxt.lower_) and (
         _repaired_in_context(doc, i + 1, doc[i].sent, nxt.lower_) == nxt.lower_  # "a coin meter": a parking meter
     ):

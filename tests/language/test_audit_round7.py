@@ -38,3 +38,30 @@ def test_holding_onto_a_thing_is_beside_it_not_on_it(text, want):
 
 def test_moving_onto_a_thing_is_still_on_it():
     assert ("boy", "on", "bench") in relations("A boy jumps onto a bench.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a noun before "area" that names no thing names the region by its use: the two words are where, not what
+    ("A dog near a seating area.", {"dog": 1}),
+    ("A bench in a picnic area.", {"bench": 1}),
+    ("A giraffe walks past a boarding area.", {"giraffe": 1}),
+    # a playground is a setting, as a park is
+    ("A zebra in the playground.", {"zebra": 1}),
+    ("Two kites over a playground.", {"kite": 2}),
+])
+def test_a_region_named_by_its_use_is_no_thing(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a thing before "area" is still drawn, and a room before it still names the room
+    ("A toilet in a shower area.", {"toilet": 1, "shower": 1}),
+    ("A bird in a giraffe area.", {"bird": 1, "giraffe": 1}),
+    ("A girl on a slide at a playground.", {"girl": 1, "slide": 1}),
+])
+def test_a_thing_before_area_stays_a_thing(text, want):
+    assert counts(text) == want
+
+
+def test_a_room_before_area_keeps_its_context():
+    assert parse_description("A bathroom area with a toilet.", pictured=PICTURED).context == "indoor"
