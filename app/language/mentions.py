@@ -156,6 +156,24 @@ def _is_property_word(tok: Token) -> bool:
     return tok.lower_ in lx.PROPERTY_KINDS
 
 
+#: Participles that make the noun before them the colour of a thing ("orange colored", "sand-coloured").
+_COLOURED_WORDS = frozenset({"colored", "coloured", "hued", "toned", "tinted"})
+
+
+def _names_a_colour(tok: Token) -> bool:
+    """Is ``tok`` a noun that, with "colored" after it (or "-colored"), says what colour a thing is?"""
+    doc = tok.doc
+    k = tok.i + 1
+    if k < len(doc) and doc[k].text == "-":
+        k += 1
+    if not (k < len(doc) and doc[k].lower_ in _COLOURED_WORDS):
+        return False
+    after = doc[k + 1] if k + 1 < len(doc) else None
+    # "a ball colored red", "a cake coloured with icing": the noun is the thing coloured, the colour said after it
+    return after is None or not (after.pos_ == "ADJ" or after.lower_ in ("with", "in", "by")
+                                 or lx.property_kind(after.lower_) == "colour")
+
+
 def _nounish(tok: Token) -> bool:
     """Can this token head (or be part of) an object name?"""
     if not _word_ok(tok):
@@ -171,6 +189,8 @@ def _nounish(tok: Token) -> bool:
         return False  # "next to the letter k": a written letter, not an object's name ("A is on B" names objects)
     if _letter_name(tok):
         return True
+    if _names_a_colour(tok):
+        return False  # "an orange colored sofa", "something airplane coloured": the colour of a thing, no orange
     lem = lemma(tok)
     if lx.property_kind(low) == "look" and (tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_sent_start)) and (
         not _known(lem)

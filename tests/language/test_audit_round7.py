@@ -65,3 +65,22 @@ def test_a_thing_before_area_stays_a_thing(text, want):
 
 def test_a_room_before_area_keeps_its_context():
     assert parse_description("A bathroom area with a toilet.", pictured=PICTURED).context == "indoor"
+
+
+@pytest.mark.parametrize(("text", "want", "relation"), [
+    # "<noun> colored" says what colour a thing is: no orange, no airplane
+    ("A cat on an orange colored sofa.", {"cat": 1, "sofa": 1}, ("cat", "on", "sofa")),
+    ("A dog next to a pizza colored car.", {"dog": 1, "car": 1}, ("dog", "next_to", "car")),
+    ("A vase that is banana coloured on a table.", {"vase": 1, "table": 1}, None),
+    ("A bird on a cup that is airplane colored.", {"bird": 1, "cup": 1}, ("bird", "on", "cup")),
+    ("A chocolate-colored dog on a bench.", {"dog": 1, "bench": 1}, ("dog", "on", "bench")),
+])
+def test_a_noun_before_colored_is_a_colour(text, want, relation):
+    assert counts(text) == want
+    if relation is not None:
+        assert relation in relations(text)
+
+
+def test_a_thing_coloured_with_a_colour_after_is_still_the_thing():
+    assert counts("A cake coloured with pink icing next to a cup.") == {"cake": 1, "cup": 1}
+    assert counts("A dog with a ball colored red.")["ball"] == 1
