@@ -387,7 +387,11 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             is_head = False  # "stir-fried broccoli", "sun dried tomatoes": a word of the adjective, no thing
         one_head = low in ("one", "ones") and i > lo and doc[i - 1].pos_ in ("ADJ", "DET") and (
             doc[i - 1].lower_ not in ("each", "no", "every", "any")
-        ) and not (i + 1 < sent.end and doc[i + 1].lower_ == "of")
+        ) and not (i + 1 < sent.end and doc[i + 1].lower_ == "of") and not (
+            # "three cups one is red one is blue": the adjective is what the last one is, and "one" the next subject
+            # (a red one is said with its article: "it is a red one")
+            doc[i - 1].pos_ == "ADJ" and i - 2 >= lo and doc[i - 2].lemma_ == "be"
+        )
         if not (is_head or one_head):
             i += 1
             continue

@@ -84,3 +84,17 @@ def test_a_noun_before_colored_is_a_colour(text, want, relation):
 def test_a_thing_coloured_with_a_colour_after_is_still_the_thing():
     assert counts("A cake coloured with pink icing next to a cup.") == {"cake": 1, "cup": 1}
     assert counts("A dog with a ball colored red.")["ball"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "one is red one is blue": each "one" is one of those counted, the adjective what the one before is
+    ("Three cups one is red one is blue and one is green.", {"cup": 3}),
+    ("Two buses one is yellow one is white.", {"bus": 2}),
+    ("Three kites one is pink one is big and one has stripes.", {"kite": 3}),
+])
+def test_counted_things_described_one_by_one_without_commas_are_the_count(text, want):
+    assert counts(text) == want
+
+
+def test_a_red_one_said_with_its_article_is_another():
+    assert counts("There is a dog and a big one on a bench.")["dog"] == 2
