@@ -1055,6 +1055,14 @@ def _verbless_root(tok: Token) -> bool:
 _REGION_NOUNS = frozenset({"area", "areas"})
 
 
+def _plural_of_a_thing(tok: Token) -> bool:
+    """Is ``tok`` the plural of a known object ("chairs", "knives")? Two of them side by side are two things listed
+    (English compounds take the singular of the first: "a chair cushion", not "a chairs cushion")."""
+    word = lemma(tok)
+    return tok.tag_ == "NNS" and tok.lower_ != word and (
+        _known(word) or lx.canonical_label(word) in pictured_of(tok.doc))
+
+
 def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     """Does the noun at ``i`` modify a following noun (a compound: "window sill", "teddy bear")?"""
     nxt = doc[i + 1]
@@ -1078,6 +1086,8 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         return True  # "a parking lot", "a living room": the first word of a multiword name
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
+    if _plural_of_a_thing(doc[i]) and _plural_of_a_thing(nxt):
+        return False  # "a room with chairs tables and a lamp": a list said without its commas, no "chairs table"
     if nxt.lower_ in _REGION_NOUNS and not _known(lemma(doc[i])) and not _names_setting(lemma(doc[i])) and (
         lx.canonical_label(lemma(doc[i])) not in pictured_of(doc)
     ):

@@ -98,3 +98,24 @@ def test_counted_things_described_one_by_one_without_commas_are_the_count(text, 
 
 def test_a_red_one_said_with_its_article_is_another():
     assert counts("There is a dog and a big one on a bench.")["dog"] == 2
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # plurals of things side by side are a list said without commas, not a compound ("chairs tables")
+    ("A room with chairs tables and a lamp.", {"chair": 2, "table": 2, "lamp": 1}),
+    ("A kitchen with cups plates and bowls.", {"cup": 2, "plate": 2, "bowl": 2}),
+    ("A bus with forks knives and spoons on it.", {"bus": 1, "fork": 2, "knife": 2, "spoon": 2}),
+])
+def test_plurals_listed_without_commas_are_each_drawn(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a compound's first word stays a modifier where it is no plural of a thing
+    ("Two race cars on a track.", {"car": 2}),
+    ("A man with sports cars.", {"man": 1, "car": 2}),
+    ("A rack of wine glasses.", {"rack": 1, "wine glass": 2}),
+    ("Two teddy bears on a bed.", {"teddy bear": 2, "bed": 1}),
+])
+def test_a_compound_before_a_plural_stays_one_thing(text, want):
+    assert counts(text) == want
