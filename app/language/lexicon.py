@@ -501,7 +501,7 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
         "scene weather outdoors outside world sunlight sunshine shadow rain fog mist surface lawn yard "
         "city town park lake river pond stream slope court track curb wild wilderness nature dark darkness "
         "cement concrete asphalt gravel path walkway trail wave surf cliff peak mound incline ledge shoreline puddle "
-        "land dust hillside valley canyon dune pool carpet flooring median"
+        "land dust hillside valley canyon dune pool carpet carpeting flooring median"
     )
 )
 
@@ -652,7 +652,9 @@ BODY_PARTS_PER_PERSON: dict[str, int] = {**dict.fromkeys(_words("hand foot arm l
 ING_NOUNS: frozenset[str] = frozenset(
     _words(
         "building painting ceiling clothing wedding railing awning earring duckling sapling seedling topping "
-        "pudding dumpling stuffing icing frosting bedding bunting ring swing string king wing sling"
+        "pudding dumpling stuffing icing frosting bedding bunting ring swing string king wing sling "
+        # a floor's covering, a backdrop (not a participle: "tile flooring" is no tile)
+        "flooring carpeting"
     )
 )
 

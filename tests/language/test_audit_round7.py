@@ -119,3 +119,13 @@ def test_plurals_listed_without_commas_are_each_drawn(text, want):
 ])
 def test_a_compound_before_a_plural_stays_one_thing(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "flooring", "carpeting" are what covers a floor, no participle: the material before them is no object
+    ("A toilet with tile flooring.", {"toilet": 1}),
+    ("A microwave on the wood flooring next to a sofa.", {"microwave": 1, "sofa": 1}),
+    ("A room with blue carpeting and a bed.", {"bed": 1}),
+])
+def test_a_floor_covering_ending_in_ing_is_a_backdrop(text, want):
+    assert counts(text) == want
