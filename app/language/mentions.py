@@ -674,18 +674,33 @@ _TO_RELATIONS = frozenset({"next", "close", "closer", "near", "nearer", "adjacen
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
 
 
+#: How the parse joins the things of a list to the first: "a hat and shoes", "a jacket, a scarf and boots" (the
+#: second may be read as an apposition of the first).
+_LISTED = frozenset({"conj", "appos"})
+
+
+def _on_after_worn(first: Token) -> bool:
+    """Does a bare "on" close the list of things ``first`` begins, saying they are worn: "with his shoes on", "with a
+    jacket, pants and a mask on", "with a hat on in the snow"? (Not "with a book on the table": "on" a place.)"""
+    doc = first.doc
+    last = first
+    while (nxt := next((c for c in last.children if c.dep_ in _LISTED and c.i > last.i), None)) is not None:
+        last = nxt  # "a jacket, pants and a mask on": the "on" after the list's last thing
+    k = last.i + 1
+    if k >= len(doc) or doc[k].lower_ != "on":
+        return False
+    return k + 1 == len(doc) or doc[k + 1].is_punct or doc[k + 1].pos_ in ("CCONJ", "ADP")
+
+
 def _worn(tok: Token) -> bool:
     """Is the clothing noun at ``tok`` worn: the object of "wearing", or "in" / "with" a person ("a woman in a
     blue dress"), or joined by "and" to something worn ("a suit and shoes")?"""
     head = tok.head
-    while tok.dep_ == "conj" and head.i != tok.i:  # "a hat and shoes": as the first one
+    while tok.dep_ in _LISTED and head.i != tok.i:  # "a hat and shoes", "a hat, a scarf": as the first one
         tok, head = head, head.head
     if head.lemma_.lower() in lx.WEAR_VERBS:
         return True
-    after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
-    if head.lower_ == "with" and after is not None and after.lower_ == "on" and (
-        after.i + 1 == len(tok.doc) or tok.doc[after.i + 1].is_punct or tok.doc[after.i + 1].pos_ == "CCONJ"
-    ):
+    if head.lower_ == "with" and _on_after_worn(tok):
         return True  # "a man on a skateboard with his tennis shoes on": worn, whatever "with" hangs from
     if head.lower_ not in ("in", "with") or head.head.i == head.i:
         return False
@@ -703,11 +718,10 @@ def _wearer_named(tok: Token) -> str:
     dog" of "a dog wearing a sweater", "the toaster" of "a toaster in a tiny suit"; "its wearer" when a pronoun or
     nothing the parse shows is the wearer."""
     head = tok.head
-    while tok.dep_ == "conj" and head.i != tok.i:  # "a hat and shoes": as the first one
+    while tok.dep_ in _LISTED and head.i != tok.i:  # "a hat and shoes", "a hat, a scarf": as the first one
         tok, head = head, head.head
     wearer: Token | None = head.head if head.lower_ in ("in", "with") and head.head.i != head.i else head
-    after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
-    if head.lower_ == "with" and after is not None and after.lower_ == "on":
+    if head.lower_ == "with" and _on_after_worn(tok):
         wearer = tok.sent.root  # "a man on a skateboard with his shoes on": the one the sentence is about
     for _ in range(3):  # "a dog wearing a sweater", "a man dressed in a suit": the verb's subject or its noun
         if wearer is None or wearer.pos_ not in ("VERB", "AUX"):

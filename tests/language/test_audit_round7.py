@@ -129,3 +129,24 @@ def test_a_compound_before_a_plural_stays_one_thing(text, want):
 ])
 def test_a_floor_covering_ending_in_ing_is_a_backdrop(text, want):
     assert counts(text) == want
+
+
+def not_drawn(text: str) -> dict[str, str]:
+    return {n.word: n.why for n in parse_description(text, pictured=PICTURED).not_drawn}
+
+
+@pytest.mark.parametrize(("text", "worn", "wearer"), [
+    # "with ... on" closing a list of clothes, or followed by where the wearer is, says they are worn
+    ("A cat with a jacket on in the snow.", "jacket", "cat"),
+    ("A zebra with a scarf on by a bus.", "scarf", "zebra"),
+    ("A bus with a sweater on near a tree.", "sweater", "bus"),
+    ("A toaster with a jacket, a scarf and boots on in the kitchen.", "scarf", "toaster"),
+])
+def test_clothes_with_on_after_them_are_worn(text, worn, wearer):
+    assert worn not in {lbl for lbl in counts(text)}, counts(text)
+    assert not_drawn(text)[worn] == f"worn by the {wearer}, not drawn on its own"
+
+
+def test_a_thing_with_clothes_on_a_place_is_beside_them():
+    # "on" with its own object is where, not worn
+    assert counts("A cat with a shirt on a bench.") == {"cat": 1, "shirt": 1, "bench": 1}
