@@ -42,6 +42,14 @@ _CARRIED = frozenset({Relation.ON, Relation.IN})
 RIDDEN: frozenset[str] = frozenset({i[0] for v in ROLE_INSTRUMENTS.values() for i in v if i[1] == Relation.ON}) | {
     "elephant", "camel", "donkey", "zebra", "scooter", "boat", "car", "bus", "train", "truck", "tractor",
     "airplane", "wagon", "carriage", "sled"}
+
+
+def _ridden(label: str | None) -> bool:
+    """Does a person on or in a thing of ``label`` ride it? A thing of :data:`RIDDEN`, or any animal: in a
+    description of the unexpected "a rider gallops on his bear" rides the bear, no bicycle."""
+    return label in RIDDEN or (label is not None and label in lx.ANIMATE_LABELS and label not in lx.PERSON_LABELS)
+
+
 #: Words the text may name an instrument by, given its role ("a surfer holding her board": the surfboard).
 SAID_AS: dict[str, frozenset[str]] = {
     "surfboard": frozenset({"board"}), "skateboard": frozenset({"board", "deck"}),
@@ -119,7 +127,7 @@ def implied_instruments(state: Discourse, frames: Sequence[RelationFrame], drawa
     -> the role its activity implies (:func:`activity_roles`), for a person not named by a role word."""
     labels = {e.id: e.label for e in state.entities}
     named = set(labels.values())
-    riding = {f.agent for f in frames if f.relation in _CARRIED and labels.get(f.themes[0]) in RIDDEN}
+    riding = {f.agent for f in frames if f.relation in _CARRIED and _ridden(labels.get(f.themes[0]))}
     out: list[RelationFrame] = []
     for person in list(state.entities):
         role = role_word(person) or (roles or {}).get(person.id)

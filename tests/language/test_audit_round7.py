@@ -150,3 +150,17 @@ def test_clothes_with_on_after_them_are_worn(text, worn, wearer):
 def test_a_thing_with_clothes_on_a_place_is_beside_them():
     # "on" with its own object is where, not worn
     assert counts("A cat with a shirt on a bench.") == {"cat": 1, "shirt": 1, "bench": 1}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a rider on an animal rides it, whatever the animal: no bicycle of the role word besides
+    ("A rider gallops on his bear in the grass.", {"person": 1, "bear": 1}),
+    ("A cyclist on a giraffe near a tree.", {"person": 1, "giraffe": 1, "tree": 1}),
+    ("A jockey on a cow.", {"person": 1, "cow": 1}),
+])
+def test_a_rider_on_an_animal_rides_it(text, want):
+    assert counts(text) == want
+
+
+def test_a_cyclist_on_a_thing_not_ridden_still_has_a_bicycle():
+    assert counts("A cyclist on a bridge.") == {"person": 1, "bridge": 1, "bicycle": 1}
