@@ -503,7 +503,7 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
         "cement concrete asphalt gravel path walkway trail wave surf cliff peak mound incline ledge shoreline puddle "
         "land dust hillside valley canyon dune pool carpet carpeting flooring median"
     )
-)
+) | {"home plate"}  # a mark of a ball field: where a batter stands, not a plate to draw
 
 #: The picture itself, not a thing in it: "two buses in the photo", "a snapshot of a boat".
 PICTURE_NOUNS: frozenset[str] = frozenset(_words("photo photograph picture image pic snapshot"))

@@ -54,7 +54,8 @@ _NOT_PROPERTIES = {"other", "another", "same", "next", "such", "only", "own", "m
 NOUN_POS = {"NOUN", "PROPN"}
 #: Verbs of counting the tagger may take for nouns ("Bottles outnumber cups": not one noun phrase).
 _COUNT_VERBS = frozenset({"outnumber", "outnumbers", "outnumbered"})
-_MULTI_KEYS = frozenset(k for k in (*lx.MULTIWORD_LABELS, *lx.SYNONYMS, *lx.CONTEXT_NOUNS) if " " in k)
+_MULTI_KEYS = frozenset(k for k in (*lx.MULTIWORD_LABELS, *lx.SYNONYMS, *lx.CONTEXT_NOUNS, *lx.BACKDROP_NOUNS)
+                        if " " in k)
 
 
 @dataclass

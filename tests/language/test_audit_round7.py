@@ -164,3 +164,16 @@ def test_a_rider_on_an_animal_rides_it(text, want):
 
 def test_a_cyclist_on_a_thing_not_ridden_still_has_a_bicycle():
     assert counts("A cyclist on a bridge.") == {"person": 1, "bridge": 1, "bicycle": 1}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # home plate is a mark of the ball field where the batter stands, not a plate
+    ("A toaster standing at home plate with a cat.", {"toaster": 1, "cat": 1}),
+    ("A catcher crouches behind home plate.", {"person": 1}),
+])
+def test_home_plate_is_the_field_not_a_plate(text, want):
+    assert counts(text) == want
+
+
+def test_a_plate_at_home_is_still_a_plate():
+    assert counts("A dog on a plate at home.")["plate"] == 1
