@@ -112,6 +112,8 @@ def _prepared(text: str) -> str:
 
 #: A line written in capitals: at least three words, and most of its letters upper case.
 _MIN_SHOUTED_WORDS = 3
+#: ... or most of its words (of two letters or more) all in capitals.
+_SHOUTED_SHARE = 0.7
 
 
 def lower_shouting(text: str) -> str:
@@ -122,6 +124,11 @@ def lower_shouting(text: str) -> str:
     def lowered(line: str) -> str:
         letters = [c for c in line if c.isalpha()]
         shouted = len(line.split()) >= _MIN_SHOUTED_WORDS and sum(c.isupper() for c in letters) > 0.8 * len(letters)
+        # a shouted caption with a word or two in lower case ("A skateboard IS STANDING LOOKING AT SOMETHING",
+        # "THERE ARE DIFFERENT bottles FLYING"): most of its words in capitals, however long the others are
+        words = [w for w in re.findall(r"[A-Za-z]+", line) if len(w) > 1]
+        shouted = shouted or (len(words) >= _MIN_SHOUTED_WORDS and sum(w.isupper() for w in words) > _SHOUTED_SHARE
+                              * len(words))
         return line.lower().capitalize() if shouted else line
 
     return "\n".join(lowered(line) for line in text.split("\n"))

@@ -177,3 +177,17 @@ def test_home_plate_is_the_field_not_a_plate(text, want):
 
 def test_a_plate_at_home_is_still_a_plate():
     assert counts("A dog on a plate at home.")["plate"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a caption in capitals with a word in lower case (as a swapped word is) is still shouted: "AT" is no name
+    ("A refrigerator IS STANDING LOOKING AT SOMETHING", {"refrigerator": 1}),
+    ("A bench IS LOOKING AT A DOG", {"bench": 1, "dog": 1}),
+    ("TWO refrigerators SITTING NEXT TO A BUS", {"refrigerator": 2, "bus": 1}),
+])
+def test_a_shouted_caption_with_a_word_in_lower_case_is_read_in_lower_case(text, want):
+    assert counts(text) == want
+
+
+def test_a_few_acronyms_in_a_caption_are_no_shouting():
+    assert counts("The BBC TV van near a NYPD car.") == {"van": 1, "car": 1}
