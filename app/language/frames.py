@@ -58,6 +58,9 @@ def _themes_after(doc: Doc, pos: int, end: int, mentions: Sequence[Mention],
             m = _possessed(doc, m, mentions)
             found.append(m)
             i = m.end
+            nxt = mention_at(mentions, i)
+            if nxt is not None and nxt.start == i and joined_by_and(doc, m, nxt):
+                continue  # "full of chairs benches and a bed": a list said without its commas
             # conjoined: "A and B", "A, B and C"
             if i < end and doc[i].lower_ in ("and", "or", ",", "&"):
                 k = i + 1

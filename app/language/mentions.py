@@ -92,8 +92,12 @@ def mention_at(mentions: Sequence[Mention], i: int) -> Mention | None:
 
 
 def joined_by_and(doc: Doc, left: Mention, right: Mention) -> bool:
-    """Is nothing but "and", "&" or commas between two mentions ("a keyboard and a mouse", "A, B and C")?"""
+    """Is nothing but "and", "&" or commas between two mentions ("a keyboard and a mouse", "A, B and C"), or
+    nothing between two plurals of things ("forks spoons and knives")?"""
     between = [t.lower_ for t in doc[left.end : right.start]]
+    if not between and left.end == right.start and left.head == left.end - 1:
+        # "chairs tables and a lamp": two plurals of things side by side are a list said without its commas
+        return _plural_of_a_thing(doc[left.head]) and _plural_of_a_thing(doc[right.start])
     return bool(between) and all(w in ("and", ",", "&") for w in between)
 
 def lemma(tok: Token) -> str:

@@ -191,3 +191,14 @@ def test_a_shouted_caption_with_a_word_in_lower_case_is_read_in_lower_case(text,
 
 def test_a_few_acronyms_in_a_caption_are_no_shouting():
     assert counts("The BBC TV van near a NYPD car.") == {"van": 1, "car": 1}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the things of a list said without commas share the relation the list is in, each of them
+    ("A truck full of chairs benches and a bed.",
+     {("chair", "in", "truck"), ("bench", "in", "truck"), ("bed", "in", "truck")}),
+    ("A cat sitting next to chairs tables and a lamp.",
+     {("cat", "next_to", "chair"), ("cat", "next_to", "table"), ("cat", "next_to", "lamp")}),
+])
+def test_a_list_without_commas_shares_its_relation(text, want):
+    assert relations(text) >= want
