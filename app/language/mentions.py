@@ -196,6 +196,12 @@ def _nounish(tok: Token) -> bool:
         return True
     if _names_a_colour(tok):
         return False  # "an orange colored sofa", "something airplane coloured": the colour of a thing, no orange
+    if low in lx.ING_NOUNS and tok.tag_ == "VBG" and tok.dep_ == "pobj" and any(
+        c.dep_ in ("compound", "det", "amod", "poss") for c in tok.children
+    ):
+        # "a toilet on tile flooring", "on the carpeting": a noun in -ing, said with a word of a noun phrase, that the
+        # tagger took for a verb (bare, it may be the act: "good at painting")
+        return True
     lem = lemma(tok)
     if lx.property_kind(low) == "look" and (tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_sent_start)) and (
         not _known(lem)

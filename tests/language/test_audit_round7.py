@@ -202,3 +202,12 @@ def test_a_few_acronyms_in_a_caption_are_no_shouting():
 ])
 def test_a_list_without_commas_shares_its_relation(text, want):
     assert relations(text) >= want
+
+
+def test_a_floor_covering_the_tagger_reads_as_a_verb_is_still_a_backdrop():
+    # after "on", "flooring" is tagged a verb's -ing form: its compound was drawn as the thing
+    assert counts("A microwave on tile flooring next to a sink.") == {"microwave": 1, "sink": 1}
+
+
+def test_a_bare_act_in_ing_stays_no_thing():
+    assert counts("A man is good at painting.") == {"man": 1}
