@@ -922,11 +922,63 @@ AUDIT6_SENTENCES = [
 ]
 
 
+#: Own sentences of the unexpected for the classes round 7 of the issue-12 audit fixed: a grip said "holding
+#: onto", a region named by its use and a playground, a noun before "colored", things counted one by one without
+#: commas, plurals listed without commas, a floor's covering in -ing, clothes "with ... on", a rider on an animal,
+#: home plate, a shouted caption with a word in lower case.
+AUDIT7_SENTENCES: list[dict[str, object]] = [
+    entry("A giraffe holding onto a kite.", "holding-onto", {"giraffe": 1, "kite": 1},
+          [["giraffe", "next_to", "kite"]]),
+    entry("Two bears clinging onto a bench.", "holding-onto", {"bear": 2, "bench": 1}, [["bear", "next_to", "bench"]]),
+    entry("A vase holds onto an umbrella near a bus.", "holding-onto", {"vase": 1, "umbrella": 1, "bus": 1},
+          [["vase", "near", "bus"]]),
+    entry("A cow in a picnic area next to a bench.", "region-by-use", {"cow": 1, "bench": 1},
+          [["cow", "next_to", "bench"]], ["picnic"]),
+    entry("A laptop in a seating area.", "region-by-use", {"laptop": 1}, [], ["seating"]),
+    entry("Three suitcases near a boarding area.", "region-by-use", {"suitcase": 3}, [], ["boarding"]),
+    entry("A horse on a slide in a playground.", "region-by-use", {"horse": 1, "slide": 1},
+          [["horse", "on", "slide"]], ["playground"]),
+    entry("A toilet in the playground.", "region-by-use", {"toilet": 1}, [], ["playground"]),
+    entry("A dog on a banana colored sofa.", "colour-noun", {"dog": 1, "couch": 1}, [["dog", "on", "couch"]],
+          ["banana"]),
+    entry("A cup that is pizza colored next to a spoon.", "colour-noun", {"cup": 1, "spoon": 1},
+          [["cup", "next_to", "spoon"]], ["pizza"]),
+    entry("An orange-colored cat under a table.", "colour-noun", {"cat": 1, "dining table": 1},
+          [["cat", "under", "dining table"]], ["orange"]),
+    entry("Three kites one is red one is green and one is blue.", "one-by-one", {"kite": 3}),
+    entry("Two umbrellas one is black one is yellow.", "one-by-one", {"umbrella": 2}),
+    entry("A kitchen with bowls cups and a toaster.", "list-no-commas", {"bowl": [2, 6], "cup": [2, 6], "toaster": 1}),
+    entry("A table with forks spoons and knives.", "list-no-commas",
+          {"dining table": 1, "fork": [2, 6], "spoon": [2, 6], "knife": [2, 6]}),
+    entry("A bus full of chairs benches and a bed.", "list-no-commas",
+          {"bus": 1, "chair": [2, 6], "bench": [2, 6], "bed": 1},
+          [["chair", "in", "bus"], ["bench", "in", "bus"], ["bed", "in", "bus"]]),
+    entry("A toilet on tile flooring next to a sink.", "floor-covering", {"toilet": 1, "sink": 1},
+          [["toilet", "next_to", "sink"]], ["tile"]),
+    entry("A cat on wood flooring.", "floor-covering", {"cat": 1}, [], ["wood"]),
+    entry("A cow with a scarf on near a bus.", "worn-with-on", {"cow": 1, "bus": 1}, [["cow", "near", "bus"]],
+          ["scarf"]),
+    entry("A toaster with a jacket, a scarf and boots on.", "worn-with-on", {"toaster": 1}, [],
+          ["jacket", "scarf", "boots"]),
+    entry("A rider on a zebra near a tree.", "rider-on-animal", {"person": 1, "zebra": 1, "tree": 1},
+          [["person", "on", "zebra"]]),
+    entry("A cyclist riding a cow.", "rider-on-animal", {"person": 1, "cow": 1}, [["person", "on", "cow"]]),
+    entry("A dog standing at home plate.", "home-plate", {"dog": 1}, [], ["plate"]),
+    entry("A batter and a catcher at home plate with a pizza.", "home-plate", {"person": 2, "pizza": 1}, [],
+          ["plate"]),
+    entry("A refrigerator IS SITTING NEXT TO A DOG", "shouted-lower", {"refrigerator": 1, "dog": 1},
+          [["refrigerator", "next_to", "dog"]]),
+    entry("THREE motorcycles PARKED IN FRONT OF A TRAIN", "shouted-lower", {"motorcycle": 3, "train": 1},
+          [["motorcycle", "in_front_of", "train"]]),
+    entry("A skateboard IS LOOKING AT SOMETHING", "shouted-lower", {"skateboard": 1}),
+]
+
+
 def main() -> None:
     rng = random.Random(20261217)
     items = (templated(rng) + HAND_WRITTEN + LANGUAGE_READING + FACING_AND_PARTS + HANGING_AND_ROLES
              + AUDIT_SENTENCES + AUDIT3_SENTENCES + AUDIT4_SENTENCES + AUDIT5_SENTENCES
-             + AUDIT6_SENTENCES)
+             + AUDIT6_SENTENCES + AUDIT7_SENTENCES)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:
