@@ -450,7 +450,7 @@ CONTEXT_NOUNS: dict[str, str] = {
     **dict.fromkeys(_words("road street highway avenue roadway intersection crosswalk sidewalk freeway motorway lane "
                            "driveway runway tarmac pavement"), "road"),
     **dict.fromkeys(_words("field farm meadow pasture countryside farmland prairie grassland garden backyard orchard "
-                           "park lawn yard"), "rural field"),
+                           "park lawn yard playground schoolyard"), "rural field"),
     # open ground with no backdrop of its own is drawn on the field's grass, water on the shore's: "a dog in the
     # woods" or "geese in a pond" had been set indoors by the objects' prior (not "hill", "mountain", "pier" or
     # "dock": the library draws them, and "birds above a mountain" shows one)
@@ -505,9 +505,9 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
         "scene weather outdoors outside world sunlight sunshine shadow rain fog mist surface lawn yard "
         "city town park lake river pond stream slope court track curb wild wilderness nature dark darkness "
         "cement concrete asphalt gravel path walkway trail wave surf cliff peak mound incline ledge shoreline puddle "
-        "land dust hillside valley canyon dune pool carpet flooring median"
+        "land dust hillside valley canyon dune pool carpet carpeting flooring median"
     )
-)
+) | {"home plate"}  # a mark of a ball field: where a batter stands, not a plate to draw
 
 #: The picture itself, not a thing in it: "two buses in the photo", "a snapshot of a boat".
 PICTURE_NOUNS: frozenset[str] = frozenset(_words("photo photograph picture image pic snapshot"))
@@ -656,7 +656,9 @@ BODY_PARTS_PER_PERSON: dict[str, int] = {**dict.fromkeys(_words("hand foot arm l
 ING_NOUNS: frozenset[str] = frozenset(
     _words(
         "building painting ceiling clothing wedding railing awning earring duckling sapling seedling topping "
-        "pudding dumpling stuffing icing frosting bedding bunting ring swing string king wing sling"
+        "pudding dumpling stuffing icing frosting bedding bunting ring swing string king wing sling "
+        # a floor's covering, a backdrop (not a participle: "tile flooring" is no tile)
+        "flooring carpeting"
     )
 )
 

@@ -54,7 +54,8 @@ _NOT_PROPERTIES = {"other", "another", "same", "next", "such", "only", "own", "m
 NOUN_POS = {"NOUN", "PROPN"}
 #: Verbs of counting the tagger may take for nouns ("Bottles outnumber cups": not one noun phrase).
 _COUNT_VERBS = frozenset({"outnumber", "outnumbers", "outnumbered"})
-_MULTI_KEYS = frozenset(k for k in (*lx.MULTIWORD_LABELS, *lx.SYNONYMS, *lx.CONTEXT_NOUNS) if " " in k)
+_MULTI_KEYS = frozenset(k for k in (*lx.MULTIWORD_LABELS, *lx.SYNONYMS, *lx.CONTEXT_NOUNS, *lx.BACKDROP_NOUNS)
+                        if " " in k)
 
 
 @dataclass
@@ -91,8 +92,12 @@ def mention_at(mentions: Sequence[Mention], i: int) -> Mention | None:
 
 
 def joined_by_and(doc: Doc, left: Mention, right: Mention) -> bool:
-    """Is nothing but "and", "&" or commas between two mentions ("a keyboard and a mouse", "A, B and C")?"""
+    """Is nothing but "and", "&" or commas between two mentions ("a keyboard and a mouse", "A, B and C"), or
+    nothing between two plurals of things ("forks spoons and knives")?"""
     between = [t.lower_ for t in doc[left.end : right.start]]
+    if not between and left.end == right.start and left.head == left.end - 1:
+        # "chairs tables and a lamp": two plurals of things side by side are a list said without its commas
+        return _plural_of_a_thing(doc[left.head]) and _plural_of_a_thing(doc[right.start])
     return bool(between) and all(w in ("and", ",", "&") for w in between)
 
 def lemma(tok: Token) -> str:
@@ -156,6 +161,24 @@ def _is_property_word(tok: Token) -> bool:
     return tok.lower_ in lx.PROPERTY_KINDS
 
 
+#: Participles that make the noun before them the colour of a thing ("orange colored", "sand-coloured").
+_COLOURED_WORDS = frozenset({"colored", "coloured", "hued", "toned", "tinted"})
+
+
+def _names_a_colour(tok: Token) -> bool:
+    """Is ``tok`` a noun that, with "colored" after it (or "-colored"), says what colour a thing is?"""
+    doc = tok.doc
+    k = tok.i + 1
+    if k < len(doc) and doc[k].text == "-":
+        k += 1
+    if not (k < len(doc) and doc[k].lower_ in _COLOURED_WORDS):
+        return False
+    after = doc[k + 1] if k + 1 < len(doc) else None
+    # "a ball colored red", "a cake coloured with icing": the noun is the thing coloured, the colour said after it
+    return after is None or not (after.pos_ == "ADJ" or after.lower_ in ("with", "in", "by")
+                                 or lx.property_kind(after.lower_) == "colour")
+
+
 def _nounish(tok: Token) -> bool:
     """Can this token head (or be part of) an object name?"""
     if not _word_ok(tok):
@@ -170,6 +193,14 @@ def _nounish(tok: Token) -> bool:
     if len(tok.text) == 1 and (tok.is_lower or (tok.i > 0 and lemma(tok.doc[tok.i - 1]) == "letter")):
         return False  # "next to the letter k": a written letter, not an object's name ("A is on B" names objects)
     if _letter_name(tok):
+        return True
+    if _names_a_colour(tok):
+        return False  # "an orange colored sofa", "something airplane coloured": the colour of a thing, no orange
+    if low in lx.ING_NOUNS and tok.tag_ == "VBG" and tok.dep_ == "pobj" and any(
+        c.dep_ in ("compound", "det", "amod", "poss") for c in tok.children
+    ):
+        # "a toilet on tile flooring", "on the carpeting": a noun in -ing, said with a word of a noun phrase, that the
+        # tagger took for a verb (bare, it may be the act: "good at painting")
         return True
     lem = lemma(tok)
     if lx.property_kind(low) == "look" and (tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_sent_start)) and (
@@ -367,7 +398,11 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             is_head = False  # "stir-fried broccoli", "sun dried tomatoes": a word of the adjective, no thing
         one_head = low in ("one", "ones") and i > lo and doc[i - 1].pos_ in ("ADJ", "DET") and (
             doc[i - 1].lower_ not in ("each", "no", "every", "any")
-        ) and not (i + 1 < sent.end and doc[i + 1].lower_ == "of")
+        ) and not (i + 1 < sent.end and doc[i + 1].lower_ == "of") and not (
+            # "three cups one is red one is blue": the adjective is what the last one is, and "one" the next subject
+            # (a red one is said with its article: "it is a red one")
+            doc[i - 1].pos_ == "ADJ" and i - 2 >= lo and doc[i - 2].lemma_ == "be"
+        )
         if not (is_head or one_head):
             i += 1
             continue
@@ -650,18 +685,33 @@ _TO_RELATIONS = frozenset({"next", "close", "closer", "near", "nearer", "adjacen
 _NOMINAL_DEPS = frozenset({"nsubj", "nsubjpass", "dobj", "pobj", "attr", "conj", "appos", "ROOT"})
 
 
+#: How the parse joins the things of a list to the first: "a hat and shoes", "a jacket, a scarf and boots" (the
+#: second may be read as an apposition of the first).
+_LISTED = frozenset({"conj", "appos"})
+
+
+def _on_after_worn(first: Token) -> bool:
+    """Does a bare "on" close the list of things ``first`` begins, saying they are worn: "with his shoes on", "with a
+    jacket, pants and a mask on", "with a hat on in the snow"? (Not "with a book on the table": "on" a place.)"""
+    doc = first.doc
+    last = first
+    while (nxt := next((c for c in last.children if c.dep_ in _LISTED and c.i > last.i), None)) is not None:
+        last = nxt  # "a jacket, pants and a mask on": the "on" after the list's last thing
+    k = last.i + 1
+    if k >= len(doc) or doc[k].lower_ != "on":
+        return False
+    return k + 1 == len(doc) or doc[k + 1].is_punct or doc[k + 1].pos_ in ("CCONJ", "ADP")
+
+
 def _worn(tok: Token) -> bool:
     """Is the clothing noun at ``tok`` worn: the object of "wearing", or "in" / "with" a person ("a woman in a
     blue dress"), or joined by "and" to something worn ("a suit and shoes")?"""
     head = tok.head
-    while tok.dep_ == "conj" and head.i != tok.i:  # "a hat and shoes": as the first one
+    while tok.dep_ in _LISTED and head.i != tok.i:  # "a hat and shoes", "a hat, a scarf": as the first one
         tok, head = head, head.head
     if head.lemma_.lower() in lx.WEAR_VERBS:
         return True
-    after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
-    if head.lower_ == "with" and after is not None and after.lower_ == "on" and (
-        after.i + 1 == len(tok.doc) or tok.doc[after.i + 1].is_punct or tok.doc[after.i + 1].pos_ == "CCONJ"
-    ):
+    if head.lower_ == "with" and _on_after_worn(tok):
         return True  # "a man on a skateboard with his tennis shoes on": worn, whatever "with" hangs from
     if head.lower_ not in ("in", "with") or head.head.i == head.i:
         return False
@@ -679,11 +729,10 @@ def _wearer_named(tok: Token) -> str:
     dog" of "a dog wearing a sweater", "the toaster" of "a toaster in a tiny suit"; "its wearer" when a pronoun or
     nothing the parse shows is the wearer."""
     head = tok.head
-    while tok.dep_ == "conj" and head.i != tok.i:  # "a hat and shoes": as the first one
+    while tok.dep_ in _LISTED and head.i != tok.i:  # "a hat and shoes", "a hat, a scarf": as the first one
         tok, head = head, head.head
     wearer: Token | None = head.head if head.lower_ in ("in", "with") and head.head.i != head.i else head
-    after = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
-    if head.lower_ == "with" and after is not None and after.lower_ == "on":
+    if head.lower_ == "with" and _on_after_worn(tok):
         wearer = tok.sent.root  # "a man on a skateboard with his shoes on": the one the sentence is about
     for _ in range(3):  # "a dog wearing a sweater", "a man dressed in a suit": the verb's subject or its noun
         if wearer is None or wearer.pos_ not in ("VERB", "AUX"):
@@ -1027,6 +1076,19 @@ def _verbless_root(tok: Token) -> bool:
             and not any(t.pos_ in ("VERB", "AUX") for t in sent))
 
 
+#: Nouns of a region that a noun before them names by its use ("a seating area", "a boarding area"): the two words
+#: name where things are, not a thing.
+_REGION_NOUNS = frozenset({"area", "areas"})
+
+
+def _plural_of_a_thing(tok: Token) -> bool:
+    """Is ``tok`` the plural of a known object ("chairs", "knives")? Two of them side by side are two things listed
+    (English compounds take the singular of the first: "a chair cushion", not "a chairs cushion")."""
+    word = lemma(tok)
+    return tok.tag_ == "NNS" and tok.lower_ != word and (
+        _known(word) or lx.canonical_label(word) in pictured_of(tok.doc))
+
+
 def _continues_noun(doc: Doc, i: int, end: int) -> bool:
     """Does the noun at ``i`` modify a following noun (a compound: "window sill", "teddy bear")?"""
     nxt = doc[i + 1]
@@ -1050,6 +1112,12 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         return True  # "a parking lot", "a living room": the first word of a multiword name
     if not _nounish(nxt) and not _multiword_at(doc, i + 1, end):
         return False
+    if _plural_of_a_thing(doc[i]) and _plural_of_a_thing(nxt):
+        return False  # "a room with chairs tables and a lamp": a list said without its commas, no "chairs table"
+    if nxt.lower_ in _REGION_NOUNS and not _known(lemma(doc[i])) and not _names_setting(lemma(doc[i])) and (
+        lx.canonical_label(lemma(doc[i])) not in pictured_of(doc)
+    ):
+        return True  # "a seating area", "a boarding area", "a picnic area": a region named by its use, no seating
     if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",) and not _names_setting(nxt.lower_) and (
         _repaired_in_context(doc, i + 1, doc[i].sent, nxt.lower_) == nxt.lower_  # "a coin meter": a parking meter
     ):
