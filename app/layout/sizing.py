@@ -263,7 +263,41 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             f = max(1.0, 1.3 * wb / w, 1.3 * hb / h)
             f = min(f, 0.95 * aspect / w, 0.95 / h)
             sizes[c.agent] = (w * f, h * f)
-    return sizes
+    return stack_fitted(sizes, ground, constraints)
+
+
+def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity],
+                 constraints: Sequence[Constraint]) -> dict[str, tuple[float, float]]:
+    """``sizes`` with the ground objects scaled down together (proportions kept) until every vertical chain of
+    them (a load on its support, the support on its own...; :func:`_chain` as :func:`scene_scale` measures it)
+    fits :data:`CHAIN_FILL` of the canvas height, the cap :func:`scene_scale` puts on it, never below the size
+    where the smallest stops being recognisable (:data:`MIN_VISIBLE_SIDE`).
+
+    Why: the scene scale fits the chains of the objects' own sizes, but an odd support is grown afterwards to
+    carry its load (a banana under a dog, a keyboard under a bicycle, a toothbrush under a refrigerator: 3 to 5
+    times its height) and a size adjective scales an object after it. The stack was then taller than the canvas
+    (1.2 - 1.3 canvas heights), so the sampler put the load's foot down at the bottom of the support, which ``on``
+    still accepts: the dog stood over the banana, the refrigerator hid the toothbrush. In 400 swapped COCO captions
+    34 of 135 ``on`` relations to a support without a seat line sank the load more than 0.15 of the support's
+    height into it; with the stack fitted, 11. (The NSR-1K photos of "a cat laying on top of a keyboard" overlap
+    the two boxes, so their IoU rewarded the sunk cat: 0.162 -> 0.155 of natural-prompt boxes over 0.5.)"""
+    ids = [e.id for e in ground if e.id in sizes]
+    if len(ids) < 2:
+        return sizes
+    depth = {e.id: SUPPORT_DEPTH.get(e.label.lower(), 0.0) for e in ground}
+    vertical = _chain({k: sizes[k] for k in ids}, constraints, 1,
+                      frozenset({Relation.ON, Relation.ABOVE}), frozenset({Relation.BELOW, Relation.UNDER}),
+                      depth, hang_room(ground))
+    if vertical <= CHAIN_FILL:
+        return sizes
+    smallest = min(math.sqrt(sizes[k][0] * sizes[k][1]) for k in ids)
+    f = max(CHAIN_FILL / vertical, min(1.0, MIN_VISIBLE_SIDE / smallest))
+    if f >= 1.0:
+        return sizes
+    out = dict(sizes)
+    for k in ids:
+        out[k] = (sizes[k][0] * f, sizes[k][1] * f)
+    return out
 
 
 def toward_picture_sizes(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity],
