@@ -5,14 +5,10 @@ is drawn apart)."""
 
 from __future__ import annotations
 
-import os
-import re
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
-from PIL import Image
 from scipy import ndimage
 
 from app.language import parse_description
@@ -24,6 +20,7 @@ from app.scene import SceneGenerator
 from app.scene.holding import CONTACT_PX
 from app.scene.supervision import Drawn
 from app.scene.verified import VerifiedImage
+from tests.scene.drawn_checks import keep_pictures, sentence_stem
 from tests.scene.scene_inputs import make_scene_input
 
 #: Our own sentences: people, a baby, an animal, plural holders, a thing with something on it, a mouth, "with".
@@ -45,8 +42,6 @@ SENTENCES = [
     "An old man with a cell phone waits at a bus stop.",
     "A puppy with a frisbee.",
 ]
-#: With ``SKETCHBOT_TEST_ARTIFACTS=1`` the scene raster and colour preview of each sentence and seed go here.
-ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "held"
 #: At least this share of a held thing's silhouette is seen (it is drawn over the hand, not hidden by it).
 MOSTLY_VISIBLE = 0.75
 
@@ -70,11 +65,7 @@ def test_a_held_thing_touches_its_holder_as_drawn(generator: SceneGenerator, tex
     assert pairs, d.frames
     lay = plan_layout(d, seed=seed)
     scene = generator.generate(lay, d, seed=seed)
-    if os.environ.get("SKETCHBOT_TEST_ARTIFACTS") == "1":
-        ARTIFACTS.mkdir(parents=True, exist_ok=True)
-        stem = f"{SENTENCES.index(text):02d}_{re.sub(r'[^a-z]+', '-', text.lower()).strip('-')}_s{seed}"
-        Image.fromarray(scene.raster).save(ARTIFACTS / f"{stem}_scene.png")
-        Image.fromarray(scene.preview).save(ARTIFACTS / f"{stem}_preview.png")
+    keep_pictures("held", sentence_stem(SENTENCES, text, seed), scene, raster=True)
     for thing, holder in pairs:
         assert _gap_px(scene, thing, holder) <= CONTACT_PX, (thing, holder, scene.instance(holder).asset.asset_id)
         assert scene.visible_share(thing) >= MOSTLY_VISIBLE, (thing, scene.visible_share(thing))
@@ -229,10 +220,7 @@ def test_two_things_held_by_one_holder_both_touch(generator: SceneGenerator, tex
     d = parse_description(text)
     assert dict(_held(d)) == TWO_HELD[text], d.frames
     scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
-    if os.environ.get("SKETCHBOT_TEST_ARTIFACTS") == "1":
-        ARTIFACTS.mkdir(parents=True, exist_ok=True)
-        stem = f"two_{re.sub(r'[^a-z]+', '-', text.lower()).strip('-')}_s{seed}"
-        Image.fromarray(scene.raster).save(ARTIFACTS / f"{stem}_scene.png")
+    keep_pictures("held", sentence_stem([], text, seed, prefix="two_"), scene, raster=True, preview=False)
     for thing, holder in TWO_HELD[text].items():
         assert _gap_px(scene, thing, holder) <= CONTACT_PX, (thing, holder)
         assert scene.visible_share(thing) >= MOSTLY_VISIBLE, thing

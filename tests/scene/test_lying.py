@@ -6,12 +6,7 @@ the bed or the person lay the person on it again, or stand the person up where m
 
 from __future__ import annotations
 
-import os
-import re
-from pathlib import Path
-
 import pytest
-from PIL import Image
 from scipy import ndimage
 
 from app.errors import SketchbotInputError
@@ -21,6 +16,7 @@ from app.pipeline import Pipeline
 from app.scene import SceneGenerator
 from app.scene.holding import CONTACT_PX
 from app.scene.seating import LYING, LYING_COVER, LYING_ROW, SEATED, on_seat, pose_on, seat_of
+from tests.scene.drawn_checks import keep_pictures, posed_on, sentence_stem
 
 #: Our own sentences: a bed, a couch, a sofa and a bench; each lying verb; every label with a lying picture.
 SENTENCES = [
@@ -33,8 +29,6 @@ SENTENCES = [
     "A man sleeping on a park bench in the city.",
     "A man lying on a couch with a cat.",
 ]
-#: With ``SKETCHBOT_TEST_ARTIFACTS=1`` the colour preview of each sentence and seed goes here.
-ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "lying"
 PEOPLE = {"man", "woman", "girl", "boy", "child", "person"}
 
 
@@ -65,10 +59,7 @@ def test_a_lying_person_is_drawn_lying_on_the_bed(generator: SceneGenerator, tex
     pairs = _person_and_bed(d)
     assert pairs, d.frames
     scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
-    if os.environ.get("SKETCHBOT_TEST_ARTIFACTS") == "1":
-        ARTIFACTS.mkdir(parents=True, exist_ok=True)
-        stem = f"{SENTENCES.index(text):02d}_{re.sub(r'[^a-z]+', '-', text.lower()).strip('-')}_s{seed}"
-        Image.fromarray(scene.preview).save(ARTIFACTS / f"{stem}_preview.png")
+    keep_pictures("lying", sentence_stem(SENTENCES, text, seed), scene)
     drawn = {d_.instance.id: d_ for d_ in generator.drawn_of(scene)}
     for person, bed in pairs:
         asset = _asset(scene, generator, person)
@@ -171,28 +162,20 @@ def pipeline() -> Pipeline:
     return Pipeline()
 
 
-def _on_its_bed(pipeline: Pipeline, state, person: str, bed: str) -> bool:
-    g = pipeline.generator
-    drawn = {d.instance.id: d for d in g.drawn_of(state.scene)}
-    asset = g.library_asset(drawn[person])
-    return asset is not None and asset.pose == LYING and on_seat(
-        drawn[person], asset, seat_of(drawn[bed], g.library_asset(drawn[bed])))
-
-
 @pytest.mark.parametrize("edit", ["make the bed bigger", "make the man bigger", "make the bed smaller",
                                   "replace the bed", "move the bed to the left"])
 def test_after_an_edit_of_the_sleeper_or_the_bed_the_sleeper_lies_on_it_again(pipeline: Pipeline,
                                                                               edit: str) -> None:
     state = pipeline.create("A man lying on a bed.", seed=1)
-    assert _on_its_bed(pipeline, state, "man_1", "bed_1")
+    assert posed_on(pipeline, state, "man_1", "bed_1", LYING)
     after = pipeline.edit(state, edit)
-    assert _on_its_bed(pipeline, after, "man_1", "bed_1"), after.scene.instance("man_1").box_px
+    assert posed_on(pipeline, after, "man_1", "bed_1", LYING), after.scene.instance("man_1").box_px
     assert all(r.satisfied for r in after.layout.relations), [r.to_dict() for r in after.layout.relations]
 
 
 def test_a_person_moved_off_the_bed_stands_up(pipeline: Pipeline) -> None:
     state = pipeline.create("A man lying on a bed.", seed=0)
-    assert _on_its_bed(pipeline, state, "man_1", "bed_1")
+    assert posed_on(pipeline, state, "man_1", "bed_1", LYING)
     after = pipeline.edit(state, "move the man to the right of the bed")
     g = pipeline.generator
     assert g.library.assets[after.scene.instance("man_1").asset.asset_id].pose is None
@@ -210,7 +193,7 @@ def test_replacing_a_lying_person_walks_the_lying_pictures(pipeline: Pipeline) -
     after = pipeline.edit(state, "replace the child")
     second = after.scene.instance("child_1").asset.asset_id
     assert second != first and pipeline.generator.library.assets[second].pose == LYING
-    assert _on_its_bed(pipeline, after, "child_1", "sofa_1")
+    assert posed_on(pipeline, after, "child_1", "sofa_1", LYING)
     state = pipeline.create("A man lying on a bed.", seed=0)
     with pytest.raises(SketchbotInputError, match="no other picture"):
         pipeline.edit(state, "replace the man")

@@ -4,13 +4,8 @@ edits keep it so, and one moved out of the vehicle is seen whole."""
 
 from __future__ import annotations
 
-import os
-import re
-from pathlib import Path
-
 import numpy as np
 import pytest
-from PIL import Image
 
 from app.language import parse_description
 from app.layout import plan_layout
@@ -19,6 +14,7 @@ from app.scene import SceneGenerator
 from app.scene.compose import clipped
 from app.scene.occupants import windows_px
 from app.scene.render import Cutout
+from tests.scene.drawn_checks import keep_pictures, sentence_stem
 
 SENTENCES = [
     "A man driving a car.",
@@ -29,7 +25,6 @@ SENTENCES = [
     "A boy on a tram.",
     "A bus carrying two women.",  # carried by a vehicle: in it, not held in a hand
 ]
-ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "occupants"
 
 
 def _occupants(d) -> list[tuple[str, str]]:
@@ -43,10 +38,7 @@ def test_an_occupant_is_seen_through_a_window(generator: SceneGenerator, text: s
     pairs = _occupants(d)
     assert pairs, d.frames
     scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
-    if os.environ.get("SKETCHBOT_TEST_ARTIFACTS") == "1":
-        ARTIFACTS.mkdir(parents=True, exist_ok=True)
-        stem = f"{SENTENCES.index(text):02d}_{re.sub(r'[^a-z]+', '-', text.lower()).strip('-')}_s{seed}"
-        Image.fromarray(scene.preview).save(ARTIFACTS / f"{stem}_preview.png")
+    keep_pictures("occupants", sentence_stem(SENTENCES, text, seed), scene)
     drawn = {x.instance.id: x for x in generator.drawn_of(scene)}
     for who, vehicle in pairs:
         windows = windows_px(drawn[vehicle], generator.library_asset(drawn[vehicle]))

@@ -5,12 +5,7 @@ standing; and the layout as drawn says so."""
 
 from __future__ import annotations
 
-import os
-import re
-from pathlib import Path
-
 import pytest
-from PIL import Image
 from scipy import ndimage
 
 from app.errors import SketchbotInputError
@@ -20,6 +15,7 @@ from app.pipeline import Pipeline
 from app.scene import SceneGenerator
 from app.scene.holding import CONTACT_PX
 from app.scene.seating import SEATED, on_seat, seat_of
+from tests.scene.drawn_checks import keep_pictures, posed_on, sentence_stem
 
 #: Our own sentences: seats and mounts, people of every seated picture, two on one seat.
 SENTENCES = [
@@ -37,8 +33,6 @@ SENTENCES = [
     "Two women sit on a bench.",
     "A man sitting on a toilet.",
 ]
-#: With ``SKETCHBOT_TEST_ARTIFACTS=1`` the colour preview of each sentence and seed goes here.
-ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "seated"
 
 
 def _seated(scene, generator: SceneGenerator, oid: str):
@@ -60,10 +54,7 @@ def test_a_seated_person_is_drawn_seated_with_the_hip_on_the_seat(generator: Sce
     pairs = _person_and_seat(d)
     assert pairs, d.frames
     scene, lay = generator.generate_with_layout(plan_layout(d, seed=seed), d, seed=seed)
-    if os.environ.get("SKETCHBOT_TEST_ARTIFACTS") == "1":
-        ARTIFACTS.mkdir(parents=True, exist_ok=True)
-        stem = f"{SENTENCES.index(text):02d}_{re.sub(r'[^a-z]+', '-', text.lower()).strip('-')}_s{seed}"
-        Image.fromarray(scene.preview).save(ARTIFACTS / f"{stem}_preview.png")
+    keep_pictures("seated", sentence_stem(SENTENCES, text, seed), scene)
     drawn = {d_.instance.id: d_ for d_ in generator.drawn_of(scene)}
     for person, seat in pairs:
         asset = _seated(scene, generator, person)
@@ -144,21 +135,13 @@ def pipeline() -> Pipeline:
     return Pipeline()
 
 
-def _on_its_seat(pipeline: Pipeline, state, person: str, seat: str) -> bool:
-    g = pipeline.generator
-    drawn = {d.instance.id: d for d in g.drawn_of(state.scene)}
-    asset = g.library_asset(drawn[person])
-    return asset is not None and asset.pose == SEATED and on_seat(
-        drawn[person], asset, seat_of(drawn[seat], g.library_asset(drawn[seat])))
-
-
 @pytest.mark.parametrize("edit", ["make the horse bigger", "make the man bigger", "make the horse smaller",
                                   "replace the horse", "move the horse to the left"])
 def test_after_an_edit_of_the_rider_or_the_mount_the_rider_is_on_it_again(pipeline: Pipeline, edit: str) -> None:
     state = pipeline.create("A man rides a horse.", seed=1)
-    assert _on_its_seat(pipeline, state, "man_1", "horse_1")
+    assert posed_on(pipeline, state, "man_1", "horse_1", SEATED)
     after = pipeline.edit(state, edit)
-    assert _on_its_seat(pipeline, after, "man_1", "horse_1"), after.scene.instance("man_1").box_px
+    assert posed_on(pipeline, after, "man_1", "horse_1", SEATED), after.scene.instance("man_1").box_px
     assert all(r.satisfied for r in after.layout.relations), [r.to_dict() for r in after.layout.relations]
 
 
@@ -171,7 +154,7 @@ def test_an_edit_of_something_else_leaves_the_seated_person_as_drawn(pipeline: P
 
 def test_a_person_moved_off_the_seat_stands_up(pipeline: Pipeline) -> None:
     state = pipeline.create("A man sits on a bench.", seed=0)
-    assert _on_its_seat(pipeline, state, "man_1", "bench_1")
+    assert posed_on(pipeline, state, "man_1", "bench_1", SEATED)
     after = pipeline.edit(state, "move the man to the right of the bench")
     g = pipeline.generator
     asset = g.library.assets[after.scene.instance("man_1").asset.asset_id]
@@ -190,7 +173,7 @@ def test_replacing_a_seated_person_walks_the_seated_pictures(pipeline: Pipeline)
     after = pipeline.edit(state, "replace the child")
     second = after.scene.instance("child_1").asset.asset_id
     assert second != first and pipeline.generator.library.assets[second].pose == SEATED
-    assert _on_its_seat(pipeline, after, "child_1", "chair_1")
+    assert posed_on(pipeline, after, "child_1", "chair_1", SEATED)
     state = pipeline.create("A woman sits on a chair.", seed=0)
     with pytest.raises(SketchbotInputError, match="no other picture"):
         pipeline.edit(state, "replace the woman")
