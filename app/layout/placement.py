@@ -367,12 +367,73 @@ def _place_with_retries(base: PlacementPlan, description: Description, priors: S
         checks = check_relations(objects, description.frames, aspect=aspect)
         failed = (sum(not c.satisfied for c in checks if c.agent not in absent and not absent.intersection(c.themes)),
                   len(hidden_objects(objects, description, absent)) + len(base.off_ground(objects, priors)))
-        if best is None or failed < best[0]:
-            best = (failed, objects, checks)
+        if best is None or failed < best[0][:2]:
+            best = ((*failed, scale), objects, checks)
         if failed == (0, 0):
             break
     assert best is not None
-    return best[1], best[2]
+    (*failed, scale), objects, checks = best
+    if scale < 1.0:
+        objects, checks = regrown(objects, checks, tuple(failed), 1.0 / scale, base, description, priors, aspect)
+    return objects, checks
+
+
+#: How many growth factors :func:`regrown` tries between the full size and none.
+REGROW_STEPS = 6
+
+
+def regrown(objects: list[LayoutObject], checks: list[RelationCheck], failed: tuple[int, ...], grow_max: float,
+            plan: PlacementPlan, description: Description, priors: SpatialPriors, aspect: float
+            ) -> tuple[list[LayoutObject], list[RelationCheck]]:
+    """A placement a smaller attempt of :func:`_place_with_retries` found, grown back towards the prior's sizes
+    as a whole (up to ``grow_max`` times) as far as it keeps every relation it holds, hides no more objects, keeps
+    the ground objects' feet in their band and the drawn objects on the canvas.
+
+    Why: one relation the greedy placement could not meet at full size shrank every object (to 0.7 or 0.55), and
+    the scene was drawn small in a corner ("a potted plant typing on a laptop on a wooden table"). Growing the
+    finished placement as a whole keeps its arrangement (the predicates judge relative positions and shares of
+    boxes), so the relation that needed the room stays met; it grows about its horizontal middle, and vertically
+    about the point nearest the ground line that keeps the feet in their band. The largest factor of
+    :data:`REGROW_STEPS` that passes wins; none passing leaves the placement as it was."""
+    absent = plan.absent
+    if all(o.id in absent for o in objects):
+        return objects, checks
+    held = {(c.agent, c.relation, tuple(c.themes)) for c in checks if c.satisfied}
+    boxes = np.array([o.box for o in objects], dtype=float)
+    # what must stay on the canvas: the drawn objects, and the boxes of objects with no picture that were on it
+    # (a pen drawn nowhere still says where the goats in it stand)
+    on_canvas = (boxes[:, :2] >= -1e-9).all(axis=1) & (boxes[:, :2] + boxes[:, 2:] <= 1.0 + 1e-9).all(axis=1)
+    mask = np.array([o.id not in absent for o in objects]) | on_canvas
+    left, right = float(boxes[mask, 0].min()), float((boxes[mask, 0] + boxes[mask, 2]).max())
+    top, bottom = float(boxes[mask, 1].min()), float((boxes[mask, 1] + boxes[mask, 3]).max())
+    bound = plan.ground_bound(priors)
+    feet = [(float(o.box[1] + o.box[3]), ground_band(plan.context, o.label)) for o in objects
+            if o.id in bound and o.id not in absent]
+    line = GROUND_BANDS.get(plan.context, GROUND_BANDS[None])[1]
+    for f in np.linspace(grow_max, 1.0, REGROW_STEPS + 1)[:-1]:
+        if (right - left) * f > 1.0:
+            continue
+        # y grows about an anchor a (y' = a + f (y - a)) that keeps every foot in its band and the drawing on
+        # the canvas: each bound is linear in a; the anchor nearest the ground line keeps the feet near it
+        lo, hi = (f * bottom - 1.0) / (f - 1.0), f * top / (f - 1.0)
+        for foot, (band_top, _, band_bottom) in feet:
+            lo, hi = max(lo, (f * foot - band_bottom) / (f - 1.0)), min(hi, (f * foot - band_top) / (f - 1.0))
+        if lo > hi:
+            continue
+        anchor = min(max(line, lo), hi)
+        cx = (left + right) / 2.0
+        x0 = cx + f * (left - cx)
+        dx = -x0 if x0 < 0.0 else min(0.0, 1.0 - (cx + f * (right - cx)))  # back onto the canvas
+        grown = np.column_stack([cx + dx + f * (boxes[:, 0] - cx), anchor + f * (boxes[:, 1] - anchor),
+                                 f * boxes[:, 2], f * boxes[:, 3]])
+        candidate = [replace(o, box=tuple(float(v) for v in b)) for o, b in zip(objects, grown, strict=True)]
+        new_checks = check_relations(candidate, description.frames, aspect=aspect)
+        if not held <= {(c.agent, c.relation, tuple(c.themes)) for c in new_checks if c.satisfied}:
+            continue
+        if len(hidden_objects(candidate, description, absent)) + len(plan.off_ground(candidate, priors)) > failed[1]:
+            continue
+        return candidate, new_checks
+    return objects, checks
 
 
 def hidden_objects(objects: list[LayoutObject], description: Description, absent: frozenset[str]) -> list[str]:
