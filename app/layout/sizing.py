@@ -16,6 +16,7 @@ airplane, kite...) use picture-relative sizes. Size adjectives scale an object
 from __future__ import annotations
 
 import math
+from collections import Counter
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -59,6 +60,10 @@ MIN_SIZE_GAMMA = 0.3
 #: Sizes in metres are compressed (each side times sqrt(w h) ** (SIZE_GAMMA - 1)) before scaling: ratios
 #: shrink a little (a cup next to a table stays visible, as in a drawing), their order is kept.
 SIZE_GAMMA = 0.8
+
+
+#: The largest share of its container's width and height a thing in it is drawn at.
+CONTAINED_SHARE = 0.7
 
 
 def size_factor(properties: Sequence[str], factors: Mapping[str, float] = SIZE_WORDS) -> float:
@@ -212,6 +217,17 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
     for e in ground:  # a board something stands on lies flat: its box wide, so its lying picture is drawn
         if e.id in stood_on and e.label.lower() in FLAT_WHEN_STOOD_ON and metres_raw[e.id][1] > metres_raw[e.id][0]:
             metres_raw[e.id] = metres_raw[e.id][::-1]
+    # what is in a container is drawn inside it (at most CONTAINED_SHARE of it, below), so the scene scale is
+    # set by its contained size: "a bus in a suitcase", "people in a frisbee" had the scale fitted to the bus
+    # or the crowd standing apart, and the suitcase the bus was then shrunk into was drawn 0.1 of the canvas.
+    # Not what is in several things: "a woman laying in a bunch of purses and shoes" lies among them
+    containers = Counter(c.agent for c in constraints if c.relation == Relation.IN)
+    for c in constraints:
+        if (c.relation == Relation.IN and containers[c.agent] == 1 and c.agent in metres_raw
+                and c.themes[0] in metres_raw):
+            (w, h), (wb, hb) = metres_raw[c.agent], metres_raw[c.themes[0]]
+            f = min(1.0, CONTAINED_SHARE * wb / w, CONTAINED_SHARE * hb / h)
+            metres_raw[c.agent] = (w * f, h * f)
     sizes: dict[str, tuple[float, float]] = {}
     if metres_raw:
         def smallest(sz: dict[str, tuple[float, float]]) -> float:  # geometric mean: a bottle may be thin
@@ -268,7 +284,7 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             sizes[c.agent] = (max(w * f, MIN_SIDE), max(h * f, MIN_SIDE))
         elif c.relation == Relation.IN and c.themes[0] in sizes:
             (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
-            f = min(1.0, 0.7 * wb / w, 0.7 * hb / h)
+            f = min(1.0, CONTAINED_SHARE * wb / w, CONTAINED_SHARE * hb / h)
             sizes[c.agent] = (w * f, h * f)
         elif c.relation == Relation.AROUND and c.themes[0] in sizes:
             (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
