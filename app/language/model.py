@@ -51,13 +51,23 @@ class Relation(StrEnum):
 #: The scene contexts of eq. 4.5 (dissertation section 4.4.2).
 CONTEXTS: tuple[str, ...] = ("indoor", "road", "city plaza", "rural field", "sea shore")
 
+#: The states a verb gives an object in its setting (:attr:`Entity.state`, read by :mod:`app.language.states`):
+#: in the water, swimming, floating or wading, or lying at full length on the ground.
+SWIMMING, FLOATING, WADING, LYING = "swimming", "floating", "wading", "lying"
+ENTITY_STATES: tuple[str, ...] = (SWIMMING, FLOATING, WADING, LYING)
+#: The states of an object in the water: the layout stands it in the sea band of the sea shore.
+IN_WATER_STATES: frozenset[str] = frozenset({SWIMMING, FLOATING, WADING})
+
 
 @dataclass(frozen=True)
 class Entity:
     """One object to draw, in order of first mention.
 
     ``label`` is the canonical object kind ("dog" for "puppies"); ``properties`` are the adjectives
-    the user gave it ("lovely", "big", "blue"), grouped by kind in ``property_kinds``.
+    the user gave it ("lovely", "big", "blue"), grouped by kind in ``property_kinds``. ``state`` is what a verb
+    says it is doing in the setting when the verb's place is the setting or the backdrop, not an object, so that no
+    relation frame holds it (:mod:`app.language.states`): "swimming", "floating" or "wading" in the water ("a man
+    swimming in the ocean"), "lying" on the ground ("a girl lying in the grass"); None: nothing said.
     """
 
     id: str
@@ -66,6 +76,7 @@ class Entity:
     properties: tuple[str, ...] = ()
     sentence: int = 0
     property_kinds: dict[str, tuple[str, ...]] = field(default_factory=dict, compare=False)
+    state: str | None = None
 
     def to_dict(self) -> dict[str, object]:
         return record_of(self)

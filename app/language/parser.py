@@ -34,6 +34,7 @@ from app.language.model import Description, Facing, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
 from app.language.relations import repair_phrase_slips
+from app.language.states import sentence_states, water_setting
 from app.language.text import MAX_TEXT_CHARS, TextFault, text_problem
 
 # --------------------------------------------------------------------------------------------- checks
@@ -225,11 +226,18 @@ def description_from_doc(doc: Doc) -> Description:
     _note_what_is_named(state, [m for ms in by_sentence for m in ms])
     all_mentions = []
     facings: list[Facing] = []
+    states: dict[str, str] = {}
     for s_index, (sent, mentions) in enumerate(zip(sentences, by_sentence, strict=True)):
         resolve_mentions(doc, mentions, all_mentions, state)
         all_mentions.extend(mentions)
         frames.extend(sentence_frames(doc, sent, mentions, state))
         facings.extend(sentence_facings(sent, mentions, s_index))
+        states = {**sentence_states(sent, mentions), **states}  # the first sentence that says one wins
+    # what a verb says an object does in the setting ("a man swimming in the ocean"), and water named as a place
+    # with no setting named ("a swan floating on the water"): the sea shore
+    state.entities = [replace(e, state=states[e.id]) if e.id in states else e for e in state.entities]
+    if state.context is None and water_setting(doc, all_mentions):
+        state.context = "sea shore"
     pictured = pictured_of(doc)
     roles = activity_roles(doc, sentences, by_sentence)  # "a man skiing down a hill" is a skier
     frames.extend(implied_instruments(state, frames, pictured or None, roles))  # "a cyclist": on a bicycle

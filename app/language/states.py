@@ -1,0 +1,125 @@
+"""What a verb says an object is doing in the setting: swimming in the sea, lying on the grass (issue 12).
+
+A relation to a setting or a backdrop is dropped (the setting is no object to place against): "a man swimming in
+the ocean" gave the sea shore and a man, nothing of the swimming, and was drawn standing on the sand; "a girl lying
+in the grass" stood in the field. The verb's place is not a relation, but what it makes of the object is a fact
+the later stages can draw: the object's ``state`` (:attr:`app.language.model.Entity.state`):
+
+- ``"swimming"`` / ``"floating"`` / ``"wading"``: a verb of :data:`WATER_VERBS` with its place (the object of
+  in, on, into, through, across) one of :data:`WATER_PLACES` ("two ducks swimming in a pond", "a swan floating on
+  the water", "a boy wading in the sea"); not a verb with an object of its own ("a man paddling a canoe in the
+  water" paddles the canoe);
+- ``"lying"``: a verb of :data:`LYING_VERBS` with its place one of :data:`GROUND_PLACES` ("a man laying on the
+  ground", "a dog sleeping on the floor", "a woman lying in a field").
+
+Water named as a place ("a boat on the water", "a dog jumping into the water") is the sea shore when the text
+names no setting (:func:`water_setting`); water as a thing's content or a verb's object ("a glass of water",
+"drinking water") is not.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from app.language.facing import _agent, _with_conjuncts
+from app.language.mentions import Mention, mention_at
+from app.language.model import FLOATING, LYING, SWIMMING, WADING
+from app.language.nlp import Doc, Span, Token
+
+#: Verbs of being in the water, by the state each gives (lemmas).
+WATER_VERBS: dict[str, str] = {
+    "swim": SWIMMING, "paddle": SWIMMING, "bathe": SWIMMING, "splash": SWIMMING, "dive": SWIMMING,
+    "float": FLOATING, "drift": FLOATING, "bob": FLOATING,
+    "wade": WADING,
+}
+#: Verbs of lying down (a prefix of the lemma or the word: "lying", "laying", "lies", "sleeping", "napping").
+LYING_VERBS: tuple[str, ...] = ("lie", "lay", "lying", "sleep", "asleep", "nap", "doze", "dozing", "snooz", "sprawl",
+                                "reclin", "sunbath")
+#: Settings and backdrops one is in the water of (the mentions' labels).
+WATER_PLACES: frozenset[str] = frozenset(
+    {"water", "pond", "lake", "river", "stream", "sea", "ocean", "bay", "lagoon", "surf", "wave", "waves", "harbor",
+     "harbour", "marina"})
+#: Settings and backdrops one lies on at full length.
+GROUND_PLACES: frozenset[str] = frozenset(
+    {"ground", "grass", "sand", "beach", "floor", "field", "lawn", "dirt", "carpet", "snow", "meadow", "shore",
+     "yard", "grassland", "pasture", "mud", "dune", "flooring", "carpeting"})
+#: The prepositions that name the place the verb happens in.
+PLACE_PREPOSITIONS: frozenset[str] = frozenset({"in", "on", "into", "through", "across", "onto", "upon", "atop"})
+
+
+def _place(tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The setting or backdrop named as the place of the verb ``tok`` (the object of one of its prepositions of
+    :data:`PLACE_PREPOSITIONS`), or None."""
+    for prep in tok.children:
+        if prep.dep_ != "prep" or prep.lower_ not in PLACE_PREPOSITIONS:
+            continue
+        for pobj in prep.children:
+            m = mention_at(mentions, pobj.i)
+            if pobj.dep_ == "pobj" and m is not None and m.kind in ("context", "backdrop"):
+                return m
+    return None
+
+
+def _tagged_noun(tok: Token) -> bool:
+    """Whether ``tok`` is a participle the tagger read as a noun after its subject, the subject made its compound
+    ("A dog swimming in a river": "dog" a compound of the noun "swimming")."""
+    return tok.pos_ == "NOUN" and tok.lower_.endswith("ing") and any(c.dep_ == "compound" for c in tok.children)
+
+
+def _lemma(tok: Token) -> str:
+    """The verb's lemma; for a participle tagged a noun, the word less its ending ("swimming" -> "swim")."""
+    if not _tagged_noun(tok):
+        return tok.lemma_.lower()
+    low = tok.lower_
+    stems = (low[:-3], low[:-4], low[:-3] + "e")  # "floating", "swimming", "wading"
+    return next((st for st in stems if st in WATER_VERBS), low)
+
+
+def verb_state(tok: Token, mentions: Sequence[Mention]) -> str | None:
+    """The state the verb ``tok`` gives its agent by the place it names (see the module docstring), or None."""
+    if tok.pos_ not in ("VERB", "AUX") and not _tagged_noun(tok):
+        return None
+    if any(c.dep_ == "dobj" for c in tok.children):
+        return None
+    place = _place(tok, mentions)
+    if place is None:
+        return None
+    lemma, low = _lemma(tok), tok.lower_
+    if lemma in WATER_VERBS and place.label in WATER_PLACES:
+        return WATER_VERBS[lemma]
+    if (lemma.startswith(LYING_VERBS) or low.startswith(LYING_VERBS)) and place.label in GROUND_PLACES:
+        return LYING
+    return None
+
+
+def sentence_states(sent: Span, mentions: Sequence[Mention]) -> dict[str, str]:
+    """The state of each entity a verb of the sentence puts in the water or lays on the ground (by entity id; the
+    first verb that says one wins): its subject, the noun a participle hangs on, and the subjects joined to it."""
+    out: dict[str, str] = {}
+    for tok in sent:
+        state = verb_state(tok, mentions)
+        if state is None:
+            continue
+        agent = _agent(tok, mentions) if not _tagged_noun(tok) else next(
+            (m for c in tok.children if c.dep_ == "compound" and (m := mention_at(mentions, c.i)) is not None), None)
+        if agent is None or agent.kind not in ("object", "pronoun"):
+            continue
+        for eid in _with_conjuncts(sent.doc, agent, mentions):
+            out.setdefault(eid, state)
+    return out
+
+
+def water_setting(doc: Doc, mentions: Sequence[Mention]) -> bool:
+    """Whether the text names water as a place ("on the water", "into the water": the object of a preposition of
+    :data:`PLACE_PREPOSITIONS`): the sea shore, when no setting is named. "A glass of water", "drinking water",
+    "a water bottle" name water as no place."""
+    for m in mentions:
+        if m.kind != "backdrop" or m.label != "water":
+            continue
+        head = doc[m.head]
+        if head.dep_ == "pobj" and head.head.lower_ in PLACE_PREPOSITIONS:
+            return True
+    return False
+
+
+__all__ = ["sentence_states", "verb_state", "water_setting"]
