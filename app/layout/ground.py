@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.language.model import IN_WATER_STATES
 from app.layout.kinds import GROUND_BANDS, RIDEABLE, SEATS, SUPPORT_DEPTH, WATER_BAND, WATER_LABELS, label_group
 from app.layout.priors import SpatialPriors
 
@@ -15,9 +16,12 @@ from app.layout.priors import SpatialPriors
 GROUND_SD = 0.035
 
 
-def ground_band(context: str | None, label: str) -> tuple[float, float, float]:
-    """(top, line, bottom) of the band a ground object's foot stays in (:data:`app.layout.kinds.GROUND_BANDS`)."""
-    if context == "sea shore" and label.lower() in WATER_LABELS:
+def ground_band(context: str | None, label: str, state: str | None = None) -> tuple[float, float, float]:
+    """(top, line, bottom) of the band a ground object's foot stays in (:data:`app.layout.kinds.GROUND_BANDS`): on
+    the sea shore the sea band for a boat and the like (:data:`~app.layout.kinds.WATER_LABELS`) and for anything the
+    text puts in the water (``state``, the entity's :attr:`~app.language.model.Entity.state`: "a man swimming in the
+    ocean", "a swan floating on the water"), the sand for the rest."""
+    if context == "sea shore" and (label.lower() in WATER_LABELS or state in IN_WATER_STATES):
         return WATER_BAND
     return GROUND_BANDS.get(context, GROUND_BANDS[None])
 

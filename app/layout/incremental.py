@@ -270,7 +270,8 @@ def _place_free(objects: Sequence[LayoutObject], entity: Entity, edit: _Edit) ->
     others = [Entity(o.id, o.label, o.label, tuple(o.properties)) for o in objects]
     w, h = size_among(entity, others, {o.id: o.box[3] for o in objects}, priors, aspect,
                       edit.params.max_ground_height)
-    request = PlacementRequest(entity.label, float(w), float(h), band=ground_band(edit.layout.context, entity.label))
+    request = PlacementRequest(entity.label, float(w), float(h),
+                               band=ground_band(edit.layout.context, entity.label, entity.state))
     box = place_one(request, placed, priors=priors, aspect=aspect, rng=np.random.default_rng(edit.seed),
                     params=edit.params)
     foot = float(box[1] + box[3])

@@ -461,7 +461,7 @@ class PlacementPlan:
         for o in objects:
             if o.id not in bound:
                 continue
-            top, _, bottom = ground_band(self.context, o.label)
+            top, _, bottom = ground_band(self.context, o.label, e.state if (e := self.entities.get(o.id)) else None)
             if not top - 1e-6 <= o.box[1] + o.box[3] <= bottom + 1e-6:
                 out.append(o.id)
         return out
@@ -497,7 +497,7 @@ class PlacementPlan:
             cons, groups = group_constraints(by_agent.get(node, []), others, aspect)
             others, rel = {**others, **groups}, rel | set(groups)
             request = PlacementRequest(e.label, w, h, cons, frozenset(rel), room[node], soft,
-                                       ground_band(context, e.label), frozenset(standing.get(node, ())),
+                                       ground_band(context, e.label, e.state), frozenset(standing.get(node, ())),
                                        node in low_sky, clear, node in lifted, holder, self.carriers.get(node),
                                        box_target(priors, node, constraints, {k: v.label for k, v in ents.items()}))
             if node in absent:  # fitted to the drawn objects once they are all placed (below)
@@ -511,11 +511,12 @@ class PlacementPlan:
                 e = ents[node]
                 box = fit_unseen(node, e.label, sizes[node], description.frames, placed, aspect, rng, self.carriers)
                 if box is None:  # related to nothing placed: where the sampler puts a free object
-                    request = PlacementRequest(e.label, *sizes[node], band=ground_band(context, e.label))
+                    request = PlacementRequest(e.label, *sizes[node], band=ground_band(context, e.label, e.state))
                     box = place_one(request, placed, priors=priors, aspect=aspect, rng=rng, params=params)
                 placed[node] = PlacedObject(node, e.label, box, priors.is_sky(e.label))
         centre_horizontally(placed, aspect, frozenset(absent))
-        toward_learned_height(placed, targets, self.ground_bound(priors), context, frozenset(absent))
+        toward_learned_height(placed, targets, self.ground_bound(priors), context, frozenset(absent),
+                              {k: e.state for k, e in self.entities.items()})
         # the drawn objects' drawing order first; an object without a picture slots in where its relations say
         z = z_order({k: placed[k] for k in self.order if k in placed}, [*constraints, *self.unseen_constraints],
                     [(thing, holder) for thing, (holder, _) in self.held.items()])
@@ -526,7 +527,8 @@ class PlacementPlan:
 
 
 def toward_learned_height(placed: dict[str, PlacedObject], targets: Mapping[str, BoxTarget],
-                          ground_bound: Collection[str], context: str, absent: frozenset[str] = frozenset()) -> float:
+                          ground_bound: Collection[str], context: str, absent: frozenset[str] = frozenset(),
+                          states: Mapping[str, str | None] | None = None) -> float:
     """Shift the whole layout up or down (in place) towards the height the box prior gives its objects in a
     picture, as far as the ground band and the canvas allow; the shift (canvas heights) is returned.
 
@@ -553,7 +555,7 @@ def toward_learned_height(placed: dict[str, PlacedObject], targets: Mapping[str,
             continue
         y, h = float(p.box[1]), float(p.box[3])
         lo, hi = max(lo, -y), min(hi, 1.0 - (y + h))
-        top, _, bottom = ground_band(context, p.label)
+        top, _, bottom = ground_band(context, p.label, (states or {}).get(k))
         if k in ground_bound:
             lo, hi = max(lo, top - (y + h)), min(hi, bottom - (y + h))
         elif p.sky and y + h <= top:
