@@ -105,6 +105,10 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     # window again (app.scene.occupants)
     drawn = [Drawn(replace(d.instance, clip_px=None), d.image) if d.instance.id in moved else d for d in drawn]
     drawn, new_layout = generator.in_windows(drawn, new_layout, description, {target} - moved if target else set())
+    # a swimmer or one lying on the ground whose picture or size the edit changed is drawn so again; one moved is
+    # seen whole where it was put (app.scene.in_setting)
+    drawn, new_layout = generator.in_setting(drawn, new_layout, description, seed,
+                                             {target} - moved if target else set())
     # a seated person, or the seat or mount under one, that the edit changed is seated again (a bigger horse, a
     # horse moved: its rider goes along); one the edit moved, or the text no longer seats, stands up where it is
     # (app.scene.seating)

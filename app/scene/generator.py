@@ -50,7 +50,7 @@ from app.des.models.scene import (
 )
 from app.errors import SketchbotInputError
 from app.language.lexicon import NUMBER_WORDS
-from app.language.model import Description, EditCommand
+from app.language.model import LYING, Description, EditCommand
 from app.layout.kinds import label_group
 from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
@@ -58,6 +58,7 @@ from app.scene.boxes import layout_box
 from app.scene.compose import SIZE_FACTORS, Paper, Placement, clipped, colour_of, compose, fit_box, silhouette
 from app.scene.editing import edit_scene
 from app.scene.holding import hold_in_hands
+from app.scene.in_setting import in_setting
 from app.scene.library import Asset, EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
 from app.scene.occupants import seat_occupants
@@ -457,6 +458,7 @@ class SceneGenerator:
             drawn.append(self._synthesise(run, obj, image, props))
         self.stats = run.stats
         drawn, layout = self.in_windows(self.rest_on_supports(drawn, layout), layout, description)
+        drawn, layout = self.in_setting(drawn, layout, description, seed)
         drawn, layout = self.seated(drawn, layout, description, seed)
         drawn, layout = self.held_in_hands(drawn, layout, description)
         return self.render(drawn, layout.context, seed, run.trace, missing), layout
@@ -470,6 +472,13 @@ class SceneGenerator:
         return seat_people(drawn, layout, description, asset_of=self.library_asset,
                            posed_picture=lambda d, pose: self.posed_picture(d, seed, pose), sil=self.silhouette,
                            size=(self.width, self.height), movable=movable, reseat_only=movable is not None)
+
+    def in_setting(self, drawn: list[Drawn], layout: Layout, description: Description, seed: int,
+                   movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
+        """Swimmers drawn partly under water and people lying on the ground drawn lying
+        (:func:`app.scene.in_setting.in_setting`); ``movable`` as for :meth:`seated`."""
+        return in_setting(drawn, layout, description, posed_picture=lambda d, pose: self.posed_picture(d, seed, pose),
+                          asset_of=self.library_asset, size=(self.width, self.height), movable=movable)
 
     def in_windows(self, drawn: list[Drawn], layout: Layout, description: Description,
                    movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
@@ -508,6 +517,7 @@ class SceneGenerator:
         as generation would pick it, standing where they sat or lay."""
         sitting = {p for p, _, _ in posed_pairs(layout, description,
                                                 {d.instance.id: d.instance.label for d in drawn})}
+        sitting |= {e.id for e in description.entities if e.state == LYING}  # on the ground (app.scene.in_setting)
         out, boxes = list(drawn), {}
         for k, d in enumerate(drawn):
             asset = self.library_asset(d)

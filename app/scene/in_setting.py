@@ -1,0 +1,149 @@
+"""What the text says an object is doing in its setting, drawn: swimming in the sea, lying on the grass (issue 12,
+"the drawing shows what the sentence says").
+
+The language stage keeps the state a verb gives an object when the verb's place is the setting, not an object
+(:attr:`app.language.model.Entity.state`), and the layout stands a swimmer's foot in the sea band of the sea shore
+(:func:`app.layout.ground.ground_band`). The picture still stood there whole: "a man swimming in the ocean" was a
+man standing on the water, "a girl lying in the grass" a girl standing in the field.
+
+**In the water.** A person or a land animal swimming, floating or wading is drawn partly under water: its picture
+lowered and clipped at the waterline, the layout's foot (the bottom of the box the layout stood in the sea band),
+so that what shows above it is a swimmer's head and shoulders (a person: the share of the picture an occupant's
+window shows, :data:`app.scene.occupants.SEEN_SHARE`), an animal's head and back (:data:`ANIMAL_SEEN`), a wader
+down to the knees (:data:`WADING_SEEN`). The clip is the one an occupant seen through a vehicle's window has
+(``ObjectInstance.clip_px``, :func:`app.scene.compose.clipped`): part of the drawn object, so edits and exports draw
+it so, and the fidelity report's visible share is of what is drawn above the water. A bird on the water (a duck, a
+swan: :data:`WATER_BIRDS`) floats on it and a boat is a boat: both are drawn whole.
+
+**On the ground.** A person lying, sleeping or napping on the ground, the grass, the sand, the floor is drawn with
+the library's lying picture of its label (``pose == "lying"``), as :mod:`app.scene.seating` lays a person on a bed:
+at the person's standing stature, its hip on a line, here the ground line at the person's foot as the layout put
+it, the body centred where the person stood, facing the way the person was drawn. An animal keeps its picture.
+
+Either change is kept only where every other stated relation the layout satisfied still holds by the layout's own
+predicate with the object's layout box made what is drawn of it, and nothing more is hidden (the rule of occupants
+and seating); otherwise the object stays as drawn. A person who holds or carries something stays standing: the
+lying picture has no hand to give it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Collection
+from dataclasses import replace
+
+from app.language.model import IN_WATER_STATES, LYING, WADING, Description, Relation, RelationFrame
+from app.layout.ground import ground_band
+from app.layout.kinds import WATER_BAND, label_group
+from app.layout.model import Layout
+from app.scene.boxes import layout_box
+from app.scene.holding import carried_along, relation_checks
+from app.scene.library import Asset
+from app.scene.occupants import SEEN_SHARE
+from app.scene.seating import PosedPicture, Seat, placed_seated
+from app.scene.supervision import Drawn
+
+#: Who is drawn partly under water: people and (land) animals.
+SUBMERGED_GROUPS = frozenset({"person", "animal"})
+#: Birds that sit on the water and are drawn whole on it, swimming or floating.
+WATER_BIRDS = frozenset({"bird", "duck", "swan", "goose", "seagull", "gull", "pelican", "flamingo", "penguin"})
+#: The share of a swimming animal's picture, from its top, above the water: the head and the back (the library's
+#: animals in profile have the back about two fifths down and the legs below the middle).
+ANIMAL_SEEN = 0.5
+#: The share of a wading person's or animal's picture above the water: down to the knees.
+WADING_SEEN = 0.7
+
+
+def seen_share(label: str, state: str | None) -> float | None:
+    """The share of the picture, from its top, drawn above the water for an object of ``label`` in ``state``;
+    None when it is drawn whole (not in the water, a bird, a boat, a thing)."""
+    if state not in IN_WATER_STATES or label.lower() in WATER_BIRDS:
+        return None
+    group = label_group(label)
+    if group not in SUBMERGED_GROUPS:
+        return None
+    if state == WADING:
+        return WADING_SEEN
+    return SEEN_SHARE if group == "person" else ANIMAL_SEEN
+
+
+def submerged(d: Drawn, share: float, height: int) -> Drawn:
+    """``d`` lowered and clipped at its waterline, ``share`` of its picture above it. The waterline is the bottom of
+    what is drawn of it (of its clip when it has one, so that drawing it again gives the same), raised to the sea
+    band's line (:data:`~app.layout.kinds.WATER_BAND`, ``height``: the canvas's) when it is lower: a swimmer's
+    shoulders cut off at the edge of the sand read as a man behind the beach, not in the sea."""
+    x, y, w, h = d.instance.box_px
+    clip = d.instance.clip_px
+    line = min(clip[1] + clip[3] if clip is not None else y + h, round(WATER_BAND[1] * height))
+    seen = max(1, round(share * h))
+    top = line - seen
+    return Drawn(replace(d.instance, box_px=(x, top, w, h), clip_px=(x, top, w, seen)), d.image)
+
+
+def lying_on_ground(d: Drawn, posed: PosedPicture, current: Asset | None, stature_px: float, ground_top: float,
+                    size: tuple[int, int]) -> Drawn | None:
+    """``d`` drawn with its label's lying picture, the hip on the ground line at its foot, the body centred where
+    it stood, at its standing stature ``stature_px`` (its layout box's height), facing as drawn; lowered so that
+    the whole body lies below ``ground_top`` (px, the top of the context's ground band: on the sea shore the sand
+    begins there, and a body drawn across the horizon would lie in the sea), as far as the canvas allows; None when
+    the library has no lying picture for it or it does not fit on the canvas. ``current``: its picture's asset."""
+    pick = posed(d, LYING)
+    if pick is None:
+        return None
+    asset, image = pick
+    x, y, w, h = d.instance.box_px
+    facing = d.instance.facing or asset.facing
+    line = Seat(0.0, float(size[0]), float(y + h))
+    new = placed_seated(d, asset, image, line, x + w / 2, facing, size, current, stature_px)
+    if new is not None and new.instance.box_px[1] < ground_top:
+        _, top, _, tall = new.instance.box_px
+        line = replace(line, y=line.y + min(ground_top - top, size[1] - top - tall))  # (as far as the canvas allows)
+        new = placed_seated(d, asset, image, line, x + w / 2, facing, size, current, stature_px) or new
+    return new
+
+
+def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, posed_picture: PosedPicture,
+               asset_of: Callable[[Drawn], Asset | None], size: tuple[int, int], movable: Collection[str] | None = None
+               ) -> tuple[list[Drawn], Layout]:
+    """Each object of ``movable`` (all, when None) in the water drawn partly submerged, each person lying on the
+    ground drawn lying (see the module docstring), where that keeps every other relation the layout satisfies and
+    hides nothing more. Returns the drawn objects and the layout with their boxes made what is drawn of them; the
+    inputs are not modified."""
+    states = {e.id: e.state for e in description.entities if e.state is not None}
+    if not states:
+        return drawn, layout
+    frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
+    checks, hidden = relation_checks(layout, frames, description)
+    ids = {d.instance.id for d in drawn}
+    by_id = {o.id: o for o in layout.objects}
+    out = list(drawn)
+    changed = False
+    for k, d in enumerate(drawn):
+        oid, label = d.instance.id, d.instance.label
+        if oid not in states or (movable is not None and oid not in movable):
+            continue
+        new: Drawn | None = None
+        share = seen_share(label, states[oid]) if layout.context == "sea shore" else None
+        if share is not None:
+            new = submerged(d, share, size[1])
+        elif states[oid] == LYING and label_group(label) == "person" and not carried_along(oid, description.frames,
+                                                                                            ids):
+            current = asset_of(d)
+            if current is not None and current.pose is None and oid in by_id:  # (one lying already stays so)
+                top = ground_band(layout.context, label)[0] * size[1]
+                new = lying_on_ground(d, posed_picture, current, by_id[oid].box[3] * size[1], top, size)
+        if new is None:
+            continue
+        seen = new.instance.clip_px or new.instance.box_px
+        box = layout_box(seen, *size)
+        trial = replace(layout, objects=[replace(o, box=box) if o.id == oid else o for o in layout.objects])
+        new_checks, new_hidden = relation_checks(trial, frames, description)
+        kept = all(n.satisfied or not o.satisfied for o, n in zip(checks, new_checks, strict=True))
+        if kept and new_hidden <= hidden:
+            out[k] = new
+            layout, checks, hidden = trial, new_checks, new_hidden
+            changed = True
+    # (unchanged, the layout keeps its relations as judged before, on the drawing where that was done)
+    return (out, replace(layout, relations=checks)) if changed else (drawn, layout)
+
+
+__all__ = ["ANIMAL_SEEN", "WADING_SEEN", "WATER_BIRDS", "in_setting", "seen_share", "submerged"]
