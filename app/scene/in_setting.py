@@ -18,7 +18,9 @@ swan: :data:`WATER_BIRDS`) floats on it and a boat is a boat: both are drawn who
 **On the ground.** A person lying, sleeping or napping on the ground, the grass, the sand, the floor is drawn with
 the library's lying picture of its label (``pose == "lying"``), as :mod:`app.scene.seating` lays a person on a bed:
 at the person's standing stature, its hip on a line, here the ground line at the person's foot as the layout put
-it, the body centred where the person stood, facing the way the person was drawn. An animal keeps its picture.
+it (lowered, as far as the canvas allows, until the whole body is below the ground band's top: on the sea shore
+the sand), the body centred where the person stood or beside it (:data:`LYING_PLACES`), facing the way the person
+was drawn. An animal keeps its picture.
 
 Either change is kept only where every other stated relation the layout satisfied still holds by the layout's own
 predicate with the object's layout box made what is drawn of it, and nothing more is hidden (the rule of occupants
@@ -51,6 +53,15 @@ WATER_BIRDS = frozenset({"bird", "duck", "swan", "goose", "seagull", "gull", "pe
 ANIMAL_SEEN = 0.5
 #: The share of a wading person's or animal's picture above the water: down to the knees.
 WADING_SEEN = 0.7
+#: Where a person lies down, in shares of the lying body's length from where it stood, tried in turn: where it
+#: stood first, then aside, so that two people lying on the sand lie beside each other rather than one on the
+#: other, and "a girl sleeping on the floor next to a dog" lies clear of the dog (the first that keeps the rest).
+LYING_PLACES = (0.0, -0.5, 0.5, -1.0, 1.0)
+#: The lengths a lying body is tried at, in shares of the person's standing stature: its own first; shorter only
+#: where that finds no place (as :mod:`app.scene.seating` shortens a sleeper to a short bed's span): the layout
+#: sizes a lone person to stand as tall as the canvas, and lying that tall leaves no room for another person or the
+#: dog beside it.
+LYING_LENGTHS = (1.0, 0.75, 0.5)
 
 
 def seen_share(label: str, state: str | None) -> float | None:
@@ -80,12 +91,13 @@ def submerged(d: Drawn, share: float, height: int) -> Drawn:
 
 
 def lying_on_ground(d: Drawn, posed: PosedPicture, current: Asset | None, stature_px: float, ground_top: float,
-                    size: tuple[int, int]) -> Drawn | None:
+                    size: tuple[int, int], along: float = 0.0) -> Drawn | None:
     """``d`` drawn with its label's lying picture, the hip on the ground line at its foot, the body centred where
-    it stood, at its standing stature ``stature_px`` (its layout box's height), facing as drawn; lowered so that
-    the whole body lies below ``ground_top`` (px, the top of the context's ground band: on the sea shore the sand
-    begins there, and a body drawn across the horizon would lie in the sea), as far as the canvas allows; None when
-    the library has no lying picture for it or it does not fit on the canvas. ``current``: its picture's asset."""
+    it stood (or ``along`` its length to the side: :data:`LYING_PLACES`), at its standing stature ``stature_px``
+    (its layout box's height), facing as drawn; lowered so that the whole body lies below ``ground_top`` (px, the
+    top of the context's ground band: on the sea shore the sand begins there, and a body drawn across the horizon
+    would lie in the sea), as far as the canvas allows; None when the library has no lying picture for it or it
+    does not fit on the canvas. ``current``: its picture's asset."""
     pick = posed(d, LYING)
     if pick is None:
         return None
@@ -93,11 +105,13 @@ def lying_on_ground(d: Drawn, posed: PosedPicture, current: Asset | None, statur
     x, y, w, h = d.instance.box_px
     facing = d.instance.facing or asset.facing
     line = Seat(0.0, float(size[0]), float(y + h))
-    new = placed_seated(d, asset, image, line, x + w / 2, facing, size, current, stature_px)
+    assert asset.stature is not None
+    column = x + w / 2 + along * stature_px * asset.box[2] / asset.stature
+    new = placed_seated(d, asset, image, line, column, facing, size, current, stature_px)
     if new is not None and new.instance.box_px[1] < ground_top:
         _, top, _, tall = new.instance.box_px
         line = replace(line, y=line.y + min(ground_top - top, size[1] - top - tall))  # (as far as the canvas allows)
-        new = placed_seated(d, asset, image, line, x + w / 2, facing, size, current, stature_px) or new
+        new = placed_seated(d, asset, image, line, column, facing, size, current, stature_px) or new
     return new
 
 
@@ -121,27 +135,31 @@ def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, 
         oid, label = d.instance.id, d.instance.label
         if oid not in states or (movable is not None and oid not in movable):
             continue
-        new: Drawn | None = None
+        tries: list[Drawn | None] = []
         share = seen_share(label, states[oid]) if layout.context == "sea shore" else None
         if share is not None:
-            new = submerged(d, share, size[1])
+            tries = [submerged(d, share, size[1])]
         elif states[oid] == LYING and label_group(label) == "person" and not carried_along(oid, description.frames,
                                                                                             ids):
             current = asset_of(d)
             if current is not None and current.pose is None and oid in by_id:  # (one lying already stays so)
                 top = ground_band(layout.context, label)[0] * size[1]
-                new = lying_on_ground(d, posed_picture, current, by_id[oid].box[3] * size[1], top, size)
-        if new is None:
-            continue
-        seen = new.instance.clip_px or new.instance.box_px
-        box = layout_box(seen, *size)
-        trial = replace(layout, objects=[replace(o, box=box) if o.id == oid else o for o in layout.objects])
-        new_checks, new_hidden = relation_checks(trial, frames, description)
-        kept = all(n.satisfied or not o.satisfied for o, n in zip(checks, new_checks, strict=True))
-        if kept and new_hidden <= hidden:
-            out[k] = new
-            layout, checks, hidden = trial, new_checks, new_hidden
-            changed = True
+                stature = by_id[oid].box[3] * size[1]
+                tries = [lying_on_ground(d, posed_picture, current, length * stature, top, size, f)
+                         for length in LYING_LENGTHS for f in LYING_PLACES]
+        for new in tries:
+            if new is None:
+                continue
+            seen = new.instance.clip_px or new.instance.box_px
+            box = layout_box(seen, *size)
+            trial = replace(layout, objects=[replace(o, box=box) if o.id == oid else o for o in layout.objects])
+            new_checks, new_hidden = relation_checks(trial, frames, description)
+            kept = all(n.satisfied or not o.satisfied for o, n in zip(checks, new_checks, strict=True))
+            if kept and new_hidden <= hidden:
+                out[k] = new
+                layout, checks, hidden = trial, new_checks, new_hidden
+                changed = True
+                break
     # (unchanged, the layout keeps its relations as judged before, on the drawing where that was done)
     return (out, replace(layout, relations=checks)) if changed else (drawn, layout)
 

@@ -17,7 +17,7 @@ from PIL import Image
 from app.layout.kinds import GROUND_BANDS, WATER_BAND
 from app.pipeline import Pipeline
 from app.scene.boxes import layout_box
-from app.scene.in_setting import ANIMAL_SEEN, WADING_SEEN, seen_share
+from app.scene.in_setting import ANIMAL_SEEN, LYING_LENGTHS, WADING_SEEN, seen_share
 from app.scene.occupants import SEEN_SHARE
 from app.scene.seating import LYING, hip_of
 
@@ -116,6 +116,23 @@ def test_a_person_lying_on_the_ground_is_drawn_lying_on_it(pipeline: Pipeline, t
     assert y >= top - 2 or y + h >= scene.height - 2 or hip_y == pytest.approx(foot, abs=2)
     assert scene.visible_share(person.id) >= 0.5
     assert all(r.satisfied for r in lay.relations), [r.to_dict() for r in lay.relations]
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_two_lying_on_the_sand_lie_beside_each_other_and_both_are_seen(pipeline: Pipeline, seed: int) -> None:
+    """Each as long as it stood where there is room, shorter where there is not (LYING_LENGTHS), never one on the
+    other."""
+    state = pipeline.create("two people lying on the sand", seed=seed)
+    people = [e.id for e in state.description.entities]
+    assert len(people) == 2 and all(state.description.entity(p).state == "lying" for p in people)
+    for p in people:
+        assert _asset(pipeline, state, p).pose == LYING
+        assert state.scene.visible_share(p) >= 0.5, (p, state.scene.visible_share(p))
+        x, y, w, h = state.scene.instance(p).box_px
+        stood = pipeline.plan("two people lying on the sand", seed=seed)[1].object(p).box[3] * state.scene.height
+        asset = _asset(pipeline, state, p)
+        assert min(LYING_LENGTHS) * stood * asset.box[2] / asset.stature - 2 <= w <= stood * asset.box[2] / (
+            asset.stature) + 2
 
 
 @pytest.mark.parametrize("seed", range(3))
