@@ -390,6 +390,10 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
         is_head = i in forced or (
             _nounish(tok) and not misread_verb(doc, i) and not (i + 1 < sent.end and _continues_noun(doc, i, sent.end))
         )
+        if is_head and i in forced and tok.dep_ in ("compound", "amod") and tok.head.i > i and (
+            lemma(tok.head) in lx.WORN_NOUNS
+        ):
+            is_head = False  # "a traffic light soccer jersey", "a teddy bear costume": how the worn thing looks
         if is_head and _is_property_word(tok) and _coordinated_modifier(doc, i, sent.end):
             is_head = False  # "the grey and yellow parts": "grey" modifies "parts"
         if is_head and i not in forced and tok.dep_ == "npadvmod" and tok.head.i > i and tok.head.dep_ == "amod" and (
