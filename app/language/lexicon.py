@@ -798,6 +798,13 @@ OUTDOOR_WORDS: frozenset[str] = frozenset(_words(
     "thunderstorm wind windy sunny sunset sunrise outdoors outdoor hail blizzard"
     # (not "outside", "sunlight": a cat looks outside, sunlight falls through a window, in a room)
 ))
+#: The open air a thing is in or under ("kites flying in the sky", "a tower under a cloudy sky"): outside, as the
+#: weather is, but not where it is only shown ("a painting of the sky").
+OPEN_AIR_WORDS: frozenset[str] = frozenset({"sky", "skies"})
+#: Words that put a scene in a room when no setting is named: the inside said ("an indoor grocery store", "indoor
+#: tennis") and what covers a room's floor or closes it above ("benches on a carpet floor", "staring at the
+#: ceiling"); the room's backdrop, not a field's or a road's.
+INDOOR_WORDS: frozenset[str] = frozenset({"indoor", "carpet", "carpets", "carpeted", "carpeting", "ceiling"})
 
 
 #: Words the tagger may call something else but which name an object when they head a phrase.

@@ -31,7 +31,7 @@ from app.language.instruments import activity_roles, implied_instruments
 from app.language.members import drawable, pictured_of, set_pictured
 from app.language.mentions import Mention, find_mentions, not_drawn_words, note_not_drawn
 from app.language.model import Description, Facing, NotDrawn, RelationFrame
-from app.language.nlp import DEFAULT_MODEL, Doc, load_nlp  # spaCy's types: imported there, torch hidden
+from app.language.nlp import DEFAULT_MODEL, Doc, Token, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
 from app.language.relations import repair_phrase_slips
 from app.language.text import MAX_TEXT_CHARS, TextFault, text_problem
@@ -239,18 +239,34 @@ def description_from_doc(doc: Doc) -> Description:
     not_drawn = _not_drawn(doc)
     if not state.entities:
         raise SketchbotInputError(_nothing_to_draw(doc, all_mentions, not_drawn))
+    outdoors = any((t.lower_ in lx.OUTDOOR_WORDS or t.lemma_.lower() in lx.OUTDOOR_WORDS) and t.dep_ != "compound"
+                   for t in doc)  # ("a snow globe" is a thing, not the weather)
+    outdoors = outdoors or any(t.lower_ in lx.OPEN_AIR_WORDS and t.dep_ != "compound" and t.head.lower_ != "of"
+                               for t in doc)
+    context = state.context
+    if context is None and not outdoors and any(t.lower_ in lx.INDOOR_WORDS for t in doc):
+        context = "indoor"
+    covering = next((t.lower_ for t in doc if t.lower_ in lx.SETTING_ONLY_AS_PLACE and _covers_a_place(t)), None)
+    if context is None and covering is not None:
+        context = lx.CONTEXT_NOUNS[covering]  # "books on a grass covered hill": the hill is in a field
     return Description(
         text=doc.text,
         entities=tuple(state.entities),
         frames=tuple(_dedupe(frames)),
-        context=state.context,
+        context=context,
         sentences=tuple(_LETTER_STOP_BACK.sub(r"\1.", s.text.strip()) for s in sentences),
         counts=counts.choices(),
         not_drawn=tuple(not_drawn),
         facings=tuple(f for f in facings if f.agent in {e.id for e in state.entities}),
-        outdoors=any((t.lower_ in lx.OUTDOOR_WORDS or t.lemma_.lower() in lx.OUTDOOR_WORDS) and t.dep_ != "compound"
-                     for t in doc),  # ("a snow globe" is a thing, not the weather)
+        outdoors=outdoors,
     )
+
+
+def _covers_a_place(tok: Token) -> bool:
+    """Is the setting word at ``tok`` what a place is covered with ("a grass covered hill", "a grass-covered
+    field"), written as a word of the adjective: the ground things stand on, as "on the grass" is (not "zebras
+    eating grass")?"""
+    return tok.dep_ in ("npadvmod", "compound", "amod") and tok.head.i > tok.i and tok.head.lower_ == "covered"
 
 
 def _note_what_is_named(state: Discourse, mentions: Sequence[Mention]) -> None:

@@ -42,3 +42,56 @@ def test_a_multiword_name_before_a_worn_thing_is_its_pattern(text, want):
 ])
 def test_a_multiword_name_before_no_worn_thing_stays_a_thing(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    # the sky a thing is in or under is the open air: outside, whatever the things
+    "Cakes flying in the sky.",
+    "THERE ARE DIFFERENT laptops FLYING IN THE SKY",
+    "A toaster under a cloudy sky.",
+    "Two sofas against a blue sky.",
+])
+def test_the_sky_a_thing_is_in_is_outdoors(text):
+    d = parse_description(text, pictured=PICTURED)
+    assert d.outdoors and d.context != "indoor"
+
+
+@pytest.mark.parametrize("text", [
+    # the sky where it is only shown, or as a colour, says nothing of where the scene is
+    "A painting of the sky on a wall.",
+    "A sky blue cup on a table.",
+])
+def test_a_shown_sky_or_its_colour_is_no_setting(text):
+    assert not parse_description(text, pictured=PICTURED).outdoors
+
+
+@pytest.mark.parametrize("text", [
+    # a carpet, a ceiling and the word "indoor" put the scene in a room when no setting is named
+    "Benches sit on a carpet floor.",
+    "A horse standing on the carpet.",
+    "A cow on a carpeted floor next to a chair.",
+    "A giraffe staring at the ceiling.",
+    "An indoor grocery store with bananas.",
+    "A bear playing indoor tennis.",
+])
+def test_a_room_covering_or_indoor_is_the_indoor_setting(text):
+    assert parse_description(text, pictured=PICTURED).context == "indoor"
+
+
+def test_a_named_setting_outweighs_the_carpet():
+    assert parse_description("A dog on a carpet in the street.", pictured=PICTURED).context == "road"
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # grass a place is covered with is the ground the things are on: a field, and the relation to the place stays
+    ("Books standing on a grass covered hill.", ("book", "on", "hill")),
+    ("A bench on a grass-covered hill.", ("bench", "on", "hill")),
+])
+def test_a_grass_covered_place_is_in_a_field(text, want):
+    d = parse_description(text, pictured=PICTURED)
+    assert d.context == "rural field"
+    assert want in relations(text)
+
+
+def test_grass_eaten_is_still_no_setting():
+    assert parse_description("Three zebras eating grass.", pictured=PICTURED).context is None
