@@ -1170,7 +1170,11 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
     out: list[RelationFrame] = []
     for tok in doc[sent.start : sent.end]:
         lemma = tok.lemma_.lower()
-        if tok.pos_ != "VERB" or (lemma not in VERB_RELATIONS and lemma not in HOLD_VERBS):
+        # "a remote riding a refrigerator": the subject tagged an adjective, its verb in -ing a noun with an object
+        misread = tok.pos_ == "NOUN" and tok.dep_ == "ROOT" and any(c.dep_ == "dobj" for c in tok.children)
+        if misread:
+            lemma = _verb_of_ing(tok.lower_)
+        if (tok.pos_ != "VERB" and not misread) or (lemma not in VERB_RELATIONS and lemma not in HOLD_VERBS):
             continue
         obj = next((c for c in tok.children if c.dep_ == "dobj"), None)
         if obj is None:
@@ -1201,7 +1205,8 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
                 subj = mention_at(mentions, first.head.i)
         if subj is None and tok.dep_ == "ROOT":
             # "a crate holding two melons": a caption with no finite verb, its noun parsed as a modifier of it
-            before = next((c for c in tok.children if c.i < tok.i and c.dep_ in ("npadvmod", "dep")), None)
+            before = next((c for c in tok.children if c.i < tok.i and (
+                c.dep_ in ("npadvmod", "dep") or (misread and c.dep_ in ("amod", "compound")))), None)
             subj = mention_at(mentions, before.i) if before is not None else None
         if theme is None or subj is None or theme.kind != "object":
             continue
@@ -1219,6 +1224,18 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             made = [f for f in made if f.themes[0] == theme.entity_ids[0]]
         out.extend(made)
     return out
+
+
+def _verb_of_ing(word: str) -> str:
+    """The verb a word in -ing is the form of, among the verbs that carry a relation ("riding" -> "ride", "holding"
+    -> "hold", "petting" -> "pet"); the word itself when it is none of theirs."""
+    if not word.endswith("ing"):
+        return word
+    stem = word[:-3]
+    for verb in (stem, stem + "e", stem[:-1]):
+        if verb in VERB_RELATIONS or verb in HOLD_VERBS:
+            return verb
+    return word
 
 
 def _clause_subject_before(doc: Doc, verb: Token, mentions: Sequence[Mention]) -> Mention | None:

@@ -95,3 +95,17 @@ def test_a_grass_covered_place_is_in_a_field(text, want):
 
 def test_grass_eaten_is_still_no_setting():
     assert parse_description("Three zebras eating grass.", pictured=PICTURED).context is None
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the subject tagged an adjective ("remote") and its verb in -ing a noun: the verb's relation still holds
+    ("A remote riding a refrigerator down a snowy slope.", ("remote", "on", "refrigerator")),
+    ("A remote riding a bear.", ("remote", "on", "bear")),
+    ("A remote petting a dog.", ("remote", "next_to", "dog")),
+])
+def test_a_verb_in_ing_tagged_a_noun_keeps_its_relation(text, want):
+    assert want in relations(text)
+
+
+def test_a_container_holding_things_still_holds_them():
+    assert ("melon", "in", "crate") in relations("A crate holding two melons.")
