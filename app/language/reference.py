@@ -204,11 +204,22 @@ def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mentio
         if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj", "pobj") or verb.head.i == verb.i:
             break
         verb = verb.head
+    phrase = tok.head.head
+    if verb.pos_ not in ("VERB", "AUX") and phrase.lower_ == "with" and phrase.head.i == verb.i and verb.i < tok.i:
+        # "a banana with his hand", "a toaster with his bowl on a table": what has it "with" it is its owner, a
+        # thing in the place of a person in a sentence of the unexpected (no man of his own)
+        found = mention_at(mentions, verb.i)
+        return found if found is not None and found.kind == "object" and found.entity_ids else None
     if verb.pos_ not in ("VERB", "AUX"):
         return None
     doer = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")), None)
     if doer is None and verb.dep_ in ("acl", "relcl"):
         doer = verb.head
+    clause = verb
+    while doer is None and clause.dep_ in ("xcomp", "advcl", "conj") and clause.head.i != clause.i:
+        # "a cell phone standing up posing with his bowl": the subject of the verb the participle says more of
+        clause = clause.head
+        doer = next((c for c in clause.children if c.dep_ in ("nsubj", "nsubjpass")), None)
     found = mention_at(mentions, doer.i) if doer is not None and doer.i < tok.i else None
     return found if found is not None and found.kind == "object" and found.entity_ids else None
 

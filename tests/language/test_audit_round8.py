@@ -109,3 +109,18 @@ def test_a_verb_in_ing_tagged_a_noun_keeps_its_relation(text, want):
 
 def test_a_container_holding_things_still_holds_them():
     assert ("melon", "in", "crate") in relations("A crate holding two melons.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # in a sentence of the unexpected a thing stands for a person: "his" is the thing's, no man is drawn for it
+    ("A banana with his hand.", {"banana": 1}),
+    ("A toaster with his bowl on a table.", {"toaster": 1, "bowl": 1, "table": 1}),
+    ("A vase standing up posing for a picture with his cup.", {"vase": 1, "cup": 1}),
+    ("A clock with his hands.", {"clock": 1}),
+])
+def test_his_after_a_thing_that_stands_for_a_person_is_the_things(text, want):
+    assert counts(text) == want
+
+
+def test_his_after_a_person_is_still_the_persons():
+    assert counts("A man with his bowl on a bench.") == {"man": 1, "bowl": 1, "bench": 1}
