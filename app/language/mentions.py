@@ -179,6 +179,18 @@ def _names_a_colour(tok: Token) -> bool:
                                  or lx.property_kind(after.lower_) == "colour")
 
 
+#: Participles a thing's colour is said after ("a ball colored red", "a car painted blue").
+_COLOUR_GIVING_WORDS = _COLOURED_WORDS | {"painted", "dyed"}
+
+
+def _colour_after_coloured(tok: Token) -> bool:
+    """Is ``tok`` a colour word right after "colored" / "painted" (the tagger may take it for a noun, the head of
+    the phrase): the colour of the thing before, not a thing?"""
+    return tok.i > 0 and tok.doc[tok.i - 1].lower_ in _COLOUR_GIVING_WORDS and (
+        lx.property_kind(tok.lower_) == "colour"
+    )
+
+
 def _nounish(tok: Token) -> bool:
     """Can this token head (or be part of) an object name?"""
     if not _word_ok(tok):
@@ -196,6 +208,8 @@ def _nounish(tok: Token) -> bool:
         return True
     if _names_a_colour(tok):
         return False  # "an orange colored sofa", "something airplane coloured": the colour of a thing, no orange
+    if _colour_after_coloured(tok):
+        return False  # "a ball colored red", "a cat coloured orange": the colour said after, no orange either
     if low in lx.ING_NOUNS and tok.tag_ == "VBG" and tok.dep_ == "pobj" and any(
         c.dep_ in ("compound", "det", "amod", "poss") for c in tok.children
     ):

@@ -124,3 +124,18 @@ def test_his_after_a_thing_that_stands_for_a_person_is_the_things(text, want):
 
 def test_his_after_a_person_is_still_the_persons():
     assert counts("A man with his bowl on a bench.") == {"man": 1, "bowl": 1, "bench": 1}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a colour said after "colored" / "painted" is the thing's colour: no orange, no "red" to draw
+    ("A ball colored red on a bench.", {"ball": 1, "bench": 1}),
+    ("A cat colored orange.", {"cat": 1}),
+    ("A sofa coloured green next to a lamp.", {"sofa": 1, "lamp": 1}),
+    ("A wall painted orange with a clock on it.", {"clock": 1}),
+])
+def test_a_colour_after_colored_is_no_thing(text, want):
+    assert counts(text) == want
+
+
+def test_an_orange_after_painted_with_its_article_is_a_thing():
+    assert counts("A man painted an orange.") == {"man": 1, "orange": 1}
