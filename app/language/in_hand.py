@@ -73,6 +73,24 @@ def verb_lemma(verb: str | None) -> str | None:
     return next((s for s in stems if s in HANDHELD), None)
 
 
+#: Verbs of a thing's being on what it is on: "a man standing on a phone" is on top of it, not talking on it.
+_ON_TOP_VERBS = frozenset({"sit", "stand", "lie", "lay", "rest", "perch", "step", "jump", "climb", "sleep", "put",
+                           "place", "set", "kneel", "balance", "stomp", "tread"})
+#: Verbs whose "on" a phone is the call: whoever talks on it holds it, in a sentence of the unexpected a thing too
+#: ("a toaster talking on a cell phone").
+_CALL_VERBS = frozenset({"talk", "chat", "speak", "call"})
+
+
+def _on_the_phone(fr: RelationFrame, labels: dict[str, str]) -> bool:
+    """Is ``fr`` a person "on" a phone with no verb of standing on it ("a woman on the phone", "a man walking on
+    his cell phone"): the idiom of talking on it, the phone in the hand?"""
+    if Relation(fr.relation) is not Relation.ON or len(fr.themes) != 1 or labels.get(fr.themes[0]) not in _PHONE:
+        return False
+    verb = (fr.verb or "").lower()
+    stems = {verb, verb[:-1], verb[:-2], verb[:-3], verb[:-3] + "e", verb[:-4], verb[:-2] + "e"}
+    return labels.get(fr.agent) in lx.PERSON_LABELS and not stems & _ON_TOP_VERBS
+
+
 def held_in_hand(frames: Sequence[RelationFrame], labels: dict[str, str]) -> list[RelationFrame]:
     """The frames with each person's "next to" (or "on") a thing it uses in the hand (:data:`HANDHELD`) turned into the
     holding frame: the thing next to the person, verb "holding" (the layout's and the scene's holding). ``labels``:
@@ -81,8 +99,10 @@ def held_in_hand(frames: Sequence[RelationFrame], labels: dict[str, str]) -> lis
     for fr in frames:
         lemma = verb_lemma(fr.verb)
         # "on" too: "a girl texting on a cell phone" is not standing on it
-        if (lemma is not None and Relation(fr.relation) in (Relation.NEXT_TO, Relation.ON) and len(fr.themes) == 1
-                and labels.get(fr.agent) in lx.PERSON_LABELS and labels.get(fr.themes[0]) in HANDHELD[lemma]):
+        uses = lemma is not None and Relation(fr.relation) in (Relation.NEXT_TO, Relation.ON) and (
+            len(fr.themes) == 1 and labels.get(fr.themes[0]) in HANDHELD[lemma]
+        )
+        if (uses and (labels.get(fr.agent) in lx.PERSON_LABELS or lemma in _CALL_VERBS)) or _on_the_phone(fr, labels):
             fr = replace(fr, agent=fr.themes[0], relation=Relation.NEXT_TO, themes=(fr.agent,), verb="holding",
                          agent_properties=fr.theme_properties[0] if fr.theme_properties else (),
                          theme_properties=(fr.agent_properties,))

@@ -139,3 +139,31 @@ def test_a_colour_after_colored_is_no_thing(text, want):
 
 def test_an_orange_after_painted_with_its_article_is_a_thing():
     assert counts("A man painted an orange.") == {"man": 1, "orange": 1}
+
+
+def held(text: str) -> set[tuple[str, str]]:
+    d = parse_description(text, pictured=PICTURED)
+    label = {e.id: e.label for e in d.entities}
+    return {(label[f.agent], label[f.theme]) for f in d.frames if f.verb == "holding"}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a person "on" a phone is talking on it, whatever else they do: the phone in the hand, not under the feet
+    ("A man walking on his cell phone.", ("cell phone", "man")),
+    ("A woman on the phone in a park.", ("cell phone", "woman")),
+    ("A boy lying on a bed on his phone.", ("cell phone", "boy")),
+    # whatever talks on a phone holds it, a thing in the place of a person too
+    ("A toaster talking on a cell phone.", ("cell phone", "toaster")),
+])
+def test_on_the_phone_is_holding_it(text, want):
+    assert want in held(text)
+    assert (want[1], "on", want[0]) not in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # standing or sitting on a phone is still being on top of it
+    ("A man standing on a phone.", ("man", "on", "cell phone")),
+    ("A cat sitting on a cell phone.", ("cat", "on", "cell phone")),
+])
+def test_standing_on_a_phone_is_still_on_it(text, want):
+    assert want in relations(text)
