@@ -1136,7 +1136,9 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         lx.canonical_label(lemma(doc[i])) not in pictured_of(doc)
     ):
         return True  # "a seating area", "a boarding area", "a picnic area": a region named by its use, no seating
-    if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",) and not _names_setting(nxt.lower_) and (
+    # "the clock hands", "orange slices": a plural part word as its singular ("broken seat tops" stay the seat's)
+    part = nxt.lower_ if nxt.lower_ in lx.NON_ENTITY_NOUNS or lemma(doc[i]) in lx.PART_NOUNS else lemma(nxt)
+    if part in lx.NON_ENTITY_NOUNS and part not in ("part",) and not _names_setting(part) and (
         _repaired_in_context(doc, i + 1, doc[i].sent, nxt.lower_) == nxt.lower_  # "a coin meter": a parking meter
     ):
         # "the dog front" is not a compound, "a bed side" rarely: treat the non-entity noun as separate (but "a
@@ -1294,8 +1296,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 note_not_drawn(doc, head, lx.NotDrawnKind.PICTURE, s_index)
             elif surface in lx.BODY_PARTS and _a_body_part(tok):
                 # "in his right hand", "puts her feet up": a part of its owner's body (not a measure, "six feet
-                # tall", nor "on the other hand"), drawn with the owner: said so, never silently lost
-                note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
+                # tall", nor "on the other hand"), drawn with the owner: said so, never silently lost; after a
+                # thing's name it is the thing's ("the clock hands", drawn with the clock)
+                before = doc[head - 1] if head > sent.start else None
+                thing = before is not None and before.pos_ in NOUN_POS and _known(lemma(before)) and (
+                    lx.canonical_label(lemma(before)) not in lx.ANIMATE_LABELS
+                )
+                note_not_drawn(doc, head, lx.NotDrawnKind.PART if thing else lx.NotDrawnKind.BODY_PART, s_index)
             elif any(c.dep_ == "poss" and c.pos_ in NOUN_POS for c in tok.children):
                 note_not_drawn(doc, head, _part_kind(tok, surface), s_index)  # "the lamp's shade", "the car's side"
             return None

@@ -167,3 +167,18 @@ def test_on_the_phone_is_holding_it(text, want):
 ])
 def test_standing_on_a_phone_is_still_on_it(text, want):
     assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a part word after a thing's name ("the clock hands", "the car sides") is the thing's part: the thing is drawn
+    ("A cat looking at the clock hands.", {"cat": 1, "clock": 1}),
+    ("A dog by the clock hands.", {"dog": 1, "clock": 1}),
+    ("A bird on the bus sides.", {"bird": 1, "bus": 1}),
+])
+def test_a_things_name_before_a_part_word_plural_is_the_thing(text, want):
+    assert counts(text) == want
+
+
+def test_hands_after_a_thing_are_its_part_not_a_body_part():
+    d = parse_description("A cat looking at the clock hands.", pictured=PICTURED)
+    assert [n.why for n in d.not_drawn if n.word == "hands"] == ["a part of a thing, drawn with the whole"]
