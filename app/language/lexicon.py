@@ -130,6 +130,8 @@ SYNONYMS: dict[str, str] = {
     "lamppost": "street light",
     **dict.fromkeys(("traffic signal", "stop light", "stoplight", "traffic signal light"), "traffic light"),
     "signage": "sign",  # signs, as a mass noun
+    # ice cream served in its dish or on its cone is the library's ice cream ("an ice cream sundae": one thing)
+    **dict.fromkeys(("sundae", "icecream", "ice cream cone"), "ice cream"),
     "aircraft": "airplane",
     "lamp post": "street light",
     "street lamp": "street light",

@@ -437,6 +437,16 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             prev.end, prev.text = mention.end, doc[prev.start : mention.end].text
             floor = mention.end
             continue
+        if mention.kind == "object" and prev is not None and prev.kind == "object" and prev.end == mention.start and (
+            doc[prev.head].dep_ == "compound" and prev.label == mention.label and prev.end - prev.start > 1
+            and not prev.explicit_count
+        ):
+            # "an ice cream sundae": a multiword name (read first, as its own mention) before a word naming the same
+            # thing is one thing, counted by its head ("two ice cream sundaes")
+            mentions.pop()
+            whole = _build_mention(doc, mention.head, prev.start, sent, s_index, "")
+            mention = whole if whole is not None and whole.label == mention.label else mention
+            mention.start, mention.text = prev.start, doc[prev.start : mention.end].text
         floor = mention.end
         mentions.append(mention)
         if mention.kind == "object":
@@ -945,8 +955,11 @@ def counts_a_modifier(doc: Doc, k: int, head: int) -> bool:
     "Two dog beds" and "three tennis balls" count the beds and the balls."""
     nxt = doc[k + 1] if k + 1 < head else None
     n = _number(doc[k])
+    low = doc[head].lower_
+    # ("two ice cream sundaes": a plural the tagger took for a singular, its singular a known object)
+    plural_said = low.endswith("s") and not low.endswith("ss") and not _known(low) and _known(low[:-1])
     return n is not None and n > 1 and nxt is not None and nxt.tag_ == "NN" and nxt.dep_ == "compound" and (
-        not _is_plural(doc[head]))
+        not _is_plural(doc[head]) and not plural_said)
 
 
 def _the_vantage(tok: Token) -> bool:

@@ -182,3 +182,24 @@ def test_a_things_name_before_a_part_word_plural_is_the_thing(text, want):
 def test_hands_after_a_thing_are_its_part_not_a_body_part():
     d = parse_description("A cat looking at the clock hands.", pictured=PICTURED)
     assert [n.why for n in d.not_drawn if n.word == "hands"] == ["a part of a thing, drawn with the whole"]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # ice cream in its dish or on its cone is one thing, counted by the last word
+    ("An ice cream sundae on a table.", {"ice cream": 1, "table": 1}),
+    ("Two ice cream sundaes next to a cup.", {"ice cream": 2, "cup": 1}),
+    ("A dog licking an ice cream cone.", {"dog": 1, "ice cream": 1}),
+    ("A sundae in a bowl.", {"ice cream": 1, "bowl": 1}),
+])
+def test_an_ice_cream_sundae_is_one_thing(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a number before a singular modifier of a singular noun still counts the modifier's things ("a four engine
+    # jet" is one jet); a traffic cone is no ice cream
+    ("A four engine jet.", {"airplane": 1}),
+    ("A traffic cone on a road.", {"traffic cone": 1}),
+])
+def test_other_compounds_are_unchanged(text, want):
+    assert counts(text) == want
