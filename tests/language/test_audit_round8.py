@@ -203,3 +203,23 @@ def test_an_ice_cream_sundae_is_one_thing(text, want):
 ])
 def test_other_compounds_are_unchanged(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    # a stall named by the class of what it sells has no picture: a person draws its wares, several of them
+    "A fruit stand on a street.",
+    "A woman next to a fruit stand.",
+])
+def test_a_fruit_stand_is_drawn_as_its_fruit(text):
+    got = counts(text)
+    assert "stand" not in got
+    assert sum(got[f] for f in ("apple", "banana", "orange")) >= 2, got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a stand named by one thing is still that thing's, or a stand of its own
+    ("A hot dog stand on a street.", {"hot dog": 1}),
+    ("A tv stand.", {"tv": 1}),
+])
+def test_a_stand_named_by_a_thing_is_unchanged(text, want):
+    assert counts(text) == want
