@@ -1474,7 +1474,6 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
     ):
         label = packed  # "a bottled drink": a bottle, as "a bottle of soda"
         props = [p for p in props if p not in lx.PACKED_IN]
-    wares = False  # a stall named by what it sells ("a fruit stand"): drawn as several of its wares
     if not one_label and mention_kind in ("object", "generic") and (
         surface in lx.PART_NOUNS or surface in lx.BODY_PARTS or surface in lx.REPRESENTATION_NOUNS
         or mention_kind == "generic" or (surface in lx.SUPPORT_NOUNS and surface not in pictured_of(doc)
@@ -1509,8 +1508,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             held_class in lx.GENERIC_NOUNS and compounds[-1].i == name_start - 1
         ):
             # "a fruit stand", "a vegetable stand": a stall heaped with its wares, of which no picture is drawn but
-            # the wares: the class word, drawn as its members
-            label, mention_kind, wares = held_class, "generic", True
+            # the wares: the class word, drawn as its members (one for one stand: a thing beside the stand is
+            # beside its fruit, not beside each of several)
+            label, mention_kind = held_class, "generic"
             props = [p for p in props if p != compounds[-1].lower_]
         if whole is not None:
             label, mention_kind = whole, "object"
@@ -1542,7 +1542,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         return Mention(start, head + 1, head, mention_kind, label=label, text=doc[start : head + 1].text,
                        sentence=s_index)
     colours = [p for p in props if lx.property_kind(p) == "colour"]
-    plural = _is_plural(tok) or (one_label != "" and tok.lower_ == "ones") or wares
+    plural = _is_plural(tok) or (one_label != "" and tok.lower_ == "ones")
     after = doc[head + 1] if head + 1 < len(doc) else None
     if after is not None and after.pos_ in NOUN_POS and lemma(after) in _SHOWN_WORDS and (
         mention_kind == "object" and lx.canonical_label(label) in lx.FOOD_LABELS

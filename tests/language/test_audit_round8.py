@@ -206,14 +206,20 @@ def test_other_compounds_are_unchanged(text, want):
 
 
 @pytest.mark.parametrize("text", [
-    # a stall named by the class of what it sells has no picture: a person draws its wares, several of them
+    # a stall named by the class of what it sells has no picture: a person draws its wares
     "A fruit stand on a street.",
     "A woman next to a fruit stand.",
+    "Two fruit stands.",
 ])
 def test_a_fruit_stand_is_drawn_as_its_fruit(text):
     got = counts(text)
     assert "stand" not in got
-    assert sum(got[f] for f in ("apple", "banana", "orange")) >= 2, got
+    assert sum(got[f] for f in ("apple", "banana", "orange")) >= 1, got
+
+
+def test_a_thing_beside_a_fruit_stand_is_beside_its_fruit():
+    got = relations("A woman next to a fruit stand.")
+    assert len(got) == 1 and next(iter(got))[:2] == ("woman", "next_to"), got
 
 
 @pytest.mark.parametrize(("text", "want"), [
