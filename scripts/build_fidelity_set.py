@@ -973,12 +973,58 @@ AUDIT7_SENTENCES: list[dict[str, object]] = [
     entry("A skateboard IS LOOKING AT SOMETHING", "shouted-lower", {"skateboard": 1}),
 ]
 
+#: Own sentences of the eighth audit round's fixed classes (bench/data/language_audit_round8.md), each read wrongly
+#: before: a multiword name that says how a worn thing looks, the setting said by the sky, a carpet, "indoor" or a
+#: grass covered place, a verb in -ing tagged a noun, "his" of a thing in a person's place, a colour after
+#: "colored", a plural part word after a thing's name, ice cream in its dish, being on the phone, a fruit stand.
+AUDIT8_SENTENCES: list[dict[str, object]] = [
+    entry("A boy in a traffic light soccer jersey next to a bench.", "worn-multiword-pattern",
+          {"person": 1, "bench": 1}, [["person", "next_to", "bench"]], ["jersey"]),
+    entry("A giraffe in a teddy bear costume.", "worn-multiword-pattern", {"giraffe": 1}, [], ["costume"]),
+    entry("A cat wearing a hot dog sweater on a sofa.", "worn-multiword-pattern", {"cat": 1, "couch": 1},
+          [["cat", "on", "couch"]], ["sweater"]),
+    entry("Three umbrellas flying in the sky.", "sky-outdoors", {"umbrella": 3}),
+    entry("A bed under a cloudy sky.", "sky-outdoors", {"bed": 1}),
+    entry("Two suitcases sit on a carpet floor.", "room-covering", {"suitcase": 2}),
+    entry("A horse standing on the carpet next to a chair.", "room-covering", {"horse": 1, "chair": 1},
+          [["horse", "next_to", "chair"]]),
+    entry("An indoor market with oranges.", "room-covering", {"orange": [2, 6]}),
+    entry("Two laptops standing on a grass covered hill.", "grass-covered", {"laptop": 2, "hill": 1},
+          [["laptop", "on", "hill"]], ["grass"]),
+    entry("A remote riding a toaster down a hill.", "ing-verb-as-noun", {"remote": 1, "toaster": 1, "hill": 1},
+          [["remote", "on", "toaster"]]),
+    entry("A remote riding a bear.", "ing-verb-as-noun", {"remote": 1, "bear": 1}, [["remote", "on", "bear"]]),
+    entry("A banana with his hand on a bench.", "thing-possessive", {"banana": 1, "bench": 1},
+          [["banana", "on", "bench"]], ["hand"]),
+    entry("A vase standing up posing for a picture with his cup.", "thing-possessive", {"vase": 1, "cup": 1}, [],
+          ["picture"]),
+    entry("A kite colored red on a table.", "colour-after-colored", {"kite": 1, "dining table": 1},
+          [["kite", "on", "dining table"]], ["red"]),
+    entry("A dog colored orange next to a bench.", "colour-after-colored", {"dog": 1, "bench": 1},
+          [["dog", "next_to", "bench"]], ["orange"]),
+    entry("A bird looking at the clock hands.", "part-plural", {"bird": 1, "clock": 1}, [], ["hands"]),
+    entry("A cat on the bus sides.", "part-plural", {"cat": 1, "bus": 1}, [["cat", "on", "bus"]]),
+    entry("An ice cream sundae on a table.", "ice-cream-dish", {"ice cream": 1, "dining table": 1},
+          [["ice cream", "on", "dining table"]]),
+    entry("Two ice cream sundaes next to a cup.", "ice-cream-dish", {"ice cream": 2, "cup": 1},
+          [["ice cream", "next_to", "cup"]]),
+    entry("A bear licking an ice cream cone.", "ice-cream-dish", {"bear": 1, "ice cream": 1}),
+    entry("A man walking on his cell phone.", "on-the-phone", {"person": 1, "cell phone": 1},
+          [["cell phone", "next_to", "person"]]),
+    entry("A woman on the phone in a park.", "on-the-phone", {"person": 1, "cell phone": 1},
+          [["cell phone", "next_to", "person"]]),
+    entry("A toaster talking on a cell phone.", "on-the-phone", {"toaster": 1, "cell phone": 1},
+          [["cell phone", "next_to", "toaster"]]),
+    entry("A man next to a fruit stand.", "fruit-stand", {"person": 1, "apple": [0, 3], "banana": [0, 3],
+                                                         "orange": [0, 3]}, [], ["stand"]),
+]
+
 
 def main() -> None:
     rng = random.Random(20261217)
     items = (templated(rng) + HAND_WRITTEN + LANGUAGE_READING + FACING_AND_PARTS + HANGING_AND_ROLES
              + AUDIT_SENTENCES + AUDIT3_SENTENCES + AUDIT4_SENTENCES + AUDIT5_SENTENCES
-             + AUDIT6_SENTENCES + AUDIT7_SENTENCES)
+             + AUDIT6_SENTENCES + AUDIT7_SENTENCES + AUDIT8_SENTENCES)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:
