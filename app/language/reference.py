@@ -220,6 +220,11 @@ def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mentio
         # "a cell phone standing up posing with his bowl": the subject of the verb the participle says more of
         clause = clause.head
         doer = next((c for c in clause.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if doer is None and clause.dep_ == "ROOT":
+        # "a surfboard holding a ball in his hands": a caption with no finite verb, its subject parsed as a
+        # modifier of the participle (an adverb, even); the thing named before the verb
+        doer = next((c for c in clause.children if c.i < clause.i and c.dep_ in ("npadvmod", "dep", "advmod", "amod")
+                     and (m := mention_at(mentions, c.i)) is not None and m.kind == "object"), None)
     found = mention_at(mentions, doer.i) if doer is not None and doer.i < tok.i else None
     return found if found is not None and found.kind == "object" and found.entity_ids else None
 

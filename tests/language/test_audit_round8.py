@@ -229,3 +229,15 @@ def test_a_thing_beside_a_fruit_stand_is_beside_its_fruit():
 ])
 def test_a_stand_named_by_a_thing_is_unchanged(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a caption with no finite verb whose subject the tagger took for an adverb: "his" is still the thing's
+    ("A surfboard holding a basketball in his hands in the dark.", {"surfboard": 1, "basketball": 1}),
+])
+def test_his_of_a_subject_tagged_an_adverb_is_the_things(text, want):
+    assert counts(text) == want
+
+
+def test_his_with_no_thing_before_still_names_a_man():
+    assert counts("Holding a cup in his hand.") == {"cup": 1, "man": 1}
