@@ -11,15 +11,16 @@ and tallies the errors by class. The issue-12 audit used the defaults (seed 1212
 round a sample the earlier rounds never saw (``--seed 5656``), its fourth another one (``--seed 7878``).
 
 ``--swap-seed S`` makes the captions *unexpected* (the fifth round, ``--seed 9191 --swap-seed 9191 --own
-bench/data/language_audit_own5.txt``, its own sentences of the unexpected; a second sample ``--seed 4242
---swap-seed 4242 --n 150`` checked the fixes; the sixth, ``--seed 3131 --swap-seed 3131 --own
+bench/data/language_audit_own5.txt``, its own sentences of the unexpected; a second sample ``--seed 4242 --swap-seed
+4242 --n 150`` checked the fixes; the sixth, ``--seed 3131 --swap-seed 3131 --own
 bench/data/language_audit_own6.txt``, checked with ``--seed 6464 --swap-seed 6464 --n 150``; the seventh, ``--seed
 2727 --swap-seed 2727``, its tally in ``bench/data/language_audit_round7.md``, checked with ``--seed 8383
---swap-seed 8383 --n 150``): in each, one or two of the words that name one of COCO's 80 categories
-(:data:`COCO_CATEGORIES`, with the library's synonyms of each: "couch", "bike", "guy") are swapped for another
-category drawn with ``random.Random(S)``, in the same number, with "a" / "an" made to fit ("a cat on a couch" ->
-"a cat on a hot dog"). Captions naming no category are left out of the sample, so ``--n`` swapped captions are
-drawn from the shuffled whole.
+--swap-seed 8383 --n 150``; the eighth, ``--seed 4646 --swap-seed 4646``, its tally in
+``bench/data/language_audit_round8.md``, checked with ``--seed 9797 --swap-seed 9797 --n 150``): in each, one or two
+of the words that name one of COCO's 80 categories (:data:`COCO_CATEGORIES`, with the library's synonyms of each:
+"couch", "bike", "guy") are swapped for another category drawn with ``random.Random(S)``, in the same number, with
+"a" / "an" made to fit ("a cat on a couch" -> "a cat on a hot dog"). Captions naming no category are left out of the
+sample, so ``--n`` swapped captions are drawn from the shuffled whole.
 """
 
 from __future__ import annotations
