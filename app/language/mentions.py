@@ -179,6 +179,18 @@ def _names_a_colour(tok: Token) -> bool:
                                  or lx.property_kind(after.lower_) == "colour")
 
 
+#: Participles a thing's colour is said after ("a ball colored red", "a car painted blue").
+_COLOUR_GIVING_WORDS = _COLOURED_WORDS | {"painted", "dyed"}
+
+
+def _colour_after_coloured(tok: Token) -> bool:
+    """Is ``tok`` a colour word right after "colored" / "painted" (the tagger may take it for a noun, the head of
+    the phrase): the colour of the thing before, not a thing?"""
+    return tok.i > 0 and tok.doc[tok.i - 1].lower_ in _COLOUR_GIVING_WORDS and (
+        lx.property_kind(tok.lower_) == "colour"
+    )
+
+
 def _nounish(tok: Token) -> bool:
     """Can this token head (or be part of) an object name?"""
     if not _word_ok(tok):
@@ -196,6 +208,8 @@ def _nounish(tok: Token) -> bool:
         return True
     if _names_a_colour(tok):
         return False  # "an orange colored sofa", "something airplane coloured": the colour of a thing, no orange
+    if _colour_after_coloured(tok):
+        return False  # "a ball colored red", "a cat coloured orange": the colour said after, no orange either
     if low in lx.ING_NOUNS and tok.tag_ == "VBG" and tok.dep_ == "pobj" and any(
         c.dep_ in ("compound", "det", "amod", "poss") for c in tok.children
     ):
@@ -390,6 +404,10 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
         is_head = i in forced or (
             _nounish(tok) and not misread_verb(doc, i) and not (i + 1 < sent.end and _continues_noun(doc, i, sent.end))
         )
+        if is_head and i in forced and tok.dep_ in ("compound", "amod") and tok.head.i > i and (
+            lemma(tok.head) in lx.WORN_NOUNS
+        ):
+            is_head = False  # "a traffic light soccer jersey", "a teddy bear costume": how the worn thing looks
         if is_head and _is_property_word(tok) and _coordinated_modifier(doc, i, sent.end):
             is_head = False  # "the grey and yellow parts": "grey" modifies "parts"
         if is_head and i not in forced and tok.dep_ == "npadvmod" and tok.head.i > i and tok.head.dep_ == "amod" and (
@@ -419,6 +437,16 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             prev.end, prev.text = mention.end, doc[prev.start : mention.end].text
             floor = mention.end
             continue
+        if mention.kind == "object" and prev is not None and prev.kind == "object" and prev.end == mention.start and (
+            doc[prev.head].dep_ == "compound" and prev.label == mention.label and prev.end - prev.start > 1
+            and not prev.explicit_count
+        ):
+            # "an ice cream sundae": a multiword name (read first, as its own mention) before a word naming the same
+            # thing is one thing, counted by its head ("two ice cream sundaes")
+            mentions.pop()
+            whole = _build_mention(doc, mention.head, prev.start, sent, s_index, "")
+            mention = whole if whole is not None and whole.label == mention.label else mention
+            mention.start, mention.text = prev.start, doc[prev.start : mention.end].text
         floor = mention.end
         mentions.append(mention)
         if mention.kind == "object":
@@ -927,8 +955,11 @@ def counts_a_modifier(doc: Doc, k: int, head: int) -> bool:
     "Two dog beds" and "three tennis balls" count the beds and the balls."""
     nxt = doc[k + 1] if k + 1 < head else None
     n = _number(doc[k])
+    low = doc[head].lower_
+    # ("two ice cream sundaes": a plural the tagger took for a singular, its singular a known object)
+    plural_said = low.endswith("s") and not low.endswith("ss") and not _known(low) and _known(low[:-1])
     return n is not None and n > 1 and nxt is not None and nxt.tag_ == "NN" and nxt.dep_ == "compound" and (
-        not _is_plural(doc[head]))
+        not _is_plural(doc[head]) and not plural_said)
 
 
 def _the_vantage(tok: Token) -> bool:
@@ -1118,7 +1149,9 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         lx.canonical_label(lemma(doc[i])) not in pictured_of(doc)
     ):
         return True  # "a seating area", "a boarding area", "a picnic area": a region named by its use, no seating
-    if nxt.lower_ in lx.NON_ENTITY_NOUNS and nxt.lower_ not in ("part",) and not _names_setting(nxt.lower_) and (
+    # "the clock hands", "orange slices": a plural part word as its singular ("broken seat tops" stay the seat's)
+    part = nxt.lower_ if nxt.lower_ in lx.NON_ENTITY_NOUNS or lemma(doc[i]) in lx.PART_NOUNS else lemma(nxt)
+    if part in lx.NON_ENTITY_NOUNS and part not in ("part",) and not _names_setting(part) and (
         _repaired_in_context(doc, i + 1, doc[i].sent, nxt.lower_) == nxt.lower_  # "a coin meter": a parking meter
     ):
         # "the dog front" is not a compound, "a bed side" rarely: treat the non-entity noun as separate (but "a
@@ -1276,8 +1309,13 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 note_not_drawn(doc, head, lx.NotDrawnKind.PICTURE, s_index)
             elif surface in lx.BODY_PARTS and _a_body_part(tok):
                 # "in his right hand", "puts her feet up": a part of its owner's body (not a measure, "six feet
-                # tall", nor "on the other hand"), drawn with the owner: said so, never silently lost
-                note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
+                # tall", nor "on the other hand"), drawn with the owner: said so, never silently lost; after a
+                # thing's name it is the thing's ("the clock hands", drawn with the clock)
+                before = doc[head - 1] if head > sent.start else None
+                thing = before is not None and before.pos_ in NOUN_POS and _known(lemma(before)) and (
+                    lx.canonical_label(lemma(before)) not in lx.ANIMATE_LABELS
+                )
+                note_not_drawn(doc, head, lx.NotDrawnKind.PART if thing else lx.NotDrawnKind.BODY_PART, s_index)
             elif any(c.dep_ == "poss" and c.pos_ in NOUN_POS for c in tok.children):
                 note_not_drawn(doc, head, _part_kind(tok, surface), s_index)  # "the lamp's shade", "the car's side"
             return None
@@ -1465,6 +1503,15 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             _had_with_by(tok, lx.PERSON_LABELS)
         ):
             whole = None  # "a woman with a pony tail", "a girl with bunny ears": her hair, no pony to draw
+        held_class = lemma(compounds[-1]) if compounds else ""
+        if whole is None and surface in lx.SUPPORT_NOUNS and surface not in pictured_of(doc) and (
+            held_class in lx.GENERIC_NOUNS and compounds[-1].i == name_start - 1
+        ):
+            # "a fruit stand", "a vegetable stand": a stall heaped with its wares, of which no picture is drawn but
+            # the wares: the class word, drawn as its members (one for one stand: a thing beside the stand is
+            # beside its fruit, not beside each of several)
+            label, mention_kind = held_class, "generic"
+            props = [p for p in props if p != compounds[-1].lower_]
         if whole is not None:
             label, mention_kind = whole, "object"
             props = [p for p in props if p not in {t.lower_ for t in compounds}]
