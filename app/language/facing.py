@@ -47,7 +47,7 @@ def _lemma(tok: Token) -> str:
                  if w in _AIMED), tok.lemma_.lower())
 
 
-def _agent(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
+def verb_agent(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
     """The subject of ``verb``; a participle's noun ("a chair facing the window"); a relative clause's noun; the
     first conjunct's subject ("a dog sits and watches a bird")."""
     for c in verb.children:
@@ -62,7 +62,7 @@ def _agent(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
     head = verb.head
     if verb.dep_ in ("conj", "advcl", "xcomp") and head.i != verb.i:
         if head.pos_ in ("VERB", "AUX"):
-            return _agent(head, mentions)  # ("bends down to look at a boy": the one who bends)
+            return verb_agent(head, mentions)  # ("bends down to look at a boy": the one who bends)
         if head.pos_ == "NOUN" and mention_at(mentions, head.i) is None and head.i > 0:
             return mention_at(mentions, head.i - 1)  # (that verb tagged a noun after its subject: "a giraffe bends")
     return None
@@ -71,7 +71,7 @@ def _agent(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
 def _agents(tok: Token, agent: Mention, sent: Span, mentions: Sequence[Mention]) -> list[str]:
     """The entities the verb at ``tok`` turns: its subject's and those joined to it; for a verb tagged a noun and
     hung in the subjects' list ("a cat, a dog and a goat stare"), the list's."""
-    agents = _with_conjuncts(sent.doc, agent, mentions)
+    agents = with_conjuncts(sent.doc, agent, mentions)
     if tok.pos_ == "NOUN":
         up = tok
         while up.dep_ in ("conj", "appos") and up.head.i != up.i:
@@ -105,7 +105,7 @@ def _at_each_other(verb: Token, mentions: Sequence[Mention]) -> bool:
     return False
 
 
-def _with_conjuncts(doc: Doc, agent: Mention, mentions: Sequence[Mention]) -> list[str]:
+def with_conjuncts(doc: Doc, agent: Mention, mentions: Sequence[Mention]) -> list[str]:
     """The agent's entities and those of the subjects joined to it by "and" ("a boy and his dog run toward ...")."""
     ids = list(agent.entity_ids)
     stack = [c for c in doc[agent.head].children if c.dep_ == "conj"]
@@ -145,7 +145,7 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
             continue
         word = _lemma(tok)
         facing_verb = word in _AIMED
-        agent = _agent(tok, mentions) if tok.pos_ != "NOUN" else None
+        agent = verb_agent(tok, mentions) if tok.pos_ != "NOUN" else None
         if agent is None and tok.pos_ == "NOUN" and facing_verb and tok.i > sent.start:
             # "A fox stares at a rabbit" tagged a noun after its subject: the subject is the mention before it
             agent = mention_at(mentions, tok.i - 1)

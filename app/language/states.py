@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from app.language.facing import _agent, _with_conjuncts
+from app.language.facing import verb_agent, with_conjuncts
 from app.language.mentions import Mention, mention_at
 from app.language.model import FLOATING, LYING, SWIMMING, WADING
 from app.language.nlp import Doc, Span, Token
@@ -100,11 +100,11 @@ def sentence_states(sent: Span, mentions: Sequence[Mention]) -> dict[str, str]:
         state = verb_state(tok, mentions)
         if state is None:
             continue
-        agent = _agent(tok, mentions) if not _tagged_noun(tok) else next(
+        agent = verb_agent(tok, mentions) if not _tagged_noun(tok) else next(
             (m for c in tok.children if c.dep_ == "compound" and (m := mention_at(mentions, c.i)) is not None), None)
         if agent is None or agent.kind not in ("object", "pronoun"):
             continue
-        for eid in _with_conjuncts(sent.doc, agent, mentions):
+        for eid in with_conjuncts(sent.doc, agent, mentions):
             out.setdefault(eid, state)
     return out
 
