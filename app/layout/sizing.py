@@ -306,9 +306,10 @@ def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
     times its height) and a size adjective scales an object after it. The stack was then taller than the canvas
     (1.2 - 1.3 canvas heights), so the sampler put the load's foot down at the bottom of the support, which ``on``
     still accepts: the dog stood over the banana, the refrigerator hid the toothbrush. In 400 swapped COCO captions
-    34 of 135 ``on`` relations to a support without a seat line sank the load more than 0.15 of the support's
-    height into it; with the stack fitted, 11. (The NSR-1K photos of "a cat laying on top of a keyboard" overlap
-    the two boxes, so their IoU rewarded the sunk cat: 0.162 -> 0.155 of natural-prompt boxes over 0.5.)"""
+    34 / 21 / 11 of 135 ``on`` relations to a support without a seat line sank the load more than 0.15 / 0.3 / 0.5
+    of the support's height into it; with the stack fitted, 30 / 13 / 5. (The NSR-1K photos of "a cat laying on
+    top of a keyboard" overlap the two boxes, so their IoU rewarded the sunk cat: 0.162 -> 0.155 of natural-prompt
+    boxes over 0.5.)"""
     ids = [e.id for e in ground if e.id in sizes]
     if len(ids) < 2:
         return sizes
