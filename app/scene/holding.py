@@ -17,7 +17,7 @@ the layout judges "in". So the fidelity report says what is drawn.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
 import numpy as np
@@ -182,6 +182,23 @@ def relation_checks(layout: Layout, frames: Sequence[RelationFrame], description
             set(hidden_objects(layout.objects, description, frozenset(layout.missing_assets))))
 
 
+def kept_trial(layout: Layout, boxes: Mapping[str, tuple[float, float, float, float]],
+               frames: Sequence[RelationFrame], description: Description, checks: Sequence[RelationCheck],
+               hidden: set[str], exempt: Callable[[RelationCheck], bool] = lambda c: False
+               ) -> tuple[Layout, list[RelationCheck], set[str]] | None:
+    """The keep-or-leave rule of every change made on the drawing (a held thing slid, a person seated or laid
+    down, an occupant in a window, a swimmer in the water): ``layout`` with the ``boxes`` (layout boxes by id) made
+    what is drawn, with its checks and hidden objects (:func:`relation_checks`), when no relation ``checks`` held
+    breaks (bar those ``exempt`` says are judged on the drawing instead) and nothing beyond ``hidden`` is hidden;
+    None when the change is to be left."""
+    trial = replace(layout, objects=[replace(o, box=boxes[o.id]) if o.id in boxes else o for o in layout.objects])
+    new_checks, new_hidden = relation_checks(trial, frames, description)
+    if new_hidden <= hidden and all(n.satisfied or not o.satisfied or exempt(o)
+                                    for o, n in zip(checks, new_checks, strict=True)):
+        return trial, new_checks, new_hidden
+    return None
+
+
 def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, sil: Silhouette,
                   size: tuple[int, int], movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
     """Slide each held thing of ``movable`` (all, when None) that its holder's picture does not touch onto it,
@@ -210,19 +227,17 @@ def hold_in_hands(drawn: list[Drawn], layout: Layout, description: Description, 
         shifts = (_in_mouth_or_hand(out[at[thing]], out[at[holder]], sil, width, height) if rel == Relation.IN
                   else [(dx, 0) for dx in _slide(out[at[thing]], out[at[holder]], sil, width)])
         for dx, dy in shifts:
-            objects = [replace(o, box=(o.box[0] + dx / width, o.box[1] + dy / height, *o.box[2:]))
-                       if o.id in moving else o for o in layout.objects]
-            trial = replace(layout, objects=objects)
-            new_checks, new_hidden = relation_checks(trial, frames, description)
-            kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0], Relation(o.relation)) in held_frames
-                       for o, n in zip(checks, new_checks, strict=True))
-            if kept and new_hidden <= hidden:
+            boxes = {o.id: (o.box[0] + dx / width, o.box[1] + dy / height, *o.box[2:]) for o in layout.objects
+                     if o.id in moving}
+            kept = kept_trial(layout, boxes, frames, description, checks, hidden,
+                              lambda o: (o.agent, o.themes[0], Relation(o.relation)) in held_frames)
+            if kept is not None:
                 for m in moving:
                     if m in at:
                         x, y, w, h = out[at[m]].instance.box_px
                         out[at[m]] = Drawn(replace(out[at[m]].instance, box_px=(x + dx, y + dy, w, h)),
                                            out[at[m]].image)
-                layout, checks, hidden = trial, new_checks, new_hidden
+                layout, checks, hidden = kept
                 break
     return out, replace(layout, relations=judged_on_drawing(checks, out, pairs, sil))
 

@@ -38,7 +38,7 @@ from app.layout.ground import ground_band
 from app.layout.kinds import WATER_BAND, label_group
 from app.layout.model import Layout
 from app.scene.boxes import layout_box
-from app.scene.holding import carried_along, relation_checks
+from app.scene.holding import carried_along, kept_trial, relation_checks
 from app.scene.library import Asset
 from app.scene.occupants import SEEN_SHARE
 from app.scene.seating import PosedPicture, Seat, placed_seated
@@ -151,13 +151,10 @@ def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, 
             if new is None:
                 continue
             seen = new.instance.clip_px or new.instance.box_px
-            box = layout_box(seen, *size)
-            trial = replace(layout, objects=[replace(o, box=box) if o.id == oid else o for o in layout.objects])
-            new_checks, new_hidden = relation_checks(trial, frames, description)
-            kept = all(n.satisfied or not o.satisfied for o, n in zip(checks, new_checks, strict=True))
-            if kept and new_hidden <= hidden:
+            kept = kept_trial(layout, {oid: layout_box(seen, *size)}, frames, description, checks, hidden)
+            if kept is not None:
                 out[k] = new
-                layout, checks, hidden = trial, new_checks, new_hidden
+                layout, checks, hidden = kept
                 changed = True
                 break
     # (unchanged, the layout keeps its relations as judged before, on the drawing where that was done)

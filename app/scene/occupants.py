@@ -25,7 +25,7 @@ from app.language.model import Description, Relation, RelationFrame
 from app.layout.kinds import label_group
 from app.layout.model import Layout
 from app.scene.boxes import intersection, layout_box, picture_point
-from app.scene.holding import relation_checks
+from app.scene.holding import kept_trial, relation_checks
 from app.scene.library import Asset
 from app.scene.supervision import Drawn
 
@@ -153,14 +153,12 @@ def seat_occupants(drawn: list[Drawn], layout: Layout, description: Description,
                 new = in_window(out[at[who]], window, facing, person, size)
                 if new is None or new.instance.clip_px is None:
                     continue
-                box = layout_box(new.instance.clip_px, *size)
-                trial = replace(layout, objects=[replace(o, box=box) if o.id == who else o for o in layout.objects])
-                new_checks, new_hidden = relation_checks(trial, frames, description)
-                kept = all(n.satisfied or not o.satisfied for o, n in zip(checks, new_checks, strict=True))
-                if kept and new_hidden <= hidden:
+                kept = kept_trial(layout, {who: layout_box(new.instance.clip_px, *size)}, frames, description,
+                                  checks, hidden)
+                if kept is not None:
                     out[at[who]] = new
                     free.remove(window)
-                    layout, checks, hidden = trial, new_checks, new_hidden
+                    layout, checks, hidden = kept
                     break
     return out, replace(layout, relations=checks)
 

@@ -41,7 +41,7 @@ from app.language.model import Description, Relation, RelationFrame
 from app.layout.kinds import RIDEABLE, SEATS, SUPPORT_DEPTH, label_group
 from app.layout.model import Layout, RelationCheck
 from app.scene.boxes import layout_box, picture_point
-from app.scene.holding import GRIP, Silhouette, carried_along, held_pairs, relation_checks
+from app.scene.holding import GRIP, Silhouette, carried_along, held_pairs, kept_trial, relation_checks
 from app.scene.library import Asset
 from app.scene.supervision import Drawn
 from app.scene.verified import VerifiedImage
@@ -396,19 +396,16 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
             moved = {m: (_at_hand(out[at[m]], new, hand, size) if held.get(m) == person and hand is not None
                          else _kept_relative(out[at[m]], out[at[person]], new, size)) for m in along}
             boxes = {m: layout_box(d.instance.box_px, *size) for m, d in {person: new, **moved}.items()}
-            trial = replace(layout, objects=[replace(o, box=boxes[o.id]) if o.id in boxes else o
-                                             for o in layout.objects])
-            new_checks, new_hidden = relation_checks(trial, frames, description)
             # the seated relation is judged on the drawing below, and so is a held thing's "next to" its holder, by
             # touch (app.scene.holding): boxes overlapping more than beside boxes do is how a hand holds a cup
-            kept = all(n.satisfied or not o.satisfied or (o.agent, o.themes[0]) in posed_frames
-                       or (held.get(o.agent) == o.themes[0] and Relation(o.relation) == Relation.NEXT_TO)
-                       for o, n in zip(checks, new_checks, strict=True))
-            if kept and new_hidden <= hidden:
+            kept = kept_trial(layout, boxes, frames, description, checks, hidden, lambda o: (
+                (o.agent, o.themes[0]) in posed_frames
+                or (held.get(o.agent) == o.themes[0] and Relation(o.relation) == Relation.NEXT_TO)))
+            if kept is not None:
                 out[at[person]] = new
                 for m, d in moved.items():
                     out[at[m]] = d
-                layout, checks, hidden = trial, new_checks, new_hidden
+                layout, checks, hidden = kept
                 break
     return out, replace(layout, relations=judged_seated(checks, out, posed_on, asset_of))
 
