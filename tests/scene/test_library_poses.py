@@ -4,7 +4,6 @@ seating stage and the resting of things on their supports put together."""
 from __future__ import annotations
 
 import io
-import json
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +14,7 @@ from PIL import Image
 from app.layout.kinds import RIDEABLE, SEATS
 from app.scene import EmbeddedLibrary
 from app.scene.library import Asset
+from tests.scene.scene_inputs import one_picture_library
 
 PX = 10  # rendered pixels per file unit: fine enough to find an outline's edge to a tenth of a unit
 
@@ -184,17 +184,8 @@ def test_a_posed_picture_is_a_candidate_of_its_label(library: EmbeddedLibrary) -
 
 def test_entries_without_the_new_keys_load_as_none(tmp_path: Path) -> None:
     # an index written before issue 12 (or any ordinary entry) has no pose, hip, stature or seat
-    svg = ('<svg viewBox="0 0 72 72" xmlns="http://www.w3.org/2000/svg">'
-           '<rect x="10" y="10" width="50" height="5"/></svg>')
-    (tmp_path / "assets").mkdir()
-    (tmp_path / "assets" / "x.svg").write_text(svg, encoding="utf-8")
-    entry = {"id": "x", "labels": ["box"], "rank": 0, "title": "x", "source": "sketchbot", "licence": "MIT",
-             "attribution": "a", "url": None, "files": {"line": "assets/x.svg", "colour": "assets/x.svg"},
-             "format": "svg", "box": [9, 9, 52, 7]}
-    seated = {**entry, "id": "y", "pose": "seated", "hip": [30, 40], "stature": 60, "facing": "left"}
-    index = {"labels": {"box": {"synonyms": [], "tags": []}}, "assets": [entry, seated]}
-    (tmp_path / "library.json").write_text(json.dumps(index), encoding="utf-8")
-    lib = EmbeddedLibrary(tmp_path)
+    lib = one_picture_library(tmp_path, "box", (9, 9, 52, 7),
+                              [{"id": "y", "pose": "seated", "hip": [30, 40], "stature": 60, "facing": "left"}])
     a = lib.assets["x"]
     assert (a.pose, a.hip, a.stature, a.seat) == (None, None, None, None)
     assert lib.assets["y"].hip == (30.0, 40.0) and lib.assets["y"].stature == 60.0

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import io
-import json
 import math
 from pathlib import Path
 
@@ -13,6 +12,7 @@ from PIL import Image
 
 from app.scene import EmbeddedLibrary
 from app.scene.library import Asset
+from tests.scene.scene_inputs import one_picture_library
 
 PX = 10  # rendered pixels per file unit: a quarter-unit edge is 2-3 pixels
 
@@ -108,17 +108,8 @@ def test_no_other_picture_has_windows(library: EmbeddedLibrary) -> None:
 
 
 def test_an_index_without_windows_loads_as_none(tmp_path: Path) -> None:
-    svg = ('<svg viewBox="0 0 72 72" xmlns="http://www.w3.org/2000/svg">'
-           '<rect x="10" y="20" width="50" height="30"/></svg>')
-    (tmp_path / "assets").mkdir()
-    (tmp_path / "assets" / "x.svg").write_text(svg, encoding="utf-8")
-    entry = {"id": "x", "labels": ["van"], "rank": 0, "title": "x", "source": "sketchbot", "licence": "MIT",
-             "attribution": "a", "url": None, "files": {"line": "assets/x.svg", "colour": "assets/x.svg"},
-             "format": "svg", "box": [9, 19, 52, 32]}
-    glazed = {**entry, "id": "y", "rank": 1, "windows": [[12, 22, 10, 6], [30, 22, 10, 6.5]]}
-    index = {"labels": {"van": {"synonyms": [], "tags": []}}, "assets": [entry, glazed]}
-    (tmp_path / "library.json").write_text(json.dumps(index), encoding="utf-8")
-    lib = EmbeddedLibrary(tmp_path)
+    lib = one_picture_library(tmp_path, "van", (9, 19, 52, 32),
+                              [{"id": "y", "rank": 1, "windows": [[12, 22, 10, 6], [30, 22, 10, 6.5]]}])
     assert lib.assets["x"].windows is None
     assert lib.assets["y"].windows == ((12.0, 22.0, 10.0, 6.0), (30.0, 22.0, 10.0, 6.5))
     assert [c.key for c in lib.search("van")] == ["x", "y"]
