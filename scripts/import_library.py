@@ -101,7 +101,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "potted plant": (["houseplant", "pot plant", "plant pot", "pottedplant", "plant"], ["plant", "indoor"],
                      ["om:1FAB4", "sb:potted plant", "sb:flower pot"]),
     "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F", "sb:woolly sheep"]),
-    "sofa": (["couch", "settee", "loveseat", "divan"], ["furniture", "indoor"], ["sb:sofa", "om:1F6CB"]),
+    "sofa": (["couch", "settee", "loveseat", "divan"], ["furniture", "indoor"],
+             ["sb:sofa", "om:1F6CB", "sb:chesterfield sofa"]),
     "train": (["locomotive", "railway", "engine", "railroad"], ["vehicle"], ["om:1F686", "om:1F682", "om:1F684"]),
     "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"],
            ["om:1F4FA", "sb:old tv", "sb:flat tv"]),
@@ -134,11 +135,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s"]),
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
-    "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s"]),
+    "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
     "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
     "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
     "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s"]),
-    "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F"]),
+    "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F", "sb:halved apple"]),
     "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F"]),
     "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"], ["om:1F9F8", "sb:sitting teddy bear"]),
     "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
@@ -153,11 +154,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
     "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s"]),
     # --- COCO scene objects ---
-    "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed"]),
+    "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed", "sb:bunk bed"]),
     "lamp": (["floor lamp", "standard lamp", "light", "table lamp", "desk lamp"], ["furniture", "indoor"],
              ["sb:lamp", "sb:table lamp"]),
     "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench"]),
-    "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet"]),
+    "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet", "sb:front toilet"]),
     "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1", "sb:clawfoot bathtub"]),
     "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
     "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window"]),
@@ -177,7 +178,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
-    "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse"]),
+    "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422"]),
@@ -219,30 +220,31 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "suitcase": (["luggage"], ["bag"], ["om:1F9F3", "sb:trolley suitcase"]),
     "tie": (["necktie"], ["clothing"], ["om:1F454", "sb:striped tie"]),
     "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7", "om:1F370"]),
-    "banana": ([], ["food", "fruit"], ["om:1F34C", "sb:bananas"]),
-    "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0"]),
+    "banana": ([], ["food", "fruit"], ["om:1F34C", "sb:bananas", "sb:half-peeled banana"]),
+    "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0", "sb:orange wedge"]),
     "pear": ([], ["food", "fruit"], ["om:1F350", "sb:pear"]),
     "grapes": (["grape"], ["food", "fruit"], ["om:1F347", "sb:bunch of grapes"]),
     "strawberry": ([], ["food", "fruit"], ["om:1F353", "sb:strawberry"]),
     "watermelon": ([], ["food", "fruit"], ["om:1F349", "sb:whole watermelon"]),
-    "broccoli": ([], ["food", "vegetable"], ["om:1F966", "sb:broccoli"]),
-    "carrot": ([], ["food", "vegetable"], ["om:1F955", "sb:carrot"]),
-    "sandwich": ([], ["food"], ["om:1F96A", "sb:club sandwich"]),
-    "donut": (["doughnut"], ["food"], ["om:1F369", "sb:iced donut"]),
+    "broccoli": ([], ["food", "vegetable"], ["om:1F966", "sb:broccoli", "sb:broccoli spear"]),
+    "carrot": ([], ["food", "vegetable"], ["om:1F955", "sb:carrot", "sb:bunch of carrots"]),
+    "sandwich": ([], ["food"], ["om:1F96A", "sb:club sandwich", "sb:sub sandwich"]),
+    "donut": (["doughnut"], ["food"], ["om:1F369", "sb:iced donut", "sb:chocolate donut"]),
     "bread": (["loaf", "baguette"], ["food"], ["om:1F35E", "om:1F956", "om:E0CA"]),
     "ice cream": (["icecream", "ice cream cone", "sundae"], ["food"], ["om:1F368", "om:1F366"]),
     "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375", "sb:paper coffee cup"]),
-    "wine glass": (["glass", "wineglass"], ["kitchen", "drink"], ["om:1F377", "sb:wine glass"]),
+    "wine glass": (["glass", "wineglass"], ["kitchen", "drink"],
+                   ["om:1F377", "sb:wine glass", "sb:glass of white wine"]),
     "teapot": ([], ["kitchen"], ["om:1FAD6", "sb:blue teapot"]),
-    "bowl": ([], ["kitchen"], ["om:1F963", "sb:bowl"]),
+    "bowl": ([], ["kitchen"], ["om:1F963", "sb:bowl", "om:1F35C"]),
     "spoon": ([], ["kitchen"], ["om:1F944", "sb:teaspoon", "sb:wooden spoon"]),
-    "fork": (["cutlery"], ["kitchen"], ["om:1F374", "sb:fork"]),
+    "fork": (["cutlery"], ["kitchen"], ["om:1F374", "sb:fork", "sb:wooden fork"]),
     "knife": (["kitchen knife"], ["kitchen", "tool"], ["om:1F52A", "sb:table knife", "sb:kitchen knife"]),
-    "scissors": ([], ["tool", "office"], ["om:2702", "sb:scissors"]),
-    "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB", "sb:laptop"]),
-    "keyboard": ([], ["electronics"], ["om:2328", "om:E1D1"]),
+    "scissors": ([], ["tool", "office"], ["om:2702", "sb:scissors", "sb:closed scissors"]),
+    "laptop": (["notebook computer"], ["electronics"], ["om:1F4BB", "sb:laptop", "sb:angled laptop"]),
+    "keyboard": ([], ["electronics"], ["om:2328", "om:E1D1", "sb:black keyboard"]),
     "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
-                   ["om:1F4F1", "sb:flip phone"]),
+                   ["om:1F4F1", "sb:flip phone", "sb:smartphone with apps"]),
     "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8"]),
     "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
     "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
@@ -257,23 +259,26 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
                      ["sb:fire hydrant", "sb:yellow hydrant"]),
-    "vase": (["flower vase", "amphora"], ["indoor", "decoration"], ["sb:vase", "sb:vase of flowers"]),
-    "microwave": (["microwave oven"], ["kitchen", "appliance", "indoor"], ["sb:microwave", "sb:white microwave"]),
+    "vase": (["flower vase", "amphora"], ["indoor", "decoration"],
+             ["sb:vase", "sb:vase of flowers", "sb:porcelain vase"]),
+    "microwave": (["microwave oven"], ["kitchen", "appliance", "indoor"],
+                  ["sb:microwave", "sb:white microwave", "sb:open microwave"]),
     "oven": (["stove", "cooker", "kitchen stove", "gas stove", "stovetop", "stove top"],
-             ["kitchen", "appliance", "indoor"], ["sb:oven", "sb:gas stove"]),
+             ["kitchen", "appliance", "indoor"], ["sb:oven", "sb:gas stove", "sb:open oven"]),
     "refrigerator": (["fridge", "freezer", "icebox", "fridge freezer"], ["kitchen", "appliance", "indoor"],
                      ["sb:refrigerator", "sb:side-by-side fridge", "sb:retro fridge"]),
     "sink": (["washbasin", "wash basin", "basin", "washstand", "bathroom sink", "kitchen sink"],
-             ["indoor", "bathroom", "kitchen"], ["sb:sink", "sb:kitchen sink"]),
+             ["indoor", "bathroom", "kitchen"], ["sb:sink", "sb:kitchen sink", "sb:vanity sink"]),
     "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard", "sb:longboard"]),
     "parking meter": (["parking metre", "pay station"], ["road", "city", "street"],
                       ["sb:parking meter", "sb:double parking meter"]),
     "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard", "sb:upright snowboard"]),
     "remote": (["remote control", "tv remote", "clicker", "remote controller"], ["indoor", "electronics"],
-               ["sb:remote", "sb:slim remote"]),
-    "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"], ["sb:toaster", "sb:chrome toaster"]),
+               ["sb:remote", "sb:slim remote", "sb:flat remote"]),
+    "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"],
+                ["sb:toaster", "sb:chrome toaster", "sb:red toaster"]),
     "hair drier": (["hair dryer", "hairdryer", "hairdrier", "blow dryer", "blow drier", "blowdryer"],
-                   ["bathroom", "indoor"], ["sb:hair drier", "sb:blue hair drier"]),
+                   ["bathroom", "indoor"], ["sb:hair drier", "sb:blue hair drier", "sb:pink hair drier"]),
     "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5", "sb:toothbrush", "sb:electric toothbrush"]),
     # --- the "Scene fidelity" issue: nouns of COCO captions that had no picture, most frequent first ---
     "plate": (["platter", "saucer"], ["kitchen", "tableware"],
@@ -416,7 +421,7 @@ FACING: dict[str, str] = {
         "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
         "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard", "sb:hen", "sb:goat", "sb:rabbit",
         "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow", "sb:pig", "sb:garden snail", "sb:bee", "sb:donkey",
-        "sb:shark",
+        "sb:shark", "sb:sitting mouse",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -482,9 +487,9 @@ POSES: dict[str, dict[str, tuple[tuple[float, float], float | str]]] = {"seated"
 #: a bactrian camel's two); a cycle its saddle. The kick scooter has no seat: its line is the deck one stands on.
 SEAT: dict[str, tuple[float, float, float]] = {
     "sb:bench": (6.0, 66.0, 41.0), "sb:garden bench": (14.0, 58.0, 33.0),
-    "sb:sofa": (15.0, 57.0, 36.0), "om:1F6CB": (13.0, 52.0, 45.5),
+    "sb:sofa": (15.0, 57.0, 36.0), "om:1F6CB": (13.0, 52.0, 45.5), "sb:chesterfield sofa": (17.0, 55.0, 39.0),
     "om:1FA91": (24.0, 54.0, 33.0), "om:E141": (21.0, 52.0, 34.0), "sb:kitchen chair": (16.0, 44.0, 35.0),
-    "om:1F6BD": (15.0, 42.0, 29.0), "sb:toilet": (10.0, 46.0, 32.0),
+    "om:1F6BD": (15.0, 42.0, 29.0), "sb:toilet": (10.0, 46.0, 32.0), "sb:front toilet": (14.0, 58.0, 29.0),
     "om:1F40E": (28.0, 46.0, 25.5), "sb:horse": (39.0, 55.0, 23.5),
     "om:1F993": (30.0, 48.0, 25.5), "sb:zebra": (39.0, 55.0, 23.5),
     "om:E001": (27.0, 46.0, 25.5), "sb:donkey": (39.0, 55.0, 23.5),
@@ -496,6 +501,7 @@ SEAT: dict[str, tuple[float, float, float]] = {
     # a bed's line is the top of its blanket between the headboard and the footboard, where one lies on the bed
     # (the pillow at the headboard end is a little higher: the lying figures' heads are too)
     "om:1F6CF": (8.0, 65.0, 29.7), "sb:bed": (13.0, 60.0, 32.0),
+    "sb:bunk bed": (13.0, 60.0, 44.0),  # the lower bunk's blanket: one lies in the bed, not on its roof
     # boats and ships: the deck what is on them stands on, the same way (the top of the hull's outline between
     # the bow and the stern, clear of a mast, a cabin or a superstructure; a canoe's gunwale); a thing "on a boat"
     # rests there, not on the top of its sail (app.scene.generator's rest_on_supports)
@@ -598,6 +604,18 @@ NOTES = {
            "spoon), knife (a kitchen knife), chair (a kitchen chair from the side), table (round, on a pedestal), tv "
            "(a flat screen), refrigerator (a round-topped one), toothbrush (electric), kite (a diamond kite), pizza "
            "(a slice), potted plant (a flower in a pot), sheep and cow.",
+    "toaster": "more third pictures drawn for sketchbot (sb:) for COCO categories: sofa (a buttoned chesterfield), "
+               "bed (a bunk bed; its seat line is the lower bunk), toilet (from the front), laptop (open at an "
+               "angle), cell phone (a smartphone showing its apps), keyboard (a black one in perspective, with its "
+               "cable), mouse (the animal, sitting up), remote (lying at a slant, coloured keys), microwave (its "
+               "door open), oven (its door let down), toaster (a rounded red one), sink (a basin on a vanity unit), "
+               "vase (blue-and-white porcelain), scissors (shut), hair drier (pink, pointing up), wine glass (white "
+               "wine), fork (a wooden handle), banana (half peeled), apple (cut in half), sandwich (a sub roll), "
+               "orange (a wedge), broccoli (a head on a long stalk, lying), carrot (a bunch of three), hot dog "
+               "(from the side, mustard) and donut (chocolate, from above). The third bowl is OpenMoji's steaming "
+               "bowl (1F35C), a bowl of noodles with chopsticks. Looked at and changed before they were kept: a "
+               "halved apple whose pips and core line made a face, a hot dog without the far half of its bun, a "
+               "hair drier whose handle floated under it.",
     "umbrella": "om:1F302 is OpenMoji's closed umbrella.",
     "cake": "om:1F370 is OpenMoji's shortcake: a slice of cake.",
     "clock": "om:1F552 is a clock face (three o'clock), as a wall clock.",
@@ -1820,6 +1838,184 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#ffa7c0", 'ellipse cx="10" cy="29" rx="4" ry="3.5"'),
          ("#3f3f3f", 'path d="M24 62h4v2h-4zM30 62h4v2h-4zM48 62h4v2h-4zM54 62h4v2h-4z"')],
         'path d="M14 21h0"|path d="M62 30c3 2 3 10 2 14"'),
+    # --- more third pictures for COCO categories (furniture, electronics, kitchen things and food) ---
+    "chesterfield sofa": _art(  # a brown leather chesterfield from the front: buttoned back, rolled arms
+        [("#a57939", 'path d="M16 20h40v20H16z"'),
+         ("#a57939", 'path d="M16 40h40v8H16z"'), ("#6a462f", 'path d="M16 48h40v6H16z"'),
+         ("#a57939", 'path d="M4 26a6 6 0 0 1 12 0v28H4z"'), ("#a57939", 'path d="M56 26a6 6 0 0 1 12 0v28H56z"'),
+         ("#6a462f", 'path d="M6 54h5v4H6zM61 54h5v4h-5z"')],
+        'path d="M22 26h0M30 26h0M38 26h0M46 26h0M26 31h0M34 31h0M42 31h0M50 31h0M22 36h0M30 36h0M38 36h0M46 36h0"|'
+        'circle cx="10" cy="26" r="2.5"|circle cx="62" cy="26" r="2.5"|path d="M36 40v8"'),
+    "bunk bed": _art(  # a wooden bunk bed from the side: two beds one above the other between tall posts
+        [("#ea5a47", 'path d="M11 18h50v6H11z"'), ("#ffffff", 'path d="M13 14c0-1 1-2 2-2h8c1 0 2 1 2 2v4H13z"'),
+         ("#a57939", 'path d="M11 24h50v5H11z"'),
+         ("#61b2e4", 'path d="M11 45h50v7H11z"'), ("#ffffff", 'path d="M13 41c0-1 1-2 2-2h8c1 0 2 1 2 2v4H13z"'),
+         ("#a57939", 'path d="M11 52h50v5H11z"'),
+         ("#6a462f", 'path d="M5 6h6v60H5z"'), ("#6a462f", 'path d="M61 6h6v60h-6z"')]),
+    "front toilet": _art(  # a toilet seen from the front: cistern with its button, the seat, the bowl on its foot
+        [("#ffffff", 'rect x="20" y="8" width="32" height="18" rx="1"'), ("#d0cfce", 'path d="M18 4h36v4H18z"'),
+         ("#ffffff", 'path d="M30 26h12v4H30z"'),
+         ("#ffffff", 'path d="M14 34h44c0 9-6 15-13 17l2 13H27l2-13c-7-2-15-8-15-17z"'),
+         ("#d0cfce", 'rect x="12" y="30" width="48" height="4" rx="2"'),
+         ("#d0cfce", 'circle cx="36" cy="16" r="3"')],
+        'path d="M24 64h24"'),
+    "angled laptop": _art(  # an open laptop seen at an angle: silver deck with keys and a touchpad, the screen up
+        [("#3f3f3f", 'path d="M30 8L63 16L66 50L32 42z"'), ("#61b2e4", 'path d="M33 12L60 18.5L62.5 46L35 39.5z"'),
+         ("#d0cfce", 'path d="M32 42L66 50L40 62L6 52z"'),
+         ("#9b9b9a", 'path d="M23.5 54.5L30.3 56.5L35.5 54.5L28.7 52.5z"')],
+        'path d="M31.9 45.5L55.7 52.5M28 47L51.8 54M24.1 48.5L47.9 55.5"|path d="M38 16l10 24"'),
+    "smartphone with apps": _art(  # a black smartphone at a slant, its screen on, rows of app icons
+        [("#3f3f3f", 'rect x="22" y="4" width="28" height="64" rx="5"'),
+         ("#92d3f5", 'rect x="25" y="11" width="22" height="48" rx="1"'),
+         ("#d22f27", 'rect x="28" y="15" width="5" height="5" rx="1"'),
+         ("#fcea2b", 'rect x="39" y="15" width="5" height="5" rx="1"'),
+         ("#5c9e31", 'rect x="28" y="25" width="5" height="5" rx="1"'),
+         ("#f4aa41", 'rect x="39" y="25" width="5" height="5" rx="1"'),
+         ("#1e50a0", 'rect x="28" y="35" width="5" height="5" rx="1"'),
+         ("#ffa7c0", 'rect x="39" y="35" width="5" height="5" rx="1"'),
+         ("#ffffff", 'rect x="27" y="51" width="18" height="5" rx="1"')],
+        'path d="M33 7.5h6"|circle cx="36" cy="63.5" r="1.5"', transform="rotate(20 36 36)"),
+    "black keyboard": _art(  # a black computer keyboard in perspective, rows of grey keys, its cable
+        [("#3f3f3f", 'path d="M12 30h48l8 28H4z"'),
+         ("#9b9b9a", 'path d="M14 34h44l1.5 5h-47z"'), ("#9b9b9a", 'path d="M11.5 42h49l1.5 5H10z"'),
+         ("#9b9b9a", 'path d="M9 50h54l1.5 5h-57z"')],
+        'path d="M22 34l-.5 5M30 34v5M38 34v5M46 34l.5 5M19 42l-.5 5M27 42v5M35 42v5M43 42v5M51 42l.5 5"|'
+        'path d="M22 50l-.5 5M50 50l.5 5"|path d="M36 30c0-8 6-10 10-14s2-10 8-12"'),
+    "sitting mouse": _art(  # a brown mouse sitting up in profile, nose on the left, paws at its chest, a long tail
+        [("#ffa7c0", 'path d="M40 58c10 3 18 2 22-4 2-3 1-7-1-9l1.5-1.5c3 3 4 9 1 13-5 7-14 8-24 5z"'),
+         ("#a57939", 'circle cx="27" cy="12" r="6"'), ("#ffa7c0", 'circle cx="27" cy="12" r="3.5"'),
+         ("#a57939", 'path d="M24 62c-6 0-8-5-7-12 1-9 5-17 12-20 8-3 16 4 17 14 1 8 0 18-6 18z"'),
+         ("#a57939", 'path d="M6 24c3-6 10-10 17-10 6 0 10 4 10 9s-4 8-10 8c-7 0-12-3-17-7z"'),
+         ("#ffa7c0", 'ellipse cx="19" cy="38" rx="3" ry="2"'), ("#ffa7c0", 'ellipse cx="24" cy="62" rx="6" ry="2"')],
+        'path d="M16 21h0"|path d="M6 24h0"|path d="M9 26l-5 2M9 27l-4 4"'),
+    "flat remote": _art(  # a grey remote control lying at a slant, seen from above: power, a pad, coloured keys
+        [("#9b9b9a", 'rect x="4" y="27" width="64" height="18" rx="7"'),
+         ("#d22f27", 'circle cx="12" cy="36" r="2.5"'),
+         ("#d0cfce", 'circle cx="25" cy="36" r="6"'),
+         ("#d22f27", 'rect x="35" y="33" width="4" height="6" rx="1"'),
+         ("#5c9e31", 'rect x="41" y="33" width="4" height="6" rx="1"'),
+         ("#fcea2b", 'rect x="47" y="33" width="4" height="6" rx="1"'),
+         ("#1e50a0", 'rect x="53" y="33" width="4" height="6" rx="1"')],
+        'circle cx="25" cy="36" r="2"|path d="M61 32h0M61 36h0M61 40h0M64.5 34h0M64.5 38h0"',
+        transform="rotate(-25 36 36)"),
+    "open microwave": _art(  # a black microwave with its door open: the lit inside, a turntable, a keypad
+        [("#3f3f3f", 'rect x="16" y="18" width="52" height="38" rx="2"'),
+         ("#fcea2b", 'rect x="20" y="22" width="30" height="30"'),
+         ("#d0cfce", 'ellipse cx="35" cy="47" rx="12" ry="3"'),
+         ("#b1cc33", 'rect x="54" y="23" width="10" height="5"'),
+         ("#3f3f3f", 'path d="M16 18L5 13V61L16 56z"'), ("#61b2e4", 'path d="M13 23L8 21V53L13 51z"'),
+         ("#3f3f3f", 'path d="M19 56h6v3h-6zM59 56h6v3h-6z"')],
+        'path d="M56 33h0M59 33h0M62 33h0M56 37h0M59 37h0M62 37h0M56 41h0M59 41h0M62 41h0"|'
+        'circle cx="59" cy="49" r="2.5"'),
+    "open oven": _art(  # an oven with its door let down, a loaf baking on the shelf inside, knobs along the top
+        [("#ffffff", 'rect x="10" y="8" width="52" height="46" rx="2"'),
+         ("#9b9b9a", 'rect x="10" y="8" width="52" height="10"'),
+         ("#3f3f3f", 'rect x="16" y="23" width="40" height="27"'),
+         ("#a57939", 'path d="M26 42c0-3 4-5 10-5s10 2 10 5v2H26z"'),
+         ("#ffffff", 'path d="M16 54h40l6 10H10z"'), ("#61b2e4", 'path d="M21 56h30l3 6H18z"')],
+        'circle cx="18" cy="13" r="2"|circle cx="27" cy="13" r="2"|circle cx="45" cy="13" r="2"|'
+        'circle cx="54" cy="13" r="2"|path d="M20 44h32"|path d="M30 39l2 2M36 38v2M42 39l-2 2"'),
+    "red toaster": _art(  # a rounded red toaster, two slices of toast jumping out of it
+        [("#f4aa41", 'path d="M20 26l-2-14c0-3 2-5 5-5.5l8-1c3-.4 5 1.5 5.5 4.5l2 14z"'),
+         ("#f4aa41", 'path d="M36 26l2-14c.5-3 2.5-5 5.5-4.5l8 1c3 .5 5 2.5 4.5 5.5l-2 14z"'),
+         ("#d22f27", 'rect x="8" y="28" width="56" height="32" rx="14"'),
+         ("#d0cfce", 'rect x="20" y="40" width="32" height="8" rx="2"'),
+         ("#3f3f3f", 'rect x="64" y="36" width="5" height="6" rx="1"'),
+         ("#3f3f3f", 'path d="M14 58h6v4h-6zM52 58h6v4h-6z"')],
+        'path d="M24 45h0M36 45h0M48 45h0"'),
+    "vanity sink": _art(  # a bathroom basin on a vanity unit: a white bowl on the worktop, a tap, two doors below
+        [("#9b9b9a", 'path d="M44 24V14c0-2 1-3 3-3h-9c-2 0-3 1-3 3v3h3v-2h3v9z"'),
+         ("#ffffff", 'path d="M18 24h36c0 6-7 10-18 10S18 30 18 24z"'),
+         ("#d0cfce", 'path d="M8 34h56v4H8z"'), ("#a57939", 'path d="M11 38h50v24H11z"'),
+         ("#3f3f3f", 'path d="M13 62h4v3h-4zM55 62h4v3h-4z"')],
+        'path d="M36 38v24"|path d="M32 48v4M40 48v4"'),
+    "porcelain vase": _art(  # a white porcelain vase painted in blue: a rim, a flower on its belly, a foot
+        [("#ffffff", 'path d="M28 9h16c0 2-2 3-2 5 0 3 12 8 12 22 0 12-6 20-8 24H26c-2-4-8-12-8-24 0-14 12-19 12-22 '
+                     '0-2-2-3-2-5z"'),
+         ("#1e50a0", 'path d="M27 5h18v4H27z"'), ("#1e50a0", 'path d="M26 60h20v4H26z"'),
+         ("#61b2e4", 'circle cx="30" cy="36" r="4"'), ("#61b2e4", 'circle cx="42" cy="36" r="4"'),
+         ("#61b2e4", 'circle cx="36" cy="30" r="4"'), ("#61b2e4", 'circle cx="36" cy="42" r="4"'),
+         ("#1e50a0", 'circle cx="36" cy="36" r="3"')],
+        'path d="M22 50c4 2 8-1 14 1s10 1 14-1"|path d="M31 18h10"'),
+    "closed scissors": _art(  # a pair of scissors, shut, lying at a slant: blue handles, the blades together
+        [("#d0cfce", 'path d="M33 38L35 7c.2-1.5 1.8-1.5 2 0L39 38z"'),
+         ("#1e50a0", 'path d="M33 37l-4 8h5l3-7z"'), ("#1e50a0", 'path d="M39 37l4 8h-5l-3-7z"'),
+         ("#1e50a0", 'ellipse cx="28" cy="53" rx="6" ry="9"'), ("#ffffff", 'ellipse cx="28" cy="53" rx="3" ry="5.5"'),
+         ("#1e50a0", 'ellipse cx="44" cy="53" rx="6" ry="9"'), ("#ffffff", 'ellipse cx="44" cy="53" rx="3" ry="5.5"'),
+         ("#3f3f3f", 'circle cx="36" cy="34" r="2"')],
+        'path d="M36 31V10"', transform="rotate(40 36 36)"),
+    "pink hair drier": _art(  # a pink hair drier pointing up to the right: round back with its grille, handle
+        [("#ffa7c0", 'path d="M29.7 43.2L35 58c.6 2-.4 3.5-2.4 4.1l-2 .6c-2 .6-3.6-.3-4.2-2.3L22 46A12 12 0 0 0 '
+                     '29.7 43.2z"'),
+         ("#3f3f3f", 'path d="M56 12l8-2 4 13-8 2z"'),
+         ("#ffa7c0", 'circle cx="22" cy="34" r="12"'), ("#d0cfce", 'circle cx="22" cy="34" r="7"')],
+        'path d="M20 22L56 12M33.9 32.3L60 25"|path d="M17 34h10M22 29v10"|path d="M30 53l5-1.5"',
+        fills=(("#ffa7c0", 'path d="M20 22L56 12L60 25L24 35z"'),)),
+    "glass of white wine": _art(  # a tall tulip wine glass of white wine
+        [("#ffffff", 'path d="M26 6h20c2 8 2 16 0 22-2 4-6 6-10 6s-8-2-10-6c-2-6-2-14 0-22z"'),
+         ("#fcea2b", 'path d="M25.2 16h21.6c.6 4.5.3 8.7-.8 12-2 4-6 6-10 6s-8-2-10-6c-1.1-3.3-1.4-7.5-.8-12z"'),
+         ("#d0cfce", 'path d="M26 64c0-3 4-4 10-4s10 1 10 4z"')],
+        'path d="M36 34v26"|path d="M42 20l1 6"'),
+    "wooden fork": _art(  # a fork with a wooden handle at a slant, three tines
+        [("#d0cfce", 'path d="M30 6h3v14h1.5V6h3v14H39V6h3v16c0 4-2.5 6-4 7v5h-4v-5c-1.5-1-4-3-4-7z"'),
+         ("#a57939", 'path d="M33 34h6l1 28c0 2-2 3-4 3s-4-1-4-3z"')],
+        'path d="M36 44h0M36 54h0"', transform="rotate(30 36 36)"),
+    "half-peeled banana": _art(  # a banana standing, its peel pulled half down in three flaps
+        [("#fcea2b", 'path d="M30 28h12c2 12 0 24-4 32-1 2-2 3-4 3s-3-1-3-3c1-10 0-22-1-32z"'),
+         ("#fcf3c8", 'path d="M31 28c-1-10 1-18 5-22 4 4 6 12 5 22z"'),
+         ("#fcea2b", 'path d="M30 28c-7 2-12 8-14 16 4-4 8-7 14-10z"'),
+         ("#fcea2b", 'path d="M42 28c7 2 12 8 13 17-4-5-8-8-13-11z"'),
+         ("#a57939", 'path d="M33 62h4v4h-4z"')],
+        'path d="M36 34v16"'),
+    "halved apple": _art(  # an apple cut in half: red skin round the white flesh, two pips, its stalk and a leaf
+        [("#6a462f", 'path d="M34.5 15l-1-8h2.5l1 8z"'), ("#5c9e31", 'path d="M37 10c3-4 8-5 12-3-2 4-7 6-12 3z"'),
+         ("#d22f27", 'path d="M36 15c-8-4-22-2-24 14-2 14 8 30 16 30 4 0 6-2 8-2s4 2 8 2c8 0 18-16 16-30-2-16-16-18-'
+                     '24-14z"'),
+         ("#fcf3c8", 'path d="M36 19c-7-3-18-1-20 11-2 12 7 24 13 24 3 0 5-2 7-2s4 2 7 2c6 0 15-12 13-24-2-12-13-14-'
+                     '20-11z"'),
+         ("#f1e0a0", 'path d="M36 26c-4 4-6 8-6 12s2 8 6 10c4-2 6-6 6-10s-2-8-6-12z"'),
+         ("#6a462f", 'path d="M34 36c-1 2-1 4 0 5 1-1 1-3 0-5z"'),
+         ("#6a462f", 'path d="M38 36c-1 2-1 4 0 5 1-1 1-3 0-5z"')],
+        'path d="M36 19v7"'),
+    "sub sandwich": _art(  # a long sandwich roll from the side: lettuce, tomato and cheese between the halves
+        [("#f4aa41", 'path d="M6 34c0-6 6-10 14-10h32c8 0 14 4 14 10z"'),
+         ("#5c9e31", 'path d="M4 34h64l-2 4H6z"'), ("#d22f27", 'path d="M7 38h58v4H7z"'),
+         ("#fcea2b", 'path d="M7 42h58l-4 3H11z"'),
+         ("#f4aa41", 'path d="M7 45h58c0 5-4 8-10 8H17c-6 0-10-3-10-8z"')],
+        'path d="M22 28l4-1M34 27l4-1M46 28l4-1"'),
+    "orange wedge": _art(  # a wedge cut from an orange: the rind below, the juicy segments above
+        [("#e27022", 'path d="M6 30h60c0 16-13 28-30 28S6 46 6 30z"'),
+         ("#ffffff", 'path d="M10 30h52c0 13-11 24-26 24S10 43 10 30z"'),
+         ("#f4aa41", 'path d="M13 30h46c0 11-10 21-23 21S13 41 13 30z"')],
+        'path d="M36 30v21M36 30L20 45M36 30L52 45M36 30L14 36M36 30l22 6"'),
+    "broccoli spear": _art(  # a head of broccoli on a long pale stalk, lying at a slant
+        [("#b1cc33", 'path d="M32 34h8l1 28c0 2-2 3-5 3s-5-1-5-3z"'),
+         ("#5c9e31", 'path d="M18 34c-6-1-9-7-6-12 2-3 5-4 8-3 0-6 6-10 12-9 3-4 9-4 12 0 6-1 12 3 12 9 3-1 6 0 8 3 '
+                     '3 5 0 11-6 12z"')],
+        'path d="M20 26c2-2 5-2 7 0M31 20c2-2 5-2 7 0M44 21c2-2 5-2 7 0M36 28c2-2 5-2 7 0M26 31c2-1 4-1 5 1M50 '
+        '30c2-1 4-1 5 1"|path d="M36 38v12"', transform="rotate(-35 36 36)"),
+    "bunch of carrots": _art(  # three carrots tied in a bunch by their leaves, tips down
+        [("#5c9e31", 'path d="M30 20c-4-6-6-12-5-17 4 3 7 9 7 16z"'),
+         ("#5c9e31", 'path d="M36 19c-1-6 0-12 3-16 3 4 3 10 0 16z"'),
+         ("#5c9e31", 'path d="M42 20c1-7 5-12 9-14 0 5-3 11-7 15z"'),
+         ("#f4aa41", 'path d="M20 24c0-3 2-5 5-4 3 1 4 3 4 6l-5 34c-.5 2-2 2-2.5 0z"'),
+         ("#f4aa41", 'path d="M44 24c0-3 3-4 6-3 3 1 4 4 3 7l-11 32c-.8 2-2.3 1.6-2.4-.3z"'),
+         ("#e27022", 'path d="M30 23c0-3 3-4 6-4s6 1 6 4l-4 40c-.3 2-3.7 2-4 0z"'),
+         ("#d22f27", 'path d="M29 17h14v4H29z"')],
+        'path d="M33 32l3 1M34 42l3 1M35 52l3 1"'),
+    "mustard hot dog": _art(  # a hot dog from the side: the sausage longer than its bun, a zigzag of mustard
+        [("#d22f27", 'path d="M6 34c0-3 2-5 5-5h50c3 0 5 2 5 5s-2 5-5 5H11c-3 0-5-2-5-5z"'),
+         ("#f4aa41", 'path d="M12 36h48c0 7-4 12-10 12H22c-6 0-10-5-10-12z"'),
+         ("#fcea2b", 'path d="M15 31l4-3 4 3 4-3 4 3 4-3 4 3 4-3 4 3 4-3 4 3 4-3 2 1.5-4 3-4-3-4 3-4-3-4 3-4-3-4 3'
+                     '-4-3-4 3-4-3-4 3z"')],
+        'path d="M12.3 29.5c.7-4 4.7-5.5 9.7-5.5h28c5 0 9 1.5 9.7 5.5"|path d="M20 42c6 2 26 2 32 0"',
+        fills=(("#f4aa41", 'path d="M12 32c0-6 4-8 10-8h28c6 0 10 2 10 8z"'),)),
+    "chocolate donut": _art(  # a ring doughnut seen from above: chocolate icing and coloured sprinkles
+        [("#f4aa41", 'circle cx="36" cy="36" r="28"'), ("#6a462f", 'path d="M36 12c13 0 24 10 24 23 0 4-3 5-5 3-2 '
+                                                         '4-6 5-8 2-3 5-9 6-12 2-4 4-10 3-12-2-3 2-7 1-8-3-2 2-5 '
+                                                         '0-5-3 0-13 11-22 26-22z"'),
+         ("#ffffff", 'circle cx="36" cy="35" r="8"')],
+        'path d="M22 22l3 1M30 16l1 3M44 17l-2 2M52 26l-3 1M20 31l2 2M50 33l2-2M27 39l2 1M45 40l-2 1"'),
     # --- second pictures for less frequent labels ---
     "framed landscape": _art(  # a framed picture of hills and the sun, hung on a wire
         [("#a57939", 'rect x="8" y="12" width="56" height="44"'),
