@@ -14,9 +14,10 @@ Sources:
   cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net, pram, license plate, cutting
   board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
   shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
-  that had one (the NOTES of 'bicycle' list them); and the five context backgrounds. Seated people in profile
-  (issue 12, the POSED table): OpenMoji's person, man and woman seated, and the Abstract Scenes boy and girl
-  seated (also the child's), drawn in sketchbot's line style; and the same five lying on their backs (LYING).
+  that had one (the NOTES of 'bicycle' list them) and a third for many (the NOTES of 'cup' and 'horse'); and the
+  five context backgrounds. Seated people in profile (issue 12, the POSED table): OpenMoji's person, man and
+  woman seated, and the Abstract Scenes boy and girl seated (also the child's), drawn in sketchbot's line style;
+  and the same five lying on their backs (LYING).
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 * Seat lines (``SEAT``) and window rectangles (``WINDOWS``: the panes a passenger is seen through, issue 12)
   are measured by hand on the rendered pictures and written into the entries.
@@ -69,7 +70,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- PASCAL VOC classes ---
     "airplane": (["aeroplane", "plane", "jet", "aircraft", "airliner"], ["vehicle", "sky"],
                  ["om:2708", "om:1F6E9", "as:s_7s"]),
-    "bicycle": (["bike", "cycle"], ["vehicle", "road"], ["om:1F6B2", "sb:bicycle"]),
+    "bicycle": (["bike", "cycle"], ["vehicle", "road"], ["om:1F6B2", "sb:bicycle", "sb:bmx bike"]),
     "bird": (["birdie", "pigeon", "dove", "sparrow"], ["animal", "sky"], ["om:1F426", "om:1F54A", "om:E009"]),
     "boat": (["sailboat", "yacht", "speedboat", "canoe", "motorboat", "dinghy"], ["vehicle", "sea"],
              ["om:26F5", "om:1F6A4", "om:1F6E5", "om:1F6F6"]),
@@ -88,8 +89,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
               ["sb:table", "as:p_6s", "sb:round table"]),
     "dog": (["puppy", "doggy", "doggie", "hound", "pup", "pooch"], ["animal", "pet"],
             ["om:1F415", "om:1F429", "as:a_2s", "om:1F9AE"]),
-    "horse": (["pony", "stallion", "mare", "foal"], ["animal", "farm"], ["om:1F40E", "sb:horse"]),
-    "motorcycle": (["motorbike", "motor bike", "motor cycle"], ["vehicle", "road"], ["om:1F3CD", "sb:motorcycle"]),
+    "horse": (["pony", "stallion", "mare", "foal"], ["animal", "farm"], ["om:1F40E", "sb:horse", "sb:grazing horse"]),
+    "motorcycle": (["motorbike", "motor bike", "motor cycle"], ["vehicle", "road"],
+                   ["om:1F3CD", "sb:motorcycle", "sb:dirt bike"]),
     "person": (["human", "pedestrian", "someone", "people", "adult"], ["people"], ["om:1F9CD", "om:1F6B6", "om:1F3C3"]),
     "man": (["guy", "gentleman", "father", "dad", "husband"], ["people", "person"],
             ["om:1F9CD-200D-2642-FE0F", "om:1F6B6-200D-2642-FE0F", "om:1F3C3-200D-2642-FE0F"]),
@@ -120,10 +122,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
     "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s"]),
     "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
-    "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s", "sb:tennis racket"]),
-    "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat"]),
-    "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s", "sb:baseball mitt"]),
-    "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s"]),
+    "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s", "sb:tennis racket", "sb:blue tennis racket"]),
+    "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat", "sb:aluminium bat"]),
+    "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s", "sb:baseball mitt", "sb:catcher mitt"]),
+    "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s", "sb:flying frisbee"]),
     "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
     "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
     "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon"]),
@@ -139,8 +141,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
     "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s"]),
     "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F"]),
-    "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F"]),
-    "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"], ["om:1F9F8", "sb:sitting teddy bear"]),
+    "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F", "sb:walking bear"]),
+    "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"],
+                   ["om:1F9F8", "sb:sitting teddy bear", "sb:standing teddy bear"]),
     "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s"]),
@@ -156,7 +159,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed"]),
     "lamp": (["floor lamp", "standard lamp", "light", "table lamp", "desk lamp"], ["furniture", "indoor"],
              ["sb:lamp", "sb:table lamp"]),
-    "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench"]),
+    "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench", "sb:green park bench"]),
     "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet"]),
     "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1", "sb:clawfoot bathtub"]),
     "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
@@ -166,9 +169,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
     "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
     "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF", "sb:front-loading washer"]),
-    "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant"]),
-    "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe"]),
-    "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra"]),
+    "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant", "sb:trumpeting elephant"]),
+    "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe", "sb:walking giraffe"]),
+    "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra", "sb:grazing zebra"]),
     "tiger": ([], ["animal", "zoo"], ["om:1F405"]),
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
@@ -196,10 +199,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"], ["om:1F692"]),
     "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B"]),
     "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
-    "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9", "sb:red skateboard"]),
-    "skis": (["ski"], ["sport"], ["om:1F3BF", "sb:skis"]),
-    "traffic light": (["traffic signal", "stoplight"], ["road"], ["om:1F6A6", "om:1F6A5"]),
-    "stop sign": ([], ["road"], ["om:1F6D1", "sb:stop sign"]),
+    "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9", "sb:red skateboard", "sb:longboard from above"]),
+    "skis": (["ski"], ["sport"], ["om:1F3BF", "sb:skis", "sb:skis lying flat"]),
+    "traffic light": (["traffic signal", "stoplight"], ["road"],
+                      ["om:1F6A6", "om:1F6A5", "sb:traffic light with visors"]),
+    "stop sign": ([], ["road"], ["om:1F6D1", "sb:stop sign", "sb:slanted stop sign"]),
     "fountain": ([], ["city"], ["om:26F2"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
@@ -214,10 +218,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1", "om:1F302"]),
-    "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"], ["om:1F392", "sb:backpack"]),
+    "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"],
+                 ["om:1F392", "sb:backpack", "sb:hiking rucksack"]),
     "handbag": (["purse", "bag"], ["clothing", "bag"], ["om:1F45C", "om:1F45D", "om:1F45B"]),
-    "suitcase": (["luggage"], ["bag"], ["om:1F9F3", "sb:trolley suitcase"]),
-    "tie": (["necktie"], ["clothing"], ["om:1F454", "sb:striped tie"]),
+    "suitcase": (["luggage"], ["bag"], ["om:1F9F3", "sb:trolley suitcase", "sb:blue suitcase"]),
+    "tie": (["necktie"], ["clothing"], ["om:1F454", "sb:striped tie", "sb:bow tie"]),
     "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7", "om:1F370"]),
     "banana": ([], ["food", "fruit"], ["om:1F34C", "sb:bananas"]),
     "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0"]),
@@ -256,7 +261,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
-                     ["sb:fire hydrant", "sb:yellow hydrant"]),
+                     ["sb:fire hydrant", "sb:yellow hydrant", "sb:silver hydrant"]),
     "vase": (["flower vase", "amphora"], ["indoor", "decoration"], ["sb:vase", "sb:vase of flowers"]),
     "microwave": (["microwave oven"], ["kitchen", "appliance", "indoor"], ["sb:microwave", "sb:white microwave"]),
     "oven": (["stove", "cooker", "kitchen stove", "gas stove", "stovetop", "stove top"],
@@ -265,10 +270,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                      ["sb:refrigerator", "sb:side-by-side fridge", "sb:retro fridge"]),
     "sink": (["washbasin", "wash basin", "basin", "washstand", "bathroom sink", "kitchen sink"],
              ["indoor", "bathroom", "kitchen"], ["sb:sink", "sb:kitchen sink"]),
-    "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"], ["sb:surfboard", "sb:longboard"]),
+    "surfboard": (["surf board", "surfing board"], ["sport", "beach", "sea"],
+                  ["sb:surfboard", "sb:longboard", "sb:finned surfboard"]),
     "parking meter": (["parking metre", "pay station"], ["road", "city", "street"],
-                      ["sb:parking meter", "sb:double parking meter"]),
-    "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard", "sb:upright snowboard"]),
+                      ["sb:parking meter", "sb:double parking meter", "sb:pay station"]),
+    "snowboard": (["snow board"], ["sport", "snow"], ["sb:snowboard", "sb:upright snowboard", "sb:tilted snowboard"]),
     "remote": (["remote control", "tv remote", "clicker", "remote controller"], ["indoor", "electronics"],
                ["sb:remote", "sb:slim remote"]),
     "toaster": (["bread toaster"], ["kitchen", "appliance", "indoor"], ["sb:toaster", "sb:chrome toaster"]),
@@ -416,7 +422,8 @@ FACING: dict[str, str] = {
         "sb:bicycle", "sb:motorcycle", "sb:horse", "sb:zebra", "sb:giraffe", "sb:elephant", "sb:mouse", "sb:lion",
         "sb:fox", "sb:wolf", "om:1F43B-200D-2744-FE0F", "sb:toilet", "sb:longboard", "sb:hen", "sb:goat", "sb:rabbit",
         "sb:kitchen chair", "sb:woolly sheep", "sb:holstein cow", "sb:pig", "sb:garden snail", "sb:bee", "sb:donkey",
-        "sb:shark",
+        "sb:shark", "sb:grazing horse", "sb:grazing zebra", "sb:trumpeting elephant", "sb:walking giraffe",
+        "sb:walking bear", "sb:bmx bike", "sb:dirt bike",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -481,17 +488,17 @@ POSES: dict[str, dict[str, tuple[tuple[float, float], float | str]]] = {"seated"
 #: spans the stretch of its back a saddle goes on (behind the withers, before the rump; a camel's hump, between
 #: a bactrian camel's two); a cycle its saddle. The kick scooter has no seat: its line is the deck one stands on.
 SEAT: dict[str, tuple[float, float, float]] = {
-    "sb:bench": (6.0, 66.0, 41.0), "sb:garden bench": (14.0, 58.0, 33.0),
+    "sb:bench": (6.0, 66.0, 41.0), "sb:garden bench": (14.0, 58.0, 33.0), "sb:green park bench": (14.0, 58.0, 35.0),
     "sb:sofa": (15.0, 57.0, 36.0), "om:1F6CB": (13.0, 52.0, 45.5),
     "om:1FA91": (24.0, 54.0, 33.0), "om:E141": (21.0, 52.0, 34.0), "sb:kitchen chair": (16.0, 44.0, 35.0),
     "om:1F6BD": (15.0, 42.0, 29.0), "sb:toilet": (10.0, 46.0, 32.0),
-    "om:1F40E": (28.0, 46.0, 25.5), "sb:horse": (39.0, 55.0, 23.5),
-    "om:1F993": (30.0, 48.0, 25.5), "sb:zebra": (39.0, 55.0, 23.5),
+    "om:1F40E": (28.0, 46.0, 25.5), "sb:horse": (39.0, 55.0, 23.5), "sb:grazing horse": (36.0, 52.0, 23.7),
+    "om:1F993": (30.0, 48.0, 25.5), "sb:zebra": (39.0, 55.0, 23.5), "sb:grazing zebra": (36.0, 52.0, 23.7),
     "om:E001": (27.0, 46.0, 25.5), "sb:donkey": (39.0, 55.0, 23.5),
     "om:1F42A": (42.0, 51.0, 14.5), "om:1F42B": (40.5, 44.5, 21.0),
-    "om:1F418": (32.0, 50.0, 19.5), "sb:elephant": (34.0, 52.0, 16.5),
-    "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0),
-    "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0),
+    "om:1F418": (32.0, 50.0, 19.5), "sb:elephant": (34.0, 52.0, 16.5), "sb:trumpeting elephant": (42.0, 52.0, 19.2),
+    "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0), "sb:bmx bike": (40.0, 50.0, 27.0),
+    "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0), "sb:dirt bike": (31.0, 52.0, 25.0),
     "om:1F6F4": (28.0, 50.0, 51.0), "om:1F6F5": (40.0, 57.0, 28.5),
     # a bed's line is the top of its blanket between the headboard and the footboard, where one lies on the bed
     # (the pillow at the headboard end is a little higher: the lying figures' heads are too)
@@ -546,7 +553,8 @@ NOTES = {
     "chair": "om:E141 is an armchair.",
     "child": "Abstract Scenes boy/girl in another pose.",
     "bear": "OpenMoji's bear (1F43B) is a face only, so the whole-body bear comes from Abstract Scenes; the second "
-            "picture is OpenMoji's polar bear (1F43B-200D-2744-FE0F), a whole body.",
+            "picture is OpenMoji's polar bear (1F43B-200D-2744-FE0F), a whole body; the third a brown bear on all "
+            "fours drawn for sketchbot.",
     "bowl": "sb:bowl is an empty bowl (OpenMoji's cooked rice, 1F35A, was looked at: its line art does not show a "
             "bowl).",
     "computer": "second pictures drawn for sketchbot (sb:) for frequent nouns of COCO captions that had one: "
@@ -598,6 +606,17 @@ NOTES = {
            "spoon), knife (a kitchen knife), chair (a kitchen chair from the side), table (round, on a pedestal), tv "
            "(a flat screen), refrigerator (a round-topped one), toothbrush (electric), kite (a diamond kite), pizza "
            "(a slice), potted plant (a flower in a pot), sheep and cow.",
+    "horse": "third pictures drawn for sketchbot (sb:) for COCO's animals, vehicles, street furniture, bags and sports "
+             "things, a different view or kind of each (OpenMoji 17 has no other whole picture of them; its mammoth, "
+             "carousel horse, baggage claim and the riders were looked at): horse and zebra grazing, elephant "
+             "(trumpeting, its trunk raised), giraffe (walking, its neck forward), bear (a brown bear walking on all "
+             "fours), bicycle (a BMX), motorcycle (a dirt bike), bench (a green park bench with iron ends), traffic "
+             "light (on a yellow back plate, with visors), fire hydrant (a slim silver one with a red cap), stop sign "
+             "(seen at a slant), parking meter (a pay station), backpack (a hiking rucksack with a rolled mat), "
+             "suitcase (a hard blue case), tie (a bow tie), frisbee (in flight), skis (lying flat), snowboard (at a "
+             "slant), skateboard (from above), surfboard (a finned shortboard from below), baseball bat (aluminium), "
+             "baseball glove (a catcher's mitt holding a ball), tennis racket (blue, open throat) and teddy bear "
+             "(standing).",
     "umbrella": "om:1F302 is OpenMoji's closed umbrella.",
     "cake": "om:1F370 is OpenMoji's shortcake: a slice of cake.",
     "clock": "om:1F552 is a clock face (three o'clock), as a wall clock.",
@@ -701,6 +720,12 @@ def _art(parts: list[tuple[str, str]], details: str = "", transform: str = "",
         col, lin = (f'<g transform="{transform}">{t}</g>' for t in (col, lin))
     return col, lin
 
+
+# the grazing horse's and zebra's silhouette (body, neck and lowered head as one outline), legs and hooves
+_GRAZER = ('path d="M24 27C32 24 50 24 56 26C62 27 64 32 63 37C62 42 58 45 54 45H30C25 45 22 43 21 40L15 51'
+           'C14 55 13 59 11 61C9 62.5 6 62.5 5 60.5C4 56 5 50 8 45C11 38 16 30 24 27z"')
+_GRAZER_LEGS = 'path d="M24 42h4v18h-4zM30 42h4v18h-4zM47 42h4v18h-4zM53 42h4v18h-4z"'
+_GRAZER_HOOVES = 'path d="M24 60h4v3h-4zM30 60h4v3h-4zM47 60h4v3h-4zM53 60h4v3h-4z"'
 
 SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
     # name: (colour-layer shapes, line-layer shapes)
@@ -1264,6 +1289,19 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         'M29 20.5h5M31.5 20.5v7M43 27.5v-7h2.2c1.3 0 2.3.9 2.3 2s-1 2-2.3 2H43"/>'
         '<ellipse fill="none" stroke="#000" stroke-width="1.5" cx="38.5" cy="24" rx="2.3" ry="3.5"/>',
     ),
+    "slanted stop sign": (  # a stop sign seen from the roadside at a slant: the octagon narrowed
+        '<rect x="35" y="40.6" width="3.5" height="25" fill="#9b9b9a"/>'
+        '<path fill="#d22f27" d="M31.4 7.4H40.6L47 17.1V30.9L40.6 40.6H31.4L25 30.9V17.1z"/>',
+        f'<path {_LINE} d="M35 40.6v25h3.5v-25"/>'
+        f'<path {_LINE} d="M31.4 7.4H40.6L47 17.1V30.9L40.6 40.6H31.4L25 30.9V17.1z"/>'
+        f'<path {_LINE} d="M32.4 10.6H39.6L43.8 18.4V29.6L39.6 37.4H32.4L28.2 29.6V18.4z"/>'
+        '<g transform="translate(36 24) scale(0.5 0.8) translate(-36 -24)">'
+        '<path fill="none" stroke="#000" stroke-linecap="round" stroke-linejoin="round" stroke-width="1.5" '
+        'd="M27 21.5c-.5-.7-1.3-1-2.2-1-1.3 0-2.3.8-2.3 1.8 0 2.4 4.8 1.4 4.8 3.6 0 1.1-1 1.9-2.4 1.9-1 '
+        '0-1.9-.4-2.4-1.1'
+        'M29 20.5h5M31.5 20.5v7M43 27.5v-7h2.2c1.3 0 2.3.9 2.3 2s-1 2-2.3 2H43"/>'
+        '<ellipse fill="none" stroke="#000" stroke-width="1.5" cx="38.5" cy="24" rx="2.3" ry="3.5"/></g>',
+    ),
     "garden bench": _art(  # a bench with armrests and a slatted back, seen from the front
         [("#a57939", 'path d="M10 14h52v18H10z"'), ("#6a462f", 'path d="M10 40h4v18h-4zM58 40h4v18h-4z"'),
          ("#a57939", 'path d="M6 34h60v6H6z"'),
@@ -1820,6 +1858,172 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
          ("#ffa7c0", 'ellipse cx="10" cy="29" rx="4" ry="3.5"'),
          ("#3f3f3f", 'path d="M24 62h4v2h-4zM30 62h4v2h-4zM48 62h4v2h-4zM54 62h4v2h-4z"')],
         'path d="M14 21h0"|path d="M62 30c3 2 3 10 2 14"'),
+    # --- third pictures for the COCO animals, vehicles, street furniture, bags and sports things ---
+    "grazing horse": _art(  # a dark bay horse grazing, head down to the grass on the left
+        [("#3f3f3f", 'path d="M61 29c5 2 7 10 5 21-3-4-5-10-6-16z"'),
+         ("#6a462f", _GRAZER_LEGS), ("#3f3f3f", _GRAZER_HOOVES),
+         ("#6a462f", 'path d="M9 45l1-6 4 4z"'),
+         ("#6a462f", _GRAZER),
+         ("#3f3f3f", 'path d="M10 45C13 37 18 30 25 26.8l1.6 2.6C20 32 15.6 38 13 46.5z"')],
+        'path d="M9.5 51h0"|path d="M5.5 58.5h1.5"'),
+    "grazing zebra": _art(  # a zebra grazing, head down on the left: white with black stripes, an upright mane
+        [("#3f3f3f", 'path d="M61 29c4 2 5 8 4 16l-3-1c0-5-1-10-2-13z"'),
+         ("#ffffff", _GRAZER_LEGS), ("#3f3f3f", _GRAZER_HOOVES),
+         ("#ffffff", 'path d="M9 45l1-6 4 4z"'),
+         ("#ffffff", _GRAZER),
+         ("#3f3f3f", 'path d="M10 45C13 37 18 30 25 26.8l1.6 2.6C20 32 15.6 38 13 46.5z"')],
+        'path d="M9.5 51h0"|path d="M5.5 58.5h1.5"|path d="M13 50l6-3M17 42l5 3M20 36l5 4M24 31l4 5"|'
+        'path d="M33 26c-1 6-1 12 1 18M40 25c-1 7-1 13 1 19M47 25c-1 7-1 13 1 19M54 26c-1 6-1 11 0 17"|'
+        'path d="M24 48h4M24 54h4M30 48h4M30 54h4M47 48h4M47 54h4M53 48h4M53 54h4"'),
+    "trumpeting elephant": _art(  # an elephant in profile, head on the left, its trunk raised and curled
+        [("#9b9b9a", 'path d="M26 47h8v15h-8zM36 47h7v15h-7zM47 47h7v15h-7zM55 47h7v15h-7z"'),
+         ("#9b9b9a", 'path d="M24 16C30 15 36 19 42 20C54 19 63 25 64 34C65 40 63 46 60 47H26C22 47 19 44 18 40'
+                     'C16 39 13 37 11 34C6 28 3 18 4 11C5 6 9 4 12 5C14 6 15 8 14 10C13 11 12 11 11.5 10'
+                     'C10 14 11 19 15 24C17 19 20 16 24 16z"'),
+         ("#d0cfce", 'path d="M26 20C34 18 38 26 36 33C34 39 29 41 25 39C28 33 28 26 26 20z"'),
+         ("#ffffff", 'path d="M16 34C12 37 9 37 7 35C9 39 14 40 18 37z"')],
+        'path d="M20.5 26h0"|path d="M63 32c2 3 3 6 2 10"|path d="M9 34c1.5 2 4 3 7 3"'),
+    "walking giraffe": _art(  # a giraffe walking, its neck reaching forward on the left, brown patches
+        [("#f1b31c", 'path d="M35 41l3 1-4 22h-3zM41 42h3v22h-3zM50 42h3l3 22h-3zM55 41h3v23h-3z"'),
+         ("#f1b31c", 'path d="M19 8C14 6 8 8 5 11C4 13 5 15 7 15H13L33 36C34 40 38 43 44 43H50C56 43 60 40 60 35'
+                     'C60 30 55 27 48 27H44L21 11C21 10 20 9 19 8z"'),
+         ("#a57939", 'path d="M37 31l5-1 2 4-3 4-4-2zM46 30l5 0 1 4-3 3-4-2zM44 38l5-1 2 3-2 2h-5z'
+                     'M54 34l4 1v4l-3 1-2-3z"'),
+         ("#a57939", 'path d="M18 16l3-2 3 2-1 3-3 0zM24 22l3-1 3 2-1 3-3 0zM30 28l3-1 2 3-2 2-3-1z"'),
+         ("#3f3f3f", 'path d="M31 64h3v2h-3zM41 64h3v2h-3zM53 64h3v2h-3zM55 64h3v2h-3z"')],
+        'path d="M12 11h0"|path d="M59 33c3 3 4 7 3 13"|path d="M18 8l-1-5M21 9l2-5"'),
+    "walking bear": _art(  # a brown bear walking on all fours, head low on the left, a hump at the shoulders
+        [("#6a462f", 'path d="M31 46h6v13h-6zM53 46h6v13h-6z"'),
+         ("#a57939", 'path d="M22 46h8v13c0 1-1 2-2 2h-6zM44 46h8v13c0 1-1 2-2 2h-6z"'),
+         ("#a57939", 'path d="M4 30L10 27C12 24 15 22 19 22C24 18 33 15 42 19C52 18 61 22 64 31C66 37 64 44 60 46H24'
+                     'C21 46 20 43 20 40C17 39 14 38 11 38L4 36C2 35 2 31 4 30z"'),
+         ("#f4aa41", 'path d="M10 27.5L4 30C2.5 31 2.5 35 4 36l7 2c-1-3-1-7-1-10.5z"'),
+         ("#a57939", 'circle cx="18" cy="21.5" r="3.5"'), ("#3f3f3f", 'circle cx="3.8" cy="33" r="1.6"')],
+        'path d="M14 28.5h0"|path d="M20 40c1-4 1-8-1-12"'),
+    "bmx bike": _art(  # a BMX bike from the side: small thick wheels, a low frame, high handlebars on the left
+        [("#3f3f3f", 'circle cx="16" cy="48" r="11"'), ("#61b2e4", 'circle cx="16" cy="48" r="6.5"'),
+         ("#3f3f3f", 'circle cx="55" cy="48" r="11"'), ("#61b2e4", 'circle cx="55" cy="48" r="6.5"'),
+         ("#3f3f3f", 'path d="M39 28h10c1.5 0 2.5 1 2.5 2s-1 2-2.5 2H41c-1.5 0-2.5-1-2.5-2z"'),
+         ("#d22f27", 'circle cx="36" cy="48" r="4"')],
+        'path d="M55 48H36L43 32M36 48L21 34L44 35L55 48M21 34L16 48M21 34l2-12M17 22h10M19 17l3 5"|'
+        'circle cx="16" cy="48" r="1.5"|circle cx="55" cy="48" r="1.5"|path d="M36 48l3 5"'),
+    "dirt bike": _art(  # a motocross bike from the side: knobby tyres, high fenders, a number plate, front left
+        [("#3f3f3f", 'circle cx="15" cy="50" r="11"'), ("#9b9b9a", 'circle cx="15" cy="50" r="4"'),
+         ("#3f3f3f", 'circle cx="57" cy="50" r="11"'), ("#9b9b9a", 'circle cx="57" cy="50" r="4"'),
+         ("#9b9b9a", 'path d="M30 36h12v11H30z"'),
+         ("#e27022", 'path d="M6 36c2-4 7-6 12-5l-1 3c-4 0-7 1-9 3z"'),
+         ("#e27022", 'path d="M26 30h26l12 -2c1 0 2 1 1 2l-10 8H28z"'),
+         ("#3f3f3f", 'path d="M30 26h22c1 0 2 1 2 2v2H29v-2c0-1 0-2 1-2z"'),
+         ("#ffffff", 'path d="M17 18h6l2 10h-8z"')],
+        'path d="M22 22L15 50M21 18l-1-4M17 14h7"|path d="M42 44L57 50"|path d="M36 38l20 4"|'
+        'path d="M7 40l-2-1M6 46h-2M8 57l-2 1M23 57l2 1M24 45l2-1M49 57l-2 1M65 45l2-1M64 57l2 1"'),
+    "green park bench": _art(  # a park bench from the front: green slats, black cast-iron ends and armrests
+        [("#3f3f3f", 'path d="M9 12h4v50H9zM59 12h4v50h-4z"'),
+         ("#5c9e31", 'path d="M13 14h46v5H13zM13 21h46v5H13zM13 28h46v5H13z"'),
+         ("#5c9e31", 'path d="M7 36h58v5H7z"'),
+         ("#3f3f3f", 'path d="M4 28c0-1 1-2 2-2h7v4H8v6H4z"'), ("#3f3f3f", 'path d="M68 28c0-1-1-2-2-2h-7v4h5v6h4z"'),
+         ("#3f3f3f", 'path d="M13 41h3v6l-3 3zM59 41h-3v6l3 3z"')],
+        'path d="M7 62h8M57 62h8"'),
+    "traffic light with visors": _art(  # a traffic light on a yellow back plate, a visor over each lamp
+        [("#f1b31c", 'rect x="20" y="4" width="32" height="64" rx="3"'),
+         ("#3f3f3f", 'rect x="25" y="8" width="22" height="56" rx="3"'),
+         ("#d22f27", 'circle cx="36" cy="19" r="6"'), ("#f4aa41", 'circle cx="36" cy="36" r="6"'),
+         ("#5c9e31", 'circle cx="36" cy="53" r="6"')],
+        'path d="M29 16c0-5 3-8 7-8s7 3 7 8M29 33c0-5 3-8 7-8s7 3 7 8M29 50c0-5 3-8 7-8s7 3 7 8"'),
+    "silver hydrant": _art(  # a tall slim silver fire hydrant with a red cap and red outlets
+        [("#d22f27", 'rect x="33" y="5" width="6" height="5"'),
+         ("#d22f27", 'path d="M26 19c0-6 4-9 10-9s10 3 10 9z"'),
+         ("#d22f27", 'rect x="19" y="27" width="7" height="8"'), ("#d22f27", 'rect x="46" y="27" width="7" height="8"'),
+         ("#d0cfce", 'rect x="26" y="19" width="20" height="39"'),
+         ("#9b9b9a", 'rect x="24" y="19" width="24" height="4"'),
+         ("#d22f27", 'circle cx="36" cy="39" r="5"'), ("#9b9b9a", 'rect x="22" y="58" width="28" height="6"')],
+        'path d="M26 50h20"|circle cx="36" cy="39" r="1.5"'),
+    "pay station": _art(  # a parking pay station: a "P" sign on top, a screen, keys, a ticket slot, on a foot
+        [("#3f3f3f", 'rect x="29" y="52" width="14" height="10"'),
+         ("#3f3f3f", 'rect x="24" y="62" width="24" height="4"'),
+         ("#9b9b9a", 'rect x="20" y="13" width="32" height="39" rx="3"'),
+         ("#1e50a0", 'rect x="24" y="2" width="24" height="11" rx="2"'),
+         ("#92d3f5", 'rect x="25" y="17" width="22" height="10"'),
+         ("#ffffff", 'rect x="25" y="43" width="12" height="4"')],
+        'path d="M33 10.5V4.5h3.5c1.5 0 2.5 1 2.5 2.5S38 9.5 36.5 9.5H33"|'
+        'path d="M27 32h0M31 32h0M35 32h0M27 36h0M31 36h0M35 36h0M27 40h0M31 40h0M35 40h0"|'
+        'path d="M42 32h4M42 37h4"'),
+    "hiking rucksack": _art(  # a tall hiking rucksack from the front: a rolled mat on top, a lid, a pocket, straps
+        [("#5c9e31", 'path d="M20 24c0-5 4-9 9-9h14c5 0 9 4 9 9v36c0 3-2 5-5 5H25c-3 0-5-2-5-5z"'),
+         ("#d22f27", 'rect x="15" y="5" width="42" height="10" rx="5"'),
+         ("#b1cc33", 'path d="M20 24c0-5 4-9 9-9h14c5 0 9 4 9 9v7H20z"'),
+         ("#b1cc33", 'path d="M26 42h20v16c0 2-1 3-3 3H29c-2 0-3-1-3-3z"')],
+        'path d="M25 5v10M47 5v10"|path d="M30 31v6M42 31v6"|path d="M26 48h20"|'
+        'path d="M20 28c-5 10-5 22 0 32M52 28c5 10 5 22 0 32"'),
+    "blue suitcase": _art(  # a hard blue suitcase lying on its long side: a handle on top, two latches
+        [("#3f3f3f", 'path d="M28 22v-6c0-2 1-3 3-3h10c2 0 3 1 3 3v6h-3v-6H31v6z"'),
+         ("#61b2e4", 'rect x="6" y="22" width="60" height="38" rx="5"'),
+         ("#d0cfce", 'rect x="15" y="25" width="7" height="5" rx="1"'),
+         ("#d0cfce", 'rect x="50" y="25" width="7" height="5" rx="1"'),
+         ("#3f3f3f", 'path d="M10 60h6v3h-6zM56 60h6v3h-6z"')],
+        'path d="M6 33h9M22 33h28M57 33h9"'),
+    "bow tie": _art(  # a red bow tie
+        [("#d22f27", 'path d="M33 36L10 23C7.5 21.5 6 23 6 26v20c0 3 1.5 4.5 4 3z"'),
+         ("#d22f27", 'path d="M39 36l23-13c2.5-1.5 4-0 4 3v20c0 3-1.5 4.5-4 3z"'),
+         ("#ea5a47", 'rect x="30" y="29" width="12" height="14" rx="3"')],
+        'path d="M12 30l12 6-12 6M60 30l-12 6 12 6"'),
+    "flying frisbee": _art(  # a red frisbee in flight, tilted, a ridge on its top, lines behind it
+        [("#ea5a47", 'ellipse cx="36" cy="32" rx="28" ry="10"')],
+        'path d="M8 32v5a28 10 0 0 0 56 0v-5"|ellipse cx="36" cy="32" rx="18" ry="6"|path d="M40 56l20-5M48 61l16-4"',
+        transform="rotate(-15 36 36)", fills=(("#d22f27", 'path d="M8 32v5a28 10 0 0 0 56 0v-5z"'),)),
+    "skis lying flat": _art(  # a pair of skis lying side by side, tips curled up on the left, bindings
+        [("#61b2e4", 'path d="M12 26h53c2 0 3 1 3 3s-1 3-3 3H12c-5 0-8-3-9-7 0-1 1-2 2-1 1 2 4 2 7 2z"'),
+         ("#61b2e4", 'path d="M12 40h53c2 0 3 1 3 3s-1 3-3 3H12c-5 0-8-3-9-7 0-1 1-2 2-1 1 2 4 2 7 2z"'),
+         ("#3f3f3f", 'rect x="33" y="24" width="12" height="10" rx="2"'),
+         ("#3f3f3f", 'rect x="33" y="38" width="12" height="10" rx="2"')],
+        'path d="M6 56l60-4M8 60l58-4"|circle cx="12" cy="55.6" r="1.8"|circle cx="14" cy="59.6" r="1.8"'),
+    "tilted snowboard": _art(  # a snowboard at a slant, a red band across, two bindings
+        [("#fcea2b", 'path d="M14 26h44c6 0 10 4 10 10s-4 10-10 10H14C8 46 4 42 4 36s4-10 10-10z"'),
+         ("#d22f27", 'path d="M30 26h12v20H30z"'),
+         ("#3f3f3f", 'rect x="14" y="29" width="10" height="14" rx="2"'),
+         ("#3f3f3f", 'rect x="48" y="29" width="10" height="14" rx="2"')],
+        transform="rotate(-30 36 36)"),
+    "longboard from above": _art(  # a skateboard deck seen from above: black grip tape, wheels at the corners
+        [("#fcea2b", 'rect x="14" y="25" width="7" height="5" rx="1"'),
+         ("#fcea2b", 'rect x="51" y="25" width="7" height="5" rx="1"'),
+         ("#fcea2b", 'rect x="14" y="42" width="7" height="5" rx="1"'),
+         ("#fcea2b", 'rect x="51" y="42" width="7" height="5" rx="1"'),
+         ("#3f3f3f", 'path d="M12 28h48c6 0 9 4 9 8s-3 8-9 8H12c-6 0-9-4-9-8s3-8 9-8z"'),
+         ("#d0cfce", 'circle cx="17.5" cy="33" r="1.3"'), ("#d0cfce", 'circle cx="17.5" cy="39" r="1.3"'),
+         ("#d0cfce", 'circle cx="54.5" cy="33" r="1.3"'), ("#d0cfce", 'circle cx="54.5" cy="39" r="1.3"')]),
+    "finned surfboard": _art(  # a white shortboard seen from below, nose up: a blue band, three fins at the tail
+        [("#ffffff", 'path d="M36 4C44 14 47 30 46 46C45 56 42 62 36 64C30 62 27 56 26 46C25 30 28 14 36 4z"'),
+         ("#61b2e4", 'path d="M27.5 24h17c.5 2 .8 4 1 6h-19c.2-2 .5-4 1-6z"'),
+         ("#3f3f3f", 'path d="M34 59l2-10 2 10z"'), ("#3f3f3f", 'path d="M29 54l1-7 2 6z"'),
+         ("#3f3f3f", 'path d="M43 54l-1-7-2 6z"')],
+        'path d="M36 8v16M36 30v17"'),
+    "aluminium bat": _art(  # a silver metal baseball bat at a slant, black grip tape, a knob
+        [("#d0cfce", 'path d="M33 62V46c0-6-2-10-2-18V10c0-3 2-5 5-5s5 2 5 5v18c0 8-2 12-2 18v16z"'),
+         ("#3f3f3f", 'path d="M33 48h6v14h-6z"'), ("#3f3f3f", 'ellipse cx="36" cy="63.5" rx="5" ry="2.5"')],
+        'path d="M32 16h8"', transform="rotate(-35 36 36)"),
+    "catcher mitt": _art(  # a round catcher's mitt with a baseball in its pocket
+        [("#a57939", 'path d="M8 36c-2-6 0-12 5-12 3 0 5 3 5 6l2 14c-5 0-10-3-12-8z"'),
+         ("#6a462f", 'path d="M14 40C10 24 20 10 36 10S62 22 60 38C58 52 48 62 34 62 24 62 16 54 14 40z"'),
+         ("#a57939", 'ellipse cx="38" cy="36" rx="16" ry="15"'),
+         ("#ffffff", 'circle cx="38" cy="35" r="9"'), ("#6a462f", 'path d="M24 56h24v6H24z"')],
+        'path d="M31 29c3 3 3 9 0 12M45 29c-3 3-3 9 0 12"|path d="M22 14l2 3M30 11l1 3M42 11l-1 3M50 14l-2 3"'),
+    "blue tennis racket": _art(  # a blue tennis racket at a slant: an open throat, a black grip
+        [("#3f3f3f", 'rect x="33" y="45" width="6" height="22" rx="2"'),
+         ("#1e50a0", 'ellipse cx="36" cy="22" rx="15" ry="19"'), ("#ffffff", 'ellipse cx="36" cy="22" rx="11" ry="15"'),
+         ("#1e50a0", 'path d="M29 39l4 6h6l4-6-2-1-3.5 4.5h-3L31 38z"')],
+        'path d="M31 9v26M36 7v30M41 9v26M26 15h20M25 22h22M26 29h20"|path d="M33 52h6M33 57h6M33 62h6"',
+        transform="rotate(35 36 36)"),
+    "standing teddy bear": _art(  # a honey-coloured teddy bear standing, arms out, a blue ribbon
+        [("#f4aa41", 'circle cx="26" cy="9" r="5"'), ("#f4aa41", 'circle cx="46" cy="9" r="5"'),
+         ("#f4aa41", 'path d="M27 52h7v10c0 2-1 3-3 3h-4c-2 0-3-1-3-3z"'),
+         ("#f4aa41", 'path d="M38 52h7v10c0 2-1 3-3 3h-4c-2 0-3-1-3-3z"'),
+         ("#f4aa41", 'path d="M27 30L14 37c-2 1.2-2.5 3.5-1 5s3.5 1.5 5 .5L27 37z"'),
+         ("#f4aa41", 'path d="M45 30l13 7c2 1.2 2.5 3.5 1 5s-3.5 1.5-5 .5L45 37z"'),
+         ("#f4aa41", 'ellipse cx="36" cy="41" rx="12" ry="14"'),
+         ("#fcea2b", 'ellipse cx="36" cy="44" rx="6" ry="7"'),
+         ("#f4aa41", 'circle cx="36" cy="18" r="11"'), ("#fcea2b", 'ellipse cx="36" cy="23" rx="5" ry="3.5"'),
+         ("#61b2e4", 'path d="M30 29l6 3 6-3v6l-6-3-6 3z"')],
+        'path d="M31.5 15h0M40.5 15h0"|path d="M35 21.5h2"|circle cx="26" cy="9" r="2"|circle cx="46" cy="9" r="2"'),
     # --- second pictures for less frequent labels ---
     "framed landscape": _art(  # a framed picture of hills and the sun, hung on a wire
         [("#a57939", 'rect x="8" y="12" width="56" height="44"'),

@@ -103,6 +103,17 @@ DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "
                           ("retro-fridge", "refrigerator"), ("electric-toothbrush", "toothbrush"),
                           ("diamond-kite", "kite"), ("pizza-slice", "pizza"), ("flower-pot", "potted plant"),
                           ("woolly-sheep", "sheep"), ("holstein-cow", "cow"),
+                          ("grazing-horse", "horse"), ("trumpeting-elephant", "elephant"),
+                          ("walking-giraffe", "giraffe"), ("grazing-zebra", "zebra"), ("walking-bear", "bear"),
+                          ("bmx-bike", "bicycle"), ("dirt-bike", "motorcycle"), ("green-park-bench", "bench"),
+                          ("traffic-light-with-visors", "traffic light"), ("silver-hydrant", "fire hydrant"),
+                          ("slanted-stop-sign", "stop sign"), ("pay-station", "parking meter"),
+                          ("hiking-rucksack", "backpack"), ("blue-suitcase", "suitcase"), ("bow-tie", "tie"),
+                          ("flying-frisbee", "frisbee"), ("skis-lying-flat", "skis"),
+                          ("tilted-snowboard", "snowboard"), ("longboard-from-above", "skateboard"),
+                          ("finned-surfboard", "surfboard"), ("aluminium-bat", "baseball bat"),
+                          ("catcher-mitt", "baseball glove"), ("blue-tennis-racket", "tennis racket"),
+                          ("standing-teddy-bear", "teddy bear"),
                           # and of less frequent labels
                           ("framed-landscape", "picture"), ("bunch-of-grapes", "grapes"),
                           ("strawberry", "strawberry"), ("pear", "pear"), ("whole-watermelon", "watermelon"),
@@ -124,7 +135,9 @@ DRAWN_ALTERNATIVES = {"sketchbot-wall-shelf": "shelf", "sketchbot-rail-fence": "
 THIN = {"sketchbot-bicycle", "sketchbot-fork", "sketchbot-teaspoon", "sketchbot-skis", "sketchbot-tennis-racket",
         "sketchbot-scissors", "sketchbot-red-skateboard", "sketchbot-zebra", "sketchbot-giraffe",
         "sketchbot-wooden-pole", "sketchbot-swing-set", "sketchbot-lantern-street-light", "sketchbot-palm-tree",
-        "sketchbot-leafy-branch", "sketchbot-kitchen-chair", "sketchbot-step-ladder"}
+        "sketchbot-leafy-branch", "sketchbot-kitchen-chair", "sketchbot-step-ladder", "sketchbot-blue-tennis-racket",
+        "sketchbot-bmx-bike", "sketchbot-grazing-zebra", "sketchbot-green-park-bench", "sketchbot-skis-lying-flat",
+        "sketchbot-walking-giraffe"}
 #: Whole-body animals drawn for sketchbot where OpenMoji has a face only (the face is their second picture).
 WHOLE_BODIES = {"lion": "openmoji-1F981", "fox": "openmoji-1F98A", "wolf": "openmoji-1F43A", "frog": "openmoji-1F438"}
 
@@ -140,6 +153,23 @@ def test_every_coco_category_has_a_second_picture_to_change_to(library: Embedded
     """"replace the X" needs another picture of X: every COCO category has at least two."""
     counts = {name: len(library.search(name, limit=50)) for name in COCO_CATEGORIES}
     assert {name: n for name, n in counts.items() if n < 2} == {}
+
+
+#: COCO's animals, vehicles, street furniture, bags and sports things: "replace the X" has a third picture to walk
+#: on to (issue 12), each a different view or kind of the thing (a grazing horse, a BMX, a bow tie).
+THIRD_PICTURES = ("horse", "elephant", "giraffe", "zebra", "bear", "bicycle", "motorcycle", "bench", "traffic light",
+                  "fire hydrant", "stop sign", "parking meter", "backpack", "suitcase", "tie", "frisbee", "skis",
+                  "snowboard", "skateboard", "surfboard", "baseball bat", "baseball glove", "tennis racket",
+                  "teddy bear")
+
+
+def test_coco_animals_vehicles_street_and_sports_things_have_a_third_picture(library: EmbeddedLibrary) -> None:
+    assert set(THIRD_PICTURES) <= set(COCO_CATEGORIES)
+    counts = {name: len(library.search(name, limit=50)) for name in THIRD_PICTURES}
+    assert {name: n for name, n in counts.items() if n < 3} == {}
+    for name in THIRD_PICTURES:  # three different pictures, none shared with another label
+        keys = [c.key for c in library.search(name, limit=50)]
+        assert len(set(keys)) == len(keys) and all(library.assets[k].labels == (name,) for k in keys), name
 
 
 @pytest.mark.parametrize("label", sorted(WHOLE_BODIES))
