@@ -119,6 +119,26 @@ def role_word(entity: Entity) -> str | None:
     return None
 
 
+#: Role words whose modifier names what the person rides: "two horse riders", "a motorcycle rider", "elephant riders"
+#: are people on a horse, a motorcycle, an elephant (a bare "rider" keeps the bicycle of :data:`ROLE_INSTRUMENTS`).
+RIDER_WORDS: frozenset[str] = frozenset({"rider"})
+
+
+def ridden_by_name(entity: Entity, drawable: frozenset[str] | None = None) -> str | None:
+    """The label of what a rider's modifier names ("two horse riders" -> "horse", "Several smiling truck riders"
+    -> "truck", "horseback riders" -> "horse"), when the entity is named by a word of :data:`RIDER_WORDS` and the
+    word before it names an object the library draws (``drawable``: None, any the lexicon knows); None otherwise."""
+    words = entity.text.lower().split()
+    if len(words) < 2 or role_word(entity) not in RIDER_WORDS:
+        return None
+    modifier = words[-2]
+    label = lx.canonical_label(lx.PLURALS.get(modifier, modifier))
+    known = label in lx.KNOWN_LABELS or modifier in lx.SYNONYMS or (drawable is not None and label in drawable)
+    if not known or label in lx.PERSON_LABELS or (drawable is not None and label not in drawable):
+        return None
+    return label
+
+
 def implied_instruments(state: Discourse, frames: Sequence[RelationFrame], drawable: frozenset[str] | None = None,
                         roles: dict[str, str] | None = None) -> list[RelationFrame]:
     """Adds to ``state`` an instrument entity for each person named by a role of :data:`ROLE_INSTRUMENTS` (one per
@@ -129,11 +149,14 @@ def implied_instruments(state: Discourse, frames: Sequence[RelationFrame], drawa
     named = set(labels.values())
     riding = {f.agent for f in frames if f.relation in _CARRIED and _ridden(labels.get(f.themes[0]))}
     out: list[RelationFrame] = []
+    shared: dict[tuple[str, int, str], Entity] = {}  # "truck riders" ride one truck: (text, sentence, label) -> it
     for person in list(state.entities):
         role = role_word(person) or (roles or {}).get(person.id)
         if role is None or person.id in riding:
             continue
-        for label, relation, verb in ROLE_INSTRUMENTS[role]:
+        ridden = ridden_by_name(person, drawable)
+        instruments = ((ridden, Relation.ON, "riding"),) if ridden is not None else ROLE_INSTRUMENTS[role]
+        for label, relation, verb in instruments:
             if label in named or (drawable is not None and label not in drawable):
                 continue  # the text names it ("a cyclist rides a bike"): that one is the person's
             said = next((k for k, e in enumerate(state.entities) if e.label in SAID_AS.get(label, ())), None)
@@ -141,7 +164,12 @@ def implied_instruments(state: Discourse, frames: Sequence[RelationFrame], drawa
                 state.entities[said] = replace(state.entities[said], label=label)
                 named.add(label)
                 continue
-            thing = state.new_entity(label, label, (), person.sentence)
+            key = (person.text, person.sentence, label)
+            if ridden is not None and label in lx.CARRYING_VEHICLES and key in shared:
+                thing = shared[key]  # a vehicle carries all its riders ("several truck riders": one truck)
+            else:
+                thing = state.new_entity(label, label, (), person.sentence)
+                shared[key] = thing
             # what is ridden or stood on carries the person; a held thing is placed at its holder (as "a man holds
             # a kite" reads: the kite above the man, the holder the theme)
             agent, theme = (thing, person) if verb == "holding" else (person, thing)

@@ -388,6 +388,7 @@ PLURALS: dict[str, str] = {
     "gas": "gas",
     "bus": "bus",
     "cactus": "cactus",
+    "cacti": "cactus",
     "octopus": "octopus",
     "walrus": "walrus",
     "series": "series",
@@ -856,6 +857,8 @@ _FRUIT = frozenset(_words("apple banana orange pear strawberry grapes watermelon
 _VEGETABLE = frozenset(_words("broccoli carrot mushroom onion celery olive"))
 _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplane tractor ambulance taxi tram "
                             "helicopter scooter ship")) | {"police car", "fire engine"}
+#: What "traffic" is: vehicles on a road (no boat, no airplane, no train).
+_TRAFFIC = frozenset(_words("car bus truck taxi motorcycle scooter bicycle")) | {"police car"}
 #: Vehicles that carry what they carry inside them ("a truck carrying cows", "a boat carrying people"), and those
 #: a carried person sits on ("a motorcycle carrying two people").
 CARRYING_VEHICLES: frozenset[str] = _VEHICLE - {"motorcycle", "bicycle", "scooter"} | {"van", "wagon", "cart"}
@@ -908,7 +911,8 @@ GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
     "pet": _PET,
     "fruit": _FRUIT,
     **dict.fromkeys(_words("vegetable veggie veg"), _VEGETABLE),
-    **dict.fromkeys(_words("vehicle transport transportation traffic"), _VEHICLE),
+    **dict.fromkeys(_words("vehicle transport transportation"), _VEHICLE),
+    "traffic": _TRAFFIC,
     **dict.fromkeys(_words("animal creature critter beast wildlife livestock mammal"), _ANIMAL),
     **dict.fromkeys(_words("furniture furnishing"), _FURNITURE),
     "appliance": _APPLIANCE,
@@ -925,7 +929,12 @@ GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
 #: The members an illustrator draws first for a class word, before the setting's and the captions' frequencies
 #: (which put the kite first for "a toy": kites are seen in captions of kite flying, not of toys): "a dog with a
 #: toy", "a child playing with toys" start with a ball and a teddy bear.
-CLASS_PROTOTYPES: dict[str, tuple[str, ...]] = dict.fromkeys(("toy", "plaything"), ("ball", "teddy bear"))
+#: A vehicle is a car before it is a bicycle or a boat (the captions see more bicycles in a street's scenes than cars
+#: are named in them), and traffic is cars with a bus and a truck among them.
+CLASS_PROTOTYPES: dict[str, tuple[str, ...]] = {
+    **dict.fromkeys(("toy", "plaything"), ("ball", "teddy bear")),
+    **dict.fromkeys(_words("vehicle transport transportation traffic"), ("car", "bus", "truck")),
+}
 
 #: Class words whose members are food ("seafood", "a meal", "fruit"): a member drawn for one is a portion of food,
 #: not the live animal (an octopus drawn for "a tray of seafood" is dish-sized, not 0.6 m across).

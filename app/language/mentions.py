@@ -114,7 +114,35 @@ def lemma(tok: Token) -> str:
         lem = low[:-2] if sibilant else low[:-1]  # the small model leaves some plurals unlemmatised
     elif sibilant and lem == low[:-1]:
         lem = low[:-2]  # ... and cuts others one letter short: "bunches" -> "bunche"
+    if lem == low:
+        lem = _unlemmatised_plural(tok) or lem
     return lem if lem and lem.isalpha() else low
+
+
+#: Tags of a plural the tagger left as it is: read as a name ("a group of tvs", "crabs cross"), a singular noun, or
+#: a verb after a number ("two basketballs on a table").
+_PLURAL_AS_TAGGED = frozenset({"NNP", "NNPS", "NN", "NNS", "VBZ"})
+
+
+def _unlemmatised_plural(tok: Token) -> str | None:
+    """The singular of an object's plural the lemmatiser kept whole: "tvs", "crabs", "teddy bears" tagged names
+    ("A group of tvs cross the street"), any plural in -s, -es or -ies of a label the lexicon knows or the library
+    pictures, when the word itself names none. None otherwise."""
+    low = tok.lower_
+    if tok.tag_ not in _PLURAL_AS_TAGGED or not low.endswith("s") or low.endswith("ss") or len(low) < 3 or (
+        not low.isalpha() or _names_label(tok.doc, low)
+    ):
+        return None
+    sibilant = low.endswith(("ches", "shes", "xes", "zes", "ses"))
+    for singular in ((low[:-3] + "y") if low.endswith("ies") else "", low[:-2] if sibilant else "", low[:-1]):
+        if len(singular) >= 2 and _names_label(tok.doc, singular):
+            return singular
+    return None
+
+
+def _names_label(doc: Doc, word: str) -> bool:
+    """Is ``word`` a label the lexicon knows, or one the library given to this parse pictures?"""
+    return _known(word) or lx.canonical_label(word) in pictured_of(doc)
 
 
 def _capitalised_plural(tok: Token) -> bool:
@@ -150,7 +178,8 @@ def _is_plural(tok: Token) -> bool:
     if tok.i > 0 and _counted_modifier(tok.doc[tok.i - 1], tok):
         return True  # "two race microwaves": the plural the tagger read as a verb
     return tok.tag_ in ("NNS", "NNPS") or _capitalised_plural(tok) or (
-        tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s"))
+        tok.pos_ in NOUN_POS and tok.lemma_.lower() != low and low.endswith("s")) or (
+        _unlemmatised_plural(tok) is not None)
 
 
 def _word_ok(tok: Token) -> bool:
@@ -246,6 +275,12 @@ def _nounish(tok: Token) -> bool:
     ):
         # "Sign with the number eighty", "Clockpost on the sidewalk": a caption's first noun, not a command
         return True
+    if tok.is_sent_start and tok.tag_ == "VB" and tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].tag_ in (
+        "VBG", "VBN"
+    ) and _names_object(tok.doc, tok):
+        # "tie sitting down and milking a cow", "Kite tangled in a tree": a caption's first word naming a thing, then
+        # a participle, is that thing doing or done to (a command is followed by what it is done to, not a participle)
+        return True
     prev = tok.doc[tok.i - 1] if tok.i > 0 else None
     nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)
     # "A puppy playing with a ball": the subject tagged an adjective of its verb's -ing form tagged a noun
@@ -266,6 +301,10 @@ def _nounish(tok: Token) -> bool:
         return True  # "a painted parrot perches": the subject tagged an adjective before its verb tagged a noun
     if tok.tag_ == "VBZ" and prev is not None and _counted_modifier(prev, tok) and _names_object(tok.doc, tok):
         return True  # "Street signs on a pole", "two race microwaves": the plural the tagger read as a verb
+    if _listed_plural_as_verb(tok):
+        return True  # "some hot dogs laptops chairs": the next thing of a list said without commas
+    if tok.tag_ == "VBZ" and prev is not None and (_number(prev) or 0) > 1 and _names_object(tok.doc, tok):
+        return True  # "Two basketballs on a table": a number counts no verb, so the plural after it is the thing
     if lem not in lx.KNOWN_LABELS:
         return False
     if tok.pos_ in ("VERB", "AUX"):
@@ -338,7 +377,9 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
             continue
         # the last word as a noun's lemma ("teddy bears" -> "teddy bear"), not a verb's: "a car parked" is no
         # "car park"
-        last = lows[head] if doc[head].tag_.startswith("VB") else lemmas[head]
+        # "some teddy bears", "two hot dogs" with the plural tagged a verb: a number of more than one counts no verb
+        counted = doc[head].tag_ == "VBZ" and start > lo and (_number(doc[start - 1]) or 0) > 1
+        last = lows[head] if doc[head].tag_.startswith("VB") and not counted else lemmas[head]
         words = [*lows[start:head], last]
         key = " ".join(words)
         if key in _MULTI_KEYS:
@@ -1116,8 +1157,27 @@ def _plural_of_a_thing(tok: Token) -> bool:
     """Is ``tok`` the plural of a known object ("chairs", "knives")? Two of them side by side are two things listed
     (English compounds take the singular of the first: "a chair cushion", not "a chairs cushion")."""
     word = lemma(tok)
-    return tok.tag_ == "NNS" and tok.lower_ != word and (
+    return (tok.tag_ == "NNS" or _listed_plural_as_verb(tok)) and tok.lower_ != word and (
         _known(word) or lx.canonical_label(word) in pictured_of(tok.doc))
+
+
+def _listed_plural_as_verb(tok: Token) -> bool:
+    """ "some hot dogs laptops chairs", "cups plates bowls on a table": a plural of a thing tagged a verb in -s right
+    after another plural of a thing is the next thing of a list said without commas, as a verb in -s agrees with no
+    plural subject (but "a flock of birds flies": the verb agrees with the group, whose "of" the plural follows)."""
+    if tok.tag_ != "VBZ" or tok.i == 0 or not tok.lower_.endswith("s"):
+        return False
+    word = lemma(tok)
+    if tok.lower_ == word or not _names_label(tok.doc, word):
+        return False
+    prev = tok.doc[tok.i - 1]
+    if not (prev.tag_ == "NNS" or _listed_plural_as_verb(prev)) or not _plural_of_a_thing(prev):
+        return False
+    of = prev.i - 1
+    while of > 0 and tok.doc[of].pos_ in ("ADJ", "NOUN") and tok.doc[of].dep_ in ("amod", "compound"):
+        of -= 1
+    return not (of > 0 and tok.doc[of].lower_ == "of" and (
+        lemma(tok.doc[of - 1]) in lx.GROUP_NOUNS or lemma(tok.doc[of - 1]) in lx.COLLECTIVE_NOUNS))
 
 
 def _continues_noun(doc: Doc, i: int, end: int) -> bool:

@@ -1,0 +1,190 @@
+"""Objects of COCO's categories lost or drawn as something else in descriptions of the unexpected (the failures the
+COCO-category proxy, ``bench/coco_category_proxy.py``, finds): a plural the lemmatiser keeps whole ("a group of
+tvs"), a plural tagged a verb ("two basketballs on a table", "hot dogs laptops chairs"), a rider of a named thing
+("two horse riders"), a class word drawn as its typical members ("a vehicle" is a car, "traffic" no boat), and a
+caption's first noun tagged a command ("tie sitting down"). Own sentences, parsed with the library's labels."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+
+from app.language import lexicon as lx
+from app.language import parse_description
+from tests.language.library_labels import PICTURED
+
+#: Labels whose plural needs no rule (one word for one or many), or names the setting, a place, a material, a part
+#: or the picture: reported or drawn as the setting, never an object of their own.
+_NOT_COUNTED = frozenset({"grapes", "skis", "scissors", "glasses", "sunglasses", "goggles", "flip flops",
+                          "broccoli", "spaghetti"})
+_IRREGULAR = {"person": "people", "man": "men", "woman": "women", "child": "children", "mouse": "mice",
+              "knife": "knives", "sheep": "sheep", "fish": "fish", "deer": "deer", "goose": "geese",
+              "shelf": "shelves", "leaf": "leaves", "wolf": "wolves", "cactus": "cacti", "foot": "feet",
+              "bookshelf": "bookshelves", "baby": "babies"}
+
+
+def counts(text: str) -> Counter[str]:
+    return Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
+
+
+def relations(text: str) -> set[tuple[str, str, str]]:
+    d = parse_description(text, pictured=PICTURED)
+    label = {e.id: e.label for e in d.entities}
+    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
+
+
+def not_drawn(text: str) -> dict[str, str]:
+    return {n.word: n.why for n in parse_description(text, pictured=PICTURED).not_drawn}
+
+
+def plural(label: str) -> str:
+    *first, last = label.split()
+    if last in _IRREGULAR:
+        many = _IRREGULAR[last]
+    elif last.endswith(("s", "x", "z", "ch", "sh")):
+        many = last + "es"
+    elif last.endswith("y") and last[-2] not in "aeiou":
+        many = last[:-1] + "ies"
+    else:
+        many = last + "s"
+    return " ".join([*first, many])
+
+
+# ------------------------------------------------------------------------------------------- plurals
+
+
+@pytest.mark.parametrize("template", ["Two {} and a lamp.", "A group of {} cross the road to a lamp.",
+                                      "Two {} on a rug."])
+def test_every_pictured_labels_plural_resolves_to_it_or_is_reported(template):
+    # every label the library pictures (all of COCO's 80 among them), said as a plural: drawn as that label, or the
+    # word reported with its reason (a setting word, a place); never a label with no picture ("tvs"), never lost
+    wrong = []
+    for label in sorted(PICTURED - _NOT_COUNTED - {"lamp", "rug", "road"}):
+        word = plural(label)
+        text = template.format(word)
+        d = parse_description(text, pictured=PICTURED)
+        got = Counter(e.label for e in d.entities) - Counter({"lamp": 1, "rug": 1})
+        said = {n.word for n in d.not_drawn}
+        in_setting = label in lx.BACKDROP_NOUNS or label in lx.CONTEXT_NOUNS
+        if any(lab not in PICTURED for lab in got) or not (
+            got.get(label, 0) >= 2 or word.split()[-1] in said or (in_setting and not got)
+        ):
+            wrong.append((text, dict(got), sorted(said)))
+    assert wrong == []
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a plural the tagger took for a name, after a group's "of" or first: the singular is the label
+    ("A group of tvs cross the street.", {"tv": 3}),
+    ("The tvs are stacked in a corner.", {"tv": 2}),
+    ("A pile of frogs near a pond.", {"frog": 3}),
+    ("Trams cross a bridge.", {"tram": 2, "bridge": 1}),
+    ("A group of teddy bears cross the road.", {"teddy bear": 3}),
+    # a plural tagged a verb after a number: no number counts a verb
+    ("Two basketballs on a table.", {"basketball": 2, "table": 1}),
+    ("Three logs lie by a campfire.", {"log": 3, "campfire": 1}),
+    ("Two bus stops on a street.", {"bus stop": 2}),
+    ("Five cacti in a pot.", {"cactus": 5, "pot": 1}),
+])
+def test_a_plural_the_tagger_left_whole_is_its_singular_counted(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a list of plurals said without commas: each a thing, as a verb in -s agrees with no plural before it
+    ("some hot dogs laptops chairs a white board", {"hot dog": 2, "laptop": 2, "chair": 2, "board": 1}),
+    ("cups plates bowls on a table", {"cup": 2, "plate": 2, "bowl": 2, "table": 1}),
+    ("apples oranges bananas in a bowl", {"apple": 2, "orange": 2, "banana": 2, "bowl": 1}),
+    ("two teddy bears kites balls on a bed", {"teddy bear": 2, "kite": 2, "ball": 2, "bed": 1}),
+])
+def test_a_list_of_plurals_without_commas_keeps_every_thing(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a verb in -s after a group's plural agrees with the group, and a singular subject's verb stays a verb
+    ("A flock of birds flies over a tree.", {"bird": 3, "tree": 1}),
+    ("A bus stops at a light.", {"bus": 1, "light": 1}),
+    ("A man bowls on a lawn.", {"man": 1}),
+])
+def test_a_verb_in_s_stays_a_verb(text, want):
+    assert counts(text) == want
+
+
+# ------------------------------------------------------------------------------------------- riders
+
+
+@pytest.mark.parametrize(("text", "ridden", "people", "things"), [
+    ("Two horse riders on a beach.", "horse", 2, 2),
+    ("Motorcycle riders on a road.", "motorcycle", 2, 2),
+    ("An elephant rider waves.", "elephant", 1, 1),
+    ("Three skateboard riders in a park.", "skateboard", 3, 3),
+    ("Two horseback riders cross a river.", "horse", 2, 2),
+    ("A surfboard rider on a wave.", "surfboard", 1, 1),
+    # a vehicle carries all its riders: one truck for the smiling truck riders
+    ("Several smiling truck riders wave.", "truck", 3, 1),
+])
+def test_an_x_rider_rides_x(text, ridden, people, things):
+    c = counts(text)
+    assert c["person"] == people and c[ridden] == things
+    assert c["bicycle"] == 0
+    assert relations(text) == {("person", "on", ridden)}
+
+
+@pytest.mark.parametrize("text", ["Two riders on a road.", "A rider on a beach.", "Bikers in a park.",
+                                  "A happy rider waves."])
+def test_a_bare_rider_keeps_the_bicycle(text):
+    assert counts(text)["bicycle"] == counts(text)["person"] >= 1
+
+
+def test_a_rider_of_a_thing_said_again_rides_that_one():
+    assert counts("A horse rider rides a brown horse.") == {"person": 1, "horse": 1}
+
+
+# ------------------------------------------------------------------------------------------- class words
+
+
+@pytest.mark.parametrize("text", [
+    "A white vehicle being towed by a truck.",
+    "A van towing a vehicle.",
+    "A vehicle is shown transporting a load of suitcases.",
+    "A cat sleeps on a red vehicle's hood.",
+])
+def test_a_vehicle_is_drawn_as_a_car(text):
+    c = counts(text)
+    assert c["car"] == 1
+    assert not {"bicycle", "boat", "airplane", "motorcycle"} & set(c)
+
+
+@pytest.mark.parametrize("text", ["A lot of traffic.", "Heavy traffic on a bridge.", "Bikers in front of traffic."])
+def test_traffic_is_road_vehicles_cars_first(text):
+    d = parse_description(text, pictured=PICTURED)
+    drawn = [e.label for e in d.entities if e.text.lower().endswith("traffic")]
+    assert drawn and drawn[0] == "car"
+    assert set(drawn) <= {"car", "bus", "truck", "taxi", "motorcycle", "scooter", "bicycle", "police car"}
+    assert not {"boat", "airplane", "train", "ship"} & {e.label for e in d.entities}
+
+
+def test_traffic_covers_no_vehicle_off_the_road():
+    assert not {"boat", "ship", "airplane", "helicopter", "train"} & lx.GENERIC_NOUNS["traffic"]
+
+
+# ------------------------------------------------------------------------------------------- first word
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("tie sitting down next to a brown cow", {"tie": 1, "cow": 1}),
+    ("Kite tangled in a tree.", {"kite": 1, "tree": 1}),
+    ("Bench sitting under a tree.", {"bench": 1, "tree": 1}),
+])
+def test_a_first_word_tagged_a_command_before_a_participle_is_a_thing(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Tie a rope to the post.", {"rope": 1, "post": 1}),
+    ("Park the car near a tree.", {"car": 1, "tree": 1}),
+])
+def test_a_command_stays_a_command(text, want):
+    assert counts(text) == want
