@@ -8,8 +8,8 @@ swapped for other categories (:func:`language_audit.swap_categories`, as the aud
 a couch" -> "a cat on a hot dog"). The *gold* categories of a caption are those its words name (the category words
 and the library's synonyms of each, :func:`language_audit._category_words`, and the lexicon's words for people by
 what they do: "a batter", "two students" are COCO persons); the *extracted* ones are the COCO categories of the
-entities' labels (:func:`coco_category`: every library label that draws one of the 80, "tennis ball" a sports ball,
-"taxi" a car). Prints each caption whose two sets differ (MISS: named, not extracted; EXTRA: extracted, not named),
+entities' labels as the library resolves them for the scene stage ("coffee table" is drawn as a table), by
+:func:`coco_category`: every library label that draws one of the 80 ("tennis ball" a sports ball, "taxi" a car). Prints each caption whose two sets differ (MISS: named, not extracted; EXTRA: extracted, not named),
 a tally of the categories missed and extra, and precision, recall and F1 over the captions' category sets.
 
 It is a proxy, not the held-out measure: a category word used as a modifier ("a sandwich bus", "a train ledge")
@@ -46,8 +46,10 @@ LABEL_CATEGORIES: dict[str, str] = {
     "fire engine": "truck",
 }  # fmt: skip
 #: Caption words that name a sports ball by its game ("a tennis ball", "kicks the football").
-BALL_WORDS: dict[str, str] = {w: "sports ball" for w in ("tennis ball", "soccer ball", "beach ball", "football",
-                                                          "basketball", "baseballs", "tennis balls", "footballs")}
+BALL_WORDS: dict[str, tuple[str, bool]] = {
+    w: ("sports ball", w.endswith("s")) for w in ("tennis ball", "soccer ball", "beach ball", "football", "basketball",
+                                                  "tennis balls", "soccer balls", "footballs", "basketballs")
+}
 
 
 def coco_category(label: str, raw: bool = False) -> str | None:
@@ -124,7 +126,9 @@ def main() -> int:
             missed.update(gold)
             print(f"FAIL {text} :: {d}")
             continue
-        mine = {c for e in d.entities if (c := coco_category(e.label, args.raw)) is not None}
+        # the label as the scene stage draws it: the library resolves its synonyms ("coffee table" -> table)
+        drawn = [e.label if args.raw else (pipe.library.resolve(e.label) or e.label) for e in d.entities]
+        mine = {c for label in drawn if (c := coco_category(label, args.raw)) is not None}
         tp, fp, fn = tp + len(gold & mine), fp + len(mine - gold), fn + len(gold - mine)
         missed.update(gold - mine)
         extra.update(mine - gold)

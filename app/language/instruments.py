@@ -41,7 +41,7 @@ _CARRIED = frozenset({Relation.ON, Relation.IN})
 #: What a person rides, stands on to move or sits in to travel: carried by one, it needs no instrument of its role.
 RIDDEN: frozenset[str] = frozenset({i[0] for v in ROLE_INSTRUMENTS.values() for i in v if i[1] == Relation.ON}) | {
     "elephant", "camel", "donkey", "zebra", "scooter", "boat", "car", "bus", "train", "truck", "tractor",
-    "airplane", "wagon", "carriage", "sled"}
+    "airplane", "wagon", "carriage", "sled", "surfboard"}
 
 
 def _ridden(label: str | None) -> bool:

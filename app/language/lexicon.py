@@ -930,10 +930,12 @@ GENERIC_NOUNS: dict[str, frozenset[str] | None] = {
 #: (which put the kite first for "a toy": kites are seen in captions of kite flying, not of toys): "a dog with a
 #: toy", "a child playing with toys" start with a ball and a teddy bear.
 #: A vehicle is a car before it is a bicycle or a boat (the captions see more bicycles in a street's scenes than cars
-#: are named in them), and traffic is cars with a bus and a truck among them.
+#: are named in them), and traffic is cars with a bus and a truck among them; appliances are a kitchen's.
 CLASS_PROTOTYPES: dict[str, tuple[str, ...]] = {
     **dict.fromkeys(("toy", "plaything"), ("ball", "teddy bear")),
     **dict.fromkeys(_words("vehicle transport transportation traffic"), ("car", "bus", "truck")),
+    # appliances are the kitchen's before they are a tv (which the captions see most often)
+    "appliance": ("refrigerator", "oven", "microwave", "toaster"),
 }
 
 #: Class words whose members are food ("seafood", "a meal", "fruit"): a member drawn for one is a portion of food,

@@ -269,7 +269,9 @@ def _nounish(tok: Token) -> bool:
         return True  # "two buss": a misspelt plural the tagger took for an adjective
     if low in lx.PLURALS and lx.PLURALS[low] != low and _known(lem):
         return True  # "two Canadian geese swim": an irregular plural of an object, whatever its tag
-    if tok.is_sent_start and tok.tag_ == "VB" and tok.is_title and tok.i + 1 < len(tok.doc) and (
+    if tok.is_sent_start and tok.tag_ == "VB" and (tok.is_title or _names_object(tok.doc, tok)) and (
+        tok.i + 1 < len(tok.doc)
+    ) and (
         tok.doc[tok.i + 1].lower_ in ("with", "of")
         or tok.doc[tok.i + 1].pos_ == "ADP" and _known(split_compound(lem, pictured_of(tok.doc)))
     ):
@@ -280,6 +282,12 @@ def _nounish(tok: Token) -> bool:
     ) and _names_object(tok.doc, tok):
         # "tie sitting down and milking a cow", "Kite tangled in a tree": a caption's first word naming a thing, then
         # a participle, is that thing doing or done to (a command is followed by what it is done to, not a participle)
+        return True
+    if tok.is_sent_start and tok.tag_ == "VBZ" and lem != low and _names_object(tok.doc, tok):
+        return True  # "vases riding fire hydrants": no caption begins with a verb in -s; the plural of a thing does
+    if tok.tag_ in ("VBD", "VBN") and tok.lemma_.lower() == low and _names_object(tok.doc, tok):
+        # "a woman riding oven down a slope", "a small air oven": a past form the lemmatiser finds no verb for (the
+        # "-en" of "oven" read as "woven"'s) is the thing the word names
         return True
     prev = tok.doc[tok.i - 1] if tok.i > 0 else None
     nominal = tok.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj") or any(c.dep_ == "det" for c in tok.children)

@@ -188,3 +188,38 @@ def test_a_first_word_tagged_a_command_before_a_participle_is_a_thing(text, want
 ])
 def test_a_command_stays_a_command(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # lower-case, before "with": a caption's first noun
+    ("fish with a hat on a plate", {"fish": 1, "hat": 1, "plate": 1}),
+    # a caption's first plural tagged a verb in -s
+    ("vases riding bicycles near a house", {"vase": 2, "bicycle": 2, "house": 1}),
+    ("benches lining a path", {"bench": 2}),
+])
+def test_a_first_word_naming_things_tagged_a_verb_is_the_thing(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "thing"), [
+    # a thing's name the tagger read as a past form ("oven" as "woven"), though no verb has it
+    ("A woman riding oven down a snowy slope.", "oven"),
+    ("A small air oven on a counter.", "oven"),
+])
+def test_a_name_tagged_a_past_form_with_no_verb_is_the_thing(text, thing):
+    assert counts(text)[thing] == 1
+
+
+def test_riders_on_a_board_need_no_horse():
+    # on a surfboard a jockey rides the board; on a beach a jockey still rides a horse
+    assert counts("Two jockeys on surfboards near a pier.")["horse"] == 0
+    assert counts("Two jockeys on a beach.")["horse"] == 2
+
+
+@pytest.mark.parametrize("text", ["A kitchen full of appliances.", "Appliances for sale in a shop.",
+                                  "A garage with old appliances."])
+def test_appliances_are_the_kitchens_first(text):
+    d = parse_description(text, pictured=PICTURED)
+    drawn = [e.label for e in d.entities if "appliance" in e.text.lower()]
+    assert drawn[:2] == ["refrigerator", "oven"]
+    assert "tv" not in drawn
