@@ -9,8 +9,9 @@ a couch" -> "a cat on a hot dog"). The *gold* categories of a caption are those 
 and the library's synonyms of each, :func:`language_audit._category_words`, and the lexicon's words for people by
 what they do: "a batter", "two students" are COCO persons); the *extracted* ones are the COCO categories of the
 entities' labels as the library resolves them for the scene stage ("coffee table" is drawn as a table), by
-:func:`coco_category`: every library label that draws one of the 80 ("tennis ball" a sports ball, "taxi" a car). Prints each caption whose two sets differ (MISS: named, not extracted; EXTRA: extracted, not named),
-a tally of the categories missed and extra, and precision, recall and F1 over the captions' category sets.
+:func:`coco_category`: every library label that draws one of the 80 ("tennis ball" a sports ball, "taxi" a car).
+Prints each caption whose two sets differ (MISS: named, not extracted; EXTRA: extracted, not named), a tally of the
+categories missed and extra, and precision, recall and F1 over the captions' category sets.
 
 It is a proxy, not the held-out measure: a category word used as a modifier ("a sandwich bus", "a train ledge")
 counts as named though a reader draws no such thing, "orange" the colour counts as the fruit, and a class word drawn

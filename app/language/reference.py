@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, replace
 from app.language import lexicon as lx
 from app.language import members
 from app.language.counts import Reading, quantity_of
-from app.language.mentions import Mention, joined_by_and, lemma, mention_at, note_not_drawn
+from app.language.mentions import Mention, joined_by_and, lemma, mention_at, misread_verb, note_not_drawn
 from app.language.model import Entity, entity_with_id, next_entity_id
 from app.language.nlp import Doc, Token  # spaCy's types: imported there, torch hidden
 
@@ -175,11 +175,14 @@ def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Di
     owner = _acting_subject(doc, tok, mentions) if tok.dep_ == "poss" else None
     if owner is not None:
         # "a lamp holds a bag over her shoulder": the lamp's shoulder, so the bag is above the lamp; and an
-        # animal's ("a giraffe holds a cup over her head": above the giraffe)
+        # animal's ("a giraffe holds a cup over her head": above the giraffe); and the pronoun said again is the
+        # same one's ("a couch with his hand on his pocket": the couch's pocket too, no man)
+        state.implied[m.pronoun] = owner.entity_ids[0]
         return owner.entity_ids[:1]
-    dressed = None if tok.dep_ == "poss" else _acting_thing(doc, tok, mentions, dressed_only=True)
+    dressed = _acting_thing(doc, tok, mentions, dressed_only=True)
     if dressed is not None:
-        # "a train in a tiny hat with a bird above him": the one dressed as a person, though an animal is named
+        # "a train in a tiny hat with a bird above him": the one dressed as a person, though an animal is named;
+        # and its ear ("a sandwich in uniform with a phone up to his ear")
         return dressed.entity_ids[:1]
     if any(e.label in lx.ANIMATE_LABELS for e in state.entities):
         return []
@@ -187,6 +190,7 @@ def _implied_person(doc: Doc, m: Mention, mentions: Sequence[Mention], state: Di
     if actor is not None:
         # "an oven smiles as he turns", "a bottle swinging a bat at a ball heading towards him": the thing that
         # does what a person does is the one "he" or "him" is, not a man of his own
+        state.implied[m.pronoun] = actor.entity_ids[0]
         return actor.entity_ids[:1]
     ent = state.new_entity(_IMPLIED_PERSON[m.pronoun], m.text, (), m.sentence)
     state.implied[m.pronoun] = ent.id
@@ -242,7 +246,9 @@ def _acting_thing(doc: Doc, tok: Token, mentions: Sequence[Mention], *, dressed_
     head = doc[first.head]
     if dressed_only:
         return first if _dressed(head) else None
-    acts = (head.dep_ in ("nsubj", "nsubjpass") and head.head.pos_ in ("VERB", "AUX")) or (
+    # (or its verb in -s tagged a noun it modifies: "an oven smiles as he turns", "oven" an adjective of "smiles")
+    verb_next = head.i + 1 < len(doc) and doc[head.i + 1].i == head.head.i and misread_verb(doc, head.i + 1)
+    acts = verb_next or (head.dep_ in ("nsubj", "nsubjpass") and head.head.pos_ in ("VERB", "AUX")) or (
         head.dep_ == "ROOT" and any(c.dep_ in ("acl", "relcl") and c.tag_ == "VBG" for c in head.children)
     ) or _dressed(head)
     return first if acts else None

@@ -223,3 +223,27 @@ def test_appliances_are_the_kitchens_first(text):
     drawn = [e.label for e in d.entities if "appliance" in e.text.lower()]
     assert drawn[:2] == ["refrigerator", "oven"]
     assert "tv" not in drawn
+
+
+# ------------------------------------------------------------------------------------------- "he" of a thing
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the thing that does what a person does is the one "he" / "she" is, its verb tagged a noun it modifies
+    ("A toaster smiles as he turns around.", {"toaster": 1}),
+    ("A smiling teapot waves at a dog as she sits on a table.", {"teapot": 1, "dog": 1, "table": 1}),
+    # a possessive said again is the same thing's: no man for the second "his"
+    ("a lamp with his hand on his head next to a chair", {"lamp": 1, "chair": 1}),
+    # one dressed as a person owns what "his" says
+    ("A banana in uniform with a cup up to his mouth.", {"banana": 1, "cup": 1}),
+])
+def test_a_pronoun_of_a_thing_acting_as_a_person_draws_no_person(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A man smiles as he turns around.", {"man": 1}),
+    ("A lamp stands by a door. She waves.", {"lamp": 1, "door": 1, "woman": 1}),
+])
+def test_a_pronoun_with_no_thing_acting_is_a_person(text, want):
+    assert counts(text) == want
