@@ -723,6 +723,8 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
         return True  # "a kid swings and misses": a second verb of the same subject
     if tok.tag_ not in ("NN", "NNS") or not clause_head or _known(lemma(tok)) or lemma(tok) in lx.PEOPLE_GROUPS:
         return False
+    if _plural_of_a_thing(tok) and (_plural_of_a_thing(prev) or _ends_a_plural_name(prev)):
+        return False  # "hot dogs plates on a table": a verb in -s agrees with no plural, so it is the next thing
     if k + 1 < len(doc) and doc[k + 1].pos_ in NOUN_POS:
         return False
     # a plural typed with a slip ("three bananass lie", "a few horsess graze") is as much a plural subject
@@ -743,6 +745,9 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     # plural subject, though its own word is singular
     before = lemma(doc[prev.i - 2]) if prev.i >= 2 and doc[prev.i - 1].lower_ == "of" else ""
     quantified = before in lx.GROUP_NOUNS or before in lx.COLLECTIVE_NOUNS or before in lx.NUMBER_WORDS
+    # "numerous bird graze", "two dog bark": a number of more than one before a singular, then a word with no -s
+    # (the plural verb, a compound's head would be a plural noun: "two dog beds")
+    quantified = quantified or (prev.i >= 1 and (_number(doc[prev.i - 1]) or 0) > 1 and not tok.lower_.endswith("s"))
     return names_things and (plural or subject or joined or pronoun or quantified)
 
 
@@ -1169,6 +1174,11 @@ def _plural_of_a_thing(tok: Token) -> bool:
         _known(word) or lx.canonical_label(word) in pictured_of(tok.doc))
 
 
+def _ends_a_plural_name(tok: Token) -> bool:
+    """Is ``tok`` the last word of a multiword name said in the plural ("wine glasses", "teddy bears")?"""
+    return _is_plural(tok) and _multiword(tok.doc, tok.i, tok.sent.start) is not None
+
+
 def _listed_plural_as_verb(tok: Token) -> bool:
     """ "some hot dogs laptops chairs", "cups plates bowls on a table": a plural of a thing tagged a verb in -s right
     after another plural of a thing is the next thing of a list said without commas, as a verb in -s agrees with no
@@ -1213,6 +1223,13 @@ def _continues_noun(doc: Doc, i: int, end: int) -> bool:
         return False
     if _plural_of_a_thing(doc[i]) and _plural_of_a_thing(nxt):
         return False  # "a room with chairs tables and a lamp": a list said without its commas, no "chairs table"
+    if _plural_of_a_thing(doc[i]) and any(
+        (mw := _multiword(doc, j, i + 1)) is not None and mw[0] == i + 1 and _is_plural(doc[j])
+        for j in range(i + 2, min(i + 4, end))
+    ):
+        return False  # "books teddy bears", "cups wine glasses": a plural before a plural of a multiword name
+    if _plural_of_a_thing(nxt) and _ends_a_plural_name(doc[i]):
+        return False  # "wine glasses plates", "teddy bears kites": a multiword name's plural before another plural
     if nxt.lower_ in _REGION_NOUNS and not _known(lemma(doc[i])) and not _names_setting(lemma(doc[i])) and (
         lx.canonical_label(lemma(doc[i])) not in pictured_of(doc)
     ):

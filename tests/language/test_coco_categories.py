@@ -97,6 +97,11 @@ def test_a_plural_the_tagger_left_whole_is_its_singular_counted(text, want):
     ("cups plates bowls on a table", {"cup": 2, "plate": 2, "bowl": 2, "table": 1}),
     ("apples oranges bananas in a bowl", {"apple": 2, "orange": 2, "banana": 2, "bowl": 1}),
     ("two teddy bears kites balls on a bed", {"teddy bear": 2, "kite": 2, "ball": 2, "bed": 1}),
+    # a plural before or after a multiword name's plural, and a plural the lexicon does not know but the library draws
+    ("a desk with books teddy bears and a lamp", {"desk": 1, "book": 2, "teddy bear": 2, "lamp": 1}),
+    ("cups wine glasses plates on a table", {"cup": 2, "wine glass": 2, "plate": 2, "table": 1}),
+    ("some tables laptops cell phones near a window", {"table": 2, "laptop": 2, "cell phone": 2, "window": 1}),
+    ("hot dogs plates on a counter", {"hot dog": 2, "plate": 2, "counter": 1}),
 ])
 def test_a_list_of_plurals_without_commas_keeps_every_thing(text, want):
     assert counts(text) == want
@@ -109,6 +114,18 @@ def test_a_list_of_plurals_without_commas_keeps_every_thing(text, want):
     ("A man bowls on a lawn.", {"man": 1}),
 ])
 def test_a_verb_in_s_stays_a_verb(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a number of more than one before a singular, then a plural verb: the verb is no thing (it had no picture, and
+    # the whole description was refused)
+    ("Numerous bird graze on a field.", {"bird": 4}),
+    ("Two dog bark at a cat.", {"dog": 2, "cat": 1}),
+    # a compound's head keeps its plural: a thing
+    ("Two dog beds on a floor.", {"bed": 2}),
+])
+def test_a_plural_verb_after_a_counted_singular_is_no_thing(text, want):
     assert counts(text) == want
 
 
