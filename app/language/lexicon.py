@@ -198,6 +198,8 @@ SYNONYMS: dict[str, str] = {
         " jockey knight dweller employee staffer onlooker bystander friend goalie goalkeeper trainer performer"
         " musician guitarist artist photographer clown pilot sailor captain doctor nurse surgeon baker butcher"
         " mechanic guard lifeguard resident guest owner member folk contestant competitor participant"
+        # (a cop is a police officer: the library's text search would find the "cop car")
+        " cop"
         " rancher herder shepherd cowhand zookeeper handler groomer batsman"
         " astronaut firefighter scientist gardener painter carpenter plumber janitor librarian cashier mayor tailor"
         " parent grandparent cousin sibling neighbour neighbor stranger pirate ninja robber thief hunter boxer"

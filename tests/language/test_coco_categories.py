@@ -264,3 +264,12 @@ def test_a_pronoun_of_a_thing_acting_as_a_person_draws_no_person(text, want):
 ])
 def test_a_pronoun_with_no_thing_acting_is_a_person(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a cop is a person (the library's own text search finds its "cop car": a police car for a policeman)
+    ("A motor cop writing a ticket.", {"person": 1, "ticket": 1}),
+    ("Two cops on horses.", {"person": 2, "horse": 2}),
+])
+def test_a_cop_is_a_person(text, want):
+    assert counts(text) == want
