@@ -74,6 +74,20 @@ def test_every_pictured_labels_plural_resolves_to_it_or_is_reported(template):
     assert wrong == []
 
 
+def test_every_coco_categorys_plural_is_its_label():
+    # the words the audit's swap writes for COCO's 80 ("couches", "hair dryers", "pairs of skis", "tvs")
+    from bench.language_audit import COCO_CATEGORIES
+
+    wrong = []
+    for label, _one, many in COCO_CATEGORIES.values():
+        for text in (f"Two {many} and a lamp.", f"A group of {many} cross the road to a lamp.",
+                     f"There are three {many} near a lamp."):
+            got = [e.label for e in parse_description(text, pictured=PICTURED).entities if e.label != "lamp"]
+            if got.count(label) < 2 or set(got) != {label}:
+                wrong.append((text, got))
+    assert wrong == []
+
+
 @pytest.mark.parametrize(("text", "want"), [
     # a plural the tagger took for a name, after a group's "of" or first: the singular is the label
     ("A group of tvs cross the street.", {"tv": 3}),
