@@ -279,7 +279,10 @@ def _nounish(tok: Token) -> bool:
         return True
     if tok.is_sent_start and tok.tag_ == "VB" and tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].tag_ in (
         "VBG", "VBN"
-    ) and _names_object(tok.doc, tok):
+    ) and _names_object(tok.doc, tok) and not (
+        # ("pan fried dumplings": the first word and the participle one adjective of the noun after them)
+        tok.doc[tok.i + 1].tag_ == "VBN" and tok.i + 2 < len(tok.doc) and tok.doc[tok.i + 2].pos_ in NOUN_POS
+    ):
         # "tie sitting down and milking a cow", "Kite tangled in a tree": a caption's first word naming a thing, then
         # a participle, is that thing doing or done to (a command is followed by what it is done to, not a participle)
         return True
@@ -461,6 +464,7 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             is_head = False  # "the grey and yellow parts": "grey" modifies "parts"
         if is_head and i not in forced and tok.dep_ == "npadvmod" and tok.head.i > i and tok.head.dep_ == "amod" and (
             tok.head.tag_ in ("VBN", "JJ") and all(doc[k].lower_ == "-" for k in range(i + 1, tok.head.i))
+            and not _plural_of_a_thing(tok)  # ("two bottles brown and white": the bottles, a colour said after)
         ):
             is_head = False  # "stir-fried broccoli", "sun dried tomatoes": a word of the adjective, no thing
         one_head = low in ("one", "ones") and i > lo and doc[i - 1].pos_ in ("ADJ", "DET") and (

@@ -216,6 +216,8 @@ def test_a_first_word_tagged_a_command_before_a_participle_is_a_thing(text, want
 @pytest.mark.parametrize(("text", "want"), [
     ("Tie a rope to the post.", {"rope": 1, "post": 1}),
     ("Park the car near a tree.", {"car": 1, "tree": 1}),
+    # a first word and a participle before a noun are one adjective of it: no pan
+    ("pan fried eggs on a plate", {"egg": 2, "plate": 1}),
 ])
 def test_a_command_stays_a_command(text, want):
     assert counts(text) == want
@@ -286,4 +288,13 @@ def test_a_pronoun_with_no_thing_acting_is_a_person(text, want):
     ("Two cops on horses.", {"person": 2, "horse": 2}),
 ])
 def test_a_cop_is_a_person(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a plural of a thing before the colours said after it is the thing, not a word of an adjective ("sun dried")
+    ("two bottles brown white and black and some tennis rackets", {"bottle": 2, "tennis racket": 2}),
+    ("three cups red and blue next to a bowl", {"cup": 3, "bowl": 1}),
+])
+def test_a_plural_before_its_colours_is_the_thing(text, want):
     assert counts(text) == want
