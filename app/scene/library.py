@@ -6,7 +6,9 @@ resolved through an SQLite FTS5 index (in memory) over names (label + synonyms) 
 drifts to an unrelated object ("hot dog" is not a dog):
 
 1. exact label or synonym (also after undoing a plural: "puppies" -> "puppy");
-2. FTS5 over names with every query word required, best bm25 first;
+2. FTS5 over names with every query word required, where the query's last word heads the label's name, that
+   name is the shortest such and no other label's name is as short ("hydrant" -> fire hydrant, "cone" ->
+   traffic cone; "board" is none of the boards, "ice" no ice cream);
 3. the head noun (last word) exactly ("polar bear" -> bear, "sports car" -> car).
 
 Nothing else is substituted: a label that does not resolve has no asset and is reported missing.
@@ -157,11 +159,13 @@ class EmbeddedLibrary:
             lst.sort(key=lambda a: (a.rank, a.id))
         self.backgrounds: dict[str, dict] = index.get("backgrounds", {})
         self._names: dict[str, str] = {}
+        self._names_of: dict[str, list[str]] = {}
         for lab, info in self.labels.items():
             if lab not in self._by_label:
                 continue
             for n in [lab, *info.get("synonyms", ())]:
                 self._names.setdefault(_norm(n), lab)
+                self._names_of.setdefault(lab, []).append(_norm(n))
         self._lock = threading.Lock()
         self._db = self._build_index()
         self._cutouts = SHARED_CUTOUTS  # the process's one cut-out cache (content-addressed, bounded by bytes)
@@ -202,6 +206,29 @@ class EmbeddedLibrary:
             ).fetchall()
         return [r[0] for r in rows]
 
+    def _fts_named(self, modifiers: Sequence[str], head: str) -> str | None:
+        """The label whose name, found by FTS5 over names, has ``head`` as its own head noun (or is one word that
+        stems like it: "benching") with every modifier word, the fewest words of such names, and no other label's
+        name ties with it; None when there is no such label.
+
+        The word must head the name: a query word that only modifies a name names something else ("cop" is no
+        cop car, "ice" no ice cream, "pot" no potted plant). Of the names it heads, the shortest is the closest
+        ("cone": the traffic cone, not the ice cream cone), and a head that several labels' names share as
+        closely is no one of them ("board": surf board, snow board, cutting board; reported missing rather
+        than drawn as the first board found)."""
+        closest: dict[str, int] = {}
+        for label in self._fts("names", [*modifiers, head], 10):
+            for name in self._names_of.get(label, ()):
+                parts = name.split()
+                # a one-word name may differ from the query by the stemmer's ending only ("benching")
+                one_stem = len(parts) == 1 and min(len(name), len(head)) >= 4 and (
+                    head.startswith(name) or name.startswith(head))
+                if (parts[-1] == head or one_stem) and all(m in parts[:-1] for m in modifiers):
+                    closest[label] = min(closest.get(label, len(parts)), len(parts))
+        fewest = min(closest.values(), default=0)
+        labels = [label for label, n in closest.items() if n == fewest]
+        return labels[0] if len(labels) == 1 else None
+
     def resolve(self, query: str) -> str | None:
         """The library label a word or phrase names, or None (see the module docstring for the order)."""
         return self._resolve_cached(_norm(query))
@@ -215,9 +242,9 @@ class EmbeddedLibrary:
             if hit:
                 return hit
         for last in _singulars(words[-1]):
-            hits = self._fts("names", [*words[:-1], last], 1)
-            if hits:
-                return hits[0]
+            hit = self._fts_named(words[:-1], last)
+            if hit:
+                return hit
         if len(words) > 1:
             for last in _singulars(words[-1]):
                 hit = self._names.get(last)

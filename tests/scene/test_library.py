@@ -40,6 +40,23 @@ def test_resolution_never_drifts_to_another_object(library: EmbeddedLibrary) -> 
     assert library.resolve("") is None
 
 
+def test_a_word_resolves_to_the_name_it_heads_and_only_to_one() -> None:
+    """The full-text stage takes a word to a longer name only where the word is that name's head and no other
+    label's name it heads is as short: a word that modifies a name names something else, and a head several
+    labels share as closely names none of them (it is reported missing, never drawn as the first board found)."""
+    library = EmbeddedLibrary()
+    assert library.resolve("hydrant") == "fire hydrant"  # the head of the only name it is in
+    assert library.resolve("hydrants") == "fire hydrant"
+    assert library.resolve("meter") == "parking meter"
+    assert library.resolve("benching") == "bench"  # a one-word name that stems like it
+    assert library.resolve("cone") == "traffic cone"  # the shortest name it heads, not "ice cream cone"
+    for word in ("board", "boards", "cop", "ice", "tennis", "police"):
+        assert library.resolve(word) is None, word  # surf/snow/cutting board; cop car; ice cream; tennis racket
+    assert library.resolve("white board") is None  # "white" is in no board's name
+    assert library.resolve("surf board") == "surfboard"  # an exact name still resolves
+    assert library.resolve("skateboards") == "skateboard"
+
+
 def test_search_candidates_carry_provenance(library: EmbeddedLibrary) -> None:
     cands = library.search("dog")
     assert len(cands) >= 2

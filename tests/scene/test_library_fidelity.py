@@ -152,7 +152,7 @@ def test_no_new_word_draws_another_object(library: EmbeddedLibrary) -> None:
     # a word inside a many-word name finds that label by word search: none of these may become a picture
     for word in ("wheel", "toy", "can", "sheet", "head", "file", "bar", "roll", "wood"):
         assert library.resolve(word) is None, word
-    assert library.resolve("board") == "surfboard"  # as before, not the cutting board
+    assert library.resolve("board") is None  # surf, snow and cutting board alike: none of them
     assert library.resolve("bookcase") == "bookshelf"
     assert library.resolve("book shelf") == "bookshelf"
     assert library.resolve("microwave oven") == "microwave"
