@@ -528,8 +528,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
                 relation = Relation.NEXT_TO  # "a dog eating out of a bowl": at it, not in it
         on_head = doc[match.start].head
         # (an -ing form tagged a noun has itself as its lemma: "typing" is the verb "type" all the same)
-        working = word_lemma(on_head) in _WORKING_ON_VERBS or (on_head.pos_ in NOUN_POS and any(
-            on_head.lower_.endswith("ing") and on_head.lower_[:-3] + e in _WORKING_ON_VERBS for e in ("", "e")))
+        on_verb = word_lemma(on_head) if word_lemma(on_head) in _WORKING_ON_VERBS | _CALL_ON_VERBS else next(
+            (on_head.lower_[:-3] + e for e in ("", "e") if on_head.pos_ in NOUN_POS and on_head.lower_.endswith("ing")
+             and on_head.lower_[:-3] + e in _WORKING_ON_VERBS | _CALL_ON_VERBS), None)
+        # one talks "on" a phone or a laptop (the call), but on a bench one sits
+        working = on_verb in _WORKING_ON_VERBS or (
+            on_verb in _CALL_ON_VERBS and bool(themes) and all(t.label in lx.CALL_DEVICES for t in themes))
         if relation is Relation.ON and working and match.start == on_head.i + 1 and (
             (verb is not None and on_head.i == verb.i) or mention_at(mentions, on_head.i) is None
         ):
@@ -578,9 +582,10 @@ _OUT_OF_AT_VERBS = frozenset({"eat", "drink", "sip", "lick", "feed", "scoop", "p
 #: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
 #: on a computer", "a dog chewing on a bone" are beside it.
 _WORKING_ON_VERBS = frozenset({"type", "work", "chew", "gnaw", "nibble", "munch", "tap", "click", "knit", "sew",
-                               "paint", "draw", "write", "scribble", "text",
-                               # "a man talking on a cell phone": the phone at his ear
-                               "talk", "chat", "speak", "call", "gossip"})
+                               "paint", "draw", "write", "scribble", "text"})
+#: Verbs whose "on" a device is the call ("a man talking on a cell phone": the phone at his ear), and on anything
+#: else the place the one talking is ("two women talking on a bench").
+_CALL_ON_VERBS = frozenset({"talk", "chat", "speak", "call", "gossip"})
 
 
 #: Relations that say where beside another a thing is: what is in or on a small holder is beside what the holder
@@ -869,6 +874,8 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
             if any(x in lx.ANIMATE_LABELS for x in things) and not all(x in _SEATS or x in lx.HOLDING_LABELS
                                                                        for x in kind):
                 continue  # "a counter with two women": they stand at it, not on it ("a sofa with a cat" is on)
+            if _airborne(m, state):
+                continue  # "chairs on a beach with a flying frisbee": in the air, on nothing
             rel = Relation.ON if covered or all(x in _WITH_SUPPORTS for x in kind) else Relation.IN
             out.extend(_make_frames(m, rel, False, [owner], None, sent, state))
     return out
@@ -876,6 +883,13 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
 
 #: Properties of a thing in the air, out of anyone's hand: "with a flying frisbee".
 _AIRBORNE = frozenset({"flying", "airborne", "thrown", "tossed", "midair", "mid-air"})
+
+
+def _airborne(m: Mention, state: Discourse) -> bool:
+    """Does the text say the thing of ``m`` is in the air ("a flying microwave")?"""
+    return bool(m.entity_ids) and all(_AIRBORNE.intersection(state.by_id(e).properties) for e in m.entity_ids)
+
+
 #: Verbs of a thing's surface being covered: "cages covered with tarps", "a table piled with books" (on it).
 _COVERING_VERBS = frozenset({"cover", "top", "decorate", "coat", "drape", "pile", "stack", "load", "heap"})
 
@@ -1058,6 +1072,10 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
     for t in themes:
         if t.kind == "pronoun":
             cands = [c for c in t.candidates if c not in agents]
+            if not cands and (verb is None or not any(c.dep_ == "dobj" for c in verb.children)):
+                # "a bag on the sidewalk while a policeman stands behind him": not the policeman himself, so the
+                # thing in a person's place; but "a man holding a cup in front of him" is his own front
+                cands = [c for c in t.stand_ins if c not in agents]
             if relation in _INSIDE_OR_UNDER and not inverse and cands and _animate_id(state, cands[0]):
                 # "the cat is on the sofa; a dog is under it": what a thing is under or in is a thing, not an
                 # animal or a person, when the text offers one

@@ -542,7 +542,9 @@ ABSTRACT_NOUNS: frozenset[str] = frozenset(
         "performance competition tournament lesson practice exercise training attempt effort purpose reason "
         "condition situation state mood atmosphere setting scenery combination detail level distance speed height "
         "width length weight temperature darkness lighting noise music smell taste fashion culture history "
-        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving strain bend"
+        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving strain bend "
+        # what is competed for, kept or lost ("competing for control of the ball", "keeps his balance")
+        "control possession balance victory chance access permission"
     )
 )
 
@@ -651,6 +653,14 @@ BODY_PARTS: frozenset[str] = frozenset(
 #: Parts of a body only a person has, and which a caption names alone when the rest of the person is out of the
 #: picture ("a hand holding a cup", "a pair of feet under a blanket"): with no owner named, a person is drawn.
 HUMAN_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot finger arm leg"))
+#: Units of measure: a number before one counts the units, not the thing measured ("a six foot tall man", "a two
+#: gallon bucket", "a 12 ounce cup" are one man, one bucket, one cup).
+MEASURE_UNITS: frozenset[str] = frozenset(_words(
+    "foot feet ft inch inches meter meters metre metres cm centimeter centimeters centimetre centimetres mile miles "
+    "yard yards pound pounds lb lbs ounce ounces oz gallon gallons liter liters litre litres kilo kilos kilogram "
+    "kilograms gram grams ton tons tonne tonnes"))
+#: Adjectives of size after a unit that make it a measure: "a foot long hot dog", "ten feet tall".
+MEASURED_DIMENSIONS: frozenset[str] = frozenset(_words("tall long high deep wide thick heavy"))
 #: How many of a body part one person has: "two hands" are one person's, "four feet" two people's.
 BODY_PARTS_PER_PERSON: dict[str, int] = {**dict.fromkeys(_words("hand foot arm leg"), 2), "finger": 10}
 
@@ -882,6 +892,9 @@ ANIMATE_LABELS: frozenset[str] = _ANIMAL | PERSON_LABELS
 _FURNITURE = frozenset(_words("chair sofa bed table desk bench lamp")) | {"dining table", "night stand"}
 _APPLIANCE = frozenset(_words("microwave oven toaster refrigerator tv")) | {"washing machine", "hair drier"}
 _DEVICE = frozenset(_words("tv laptop remote keyboard mouse computer camera radio")) | {"cell phone"}
+#: Things one talks "on" (the call, not a seat): "talking on a cell phone", "chatting on a laptop"; "talking on a
+#: bench" sits on it.
+CALL_DEVICES: frozenset[str] = _DEVICE | frozenset(_words("phone telephone microphone"))
 _UTENSIL = frozenset(_words("fork knife spoon"))
 _TOOL = frozenset(_words("scissors shovel broom ladder wheelbarrow")) | {"lawn mower"}
 _CONTAINER = frozenset(_words("cup bowl bottle vase basket bucket box suitcase handbag backpack teapot"))

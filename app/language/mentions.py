@@ -80,6 +80,8 @@ class Mention:
     sentence: int = 0
     entity_ids: list[str] = field(default_factory=list)
     candidates: list[str] = field(default_factory=list)  # pronoun referents, preferred first
+    # a "he" / "she"'s things in a person's place, when the person it fits is the one doing what is said of it
+    stand_ins: list[str] = field(default_factory=list)
 
 
 
@@ -365,7 +367,8 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         # activity named by its thing: "snow boarding" is done on a snowboard)
         if length == 2 and len(words[0]) >= 3 and len(words[1]) >= 3:
             thing = joined[:-3] if joined.endswith("ing") and joined[:-3] in lx.KNOWN_LABELS else joined
-            if thing in lx.KNOWN_LABELS:
+            # (or one the library has a picture of: "a book shelf" is the bookshelf drawn with its books)
+            if thing in lx.KNOWN_LABELS or thing in pictured:
                 return start, thing
     return None
 
@@ -532,7 +535,9 @@ def _multiword_spans(doc: Doc, sent: Span) -> dict[int, int]:
     out: dict[int, int] = {}
     for end in range(sent.start + 1, sent.end):
         hit = _multiword(doc, end, sent.start)
-        if hit is not None and (" " in hit[1] or hit[1] in lx.KNOWN_LABELS) and hit[1] not in lx.CONTEXT_NOUNS:
+        if hit is not None and (" " in hit[1] or hit[1] in lx.KNOWN_LABELS or hit[1] in pictured_of(doc)) and (
+            hit[1] not in lx.CONTEXT_NOUNS
+        ):
             out[end] = hit[0]
     return out
 
@@ -955,6 +960,8 @@ def counts_a_modifier(doc: Doc, k: int, head: int) -> bool:
     "Two dog beds" and "three tennis balls" count the beds and the balls."""
     nxt = doc[k + 1] if k + 1 < head else None
     n = _number(doc[k])
+    if n is not None and nxt is not None and nxt.lower_ in lx.MEASURE_UNITS:
+        return True  # "a six foot tall man", "a two gallon bucket": a measure of the one thing
     low = doc[head].lower_
     # ("two ice cream sundaes": a plural the tagger took for a singular, its singular a known object)
     plural_said = low.endswith("s") and not low.endswith("ss") and not _known(low) and _known(low[:-1])
@@ -1764,6 +1771,8 @@ def _unowned_part(tok: Token) -> bool:
     it owns ("the clock hands", "table legs")."""
     if any(c.dep_ in ("poss", "compound") for c in tok.children) or tok.dep_ == "npadvmod":
         return False
+    if tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].lower_ in lx.MEASURED_DIMENSIONS:
+        return False  # "a foot long hot dog", however it is parsed: a measure, no foot
     of = tok.head
     about = tok.dep_ in ("nsubj", "nsubjpass", "ROOT") or (
         tok.dep_ == "pobj" and of.lower_ == "of" and of.head.dep_ in ("nsubj", "nsubjpass", "ROOT")

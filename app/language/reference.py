@@ -109,6 +109,10 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
         if m.kind == "pronoun":
             m.candidates = _pronoun_candidates(m, mentions, previous, state)
             m.entity_ids = m.candidates[:1]
+            if m.candidates and m.pronoun in _IMPLIED_PERSON:
+                # the things before it in its sentence: when the one person it fits is the one the relation is of,
+                # it is a thing ("a bag is on the sidewalk while a policeman stands behind him": the bag)
+                m.stand_ins = _stand_ins(m, mentions, state)
             if not m.entity_ids and m.pronoun in _IMPLIED_PERSON:
                 m.candidates = m.entity_ids = _implied_person(doc, m, mentions, state)
             if m.pronoun == "they":
@@ -415,6 +419,22 @@ def _pronoun_candidates(m: Mention, mentions: Sequence[Mention], previous: Seque
         if eid not in seen and _fits(state.by_id(eid), m.pronoun):
             seen.append(eid)
     return seen
+
+
+def _stand_ins(m: Mention, mentions: Sequence[Mention], state: Discourse) -> list[str]:
+    """The things before the pronoun ``m`` in its own sentence that "he" / "she" does not fit, the sentence's first
+    one first: in a sentence of the unexpected a thing takes a person's place, and its pronoun."""
+    before = [x for x in mentions if x.kind == "object" and x.end <= m.start and x.entity_ids
+              and x.sentence == m.sentence]
+    ordered = [*before[0].entity_ids[:1], *(e for x in reversed(before) for e in reversed(x.entity_ids))] if before \
+        else []
+    out: list[str] = []
+    for eid in ordered:
+        if eid not in out and not _fits(state.by_id(eid), m.pronoun) and state.by_id(eid).label not in (
+            lx.ANIMATE_LABELS
+        ):
+            out.append(eid)
+    return out
 
 
 def _last_group(doc: Doc, m: Mention, mentions: Sequence[Mention], previous: Sequence[Mention]) -> list[str]:

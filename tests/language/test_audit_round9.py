@@ -1,0 +1,137 @@
+"""Readings of the ninth round of the issue-12 language audit, on descriptions of the unexpected (ordinary caption
+syntax with an object word swapped for another COCO category): a number before a unit of measure, a measure with
+no body part in it, what is competed for or kept, a thing "with" another that the text says is in the air, talking
+"on" a seat, and a one-word picture spelt as two words. Own sentences, each read wrongly before; parsed with the
+library's labels, as the pipeline parses them."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+
+from app.language import parse_description
+from tests.language.library_labels import PICTURED
+
+
+def counts(text: str) -> Counter[str]:
+    return Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
+
+
+def relations(text: str) -> set[tuple[str, str, str]]:
+    d = parse_description(text, pictured=PICTURED)
+    label = {e.id: e.label for e in d.entities}
+    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
+
+
+def not_drawn(text: str) -> dict[str, str]:
+    return {n.word: n.why for n in parse_description(text, pictured=PICTURED).not_drawn}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a number before a unit of measure measures the one thing: it counts the units, not the things
+    ("A six foot tall man next to a car.", {"man": 1, "car": 1}),
+    ("A two gallon bucket on a table.", {"bucket": 1, "table": 1}),
+    ("A three foot long snake on a rock.", {"snake": 1, "rock": 1}),
+    ("A woman holding a 12 ounce bottle.", {"woman": 1, "bottle": 1}),
+])
+def test_a_number_before_a_unit_measures_one_thing(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the same numbers before a noun modifier that is no unit still count the things
+    ("Two dog beds on a floor.", {"bed": 2}),
+    ("Three tennis balls next to a racket.", {"tennis ball": 3, "tennis racket": 1}),
+])
+def test_a_number_before_a_modifier_that_is_no_unit_still_counts(text, want):
+    assert +counts(text) & Counter(want) == Counter(want)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "a foot long" is a measure: no foot, so no person it belongs to
+    ("A foot long sandwich on a plate.", {"sandwich": 1, "plate": 1}),
+    ("A foot tall vase next to a lamp.", {"vase": 1, "lamp": 1}),
+])
+def test_a_foot_as_a_measure_draws_no_person(text, want):
+    assert counts(text) == want
+
+
+def test_a_foot_with_no_measure_is_still_a_person():
+    assert counts("A foot next to a ball.")["person"] == 1
+
+
+@pytest.mark.parametrize(("text", "word"), [
+    # what is competed for, kept or lost names no thing
+    ("Two dogs competing for control of a frisbee.", "control"),
+    ("A surfer keeps his balance on a wave.", "balance"),
+    ("Players fighting for possession of the ball.", "possession"),
+])
+def test_what_is_competed_for_or_kept_is_no_thing(text, word):
+    assert word in not_drawn(text)
+    assert word not in counts(text)
+
+
+@pytest.mark.parametrize(("text", "absent"), [
+    # a thing the text says is in the air is not on the support it is "with"
+    ("Two chairs on a beach with a flying ball.", ("ball", "on", "chair")),
+    ("A bench with a flying frisbee.", ("frisbee", "on", "bench")),
+    ("A table with an airborne cup.", ("cup", "on", "table")),
+])
+def test_a_flying_thing_with_a_support_is_not_on_it(text, absent):
+    assert absent not in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Two chairs on a beach with a ball.", ("ball", "on", "chair")),
+    ("A bench with a frisbee.", ("frisbee", "on", "bench")),
+])
+def test_a_thing_with_a_support_that_is_not_flying_is_on_it(text, want):
+    assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # talking "on" a seat is sitting on it; "on" a phone or a laptop is the call
+    ("A man in a suit talking on a bench.", ("man", "on", "bench")),
+    ("Two women chatting on a sofa.", ("woman", "on", "sofa")),
+])
+def test_talking_on_a_seat_is_on_it(text, want):
+    assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A woman chats on her laptop.", ("woman", "next_to", "laptop")),
+    ("A boy talking on a cell phone.", ("cell phone", "next_to", "boy")),
+])
+def test_talking_on_a_device_is_at_it(text, want):
+    assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a one-word picture spelt as two words is that picture, in a list too
+    ("A cat sleeping on a book shelf.", {"cat": 1, "bookshelf": 1}),
+    ("A living room with a sofa and a book shelf.", {"sofa": 1, "bookshelf": 1}),
+    ("A lamp, a rug and book shelf.", {"lamp": 1, "bookshelf": 1}),
+])
+def test_a_picture_spelt_as_two_words_is_that_picture(text, want):
+    assert +counts(text) & Counter(want) == Counter(want)
+    assert "book" not in counts(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "he" / "she" that would be the very one the relation is of is the thing in a person's place
+    ("A handbag is on the sidewalk while a police officer is behind him.", ("person", "behind", "handbag")),
+    ("A lamp stands in a room and a man sits beside him.", ("man", "next_to", "lamp")),
+    ("A toaster waits on a table while a girl stands next to her.", ("girl", "next_to", "toaster")),
+])
+def test_a_pronoun_that_cannot_be_its_own_subject_is_the_thing(text, want):
+    assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "absent"), [
+    # a thing held "in front of him" is in front of the one holding it: the pronoun is the holder, no thing
+    ("A man holding a cup in front of him.", ("man", "in_front_of", "cup")),
+    ("A woman carrying a box above her.", ("woman", "above", "box")),
+])
+def test_a_pronoun_after_what_is_held_is_still_the_holder(text, absent):
+    assert absent not in relations(text)
