@@ -332,7 +332,10 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
             return m
         subj, _ = _subject_of(holder, mentions)
         if subj is not None:
-            ok = subj.kind == "object" and id(subj) not in theme_ids and _animate_word(doc, subj)
+            # (a thing that sits or stands somewhere is the one doing what is said next, in a sentence of the
+            # unexpected: "hair dryers sitting at desks working on computers")
+            ok = subj.kind == "object" and id(subj) not in theme_ids and (
+                _animate_word(doc, subj) or word_lemma(holder) in _POSTURE_VERBS)
             return subj if ok else m
         if holder.head.i == holder.i:
             return m
@@ -341,6 +344,8 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
 
 
 _INSIDE_WORDS = frozenset({"in", "inside", "into", "within"})
+#: Verbs of where one is (sitting at a desk, standing on a box): what is said after the place is the one's there.
+_POSTURE_VERBS = frozenset({"sit", "stand", "lie", "lay", "rest", "perch", "kneel", "crouch", "wait", "squat"})
 
 
 def _wearer_instead(doc: Doc, via: Token, m: Mention, mentions: Sequence[Mention],
@@ -1210,6 +1215,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
+            if subj is not None and lemma not in HOLD_VERBS:
+                # "people sitting at tables eating pizza": the ones sitting eat, not the tables (holding has its
+                # own climb, below)
+                subj = _actor_instead(doc, tok, subj, mentions, {id(theme)} if theme is not None else set())
         if subj is None and tok.dep_ == "conj":
             # "a girl holds a kite and a boy holds a ball": the tagger may take the second clause's subject for a
             # conjunct of the first clause's object; it is this verb's own subject, right before it

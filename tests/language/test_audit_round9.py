@@ -135,3 +135,22 @@ def test_a_pronoun_that_cannot_be_its_own_subject_is_the_thing(text, want):
 ])
 def test_a_pronoun_after_what_is_held_is_still_the_holder(text, absent):
     assert absent not in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want", "absent"), [
+    # what is done after the place one sits or stands at is done by the one sitting, not by the place
+    ("People are sitting at tables eating pizza.", ("person", "next_to", "pizza"), ("table", "next_to", "pizza")),
+    ("A little girl sitting on a wooden tie eating a banana.", ("banana", "next_to", "girl"),
+     ("tie", "next_to", "banana")),
+    # a thing in a person's place as well
+    ("Toasters are sitting at desks working on laptops.", ("toaster", "next_to", "laptop"),
+     ("desk", "next_to", "laptop")),
+])
+def test_a_participle_after_the_place_one_sits_is_the_sitters(text, want, absent):
+    got = relations(text)
+    assert want in got and absent not in got
+
+
+def test_a_participle_after_an_animal_one_sits_on_is_the_animals():
+    # "a cat sitting on a dog eating a banana": the dog may well be the one eating (no climb past an animal)
+    assert ("dog", "next_to", "banana") in relations("A cat sitting on a dog eating a banana.")
