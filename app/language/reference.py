@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, replace
 from app.language import lexicon as lx
 from app.language import members
 from app.language.counts import Reading, quantity_of
-from app.language.mentions import Mention, joined_by_and, lemma, mention_at, note_not_drawn
+from app.language.mentions import NOUN_POS, Mention, joined_by_and, lemma, mention_at, note_not_drawn
 from app.language.model import Entity, entity_with_id, next_entity_id
 from app.language.nlp import Doc, Token  # spaCy's types: imported there, torch hidden
 
@@ -204,11 +204,20 @@ def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mentio
     verb = tok.head.head
     # "a lamp holds a bag over her shoulder", "a vase walking with a cup in her hand": the phrase hangs from the
     # verb, its object or a phrase of its own
+    with_on: Token | None = None  # the last "with" the climb passed ("a hot dog with a bottle up to his ear")
     for _ in range(4):
         if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj", "pobj") or verb.head.i == verb.i:
             break
+        if verb.lower_ == "with":
+            with_on = verb
         verb = verb.head
     phrase = tok.head.head
+    if with_on is None and verb.dep_ == "ROOT" and verb.pos_ in NOUN_POS:
+        # a verbless caption's thing "with" another, the phrase hung on the thing: "a lamp with a phone up to her
+        # ear"
+        with_on = next((c for c in verb.children if c.dep_ == "prep" and c.lower_ == "with" and c.i < tok.i), None)
+    if with_on is not None and with_on.head.i == verb.i:
+        phrase = with_on  # what has the thing "with" it owns what that thing is at
     if verb.pos_ not in ("VERB", "AUX") and phrase.lower_ == "with" and phrase.head.i == verb.i and verb.i < tok.i:
         # "a banana with his hand", "a toaster with his bowl on a table": what has it "with" it is its owner, a
         # thing in the place of a person in a sentence of the unexpected (no man of his own)

@@ -154,3 +154,17 @@ def test_a_participle_after_the_place_one_sits_is_the_sitters(text, want, absent
 def test_a_participle_after_an_animal_one_sits_on_is_the_animals():
     # "a cat sitting on a dog eating a banana": the dog may well be the one eating (no climb past an animal)
     assert ("dog", "next_to", "banana") in relations("A cat sitting on a dog eating a banana.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "his" / "her" on what a thing has "with" it, however far up the phrase hangs, is that thing's: no person
+    ("A hot dog in uniform with a bottle up to his ear.", {"hot dog": 1, "bottle": 1}),
+    ("A lamp with a phone up to her ear.", {"lamp": 1, "cell phone": 1}),
+    ("A clock with a kite over his head.", {"clock": 1, "kite": 1}),
+])
+def test_a_possessive_after_what_a_thing_has_with_it_is_the_things(text, want):
+    assert counts(text) == want
+
+
+def test_a_possessive_with_a_person_named_is_the_persons():
+    assert counts("A woman with a phone up to her ear.") == {"woman": 1, "cell phone": 1}
