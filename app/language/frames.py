@@ -549,6 +549,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
                 # the word is the verb all the same: its frame says what is done ("chats": a phone in the hand)
                 frames.extend(_make_frames(agent, relation, match.inverse, themes, on_head, sent, state, group))
                 continue
+        if relation is Relation.IN and not match.inverse and _in_own_hands(doc, match):
+            # "a man holding a ball in his hands", "a lamp with a cup in her hand": held, as "holding" reads (at
+            # the hands, not inside the one holding it, as "in its mouth" is)
+            frames.extend(replace(f, relation=Relation.NEXT_TO, verb="holding")
+                          for f in _make_frames(agent, relation, False, themes, verb, sent, state, group))
+            continue
         frames.extend(_make_frames(agent, relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     frames.extend(_beside_what_the_setting_holds(doc, sent, planned, mentions, state, frames, theme_heads))
@@ -736,7 +742,10 @@ def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,
     for holder, held in zip(mentions, mentions[1:], strict=False):
         if holder.kind != "object" or held.kind != "object" or holder.end >= len(doc):
             continue
-        if doc[holder.end].lower_ != "of" or held.start != holder.end + 1:
+        if doc[holder.end].lower_ != "of" or held.start != holder.end + 1 and not all(
+            doc[k].lower_ in lx.FLAVOUR_WORDS or doc[k].lower_ in ("and", "or", "&") or doc[k].dep_ == "amod"
+            for k in range(holder.end + 1, held.start)  # "a plate of chocolate and glazed donuts"
+        ):
             continue
         word = word_lemma(doc[holder.head])
         if word not in lx.CONTAINER_NOUNS:
@@ -1169,6 +1178,14 @@ def _frame(state: Discourse, agent: str, relation: Relation, themes: tuple[str, 
         theme_properties=tuple(state.by_id(t).properties for t in themes),
         sentence=sentence,
     )
+
+
+def _in_own_hands(doc: Doc, match: PhraseMatch) -> bool:
+    """Is the phrase "in" + a possessive + a hand word ("in his hands", "in her arms", "in its paws")?"""
+    if match.end - match.start != 1 or doc[match.start].lower_ != "in":
+        return False
+    obj = next((c for c in doc[match.start].children if c.dep_ == "pobj"), None)
+    return obj is not None and lemma(obj) in lx.HAND_WORDS and any(c.dep_ == "poss" for c in obj.children)
 
 
 def _held_at_own_part(verb: Token, obj: Token) -> bool:

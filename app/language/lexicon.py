@@ -633,8 +633,10 @@ NOT_OWNED_WORDS: frozenset[str] = frozenset(
 )
 
 #: Verbs that say what a thing looks like, with "like" / "as" after them: "a cake shaped like a fire hydrant", "a
-#: kite that looks like a dragon" draw the cake and the kite; the likeness is no second thing.
-LIKENESS_VERBS: frozenset[str] = frozenset(_words("shape look resemble design style carve mould mold dress disguise"))
+#: kite that looks like a dragon" draw the cake and the kite; the likeness is no second thing. A role one poses or
+#: acts as is one too ("a donut poses as a baseball player", "a box serving as a table").
+LIKENESS_VERBS: frozenset[str] = frozenset(_words(
+    "shape look resemble design style carve mould mold dress disguise pose masquerade act serve costume"))
 #: Adjectives whose "to" names what a thing looks like ("similar to a banana plant"), and nouns whose "of" does after
 #: "in" ("in the shape of a vase"): a likeness, not a second thing.
 LIKENESS_ADJECTIVES: frozenset[str] = frozenset(_words("similar identical alike comparable"))
@@ -653,6 +655,8 @@ BODY_PARTS: frozenset[str] = frozenset(
 #: Parts of a body only a person has, and which a caption names alone when the rest of the person is out of the
 #: picture ("a hand holding a cup", "a pair of feet under a blanket"): with no owner named, a person is drawn.
 HUMAN_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot finger arm leg"))
+#: Parts a thing is held in as "holding" holds it ("in his hands", "in her arms", "in its paws"), unlike a mouth.
+HAND_WORDS: frozenset[str] = frozenset(_words("hand arm palm fist paw claw finger"))
 #: Units of measure: a number before one counts the units, not the thing measured ("a six foot tall man", "a two
 #: gallon bucket", "a 12 ounce cup" are one man, one bucket, one cup).
 MEASURE_UNITS: frozenset[str] = frozenset(_words(
@@ -1007,6 +1011,11 @@ MATERIAL_NOUNS: frozenset[str] = frozenset(
            "leather wool "
            "cotton rubber marble granite wicker ceramic porcelain clay bamboo aluminum aluminium tin enamel")
 )
+
+#: Flavours: joined by "and" to another word before a food, what the food tastes of, not a thing of its own ("the
+#: chocolate and glazed donuts", "strawberry and vanilla cakes").
+FLAVOUR_WORDS: frozenset[str] = frozenset(
+    _words("chocolate vanilla strawberry caramel cinnamon lemon blueberry raspberry cherry coconut mint maple honey"))
 
 #: Things that are also what things are made of: before another noun, the material ("a glass tank", "glass items").
 MATERIAL_MODIFIERS: frozenset[str] = frozenset(_words("glass"))

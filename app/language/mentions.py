@@ -413,6 +413,8 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             is_head = False  # "a traffic light soccer jersey", "a teddy bear costume": how the worn thing looks
         if is_head and _is_property_word(tok) and _coordinated_modifier(doc, i, sent.end):
             is_head = False  # "the grey and yellow parts": "grey" modifies "parts"
+        if is_head and low in lx.FLAVOUR_WORDS and _flavour_of_food(doc, i, sent.end):
+            is_head = False  # "the chocolate and glazed donuts": donuts, some of chocolate
         if is_head and i not in forced and tok.dep_ == "npadvmod" and tok.head.i > i and tok.head.dep_ == "amod" and (
             tok.head.tag_ in ("VBN", "JJ") and all(doc[k].lower_ == "-" for k in range(i + 1, tok.head.i))
         ):
@@ -540,6 +542,21 @@ def _multiword_spans(doc: Doc, sent: Span) -> dict[int, int]:
         ):
             out[end] = hit[0]
     return out
+
+
+def _flavour_of_food(doc: Doc, i: int, end: int) -> bool:
+    """Is the flavour word at ``i`` followed by "and" / "or" / "&", one more modifier (no article, no plural) and
+    the name of a food ("chocolate and glazed donuts", "strawberry and vanilla ice cream cones")? Not "chocolate
+    and donuts", nor "chocolate and a donut": two things."""
+    k = i + 2  # the modifier after the conjunction
+    if k + 1 >= end or doc[i + 1].lower_ not in ("and", "or", "&"):
+        return False
+    mod = doc[k]
+    if mod.pos_ in ("DET", "NUM", "PRON") or mod.tag_ in ("NNS", "NNPS") or not _word_ok(mod):
+        return False
+    one = lx.canonical_label(lemma(doc[k + 1]))
+    two = lx.canonical_label(f"{doc[k + 1].lower_} {lemma(doc[k + 2])}") if k + 2 < end else ""
+    return one in lx.FOOD_LABELS or two in lx.FOOD_LABELS
 
 
 def _coordinated_modifier(doc: Doc, i: int, end: int) -> bool:
@@ -934,7 +951,12 @@ def _a_likeness(tok: Token) -> bool:
     if tok.dep_ != "pobj" or head.lower_ not in ("like", "as"):
         return False
     verb = head.head
-    return verb.i < head.i and verb.lemma_.lower() in lx.LIKENESS_VERBS
+    if verb.dep_ == "pobj" and verb.head.dep_ == "prep" and verb.head.head.pos_ in ("VERB", "NOUN"):
+        verb = verb.head.head  # "poses on a sidewalk as a player": the parse hangs "as" on the place
+    word = verb.lower_
+    # (an -ing form the tagger took for a noun: "a dog posing as a pirate")
+    stems = {verb.lemma_.lower()} | ({word[:-3], word[:-3] + "e"} if word.endswith("ing") else set())
+    return verb.i < head.i and bool(stems & lx.LIKENESS_VERBS)
 
 
 def _the_viewer(tok: Token) -> bool:

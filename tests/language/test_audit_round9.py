@@ -168,3 +168,62 @@ def test_a_possessive_after_what_a_thing_has_with_it_is_the_things(text, want):
 
 def test_a_possessive_with_a_person_named_is_the_persons():
     assert counts("A woman with a phone up to her ear.") == {"woman": 1, "cell phone": 1}
+
+
+def holding(text: str) -> set[tuple[str, str]]:
+    d = parse_description(text, pictured=PICTURED)
+    label = {e.id: e.label for e in d.entities}
+    return {(label[f.agent], label[f.theme]) for f in d.frames if f.verb == "holding"}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a thing "in his hands", "in her arms" is held, as "holding" reads: at the hands, not inside the holder
+    ("A boy holding a frisbee in his hands.", ("frisbee", "boy")),
+    ("A woman with a teddy bear in her arms.", ("teddy bear", "woman")),
+    ("A girl walking with a cup in her hand.", ("cup", "girl")),
+    ("A toaster holding a ball in his hands.", ("ball", "toaster")),
+])
+def test_a_thing_in_ones_hands_is_held(text, want):
+    assert want in holding(text)
+    assert (want[0], "in", want[1]) not in relations(text)
+
+
+def test_a_thing_in_a_mouth_is_still_in_it():
+    assert ("frisbee", "in", "dog") in relations("A dog holding a frisbee in its mouth.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a flavour joined by "and" to another modifier of a food is the food's: no chocolate of its own
+    ("The chocolate and glazed donuts are on a plate.", {"donut": 2, "plate": 1}),
+    ("Strawberry and vanilla cakes on a counter.", {"cake": 2, "counter": 1}),
+    ("A box of chocolate and sprinkled donuts.", {"box": 1, "donut": 2}),
+])
+def test_a_flavour_before_a_food_is_no_thing(text, want):
+    assert counts(text) == want
+
+
+def test_what_a_box_of_flavoured_food_holds_is_in_it():
+    assert ("donut", "in", "box") in relations("A box of chocolate and sprinkled donuts.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a flavour word with its own article or as a plain list item is a thing
+    ("A chocolate and a donut on a plate.", {"chocolate": 1, "donut": 1, "plate": 1}),
+    ("Chocolate and strawberries on a plate.", {"chocolate": 1, "strawberry": 2, "plate": 1}),
+])
+def test_a_flavour_word_of_its_own_is_a_thing(text, want):
+    assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a role one poses, acts or serves as is no second thing
+    ("A donut poses on a sidewalk as a baseball player.", {"donut": 1}),
+    ("A dog posing as a pirate.", {"dog": 1}),
+    ("A box serving as a table in a room.", {"box": 1}),
+])
+def test_a_role_one_poses_as_is_no_thing(text, want):
+    assert counts(text) == want
+
+
+def test_as_a_conjunction_is_no_role():
+    assert counts("A boy sits on a chair as a dog watches.") == {"boy": 1, "chair": 1, "dog": 1}
