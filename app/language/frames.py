@@ -323,19 +323,20 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
     if not from_inside and any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):
         return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
     holder = prep.head
+    # (a thing that sits or stands somewhere is the one doing what is said next, in a sentence of the unexpected:
+    # "hair dryers sitting at desks working on computers")
+    posture = False
     for _ in range(4):  # up through the verbs the preposition hangs from ("men sitting by tables ...")
         found = mention_at(mentions, holder.i)
         if found is not None:
-            ok = found.kind == "object" and id(found) not in theme_ids and _animate_word(doc, found)
+            ok = found.kind == "object" and id(found) not in theme_ids and (_animate_word(doc, found) or posture)
             return found if ok else m
         if holder.pos_ not in ("VERB", "AUX"):
             return m
+        posture = posture or word_lemma(holder) in _POSTURE_VERBS
         subj, _ = _subject_of(holder, mentions)
         if subj is not None:
-            # (a thing that sits or stands somewhere is the one doing what is said next, in a sentence of the
-            # unexpected: "hair dryers sitting at desks working on computers")
-            ok = subj.kind == "object" and id(subj) not in theme_ids and (
-                _animate_word(doc, subj) or word_lemma(holder) in _POSTURE_VERBS)
+            ok = subj.kind == "object" and id(subj) not in theme_ids and (_animate_word(doc, subj) or posture)
             return subj if ok else m
         if holder.head.i == holder.i:
             return m
@@ -1086,7 +1087,8 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
     for t in themes:
         if t.kind == "pronoun":
             cands = [c for c in t.candidates if c not in agents]
-            if not cands and (verb is None or not any(c.dep_ == "dobj" for c in verb.children)):
+            if not cands and (verb is None or not any(c.dep_ == "dobj" and c.pos_ in ("NOUN", "PROPN")
+                                                      for c in verb.children)):
                 # "a bag on the sidewalk while a policeman stands behind him": not the policeman himself, so the
                 # thing in a person's place; but "a man holding a cup in front of him" is his own front
                 cands = [c for c in t.stand_ins if c not in agents]

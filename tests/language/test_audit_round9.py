@@ -123,6 +123,8 @@ def test_a_picture_spelt_as_two_words_is_that_picture(text, want):
     ("A handbag is on the sidewalk while a police officer is behind him.", ("person", "behind", "handbag")),
     ("A lamp stands in a room and a man sits beside him.", ("man", "next_to", "lamp")),
     ("A toaster waits on a table while a girl stands next to her.", ("girl", "next_to", "toaster")),
+    # a verb's object that names nothing ("something") leaves the pronoun free
+    ("A vase is on a table while a man is doing something behind him.", ("man", "behind", "vase")),
 ])
 def test_a_pronoun_that_cannot_be_its_own_subject_is_the_thing(text, want):
     assert want in relations(text)
@@ -145,6 +147,9 @@ def test_a_pronoun_after_what_is_held_is_still_the_holder(text, absent):
     # a thing in a person's place as well
     ("Toasters are sitting at desks working on laptops.", ("toaster", "next_to", "laptop"),
      ("desk", "next_to", "laptop")),
+    # the phrase after the seat ("working on laptops") as much as the verb's object
+    ("A group of teddy bears sitting by tables working on laptops.", ("teddy bear", "next_to", "laptop"),
+     ("table", "next_to", "laptop")),
 ])
 def test_a_participle_after_the_place_one_sits_is_the_sitters(text, want, absent):
     got = relations(text)
