@@ -440,7 +440,7 @@ PROPERTY_KINDS: dict[str, str] = {
 CONTEXT_NOUNS: dict[str, str] = {
     **dict.fromkeys(
         _words("room bedroom kitchen bathroom restroom washroom lavatory office hallway hall classroom restaurant "
-               "indoors apartment lounge"),
+               "indoors apartment lounge mall"),
         "indoor",
     ),
     "living room": "indoor",
@@ -457,7 +457,7 @@ CONTEXT_NOUNS: dict[str, str] = {
     # woods" or "geese in a pond" had been set indoors by the objects' prior (not "hill", "mountain", "pier" or
     # "dock": the library draws them, and "birds above a mountain" shows one)
     **dict.fromkeys(_words("forest woods woodland jungle hillside valley zoo savanna savannah ranch "
-                           "vineyard campsite campground"), "rural field"),
+                           "vineyard campsite campground wilderness wild"), "rural field"),  # ("in the wild")
     **dict.fromkeys(("tennis court", "baseball field", "ball field", "soccer field", "football field", "golf course",
                      "ski slope", "grass"), "rural field"),
     **dict.fromkeys(_words("lake river pond lagoon bay harbor harbour marina waterfront"), "sea shore"),
@@ -817,6 +817,13 @@ OUTDOOR_WORDS: frozenset[str] = frozenset(_words(
 #: The open air a thing is in or under ("kites flying in the sky", "a tower under a cloudy sky"): outside, as the
 #: weather is, but not where it is only shown ("a painting of the sky").
 OPEN_AIR_WORDS: frozenset[str] = frozenset({"sky", "skies"})
+#: Land forms no room holds ("sinks flying above a snow covered mountain", "a cow on a hill"): drawn or not, the
+#: scene is outside, as under the sky (not where one is only shown: "a painting of a mountain").
+LANDSCAPE_WORDS: frozenset[str] = frozenset(_words("mountain hill volcano cliff waterfall rainbow canyon glacier"))
+#: Parts of a land form one is at, before its "of" ("on top of a hill", "at the foot of a mountain"); any other
+#: "of" shows or names it without the scene being there ("a painting of a mountain", "a sign warning of a hill").
+LANDSCAPE_PARTS: frozenset[str] = frozenset(
+    _words("top side foot base bottom edge middle summit peak slope crest face"))
 #: Words that put a scene in a room when no setting is named: the inside said ("an indoor grocery store", "indoor
 #: tennis") and what covers a room's floor or closes it above ("benches on a carpet floor", "staring at the
 #: ceiling"); the room's backdrop, not a field's or a road's.

@@ -29,7 +29,7 @@ from app.language.frames import sentence_frames
 from app.language.in_hand import held_in_hand
 from app.language.instruments import activity_roles, implied_instruments
 from app.language.members import drawable, pictured_of, set_pictured
-from app.language.mentions import Mention, find_mentions, not_drawn_words, note_not_drawn
+from app.language.mentions import Mention, find_mentions, lemma, not_drawn_words, note_not_drawn
 from app.language.model import Description, Facing, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, Token, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
@@ -251,7 +251,15 @@ def description_from_doc(doc: Doc) -> Description:
                    for t in doc)  # ("a snow globe" is a thing, not the weather)
     outdoors = outdoors or any(t.lower_ in lx.OPEN_AIR_WORDS and t.dep_ != "compound" and t.head.lower_ != "of"
                                for t in doc)
+    # a land form the things are at ("on top of a hill", "above a snow covered mountain"), not one only shown
+    # (nor one that counts: "a mountain of books")
+    landscape = any(lemma(t) in lx.LANDSCAPE_WORDS and t.dep_ != "compound" and not (
+        t.head.lower_ == "of" and lemma(t.head.head) not in lx.LANDSCAPE_PARTS) and not (
+        t.i + 1 < len(doc) and doc[t.i + 1].lower_ == "of") for t in doc)
+    outdoors = outdoors or landscape
     context = state.context
+    if context is None and landscape:
+        context = "rural field"  # open ground under the hill or the mountain, whatever the things on it
     if context is None and not outdoors and any(t.lower_ in lx.INDOOR_WORDS for t in doc):
         context = "indoor"
     covering = next((t.lower_ for t in doc if t.lower_ in lx.SETTING_ONLY_AS_PLACE and _covers_a_place(t)), None)

@@ -232,3 +232,28 @@ def test_a_role_one_poses_as_is_no_thing(text, want):
 
 def test_as_a_conjunction_is_no_role():
     assert counts("A boy sits on a chair as a dog watches.") == {"boy": 1, "chair": 1, "dog": 1}
+
+
+@pytest.mark.parametrize("text", [
+    # a land form the things are at is open ground outside, whatever the things
+    "Three sinks flying above a snowy mountain.",
+    "A toaster on top of a hill.",
+    "A lamp at the foot of a cliff.",
+    "Two mice standing together in the wild.",
+])
+def test_a_land_form_or_the_wild_is_the_field(text):
+    assert parse_description(text, pictured=PICTURED).context == "rural field"
+
+
+@pytest.mark.parametrize("text", [
+    # one only shown or counted is no place the scene is at
+    "A painting of a mountain on a kitchen wall.",
+    "A mountain of books on a desk.",
+    "A street sign warning of a hill.",
+])
+def test_a_land_form_shown_or_counted_is_no_setting(text):
+    assert parse_description(text, pictured=PICTURED).context != "rural field"
+
+
+def test_a_mall_is_indoors():
+    assert parse_description("A bicycle on display at the mall.", pictured=PICTURED).context == "indoor"

@@ -222,7 +222,7 @@ def test_contexts_are_not_entities(text: str, context: str | None):
     ("text", "context"),
     [
         # a place named as elsewhere is not the setting: the next one named is, or none
-        ("A sheep grazing on a hill outside the town.", None),
+        ("A sheep grazing on a hill outside the town.", "rural field"),  # (the hill's open ground)
         ("A horse on a meadow far outside of the city.", "rural field"),
         ("A canoe on a lake away from the city.", "sea shore"),
         ("A tractor driving out of town.", None),
