@@ -1019,6 +1019,9 @@ MATERIAL_NOUNS: frozenset[str] = frozenset(
            "cotton rubber marble granite wicker ceramic porcelain clay bamboo aluminum aluminium tin enamel")
 )
 
+#: Words after a noun that make it the kind of the next one: "couch type toys", "a dog style bed" (no couch, no dog).
+KIND_WORDS: frozenset[str] = frozenset(_words("type style kind sort"))
+
 #: Flavours: joined by "and" to another word before a food, what the food tastes of, not a thing of its own ("the
 #: chocolate and glazed donuts", "strawberry and vanilla cakes").
 FLAVOUR_WORDS: frozenset[str] = frozenset(

@@ -413,6 +413,10 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             is_head = False  # "a traffic light soccer jersey", "a teddy bear costume": how the worn thing looks
         if is_head and _is_property_word(tok) and _coordinated_modifier(doc, i, sent.end):
             is_head = False  # "the grey and yellow parts": "grey" modifies "parts"
+        if is_head and i + 2 < sent.end and doc[i + 1].lower_ in lx.KIND_WORDS and _nounish(doc[i + 2]) and (
+            doc[i + 2].lower_ not in ("of", "and")
+        ) and lx.canonical_label(lemma(tok)) not in (lx.GENERIC_NOUNS.get(lemma(doc[i + 2])) or ()):
+            is_head = False  # "couch type toys", "a dog style bed": the kind of the toys, of the bed
         if is_head and low in lx.FLAVOUR_WORDS and _flavour_of_food(doc, i, sent.end):
             is_head = False  # "the chocolate and glazed donuts": donuts, some of chocolate
         if is_head and i not in forced and tok.dep_ == "npadvmod" and tok.head.i > i and tok.head.dep_ == "amod" and (

@@ -257,3 +257,18 @@ def test_a_land_form_shown_or_counted_is_no_setting(text):
 
 def test_a_mall_is_indoors():
     assert parse_description("A bicycle on display at the mall.", pictured=PICTURED).context == "indoor"
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a noun before "type" / "style" says what kind the next thing is: no thing of its own
+    ("A man with couch type toys.", "sofa"),
+    ("A couch type chair in a room.", "sofa"),
+    ("A dog style bed on a rug.", "dog"),
+])
+def test_a_noun_before_type_is_the_kind_of_the_next(text, want):
+    assert want not in counts(text)
+
+
+def test_a_member_before_type_and_its_class_word_is_that_member():
+    # "a truck type vehicle" is a truck (the class word's member named)
+    assert counts("A truck type vehicle on a road.") == {"truck": 1}
