@@ -814,6 +814,11 @@ OUTDOOR_WORDS: frozenset[str] = frozenset(_words(
     "thunderstorm wind windy sunny sunset sunrise outdoors outdoor hail blizzard"
     # (not "outside", "sunlight": a cat looks outside, sunlight falls through a window, in a room)
 ))
+#: Adverbs of being out of doors, said of where a verb is done ("two dogs playing outside"); not of where a look
+#: goes ("a cat looking outside"), nor "outside a store" (a place named, which says where).
+OUTSIDE_ADVERBS: frozenset[str] = frozenset({"outside", "outdoors", "outdoor"})
+#: Buildings one can be outside of, out of doors ("a dog outside a house").
+BUILDING_WORDS: frozenset[str] = frozenset(_words("building house home school hospital church shop restaurant cafe"))
 #: The open air a thing is in or under ("kites flying in the sky", "a tower under a cloudy sky"): outside, as the
 #: weather is, but not where it is only shown ("a painting of the sky").
 OPEN_AIR_WORDS: frozenset[str] = frozenset({"sky", "skies"})

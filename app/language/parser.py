@@ -251,6 +251,16 @@ def description_from_doc(doc: Doc) -> Description:
                    for t in doc)  # ("a snow globe" is a thing, not the weather)
     outdoors = outdoors or any(t.lower_ in lx.OPEN_AIR_WORDS and t.dep_ != "compound" and t.head.lower_ != "of"
                                for t in doc)
+    # "mice swinging scissors outside", "a lamp stands outside": done out of doors (not a look going out)
+    outdoors = outdoors or any(
+        t.lower_ in lx.OUTSIDE_ADVERBS and t.dep_ == "advmod" and not any(c.dep_ == "pobj" for c in t.children)
+        and t.head.pos_ in ("VERB", "AUX") and lemma(t.head) not in lx.LOOK_VERBS | {"peek", "peer", "see", "view"}
+        for t in doc)
+    # "a dog sitting outside a store", "bikes outside a restaurant": in front of the building, out of doors
+    outdoors = outdoors or any(
+        t.lower_ == "outside" and t.dep_ == "prep" and any(
+            c.dep_ == "pobj" and (lemma(c) in lx.PLACE_NOUNS or lemma(c) in lx.BUILDING_WORDS) for c in t.children)
+        for t in doc)
     # a land form the things are at ("on top of a hill", "above a snow covered mountain"), not one only shown
     # (nor one that counts: "a mountain of books")
     landscape = any(lemma(t) in lx.LANDSCAPE_WORDS and t.dep_ != "compound" and not (

@@ -272,3 +272,23 @@ def test_a_noun_before_type_is_the_kind_of_the_next(text, want):
 def test_a_member_before_type_and_its_class_word_is_that_member():
     # "a truck type vehicle" is a truck (the class word's member named)
     assert counts("A truck type vehicle on a road.") == {"truck": 1}
+
+
+@pytest.mark.parametrize("text", [
+    # "outside" said of where a thing is or what it does, or outside a building, is out of doors
+    "Two toasters playing outside.",
+    "A couple of mice are swinging pairs of scissors outside.",
+    "A dog sitting outside a store.",
+    "A bench outside a restaurant.",
+])
+def test_outside_said_of_a_thing_is_outdoors(text):
+    assert parse_description(text, pictured=PICTURED).outdoors
+
+
+@pytest.mark.parametrize("text", [
+    # a look going outside stays in the room; outside a room is still in the house
+    "A cat looking outside through a window.",
+    "A chair outside the kitchen.",
+])
+def test_a_look_outside_or_outside_a_room_is_not_outdoors(text):
+    assert not parse_description(text, pictured=PICTURED).outdoors
