@@ -1019,12 +1019,47 @@ AUDIT8_SENTENCES: list[dict[str, object]] = [
                                                          "orange": [0, 3]}, [], ["stand"]),
 ]
 
+#: Own sentences of the ninth audit round's fixed classes (bench/data/language_audit_round9.md), each read wrongly
+#: before: a number before a unit of measure, "a foot long", what is competed for, a flying thing "with" a support,
+#: talking on a seat, a picture spelt as two words, a pronoun in a person's place, a participle after a seat, "his"
+#: after what a thing has "with" it, a thing in one's hands, a flavour before a food, a role posed as, a land form
+#: or "the wild" as the setting, a noun before "type".
+AUDIT9_SENTENCES: list[dict[str, object]] = [
+    entry("A seven foot tall giraffe next to a bus.", "measure-unit", {"giraffe": 1, "bus": 1},
+          [["giraffe", "next_to", "bus"]]),
+    entry("A woman holding a two liter bottle.", "measure-unit", {"person": 1, "bottle": 1},
+          [["bottle", "next_to", "person"]]),
+    entry("A foot long hot dog on a bench.", "measure-unit", {"hot dog": 1, "bench": 1},
+          [["hot dog", "on", "bench"]]),
+    entry("Three zebras fighting for control of a frisbee.", "abstract-noun", {"zebra": 3, "frisbee": 1}, [],
+          ["control"]),
+    entry("A sofa on a lawn with a flying kite.", "flying-with", {"couch": 1, "kite": 1}),
+    entry("Two men talking on a bench in a park.", "talk-on-seat", {"person": 2, "bench": 1},
+          [["person", "on", "bench"]]),
+    entry("A dog lying next to a book shelf.", "two-word-picture", {"dog": 1, "bookshelf": 1},
+          [["dog", "next_to", "bookshelf"]]),
+    entry("A suitcase stands on a street while a woman waits behind her.", "pronoun-stand-in",
+          {"suitcase": 1, "person": 1}, [["person", "behind", "suitcase"]]),
+    entry("Children sitting at tables eating cake.", "participle-after-seat",
+          {"person": [2, 6], "dining table": [2, 6], "cake": [1, 6]}),
+    entry("A vase with a remote up to his ear.", "thing-possessive", {"vase": 1, "remote": 1}, [], ["ear"]),
+    entry("A girl with a kitten in her arms.", "in-ones-hands", {"person": 1, "cat": 1}, [["cat", "next_to", "person"]],
+          ["arms"]),
+    entry("Chocolate and glazed donuts in a box.", "flavour-before-food", {"donut": 2, "box": 1},
+          [["donut", "in", "box"]]),
+    entry("A cat posing as a chef on a chair.", "role-posed-as", {"cat": 1, "chair": 1}, [["cat", "on", "chair"]],
+          ["chef"]),
+    entry("Two toasters flying above a snowy mountain.", "landform-setting", {"toaster": 2, "mountain": 1},
+          [["toaster", "above", "mountain"]]),
+    entry("A bear type chair in a room.", "kind-before-type", {"chair": 1}),
+]
+
 
 def main() -> None:
     rng = random.Random(20261217)
     items = (templated(rng) + HAND_WRITTEN + LANGUAGE_READING + FACING_AND_PARTS + HANGING_AND_ROLES
              + AUDIT_SENTENCES + AUDIT3_SENTENCES + AUDIT4_SENTENCES + AUDIT5_SENTENCES
-             + AUDIT6_SENTENCES + AUDIT7_SENTENCES + AUDIT8_SENTENCES)
+             + AUDIT6_SENTENCES + AUDIT7_SENTENCES + AUDIT8_SENTENCES + AUDIT9_SENTENCES)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     with OUT.open("w") as fh:
         for item in items:
