@@ -323,16 +323,20 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
     if not from_inside and any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):
         return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
     holder = prep.head
+    # (a thing that sits or stands somewhere is the one doing what is said next, in a sentence of the unexpected:
+    # "hair dryers sitting at desks working on computers")
+    posture = False
     for _ in range(4):  # up through the verbs the preposition hangs from ("men sitting by tables ...")
         found = mention_at(mentions, holder.i)
         if found is not None:
-            ok = found.kind == "object" and id(found) not in theme_ids and _animate_word(doc, found)
+            ok = found.kind == "object" and id(found) not in theme_ids and (_animate_word(doc, found) or posture)
             return found if ok else m
         if holder.pos_ not in ("VERB", "AUX"):
             return m
+        posture = posture or word_lemma(holder) in _POSTURE_VERBS
         subj, _ = _subject_of(holder, mentions)
         if subj is not None:
-            ok = subj.kind == "object" and id(subj) not in theme_ids and _animate_word(doc, subj)
+            ok = subj.kind == "object" and id(subj) not in theme_ids and (_animate_word(doc, subj) or posture)
             return subj if ok else m
         if holder.head.i == holder.i:
             return m
@@ -341,6 +345,8 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
 
 
 _INSIDE_WORDS = frozenset({"in", "inside", "into", "within"})
+#: Verbs of where one is (sitting at a desk, standing on a box): what is said after the place is the one's there.
+_POSTURE_VERBS = frozenset({"sit", "stand", "lie", "lay", "rest", "perch", "kneel", "crouch", "wait", "squat"})
 
 
 def _wearer_instead(doc: Doc, via: Token, m: Mention, mentions: Sequence[Mention],
@@ -528,8 +534,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
                 relation = Relation.NEXT_TO  # "a dog eating out of a bowl": at it, not in it
         on_head = doc[match.start].head
         # (an -ing form tagged a noun has itself as its lemma: "typing" is the verb "type" all the same)
-        working = word_lemma(on_head) in _WORKING_ON_VERBS or (on_head.pos_ in NOUN_POS and any(
-            on_head.lower_.endswith("ing") and on_head.lower_[:-3] + e in _WORKING_ON_VERBS for e in ("", "e")))
+        on_verb = word_lemma(on_head) if word_lemma(on_head) in _WORKING_ON_VERBS | _CALL_ON_VERBS else next(
+            (on_head.lower_[:-3] + e for e in ("", "e") if on_head.pos_ in NOUN_POS and on_head.lower_.endswith("ing")
+             and on_head.lower_[:-3] + e in _WORKING_ON_VERBS | _CALL_ON_VERBS), None)
+        # one talks "on" a phone or a laptop (the call), but on a bench one sits
+        working = on_verb in _WORKING_ON_VERBS or (
+            on_verb in _CALL_ON_VERBS and bool(themes) and all(t.label in lx.CALL_DEVICES for t in themes))
         if relation is Relation.ON and working and match.start == on_head.i + 1 and (
             (verb is not None and on_head.i == verb.i) or mention_at(mentions, on_head.i) is None
         ):
@@ -540,6 +550,12 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
                 # the word is the verb all the same: its frame says what is done ("chats": a phone in the hand)
                 frames.extend(_make_frames(agent, relation, match.inverse, themes, on_head, sent, state, group))
                 continue
+        if relation is Relation.IN and not match.inverse and _in_own_hands(doc, match):
+            # "a man holding a ball in his hands", "a lamp with a cup in her hand": held, as "holding" reads (at
+            # the hands, not inside the one holding it, as "in its mouth" is)
+            frames.extend(replace(f, relation=Relation.NEXT_TO, verb="holding")
+                          for f in _make_frames(agent, relation, False, themes, verb, sent, state, group))
+            continue
         frames.extend(_make_frames(agent, relation, match.inverse, themes, verb, sent, state, group))
     frames.extend(_verb_frames(doc, sent, mentions, state))
     frames.extend(_beside_what_the_setting_holds(doc, sent, planned, mentions, state, frames, theme_heads))
@@ -578,9 +594,10 @@ _OUT_OF_AT_VERBS = frozenset({"eat", "drink", "sip", "lick", "feed", "scoop", "p
 #: Verbs whose "on" names what the hands work on, not where the one working is: "typing on a laptop", "working
 #: on a computer", "a dog chewing on a bone" are beside it.
 _WORKING_ON_VERBS = frozenset({"type", "work", "chew", "gnaw", "nibble", "munch", "tap", "click", "knit", "sew",
-                               "paint", "draw", "write", "scribble", "text",
-                               # "a man talking on a cell phone": the phone at his ear
-                               "talk", "chat", "speak", "call", "gossip"})
+                               "paint", "draw", "write", "scribble", "text"})
+#: Verbs whose "on" a device is the call ("a man talking on a cell phone": the phone at his ear), and on anything
+#: else the place the one talking is ("two women talking on a bench").
+_CALL_ON_VERBS = frozenset({"talk", "chat", "speak", "call", "gossip"})
 
 
 #: Relations that say where beside another a thing is: what is in or on a small holder is beside what the holder
@@ -726,7 +743,10 @@ def _contents_frames(doc: Doc, mentions: Sequence[Mention], state: Discourse,
     for holder, held in zip(mentions, mentions[1:], strict=False):
         if holder.kind != "object" or held.kind != "object" or holder.end >= len(doc):
             continue
-        if doc[holder.end].lower_ != "of" or held.start != holder.end + 1:
+        if doc[holder.end].lower_ != "of" or held.start != holder.end + 1 and not all(
+            doc[k].lower_ in lx.FLAVOUR_WORDS or doc[k].lower_ in ("and", "or", "&") or doc[k].dep_ == "amod"
+            for k in range(holder.end + 1, held.start)  # "a plate of chocolate and glazed donuts"
+        ):
             continue
         word = word_lemma(doc[holder.head])
         if word not in lx.CONTAINER_NOUNS:
@@ -869,6 +889,8 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
             if any(x in lx.ANIMATE_LABELS for x in things) and not all(x in _SEATS or x in lx.HOLDING_LABELS
                                                                        for x in kind):
                 continue  # "a counter with two women": they stand at it, not on it ("a sofa with a cat" is on)
+            if _airborne(m, state):
+                continue  # "chairs on a beach with a flying frisbee": in the air, on nothing
             rel = Relation.ON if covered or all(x in _WITH_SUPPORTS for x in kind) else Relation.IN
             out.extend(_make_frames(m, rel, False, [owner], None, sent, state))
     return out
@@ -876,6 +898,13 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
 
 #: Properties of a thing in the air, out of anyone's hand: "with a flying frisbee".
 _AIRBORNE = frozenset({"flying", "airborne", "thrown", "tossed", "midair", "mid-air"})
+
+
+def _airborne(m: Mention, state: Discourse) -> bool:
+    """Does the text say the thing of ``m`` is in the air ("a flying microwave")?"""
+    return bool(m.entity_ids) and all(_AIRBORNE.intersection(state.by_id(e).properties) for e in m.entity_ids)
+
+
 #: Verbs of a thing's surface being covered: "cages covered with tarps", "a table piled with books" (on it).
 _COVERING_VERBS = frozenset({"cover", "top", "decorate", "coat", "drape", "pile", "stack", "load", "heap"})
 
@@ -1058,6 +1087,11 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
     for t in themes:
         if t.kind == "pronoun":
             cands = [c for c in t.candidates if c not in agents]
+            if not cands and (verb is None or not any(c.dep_ == "dobj" and c.pos_ in ("NOUN", "PROPN")
+                                                      for c in verb.children)):
+                # "a bag on the sidewalk while a policeman stands behind him": not the policeman himself, so the
+                # thing in a person's place; but "a man holding a cup in front of him" is his own front
+                cands = [c for c in t.stand_ins if c not in agents]
             if relation in _INSIDE_OR_UNDER and not inverse and cands and _animate_id(state, cands[0]):
                 # "the cat is on the sofa; a dog is under it": what a thing is under or in is a thing, not an
                 # animal or a person, when the text offers one
@@ -1148,6 +1182,14 @@ def _frame(state: Discourse, agent: str, relation: Relation, themes: tuple[str, 
     )
 
 
+def _in_own_hands(doc: Doc, match: PhraseMatch) -> bool:
+    """Is the phrase "in" + a possessive + a hand word ("in his hands", "in her arms", "in its paws")?"""
+    if match.end - match.start != 1 or doc[match.start].lower_ != "in":
+        return False
+    obj = next((c for c in doc[match.start].children if c.dep_ == "pobj"), None)
+    return obj is not None and lemma(obj) in lx.HAND_WORDS and any(c.dep_ == "poss" for c in obj.children)
+
+
 def _held_at_own_part(verb: Token, obj: Token) -> bool:
     """Whether a holding verb says where on the holder the thing is held: a preposition on the verb or its
     object whose noun is the holder's own ("in its mouth", "on his back", "under her arm")."""
@@ -1192,6 +1234,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
+            if subj is not None and lemma not in HOLD_VERBS:
+                # "people sitting at tables eating pizza": the ones sitting eat, not the tables (holding has its
+                # own climb, below)
+                subj = _actor_instead(doc, tok, subj, mentions, {id(theme)} if theme is not None else set())
         if subj is None and tok.dep_ == "conj":
             # "a girl holds a kite and a boy holds a ball": the tagger may take the second clause's subject for a
             # conjunct of the first clause's object; it is this verb's own subject, right before it

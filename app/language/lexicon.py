@@ -443,7 +443,7 @@ PROPERTY_KINDS: dict[str, str] = {
 CONTEXT_NOUNS: dict[str, str] = {
     **dict.fromkeys(
         _words("room bedroom kitchen bathroom restroom washroom lavatory office hallway hall classroom restaurant "
-               "indoors apartment lounge"),
+               "indoors apartment lounge mall"),
         "indoor",
     ),
     "living room": "indoor",
@@ -460,7 +460,7 @@ CONTEXT_NOUNS: dict[str, str] = {
     # woods" or "geese in a pond" had been set indoors by the objects' prior (not "hill", "mountain", "pier" or
     # "dock": the library draws them, and "birds above a mountain" shows one)
     **dict.fromkeys(_words("forest woods woodland jungle hillside valley zoo savanna savannah ranch "
-                           "vineyard campsite campground"), "rural field"),
+                           "vineyard campsite campground wilderness wild"), "rural field"),  # ("in the wild")
     **dict.fromkeys(("tennis court", "baseball field", "ball field", "soccer field", "football field", "golf course",
                      "ski slope", "grass"), "rural field"),
     **dict.fromkeys(_words("lake river pond lagoon bay harbor harbour marina waterfront"), "sea shore"),
@@ -545,7 +545,9 @@ ABSTRACT_NOUNS: frozenset[str] = frozenset(
         "performance competition tournament lesson practice exercise training attempt effort purpose reason "
         "condition situation state mood atmosphere setting scenery combination detail level distance speed height "
         "width length weight temperature darkness lighting noise music smell taste fashion culture history "
-        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving strain bend"
+        "business service help care use trouble glimpse holiday christmas halloween easter thanksgiving strain bend "
+        # what is competed for, kept or lost ("competing for control of the ball", "keeps his balance")
+        "control possession balance victory chance access permission"
     )
 )
 
@@ -634,8 +636,10 @@ NOT_OWNED_WORDS: frozenset[str] = frozenset(
 )
 
 #: Verbs that say what a thing looks like, with "like" / "as" after them: "a cake shaped like a fire hydrant", "a
-#: kite that looks like a dragon" draw the cake and the kite; the likeness is no second thing.
-LIKENESS_VERBS: frozenset[str] = frozenset(_words("shape look resemble design style carve mould mold dress disguise"))
+#: kite that looks like a dragon" draw the cake and the kite; the likeness is no second thing. A role one poses or
+#: acts as is one too ("a donut poses as a baseball player", "a box serving as a table").
+LIKENESS_VERBS: frozenset[str] = frozenset(_words(
+    "shape look resemble design style carve mould mold dress disguise pose masquerade act serve costume"))
 #: Adjectives whose "to" names what a thing looks like ("similar to a banana plant"), and nouns whose "of" does after
 #: "in" ("in the shape of a vase"): a likeness, not a second thing.
 LIKENESS_ADJECTIVES: frozenset[str] = frozenset(_words("similar identical alike comparable"))
@@ -654,6 +658,16 @@ BODY_PARTS: frozenset[str] = frozenset(
 #: Parts of a body only a person has, and which a caption names alone when the rest of the person is out of the
 #: picture ("a hand holding a cup", "a pair of feet under a blanket"): with no owner named, a person is drawn.
 HUMAN_BODY_PARTS: frozenset[str] = frozenset(_words("hand foot finger arm leg"))
+#: Parts a thing is held in as "holding" holds it ("in his hands", "in her arms", "in its paws"), unlike a mouth.
+HAND_WORDS: frozenset[str] = frozenset(_words("hand arm palm fist paw claw finger"))
+#: Units of measure: a number before one counts the units, not the thing measured ("a six foot tall man", "a two
+#: gallon bucket", "a 12 ounce cup" are one man, one bucket, one cup).
+MEASURE_UNITS: frozenset[str] = frozenset(_words(
+    "foot feet ft inch inches meter meters metre metres cm centimeter centimeters centimetre centimetres mile miles "
+    "yard yards pound pounds lb lbs ounce ounces oz gallon gallons liter liters litre litres kilo kilos kilogram "
+    "kilograms gram grams ton tons tonne tonnes"))
+#: Adjectives of size after a unit that make it a measure: "a foot long hot dog", "ten feet tall".
+MEASURED_DIMENSIONS: frozenset[str] = frozenset(_words("tall long high deep wide thick heavy"))
 #: How many of a body part one person has: "two hands" are one person's, "four feet" two people's.
 BODY_PARTS_PER_PERSON: dict[str, int] = {**dict.fromkeys(_words("hand foot arm leg"), 2), "finger": 10}
 
@@ -803,9 +817,21 @@ OUTDOOR_WORDS: frozenset[str] = frozenset(_words(
     "thunderstorm wind windy sunny sunset sunrise outdoors outdoor hail blizzard"
     # (not "outside", "sunlight": a cat looks outside, sunlight falls through a window, in a room)
 ))
+#: Adverbs of being out of doors, said of where a verb is done ("two dogs playing outside"); not of where a look
+#: goes ("a cat looking outside"), nor "outside a store" (a place named, which says where).
+OUTSIDE_ADVERBS: frozenset[str] = frozenset({"outside", "outdoors", "outdoor"})
+#: Buildings one can be outside of, out of doors ("a dog outside a house").
+BUILDING_WORDS: frozenset[str] = frozenset(_words("building house home school hospital church shop restaurant cafe"))
 #: The open air a thing is in or under ("kites flying in the sky", "a tower under a cloudy sky"): outside, as the
 #: weather is, but not where it is only shown ("a painting of the sky").
 OPEN_AIR_WORDS: frozenset[str] = frozenset({"sky", "skies"})
+#: Land forms no room holds ("sinks flying above a snow covered mountain", "a cow on a hill"): drawn or not, the
+#: scene is outside, as under the sky (not where one is only shown: "a painting of a mountain").
+LANDSCAPE_WORDS: frozenset[str] = frozenset(_words("mountain hill volcano cliff waterfall rainbow canyon glacier"))
+#: Parts of a land form one is at, before its "of" ("on top of a hill", "at the foot of a mountain"); any other
+#: "of" shows or names it without the scene being there ("a painting of a mountain", "a sign warning of a hill").
+LANDSCAPE_PARTS: frozenset[str] = frozenset(
+    _words("top side foot base bottom edge middle summit peak slope crest face"))
 #: Words that put a scene in a room when no setting is named: the inside said ("an indoor grocery store", "indoor
 #: tennis") and what covers a room's floor or closes it above ("benches on a carpet floor", "staring at the
 #: ceiling"); the room's backdrop, not a field's or a road's.
@@ -887,6 +913,9 @@ ANIMATE_LABELS: frozenset[str] = _ANIMAL | PERSON_LABELS
 _FURNITURE = frozenset(_words("chair sofa bed table desk bench lamp")) | {"dining table", "night stand"}
 _APPLIANCE = frozenset(_words("microwave oven toaster refrigerator tv")) | {"washing machine", "hair drier"}
 _DEVICE = frozenset(_words("tv laptop remote keyboard mouse computer camera radio")) | {"cell phone"}
+#: Things one talks "on" (the call, not a seat): "talking on a cell phone", "chatting on a laptop"; "talking on a
+#: bench" sits on it.
+CALL_DEVICES: frozenset[str] = _DEVICE | frozenset(_words("phone telephone microphone"))
 _UTENSIL = frozenset(_words("fork knife spoon"))
 _TOOL = frozenset(_words("scissors shovel broom ladder wheelbarrow")) | {"lawn mower"}
 _CONTAINER = frozenset(_words("cup bowl bottle vase basket bucket box suitcase handbag backpack teapot"))
@@ -1007,6 +1036,14 @@ MATERIAL_NOUNS: frozenset[str] = frozenset(
            "leather wool "
            "cotton rubber marble granite wicker ceramic porcelain clay bamboo aluminum aluminium tin enamel")
 )
+
+#: Words after a noun that make it the kind of the next one: "couch type toys", "a dog style bed" (no couch, no dog).
+KIND_WORDS: frozenset[str] = frozenset(_words("type style kind sort"))
+
+#: Flavours: joined by "and" to another word before a food, what the food tastes of, not a thing of its own ("the
+#: chocolate and glazed donuts", "strawberry and vanilla cakes").
+FLAVOUR_WORDS: frozenset[str] = frozenset(
+    _words("chocolate vanilla strawberry caramel cinnamon lemon blueberry raspberry cherry coconut mint maple honey"))
 
 #: Things that are also what things are made of: before another noun, the material ("a glass tank", "glass items").
 MATERIAL_MODIFIERS: frozenset[str] = frozenset(_words("glass"))

@@ -80,6 +80,8 @@ class Mention:
     sentence: int = 0
     entity_ids: list[str] = field(default_factory=list)
     candidates: list[str] = field(default_factory=list)  # pronoun referents, preferred first
+    # a "he" / "she"'s things in a person's place, when the person it fits is the one doing what is said of it
+    stand_ins: list[str] = field(default_factory=list)
 
 
 
@@ -417,7 +419,8 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         # activity named by its thing: "snow boarding" is done on a snowboard)
         if length == 2 and len(words[0]) >= 3 and len(words[1]) >= 3:
             thing = joined[:-3] if joined.endswith("ing") and joined[:-3] in lx.KNOWN_LABELS else joined
-            if thing in lx.KNOWN_LABELS:
+            # (or one the library has a picture of: "a book shelf" is the bookshelf drawn with its books)
+            if thing in lx.KNOWN_LABELS or thing in pictured:
                 return start, thing
     return None
 
@@ -462,6 +465,12 @@ def find_mentions(doc: Doc, sent: Span, s_index: int, previous: Sequence[Mention
             is_head = False  # "a traffic light soccer jersey", "a teddy bear costume": how the worn thing looks
         if is_head and _is_property_word(tok) and _coordinated_modifier(doc, i, sent.end):
             is_head = False  # "the grey and yellow parts": "grey" modifies "parts"
+        if is_head and i + 2 < sent.end and doc[i + 1].lower_ in lx.KIND_WORDS and _nounish(doc[i + 2]) and (
+            doc[i + 2].lower_ not in ("of", "and")
+        ) and lx.canonical_label(lemma(tok)) not in (lx.GENERIC_NOUNS.get(lemma(doc[i + 2])) or ()):
+            is_head = False  # "couch type toys", "a dog style bed": the kind of the toys, of the bed
+        if is_head and low in lx.FLAVOUR_WORDS and _flavour_of_food(doc, i, sent.end):
+            is_head = False  # "the chocolate and glazed donuts": donuts, some of chocolate
         if is_head and i not in forced and tok.dep_ == "npadvmod" and tok.head.i > i and tok.head.dep_ == "amod" and (
             tok.head.tag_ in ("VBN", "JJ") and all(doc[k].lower_ == "-" for k in range(i + 1, tok.head.i))
             and not _plural_of_a_thing(tok)  # ("two bottles brown and white": the bottles, a colour said after)
@@ -585,9 +594,26 @@ def _multiword_spans(doc: Doc, sent: Span) -> dict[int, int]:
     out: dict[int, int] = {}
     for end in range(sent.start + 1, sent.end):
         hit = _multiword(doc, end, sent.start)
-        if hit is not None and (" " in hit[1] or hit[1] in lx.KNOWN_LABELS) and hit[1] not in lx.CONTEXT_NOUNS:
+        if hit is not None and (" " in hit[1] or hit[1] in lx.KNOWN_LABELS or hit[1] in pictured_of(doc)) and (
+            hit[1] not in lx.CONTEXT_NOUNS
+        ):
             out[end] = hit[0]
     return out
+
+
+def _flavour_of_food(doc: Doc, i: int, end: int) -> bool:
+    """Is the flavour word at ``i`` followed by "and" / "or" / "&", one more modifier (no article, no plural) and
+    the name of a food ("chocolate and glazed donuts", "strawberry and vanilla ice cream cones")? Not "chocolate
+    and donuts", nor "chocolate and a donut": two things."""
+    k = i + 2  # the modifier after the conjunction
+    if k + 1 >= end or doc[i + 1].lower_ not in ("and", "or", "&"):
+        return False
+    mod = doc[k]
+    if mod.pos_ in ("DET", "NUM", "PRON") or mod.tag_ in ("NNS", "NNPS") or not _word_ok(mod):
+        return False
+    one = lx.canonical_label(lemma(doc[k + 1]))
+    two = lx.canonical_label(f"{doc[k + 1].lower_} {lemma(doc[k + 2])}") if k + 2 < end else ""
+    return one in lx.FOOD_LABELS or two in lx.FOOD_LABELS
 
 
 def _coordinated_modifier(doc: Doc, i: int, end: int) -> bool:
@@ -987,7 +1013,12 @@ def _a_likeness(tok: Token) -> bool:
     if tok.dep_ != "pobj" or head.lower_ not in ("like", "as"):
         return False
     verb = head.head
-    return verb.i < head.i and verb.lemma_.lower() in lx.LIKENESS_VERBS
+    if verb.dep_ == "pobj" and verb.head.dep_ == "prep" and verb.head.head.pos_ in ("VERB", "NOUN"):
+        verb = verb.head.head  # "poses on a sidewalk as a player": the parse hangs "as" on the place
+    word = verb.lower_
+    # (an -ing form the tagger took for a noun: "a dog posing as a pirate")
+    stems = {verb.lemma_.lower()} | ({word[:-3], word[:-3] + "e"} if word.endswith("ing") else set())
+    return verb.i < head.i and bool(stems & lx.LIKENESS_VERBS)
 
 
 def _the_viewer(tok: Token) -> bool:
@@ -1013,6 +1044,8 @@ def counts_a_modifier(doc: Doc, k: int, head: int) -> bool:
     "Two dog beds" and "three tennis balls" count the beds and the balls."""
     nxt = doc[k + 1] if k + 1 < head else None
     n = _number(doc[k])
+    if n is not None and nxt is not None and nxt.lower_ in lx.MEASURE_UNITS:
+        return True  # "a six foot tall man", "a two gallon bucket": a measure of the one thing
     low = doc[head].lower_
     # ("two ice cream sundaes": a plural the tagger took for a singular, its singular a known object)
     plural_said = low.endswith("s") and not low.endswith("ss") and not _known(low) and _known(low[:-1])
@@ -1853,6 +1886,8 @@ def _unowned_part(tok: Token) -> bool:
     it owns ("the clock hands", "table legs")."""
     if any(c.dep_ in ("poss", "compound") for c in tok.children) or tok.dep_ == "npadvmod":
         return False
+    if tok.i + 1 < len(tok.doc) and tok.doc[tok.i + 1].lower_ in lx.MEASURED_DIMENSIONS:
+        return False  # "a foot long hot dog", however it is parsed: a measure, no foot
     of = tok.head
     about = tok.dep_ in ("nsubj", "nsubjpass", "ROOT") or (
         tok.dep_ == "pobj" and of.lower_ == "of" and of.head.dep_ in ("nsubj", "nsubjpass", "ROOT")

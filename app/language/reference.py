@@ -17,7 +17,15 @@ from dataclasses import dataclass, field, replace
 from app.language import lexicon as lx
 from app.language import members
 from app.language.counts import Reading, quantity_of
-from app.language.mentions import Mention, joined_by_and, lemma, mention_at, misread_verb, note_not_drawn
+from app.language.mentions import (
+    NOUN_POS,
+    Mention,
+    joined_by_and,
+    lemma,
+    mention_at,
+    misread_verb,
+    note_not_drawn,
+)
 from app.language.model import Entity, entity_with_id, next_entity_id
 from app.language.nlp import Doc, Token  # spaCy's types: imported there, torch hidden
 
@@ -109,6 +117,10 @@ def resolve_mentions(doc: Doc, mentions: list[Mention], previous: Sequence[Menti
         if m.kind == "pronoun":
             m.candidates = _pronoun_candidates(m, mentions, previous, state)
             m.entity_ids = m.candidates[:1]
+            if m.candidates and m.pronoun in _IMPLIED_PERSON:
+                # the things before it in its sentence: when the one person it fits is the one the relation is of,
+                # it is a thing ("a bag is on the sidewalk while a policeman stands behind him": the bag)
+                m.stand_ins = _stand_ins(m, mentions, state)
             if not m.entity_ids and m.pronoun in _IMPLIED_PERSON:
                 m.candidates = m.entity_ids = _implied_person(doc, m, mentions, state)
             if m.pronoun == "they":
@@ -204,11 +216,20 @@ def _acting_subject(doc: Doc, tok: Token, mentions: Sequence[Mention]) -> Mentio
     verb = tok.head.head
     # "a lamp holds a bag over her shoulder", "a vase walking with a cup in her hand": the phrase hangs from the
     # verb, its object or a phrase of its own
+    with_on: Token | None = None  # the last "with" the climb passed ("a hot dog with a bottle up to his ear")
     for _ in range(4):
         if verb.pos_ in ("VERB", "AUX") or verb.dep_ not in ("prep", "dobj", "pobj") or verb.head.i == verb.i:
             break
+        if verb.lower_ == "with":
+            with_on = verb
         verb = verb.head
     phrase = tok.head.head
+    if with_on is None and verb.dep_ == "ROOT" and verb.pos_ in NOUN_POS:
+        # a verbless caption's thing "with" another, the phrase hung on the thing: "a lamp with a phone up to her
+        # ear"
+        with_on = next((c for c in verb.children if c.dep_ == "prep" and c.lower_ == "with" and c.i < tok.i), None)
+    if with_on is not None and with_on.head.i == verb.i:
+        phrase = with_on  # what has the thing "with" it owns what that thing is at
     if verb.pos_ not in ("VERB", "AUX") and phrase.lower_ == "with" and phrase.head.i == verb.i and verb.i < tok.i:
         # "a banana with his hand", "a toaster with his bowl on a table": what has it "with" it is its owner, a
         # thing in the place of a person in a sentence of the unexpected (no man of his own)
@@ -421,6 +442,22 @@ def _pronoun_candidates(m: Mention, mentions: Sequence[Mention], previous: Seque
         if eid not in seen and _fits(state.by_id(eid), m.pronoun):
             seen.append(eid)
     return seen
+
+
+def _stand_ins(m: Mention, mentions: Sequence[Mention], state: Discourse) -> list[str]:
+    """The things before the pronoun ``m`` in its own sentence that "he" / "she" does not fit, the sentence's first
+    one first: in a sentence of the unexpected a thing takes a person's place, and its pronoun."""
+    before = [x for x in mentions if x.kind == "object" and x.end <= m.start and x.entity_ids
+              and x.sentence == m.sentence]
+    ordered = [*before[0].entity_ids[:1], *(e for x in reversed(before) for e in reversed(x.entity_ids))] if before \
+        else []
+    out: list[str] = []
+    for eid in ordered:
+        if eid not in out and not _fits(state.by_id(eid), m.pronoun) and state.by_id(eid).label not in (
+            lx.ANIMATE_LABELS
+        ):
+            out.append(eid)
+    return out
 
 
 def _last_group(doc: Doc, m: Mention, mentions: Sequence[Mention], previous: Sequence[Mention]) -> list[str]:
