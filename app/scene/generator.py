@@ -51,7 +51,8 @@ from app.des.models.scene import (
 from app.errors import SketchbotInputError
 from app.language.lexicon import NUMBER_WORDS
 from app.language.model import LYING, Description, EditCommand
-from app.layout.kinds import label_group
+from app.layout.ground import ground_band
+from app.layout.kinds import SUPPORT_DEPTH, label_group
 from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
 from app.scene.boxes import layout_box
@@ -85,6 +86,48 @@ SHAPE_FIT = 3.0
 #: How far a thing resting on a support's picture sinks into it, as a share of its own height (a cat sits in a
 #: cushion a little; a plate's rim is not a knife edge).
 RESTING_SINK = 0.04
+
+
+#: Relations that already say where a thing is vertically: a thing in one is never rested on an implicit support.
+_PLACED_VERTICALLY = frozenset({"on", "in", "under", "above", "below", "hanging_from", "around", "between"})
+#: How near a thing's foot must be to a support's support line (canvas heights) for the layout to have set it there.
+IMPLICIT_REACH = 0.06
+
+
+def implicit_supports(layout: Layout) -> dict[str, str]:
+    """Things the layout stood on a support without an "on" in the text: thing id -> support id.
+
+    The layout gives what is beside or near a thing on a support that support too ("a cat on a desk near a
+    laptop": the laptop on the desk, :func:`app.layout.arrangement.sibling_constraints`), so its foot is at the
+    support's support line (:data:`app.layout.kinds.SUPPORT_DEPTH`), above the ground band. The support's picture
+    is often lower than its box (a table drawn in perspective, fitted to the box's width), and such a thing left
+    at its box floats over the table top. A thing counts when no relation places it vertically, its foot is
+    above the top of its ground band (:func:`app.layout.ground.ground_band`), its middle is over the support's box
+    and its foot within :data:`IMPLICIT_REACH` of the support line; the support is a known support or carries
+    something said to be on it. The highest such support is taken.
+    """
+    placed_vertically = {r.agent for r in layout.relations if r.relation in _PLACED_VERTICALLY}
+    carriers = {r.themes[0] for r in layout.relations if r.relation == "on" and len(r.themes) == 1}
+    out: dict[str, str] = {}
+    for o in layout.objects:
+        if o.id in placed_vertically:
+            continue
+        x, y, w, h = o.box
+        foot, mid = y + h, x + w / 2
+        top, _, _ = ground_band(layout.context, o.label)
+        if foot >= top - 0.02:
+            continue  # on the ground (or near it): not lifted onto anything
+        best: tuple[float, str] | None = None
+        for s in layout.objects:
+            if s.id == o.id or (s.id not in carriers and s.label.lower() not in SUPPORT_DEPTH):
+                continue
+            sx, sy, sw, sh = s.box
+            line = sy + SUPPORT_DEPTH.get(s.label.lower(), 0.0) * sh
+            if sx <= mid <= sx + sw and abs(foot - line) <= IMPLICIT_REACH and (best is None or line < best[0]):
+                best = (line, s.id)
+        if best is not None:
+            out[o.id] = best[1]
+    return out
 
 
 #: Words before a noun that are no part of the kind it names ("the", "two").
@@ -579,6 +622,9 @@ class SceneGenerator:
             # armchair" on its seat (a container, a vehicle seen through its windows, a room records none)
             if r.relation == "on" or (r.relation == "in" and self._recorded_surface(drawn[at[r.themes[0]]])):
                 supports.setdefault(r.agent, []).append(r.themes[0])
+        for agent, support in implicit_supports(layout).items():
+            if agent in at and support in at:
+                supports.setdefault(agent, [support])
         out = list(drawn)
         pending = list(supports)
         while pending:
