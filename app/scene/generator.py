@@ -102,9 +102,9 @@ def implicit_supports(layout: Layout) -> dict[str, str]:
     support's support line (:data:`app.layout.kinds.SUPPORT_DEPTH`), above the ground band. The support's picture
     is often lower than its box (a table drawn in perspective, fitted to the box's width), and such a thing left
     at its box floats over the table top. A thing counts when no relation places it vertically, its foot is
-    above the top of its ground band (:func:`app.layout.ground.ground_band`), its middle is over the support's box
-    and its foot within :data:`IMPLICIT_REACH` of the support line; the support is a known support or carries
-    something said to be on it. The highest such support is taken.
+    above the top of its ground band (:func:`app.layout.ground.ground_band`), its middle is over the support's box,
+    it is narrower than the support, and its foot is within :data:`IMPLICIT_REACH` of the support line; the support
+    is a known support or carries something said to be on it. The highest such support is taken.
     """
     placed_vertically = {r.agent for r in layout.relations if r.relation in _PLACED_VERTICALLY}
     carriers = {r.themes[0] for r in layout.relations if r.relation == "on" and len(r.themes) == 1}
@@ -123,7 +123,8 @@ def implicit_supports(layout: Layout) -> dict[str, str]:
                 continue
             sx, sy, sw, sh = s.box
             line = sy + SUPPORT_DEPTH.get(s.label.lower(), 0.0) * sh
-            if sx <= mid <= sx + sw and abs(foot - line) <= IMPLICIT_REACH and (best is None or line < best[0]):
+            if (sx <= mid <= sx + sw and w <= sw and abs(foot - line) <= IMPLICIT_REACH
+                    and (best is None or line < best[0])):  # (narrower than the support: it fits on it)
                 best = (line, s.id)
         if best is not None:
             out[o.id] = best[1]
