@@ -84,11 +84,14 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     absent = set(missing)
     constraints = [c for c in sd.constraints if c.agent not in absent and not absent.intersection(c.themes)]
     free = roomless(absent, description.frames)
-    sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA, free)
+    overhead = held_overhead(description.frames)
+    sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA, free,
+                   overhead)
     stacked = stack_constraints(constraints, sizes, {k: e.label.lower() for k, e in ents.items()})
     if stacked:  # "a pizza on a plate on a table": the plate goes on the table, the pizza on the plate
         constraints = [*through_stacks(constraints, stacked), *stacked]
-        sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA, free)
+        sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA, free,
+                       overhead)
     after = support_first(constraints)
     order = dependency_order(sd.order, constraints, after) if stacked or after else list(sd.order)
     by_agent: dict[str, list[Constraint]] = {}
@@ -288,19 +291,26 @@ def roomless(absent: Collection[str], frames: Sequence[RelationFrame]) -> set[st
     return out
 
 
+def held_overhead(frames: Sequence[RelationFrame]) -> frozenset[str]:
+    """Things held up over their holder ("a woman holds an umbrella": the holding frame's ``above``)."""
+    return frozenset(fr.agent for fr in frames if is_holding(fr.verb) and fr.relation == Relation.ABOVE)
+
+
 def _sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], priors: SpatialPriors, aspect: float,
-           max_ground_height: float, gamma: float, absent: Collection[str] = ()) -> dict[str, tuple[float, float]]:
+           max_ground_height: float, gamma: float, absent: Collection[str] = (),
+           overhead: Collection[str] = ()) -> dict[str, tuple[float, float]]:
     """:func:`object_sizes`, then every support made wide enough for all that rests on it (:func:`carry_loads`).
 
     ``absent``: objects without a picture that take no room on the canvas (:func:`roomless`); the scene is scaled
     to the others, so they do not shrink what is drawn, and their own sizes are put on that scale (the geometric
-    mean ratio of the drawn objects' sizes with and without them)."""
+    mean ratio of the drawn objects' sizes with and without them). ``overhead``: things held up over their holder
+    (:func:`held_overhead`), in the hand and not clear above it."""
     drawn = [e for e in entities if e.id not in absent]
     if not absent or not drawn:
-        sizes = object_sizes(entities, constraints, priors, aspect, max_ground_height, gamma)
+        sizes = object_sizes(entities, constraints, priors, aspect, max_ground_height, gamma, overhead)
     else:
-        sizes = object_sizes(drawn, constraints, priors, aspect, max_ground_height, gamma)
-        every = object_sizes(entities, constraints, priors, aspect, max_ground_height, gamma)
+        sizes = object_sizes(drawn, constraints, priors, aspect, max_ground_height, gamma, overhead)
+        every = object_sizes(entities, constraints, priors, aspect, max_ground_height, gamma, overhead)
         ratio = math.exp(float(np.mean([math.log(sizes[e.id][1] / every[e.id][1]) for e in drawn])))
         sizes.update({k: (w * ratio, h * ratio) for k, (w, h) in every.items() if k not in sizes})
     return carry_loads(sizes, constraints, {e.id: e.label for e in entities}, priors, aspect)
@@ -361,7 +371,8 @@ def _place_with_retries(base: PlacementPlan, description: Description, priors: S
             if compressed is None:
                 compressed = replace(base, sizes=_sizes(description.entities, base.constraints, priors, aspect,
                                                         params.max_ground_height, gamma,
-                                                        roomless(absent, description.frames)))
+                                                        roomless(absent, description.frames),
+                                                        held_overhead(description.frames)))
             plan = compressed
         objects = plan.scaled(scale).place(description, priors, aspect, rng, params)
         checks = check_relations(objects, description.frames, aspect=aspect)

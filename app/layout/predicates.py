@@ -107,7 +107,11 @@ def _direction(pa: tuple, pb: tuple, axis: int, sign: float, margin: np.ndarray 
     size = (wa + wb) / 2 if axis == 0 else (ha + hb) / 2
     # with margin: A mostly clear of B along the axis (at most a quarter-size overlap of the two boxes)
     need = margin * 0.75 * size
-    return _pos(need - main) + _cone(dx, dy, axis, sign, tan, aspect)
+    v = _pos(need - main) + _cone(dx, dy, axis, sign, tan, aspect)
+    if axis == 1:  # with margin, one over the other: the narrower's centre over the wider's middle half
+        # ("a mirror above a cup": a cup beside the mirror's edge, low in the cone, reads as beside it)
+        v = v + margin * _pos(np.abs(dx) - 0.25 * np.maximum(wa, wb))
+    return v
 
 
 def _overlap_both(pa: tuple, pb: tuple, margin: np.ndarray | float) -> np.ndarray:

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 
 import numpy as np
 
@@ -51,6 +51,11 @@ ROW_FILL = 0.85
 CHAIN_FILL = 0.9
 #: All ground objects together cover at most this share of the canvas.
 AREA_FILL = 0.8
+#: A thing above another and that other together take at most this share of the canvas height: the lower one stands
+#: in the ground band, whose top is 0.72 - 0.76 of the height down (app.layout.kinds.GROUND_BANDS; a cup placed
+#: first steps back to it, towards its learned box on a table), and "above" with the placement margin overlaps
+#: them a little. At 0.8 "a mirror hangs above a cup" still had the cup beside the mirror at 2 seeds of 3.
+ABOVE_FILL = 0.72
 #: With several objects, the widest takes at most this share of the canvas width.
 WIDEST_FILL = 0.7
 #: A support is drawn at least this share of the width of what rests on it.
@@ -198,8 +203,9 @@ def _ground_sizes(metres_raw: dict[str, tuple[float, float]], factor: dict[str, 
 
 def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], priors: SpatialPriors,
                  aspect: float, max_ground_height: float = MAX_GROUND_HEIGHT,
-                 gamma: float = SIZE_GAMMA) -> dict[str, tuple[float, float]]:
-    """(w, h) in canvas units per entity id (see the module docstring).
+                 gamma: float = SIZE_GAMMA, overhead: Collection[str] = ()) -> dict[str, tuple[float, float]]:
+    """(w, h) in canvas units per entity id (see the module docstring; ``overhead``: things held up over their
+    holder, which :func:`stack_fitted` leaves in the hand).
 
     Ground objects: typical sizes in metres, compressed by ``gamma`` (each side times sqrt(w h) ** (gamma - 1))
     and put on one scene scale. ``gamma`` starts at :data:`SIZE_GAMMA` (or the ``gamma`` given); when the
@@ -291,11 +297,11 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             f = max(1.0, 1.3 * wb / w, 1.3 * hb / h)
             f = min(f, 0.95 * aspect / w, 0.95 / h)
             sizes[c.agent] = (w * f, h * f)
-    return stack_fitted(sizes, ground, constraints)
+    return stack_fitted(sizes, ground, constraints, overhead)
 
 
 def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity],
-                 constraints: Sequence[Constraint]) -> dict[str, tuple[float, float]]:
+                 constraints: Sequence[Constraint], overhead: Collection[str] = ()) -> dict[str, tuple[float, float]]:
     """``sizes`` with the ground objects scaled down together (proportions kept) until every vertical chain of
     them (a load on its support, the support on its own...; :func:`_chain` as :func:`scene_scale` measures it)
     fits :data:`CHAIN_FILL` of the canvas height, the cap :func:`scene_scale` puts on it, never below the size
@@ -311,16 +317,31 @@ def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
     top of a keyboard" overlap the two boxes, so their IoU rewarded the sunk cat: 0.162 -> 0.155 of natural-prompt
     boxes over 0.5.)"""
     ids = [e.id for e in ground if e.id in sizes]
-    if len(ids) < 2:
+    if not ids:
         return sizes
     depth = {e.id: SUPPORT_DEPTH.get(e.label.lower(), 0.0) for e in ground}
-    vertical = _chain({k: sizes[k] for k in ids}, constraints, 1,
-                      frozenset({Relation.ON, Relation.ABOVE}), frozenset({Relation.BELOW, Relation.UNDER}),
-                      depth, hang_room(ground))
-    if vertical <= CHAIN_FILL:
+    ground_sizes = {k: sizes[k] for k in ids}
+    up, down = frozenset({Relation.ON, Relation.ABOVE}), frozenset({Relation.BELOW, Relation.UNDER})
+    vertical = _chain(ground_sizes, constraints, 1, up, down, depth, hang_room(ground))
+    f = CHAIN_FILL / vertical if len(ids) > 1 else 1.0
+    # one thing above another is drawn clear over it, and the lower one stands on the ground line, not on the canvas
+    # bottom: their chain fits ABOVE_FILL ("a mirror hangs above a cup" at CHAIN_FILL reached the floor, and the
+    # cup stood beside it); a flier above a ground object needs the room over it ("a kite above a tree")
+    # (not what is held up over its holder: the umbrella's handle is in the hand, over the body)
+    clear = [c for c in constraints if c.relation in (Relation.ABOVE, Relation.BELOW) and len(c.themes) == 1
+             and (c.agent if c.relation == Relation.ABOVE else c.themes[0]) not in overhead]
+    if clear:
+        stacked = _chain(ground_sizes, clear, 1, frozenset({Relation.ABOVE}), frozenset({Relation.BELOW}), depth)
+        if stacked > max(h for _, h in ground_sizes.values()):  # an above chain of two or more ground objects
+            f = min(f, ABOVE_FILL / stacked)
+        for c in clear:
+            flier, low = (c.agent, c.themes[0]) if c.relation == Relation.ABOVE else (c.themes[0], c.agent)
+            if flier in sizes and flier not in ground_sizes and low in ground_sizes:
+                f = min(f, max(ABOVE_FILL - sizes[flier][1], 0.0) / ground_sizes[low][1])
+    if f >= 1.0:
         return sizes
     smallest = min(math.sqrt(sizes[k][0] * sizes[k][1]) for k in ids)
-    f = max(CHAIN_FILL / vertical, min(1.0, MIN_VISIBLE_SIDE / smallest))
+    f = max(f, min(1.0, MIN_VISIBLE_SIDE / smallest))
     if f >= 1.0:
         return sizes
     out = dict(sizes)
