@@ -30,6 +30,9 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
 - near: centre distance at most the sum of the two boxes' larger sides.
 - next_to / near / on several objects of one kind standing together ("a dog next to three sheep", "a bear on
   rocks"): judged against the group's box (:func:`theme_groups`).
+- a rider and its mount are one group ("a boy on a bicycle next to a fire hydrant"): the rider's next_to, near,
+  left_of, right_of, in_front_of and behind another thing hold when they hold for the rider, the mount or the
+  box around both (:func:`rider_mounts`); so do another thing's to the rider.
 - on through a stack: A is on C when it is on or in B, B is on C, and the text puts A on both ("a cat on a
   laptop on a desk").
 - hanging_from: A's top touches B's lower part: between B's top less HANG_TOP_MIN of its height and B's bottom
@@ -55,7 +58,7 @@ from collections.abc import Collection, Sequence
 import numpy as np
 
 from app.language.model import Relation, RelationFrame
-from app.layout.kinds import HANG_TOP_MIN, hang_lowest, label_group
+from app.layout.kinds import HANG_TOP_MIN, RIDEABLE, hang_lowest, label_group
 from app.layout.model import A4_LANDSCAPE_ASPECT, LayoutObject, RelationCheck
 
 EPS = 1e-9
@@ -299,8 +302,54 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
             and frames[j].themes[0] != fr.themes[0]
             and violation(Relation.ON, boxes[by_id[frames[j].themes[0]]], [y], aspect=aspect)[0] <= 1e-9
             for j in range(len(frames)))
+    # a rider's side-by-side and depth relations to others are the rider-on-mount group's: "a boy on a bicycle
+    # next to a fire hydrant" holds when the bicycle, or the boy with it, is beside the hydrant, as a viewer sees it
+    mounts = rider_mounts(frames, labels)
+    for k, fr in enumerate(frames):
+        if ok[k] or Relation(fr.relation) not in RIDER_GROUPED or len(fr.themes) != 1:
+            continue
+        a, t = fr.agent, fr.themes[0]
+        if a not in by_id or t not in by_id or (a not in mounts and t not in mounts) or t == mounts.get(a) or (
+                a == mounts.get(t)):
+            continue
+        ok[k] = any(
+            violation(Relation(fr.relation), ab[None, :], [tb], z=(za, [zb]), aspect=aspect,
+                      grounded=not (aloft[by_id[a]] or aloft[by_id[t]]))[0] <= 1e-9
+            for ab, za in _with_mount(a, mounts, by_id, boxes, zs)
+            for tb, zb in _with_mount(t, mounts, by_id, boxes, zs))
     return [RelationCheck(fr.agent, fr.relation.value, tuple(fr.themes), bool(ok[k]),
                           None if ok[k] else why_unmet(k, frames, labels)) for k, fr in enumerate(frames)]
+
+
+#: Relations of a rider to another thing judged for the rider-on-mount group (:func:`rider_mounts`): beside, near,
+#: left or right of it, in front of or behind it.
+RIDER_GROUPED = frozenset({Relation.NEXT_TO, Relation.NEAR, Relation.LEFT_OF, Relation.RIGHT_OF,
+                           Relation.IN_FRONT_OF, Relation.BEHIND})
+
+
+def rider_mounts(frames: Sequence[RelationFrame], labels: dict[str, str]) -> dict[str, str]:
+    """The mount each rider is on (a person or an animal on a horse, a bicycle, a motorcycle: the first such "on"
+    relation): the two are seen as one group, and the rider's relations to others (:data:`RIDER_GROUPED`) hold when
+    they hold for the rider, the mount or the two together."""
+    out: dict[str, str] = {}
+    for fr in frames:
+        if (Relation(fr.relation) == Relation.ON and len(fr.themes) == 1 and fr.agent in labels
+                and fr.themes[0] in labels and labels[fr.themes[0]].lower() in RIDEABLE
+                and label_group(labels[fr.agent]) in ("person", "animal")):
+            out.setdefault(fr.agent, fr.themes[0])
+    return out
+
+
+def _with_mount(oid: str, mounts: dict[str, str], by_id: dict[str, int], boxes: np.ndarray, zs: np.ndarray
+                ) -> list[tuple[np.ndarray, float]]:
+    """(box, z) of an object as it may be judged: itself; a rider also by its mount and by the two together (drawn
+    at the rider's z)."""
+    own = (boxes[by_id[oid]], float(zs[by_id[oid]]))
+    mount = mounts.get(oid)
+    if mount is None or mount not in by_id:
+        return [own]
+    both = union_box(boxes[[by_id[oid], by_id[mount]]])
+    return [own, (boxes[by_id[mount]], float(zs[by_id[mount]])), (both, own[1])]
 
 
 def _said(fr: RelationFrame, labels: dict[str, str]) -> str:
