@@ -39,9 +39,11 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from app.language import lexicon as lx
+from app.language.in_hand import WITH_HELD
 from app.language.mentions import Mention, counts_a_modifier, lemma
 from app.language.model import CountChoice
 from app.language.nlp import Doc, Span, Token
+from app.language.relations import HELD_OVERHEAD, HOLD_VERBS
 from app.language.text import read_digits
 
 #: The most of one object (one group) a description draws; larger counts are capped and the record says so.
@@ -603,6 +605,7 @@ class CountModel:
                 if g is not None and self.groups[g].reading.stated is None:
                     self.groups[g].reading = Reading.exact(each_n, f"{each_n} of each")
         self._distribute(doc, sent, reads)
+        self._held_each(doc, reads, objects)
         self.previous.extend(objects)
         self.last_sentence = objects
 
@@ -720,6 +723,30 @@ class CountModel:
                                                f"{counted.text} for each of {by.text}", len(self.constraints)))
             group.constrained = True
             for x in self._term(by):
+                self.groups[x].constrained = True
+
+    def _held_each(self, doc: Doc, reads: Sequence[_Read], objects: Sequence[Mention]) -> None:
+        """ "Three women holding cups", "two boys with umbrellas", "a man and a woman holding umbrellas": a plural
+        of things in the hand with no count of its own is one for each holder (the frames give each holder one),
+        when the holders are several people or animals (:func:`held_by`)."""
+        for r in reads:
+            m = r.mention
+            g = self.group_of.get(id(m))
+            if not m.plural or r.said is not None or r.each or m.definite or g is None:
+                continue
+            holders = held_by(doc, m, objects)
+            term = tuple(dict.fromkeys(x for h in holders for x in self._term(h)))
+            if not term or g in term or not (len(holders) > 1 or any(h.plural for h in holders)):
+                continue
+            group = self.groups[g]
+            if group.reading.stated is not None or group.constrained:
+                continue
+            names = " and ".join(h.text for h in holders)
+            group.reading = Reading(1, CAP, None, 1, CAP, how=f"one for each of {names}")
+            self.constraints.append(Constraint((g,), "=", term, Fraction(1), 0, f"{m.text}: one for each of {names}",
+                                               len(self.constraints)))
+            group.constrained = True
+            for x in term:
                 self.groups[x].constrained = True
 
     def _reading(self, m: Mention) -> Reading:
@@ -851,6 +878,35 @@ def _people_in_groups(noun: Token, m: Mention, reading: Reading) -> Reading:
     plural = noun.tag_ in ("NNS", "NNPS")
     groups = reading.stated if reading.stated is not None else (PLURAL_DEFAULT if plural else 1)
     return Reading.exact(groups * per_group, f"{groups} x {word} of {per_group}")
+
+
+#: What a person holds in the hand when "with" it ("two boys with umbrellas"): one each.
+_IN_HAND_WITH = WITH_HELD | HELD_OVERHEAD
+
+
+def held_by(doc: Doc, m: Mention, objects: Sequence[Mention]) -> list[Mention]:
+    """The people or animals holding the things of ``m``: the subject of the holding verb whose object it is
+    ("three women holding cups"), with the phrases joined to it by "and" ("a man and a woman holding umbrellas"),
+    or the owner "with" hangs on, when ``m`` is a thing in the hand ("two boys with umbrellas"); [] otherwise."""
+    head = doc[m.head]
+    if head.dep_ == "dobj" and head.head.lemma_.lower() in HOLD_VERBS:
+        verb = head.head
+        # (a caption with no finite verb: its noun parsed as a modifier of the participle, "four girls holding ...")
+        subj = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")
+                     or (verb.dep_ == "ROOT" and c.i < verb.i and c.dep_ in ("npadvmod", "dep"))), None)
+        holder = subj if subj is not None else verb.head if verb.dep_ in ("acl", "relcl") else None
+    elif head.dep_ == "pobj" and head.head.lower_ == "with" and m.label in _IN_HAND_WITH:
+        holder = head.head.head
+    else:
+        return []
+    if holder is None or holder.i >= m.start:
+        return []
+    out = [o for t in (holder, *holder.conjuncts) if (o := _object_at(objects, t.i)) is not None]
+    return out if out and all(o.label in lx.ANIMATE_LABELS for o in out) else []
+
+
+def _object_at(objects: Sequence[Mention], i: int) -> Mention | None:
+    return next((o for o in objects if o.start <= i < o.end), None)
 
 
 def _base_reading(r: _Read) -> Reading:

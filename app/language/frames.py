@@ -37,6 +37,7 @@ from app.language.relations import (
     PhraseMatch,
     match_phrases,
 )
+from app.language.states import LYING_VERBS
 
 _SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "expl"}
 #: Marks passed over between a relation phrase and its object, whatever the tagger calls them ("on a [pillow").
@@ -152,6 +153,14 @@ _SEEING_VERBS = frozenset({"watch", "see", "observe", "eye", "view", "admire", "
 _CONVEYING_VERBS = frozenset({"drive", "steer", "push", "pull", "tow", "wheel", "roll", "drag"})
 
 
+def _rides_it(m: Mention, match: PhraseMatch, themes: Sequence[Mention]) -> bool:
+    """Whether "on" a mount right after a person is that person's, though the person is another phrase's theme:
+    "a dog next to a woman on a horse", "a girl on a bike next to a boy on a bike" (the boy rides the second bike)."""
+    return (match.relation is Relation.ON and not match.inverse and m.kind == "object" and m.end == match.start
+            and m.label in lx.PERSON_LABELS and bool(themes)
+            and all(t.kind == "object" and t.label in lx.RIDDEN_CARRIERS for t in themes))
+
+
 def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],
                 mentions: Sequence[Mention], theme_heads: set[int]) -> tuple[Mention | None, Token | None]:
     """Climb the dependency tree from the relation phrase to the agent (and the verb, if any)."""
@@ -168,6 +177,9 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
         # "a man pointing to a baby's picture on a board", "looking at the price on a sign": the phrase right after
         # what is looked or pointed at, which is not drawn, says where that is, not where the one looking is
         return None, None
+    rider = next((m for m in mentions if m.end == match.start and id(m) not in theme_ids), None)
+    if rider is not None and _rides_it(rider, match, themes):
+        return rider, None  # "a cat sits beside a boy on a bicycle", the phrase parsed as the verb's: the boy's
     tok = doc[match.start]
     verb: Token | None = None
     before = doc[match.start - 1] if match.start > sent.start else None
@@ -189,6 +201,7 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
         m = mention_at(mentions, h.i)
         if m is not None and id(m) not in theme_ids and m.kind in ("object", "pronoun") and (
             h.i not in theme_heads or (match.inverse and m.end == match.start and verb is None)
+            or _rides_it(m, match, themes)
         ):
             # (an inverse phrase right after a noun says what that noun holds, though it is another phrase's
             # theme: "a person in a bathtub full of oranges" - the bathtub is full of them; and it is that noun's,
@@ -828,15 +841,22 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
         ):
             continue  # a setting's "with": "a room with curtains", "a wooded area with trees" are in it, no one's
         before = next((m for m in mentions if m.end == tok.i and m.kind == "object"), None)
+        # (a thing in the hand of one lying on a bed or a sofa is the sleeper's: "a girl sleeping on the sofa with a
+        # teddy bear" hugs it)
+        lying = hung_on if hung_on.pos_ == "VERB" else hung_on.head.head if hung_on.dep_ == "pobj" else None
+        sleeper = _lying_one(lying, mentions) if bool(had) and all(
+            x in WITH_HELD for m in had for x in labels(m)) else None
         near_keeper = before is not None and keeps(before) and not _animate(before, state) and (
             doc[before.head].dep_ == "pobj" and not any(_animate(m, state) for m in had))
         hung_on_thing = mention_at(mentions, hung_on.i) if hung_on.pos_ in NOUN_POS and hung_on.i < tok.i else None
-        if near_keeper and before is not None and (hung_on.pos_ in ("VERB", "AUX") or (
+        if sleeper is not None and _animate(sleeper, state):
+            owner: Mention | None = sleeper
+        elif near_keeper and before is not None and (hung_on.pos_ in ("VERB", "AUX") or (
             hung_on_thing is not None and hung_on_thing is not before and not keeps(hung_on_thing)
         )):
             # "a woman sitting at a table with a laptop", "a dog lying on a bed with cushions": the support or
             # container right before "with" has it, though the parse hangs "with" on the verb
-            owner: Mention | None = before
+            owner = before
         else:
             owner = _with_owner(tok, mentions, keeps)
         if owner is None or not keeps(owner):
@@ -857,7 +877,8 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
                 if any(x in lx.ANIMATE_LABELS for x in things):
                     continue  # companions
                 rel = Relation.ABOVE if all(x in HELD_OVERHEAD for x in things) else Relation.NEXT_TO
-                made = _make_frames(owner, rel, True, [m], None, sent, state)
+                made = _make_frames(owner, rel, True, [m], None, sent, state, _holders(doc, owner, m, mentions, state),
+                                    held=True)
                 held = WITH_HELD if all(x in lx.PERSON_LABELS for x in kind) else WITH_IN_MOUTH
                 if all(x in held for x in things):
                     # in the hand (or the mouth), as "holding" reads: "a lady with a racket", "a dog with a frisbee";
@@ -872,6 +893,17 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
             rel = Relation.ON if covered or all(x in _WITH_SUPPORTS for x in kind) else Relation.IN
             out.extend(_make_frames(m, rel, False, [owner], None, sent, state))
     return out
+
+
+def _lying_one(verb: Token | None, mentions: Sequence[Mention]) -> Mention | None:
+    """The one lying down, when ``verb`` is a verb of lying ("sleeping", "lying"): its subject, or the noun it
+    describes; None otherwise."""
+    if verb is None or verb.pos_ != "VERB" or not verb.lemma_.lower().startswith(LYING_VERBS):
+        return None
+    subj, _ = _subject_of(verb, mentions)
+    if subj is None and verb.dep_ in ("acl", "relcl"):
+        subj = mention_at(mentions, verb.head.i)
+    return subj if subj is not None and subj.kind == "object" else None
 
 
 #: Properties of a thing in the air, out of anyone's hand: "with a flying frisbee".
@@ -1033,7 +1065,10 @@ _ONE_PLACE = frozenset({Relation.ON, Relation.IN, Relation.UNDER})
 
 def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequence[Mention],
                  verb: Token | None, sent: Span, state: Discourse,
-                 group: Sequence[Mention] | None = None) -> list[RelationFrame]:
+                 group: Sequence[Mention] | None = None, held: bool = False) -> list[RelationFrame]:
+    """The frames of ``agent`` (and its ``group``) ``relation`` each theme (inverse: each theme ``relation`` the
+    agent). ``held``: the themes are held by the agents (inverse, beside or over the holder): each thing in one
+    holder's hand (:func:`_pairs`)."""
     s_index = agent.sentence
     # "an elephant in some grass and some trees", "motorcycles on the grass and trees": in or on the ground
     # named first, and among the things joined to it (not inside a tree, not on top of one)
@@ -1091,7 +1126,7 @@ def _make_frames(agent: Mention, relation: Relation, inverse: bool, themes: Sequ
             # "people sitting around a table", "a tower surrounded by trees": many things round one are each
             # near it (one box cannot enclose it for each of them)
             rel = Relation.NEAR
-        for a, th in _pairs(agents, g, rel):
+        for a, th in _pairs(agents, g, rel, held):
             if a == th:
                 continue
             if inverse:
@@ -1121,13 +1156,18 @@ def _animate_id(state: Discourse, entity: str) -> bool:
 _GROUP_ORDER = frozenset({Relation.LEFT_OF, Relation.RIGHT_OF, Relation.ABOVE, Relation.BELOW})
 
 
-def _pairs(agents: Sequence[str], themes: Sequence[str], relation: Relation) -> list[tuple[str, str]]:
+def _pairs(agents: Sequence[str], themes: Sequence[str], relation: Relation, held: bool = False
+           ) -> list[tuple[str, str]]:
     """Which agent relates to which theme when both are plural.
 
     "Bikers on bikes", "bananas in buckets", "children next to dogs": each one with its own (round robin over
     the larger group; for on / in / under over the agents, each in one place), not every agent on every bike,
     which no drawing can show. Ordering relations between
-    groups hold for every pair. One theme ("two cats on a bed") or one agent relates to all."""
+    groups hold for every pair. One theme ("two cats on a bed") or one agent relates to all. ``held``: the agents
+    hold the themes ("two boys with umbrellas", "three women holding two cups"): each thing is in one holder's
+    hand, round robin over the things (held up over the holder is no ordering of groups)."""
+    if held and len(agents) >= 2 and len(themes) >= 2:
+        return [(agents[k % len(agents)], th) for k, th in enumerate(themes)]
     if len(agents) < 2 or len(themes) < 2 or relation in _GROUP_ORDER:
         return [(a, th) for th in themes for a in agents]
     # a thing is on, in or under one place at a time: themes left over stay free ("two cats on three chairs")
@@ -1217,6 +1257,10 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
                 subj = _holder_with_hands(doc, tok, subj, mentions)
             out.extend(_holding_frames(doc, tok, subj, theme, mentions, sent, state))
             continue
+        if tok.dep_ == "acl" and subj is mention_at(mentions, tok.head.i):
+            # "a woman lying on a sofa reading a book", "a man on a bench eating a sandwich": the participle hung on
+            # the nearest noun is the one's on it (a sofa does not read)
+            subj = _actor_instead(doc, tok, subj, mentions, {id(theme)})
         made = _make_frames(subj, VERB_RELATIONS[lemma], False, [theme], tok, sent, state)
         if lemma in AT_HAND_VERBS and len(theme.entity_ids) > 1:
             # "a woman eating vegetables", "a boy pulling two sleds": one thing at hand at a time (the rest are
@@ -1331,5 +1375,19 @@ def _holding_frames(doc: Doc, verb: Token, subj: Mention, theme: Mention, mentio
             rel = Relation.IN  # "a basket holding three apples": in it
         else:
             rel = Relation.ABOVE if labels and labels[0] in HELD_OVERHEAD else Relation.NEXT_TO
+            out.extend(_make_frames(subj, rel, True, [held], verb, sent, state, _holders(doc, subj, held, mentions,
+                                                                                          state), held=True))
+            continue
         out.extend(_make_frames(subj, rel, True, [held], verb, sent, state))
     return out
+
+
+def _holders(doc: Doc, holder: Mention, held: Mention, mentions: Sequence[Mention], state: Discourse
+             ) -> list[Mention]:
+    """Who holds a plural thing: the holder and the people or animals joined to it by "and" ("a man and a woman
+    holding umbrellas": one each; the participle hangs on the woman), or the holder alone (a thing said once, "a
+    man and a woman holding an umbrella", is the nearest one's)."""
+    if len(held.entity_ids) < 2:
+        return [holder]
+    group = _conjoined(doc, holder, mentions, [held])
+    return group if all(_animate(m, state) for m in group) else [holder]

@@ -859,7 +859,10 @@ _VEHICLE = frozenset(_words("car bus truck motorcycle bicycle train boat airplan
 #: Vehicles that carry what they carry inside them ("a truck carrying cows", "a boat carrying people"), and those
 #: a carried person sits on ("a motorcycle carrying two people").
 CARRYING_VEHICLES: frozenset[str] = _VEHICLE - {"motorcycle", "bicycle", "scooter"} | {"van", "wagon", "cart"}
-RIDDEN_CARRIERS: frozenset[str] = frozenset(_words("motorcycle bicycle scooter horse elephant camel donkey"))
+#: What a person rides, sat astride or stood on: "on" one of them right after a person is that person's ("a dog
+#: next to a woman on a horse": the woman rides it), though the person is another phrase's theme.
+RIDDEN_CARRIERS: frozenset[str] = frozenset(_words(
+    "motorcycle bicycle scooter horse elephant camel donkey zebra skateboard surfboard snowboard"))
 _ANIMAL = frozenset(_words("dog cat horse sheep cow elephant bear zebra giraffe bird owl duck snake monkey tiger "
                            "rabbit pig goat deer camel kangaroo penguin fish shark whale dolphin turtle crab octopus "
                            "snail bee butterfly chicken lion fox wolf frog donkey leopard rhinoceros hippopotamus "
