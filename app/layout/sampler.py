@@ -113,6 +113,9 @@ SUPPORT_SD = 0.04
 HAND_SD = 0.02
 #: Where the hand is, as a fraction of the holder's height from its top (a person's hand hangs at the hip).
 HAND_DEPTH = 0.55
+#: How far above the holder's top what it holds overhead reaches at least, as a share of the held thing's height:
+#: an umbrella's canopy (its top third or so) clears the head, a balloon floats over it.
+OVERHEAD_CLEAR = 0.4
 
 
 def _hand_targets(held: tuple[np.ndarray, bool], w: float, h: float) -> np.ndarray:
@@ -123,7 +126,10 @@ def _hand_targets(held: tuple[np.ndarray, bool], w: float, h: float) -> np.ndarr
     hand_y = by + HAND_DEPTH * bh
     if overhead:
         cx = bx + bw / 2
-        return np.array([[cx - 0.2 * bw, hand_y - h / 2], [cx + 0.2 * bw, hand_y - h / 2]])
+        # its top clear of the head by OVERHEAD_CLEAR of its height: an umbrella shorter than the reach from the
+        # hand to over the head keeps its canopy over the head (not over the face), its handle towards the hand
+        cy = min(hand_y - h / 2, by - OVERHEAD_CLEAR * h + h / 2)
+        return np.array([[cx - 0.2 * bw, cy], [cx + 0.2 * bw, cy]])
     return np.array([[bx - w / 2, hand_y], [bx + bw + w / 2, hand_y]])
 
 

@@ -51,6 +51,7 @@ from app.des.models.scene import (
 from app.errors import SketchbotInputError
 from app.language.lexicon import NUMBER_WORDS
 from app.language.model import LYING, Description, EditCommand
+from app.language.relations import is_holding
 from app.layout.kinds import label_group
 from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
@@ -81,6 +82,10 @@ from app.scene.web import WebSettings, web_sources
 #: How strongly the first picture tried prefers the layout box's shape (per unit of |log aspect ratio|).
 SHAPE_FIT = 3.0
 
+
+#: The library tag of a picture of a thing standing on the ground ("umbrella on ground"): not offered first for a
+#: thing in someone's hand.
+GROUND_TAG = "ground"
 
 #: How far a thing resting on a support's picture sinks into it, as a share of its own height (a cat sits in a
 #: cushion a little; a plate's rim is not a knife edge).
@@ -278,8 +283,8 @@ class SceneGenerator:
         return None  # MISSING: attempts exhausted or nothing to try
 
     def obtain(self, run: SupervisedRun, label: str, properties: Sequence[str], rng: np.random.Generator,
-                box_aspect: float | None = None, turned: bool = False, named: Sequence[str] = ()
-                ) -> VerifiedImage | None:
+                box_aspect: float | None = None, turned: bool = False, named: Sequence[str] = (),
+                held: bool = False) -> VerifiedImage | None:
         """The picture for an object. Per source in order, one bounded S1 run over its candidates (the seed
         picks which of the first source's pictures is tried first); the next source (e.g. the embedded
         library after a web source) only when S1 ends in ``missing``. A seeded pick already in the verified
@@ -288,13 +293,18 @@ class SceneGenerator:
         the source has one (one facing the viewer cannot show it). ``named``: the names the text gives the object
         where they are narrower than the label it is drawn as ("a canoe", drawn with a boat's picture; see
         :meth:`named_kind`): the first pick is a picture of that kind when the source has one (the library's
-        canoe, not its sailboat)."""
+        canoe, not its sailboat). ``held``: the object is in someone's hand, so the first pick is not a picture of it
+        standing on the ground (the library's "umbrella on ground", a beach umbrella with its shadow)."""
         groups = self.candidates_by_source(label, properties)
         if groups:
             fit = self._shape_fit(groups[0], box_aspect)
             kind = np.array([bool(named) and self._pictures_kind(c, named) for c in groups[0]], np.float64)
             if kind.any():
                 fit = (fit if fit is not None else np.ones(len(groups[0]))) * kind
+            if held:
+                in_hand = np.array([not self._on_ground(c) for c in groups[0]], dtype=np.float64)
+                if in_hand.any():
+                    fit = (fit if fit is not None else np.ones(len(groups[0]))) * in_hand
             if turned:
                 profile = np.array([self.picture_facing(c) is not None for c in groups[0]], dtype=np.float64)
                 if profile.any():
@@ -313,6 +323,11 @@ class SceneGenerator:
             if image is not None:
                 return image
         return None
+
+    def _on_ground(self, candidate: Candidate) -> bool:
+        """Whether a candidate is a library picture of the thing standing on the ground (tagged so)."""
+        asset = self.candidate_asset(candidate)
+        return asset is not None and GROUND_TAG in asset.tags
 
     def named_kind(self, description: Description, obj: LayoutObject) -> tuple[str, ...]:
         """The names the text gives an object that may be narrower than the library label it is drawn as: its label
@@ -443,6 +458,7 @@ class SceneGenerator:
         order = [i for i in layout.order if i in by_id] + [o.id for o in layout.objects if o.id not in layout.order]
         drawn: list[Drawn] = []
         missing: list[str] = []
+        held = {fr.agent for fr in description.frames if is_holding(fr.verb)}
         for oid in order:
             obj = by_id[oid]
             run.obj = oid
@@ -451,7 +467,7 @@ class SceneGenerator:
             # two dogs facing each other): a picture in profile shows it, one facing the viewer cannot
             turned = obj.facing is not None
             image = self.obtain(run, obj.label, props, self.object_rng(seed, oid), self.box_aspect(obj.box), turned,
-                                named=self.named_kind(description, obj))
+                                named=self.named_kind(description, obj), held=oid in held)
             if image is None:
                 missing.append(obj.label)
                 continue
