@@ -9,7 +9,8 @@ themes; "A with B on it" makes B the agent. A relation whose theme is a context 
 dog in a room"). A verb with a relation of its own and a direct object gives one too ("a boy riding a horse").
 The theme is the thing possessed, not its owner ("on someone's bed"); a thing held against the holder's body is
 placed on the holder ("a cat holding a bird under its paw"); many on, in or under many is each on one ("people
-riding motorcycles"); "in a hat" is wearing it. A general word, a place or anything else not drawn is no theme.
+riding motorcycles"), and many held by many each in one hand ("two boys with umbrellas"); "in a hat" is wearing
+it. A general word, a place or anything else not drawn is no theme.
 
 Each agent x theme pair gives one (Agent, Agent property, Verb, Relation, Theme, Theme property) frame, Fig. 4.3.
 """
