@@ -448,6 +448,15 @@ def hidden_objects(objects: list[LayoutObject], description: Description, absent
     inside |= {t for fr in description.frames if fr.relation in (Relation.ON, Relation.UNDER) for t in fr.themes}
     drawn = [o for o in objects if o.id not in absent]
     shares = visible_shares(drawn)
+    # what a holder holds up over its head hides no part of it that matters: an umbrella's box is mostly the air
+    # round a thin handle, its canopy over the head ("a woman riding a bicycle holding an umbrella", seated lower)
+    overhead: dict[str, set[str]] = {}
+    for fr in description.frames:
+        if fr.relation == Relation.ABOVE and is_holding(fr.verb) and fr.themes:
+            overhead.setdefault(fr.themes[0], set()).add(fr.agent)
+    for holder, held in overhead.items():
+        if holder in shares:
+            shares[holder] = visible_shares([o for o in drawn if o.id not in held])[holder]
     out = [o.id for o in drawn if o.id not in inside and shares[o.id] < 1.0 - MAX_COVERED]
     # objects the text does not relate stand apart: two cats on a bed piled on one spot read as one cat and a half.
     # What rests on or is held by something goes where its carrier goes (a phone in the hand of a man in front of a

@@ -1,13 +1,15 @@
 """A rider and its mount are judged as one group (app.layout.predicates.check_relations): the rider's beside, near,
 left / right of, in front of / behind another thing hold when they hold for the rider, the mount or the two
-together; nothing else is judged so. Boxes of our own."""
+together; nothing else is judged so. And an umbrella held up does not hide its holder (a rider seated under it).
+Boxes of our own."""
 
 from __future__ import annotations
 
 import pytest
 
-from app.language.model import Relation, RelationFrame
+from app.language.model import Description, Entity, Relation, RelationFrame
 from app.layout.model import LayoutObject
+from app.layout.placement import hidden_objects
 from app.layout.predicates import check_relations, rider_mounts
 
 #: A boy seated on a wide bicycle's middle; a hydrant beside the bicycle's left end, far from the boy's own box.
@@ -51,3 +53,17 @@ def test_above_a_rider_is_not_judged_by_the_mount() -> None:
     frames = [RelationFrame("boy_1", Relation.ON, ("bicycle_1",)),
               RelationFrame("kite_1", Relation.ABOVE, ("boy_1",))]
     assert _satisfied([BOY, BICYCLE, kite], frames) == [True, False]
+
+
+def test_an_umbrella_held_up_does_not_hide_its_holder() -> None:
+    # a seated woman under her umbrella: the umbrella's box covers most of hers, its canopy over her head
+    woman = LayoutObject("woman_1", "woman", (0.45, 0.3, 0.125, 0.31), 2)
+    umbrella = LayoutObject("umbrella_1", "umbrella", (0.39, 0.2, 0.19, 0.27), 3)
+    frames = (RelationFrame("umbrella_1", Relation.ABOVE, ("woman_1",), verb="holding"),)
+    entities = (Entity("woman_1", "woman", "a woman"), Entity("umbrella_1", "umbrella", "an umbrella"))
+    held = Description("a woman holding an umbrella", entities, frames)
+    assert hidden_objects([woman, umbrella], held, frozenset()) == []
+    # an umbrella that only hangs over her (no one holds it) hides her as much as any box would
+    hanging = Description("an umbrella above a woman", entities, (RelationFrame("umbrella_1", Relation.ABOVE,
+                                                                                  ("woman_1",)),))
+    assert hidden_objects([woman, umbrella], hanging, frozenset()) == ["woman_1"]

@@ -103,3 +103,21 @@ def test_a_sleeper_holds_what_it_reads_or_hugs(pipeline: Pipeline, text: str, pe
     held = [c for c in state.layout.relations if c.agent == thing]
     assert [(c.relation, c.themes[0]) for c in held] == [("next_to", person)], held
     assert held[0].satisfied, held  # touching the sleeper as drawn
+
+
+#: Riders and sitters holding an umbrella up: seated lower than they stand, under the canopy.
+UNDER_UMBRELLAS = [
+    ("A girl riding a bicycle holding an umbrella.", "girl_1", "bicycle_1"),
+    ("A woman on a horse with an umbrella.", "woman_1", "horse_1"),
+    ("A boy sitting on a bench holding an umbrella.", "boy_1", "bench_1"),
+]
+
+
+@pytest.mark.parametrize(("text", "rider", "mount"), UNDER_UMBRELLAS)
+@pytest.mark.parametrize("seed", range(3))
+def test_a_rider_holding_an_umbrella_up_is_drawn_riding(pipeline: Pipeline, text: str, rider: str, mount: str,
+                                                        seed: int) -> None:
+    state = pipeline.create(text, seed)
+    keep_pictures("riders", sentence_stem([t for t, *_ in UNDER_UMBRELLAS], text, seed, "umbrella_"), state.scene)
+    assert posed_on(pipeline, state, rider, mount, SEATED)
+    assert all(_relations(state).values()), state.layout.relations
