@@ -30,7 +30,7 @@ from app.language.in_hand import held_in_hand
 from app.language.instruments import activity_roles, implied_instruments
 from app.language.members import drawable, pictured_of, set_pictured
 from app.language.mentions import Mention, find_mentions, lemma, not_drawn_words, note_not_drawn
-from app.language.model import Description, Facing, NotDrawn, RelationFrame
+from app.language.model import SWIMMING, WADING, Description, Facing, NotDrawn, RelationFrame
 from app.language.nlp import DEFAULT_MODEL, Doc, Token, load_nlp  # spaCy's types: imported there, torch hidden
 from app.language.reference import Discourse, resolve_mentions
 from app.language.relations import repair_phrase_slips
@@ -236,7 +236,8 @@ def description_from_doc(doc: Doc) -> Description:
     # what a verb says an object does in the setting ("a man swimming in the ocean"), and water named as a place
     # with no setting named ("a swan floating on the water"): the sea shore
     state.entities = [replace(e, state=states[e.id]) if e.id in states else e for e in state.entities]
-    if state.context is None and water_setting(doc, all_mentions):
+    if state.context is None and (water_setting(doc, all_mentions)
+                                  or any(e.state in (SWIMMING, WADING) for e in state.entities)):
         state.context = "sea shore"
     pictured = pictured_of(doc)
     roles = activity_roles(doc, sentences, by_sentence)  # "a man skiing down a hill" is a skier

@@ -7,8 +7,9 @@ the later stages can draw: the object's ``state`` (:attr:`app.language.model.Ent
 
 - ``"swimming"`` / ``"floating"`` / ``"wading"``: a verb of :data:`WATER_VERBS` with its place (the object of
   in, on, into, through, across) one of :data:`WATER_PLACES` ("two ducks swimming in a pond", "a swan floating on
-  the water", "a boy wading in the sea"); not a verb with an object of its own ("a man paddling a canoe in the
-  water" paddles the canoe);
+  the water", "a boy wading in the sea"); a verb of :data:`SWIM_ANYWHERE` with no place named at all ("two ducks
+  swim toward a girl": the sea shore, when the text names no setting); not a verb with an object of its own ("a
+  man paddling a canoe in the water" paddles the canoe);
 - ``"lying"``: a verb of :data:`LYING_VERBS` with its place one of :data:`GROUND_PLACES` ("a man laying on the
   ground", "a dog sleeping on the floor", "a woman lying in a field").
 
@@ -32,6 +33,9 @@ WATER_VERBS: dict[str, str] = {
     "float": FLOATING, "drift": FLOATING, "bob": FLOATING,
     "wade": WADING,
 }
+#: Verbs of being in the water with no place named: in the water all the same (floating, drifting and paddling
+#: are also done in the air or by a boat's crew).
+SWIM_ANYWHERE: frozenset[str] = frozenset({"swim", "wade", "bathe"})
 #: Verbs of lying down (a prefix of the lemma or the word: "lying", "laying", "lies", "sleeping", "napping").
 LYING_VERBS: tuple[str, ...] = ("lie", "lay", "lying", "sleep", "asleep", "nap", "doze", "dozing", "snooz", "sprawl",
                                 "reclin", "sunbath")
@@ -60,6 +64,13 @@ def _place(tok: Token, mentions: Sequence[Mention]) -> Mention | None:
     return None
 
 
+def _names_a_place(tok: Token) -> bool:
+    """Whether the verb ``tok`` has a place of any kind: a preposition of :data:`PLACE_PREPOSITIONS` with its
+    object."""
+    return any(prep.dep_ == "prep" and prep.lower_ in PLACE_PREPOSITIONS
+               and any(c.dep_ == "pobj" for c in prep.children) for prep in tok.children)
+
+
 def _tagged_noun(tok: Token) -> bool:
     """Whether ``tok`` is a participle the tagger read as a noun after its subject, the subject made its compound
     ("A dog swimming in a river": "dog" a compound of the noun "swimming")."""
@@ -82,9 +93,11 @@ def verb_state(tok: Token, mentions: Sequence[Mention]) -> str | None:
     if any(c.dep_ == "dobj" for c in tok.children):
         return None
     place = _place(tok, mentions)
-    if place is None:
-        return None
     lemma, low = _lemma(tok), tok.lower_
+    if place is None:
+        # swimming needs water: with no place named at all it is in the water all the same ("two ducks swim
+        # toward a girl"); a place that is a thing keeps it there ("a fish swimming in a bowl")
+        return WATER_VERBS[lemma] if lemma in SWIM_ANYWHERE and not _names_a_place(tok) else None
     if lemma in WATER_VERBS and place.label in WATER_PLACES:
         return WATER_VERBS[lemma]
     if (lemma.startswith(LYING_VERBS) or low.startswith(LYING_VERBS)) and place.label in GROUND_PLACES:

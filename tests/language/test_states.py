@@ -47,6 +47,32 @@ def test_no_state_without_such_a_verb_and_such_a_place(text: str) -> None:
     assert set(_states(text).values()) == {None}
 
 
+@pytest.mark.parametrize(("text", "states"), [
+    ("Three swans are swimming toward a woman.", {"bird_1": SWIMMING, "bird_2": SWIMMING, "bird_3": SWIMMING,
+                                                  "woman_1": None}),
+    ("a girl swimming next to a boat", {"girl_1": SWIMMING, "boat_1": None}),
+    ("Two kids are wading.", {"child_1": WADING, "child_2": WADING}),
+])
+def test_swimming_with_no_place_named_is_in_the_water_at_the_shore(text: str, states: dict[str, str | None]) -> None:
+    d = parse_description(text)
+    assert {e.id: e.state for e in d.entities} == states
+    assert d.context == "sea shore"
+
+
+@pytest.mark.parametrize("text", ["a fish swimming in a bowl", "a frog swims in a bucket"])
+def test_swimming_in_a_thing_stays_in_the_thing(text: str) -> None:
+    d = parse_description(text)
+    assert set(_states(text).values()) == {None}
+    assert d.context is None
+    assert [f.relation.value for f in d.frames] == ["in"]
+
+
+@pytest.mark.parametrize("text", ["a balloon floating over a house", "a leaf drifting past a bench",
+                                  "a dog swimming in a living room"])
+def test_floating_or_a_named_setting_gives_no_shore(text: str) -> None:
+    assert parse_description(text).context != "sea shore"
+
+
 def test_an_objects_place_keeps_its_frame_and_gives_no_state() -> None:
     d = parse_description("a man lying on a bed")
     assert [(f.agent, f.relation.value, f.themes, f.verb) for f in d.frames] == [
