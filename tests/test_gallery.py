@@ -135,10 +135,11 @@ def test_gallery_scene_shows_the_sentence(pipeline: Pipeline, text: str, context
     # what goes under or below something lifts it ("a refrigerator under a cat"); a held thing is in the hand
     lifted |= {t for r in lay.relations if r.relation in ("under", "below") for t in r.themes}
     lifted |= {f.agent for f in state.description.frames if is_holding(f.verb)}
+    states = {e.id: e.state for e in state.description.entities}  # a swimmer's band is the water's
     for o in lay.objects:
         if priors.is_sky(o.label) or o.id in lifted:
             continue
-        top, _, bottom = ground_band(lay.context, o.label)
+        top, _, bottom = ground_band(lay.context, o.label, states.get(o.id))
         foot = o.box[1] + o.box[3]
         assert top - 0.01 <= foot <= bottom + 0.01, (o.id, foot, (top, bottom))
     for a in lay.objects:

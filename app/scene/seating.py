@@ -64,9 +64,10 @@ LYING_VERBS = ("lie", "lay", "lying", "sleep", "asleep", "nap", "doze", "dozing"
 #: in sight (the layout's measure of a hidden object, ``app.layout.predicates.MAX_COVERED``, on its box).
 LYING_ROW = 0.55
 #: The share of a lying body's drawn box another object drawn over it (not one it carries, nor a person lying beside
-#: it) may cover: a pillow
-#: on the bed drawn across the sleeper's chest reads as a pillow on top of the person, so the person lies
-#: elsewhere on the bed, or stays as drawn.
+#: it, nor another seat in front or who is on it) may cover: a pillow on the bed drawn across the sleeper's chest
+#: reads as a pillow on top of the person, so the person lies elsewhere on the bed, or stays as drawn. The next bed
+#: in front is depth, not a thing on the body ("two men lying on two beds" had the second man stand on his bed, its
+#: corner over his feet); the layout's hidden-object check still keeps him in sight.
 LYING_COVER = 0.1
 #: How far (px) the drawn hip may be from the seat line and its span and still be on it.
 ON_SEAT_PX = 2
@@ -388,8 +389,10 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
             # what the person holds beside the body goes to the seated picture's hand; what else it carries keeps
             # its place relative to the person's box (a flag held up), mirrored when the person turns round
             along = [m for m in carried_along(person, description.frames, at) if m != seat_id]
-            # the people lying beside it on the bed are meant to overlap it, a row in front
-            beside = [q for q, b, pz in posed_on if b == seat_id and pz == LYING]
+            # the people lying beside it on the bed are meant to overlap it, a row in front; the other seats, and who
+            # lies on them, may stand in front of it
+            beside = [*(q for q, b, pz in posed_on if (b == seat_id and pz == LYING) or b != seat_id),
+                      *(b for _, b, _ in posed_on if b != seat_id)]
             if pose == LYING and _covered(new, out, [*along, *beside]):
                 continue
             hand = hand_of(new, posed, sil)

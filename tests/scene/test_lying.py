@@ -197,3 +197,23 @@ def test_replacing_a_lying_person_walks_the_lying_pictures(pipeline: Pipeline) -
     state = pipeline.create("A man lying on a bed.", seed=0)
     with pytest.raises(SketchbotInputError, match="no other picture"):
         pipeline.edit(state, "replace the man")
+
+
+@pytest.mark.parametrize("seed", range(3))
+@pytest.mark.parametrize("text", ["Two men lying on two beds.", "Two women sleeping on two sofas.",
+                                  "Two girls napping on two benches in a park."])
+def test_each_lies_on_their_own_seat_when_the_seats_overlap(text: str, seed: int) -> None:
+    """The second bed in front of the first (the layout sets them side by side, a little overlapping, as depth),
+    and who lies on it, are no thing across the sleeper on the first: everyone lies on their own seat where the
+    seats overlap by less than half a seat (more, and the one behind would be hidden: drawn as the layout has it)."""
+    pipeline = Pipeline()
+    state = pipeline.create(text, seed)
+    labels = {e.id: e.label for e in state.description.entities}
+    pairs = [(f.agent, f.themes[0]) for f in state.description.frames if f.relation.value == "on"]
+    assert len(pairs) == 2 and len({s for _, s in pairs}) == 2, pairs
+    (ax, _, aw, _), (bx, _, bw, _) = (state.scene.instance(s).box_px for _, s in pairs)
+    if min(ax + aw, bx + bw) - max(ax, bx) < min(aw, bw) / 2:
+        for person, seat in pairs:
+            assert posed_on(pipeline, state, person, seat, LYING), (labels[person], seed)
+    assert all(state.scene.visible_share(p) >= 0.5 for p, _ in pairs)
+    assert all(r.satisfied for r in state.layout.relations), [r.to_dict() for r in state.layout.relations]
