@@ -814,9 +814,25 @@ PERSON_LABELS: frozenset[str] = (
 #: Words that put a scene outside whatever its objects: the weather, the open air ("a girl in the rain").
 OUTDOOR_WORDS: frozenset[str] = frozenset(_words(
     "rain raining rainy rainfall drizzle snow snowing snowy snowfall snowflake fog foggy mist misty storm stormy "
-    "thunderstorm wind windy sunny sunset sunrise outdoors outdoor hail blizzard"
+    "thunderstorm wind windy sunny sunset sunrise outdoors outdoor hail blizzard snowbank snowdrift downpour"
     # (not "outside", "sunlight": a cat looks outside, sunlight falls through a window, in a room)
 ))
+#: Weather words -> the weather they name (:data:`app.language.model.WEATHERS`), where they say where a scene is
+#: ("two dogs playing in the snow", "a skier on a snowy slope", "walking in the rain"; not "a snow globe").
+WEATHER_WORDS: dict[str, str] = {
+    **dict.fromkeys(_words("rain raining rainy rainfall drizzle storm stormy thunderstorm hail downpour"), "rain"),
+    **dict.fromkeys(_words("snow snowing snowy snowfall snowflake snowflakes blizzard snowbank snowdrift"), "snow"),
+    **dict.fromkeys(_words("fog foggy mist misty"), "fog"),
+}
+#: Weathers that keep a scene off the beach as well as out of a room: the text says nothing of the sea, and an
+#: umbrella in the rain is no beach parasol ("a woman holds an umbrella in the rain" had been drawn on the sand).
+OFF_THE_SHORE_WEATHERS: frozenset[str] = frozenset({"rain", "snow"})
+#: Weathers the backdrops cannot draw: the scene is drawn on its bare ground and the word is reported.
+UNDRAWN_WEATHERS: frozenset[str] = frozenset({"snow"})
+#: Adjectives of the weather of a day ("on a clear day", "on a cloudy afternoon"): the scene is outside.
+DAY_WEATHER_ADJECTIVES: frozenset[str] = frozenset(_words("clear cloudy overcast sunny rainy snowy windy foggy"))
+#: Times of day such an adjective says the weather of.
+DAY_WORDS: frozenset[str] = frozenset(_words("day afternoon morning evening"))
 #: Adverbs of being out of doors, said of where a verb is done ("two dogs playing outside"); not of where a look
 #: goes ("a cat looking outside"), nor "outside a store" (a place named, which says where).
 OUTSIDE_ADVERBS: frozenset[str] = frozenset({"outside", "outdoors", "outdoor"})
@@ -1137,6 +1153,7 @@ class NotDrawnKind:
     WRITTEN = "words written or quoted, not a thing to draw"
     ACT = "names an act, not a thing to draw"
     GAME = "names a game, not a thing to draw"
+    WEATHER = "the weather: the library has no backdrop of {weather}, the scene is drawn without it"
     MANNER = "says how a thing was made, not a thing of its own"
     COLLECTIVE = "names a group, not the things in it"
     NAME = "a name, not a kind of thing to draw"
@@ -1150,6 +1167,14 @@ class NotDrawnKind:
     NARROWER_NAMED = "a class of things, drawn as the kinds named with it"
 
 
+#: Nouns that name a thing but, right before a participle of making, say where or how a thing was made ("a home
+#: made pizza", "oven baked bread", "farm raised eggs"): no house, oven or farm to draw. (Not "house": "a house
+#: painted white" is one.)
+MANNER_NOUNS: frozenset[str] = frozenset(_words("home oven pan farm factory machine"))
+#: Participles of making that do not end in -ed ("home made", "home grown", "hand sewn").
+MAKING_PARTICIPLES: frozenset[str] = frozenset(_words("made grown built sewn woven spun knit"))
+
+
 #: Names of ball games, some also the name of the ball ("a baseball"): the game where the word is what is played
 #: or watched ("playing tennis", "a baseball game"), not a thing (see ``mentions._names_a_game``).
 GAME_NAMES: frozenset[str] = frozenset(_words(
@@ -1158,6 +1183,17 @@ GAME_NAMES: frozenset[str] = frozenset(_words(
 #: Nouns a game's name before them makes an event of the game, not a thing: "a baseball game", "a tennis match".
 GAME_EVENT_NOUNS: frozenset[str] = frozenset(_words(
     "game match tournament practice season league championship lesson training session serve"))
+#: The ground a game is played on, where a scene is at the game ("fans at a baseball game", "a man at a soccer
+#: match"): the settings of :data:`CONTEXT_NOUNS` the game's field or court is.
+GAME_SETTINGS: dict[str, str] = {
+    **dict.fromkeys(_words("baseball football soccer softball tennis golf rugby cricket polo lacrosse"),
+                    "rural field"),
+    "basketball": "city plaza",
+    "volleyball": "sea shore",
+}
+#: Words that name a setting only as the place a thing is in or at, with no "of" after them ("cars parked in a
+#: lot", not "a lot of cars").
+SETTING_AS_PLACE_IN: dict[str, str] = {"lot": "road"}
 #: Verbs whose bare object is a game when it is one: "playing baseball", "watching tennis".
 GAME_VERBS: frozenset[str] = frozenset(_words("play watch practice practise coach referee"))
 

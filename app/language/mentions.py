@@ -1770,12 +1770,14 @@ def _manner_before_participle(tok: Token, surface: str) -> bool:
     doc, k = tok.doc, tok.i
     if k + 2 >= len(doc) or lx.canonical_label(surface) in lx.ANIMATE_LABELS or (
         _known(surface) and surface not in lx.BODY_PARTS  # ("a truck carried boxes": the truck did)
+        and surface not in lx.MANNER_NOUNS  # ("a home made pizza": made at home, no house)
     ):
         return False
     before_ok = k == tok.sent.start or doc[k - 1].dep_ == "det" or doc[k - 1].pos_ == "ADJ"
     part, nxt = doc[k + 1], doc[k + 2]
     common = tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_lower)  # ("spray" tagged a name)
-    return before_ok and common and part.tag_ in ("VBN", "VBD") and part.lower_.endswith("ed") and (
+    made = part.lower_.endswith("ed") or part.lower_ in lx.MAKING_PARTICIPLES
+    return before_ok and common and part.tag_ in ("VBN", "VBD") and made and (
         (nxt.pos_ in ("NOUN", "ADJ") or (nxt.pos_ == "PROPN" and nxt.is_lower)) and nxt.tag_ != "PRP$"
     ) and not any(c.dep_ == "dobj" for c in part.children if c.i != nxt.i and c.i > nxt.i)
 

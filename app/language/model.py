@@ -51,6 +51,11 @@ class Relation(StrEnum):
 #: The scene contexts of eq. 4.5 (dissertation section 4.4.2).
 CONTEXTS: tuple[str, ...] = ("indoor", "road", "city plaza", "rural field", "sea shore")
 
+#: The weathers a description may name (:data:`app.language.lexicon.WEATHER_WORDS`): rain and snow keep a scene
+#: off the beach as they keep it out of a room; fog says only that it is outside.
+RAIN, SNOW, FOG = "rain", "snow", "fog"
+WEATHERS: tuple[str, ...] = (RAIN, SNOW, FOG)
+
 #: The states a verb gives an object in its setting (:attr:`Entity.state`, read by :mod:`app.language.states`):
 #: in the water, swimming, floating or wading, or lying at full length on the ground.
 SWIMMING, FLOATING, WADING, LYING = "swimming", "floating", "wading", "lying"
@@ -189,6 +194,8 @@ class Description:
     not_drawn: tuple[NotDrawn, ...] = ()  # words read but left out of the scene, each with its reason
     facings: tuple[Facing, ...] = ()  # which way the text turns objects (towards, away from, a side)
     outdoors: bool = False  # the text says the scene is outside (the weather, "outdoors"): not a room
+    # the weather the text names ("in the rain", "a snowy slope"), one of WEATHERS, or None: nothing said
+    weather: str | None = None
 
     def entity(self, entity_id: str) -> Entity:
         return entity_with_id(self.entities, entity_id)
@@ -204,6 +211,7 @@ class Description:
             "not_drawn": [n.to_dict() for n in self.not_drawn],
             "facings": [f.to_dict() for f in self.facings],
             "outdoors": self.outdoors,
+            "weather": self.weather,
         }
 
 

@@ -244,11 +244,19 @@ def description_from_doc(doc: Doc) -> Description:
     frames = held_in_hand(frames, {e.id: e.label for e in state.entities})  # "a boy reading a book": in his hands
     if not any(drawable(pictured, e.label) for e in state.entities):
         _draw_the_room(doc, all_mentions, state)
+    weather, weather_at = _weather(doc)
+    if weather in lx.UNDRAWN_WEATHERS and weather_at is not None and doc[weather_at].lower_ not in {
+            w for w, _, _ in not_drawn_words(doc)}:
+        # "two dogs playing in the snow": no backdrop draws snow, so the word is reported, not lost
+        at_sentence = next(k for k, s in enumerate(sentences) if s.start <= weather_at < s.end)
+        note_not_drawn(doc, weather_at, lx.NotDrawnKind.WEATHER.format(weather=weather), at_sentence)
     not_drawn = _not_drawn(doc)
     if not state.entities:
         raise SketchbotInputError(_nothing_to_draw(doc, all_mentions, not_drawn))
     outdoors = any((t.lower_ in lx.OUTDOOR_WORDS or t.lemma_.lower() in lx.OUTDOOR_WORDS) and t.dep_ != "compound"
                    for t in doc)  # ("a snow globe" is a thing, not the weather)
+    outdoors = outdoors or weather is not None or any(
+        t.lower_ in lx.DAY_WEATHER_ADJECTIVES and t.dep_ == "amod" and lemma(t.head) in lx.DAY_WORDS for t in doc)
     outdoors = outdoors or any(t.lower_ in lx.OPEN_AIR_WORDS and t.dep_ != "compound" and t.head.lower_ != "of"
                                for t in doc)
     # "mice swinging scissors outside", "a lamp stands outside": done out of doors (not a look going out)
@@ -275,6 +283,8 @@ def description_from_doc(doc: Doc) -> Description:
     covering = next((t.lower_ for t in doc if t.lower_ in lx.SETTING_ONLY_AS_PLACE and _covers_a_place(t)), None)
     if context is None and covering is not None:
         context = lx.CONTEXT_NOUNS[covering]  # "books on a grass covered hill": the hill is in a field
+    if context is None:
+        context = _setting_of_a_place(doc)  # "at the beach resort", "parked in a lot", "at a baseball game"
     return Description(
         text=doc.text,
         entities=tuple(state.entities),
@@ -285,7 +295,39 @@ def description_from_doc(doc: Doc) -> Description:
         not_drawn=tuple(not_drawn),
         facings=tuple(f for f in facings if f.agent in {e.id for e in state.entities}),
         outdoors=outdoors,
+        weather=weather,
     )
+
+
+def _setting_of_a_place(doc: Doc) -> str | None:
+    """The setting of a place named with no setting of its own: a place noun (a resort, a village: not drawn)
+    whose compound is a setting's noun (:data:`~app.language.lexicon.CONTEXT_NOUNS`: "a beach resort" is at the
+    sea shore, not in a room), a word that is a setting only as the place a thing is in ("parked
+    in a lot", not "a lot of cars": :data:`~app.language.lexicon.SETTING_AS_PLACE_IN`), or a game one is at ("at a
+    baseball game": its ground, :data:`~app.language.lexicon.GAME_SETTINGS`)."""
+    for t in doc:
+        word = lemma(t)
+        if t.dep_ == "compound" and word in lx.CONTEXT_NOUNS and lemma(t.head) in lx.PLACE_NOUNS:
+            return lx.CONTEXT_NOUNS[word]
+        if word in lx.SETTING_AS_PLACE_IN and t.dep_ == "pobj" and t.head.lower_ in ("in", "into", "at", "across") \
+                and not any(c.lower_ == "of" for c in t.children):
+            return lx.SETTING_AS_PLACE_IN[word]
+        if word in lx.GAME_EVENT_NOUNS and t.dep_ == "pobj" and t.head.lower_ in ("at", "during"):
+            game = next((lemma(c) for c in t.children if c.dep_ in ("compound", "amod") and lemma(c) in
+                         lx.GAME_SETTINGS), None)
+            if game is not None:
+                return lx.GAME_SETTINGS[game]
+    return None
+
+
+def _weather(doc: Doc) -> tuple[str | None, int | None]:
+    """The weather the text names (:data:`~app.language.lexicon.WEATHER_WORDS`) and the token that names it: a word
+    of the weather where it is the weather, not a word of a thing's name ("a snow globe", "snow suits")."""
+    for t in doc:
+        weather = lx.WEATHER_WORDS.get(t.lower_) or lx.WEATHER_WORDS.get(t.lemma_.lower())
+        if weather is not None and t.dep_ != "compound":
+            return weather, t.i
+    return None, None
 
 
 def _covers_a_place(tok: Token) -> bool:

@@ -119,6 +119,11 @@ PHRASES: tuple[tuple[str, Relation, bool], ...] = (
     # ("hangs on a post" without "to" is on it: a sign mounted there); "holding onto" is the same grip, spelt as one
     ("(hold|holds|holding|held|hang|hangs|hanging|hung|cling|clings|clinging|clung) on to", Relation.NEXT_TO, False),
     ("(hold|holds|holding|held|hang|hangs|hanging|hung|cling|clings|clinging|clung) onto", Relation.NEXT_TO, False),
+    # standing or bent over a thing is being at it, above only as the body leans ("a man standing over hydrants",
+    # "a woman leaning over a pan"): beside it, not off the ground over it ("jumping over", "flying over" stay above)
+    ("(stand|stands|standing|stood|lean|leans|leaning|leaned|leant|bend|bends|bending|bent|hunch|hunches|hunching"
+     "|hunched|stoop|stoops|stooping|stooped|crouch|crouches|crouching|crouched|tower|towers|towering|towered) over",
+     Relation.NEXT_TO, False),
     ("against", Relation.NEXT_TO, False),
     ("at the foot of", Relation.NEXT_TO, False),
     ("at", Relation.NEXT_TO, False),  # "a girl at a table", "a man at the sink" (not "looking at": frames.py)

@@ -23,6 +23,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from app.errors import SketchbotError
+from app.language.lexicon import OFF_THE_SHORE_WEATHERS
 from app.language.model import CONTEXTS
 from app.layout.kinds import WATER_LABELS
 from app.layout.priors import PRIORS_DIR
@@ -75,13 +76,17 @@ class ContextPrior:
         n = sum(counts.values())
         return {c: (counts.get(c, 0) + self.alpha * pc[c]) / (n + self.alpha) for c in CONTEXTS}
 
-    def scores(self, labels: Iterable[str], outdoors: bool = False) -> dict[str, float]:
+    def scores(self, labels: Iterable[str], outdoors: bool = False, weather: str | None = None) -> dict[str, float]:
         """Normalised log P(context | objects) (eq. 4.5) for every context. ``outdoors``: the text says the scene
         is outside (the weather): indoor gets the factor an outdoor object gives it (a sofa still outweighs the
-        rain: "a cat sleeps on a sofa while it rains" is in a room)."""
+        rain: "a cat sleeps on a sofa while it rains" is in a room). ``weather``: rain or snow
+        (:data:`~app.language.lexicon.OFF_THE_SHORE_WEATHERS`) give the sea shore the same factor: the text says
+        nothing of the sea, and an umbrella in the rain is no beach parasol (a boat still takes the scene there)."""
         logp = dict.fromkeys(CONTEXTS, 0.0)
         if outdoors:
             logp["indoor"] += math.log(OUTDOOR_INDOOR_FACTOR)
+        if weather in OFF_THE_SHORE_WEATHERS:
+            logp[WATER_CONTEXT] += math.log(OUTDOOR_INDOOR_FACTOR)
         for lab in labels:
             p = self.p_context_given_object(lab)
             for c in CONTEXTS:
@@ -98,13 +103,15 @@ class ContextPrior:
 
 
 def infer_context(labels: Iterable[str], explicit: str | None = None,
-                  prior: ContextPrior | None = None, outdoors: bool = False) -> tuple[str, dict[str, float]]:
+                  prior: ContextPrior | None = None, outdoors: bool = False,
+                  weather: str | None = None) -> tuple[str, dict[str, float]]:
     """The context of a scene and log P(context | objects) per context (eq. 4.5).
 
     ``explicit`` (the description's own context) wins when given; the scores are reported either way.
-    ``outdoors``: the text says the scene is outside (the weather, "outdoors"), so it is not a room.
+    ``outdoors``: the text says the scene is outside (the weather, "outdoors"), so it is not a room; ``weather``:
+    the weather it names, rain and snow keep it off the beach.
     """
-    scores = (prior or ContextPrior.default()).scores(labels, outdoors)
+    scores = (prior or ContextPrior.default()).scores(labels, outdoors, weather)
     if explicit is not None:
         return explicit, scores
     best = max(CONTEXTS, key=lambda c: (scores[c], -CONTEXTS.index(c)))

@@ -78,7 +78,7 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     params = params or PlacementParams()
     sd = scene_drm(description)
     context, scores = infer_context([e.label for e in description.entities], description.context, context_prior,
-                                    outdoors=description.outdoors)
+                                    outdoors=description.outdoors, weather=description.weather)
     ents = {e.id: e for e in description.entities}
     missing = [e.id for e in description.entities if has_asset is not None and not has_asset(e.label)]
     absent = set(missing)
