@@ -21,6 +21,7 @@ from pydantic import BaseModel, Field
 
 from app import canvas, language, layout, motion
 from app.errors import SketchbotInputError
+from app.language import lexicon as lx
 from app.language.model import CountChoice, Description, EditCommand, EditKind, Entity, Relation, RelationFrame
 from app.layout.contract import DRMRecord, LayoutRecord
 from app.layout.model import Layout
@@ -134,8 +135,17 @@ def fidelity_report(description: Description, lay: Layout, scene: Scene) -> Fide
         relations=relations,
         # words the language stage read but left out (with its reason), then labels without a picture
         not_drawn=[*(WordNotDrawn(word=n.word, why=n.why) for n in description.not_drawn),
+                   *_backdrop_not_drawn(description, lay.context),
                    *(WordNotDrawn(word=label, why="the library has no picture of it") for label in scene.missing)],
     )
+
+
+def _backdrop_not_drawn(description: Description, context: str) -> list[WordNotDrawn]:
+    """The backdrop words the chosen context's backdrop does not draw ("a zebra near a stone wall" on the field:
+    only a room's backdrop has a wall), each reported, not lost."""
+    return [WordNotDrawn(word=w, why=f"the {context} backdrop has no {w} and the library no picture of it")
+            for w in description.backdrop
+            if (where := lx.BACKDROP_DRAWN_IN.get(w)) is not None and context not in where]
 
 
 def _facings_shown(description: Description, lay: Layout, scene: Scene, labels: dict[str, str]) -> list[FacingShown]:

@@ -514,6 +514,15 @@ BACKDROP_NOUNS: frozenset[str] = frozenset(
     )
 ) | {"home plate"}  # a mark of a ball field: where a batter stands, not a plate to draw
 
+#: Backdrop nouns only some contexts' backdrops draw (``data/library/backgrounds``): a wall or a floor only the
+#: room's, sand and waves only the shore's, a curb only the road's. Named in a scene of another context ("a
+#: zebra near a stone wall" on the field) the word is reported not drawn, not lost.
+BACKDROP_DRAWN_IN: dict[str, frozenset[str]] = {
+    **dict.fromkeys(_words("wall walls floor floors flooring ceiling carpet carpeting"), frozenset({"indoor"})),
+    **dict.fromkeys(_words("sand dune dunes wave waves surf shoreline"), frozenset({"sea shore"})),
+    **dict.fromkeys(_words("curb median"), frozenset({"road"})),
+}
+
 #: The picture itself, not a thing in it: "two buses in the photo", "a snapshot of a boat".
 PICTURE_NOUNS: frozenset[str] = frozenset(_words("photo photograph picture image pic snapshot"))
 
@@ -1017,6 +1026,20 @@ PLACE_NOUNS: frozenset[str] = frozenset(
         "agency forest woods jungle island hotel motel library stable courtyard rink enclosure"
     )
 )
+
+#: Places that are buildings, drawn as a building where one is seen from outside ("a bicycle against a shop")
+#: rather than the place a thing is in ("two people in a shop": the place, reported).
+BUILDING_PLACES: frozenset[str] = frozenset(
+    _words("store shop supermarket station terminal depot stadium arena museum gallery hotel motel library")
+)  # (not "bank", a river's as often; nor "stable", a word of manner as well)
+#: The compounds that make a station a building ("a bus station"; "a computer station", "a docking station" are
+#: none).
+STATION_KINDS: frozenset[str] = frozenset(
+    _words("bus train railway railroad rail subway metro gas petrol fire police service tram coach ranger"))
+
+#: Buildings whose inside is a room: a thing in one is indoors ("two people in a shop", "a cat in a hotel").
+INDOOR_PLACES: frozenset[str] = frozenset(
+    _words("store shop supermarket museum gallery hotel motel library"))
 
 #: What holds a thing up or keeps it: "a clock post", "a clockpost", "a skateboard stand" show the thing they hold
 #: (when the library has no picture of the support itself).

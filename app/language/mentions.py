@@ -937,6 +937,42 @@ def _young_of(tok: Token) -> str | None:
     return None
 
 
+#: Prepositions that put a thing inside a place or at it, where the place is the setting, not a building seen.
+_INTO_A_PLACE = frozenset({"in", "inside", "into", "within", "at", "through", "around", "throughout", "from"})
+#: Words before "of" that say a thing is outside a place: "in front of a shop", "outside of a store".
+_OUTSIDE_OF = frozenset({"front", "side", "outside", "back", "rear", "left", "right", "corner", "door", "entrance"})
+
+
+def _seen_from_outside(tok: Token) -> bool:
+    """Is the place noun at ``tok`` a building seen from outside: a thing beside, against or in front of which
+    something is ("against a shop", "in front of a store", "outside a bank"), or one of the things named ("an ox
+    and a shop"), not the place a thing is in or at ("in a shop", "at the station")? A compound ("a shop
+    window") or a name ("the shop's owner") is neither."""
+    if tok.dep_ in ("compound", "poss", "npadvmod", "amod", "attr"):
+        return False
+    if lemma(tok) == "station" and any(c.dep_ == "compound" and lemma(c) not in lx.STATION_KINDS for c in tok.children):
+        return False  # "a computer station" is a desk, no building
+    if tok.dep_ == "pobj":
+        prep = tok.head
+        if prep.lower_ == "of":  # "in front of a store", "outside of a bank"; not "in the middle of a shop"
+            return prep.head.lower_ in _OUTSIDE_OF
+        return prep.lower_ not in _INTO_A_PLACE
+    return tok.dep_ in ("conj", "nsubj", "dobj", "ROOT", "appos")
+
+
+def _part_of_whole(tok: Token, surface: str) -> str | None:
+    """The lemma of the whole a part noun is "of" ("the hood of a car": "car"), when the part is only a part
+    (:data:`~app.language.lexicon.PART_NOUNS`, not a word of place such as "edge") and the whole is a thing, not
+    the backdrop ("the surface of the water")."""
+    if surface not in lx.PART_NOUNS or surface in lx.NON_ENTITY_NOUNS or surface in lx.BACKDROP_NOUNS:
+        return None
+    of = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    whole = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+    if whole is None or lemma(whole) in lx.BACKDROP_NOUNS or lemma(whole) in lx.CONTEXT_NOUNS:
+        return None
+    return lemma(whole)
+
+
 def _part_kind(tok: Token, surface: str) -> str:
     """The reason a part word is not drawn on its own: a part of a body when its owner is a person or an animal
     ("the elephant's trunk", "its tail" of a part of a body), else a part of a thing ("the car's trunk")."""
@@ -1412,7 +1448,14 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         hung = surface in lx.PICTURE_NOUNS and not of_follows and _a_hung_picture(tok)
         if hung:
             surface = "picture"  # "a toilet under a picture", "photos hanging on a wall": a framed picture
-        why = None if hung else lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows)
+        seen_outside = surface in lx.BUILDING_PLACES and not of_follows and _seen_from_outside(tok)
+        if seen_outside:
+            # "a bicycle leans against a shop", "a cow, a motorcycle and a shop": the shop's building, drawn (the
+            # place one is in, "two people in a shop", stays the place, reported); its own picture if there is one
+            pictured = pictured_of(doc)
+            surface = surface if pictured and lx.canonical_label(surface) in pictured else "building"
+        why = None if hung or seen_outside else (
+            lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows))
         if hung:
             mention_kind = "object"
         elif surface in lx.CONTEXT_NOUNS and not (of_follows and surface in lx.GROUP_NOUNS) and not (
@@ -1440,6 +1483,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
                 note_not_drawn(doc, head, lx.NotDrawnKind.PART if thing else lx.NotDrawnKind.BODY_PART, s_index)
             elif any(c.dep_ == "poss" and c.pos_ in NOUN_POS for c in tok.children):
                 note_not_drawn(doc, head, _part_kind(tok, surface), s_index)  # "the lamp's shade", "the car's side"
+            elif (whole := _part_of_whole(tok, surface)) is not None:
+                # "on the hood of a car", "the tire of a parked car": drawn with the car, said so, not lost
+                note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART if lx.canonical_label(whole) in
+                               lx.ANIMATE_LABELS else lx.NotDrawnKind.PART, s_index)
             return None
         elif surface in lx.PEOPLE_GROUPS:
             mention_kind = "people"  # "a smiling couple": two people (with "of" it counts what follows)
@@ -1775,7 +1822,8 @@ def _manner_before_participle(tok: Token, surface: str) -> bool:
         return False
     before_ok = k == tok.sent.start or doc[k - 1].dep_ == "det" or doc[k - 1].pos_ == "ADJ"
     part, nxt = doc[k + 1], doc[k + 2]
-    common = tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_lower)  # ("spray" tagged a name)
+    common = tok.tag_ == "NN" or (tok.tag_ == "NNP" and tok.is_lower) or (  # ("spray" tagged a name)
+        tok.tag_ == "JJ" and surface in lx.MANNER_NOUNS)  # ("oven baked bread": "oven" tagged an adjective)
     made = part.lower_.endswith("ed") or part.lower_ in lx.MAKING_PARTICIPLES
     return before_ok and common and part.tag_ in ("VBN", "VBD") and made and (
         (nxt.pos_ in ("NOUN", "ADJ") or (nxt.pos_ == "PROPN" and nxt.is_lower)) and nxt.tag_ != "PRP$"

@@ -196,6 +196,8 @@ class Description:
     outdoors: bool = False  # the text says the scene is outside (the weather, "outdoors"): not a room
     # the weather the text names ("in the rain", "a snowy slope"), one of WEATHERS, or None: nothing said
     weather: str | None = None
+    # the backdrop nouns named, as written ("next to a green wall"): drawn by some contexts' backdrops, not others
+    backdrop: tuple[str, ...] = ()
 
     def entity(self, entity_id: str) -> Entity:
         return entity_with_id(self.entities, entity_id)
@@ -212,6 +214,7 @@ class Description:
             "facings": [f.to_dict() for f in self.facings],
             "outdoors": self.outdoors,
             "weather": self.weather,
+            "backdrop": list(self.backdrop),
         }
 
 

@@ -285,6 +285,8 @@ def description_from_doc(doc: Doc) -> Description:
         context = lx.CONTEXT_NOUNS[covering]  # "books on a grass covered hill": the hill is in a field
     if context is None:
         context = _setting_of_a_place(doc)  # "at the beach resort", "parked in a lot", "at a baseball game"
+    if context is None:
+        context = _setting_of_the_ground(doc, all_mentions)  # "a crab on the sand", "a bench by the curb"
     return Description(
         text=doc.text,
         entities=tuple(state.entities),
@@ -296,6 +298,7 @@ def description_from_doc(doc: Doc) -> Description:
         facings=tuple(f for f in facings if f.agent in {e.id for e in state.entities}),
         outdoors=outdoors,
         weather=weather,
+        backdrop=tuple(dict.fromkeys(doc[m.head].lower_ for m in all_mentions if m.kind == "backdrop")),
     )
 
 
@@ -303,12 +306,15 @@ def _setting_of_a_place(doc: Doc) -> str | None:
     """The setting of a place named with no setting of its own: a place noun (a resort, a village: not drawn)
     whose compound is a setting's noun (:data:`~app.language.lexicon.CONTEXT_NOUNS`: "a beach resort" is at the
     sea shore, not in a room), a word that is a setting only as the place a thing is in ("parked
-    in a lot", not "a lot of cars": :data:`~app.language.lexicon.SETTING_AS_PLACE_IN`), or a game one is at ("at a
-    baseball game": its ground, :data:`~app.language.lexicon.GAME_SETTINGS`)."""
+    in a lot", not "a lot of cars": :data:`~app.language.lexicon.SETTING_AS_PLACE_IN`), the inside of a building that
+    is a room ("in a shop": :data:`~app.language.lexicon.INDOOR_PLACES`), or a game one is at ("at a baseball
+    game": its ground, :data:`~app.language.lexicon.GAME_SETTINGS`)."""
     for t in doc:
         word = lemma(t)
         if t.dep_ == "compound" and word in lx.CONTEXT_NOUNS and lemma(t.head) in lx.PLACE_NOUNS:
             return lx.CONTEXT_NOUNS[word]
+        if word in lx.INDOOR_PLACES and t.dep_ == "pobj" and t.head.lower_ in ("in", "inside", "into", "within"):
+            return "indoor"
         if word in lx.SETTING_AS_PLACE_IN and t.dep_ == "pobj" and t.head.lower_ in ("in", "into", "at", "across") \
                 and not any(c.lower_ == "of" for c in t.children):
             return lx.SETTING_AS_PLACE_IN[word]
@@ -317,6 +323,19 @@ def _setting_of_a_place(doc: Doc) -> str | None:
                          lx.GAME_SETTINGS), None)
             if game is not None:
                 return lx.GAME_SETTINGS[game]
+    return None
+
+
+def _setting_of_the_ground(doc: Doc, mentions: Sequence[Mention]) -> str | None:
+    """The one outdoor setting whose backdrop draws the ground a thing is at (:data:`~app.language.lexicon.
+    BACKDROP_DRAWN_IN`: "on the sand", "in the surf" are the shore, "by the curb" the road); not where it is only
+    what a thing holds ("a bucket of sand"), and not a wall or a floor, which an outdoor scene may have too."""
+    for m in mentions:
+        tok = doc[m.head]
+        where = lx.BACKDROP_DRAWN_IN.get(tok.lower_)
+        if m.kind == "backdrop" and where is not None and len(where) == 1 and "indoor" not in where and (
+                tok.dep_ == "pobj" and tok.head.lower_ != "of"):
+            return next(iter(where))
     return None
 
 
