@@ -559,7 +559,9 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         ):
             # (also where the tagger calls the verb a plural noun: "a man chats on his cell phone")
             relation = Relation.NEXT_TO  # "a woman typing on a laptop": at it, her hands on it, not sitting on it
-            worked_on = themes[-1] if len(themes) == 1 else None
+            # (a phone one talks on is at the ear, in the hand: a place said after it is the talker's, "talking on
+            # a phone on a bench"; a laptop typed on stands where the phrase says)
+            worked_on = themes[-1] if len(themes) == 1 and on_verb in _WORKING_ON_VERBS else None
             if verb is None:
                 # the word is the verb all the same: its frame says what is done ("chats": a phone in the hand)
                 frames.extend(_make_frames(agent, relation, match.inverse, themes, on_head, sent, state, group))

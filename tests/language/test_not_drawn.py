@@ -71,7 +71,7 @@ def test_an_abstract_noun_takes_no_relation():
 
 @pytest.mark.parametrize(("text", "word", "why"), [
     ("A giraffe walks around in the museum.", "museum", "names a place, not an object: name what is in it"),
-    ("A bicycle leans against a shop.", "shop", "names a place, not an object: name what is in it"),
+    ("A bicycle stands inside a shop.", "shop", "names a place, not an object: name what is in it"),
     ("A dog waits at the entrance.", "entrance", "a part of a building, not drawn on its own"),
     ("A blue vase with white dots.", "dots", "a mark or pattern on a thing, not drawn on its own"),
     ("A bird with a long neck.", "neck", "a part of a body, drawn with the whole"),

@@ -152,3 +152,19 @@ def test_a_backdrop_the_setting_does_not_draw_is_reported():
     state = p.create("A cat sleeping by the wall of a bedroom.", 0)
     report = fidelity_report(state.description, state.layout, state.scene)
     assert not any(n.word == "wall" for n in report.not_drawn)
+
+
+@pytest.mark.parametrize(
+    ("text", "talker", "relation", "place"),
+    [
+        ("A woman talking on a phone on a bench.", "woman", "on", "bench"),
+        ("A man chatting on his cell phone on a sofa.", "man", "on", "sofa"),
+    ],
+)
+def test_a_place_after_the_phone_talked_on_is_the_talkers(text, talker, relation, place):
+    rels = _relations(text)
+    assert (talker, relation, place) in rels and ("cell phone", relation, place) not in rels
+
+
+def test_a_laptop_typed_on_stands_where_the_phrase_says():
+    assert ("laptop", "on", "table") in _relations("A girl typing on a laptop on a table.")
