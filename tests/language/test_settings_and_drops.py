@@ -168,3 +168,15 @@ def test_a_place_after_the_phone_talked_on_is_the_talkers(text, talker, relation
 
 def test_a_laptop_typed_on_stands_where_the_phrase_says():
     assert ("laptop", "on", "table") in _relations("A girl typing on a laptop on a table.")
+
+
+@pytest.mark.parametrize(
+    ("text", "actor", "relation", "theme"),
+    [
+        ("A boy in front of a house standing on a skateboard.", "boy", "on", "skateboard"),
+        ("A girl at the side of a car sitting on a bench.", "girl", "on", "bench"),
+    ],
+)
+def test_a_participle_after_a_phrase_with_of_is_its_holders(text, actor, relation, theme):
+    rels = _relations(text)
+    assert (actor, relation, theme) in rels and not any(a != actor and t == theme for a, _, t in rels)
