@@ -37,6 +37,7 @@ from app.language.relations import (
     PhraseMatch,
     match_phrases,
 )
+from app.language.worn import worn_frames
 
 _SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "expl"}
 #: Marks passed over between a relation phrase and its object, whatever the tagger calls them ("on a [pillow").
@@ -547,7 +548,7 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     frames.extend(_held_side_frames(frames, state))
     frames.extend(_companion_frames(doc, sent, mentions, state, frames))
     frames.extend(_contents_frames(doc, mentions, state, frames))
-    return frames
+    return worn_frames(doc, sent, mentions, state, frames)
 
 
 #: Verbs of looking whose "in" / "into" names where the look goes, not where the one looking is.

@@ -574,13 +574,26 @@ DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda 
 #: "a woman in a blue dress"); worn things drawn on their own stay (COCO's tie, backpack, handbag; hat, glasses).
 WORN_NOUNS: frozenset[str] = frozenset(
     _words("shirt t-shirt tshirt blouse sweater jumper hoodie jacket coat suit uniform dress skirt gown shorts pants "
-           "trousers jeans shoe sneaker boot sock glove scarf cap helmet outfit costume clothes clothing apron vest "
+           "trousers jeans shoe sneaker boot sock glove scarf outfit costume clothes clothing apron vest "
            "jersey wetsuit bikini swimsuit attire pajama pyjama robe tuxedo sweatshirt piercing raincoat overcoat "
-           "parka windbreaker tracksuit nightgown cardigan")
+           "parka windbreaker tracksuit nightgown cardigan goggles mask headphones necklace earring bracelet "
+           "beanie bandana headband")
 )
 WEAR_VERBS: frozenset[str] = frozenset(_words("wear dress clothe sport don"))
+#: The one rule of what is worn (issue 12): a worn thing is drawn, on its wearer at the body place named here,
+#: when the library has a picture of it that still reads at thumbnail size on a head or a chest; every other worn
+#: thing (:data:`WORN_NOUNS`: clothes the person picture already shows, and small things no picture of which
+#: would read there: a scarf, goggles, a watch) is only reported, "worn by the man, not drawn on its own". Places:
+#: ``head`` (on top of it), ``eyes`` (across the face), ``neck`` (down the chest from the neck), ``back`` (behind
+#: the body, peeking out). Labels as the library names them ("cap" is the library's hat, "necktie" its tie).
+WORN_PLACES: dict[str, str] = {
+    "hat": "head", "cap": "head", "helmet": "head", "crown": "head",
+    "glasses": "eyes", "sunglasses": "eyes",
+    "tie": "neck",
+    "backpack": "back",
+}
 #: Things drawn on their own that are worn: "a man in a hat" wears it (no relation "in"), as "a boy in glasses".
-WEARABLE_LABELS: frozenset[str] = frozenset(_words("hat glasses sunglasses goggles tie crown helmet mask"))
+WEARABLE_LABELS: frozenset[str] = frozenset(WORN_PLACES)
 
 #: Verbs whose location phrase says where their object goes ("she put the cup on the table").
 PLACEMENT_VERBS: frozenset[str] = frozenset(

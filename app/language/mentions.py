@@ -459,7 +459,7 @@ def _drinking_glasses(doc: Doc, mentions: list[Mention]) -> list[Mention]:
     drinking glasses (COCO's wine glass), not spectacles; worn glasses ("a man in glasses") stay spectacles."""
     for k, m in enumerate(mentions):
         if m.kind != "object" or m.label != "glasses" or lemma(doc[m.head]) not in ("glass", "glasses") or (
-            _worn(doc[m.head])
+            is_worn(doc[m.head])
         ):
             continue
         pairs = [(mentions[k - 1], m)] if k else []
@@ -731,7 +731,7 @@ def _on_after_worn(first: Token) -> bool:
     return k + 1 == len(doc) or doc[k + 1].is_punct or doc[k + 1].pos_ in ("CCONJ", "ADP")
 
 
-def _worn(tok: Token) -> bool:
+def is_worn(tok: Token) -> bool:
     """Is the clothing noun at ``tok`` worn: the object of "wearing", or "in" / "with" a person ("a woman in a
     blue dress"), or joined by "and" to something worn ("a suit and shoes")?"""
     head = tok.head
@@ -756,6 +756,26 @@ def _wearer_named(tok: Token) -> str:
     """Who wears the worn thing at ``tok``, as its reason names them: "the boy" of "a boy in a blue jacket", "the
     dog" of "a dog wearing a sweater", "the toaster" of "a toaster in a tiny suit"; "its wearer" when a pronoun or
     nothing the parse shows is the wearer."""
+    wearer = wearer_token(tok)
+    if wearer is not None and wearer.lower_ in _OBJECT_PRONOUNS:
+        return _OBJECT_PRONOUNS[wearer.lower_]  # "she is wearing a dress": worn by her
+    if wearer is None or wearer.pos_ not in NOUN_POS:
+        return "its wearer"
+    counted = next((c for c in wearer.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    inner = next((c for c in counted.children if c.dep_ == "pobj"), None) if counted is not None else None
+    if lemma(wearer) in lx.GROUP_NOUNS and inner is not None:
+        wearer = inner  # "a pair of scissors in a wetsuit", "a group of men in suits": the things counted
+    if wearer.tag_ == "NNS" or _is_plural(wearer):
+        return f"the {wearer.lower_}"  # "two donuts wearing snow suits": the donuts, as written
+    mw = _multiword(tok.doc, wearer.i, tok.sent.start)
+    return f"the {mw[1] if mw is not None else lx.canonical_label(lemma(wearer))}"
+
+
+def wearer_token(tok: Token) -> Token | None:
+    """The word naming who wears the worn thing at ``tok`` (a noun or a pronoun): "boy" of "a boy in a blue
+    jacket", "dog" of "a dog wearing a sweater", "she" of "she is wearing a hat"; None when the parse shows none.
+    The reason of a reported worn thing names them (:func:`_wearer_named`); a drawn one is drawn on them
+    (:mod:`app.language.worn`)."""
     head = tok.head
     while tok.dep_ in _LISTED and head.i != tok.i:  # "a hat and shoes", "a hat, a scarf": as the first one
         tok, head = head, head.head
@@ -770,7 +790,7 @@ def _wearer_named(tok: Token) -> str:
         wearer = subject if subject is not None else (
             wearer.head if wearer.dep_ in ("acl", "relcl", "advcl") and wearer.head.i != wearer.i else None)
     if wearer is not None and wearer.lower_ in _OBJECT_PRONOUNS:
-        return _OBJECT_PRONOUNS[wearer.lower_]  # "she is wearing a dress": worn by her
+        return wearer
     if wearer is not None and (lemma(wearer) in lx.WORN_NOUNS or lemma(wearer) in lx.WEARABLE_LABELS):
         # "a person tying another person's tie wearing a suit": the parse hangs "wearing" on the tie, which wears
         # nothing; the one the sentence is about does
@@ -778,16 +798,7 @@ def _wearer_named(tok: Token) -> str:
         if root.pos_ in ("VERB", "AUX"):  # "a woman tying a tie wearing a dress": the verb's subject
             root = next((c for c in root.children if c.dep_ in ("nsubj", "nsubjpass")), root)
         wearer = root if root.pos_ in NOUN_POS and root.i != wearer.i else None
-    if wearer is None or wearer.pos_ not in NOUN_POS:
-        return "its wearer"
-    counted = next((c for c in wearer.children if c.dep_ == "prep" and c.lower_ == "of"), None)
-    inner = next((c for c in counted.children if c.dep_ == "pobj"), None) if counted is not None else None
-    if lemma(wearer) in lx.GROUP_NOUNS and inner is not None:
-        wearer = inner  # "a pair of scissors in a wetsuit", "a group of men in suits": the things counted
-    if wearer.tag_ == "NNS" or _is_plural(wearer):
-        return f"the {wearer.lower_}"  # "two donuts wearing snow suits": the donuts, as written
-    mw = _multiword(tok.doc, wearer.i, tok.sent.start)
-    return f"the {mw[1] if mw is not None else lx.canonical_label(lemma(wearer))}"
+    return wearer
 
 
 #: The object forms of the pronouns a wearer is named by ("worn by her").
@@ -1280,7 +1291,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if _out_of_a_state(doc, tok, surface):
             note_not_drawn(doc, head, lx.NotDrawnKind.ABSTRACT, s_index)
             return None  # "a photo out of focus", "a sign out of order": how a thing is, not a place it is out of
-        if surface in lx.WORN_NOUNS and _worn(tok):
+        if surface in lx.WORN_NOUNS and is_worn(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.WORN.format(wearer=_wearer_named(tok)), s_index)
             return None  # drawn with the person who wears it
         of_follows = _followed_by_of(doc, head, sent.end)
