@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from app.language import lexicon as lx
-from app.language.mentions import Mention, is_worn, mention_at, wearer_token
+from app.language.mentions import Mention, is_worn, lemma, mention_at, wearer_token
 from app.language.model import Relation, RelationFrame
 from app.language.nlp import Doc, Span, Token
 from app.language.reference import Discourse
@@ -46,15 +46,16 @@ def _alive(m: Mention, state: Discourse) -> bool:
 
 def _wearers(doc: Doc, sent: Span, m: Mention, mentions: Sequence[Mention], state: Discourse) -> list[str]:
     """The entity ids of who wears ``m``: the word the parse names (:func:`wearer_token`; a pronoun's referent)
-    and those joined to it by "and" ("a man and a woman wearing hats"); else the one person or animal of the
-    sentence (the parse hangs "wearing" on another word); [] when none is known."""
+    and the people and animals joined to it by "and" ("a man and a woman wearing hats"); else, when the parse
+    names no one, the one person or animal of the sentence; [] when none is known."""
     tok = wearer_token(_phrase_head(doc, m))
     found = mention_at(mentions, tok.i) if tok is not None else None
-    if found is not None and found is not m and _alive(found, state):
-        out = []
+    if found is not None and found is not m and found.kind in ("object", "pronoun") and found.entity_ids:
+        # whoever the parse names, in a sentence of the unexpected a thing too ("a car in a tiny hat")
+        out: list[str] = []
         for t in (*sorted(tok.conjuncts, key=lambda t: t.i), tok) if tok is not None else ():
             x = mention_at(mentions, t.i)
-            if x is not None and x is not m and _alive(x, state):
+            if x is not None and x is not m and x.kind in ("object", "pronoun") and (x is found or _alive(x, state)):
                 out.extend(e for e in x.entity_ids if e not in out)
         return out
     alive = [x for x in mentions if x is not m and x.kind == "object" and sent.start <= x.head < sent.end
@@ -62,7 +63,7 @@ def _wearers(doc: Doc, sent: Span, m: Mention, mentions: Sequence[Mention], stat
     return list(alive[0].entity_ids) if len(alive) == 1 else []
 
 
-def _listed_after_worn(doc: Doc, m: Mention) -> bool:
+def _listed_after_worn(doc: Doc, m: Mention, mentions: Sequence[Mention]) -> bool:
     """Is ``m`` listed right after a worn thing ("a man in a suit and tie", "a woman in a dress, hat and
     gloves")? The parse may join the last one to the wearer ("tie" a verb joined to "man"); a list of things worn
     is worn."""
@@ -70,8 +71,9 @@ def _listed_after_worn(doc: Doc, m: Mention) -> bool:
     if k < 1 or doc[k].lower_ not in ("and", ",", "&"):
         return False
     before = doc[k - 1]
+    said = mention_at(mentions, before.i)
     return before.pos_ in ("NOUN", "PROPN") and (
-        before.lemma_.lower() in lx.WORN_NOUNS or before.lemma_.lower() in lx.WORN_PLACES) and is_worn(before)
+        lemma(before) in lx.WORN_NOUNS or (said is not None and said.label in lx.WORN_PLACES)) and is_worn(before)
 
 
 def worn_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: Discourse,
@@ -80,19 +82,27 @@ def worn_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: Discou
     :data:`WEARING`. A worn thing whose wearer the sentence does not show (no person or animal) keeps its frames:
     it is where the text puts it."""
     worn: dict[str, tuple[str, int]] = {}
+    beside: list[tuple[str, str, int]] = []
     for m in mentions:
         if m.kind != "object" or m.label not in lx.WORN_PLACES or not (sent.start <= m.head < sent.end):
             continue
-        if not is_worn(_phrase_head(doc, m)) and not _listed_after_worn(doc, m):
+        if not is_worn(_phrase_head(doc, m)) and not _listed_after_worn(doc, m, mentions):
             continue
         wearers = _wearers(doc, sent, m, mentions, state)
         if not wearers:
             continue
-        # "two men wearing hats": one each, as many as there are wearers; any more are the last one's
-        for k, e in enumerate(m.entity_ids):
-            worn[e] = (wearers[min(k, len(wearers) - 1)], m.sentence)
+        if len(m.entity_ids) > len(wearers):
+            # no one wears several backpacks: "a boy with several backpacks" has them by him
+            beside.extend((e, wearers[0], m.sentence) for e in m.entity_ids
+                          if not any(f.agent == e for f in frames))
+            continue
+        # "two men wearing hats": one each
+        for e, wearer in zip(m.entity_ids, wearers, strict=False):
+            worn[e] = (wearer, m.sentence)
+    extra = [RelationFrame(agent=e, relation=Relation.NEXT_TO, themes=(w,), agent_properties=state.by_id(e).properties,
+                           theme_properties=(state.by_id(w).properties,), sentence=k) for e, w, k in beside]
     if not worn:
-        return list(frames)
+        return [*frames, *extra]
     kept: list[RelationFrame] = []
     for f in frames:
         if any(t in worn for t in f.themes):
@@ -109,4 +119,4 @@ def worn_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: Discou
         kept.append(RelationFrame(agent=thing, relation=Relation.ON, themes=(wearer,), verb=WEARING,
                                   agent_properties=state.by_id(thing).properties,
                                   theme_properties=(state.by_id(wearer).properties,), sentence=s_index))
-    return kept
+    return [*kept, *extra]

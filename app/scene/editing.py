@@ -115,6 +115,11 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     drawn, new_layout = generator.stand_up(run, drawn, new_layout, description, seed, moved)
     drawn, new_layout = generator.seated(drawn, new_layout, description, seed, {target} if target else set())
     drawn, new_layout = generator.held_in_hands(drawn, new_layout, description, movable)
+    # what is worn goes where its wearer's head, neck or back now is (a bigger man, a new picture of him, a woman
+    # moved), but not a worn thing the edit itself moved or resized: the user put it there (app.scene.worn)
+    fixed = {target} if target is not None and EditKind(command.kind) in (
+        EditKind.MOVE, EditKind.ZOOM_IN, EditKind.ZOOM_OUT) else set()
+    drawn, new_layout = generator.worn_on_wearers(drawn, new_layout, description, fixed)
     return generator.render(drawn, scene.context, scene.seed, run.trace, list(scene.missing)), new_layout
 
 

@@ -77,6 +77,7 @@ from app.scene.verified import (
     compare_labels,
 )
 from app.scene.web import WebSettings, web_sources
+from app.scene.worn import wear
 
 #: How strongly the first picture tried prefers the layout box's shape (per unit of |log aspect ratio|).
 SHAPE_FIT = 3.0
@@ -461,7 +462,16 @@ class SceneGenerator:
         drawn, layout = self.in_setting(drawn, layout, description, seed)
         drawn, layout = self.seated(drawn, layout, description, seed)
         drawn, layout = self.held_in_hands(drawn, layout, description)
+        drawn, layout = self.worn_on_wearers(drawn, layout, description)
         return self.render(drawn, layout.context, seed, run.trace, missing), layout
+
+    def worn_on_wearers(self, drawn: list[Drawn], layout: Layout, description: Description,
+                        fixed: Collection[str] = ()) -> tuple[list[Drawn], Layout]:
+        """Worn things drawn on their wearers' heads, eyes, necks and backs (but those of ``fixed``: an edit put
+        them where they are), and the worn relations judged on the drawing (:func:`app.scene.worn.wear`)."""
+        aspects = {d.instance.id: content_aspect(d.image.fetched) for d in drawn}
+        poses = {d.instance.id: (a.pose if (a := self.library_asset(d)) is not None else None) for d in drawn}
+        return wear(drawn, layout, description, self.silhouette, aspects, poses, (self.width, self.height), fixed)
 
     def seated(self, drawn: list[Drawn], layout: Layout, description: Description, seed: int,
                movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
