@@ -42,12 +42,13 @@ def test_capitals_in_a_sentence_in_lower_case_stay_names():
 
 @pytest.mark.parametrize("text", [
     # "with X on" at the end of a phrase: worn, though "with" hangs from the board, not the person
-    "A boy on a bike with a red helmet on.",
+    # (a helmet is drawn on its wearer: tests/language/test_worn.py)
+    "A boy on a bike with a red jacket on.",
     "A girl on a scooter with colorful shoes on.",
 ])
 def test_with_clothing_on_is_worn(text):
     got = counts(text)
-    assert not set(got) & {"helmet", "shoe", "sneaker"}, got
+    assert not set(got) & {"jacket", "shoe", "sneaker"}, got
 
 
 def test_the_woods_are_a_place_not_a_material():

@@ -26,6 +26,8 @@ def _worn(text: str) -> list[tuple[str, str]]:
     ("A skier wearing a red helmet.", [("helmet", "person")]),
     ("A girl in glasses.", [("glasses", "girl")]),
     ("A cowboy with his hat on.", [("hat", "man")]),
+    ("A boy on a bike with a red helmet on.", [("helmet", "boy")]),
+    ("A train in a tiny hat.", [("hat", "train")]),
     ("A man in a suit and tie.", [("tie", "man")]),
     ("A little dog wearing a party hat.", [("hat", "dog")]),
     ("A boy in a baseball cap rides a bike.", [("cap", "boy")]),
