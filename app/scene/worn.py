@@ -64,6 +64,8 @@ HEAD_BAND = 0.25
 THICK = 0.6
 #: How far from its middle a head reaches, as a multiple of its depth there (a round head: 1; hair, ears: more).
 HEAD_REACH = 1.35
+#: A head is at least this many times its depth (the distance from its middle to its outline) tall.
+MIN_HEAD = 1.8
 #: How far a worn thing's centre may be outside its body place, as a share of the place's size, and still be on it.
 TOLERANCE = 0.25
 
@@ -121,7 +123,8 @@ def _upright_head(s: np.ndarray) -> tuple[Box, int, float] | None:
     r, c = np.unravel_index(int(np.argmax(np.where(pieces == k, band, -1))), band.shape)
     top, c = int(rows[0]) + int(r), int(c)
     # no wider than a head this thick can be (a raised arm or a ponytail touching it is not the head)
-    reach = int(np.ceil(HEAD_REACH * band[r, c])) + 1
+    thickness = float(band[r, c])
+    reach = int(np.ceil(HEAD_REACH * thickness)) + 1
     centre = c
     # up to the top of the ink the deepest point is under
     while top > 0 and (run := _run(s[top], c)) is not None and s[top - 1, run[0]:run[1]].any():
@@ -150,6 +153,11 @@ def _upright_head(s: np.ndarray) -> tuple[Box, int, float] | None:
         c = (run[0] + run[1]) // 2
         if w >= widths[widest]:
             widest = len(widths) - 1
+    # a head is about as tall as it is thick: arms raised beside it (a bear waving) widen the ink at its cheeks,
+    # which is no neck yet
+    low = top + int(MIN_HEAD * thickness)
+    if neck < low and low - top <= len(spans):
+        neck = low
     spans = spans[: max(1, neck - top)]
     x0, x1 = min(x[0] for x in spans), max(x[1] for x in spans)
     return (x0, top, x1 - x0, max(1, neck - top)), neck, clear
