@@ -138,7 +138,8 @@ def test_an_animals_possessive_in_a_phrase_on_the_object_is_the_animals():
 
 def test_a_pronoun_after_a_thing_in_a_hat_is_the_thing_not_the_hat():
     # (the hat is worn by the train: on it, app.language.worn)
-    assert relations("A train in a tiny hat with a bird above him.") == {("bird", "above", "train"), ("hat", "on", "train")}
+    assert relations("A train in a tiny hat with a bird above him.") == {("bird", "above", "train"),
+                                                                         ("hat", "on", "train")}
 
 
 def test_a_game_the_parse_reads_as_described_by_its_verb_is_still_a_game():
