@@ -25,6 +25,7 @@ import numpy as np
 from app.errors import SketchbotInputError
 from app.language.model import Description, Entity, Relation, RelationFrame
 from app.language.relations import is_holding
+from app.language.worn import is_worn_frame
 from app.layout.arrangement import (
     centre_horizontally,
     facing_sides,
@@ -83,12 +84,17 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     missing = [e.id for e in description.entities if has_asset is not None and not has_asset(e.label)]
     absent = set(missing)
     constraints = [c for c in sd.constraints if c.agent not in absent and not absent.intersection(c.themes)]
-    free = roomless(absent, description.frames)
-    sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA, free)
+    # what is worn takes no room of its own either: it is drawn on its wearer (app.scene.worn), so a hat stacked on
+    # a man's box must not shrink the man
+    worn = {f.agent for f in description.frames if is_worn_frame(f)}
+    free = roomless(absent, description.frames) | worn
+    sized = [c for c in constraints if c.agent not in worn]
+    sizes = _sizes(description.entities, sized, priors, aspect, params.max_ground_height, SIZE_GAMMA, free)
     stacked = stack_constraints(constraints, sizes, {k: e.label.lower() for k, e in ents.items()})
     if stacked:  # "a pizza on a plate on a table": the plate goes on the table, the pizza on the plate
         constraints = [*through_stacks(constraints, stacked), *stacked]
-        sizes = _sizes(description.entities, constraints, priors, aspect, params.max_ground_height, SIZE_GAMMA, free)
+        sizes = _sizes(description.entities, [c for c in constraints if c.agent not in worn], priors, aspect,
+                       params.max_ground_height, SIZE_GAMMA, free)
     after = support_first(constraints)
     order = dependency_order(sd.order, constraints, after) if stacked or after else list(sd.order)
     by_agent: dict[str, list[Constraint]] = {}
