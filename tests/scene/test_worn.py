@@ -131,9 +131,10 @@ def test_an_animal_wears_it_on_its_head(pipeline: Pipeline, text: str) -> None:
 def test_an_edit_keeps_the_hat_on_the_head(pipeline: Pipeline) -> None:
     state = pipeline.create("A man wearing a hat.", 0)
     before = state.scene.instance("hat_1").box_px
-    bigger = pipeline.edit(state, "make the man bigger")
+    # (the man fills the canvas's height: a smaller man, a smaller hat)
+    bigger = pipeline.edit(state, "make the man smaller")
     after = bigger.scene.instance("hat_1").box_px
-    assert after[2] > 1.15 * before[2], (before, after)  # a bigger man, a bigger hat
+    assert after[2] < 0.87 * before[2], (before, after)
     x0, y0, x1, y1 = _ink(_whole(pipeline, bigger, "man_1"))
     assert x0 <= after[0] + after[2] / 2 <= x1 and after[1] + after[3] / 2 <= y0 + 0.2 * (y1 - y0)
     assert next(c for c in bigger.layout.relations if c.agent == "hat_1").satisfied
