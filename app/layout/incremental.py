@@ -13,7 +13,7 @@ touch keeps its box.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -86,17 +86,22 @@ class _Edit:
     seed: int
     priors: SpatialPriors
     params: PlacementParams
+    boxes: Mapping[str, tuple[float, float, float, float]]
 
 
 def apply_edit(layout: Layout, description: Description, command: EditCommand, *, seed: int,
                priors: SpatialPriors | None = None, params: PlacementParams | None = None,
+               boxes: Mapping[str, tuple[float, float, float, float]] | None = None,
                ) -> tuple[Description, Layout]:
     """The description and the layout after one edit (the inputs are not changed).
 
     ``command`` names objects by id: ``target`` the object moved, resized, redrawn or removed, ``theme`` the one
     an object is added or moved relative to. For ``zoom_in`` / ``zoom_out`` ``factor`` is the scale the object
     took (the scene stage passes what its picture became after clamping to the canvas, so the layout box follows
-    the picture); for a ``move`` by ``offset`` likewise the offset taken (canvas fractions, y down).
+    the picture); for a ``move`` by ``offset`` likewise the offset taken (canvas fractions, y down). For
+    ``change_img`` ``boxes`` are the layout boxes (by id) the new picture and what rests on, sits in or is held by
+    it were given (the scene stage fits the box to the new picture's shape and re-places what it carries); the
+    other objects keep theirs.
     Raises :class:`SketchbotInputError` for an edit the layout cannot take (an unknown object, a zoom factor that
     is not a positive number, a move that says neither where to nor relative to what, ``undo``).
     """
@@ -108,7 +113,7 @@ def apply_edit(layout: Layout, description: Description, command: EditCommand, *
         _object(layout, command.target)
     edited = edited_description(description, command)
     objects = handler(_Edit(layout, edited, command, seed, priors or SpatialPriors.default(),
-                            params or PlacementParams()))
+                            params or PlacementParams(), dict(boxes or {})))
     ids = [o.id for o in objects]
     if ids == [o.id for o in layout.objects]:
         new_layout = replace(layout, objects=objects)
@@ -187,8 +192,13 @@ def _resize(edit: _Edit) -> list[LayoutObject]:
 
 
 def _redraw(edit: _Edit) -> list[LayoutObject]:
-    """change_img: another picture in the same box."""
-    return list(edit.layout.objects)
+    """change_img: another picture, in the box it was given (``boxes``; the same box without it), and what it
+    carries where it was re-placed."""
+    known = {o.id for o in edit.layout.objects}
+    unknown = sorted(set(edit.boxes) - known)
+    if unknown:
+        raise SketchbotInputError(f"the layout has no object {unknown[0]!r}")
+    return [replace(o, box=tuple(edit.boxes[o.id])) if o.id in edit.boxes else o for o in edit.layout.objects]
 
 
 _LAYOUT_EDITS: dict[EditKind, Callable[[_Edit], list[LayoutObject]]] = {

@@ -35,13 +35,15 @@ from app.des.models.scene import (
     tuning_supervisor,
 )
 from app.errors import SketchbotInputError
-from app.language.model import Description, EditCommand, EditKind
+from app.language.model import Description, EditCommand, EditKind, Relation, RelationFrame
 from app.layout import incremental
 from app.layout.model import Layout, LayoutObject
-from app.scene.boxes import scale_box, shift_box
-from app.scene.holding import held_pairs
+from app.scene.boxes import clamp_box, layout_box, scale_box, shift_box
+from app.scene.holding import carried_along, held_pairs, kept_trial, relation_checks
 from app.scene.model import Scene
+from app.scene.render import content_aspect
 from app.scene.supervision import Drawn, SupervisedRun, step
+from app.scene.verified import VerifiedImage
 
 if TYPE_CHECKING:
     from app.scene.generator import SceneGenerator
@@ -64,9 +66,11 @@ class SceneEdit:
     drawn: list[Drawn]
     seed: int
 
-    def layout_after(self, resolved: EditCommand) -> Layout:
-        """The layout after the edit, given as ``resolved``: its objects named by the scene's ids."""
-        return incremental.apply_edit(self.layout, self.description, resolved, seed=self.seed)[1]
+    def layout_after(self, resolved: EditCommand,
+                     boxes: dict[str, tuple[float, float, float, float]] | None = None) -> Layout:
+        """The layout after the edit, given as ``resolved``: its objects named by the scene's ids (``boxes``: those
+        a redrawn object and what it carries took)."""
+        return incremental.apply_edit(self.layout, self.description, resolved, seed=self.seed, boxes=boxes)[1]
 
 
 @dataclass(frozen=True)
@@ -98,8 +102,15 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
             target = None  # the handler reports it
     if EditKind(command.kind) in (EditKind.CHANGE_IMG, EditKind.ZOOM_IN, EditKind.ZOOM_OUT) and target is not None:
         movable = {target} | {a for a, h, _ in held_pairs(description.frames) if h == target}
+    # a new picture re-places what the object carries (editing._change_img): rested, seated, held and put in windows
+    # again below, as generation does
+    carried = (set(carried_by(description, layout, target))
+               if EditKind(command.kind) == EditKind.CHANGE_IMG and target is not None else set())
     new_layout = handler(SceneEdit(generator, run, rt, layout, description, command, drawn, seed))
     assert rt.state == READY
+    if EditKind(command.kind) == EditKind.CHANGE_IMG and target is not None:
+        drawn = generator.rest_on_supports(drawn, new_layout, movable=carried | {target})
+        movable |= carried
     moved = {target} if target is not None and EditKind(command.kind) == EditKind.MOVE else set()
     # an occupant moved out of its vehicle is seen whole where it was put; one whose vehicle changed is placed in a
     # window again (app.scene.occupants)
@@ -172,6 +183,9 @@ def _move(edit: SceneEdit) -> Layout:
 
 
 def _change_img(edit: SceneEdit) -> Layout:
+    """The next picture, in a box of its own shape (:func:`_refitted`), and what the object carries (what rests on
+    it, sits or lies on it, is in it or is held by it) re-placed on the new box; the scene then rests, seats, holds
+    and puts in windows what it carries as a fresh scene does (:func:`edit_scene`)."""
     t = _target(edit)
     g = edit.generator
     image = g.next_image(edit.run, t.obj, t.properties, t.drawn.image)
@@ -179,15 +193,67 @@ def _change_img(edit: SceneEdit) -> Layout:
         raise SketchbotInputError(f"there is no other picture of a {t.obj.label} to change to")
     edit.run.obj = t.obj.id
     step(edit.rt, CHANGE_IMG)
-    box = g.fit(image, t.obj.box, t.properties)
+    boxes = _refitted(edit, t, image)
+    box = g.fit(image, boxes[t.obj.id], t.properties)
     step(edit.rt, RESIZE)
     # the new picture may be drawn facing the other way: mirrored to the side the layout asks for
     flip = g.mirrored(t.obj, image)
     edit.drawn[t.index] = Drawn(replace(t.drawn.instance, box_px=box, asset=image.candidate.provenance,
                                         verified=image.verified, flip=flip, facing=g.drawn_facing(image, flip)),
                                 image)
+    # what it carries drawn in its re-placed layout box, as a fresh scene draws it (rested on the picture after)
+    for k, d in enumerate(edit.drawn):
+        moved = boxes.get(d.instance.id)
+        if moved is not None and d.instance.id != t.obj.id:
+            props = edit.generator.properties(edit.description, edit.layout.object(d.instance.id))
+            edit.drawn[k] = Drawn(replace(d.instance, box_px=g.fit(d.image, moved, props)), d.image)
     step(edit.rt, MERGE)
-    return edit.layout_after(replace(edit.command, target=t.obj.id))
+    return edit.layout_after(replace(edit.command, target=t.obj.id), boxes)
+
+
+def carried_by(description: Description, layout: Layout, thing: str) -> list[str]:
+    """What rests on, sits or lies on, is in or is held by ``thing``, down the chain (a cup on a tray on the table):
+    what goes with it when its box changes."""
+    frames = [*description.frames, *(RelationFrame(r.agent, Relation(r.relation), tuple(r.themes))
+                                     for r in layout.relations)]
+    return carried_along(thing, frames, {o.id for o in layout.objects})
+
+
+def _refitted(edit: SceneEdit, t: _Target, image: VerifiedImage) -> dict[str, tuple[float, float, float, float]]:
+    """The layout boxes of a redrawn object and of what it carries (:func:`carried_by`). The object's box takes the
+    new picture's shape, with the area and the bottom centre of the picture drawn before (a bunk bed is taller than
+    the bed it replaces, a chesterfield lower than the sofa), clamped to the canvas; what it carries keeps its size
+    and its place relative to the box (on the seat, in the basket: the scene rests it on the picture after). Kept
+    only if every relation the layout satisfied still holds and nothing more is hidden (the keep-or-leave rule of
+    app.scene.holding); else the old box, the picture fitted inside it as a fresh scene fits one."""
+    g, layout = edit.generator, edit.layout
+    carried = carried_by(edit.description, layout, t.obj.id)
+    old = t.obj.box
+    x, y, w, h = t.drawn.instance.box_px
+    aspect = content_aspect(image.fetched)
+    # a picture drawn at a share of its box (a head alone): the box is the whole thing's
+    before = g.candidate_asset(t.drawn.image.candidate)
+    area = w * h / (before.scale if before is not None else 1.0) ** 2
+    side_w, side_h = np.sqrt(area * aspect), np.sqrt(area / aspect)
+    shaped = layout_box(clamp_box(x + w / 2 - side_w / 2, y + h - side_h, side_w, side_h, g.width, g.height),
+                        g.width, g.height)
+
+    def carried_to(new: tuple[float, float, float, float]) -> dict[str, tuple[float, float, float, float]]:
+        out = {t.obj.id: new}
+        for m in carried:
+            mx, my, mw, mh = layout.object(m).box
+            fx, fy = (mx + mw / 2 - old[0]) / old[2], (my + mh - old[1]) / old[3]  # its bottom centre, in the box
+            cx, bottom = new[0] + fx * new[2], new[1] + fy * new[3]
+            out[m] = layout_box(clamp_box((cx - mw / 2) * g.width, (bottom - mh) * g.height, mw * g.width,
+                                          mh * g.height, g.width, g.height), g.width, g.height)
+        return out
+
+    frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
+    checks, hidden = relation_checks(layout, frames, edit.description)
+    boxes = carried_to(shaped)
+    if kept_trial(layout, boxes, frames, edit.description, checks, hidden) is not None:
+        return boxes
+    return carried_to(old)
 
 
 def _remove(edit: SceneEdit) -> Layout:

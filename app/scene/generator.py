@@ -560,7 +560,8 @@ class SceneGenerator:
         sil = silhouette(cut.colour, cut.line)
         return sil[:, ::-1] if d.instance.flip else sil
 
-    def rest_on_supports(self, drawn: list[Drawn], layout: Layout) -> list[Drawn]:
+    def rest_on_supports(self, drawn: list[Drawn], layout: Layout, movable: Collection[str] | None = None
+                         ) -> list[Drawn]:
         """What is "on" something is drawn resting on the support's picture, not on its box: the top of a
         mountain's, a bed's or a rock's picture is lower than its box's top away from its highest point (a goat
         "on a hill" beside the peak, a cat on a bed's mattress beside its headboard would float). An object
@@ -569,7 +570,8 @@ class SceneGenerator:
         sunk in is left where it is. A support whose picture records the surface things stand on (a seat, a
         saddle, a boat's deck: ``Asset.seat``) carries them there when it is under the thing's middle: a dog "on
         a boat" stands on the deck, not on the top of the sail, which is the silhouette's highest point above
-        it. Supports are settled before what is on them."""
+        it. Supports are settled before what is on them. ``movable`` (after an edit): only those of it are rested
+        (a new picture of a sofa: the cat on it); all when None."""
         at = {d.instance.id: k for k, d in enumerate(drawn)}
         supports: dict[str, list[str]] = {}
         for r in layout.relations:
@@ -577,6 +579,8 @@ class SceneGenerator:
                 continue
             # "in" too where the picture records the surface: "a man in a boat" stands on its deck, "a cat in an
             # armchair" on its seat (a container, a vehicle seen through its windows, a room records none)
+            if movable is not None and r.agent not in movable:
+                continue
             if r.relation == "on" or (r.relation == "in" and self._recorded_surface(drawn[at[r.themes[0]]])):
                 supports.setdefault(r.agent, []).append(r.themes[0])
         out = list(drawn)

@@ -8,6 +8,7 @@ import pytest
 from app.errors import SketchbotInputError
 from app.language.model import EditCommand, EditKind, Entity, Relation
 from app.scene import SceneGenerator
+from app.scene.boxes import layout_box
 from app.scene.editing import ZOOM_IN_FACTOR
 
 
@@ -62,7 +63,10 @@ def test_replace_changes_only_that_picture(generator: SceneGenerator, dog_sofa) 
     assert new.instance("sofa_1").asset.asset_id != scene.instance("sofa_1").asset.asset_id
     assert new.instance("sofa_1").label == "sofa"
     _same_except(scene, new, "sofa_1")
-    assert new_layout.object("sofa_1") == layout.object("sofa_1")
+    # the layout's box is the new picture's, as drawn (its shape, not the old picture's); nothing rests on the sofa
+    assert new_layout.object("sofa_1").box == pytest.approx(
+        layout_box(new.instance("sofa_1").box_px, generator.width, generator.height), abs=2 / generator.height)
+    assert [o for o in new_layout.objects if o.id != "sofa_1"] == [o for o in layout.objects if o.id != "sofa_1"]
     assert new.trace[-3:] == ["change_img(sofa_1)", "resize(sofa_1)", "merge(sofa_1)"]
     # replacing again walks on through the candidates (and wraps)
     again, _ = generator.apply_edit(new, new_layout, desc, EditCommand(EditKind.CHANGE_IMG, "another", "couch"),
