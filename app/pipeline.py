@@ -235,7 +235,9 @@ def _generate(p: Pipeline, r: _Run) -> None:
 def _parse_edit(p: Pipeline, r: _Run) -> None:
     assert r.base is not None and r.edit_text is not None
     with p._language_lock:
-        r.command = language.parse_edit(r.edit_text, r.base.description.entities, _previous_target(r.base), **p._words)
+        # the edit's words resolve through the library's labels and synonyms too ("the bat": the baseball bat)
+        r.command = language.parse_edit(r.edit_text, r.base.description.entities, _previous_target(r.base),
+                                        names=p.library.resolve, **p._words)
     if r.command.kind is EditKind.UNDO:
         raise SketchbotInputError("'undo' goes back to the previous revision: use the undo action")
     r.description = layout.edited_description(r.base.description, r.command)

@@ -21,7 +21,7 @@ lacks, raises :class:`SketchbotInputError` saying what was understood and giving
 
 from __future__ import annotations
 
-from collections.abc import Collection, Sequence
+from collections.abc import Callable, Collection, Sequence
 
 from app.errors import SketchbotInputError
 from app.language import lexicon as lx
@@ -71,6 +71,9 @@ _DIRECTIONS: dict[str, tuple[float, float]] = {
 }
 _ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "fourth": 3, "4th": 3,
              "fifth": 4, "5th": 4, "last": -1, "other": -1}
+#: Words before a noun that name no kind ("the", "two"): left out when an edit's words are matched to the text's.
+_DETERMINERS = frozenset({"a", "an", "the", "this", "that", "these", "those", "some", "his", "her", "their", "its",
+                          "my", "our", "your", "another", "other", "one"})
 _PICTURE_WORDS = {"picture", "image", "photo", "drawing", "version", "one", "clipart", "look"}
 
 
@@ -81,9 +84,17 @@ def _fail(text: str, understood: str, reason: str) -> SketchbotInputError:
     )
 
 
+#: The library's name of a word or phrase (its label, through its synonyms: "bat" -> "baseball bat"), or None.
+Names = Callable[[str], str | None]
+
+
+def _no_names(word: str) -> str | None:
+    return None
+
+
 def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = None, *,
                max_chars: int = MAX_TEXT_CHARS, model: str = DEFAULT_MODEL,
-               pictured: Collection[str] | None = None) -> EditCommand:
+               pictured: Collection[str] | None = None, names: Names | None = None) -> EditCommand:
     """Read one edit against the entities of the current scene (Table 4.1 events plus add/remove/undo).
 
     ``target`` and ``theme`` of the result are entity ids of ``entities``; an ``add`` carries the new
@@ -92,6 +103,12 @@ def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = Non
     to the left"); without it, "it" is understood only in a scene of one object. An edit over ``max_chars``
     characters is refused unread; the edit is read with the spaCy pipeline ``model`` and the scene stage's
     ``pictured`` labels, as descriptions are (:func:`~app.language.parser.parse_description`).
+
+    An object phrase names the scene's objects of its label; failing that, those the description named with the
+    same word ("the kitten" of "a kitten on a couch"); failing that, those whose label ``names`` (the scene stage's
+    library: its labels and synonyms, passed in as ``pictured`` is) resolves to the same label as the word ("the
+    bat" for a baseball bat); failing that, "the person" the scene's people. A phrase that fits objects of more than
+    one label ("the person" of a man and a woman) is an error that names them: which one is for the user to say.
     """
     if not isinstance(text, str):
         raise _fail(str(text), "", "the edit is empty")
@@ -110,10 +127,10 @@ def parse_edit(text: str, entities: Sequence[Entity], previous: str | None = Non
         return EditCommand(kind=EditKind.UNDO, text=text)
     doc = load_nlp(model)(normalise_space(text))
     set_pictured(doc, pictured)
-    return _read(doc, text, entities, previous if previous in {e.id for e in entities} else None)
+    return _read(doc, text, entities, previous if previous in {e.id for e in entities} else None, names or _no_names)
 
 
-def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None) -> EditCommand:
+def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None, names: Names) -> EditCommand:
     words = [t.lower_ for t in doc]
     lemmas = [t.lemma_.lower() for t in doc]
     lemma_set = set(lemmas) | set(words)
@@ -137,12 +154,12 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None)
         raise _fail(text, understood, "no edit command found (make bigger/smaller, move, swap, add, remove, undo)")
 
     if kind is EditKind.ADD:
-        return _read_add(doc, text, entities, mentions, phrases, previous)
+        return _read_add(doc, text, entities, mentions, phrases, previous, names)
 
     target_m = _first_target(mentions, phrases)
     if target_m is None:
         raise _fail(text, kind.value, "it names no object of the scene to change")
-    target = _resolve(target_m, doc, entities, text, kind.value, previous)
+    target = _resolve(target_m, doc, entities, text, kind.value, previous, names)
 
     if kind in (EditKind.REMOVE, EditKind.CHANGE_IMG):
         return EditCommand(kind=kind, text=text, target=target)
@@ -156,7 +173,7 @@ def _read(doc: Doc, text: str, entities: Sequence[Entity], previous: str | None)
         return EditCommand(kind=kind, text=text, target=target, factor=round(factor, 4))
 
     # move: a relation to another object, else a direction offset
-    placed = _placed_by(doc, text, entities, mentions, phrases, target_m, target, f"move {target}", previous)
+    placed = _placed_by(doc, text, entities, mentions, phrases, target_m, target, f"move {target}", previous, names)
     if placed is not None:
         return EditCommand(kind=EditKind.MOVE, text=text, target=target, relation=placed[0], theme=placed[1])
     offset = _offset(words, degree, phrases)
@@ -249,7 +266,7 @@ def _ordinal(doc: Doc, m: Mention) -> int | None:
 
 
 def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, understood: str,
-             previous: str | None = None) -> str:
+             previous: str | None = None, names: Names = _no_names) -> str:
     """The entity id a phrase of an edit names, or an error that lists the scene's objects."""
     known = ", ".join(e.id for e in entities) or "none"
     if m.kind == "pronoun":
@@ -270,7 +287,10 @@ def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, unders
             which = ", ".join(e.id for e in same)
             raise _fail(text, understood, f"'{m.text}' could be any of {which}; name the object")
     else:
-        same = [e for e in entities if e.label == m.label]
+        same = _named(m, doc, entities, names)
+        if len({e.label for e in same}) > 1:
+            which = " or ".join(f"{e.id} (a {e.label})" for e in same)
+            raise _fail(text, understood, f"'{m.text}' could be {which}; name the object")
     if not same:
         raise _fail(text, understood, f"there is no {m.label} in the scene (objects: {known})")
     colours = [p for p in m.properties if lx.property_kind(p) == "colour"]
@@ -284,8 +304,37 @@ def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, unders
     return fitting[0].id
 
 
+def _noun_of(phrase: str, properties: Collection[str]) -> str:
+    """A phrase's noun: its words bar determiners, numbers and the properties read from it ("a small kitten" ->
+    "kitten", "a hot dog" -> "hot dog")."""
+    drop = _DETERMINERS | set(lx.NUMBER_WORDS) | {p.lower() for p in properties}
+    return " ".join(w for w in phrase.lower().split() if w not in drop)
+
+
+def _named(m: Mention, doc: Doc, entities: Sequence[Entity], names: Names) -> list[Entity]:
+    """The scene's objects an object phrase names (the order of :func:`parse_edit`'s docstring, first that fits)."""
+    same = [e for e in entities if e.label == m.label]
+    if same:
+        return same
+    # the word the description used: "the kitten" of "a kitten" (the whole noun: "the dog" is not "a hot dog")
+    head = doc[m.head]
+    said = {head.lower_, head.lemma_.lower(), _noun_of(m.text, m.properties)} - {""}
+    same = [e for e in entities if _noun_of(e.text, e.properties) in said]
+    if same:
+        return same
+    # the library's labels and synonyms: "the bat" names the baseball bat, "the hydrant" the fire hydrant
+    kinds = {k for w in (m.label, *said) if (k := names(w)) is not None}
+    same = [e for e in entities if (names(e.label) or e.label) in kinds]
+    if same:
+        return same
+    # "the person": whoever of the scene's people (a man, a woman, a child)
+    if m.label in ("person", "people"):
+        return [e for e in entities if e.label in lx.PERSON_LABELS]
+    return []
+
+
 def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequence[Mention],
-              phrases: Sequence[PhraseMatch], previous: str | None) -> EditCommand:
+              phrases: Sequence[PhraseMatch], previous: str | None, names: Names) -> EditCommand:
     new_m = next((m for m in mentions if m.kind == "object"), None)
     if new_m is None:
         general = next((m for m in mentions if m.kind == "generic"), None)
@@ -310,7 +359,7 @@ def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequenc
     new_entities = tuple(added)
     first = new_entities[0]
     placed = _placed_by(doc, text, entities, mentions, phrases, new_m, first.id, f"add {first.label}", previous,
-                        after=new_m.end)
+                        names, after=new_m.end)
     if placed is not None:
         return EditCommand(kind=EditKind.ADD, text=text, target=first.id, relation=placed[0], theme=placed[1],
                            new_entities=new_entities)
@@ -319,7 +368,7 @@ def _read_add(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequenc
 
 def _placed_by(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequence[Mention],
                phrases: Sequence[PhraseMatch], target_m: Mention, target: str, understood: str,
-               previous: str | None, *, after: int = 0) -> tuple[Relation, str] | None:
+               previous: str | None, names: Names, *, after: int = 0) -> tuple[Relation, str] | None:
     """Where an edit puts its target relative to another object ("put the cat on the sofa": on, sofa_1): the
     first relation phrase from token ``after`` on with an object phrase of the scene after it (not the target)."""
     for p in phrases:
@@ -328,7 +377,7 @@ def _placed_by(doc: Doc, text: str, entities: Sequence[Entity], mentions: Sequen
         theme_m = next((m for m in mentions if m.start >= p.end and m is not target_m), None)
         if theme_m is None:
             continue
-        theme = _resolve(theme_m, doc, entities, text, understood, previous)
+        theme = _resolve(theme_m, doc, entities, text, understood, previous, names)
         if theme != target:
             return p.relation, theme
     return None
