@@ -318,7 +318,7 @@ def _named(m: Mention, doc: Doc, entities: Sequence[Entity], names: Names) -> li
         return same
     # the word the description used: "the kitten" of "a kitten" (the whole noun: "the dog" is not "a hot dog")
     head = doc[m.head]
-    said = {head.lower_, head.lemma_.lower(), _noun_of(m.text, m.properties)} - {""}
+    said = {head.lower_, head.lemma_.lower(), _noun_of(m.text, m.properties), _noun_of(m.text, ())} - {""}
     same = [e for e in entities if _noun_of(e.text, e.properties) in said]
     if same:
         return same

@@ -109,7 +109,7 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     new_layout = handler(SceneEdit(generator, run, rt, layout, description, command, drawn, seed))
     assert rt.state == READY
     if EditKind(command.kind) == EditKind.CHANGE_IMG and target is not None:
-        drawn = generator.rest_on_supports(drawn, new_layout, movable=carried | {target})
+        drawn = generator.rest_on_supports(drawn, new_layout, movable=carried | {target}, settle=True)
         movable |= carried
     moved = {target} if target is not None and EditKind(command.kind) == EditKind.MOVE else set()
     # an occupant moved out of its vehicle is seen whole where it was put; one whose vehicle changed is placed in a
@@ -235,6 +235,10 @@ def _refitted(edit: SceneEdit, t: _Target, image: VerifiedImage) -> dict[str, tu
     before = g.candidate_asset(t.drawn.image.candidate)
     area = w * h / (before.scale if before is not None else 1.0) ** 2
     side_w, side_h = np.sqrt(area * aspect), np.sqrt(area / aspect)
+    # standing where it stood: too tall for the canvas above its foot, it is shrunk about its bottom centre (not
+    # shifted down off its ground line)
+    fits = min(1.0, (y + h) / side_h, g.width / side_w)
+    side_w, side_h = side_w * fits, side_h * fits
     shaped = layout_box(clamp_box(x + w / 2 - side_w / 2, y + h - side_h, side_w, side_h, g.width, g.height),
                         g.width, g.height)
 

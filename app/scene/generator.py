@@ -560,8 +560,8 @@ class SceneGenerator:
         sil = silhouette(cut.colour, cut.line)
         return sil[:, ::-1] if d.instance.flip else sil
 
-    def rest_on_supports(self, drawn: list[Drawn], layout: Layout, movable: Collection[str] | None = None
-                         ) -> list[Drawn]:
+    def rest_on_supports(self, drawn: list[Drawn], layout: Layout, movable: Collection[str] | None = None,
+                         settle: bool = False) -> list[Drawn]:
         """What is "on" something is drawn resting on the support's picture, not on its box: the top of a
         mountain's, a bed's or a rock's picture is lower than its box's top away from its highest point (a goat
         "on a hill" beside the peak, a cat on a bed's mattress beside its headboard would float). An object
@@ -571,7 +571,9 @@ class SceneGenerator:
         saddle, a boat's deck: ``Asset.seat``) carries them there when it is under the thing's middle: a dog "on
         a boat" stands on the deck, not on the top of the sail, which is the silhouette's highest point above
         it. Supports are settled before what is on them. ``movable`` (after an edit): only those of it are rested
-        (a new picture of a sofa: the cat on it); all when None."""
+        (a new picture of a sofa: the cat on it); all when None. ``settle``: raised onto the surface too when sunk in
+        (an edit re-placed it on a new picture by its place in the old one's box, which says nothing of where the
+        new one's back or top is: a bird on a grazing horse, whose back is lower in its box than a standing one's)."""
         at = {d.instance.id: k for k, d in enumerate(drawn)}
         supports: dict[str, list[str]] = {}
         for r in layout.relations:
@@ -594,13 +596,13 @@ class SceneGenerator:
                 # left as the layout put it (the feet on the floor in front of a bench): never stood up on the
                 # seat, the horse's back or the blanket
                 sits = label_group(thing.instance.label) == "person"
-                out[at[agent]] = self._rested(thing, [out[at[t]] for t in supports[agent]],
+                out[at[agent]] = self._rested(thing, [out[at[t]] for t in supports[agent]], settle=settle,
                                               recorded=lambda s, sits=sits: not (
                                                   sits and s.instance.label.lower() in SEATED_ON | LYING_ON))
         return out
 
     def _rested(self, thing: Drawn, supports: Sequence[Drawn],
-                recorded: Callable[[Drawn], bool] = lambda s: True) -> Drawn:
+                recorded: Callable[[Drawn], bool] = lambda s: True, settle: bool = False) -> Drawn:
         """``thing`` lowered onto the highest of its supports' pictures under it (said on two: "a cup on a book
         on a table" read both ways, it rests on the book, the higher); onto a recorded surface (a deck, a seat)
         raised too, when the layout sank it below: "a man in a boat" stands on the deck, not inside the hull."""
@@ -610,7 +612,7 @@ class SceneGenerator:
             return thing
         top, recorded = min(surfaces)
         shift = top + int(round(RESTING_SINK * ah)) - (ay + ah)
-        if shift <= max(2, int(0.02 * ah)) and not (recorded and -shift > max(2, int(0.02 * ah))):
+        if shift <= max(2, int(0.02 * ah)) and not ((recorded or settle) and -shift > max(2, int(0.02 * ah))):
             return thing  # touching or sunk in already (as a thing sinks into a cushion: not into a deck)
         y = max(0, min(ay + shift, self.height - ah))
         return Drawn(replace(thing.instance, box_px=(ax, y, aw, ah)), thing.image)

@@ -180,3 +180,46 @@ def test_a_general_word_in_an_edit_that_fits_several_objects_asks_which():
         parse_edit("move the animal left", entities, None)
     with pytest.raises(SketchbotInputError, match="'food' is too general to draw: name the food"):
         parse_edit("add some food", entities, None)
+
+
+#: A stand-in for the scene stage's library names (its labels and synonyms), as the pipeline passes them.
+_LIBRARY_NAMES = {"bat": "baseball bat", "baseball bat": "baseball bat", "hydrant": "fire hydrant",
+                  "fire hydrant": "fire hydrant", "sedan": "car", "car": "car", "patrol car": "police car",
+                  "police car": "police car"}.get
+
+
+@pytest.mark.parametrize(("description", "edit", "target"), [
+    ("a boy holds a baseball bat next to a tree", "replace the bat", "baseball_bat_1"),
+    ("a dog sniffs a fire hydrant", "make the hydrant a bit bigger", "fire_hydrant_1"),
+    ("a red car parked by a tree", "replace the sedan", "car_1"),
+    ("a police car behind a bus", "move the patrol car to the left", "police_car_1"),
+])
+def test_an_edit_names_an_object_by_the_librarys_synonym(description, edit, target):
+    entities = parse_description(description).entities
+    assert parse_edit(edit, entities, None, names=_LIBRARY_NAMES).target == target
+    with pytest.raises(SketchbotInputError, match="there is no"):
+        parse_edit(edit, entities, None)  # without the library's names the word names nothing of the scene
+
+
+@pytest.mark.parametrize(("description", "edit", "target"), [
+    ("a kitten sleeps on a couch", "move the kitten to the right", "cat_1"),
+    ("a small puppy next to a settee", "swap the settee", "sofa_1"),
+    ("a pony stands near a barn", "make the pony smaller", "horse_1"),
+])
+def test_an_edit_names_an_object_by_the_word_the_description_used(description, edit, target):
+    assert parse_edit(edit, parse_description(description).entities, None).target == target
+
+
+def test_a_word_inside_a_compound_names_no_object():
+    entities = parse_description("a hot dog on a plate next to a cup").entities
+    with pytest.raises(SketchbotInputError, match="there is no dog in the scene"):
+        parse_edit("remove the dog", entities, None, names=_LIBRARY_NAMES)
+
+
+def test_a_name_that_fits_objects_of_two_kinds_asks_which():
+    entities = parse_description("a boy and a girl play with a ball").entities
+    with pytest.raises(SketchbotInputError, match=r"'the person' could be boy_1 \(a boy\) or girl_1 \(a girl\)"):
+        parse_edit("make the person bigger", entities, None)
+    # one person: the person is that one; two of one kind: the first, as "the dog" of two dogs is
+    assert parse_edit("remove the person", parse_description("a woman walks a dog").entities).target == "woman_1"
+    assert parse_edit("remove the person", parse_description("two men and a dog").entities).target == "man_1"

@@ -208,3 +208,126 @@ def test_edit_on_a_scene_from_another_process(library, dog_sofa) -> None:
     b, _ = SceneGenerator([library], library=library).apply_edit(scene, layout, desc,
                                                                  EditCommand(EditKind.ZOOM_IN, "bigger", "dog"), seed=2)
     assert a.raster.tobytes() == b.raster.tobytes()
+
+
+# --- replace: every picture in turn, the box of the new picture's shape, what it carries re-placed ---------------
+
+def _labels_with_three_pictures() -> list[str]:
+    from app.scene import EmbeddedLibrary
+
+    lib = EmbeddedLibrary.default()
+    return [label for label in lib.label_names() if len(lib.search(label, limit=50)) >= 3]
+
+
+@pytest.mark.parametrize("label", _labels_with_three_pictures())
+def test_replace_walks_the_pictures_in_rank_order_wraps_and_comes_back_to_the_first_box(
+        generator: SceneGenerator, label: str) -> None:
+    from tests.scene.scene_inputs import make_scene_input
+
+    oid = f"{label.replace(' ', '_')}_1"
+    layout, desc = make_scene_input([(oid, label, (0.35, 0.45, 0.2, 0.25), 0)])
+    scene = generator.generate(layout, desc, seed=0)
+    ranked = [c.key for c in generator.library.search(label, limit=50)]
+    first, box = scene.instance(oid).asset.asset_id, scene.instance(oid).box_px
+    seen = [first]
+    for _ in ranked:
+        scene, layout = generator.apply_edit(scene, layout, desc, EditCommand(EditKind.CHANGE_IMG, "replace", oid),
+                                             seed=0)
+        seen.append(scene.instance(oid).asset.asset_id)
+        drawn = scene.instance(oid).box_px
+        # standing where it stood: the same bottom centre (the picture's foot on the same ground line)
+        assert abs(drawn[0] + drawn[2] / 2 - (box[0] + box[2] / 2)) <= 2
+        assert abs(drawn[1] + drawn[3] - (box[1] + box[3])) <= 2
+        # the layout's box is the picture as drawn: the new picture's shape, not the old one's
+        assert layout.object(oid).box == pytest.approx(
+            layout_box(drawn, generator.width, generator.height), abs=3 / generator.height)
+    start = ranked.index(first)
+    assert seen == [*ranked[start:], *ranked[:start], first]  # the next in rank order each time, then round again
+    x, y, w, h = scene.instance(oid).box_px
+    assert max(abs(a - b) for a, b in zip((x + w / 2, y + h, w, h), (box[0] + box[2] / 2, box[1] + box[3], box[2],
+                                                                        box[3]), strict=True)) <= 3
+
+
+@pytest.fixture(scope="module")
+def pipeline():
+    from app.pipeline import Pipeline
+
+    return Pipeline()
+
+
+def _bottom_on_its_support(pipeline, state, thing: str, support: str) -> int:
+    """How far (px) the thing's drawn bottom is below the surface of its support's picture under its middle (less the
+    sink of a thing resting on a surface): < 0 floating above it, > 0 sunk into it."""
+    from app.scene.generator import RESTING_SINK
+
+    g = pipeline.generator
+    drawn = {d.instance.id: d for d in g.drawn_of(state.scene)}
+    surface = g._surface_under(drawn[thing], drawn[support])
+    assert surface is not None, f"the {support} is not under the {thing}'s middle"
+    _, y, _, h = drawn[thing].instance.box_px
+    return y + h - (surface[0] + round(RESTING_SINK * h))
+
+
+@pytest.mark.parametrize(("text", "thing", "support", "edit"), [
+    ("a black cat is sitting on a couch", "cat_1", "sofa_1", "replace the couch"),
+    ("a puppy sleeps on a bed in a bedroom", "dog_1", "bed_1", "swap the bed"),
+    ("a teddy bear sits on a park bench", "teddy_bear_1", "bench_1", "change the bench"),
+    ("a small bird is standing on a horse", "bird_1", "horse_1", "use another picture of the horse"),
+    ("a cup on a wooden table", "cup_1", "table_1", "replace the table"),
+])
+def test_what_rests_on_a_replaced_support_rests_on_each_new_picture(pipeline, text, thing, support, edit) -> None:
+    state = pipeline.create(text, 0)
+    assert _bottom_on_its_support(pipeline, state, thing, support) >= -3  # a fresh scene: not floating
+    seen = {state.scene.instance(support).asset.asset_id}
+    for _ in range(2):
+        state = pipeline.edit(state, edit)
+        seen.add(state.scene.instance(support).asset.asset_id)
+        # on the new picture's surface (its seat line, the lower bunk, the table top), not where the old one's was
+        assert abs(_bottom_on_its_support(pipeline, state, thing, support)) <= 3, state.scene.instance(support).asset
+        rec = pipeline.record(state)["fidelity"]
+        assert all(r["shown"] for r in rec["relations"]), rec["relations"]
+    assert len(seen) == 3
+
+
+@pytest.mark.parametrize(("text", "person", "seat", "edit"), [
+    ("a woman rides a zebra across a field", "woman_1", "zebra_1", "replace the zebra"),
+    ("an old man sitting on a sofa", "man_1", "sofa_1", "replace the sofa"),
+    ("a boy riding a bike down the street", "boy_1", "bicycle_1", "replace the bike"),
+])
+def test_a_person_seated_on_a_replaced_seat_is_seated_on_each_new_picture(pipeline, text, person, seat,
+                                                                          edit) -> None:
+    from app.scene.seating import on_seat, seat_of
+
+    state = pipeline.create(text, 0)
+    g = pipeline.generator
+    for _ in range(3):
+        state = pipeline.edit(state, edit)
+        drawn = {d.instance.id: d for d in g.drawn_of(state.scene)}
+        p, s = drawn[person], drawn[seat]
+        assert g.library_asset(p).pose == "seated"
+        assert on_seat(p, g.library_asset(p), seat_of(s, g.library_asset(s)))  # the hip on the new seat line
+        assert all(r["shown"] for r in pipeline.record(state)["fidelity"]["relations"])
+
+
+def test_replace_then_undo_restores_the_revision_exactly(pipeline) -> None:
+    text = "a kitten naps on a sofa next to a lamp"
+    first = pipeline.edit(pipeline.create(text, 3), "replace the sofa")
+    second = pipeline.edit(first, "replace the couch")
+    assert second.scene.instance("sofa_1").asset != first.scene.instance("sofa_1").asset
+    # undo is the previous revision, rebuilt from its text, seed and edits: byte for byte what it was
+    undone = pipeline.replay(text, 3, second.edits[:-1])
+    assert pipeline.artefacts(undone)["scene.png"] == pipeline.artefacts(first)["scene.png"]
+    assert undone.layout.record() == first.layout.record()
+
+
+def test_edit_names_resolve_through_the_library_and_the_texts_own_words(pipeline) -> None:
+    state = pipeline.create("a girl holds a baseball bat next to a fire hydrant", 0)
+    state = pipeline.edit(state, "replace the bat")  # the library's synonym of "baseball bat"
+    assert state.edit_commands[-1].target == "baseball_bat_1"
+    state = pipeline.edit(state, "make the hydrant smaller")
+    assert state.edit_commands[-1].target == "fire_hydrant_1"
+    with pytest.raises(SketchbotInputError, match="there is no kite in the scene"):
+        pipeline.edit(state, "remove the kite")
+    two = pipeline.create("a man and a woman stand next to a car", 0)
+    with pytest.raises(SketchbotInputError, match="could be man_1 .*or woman_1"):
+        pipeline.edit(two, "move the person to the left")
