@@ -202,11 +202,27 @@ def _change_img(edit: SceneEdit) -> Layout:
                                         verified=image.verified, flip=flip, facing=g.drawn_facing(image, flip)),
                                 image)
     # what it carries drawn in its re-placed layout box, as a fresh scene draws it (rested on the picture after)
+    asset = g.candidate_asset(image.candidate)
+    windows = asset is not None and bool(asset.windows)
     for k, d in enumerate(edit.drawn):
         moved = boxes.get(d.instance.id)
-        if moved is not None and d.instance.id != t.obj.id:
-            props = edit.generator.properties(edit.description, edit.layout.object(d.instance.id))
-            edit.drawn[k] = Drawn(replace(d.instance, box_px=g.fit(d.image, moved, props)), d.image)
+        if moved is None or d.instance.id == t.obj.id:
+            continue
+        if d.instance.clip_px is not None:
+            # seen through a window: its layout box is what is seen of it. Moved with it, the whole picture and the
+            # clip; in a window of the new picture after (app.scene.occupants). A new picture with no windows (an
+            # open racing car) shows it whole: clipped to its own box, so the next picture's window takes it again
+            was = edit.layout.object(d.instance.id).box
+            dx, dy = round((moved[0] - was[0]) * g.width), round((moved[1] - was[1]) * g.height)
+            (bx, by, bw, bh), (cx, cy, cw, ch) = d.instance.box_px, d.instance.clip_px
+            box_px = (bx + dx, by + dy, bw, bh)
+            clip = (cx + dx, cy + dy, cw, ch) if windows else box_px
+            if not windows:
+                boxes[d.instance.id] = layout_box(box_px, g.width, g.height)
+            edit.drawn[k] = Drawn(replace(d.instance, box_px=box_px, clip_px=clip), d.image)
+            continue
+        props = edit.generator.properties(edit.description, edit.layout.object(d.instance.id))
+        edit.drawn[k] = Drawn(replace(d.instance, box_px=g.fit(d.image, moved, props)), d.image)
     step(edit.rt, MERGE)
     return edit.layout_after(replace(edit.command, target=t.obj.id), boxes)
 

@@ -331,3 +331,30 @@ def test_edit_names_resolve_through_the_library_and_the_texts_own_words(pipeline
     two = pipeline.create("a man and a woman stand next to a car", 0)
     with pytest.raises(SketchbotInputError, match="could be man_1 .*or woman_1"):
         pipeline.edit(two, "move the person to the left")
+
+
+@pytest.mark.parametrize("text", ["a puppy sits in a car", "two women ride in a taxi", "a man drives a bus"])
+def test_an_occupant_of_a_replaced_vehicle_is_seen_in_each_new_picture(pipeline, text) -> None:
+    from app.scene.occupants import windows_px
+
+    state = pipeline.create(text, 0)
+    vehicle = next(e.id for e in state.description.entities if e.label in ("car", "taxi", "bus"))
+    # those a fresh scene put in a window (a taxi has one: the second woman stands beside it)
+    riders = [e.id for e in state.description.entities if state.scene.instance(e.id).clip_px is not None]
+    assert riders
+    g = pipeline.generator
+    for _ in range(len(g.library.search(state.scene.instance(vehicle).label))):
+        state = pipeline.edit(state, f"replace the {state.scene.instance(vehicle).label}")
+        drawn = {d.instance.id: d for d in g.drawn_of(state.scene)}
+        windows = windows_px(drawn[vehicle], g.library_asset(drawn[vehicle])) if g.library_asset(
+            drawn[vehicle]).windows else []
+        for who in riders:
+            inst = state.scene.instance(who)
+            # seen: through a window of the new picture when it has windows (the clip inside one), else whole
+            assert state.scene.masks[who].sum() > 0.5 * state.scene.silhouette_px[who]
+            if windows:
+                x, y, w, h = inst.clip_px
+                assert any(wx <= x and x + w <= wx + ww for wx, _, ww, _ in windows), (inst, windows)
+            else:
+                assert inst.clip_px in (None, inst.box_px)
+        assert all(r["shown"] for r in pipeline.record(state)["fidelity"]["relations"])
