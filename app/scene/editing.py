@@ -38,6 +38,7 @@ from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand, EditKind, Relation, RelationFrame
 from app.layout import incremental
 from app.layout.model import Layout, LayoutObject
+from app.layout.predicates import holds, to_canvas
 from app.scene.boxes import clamp_box, layout_box, scale_box, shift_box
 from app.scene.holding import carried_along, held_pairs, kept_trial, relation_checks
 from app.scene.model import Scene
@@ -229,10 +230,22 @@ def _change_img(edit: SceneEdit) -> Layout:
 
 def carried_by(description: Description, layout: Layout, thing: str) -> list[str]:
     """What rests on, sits or lies on, is in or is held by ``thing``, down the chain (a cup on a tray on the table):
-    what goes with it when its box changes."""
+    what goes with it when its box changes. And what the layout stacks between: "a cup on a book on a table" read
+    as the cup on both, the book is on the table by the layout's own predicate (the stack rule of
+    ``check_relations``), so it goes along too."""
     frames = [*description.frames, *(RelationFrame(r.agent, Relation(r.relation), tuple(r.themes))
                                      for r in layout.relations)]
-    return carried_along(thing, frames, {o.id for o in layout.objects})
+    ids = {o.id for o in layout.objects}
+    carried = carried_along(thing, frames, ids)
+    base = to_canvas(layout.object(thing).box, layout.aspect)
+    between = [fr.themes[0] for fr in frames
+               if fr.agent in carried and Relation(fr.relation) in (Relation.ON, Relation.IN) and len(fr.themes) == 1
+               and fr.themes[0] in ids and fr.themes[0] != thing and fr.themes[0] not in carried
+               and holds(Relation.ON, to_canvas(layout.object(fr.themes[0]).box, layout.aspect)[None, :], [base],
+                         aspect=layout.aspect)[0]]
+    for middle in dict.fromkeys(between):
+        carried += [middle, *(m for m in carried_along(middle, frames, ids) if m not in carried and m != thing)]
+    return list(dict.fromkeys(carried))
 
 
 def _refitted(edit: SceneEdit, t: _Target, image: VerifiedImage) -> dict[str, tuple[float, float, float, float]]:

@@ -10,6 +10,7 @@ import os
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from app.language import parse_description, parse_edit
 from app.layout import plan_layout
@@ -67,8 +68,11 @@ def test_dog_sofa_chair_and_its_edits() -> None:
     edit = parse_edit("replace the sofa", desc.entities)
     replaced, layout3 = g.apply_edit(bigger, layout2, desc, edit, seed=0)
     assert replaced.instance(sofa.id).asset.asset_id != sofa.asset.asset_id
-    # the new picture (maybe of another aspect) is refitted to the same layout box
-    assert layout3.object(sofa.id) == layout2.object(sofa.id)
+    # the new picture (maybe of another aspect) takes a box of its shape, which the layout records as drawn
+    x, y, w, h = replaced.instance(sofa.id).box_px
+    assert layout3.object(sofa.id).box == pytest.approx((x / g.width, y / g.height, w / g.width, h / g.height),
+                                                        abs=3 / g.height)
+    assert [o for o in layout3.objects if o.id != sofa.id] == [o for o in layout2.objects if o.id != sofa.id]
     assert replaced.instance(dog.id) == bigger.instance(dog.id) and replaced.instance(chair.id) == chair
     revisions.append((replaced, layout3))
 

@@ -358,3 +358,16 @@ def test_an_occupant_of_a_replaced_vehicle_is_seen_in_each_new_picture(pipeline,
             else:
                 assert inst.clip_px in (None, inst.box_px)
         assert all(r["shown"] for r in pipeline.record(state)["fidelity"]["relations"])
+
+
+@pytest.mark.parametrize(("text", "middle", "base"), [
+    ("a bottle on a tray on a desk", "tray_1", "desk_1"),
+    ("a cup on a book on a table", "book_1", "table_1"),
+])
+def test_what_is_stacked_on_a_replaced_support_goes_along(pipeline, text, middle, base) -> None:
+    # read as the top thing on both, the middle one is on the base by the layout's predicate: it goes with the base
+    state = pipeline.create(text, 0)
+    for _ in range(2):
+        state = pipeline.edit(state, f"replace the {state.scene.instance(base).label}")
+        assert abs(_bottom_on_its_support(pipeline, state, middle, base)) <= 15
+        assert all(r["shown"] for r in pipeline.record(state)["fidelity"]["relations"])
