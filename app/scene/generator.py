@@ -606,6 +606,8 @@ class SceneGenerator:
         """``thing`` lowered onto the highest of its supports' pictures under it (said on two: "a cup on a book
         on a table" read both ways, it rests on the book, the higher); onto a recorded surface (a deck, a seat)
         raised too, when the layout sank it below: "a man in a boat" stands on the deck, not inside the hull."""
+        if settle:
+            thing = self._onto_recorded_span(thing, [s for s in supports if recorded(s)])
         ax, ay, aw, ah = thing.instance.box_px
         surfaces = [got for got in (self._surface_under(thing, s, recorded(s)) for s in supports) if got is not None]
         if not surfaces:
@@ -616,6 +618,25 @@ class SceneGenerator:
             return thing  # touching or sunk in already (as a thing sinks into a cushion: not into a deck)
         y = max(0, min(ay + shift, self.height - ah))
         return Drawn(replace(thing.instance, box_px=(ax, y, aw, ah)), thing.image)
+
+    def _onto_recorded_span(self, thing: Drawn, supports: Sequence[Drawn]) -> Drawn:
+        """``thing`` slid sideways onto the recorded surface of the first support that records one, when its middle
+        is beside it (re-placed on a new picture by its place in the old one's box: a man in a speedboat, whose deck
+        is behind the windscreen, would stand on the windscreen)."""
+        for support in supports:
+            asset = self.library_asset(support)
+            if asset is None or asset.seat is None:
+                continue
+            surface = seat_of(support, asset)
+            ax, ay, aw, ah = thing.instance.box_px
+            middle = ax + aw / 2
+            if surface.x0 <= middle <= surface.x1:
+                return thing
+            # its whole width on the surface where it fits (not teetering at the end of the deck), else centred on it
+            inset = min(aw / 2, (surface.x1 - surface.x0) / 2)
+            x = int(round(min(max(middle, surface.x0 + inset), surface.x1 - inset) - aw / 2))
+            return Drawn(replace(thing.instance, box_px=(max(0, min(x, self.width - aw)), ay, aw, ah)), thing.image)
+        return thing
 
     def _recorded_surface(self, support: Drawn) -> bool:
         asset = self.library_asset(support)

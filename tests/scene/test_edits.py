@@ -274,6 +274,7 @@ def _bottom_on_its_support(pipeline, state, thing: str, support: str) -> int:
     ("a teddy bear sits on a park bench", "teddy_bear_1", "bench_1", "change the bench"),
     ("a small bird is standing on a horse", "bird_1", "horse_1", "use another picture of the horse"),
     ("a cup on a wooden table", "cup_1", "table_1", "replace the table"),
+    ("a man stands in a boat on a lake", "man_1", "boat_1", "replace the boat"),  # on each deck (a recorded line)
 ])
 def test_what_rests_on_a_replaced_support_rests_on_each_new_picture(pipeline, text, thing, support, edit) -> None:
     state = pipeline.create(text, 0)
