@@ -630,7 +630,8 @@ class SceneGenerator:
         sil = silhouette(cut.colour, cut.line)
         return sil[:, ::-1] if d.instance.flip else sil
 
-    def rest_on_supports(self, drawn: list[Drawn], layout: Layout) -> list[Drawn]:
+    def rest_on_supports(self, drawn: list[Drawn], layout: Layout, movable: Collection[str] | None = None,
+                         settle: bool = False) -> list[Drawn]:
         """What is "on" something is drawn resting on the support's picture, not on its box: the top of a
         mountain's, a bed's or a rock's picture is lower than its box's top away from its highest point (a goat
         "on a hill" beside the peak, a cat on a bed's mattress beside its headboard would float). An object
@@ -639,7 +640,10 @@ class SceneGenerator:
         sunk in is left where it is. A support whose picture records the surface things stand on (a seat, a
         saddle, a boat's deck: ``Asset.seat``) carries them there when it is under the thing's middle: a dog "on
         a boat" stands on the deck, not on the top of the sail, which is the silhouette's highest point above
-        it. Supports are settled before what is on them."""
+        it. Supports are settled before what is on them. ``movable`` (after an edit): only those of it are rested
+        (a new picture of a sofa: the cat on it); all when None. ``settle``: raised onto the surface too when sunk in
+        (an edit re-placed it on a new picture by its place in the old one's box, which says nothing of where the
+        new one's back or top is: a bird on a grazing horse, whose back is lower in its box than a standing one's)."""
         at = {d.instance.id: k for k, d in enumerate(drawn)}
         supports: dict[str, list[str]] = {}
         for r in layout.relations:
@@ -647,6 +651,8 @@ class SceneGenerator:
                 continue
             # "in" too where the picture records the surface: "a man in a boat" stands on its deck, "a cat in an
             # armchair" on its seat (a container, a vehicle seen through its windows, a room records none)
+            if movable is not None and r.agent not in movable:
+                continue
             if r.relation == "on" or (r.relation == "in" and self._recorded_surface(drawn[at[r.themes[0]]])):
                 supports.setdefault(r.agent, []).append(r.themes[0])
         for agent, support in implicit_supports(layout).items():
@@ -663,26 +669,47 @@ class SceneGenerator:
                 # left as the layout put it (the feet on the floor in front of a bench): never stood up on the
                 # seat, the horse's back or the blanket
                 sits = label_group(thing.instance.label) == "person"
-                out[at[agent]] = self._rested(thing, [out[at[t]] for t in supports[agent]],
+                out[at[agent]] = self._rested(thing, [out[at[t]] for t in supports[agent]], settle=settle,
                                               recorded=lambda s, sits=sits: not (
                                                   sits and s.instance.label.lower() in SEATED_ON | LYING_ON))
         return out
 
     def _rested(self, thing: Drawn, supports: Sequence[Drawn],
-                recorded: Callable[[Drawn], bool] = lambda s: True) -> Drawn:
+                recorded: Callable[[Drawn], bool] = lambda s: True, settle: bool = False) -> Drawn:
         """``thing`` lowered onto the highest of its supports' pictures under it (said on two: "a cup on a book
         on a table" read both ways, it rests on the book, the higher); onto a recorded surface (a deck, a seat)
         raised too, when the layout sank it below: "a man in a boat" stands on the deck, not inside the hull."""
+        if settle:
+            thing = self._onto_recorded_span(thing, [s for s in supports if recorded(s)])
         ax, ay, aw, ah = thing.instance.box_px
         surfaces = [got for got in (self._surface_under(thing, s, recorded(s)) for s in supports) if got is not None]
         if not surfaces:
             return thing
         top, recorded = min(surfaces)
         shift = top + int(round(RESTING_SINK * ah)) - (ay + ah)
-        if shift <= max(2, int(0.02 * ah)) and not (recorded and -shift > max(2, int(0.02 * ah))):
+        if shift <= max(2, int(0.02 * ah)) and not ((recorded or settle) and -shift > max(2, int(0.02 * ah))):
             return thing  # touching or sunk in already (as a thing sinks into a cushion: not into a deck)
         y = max(0, min(ay + shift, self.height - ah))
         return Drawn(replace(thing.instance, box_px=(ax, y, aw, ah)), thing.image)
+
+    def _onto_recorded_span(self, thing: Drawn, supports: Sequence[Drawn]) -> Drawn:
+        """``thing`` slid sideways onto the recorded surface of the first support that records one, when its middle
+        is beside it (re-placed on a new picture by its place in the old one's box: a man in a speedboat, whose deck
+        is behind the windscreen, would stand on the windscreen)."""
+        for support in supports:
+            asset = self.library_asset(support)
+            if asset is None or asset.seat is None:
+                continue
+            surface = seat_of(support, asset)
+            ax, ay, aw, ah = thing.instance.box_px
+            middle = ax + aw / 2
+            if surface.x0 <= middle <= surface.x1:
+                return thing
+            # its whole width on the surface where it fits (not teetering at the end of the deck), else centred on it
+            inset = min(aw / 2, (surface.x1 - surface.x0) / 2)
+            x = int(round(min(max(middle, surface.x0 + inset), surface.x1 - inset) - aw / 2))
+            return Drawn(replace(thing.instance, box_px=(max(0, min(x, self.width - aw)), ay, aw, ah)), thing.image)
+        return thing
 
     def _recorded_surface(self, support: Drawn) -> bool:
         asset = self.library_asset(support)
