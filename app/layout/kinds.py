@@ -272,3 +272,17 @@ def hang_line(label: str) -> float:
     if label_group(key) == "person":  # a bag hanging from a man's shoulder hangs at his side, not under his feet
         return PERSON_HANG_LINE
     return max(HANG_LINE.get(key, 1.0 - ROOM_BENEATH.get(key, 0.0)), HANG_TOP_MIN + 0.05)
+
+
+#: How much of a thing held up over its holder rises over the holder's head, as a share of its height (the rest
+#: reaches down towards the hand): an umbrella's canopy, its top third or so, clears the head
+#: (:data:`OVERHEAD_CLEAR`); a balloon or a kite is all ball or sail with a short string, and floats wholly over it
+#: ("two girls holding balloons" drew each balloon over its girl's face).
+OVERHEAD_CLEAR = 0.4
+OVERHEAD_RISE: dict[str, float] = {"balloon": 0.95, "balloons": 0.95, "kite": 0.95}
+
+
+def overhead_rise(label: str) -> float:
+    """The share of a held-up thing's height over its holder's head (:data:`OVERHEAD_RISE`, else
+    :data:`OVERHEAD_CLEAR`)."""
+    return OVERHEAD_RISE.get(label.lower(), OVERHEAD_CLEAR)

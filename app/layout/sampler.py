@@ -19,7 +19,7 @@ import numpy as np
 from app.language.model import Relation
 from app.layout.drm import Constraint
 from app.layout.ground import GROUND_SD, ground_band, support_target
-from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS, hang_line, hang_lowest
+from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS, hang_line, hang_lowest, overhead_rise
 from app.layout.predicates import violation
 from app.layout.priors import BOX_BACKOFF_WEIGHT, BoxTarget, SpatialPriors
 from app.layout.proposals import (
@@ -113,22 +113,20 @@ SUPPORT_SD = 0.04
 HAND_SD = 0.02
 #: Where the hand is, as a fraction of the holder's height from its top (a person's hand hangs at the hip).
 HAND_DEPTH = 0.55
-#: How far above the holder's top what it holds overhead reaches at least, as a share of the held thing's height:
-#: an umbrella's canopy (its top third or so) clears the head, a balloon floats over it.
-OVERHEAD_CLEAR = 0.4
 
 
-def _hand_targets(held: tuple[np.ndarray, bool], w: float, h: float) -> np.ndarray:
+def _hand_targets(held: tuple[np.ndarray, bool], w: float, h: float, rise: float) -> np.ndarray:
     """Centres (x, y) of an object of size (w, h) held by the holder whose box is ``held[0]``: beside the body
     touching it at hand height, left or right; held overhead (an umbrella), its lower end at the hand and its
-    top over the head."""
+    top over the head by ``rise`` of its height (:func:`~app.layout.kinds.overhead_rise`)."""
     (bx, by, bw, bh), overhead = held
     hand_y = by + HAND_DEPTH * bh
     if overhead:
         cx = bx + bw / 2
-        # its top clear of the head by OVERHEAD_CLEAR of its height: an umbrella shorter than the reach from the
-        # hand to over the head keeps its canopy over the head (not over the face), its handle towards the hand
-        cy = min(hand_y - h / 2, by - OVERHEAD_CLEAR * h + h / 2)
+        # its top over the head by ``rise`` of its height: an umbrella shorter than the reach from the hand to over
+        # the head keeps its canopy over the head (not over the face), its handle towards the hand; a balloon floats
+        # over the head, its string towards the hand
+        cy = min(hand_y - h / 2, by - rise * h + h / 2)
         return np.array([[cx - 0.2 * bw, cy], [cx + 0.2 * bw, cy]])
     return np.array([[bx - w / 2, hand_y], [bx + bw + w / 2, hand_y]])
 
@@ -191,7 +189,7 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     for c in soft:
         tb = [placed[c.themes[0]].box]
         parts.append(relation_proposals(c.relation, w, h, tb, rng, k // 4, ground and not placed[c.themes[0]].sky))
-    hands = _hand_targets(held, w, h) if held is not None else None
+    hands = _hand_targets(held, w, h, overhead_rise(label)) if held is not None else None
     if hands is not None:  # held: at the holder's hand, either side
         pick = hands[rng.integers(0, len(hands), k // 2)]
         parts.append(pick + rng.normal(0.0, 0.015, (k // 2, 2)))

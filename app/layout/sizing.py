@@ -30,8 +30,10 @@ from app.layout.kinds import (
     ROOM_BENEATH,
     SIZE_WORDS,
     SUPPORT_DEPTH,
+    OVERHEAD_CLEAR,
     YOUNG_SIZE,
     hang_line,
+    overhead_rise,
 )
 from app.layout.priors import BOX_BACKOFF_WEIGHT, SpatialPriors, box_target
 from app.layout.relation_groups import OVERLAPPING
@@ -56,6 +58,11 @@ AREA_FILL = 0.8
 #: first steps back to it, towards its learned box on a table), and "above" with the placement margin overlaps
 #: them a little. At 0.8 "a mirror hangs above a cup" still had the cup beside the mirror at 2 seeds of 3.
 ABOVE_FILL = 0.72
+#: A holder with what it holds up over its head (a balloon, a kite, an umbrella's canopy) takes at most this share of
+#: the canvas height: the holder stands on the ground line, 0.83 - 0.84 of the height down (0.96 on the sea shore),
+#: and what it holds reaches up to near the canvas top. Two girls 0.9 of the height tall left their balloons no room
+#: over their heads, and the balloons were drawn over their faces.
+OVERHEAD_FILL = 0.76
 #: With several objects, the widest takes at most this share of the canvas width.
 WIDEST_FILL = 0.7
 #: A support is drawn at least this share of the width of what rests on it.
@@ -108,8 +115,10 @@ def hang_room(entities: Sequence[Entity]) -> dict[str, float]:
 
 def _chain(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constraint], axis: int,
            forward: frozenset[Relation], backward: frozenset[Relation],
-           support_depth: Mapping[str, float] | None = None, beneath: Mapping[str, float] | None = None) -> float:
-    """Longest chain of extents along one axis through the ordering relations (e.g. a stack of ``on``).
+           support_depth: Mapping[str, float] | None = None, beneath: Mapping[str, float] | None = None,
+           start: str | None = None) -> float:
+    """Longest chain of extents along one axis through the ordering relations (e.g. a stack of ``on``); from
+    ``start`` down when given (the holder and what carries it).
 
     A thing ``on`` a theme rests on its support line (``support_depth``: id -> share of its height from its top,
     a bed's mattress 0.4 down), so the part of the theme above that line is not added to the stack. A thing
@@ -140,7 +149,7 @@ def _chain(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constrain
                                         default=0.0)
         return memo[k]
 
-    return max(longest(k) for k in metres)
+    return longest(start) if start is not None and start in metres else max(longest(k) for k in metres)
 
 
 def scene_scale(metres: dict[str, tuple[float, ...]], constraints: Sequence[Constraint], aspect: float,
@@ -297,11 +306,13 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             f = max(1.0, 1.3 * wb / w, 1.3 * hb / h)
             f = min(f, 0.95 * aspect / w, 0.95 / h)
             sizes[c.agent] = (w * f, h * f)
-    return stack_fitted(sizes, ground, constraints, overhead)
+    return stack_fitted(sizes, ground, constraints, overhead,
+                        {k: overhead_rise(entity_label[k]) for k in overhead if k in entity_label})
 
 
 def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity],
-                 constraints: Sequence[Constraint], overhead: Collection[str] = ()) -> dict[str, tuple[float, float]]:
+                 constraints: Sequence[Constraint], overhead: Collection[str] = (),
+                 rise: Mapping[str, float] | None = None) -> dict[str, tuple[float, float]]:
     """``sizes`` with the ground objects scaled down together (proportions kept) until every vertical chain of
     them (a load on its support, the support on its own...; :func:`_chain` as :func:`scene_scale` measures it)
     fits :data:`CHAIN_FILL` of the canvas height, the cap :func:`scene_scale` puts on it, never below the size
@@ -315,7 +326,12 @@ def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
     34 / 21 / 11 of 135 ``on`` relations to a support without a seat line sank the load more than 0.15 / 0.3 / 0.5
     of the support's height into it; with the stack fitted, 30 / 13 / 5. (The NSR-1K photos of "a cat laying on
     top of a keyboard" overlap the two boxes, so their IoU rewarded the sunk cat: 0.162 -> 0.155 of natural-prompt
-    boxes over 0.5.)"""
+    boxes over 0.5.)
+
+    What a holder holds up over its head (``overhead``; ``rise``: id -> the share of its height over the head,
+    :func:`~app.layout.kinds.overhead_rise`) counts on top of its holder's chain: the holder, what it stands or sits
+    on and that part of the held thing together fit :data:`OVERHEAD_FILL`, the held thing shrinking with them (a
+    balloon at its sky size beside girls shrunk alone to make room for it was a third of their height)."""
     ids = [e.id for e in ground if e.id in sizes]
     if not ids:
         return sizes
@@ -338,6 +354,15 @@ def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
             flier, low = (c.agent, c.themes[0]) if c.relation == Relation.ABOVE else (c.themes[0], c.agent)
             if flier in sizes and flier not in ground_sizes and low in ground_sizes:
                 f = min(f, max(ABOVE_FILL - sizes[flier][1], 0.0) / ground_sizes[low][1])
+    held_up = [c for c in constraints if c.relation == Relation.ABOVE and len(c.themes) == 1 and c.agent in overhead
+               and c.agent in sizes and c.themes[0] in ground_sizes]
+    if held_up:  # the holder's chain: the holder on what carries it ("a girl on a motorcycle holding a balloon")
+        carrying = [c for c in constraints if c.relation == Relation.ON]
+        for c in held_up:
+            up = (rise or {}).get(c.agent, OVERHEAD_CLEAR) * sizes[c.agent][1]
+            chain = _chain({k: v for k, v in ground_sizes.items() if k != c.agent}, carrying, 1, frozenset({Relation.ON}),
+                           frozenset(), depth, start=c.themes[0])
+            f = min(f, OVERHEAD_FILL / (chain + up))
     if f >= 1.0:
         return sizes
     smallest = min(math.sqrt(sizes[k][0] * sizes[k][1]) for k in ids)
@@ -345,7 +370,7 @@ def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
     if f >= 1.0:
         return sizes
     out = dict(sizes)
-    for k in ids:
+    for k in {*ids, *(c.agent for c in held_up)}:
         out[k] = (sizes[k][0] * f, sizes[k][1] * f)
     return out
 
