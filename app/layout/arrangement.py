@@ -222,8 +222,8 @@ def facing_sides(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame
     that object is placed, or to a side of the picture); else a kind that turns to what it relates to
     (:meth:`~app.layout.priors.SpatialPriors.turns_to_face`) faces the first object beside it that it relates to
     (as agent, else as theme). Only side-by-side relations count: an object in front of / on / in another has
-    nothing to face. A rider and what it rides share one side. The scene stage mirrors a picture drawn facing the
-    other way.
+    nothing to face. Riders side by side ride the same way (:func:`_riders_abreast`); a rider and what it rides
+    share one side. The scene stage mirrors a picture drawn facing the other way.
     """
     partner: dict[str, str] = {}
     lateral = [fr for fr in frames if fr.relation in LATERAL]
@@ -234,6 +234,7 @@ def facing_sides(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame
             partner.setdefault(t, fr.agent)
     said = {f.agent: f for f in facings}
     out: dict[str, str | None] = {}
+    turned: set[str] = set()  # those facing their partner by default, not by the text
     for i, p in placed.items():
         f = said.get(i)
         if f is not None and f.side is not None:
@@ -243,6 +244,7 @@ def facing_sides(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame
             j, away = f.toward, f.away
         elif priors.turns_to_face(p.label) and partner.get(i) in placed:
             j, away = partner[i], False
+            turned.add(i)
         else:
             out[i] = None
             continue
@@ -251,6 +253,7 @@ def facing_sides(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame
             out[i] = None  # straight in front or behind: neither side
             continue
         out[i] = "left" if (dx < 0) != away else "right"
+    _riders_abreast(out, placed, frames, lateral, turned)
     # a rider faces the way its mount goes, and the mount the way its rider looks: one side for both (the mount's,
     # if it has one; "a cyclist at a traffic light" turned to the light on a bicycle drawn going away from it)
     for fr in frames:
@@ -260,6 +263,26 @@ def facing_sides(placed: dict[str, PlacedObject], frames: Sequence[RelationFrame
             if side is not None:
                 out[fr.agent] = out[fr.themes[0]] = side
     return out
+
+
+def _riders_abreast(out: dict[str, str | None], placed: dict[str, PlacedObject], frames: Sequence[RelationFrame],
+                    lateral: Sequence[RelationFrame], turned: set[str]) -> None:
+    """Riders side by side face one way (in place): riders beside each other ride together ("two men riding horses
+    next to each other"), and each turned to the other by default put the horses nose to nose, their heads
+    overlapping. A rider the text turns ("facing each other") keeps its side; one turned by default takes the side
+    of the rider beside it (the first one of the pair the text names that has a side)."""
+    riders = {fr.agent for fr in frames if fr.relation == Relation.ON and fr.agent in placed and fr.themes
+              and fr.themes[0] in placed and placed[fr.themes[0]].label.lower() in RIDEABLE}
+    for fr in lateral:
+        a, t = fr.agent, fr.themes[0]
+        if a not in riders or t not in riders:
+            continue
+        if a in turned and out.get(t) is not None:
+            out[a] = out[t]
+            turned.discard(a)
+        elif t in turned and out.get(a) is not None:
+            out[t] = out[a]
+            turned.discard(t)
 
 
 def centre_horizontally(placed: dict[str, PlacedObject], aspect: float, absent: frozenset[str] = frozenset()) -> None:
