@@ -26,11 +26,11 @@ from app.language.model import Entity, Relation
 from app.layout.drm import Constraint
 from app.layout.kinds import (
     FLAT_WHEN_STOOD_ON,
+    OVERHEAD_CLEAR,
     PORTION_MAX_M,
     ROOM_BENEATH,
     SIZE_WORDS,
     SUPPORT_DEPTH,
-    OVERHEAD_CLEAR,
     YOUNG_SIZE,
     hang_line,
     overhead_rise,
@@ -360,8 +360,8 @@ def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
         carrying = [c for c in constraints if c.relation == Relation.ON]
         for c in held_up:
             up = (rise or {}).get(c.agent, OVERHEAD_CLEAR) * sizes[c.agent][1]
-            chain = _chain({k: v for k, v in ground_sizes.items() if k != c.agent}, carrying, 1, frozenset({Relation.ON}),
-                           frozenset(), depth, start=c.themes[0])
+            below = {k: v for k, v in ground_sizes.items() if k != c.agent}
+            chain = _chain(below, carrying, 1, frozenset({Relation.ON}), frozenset(), depth, start=c.themes[0])
             f = min(f, OVERHEAD_FILL / (chain + up))
     if f >= 1.0:
         return sizes
