@@ -18,7 +18,7 @@ import numpy as np
 
 from app.language.model import Facing, Relation, RelationFrame
 from app.layout.drm import INVERSE, Constraint
-from app.layout.kinds import RIDEABLE, ROOM_BENEATH, hang_line
+from app.layout.kinds import RIDEABLE, ROOM_BENEATH, hang_line, hangs_on_wall
 from app.layout.priors import SpatialPriors
 from app.layout.relation_groups import DRAWN_OVER, LATERAL
 from app.layout.sampler import PlacedObject
@@ -67,7 +67,9 @@ def room_needed(order: Sequence[str], constraints: Sequence[Constraint],
                 continue
             t = c.themes[0]
             w, h = sizes[node]
-            if c.relation == Relation.UNDER and too_big_beneath(h, labels.get(t, ""), sizes[t][1]):  # it goes below
+            if c.relation == Relation.UNDER and hangs_on_wall(labels.get(t, "")):  # t hangs clear above it
+                need[t][3] = max(need[t][3], h + need[node][3])
+            elif c.relation == Relation.UNDER and too_big_beneath(h, labels.get(t, ""), sizes[t][1]):  # it goes below
                 # it stands on the ground beneath t, its top below t's top quarter (predicates.UNDER): t rests
                 # on it, overlapping its top by at most UNDER_OVERLAP of t's height
                 need[t][3] = max(need[t][3], h - UNDER_OVERLAP * sizes[t][1] + need[node][3])

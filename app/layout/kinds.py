@@ -286,3 +286,17 @@ def overhead_rise(label: str) -> float:
     """The share of a held-up thing's height over its holder's head (:data:`OVERHEAD_RISE`, else
     :data:`OVERHEAD_CLEAR`)."""
     return OVERHEAD_RISE.get(label.lower(), OVERHEAD_CLEAR)
+
+
+#: Things that hang on a wall: what is "under" one stands on the floor below it, and it hangs clear above that
+#: thing (a dog under a clock, a bench under a window), not over its lower part as a table's top stands over what
+#: is under it (visual audit, round 3: "a toaster under a mirror" was drawn over the mirror's lower half). Not a tv,
+#: which stands on furniture as often as it hangs.
+WALL_HUNG: frozenset[str] = frozenset(
+    {"clock", "mirror", "painting", "picture", "poster", "window", "shelf", "calendar", "whiteboard", "blackboard",
+     "dartboard", "picture frame"})
+
+
+def hangs_on_wall(label: str) -> bool:
+    """Does a thing of ``label`` hang on a wall (:data:`WALL_HUNG`)?"""
+    return label.lower() in WALL_HUNG

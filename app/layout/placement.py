@@ -37,7 +37,7 @@ from app.layout.arrangement import (
 from app.layout.context import ContextPrior, infer_context
 from app.layout.drm import CONTEXT_NODE, Constraint, scene_drm
 from app.layout.ground import ground_band
-from app.layout.kinds import GROUND_BANDS, RIDEABLE, SUPPORT_DEPTH, hang_line, hang_lowest
+from app.layout.kinds import GROUND_BANDS, RIDEABLE, SUPPORT_DEPTH, hang_line, hang_lowest, hangs_on_wall
 from app.layout.model import A4_LANDSCAPE_ASPECT, Layout, LayoutObject, RelationCheck
 from app.layout.predicates import (
     GROUPED,
@@ -108,9 +108,11 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
                for i, j in ((c.agent, c.themes[0]), (c.themes[0], c.agent))
                if priors.is_sky(ents[i].label) and not priors.is_sky(ents[j].label)}
     # themes with something below them, or under them that does not fit beneath ("a dog under a cat"), rise
+    # (and what hangs on a wall over the thing under it: a clock over a dog)
     lifted = {c.themes[0] for c in constraints if len(c.themes) == 1 and (
-              c.relation == Relation.BELOW or (c.relation == Relation.UNDER and too_big_beneath(
-                  sizes[c.agent][1], ents[c.themes[0]].label, sizes[c.themes[0]][1])))}
+              c.relation == Relation.BELOW or (c.relation == Relation.UNDER and (hangs_on_wall(
+                  ents[c.themes[0]].label) or too_big_beneath(sizes[c.agent][1], ents[c.themes[0]].label,
+                                                             sizes[c.themes[0]][1]))))}
     lifted |= {c.agent for c in constraints if c.relation == Relation.ABOVE and len(c.themes) == 1}
     # what something hangs from rises when the hanging thing reaches below its foot (a swing from a branch; a monkey
     # from a tree's crown leaves the tree on the ground)
@@ -530,10 +532,12 @@ class PlacementPlan:
         return replace(self, sizes={k: (w * factor, h * factor) for k, (w, h) in self.sizes.items()})
 
     def ground_bound(self, priors: SpatialPriors) -> set[str]:
-        """Ground objects free to stand on the ground (no relation lifts them): their foot stays in the band."""
+        """Ground objects free to stand on the ground (no relation lifts them): their foot stays in the band. What
+        is under a thing on the wall stands on the floor below it (as the sampler stands it)."""
         return {k for k, e in self.entities.items()
                 if not (priors.is_sky(e.label) or k in self.lifted or k in self.held
-                        or any(c.relation in VERTICAL for c in self.by_agent.get(k, [])))}
+                        or any(c.relation in VERTICAL and not (c.relation == Relation.UNDER and hangs_on_wall(
+                            self.entities[c.themes[0]].label)) for c in self.by_agent.get(k, [])))}
 
     def off_ground(self, objects: list[LayoutObject], priors: SpatialPriors) -> list[str]:
         """Ground objects free to stand on the ground (no relation lifts them) whose foot left the ground band."""
@@ -725,11 +729,12 @@ def fit_unseen(node: str, label: str, size: tuple[float, float], frames: Sequenc
             grounded = not any(placed[i].sky for i in (agent, *themes) if i != node)
             if is_agent:
                 v += violation(rel, boxes, [placed[t].box for t in themes], margin=margin, aspect=aspect,
-                               grounded=grounded, hang_lowest=hang_lowest(placed[themes[0]].label))
+                               grounded=grounded, hang_lowest=hang_lowest(placed[themes[0]].label),
+                               wall=hangs_on_wall(placed[themes[0]].label))
             else:
                 agent_boxes = np.broadcast_to(placed[agent].box, boxes.shape)
                 v += violation(rel, agent_boxes, [boxes], margin=margin, aspect=aspect, grounded=grounded,
-                               hang_lowest=hang_lowest(label))
+                               hang_lowest=hang_lowest(label), wall=hangs_on_wall(label))
         return v
 
     boxes = boxes_of(centres, whs)

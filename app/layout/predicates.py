@@ -19,7 +19,9 @@ boxes, shape (K, 4)), B = theme (4,), C = second theme of ``between``. The meani
   down), "a man riding a bicycle" (astride it: legs down to the pedals, the body above the saddle).
   Placement aims at the theme's support line (``app.layout.kinds.SUPPORT_DEPTH``).
 - under: A's centre below B's and horizontally inside B, A's top below the top quarter of B (nothing of A
-  sticks up over B: a cat under a table, a bicycle under a clock on the wall).
+  sticks up over B: a cat under a table, a dog under a cat). Under a thing hung on a wall
+  (``app.layout.kinds.WALL_HUNG``: a clock, a mirror, a window), A is clear below B: A's top at most a quarter
+  of the smaller height above B's bottom (none with margin), A's centre under B's span.
 - in_front_of / behind: A and B overlap (centres closer than their half sizes, each axis); A's bottom edge
   is lower (in front) / higher (behind) on the ground line than B's; when z is known A is drawn over /
   under B; and the farther one stays recognisable: at most half of its box lies under the nearer one's. A
@@ -58,7 +60,7 @@ from collections.abc import Collection, Sequence
 import numpy as np
 
 from app.language.model import Relation, RelationFrame
-from app.layout.kinds import HANG_TOP_MIN, RIDEABLE, hang_lowest, label_group
+from app.layout.kinds import HANG_TOP_MIN, RIDEABLE, hang_lowest, hangs_on_wall, label_group
 from app.layout.model import A4_LANDSCAPE_ASPECT, LayoutObject, RelationCheck
 
 EPS = 1e-9
@@ -131,7 +133,7 @@ def _overlap_both(pa: tuple, pb: tuple, margin: np.ndarray | float) -> np.ndarra
 def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], margin: np.ndarray | float = 0.0,
               z: tuple[np.ndarray | float, Sequence[float]] | None = None,
               aspect: float = A4_LANDSCAPE_ASPECT, grounded: np.ndarray | bool = True,
-              hang_lowest: np.ndarray | float = 1.0) -> np.ndarray:
+              hang_lowest: np.ndarray | float = 1.0, wall: np.ndarray | bool = False) -> np.ndarray:
     """Violation (>= 0; 0 = holds) of ``A relation themes`` for each box of ``a`` (see module docstring).
 
     ``z`` = (z of A, z of each theme) adds the drawing-order condition of in_front_of / behind.
@@ -139,6 +141,8 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
     alone, not the feet on the ground.
     ``hang_lowest`` (hanging_from; a number or one per row): the lowest A's top may be, as a share of B's height
     from its top (:func:`app.layout.kinds.hang_lowest`: a tree's crown; 1 = B's bottom).
+    ``wall`` (under; a flag or one per row): B hangs on a wall (:func:`app.layout.kinds.hangs_on_wall`), so A is
+    clear below it.
     ``margin`` is a number or one per box of ``a``. ``themes[0]`` is one box, or one box per row of ``a``
     (the satisfaction check evaluates all frames of a relation in one call; not for ``between``).
     """
@@ -168,8 +172,10 @@ def violation(relation: Relation, a: np.ndarray, themes: Sequence[np.ndarray], m
     elif r == Relation.UNDER:
         inset = 0.2 * margin * wb
         # A's top below B's top quarter too: a bed "under" a television drawn over the bed's middle is not under it
-        v = (_pos(cyb + margin * 0.25 * hb - cya) + _interval(cxa, xb + inset, xb + wb - inset)
-             + _pos(yb + 0.25 * hb - ya))
+        on_wall = np.asarray(wall, dtype=bool)
+        # under a thing on the wall: clear below it, overlapping by at most a quarter of the smaller height
+        top = np.where(on_wall, yb + hb - (0.25 - 0.25 * margin) * np.minimum(ha, hb), yb + 0.25 * hb)
+        v = (_pos(cyb + margin * 0.25 * hb - cya) + _interval(cxa, xb + inset, xb + wb - inset) + _pos(top - ya))
         v = v + tight * _cone(cxa - cxb, cya - cyb, 1, 1.0, TAN_TARGET, aspect)  # clearly under
     elif r in (Relation.IN_FRONT_OF, Relation.BEHIND):
         sign = 1.0 if r == Relation.IN_FRONT_OF else -1.0
@@ -292,8 +298,10 @@ def check_relations(objects: Sequence[LayoutObject], frames: Sequence[RelationFr
         grounded = ~(aloft[ai] | aloft[ti])
         lowest = (np.array([hang_lowest(labels.get(frames[k].themes[0], "")) for k in ks])
                   if rel == Relation.HANGING_FROM else 1.0)
+        wall = (np.array([hangs_on_wall(labels.get(frames[k].themes[0], "")) for k in ks])
+                if rel == Relation.UNDER else False)
         v = violation(rel, boxes[where], [boxes[ti]], z=(zs[ai], zs[ti]), aspect=aspect, grounded=grounded,
-                      hang_lowest=lowest)
+                      hang_lowest=lowest, wall=wall)
         ok[ks] = v <= 1e-9
     # on, through what it rests on: "a cat on a laptop on a desk" is on the desk when it is on (or in) the laptop
     # and the laptop on the desk, however thick the laptop is drawn

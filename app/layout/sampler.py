@@ -19,7 +19,7 @@ import numpy as np
 from app.language.model import Relation
 from app.layout.drm import Constraint
 from app.layout.ground import GROUND_SD, ground_band, support_target
-from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS, hang_line, hang_lowest, overhead_rise
+from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS, hang_line, hang_lowest, hangs_on_wall, overhead_rise
 from app.layout.predicates import violation
 from app.layout.priors import BOX_BACKOFF_WEIGHT, BoxTarget, SpatialPriors
 from app.layout.proposals import (
@@ -151,8 +151,10 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         g_line += box.n / (box.n + BOX_BACKOFF_WEIGHT) * (learned_foot - g_line)
     k = params.candidates
     held = request.held
-    vertical_free = held is None and not lifted and not any(c.relation in VERTICAL or (c.relation == Relation.BETWEEN
-                                                       and any(placed[t].sky for t in c.themes)) for c in cons)
+    # (under a thing on the wall it stands on the floor below it: a dog under a clock)
+    vertical_free = held is None and not lifted and not any(
+        (c.relation in VERTICAL and not (c.relation == Relation.UNDER and hangs_on_wall(placed[c.themes[0]].label)))
+        or (c.relation == Relation.BETWEEN and any(placed[t].sky for t in c.themes)) for c in cons)
     on_ground = ground and vertical_free
     depth_free = on_ground and any(c.relation in DEPTH for c in cons)
     # resting on something, it is in front of or behind things where what carries it is (as the check judges it)
@@ -232,7 +234,7 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             where = (np.broadcast_to(carrier.box, boxes.shape) if carrier is not None and c.relation in DEPTH
                      else boxes)
             v += violation(c.relation, where, tb, margin=margin, aspect=aspect, grounded=grounded,
-                           hang_lowest=lowest)
+                           hang_lowest=lowest, wall=hangs_on_wall(placed[c.themes[0]].label))
         return v
 
     def scores(centres: np.ndarray, boxes: np.ndarray) -> np.ndarray:
@@ -281,7 +283,7 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             score -= params.room_weight * _pos_sum(room[None, :] - avail)
         for c, lowest in zip(soft, soft_lowest, strict=True):
             score -= params.soft_weight * violation(c.relation, boxes, [placed[c.themes[0]].box], aspect=aspect,
-                                                    hang_lowest=lowest)
+                                                    hang_lowest=lowest, wall=hangs_on_wall(placed[c.themes[0]].label))
         for b, gap in clear:
             side_gap = np.maximum(b[0] - (boxes[:, 0] + w), boxes[:, 0] - (b[0] + b[2]))
             score -= 4.0 * params.room_weight * _pos(gap - side_gap)
@@ -303,9 +305,15 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     if not cons:
         ok = violations(boxes, 0.0) <= 1e-9  # the ground band
         if lifted and room is not None and room[3] > 0:  # raised for what goes below it: the room down to the
-            # canvas bottom where it fits (the score's room ends at the ground line, which a tall stack may pass)
-            roomy = ok & (1.0 - EDGE_MARGIN - boxes[:, 1] - h >= room[3])
-            ok = roomy if roomy.any() else ok
+            # ground line where it fits, where what stands under it stands (a dog under a clock on the wall: a clock
+            # with room only down to the canvas bottom left the dog standing below the floor), else down to the
+            # band's bottom, else to the canvas bottom (the score's room ends at the ground line, which a tall
+            # stack may pass)
+            for floor in (g_line, g_bottom, 1.0 - EDGE_MARGIN):
+                roomy = ok & (floor - boxes[:, 1] - h >= room[3])
+                if roomy.any():
+                    ok = roomy
+                    break
         return sample(centres, boxes, ok if ok.any() else np.ones(len(boxes), dtype=bool))
     # the intersection of the relation regions (placement margin), else of the plain relations
     # a held thing touches its holder: the plain relation, not its clear-of-the-theme placement margin

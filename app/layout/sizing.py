@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from collections import Counter
 from collections.abc import Collection, Mapping, Sequence
+from dataclasses import replace
 
 import numpy as np
 
@@ -33,6 +34,7 @@ from app.layout.kinds import (
     SUPPORT_DEPTH,
     YOUNG_SIZE,
     hang_line,
+    hangs_on_wall,
     overhead_rise,
 )
 from app.layout.priors import BOX_BACKOFF_WEIGHT, SpatialPriors, box_target
@@ -346,6 +348,10 @@ def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
     # (not what is held up over its holder: the umbrella's handle is in the hand, over the body)
     clear = [c for c in constraints if c.relation in (Relation.ABOVE, Relation.BELOW) and len(c.themes) == 1
              and (c.agent if c.relation == Relation.ABOVE else c.themes[0]) not in overhead]
+    # under a thing on the wall is below it, clear of it ("a dog under a clock")
+    on_wall = {e.id for e in ground if hangs_on_wall(e.label)}
+    clear += [replace(c, relation=Relation.BELOW) for c in constraints
+              if c.relation == Relation.UNDER and len(c.themes) == 1 and c.themes[0] in on_wall]
     if clear:
         stacked = _chain(ground_sizes, clear, 1, frozenset({Relation.ABOVE}), frozenset({Relation.BELOW}), depth)
         if stacked > max(h for _, h in ground_sizes.values()):  # an above chain of two or more ground objects
