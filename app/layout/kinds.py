@@ -200,8 +200,11 @@ def label_group(label: str) -> str:
 #: then stand about as high as a photo's subjects do (NSR-1K's COCO boxes are centred 0.53 down the picture).
 GROUND_BANDS: dict[str | None, tuple[float, float, float]] = {
     "indoor": (0.76, 0.84, 0.98), "road": (0.76, 0.84, 0.98), "city plaza": (0.72, 0.83, 0.98),
-    "rural field": (0.72, 0.83, 0.98), "sea shore": (0.88, 0.91, 0.99), None: (0.74, 0.84, 0.98),
+    "rural field": (0.72, 0.83, 0.98), "sea shore": (0.93, 0.96, 0.99), None: (0.74, 0.84, 0.98),
 }  # fmt: skip
+# (The sea shore's sea ends 0.845 down its background: a tree, a bench, a bus with its foot at the band's top 0.88 (the
+# learned photo boxes pull a foot up to the top) stood on the strip of sand just under the water and read as in the
+# sea; from 0.93 down, a band of sand shows between the waterline and the foot, and the thing stands on the beach.)
 #: Objects that float on water: on the sea shore they stand in the sea band, not on the sand.
 WATER_LABELS: frozenset[str] = frozenset(
     {"boat", "ship", "sailboat", "canoe", "kayak", "surfboard", "whale", "dolphin", "shark", "fish", "octopus"})

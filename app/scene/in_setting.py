@@ -90,14 +90,20 @@ def submerged(d: Drawn, share: float, height: int) -> Drawn:
     return Drawn(replace(d.instance, box_px=(x, top, w, h), clip_px=(x, top, w, seen)), d.image)
 
 
+#: A lying picture that does not fit below its standing foot is tried this many times, its hip raised by
+#: LYING_RAISE_PX each time (the standing foot may be at the canvas bottom, where a body lying on it would not fit).
+LYING_RAISE_STEPS = 8
+LYING_RAISE_PX = 8.0
+
+
 def lying_on_ground(d: Drawn, posed: PosedPicture, current: Asset | None, stature_px: float, ground_top: float,
                     size: tuple[int, int], along: float = 0.0) -> Drawn | None:
     """``d`` drawn with its label's lying picture, the hip on the ground line at its foot, the body centred where
     it stood (or ``along`` its length to the side: :data:`LYING_PLACES`), at its standing stature ``stature_px``
     (its layout box's height), facing as drawn; lowered so that the whole body lies below ``ground_top`` (px, the
     top of the context's ground band: on the sea shore the sand begins there, and a body drawn across the horizon
-    would lie in the sea), as far as the canvas allows; None when the library has no lying picture for it or it
-    does not fit on the canvas. ``current``: its picture's asset."""
+    would lie in the sea), as far as the canvas allows; raised a little when it does not fit below the foot; None
+    when the library has no lying picture for it or it does not fit on the canvas. ``current``: its picture's asset."""
     pick = posed(d, LYING)
     if pick is None:
         return None
@@ -108,6 +114,11 @@ def lying_on_ground(d: Drawn, posed: PosedPicture, current: Asset | None, statur
     assert asset.stature is not None
     column = x + w / 2 + along * stature_px * asset.box[2] / asset.stature
     new = placed_seated(d, asset, image, line, column, facing, size, current, stature_px)
+    for _ in range(LYING_RAISE_STEPS):  # a foot at the canvas bottom (a tall woman on the beach): the hip raised
+        if new is not None:            # until the body fits on the canvas
+            break
+        line = replace(line, y=line.y - LYING_RAISE_PX)
+        new = placed_seated(d, asset, image, line, column, facing, size, current, stature_px)
     if new is not None and new.instance.box_px[1] < ground_top:
         _, top, _, tall = new.instance.box_px
         line = replace(line, y=line.y + min(ground_top - top, size[1] - top - tall))  # (as far as the canvas allows)
@@ -143,7 +154,10 @@ def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, 
                                                                                             ids):
             current = asset_of(d)
             if current is not None and current.pose is None and oid in by_id:  # (one lying already stays so)
-                top = ground_band(layout.context, label)[0] * size[1]
+                # (on the sea shore the sand begins where the sea band ends, above the land band's top, which
+                # keeps a standing foot clear of the waterline)
+                sand = WATER_BAND[2] if layout.context == "sea shore" else ground_band(layout.context, label)[0]
+                top = sand * size[1]
                 stature = by_id[oid].box[3] * size[1]
                 tries = [lying_on_ground(d, posed_picture, current, length * stature, top, size, f)
                          for length in LYING_LENGTHS for f in LYING_PLACES]

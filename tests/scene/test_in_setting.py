@@ -17,7 +17,7 @@ from PIL import Image
 from app.layout.kinds import GROUND_BANDS, WATER_BAND
 from app.pipeline import Pipeline
 from app.scene.boxes import layout_box
-from app.scene.in_setting import ANIMAL_SEEN, LYING_LENGTHS, WADING_SEEN, seen_share
+from app.scene.in_setting import ANIMAL_SEEN, LYING_LENGTHS, LYING_RAISE_PX, WADING_SEEN, seen_share
 from app.scene.occupants import SEEN_SHARE
 from app.scene.seating import LYING, hip_of
 
@@ -111,7 +111,8 @@ def test_a_person_lying_on_the_ground_is_drawn_lying_on_it(pipeline: Pipeline, t
     # the hip on the ground line at the standing foot, lowered only as far as the ground band's top needs
     hip_y = hip_of(drawn, asset)[1]
     foot = (planned.box[1] + planned.box[3]) * scene.height
-    assert hip_y >= foot - 2
+    # (raised only where the body would not fit on the canvas below the foot: then it lies at the canvas bottom)
+    assert hip_y >= foot - 2 or y + h >= scene.height - 2 - LYING_RAISE_PX
     top = GROUND_BANDS[lay.context][0] * scene.height
     assert y >= top - 2 or y + h >= scene.height - 2 or hip_y == pytest.approx(foot, abs=2)
     assert scene.visible_share(person.id) >= 0.5
