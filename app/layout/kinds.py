@@ -200,8 +200,11 @@ def label_group(label: str) -> str:
 #: then stand about as high as a photo's subjects do (NSR-1K's COCO boxes are centred 0.53 down the picture).
 GROUND_BANDS: dict[str | None, tuple[float, float, float]] = {
     "indoor": (0.76, 0.84, 0.98), "road": (0.76, 0.84, 0.98), "city plaza": (0.72, 0.83, 0.98),
-    "rural field": (0.72, 0.83, 0.98), "sea shore": (0.88, 0.91, 0.99), None: (0.74, 0.84, 0.98),
+    "rural field": (0.72, 0.83, 0.98), "sea shore": (0.93, 0.96, 0.99), None: (0.74, 0.84, 0.98),
 }  # fmt: skip
+# (The sea shore's sea ends 0.845 down its background: a tree, a bench, a bus with its foot at the band's top 0.88 (the
+# learned photo boxes pull a foot up to the top) stood on the strip of sand just under the water and read as in the
+# sea; from 0.93 down, a band of sand shows between the waterline and the foot, and the thing stands on the beach.)
 #: Objects that float on water: on the sea shore they stand in the sea band, not on the sand.
 WATER_LABELS: frozenset[str] = frozenset(
     {"boat", "ship", "sailboat", "canoe", "kayak", "surfboard", "whale", "dolphin", "shark", "fish", "octopus"})
@@ -272,3 +275,31 @@ def hang_line(label: str) -> float:
     if label_group(key) == "person":  # a bag hanging from a man's shoulder hangs at his side, not under his feet
         return PERSON_HANG_LINE
     return max(HANG_LINE.get(key, 1.0 - ROOM_BENEATH.get(key, 0.0)), HANG_TOP_MIN + 0.05)
+
+
+#: How much of a thing held up over its holder rises over the holder's head, as a share of its height (the rest
+#: reaches down towards the hand): an umbrella's canopy, its top third or so, clears the head
+#: (:data:`OVERHEAD_CLEAR`); a balloon or a kite is all ball or sail with a short string, and floats wholly over it
+#: ("two girls holding balloons" drew each balloon over its girl's face).
+OVERHEAD_CLEAR = 0.4
+OVERHEAD_RISE: dict[str, float] = {"balloon": 0.95, "balloons": 0.95, "kite": 0.95}
+
+
+def overhead_rise(label: str) -> float:
+    """The share of a held-up thing's height over its holder's head (:data:`OVERHEAD_RISE`, else
+    :data:`OVERHEAD_CLEAR`)."""
+    return OVERHEAD_RISE.get(label.lower(), OVERHEAD_CLEAR)
+
+
+#: Things that hang on a wall: what is "under" one stands on the floor below it, and it hangs clear above that
+#: thing (a dog under a clock, a bench under a window), not over its lower part as a table's top stands over what
+#: is under it (visual audit, round 3: "a toaster under a mirror" was drawn over the mirror's lower half). Not a tv,
+#: which stands on furniture as often as it hangs.
+WALL_HUNG: frozenset[str] = frozenset(
+    {"clock", "mirror", "painting", "picture", "poster", "window", "shelf", "calendar", "whiteboard", "blackboard",
+     "dartboard", "picture frame"})
+
+
+def hangs_on_wall(label: str) -> bool:
+    """Does a thing of ``label`` hang on a wall (:data:`WALL_HUNG`)?"""
+    return label.lower() in WALL_HUNG

@@ -19,7 +19,7 @@ import numpy as np
 from app.language.model import Relation
 from app.layout.drm import Constraint
 from app.layout.ground import GROUND_SD, ground_band, support_target
-from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS, hang_line, hang_lowest
+from app.layout.kinds import RIDEABLE, ROOM_BENEATH, SEATS, hang_line, hang_lowest, hangs_on_wall, overhead_rise
 from app.layout.predicates import violation
 from app.layout.priors import BOX_BACKOFF_WEIGHT, BoxTarget, SpatialPriors
 from app.layout.proposals import (
@@ -113,22 +113,20 @@ SUPPORT_SD = 0.04
 HAND_SD = 0.02
 #: Where the hand is, as a fraction of the holder's height from its top (a person's hand hangs at the hip).
 HAND_DEPTH = 0.55
-#: How far above the holder's top what it holds overhead reaches at least, as a share of the held thing's height:
-#: an umbrella's canopy (its top third or so) clears the head, a balloon floats over it.
-OVERHEAD_CLEAR = 0.4
 
 
-def _hand_targets(held: tuple[np.ndarray, bool], w: float, h: float) -> np.ndarray:
+def _hand_targets(held: tuple[np.ndarray, bool], w: float, h: float, rise: float) -> np.ndarray:
     """Centres (x, y) of an object of size (w, h) held by the holder whose box is ``held[0]``: beside the body
     touching it at hand height, left or right; held overhead (an umbrella), its lower end at the hand and its
-    top over the head."""
+    top over the head by ``rise`` of its height (:func:`~app.layout.kinds.overhead_rise`)."""
     (bx, by, bw, bh), overhead = held
     hand_y = by + HAND_DEPTH * bh
     if overhead:
         cx = bx + bw / 2
-        # its top clear of the head by OVERHEAD_CLEAR of its height: an umbrella shorter than the reach from the
-        # hand to over the head keeps its canopy over the head (not over the face), its handle towards the hand
-        cy = min(hand_y - h / 2, by - OVERHEAD_CLEAR * h + h / 2)
+        # its top over the head by ``rise`` of its height: an umbrella shorter than the reach from the hand to over
+        # the head keeps its canopy over the head (not over the face), its handle towards the hand; a balloon floats
+        # over the head, its string towards the hand
+        cy = min(hand_y - h / 2, by - rise * h + h / 2)
         return np.array([[cx - 0.2 * bw, cy], [cx + 0.2 * bw, cy]])
     return np.array([[bx - w / 2, hand_y], [bx + bw + w / 2, hand_y]])
 
@@ -153,8 +151,10 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
         g_line += box.n / (box.n + BOX_BACKOFF_WEIGHT) * (learned_foot - g_line)
     k = params.candidates
     held = request.held
-    vertical_free = held is None and not lifted and not any(c.relation in VERTICAL or (c.relation == Relation.BETWEEN
-                                                       and any(placed[t].sky for t in c.themes)) for c in cons)
+    # (under a thing on the wall it stands on the floor below it: a dog under a clock)
+    vertical_free = held is None and not lifted and not any(
+        (c.relation in VERTICAL and not (c.relation == Relation.UNDER and hangs_on_wall(placed[c.themes[0]].label)))
+        or (c.relation == Relation.BETWEEN and any(placed[t].sky for t in c.themes)) for c in cons)
     on_ground = ground and vertical_free
     depth_free = on_ground and any(c.relation in DEPTH for c in cons)
     # resting on something, it is in front of or behind things where what carries it is (as the check judges it)
@@ -191,7 +191,7 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     for c in soft:
         tb = [placed[c.themes[0]].box]
         parts.append(relation_proposals(c.relation, w, h, tb, rng, k // 4, ground and not placed[c.themes[0]].sky))
-    hands = _hand_targets(held, w, h) if held is not None else None
+    hands = _hand_targets(held, w, h, overhead_rise(label)) if held is not None else None
     if hands is not None:  # held: at the holder's hand, either side
         pick = hands[rng.integers(0, len(hands), k // 2)]
         parts.append(pick + rng.normal(0.0, 0.015, (k // 2, 2)))
@@ -234,7 +234,7 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             where = (np.broadcast_to(carrier.box, boxes.shape) if carrier is not None and c.relation in DEPTH
                      else boxes)
             v += violation(c.relation, where, tb, margin=margin, aspect=aspect, grounded=grounded,
-                           hang_lowest=lowest)
+                           hang_lowest=lowest, wall=hangs_on_wall(placed[c.themes[0]].label))
         return v
 
     def scores(centres: np.ndarray, boxes: np.ndarray) -> np.ndarray:
@@ -283,7 +283,7 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
             score -= params.room_weight * _pos_sum(room[None, :] - avail)
         for c, lowest in zip(soft, soft_lowest, strict=True):
             score -= params.soft_weight * violation(c.relation, boxes, [placed[c.themes[0]].box], aspect=aspect,
-                                                    hang_lowest=lowest)
+                                                    hang_lowest=lowest, wall=hangs_on_wall(placed[c.themes[0]].label))
         for b, gap in clear:
             side_gap = np.maximum(b[0] - (boxes[:, 0] + w), boxes[:, 0] - (b[0] + b[2]))
             score -= 4.0 * params.room_weight * _pos(gap - side_gap)
@@ -305,9 +305,15 @@ def place_one(request: PlacementRequest, placed: dict[str, PlacedObject], *, pri
     if not cons:
         ok = violations(boxes, 0.0) <= 1e-9  # the ground band
         if lifted and room is not None and room[3] > 0:  # raised for what goes below it: the room down to the
-            # canvas bottom where it fits (the score's room ends at the ground line, which a tall stack may pass)
-            roomy = ok & (1.0 - EDGE_MARGIN - boxes[:, 1] - h >= room[3])
-            ok = roomy if roomy.any() else ok
+            # ground line where it fits, where what stands under it stands (a dog under a clock on the wall: a clock
+            # with room only down to the canvas bottom left the dog standing below the floor), else down to the
+            # band's bottom, else to the canvas bottom (the score's room ends at the ground line, which a tall
+            # stack may pass)
+            for floor in (g_line, g_bottom, 1.0 - EDGE_MARGIN):
+                roomy = ok & (floor - boxes[:, 1] - h >= room[3])
+                if roomy.any():
+                    ok = roomy
+                    break
         return sample(centres, boxes, ok if ok.any() else np.ones(len(boxes), dtype=bool))
     # the intersection of the relation regions (placement margin), else of the plain relations
     # a held thing touches its holder: the plain relation, not its clear-of-the-theme placement margin
