@@ -6,22 +6,17 @@ wrongly before; parsed with the library's labels, as the pipeline parses them.""
 
 from __future__ import annotations
 
-from collections import Counter
+from functools import partial
 
 import pytest
 
 from app.language import parse_description
+from tests.language import readings
 from tests.language.library_labels import PICTURED
 
-
-def counts(text: str) -> Counter[str]:
-    return Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
-
-
-def relations(text: str) -> set[tuple[str, str, str]]:
-    d = parse_description(text, pictured=PICTURED)
-    label = {e.id: e.label for e in d.entities}
-    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
+counts = partial(readings.counts, pictured=PICTURED)
+relations = partial(readings.relations, pictured=PICTURED)
+not_drawn = partial(readings.not_drawn, pictured=PICTURED)
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -129,10 +124,6 @@ def test_a_compound_before_a_plural_stays_one_thing(text, want):
 ])
 def test_a_floor_covering_ending_in_ing_is_a_backdrop(text, want):
     assert counts(text) == want
-
-
-def not_drawn(text: str) -> dict[str, str]:
-    return {n.word: n.why for n in parse_description(text, pictured=PICTURED).not_drawn}
 
 
 @pytest.mark.parametrize(("text", "worn", "wearer"), [

@@ -6,22 +6,17 @@ library's labels, as the pipeline parses them."""
 
 from __future__ import annotations
 
-from collections import Counter
+from functools import partial
 
 import pytest
 
 from app.language import parse_description
+from tests.language import readings
 from tests.language.library_labels import PICTURED
 
-
-def counts(text: str) -> Counter[str]:
-    return Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
-
-
-def relations(text: str) -> set[tuple[str, str, str]]:
-    d = parse_description(text, pictured=PICTURED)
-    label = {e.id: e.label for e in d.entities}
-    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
+counts = partial(readings.counts, pictured=PICTURED)
+relations = partial(readings.relations, pictured=PICTURED)
+held = partial(readings.held, pictured=PICTURED)
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -139,12 +134,6 @@ def test_a_colour_after_colored_is_no_thing(text, want):
 
 def test_an_orange_after_painted_with_its_article_is_a_thing():
     assert counts("A man painted an orange.") == {"man": 1, "orange": 1}
-
-
-def held(text: str) -> set[tuple[str, str]]:
-    d = parse_description(text, pictured=PICTURED)
-    label = {e.id: e.label for e in d.entities}
-    return {(label[f.agent], label[f.theme]) for f in d.frames if f.verb == "holding"}
 
 
 @pytest.mark.parametrize(("text", "want"), [

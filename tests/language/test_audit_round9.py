@@ -7,25 +7,18 @@ library's labels, as the pipeline parses them."""
 from __future__ import annotations
 
 from collections import Counter
+from functools import partial
 
 import pytest
 
 from app.language import parse_description
+from tests.language import readings
 from tests.language.library_labels import PICTURED
 
-
-def counts(text: str) -> Counter[str]:
-    return Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
-
-
-def relations(text: str) -> set[tuple[str, str, str]]:
-    d = parse_description(text, pictured=PICTURED)
-    label = {e.id: e.label for e in d.entities}
-    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
-
-
-def not_drawn(text: str) -> dict[str, str]:
-    return {n.word: n.why for n in parse_description(text, pictured=PICTURED).not_drawn}
+counts = partial(readings.counts, pictured=PICTURED)
+relations = partial(readings.relations, pictured=PICTURED)
+not_drawn = partial(readings.not_drawn, pictured=PICTURED)
+holding = partial(readings.held, pictured=PICTURED)
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -173,12 +166,6 @@ def test_a_possessive_after_what_a_thing_has_with_it_is_the_things(text, want):
 
 def test_a_possessive_with_a_person_named_is_the_persons():
     assert counts("A woman with a phone up to her ear.") == {"woman": 1, "cell phone": 1}
-
-
-def holding(text: str) -> set[tuple[str, str]]:
-    d = parse_description(text, pictured=PICTURED)
-    label = {e.id: e.label for e in d.entities}
-    return {(label[f.agent], label[f.theme]) for f in d.frames if f.verb == "holding"}
 
 
 @pytest.mark.parametrize(("text", "want"), [

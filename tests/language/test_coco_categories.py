@@ -7,12 +7,18 @@ caption's first noun tagged a command ("tie sitting down"). Own sentences, parse
 from __future__ import annotations
 
 from collections import Counter
+from functools import partial
 
 import pytest
 
 from app.language import lexicon as lx
 from app.language import parse_description
+from tests.language import readings
 from tests.language.library_labels import PICTURED
+
+counts = partial(readings.counts, pictured=PICTURED)
+relations = partial(readings.relations, pictured=PICTURED)
+not_drawn = partial(readings.not_drawn, pictured=PICTURED)
 
 #: Labels whose plural needs no rule (one word for one or many), or names the setting, a place, a material, a part
 #: or the picture: reported or drawn as the setting, never an object of their own.
@@ -22,20 +28,6 @@ _IRREGULAR = {"person": "people", "man": "men", "woman": "women", "child": "chil
               "knife": "knives", "sheep": "sheep", "fish": "fish", "deer": "deer", "goose": "geese",
               "shelf": "shelves", "leaf": "leaves", "wolf": "wolves", "cactus": "cacti", "foot": "feet",
               "bookshelf": "bookshelves", "baby": "babies"}
-
-
-def counts(text: str) -> Counter[str]:
-    return Counter(e.label for e in parse_description(text, pictured=PICTURED).entities)
-
-
-def relations(text: str) -> set[tuple[str, str, str]]:
-    d = parse_description(text, pictured=PICTURED)
-    label = {e.id: e.label for e in d.entities}
-    return {(label[f.agent], f.relation.value, label[f.theme]) for f in d.frames}
-
-
-def not_drawn(text: str) -> dict[str, str]:
-    return {n.word: n.why for n in parse_description(text, pictured=PICTURED).not_drawn}
 
 
 def plural(label: str) -> str:
