@@ -3,33 +3,16 @@ to be on it does (visual audit, round 3: a laptop near a cat on a desk floated o
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from app.pipeline import Pipeline
-from app.scene.compose import silhouette
 from app.scene.generator import implicit_supports
-from tests.scene.drawn_checks import keep_pictures, sentence_stem
+from tests.scene.drawn_checks import keep_pictures, sentence_stem, surface_rows
 
 
 @pytest.fixture(scope="module")
 def pipeline() -> Pipeline:
     return Pipeline()
-
-
-def surface_rows(pipeline: Pipeline, scene, thing: str, support: str) -> np.ndarray:
-    """The top row of the support's drawn silhouette in each column under the middle half of the thing (px)."""
-    ax, _, aw, _ = scene.instance(thing).box_px
-    sx, sy, sw, sh = scene.instance(support).box_px
-    image = scene.pictures[support]
-    cut = pipeline.generator._cutouts.get(f"{image.candidate.provenance.source}:{image.key}", image.fetched, sw, sh)
-    sil = silhouette(cut.colour, cut.line)
-    if scene.instance(support).flip:
-        sil = sil[:, ::-1]
-    cols = sil[:, max(ax + aw // 4, sx) - sx : min(ax + aw - aw // 4, sx + sw) - sx]
-    filled = cols.any(axis=0)
-    assert filled.any(), "the thing is not over its support's picture"
-    return sy + np.argmax(cols, axis=0)[filled]
 
 
 BESIDE_A_LOAD = [

@@ -3,33 +3,19 @@ picture is lower than its box's top away from its highest point. Sentences of ou
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from app.pipeline import Pipeline
-from app.scene.compose import fit_box, silhouette
+from app.scene.compose import fit_box
 from app.scene.generator import RESTING_SINK
 from app.scene.render import content_aspect
 from app.scene.seating import seat_of
+from tests.scene.drawn_checks import surface_under
 
 
 @pytest.fixture(scope="module")
 def pipeline() -> Pipeline:
     return Pipeline()
-
-
-def surface_under(pipeline: Pipeline, scene, thing: str, support: str) -> int:
-    """The highest row of the support's drawn silhouette under the middle half of the thing (px)."""
-    ax, _, aw, _ = scene.instance(thing).box_px
-    sx, sy, sw, sh = scene.instance(support).box_px
-    image = scene.pictures[support]
-    cut = pipeline.generator._cutouts.get(f"{image.candidate.provenance.source}:{image.key}", image.fetched, sw, sh)
-    sil = silhouette(cut.colour, cut.line)
-    if scene.instance(support).flip:
-        sil = sil[:, ::-1]
-    cols = sil[:, max(ax + aw // 4, sx) - sx : min(ax + aw - aw // 4, sx + sw) - sx]
-    filled = cols.any(axis=0)
-    return sy + int(np.argmax(cols, axis=0)[filled].min())
 
 
 @pytest.mark.parametrize(
