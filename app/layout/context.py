@@ -40,6 +40,16 @@ OUTDOOR_ONLY: frozenset[str] = frozenset({
     "penguin", "polar bear", "swing", "slide", "sandbox",
 })
 OUTDOOR_INDOOR_FACTOR = 0.05
+#: Furniture and appliances of a room, whatever a few captions say (a bed has 4 captions, one of them at a beach:
+#: "two men lying on a bed" was drawn on the sand, the men's many beach captions outweighing it): eq. 4.5's
+#: product gets INDOOR_OUTDOOR_FACTOR on every outdoor context per such object. It is milder than
+#: OUTDOOR_INDOOR_FACTOR: a bed may be carried out, a bus is never in a room, so in "a refrigerator behind a stop
+#: sign" the street wins. A context the text names still wins ("a bed in a field").
+INDOOR_ONLY: frozenset[str] = frozenset({
+    "bed", "sofa", "toilet", "bathtub", "refrigerator", "oven", "microwave", "toaster", "fireplace", "bookshelf",
+    "washing machine", "urinal",
+})
+INDOOR_OUTDOOR_FACTOR = 0.2
 #: Things that are only ever on or in water: of the contexts only the sea shore draws water, so eq. 4.5's product
 #: gets WATER_FACTOR on every other context per such thing (COCO's few captions of boats put them in cities and
 #: fields as often as at sea: "a boat" was drawn on a meadow; a tree's prior still outweighs it). A fish may
@@ -93,6 +103,10 @@ class ContextPrior:
                 logp[c] += math.log(p[c])
             if lab.lower() in OUTDOOR_ONLY:  # a bus, a cow, a castle do not fit in a room
                 logp["indoor"] += math.log(OUTDOOR_INDOOR_FACTOR)
+            if lab.lower() in INDOOR_ONLY:  # a bed, a sofa, an oven are in a room
+                for c in CONTEXTS:
+                    if c != "indoor":
+                        logp[c] += math.log(INDOOR_OUTDOOR_FACTOR)
             if lab.lower() in WATER_ONLY:  # a boat, a whale need water
                 for c in CONTEXTS:
                     if c != WATER_CONTEXT:

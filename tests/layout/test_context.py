@@ -59,3 +59,15 @@ def test_water_does_not_overrule_a_named_setting_or_things_that_live_elsewhere()
     assert infer_context(["boat", "man"], explicit="road")[0] == "road"
     assert infer_context(["fish", "bowl", "table"])[0] == "indoor"  # a fish may be in a bowl
     assert infer_context(["surfboard", "car", "bus"])[0] == "road"  # a board carried on a car's roof
+
+
+@pytest.mark.parametrize("labels", [["man", "man", "bed"], ["man", "man", "man", "bed"], ["umbrella", "bed"],
+                                    ["bear", "refrigerator"], ["woman", "woman", "bathtub"]])
+def test_a_rooms_furniture_keeps_the_scene_in_the_room(labels: list[str]) -> None:
+    # a bed has four captions, one at a beach: two men on a bed had been drawn on the sand
+    assert infer_context(labels)[0] == "indoor"
+
+
+def test_a_thing_never_in_a_room_outweighs_a_rooms_furniture_and_a_named_setting_wins() -> None:
+    assert infer_context(["refrigerator", "stop sign"])[0] == "road"  # a bus is never in a room; a bed may be out
+    assert infer_context(["bed", "man"], explicit="rural field")[0] == "rural field"
