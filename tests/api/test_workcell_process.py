@@ -134,7 +134,13 @@ def test_the_api_reports_a_lost_physics_process_and_keeps_serving(client):
     assert client.post(s["links"]["commands"] + "?wait=false", json={"text": runner_command()}).status_code == 202
     read_events(client, s["id"], until="des")  # the castle is being built
     os.kill(live.runner.pid, signal.SIGKILL)
-    finished = read_events(client, s["id"], until="command_finished", follow=False)[-1]
+    # the server notices the death on its own time (under load, after this read had ended at a DES event): read the
+    # recorded events again until the command's end is among them (at most 60 s)
+    for _ in range(600):
+        finished = read_events(client, s["id"], until="command_finished", follow=False)[-1]
+        if finished["kind"] == "command_finished":
+            break
+        time.sleep(0.1)
     assert finished["status"] == "failed" and "ended (exit code -9)" in finished["message"]
     is_problem(client.get(s["links"]["camera"], params={"view": "side"}), 503)
     assert client.get("/api/health").status_code == 200

@@ -283,8 +283,12 @@ def test_what_rests_on_a_replaced_support_rests_on_each_new_picture(pipeline, te
     for _ in range(2):
         state = pipeline.edit(state, edit)
         seen.add(state.scene.instance(support).asset.asset_id)
-        # on the new picture's surface (its seat line, the lower bunk, the table top), not where the old one's was
-        assert abs(_bottom_on_its_support(pipeline, state, thing, support)) <= 3, state.scene.instance(support).asset
+        # on the new picture's surface (its seat line, the lower bunk, the table top), not where the old one's was,
+        # within what the scene counts as resting there (SceneGenerator._rested: 2 % of the thing's height, 2 px at
+        # least; a 320 px dog 5 px into a bed's blanket rests on it)
+        tolerance = max(3, int(0.02 * state.scene.instance(thing).box_px[3]))
+        assert abs(_bottom_on_its_support(pipeline, state, thing, support)) <= tolerance, (
+            state.scene.instance(support).asset)
         rec = pipeline.record(state)["fidelity"]
         assert all(r["shown"] for r in rec["relations"]), rec["relations"]
     assert len(seen) == 3
