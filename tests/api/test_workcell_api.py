@@ -314,5 +314,11 @@ def test_physics_runs_off_the_event_loop(client):
         time.sleep(0.2)
     assert rounds_running >= 5, rounds_running
     assert slowest < 0.5, slowest
-    events = read_events(client, s["id"], until="command_finished", follow=False)
+    # the castle may still be building after the 10 rounds (on a loaded machine): read the recorded events again
+    # until the command's end is among them (at most 120 s)
+    for _ in range(1200):
+        events = read_events(client, s["id"], until="command_finished", follow=False)
+        if events[-1]["kind"] == "command_finished":
+            break
+        time.sleep(0.1)
     assert events[-1]["status"] == "succeeded"
