@@ -4,14 +4,19 @@ over the hydrants he stood over, "home made" drawing a house). Sentences of our 
 
 from __future__ import annotations
 
+from functools import partial
+
 import pytest
 
 from app.language import lexicon as lx
 from app.language import parse_description
 from app.layout import plan_layout
 from app.pipeline import Pipeline, fidelity_report
+from tests.language import readings
+from tests.language.library_labels import PICTURED
 
-PICTURED = frozenset(Pipeline().library.label_names())
+_relations = partial(readings.relations, pictured=PICTURED)
+_not_drawn = partial(readings.not_drawn, pictured=PICTURED)
 
 
 def _read(text: str):
@@ -19,17 +24,7 @@ def _read(text: str):
 
 
 def _labels(text: str) -> list[str]:
-    return sorted(e.label for e in _read(text).entities)
-
-
-def _relations(text: str) -> set[tuple[str, str, str]]:
-    d = _read(text)
-    names = {e.id: e.label for e in d.entities}
-    return {(names[f.agent], f.relation.value, names[f.theme]) for f in d.frames}
-
-
-def _not_drawn(text: str) -> dict[str, str]:
-    return {n.word: n.why for n in _read(text).not_drawn}
+    return sorted(readings.counts(text, pictured=PICTURED).elements())
 
 
 @pytest.mark.parametrize(
