@@ -277,7 +277,7 @@ def worn_pairs(frames: Sequence[RelationFrame]) -> list[tuple[str, str]]:
 def _lying(description: Description, wearer: str, asset_pose: str | None) -> bool:
     """Is the wearer drawn lying: its picture's pose, or (a picture of no pose) the text lays it down?"""
     if asset_pose is not None:
-        return asset_pose == "lying"
+        return asset_pose == LYING
     try:
         return description.entity(wearer).state == LYING
     except KeyError:
