@@ -15,7 +15,6 @@ layouts of the training prompts); ``--fill 1`` lays out without it.
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import sys
 import time
@@ -31,11 +30,7 @@ from app.errors import SketchbotInputError  # noqa: E402
 from app.layout.priors import BoxPrior, SpatialPriors  # noqa: E402
 from app.pipeline import Pipeline  # noqa: E402
 from bench.fidelity import category, centre, direction_ok, iou, pick  # noqa: E402
-from scripts.train_priors import calibrate_fill, train_boxes  # noqa: E402
-
-
-def fold_of(item: dict) -> int:
-    return int(hashlib.sha1(str(item["id"]).encode()).hexdigest(), 16) % 2
+from scripts.train_priors import calibrate_fill, fold_of, train_boxes  # noqa: E402
 
 
 def score(st: Counter[str], relation: str, boxes: list, gold: list) -> None:
@@ -74,7 +69,7 @@ def main() -> int:
             else:
                 data = train_boxes(train)
                 # the fill is calibrated on the training fold too (it runs the layouts of the training prompts)
-                data["fill"] = calibrate_fill(train, data) if args.fill is None else args.fill
+                data["fill"] = calibrate_fill(train) if args.fill is None else args.fill
                 fills.append(data["fill"])
                 priors.boxes = BoxPrior(data)
             means: dict[str, list] = defaultdict(list)

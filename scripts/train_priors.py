@@ -24,6 +24,7 @@ Deterministic: no randomness, sorted keys.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import re
 import sys
@@ -315,14 +316,25 @@ def train_boxes(items: list[dict]) -> dict:
 FILL_SEEDS: tuple[int, ...] = (0, 1)
 
 
-def calibrate_fill(items: list[dict], boxes: dict, seeds: tuple[int, ...] = FILL_SEEDS) -> float:
+def fold_of(item: dict) -> int:
+    """The fold (0 or 1) of an NSR-1K item: a stable hash of its id (of its prompt where it has none)."""
+    return int(hashlib.sha1(str(item.get("id", item.get("prompt", ""))).encode()).hexdigest(), 16) % 2
+
+
+def calibrate_fill(items: list[dict], seeds: tuple[int, ...] = FILL_SEEDS) -> float:
     """The fill of :data:`app.layout.priors.FILL_GRID` whose layouts of the ``items``' prompts (the layout stage as
-    ``sketchbot layout --batch`` runs it, with the box prior ``boxes`` trained on the same items) have the most
-    boxes with IoU > 0.5 against their COCO boxes, among the fills whose layouts get the vertical order of the
-    two objects right (against the COCO boxes, where they are more than 0.05 apart) at least as often as fill 1
-    does: a larger scene must not buy overlap with a worse picture. Ties go to the smaller fill. A calibration of
-    the layout engine against the pictures, so it runs the pipeline; ``bench/box_folds.py`` calibrates it on one
-    fold and measures it on the other."""
+    ``sketchbot layout --batch`` runs it) have the most boxes with IoU > 0.5 against their COCO boxes, among the
+    fills whose layouts get the vertical order of the two objects right (against the COCO boxes, where they are
+    more than 0.05 apart) at least as often as fill 1 does: a larger scene must not buy overlap with a worse
+    picture. Ties go to the smaller fill. A calibration of the layout engine against the pictures, so it runs the
+    pipeline.
+
+    Each prompt is laid out with a box prior trained on the other fold (:func:`fold_of`), never on itself. With a
+    prior that has seen the prompt, its typical boxes already sit on that prompt's COCO boxes, and a larger fill
+    looks better than it is: in-sample the count chose fill 1.3 by one hit in 1,476 (471 against 470), while
+    across folds 1.3 had fewer hits than 1.2 and the worst vertical order of the grid (``bench/box_folds.py
+    --fill F --seeds 0 1 2``: IoU 0.135 / 0.142 at 1.3 against 0.138 / 0.148 at 1.2, templates / natural). A
+    fold with nothing in the other one (a handful of items) is laid out with the prior of all of them."""
     from app.errors import SketchbotInputError
     from app.layout.priors import FILL_GRID, SpatialPriors
     from app.pipeline import Pipeline
@@ -331,26 +343,33 @@ def calibrate_fill(items: list[dict], boxes: dict, seeds: tuple[int, ...] = FILL
     pipeline = Pipeline()
     priors = SpatialPriors.default()  # the instance placement uses; its box prior is swapped per candidate
     shipped = priors.boxes
-    prompts = [it["prompt"] for it in items]
+    folds = [[it for it in items if fold_of(it) == k] for k in (0, 1)]
+    trained = [train_boxes([it for it in items if fold_of(it) != k] or items) for k in (0, 1)]
     hits: dict[float, int] = {}
     vertical: dict[float, int] = {}  # pairs in the COCO boxes' vertical order
     try:
         for fill in FILL_GRID:
-            priors.boxes = BoxPrior({**boxes, "fill": fill})
             hits[fill] = vertical[fill] = 0
-            for seed in seeds:
-                for it, lay in zip(items, pipeline.plan_many(prompts, seed=seed), strict=True):
-                    if isinstance(lay, SketchbotInputError):
-                        continue
-                    o1 = pick(lay.objects, it["obj1"][0])
-                    o2 = pick(lay.objects, it["obj2"][0], o1.id if o1 else None)
-                    hits[fill] += sum(o is not None and iou(o.box, tuple(it[k][1])) > 0.5
-                                      for o, k in ((o1, "obj1"), (o2, "obj2")))
-                    g1, g2 = centre(tuple(it["obj1"][1])), centre(tuple(it["obj2"][1]))
-                    if o1 is not None and o2 is not None and abs(g1[1] - g2[1]) > 0.05:
-                        vertical[fill] += (o1.centre[1] - o2.centre[1]) * (g1[1] - g2[1]) > 0
+            for fold, boxes in zip(folds, trained, strict=True):
+                if not fold:
+                    continue
+                priors.boxes = BoxPrior({**boxes, "fill": fill})
+                for seed in seeds:
+                    layouts = pipeline.plan_many([it["prompt"] for it in fold], seed=seed)
+                    for it, lay in zip(fold, layouts, strict=True):
+                        if isinstance(lay, SketchbotInputError):
+                            continue
+                        o1 = pick(lay.objects, it["obj1"][0])
+                        o2 = pick(lay.objects, it["obj2"][0], o1.id if o1 else None)
+                        hits[fill] += sum(o is not None and iou(o.box, tuple(it[k][1])) > 0.5
+                                          for o, k in ((o1, "obj1"), (o2, "obj2")))
+                        g1, g2 = centre(tuple(it["obj1"][1])), centre(tuple(it["obj2"][1]))
+                        if o1 is not None and o2 is not None and abs(g1[1] - g2[1]) > 0.05:
+                            vertical[fill] += (o1.centre[1] - o2.centre[1]) * (g1[1] - g2[1]) > 0
     finally:
         priors.boxes = shipped
+    print("fill calibration (hits / vertical pairs):",
+          ", ".join(f"{f}: {hits[f]} / {vertical[f]}" for f in FILL_GRID), file=sys.stderr)
     return choose_fill(hits, vertical)
 
 
@@ -396,7 +415,7 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / "context.json").write_text(json.dumps(context, sort_keys=True, indent=1))
     nsr = json.loads((args.data / "nsr1k" / "spatial.train.json").read_text())
     boxes = train_boxes(nsr)
-    boxes["fill"] = calibrate_fill(nsr, boxes)
+    boxes["fill"] = calibrate_fill(nsr)
     (args.out / "boxes.json").write_text(json.dumps(boxes, sort_keys=True, indent=1))
     drawn = train_drawn(args.library)
     (args.out / "drawn.json").write_text(json.dumps(drawn, sort_keys=True, indent=1))

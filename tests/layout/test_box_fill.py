@@ -140,7 +140,7 @@ def test_calibration_ties_go_to_the_smallest_fill() -> None:
     # gold boxes no layout can hit (specks in a corner): every fill hits none, and the fill stays 1
     items = [_item("left", ("cat", [0.0, 0.0, 0.01, 0.01]), ("dog", [0.99, 0.99, 0.01, 0.01]),
                    "a cat to the left of a dog")]
-    assert calibrate_fill(items, train_boxes(items), seeds=(0,)) == 1.0
+    assert calibrate_fill(items, seeds=(0,)) == 1.0
     assert not math.isnan(SpatialPriors.default().boxes.fill)  # the shipped instance is restored
 
 
