@@ -22,6 +22,12 @@ it (lowered, as far as the canvas allows, until the whole body is below the grou
 the sand), the body centred where the person stood or beside it (:data:`LYING_PLACES`), facing the way the person
 was drawn. An animal keeps its picture.
 
+**On a thing not drawn.** A person the text lays on a thing the library has no picture of ("a boy lying on a beach
+towel", "a woman sleeping on a blanket", "a girl lying on a rug": an "on" or "in" frame with a lying verb,
+:data:`app.scene.seating.LYING_VERBS`, every theme of which is missing from the drawing) is laid on the ground the
+same way, where the thing would lie: standing there upright read as a person standing in the field. The relation to
+the missing thing stays reported as not drawn, and is not one of those the change must keep (:func:`lying_on_undrawn`).
+
 Either change is kept only where every other stated relation the layout satisfied still holds by the layout's own
 predicate with the object's layout box made what is drawn of it, and nothing more is hidden (the rule of occupants
 and seating); otherwise the object stays as drawn. A person who holds or carries something stays standing: the
@@ -41,7 +47,7 @@ from app.scene.boxes import layout_box
 from app.scene.holding import carried_along, kept_trial, relation_checks
 from app.scene.library import Asset
 from app.scene.occupants import SEEN_SHARE
-from app.scene.seating import PosedPicture, Seat, placed_seated
+from app.scene.seating import LYING_VERBS, PosedPicture, Seat, placed_seated
 from app.scene.supervision import Drawn
 
 #: Who is drawn partly under water: people and (land) animals.
@@ -126,6 +132,22 @@ def lying_on_ground(d: Drawn, posed: PosedPicture, current: Asset | None, statur
     return new
 
 
+def lying_on_undrawn(description: Description, drawn_ids: Collection[str]) -> dict[str, tuple[str, ...]]:
+    """The people of ``drawn_ids`` the text lays on a thing that is not drawn (an "on" or "in" frame with a lying
+    verb none of whose themes is among ``drawn_ids``: "a man lying on a towel" and no towel picture), each with the
+    themes of that frame; one the text puts in a state of its own ("lying on the sand") is not among them."""
+    stated = {e.id for e in description.entities if e.state is not None}
+    labels = {e.id: e.label for e in description.entities}
+    out: dict[str, tuple[str, ...]] = {}
+    for fr in description.frames:
+        if (Relation(fr.relation) in (Relation.ON, Relation.IN) and fr.themes and fr.agent in drawn_ids
+                and fr.agent not in stated and label_group(labels.get(fr.agent, "")) == "person"
+                and (fr.verb or "").lower().startswith(LYING_VERBS)
+                and not any(t in drawn_ids for t in fr.themes)):
+            out.setdefault(fr.agent, tuple(fr.themes))
+    return out
+
+
 def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, posed_picture: PosedPicture,
                asset_of: Callable[[Drawn], Asset | None], size: tuple[int, int], movable: Collection[str] | None = None
                ) -> tuple[list[Drawn], Layout]:
@@ -133,12 +155,13 @@ def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, 
     ground drawn lying (see the module docstring), where that keeps every other relation the layout satisfies and
     hides nothing more. Returns the drawn objects and the layout with their boxes made what is drawn of them; the
     inputs are not modified."""
-    states = {e.id: e.state for e in description.entities if e.state is not None}
+    ids = {d.instance.id for d in drawn}
+    undrawn = lying_on_undrawn(description, ids)
+    states = {e.id: e.state for e in description.entities if e.state is not None} | dict.fromkeys(undrawn, LYING)
     if not states:
         return drawn, layout
     frames = [RelationFrame(r.agent, Relation(r.relation), tuple(r.themes)) for r in layout.relations]
     checks, hidden = relation_checks(layout, frames, description)
-    ids = {d.instance.id for d in drawn}
     by_id = {o.id: o for o in layout.objects}
     out = list(drawn)
     changed = False
@@ -165,7 +188,9 @@ def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, 
             if new is None:
                 continue
             seen = new.instance.clip_px or new.instance.box_px
-            kept = kept_trial(layout, {oid: layout_box(seen, *size)}, frames, description, checks, hidden)
+            # (the relation to a thing not drawn is reported so whatever is drawn: the change need not keep it)
+            kept = kept_trial(layout, {oid: layout_box(seen, *size)}, frames, description, checks, hidden,
+                              exempt=lambda c, oid=oid: c.agent == oid and set(c.themes) <= set(undrawn.get(oid, ())))
             if kept is not None:
                 out[k] = new
                 layout, checks, hidden = kept
@@ -175,4 +200,4 @@ def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, 
     return (out, replace(layout, relations=checks)) if changed else (drawn, layout)
 
 
-__all__ = ["ANIMAL_SEEN", "WADING_SEEN", "WATER_BIRDS", "in_setting", "seen_share", "submerged"]
+__all__ = ["ANIMAL_SEEN", "WADING_SEEN", "WATER_BIRDS", "in_setting", "lying_on_undrawn", "seen_share", "submerged"]
