@@ -1260,6 +1260,12 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         lemma = tok.lemma_.lower()
         # "a remote riding a refrigerator": the subject tagged an adjective, its verb in -ing a noun with an object
         misread = tok.pos_ == "NOUN" and tok.dep_ == "ROOT" and any(c.dep_ == "dobj" for c in tok.children)
+        # "a man wearing a helmet riding a motorcycle": the -ing form after a worn thing tagged a second object of
+        # "wearing", with an object of its own; it is a verb of the wearer's
+        misread_after = tok.pos_ == "NOUN" and tok.dep_ == "dobj" and tok.lower_.endswith("ing") and (
+            tok.head.pos_ == "VERB" and tok.head.i < tok.i and any(c.dep_ == "dobj" for c in tok.children)
+            and _verb_of_ing(tok.lower_) != tok.lower_)
+        misread = misread or misread_after
         if misread:
             lemma = _verb_of_ing(tok.lower_)
         if (tok.pos_ != "VERB" and not misread) or (lemma not in VERB_RELATIONS and lemma not in HOLD_VERBS):
@@ -1291,10 +1297,12 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         if subj is None and tok.dep_ in ("conj", "advcl", "xcomp") and tok.head.pos_ in ("VERB", "AUX"):
             # "a giraffe wearing a tie and holding a remote", "a bear sitting on a toilet reading a book": the
             # subject of the verb it is joined to or says more of
-            first = tok.head
-            subj, _ = _subject_of(first, mentions)
-            if subj is None and first.dep_ in ("acl", "relcl"):
-                subj = mention_at(mentions, first.head.i)
+            subj = _subject_up(doc, tok.head, mentions)
+        if subj is None and tok.dep_ == "dobj" and tok.lower_.endswith("ing") and tok.head.pos_ == "VERB" and (
+            tok.head.i < tok.i and (misread_after or tok.pos_ == "VERB")
+        ):
+            # "a boy wearing a helmet holding a skateboard": the -ing form parsed as a second object of "wearing"
+            subj = _subject_up(doc, tok.head, mentions)
         if subj is None and tok.dep_ == "ROOT":
             # "a crate holding two melons": a caption with no finite verb, its noun parsed as a modifier of it
             before = next((c for c in tok.children if c.i < tok.i and (
@@ -1304,6 +1312,9 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             continue
         if lemma in HOLD_VERBS and _held_at_own_part(tok, obj):
             continue  # "a dog holding a ball in its mouth": the phrase says where (the ball in the dog)
+        if tok.dep_ == "acl" and subj is mention_at(mentions, tok.head.i):
+            # "a man wearing a cap carrying a bag": the participle hung on the worn thing is the wearer's
+            subj = _wearer_instead(doc, tok, subj, mentions, {id(theme)}) or subj
         if lemma in HOLD_VERBS:
             if tok.dep_ == "acl" and subj is mention_at(mentions, tok.head.i):
                 subj = _holder_with_hands(doc, tok, subj, mentions)
@@ -1320,6 +1331,25 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             made = [f for f in made if f.themes[0] == theme.entity_ids[0]]
         out.extend(made)
     return out
+
+
+def _subject_up(doc: Doc, first: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The subject of the verb another verb is joined to or says more of (``first``), or the noun that verb
+    describes. A worn thing after "and" tagged a verb is climbed over to its wearer: "a man wearing a jacket and
+    tie riding a bicycle" ("tie" joined to "wearing"), "a man in a suit and tie riding a horse" ("tie" joined to
+    the man): the wearer rides."""
+    subj, _ = _subject_of(first, mentions)
+    while subj is None and first.dep_ == "conj" and first.head.i < first.i and (
+        word_lemma(first) in lx.WORN_NOUNS | lx.WEARABLE_LABELS
+    ):
+        first = first.head
+        found = mention_at(mentions, first.i)
+        if found is not None and found.kind == "object" and first.pos_ in NOUN_POS:
+            return found
+        subj, _ = _subject_of(first, mentions)
+    if subj is None and first.dep_ in ("acl", "relcl"):
+        subj = mention_at(mentions, first.head.i)
+    return subj
 
 
 def _verb_of_ing(word: str) -> str:

@@ -1,0 +1,41 @@
+"""Readings of the tenth round of the issue-12 language audit, on descriptions of the unexpected (ordinary caption
+syntax with an object word swapped for another COCO category): a rider or a holder who wears something, a
+participle after the thing one is next to, what is fought over, what is held up to a part of the body, a plural
+compound the tagger read as a verb, and words that name no second thing before a worn or a seen one. Own
+sentences, each read wrongly before; parsed with the library's labels, as the pipeline parses them."""
+
+from __future__ import annotations
+
+from functools import partial
+
+import pytest
+
+from tests.language import readings
+from tests.language.library_labels import PICTURED
+
+counts = partial(readings.counts, pictured=PICTURED)
+relations = partial(readings.relations, pictured=PICTURED)
+not_drawn = partial(readings.not_drawn, pictured=PICTURED)
+holding = partial(readings.held, pictured=PICTURED)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the verb after what one wears is the wearer's, however the parse hangs it: a second object of "wearing"
+    ("A man wearing a helmet riding a motorcycle.", ("man", "on", "motorcycle")),
+    ("A girl wearing a helmet riding a scooter.", ("girl", "on", "scooter")),
+    # a worn thing after "and" tagged a verb, joined to "wearing" or to the wearer
+    ("A man wearing a jacket and tie riding a bicycle.", ("man", "on", "bicycle")),
+    ("A man in a suit and tie riding a horse.", ("man", "on", "horse")),
+])
+def test_a_rider_who_wears_something_still_rides(text, want):
+    assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A boy wearing a helmet holding a skateboard.", ("skateboard", "next_to", "boy")),
+    # the participle hung on the worn thing
+    ("A man wearing a cap carrying a bag.", ("bag", "next_to", "man")),
+    ("A man wearing a tie holding a phone.", ("cell phone", "next_to", "man")),
+])
+def test_a_holder_who_wears_something_still_holds(text, want):
+    assert want in relations(text)
