@@ -338,6 +338,8 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
     if not from_inside and any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):
         return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
     holder = prep.head
+    if holder.pos_ == "ADV" and holder.dep_ in ("advmod", "prep") and holder.head.i < holder.i:
+        holder = holder.head  # "a man next to a car holding an umbrella": the adverb of "next to" hangs on the man
     if prep.lower_ == "of" and holder.dep_ == "pobj" and mention_at(mentions, holder.i) is None:
         holder = holder.head.head  # "a lady in front of a store standing on a skateboard": the phrase's holder
     # (a thing that sits or stands somewhere is the one doing what is said next, in a sentence of the unexpected:

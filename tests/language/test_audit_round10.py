@@ -39,3 +39,21 @@ def test_a_rider_who_wears_something_still_rides(text, want):
 ])
 def test_a_holder_who_wears_something_still_holds(text, want):
     assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want", "absent"), [
+    # the participle after "next to" a thing is the one's next to it: the thing does not hold, eat or sleep
+    ("A girl next to a tree holding a kite.", ("kite", "above", "girl"), ("kite", "above", "tree")),
+    ("A boy next to a fence eating an apple.", ("apple", "next_to", "boy"), ("fence", "next_to", "apple")),
+    ("A cat next to a sofa sleeping on a rug.", ("cat", "on", "rug"), ("sofa", "on", "rug")),
+])
+def test_a_participle_after_next_to_a_thing_is_the_ones_beside_it(text, want, absent):
+    got = relations(text)
+    assert want in got
+    assert absent not in got
+
+
+def test_a_participle_after_next_to_one_who_can_do_it_stays():
+    # a person one is next to keeps the participle, and a surface still holds what is on it
+    assert ("baby", "man") in holding("A woman sitting next to a man holding a baby.")
+    assert ("cup", "on", "table") in relations("A man next to a table holding a cup.")
