@@ -1242,10 +1242,14 @@ def _held_at_own_part(verb: Token, obj: Token) -> bool:
     """Whether a holding verb says where on the holder the thing is held: a preposition on the verb or its
     object whose noun is the holder's own ("in its mouth", "on his back", "under her arm")."""
     for head in (verb, obj):
-        for prep in (c for c in head.children if c.dep_ == "prep"):
+        # held up "to" a part of one's own is still in the hand ("holding a phone to her ear")
+        for prep in (c for c in head.children if c.dep_ == "prep" and c.lower_ not in _TOWARD_PREPS):
             if any(p.dep_ == "poss" for pobj in prep.children if pobj.dep_ == "pobj" for p in pobj.children):
                 return True
     return False
+
+
+_TOWARD_PREPS = frozenset({"to", "toward", "towards", "against"})
 
 
 def _can_hold(doc: Doc, m: Mention) -> bool:
@@ -1296,6 +1300,12 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             # "a girl holds a kite and a boy holds a ball": the tagger may take the second clause's subject for a
             # conjunct of the first clause's object; it is this verb's own subject, right before it
             subj = _clause_subject_before(doc, tok, mentions)
+        if subj is None and tok.dep_ == "conj" and tok.tag_ == "VBG" and tok.head.pos_ in NOUN_POS and (
+            tok.head.i < tok.i
+        ):
+            # "a goalie by the net and holding the ball": the -ing form joined to the noun it says more of
+            found = mention_at(mentions, tok.head.i)
+            subj = found if found is not None and found.kind == "object" else None
         if subj is None and tok.dep_ in ("conj", "advcl", "xcomp") and tok.head.pos_ in ("VERB", "AUX"):
             # "a giraffe wearing a tie and holding a remote", "a bear sitting on a toilet reading a book": the
             # subject of the verb it is joined to or says more of

@@ -57,3 +57,20 @@ def test_a_participle_after_next_to_one_who_can_do_it_stays():
     # a person one is next to keeps the participle, and a surface still holds what is on it
     assert ("baby", "man") in holding("A woman sitting next to a man holding a baby.")
     assert ("cup", "on", "table") in relations("A man next to a table holding a cup.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # held up "to" or "against" a part of one's own is still held: in the hand
+    ("A man holding a phone to his ear.", ("cell phone", "man")),
+    ("A boy holding a kitten against his chest.", ("cat", "boy")),
+    # an -ing form joined by "and" to the noun it says more of is that one's
+    ("A woman on a bench and holding an umbrella.", ("umbrella", "woman")),
+    ("A coach by the fence and holding a ball.", ("ball", "person")),
+])
+def test_held_up_to_a_part_or_after_and_is_still_held(text, want):
+    assert want in holding(text)
+
+
+def test_held_at_a_part_of_ones_own_is_still_placed_there():
+    assert ("ball", "in", "dog") in relations("A dog holding a ball in its mouth.")
+    assert ("bag", "on", "man") in relations("A man holding a bag on his back.")
