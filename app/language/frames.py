@@ -364,6 +364,10 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
 
 
 _INSIDE_WORDS = frozenset({"in", "inside", "into", "within"})
+#: Verbs (and their nouns) of contending: what they are "over" is what they contend for, not a thing below them.
+_CONTENDING_VERBS = frozenset({"fight", "argue", "contend", "compete", "quarrel", "squabble", "bicker", "battle",
+                               "struggle", "tussle", "scuffle", "feud", "clash", "haggle", "wrestle", "vie", "spar",
+                               "dispute", "tug"})
 #: Verbs of where one is (sitting at a desk, standing on a box): what is said after the place is the one's there.
 _POSTURE_VERBS = frozenset({"sit", "stand", "lie", "lay", "rest", "perch", "kneel", "crouch", "wait", "squat"})
 
@@ -551,6 +555,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
                 continue  # "a hat made out of bananas": what it is made of, no place
             if word_lemma(verb) in _OUT_OF_AT_VERBS:
                 relation = Relation.NEXT_TO  # "a dog eating out of a bowl": at it, not in it
+        if relation is Relation.ABOVE and doc[match.start : match.end].text.lower() == "over" and (
+            word_lemma(doc[match.start].head) in _CONTENDING_VERBS
+        ):
+            relation = Relation.NEAR  # "two dogs fighting over a frisbee": it is what they fight for, at it, not below
         on_head = doc[match.start].head
         # (an -ing form tagged a noun has itself as its lemma: "typing" is the verb "type" all the same)
         on_verb = word_lemma(on_head) if word_lemma(on_head) in _WORKING_ON_VERBS | _CALL_ON_VERBS else next(

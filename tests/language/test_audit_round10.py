@@ -74,3 +74,23 @@ def test_held_up_to_a_part_or_after_and_is_still_held(text, want):
 def test_held_at_a_part_of_ones_own_is_still_placed_there():
     assert ("ball", "in", "dog") in relations("A dog holding a ball in its mouth.")
     assert ("bag", "on", "man") in relations("A man holding a bag on his back.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # what is fought or argued "over" is what they contend for: at it, not below them
+    ("Two dogs fighting over a frisbee.", ("dog", "near", "frisbee")),
+    ("Two birds squabbling over a piece of bread.", ("bird", "near", "bread")),
+    ("Two cats wrestling over a ball of yarn.", ("cat", "near", "ball")),
+])
+def test_what_is_fought_over_is_near_not_below(text, want):
+    got = relations(text)
+    assert want in got
+    assert (want[0], "above", want[2]) not in got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A bird flying over a boat.", ("bird", "above", "boat")),
+    ("A lamp hanging over a table.", ("lamp", "above", "table")),
+])
+def test_over_after_other_verbs_is_still_above(text, want):
+    assert want in relations(text)
