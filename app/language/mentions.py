@@ -392,6 +392,9 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         # "car park"
         # "some teddy bears", "two hot dogs" with the plural tagged a verb: a number of more than one counts no verb
         counted = doc[head].tag_ == "VBZ" and start > lo and (_number(doc[start - 1]) or 0) > 1
+        # "Teddy bears on a sofa": the first word tagged a name, the subject of the plural read as its verb
+        counted = counted or (doc[head].tag_ == "VBZ" and doc[start].tag_ == "NNP" and doc[start].dep_ == "nsubj"
+                              and doc[start].head.i == head)
         last = lows[head] if doc[head].tag_.startswith("VB") and not counted else lemmas[head]
         words = [*lows[start:head], last]
         key = " ".join(words)

@@ -94,3 +94,20 @@ def test_what_is_fought_over_is_near_not_below(text, want):
 ])
 def test_over_after_other_verbs_is_still_above(text, want):
     assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a multiword name first in its sentence, its first word tagged a name and its plural read as its verb, is
+    # that thing, many ("bears" alone drew two bears; with a participle after it, one teddy bear)
+    ("Teddy bears at a fair using cameras.", {"teddy bear": 2, "camera": 2}),
+    ("Teddy bears in a shop window.", {"teddy bear": 2}),
+    ("Teddy bears on a sofa.", {"teddy bear": 2, "sofa": 1}),
+])
+def test_a_multiword_plural_tagged_a_verb_is_many(text, want):
+    got = counts(text)
+    assert {k: got[k] for k in want} == want
+    assert "bear" not in got
+
+
+def test_a_multiword_singular_before_its_verb_is_one():
+    assert counts("A teddy bear bears a sign.")["teddy bear"] == 1
