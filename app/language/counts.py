@@ -420,11 +420,17 @@ def _a_number(m: re.Match[str], mention: Mention) -> Reading | None:
     return Reading.span(2, 6, 3, f"{m[0].strip()} (2-6)", soft=True) if mention.plural else None
 
 
+#: Group nouns said as a likeness (a setting word, a cloud): many of a plural, one mass of a singular.
+_FIGURATIVE_GROUPS = frozenset({"sea", "ocean", "mountain", "forest", "cloud"})
+
+
 @_pattern(r"(?:(?:a|an|the|these|those) )?(\w+) of")
 def _group_noun(m: re.Match[str], mention: Mention) -> Reading | None:
     n = lx.GROUP_NOUNS.get(m[1])
     if n is None or n < 2 or m[1] in _NUMBER_NOUNS:  # "the number of cats is ...": the sentence says (below)
         return None  # also "a picture of dogs", "a slice of cake": the plural or singular as it stands
+    if m[1] in _FIGURATIVE_GROUPS and not mention.plural:
+        return None  # "a cloud of smoke", "a mountain of rice": one mass of it; "a sea of people" are many
     return Reading.span(2, 6, n, f"a {m[1]} of (2-6)", soft=True)
 
 

@@ -735,6 +735,7 @@ GROUP_NOUNS: dict[str, int] = {
     "ocean": 4,
     "mountain": 4,
     "forest": 4,
+    "cloud": 4,
     # "dozens / hundreds of birds": that many, capped where the description's counts are solved (counts.py)
     "dozen": 12,
     "score": 20,

@@ -111,3 +111,17 @@ def test_a_multiword_plural_tagged_a_verb_is_many(text, want):
 
 def test_a_multiword_singular_before_its_verb_is_one():
     assert counts("A teddy bear bears a sign.")["teddy bear"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "a cloud of" a thing is that thing, as "a sea of" is: no cloud in the sky; a singular is one mass of it
+    ("A truck driving through a cloud of steam.", {"truck": 1, "steam": 1}),
+    ("A cloud of flies around a cow.", {"fly": 4, "cow": 1}),
+    ("A mountain of rice on a plate.", {"rice": 1, "plate": 1}),
+])
+def test_a_cloud_of_things_is_those_things(text, want):
+    assert counts(text) == want
+
+
+def test_a_cloud_on_its_own_is_still_a_cloud():
+    assert counts("A plane flying into a cloud.")["cloud"] == 1
