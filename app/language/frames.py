@@ -495,6 +495,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     worked_on: Mention | None = None  # the thing of a "working on" phrase just read ("typing on a laptop")
     for k, (match, themes) in enumerate(planned):
         verb: Token | None = None
+        if _places_the_setting(doc, match, mentions):
+            continue
         holder = _holder_before(doc, match, planned[k - 1] if k else None, state)
         if holder is None and worked_on is not None and match.relation is Relation.ON and not match.inverse and (
             worked_on.end == match.start
@@ -688,6 +690,23 @@ def _aimed_at(at: Token) -> bool:
     word = head.lower_  # the lemma, or the word less its ending where the tagger took it for a noun ("barking")
     stems = {head.lemma_.lower(), word, word[:-3], word[:-3] + "e", word[:-4], word[:-1], word[:-2]}
     return bool(stems & AT_AIMED_VERBS)
+
+
+def _places_the_setting(doc: Doc, match: PhraseMatch, mentions: Sequence[Mention]) -> bool:
+    """Whether an "in" phrase right after a place of the setting that is not drawn says where that place is, in a
+    land form or another place: "a plane over a city in the mountains", "a bird flying over a town in the hills"
+    (the town is in the hills, the bird above it), however the parse hangs the phrase."""
+    if match.relation is not Relation.IN or match.inverse or match.end - match.start != 1 or match.start < 1:
+        return False
+    if doc[match.start].lower_ != "in":
+        return False
+    place = doc[match.start - 1]
+    where = next((c for c in doc[match.start].children if c.dep_ == "pobj"), None)
+    if where is None or not (word_lemma(where) in lx.LANDSCAPE_WORDS or word_lemma(where) in lx.CONTEXT_NOUNS):
+        return False  # "a cat in a room in a box": in the box
+    found = mention_at(mentions, place.i)
+    return place.pos_ in NOUN_POS and place.dep_ == "pobj" and word_lemma(place) in lx.CONTEXT_NOUNS and (
+        found is None or found.kind == "context")
 
 
 def _holder_before(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list[Mention]] | None,

@@ -125,3 +125,20 @@ def test_a_cloud_of_things_is_those_things(text, want):
 
 def test_a_cloud_on_its_own_is_still_a_cloud():
     assert counts("A plane flying into a cloud.")["cloud"] == 1
+
+
+@pytest.mark.parametrize(("text", "absent"), [
+    # "in" a land form right after a place of the setting says where that place is, not the thing before it
+    ("A bird flying over a town in the hills.", ("bird", "in", "hill")),
+    ("A kite high above a village park in the mountains.", ("kite", "in", "mountain")),
+])
+def test_in_the_hills_after_a_place_is_that_places(text, absent):
+    assert absent not in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A man on a street in a car.", ("man", "in", "car")),
+    ("A cat in a room in a box.", ("cat", "in", "box")),
+])
+def test_in_a_thing_after_a_place_is_still_the_things(text, want):
+    assert want in relations(text)
