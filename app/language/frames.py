@@ -379,7 +379,15 @@ def _wearer_instead(doc: Doc, via: Token, m: Mention, mentions: Sequence[Mention
     or the thing "with" it) does. ``via``: the word the climb came up from to the worn thing. None when the
     thing is not worn so or the climb did not come through an -ing form."""
     worn = doc[m.head]
-    if m.label not in lx.WEARABLE_LABELS or via.head.i != worn.i or not via.lower_.endswith("ing") or (
+    return _wearer_of(doc, worn, via, mentions, theme_ids) if m.label in lx.WEARABLE_LABELS or (
+        word_lemma(worn) in lx.WORN_NOUNS) else None
+
+
+def _wearer_of(doc: Doc, worn: Token, via: Token, mentions: Sequence[Mention],
+               theme_ids: set[int]) -> Mention | None:
+    """The one wearing the worn thing at ``worn`` (drawn or not), when the climb came to it from the -ing form
+    ``via`` (see :func:`_wearer_instead`); None otherwise."""
+    if via.head.i != worn.i or not via.lower_.endswith("ing") or (
         via.dep_ not in ("acl", "relcl")
     ):
         return None
@@ -387,8 +395,8 @@ def _wearer_instead(doc: Doc, via: Token, m: Mention, mentions: Sequence[Mention
     if worn.dep_ == "dobj" and by.lemma_.lower() in lx.WEAR_VERBS:
         wearer = by.head if by.dep_ in ("acl", "relcl") else next(
             (c for c in by.children if c.dep_ in ("nsubj", "nsubjpass")), None)
-    elif worn.dep_ == "pobj" and by.lower_ == "with":
-        wearer = by.head
+    elif worn.dep_ == "pobj" and (by.lower_ == "with" or (by.lower_ == "in" and word_lemma(worn) in lx.WORN_NOUNS)):
+        wearer = by.head  # (one is "in" clothes, but a cat "in" a backpack is inside it)
     else:
         return None
     found = mention_at(mentions, wearer.i) if wearer is not None else None
@@ -1319,6 +1327,9 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
+            if subj is None and word_lemma(tok.head) in lx.WORN_NOUNS:
+                # "a boy with a warm jacket pulling a sled": hung on a worn thing that is not drawn, the wearer's
+                subj = _wearer_of(doc, tok.head, tok, mentions, {id(theme)} if theme is not None else set())
             if subj is not None and lemma not in HOLD_VERBS:
                 # "people sitting at tables eating pizza": the ones sitting eat, not the tables (holding has its
                 # own climb, below)

@@ -588,8 +588,8 @@ DRINK_NOUNS: frozenset[str] = frozenset(_words("wine water beer milk juice soda 
 #: "a woman in a blue dress"); worn things drawn on their own stay (COCO's tie, backpack, handbag; hat, glasses).
 WORN_NOUNS: frozenset[str] = frozenset(
     _words("shirt t-shirt tshirt blouse sweater jumper hoodie jacket coat suit uniform dress skirt gown shorts pants "
-           "trousers jeans shoe sneaker boot sock glove scarf outfit costume clothes clothing apron vest "
-           "jersey wetsuit bikini swimsuit attire pajama pyjama robe tuxedo sweatshirt piercing raincoat overcoat "
+           "trousers jeans shoe sneaker boot sandal slipper sock glove scarf outfit costume clothes clothing apron "
+           "vest jersey wetsuit bikini swimsuit attire pajama pyjama robe tuxedo sweatshirt piercing raincoat overcoat "
            "parka windbreaker tracksuit nightgown cardigan goggles mask headphones necklace earring bracelet "
            "beanie bandana headband")
 )

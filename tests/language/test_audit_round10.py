@@ -142,3 +142,19 @@ def test_in_the_hills_after_a_place_is_that_places(text, absent):
 ])
 def test_in_a_thing_after_a_place_is_still_the_things(text, want):
     assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the -ing form hung on clothes that are not drawn is the wearer's: "with", "in" or "wearing" them
+    ("A man in a red jacket pulling a sled.", ("man", "next_to", "sled")),
+    ("A girl in a pink shirt eating a banana.", ("banana", "next_to", "girl")),
+    ("A man wearing a jacket pulling a cart.", ("man", "next_to", "cart")),
+    ("A man wearing sandals riding a bike.", ("man", "on", "bicycle")),
+])
+def test_a_participle_after_clothes_not_drawn_is_the_wearers(text, want):
+    assert want in relations(text)
+
+
+def test_a_thing_in_a_backpack_is_not_its_wearer():
+    # "in" a pictured worn thing that holds things is no wearing: the cat rides, whatever the backpack does
+    assert ("cat", "on", "bicycle") in relations("A cat in a backpack riding a bike.")
