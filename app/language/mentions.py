@@ -1390,6 +1390,12 @@ def _activity(tok: Token) -> bool:
     )
 
 
+#: Pets, and the class words of what is made for them: before one of these words a pet names whom it is for ("dog
+#: toys"), not the kind of toy it is, as another animal does ("a rabbit toy", "a teddy bear toy": a toy rabbit).
+_PETS = frozenset({"dog", "cat", "puppy", "kitten", "pet", "doggy", "kitty"})
+_PET_THINGS = frozenset({"toy", "plaything"})
+
+
 def _multiword_at(doc: Doc, i: int, end: int) -> bool:
     return i < end and any(doc[i : j + 1].text.lower() in lx.MULTIWORD_LABELS for j in range(i + 1, min(end, i + 3)))
 
@@ -1674,6 +1680,10 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             # "a shower head": the shower, though not a known one ("an iMac keyboard" stays a keyboard); but a
             # body part an animal or a person has "with" is its ("a cow with halo hair": how the hair looks)
             whole = lx.canonical_label(lemma(compounds[-1]))
+        if whole is not None and mention_kind == "generic" and surface in _PET_THINGS and (
+            compounds[-1].i == name_start - 1 and lemma(compounds[-1]) in _PETS
+        ):
+            whole = None  # "dog toys", "a cat toy": toys for the pet, drawn as toys; "a bunny rabbit toy" is a rabbit
         if whole is not None and whole in lx.ANIMATE_LABELS and surface in lx.PART_NOUNS and (
             surface not in lx.BODY_PARTS and _known(surface)
         ):

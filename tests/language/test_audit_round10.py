@@ -158,3 +158,23 @@ def test_a_participle_after_clothes_not_drawn_is_the_wearers(text, want):
 def test_a_thing_in_a_backpack_is_not_its_wearer():
     # "in" a pictured worn thing that holds things is no wearing: the cat rides, whatever the backpack does
     assert ("cat", "on", "bicycle") in relations("A cat in a backpack riding a bike.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a pet before "toy" names whom the toy is for: the toys are drawn, no dog or cat for the word
+    ("A puppy chewing on a dog toy.", {"dog": 1}),
+    ("A basket of cat toys.", {"cat": 0}),
+])
+def test_a_pet_before_toy_is_whom_it_is_for(text, want):
+    got = counts(text)
+    assert {k: got[k] for k in want} == want
+    assert got["ball"] >= 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # another animal before "toy" says what the toy is: a toy rabbit; "a toy dog" is a dog all the same
+    ("A stuffed bunny rabbit toy on a bed.", {"rabbit": 1, "bed": 1}),
+    ("A toy dog on a shelf.", {"dog": 1, "shelf": 1}),
+])
+def test_another_animal_before_toy_is_the_toys_kind(text, want):
+    assert counts(text) == want
