@@ -893,16 +893,22 @@ _IN_HAND_WITH = WITH_HELD | HELD_OVERHEAD
 def held_by(doc: Doc, m: Mention, objects: Sequence[Mention]) -> list[Mention]:
     """The people or animals holding the things of ``m``: the subject of the holding verb whose object it is
     ("three women holding cups"), with the phrases joined to it by "and" ("a man and a woman holding umbrellas"),
-    or the owner "with" hangs on, when ``m`` is a thing in the hand ("two boys with umbrellas"); [] otherwise."""
+    or the owner "with" hangs on, when ``m`` is a thing in the hand ("two boys with umbrellas"); so for a worn
+    thing drawn on its wearer, worn, "with" or "in" ("four boys wearing helmets", "three men in hats"); [] otherwise."""
     head = doc[m.head]
-    if head.dep_ == "dobj" and head.head.lemma_.lower() in HOLD_VERBS:
+    worn = m.label in lx.WEARABLE_LABELS
+    if head.dep_ == "dobj" and (head.head.lemma_.lower() in HOLD_VERBS or (
+        worn and head.head.lemma_.lower() in lx.WEAR_VERBS
+    )):
         verb = head.head
         # (a caption with no finite verb: its noun parsed as a modifier of the participle, "four girls holding ...")
         subj = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")
                      or (verb.dep_ == "ROOT" and c.i < verb.i and c.dep_ in ("npadvmod", "dep"))), None)
         holder = subj if subj is not None else verb.head if verb.dep_ in ("acl", "relcl") else None
-    elif head.dep_ == "pobj" and head.head.lower_ == "with" and m.label in _IN_HAND_WITH:
+    elif head.dep_ == "pobj" and head.head.lower_ == "with" and (m.label in _IN_HAND_WITH or worn):
         holder = head.head.head
+    elif head.dep_ == "pobj" and head.head.lower_ == "in" and worn and lx.WORN_PLACES[m.label] != "back":
+        holder = head.head.head  # "three men in hats": one each ("in" a backpack is inside it)
     else:
         return []
     if holder is None or holder.i >= m.start:

@@ -178,3 +178,18 @@ def test_a_pet_before_toy_is_whom_it_is_for(text, want):
 ])
 def test_another_animal_before_toy_is_the_toys_kind(text, want):
     assert counts(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # worn things drawn on their wearers, in the plural with no number, follow the wearers' count: one each
+    ("Three men in hats standing by a car.", {"man": 3, "hat": 3}),
+    ("Four boys wearing helmets on bikes.", {"boy": 4, "helmet": 4}),
+    ("Five girls with hats on a bench.", {"girl": 5, "hat": 5}),
+])
+def test_worn_things_in_the_plural_follow_their_wearers(text, want):
+    got = counts(text)
+    assert {k: got[k] for k in want} == want
+
+
+def test_a_worn_thing_with_its_own_number_keeps_it():
+    assert counts("Three men wearing a hat.")["hat"] == 1
