@@ -381,6 +381,10 @@ def _word_table(doc: Doc) -> tuple[list[str], list[str], list[bool]]:
     return table
 
 
+#: How the tagger hangs the first word of a multiword name it read as a name on the plural it read as a verb.
+_NAME_DEPS = frozenset({"nsubj", "compound"})
+
+
 def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
     """A multiword label ending at ``head`` (first token index, label), or None."""
     lows, lemmas, alphas = _word_table(doc)
@@ -393,7 +397,7 @@ def _multiword(doc: Doc, head: int, lo: int) -> tuple[int, str] | None:
         # "some teddy bears", "two hot dogs" with the plural tagged a verb: a number of more than one counts no verb
         counted = doc[head].tag_ == "VBZ" and start > lo and (_number(doc[start - 1]) or 0) > 1
         # "Teddy bears on a sofa": the first word tagged a name, the subject of the plural read as its verb
-        counted = counted or (doc[head].tag_ == "VBZ" and doc[start].tag_ == "NNP" and doc[start].dep_ == "nsubj"
+        counted = counted or (doc[head].tag_ == "VBZ" and doc[start].tag_ == "NNP" and doc[start].dep_ in _NAME_DEPS
                               and doc[start].head.i == head)
         last = lows[head] if doc[head].tag_.startswith("VB") and not counted else lemmas[head]
         words = [*lows[start:head], last]

@@ -102,6 +102,8 @@ def test_over_after_other_verbs_is_still_above(text, want):
     ("Teddy bears at a fair using cameras.", {"teddy bear": 2, "camera": 2}),
     ("Teddy bears in a shop window.", {"teddy bear": 2}),
     ("Teddy bears on a sofa.", {"teddy bear": 2, "sofa": 1}),
+    # the name's first word hung on the plural as a compound
+    ("teddy bears at a fair using kites to take pictures.", {"teddy bear": 2, "kite": 2}),
 ])
 def test_a_multiword_plural_tagged_a_verb_is_many(text, want):
     got = counts(text)
