@@ -18,7 +18,8 @@ bench/data/language_audit_own6.txt``, checked with ``--seed 6464 --swap-seed 646
 --swap-seed 8383 --n 150``; the eighth, ``--seed 4646 --swap-seed 4646``, its tally in
 ``bench/data/language_audit_round8.md``, checked with ``--seed 9797 --swap-seed 9797 --n 150``; the ninth, ``--seed
 5151 --swap-seed 5151``, its tally in ``bench/data/language_audit_round9.md``, checked with ``--seed 6161
---swap-seed 6161 --n 150``): in each, one or two
+--swap-seed 6161 --n 150``; the tenth, ``--seed 6868 --swap-seed 6868``, its tally in
+``bench/data/language_audit_round10.md``, checked with ``--seed 7979 --swap-seed 7979 --n 150``): in each, one or two
 of the words that name one of COCO's 80 categories (:data:`COCO_CATEGORIES`, with the library's synonyms of each:
 "couch", "bike", "guy") are swapped for another category drawn with ``random.Random(S)``, in the same number, with
 "a" / "an" made to fit ("a cat on a couch" -> "a cat on a hot dog"). Captions naming no category are left out of the
