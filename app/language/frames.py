@@ -338,6 +338,8 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
     if not from_inside and any(t.lower_ in _INSIDE_WORDS for t in doc[max(prep.i - 1, 0) : m.start]):
         return m  # "a cat inside a bag sitting on a bed": the bag sits there, the cat with it
     holder = prep.head
+    if holder.pos_ == "ADV" and holder.dep_ in ("advmod", "prep") and holder.head.i < holder.i:
+        holder = holder.head  # "a man next to a car holding an umbrella": the adverb of "next to" hangs on the man
     if prep.lower_ == "of" and holder.dep_ == "pobj" and mention_at(mentions, holder.i) is None:
         holder = holder.head.head  # "a lady in front of a store standing on a skateboard": the phrase's holder
     # (a thing that sits or stands somewhere is the one doing what is said next, in a sentence of the unexpected:
@@ -362,6 +364,10 @@ def _actor_instead(doc: Doc, participle: Token, m: Mention, mentions: Sequence[M
 
 
 _INSIDE_WORDS = frozenset({"in", "inside", "into", "within"})
+#: Verbs (and their nouns) of contending: what they are "over" is what they contend for, not a thing below them.
+_CONTENDING_VERBS = frozenset({"fight", "argue", "contend", "compete", "quarrel", "squabble", "bicker", "battle",
+                               "struggle", "tussle", "scuffle", "feud", "clash", "haggle", "wrestle", "vie", "spar",
+                               "dispute", "tug"})
 #: Verbs of where one is (sitting at a desk, standing on a box): what is said after the place is the one's there.
 _POSTURE_VERBS = frozenset({"sit", "stand", "lie", "lay", "rest", "perch", "kneel", "crouch", "wait", "squat"})
 
@@ -373,7 +379,15 @@ def _wearer_instead(doc: Doc, via: Token, m: Mention, mentions: Sequence[Mention
     or the thing "with" it) does. ``via``: the word the climb came up from to the worn thing. None when the
     thing is not worn so or the climb did not come through an -ing form."""
     worn = doc[m.head]
-    if m.label not in lx.WEARABLE_LABELS or via.head.i != worn.i or not via.lower_.endswith("ing") or (
+    return _wearer_of(doc, worn, via, mentions, theme_ids) if m.label in lx.WEARABLE_LABELS or (
+        word_lemma(worn) in lx.WORN_NOUNS) else None
+
+
+def _wearer_of(doc: Doc, worn: Token, via: Token, mentions: Sequence[Mention],
+               theme_ids: set[int]) -> Mention | None:
+    """The one wearing the worn thing at ``worn`` (drawn or not), when the climb came to it from the -ing form
+    ``via`` (see :func:`_wearer_instead`); None otherwise."""
+    if via.head.i != worn.i or not via.lower_.endswith("ing") or (
         via.dep_ not in ("acl", "relcl")
     ):
         return None
@@ -381,8 +395,8 @@ def _wearer_instead(doc: Doc, via: Token, m: Mention, mentions: Sequence[Mention
     if worn.dep_ == "dobj" and by.lemma_.lower() in lx.WEAR_VERBS:
         wearer = by.head if by.dep_ in ("acl", "relcl") else next(
             (c for c in by.children if c.dep_ in ("nsubj", "nsubjpass")), None)
-    elif worn.dep_ == "pobj" and by.lower_ == "with":
-        wearer = by.head
+    elif worn.dep_ == "pobj" and (by.lower_ == "with" or (by.lower_ == "in" and word_lemma(worn) in lx.WORN_NOUNS)):
+        wearer = by.head  # (one is "in" clothes, but a cat "in" a backpack is inside it)
     else:
         return None
     found = mention_at(mentions, wearer.i) if wearer is not None else None
@@ -489,6 +503,8 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
     worked_on: Mention | None = None  # the thing of a "working on" phrase just read ("typing on a laptop")
     for k, (match, themes) in enumerate(planned):
         verb: Token | None = None
+        if _places_the_setting(doc, match, mentions):
+            continue
         holder = _holder_before(doc, match, planned[k - 1] if k else None, state)
         if holder is None and worked_on is not None and match.relation is Relation.ON and not match.inverse and (
             worked_on.end == match.start
@@ -549,6 +565,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
                 continue  # "a hat made out of bananas": what it is made of, no place
             if word_lemma(verb) in _OUT_OF_AT_VERBS:
                 relation = Relation.NEXT_TO  # "a dog eating out of a bowl": at it, not in it
+        if relation is Relation.ABOVE and doc[match.start : match.end].text.lower() == "over" and (
+            word_lemma(doc[match.start].head) in _CONTENDING_VERBS
+        ):
+            relation = Relation.NEAR  # "two dogs fighting over a frisbee": it is what they fight for, at it, not below
         on_head = doc[match.start].head
         # (an -ing form tagged a noun has itself as its lemma: "typing" is the verb "type" all the same)
         on_verb = word_lemma(on_head) if word_lemma(on_head) in _WORKING_ON_VERBS | _CALL_ON_VERBS else next(
@@ -678,6 +698,23 @@ def _aimed_at(at: Token) -> bool:
     word = head.lower_  # the lemma, or the word less its ending where the tagger took it for a noun ("barking")
     stems = {head.lemma_.lower(), word, word[:-3], word[:-3] + "e", word[:-4], word[:-1], word[:-2]}
     return bool(stems & AT_AIMED_VERBS)
+
+
+def _places_the_setting(doc: Doc, match: PhraseMatch, mentions: Sequence[Mention]) -> bool:
+    """Whether an "in" phrase right after a place of the setting that is not drawn says where that place is, in a
+    land form or another place: "a plane over a city in the mountains", "a bird flying over a town in the hills"
+    (the town is in the hills, the bird above it), however the parse hangs the phrase."""
+    if match.relation is not Relation.IN or match.inverse or match.end - match.start != 1 or match.start < 1:
+        return False
+    if doc[match.start].lower_ != "in":
+        return False
+    place = doc[match.start - 1]
+    where = next((c for c in doc[match.start].children if c.dep_ == "pobj"), None)
+    if where is None or not (word_lemma(where) in lx.LANDSCAPE_WORDS or word_lemma(where) in lx.CONTEXT_NOUNS):
+        return False  # "a cat in a room in a box": in the box
+    found = mention_at(mentions, place.i)
+    return place.pos_ in NOUN_POS and place.dep_ == "pobj" and word_lemma(place) in lx.CONTEXT_NOUNS and (
+        found is None or found.kind == "context")
 
 
 def _holder_before(doc: Doc, match: PhraseMatch, before: tuple[PhraseMatch, list[Mention]] | None,
@@ -1240,10 +1277,14 @@ def _held_at_own_part(verb: Token, obj: Token) -> bool:
     """Whether a holding verb says where on the holder the thing is held: a preposition on the verb or its
     object whose noun is the holder's own ("in its mouth", "on his back", "under her arm")."""
     for head in (verb, obj):
-        for prep in (c for c in head.children if c.dep_ == "prep"):
+        # held up "to" a part of one's own is still in the hand ("holding a phone to her ear")
+        for prep in (c for c in head.children if c.dep_ == "prep" and c.lower_ not in _TOWARD_PREPS):
             if any(p.dep_ == "poss" for pobj in prep.children if pobj.dep_ == "pobj" for p in pobj.children):
                 return True
     return False
+
+
+_TOWARD_PREPS = frozenset({"to", "toward", "towards", "against"})
 
 
 def _can_hold(doc: Doc, m: Mention) -> bool:
@@ -1260,6 +1301,12 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         lemma = tok.lemma_.lower()
         # "a remote riding a refrigerator": the subject tagged an adjective, its verb in -ing a noun with an object
         misread = tok.pos_ == "NOUN" and tok.dep_ == "ROOT" and any(c.dep_ == "dobj" for c in tok.children)
+        # "a man wearing a helmet riding a motorcycle": the -ing form after a worn thing tagged a second object of
+        # "wearing", with an object of its own; it is a verb of the wearer's
+        misread_after = tok.pos_ == "NOUN" and tok.dep_ == "dobj" and tok.lower_.endswith("ing") and (
+            tok.head.pos_ == "VERB" and tok.head.i < tok.i and any(c.dep_ == "dobj" for c in tok.children)
+            and _verb_of_ing(tok.lower_) != tok.lower_)
+        misread = misread or misread_after
         if misread:
             lemma = _verb_of_ing(tok.lower_)
         if (tok.pos_ != "VERB" and not misread) or (lemma not in VERB_RELATIONS and lemma not in HOLD_VERBS):
@@ -1280,6 +1327,9 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
         subj, _ = _subject_of(tok, mentions)
         if subj is None and tok.dep_ in ("acl", "relcl"):
             subj = mention_at(mentions, tok.head.i)
+            if subj is None and word_lemma(tok.head) in lx.WORN_NOUNS:
+                # "a boy with a warm jacket pulling a sled": hung on a worn thing that is not drawn, the wearer's
+                subj = _wearer_of(doc, tok.head, tok, mentions, {id(theme)} if theme is not None else set())
             if subj is not None and lemma not in HOLD_VERBS:
                 # "people sitting at tables eating pizza": the ones sitting eat, not the tables (holding has its
                 # own climb, below)
@@ -1288,13 +1338,21 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             # "a girl holds a kite and a boy holds a ball": the tagger may take the second clause's subject for a
             # conjunct of the first clause's object; it is this verb's own subject, right before it
             subj = _clause_subject_before(doc, tok, mentions)
+        if subj is None and tok.dep_ == "conj" and tok.tag_ == "VBG" and tok.head.pos_ in NOUN_POS and (
+            tok.head.i < tok.i
+        ):
+            # "a goalie by the net and holding the ball": the -ing form joined to the noun it says more of
+            found = mention_at(mentions, tok.head.i)
+            subj = found if found is not None and found.kind == "object" else None
         if subj is None and tok.dep_ in ("conj", "advcl", "xcomp") and tok.head.pos_ in ("VERB", "AUX"):
             # "a giraffe wearing a tie and holding a remote", "a bear sitting on a toilet reading a book": the
             # subject of the verb it is joined to or says more of
-            first = tok.head
-            subj, _ = _subject_of(first, mentions)
-            if subj is None and first.dep_ in ("acl", "relcl"):
-                subj = mention_at(mentions, first.head.i)
+            subj = _subject_up(doc, tok.head, mentions)
+        if subj is None and tok.dep_ == "dobj" and tok.lower_.endswith("ing") and tok.head.pos_ == "VERB" and (
+            tok.head.i < tok.i and (misread_after or tok.pos_ == "VERB")
+        ):
+            # "a boy wearing a helmet holding a skateboard": the -ing form parsed as a second object of "wearing"
+            subj = _subject_up(doc, tok.head, mentions)
         if subj is None and tok.dep_ == "ROOT":
             # "a crate holding two melons": a caption with no finite verb, its noun parsed as a modifier of it
             before = next((c for c in tok.children if c.i < tok.i and (
@@ -1304,6 +1362,9 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             continue
         if lemma in HOLD_VERBS and _held_at_own_part(tok, obj):
             continue  # "a dog holding a ball in its mouth": the phrase says where (the ball in the dog)
+        if tok.dep_ == "acl" and subj is mention_at(mentions, tok.head.i):
+            # "a man wearing a cap carrying a bag": the participle hung on the worn thing is the wearer's
+            subj = _wearer_instead(doc, tok, subj, mentions, {id(theme)}) or subj
         if lemma in HOLD_VERBS:
             if tok.dep_ == "acl" and subj is mention_at(mentions, tok.head.i):
                 subj = _holder_with_hands(doc, tok, subj, mentions)
@@ -1320,6 +1381,25 @@ def _verb_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discourse
             made = [f for f in made if f.themes[0] == theme.entity_ids[0]]
         out.extend(made)
     return out
+
+
+def _subject_up(doc: Doc, first: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The subject of the verb another verb is joined to or says more of (``first``), or the noun that verb
+    describes. A worn thing after "and" tagged a verb is climbed over to its wearer: "a man wearing a jacket and
+    tie riding a bicycle" ("tie" joined to "wearing"), "a man in a suit and tie riding a horse" ("tie" joined to
+    the man): the wearer rides."""
+    subj, _ = _subject_of(first, mentions)
+    while subj is None and first.dep_ == "conj" and first.head.i < first.i and (
+        word_lemma(first) in lx.WORN_NOUNS | lx.WEARABLE_LABELS
+    ):
+        first = first.head
+        found = mention_at(mentions, first.i)
+        if found is not None and found.kind == "object" and first.pos_ in NOUN_POS:
+            return found
+        subj, _ = _subject_of(first, mentions)
+    if subj is None and first.dep_ in ("acl", "relcl"):
+        subj = mention_at(mentions, first.head.i)
+    return subj
 
 
 def _verb_of_ing(word: str) -> str:
