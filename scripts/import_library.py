@@ -15,7 +15,8 @@ Sources:
   board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
   shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
   that had one (the NOTES of 'bicycle' list them) and a third for many (the NOTES of 'cup' and 'horse'); and the
-  five context backgrounds. Seated people in profile (issue 12, the POSED table): OpenMoji's person, man and
+  five context backgrounds; and second pictures of vehicles, buildings and fixtures that had one (the NOTES of
+  'ambulance' list them). Seated people in profile (issue 12, the POSED table): OpenMoji's person, man and
   woman seated, and the Abstract Scenes boy and girl seated (also the child's), drawn in sketchbot's line style;
   and the same five lying on their backs (LYING).
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
@@ -151,7 +152,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s"]),
-    "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s"]),
+    "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
     "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s"]),
     "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
@@ -195,9 +196,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
     "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
-    "tractor": ([], ["vehicle", "farm"], ["om:1F69C"]),
-    "ambulance": ([], ["vehicle", "road"], ["om:1F691"]),
-    "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"], ["om:1F692"]),
+    "tractor": ([], ["vehicle", "farm"], ["om:1F69C", "sb:loader tractor"]),
+    "ambulance": ([], ["vehicle", "road"], ["om:1F691", "sb:box ambulance"]),
+    "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"], ["om:1F692", "sb:ladder fire engine"]),
     "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B"]),
     "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
     "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9", "sb:red skateboard", "sb:longboard from above"]),
@@ -205,7 +206,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "traffic light": (["traffic signal", "stoplight"], ["road"],
                       ["om:1F6A6", "om:1F6A5", "sb:traffic light with visors"]),
     "stop sign": ([], ["road"], ["om:1F6D1", "sb:stop sign", "sb:slanted stop sign"]),
-    "fountain": ([], ["city"], ["om:26F2"]),
+    "fountain": ([], ["city"], ["om:26F2", "sb:tiered fountain"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
     "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
@@ -213,8 +214,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
     "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2", "om:1F3EC"]),
-    "school": ([], ["building"], ["om:1F3EB"]),
-    "hospital": ([], ["building"], ["om:1F3E5"]),
+    "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse"]),
+    "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4"]),
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
@@ -258,7 +259,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
     "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
-    "lawn mower": (["mower"], ["tool", "garden"], ["om:E343"]),
+    "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley"]),
     "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
@@ -308,17 +309,17 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "onion": ([], ["food", "vegetable"], ["om:1F9C5", "sb:brown onion"]),
     "wave": ([], ["sea"], ["om:1F30A", "sb:breaking wave"]),
     "carriage": (["horse drawn carriage", "horse-drawn carriage", "stagecoach"],
-                 ["vehicle", "road"], ["sb:carriage"]),
+                 ["vehicle", "road"], ["sb:carriage", "sb:open carriage"]),
     "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "perambulator"],
-             ["vehicle", "people"], ["sb:pram"]),
+             ["vehicle", "people"], ["sb:pram", "sb:folding pushchair"]),
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
                       ["sb:license plate"]),
     "cutting board": ([], ["kitchen"],
                       ["sb:cutting board"]),
-    "urinal": ([], ["bathroom", "indoor"], ["sb:urinal"]),
+    "urinal": ([], ["bathroom", "indoor"], ["sb:urinal", "sb:floor urinal"]),
     "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
-                ["sb:counter"]),
+                ["sb:counter", "sb:counter with oven"]),
     "paper": (["page", "document"], ["office"],
               ["om:1F4C4", "om:1F4C3"]),
     "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
@@ -331,7 +332,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "celery": ([], ["food", "vegetable"], ["sb:celery"]),
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
-    "wagon": ([], ["toy", "vehicle"], ["sb:wagon"]),
+    "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492"]),
     "traffic cone": (["safety cone"], ["road", "street"],
                      ["sb:traffic cone"]),
@@ -374,26 +375,26 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
-    "hotel": ([], ["building", "city"], ["om:1F3E8"]),
+    "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2"]),
     "salad": ([], ["food", "vegetable"], ["sb:salad"]),
     "ramp": ([], ["sport", "park"], ["sb:ramp"]),
     "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries"]),
-    "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace"]),
+    "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace", "sb:stone fireplace"]),
     "olive": ([], ["food", "fruit"], ["om:1FAD2"]),
     "doll": ([], ["toy"], ["om:1FA86"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge"]),
     "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch"]),
-    "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock"]),
-    "silo": ([], ["farm", "building"], ["sb:silo"]),
+    "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay"]),
+    "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin"]),
     "hurdle": ([], ["sport"], ["sb:hurdle"]),
-    "tunnel": ([], ["landscape", "road"], ["sb:tunnel"]),
+    "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA"]),
-    "bus stop": ([], ["road", "street", "city"], ["om:1F68F"]),
+    "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
@@ -430,6 +431,11 @@ FACING: dict[str, str] = {
         "sb:shark", "sb:sitting mouse",
         "sb:grazing horse", "sb:grazing zebra", "sb:trumpeting elephant", "sb:walking giraffe",
         "sb:walking bear", "sb:bmx bike", "sb:dirt bike",
+        # vehicles drawn for sketchbot in profile, front on the left: the second ambulance, fire engine and tractor;
+        # the carriages (their shafts, where the horse goes); the wooden wagon (its handle); the ride-on mower's
+        # bonnet; the pram and the pushchair, pushed from their handles on the right
+        "sb:box ambulance", "sb:ladder fire engine", "sb:loader tractor", "sb:carriage", "sb:open carriage",
+        "sb:wooden wagon", "sb:ride-on mower", "sb:pram", "sb:folding pushchair",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -443,6 +449,8 @@ FACING: dict[str, str] = {
         "as:hb0_0s", "as:hb1_0s", "as:hb0_11s", "as:hb1_11s",
         "om:2708", "om:1F6E9", "as:s_7s", "om:1F681", "as:s_0s", "om:1F680", "om:1FA91",
         "sb:blue wheelbarrow",  # it goes the way of its wheel
+        "sb:wagon",  # the little wagon goes the way of its pull handle
+        "om:E343",  # the push mower is pushed from its handle on the left
     ), "right"),
 }
 
@@ -547,6 +555,9 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
     "om:1F691": ((21.5, 33, 4.25, 4.25),),
     "om:1F692": ((11.5, 35.25, 4, 4), (23.25, 35.75, 8, 4.5)),
     "om:1F69C": ((38.5, 25, 9, 5.25),),
+    "sb:box ambulance": ((15, 30, 7, 6),),
+    "sb:ladder fire engine": ((12.25, 30, 7.75, 5),),
+    "sb:loader tractor": ((39, 16, 20, 12),),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -672,12 +683,28 @@ NOTES = {
     "ramp": "drawn for sketchbot (sb:), as are salad, fireplace, hedge, branch, dock, silo, hurdle and tunnel: "
             "OpenMoji has no picture of them (its green salad, 1F957, has line art that does not show the leaves). "
             "The ramp is a skateboard quarter pipe.",
-    "dock": "sb:dock is a wooden pier on piles over water; 'pier', 'jetty' and 'wharf' find it.",
+    "dock": "sb:dock is a wooden pier on piles over water, sb:stone quay a quay wall; 'pier', 'jetty' and 'wharf' "
+            "find them.",
     "rope": "om:1FAA2 is OpenMoji's knot: a rope tied in a knot.",
     "doll": "om:1FA86 is OpenMoji's nesting dolls (a matryoshka), the only doll there is: it stands in for any doll.",
     "pottery": "om:1F3FA is OpenMoji's amphora, a piece of pottery ('amphora' itself stays the vase's synonym).",
     "meat": "om:1F969 is a cut of meat (a steak), om:1F356 meat on a bone.",
-    "bus stop": "om:1F68F is a bus stop sign on its post, without a shelter.",
+    "bus stop": "om:1F68F is a bus stop sign on its post, without a shelter; sb:bus shelter is a shelter with its "
+                "sign.",
+    "ambulance": "second pictures drawn for sketchbot (sb:) for vehicles, buildings and fixtures that had one: "
+                 "ambulance (a box ambulance), fire engine (its ladder raised), tractor (red, with a front loader), "
+                 "carriage (an open carriage, its hood folded), lawn mower (a ride-on mower), pram (a folding "
+                 "pushchair), wagon (wooden, with slatted sides), hospital (a central block with wings), hotel (a "
+                 "tower with a vertical sign), school (a schoolhouse with a bell tower), silo (a metal grain bin), "
+                 "tunnel (a road tunnel into a rocky mountain), dock (a stone quay with a bollard and tyres), "
+                 "fountain (two tiers), bus stop (a shelter), fireplace (stone, with a chimney breast), grill (an "
+                 "open trolley barbecue, its grate on top), counter (a white kitchen counter with an oven) and urinal"
+                 " (a floor-standing stall). The vehicles in profile record their facing (FACING), the new ones front"
+                 " on the left as OpenMoji's; the new ambulance, fire engine and tractor their windows (WINDOWS). "
+                 "Looked at and changed before they were kept: a covered wagon (a wagon is sized as a child's wagon, "
+                 "so it was drawn a metre long), a gas grill with its hood shut (what is on the grill rested on the "
+                 "lid). OpenMoji 17's love hotel (1F3E9) was looked at for the hotel and left out: a pink tower with "
+                 "a heart does not read as one.",
     "money": "om:1F4B5 is a dollar banknote ('cash', 'banknote').",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
 }
@@ -1032,6 +1059,17 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<circle {_LINE} cx="20" cy="55" r="8"/><circle {_LINE} cx="20" cy="55" r="2"/>'
         f'<path {_LINE} d="M20 47v6M20 57v6M12 55h6M22 55h6"/>',
     ),
+    "open carriage": _art(  # an open carriage: a red body on springs, its hood folded, a driver's seat in front
+        [("#3f3f3f", 'path d="M44 26C44 17 51 11 60 10L63 26z"'),
+         ("#6a462f", 'rect x="28" y="20" width="12" height="6"'), ("#6a462f", 'path d="M8 18H20V26H12z"'),
+         ("#d22f27", 'path d="M12 26H63L59 35.5C58.4 37 57 38 55.5 38H26C23.5 38 22 37 21 35L16 31H12z"'),
+         ("#6a462f", 'path d="M16 42L2 37.5V40.5L16 45z"'), ("#f1b31c", 'circle cx="50" cy="50" r="12"'),
+         ("#3f3f3f", 'circle cx="50" cy="50" r="2.5"'), ("#f1b31c", 'circle cx="20" cy="54" r="8"'),
+         ("#3f3f3f", 'circle cx="20" cy="54" r="2"')],
+        'circle cx="50" cy="50" r="9"|circle cx="20" cy="54" r="5.5"|path d="M52.4 50.6L58.7 52.3M50.6 52.4L52.3 58.7'
+        'M48.2 51.8L43.6 56.4M47.6 49.4L41.3 47.7M49.4 47.6L47.7 41.3M51.8 48.2L56.4 43.6"|path d="M21.9 54.5L25.3'
+        ' 55.4M20.5 55.9L21.4 59.3M18.6 55.4L16.1 57.9M18.1 53.5L14.7 52.6M19.5 52.1L18.6 48.7M21.4 52.6L23.9 50.1"'
+        '|path d="M50 26C50 19 54 14 61 12"|path d="M22 38L20 46"'),
     "counter": (  # a kitchen counter: worktop over a row of drawers and cupboard doors
         '<rect x="4" y="24" width="64" height="6" fill="#d0cfce"/><rect x="7" y="30" width="58" height="32" '
         'fill="#a57939"/><rect x="9" y="62" width="54" height="3" fill="#3f3f3f"/>',
@@ -1039,6 +1077,14 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M7 38h58M26.3 30v32M45.6 30v32"/>'
         f'<path {_LINE} d="M14 34h5M33 34h5M53 34h5M22 45v6M30 45v6M50 45v6"/>',
     ),
+    "counter with oven": _art(  # a white kitchen counter: a dark stone worktop, an oven built in, drawers
+        [("#3f3f3f", 'rect x="2" y="22" width="68" height="5"'),
+         ("#ffffff", 'rect x="5" y="27" width="62" height="33"'),
+         ("#9b9b9a", 'rect x="7" y="60" width="58" height="4"'),
+         ("#9b9b9a", 'rect x="24" y="30" width="24" height="27"'),
+         ("#3f3f3f", 'rect x="28" y="39" width="16" height="12"')],
+        'path d="M5 38H24M48 38H67M24 34H48M29 36h14M12 32h5M55 32h5M21 44v6M51 44v6M14.5 38V57"|path d="M26.5 32h0'
+        'M30.5 32h0"'),
     "cabinet": (  # a wooden cupboard with two doors on short feet
         '<rect x="12" y="6" width="48" height="5" fill="#6a462f"/><rect x="14" y="11" width="44" height="49" '
         'fill="#a57939"/><rect x="16" y="60" width="5" height="4" fill="#3f3f3f"/><rect x="51" y="60" width="5" '
@@ -1117,6 +1163,14 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<circle {_LINE} cx="18" cy="50" r="7"/><circle {_LINE} cx="44" cy="50" r="7"/>'
         f'<circle {_LINE} cx="18" cy="50" r="2.5"/><circle {_LINE} cx="44" cy="50" r="2.5"/>',
     ),
+    "wooden wagon": _art(  # a wooden wagon: slatted stake sides on a chassis, four wheels, its handle down on the left
+        [("#a57939", 'rect x="14" y="24" width="46" height="16"'),
+         ("#6a462f", 'rect x="12" y="40" width="50" height="4"'),
+         ("#3f3f3f", 'path d="M12.5 41L3 55.5L5.5 57L15 42.5z"'),
+         ("#3f3f3f", 'rect x="0.5" y="55" width="8" height="3.5" rx="1.75"'),
+         ("#3f3f3f", 'circle cx="22" cy="52" r="7"'), ("#d0cfce", 'circle cx="22" cy="52" r="2.5"'),
+         ("#3f3f3f", 'circle cx="52" cy="52" r="7"'), ("#d0cfce", 'circle cx="52" cy="52" r="2.5"')],
+        'path d="M14 29.5H60M14 35H60M22 24V40M37 24V40M52 24V40"'),
     "traffic cone": (  # an orange traffic cone with two white bands on a square foot
         '<path fill="#e27022" d="M32 8c0-1 1-2 2-2h4c1 0 2 1 2 2l11 48H21z"/>'
         '<path fill="#ffffff" d="M28 24h16l2 9H26zM24.4 40h23.2l2 9H22.4z"/><rect x="12" y="56" width="48" height="6" '
@@ -1194,6 +1248,15 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<circle {_LINE} cx="18" cy="58" r="6"/><circle {_LINE} cx="40" cy="58" r="6"/>'
         f'<circle {_LINE} cx="18" cy="58" r="2"/><circle {_LINE} cx="40" cy="58" r="2"/>',
     ),
+    "folding pushchair": _art(  # a pushchair (stroller): a red seat slung on a folding frame, a small hood, four wheels
+        [("#3f3f3f", 'path d="M46.6 55.6L56.6 11.6L59.4 12.4L49.4 56.4z"'),
+         ("#3f3f3f", 'path d="M16.8 56.4L45 27L47 29L18.9 58.4z"'),
+         ("#3f3f3f", 'rect x="53" y="8" width="10" height="4" rx="2"'),
+         ("#ea5a47", 'path d="M44 22H53L49 42C48.5 44 47 45 45 45H30L23 53H18.5L27 40H44z"'),
+         ("#d22f27", 'path d="M41 22C41 15 46 11 54 11L53 22z"'), ("#3f3f3f", 'circle cx="17" cy="58" r="5"'),
+         ("#d0cfce", 'circle cx="17" cy="58" r="2"'), ("#3f3f3f", 'circle cx="49" cy="58" r="5"'),
+         ("#d0cfce", 'circle cx="49" cy="58" r="2"')],
+        'path d="M44 22L41 40"'),
     "urinal": (  # a wall-hung urinal: a tall white bowl, its basin, the flush pipe above
         '<rect x="33" y="3" width="6" height="8" fill="#9b9b9a"/><rect x="29" y="5" width="14" height="3" rx="1" '
         'fill="#9b9b9a"/>'
@@ -1204,6 +1267,13 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M28 30h16c1 0 2 1 2 2v6c0 7-4 13-10 13s-10-6-10-13v-6c0-1 1-2 2-2z"/>'
         f'<circle {_LINE} cx="36" cy="45" r="1.5"/>',
     ),
+    "floor urinal": _art(  # a floor-standing stall urinal: a tall white shell to the floor, its flush valve
+        [("#9b9b9a", 'rect x="34" y="4" width="4" height="6"'), ("#9b9b9a", 'path d="M39 4.5H47V7H39z"'),
+         ("#9b9b9a", 'circle cx="36" cy="5" r="3.5"'),
+         ("#ffffff", 'path d="M18 64V20C18 14 24 10 36 10S54 14 54 20V64z"'),
+         ("#d0cfce", 'path d="M24 58V24C24 19 29 17 36 17S48 19 48 24V58z"'), ("#ffffff", 'path d="M16 58H56V64H16z"'),
+         ("#9b9b9a", 'rect x="31" y="54" width="10" height="3"')],
+        'path d="M34 54v3M38 54v3"|path d="M12 64h48"'),
     "branch": (  # a tree branch lying sideways: a bough forking into twigs, a few leaves
         '<path fill="#6a462f" d="M4 44c10-2 20-4 30-8l12-6 10-10 3 2-9 10 14-2v3l-17 4c-8 6-20 10-42 11z"/>'
         '<path fill="#5c9e31" d="M56 20c0-5 4-8 9-8 0 5-4 8-9 8zM64 29c3-4 7-4 8-3-2 4-5 5-8 3zM40 36c-1-5 1-9 6-10 '
@@ -1230,6 +1300,14 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M4 60h64v4H4z"/><path {_LINE} d="M10 28h10M52 28h10M10 38h10M52 38h10M10 48h10M52 '
         f'48h10M15 20v8M57 20v8M15 38v10M57 38v10"/>',
     ),
+    "stone fireplace": _art(  # a stone fireplace: a chimney breast, a wooden mantel beam, logs burning on the hearth
+        [("#9b9b9a", 'path d="M22 2H50V22H64V62H8V22H22z"'), ("#a57939", 'rect x="6" y="22" width="60" height="5"'),
+         ("#3f3f3f", 'rect x="18" y="36" width="36" height="26"'),
+         ("#f1b31c", 'path d="M26 55c-2-7 3-10 5-16 2 4 3 7 5 8 1-4 4-8 3-13 6 5 9 12 7 21z"'),
+         ("#6a462f", 'rect x="24" y="54" width="24" height="4" rx="2"'),
+         ("#d0cfce", 'rect x="4" y="62" width="64" height="3"')],
+        'path d="M36 2v6M28 8h16M30 8v7M42 8v7M24 15h24M36 15v7M12 32h6M54 32h6M12 44h6M54 44h6M15 27v5M57 27v5M15'
+        ' 44v8M57 44v8M12 52h6M54 52h6M24 27v9M36 27v9M48 27v9M18 31h36"'),
     "dock": (  # a wooden dock (pier) over water: a plank deck on piles
         '<rect x="2" y="28" width="68" height="6" fill="#a57939"/>'
         + "".join(f'<rect x="{x}" y="34" width="5" height="26" fill="#6a462f"/>' for x in (8, 33.5, 59))
@@ -1239,6 +1317,13 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         + f'<path {_LINE} d="M2 50c2-1 4-1 6-1M13 49c1 0 2 0 3 1 4 2 9 2 14 0 1-1 2-1 3-1M38.5 49c2 0 4 1 5.5 1M64 '
         f'50c2-1 4-2 6-1"/>',
     ),
+    "stone quay": _art(  # a stone quay over water: a block wall with a capstone, a bollard, tyres hung as fenders
+        [("#9b9b9a", 'rect x="2" y="30" width="68" height="22"'),
+         ("#d0cfce", 'rect x="2" y="26" width="68" height="4"'), ("#3f3f3f", 'path d="M50 26V21H48V17H60V21H58V26z"'),
+         ("#3f3f3f", 'circle cx="16" cy="38" r="4.5"'), ("#9b9b9a", 'circle cx="16" cy="38" r="1.5"'),
+         ("#3f3f3f", 'circle cx="40" cy="38" r="4.5"'), ("#9b9b9a", 'circle cx="40" cy="38" r="1.5"'),
+         ("#92d3f5", 'path d="M2 52c5-2 9-2 14 0s9 2 14 0 9-2 14 0 9 2 14 0 9-2 12 0v8H2z"')],
+        'path d="M2 41H11.5M20.5 41H35.5M44.5 41H70M26 30V41M56 30V41M8 41V52M32 41V52M50 41V52M64 41V52"'),
     "silo": (  # a farm silo: a tall cylinder with a domed top, hoops and a ladder
         '<path fill="#d0cfce" d="M22 20c0-8 6-14 14-14s14 6 14 14z"/><rect x="22" y="20" width="28" height="44" '
         'fill="#ea5a47"/>',
@@ -1246,6 +1331,12 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M22 31h28M22 42h28M22 53h28"/><path {_LINE} d="M41 20v44M46 20v44M41 25h5M41 36h5M41 '
         f'47h5M41 58h5"/><path {_LINE} d="M16 64h40"/>',
     ),
+    "grain bin": _art(  # a corrugated metal grain silo: a conical roof with a vent cap, a ladder, a door
+        [("#d0cfce", 'rect x="16" y="24" width="40" height="40"'), ("#9b9b9a", 'path d="M12 24L33 10H39L60 24z"'),
+         ("#9b9b9a", 'rect x="33" y="5" width="6" height="5"'),
+         ("#9b9b9a", 'rect x="21" y="50" width="9" height="14"')],
+        'path d="M16 30H56M16 36H56M16 42H56M30 48H56M30 54H56M30 60H56M16 48H21"|path d="M45 17V64M50 17V64M45 20h5'
+        'M45 26h5M45 32h5M45 38h5M45 44h5M45 50h5M45 56h5M45 62h5"|path d="M10 64h52"'),
     "ramp": (  # a skateboard ramp: a curved quarter pipe on a wooden frame, a deck on top
         '<path fill="#a57939" d="M8 62c20 0 34-12 36-40h4v40z"/><rect x="44" y="18" width="20" height="4" '
         'fill="#6a462f"/><rect x="48" y="22" width="4" height="40" fill="#6a462f"/><rect x="60" y="22" width="4" '
@@ -1280,6 +1371,111 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M16 64V42c0-11 9-20 20-20s20 9 20 20v22"/>'
         f'<path {_LINE} d="M22 64V42c0-8 6-14 14-14s14 6 14 14v22"/><path {_LINE} d="M2 64h68"/>',
     ),
+    "mountain tunnel": _art(  # a road tunnel into a rocky mountain: a stone portal, the road running in
+        [("#9b9b9a", 'path d="M2 64L12 36L22 28L34 10L46 22L56 26L70 48V64z"'),
+         ("#d0cfce", 'path d="M18 64V44C18 33 26 26 36 26S54 33 54 44V64z"'),
+         ("#3f3f3f", 'path d="M24 64V44C24 37 29 32 36 32S48 37 48 44V64z"'),
+         ("#6a462f", 'path d="M30 56H42L46 64H26z"')],
+        'path d="M36 57v2M36 61v2"|path d="M18 44h6M48 44h6M21 33l5 4M51 33l-5 4M36 26v6"|path d="M28 18l3 3M56'
+        ' 40l4-3M10 52l4-2"'),
+    # --- second pictures of vehicles, buildings and fixtures that had one (OpenMoji's or the Abstract Scenes'):
+    # the vehicles in profile with their front on the left, as OpenMoji's are ---
+    "box ambulance": _art(  # a box ambulance: cab on the left, a tall box body behind, a red stripe and cross
+        [("#ffffff", 'path d="M26 16H66a2 2 0 0 1 2 2V54H62.5A7.5 7.5 0 0 0 47.5 54H24.5A7.5 7.5 0 0 0 9.5 54H6V40L14'
+                 ' 26H26z"'), ("#61b2e4", 'rect x="28" y="12" width="6" height="4"'),
+         ("#92d3f5", 'path d="M15 29H23V37H11z"'), ("#d22f27", 'path d="M6 44H68V48H6z"'),
+         ("#d22f27", 'path d="M44 22h6v6h6v6h-6v6h-6v-6h-6v-6h6z"'), ("#fcea2b", 'path d="M6 40H9V43H6z"'),
+         ("#3f3f3f", 'circle cx="17" cy="55" r="6"'), ("#d0cfce", 'circle cx="17" cy="55" r="2.5"'),
+         ("#3f3f3f", 'circle cx="55" cy="55" r="6"'), ("#d0cfce", 'circle cx="55" cy="55" r="2.5"')],
+        'path d="M26 26V44M26 48V54"|path d="M29 32h2"'),
+    "ladder fire engine": _art(  # a fire engine from the side, its ladder raised, cab on the left
+        [("#d0cfce", 'path d="M28 21H36L68 5H60z"'), ("#3f3f3f", 'rect x="27" y="21" width="10" height="5"'),
+         ("#d22f27", 'path d="M4 52V38L9 26H68V52H60.5A7.5 7.5 0 0 0 45.5 52H23.5A7.5 7.5 0 0 0 8.5 52z"'),
+         ("#61b2e4", 'rect x="13" y="22" width="6" height="4"'), ("#92d3f5", 'path d="M12 29H21V36H9.2z"'),
+         ("#9b9b9a", 'rect x="28" y="30" width="16" height="9"'),
+         ("#9b9b9a", 'rect x="48" y="30" width="16" height="9"'), ("#3f3f3f", 'circle cx="16" cy="53" r="6"'),
+         ("#d0cfce", 'circle cx="16" cy="53" r="2.5"'), ("#3f3f3f", 'circle cx="53" cy="53" r="6"'),
+         ("#d0cfce", 'circle cx="53" cy="53" r="2.5"')],
+        'path d="M24 26V52"|path d="M52 9h8M44 13h8M36 17h8"'),
+    "loader tractor": _art(  # a red tractor with a front loader, its bucket raised, cab on the right
+        [("#3f3f3f", 'rect x="32" y="9" width="35" height="3"'),
+         ("#d22f27", 'path d="M34 12H65V50A15 15 0 0 0 35 50H34z"'),
+         ("#92d3f5", 'rect x="38" y="15" width="22" height="14"'), ("#d22f27", 'path d="M12 36H34V47H12z"'),
+         ("#3f3f3f", 'rect x="25" y="26" width="3" height="10"'),
+         ("#f1b31c", 'path d="M34 18L6 27.5V46H10V30.5L34 22.5z"'), ("#9b9b9a", 'path d="M2 46H14L12 57H4z"'),
+         ("#3f3f3f", 'circle cx="50" cy="50" r="13"'), ("#f1b31c", 'circle cx="50" cy="50" r="5.5"'),
+         ("#3f3f3f", 'circle cx="22" cy="56" r="7.5"'), ("#f1b31c", 'circle cx="22" cy="56" r="3"')],
+        'path d="M15 39v5M18 39v5"'),
+    "ride-on mower": _art(  # a ride-on lawn mower: bonnet on the left, a seat and steering wheel, cutting deck
+        [("#3f3f3f", 'path d="M22 50H42V55C42 57 40 58 38 58H26C24 58 22 57 22 55z"'),
+         ("#5c9e31", 'path d="M6 50V44C6 40 9 38 13 38H36L40 44H64V50H61.7A10.5 10.5 0 0 0 42.3 50z"'),
+         ("#3f3f3f", 'path d="M42 44C42 41 43 40 46 40H52L50 28H54C55 28 56 29 56 30L58 44z"'),
+         ("#3f3f3f", 'path d="M30 38L27.5 29H30L32.5 38z"'),
+         ("#3f3f3f", 'path d="M22 30.5L34 26.5L34.8 28.8L22.8 32.8z"'), ("#3f3f3f", 'circle cx="52" cy="54" r="9"'),
+         ("#f1b31c", 'circle cx="52" cy="54" r="3.5"'), ("#3f3f3f", 'circle cx="15" cy="58" r="5.5"'),
+         ("#f1b31c", 'circle cx="15" cy="58" r="2"')],
+        'path d="M10 42h6"'),
+    "hospital with wings": _art(  # a wide hospital: a central block with a red cross, two wings, an entrance canopy
+        [("#ffffff", 'rect x="4" y="26" width="20" height="38"'),
+         ("#ffffff", 'rect x="48" y="26" width="20" height="38"'),
+         ("#ffffff", 'rect x="24" y="8" width="24" height="56"'),
+         ("#d22f27", 'path d="M33 12h6v5h5v6h-5v5h-6v-5h-5v-6h5z"'),
+         ("#92d3f5", 'rect x="8" y="31" width="4" height="6"'), ("#92d3f5", 'rect x="16" y="31" width="4" height="6"'),
+         ("#92d3f5", 'rect x="8" y="42" width="4" height="6"'), ("#92d3f5", 'rect x="16" y="42" width="4" height="6"'),
+         ("#92d3f5", 'rect x="52" y="31" width="4" height="6"'), ("#92d3f5", 'rect x="60" y="31" width="4" height="6"'),
+         ("#92d3f5", 'rect x="52" y="42" width="4" height="6"'), ("#92d3f5", 'rect x="60" y="42" width="4" height="6"'),
+         ("#92d3f5", 'rect x="28" y="33" width="4" height="6"'), ("#92d3f5", 'rect x="40" y="33" width="4" height="6"'),
+         ("#92d3f5", 'rect x="30" y="50" width="12" height="14"'),
+         ("#d22f27", 'rect x="26" y="46" width="20" height="4"')],
+        'path d="M36 50v14"|path d="M8 56h12M52 56h12"'),
+    "hotel tower": _art(  # a tall hotel: rows of windows, a vertical HOTEL sign, an awning over the door
+        [("#e27022", 'rect x="8" y="6" width="44" height="58"'), ("#92d3f5", 'rect x="13" y="11" width="6" height="6"'),
+         ("#92d3f5", 'rect x="24" y="11" width="6" height="6"'), ("#92d3f5", 'rect x="35" y="11" width="6" height="6"'),
+         ("#92d3f5", 'rect x="13" y="21" width="6" height="6"'), ("#92d3f5", 'rect x="24" y="21" width="6" height="6"'),
+         ("#92d3f5", 'rect x="35" y="21" width="6" height="6"'), ("#92d3f5", 'rect x="13" y="31" width="6" height="6"'),
+         ("#92d3f5", 'rect x="24" y="31" width="6" height="6"'), ("#92d3f5", 'rect x="35" y="31" width="6" height="6"'),
+         ("#92d3f5", 'rect x="13" y="41" width="6" height="6"'), ("#92d3f5", 'rect x="24" y="41" width="6" height="6"'),
+         ("#92d3f5", 'rect x="35" y="41" width="6" height="6"'),
+         ("#92d3f5", 'rect x="22" y="52" width="16" height="12"'), ("#d22f27", 'path d="M18 47H42L44 52H16z"'),
+         ("#fcea2b", 'rect x="52" y="10" width="12" height="38"')],
+        'path d="M30 52v12"|path d="M55 13v5M61 13v5M55 15.5h6"|path d="M58 20c-1.7 0-3 1.1-3 2.5s1.3 2.5 3 2.5 3-1.1'
+        ' 3-2.5-1.3-2.5-3-2.5z"|path d="M55 27h6M58 27v5"|path d="M61 34h-6v5h6M55 36.5h4.5"|path d="M55 41v5h6"'),
+    "schoolhouse": _art(  # a little red schoolhouse: gable roof, a bell tower on the ridge, windows, a door
+        [("#ffffff", 'path d="M31 8H41V19H31z"'), ("#6a462f", 'path d="M29 8L36 2L43 8z"'),
+         ("#f1b31c", 'path d="M33.5 16c0-3 1-5 2.5-5s2.5 2 2.5 5z"'),
+         ("#d22f27", 'rect x="10" y="34" width="52" height="30"'), ("#6a462f", 'path d="M5 36L36 16L67 36z"'),
+         ("#92d3f5", 'rect x="15" y="40" width="6" height="10"'),
+         ("#92d3f5", 'rect x="25" y="40" width="6" height="10"'),
+         ("#92d3f5", 'rect x="41" y="40" width="6" height="10"'),
+         ("#92d3f5", 'rect x="51" y="40" width="6" height="10"'),
+         ("#6a462f", 'rect x="31" y="48" width="10" height="16"'), ("#ffffff", 'circle cx="36" cy="28" r="4"')],
+        'path d="M36 26v2h1.5"|path d="M15 45h6M25 45h6M41 45h6M51 45h6"'),
+    "tiered fountain": _art(  # a two-tier stone fountain: a wide basin, a pedestal, an upper bowl, water falling
+        [("#92d3f5", 'path d="M36 8C44 8 50 16 51 30H48C47 20 42 13 36 13S25 20 24 30H21C22 16 28 8 36 8z"'),
+         ("#92d3f5", 'path d="M19 33C14 38 12 44 12 52H16C16 45 18 40 22 35z"'),
+         ("#92d3f5", 'path d="M53 33C58 38 60 44 60 52H56C56 45 54 40 50 35z"'),
+         ("#9b9b9a", 'rect x="33" y="38" width="6" height="14"'),
+         ("#9b9b9a", 'rect x="34" y="18" width="4" height="12"'),
+         ("#d0cfce", 'path d="M18 30H54C54 35 47 39 36 39S18 35 18 30z"'), ("#61b2e4", 'path d="M8 52H64V55H8z"'),
+         ("#d0cfce", 'path d="M6 55H66V59C66 61 64 62 62 62H10C8 62 6 61 6 59z"')],
+        'path d="M26 34h2M44 34h2"'),
+    "bus shelter": _art(  # a bus shelter: a roof on posts, a glass back, a bench, the stop's sign on its post
+        [("#92d3f5", 'rect x="11" y="18" width="38" height="34"'),
+         ("#1e50a0", 'rect x="4" y="14" width="50" height="4"'), ("#9b9b9a", 'rect x="8" y="18" width="3" height="46"'),
+         ("#9b9b9a", 'rect x="49" y="18" width="3" height="46"'),
+         ("#a57939", 'rect x="14" y="42" width="32" height="3"'),
+         ("#3f3f3f", 'rect x="17" y="45" width="2.5" height="19"'),
+         ("#3f3f3f", 'rect x="40.5" y="45" width="2.5" height="19"'),
+         ("#9b9b9a", 'rect x="60" y="19" width="2.5" height="45"'), ("#fcea2b", 'circle cx="61.25" cy="13" r="7"')],
+        'path d="M58.5 10v6M64 10v6M58.5 13h5.5"|path d="M14 24l6-4M14 30l10-7"|path d="M5 64h60"'),
+    "trolley barbecue": _art(  # a trolley barbecue: an open firebox with its grate on top, side shelves, on wheels
+        [("#3f3f3f", 'path d="M12 30H60L55 47H17z"'), ("#9b9b9a", 'rect x="10" y="25" width="52" height="5"'),
+         ("#a57939", 'rect x="2" y="27" width="8" height="3"'), ("#a57939", 'rect x="62" y="27" width="8" height="3"'),
+         ("#e27022", 'path d="M12 30H60L58.8 34H13.2z"'),
+         ("#3f3f3f", 'rect x="20" y="47" width="3" height="9"'), ("#3f3f3f", 'rect x="49" y="47" width="3" height="9"'),
+         ("#a57939", 'rect x="17" y="50" width="38" height="3"'), ("#3f3f3f", 'circle cx="21.5" cy="59" r="3.5"'),
+         ("#3f3f3f", 'circle cx="50.5" cy="59" r="3.5"')],
+        'path d="M16 25v5M22 25v5M28 25v5M34 25v5M40 25v5M46 25v5M52 25v5M58 25v5"|path d="M30 40h12"'),
     # --- second pictures for the "Scene fidelity" issue: COCO categories that had one picture only ---
     "bicycle": _art(  # a bicycle from the side, front wheel, fork and handlebar on the left
         [("#3f3f3f", 'circle cx="16" cy="46" r="12"'), ("#d0cfce", 'circle cx="16" cy="46" r="8"'),
