@@ -299,6 +299,11 @@ def _nounish(tok: Token) -> bool:
     # "A puppy playing with a ball": the subject tagged an adjective of its verb's -ing form tagged a noun
     nominal = nominal or (tok.dep_ == "amod" and tok.head.i == tok.i + 1 and _participle_as_noun(tok.head)
                           and _names_object(tok.doc, tok))
+    # "A urinal next to a sink": the thing tagged an adjective of "next", which the parse made the phrase's head
+    # (its determiner hangs on "next")
+    nominal = nominal or (tok.dep_ == "amod" and tok.head.i == tok.i + 1 and tok.head.lower_ in _RELATION_HEADS
+                          and prev is not None and prev.dep_ == "det" and prev.head.i == tok.head.i
+                          and _names_object(tok.doc, tok))
     if tok.pos_ == "ADJ" and nominal and tok.is_alpha and (
         low not in lx.PROPERTY_KINDS and len(low) > 2 and prev is not None and prev.pos_ in ("DET", "ADJ", "NUM")
         and not (tok.i + 1 < len(tok.doc) and ((tok.doc[tok.i + 1].pos_ in NOUN_POS
@@ -721,6 +726,10 @@ def _bare_mass_subject(doc: Doc, k: int) -> bool:
     return (singular and prev.is_alpha and tok.tag_ == "NNS" and tok.dep_ == "ROOT"
             and nxt is not None and nxt.pos_ == "ADP" and not _names_object(doc, prev) and not kind_of
             and not thing and not any(t.pos_ in ("VERB", "AUX") for t in tok.sent))
+
+
+#: Words of a relation the parse may take for the head of the phrase before them ("a urinal next to a sink").
+_RELATION_HEADS = ("next", "close", "near")
 
 
 def _names_object(doc: Doc, tok: Token) -> bool:

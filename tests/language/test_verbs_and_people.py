@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from app.language import parse_description
+from tests.language.library_labels import PICTURED
 
 
 def labels(text: str) -> list[str]:
@@ -69,6 +70,14 @@ def test_a_second_verb_read_as_a_noun_after_and():
 
 def test_a_noun_the_tagger_calls_an_adjective_heads_its_phrase():
     assert labels("A white urinal attached to a wall.") == ["urinal"]
+
+
+@pytest.mark.parametrize("text", ["A urinal next to a sink.", "A white urinal next to a bathtub."])
+def test_a_noun_tagged_an_adjective_of_next_is_still_the_thing(text):
+    # the parse makes "next" the phrase's head, its determiner and the thing (tagged an adjective) hang on it
+    d = parse_description(text, pictured=PICTURED)  # (the urinal is a pictured label, not one of the lexicon's)
+    assert [e.label for e in d.entities][0] == "urinal" and len(d.entities) == 2
+    assert [(f.agent, f.relation.value) for f in d.frames] == [("urinal_1", "next_to")]
 
 
 @pytest.mark.parametrize(("text", "want"), [
