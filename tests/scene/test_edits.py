@@ -74,10 +74,14 @@ def test_replace_changes_only_that_picture(generator: SceneGenerator, dog_sofa) 
     assert again.instance("sofa_1").asset.asset_id != new.instance("sofa_1").asset.asset_id
 
 
-def test_change_img_without_alternative_is_a_clear_error(generator: SceneGenerator) -> None:
-    from tests.scene.scene_inputs import make_scene_input
+def test_change_img_without_alternative_is_a_clear_error(tmp_path) -> None:
+    from tests.scene.scene_inputs import make_scene_input, one_picture_library
 
-    assert len(generator.library.search("rainbow")) == 1  # the library has one rainbow
+    # a library of its own with one picture of its one label (the embedded library's labels gain second pictures:
+    # the rainbow this test used had one until it got its arch)
+    library = one_picture_library(tmp_path, "rainbow", (6, 24, 60, 36), [])
+    assert len(library.search("rainbow")) == 1
+    generator = SceneGenerator([library], library=library)
     layout, desc = make_scene_input([("rainbow_1", "rainbow", (0.3, 0.3, 0.3, 0.3), 0)])
     scene = generator.generate(layout, desc, seed=0)
     with pytest.raises(SketchbotInputError, match="no other picture"):
