@@ -13,7 +13,8 @@ Sources:
   shelf, bookshelf, fence, bush, tower, clock tower, tray, carriage, counter, cabinet, curtain, bridge, hay bale,
   cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net, pram, license plate, cutting
   board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
-  shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
+  shelf, rail fence, table lamp; and of food, plants and things outside COCO, the NOTES of 'apple tree' list
+  them); whole-body lion, fox, wolf and frog; a second picture for every COCO category
   that had one (the NOTES of 'bicycle' list them) and a third for many (the NOTES of 'cup' and 'horse'); and the
   five context backgrounds. Seated people in profile (issue 12, the POSED table): OpenMoji's person, man and
   woman seated, and the Abstract Scenes boy and girl seated (also the child's), drawn in sketchbot's line style;
@@ -34,6 +35,7 @@ import argparse
 import csv
 import io
 import json
+import math
 import os
 import re
 import shutil
@@ -114,9 +116,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
     "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315"]),
     "star": ([], ["sky"], ["om:2B50", "om:1F31F"]),
-    "rainbow": ([], ["sky"], ["om:1F308"]),
+    "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
-    "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s"]),
+    "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree"]),
     "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
@@ -150,7 +152,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set"]),
-    "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s"]),
+    "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
     "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
     "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s"]),
@@ -312,9 +314,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "perambulator"],
              ["vehicle", "people"], ["sb:pram"]),
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
-                      ["sb:license plate"]),
+                      ["sb:license plate", "sb:yellow license plate"]),
     "cutting board": ([], ["kitchen"],
-                      ["sb:cutting board"]),
+                      ["sb:cutting board", "sb:flat cutting board"]),
     "urinal": ([], ["bathroom", "indoor"], ["sb:urinal"]),
     "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
@@ -325,16 +327,16 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains"]),
     "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle"]),
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
-    "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale"]),
+    "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage"]),
     "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup"]),
-    "celery": ([], ["food", "vegetable"], ["sb:celery"]),
+    "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492"]),
     "traffic cone": (["safety cone"], ["road", "street"],
-                     ["sb:traffic cone"]),
+                     ["sb:traffic cone", "sb:fallen traffic cone"]),
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
              ["sb:sign", "om:E094"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
@@ -359,13 +361,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406"]),
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
-    "bouquet": ([], ["plant", "decoration"], ["om:1F490"]),
+    "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack"]),
-    "mango": ([], ["food", "fruit"], ["om:1F96D"]),
+    "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar"]),
-    "spaghetti": (["pasta"], ["food"], ["om:1F35D"]),
+    "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
     "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD"]),
@@ -376,30 +378,30 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
-    "rope": ([], ["tool"], ["om:1FAA2"]),
-    "salad": ([], ["food", "vegetable"], ["sb:salad"]),
-    "ramp": ([], ["sport", "park"], ["sb:ramp"]),
+    "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
+    "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate"]),
+    "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp"]),
     "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries"]),
     "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace"]),
-    "olive": ([], ["food", "fruit"], ["om:1FAD2"]),
-    "doll": ([], ["toy"], ["om:1FA86"]),
-    "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge"]),
+    "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig"]),
+    "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
+    "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge"]),
     "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock"]),
     "silo": ([], ["farm", "building"], ["sb:silo"]),
-    "hurdle": ([], ["sport"], ["sb:hurdle"]),
+    "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
-    "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA"]),
+    "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F"]),
-    "cheese": ([], ["food"], ["om:1F9C0"]),
+    "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
     "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
-    "money": (["cash", "banknote"], ["money"], ["om:1F4B5"]),
+    "money": (["cash", "banknote"], ["money"], ["om:1F4B5", "om:1F4B0"]),
 }
 
 #: The way each picture's subject looks or travels as drawn, read off the contact sheet by eye (the head of an
@@ -674,11 +676,22 @@ NOTES = {
             "The ramp is a skateboard quarter pipe.",
     "dock": "sb:dock is a wooden pier on piles over water; 'pier', 'jetty' and 'wharf' find it.",
     "rope": "om:1FAA2 is OpenMoji's knot: a rope tied in a knot.",
-    "doll": "om:1FA86 is OpenMoji's nesting dolls (a matryoshka), the only doll there is: it stands in for any doll.",
+    "doll": "om:1FA86 is OpenMoji's nesting dolls (a matryoshka), the only doll there is: it stands in for any doll; "
+            "sb:rag doll, the second, is a doll drawn for sketchbot.",
     "pottery": "om:1F3FA is OpenMoji's amphora, a piece of pottery ('amphora' itself stays the vase's synonym).",
     "meat": "om:1F969 is a cut of meat (a steak), om:1F356 meat on a bone.",
     "bus stop": "om:1F68F is a bus stop sign on its post, without a shelter.",
-    "money": "om:1F4B5 is a dollar banknote ('cash', 'banknote').",
+    "money": "om:1F4B5 is a dollar banknote ('cash', 'banknote'); om:1F4B0, the second, OpenMoji's money bag.",
+    "apple tree": "second pictures drawn for sketchbot (sb:) for food, plants and things outside COCO that had one: "
+                  "apple tree (a bumpy crown on a forked trunk), bouquet (roses in a paper cone), celery (one stalk "
+                  "lying), cheese (a wheel with a wedge cut out, its holes in the cut faces), cutting board (lying "
+                  "flat), doll (a rag doll), hay bale (a square bale), hedge (a clipped box hedge at an angle), "
+                  "hurdle (a show jumping fence), license plate (a yellow one), mango (half a mango cut into cubes), "
+                  "olive (a sprig with black olives), pottery (a terracotta jar and a glazed bowl), rainbow (a whole "
+                  "arch), ramp (a straight kicker), rope (a coil), salad (on a plate, from above), sandbox (a wooden "
+                  "one with a bucket and spade), spaghetti (with meatballs on a plate) and traffic cone (knocked "
+                  "over). The money's second is OpenMoji's money bag (1F4B0); its euro, pound and yen banknotes "
+                  "(1F4B6, 1F4B7, 1F4B4) were looked at: the dollar note's picture in other colours.",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
 }
 
@@ -745,6 +758,58 @@ _GRAZER = ('path d="M24 27C32 24 50 24 56 26C62 27 64 32 63 37C62 42 58 45 54 45
            'C14 55 13 59 11 61C9 62.5 6 62.5 5 60.5C4 56 5 50 8 45C11 38 16 30 24 27z"')
 _GRAZER_LEGS = 'path d="M24 42h4v18h-4zM30 42h4v18h-4zM47 42h4v18h-4zM53 42h4v18h-4z"'
 _GRAZER_HOOVES = 'path d="M24 60h4v3h-4zM30 60h4v3h-4zM47 60h4v3h-4zM53 60h4v3h-4z"'
+
+
+def _coord(v: float) -> str:
+    return f"{v:.2f}".rstrip("0").rstrip(".")
+
+
+def _frilled_ellipse(cx: float, cy: float, rx: float, ry: float, waves: int, depth: float) -> str:
+    """A closed ellipse with ``waves`` scallops round its edge, a lettuce leaf's frill (an element without paint)."""
+    pts = []
+    for k in range(waves * 8):
+        t = 2 * math.pi * k / (waves * 8)
+        f = 1 + depth * abs(math.sin(waves * t / 2))
+        pts.append((cx + rx * f * math.cos(t), cy + ry * f * math.sin(t)))
+    return 'path d="M' + "L".join(f"{_coord(x)} {_coord(y)}" for x, y in pts) + 'z"'
+
+
+def _coil(cx: float, cy: float, r0: float, r1: float, gap: float, width: float, squash: float,
+          tail: float) -> tuple[str, list[str]]:
+    """A rope coiled flat on the ground, seen from in front and above: the outline (an element without paint) of a
+    tube ``width`` thick along a spiral from radius r0 to r1, ``gap`` between the middles of two turns, then
+    straight on for ``tail`` (the loose end), all in the ground's plane squashed by ``squash`` in height; and short
+    lines across the tube, one every ``width`` along it, where its strands twist."""
+    b = gap / (2 * math.pi)
+    end = (r1 - r0) / b
+    pts = [((r0 + b * t) * math.cos(t), (r0 + b * t) * math.sin(t)) for t in (end * k / 240 for k in range(241))]
+    (ax, ay), (bx, by) = pts[-2], pts[-1]
+    n = math.hypot(bx - ax, by - ay)
+    pts += [(bx + k * tail * (bx - ax) / n, by + k * tail * (by - ay) / n) for k in (0.5, 1.0)]
+    left, right, along = [], [], [0.0]
+    for i, (x, y) in enumerate(pts):
+        (ax, ay), (bx, by) = pts[max(i - 1, 0)], pts[min(i + 1, len(pts) - 1)]
+        n = math.hypot(bx - ax, by - ay)
+        nx, ny = -(by - ay) / n, (bx - ax) / n
+        left.append((x + width / 2 * nx, y + width / 2 * ny))
+        right.append((x - width / 2 * nx, y - width / 2 * ny))
+        if i:
+            along.append(along[-1] + math.hypot(x - pts[i - 1][0], y - pts[i - 1][1]))
+
+    def p(q: tuple[float, float]) -> str:
+        return f"{_coord(cx + q[0])} {_coord(cy + squash * q[1])}"
+
+    def at(d: float) -> int:
+        return min(range(len(pts)), key=lambda i: abs(along[i] - d))
+
+    ring = left + right[::-1]
+    outline = f'path d="M{p(ring[0])}' + "".join(f"L{p(q)}" for q in ring[1:]) + 'z"'
+    twists = [f'path d="M{p(left[at(d)])}L{p(right[at(d + 0.6 * width)])}"'
+              for d in (k * width for k in range(1, int(along[-1] / width)))]
+    return outline, twists
+
+
+_ROPE, _ROPE_TWISTS = _coil(36, 40, 5.0, 27.9, 11.0, 9.0, 0.6, 12.0)
 
 SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
     # name: (colour-layer shapes, line-layer shapes)
@@ -1074,6 +1139,12 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M30 40c0-2 2-3 4-2s3 4 1 6-6 2-8-1-1-8 3-9 10 1 11 6-1 11-6 13-13 1-15-5 0-15 6-17"/>'
         f'<path {_LINE} d="M40 24h12M44 34h14M42 48h14M40 56h10"/>',
     ),
+    "square hay bale": _art(  # a rectangular bale of hay seen at an angle, two strings round it
+        [("#fcea2b", 'path d="M4 30l12-10h52L56 30z"'), ("#f1b31c", 'path d="M4 30h52v32H4z"'),
+         ("#e27022", 'path d="M56 30l12-10v32L56 62z"')],
+        'path d="M18 30l12-10M18 30v32M42 30l12-10M42 30v32"|'
+        'path d="M8 38l3-1M26 44l4-1M10 52l3 1M33 55l3-1M47 40l3 1M48 50l3-1M22 25l5-1M40 26l5-1M60 34l3-3M61 '
+        '46l3-3"'),
     "cage": (  # a round-topped birdcage: bars, base, hanging ring
         '<circle cx="36" cy="6" r="3" fill="#f1b31c"/>'
         '<path fill="#ffffff" d="M16 30c0-11 9-20 20-20s20 9 20 20v26H16z"/>'
@@ -1095,6 +1166,12 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'4 4-4 1 6 5 1-4 5 4 3-6 4zM55 26l-7-1 2-5-5-3 5-3-1-6 5 2 3-5 3 5 6-2-1 6 6 2-5 4 3 4z"/>'
         f'<path {_LINE} d="M33.5 26v34"/>',
     ),
+    "celery stalk": _art(  # one stalk of celery lying on its side: the cut end on the left, leafy sprigs on the right
+        [*(("#5c9e31", f'path transform="translate({x} {y}) scale(.7)" d="M18 26l-7-2 3-4-5-4 6-2-1-6 6 2 3-5 3 5 5-2'
+                       f'-1 6 5 3-5 3 2 5z"') for x, y in ((39.6, 6.8), (45.6, 21.8), (42.6, 40.8))),
+         ("#b1cc33", 'path d="M8 42c14-2 30-4 42-6l1 13c-12 2-28 4-42 6-4 0-6-3-6-6.5s1-6.5 5-6.5z"')],
+        'path d="M8 42c-3 1-4 3.5-4 6.5s2 5.5 4 6.5c2-1 3-3.5 3-6.5s-1-5.5-3-6.5z"|path d="M12 46.5c13-2 26-3 38-5'
+        'M12 51c13-1.5 26-3 38-5"|path d="M51 39l4-14M51 42l6-6M51 46l4 6"'),
     "toothpaste": (  # a tube of toothpaste with its cap, a striped worm of paste coming out
         '<rect x="4" y="24" width="6" height="24" fill="#d0cfce"/><path fill="#ffffff" d="M10 24l36 5v14l-36 5z"/>'
         '<path fill="#61b2e4" d="M10 32l36 2.5v3L10 40z"/><path fill="#ffffff" d="M46 29l6 4v6l-6 4z"/>'
@@ -1125,6 +1202,11 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'40h23.2M22.4 49h27.2"/>'
         f'<path {_LINE} d="M13 56h46c.6 0 1 .4 1 1v4c0 .6-.4 1-1 1H13c-.6 0-1-.4-1-1v-4c0-.6.4-1 1-1z"/>',
     ),
+    "fallen traffic cone": _art(  # a traffic cone knocked over, lying on its side: three white bands, a black foot
+        [("#e27022", 'path d="M33 10c1-2 5-2 6 0l13 42H20z"'),
+         ("#ffffff", 'path d="M29.6 21h12.8l1.2 4H28.4zM26.5 31h19l1.2 4H25.3zM23.4 41h25.2l1.2 4H22.2z"'),
+         ("#3f3f3f", 'rect x="13" y="52" width="46" height="6" rx="1"')],
+        transform="rotate(-106 36 36)"),
     "street light": (  # a street lamp: a tall post, an arm curving over, the lamp hanging from it
         '<path fill="#3f3f3f" d="M15 62V17c0-8 6-13 14-13h17v6H29c-4 0-7 3-7 7v45z"/>'
         '<rect x="11" y="62" width="15" height="4" fill="#3f3f3f"/><path fill="#9b9b9a" d="M38 8h16l5 9H33z"/>'
@@ -1170,6 +1252,11 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M54 28h8c3 0 5 2 5 5v2c0 3-2 5-5 5h-8"/><circle {_LINE} cx="61" cy="34" r="2"/>'
         f'<path {_LINE} d="M12 29c8-1 18 1 26 0M16 36c8-1 16 1 24 0"/>',
     ),
+    "flat cutting board": _art(  # a wooden board lying flat, seen from in front and above, a groove round it
+        [("#6a462f", 'path d="M4 54h64v4c0 1.5-1 2.5-2.5 2.5h-59C5 60.5 4 59.5 4 58z"'),
+         ("#a57939", 'path d="M14 36h44c2 0 3 1 3.6 2.6L68 54H4l6.4-15.4C11 37 12 36 14 36z"')],
+        'path d="M16 39.5h40c1 0 1.8.6 2.2 1.6l3.8 9.4H10l3.8-9.4c.4-1 1.2-1.6 2.2-1.6z"|'
+        'path d="M22 44c7-.6 14 .6 20 0M30 48c6-.5 12 .5 18 0"'),
     "license plate": (  # a car's number plate: "AB 123"
         '<rect x="4" y="22" width="64" height="28" rx="4" fill="#ffffff"/><rect x="7" y="25" width="7" height="22" '
         'rx="1" fill="#1e50a0"/>',
@@ -1181,6 +1268,12 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M50 31.5c.5-1.5 2-2.5 3.5-2.5 2 0 3.5 1.5 3.5 3.5 0 4-7 6.5-7 10.5h7"/>'
         f'<path {_LINE} d="M60 29h6l-3.5 5c2 0 3.5 1.5 3.5 4.5S64.5 43 62.5 43c-1.5 0-2.5-1-3-2"/>',
     ),
+    "yellow license plate": _art(  # a square-ish number plate, yellow with a blue band and bolts: "XT 47"
+        [("#fcea2b", 'rect x="6" y="18" width="60" height="34" rx="4"'),
+         ("#1e50a0", 'path d="M6 26v-4c0-2.2 1.8-4 4-4h52c2.2 0 4 1.8 4 4v4z"'),
+         *(("#ffffff", f'circle cx="{x}" cy="{y}" r="1.6"') for x, y in ((14, 22), (58, 22), (11, 47.5), (61, 47.5)))],
+        'path d="M14 31l8 13M22 31l-8 13"|path d="M25 31h9M29.5 31v13"|'
+        'path d="M41 31l-4 9h9M44 34v10"|path d="M50 31h8l-5 13"|path d="M26 22h20"'),
     "pram": (  # a baby carriage: a deep body with its hood up, a push handle, four wheels (two seen)
         '<path fill="#61b2e4" d="M10 30h38c0 10-8 16-19 16S10 40 10 30z"/>'
         '<path fill="#1e50a0" d="M10 30c0-10 7-18 18-18v18z"/>'
@@ -1219,6 +1312,12 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'7 1v36z"/><path {_LINE} d="M10 36c2 0 3 1 4 2M24 44c2-1 4-1 5 1M40 34c2 0 3 1 4 2M54 46c2-1 4-1 5 1M16 '
         f'54c2-1 4-1 5 1M46 56c2-1 4-1 5 1"/>',
     ),
+    "box hedge": _art(  # a clipped hedge seen at an angle: its front, its leafy top and its end
+        [("#b1cc33", 'path d="M4 34l12-10' + "a2.2 2 0 0 1 4 0" * 13 + 'L56 34z"'),
+         ("#5c9e31", 'path d="M4 34h52v28H4z"'),
+         ("#3e8c2a", 'path d="M56 34l12-10' + "a2 2.2 0 0 1 0 4" * 7 + 'L56 62z"')],
+        'path d="M10 42c2-1 4-1 5 1M24 50c2-1 4-1 5 1M38 40c2-1 4-1 5 1M46 54c2-1 4-1 5 1M12 56c2-1 4-1 5 1M30 '
+        '58c1-1 3-1 4 0M58 40l3-2M60 50l3-2M20 30l4-1M40 29l4-1M54 27l4-1"'),
     "fireplace": (  # a brick fireplace: mantel shelf, opening with a fire, hearth
         '<rect x="6" y="14" width="60" height="6" fill="#6a462f"/><rect x="10" y="20" width="52" height="40" '
         'fill="#d22f27"/><path fill="#3f3f3f" d="M22 60V42c0-8 6-12 14-12s14 4 14 12v18z"/>'
@@ -1253,6 +1352,9 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M8 62c20 0 34-12 36-40h4v40z"/><path {_LINE} d="M44 18h20v4H44z"/>'
         f'<path {_LINE} d="M48 22v40M52 22v40M60 22v40M64 22v40M52 30l8 10M60 30l-8 10"/><path {_LINE} d="M4 62h64"/>',
     ),
+    "kicker ramp": _art(  # a wooden launch ramp: a straight slope on a braced frame, a deck at its top
+        [("#a57939", 'path d="M4 62L54 30h10v32z"'), ("#9b9b9a", 'path d="M2 60.5L53 28h11v4H54L4.5 64z"')],
+        'path d="M20 52v10M36 42v10M54 32v30M36 52l18-10M20 62l16-10M36 62l18-20"'),
     "hurdle": (  # an athletics hurdle: a striped top bar on two uprights with feet
         '<rect x="10" y="22" width="52" height="8" fill="#ffffff"/><rect x="18" y="22" width="9" height="8" '
         'fill="#d22f27"/><rect x="45" y="22" width="9" height="8" fill="#d22f27"/><rect x="31.5" y="22" width="9" '
@@ -1261,6 +1363,12 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<path {_LINE} d="M10 22h52v8H10z"/><path {_LINE} d="M18 22v8M27 22v8M31.5 22v8M40.5 22v8M45 22v8M54 22v8"/>'
         f'<path {_LINE} d="M12 30v30h4V30M56 30v30h4V30"/><path {_LINE} d="M6 60h16M50 60h16"/>',
     ),
+    "show jumping fence": _art(  # a show jumping fence: two striped poles between white wings
+        [("#ffffff", 'path d="M4 62V18l4-4 4 4v44z"'), ("#ffffff", 'path d="M60 62V18l4-4 4 4v44z"'),
+         ("#ffffff", 'path d="M12 22h48v5H12z"'), ("#ffffff", 'path d="M12 38h48v5H12z"'),
+         *(("#d22f27", f'path d="M{x} 22h8v5h-8z"') for x in (16, 32, 48)),
+         *(("#1e50a0", f'path d="M{x} 38h8v5h-8z"') for x in (16, 32, 48))],
+        'path d="M8 22v36M64 22v36"|path d="M1 62h14M57 62h14"'),
     "salad": (  # a bowl of salad: lettuce leaves standing up, a tomato slice
         '<path fill="#5c9e31" d="M12 36c-3-7 0-14 7-17 3 7 0 13-7 17zM22 36c0-9 5-15 12-17 1 8-4 14-12 17z'
         'M50 36c0-9-5-15-12-17-1 8 4 14 12 17zM60 36c3-7 0-14-7-17-3 7 0 13 7 17z"/>'
@@ -1272,6 +1380,101 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         f'<circle {_LINE} cx="36" cy="31" r="4.5"/><path {_LINE} d="M36 28v6M33 31h6"/>'
         f'<path {_LINE} d="M6 36h60c0 14-13 24-30 24S6 50 6 36z"/>',
     ),
+    "salad on a plate": _art(  # a salad on a plate seen from above at a slant: lettuce, tomato and cucumber slices
+        [("#ffffff", 'ellipse cx="36" cy="46" rx="33" ry="18"'),
+         ("#5c9e31", _frilled_ellipse(36, 44, 25, 12, 8, 0.14)),
+         *((fill, f'ellipse cx="{x}" cy="{y}" rx="{rx}" ry="{ry}"') for fill, x, y, rx, ry in
+           (("#d22f27", 24, 41, 7, 4.5), ("#b1cc33", 38, 37, 6, 4), ("#d22f27", 48, 46, 7, 4.5),
+            ("#b1cc33", 33, 49, 6, 4)))],
+        'path d="M8 50c6 8 18 12 28 12s22-4 28-12"|ellipse cx="38" cy="37" rx="3" ry="1.8"|'
+        'ellipse cx="33" cy="49" rx="3" ry="1.8"|path d="M13 45l5 .5M59 41l-5 1.5M29 33l2 2.5M47 35l-2 2.5M22 52l3-2'
+        'M47 54l-2-2.5"'),
+    # --- second pictures of food, plants and things outside COCO that had one picture (the issue's "a second
+    # picture for every label that has one"): apple tree, bouquet, cheese, doll, mango, olive, pottery, rainbow,
+    # rope, sandbox and spaghetti (celery, cutting board, hay bale, hedge, hurdle, license plate, ramp, salad and
+    # traffic cone have theirs after their first)
+    "apple tree": _art(  # an apple tree: a bumpy round crown with big red apples on a forked trunk
+        [("#5c9e31", 'path d="M12 34a9 9 0 0 1 3-15a11 11 0 0 1 15-11a11 11 0 0 1 14 0a11 11 0 0 1 15 11'
+                     'a9 9 0 0 1 1 16a10 10 0 0 1-13 8a11 11 0 0 1-18 0a10 10 0 0 1-17-9z"'),
+         *(("#d22f27", f'circle cx="{x}" cy="{y}" r="3.2"') for x, y in
+           ((22, 22), (36, 15), (50, 21), (29, 33), (45, 36), (56, 31), (18, 36)))],
+        'path d="M31 64l2-18M41 64l-2-18M36 48l-5-7M36 48l5-6"|path d="M26 64h20"|'
+        'path d="M22 18.8v-2M36 11.8v-2M50 17.8v-2"',
+        fills=(("#a57939", 'path d="M31 64l2-20h6l2 20z"'),)),
+    "wrapped bouquet": _art(  # a bouquet of roses in a paper cone, tied with a ribbon
+        [("#5c9e31", 'path d="M20 29C14 27 9 22 7 15c7 0 12 4 15 12z"'),
+         ("#5c9e31", 'path d="M52 29c6-2 11-7 13-14-7 0-12 4-15 12z"'),
+         *((fill, f'circle cx="{x}" cy="{y}" r="6"') for fill, x, y in
+           (("#ea5a47", 31, 12), ("#fcea2b", 43, 12), ("#d22f27", 25, 23), ("#ffffff", 37, 23), ("#d22f27", 49, 23))),
+         ("#61b2e4", 'path d="M16 29h40L40 66h-8z"'),
+         ("#1e50a0", 'path d="M22.5 44h27l-1.7 4H24.2z"')],
+        '|'.join(f'path d="M{x - 2} {y}c0-2 2-3 3-2s1 3-1 4-4 0-4-2 2-5 5-4"' for x, y in
+                 ((31, 12), (43, 12), (25, 23), (37, 23), (49, 23)))
+        + '|path d="M33 48l-3 6M39 48l3 6"'),
+    "cheese wheel": _art(  # a round cheese with a wedge cut out of its front: holes in the cut faces
+        [("#f1b31c", 'path d="M36 30L55.3 39.2A30 12 0 1 0 25.7 41.3z"'),
+         ("#f1b31c", 'path d="M6 30v18A30 12 0 0 0 25.7 59.3V41.3A30 12 0 0 1 6 30z"'),
+         ("#f1b31c", 'path d="M55.3 57.2A30 12 0 0 0 66 48V30A30 12 0 0 1 55.3 39.2z"'),
+         ("#fcea2b", 'path d="M36 30l19.3 9.2v18L36 48z"'),
+         ("#fcea2b", 'path d="M36 30l-10.3 11.3v18L36 48z"'),
+         *(("#f1b31c", f'circle cx="{x}" cy="{y}" r="{r}"') for x, y, r in
+           ((45, 42, 2.2), (51, 47, 1.8), (41, 39, 1.3), (31, 43, 1.8), (29, 50, 1.3)))]),
+    "rag doll": _art(  # a rag doll standing: yarn hair in bunches, a red dress, striped legs
+        [("#6a462f", 'circle cx="22" cy="15" r="5"'), ("#6a462f", 'circle cx="50" cy="15" r="5"'),
+         ("#fadcbc", 'path d="M30 33c-6 2-10 7-12 13 0 2 2 3 4 2 2-4 5-8 8-10z"'),
+         ("#fadcbc", 'path d="M42 33c6 2 10 7 12 13 0 2-2 3-4 2-2-4-5-8-8-10z"'),
+         ("#ffffff", 'path d="M30 52h5v10h-5zM37 52h5v10h-5z"'),
+         ("#3f3f3f", 'path d="M28 61h7v4h-7zM37 61h7v4h-7z"'),
+         ("#d22f27", 'path d="M31 29h10l11 24H20z"'),
+         ("#fadcbc", 'circle cx="36" cy="18" r="11"'),
+         ("#6a462f", 'path d="M25 17c0-7 5-11 11-11s11 4 11 11c-4-1-8-4-10-7-2 3-7 6-12 7z"')],
+        'circle cx="32" cy="19" r="1"|circle cx="40" cy="19" r="1"|path d="M33 23c2 1.5 4 1.5 6 0"|'
+        'path d="M30 55h5M37 55h5M30 58h5M37 58h5"|path d="M28 40h16"'),
+    "cubed mango": _art(  # half a mango cut into cubes and turned out on its skin
+        [("#5c9e31", 'path d="M6 46c2 10 14 16 30 16s28-6 30-16z"'),
+         ("#d22f27", 'path d="M42 61.4c12-1.4 21-6.4 24-15.4H52z"'),
+         ("#e27022", 'path d="M6 46c0-18 13-32 30-32s30 14 30 32z"'),
+         *(("#f1b31c", f'rect x="{x}" y="{y}" width="8.5" height="8.5" rx="2"') for x, y in
+           [*((x, 38) for x in (8.5, 18, 27.5, 37, 46.5, 56)), *((x, 28.5) for x in (12, 22, 32, 42, 52)),
+            *((x, 19) for x in (21, 31, 41))])]),
+    "olive sprig": _art(  # a sprig of an olive tree: narrow leaves and three black olives
+        [("#6a462f", 'path d="M7.35 65.48L29.34 45.48L49.33 27.49L67.33 11.49A2 2 0 0 0 64.67 8.51L46.67 24.51'
+                     'L26.66 42.52L4.65 62.52A2 2 0 0 0 7.35 65.48z"'),  # a twig 4 wide (_limb)
+         *(("#5c9e31", f'path transform="translate({x} {y}) rotate({a})" d="M0 0c4-3.5 13-3.5 17 0-4 3.5-13 3.5-17 0z"')
+           for x, y, a in ((17, 54, -80), (37, 36, -95), (56, 18, -110), (42, 31, 20))),
+         *(("#3f3f3f", f'ellipse cx="{x}" cy="{y}" rx="6" ry="7.5" transform="rotate(-20 {x} {y})"')
+           for x, y in ((26, 58), (46, 48), (62, 32)))],
+        'path d="M23 47l2 4M43 29l2 12M58 19l3 6"|'
+        + '|'.join(f'path d="M{x - 2} {y - 3}c0-1 1-2 2-2"' for x, y in ((26, 58), (46, 48), (62, 32)))),
+    "jar and bowl": _art(  # pottery: a tall terracotta jar with a zigzag band and a glazed blue bowl
+        [("#e27022", 'path d="M14 10h12v4c0 2 1 3 3 5 4 4 6 9 6 15 0 10-4 19-7 28H12C9 53 5 44 5 34c0-6 2-11 6-15 2-2 '
+                     '3-3 3-5z"'),
+         ("#a57939", 'path d="M12 8h16v4H12z"'),
+         ("#61b2e4", 'path d="M37 44h32c0 10-7 18-16 18S37 54 37 44z"'),
+         ("#1e50a0", 'ellipse cx="53" cy="44" rx="16" ry="3"')],
+        'path d="M7 28h26M6 40h28M8 34l4-5 4 5 4-5 4 5 4-5 4 5"|path d="M42 52c3-2 5 2 8 0s5 2 8 0 5 2 8 0"'),
+    "rainbow arch": _art(  # a whole rainbow: five bands in a half circle
+        [(fill, f'path d="M{36 - r} 60A{r} {r} 0 0 1 {36 + r} 60h-4.4A{r - 4.4:.1f} {r - 4.4:.1f} 0 0 0 '
+                f'{36 - r + 4.4:.1f} 60z"') for fill, r in
+         (("#d22f27", 34), ("#f1b31c", 29.6), ("#fcea2b", 25.2), ("#5c9e31", 20.8), ("#61b2e4", 16.4))]),
+    "coil of rope": _art(  # a rope coiled flat on the ground, its loose end trailing out
+        [("#debb90", _ROPE)], "|".join(_ROPE_TWISTS)),
+    "wooden sandbox": _art(  # a square wooden sandbox seen from in front and above: sand, a bucket and a spade
+        [("#a57939", 'path fill-rule="evenodd" d="M14 30h44l10 16H4zM18 33l-8 10h52l-8-10z"'),
+         ("#6a462f", 'path d="M4 46h64v12H4z"'),
+         ("#f1b31c", 'path d="M18 33h36l8 10H10z"'),
+         ("#d22f27", 'path d="M42 35h10l-1.5 8h-7z"'), ("#3f3f3f", 'ellipse cx="47" cy="35" rx="5" ry="1.4"'),
+         ("#61b2e4", 'path d="M22 37h6l-.5 4-2.5 2.5-2.5-2.5z"')],
+        'path d="M42 35c0-6 10-6 10 0"|path d="M25 37l-3-11M19 26h6"|path d="M4 52h64"|'
+        'path d="M16 40l3-1M33 36l3 1M36 41l3-1M56 39l2 1"'),
+    "plate of spaghetti": _art(  # spaghetti and meatballs heaped on a plate, seen from the side
+        [("#fcea2b", 'path d="M12 54C10 40 20 26 36 26s26 14 24 28c-8 4-40 4-48 0z"'),
+         ("#d22f27", 'path d="M21 36c4-8 26-10 31-1 2 4-1 6-4 5-3 3-8 1-10 3-4 1-8-1-10-2-4 1-8-1-7-5z"'),
+         *(("#6a462f", f'circle cx="{x}" cy="{y}" r="{r}"') for x, y, r in ((29, 33, 4.5), (42, 31, 4.5),
+                                                                             (36, 39, 4)))],
+        'path d="M12 49.5A33 8 0 1 0 60 49.5"|path d="M14 44c6-4 10 3 16-1s10 3 16-1 8 3 12 0M16 50c6-3 10 3 16 0'
+        's10 3 16 0 8 2 10 0M20 38c2 1 3 2 4 4"|path d="M27 31.5c1-1 2-1.5 3-1.5M40 29.5c1-1 2-1.5 3-1.5"',
+        fills=(("#ffffff", 'ellipse cx="36" cy="55" rx="33" ry="8"'),)),
     "tunnel": (  # a tunnel mouth in a hillside: a stone-framed arch
         '<path fill="#5c9e31" d="M2 64V40c8-16 20-26 34-26s26 10 34 26v24z"/>'
         '<path fill="#d0cfce" d="M16 64V42c0-11 9-20 20-20s20 9 20 20v22z"/>'
