@@ -327,7 +327,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains"]),
     "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle"]),
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
-    "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale"]),
+    "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage"]),
     "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup"]),
     "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
@@ -401,7 +401,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
     "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
-    "money": (["cash", "banknote"], ["money"], ["om:1F4B5", "om:1F4B0"]),
+    "money": (["cash", "banknote"], ["money"], ["om:1F4B5", "om:1F4B0", "sb:bundle of banknotes"]),
 }
 
 #: The way each picture's subject looks or travels as drawn, read off the contact sheet by eye (the head of an
@@ -691,7 +691,11 @@ NOTES = {
                   "arch), ramp (a straight kicker), rope (a coil), salad (on a plate, from above), sandbox (a wooden "
                   "one with a bucket and spade), spaghetti (with meatballs on a plate) and traffic cone (knocked "
                   "over). The money's second is OpenMoji's money bag (1F4B0); its euro, pound and yen banknotes "
-                  "(1F4B6, 1F4B7, 1F4B4) were looked at: the dollar note's picture in other colours.",
+                  "(1F4B6, 1F4B7, 1F4B4) were looked at: the dollar note's picture in other colours. Third pictures: "
+                  "money (a bundle of banknotes) and hay bale (three square bales stacked). Looked at and left out: a "
+                  "jar of stuffed olives (in rows, they looked like eyes), celery sticks in a glass (their lines "
+                  "through the glass read as bars) and a wheelchair ramp (what stands on it would rest on its "
+                  "handrail, the top of its picture).",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
 }
 
@@ -1145,6 +1149,12 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         'path d="M18 30l12-10M18 30v32M42 30l12-10M42 30v32"|'
         'path d="M8 38l3-1M26 44l4-1M10 52l3 1M33 55l3-1M47 40l3 1M48 50l3-1M22 25l5-1M40 26l5-1M60 34l3-3M61 '
         '46l3-3"'),
+    "stack of hay bales": _art(  # three square bales of hay stacked, two below and one on top, seen from the front
+        [*(("#f1b31c", f'rect x="{x}" y="{y}" width="32" height="22" rx="1"') for x, y in
+           ((4, 40), (36, 40), (20, 18)))],
+        '|'.join(f'path d="M{x + 10} {y}v22M{x + 22} {y}v22"' for x, y in ((4, 40), (36, 40), (20, 18)))
+        + '|path d="M8 46l3-1M19 52l-3 1M28 45l3 1M40 55l3-1M52 47l3-1M62 54l-3-1M24 24l3 1M34 30l3-1M46 25l3 1M'
+          '26 34l3-1"'),
     "cage": (  # a round-topped birdcage: bars, base, hanging ring
         '<circle cx="36" cy="6" r="3" fill="#f1b31c"/>'
         '<path fill="#ffffff" d="M16 30c0-11 9-20 20-20s20 9 20 20v26H16z"/>'
@@ -1392,7 +1402,7 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
     # --- second pictures of food, plants and things outside COCO that had one picture (the issue's "a second
     # picture for every label that has one"): apple tree, bouquet, cheese, doll, mango, olive, pottery, rainbow,
     # rope, sandbox and spaghetti (celery, cutting board, hay bale, hedge, hurdle, license plate, ramp, salad and
-    # traffic cone have theirs after their first)
+    # traffic cone have theirs after their first); and the money's third, a bundle of banknotes
     "apple tree": _art(  # an apple tree: a bumpy round crown with big red apples on a forked trunk
         [("#5c9e31", 'path d="M12 34a9 9 0 0 1 3-15a11 11 0 0 1 15-11a11 11 0 0 1 14 0a11 11 0 0 1 15 11'
                      'a9 9 0 0 1 1 16a10 10 0 0 1-13 8a11 11 0 0 1-18 0a10 10 0 0 1-17-9z"'),
@@ -1475,6 +1485,12 @@ SKETCHBOT_SVGS: dict[str, tuple[str, str]] = {
         'path d="M12 49.5A33 8 0 1 0 60 49.5"|path d="M14 44c6-4 10 3 16-1s10 3 16-1 8 3 12 0M16 50c6-3 10 3 16 0'
         's10 3 16 0 8 2 10 0M20 38c2 1 3 2 4 4"|path d="M27 31.5c1-1 2-1.5 3-1.5M40 29.5c1-1 2-1.5 3-1.5"',
         fills=(("#ffffff", 'ellipse cx="36" cy="55" rx="33" ry="8"'),)),
+    "bundle of banknotes": _art(  # a thick bundle of green banknotes seen at an angle, a paper band round it
+        [("#b1cc33", 'path d="M6 36l14-12h46L52 36z"'), ("#5c9e31", 'path d="M6 36h46v18H6z"'),
+         ("#3e8c2a", 'path d="M52 36l14-12v18L52 54z"'),
+         ("#fcea2b", 'path d="M22 36l14-12h7L29 36zM22 36h7v18h-7z"')],
+        'ellipse cx="47" cy="30" rx="5" ry="2.6"|path d="M6 40.5h16M29 40.5h23M6 45h16M29 45h23M6 49.5h16M29 49.5h23'
+        'M52 40.5l14-12M52 45l14-12M52 49.5l14-12"|path d="M13 33.5l4-3"'),
     "tunnel": (  # a tunnel mouth in a hillside: a stone-framed arch
         '<path fill="#5c9e31" d="M2 64V40c8-16 20-26 34-26s26 10 34 26v24z"/>'
         '<path fill="#d0cfce" d="M16 64V42c0-11 9-20 20-20s20 9 20 20v22z"/>'

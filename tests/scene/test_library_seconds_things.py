@@ -23,6 +23,8 @@ SECONDS = {
     "sandbox": "sketchbot-wooden-sandbox", "spaghetti": "sketchbot-plate-of-spaghetti",
     "traffic cone": "sketchbot-fallen-traffic-cone",
 }
+#: label -> its third picture, for the few that have one (drawn for sketchbot).
+THIRDS = {"money": "sketchbot-bundle-of-banknotes", "hay bale": "sketchbot-stack-of-hay-bales"}
 #: Thin things and pictures of many small parts (a stalk, a twig, poles, a rope's twists, a rainbow's bands, roses,
 #: slices): the 2-unit pen's lines are much of their area (see test_library_gaps.THIN), so they are filled to
 #: 1.5 x their ink, not 2 x.
@@ -39,15 +41,20 @@ def test_the_label_has_a_second_picture_after_its_first(library: EmbeddedLibrary
     assert all(library.assets[k].labels == (label,) for k in keys)  # not shared with another label
 
 
-@pytest.mark.parametrize("label", sorted(SECONDS))
-def test_a_second_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
-    cut = _cutout(library, SECONDS[label])
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_a_third_picture_comes_after_the_second(library: EmbeddedLibrary, label: str) -> None:
+    assert [c.key for c in library.search(label, limit=50)][1:3] == [SECONDS[label], THIRDS[label]]
+
+
+@pytest.mark.parametrize("aid", sorted([*SECONDS.values(), *THIRDS.values()]))
+def test_a_new_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, aid: str) -> None:
+    cut = _cutout(library, aid)
     sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
     assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
-    assert sil.sum() > (1.5 if SECONDS[label] in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
+    assert sil.sum() > (1.5 if aid in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
     # every coloured part is outlined (the pen draws it); OpenMoji's money bag strokes its fills as wide as its black
     # line, so the fills' anti-aliased rim (3 % of the bag at 160 px) lies just outside the line's closed outline
-    assert _outlined_fraction(cut) > (0.95 if SECONDS[label].startswith("openmoji-") else 0.97)
+    assert _outlined_fraction(cut) > (0.95 if aid.startswith("openmoji-") else 0.97)
 
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
@@ -59,16 +66,18 @@ def test_a_second_picture_faces_as_the_first_does(library: EmbeddedLibrary, labe
 
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
-def test_replace_switches_between_the_two_pictures(library: EmbeddedLibrary, label: str) -> None:
+def test_replace_walks_through_every_picture(library: EmbeddedLibrary, label: str) -> None:
+    keys = [c.key for c in library.search(label, limit=50)]
     generator = SceneGenerator([library], library=library)
     oid = f"{label.replace(' ', '_')}_1"
     layout, desc = make_scene_input([(oid, label, (0.3, 0.3, 0.4, 0.4), 0)])
     scene = generator.generate(layout, desc, seed=0)
     seen = [scene.instance(oid).asset.asset_id]
     edit = EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label)
-    scene, _ = generator.apply_edit(scene, layout, desc, edit, seed=0)
-    seen.append(scene.instance(oid).asset.asset_id)
-    assert len(set(seen)) == 2 and SECONDS[label] in seen, seen
+    for _ in keys[1:]:
+        scene, _ = generator.apply_edit(scene, layout, desc, edit, seed=0)
+        seen.append(scene.instance(oid).asset.asset_id)
+    assert sorted(seen) == sorted(keys), seen  # the new picture among them, each once
 
 
 @pytest.fixture(scope="module")
@@ -87,14 +96,16 @@ def pipeline() -> Pipeline:
 )
 def test_a_thing_on_a_new_support_rests_on_its_picture(pipeline: Pipeline, text: str, thing: str,
                                                        support: str) -> None:
-    # whichever picture the seed drew first, "replace" walks to the other: the thing on it rests on each drawn
-    # surface, not floating over the new picture's box or sunk into it
+    # whichever picture the seed drew first, "replace" walks on through the others: the thing on it rests on each
+    # drawn surface, not floating over the new picture's box
     label = support.rsplit("_", 1)[0].replace("_", " ")
-    state = pipeline.create(text, 0)
-    for _ in range(2):
-        scene = state.scene
-        x, y, w, h = scene.instance(thing).box_px
-        gap = surface_under(pipeline, scene, thing, support) - (y + h)
-        assert gap <= max(2, int(0.02 * h)), (scene.instance(support).asset.asset_id, gap)  # sunk into sand: in it
-        state = pipeline.edit(state, f"replace the {label}")
-    assert SECONDS[label] in {state.scene.instance(support).asset.asset_id, scene.instance(support).asset.asset_id}
+    keys = [c.key for c in pipeline.generator.library.search(label, limit=50)]
+    state, seen = pipeline.create(text, 0), []
+    for k in range(len(keys)):
+        if k:
+            state = pipeline.edit(state, f"replace the {label}")
+        seen.append(state.scene.instance(support).asset.asset_id)
+        x, y, w, h = state.scene.instance(thing).box_px
+        gap = surface_under(pipeline, state.scene, thing, support) - (y + h)
+        assert gap <= max(2, int(0.02 * h)), (seen[-1], gap)  # not floating (sunk into a sandbox's sand: in it)
+    assert sorted(seen) == sorted(keys)
