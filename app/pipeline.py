@@ -129,6 +129,10 @@ def fidelity_report(description: Description, lay: Layout, scene: Scene) -> Fide
         relations.append(RelationShown(agent=check.agent, relation=Relation(check.relation),
                                        themes=list(check.themes), satisfied=check.satisfied, shown=why is None,
                                        why=why))
+    # what the text said of an object an edit removed: not shown, with why (a cup on a removed table)
+    relations += [RelationShown(agent=check.agent, relation=Relation(check.relation), themes=list(check.themes),
+                                satisfied=False, shown=False, why=check.why or "an edit removed one of its objects")
+                  for check in lay.removed]
     return FidelityReport(
         facings=_facings_shown(description, lay, scene, labels),
         objects=[ObjectSeen(id=o.id, label=o.label, visible_share=seen[o.id]) for o in scene.instances],

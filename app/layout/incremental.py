@@ -100,8 +100,10 @@ def apply_edit(layout: Layout, description: Description, command: EditCommand, *
     took (the scene stage passes what its picture became after clamping to the canvas, so the layout box follows
     the picture); for a ``move`` by ``offset`` likewise the offset taken (canvas fractions, y down). For
     ``change_img`` ``boxes`` are the layout boxes (by id) the new picture and what rests on, sits in or is held by
-    it were given (the scene stage fits the box to the new picture's shape and re-places what it carries); the
-    other objects keep theirs.
+    it were given (the scene stage fits the box to the new picture's shape and re-places what it carries); for a
+    move, a zoom and a remove those of what the object carries (moved or scaled with it, or come to rest where a
+    removed one stood); the other objects keep theirs. A remove keeps the relations that named the removed object
+    in ``Layout.removed``, unmet, with why.
     Raises :class:`SketchbotInputError` for an edit the layout cannot take (an unknown object, a zoom factor that
     is not a positive number, a move that says neither where to nor relative to what, ``undo``).
     """
@@ -121,7 +123,14 @@ def apply_edit(layout: Layout, description: Description, command: EditCommand, *
         new_layout = _with_drm_of(layout, objects, edited)
     present = set(ids)
     frames = [f for f in edited.frames if f.agent in present and all(t in present for t in f.themes)]
-    return edited, replace(new_layout, relations=check_relations(objects, frames, aspect=layout.aspect))
+    removed = list(layout.removed)
+    if kind is EditKind.REMOVE:
+        # what the text said of the removed object is not shown now: reported so, with why, not dropped unseen
+        gone = _object(layout, command.target)
+        removed += [replace(r, satisfied=False, why=f"the {gone.label} was removed by the edit {command.text!r}")
+                    for r in layout.relations if gone.id in (r.agent, *r.themes)]
+    return edited, replace(new_layout, relations=check_relations(objects, frames, aspect=layout.aspect),
+                           removed=removed)
 
 
 def _with_drm_of(layout: Layout, objects: list[LayoutObject], description: Description) -> Layout:
@@ -165,30 +174,35 @@ def _add(edit: _Edit) -> list[LayoutObject]:
 
 
 def _remove(edit: _Edit) -> list[LayoutObject]:
-    return [o for o in edit.layout.objects if o.id != edit.command.target]
+    """The object taken out; what it carried where it came to rest (``boxes``: on the floor where it stood)."""
+    return _with_boxes([o for o in edit.layout.objects if o.id != edit.command.target], edit)
 
 
 def _move(edit: _Edit) -> list[LayoutObject]:
     command, layout = edit.command, edit.layout
     obj = _object(layout, command.target)
     if command.relation is not None and command.theme is not None:
-        return _place_relative(layout.objects, _entity(edit.description, obj), command.relation, command.theme, edit)
+        return _with_boxes(_place_relative(layout.objects, _entity(edit.description, obj), command.relation,
+                                           command.theme, edit), edit)
     if command.offset is not None:
         dx, dy = command.offset
         x, y, w, h = obj.box
-        return _with_box(layout.objects, obj.id, (x + dx, y + dy, w, h))
+        return _with_boxes(_with_box(layout.objects, obj.id, (x + dx, y + dy, w, h)), edit)
     raise SketchbotInputError(f"move of the {obj.label}: say where to (a direction or a relation)")
 
 
 def _resize(edit: _Edit) -> list[LayoutObject]:
-    """Scaled about the bottom centre (the object keeps standing where it stood)."""
+    """Scaled about the bottom centre (the object keeps standing where it stood), and shifted as its picture was
+    when that was clamped to the canvas (``boxes``)."""
     factor = edit.command.factor
     if factor is None or factor <= 0 or not np.isfinite(factor):
         raise SketchbotInputError(f"zoom factor must be a positive number, got {factor}")
     obj = _object(edit.layout, edit.command.target)
     x, y, w, h = obj.box
     nw, nh = w * factor, h * factor
-    return _with_box(edit.layout.objects, obj.id, (x + w / 2 - nw / 2, y + h - nh, nw, nh))
+    # (shifted as its picture was, when the scene stage clamped it to the canvas: ``boxes`` has it then)
+    box = edit.boxes.get(obj.id, (x + w / 2 - nw / 2, y + h - nh, nw, nh))
+    return _with_boxes(_with_box(edit.layout.objects, obj.id, tuple(box)), edit)
 
 
 def _redraw(edit: _Edit) -> list[LayoutObject]:
@@ -214,6 +228,16 @@ _LAYOUT_EDITS: dict[EditKind, Callable[[_Edit], list[LayoutObject]]] = {
 def _with_box(objects: Sequence[LayoutObject], object_id: str, box: tuple[float, float, float, float],
               ) -> list[LayoutObject]:
     return [replace(o, box=box) if o.id == object_id else o for o in objects]
+
+
+def _with_boxes(objects: Sequence[LayoutObject], edit: _Edit) -> list[LayoutObject]:
+    """The objects with the boxes the scene stage gave what the edited object carries (``boxes``: moved, scaled
+    or come to rest with it), but the edited object's own, which the edit sets."""
+    unknown = sorted(set(edit.boxes) - {o.id for o in objects} - {edit.command.target})
+    if unknown:
+        raise SketchbotInputError(f"the layout has no object {unknown[0]!r}")
+    return [replace(o, box=tuple(edit.boxes[o.id])) if o.id in edit.boxes and o.id != edit.command.target else o
+            for o in objects]
 
 
 # --- placement of one object among the others --------------------------------------------------------------------

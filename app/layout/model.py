@@ -80,6 +80,9 @@ class Layout:
     # ``drm`` is this matrix without the context row and column (same order: every object depends on it)
     context_drm: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int8))
     missing_assets: list[str] = field(default_factory=list)  # object ids whose label ``has_asset`` refused
+    # the text's relations that named an object an edit removed, each unmet with why (kept over later edits:
+    # the fidelity report says each is not shown, rather than dropping it; app.layout.incremental)
+    removed: list[RelationCheck] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         """Check that the DRM is the objects' (a stale DRM after an edit is a bug, not a layout).

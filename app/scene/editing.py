@@ -37,12 +37,14 @@ from app.des.models.scene import (
 from app.errors import SketchbotInputError
 from app.language.model import Description, EditCommand, EditKind, Relation, RelationFrame
 from app.layout import incremental
+from app.layout.kinds import label_group
 from app.layout.model import Layout, LayoutObject
 from app.layout.predicates import holds, to_canvas
 from app.scene.boxes import clamp_box, layout_box, scale_box, shift_box
 from app.scene.holding import carried_along, held_pairs, kept_trial, relation_checks
 from app.scene.model import Scene
 from app.scene.render import content_aspect
+from app.scene.seating import LYING_ON, SEATED_ON
 from app.scene.supervision import Drawn, SupervisedRun, step
 from app.scene.verified import VerifiedImage
 
@@ -101,22 +103,32 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
             target = drawn[generator.target_index(drawn, command.target, command.text)].instance.id
         except SketchbotInputError:
             target = None  # the handler reports it
-    if EditKind(command.kind) in (EditKind.CHANGE_IMG, EditKind.ZOOM_IN, EditKind.ZOOM_OUT) and target is not None:
-        movable = {target} | {a for a, h, _ in held_pairs(description.frames) if h == target}
-    # a new picture re-places what the object carries (editing._change_img): rested, seated, held and put in windows
-    # again below, as generation does
+    kind = EditKind(command.kind)
+    if kind in (EditKind.CHANGE_IMG, EditKind.ZOOM_IN, EditKind.ZOOM_OUT, EditKind.MOVE) and target is not None:
+        # (a held thing the user moved stays where they put it: not slid back into the hand)
+        movable = ({target} if kind != EditKind.MOVE else set()) | {
+            a for a, h, _ in held_pairs(description.frames) if h == target}
+    # a new picture, a new size or a new place re-places what the object carries (editing._carried_with): rested,
+    # seated, held and put in windows again below, as generation does
     carried = (set(carried_by(description, layout, target))
-               if EditKind(command.kind) == EditKind.CHANGE_IMG and target is not None else set())
+               if kind in (EditKind.CHANGE_IMG, EditKind.ZOOM_IN, EditKind.ZOOM_OUT, EditKind.MOVE)
+               and target is not None else set())
     new_layout = handler(SceneEdit(generator, run, rt, layout, description, command, drawn, seed))
     assert rt.state == READY
-    if EditKind(command.kind) == EditKind.CHANGE_IMG and target is not None:
+    if kind in (EditKind.CHANGE_IMG, EditKind.ZOOM_IN, EditKind.ZOOM_OUT) and target is not None:
         drawn = generator.rest_on_supports(drawn, new_layout, movable=carried | {target}, settle=True)
         movable |= carried
-    moved = {target} if target is not None and EditKind(command.kind) == EditKind.MOVE else set()
+    elif kind == EditKind.MOVE and target is not None:
+        # what it carries went with it (editing._carried_with); the moved thing itself was rested by _move
+        drawn = generator.rest_on_supports(drawn, new_layout, movable=carried, settle=True)
+        movable |= carried
+    moved = {target} if target is not None and kind == EditKind.MOVE else set()
     # an occupant moved out of its vehicle is seen whole where it was put; one whose vehicle changed is placed in a
     # window again (app.scene.occupants)
     drawn = [Drawn(replace(d.instance, clip_px=None), d.image) if d.instance.id in moved else d for d in drawn]
-    drawn, new_layout = generator.in_windows(drawn, new_layout, description, {target} - moved if target else set())
+    # (and those a moved vehicle carries: in a window of it where it now is)
+    drawn, new_layout = generator.in_windows(drawn, new_layout, description,
+                                             ({target} - moved) | (carried if moved else set()) if target else set())
     # a swimmer or one lying on the ground whose picture or size the edit changed is drawn so again; one moved is
     # seen whole where it was put (app.scene.in_setting)
     drawn, new_layout = generator.in_setting(drawn, new_layout, description, seed,
@@ -129,7 +141,7 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     drawn, new_layout = generator.held_in_hands(drawn, new_layout, description, movable)
     # what is worn goes where its wearer's head, neck or back now is (a bigger man, a new picture of him, a woman
     # moved), but not a worn thing the edit itself moved or resized: the user put it there (app.scene.worn)
-    fixed = {target} if target is not None and EditKind(command.kind) in (
+    fixed = {target} if target is not None and kind in (
         EditKind.MOVE, EditKind.ZOOM_IN, EditKind.ZOOM_OUT) else set()
     drawn, new_layout = generator.worn_on_wearers(drawn, new_layout, description, fixed)
     return generator.render(drawn, scene.context, scene.seed, run.trace, list(scene.missing)), new_layout
@@ -147,6 +159,11 @@ def _target(edit: SceneEdit) -> _Target:
 
 
 def _zoom(edit: SceneEdit) -> Layout:
+    """The picture scaled about its bottom centre, and what it carries re-placed on it (:func:`_carried_with`: a cup
+    keeps its size on a bigger table, a cat on a smaller bed shrinks only to fit on it; :func:`edit_scene` rests them
+    on the scaled picture). A carried thing zoomed itself ("make the cat bigger", the cat on the sofa) grows or
+    shrinks about its foot, which stays where it rested: it is rested on its support again after, never left
+    floating or sunk by the new size."""
     t = _target(edit)
     zoom_in = EditKind(edit.command.kind) == EditKind.ZOOM_IN
     factor = edit.command.factor or (ZOOM_IN_FACTOR if zoom_in else ZOOM_OUT_FACTOR)
@@ -158,34 +175,130 @@ def _zoom(edit: SceneEdit) -> Layout:
     g, px = edit.generator, t.drawn.instance.box_px
     box = scale_box(px, factor, g.width, g.height)
     edit.drawn[t.index] = Drawn(replace(t.drawn.instance, box_px=box), t.drawn.image)
-    new_layout = edit.layout_after(replace(edit.command, target=t.obj.id, factor=box[2] / px[2]))  # as drawn
+    boxes = _carried_with(edit, t, px, box, flipped=False)
+    # its layout box scaled about its bottom centre, and shifted as the picture was where the canvas clamped it (a
+    # table at the left edge grows rightwards): what it carries is placed on the picture, and judged on this box
+    x, y, w, h = t.obj.box
+    f = box[2] / px[2]
+    shift_x = (box[0] + box[2] / 2 - (px[0] + px[2] / 2)) / g.width
+    shift_y = (box[1] + box[3] - (px[1] + px[3])) / g.height
+    boxes[t.obj.id] = (x + w / 2 - w * f / 2 + shift_x, y + h - h * f + shift_y, w * f, h * f)
+    new_layout = edit.layout_after(replace(edit.command, target=t.obj.id, factor=box[2] / px[2]), boxes)  # as drawn
     step(edit.rt, MERGE)
     return new_layout
 
 
 def _move(edit: SceneEdit) -> Layout:
+    """The picture moved by an offset or beside another object, and what it carries with it (:func:`_carried_with`:
+    the cup with the table, the rider with the horse, the bottle with the tray, the man in the bus's window).
+
+    A thing that rests on another, moved sideways ("move the cat to the left", the cat on a sofa), is slid along its
+    support: a user who pushes a cup along a table means the cup on the table further left, not hanging in the air
+    where the table top was. Still over its support, it rests on the support's picture where it now is (the seat,
+    an armrest: a lower or higher surface); moved off it, it lands where the support stands (its foot on the
+    support's foot line: the floor beside the sofa, the table top beside a tray), and the text's "on" is reported
+    unmet. Moved up or down, it is where the user put it: "move the cup up" lifts it on purpose. A person seated
+    or lying on a seat or a bed is the seating's: moved, they stand up where they are put (:func:`edit_scene`)."""
     t = _target(edit)
     g, command = edit.generator, edit.command
     step(edit.rt, MOVE)
+    px = t.drawn.instance.box_px
     if command.relation is not None and command.theme is not None:
         theme_id = edit.drawn[g.target_index(edit.drawn, command.theme, command.text)].instance.id
-        new_layout = edit.layout_after(replace(command, target=t.obj.id, theme=theme_id))
+        placed = replace(command, target=t.obj.id, theme=theme_id)
+        new_layout = edit.layout_after(placed)
         box = g.fit(t.drawn.image, new_layout.object(t.obj.id).box, t.properties)
     elif command.offset is not None:
         dx, dy = command.offset
-        px = t.drawn.instance.box_px
         box = shift_box(px, dx * g.width, dy * g.height, g.width, g.height)
+        if dy == 0:
+            box = _slid_along_support(edit, t, box)
         # the offset the picture took, clamped to the canvas
         offset = ((box[0] - px[0]) / g.width, (box[1] - px[1]) / g.height)
-        new_layout = edit.layout_after(replace(command, target=t.obj.id, offset=offset))
+        placed = replace(command, target=t.obj.id, offset=offset)
+        new_layout = edit.layout_after(placed)
     else:
         raise SketchbotInputError(f"move of the {t.obj.label}: say where to (a direction or a relation)")
     # a move beside another object turns it to face that one (the new layout says which side)
     flip = g.mirrored(new_layout.object(t.obj.id), t.drawn.image)
     edit.drawn[t.index] = Drawn(replace(t.drawn.instance, box_px=box, flip=flip,
                                         facing=g.drawn_facing(t.drawn.image, flip)), t.drawn.image)
+    boxes = _carried_with(edit, t, px, box, flipped=flip != t.drawn.instance.flip)
+    if boxes:
+        new_layout = edit.layout_after(placed, boxes)
     step(edit.rt, MERGE)
     return new_layout
+
+
+def _slid_along_support(edit: SceneEdit, t: _Target, box: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
+    """The box of a thing that rests on a support, moved sideways to ``box`` (:func:`_move`): rested on the support's
+    picture where its middle still is over it, else lowered to the support's foot line; ``box`` itself for a thing
+    on nothing, or a person on a seat or a bed (the seating's)."""
+    g = edit.generator
+    at = {d.instance.id: k for k, d in enumerate(edit.drawn)}
+    carried = set(carried_by(edit.description, edit.layout, t.obj.id))
+    supports = [fr.themes[0] for fr in edit.description.frames
+                if fr.agent == t.obj.id and Relation(fr.relation) == Relation.ON and len(fr.themes) == 1
+                and fr.themes[0] in at and fr.themes[0] not in carried]
+    from app.scene.generator import implicit_supports  # (the generator imports this module)
+
+    supports += [s for a, s in implicit_supports(edit.layout).items()
+                 if a == t.obj.id and s in at and s not in supports and s not in carried]
+    if not supports or (label_group(t.obj.label) == "person" and any(
+            edit.drawn[at[s]].instance.label.lower() in SEATED_ON | LYING_ON for s in supports)):
+        return box
+    x, y, w, h = box
+    middle = x + w / 2
+    under = [s for s in supports if (sb := edit.drawn[at[s]].instance.box_px)[0] <= middle <= sb[0] + sb[2]]
+    if under:
+        moved = Drawn(replace(t.drawn.instance, box_px=box), t.drawn.image)
+        rested = g.rest_on_supports([*(edit.drawn[at[s]] for s in under), moved], edit.layout,
+                                    movable={t.obj.id}, settle=True)[-1]
+        return rested.instance.box_px
+    # off its support: on the line its support stands on (the lowest, when said on two)
+    foot = max(edit.drawn[at[s]].instance.box_px[1] + edit.drawn[at[s]].instance.box_px[3] for s in supports)
+    return clamp_box(x, max(y, foot - h), w, h, g.width, g.height)
+
+
+#: The share of its support's width a carried thing may take on a support made smaller (or its share before, when
+#: larger): a cat on a shrunken bed shrinks with it only as far as it must to stay on it.
+CARRIED_FIT = 0.9
+
+
+def _carried_with(edit: SceneEdit, t: _Target, before: tuple[int, int, int, int],
+                  after: tuple[int, int, int, int], *, flipped: bool) -> dict[str, tuple[float, float, float, float]]:
+    """What the target carries (:func:`carried_by`: what rests, sits, lies or rides on it, is in it, is held or
+    worn by it), re-placed from the target's drawn box ``before`` to ``after`` (moved, scaled, mirrored when
+    ``flipped``): each keeps its bottom centre's place in the box (on the seat, on the table's top, in the basket)
+    and its size, but on a support made narrower than it was, where it shrinks to :data:`CARRIED_FIT` of the
+    support's width (or its share before). Changes the drawn objects; the layout boxes they took, by id. The scene
+    then rests, seats, holds, wears and puts in windows what it carries (:func:`edit_scene`)."""
+    g = edit.generator
+    at = {d.instance.id: k for k, d in enumerate(edit.drawn)}
+    bx, by, bw, bh = before
+    nx, ny, nw, nh = after
+    boxes: dict[str, tuple[float, float, float, float]] = {}
+    for m in carried_by(edit.description, edit.layout, t.obj.id):
+        if m not in at or m == t.obj.id:
+            continue
+        d = edit.drawn[at[m]]
+        mx, my, mw, mh = d.instance.box_px
+        fx, fy = (mx + mw / 2 - bx) / bw, (my + mh - by) / bh  # its bottom centre, in the target's box
+        if flipped:
+            fx = 1.0 - fx
+        s = min(1.0, max(mw / bw, CARRIED_FIT) * nw / mw) if nw < bw else 1.0
+        w, h = mw * s, mh * s
+        cx, bottom = nx + fx * nw, ny + fy * nh
+        box = clamp_box(cx - w / 2, bottom - h, w, h, g.width, g.height)
+        clip = d.instance.clip_px
+        if clip is not None:  # seen through a window: what is seen of it goes with it (in a window again after)
+            cx0, cy0, cw, ch = clip
+            clip = (round(box[0] + (cx0 - mx) * s), round(box[1] + (cy0 - my) * s), max(1, round(cw * s)),
+                    max(1, round(ch * s)))
+        edit.drawn[at[m]] = Drawn(replace(d.instance, box_px=box, clip_px=clip), d.image)
+        # an occupant's layout box is what is seen of it (app.scene.occupants)
+        boxes[m] = layout_box(clip if clip is not None else box, g.width, g.height)
+    return boxes
 
 
 def _change_img(edit: SceneEdit) -> Layout:
@@ -234,14 +347,20 @@ def _change_img(edit: SceneEdit) -> Layout:
 
 
 def carried_by(description: Description, layout: Layout, thing: str) -> list[str]:
-    """What rests on, sits or lies on, is in or is held by ``thing``, down the chain (a cup on a tray on the table):
-    what goes with it when its box changes. And what the layout stacks between: "a cup on a book on a table" read
+    """What rests on, sits or lies on, is in or is held by ``thing``, down the chain (a cup on a tray on the table),
+    and what the layout stood on it (:func:`~app.scene.generator.implicit_supports`): what goes with it when its box
+    changes. And what the layout stacks between: "a cup on a book on a table" read
     as the cup on both, the book is on the table by the layout's own predicate (the stack rule of
     ``check_relations``), so it goes along too."""
+    from app.scene.generator import implicit_supports  # (the generator imports this module)
+
     frames = [*description.frames, *(RelationFrame(r.agent, Relation(r.relation), tuple(r.themes))
                                      for r in layout.relations)]
     ids = {o.id for o in layout.objects}
     carried = carried_along(thing, frames, ids)
+    # and what the layout stood on it with no "on" in the text ("a cat on a desk near a laptop": the laptop)
+    for agent in (a for a, s in implicit_supports(layout).items() if s == thing and a not in carried):
+        carried += [agent, *(m for m in carried_along(agent, frames, ids) if m not in carried and m != thing)]
     base = to_canvas(layout.object(thing).box, layout.aspect)
     between = [fr.themes[0] for fr in frames
                if fr.agent in carried and Relation(fr.relation) in (Relation.ON, Relation.IN) and len(fr.themes) == 1
@@ -295,10 +414,39 @@ def _refitted(edit: SceneEdit, t: _Target, image: VerifiedImage) -> dict[str, tu
 
 
 def _remove(edit: SceneEdit) -> Layout:
+    """The object taken out, and what it carried (:func:`carried_by`) come to rest where it stood: what was on it,
+    in it, seated on it or held by it (a cup on a removed table, a man in a removed car) has its foot on the removed
+    thing's foot line (the floor under the table; the table top under a removed tray), seen whole, and what rests
+    on that goes down with it (the bottle on the tray). A sky thing it held (a kite, a balloon) stays in the air.
+    The text's relations that named the removed thing are reported unmet, with why (app.layout.incremental)."""
     t = _target(edit)
+    g = edit.generator
     step(edit.rt, REMOVE)
+    carried = [m for m in carried_by(edit.description, edit.layout, t.obj.id) if m != t.obj.id]
+    at = {d.instance.id: k for k, d in enumerate(edit.drawn)}
+    foot = t.drawn.instance.box_px[1] + t.drawn.instance.box_px[3]
+    frames = [*edit.description.frames, *(RelationFrame(r.agent, Relation(r.relation), tuple(r.themes))
+                                          for r in edit.layout.relations)]
+    # those that rest on nothing else that stays (the cup of "a cup on a book on a table" rests on the book)
+    carriers = {m: {fr.themes[0] for fr in frames if fr.agent == m and len(fr.themes) == 1 and fr.themes[0] in at
+                    and fr.themes[0] != t.obj.id and fr.themes[0] in carried} for m in carried}
+    shift: dict[str, int] = {}
+    for root in (m for m in carried if not carriers[m] and m in at):
+        _, y, _, h = edit.drawn[at[root]].instance.box_px
+        if label_group(edit.drawn[at[root]].instance.label) == "sky":
+            continue
+        dy = foot - (y + h)
+        for m in [root, *carried_along(root, frames, at)]:
+            shift.setdefault(m, dy)
+    boxes: dict[str, tuple[float, float, float, float]] = {}
+    for m, dy in shift.items():
+        d = edit.drawn[at[m]]
+        x, y, w, h = d.instance.box_px
+        box = clamp_box(x, y + dy, w, h, g.width, g.height)
+        edit.drawn[at[m]] = Drawn(replace(d.instance, box_px=box, clip_px=None), d.image)  # seen whole
+        boxes[m] = layout_box(box, g.width, g.height)
     del edit.drawn[t.index]
-    new_layout = edit.layout_after(replace(edit.command, target=t.obj.id))
+    new_layout = edit.layout_after(replace(edit.command, target=t.obj.id), boxes)
     step(edit.rt, MERGE)
     return new_layout
 

@@ -376,3 +376,151 @@ def test_what_is_stacked_on_a_replaced_support_goes_along(pipeline, text, middle
         state = pipeline.edit(state, f"replace the {state.scene.instance(base).label}")
         assert abs(_bottom_on_its_support(pipeline, state, middle, base)) <= 15
         assert all(r["shown"] for r in pipeline.record(state)["fidelity"]["relations"])
+
+
+# --- move, zoom and remove of a support: what it carries goes with it, rests on it, or comes down with it --------
+
+def _bottom_centre(box) -> tuple[float, int]:
+    x, y, w, h = box
+    return x + w / 2, y + h
+
+
+@pytest.mark.parametrize(("text", "thing", "support", "edit"), [
+    ("a mug on a wooden table", "cup_1", "table_1", "move the table far to the left"),
+    ("a grey cat sleeps on a couch", "cat_1", "sofa_1", "move the couch a lot to the right"),
+    ("a vase stands on a small desk", "vase_1", "desk_1", "move the desk far right"),
+    ("a crow stands on a brown horse", "bird_1", "horse_1", "push the horse to the left a lot"),
+])
+def test_what_rests_on_a_moved_support_moves_with_it(pipeline, text, thing, support, edit) -> None:
+    before = pipeline.create(text, 0)
+    after = pipeline.edit(before, edit)
+    (sx0, _), (sx1, _) = (_bottom_centre(s.scene.instance(support).box_px) for s in (before, after))
+    (tx0, _), (tx1, _) = (_bottom_centre(s.scene.instance(thing).box_px) for s in (before, after))
+    assert abs(sx1 - sx0) > 50  # the support did move
+    assert abs((tx1 - tx0) - (sx1 - sx0)) <= 2  # the same way, as far: its place on the support kept
+    tolerance = max(3, int(0.02 * after.scene.instance(thing).box_px[3]))
+    assert abs(_bottom_on_its_support(pipeline, after, thing, support)) <= tolerance
+    assert after.scene.instance(thing).box_px[2:] == before.scene.instance(thing).box_px[2:]  # its size
+    assert all(r["shown"] for r in pipeline.record(after)["fidelity"]["relations"])
+
+
+@pytest.mark.parametrize(("text", "person", "mount", "edit"), [
+    ("a cowboy rides a horse on a farm", "man_1", "horse_1", "move the horse far to the left"),
+    ("a girl sitting on a wooden bench", "girl_1", "bench_1", "move the bench a lot to the right"),
+])
+def test_a_rider_or_sitter_goes_with_a_moved_mount_or_seat(pipeline, text, person, mount, edit) -> None:
+    from tests.scene.drawn_checks import posed_on
+
+    state = pipeline.edit(pipeline.create(text, 0), edit)
+    assert posed_on(pipeline, state, person, mount, "seated")
+    assert all(r["shown"] for r in pipeline.record(state)["fidelity"]["relations"])
+
+
+@pytest.mark.parametrize(("text", "thing", "support", "edit"), [
+    ("a mug on a wooden table", "cup_1", "table_1", "make the table much bigger"),
+    ("a mug on a wooden table", "cup_1", "table_1", "make the table half as big"),
+    ("a grey cat sleeps on a couch", "cat_1", "sofa_1", "make the couch much smaller"),
+    ("a small dog on a bed", "dog_1", "bed_1", "shrink the bed a lot"),
+    ("a crow stands on a brown horse", "bird_1", "horse_1", "make the horse twice as big"),
+])
+def test_what_rests_on_a_resized_support_rests_on_its_new_size(pipeline, text, thing, support, edit) -> None:
+    before = pipeline.create(text, 0)
+    after = pipeline.edit(before, edit)
+    tolerance = max(3, int(0.02 * after.scene.instance(thing).box_px[3]))
+    assert abs(_bottom_on_its_support(pipeline, after, thing, support)) <= tolerance  # on it, not floating
+    (_, _, w0, _), (_, _, w1, _) = before.scene.instance(thing).box_px, after.scene.instance(thing).box_px
+    sx, _, sw, _ = after.scene.instance(support).box_px
+    tx, _, tw, _ = after.scene.instance(thing).box_px
+    assert w1 <= w0  # it never grows with its support
+    assert tw <= max(sw, w0) and sx <= tx + tw / 2 <= sx + sw  # it fits on it, its middle over it
+    assert all(r["shown"] for r in pipeline.record(after)["fidelity"]["relations"])
+
+
+@pytest.mark.parametrize(("text", "thing", "support", "edit"), [
+    ("a mug on a wooden table", "cup_1", "table_1", "remove the table"),
+    ("a grey cat sleeps on a couch", "cat_1", "sofa_1", "delete the couch"),
+    ("a vase stands on a small desk", "vase_1", "desk_1", "get rid of the desk"),
+])
+def test_what_rested_on_a_removed_support_comes_down_where_it_stood(pipeline, text, thing, support, edit) -> None:
+    before = pipeline.create(text, 0)
+    after = pipeline.edit(before, edit)
+    _, sy, _, sh = before.scene.instance(support).box_px
+    _, ty, _, th = after.scene.instance(thing).box_px
+    assert ty + th == sy + sh  # its foot on the line the support stood on: on the floor, not in the air
+    assert after.scene.instance(thing).box_px[2:] == before.scene.instance(thing).box_px[2:]
+    # what the text said of the removed thing is reported, not shown, with why
+    gone = [r for r in pipeline.record(after)["fidelity"]["relations"] if support in r["themes"]]
+    assert gone and all(not r["shown"] and "removed" in r["why"] for r in gone)
+    # and it stays reported over later edits
+    later = pipeline.edit(after, f"make the {after.scene.instance(thing).label} bigger")
+    assert [r for r in pipeline.record(later)["fidelity"]["relations"] if support in r["themes"]] == gone
+
+
+def test_a_stack_comes_down_together_and_a_rider_stands_when_the_horse_is_removed(pipeline) -> None:
+    state = pipeline.edit(pipeline.create("a bottle on a tray on a wooden desk", 0), "remove the desk")
+    _, by, _, bh = state.scene.instance("bottle_1").box_px
+    assert abs(_bottom_on_its_support(pipeline, state, "bottle_1", "tray_1")) <= 15  # still on the tray
+    base = pipeline.create("a cowboy rides a horse on a farm", 0)
+    _, hy, _, hh = base.scene.instance("horse_1").box_px
+    state = pipeline.edit(base, "remove the horse")
+    man = state.scene.instance("man_1")
+    assert man.box_px[1] + man.box_px[3] == pytest.approx(hy + hh, abs=2)  # on the ground where the horse stood
+    drawn = {d.instance.id: d for d in pipeline.generator.drawn_of(state.scene)}
+    assert pipeline.generator.library_asset(drawn["man_1"]).pose is None  # standing
+
+
+@pytest.mark.parametrize(("text", "thing", "support", "edits", "stays_on"), [
+    # slid along its support, it rests on it where it now is
+    ("a grey cat sleeps on a couch", "cat_1", "sofa_1", ["move the cat a bit to the left"], True),
+    ("a mug on a wooden table", "cup_1", "table_1", ["move the mug to the left"], True),
+    # slid off it, it lands where the support stands: on the floor, the text's "on" reported unmet
+    ("a mug on a wooden table", "cup_1", "table_1", ["move the mug far to the right"] * 3, False),
+    ("a vase stands on a small desk", "vase_1", "desk_1", ["move the vase far to the left"] * 2, False),
+])
+def test_a_carried_thing_moved_sideways_stays_on_its_support_or_lands(pipeline, text, thing, support, edits,
+                                                                      stays_on) -> None:
+    state = pipeline.create(text, 0)
+    for edit in edits:
+        state = pipeline.edit(state, edit)
+    rel = next(r for r in pipeline.record(state)["fidelity"]["relations"]
+               if r["agent"] == thing and r["themes"] == [support])
+    sx, sy, sw, sh = state.scene.instance(support).box_px
+    tx, ty, tw, th = state.scene.instance(thing).box_px
+    if stays_on:
+        tolerance = max(3, int(0.02 * th))
+        assert abs(_bottom_on_its_support(pipeline, state, thing, support)) <= tolerance
+        assert rel["shown"]
+    else:
+        assert not sx <= tx + tw / 2 <= sx + sw  # (moved off it)
+        assert ty + th == sy + sh and not rel["shown"]
+
+
+def test_a_carried_thing_moved_up_is_where_the_user_put_it(pipeline) -> None:
+    before = pipeline.create("a mug on a wooden table", 0)
+    after = pipeline.edit(before, "move the mug up")
+    (_, y0, _, _), (_, y1, _, _) = before.scene.instance("cup_1").box_px, after.scene.instance("cup_1").box_px
+    assert y1 < y0 - 20  # lifted on purpose: not rested back on the table
+
+
+@pytest.mark.parametrize(("text", "edits"), [
+    ("a mug on a wooden table", ["move the table far to the left", "make the table much smaller",
+                                  "remove the table"]),
+    ("a cowboy rides a horse on a farm", ["make the horse bigger", "move the horse to the right"]),
+])
+def test_undo_after_carrying_edits_restores_each_revision_exactly(pipeline, text, edits) -> None:
+    def files(state) -> dict:
+        out = dict(pipeline.artefacts(state))
+        record = pipeline.record(state)
+        # (the seconds each stage took, and the supervisor's events: a picture verified once is not verified again)
+        del out["scene.json"], record["timings"], record["trace"]
+        return {**out, "record": record}
+
+    states = [pipeline.create(text, 1)]
+    seen = [files(states[0])]
+    for e in edits:
+        states.append(pipeline.edit(states[-1], e))
+        seen.append(files(states[-1]))
+    for k in range(len(edits)):
+        # the revision an edit started from is untouched by it, and rebuilt from its words it is byte for byte
+        assert files(states[k]) == seen[k]
+        assert files(pipeline.replay(text, 1, states[k + 1].edits[:-1])) == seen[k]
