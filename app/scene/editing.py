@@ -194,8 +194,9 @@ def _move(edit: SceneEdit) -> Layout:
 
     A thing that rests on another, moved sideways ("move the cat to the left", the cat on a sofa), is slid along its
     support: a user who pushes a cup along a table means the cup on the table further left, not hanging in the air
-    where the table top was. Still over its support, it rests on the support's picture where it now is (the seat,
-    an armrest: a lower or higher surface); moved off it, it lands where the support stands (its foot on the
+    where the table top was. Still over its support, it rests on the support's picture where it now is (a lower
+    or higher part of it; on a picture that records its surface, a seat or a deck, on that surface, at its end when
+    pushed past it); moved off the support's box, it lands where the support stands (its foot on the
     support's foot line: the floor beside the sofa, the table top beside a tray), and the text's "on" is reported
     unmet. Moved up or down, it is where the user put it: "move the cup up" lifts it on purpose. A person seated
     or lying on a seat or a bed is the seating's: moved, they stand up where they are put (:func:`edit_scene`)."""
