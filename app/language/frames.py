@@ -1453,12 +1453,24 @@ def _starts_clause(doc: Doc, m: Mention) -> bool:
     return not any(c.dep_ in _SUBJECT_DEPS and not m.start <= c.i < m.end for c in doc[k].children)
 
 
-def _held_things(doc: Doc, theme: Mention, mentions: Sequence[Mention], hands: bool) -> list[Mention]:
+def _held_things(doc: Doc, theme: Mention, mentions: Sequence[Mention], hands: bool, verb: int = -1
+                 ) -> list[Mention]:
     """The object of a holding verb and every phrase conjoined with it: "a child holds a bottle and a banana" holds
     both. A phrase that begins a clause of its own is not held, nor, by a holder with hands (not a horse or a
-    bus), a grown person: "a woman holding a cup and a man" has the man beside her, a child may be carried."""
+    bus), a grown person: "a woman holding a cup and a man" has the man beside her, a child may be carried.
+    Phrases joined to the object by "and" between the verb (token ``verb``) and it are held too: before a counted
+    plural the parse may hang the first of them on the number's determiner ("a table carries a vase and two cups":
+    the vase a "preconj", the cups the object)."""
     out = [theme]
     k = next((i for i, m in enumerate(mentions) if m is theme), len(mentions))
+    j = k
+    while 0 < j < len(mentions) and verb >= 0:
+        prev = mentions[j - 1]
+        if (prev.kind != "object" or prev.start <= verb or not joined_by_and(doc, prev, mentions[j])
+                or (hands and prev.label in lx.PERSON_LABELS and prev.label not in CARRIED_PEOPLE)):
+            break
+        out.insert(0, prev)
+        j -= 1
     while k + 1 < len(mentions):
         prev, nxt = mentions[k], mentions[k + 1]
         if nxt.kind != "object" or not joined_by_and(doc, prev, nxt) or not _same_role(doc, prev, nxt) or (
@@ -1489,7 +1501,7 @@ def _holding_frames(doc: Doc, verb: Token, subj: Mention, theme: Mention, mentio
         word_lemma(verb) == "carry" or not any(lab in lx.ANIMATE_LABELS for lab in holder_labels))
     holder = word_lemma(doc[subj.head])
     out: list[RelationFrame] = []
-    for held in _held_things(doc, theme, mentions, hands=not ridden):
+    for held in _held_things(doc, theme, mentions, hands=not ridden, verb=verb.i):
         labels = [state.by_id(e).label for e in held.entity_ids]
         animate = bool(labels) and all(lab in lx.ANIMATE_LABELS for lab in labels)
         if holder_labels and all(lab in lx.CARRYING_VEHICLES for lab in holder_labels):

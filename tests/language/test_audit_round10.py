@@ -195,3 +195,13 @@ def test_worn_things_in_the_plural_follow_their_wearers(text, want):
 
 def test_a_worn_thing_with_its_own_number_keeps_it():
     assert counts("Three men wearing a hat.")["hat"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # before a counted plural the parse hangs the first thing on the number's determiner: still held
+    ("A table carries a vase and two cups.", {("vase", "on", "table"), ("cup", "on", "table")}),
+    ("A shelf holding a clock and three books.", {("clock", "on", "shelf"), ("book", "on", "shelf")}),
+    ("A girl holding a kite and two balloons.", {("kite", "above", "girl"), ("balloon", "above", "girl")}),
+])
+def test_every_thing_joined_before_a_counted_object_is_held(text, want):
+    assert want <= relations(text)
