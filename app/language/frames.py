@@ -543,6 +543,10 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
             agent = held
         if verb is None:
             verb = _governing_verb(doc[agent.head], match)
+        if verb is not None and verb.dep_ == "advmod" and verb.head.lower_ in _LYING_WORDS:
+            verb = verb.head  # "a man fast asleep on a bench": "fast" tagged a verb, of "asleep"
+        elif verb is None or word_lemma(verb) in _FALLING_ASLEEP or verb.lower_ in _FALLING_ASLEEP:
+            verb = _lying_word(doc[agent.head], verb) or verb
         group = _conjoined(doc, agent, mentions, themes)
         relation = match.relation
         if relation is Relation.IN and match.end - match.start == 1 and verb is not None and (
@@ -1060,6 +1064,24 @@ def _held_object(doc: Doc, match: PhraseMatch, themes: Sequence[Mention], verb: 
     obj = next((c for c in verb.children if c.dep_ == "dobj" and c.i < match.start), None)
     m = mention_at(mentions, obj.i) if obj is not None else None
     return m if m is not None and m.kind == "object" else None
+
+
+#: Words that say a thing lies on what it is on, said as an adjective or a participle before or after it, with no
+#: verb of its own ("a girl asleep in her bed", "the dog is asleep on the sofa", "a sleeping cat on a chair").
+_LYING_WORDS = ("asleep", "sleeping", "lying", "laying", "napping", "dozing", "snoozing", "sprawled", "reclining")
+#: Verbs that say no more than that a thing is, or has become, asleep ("is asleep", "fell asleep"), and the words
+#: before "asleep" the tagger may take for its verb ("fast asleep", "sound asleep"): "sitting asleep" still sits.
+_FALLING_ASLEEP = ("be", "fall", "seem", "look", "fast", "sound")
+
+
+def _lying_word(tok: Token, verb: Token | None) -> Token | None:
+    """The word that lays ``tok`` (a phrase's head) on what it is on, when no verb but "be" relates them: its own
+    adjective or participle, or the adjective "be" takes ("is asleep"); None when there is none. The frame takes it
+    as its verb, which lays a person on a bed or a sofa down in the scene."""
+    words = [c for c in tok.children if c.dep_ in ("amod", "acomp")]
+    if verb is not None:
+        words += [c for c in verb.children if c.dep_ in ("acomp", "oprd")]
+    return next((w for w in words if w.lower_ in _LYING_WORDS), None)
 
 
 def _governing_verb(tok: Token, match: PhraseMatch) -> Token | None:

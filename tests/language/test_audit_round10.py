@@ -205,3 +205,18 @@ def test_a_worn_thing_with_its_own_number_keeps_it():
 ])
 def test_every_thing_joined_before_a_counted_object_is_held(text, want):
     assert want <= relations(text)
+
+
+@pytest.mark.parametrize(("text", "verb"), [
+    # no verb but "be" relates the sleeper and the bed: the adjective or participle is the frame's verb, which lays
+    # a person down in the scene (app.scene.seating.pose_on)
+    ("A boy asleep in his bed.", "asleep"),
+    ("The woman is asleep on the couch.", "asleep"),
+    ("An old man fast asleep on a bench.", "asleep"),
+    ("A sleeping girl on a sofa.", "sleeping"),
+])
+def test_a_sleeper_with_no_verb_of_its_own_has_the_lying_word_as_its_verb(text, verb):
+    from app.language import parse_description
+
+    d = parse_description(text, pictured=PICTURED)
+    assert [f.verb for f in d.frames] == [verb]
