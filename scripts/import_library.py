@@ -415,6 +415,8 @@ FACING: dict[str, str] = {
         "om:1F42A", "om:1F42B", "om:1F998", "om:1F98C", "om:E003", "om:1F410", "om:1F416", "om:1F413", "om:1F401",
         "om:1F407", "om:1F427", "om:1F422", "om:1F420", "om:1F40B", "om:1F433", "om:1F42C", "om:E001",
         "om:1F54A", "om:E009",
+        # flamingo, goose, cricket (the grasshopper), leopard, rhinoceros, seal and swan
+        "om:1F9A9", "om:1FABF", "om:1F997", "om:1F406", "om:1F98F", "om:1F9AD", "om:1F9A2",
         # people walking (Unicode's walking person walks to the left)
         "om:1F6B6", "om:1F6B6-200D-2642-FE0F", "om:1F6B6-200D-2640-FE0F",
         # vehicles and things with a front
@@ -439,7 +441,7 @@ FACING: dict[str, str] = {
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
-        "om:1F41D",
+        "om:1F41D", "om:1F99B",  # the hippopotamus walks to the right
         "as:hb0_0s", "as:hb1_0s", "as:hb0_11s", "as:hb1_11s",
         "om:2708", "om:1F6E9", "as:s_7s", "om:1F681", "as:s_0s", "om:1F680", "om:1FA91",
         "sb:blue wheelbarrow",  # it goes the way of its wheel
