@@ -14,7 +14,8 @@ Sources:
   cage, celery, toothpaste, wagon, traffic cone, sign, street light, pillow, net, pram, license plate, cutting
   board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
   shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
-  that had one (the NOTES of 'bicycle' list them) and a third for many (the NOTES of 'cup' and 'horse'); and the
+  that had one (the NOTES of 'bicycle' list them) and a third for many (the NOTES of 'cup' and 'horse'); a
+  second picture for sixteen animals outside COCO (the NOTES of 'tiger'); and the
   five context backgrounds. Seated people in profile (issue 12, the POSED table): OpenMoji's person, man and
   woman seated, and the Abstract Scenes boy and girl seated (also the child's), drawn in sketchbot's line style;
   and the same five lying on their backs (LYING).
@@ -173,10 +174,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant", "sb:trumpeting elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe", "sb:walking giraffe"]),
     "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra", "sb:grazing zebra"]),
-    "tiger": ([], ["animal", "zoo"], ["om:1F405"]),
-    "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412"]),
+    "tiger": ([], ["animal", "zoo"], ["om:1F405", "sb:sitting tiger"]),
+    "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
-    "kangaroo": ([], ["animal", "zoo"], ["om:1F998"]),
+    "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
@@ -184,13 +185,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
-    "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422"]),
+    "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
     "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433"]),
-    "dolphin": ([], ["animal", "sea"], ["om:1F42C"]),
+    "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin"]),
     "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark"]),
-    "crab": ([], ["animal", "sea"], ["om:1F980"]),
-    "octopus": ([], ["animal", "sea"], ["om:1F419"]),
+    "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab"]),
+    "octopus": ([], ["animal", "sea"], ["om:1F419", "sb:swimming octopus"]),
     "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
     "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
     "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
@@ -343,10 +344,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
     "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
     "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
-    "flamingo": ([], ["animal", "bird"], ["om:1F9A9"]),
-    "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A"]),
-    "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF"]),
-    "swan": ([], ["animal", "bird"], ["om:1F9A2"]),
+    "flamingo": ([], ["animal", "bird"], ["om:1F9A9", "sb:feeding flamingo"]),
+    "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A", "sb:peacock in profile"]),
+    "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose"]),
+    "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
     "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981"]),
     "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
     "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
@@ -355,9 +356,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
-    "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F"]),
-    "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B"]),
-    "leopard": ([], ["animal", "zoo"], ["om:1F406"]),
+    "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino"]),
+    "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
+    "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie"]),
@@ -368,10 +369,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "spaghetti": (["pasta"], ["food"], ["om:1F35D"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
     "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
-    "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD"]),
+    "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
-    "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997"]),
+    "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8"]),
@@ -432,6 +433,9 @@ FACING: dict[str, str] = {
         "sb:shark", "sb:sitting mouse",
         "sb:grazing horse", "sb:grazing zebra", "sb:trumpeting elephant", "sb:walking giraffe",
         "sb:walking bear", "sb:bmx bike", "sb:dirt bike",
+        "sb:swimming dolphin", "sb:feeding flamingo", "sb:canada goose", "sb:brown locust", "sb:yawning hippo",
+        "sb:hopping kangaroo", "sb:lying leopard", "sb:peacock in profile", "sb:white rhino", "sb:sea lion",
+        "sb:black swan", "sb:sitting tiger", "sb:sea turtle",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -681,6 +685,13 @@ NOTES = {
     "meat": "om:1F969 is a cut of meat (a steak), om:1F356 meat on a bone.",
     "bus stop": "om:1F68F is a bus stop sign on its post, without a shelter.",
     "money": "om:1F4B5 is a dollar banknote ('cash', 'banknote').",
+    "tiger": "second pictures drawn for sketchbot (sb:) for animals outside COCO that had one (OpenMoji 17 has no "
+             "other whole picture of them), another pose, kind or view of each: tiger (sitting), leopard (lying down),"
+             " monkey (sitting, from the front), kangaroo (a grey one in mid-hop), rhinoceros (two-horned, its head "
+             "low), hippopotamus (yawning), dolphin (swimming level), seal (a sea lion sitting up), turtle (a sea "
+             "turtle swimming), octopus (swimming, arms trailing), crab (a blue crab from above), flamingo (feeding,"
+             " its neck arched down), goose (a Canada goose), swan (a black swan), peacock (in profile, its train "
+             "down) and grasshopper (a brown locust).",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
 }
 
@@ -2583,6 +2594,176 @@ SKETCHBOT_SVGS.update({
     "lying woman": _lying_adult(woman=True),
     "lying boy": _lying_child(girl=False),
     "lying girl": _lying_child(girl=True),
+})
+
+# --- second pictures of animals outside COCO that had one (issue 12: "replace the X" needs another picture to
+# switch to): another pose, kind or view of each, in profile with the head on the left like OpenMoji's animals
+# (FACING), but the crab, the monkey and the octopus, which face the viewer or have no front.
+
+
+def _bezier(*points: tuple[float, float], n: int = 8) -> list[tuple[float, float]]:
+    """Points along a chain of cubic Bezier segments (p0, c1, c2, p1, c1, c2, p2, ...), n per segment: the
+    polyline of a smoothly curving limb (a swan's neck, an octopus's arm) for _limb."""
+    out = [points[0]]
+    for i in range(0, len(points) - 1, 3):
+        p0, c1, c2, p1 = points[i:i + 4]
+        for k in range(1, n + 1):
+            t = k / n
+            out.append((round((1 - t) ** 3 * p0[0] + 3 * (1 - t) ** 2 * t * c1[0] + 3 * (1 - t) * t * t * c2[0]
+                              + t ** 3 * p1[0], 2),
+                        round((1 - t) ** 3 * p0[1] + 3 * (1 - t) ** 2 * t * c1[1] + 3 * (1 - t) * t * t * c2[1]
+                              + t ** 3 * p1[1], 2)))
+    return out
+
+
+SKETCHBOT_SVGS.update({
+    "blue crab": _art(  # a blue crab seen from above: a wide carapace pointed at the sides, red-tipped claws
+        [("#61b2e4", _limb([(22, 40), (14, 46), (10, 54)], 3)), ("#61b2e4", _limb([(28, 43), (22, 50), (20, 58)], 3)),
+         ("#61b2e4", _limb([(50, 40), (58, 46), (62, 54)], 3)), ("#61b2e4", _limb([(44, 43), (50, 50), (52, 58)], 3)),
+         ("#61b2e4", _limb([(22, 32), (16, 26), (15, 20)], 4)), ("#61b2e4", _limb([(50, 32), (56, 26), (57, 20)], 4)),
+         ("#61b2e4", 'path d="M4 36L18 30C26 25 46 25 54 30L68 36L54 41C46 47 26 47 18 41z"'),
+         ("#d22f27", 'path d="M14 22C8 21 6 15 8 10C9 7 12 6 14 7L13 12L17 10C19 14 18 20 14 22z"'),
+         ("#d22f27", 'path d="M58 22C64 21 66 15 64 10C63 7 60 6 58 7L59 12L55 10C53 14 54 20 58 22z"')],
+        'path d="M31 28.5V25M41 28.5V25"|path d="M31 24h0M41 24h0"|path d="M30 36c4 2 8 2 12 0"'),
+    "swimming dolphin": _art(  # a blue dolphin swimming level, beak on the left, a curved fin, a white belly
+        [("#61b2e4", 'path d="M26 42C26 47 24 50 20 53C25 53 30 49 32 43z"'),
+         ("#61b2e4", 'path d="M2 38C2 36 6 35.5 10 35.5C11 30 19 27 29 27H35C38 22 42 18 49 16C45 20 44 25 46 '
+                     '29C52 30 57 '
+                     '33 60 35L65 29C67 28 69 29 68 31L65 38L68 45C69 47 67 48 65 47L60 41C50 45 38 46 27 45C19 '
+                     '44 13 41 '
+                     '11 40C7 40 2 40 2 38z"'),
+         ("#ffffff", 'path d="M11 40C17 42 26 44 36 44C28 46 18 45 11 40z"')],
+        'path d="M15 34h0"|path d="M3 38.5H10"'),
+    "feeding flamingo": _art(  # a flamingo on both legs, its neck arched down to feed, head at the ground on the left
+        [("#ea5a47", _limb([(41, 32), (40, 46), (41, 61)], 1.8)),
+         ("#ea5a47", _limb([(48, 32), (50, 46), (48, 61)], 1.8)),
+         ("#ffa7c0", _limb(_bezier((34, 25), (31, 12), (21, 4), (15, 13), (10, 21), (12, 38), (14, 50)), 3.4)),
+         ("#ffa7c0", 'path d="M32 26C32 18 42 16 52 18C60 19 66 22 68 26C64 28 62 32 56 34C48 37 36 35 32 26z"'),
+         ("#3f3f3f", 'path d="M62 23.5C65 24 67 25 68 26C66 28 64 29 62 30C63 28 63 26 62 23.5z"'),
+         ("#ffa7c0", 'circle cx="14.5" cy="53" r="3.2"'),
+         ("#3f3f3f", 'path d="M12 55C10 57 10 60 12 61C13 59 15 57.5 17 56z"'),
+         ("#ea5a47", 'path d="M38 61H43V63H38zM46 61H51V63H46z"')],
+        'path d="M15.5 52h0"|path d="M44 24C50 26 56 26 60 25"'),
+    "canada goose": _art(  # a Canada goose standing, head on the left: brown body, black neck, a white chin strap
+        [("#3f3f3f", _limb([(37, 48), (37, 60)], 2.5)), ("#3f3f3f", _limb([(44, 48), (45, 60)], 2.5)),
+         ("#3f3f3f", 'path d="M33 61H39V63H33zM41 61H47V63H41z"'),
+         ("#a57939", 'path d="M20 38C22 30 34 26 46 27C56 28 64 30 68 34L62 37C62 45 54 51 42 51C30 51 20 47 20 38z"'),
+         ("#3f3f3f", 'path d="M62 37L68 34L68 38C66 40 63 40 62 37z"'),
+         ("#d0cfce", 'path d="M24 44C30 49 40 51 48 50C40 53 28 52 24 44z"'),
+         ("#3f3f3f", _limb([(25, 35), (20, 24), (17, 14)], 6)),
+         ("#3f3f3f", 'ellipse cx="14" cy="11" rx="6" ry="4.5"'), ("#3f3f3f", 'path d="M9 9L3 12L9 13z"'),
+         ("#ffffff", 'path d="M13 11C15 10 18 11 19 13C18 16 15 16 13 14z"')],
+        'path d="M34 36C42 34 52 35 58 38"'),
+    "brown locust": _art(  # a brown locust in profile, head on the left: wings folded, a big hind leg up
+        [("#a57939", _limb([(16, 42), (13, 50), (9, 58)], 2.2)),
+         ("#a57939", _limb([(24, 43), (26, 51), (22, 58)], 2.2)),
+         ("#f1b31c", 'path d="M12 32C16 28 22 30 24 34L56 36C62 37 66 39 66 41C62 44 56 44 50 44H22C16 46 10 42 10 38'
+                     'C10 36 11 34 12 32z"'),
+         ("#a57939", 'path d="M22 33C34 29 52 30 68 35C60 39 40 40 22 38z"'),
+         ("#a57939", _limb([(56, 26), (53, 54), (61, 57)], 2.4)),
+         ("#f1b31c", 'path d="M36 44C34 40 42 34 50 28C54 25 58 24 58 27C58 30 52 36 44 42C40 45 37 46 36 44z"')],
+        'path d="M13 36h0"|path d="M12 32C10 22 14 14 24 10M14 31C14 22 20 16 30 14"|path d="M42 40l4-3M47 36l4-3"'),
+    "yawning hippo": _art(  # a grey hippopotamus with its mouth wide open, head on the left: pink mouth, teeth
+        [("#9b9b9a", 'path d="M28 48h8v13h-8zM54 48h8v13h-8z"'),
+         ("#9b9b9a", 'path d="M30 30C36 20 56 20 63 27C68 32 68 44 64 50H28z"'),
+         ("#9b9b9a", 'path d="M34 30C28 22 20 14 12 12C7 11 4 14 6 18C10 26 8 36 6 44C5 48 8 50 12 48C20 46 28 44 34 '
+                     '42z"'),
+         ("#ffa7c0", 'path d="M8 19C14 24 24 30 30 36C24 40 16 43 7 44C10 36 11 28 8 19z"'),
+         ("#ffffff", 'path d="M11 21l3 2v4l-3-1zM9.5 40l3.5-.5v-4l-3.5 1z"'),
+         ("#9b9b9a", 'circle cx="28" cy="21" r="2.5"')],
+        'path d="M22 24h0"|path d="M10 14h0"|path d="M28 48v-6"'),
+    "hopping kangaroo": _art(  # a grey kangaroo in mid-hop, head on the left: leaning forward, tail out behind
+        [("#9b9b9a", 'path d="M52 36C58 38 64 40 70 44C70 46 68 47 66 46C62 45 56 44 52 44z"'),
+         ("#9b9b9a", _limb([(46, 49), (54, 57), (67, 61)], 4)),
+         ("#9b9b9a", 'path d="M16 20C20 18 28 20 36 24C46 28 56 32 57 42C58 50 52 54 46 53C40 52 36 48 32 44C28 '
+                     '40 24 36 '
+                     '21 31C19 27 17 24 16 20z"'),
+         ("#9b9b9a", 'path d="M15 14L17 4C19 5 20 9 18 14z"'), ("#9b9b9a", 'path d="M12 14L11 5C14 6 15 10 15 14z"'),
+         ("#9b9b9a", 'path d="M3 19C3 16 8 13 13 13C17 13 20 15 20 19C20 22 16 24 12 23C8 22.5 3 22 3 19z"'),
+         ("#9b9b9a", _limb([(24, 33), (22, 38), (18, 40)], 2.5))],
+        'path d="M13 17h0"|path d="M3.5 19h0"|path d="M38 42C42 37 48 36 52 39"'),
+    "lying leopard": _art(  # a leopard lying down, head up on the left, paws forward, tail along the ground
+        [("#f1b31c", _limb([(58, 53), (66, 55), (69, 50)], 3.5)),
+         ("#f1b31c", 'path d="M20 44C22 36 34 33 46 34C56 35 62 40 62 47C62 53 58 56 52 56H24C19 56 18 50 20 44z"'),
+         ("#f1b31c", _limb([(26, 53), (8, 55)], 5)),
+         ("#f1b31c", 'circle cx="20" cy="32" r="8"'), ("#f1b31c", 'circle cx="16" cy="25" r="2.5"'),
+         ("#f1b31c", 'circle cx="25" cy="25" r="2.5"'), ("#ffffff", 'ellipse cx="15" cy="36" rx="4" ry="3"')],
+        'path d="M16 31h0M23 31h0"|path d="M14 35h2"|'
+        'path d="M32 39h0M38 37h0M44 40h0M50 38h0M56 42h0M36 45h0M42 48h0M48 46h0M54 50h0M30 48h0"|'
+        'circle cx="40" cy="42" r="1.2"|circle cx="52" cy="44" r="1.2"|circle cx="34" cy="42" r="1.2"|'
+        'circle cx="46" cy="52" r="1.2"|path d="M20 41h0M24 44h0M65 54h0"'),
+    "sitting monkey": _art(  # a brown monkey sitting, seen from the front: a pale face, big ears, a curled tail
+        [("#a57939", _limb([(44, 58), (56, 56), (62, 48), (60, 40), (55, 39)], 3)),
+         ("#a57939", 'ellipse cx="36" cy="46" rx="12" ry="13"'), ("#e2b49b", 'ellipse cx="36" cy="48" rx="7" ry="8"'),
+         ("#a57939", 'ellipse cx="27" cy="58" rx="8" ry="5"'), ("#a57939", 'ellipse cx="45" cy="58" rx="8" ry="5"'),
+         ("#a57939", _limb([(27, 38), (22, 48), (28, 55)], 5)), ("#a57939", _limb([(45, 38), (50, 48), (44, 55)], 5)),
+         ("#a57939", 'circle cx="24" cy="21" r="5"'), ("#a57939", 'circle cx="48" cy="21" r="5"'),
+         ("#e2b49b", 'circle cx="24" cy="21" r="2.5"'), ("#e2b49b", 'circle cx="48" cy="21" r="2.5"'),
+         ("#a57939", 'circle cx="36" cy="21" r="12"'),
+         ("#e2b49b", 'path d="M36 17C38 13 45 13 45 19C45 22 43 24 43 26C43 30 40 32 36 32C32 32 29 30 29 26C29 24 27 '
+                     '22 27 19C27 13 34 13 36 17z"')],
+        'path d="M32.5 19h0M39.5 19h0"|path d="M35 24h0M37 24h0"|path d="M33 28c2 1 4 1 6 0"'),
+    "swimming octopus": _art(  # an orange octopus swimming, its head up on the right, arms streaming down-left
+        [("#e27022", _limb(_bezier((36, 38), (26, 44), (18, 50), (10, 46), (6, 44), (4, 50), (8, 52)), 4)),
+         ("#e27022", _limb(_bezier((40, 40), (36, 52), (26, 60), (16, 58), (12, 58), (10, 62), (14, 64)), 4)),
+         ("#e27022", _limb(_bezier((44, 42), (46, 52), (38, 58), (42, 64), (44, 67), (48, 66), (48, 64)), 4)),
+         ("#e27022", _limb(_bezier((48, 40), (56, 48), (60, 56), (66, 54), (69, 53), (69, 49), (66, 49)), 4)),
+         ("#e27022", 'ellipse cx="46" cy="22" rx="14" ry="16" transform="rotate(30 46 22)"'),
+         ("#e27022", 'path d="M32 34C34 42 46 46 52 38z"')],
+        'path d="M38 30h0M44 33h0"|path d="M20 48h0M11 46h0M30 57h0M20 58.5h0M42 56h0M43 64h0M56 50h0M64 54h0"'),
+    "peacock in profile": _art(  # a peacock in profile, head on the left: a crest, a blue neck, its long train down
+        [("#5c9e31", 'path d="M34 38C50 32 64 40 70 58L68 64C56 62 42 56 34 50z"'),
+         ("#1e50a0", 'ellipse cx="52" cy="47" rx="2.5" ry="2"'), ("#1e50a0", 'ellipse cx="60" cy="52" rx="2.5" ry="2"'),
+         ("#1e50a0", 'ellipse cx="65" cy="59" rx="2.5" ry="2"'), ("#1e50a0", 'ellipse cx="45" cy="42" rx="2.5" ry="2"'),
+         ("#1e50a0", 'ellipse cx="56" cy="58" rx="2.5" ry="2"'),
+         ("#9b9b9a", _limb([(28, 48), (27, 62)], 2)), ("#9b9b9a", _limb([(33, 48), (34, 62)], 2)),
+         ("#1e50a0", 'ellipse cx="30" cy="41" rx="10" ry="9"'),
+         ("#1e50a0", _limb(_bezier((25, 36), (22, 30), (19, 24), (19, 17)), 5.5)),
+         ("#1e50a0", 'circle cx="18.5" cy="15" r="4"'),
+         ("#f1b31c", 'path d="M15 14L10 16L15 17z"')],
+        'path d="M18 11l-2-6M20 11l1-6M19 11V5"|path d="M16 4h0M19 4h0M22 4h0"|path d="M17.5 14h0"|'
+        'path d="M30 38C34 38 37 40 38 44"'),
+    "white rhino": _art(  # a two-horned rhinoceros grazing, its head low on the left
+        [("#9b9b9a", 'path d="M26 44h7v16h-7zM35 44h6v16h-6zM50 44h6v16h-6zM57 44h7v16h-7z"'),
+         ("#9b9b9a", 'path d="M22 28C30 20 52 20 60 26C66 30 67 40 64 46H24C20 44 18 42 14 46C12 50 6 52 4 48C3 '
+                     '44 6 38 '
+                     '10 34C14 30 18 28 22 28z"'),
+         ("#d0cfce", 'path d="M5 44L3 31L11 40z"'), ("#d0cfce", 'path d="M12 36L12 30L16 34z"'),
+         ("#9b9b9a", 'path d="M24 26L23 21L28 24z"'),
+         ("#3f3f3f", 'path d="M26 60h7v2h-7zM35 60h6v2h-6zM50 60h6v2h-6zM57 60h7v2h-7z"')],
+        'path d="M18 36h0"|path d="M24 30c2 5 2 10 0 14"'),
+    "sea lion": _art(  # a brown sea lion sitting up on its flippers, head raised on the left
+        [("#6a462f", 'path d="M50 58L66 61L64 54z"'),
+         ("#a57939", 'path d="M22 20C26 26 34 36 44 42C52 47 58 52 56 58C54 61 50 62 46 62H30C26 62 24 58 26 52C28 44 '
+                     '26 32 18 22z"'),
+         ("#a57939", 'path d="M12 14C14 9 22 8 26 12C28 16 26 22 22 24C18 24 14 20 8 18C6 17 7 15 12 14z"'),
+         ("#6a462f", 'path d="M28 48C26 54 22 58 16 62H28C30 58 32 54 32 50z"')],
+        'path d="M17 13h0"|path d="M8 17h0"|path d="M8 18l-3 1"'),
+    "black swan": _art(  # a black swan swimming, head on the left: an S neck, a red beak, its wing feathers raised
+        [("#3f3f3f", 'path d="M22 46C24 38 34 36 42 36C48 28 56 22 66 22C62 28 66 34 62 42C58 50 46 56 34 56C26 '
+                     '56 22 52 '
+                     '22 46z"'),
+         ("#3f3f3f", _limb(_bezier((25.5, 43), (21, 36), (30, 28), (27, 18), (25, 12), (23, 10), (19, 11)), 4.5)),
+         ("#3f3f3f", 'circle cx="18.5" cy="12" r="4"'), ("#d22f27", 'path d="M15 10.5L6 14.5L15 15z"'),
+         ("#ffffff", 'path d="M9 13.2L10.5 12.5V14.7H9z"')],
+        'path d="M44 38C48 36 52 32 56 30M46 42C52 40 56 36 60 34"'),
+    "sitting tiger": _art(  # an orange tiger sitting in profile, head on the left: white chest, black stripes
+        [("#e27022", _limb(_bezier((52, 60), (60, 61), (66, 59), (67, 50)), 4)),
+         ("#e27022", 'path d="M24 30C28 26 36 28 42 34C50 40 58 46 58 54C58 60 54 62 48 62H30C26 62 24 58 24 54z"'),
+         ("#e27022", 'path d="M20 36h6v24h-6zM28 38h6v22h-6z"'),
+         ("#ffffff", 'path d="M20 60h6v2h-6zM28 60h6v2h-6z"'),
+         ("#e27022", 'circle cx="23" cy="22" r="9"'), ("#e27022", 'circle cx="19" cy="14" r="3"'),
+         ("#e27022", 'circle cx="28" cy="14" r="3"'), ("#ffffff", 'ellipse cx="16" cy="26" rx="5" ry="3.5"')],
+        'path d="M19 21h0"|path d="M13 25h2"|path d="M24 14l1 4M30 20l-3 2M31 24l-3 1"|'
+        'path d="M38 34l-2 5M44 38l-2 6M50 42l-3 6M55 48l-4 4M46 54l-4 5"|path d="M64 58.5l-1-3M66.5 53l-3 .5"|'
+        'path d="M21 42h3M29 44h3M21 50h3M29 52h3"'),
+    "sea turtle": _art(  # a sea turtle swimming in profile, head on the left: a low brown shell, long flippers
+        [("#b1cc33", 'path d="M56 40C58 46 62 49 67 49C67 45 65 41 62 39z"'),
+         ("#b1cc33", 'path d="M22 36C17 31 10 29 6 31C2 33 2 39 6 41C10 43 17 43 24 40z"'),
+         ("#a57939", 'path d="M19 38C21 27 33 21 44 21C55 21 63 28 65 38z"'),
+         ("#f1b31c", 'path d="M17 38H67C67 41 65 43 62 43H22C19 43 17 41 17 38z"'),
+         ("#b1cc33", 'path d="M27 41C23 49 18 55 10 60C20 61 32 54 36 43z"')],
+        'path d="M8 34h0"|path d="M3.5 37.5h4"|path d="M31 38C30 32 32 27 36 24M50 38C51 32 50 27 47 23M26 31H60"'),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -8,8 +8,10 @@ from dataclasses import replace
 
 import pytest
 
+from app.language.model import EditCommand, EditKind
 from app.scene import EmbeddedLibrary, SceneGenerator
 from tests.scene.scene_inputs import make_scene_input
+from tests.scene.test_library_gaps import _cutout, _outlined_fraction
 
 #: The side the first (OpenMoji) picture of each animal faces as drawn: the head of the flamingo, the goose, the
 #: cricket that stands for the grasshopper, the leopard, the rhinoceros, the seal and the swan is on the left, as
@@ -46,3 +48,57 @@ def test_an_animal_is_drawn_facing_the_side_the_layout_asks(generator: SceneGene
         for seed in range(3):
             inst = generator.generate(turned, desc, seed=seed).instance(f"{label}_1")
             assert inst.facing == side, (side, seed, inst.asset.asset_id)  # mirrored when drawn the other way
+
+
+#: label -> its second picture, drawn for sketchbot: another pose, kind or view of the animal.
+SECONDS = {
+    "crab": "sketchbot-blue-crab", "dolphin": "sketchbot-swimming-dolphin", "flamingo": "sketchbot-feeding-flamingo",
+    "goose": "sketchbot-canada-goose", "grasshopper": "sketchbot-brown-locust",
+    "hippopotamus": "sketchbot-yawning-hippo", "kangaroo": "sketchbot-hopping-kangaroo",
+    "leopard": "sketchbot-lying-leopard", "monkey": "sketchbot-sitting-monkey", "octopus": "sketchbot-swimming-octopus",
+    "peacock": "sketchbot-peacock-in-profile", "rhinoceros": "sketchbot-white-rhino", "seal": "sketchbot-sea-lion",
+    "swan": "sketchbot-black-swan", "tiger": "sketchbot-sitting-tiger", "turtle": "sketchbot-sea-turtle",
+}
+#: Second pictures seen from the front (the monkey) or with no front to turn (the crab from above, the octopus
+#: swimming with its arms trailing); every other one is in profile with its head on the left.
+SECOND_FRONT = {"crab", "monkey", "octopus"}
+#: Long legs, claws, arms or a neck of about the pen's width (see test_library_gaps.THIN): filled to 1.5 x their ink.
+THIN = {"sketchbot-blue-crab", "sketchbot-feeding-flamingo", "sketchbot-brown-locust", "sketchbot-sitting-monkey"}
+
+
+@pytest.mark.parametrize("label", sorted(SECONDS))
+def test_the_label_has_a_second_picture_after_its_first(library: EmbeddedLibrary, label: str) -> None:
+    keys = [c.key for c in library.search(label, limit=50)]
+    assert len(keys) >= 2 and len(set(keys)) == len(keys), keys
+    assert keys[0].startswith("openmoji-")  # the default stays as it was
+    assert keys[1] == SECONDS[label]
+    assert library.assets[keys[1]].labels == (label,)
+
+
+@pytest.mark.parametrize("label", sorted(SECONDS))
+def test_a_second_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
+    cut = _cutout(library, SECONDS[label])
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
+    assert sil.sum() > (1.5 if SECONDS[label] in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
+    assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+
+
+@pytest.mark.parametrize("label", sorted(SECONDS))
+def test_a_second_picture_records_the_side_it_faces(library: EmbeddedLibrary, label: str) -> None:
+    second = library.assets[SECONDS[label]]
+    assert second.facing == (None if label in SECOND_FRONT else "left")
+    sides = {library.assets[c.key].facing for c in library.search(label, limit=50)}
+    # an animal whose pictures are all in profile can be turned with any of them; one seen from the front never is
+    assert (None in sides) == (label in FIRST_FRONT or label in SECOND_FRONT)
+
+
+@pytest.mark.parametrize("label", sorted(SECONDS))
+def test_replace_switches_to_the_other_picture(generator: SceneGenerator, label: str) -> None:
+    layout, desc = make_scene_input([(f"{label}_1", label, (0.3, 0.3, 0.4, 0.4), 0)])
+    scene = generator.generate(layout, desc, seed=0)
+    before = scene.instance(f"{label}_1").asset.asset_id
+    scene, _ = generator.apply_edit(scene, layout, desc,
+                                    EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
+    after = scene.instance(f"{label}_1").asset.asset_id
+    assert after != before and SECONDS[label] in (before, after)
