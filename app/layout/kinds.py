@@ -61,7 +61,7 @@ _GROUP_WORDS: dict[str, str] = {
     "animal": (
         "dog cat horse sheep cow elephant bear zebra giraffe duck snake rabbit mouse pig goat chicken deer lion "
         "tiger monkey fox wolf squirrel turtle frog teddy-bear fish camel kangaroo penguin whale dolphin shark crab "
-        "octopus snail donkey"
+        "octopus snail donkey parrot flamingo peacock goose swan rhinoceros hippopotamus leopard seal grasshopper"
     ),
     "sky": "bird airplane kite cloud sun moon star helicopter rocket balloon rainbow butterfly bee",
     "large": (
