@@ -15,7 +15,7 @@ Sources:
   board, urinal; ramp, salad, fireplace, hedge, branch, dock, silo, hurdle, tunnel (and second pictures: wall
   shelf, rail fence, table lamp); whole-body lion, fox, wolf and frog; a second picture for every COCO category
   that had one (the NOTES of 'bicycle' list them) and a third for many (the NOTES of 'cup' and 'horse'); a
-  second picture for sixteen animals outside COCO (the NOTES of 'tiger'); and the
+  second picture for sixteen animals outside COCO and a third for two (the NOTES of 'tiger'); and the
   five context backgrounds. Seated people in profile (issue 12, the POSED table): OpenMoji's person, man and
   woman seated, and the Abstract Scenes boy and girl seated (also the child's), drawn in sketchbot's line style;
   and the same five lying on their backs (LYING).
@@ -35,6 +35,7 @@ import argparse
 import csv
 import io
 import json
+import math
 import os
 import re
 import shutil
@@ -190,7 +191,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433"]),
     "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin"]),
     "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark"]),
-    "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab"]),
+    "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab", "sb:hermit crab"]),
     "octopus": ([], ["animal", "sea"], ["om:1F419", "sb:swimming octopus"]),
     "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
     "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
@@ -346,7 +347,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
     "flamingo": ([], ["animal", "bird"], ["om:1F9A9", "sb:feeding flamingo"]),
     "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A", "sb:peacock in profile"]),
-    "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose"]),
+    "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose", "sb:resting goose"]),
     "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
     "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981"]),
     "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
@@ -435,7 +436,7 @@ FACING: dict[str, str] = {
         "sb:walking bear", "sb:bmx bike", "sb:dirt bike",
         "sb:swimming dolphin", "sb:feeding flamingo", "sb:canada goose", "sb:brown locust", "sb:yawning hippo",
         "sb:hopping kangaroo", "sb:lying leopard", "sb:peacock in profile", "sb:white rhino", "sb:sea lion",
-        "sb:black swan", "sb:sitting tiger", "sb:sea turtle",
+        "sb:black swan", "sb:sitting tiger", "sb:sea turtle", "sb:hermit crab", "sb:resting goose",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -689,9 +690,10 @@ NOTES = {
              "other whole picture of them), another pose, kind or view of each: tiger (sitting), leopard (lying down),"
              " monkey (sitting, from the front), kangaroo (a grey one in mid-hop), rhinoceros (two-horned, its head "
              "low), hippopotamus (yawning), dolphin (swimming level), seal (a sea lion sitting up), turtle (a sea "
-             "turtle swimming), octopus (swimming, arms trailing), crab (a blue crab from above), flamingo (feeding,"
-             " its neck arched down), goose (a Canada goose), swan (a black swan), peacock (in profile, its train "
-             "down) and grasshopper (a brown locust).",
+             "turtle swimming), octopus (swimming, arms trailing), crab (a blue crab from above), flamingo (feeding, "
+             "its neck arched down), goose (a Canada goose), swan (a black swan), peacock (in profile, its train down)"
+             " and grasshopper (a brown locust). Third pictures: crab (a hermit crab in its shell) and goose (a grey "
+             "goose sitting). Looked at and left out: a snow leopard, whose stiff legs read as a stool's.",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
 }
 
@@ -2616,6 +2618,17 @@ def _bezier(*points: tuple[float, float], n: int = 8) -> list[tuple[float, float
     return out
 
 
+def _spiral(cx: float, cy: float, r0: float, r1: float, turns: float, n: int = 31) -> str:
+    """A spiral line (an element without paint) from radius r0 at its centre out to r1, ``turns`` times round,
+    as n points of a polyline: the whorl of a shell."""
+    pts = []
+    for k in range(n):
+        a = math.pi + k / (n - 1) * turns * 2 * math.pi
+        r = r0 + (r1 - r0) * k / (n - 1)
+        pts.append(f"{_num(cx + r * math.cos(a))} {_num(cy + r * math.sin(a))}")
+    return 'path d="M' + "L".join(pts) + '"'
+
+
 SKETCHBOT_SVGS.update({
     "blue crab": _art(  # a blue crab seen from above: a wide carapace pointed at the sides, red-tipped claws
         [("#61b2e4", _limb([(22, 40), (14, 46), (10, 54)], 3)), ("#61b2e4", _limb([(28, 43), (22, 50), (20, 58)], 3)),
@@ -2764,6 +2777,23 @@ SKETCHBOT_SVGS.update({
          ("#f1b31c", 'path d="M17 38H67C67 41 65 43 62 43H22C19 43 17 41 17 38z"'),
          ("#b1cc33", 'path d="M27 41C23 49 18 55 10 60C20 61 32 54 36 43z"')],
         'path d="M8 34h0"|path d="M3.5 37.5h4"|path d="M31 38C30 32 32 27 36 24M50 38C51 32 50 27 47 23M26 31H60"'),
+    # third pictures
+    "hermit crab": _art(  # a hermit crab in a spiral shell, its red head, claw and legs out on the left
+        [("#d22f27", _limb([(22, 53), (18, 58), (15, 63)], 2.5)),
+         ("#d22f27", _limb([(27, 54), (25, 59), (24, 63)], 2.5)),
+         ("#d22f27", _limb([(32, 54), (32, 59), (32, 63)], 2.5)),
+         ("#f1b31c", 'circle cx="44" cy="35" r="20"'),
+         ("#d22f27", 'path d="M33 39C26 37 19 39 17 45C16 51 21 55 29 55L36 53z"'),
+         ("#d22f27", 'ellipse cx="11" cy="49" rx="7" ry="5"')],
+        'path d="M4.5 49H10"|path d="M22 39l-3-8M26 38l0-8"|path d="M19 30h0M26 29h0"|'
+        + _spiral(44, 36, 1, 13, 2.6)),
+    "resting goose": _art(  # a grey goose sitting on the ground, head on the left: an orange beak, folded wings
+        [("#9b9b9a", 'path d="M14 48C14 38 26 34 40 35C50 35 58 31 66 26C65 36 64 44 58 50C52 56 40 58 28 58'
+                     'C18 58 14 54 14 48z"'),
+         ("#d0cfce", 'path d="M16 52C22 56 34 58 44 56C36 60 22 60 16 52z"'),
+         ("#9b9b9a", _limb([(22, 40), (18, 28), (16, 17)], 6)),
+         ("#9b9b9a", 'ellipse cx="14" cy="14" rx="6" ry="4.5"'), ("#e27022", 'path d="M9 12L2 15.5L9 17z"')],
+        'path d="M13 12.5h0"|path d="M32 42C42 40 52 38 60 34M36 48C46 46 54 43 60 40"'),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

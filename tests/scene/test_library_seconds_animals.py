@@ -102,3 +102,31 @@ def test_replace_switches_to_the_other_picture(generator: SceneGenerator, label:
                                     EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
     after = scene.instance(f"{label}_1").asset.asset_id
     assert after != before and SECONDS[label] in (before, after)
+
+
+#: label -> its third picture, drawn for sketchbot (in profile, head on the left).
+THIRDS = {"crab": "sketchbot-hermit-crab", "goose": "sketchbot-resting-goose"}
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_a_third_picture_comes_after_the_two_and_is_closed_line_art(library: EmbeddedLibrary, label: str) -> None:
+    keys = [c.key for c in library.search(label, limit=50)]
+    assert keys[1:3] == [SECONDS[label], THIRDS[label]]
+    assert library.assets[THIRDS[label]].facing == "left"
+    cut = _cutout(library, THIRDS[label])
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert (ink & ~sil).sum() < 0.02 * ink.sum()
+    assert sil.sum() > 2.0 * ink.sum()
+    assert _outlined_fraction(cut) > 0.97
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_replacing_twice_shows_three_pictures(generator: SceneGenerator, label: str) -> None:
+    layout, desc = make_scene_input([(f"{label}_1", label, (0.3, 0.3, 0.4, 0.4), 0)])
+    scene = generator.generate(layout, desc, seed=0)
+    seen = [scene.instance(f"{label}_1").asset.asset_id]
+    for _ in range(2):
+        scene, _ = generator.apply_edit(scene, layout, desc,
+                                        EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
+        seen.append(scene.instance(f"{label}_1").asset.asset_id)
+    assert len(set(seen)) == 3 and THIRDS[label] in seen, seen
