@@ -313,8 +313,8 @@ def _nounish(tok: Token) -> bool:
         # "a white urinal mounted to a wall": tagged an adjective, parsed as a noun phrase's head; but "next to",
         # "close to", "in front of" begin a relation ("an oven next to a chair" with "next" parsed as the head)
         return True
-    if tok.pos_ == "ADJ" and low not in lx.PROPERTY_KINDS and _known(lem) and tok.i + 1 < len(tok.doc) and (
-        misread_verb(tok.doc, tok.i + 1)
+    if tok.pos_ == "ADJ" and low not in lx.PROPERTY_KINDS and _names_object(tok.doc, tok) and (
+        tok.i + 1 < len(tok.doc) and misread_verb(tok.doc, tok.i + 1)
     ):
         return True  # "a painted parrot perches": the subject tagged an adjective before its verb tagged a noun
     if tok.tag_ == "VBZ" and prev is not None and _counted_modifier(prev, tok) and _names_object(tok.doc, tok):
@@ -794,7 +794,12 @@ def _verb_after_subject(doc: Doc, k: int) -> bool:
     # "numerous bird graze", "two dog bark": a number of more than one before a singular, then a word with no -s
     # (the plural verb, a compound's head would be a plural noun: "two dog beds")
     quantified = quantified or (prev.i >= 1 and (_number(doc[prev.i - 1]) or 0) > 1 and not tok.lower_.endswith("s"))
-    return names_things and (plural or subject or joined or pronoun or quantified)
+    # "A grasshopper waits near a bench" parsed as one phrase "a ... waits": a singular's determiner before a plural
+    # head does not agree, so the -s word is the verb of the singular before it
+    agreeing = tok.tag_ == "NNS" and prev.head.i == tok.i and any(
+        c.dep_ == "det" and c.lower_ in ("a", "an", "this", "that", "each", "every") and c.i < prev.i
+        for c in tok.children)
+    return names_things and (plural or subject or joined or pronoun or quantified or agreeing)
 
 
 def _participle_as_noun(tok: Token) -> bool:

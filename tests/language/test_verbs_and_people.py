@@ -114,3 +114,14 @@ def test_a_verb_after_two_things_joined_by_and_is_their_verb(text, want):
 ])
 def test_a_relation_word_tagged_an_adjective_is_no_object(text, want):
     assert labels(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a pictured animal the tagger calls an adjective, its verb in -s read as the plural head of "a ... waits": the
+    # singular's "a" does not agree with a plural, so the -s word is the verb
+    ("A grasshopper waits near a bench.", ["grasshopper", "bench"]),
+    ("A grasshopper rests near a log.", ["grasshopper", "log"]),
+])
+def test_a_singular_before_a_verb_in_s_read_as_a_plural_noun(text, want):
+    d = parse_description(text, pictured=PICTURED)
+    assert [e.label for e in d.entities] == want
