@@ -926,6 +926,20 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
             owner = before
         else:
             owner = _with_owner(tok, mentions, keeps)
+        # "two cups playing with a cat", "a puppy on a couch playing with a ball": "with" hangs on what a thing does,
+        # so what comes with it is the doer's (its playmate, or what it does it with), not what is near "with"
+        # (right after the verb or its object: after another noun, "with" is that noun's, however the parse hangs
+        # it: "an airplane flies over a street with many cars")
+        right_after = doc[tok.i - 1].i == hung_on.i or doc[tok.i - 1].head.i == hung_on.i and (
+            doc[tok.i - 1].dep_ in ("dobj", "prt", "advmod"))
+        doer = _doer_of(doc, hung_on, mentions, had) if hung_on.pos_ == "VERB" and owner is not before and (
+            hung_on.lemma_.lower() not in _WITH_KEEPING_VERBS and had and right_after) else None
+        if doer is not None and not _animate(doer, state):
+            for m in had:  # a thing at play: beside it, not inside it or on it
+                if not any(frozenset((e, o)) in related for e in m.entity_ids for o in doer.entity_ids):
+                    out.extend(_make_frames(m, Relation.NEXT_TO, False, [doer], None, sent, state))
+            continue
+        owner = doer or owner
         if owner is None or not keeps(owner):
             continue
         kind = labels(owner)
@@ -964,6 +978,20 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
     return out
 
 
+def _doer_of(doc: Doc, verb: Token, mentions: Sequence[Mention], themes: Sequence[Mention]) -> Mention | None:
+    """Who does what ``verb`` says: its subject, the subject of the verb it says more of, or the noun a participle
+    hangs on (the one on it, where that is a thing that does nothing: :func:`_actor_instead`); None when unclear or
+    one of ``themes``."""
+    doer, _ = _subject_of(verb, mentions)
+    if doer is None and verb.dep_ in ("conj", "advcl", "xcomp") and verb.head.pos_ in ("VERB", "AUX"):
+        doer = _subject_up(doc, verb.head, mentions)
+    if doer is None and verb.dep_ in ("acl", "relcl"):
+        noun = mention_at(mentions, verb.head.i)
+        if noun is not None and noun.kind == "object":
+            doer = _actor_instead(doc, verb, noun, mentions, {id(t) for t in themes})
+    return doer if doer is not None and doer.kind == "object" and all(doer is not t for t in themes) else None
+
+
 def _lying_one(verb: Token | None, mentions: Sequence[Mention]) -> Mention | None:
     """The one lying down, when ``verb`` is a verb of lying ("sleeping", "lying"): its subject, or the noun it
     describes; None otherwise."""
@@ -986,6 +1014,12 @@ def _airborne(m: Mention, state: Discourse) -> bool:
 
 #: Verbs of a thing's surface being covered: "cages covered with tarps", "a table piled with books" (on it).
 _COVERING_VERBS = frozenset({"cover", "top", "decorate", "coat", "drape", "pile", "stack", "load", "heap"})
+#: Verbs with which a "with" still says what a container or a surface keeps: covering and filling it, standing or
+#: lying somewhere with it ("a bowl sitting on a table with fruit", "a basket filled with apples", "a plate served
+#: with a fork").
+_WITH_KEEPING_VERBS = _COVERING_VERBS | frozenset({
+    "fill", "stuff", "pack", "line", "brim", "overflow", "serve", "sit", "stand", "lie", "lay", "rest", "be",
+    "come", "set", "place", "put", "leave", "show", "display", "hold", "carry", "contain", "have", "keep", "equip"})
 
 
 def _placed_by_itself(doc: Doc, m: Mention, sent: Span) -> bool:

@@ -220,3 +220,22 @@ def test_a_sleeper_with_no_verb_of_its_own_has_the_lying_word_as_its_verb(text, 
 
     d = parse_description(text, pictured=PICTURED)
     assert [f.verb for f in d.frames] == [verb]
+
+
+@pytest.mark.parametrize(("text", "want", "absent"), [
+    # "with" hangs on what the thing does: the other is beside the one doing it, not inside or on it
+    ("Two mugs playing with a kitten.", ("cat", "next_to", "cup"), ("cat", "in", "cup")),
+    ("Two buckets dancing with a dog.", ("dog", "next_to", "bucket"), ("dog", "in", "bucket")),
+    ("A cat on a bed playing with a ball.", ("ball", "next_to", "cat"), ("ball", "on", "bed")),
+])
+def test_with_on_an_activity_is_beside_the_doer(text, want, absent):
+    got = relations(text)
+    assert want in got and absent not in got
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A basket filled with apples.", ("apple", "in", "basket")),
+    ("A bucket sitting on the floor with a mop.", ("mop", "in", "bucket")),
+])
+def test_with_on_filling_or_standing_still_says_what_is_kept(text, want):
+    assert want in relations(text)
