@@ -17,7 +17,7 @@ Sources:
   that had one (the NOTES of 'bicycle' list them) and a third for many (the NOTES of 'cup' and 'horse'); and the
   five context backgrounds. Seated people in profile (issue 12, the POSED table): OpenMoji's person, man and
   woman seated, and the Abstract Scenes boy and girl seated (also the child's), drawn in sketchbot's line style;
-  and the same five lying on their backs (LYING).
+  and the same five lying on their backs (LYING); a cat and a dog lying on the belly, head up (LYING too).
 * The OpenMoji boats lose their patch of water here (``BOAT_WATER``), so that a boat stands on its own.
 * Seat lines (``SEAT``) and window rectangles (``WINDOWS``: the panes a passenger is seen through, issue 12)
   are measured by hand on the rendered pictures and written into the entries.
@@ -436,6 +436,8 @@ FACING: dict[str, str] = {
         "sb:seated person", "sb:seated man", "sb:seated woman", "sb:seated boy", "sb:seated girl",
         # the lying people have the head on the left, at the headboard and pillow of the library's beds
         "sb:lying person", "sb:lying man", "sb:lying woman", "sb:lying boy", "sb:lying girl",
+        # the lying cat and dog, head on the left as their standing pictures have it
+        "sb:lying cat", "sb:lying dog",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -449,12 +451,15 @@ FACING: dict[str, str] = {
 #: Pictures of a person in a pose, by label: the scene stage swaps a person's standing picture for one of these
 #: when the person is seated on a seat or a mount, or lies on a bed, a sofa or a bench (issue 12); ``search``
 #: never offers them, so a standing or unspecified person keeps a standing picture. The child's are the boy's and
-#: the girl's, as its standing ones are.
+#: the girl's, as its standing ones are. A cat and a dog have a lying picture too (a pet lies on a bed, a sofa, a
+#: chair, the floor or the grass: ``app.scene.seating``, ``app.scene.in_setting``).
 POSED: dict[str, list[str]] = {
     "person": ["sb:seated person", "sb:lying person"], "man": ["sb:seated man", "sb:lying man"],
     "woman": ["sb:seated woman", "sb:lying woman"], "boy": ["sb:seated boy", "sb:lying boy"],
     "girl": ["sb:seated girl", "sb:lying girl"],
     "child": ["sb:seated boy", "sb:seated girl", "sb:lying boy", "sb:lying girl"],
+    # a cat or a dog lying or sleeping on a bed, a sofa, a chair, the floor or the grass
+    "cat": ["sb:lying cat"], "dog": ["sb:lying dog"],
 }
 
 #: The seated pictures (all of them side views): (hip, stature). hip: the point (x, y) where the figure rests on
@@ -471,10 +476,10 @@ SEATED: dict[str, tuple[tuple[float, float], float | str]] = {
     "sb:seated boy": (CHILD_HIP, 57.0),
     "sb:seated girl": (CHILD_HIP, 57.0),
 }
-#: The lying pictures (side views, on the back, head on the left): (hip, stature) as for SEATED. hip: the
-#: underside of the body at the hip, where it rests on a bed's or a seat's line (SEAT); the body from shoulder to
-#: heel lies along that line. stature: as SEATED's (the adults drawn at the scale of the standing pictures, so the
-#: length from crown to heel is about the box height of the standing figure).
+#: The lying pictures (side views, on the back, head on the left; the pets on the belly): (hip, stature) as for
+#: SEATED. hip: the underside of the body at the hip, where it rests on a bed's or a seat's line (SEAT); the body from
+#: shoulder to heel lies along that line. stature: as SEATED's (the adults drawn at the scale of the standing
+#: pictures, so the length from crown to heel is about the box height of the standing figure).
 LYING_HIP = (38.0, 43.0)  # the adults' flat back and legs, on the outline's outer edge
 CHILD_LYING_HIP = (37.0, 45.5)
 LYING: dict[str, tuple[tuple[float, float], float | str]] = {
@@ -483,6 +488,10 @@ LYING: dict[str, tuple[tuple[float, float], float | str]] = {
     "sb:lying woman": (LYING_HIP, "om:1F9CD-200D-2640-FE0F"),
     "sb:lying boy": (CHILD_LYING_HIP, 57.0),
     "sb:lying girl": (CHILD_LYING_HIP, 57.0),
+    # the pets lie on the belly, head up: the hip is the underside below the haunch; drawn at the scale of their
+    # standing pictures, so the stature (the standing picture's box height) sizes them as they stand
+    "sb:lying cat": ((48.0, 54.0), "om:1F408"),
+    "sb:lying dog": ((52.0, 55.0), "om:1F415"),
 }
 #: The pose of each table's pictures, as the library entries name it.
 POSES: dict[str, dict[str, tuple[tuple[float, float], float | str]]] = {"seated": SEATED, "lying": LYING}
@@ -2581,6 +2590,33 @@ SKETCHBOT_SVGS.update({
     "lying woman": _lying_adult(woman=True),
     "lying boy": _lying_child(girl=False),
     "lying girl": _lying_child(girl=True),
+})
+
+# --- lying pets ("a cat sleeping on the bed", "a dog laying on the grass"): OpenMoji's cat and dog (their colours,
+# head on the left as their standing pictures have it) lying on the belly in profile, the head up, the front paws
+# stretched out along the surface and the tail laid along it behind; drawn at the scale of the standing pictures.
+# Their rest point (LYING: ``hip``) is the underside of the body below the haunch, on the outline's outer edge.
+SKETCHBOT_SVGS.update({
+    "lying cat": _art(
+        [("#f4aa41", 'path d="M52 49c6 1 11-1 13-5 1-2 3.5-1.5 3 .5-1 5-7 9.5-16 8.5z"'),  # the tail, laid behind
+         ("#f4aa41", 'path d="M18 44c2-7 10-11 22-11 11 0 18 5 18 13 0 4-2 7-5 7H21c-2.5 0-4-2-4-4z"'),  # body
+         ("#e27022", 'path d="M40 53c-1-7 3-12 9-12 5 0 8 4 8 8 0 2-1.5 4-4 4z"'),  # the haunch, folded under
+         ("#f4aa41", 'path d="M7 49h17v4H9a2 2 0 0 1-2-2z"'),  # the front paws, stretched out
+         ("#f4aa41", 'path d="M10 31l-.5-9 6.5 5z"'), ("#f4aa41", 'path d="M18 27l5-6.5 1.5 9z"'),  # the ears
+         ("#f4aa41", 'circle cx="17" cy="34" r="8"')],
+        'path d="M12.5 33h0"|path d="M9.2 36.5h0"|path d="M33 34v4M38.5 33v4.5M44 33.5v4"'),  # eye, nose, stripes
+    "lying dog": _art(
+        [("#f4aa41", 'path d="M57 50c5 0 9-1 11.5-3.5 1.5-1.5 3.5-.5 2.5 1.5-2 3.5-7 6-14 6z"'),  # the tail
+         ("#e27022", 'path d="M43 54c-1.5-8 3-13 9.5-13 5.5 0 9 4.5 9 9 0 2.5-1.5 4-4 4z"'),  # the hind leg, folded
+         ("#f4aa41", 'path d="M4 50h22v4H6a2 2 0 0 1-2-2z"'),  # the front legs, stretched out
+         # the head: the skull and the muzzle in one outline; the nose
+         ("#f4aa41", 'path d="M13.25 22.5A8.5 8.5 0 1 1 14.5 31.5H9.5C6.5 31.5 4 29.5 4 27s2-4.5 5-4.5z"'),
+         ("#3f3f3f", 'circle cx="5.5" cy="25.5" r="1.8"')],
+        # the eye, the mouth; the ear pricked up and the body with the neck raised, their edges where they show
+        'path d="M15 24h0"|path d="M6.5 30.5c2 .8 5 .8 7-.5"|path d="M19.5 18L25 9l2.5 11.5"|'
+        'path d="M17.5 33.5c-2.5 5-3 11-2.5 16.5 0 2 1.5 4 4 4H56c4 0 7-5 7-11 0-7-5-12-15-12H28"',
+        fills=(("#f4aa41", 'path d="M15 50c-1-7 0-13 3-18l12-1h18c10 0 15 5 15 12 0 6-3 11-7 11H19c-2.5 0-4-2-4-4z"'),
+               ("#f4aa41", 'path d="M19.5 18L25 9l2.5 11.5z"'))),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
