@@ -71,10 +71,17 @@ def _names_a_place(tok: Token) -> bool:
                and any(c.dep_ == "pobj" for c in prep.children) for prep in tok.children)
 
 
+#: The dependencies a subject misread as a modifier of its participle has ("dog swimming": compound; "puppy
+#: napping": amod).
+SUBJECT_MODIFIERS = ("compound", "amod")
+
+
 def _tagged_noun(tok: Token) -> bool:
     """Whether ``tok`` is a participle the tagger read as a noun after its subject, the subject made its compound
-    ("A dog swimming in a river": "dog" a compound of the noun "swimming")."""
-    return tok.pos_ == "NOUN" and tok.lower_.endswith("ing") and any(c.dep_ == "compound" for c in tok.children)
+    ("A dog swimming in a river": "dog" a compound of the noun "swimming") or its adjective ("a puppy napping on the
+    grass": "puppy" an amod of the noun "napping")."""
+    return tok.pos_ == "NOUN" and tok.lower_.endswith("ing") and any(c.dep_ in SUBJECT_MODIFIERS
+                                                                     for c in tok.children)
 
 
 def _lemma(tok: Token) -> str:
@@ -114,7 +121,8 @@ def sentence_states(sent: Span, mentions: Sequence[Mention]) -> dict[str, str]:
         if state is None:
             continue
         agent = verb_agent(tok, mentions) if not _tagged_noun(tok) else next(
-            (m for c in tok.children if c.dep_ == "compound" and (m := mention_at(mentions, c.i)) is not None), None)
+            (m for c in tok.children if c.dep_ in SUBJECT_MODIFIERS and (m := mention_at(mentions, c.i)) is not None),
+            None)
         if agent is None or agent.kind not in ("object", "pronoun"):
             continue
         for eid in with_conjuncts(sent.doc, agent, mentions):

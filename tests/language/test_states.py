@@ -26,6 +26,7 @@ def _states(text: str) -> dict[str, str | None]:
     ("a man laying on the ground", {"man_1": LYING}, None),
     ("a dog lying on the beach", {"dog_1": LYING}, "sea shore"),
     ("Two dogs are sleeping on the floor.", {"dog_1": LYING, "dog_2": LYING}, None),
+    ("a puppy napping on the grass", {"dog_1": LYING}, "rural field"),  # "puppy" tagged an adjective of "napping"
 ])
 def test_a_verb_whose_place_is_the_setting_gives_its_agent_a_state(text: str, states: dict[str, str],
                                                                     context: str | None) -> None:
