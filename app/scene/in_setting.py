@@ -20,7 +20,8 @@ the library's lying picture of its label (``pose == "lying"``), as :mod:`app.sce
 at the person's standing stature, its hip on a line, here the ground line at the person's foot as the layout put
 it (lowered, as far as the canvas allows, until the whole body is below the ground band's top: on the sea shore
 the sand), the body centred where the person stood or beside it (:data:`LYING_PLACES`), facing the way the person
-was drawn. An animal keeps its picture.
+was drawn. A cat or a dog lies down the same way ("a puppy napping on the grass"), with its own lying picture at
+the size it stands; an animal the library has no lying picture of keeps its picture.
 
 **On a thing not drawn.** A person the text lays on a thing the library has no picture of ("a boy lying on a beach
 towel", "a woman sleeping on a blanket", "a girl lying on a rug": an "on" or "in" frame with a lying verb,
@@ -52,6 +53,8 @@ from app.scene.supervision import Drawn
 
 #: Who is drawn partly under water: people and (land) animals.
 SUBMERGED_GROUPS = frozenset({"person", "animal"})
+#: Who is drawn lying on the ground: people, and the animals the library has a lying picture of (a cat, a dog).
+LYING_GROUPS = frozenset({"person", "animal"})
 #: Birds that sit on the water and are drawn whole on it, swimming or floating.
 WATER_BIRDS = frozenset({"bird", "duck", "swan", "goose", "seagull", "gull", "pelican", "flamingo", "penguin"})
 #: The share of a swimming animal's picture, from its top, above the water: the head and the back (the library's
@@ -173,8 +176,8 @@ def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, 
         share = seen_share(label, states[oid]) if layout.context == "sea shore" else None
         if share is not None:
             tries = [submerged(d, share, size[1])]
-        elif states[oid] == LYING and label_group(label) == "person" and not carried_along(oid, description.frames,
-                                                                                            ids):
+        elif states[oid] == LYING and label_group(label) in LYING_GROUPS and not carried_along(
+                oid, description.frames, ids):
             current = asset_of(d)
             if current is not None and current.pose is None and oid in by_id:  # (one lying already stays so)
                 # (on the sea shore the sand begins where the sea band ends, above the land band's top, which

@@ -28,6 +28,11 @@ by side, the one further back on a line a little higher (:data:`LYING_ROW`), as 
 them. What a lying person holds is at its hands over the body (a book read in bed); nothing else may be drawn
 across the body (:data:`LYING_COVER`: a pillow on the bed over the sleeper's chest). The same tries, keep-or-leave
 rule and judgement on the drawing apply; a person lying on a chair or a horse stays as drawn.
+
+A cat or a dog (an animal the library has a lying picture of) the text lays on a bed, a sofa, a bench or a chair
+("a dog sleeping on the sofa", "a cat curled up on a chair": :data:`ANIMAL_LYING_VERBS`) is drawn lying on it the
+same way, at the size it stands (its stature: the standing picture's height), facing as the layout turns it; an
+animal is never seated, and one on a seat with no verb of lying, or sitting or standing on it, keeps its picture.
 """
 
 from __future__ import annotations
@@ -59,6 +64,12 @@ LYING_ON: frozenset[str] = frozenset({"bed", "sofa", "couch", "bench"})
 #: Verbs of an "on" frame that lay the person down on it ("lying", "laying", "lies", "sleeping", "napping",
 #: "dozing"). Not "resting" nor "relaxing": "an old man resting on a bench" sits on it.
 LYING_VERBS = ("lie", "lay", "lying", "sleep", "asleep", "nap", "doze", "dozing", "snooz", "sprawl", "reclin")
+#: What a pet (an animal the library has a lying picture of: a cat, a dog) lies on: a person's beds and seats to lie
+#: on, and a chair, which a cat or a dog curls up on whole ("a cat sleeping on a chair").
+ANIMAL_LYING_ON: frozenset[str] = LYING_ON | {"chair", "armchair"}
+#: Verbs that lay an animal down on a thing, besides LYING_VERBS: a dog resting on a sofa, a cat curled up on a bed
+#: lie on it (an animal does not sit on a seat as a person does).
+ANIMAL_LYING_VERBS = (*LYING_VERBS, "rest", "curl", "relax", "snuggl", "cuddl")
 #: The share of a lying picture's drawn height by which each person further back on one bed lies higher: the
 #: people on it are side by side, and each one behind is seen above the one in front of it, more than half of it
 #: in sight (the layout's measure of a hidden object, ``app.layout.predicates.MAX_COVERED``, on its box).
@@ -89,11 +100,14 @@ class Seat:
     y: float
 
 
-def pose_on(verb: str | None, seat_label: str) -> str | None:
+def pose_on(verb: str | None, seat_label: str, animal: bool = False) -> str | None:
     """The pose of a person "on" a thing of ``seat_label`` by the frame's verb: lying on a bed, a sofa or a bench
     with a lying verb, seated on a seat or a mount unless the verb is another (standing, lying, jumping on it);
-    None: drawn as it is."""
+    None: drawn as it is. An ``animal`` is only ever laid down: with a verb of ANIMAL_LYING_VERBS on a thing of
+    ANIMAL_LYING_ON (a dog on a sofa with no verb, or sitting on it, keeps its standing picture)."""
     verb, seat_label = (verb or "").lower(), seat_label.lower()
+    if animal:
+        return LYING if verb.startswith(ANIMAL_LYING_VERBS) and seat_label in ANIMAL_LYING_ON else None
     if verb.startswith(LYING_VERBS):
         return LYING if seat_label in LYING_ON else None
     if seat_label in SEATED_ON and not verb.startswith(NOT_SEATED_VERBS):
@@ -105,8 +119,9 @@ def posed_pairs(layout: Layout, description: Description, labels: dict[str, str]
     """(person, seat, pose) of each "on" relation of the layout that sits a person on a seat or a mount ("a woman
     sitting on a bench", "a man riding a horse", "a girl on a sofa": pose "seated") or lays one on a bed, a sofa or
     a bench ("a man lying on a bed": "lying"), the person's first such relation only, in the layout's order (after
-    an edit, the layout's relations are the edited text's). ``labels``: the drawn objects' labels by id; the verbs
-    are the description's frames'."""
+    an edit, the layout's relations are the edited text's); an animal the text lays on a bed, a seat or a chair ("a
+    dog sleeping on a sofa": "lying", :func:`pose_on`). ``labels``: the drawn objects' labels by id; the verbs are
+    the description's frames'."""
     verbs = {(fr.agent, fr.themes[0]): fr.verb for fr in description.frames
              if Relation(fr.relation) == Relation.ON and fr.themes}
     out: list[tuple[str, str, str]] = []
@@ -117,9 +132,10 @@ def posed_pairs(layout: Layout, description: Description, labels: dict[str, str]
         person, seat = r.agent, r.themes[0]
         if person in seen or person not in labels or seat not in labels:
             continue
-        if label_group(labels[person]) != "person":
+        group = label_group(labels[person])
+        if group not in ("person", "animal"):
             continue
-        pose = pose_on(verbs.get((person, seat)), labels[seat])
+        pose = pose_on(verbs.get((person, seat)), labels[seat], animal=group == "animal")
         if pose is None:
             continue
         seen.add(person)
@@ -319,9 +335,13 @@ def _tries(seat: Seat, column: float, facing: str | None, seat_facing: str | Non
     return [(c, side) for c in columns for side in sides]
 
 
-def lying_rows(pairs: Sequence[tuple[str, str, str]], z: dict[str, int]) -> dict[str, tuple[int, int]]:
+def lying_rows(pairs: Sequence[tuple[str, str, str]], z: dict[str, int], labels: dict[str, str]
+               ) -> dict[str, tuple[int, int]]:
     """(row, rows) of each person lying on a seat: the people lying on one bed side by side, the nearest (the
-    highest ``z``, drawn over the others) on its line (row 0), each farther one a row further back."""
+    highest ``z``, drawn over the others) on its line (row 0), each farther one a row further back. An animal
+    (``labels``: by id) lies on the line, beside the others along it: a cat is short and stands high for its length,
+    so that a row behind (a share of its height) would hold it in the air above the bed."""
+    pairs = [(p, s, pose) for p, s, pose in pairs if label_group(labels.get(p, "")) == "person"]
     out: dict[str, tuple[int, int]] = {}
     for seat_id in dict.fromkeys(s for _, s, pose in pairs if pose == LYING):
         on = sorted((p for p, s, pose in pairs if s == seat_id and pose == LYING and p in z), key=lambda p: -z[p])
@@ -359,7 +379,8 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
     widths = {p: picks[p][0].box[2] * scales[p] for p in picks}
     seated_on = [(p, s) for p, s, pose in posed_on if pose == SEATED]
     columns = hip_columns(seated_on, out, at, seats, {p: widths[p] for p, _ in seated_on if p in widths})
-    rows = lying_rows(posed_on, {d.instance.id: d.instance.z for d in out})
+    rows = lying_rows(posed_on, {d.instance.id: d.instance.z for d in out},
+                      {d.instance.id: d.instance.label for d in out})
     held = {a: h for a, h, rel in held_pairs(description.frames) if rel == Relation.NEXT_TO}
     for person, seat_id, pose in todo:
         if person not in picks:
@@ -372,9 +393,11 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
             # the head at the end the picture draws it, the pillow end of the library's beds; on a sofa or a bench
             # as the layout turns the person; the body's middle in the middle of the span, each person behind
             # another on a row a little higher
-            facing = posed.facing if out[at[seat_id]].instance.label.lower() == "bed" else (
+            # (an animal faces as it stands, the way the layout turns it: it has no pillow to lay its head on)
+            animal = label_group(out[at[person]].instance.label) != "person"
+            facing = posed.facing if out[at[seat_id]].instance.label.lower() == "bed" and not animal else (
                 facing_for(out[at[seat_id]], out[at[person]], wanted))
-            row, _ = rows[person]
+            row, _ = rows.get(person, (0, 1))
             line = replace(seat, y=seat.y - row * LYING_ROW * posed.box[3] * scales[person])
             tries = _tries(seat, (seat.x0 + seat.x1) / 2, facing, out[at[seat_id]].instance.facing, widths[person])
         else:
@@ -440,7 +463,8 @@ def judged_seated(checks: Sequence[RelationCheck], drawn: Sequence[Drawn], posed
     break another relation) keeps the layout's judgement."""
     at = {d.instance.id: d for d in drawn}
     poses = {(p, s): pose for p, s, pose in posed_on}
-    rows = lying_rows(posed_on, {d.instance.id: d.instance.z for d in drawn})
+    rows = lying_rows(posed_on, {d.instance.id: d.instance.z for d in drawn},
+                      {d.instance.id: d.instance.label for d in drawn})
     out = []
     for c in checks:
         pose = poses.get((c.agent, c.themes[0])) if c.themes else None

@@ -144,10 +144,11 @@ def test_lying_is_left_when_it_would_break_what_else_is_said(pipeline: Pipeline,
     assert state.scene.visible_share("dog_1") >= 0.5
 
 
-def test_an_animal_lying_on_the_ground_keeps_its_picture(pipeline: Pipeline) -> None:
-    state = pipeline.create("a dog lying on the beach", seed=0)
-    assert state.description.entity("dog_1").state == "lying"
-    assert _asset(pipeline, state, "dog_1").pose is None
+def test_an_animal_with_no_lying_picture_lying_on_the_ground_keeps_its_picture(pipeline: Pipeline) -> None:
+    # (the cat and the dog lie down: tests/scene/test_animals_lying.py)
+    state = pipeline.create("a cow lying on the beach", seed=0)
+    assert state.description.entity("cow_1").state == "lying"
+    assert _asset(pipeline, state, "cow_1").pose is None
 
 
 @pytest.mark.parametrize("seed", range(3))

@@ -1,7 +1,8 @@
 """A person lying, sleeping or napping on a bed, a sofa or a bench is drawn lying on it (app.scene.seating): the
 lying picture of the same label, its underside at the hip on the bed's or the seat's line, the whole body on its
 span, at the person's standing length unless the bed is shorter; people on one bed lie side by side; what else the
-text says still holds, else the person stays standing; an animal lying on a bed keeps its picture; and edits of
+text says still holds, else the person stays standing; an animal with no lying picture (a sheep, a horse:
+the cat and the dog are tests/scene/test_animals_lying.py's) keeps its picture; and edits of
 the bed or the person lay the person on it again, or stand the person up where moved."""
 
 from __future__ import annotations
@@ -108,8 +109,8 @@ def test_two_on_one_bed_lie_side_by_side_and_both_are_seen(generator: SceneGener
     assert all(r.satisfied for r in lay.relations), [r.to_dict() for r in lay.relations]
 
 
-@pytest.mark.parametrize("text", ["A dog lying on a bed.", "A cat sleeping on a sofa."])
-def test_an_animal_lying_on_a_bed_keeps_its_picture(generator: SceneGenerator, text: str) -> None:
+@pytest.mark.parametrize("text", ["A sheep lying on a bed.", "A horse sleeping on a sofa."])
+def test_an_animal_with_no_lying_picture_lying_on_a_bed_keeps_its_picture(generator: SceneGenerator, text: str) -> None:
     d = parse_description(text)
     scene = generator.generate(plan_layout(d, seed=0), d, seed=0)
     animal = d.entities[0]
