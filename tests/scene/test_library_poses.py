@@ -11,7 +11,7 @@ import pytest
 import resvg_py
 from PIL import Image
 
-from app.layout.kinds import RIDEABLE, SEATS
+from app.layout.kinds import RIDEABLE, SEATS, label_group
 from app.scene import EmbeddedLibrary
 from app.scene.library import Asset
 from tests.scene.scene_inputs import one_picture_library
@@ -113,6 +113,11 @@ def _lying(library: EmbeddedLibrary) -> list[Asset]:
     return [a for a in library.assets.values() if a.pose == "lying"]
 
 
+def _lying_people(library: EmbeddedLibrary) -> list[Asset]:
+    """The lying people (the lying cat and dog are tests/scene/test_animals_lying.py's)."""
+    return [a for a in _lying(library) if label_group(a.labels[0]) == "person"]
+
+
 def test_a_seated_picture_carries_its_hip_stature_and_facing(library: EmbeddedLibrary) -> None:
     seated = _seated(library)
     assert len(seated) >= 5
@@ -202,7 +207,7 @@ def test_every_person_label_has_a_lying_picture_after_its_seated_ones(library: E
 
 def test_the_library_knows_only_the_seated_and_lying_poses(library: EmbeddedLibrary) -> None:
     assert {a.pose for a in library.assets.values()} == {None, "seated", "lying"}
-    assert len(_lying(library)) == 5
+    assert len(_lying_people(library)) == 5 and len(_lying(library)) == 7  # and a cat and a dog
 
 
 def test_a_lying_picture_carries_its_hip_stature_and_facing(library: EmbeddedLibrary) -> None:
@@ -228,7 +233,7 @@ def test_a_lying_figures_hip_is_its_underside_and_the_body_lies_along_it(library
 def test_lying_proportions_are_a_lying_persons(library: EmbeddedLibrary) -> None:
     # crown to heel is the stature (the box has a unit of margin at each end); the figure is low, a third of its
     # length at most (the turned-up feet, a child's head, a woman's ponytail)
-    for a in _lying(library):
+    for a in _lying_people(library):
         _, _, w, h = a.box
         assert 0.92 <= (w - 2) / a.stature <= 1.02, (a.id, w, a.stature)  # type: ignore[operator]
         assert h <= 0.36 * a.stature, a.id  # type: ignore[operator]
