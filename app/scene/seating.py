@@ -335,6 +335,19 @@ def _tries(seat: Seat, column: float, facing: str | None, seat_facing: str | Non
     return [(c, side) for c in columns for side in sides]
 
 
+def pet_span(seat: Seat, pairs: Sequence[tuple[str, str, str]], who: str, labels: dict[str, str]) -> Seat:
+    """The stretch of ``seat``'s span an animal ``who`` lying on it gets: the span cut into as many equal parts as
+    animals lie on that seat, in their order, so that pets lying on one sofa lie side by side along it, each whole
+    (fitted to its part when longer; :func:`lying_rows`); the whole span for a person or a lone animal."""
+    seat_id = next((s for p, s, pose in pairs if p == who and pose == LYING), None)
+    if seat_id is None or label_group(labels.get(who, "")) == "person":
+        return seat
+    pets = [p for p, s, pose in pairs if s == seat_id and pose == LYING and label_group(labels.get(p, "")) != "person"]
+    part = (seat.x1 - seat.x0) / len(pets)
+    k = pets.index(who)
+    return replace(seat, x0=seat.x0 + k * part, x1=seat.x0 + (k + 1) * part)
+
+
 def lying_rows(pairs: Sequence[tuple[str, str, str]], z: dict[str, int], labels: dict[str, str]
                ) -> dict[str, tuple[int, int]]:
     """(row, rows) of each person lying on a seat: the people lying on one bed side by side, the nearest (the
@@ -374,7 +387,8 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
     picks = {p: pick for p, _, pose in todo if (pick := posed_picture(out[at[p]], pose)) is not None}
     seats = {s: seat_of(out[at[s]], asset_of(out[at[s]])) for _, s, _ in posed_on}
     stature = {p: (by_id[p].box[3] * size[1] if p in by_id else out[at[p]].instance.box_px[3]) for p in picks}
-    scales = {p: seated_scale(out[at[p]], picks[p][0], asset_of(out[at[p]]), stature[p], seats[s])
+    spans = {p: pet_span(seats[s], posed_on, p, {d.instance.id: d.instance.label for d in out}) for p, s, _ in posed_on}
+    scales = {p: seated_scale(out[at[p]], picks[p][0], asset_of(out[at[p]]), stature[p], spans[p])
               for p, s, _ in posed_on if p in picks}
     widths = {p: picks[p][0].box[2] * scales[p] for p in picks}
     seated_on = [(p, s) for p, s, pose in posed_on if pose == SEATED]
@@ -399,14 +413,16 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
                 facing_for(out[at[seat_id]], out[at[person]], wanted))
             row, _ = rows.get(person, (0, 1))
             line = replace(seat, y=seat.y - row * LYING_ROW * posed.box[3] * scales[person])
-            tries = _tries(seat, (seat.x0 + seat.x1) / 2, facing, out[at[seat_id]].instance.facing, widths[person])
+            # (a pet in the middle of its own part of the span, when several lie on the seat)
+            middle = (spans[person].x0 + spans[person].x1) / 2
+            tries = _tries(seat, middle, facing, out[at[seat_id]].instance.facing, widths[person])
         else:
             facing = facing_for(out[at[seat_id]], out[at[person]], wanted)
             line = seat
             tries = _tries(seat, columns[person], facing, out[at[seat_id]].instance.facing)
         for column, side in tries:
             new = placed_seated(out[at[person]], posed, image, line, column, side, size, current, stature[person],
-                                seat)
+                                spans[person])
             if new is None:
                 continue
             # what the person holds beside the body goes to the seated picture's hand; what else it carries keeps

@@ -25,6 +25,7 @@ ON_THINGS = [
     "a kitten sleeping on a chair",
     "a brown dog laying on the couch",
     "a cat curled up on a bed",
+    "two dogs are napping on a sofa",
 ]
 #: ... and on the ground.
 ON_GROUND = ["a puppy napping on the grass", "a cat laying on the floor", "a black dog sleeping on the ground"]
