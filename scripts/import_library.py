@@ -166,11 +166,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
              ["sb:lamp", "sb:table lamp"]),
     "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench", "sb:green park bench"]),
     "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet", "sb:front toilet"]),
-    "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1", "sb:clawfoot bathtub"]),
+    "bathtub": (["bath", "tub"], ["indoor", "bathroom"],
+                ["om:1F6C1", "sb:clawfoot bathtub", "sb:foam bathtub"]),
     "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
     "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window"]),
     "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror"]),
-    "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142", "sb:framed landscape"]),
+    "picture": (["painting", "picture frame", "frame"], ["indoor"],
+                ["om:E142", "sb:framed landscape", "sb:framed portrait"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
     "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
     "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF", "sb:front-loading washer"]),
@@ -213,7 +215,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
     "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
-    "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8"]),
+    "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8", "sb:parasol mushroom"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
     "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2", "om:1F3EC"]),
@@ -293,13 +295,15 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- the "Scene fidelity" issue: nouns of COCO captions that had no picture, most frequent first ---
     "plate": (["platter", "saucer"], ["kitchen", "tableware"],
               ["sb:plate", "om:1F37D"]),
-    "pole": (["post", "flagpole", "flag pole"], ["street", "city"], ["sb:pole", "sb:wooden pole"]),
+    "pole": (["post", "flagpole", "flag pole"], ["street", "city"],
+             ["sb:pole", "sb:wooden pole", "sb:striped pole"]),
     "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box"]),
     "net": ([], ["sport"], ["sb:net", "om:1F945"]),
     "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373"]),
     "shelf": (["shelving"], ["furniture", "indoor"],
               ["sb:shelf", "sb:wall shelf"]),
-    "bookshelf": (["bookcase", "book shelf"], ["furniture", "indoor"], ["sb:bookshelf", "sb:bookcase"]),
+    "bookshelf": (["bookcase", "book shelf"], ["furniture", "indoor"],
+                  ["sb:bookshelf", "sb:bookcase", "sb:cube bookshelf"]),
     "fence": (["fencing"], ["garden", "farm"],
               ["sb:fence", "sb:rail fence"]),
     "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush", "sb:berry bush"]),
@@ -307,7 +311,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "shoe": (["sneaker"], ["clothing"], ["om:1F45F", "om:1F45E", "om:1F97F"]),
     "boot": ([], ["clothing"], ["om:1F97E", "om:1F462"]),
     "tower": (["watchtower", "turret"], ["building"], ["sb:tower", "om:1F5FC", "om:E205"]),
-    "clock tower": (["clocktower", "big ben"], ["building", "city"], ["sb:clock tower", "sb:spire clock tower"]),
+    "clock tower": (["clocktower", "big ben"], ["building", "city"],
+                    ["sb:clock tower", "sb:spire clock tower", "sb:domed clock tower"]),
     "tray": ([], ["kitchen"], ["sb:tray", "sb:wooden tray"]),
     "onion": ([], ["food", "vegetable"], ["om:1F9C5", "sb:brown onion"]),
     "wave": ([], ["sea"], ["om:1F30A", "sb:breaking wave"]),
@@ -320,9 +325,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cutting board": ([], ["kitchen"],
                       ["sb:cutting board", "sb:flat cutting board"]),
     "urinal": ([], ["bathroom", "indoor"], ["sb:urinal", "sb:floor urinal"]),
-    "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug"]),
+    "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug", "sb:clay pitcher"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
-                ["sb:counter", "sb:counter with oven"]),
+                ["sb:counter", "sb:counter with oven", "sb:bar counter"]),
     "paper": (["page", "document"], ["office"],
               ["om:1F4C4", "om:1F4C3"]),
     "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
@@ -330,7 +335,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle"]),
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
-    "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage"]),
+    "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage", "sb:hamster cage"]),
     "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup"]),
     "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
@@ -340,7 +345,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "traffic cone": (["safety cone"], ["road", "street"],
                      ["sb:traffic cone", "sb:fallen traffic cone"]),
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
-             ["sb:sign", "om:E094"]),
+             ["sb:sign", "om:E094", "sb:warning sign"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
                      ["road", "street", "city"], ["sb:street light", "sb:lantern street light"]),
     "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion"]),
@@ -364,7 +369,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
-    "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie"]),
+    "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack"]),
     "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
@@ -738,6 +743,14 @@ NOTES = {
              " and grasshopper (a brown locust). Third pictures: crab (a hermit crab in its shell) and goose (a grey "
              "goose sitting). Looked at and left out: a snow leopard, whose stiff legs read as a stool's.",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
+    "pole": "third pictures drawn for sketchbot (sb:) for labels that had two (group thirds3), another kind of each: "
+            "sign (a yellow diamond warning sign on its post), pole (a red and white banded post), counter (a "
+            "wooden bar counter with a foot rail), bathtub (a blue-panelled bath heaped with foam), mushroom (a "
+            "tall parasol mushroom), cage (a hamster cage with a wheel), clock tower (a brick one with a green "
+            "dome), bookshelf (a low white shelf of six cubes), picture (a portrait in a gold frame), pitcher (a "
+            "terracotta one with a round belly) and cookie (a sandwich cookie, cream between two biscuits). Looked at "
+            "and left out: OpenMoji's placard (1FAA7) for the sign, a part of its colour not outlined, and its "
+            "brown mushroom (1F344-200D-1F7EB), too like E0C8.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3208,6 +3221,86 @@ SKETCHBOT_SVGS.update({
          ("#9b9b9a", _limb([(22, 40), (18, 28), (16, 17)], 6)),
          ("#9b9b9a", 'ellipse cx="14" cy="14" rx="6" ry="4.5"'), ("#e27022", 'path d="M9 12L2 15.5L9 17z"')],
         'path d="M13 12.5h0"|path d="M32 42C42 40 52 38 60 34M36 48C46 46 54 43 60 40"'),
+})
+
+# --- third pictures of labels that had two (group thirds3: sign, pole, counter, bathtub, mushroom ...), drawn
+# for sketchbot: another kind of each, so that "replace the X" twice shows a third picture
+SKETCHBOT_SVGS.update({
+    "warning sign": _art(  # a yellow diamond road sign with a black border and an exclamation mark, on a grey post
+        [("#3f3f3f", 'path d="M28 61h16v4H28z"'),
+         ("#3f3f3f", 'path d="M36 3L64 31L36 59L8 31z"'), ("#f1b31c", 'path d="M36 9L58 31L36 53L14 31z"')],
+        'path d="M36 20V34"|path d="M36 41h0"|path d="M33 56V61M39 56V61"',  # the post, where it shows
+        fills=(("#9b9b9a", 'path d="M33 50h6v11h-6z"'),)),
+    "striped pole": _art(  # a red and white banded post on a dark foot, a yellow cap on top
+        [("#3f3f3f", 'path d="M26 60h20v5H26z"'), ("#ffffff", 'path d="M32 11h8v49h-8z"'),
+         ("#d22f27", 'path d="M32 17h8v7h-8zM32 31h8v7h-8zM32 45h8v7h-8z"'),
+         ("#f1b31c", 'path d="M31 11C31 7 33 5 36 5S41 7 41 11z"')]),
+    "bar counter": _art(  # a wooden bar counter: a dark overhanging top, a panelled front, a brass foot rail
+        [("#6a462f", 'path d="M8 60h56v4H8z"'), ("#a57939", 'path d="M6 29h60v31H6z"'),
+         ("#6a462f", 'path d="M2 24h68v5H2z"'), ("#f1b31c", 'path d="M4 52h64v3H4z"')],
+        'path d="M10 33h14v15H10zM29 33h14v15H29zM48 33h14v15H48z"'),
+    "foam bathtub": _art(  # a blue-panelled bathtub seen from the side, foam heaped over its rim, a tap on the left
+        [("#9b9b9a", 'path d="M5 34V20h9v4h-5v10z"'),
+         ("#ffffff", 'path d="M12 34A5.5 5.5 0 0 1 20 27A7 7 0 0 1 33 26A5.5 5.5 0 0 1 43 27A6.5 6.5 0 0 1 55 26'
+                     'A5.5 5.5 0 0 1 62 34z"'),
+         ("#61b2e4", 'path d="M6 38h60v20c0 3-2 5-5 5H11c-3 0-5-2-5-5z"'), ("#d0cfce", 'path d="M3 34h66v4H3z"')],
+        'path d="M10 43v14"|path d="M26 31h0M38 30h0M49 31h0"'),
+    "parasol mushroom": _art(  # a tall parasol mushroom: a slender stem with a ring, a wide tan cap with scales
+        [("#ffffff", 'path d="M30 34h12l2 4H28z"'),
+         ("#e2b49b", 'path d="M6 28C10 16 22 9 36 9S62 16 66 28C58 31 14 31 6 28z"'),
+         ("#a57939", 'ellipse cx="36" cy="12.5" rx="6" ry="3.5"'),
+         *(("#a57939", f'ellipse cx="{x}" cy="{y}" rx="{rx}" ry="{ry}"') for x, y, rx, ry in (
+             (20, 20, 2.5, 1.5), (52, 20, 2.5, 1.5), (28, 24, 2.5, 1.5), (44, 24, 2.5, 1.5), (13, 25.5, 2, 1.2),
+             (59, 25.5, 2, 1.2)))],
+        'path d="M32 29.5V34M40 29.5V34M32 38v20c-2 1-3 3-3 5h14c0-2-1-4-3-5V38"',  # the stem, where it shows
+        fills=(("#ffffff", 'path d="M32 29h8v29c2 1 3 3 3 5H29c0-2 1-4 3-5z"'),)),
+    "hamster cage": _art(  # a wire cage for a small pet on a green plastic tray, a carrying handle, a wheel inside
+        [("#5c9e31", 'path d="M6 50h60v12c0 1.7-1.3 3-3 3H9c-1.7 0-3-1.3-3-3z"'),
+         ("#9b9b9a", 'path d="M28 15V8h16v7h-3v-4H31v4z"'),
+         ("#ffffff", 'path d="M9 15h54v35H9z"'),
+         ("#f1b31c", 'circle cx="44" cy="33" r="11"'), ("#ffffff", 'circle cx="44" cy="33" r="7"'),
+         ("#9b9b9a", 'path d="M43 33h2l4 17H39z"')],
+        'path d="M15 15v35M21 15v35M27 15v35M33 15v35M39 15v35M51 15v35M57 15v35"|path d="M9 24h54"|'
+        'path d="M12 57h48"'),
+    "domed clock tower": _art(  # a red brick clock tower with a white cornice, a green dome, a big clock face
+        [("#9b9b9a", 'path d="M19 61h34v4H19z"'), ("#ea5a47", 'path d="M24 26h24v35H24z"'),
+         ("#6a462f", 'path d="M32 61V54c0-2.2 1.8-4 4-4s4 1.8 4 4v7z"'),
+         ("#5c9e31", 'path d="M24 22C24 14 29 9 36 9S48 14 48 22z"'), ("#f1b31c", 'path d="M35 9V3h2v6z"'),
+         ("#d0cfce", 'path d="M20 21h32v5H20z"'), ("#ffffff", 'circle cx="36" cy="36" r="7"')],
+        'path d="M36 36V31M36 36l3.5 2"|path d="M28 46h3v5h-3zM41 46h3v5h-3z"'),
+    "cube bookshelf": _art(  # a low white bookshelf of six open cubes, books standing and lying in them, on feet
+        [("#3f3f3f", 'path d="M8 62h5v3H8zM59 62h5v3h-5z"'), ("#ffffff", 'path d="M6 22h60v40H6z"'),
+         ("#d0cfce", 'path d="M9 25h16v15H9zM28 25h16v15H28zM47 25h16v15H47zM9 43h16v16H9zM28 43h16v16H28z'
+                     'M47 43h16v16H47z"'),
+         ("#d22f27", 'path d="M10 29h3v11h-3z"'), ("#1e50a0", 'path d="M13 28h3v12h-3z"'),
+         ("#f1b31c", 'path d="M16 30h3v10h-3z"'), ("#5c9e31", 'path d="M29 36h14v4H29z"'),
+         ("#e27022", 'path d="M31 32h11v4H31z"'), ("#61b2e4", 'path d="M48 28h3v12h-3z"'),
+         ("#d22f27", 'path d="M51 30h3v10h-3z"'), ("#1e50a0", 'path d="M10 47h3v12h-3z"'),
+         ("#5c9e31", 'path d="M13 48h3v11h-3z"'), ("#a57939", 'path d="M30 50h12v9H30z"'),
+         ("#f1b31c", 'path d="M48 46h3v13h-3z"'), ("#ea5a47", 'path d="M51 48h3v11h-3z"'),
+         ("#61b2e4", 'path d="M54 47h3v12h-3z"')]),
+    "clay pitcher": _art(  # a round-bellied terracotta pitcher, its spout on the left, a yellow band, a handle
+        [("#e27022", _limb([(47, 22), (60, 24), (61, 36), (52, 40)], 4)),
+         ("#e27022", 'path d="M24 20C24 26 14 32 14 46C14 56 22 63 36 63S58 56 58 46C58 32 48 26 48 20z"'),
+         ("#f1b31c", 'path d="M16 39C28 43 44 43 56 39L57.5 44C44 48 28 48 14.5 44z"'),
+         ("#e27022", 'path d="M17 13L30 11H48V20H24C21 18 18 16 17 13z"')],
+        'path d="M30 53h12"'),
+    "sandwich cookie": _art(  # a dark chocolate sandwich cookie seen from above and aside: cream between two biscuits
+        [("#6a462f", 'path d="M8 36V42c0 5 12.5 9 28 9s28-4 28-9V36c0 5-12.5 9-28 9S8 41 8 36z"'),
+         ("#ffffff", 'path d="M8 32V36c0 5 12.5 9 28 9s28-4 28-9V32c0 5-12.5 9-28 9S8 37 8 32z"'),
+         ("#6a462f", 'path d="M8 26V32c0 5 12.5 9 28 9s28-4 28-9V26c0 5-12.5 9-28 9S8 31 8 26z"'),
+         ("#6a462f", 'ellipse cx="36" cy="26" rx="28" ry="9"')],
+        'ellipse cx="36" cy="26" rx="19" ry="5.5"|path d="M36 26h0M26 26h0M46 26h0M31 23h0M41 23h0M31 29h0M41 29h0"'),
+    # a portrait in a gold frame: head and shoulders of a dark-haired woman on green (the frame and its canvas
+    # first, then the sitter over them: her long hair and neck show only round her face and shoulders)
+    "framed portrait": tuple("".join(layers) for layers in zip(
+        _art([("#f1b31c", 'path d="M14 6h44v60H14z"'), ("#5c9e31", 'path d="M19 11h34v50H19z"')]),
+        _art([("#1e50a0", 'path d="M23 61c0-12 5.5-19 13-19s13 7 13 19z"'),
+              ("#e2b49b", 'ellipse cx="36" cy="30" rx="6.5" ry="8"')],
+             'path d="M33.5 29h0M38.5 29h0"|path d="M34 34c1.3.8 2.7.8 4 0"|'
+             'path d="M26 46C25 34 27 18 36 18S47 34 46 46M26 46h2M44 46h2"|path d="M33.5 37.5V42.5M38.5 37.5V42.5"',
+             fills=(("#6a462f", 'path d="M26 46C25 34 27 18 36 18S47 34 46 46z"'),
+                    ("#e2b49b", 'path d="M33.5 34h5v10h-5z"'))), strict=True)),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
