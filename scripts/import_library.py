@@ -151,7 +151,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                    ["om:1F9F8", "sb:sitting teddy bear", "sb:standing teddy bear"]),
     "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
-    "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s"]),
+    "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s", "sb:resting duck"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
@@ -169,7 +169,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1", "sb:clawfoot bathtub"]),
     "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
     "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window"]),
-    "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror"]),
+    "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror", "sb:round wall mirror"]),
     "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142", "sb:framed landscape"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
     "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
@@ -220,7 +220,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse"]),
     "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4"]),
-    "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders"]),
+    "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders", "sb:flat rock"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1", "om:1F302"]),
     "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"],
@@ -240,7 +240,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sandwich": ([], ["food"], ["om:1F96A", "sb:club sandwich", "sb:sub sandwich"]),
     "donut": (["doughnut"], ["food"], ["om:1F369", "sb:iced donut", "sb:chocolate donut"]),
     "bread": (["loaf", "baguette"], ["food"], ["om:1F35E", "om:1F956", "om:E0CA"]),
-    "ice cream": (["icecream", "ice cream cone", "sundae"], ["food"], ["om:1F368", "om:1F366"]),
+    "ice cream": (["icecream", "ice cream cone", "sundae"], ["food"], ["om:1F368", "om:1F366", "sb:two-scoop cone"]),
     "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375", "sb:paper coffee cup"]),
     "wine glass": (["glass", "wineglass"], ["kitchen", "drink"],
                    ["om:1F377", "sb:wine glass", "sb:glass of white wine"]),
@@ -258,7 +258,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
     "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
-    "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket"]),
+    "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket", "sb:laundry basket"]),
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
     "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
@@ -292,7 +292,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "toothbrush": (["tooth brush"], ["bathroom", "indoor"], ["om:1FAA5", "sb:toothbrush", "sb:electric toothbrush"]),
     # --- the "Scene fidelity" issue: nouns of COCO captions that had no picture, most frequent first ---
     "plate": (["platter", "saucer"], ["kitchen", "tableware"],
-              ["sb:plate", "om:1F37D"]),
+              ["sb:plate", "om:1F37D", "sb:blue-rimmed plate"]),
     "pole": (["post", "flagpole", "flag pole"], ["street", "city"], ["sb:pole", "sb:wooden pole"]),
     "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box"]),
     "net": ([], ["sport"], ["sb:net", "om:1F945"]),
@@ -301,8 +301,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
               ["sb:shelf", "sb:wall shelf"]),
     "bookshelf": (["bookcase", "book shelf"], ["furniture", "indoor"], ["sb:bookshelf", "sb:bookcase"]),
     "fence": (["fencing"], ["garden", "farm"],
-              ["sb:fence", "sb:rail fence"]),
-    "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush", "sb:berry bush"]),
+              ["sb:fence", "sb:rail fence", "sb:iron railings"]),
+    "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush", "sb:berry bush", "sb:potted topiary"]),
     "flag": (["pennant"], ["outdoor"], ["om:1F6A9", "om:1F3F3"]),
     "shoe": (["sneaker"], ["clothing"], ["om:1F45F", "om:1F45E", "om:1F97F"]),
     "boot": ([], ["clothing"], ["om:1F97E", "om:1F462"]),
@@ -326,7 +326,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "paper": (["page", "document"], ["office"],
               ["om:1F4C4", "om:1F4C3"]),
     "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
-    "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains"]),
+    "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains", "sb:closed curtain"]),
     "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle"]),
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
@@ -336,14 +336,14 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon"]),
-    "church": (["chapel"], ["building"], ["om:26EA", "om:1F492"]),
+    "church": (["chapel"], ["building"], ["om:26EA", "om:1F492", "sb:stone church"]),
     "traffic cone": (["safety cone"], ["road", "street"],
                      ["sb:traffic cone", "sb:fallen traffic cone"]),
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
              ["sb:sign", "om:E094"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
                      ["road", "street", "city"], ["sb:street light", "sb:lantern street light"]),
-    "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion"]),
+    "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion", "sb:two pillows"]),
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
     "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
     "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
@@ -450,6 +450,7 @@ FACING: dict[str, str] = {
         "sb:seated person", "sb:seated man", "sb:seated woman", "sb:seated boy", "sb:seated girl",
         # the lying people have the head on the left, at the headboard and pillow of the library's beds
         "sb:lying person", "sb:lying man", "sb:lying woman", "sb:lying boy", "sb:lying girl",
+        "sb:resting duck",  # third pictures of library labels that had two (group 1)
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -738,6 +739,12 @@ NOTES = {
              " and grasshopper (a brown locust). Third pictures: crab (a hermit crab in its shell) and goose (a grey "
              "goose sitting). Looked at and left out: a snow leopard, whose stiff legs read as a stool's.",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
+    "fence": "third pictures drawn for sketchbot (sb:) for library labels that had two (group 1 of the thirds): "
+             "fence (iron railings on a brick wall), plate (blue-rimmed, seen from higher up), basket (a wicker "
+             "laundry basket), mirror (a round wall mirror on a cord), bush (a topiary ball in a pot), ice cream (two "
+             "scoops on a waffle cone), rock (a flat slab), curtain (a blue one drawn closed), duck (a mallard "
+             "sitting low, as on water, without the water), church (of stone, from the side, a tower on the left) "
+             "and pillow (two pillows, one on the other).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3208,6 +3215,86 @@ SKETCHBOT_SVGS.update({
          ("#9b9b9a", _limb([(22, 40), (18, 28), (16, 17)], 6)),
          ("#9b9b9a", 'ellipse cx="14" cy="14" rx="6" ry="4.5"'), ("#e27022", 'path d="M9 12L2 15.5L9 17z"')],
         'path d="M13 12.5h0"|path d="M32 42C42 40 52 38 60 34M36 48C46 46 54 43 60 40"'),
+})
+
+def _pulled(x: float, y: float, w: float, h: float, turn: float = 0) -> str:
+    """A pillow's outline with its corners pulled out, w x h from (x, y), turned by ``turn`` degrees."""
+    d, e = w / 6, h / 3
+    return (f'path d="M{_num(x)} {_num(y)}c{_num(d)} 3 {_num(w - d)} 3 {_num(w)} 0-2.5 {_num(e)}-2.5 {_num(h - e)} 0 '
+            f'{_num(h)}-{_num(d)}-3-{_num(w - d)}-3-{_num(w)} 0 2.5-{_num(e)} 2.5-{_num(h - e)} 0-{_num(h)}z" '
+            f'transform="rotate({_num(turn)} {_num(x + w / 2)} {_num(y + h / 2)})"')
+
+
+SKETCHBOT_SVGS.update({  # third pictures for library labels that had two (group 1 of the thirds)
+    "iron railings": _art(  # iron railings on a low brick wall: black bars with spear tips, a rail near the top
+        [("#d22f27", 'path d="M3 50h66v13H3z"'),
+         *[("#3f3f3f", f'path d="M{x} 50V22l2.5-7 2.5 7v28z"') for x in (6, 17, 28, 39, 50, 61)],
+         ("#3f3f3f", 'path d="M4 24h64v4H4z"'), ("#3f3f3f", 'path d="M4 42h64v3H4z"')],
+        'path d="M3 56.5h66M14 50v6.5M30 50v6.5M46 50v6.5M62 50v6.5M22 56.5V63M38 56.5V63M54 56.5V63"'),
+    "blue-rimmed plate": _art(  # a dinner plate seen from higher up: a blue band round its rim, a white well
+        [("#ffffff", 'ellipse cx="36" cy="39" rx="32" ry="17"'),
+         ("#61b2e4", 'ellipse cx="36" cy="39" rx="27" ry="13.5"'),
+         ("#ffffff", 'ellipse cx="36" cy="39.5" rx="20" ry="9.5"')],
+        'path d="M4 39v3c0 9.4 14.3 17 32 17s32-7.6 32-17v-3"',
+        fills=(("#9b9b9a", 'path d="M4 39v3c0 9.4 14.3 17 32 17s32-7.6 32-17v-3z"'),)),
+    "laundry basket": _art(  # a tall wicker laundry basket seen a little from above: its open top, the weave
+        [("#f1b31c", 'path d="M8 16h56l-6 45c0 3-2 4-5 4H19c-3 0-5-1-5-4z"'),
+         ("#a57939", 'ellipse cx="36" cy="16" rx="28" ry="7"'),
+         ("#6a462f", 'ellipse cx="36" cy="16" rx="23" ry="4.5"')],
+        'path d="M10.5 36c16 4 35 4 51 0M12 48c15 4 33 4 48 0M13.5 58c14 3 31 3 45 0"|'
+        'path d="M17 25v10M26.5 26v11M36 26v12M45.5 26v11M55 25v10'
+        'M17 38v10M26 40v11M35 41v11M44 41v11M53 39v11M21 50v9M30 52v9M39 52v9M48 52v9"'),
+    "round wall mirror": _art(  # a round mirror in a wooden frame, hung on a cord from a nail
+        [("#a57939", 'circle cx="36" cy="40" r="25"'),
+         ("#92d3f5", 'circle cx="36" cy="40" r="19"'),
+         ("#3f3f3f", 'circle cx="36" cy="5" r="2"')],
+        'path d="M20 22L36 5L52 22"|path d="M24 40c0-7 5-12 12-13M28 50l14-18M34 54l12-15"'),
+    "two-scoop cone": _art(  # an ice cream cone with two scoops, strawberry over chocolate, on a waffle cone
+        [("#f1b31c", 'path d="M20 38h32L38.5 67c-1 2-4 2-5 0z"'),
+         ("#a57939", 'path d="M17 38c-3-2-3-6 0-8 0-8 6-12 12-12h14c6 0 12 4 12 12 3 2 3 6 0 8-2 2-4 0-6 2-2-2-5 0-7-2'
+                     '-2 2-5 2-7 0-2 2-5 2-7 0-2 2-4 0-6 0-2 2-4 0-5 0z"'),
+         ("#ffa7c0", 'path d="M21 24c-3-10 6-18 15-18s18 8 15 18c-3 2-6 0-8 2-2-2-5-2-7 0-2-2-5-2-7 0-2-2-5 0-8-2z"')],
+        'path d="M25 44l14 14M32 42l10 10M47 44l-14 14M40 42l-10 10"|path d="M30 12c2-2 4-2 6-2"'),
+    "flat rock": _art(  # a wide flat rock, a slab with a sloping top face, a crack down its side
+        [("#9b9b9a", 'path d="M3 50L8 34L24 28L50 27L64 33L69 50L64 60H8z"'),
+         ("#d0cfce", 'path d="M8 34L24 28L50 27L64 33L56 39L16 40z"')],
+        'path d="M16 40L8 34M56 39L64 33M16 40L12 60M56 39L60 60"|path d="M34 40L31 47L35 52L33 60"'),
+    "potted topiary": _art(  # a topiary bush clipped to a ball, on a short trunk in a terracotta pot
+        [("#e27022", 'path d="M21 52h30l-4 13H25z"'),
+         ("#d22f27", 'path d="M19 48h34v5H19z"'),
+         ("#5c9e31", _frilled_ellipse(36, 25, 20, 18, 11, 0.07))],
+        'path d="M34 43.5V48M38 43.5V48"|path d="M25 19c2-3 5-4 8-4.5M47 26c1 2 1 4 0 6M24 32c1 2 3 3 5 3.5"',
+        fills=(("#6a462f", 'path d="M34 38h4v10h-4z"'),)),
+    "two pillows": _art(  # two pillows with their corners pulled out, a pale blue one lying on a white one
+        [("#ffffff", _pulled(6, 38, 60, 25)), ("#92d3f5", _pulled(14, 19, 46, 22, -4))],
+        'path d="M11 43c3 2 5 4 6 6M61 43c-3 2-5 4-6 6M11 58c3-2 5-4 6-6M61 58c-3-2-5-4-6-6"|'
+        'path d="M19 20c3 2 5 4 6 6M54 20c-3 2-5 4-6 6M19 34c3-2 5-4 6-6M54 34c-3-2-5-4-6-6" '
+        'transform="translate(0 5) rotate(-4 37 25)"'),
+    "closed curtain": _art(  # a blue curtain drawn closed, hanging in folds from rings on a rod, its hem wavy
+        [("#1e50a0", 'path d="M8 12H64V62C60 65 56 65 52 62C48 65 44 65 40 62C36 65 32 65 28 62C24 65 20 65 16 62'
+                     'C13 65 10 65 8 62z"'),
+         ("#f1b31c", 'circle cx="4" cy="9" r="3"'), ("#f1b31c", 'circle cx="68" cy="9" r="3"'),
+         ("#a57939", 'path d="M6 7h60v4H6z"')],
+        'path d="M16 12V62M28 12V62M40 12V62M52 12V62"|path d="M22 16V58M34 16V58M46 16V58M58 16V58"'),
+    "resting duck": _art(  # a mallard sitting low as on water, head on the left: a green head, brown breast, grey body
+        [("#d0cfce", 'path d="M22 42C24 34 34 32 46 33C54 33 62 30 68 26C68 36 64 46 56 52C48 56 32 57 26 54C22 51 '
+                     '21 46 22 42z"'),
+         ("#6a462f", 'path d="M22 42C22 36 26 33 30 33C33 38 32 46 28 53C24 51 21 47 22 42z"'),
+         ("#5c9e31", 'path d="M22 34C20 28 18 24 16 20C15 14 19 9 24 9C29 9 32 13 31 18C30 23 30 28 32 34z"'),
+         ("#f1b31c", 'path d="M17 15L7 18C6 20 8 21 10 21L17 20z"')],
+        'path d="M24 15h0"|path d="M42 38C50 38 58 36 64 32M40 44C48 45 56 43 62 38"'),
+    "stone church": _art(  # a stone church from the side: a tower and spire on the left, a long nave, arched windows
+        [("#d0cfce", 'path d="M26 34H66V64H26z"'),
+         ("#d22f27", 'path d="M24 36L34 22H60L68 36z"'),
+         ("#d0cfce", 'path d="M8 26H26V64H8z"'),
+         ("#3f3f3f", 'path d="M6 27L17 9L28 27z"'),
+         ("#f1b31c", 'path d="M16 1h2v3h3v2h-3v4h-2V6h-3V4h3z"'),
+         ("#a57939", 'path d="M12 64V52c0-3 2-5 5-5s5 2 5 5v12z"'),
+         ("#61b2e4", 'path d="M33 52V44c0-2 1.5-3.5 3.5-3.5S40 42 40 44v8z"'),
+         ("#61b2e4", 'path d="M44.5 52V44c0-2 1.5-3.5 3.5-3.5S51.5 42 51.5 44v8z"'),
+         ("#61b2e4", 'path d="M56 52V44c0-2 1.5-3.5 3.5-3.5S63 42 63 44v8z"'),
+         ("#ffffff", 'circle cx="17" cy="35" r="4"')],
+        'path d="M17 32.5V35H19"'),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -1,0 +1,56 @@
+"""Third pictures for library labels that had two (issue 12: "a second and third picture for every label that has
+one", so that "replace the X" has more than one picture to switch to): group 1 of the thirds."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language.model import EditCommand, EditKind
+from app.scene import EmbeddedLibrary, SceneGenerator
+from tests.scene.scene_inputs import make_scene_input
+from tests.scene.test_library_gaps import _cutout, _outlined_fraction
+
+#: label -> its third picture, drawn for sketchbot.
+THIRDS = {
+    "plate": "sketchbot-blue-rimmed-plate", "fence": "sketchbot-iron-railings", "pillow": "sketchbot-two-pillows",
+    "basket": "sketchbot-laundry-basket", "mirror": "sketchbot-round-wall-mirror", "bush": "sketchbot-potted-topiary",
+    "ice cream": "sketchbot-two-scoop-cone", "rock": "sketchbot-flat-rock", "curtain": "sketchbot-closed-curtain",
+    "duck": "sketchbot-resting-duck", "church": "sketchbot-stone-church",
+}
+#: Railings are thin bars: the 2-unit pen's lines are much of their area (see test_library_gaps.THIN), so they are
+#: filled to 1.5 x their ink, not 2 x (and what stands behind them shows between the bars, as it should).
+THIN = {"sketchbot-iron-railings"}
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_the_label_has_three_pictures_the_new_one_third(library: EmbeddedLibrary, label: str) -> None:
+    keys = [c.key for c in library.search(label, limit=50)]
+    assert len(keys) >= 3 and len(set(keys)) == len(keys), keys
+    assert keys[2] == THIRDS[label]  # after the two it had: the default and "replace"'s first stay as they were
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_a_third_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
+    cut = _cutout(library, THIRDS[label])
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
+    assert sil.sum() > (1.5 if THIRDS[label] in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
+    assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+
+
+def test_the_resting_duck_faces_the_way_openmojis_duck_does(library: EmbeddedLibrary) -> None:
+    # a profile picture records its facing, so the scene can mirror it to the layout's: head on the left
+    assert library.assets[THIRDS["duck"]].facing == "left"
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_replacing_twice_shows_three_pictures(library: EmbeddedLibrary, label: str) -> None:
+    generator = SceneGenerator([library], library=library)
+    layout, desc = make_scene_input([(f"{label}_1", label, (0.3, 0.3, 0.4, 0.4), 0)])
+    scene = generator.generate(layout, desc, seed=0)
+    seen = [scene.instance(f"{label}_1").asset.asset_id]
+    for _ in range(2):
+        scene, _ = generator.apply_edit(scene, layout, desc,
+                                        EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
+        seen.append(scene.instance(f"{label}_1").asset.asset_id)
+    assert len(set(seen)) == 3 and THIRDS[label] in seen, seen
