@@ -305,7 +305,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush", "sb:berry bush", "sb:potted topiary"]),
     "flag": (["pennant"], ["outdoor"], ["om:1F6A9", "om:1F3F3"]),
     "shoe": (["sneaker"], ["clothing"], ["om:1F45F", "om:1F45E", "om:1F97F"]),
-    "boot": ([], ["clothing"], ["om:1F97E", "om:1F462"]),
+    "boot": ([], ["clothing"], ["om:1F97E", "om:1F462", "sb:wellington boot"]),
     "tower": (["watchtower", "turret"], ["building"], ["sb:tower", "om:1F5FC", "om:E205"]),
     "clock tower": (["clocktower", "big ben"], ["building", "city"], ["sb:clock tower", "sb:spire clock tower"]),
     "tray": ([], ["kitchen"], ["sb:tray", "sb:wooden tray"]),
@@ -335,7 +335,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
-    "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon"]),
+    "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon", "sb:covered wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492", "sb:stone church"]),
     "traffic cone": (["safety cone"], ["road", "street"],
                      ["sb:traffic cone", "sb:fallen traffic cone"]),
@@ -450,7 +450,7 @@ FACING: dict[str, str] = {
         "sb:seated person", "sb:seated man", "sb:seated woman", "sb:seated boy", "sb:seated girl",
         # the lying people have the head on the left, at the headboard and pillow of the library's beds
         "sb:lying person", "sb:lying man", "sb:lying woman", "sb:lying boy", "sb:lying girl",
-        "sb:resting duck",  # third pictures of library labels that had two (group 1)
+        "sb:resting duck", "sb:covered wagon",  # third pictures of library labels that had two (group 1)
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -744,7 +744,8 @@ NOTES = {
              "laundry basket), mirror (a round wall mirror on a cord), bush (a topiary ball in a pot), ice cream (two "
              "scoops on a waffle cone), rock (a flat slab), curtain (a blue one drawn closed), duck (a mallard "
              "sitting low, as on water, without the water), church (of stone, from the side, a tower on the left) "
-             "and pillow (two pillows, one on the other).",
+             "pillow (two pillows, one on the other), boot (a green wellington) and wagon (a covered wagon, its pole "
+             "on the left, without its horses). Drawn and left out: a roast ham (it read as a pan).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3295,6 +3296,19 @@ SKETCHBOT_SVGS.update({  # third pictures for library labels that had two (group
          ("#61b2e4", 'path d="M56 52V44c0-2 1.5-3.5 3.5-3.5S63 42 63 44v8z"'),
          ("#ffffff", 'circle cx="17" cy="35" r="4"')],
         'path d="M17 32.5V35H19"'),
+    "wellington boot": _art(  # a green rubber wellington boot in profile, toe on the left: a tall leg, a thick sole
+        [("#5c9e31", 'path d="M30 4H54V48C60 50 62 54 62 58V62H8V56C8 50 14 47 22 46C27 45 30 42 30 38z"'),
+         ("#3f3f3f", 'path d="M8 62H62V67H8z"'),
+         ("#3f3f3f", 'path d="M28 4H56V10H28z"')],
+        'path d="M36 14c1 8 1 16 0 24"'),
+    "covered wagon": _art(  # a covered wagon in profile, its pole on the left: a white canvas on hoops, big wheels
+        [("#ffffff", 'path d="M16 40C12 26 14 12 20 8C30 6 48 6 58 8C64 12 66 26 62 40z"'),
+         ("#a57939", 'path d="M12 38H66V48H12z"'),
+         ("#6a462f", 'path d="M12 44L2 52L4 54L14 48z"'),
+         ("#a57939", 'circle cx="22" cy="54" r="9"'), ("#a57939", 'circle cx="54" cy="53" r="11"')],
+        'path d="M28 7C26 18 26 30 28 38M39 6.5V38M50 7C52 18 52 30 50 38"|'
+        'path d="M22 45v18M13 54h18M54 42v22M43 53h22M15.5 47.5l13 13M28.5 47.5l-13 13M46 45l16 16M62 45l-16 16"|'
+        'circle cx="22" cy="54" r="2"|circle cx="54" cy="53" r="2"'),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -15,7 +15,8 @@ THIRDS = {
     "plate": "sketchbot-blue-rimmed-plate", "fence": "sketchbot-iron-railings", "pillow": "sketchbot-two-pillows",
     "basket": "sketchbot-laundry-basket", "mirror": "sketchbot-round-wall-mirror", "bush": "sketchbot-potted-topiary",
     "ice cream": "sketchbot-two-scoop-cone", "rock": "sketchbot-flat-rock", "curtain": "sketchbot-closed-curtain",
-    "duck": "sketchbot-resting-duck", "church": "sketchbot-stone-church",
+    "duck": "sketchbot-resting-duck", "church": "sketchbot-stone-church", "boot": "sketchbot-wellington-boot",
+    "wagon": "sketchbot-covered-wagon",
 }
 #: Railings are thin bars: the 2-unit pen's lines are much of their area (see test_library_gaps.THIN), so they are
 #: filled to 1.5 x their ink, not 2 x (and what stands behind them shows between the bars, as it should).
@@ -38,9 +39,10 @@ def test_a_third_picture_is_closed_line_art_over_a_solid_silhouette(library: Emb
     assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
 
 
-def test_the_resting_duck_faces_the_way_openmojis_duck_does(library: EmbeddedLibrary) -> None:
-    # a profile picture records its facing, so the scene can mirror it to the layout's: head on the left
-    assert library.assets[THIRDS["duck"]].facing == "left"
+@pytest.mark.parametrize("label", ["duck", "wagon"])
+def test_a_third_profile_picture_records_its_facing(library: EmbeddedLibrary, label: str) -> None:
+    # so the scene can mirror it to the layout's: the duck's head and the covered wagon's pole are on the left
+    assert library.assets[THIRDS[label]].facing == "left"
 
 
 @pytest.mark.parametrize("label", sorted(THIRDS))
