@@ -83,7 +83,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690", "om:1F68D"]),
     "car": (["automobile", "sedan", "auto", "motorcar", "station wagon"], ["vehicle", "road"],
             ["om:1F697", "om:1F699", "om:1F3CE"]),
-    "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696"]),
+    "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696", "sb:black cab"]),
     "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694"]),
     "cat": (["kitten", "kitty", "feline", "tomcat"], ["animal", "pet"], ["om:1F408", "om:1F408-200D-2B1B", "as:a_1s"]),
     "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141", "sb:kitchen chair"]),
@@ -159,16 +159,16 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
     "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s"]),
     "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
-    "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s"]),
+    "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s", "sb:wooden bucket"]),
     # --- COCO scene objects ---
     "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed", "sb:bunk bed"]),
     "lamp": (["floor lamp", "standard lamp", "light", "table lamp", "desk lamp"], ["furniture", "indoor"],
-             ["sb:lamp", "sb:table lamp"]),
+             ["sb:lamp", "sb:table lamp", "sb:desk lamp"]),
     "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench", "sb:green park bench"]),
     "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet", "sb:front toilet"]),
     "bathtub": (["bath", "tub"], ["indoor", "bathroom"], ["om:1F6C1", "sb:clawfoot bathtub"]),
-    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
-    "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window"]),
+    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door", "sb:open door"]),
+    "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window", "sb:shuttered window"]),
     "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror"]),
     "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142", "sb:framed landscape"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
@@ -214,12 +214,12 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
     "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8"]),
-    "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
+    "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1", "sb:two-storey house"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
     "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2", "om:1F3EC"]),
     "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse"]),
     "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings"]),
-    "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4"]),
+    "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4", "om:1F5FB"]),
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1", "om:1F302"]),
@@ -294,7 +294,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "plate": (["platter", "saucer"], ["kitchen", "tableware"],
               ["sb:plate", "om:1F37D"]),
     "pole": (["post", "flagpole", "flag pole"], ["street", "city"], ["sb:pole", "sb:wooden pole"]),
-    "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box"]),
+    "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box", "sb:open box"]),
     "net": ([], ["sport"], ["sb:net", "om:1F945"]),
     "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373"]),
     "shelf": (["shelving"], ["furniture", "indoor"],
@@ -308,8 +308,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "boot": ([], ["clothing"], ["om:1F97E", "om:1F462"]),
     "tower": (["watchtower", "turret"], ["building"], ["sb:tower", "om:1F5FC", "om:E205"]),
     "clock tower": (["clocktower", "big ben"], ["building", "city"], ["sb:clock tower", "sb:spire clock tower"]),
-    "tray": ([], ["kitchen"], ["sb:tray", "sb:wooden tray"]),
-    "onion": ([], ["food", "vegetable"], ["om:1F9C5", "sb:brown onion"]),
+    "tray": ([], ["kitchen"], ["sb:tray", "sb:wooden tray", "sb:round tray"]),
+    "onion": ([], ["food", "vegetable"], ["om:1F9C5", "sb:brown onion", "sb:halved red onion"]),
     "wave": ([], ["sea"], ["om:1F30A", "sb:breaking wave"]),
     "carriage": (["horse drawn carriage", "horse-drawn carriage", "stagecoach"],
                  ["vehicle", "road"], ["sb:carriage", "sb:open carriage"]),
@@ -460,6 +460,7 @@ FACING: dict[str, str] = {
         "sb:wagon",  # the little wagon goes the way of its pull handle
         "om:E343",  # the push mower is pushed from its handle on the left
     ), "right"),
+    "sb:black cab": "left",
 }
 
 #: Pictures of a person in a pose, by label: the scene stage swaps a person's standing picture for one of these
@@ -532,6 +533,7 @@ SEAT: dict[str, tuple[float, float, float]] = {
     # (a sloping deck: the stretch near one height, the speedboat's behind its windscreen, the motor boat's middle)
     "om:26F5": (18.0, 56.0, 39.3), "om:1F6A4": (12.0, 36.0, 36.6), "om:1F6E5": (20.0, 44.0, 40.2),
     "om:1F6F6": (10.0, 62.0, 26.4), "om:1F6A2": (33.0, 45.0, 24.6), "om:1F6F3": (16.0, 56.0, 30.0),
+    "sb:round tray": (14.0, 58.0, 47.0), "sb:open box": (18.0, 54.0, 31.0),
 }
 
 #: The windows of every picture of a vehicle one rides inside (car, taxi, police car, bus, truck, train, tram,
@@ -566,6 +568,7 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
     "sb:box ambulance": ((15, 30, 7, 6),),
     "sb:ladder fire engine": ((12.25, 30, 7.75, 5),),
     "sb:loader tractor": ((39, 16, 20, 12),),
+    "sb:black cab": ((25, 24, 10, 9), (40, 24, 14, 9)),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -738,6 +741,11 @@ NOTES = {
              " and grasshopper (a brown locust). Third pictures: crab (a hermit crab in its shell) and goose (a grey "
              "goose sitting). Looked at and left out: a snow leopard, whose stiff legs read as a stool's.",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
+    "window": "third pictures (issue 12: 'replace the X' twice shows a third) for things, places and food that had "
+              "two, drawn for sketchbot (sb:) but the mountain's, which is OpenMoji's Mount Fuji (1F5FB): window "
+              "(arched, with shutters), box (open, its flaps up), house (two floors), door (swung open), lamp (an "
+              "angled desk lamp), bucket (wooden, with hoops), tray (round, silver), onion (a red onion halved) and "
+              "taxi (a London black cab).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3208,6 +3216,71 @@ SKETCHBOT_SVGS.update({
          ("#9b9b9a", _limb([(22, 40), (18, 28), (16, 17)], 6)),
          ("#9b9b9a", 'ellipse cx="14" cy="14" rx="6" ry="4.5"'), ("#e27022", 'path d="M9 12L2 15.5L9 17z"')],
         'path d="M13 12.5h0"|path d="M32 42C42 40 52 38 60 34M36 48C46 46 54 43 60 40"'),
+})
+
+# --- third pictures of things, places and food that had two (group 4 of the thirds: window, box, house, door,
+# mountain, lamp, bucket, ...; issue 12: "replace the X" twice shows a third picture), drawn for sketchbot.
+SKETCHBOT_SVGS.update({
+    "shuttered window": _art(  # an arched window with green shutters opened out to the sides, over a sill
+        [("#5c9e31", 'rect x="6" y="20" width="14" height="38"'),
+         ("#5c9e31", 'rect x="52" y="20" width="14" height="38"'),
+         ("#ffffff", 'path d="M20 58V30a16 16 0 0 1 32 0v28z"'),
+         ("#92d3f5", 'path d="M24 55V30a12 12 0 0 1 24 0v25z"'),
+         ("#d0cfce", 'path d="M16 58h40v5H16z"')],
+        'path d="M36 18v37M24 36h24"|path d="M9 27h8M9 33h8M9 39h8M9 45h8M9 51h8"|'
+        'path d="M55 27h8M55 33h8M55 39h8M55 45h8M55 51h8"'),
+    "open box": _art(  # an open cardboard box seen from the front, its four flaps folded up and out
+        [("#f4aa41", 'path d="M19 26L23 10H49L53 26z"'),
+         ("#6a462f", 'path d="M14 32L19 26H53L58 32z"'),
+         ("#f4aa41", 'path d="M14 32L3 20L10 15L19 26z"'), ("#f4aa41", 'path d="M58 32L69 20L62 15L53 26z"'),
+         ("#a57939", 'rect x="14" y="32" width="44" height="30"')],
+        'path d="M30 32v8"'),
+    "two-storey house": _art(  # a yellow house of two floors under a brown roof, a chimney, a door and four windows
+        [("#d22f27", 'path d="M48 17.43V9H54V22.14z"'),
+         ("#fcea2b", 'rect x="14" y="29" width="44" height="35"'),
+         ("#6a462f", 'path d="M8 30L36 8L64 30z"'),
+         ("#92d3f5", 'rect x="19" y="35" width="11" height="9"'),
+         ("#92d3f5", 'rect x="42" y="35" width="11" height="9"'),
+         ("#92d3f5", 'rect x="19" y="49" width="11" height="9"'),
+         ("#a57939", 'rect x="42" y="48" width="11" height="16"')],
+        'path d="M24.5 35v9M47.5 35v9M24.5 49v9"|path d="M50 56.5h0"'),
+    "open door": _art(  # a red door swung open towards the viewer, the lit room showing through its frame
+        [("#a57939", 'rect x="14" y="4" width="44" height="60"'),
+         ("#fcea2b", 'rect x="19" y="9" width="34" height="55"'),
+         ("#d22f27", 'path d="M19 9L34 5V67L19 64z"')],
+        'path d="M30.5 38h0"'),
+    "desk lamp": _art(  # an angled desk lamp: a round foot, two jointed arms and a red shade lit underneath
+        [("#3f3f3f", 'path d="M18 64c0-4 6-6 12-6s12 2 12 6z"'),
+         ("#9b9b9a", _limb([(30, 58), (20, 36), (40, 16)], 3)),
+         ("#d22f27", 'path d="M38 19L43 14L65 27L51 41z"'),
+         ("#fcea2b", 'ellipse cx="58" cy="34" rx="10" ry="3" transform="rotate(-45 58 34)"')],
+        'circle cx="20" cy="36" r="1.5"'),
+    "round tray": _art(  # a round silver tray seen from the front and above: its rim and its floor
+        [("#9b9b9a", 'path d="M4 44v4c0 7 14 12 32 12s32-5 32-12v-4a32 12 0 0 1-64 0z"'),
+         ("#d0cfce", 'ellipse cx="36" cy="44" rx="32" ry="12"'),
+         ("#ffffff", 'ellipse cx="36" cy="44.5" rx="26" ry="8.5"')]),
+    "halved red onion": _art(  # a red onion cut in half, its white rings ringed in purple, a sprout and roots
+        [("#8967aa", 'path d="M36 10C32 20 12 26 12 42C12 54 23 63 36 63C49 63 60 54 60 42C60 26 40 20 36 10z"'),
+         ("#f4e6f4", 'path d="M36 15C32 24 16 29 16 42C16 52 25 59 36 59C47 59 56 52 56 42C56 29 40 24 36 15z"')],
+        'path d="M36 23C33 29 21 33 21 43C21 50 28 55 36 55C44 55 51 50 51 43C51 33 39 29 36 23z"|'
+        'path d="M36 31C34 35 26 38 26 44C26 48 31 51 36 51C41 51 46 48 46 44C46 38 38 35 36 31z"|'
+        'path d="M36 39C35 41 31 43 31 45C31 46.6 33.5 47.5 36 47.5C38.5 47.5 41 46.6 41 45C41 43 37 41 36 39z"|'
+        'path d="M36 10V5"|path d="M32 63l-2 4M36 63v5M40 63l2 4"'),
+    "black cab": _art(  # a London black cab in profile, front on the left: a tall cabin, a yellow TAXI light
+        [("#fcea2b", 'rect x="35" y="15" width="10" height="4"'),
+         ("#3f3f3f", 'path d="M6 50V41C6 38 8 36 12 36H18L22 22C22.5 20 24 19 26 19H54C57 19 59 21 60 24L63 36C66 37 '
+                     '67 39 67 42V50C67 52 66 53 64 53H8C7 53 6 52 6 50z"'),
+         ("#92d3f5", 'rect x="24" y="23" width="12" height="11"'),
+         ("#92d3f5", 'rect x="39" y="23" width="16" height="11"'),
+         ("#fcea2b", 'circle cx="9.5" cy="41" r="1.6"'),
+         ("#3f3f3f", 'circle cx="17" cy="53" r="6"'), ("#3f3f3f", 'circle cx="55" cy="53" r="6"'),
+         ("#9b9b9a", 'circle cx="17" cy="53" r="2.5"'), ("#9b9b9a", 'circle cx="55" cy="53" r="2.5"')],
+        'path d="M37.5 36v11M41 39h2"'),
+    "wooden bucket": _art(  # a wooden bucket of staves held by two iron hoops, a rope handle
+        [("#a57939", 'path d="M14 28a22 4 0 0 0 44 0l-5 34H19z"'),
+         ("#6a462f", 'ellipse cx="36" cy="28" rx="22" ry="4"'),
+         ("#9b9b9a", 'path d="M15 34.5h42l-.6 4H15.6z"'), ("#9b9b9a", 'path d="M17.3 51h37.4l-.6 4H17.9z"')],
+        'path d="M15 28C15 4 57 4 57 28"|path d="M25 32.5v29M36 32.5v29.5M47 32.5v29"'),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -1,0 +1,63 @@
+"""Third pictures for labels that had two (issue 12: "a second and third picture for every label that has one", so
+that "replace the X" has more than one picture to switch to): group 4 of the thirds, most frequent first."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language.model import EditCommand, EditKind
+from app.scene import EmbeddedLibrary, SceneGenerator
+from tests.scene.scene_inputs import make_scene_input
+from tests.scene.test_library_gaps import _cutout, _outlined_fraction
+
+#: label -> its third picture (drawn for sketchbot, but the mountain's, which is OpenMoji's Mount Fuji).
+THIRDS = {
+    "window": "sketchbot-shuttered-window", "box": "sketchbot-open-box", "house": "sketchbot-two-storey-house",
+    "door": "sketchbot-open-door", "mountain": "openmoji-1F5FB", "lamp": "sketchbot-desk-lamp",
+    "bucket": "sketchbot-wooden-bucket", "tray": "sketchbot-round-tray", "onion": "sketchbot-halved-red-onion",
+    "taxi": "sketchbot-black-cab",
+}
+DRAWN = sorted(label for label, key in THIRDS.items() if key.startswith("sketchbot-"))
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_the_label_has_three_pictures_the_new_one_third(library: EmbeddedLibrary, label: str) -> None:
+    keys = [c.key for c in library.search(label, limit=50)]
+    assert len(keys) >= 3 and len(set(keys)) == len(keys), keys
+    assert keys[2] == THIRDS[label]  # after the two it had: the default and "replace"'s first stay as they were
+
+
+@pytest.mark.parametrize("label", DRAWN)
+def test_a_third_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
+    cut = _cutout(library, THIRDS[label])
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
+    assert sil.sum() > 2.0 * ink.sum()  # filled: it hides what is behind
+    assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+
+
+def test_the_black_cab_faces_the_way_the_other_taxis_do_and_shows_its_passenger(library: EmbeddedLibrary) -> None:
+    assert library.assets["sketchbot-black-cab"].facing == library.assets["openmoji-1F695"].facing == "left"
+    assert len(library.assets["sketchbot-black-cab"].windows) == 2  # a passenger is seen through its side windows
+
+
+@pytest.mark.parametrize("label", ["tray", "box"])
+def test_what_is_put_on_the_round_tray_or_in_the_open_box_stands_on_its_floor_or_rim(
+        library: EmbeddedLibrary, label: str) -> None:
+    seat = library.assets[THIRDS[label]].seat
+    assert seat is not None
+    x0, x1, _y = seat
+    assert x1 - x0 > 30  # a cup stands on the tray's floor, not on its back rim (the silhouette's top)
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_replacing_twice_shows_three_pictures(library: EmbeddedLibrary, label: str) -> None:
+    generator = SceneGenerator([library], library=library)
+    layout, desc = make_scene_input([(f"{label}_1", label, (0.3, 0.3, 0.4, 0.4), 0)])
+    scene = generator.generate(layout, desc, seed=0)
+    seen = [scene.instance(f"{label}_1").asset.asset_id]
+    for _ in range(2):
+        scene, _ = generator.apply_edit(scene, layout, desc,
+                                        EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
+        seen.append(scene.instance(f"{label}_1").asset.asset_id)
+    assert len(set(seen)) == 3 and THIRDS[label] in seen, seen
