@@ -121,7 +121,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
     "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree"]),
-    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree"]),
+    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree", "sb:leaning palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
@@ -144,7 +144,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
     "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
     "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
-    "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s"]),
+    "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s", "sb:soda can"]),
     "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F", "sb:halved apple"]),
     "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F", "sb:walking bear"]),
     "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"],
@@ -153,7 +153,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
-    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set"]),
+    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
     "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
@@ -186,7 +186,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
-    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit"]),
+    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit", "sb:front rabbit"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
@@ -331,9 +331,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage"]),
-    "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup"]),
+    "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup", "sb:halved boiled egg"]),
     "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
-    "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
+    "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube", "sb:standing toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492"]),
@@ -366,7 +366,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer"]),
-    "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack"]),
+    "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack", "sb:tossed pancake"]),
     "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti"]),
@@ -388,7 +388,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig"]),
     "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge"]),
-    "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch"]),
+    "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch", "sb:blossom branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay"]),
     "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin"]),
     "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
@@ -396,7 +396,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
-    "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl"]),
+    "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
@@ -744,8 +744,11 @@ NOTES = {
     "window": "third pictures (issue 12: 'replace the X' twice shows a third) for things, places and food that had "
               "two, drawn for sketchbot (sb:) but the mountain's, which is OpenMoji's Mount Fuji (1F5FB): window "
               "(arched, with shutters), box (open, its flaps up), house (two floors), door (swung open), lamp (an "
-              "angled desk lamp), bucket (wooden, with hoops), tray (round, silver), onion (a red onion halved) and "
-              "taxi (a London black cab).",
+              "angled desk lamp), bucket (wooden, with hoops), tray (round, silver), onion (a red onion halved), "
+              "taxi (a London black cab), toothpaste (a tube standing on its cap), branch (cherry blossom), swing (a "
+              "tyre on a rope from a bough), rabbit (sitting, seen from the front), egg (a boiled egg halved), "
+              "pancake (tossed from its pan), pottery (an earthenware jug), palm tree (leaning over an island) and "
+              "drink (a can of soda).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3281,6 +3284,67 @@ SKETCHBOT_SVGS.update({
          ("#6a462f", 'ellipse cx="36" cy="28" rx="22" ry="4"'),
          ("#9b9b9a", 'path d="M15 34.5h42l-.6 4H15.6z"'), ("#9b9b9a", 'path d="M17.3 51h37.4l-.6 4H17.9z"')],
         'path d="M15 28C15 4 57 4 57 28"|path d="M25 32.5v29M36 32.5v29.5M47 32.5v29"'),
+    "standing toothpaste tube": _art(  # a tube of toothpaste standing on its red cap, crimped at the top
+        [("#d22f27", 'rect x="28" y="54" width="16" height="10" rx="1"'),
+         ("#ffffff", 'path d="M26 54L24 14H48L46 54z"'), ("#5c9e31", 'path d="M25 34H47L46.6 42H25.4z"'),
+         ("#d0cfce", 'rect x="23" y="8" width="26" height="6"')],
+        'path d="M28 9v4M32 9v4M36 9v4M40 9v4M44 9v4"'),
+    "blossom branch": _art(  # a branch of cherry blossom: a brown bough forking into twigs, pink flowers
+        [("#6a462f", _limb([(4, 58), (30, 44), (66, 22)], 5.5)), ("#6a462f", _limb([(30, 44), (38, 24)], 3.5)),
+         ("#6a462f", _limb([(48, 33), (58, 44)], 3.5)),
+         ("#ffa7c0", _frilled_ellipse(38, 22, 5.5, 5.5, 5, 0.35)),
+         ("#ffa7c0", _frilled_ellipse(59, 45, 5.5, 5.5, 5, 0.35)),
+         ("#ffa7c0", _frilled_ellipse(64, 17, 5, 5, 5, 0.35)), ("#ffa7c0", _frilled_ellipse(20, 48, 5, 5, 5, 0.35)),
+         ("#ffa7c0", _frilled_ellipse(46, 36, 4.5, 4.5, 5, 0.35)),
+         ("#fcea2b", 'circle cx="38" cy="22" r="1.6"'), ("#fcea2b", 'circle cx="59" cy="45" r="1.6"'),
+         ("#fcea2b", 'circle cx="64" cy="17" r="1.5"'), ("#fcea2b", 'circle cx="20" cy="48" r="1.5"'),
+         ("#fcea2b", 'circle cx="46" cy="36" r="1.4"')]),
+    "tyre swing": _art(  # a tyre hung on a rope from the bough of a tree
+        [("#a57939", 'path d="M6 64V6H14V64z"'), ("#a57939", 'path d="M14 10.5L66 8a2.5 2.5 0 0 1 0 5L14 15.5z"'),
+         ("#a57939", _limb([(44, 13), (44, 37)], 1.8)),
+         ("#3f3f3f", 'path fill-rule="evenodd" d="M32 48a12 12 0 1 0 24 0a12 12 0 1 0-24 0zM38.5 48a5.5 5.5 0 1 0 11 '
+                     '0a5.5 5.5 0 1 0-11 0z"')]),
+    "front rabbit": _art(  # a brown rabbit sitting, seen from the front: long ears up, a white muzzle and belly
+        [("#a57939", 'ellipse cx="30" cy="13" rx="3.8" ry="10"'),
+         ("#a57939", 'ellipse cx="42" cy="13" rx="3.8" ry="10"'),
+         ("#ffa7c0", 'ellipse cx="30" cy="14" rx="1.5" ry="6.5"'),
+         ("#ffa7c0", 'ellipse cx="42" cy="14" rx="1.5" ry="6.5"'),
+         ("#a57939", 'ellipse cx="36" cy="50" rx="15" ry="13"'),
+         ("#ffffff", 'ellipse cx="36" cy="52" rx="8" ry="9"'),
+         ("#a57939", 'ellipse cx="27" cy="62" rx="7" ry="3"'), ("#a57939", 'ellipse cx="45" cy="62" rx="7" ry="3"'),
+         ("#a57939", 'circle cx="36" cy="30" r="11"'), ("#ffffff", 'ellipse cx="36" cy="35" rx="5" ry="3.5"')],
+        'path d="M31.5 28h0M40.5 28h0"|path d="M36 33v2"|path d="M32 53v8M40 53v8"'),
+    "halved boiled egg": _art(  # a hard-boiled egg cut in half lengthways: the white round a yellow yolk
+        [("#ffffff", 'path d="M8 42C8 30 20 24 36 24C54 24 66 32 66 42C66 52 54 60 36 60C20 60 8 54 8 42z"'),
+         ("#f1b31c", 'ellipse cx="32" cy="42" rx="12" ry="10"')]),
+    "tossed pancake": _art(  # a pancake tossed up out of its frying pan, turning over in the air
+        [("#3f3f3f", _limb([(50, 54), (68, 47)], 4.5)),
+         ("#3f3f3f", 'path d="M4 55v3a24 8 0 0 0 48 0v-3a24 8 0 0 1-48 0z"'),
+         ("#3f3f3f", 'ellipse cx="28" cy="55" rx="24" ry="8"'), ("#9b9b9a", 'ellipse cx="28" cy="55" rx="20" ry="5.5"'),
+         ("#e27022", 'path d="M12 26a18 7 -15 0 1 35-9l.6 3.5a18 7 -15 0 1-35 9z"'),
+         ("#f4aa41", 'ellipse cx="29.5" cy="21.5" rx="18" ry="7" transform="rotate(-15 29.5 21.5)"')],
+        'path d="M24 20h0M33 19h0M29 24h0"'),
+    "earthenware jug": _art(  # a brown earthenware jug with a pouring lip, a handle and a blue glazed band
+        [("#a57939", _limb([(46, 22), (59, 25), (60, 36), (52, 46)], 4.5)),
+         ("#a57939", 'path d="M24 12H46L45 20C55 26 58 40 54 52C52 58 48 62 44 62H28C24 62 20 58 18 52C14 40 17 26 '
+                     '25 20L18 11z"'),
+         ("#61b2e4", 'path d="M16.3 36H55.7L55.6 42H16.4z"')],
+        'path d="M25 20H45"'),
+    "leaning palm tree": _art(  # a palm tree leaning over a sandy island, coconuts under its fronds
+        [("#f1b31c", 'path d="M4 64C10 55 28 52 40 53C54 54 64 58 68 64z"'),
+         ("#a57939", _limb(_bezier((30, 56), (30, 42), (38, 28), (50, 18)), 5)),
+         ("#5c9e31", 'path d="M50 18C40 8 26 8 18 18C30 14 40 15 50 18z"'),
+         ("#5c9e31", 'path d="M50 18C46 8 38 4 30 4C38 8 44 12 50 18z"'),
+         ("#5c9e31", 'path d="M50 18C56 8 64 6 70 10C62 10 56 14 50 18z"'),
+         ("#5c9e31", 'path d="M50 18C60 16 68 22 68 32C64 26 58 22 50 18z"'),
+         ("#5c9e31", 'path d="M50 18C44 22 38 30 38 38C42 30 46 24 50 18z"'),
+         ("#6a462f", 'circle cx="48" cy="22" r="2.6"'), ("#6a462f", 'circle cx="53" cy="21.5" r="2.6"')],
+        'path d="M32 48h4M34 40h4M38 32h4"'),
+    "soda can": _art(  # a red can of soda standing, a white wave round it, its silver top and foot
+        [("#d22f27", 'rect x="22" y="12" width="28" height="48"'),
+         ("#d0cfce", 'path d="M22 12L25 8H47L50 12z"'), ("#d0cfce", 'path d="M22 60H50L47 64H25z"'),
+         ("#ffffff", 'path d="M22 34C30 28 42 42 50 34V40C42 48 30 34 22 40z"')],
+        'path d="M33 10h6"'),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -15,8 +15,14 @@ THIRDS = {
     "window": "sketchbot-shuttered-window", "box": "sketchbot-open-box", "house": "sketchbot-two-storey-house",
     "door": "sketchbot-open-door", "mountain": "openmoji-1F5FB", "lamp": "sketchbot-desk-lamp",
     "bucket": "sketchbot-wooden-bucket", "tray": "sketchbot-round-tray", "onion": "sketchbot-halved-red-onion",
-    "taxi": "sketchbot-black-cab",
+    "taxi": "sketchbot-black-cab", "toothpaste": "sketchbot-standing-toothpaste-tube",
+    "branch": "sketchbot-blossom-branch", "swing": "sketchbot-tyre-swing", "rabbit": "sketchbot-front-rabbit",
+    "egg": "sketchbot-halved-boiled-egg", "pancake": "sketchbot-tossed-pancake", "pottery": "sketchbot-earthenware-jug",
+    "palm tree": "sketchbot-leaning-palm-tree", "drink": "sketchbot-soda-can",
 }
+#: Thin things: the 2-unit pen's lines are much of their area (see test_library_gaps.THIN), so they are filled to
+#: 1.5 x their ink, not 2 x.
+THIN = {"sketchbot-blossom-branch", "sketchbot-leaning-palm-tree"}
 DRAWN = sorted(label for label, key in THIRDS.items() if key.startswith("sketchbot-"))
 
 
@@ -32,7 +38,7 @@ def test_a_third_picture_is_closed_line_art_over_a_solid_silhouette(library: Emb
     cut = _cutout(library, THIRDS[label])
     sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
     assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
-    assert sil.sum() > 2.0 * ink.sum()  # filled: it hides what is behind
+    assert sil.sum() > (1.5 if THIRDS[label] in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
     assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
 
 
