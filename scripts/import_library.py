@@ -533,7 +533,6 @@ SEAT: dict[str, tuple[float, float, float]] = {
     # (a sloping deck: the stretch near one height, the speedboat's behind its windscreen, the motor boat's middle)
     "om:26F5": (18.0, 56.0, 39.3), "om:1F6A4": (12.0, 36.0, 36.6), "om:1F6E5": (20.0, 44.0, 40.2),
     "om:1F6F6": (10.0, 62.0, 26.4), "om:1F6A2": (33.0, 45.0, 24.6), "om:1F6F3": (16.0, 56.0, 30.0),
-    "sb:round tray": (14.0, 58.0, 47.0), "sb:open box": (18.0, 54.0, 31.0),
 }
 
 #: The windows of every picture of a vehicle one rides inside (car, taxi, police car, bus, truck, train, tram,

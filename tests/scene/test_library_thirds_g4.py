@@ -47,15 +47,6 @@ def test_the_black_cab_faces_the_way_the_other_taxis_do_and_shows_its_passenger(
     assert len(library.assets["sketchbot-black-cab"].windows) == 2  # a passenger is seen through its side windows
 
 
-@pytest.mark.parametrize("label", ["tray", "box"])
-def test_what_is_put_on_the_round_tray_or_in_the_open_box_stands_on_its_floor_or_rim(
-        library: EmbeddedLibrary, label: str) -> None:
-    seat = library.assets[THIRDS[label]].seat
-    assert seat is not None
-    x0, x1, _y = seat
-    assert x1 - x0 > 30  # a cup stands on the tray's floor, not on its back rim (the silhouette's top)
-
-
 @pytest.mark.parametrize("label", sorted(THIRDS))
 def test_replacing_twice_shows_three_pictures(library: EmbeddedLibrary, label: str) -> None:
     generator = SceneGenerator([library], library=library)
