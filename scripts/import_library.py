@@ -83,7 +83,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690", "om:1F68D"]),
     "car": (["automobile", "sedan", "auto", "motorcar", "station wagon"], ["vehicle", "road"],
             ["om:1F697", "om:1F699", "om:1F3CE"]),
-    "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696"]),
+    "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696", "sb:black cab"]),
     "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694"]),
     "cat": (["kitten", "kitty", "feline", "tomcat"], ["animal", "pet"], ["om:1F408", "om:1F408-200D-2B1B", "as:a_1s"]),
     "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141", "sb:kitchen chair"]),
@@ -121,7 +121,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
     "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree"]),
-    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree"]),
+    "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree", "sb:leaning palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
@@ -144,7 +144,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
     "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
     "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
-    "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s"]),
+    "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s", "sb:soda can"]),
     "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F", "sb:halved apple"]),
     "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F", "sb:walking bear"]),
     "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"],
@@ -153,23 +153,23 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s", "sb:resting duck"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
-    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set"]),
+    "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
     "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
     "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s"]),
     "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
-    "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s"]),
+    "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s", "sb:wooden bucket"]),
     # --- COCO scene objects ---
     "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed", "sb:bunk bed"]),
     "lamp": (["floor lamp", "standard lamp", "light", "table lamp", "desk lamp"], ["furniture", "indoor"],
-             ["sb:lamp", "sb:table lamp"]),
+             ["sb:lamp", "sb:table lamp", "sb:desk lamp"]),
     "bench": (["park bench"], ["furniture", "park"], ["sb:bench", "sb:garden bench", "sb:green park bench"]),
     "toilet": (["loo", "lavatory"], ["indoor", "bathroom"], ["om:1F6BD", "sb:toilet", "sb:front toilet"]),
     "bathtub": (["bath", "tub"], ["indoor", "bathroom"],
                 ["om:1F6C1", "sb:clawfoot bathtub", "sb:foam bathtub"]),
-    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door"]),
-    "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window"]),
+    "door": (["doorway"], ["indoor", "building"], ["om:1F6AA", "sb:panelled door", "sb:open door"]),
+    "window": ([], ["indoor", "building"], ["om:1FA9F", "sb:sash window", "sb:shuttered window"]),
     "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror", "sb:round wall mirror"]),
     "picture": (["painting", "picture frame", "frame"], ["indoor"],
                 ["om:E142", "sb:framed landscape", "sb:framed portrait"]),
@@ -188,7 +188,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
-    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit"]),
+    "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit", "sb:front rabbit"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
@@ -216,12 +216,12 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
     "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8", "sb:parasol mushroom"]),
-    "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
+    "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1", "sb:two-storey house"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
     "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2", "om:1F3EC"]),
     "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse"]),
     "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings"]),
-    "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4"]),
+    "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4", "om:1F5FB"]),
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders", "sb:flat rock"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1", "om:1F302"]),
@@ -297,7 +297,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
               ["sb:plate", "om:1F37D", "sb:blue-rimmed plate"]),
     "pole": (["post", "flagpole", "flag pole"], ["street", "city"],
              ["sb:pole", "sb:wooden pole", "sb:striped pole"]),
-    "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box"]),
+    "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box", "sb:open box"]),
     "net": ([], ["sport"], ["sb:net", "om:1F945"]),
     "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373"]),
     "shelf": (["shelving"], ["furniture", "indoor"],
@@ -313,8 +313,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tower": (["watchtower", "turret"], ["building"], ["sb:tower", "om:1F5FC", "om:E205"]),
     "clock tower": (["clocktower", "big ben"], ["building", "city"],
                     ["sb:clock tower", "sb:spire clock tower", "sb:domed clock tower"]),
-    "tray": ([], ["kitchen"], ["sb:tray", "sb:wooden tray"]),
-    "onion": ([], ["food", "vegetable"], ["om:1F9C5", "sb:brown onion"]),
+    "tray": ([], ["kitchen"], ["sb:tray", "sb:wooden tray", "sb:round tray"]),
+    "onion": ([], ["food", "vegetable"], ["om:1F9C5", "sb:brown onion", "sb:halved red onion"]),
     "wave": ([], ["sea"], ["om:1F30A", "sb:breaking wave"]),
     "carriage": (["horse drawn carriage", "horse-drawn carriage", "stagecoach"],
                  ["vehicle", "road"], ["sb:carriage", "sb:open carriage"]),
@@ -336,9 +336,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage", "sb:hamster cage"]),
-    "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup"]),
+    "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup", "sb:halved boiled egg"]),
     "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
-    "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
+    "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube", "sb:standing toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon", "sb:covered wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492", "sb:stone church"]),
@@ -371,7 +371,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer"]),
-    "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack"]),
+    "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack", "sb:tossed pancake"]),
     "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti"]),
@@ -393,7 +393,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig"]),
     "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge"]),
-    "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch"]),
+    "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch", "sb:blossom branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay"]),
     "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin"]),
     "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
@@ -401,7 +401,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
-    "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl"]),
+    "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
@@ -468,6 +468,7 @@ FACING: dict[str, str] = {
         "sb:wagon",  # the little wagon goes the way of its pull handle
         "om:E343",  # the push mower is pushed from its handle on the left
     ), "right"),
+    "sb:black cab": "left",
 }
 
 #: Pictures of a person in a pose, by label: the scene stage swaps a person's standing picture for one of these
@@ -581,6 +582,7 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
     "sb:box ambulance": ((15, 30, 7, 6),),
     "sb:ladder fire engine": ((12.25, 30, 7.75, 5),),
     "sb:loader tractor": ((39, 16, 20, 12),),
+    "sb:black cab": ((25, 24, 10, 9), (40, 24, 14, 9)),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -768,6 +770,14 @@ NOTES = {
              "sitting low, as on water, without the water), church (of stone, from the side, a tower on the left) "
              "pillow (two pillows, one on the other), boot (a green wellington) and wagon (a covered wagon, its pole "
              "on the left, without its horses). Drawn and left out: a roast ham (it read as a pan).",
+    "window": "third pictures (issue 12: 'replace the X' twice shows a third) for things, places and food that had "
+              "two, drawn for sketchbot (sb:) but the mountain's, which is OpenMoji's Mount Fuji (1F5FB): window "
+              "(arched, with shutters), box (open, its flaps up), house (two floors), door (swung open), lamp (an "
+              "angled desk lamp), bucket (wooden, with hoops), tray (round, silver), onion (a red onion halved), "
+              "taxi (a London black cab), toothpaste (a tube standing on its cap), branch (cherry blossom), swing (a "
+              "tyre on a rope from a bough), rabbit (sitting, seen from the front), egg (a boiled egg halved), "
+              "pancake (tossed from its pan), pottery (an earthenware jug), palm tree (leaning over an island) and "
+              "drink (a can of soda).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3441,6 +3451,133 @@ SKETCHBOT_SVGS.update({  # third pictures for library labels that had two (group
         'path d="M28 7C26 18 26 30 28 38M39 6.5V38M50 7C52 18 52 30 50 38"|'
         'path d="M22 45v18M13 54h18M54 42v22M43 53h22M15.5 47.5l13 13M28.5 47.5l-13 13M46 45l16 16M62 45l-16 16"|'
         'circle cx="22" cy="54" r="2"|circle cx="54" cy="53" r="2"'),
+})
+
+
+# --- third pictures of things, places and food that had two (group 4 of the thirds: window, box, house, door,
+# mountain, lamp, bucket, ...; issue 12: "replace the X" twice shows a third picture), drawn for sketchbot.
+SKETCHBOT_SVGS.update({
+    "shuttered window": _art(  # an arched window with green shutters opened out to the sides, over a sill
+        [("#5c9e31", 'rect x="6" y="20" width="14" height="38"'),
+         ("#5c9e31", 'rect x="52" y="20" width="14" height="38"'),
+         ("#ffffff", 'path d="M20 58V30a16 16 0 0 1 32 0v28z"'),
+         ("#92d3f5", 'path d="M24 55V30a12 12 0 0 1 24 0v25z"'),
+         ("#d0cfce", 'path d="M16 58h40v5H16z"')],
+        'path d="M36 18v37M24 36h24"|path d="M9 27h8M9 33h8M9 39h8M9 45h8M9 51h8"|'
+        'path d="M55 27h8M55 33h8M55 39h8M55 45h8M55 51h8"'),
+    "open box": _art(  # an open cardboard box seen from the front, its four flaps folded up and out
+        [("#f4aa41", 'path d="M19 26L23 10H49L53 26z"'),
+         ("#6a462f", 'path d="M14 32L19 26H53L58 32z"'),
+         ("#f4aa41", 'path d="M14 32L3 20L10 15L19 26z"'), ("#f4aa41", 'path d="M58 32L69 20L62 15L53 26z"'),
+         ("#a57939", 'rect x="14" y="32" width="44" height="30"')],
+        'path d="M30 32v8"'),
+    "two-storey house": _art(  # a yellow house of two floors under a brown roof, a chimney, a door and four windows
+        [("#d22f27", 'path d="M48 17.43V9H54V22.14z"'),
+         ("#fcea2b", 'rect x="14" y="29" width="44" height="35"'),
+         ("#6a462f", 'path d="M8 30L36 8L64 30z"'),
+         ("#92d3f5", 'rect x="19" y="35" width="11" height="9"'),
+         ("#92d3f5", 'rect x="42" y="35" width="11" height="9"'),
+         ("#92d3f5", 'rect x="19" y="49" width="11" height="9"'),
+         ("#a57939", 'rect x="42" y="48" width="11" height="16"')],
+        'path d="M24.5 35v9M47.5 35v9M24.5 49v9"|path d="M50 56.5h0"'),
+    "open door": _art(  # a red door swung open towards the viewer, the lit room showing through its frame
+        [("#a57939", 'rect x="14" y="4" width="44" height="60"'),
+         ("#fcea2b", 'rect x="19" y="9" width="34" height="55"'),
+         ("#d22f27", 'path d="M19 9L34 5V67L19 64z"')],
+        'path d="M30.5 38h0"'),
+    "desk lamp": _art(  # an angled desk lamp: a round foot, two jointed arms and a red shade lit underneath
+        [("#3f3f3f", 'path d="M18 64c0-4 6-6 12-6s12 2 12 6z"'),
+         ("#9b9b9a", _limb([(30, 58), (20, 36), (40, 16)], 3)),
+         ("#d22f27", 'path d="M38 19L43 14L65 27L51 41z"'),
+         ("#fcea2b", 'ellipse cx="58" cy="34" rx="10" ry="3" transform="rotate(-45 58 34)"')],
+        'circle cx="20" cy="36" r="1.5"'),
+    "round tray": _art(  # a round silver tray seen from the front and above: its rim and its floor
+        [("#9b9b9a", 'path d="M4 44v4c0 7 14 12 32 12s32-5 32-12v-4a32 12 0 0 1-64 0z"'),
+         ("#d0cfce", 'ellipse cx="36" cy="44" rx="32" ry="12"'),
+         ("#ffffff", 'ellipse cx="36" cy="44.5" rx="26" ry="8.5"')]),
+    "halved red onion": _art(  # a red onion cut in half, its white rings ringed in purple, a sprout and roots
+        [("#8967aa", 'path d="M36 10C32 20 12 26 12 42C12 54 23 63 36 63C49 63 60 54 60 42C60 26 40 20 36 10z"'),
+         ("#f4e6f4", 'path d="M36 15C32 24 16 29 16 42C16 52 25 59 36 59C47 59 56 52 56 42C56 29 40 24 36 15z"')],
+        'path d="M36 23C33 29 21 33 21 43C21 50 28 55 36 55C44 55 51 50 51 43C51 33 39 29 36 23z"|'
+        'path d="M36 31C34 35 26 38 26 44C26 48 31 51 36 51C41 51 46 48 46 44C46 38 38 35 36 31z"|'
+        'path d="M36 39C35 41 31 43 31 45C31 46.6 33.5 47.5 36 47.5C38.5 47.5 41 46.6 41 45C41 43 37 41 36 39z"|'
+        'path d="M36 10V5"|path d="M32 63l-2 4M36 63v5M40 63l2 4"'),
+    "black cab": _art(  # a London black cab in profile, front on the left: a tall cabin, a yellow TAXI light
+        [("#fcea2b", 'rect x="35" y="15" width="10" height="4"'),
+         ("#3f3f3f", 'path d="M6 50V41C6 38 8 36 12 36H18L22 22C22.5 20 24 19 26 19H54C57 19 59 21 60 24L63 36C66 37 '
+                     '67 39 67 42V50C67 52 66 53 64 53H8C7 53 6 52 6 50z"'),
+         ("#92d3f5", 'rect x="24" y="23" width="12" height="11"'),
+         ("#92d3f5", 'rect x="39" y="23" width="16" height="11"'),
+         ("#fcea2b", 'circle cx="9.5" cy="41" r="1.6"'),
+         ("#3f3f3f", 'circle cx="17" cy="53" r="6"'), ("#3f3f3f", 'circle cx="55" cy="53" r="6"'),
+         ("#9b9b9a", 'circle cx="17" cy="53" r="2.5"'), ("#9b9b9a", 'circle cx="55" cy="53" r="2.5"')],
+        'path d="M37.5 36v11M41 39h2"'),
+    "wooden bucket": _art(  # a wooden bucket of staves held by two iron hoops, a rope handle
+        [("#a57939", 'path d="M14 28a22 4 0 0 0 44 0l-5 34H19z"'),
+         ("#6a462f", 'ellipse cx="36" cy="28" rx="22" ry="4"'),
+         ("#9b9b9a", 'path d="M15 34.5h42l-.6 4H15.6z"'), ("#9b9b9a", 'path d="M17.3 51h37.4l-.6 4H17.9z"')],
+        'path d="M15 28C15 4 57 4 57 28"|path d="M25 32.5v29M36 32.5v29.5M47 32.5v29"'),
+    "standing toothpaste tube": _art(  # a tube of toothpaste standing on its red cap, crimped at the top
+        [("#d22f27", 'rect x="28" y="54" width="16" height="10" rx="1"'),
+         ("#ffffff", 'path d="M26 54L24 14H48L46 54z"'), ("#5c9e31", 'path d="M25 34H47L46.6 42H25.4z"'),
+         ("#d0cfce", 'rect x="23" y="8" width="26" height="6"')],
+        'path d="M28 9v4M32 9v4M36 9v4M40 9v4M44 9v4"'),
+    "blossom branch": _art(  # a branch of cherry blossom: a brown bough forking into twigs, pink flowers
+        [("#6a462f", _limb([(4, 58), (30, 44), (66, 22)], 5.5)), ("#6a462f", _limb([(30, 44), (38, 24)], 3.5)),
+         ("#6a462f", _limb([(48, 33), (58, 44)], 3.5)),
+         ("#ffa7c0", _frilled_ellipse(38, 22, 5.5, 5.5, 5, 0.35)),
+         ("#ffa7c0", _frilled_ellipse(59, 45, 5.5, 5.5, 5, 0.35)),
+         ("#ffa7c0", _frilled_ellipse(64, 17, 5, 5, 5, 0.35)), ("#ffa7c0", _frilled_ellipse(20, 48, 5, 5, 5, 0.35)),
+         ("#ffa7c0", _frilled_ellipse(46, 36, 4.5, 4.5, 5, 0.35)),
+         ("#fcea2b", 'circle cx="38" cy="22" r="1.6"'), ("#fcea2b", 'circle cx="59" cy="45" r="1.6"'),
+         ("#fcea2b", 'circle cx="64" cy="17" r="1.5"'), ("#fcea2b", 'circle cx="20" cy="48" r="1.5"'),
+         ("#fcea2b", 'circle cx="46" cy="36" r="1.4"')]),
+    "tyre swing": _art(  # a tyre hung on a rope from the bough of a tree
+        [("#a57939", 'path d="M6 64V6H14V64z"'), ("#a57939", 'path d="M14 10.5L66 8a2.5 2.5 0 0 1 0 5L14 15.5z"'),
+         ("#a57939", _limb([(44, 13), (44, 37)], 1.8)),
+         ("#3f3f3f", 'path fill-rule="evenodd" d="M32 48a12 12 0 1 0 24 0a12 12 0 1 0-24 0zM38.5 48a5.5 5.5 0 1 0 11 '
+                     '0a5.5 5.5 0 1 0-11 0z"')]),
+    "front rabbit": _art(  # a brown rabbit sitting, seen from the front: long ears up, a white muzzle and belly
+        [("#a57939", 'ellipse cx="30" cy="13" rx="3.8" ry="10"'),
+         ("#a57939", 'ellipse cx="42" cy="13" rx="3.8" ry="10"'),
+         ("#ffa7c0", 'ellipse cx="30" cy="14" rx="1.5" ry="6.5"'),
+         ("#ffa7c0", 'ellipse cx="42" cy="14" rx="1.5" ry="6.5"'),
+         ("#a57939", 'ellipse cx="36" cy="50" rx="15" ry="13"'),
+         ("#ffffff", 'ellipse cx="36" cy="52" rx="8" ry="9"'),
+         ("#a57939", 'ellipse cx="27" cy="62" rx="7" ry="3"'), ("#a57939", 'ellipse cx="45" cy="62" rx="7" ry="3"'),
+         ("#a57939", 'circle cx="36" cy="30" r="11"'), ("#ffffff", 'ellipse cx="36" cy="35" rx="5" ry="3.5"')],
+        'path d="M31.5 28h0M40.5 28h0"|path d="M36 33v2"|path d="M32 53v8M40 53v8"'),
+    "halved boiled egg": _art(  # a hard-boiled egg cut in half lengthways: the white round a yellow yolk
+        [("#ffffff", 'path d="M8 42C8 30 20 24 36 24C54 24 66 32 66 42C66 52 54 60 36 60C20 60 8 54 8 42z"'),
+         ("#f1b31c", 'ellipse cx="32" cy="42" rx="12" ry="10"')]),
+    "tossed pancake": _art(  # a pancake tossed up out of its frying pan, turning over in the air
+        [("#3f3f3f", _limb([(50, 54), (68, 47)], 4.5)),
+         ("#3f3f3f", 'path d="M4 55v3a24 8 0 0 0 48 0v-3a24 8 0 0 1-48 0z"'),
+         ("#3f3f3f", 'ellipse cx="28" cy="55" rx="24" ry="8"'), ("#9b9b9a", 'ellipse cx="28" cy="55" rx="20" ry="5.5"'),
+         ("#e27022", 'path d="M12 26a18 7 -15 0 1 35-9l.6 3.5a18 7 -15 0 1-35 9z"'),
+         ("#f4aa41", 'ellipse cx="29.5" cy="21.5" rx="18" ry="7" transform="rotate(-15 29.5 21.5)"')],
+        'path d="M24 20h0M33 19h0M29 24h0"'),
+    "earthenware jug": _art(  # a brown earthenware jug with a pouring lip, a handle and a blue glazed band
+        [("#a57939", _limb([(46, 22), (59, 25), (60, 36), (52, 46)], 4.5)),
+         ("#a57939", 'path d="M24 12H46L45 20C55 26 58 40 54 52C52 58 48 62 44 62H28C24 62 20 58 18 52C14 40 17 26 '
+                     '25 20L18 11z"'),
+         ("#61b2e4", 'path d="M16.3 36H55.7L55.6 42H16.4z"')],
+        'path d="M25 20H45"'),
+    "leaning palm tree": _art(  # a palm tree leaning over a sandy island, coconuts under its fronds
+        [("#f1b31c", 'path d="M4 64C10 55 28 52 40 53C54 54 64 58 68 64z"'),
+         ("#a57939", _limb(_bezier((30, 56), (30, 42), (38, 28), (50, 18)), 5)),
+         ("#5c9e31", 'path d="M50 18C40 8 26 8 18 18C30 14 40 15 50 18z"'),
+         ("#5c9e31", 'path d="M50 18C46 8 38 4 30 4C38 8 44 12 50 18z"'),
+         ("#5c9e31", 'path d="M50 18C56 8 64 6 70 10C62 10 56 14 50 18z"'),
+         ("#5c9e31", 'path d="M50 18C60 16 68 22 68 32C64 26 58 22 50 18z"'),
+         ("#5c9e31", 'path d="M50 18C44 22 38 30 38 38C42 30 46 24 50 18z"'),
+         ("#6a462f", 'circle cx="48" cy="22" r="2.6"'), ("#6a462f", 'circle cx="53" cy="21.5" r="2.6"')],
+        'path d="M32 48h4M34 40h4M38 32h4"'),
+    "soda can": _art(  # a red can of soda standing, a white wave round it, its silver top and foot
+        [("#d22f27", 'rect x="22" y="12" width="28" height="48"'),
+         ("#d0cfce", 'path d="M22 12L25 8H47L50 12z"'), ("#d0cfce", 'path d="M22 60H50L47 64H25z"'),
+         ("#ffffff", 'path d="M22 34C30 28 42 42 50 34V40C42 48 30 34 22 40z"')],
+        'path d="M33 10h6"'),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
