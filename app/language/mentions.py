@@ -2058,12 +2058,26 @@ def _says_filled(doc: Doc, start: int, end: int) -> bool:
     )
 
 
+def _worn_glasses(doc: Doc, m: Mention) -> bool:
+    """Are the glasses of ``m`` said to be worn or counted in pairs ("wearing two glasses", "in glasses", "two
+    pairs of glasses", "sun glasses")?"""
+    before = [t.lower_ for t in doc[max(m.start - 3, 0) : m.head]]
+    return any(w in ("wearing", "wears", "wear", "worn", "in", "with", "pair", "pairs", "sun", "reading", "safety")
+               for w in before) or doc[m.head].head.lemma_.lower() == "wear"
+
+
 def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
     """ "A cup of coffee" is one cup (the coffee is drawn in it, not as a second object); "two glasses of wine"
     are wine glasses. Contents that are objects of their own stay ("a basket of apples": the apples too)."""
     out: list[Mention] = []
     for m in mentions:
         prev = out[-1] if out else None
+        if m.kind == "object" and m.label == "glasses" and doc[m.head].lower_ == "glasses" and m.explicit_count and (
+            m.count > 1 and not _worn_glasses(doc, m)
+        ):
+            # "two glasses sit on a tray", "three glasses on a table": spectacles are counted in pairs ("two pairs
+            # of glasses"), so glasses counted bare are drinking glasses
+            m.label = "wine glass"
         if prev is not None and prev.kind == "object" and lemma(doc[prev.head]) in ("glass", "glasses") and (
             prev.end < len(doc) and doc[prev.end].lower_ == "of" and m.start == prev.end + 1
             and lemma(doc[m.head]) in lx.DRINK_NOUNS

@@ -239,3 +239,15 @@ def test_with_on_an_activity_is_beside_the_doer(text, want, absent):
 ])
 def test_with_on_filling_or_standing_still_says_what_is_kept(text, want):
     assert want in relations(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # spectacles are counted in pairs: glasses counted bare are drinking glasses
+    ("Two glasses sit on a tray.", {"wine glass": 2, "tray": 1}),
+    ("Three glasses on a kitchen counter.", {"wine glass": 3, "counter": 1}),
+    # worn, or counted in pairs: spectacles
+    ("A woman wearing glasses.", {"woman": 1, "glasses": 1}),
+    ("Two pairs of glasses on a desk.", {"glasses": 2, "desk": 1}),
+])
+def test_glasses_counted_bare_are_drinking_glasses(text, want):
+    assert counts(text) == want
