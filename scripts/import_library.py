@@ -112,7 +112,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "train": (["locomotive", "railway", "engine", "railroad"], ["vehicle"], ["om:1F686", "om:1F682", "om:1F684"]),
     "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"],
            ["om:1F4FA", "sb:old tv", "sb:flat tv"]),
-    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5", "sb:desktop pc"]),
+    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"],
+                 ["om:1F5A5", "sb:desktop pc", "sb:retro computer"]),
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
@@ -138,7 +139,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
     "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
-    "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s"]),
+    "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s", "sb:round glasses"]),
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
@@ -172,7 +173,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "mirror": ([], ["indoor"], ["om:1FA9E", "sb:cheval mirror"]),
     "picture": (["painting", "picture frame", "frame"], ["indoor"], ["om:E142", "sb:framed landscape"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
-    "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
+    "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick", "sb:pillar candle"]),
     "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF", "sb:front-loading washer"]),
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant", "sb:trumpeting elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe", "sb:walking giraffe"]),
@@ -216,7 +217,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
-    "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2", "om:1F3EC"]),
+    "building": (["office building", "office", "skyscraper"], ["building", "city"],
+                 ["om:1F3E2", "om:1F3EC", "om:1F3DB"]),
     "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse"]),
     "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4"]),
@@ -295,10 +297,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
               ["sb:plate", "om:1F37D"]),
     "pole": (["post", "flagpole", "flag pole"], ["street", "city"], ["sb:pole", "sb:wooden pole"]),
     "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box"]),
-    "net": ([], ["sport"], ["sb:net", "om:1F945"]),
-    "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373"]),
+    "net": ([], ["sport"], ["sb:net", "om:1F945", "sb:fishing net"]),
+    "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373", "sb:saucepan"]),
     "shelf": (["shelving"], ["furniture", "indoor"],
-              ["sb:shelf", "sb:wall shelf"]),
+              ["sb:shelf", "sb:wall shelf", "sb:cube shelf"]),
     "bookshelf": (["bookcase", "book shelf"], ["furniture", "indoor"], ["sb:bookshelf", "sb:bookcase"]),
     "fence": (["fencing"], ["garden", "farm"],
               ["sb:fence", "sb:rail fence"]),
@@ -327,7 +329,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
               ["om:1F4C4", "om:1F4C3"]),
     "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
     "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains"]),
-    "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle"]),
+    "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle", "sb:rain shower"]),
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage"]),
@@ -738,6 +740,11 @@ NOTES = {
              " and grasshopper (a brown locust). Third pictures: crab (a hermit crab in its shell) and goose (a grey "
              "goose sitting). Looked at and left out: a snow leopard, whose stiff legs read as a stool's.",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
+    "building": "third pictures (last of each label's candidates) for labels that had two: building (OpenMoji's "
+                "classical building, om:1F3DB), and drawn for sketchbot: shelf (a white cube shelf with two bins), "
+                "computer (an old beige all-in-one with its keyboard), glasses (round brown reading glasses), candle "
+                "(a red pillar candle on a saucer), shower (a rain shower head on a wall arm, its drops), pan (a "
+                "saucepan with its lid) and net (a fishing landing net).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3208,6 +3215,69 @@ SKETCHBOT_SVGS.update({
          ("#9b9b9a", _limb([(22, 40), (18, 28), (16, 17)], 6)),
          ("#9b9b9a", 'ellipse cx="14" cy="14" rx="6" ry="4.5"'), ("#e27022", 'path d="M9 12L2 15.5L9 17z"')],
         'path d="M13 12.5h0"|path d="M32 42C42 40 52 38 60 34M36 48C46 46 54 43 60 40"'),
+})
+
+# --- third pictures for group thirds2 (issue 12: "a second and third picture for every label that has one"):
+# building, shelf, computer, ... each another kind or view of the thing than its two pictures, added last to the
+# label's candidates so "replace the X" twice reaches it.
+SKETCHBOT_SVGS.update({
+    "cube shelf": _art(  # a low white shelf unit of six square cubbies, two holding fabric bins with handle holes
+        [("#ffffff", 'rect x="4" y="20" width="64" height="42"'),
+         ("#d0cfce", 'rect x="8" y="24" width="17" height="15"'), ("#d0cfce", 'rect x="29" y="24" width="14" '
+                                                                             'height="15"'),
+         ("#d0cfce", 'rect x="47" y="24" width="17" height="15"'), ("#d0cfce", 'rect x="8" y="43" width="17" '
+                                                                              'height="15"'),
+         ("#d0cfce", 'rect x="29" y="43" width="14" height="15"'), ("#d0cfce", 'rect x="47" y="43" width="17" '
+                                                                               'height="15"'),
+         ("#d22f27", 'rect x="9" y="27" width="15" height="12"'), ("#61b2e4", 'rect x="48" y="46" width="15" '
+                                                                              'height="12"'),
+         ("#3f3f3f", 'rect x="6" y="62" width="4" height="3"'), ("#3f3f3f", 'rect x="62" y="62" width="4" '
+                                                                            'height="3"')],
+        'path d="M14.5 31h4M53.5 50h4"'),
+    "retro computer": _art(  # an old all-in-one computer: a beige box with a small screen, a disk slot, a keyboard
+        [("#d0cfce", 'rect x="18" y="4" width="36" height="46" rx="3"'),
+         ("#b1cc33", 'rect x="23" y="9" width="26" height="22" rx="2"'),
+         ("#9b9b9a", 'path d="M22 50h28v4H22z"'),
+         ("#d0cfce", 'path d="M12 56h48l4 8H8z"')],
+        'path d="M27 15h10M27 20h14M27 25h6"|path d="M38 40h10"|path d="M20 44.5h4"|path d="M14 60h44"'),
+    "round glasses": _art(  # round reading glasses from the front: brown rims, pale lenses, the arms going back
+        [("#6a462f", _limb([(8, 30), (3, 27)], 3)), ("#6a462f", _limb([(64, 30), (69, 27)], 3)),
+         ("#6a462f", 'path d="M30 32C33 28 39 28 42 32L41 35C38 32 34 32 31 35z"'),
+         ("#a57939", 'circle cx="19" cy="38" r="13"'), ("#a57939", 'circle cx="53" cy="38" r="13"'),
+         ("#92d3f5", 'circle cx="19" cy="38" r="9.5"'), ("#92d3f5", 'circle cx="53" cy="38" r="9.5"')],
+        'path d="M13 35l5-5M48 35l5-5"'),
+    "pillar candle": _art(  # a thick red pillar candle on a saucer, its top seen a little from above, wax run down
+        [("#ffffff", 'ellipse cx="36" cy="61" rx="22" ry="4"'),
+         ("#d22f27", 'path d="M21 26h30v32c0 2-7 3-15 3s-15-1-15-3z"'),
+         ("#ea5a47", 'ellipse cx="36" cy="26" rx="15" ry="3.5"'),
+         ("#ea5a47", 'path d="M25 29v9c0 2.5 3 2.5 3 0v-8.4z"'),
+         ("#ea5a47", 'path d="M40 29.5v5c0 2.5 3 2.5 3 0v-5.6z"'),
+         ("#f1b31c", 'path d="M36 6c5 5 6 10 4 13-1 2-7 2-8 0-2-3-1-8 4-13z"'),
+         ("#fcea2b", 'path d="M36 12c2 3 2 5 1 6.5-.5.8-1.5.8-2 0-1-1.5-1-3.5 1-6.5z"')],
+        'path d="M36 20v6"'),
+    "rain shower": _art(  # a wide round rain shower head on an arm from the wall, seen a little from below, its water
+        # falling in drops
+        [("#9b9b9a", 'rect x="3" y="4" width="6" height="14" rx="1"'),
+         ("#9b9b9a", _limb([(9, 9), (40, 9), (40, 14)], 4)),
+         ("#d0cfce", 'path d="M24 14h32l6 7H18z"')]
+        + [("#92d3f5", f'path d="M{x} {y}c1.5 2 2.5 3.5 2.5 4.5a2.5 2.5 0 0 1-5 0c0-1 1-2.5 2.5-4.5z"')
+           for x, y in [(x, 26) for x in (24, 32, 40, 48, 56)] + [(x, 38) for x in (20, 28, 36, 44, 52, 60)]
+           + [(x, 50) for x in (24, 32, 40, 48, 56)]],
+        'path d="M22 21h36"'),
+    "saucepan": _art(  # a deep saucepan with its lid on, from the side, a long handle to the right
+        [("#3f3f3f", _limb([(54, 34), (68, 28)], 5)),
+         ("#9b9b9a", 'path d="M8 30h46v26c0 3-3 5-6 5H14c-3 0-6-2-6-5z"'),
+         ("#d0cfce", 'path d="M5 30C7 20 19 16 31 16S55 20 57 30z"'),
+         ("#3f3f3f", 'path d="M27 16v-4c0-2 8-2 8 0v4z"')],
+        'path d="M12 38v14"'),
+    "fishing net": _art(  # a landing net: a hoop on a long wooden handle, its mesh bag hanging below
+        [("#a57939", _limb([(40, 26), (66, 6)], 4)),
+         ("#d0cfce", 'path d="M6 26C6 20 16 17 24 17S42 20 42 26C42 40 34 60 24 64C14 60 6 40 6 26z"'),
+         ("#3f3f3f", 'path d="M6 26C6 20 16 17 24 17S42 20 42 26C42 32 34 33 24 33S6 32 6 26z"'),
+         ("#ffffff", 'path d="M9 26C9 22 17 20 24 20S39 22 39 26C39 29 33 30 24 30S9 29 9 26z"')],
+        'path d="M34.2 34.2l4.2 4.2M28.7 34.7l8.4 8.4M22.8 34.8l12.6 12.6M16.5 34.5l16.9 16.9M8.7 32.7l22.5 22.5'
+        'M10 40l18.5 18.5M13.7 49.7l11.6 11.6M9.6 38.4l4.2-4.2M10.9 43.1l8.4-8.4M12.6 47.4l12.6-12.6'
+        'M14.6 51.4l16.9-16.9M16.8 55.2l22.5-22.5M19.5 58.5L38 40"'),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

@@ -1,0 +1,51 @@
+"""Third pictures for labels that had two (issue 12: "a second and third picture for every label that has one", so
+that "replace the X" has more than one picture to switch to): buildings, furniture, things of the house, sport and
+the street. Labels of our own, checked as tests/scene/test_library_thirds.py checks the COCO ones."""
+
+from __future__ import annotations
+
+import pytest
+
+from app.language.model import EditCommand, EditKind
+from app.scene import EmbeddedLibrary, SceneGenerator
+from tests.scene.scene_inputs import make_scene_input
+from tests.scene.test_library_gaps import _cutout, _outlined_fraction
+
+#: label -> its third picture (drawn for sketchbot, but the building's, which is OpenMoji's classical building).
+THIRDS = {
+    "building": "openmoji-1F3DB", "shelf": "sketchbot-cube-shelf", "computer": "sketchbot-retro-computer",
+    "glasses": "sketchbot-round-glasses", "candle": "sketchbot-pillar-candle", "shower": "sketchbot-rain-shower",
+    "pan": "sketchbot-saucepan", "net": "sketchbot-fishing-net",
+}
+#: Thin things: the 2-unit pen's lines are much of their area (see test_library_gaps.THIN), so they are filled to
+#: 1.5 x their ink, not 2 x.
+THIN = {"sketchbot-rain-shower", "sketchbot-fishing-net"}
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_the_label_has_three_pictures_the_new_one_third(library: EmbeddedLibrary, label: str) -> None:
+    keys = [c.key for c in library.search(label, limit=50)]
+    assert len(keys) >= 3 and len(set(keys)) == len(keys), keys
+    assert keys[2] == THIRDS[label]  # after the two it had: the default and "replace"'s first stay as they were
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_a_third_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
+    cut = _cutout(library, THIRDS[label])
+    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
+    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
+    assert sil.sum() > (1.5 if THIRDS[label] in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
+    assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+
+
+@pytest.mark.parametrize("label", sorted(THIRDS))
+def test_replacing_twice_shows_three_pictures(library: EmbeddedLibrary, label: str) -> None:
+    generator = SceneGenerator([library], library=library)
+    layout, desc = make_scene_input([(f"{label}_1", label, (0.3, 0.3, 0.4, 0.4), 0)])
+    scene = generator.generate(layout, desc, seed=0)
+    seen = [scene.instance(f"{label}_1").asset.asset_id]
+    for _ in range(2):
+        scene, _ = generator.apply_edit(scene, layout, desc,
+                                        EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
+        seen.append(scene.instance(f"{label}_1").asset.asset_id)
+    assert len(set(seen)) == 3 and THIRDS[label] in seen, seen
