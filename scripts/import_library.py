@@ -305,7 +305,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fence": (["fencing"], ["garden", "farm"],
               ["sb:fence", "sb:rail fence"]),
     "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush", "sb:berry bush"]),
-    "flag": (["pennant"], ["outdoor"], ["om:1F6A9", "om:1F3F3"]),
+    "flag": (["pennant"], ["outdoor"], ["om:1F6A9", "om:1F3F3", "sb:striped flag"]),
     "shoe": (["sneaker"], ["clothing"], ["om:1F45F", "om:1F45E", "om:1F97F"]),
     "boot": ([], ["clothing"], ["om:1F97E", "om:1F462"]),
     "tower": (["watchtower", "turret"], ["building"], ["sb:tower", "om:1F5FC", "om:E205"]),
@@ -330,13 +330,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
     "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains"]),
     "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle", "sb:rain shower"]),
-    "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
+    "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge", "sb:humpback footbridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage"]),
     "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup"]),
     "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube"]),
-    "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
+    "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4", "sb:china cabinet"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492"]),
     "traffic cone": (["safety cone"], ["road", "street"],
@@ -344,7 +344,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
              ["sb:sign", "om:E094"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
-                     ["road", "street", "city"], ["sb:street light", "sb:lantern street light"]),
+                     ["road", "street", "city"], ["sb:street light", "sb:lantern street light",
+                                                      "sb:twin lamp post"]),
     "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion"]),
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
     "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
@@ -744,7 +745,10 @@ NOTES = {
                 "classical building, om:1F3DB), and drawn for sketchbot: shelf (a white cube shelf with two bins), "
                 "computer (an old beige all-in-one with its keyboard), glasses (round brown reading glasses), candle "
                 "(a red pillar candle on a saucer), shower (a rain shower head on a wall arm, its drops), pan (a "
-                "saucepan with its lid) and net (a fishing landing net).",
+                "saucepan with its lid), net (a fishing landing net), bridge (a humpback footbridge with red "
+                "railings), cabinet (a china cabinet, plates behind glass), flag (a striped flag on a tall pole) and "
+                "street light (a lamp post of three globes). OpenMoji's chequered flag (1F3C1) was looked at and "
+                "left out: its black squares have no outline for the pen.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3278,6 +3282,36 @@ SKETCHBOT_SVGS.update({
         'path d="M34.2 34.2l4.2 4.2M28.7 34.7l8.4 8.4M22.8 34.8l12.6 12.6M16.5 34.5l16.9 16.9M8.7 32.7l22.5 22.5'
         'M10 40l18.5 18.5M13.7 49.7l11.6 11.6M9.6 38.4l4.2-4.2M10.9 43.1l8.4-8.4M12.6 47.4l12.6-12.6'
         'M14.6 51.4l16.9-16.9M16.8 55.2l22.5-22.5M19.5 58.5L38 40"'),
+    "humpback footbridge": _art(  # a wooden footbridge humped over a stream, red railings, a stone block at each end
+        [("#9b9b9a", 'path d="M0 50h14v14H0z"'), ("#9b9b9a", 'path d="M58 50h14v14H58z"'),
+         ("#d22f27", 'path d="M8.5 30.9h3v12.6h-3zM18.5 23.5h3v13.5h-3zM26.5 20.1h3v13.9h-'
+                     '3zM34.5 19h3v14h-3zM42.5 20.1h3v13.9h-3zM50.5 23.5h3v13.5h-3zM60.5 30.9h3v12.6h-3z"'),
+         ("#d22f27", 'path d="M4 34Q36 -2 68 34V38Q36 2 4 38z"'),
+         ("#a57939", 'path d="M2 50Q36 14 70 50V56Q36 20 2 56z"')],
+        'path d="M3 57h8M61 57h8"'),
+    "china cabinet": _art(  # a tall wooden cabinet: plates behind its glass doors above, two wooden doors below
+        [("#a57939", 'rect x="12" y="8" width="48" height="52"'),
+         ("#6a462f", 'rect x="10" y="4" width="52" height="5"'),
+         ("#92d3f5", 'rect x="16" y="12" width="19" height="24"'), ("#92d3f5", 'rect x="37" y="12" width="19" '
+                                                                               'height="24"'),
+         ("#ffffff", 'circle cx="25.5" cy="22" r="5"'), ("#ffffff", 'circle cx="46.5" cy="22" r="5"'),
+         ("#a57939", 'rect x="16" y="40" width="19" height="16"'), ("#a57939", 'rect x="37" y="40" width="19" '
+                                                                               'height="16"'),
+         ("#3f3f3f", 'rect x="14" y="60" width="5" height="4"'), ("#3f3f3f", 'rect x="53" y="60" width="5" '
+                                                                             'height="4"')],
+        'path d="M16 30h19M37 30h19"|path d="M32 48h0M40 48h0"'),
+    "twin lamp post": _art(  # an old lamp post: two round lit globes on curled arms, a third on top of the post
+        [("#3f3f3f", 'path d="M28 58h16v6H28z"'), ("#3f3f3f", 'path d="M33.5 18h5v40h-5z"'),
+         ("#3f3f3f", _limb([(34, 26), (26, 24), (23, 20), (23, 17)], 3)),
+         ("#3f3f3f", _limb([(38, 26), (46, 24), (49, 20), (49, 17)], 3)),
+         ("#fcea2b", 'circle cx="23" cy="12" r="5.5"'), ("#fcea2b", 'circle cx="49" cy="12" r="5.5"'),
+         ("#fcea2b", 'circle cx="36" cy="9" r="5.5"')],
+        'path d="M20 10l2-2M33 7l2-2M46 10l2-2"'),
+    "striped flag": _art(  # a rectangular flag of three stripes waving from a tall pole with a gold knob
+        [("#9b9b9a", 'path d="M12 8h4v56h-4z"'), ("#f1b31c", 'circle cx="14" cy="6" r="3"'),
+         ("#d22f27", 'path d="M16 10C26 6 34 14 44 12S58 8 66 10V20C58 18 54 22 44 22S26 16 16 20z"'),
+         ("#ffffff", 'path d="M16 20C26 16 34 24 44 22S58 18 66 20V30C58 28 54 32 44 32S26 26 16 30z"'),
+         ("#1e50a0", 'path d="M16 30C26 26 34 34 44 32S58 28 66 30V40C58 38 54 42 44 42S26 36 16 40z"')]),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----

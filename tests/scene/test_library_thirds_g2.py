@@ -15,11 +15,13 @@ from tests.scene.test_library_gaps import _cutout, _outlined_fraction
 THIRDS = {
     "building": "openmoji-1F3DB", "shelf": "sketchbot-cube-shelf", "computer": "sketchbot-retro-computer",
     "glasses": "sketchbot-round-glasses", "candle": "sketchbot-pillar-candle", "shower": "sketchbot-rain-shower",
-    "pan": "sketchbot-saucepan", "net": "sketchbot-fishing-net",
+    "pan": "sketchbot-saucepan", "net": "sketchbot-fishing-net", "bridge": "sketchbot-humpback-footbridge",
+    "cabinet": "sketchbot-china-cabinet", "flag": "sketchbot-striped-flag",
+    "street light": "sketchbot-twin-lamp-post",
 }
-#: Thin things: the 2-unit pen's lines are much of their area (see test_library_gaps.THIN), so they are filled to
-#: 1.5 x their ink, not 2 x.
-THIN = {"sketchbot-rain-shower", "sketchbot-fishing-net"}
+#: Thin things (drops, a mesh, railings, a post): the 2-unit pen's lines are much of their area (see
+#: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
+THIN = {"sketchbot-rain-shower", "sketchbot-fishing-net", "sketchbot-humpback-footbridge", "sketchbot-twin-lamp-post"}
 
 
 @pytest.mark.parametrize("label", sorted(THIRDS))
