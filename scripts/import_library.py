@@ -182,7 +182,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
-    "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003"]),
+    "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003", "sb:spotted fawn"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
@@ -320,7 +320,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
                       ["sb:license plate", "sb:yellow license plate"]),
     "cutting board": ([], ["kitchen"],
-                      ["sb:cutting board", "sb:flat cutting board"]),
+                      ["sb:cutting board", "sb:flat cutting board",
+                       "sb:round cutting board"]),
     "urinal": ([], ["bathroom", "indoor"], ["sb:urinal", "sb:floor urinal"]),
     "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
@@ -447,6 +448,7 @@ FACING: dict[str, str] = {
         "sb:swimming dolphin", "sb:feeding flamingo", "sb:canada goose", "sb:brown locust", "sb:yawning hippo",
         "sb:hopping kangaroo", "sb:lying leopard", "sb:peacock in profile", "sb:white rhino", "sb:sea lion",
         "sb:black swan", "sb:sitting tiger", "sb:sea turtle", "sb:hermit crab", "sb:resting goose",
+        "sb:spotted fawn",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -748,7 +750,8 @@ NOTES = {
                 "saucepan with its lid), net (a fishing landing net), bridge (a humpback footbridge with red "
                 "railings), cabinet (a china cabinet, plates behind glass), flag (a striped flag on a tall pole) and "
                 "street light (a lamp post of three globes). OpenMoji's chequered flag (1F3C1) was looked at and "
-                "left out: its black squares have no outline for the pen.",
+                "left out: its black squares have no outline for the pen. Then deer (a spotted fawn, head on the "
+                "left like the others) and cutting board (a round board with a knife on it).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3251,14 +3254,14 @@ SKETCHBOT_SVGS.update({
          ("#92d3f5", 'circle cx="19" cy="38" r="9.5"'), ("#92d3f5", 'circle cx="53" cy="38" r="9.5"')],
         'path d="M13 35l5-5M48 35l5-5"'),
     "pillar candle": _art(  # a thick red pillar candle on a saucer, its top seen a little from above, wax run down
-        [("#ffffff", 'ellipse cx="36" cy="61" rx="22" ry="4"'),
-         ("#d22f27", 'path d="M21 26h30v32c0 2-7 3-15 3s-15-1-15-3z"'),
+        [("#d22f27", 'path d="M21 26a15 3.5 0 0 0 30 0v32c0 2-7 3-15 3s-15-1-15-3z"'),
          ("#ea5a47", 'ellipse cx="36" cy="26" rx="15" ry="3.5"'),
          ("#ea5a47", 'path d="M25 29v9c0 2.5 3 2.5 3 0v-8.4z"'),
          ("#ea5a47", 'path d="M40 29.5v5c0 2.5 3 2.5 3 0v-5.6z"'),
          ("#f1b31c", 'path d="M36 6c5 5 6 10 4 13-1 2-7 2-8 0-2-3-1-8 4-13z"'),
          ("#fcea2b", 'path d="M36 12c2 3 2 5 1 6.5-.5.8-1.5.8-2 0-1-1.5-1-3.5 1-6.5z"')],
-        'path d="M36 20v6"'),
+        'path d="M36 20v6"|path d="M18 61a18 4 0 0 0 36 0M18 61A18 4 0 0 1 21 58.79M51 58.79A18 4 0 0 1 54 61"',
+        fills=(("#ffffff", 'ellipse cx="36" cy="61" rx="18" ry="4"'),)),
     "rain shower": _art(  # a wide round rain shower head on an arm from the wall, seen a little from below, its water
         # falling in drops
         [("#9b9b9a", 'rect x="3" y="4" width="6" height="14" rx="1"'),
@@ -3307,6 +3310,27 @@ SKETCHBOT_SVGS.update({
          ("#fcea2b", 'circle cx="23" cy="12" r="5.5"'), ("#fcea2b", 'circle cx="49" cy="12" r="5.5"'),
          ("#fcea2b", 'circle cx="36" cy="9" r="5.5"')],
         'path d="M20 10l2-2M33 7l2-2M46 10l2-2"'),
+    "spotted fawn": _art(  # a young deer standing, head on the left: big ears, thin legs, white spots on its back
+        [("#6a462f", _limb([(33, 45), (34, 53), (33, 62)], 3.5)),
+         ("#6a462f", _limb([(53, 44), (56, 52), (57, 62)], 3.5)),
+         ("#a57939", _limb([(28, 45), (27, 53), (28, 62)], 3.5)),
+         ("#a57939", _limb([(49, 45.5), (50, 53), (52, 62)], 3.5)),
+         ("#a57939", _limb([(28, 36), (22, 26), (19, 19)], 7)),
+         ("#a57939", 'path d="M58 30c3-2 6-1 5 2l-3 2z"'),
+         ("#a57939", 'path d="M24 34C26 28 34 27 44 27S58 28 59 34C60 41 56 46 48 46H32C26 46 23 41 24 34z"'),
+         ("#a57939", 'path d="M22 14C18 10 11 11 8 14C5 16 4 19 6 21C9 23 16 23 20 21z"'),
+         ("#a57939", 'path d="M21 14C23 8 28 6 31 6C30 10 27 14 22 17z"'),
+         ("#ffffff", 'circle cx="36" cy="32" r="1.4"'), ("#ffffff", 'circle cx="44" cy="31" r="1.4"'),
+         ("#ffffff", 'circle cx="40" cy="37" r="1.4"'), ("#ffffff", 'circle cx="51" cy="34" r="1.4"'),
+         ("#3f3f3f", 'circle cx="6" cy="18" r="1.6"')],
+        'path d="M14 15.5h0"|path d="M24 10l4-2"'),
+    "round cutting board": _art(  # a round wooden chopping board seen from above and in front, a knife lying on it
+        [("#a57939", 'ellipse cx="34" cy="36" rx="30" ry="18"'),
+         ("#a57939", 'path d="M63.5 32h3.5c2 0 3 1 3 3v3c0 2-1 3-3 3h-4z"'),
+         ("#d0cfce", 'path d="M16 40L40 30c3-1 5 1 3 3L20 44z"'), ("#3f3f3f", 'path d="M40 30l9-4 2 3-8 4z"')],
+        'circle cx="66.5" cy="36.5" r="1.2"|path d="M18 28c4-3 10-4 14-4M36 48c6 0 12-2 16-5"|'
+        'path d="M4 36v4c0 10 13 18 30 18s30-8 30-18v-4"',
+        fills=(("#6a462f", 'path d="M4 36v4c0 10 13 18 30 18s30-8 30-18v-4z"'),)),
     "striped flag": _art(  # a rectangular flag of three stripes waving from a tall pole with a gold knob
         [("#9b9b9a", 'path d="M12 8h4v56h-4z"'), ("#f1b31c", 'circle cx="14" cy="6" r="3"'),
          ("#d22f27", 'path d="M16 10C26 6 34 14 44 12S58 8 66 10V20C58 18 54 22 44 22S26 16 16 20z"'),

@@ -17,7 +17,8 @@ THIRDS = {
     "glasses": "sketchbot-round-glasses", "candle": "sketchbot-pillar-candle", "shower": "sketchbot-rain-shower",
     "pan": "sketchbot-saucepan", "net": "sketchbot-fishing-net", "bridge": "sketchbot-humpback-footbridge",
     "cabinet": "sketchbot-china-cabinet", "flag": "sketchbot-striped-flag",
-    "street light": "sketchbot-twin-lamp-post",
+    "street light": "sketchbot-twin-lamp-post", "deer": "sketchbot-spotted-fawn",
+    "cutting board": "sketchbot-round-cutting-board",
 }
 #: Thin things (drops, a mesh, railings, a post): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -51,3 +52,8 @@ def test_replacing_twice_shows_three_pictures(library: EmbeddedLibrary, label: s
                                         EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
         seen.append(scene.instance(f"{label}_1").asset.asset_id)
     assert len(set(seen)) == 3 and THIRDS[label] in seen, seen
+
+
+def test_the_fawn_faces_the_way_the_other_deer_do(library: EmbeddedLibrary) -> None:
+    # the scene mirrors a picture whose facing is not the layout's: the fawn's head is on the left, as the others'
+    assert {library.assets[c.key].facing for c in library.search("deer")} == {"left"}
