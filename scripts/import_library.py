@@ -751,7 +751,8 @@ NOTES = {
                 "railings), cabinet (a china cabinet, plates behind glass), flag (a striped flag on a tall pole) and "
                 "street light (a lamp post of three globes). OpenMoji's chequered flag (1F3C1) was looked at and "
                 "left out: its black squares have no outline for the pen. Then deer (a spotted fawn, head on the "
-                "left like the others) and cutting board (a round board with a knife on it).",
+                "left like the others) and cutting board (a round board; a knife drawn lying on it was taken off: "
+                "'a knife on a cutting board' would show two).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3324,11 +3325,10 @@ SKETCHBOT_SVGS.update({
          ("#ffffff", 'circle cx="40" cy="37" r="1.4"'), ("#ffffff", 'circle cx="51" cy="34" r="1.4"'),
          ("#3f3f3f", 'circle cx="6" cy="18" r="1.6"')],
         'path d="M14 15.5h0"|path d="M24 10l4-2"'),
-    "round cutting board": _art(  # a round wooden chopping board seen from above and in front, a knife lying on it
+    "round cutting board": _art(  # a round wooden chopping board seen from above and in front, a hole in its handle
         [("#a57939", 'ellipse cx="34" cy="36" rx="30" ry="18"'),
-         ("#a57939", 'path d="M63.5 32h3.5c2 0 3 1 3 3v3c0 2-1 3-3 3h-4z"'),
-         ("#d0cfce", 'path d="M16 40L40 30c3-1 5 1 3 3L20 44z"'), ("#3f3f3f", 'path d="M40 30l9-4 2 3-8 4z"')],
-        'circle cx="66.5" cy="36.5" r="1.2"|path d="M18 28c4-3 10-4 14-4M36 48c6 0 12-2 16-5"|'
+         ("#a57939", 'path d="M63.5 32h3.5c2 0 3 1 3 3v3c0 2-1 3-3 3h-4z"')],
+        'circle cx="66.5" cy="36.5" r="1.2"|path d="M18 30c4-3 10-4 14-4M36 46c6 0 12-2 16-5M24 38c6-2 14-3 20-2"|'
         'path d="M4 36v4c0 10 13 18 30 18s30-8 30-18v-4"',
         fills=(("#6a462f", 'path d="M4 36v4c0 10 13 18 30 18s30-8 30-18v-4z"'),)),
     "striped flag": _art(  # a rectangular flag of three stripes waving from a tall pole with a gold knob
