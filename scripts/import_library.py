@@ -112,7 +112,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "train": (["locomotive", "railway", "engine", "railroad"], ["vehicle"], ["om:1F686", "om:1F682", "om:1F684"]),
     "tv": (["television", "tv monitor", "tvmonitor", "telly"], ["indoor", "electronics"],
            ["om:1F4FA", "sb:old tv", "sb:flat tv"]),
-    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"], ["om:1F5A5", "sb:desktop pc"]),
+    "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"],
+                 ["om:1F5A5", "sb:desktop pc", "sb:retro computer"]),
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
@@ -138,7 +139,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
     "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
-    "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s"]),
+    "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s", "sb:round glasses"]),
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
@@ -174,7 +175,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "picture": (["painting", "picture frame", "frame"], ["indoor"],
                 ["om:E142", "sb:framed landscape", "sb:framed portrait"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
-    "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick"]),
+    "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick", "sb:pillar candle"]),
     "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF", "sb:front-loading washer"]),
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant", "sb:trumpeting elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe", "sb:walking giraffe"]),
@@ -183,7 +184,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
-    "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003"]),
+    "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003", "sb:spotted fawn"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
@@ -218,7 +219,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8", "sb:parasol mushroom"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1", "sb:two-storey house"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
-    "building": (["office building", "office", "skyscraper"], ["building", "city"], ["om:1F3E2", "om:1F3EC"]),
+    "building": (["office building", "office", "skyscraper"], ["building", "city"],
+                 ["om:1F3E2", "om:1F3EC", "om:1F3DB"]),
     "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse"]),
     "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4", "om:1F5FB"]),
@@ -298,16 +300,16 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pole": (["post", "flagpole", "flag pole"], ["street", "city"],
              ["sb:pole", "sb:wooden pole", "sb:striped pole"]),
     "box": (["package", "parcel", "carton"], ["indoor", "container"], ["om:1F4E6", "sb:cardboard box", "sb:open box"]),
-    "net": ([], ["sport"], ["sb:net", "om:1F945"]),
-    "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373"]),
+    "net": ([], ["sport"], ["sb:net", "om:1F945", "sb:fishing net"]),
+    "pan": (["skillet", "frypan"], ["kitchen"], ["sb:pan", "om:1F373", "sb:saucepan"]),
     "shelf": (["shelving"], ["furniture", "indoor"],
-              ["sb:shelf", "sb:wall shelf"]),
+              ["sb:shelf", "sb:wall shelf", "sb:cube shelf"]),
     "bookshelf": (["bookcase", "book shelf"], ["furniture", "indoor"],
                   ["sb:bookshelf", "sb:bookcase", "sb:cube bookshelf"]),
     "fence": (["fencing"], ["garden", "farm"],
               ["sb:fence", "sb:rail fence", "sb:iron railings"]),
     "bush": (["shrub", "shrubbery"], ["plant", "garden"], ["sb:bush", "sb:berry bush", "sb:potted topiary"]),
-    "flag": (["pennant"], ["outdoor"], ["om:1F6A9", "om:1F3F3"]),
+    "flag": (["pennant"], ["outdoor"], ["om:1F6A9", "om:1F3F3", "sb:striped flag"]),
     "shoe": (["sneaker"], ["clothing"], ["om:1F45F", "om:1F45E", "om:1F97F"]),
     "boot": ([], ["clothing"], ["om:1F97E", "om:1F462", "sb:wellington boot"]),
     "tower": (["watchtower", "turret"], ["building"], ["sb:tower", "om:1F5FC", "om:E205"]),
@@ -323,7 +325,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
                       ["sb:license plate", "sb:yellow license plate"]),
     "cutting board": ([], ["kitchen"],
-                      ["sb:cutting board", "sb:flat cutting board"]),
+                      ["sb:cutting board", "sb:flat cutting board",
+                       "sb:round cutting board"]),
     "urinal": ([], ["bathroom", "indoor"], ["sb:urinal", "sb:floor urinal"]),
     "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug", "sb:clay pitcher"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
@@ -332,14 +335,14 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
               ["om:1F4C4", "om:1F4C3"]),
     "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
     "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains", "sb:closed curtain"]),
-    "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle"]),
-    "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge"]),
+    "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle", "sb:rain shower"]),
+    "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge", "sb:humpback footbridge"]),
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage", "sb:hamster cage"]),
     "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup", "sb:halved boiled egg"]),
     "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube", "sb:standing toothpaste tube"]),
-    "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4"]),
+    "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4", "sb:china cabinet"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon", "sb:covered wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492", "sb:stone church"]),
     "traffic cone": (["safety cone"], ["road", "street"],
@@ -347,7 +350,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
              ["sb:sign", "om:E094", "sb:warning sign"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
-                     ["road", "street", "city"], ["sb:street light", "sb:lantern street light"]),
+                     ["road", "street", "city"], ["sb:street light", "sb:lantern street light",
+                                                      "sb:twin lamp post"]),
     "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion", "sb:two pillows"]),
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
     "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
@@ -449,6 +453,7 @@ FACING: dict[str, str] = {
         "sb:swimming dolphin", "sb:feeding flamingo", "sb:canada goose", "sb:brown locust", "sb:yawning hippo",
         "sb:hopping kangaroo", "sb:lying leopard", "sb:peacock in profile", "sb:white rhino", "sb:sea lion",
         "sb:black swan", "sb:sitting tiger", "sb:sea turtle", "sb:hermit crab", "sb:resting goose",
+        "sb:spotted fawn",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -778,6 +783,16 @@ NOTES = {
               "tyre on a rope from a bough), rabbit (sitting, seen from the front), egg (a boiled egg halved), "
               "pancake (tossed from its pan), pottery (an earthenware jug), palm tree (leaning over an island) and "
               "drink (a can of soda).",
+    "building": "third pictures (last of each label's candidates) for labels that had two: building (OpenMoji's "
+                "classical building, om:1F3DB), and drawn for sketchbot: shelf (a white cube shelf with two bins), "
+                "computer (an old beige all-in-one with its keyboard), glasses (round brown reading glasses), candle "
+                "(a red pillar candle on a saucer), shower (a rain shower head on a wall arm, its drops), pan (a "
+                "saucepan with its lid), net (a fishing landing net), bridge (a humpback footbridge with red "
+                "railings), cabinet (a china cabinet, plates behind glass), flag (a striped flag on a tall pole) and "
+                "street light (a lamp post of three globes). OpenMoji's chequered flag (1F3C1) was looked at and "
+                "left out: its black squares have no outline for the pen. Then deer (a spotted fawn, head on the "
+                "left like the others) and cutting board (a round board; a knife drawn lying on it was taken off: "
+                "'a knife on a cutting board' would show two).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3578,6 +3593,120 @@ SKETCHBOT_SVGS.update({
          ("#d0cfce", 'path d="M22 12L25 8H47L50 12z"'), ("#d0cfce", 'path d="M22 60H50L47 64H25z"'),
          ("#ffffff", 'path d="M22 34C30 28 42 42 50 34V40C42 48 30 34 22 40z"')],
         'path d="M33 10h6"'),
+})
+
+
+# --- third pictures for group thirds2 (issue 12: "a second and third picture for every label that has one"):
+# building, shelf, computer, ... each another kind or view of the thing than its two pictures, added last to the
+# label's candidates so "replace the X" twice reaches it.
+SKETCHBOT_SVGS.update({
+    "cube shelf": _art(  # a low white shelf unit of six square cubbies, two holding fabric bins with handle holes
+        [("#ffffff", 'rect x="4" y="20" width="64" height="42"'),
+         ("#d0cfce", 'rect x="8" y="24" width="17" height="15"'), ("#d0cfce", 'rect x="29" y="24" width="14" '
+                                                                             'height="15"'),
+         ("#d0cfce", 'rect x="47" y="24" width="17" height="15"'), ("#d0cfce", 'rect x="8" y="43" width="17" '
+                                                                              'height="15"'),
+         ("#d0cfce", 'rect x="29" y="43" width="14" height="15"'), ("#d0cfce", 'rect x="47" y="43" width="17" '
+                                                                               'height="15"'),
+         ("#d22f27", 'rect x="9" y="27" width="15" height="12"'), ("#61b2e4", 'rect x="48" y="46" width="15" '
+                                                                              'height="12"'),
+         ("#3f3f3f", 'rect x="6" y="62" width="4" height="3"'), ("#3f3f3f", 'rect x="62" y="62" width="4" '
+                                                                            'height="3"')],
+        'path d="M14.5 31h4M53.5 50h4"'),
+    "retro computer": _art(  # an old all-in-one computer: a beige box with a small screen, a disk slot, a keyboard
+        [("#d0cfce", 'rect x="18" y="4" width="36" height="46" rx="3"'),
+         ("#b1cc33", 'rect x="23" y="9" width="26" height="22" rx="2"'),
+         ("#9b9b9a", 'path d="M22 50h28v4H22z"'),
+         ("#d0cfce", 'path d="M12 56h48l4 8H8z"')],
+        'path d="M27 15h10M27 20h14M27 25h6"|path d="M38 40h10"|path d="M20 44.5h4"|path d="M14 60h44"'),
+    "round glasses": _art(  # round reading glasses from the front: brown rims, pale lenses, the arms going back
+        [("#6a462f", _limb([(8, 30), (3, 27)], 3)), ("#6a462f", _limb([(64, 30), (69, 27)], 3)),
+         ("#6a462f", 'path d="M30 32C33 28 39 28 42 32L41 35C38 32 34 32 31 35z"'),
+         ("#a57939", 'circle cx="19" cy="38" r="13"'), ("#a57939", 'circle cx="53" cy="38" r="13"'),
+         ("#92d3f5", 'circle cx="19" cy="38" r="9.5"'), ("#92d3f5", 'circle cx="53" cy="38" r="9.5"')],
+        'path d="M13 35l5-5M48 35l5-5"'),
+    "pillar candle": _art(  # a thick red pillar candle on a saucer, its top seen a little from above, wax run down
+        [("#d22f27", 'path d="M21 26a15 3.5 0 0 0 30 0v32c0 2-7 3-15 3s-15-1-15-3z"'),
+         ("#ea5a47", 'ellipse cx="36" cy="26" rx="15" ry="3.5"'),
+         ("#ea5a47", 'path d="M25 29v9c0 2.5 3 2.5 3 0v-8.4z"'),
+         ("#ea5a47", 'path d="M40 29.5v5c0 2.5 3 2.5 3 0v-5.6z"'),
+         ("#f1b31c", 'path d="M36 6c5 5 6 10 4 13-1 2-7 2-8 0-2-3-1-8 4-13z"'),
+         ("#fcea2b", 'path d="M36 12c2 3 2 5 1 6.5-.5.8-1.5.8-2 0-1-1.5-1-3.5 1-6.5z"')],
+        'path d="M36 20v6"|path d="M18 61a18 4 0 0 0 36 0M18 61A18 4 0 0 1 21 58.79M51 58.79A18 4 0 0 1 54 61"',
+        fills=(("#ffffff", 'ellipse cx="36" cy="61" rx="18" ry="4"'),)),
+    "rain shower": _art(  # a wide round rain shower head on an arm from the wall, seen a little from below, its water
+        # falling in drops
+        [("#9b9b9a", 'rect x="3" y="4" width="6" height="14" rx="1"'),
+         ("#9b9b9a", _limb([(9, 9), (40, 9), (40, 14)], 4)),
+         ("#d0cfce", 'path d="M24 14h32l6 7H18z"')]
+        + [("#92d3f5", f'path d="M{x} {y}c1.5 2 2.5 3.5 2.5 4.5a2.5 2.5 0 0 1-5 0c0-1 1-2.5 2.5-4.5z"')
+           for x, y in [(x, 26) for x in (24, 32, 40, 48, 56)] + [(x, 38) for x in (20, 28, 36, 44, 52, 60)]
+           + [(x, 50) for x in (24, 32, 40, 48, 56)]],
+        'path d="M22 21h36"'),
+    "saucepan": _art(  # a deep saucepan with its lid on, from the side, a long handle to the right
+        [("#3f3f3f", _limb([(54, 34), (68, 28)], 5)),
+         ("#9b9b9a", 'path d="M8 30h46v26c0 3-3 5-6 5H14c-3 0-6-2-6-5z"'),
+         ("#d0cfce", 'path d="M5 30C7 20 19 16 31 16S55 20 57 30z"'),
+         ("#3f3f3f", 'path d="M27 16v-4c0-2 8-2 8 0v4z"')],
+        'path d="M12 38v14"'),
+    "fishing net": _art(  # a landing net: a hoop on a long wooden handle, its mesh bag hanging below
+        [("#a57939", _limb([(40, 26), (66, 6)], 4)),
+         ("#d0cfce", 'path d="M6 26C6 20 16 17 24 17S42 20 42 26C42 40 34 60 24 64C14 60 6 40 6 26z"'),
+         ("#3f3f3f", 'path d="M6 26C6 20 16 17 24 17S42 20 42 26C42 32 34 33 24 33S6 32 6 26z"'),
+         ("#ffffff", 'path d="M9 26C9 22 17 20 24 20S39 22 39 26C39 29 33 30 24 30S9 29 9 26z"')],
+        'path d="M34.2 34.2l4.2 4.2M28.7 34.7l8.4 8.4M22.8 34.8l12.6 12.6M16.5 34.5l16.9 16.9M8.7 32.7l22.5 22.5'
+        'M10 40l18.5 18.5M13.7 49.7l11.6 11.6M9.6 38.4l4.2-4.2M10.9 43.1l8.4-8.4M12.6 47.4l12.6-12.6'
+        'M14.6 51.4l16.9-16.9M16.8 55.2l22.5-22.5M19.5 58.5L38 40"'),
+    "humpback footbridge": _art(  # a wooden footbridge humped over a stream, red railings, a stone block at each end
+        [("#9b9b9a", 'path d="M0 50h14v14H0z"'), ("#9b9b9a", 'path d="M58 50h14v14H58z"'),
+         ("#d22f27", 'path d="M8.5 30.9h3v12.6h-3zM18.5 23.5h3v13.5h-3zM26.5 20.1h3v13.9h-'
+                     '3zM34.5 19h3v14h-3zM42.5 20.1h3v13.9h-3zM50.5 23.5h3v13.5h-3zM60.5 30.9h3v12.6h-3z"'),
+         ("#d22f27", 'path d="M4 34Q36 -2 68 34V38Q36 2 4 38z"'),
+         ("#a57939", 'path d="M2 50Q36 14 70 50V56Q36 20 2 56z"')],
+        'path d="M3 57h8M61 57h8"'),
+    "china cabinet": _art(  # a tall wooden cabinet: plates behind its glass doors above, two wooden doors below
+        [("#a57939", 'rect x="12" y="8" width="48" height="52"'),
+         ("#6a462f", 'rect x="10" y="4" width="52" height="5"'),
+         ("#92d3f5", 'rect x="16" y="12" width="19" height="24"'), ("#92d3f5", 'rect x="37" y="12" width="19" '
+                                                                               'height="24"'),
+         ("#ffffff", 'circle cx="25.5" cy="22" r="5"'), ("#ffffff", 'circle cx="46.5" cy="22" r="5"'),
+         ("#a57939", 'rect x="16" y="40" width="19" height="16"'), ("#a57939", 'rect x="37" y="40" width="19" '
+                                                                               'height="16"'),
+         ("#3f3f3f", 'rect x="14" y="60" width="5" height="4"'), ("#3f3f3f", 'rect x="53" y="60" width="5" '
+                                                                             'height="4"')],
+        'path d="M16 30h19M37 30h19"|path d="M32 48h0M40 48h0"'),
+    "twin lamp post": _art(  # an old lamp post: two round lit globes on curled arms, a third on top of the post
+        [("#3f3f3f", 'path d="M28 58h16v6H28z"'), ("#3f3f3f", 'path d="M33.5 18h5v40h-5z"'),
+         ("#3f3f3f", _limb([(34, 26), (26, 24), (23, 20), (23, 17)], 3)),
+         ("#3f3f3f", _limb([(38, 26), (46, 24), (49, 20), (49, 17)], 3)),
+         ("#fcea2b", 'circle cx="23" cy="12" r="5.5"'), ("#fcea2b", 'circle cx="49" cy="12" r="5.5"'),
+         ("#fcea2b", 'circle cx="36" cy="9" r="5.5"')],
+        'path d="M20 10l2-2M33 7l2-2M46 10l2-2"'),
+    "spotted fawn": _art(  # a young deer standing, head on the left: big ears, thin legs, white spots on its back
+        [("#6a462f", _limb([(33, 45), (34, 53), (33, 62)], 3.5)),
+         ("#6a462f", _limb([(53, 44), (56, 52), (57, 62)], 3.5)),
+         ("#a57939", _limb([(28, 45), (27, 53), (28, 62)], 3.5)),
+         ("#a57939", _limb([(49, 45.5), (50, 53), (52, 62)], 3.5)),
+         ("#a57939", _limb([(28, 36), (22, 26), (19, 19)], 7)),
+         ("#a57939", 'path d="M58 30c3-2 6-1 5 2l-3 2z"'),
+         ("#a57939", 'path d="M24 34C26 28 34 27 44 27S58 28 59 34C60 41 56 46 48 46H32C26 46 23 41 24 34z"'),
+         ("#a57939", 'path d="M22 14C18 10 11 11 8 14C5 16 4 19 6 21C9 23 16 23 20 21z"'),
+         ("#a57939", 'path d="M21 14C23 8 28 6 31 6C30 10 27 14 22 17z"'),
+         ("#ffffff", 'circle cx="36" cy="32" r="1.4"'), ("#ffffff", 'circle cx="44" cy="31" r="1.4"'),
+         ("#ffffff", 'circle cx="40" cy="37" r="1.4"'), ("#ffffff", 'circle cx="51" cy="34" r="1.4"'),
+         ("#3f3f3f", 'circle cx="6" cy="18" r="1.6"')],
+        'path d="M14 15.5h0"|path d="M24 10l4-2"'),
+    "round cutting board": _art(  # a round wooden chopping board seen from above and in front, a hole in its handle
+        [("#a57939", 'ellipse cx="34" cy="36" rx="30" ry="18"'),
+         ("#a57939", 'path d="M63.5 32h3.5c2 0 3 1 3 3v3c0 2-1 3-3 3h-4z"')],
+        'circle cx="66.5" cy="36.5" r="1.2"|path d="M18 30c4-3 10-4 14-4M36 46c6 0 12-2 16-5M24 38c6-2 14-3 20-2"|'
+        'path d="M4 36v4c0 10 13 18 30 18s30-8 30-18v-4"',
+        fills=(("#6a462f", 'path d="M4 36v4c0 10 13 18 30 18s30-8 30-18v-4z"'),)),
+    "striped flag": _art(  # a rectangular flag of three stripes waving from a tall pole with a gold knob
+        [("#9b9b9a", 'path d="M12 8h4v56h-4z"'), ("#f1b31c", 'circle cx="14" cy="6" r="3"'),
+         ("#d22f27", 'path d="M16 10C26 6 34 14 44 12S58 8 66 10V20C58 18 54 22 44 22S26 16 16 20z"'),
+         ("#ffffff", 'path d="M16 20C26 16 34 24 44 22S58 18 66 20V30C58 28 54 32 44 32S26 26 16 30z"'),
+         ("#1e50a0", 'path d="M16 30C26 26 34 34 44 32S58 28 66 30V40C58 38 54 42 44 42S26 36 16 40z"')]),
 })
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
