@@ -394,9 +394,10 @@ class BoxPrior:
         #: How much larger than the learned typical boxes a scene is drawn (with the widest cap of
         #: :func:`app.layout.sizing.scene_scale` let out as far): calibrated by ``scripts/train_priors.py::
         #: calibrate_fill`` as the factor of :data:`FILL_GRID` whose layouts overlap the training pictures' boxes
-        #: most often, each prompt laid out with a prior trained on the other half of them. A point estimate for IoU, not the mean: where the centre is uncertain (a cat "next to" a
-        #: laptop may be on either side), a box a little larger than the typical one overlaps the true one more
-        #: often. Old data without it: 1 (the typical boxes as they are).
+        #: most often, each prompt laid out with a prior trained on the other half of them. A point estimate for
+        #: IoU, not the mean: where the centre is uncertain (a cat "next to" a laptop may be on either side), a box
+        #: a little larger than the typical one overlaps the true one more often. Old data without it: 1 (the
+        #: typical boxes as they are).
         self.fill = fill
 
     @staticmethod
