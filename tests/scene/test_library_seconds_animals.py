@@ -8,10 +8,9 @@ from dataclasses import replace
 
 import pytest
 
-from app.language.model import EditCommand, EditKind
 from app.scene import EmbeddedLibrary, SceneGenerator
+from tests.scene.picture_checks import assert_closed_line_art, pictures_after_replacing
 from tests.scene.scene_inputs import make_scene_input
-from tests.scene.test_library_gaps import _cutout, _outlined_fraction
 
 #: The side the first (OpenMoji) picture of each animal faces as drawn: the head of the flamingo, the goose, the
 #: cricket that stands for the grasshopper, the leopard, the rhinoceros, the seal and the swan is on the left, as
@@ -77,11 +76,7 @@ def test_the_label_has_a_second_picture_after_its_first(library: EmbeddedLibrary
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
 def test_a_second_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
-    cut = _cutout(library, SECONDS[label])
-    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
-    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
-    assert sil.sum() > (1.5 if SECONDS[label] in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
-    assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+    assert_closed_line_art(library, SECONDS[label], fill_to_ink=1.5 if SECONDS[label] in THIN else 2.0)
 
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
@@ -95,12 +90,7 @@ def test_a_second_picture_records_the_side_it_faces(library: EmbeddedLibrary, la
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
 def test_replace_switches_to_the_other_picture(generator: SceneGenerator, label: str) -> None:
-    layout, desc = make_scene_input([(f"{label}_1", label, (0.3, 0.3, 0.4, 0.4), 0)])
-    scene = generator.generate(layout, desc, seed=0)
-    before = scene.instance(f"{label}_1").asset.asset_id
-    scene, _ = generator.apply_edit(scene, layout, desc,
-                                    EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
-    after = scene.instance(f"{label}_1").asset.asset_id
+    before, after = pictures_after_replacing(generator.library, label, 1, generator)
     assert after != before and SECONDS[label] in (before, after)
 
 
@@ -113,20 +103,10 @@ def test_a_third_picture_comes_after_the_two_and_is_closed_line_art(library: Emb
     keys = [c.key for c in library.search(label, limit=50)]
     assert keys[1:3] == [SECONDS[label], THIRDS[label]]
     assert library.assets[THIRDS[label]].facing == "left"
-    cut = _cutout(library, THIRDS[label])
-    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
-    assert (ink & ~sil).sum() < 0.02 * ink.sum()
-    assert sil.sum() > 2.0 * ink.sum()
-    assert _outlined_fraction(cut) > 0.97
+    assert_closed_line_art(library, THIRDS[label])
 
 
 @pytest.mark.parametrize("label", sorted(THIRDS))
 def test_replacing_twice_shows_three_pictures(generator: SceneGenerator, label: str) -> None:
-    layout, desc = make_scene_input([(f"{label}_1", label, (0.3, 0.3, 0.4, 0.4), 0)])
-    scene = generator.generate(layout, desc, seed=0)
-    seen = [scene.instance(f"{label}_1").asset.asset_id]
-    for _ in range(2):
-        scene, _ = generator.apply_edit(scene, layout, desc,
-                                        EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
-        seen.append(scene.instance(f"{label}_1").asset.asset_id)
+    seen = pictures_after_replacing(generator.library, label, 2, generator)
     assert len(set(seen)) == 3 and THIRDS[label] in seen, seen

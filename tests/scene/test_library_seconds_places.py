@@ -6,13 +6,11 @@ from __future__ import annotations
 
 import pytest
 
-from app.language.model import EditCommand, EditKind
 from app.pipeline import Pipeline
-from app.scene import EmbeddedLibrary, SceneGenerator
+from app.scene import EmbeddedLibrary
 from app.scene.generator import RESTING_SINK
 from tests.scene.drawn_checks import surface_under
-from tests.scene.scene_inputs import make_scene_input
-from tests.scene.test_library_gaps import _cutout, _outlined_fraction
+from tests.scene.picture_checks import assert_closed_line_art, pictures_after_replacing
 
 #: label -> its second picture.
 SECONDS = {
@@ -44,11 +42,7 @@ def test_the_label_has_two_pictures_the_new_one_second(library: EmbeddedLibrary,
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
 def test_a_second_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
-    cut = _cutout(library, SECONDS[label])
-    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
-    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
-    assert sil.sum() > (1.5 if SECONDS[label] in THIN else 2.0) * ink.sum()  # filled: it hides what is behind it
-    assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+    assert_closed_line_art(library, SECONDS[label], fill_to_ink=1.5 if SECONDS[label] in THIN else 2.0)
 
 
 @pytest.mark.parametrize("label", PROFILE)
@@ -75,14 +69,7 @@ def test_a_second_vehicle_one_rides_inside_has_its_window(library: EmbeddedLibra
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
 def test_replace_switches_to_the_second_picture(library: EmbeddedLibrary, label: str) -> None:
-    generator = SceneGenerator([library], library=library)
-    oid = f"{label.replace(' ', '_')}_1"
-    layout, desc = make_scene_input([(oid, label, (0.3, 0.3, 0.4, 0.4), 0)])
-    scene = generator.generate(layout, desc, seed=0)
-    before = scene.instance(oid).asset.asset_id
-    scene, _ = generator.apply_edit(scene, layout, desc,
-                                    EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
-    after = scene.instance(oid).asset.asset_id
+    before, after = pictures_after_replacing(library, label, 1)
     assert before != after and SECONDS[label] in (before, after), (before, after)
 
 

@@ -5,12 +5,10 @@ from __future__ import annotations
 
 import pytest
 
-from app.language.model import EditCommand, EditKind
 from app.pipeline import Pipeline
-from app.scene import EmbeddedLibrary, SceneGenerator
+from app.scene import EmbeddedLibrary
 from tests.scene.drawn_checks import surface_under
-from tests.scene.scene_inputs import make_scene_input
-from tests.scene.test_library_gaps import _cutout, _outlined_fraction
+from tests.scene.picture_checks import assert_closed_line_art, picture_keys, pictures_after_replacing
 
 #: label -> its second picture (drawn for sketchbot, but the money's, which is OpenMoji's money bag).
 SECONDS = {
@@ -48,13 +46,10 @@ def test_a_third_picture_comes_after_the_second(library: EmbeddedLibrary, label:
 
 @pytest.mark.parametrize("aid", sorted([*SECONDS.values(), *THIRDS.values()]))
 def test_a_new_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, aid: str) -> None:
-    cut = _cutout(library, aid)
-    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
-    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
-    assert sil.sum() > (1.5 if aid in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
-    # every coloured part is outlined (the pen draws it); OpenMoji's money bag strokes its fills as wide as its black
-    # line, so the fills' anti-aliased rim (3 % of the bag at 160 px) lies just outside the line's closed outline
-    assert _outlined_fraction(cut) > (0.95 if aid.startswith("openmoji-") else 0.97)
+    # OpenMoji's money bag strokes its fills as wide as its black line, so the fills' anti-aliased rim (3 % of the bag
+    # at 160 px) lies just outside the line's closed outline
+    assert_closed_line_art(library, aid, fill_to_ink=1.5 if aid in THIN else 2.0,
+                           outlined=0.95 if aid.startswith("openmoji-") else 0.97)
 
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
@@ -67,16 +62,8 @@ def test_a_second_picture_faces_as_the_first_does(library: EmbeddedLibrary, labe
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
 def test_replace_walks_through_every_picture(library: EmbeddedLibrary, label: str) -> None:
-    keys = [c.key for c in library.search(label, limit=50)]
-    generator = SceneGenerator([library], library=library)
-    oid = f"{label.replace(' ', '_')}_1"
-    layout, desc = make_scene_input([(oid, label, (0.3, 0.3, 0.4, 0.4), 0)])
-    scene = generator.generate(layout, desc, seed=0)
-    seen = [scene.instance(oid).asset.asset_id]
-    edit = EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label)
-    for _ in keys[1:]:
-        scene, _ = generator.apply_edit(scene, layout, desc, edit, seed=0)
-        seen.append(scene.instance(oid).asset.asset_id)
+    keys = picture_keys(library, label)
+    seen = pictures_after_replacing(library, label, len(keys) - 1)
     assert sorted(seen) == sorted(keys), seen  # the new picture among them, each once
 
 

@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from app.language.model import EditCommand, EditKind
-from app.scene import EmbeddedLibrary, SceneGenerator
-from tests.scene.scene_inputs import make_scene_input
-from tests.scene.test_library_gaps import _cutout, _outlined_fraction
+from app.scene import EmbeddedLibrary
+from tests.scene.picture_checks import assert_closed_line_art, pictures_after_replacing
 
 #: label -> its third picture (all drawn for sketchbot).
 THIRDS = {
@@ -31,11 +29,7 @@ def test_the_label_has_three_pictures_the_new_one_third(library: EmbeddedLibrary
 
 @pytest.mark.parametrize("label", sorted(THIRDS))
 def test_a_third_picture_is_closed_line_art_over_a_solid_silhouette(library: EmbeddedLibrary, label: str) -> None:
-    cut = _cutout(library, THIRDS[label])
-    sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
-    assert (ink & ~sil).sum() < 0.02 * ink.sum()  # the lines lie on the picture, not beside it
-    assert sil.sum() > (1.5 if THIRDS[label] in THIN else 2.0) * ink.sum()  # filled: it hides what is behind
-    assert _outlined_fraction(cut) > 0.97  # every coloured part is outlined (the pen draws it)
+    assert_closed_line_art(library, THIRDS[label], fill_to_ink=1.5 if THIRDS[label] in THIN else 2.0)
 
 
 @pytest.mark.parametrize("label", sorted(THIRDS))
@@ -46,12 +40,5 @@ def test_a_third_picture_faces_no_way(library: EmbeddedLibrary, label: str) -> N
 
 @pytest.mark.parametrize("label", sorted(THIRDS))
 def test_replacing_twice_shows_three_pictures(library: EmbeddedLibrary, label: str) -> None:
-    generator = SceneGenerator([library], library=library)
-    layout, desc = make_scene_input([(f"{label}_1", label, (0.3, 0.3, 0.4, 0.4), 0)])
-    scene = generator.generate(layout, desc, seed=0)
-    seen = [scene.instance(f"{label}_1").asset.asset_id]
-    for _ in range(2):
-        scene, _ = generator.apply_edit(scene, layout, desc,
-                                        EditCommand(EditKind.CHANGE_IMG, f"replace the {label}", label), seed=0)
-        seen.append(scene.instance(f"{label}_1").asset.asset_id)
+    seen = pictures_after_replacing(library, label, 2)
     assert len(set(seen)) == 3 and THIRDS[label] in seen, seen
