@@ -274,7 +274,8 @@ def _bottom_on_its_support(pipeline, state, thing: str, support: str) -> int:
 
 @pytest.mark.parametrize(("text", "thing", "support", "edit"), [
     ("a black cat is sitting on a couch", "cat_1", "sofa_1", "replace the couch"),
-    ("a puppy sleeps on a bed in a bedroom", "dog_1", "bed_1", "swap the bed"),
+    # (a puppy that sleeps on it is laid down with its hip on the bed's line: tests/scene/test_animals_lying.py)
+    ("a puppy stands on a bed in a bedroom", "dog_1", "bed_1", "swap the bed"),
     ("a teddy bear sits on a park bench", "teddy_bear_1", "bench_1", "change the bench"),
     ("a small bird is standing on a horse", "bird_1", "horse_1", "use another picture of the horse"),
     ("a cup on a wooden table", "cup_1", "table_1", "replace the table"),
@@ -442,7 +443,9 @@ def test_what_rests_on_a_resized_support_rests_on_its_new_size(pipeline, text, t
 
 @pytest.mark.parametrize(("text", "thing", "support", "edit"), [
     ("a mug on a wooden table", "cup_1", "table_1", "remove the table"),
-    ("a grey cat sleeps on a couch", "cat_1", "sofa_1", "delete the couch"),
+    # (a cat that sleeps on it is laid down on the seat, and laid on the floor at another size when the couch goes:
+    # this test is of what stands on a support)
+    ("a grey cat sits on a couch", "cat_1", "sofa_1", "delete the couch"),
     ("a vase stands on a small desk", "vase_1", "desk_1", "get rid of the desk"),
 ])
 def test_what_rested_on_a_removed_support_comes_down_where_it_stood(pipeline, text, thing, support, edit) -> None:
