@@ -930,8 +930,8 @@ def _had_with_frames(doc: Doc, sent: Span, mentions: Sequence[Mention], state: D
         # so what comes with it is the doer's (its playmate, or what it does it with), not what is near "with"
         # (right after the verb or its object: after another noun, "with" is that noun's, however the parse hangs
         # it: "an airplane flies over a street with many cars")
-        right_after = doc[tok.i - 1].i == hung_on.i or doc[tok.i - 1].head.i == hung_on.i and (
-            doc[tok.i - 1].dep_ in ("dobj", "prt", "advmod"))
+        right_after = tok.i > 0 and (doc[tok.i - 1].i == hung_on.i or (
+            doc[tok.i - 1].head.i == hung_on.i and doc[tok.i - 1].dep_ in ("dobj", "prt", "advmod")))
         doer = _doer_of(doc, hung_on, mentions, had) if hung_on.pos_ == "VERB" and owner is not before and (
             hung_on.lemma_.lower() not in _WITH_KEEPING_VERBS and had and right_after) else None
         if doer is not None and not _animate(doer, state):
