@@ -2061,9 +2061,10 @@ def _says_filled(doc: Doc, start: int, end: int) -> bool:
 def _worn_glasses(doc: Doc, m: Mention) -> bool:
     """Are the glasses of ``m`` said to be worn or counted in pairs ("wearing two glasses", "in glasses", "two
     pairs of glasses", "sun glasses")?"""
-    before = [t.lower_ for t in doc[max(m.start - 3, 0) : m.head]]
-    return any(w in ("wearing", "wears", "wear", "worn", "in", "with", "pair", "pairs", "sun", "reading", "safety")
-               for w in before) or doc[m.head].head.lemma_.lower() == "wear"
+    before = doc[max(m.start - 3, 0) : m.head]
+    return any(t.lemma_.lower() in lx.WEAR_VERBS or t.lower_ in ("worn", "in", "with", "pair", "pairs", "sun",
+                                                                  "reading", "safety") for t in before) or (
+        doc[m.head].head.lemma_.lower() in lx.WEAR_VERBS)
 
 
 def merge_containers(doc: Doc, mentions: list[Mention]) -> list[Mention]:
