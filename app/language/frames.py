@@ -1106,12 +1106,20 @@ _LYING_WORDS = ("asleep", "sleeping", "lying", "laying", "napping", "dozing", "s
 #: Verbs that say no more than that a thing is, or has become, asleep ("is asleep", "fell asleep"), and the words
 #: before "asleep" the tagger may take for its verb ("fast asleep", "sound asleep"): "sitting asleep" still sits.
 _FALLING_ASLEEP = ("be", "fall", "seem", "look", "fast", "sound")
+#: ... and the lying words the tagger may take for a noun after the sleeper's name ("a cat naps on the sofa").
+_MISTAGGED_LYING_WORDS = (*_LYING_WORDS, "naps", "sleeps", "dozes", "snoozes")
 
 
 def _lying_word(tok: Token, verb: Token | None) -> Token | None:
     """The word that lays ``tok`` (a phrase's head) on what it is on, when no verb but "be" relates them: its own
     adjective or participle, or the adjective "be" takes ("is asleep"); None when there is none. The frame takes it
     as its verb, which lays a person on a bed or a sofa down in the scene."""
+    if (tok.dep_ in ("amod", "compound", "nsubj") and tok.head.tag_ in ("NN", "NNS")
+            and tok.head.lower_ in _MISTAGGED_LYING_WORDS):
+        # "a kitten napping on a bench", "a puppy dozing on a bed", "a tabby cat naps on the sofa": the tagger takes
+        # the participle or the verb for a noun the animal's name modifies or is the subject of, and the "on" hangs
+        # on it
+        return tok.head
     words = [c for c in tok.children if c.dep_ in ("amod", "acomp")]
     if verb is not None:
         words += [c for c in verb.children if c.dep_ in ("acomp", "oprd")]

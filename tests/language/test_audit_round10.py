@@ -214,6 +214,10 @@ def test_every_thing_joined_before_a_counted_object_is_held(text, want):
     ("The woman is asleep on the couch.", "asleep"),
     ("An old man fast asleep on a bench.", "asleep"),
     ("A sleeping girl on a sofa.", "sleeping"),
+    # the participle tagged the noun the sleeper's name modifies, the "on" hung on it
+    ("A kitten napping on a bench.", "napping"),
+    ("A puppy dozing on the bed.", "dozing"),
+    ("A tabby cat naps on the sofa.", "naps"),
 ])
 def test_a_sleeper_with_no_verb_of_its_own_has_the_lying_word_as_its_verb(text, verb):
     from app.language import parse_description
