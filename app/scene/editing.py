@@ -44,7 +44,7 @@ from app.scene.boxes import clamp_box, layout_box, scale_box, shift_box
 from app.scene.holding import carried_along, held_pairs, kept_trial, relation_checks
 from app.scene.model import Scene
 from app.scene.render import content_aspect
-from app.scene.seating import LYING_ON, SEATED_ON
+from app.scene.seating import LYING, LYING_ON, SEATED_ON, posed_pairs, seat_of
 from app.scene.supervision import Drawn, SupervisedRun, step
 from app.scene.verified import VerifiedImage
 
@@ -123,6 +123,12 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
         drawn = generator.rest_on_supports(drawn, new_layout, movable=carried, settle=True)
         movable |= carried
     moved = {target} if target is not None and kind == EditKind.MOVE else set()
+    # one drawn lying on a seat or a bed and pushed sideways ("move the cat to the left", the cat asleep on a sofa)
+    # was slid along it by _move, or let down beside it: it lies on where it now is, neither stood up nor laid back
+    # in the middle of the seat
+    slid_lying = {t for t in moved if command.offset is not None and command.offset[1] == 0
+                  and _drawn_lying(generator, next(d for d in drawn if d.instance.id == t))}
+    moved -= slid_lying
     # an occupant moved out of its vehicle is seen whole where it was put; one whose vehicle changed is placed in a
     # window again (app.scene.occupants)
     drawn = [Drawn(replace(d.instance, clip_px=None), d.image) if d.instance.id in moved else d for d in drawn]
@@ -137,7 +143,8 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     # horse moved: its rider goes along); one the edit moved, or the text no longer seats, stands up where it is
     # (app.scene.seating)
     drawn, new_layout = generator.stand_up(run, drawn, new_layout, description, seed, moved)
-    drawn, new_layout = generator.seated(drawn, new_layout, description, seed, {target} if target else set())
+    drawn, new_layout = generator.seated(drawn, new_layout, description, seed,
+                                         {target} - slid_lying if target else set())
     drawn, new_layout = generator.held_in_hands(drawn, new_layout, description, movable)
     # what is worn goes where its wearer's head, neck or back now is (a bigger man, a new picture of him, a woman
     # moved), but not a worn thing the edit itself moved or resized: the user put it there (app.scene.worn)
@@ -231,10 +238,17 @@ def _move(edit: SceneEdit) -> Layout:
     return new_layout
 
 
+def _drawn_lying(generator: SceneGenerator, d: Drawn) -> bool:
+    """Whether ``d`` is drawn with a lying picture (a person or a pet lying on a bed, a seat or the ground)."""
+    asset = generator.library_asset(d)
+    return asset is not None and asset.pose == LYING
+
+
 def _slid_along_support(edit: SceneEdit, t: _Target, box: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
     """The box of a thing that rests on a support, moved sideways to ``box`` (:func:`_move`): rested on the support's
     picture where its middle still is over it, else lowered to the support's foot line; ``box`` itself for a thing
-    on nothing, or a person on a seat or a bed (the seating's)."""
+    on nothing, or a person seated on a seat (the seating's). One drawn lying on a seat or a bed slides along the
+    seat's line, its hip kept on it."""
     g = edit.generator
     at = {d.instance.id: k for k, d in enumerate(edit.drawn)}
     carried = set(carried_by(edit.description, edit.layout, t.obj.id))
@@ -245,13 +259,27 @@ def _slid_along_support(edit: SceneEdit, t: _Target, box: tuple[int, int, int, i
 
     supports += [s for a, s in implicit_supports(edit.layout).items()
                  if a == t.obj.id and s in at and s not in supports and s not in carried]
-    if not supports or (label_group(t.obj.label) == "person" and any(
+    lying = _drawn_lying(g, t.drawn)
+    if not supports or (label_group(t.obj.label) == "person" and not lying and any(
             edit.drawn[at[s]].instance.label.lower() in SEATED_ON | LYING_ON for s in supports)):
         return box
     x, y, w, h = box
     middle = x + w / 2
+    seat_id = next((s for p, s, pose in posed_pairs(edit.layout, edit.description,
+                                                    {d.instance.id: d.instance.label for d in edit.drawn})
+                    if p == t.obj.id and pose == LYING and s in supports), None) if lying else None
+    if seat_id is not None:
+        # lying on a seat or a bed: its hip stays on the seat's line, which is level, the body kept on the seat's
+        # span as far as it fits (pushed past the end, it lies at the end); its middle off the seat's box, it is
+        # let down beside it, as a thing is
+        seat = seat_of(edit.drawn[at[seat_id]], g.library_asset(edit.drawn[at[seat_id]]))
+        sx, _, sw, _ = edit.drawn[at[seat_id]].instance.box_px
+        if sx <= middle <= sx + sw:
+            x = round(seat.x0 if w >= seat.x1 - seat.x0 else min(max(x, seat.x0), seat.x1 - w))
+            return clamp_box(x, y, w, h, g.width, g.height)
+        supports = [seat_id]
     under = [s for s in supports if (sb := edit.drawn[at[s]].instance.box_px)[0] <= middle <= sb[0] + sb[2]]
-    if under:
+    if seat_id is None and under:
         moved = Drawn(replace(t.drawn.instance, box_px=box), t.drawn.image)
         rested = g.rest_on_supports([*(edit.drawn[at[s]] for s in under), moved], edit.layout,
                                     movable={t.obj.id}, settle=True)[-1]

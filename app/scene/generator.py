@@ -60,7 +60,7 @@ from app.scene.boxes import layout_box
 from app.scene.compose import SIZE_FACTORS, Paper, Placement, clipped, colour_of, compose, fit_box, silhouette
 from app.scene.editing import edit_scene
 from app.scene.holding import hold_in_hands
-from app.scene.in_setting import in_setting
+from app.scene.in_setting import in_setting, lying_on_undrawn
 from app.scene.library import Asset, EmbeddedLibrary
 from app.scene.model import ObjectInstance, Scene
 from app.scene.occupants import seat_occupants
@@ -588,6 +588,9 @@ class SceneGenerator:
         sitting = {p for p, _, _ in posed_pairs(layout, description,
                                                 {d.instance.id: d.instance.label for d in drawn})}
         sitting |= {e.id for e in description.entities if e.state == LYING}  # on the ground (app.scene.in_setting)
+        # laid on a thing not drawn, or no longer drawn ("remove the bed" under a sleeping dog): still lying, on the
+        # ground where the removal let them down (app.scene.in_setting.lying_on_undrawn)
+        sitting |= set(lying_on_undrawn(description, {d.instance.id for d in drawn}))
         out, boxes = list(drawn), {}
         for k, d in enumerate(drawn):
             asset = self.library_asset(d)

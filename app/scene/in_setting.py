@@ -136,15 +136,17 @@ def lying_on_ground(d: Drawn, posed: PosedPicture, current: Asset | None, statur
 
 
 def lying_on_undrawn(description: Description, drawn_ids: Collection[str]) -> dict[str, tuple[str, ...]]:
-    """The people of ``drawn_ids`` the text lays on a thing that is not drawn (an "on" or "in" frame with a lying
-    verb none of whose themes is among ``drawn_ids``: "a man lying on a towel" and no towel picture), each with the
-    themes of that frame; one the text puts in a state of its own ("lying on the sand") is not among them."""
+    """The people and animals of ``drawn_ids`` the text lays on a thing that is not drawn (an "on" or "in" frame
+    with a lying verb none of whose themes is among ``drawn_ids``: "a man lying on a towel" and no towel picture,
+    "a cat sleeping on a couch" after "remove the couch"), each with the themes of that frame; one the text puts in
+    a state of its own ("lying on the sand") is not among them. (An animal the library has no lying picture of
+    keeps its picture: :func:`in_setting`.)"""
     stated = {e.id for e in description.entities if e.state is not None}
     labels = {e.id: e.label for e in description.entities}
     out: dict[str, tuple[str, ...]] = {}
     for fr in description.frames:
         if (Relation(fr.relation) in (Relation.ON, Relation.IN) and fr.themes and fr.agent in drawn_ids
-                and fr.agent not in stated and label_group(labels.get(fr.agent, "")) == "person"
+                and fr.agent not in stated and label_group(labels.get(fr.agent, "")) in LYING_GROUPS
                 and (fr.verb or "").lower().startswith(LYING_VERBS)
                 and not any(t in drawn_ids for t in fr.themes)):
             out.setdefault(fr.agent, tuple(fr.themes))

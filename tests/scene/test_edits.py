@@ -10,6 +10,7 @@ from app.language.model import EditCommand, EditKind, Entity, Relation
 from app.scene import SceneGenerator
 from app.scene.boxes import layout_box
 from app.scene.editing import ZOOM_IN_FACTOR
+from app.scene.seating import LYING
 
 
 def _same_except(a, b, target: str) -> None:
@@ -474,6 +475,61 @@ def test_a_stack_comes_down_together_and_a_rider_stands_when_the_horse_is_remove
     assert man.box_px[1] + man.box_px[3] == pytest.approx(hy + hh, abs=2)  # on the ground where the horse stood
     drawn = {d.instance.id: d for d in pipeline.generator.drawn_of(state.scene)}
     assert pipeline.generator.library_asset(drawn["man_1"]).pose is None  # standing
+
+
+def _pose(pipeline, state, oid: str) -> str | None:
+    drawn = {d.instance.id: d for d in pipeline.generator.drawn_of(state.scene)}
+    asset = pipeline.generator.library_asset(drawn[oid])
+    return None if asset is None else asset.pose
+
+
+@pytest.mark.parametrize(("text", "sleeper", "support", "edit"), [
+    ("a tabby cat naps on the sofa", "cat_1", "sofa_1", "remove the sofa"),
+    ("a dog is asleep on a bench", "dog_1", "bench_1", "take away the bench"),
+    ("an old man sleeping on a bed", "man_1", "bed_1", "delete the bed"),
+])
+def test_a_sleeper_whose_bed_or_seat_is_removed_lies_on_the_floor(pipeline, text, sleeper, support, edit) -> None:
+    """The text still lays it down, on a thing no longer drawn: it lies where the removal let it down, at the size
+    it lay (app.scene.in_setting.lying_on_undrawn), not stood up at another size."""
+    before = pipeline.create(text, 0)
+    assert _pose(pipeline, before, sleeper) == LYING  # (the premise: drawn lying on it)
+    after = pipeline.edit(before, edit)
+    assert _pose(pipeline, after, sleeper) == LYING
+    _, sy, _, sh = before.scene.instance(support).box_px
+    _, y, w, h = after.scene.instance(sleeper).box_px
+    assert y + h == sy + sh  # on the floor the support stood on
+    assert (w, h) == before.scene.instance(sleeper).box_px[2:]
+    rel = next(r for r in pipeline.record(after)["fidelity"]["relations"] if r["agent"] == sleeper)
+    assert not rel["shown"] and "removed" in rel["why"]
+
+
+@pytest.mark.parametrize(("text", "sleeper", "support", "edit"), [
+    ("a puppy sleeping on a bed", "dog_1", "bed_1", "move the puppy a bit to the left"),
+    ("a tabby cat naps on the sofa", "cat_1", "sofa_1", "move the cat slightly to the right"),
+    ("a man lying on a bench", "man_1", "bench_1", "move the man to the right a little"),
+])
+def test_a_sleeper_pushed_along_its_bed_or_seat_lies_on_it_where_it_now_is(pipeline, text, sleeper, support,
+                                                                          edit) -> None:
+    from tests.scene.drawn_checks import posed_on
+
+    before = pipeline.create(text, 0)
+    after = pipeline.edit(before, edit)
+    (x0, y0, w0, h0), (x1, y1, w1, h1) = before.scene.instance(sleeper).box_px, after.scene.instance(sleeper).box_px
+    assert posed_on(pipeline, after, sleeper, support, LYING)  # not stood up, not laid back where it was
+    assert x1 != x0 and (y1, w1, h1) == (y0, w0, h0)
+    assert all(r["shown"] for r in pipeline.record(after)["fidelity"]["relations"])
+
+
+def test_a_sleeper_pushed_off_its_bench_lies_beside_it(pipeline) -> None:
+    state = pipeline.create("a man lying on a bench", 0)
+    for _ in range(3):
+        state = pipeline.edit(state, "move the man far to the left")
+    sx, sy, sw, sh = state.scene.instance("bench_1").box_px
+    x, y, w, h = state.scene.instance("man_1").box_px
+    assert _pose(pipeline, state, "man_1") == LYING and not sx <= x + w / 2 <= sx + sw
+    assert y + h == sy + sh  # on the ground the bench stands on
+    rel = next(r for r in pipeline.record(state)["fidelity"]["relations"] if r["agent"] == "man_1")
+    assert not rel["shown"]
 
 
 @pytest.mark.parametrize(("text", "thing", "support", "edits", "stays_on"), [

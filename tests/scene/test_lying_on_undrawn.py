@@ -51,11 +51,30 @@ def test_a_person_lying_on_an_undrawn_thing_is_drawn_lying(pipeline: Pipeline, t
         assert r.satisfied, r.to_dict()
 
 
-@pytest.mark.parametrize("text", ["a man standing on a towel", "a dog lying on a blanket",
+#: ... and pets, which the library has lying pictures of (app.scene.in_setting.LYING_GROUPS).
+PETS_ON_UNDRAWN = ["a dog lying on a blanket", "a cat sleeping on a towel", "a black puppy napping on a mat"]
+
+
+@pytest.mark.parametrize("text", PETS_ON_UNDRAWN)
+@pytest.mark.parametrize("seed", range(2))
+def test_a_pet_lying_on_an_undrawn_thing_is_drawn_lying_on_the_ground(pipeline: Pipeline, text: str,
+                                                                      seed: int) -> None:
+    state = pipeline.create(text, seed=seed)
+    keep_pictures("lying_on_undrawn", sentence_stem(PETS_ON_UNDRAWN, text, seed), state.scene)
+    frame = next(f for f in state.description.frames if Relation(f.relation) == Relation.ON)
+    pet, thing = frame.agent, frame.themes[0]
+    assert thing not in {i.id for i in state.scene.instances}
+    assert _pose(pipeline, state, pet) == LYING, (text, seed)
+    x, y, w, h = state.scene.instance(pet).box_px
+    assert w > 1.3 * h and y + h > 0.6 * state.scene.height  # longer than high, low on the ground
+    assert state.scene.visible_share(pet) >= 0.5
+
+
+@pytest.mark.parametrize("text", ["a man standing on a towel", "a horse lying on a blanket",
                                   "a man lying on a bed", "a girl lying on a bench"])
 def test_others_are_left_to_their_rules(pipeline: Pipeline, text: str) -> None:
-    """Standing on an undrawn thing stays standing; an animal keeps its picture; a bed or a bench is lain on
-    (app.scene.seating), not beside."""
+    """Standing on an undrawn thing stays standing; an animal the library has no lying picture of keeps its
+    picture; a bed or a bench is lain on (app.scene.seating), not beside."""
     state = pipeline.create(text, seed=0)
     frame = next(f for f in state.description.frames if Relation(f.relation) == Relation.ON)
     pose = _pose(pipeline, state, frame.agent)
