@@ -206,7 +206,8 @@ def _move(edit: SceneEdit) -> Layout:
     pushed past it); moved off the support's box, it lands where the support stands (its foot on the
     support's foot line: the floor beside the sofa, the table top beside a tray), and the text's "on" is reported
     unmet. Moved up or down, it is where the user put it: "move the cup up" lifts it on purpose. A person seated
-    or lying on a seat or a bed is the seating's: moved, they stand up where they are put (:func:`edit_scene`)."""
+    on a seat is the seating's: moved, they stand up where they are put (:func:`edit_scene`); one lying on a seat
+    or a bed, pushed sideways, slides along it lying (:func:`_slid_along_support`)."""
     t = _target(edit)
     g, command = edit.generator, edit.command
     step(edit.rt, MOVE)
