@@ -894,13 +894,20 @@ def held_by(doc: Doc, m: Mention, objects: Sequence[Mention]) -> list[Mention]:
     """The people or animals holding the things of ``m``: the subject of the holding verb whose object it is
     ("three women holding cups"), with the phrases joined to it by "and" ("a man and a woman holding umbrellas"),
     or the owner "with" hangs on, when ``m`` is a thing in the hand ("two boys with umbrellas"); so for a worn
-    thing drawn on its wearer, worn, "with" or "in" ("four boys wearing helmets", "three men in hats"); [] otherwise."""
+    thing drawn on its wearer, worn, "with" or "in" ("four boys wearing helmets", "three men in hats"), and for a
+    thing one rides (:data:`~app.language.lexicon.RIDDEN_CARRIERS`), ridden or "on" it ("three men on horses", "four
+    girls riding bikes", "two boys sitting on skateboards"); [] otherwise."""
     head = doc[m.head]
     worn = m.label in lx.WEARABLE_LABELS
-    if head.dep_ == "dobj" and (head.head.lemma_.lower() in HOLD_VERBS or (
+    ridden = m.label in lx.RIDDEN_CARRIERS
+    if ridden and head.dep_ == "pobj" and head.head.lower_ == "on" and head.head.head.pos_ == "NOUN":
+        holder = head.head.head  # "three men on horses": one each (the frames seat each rider on one)
+    elif head.dep_ == "dobj" and (head.head.lemma_.lower() in HOLD_VERBS or (
         worn and head.head.lemma_.lower() in lx.WEAR_VERBS
-    )):
-        verb = head.head
+    ) or (ridden and head.head.lemma_.lower() == "ride")) or (
+        ridden and head.dep_ == "pobj" and head.head.lower_ == "on" and head.head.head.pos_ in ("VERB", "AUX")
+    ):
+        verb = head.head if head.dep_ == "dobj" else head.head.head
         # (a caption with no finite verb: its noun parsed as a modifier of the participle, "four girls holding ...")
         subj = next((c for c in verb.children if c.dep_ in ("nsubj", "nsubjpass")
                      or (verb.dep_ == "ROOT" and c.i < verb.i and c.dep_ in ("npadvmod", "dep"))), None)

@@ -1,0 +1,43 @@
+"""Readings of the eleventh round of the issue-12 language audit (COCO captions, swapped-category captions, NSR-1K
+natural prompts and unusual sentences of our own): own sentences, each read wrongly before; parsed with the
+library's labels, as the pipeline parses them."""
+
+from __future__ import annotations
+
+from functools import partial
+
+import pytest
+
+from app.language import parse_description
+from tests.language import readings
+from tests.language.library_labels import PICTURED
+
+counts = partial(readings.counts, pictured=PICTURED)
+relations = partial(readings.relations, pictured=PICTURED)
+not_drawn = partial(readings.not_drawn, pictured=PICTURED)
+holding = partial(readings.held, pictured=PICTURED)
+
+
+@pytest.mark.parametrize(("text", "riders", "mounts"), [
+    # a plural thing one rides, with no number of its own, is one for each rider: "on" it or ridden
+    ("Three women on horses crossing a stream.", ("woman", 3), ("horse", 3)),
+    ("Four kids riding ponies along a beach.", ("child", 4), ("horse", 4)),
+    ("Three boys sitting on motorcycles.", ("boy", 3), ("motorcycle", 3)),
+    ("Five girls riding on bicycles.", ("girl", 5), ("bicycle", 5)),
+])
+def test_things_ridden_are_one_for_each_rider(text, riders, mounts):
+    got = counts(text)
+    assert (riders[0], got[riders[0]]) == riders
+    assert (mounts[0], got[mounts[0]]) == mounts
+
+
+def test_each_rider_sits_on_a_mount_of_its_own():
+    d = parse_description("Three women on horses crossing a stream.", pictured=PICTURED)
+    seats = [f.themes for f in d.frames if f.relation.value == "on"]
+    assert len(seats) == 3 and len(set(seats)) == 3
+
+
+def test_a_ridden_thing_with_its_own_number_keeps_it():
+    # the number written wins; a thing one is "on" that is no mount (a bench) is not counted by the sitters
+    assert counts("Three men riding two camels.")["camel"] == 2
+    assert counts("Four girls on benches.")["bench"] == 2
