@@ -41,3 +41,17 @@ def test_a_ridden_thing_with_its_own_number_keeps_it():
     # the number written wins; a thing one is "on" that is no mount (a bench) is not counted by the sitters
     assert counts("Three men riding two camels.")["camel"] == 2
     assert counts("Four girls on benches.")["bench"] == 2
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "swinging" was read as a form of "swinge": the bat swung is in the hand, and a baseball bat, not the animal
+    ("A girl swinging a bat in a park.", ("baseball bat", "next_to", "girl")),
+    ("A boy swinging a racket at a tennis ball.", ("tennis racket", "next_to", "boy")),
+    ("A woman singing into a microphone on a stage.", ("woman", "next_to", "microphone")),
+])
+def test_verbs_the_lemmatiser_took_for_rare_ones(text, want):
+    assert want in relations(text)
+
+
+def test_swinging_from_a_branch_still_hangs():
+    assert ("monkey", "hanging_from", "branch") in relations("A monkey swinging from a branch.")
