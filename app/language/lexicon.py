@@ -59,6 +59,8 @@ MULTIWORD_LABELS: frozenset[str] = frozenset(
         "hair dryer",
         "motor bike",
         "motor cycle",
+        # a dirt bike is a motorcycle for rough ground, not the bicycle its last word names
+        "dirt bike",
         "coffee table",
         "christmas tree",
         "palm tree",
@@ -253,6 +255,8 @@ SYNONYMS: dict[str, str] = {
     "motorbike": "motorcycle",
     "motor bike": "motorcycle",
     "motor cycle": "motorcycle",
+    "dirt bike": "motorcycle",
+    "dirtbike": "motorcycle",
     # (taxi, police car, scooter and ship have pictures of their own: drawn as themselves, not as a car or boat)
     "bike": "bicycle",
     "cycle": "bicycle",
@@ -1130,6 +1134,9 @@ ACT_NOUNS: frozenset[str] = frozenset(
 )
 #: Verbs whose object names the act they stand for ("take a nap", "do a trick", "perform a stunt", "give a hug").
 LIGHT_VERBS: frozenset[str] = frozenset(_words("take do perform give"))
+#: Nouns of stopping and the verbs that come "to a" one: "a car coming to a stop" is the act, no bus stop.
+HALT_NOUNS: frozenset[str] = frozenset(_words("stop halt standstill"))
+HALT_VERBS: frozenset[str] = frozenset(_words("come bring grind screech roll slow draw"))
 
 #: Collective nouns that, with no "of" after them, name a group of things they do not name ("with the herd").
 COLLECTIVE_NOUNS: frozenset[str] = frozenset(_words("herd flock swarm pack bunch cluster pile stack"))

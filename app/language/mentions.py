@@ -1465,6 +1465,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         ) and not any(c.dep_ in ("nummod", "poss") for c in tok.children):
             note_not_drawn(doc, head, lx.NotDrawnKind.ACT, s_index)
             return None  # "taking a swing at a ball", "takes a shot at the goal": an act aimed at a thing
+        if _a_halt(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.ACT, s_index)
+            return None  # "a car coming to a stop", "a train came to a halt": the act of stopping, no bus stop
         if (surface in lx.GAME_NAMES or lemma(tok) in lx.GAME_NAMES) and _names_a_game(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.GAME, s_index)
             return None  # "two women playing tennis", "a baseball game": the game, not a ball
@@ -1902,6 +1905,16 @@ def _names_a_game(tok: Token) -> bool:
     # (the -ing form tagged a noun keeps itself as its lemma: "playing")
     ing = low.endswith("ing") and (low[:-3] in lx.GAME_VERBS or f"{low[:-3]}e" in lx.GAME_VERBS)
     return j < tok.i and (ing or (before.tag_.startswith("VB") and before.lemma_.lower() in lx.GAME_VERBS))
+
+
+def _a_halt(tok: Token) -> bool:
+    """Is ``tok`` the noun of stopping in "come to a stop" (:data:`~app.language.lexicon.HALT_NOUNS` after "to a"
+    on a verb of coming to one: "a bus coming to a stop", "brought to a halt")? "The bus comes to the stop" and "a
+    bus at a stop" keep the bus stop."""
+    return (lemma(tok) in lx.HALT_NOUNS and tok.dep_ == "pobj" and tok.head.lower_ == "to"
+            and tok.head.head.lemma_.lower() in lx.HALT_VERBS
+            and any(c.dep_ == "det" and c.lower_ == "a" for c in tok.children)
+            and not any(c.dep_ in ("compound", "amod", "poss") for c in tok.children))
 
 
 def _act_or_name(doc: Doc, tok: Token, surface: str, of_follows: bool) -> str | None:

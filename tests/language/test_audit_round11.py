@@ -55,3 +55,31 @@ def test_verbs_the_lemmatiser_took_for_rare_ones(text, want):
 
 def test_swinging_from_a_branch_still_hangs():
     assert ("monkey", "hanging_from", "branch") in relations("A monkey swinging from a branch.")
+
+
+@pytest.mark.parametrize("text", ["A dirt bike parked by a truck.", "Two boys riding dirt bikes on a trail.",
+                                  "A dirtbike next to a tree."])
+def test_a_dirt_bike_is_a_motorcycle(text):
+    got = counts(text)
+    assert got["motorcycle"] >= 1 and got["bicycle"] == 0
+
+
+def test_a_bike_on_a_dirt_road_is_still_a_bicycle():
+    assert counts("A bike on a dirt road.")["bicycle"] == 1
+
+
+@pytest.mark.parametrize(("text", "word"), [
+    # the noun of stopping after "to a" on a verb of coming to one is the act, not a bus stop
+    ("A taxi coming to a stop next to a truck.", "stop"),
+    ("The bus came to a halt by a fence.", "halt"),
+    ("Traffic grinding to a standstill on a bridge.", "standstill"),
+])
+def test_coming_to_a_stop_draws_no_stop(text, word):
+    assert "bus stop" not in counts(text) and "stop" not in counts(text)
+    assert not_drawn(text)[word] == "names an act, not a thing to draw"
+
+
+@pytest.mark.parametrize("text", ["A bus comes to the stop by a bench.", "A woman waits at a stop with a dog."])
+def test_a_stop_one_waits_at_is_still_drawn(text):
+    got = counts(text)
+    assert got["stop"] + got["bus stop"] == 1
