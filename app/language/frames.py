@@ -565,7 +565,7 @@ def sentence_frames(doc: Doc, sent: Span, mentions: list[Mention], state: Discou
         if relation is Relation.IN and not match.inverse and themes and all(t.label == "mirror" for t in themes):
             relation = Relation.IN_FRONT_OF  # "a man taking a selfie in a mirror": his reflection; he is before it
         if relation is Relation.IN and doc[match.start : match.end].text.lower() == "out of" and verb is not None:
-            if word_lemma(verb) in _MAKING_VERBS:
+            if word_lemma(verb) in lx.MAKING_VERBS:
                 continue  # "a hat made out of bananas": what it is made of, no place
             if word_lemma(verb) in _OUT_OF_AT_VERBS:
                 relation = Relation.NEXT_TO  # "a dog eating out of a bowl": at it, not in it
@@ -628,8 +628,6 @@ _INTO_AT_VERBS = frozenset({"bite", "chomp", "dig", "tuck", "cut", "slice", "spe
                             "scream", "whisper", "cough", "sneeze", "blow", "bark", "crash", "bump", "slam", "smash",
                             "collide", "plow", "plough", "back", "punch", "kick", "tap"})
 
-#: Verbs whose "out of" names what a thing is made of: no place ("a hat made out of bananas").
-_MAKING_VERBS = frozenset({"make", "build", "carve", "construct", "craft", "form", "sculpt", "shape", "fashion"})
 #: Verbs whose "out of" names what the mouth or the hand takes from: beside it ("a dog drinking out of a cup").
 _OUT_OF_AT_VERBS = frozenset({"eat", "drink", "sip", "lick", "feed", "scoop", "pour", "take", "pull", "grab", "pick",
                               "fish", "read", "cut"})

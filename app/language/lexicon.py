@@ -1097,6 +1097,10 @@ MATERIAL_NOUNS: frozenset[str] = frozenset(
            "cotton rubber marble granite wicker ceramic porcelain clay bamboo aluminum aluminium tin enamel")
 )
 
+#: Verbs whose "of", "out of" or "from" names what a thing is made of, no place and no second thing ("a hat made
+#: out of bananas", "a crown made of flowers", "a house built from bricks").
+MAKING_VERBS: frozenset[str] = frozenset(_words("make build carve construct craft form sculpt shape fashion"))
+
 #: Words after a noun that make it the kind of the next one: "couch type toys", "a dog style bed" (no couch, no dog).
 KIND_WORDS: frozenset[str] = frozenset(_words("type style kind sort"))
 

@@ -1465,6 +1465,9 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         ) and not any(c.dep_ in ("nummod", "poss") for c in tok.children):
             note_not_drawn(doc, head, lx.NotDrawnKind.ACT, s_index)
             return None  # "taking a swing at a ball", "takes a shot at the goal": an act aimed at a thing
+        if _made_of(tok):
+            note_not_drawn(doc, head, lx.NotDrawnKind.MATERIAL, s_index)
+            return None  # "a hat made out of bananas", "a crown made of flowers": what the hat is made of
         if _a_halt(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.ACT, s_index)
             return None  # "a car coming to a stop", "a train came to a halt": the act of stopping, no bus stop
@@ -1495,7 +1498,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             # place one is in, "two people in a shop", stays the place, reported); its own picture if there is one
             pictured = pictured_of(doc)
             surface = surface if pictured and lx.canonical_label(surface) in pictured else "building"
-        why = None if hung or seen_outside else (
+        why = None if hung or seen_outside or _a_piece_of_material(tok, surface) else (
             lx.not_drawn_why(surface) or _act_or_name(doc, tok, surface, of_follows))
         if hung:
             mention_kind = "object"
@@ -1905,6 +1908,36 @@ def _names_a_game(tok: Token) -> bool:
     # (the -ing form tagged a noun keeps itself as its lemma: "playing")
     ing = low.endswith("ing") and (low[:-3] in lx.GAME_VERBS or f"{low[:-3]}e" in lx.GAME_VERBS)
     return j < tok.i and (ing or (before.tag_.startswith("VB") and before.lemma_.lower() in lx.GAME_VERBS))
+
+
+#: Words for one piece of a material, before "of" it: "a sheet of paper" is a thing, not what one is made of.
+_PIECE_WORDS = frozenset({"sheet", "piece", "scrap", "slip", "page"})
+
+
+def _a_piece_of_material(tok: Token, surface: str) -> bool:
+    """Is the material noun ``tok`` a thing of that material the library draws: counted ("papers", "a paper"),
+    or "a sheet of" it ("a man signing papers", "a cup on a piece of paper")? A material as it is ("made of
+    paper", "a paper plate") stays what a thing is made of."""
+    if surface not in lx.MATERIAL_NOUNS or lx.canonical_label(surface) not in pictured_of(tok.doc):
+        return False
+    if tok.tag_ in ("NNS", "NNPS") or any(c.dep_ == "det" and c.lower_ in ("a", "an") for c in tok.children):
+        return True
+    j = tok.i - 1
+    while j > 0 and tok.doc[j].pos_ == "ADJ":
+        j -= 1
+    return j > 0 and tok.doc[j].lower_ == "of" and lemma(tok.doc[j - 1]) in _PIECE_WORDS
+
+
+def _made_of(tok: Token) -> bool:
+    """Is ``tok`` (or the first of the nouns joined to it by "and") what a thing is said to be made of: after "of",
+    "out of" or "from" on a making verb's participle (:data:`~app.language.lexicon.MAKING_VERBS`: "a hat made out of
+    bananas", "a dog made of balloons", "a house built of bricks and stone")? "A man making a sandwich" is not."""
+    while tok.dep_ == "conj" and tok.head.i < tok.i:
+        tok = tok.head
+    prep = tok.head
+    verb = prep.head.head if prep.head.dep_ == "prt" else prep.head  # ("out" of "made out of" may be its head)
+    return (tok.dep_ == "pobj" and prep.lower_ in ("of", "from") and verb.tag_ == "VBN"
+            and verb.lemma_.lower() in lx.MAKING_VERBS)
 
 
 def _a_halt(tok: Token) -> bool:

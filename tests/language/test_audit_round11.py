@@ -83,3 +83,34 @@ def test_coming_to_a_stop_draws_no_stop(text, word):
 def test_a_stop_one_waits_at_is_still_drawn(text):
     got = counts(text)
     assert got["stop"] + got["bus stop"] == 1
+
+
+@pytest.mark.parametrize(("text", "word"), [
+    # what a thing is made of, after a making verb's participle, is no second thing to draw
+    ("A girl in a crown made out of oranges.", "oranges"),
+    ("A hat made of newspaper on a chair.", "newspaper"),
+    ("A teddy bear made from old socks.", "socks"),
+    ("A house built of bricks and stone.", "bricks"),
+])
+def test_what_a_thing_is_made_of_is_not_drawn(text, word):
+    assert not_drawn(text)[word] == "names what a thing is made of, not an object"
+    assert counts(text)["orange"] == 0 and counts(text)["newspaper"] == 0
+
+
+def test_making_a_thing_out_of_another_draws_both():
+    assert counts("A woman making a sandwich out of bread.")["bread"] == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a material the library draws, counted or "a sheet of" it, is a thing ("papers", "a piece of paper")
+    ("A pen on a sheet of paper.", ("pen", "on", "paper")),
+    ("A cup of coffee on a piece of paper.", ("cup", "on", "paper")),
+])
+def test_a_piece_of_paper_is_a_thing(text, want):
+    assert want in relations(text)
+
+
+def test_papers_signed_are_drawn_and_paper_as_material_is_not():
+    assert counts("A man signing papers at a table.")["paper"] == 2
+    assert counts("A paper plate with a donut.")["paper"] == 0
+    assert "paper" in not_drawn("A box wrapped in paper.")
