@@ -19,7 +19,10 @@ bench/data/language_audit_own6.txt``, checked with ``--seed 6464 --swap-seed 646
 ``bench/data/language_audit_round8.md``, checked with ``--seed 9797 --swap-seed 9797 --n 150``; the ninth, ``--seed
 5151 --swap-seed 5151``, its tally in ``bench/data/language_audit_round9.md``, checked with ``--seed 6161
 --swap-seed 6161 --n 150``; the tenth, ``--seed 6868 --swap-seed 6868``, its tally in
-``bench/data/language_audit_round10.md``, checked with ``--seed 7979 --swap-seed 7979 --n 150``): in each, one or two
+``bench/data/language_audit_round10.md``, checked with ``--seed 7979 --swap-seed 7979 --n 150``; the eleventh,
+``--seed 8181 --n 150`` plain and ``--seed 8282 --swap-seed 8282 --n 100`` swapped, with ``--n 0 --own
+bench/data/language_audit_nsr11.txt`` (60 NSR-1K natural prompts) and ``--own bench/data/language_audit_own11.txt``,
+its tally in ``bench/data/language_audit_round11.md``): in each, one or two
 of the words that name one of COCO's 80 categories (:data:`COCO_CATEGORIES`, with the library's synonyms of each:
 "couch", "bike", "guy") are swapped for another category drawn with ``random.Random(S)``, in the same number, with
 "a" / "an" made to fit ("a cat on a couch" -> "a cat on a hot dog"). Captions naming no category are left out of the
