@@ -115,7 +115,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "computer": (["monitor", "desktop", "pc", "screen"], ["indoor", "electronics"],
                  ["om:1F5A5", "sb:desktop pc", "sb:retro computer"]),
     # --- Abstract Scenes kinds ---
-    "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s"]),
+    "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s", "sb:summer sun"]),
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
     "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315"]),
     "star": ([], ["sky"], ["om:2B50", "om:1F31F"]),
@@ -204,8 +204,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
     "tractor": ([], ["vehicle", "farm"], ["om:1F69C", "sb:loader tractor"]),
     "ambulance": ([], ["vehicle", "road"], ["om:1F691", "sb:box ambulance"]),
-    "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"], ["om:1F692", "sb:ladder fire engine"]),
-    "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B"]),
+    "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"],
+                    ["om:1F692", "sb:ladder fire engine", "sb:vintage fire engine"]),
+    "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B", "sb:heritage tram"]),
     "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
     "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9", "sb:red skateboard", "sb:longboard from above"]),
     "skis": (["ski"], ["sport"], ["om:1F3BF", "sb:skis", "sb:skis lying flat"]),
@@ -317,9 +318,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                     ["sb:clock tower", "sb:spire clock tower", "sb:domed clock tower"]),
     "tray": ([], ["kitchen"], ["sb:tray", "sb:wooden tray", "sb:round tray"]),
     "onion": ([], ["food", "vegetable"], ["om:1F9C5", "sb:brown onion", "sb:halved red onion"]),
-    "wave": ([], ["sea"], ["om:1F30A", "sb:breaking wave"]),
+    "wave": ([], ["sea"], ["om:1F30A", "sb:breaking wave", "sb:barrel wave"]),
     "carriage": (["horse drawn carriage", "horse-drawn carriage", "stagecoach"],
-                 ["vehicle", "road"], ["sb:carriage", "sb:open carriage"]),
+                 ["vehicle", "road"], ["sb:carriage", "sb:open carriage", "sb:golden coach"]),
     "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "perambulator"],
              ["vehicle", "people"], ["sb:pram", "sb:folding pushchair"]),
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
@@ -463,6 +464,8 @@ FACING: dict[str, str] = {
         # the lying cat and dog, head on the left as their standing pictures have it
         "sb:lying cat", "sb:lying dog",
         "sb:resting duck", "sb:covered wagon",  # third pictures of library labels that had two (group 1)
+        # third pictures, round thirds7: the old fire engine's bonnet, the coach's shafts (where the horses go)
+        "sb:vintage fire engine", "sb:golden coach",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -588,6 +591,9 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
     "sb:ladder fire engine": ((12.25, 30, 7.75, 5),),
     "sb:loader tractor": ((39, 16, 20, 12),),
     "sb:black cab": ((25, 24, 10, 9), (40, 24, 14, 9)),
+    "sb:vintage fire engine": ((27.25, 24.25, 4.5, 5.5),),
+    "sb:heritage tram": ((11.25, 25.25, 5.5, 7.5), (22.25, 25.25, 5.5, 7.5), (33.25, 25.25, 5.5, 7.5),
+                         (44.25, 25.25, 5.5, 7.5), (55.25, 25.25, 5.5, 7.5)),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -793,6 +799,11 @@ NOTES = {
                 "left out: its black squares have no outline for the pen. Then deer (a spotted fawn, head on the "
                 "left like the others) and cutting board (a round board; a knife drawn lying on it was taken off: "
                 "'a knife on a cutting board' would show two).",
+    "carriage": "third pictures (round thirds7) drawn for sketchbot (sb:), another kind or view of each: wave (a "
+                "barrel, its lip thrown over the hollow into foam), carriage (a gilded state coach under a crown, "
+                "its shafts on the left), sun (an orange disc in a ring of rounded rays), fire engine (an old one "
+                "with a long bonnet and a ladder on top) and tram (a cream and green streetcar with a trolley pole)."
+                " The coach and the fire engine record their facing, the fire engine and the tram their windows.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3593,6 +3604,156 @@ SKETCHBOT_SVGS.update({
          ("#d0cfce", 'path d="M22 12L25 8H47L50 12z"'), ("#d0cfce", 'path d="M22 60H50L47 64H25z"'),
          ("#ffffff", 'path d="M22 34C30 28 42 42 50 34V40C42 48 30 34 22 40z"')],
         'path d="M33 10h6"'),
+})
+
+
+# Third pictures, round thirds7 (issue 12: "replace the X" twice shows three different pictures): another kind
+# or view of each label that had two, drawn for sketchbot in the house style (closed outlines over a solid
+# silhouette, 72 x 72 like OpenMoji); vehicles in profile front on the left, as the label's others.
+def _t7_spokes(cx: float, cy: float, r0: float, r1: float, n: int, phase: float = 0.0) -> str:
+    """n spokes of a wheel from radius r0 to r1 about (cx, cy), as one path (an element without paint)."""
+    d = []
+    for k in range(n):
+        t = phase + 2 * math.pi * k / n
+        d.append(f"M{_coord(cx + r0 * math.cos(t))} {_coord(cy + r0 * math.sin(t))}"
+                 f"L{_coord(cx + r1 * math.cos(t))} {_coord(cy + r1 * math.sin(t))}")
+    return 'path d="' + "".join(d) + '"'
+
+
+def _t7_ray(cx: float, cy: float, r0: float, r1: float, w: float, t: float) -> str:
+    """A sun's ray: a capsule ``w`` wide from radius r0 to r1 about (cx, cy) at angle t (an element without paint)."""
+    ux, uy = math.cos(t), math.sin(t)
+    nx, ny = -uy * w / 2, ux * w / 2
+    (x0, y0), (x1, y1) = (cx + r0 * ux, cy + r0 * uy), (cx + r1 * ux, cy + r1 * uy)
+    r = _coord(w / 2)
+    return (f'path d="M{_coord(x0 + nx)} {_coord(y0 + ny)}L{_coord(x1 + nx)} {_coord(y1 + ny)}A{r} {r} 0 0 0 '
+            f'{_coord(x1 - nx)} {_coord(y1 - ny)}L{_coord(x0 - nx)} {_coord(y0 - ny)}A{r} {r} 0 0 0 '
+            f'{_coord(x0 + nx)} {_coord(y0 + ny)}z"')
+
+
+SKETCHBOT_SVGS.update({
+    "barrel wave": _art(  # a wave seen from the side as it tubes: its lip thrown forward over the dark hollow,
+        # landing in foam (the body and the hollow are fills: the foam hides the lip's underside)
+        [("#ffffff", 'path d="M4 62C2 56 4 50 9 47C11 43 17 42 20 45C24 42 30 44 31 49C35 49 38 53 37 57C40 58 41 60 '
+                     '41 62z"')],
+        'path d="M9 46C7 42 7 37 9 32C15 17 28 8 42 8C56 8 68 18 70 34V62"|path d="M19.5 44.5C19 33 27 23 39 23'
+        'C49 23 55 31 55 41C55 50 50 56 42 58"|path d="M42 14C53 14 62 21 65 32"|path d="M2 62h68"',
+        fills=(("#61b2e4", 'path d="M70 62V34C68 18 56 8 42 8C28 8 15 17 9 32C7 37 7 42 9 46L18 44C18 33 27 23 39 23'
+                           'C49 23 55 31 55 41C55 50 50 56 42 58L40 62z"'),
+               ("#1e50a0", 'path d="M18 44C18 33 27 23 39 23C49 23 55 31 55 41C55 50 50 56 42 58L40 62H20z"'))),
+    "golden coach": _art(  # a gilded state coach: a round gold body under a crown, a window, red wheels, shafts left
+        [("#6a462f", 'path d="M14 41.5L2 37.5V40.5L14 44.5z"'), ("#d22f27", 'path d="M9 29H22V40H14V38.5H10z"'),
+         ("#f1b31c", 'path d="M24 40C22 26 30 14 43 14S64 26 62 40z"'),
+         ("#f1b31c", 'path d="M37 14L36 7L40 10L43 5L46 10L50 7L49 14z"'),
+         ("#92d3f5", 'path d="M35 22H51V33H35z"'),
+         ("#6a462f", 'path d="M14 40H64V44H14z"'),
+         ("#d22f27", 'circle cx="51" cy="55" r="11"'), ("#f1b31c", 'circle cx="51" cy="55" r="2.5"'),
+         ("#d22f27", 'circle cx="21" cy="58" r="8"'), ("#f1b31c", 'circle cx="21" cy="58" r="2"')],
+        _t7_spokes(51, 55, 2.5, 9, 6, 0.52) + '|' + _t7_spokes(21, 58, 2, 6, 4, 0.79)),
+    "summer sun": _art(  # a hot summer sun: an orange disc in a ring of rounded yellow rays, long and short by turns
+        [*(("#f1b31c", _t7_ray(36, 36, 21, 33 if k % 2 == 0 else 28.5, 6, 2 * math.pi * k / 16 - math.pi / 2))
+           for k in range(16)),
+         ("#e27022", 'circle cx="36" cy="36" r="18"')]),
+    "vintage fire engine": _art(  # an old fire engine from the side: a long bonnet on the left,
+        # a rounded cab with its window, a ladder along the top, a hose reel, spoked wheels
+        [("#d0cfce", 'path d="M24 14H68V19H24z"'), ("#3f3f3f", 'path d="M60 19H63V32H60z"'),
+         ("#d22f27", 'path d="M4 46V35C4 33 5 32 7 32H22V23C22 20 24 19 27 19H32C35 19 36 20 37 23L39 32H68V46z"'),
+         ("#92d3f5", 'path d="M26 23H33L35 31H26z"'),
+         ("#9b9b9a", 'circle cx="53" cy="37" r="6"'),
+         ("#3f3f3f", 'circle cx="16" cy="54" r="8"'), ("#d0cfce", 'circle cx="16" cy="54" r="3.5"'),
+         ("#3f3f3f", 'circle cx="53" cy="54" r="8"'), ("#d0cfce", 'circle cx="53" cy="54" r="3.5"')],
+        'path d="M32 14V19M40 14V19M48 14V19M56 14V19M64 14V19"|path d="M39 32V44"'),
+    "heritage tram": _art(  # an old streetcar from the side: cream and green, a clerestory roof, its trolley pole
+        # up to the wire, a row of windows, two bogies on the rail
+        [("#3f3f3f", 'path d="M25 14L43 3.5L44.5 5.5L28.5 14z"'),
+         ("#d0cfce", 'path d="M8 20C8 17 10 14 14 14H58C62 14 64 17 64 20z"'),
+         ("#ffffff", 'path d="M6 24C6 21.5 8 20 10 20H62C64 20 66 21.5 66 24V38H6z"'),
+         ("#5c9e31", 'path d="M6 38H66V50C66 52 64 53 62 53H10C8 53 6 52 6 50z"'),
+         *(("#92d3f5", f'path d="M{x} 24h8v10h-8z"') for x in (10, 21, 32, 43, 54)),
+         *(("#3f3f3f", f'circle cx="{x}" cy="57.5" r="4.5"') for x in (15, 25, 47, 57))],
+        'path d="M2 62H70"'),
+    "glass hospital": _art(  # a modern hospital: a white block with bands of blue glass, a red cross on its roof
+        # tower, a blue H sign and a glass entrance under a canopy
+        [("#ffffff", 'path d="M24 8H48V24H24z"'), ("#d22f27", 'path d="M33 10h6v4h4v6h-4v2.5h-6V20h-4v-6h4z"'),
+         ("#ffffff", 'path d="M6 24H66V64H6z"'),
+         ("#61b2e4", 'path d="M10 29H62V35H10z"'), ("#61b2e4", 'path d="M10 40H62V46H10z"'),
+         ("#1e50a0", 'path d="M10 51H20V61H10z"'), ("#92d3f5", 'path d="M28 53H44V64H28z"'),
+         ("#1e50a0", 'path d="M24 50H48V53H24z"')],
+        'path d="M18.5 29v6M27 29v6M35.5 29v6M44 29v6M52.5 29v6M18.5 40v6M27 40v6M35.5 40v6M44 40v6M52.5 40v6"|'
+        'path d="M13 53.5v5M17 53.5v5M13 56h4"|path d="M36 53v11"'),
+    "fire pit": _art(  # a campfire: flames on a log, a row of stones in front (each part ends where the next
+        # one begins, so the pen draws no hidden edge)
+        [("#e27022", 'path d="M19 48C13 40 16 31 23 24C23 30 26 33 28 34C27 24 32 14 40 7C40 17 46 22 48 30C50 26 50 '
+                     '22 49 19C57 28 59 40 53 48z"'),
+         ("#f1b31c", 'path d="M27 48C24 43 26 38 31 34C32 38 34 40 35 41C35 35 38 29 42 25C42 32 47 37 47 42C47 45 46 '
+                     '47 45 48z"'),
+         ("#a57939", 'path d="M13 48H59C60.7 48 62 49.3 62 51S60.7 54 59 54H13C11.3 54 10 52.7 10 51S11.3 48 13 48z"'),
+         *((c, f'ellipse cx="{x}" cy="59" rx="8" ry="5"') for c, x in (
+             ("#d0cfce", 10), ("#9b9b9a", 27), ("#d0cfce", 44), ("#9b9b9a", 61)))],
+        'path d="M13 48C14.7 48 16 49.3 16 51S14.7 54 13 54"'),
+    "dome tent": _art(  # a dome tent: an orange dome on two crossed poles, its yellow door rolled open, guy lines
+        [("#e27022", 'path d="M8 60C9 38 21 22 36 22S63 38 64 60z"'),
+         ("#f1b31c", 'path d="M25 60C25 48 29 40 36 37C43 40 47 48 47 60z"'),
+         ("#3f3f3f", 'path d="M30 60C30.5 51 33 45 36 43C39 45 41.5 51 42 60z"')],
+        'path d="M15 60C18 40 26 27 36 22M57 60C54 40 46 27 36 22"|path d="M8 60L2 64M64 60L70 64"|'
+        'path d="M2 60H70"'),
+    "blue tractor": _art(  # a blue tractor with a cab, front on the left: a long bonnet and grille, an exhaust, a
+        # big rear wheel under the cab and a small front one
+        [("#3f3f3f", 'path d="M20 12H22.5V28H20z"'),
+         ("#1e50a0", 'path d="M5 44V31C5 29 6 28 8 28H38V44z"'), ("#d0cfce", 'path d="M2 30H5V43H2z"'),
+         ("#ffffff", 'path d="M36 10H64V14H36z"'), ("#92d3f5", 'path d="M41 17H59V31H41z"'),
+         ("#3f3f3f", 'circle cx="50" cy="50" r="14"'), ("#f1b31c", 'circle cx="50" cy="50" r="6"'),
+         ("#3f3f3f", 'circle cx="16" cy="55" r="8"'), ("#f1b31c", 'circle cx="16" cy="55" r="3.5"')],
+        'path d="M9 35H25"|path d="M46 28L52 25"|path d="M38 28V14H62V42"',
+        fills=(("#1e50a0", 'path d="M38 14H62V42H38z"'),)),
+    "floating jetty": _art(  # a floating jetty: a plank deck on grey floats in the water between two mooring
+        # piles, a red and white lifebuoy hung on the left one (the water a fill: the floats hide its surface)
+        [*(("#9b9b9a", f'path d="M{x} 44H{x + 14}C{x + 14} 49 {x + 11} 51 {x + 7} 51S{x} 49 {x} 44z"')
+           for x in (13, 29, 45)),
+         ("#a57939", 'path d="M10 36H62V44H10z"'), ("#6a462f", 'path d="M4 24H10V62H4z"'),
+         ("#6a462f", 'path d="M62 30H68V62H62z"'),
+         ("#d22f27", 'circle cx="15.5" cy="29.5" r="5.5"'), ("#ffffff", 'circle cx="15.5" cy="29.5" r="2.75"')],
+        'path d="M10 47H13.5M26.5 47H29.5M42.5 47H45.5M58.5 47H62M10 58H62"|path d="M28 36V44M44 36V44"|'
+        'path d="M15.5 24V26.75M18.25 29.5H21"|'
+        'path d="M15 53C18 51 21 51 24 53M45 53C48 51 51 51 54 53"',
+        fills=(("#92d3f5", 'path d="M10 47H62V58H10z"'),)),
+    "twin silos": _art(  # two concrete grain silos side by side under domed caps, a catwalk between their tops, a
+        # grain spout down the right one, a door at the foot of the left
+        [("#3f3f3f", 'path d="M31.5 9H38.5V12H31.5z"'),
+         ("#9b9b9a", 'path d="M9 14C9 8 14 5 20.5 5S32 8 32 14z"'), ("#d0cfce", 'path d="M9 14H32V64H9z"'),
+         ("#9b9b9a", 'path d="M38 14C38 8 43 5 49.5 5S61 8 61 14z"'), ("#d0cfce", 'path d="M38 14H61V64H38z"'),
+         ("#9b9b9a", 'path d="M61 20L68 46V64H64V48L61 36z"'), ("#6a462f", 'path d="M15 52H23V64H15z"')],
+        'path d="M9 26H32M9 38H32M38 26H61M38 38H61M38 50H58"|path d="M2 64H70"'),
+    "full shopping cart": _art(  # a supermarket trolley full of shopping: greens, a baguette, a milk carton and
+        # an orange over the rim of its wire basket, the push handle on the left
+        [("#3f3f3f", 'path d="M2 14H9L15 26H12.2L7.5 17H2z"'),
+         ("#5c9e31", 'path d="M16 26C14 20 17 15 21 16C22 12 27 11 29 15C31.5 15 32 18 31 21L30 26z"'),
+         ("#e2b49b", 'path d="M32 26L43 7.5C44 6 46 5.5 47 6.5S48 9 47 10.5L38 26z"'),
+         ("#ffffff", 'path d="M47 16H56V26H47z"'), ("#61b2e4", 'path d="M47 16L49 12H54L56 16z"'),
+         ("#e27022", 'circle cx="61" cy="21" r="5"'),
+         ("#d0cfce", 'path d="M13 26H66L58 48H20z"'),
+         ("#3f3f3f", 'path d="M20 51H59V54H20z"'), ("#3f3f3f", 'circle cx="23" cy="60" r="4"'),
+         ("#3f3f3f", 'circle cx="55" cy="60" r="4"')],
+        'path d="M32 26L33 48M46 26L45 48M16.5 37H62.5"|path d="M20 48V51M58 48V51"|path d="M23 54V56M55 54V56"|'
+        'path d="M40 12L43 14M37 17L40 19"'),
+    "brick school": _art(  # a two-storey brick school: a white pediment over its door with a clock, a flag on
+        # the roof, two rows of tall windows, steps up to a blue double door
+        [("#3f3f3f", 'path d="M35 1H37V8.7H35z"'), ("#1e50a0", 'path d="M37 1H46V7H37z"'),
+         ("#e27022", 'path d="M6 22H66V62H6z"'), ("#d0cfce", 'path d="M4 18H68V22H4z"'),
+         ("#ffffff", 'path d="M22 18L36 8L50 18z"'), ("#ffffff", 'circle cx="36" cy="30" r="5"'),
+         *(("#92d3f5", f'path d="M{x} {y}h6v9h-6z"') for x in (10, 20, 46, 56) for y in (26, 42)),
+         ("#1e50a0", 'path d="M29 42H43V62H29z"'), ("#d0cfce", 'path d="M25 62H47V65H25z"')],
+        'path d="M36 30V27.5M36 30H38"|path d="M36 42V62"'),
+    "grand hotel": _art(  # a grand hotel: a cream facade under a dark mansard roof with dormers, a flag on top,
+        # rows of windows, a red canopy over the door
+        [("#3f3f3f", 'path d="M35 2H37V12H35z"'), ("#d22f27", 'path d="M37 2H46V7H37z"'),
+         ("#3f3f3f", 'path d="M10 22L14 12H58L62 22z"'),
+         *(("#ffffff", f'path d="M{x} 14h6v8h-6z"') for x in (19, 33, 47)),
+         ("#fadcbc", 'path d="M8 22H64V64H8z"'),
+         *(("#92d3f5", f'path d="M{x} {y}h6v7h-6z"') for x in (13, 24, 42, 53) for y in (27, 39)),
+         ("#92d3f5", 'path d="M31 27h10v7h-10zM31 39h10v7h-10z"'),
+         ("#92d3f5", 'path d="M30 53H42V64H30z"'), ("#d22f27", 'path d="M25 48H47L50 53H22z"')],
+        'path d="M36 53V64"|path d="M8 50H22M50 50H64"'),
 })
 
 

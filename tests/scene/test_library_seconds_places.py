@@ -10,7 +10,7 @@ from app.pipeline import Pipeline
 from app.scene import EmbeddedLibrary
 from app.scene.generator import RESTING_SINK
 from tests.scene.drawn_checks import surface_under
-from tests.scene.picture_checks import assert_closed_line_art, pictures_after_replacing
+from tests.scene.picture_checks import assert_closed_line_art, picture_keys, pictures_after_replacing
 
 #: label -> its second picture.
 SECONDS = {
@@ -68,9 +68,12 @@ def test_a_second_vehicle_one_rides_inside_has_its_window(library: EmbeddedLibra
 
 
 @pytest.mark.parametrize("label", sorted(SECONDS))
-def test_replace_switches_to_the_second_picture(library: EmbeddedLibrary, label: str) -> None:
-    before, after = pictures_after_replacing(library, label, 1)
-    assert before != after and SECONDS[label] in (before, after), (before, after)
+def test_replace_walks_through_every_picture(library: EmbeddedLibrary, label: str) -> None:
+    # whichever picture the seed drew first (a label with a third picture may start on it), replacing walks through
+    # all of them, the second among them, each once
+    keys = picture_keys(library, label)
+    seen = pictures_after_replacing(library, label, len(keys) - 1)
+    assert sorted(seen) == sorted(keys) and SECONDS[label] in seen, seen
 
 
 @pytest.fixture(scope="module")
