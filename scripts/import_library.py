@@ -157,8 +157,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
     "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue"]),
-    "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s"]),
-    "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s"]),
+    "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s", "sb:dome tent"]),
+    "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s", "sb:fire pit"]),
     "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
     "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s", "sb:wooden bucket"]),
     # --- COCO scene objects ---
@@ -202,7 +202,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
     "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
-    "tractor": ([], ["vehicle", "farm"], ["om:1F69C", "sb:loader tractor"]),
+    "tractor": ([], ["vehicle", "farm"], ["om:1F69C", "sb:loader tractor", "sb:blue tractor"]),
     "ambulance": ([], ["vehicle", "road"], ["om:1F691", "sb:box ambulance"]),
     "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"],
                     ["om:1F692", "sb:ladder fire engine", "sb:vintage fire engine"]),
@@ -223,7 +223,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "building": (["office building", "office", "skyscraper"], ["building", "city"],
                  ["om:1F3E2", "om:1F3EC", "om:1F3DB"]),
     "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse"]),
-    "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings"]),
+    "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings", "sb:glass hospital"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4", "om:1F5FB"]),
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders", "sb:flat rock"]),
     "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
@@ -464,8 +464,8 @@ FACING: dict[str, str] = {
         # the lying cat and dog, head on the left as their standing pictures have it
         "sb:lying cat", "sb:lying dog",
         "sb:resting duck", "sb:covered wagon",  # third pictures of library labels that had two (group 1)
-        # third pictures, round thirds7: the old fire engine's bonnet, the coach's shafts (where the horses go)
-        "sb:vintage fire engine", "sb:golden coach",
+        # third pictures, round thirds7: the old fire engine's and the tractor's bonnets, the coach's shafts
+        "sb:vintage fire engine", "sb:golden coach", "sb:blue tractor",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -594,6 +594,7 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
     "sb:vintage fire engine": ((27.25, 24.25, 4.5, 5.5),),
     "sb:heritage tram": ((11.25, 25.25, 5.5, 7.5), (22.25, 25.25, 5.5, 7.5), (33.25, 25.25, 5.5, 7.5),
                          (44.25, 25.25, 5.5, 7.5), (55.25, 25.25, 5.5, 7.5)),
+    "sb:blue tractor": ((42.25, 18.25, 15.5, 11.5),),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -803,7 +804,10 @@ NOTES = {
                 "barrel, its lip thrown over the hollow into foam), carriage (a gilded state coach under a crown, "
                 "its shafts on the left), sun (an orange disc in a ring of rounded rays), fire engine (an old one "
                 "with a long bonnet and a ladder on top) and tram (a cream and green streetcar with a trolley pole)."
-                " The coach and the fire engine record their facing, the fire engine and the tram their windows.",
+                " Then hospital (a white block with bands of blue glass, a red cross on its roof tower), fire (a "
+                "campfire on a log behind a row of stones), tent (an orange dome tent, its door open) and tractor (a "
+                "blue one with a cab). The coach, the fire engine and the tractor record their facing, the fire "
+                "engine, the tram and the tractor their windows.",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would

@@ -54,6 +54,8 @@ THIRDS = {
     # labels outside COCO that had two, round thirds7: vehicles, a wave, the sun
     "wave": "sketchbot-barrel-wave", "carriage": "sketchbot-golden-coach", "sun": "sketchbot-summer-sun",
     "fire engine": "sketchbot-vintage-fire-engine", "tram": "sketchbot-heritage-tram",
+    "hospital": "sketchbot-glass-hospital", "fire": "sketchbot-fire-pit", "tent": "sketchbot-dome-tent",
+    "tractor": "sketchbot-blue-tractor",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -100,15 +102,16 @@ def test_a_third_in_profile_faces_the_way_the_label_s_others_do(library: Embedde
     assert {library.assets[c.key].facing for c in library.search(label)} == {"left"}
 
 
-@pytest.mark.parametrize("label", ["duck", "wagon", "carriage", "fire engine"])
+@pytest.mark.parametrize("label", ["duck", "wagon", "carriage", "fire engine", "tractor"])
 def test_a_third_profile_picture_records_its_facing(library: EmbeddedLibrary, label: str) -> None:
     # so the scene can mirror it to the layout's: the duck's head, the covered wagon's pole, the golden coach's shafts
-    # and the old fire engine's bonnet are on the left
+    # and the old fire engine's and the blue tractor's bonnets are on the left
     assert library.assets[THIRDS[label]].facing == "left"
 
 
 @pytest.mark.parametrize("label", ["sign", "pole", "counter", "bathtub", "mushroom", "cage", "clock tower",
-                                   "bookshelf", "picture", "pitcher", "cookie", "wave", "sun", "tram"])
+                                   "bookshelf", "picture", "pitcher", "cookie", "wave", "sun", "tram",
+                                   "hospital", "fire", "tent"])
 def test_a_third_seen_from_the_front_faces_no_way(library: EmbeddedLibrary, label: str) -> None:
     # seen from the front or with no front: the scene never mirrors it (none of the label's others has a facing)
     assert library.assets[THIRDS[label]].facing is None
