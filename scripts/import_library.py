@@ -222,7 +222,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
     "building": (["office building", "office", "skyscraper"], ["building", "city"],
                  ["om:1F3E2", "om:1F3EC", "om:1F3DB"]),
-    "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse"]),
+    "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse", "sb:brick school"]),
     "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings", "sb:glass hospital"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4", "om:1F5FB"]),
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders", "sb:flat rock"]),
@@ -268,7 +268,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower"]),
-    "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley"]),
+    "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley", "sb:full shopping cart"]),
     "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
@@ -399,8 +399,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge"]),
     "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch", "sb:blossom branch"]),
-    "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay"]),
-    "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin"]),
+    "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay", "sb:floating jetty"]),
+    "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin", "sb:twin silos"]),
     "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
@@ -807,7 +807,10 @@ NOTES = {
                 " Then hospital (a white block with bands of blue glass, a red cross on its roof tower), fire (a "
                 "campfire on a log behind a row of stones), tent (an orange dome tent, its door open) and tractor (a "
                 "blue one with a cab). The coach, the fire engine and the tractor record their facing, the fire "
-                "engine, the tram and the tractor their windows.",
+                "engine, the tram and the tractor their windows. Then dock (a floating jetty: a plank deck on floats "
+                "between two mooring piles, a lifebuoy on one), silo (two concrete silos under domed caps, a "
+                "catwalk between them), shopping cart (a trolley full of shopping) and school (a two-storey brick "
+                "school with a clock in its pediment and a flag on the roof).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3758,6 +3761,37 @@ SKETCHBOT_SVGS.update({
          ("#92d3f5", 'path d="M31 27h10v7h-10zM31 39h10v7h-10z"'),
          ("#92d3f5", 'path d="M30 53H42V64H30z"'), ("#d22f27", 'path d="M25 48H47L50 53H22z"')],
         'path d="M36 53V64"|path d="M8 50H22M50 50H64"'),
+    "fairy-tale castle": _art(  # a fairy-tale castle: a pink keep with its gate between two round towers under blue
+        # cone roofs, pennants on top
+        [("#3f3f3f", 'path d="M13 2H14.5V10.5H13zM57.5 2H59V10.5H57.5z"'),
+         ("#d22f27", 'path d="M14.5 2L20 4.5L14.5 7zM59 2L64.5 4.5L59 7z"'),
+         ("#1e50a0", 'path d="M6 26L13.75 10L21.5 26zM50.5 26L58.25 10L66 26z"'),
+         ("#ffb3c1", 'path d="M21.5 30H50.5V64H21.5z"'),
+         ("#ffb3c1", 'path d="M21.5 30V24H26V27H30V24H34V27H38V24H42V27H46V24H50.5V30z"'),
+         ("#ffb3c1", 'path d="M8 26H19.5V64H8zM52.5 26H64V64H52.5z"'),
+         ("#6a462f", 'path d="M29 64V52C29 48 32 45 36 45S43 48 43 52V64z"'),
+         ("#92d3f5", 'path d="M12 34C12 32.3 12.9 31 13.75 31S15.5 32.3 15.5 34V40H12z'
+                     'M56.5 34C56.5 32.3 57.4 31 58.25 31S60 32.3 60 34V40H56.5z'
+                     'M34 34C34 32.3 34.9 31 36 31S38 32.3 38 34V39H34z"')],
+        'path d="M19.5 26V64M52.5 26V64"|path d="M36 45V64"'),
+    "space rocket": _art(  # a tall white launch rocket standing on its fins: a pointed red nose, black bands between
+        # its stages, a round window, flame below
+        [("#e27022", 'path d="M30 58H42C42 63 39 67 36 70C33 67 30 63 30 58z"'),
+         ("#d22f27", 'path d="M28 42L18 54V60H28zM44 42L54 54V60H44z"'),
+         ("#ffffff", 'path d="M28 16H44V58H28z"'), ("#d22f27", 'path d="M28 16C28 10 31 5 36 2C41 5 44 10 44 16z"'),
+         ("#3f3f3f", 'path d="M28 32H44V35H28zM28 46H44V49H28z"'), ("#92d3f5", 'circle cx="36" cy="24" r="3.5"')],
+        'path d="M36 58V61"'),
+    "battenburg ambulance": _art(  # a yellow van ambulance, front on the left: green and yellow checks along its
+        # side, a blue light on the roof, its windscreen and cab window
+        [("#61b2e4", 'path d="M22 11H30V14H22z"'),
+         ("#fcea2b", 'path d="M4 52V40C4 37 6 35 9 34L15 22C16 20 18 14 22 14H66C67.1 14 68 14.9 68 16V52'
+                     'H60.5A7.5 7.5 0 0 0 45.5 52H23.5A7.5 7.5 0 0 0 8.5 52z"'),
+         ("#92d3f5", 'path d="M16 22H28V32H11z"'),
+         *(("#5c9e31", f'path d="M{x} 38h6v6h-6z"') for x in (32, 44, 56)),
+         ("#5c9e31", 'path d="M38 44h6v6h-6z"'),
+         ("#3f3f3f", 'circle cx="16" cy="53" r="6"'), ("#d0cfce", 'circle cx="16" cy="53" r="2.5"'),
+         ("#3f3f3f", 'circle cx="53" cy="53" r="6"'), ("#d0cfce", 'circle cx="53" cy="53" r="2.5"')],
+        'path d="M30 16V52"|path d="M5 42h3"'),
 })
 
 

@@ -55,7 +55,8 @@ THIRDS = {
     "wave": "sketchbot-barrel-wave", "carriage": "sketchbot-golden-coach", "sun": "sketchbot-summer-sun",
     "fire engine": "sketchbot-vintage-fire-engine", "tram": "sketchbot-heritage-tram",
     "hospital": "sketchbot-glass-hospital", "fire": "sketchbot-fire-pit", "tent": "sketchbot-dome-tent",
-    "tractor": "sketchbot-blue-tractor",
+    "tractor": "sketchbot-blue-tractor", "dock": "sketchbot-floating-jetty", "silo": "sketchbot-twin-silos",
+    "shopping cart": "sketchbot-full-shopping-cart", "school": "sketchbot-brick-school",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -111,7 +112,7 @@ def test_a_third_profile_picture_records_its_facing(library: EmbeddedLibrary, la
 
 @pytest.mark.parametrize("label", ["sign", "pole", "counter", "bathtub", "mushroom", "cage", "clock tower",
                                    "bookshelf", "picture", "pitcher", "cookie", "wave", "sun", "tram",
-                                   "hospital", "fire", "tent"])
+                                   "hospital", "fire", "tent", "dock", "silo", "shopping cart", "school"])
 def test_a_third_seen_from_the_front_faces_no_way(library: EmbeddedLibrary, label: str) -> None:
     # seen from the front or with no front: the scene never mirrors it (none of the label's others has a facing)
     assert library.assets[THIRDS[label]].facing is None
