@@ -118,7 +118,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s", "sb:summer sun"]),
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
     "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315"]),
-    "star": ([], ["sky"], ["om:2B50", "om:1F31F"]),
+    "star": ([], ["sky"], ["om:2B50", "om:1F31F", "sb:twinkling star"]),
     "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
     "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree"]),
@@ -135,8 +135,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
     "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
     "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon"]),
-    "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s"]),
-    "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s"]),
+    "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s", "sb:rescue helicopter"]),
+    "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s", "sb:space rocket"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
     "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
     "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s", "sb:round glasses"]),
@@ -203,7 +203,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
     "tractor": ([], ["vehicle", "farm"], ["om:1F69C", "sb:loader tractor", "sb:blue tractor"]),
-    "ambulance": ([], ["vehicle", "road"], ["om:1F691", "sb:box ambulance"]),
+    "ambulance": ([], ["vehicle", "road"], ["om:1F691", "sb:box ambulance", "sb:battenburg ambulance"]),
     "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"],
                     ["om:1F692", "sb:ladder fire engine", "sb:vintage fire engine"]),
     "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B", "sb:heritage tram"]),
@@ -213,13 +213,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "traffic light": (["traffic signal", "stoplight"], ["road"],
                       ["om:1F6A6", "om:1F6A5", "sb:traffic light with visors"]),
     "stop sign": ([], ["road"], ["om:1F6D1", "sb:stop sign", "sb:slanted stop sign"]),
-    "fountain": ([], ["city"], ["om:26F2", "sb:tiered fountain"]),
+    "fountain": ([], ["city"], ["om:26F2", "sb:tiered fountain", "sb:jet fountain"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
     "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8", "sb:parasol mushroom"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1", "sb:two-storey house"]),
-    "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF"]),
+    "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF", "sb:fairy-tale castle"]),
     "building": (["office building", "office", "skyscraper"], ["building", "city"],
                  ["om:1F3E2", "om:1F3EC", "om:1F3DB"]),
     "school": ([], ["building"], ["om:1F3EB", "sb:schoolhouse", "sb:brick school"]),
@@ -464,8 +464,9 @@ FACING: dict[str, str] = {
         # the lying cat and dog, head on the left as their standing pictures have it
         "sb:lying cat", "sb:lying dog",
         "sb:resting duck", "sb:covered wagon",  # third pictures of library labels that had two (group 1)
-        # third pictures, round thirds7: the old fire engine's and the tractor's bonnets, the coach's shafts
-        "sb:vintage fire engine", "sb:golden coach", "sb:blue tractor",
+        # third pictures, round thirds7: the bonnets of the old fire engine, the tractor and the van ambulance,
+        # the coach's shafts
+        "sb:vintage fire engine", "sb:golden coach", "sb:blue tractor", "sb:battenburg ambulance",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -475,6 +476,7 @@ FACING: dict[str, str] = {
         "sb:blue wheelbarrow",  # it goes the way of its wheel
         "sb:wagon",  # the little wagon goes the way of its pull handle
         "om:E343",  # the push mower is pushed from its handle on the left
+        "sb:rescue helicopter",  # its nose on the right, as the other helicopters (third pictures, round thirds7)
     ), "right"),
     "sb:black cab": "left",
 }
@@ -595,6 +597,7 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
     "sb:heritage tram": ((11.25, 25.25, 5.5, 7.5), (22.25, 25.25, 5.5, 7.5), (33.25, 25.25, 5.5, 7.5),
                          (44.25, 25.25, 5.5, 7.5), (55.25, 25.25, 5.5, 7.5)),
     "sb:blue tractor": ((42.25, 18.25, 15.5, 11.5),),
+    "sb:battenburg ambulance": ((17.5, 23.25, 9.25, 7.5),),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -810,7 +813,16 @@ NOTES = {
                 "engine, the tram and the tractor their windows. Then dock (a floating jetty: a plank deck on floats "
                 "between two mooring piles, a lifebuoy on one), silo (two concrete silos under domed caps, a "
                 "catwalk between them), shopping cart (a trolley full of shopping) and school (a two-storey brick "
-                "school with a clock in its pediment and a flag on the roof).",
+                "school with a clock in its pediment and a flag on the roof). Then castle (a pink fairy-tale castle "
+                "between two towers under blue cones), rocket (a white launch rocket standing on red fins) and "
+                "ambulance (a yellow van with green checks and a blue light, FACING left, its windscreen in "
+                "WINDOWS). Drawn and left out: a black and white patrol car (too thin: its pen lines were half its "
+                "area) and a bus stop with a bench (the same). OpenMoji's shuttle (E20B), motorised wheelchair "
+                "(1F9BC), shooting star (1F320) and ferry (26F4) were looked at: their line art leaves a fifth or "
+                "more of their colour unoutlined. Then star (a twinkling star of four long points), fountain (a "
+                "round basin, a tall jet falling back to both sides) and helicopter (a red and white rescue "
+                "helicopter, its nose on the right as the others'). Drawn and left out: a half moon with craters "
+                "(it read as a wedge of cheese).",
 }
 
 # OpenMoji boats stand in a patch of water (fill #92d3f5 + a wavy black waterline), so "a boat on the road" would
@@ -3792,6 +3804,25 @@ SKETCHBOT_SVGS.update({
          ("#3f3f3f", 'circle cx="16" cy="53" r="6"'), ("#d0cfce", 'circle cx="16" cy="53" r="2.5"'),
          ("#3f3f3f", 'circle cx="53" cy="53" r="6"'), ("#d0cfce", 'circle cx="53" cy="53" r="2.5"')],
         'path d="M30 16V52"|path d="M5 42h3"'),
+    "twinkling star": _art(  # a twinkling star: four long points with curved sides
+        [("#fcea2b", 'path d="M36 4C38 26 44 33 68 36C44 39 38 46 36 68C34 46 28 39 4 36C28 33 34 26 36 4z"')]),
+    "jet fountain": _art(  # a round fountain: a stone basin full of water, a tall jet falling back to both sides
+        [("#92d3f5", 'path d="M33 14C26 12 18 18 15 34H18.5C21 22 27 17 33 18z"'),
+         ("#92d3f5", 'path d="M39 14C46 12 54 18 57 34H53.5C51 22 45 17 39 18z"'),
+         ("#92d3f5", 'path d="M33 43V20C33 16 34 12 36 7C38 12 39 16 39 20V43z"'),
+         ("#61b2e4", 'path d="M8 48C8 44.5 20 43 36 43S64 44.5 64 48z"'),
+         ("#d0cfce", 'path d="M8 48H64V58C64 61 62 62 59 62H13C10 62 8 61 8 58z"')],
+        'path d="M14 53h4M26 53h4M42 53h4M54 53h4"'),
+    "rescue helicopter": _art(  # a red and white rescue helicopter, its nose on the right: a round cabin with a
+        # big window, a tail boom to the left with its rotor, the main rotor over it, a float below
+        [("#3f3f3f", 'path d="M10 10H62V14H10z"'), ("#3f3f3f", 'path d="M35 14H39V22H35z"'),
+         ("#d22f27", 'path d="M3 20H10V38H3z"'),
+         ("#d22f27", 'path d="M10 26H30V34H10z"'),
+         ("#ffffff", 'path d="M30 26C30 23.8 31.8 22 34 22H50C58 22 64 28 64 36C64 42 60 46 54 46H34C31.8 46 30 44.2 '
+                     '30 42z"'),
+         ("#92d3f5", 'path d="M50 26C55 26 59 30 60 35H50z"'),
+         ("#d22f27", 'path d="M30 36H64C63 42 59 46 54 46H34C31.8 46 30 44.2 30 42z"'),
+         ("#3f3f3f", 'path d="M32 46H62V51H32z"')]),
 })
 
 

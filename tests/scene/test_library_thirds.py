@@ -57,6 +57,9 @@ THIRDS = {
     "hospital": "sketchbot-glass-hospital", "fire": "sketchbot-fire-pit", "tent": "sketchbot-dome-tent",
     "tractor": "sketchbot-blue-tractor", "dock": "sketchbot-floating-jetty", "silo": "sketchbot-twin-silos",
     "shopping cart": "sketchbot-full-shopping-cart", "school": "sketchbot-brick-school",
+    "castle": "sketchbot-fairy-tale-castle", "rocket": "sketchbot-space-rocket",
+    "ambulance": "sketchbot-battenburg-ambulance", "star": "sketchbot-twinkling-star",
+    "fountain": "sketchbot-jet-fountain", "helicopter": "sketchbot-rescue-helicopter",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -103,19 +106,25 @@ def test_a_third_in_profile_faces_the_way_the_label_s_others_do(library: Embedde
     assert {library.assets[c.key].facing for c in library.search(label)} == {"left"}
 
 
-@pytest.mark.parametrize("label", ["duck", "wagon", "carriage", "fire engine", "tractor"])
+@pytest.mark.parametrize("label", ["duck", "wagon", "carriage", "fire engine", "tractor", "ambulance"])
 def test_a_third_profile_picture_records_its_facing(library: EmbeddedLibrary, label: str) -> None:
     # so the scene can mirror it to the layout's: the duck's head, the covered wagon's pole, the golden coach's shafts
-    # and the old fire engine's and the blue tractor's bonnets are on the left
+    # and the bonnets of the old fire engine, the blue tractor and the van ambulance are on the left
     assert library.assets[THIRDS[label]].facing == "left"
 
 
 @pytest.mark.parametrize("label", ["sign", "pole", "counter", "bathtub", "mushroom", "cage", "clock tower",
                                    "bookshelf", "picture", "pitcher", "cookie", "wave", "sun", "tram",
-                                   "hospital", "fire", "tent", "dock", "silo", "shopping cart", "school"])
+                                   "hospital", "fire", "tent", "dock", "silo", "shopping cart", "school",
+                                   "castle", "star", "fountain"])
 def test_a_third_seen_from_the_front_faces_no_way(library: EmbeddedLibrary, label: str) -> None:
     # seen from the front or with no front: the scene never mirrors it (none of the label's others has a facing)
     assert library.assets[THIRDS[label]].facing is None
+
+
+def test_the_rescue_helicopter_faces_the_way_the_other_helicopters_do(library: EmbeddedLibrary) -> None:
+    # its nose on the right, as OpenMoji's and the Abstract Scenes' helicopters have it
+    assert {library.assets[c.key].facing for c in library.search("helicopter")} == {"right"}
 
 
 def test_the_black_cab_faces_the_way_the_other_taxis_do_and_shows_its_passenger(library: EmbeddedLibrary) -> None:
