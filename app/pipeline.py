@@ -103,6 +103,9 @@ class FidelityReport(BaseModel):
     relations: list[RelationShown]
     not_drawn: list[WordNotDrawn]
     facings: list[FacingShown] = Field(default_factory=list, description="Each way the text turns an object.")
+    setting_alone: bool = Field(default=False, description="No object is drawn: the drawing is the setting's "
+                                "backdrop alone (the text names a setting and nothing the library can draw, or an "
+                                "edit removed the last object).")
 
 
 #: An object less visible than this is "mostly hidden": a viewer may not recognise it.
@@ -135,6 +138,7 @@ def fidelity_report(description: Description, lay: Layout, scene: Scene) -> Fide
                   for check in lay.removed]
     return FidelityReport(
         facings=_facings_shown(description, lay, scene, labels),
+        setting_alone=not scene.instances,
         objects=[ObjectSeen(id=o.id, label=o.label, visible_share=seen[o.id]) for o in scene.instances],
         relations=relations,
         # words the language stage read but left out (with its reason), then labels without a picture
@@ -316,6 +320,8 @@ class SceneState:
             *(f"no picture of {label!r} in the library; it is left out of the drawing" for label in self.scene.missing),
             *(f"more of {c.label!r} than a scene draws: {c.count} drawn ({c.how})"
               for c in self.description.counts if c.capped),
+            *([f"no object is drawn: the scene is the {self.layout.context} backdrop alone"]
+              if not self.scene.instances else []),
         ]
 
 
@@ -499,7 +505,9 @@ class Pipeline:
 
     def _check_drawable(self, description: Description) -> None:
         self._check_object_count(description, "the description names")
-        if not any(self.library.has_label(e.label) for e in description.entities):
+        # a named setting is drawn alone, its backdrop with no object ("an empty road at night", "a unicorn in a
+        # field" with no picture of one): refused only when there is not even that to draw
+        if not any(self.library.has_label(e.label) for e in description.entities) and not description.names_setting:
             labels = ", ".join(sorted({repr(e.label) for e in description.entities}))
             # and the words the language stage left out, with why, so the user sees every word accounted for
             left_out = "".join(f"; {n.word!r}: {n.why}" for n in description.not_drawn)

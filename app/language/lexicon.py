@@ -523,6 +523,21 @@ BACKDROP_DRAWN_IN: dict[str, frozenset[str]] = {
     **dict.fromkeys(_words("curb median"), frozenset({"road"})),
 }
 
+#: The setting a backdrop noun shows when the description names no object that can be drawn ("there is nothing
+#: but sand": the shore's backdrop, "a bare stone wall": the room's; see :data:`BACKDROP_DRAWN_IN`); None: out of
+#: doors, whichever outdoor setting ("the sky", "a dusty trail"). A backdrop noun not here names no setting a
+#: backdrop draws ("the background", "nothing but darkness", "the weather"): with no object, nothing is drawn.
+SETTING_OF_BACKDROP: dict[str, str | None] = {
+    **{word: next(iter(where)) for word, where in BACKDROP_DRAWN_IN.items() if len(where) == 1},
+    # only the shore's backdrop draws water, only the field's grass
+    **dict.fromkeys(_words("water stream lake river pond puddle"), "sea shore"),
+    **dict.fromkeys(_words("grass lawn yard park dirt mud land hillside valley"), "rural field"),
+    "asphalt": "road",
+    **dict.fromkeys(_words("city town"), "city plaza"),
+    **dict.fromkeys(_words("sky air ground sunlight sunshine rain fog mist snow cement concrete gravel path walkway "
+                           "trail slope track cliff peak mound incline ledge canyon dust outdoors outside"), None),
+}
+
 #: The picture itself, not a thing in it: "two buses in the photo", "a snapshot of a boat".
 PICTURE_NOUNS: frozenset[str] = frozenset(_words("photo photograph picture image pic snapshot"))
 

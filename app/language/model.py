@@ -202,6 +202,12 @@ class Description:
     def entity(self, entity_id: str) -> Entity:
         return entity_with_id(self.entities, entity_id)
 
+    @property
+    def names_setting(self) -> bool:
+        """The text says where the scene is (a context, or out of doors): a backdrop to draw, with objects or
+        alone ("an empty road at night")."""
+        return self.context is not None or self.outdoors
+
     def to_dict(self) -> dict[str, object]:
         return {
             "text": self.text,

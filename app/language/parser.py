@@ -252,8 +252,6 @@ def description_from_doc(doc: Doc) -> Description:
         at_sentence = next(k for k, s in enumerate(sentences) if s.start <= weather_at < s.end)
         note_not_drawn(doc, weather_at, lx.NotDrawnKind.WEATHER.format(weather=weather), at_sentence)
     not_drawn = _not_drawn(doc)
-    if not state.entities:
-        raise SketchbotInputError(_nothing_to_draw(doc, all_mentions, not_drawn))
     outdoors = any((t.lower_ in lx.OUTDOOR_WORDS or t.lemma_.lower() in lx.OUTDOOR_WORDS) and t.dep_ != "compound"
                    for t in doc)  # ("a snow globe" is a thing, not the weather)
     outdoors = outdoors or weather is not None or any(
@@ -288,6 +286,11 @@ def description_from_doc(doc: Doc) -> Description:
         context = _setting_of_a_place(doc)  # "at the beach resort", "parked in a lot", "at a baseball game"
     if context is None:
         context = _setting_of_the_ground(doc, all_mentions)  # "a crab on the sand", "a bench by the curb"
+    if not any(drawable(pictured, e.label) for e in state.entities) and context is None and not outdoors:
+        # nothing to draw but the setting: the one its backdrop words show ("a bare stone wall": the room)
+        context, outdoors = _setting_of_the_backdrop(doc, all_mentions)
+    if not state.entities and context is None and not outdoors:
+        raise SketchbotInputError(_nothing_to_draw(doc, all_mentions, not_drawn))  # not even a setting to draw
     return Description(
         text=doc.text,
         entities=tuple(state.entities),
@@ -338,6 +341,16 @@ def _setting_of_the_ground(doc: Doc, mentions: Sequence[Mention]) -> str | None:
                 tok.dep_ == "pobj" and tok.head.lower_ != "of"):
             return next(iter(where))
     return None
+
+
+def _setting_of_the_backdrop(doc: Doc, mentions: Sequence[Mention]) -> tuple[str | None, bool]:
+    """The setting (context, outdoors) the backdrop nouns named show, for a description with no object that can be
+    drawn (:data:`~app.language.lexicon.SETTING_OF_BACKDROP`): the first that names a context ("nothing but sand":
+    the sea shore), else out of doors when one is outside ("the sky"), else none ("the background")."""
+    words = [w for m in mentions if m.kind == "backdrop"
+             for w in dict.fromkeys((doc[m.head].lower_, lemma(doc[m.head]))) if w in lx.SETTING_OF_BACKDROP]
+    context = next((c for w in words if (c := lx.SETTING_OF_BACKDROP[w]) is not None), None)
+    return context, context is None and bool(words)
 
 
 def _weather(doc: Doc) -> tuple[str | None, int | None]:
@@ -401,8 +414,9 @@ def _nothing_to_draw(doc: Doc, mentions: Sequence[Mention], not_drawn: Sequence[
     """Why a description gives no object, in its own words: the setting it names, the words left out and why."""
     found = []
     settings = list(dict.fromkeys(doc[m.head].lower_ for m in mentions if m.kind in ("context", "backdrop")))
-    if settings:
-        found.append(f"{_quoted(settings)} {'names' if len(settings) == 1 else 'name'} the setting, not an object")
+    if settings:  # (a setting a backdrop draws is drawn alone: these name none, "the background", "darkness")
+        found.append(f"{_quoted(settings)} {'names' if len(settings) == 1 else 'name'} no object and no setting "
+                     "a backdrop draws")
     found.extend(f"{n.word!r} {n.why}" if n.why.startswith("names") else f"{n.word!r}: {n.why}" for n in not_drawn)
     why = f" ({'; '.join(found)})" if found else ""
     return (f"no drawable object found in {_preview(doc.text)!r}{why}: name at least one object, "

@@ -71,8 +71,9 @@ def plan_layout(description: Description, *, seed: int, aspect: float = A4_LANDS
     relation to one ("a dog on a lion" with no lion picture puts the dog on the ground, not in the air where
     the lion's back would be); the relation stays in ``Layout.relations``, checked as laid out.
     """
-    if not description.entities:
-        raise SketchbotInputError("the description names no object to lay out")
+    if not description.entities and not description.names_setting:
+        # (a setting named alone is laid out as its context with no object: "an empty road at night")
+        raise SketchbotInputError("the description names no object and no setting to lay out")
     if not (0.2 <= aspect <= 5.0):
         raise SketchbotInputError(f"canvas aspect {aspect} is outside 0.2 .. 5")
     priors = priors or SpatialPriors.default()

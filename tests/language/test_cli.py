@@ -20,7 +20,7 @@ def test_frames_one_text():
 
 
 def test_frames_bad_text_exit_2():
-    r = runner.invoke(cli, ["frames", "the sky"])
+    r = runner.invoke(cli, ["frames", "the background"])
     assert r.exit_code == 2
     assert "no drawable object" in r.output
 
@@ -31,14 +31,14 @@ def test_frames_needs_one_input():
 
 def test_frames_batch(tmp_path):
     f = tmp_path / "in.txt"
-    f.write_text("a dog next to a cat\n\nthe sky\na cup on a table\n", encoding="utf-8")
+    f.write_text("a dog next to a cat\n\nthe background\na cup on a table\n", encoding="utf-8")
     r = runner.invoke(cli, ["frames", "--batch", str(f)])
     assert r.exit_code == 0, r.output
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert len(lines) == 4
     assert lines[0]["entities"][0]["label"] == "dog"
     assert set(lines[1]) == {"text", "error"} and lines[1]["text"] == "" and "empty" in lines[1]["error"]
-    assert "error" in lines[2] and lines[2]["text"] == "the sky"
+    assert "error" in lines[2] and lines[2]["text"] == "the background"
     assert lines[3]["frames"][0]["relation"] == "on"
 
 

@@ -93,8 +93,9 @@ def test_words_left_out_are_in_the_description_record():
 
 
 @pytest.mark.parametrize(("text", "says"), [
-    ("A balcony view over the city.", "'city' names the setting, not an object"),
-    ("The sand of the beach is wet.", "'sand', 'beach' name the setting, not an object"),
+    # (a setting a backdrop draws is drawn alone: "the sand of the beach", tests/language/test_setting_alone.py)
+    ("Nothing but darkness.", "'darkness' names no object and no setting a backdrop draws"),
+    ("Far in the background.", "'background' names no object and no setting a backdrop draws"),
     ("Some stuff and a few items.", "'stuff': too general to draw: name the stuff"),
     ("A photo of a nice area.", "'photo': the picture itself"),
 ])

@@ -317,14 +317,15 @@ def test_too_long_is_refused_unparsed(monkeypatch):
         parse_description("a dog " * (MAX_TEXT_CHARS // 5))
 
 
-@pytest.mark.parametrize("text", ["the sky is blue", "it is a beautiful day", "left, right, top!", "42"])
+@pytest.mark.parametrize("text", ["the weather is mild", "it is a beautiful day", "left, right, top!", "42"])
 def test_no_drawable_object(text: str):
     with pytest.raises(SketchbotInputError, match="no drawable object"):
         parse_description(text)
 
 
 def test_batch_keeps_order_and_errors_in_place():
-    out = parse_descriptions(["a dog next to a cat", "", "the sky", "a cup on a table", "x" * (MAX_TEXT_CHARS + 1)])
+    out = parse_descriptions(["a dog next to a cat", "", "the foreground", "a cup on a table",
+                              "x" * (MAX_TEXT_CHARS + 1)])
     assert len(out) == 5
     assert [type(o).__name__ for o in out] == [
         "Description", "SketchbotInputError", "SketchbotInputError", "Description", "SketchbotInputError"
