@@ -225,6 +225,10 @@ function renderFidelity(scene) {
   panel.innerHTML = "";
   const report = scene.fidelity;
   if (!report) return;
+  if (report.setting_alone) {
+    // the text names a setting and nothing the library can draw (or an edit removed the last object)
+    panel.appendChild(el("p", {}, `No object is drawn: the drawing is the ${scene.context} backdrop alone.`));
+  }
   panel.appendChild(table(["Agent", "Relation", "Theme", "Shown", "Why"],
     report.relations.map((r) => [r.agent, r.relation, r.themes.join(" and "),
       r.shown ? "yes" : "no", r.why || ""])));

@@ -159,6 +159,29 @@ def test_describe_edit_download(server, browser, tmp_path):
     page.close()
 
 
+def test_a_setting_alone_is_drawn_and_said(server, browser):
+    # a setting and nothing to draw in it: the backdrop's lines are drawn, the page says there is no object
+    page = new_page(browser)
+    page.goto(server + "/")
+    page.fill("#text", "An empty road late at night.")
+    page.click("#draw")
+    # (attached, not visible: the kerbs are straight lines, whose boxes have no height)
+    page.wait_for_selector("#drawing-frame svg path", state="attached", timeout=120_000)
+    assert page.locator("#drawing-frame svg path").count() >= 3
+    assert "backdrop alone" in page.inner_text("#warnings")
+    page.click("#tab-fidelity")
+    assert "the road backdrop alone" in page.locator("#panel-fidelity").inner_text()
+    page.fill("#edit-text", "add a car on the road")
+    page.click("#edit")
+    page.wait_for_function("() => document.querySelector('#downloads span')?.textContent.includes('Revision 2')",
+                           timeout=120_000)
+    assert "backdrop alone" not in page.locator("#panel-fidelity").inner_text()
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / "page-setting-alone.png"), full_page=True)
+    assert csp_violations(page) == []
+    page.close()
+
+
 def test_errors_are_shown_next_to_the_box(server, browser):
     page = new_page(browser)
     page.goto(server + "/")
