@@ -270,6 +270,9 @@ def _resolve(m: Mention, doc: Doc, entities: Sequence[Entity], text: str, unders
     """The entity id a phrase of an edit names, or an error that lists the scene's objects."""
     known = ", ".join(e.id for e in entities) or "none"
     if m.kind == "pronoun":
+        if not entities:  # a setting alone, or every object removed: "it" is nothing yet
+            raise _fail(text, understood, f"the scene has no object yet for '{m.text}' to name; add one first "
+                        "('add a dog')")
         if len(entities) == 1:
             return entities[0].id
         if previous is not None and m.pronoun != "they":  # "them" after "add two birds" is not one bird

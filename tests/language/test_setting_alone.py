@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from app.errors import SketchbotInputError
-from app.language import parse_description
+from app.language import EditKind, parse_description, parse_edit
 from tests.language.library_labels import PICTURED
 
 
@@ -62,3 +62,14 @@ def test_an_object_still_decides_the_setting_not_the_backdrop_words():
     # an object to draw: the setting is inferred as before (the backdrop word is no setting of its own here)
     d = read("A cat sleeps by a white wall.")
     assert [e.label for e in d.entities] == ["cat"] and d.context is None
+
+
+@pytest.mark.parametrize("edit", ["make it a little bigger", "move it to the right"])
+def test_it_in_an_edit_of_a_setting_alone_says_there_is_no_object_yet(edit):
+    with pytest.raises(SketchbotInputError, match="the scene has no object yet for 'it' to name; add one first"):
+        parse_edit(edit, read("A bare white wall.").entities)
+
+
+def test_an_edit_of_a_setting_alone_adds_its_first_object():
+    command = parse_edit("add a clock on the wall", read("A bare white wall.").entities)
+    assert command.kind is EditKind.ADD and command.new_entity is not None and command.new_entity.label == "clock"
