@@ -553,6 +553,20 @@ SEAT: dict[str, tuple[float, float, float]] = {
     # (a sloping deck: the stretch near one height, the speedboat's behind its windscreen, the motor boat's middle)
     "om:26F5": (18.0, 56.0, 39.3), "om:1F6A4": (12.0, 36.0, 36.6), "om:1F6E5": (20.0, 44.0, 40.2),
     "om:1F6F6": (10.0, 62.0, 26.4), "om:1F6A2": (33.0, 45.0, 24.6), "om:1F6F3": (16.0, 56.0, 30.0),
+    # dishes and boards seen from above the front: what is on them rests on the face they show, not on the top
+    # of the picture, which is the back rim ("a sandwich on a plate" stood on the far edge, above the dish). Their
+    # line is the row six tenths of the way from the back rim's outer edge to the front rim down the middle column
+    # (a thing's front foot is nearer the viewer than the dish's middle), spanning the dish's floor at that row (a
+    # plate's well, a tray's floor inside its rim, a board without its handle), read off the rendered line art as
+    # the seats' lines are. The plate with cutlery (1F37D) is seen from above: the row is as far down its circle.
+    "sb:plate": (20.0, 52.0, 39.0), "om:1F37D": (24.0, 48.0, 40.0), "sb:blue-rimmed plate": (18.0, 54.0, 41.0),
+    "sb:tray": (16.0, 56.0, 36.0), "sb:wooden tray": (16.0, 56.0, 31.0), "sb:round tray": (13.0, 59.0, 46.0),
+    "sb:cutting board": (8.0, 50.0, 34.0), "sb:flat cutting board": (14.0, 58.0, 47.0),
+    "sb:round cutting board": (10.0, 58.0, 39.0),
+    # bridges seen from the side: the deck, the top of the outline under the railing (what is on a bridge drives
+    # or walks there, not on the top of the railing); the humpback footbridge's curved deck the stretch near its
+    # crown
+    "sb:bridge": (4.0, 68.0, 29.0), "sb:arch bridge": (4.0, 68.0, 31.0), "sb:humpback footbridge": (26.0, 46.0, 31.5),
 }
 
 #: The windows of every picture of a vehicle one rides inside (car, taxi, police car, bus, truck, train, tram,
@@ -3954,9 +3968,11 @@ def _write_docs(out: Path, assets: list[dict[str, object]]) -> None:
         "`facing` (left or right: the way the picture's subject looks or travels as drawn; null when it faces the",
         "viewer or has no front), which the scene stage mirrors to the facing its layout asks for; `scale` (only",
         "for pictures of a head alone) the share of the layout box the picture is drawn at.",
-        "`seat` (the pictures of seats and mounts: sofa, chair, bench, toilet, horse, bicycle, ...) is [x0, x1, y]",
-        "in the same units: the top of the surface one sits on as drawn (a cushion, the back where a saddle goes, a",
-        "saddle; a bed's blanket). `pose` (`seated`, `lying`) marks a picture of a person in a pose, offered only",
+        "`seat` (the pictures of seats and mounts: sofa, chair, bench, toilet, horse, bicycle, ...; and of what things",
+        "stand on: boats, plates, trays, cutting boards, bridges) is [x0, x1, y] in the same units: the top of the",
+        "surface one sits on as drawn (a cushion, the back where a saddle goes, a saddle; a bed's blanket; a deck), or",
+        "the face of a dish or a board seen from above the front, below its back rim, where what is on it rests.",
+        "`pose` (`seated`, `lying`) marks a picture of a person in a pose, offered only",
         "by `EmbeddedLibrary.posed` and ranked after the label's ordinary pictures; a posed picture also has `hip`",
         "[x, y], the point that rests on the seat (a lying figure's underside at the hip), and `stature`, the height",
         "the same figure has standing (scale = standing box height / stature).",

@@ -638,12 +638,14 @@ class SceneGenerator:
         drawn above the highest point of its support's silhouette under the middle of it is lowered onto it
         (sunk by :data:`RESTING_SINK` of its height, as a thing sits on a surface); one already touching or
         sunk in is left where it is. A support whose picture records the surface things stand on (a seat, a
-        saddle, a boat's deck: ``Asset.seat``) carries them there when it is under the thing's middle: a dog "on
-        a boat" stands on the deck, not on the top of the sail, which is the silhouette's highest point above
-        it. Supports are settled before what is on them. ``movable`` (after an edit): only those of it are rested
-        (a new picture of a sofa: the cat on it); all when None. ``settle``: raised onto the surface too when sunk in
-        (an edit re-placed it on a new picture by its place in the old one's box, which says nothing of where the
-        new one's back or top is: a bird on a grazing horse, whose back is lower in its box than a standing one's)."""
+        saddle, a boat's or a bridge's deck, the face of a plate, a tray or a cutting board: ``Asset.seat``)
+        carries them there when it is under the thing's middle: a dog "on a boat" stands on the deck, not on the
+        top of the sail, which is the silhouette's highest point above it; a sandwich on a plate on the plate's
+        well, not on its back rim. Supports are settled before what is on them. ``movable`` (after an edit): only
+        those of it are rested (a new picture of a sofa: the cat on it); all when None. ``settle``: raised onto the
+        surface too when sunk in (an edit re-placed it on a new picture by its place in the old one's box, which
+        says nothing of where the new one's back or top is: a bird on a grazing horse, whose back is lower in its
+        box than a standing one's)."""
         at = {d.instance.id: k for k, d in enumerate(drawn)}
         supports: dict[str, list[str]] = {}
         for r in layout.relations:

@@ -88,8 +88,13 @@ def test_a_seat_line_lies_on_the_top_of_a_drawn_surface(library: EmbeddedLibrary
             assert on >= len(columns) - 2, (a.id, a.seat, on)
 
 
+#: Dishes, trays, boards and bridges: their line is the face or the deck they show, under a back rim or a railing
+#: (tests/scene/test_library_surfaces.py), not the outline's top edge.
+SURFACE_LABELS = ("plate", "tray", "cutting board", "bridge")
+
+
 def test_pictures_without_a_seat_have_no_seat_line(library: EmbeddedLibrary) -> None:
-    seats = {a.id for lab in _seat_labels(library) for a in _pictures(library, lab)}
+    seats = {a.id for lab in (*_seat_labels(library), *SURFACE_LABELS) for a in _pictures(library, lab)}
     assert {a.id for a in library.assets.values() if a.seat is not None} == seats
 
 

@@ -76,3 +76,49 @@ def test_a_thing_on_a_boat_stands_on_its_deck(pipeline: Pipeline, text: str, thi
         assert abs((y + h) - (deck.y + RESTING_SINK * h)) <= max(3, int(0.03 * h))
     # and never floating above the boat's picture
     assert surface_under(pipeline, scene, thing, support) - (y + h) <= max(2, int(0.02 * h))
+
+
+DISH_SENTENCES = [
+    ("A pear sits on a plate.", "pear_1", "plate_1"),
+    ("A teapot on a tray.", "teapot_1", "tray_1"),
+    ("A loaf of bread on a cutting board.", "bread_1", "cutting_board_1"),
+    ("A truck on a bridge.", "truck_1", "bridge_1"),
+]
+
+
+def _rests_on_the_recorded_face(pipeline: Pipeline, scene, thing: str, support: str) -> None:
+    g = pipeline.generator
+    drawn = {x.instance.id: x for x in g.drawn_of(scene)}
+    asset = g.library_asset(drawn[support])
+    assert asset is not None and asset.seat is not None, asset
+    face = seat_of(drawn[support], asset)
+    x, y, w, h = scene.instance(thing).box_px
+    assert face.x0 <= x + w / 2 <= face.x1  # the layout puts it over the middle of the dish, the deck
+    # the foot on the face the picture shows, as a thing sits on a surface
+    assert abs((y + h) - (face.y + RESTING_SINK * h)) <= max(3, int(0.03 * h)), (y + h, face.y)
+    # so well below the back rim or the railing, the top of the picture under it: not standing on that edge
+    assert (y + h) - surface_under(pipeline, scene, thing, support) >= 0.1 * scene.instance(support).box_px[3]
+
+
+@pytest.mark.parametrize(("text", "thing", "support"), DISH_SENTENCES)
+@pytest.mark.parametrize("seed", range(3))
+def test_a_thing_on_a_dish_a_board_or_a_bridge_rests_on_its_face(pipeline: Pipeline, text: str, thing: str,
+                                                                  support: str, seed: int) -> None:
+    # the face recorded with each picture of a plate, a tray, a cutting board, the deck of a bridge's; before, the
+    # pear stood on the plate's back rim, the truck on the top of the railing
+    d, lay = pipeline.plan(text, seed)
+    scene = pipeline.generator.generate(lay, d, seed=seed)
+    _rests_on_the_recorded_face(pipeline, scene, thing, support)
+
+
+@pytest.mark.parametrize(("text", "thing", "support"), DISH_SENTENCES)
+def test_a_thing_stays_on_the_face_of_every_picture_of_its_dish(pipeline: Pipeline, text: str, thing: str,
+                                                                 support: str) -> None:
+    # "replace the plate" twice reaches the label's second and third pictures, each with its own face
+    state = pipeline.create(text, seed=0)
+    seen = set()
+    for _ in range(3):
+        seen.add(state.scene.instance(support).asset.asset_id)
+        _rests_on_the_recorded_face(pipeline, state.scene, thing, support)
+        state = pipeline.edit(state, f"replace the {support.rsplit('_', 1)[0].replace('_', ' ')}")
+    assert len(seen) == 3
