@@ -144,7 +144,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
     "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
-    "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s"]),
+    "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s", "sb:slice of cherry pie"]),
     "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s", "sb:soda can"]),
     "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F", "sb:halved apple"]),
     "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F", "sb:walking bear"]),
@@ -353,8 +353,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                      ["road", "street", "city"], ["sb:street light", "sb:lantern street light",
                                                       "sb:twin lamp post"]),
     "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion", "sb:two pillows"]),
-    "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
-    "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
+    "leaf": ([], ["plant"], ["om:1F341", "om:1F343", "sb:green oak leaf"]),
+    "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather", "sb:peacock feather"]),
     "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
     "flamingo": ([], ["animal", "bird"], ["om:1F9A9", "sb:feeding flamingo"]),
     "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A", "sb:peacock in profile"]),
@@ -374,15 +374,15 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
-    "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer"]),
+    "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer", "sb:bottle of beer"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack", "sb:tossed pancake"]),
     "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
-    "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar"]),
-    "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti"]),
+    "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar", "sb:heart box of chocolates"]),
+    "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti", "sb:nest of spaghetti"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
     "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
-    "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile"]),
+    "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile", "sb:fallen log"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
@@ -390,13 +390,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
-    "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate"]),
+    "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate", "sb:salad in a wooden bowl"]),
     "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp"]),
-    "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries"]),
+    "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries", "sb:basket of fries"]),
     "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace", "sb:stone fireplace"]),
-    "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig"]),
+    "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig", "sb:bowl of olives"]),
     "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
-    "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge"]),
+    "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge", "sb:flowering hedge"]),
     "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch", "sb:blossom branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay"]),
     "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin"]),
@@ -408,7 +408,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
-    "meat": (["steak"], ["food"], ["om:1F969", "om:1F356"]),
+    "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
     "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
@@ -3466,6 +3466,172 @@ SKETCHBOT_SVGS.update({  # third pictures for library labels that had two (group
         'path d="M28 7C26 18 26 30 28 38M39 6.5V38M50 7C52 18 52 30 50 38"|'
         'path d="M22 45v18M13 54h18M54 42v22M43 53h22M15.5 47.5l13 13M28.5 47.5l-13 13M46 45l16 16M62 45l-16 16"|'
         'circle cx="22" cy="54" r="2"|circle cx="54" cy="53" r="2"'),
+})
+
+
+# --- Third pictures, round thirds6 (issue 12: "a second and third picture for every label that has one", so that
+# "replace the X" twice shows three pictures): food, plants and things outside COCO that had two, drawn for
+# sketchbot, each another kind or view of the thing.
+def _t6_heart(cx: float, top: float, s: float, dy: float = 0.0) -> str:
+    """A heart 64 x 53 times ``s`` whose top is at ``top`` (an element without paint); ``dy`` lowers its lower
+    contour alone, so that the heart and that strip between the two contours make a box's wall."""
+    def p(x: float, y: float, low: bool = False) -> str:
+        return f"{_num(cx + (x - 36) * s)} {_num(top + (y - 7) * s + (dy if low else 0))}"
+
+    return (f'path d="M{p(36, 20)}C{p(34, 12)} {p(28, 7)} {p(20, 7)}C{p(11, 7)} {p(4, 14)} {p(4, 24)}'
+            f'C{p(4, 38, True)} {p(20, 48, True)} {p(36, 60, True)}C{p(52, 48, True)} {p(68, 38, True)} {p(68, 24)}'
+            f'C{p(68, 14)} {p(61, 7)} {p(52, 7)}C{p(44, 7)} {p(38, 12)} {p(36, 20)}z"')
+
+
+def _t6_heart_wall(cx: float, top: float, s: float, depth: float) -> str:
+    """The side wall under _t6_heart(cx, top, s): its lower contour and the same ``depth`` lower, closed."""
+    def p(x: float, y: float, d: float = 0.0) -> str:
+        return f"{_num(cx + (x - 36) * s)} {_num(top + (y - 7) * s + d)}"
+
+    return (f'path d="M{p(4, 24)}C{p(4, 38)} {p(20, 48)} {p(36, 60)}C{p(52, 48)} {p(68, 38)} {p(68, 24)}'
+            f'V{_num(top + 17 * s + depth)}C{p(68, 38, depth)} {p(52, 48, depth)} {p(36, 60, depth)}'
+            f'C{p(20, 48, depth)} {p(4, 38, depth)} {p(4, 24, depth)}z"')
+
+
+def _t6_nest(cx: float, cy: float, r0: float, r1: float, turns: float, squash: float, n: int = 60) -> str:
+    """A spiral line squashed to ``squash`` of its width (an element without paint): spaghetti twirled into a nest
+    seen from above at a slant."""
+    pts = []
+    for k in range(n):
+        a = k / (n - 1) * turns * 2 * math.pi
+        r = r0 + (r1 - r0) * k / (n - 1)
+        pts.append(f"{_num(cx + r * math.cos(a))} {_num(cy + squash * r * math.sin(a))}")
+    return 'path d="M' + "L".join(pts) + '"'
+
+def _t6_mound(cx: float, base: float, rx: float, ry: float, bumps: int, depth: float) -> str:
+    """A heap with a bumpy top over a straight base (an element without paint): the upper half of an ellipse
+    whose radius swells ``bumps`` times by ``depth``, closed along the base, where the bowl's rim hides it."""
+    pts = []
+    for k in range(bumps * 8 + 1):
+        t = math.pi * (1 + k / (bumps * 8))
+        f = 1 + depth * abs(math.sin(bumps * (t - math.pi)))
+        pts.append((cx + rx * math.cos(t) * (1 if k in (0, bumps * 8) else f), base + ry * f * math.sin(t)))
+    return 'path d="M' + "L".join(f"{_coord(x)} {_coord(y)}" for x, y in pts) + 'z"'
+
+
+def _t6_lobed_leaf(cx: float, base: float, length: float, width: float, lobes: int, depth: float) -> str:
+    """An oak leaf standing on its stalk (an element without paint): an outline from the stalk up to the tip
+    and down again, its half-width swelling into ``lobes`` rounded lobes a side, cut in by ``depth``, the right
+    side's lobes half a lobe higher than the left's, as an oak's alternate."""
+    n = lobes * 12
+
+    def half(phase: float) -> list[tuple[float, float]]:
+        out = []
+        for k in range(n + 1):
+            t = k / n
+            w = width * math.sin(math.pi * t ** 0.8) ** 0.6
+            w *= 1 - depth * (1 - abs(math.sin(lobes * math.pi * t + phase)))
+            out.append((w, base - length * t))
+        return out
+
+    pts = ([(cx - w, y) for w, y in half(0.0)]
+           + [(cx + w, y) for w, y in reversed(half(math.pi / 2)[:-1])])
+    return 'path d="M' + "L".join(f"{_coord(x)} {_coord(y)}" for x, y in pts) + 'z"'
+
+
+SKETCHBOT_SVGS.update({
+    "heart box of chocolates": _art(  # an open heart-shaped red box seen from above, chocolates in gold cups
+        [("#d22f27", _t6_heart_wall(36, 6, 1, 6)), ("#ea5a47", _t6_heart(36, 6, 1)),
+         ("#f1b31c", _t6_heart(36, 12, 0.8)),
+         *((fill, f'circle cx="{x}" cy="{y}" r="5.5"') for fill, x, y in (
+             ("#6a462f", 23, 24), ("#a57939", 49, 24), ("#a57939", 29, 37), ("#6a462f", 43, 37),
+             ("#6a462f", 36, 48)))],
+        '|'.join(f'path d="M{x - 3} {y}c1.5-1.5 2.5 1.5 4 0s1.5 1.5 2.5 0"' for x, y in ((23, 24), (49, 24), (29, 37),
+                                                                                         (43, 37), (36, 48)))),
+    "nest of spaghetti": _art(  # a nest of spaghetti in a shallow white bowl seen from above, sauce and basil on top
+        [("#ffffff", 'ellipse cx="36" cy="34" rx="32" ry="22"'),
+         ("#fcea2b", _frilled_ellipse(36, 34, 24, 16, 9, 0.07)),
+         ("#d22f27", 'path d="M27 33c-1-3 2-5 4-5 1-2 5-2.5 7-1.5 3-1 7 1 7 3.5 2 1 1 4-1 4.5-1 2-4 2.5-6 1.5'
+                     '-2 1-5 1-6-.5-3 0-5-1-5-2.5z"'),
+         ("#5c9e31", 'path d="M40 29c2-7 10-10 17-9-2 7-10 10-17 9z"')],
+        _t6_nest(36, 34, 12, 22, 1.9, 0.66) + '|path d="M40 29c6-2 12-5 17-9"|'
+        'path d="M4 34c0 14 14.3 26 32 26s32-12 32-26"',
+        fills=(("#d0cfce", 'path d="M4 34c0 14 14.3 26 32 26s32-12 32-26z"'),)),
+    "salad in a wooden bowl": _art(  # a wooden bowl heaped with lettuce, tomato and cucumber, on a foot
+        [("#6a462f", 'path d="M27 56h18l3 7H24z"'),
+         ("#5c9e31", _t6_mound(36, 40, 28, 25, 7, 0.1)),
+         ("#b1cc33", 'path d="M20 36c-2-7 3-13 9-13 0 6-4 11-9 13zM61 34c1-6-1-11-6-13-1 5 1 10 6 13z"'),
+         ("#d22f27", 'circle cx="31" cy="32" r="5"'), ("#d22f27", 'circle cx="52" cy="36" r="4.5"'),
+         ("#ffffff", 'circle cx="42" cy="25" r="4.5"'), ("#b1cc33", 'circle cx="42" cy="25" r="2.5"'),
+         ("#ffffff", 'circle cx="19" cy="37.5" r="4"'), ("#b1cc33", 'circle cx="19" cy="37.5" r="2"'),
+         ("#a57939", 'path d="M6 40h60c0 12-13 19-30 19S6 52 6 40z"')],
+        'path d="M11 47c14 4 36 4 50 0"|path d="M31 29v6M28 32h6M52 33.5v5M49.5 36h5"|'
+        'path d="M22 33l5-7M60 31l-4-8"|path d="M26 20c1-2 3-3 5-3.5"'),
+    "slice of cherry pie": _art(  # a slice of pie seen from its side: a golden top, cherries in its cut face
+        [("#f4aa41", 'path d="M6 48L66 34V50L6 64z"'),
+         ("#d22f27", 'path d="M6 51L66 37V46L6 60z"'),
+         ("#f1b31c", 'path d="M6 48L44 17C55 18 64 26 66 34z"'),
+         ("#f4aa41", 'path d="M43 14C56 14 68 22 69 35C69 38 67 40 64 39C62 29 55 22 44 20C41 19 40 15 43 14z"')],
+        'path d="M6 51L66 37M6 60L66 46"|'
+        'path d="M30 37l6-4M42 33l6-4M38 26l5-3"|'
+        + '|'.join(f'path d="M{x} {y}c-1.5 0-2.5-1-2.5-2s1-2 2.5-2 2.5 1 2.5 2-1 2-2.5 2z"' for x, y in
+                   ((18, 55), (31, 52), (44, 49), (57, 46)))),
+    "bowl of olives": _art(  # a little blue bowl heaped with green and black olives, two olive leaves tucked in
+        [("#b1cc33", 'path d="M57 33c2-6 6-10 12-12-1 6-5 11-12 12z"'),
+         ("#b1cc33", 'path d="M15 31C11 27 5 25 1 26c3 4 8 6 14 5z"'),
+         *((fill, f'ellipse cx="{x}" cy="{y}" rx="6.5" ry="4.5" transform="rotate({r} {x} {y})"')
+           for fill, x, y, r in (
+               ("#3f3f3f", 15, 37.5, -25), ("#5c9e31", 28, 37.5, 10), ("#3f3f3f", 41, 37.5, -10),
+               ("#5c9e31", 54, 37.5, 25), ("#5c9e31", 22, 27.5, 20), ("#3f3f3f", 35, 27.5, -5),
+               ("#5c9e31", 48, 27.5, -20))),
+         ("#61b2e4", 'path d="M6 42h60c0 12-13 20-30 20S6 54 6 42z"')],
+        'path d="M12 48c14 4 34 4 48 0"|path d="M59 31c3-4 6-7 10-10M13 30C9 28 5 27 1 26"|'
+        'path d="M12 35c1-1 2-1.5 3-1.5M38 35.5c1-1 2-1.5 3-1.5M32 25.5c1-1 2-1.5 3-1.5"'),
+    "bottle of beer": _art(  # a brown bottle of beer, long in the neck: a gold cap and neck label, an oval label
+        [("#6a462f", 'path d="M32 7h8v16c0 5 8 8 8 15v25c0 2-1 3-3 3H27c-2 0-3-1-3-3V38c0-7 8-10 8-15z"'),
+         ("#f1b31c", 'path d="M32 14h8v8h-8z"'), ("#f1b31c", 'path d="M31 3h10v5H31z"'),
+         ("#fcea2b", 'ellipse cx="36" cy="48" rx="9" ry="7"')],
+        'path d="M31.5 46h9M33 50h6"|path d="M28 34c-1 1.5-1 3-1 5M27.5 58v3"'),
+    # a salami lying with its cut end to the right, tied round with string, two slices in front, peppercorns in them;
+    # its flecks of fat are colour alone, inside the outlines (white: the pen draws them as nothing)
+    "salami": tuple(layer + extra for layer, extra in zip(_art(
+        [("#d22f27", 'path d="M16 20H60V44H16C10 44 6 38 6 32S10 20 16 20z"'),
+         ("#ea5a47", 'ellipse cx="60" cy="32" rx="5" ry="12"'),
+         ("#ea5a47", 'ellipse cx="24" cy="55" rx="11" ry="7"'),
+         ("#ea5a47", 'ellipse cx="49" cy="56" rx="11" ry="7"')],
+        'path d="M6 32H2M3 28l3 4-3 4"|path d="M22 20c1.5 8 1.5 16 0 24M34 20c1.5 8 1.5 16 0 24'
+        'M46 20c1.5 8 1.5 16 0 24"|'
+        'path d="M24 55h0M50 56h0M18 59h0M31 58h0M43 53h0M55 59h0"'), (
+        "".join(f'<circle cx="{x}" cy="{y}" r="1.2" fill="#ffffff"/>' for x, y in (
+            (59, 26), (61, 33), (59, 38), (20, 52), (28, 54), (24, 59), (15, 55), (46, 56), (53, 53), (48, 60),
+            (57, 56.5), (40, 57))), ""), strict=True)),
+    "fallen log": _art(  # a log lying on its side: dark bark, its cut end to the left with rings, a broken stub
+        [("#6a462f", 'path d="M50 34l4-12h6l-1 12z"'),
+         ("#a57939", 'path d="M14 30H60c5 0 8 8 8 15s-3 15-8 15H14z"'),
+         ("#f4aa41", 'ellipse cx="14" cy="45" rx="9" ry="15"'),
+         ("#debb90", 'ellipse cx="54" cy="22" rx="3" ry="1.5"')],
+        'ellipse cx="14" cy="45" rx="5" ry="9"|ellipse cx="14" cy="45" rx="1.5" ry="3"|'
+        'path d="M28 37c8-1 14 1 22 0M30 52c8 1 16-1 24 0M40 44c6 0 10 1 16 0"'),
+    "green oak leaf": _art(  # a green oak leaf on its stalk: rounded lobes, a midrib and a vein to each lobe
+        [("#6a462f", 'path d="M35 58h2v9h-2z"'), ("#5c9e31", _t6_lobed_leaf(36, 60, 56, 22, 4, 0.55))],
+        'path d="M36 59V12"|path d="M36 58l-11-5M36 44l-14-5M36 30l-12-5M36 51l12-5M36 37l13-5M36 23l9-5"'),
+    # a long low hedge clipped round on top, in flower: its blossoms are colour alone, inside the outline
+    "flowering hedge": tuple(layer + extra for layer, extra in zip(_art(
+        [("#5c9e31", 'path d="M3 62V40C3 33 8 30 13 32C16 27 23 27 26 31C29 27 36 27 39 31C42 27 49 27 52 31'
+                     'C55 27 62 28 64 33C68 33 69 37 69 40V62z"')],
+        'path d="M3 62h66"|path d="M13 32c-1 2-1 4 0 6M26 31c-1 2-1 4 0 6M39 31c-1 2-1 4 0 6M52 31c-1 2-1 4 0 6"|'
+        'path d="M10 46c2-1.5 4-1.5 6 0M30 52c2-1.5 4-1.5 6 0M50 45c2-1.5 4-1.5 6 0M20 57c2-1.5 4-1.5 6 0'
+        'M44 57c2-1.5 4-1.5 6 0M60 54c2-1.5 4-1.5 6 0"'), (
+        "".join(f'<circle cx="{x}" cy="{y}" r="1.4" fill="{fill}"/>' for fill, x, y in (
+            ("#ffffff", 9, 37), ("#ffa7c0", 19, 33), ("#ffffff", 32, 34), ("#ffa7c0", 45, 33), ("#ffffff", 58, 34),
+            ("#ffa7c0", 22, 42), ("#ffffff", 40, 42), ("#ffa7c0", 62, 41), ("#ffffff", 15, 52), ("#ffa7c0", 42, 49),
+            ("#ffffff", 55, 51), ("#ffa7c0", 9, 58), ("#ffffff", 33, 59), ("#ffa7c0", 29, 45))), ""), strict=True)),
+    "basket of fries": _art(  # french fries heaped in a red plastic basket, seen from the side
+        [("#fcea2b", 'path d="M12 33l5-24 4 1-4 23zM20 33l2-26h4l-1 26zM28 33l1-24h4l-1 24zM36 33l3-27 4 .5-2 26.5z'
+                     'M44 33l5-23 4 1-4 22zM51 33l7-19 3.5 1.5-6 17.5z"'),
+         ("#d22f27", 'path d="M6 33h60l-5 28H11z"')],
+        'path d="M14 40h44M15 47h42M16 54h40"|path d="M22 33v28M36 33v28M50 33v28"'),
+    "peacock feather": _art(  # a peacock feather, on a slant: a bare quill, a green vane round a blue and gold eye
+        [("#6a462f", 'path d="M35 51h2v17h-2z"'),
+         ("#5c9e31", 'path d="M36 52C30 44 21 31 21 20C21 10 28 4 36 4S51 10 51 20C51 31 42 44 36 52z"'),
+         ("#f1b31c", 'ellipse cx="36" cy="20" rx="10" ry="12"'), ("#61b2e4", 'ellipse cx="36" cy="21" rx="6.5" ry="8"'),
+         ("#1e50a0", 'ellipse cx="36" cy="22" rx="3.5" ry="4.5"')],
+        'path d="M36 32V51"|path d="M36 46l-4-4M36 46l4-4M36 39l-6-5M36 39l6-5"', transform="rotate(30 36 36)"),
 })
 
 

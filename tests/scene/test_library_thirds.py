@@ -51,6 +51,12 @@ THIRDS = {
     "branch": "sketchbot-blossom-branch", "swing": "sketchbot-tyre-swing", "rabbit": "sketchbot-front-rabbit",
     "egg": "sketchbot-halved-boiled-egg", "pancake": "sketchbot-tossed-pancake", "pottery": "sketchbot-earthenware-jug",
     "palm tree": "sketchbot-leaning-palm-tree", "drink": "sketchbot-soda-can",
+    # labels outside COCO that had two, round thirds6: food, drink, a log, a leaf, a hedge, a feather
+    "chocolate": "sketchbot-heart-box-of-chocolates", "spaghetti": "sketchbot-nest-of-spaghetti",
+    "salad": "sketchbot-salad-in-a-wooden-bowl", "pie": "sketchbot-slice-of-cherry-pie",
+    "olive": "sketchbot-bowl-of-olives", "beer": "sketchbot-bottle-of-beer", "meat": "sketchbot-salami",
+    "log": "sketchbot-fallen-log", "leaf": "sketchbot-green-oak-leaf", "hedge": "sketchbot-flowering-hedge",
+    "french fries": "sketchbot-basket-of-fries", "feather": "sketchbot-peacock-feather",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
