@@ -143,7 +143,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
-    "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
+    "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s", "sb:double cheeseburger"]),
     "pie": (["tart"], ["food"], ["om:1F967", "as:e_0s", "sb:slice of cherry pie"]),
     "drink": (["soda", "juice", "soft drink", "beverage"], ["food", "drink"], ["om:1F964", "as:e_6s", "sb:soda can"]),
     "apple": ([], ["food", "fruit"], ["om:1F34E", "om:1F34F", "sb:halved apple"]),
@@ -235,8 +235,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cake": (["birthday cake"], ["food"], ["om:1F382", "om:E0C7", "om:1F370"]),
     "banana": ([], ["food", "fruit"], ["om:1F34C", "sb:bananas", "sb:half-peeled banana"]),
     "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0", "sb:orange wedge"]),
-    "pear": ([], ["food", "fruit"], ["om:1F350", "sb:pear"]),
-    "grapes": (["grape"], ["food", "fruit"], ["om:1F347", "sb:bunch of grapes"]),
+    "pear": ([], ["food", "fruit"], ["om:1F350", "sb:pear", "sb:halved pear"]),
+    "grapes": (["grape"], ["food", "fruit"], ["om:1F347", "sb:bunch of grapes", "sb:green grapes"]),
     "strawberry": ([], ["food", "fruit"], ["om:1F353", "sb:strawberry"]),
     "watermelon": ([], ["food", "fruit"], ["om:1F349", "sb:whole watermelon"]),
     "broccoli": ([], ["food", "vegetable"], ["om:1F966", "sb:broccoli", "sb:broccoli spear"]),
@@ -3632,6 +3632,36 @@ SKETCHBOT_SVGS.update({
          ("#f1b31c", 'ellipse cx="36" cy="20" rx="10" ry="12"'), ("#61b2e4", 'ellipse cx="36" cy="21" rx="6.5" ry="8"'),
          ("#1e50a0", 'ellipse cx="36" cy="22" rx="3.5" ry="4.5"')],
         'path d="M36 32V51"|path d="M36 46l-4-4M36 46l4-4M36 39l-6-5M36 39l6-5"', transform="rotate(30 36 36)"),
+    "green grapes": _art(  # a bunch of green grapes hanging from its stalk, a vine leaf beside it
+        [("#6a462f", 'path d="M35 16l2-11h2.5l-2 11z"'),
+         ("#5c9e31", 'path d="M35 12C28 4 18 2 9 6c4 7 13 10 26 6z"'),
+         *(("#b1cc33", f'circle cx="{x}" cy="{y}" r="5.4"') for x, y in (
+             (21, 21), (31, 21), (41, 21), (51, 21), (26, 30), (36, 30), (46, 30), (21, 39), (31, 39), (41, 39),
+             (51, 39), (26, 48), (36, 48), (46, 48), (31, 57), (41, 57), (36, 66)))],
+        'path d="M35 12C28 9 20 7 12 7"',
+        # the shade between the grapes, through the outer grapes' middles: the bunch hides what is behind it
+        fills=(("#5c9e31", 'path d="M21 21H51V39L46 48L41 57L36 66L31 57L26 48L21 39z"'),)),
+    # a double cheeseburger: a sesame bun, lettuce, two patties each under a slice of cheese; the seeds are colour
+    # alone, inside the bun's outline
+    "double cheeseburger": tuple(layer + extra for layer, extra in zip(_art(
+        [("#f4aa41", 'path d="M8 25C8 13 20 7 36 7S64 13 64 25z"'),
+         ("#5c9e31", 'path d="M6 25h60v3l-4 3-4-3-4 3-4-3-4 3-4-3-4 3-4-3-4 3-4-3-4 3-4-3-4 3-4-3-4 3-4-3z"'),
+         ("#6a462f", 'path d="M10 31h52c2 0 3 1.5 3 3.5S64 38 62 38H10c-2 0-3-1.5-3-3.5S8 31 10 31z"'),
+         ("#fcea2b", 'path d="M5 38h62l-3 4H8z"'),
+         ("#6a462f", 'path d="M10 42h52c2 0 3 2 3 4.5S64 51 62 51H10c-2 0-3-2-3-4.5S8 42 10 42z"'),
+         ("#f4aa41", 'path d="M8 51h56v6c0 4-3 6-6 6H14c-3 0-6-2-6-6z"')]), (
+        "".join(f'<ellipse cx="{x}" cy="{y}" rx="1.6" ry="1" fill="#ffffff"/>' for x, y in (
+            (24, 15), (34, 12), (46, 14), (54, 19), (18, 21), (30, 19), (42, 20))), ""), strict=True)),
+    "halved pear": _art(  # a pear cut in half from stalk to base: its white flesh, the core and two pips
+        [("#6a462f", 'path d="M35 8.2V2h2.5v6.2z"'),
+         ("#b1cc33", 'path d="M36 8C30 8 28 14 28 20C28 28 14 34 14 48C14 58 24 66 36 66S58 58 58 48C58 34 44 28 44 20'
+                     'C44 14 42 8 36 8z"'),
+         ("#fff6d5", 'path d="M36 11.5C32 11.5 31 15 31 21C31 29 17.5 35 17.5 48C17.5 56 26 62.5 36 62.5'
+                     'S54.5 56 54.5 48C54.5 35 41 29 41 21C41 15 40 11.5 36 11.5z"'),
+         ("#f1e0a8", 'ellipse cx="36" cy="46" rx="7.5" ry="9.5"'),
+         ("#6a462f", 'path d="M36 38c-2 2-2.5 5-1.5 7 2-1 2.5-4 1.5-7z"'),
+         ("#6a462f", 'path d="M36 47c2 2 2.5 5 1.5 7-2-1-2.5-4-1.5-7z"')],
+        'path d="M36 14v22"'),
 })
 
 

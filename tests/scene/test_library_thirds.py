@@ -57,6 +57,7 @@ THIRDS = {
     "olive": "sketchbot-bowl-of-olives", "beer": "sketchbot-bottle-of-beer", "meat": "sketchbot-salami",
     "log": "sketchbot-fallen-log", "leaf": "sketchbot-green-oak-leaf", "hedge": "sketchbot-flowering-hedge",
     "french fries": "sketchbot-basket-of-fries", "feather": "sketchbot-peacock-feather",
+    "grapes": "sketchbot-green-grapes", "hamburger": "sketchbot-double-cheeseburger", "pear": "sketchbot-halved-pear",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
