@@ -180,20 +180,20 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant", "sb:trumpeting elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe", "sb:walking giraffe"]),
     "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra", "sb:grazing zebra"]),
-    "tiger": ([], ["animal", "zoo"], ["om:1F405", "sb:sitting tiger"]),
-    "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey"]),
+    "tiger": ([], ["animal", "zoo"], ["om:1F405", "sb:sitting tiger", "sb:lying tiger"]),
+    "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey", "om:1F9A7"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003", "sb:spotted fawn"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
-    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
+    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen", "sb:pecking hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit", "sb:front rabbit"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
-    "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433"]),
+    "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433", "om:1FACD"]),
     "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin"]),
     "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark"]),
     "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab", "sb:hermit crab"]),
@@ -356,7 +356,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
     "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
     "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
-    "flamingo": ([], ["animal", "bird"], ["om:1F9A9", "sb:feeding flamingo"]),
+    "flamingo": ([], ["animal", "bird"], ["om:1F9A9", "sb:feeding flamingo", "sb:resting flamingo"]),
     "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A", "sb:peacock in profile"]),
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose", "sb:resting goose"]),
     "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
@@ -463,6 +463,8 @@ FACING: dict[str, str] = {
         # the lying cat and dog, head on the left as their standing pictures have it
         "sb:lying cat", "sb:lying dog",
         "sb:resting duck", "sb:covered wagon",  # third pictures of library labels that had two (group 1)
+        # third pictures of animals that had two (round thirds5), head on the left like the label's others
+        "sb:pecking hen", "sb:lying tiger", "sb:resting flamingo",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -472,6 +474,7 @@ FACING: dict[str, str] = {
         "sb:blue wheelbarrow",  # it goes the way of its wheel
         "sb:wagon",  # the little wagon goes the way of its pull handle
         "om:E343",  # the push mower is pushed from its handle on the left
+        "om:1FACD",  # OpenMoji's orca leaps to the right (the whale's others face left)
     ), "right"),
     "sb:black cab": "left",
 }
@@ -3291,6 +3294,44 @@ SKETCHBOT_SVGS.update({
         'path d="M17.5 33.5c-2.5 5-3 11-2.5 16.5 0 2 1.5 4 4 4H56c4 0 7-5 7-11 0-7-5-12-15-12H28"',
         fills=(("#f4aa41", 'path d="M15 50c-1-7 0-13 3-18l12-1h18c10 0 15 5 15 12 0 6-3 11-7 11H19c-2.5 0-4-2-4-4z"'),
                ("#f4aa41", 'path d="M19.5 18L25 9l2.5 11.5z"'))),
+})
+
+
+# Third pictures, round thirds5: animals that had two pictures (issue 12: "a second and third picture for every
+# label that has one"), each another kind, pose or view of the animal, in profile with the head on the left like
+# the label's others (FACING), drawn for sketchbot with the helpers above (_art, _limb, _bezier).
+SKETCHBOT_SVGS.update({
+    "pecking hen": _art(  # a brown hen pecking at the ground, head down on the left: red comb, a dark tail up
+        [("#f1b31c", _limb([(38, 50), (38, 61), (34, 63)], 2.2)), ("#f1b31c", _limb([(38, 61), (42, 63)], 2.2)),
+         ("#f1b31c", _limb([(46, 50), (47, 61), (43, 63)], 2.2)), ("#f1b31c", _limb([(47, 61), (51, 63)], 2.2)),
+         ("#a57939", 'path d="M56 27C46 22 32 24 26 30C22 34 20 40 18 44C16 46 12 46 10 48C8 50 8 54 10 56C12 58 16 '
+                     '58 18 56C20 52 22 50 26 48C30 52 40 54 48 52C56 50 62 45 62 39C62 33 60 29 56 27z"'),
+         ("#d22f27", 'path d="M9 48C6 45 8 41 11 43C11 39 16 39 16 43C19 41 21 44 19 47z"'),
+         ("#f1b31c", 'path d="M9.5 51L4 57L11 56z"'), ("#d22f27", 'ellipse cx="13" cy="59" rx="1.8" ry="2"')],
+        'path d="M13.5 50.5h0"|path d="M30 38C36 46 46 48 54 42"|path d="M55 31C57 24 60 19 63 16M59 35C62 30 64 '
+        '26 65 22"|path d="M51.5 26C53 21 57 15 64 12C66 17 67 23 65 28C67 31 66 35 62.5 37"',
+        # the tail fans up behind the body: its edge is drawn where it shows
+        fills=(("#6a462f", 'path d="M50 32C52 22 57 15 64 12C66 17 67 23 65 28C67 31 66 35 62 39z"'),)),
+    "lying tiger": _art(  # a tiger lying down, head up on the left, paws out in front: a white muzzle, stripes
+        [("#e27022", _limb(_bezier((58, 52), (64, 55), (68, 53), (69, 46)), 3.5)),
+         ("#e27022", 'path d="M22 42C24 34 36 31 48 32C58 33 64 39 64 46C64 52 60 55 54 55H26C21 55 20 48 22 42z"'),
+         ("#e27022", _limb([(30, 51), (9, 52)], 5.5)),
+         ("#e27022", 'circle cx="20" cy="30" r="9.5"'), ("#e27022", 'circle cx="13.5" cy="22" r="3"'),
+         ("#e27022", 'circle cx="26.5" cy="22" r="3"'), ("#ffffff", 'ellipse cx="17" cy="35" rx="6" ry="4"')],
+        'path d="M16.5 29h0M23.5 29h0"|path d="M15 32.5h3"|path d="M20 21v3.5M15.5 23.5l1.5 2M24.5 23.5l-1.5 2"|'
+        'path d="M34 32.5l-1 6M40 31.5l-1 7M46 32l-1 7M52 33l-2 6.5M58 35.5l-3 5.5M62 41l-4 3"|'
+        'path d="M48 55C46 49 50 44 56 43M38 55l1-4.5M43 55l.5-4"|path d="M64.5 54.5l.5-3M67.5 50.5l-3-.5"|'
+        'path d="M13 49.5v5M17 49.5v5"'),
+    "resting flamingo": _art(  # a flamingo sitting on the ground, legs folded under it, its neck in an S
+        [("#ea5a47", 'path d="M22 60C22 56 30 55 34 57L33 61H23z"'),
+         ("#ffa7c0", 'path d="M26 52C28 44 38 40 50 42C58 43 66 46 69 50C64 52 64 56 58 59C50 62 34 62 28 60'
+                     'C25 58 25 55 26 52z"'),
+         ("#ffa7c0", _limb(_bezier((31, 47), (24, 36), (20, 30), (24, 24), (28, 18), (28, 10), (21, 9)), 3.6)),
+         ("#ffa7c0", 'circle cx="20" cy="10" r="3.6"'),
+         ("#ffffff", 'path d="M17 8.5C14 9 11 11 11 14C13 14 15 13 17.5 12.5z"'),
+         ("#3f3f3f", 'path d="M11 14C11 16 12 18 13.5 19C14 17 14 15 14.2 13.3z"'),
+         ("#ea5a47", 'path d="M46 46C54 45 62 47 68 50C62 52 58 55 52 56C48 55 44 52 46 46z"')],
+        'path d="M20.5 9h0"|path d="M60 51l6 2M56 53l5 3"'),
 })
 
 

@@ -51,6 +51,10 @@ THIRDS = {
     "branch": "sketchbot-blossom-branch", "swing": "sketchbot-tyre-swing", "rabbit": "sketchbot-front-rabbit",
     "egg": "sketchbot-halved-boiled-egg", "pancake": "sketchbot-tossed-pancake", "pottery": "sketchbot-earthenware-jug",
     "palm tree": "sketchbot-leaning-palm-tree", "drink": "sketchbot-soda-can",
+    # animals outside COCO that had two (round thirds5), another pose or kind of each (the monkey's is OpenMoji's
+    # orangutan, an ape; the whale's OpenMoji's orca)
+    "chicken": "sketchbot-pecking-hen", "tiger": "sketchbot-lying-tiger", "flamingo": "sketchbot-resting-flamingo",
+    "monkey": "openmoji-1F9A7", "whale": "openmoji-1FACD",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -90,10 +94,10 @@ def test_a_third_seat_has_its_seat_line(library: EmbeddedLibrary, label: str) ->
     assert x1 - x0 > 30  # wide enough to sit or lie on (test_library_poses checks it lies on the drawn surface)
 
 
-@pytest.mark.parametrize("label", ["mouse", "deer"])
+@pytest.mark.parametrize("label", ["mouse", "deer", "chicken", "tiger", "flamingo"])
 def test_a_third_in_profile_faces_the_way_the_label_s_others_do(library: EmbeddedLibrary, label: str) -> None:
-    # the scene mirrors a picture whose facing is not the layout's: the sitting mouse's nose and the fawn's head are
-    # on the left, as the others'
+    # the scene mirrors a picture whose facing is not the layout's: the sitting mouse's nose and the heads of the
+    # fawn, the pecking hen, the lying tiger and the resting flamingo are on the left, as the others'
     assert {library.assets[c.key].facing for c in library.search(label)} == {"left"}
 
 
@@ -113,3 +117,10 @@ def test_a_third_seen_from_the_front_faces_no_way(library: EmbeddedLibrary, labe
 def test_the_black_cab_faces_the_way_the_other_taxis_do_and_shows_its_passenger(library: EmbeddedLibrary) -> None:
     assert library.assets["sketchbot-black-cab"].facing == library.assets["openmoji-1F695"].facing == "left"
     assert len(library.assets["sketchbot-black-cab"].windows) == 2  # a passenger is seen through its side windows
+
+
+def test_the_orca_records_that_it_faces_the_other_way_from_the_whale_s_others(library: EmbeddedLibrary) -> None:
+    # OpenMoji's orca leaps to the right, its two whales face left: the scene mirrors whichever the layout needs
+    facings = [library.assets[key].facing for key in picture_keys(library, "whale")]
+    assert facings[:3] == ["left", "left", "right"]
+
