@@ -185,7 +185,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003", "sb:spotted fawn"]),
-    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
+    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat", "sb:lying goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen", "sb:pecking hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
@@ -355,9 +355,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion", "sb:two pillows"]),
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343"]),
     "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather"]),
-    "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
+    "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010", "sb:cockatoo"]),
     "flamingo": ([], ["animal", "bird"], ["om:1F9A9", "sb:feeding flamingo", "sb:resting flamingo"]),
-    "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A", "sb:peacock in profile"]),
+    "peacock": (["peafowl", "peahen"], ["animal", "bird"],
+                ["om:1F99A", "sb:peacock in profile", "sb:peacock with fan"]),
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose", "sb:resting goose"]),
     "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
     "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981"]),
@@ -368,7 +369,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
-    "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino"]),
+    "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
@@ -384,7 +385,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
-    "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust"]),
+    "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower"]),
@@ -464,7 +465,8 @@ FACING: dict[str, str] = {
         "sb:lying cat", "sb:lying dog",
         "sb:resting duck", "sb:covered wagon",  # third pictures of library labels that had two (group 1)
         # third pictures of animals that had two (round thirds5), head on the left like the label's others
-        "sb:pecking hen", "sb:lying tiger", "sb:resting flamingo",
+        "sb:pecking hen", "sb:lying tiger", "sb:resting flamingo", "sb:trotting rhino", "sb:peacock with fan",
+        "sb:cockatoo", "sb:lying goat",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -3332,6 +3334,56 @@ SKETCHBOT_SVGS.update({
          ("#3f3f3f", 'path d="M11 14C11 16 12 18 13.5 19C14 17 14 15 14.2 13.3z"'),
          ("#ea5a47", 'path d="M46 46C54 45 62 47 68 50C62 52 58 55 52 56C48 55 44 52 46 46z"')],
         'path d="M20.5 9h0"|path d="M60 51l6 2M56 53l5 3"'),
+    "trotting rhino": _art(  # a grey rhinoceros trotting, head up on the left, its long horn raised, legs spread
+        [("#9b9b9a", _limb([(64, 30), (68, 26), (69, 22)], 2.2)),
+         ("#9b9b9a", 'path d="M26 44h8l-5 16h-8zM36 44h7l-2 16h-7zM50 44h7l2 16h-7zM57 44h7l5 15h-8z"'),
+         ("#3f3f3f", 'path d="M21 60h8l-.5 2.5h-8zM34 60h7v2.5h-7zM52 60h7l.5 2.5h-7zM61 59h8l1 2.5h-8z"'),
+         ("#9b9b9a", 'path d="M24 22C32 16 54 16 62 22C68 27 69 38 65 48H28C23 48 20 45 18 42C14 40 8 38 4 35'
+                     'C2 33 2 30 5 29C10 27 16 24 24 22z"'),
+         ("#d0cfce", 'path d="M4.5 29.5L3 14L11 27z"'), ("#d0cfce", 'path d="M13 26L14.5 19L18 24.5z"'),
+         ("#9b9b9a", 'path d="M24 22.5L24 14L30 20z"')],
+        'path d="M19 30h0"|path d="M31 19c2 8 2 20 0 29M54 20c-2 8-2 20 0 28"|path d="M4 34h3"'),
+    "peacock with fan": _art(  # a peacock in profile, head on the left, its train raised in a fan behind it
+        [("#9b9b9a", _limb([(29, 50), (27, 62)], 2)), ("#9b9b9a", _limb([(35, 50), (36, 62)], 2)),
+         ("#5c9e31", 'path d="M30 50C24 32 32 12 50 8C64 6 72 24 70 44C66 50 56 54 44 54z"'),
+         *(part for x, y in ((42, 15), (53, 12), (62.5, 17.5), (67, 28), (67.5, 40), (35.5, 27), (33.5, 39))
+           for part in (("#b1cc33", f'circle cx="{x}" cy="{y}" r="3.4"'), ("#1e50a0", f'circle cx="{x}" cy="{y}" '
+                                                                                   'r="1.3"'))),
+         ("#1e50a0", 'ellipse cx="31" cy="44" rx="9" ry="8"'),
+         ("#1e50a0", _limb(_bezier((27, 39), (23, 33), (20, 27), (20, 20)), 5.5)),
+         ("#1e50a0", 'circle cx="19.5" cy="18" r="4"'), ("#f1b31c", 'path d="M16 17L11 19L16 20z"')],
+        'path d="M19 14l-2-6M21 14l1-6M20 14V8"|path d="M17 7h0M20 7h0M23 7h0"|path d="M18.5 17h0"|'
+        'path d="M30 40C34 40 37 42 38 47"|'
+        'path d="M40 48L39 31M43 48L47 20M46 49L56 22M49 50L62 30M52 51L64 42"'),
+    "cockatoo": _art(  # a white cockatoo perched on a branch, head on the left: a yellow crest raised, a dark beak
+        [("#a57939", _limb([(8, 58.5), (62, 57.5)], 4.5)),
+         ("#ffffff", 'path d="M43 46L55 64C50 67 42 65 36 58z"'),
+         ("#ffffff", 'path d="M27 21C35 18 44 22 46 30C48 40 46 50 41 56C37 59 29 58 26 52C24 46 24 38 24 32'
+                     'C23 28 23 24 27 21z"'),
+         ("#f1b31c", 'path d="M34 17C37 11 41 8 46 7C44 11 40 14 36 19z"'),
+         ("#f1b31c", 'path d="M32 15C32 9 34 4 38 1C39 6 37 11 35 16z"'),
+         ("#f1b31c", 'path d="M29.5 16C26 11 24 7 25 2C29 5 32 10 33 15z"'),
+         ("#ffffff", 'circle cx="29" cy="22" r="8"'),
+         ("#3f3f3f", 'path d="M22 19C17 19 15 24 17 29C19 27 21 26 23 26C24 24 24 21 22 19z"'),
+         ("#3f3f3f", _limb([(32, 56), (31, 58)], 2.5)), ("#3f3f3f", _limb([(37, 56), (38, 58)], 2.5))],
+        'path d="M27 20.5h0"|path d="M34 34C38 40 40 46 39 52"'),
+    "lying goat": _art(  # a white goat lying down, head up on the left: horns curving back, a beard, brown patches
+        [("#ffffff", 'path d="M60 40l4-5 2 2-4 4.5z"'),
+         ("#ffffff", 'path d="M56 35C48 33 40 33 34 34L30 24C28 20 24 19 21 20L12 26C9 28 9 31 12 32L18 31C20 36 21 '
+                     '40 22 44C20 50 21 55 26 56H52C58 56 62 53 62 47C62 41 60 37 56 35z"'),
+         ("#a57939", 'ellipse cx="45" cy="44" rx="7" ry="5"'), ("#a57939", 'ellipse cx="56" cy="48" rx="3.5" ry="3"'),
+         ("#ffffff", _limb([(31, 53), (17, 54)], 4.5)), ("#3f3f3f", 'path d="M13 52h3.5v4.5H13z"'),
+         ("#9b9b9a", 'path d="M24 20c1-6 7-9 12-7-4 1-6 4-7 8z"'), ("#d0cfce", 'path d="M12 32l1 6 4-6.5z"')],
+        'path d="M19 24.5h0"|path d="M27 24.5l6 1.5"|path d="M44 56c-1-5 2-8 6-8"'),
+    "grasshopper from above": _art(  # a green grasshopper seen from above, head up: long feelers, big hind legs
+        [("#5c9e31", _limb([(31, 25), (24, 20), (22, 15)], 3)), ("#5c9e31", _limb([(41, 25), (48, 20), (50, 15)], 3)),
+         ("#5c9e31", _limb([(31, 32), (23, 35), (21, 40)], 3)), ("#5c9e31", _limb([(41, 32), (49, 35), (51, 40)], 3)),
+         ("#5c9e31", _limb([(15, 52), (21, 67)], 3.2)), ("#5c9e31", _limb([(57, 52), (51, 67)], 3.2)),
+         ("#b1cc33", _limb([(30, 36), (15, 52)], 8)), ("#b1cc33", _limb([(42, 36), (57, 52)], 8)),
+         ("#5c9e31", 'path d="M28 33C28 29 44 29 44 33L43 58C42 67 30 67 29 58z"'),
+         ("#b1cc33", 'path d="M28 22C28 19 44 19 44 22V33C44 36 28 36 28 33z"'),
+         ("#b1cc33", 'ellipse cx="36" cy="15" rx="6.5" ry="6.5"')],
+        'path d="M33 10C30 6 26 3 21 2M39 10C42 6 46 3 51 2"|path d="M33 14h0M39 14h0"|path d="M36 38V62"'),
 })
 
 

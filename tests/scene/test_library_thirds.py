@@ -54,14 +54,17 @@ THIRDS = {
     # animals outside COCO that had two (round thirds5), another pose or kind of each (the monkey's is OpenMoji's
     # orangutan, an ape; the whale's OpenMoji's orca)
     "chicken": "sketchbot-pecking-hen", "tiger": "sketchbot-lying-tiger", "flamingo": "sketchbot-resting-flamingo",
-    "monkey": "openmoji-1F9A7", "whale": "openmoji-1FACD",
+    "monkey": "openmoji-1F9A7", "whale": "openmoji-1FACD", "rhinoceros": "sketchbot-trotting-rhino",
+    "peacock": "sketchbot-peacock-with-fan", "parrot": "sketchbot-cockatoo", "goat": "sketchbot-lying-goat",
+    "grasshopper": "sketchbot-grasshopper-from-above",
 }
-#: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
-#: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
+#: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
+#: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
 THIN = {
     "sketchbot-black-keyboard", "sketchbot-blossom-branch", "sketchbot-closed-scissors", "sketchbot-fishing-net",
     "sketchbot-humpback-footbridge", "sketchbot-iron-railings", "sketchbot-leaning-palm-tree",
-    "sketchbot-rain-shower", "sketchbot-striped-pole", "sketchbot-twin-lamp-post"
+    "sketchbot-rain-shower", "sketchbot-striped-pole", "sketchbot-twin-lamp-post",
+    "sketchbot-grasshopper-from-above",  # six thin legs and two feelers, as the brown locust's
 }
 #: Taken as OpenMoji draws it: Mount Fuji's line art outlines about half of its colour (its snow and slopes).
 AS_DRAWN = {"openmoji-1F5FB"}
@@ -94,16 +97,18 @@ def test_a_third_seat_has_its_seat_line(library: EmbeddedLibrary, label: str) ->
     assert x1 - x0 > 30  # wide enough to sit or lie on (test_library_poses checks it lies on the drawn surface)
 
 
-@pytest.mark.parametrize("label", ["mouse", "deer", "chicken", "tiger", "flamingo"])
+@pytest.mark.parametrize("label", ["mouse", "deer", "chicken", "tiger", "flamingo", "rhinoceros", "goat"])
 def test_a_third_in_profile_faces_the_way_the_label_s_others_do(library: EmbeddedLibrary, label: str) -> None:
     # the scene mirrors a picture whose facing is not the layout's: the sitting mouse's nose and the heads of the
-    # fawn, the pecking hen, the lying tiger and the resting flamingo are on the left, as the others'
+    # fawn, the pecking hen, the lying tiger, the resting flamingo, the trotting rhino and the lying goat are on
+    # the left, as the others'
     assert {library.assets[c.key].facing for c in library.search(label)} == {"left"}
 
 
-@pytest.mark.parametrize("label", ["duck", "wagon"])
+@pytest.mark.parametrize("label", ["duck", "wagon", "peacock", "parrot"])
 def test_a_third_profile_picture_records_its_facing(library: EmbeddedLibrary, label: str) -> None:
-    # so the scene can mirror it to the layout's: the duck's head and the covered wagon's pole are on the left
+    # so the scene can mirror it to the layout's: the heads of the duck, the peacock with its fan and the cockatoo
+    # and the covered wagon's pole are on the left
     assert library.assets[THIRDS[label]].facing == "left"
 
 
