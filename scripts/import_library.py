@@ -182,11 +182,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra", "sb:grazing zebra"]),
     "tiger": ([], ["animal", "zoo"], ["om:1F405", "sb:sitting tiger", "sb:lying tiger"]),
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey", "om:1F9A7"]),
-    "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
+    "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B", "sb:kneeling camel"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003", "sb:spotted fawn"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat", "sb:lying goat"]),
-    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
+    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig", "sb:pig from the front"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen", "sb:pecking hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit", "sb:front rabbit"]),
@@ -366,7 +366,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
     "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476"]),
-    "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey"]),
+    "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey", "sb:braying donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
@@ -466,7 +466,7 @@ FACING: dict[str, str] = {
         "sb:resting duck", "sb:covered wagon",  # third pictures of library labels that had two (group 1)
         # third pictures of animals that had two (round thirds5), head on the left like the label's others
         "sb:pecking hen", "sb:lying tiger", "sb:resting flamingo", "sb:trotting rhino", "sb:peacock with fan",
-        "sb:cockatoo", "sb:lying goat",
+        "sb:cockatoo", "sb:lying goat", "sb:braying donkey", "sb:kneeling camel",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -544,6 +544,8 @@ SEAT: dict[str, tuple[float, float, float]] = {
     "om:1F993": (30.0, 48.0, 25.5), "sb:zebra": (39.0, 55.0, 23.5), "sb:grazing zebra": (36.0, 52.0, 23.7),
     "om:E001": (27.0, 46.0, 25.5), "sb:donkey": (39.0, 55.0, 23.5),
     "om:1F42A": (42.0, 51.0, 14.5), "om:1F42B": (40.5, 44.5, 21.0),
+    # the braying donkey's back behind its raised neck, the kneeling camel's hump (round thirds5)
+    "sb:braying donkey": (43.0, 56.0, 23.3), "sb:kneeling camel": (43.0, 52.0, 20.0),
     "om:1F418": (32.0, 50.0, 19.5), "sb:elephant": (34.0, 52.0, 16.5), "sb:trumpeting elephant": (42.0, 52.0, 19.2),
     "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0), "sb:bmx bike": (40.0, 50.0, 27.0),
     "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0), "sb:dirt bike": (31.0, 52.0, 25.0),
@@ -3384,6 +3386,34 @@ SKETCHBOT_SVGS.update({
          ("#b1cc33", 'path d="M28 22C28 19 44 19 44 22V33C44 36 28 36 28 33z"'),
          ("#b1cc33", 'ellipse cx="36" cy="15" rx="6.5" ry="6.5"')],
         'path d="M33 10C30 6 26 3 21 2M39 10C42 6 46 3 51 2"|path d="M33 14h0M39 14h0"|path d="M36 38V62"'),
+    "braying donkey": _art(  # a brown donkey braying, head raised on the left, mouth open: long ears, dark mane
+        [("#a57939", 'path d="M61 30c3 3 4 10 3 16l-2-1c0-5 0-10-1-13z"'), ("#3f3f3f", 'path d="M62 45l3 1-1 5-3-1z"'),
+         ("#a57939", 'path d="M25 42h4l-1 18h-3zM31 42h4v18h-3zM46 42h4v18h-3zM52 42h4l-1 18h-3z"'),
+         ("#a57939", 'path d="M25 11L31 2L33.5 3.5L28.5 13z"'),
+         ("#a57939", 'path d="M36 27C40 25 46 24 53 24C59 24 62 28 62 34C62 40 58 44 52 44H30C25 44 22 40 22 35'
+                     'L17 25L8 22C6 21 4 20 4 18L9.5 16.5L3.5 13C3 9 4 6 7 5C9 4 11 5 12 5L21 8C24 10 26 13 28 17z"'),
+         ("#a57939", 'path d="M21 9L26 0.5L28.5 2L24.5 11z"'), ("#3f3f3f", 'path d="M26 14l3-1 9 13-2 1.5z"'),
+         ("#d0cfce", 'path d="M3.5 13C3 9 4 6 7 5C9 4 11 5 12 5L10.5 11C8 12 5 12.5 3.5 13z"'),
+         ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
+        'path d="M17 11.5h0"|path d="M6 8h0"'),
+    "kneeling camel": _art(  # a camel kneeling, its legs folded under it, head up on the left: one hump
+        [("#e27022", _limb([(65, 40), (67, 47), (66, 53)], 2.2)),
+         ("#f4aa41", 'path d="M28 58C24 58 22 56 22 50C22 46 24 43 27 41C20 42 15 39 14 33L13.5 27.5C10 27.5 6 27.5'
+                     ' 4 26C2 25 2 23 2 22C2 17 7 15.5 12 15.5C16 15.5 18.5 18.5 18.5 22L19.5 30C20 34 24 36 30 35'
+                     'C33 34 35 33 37 33C40 26 42 21 46 21H50C54 21 56 25 58 31C63 34 67 42 66 50C66 56 62 58 56 58z"'),
+         ("#f4aa41", 'path d="M14.5 16L16 11L18.5 15.5z"'),
+         ("#f4aa41", _limb([(32, 56), (14, 57.5)], 5)), ("#e27022", 'ellipse cx="56" cy="55" rx="6" ry="3.5"')],
+        'path d="M11.5 20h0"|path d="M3 24h3"|path d="M40 45C46 41 54 41 60 46"'),
+    "pig from the front": _art(  # a pink pig seen from the front: a round snout, floppy ears, four short legs
+        [("#ffa7c0", 'path d="M21 54h7v8h-7zM44 54h7v8h-7z"'),
+         ("#e87f9e", 'path d="M21 62h7v2h-7zM44 62h7v2h-7z"'),
+         ("#ffa7c0", 'ellipse cx="36" cy="42" rx="19" ry="15"'),
+         ("#ffa7c0", 'path d="M27 56h7v7h-7zM38 56h7v7h-7z"'),
+         ("#e87f9e", 'path d="M27 62h7v2h-7zM38 62h7v2h-7z"'),
+         ("#ffa7c0", 'circle cx="36" cy="30" r="13"'),
+         ("#ffa7c0", 'path d="M25 22L17 15L19 29z"'), ("#ffa7c0", 'path d="M47 22L55 15L53 29z"'),
+         ("#e87f9e", 'ellipse cx="36" cy="35" rx="6.5" ry="4.5"')],
+        'path d="M31 27h0M41 27h0"|path d="M33.5 35h0M38.5 35h0"|path d="M32 42c2.5 1.5 5.5 1.5 8 0"'),
 })
 
 

@@ -56,7 +56,8 @@ THIRDS = {
     "chicken": "sketchbot-pecking-hen", "tiger": "sketchbot-lying-tiger", "flamingo": "sketchbot-resting-flamingo",
     "monkey": "openmoji-1F9A7", "whale": "openmoji-1FACD", "rhinoceros": "sketchbot-trotting-rhino",
     "peacock": "sketchbot-peacock-with-fan", "parrot": "sketchbot-cockatoo", "goat": "sketchbot-lying-goat",
-    "grasshopper": "sketchbot-grasshopper-from-above",
+    "grasshopper": "sketchbot-grasshopper-from-above", "donkey": "sketchbot-braying-donkey",
+    "camel": "sketchbot-kneeling-camel", "pig": "sketchbot-pig-from-the-front",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -97,11 +98,23 @@ def test_a_third_seat_has_its_seat_line(library: EmbeddedLibrary, label: str) ->
     assert x1 - x0 > 30  # wide enough to sit or lie on (test_library_poses checks it lies on the drawn surface)
 
 
-@pytest.mark.parametrize("label", ["mouse", "deer", "chicken", "tiger", "flamingo", "rhinoceros", "goat"])
+@pytest.mark.parametrize("label", ["donkey", "camel"])
+def test_a_third_mount_has_its_saddle_line(library: EmbeddedLibrary, label: str) -> None:
+    # one rides a donkey or a camel (app.layout.kinds.RIDEABLE): a rider sits on the braying donkey's back and the
+    # kneeling camel's hump, not on its head (test_library_poses checks the line lies on the drawn back)
+    seat = library.assets[THIRDS[label]].seat
+    assert seat is not None
+    x0, x1, _y = seat
+    bx, _by, bw, _bh = library.assets[THIRDS[label]].box
+    assert x1 - x0 >= 8 and x0 > bx + bw / 2  # a saddle's width, behind the raised head on the left
+
+
+@pytest.mark.parametrize("label", ["mouse", "deer", "chicken", "tiger", "flamingo", "rhinoceros", "goat", "donkey",
+                                   "camel"])
 def test_a_third_in_profile_faces_the_way_the_label_s_others_do(library: EmbeddedLibrary, label: str) -> None:
     # the scene mirrors a picture whose facing is not the layout's: the sitting mouse's nose and the heads of the
-    # fawn, the pecking hen, the lying tiger, the resting flamingo, the trotting rhino and the lying goat are on
-    # the left, as the others'
+    # fawn, the pecking hen, the lying tiger, the resting flamingo, the trotting rhino, the lying goat, the braying
+    # donkey and the kneeling camel are on the left, as the others'
     assert {library.assets[c.key].facing for c in library.search(label)} == {"left"}
 
 
