@@ -180,20 +180,20 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant", "sb:trumpeting elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe", "sb:walking giraffe"]),
     "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra", "sb:grazing zebra"]),
-    "tiger": ([], ["animal", "zoo"], ["om:1F405", "sb:sitting tiger"]),
-    "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey"]),
-    "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B"]),
+    "tiger": ([], ["animal", "zoo"], ["om:1F405", "sb:sitting tiger", "sb:lying tiger"]),
+    "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey", "om:1F9A7"]),
+    "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B", "sb:kneeling camel"]),
     "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003", "sb:spotted fawn"]),
-    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat"]),
-    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig"]),
-    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen"]),
+    "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat", "sb:lying goat"]),
+    "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig", "sb:pig from the front"]),
+    "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen", "sb:pecking hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit", "sb:front rabbit"]),
     "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
-    "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433"]),
+    "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433", "om:1FACD"]),
     "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin"]),
     "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark"]),
     "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab", "sb:hermit crab"]),
@@ -356,9 +356,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pillow": (["cushion"], ["indoor", "furniture"], ["sb:pillow", "sb:cushion", "sb:two pillows"]),
     "leaf": ([], ["plant"], ["om:1F341", "om:1F343", "sb:green oak leaf"]),
     "feather": (["quill"], ["bird"], ["om:1FAB6", "sb:blue feather", "sb:peacock feather"]),
-    "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010"]),
-    "flamingo": ([], ["animal", "bird"], ["om:1F9A9", "sb:feeding flamingo"]),
-    "peacock": (["peafowl", "peahen"], ["animal", "bird"], ["om:1F99A", "sb:peacock in profile"]),
+    "parrot": (["macaw"], ["animal", "bird"], ["om:1F99C", "om:E010", "sb:cockatoo"]),
+    "flamingo": ([], ["animal", "bird"], ["om:1F9A9", "sb:feeding flamingo", "sb:resting flamingo"]),
+    "peacock": (["peafowl", "peahen"], ["animal", "bird"],
+                ["om:1F99A", "sb:peacock in profile", "sb:peacock with fan"]),
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose", "sb:resting goose"]),
     "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
     "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981"]),
@@ -366,10 +367,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
     "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476"]),
-    "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey"]),
+    "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey", "sb:braying donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
-    "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino"]),
+    "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
@@ -385,7 +386,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile", "sb:fallen log"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
-    "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust"]),
+    "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower"]),
@@ -467,6 +468,9 @@ FACING: dict[str, str] = {
         # third pictures, round thirds7: the bonnets of the old fire engine, the tractor and the van ambulance,
         # the coach's shafts
         "sb:vintage fire engine", "sb:golden coach", "sb:blue tractor", "sb:battenburg ambulance",
+        # third pictures of animals that had two (round thirds5), head on the left like the label's others
+        "sb:pecking hen", "sb:lying tiger", "sb:resting flamingo", "sb:trotting rhino", "sb:peacock with fan",
+        "sb:cockatoo", "sb:lying goat", "sb:braying donkey", "sb:kneeling camel",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -477,6 +481,7 @@ FACING: dict[str, str] = {
         "sb:wagon",  # the little wagon goes the way of its pull handle
         "om:E343",  # the push mower is pushed from its handle on the left
         "sb:rescue helicopter",  # its nose on the right, as the other helicopters (third pictures, round thirds7)
+        "om:1FACD",  # OpenMoji's orca leaps to the right (the whale's others face left)
     ), "right"),
     "sb:black cab": "left",
 }
@@ -544,6 +549,8 @@ SEAT: dict[str, tuple[float, float, float]] = {
     "om:1F993": (30.0, 48.0, 25.5), "sb:zebra": (39.0, 55.0, 23.5), "sb:grazing zebra": (36.0, 52.0, 23.7),
     "om:E001": (27.0, 46.0, 25.5), "sb:donkey": (39.0, 55.0, 23.5),
     "om:1F42A": (42.0, 51.0, 14.5), "om:1F42B": (40.5, 44.5, 21.0),
+    # the braying donkey's back behind its raised neck, the kneeling camel's hump (round thirds5)
+    "sb:braying donkey": (43.0, 56.0, 23.3), "sb:kneeling camel": (43.0, 52.0, 20.0),
     "om:1F418": (32.0, 50.0, 19.5), "sb:elephant": (34.0, 52.0, 16.5), "sb:trumpeting elephant": (42.0, 52.0, 19.2),
     "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0), "sb:bmx bike": (40.0, 50.0, 27.0),
     "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0), "sb:dirt bike": (31.0, 52.0, 25.0),
@@ -3335,6 +3342,122 @@ SKETCHBOT_SVGS.update({
         'path d="M17.5 33.5c-2.5 5-3 11-2.5 16.5 0 2 1.5 4 4 4H56c4 0 7-5 7-11 0-7-5-12-15-12H28"',
         fills=(("#f4aa41", 'path d="M15 50c-1-7 0-13 3-18l12-1h18c10 0 15 5 15 12 0 6-3 11-7 11H19c-2.5 0-4-2-4-4z"'),
                ("#f4aa41", 'path d="M19.5 18L25 9l2.5 11.5z"'))),
+})
+
+
+# Third pictures, round thirds5: animals that had two pictures (issue 12: "a second and third picture for every
+# label that has one"), each another kind, pose or view of the animal, in profile with the head on the left like
+# the label's others (FACING), drawn for sketchbot with the helpers above (_art, _limb, _bezier).
+SKETCHBOT_SVGS.update({
+    "pecking hen": _art(  # a brown hen pecking at the ground, head down on the left: red comb, a dark tail up
+        [("#f1b31c", _limb([(38, 50), (38, 61), (34, 63)], 2.2)), ("#f1b31c", _limb([(38, 61), (42, 63)], 2.2)),
+         ("#f1b31c", _limb([(46, 50), (47, 61), (43, 63)], 2.2)), ("#f1b31c", _limb([(47, 61), (51, 63)], 2.2)),
+         ("#a57939", 'path d="M56 27C46 22 32 24 26 30C22 34 20 40 18 44C16 46 12 46 10 48C8 50 8 54 10 56C12 58 16 '
+                     '58 18 56C20 52 22 50 26 48C30 52 40 54 48 52C56 50 62 45 62 39C62 33 60 29 56 27z"'),
+         ("#d22f27", 'path d="M9 48C6 45 8 41 11 43C11 39 16 39 16 43C19 41 21 44 19 47z"'),
+         ("#f1b31c", 'path d="M9.5 51L4 57L11 56z"'), ("#d22f27", 'ellipse cx="13" cy="59" rx="1.8" ry="2"')],
+        'path d="M13.5 50.5h0"|path d="M30 38C36 46 46 48 54 42"|path d="M55 31C57 24 60 19 63 16M59 35C62 30 64 '
+        '26 65 22"|path d="M51.5 26C53 21 57 15 64 12C66 17 67 23 65 28C67 31 66 35 62.5 37"',
+        # the tail fans up behind the body: its edge is drawn where it shows
+        fills=(("#6a462f", 'path d="M50 32C52 22 57 15 64 12C66 17 67 23 65 28C67 31 66 35 62 39z"'),)),
+    "lying tiger": _art(  # a tiger lying down, head up on the left, paws out in front: a white muzzle, stripes
+        [("#e27022", _limb(_bezier((58, 52), (64, 55), (68, 53), (69, 46)), 3.5)),
+         ("#e27022", 'path d="M22 42C24 34 36 31 48 32C58 33 64 39 64 46C64 52 60 55 54 55H26C21 55 20 48 22 42z"'),
+         ("#e27022", _limb([(30, 51), (9, 52)], 5.5)),
+         ("#e27022", 'circle cx="20" cy="30" r="9.5"'), ("#e27022", 'circle cx="13.5" cy="22" r="3"'),
+         ("#e27022", 'circle cx="26.5" cy="22" r="3"'), ("#ffffff", 'ellipse cx="17" cy="35" rx="6" ry="4"')],
+        'path d="M16.5 29h0M23.5 29h0"|path d="M15 32.5h3"|path d="M20 21v3.5M15.5 23.5l1.5 2M24.5 23.5l-1.5 2"|'
+        'path d="M34 32.5l-1 6M40 31.5l-1 7M46 32l-1 7M52 33l-2 6.5M58 35.5l-3 5.5M62 41l-4 3"|'
+        'path d="M48 55C46 49 50 44 56 43M38 55l1-4.5M43 55l.5-4"|path d="M64.5 54.5l.5-3M67.5 50.5l-3-.5"|'
+        'path d="M13 49.5v5M17 49.5v5"'),
+    "resting flamingo": _art(  # a flamingo sitting on the ground, legs folded under it, its neck in an S
+        [("#ea5a47", 'path d="M22 60C22 56 30 55 34 57L33 61H23z"'),
+         ("#ffa7c0", 'path d="M26 52C28 44 38 40 50 42C58 43 66 46 69 50C64 52 64 56 58 59C50 62 34 62 28 60'
+                     'C25 58 25 55 26 52z"'),
+         ("#ffa7c0", _limb(_bezier((31, 47), (24, 36), (20, 30), (24, 24), (28, 18), (28, 10), (21, 9)), 3.6)),
+         ("#ffa7c0", 'circle cx="20" cy="10" r="3.6"'),
+         ("#ffffff", 'path d="M17 8.5C14 9 11 11 11 14C13 14 15 13 17.5 12.5z"'),
+         ("#3f3f3f", 'path d="M11 14C11 16 12 18 13.5 19C14 17 14 15 14.2 13.3z"'),
+         ("#ea5a47", 'path d="M46 46C54 45 62 47 68 50C62 52 58 55 52 56C48 55 44 52 46 46z"')],
+        'path d="M20.5 9h0"|path d="M60 51l6 2M56 53l5 3"'),
+    "trotting rhino": _art(  # a grey rhinoceros trotting, head up on the left, its long horn raised, legs spread
+        [("#9b9b9a", _limb([(64, 30), (68, 26), (69, 22)], 2.2)),
+         ("#9b9b9a", 'path d="M26 44h8l-5 16h-8zM36 44h7l-2 16h-7zM50 44h7l2 16h-7zM57 44h7l5 15h-8z"'),
+         ("#3f3f3f", 'path d="M21 60h8l-.5 2.5h-8zM34 60h7v2.5h-7zM52 60h7l.5 2.5h-7zM61 59h8l1 2.5h-8z"'),
+         ("#9b9b9a", 'path d="M24 22C32 16 54 16 62 22C68 27 69 38 65 48H28C23 48 20 45 18 42C14 40 8 38 4 35'
+                     'C2 33 2 30 5 29C10 27 16 24 24 22z"'),
+         ("#d0cfce", 'path d="M4.5 29.5L3 14L11 27z"'), ("#d0cfce", 'path d="M13 26L14.5 19L18 24.5z"'),
+         ("#9b9b9a", 'path d="M24 22.5L24 14L30 20z"')],
+        'path d="M19 30h0"|path d="M31 19c2 8 2 20 0 29M54 20c-2 8-2 20 0 28"|path d="M4 34h3"'),
+    "peacock with fan": _art(  # a peacock in profile, head on the left, its train raised in a fan behind it
+        [("#9b9b9a", _limb([(29, 50), (27, 62)], 2)), ("#9b9b9a", _limb([(35, 50), (36, 62)], 2)),
+         ("#5c9e31", 'path d="M30 50C24 32 32 12 50 8C64 6 72 24 70 44C66 50 56 54 44 54z"'),
+         *(part for x, y in ((42, 15), (53, 12), (62.5, 17.5), (67, 28), (67.5, 40), (35.5, 27), (33.5, 39))
+           for part in (("#b1cc33", f'circle cx="{x}" cy="{y}" r="3.4"'), ("#1e50a0", f'circle cx="{x}" cy="{y}" '
+                                                                                   'r="1.3"'))),
+         ("#1e50a0", 'ellipse cx="31" cy="44" rx="9" ry="8"'),
+         ("#1e50a0", _limb(_bezier((27, 39), (23, 33), (20, 27), (20, 20)), 5.5)),
+         ("#1e50a0", 'circle cx="19.5" cy="18" r="4"'), ("#f1b31c", 'path d="M16 17L11 19L16 20z"')],
+        'path d="M19 14l-2-6M21 14l1-6M20 14V8"|path d="M17 7h0M20 7h0M23 7h0"|path d="M18.5 17h0"|'
+        'path d="M30 40C34 40 37 42 38 47"|'
+        'path d="M40 48L39 31M43 48L47 20M46 49L56 22M49 50L62 30M52 51L64 42"'),
+    "cockatoo": _art(  # a white cockatoo perched on a branch, head on the left: a yellow crest raised, a dark beak
+        [("#a57939", _limb([(8, 58.5), (62, 57.5)], 4.5)),
+         ("#ffffff", 'path d="M43 46L55 64C50 67 42 65 36 58z"'),
+         ("#ffffff", 'path d="M27 21C35 18 44 22 46 30C48 40 46 50 41 56C37 59 29 58 26 52C24 46 24 38 24 32'
+                     'C23 28 23 24 27 21z"'),
+         ("#f1b31c", 'path d="M34 17C37 11 41 8 46 7C44 11 40 14 36 19z"'),
+         ("#f1b31c", 'path d="M32 15C32 9 34 4 38 1C39 6 37 11 35 16z"'),
+         ("#f1b31c", 'path d="M29.5 16C26 11 24 7 25 2C29 5 32 10 33 15z"'),
+         ("#ffffff", 'circle cx="29" cy="22" r="8"'),
+         ("#3f3f3f", 'path d="M22 19C17 19 15 24 17 29C19 27 21 26 23 26C24 24 24 21 22 19z"'),
+         ("#3f3f3f", _limb([(32, 56), (31, 58)], 2.5)), ("#3f3f3f", _limb([(37, 56), (38, 58)], 2.5))],
+        'path d="M27 20.5h0"|path d="M34 34C38 40 40 46 39 52"'),
+    "lying goat": _art(  # a white goat lying down, head up on the left: horns curving back, a beard, brown patches
+        [("#ffffff", 'path d="M60 40l4-5 2 2-4 4.5z"'),
+         ("#ffffff", 'path d="M56 35C48 33 40 33 34 34L30 24C28 20 24 19 21 20L12 26C9 28 9 31 12 32L18 31C20 36 21 '
+                     '40 22 44C20 50 21 55 26 56H52C58 56 62 53 62 47C62 41 60 37 56 35z"'),
+         ("#a57939", 'ellipse cx="45" cy="44" rx="7" ry="5"'), ("#a57939", 'ellipse cx="56" cy="48" rx="3.5" ry="3"'),
+         ("#ffffff", _limb([(31, 53), (17, 54)], 4.5)), ("#3f3f3f", 'path d="M13 52h3.5v4.5H13z"'),
+         ("#9b9b9a", 'path d="M24 20c1-6 7-9 12-7-4 1-6 4-7 8z"'), ("#d0cfce", 'path d="M12 32l1 6 4-6.5z"')],
+        'path d="M19 24.5h0"|path d="M27 24.5l6 1.5"|path d="M44 56c-1-5 2-8 6-8"'),
+    "grasshopper from above": _art(  # a green grasshopper seen from above, head up: long feelers, big hind legs
+        [("#5c9e31", _limb([(31, 25), (24, 20), (22, 15)], 3)), ("#5c9e31", _limb([(41, 25), (48, 20), (50, 15)], 3)),
+         ("#5c9e31", _limb([(31, 32), (23, 35), (21, 40)], 3)), ("#5c9e31", _limb([(41, 32), (49, 35), (51, 40)], 3)),
+         ("#5c9e31", _limb([(15, 52), (21, 67)], 3.2)), ("#5c9e31", _limb([(57, 52), (51, 67)], 3.2)),
+         ("#b1cc33", _limb([(30, 36), (15, 52)], 8)), ("#b1cc33", _limb([(42, 36), (57, 52)], 8)),
+         ("#5c9e31", 'path d="M28 33C28 29 44 29 44 33L43 58C42 67 30 67 29 58z"'),
+         ("#b1cc33", 'path d="M28 22C28 19 44 19 44 22V33C44 36 28 36 28 33z"'),
+         ("#b1cc33", 'ellipse cx="36" cy="15" rx="6.5" ry="6.5"')],
+        'path d="M33 10C30 6 26 3 21 2M39 10C42 6 46 3 51 2"|path d="M33 14h0M39 14h0"|path d="M36 38V62"'),
+    "braying donkey": _art(  # a brown donkey braying, head raised on the left, mouth open: long ears, dark mane
+        [("#a57939", 'path d="M61 30c3 3 4 10 3 16l-2-1c0-5 0-10-1-13z"'), ("#3f3f3f", 'path d="M62 45l3 1-1 5-3-1z"'),
+         ("#a57939", 'path d="M25 42h4l-1 18h-3zM31 42h4v18h-3zM46 42h4v18h-3zM52 42h4l-1 18h-3z"'),
+         ("#a57939", 'path d="M25 11L31 2L33.5 3.5L28.5 13z"'),
+         ("#a57939", 'path d="M36 27C40 25 46 24 53 24C59 24 62 28 62 34C62 40 58 44 52 44H30C25 44 22 40 22 35'
+                     'L17 25L8 22C6 21 4 20 4 18L9.5 16.5L3.5 13C3 9 4 6 7 5C9 4 11 5 12 5L21 8C24 10 26 13 28 17z"'),
+         ("#a57939", 'path d="M21 9L26 0.5L28.5 2L24.5 11z"'), ("#3f3f3f", 'path d="M26 14l3-1 9 13-2 1.5z"'),
+         ("#d0cfce", 'path d="M3.5 13C3 9 4 6 7 5C9 4 11 5 12 5L10.5 11C8 12 5 12.5 3.5 13z"'),
+         ("#3f3f3f", 'path d="M25 60h4v3h-4zM31 60h4v3h-4zM46 60h4v3h-4zM52 60h4v3h-4z"')],
+        'path d="M17 11.5h0"|path d="M6 8h0"'),
+    "kneeling camel": _art(  # a camel kneeling, its legs folded under it, head up on the left: one hump
+        [("#e27022", _limb([(65, 40), (67, 47), (66, 53)], 2.2)),
+         ("#f4aa41", 'path d="M28 58C24 58 22 56 22 50C22 46 24 43 27 41C20 42 15 39 14 33L13.5 27.5C10 27.5 6 27.5'
+                     ' 4 26C2 25 2 23 2 22C2 17 7 15.5 12 15.5C16 15.5 18.5 18.5 18.5 22L19.5 30C20 34 24 36 30 35'
+                     'C33 34 35 33 37 33C40 26 42 21 46 21H50C54 21 56 25 58 31C63 34 67 42 66 50C66 56 62 58 56 58z"'),
+         ("#f4aa41", 'path d="M14.5 16L16 11L18.5 15.5z"'),
+         ("#f4aa41", _limb([(32, 56), (14, 57.5)], 5)), ("#e27022", 'ellipse cx="56" cy="55" rx="6" ry="3.5"')],
+        'path d="M11.5 20h0"|path d="M3 24h3"|path d="M40 45C46 41 54 41 60 46"'),
+    "pig from the front": _art(  # a pink pig seen from the front: a round snout, floppy ears, four short legs
+        [("#ffa7c0", 'path d="M21 54h7v8h-7zM44 54h7v8h-7z"'),
+         ("#e87f9e", 'path d="M21 62h7v2h-7zM44 62h7v2h-7z"'),
+         ("#ffa7c0", 'ellipse cx="36" cy="42" rx="19" ry="15"'),
+         ("#ffa7c0", 'path d="M27 56h7v7h-7zM38 56h7v7h-7z"'),
+         ("#e87f9e", 'path d="M27 62h7v2h-7zM38 62h7v2h-7z"'),
+         ("#ffa7c0", 'circle cx="36" cy="30" r="13"'),
+         ("#ffa7c0", 'path d="M25 22L17 15L19 29z"'), ("#ffa7c0", 'path d="M47 22L55 15L53 29z"'),
+         ("#e87f9e", 'ellipse cx="36" cy="35" rx="6.5" ry="4.5"')],
+        'path d="M31 27h0M41 27h0"|path d="M33.5 35h0M38.5 35h0"|path d="M32 42c2.5 1.5 5.5 1.5 8 0"'),
 })
 
 

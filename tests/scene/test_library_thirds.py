@@ -67,13 +67,21 @@ THIRDS = {
     "log": "sketchbot-fallen-log", "leaf": "sketchbot-green-oak-leaf", "hedge": "sketchbot-flowering-hedge",
     "french fries": "sketchbot-basket-of-fries", "feather": "sketchbot-peacock-feather",
     "grapes": "sketchbot-green-grapes", "hamburger": "sketchbot-double-cheeseburger", "pear": "sketchbot-halved-pear",
+    # animals outside COCO that had two (round thirds5), another pose or kind of each (the monkey's is OpenMoji's
+    # orangutan, an ape; the whale's OpenMoji's orca)
+    "chicken": "sketchbot-pecking-hen", "tiger": "sketchbot-lying-tiger", "flamingo": "sketchbot-resting-flamingo",
+    "monkey": "openmoji-1F9A7", "whale": "openmoji-1FACD", "rhinoceros": "sketchbot-trotting-rhino",
+    "peacock": "sketchbot-peacock-with-fan", "parrot": "sketchbot-cockatoo", "goat": "sketchbot-lying-goat",
+    "grasshopper": "sketchbot-grasshopper-from-above", "donkey": "sketchbot-braying-donkey",
+    "camel": "sketchbot-kneeling-camel", "pig": "sketchbot-pig-from-the-front",
 }
-#: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
-#: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
+#: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
+#: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
 THIN = {
     "sketchbot-black-keyboard", "sketchbot-blossom-branch", "sketchbot-closed-scissors", "sketchbot-fishing-net",
     "sketchbot-humpback-footbridge", "sketchbot-iron-railings", "sketchbot-leaning-palm-tree",
-    "sketchbot-rain-shower", "sketchbot-striped-pole", "sketchbot-twin-lamp-post"
+    "sketchbot-rain-shower", "sketchbot-striped-pole", "sketchbot-twin-lamp-post",
+    "sketchbot-grasshopper-from-above",  # six thin legs and two feelers, as the brown locust's
 }
 #: Taken as OpenMoji draws it: Mount Fuji's line art outlines about half of its colour (its snow and slopes).
 AS_DRAWN = {"openmoji-1F5FB"}
@@ -106,17 +114,32 @@ def test_a_third_seat_has_its_seat_line(library: EmbeddedLibrary, label: str) ->
     assert x1 - x0 > 30  # wide enough to sit or lie on (test_library_poses checks it lies on the drawn surface)
 
 
-@pytest.mark.parametrize("label", ["mouse", "deer"])
+@pytest.mark.parametrize("label", ["donkey", "camel"])
+def test_a_third_mount_has_its_saddle_line(library: EmbeddedLibrary, label: str) -> None:
+    # one rides a donkey or a camel (app.layout.kinds.RIDEABLE): a rider sits on the braying donkey's back and the
+    # kneeling camel's hump, not on its head (test_library_poses checks the line lies on the drawn back)
+    seat = library.assets[THIRDS[label]].seat
+    assert seat is not None
+    x0, x1, _y = seat
+    bx, _by, bw, _bh = library.assets[THIRDS[label]].box
+    assert x1 - x0 >= 8 and x0 > bx + bw / 2  # a saddle's width, behind the raised head on the left
+
+
+@pytest.mark.parametrize("label", ["mouse", "deer", "chicken", "tiger", "flamingo", "rhinoceros", "goat", "donkey",
+                                   "camel"])
 def test_a_third_in_profile_faces_the_way_the_label_s_others_do(library: EmbeddedLibrary, label: str) -> None:
-    # the scene mirrors a picture whose facing is not the layout's: the sitting mouse's nose and the fawn's head are
-    # on the left, as the others'
+    # the scene mirrors a picture whose facing is not the layout's: the sitting mouse's nose and the heads of the
+    # fawn, the pecking hen, the lying tiger, the resting flamingo, the trotting rhino, the lying goat, the braying
+    # donkey and the kneeling camel are on the left, as the others'
     assert {library.assets[c.key].facing for c in library.search(label)} == {"left"}
 
 
-@pytest.mark.parametrize("label", ["duck", "wagon", "carriage", "fire engine", "tractor", "ambulance"])
+@pytest.mark.parametrize("label", ["duck", "wagon", "carriage", "fire engine", "tractor", "ambulance", "peacock",
+                                   "parrot"])
 def test_a_third_profile_picture_records_its_facing(library: EmbeddedLibrary, label: str) -> None:
-    # so the scene can mirror it to the layout's: the duck's head, the covered wagon's pole, the golden coach's shafts
-    # and the bonnets of the old fire engine, the blue tractor and the van ambulance are on the left
+    # so the scene can mirror it to the layout's: the heads of the duck, the peacock with its fan and the cockatoo,
+    # the covered wagon's pole, the golden coach's shafts and the bonnets of the old fire engine, the blue tractor
+    # and the van ambulance are on the left
     assert library.assets[THIRDS[label]].facing == "left"
 
 
@@ -137,3 +160,10 @@ def test_the_rescue_helicopter_faces_the_way_the_other_helicopters_do(library: E
 def test_the_black_cab_faces_the_way_the_other_taxis_do_and_shows_its_passenger(library: EmbeddedLibrary) -> None:
     assert library.assets["sketchbot-black-cab"].facing == library.assets["openmoji-1F695"].facing == "left"
     assert len(library.assets["sketchbot-black-cab"].windows) == 2  # a passenger is seen through its side windows
+
+
+def test_the_orca_records_that_it_faces_the_other_way_from_the_whale_s_others(library: EmbeddedLibrary) -> None:
+    # OpenMoji's orca leaps to the right, its two whales face left: the scene mirrors whichever the layout needs
+    facings = [library.assets[key].facing for key in picture_keys(library, "whale")]
+    assert facings[:3] == ["left", "left", "right"]
+
