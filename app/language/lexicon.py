@@ -550,6 +550,8 @@ NON_ENTITY_NOUNS: frozenset[str] = frozenset(
     _words(
         "side front back rear top bottom left right middle center centre edge corner end tip half time day "
         "night morning evening afternoon moment year week winter summer spring autumn fall way lot kind type "
+        # a time of day, like the night: "a beach at sunset" is the beach
+        "sunset sunrise twilight daybreak nightfall daytime nighttime "
         "sort number quantity amount same thing something anything nothing everything view "
         "shot closeup close-up look sight color colour size shape form guise likeness direction area place spot "
         "position location one ones other others each all both life fun work job game trip rest while "

@@ -27,6 +27,10 @@ def read(text: str):
     ("There is nothing but short grass.", "rural field"),
     ("The muddy bank of a slow river.", "sea shore"),
     ("An empty parking lot.", "road"),
+    # a time of day names no thing, as "at night" does: not drawn, not reported missing
+    ("A quiet beach at sunset.", "sea shore"),
+    ("A city square at twilight.", "city plaza"),
+    ("A green field at sunrise.", "rural field"),
 ])
 def test_a_setting_alone_is_its_context_with_no_object(text, context):
     d = read(text)
