@@ -390,13 +390,25 @@ def _draw_the_room(doc: Doc, mentions: Sequence[Mention], state: Discourse) -> N
     reported with what it was drawn as; the objects without a picture stay, reported missing. A description with
     an object that can be drawn never gets any."""
     room = next((m for m in mentions if m.kind == "context" and m.label in lx.SETTING_OBJECTS), None)
-    if room is None:
-        return
+    if room is None or _said_empty(doc[room.head]):
+        return  # ("an empty kitchen", "the bedroom is bare": the room alone, its backdrop)
     objects = lx.SETTING_OBJECTS[room.label]
     for label in objects:
         state.new_entity(label, room.text, (), room.sentence)
     note_not_drawn(doc, room.head, lx.NotDrawnKind.SETTING_ONLY.format(objects=", ".join(objects)), room.sentence,
                    room.label)
+
+
+#: Adjectives that say a room has nothing in it: drawn as the room's backdrop alone, not with its usual objects.
+_EMPTY_WORDS = frozenset({"empty", "bare", "vacant", "unfurnished", "deserted"})
+
+
+def _said_empty(head: Token) -> bool:
+    """Whether the text says the room ``head`` names is empty: an adjective of it ("an empty kitchen") or what
+    "be" says of it ("the bedroom is bare")."""
+    if any(c.dep_ in ("amod", "conj") and c.lower_ in _EMPTY_WORDS for c in head.children):
+        return True
+    return head.dep_ == "nsubj" and any(c.dep_ == "acomp" and c.lower_ in _EMPTY_WORDS for c in head.head.children)
 
 
 def _not_drawn(doc: Doc) -> list[NotDrawn]:

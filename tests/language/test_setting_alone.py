@@ -31,6 +31,10 @@ def read(text: str):
     ("A quiet beach at sunset.", "sea shore"),
     ("A city square at twilight.", "city plaza"),
     ("A green field at sunrise.", "rural field"),
+    # a room said to be empty is its backdrop alone, not drawn with its usual objects (lexicon.SETTING_OBJECTS)
+    ("An empty living room.", "indoor"),
+    ("The kitchen is bare.", "indoor"),
+    ("A vacant, quiet bedroom.", "indoor"),
 ])
 def test_a_setting_alone_is_its_context_with_no_object(text, context):
     d = read(text)
@@ -77,3 +81,11 @@ def test_it_in_an_edit_of_a_setting_alone_says_there_is_no_object_yet(edit):
 def test_an_edit_of_a_setting_alone_adds_its_first_object():
     command = parse_edit("add a clock on the wall", read("A bare white wall.").entities)
     assert command.kind is EditKind.ADD and command.new_entity is not None and command.new_entity.label == "clock"
+
+
+@pytest.mark.parametrize(("text", "labels"), [
+    ("A living room.", {"sofa", "tv"}),  # a room named alone still gets its usual objects
+    ("An empty kitchen with a cat in it.", {"cat"}),  # and what is said to be in an empty one is drawn
+])
+def test_a_room_not_said_empty_keeps_its_rule(text, labels):
+    assert {e.label for e in read(text).entities} == labels
