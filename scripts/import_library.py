@@ -126,7 +126,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
-    "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s"]),
+    "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s", "sb:turned baseball"]),
     "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
     "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s", "sb:tennis racket", "sb:blue tennis racket"]),
     "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat", "sb:aluminium bat"]),
@@ -258,7 +258,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "keyboard": ([], ["electronics"], ["om:2328", "om:E1D1", "sb:black keyboard"]),
     "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
                    ["om:1F4F1", "sb:flip phone", "sb:smartphone with apps"]),
-    "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8"]),
+    "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8", "sb:instant camera"]),
     "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
     "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
@@ -364,7 +364,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
     "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
     "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
-    "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476"]),
+    "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476", "sb:crawling baby"]),
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
@@ -379,7 +379,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti"]),
-    "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
+    "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399", "sb:vintage microphone"]),
     "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile"]),
@@ -454,6 +454,7 @@ FACING: dict[str, str] = {
         "sb:hopping kangaroo", "sb:lying leopard", "sb:peacock in profile", "sb:white rhino", "sb:sea lion",
         "sb:black swan", "sb:sitting tiger", "sb:sea turtle", "sb:hermit crab", "sb:resting goose",
         "sb:spotted fawn",
+        "sb:crawling baby",  # third pictures, round thirds8: the baby crawls head first to the left
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -760,6 +761,11 @@ NOTES = {
              " and grasshopper (a brown locust). Third pictures: crab (a hermit crab in its shell) and goose (a grey "
              "goose sitting). Looked at and left out: a snow leopard, whose stiff legs read as a stool's.",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
+    "microphone": "third pictures drawn for sketchbot (sb:) for labels that had two (round thirds8), another kind or "
+                  "view of each: microphone (a chrome one of the fifties in its yoke on a desk base), baseball "
+                  "(turned, its seams round the upper left and lower right), baby (crawling, head on the left) and "
+                  "camera (an instant camera with a rainbow stripe). Looked at and left out: the instant camera's "
+                  "photo sticking out underneath (the camera stood on it).",
     "pole": "third pictures drawn for sketchbot (sb:) for labels that had two (group thirds3), another kind of each: "
             "sign (a yellow diamond warning sign on its post), pole (a red and white banded post), counter (a "
             "wooden bar counter with a foot rail), bathtub (a blue-panelled bath heaped with foam), mushroom (a "
@@ -3708,6 +3714,95 @@ SKETCHBOT_SVGS.update({
          ("#ffffff", 'path d="M16 20C26 16 34 24 44 22S58 18 66 20V30C58 28 54 32 44 32S26 26 16 30z"'),
          ("#1e50a0", 'path d="M16 30C26 26 34 34 44 32S58 28 66 30V40C58 38 54 42 44 42S26 36 16 40z"')]),
 })
+
+# Third pictures, round thirds8: another kind or view of labels that had two (issue 12: "replace the X" twice
+# shows three different pictures). _t8_over lays colour-only marks (a baseball's red stitches, a camera's rainbow
+# stripe) on top of a picture's colour, inside an outline the line layer already draws, so they need no pen line.
+def _t8_over(art: tuple[str, str], marks: list[tuple[str, str]]) -> tuple[str, str]:
+    col, lin = art
+    return col + "".join(f"<{el} {paint}/>" for paint, el in marks), lin
+
+
+def _t8_stitches(points: list[tuple[float, float]], gap: float, length: float) -> list[tuple[str, str]]:
+    """A baseball's red stitches along a seam (a polyline): short strokes slanting across it every ``gap`` units,
+    leaning back along the seam on both sides, so they read as the V of a baseball's stitching."""
+    along = [0.0]
+    for (x0, y0), (x1, y1) in zip(points, points[1:], strict=False):
+        along.append(along[-1] + math.hypot(x1 - x0, y1 - y0))
+    marks, d = [], gap / 2
+    while d < along[-1]:
+        i = max(k for k in range(len(points) - 1) if along[k] <= d)
+        t = (d - along[i]) / (along[i + 1] - along[i])
+        (x0, y0), (x1, y1) = points[i], points[i + 1]
+        x, y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+        n = math.hypot(x1 - x0, y1 - y0)
+        tx, ty = (x1 - x0) / n, (y1 - y0) / n
+        for side in (1, -1):
+            nx, ny = -ty * side, tx * side
+            ax, ay = x + 1.2 * nx, y + 1.2 * ny
+            bx, by = ax + length * (0.8 * nx - 0.6 * tx), ay + length * (0.8 * ny - 0.6 * ty)
+            marks.append(('fill="none" stroke="#d22f27" stroke-width="1.4" stroke-linecap="round"',
+                          f'path d="M{_num(ax)} {_num(ay)}L{_num(bx)} {_num(by)}"'))
+        d += gap
+    return marks
+
+
+def _t8_open_limb(points: list[tuple[float, float]], width: float) -> str:
+    """_limb's outline without its round end at the first point: the limb's top, hidden under the body it hangs
+    from (the first point on the body's edge), is not drawn."""
+    closed = _limb(points, width)
+    return closed[:closed.rfind(" A")] + '"'
+
+
+#: the crawling baby's limbs, behind first: (colour, polyline from under the body to the hand or foot, width)
+_T8_BABY_LIMBS = (
+    ("#e6c4a0", [(32, 47), (32, 54), (31, 60)], 5.5), ("#e6c4a0", [(44, 47), (43, 58), (46, 60.5)], 6),
+    ("#fadcbc", [(26, 46.5), (24, 53), (23, 60)], 6), ("#fadcbc", [(52, 49), (51, 58), (64, 61)], 7),
+)
+
+
+_T8_SEAMS = (_bezier((8.8, 30.5), (24, 31), (40, 22), (41, 9)), _bezier((31, 63), (32, 50), (46, 41), (62, 45)))
+
+SKETCHBOT_SVGS.update({
+    "turned baseball": _t8_over(_art(  # a baseball turned so its two seams curve round the upper left and the lower
+        # right of its face (OpenMoji's shows them at the sides), off-white leather, red stitches along each seam
+        [("#f4f1e8", 'circle cx="36" cy="36" r="28"')],
+        "|".join('path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in seam) + '"' for seam in _T8_SEAMS)),
+        [m for seam in _T8_SEAMS for m in _t8_stitches(seam, 4.2, 2.6)]),
+    "vintage microphone": _art(  # a chrome broadcast microphone of the fifties: a tall ribbed capsule held in a yoke
+        # on a short stem and a round desk base (chunky: the thin microphone on a stand hid nothing behind it)
+        [("#9b9b9a", 'path d="M33 46h6v12h-6z"'),
+         ("#3f3f3f", 'path d="M20 62c0-3 7-5 16-5s16 2 16 5-7 4-16 4-16-1-16-4z"'),
+         ("#d0cfce", 'path d="M24 12C24 6 30 4 36 4S48 6 48 12V36C48 42 42 44 36 44S24 42 24 36z"'),
+         ("#9b9b9a", 'path d="M20 30h4v6c0 5 5 8 12 8s12-3 12-8v-6h4v6c0 8-7 12-16 12S20 44 20 36z"')],
+        'path d="M36 6V42"|path d="M26 12H46M25 18H47M25 24H47M25 30H47"|circle cx="22" cy="33" r="1"|'
+        'circle cx="50" cy="33" r="1"'),
+    "crawling baby": _art(  # a baby crawling on hands and knees, seen from the side, head up on the left: a big
+        # head, a blue romper, a white nappy on its bottom, its lower legs flat on the ground behind; the limbs hang
+        # from under the body, so their tops are under it and not drawn
+        [("#92d3f5", 'path d="M23 37C25 33 32 29 40 29C45 29.5 49 30.5 51 31.5C48 36 47 42 48 48H30'
+                     'C24 48 21 42 23 37z"'),
+         ("#ffffff", 'path d="M50 31C56 31 61 35 61 41S57 50 51 50C48 50 46.5 46 47.5 42C47.5 37 48.5 33.5 50 31z"'),
+         ("#fadcbc", 'circle cx="15" cy="27" r="11"')],
+        'path d="M16 16c-2-3 1-5 3-3"|circle cx="9" cy="25.5" r="0.6"|path d="M6 31.5c1.5 1.2 3.5 1.2 5 0"|'
+        'path d="M20 25c-1 2 0 4 2 4"|'
+        + "|".join(_t8_open_limb(pts, w) for _, pts, w in _T8_BABY_LIMBS),
+        fills=tuple((c, _limb(pts, w)) for c, pts, w in _T8_BABY_LIMBS)),
+    "instant camera": _t8_over(_art(  # an instant camera from the front: a boxy white body, a black top with its
+        # flash, a big lens, a rainbow stripe down the front and the slot its photos come out of (a photo sticking
+        # out underneath was left out: the camera stood on it)
+        [("#ffffff", 'rect x="8" y="16" width="56" height="40" rx="5"'),
+         ("#3f3f3f", 'path d="M12 16V11c0-2 1-3 3-3h42c2 0 3 1 3 3v5z"'),
+         ("#fcea2b", 'rect x="44" y="10" width="11" height="4" rx="1"'),
+         ("#3f3f3f", 'circle cx="28" cy="36" r="12"'), ("#61b2e4", 'circle cx="28" cy="36" r="6.5"')],
+        'path d="M14 50H42"|path d="M24.5 33c1-2 2.5-3 4.5-3"'),
+        [('fill="#d22f27"', 'rect x="46" y="17" width="2.4" height="38"'),
+         ('fill="#f4aa41"', 'rect x="48.4" y="17" width="2.4" height="38"'),
+         ('fill="#fcea2b"', 'rect x="50.8" y="17" width="2.4" height="38"'),
+         ('fill="#5c9e31"', 'rect x="53.2" y="17" width="2.4" height="38"'),
+         ('fill="#1e50a0"', 'rect x="55.6" y="17" width="2.4" height="38"')]),
+})
+
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
 _BG = 'fill="none" stroke="#000" stroke-linecap="round" stroke-width="0.8"'

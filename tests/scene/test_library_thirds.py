@@ -51,6 +51,9 @@ THIRDS = {
     "branch": "sketchbot-blossom-branch", "swing": "sketchbot-tyre-swing", "rabbit": "sketchbot-front-rabbit",
     "egg": "sketchbot-halved-boiled-egg", "pancake": "sketchbot-tossed-pancake", "pottery": "sketchbot-earthenware-jug",
     "palm tree": "sketchbot-leaning-palm-tree", "drink": "sketchbot-soda-can",
+    # labels outside COCO that had two, round thirds8: balls, a microphone, a baby, a camera
+    "baseball": "sketchbot-turned-baseball", "microphone": "sketchbot-vintage-microphone",
+    "baby": "sketchbot-crawling-baby", "camera": "sketchbot-instant-camera",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -97,9 +100,10 @@ def test_a_third_in_profile_faces_the_way_the_label_s_others_do(library: Embedde
     assert {library.assets[c.key].facing for c in library.search(label)} == {"left"}
 
 
-@pytest.mark.parametrize("label", ["duck", "wagon"])
+@pytest.mark.parametrize("label", ["duck", "wagon", "baby"])
 def test_a_third_profile_picture_records_its_facing(library: EmbeddedLibrary, label: str) -> None:
-    # so the scene can mirror it to the layout's: the duck's head and the covered wagon's pole are on the left
+    # so the scene can mirror it to the layout's: the duck's head, the covered wagon's pole and the crawling baby's
+    # head are on the left
     assert library.assets[THIRDS[label]].facing == "left"
 
 
