@@ -140,7 +140,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
     "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
     "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s", "sb:round glasses"]),
-    "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
+    "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s", "sb:aviator sunglasses"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
     "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s"]),
@@ -225,7 +225,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4", "om:1F5FB"]),
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders", "sb:flat rock"]),
-    "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
+    "snowman": ([], ["winter"], ["om:2603", "om:26C4", "sb:snowman with a scarf"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1", "om:1F302"]),
     "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"],
                  ["om:1F392", "sb:backpack", "sb:hiking rucksack"]),
@@ -332,8 +332,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
                 ["sb:counter", "sb:counter with oven", "sb:bar counter"]),
     "paper": (["page", "document"], ["office"],
-              ["om:1F4C4", "om:1F4C3"]),
-    "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
+              ["om:1F4C4", "om:1F4C3", "sb:fanned papers"]),
+    "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE", "sb:open newspaper"]),
     "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains", "sb:closed curtain"]),
     "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle", "sb:rain shower"]),
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge", "sb:humpback footbridge"]),
@@ -366,7 +366,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476", "sb:crawling baby"]),
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey"]),
-    "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
+    "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"],
+            ["om:1F5D1", "sb:pedal bin", "sb:wheelie bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
@@ -383,7 +384,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile"]),
-    "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
+    "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96", "sb:bicycle helmet"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
@@ -393,7 +394,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate"]),
     "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp"]),
     "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries"]),
-    "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace", "sb:stone fireplace"]),
+    "fireplace": (["hearth"], ["indoor", "furniture"],
+                  ["sb:fireplace", "sb:stone fireplace", "sb:white mantel fireplace"]),
     "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig"]),
     "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge"]),
@@ -763,9 +765,12 @@ NOTES = {
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
     "microphone": "third pictures drawn for sketchbot (sb:) for labels that had two (round thirds8), another kind or "
                   "view of each: microphone (a chrome one of the fifties in its yoke on a desk base), baseball "
-                  "(turned, its seams round the upper left and lower right), baby (crawling, head on the left) and "
-                  "camera (an instant camera with a rainbow stripe). Looked at and left out: the instant camera's "
-                  "photo sticking out underneath (the camera stood on it).",
+                  "(turned, its seams round the upper left and lower right), baby (crawling, head on the left), camera"
+                  " (an instant camera with a rainbow stripe), paper (three sheets fanned out), newspaper (held open, "
+                  "a spread of two pages), fireplace (a white mantelpiece round an arched grate), sunglasses "
+                  "(aviators), helmet (a cycling helmet), snowman (in a bobble hat and a scarf) and bin (a green "
+                  "wheelie bin). Looked at and left out: the instant camera's photo sticking out underneath (the "
+                  "camera stood on it) and a rope lying in an S (it read as a worm).",
     "pole": "third pictures drawn for sketchbot (sb:) for labels that had two (group thirds3), another kind of each: "
             "sign (a yellow diamond warning sign on its post), pole (a red and white banded post), counter (a "
             "wooden bar counter with a foot rail), bathtub (a blue-panelled bath heaped with foam), mushroom (a "
@@ -3761,6 +3766,34 @@ _T8_BABY_LIMBS = (
 )
 
 
+def _t8_turned(points: list[tuple[float, float]], about: tuple[float, float], deg: float) -> list[tuple[float, float]]:
+    """The points turned ``deg`` degrees about a point (negative: anticlockwise as the picture shows it)."""
+    a, (ox, oy) = math.radians(deg), about
+    return [(ox + (x - ox) * math.cos(a) - (y - oy) * math.sin(a), oy + (x - ox) * math.sin(a) + (y - oy) * math.cos(a))
+            for x, y in points]
+
+
+def _t8_left_of(poly: list[tuple[float, float]], a: tuple[float, float], b: tuple[float, float]) -> str:
+    """The part of a convex polygon on the left of the line from a to b (upwards: the picture's left), as a closed
+    path: what shows of a sheet behind another whose edge that line is, so the pen draws no hidden edge."""
+    def side(p: tuple[float, float]) -> float:
+        return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+    out = []
+    for p, q in zip(poly, poly[1:] + poly[:1], strict=False):
+        sp, sq = side(p), side(q)
+        if sp <= 0:
+            out.append(p)
+        if sp * sq < 0:
+            t = sp / (sp - sq)
+            out.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
+    return 'path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in out) + 'z"'
+
+
+#: the fanned papers: a sheet upright, two more behind it fanned out to the left about its bottom left corner
+_T8_SHEET = [(24.0, 12.0), (56.0, 12.0), (56.0, 64.0), (24.0, 64.0)]
+_T8_MID, _T8_BACK = _t8_turned(_T8_SHEET, (24, 64), -11), _t8_turned(_T8_SHEET, (24, 64), -22)
+
+
 _T8_SEAMS = (_bezier((8.8, 30.5), (24, 31), (40, 22), (41, 9)), _bezier((31, 63), (32, 50), (46, 41), (62, 45)))
 
 SKETCHBOT_SVGS.update({
@@ -3801,6 +3834,77 @@ SKETCHBOT_SVGS.update({
          ('fill="#fcea2b"', 'rect x="50.8" y="17" width="2.4" height="38"'),
          ('fill="#5c9e31"', 'rect x="53.2" y="17" width="2.4" height="38"'),
          ('fill="#1e50a0"', 'rect x="55.6" y="17" width="2.4" height="38"')]),
+    "fanned papers": _art(  # three sheets of paper fanned out, the front one written on, its corner turned down
+        [("#d0cfce", _t8_left_of(_T8_BACK, _T8_MID[3], _T8_MID[0])),
+         ("#f1f1f1", _t8_left_of(_T8_MID, _T8_SHEET[3], _T8_SHEET[0])),
+         ("#ffffff", 'path d="M24 12H48L56 20V64H24z"'), ("#d0cfce", 'path d="M48 12V20H56z"')],
+        'path d="M29 22H43M29 28H51M29 34H51M29 40H51M29 46H51M29 52H44"'),
+    "open newspaper": _art(  # a newspaper held open, a spread of two pages of newsprint: a headline across the top
+        # of each, three narrow columns of print and a photograph
+        [("#f1f1f1", 'path d="M36 14C28 11 16 11 5 13V59C16 57 28 57 36 60z"'),
+         ("#f1f1f1", 'path d="M36 14C44 11 56 11 67 13V59C56 57 44 57 36 60z"'),
+         ("#92d3f5", 'rect x="40" y="25" width="15" height="12"'),
+         ("#3f3f3f", 'rect x="8" y="16" width="25" height="5"'),
+         ("#3f3f3f", 'rect x="39" y="16" width="25" height="5"')],
+        'path d="' + "".join(f"M{x} {y}h5" for x in (8, 18, 28) for y in range(26, 55, 4))
+        + "".join(f"M{x} {y}h5" for x in (39, 49, 59) for y in range(41, 55, 4))
+        + "".join(f"M59 {y}h5" for y in range(26, 38, 4)) + '"'),
+    "white mantel fireplace": _art(  # a white painted mantelpiece round an arched black grate, a log fire in it,
+        # on a grey stone hearth
+        [("#9b9b9a", 'rect x="4" y="61" width="64" height="5"'),
+         ("#ffffff", 'path d="M10 19H62V61H10z"'), ("#ffffff", 'rect x="6" y="13" width="60" height="6"'),
+         ("#3f3f3f", 'path d="M21 61V39A15 15 0 0 1 51 39V61z"'),
+         ("#f4aa41", 'path d="M27 56C25 49 29 45 31 40C32 44 34 45 35 41C36 36 39 34 40 31C42 36 46 40 46 46'
+                     'C47 50 46 54 45 56z"'),
+         ("#fcea2b", 'path d="M31 56C30 52 33 49 34 46C35 49 37 49 38 46C40 48 42 51 41 56z"'),
+         ("#6a462f", 'path d="M25 56L47 54C49 54 49 58 47 58L25 60C23 60 23 56 25 56z"')],
+        'path d="M14 23V57M58 23V57"'),
+    "aviator sunglasses": _t8_over(_art(  # aviator sunglasses from the front: teardrop lenses dark green in thin
+        # gold rims (the lenses laid in them as colour: one pen line round each rim), a double bridge and the
+        # hinges of the arms
+        [("#f1b31c", 'rect x="2" y="20.5" width="6" height="3" rx="1"'),
+         ("#f1b31c", 'rect x="64" y="20.5" width="6" height="3" rx="1"'),
+         ("#f1b31c", 'rect x="29" y="17.5" width="14" height="2.6" rx="1.3"'),
+         ("#f1b31c", _limb([(31, 26), (36, 23.5), (41, 26)], 2.4)),
+         ("#f1b31c", 'path d="M5 23C5 19 9 18 19 18C28 18 33 19 33 24C33 33 30 43 21.5 43C11 43 5 33 5 23z"'),
+         ("#f1b31c", 'path d="M67 23C67 19 63 18 53 18C44 18 39 19 39 24C39 33 42 43 50.5 43C61 43 67 33 67 23z"')]),
+        [('fill="#4c5d40"', 'path d="M7.5 23.5C7.5 21 11 20.5 19 20.5C27 20.5 30.5 21.2 30.5 24.5C30.5 32 28 40.5 '
+                            '21.5 40.5C12.5 40.5 7.5 32 7.5 23.5z"'),
+         ('fill="#4c5d40"', 'path d="M64.5 23.5C64.5 21 61 20.5 53 20.5C45 20.5 41.5 21.2 41.5 24.5C41.5 32 44 40.5 '
+                            '50.5 40.5C59.5 40.5 64.5 32 64.5 23.5z"'),
+         ('fill="#9b9b9a"', 'path d="M11 25C12 23 15 22.5 18 22.5C15 24 13 27 12.5 30z"'),
+         ('fill="#9b9b9a"', 'path d="M45 25C46 23 49 22.5 52 22.5C49 24 47 27 46.5 30z"')]),
+    "bicycle helmet": _art(  # a cycling helmet from the side, its peak on the left: a red shell with long vents,
+        # a dark liner along its rim and the chin strap hanging below
+        [("#3f3f3f", _limb([(25, 45), (33, 57)], 2.4)), ("#3f3f3f", _limb([(33, 57), (45, 45)], 2.4)),
+         ("#9b9b9a", 'rect x="30.5" y="55" width="5" height="4" rx="1"'),
+         ("#3f3f3f", 'path d="M12 40H62V45C62 46 61 47 60 47H14C13 47 12 46 12 45z"'),
+         ("#d22f27", 'path d="M10 40C10 24 24 12 42 12C56 12 66 22 66 35C66 39 64 41 61 41H13C11 41 10 41 10 40z"'),
+         ("#3f3f3f", 'path d="M4 37L14 32L16 38C12 40 8 41 5 41C3 41 3 38 4 37z"'),
+         ("#3f3f3f", 'path d="M20 24C25 19 31 16.5 37 16L37 21C32 21.5 27 24 24 27z"'),
+         ("#3f3f3f", 'path d="M42 16C50 16.5 56 20 59 25L55 27C52 23 47 21 42 21z"'),
+         ("#3f3f3f", 'path d="M28 31C32 27 38 25.5 44 26L44 31C39 31 34 32 31 34z"'),
+         ("#ffffff", 'path d="M47 29C52 29.5 56 31.5 59 35H53C51 33 49 32 47 32z"')]),
+    "snowman with a scarf": _t8_over(_art(  # a snowman of three balls of snow in a red bobble hat and a long red
+        # scarf, a carrot nose, twig arms; coal eyes and buttons (black dots, no outline to draw round them)
+        [("#6a462f", _limb([(27, 36), (18, 31), (12, 26)], 3)), ("#6a462f", _limb([(45, 36), (54, 31), (60, 26)], 3)),
+         ("#ffffff", 'circle cx="36" cy="55" r="12"'), ("#ffffff", 'circle cx="36" cy="34.5" r="9.5"'),
+         ("#ffffff", 'circle cx="36" cy="18" r="8"'),
+         ("#d22f27", 'path d="M28.5 14C28 7 31 4 36 4S44 7 43.5 14C39 12.5 33 12.5 28.5 14z"'),
+         ("#ffffff", 'circle cx="36" cy="3.5" r="2.5"'),
+         ("#d22f27", 'path d="M28 24.5C33 26.5 39 26.5 44 24.5L45 27.5L43.2 28.2L44.5 42L39.5 41.5L38.6 29.3'
+                     'C34 29.7 30 29 27 27.5z"'),
+         ("#f4aa41", 'path d="M36 19.5L29 21.5L36 22.5z"')]),
+        [('fill="#000"', 'circle cx="33" cy="17" r="1.6"'), ('fill="#000"', 'circle cx="39" cy="17" r="1.6"'),
+         ('fill="#000"', 'circle cx="36" cy="35" r="1.8"'), ('fill="#000"', 'circle cx="36" cy="50" r="1.8"'),
+         ('fill="#000"', 'circle cx="36" cy="57" r="1.8"')]),
+    "wheelie bin": _art(  # a green wheelie bin from the side: a tapering body, its lid shut, the handle at the back
+        # and a big wheel under it
+        [("#5c9e31", 'path d="M16 17H56L52 61H20z"'),
+         ("#3f7c29", 'path d="M11 12H59C60 12 61 13 61 14V18H11z"'),
+         ("#3f3f3f", 'path d="M59 11H63C64 11 65 12 65 13V24H61V14H59z"'),
+         ("#3f3f3f", 'circle cx="52" cy="60" r="6"'), ("#9b9b9a", 'circle cx="52" cy="60" r="2"')],
+        'path d="M24 24V54M30 24V54"'),
 })
 
 
