@@ -346,7 +346,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon", "sb:covered wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492", "sb:stone church"]),
     "traffic cone": (["safety cone"], ["road", "street"],
-                     ["sb:traffic cone", "sb:fallen traffic cone"]),
+                     ["sb:traffic cone", "sb:fallen traffic cone", "sb:cone with a lamp"]),
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
              ["sb:sign", "om:E094", "sb:warning sign"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
@@ -406,7 +406,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
-    "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
+    "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift", "sb:gift bag"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
@@ -768,9 +768,11 @@ NOTES = {
                   "(turned, its seams round the upper left and lower right), baby (crawling, head on the left), camera"
                   " (an instant camera with a rainbow stripe), paper (three sheets fanned out), newspaper (held open, "
                   "a spread of two pages), fireplace (a white mantelpiece round an arched grate), sunglasses "
-                  "(aviators), helmet (a cycling helmet), snowman (in a bobble hat and a scarf) and bin (a green "
-                  "wheelie bin). Looked at and left out: the instant camera's photo sticking out underneath (the "
-                  "camera stood on it) and a rope lying in an S (it read as a worm).",
+                  "(aviators), helmet (a cycling helmet), snowman (in a bobble hat and a scarf), bin (a green wheelie "
+                  "bin), gift (a gift bag, tissue paper out of its top) and traffic cone (a road works cone with a "
+                  "lamp on top). Looked at and left out: the instant camera's photo sticking out underneath (the "
+                  "camera stood on it), a rope lying in an S (it read as a worm) and a roll of raffle tickets (it read"
+                  " as a roll of tape).",
     "pole": "third pictures drawn for sketchbot (sb:) for labels that had two (group thirds3), another kind of each: "
             "sign (a yellow diamond warning sign on its post), pole (a red and white banded post), counter (a "
             "wooden bar counter with a foot rail), bathtub (a blue-panelled bath heaped with foam), mushroom (a "
@@ -3874,6 +3876,21 @@ SKETCHBOT_SVGS.update({
                             '50.5 40.5C59.5 40.5 64.5 32 64.5 23.5z"'),
          ('fill="#9b9b9a"', 'path d="M11 25C12 23 15 22.5 18 22.5C15 24 13 27 12.5 30z"'),
          ('fill="#9b9b9a"', 'path d="M45 25C46 23 49 22.5 52 22.5C49 24 47 27 46.5 30z"')]),
+    "gift bag": _art(  # a gift bag from the front: red, white tissue paper heaped out of its top, two cord handles
+        # and a gold bow
+        [("#ffffff", 'path d="M18 26L21 15L27 22L33 13L38 20L45 12L48 21L55 16L54 26z"'),
+         ("#3f3f3f", _limb(_bezier((24, 27), (23, 8), (35, 6), (34, 25), n=8), 2.2)),
+         ("#3f3f3f", _limb(_bezier((38, 27), (37, 8), (49, 6), (48, 25), n=8), 2.2)),
+         ("#d22f27", 'path d="M16 26H56L58 64H14z"'),
+         ("#f1b31c", 'path d="M36 42L27 37V47z"'), ("#f1b31c", 'path d="M36 42L45 37V47z"'),
+         ("#f1b31c", 'circle cx="36" cy="42" r="2.5"')],
+        'path d="M16 31H56"'),
+    "cone with a lamp": _art(  # a road works traffic cone on its square base, one white band, a yellow warning lamp
+        # clipped to its top
+        [("#3f3f3f", 'path d="M10 59H62V65H10z"'), ("#e27022", 'path d="M22 59L31 20H41L50 59z"'),
+         ("#ffffff", 'path d="M26.4 40H45.6L47.9 50H24.1z"'), ("#3f3f3f", 'path d="M31 15H41V20H31z"'),
+         ("#fcea2b", 'path d="M29 15C29 8 32 5 36 5S43 8 43 15z"')],
+        'path d="M33 9c1-1.5 2-2 3.5-2"'),
     "bicycle helmet": _art(  # a cycling helmet from the side, its peak on the left: a red shell with long vents,
         # a dark liner along its rim and the chin strap hanging below
         [("#3f3f3f", _limb([(25, 45), (33, 57)], 2.4)), ("#3f3f3f", _limb([(33, 57), (45, 45)], 2.4)),

@@ -52,12 +52,13 @@ THIRDS = {
     "egg": "sketchbot-halved-boiled-egg", "pancake": "sketchbot-tossed-pancake", "pottery": "sketchbot-earthenware-jug",
     "palm tree": "sketchbot-leaning-palm-tree", "drink": "sketchbot-soda-can",
     # labels outside COCO that had two, round thirds8: a ball, a microphone, a baby, a camera, papers, a fireplace,
-    # sunglasses, a helmet, a snowman, a bin
+    # sunglasses, a helmet, a snowman, a bin, a gift, a traffic cone
     "baseball": "sketchbot-turned-baseball", "microphone": "sketchbot-vintage-microphone",
     "baby": "sketchbot-crawling-baby", "camera": "sketchbot-instant-camera", "paper": "sketchbot-fanned-papers",
     "newspaper": "sketchbot-open-newspaper", "fireplace": "sketchbot-white-mantel-fireplace",
     "sunglasses": "sketchbot-aviator-sunglasses", "helmet": "sketchbot-bicycle-helmet",
-    "snowman": "sketchbot-snowman-with-a-scarf", "bin": "sketchbot-wheelie-bin",
+    "snowman": "sketchbot-snowman-with-a-scarf", "bin": "sketchbot-wheelie-bin", "gift": "sketchbot-gift-bag",
+    "traffic cone": "sketchbot-cone-with-a-lamp",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch): the 2-unit pen's lines are much of their area (see
 #: test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
