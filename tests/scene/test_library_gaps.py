@@ -185,7 +185,8 @@ def test_whole_animals_come_before_their_faces(library: EmbeddedLibrary, label: 
 
 
 def test_a_whole_baby_comes_before_the_swaddled_head_and_shoulders(library: EmbeddedLibrary) -> None:
-    assert [c.key for c in library.search("baby")] == ["sketchbot-sitting-baby", "openmoji-1F476"]
+    # the whole baby first, the swaddled one second (the crawling baby, a third picture, comes after them)
+    assert [c.key for c in library.search("baby")][:2] == ["sketchbot-sitting-baby", "openmoji-1F476"]
     assert library.resolve("infant") == "baby"
     cut = _cutout(library, "sketchbot-sitting-baby")
     sil, ink = cut.colour[:, :, 3] > 128, cut.line > 128
