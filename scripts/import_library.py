@@ -126,7 +126,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
     "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
-    "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s"]),
+    "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s", "sb:turned baseball"]),
     "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
     "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s", "sb:tennis racket", "sb:blue tennis racket"]),
     "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat", "sb:aluminium bat"]),
@@ -140,7 +140,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
     "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
     "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s", "sb:round glasses"]),
-    "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s"]),
+    "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s", "sb:aviator sunglasses"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
     "hot dog": (["hotdog", "frankfurter", "sausage"], ["food"], ["om:1F32D", "as:e_2s", "sb:mustard hot dog"]),
     "hamburger": (["burger", "cheeseburger"], ["food"], ["om:1F354", "as:e_5s", "sb:double cheeseburger"]),
@@ -226,7 +226,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hospital": ([], ["building"], ["om:1F3E5", "sb:hospital with wings", "sb:glass hospital"]),
     "mountain": (["hill"], ["landscape"], ["om:26F0", "om:1F3D4", "om:1F5FB"]),
     "rock": (["stone", "boulder"], ["landscape"], ["om:1FAA8", "sb:boulders", "sb:flat rock"]),
-    "snowman": ([], ["winter"], ["om:2603", "om:26C4"]),
+    "snowman": ([], ["winter"], ["om:2603", "om:26C4", "sb:snowman with a scarf"]),
     "umbrella": (["parasol"], ["clothing"], ["om:2602", "om:26F1", "om:1F302"]),
     "backpack": (["rucksack", "schoolbag", "knapsack"], ["clothing", "bag"],
                  ["om:1F392", "sb:backpack", "sb:hiking rucksack"]),
@@ -259,7 +259,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "keyboard": ([], ["electronics"], ["om:2328", "om:E1D1", "sb:black keyboard"]),
     "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
                    ["om:1F4F1", "sb:flip phone", "sb:smartphone with apps"]),
-    "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8"]),
+    "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8", "sb:instant camera"]),
     "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
     "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
@@ -333,8 +333,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
                 ["sb:counter", "sb:counter with oven", "sb:bar counter"]),
     "paper": (["page", "document"], ["office"],
-              ["om:1F4C4", "om:1F4C3"]),
-    "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE"]),
+              ["om:1F4C4", "om:1F4C3", "sb:fanned papers"]),
+    "newspaper": ([], ["office"], ["om:1F4F0", "om:1F5DE", "sb:open newspaper"]),
     "curtain": (["drapes", "drape", "drapery"], ["indoor"], ["sb:curtain", "sb:tied curtains", "sb:closed curtain"]),
     "shower": (["showerhead"], ["bathroom", "indoor"], ["om:1F6BF", "sb:shower cubicle", "sb:rain shower"]),
     "bridge": (["footbridge"], ["city", "landscape"], ["sb:bridge", "sb:arch bridge", "sb:humpback footbridge"]),
@@ -347,7 +347,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon", "sb:covered wagon"]),
     "church": (["chapel"], ["building"], ["om:26EA", "om:1F492", "sb:stone church"]),
     "traffic cone": (["safety cone"], ["road", "street"],
-                     ["sb:traffic cone", "sb:fallen traffic cone"]),
+                     ["sb:traffic cone", "sb:fallen traffic cone", "sb:cone with a lamp"]),
     "sign": (["signboard", "signpost"], ["road", "street", "city"],
              ["sb:sign", "om:E094", "sb:warning sign"]),
     "street light": (["streetlight", "street lamp", "streetlamp", "lamp post", "lamppost"],
@@ -366,9 +366,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
     "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
     "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
-    "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476"]),
+    "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476", "sb:crawling baby"]),
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey", "sb:braying donkey"]),
-    "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"], ["om:1F5D1", "sb:pedal bin"]),
+    "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"],
+            ["om:1F5D1", "sb:pedal bin", "sb:wheelie bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
@@ -381,11 +382,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar", "sb:heart box of chocolates"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti", "sb:nest of spaghetti"]),
-    "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399"]),
+    "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399", "sb:vintage microphone"]),
     "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile", "sb:fallen log"]),
-    "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96"]),
+    "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96", "sb:bicycle helmet"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
@@ -395,7 +396,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate", "sb:salad in a wooden bowl"]),
     "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp"]),
     "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries", "sb:basket of fries"]),
-    "fireplace": (["hearth"], ["indoor", "furniture"], ["sb:fireplace", "sb:stone fireplace"]),
+    "fireplace": (["hearth"], ["indoor", "furniture"],
+                  ["sb:fireplace", "sb:stone fireplace", "sb:white mantel fireplace"]),
     "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig", "sb:bowl of olives"]),
     "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge", "sb:flowering hedge"]),
@@ -406,7 +408,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
-    "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift"]),
+    "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift", "sb:gift bag"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
@@ -456,6 +458,7 @@ FACING: dict[str, str] = {
         "sb:hopping kangaroo", "sb:lying leopard", "sb:peacock in profile", "sb:white rhino", "sb:sea lion",
         "sb:black swan", "sb:sitting tiger", "sb:sea turtle", "sb:hermit crab", "sb:resting goose",
         "sb:spotted fawn",
+        "sb:crawling baby",  # third pictures, round thirds8: the baby crawls head first to the left
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -791,6 +794,16 @@ NOTES = {
              " and grasshopper (a brown locust). Third pictures: crab (a hermit crab in its shell) and goose (a grey "
              "goose sitting). Looked at and left out: a snow leopard, whose stiff legs read as a stool's.",
     "french fries": "'fry' is the language stage's singular of 'fries'; 'french' alone finds the fries by word search.",
+    "microphone": "third pictures drawn for sketchbot (sb:) for labels that had two (round thirds8), another kind or "
+                  "view of each: microphone (a chrome one of the fifties in its yoke on a desk base), baseball "
+                  "(turned, its seams round the upper left and lower right), baby (crawling, head on the left), camera"
+                  " (an instant camera with a rainbow stripe), paper (three sheets fanned out), newspaper (held open, "
+                  "a spread of two pages), fireplace (a white mantelpiece round an arched grate), sunglasses "
+                  "(aviators), helmet (a cycling helmet), snowman (in a bobble hat and a scarf), bin (a green wheelie "
+                  "bin), gift (a gift bag, tissue paper out of its top) and traffic cone (a road works cone with a "
+                  "lamp on top). Looked at and left out: the instant camera's photo sticking out underneath (the "
+                  "camera stood on it), a rope lying in an S (it read as a worm) and a roll of raffle tickets (it read"
+                  " as a roll of tape).",
     "pole": "third pictures drawn for sketchbot (sb:) for labels that had two (group thirds3), another kind of each: "
             "sign (a yellow diamond warning sign on its post), pole (a red and white banded post), counter (a "
             "wooden bar counter with a foot rail), bathtub (a blue-panelled bath heaped with foam), mushroom (a "
@@ -4271,6 +4284,209 @@ SKETCHBOT_SVGS.update({
          ("#ffffff", 'path d="M16 20C26 16 34 24 44 22S58 18 66 20V30C58 28 54 32 44 32S26 26 16 30z"'),
          ("#1e50a0", 'path d="M16 30C26 26 34 34 44 32S58 28 66 30V40C58 38 54 42 44 42S26 36 16 40z"')]),
 })
+
+# Third pictures, round thirds8: another kind or view of labels that had two (issue 12: "replace the X" twice
+# shows three different pictures). _t8_over lays colour-only marks (a baseball's red stitches, a camera's rainbow
+# stripe) on top of a picture's colour, inside an outline the line layer already draws, so they need no pen line.
+def _t8_over(art: tuple[str, str], marks: list[tuple[str, str]]) -> tuple[str, str]:
+    col, lin = art
+    return col + "".join(f"<{el} {paint}/>" for paint, el in marks), lin
+
+
+def _t8_stitches(points: list[tuple[float, float]], gap: float, length: float) -> list[tuple[str, str]]:
+    """A baseball's red stitches along a seam (a polyline): short strokes slanting across it every ``gap`` units,
+    leaning back along the seam on both sides, so they read as the V of a baseball's stitching."""
+    along = [0.0]
+    for (x0, y0), (x1, y1) in zip(points, points[1:], strict=False):
+        along.append(along[-1] + math.hypot(x1 - x0, y1 - y0))
+    marks, d = [], gap / 2
+    while d < along[-1]:
+        i = max(k for k in range(len(points) - 1) if along[k] <= d)
+        t = (d - along[i]) / (along[i + 1] - along[i])
+        (x0, y0), (x1, y1) = points[i], points[i + 1]
+        x, y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+        n = math.hypot(x1 - x0, y1 - y0)
+        tx, ty = (x1 - x0) / n, (y1 - y0) / n
+        for side in (1, -1):
+            nx, ny = -ty * side, tx * side
+            ax, ay = x + 1.2 * nx, y + 1.2 * ny
+            bx, by = ax + length * (0.8 * nx - 0.6 * tx), ay + length * (0.8 * ny - 0.6 * ty)
+            marks.append(('fill="none" stroke="#d22f27" stroke-width="1.4" stroke-linecap="round"',
+                          f'path d="M{_num(ax)} {_num(ay)}L{_num(bx)} {_num(by)}"'))
+        d += gap
+    return marks
+
+
+def _t8_open_limb(points: list[tuple[float, float]], width: float) -> str:
+    """_limb's outline without its round end at the first point: the limb's top, hidden under the body it hangs
+    from (the first point on the body's edge), is not drawn."""
+    closed = _limb(points, width)
+    return closed[:closed.rfind(" A")] + '"'
+
+
+#: the crawling baby's limbs, behind first: (colour, polyline from under the body to the hand or foot, width)
+_T8_BABY_LIMBS = (
+    ("#e6c4a0", [(32, 47), (32, 54), (31, 60)], 5.5), ("#e6c4a0", [(44, 47), (43, 58), (46, 60.5)], 6),
+    ("#fadcbc", [(26, 46.5), (24, 53), (23, 60)], 6), ("#fadcbc", [(52, 49), (51, 58), (64, 61)], 7),
+)
+
+
+def _t8_turned(points: list[tuple[float, float]], about: tuple[float, float], deg: float) -> list[tuple[float, float]]:
+    """The points turned ``deg`` degrees about a point (negative: anticlockwise as the picture shows it)."""
+    a, (ox, oy) = math.radians(deg), about
+    return [(ox + (x - ox) * math.cos(a) - (y - oy) * math.sin(a), oy + (x - ox) * math.sin(a) + (y - oy) * math.cos(a))
+            for x, y in points]
+
+
+def _t8_left_of(poly: list[tuple[float, float]], a: tuple[float, float], b: tuple[float, float]) -> str:
+    """The part of a convex polygon on the left of the line from a to b (upwards: the picture's left), as a closed
+    path: what shows of a sheet behind another whose edge that line is, so the pen draws no hidden edge."""
+    def side(p: tuple[float, float]) -> float:
+        return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+    out = []
+    for p, q in zip(poly, poly[1:] + poly[:1], strict=False):
+        sp, sq = side(p), side(q)
+        if sp <= 0:
+            out.append(p)
+        if sp * sq < 0:
+            t = sp / (sp - sq)
+            out.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
+    return 'path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in out) + 'z"'
+
+
+#: the fanned papers: a sheet upright, two more behind it fanned out to the left about its bottom left corner
+_T8_SHEET = [(24.0, 12.0), (56.0, 12.0), (56.0, 64.0), (24.0, 64.0)]
+_T8_MID, _T8_BACK = _t8_turned(_T8_SHEET, (24, 64), -11), _t8_turned(_T8_SHEET, (24, 64), -22)
+
+
+_T8_SEAMS = (_bezier((8.8, 30.5), (24, 31), (40, 22), (41, 9)), _bezier((31, 63), (32, 50), (46, 41), (62, 45)))
+
+SKETCHBOT_SVGS.update({
+    "turned baseball": _t8_over(_art(  # a baseball turned so its two seams curve round the upper left and the lower
+        # right of its face (OpenMoji's shows them at the sides), off-white leather, red stitches along each seam
+        [("#f4f1e8", 'circle cx="36" cy="36" r="28"')],
+        "|".join('path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in seam) + '"' for seam in _T8_SEAMS)),
+        [m for seam in _T8_SEAMS for m in _t8_stitches(seam, 4.2, 2.6)]),
+    "vintage microphone": _art(  # a chrome broadcast microphone of the fifties: a tall ribbed capsule held in a yoke
+        # on a short stem and a round desk base (chunky: the thin microphone on a stand hid nothing behind it)
+        [("#9b9b9a", 'path d="M33 46h6v12h-6z"'),
+         ("#3f3f3f", 'path d="M20 62c0-3 7-5 16-5s16 2 16 5-7 4-16 4-16-1-16-4z"'),
+         ("#d0cfce", 'path d="M24 12C24 6 30 4 36 4S48 6 48 12V36C48 42 42 44 36 44S24 42 24 36z"'),
+         ("#9b9b9a", 'path d="M20 30h4v6c0 5 5 8 12 8s12-3 12-8v-6h4v6c0 8-7 12-16 12S20 44 20 36z"')],
+        'path d="M36 6V42"|path d="M26 12H46M25 18H47M25 24H47M25 30H47"|circle cx="22" cy="33" r="1"|'
+        'circle cx="50" cy="33" r="1"'),
+    "crawling baby": _art(  # a baby crawling on hands and knees, seen from the side, head up on the left: a big
+        # head, a blue romper, a white nappy on its bottom, its lower legs flat on the ground behind; the limbs hang
+        # from under the body, so their tops are under it and not drawn
+        [("#92d3f5", 'path d="M23 37C25 33 32 29 40 29C45 29.5 49 30.5 51 31.5C48 36 47 42 48 48H30'
+                     'C24 48 21 42 23 37z"'),
+         ("#ffffff", 'path d="M50 31C56 31 61 35 61 41S57 50 51 50C48 50 46.5 46 47.5 42C47.5 37 48.5 33.5 50 31z"'),
+         ("#fadcbc", 'circle cx="15" cy="27" r="11"')],
+        'path d="M16 16c-2-3 1-5 3-3"|circle cx="9" cy="25.5" r="0.6"|path d="M6 31.5c1.5 1.2 3.5 1.2 5 0"|'
+        'path d="M20 25c-1 2 0 4 2 4"|'
+        + "|".join(_t8_open_limb(pts, w) for _, pts, w in _T8_BABY_LIMBS),
+        fills=tuple((c, _limb(pts, w)) for c, pts, w in _T8_BABY_LIMBS)),
+    "instant camera": _t8_over(_art(  # an instant camera from the front: a boxy white body, a black top with its
+        # flash, a big lens, a rainbow stripe down the front and the slot its photos come out of (a photo sticking
+        # out underneath was left out: the camera stood on it)
+        [("#ffffff", 'rect x="8" y="16" width="56" height="40" rx="5"'),
+         ("#3f3f3f", 'path d="M12 16V11c0-2 1-3 3-3h42c2 0 3 1 3 3v5z"'),
+         ("#fcea2b", 'rect x="44" y="10" width="11" height="4" rx="1"'),
+         ("#3f3f3f", 'circle cx="28" cy="36" r="12"'), ("#61b2e4", 'circle cx="28" cy="36" r="6.5"')],
+        'path d="M14 50H42"|path d="M24.5 33c1-2 2.5-3 4.5-3"'),
+        [('fill="#d22f27"', 'rect x="46" y="17" width="2.4" height="38"'),
+         ('fill="#f4aa41"', 'rect x="48.4" y="17" width="2.4" height="38"'),
+         ('fill="#fcea2b"', 'rect x="50.8" y="17" width="2.4" height="38"'),
+         ('fill="#5c9e31"', 'rect x="53.2" y="17" width="2.4" height="38"'),
+         ('fill="#1e50a0"', 'rect x="55.6" y="17" width="2.4" height="38"')]),
+    "fanned papers": _art(  # three sheets of paper fanned out, the front one written on, its corner turned down
+        [("#d0cfce", _t8_left_of(_T8_BACK, _T8_MID[3], _T8_MID[0])),
+         ("#f1f1f1", _t8_left_of(_T8_MID, _T8_SHEET[3], _T8_SHEET[0])),
+         ("#ffffff", 'path d="M24 12H48L56 20V64H24z"'), ("#d0cfce", 'path d="M48 12V20H56z"')],
+        'path d="M29 22H43M29 28H51M29 34H51M29 40H51M29 46H51M29 52H44"'),
+    "open newspaper": _art(  # a newspaper held open, a spread of two pages of newsprint: a headline across the top
+        # of each, three narrow columns of print and a photograph
+        [("#f1f1f1", 'path d="M36 14C28 11 16 11 5 13V59C16 57 28 57 36 60z"'),
+         ("#f1f1f1", 'path d="M36 14C44 11 56 11 67 13V59C56 57 44 57 36 60z"'),
+         ("#92d3f5", 'rect x="40" y="25" width="15" height="12"'),
+         ("#3f3f3f", 'rect x="8" y="16" width="25" height="5"'),
+         ("#3f3f3f", 'rect x="39" y="16" width="25" height="5"')],
+        'path d="' + "".join(f"M{x} {y}h5" for x in (8, 18, 28) for y in range(26, 55, 4))
+        + "".join(f"M{x} {y}h5" for x in (39, 49, 59) for y in range(41, 55, 4))
+        + "".join(f"M59 {y}h5" for y in range(26, 38, 4)) + '"'),
+    "white mantel fireplace": _art(  # a white painted mantelpiece round an arched black grate, a log fire in it,
+        # on a grey stone hearth
+        [("#9b9b9a", 'rect x="4" y="61" width="64" height="5"'),
+         ("#ffffff", 'path d="M10 19H62V61H10z"'), ("#ffffff", 'rect x="6" y="13" width="60" height="6"'),
+         ("#3f3f3f", 'path d="M21 61V39A15 15 0 0 1 51 39V61z"'),
+         ("#f4aa41", 'path d="M27 56C25 49 29 45 31 40C32 44 34 45 35 41C36 36 39 34 40 31C42 36 46 40 46 46'
+                     'C47 50 46 54 45 56z"'),
+         ("#fcea2b", 'path d="M31 56C30 52 33 49 34 46C35 49 37 49 38 46C40 48 42 51 41 56z"'),
+         ("#6a462f", 'path d="M25 56L47 54C49 54 49 58 47 58L25 60C23 60 23 56 25 56z"')],
+        'path d="M14 23V57M58 23V57"'),
+    "aviator sunglasses": _t8_over(_art(  # aviator sunglasses from the front: teardrop lenses dark green in thin
+        # gold rims (the lenses laid in them as colour: one pen line round each rim), a double bridge and the
+        # hinges of the arms
+        [("#f1b31c", 'rect x="2" y="20.5" width="6" height="3" rx="1"'),
+         ("#f1b31c", 'rect x="64" y="20.5" width="6" height="3" rx="1"'),
+         ("#f1b31c", 'rect x="29" y="17.5" width="14" height="2.6" rx="1.3"'),
+         ("#f1b31c", _limb([(31, 26), (36, 23.5), (41, 26)], 2.4)),
+         ("#f1b31c", 'path d="M5 23C5 19 9 18 19 18C28 18 33 19 33 24C33 33 30 43 21.5 43C11 43 5 33 5 23z"'),
+         ("#f1b31c", 'path d="M67 23C67 19 63 18 53 18C44 18 39 19 39 24C39 33 42 43 50.5 43C61 43 67 33 67 23z"')]),
+        [('fill="#4c5d40"', 'path d="M7.5 23.5C7.5 21 11 20.5 19 20.5C27 20.5 30.5 21.2 30.5 24.5C30.5 32 28 40.5 '
+                            '21.5 40.5C12.5 40.5 7.5 32 7.5 23.5z"'),
+         ('fill="#4c5d40"', 'path d="M64.5 23.5C64.5 21 61 20.5 53 20.5C45 20.5 41.5 21.2 41.5 24.5C41.5 32 44 40.5 '
+                            '50.5 40.5C59.5 40.5 64.5 32 64.5 23.5z"'),
+         ('fill="#9b9b9a"', 'path d="M11 25C12 23 15 22.5 18 22.5C15 24 13 27 12.5 30z"'),
+         ('fill="#9b9b9a"', 'path d="M45 25C46 23 49 22.5 52 22.5C49 24 47 27 46.5 30z"')]),
+    "gift bag": _art(  # a gift bag from the front: red, white tissue paper heaped out of its top, two cord handles
+        # and a gold bow
+        [("#ffffff", 'path d="M18 26L21 15L27 22L33 13L38 20L45 12L48 21L55 16L54 26z"'),
+         ("#3f3f3f", _limb(_bezier((24, 27), (23, 8), (35, 6), (34, 25), n=8), 2.2)),
+         ("#3f3f3f", _limb(_bezier((38, 27), (37, 8), (49, 6), (48, 25), n=8), 2.2)),
+         ("#d22f27", 'path d="M16 26H56L58 64H14z"'),
+         ("#f1b31c", 'path d="M36 42L27 37V47z"'), ("#f1b31c", 'path d="M36 42L45 37V47z"'),
+         ("#f1b31c", 'circle cx="36" cy="42" r="2.5"')],
+        'path d="M16 31H56"'),
+    "cone with a lamp": _art(  # a road works traffic cone on its square base, one white band, a yellow warning lamp
+        # clipped to its top
+        [("#3f3f3f", 'path d="M10 59H62V65H10z"'), ("#e27022", 'path d="M22 59L31 20H41L50 59z"'),
+         ("#ffffff", 'path d="M26.4 40H45.6L47.9 50H24.1z"'), ("#3f3f3f", 'path d="M31 15H41V20H31z"'),
+         ("#fcea2b", 'path d="M29 15C29 8 32 5 36 5S43 8 43 15z"')],
+        'path d="M33 9c1-1.5 2-2 3.5-2"'),
+    "bicycle helmet": _art(  # a cycling helmet from the side, its peak on the left: a red shell with long vents,
+        # a dark liner along its rim and the chin strap hanging below
+        [("#3f3f3f", _limb([(25, 45), (33, 57)], 2.4)), ("#3f3f3f", _limb([(33, 57), (45, 45)], 2.4)),
+         ("#9b9b9a", 'rect x="30.5" y="55" width="5" height="4" rx="1"'),
+         ("#3f3f3f", 'path d="M12 40H62V45C62 46 61 47 60 47H14C13 47 12 46 12 45z"'),
+         ("#d22f27", 'path d="M10 40C10 24 24 12 42 12C56 12 66 22 66 35C66 39 64 41 61 41H13C11 41 10 41 10 40z"'),
+         ("#3f3f3f", 'path d="M4 37L14 32L16 38C12 40 8 41 5 41C3 41 3 38 4 37z"'),
+         ("#3f3f3f", 'path d="M20 24C25 19 31 16.5 37 16L37 21C32 21.5 27 24 24 27z"'),
+         ("#3f3f3f", 'path d="M42 16C50 16.5 56 20 59 25L55 27C52 23 47 21 42 21z"'),
+         ("#3f3f3f", 'path d="M28 31C32 27 38 25.5 44 26L44 31C39 31 34 32 31 34z"'),
+         ("#ffffff", 'path d="M47 29C52 29.5 56 31.5 59 35H53C51 33 49 32 47 32z"')]),
+    "snowman with a scarf": _t8_over(_art(  # a snowman of three balls of snow in a red bobble hat and a long red
+        # scarf, a carrot nose, twig arms; coal eyes and buttons (black dots, no outline to draw round them)
+        [("#6a462f", _limb([(27, 36), (18, 31), (12, 26)], 3)), ("#6a462f", _limb([(45, 36), (54, 31), (60, 26)], 3)),
+         ("#ffffff", 'circle cx="36" cy="55" r="12"'), ("#ffffff", 'circle cx="36" cy="34.5" r="9.5"'),
+         ("#ffffff", 'circle cx="36" cy="18" r="8"'),
+         ("#d22f27", 'path d="M28.5 14C28 7 31 4 36 4S44 7 43.5 14C39 12.5 33 12.5 28.5 14z"'),
+         ("#ffffff", 'circle cx="36" cy="3.5" r="2.5"'),
+         ("#d22f27", 'path d="M28 24.5C33 26.5 39 26.5 44 24.5L45 27.5L43.2 28.2L44.5 42L39.5 41.5L38.6 29.3'
+                     'C34 29.7 30 29 27 27.5z"'),
+         ("#f4aa41", 'path d="M36 19.5L29 21.5L36 22.5z"')]),
+        [('fill="#000"', 'circle cx="33" cy="17" r="1.6"'), ('fill="#000"', 'circle cx="39" cy="17" r="1.6"'),
+         ('fill="#000"', 'circle cx="36" cy="35" r="1.8"'), ('fill="#000"', 'circle cx="36" cy="50" r="1.8"'),
+         ('fill="#000"', 'circle cx="36" cy="57" r="1.8"')]),
+    "wheelie bin": _art(  # a green wheelie bin from the side: a tapering body, its lid shut, the handle at the back
+        # and a big wheel under it
+        [("#5c9e31", 'path d="M16 17H56L52 61H20z"'),
+         ("#3f7c29", 'path d="M11 12H59C60 12 61 13 61 14V18H11z"'),
+         ("#3f3f3f", 'path d="M59 11H63C64 11 65 12 65 13V24H61V14H59z"'),
+         ("#3f3f3f", 'circle cx="52" cy="60" r="6"'), ("#9b9b9a", 'circle cx="52" cy="60" r="2"')],
+        'path d="M24 24V54M30 24V54"'),
+})
+
 
 # --- context backgrounds (viewBox = A4 landscape in mm, 297 x 210): sparse, so they do not drown objects ----
 _BG = 'fill="none" stroke="#000" stroke-linecap="round" stroke-width="0.8"'

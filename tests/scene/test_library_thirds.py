@@ -74,6 +74,14 @@ THIRDS = {
     "peacock": "sketchbot-peacock-with-fan", "parrot": "sketchbot-cockatoo", "goat": "sketchbot-lying-goat",
     "grasshopper": "sketchbot-grasshopper-from-above", "donkey": "sketchbot-braying-donkey",
     "camel": "sketchbot-kneeling-camel", "pig": "sketchbot-pig-from-the-front",
+    # labels outside COCO that had two, round thirds8: a ball, a microphone, a baby, a camera, papers, a fireplace,
+    # sunglasses, a helmet, a snowman, a bin, a gift, a traffic cone
+    "baseball": "sketchbot-turned-baseball", "microphone": "sketchbot-vintage-microphone",
+    "baby": "sketchbot-crawling-baby", "camera": "sketchbot-instant-camera", "paper": "sketchbot-fanned-papers",
+    "newspaper": "sketchbot-open-newspaper", "fireplace": "sketchbot-white-mantel-fireplace",
+    "sunglasses": "sketchbot-aviator-sunglasses", "helmet": "sketchbot-bicycle-helmet",
+    "snowman": "sketchbot-snowman-with-a-scarf", "bin": "sketchbot-wheelie-bin", "gift": "sketchbot-gift-bag",
+    "traffic cone": "sketchbot-cone-with-a-lamp",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -135,11 +143,11 @@ def test_a_third_in_profile_faces_the_way_the_label_s_others_do(library: Embedde
 
 
 @pytest.mark.parametrize("label", ["duck", "wagon", "carriage", "fire engine", "tractor", "ambulance", "peacock",
-                                   "parrot"])
+                                   "parrot", "baby"])
 def test_a_third_profile_picture_records_its_facing(library: EmbeddedLibrary, label: str) -> None:
-    # so the scene can mirror it to the layout's: the heads of the duck, the peacock with its fan and the cockatoo,
-    # the covered wagon's pole, the golden coach's shafts and the bonnets of the old fire engine, the blue tractor
-    # and the van ambulance are on the left
+    # so the scene can mirror it to the layout's: the heads of the duck, the peacock with its fan, the cockatoo and
+    # the crawling baby, the covered wagon's pole, the golden coach's shafts and the bonnets of the old fire engine,
+    # the blue tractor and the van ambulance are on the left
     assert library.assets[THIRDS[label]].facing == "left"
 
 
