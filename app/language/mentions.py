@@ -1489,6 +1489,8 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
         if surface in lx.HUMAN_BODY_PARTS and not of_follows and _unowned_part(tok):
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART_OWNER, s_index)
             surface, body_owner = "person", True  # one person, however many hands or feet
+        if surface == "paper" and not of_follows and _a_paper_read(tok):
+            surface = "newspaper"  # "a man reading the paper", "the morning paper": the newspaper, not the material
         hung = surface in lx.PICTURE_NOUNS and not of_follows and _a_hung_picture(tok)
         if hung:
             surface = "picture"  # "a toilet under a picture", "photos hanging on a wall": a framed picture
@@ -1926,6 +1928,24 @@ def _a_piece_of_material(tok: Token, surface: str) -> bool:
     while j > 0 and tok.doc[j].pos_ == "ADJ":
         j -= 1
     return j > 0 and tok.doc[j].lower_ == "of" and lemma(tok.doc[j - 1]) in _PIECE_WORDS
+
+
+#: Verbs of reading, and the words that name a newspaper when they come before "paper".
+_READING_VERBS = frozenset({"read", "peruse", "browse", "scan", "skim"})
+_NEWSPAPER_ADJECTIVES = frozenset({"morning", "evening", "daily", "sunday", "local", "weekend", "today"})
+_PAPER_FETCHING_VERBS = frozenset({"carry", "fetch", "bring", "deliver", "hold"})
+
+
+def _a_paper_read(tok: Token) -> bool:
+    """Is "paper" at ``tok`` a newspaper: what one reads ("reading the paper", "reads a paper"), "the paper" one
+    fetches, carries or holds, or a morning's or a day's ("the morning paper", "the local paper")?"""
+    if any(c.lower_ in _NEWSPAPER_ADJECTIVES for c in tok.children if c.dep_ in ("amod", "compound", "nmod")):
+        return True
+    if tok.dep_ != "dobj":
+        return False
+    verb = tok.head.lemma_.lower()
+    the = any(c.dep_ == "det" and c.lower_ == "the" for c in tok.children)
+    return verb in _READING_VERBS or (the and verb in _PAPER_FETCHING_VERBS)  # ("the dog fetches the paper")
 
 
 def _made_of(tok: Token) -> bool:

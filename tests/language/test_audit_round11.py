@@ -114,3 +114,19 @@ def test_papers_signed_are_drawn_and_paper_as_material_is_not():
     assert counts("A man signing papers at a table.")["paper"] == 2
     assert counts("A paper plate with a donut.")["paper"] == 0
     assert "paper" in not_drawn("A box wrapped in paper.")
+
+
+@pytest.mark.parametrize("text", [
+    # the paper one reads, fetches or carries, or a morning's, is the newspaper (seen by the thirds helpers)
+    "A man reading the paper at breakfast.",
+    "An old woman reads the morning paper on a bench.",
+    "A dog fetching the paper.",
+    "A girl is reading a paper at the table.",
+])
+def test_the_paper_one_reads_is_a_newspaper(text):
+    assert counts(text)["newspaper"] == 1 and counts(text)["paper"] == 0
+
+
+def test_paper_made_into_things_or_folded_is_still_the_material():
+    assert "paper" in not_drawn("A boy folding paper into a boat.")
+    assert counts("A hat made of paper.")["newspaper"] == 0
