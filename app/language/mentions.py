@@ -1737,7 +1737,7 @@ def _build_mention(doc: Doc, head: int, floor: int, sent: Span, s_index: int, on
             # "a toilet with a toilet seat", "a shower with a shower head": a part of a thing said before is
             # that thing, not a second one
             part_of_named = surface in lx.PART_NOUNS or surface in lx.BODY_PARTS
-        elif surface in lx.BODY_PARTS:
+        elif surface in lx.BODY_PARTS and not _a_loose_part(tok, surface, of_follows):
             note_not_drawn(doc, head, lx.NotDrawnKind.BODY_PART, s_index)
             return None  # "a bird with red eyes": parts of a body are drawn with it
     if body_owner:
@@ -1934,6 +1934,14 @@ def _a_piece_of_material(tok: Token, surface: str) -> bool:
 _READING_VERBS = frozenset({"read", "peruse", "browse", "scan", "skim"})
 _NEWSPAPER_ADJECTIVES = frozenset({"morning", "evening", "daily", "sunday", "local", "weekend", "today"})
 _PAPER_FETCHING_VERBS = frozenset({"carry", "fetch", "bring", "deliver", "hold"})
+
+
+def _a_loose_part(tok: Token, surface: str, of_follows: bool) -> bool:
+    """Is the body part at ``tok`` a thing of its own the library draws: no owner's ("its feathers", "the
+    peacock's feathers"), none "of" it, not one a person or an animal has "with" ("a bird with white feathers"):
+    "a feather on a table", "feathers on the grass"."""
+    return (lx.canonical_label(surface) in pictured_of(tok.doc) and not of_follows
+            and not any(c.dep_ == "poss" for c in tok.children) and not _had_with_by(tok, lx.ANIMATE_LABELS))
 
 
 def _a_paper_read(tok: Token) -> bool:

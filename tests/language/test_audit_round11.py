@@ -130,3 +130,21 @@ def test_the_paper_one_reads_is_a_newspaper(text):
 def test_paper_made_into_things_or_folded_is_still_the_material():
     assert "paper" in not_drawn("A boy folding paper into a boat.")
     assert counts("A hat made of paper.")["newspaper"] == 0
+
+
+@pytest.mark.parametrize(("text", "n"), [
+    # a body part the library has a picture of, with no owner, is that thing (seen by the thirds helpers: "a
+    # feather on a table" drew the table alone)
+    ("A feather on a table.", 1),
+    ("Two feathers next to a cup.", 2),
+    ("A hat with a feather.", 1),
+])
+def test_a_loose_feather_is_drawn(text, n):
+    assert counts(text)["feather"] == n
+
+
+@pytest.mark.parametrize("text", [
+    "A peacock with beautiful feathers.", "A bird ruffling its feathers.", "The feathers of a swan.",
+])
+def test_a_birds_own_feathers_are_drawn_with_it(text):
+    assert counts(text)["feather"] == 0 and "feathers" in not_drawn(text)
