@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from app.language import lexicon as lx
 from app.language.facing import verb_agent, with_conjuncts
 from app.language.mentions import Mention, mention_at
 from app.language.model import FLOATING, LYING, SWIMMING, WADING
@@ -64,6 +65,36 @@ def _place(tok: Token, mentions: Sequence[Mention]) -> Mention | None:
     return None
 
 
+def _animate_agent(tok: Token, mentions: Sequence[Mention]) -> bool:
+    """Whether the one the verb ``tok`` is said of is a person or an animal."""
+    agent = verb_agent(tok, mentions) if not _tagged_noun(tok) else next(
+        (m for c in tok.children if c.dep_ in SUBJECT_MODIFIERS and (m := mention_at(mentions, c.i)) is not None), None)
+    return agent is not None and agent.kind == "object" and agent.label in lx.ANIMATE_LABELS
+
+
+def _on_a_thing(tok: Token, mentions: Sequence[Mention]) -> bool:
+    """Whether the verb ``tok`` (or its particle: "laying down on a bed") names a thing it happens on or in (a
+    preposition of :data:`PLACE_PREPOSITIONS` with a named object: "on a bed", "in a basket", "on top of a car",
+    "inside of a bag"; not "in front of the fire")."""
+    def named(pobj: Token, depth: int = 0) -> bool:
+        if mention_at(mentions, pobj.i) is not None:
+            return True
+        # "on top of a car", "on top of the hood of a car": the car (a part or a surface word, then "of")
+        # ("in front of the fire" is beside it)
+        return depth < 3 and (pobj.lower_ in _SURFACE_WORDS or pobj.lemma_.lower() in lx.PART_NOUNS) and any(
+            of.lower_ == "of" and any(c.dep_ == "pobj" and named(c, depth + 1) for c in of.children)
+            for of in pobj.children)
+
+    heads = [tok, *(c for c in tok.children if c.dep_ in ("prt", "advmod"))]
+    return any(prep.dep_ == "prep" and (prep.lower_ in PLACE_PREPOSITIONS or (
+        prep.lower_ == "of" and head.lower_ in _SURFACE_WORDS)) and any(  # ("inside of a bag": an adverb's "of")
+        c.dep_ == "pobj" and named(c) for c in prep.children) for head in heads for prep in head.children)
+
+
+#: Nouns of a compound preposition that put the thing on or in what follows "of" ("on top of", "inside of").
+_SURFACE_WORDS = frozenset({"top", "inside"})
+
+
 def _names_a_place(tok: Token) -> bool:
     """Whether the verb ``tok`` has a place of any kind: a preposition of :data:`PLACE_PREPOSITIONS` with its
     object."""
@@ -72,16 +103,18 @@ def _names_a_place(tok: Token) -> bool:
 
 
 #: The dependencies a subject misread as a modifier of its participle has ("dog swimming": compound; "puppy
-#: napping": amod).
-SUBJECT_MODIFIERS = ("compound", "amod")
+#: napping": amod), or as the subject of a verb the tagger took for a plural noun ("a tabby cat naps").
+SUBJECT_MODIFIERS = ("compound", "amod", "nsubj")
+#: Verbs of lying the tagger may take for plural nouns after their subject ("a kitten sleeps under a table").
+MISTAGGED_LYING_VERBS = frozenset({"naps", "sleeps", "dozes", "snoozes"})
 
 
 def _tagged_noun(tok: Token) -> bool:
     """Whether ``tok`` is a participle the tagger read as a noun after its subject, the subject made its compound
     ("A dog swimming in a river": "dog" a compound of the noun "swimming") or its adjective ("a puppy napping on the
     grass": "puppy" an amod of the noun "napping")."""
-    return tok.pos_ == "NOUN" and tok.lower_.endswith("ing") and any(c.dep_ in SUBJECT_MODIFIERS
-                                                                     for c in tok.children)
+    return tok.pos_ == "NOUN" and (tok.lower_.endswith("ing") or tok.lower_ in MISTAGGED_LYING_VERBS) and any(
+        c.dep_ in SUBJECT_MODIFIERS for c in tok.children)
 
 
 def _lemma(tok: Token) -> str:
@@ -104,7 +137,15 @@ def verb_state(tok: Token, mentions: Sequence[Mention]) -> str | None:
     if place is None:
         # swimming needs water: with no place named at all it is in the water all the same ("two ducks swim
         # toward a girl"); a place that is a thing keeps it there ("a fish swimming in a bowl")
-        return WATER_VERBS[lemma] if lemma in SWIM_ANYWHERE and not _names_a_place(tok) else None
+        if lemma in SWIM_ANYWHERE and not _names_a_place(tok):
+            return WATER_VERBS[lemma]
+        # lying with nothing named to lie on or in is lying on the ground: "a dog lying next to a tree", "a man
+        # sleeping under a tree" (one on a bed, in a basket or on a towel is the seating's, or laid where the towel
+        # would be: app.scene); said of a person or an animal only ("a phone lying on its side" is a phone)
+        if (lemma.startswith(LYING_VERBS) or low.startswith(LYING_VERBS)) and not _on_a_thing(tok, mentions) and (
+                _animate_agent(tok, mentions)):
+            return LYING
+        return None
     if lemma in WATER_VERBS and place.label in WATER_PLACES:
         return WATER_VERBS[lemma]
     if (lemma.startswith(LYING_VERBS) or low.startswith(LYING_VERBS)) and place.label in GROUND_PLACES:

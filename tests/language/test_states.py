@@ -49,6 +49,28 @@ def test_no_state_without_such_a_verb_and_such_a_place(text: str) -> None:
 
 
 @pytest.mark.parametrize(("text", "states"), [
+    # lying with nothing named to lie on or in is lying on the ground, beside or under what is named
+    ("A puppy lying next to a lamp post.", {"dog_1": LYING, "street_light_1": None}),
+    ("An old man sleeping under an oak tree.", {"man_1": LYING, "tree_1": None}),
+    ("Two cats nap beside a radiator.", {"cat_1": LYING, "cat_2": LYING}),
+    ("A dog lies down in front of the fireplace.", {"dog_1": LYING, "fireplace_1": None}),
+])
+def test_lying_beside_or_under_a_thing_is_lying_on_the_ground(text: str, states: dict[str, str | None]) -> None:
+    got = _states(text)
+    assert {k: got.get(k) for k in states} == states, got
+
+
+@pytest.mark.parametrize("text", [
+    "A kitten sleeping on top of a laptop.",  # on a thing: the seating's, or kept on it (app.scene)
+    "A dog lying on top of the hood of a car.",
+    "A baby sleeping in a crib.",
+    "A remote lying next to a cup.",  # not a person or an animal
+])
+def test_lying_on_or_in_a_thing_or_said_of_a_thing_gives_no_state(text: str) -> None:
+    assert set(_states(text).values()) == {None}
+
+
+@pytest.mark.parametrize(("text", "states"), [
     ("Three swans are swimming toward a woman.", {"bird_1": SWIMMING, "bird_2": SWIMMING, "bird_3": SWIMMING,
                                                   "woman_1": None}),
     ("a girl swimming next to a boat", {"girl_1": SWIMMING, "boat_1": None}),

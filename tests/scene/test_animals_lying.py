@@ -28,7 +28,9 @@ ON_THINGS = [
     "two dogs are napping on a sofa",
 ]
 #: ... and on the ground.
-ON_GROUND = ["a puppy napping on the grass", "a cat laying on the floor", "a black dog sleeping on the ground"]
+ON_GROUND = ["a puppy napping on the grass", "a cat laying on the floor", "a black dog sleeping on the ground",
+             # ... with nothing named to lie on, beside or under a thing (app.language.states)
+             "a dog lying next to a fire hydrant", "a kitten sleeps under a wooden table"]
 #: A pet standing or sitting, or on a thing with no verb: drawn standing.
 STANDING = ["a dog standing on the grass", "a cat sitting on a sofa", "a dog on a bed", "a cat walking on a bench"]
 
