@@ -1,4 +1,4 @@
-"""Clients of the app over the stand-in pipeline, shared by the API tests."""
+"""Clients of the app over the stand-in pipeline, and over the real one, shared by the API tests."""
 
 from __future__ import annotations
 
@@ -33,3 +33,13 @@ def make_client(tmp_path) -> Iterator[Callable[..., TestClient]]:
 @pytest.fixture()
 def client(make_client) -> TestClient:
     return make_client()
+
+
+@pytest.fixture(scope="module")
+def real_client(tmp_path_factory) -> Iterator[TestClient]:
+    """A started client over the real pipeline, one per test module (its data in a folder of its own)."""
+    from app.pipeline import Pipeline
+
+    data = tmp_path_factory.mktemp("data")
+    with TestClient(create_app(Settings(data_dir=data), pipeline=Pipeline(data_dir=data))) as c:
+        yield c

@@ -3,23 +3,7 @@ that fits nothing, or objects of two kinds, is a 422 problem that says so and le
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
-import pytest
-from fastapi.testclient import TestClient
-
-from app.api import create_app
-from app.settings import Settings
 from tests.api.problems import is_problem
-
-
-@pytest.fixture(scope="module")
-def real_client(tmp_path_factory) -> Iterator[TestClient]:
-    from app.pipeline import Pipeline
-
-    data = tmp_path_factory.mktemp("data")
-    with TestClient(create_app(Settings(data_dir=data), pipeline=Pipeline(data_dir=data))) as c:
-        yield c
 
 
 def _picture(scene: dict, oid: str) -> str:

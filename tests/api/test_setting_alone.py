@@ -3,23 +3,9 @@ at all is a 422 problem, never a 500. Sentences of our own."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from fastapi.testclient import TestClient
 
-from app.api import create_app
-from app.settings import Settings
 from tests.api.problems import is_problem
-
-
-@pytest.fixture(scope="module")
-def real_client(tmp_path_factory) -> Iterator[TestClient]:
-    from app.pipeline import Pipeline
-
-    data = tmp_path_factory.mktemp("data")
-    with TestClient(create_app(Settings(data_dir=data), pipeline=Pipeline(data_dir=data))) as c:
-        yield c
 
 
 def test_a_setting_alone_is_a_scene_with_no_object_that_takes_edits_and_undo(real_client):

@@ -2,13 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from fastapi.testclient import TestClient
 
-from app.api import create_app
-from app.settings import Settings
 from tests.api.problems import is_problem
 
 
@@ -30,15 +25,6 @@ def test_a_control_character_in_an_edit_is_422(client):
 def test_tabs_and_line_breaks_are_accepted(client):
     resp = client.post("/api/scenes", json={"text": "a dog\tsits.\r\nA cat sits.\n"})
     assert resp.status_code == 201, resp.text
-
-
-@pytest.fixture(scope="module")
-def real_client(tmp_path_factory) -> Iterator[TestClient]:
-    from app.pipeline import Pipeline
-
-    data = tmp_path_factory.mktemp("data")
-    with TestClient(create_app(Settings(data_dir=data), pipeline=Pipeline(data_dir=data))) as c:
-        yield c
 
 
 @pytest.mark.parametrize("text", ["1000000 dogs, a thousand cats and 31 birds", "a million dogs, 1000 cats, 99 birds"])
