@@ -404,9 +404,13 @@ def test_the_arm_draws_the_reference_scene_in_3d(server, browser):
         start = page.evaluate("[performance.now(), window.sketchbotArm.state().t]")
         page.wait_for_timeout(1200)
         end = page.evaluate("[performance.now(), window.sketchbotArm.state().t]")
-        page.click("#arm-pause")
+        # pause in the page's own thread, if still playing: on a busy machine the 10x run may reach the end of the
+        # drawing before a click lands, and the button is then disabled (the click on it is tested below)
+        page.evaluate("() => { const b = document.getElementById('arm-pause'); if (!b.disabled) b.click(); }")
         wall = (end[0] - start[0]) / 1000.0
-        assert 0.6 * int(rate) * wall <= end[1] - start[1] <= 1.05 * int(rate) * wall + 0.1, (rate, wall, start, end)
+        assert end[1] - start[1] <= 1.05 * int(rate) * wall + 0.1, (rate, wall, start, end)
+        if end[1] < t[-1]:  # (a clock that reached the end says nothing of its rate)
+            assert 0.6 * int(rate) * wall <= end[1] - start[1], (rate, wall, start, end)
 
     # play from 45 % at 2x and pause mid-drawing (a slow speed: a busy machine's click still lands before the
     # end): the arm, the 3-D ink and the drawing pane all stand at the same time
