@@ -83,8 +83,9 @@ def test_a_second_picture_is_closed_line_art_over_a_solid_silhouette(library: Em
 def test_a_second_picture_records_the_side_it_faces(library: EmbeddedLibrary, label: str) -> None:
     second = library.assets[SECONDS[label]]
     assert second.facing == (None if label in SECOND_FRONT else "left")
-    sides = {library.assets[c.key].facing for c in library.search(label, limit=50)}
-    # an animal whose pictures are all in profile can be turned with any of them; one seen from the front never is
+    sides = {library.assets[c.key].facing for c in library.search(label, limit=50)[:2]}
+    # an animal whose first two pictures are in profile can be turned with either; one seen from the front never is
+    # (a third may be seen otherwise: the grasshopper from above, tests/scene/test_library_thirds.py)
     assert (None in sides) == (label in FIRST_FRONT or label in SECOND_FRONT)
 
 
