@@ -190,4 +190,6 @@ def test_one_lying_on_the_grass_still_lies_after_another_object_is_edited(pipeli
     after = pipeline.edit(state, "make the tree bigger")
     assert _asset(pipeline, after, "girl_1").pose == LYING
     moved = pipeline.edit(state, "move the girl to the left")
-    assert _asset(pipeline, moved, "girl_1").pose is None  # stood up where she was put, as off a bed
+    # pushed sideways, she lies where she is put, as one pushed along a bed does (app.scene.editing)
+    assert _asset(pipeline, moved, "girl_1").pose == LYING
+    assert moved.scene.instance("girl_1").box_px[0] < state.scene.instance("girl_1").box_px[0]
