@@ -38,7 +38,7 @@ from app.language.relations import (
     PhraseMatch,
     match_phrases,
 )
-from app.language.states import LYING_VERBS
+from app.language.states import LYING_VERBS, MISTAGGED_LYING_VERBS
 from app.language.worn import worn_frames
 
 _SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "expl"}
@@ -1105,7 +1105,7 @@ _LYING_WORDS = ("asleep", "sleeping", "lying", "laying", "napping", "dozing", "s
 #: before "asleep" the tagger may take for its verb ("fast asleep", "sound asleep"): "sitting asleep" still sits.
 _FALLING_ASLEEP = ("be", "fall", "seem", "look", "fast", "sound")
 #: ... and the lying words the tagger may take for a noun after the sleeper's name ("a cat naps on the sofa").
-_MISTAGGED_LYING_WORDS = (*_LYING_WORDS, "naps", "sleeps", "dozes", "snoozes")
+_MISTAGGED_LYING_WORDS = frozenset(_LYING_WORDS) | MISTAGGED_LYING_VERBS
 
 
 def _lying_word(tok: Token, verb: Token | None) -> Token | None:

@@ -65,10 +65,18 @@ def _place(tok: Token, mentions: Sequence[Mention]) -> Mention | None:
     return None
 
 
+def _agent(tok: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """The one the verb ``tok`` is said of: its subject, or for a participle tagged a noun the subject misread as
+    its modifier (:func:`_tagged_noun`)."""
+    if not _tagged_noun(tok):
+        return verb_agent(tok, mentions)
+    return next((m for c in tok.children if c.dep_ in SUBJECT_MODIFIERS and (m := mention_at(mentions, c.i))
+                 is not None), None)
+
+
 def _animate_agent(tok: Token, mentions: Sequence[Mention]) -> bool:
     """Whether the one the verb ``tok`` is said of is a person or an animal."""
-    agent = verb_agent(tok, mentions) if not _tagged_noun(tok) else next(
-        (m for c in tok.children if c.dep_ in SUBJECT_MODIFIERS and (m := mention_at(mentions, c.i)) is not None), None)
+    agent = _agent(tok, mentions)
     return agent is not None and agent.kind == "object" and agent.label in lx.ANIMATE_LABELS
 
 
@@ -161,9 +169,7 @@ def sentence_states(sent: Span, mentions: Sequence[Mention]) -> dict[str, str]:
         state = verb_state(tok, mentions)
         if state is None:
             continue
-        agent = verb_agent(tok, mentions) if not _tagged_noun(tok) else next(
-            (m for c in tok.children if c.dep_ in SUBJECT_MODIFIERS and (m := mention_at(mentions, c.i)) is not None),
-            None)
+        agent = _agent(tok, mentions)
         if agent is None or agent.kind not in ("object", "pronoun"):
             continue
         for eid in with_conjuncts(sent.doc, agent, mentions):

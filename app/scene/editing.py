@@ -44,7 +44,7 @@ from app.scene.boxes import clamp_box, layout_box, scale_box, shift_box
 from app.scene.holding import carried_along, held_pairs, kept_trial, relation_checks
 from app.scene.model import Scene
 from app.scene.render import content_aspect
-from app.scene.seating import LYING, LYING_ON, SEATED_ON, posed_pairs, seat_of
+from app.scene.seating import LYING, LYING_ON, SEATED_ON, drawn_posed, posed_pairs, seat_of
 from app.scene.supervision import Drawn, SupervisedRun, step
 from app.scene.verified import VerifiedImage
 
@@ -127,7 +127,7 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     # was slid along it by _move, or let down beside it: it lies on where it now is, neither stood up nor laid back
     # in the middle of the seat
     slid_lying = {t for t in moved if command.offset is not None and command.offset[1] == 0
-                  and _drawn_lying(generator, next(d for d in drawn if d.instance.id == t))}
+                  and drawn_posed(next(d for d in drawn if d.instance.id == t), generator.library_asset, LYING)}
     moved -= slid_lying
     # an occupant moved out of its vehicle is seen whole where it was put; one whose vehicle changed is placed in a
     # window again (app.scene.occupants)
@@ -239,12 +239,6 @@ def _move(edit: SceneEdit) -> Layout:
     return new_layout
 
 
-def _drawn_lying(generator: SceneGenerator, d: Drawn) -> bool:
-    """Whether ``d`` is drawn with a lying picture (a person or a pet lying on a bed, a seat or the ground)."""
-    asset = generator.library_asset(d)
-    return asset is not None and asset.pose == LYING
-
-
 def _slid_along_support(edit: SceneEdit, t: _Target, box: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
     """The box of a thing that rests on a support, moved sideways to ``box`` (:func:`_move`): rested on the support's
     picture where its middle still is over it, else lowered to the support's foot line; ``box`` itself for a thing
@@ -260,7 +254,7 @@ def _slid_along_support(edit: SceneEdit, t: _Target, box: tuple[int, int, int, i
 
     supports += [s for a, s in implicit_supports(edit.layout).items()
                  if a == t.obj.id and s in at and s not in supports and s not in carried]
-    lying = _drawn_lying(g, t.drawn)
+    lying = drawn_posed(t.drawn, g.library_asset, LYING)
     if not supports or (label_group(t.obj.label) == "person" and not lying and any(
             edit.drawn[at[s]].instance.label.lower() in SEATED_ON | LYING_ON for s in supports)):
         return box

@@ -383,7 +383,7 @@ def seat_people(drawn: list[Drawn], layout: Layout, description: Description, *,
     checks, hidden = relation_checks(layout, frames, description)
     by_id = {o.id: o for o in layout.objects}
     todo = [(p, s, pose) for p, s, pose in posed_on if (movable is None or p in movable or s in movable)
-            and not (reseat_only and not _drawn_posed(out[at[p]], asset_of))]
+            and not (reseat_only and not drawn_posed(out[at[p]], asset_of))]
     picks = {p: pick for p, _, pose in todo if (pick := posed_picture(out[at[p]], pose)) is not None}
     seats = {s: seat_of(out[at[s]], asset_of(out[at[s]])) for _, s, _ in posed_on}
     stature = {p: (by_id[p].box[3] * size[1] if p in by_id else out[at[p]].instance.box_px[3]) for p in picks}
@@ -466,7 +466,7 @@ def _covered(person: Drawn, drawn: Sequence[Drawn], own: Collection[str]) -> boo
     return False
 
 
-def _drawn_posed(d: Drawn, asset_of: Callable[[Drawn], Asset | None], pose: str | None = None) -> bool:
+def drawn_posed(d: Drawn, asset_of: Callable[[Drawn], Asset | None], pose: str | None = None) -> bool:
     """Whether ``d`` is drawn with a posed picture (of ``pose``; any pose when None)."""
     asset = asset_of(d)
     return asset is not None and asset.pose is not None and (pose is None or asset.pose == pose)
@@ -486,7 +486,7 @@ def judged_seated(checks: Sequence[RelationCheck], drawn: Sequence[Drawn], posed
         pose = poses.get((c.agent, c.themes[0])) if c.themes else None
         if Relation(c.relation) == Relation.ON and pose is not None and c.agent in at and c.themes[0] in at:
             person, seat = at[c.agent], at[c.themes[0]]
-            if _drawn_posed(person, asset_of, pose):
+            if drawn_posed(person, asset_of, pose):
                 ok = on_seat(person, asset_of(person), seat_of(seat, asset_of(seat)), rows.get(c.agent, (0, 1))[1])
                 c = replace(c, satisfied=ok, why=None if ok else (
                     f"drawn {pose} off the {seat.instance.label}: the hip is not on its "
@@ -504,5 +504,5 @@ def standing_box(person: Drawn, asset: Asset) -> tuple[int, int, int, int]:
     return (round(x + w / 2 - tall / 2), max(0, y + h - tall), tall, min(tall, y + h))
 
 
-__all__ = ["LYING", "SEATED", "Seat", "hip_of", "on_seat", "pose_on", "posed_pairs", "seat_of", "seat_people",
-           "standing_box"]
+__all__ = ["LYING", "SEATED", "Seat", "drawn_posed", "hip_of", "on_seat", "pose_on", "posed_pairs", "seat_of",
+           "seat_people", "standing_box"]
