@@ -78,6 +78,29 @@ SIZE_GAMMA = 0.8
 
 #: The largest share of its container's width and height a thing in it is drawn at.
 CONTAINED_SHARE = 0.7
+#: Several things in one container are drawn in a row, each overlapping the one before by this share of its width
+#: at most (fruit in a bowl lies against each other): the row's width is the widest one's plus this share of the
+#: others' (:func:`packed_width`; several on one support: app.layout.placement.carry_loads).
+PACKED_SHARE = 0.75
+
+
+def packed_width(widths: Sequence[float]) -> float:
+    """The width of a row of things lying against each other in one container: the widest whole, the others
+    :data:`PACKED_SHARE` of theirs ("three oranges in a bowl" need a bowl wider than one orange). One thing: its
+    own width."""
+    return max(widths) + PACKED_SHARE * (sum(widths) - max(widths)) if widths else 0.0
+
+
+def _loads(constraints: Sequence[Constraint], relation: Relation, ids: Collection[str],
+           only: Collection[str] | None = None) -> dict[str, list[str]]:
+    """Theme -> the agents ``relation`` it (each once, in the constraints' order), both among ``ids``; ``only``
+    keeps the agents among it."""
+    out: dict[str, list[str]] = {}
+    for c in constraints:
+        if (c.relation == relation and len(c.themes) == 1 and c.agent in ids and c.themes[0] in ids
+                and (only is None or c.agent in only) and c.agent not in out.get(c.themes[0], [])):
+            out.setdefault(c.themes[0], []).append(c.agent)
+    return out
 
 
 def size_factor(properties: Sequence[str], factors: Mapping[str, float] = SIZE_WORDS) -> float:
@@ -238,13 +261,16 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
     # set by its contained size: "a bus in a suitcase", "people in a frisbee" had the scale fitted to the bus
     # or the crowd standing apart, and the suitcase the bus was then shrunk into was drawn 0.1 of the canvas.
     # Not what is in several things: "a woman laying in a bunch of purses and shoes" lies among them
+    # Several things in one container fit in it side by side (packed_width)
     containers = Counter(c.agent for c in constraints if c.relation == Relation.IN)
-    for c in constraints:
-        if (c.relation == Relation.IN and containers[c.agent] == 1 and c.agent in metres_raw
-                and c.themes[0] in metres_raw):
-            (w, h), (wb, hb) = metres_raw[c.agent], metres_raw[c.themes[0]]
-            f = min(1.0, CONTAINED_SHARE * wb / w, CONTAINED_SHARE * hb / h)
-            metres_raw[c.agent] = (w * f, h * f)
+    single = {k for k, n in containers.items() if n == 1}
+    for box, inside in _loads(constraints, Relation.IN, metres_raw, single).items():
+        wb, hb = metres_raw[box]
+        row = packed_width([metres_raw[k][0] for k in inside])
+        for k in inside:
+            w, h = metres_raw[k]
+            f = min(1.0, CONTAINED_SHARE * wb / row, CONTAINED_SHARE * hb / h)
+            metres_raw[k] = (w * f, h * f)
     sizes: dict[str, tuple[float, float]] = {}
     if metres_raw:
         def smallest(sz: dict[str, tuple[float, float]]) -> float:  # geometric mean: a bottle may be thin
@@ -291,8 +317,10 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             f = min(f, 0.95 * aspect / wb, 0.6 / hb)
             if f > 1.0:
                 sizes[c.themes[0]] = (wb * f, hb * f)
-    # containment needs the sizes to agree: A in B smaller than B, A around B larger, A under a table small
-    # enough to fit beneath it
+    # containment needs the sizes to agree: A in B smaller than B (several in B side by side in it), A around B
+    # larger, A under a table small enough to fit beneath it
+    rows = {box: packed_width([sizes[k][0] for k in inside])
+            for box, inside in _loads(constraints, Relation.IN, sizes).items()}
     for c in constraints:
         beneath = ROOM_BENEATH.get(entity_label.get(c.themes[0], "").lower()) if c.themes else None
         if c.relation == Relation.UNDER and beneath is not None and c.themes[0] in sizes:
@@ -301,7 +329,7 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             sizes[c.agent] = (max(w * f, MIN_SIDE), max(h * f, MIN_SIDE))
         elif c.relation == Relation.IN and c.themes[0] in sizes:
             (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
-            f = min(1.0, CONTAINED_SHARE * wb / w, CONTAINED_SHARE * hb / h)
+            f = min(1.0, CONTAINED_SHARE * wb / max(rows.get(c.themes[0], w), w), CONTAINED_SHARE * hb / h)
             sizes[c.agent] = (w * f, h * f)
         elif c.relation == Relation.AROUND and c.themes[0] in sizes:
             (w, h), (wb, hb) = sizes[c.agent], sizes[c.themes[0]]
