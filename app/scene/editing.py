@@ -135,6 +135,10 @@ def edit_scene(generator: SceneGenerator, scene: Scene, layout: Layout, descript
     # (and those a moved vehicle carries: in a window of it where it now is)
     drawn, new_layout = generator.in_windows(drawn, new_layout, description,
                                              ({target} - moved) | (carried if moved else set()) if target else set())
+    # a thing in a bowl or a basket, or the container, that the edit changed is put in over the rim again; one moved
+    # is seen whole where it was put (app.scene.containers)
+    drawn, new_layout = generator.in_containers(drawn, new_layout, description,
+                                                ({target} - moved) | (carried if moved else set()) if target else set())
     # a swimmer or one lying on the ground whose picture or size the edit changed is drawn so again; one moved is
     # seen whole where it was put (app.scene.in_setting)
     drawn, new_layout = generator.in_setting(drawn, new_layout, description, seed,

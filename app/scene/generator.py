@@ -58,6 +58,7 @@ from app.layout.model import Layout, LayoutObject
 from app.layout.sizing import size_factor
 from app.scene.boxes import layout_box
 from app.scene.compose import SIZE_FACTORS, Paper, Placement, clipped, colour_of, compose, fit_box, silhouette
+from app.scene.containers import in_containers, spread_middles
 from app.scene.editing import edit_scene
 from app.scene.holding import hold_in_hands
 from app.scene.in_setting import in_setting, lying_on_undrawn
@@ -519,6 +520,7 @@ class SceneGenerator:
             drawn.append(self._synthesise(run, obj, image, props))
         self.stats = run.stats
         drawn, layout = self.in_windows(self.rest_on_supports(drawn, layout), layout, description)
+        drawn, layout = self.in_containers(drawn, layout, description)
         drawn, layout = self.in_setting(drawn, layout, description, seed)
         drawn, layout = self.seated(drawn, layout, description, seed)
         drawn, layout = self.held_in_hands(drawn, layout, description)
@@ -549,6 +551,13 @@ class SceneGenerator:
         (:func:`app.scene.in_setting.in_setting`); ``movable`` as for :meth:`seated`."""
         return in_setting(drawn, layout, description, posed_picture=lambda d, pose: self.posed_picture(d, seed, pose),
                           asset_of=self.library_asset, size=(self.width, self.height), movable=movable)
+
+    def in_containers(self, drawn: list[Drawn], layout: Layout, description: Description,
+                      movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
+        """Things in a bowl, a basket or a vase drawn in it, over its rim (:func:`app.scene.containers.
+        in_containers`); ``movable`` as for :meth:`seated`."""
+        return in_containers(drawn, layout, description, asset_of=self.library_asset, sil=self.silhouette,
+                             size=(self.width, self.height), movable=movable)
 
     def in_windows(self, drawn: list[Drawn], layout: Layout, description: Description,
                    movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
@@ -663,7 +672,7 @@ class SceneGenerator:
         for agent, support in implicit_supports(layout).items():
             if agent in at and support in at:
                 supports.setdefault(agent, [support])
-        out = list(drawn)
+        out = self._spread_on_surfaces(list(drawn), supports, at, movable)
         pending = list(supports)
         while pending:
             ready = [a for a in pending if not any(t in pending for t in supports[a])] or pending[:1]  # (a cycle)
@@ -678,6 +687,38 @@ class SceneGenerator:
                                               recorded=lambda s, sits=sits: not (
                                                   sits and s.instance.label.lower() in SEATED_ON | LYING_ON))
         return out
+
+    def _spread_on_surfaces(self, drawn: list[Drawn], supports: dict[str, list[str]], at: dict[str, int],
+                            movable: Collection[str] | None) -> list[Drawn]:
+        """Several things on one support whose picture records its surface (the face of a plate, a tray's, a
+        table's top), when one of them is beside that surface, spread along it in their left-to-right order:
+        "five apples on a plate" had the two outer ones on the plate's back rim, floating over its edge. The
+        layout places them on the support's box, which knows nothing of where the picture's surface ends. A
+        person laid down or seated there after this (app.scene.seating) is left alone; after an edit, only when
+        all of them may move."""
+        loads: dict[str, list[str]] = {}
+        for agent, under in supports.items():
+            if len(under) == 1 and label_group(drawn[at[agent]].instance.label) != "person":
+                loads.setdefault(under[0], []).append(agent)
+        for support, things in loads.items():
+            asset = self.library_asset(drawn[at[support]])
+            if len(things) < 2 or asset is None or asset.seat is None or (
+                    movable is not None and not set(things) <= set(movable)):
+                continue
+            surface = seat_of(drawn[at[support]], asset)
+            boxes = {k: drawn[at[k]].instance.box_px for k in things}
+            middles = {k: b[0] + b[2] / 2 for k, b in boxes.items()}
+            if surface.x1 <= surface.x0 or all(surface.x0 <= m <= surface.x1 for m in middles.values()):
+                continue
+            ordered = sorted(things, key=lambda k: (middles[k], k))
+            for k, m in zip(ordered, spread_middles(surface.x0, surface.x1, [boxes[k][2] for k in ordered]),
+                            strict=True):
+                ax, ay, aw, ah = boxes[k]
+                x = int(round(m - aw / 2))
+                thing = drawn[at[k]]
+                drawn[at[k]] = Drawn(replace(thing.instance, box_px=(max(0, min(x, self.width - aw)), ay, aw, ah)),
+                                     thing.image)
+        return drawn
 
     def _rested(self, thing: Drawn, supports: Sequence[Drawn],
                 recorded: Callable[[Drawn], bool] = lambda s: True, settle: bool = False) -> Drawn:

@@ -122,3 +122,25 @@ def test_a_thing_stays_on_the_face_of_every_picture_of_its_dish(pipeline: Pipeli
         _rests_on_the_recorded_face(pipeline, state.scene, thing, support)
         state = pipeline.edit(state, f"replace the {support.rsplit('_', 1)[0].replace('_', ' ')}")
     assert len(seen) == 3
+
+
+@pytest.mark.parametrize(("text", "loads", "support"), [
+    ("Six strawberries on a white plate.", [f"strawberry_{k}" for k in range(1, 7)], "plate_1"),
+    ("Four cookies on a tray.", [f"cookie_{k}" for k in range(1, 5)], "tray_1"),
+    ("Five apples lie on a round cutting board.", [f"apple_{k}" for k in range(1, 6)], "cutting_board_1"),
+])
+@pytest.mark.parametrize("seed", range(2))
+def test_several_things_on_a_recorded_surface_all_stand_on_it(pipeline: Pipeline, text: str, loads: list[str],
+                                                             support: str, seed: int) -> None:
+    # laid out across the support's box, the outer ones stood on the plate's back rim, floating over its edge
+    d, lay = pipeline.plan(text, seed)
+    scene = pipeline.generator.generate(lay, d, seed=seed)
+    inst = scene.instance(support)
+    asset = pipeline.generator.library.assets[inst.asset.asset_id]
+    assert asset.seat is not None
+    surface = seat_of(pipeline.generator.drawn_of(scene)[[i.id for i in scene.instances].index(support)], asset)
+    for k in loads:
+        x, y, w, h = scene.instance(k).box_px
+        assert surface.x0 - 1 <= x + w / 2 <= surface.x1 + 1, (k, x + w / 2, surface)
+        gap = surface_under(pipeline, scene, k, support) - (y + h)
+        assert gap <= max(2, int(0.02 * h)), (k, gap)
