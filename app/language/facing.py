@@ -33,6 +33,14 @@ _AIMED: frozenset[str] = AT_AIMED_VERBS | FACE_VERBS
 #: Of those, the verbs whose direct object is what is looked at ("watches a bird"; "points a gun" is not).
 _OBJECT_FACED: frozenset[str] = frozenset({"face", "watch", "eye", "observe", "admire", "study", "view", "see", "spot",
                                            "notice", "photograph", "film"})
+#: Verbs of hauling: the one who pulls faces away from what it pulls, ahead of it, and what it pulls faces it (its
+#: pole or its front towards it): "a horse pulling a wagon", "a truck towing a car", "a dog pulls a sled".
+_HAUL_VERBS: frozenset[str] = frozenset({"pull", "tow", "haul", "drag"})
+#: ... but what is pulled towards oneself: "a man pulls a rope", "a girl pulls the door".
+_PULLED_TOWARDS: frozenset[str] = frozenset({
+    "rope", "string", "cord", "lever", "handle", "door", "drawer", "chain", "hair", "tail", "ear", "trigger", "weed",
+    "curtain", "blanket", "sheet", "plug", "tooth", "shirt", "sleeve", "leash", "kite", "net", "line", "thread",
+})
 _AT_WORDS = frozenset({"at", "to", "into", "toward", "towards"})
 _HEADING_WORDS = frozenset({"toward", "towards"})
 _SIDES = {"left": "left", "right": "right", "leftward": "left", "rightward": "right", "leftwards": "left",
@@ -154,6 +162,9 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
         toward: Mention | None = None
         away = False
         side = _side_word(tok) if facing_verb else None
+        hauled = _hauled(tok, mentions) if tok.pos_ != "NOUN" else None
+        if hauled is not None:
+            toward, away = hauled, True
         agents = _agents(tok, agent, sent, mentions)
         if (facing_verb and _at_each_other(tok, mentions)) or _face_to_face(tok):
             # "a pig and a sheep look at each other": each faces the next of them, the last the first
@@ -188,4 +199,17 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
             if agent_id == theme or any(f.agent == agent_id for f in out):
                 continue
             out.append(Facing(agent=agent_id, toward=theme, away=away, side=side, verb=tok.text, sentence=s_index))
+        if hauled is not None and theme is not None and theme not in agents and not any(f.agent == theme for f in out):
+            out.append(Facing(agent=theme, toward=agents[0], verb=tok.text, sentence=s_index))  # (its pole to it)
     return out
+
+
+def _hauled(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """What a verb of hauling (:data:`_HAUL_VERBS`) pulls along behind its agent: its direct object, unless a thing
+    pulled towards oneself (:data:`_PULLED_TOWARDS`)."""
+    if verb.lemma_.lower() not in _HAUL_VERBS:
+        return None
+    obj = next((c for c in verb.children if c.dep_ == "dobj"), None)
+    if obj is None or obj.lemma_.lower() in _PULLED_TOWARDS:
+        return None
+    return _object(obj, mentions)

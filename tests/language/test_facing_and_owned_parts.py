@@ -43,6 +43,13 @@ def not_drawn(text: str) -> dict[str, str]:
         # each faces the other
         ("A goat and a cow stare at each other.", {("goat_1", "cow_1", False, None), ("cow_1", "goat_1", False, None)}),
         ("Two dogs sniff at each other.", {("dog_1", "dog_2", False, None), ("dog_2", "dog_1", False, None)}),
+        # one who hauls faces away from what it pulls along, and what it pulls (its pole, its front) faces it
+        ("A pony pulls a small cart.", {("horse_1", "cart_1", True, None), ("cart_1", "horse_1", False, None)}),
+        ("A tow truck is towing a white van.", {("truck_1", "van_1", True, None), ("van_1", "truck_1", False, None)}),
+        ("A boy drags his wagon up the hill.", {("boy_1", "wagon_1", True, None), ("wagon_1", "boy_1", False, None)}),
+        # ... not what one pulls towards oneself
+        ("A sailor pulls a rope.", set()),
+        ("A girl pulls the door of the barn.", set()),
     ],
 )
 def test_facing_is_read(text, want):
