@@ -210,6 +210,9 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
             # not what the noun comes with: "a table with a bowl filled with apples" has the apples in the bowl)
             if match.inverse and m.end == match.start:
                 return m, verb
+            user = _user_on_seat(doc, h, match, themes, mentions, theme_ids)
+            if user is not None:
+                return user, h.head
             wearer = _wearer_instead(doc, tok, m, mentions, theme_ids)
             if wearer is not None:
                 return wearer, verb or tok  # (the -ing form is the wearer's verb, though tagged a noun)
@@ -296,6 +299,27 @@ def _find_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Menti
 #: sleeps a cat").
 _THERE_VERBS = frozenset({"be", "stand", "sit", "lie", "lay", "hang", "rest", "sleep", "wait", "perch", "grow",
                           "float", "hover", "fly", "sprawl"})
+
+
+def _user_on_seat(doc: Doc, used: Token, match: PhraseMatch, themes: Sequence[Mention], mentions: Sequence[Mention],
+                  theme_ids: set[int]) -> Mention | None:
+    """The one who reads, eats or holds a thing, for a seat after it: "a man reads a newspaper on a park bench",
+    "a girl eating an apple on the sofa" (the parse hangs the phrase on the thing in the hands, which is not on
+    the bench: he is, holding it). None when the phrase is not "on" / "in" a seat (:data:`_SEATS`) right after the
+    object of such a verb (:data:`~app.language.relations.AT_HAND_VERBS`, holding)."""
+    verb = used.head
+    if (match.relation not in (Relation.ON, Relation.IN) or match.inverse or used.dep_ != "dobj"
+            or verb.pos_ not in ("VERB", "AUX") or not themes or not all(t.label in _SEATS for t in themes)):
+        return None
+    word = verb.lemma_.lower()
+    if word not in AT_HAND_VERBS and word not in HOLD_VERBS:
+        return None
+    subj, _ = _subject_of(verb, mentions)
+    if subj is None and verb.dep_ in ("acl", "relcl"):
+        subj = mention_at(mentions, verb.head.i)
+    if subj is None or id(subj) in theme_ids or subj.kind not in ("object", "pronoun"):
+        return None
+    return subj
 
 
 def _fronted_agent(doc: Doc, sent: Span, match: PhraseMatch, themes: Sequence[Mention],

@@ -47,3 +47,16 @@ def test_what_is_not_held_in_the_hand_keeps_its_frame(text: str, kept: tuple[str
                                               ("sitting", None), (None, None)])
 def test_verb_lemmas(verb: str | None, lemma: str | None) -> None:
     assert verb_lemma(verb) == lemma
+
+
+@pytest.mark.parametrize(("text", "holder", "held", "seat"), [
+    ("An old man reads a newspaper on a park bench.", "man", "newspaper", "bench"),
+    ("A woman eating a donut on the sofa.", "woman", "donut", "sofa"),
+    ("A teenager plays a guitar on his bed.", "person", "guitar", "bed"),
+    ("A grandmother holding a teacup on an armchair.", "woman", "cup", "chair"),
+])
+def test_the_one_using_a_thing_on_a_seat_sits_on_it(text: str, holder: str, held: str, seat: str) -> None:
+    # the parse hangs "on a park bench" on the newspaper: the paper is in his hands, and he is on the bench
+    rels = relations(text)
+    assert (holder, "on", seat) in rels, rels
+    assert (held, "on", seat) not in rels, rels
