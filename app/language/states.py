@@ -114,7 +114,7 @@ def _names_a_place(tok: Token) -> bool:
 #: napping": amod), or as the subject of a verb the tagger took for a plural noun ("a tabby cat naps").
 SUBJECT_MODIFIERS = ("compound", "amod", "nsubj")
 #: Verbs of lying the tagger may take for plural nouns after their subject ("a kitten sleeps under a table").
-MISTAGGED_LYING_VERBS = frozenset({"naps", "sleeps", "dozes", "snoozes"})
+MISTAGGED_LYING_VERBS = frozenset({"naps", "sleeps", "dozes", "snoozes", "nap", "sleep"})  # ("a cat and a dog sleep")
 
 
 def _tagged_noun(tok: Token) -> bool:
@@ -172,8 +172,30 @@ def sentence_states(sent: Span, mentions: Sequence[Mention]) -> dict[str, str]:
         agent = _agent(tok, mentions)
         if agent is None or agent.kind not in ("object", "pronoun"):
             continue
-        for eid in with_conjuncts(sent.doc, agent, mentions):
+        for eid in _joined_agents(tok, agent, mentions):
             out.setdefault(eid, state)
+    return out
+
+
+def _joined_agents(verb: Token, agent: Mention, mentions: Sequence[Mention]) -> list[str]:
+    """The entities a verb of lying (or swimming) is said of: its agent and the subjects joined to it; for a
+    participle after the last of nouns joined by "and" (or a verb the tagger took for a noun there), all of them:
+    "a dog and a cat laying next to each other" (the parse hangs "laying" on the cat alone, and the dog stood), "a
+    boy, a girl and a puppy sleeping by the fire", "a kitten and a puppy sleep" ("sleep" a noun joined to the
+    kitten, "puppy" its compound)."""
+    doc = verb.doc
+    out = with_conjuncts(doc, agent, mentions)
+    if verb.dep_ == "acl":
+        tok = doc[agent.head]
+    elif _tagged_noun(verb):
+        tok = verb
+    else:
+        return out
+    while tok.dep_ in ("conj", "appos") and tok.head.i < tok.i:
+        tok = tok.head
+        m = mention_at(mentions, tok.i)
+        if m is not None and m.kind in ("object", "pronoun"):
+            out.extend(e for e in with_conjuncts(doc, m, mentions) if e not in out)
     return out
 
 

@@ -54,6 +54,11 @@ def test_no_state_without_such_a_verb_and_such_a_place(text: str) -> None:
     ("An old man sleeping under an oak tree.", {"man_1": LYING, "tree_1": None}),
     ("Two cats nap beside a radiator.", {"cat_1": LYING, "cat_2": LYING}),
     ("A dog lies down in front of the fireplace.", {"dog_1": LYING, "fireplace_1": None}),
+    # every one of nouns joined by "and" lies, the participle after the last ("laying" hung on the goat alone)
+    ("A sheep and a goat lying in the shade.", {"sheep_1": LYING, "goat_1": LYING}),
+    ("A boy, a girl and a puppy sleeping by the fire.", {"boy_1": LYING, "girl_1": LYING, "dog_1": LYING}),
+    # a verb of lying the tagger takes for a noun after subjects joined by "and"
+    ("A kitten and a puppy sleep together.", {"cat_1": LYING, "dog_1": LYING}),
 ])
 def test_lying_beside_or_under_a_thing_is_lying_on_the_ground(text: str, states: dict[str, str | None]) -> None:
     got = _states(text)
