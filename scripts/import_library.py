@@ -125,15 +125,15 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree", "sb:leaning palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
-    "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
+    "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s", "sb:turned basketball"]),
     "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s", "sb:turned baseball"]),
-    "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
+    "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s", "om:1F3C9"]),
     "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s", "sb:tennis racket", "sb:blue tennis racket"]),
     "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat", "sb:aluminium bat"]),
     "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s", "sb:baseball mitt", "sb:catcher mitt"]),
     "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s", "sb:flying frisbee"]),
     "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
-    "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
+    "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s", "sb:heart balloon"]),
     "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon"]),
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s", "sb:rescue helicopter"]),
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s", "sb:space rocket"]),
@@ -249,7 +249,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375", "sb:paper coffee cup"]),
     "wine glass": (["glass", "wineglass"], ["kitchen", "drink"],
                    ["om:1F377", "sb:wine glass", "sb:glass of white wine"]),
-    "teapot": ([], ["kitchen"], ["om:1FAD6", "sb:blue teapot"]),
+    "teapot": ([], ["kitchen"], ["om:1FAD6", "sb:blue teapot", "sb:brass moroccan teapot"]),
     "bowl": ([], ["kitchen"], ["om:1F963", "sb:bowl", "om:1F35C"]),
     "spoon": ([], ["kitchen"], ["om:1F944", "sb:teaspoon", "sb:wooden spoon"]),
     "fork": (["cutlery"], ["kitchen"], ["om:1F374", "sb:fork", "sb:wooden fork"]),
@@ -261,7 +261,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                    ["om:1F4F1", "sb:flip phone", "sb:smartphone with apps"]),
     "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8", "sb:instant camera"]),
     "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
-    "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
+    "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar", "sb:upright classical guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket", "sb:laundry basket"]),
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
@@ -3646,6 +3646,87 @@ SKETCHBOT_SVGS.update({  # third pictures for library labels that had two (group
         'path d="M28 7C26 18 26 30 28 38M39 6.5V38M50 7C52 18 52 30 50 38"|'
         'path d="M22 45v18M13 54h18M54 42v22M43 53h22M15.5 47.5l13 13M28.5 47.5l-13 13M46 45l16 16M62 45l-16 16"|'
         'circle cx="22" cy="54" r="2"|circle cx="54" cy="53" r="2"'),
+})
+
+
+# --- third pictures, round thirds12 (issue 12: "a second and third picture for every label that has one", so that
+# "replace the X" twice shows three pictures): another kind or view of things, toys and tools that had two, drawn for
+# sketchbot. _thirds12_seams projects a ball's seams (circles on the sphere) turned in 3-D onto its face, keeping
+# what is on the near side, as open pen lines over the ball's disc.
+def _thirds12_seams(circles: list[tuple[tuple[float, float, float], float]], tilt: float, turn: float,
+                    roll: float = 0.0, cx: float = 36, cy: float = 36, r: float = 28, n: int = 96) -> str:
+    """Seams of a ball of radius ``r`` at (cx, cy): each circle on the unit sphere is (axis, angular radius), the
+    ball turned ``tilt`` degrees about the horizontal axis then ``turn`` about the vertical; the visible runs of
+    each (those on the near half) as open paths, "|"-joined (elements without paint)."""
+    ct, st = math.cos(math.radians(tilt)), math.sin(math.radians(tilt))
+    cu, su = math.cos(math.radians(turn)), math.sin(math.radians(turn))
+    cr, sr = math.cos(math.radians(roll)), math.sin(math.radians(roll))
+    runs: list[list[tuple[float, float]]] = []
+    for (ax, ay, az), rad in circles:
+        norm = math.sqrt(ax * ax + ay * ay + az * az)
+        a = (ax / norm, ay / norm, az / norm)
+        u = (-a[1], a[0], 0.0) if abs(a[2]) < 0.9 else (0.0, -a[2], a[1])
+        un = math.sqrt(sum(c * c for c in u))
+        u = tuple(c / un for c in u)
+        v = (a[1] * u[2] - a[2] * u[1], a[2] * u[0] - a[0] * u[2], a[0] * u[1] - a[1] * u[0])
+        run: list[tuple[float, float]] = []
+        pts = []
+        for k in range(n + 1):
+            t = 2 * math.pi * k / n
+            p = [math.cos(rad) * a[i] + math.sin(rad) * (math.cos(t) * u[i] + math.sin(t) * v[i]) for i in range(3)]
+            y, z = p[1] * ct - p[2] * st, p[1] * st + p[2] * ct  # tilt about x
+            x, z = p[0] * cu + z * su, -p[0] * su + z * cu  # turn about y
+            pts.append((x, y, z))
+        start = next((i for i, q in enumerate(pts) if q[2] < 0), None)
+        order = pts if start is None else pts[start:] + pts[1:start + 1]
+        for x, y, z in order:
+            if z >= 0:
+                run.append((cx + r * (x * cr - y * sr), cy + r * (x * sr + y * cr)))
+            elif run:
+                runs.append(run)
+                run = []
+        if run:
+            runs.append(run)
+    return "|".join('path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in run) + '"'
+                    for run in runs if len(run) > 1)
+
+
+SKETCHBOT_SVGS.update({
+    "upright classical guitar": _art(  # a classical guitar standing upright, seen from the front: a pale spruce top
+        # in a figure of eight, a dark fingerboard with frets, the sound hole in its rosette, the bridge, a slotted
+        # headstock with its pegs (the acoustic and the electric ones lie slanted)
+        [("#6a462f", 'path d="M31.5 3H40.5L40 14H32z"'),
+         *(("#d0cfce", f'circle cx="{x}" cy="{y}" r="1.4"') for x in (29.5, 42.5) for y in (6, 10)),
+         ("#6a462f", 'path d="M32.5 14H39.5V30.3H32.5z"'),
+         ("#debb90", 'path d="M36 30C28 30 23 33 23 39C23 44 27 46 27 49C27 51 20 53 20 59C20 66 27 69 36 69'
+                     'C45 69 52 66 52 59C52 53 45 51 45 49C45 46 49 44 49 40C49 33 44 30 36 30z"'),
+         ("#a57939", 'circle cx="36" cy="46.5" r="7"'), ("#3f3f3f", 'circle cx="36" cy="46.5" r="4.3"'),
+         ("#6a462f", 'path d="M32.5 30.3H39.5V39H32.5z"'),
+         ("#6a462f", 'rect x="28.5" y="57.5" width="15" height="4" rx="1"')],
+        'path d="M32.5 18H39.5M32.5 22H39.5M32.5 26H39.5M32.5 34.5H39.5"|path d="M35 42.5V57.5M37 42.5V57.5"'),
+    "brass moroccan teapot": _art(  # a tall brass teapot of Moroccan tea: a pear-shaped body on a foot, a long
+        # spout curving up on the left, a handle on the right, a pointed lid with a knob, engraved bands
+        [("#f1b31c", 'path d="M21.6 57.2C7 52 8 32 5 20.5L9 18.5C14 30 13 42 19.2 46.8z"'),
+         ("#e27022", 'path d="M49.8 39C62 36 64 57 51.2 55.9L52.3 53.1C57 53 57 45 52.5 45.2z"'),
+         ("#f1b31c", 'path d="M26 68H46L44 62H28z"'),
+         ("#f1b31c", 'path d="M28 62C17 58 16 43 26 35H46C56 43 55 58 44 62z"'),
+         ("#e27022", 'rect x="26" y="31" width="20" height="4" rx="1"'),
+         ("#f1b31c", 'path d="M28.5 31C31 25 34 20 36 16C38 20 41 25 43.5 31z"'),
+         ("#f1b31c", 'circle cx="36" cy="14" r="2"')],
+        'path d="M20 44H52"|path d="M20 53H52"|path d="M29 49.5l2.3-2 2.3 2 2.3-2 2.3 2 2.3-2 2.3 2 2.3-2"|'
+        'path d="M31.5 25H40.5"'),
+    "turned basketball": _art(  # a worn basketball turned: its seams seen obliquely (OpenMoji's faces us square),
+        # a darker orange leather
+        [("#e27022", 'circle cx="36" cy="36" r="28"')],
+        _thirds12_seams([((1, 0, 0), math.pi / 2), ((0, 1, 0), math.pi / 2), ((1, 0, 0), 0.85),
+                         ((-1, 0, 0), 0.85)], tilt=30, turn=-8, roll=-30)),
+    "heart balloon": _art(  # a heart-shaped foil balloon, its knotted neck and a ribbon curling down from it
+        [("#d22f27", 'path d="M35.2 57.5C33 61 39 63.5 36.5 66.5S33.5 69 35.5 71L34 71.8C31.5 69 35 67 36.8 64.5'
+                     'S31.5 60.5 33.8 57.5z"'),
+         ("#e67a94", 'path d="M33 54H39L37.6 58.2H34.4z"'),
+         ("#e67a94", 'path d="M36 14C34 8 28.5 4 21 4C12.5 4 6 10.5 6 20C6 33 21 42.5 36 54C51 42.5 66 33 66 20'
+                     'C66 10.5 59.5 4 51 4C43.5 4 38 8 36 14z"')],
+        'path d="M14 17C15 13 18 10.5 22 10.5"'),
 })
 
 

@@ -82,6 +82,10 @@ THIRDS = {
     "sunglasses": "sketchbot-aviator-sunglasses", "helmet": "sketchbot-bicycle-helmet",
     "snowman": "sketchbot-snowman-with-a-scarf", "bin": "sketchbot-wheelie-bin", "gift": "sketchbot-gift-bag",
     "traffic cone": "sketchbot-cone-with-a-lamp",
+    # labels outside COCO that had two, round thirds12: toys, balls, music, kitchen and household things (the
+    # football's is OpenMoji's rugby ball)
+    "guitar": "sketchbot-upright-classical-guitar", "teapot": "sketchbot-brass-moroccan-teapot",
+    "basketball": "sketchbot-turned-basketball", "football": "openmoji-1F3C9", "balloon": "sketchbot-heart-balloon",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
