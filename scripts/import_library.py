@@ -176,7 +176,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                 ["om:E142", "sb:framed landscape", "sb:framed portrait"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
     "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick", "sb:pillar candle"]),
-    "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF", "sb:front-loading washer"]),
+    "washing machine": (["washer"], ["indoor", "appliance"],
+                        ["om:E1CF", "sb:front-loading washer", "sb:top-loading washer"]),
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant", "sb:trumpeting elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe", "sb:walking giraffe"]),
     "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra", "sb:grazing zebra"]),
@@ -260,7 +261,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
                    ["om:1F4F1", "sb:flip phone", "sb:smartphone with apps"]),
     "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8", "sb:instant camera"]),
-    "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
+    "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio", "sb:cathedral radio"]),
     "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar", "sb:upright classical guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket", "sb:laundry basket"]),
@@ -388,8 +389,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile", "sb:fallen log"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96", "sb:bicycle helmet"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
-    "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
-    "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
+    "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet", "sb:landscape tablet"]),
+    "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase", "sb:leather satchel briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
@@ -414,7 +415,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
-    "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
+    "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer", "sb:dot matrix printer"]),
     "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5", "om:1F4B0", "sb:bundle of banknotes"]),
 }
@@ -3727,6 +3728,54 @@ SKETCHBOT_SVGS.update({
          ("#e67a94", 'path d="M36 14C34 8 28.5 4 21 4C12.5 4 6 10.5 6 20C6 33 21 42.5 36 54C51 42.5 66 33 66 20'
                      'C66 10.5 59.5 4 51 4C43.5 4 38 8 36 14z"')],
         'path d="M14 17C15 13 18 10.5 22 10.5"'),
+    "leather satchel briefcase": _art(  # a satchel briefcase: a tan leather case under a dark brown flap, two
+        # straps down the flap buckled on the front, a handle on top (the others are hard cases with latches)
+        [("#6a462f", 'path d="M27 18C27 9 45 9 45 18H41C41 13.5 31 13.5 31 18z"'),
+         ("#a57939", 'rect x="8" y="18" width="56" height="44" rx="4"'),
+         ("#6a462f", 'path d="M8 22C8 19.5 10 18 12 18H60C62 18 64 19.5 64 22V36C64 38.5 62 40 59.5 40H12.5'
+                     'C10 40 8 38.5 8 36z"'),
+         *(part for x in (18, 47) for part in (
+             ("#a57939", f'path d="M{x} 22H{x + 7}V33H{x}z"'), ("#a57939", f'path d="M{x} 40H{x + 7}V48H{x}z"'),
+             ("#f1b31c", f'rect x="{x - 1.5}" y="32" width="10" height="7" rx="1"')))],
+        'path d="M21.5 32V39M50.5 32V39"|path d="M12 56H60"'),
+    "landscape tablet": _art(  # a white tablet held landscape: its screen of app icons, the camera at one end
+        # and the home button at the other (the others stand upright)
+        [("#ffffff", 'rect x="3" y="14" width="66" height="44" rx="5"'),
+         ("#92d3f5", 'rect x="10" y="18" width="52" height="36" rx="1"'),
+         *((c, f'rect x="{x}" y="{y}" width="8" height="8" rx="2"') for (x, y), c in zip(
+             ((15, 23), (26, 23), (37, 23), (48, 23), (15, 37), (26, 37), (37, 37), (48, 37)),
+             ("#d22f27", "#f4aa41", "#5c9e31", "#1e50a0", "#b399c8", "#fcea2b", "#ffffff", "#e67a94"), strict=True))],
+        'circle cx="6.5" cy="36" r="0.6"|circle cx="65.5" cy="36" r="1.6"'),
+    "top-loading washer": _art(  # a top-loading washing machine seen from above and to the left: its front, side
+        # and top, the drum's round opening in the top, the control panel rising at the back with its dials (the
+        # others load from the front), a red sock hanging out over its front; the edges the sock hides not drawn
+        [("#d0cfce", 'path d="M22 21V11H62V21z"'),
+         ("#d0cfce", 'path d="M50 31L62 21V57L50 67z"'),
+         ("#d22f27", 'path d="M27.5 27.5V38C27.5 41 29.5 43 32.5 43H38C40.5 43 41 39 38.5 38.5H33.5V28'
+                     'C31.5 28.5 29.5 28.3 27.5 27.5z"'),
+         ("#61b2e4", 'circle cx="54" cy="16" r="3"'), ("#3f3f3f", 'circle cx="27" cy="16" r="2.6"'),
+         ("#9b9b9a", 'rect x="33" y="14" width="14" height="4" rx="1"')],
+        'path d="M27.5 31H10L22 21H62L50 31H33.5"|path d="M10 31V67H50V31"|'
+        'path d="M33.5 29.57A12 3.6 0 1 0 27.5 28.81"|path d="M10 62H50"',
+        fills=(("#ffffff", 'path d="M10 31L22 21H62L50 31z"'), ("#9b9b9a", 'ellipse cx="35" cy="26" rx="12" ry="3.6"'),
+               ("#ffffff", 'rect x="10" y="31" width="40" height="36"'))),
+    "cathedral radio": _art(  # a wooden cathedral radio of the thirties: a tall arched cabinet, its cloth grille
+        # behind arched fretwork, a half-round dial and two knobs, on a plinth
+        [("#a57939", 'path d="M10 64V36C10 16 22 6 36 6S62 16 62 36V64z"'),
+         ("#debb90", 'path d="M18 47V36C18 22 26 14 36 14S54 22 54 36V47z"'),
+         ("#fcea2b", 'path d="M28 60C28 55 31.5 52 36 52S44 55 44 60z"'),
+         ("#3f3f3f", 'circle cx="19" cy="57" r="3.2"'), ("#3f3f3f", 'circle cx="53" cy="57" r="3.2"'),
+         ("#6a462f", 'rect x="7" y="64" width="58" height="5" rx="1"')],
+        'path d="M29 16.5V47M36 14V47M43 16.5V47"|path d="M36 60L39 54.5"'),
+    "dot matrix printer": _art(  # a computer printer of the eighties: a low grey case, its fan-fold paper with
+        # the feed holes down both edges and a printed page rising out of the top, a knob on the side
+        [("#ffffff", 'path d="M15 37V7H57V37z"'),
+         ("#d0cfce", 'path d="M6 40C6 38 8 36 10 36H62C64 36 66 38 66 40V60C66 62 64 63 62 63H10C8 63 6 62 6 60z"'),
+         ("#3f3f3f", 'rect x="12" y="44" width="48" height="4" rx="1"'),
+         ("#61b2e4", 'circle cx="59" cy="55" r="2.2"'),
+         ("#9b9b9a", 'rect x="1.5" y="43" width="4.5" height="8" rx="1"')],
+        "|".join(f'circle cx="{x}" cy="{y}" r="0.5"' for x in (18, 54) for y in (11, 16, 21, 26, 31))
+        + '|path d="M15 22H57"|path d="M22 11H46M22 15H50M22 26H44M22 30H49"|path d="M12 58H40"'),
 })
 
 
