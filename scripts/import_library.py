@@ -156,10 +156,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
-    "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue"]),
+    "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue", "sb:gas grill"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s", "sb:dome tent"]),
     "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s", "sb:fire pit"]),
-    "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
+    "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s", "sb:snow shovel"]),
     "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s", "sb:wooden bucket"]),
     # --- COCO scene objects ---
     "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed", "sb:bunk bed"]),
@@ -266,7 +266,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket", "sb:laundry basket"]),
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
-    "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
+    "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom", "sb:angle broom"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley", "sb:full shopping cart"]),
@@ -375,7 +375,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
-    "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
+    "fire extinguisher": (["extinguisher"], ["indoor"],
+                          ["om:1F9EF", "sb:extinguisher with hose", "sb:wheeled fire extinguisher"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer", "sb:bottle of beer"]),
@@ -400,7 +401,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fireplace": (["hearth"], ["indoor", "furniture"],
                   ["sb:fireplace", "sb:stone fireplace", "sb:white mantel fireplace"]),
     "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig", "sb:bowl of olives"]),
-    "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
+    "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll", "sb:kokeshi doll"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge", "sb:flowering hedge"]),
     "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch", "sb:blossom branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay", "sb:floating jetty"]),
@@ -3776,6 +3777,53 @@ SKETCHBOT_SVGS.update({
          ("#9b9b9a", 'rect x="1.5" y="43" width="4.5" height="8" rx="1"')],
         "|".join(f'circle cx="{x}" cy="{y}" r="0.5"' for x in (18, 54) for y in (11, 16, 21, 26, 31))
         + '|path d="M15 22H57"|path d="M22 11H46M22 15H50M22 26H44M22 30H49"|path d="M12 58H40"'),
+    "gas grill": _art(  # a gas barbecue from the front: a black hood with a thermometer and a handle, side
+        # shelves, the knobs under the hood, a cabinet of two doors on wheels (the others burn charcoal)
+        [("#d0cfce", 'rect x="2" y="30" width="10" height="4" rx="1"'),
+         ("#d0cfce", 'rect x="60" y="30" width="10" height="4" rx="1"'),
+         ("#3f3f3f", 'path d="M12 30V24C12 16 22 11 36 11S60 16 60 24V30z"'),
+         ("#ffffff", 'circle cx="36" cy="18.5" r="3"'),
+         ("#d0cfce", 'rect x="24" y="24" width="24" height="3" rx="1.5"'),
+         ("#9b9b9a", 'rect x="12" y="30" width="48" height="8"'),
+         *(("#3f3f3f", f'circle cx="{x}" cy="34" r="2"') for x in (24, 36, 48)),
+         ("#3f3f3f", 'circle cx="19" cy="65" r="3.5"'), ("#3f3f3f", 'circle cx="53" cy="65" r="3.5"'),
+         ("#d0cfce", 'rect x="14" y="38" width="44" height="24"')],
+        'path d="M36 38V62"|path d="M32 44V56M40 44V56"|path d="M36 18.5L37.8 16.4"'),
+    "angle broom": _art(  # a household broom standing upright: a blue handle, a red head and bristles cut at a
+        # slant (the others are a besom and a push broom)
+        [("#1e50a0", 'rect x="34" y="3" width="4" height="40" rx="1.5"'),
+         ("#fcea2b", 'path d="M23 50H49L53 68L19 62z"'),
+         ("#d22f27", 'path d="M25 43H47L49 50H23z"')],
+        'path d="M29 51L27.5 62.5M35 51L35 64.5M41 51L42.5 66"|'
+        'circle cx="36" cy="6.5" r="0.8"'),
+    "snow shovel": _art(  # a snow shovel standing upright: a D-grip, a wooden shaft and a wide blue scoop with
+        # ribs and a metal wear strip along its edge (the others dig)
+        [("#3f3f3f", 'path fill-rule="evenodd" d="M32 3H40C42 3 43 4 43 6V12C43 13 42 14 40 14H32C30 14 29 13 29 12'
+                     'V6C29 4 30 3 32 3zM33 6V10.5H39V6z"'),
+         ("#a57939", 'rect x="34" y="14" width="4" height="28"'),
+         ("#3f3f3f", 'path d="M31 42H41L43 48H29z"'),
+         ("#61b2e4", 'path d="M12 48C20 46.5 52 46.5 60 48L64 65H8z"'),
+         ("#9b9b9a", 'path d="M8 65H64V69H8z"')],
+        'path d="M31 50L28 63M36 50V63M41 50L44 63"'),
+    "kokeshi doll": _art(  # a Japanese kokeshi: a turned wooden doll, a round head with black hair and a cylinder
+        # body painted with flowers, no arms or legs
+        [("#d22f27", 'path d="M26 33H46L48 66C48 68 46.5 69 44.5 69H27.5C25.5 69 24 68 24 66z"'),
+         ("#fcea2b", 'circle cx="31" cy="45" r="3"'), ("#ffffff", 'circle cx="41" cy="54" r="3"'),
+         ("#fcea2b", 'circle cx="32" cy="62" r="2.6"'),
+         ("#fadcbc", 'circle cx="36" cy="20" r="13"'),
+         ("#3f3f3f", 'path d="M23 20A13 13 0 0 1 49 20C46 15 40.5 14.5 36 17.5C31.5 14.5 26 15 23 20z"')],
+        'path d="M29 22.5C30.5 23.5 32 23.5 33.5 22.5M38.5 22.5C40 23.5 41.5 23.5 43 22.5"|'
+        'path d="M34.5 27.3C35.5 28 36.5 28 37.5 27.3"|path d="M25.3 38H46.6"'),
+    "wheeled fire extinguisher": _art(  # a big fire extinguisher on a wheeled trolley: a red cylinder with a white
+        # label, its hose round the left side to a black nozzle, the trolley's handle and a wheel on the right
+        [("#3f3f3f", 'path d="M49 55L54 10H58L53 55z"'), ("#3f3f3f", 'rect x="49" y="6" width="16" height="4" rx="2"'),
+         ("#3f3f3f", 'path d="M27 9C10 7 7 30 9 50H12.5C11 30 13 12 27 12.5z"'),
+         ("#3f3f3f", 'path d="M8 50H14L13.5 58H8.5z"'),
+         ("#9b9b9a", 'rect x="27" y="7" width="9" height="7" rx="1"'),
+         ("#d22f27", 'rect x="16" y="14" width="30" height="50" rx="8"'),
+         ("#ffffff", 'rect x="22" y="30" width="18" height="16" rx="1"'),
+         ("#3f3f3f", 'circle cx="54" cy="62" r="7"'), ("#d0cfce", 'circle cx="54" cy="62" r="2.5"')],
+        'path d="M26 35H36M26 39H36M26 43H33"'),
 })
 
 
