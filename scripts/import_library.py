@@ -325,7 +325,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "perambulator"],
              ["vehicle", "people"], ["sb:pram", "sb:folding pushchair"]),
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
-                      ["sb:license plate", "sb:yellow license plate"]),
+                      ["sb:license plate", "sb:yellow license plate", "sb:square motorcycle plate"]),
     "cutting board": ([], ["kitchen"],
                       ["sb:cutting board", "sb:flat cutting board",
                        "sb:round cutting board"]),
@@ -385,7 +385,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar", "sb:heart box of chocolates"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti", "sb:nest of spaghetti"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399", "sb:vintage microphone"]),
-    "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
+    "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll", "sb:roll on a holder"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile", "sb:fallen log"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96", "sb:bicycle helmet"]),
@@ -3824,6 +3824,24 @@ SKETCHBOT_SVGS.update({
          ("#ffffff", 'rect x="22" y="30" width="18" height="16" rx="1"'),
          ("#3f3f3f", 'circle cx="54" cy="62" r="7"'), ("#d0cfce", 'circle cx="54" cy="62" r="2.5"')],
         'path d="M26 35H36M26 39H36M26 43H33"'),
+    "square motorcycle plate": _art(  # a motorcycle's squarer number plate: two rows, "KR" over "508", inside a
+        # border, bolted at its four corners (the others are a car's long plates, in one row)
+        [("#ffffff", 'rect x="9" y="13" width="54" height="46" rx="4"'),
+         *(("#9b9b9a", f'circle cx="{x}" cy="{y}" r="1.5"') for x in (16.5, 55.5) for y in (20.5, 51.5))],
+        'rect x="12.5" y="16.5" width="47" height="39" rx="2"|'
+        'path d="M24 21V33M31 21L24 28M26.5 25.5L31 33"|path d="M39 33V21H43.5C45.7 21 47 22.5 47 24.5S45.7 28 43.5 28'
+        'H39M43 28L47 33"|path d="M28.5 39H22.5V44.5C23.5 43.8 24.7 43.5 25.7 43.5C28.1 43.5 29.5 45.2 29.5 47.3'
+        'S28.1 51 25.7 51C24.3 51 23.2 50.4 22.5 49.5"|ellipse cx="36" cy="45" rx="3.5" ry="6"|'
+        'circle cx="46.5" cy="42" r="2.8"|circle cx="46.5" cy="48" r="3.2"'),
+    "roll on a holder": _art(  # a roll of toilet paper on a wall holder, seen from the front: the roll lying on its
+        # side, its end and core on the left, the chrome bracket on the right, a sheet hanging down its front with its
+        # perforation (the others stand on end); the roll's edge behind the sheet is not drawn
+        [("#d0cfce", 'rect x="63" y="21" width="6" height="24" rx="1"'),
+         ("#d0cfce", 'rect x="55" y="30" width="8" height="6"'),
+         ("#ffffff", 'ellipse cx="17" cy="33" rx="6" ry="13"'), ("#d0cfce", 'ellipse cx="17" cy="33" rx="2" ry="4.5"'),
+         ("#ffffff", 'path d="M22 40H54V64H22z"')],
+        'path d="M17 20H56V46H54M22 46H17"|path stroke-dasharray="2.5 2" d="M23.5 55H52.5"',
+        fills=(("#ffffff", 'path d="M17 20H56V46H17z"'),)),
 })
 
 
