@@ -371,7 +371,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey", "sb:braying donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"],
             ["om:1F5D1", "sb:pedal bin", "sb:wheelie bin"]),
-    "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
+    "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam", "sb:tennis ball turned"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
@@ -3653,45 +3653,101 @@ SKETCHBOT_SVGS.update({  # third pictures for library labels that had two (group
 
 # --- third pictures, round thirds12 (issue 12: "a second and third picture for every label that has one", so that
 # "replace the X" twice shows three pictures): another kind or view of things, toys and tools that had two, drawn for
-# sketchbot. _thirds12_seams projects a ball's seams (circles on the sphere) turned in 3-D onto its face, keeping
-# what is on the near side, as open pen lines over the ball's disc.
-def _thirds12_seams(circles: list[tuple[tuple[float, float, float], float]], tilt: float, turn: float,
-                    roll: float = 0.0, cx: float = 36, cy: float = 36, r: float = 28, n: int = 96) -> str:
-    """Seams of a ball of radius ``r`` at (cx, cy): each circle on the unit sphere is (axis, angular radius), the
-    ball turned ``tilt`` degrees about the horizontal axis then ``turn`` about the vertical; the visible runs of
-    each (those on the near half) as open paths, "|"-joined (elements without paint)."""
+# sketchbot. _thirds12_seams projects a ball's seams (closed curves on the sphere: circles, a tennis ball's) turned
+# in 3-D onto its face, keeping what is on the near side, as open pen lines over the ball's disc.
+def _thirds12_circle(axis: tuple[float, float, float], rad: float, n: int = 96) -> list[tuple[float, float, float]]:
+    """A circle on the unit sphere round ``axis`` at angular radius ``rad``, closed (n + 1 points)."""
+    norm = math.sqrt(sum(c * c for c in axis))
+    a = tuple(c / norm for c in axis)
+    u = (-a[1], a[0], 0.0) if abs(a[2]) < 0.9 else (0.0, -a[2], a[1])
+    un = math.sqrt(sum(c * c for c in u))
+    u = tuple(c / un for c in u)
+    v = (a[1] * u[2] - a[2] * u[1], a[2] * u[0] - a[0] * u[2], a[0] * u[1] - a[1] * u[0])
+    return [tuple(math.cos(rad) * a[i] + math.sin(rad) * (math.cos(t) * u[i] + math.sin(t) * v[i]) for i in range(3))
+            for t in (2 * math.pi * k / n for k in range(n + 1))]
+
+
+def _thirds12_tennis_seam(a: float = 0.7, n: int = 120) -> list[tuple[float, float, float]]:
+    """A tennis ball's seam on the unit sphere, closed: (a cos t + b cos 3t, a sin t - b sin 3t, 2 sqrt(ab) sin 2t)
+    with a + b = 1, which lies on the sphere for every t."""
+    b, c = 1 - a, 2 * math.sqrt(a * (1 - a))
+    return [(a * math.cos(t) + b * math.cos(3 * t), a * math.sin(t) - b * math.sin(3 * t), c * math.sin(2 * t))
+            for t in (2 * math.pi * k / n for k in range(n + 1))]
+
+
+def _thirds12_runs(curves: list[list[tuple[float, float, float]]], tilt: float, turn: float, roll: float = 0.0,
+                   cx: float = 36, cy: float = 36, r: float = 28, near: float = 0.0) -> list[list[tuple[float, float]]]:
+    """Seams of a ball of radius ``r`` at (cx, cy): each a closed curve on the unit sphere, the ball turned ``tilt``
+    degrees about the horizontal axis, then ``turn`` about the vertical, then ``roll`` in the picture's plane; the
+    visible runs of each (those on the near half, ``near`` of the radius in front of the middle or more: a run that
+    turns to follow the rim there is left out) as polylines in the picture."""
     ct, st = math.cos(math.radians(tilt)), math.sin(math.radians(tilt))
     cu, su = math.cos(math.radians(turn)), math.sin(math.radians(turn))
     cr, sr = math.cos(math.radians(roll)), math.sin(math.radians(roll))
     runs: list[list[tuple[float, float]]] = []
-    for (ax, ay, az), rad in circles:
-        norm = math.sqrt(ax * ax + ay * ay + az * az)
-        a = (ax / norm, ay / norm, az / norm)
-        u = (-a[1], a[0], 0.0) if abs(a[2]) < 0.9 else (0.0, -a[2], a[1])
-        un = math.sqrt(sum(c * c for c in u))
-        u = tuple(c / un for c in u)
-        v = (a[1] * u[2] - a[2] * u[1], a[2] * u[0] - a[0] * u[2], a[0] * u[1] - a[1] * u[0])
-        run: list[tuple[float, float]] = []
+    for curve in curves:
         pts = []
-        for k in range(n + 1):
-            t = 2 * math.pi * k / n
-            p = [math.cos(rad) * a[i] + math.sin(rad) * (math.cos(t) * u[i] + math.sin(t) * v[i]) for i in range(3)]
+        for p in curve:
             y, z = p[1] * ct - p[2] * st, p[1] * st + p[2] * ct  # tilt about x
             x, z = p[0] * cu + z * su, -p[0] * su + z * cu  # turn about y
             pts.append((x, y, z))
         start = next((i for i, q in enumerate(pts) if q[2] < 0), None)
         order = pts if start is None else pts[start:] + pts[1:start + 1]
+        run: list[tuple[float, float]] = []
         for x, y, z in order:
-            if z >= 0:
+            if z >= near:
                 run.append((cx + r * (x * cr - y * sr), cy + r * (x * sr + y * cr)))
             elif run:
                 runs.append(run)
                 run = []
         if run:
             runs.append(run)
-    return "|".join('path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in run) + '"'
-                    for run in runs if len(run) > 1)
+    return [run for run in runs if len(run) > 1]
 
+
+def _thirds12_polyline(run: list[tuple[float, float]]) -> str:
+    return 'path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in run) + '"'
+
+
+def _thirds12_seams(curves: list[list[tuple[float, float, float]]], tilt: float, turn: float, roll: float = 0.0,
+                    cx: float = 36, cy: float = 36, r: float = 28) -> str:
+    """The visible seams (_thirds12_runs) as open pen lines, "|"-joined (elements without paint)."""
+    return "|".join(_thirds12_polyline(run) for run in _thirds12_runs(curves, tilt, turn, roll, cx, cy, r))
+
+
+def _thirds12_inside(run: list[tuple[float, float]], margin: float, cx: float = 36, cy: float = 36,
+                     r: float = 28) -> list[list[tuple[float, float]]]:
+    """The pieces of a run ``margin`` or more inside the ball's rim (so a band that wide stays on the ball)."""
+    pieces: list[list[tuple[float, float]]] = [[]]
+    for x, y in run:
+        if math.hypot(x - cx, y - cy) <= r - margin:
+            pieces[-1].append((x, y))
+        elif pieces[-1]:
+            pieces.append([])
+    return [p for p in pieces if len(p) > 1]
+
+
+def _thirds12_band(run: list[tuple[float, float]], half: float, cx: float = 36, cy: float = 36,
+                   r: float = 28) -> list[str]:
+    """The two edges of a band ``half`` either side of a seam's run (a tennis ball's white seam), as open lines,
+    each cut where it leaves the ball's disc."""
+    pieces: list[list[tuple[float, float]]] = []
+    for side in (-1, 1):
+        pts: list[tuple[float, float]] = []
+        for i, (x, y) in enumerate(run):
+            (ax, ay), (bx, by) = run[max(i - 1, 0)], run[min(i + 1, len(run) - 1)]
+            n = math.hypot(bx - ax, by - ay) or 1.0
+            q = (x - side * half * (by - ay) / n, y + side * half * (bx - ax) / n)
+            if math.hypot(q[0] - cx, q[1] - cy) < r - 0.5:
+                pts.append(q)
+            elif pts:
+                pieces.append(pts)
+                pts = []
+        pieces.append(pts)
+    return [_thirds12_polyline(pts) for pts in pieces if len(pts) > 1]
+
+
+_T12_TENNIS = _thirds12_runs([_thirds12_tennis_seam()], tilt=15, turn=45, roll=45)
 
 SKETCHBOT_SVGS.update({
     "upright classical guitar": _art(  # a classical guitar standing upright, seen from the front: a pale spruce top
@@ -3720,8 +3776,9 @@ SKETCHBOT_SVGS.update({
     "turned basketball": _art(  # a worn basketball turned: its seams seen obliquely (OpenMoji's faces us square),
         # a darker orange leather
         [("#e27022", 'circle cx="36" cy="36" r="28"')],
-        _thirds12_seams([((1, 0, 0), math.pi / 2), ((0, 1, 0), math.pi / 2), ((1, 0, 0), 0.85),
-                         ((-1, 0, 0), 0.85)], tilt=30, turn=-8, roll=-30)),
+        _thirds12_seams([_thirds12_circle((1, 0, 0), math.pi / 2), _thirds12_circle((0, 1, 0), math.pi / 2),
+                         _thirds12_circle((1, 0, 0), 0.85), _thirds12_circle((-1, 0, 0), 0.85)],
+                        tilt=30, turn=-8, roll=-30)),
     "heart balloon": _art(  # a heart-shaped foil balloon, its knotted neck and a ribbon curling down from it
         [("#d22f27", 'path d="M35.2 57.5C33 61 39 63.5 36.5 66.5S33.5 69 35.5 71L34 71.8C31.5 69 35 67 36.8 64.5'
                      'S31.5 60.5 33.8 57.5z"'),
@@ -3842,6 +3899,14 @@ SKETCHBOT_SVGS.update({
          ("#ffffff", 'path d="M22 40H54V64H22z"')],
         'path d="M17 20H56V46H54M22 46H17"|path stroke-dasharray="2.5 2" d="M23.5 55H52.5"',
         fills=(("#ffffff", 'path d="M17 20H56V46H17z"'),)),
+    "tennis ball turned": tuple(layer + extra for layer, extra in zip(_art(  # a tennis ball turned so that its
+        # seam waves across its upper half and curls round its foot (the others show it as a U or round two sides),
+        # a white band between two pen lines; the band's white is colour alone, inside the ball's outline
+        [("#fcea2b", 'circle cx="36" cy="36" r="28"')],
+        "|".join(edge for run in _T12_TENNIS for edge in _thirds12_band(run, 2.2))), (
+        "".join(f'<{_thirds12_polyline(run)} fill="none" stroke="#ffffff" stroke-width="4.4"/>'
+                for seam in _T12_TENNIS for run in _thirds12_inside(seam, 2.6)),
+        ""), strict=True)),
 })
 
 
