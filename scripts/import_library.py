@@ -329,7 +329,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cutting board": ([], ["kitchen"],
                       ["sb:cutting board", "sb:flat cutting board",
                        "sb:round cutting board"]),
-    "urinal": ([], ["bathroom", "indoor"], ["sb:urinal", "sb:floor urinal"]),
+    "urinal": ([], ["bathroom", "indoor"], ["sb:urinal", "sb:floor urinal", "sb:angled urinal"]),
     "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug", "sb:clay pitcher"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
                 ["sb:counter", "sb:counter with oven", "sb:bar counter"]),
@@ -3907,6 +3907,15 @@ SKETCHBOT_SVGS.update({
         "".join(f'<{_thirds12_polyline(run)} fill="none" stroke="#ffffff" stroke-width="4.4"/>'
                 for seam in _T12_TENNIS for run in _thirds12_inside(seam, 2.6)),
         ""), strict=True)),
+    "angled urinal": _art(  # a wall-hung urinal seen from the front and to the left: its white front, the left
+        # side running back to the wall in grey, the deep basin under its hood, the flush pipe and valve above
+        # (the others are seen square from the front)
+        [("#9b9b9a", 'rect x="40.5" y="7.6" width="3" height="5.4"'), ("#9b9b9a", 'path d="M44.9 3.5H51V6.5H44.9z"'),
+         ("#d0cfce", 'circle cx="42" cy="5" r="3"'),
+         ("#d0cfce", 'path d="M28 13L20 9V42C20 52 25 60 33 63L38 64C31 60 28 53 28 44z"'),
+         ("#ffffff", 'path d="M28 13H52C55 13 56 15 56 18V42C56 54 50 64 42 64S28 54 28 44z"'),
+         ("#d0cfce", 'path d="M32 30H52V43C52 51 48 57 42 57S32 51 32 43z"')],
+        'circle cx="42" cy="50" r="1.2"'),
 })
 
 

@@ -92,6 +92,7 @@ THIRDS = {
     "shovel": "sketchbot-snow-shovel", "doll": "sketchbot-kokeshi-doll",
     "fire extinguisher": "sketchbot-wheeled-fire-extinguisher", "license plate": "sketchbot-square-motorcycle-plate",
     "toilet paper": "sketchbot-roll-on-a-holder", "tennis ball": "sketchbot-tennis-ball-turned",
+    "urinal": "sketchbot-angled-urinal",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
