@@ -806,6 +806,17 @@ NOTES = {
                   "lamp on top). Looked at and left out: the instant camera's photo sticking out underneath (the "
                   "camera stood on it), a rope lying in an S (it read as a worm) and a roll of raffle tickets (it read"
                   " as a roll of tape).",
+    "guitar": "third pictures (round thirds12) drawn for sketchbot (sb:) for labels that had two, another kind or "
+              "view of each: guitar (a classical guitar standing upright), teapot (a brass Moroccan teapot), "
+              "basketball (a worn one turned, its seams seen obliquely), balloon (a heart-shaped foil balloon), "
+              "briefcase (a leather satchel), tablet (a white one held landscape), washing machine (a top-loader with "
+              "a sock hanging out), printer (a dot matrix printer and its fan-fold paper), radio (a wooden cathedral "
+              "radio), grill (a gas barbecue), broom (an upright broom, its bristles cut at a slant), shovel (a snow "
+              "shovel), doll (a Japanese kokeshi), fire extinguisher (a big one on a wheeled trolley), license plate "
+              "(a motorcycle's squarer plate in two rows), toilet paper (a roll on a wall holder), tennis ball "
+              "(turned, its seam waving across it) and urinal (seen from the front and to the left); the football's "
+              "is OpenMoji's rugby ball (1F3C9). Drawn and left out: a urinal in profile (it read as a hood dryer) "
+              "and an egg-shaped urinal by a privacy screen (it read as a toilet seen from above).",
     "pole": "third pictures drawn for sketchbot (sb:) for labels that had two (group thirds3), another kind of each: "
             "sign (a yellow diamond warning sign on its post), pole (a red and white banded post), counter (a "
             "wooden bar counter with a foot rail), bathtub (a blue-panelled bath heaped with foam), mushroom (a "
