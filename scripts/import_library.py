@@ -125,15 +125,15 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree", "sb:leaning palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
-    "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s"]),
+    "basketball": ([], ["toy", "sport", "ball"], ["om:1F3C0", "as:t_3s", "sb:turned basketball"]),
     "baseball": ([], ["toy", "sport", "ball"], ["om:26BE", "as:t_0s", "sb:turned baseball"]),
-    "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s"]),
+    "football": (["american football", "rugby ball"], ["toy", "sport", "ball"], ["om:1F3C8", "as:t_6s", "om:1F3C9"]),
     "tennis racket": (["racket", "racquet"], ["sport"], ["as:t_12s", "sb:tennis racket", "sb:blue tennis racket"]),
     "baseball bat": (["bat"], ["sport"], ["as:t_8s", "sb:baseball bat", "sb:aluminium bat"]),
     "baseball glove": (["glove", "mitt"], ["sport"], ["as:t_10s", "sb:baseball mitt", "sb:catcher mitt"]),
     "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s", "sb:flying frisbee"]),
     "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
-    "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
+    "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s", "sb:heart balloon"]),
     "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon"]),
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s", "sb:rescue helicopter"]),
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s", "sb:space rocket"]),
@@ -156,10 +156,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
     "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
-    "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue"]),
+    "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue", "sb:gas grill"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s", "sb:dome tent"]),
     "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s", "sb:fire pit"]),
-    "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s"]),
+    "shovel": (["spade"], ["tool", "toy"], ["om:1FA8F", "as:t_11s", "sb:snow shovel"]),
     "bucket": (["pail"], ["toy"], ["om:1FAA3", "as:t_1s", "sb:wooden bucket"]),
     # --- COCO scene objects ---
     "bed": (["cot"], ["furniture", "indoor"], ["om:1F6CF", "sb:bed", "sb:bunk bed"]),
@@ -176,7 +176,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                 ["om:E142", "sb:framed landscape", "sb:framed portrait"]),
     "clock": (["alarm clock", "wall clock"], ["indoor"], ["om:1F570", "om:23F0", "om:1F552"]),
     "candle": ([], ["indoor"], ["om:1F56F", "sb:candlestick", "sb:pillar candle"]),
-    "washing machine": (["washer"], ["indoor", "appliance"], ["om:E1CF", "sb:front-loading washer"]),
+    "washing machine": (["washer"], ["indoor", "appliance"],
+                        ["om:E1CF", "sb:front-loading washer", "sb:top-loading washer"]),
     "elephant": ([], ["animal", "zoo"], ["om:1F418", "sb:elephant", "sb:trumpeting elephant"]),
     "giraffe": ([], ["animal", "zoo"], ["om:1F992", "sb:giraffe", "sb:walking giraffe"]),
     "zebra": ([], ["animal", "zoo"], ["om:1F993", "sb:zebra", "sb:grazing zebra"]),
@@ -249,7 +250,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cup": (["mug", "coffee", "teacup"], ["kitchen", "drink"], ["om:2615", "om:1F375", "sb:paper coffee cup"]),
     "wine glass": (["glass", "wineglass"], ["kitchen", "drink"],
                    ["om:1F377", "sb:wine glass", "sb:glass of white wine"]),
-    "teapot": ([], ["kitchen"], ["om:1FAD6", "sb:blue teapot"]),
+    "teapot": ([], ["kitchen"], ["om:1FAD6", "sb:blue teapot", "sb:brass moroccan teapot"]),
     "bowl": ([], ["kitchen"], ["om:1F963", "sb:bowl", "om:1F35C"]),
     "spoon": ([], ["kitchen"], ["om:1F944", "sb:teaspoon", "sb:wooden spoon"]),
     "fork": (["cutlery"], ["kitchen"], ["om:1F374", "sb:fork", "sb:wooden fork"]),
@@ -260,12 +261,12 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cell phone": (["phone", "mobile phone", "smartphone", "cellphone", "mobile", "iphone"], ["electronics"],
                    ["om:1F4F1", "sb:flip phone", "sb:smartphone with apps"]),
     "camera": ([], ["electronics"], ["om:1F4F7", "om:1F4F8", "sb:instant camera"]),
-    "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio"]),
-    "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
+    "radio": ([], ["electronics"], ["om:1F4FB", "sb:retro radio", "sb:cathedral radio"]),
+    "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar", "sb:upright classical guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket", "sb:laundry basket"]),
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
-    "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
+    "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom", "sb:angle broom"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley", "sb:full shopping cart"]),
@@ -324,11 +325,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "perambulator"],
              ["vehicle", "people"], ["sb:pram", "sb:folding pushchair"]),
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
-                      ["sb:license plate", "sb:yellow license plate"]),
+                      ["sb:license plate", "sb:yellow license plate", "sb:square motorcycle plate"]),
     "cutting board": ([], ["kitchen"],
                       ["sb:cutting board", "sb:flat cutting board",
                        "sb:round cutting board"]),
-    "urinal": ([], ["bathroom", "indoor"], ["sb:urinal", "sb:floor urinal"]),
+    "urinal": ([], ["bathroom", "indoor"], ["sb:urinal", "sb:floor urinal", "sb:angled urinal"]),
     "pitcher": (["jug"], ["kitchen", "drink"], ["om:E153", "sb:water jug", "sb:clay pitcher"]),
     "counter": (["countertop", "worktop"], ["kitchen", "indoor"],
                 ["sb:counter", "sb:counter with oven", "sb:bar counter"]),
@@ -370,11 +371,12 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey", "sb:braying donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"],
             ["om:1F5D1", "sb:pedal bin", "sb:wheelie bin"]),
-    "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
+    "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam", "sb:tennis ball turned"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
-    "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
+    "fire extinguisher": (["extinguisher"], ["indoor"],
+                          ["om:1F9EF", "sb:extinguisher with hose", "sb:wheeled fire extinguisher"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer", "sb:bottle of beer"]),
@@ -383,13 +385,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar", "sb:heart box of chocolates"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti", "sb:nest of spaghetti"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399", "sb:vintage microphone"]),
-    "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
+    "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll", "sb:roll on a holder"]),
     "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile", "sb:fallen log"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96", "sb:bicycle helmet"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
-    "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
-    "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
+    "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet", "sb:landscape tablet"]),
+    "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase", "sb:leather satchel briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
@@ -399,7 +401,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fireplace": (["hearth"], ["indoor", "furniture"],
                   ["sb:fireplace", "sb:stone fireplace", "sb:white mantel fireplace"]),
     "olive": ([], ["food", "fruit"], ["om:1FAD2", "sb:olive sprig", "sb:bowl of olives"]),
-    "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll"]),
+    "doll": ([], ["toy"], ["om:1FA86", "sb:rag doll", "sb:kokeshi doll"]),
     "hedge": (["hedgerow"], ["plant", "garden"], ["sb:hedge", "sb:box hedge", "sb:flowering hedge"]),
     "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch", "sb:blossom branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay", "sb:floating jetty"]),
@@ -414,7 +416,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
-    "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
+    "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer", "sb:dot matrix printer"]),
     "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5", "om:1F4B0", "sb:bundle of banknotes"]),
 }
@@ -804,6 +806,17 @@ NOTES = {
                   "lamp on top). Looked at and left out: the instant camera's photo sticking out underneath (the "
                   "camera stood on it), a rope lying in an S (it read as a worm) and a roll of raffle tickets (it read"
                   " as a roll of tape).",
+    "guitar": "third pictures (round thirds12) drawn for sketchbot (sb:) for labels that had two, another kind or "
+              "view of each: guitar (a classical guitar standing upright), teapot (a brass Moroccan teapot), "
+              "basketball (a worn one turned, its seams seen obliquely), balloon (a heart-shaped foil balloon), "
+              "briefcase (a leather satchel), tablet (a white one held landscape), washing machine (a top-loader with "
+              "a sock hanging out), printer (a dot matrix printer and its fan-fold paper), radio (a wooden cathedral "
+              "radio), grill (a gas barbecue), broom (an upright broom, its bristles cut at a slant), shovel (a snow "
+              "shovel), doll (a Japanese kokeshi), fire extinguisher (a big one on a wheeled trolley), license plate "
+              "(a motorcycle's squarer plate in two rows), toilet paper (a roll on a wall holder), tennis ball "
+              "(turned, its seam waving across it) and urinal (seen from the front and to the left); the football's "
+              "is OpenMoji's rugby ball (1F3C9). Drawn and left out: a urinal in profile (it read as a hood dryer) "
+              "and an egg-shaped urinal by a privacy screen (it read as a toilet seen from above).",
     "pole": "third pictures drawn for sketchbot (sb:) for labels that had two (group thirds3), another kind of each: "
             "sign (a yellow diamond warning sign on its post), pole (a red and white banded post), counter (a "
             "wooden bar counter with a foot rail), bathtub (a blue-panelled bath heaped with foam), mushroom (a "
@@ -3646,6 +3659,274 @@ SKETCHBOT_SVGS.update({  # third pictures for library labels that had two (group
         'path d="M28 7C26 18 26 30 28 38M39 6.5V38M50 7C52 18 52 30 50 38"|'
         'path d="M22 45v18M13 54h18M54 42v22M43 53h22M15.5 47.5l13 13M28.5 47.5l-13 13M46 45l16 16M62 45l-16 16"|'
         'circle cx="22" cy="54" r="2"|circle cx="54" cy="53" r="2"'),
+})
+
+
+# --- third pictures, round thirds12 (issue 12: "a second and third picture for every label that has one", so that
+# "replace the X" twice shows three pictures): another kind or view of things, toys and tools that had two, drawn for
+# sketchbot. _thirds12_seams projects a ball's seams (closed curves on the sphere: circles, a tennis ball's) turned
+# in 3-D onto its face, keeping what is on the near side, as open pen lines over the ball's disc.
+def _thirds12_circle(axis: tuple[float, float, float], rad: float, n: int = 96) -> list[tuple[float, float, float]]:
+    """A circle on the unit sphere round ``axis`` at angular radius ``rad``, closed (n + 1 points)."""
+    norm = math.sqrt(sum(c * c for c in axis))
+    a = tuple(c / norm for c in axis)
+    u = (-a[1], a[0], 0.0) if abs(a[2]) < 0.9 else (0.0, -a[2], a[1])
+    un = math.sqrt(sum(c * c for c in u))
+    u = tuple(c / un for c in u)
+    v = (a[1] * u[2] - a[2] * u[1], a[2] * u[0] - a[0] * u[2], a[0] * u[1] - a[1] * u[0])
+    return [tuple(math.cos(rad) * a[i] + math.sin(rad) * (math.cos(t) * u[i] + math.sin(t) * v[i]) for i in range(3))
+            for t in (2 * math.pi * k / n for k in range(n + 1))]
+
+
+def _thirds12_tennis_seam(a: float = 0.7, n: int = 120) -> list[tuple[float, float, float]]:
+    """A tennis ball's seam on the unit sphere, closed: (a cos t + b cos 3t, a sin t - b sin 3t, 2 sqrt(ab) sin 2t)
+    with a + b = 1, which lies on the sphere for every t."""
+    b, c = 1 - a, 2 * math.sqrt(a * (1 - a))
+    return [(a * math.cos(t) + b * math.cos(3 * t), a * math.sin(t) - b * math.sin(3 * t), c * math.sin(2 * t))
+            for t in (2 * math.pi * k / n for k in range(n + 1))]
+
+
+def _thirds12_runs(curves: list[list[tuple[float, float, float]]], tilt: float, turn: float, roll: float = 0.0,
+                   cx: float = 36, cy: float = 36, r: float = 28, near: float = 0.0) -> list[list[tuple[float, float]]]:
+    """Seams of a ball of radius ``r`` at (cx, cy): each a closed curve on the unit sphere, the ball turned ``tilt``
+    degrees about the horizontal axis, then ``turn`` about the vertical, then ``roll`` in the picture's plane; the
+    visible runs of each (those on the near half, ``near`` of the radius in front of the middle or more: a run that
+    turns to follow the rim there is left out) as polylines in the picture."""
+    ct, st = math.cos(math.radians(tilt)), math.sin(math.radians(tilt))
+    cu, su = math.cos(math.radians(turn)), math.sin(math.radians(turn))
+    cr, sr = math.cos(math.radians(roll)), math.sin(math.radians(roll))
+    runs: list[list[tuple[float, float]]] = []
+    for curve in curves:
+        pts = []
+        for p in curve:
+            y, z = p[1] * ct - p[2] * st, p[1] * st + p[2] * ct  # tilt about x
+            x, z = p[0] * cu + z * su, -p[0] * su + z * cu  # turn about y
+            pts.append((x, y, z))
+        start = next((i for i, q in enumerate(pts) if q[2] < 0), None)
+        order = pts if start is None else pts[start:] + pts[1:start + 1]
+        run: list[tuple[float, float]] = []
+        for x, y, z in order:
+            if z >= near:
+                run.append((cx + r * (x * cr - y * sr), cy + r * (x * sr + y * cr)))
+            elif run:
+                runs.append(run)
+                run = []
+        if run:
+            runs.append(run)
+    return [run for run in runs if len(run) > 1]
+
+
+def _thirds12_polyline(run: list[tuple[float, float]]) -> str:
+    return 'path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in run) + '"'
+
+
+def _thirds12_seams(curves: list[list[tuple[float, float, float]]], tilt: float, turn: float, roll: float = 0.0,
+                    cx: float = 36, cy: float = 36, r: float = 28) -> str:
+    """The visible seams (_thirds12_runs) as open pen lines, "|"-joined (elements without paint)."""
+    return "|".join(_thirds12_polyline(run) for run in _thirds12_runs(curves, tilt, turn, roll, cx, cy, r))
+
+
+def _thirds12_inside(run: list[tuple[float, float]], margin: float, cx: float = 36, cy: float = 36,
+                     r: float = 28) -> list[list[tuple[float, float]]]:
+    """The pieces of a run ``margin`` or more inside the ball's rim (so a band that wide stays on the ball)."""
+    pieces: list[list[tuple[float, float]]] = [[]]
+    for x, y in run:
+        if math.hypot(x - cx, y - cy) <= r - margin:
+            pieces[-1].append((x, y))
+        elif pieces[-1]:
+            pieces.append([])
+    return [p for p in pieces if len(p) > 1]
+
+
+def _thirds12_band(run: list[tuple[float, float]], half: float, cx: float = 36, cy: float = 36,
+                   r: float = 28) -> list[str]:
+    """The two edges of a band ``half`` either side of a seam's run (a tennis ball's white seam), as open lines,
+    each cut where it leaves the ball's disc."""
+    pieces: list[list[tuple[float, float]]] = []
+    for side in (-1, 1):
+        pts: list[tuple[float, float]] = []
+        for i, (x, y) in enumerate(run):
+            (ax, ay), (bx, by) = run[max(i - 1, 0)], run[min(i + 1, len(run) - 1)]
+            n = math.hypot(bx - ax, by - ay) or 1.0
+            q = (x - side * half * (by - ay) / n, y + side * half * (bx - ax) / n)
+            if math.hypot(q[0] - cx, q[1] - cy) < r - 0.5:
+                pts.append(q)
+            elif pts:
+                pieces.append(pts)
+                pts = []
+        pieces.append(pts)
+    return [_thirds12_polyline(pts) for pts in pieces if len(pts) > 1]
+
+
+_T12_TENNIS = _thirds12_runs([_thirds12_tennis_seam()], tilt=15, turn=45, roll=45)
+
+SKETCHBOT_SVGS.update({
+    "upright classical guitar": _art(  # a classical guitar standing upright, seen from the front: a pale spruce top
+        # in a figure of eight, a dark fingerboard with frets, the sound hole in its rosette, the bridge, a slotted
+        # headstock with its pegs (the acoustic and the electric ones lie slanted)
+        [("#6a462f", 'path d="M31.5 3H40.5L40 14H32z"'),
+         *(("#d0cfce", f'circle cx="{x}" cy="{y}" r="1.4"') for x in (29.5, 42.5) for y in (6, 10)),
+         ("#6a462f", 'path d="M32.5 14H39.5V30.3H32.5z"'),
+         ("#debb90", 'path d="M36 30C28 30 23 33 23 39C23 44 27 46 27 49C27 51 20 53 20 59C20 66 27 69 36 69'
+                     'C45 69 52 66 52 59C52 53 45 51 45 49C45 46 49 44 49 40C49 33 44 30 36 30z"'),
+         ("#a57939", 'circle cx="36" cy="46.5" r="7"'), ("#3f3f3f", 'circle cx="36" cy="46.5" r="4.3"'),
+         ("#6a462f", 'path d="M32.5 30.3H39.5V39H32.5z"'),
+         ("#6a462f", 'rect x="28.5" y="57.5" width="15" height="4" rx="1"')],
+        'path d="M32.5 18H39.5M32.5 22H39.5M32.5 26H39.5M32.5 34.5H39.5"|path d="M35 42.5V57.5M37 42.5V57.5"'),
+    "brass moroccan teapot": _art(  # a tall brass teapot of Moroccan tea: a pear-shaped body on a foot, a long
+        # spout curving up on the left, a handle on the right, a pointed lid with a knob, engraved bands
+        [("#f1b31c", 'path d="M21.6 57.2C7 52 8 32 5 20.5L9 18.5C14 30 13 42 19.2 46.8z"'),
+         ("#e27022", 'path d="M49.8 39C62 36 64 57 51.2 55.9L52.3 53.1C57 53 57 45 52.5 45.2z"'),
+         ("#f1b31c", 'path d="M26 68H46L44 62H28z"'),
+         ("#f1b31c", 'path d="M28 62C17 58 16 43 26 35H46C56 43 55 58 44 62z"'),
+         ("#e27022", 'rect x="26" y="31" width="20" height="4" rx="1"'),
+         ("#f1b31c", 'path d="M28.5 31C31 25 34 20 36 16C38 20 41 25 43.5 31z"'),
+         ("#f1b31c", 'circle cx="36" cy="14" r="2"')],
+        'path d="M20 44H52"|path d="M20 53H52"|path d="M29 49.5l2.3-2 2.3 2 2.3-2 2.3 2 2.3-2 2.3 2 2.3-2"|'
+        'path d="M31.5 25H40.5"'),
+    "turned basketball": _art(  # a worn basketball turned: its seams seen obliquely (OpenMoji's faces us square),
+        # a darker orange leather
+        [("#e27022", 'circle cx="36" cy="36" r="28"')],
+        _thirds12_seams([_thirds12_circle((1, 0, 0), math.pi / 2), _thirds12_circle((0, 1, 0), math.pi / 2),
+                         _thirds12_circle((1, 0, 0), 0.85), _thirds12_circle((-1, 0, 0), 0.85)],
+                        tilt=30, turn=-8, roll=-30)),
+    "heart balloon": _art(  # a heart-shaped foil balloon, its knotted neck and a ribbon curling down from it
+        [("#d22f27", 'path d="M35.2 57.5C33 61 39 63.5 36.5 66.5S33.5 69 35.5 71L34 71.8C31.5 69 35 67 36.8 64.5'
+                     'S31.5 60.5 33.8 57.5z"'),
+         ("#e67a94", 'path d="M33 54H39L37.6 58.2H34.4z"'),
+         ("#e67a94", 'path d="M36 14C34 8 28.5 4 21 4C12.5 4 6 10.5 6 20C6 33 21 42.5 36 54C51 42.5 66 33 66 20'
+                     'C66 10.5 59.5 4 51 4C43.5 4 38 8 36 14z"')],
+        'path d="M14 17C15 13 18 10.5 22 10.5"'),
+    "leather satchel briefcase": _art(  # a satchel briefcase: a tan leather case under a dark brown flap, two
+        # straps down the flap buckled on the front, a handle on top (the others are hard cases with latches)
+        [("#6a462f", 'path d="M27 18C27 9 45 9 45 18H41C41 13.5 31 13.5 31 18z"'),
+         ("#a57939", 'rect x="8" y="18" width="56" height="44" rx="4"'),
+         ("#6a462f", 'path d="M8 22C8 19.5 10 18 12 18H60C62 18 64 19.5 64 22V36C64 38.5 62 40 59.5 40H12.5'
+                     'C10 40 8 38.5 8 36z"'),
+         *(part for x in (18, 47) for part in (
+             ("#a57939", f'path d="M{x} 22H{x + 7}V33H{x}z"'), ("#a57939", f'path d="M{x} 40H{x + 7}V48H{x}z"'),
+             ("#f1b31c", f'rect x="{x - 1.5}" y="32" width="10" height="7" rx="1"')))],
+        'path d="M21.5 32V39M50.5 32V39"|path d="M12 56H60"'),
+    "landscape tablet": _art(  # a white tablet held landscape: its screen of app icons, the camera at one end
+        # and the home button at the other (the others stand upright)
+        [("#ffffff", 'rect x="3" y="14" width="66" height="44" rx="5"'),
+         ("#92d3f5", 'rect x="10" y="18" width="52" height="36" rx="1"'),
+         *((c, f'rect x="{x}" y="{y}" width="8" height="8" rx="2"') for (x, y), c in zip(
+             ((15, 23), (26, 23), (37, 23), (48, 23), (15, 37), (26, 37), (37, 37), (48, 37)),
+             ("#d22f27", "#f4aa41", "#5c9e31", "#1e50a0", "#b399c8", "#fcea2b", "#ffffff", "#e67a94"), strict=True))],
+        'circle cx="6.5" cy="36" r="0.6"|circle cx="65.5" cy="36" r="1.6"'),
+    "top-loading washer": _art(  # a top-loading washing machine seen from above and to the left: its front, side
+        # and top, the drum's round opening in the top, the control panel rising at the back with its dials (the
+        # others load from the front), a red sock hanging out over its front; the edges the sock hides not drawn
+        [("#d0cfce", 'path d="M22 21V11H62V21z"'),
+         ("#d0cfce", 'path d="M50 31L62 21V57L50 67z"'),
+         ("#d22f27", 'path d="M27.5 27.5V38C27.5 41 29.5 43 32.5 43H38C40.5 43 41 39 38.5 38.5H33.5V28'
+                     'C31.5 28.5 29.5 28.3 27.5 27.5z"'),
+         ("#61b2e4", 'circle cx="54" cy="16" r="3"'), ("#3f3f3f", 'circle cx="27" cy="16" r="2.6"'),
+         ("#9b9b9a", 'rect x="33" y="14" width="14" height="4" rx="1"')],
+        'path d="M27.5 31H10L22 21H62L50 31H33.5"|path d="M10 31V67H50V31"|'
+        'path d="M33.5 29.57A12 3.6 0 1 0 27.5 28.81"|path d="M10 62H50"',
+        fills=(("#ffffff", 'path d="M10 31L22 21H62L50 31z"'), ("#9b9b9a", 'ellipse cx="35" cy="26" rx="12" ry="3.6"'),
+               ("#ffffff", 'rect x="10" y="31" width="40" height="36"'))),
+    "cathedral radio": _art(  # a wooden cathedral radio of the thirties: a tall arched cabinet, its cloth grille
+        # behind arched fretwork, a half-round dial and two knobs, on a plinth
+        [("#a57939", 'path d="M10 64V36C10 16 22 6 36 6S62 16 62 36V64z"'),
+         ("#debb90", 'path d="M18 47V36C18 22 26 14 36 14S54 22 54 36V47z"'),
+         ("#fcea2b", 'path d="M28 60C28 55 31.5 52 36 52S44 55 44 60z"'),
+         ("#3f3f3f", 'circle cx="19" cy="57" r="3.2"'), ("#3f3f3f", 'circle cx="53" cy="57" r="3.2"'),
+         ("#6a462f", 'rect x="7" y="64" width="58" height="5" rx="1"')],
+        'path d="M29 16.5V47M36 14V47M43 16.5V47"|path d="M36 60L39 54.5"'),
+    "dot matrix printer": _art(  # a computer printer of the eighties: a low grey case, its fan-fold paper with
+        # the feed holes down both edges and a printed page rising out of the top, a knob on the side
+        [("#ffffff", 'path d="M15 37V7H57V37z"'),
+         ("#d0cfce", 'path d="M6 40C6 38 8 36 10 36H62C64 36 66 38 66 40V60C66 62 64 63 62 63H10C8 63 6 62 6 60z"'),
+         ("#3f3f3f", 'rect x="12" y="44" width="48" height="4" rx="1"'),
+         ("#61b2e4", 'circle cx="59" cy="55" r="2.2"'),
+         ("#9b9b9a", 'rect x="1.5" y="43" width="4.5" height="8" rx="1"')],
+        "|".join(f'circle cx="{x}" cy="{y}" r="0.5"' for x in (18, 54) for y in (11, 16, 21, 26, 31))
+        + '|path d="M15 22H57"|path d="M22 11H46M22 15H50M22 26H44M22 30H49"|path d="M12 58H40"'),
+    "gas grill": _art(  # a gas barbecue from the front: a black hood with a thermometer and a handle, side
+        # shelves, the knobs under the hood, a cabinet of two doors on wheels (the others burn charcoal)
+        [("#d0cfce", 'rect x="2" y="30" width="10" height="4" rx="1"'),
+         ("#d0cfce", 'rect x="60" y="30" width="10" height="4" rx="1"'),
+         ("#3f3f3f", 'path d="M12 30V24C12 16 22 11 36 11S60 16 60 24V30z"'),
+         ("#ffffff", 'circle cx="36" cy="18.5" r="3"'),
+         ("#d0cfce", 'rect x="24" y="24" width="24" height="3" rx="1.5"'),
+         ("#9b9b9a", 'rect x="12" y="30" width="48" height="8"'),
+         *(("#3f3f3f", f'circle cx="{x}" cy="34" r="2"') for x in (24, 36, 48)),
+         ("#3f3f3f", 'circle cx="19" cy="65" r="3.5"'), ("#3f3f3f", 'circle cx="53" cy="65" r="3.5"'),
+         ("#d0cfce", 'rect x="14" y="38" width="44" height="24"')],
+        'path d="M36 38V62"|path d="M32 44V56M40 44V56"|path d="M36 18.5L37.8 16.4"'),
+    "angle broom": _art(  # a household broom standing upright: a blue handle, a red head and bristles cut at a
+        # slant (the others are a besom and a push broom)
+        [("#1e50a0", 'rect x="34" y="3" width="4" height="40" rx="1.5"'),
+         ("#fcea2b", 'path d="M23 50H49L53 68L19 62z"'),
+         ("#d22f27", 'path d="M25 43H47L49 50H23z"')],
+        'path d="M29 51L27.5 62.5M35 51L35 64.5M41 51L42.5 66"|'
+        'circle cx="36" cy="6.5" r="0.8"'),
+    "snow shovel": _art(  # a snow shovel standing upright: a D-grip, a wooden shaft and a wide blue scoop with
+        # ribs and a metal wear strip along its edge (the others dig)
+        [("#3f3f3f", 'path fill-rule="evenodd" d="M32 3H40C42 3 43 4 43 6V12C43 13 42 14 40 14H32C30 14 29 13 29 12'
+                     'V6C29 4 30 3 32 3zM33 6V10.5H39V6z"'),
+         ("#a57939", 'rect x="34" y="14" width="4" height="28"'),
+         ("#3f3f3f", 'path d="M31 42H41L43 48H29z"'),
+         ("#61b2e4", 'path d="M12 48C20 46.5 52 46.5 60 48L64 65H8z"'),
+         ("#9b9b9a", 'path d="M8 65H64V69H8z"')],
+        'path d="M31 50L28 63M36 50V63M41 50L44 63"'),
+    "kokeshi doll": _art(  # a Japanese kokeshi: a turned wooden doll, a round head with black hair and a cylinder
+        # body painted with flowers, no arms or legs
+        [("#d22f27", 'path d="M26 33H46L48 66C48 68 46.5 69 44.5 69H27.5C25.5 69 24 68 24 66z"'),
+         ("#fcea2b", 'circle cx="31" cy="45" r="3"'), ("#ffffff", 'circle cx="41" cy="54" r="3"'),
+         ("#fcea2b", 'circle cx="32" cy="62" r="2.6"'),
+         ("#fadcbc", 'circle cx="36" cy="20" r="13"'),
+         ("#3f3f3f", 'path d="M23 20A13 13 0 0 1 49 20C46 15 40.5 14.5 36 17.5C31.5 14.5 26 15 23 20z"')],
+        'path d="M29 22.5C30.5 23.5 32 23.5 33.5 22.5M38.5 22.5C40 23.5 41.5 23.5 43 22.5"|'
+        'path d="M34.5 27.3C35.5 28 36.5 28 37.5 27.3"|path d="M25.3 38H46.6"'),
+    "wheeled fire extinguisher": _art(  # a big fire extinguisher on a wheeled trolley: a red cylinder with a white
+        # label, its hose round the left side to a black nozzle, the trolley's handle and a wheel on the right
+        [("#3f3f3f", 'path d="M49 55L54 10H58L53 55z"'), ("#3f3f3f", 'rect x="49" y="6" width="16" height="4" rx="2"'),
+         ("#3f3f3f", 'path d="M27 9C10 7 7 30 9 50H12.5C11 30 13 12 27 12.5z"'),
+         ("#3f3f3f", 'path d="M8 50H14L13.5 58H8.5z"'),
+         ("#9b9b9a", 'rect x="27" y="7" width="9" height="7" rx="1"'),
+         ("#d22f27", 'rect x="16" y="14" width="30" height="50" rx="8"'),
+         ("#ffffff", 'rect x="22" y="30" width="18" height="16" rx="1"'),
+         ("#3f3f3f", 'circle cx="54" cy="62" r="7"'), ("#d0cfce", 'circle cx="54" cy="62" r="2.5"')],
+        'path d="M26 35H36M26 39H36M26 43H33"'),
+    "square motorcycle plate": _art(  # a motorcycle's squarer number plate: two rows, "KR" over "508", inside a
+        # border, bolted at its four corners (the others are a car's long plates, in one row)
+        [("#ffffff", 'rect x="9" y="13" width="54" height="46" rx="4"'),
+         *(("#9b9b9a", f'circle cx="{x}" cy="{y}" r="1.5"') for x in (16.5, 55.5) for y in (20.5, 51.5))],
+        'rect x="12.5" y="16.5" width="47" height="39" rx="2"|'
+        'path d="M24 21V33M31 21L24 28M26.5 25.5L31 33"|path d="M39 33V21H43.5C45.7 21 47 22.5 47 24.5S45.7 28 43.5 28'
+        'H39M43 28L47 33"|path d="M28.5 39H22.5V44.5C23.5 43.8 24.7 43.5 25.7 43.5C28.1 43.5 29.5 45.2 29.5 47.3'
+        'S28.1 51 25.7 51C24.3 51 23.2 50.4 22.5 49.5"|ellipse cx="36" cy="45" rx="3.5" ry="6"|'
+        'circle cx="46.5" cy="42" r="2.8"|circle cx="46.5" cy="48" r="3.2"'),
+    "roll on a holder": _art(  # a roll of toilet paper on a wall holder, seen from the front: the roll lying on its
+        # side, its end and core on the left, the chrome bracket on the right, a sheet hanging down its front with its
+        # perforation (the others stand on end); the roll's edge behind the sheet is not drawn
+        [("#d0cfce", 'rect x="63" y="21" width="6" height="24" rx="1"'),
+         ("#d0cfce", 'rect x="55" y="30" width="8" height="6"'),
+         ("#ffffff", 'ellipse cx="17" cy="33" rx="6" ry="13"'), ("#d0cfce", 'ellipse cx="17" cy="33" rx="2" ry="4.5"'),
+         ("#ffffff", 'path d="M22 40H54V64H22z"')],
+        'path d="M17 20H56V46H54M22 46H17"|path stroke-dasharray="2.5 2" d="M23.5 55H52.5"',
+        fills=(("#ffffff", 'path d="M17 20H56V46H17z"'),)),
+    "tennis ball turned": tuple(layer + extra for layer, extra in zip(_art(  # a tennis ball turned so that its
+        # seam waves across its upper half and curls round its foot (the others show it as a U or round two sides),
+        # a white band between two pen lines; the band's white is colour alone, inside the ball's outline
+        [("#fcea2b", 'circle cx="36" cy="36" r="28"')],
+        "|".join(edge for run in _T12_TENNIS for edge in _thirds12_band(run, 2.2))), (
+        "".join(f'<{_thirds12_polyline(run)} fill="none" stroke="#ffffff" stroke-width="4.4"/>'
+                for seam in _T12_TENNIS for run in _thirds12_inside(seam, 2.6)),
+        ""), strict=True)),
+    "angled urinal": _art(  # a wall-hung urinal seen from the front and to the left: its white front, the left
+        # side running back to the wall in grey, the deep basin under its hood, the flush pipe and valve above
+        # (the others are seen square from the front)
+        [("#9b9b9a", 'rect x="40.5" y="7.6" width="3" height="5.4"'), ("#9b9b9a", 'path d="M44.9 3.5H51V6.5H44.9z"'),
+         ("#d0cfce", 'circle cx="42" cy="5" r="3"'),
+         ("#d0cfce", 'path d="M28 13L20 9V42C20 52 25 60 33 63L38 64C31 60 28 53 28 44z"'),
+         ("#ffffff", 'path d="M28 13H52C55 13 56 15 56 18V42C56 54 50 64 42 64S28 54 28 44z"'),
+         ("#d0cfce", 'path d="M32 30H52V43C52 51 48 57 42 57S32 51 32 43z"')],
+        'circle cx="42" cy="50" r="1.2"'),
 })
 
 

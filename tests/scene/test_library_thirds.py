@@ -82,6 +82,17 @@ THIRDS = {
     "sunglasses": "sketchbot-aviator-sunglasses", "helmet": "sketchbot-bicycle-helmet",
     "snowman": "sketchbot-snowman-with-a-scarf", "bin": "sketchbot-wheelie-bin", "gift": "sketchbot-gift-bag",
     "traffic cone": "sketchbot-cone-with-a-lamp",
+    # labels outside COCO that had two, round thirds12: toys, balls, music, kitchen and household things (the
+    # football's is OpenMoji's rugby ball)
+    "guitar": "sketchbot-upright-classical-guitar", "teapot": "sketchbot-brass-moroccan-teapot",
+    "basketball": "sketchbot-turned-basketball", "football": "openmoji-1F3C9", "balloon": "sketchbot-heart-balloon",
+    "briefcase": "sketchbot-leather-satchel-briefcase", "tablet": "sketchbot-landscape-tablet",
+    "washing machine": "sketchbot-top-loading-washer", "printer": "sketchbot-dot-matrix-printer",
+    "radio": "sketchbot-cathedral-radio", "grill": "sketchbot-gas-grill", "broom": "sketchbot-angle-broom",
+    "shovel": "sketchbot-snow-shovel", "doll": "sketchbot-kokeshi-doll",
+    "fire extinguisher": "sketchbot-wheeled-fire-extinguisher", "license plate": "sketchbot-square-motorcycle-plate",
+    "toilet paper": "sketchbot-roll-on-a-holder", "tennis ball": "sketchbot-tennis-ball-turned",
+    "urinal": "sketchbot-angled-urinal",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
