@@ -362,10 +362,10 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
                 ["om:1F99A", "sb:peacock in profile", "sb:peacock with fan"]),
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose", "sb:resting goose"]),
     "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
-    "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981"]),
+    "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981", "sb:lying lion"]),
     "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
-    "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
-    "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
+    "fox": ([], ["animal"], ["sb:fox", "om:1F98A", "sb:sitting fox"]),
+    "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A", "sb:howling wolf"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476", "sb:crawling baby"]),
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey", "sb:braying donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"],
@@ -474,6 +474,8 @@ FACING: dict[str, str] = {
         # third pictures of animals that had two (round thirds5), head on the left like the label's others
         "sb:pecking hen", "sb:lying tiger", "sb:resting flamingo", "sb:trotting rhino", "sb:peacock with fan",
         "sb:cockatoo", "sb:lying goat", "sb:braying donkey", "sb:kneeling camel",
+        # third pictures, round thirds9: the animals in profile face left as the labels' others
+        "sb:lying lion", "sb:howling wolf", "sb:sitting fox",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -4485,6 +4487,39 @@ SKETCHBOT_SVGS.update({
          ("#3f3f3f", 'path d="M59 11H63C64 11 65 12 65 13V24H61V14H59z"'),
          ("#3f3f3f", 'circle cx="52" cy="60" r="6"'), ("#9b9b9a", 'circle cx="52" cy="60" r="2"')],
         'path d="M24 24V54M30 24V54"'),
+})
+
+
+# --- third pictures, round thirds9: animals that had two, another pose or kind of each (head on the left as the
+# label's others where they are seen in profile: FACING) ---------------------------------------------------------
+SKETCHBOT_SVGS.update({
+    "lying lion": _art(  # a lion lying down, head up on the left in its mane, paws out in front, tufted tail
+        [("#f1b31c", _limb(_bezier((58, 53), (64, 57), (69, 55), (68, 47)), 3)),
+         ("#a57939", 'circle cx="68" cy="45.5" r="3"'),
+         ("#f1b31c", 'path d="M24 42C26 34 38 32 48 33C58 34 64 40 64 47C64 53 60 56 54 56H28C23 56 22 48 24 42z"'),
+         ("#f1b31c", _limb([(32, 52), (9, 53)], 5.5)),
+         ("#a57939", _frilled_ellipse(21, 28, 11.5, 12.5, 8, 0.16)),
+         ("#f1b31c", 'circle cx="19.5" cy="29" r="7.5"')],
+        'path d="M16.5 27h0M22.5 27h0"|path d="M18 30.5h3l-1.5 1.5z"|'
+        'path d="M19.5 32c-1 1.5-2.5 1.5-3.5 1M19.5 32c1 1.5 2.5 1.5 3.5 1"|path d="M11 50.5v5M15 50.5v5"|'
+        'path d="M48 56C46 50 50 45 56 44"'),
+    "howling wolf": _art(  # a grey wolf sitting, its head thrown back on the left, howling
+        [("#9b9b9a", _limb(_bezier((52, 59), (58, 63), (66, 63), (69, 57)), 5)),
+         ("#9b9b9a", 'path d="M8 4C12 4 15 6 17 8C19 7 21 7 22.5 8L26 1.5L28.5 12C31 16 34 22 37 30C44 34 56 44 58 54'
+                     'C59 60 56 62 50 62H30C27 62 26 58 26 54L25 36C24 30 21 25 17 20C14 16 10 11 8 7z"'),
+         ("#d0cfce", 'path d="M17 20C22 25 25 30 26 36V48C28 40 29 33 27 26C25 23 21 21 17 20z"'),
+         ("#9b9b9a", 'ellipse cx="49" cy="54" rx="9" ry="8"'),
+         ("#9b9b9a", 'path d="M27 42h5v20h-5zM33 44h5v18h-5z"'),
+         ("#9b9b9a", 'ellipse cx="44" cy="61" rx="6" ry="2"')],
+        'path d="M20 11h0"|path d="M25 9l1-4"|path d="M8.5 5.5L15 11"'),
+    "sitting fox": _art(  # a fox sitting, pointed snout on the left, ears up, white chest, its tail round its feet
+        [("#f4aa41", 'path d="M8 26L19 19L22 9L28 17C33 20 36 26 38 32C46 38 56 46 56 55C56 60 53 62 48 62H31'
+                     'C28 62 27 59 27 55L26 38C24 33 20 30 16 29z"'),
+         ("#ffffff", 'path d="M8 26L16 29C21 31 25 34 26 40V52C23 46 21 40 16 34z"'),
+         ("#3f3f3f", 'path d="M28 46h4v11.5h-4zM34 48h4v9.5h-4z"'),
+         ("#f4aa41", 'path d="M50 50C62 50 66 64 54 65H22C16 65 12 63 12 60C12 57 16 56 22 56H44C48 56 50 53 50 50z"'),
+         ("#ffffff", 'path d="M22 56C16 56 12 57 12 60C12 63 16 65 22 65C20 62 20 59 22 56z"')],
+        'path d="M19 22h0"|path d="M8.5 26.2h0"'),
 })
 
 

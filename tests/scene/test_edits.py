@@ -95,7 +95,9 @@ def test_change_img_without_alternative_is_a_clear_error(tmp_path) -> None:
     ("toothbrush", "toothbrush", "sketchbot-toothbrush"),
     ("giraffe", "giraffe", "sketchbot-giraffe"),
     ("teddy bear", "teddy", "sketchbot-sitting-teddy-bear"),
-    ("lion", "lion", "openmoji-1F981"),  # the whole lion first, then OpenMoji's face
+    # the lion's three pictures: the standing one, OpenMoji's face, the lying one (thirds9); the lying one fits this
+    # wide box best and is tried first, and replace walks on round to the standing lion
+    ("lion", "lion", "sketchbot-lion"),
 ])
 def test_replace_switches_to_the_second_picture(generator: SceneGenerator, label: str, word: str,
                                                 second: str) -> None:
@@ -243,9 +245,18 @@ def test_replace_walks_the_pictures_in_rank_order_wraps_and_comes_back_to_the_fi
         # standing where it stood: the same bottom centre (the picture's foot on the same ground line)
         assert abs(drawn[0] + drawn[2] / 2 - (box[0] + box[2] / 2)) <= 2
         assert abs(drawn[1] + drawn[3] - (box[1] + box[3])) <= 2
-        # the layout's box is the picture as drawn: the new picture's shape, not the old one's
-        assert layout.object(oid).box == pytest.approx(
-            layout_box(drawn, generator.width, generator.height), abs=3 / generator.height)
+        # the layout's box is the picture as drawn: the new picture's shape, not the old one's; a picture of a head
+        # alone (a lion's face, scale < 1) is drawn at a head's size inside the whole animal's box (thirds9: the
+        # labels with a face among three pictures walk through it here)
+        if generator.library.assets[seen[-1]].scale == 1.0:
+            assert layout.object(oid).box == pytest.approx(
+                layout_box(drawn, generator.width, generator.height), abs=3 / generator.height)
+        else:
+            lx, ly, lw, lh = layout.object(oid).box
+            dx, dy, dw, dh = layout_box(drawn, generator.width, generator.height)
+            tol = 3 / generator.height
+            assert lx - tol <= dx and dx + dw <= lx + lw + tol and ly - tol <= dy and dy + dh <= ly + lh + tol
+            assert dw * dh < 0.6 * lw * lh
     start = ranked.index(first)
     assert seen == [*ranked[start:], *ranked[:start], first]  # the next in rank order each time, then round again
     x, y, w, h = scene.instance(oid).box_px

@@ -174,7 +174,7 @@ def test_coco_animals_vehicles_street_and_sports_things_have_a_third_picture(lib
 
 @pytest.mark.parametrize("label", sorted(WHOLE_BODIES))
 def test_whole_animals_come_before_their_faces(library: EmbeddedLibrary, label: str) -> None:
-    keys = [c.key for c in library.search(label)]
+    keys = [c.key for c in library.search(label)][:2]  # a third picture (round thirds9) comes after these two
     assert keys == [f"sketchbot-{label}", WHOLE_BODIES[label]]
     assert library.assets[keys[0]].scale == 1.0  # drawn at the box's size, the face at a head's
     assert library.assets[keys[1]].scale < 1.0

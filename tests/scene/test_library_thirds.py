@@ -82,6 +82,10 @@ THIRDS = {
     "sunglasses": "sketchbot-aviator-sunglasses", "helmet": "sketchbot-bicycle-helmet",
     "snowman": "sketchbot-snowman-with-a-scarf", "bin": "sketchbot-wheelie-bin", "gift": "sketchbot-gift-bag",
     "traffic cone": "sketchbot-cone-with-a-lamp",
+    # animals that had two, round thirds9: another pose or kind of each
+    "lion": "sketchbot-lying-lion",
+    "wolf": "sketchbot-howling-wolf",
+    "fox": "sketchbot-sitting-fox",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -175,3 +179,15 @@ def test_the_orca_records_that_it_faces_the_other_way_from_the_whale_s_others(li
     facings = [library.assets[key].facing for key in picture_keys(library, "whale")]
     assert facings[:3] == ["left", "left", "right"]
 
+
+
+#: round thirds9's animals whose third picture is seen in profile, head on the left as the label's first picture
+THIRDS9_IN_PROFILE = ["lion", "wolf", "fox"]
+
+
+@pytest.mark.parametrize("label", THIRDS9_IN_PROFILE)
+def test_a_thirds9_animal_in_profile_faces_the_way_the_label_s_first_does(library: EmbeddedLibrary, label: str) -> None:
+    # the lying lion, the howling wolf and the sitting fox have the head on the left, as the standing one first
+    # offered: the scene mirrors both alike (the labels' OpenMoji faces, seen from the front, have no facing)
+    first = picture_keys(library, label)[0]
+    assert library.assets[THIRDS[label]].facing == library.assets[first].facing == "left"
