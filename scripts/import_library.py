@@ -151,7 +151,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"],
                    ["om:1F9F8", "sb:sitting teddy bear", "sb:standing teddy bear"]),
     "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
-    "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
+    "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s", "sb:barn owl"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s", "sb:resting duck"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
@@ -190,8 +190,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen", "sb:pecking hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit", "sb:front rabbit"]),
-    "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
-    "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle"]),
+    "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin", "sb:emperor penguin"]),
+    "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle", "sb:turtle from above"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
     "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433", "om:1FACD"]),
     "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin"]),
@@ -363,7 +363,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose", "sb:resting goose"]),
     "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
     "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981", "sb:lying lion"]),
-    "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
+    "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438", "sb:frog on a lily pad"]),
     "fox": ([], ["animal"], ["sb:fox", "om:1F98A", "sb:sitting fox"]),
     "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A", "sb:howling wolf"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476", "sb:crawling baby"]),
@@ -475,7 +475,7 @@ FACING: dict[str, str] = {
         "sb:pecking hen", "sb:lying tiger", "sb:resting flamingo", "sb:trotting rhino", "sb:peacock with fan",
         "sb:cockatoo", "sb:lying goat", "sb:braying donkey", "sb:kneeling camel",
         # third pictures, round thirds9: the animals in profile face left as the labels' others
-        "sb:lying lion", "sb:howling wolf", "sb:sitting fox",
+        "sb:lying lion", "sb:howling wolf", "sb:sitting fox", "sb:frog on a lily pad", "sb:emperor penguin",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -4520,6 +4520,44 @@ SKETCHBOT_SVGS.update({
          ("#f4aa41", 'path d="M50 50C62 50 66 64 54 65H22C16 65 12 63 12 60C12 57 16 56 22 56H44C48 56 50 53 50 50z"'),
          ("#ffffff", 'path d="M22 56C16 56 12 57 12 60C12 63 16 65 22 65C20 62 20 59 22 56z"')],
         'path d="M19 22h0"|path d="M8.5 26.2h0"'),
+    "frog on a lily pad": _art(  # a green frog sitting in profile on a lily pad, head on the left, its eye bulging
+        [("#5c9e31", 'path d="M36 54C52 54 66 57 66 60.5S52 67 36 67S6 64 6 60.5C6 57.5 16 55 28 54.3L34 60z"'),
+         ("#b1cc33", 'path d="M8 46C8 40 14 34 22 33C30 32 42 34 50 38C56 41 58 48 56 53C54 57 48 58 42 58H22'
+                     'C14 58 8 52 8 46z"'),
+         ("#b1cc33", _limb([(21, 50), (17, 58)], 4.5)),
+         ("#b1cc33", 'path d="M40 48C44 42 54 42 58 48C60 52 58 57 52 58H42C38 56 38 51 40 48z"'),
+         ("#b1cc33", _limb([(46, 58.5), (31, 58.5)], 3.5)),
+         ("#ffffff", 'circle cx="21" cy="32" r="5"'), ("#000000", 'circle cx="20" cy="32" r="1.6"')],
+        'path d="M9 47C14 49 20 48 25 45"'),
+    "emperor penguin": _art(  # an emperor penguin in profile, beak on the left: black back, white front, gold patch
+        [("#f4aa41", 'ellipse cx="28" cy="63" rx="6" ry="2"'), ("#f4aa41", 'ellipse cx="40" cy="63" rx="6" ry="2"'),
+         ("#3f3f3f", 'path d="M30 9C37 9 42 14 44 24C48 34 52 46 48 56C46 61 40 63 34 63C26 63 21 57 21 47'
+                     'C21 38 24 31 22 24C21 15 24 10 30 9z"'),
+         ("#ffffff", 'path d="M24 27C29 32 32 42 32 50C32 56 31 60 34 63C26 63 21 57 21 47C21 38 24 32 24 27z"'),
+         ("#f1b31c", 'path d="M24 21C28 21 31 24 31 28C29 30 26 30 24 27z"'),
+         ("#3f3f3f", 'path d="M23 16L11 21L23 20.5z"'),
+         ("#3f3f3f", _limb([(41, 31), (47, 49)], 5))],
+        'path d="M27 14.5h0"|path d="M20 19.5l3-.3"'),
+    "barn owl": _art(  # a barn owl standing, seen from the front: a white heart-shaped face, buff wings, grey talons
+        [("#debb90", 'path d="M36 6C46 6 51 13 51 22C51 26 50 28 49 30C53 36 53 50 47 59H25C19 50 19 36 23 30'
+                     'C22 28 21 26 21 22C21 13 26 6 36 6z"'),
+         ("#ffffff", 'ellipse cx="36" cy="46" rx="9" ry="12.5"'),
+         ("#debb90", 'path d="M22 32C17 40 18 52 25 59C30 57 30 52 29 46C28 40 26 35 22 32z"'),
+         ("#debb90", 'path d="M50 32C55 40 54 52 47 59C42 57 42 52 43 46C44 40 46 35 50 32z"'),
+         ("#9b9b9a", 'path d="M30 58h4l1 4h-6zM38 58h4l1 4h-6z"'),
+         ("#ffffff", 'path d="M36 14C32 9 23 10 23 18C23 26 30 31 36 35C42 31 49 26 49 18C49 10 40 9 36 14z"'),
+         ("#000000", 'circle cx="31" cy="20" r="2.3"'), ("#000000", 'circle cx="41" cy="20" r="2.3"')],
+        'path d="M36 23l-1.5 4h3z"|path d="M33 43h0M39 43h0M36 47h0M33 51h0M39 51h0"'),
+    "turtle from above": _art(  # a sea turtle seen from above, swimming: a green shell of plates, four flippers
+        [("#b1cc33", 'path d="M24.5 28C18 21 11 17 5 19C6 26 13 32 21.5 35.5z"'),
+         ("#b1cc33", 'path d="M47.5 28C54 21 61 17 67 19C66 26 59 32 50.5 35.5z"'),
+         ("#b1cc33", 'path d="M24.5 50.5C20 53 18 57 17 62C22 63 27 60 29 55.5z"'),
+         ("#b1cc33", 'path d="M47.5 50.5C52 53 54 57 55 62C50 63 45 60 43 55.5z"'),
+         ("#b1cc33", 'path d="M33.5 56.5l2.5 8.5 2.5-8.5z"'),
+         ("#b1cc33", 'ellipse cx="36" cy="14" rx="6" ry="7.5"'),
+         ("#5c9e31", 'ellipse cx="36" cy="39" rx="15" ry="18"')],
+        'path d="M33.5 12h0M38.5 12h0"|path d="M36 31l6 4v7l-6 4-6-4v-7z"|'
+        'path d="M36 31V21.5M42 35l7-6M42 42l7 6M36 46v10.5M30 42l-7 6M30 35l-7-6"'),
 })
 
 

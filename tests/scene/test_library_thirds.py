@@ -86,6 +86,10 @@ THIRDS = {
     "lion": "sketchbot-lying-lion",
     "wolf": "sketchbot-howling-wolf",
     "fox": "sketchbot-sitting-fox",
+    "frog": "sketchbot-frog-on-a-lily-pad",
+    "penguin": "sketchbot-emperor-penguin",
+    "owl": "sketchbot-barn-owl",
+    "turtle": "sketchbot-turtle-from-above",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -181,13 +185,26 @@ def test_the_orca_records_that_it_faces_the_other_way_from_the_whale_s_others(li
 
 
 
+
 #: round thirds9's animals whose third picture is seen in profile, head on the left as the label's first picture
-THIRDS9_IN_PROFILE = ["lion", "wolf", "fox"]
+THIRDS9_IN_PROFILE = ["lion", "wolf", "fox", "penguin"]
 
 
 @pytest.mark.parametrize("label", THIRDS9_IN_PROFILE)
 def test_a_thirds9_animal_in_profile_faces_the_way_the_label_s_first_does(library: EmbeddedLibrary, label: str) -> None:
-    # the lying lion, the howling wolf and the sitting fox have the head on the left, as the standing one first
-    # offered: the scene mirrors both alike (the labels' OpenMoji faces, seen from the front, have no facing)
+    # the lying lion, the howling wolf, the sitting fox and the emperor penguin have the head on the left, as the
+    # first picture offered: the scene mirrors both alike (the labels' OpenMoji faces, from the front, face no way)
     first = picture_keys(library, label)[0]
     assert library.assets[THIRDS[label]].facing == library.assets[first].facing == "left"
+
+
+def test_the_frog_on_the_lily_pad_records_its_facing(library: EmbeddedLibrary) -> None:
+    # the first frog is seen from above and OpenMoji's is a face: the third, in profile, is the one with a side
+    assert library.assets[THIRDS["frog"]].facing == "left"
+    assert [library.assets[k].facing for k in picture_keys(library, "frog")[:2]] == [None, None]
+
+
+@pytest.mark.parametrize("label", ["owl", "turtle"])
+def test_a_thirds9_animal_from_the_front_or_above_faces_no_way(library: EmbeddedLibrary, label: str) -> None:
+    # the barn owl looks out of the picture and the turtle is seen from above: the scene never mirrors them
+    assert library.assets[THIRDS[label]].facing is None
