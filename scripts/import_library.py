@@ -150,7 +150,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F", "sb:walking bear"]),
     "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"],
                    ["om:1F9F8", "sb:sitting teddy bear", "sb:standing teddy bear"]),
-    "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
+    "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s", "sb:coiled cobra"]),
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s", "sb:barn owl"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s", "sb:resting duck"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
@@ -194,8 +194,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle", "sb:turtle from above"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
     "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433", "om:1FACD"]),
-    "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin"]),
-    "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark"]),
+    "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin", "sb:upright dolphin"]),
+    "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark", "sb:hammerhead shark"]),
     "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab", "sb:hermit crab"]),
     "octopus": ([], ["animal", "sea"], ["om:1F419", "sb:swimming octopus"]),
     "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
@@ -384,7 +384,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti", "sb:nest of spaghetti"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399", "sb:vintage microphone"]),
     "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll"]),
-    "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
+    "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion", "sb:seal pup"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile", "sb:fallen log"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96", "sb:bicycle helmet"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
@@ -476,6 +476,7 @@ FACING: dict[str, str] = {
         "sb:cockatoo", "sb:lying goat", "sb:braying donkey", "sb:kneeling camel",
         # third pictures, round thirds9: the animals in profile face left as the labels' others
         "sb:lying lion", "sb:howling wolf", "sb:sitting fox", "sb:frog on a lily pad", "sb:emperor penguin",
+        "sb:upright dolphin", "sb:seal pup",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -4558,6 +4559,39 @@ SKETCHBOT_SVGS.update({
          ("#5c9e31", 'ellipse cx="36" cy="39" rx="15" ry="18"')],
         'path d="M33.5 12h0M38.5 12h0"|path d="M36 31l6 4v7l-6 4-6-4v-7z"|'
         'path d="M36 31V21.5M42 35l7-6M42 42l7 6M36 46v10.5M30 42l-7 6M30 35l-7-6"'),
+    "coiled cobra": _art(  # a cobra coiled on the ground, raised, its hood spread, seen from the front
+        [("#a57939", _limb([(12, 60), (60, 60)], 8)), ("#a57939", _limb([(18, 52), (54, 52)], 8)),
+         ("#a57939", _limb([(24, 44), (48, 44)], 8)),
+         ("#a57939", 'path d="M32.5 41V35.5h7V41z"'),
+         ("#a57939", 'path d="M36 9C44 9 49 17 49 25C49 31 42 35 39.5 36.5H32.5C30 35 23 31 23 25C23 17 28 9 36 9z"'),
+         ("#f4aa41", 'path d="M33 22C33 28 33.5 32 34 36.5H38C38.5 32 39 28 39 22z"'),
+         ("#a57939", 'ellipse cx="36" cy="14" rx="5.5" ry="5"'),
+         ("#d22f27", 'path d="M35.3 18.5h1.4v3.5l1.8 2.2-.9.6L36 22.9l-1.6 1.9-.9-.6 1.8-2.2z"')],
+        'path d="M33.5 13.5h0M38.5 13.5h0"|path d="M33.5 27h5M33.8 31.5h4.4"'),
+    "upright dolphin": _art(  # a grey dolphin upright, walking on its tail, beak up on the left: a white belly
+        [("#9b9b9a", 'path d="M14 12C18 9 22 8 26 7C34 6 40 12 42 20C44 30 44 42 40 52L38 58L46 63.5L44.5 66L36.5 61.5'
+                     'L28.5 66L27 63.5L34.5 58C33 48 30 38 28 28C26 22 22 18 16 16z"'),
+         ("#ffffff", 'path d="M16 16C22 18 26 22 28 28C30 36 32 46 34.5 57C30 48 26 38 24 30C22 24 19.5 20 16 16z"'),
+         ("#9b9b9a", 'path d="M36 31L33 44L40 37z"')],
+        'path d="M42.3 25.5L52 21L43.6 33"|path d="M21.5 12h0"|path d="M14.5 13.5C17 15 19 15.5 21 15"',
+        fills=(("#9b9b9a", 'path d="M42 25.5L52 21L43.5 33z"'),)),
+    "hammerhead shark": _art(  # a hammerhead shark seen from above: its hammer of a head, eyes at the ends, fins
+        [("#9b9b9a", 'path d="M35 58C36 62 40 66 46 68C42 64 39 60 37.5 57z"'),
+         ("#9b9b9a", 'path d="M29.8 27C24 31 18 37 15 43C22 41 27 38 29.2 36z"'),
+         ("#9b9b9a", 'path d="M42.2 27C48 31 54 37 57 43C50 41 45 38 42.8 36z"'),
+         ("#9b9b9a", 'path d="M31 46C28 48 26 51 25 54C28 53 30 51 31.5 50z"'),
+         ("#9b9b9a", 'path d="M41 46C44 48 46 51 47 54C44 53 42 51 40.5 50z"'),
+         ("#9b9b9a", 'path d="M31 15C29 24 28 34 30 44C31 52 34 58 36 62C38 58 41 52 42 44C44 34 43 24 41 15z"'),
+         ("#9b9b9a", 'path d="M14 10C14 7 58 7 58 10V14C58 16 44 16 40 17H32C28 16 14 16 14 14z"')],
+        'path d="M16.5 12h0M55.5 12h0"|path d="M36 25v12"'),
+    "seal pup": _art(  # a white harp seal pup lying on its front, head on the left looking out: big black eyes
+        [("#d0cfce", 'path d="M56 47L69 40L66.5 48L70 55H57z"'),
+         ("#ffffff", 'path d="M16 44C16 32 26 27 36 29C46 31 54 37 59 45C61 49 60 54 56 54H24C18 54 16 50 16 44z"'),
+         ("#d0cfce", 'path d="M32 47C30 51 27 55 22 56C27 58 33 56 36 52z"'),
+         ("#ffffff", 'circle cx="20" cy="38" r="10"'),
+         ("#000000", 'circle cx="16.5" cy="36.5" r="1.5"'), ("#000000", 'circle cx="23.5" cy="36.5" r="1.5"'),
+         ("#3f3f3f", 'path d="M18.5 40h3l-1.5 1.8z"')],
+        'path d="M20 42v1.5M20 43.5c-1 1-2.5 1-3 .3M20 43.5c1 1 2.5 1 3 .3"|path d="M14 41.5h0M26 41.5h0"'),
 })
 
 

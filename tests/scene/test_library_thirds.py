@@ -90,6 +90,10 @@ THIRDS = {
     "penguin": "sketchbot-emperor-penguin",
     "owl": "sketchbot-barn-owl",
     "turtle": "sketchbot-turtle-from-above",
+    "snake": "sketchbot-coiled-cobra",
+    "dolphin": "sketchbot-upright-dolphin",
+    "shark": "sketchbot-hammerhead-shark",
+    "seal": "sketchbot-seal-pup",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -187,13 +191,14 @@ def test_the_orca_records_that_it_faces_the_other_way_from_the_whale_s_others(li
 
 
 #: round thirds9's animals whose third picture is seen in profile, head on the left as the label's first picture
-THIRDS9_IN_PROFILE = ["lion", "wolf", "fox", "penguin"]
+THIRDS9_IN_PROFILE = ["lion", "wolf", "fox", "penguin", "dolphin", "seal"]
 
 
 @pytest.mark.parametrize("label", THIRDS9_IN_PROFILE)
 def test_a_thirds9_animal_in_profile_faces_the_way_the_label_s_first_does(library: EmbeddedLibrary, label: str) -> None:
-    # the lying lion, the howling wolf, the sitting fox and the emperor penguin have the head on the left, as the
-    # first picture offered: the scene mirrors both alike (the labels' OpenMoji faces, from the front, face no way)
+    # the lying lion, the howling wolf, the sitting fox, the emperor penguin, the upright dolphin and the seal pup
+    # have the head on the left, as the first picture offered: the scene mirrors both alike (the OpenMoji faces of
+    # the lion, the wolf and the fox, seen from the front, face no way)
     first = picture_keys(library, label)[0]
     assert library.assets[THIRDS[label]].facing == library.assets[first].facing == "left"
 
@@ -204,7 +209,8 @@ def test_the_frog_on_the_lily_pad_records_its_facing(library: EmbeddedLibrary) -
     assert [library.assets[k].facing for k in picture_keys(library, "frog")[:2]] == [None, None]
 
 
-@pytest.mark.parametrize("label", ["owl", "turtle"])
+@pytest.mark.parametrize("label", ["owl", "turtle", "snake", "shark"])
 def test_a_thirds9_animal_from_the_front_or_above_faces_no_way(library: EmbeddedLibrary, label: str) -> None:
-    # the barn owl looks out of the picture and the turtle is seen from above: the scene never mirrors them
+    # the barn owl and the coiled cobra look out of the picture, the turtle and the hammerhead are seen from above:
+    # the scene never mirrors them
     assert library.assets[THIRDS[label]].facing is None
