@@ -183,7 +183,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tiger": ([], ["animal", "zoo"], ["om:1F405", "sb:sitting tiger", "sb:lying tiger"]),
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey", "om:1F9A7"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B", "sb:kneeling camel"]),
-    "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
+    "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo", "sb:kangaroo with a joey"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003", "sb:spotted fawn"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat", "sb:lying goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig", "sb:pig from the front"]),
@@ -197,7 +197,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin", "sb:upright dolphin"]),
     "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark", "sb:hammerhead shark"]),
     "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab", "sb:hermit crab"]),
-    "octopus": ([], ["animal", "sea"], ["om:1F419", "sb:swimming octopus"]),
+    "octopus": ([], ["animal", "sea"], ["om:1F419", "sb:swimming octopus", "sb:jetting octopus"]),
     "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
     "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
     "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
@@ -372,8 +372,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
             ["om:1F5D1", "sb:pedal bin", "sb:wheelie bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
-    "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
-    "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
+    "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo", "sb:hippo from the front"]),
+    "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard", "sb:sitting leopard"]),
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
@@ -476,6 +476,8 @@ FACING: dict[str, str] = {
         "sb:cockatoo", "sb:lying goat", "sb:braying donkey", "sb:kneeling camel",
         # third pictures, round thirds9: the animals in profile face left as the labels' others
         "sb:lying lion", "sb:howling wolf", "sb:sitting fox", "sb:frog on a lily pad", "sb:emperor penguin",
+        "sb:upright dolphin", "sb:seal pup",
+        "sb:upright dolphin", "sb:seal pup",
         "sb:upright dolphin", "sb:seal pup",
     ), "left"),
     **dict.fromkeys((
@@ -4592,6 +4594,50 @@ SKETCHBOT_SVGS.update({
          ("#000000", 'circle cx="16.5" cy="36.5" r="1.5"'), ("#000000", 'circle cx="23.5" cy="36.5" r="1.5"'),
          ("#3f3f3f", 'path d="M18.5 40h3l-1.5 1.8z"')],
         'path d="M20 42v1.5M20 43.5c-1 1-2.5 1-3 .3M20 43.5c1 1 2.5 1 3 .3"|path d="M14 41.5h0M26 41.5h0"'),
+    "kangaroo with a joey": _art(  # a kangaroo standing, seen from the front, a joey looking out of her pouch
+        [("#c19a65", 'ellipse cx="24" cy="63" rx="9" ry="3"'), ("#c19a65", 'ellipse cx="48" cy="63" rx="9" ry="3"'),
+         ("#c19a65", 'path d="M36 23C45 23 50 32 52 42C54 52 52 62 45 62H27C20 62 18 52 20 42C22 32 27 23 36 23z"'),
+         ("#debb90", 'ellipse cx="36" cy="47" rx="8.5" ry="11"'),
+         ("#c19a65", 'path d="M31.6 46.2A4.6 4.6 0 1 1 40.4 46.2z"'),
+         ("#debb90", 'path d="M28 45C32 47 40 47 44 45C44 54 41 58 36 58C31 58 28 54 28 45z"'),
+         ("#c19a65", _limb([(30, 33), (29.5, 37)], 4)), ("#c19a65", _limb([(42, 33), (42.5, 37)], 4)),
+         ("#c19a65", 'ellipse cx="30.5" cy="7" rx="2.6" ry="6"'),
+         ("#c19a65", 'ellipse cx="41.5" cy="7" rx="2.6" ry="6"'),
+         ("#c19a65", 'ellipse cx="36" cy="16" rx="7" ry="8"'), ("#debb90", 'ellipse cx="36" cy="20" rx="4" ry="3.5"')],
+        'path d="M33 14h0M39 14h0"|path d="M35 18.5h2"|path d="M36 43.5h0"'),
+    "hippo from the front": _art(  # a grey hippopotamus seen from the front: a broad muzzle, small ears, stout legs
+        [("#9b9b9a", 'path d="M22 54.5h9v8h-9zM41 54.5h9v8h-9z"'),
+         ("#9b9b9a", 'ellipse cx="24.5" cy="15" rx="3" ry="3.5"'),
+         ("#9b9b9a", 'ellipse cx="47.5" cy="15" rx="3" ry="3.5"'),
+         ("#9b9b9a", 'path d="M24 22C24 14 48 14 48 22V30C54 32 56 38 54 44C52 50 44 53 36 53S20 50 18 44'
+                     'C16 38 18 32 24 30z"'),
+         ("#d0cfce", 'path d="M21 41C21 37 27 35 36 35S51 37 51 41C51 46 45 50 36 50S21 46 21 41z"')],
+        'path d="M30 23h0M42 23h0"|path d="M31 40h0M41 40h0"|path d="M24 45C30 47 42 47 48 45"|'
+        'path d="M19 36C14 40 14 50 18 54C22 57.5 50 57.5 54 54C58 50 58 40 53 36"',
+        fills=(("#9b9b9a", 'path d="M19 36C14 40 14 50 18 54C22 57.5 50 57.5 54 54C58 50 58 40 53 36z"'),)),
+    # a leopard sitting, seen from the front, its tail curled beside its paws; its cream chest and its rosettes are
+    # colour alone, inside its outline
+    "sitting leopard": tuple(layer + extra for layer, extra in zip(_art(
+        [("#f1b31c", _limb(_bezier((48, 60), (56, 62), (61, 57), (59, 49)), 5)),
+         ("#f1b31c", 'path d="M36 28C44 28 48 38 50 48C52 56 50 62 44 62H28C22 62 20 56 22 48C24 38 28 28 36 28z"'),
+         ("#f1b31c", 'ellipse cx="31" cy="61" rx="4.5" ry="2.5"'),
+         ("#f1b31c", 'ellipse cx="41" cy="61" rx="4.5" ry="2.5"'),
+         ("#f1b31c", 'path d="M27 17L26 6L34 11z"'), ("#f1b31c", 'path d="M45 17L46 6L38 11z"'),
+         ("#f1b31c", 'circle cx="36" cy="20" r="10.5"'), ("#fadcbc", 'ellipse cx="36" cy="25.5" rx="5" ry="3.5"')],
+        'path d="M32 19h0M40 19h0"|path d="M34.5 23.5h3l-1.5 1.5z"|path d="M31 48v10.5M41 48v10.5"'), (
+        '<ellipse cx="36" cy="42" rx="6" ry="8" fill="#fadcbc"/>'
+        + "".join(f'<circle cx="{x}" cy="{y}" r="1.3" fill="#6a462f"/>' for x, y in (
+            (30, 14.5), (42, 14.5), (36, 12), (27, 20), (45, 20), (25.5, 50), (46.5, 50), (26, 56), (46, 56),
+            (28, 43), (44, 43), (35, 59.5), (56, 59), (59.5, 53), (24, 45), (48, 45), (30, 35), (42, 35), (24.5, 53),
+            (47.5, 53), (29, 25), (43, 25), (33, 15), (39, 15))), ""), strict=True)),
+    "jetting octopus": _art(  # a purple octopus jetting through the water, its head up on the right, arms trailing
+        [("#b399c8", _limb(_bezier((40, 30), (30, 40), (20, 46), (8, 48)), 5.5)),
+         ("#b399c8", _limb(_bezier((42, 32), (34, 44), (26, 52), (14, 58)), 5.5)),
+         ("#b399c8", _limb(_bezier((45, 33), (40, 46), (34, 56), (24, 64)), 5.5)),
+         ("#b399c8", _limb(_bezier((48, 33), (46, 46), (42, 58), (36, 67)), 5.5)),
+         ("#b399c8", 'ellipse cx="52" cy="18" rx="15" ry="11" transform="rotate(-35 52 18)"'),
+         ("#ffffff", 'circle cx="45" cy="26" r="3"')],
+        'path d="M45 26h0"'),
 })
 
 

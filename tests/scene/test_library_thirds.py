@@ -94,6 +94,10 @@ THIRDS = {
     "dolphin": "sketchbot-upright-dolphin",
     "shark": "sketchbot-hammerhead-shark",
     "seal": "sketchbot-seal-pup",
+    "kangaroo": "sketchbot-kangaroo-with-a-joey",
+    "hippopotamus": "sketchbot-hippo-from-the-front",
+    "leopard": "sketchbot-sitting-leopard",
+    "octopus": "sketchbot-jetting-octopus",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -209,8 +213,10 @@ def test_the_frog_on_the_lily_pad_records_its_facing(library: EmbeddedLibrary) -
     assert [library.assets[k].facing for k in picture_keys(library, "frog")[:2]] == [None, None]
 
 
-@pytest.mark.parametrize("label", ["owl", "turtle", "snake", "shark"])
+@pytest.mark.parametrize("label", ["owl", "turtle", "snake", "shark", "kangaroo", "hippopotamus", "leopard",
+                                   "octopus"])
 def test_a_thirds9_animal_from_the_front_or_above_faces_no_way(library: EmbeddedLibrary, label: str) -> None:
-    # the barn owl and the coiled cobra look out of the picture, the turtle and the hammerhead are seen from above:
-    # the scene never mirrors them
+    # the barn owl, the coiled cobra, the kangaroo with her joey, the hippo and the sitting leopard look out of the
+    # picture, the turtle and the hammerhead are seen from above, the octopus jets upwards: the scene never mirrors
+    # them
     assert library.assets[THIRDS[label]].facing is None
