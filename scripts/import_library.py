@@ -198,9 +198,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark", "sb:hammerhead shark"]),
     "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab", "sb:hermit crab"]),
     "octopus": ([], ["animal", "sea"], ["om:1F419", "sb:swimming octopus", "sb:jetting octopus"]),
-    "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
-    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
-    "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
+    "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly", "sb:butterfly with folded wings"]),
+    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee", "sb:bee from above"]),
+    "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail", "sb:pond snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
     "tractor": ([], ["vehicle", "farm"], ["om:1F69C", "sb:loader tractor", "sb:blue tractor"]),
     "ambulance": ([], ["vehicle", "road"], ["om:1F691", "sb:box ambulance", "sb:battenburg ambulance"]),
@@ -361,7 +361,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "peacock": (["peafowl", "peahen"], ["animal", "bird"],
                 ["om:1F99A", "sb:peacock in profile", "sb:peacock with fan"]),
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose", "sb:resting goose"]),
-    "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
+    "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan", "sb:swan with raised wings"]),
     "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981", "sb:lying lion"]),
     "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438", "sb:frog on a lily pad"]),
     "fox": ([], ["animal"], ["sb:fox", "om:1F98A", "sb:sitting fox"]),
@@ -476,6 +476,10 @@ FACING: dict[str, str] = {
         "sb:cockatoo", "sb:lying goat", "sb:braying donkey", "sb:kneeling camel",
         # third pictures, round thirds9: the animals in profile face left as the labels' others
         "sb:lying lion", "sb:howling wolf", "sb:sitting fox", "sb:frog on a lily pad", "sb:emperor penguin",
+        "sb:upright dolphin", "sb:seal pup", "sb:swan with raised wings", "sb:butterfly with folded wings",
+        "sb:pond snail",
+        "sb:upright dolphin", "sb:seal pup", "sb:swan with raised wings", "sb:butterfly with folded wings",
+        "sb:pond snail",
         "sb:upright dolphin", "sb:seal pup",
         "sb:upright dolphin", "sb:seal pup",
         "sb:upright dolphin", "sb:seal pup",
@@ -4638,6 +4642,37 @@ SKETCHBOT_SVGS.update({
          ("#b399c8", 'ellipse cx="52" cy="18" rx="15" ry="11" transform="rotate(-35 52 18)"'),
          ("#ffffff", 'circle cx="45" cy="26" r="3"')],
         'path d="M45 26h0"'),
+    "swan with raised wings": _art(  # a white swan, head on the left on its curved neck, its wings raised over its back
+        [("#ffffff", 'path d="M10 24L16 21C16 17 20 15 23 16C26 17 26 21 24 24C21 30 22 38 26 42C32 44 40 44 48 44'
+                     'C56 44 62 44 66 42C62 54 52 60 40 60C28 60 18 56 16 48C16 44 18 40 18 36C16 30 17 26 18 25'
+                     'L16 25z"'),
+         ("#f4aa41", 'path d="M16 21L10 24L16.5 25z"'),
+         ("#ffffff", 'path d="M30 43C30 30 38 18 50 10C53 16 58 20 65 21C63 25 65 28 69 30C66 33 67 37 65 40'
+                     'C61 40 59 43 56 45C48 46 38 45 30 43z"')],
+        'path d="M20.5 19.5h0"|path d="M40 41C41 33 45 25 50 17M48 43C50 37 56 31 64 29"'),
+    "butterfly with folded wings": _art(  # a butterfly resting, seen from the side, its wings folded up over its back
+        [("#e27022", 'path d="M36 46C40 40 50 38 58 42C62 46 58 54 50 54C44 54 40 50 36 46z"'),
+         ("#f4aa41", 'path d="M28 46C26 32 32 16 46 8C56 4 62 12 60 22C58 32 48 42 36 46z"'),
+         ("#3f3f3f", _limb([(21, 48), (52, 48)], 5)), ("#3f3f3f", 'circle cx="18" cy="47" r="3.5"')],
+        'path d="M16.5 44C15 38 12 34 8 32M19 43.5C19.5 37 21 33 24 30"|path d="M8 32h0M24 30h0"|'
+        'path d="M32 42C36 32 42 22 52 12M40 45C46 38 52 30 57 20"'),
+    # a honeybee seen from above, its wings spread; its black stripes are colour alone, inside its body's outline
+    "bee from above": tuple(layer + extra for layer, extra in zip(_art(
+        [("#92d3f5", 'ellipse cx="18" cy="28" rx="11" ry="6.5" transform="rotate(-20 18 28)"'),
+         ("#92d3f5", 'ellipse cx="54" cy="28" rx="11" ry="6.5" transform="rotate(20 54 28)"'),
+         ("#92d3f5", 'ellipse cx="19" cy="38" rx="8" ry="5" transform="rotate(15 19 38)"'),
+         ("#92d3f5", 'ellipse cx="53" cy="38" rx="8" ry="5" transform="rotate(-15 53 38)"'),
+         ("#3f3f3f", 'path d="M34.5 55L36 60.5L37.5 55z"'),
+         ("#fcea2b", 'ellipse cx="36" cy="40" rx="10" ry="16"'), ("#3f3f3f", 'circle cx="36" cy="19" r="5.5"')],
+        'path d="M33 15C31 11 28 9 25 9M39 15C41 11 44 9 47 9"'), (
+        "".join(f'<path d="{d}" fill="#3f3f3f"/>' for d in (
+            "M26.3 36H45.7L46 40H26z", "M26 44H46L45.3 48H26.7z", "M29.4 52H42.6L39.5 55H32.5z")), ""), strict=True)),
+    "pond snail": _art(  # a pond snail, head up on the left, two feelers, its tall pointed shell coiled up to the right
+        [("#debb90", 'path d="M6 60C6 52 9 44 15 44C20 44 22 48 24 52H60C64 52 66 56 66 60z"'),
+         ("#a57939", 'path d="M28 53C24 47 28 41 34 39C32 35 36 29 42 28C41 24 45 20 50 20C50 17 54 15 58 12'
+                     'C61 22 61 36 57 46C53 52 43 54 28 53z"')],
+        'path d="M12 45L9 36M17 45L19 36"|path d="M9 36h0M19 36h0"|path d="M12 49h0"|'
+        'path d="M34 39C40 41 50 41 58 37M42 28C47 30 53 29 59.5 26M50 20C53 21 56 20 59.5 18"'),
 })
 
 

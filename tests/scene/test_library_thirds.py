@@ -98,6 +98,10 @@ THIRDS = {
     "hippopotamus": "sketchbot-hippo-from-the-front",
     "leopard": "sketchbot-sitting-leopard",
     "octopus": "sketchbot-jetting-octopus",
+    "swan": "sketchbot-swan-with-raised-wings",
+    "butterfly": "sketchbot-butterfly-with-folded-wings",
+    "bee": "sketchbot-bee-from-above",
+    "snail": "sketchbot-pond-snail",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -195,28 +199,33 @@ def test_the_orca_records_that_it_faces_the_other_way_from_the_whale_s_others(li
 
 
 #: round thirds9's animals whose third picture is seen in profile, head on the left as the label's first picture
-THIRDS9_IN_PROFILE = ["lion", "wolf", "fox", "penguin", "dolphin", "seal"]
+THIRDS9_IN_PROFILE = ["lion", "wolf", "fox", "penguin", "dolphin", "seal", "swan"]
 
 
 @pytest.mark.parametrize("label", THIRDS9_IN_PROFILE)
 def test_a_thirds9_animal_in_profile_faces_the_way_the_label_s_first_does(library: EmbeddedLibrary, label: str) -> None:
-    # the lying lion, the howling wolf, the sitting fox, the emperor penguin, the upright dolphin and the seal pup
-    # have the head on the left, as the first picture offered: the scene mirrors both alike (the OpenMoji faces of
-    # the lion, the wolf and the fox, seen from the front, face no way)
+    # the lying lion, the howling wolf, the sitting fox, the emperor penguin, the upright dolphin, the seal pup and
+    # the swan with raised wings have the head on the left, as the first picture offered: the scene mirrors both
+    # alike (the OpenMoji faces of the lion, the wolf and the fox, seen from the front, face no way)
     first = picture_keys(library, label)[0]
     assert library.assets[THIRDS[label]].facing == library.assets[first].facing == "left"
 
 
-def test_the_frog_on_the_lily_pad_records_its_facing(library: EmbeddedLibrary) -> None:
-    # the first frog is seen from above and OpenMoji's is a face: the third, in profile, is the one with a side
-    assert library.assets[THIRDS["frog"]].facing == "left"
-    assert [library.assets[k].facing for k in picture_keys(library, "frog")[:2]] == [None, None]
+@pytest.mark.parametrize(("label", "first_two"), [("frog", [None, None]), ("butterfly", [None, None]),
+                                                  ("snail", ["right", "left"])])
+def test_a_thirds9_third_in_profile_records_its_facing(library: EmbeddedLibrary, label: str,
+                                                        first_two: list[str | None]) -> None:
+    # the frog on its lily pad, the butterfly with folded wings and the pond snail have the head on the left (the
+    # first frog is seen from above, OpenMoji's is a face; both butterflies spread their wings facing us; OpenMoji's
+    # snail crawls right, the garden snail left): the scene mirrors the third to the side the layout asks for
+    assert library.assets[THIRDS[label]].facing == "left"
+    assert [library.assets[k].facing for k in picture_keys(library, label)[:2]] == first_two
 
 
 @pytest.mark.parametrize("label", ["owl", "turtle", "snake", "shark", "kangaroo", "hippopotamus", "leopard",
-                                   "octopus"])
+                                   "octopus", "bee"])
 def test_a_thirds9_animal_from_the_front_or_above_faces_no_way(library: EmbeddedLibrary, label: str) -> None:
     # the barn owl, the coiled cobra, the kangaroo with her joey, the hippo and the sitting leopard look out of the
-    # picture, the turtle and the hammerhead are seen from above, the octopus jets upwards: the scene never mirrors
-    # them
+    # picture, the turtle, the hammerhead and the bee are seen from above, the octopus jets upwards: the scene never
+    # mirrors them
     assert library.assets[THIRDS[label]].facing is None
