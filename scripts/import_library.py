@@ -480,6 +480,8 @@ FACING: dict[str, str] = {
         "sb:pond snail",
         "sb:upright dolphin", "sb:seal pup", "sb:swan with raised wings", "sb:butterfly with folded wings",
         "sb:pond snail",
+        "sb:upright dolphin", "sb:seal pup", "sb:swan with raised wings", "sb:butterfly with folded wings",
+        "sb:pond snail",
         "sb:upright dolphin", "sb:seal pup",
         "sb:upright dolphin", "sb:seal pup",
         "sb:upright dolphin", "sb:seal pup",
@@ -4592,12 +4594,13 @@ SKETCHBOT_SVGS.update({
         'path d="M16.5 12h0M55.5 12h0"|path d="M36 25v12"'),
     "seal pup": _art(  # a white harp seal pup lying on its front, head on the left looking out: big black eyes
         [("#d0cfce", 'path d="M56 47L69 40L66.5 48L70 55H57z"'),
-         ("#ffffff", 'path d="M16 44C16 32 26 27 36 29C46 31 54 37 59 45C61 49 60 54 56 54H24C18 54 16 50 16 44z"'),
+         ("#ffffff", 'path d="M11 45C8 40 9 33 13 30C17 27 24 27 28 30C36 29 48 33 55 40C59 44 60 48 59 51'
+                     'C58 53.5 57 54 54 54H24C18 54 13 50 11 45z"'),
          ("#d0cfce", 'path d="M32 47C30 51 27 55 22 56C27 58 33 56 36 52z"'),
-         ("#ffffff", 'circle cx="20" cy="38" r="10"'),
-         ("#000000", 'circle cx="16.5" cy="36.5" r="1.5"'), ("#000000", 'circle cx="23.5" cy="36.5" r="1.5"'),
-         ("#3f3f3f", 'path d="M18.5 40h3l-1.5 1.8z"')],
-        'path d="M20 42v1.5M20 43.5c-1 1-2.5 1-3 .3M20 43.5c1 1 2.5 1 3 .3"|path d="M14 41.5h0M26 41.5h0"'),
+         ("#000000", 'circle cx="15" cy="35.5" r="1.6"'), ("#000000", 'circle cx="22" cy="35.5" r="1.6"'),
+         ("#3f3f3f", 'path d="M17 39h3l-1.5 1.8z"')],
+        'path d="M18.5 41v1.5M18.5 42.5c-1 1-2.5 1-3 .3M18.5 42.5c1 1 2.5 1 3 .3"|path d="M13 40.5h0M24 40.5h0"|'
+        'path d="M27 31C29 35 29 40 27 44"'),
     "kangaroo with a joey": _art(  # a kangaroo standing, seen from the front, a joey looking out of her pouch
         [("#c19a65", 'ellipse cx="24" cy="63" rx="9" ry="3"'), ("#c19a65", 'ellipse cx="48" cy="63" rx="9" ry="3"'),
          ("#c19a65", 'path d="M36 23C45 23 50 32 52 42C54 52 52 62 45 62H27C20 62 18 52 20 42C22 32 27 23 36 23z"'),
