@@ -150,8 +150,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bear": (["grizzly"], ["animal"], ["as:a_0s", "om:1F43B-200D-2744-FE0F", "sb:walking bear"]),
     "teddy bear": (["teddy", "stuffed animal", "plush"], ["toy"],
                    ["om:1F9F8", "sb:sitting teddy bear", "sb:standing teddy bear"]),
-    "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
-    "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
+    "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s", "sb:coiled cobra"]),
+    "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s", "sb:barn owl"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s", "sb:resting duck"]),
     "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
@@ -184,24 +184,24 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "tiger": ([], ["animal", "zoo"], ["om:1F405", "sb:sitting tiger", "sb:lying tiger"]),
     "monkey": (["ape", "chimp"], ["animal", "zoo"], ["om:1F412", "sb:sitting monkey", "om:1F9A7"]),
     "camel": (["dromedary", "bactrian camel"], ["animal", "zoo"], ["om:1F42A", "om:1F42B", "sb:kneeling camel"]),
-    "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo"]),
+    "kangaroo": ([], ["animal", "zoo"], ["om:1F998", "sb:hopping kangaroo", "sb:kangaroo with a joey"]),
     "deer": (["stag", "doe"], ["animal"], ["om:1F98C", "om:E003", "sb:spotted fawn"]),
     "goat": (["kid goat"], ["animal", "farm"], ["om:1F410", "sb:goat", "sb:lying goat"]),
     "pig": (["hog", "piglet", "swine"], ["animal", "farm"], ["om:1F416", "sb:pig", "sb:pig from the front"]),
     "chicken": (["hen", "rooster", "cock"], ["animal", "farm", "bird"], ["om:1F413", "sb:hen", "sb:pecking hen"]),
     "mouse": (["mice"], ["animal"], ["om:1F401", "sb:mouse", "sb:sitting mouse"]),
     "rabbit": (["bunny", "hare"], ["animal", "pet"], ["om:1F407", "sb:rabbit", "sb:front rabbit"]),
-    "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin"]),
-    "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle"]),
+    "penguin": ([], ["animal", "bird"], ["om:1F427", "sb:penguin", "sb:emperor penguin"]),
+    "turtle": (["tortoise", "terrapin"], ["animal"], ["om:1F422", "sb:sea turtle", "sb:turtle from above"]),
     "fish": (["goldfish"], ["animal", "sea"], ["om:1F41F", "om:1F420", "om:E000"]),
     "whale": ([], ["animal", "sea"], ["om:1F40B", "om:1F433", "om:1FACD"]),
-    "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin"]),
-    "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark"]),
+    "dolphin": ([], ["animal", "sea"], ["om:1F42C", "sb:swimming dolphin", "sb:upright dolphin"]),
+    "shark": ([], ["animal", "sea"], ["om:1F988", "sb:shark", "sb:hammerhead shark"]),
     "crab": ([], ["animal", "sea"], ["om:1F980", "sb:blue crab", "sb:hermit crab"]),
-    "octopus": ([], ["animal", "sea"], ["om:1F419", "sb:swimming octopus"]),
-    "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly"]),
-    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee"]),
-    "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail"]),
+    "octopus": ([], ["animal", "sea"], ["om:1F419", "sb:swimming octopus", "sb:jetting octopus"]),
+    "butterfly": ([], ["animal", "insect"], ["om:1F98B", "sb:spread butterfly", "sb:butterfly with folded wings"]),
+    "bee": (["honeybee", "bumblebee"], ["animal", "insect"], ["om:1F41D", "sb:bee", "sb:bee from above"]),
+    "snail": ([], ["animal"], ["om:1F40C", "sb:garden snail", "sb:pond snail"]),
     "truck": (["lorry", "van", "pickup"], ["vehicle", "road"], ["om:1F69A", "om:1F6FB", "om:1F69B"]),
     "tractor": ([], ["vehicle", "farm"], ["om:1F69C", "sb:loader tractor", "sb:blue tractor"]),
     "ambulance": ([], ["vehicle", "road"], ["om:1F691", "sb:box ambulance", "sb:battenburg ambulance"]),
@@ -362,19 +362,19 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "peacock": (["peafowl", "peahen"], ["animal", "bird"],
                 ["om:1F99A", "sb:peacock in profile", "sb:peacock with fan"]),
     "goose": (["gander"], ["animal", "bird", "farm"], ["om:1FABF", "sb:canada goose", "sb:resting goose"]),
-    "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan"]),
-    "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981"]),
-    "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438"]),
-    "fox": ([], ["animal"], ["sb:fox", "om:1F98A"]),
-    "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A"]),
+    "swan": ([], ["animal", "bird"], ["om:1F9A2", "sb:black swan", "sb:swan with raised wings"]),
+    "lion": (["lioness"], ["animal", "zoo"], ["sb:lion", "om:1F981", "sb:lying lion"]),
+    "frog": (["toad"], ["animal"], ["sb:frog", "om:1F438", "sb:frog on a lily pad"]),
+    "fox": ([], ["animal"], ["sb:fox", "om:1F98A", "sb:sitting fox"]),
+    "wolf": ([], ["animal"], ["sb:wolf", "om:1F43A", "sb:howling wolf"]),
     "baby": (["infant", "newborn"], ["people", "person"], ["sb:sitting baby", "om:1F476", "sb:crawling baby"]),
     "donkey": (["burro"], ["animal", "farm"], ["om:E001", "sb:donkey", "sb:braying donkey"]),
     "bin": (["trashcan", "wastebasket", "dustbin"], ["indoor", "street"],
             ["om:1F5D1", "sb:pedal bin", "sb:wheelie bin"]),
     "tennis ball": ([], ["sport", "ball"], ["om:1F3BE", "sb:tennis ball seam", "sb:tennis ball turned"]),
     "rhinoceros": (["rhino"], ["animal", "zoo"], ["om:1F98F", "sb:white rhino", "sb:trotting rhino"]),
-    "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
-    "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
+    "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo", "sb:hippo from the front"]),
+    "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard", "sb:sitting leopard"]),
     "fire extinguisher": (["extinguisher"], ["indoor"],
                           ["om:1F9EF", "sb:extinguisher with hose", "sb:wheeled fire extinguisher"]),
     "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
@@ -386,7 +386,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti", "sb:nest of spaghetti"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399", "sb:vintage microphone"]),
     "toilet paper": ([], ["bathroom"], ["om:1F9FB", "sb:toilet roll", "sb:roll on a holder"]),
-    "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion"]),
+    "seal": (["sea lion"], ["animal", "sea"], ["om:1F9AD", "sb:sea lion", "sb:seal pup"]),
     "log": (["firewood"], ["camping", "landscape"], ["om:1FAB5", "sb:log pile", "sb:fallen log"]),
     "helmet": ([], ["clothing", "sport"], ["om:E14A", "om:1FA96", "sb:bicycle helmet"]),
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
@@ -476,6 +476,17 @@ FACING: dict[str, str] = {
         # third pictures of animals that had two (round thirds5), head on the left like the label's others
         "sb:pecking hen", "sb:lying tiger", "sb:resting flamingo", "sb:trotting rhino", "sb:peacock with fan",
         "sb:cockatoo", "sb:lying goat", "sb:braying donkey", "sb:kneeling camel",
+        # third pictures, round thirds9: the animals in profile face left as the labels' others
+        "sb:lying lion", "sb:howling wolf", "sb:sitting fox", "sb:frog on a lily pad", "sb:emperor penguin",
+        "sb:upright dolphin", "sb:seal pup", "sb:swan with raised wings", "sb:butterfly with folded wings",
+        "sb:pond snail",
+        "sb:upright dolphin", "sb:seal pup", "sb:swan with raised wings", "sb:butterfly with folded wings",
+        "sb:pond snail",
+        "sb:upright dolphin", "sb:seal pup", "sb:swan with raised wings", "sb:butterfly with folded wings",
+        "sb:pond snail",
+        "sb:upright dolphin", "sb:seal pup",
+        "sb:upright dolphin", "sb:seal pup",
+        "sb:upright dolphin", "sb:seal pup",
     ), "left"),
     **dict.fromkeys((
         "as:a_1s", "as:a_2s", "as:a_5s", "as:a_3s", "om:1F41F", "om:E000", "om:1F988", "om:1F40C", "om:1F426",
@@ -4766,6 +4777,186 @@ SKETCHBOT_SVGS.update({
          ("#3f3f3f", 'path d="M59 11H63C64 11 65 12 65 13V24H61V14H59z"'),
          ("#3f3f3f", 'circle cx="52" cy="60" r="6"'), ("#9b9b9a", 'circle cx="52" cy="60" r="2"')],
         'path d="M24 24V54M30 24V54"'),
+})
+
+
+# --- third pictures, round thirds9: animals that had two, another pose or kind of each (head on the left as the
+# label's others where they are seen in profile: FACING) ---------------------------------------------------------
+SKETCHBOT_SVGS.update({
+    "lying lion": _art(  # a lion lying down, head up on the left in its mane, paws out in front, tufted tail
+        [("#f1b31c", _limb(_bezier((58, 53), (64, 57), (69, 55), (68, 47)), 3)),
+         ("#a57939", 'circle cx="68" cy="45.5" r="3"'),
+         ("#f1b31c", 'path d="M24 42C26 34 38 32 48 33C58 34 64 40 64 47C64 53 60 56 54 56H28C23 56 22 48 24 42z"'),
+         ("#f1b31c", _limb([(32, 52), (9, 53)], 5.5)),
+         ("#a57939", _frilled_ellipse(21, 28, 11.5, 12.5, 8, 0.16)),
+         ("#f1b31c", 'circle cx="19.5" cy="29" r="7.5"')],
+        'path d="M16.5 27h0M22.5 27h0"|path d="M18 30.5h3l-1.5 1.5z"|'
+        'path d="M19.5 32c-1 1.5-2.5 1.5-3.5 1M19.5 32c1 1.5 2.5 1.5 3.5 1"|path d="M11 50.5v5M15 50.5v5"|'
+        'path d="M48 56C46 50 50 45 56 44"'),
+    "howling wolf": _art(  # a grey wolf sitting, its head thrown back on the left, howling
+        [("#9b9b9a", _limb(_bezier((52, 59), (58, 63), (66, 63), (69, 57)), 5)),
+         ("#9b9b9a", 'path d="M8 4C12 4 15 6 17 8C19 7 21 7 22.5 8L26 1.5L28.5 12C31 16 34 22 37 30C44 34 56 44 58 54'
+                     'C59 60 56 62 50 62H30C27 62 26 58 26 54L25 36C24 30 21 25 17 20C14 16 10 11 8 7z"'),
+         ("#d0cfce", 'path d="M17 20C22 25 25 30 26 36V48C28 40 29 33 27 26C25 23 21 21 17 20z"'),
+         ("#9b9b9a", 'ellipse cx="49" cy="54" rx="9" ry="8"'),
+         ("#9b9b9a", 'path d="M27 42h5v20h-5zM33 44h5v18h-5z"'),
+         ("#9b9b9a", 'ellipse cx="44" cy="61" rx="6" ry="2"')],
+        'path d="M20 11h0"|path d="M25 9l1-4"|path d="M8.5 5.5L15 11"'),
+    "sitting fox": _art(  # a fox sitting, pointed snout on the left, ears up, white chest, its tail round its feet
+        [("#f4aa41", 'path d="M8 26L19 19L22 9L28 17C33 20 36 26 38 32C46 38 56 46 56 55C56 60 53 62 48 62H31'
+                     'C28 62 27 59 27 55L26 38C24 33 20 30 16 29z"'),
+         ("#ffffff", 'path d="M8 26L16 29C21 31 25 34 26 40V52C23 46 21 40 16 34z"'),
+         ("#3f3f3f", 'path d="M28 46h4v11.5h-4zM34 48h4v9.5h-4z"'),
+         ("#f4aa41", 'path d="M50 50C62 50 66 64 54 65H22C16 65 12 63 12 60C12 57 16 56 22 56H44C48 56 50 53 50 50z"'),
+         ("#ffffff", 'path d="M22 56C16 56 12 57 12 60C12 63 16 65 22 65C20 62 20 59 22 56z"')],
+        'path d="M19 22h0"|path d="M8.5 26.2h0"'),
+    "frog on a lily pad": _art(  # a green frog sitting in profile on a lily pad, head on the left, its eye bulging
+        [("#5c9e31", 'path d="M36 54C52 54 66 57 66 60.5S52 67 36 67S6 64 6 60.5C6 57.5 16 55 28 54.3L34 60z"'),
+         ("#b1cc33", 'path d="M8 46C8 40 14 34 22 33C30 32 42 34 50 38C56 41 58 48 56 53C54 57 48 58 42 58H22'
+                     'C14 58 8 52 8 46z"'),
+         ("#b1cc33", _limb([(21, 50), (17, 58)], 4.5)),
+         ("#b1cc33", 'path d="M40 48C44 42 54 42 58 48C60 52 58 57 52 58H42C38 56 38 51 40 48z"'),
+         ("#b1cc33", _limb([(46, 58.5), (31, 58.5)], 3.5)),
+         ("#ffffff", 'circle cx="21" cy="32" r="5"'), ("#000000", 'circle cx="20" cy="32" r="1.6"')],
+        'path d="M9 47C14 49 20 48 25 45"'),
+    "emperor penguin": _art(  # an emperor penguin in profile, beak on the left: black back, white front, gold patch
+        [("#f4aa41", 'ellipse cx="28" cy="63" rx="6" ry="2"'), ("#f4aa41", 'ellipse cx="40" cy="63" rx="6" ry="2"'),
+         ("#3f3f3f", 'path d="M30 9C37 9 42 14 44 24C48 34 52 46 48 56C46 61 40 63 34 63C26 63 21 57 21 47'
+                     'C21 38 24 31 22 24C21 15 24 10 30 9z"'),
+         ("#ffffff", 'path d="M24 27C29 32 32 42 32 50C32 56 31 60 34 63C26 63 21 57 21 47C21 38 24 32 24 27z"'),
+         ("#f1b31c", 'path d="M24 21C28 21 31 24 31 28C29 30 26 30 24 27z"'),
+         ("#3f3f3f", 'path d="M23 16L11 21L23 20.5z"'),
+         ("#3f3f3f", _limb([(41, 31), (47, 49)], 5))],
+        'path d="M27 14.5h0"|path d="M20 19.5l3-.3"'),
+    "barn owl": _art(  # a barn owl standing, seen from the front: a white heart-shaped face, buff wings, grey talons
+        [("#debb90", 'path d="M36 6C46 6 51 13 51 22C51 26 50 28 49 30C53 36 53 50 47 59H25C19 50 19 36 23 30'
+                     'C22 28 21 26 21 22C21 13 26 6 36 6z"'),
+         ("#ffffff", 'ellipse cx="36" cy="46" rx="9" ry="12.5"'),
+         ("#debb90", 'path d="M22 32C17 40 18 52 25 59C30 57 30 52 29 46C28 40 26 35 22 32z"'),
+         ("#debb90", 'path d="M50 32C55 40 54 52 47 59C42 57 42 52 43 46C44 40 46 35 50 32z"'),
+         ("#9b9b9a", 'path d="M30 58h4l1 4h-6zM38 58h4l1 4h-6z"'),
+         ("#ffffff", 'path d="M36 14C32 9 23 10 23 18C23 26 30 31 36 35C42 31 49 26 49 18C49 10 40 9 36 14z"'),
+         ("#000000", 'circle cx="31" cy="20" r="2.3"'), ("#000000", 'circle cx="41" cy="20" r="2.3"')],
+        'path d="M36 23l-1.5 4h3z"|path d="M33 43h0M39 43h0M36 47h0M33 51h0M39 51h0"'),
+    "turtle from above": _art(  # a sea turtle seen from above, swimming: a green shell of plates, four flippers
+        [("#b1cc33", 'path d="M24.5 28C18 21 11 17 5 19C6 26 13 32 21.5 35.5z"'),
+         ("#b1cc33", 'path d="M47.5 28C54 21 61 17 67 19C66 26 59 32 50.5 35.5z"'),
+         ("#b1cc33", 'path d="M24.5 50.5C20 53 18 57 17 62C22 63 27 60 29 55.5z"'),
+         ("#b1cc33", 'path d="M47.5 50.5C52 53 54 57 55 62C50 63 45 60 43 55.5z"'),
+         ("#b1cc33", 'path d="M33.5 56.5l2.5 8.5 2.5-8.5z"'),
+         ("#b1cc33", 'ellipse cx="36" cy="14" rx="6" ry="7.5"'),
+         ("#5c9e31", 'ellipse cx="36" cy="39" rx="15" ry="18"')],
+        'path d="M33.5 12h0M38.5 12h0"|path d="M36 31l6 4v7l-6 4-6-4v-7z"|'
+        'path d="M36 31V21.5M42 35l7-6M42 42l7 6M36 46v10.5M30 42l-7 6M30 35l-7-6"'),
+    "coiled cobra": _art(  # a cobra coiled on the ground, raised, its hood spread, seen from the front
+        [("#a57939", _limb([(12, 60), (60, 60)], 8)), ("#a57939", _limb([(18, 52), (54, 52)], 8)),
+         ("#a57939", _limb([(24, 44), (48, 44)], 8)),
+         ("#a57939", 'path d="M32.5 41V35.5h7V41z"'),
+         ("#a57939", 'path d="M36 9C44 9 49 17 49 25C49 31 42 35 39.5 36.5H32.5C30 35 23 31 23 25C23 17 28 9 36 9z"'),
+         ("#f4aa41", 'path d="M33 22C33 28 33.5 32 34 36.5H38C38.5 32 39 28 39 22z"'),
+         ("#a57939", 'ellipse cx="36" cy="14" rx="5.5" ry="5"'),
+         ("#d22f27", 'path d="M35.3 18.5h1.4v3.5l1.8 2.2-.9.6L36 22.9l-1.6 1.9-.9-.6 1.8-2.2z"')],
+        'path d="M33.5 13.5h0M38.5 13.5h0"|path d="M33.5 27h5M33.8 31.5h4.4"'),
+    "upright dolphin": _art(  # a grey dolphin upright, walking on its tail, beak up on the left: a white belly
+        [("#9b9b9a", 'path d="M14 12C18 9 22 8 26 7C34 6 40 12 42 20C44 30 44 42 40 52L38 58L46 63.5L44.5 66L36.5 61.5'
+                     'L28.5 66L27 63.5L34.5 58C33 48 30 38 28 28C26 22 22 18 16 16z"'),
+         ("#ffffff", 'path d="M16 16C22 18 26 22 28 28C30 36 32 46 34.5 57C30 48 26 38 24 30C22 24 19.5 20 16 16z"'),
+         ("#9b9b9a", 'path d="M36 31L33 44L40 37z"')],
+        'path d="M42.3 25.5L52 21L43.6 33"|path d="M21.5 12h0"|path d="M14.5 13.5C17 15 19 15.5 21 15"',
+        fills=(("#9b9b9a", 'path d="M42 25.5L52 21L43.5 33z"'),)),
+    "hammerhead shark": _art(  # a hammerhead shark seen from above: its hammer of a head, eyes at the ends, fins
+        [("#9b9b9a", 'path d="M35 58C36 62 40 66 46 68C42 64 39 60 37.5 57z"'),
+         ("#9b9b9a", 'path d="M29.8 27C24 31 18 37 15 43C22 41 27 38 29.2 36z"'),
+         ("#9b9b9a", 'path d="M42.2 27C48 31 54 37 57 43C50 41 45 38 42.8 36z"'),
+         ("#9b9b9a", 'path d="M31 46C28 48 26 51 25 54C28 53 30 51 31.5 50z"'),
+         ("#9b9b9a", 'path d="M41 46C44 48 46 51 47 54C44 53 42 51 40.5 50z"'),
+         ("#9b9b9a", 'path d="M31 15C29 24 28 34 30 44C31 52 34 58 36 62C38 58 41 52 42 44C44 34 43 24 41 15z"'),
+         ("#9b9b9a", 'path d="M14 10C14 7 58 7 58 10V14C58 16 44 16 40 17H32C28 16 14 16 14 14z"')],
+        'path d="M16.5 12h0M55.5 12h0"|path d="M36 25v12"'),
+    "seal pup": _art(  # a white harp seal pup lying on its front, head on the left looking out: big black eyes
+        [("#d0cfce", 'path d="M56 47L69 40L66.5 48L70 55H57z"'),
+         ("#ffffff", 'path d="M11 45C8 40 9 33 13 30C17 27 24 27 28 30C36 29 48 33 55 40C59 44 60 48 59 51'
+                     'C58 53.5 57 54 54 54H24C18 54 13 50 11 45z"'),
+         ("#d0cfce", 'path d="M32 47C30 51 27 55 22 56C27 58 33 56 36 52z"'),
+         ("#000000", 'circle cx="15" cy="35.5" r="1.6"'), ("#000000", 'circle cx="22" cy="35.5" r="1.6"'),
+         ("#3f3f3f", 'path d="M17 39h3l-1.5 1.8z"')],
+        'path d="M18.5 41v1.5M18.5 42.5c-1 1-2.5 1-3 .3M18.5 42.5c1 1 2.5 1 3 .3"|path d="M13 40.5h0M24 40.5h0"|'
+        'path d="M27 31C29 35 29 40 27 44"'),
+    "kangaroo with a joey": _art(  # a kangaroo standing, seen from the front, a joey looking out of her pouch
+        [("#c19a65", 'ellipse cx="24" cy="63" rx="9" ry="3"'), ("#c19a65", 'ellipse cx="48" cy="63" rx="9" ry="3"'),
+         ("#c19a65", 'path d="M36 23C45 23 50 32 52 42C54 52 52 62 45 62H27C20 62 18 52 20 42C22 32 27 23 36 23z"'),
+         ("#debb90", 'ellipse cx="36" cy="47" rx="8.5" ry="11"'),
+         ("#c19a65", 'path d="M31.6 46.2A4.6 4.6 0 1 1 40.4 46.2z"'),
+         ("#debb90", 'path d="M28 45C32 47 40 47 44 45C44 54 41 58 36 58C31 58 28 54 28 45z"'),
+         ("#c19a65", _limb([(30, 33), (29.5, 37)], 4)), ("#c19a65", _limb([(42, 33), (42.5, 37)], 4)),
+         ("#c19a65", 'ellipse cx="30.5" cy="7" rx="2.6" ry="6"'),
+         ("#c19a65", 'ellipse cx="41.5" cy="7" rx="2.6" ry="6"'),
+         ("#c19a65", 'ellipse cx="36" cy="16" rx="7" ry="8"'), ("#debb90", 'ellipse cx="36" cy="20" rx="4" ry="3.5"')],
+        'path d="M33 14h0M39 14h0"|path d="M35 18.5h2"|path d="M36 43.5h0"'),
+    "hippo from the front": _art(  # a grey hippopotamus seen from the front: a broad muzzle, small ears, stout legs
+        [("#9b9b9a", 'path d="M22 54.5h9v8h-9zM41 54.5h9v8h-9z"'),
+         ("#9b9b9a", 'ellipse cx="24.5" cy="15" rx="3" ry="3.5"'),
+         ("#9b9b9a", 'ellipse cx="47.5" cy="15" rx="3" ry="3.5"'),
+         ("#9b9b9a", 'path d="M24 22C24 14 48 14 48 22V30C54 32 56 38 54 44C52 50 44 53 36 53S20 50 18 44'
+                     'C16 38 18 32 24 30z"'),
+         ("#d0cfce", 'path d="M21 41C21 37 27 35 36 35S51 37 51 41C51 46 45 50 36 50S21 46 21 41z"')],
+        'path d="M30 23h0M42 23h0"|path d="M31 40h0M41 40h0"|path d="M24 45C30 47 42 47 48 45"|'
+        'path d="M19 36C14 40 14 50 18 54C22 57.5 50 57.5 54 54C58 50 58 40 53 36"',
+        fills=(("#9b9b9a", 'path d="M19 36C14 40 14 50 18 54C22 57.5 50 57.5 54 54C58 50 58 40 53 36z"'),)),
+    # a leopard sitting, seen from the front, its tail curled beside its paws; its cream chest and its rosettes are
+    # colour alone, inside its outline
+    "sitting leopard": tuple(layer + extra for layer, extra in zip(_art(
+        [("#f1b31c", _limb(_bezier((48, 60), (56, 62), (61, 57), (59, 49)), 5)),
+         ("#f1b31c", 'path d="M36 28C44 28 48 38 50 48C52 56 50 62 44 62H28C22 62 20 56 22 48C24 38 28 28 36 28z"'),
+         ("#f1b31c", 'ellipse cx="31" cy="61" rx="4.5" ry="2.5"'),
+         ("#f1b31c", 'ellipse cx="41" cy="61" rx="4.5" ry="2.5"'),
+         ("#f1b31c", 'path d="M27 17L26 6L34 11z"'), ("#f1b31c", 'path d="M45 17L46 6L38 11z"'),
+         ("#f1b31c", 'circle cx="36" cy="20" r="10.5"'), ("#fadcbc", 'ellipse cx="36" cy="25.5" rx="5" ry="3.5"')],
+        'path d="M32 19h0M40 19h0"|path d="M34.5 23.5h3l-1.5 1.5z"|path d="M31 48v10.5M41 48v10.5"'), (
+        '<ellipse cx="36" cy="42" rx="6" ry="8" fill="#fadcbc"/>'
+        + "".join(f'<circle cx="{x}" cy="{y}" r="1.3" fill="#6a462f"/>' for x, y in (
+            (30, 14.5), (42, 14.5), (36, 12), (27, 20), (45, 20), (25.5, 50), (46.5, 50), (26, 56), (46, 56),
+            (28, 43), (44, 43), (35, 59.5), (56, 59), (59.5, 53), (24, 45), (48, 45), (30, 35), (42, 35), (24.5, 53),
+            (47.5, 53), (29, 25), (43, 25), (33, 15), (39, 15))), ""), strict=True)),
+    "jetting octopus": _art(  # a purple octopus jetting through the water, its head up on the right, arms trailing
+        [("#b399c8", _limb(_bezier((40, 30), (30, 40), (20, 46), (8, 48)), 5.5)),
+         ("#b399c8", _limb(_bezier((42, 32), (34, 44), (26, 52), (14, 58)), 5.5)),
+         ("#b399c8", _limb(_bezier((45, 33), (40, 46), (34, 56), (24, 64)), 5.5)),
+         ("#b399c8", _limb(_bezier((48, 33), (46, 46), (42, 58), (36, 67)), 5.5)),
+         ("#b399c8", 'ellipse cx="52" cy="18" rx="15" ry="11" transform="rotate(-35 52 18)"'),
+         ("#ffffff", 'circle cx="45" cy="26" r="3"')],
+        'path d="M45 26h0"'),
+    "swan with raised wings": _art(  # a white swan, head on the left on its curved neck, its wings raised over its back
+        [("#ffffff", 'path d="M10 24L16 21C16 17 20 15 23 16C26 17 26 21 24 24C21 30 22 38 26 42C32 44 40 44 48 44'
+                     'C56 44 62 44 66 42C62 54 52 60 40 60C28 60 18 56 16 48C16 44 18 40 18 36C16 30 17 26 18 25'
+                     'L16 25z"'),
+         ("#f4aa41", 'path d="M16 21L10 24L16.5 25z"'),
+         ("#ffffff", 'path d="M30 43C30 30 38 18 50 10C53 16 58 20 65 21C63 25 65 28 69 30C66 33 67 37 65 40'
+                     'C61 40 59 43 56 45C48 46 38 45 30 43z"')],
+        'path d="M20.5 19.5h0"|path d="M40 41C41 33 45 25 50 17M48 43C50 37 56 31 64 29"'),
+    "butterfly with folded wings": _art(  # a butterfly resting, seen from the side, its wings folded up over its back
+        [("#e27022", 'path d="M36 46C40 40 50 38 58 42C62 46 58 54 50 54C44 54 40 50 36 46z"'),
+         ("#f4aa41", 'path d="M28 46C26 32 32 16 46 8C56 4 62 12 60 22C58 32 48 42 36 46z"'),
+         ("#3f3f3f", _limb([(21, 48), (52, 48)], 5)), ("#3f3f3f", 'circle cx="18" cy="47" r="3.5"')],
+        'path d="M16.5 44C15 38 12 34 8 32M19 43.5C19.5 37 21 33 24 30"|path d="M8 32h0M24 30h0"|'
+        'path d="M32 42C36 32 42 22 52 12M40 45C46 38 52 30 57 20"'),
+    # a honeybee seen from above, its wings spread; its black stripes are colour alone, inside its body's outline
+    "bee from above": tuple(layer + extra for layer, extra in zip(_art(
+        [("#92d3f5", 'ellipse cx="18" cy="28" rx="11" ry="6.5" transform="rotate(-20 18 28)"'),
+         ("#92d3f5", 'ellipse cx="54" cy="28" rx="11" ry="6.5" transform="rotate(20 54 28)"'),
+         ("#92d3f5", 'ellipse cx="19" cy="38" rx="8" ry="5" transform="rotate(15 19 38)"'),
+         ("#92d3f5", 'ellipse cx="53" cy="38" rx="8" ry="5" transform="rotate(-15 53 38)"'),
+         ("#3f3f3f", 'path d="M34.5 55L36 60.5L37.5 55z"'),
+         ("#fcea2b", 'ellipse cx="36" cy="40" rx="10" ry="16"'), ("#3f3f3f", 'circle cx="36" cy="19" r="5.5"')],
+        'path d="M33 15C31 11 28 9 25 9M39 15C41 11 44 9 47 9"'), (
+        "".join(f'<path d="{d}" fill="#3f3f3f"/>' for d in (
+            "M26.3 36H45.7L46 40H26z", "M26 44H46L45.3 48H26.7z", "M29.4 52H42.6L39.5 55H32.5z")), ""), strict=True)),
+    "pond snail": _art(  # a pond snail, head up on the left, two feelers, its tall pointed shell coiled up to the right
+        [("#debb90", 'path d="M6 60C6 52 9 44 15 44C20 44 22 48 24 52H60C64 52 66 56 66 60z"'),
+         ("#a57939", 'path d="M28 53C24 47 28 41 34 39C32 35 36 29 42 28C41 24 45 20 50 20C50 17 54 15 58 12'
+                     'C61 22 61 36 57 46C53 52 43 54 28 53z"')],
+        'path d="M12 45L9 36M17 45L19 36"|path d="M9 36h0M19 36h0"|path d="M12 49h0"|'
+        'path d="M34 39C40 41 50 41 58 37M42 28C47 30 53 29 59.5 26M50 20C53 21 56 20 59.5 18"'),
 })
 
 
