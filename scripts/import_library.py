@@ -78,13 +78,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bird": (["birdie", "pigeon", "dove", "sparrow"], ["animal", "sky"], ["om:1F426", "om:1F54A", "om:E009"]),
     "boat": (["sailboat", "yacht", "speedboat", "canoe", "motorboat", "dinghy"], ["vehicle", "sea"],
              ["om:26F5", "om:1F6A4", "om:1F6E5", "om:1F6F6"]),
-    "ship": (["steamer", "liner", "ferry"], ["vehicle", "sea"], ["om:1F6A2", "om:1F6F3"]),
+    "ship": (["steamer", "liner", "ferry"], ["vehicle", "sea"], ["om:1F6A2", "om:1F6F3", "sb:container ship"]),
     "bottle": (["flask"], ["drink", "kitchen"], ["om:E0CB", "om:E0CC", "as:e_3s"]),
     "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690", "om:1F68D"]),
     "car": (["automobile", "sedan", "auto", "motorcar", "station wagon"], ["vehicle", "road"],
             ["om:1F697", "om:1F699", "om:1F3CE"]),
     "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696", "sb:black cab"]),
-    "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694"]),
+    "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694", "sb:patrol car"]),
     "cat": (["kitten", "kitty", "feline", "tomcat"], ["animal", "pet"], ["om:1F408", "om:1F408-200D-2B1B", "as:a_1s"]),
     "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141", "sb:kitchen chair"]),
     "cow": (["calf", "bull", "ox", "cattle", "heifer"], ["animal", "farm"],
@@ -207,7 +207,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"],
                     ["om:1F692", "sb:ladder fire engine", "sb:vintage fire engine"]),
     "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B", "sb:heritage tram"]),
-    "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
+    "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"],
+                ["om:1F6F4", "om:1F6F5", "sb:vespa scooter"]),
     "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9", "sb:red skateboard", "sb:longboard from above"]),
     "skis": (["ski"], ["sport"], ["om:1F3BF", "sb:skis", "sb:skis lying flat"]),
     "traffic light": (["traffic signal", "stoplight"], ["road"],
@@ -322,7 +323,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "carriage": (["horse drawn carriage", "horse-drawn carriage", "stagecoach"],
                  ["vehicle", "road"], ["sb:carriage", "sb:open carriage", "sb:golden coach"]),
     "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "perambulator"],
-             ["vehicle", "people"], ["sb:pram", "sb:folding pushchair"]),
+             ["vehicle", "people"], ["sb:pram", "sb:folding pushchair", "sb:jogging stroller"]),
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
                       ["sb:license plate", "sb:yellow license plate"]),
     "cutting board": ([], ["kitchen"],
@@ -459,6 +460,9 @@ FACING: dict[str, str] = {
         "sb:black swan", "sb:sitting tiger", "sb:sea turtle", "sb:hermit crab", "sb:resting goose",
         "sb:spotted fawn",
         "sb:crawling baby",  # third pictures, round thirds8: the baby crawls head first to the left
+        # third pictures, round thirds11: the container ship's bow, the patrol car's and the scooter's fronts, the
+        # jogging stroller's front wheel (pushed from its handle on the right)
+        "sb:container ship", "sb:patrol car", "sb:vespa scooter", "sb:jogging stroller",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -558,6 +562,7 @@ SEAT: dict[str, tuple[float, float, float]] = {
     "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0), "sb:bmx bike": (40.0, 50.0, 27.0),
     "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0), "sb:dirt bike": (31.0, 52.0, 25.0),
     "om:1F6F4": (28.0, 50.0, 51.0), "om:1F6F5": (40.0, 57.0, 28.5),
+    "sb:vespa scooter": (41.0, 58.0, 31.0),  # its saddle (third pictures, round thirds11)
     # a bed's line is the top of its blanket between the headboard and the footboard, where one lies on the bed
     # (the pillow at the headboard end is a little higher: the lying figures' heads are too)
     "om:1F6CF": (8.0, 65.0, 29.7), "sb:bed": (13.0, 60.0, 32.0),
@@ -568,6 +573,7 @@ SEAT: dict[str, tuple[float, float, float]] = {
     # (a sloping deck: the stretch near one height, the speedboat's behind its windscreen, the motor boat's middle)
     "om:26F5": (18.0, 56.0, 39.3), "om:1F6A4": (12.0, 36.0, 36.6), "om:1F6E5": (20.0, 44.0, 40.2),
     "om:1F6F6": (10.0, 62.0, 26.4), "om:1F6A2": (33.0, 45.0, 24.6), "om:1F6F3": (16.0, 56.0, 30.0),
+    "sb:container ship": (5.0, 16.0, 37.0),  # the foredeck before the containers (round thirds11)
     # dishes and boards seen from above the front: what is on them rests on the face they show, not on the top
     # of the picture, which is the back rim ("a sandwich on a plate" stood on the far edge, above the dish). Their
     # line is the row six tenths of the way from the back rim's outer edge to the front rim down the middle column
@@ -622,6 +628,7 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
                          (44.25, 25.25, 5.5, 7.5), (55.25, 25.25, 5.5, 7.5)),
     "sb:blue tractor": ((42.25, 18.25, 15.5, 11.5),),
     "sb:battenburg ambulance": ((17.5, 23.25, 9.25, 7.5),),
+    "sb:patrol car": ((29, 29, 7, 5), (41, 29, 6, 5)),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -3842,6 +3849,57 @@ SKETCHBOT_SVGS.update({
          ("#6a462f", 'path d="M36 38c-2 2-2.5 5-1.5 7 2-1 2.5-4 1.5-7z"'),
          ("#6a462f", 'path d="M36 47c2 2 2.5 5 1.5 7-2-1-2.5-4-1.5-7z"')],
         'path d="M36 14v22"'),
+})
+
+
+# --- third pictures, round thirds11 (issue 12: "a second and third picture for every label that has one", so that
+# "replace the X" has something to switch to twice): another kind of each of these vehicles, places and things of
+# the park, drawn for sketchbot in the house style (closed outlines over a solid silhouette, 72 x 72 like
+# OpenMoji); vehicles in profile have their front where the label's others have it (FACING).
+SKETCHBOT_SVGS.update({
+    "container ship": _art(  # a container ship, bow on the left: a blue hull over a red boot-topping, two stacks
+        # of coloured containers on the deck, the white bridge and the funnel at the stern
+        [("#3f3f3f", 'path d="M55 9H62V13H55z"'), ("#d22f27", 'path d="M55 13H62V22H55z"'),
+         ("#ffffff", 'path d="M50 22H66V38H50z"'), ("#92d3f5", 'path d="M52 25H64V29H52z"'),
+         *((c, f'path d="M{x} {y}h12v7h-12z"') for c, x, y in (
+             ("#e27022", 18, 31), ("#5c9e31", 30, 31), ("#1e50a0", 18, 24), ("#f1b31c", 30, 24))),
+         ("#d22f27", 'path d="M42 31h7v7h-7z"'),
+         ("#1e50a0", 'path d="M2 38H68V52H11z"'), ("#d22f27", 'path d="M8.9 48H68V52H11z"')],
+        'path d="M56 33H62V38"'),
+    "patrol car": _art(  # a black and white patrol car, front on the left: black bonnet and boot, white doors
+        # and roof, a red and blue light bar, a gold star on the front door
+        [("#d22f27", 'path d="M30 21H37.5V25H30z"'), ("#1e50a0", 'path d="M37.5 21H45V25H37.5z"'),
+         ("#ffffff", 'path d="M3 49V41C3 38 5 36 8 36H18L25 27C26 25.5 27.5 25 29 25H46C48 25 49 25.5 50 27L56 36H64'
+                     'C66.5 36 68 38 68 41V49z"'),
+         ("#3f3f3f", 'path d="M3 49V41C3 38 5 36 8 36H21V49z"'),
+         ("#3f3f3f", 'path d="M55 36H64C66.5 36 68 38 68 41V49H55z"'),
+         ("#92d3f5", 'path d="M28 28H37V35H21z"'), ("#92d3f5", 'path d="M40 28H47.5L52.5 35H40z"'),
+         ("#fcea2b", 'path d="M3 39.5H7V42.5H3z"'),
+         ("#f1b31c", 'path d="M30 38.5L31.2 41.3L34.2 41.5L31.9 43.4L32.6 46.3L30 44.7L27.4 46.3L28.1 43.4L25.8 41.5'
+                     'L28.8 41.3z"'),
+         ("#3f3f3f", 'circle cx="15" cy="49" r="6.5"'), ("#d0cfce", 'circle cx="15" cy="49" r="2.5"'),
+         ("#3f3f3f", 'circle cx="57" cy="49" r="6.5"'), ("#d0cfce", 'circle cx="57" cy="49" r="2.5"')],
+        'path d="M38.5 36V49"'),
+    "vespa scooter": _art(  # a classic Italian motor scooter, front on the left: a rounded light blue body, a leg
+        # shield, a round headlamp on the handlebars, a brown saddle, small wheels under rounded fenders
+        [("#3f3f3f", 'circle cx="14" cy="55" r="7"'), ("#d0cfce", 'circle cx="14" cy="55" r="2.5"'),
+         ("#3f3f3f", 'circle cx="53" cy="55" r="7"'), ("#d0cfce", 'circle cx="53" cy="55" r="2.5"'),
+         ("#61b2e4", 'path d="M20 50H40V55H20z"'),
+         ("#61b2e4", 'path d="M33 54C33 43 40 37 50 37C58 37 64 42 64 49V54z"'),
+         ("#61b2e4", 'path d="M6 51C6 45 9.5 42 14 42C18.5 42 22 45 22 51z"'),
+         ("#61b2e4", 'path d="M17 46L22 22H28L24.5 50z"'),
+         ("#3f3f3f", 'path d="M15 19H31V22H15z"'), ("#fcea2b", 'circle cx="21" cy="17" r="3.5"'),
+         ("#6a462f", 'path d="M39 37C39 34 41 32 44 32H58C60 32 61 33 61 35V37z"')],
+        'path d="M46 44C52 44 57 46 59 50"'),
+    "jogging stroller": _art(  # a three-wheeled jogging pushchair, front on the left: a big front wheel on a long
+        # fork, an orange hood over a dark seat, the push handle up on the right, a big rear wheel
+        [("#3f3f3f", 'circle cx="50" cy="53" r="11"'), ("#d0cfce", 'circle cx="50" cy="53" r="3"'),
+         ("#9b9b9a", _limb([(14, 57), (32, 45)], 3.0)),
+         ("#3f3f3f", 'circle cx="14" cy="57" r="8"'), ("#d0cfce", 'circle cx="14" cy="57" r="2.5"'),
+         ("#9b9b9a", _limb([(46, 32), (60, 11)], 3.0)), ("#3f3f3f", _limb([(56, 10), (67, 10)], 4.0)),
+         ("#3f3f3f", 'path d="M25 31H46L51 46H31z"'),
+         ("#e27022", 'path d="M22 32C22 21 30 13 43 13L47 32z"')],
+        'path d="M50 53L44 45"'),
 })
 
 
