@@ -134,7 +134,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s", "sb:flying frisbee"]),
     "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
     "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s"]),
-    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon"]),
+    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon", "sb:banded balloon"]),
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s", "sb:rescue helicopter"]),
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s", "sb:space rocket"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
@@ -391,7 +391,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase"]),
-    "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower"]),
+    "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower", "sb:seaside hotel"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
     "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate", "sb:salad in a wooden bowl"]),
@@ -406,12 +406,12 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay", "sb:floating jetty"]),
     "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin", "sb:twin silos"]),
     "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
-    "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel"]),
+    "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel", "sb:road tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift", "sb:gift bag"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
-    "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
+    "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter", "sb:wooden bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
@@ -3856,6 +3856,37 @@ SKETCHBOT_SVGS.update({
 # "replace the X" has something to switch to twice): another kind of each of these vehicles, places and things of
 # the park, drawn for sketchbot in the house style (closed outlines over a solid silhouette, 72 x 72 like
 # OpenMoji); vehicles in profile have their front where the label's others have it (FACING).
+def _thirds11_band(w, y0: float, y1: float, lo, hi, n: int = 24) -> str:
+    """The part of an outline of half-width w(y) about x = 36 between two edges across it, lo(x) above and hi(x)
+    below (functions of x, for a zigzag band), from y0 to y1 where the edges meet the sides: a band of a balloon's
+    envelope as one closed path whose sides lie on the envelope's outline (an element without paint)."""
+    def side(sign: float, a: float, b: float) -> list[tuple[float, float]]:
+        return [(36 + sign * w(a + (b - a) * k / n), a + (b - a) * k / n) for k in range(n + 1)]
+    xl, xr = 36 - w(y0), 36 + w(y0)
+    top = [(xl + (xr - xl) * k / n, lo(xl + (xr - xl) * k / n)) for k in range(n + 1)]
+    xl1, xr1 = 36 - w(y1), 36 + w(y1)
+    bottom = [(xr1 - (xr1 - xl1) * k / n, hi(xr1 - (xr1 - xl1) * k / n)) for k in range(n + 1)]
+    pts = top + side(1, lo(xr), hi(xr1))[1:] + bottom[1:] + side(-1, hi(xl1), lo(xl))[1:]
+    return 'path d="M' + "L".join(f"{_coord(x)} {_coord(y)}" for x, y in pts) + 'z"'
+
+
+def _thirds11_envelope(y: float) -> float:
+    """The half-width of the banded balloon's envelope at height y: a round crown down to y = 28, then a taper to
+    its mouth at y = 52."""
+    if y <= 28:
+        return math.sqrt(max(0.0, 24.0 ** 2 - (y - 28) ** 2))
+    t = (y - 28) / 24
+    return 24 - 17 * (3 * t * t - 2 * t * t * t)
+
+
+def _thirds11_zigzag(y: float, depth: float, teeth: int = 6):
+    """An edge across the balloon at height y, zigzagging ``depth`` up and down, ``teeth`` points across."""
+    def edge(x: float) -> float:
+        u = ((x - 12) / 48 * teeth) % 1
+        return y + depth * (abs(2 * u - 1) * 2 - 1)
+    return edge
+
+
 SKETCHBOT_SVGS.update({
     "container ship": _art(  # a container ship, bow on the left: a blue hull over a red boot-topping, two stacks
         # of coloured containers on the deck, the white bridge and the funnel at the stern
@@ -3900,6 +3931,40 @@ SKETCHBOT_SVGS.update({
          ("#3f3f3f", 'path d="M25 31H46L51 46H31z"'),
          ("#e27022", 'path d="M22 32C22 21 30 13 43 13L47 32z"')],
         'path d="M50 53L44 45"'),
+    "banded balloon": _art(  # a hot air balloon in blue with a white and a yellow zigzag band round it, a red skirt
+        # down to a wicker basket
+        [("#6a462f", 'path d="M30 57H42V66H30z"'), ("#d22f27", 'path d="M29 51H43L41 57H31z"'),
+         ("#1e50a0", _thirds11_band(_thirds11_envelope, 4, 52, lambda x: 4 - 0 * x, lambda x: 52 - 0 * x, n=40)),
+         ("#ffffff", _thirds11_band(_thirds11_envelope, 17, 23, _thirds11_zigzag(17, 2.5), _thirds11_zigzag(23, 2.5))),
+         ("#fcea2b", _thirds11_band(_thirds11_envelope, 30, 36, _thirds11_zigzag(30, 2.5), _thirds11_zigzag(36, 2.5)))],
+        'path d="M30 61.5H42"'),
+    "seaside hotel": _art(  # a pink seaside hotel: a yellow HOTEL sign on its roof, rows of windows over white
+        # balconies, a red canopy over its glass door
+        [("#3f3f3f", 'path d="M22 15H25V19H22zM47 15H50V19H47z"'),
+         ("#fcea2b", 'path d="M17 3H55V15H17z"'),
+         ("#ffb3c1", 'path d="M8 19H64V66H8z"'),
+         *(("#92d3f5", f'path d="M{x} {y}h7v7h-7z"') for x in (13, 25, 40, 52) for y in (23, 36)),
+         *(("#ffffff", f'path d="M{x - 1} {y + 7}h9v3h-9z"') for x in (13, 25, 40, 52) for y in (23, 36)),
+         ("#92d3f5", 'path d="M29 53H43V66H29z"'), ("#d22f27", 'path d="M24 49H48L51 54H21z"'),
+         ("#92d3f5", 'path d="M12 53H20V60H12zM52 53H60V60H52z"')],
+        'path d="M20 6.5V11.5M24 6.5V11.5M20 9H24"|path d="M27 6.5H31V11.5H27z"|path d="M34 6.5H38M36 6.5V11.5"|'
+        'path d="M45 6.5H41V11.5H45M41 9H44"|path d="M48 6.5V11.5H52"|path d="M36 54V66"'),
+    "road tunnel": _art(  # a road tunnel: a concrete portal set in a green hillside, the road running into the
+        # dark mouth with its centre line, a row of yellow lights over the mouth
+        [("#5c9e31", 'path d="M2 56C4 32 18 14 36 14S68 32 70 56z"'),
+         ("#d0cfce", 'path d="M12 21H60V56H12z"'),
+         ("#3f3f3f", 'path d="M21 56V40C21 33 27 30 36 30S51 33 51 40V56z"'),
+         ("#9b9b9a", 'path d="M3 68L21 56H51L69 68z"'),
+         *(("#fcea2b", f'circle cx="{x}" cy="25.5" r="1.8"') for x in (20, 28, 36, 44, 52))],
+        'path d="M36 58V60.5M36 63.5V67"'),
+    "wooden bus shelter": _art(  # a country bus shelter: a wooden shed, open at the front, under a pitched red roof,
+        # a bench inside, a round bus stop sign on a post at its side
+        [("#6a462f", 'path d="M4 30H48V64H4z"'), ("#3f3f3f", 'path d="M9 34H43V64H9z"'),
+         ("#a57939", 'path d="M11 48H41V52H11z"'), ("#a57939", 'path d="M13 52H16V58H13zM36 52H39V58H36z"'),
+         ("#d22f27", 'path d="M1 31L12 16H40L51 31z"'),
+         ("#9b9b9a", 'path d="M57 26H60V66H57z"'), ("#fcea2b", 'circle cx="58.5" cy="18" r="9"'),
+         ("#5c9e31", 'circle cx="58.5" cy="18" r="5.5"')],
+        'path d="M56.5 15V21M60.5 15V21M56.5 18H60.5"|path d="M2 64H70"'),
 })
 
 

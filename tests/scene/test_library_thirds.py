@@ -84,7 +84,8 @@ THIRDS = {
     "traffic cone": "sketchbot-cone-with-a-lamp",
     # labels outside COCO that had two, round thirds11: vehicles, places and things of the park
     "ship": "sketchbot-container-ship", "police car": "sketchbot-patrol-car", "scooter": "sketchbot-vespa-scooter",
-    "pram": "sketchbot-jogging-stroller",
+    "pram": "sketchbot-jogging-stroller", "hot air balloon": "sketchbot-banded-balloon",
+    "hotel": "sketchbot-seaside-hotel", "tunnel": "sketchbot-road-tunnel", "bus stop": "sketchbot-wooden-bus-shelter",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
