@@ -153,9 +153,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s"]),
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s", "sb:resting duck"]),
-    "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
+    "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s", "sb:wavy slide"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
-    "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
+    "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox", "sb:tyre sandbox"]),
     "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s", "sb:dome tent"]),
     "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s", "sb:fire pit"]),
@@ -267,7 +267,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket", "sb:laundry basket"]),
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
     "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
-    "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
+    "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow", "sb:wooden wheelbarrow"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley", "sb:full shopping cart"]),
     "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
@@ -395,7 +395,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
     "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate", "sb:salad in a wooden bowl"]),
-    "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp"]),
+    "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp", "sb:half pipe"]),
     "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries", "sb:basket of fries"]),
     "fireplace": (["hearth"], ["indoor", "furniture"],
                   ["sb:fireplace", "sb:stone fireplace", "sb:white mantel fireplace"]),
@@ -485,6 +485,7 @@ FACING: dict[str, str] = {
         "as:hb0_0s", "as:hb1_0s", "as:hb0_11s", "as:hb1_11s",
         "om:2708", "om:1F6E9", "as:s_7s", "om:1F681", "as:s_0s", "om:1F680", "om:1FA91",
         "sb:blue wheelbarrow",  # it goes the way of its wheel
+        "sb:wooden wheelbarrow",  # as the blue one (third pictures, round thirds11)
         "sb:wagon",  # the little wagon goes the way of its pull handle
         "om:E343",  # the push mower is pushed from its handle on the left
         "sb:rescue helicopter",  # its nose on the right, as the other helicopters (third pictures, round thirds7)
@@ -3887,6 +3888,28 @@ def _thirds11_zigzag(y: float, depth: float, teeth: int = 6):
     return edge
 
 
+def _thirds11_spokes(cx: float, cy: float, r0: float, r1: float, n: int, phase: float = 0.0) -> str:
+    """n spokes of a wheel from radius r0 to r1 about (cx, cy), as one path (an element without paint)."""
+    return 'path d="' + "".join(
+        f"M{_coord(cx + r0 * math.cos(t))} {_coord(cy + r0 * math.sin(t))}"
+        f"L{_coord(cx + r1 * math.cos(t))} {_coord(cy + r1 * math.sin(t))}"
+        for t in (phase + 2 * math.pi * k / n for k in range(n))) + '"'
+
+
+def _thirds11_chute(x0: float, y0: float, x1: float, y1: float, waves: int, amp: float, depth: float,
+                    n: int = 40) -> str:
+    """A wavy slide's chute seen from the side: a band ``depth`` thick whose top runs from (x0, y0) down to (x1, y1)
+    in ``waves`` humps of ``amp``, flat for its last tenth where one lands (an element without paint)."""
+    top = []
+    for k in range(n + 1):
+        t = k / n
+        x = x0 + (x1 - x0) * t
+        s = min(t / 0.9, 1.0)
+        top.append((x, y0 + (y1 - y0) * s - amp * math.sin(math.pi * waves * s) * (1 if s < 1 else 0)))
+    pts = top + [(x, y + depth) for x, y in reversed(top)]
+    return 'path d="M' + "L".join(f"{_coord(x)} {_coord(y)}" for x, y in pts) + 'z"'
+
+
 SKETCHBOT_SVGS.update({
     "container ship": _art(  # a container ship, bow on the left: a blue hull over a red boot-topping, two stacks
         # of coloured containers on the deck, the white bridge and the funnel at the stern
@@ -3900,37 +3923,37 @@ SKETCHBOT_SVGS.update({
     "patrol car": _art(  # a black and white patrol car, front on the left: black bonnet and boot, white doors
         # and roof, a red and blue light bar, a gold star on the front door
         [("#d22f27", 'path d="M30 21H37.5V25H30z"'), ("#1e50a0", 'path d="M37.5 21H45V25H37.5z"'),
-         ("#ffffff", 'path d="M3 49V41C3 38 5 36 8 36H18L25 27C26 25.5 27.5 25 29 25H46C48 25 49 25.5 50 27L56 36H64'
-                     'C66.5 36 68 38 68 41V49z"'),
-         ("#3f3f3f", 'path d="M3 49V41C3 38 5 36 8 36H21V49z"'),
-         ("#3f3f3f", 'path d="M55 36H64C66.5 36 68 38 68 41V49H55z"'),
+         ("#ffffff", 'path d="M3 50V41C3 38 5 36 8 36H18L25 27C26 25.5 27.5 25 29 25H46C48 25 49 25.5 50 27L56 36H64'
+                     'C66.5 36 68 38 68 41V50H64.5A7.5 7.5 0 0 0 49.5 50H22.5A7.5 7.5 0 0 0 7.5 50z"'),
+         ("#3f3f3f", 'path d="M3 50V41C3 38 5 36 8 36H23V50H22.5A7.5 7.5 0 0 0 7.5 50z"'),
+         ("#3f3f3f", 'path d="M49 36H64C66.5 36 68 38 68 41V50H64.5A7.5 7.5 0 0 0 49.5 50H49z"'),
          ("#92d3f5", 'path d="M28 28H37V35H21z"'), ("#92d3f5", 'path d="M40 28H47.5L52.5 35H40z"'),
-         ("#fcea2b", 'path d="M3 39.5H7V42.5H3z"'),
-         ("#f1b31c", 'path d="M30 38.5L31.2 41.3L34.2 41.5L31.9 43.4L32.6 46.3L30 44.7L27.4 46.3L28.1 43.4L25.8 41.5'
-                     'L28.8 41.3z"'),
-         ("#3f3f3f", 'circle cx="15" cy="49" r="6.5"'), ("#d0cfce", 'circle cx="15" cy="49" r="2.5"'),
-         ("#3f3f3f", 'circle cx="57" cy="49" r="6.5"'), ("#d0cfce", 'circle cx="57" cy="49" r="2.5"')],
-        'path d="M38.5 36V49"'),
+         ("#f1b31c", 'path d="M31 38.5L32.2 41.3L35.2 41.5L32.9 43.4L33.6 46.3L31 44.7L28.4 46.3L29.1 43.4L26.8 41.5'
+                     'L29.8 41.3z"'),
+         ("#3f3f3f", 'circle cx="15" cy="50" r="6.5"'), ("#d0cfce", 'circle cx="15" cy="50" r="2.5"'),
+         ("#3f3f3f", 'circle cx="57" cy="50" r="6.5"'), ("#d0cfce", 'circle cx="57" cy="50" r="2.5"')],
+        'path d="M38.5 36V50"'),
     "vespa scooter": _art(  # a classic Italian motor scooter, front on the left: a rounded light blue body, a leg
         # shield, a round headlamp on the handlebars, a brown saddle, small wheels under rounded fenders
+        # (each part ends where the next begins: the pen draws no hidden edge)
         [("#3f3f3f", 'circle cx="14" cy="55" r="7"'), ("#d0cfce", 'circle cx="14" cy="55" r="2.5"'),
          ("#3f3f3f", 'circle cx="53" cy="55" r="7"'), ("#d0cfce", 'circle cx="53" cy="55" r="2.5"'),
-         ("#61b2e4", 'path d="M20 50H40V55H20z"'),
-         ("#61b2e4", 'path d="M33 54C33 43 40 37 50 37C58 37 64 42 64 49V54z"'),
-         ("#61b2e4", 'path d="M6 51C6 45 9.5 42 14 42C18.5 42 22 45 22 51z"'),
-         ("#61b2e4", 'path d="M17 46L22 22H28L24.5 50z"'),
-         ("#3f3f3f", 'path d="M15 19H31V22H15z"'), ("#fcea2b", 'circle cx="21" cy="17" r="3.5"'),
+         ("#61b2e4", 'path d="M25.5 50H33.5V55H25.5z"'),
+         ("#61b2e4", 'path d="M33 55C33 43 40 37 50 37C58 37 64 42 64 49V55H61A8 8 0 0 0 45 55z"'),
+         ("#61b2e4", 'path d="M2.5 55A11.5 11.5 0 0 1 25.5 55H22A8 8 0 0 0 6 55z"'),
+         ("#61b2e4", 'path d="M18.5 44.4L22 22H28L25.5 50A11.5 11.5 0 0 0 18.5 44.4z"'),
+         ("#3f3f3f", 'path d="M15 19H31V22H15z"'), ("#fcea2b", 'circle cx="23" cy="15.5" r="3.5"'),
          ("#6a462f", 'path d="M39 37C39 34 41 32 44 32H58C60 32 61 33 61 35V37z"')],
         'path d="M46 44C52 44 57 46 59 50"'),
     "jogging stroller": _art(  # a three-wheeled jogging pushchair, front on the left: a big front wheel on a long
         # fork, an orange hood over a dark seat, the push handle up on the right, a big rear wheel
-        [("#3f3f3f", 'circle cx="50" cy="53" r="11"'), ("#d0cfce", 'circle cx="50" cy="53" r="3"'),
-         ("#9b9b9a", _limb([(14, 57), (32, 45)], 3.0)),
+        [("#3f3f3f", 'circle cx="52" cy="56" r="9"'), ("#d0cfce", 'circle cx="52" cy="56" r="3"'),
          ("#3f3f3f", 'circle cx="14" cy="57" r="8"'), ("#d0cfce", 'circle cx="14" cy="57" r="2.5"'),
-         ("#9b9b9a", _limb([(46, 32), (60, 11)], 3.0)), ("#3f3f3f", _limb([(56, 10), (67, 10)], 4.0)),
+         ("#9b9b9a", _limb([(14, 57), (29.8, 46.6)], 3.0)),
+         ("#9b9b9a", _limb([(47.8, 29.5), (60, 11)], 3.0)), ("#3f3f3f", _limb([(56, 10), (67, 10)], 4.0)),
          ("#3f3f3f", 'path d="M25 31H46L51 46H31z"'),
          ("#e27022", 'path d="M22 32C22 21 30 13 43 13L47 32z"')],
-        'path d="M50 53L44 45"'),
+        'path d="M52 56L47.5 47"'),
     "banded balloon": _art(  # a hot air balloon in blue with a white and a yellow zigzag band round it, a red skirt
         # down to a wicker basket
         [("#6a462f", 'path d="M30 57H42V66H30z"'), ("#d22f27", 'path d="M29 51H43L41 57H31z"'),
@@ -3951,7 +3974,8 @@ SKETCHBOT_SVGS.update({
         'path d="M45 6.5H41V11.5H45M41 9H44"|path d="M48 6.5V11.5H52"|path d="M36 54V66"'),
     "road tunnel": _art(  # a road tunnel: a concrete portal set in a green hillside, the road running into the
         # dark mouth with its centre line, a row of yellow lights over the mouth
-        [("#5c9e31", 'path d="M2 56C4 32 18 14 36 14S68 32 70 56z"'),
+        # (the hillside is drawn round the portal, not behind it: the pen draws no hidden edge)
+        [("#5c9e31", 'path d="M2 56C4 32 18 14 36 14S68 32 70 56H60V21H12V56z"'),
          ("#d0cfce", 'path d="M12 21H60V56H12z"'),
          ("#3f3f3f", 'path d="M21 56V40C21 33 27 30 36 30S51 33 51 40V56z"'),
          ("#9b9b9a", 'path d="M3 68L21 56H51L69 68z"'),
@@ -3965,6 +3989,36 @@ SKETCHBOT_SVGS.update({
          ("#9b9b9a", 'path d="M57 26H60V66H57z"'), ("#fcea2b", 'circle cx="58.5" cy="18" r="9"'),
          ("#5c9e31", 'circle cx="58.5" cy="18" r="5.5"')],
         'path d="M56.5 15V21M60.5 15V21M56.5 18H60.5"|path d="M2 64H70"'),
+    "wooden wheelbarrow": _art(  # a wooden wheelbarrow heaped with green garden cuttings: a plank tray, a spoked
+        # wooden wheel in front on the right, the handles behind on the left, a leg
+        # (each part ends where the next begins: the pen draws no hidden edge)
+        [("#6a462f", 'path d="M4.84 25.47L14.35 30.7L17.1 36.2L3.16 28.53A1.75 1.75 0 0 1 4.84 25.47z"'),
+         ("#6a462f", 'path d="M22 46H25.5L24.5 59H21.5z"'), ("#6a462f", 'path d="M46.5 46H51L53.6 48.6L51 51z"'),
+         ("#a57939", 'circle cx="58" cy="55" r="8"'), ("#6a462f", 'circle cx="58" cy="55" r="2.5"'),
+         ("#5c9e31", _t6_mound(37, 26, 23, 10, 5, 0.12)),
+         ("#a57939", 'path d="M12 26H62L54 46H22z"')],
+        'path d="M15.5 33H59.2M18.75 39.5H56.6"|' + _thirds11_spokes(58, 55, 2.5, 6.5, 6, 0.3)),
+    "wavy slide": _art(  # a playground tower slide: a wooden tower under a red roof, a ladder up its side, a
+        # yellow wavy chute down to the right
+        [("#d22f27", 'path d="M4 16L16 4L28 16z"'),
+         ("#a57939", 'path d="M7 16H10V30H7zM22 16H25V30H22z"'),
+         ("#a57939", 'path d="M5 30H27V64H5z"'),
+         ("#f1b31c", _thirds11_chute(27, 30, 68, 60, 2, 4, 5))],
+        'path d="M10 36H22M10 43H22M10 50H22M10 57H22"|path d="M10 36V64M22 36V64"'),
+    "tyre sandbox": _art(  # a sandpit in a big tractor tyre seen from above the front, full of sand, a red bucket
+        # and a blue spade in it
+        [("#3f3f3f", 'ellipse cx="36" cy="47" rx="32" ry="16"'),
+         ("#f1b31c", 'ellipse cx="36" cy="45" rx="23" ry="9"'),
+         ("#d22f27", 'path d="M22 40H33L31.5 50H23.5z"'),
+         ("#a57939", _limb([(38, 49.5), (47.8, 44.3)], 2.5)),
+         ("#1e50a0", 'path d="M46.5 41.5L52 39.5L55 44.5L49.5 47z"')],
+        'path d="M22 40C22 36 33 36 33 40"|path d="M10 52L13 55M19 57L21 60.5M29 59L30 62M43 59L42 62M53 57L51 60.5'
+        'M62 52L59 55"'),
+    "half pipe": _art(  # a skateboard half pipe from the side: two curved walls, a steel deck on both tops, a
+        # wooden frame under them
+        [("#a57939", 'path d="M4 64V22H12C12 46 20 58 32 58H40C52 58 60 46 60 22H68V64z"'),
+         ("#9b9b9a", 'path d="M2 19H12V22H2zM60 19H70V22H60z"')],
+        'path d="M8 22V64M64 22V64"|path d="M8 40L14 46M64 40L58 46"|path d="M2 64H70"'),
 })
 
 
