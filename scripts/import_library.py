@@ -265,7 +265,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket", "sb:laundry basket"]),
-    "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
+    "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder", "sb:extension ladder"]),
     "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow", "sb:wooden wheelbarrow"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower"]),
@@ -405,7 +405,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch", "sb:blossom branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay", "sb:floating jetty"]),
     "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin", "sb:twin silos"]),
-    "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
+    "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence", "sb:cone hurdle"]),
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel", "sb:road tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
@@ -4019,6 +4019,20 @@ SKETCHBOT_SVGS.update({
         [("#a57939", 'path d="M4 64V22H12C12 46 20 58 32 58H40C52 58 60 46 60 22H68V64z"'),
          ("#9b9b9a", 'path d="M2 19H12V22H2zM60 19H70V22H60z"')],
         'path d="M8 22V64M64 22V64"|path d="M8 40L14 46M64 40L58 46"|path d="M2 64H70"'),
+    "extension ladder": _art(  # an aluminium extension ladder standing upright: its fly section in front of the
+        # base section and pulled up out of it, rungs in line, black rubber feet
+        [*(("#d0cfce", f'path d="M{x} 28H{x + 5}V63H{x}z"') for x in (15, 52)),
+         *(("#3f3f3f", f'path d="M{x} 63H{x + 7}V68H{x}z"') for x in (14, 51)),
+         *(("#9b9b9a", f'path d="M20 {y}H52V{y + 3.5}H20z"') for y in (51, 58)),
+         *(("#d0cfce", f'path d="M{x} 3H{x + 5}V47H{x}z"') for x in (21, 46)),
+         *(("#9b9b9a", f'path d="M26 {y}H46V{y + 3.5}H26z"') for y in (9, 17, 25, 33, 41))]),
+    "cone hurdle": _art(  # a training hurdle: a red and white pole across two yellow cones (each cone drawn above
+        # and below the pole in front of it: the pen draws no hidden edge)
+        [*(("#fcea2b", f'path d="M{c} 18L{c + 4} 34H{c - 4}z"') for c in (16, 56)),
+         *(("#fcea2b", f'path d="M{c - 5} 38H{c + 5}L{c + 10} 58H{c + 12}V62H{c - 12}V58H{c - 10}z"')
+           for c in (16, 56)),
+         *((("#d22f27" if k % 2 == 0 else "#ffffff"), f'path d="M{8 + 8 * k} 34H{16 + 8 * k}V38H{8 + 8 * k}z"')
+           for k in range(7))]),
 })
 
 
