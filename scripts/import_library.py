@@ -268,7 +268,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder", "sb:extension ladder"]),
     "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom"]),
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow", "sb:wooden wheelbarrow"]),
-    "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower"]),
+    "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower", "sb:reel mower"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley", "sb:full shopping cart"]),
     "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
@@ -488,6 +488,7 @@ FACING: dict[str, str] = {
         "sb:wooden wheelbarrow",  # as the blue one (third pictures, round thirds11)
         "sb:wagon",  # the little wagon goes the way of its pull handle
         "om:E343",  # the push mower is pushed from its handle on the left
+        "sb:reel mower",  # so is the reel mower (third pictures, round thirds11)
         "sb:rescue helicopter",  # its nose on the right, as the other helicopters (third pictures, round thirds7)
         "om:1FACD",  # OpenMoji's orca leaps to the right (the whale's others face left)
     ), "right"),
@@ -4033,6 +4034,19 @@ SKETCHBOT_SVGS.update({
            for c in (16, 56)),
          *((("#d22f27" if k % 2 == 0 else "#ffffff"), f'path d="M{8 + 8 * k} 34H{16 + 8 * k}V38H{8 + 8 * k}z"')
            for k in range(7))]),
+    "reel mower": _art(  # a push reel mower seen from the front on the left: the near wheel, the cylinder of
+        # curved blades running back to the far wheel, a wooden handle up to the left with a T grip (the far wheel
+        # and the cylinder are fills: the pen draws only the edges that show)
+        [("#3f3f3f", 'circle cx="20" cy="52" r="11"'), ("#5c9e31", 'circle cx="20" cy="52" r="3.5"'),
+         ("#6a462f", _limb([(32.63, 40.49), (9.2, 11.5)], 3.0)),
+         ("#3f3f3f", _limb([(2.6, 14.44), (13.4, 5.56)], 3.5))],
+        'path d="M40.34 37.4A10 10 0 1 1 44.8 48.54"|path d="M26.33 43L47.77 34.43A6 6 0 0 1 52.23 45.57L30.79 54.15"|'
+        + "|".join(f'path d="M{_coord(20 + t * 0.9285 - 2.228)} {_coord(52 - t * 0.3714 - 5.571)}'
+                   f'L{_coord(20 + (t - 4) * 0.9285 + 2.228)} {_coord(52 - (t - 4) * 0.3714 + 5.571)}"'
+                   for t in (14, 18.5, 23, 27.5)),
+        fills=(("#3f3f3f", 'circle cx="50" cy="40" r="10"'),
+               ("#d0cfce", 'path d="M17.77 46.43L47.77 34.43A6 6 0 0 1 52.23 45.57L22.23 57.57A6 6 0 0 1 17.77 '
+                           '46.43z"'))),
 })
 
 
