@@ -270,7 +270,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow", "sb:wooden wheelbarrow"]),
     "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower", "sb:reel mower"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley", "sb:full shopping cart"]),
-    "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
+    "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327", "sb:wheelchair from the front"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
                      ["sb:fire hydrant", "sb:yellow hydrant", "sb:silver hydrant"]),
@@ -4047,6 +4047,16 @@ SKETCHBOT_SVGS.update({
         fills=(("#3f3f3f", 'circle cx="50" cy="40" r="10"'),
                ("#d0cfce", 'path d="M17.77 46.43L47.77 34.43A6 6 0 0 1 52.23 45.57L22.23 57.57A6 6 0 0 1 17.77 '
                            '46.43z"'))),
+    "wheelchair from the front": _art(  # a manual wheelchair seen from the front: its two big wheels leaning in at
+        # the top, a blue sling seat and back between the frame's push handles, footplates and casters
+        [*(("#3f3f3f", f'ellipse cx="{x}" cy="46.5" rx="3.5" ry="20.5" transform="rotate({a} {x} 46.5)"')
+           for x, a in ((12.5, 5), (59.5, -5))),
+         *(("#9b9b9a", f'path d="M{x} 12H{x + 3}V58H{x}z"') for x in (17.5, 51.5)),
+         *(("#3f3f3f", f'path d="M{x} 7H{x + 4}V12H{x}z"') for x in (17, 51)),
+         ("#1e50a0", 'path d="M20.5 14H51.5V36H20.5z"'), ("#61b2e4", 'path d="M20.5 36H51.5V44H20.5z"'),
+         *(("#9b9b9a", f'path d="M{x} 44H{x + 3}V58H{x}z"') for x in (26, 43)),
+         *(("#3f3f3f", f'path d="M{x} 58H{x + 12}V62H{x}z"') for x in (20.5, 39.5)),
+         *(("#3f3f3f", f'path d="M{x} 62H{x + 4}V67H{x}z"') for x in (17, 51))]),
 })
 
 

@@ -88,7 +88,7 @@ THIRDS = {
     "hotel": "sketchbot-seaside-hotel", "tunnel": "sketchbot-road-tunnel", "bus stop": "sketchbot-wooden-bus-shelter",
     "wheelbarrow": "sketchbot-wooden-wheelbarrow", "slide": "sketchbot-wavy-slide", "sandbox": "sketchbot-tyre-sandbox",
     "ramp": "sketchbot-half-pipe", "ladder": "sketchbot-extension-ladder", "hurdle": "sketchbot-cone-hurdle",
-    "lawn mower": "sketchbot-reel-mower",
+    "lawn mower": "sketchbot-reel-mower", "wheelchair": "sketchbot-wheelchair-from-the-front",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
