@@ -764,7 +764,14 @@ NOTES = {
     "pottery": "om:1F3FA is OpenMoji's amphora, a piece of pottery ('amphora' itself stays the vase's synonym).",
     "meat": "om:1F969 is a cut of meat (a steak), om:1F356 meat on a bone.",
     "bus stop": "om:1F68F is a bus stop sign on its post, without a shelter; sb:bus shelter is a shelter with its "
-                "sign.",
+                "sign; sb:wooden bus shelter a wooden country shelter, its sign on a post beside it.",
+    "ship": "third pictures (round thirds11) drawn for sketchbot (sb:), another kind or view of each: ship (a "
+            "container ship), police car (a black and white patrol car), scooter (a Vespa-style motor scooter), pram "
+            "(a three-wheeled jogging stroller), hot air balloon (blue with zigzag bands), hotel (a pink seaside hotel"
+            " under a sign on its roof), tunnel (a road running into a concrete portal in a hillside), bus stop (a "
+            "wooden shelter), wheelbarrow (a wooden one heaped with cuttings), slide (a tower with a wavy chute), "
+            "sandbox (a sandpit in a tyre), ramp (a half pipe), ladder (an extension ladder), hurdle (a pole across "
+            "two cones), lawn mower (a push reel mower) and wheelchair (seen from the front).",
     "ambulance": "second pictures drawn for sketchbot (sb:) for vehicles, buildings and fixtures that had one: "
                  "ambulance (a box ambulance), fire engine (its ladder raised), tractor (red, with a front loader), "
                  "carriage (an open carriage, its hood folded), lawn mower (a ride-on mower), pram (a folding "
