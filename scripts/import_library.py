@@ -78,13 +78,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bird": (["birdie", "pigeon", "dove", "sparrow"], ["animal", "sky"], ["om:1F426", "om:1F54A", "om:E009"]),
     "boat": (["sailboat", "yacht", "speedboat", "canoe", "motorboat", "dinghy"], ["vehicle", "sea"],
              ["om:26F5", "om:1F6A4", "om:1F6E5", "om:1F6F6"]),
-    "ship": (["steamer", "liner", "ferry"], ["vehicle", "sea"], ["om:1F6A2", "om:1F6F3"]),
+    "ship": (["steamer", "liner", "ferry"], ["vehicle", "sea"], ["om:1F6A2", "om:1F6F3", "sb:container ship"]),
     "bottle": (["flask"], ["drink", "kitchen"], ["om:E0CB", "om:E0CC", "as:e_3s"]),
     "bus": (["coach", "minibus", "omnibus"], ["vehicle", "road"], ["om:1F68C", "om:1F690", "om:1F68D"]),
     "car": (["automobile", "sedan", "auto", "motorcar", "station wagon"], ["vehicle", "road"],
             ["om:1F697", "om:1F699", "om:1F3CE"]),
     "taxi": (["cab", "taxicab"], ["vehicle", "road", "car"], ["om:1F695", "om:1F696", "sb:black cab"]),
-    "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694"]),
+    "police car": (["patrol car", "cop car"], ["vehicle", "road", "car"], ["om:1F693", "om:1F694", "sb:patrol car"]),
     "cat": (["kitten", "kitty", "feline", "tomcat"], ["animal", "pet"], ["om:1F408", "om:1F408-200D-2B1B", "as:a_1s"]),
     "chair": (["seat", "stool"], ["furniture", "indoor"], ["om:1FA91", "om:E141", "sb:kitchen chair"]),
     "cow": (["calf", "bull", "ox", "cattle", "heifer"], ["animal", "farm"],
@@ -134,7 +134,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "frisbee": (["flying disc"], ["toy", "sport"], ["om:1F94F", "as:t_7s", "sb:flying frisbee"]),
     "kite": ([], ["toy", "sky"], ["om:1FA81", "as:t_13s", "sb:diamond kite"]),
     "balloon": (["balloons"], ["toy", "party"], ["om:1F388", "as:t_9s", "sb:heart balloon"]),
-    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon"]),
+    "hot air balloon": ([], ["sky", "vehicle"], ["as:s_1s", "sb:striped balloon", "sb:banded balloon"]),
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s", "sb:rescue helicopter"]),
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s", "sb:space rocket"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
@@ -153,9 +153,9 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "snake": (["serpent"], ["animal"], ["om:1F40D", "as:a_5s", "sb:coiled cobra"]),
     "owl": ([], ["animal", "bird"], ["om:1F989", "as:a_4s", "sb:barn owl"]),
     "duck": (["duckling"], ["animal", "bird"], ["om:1F986", "as:a_3s", "sb:resting duck"]),
-    "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s"]),
+    "slide": (["playground slide"], ["park", "playground"], ["om:1F6DD", "as:p_1s", "sb:wavy slide"]),
     "swing": (["swings", "swing set"], ["park", "playground"], ["as:p_4s", "sb:swing set", "sb:tyre swing"]),
-    "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox"]),
+    "sandbox": (["sandpit"], ["park", "playground"], ["as:p_2s", "sb:wooden sandbox", "sb:tyre sandbox"]),
     "grill": (["barbecue", "bbq"], ["park"], ["as:p_3s", "sb:trolley barbecue", "sb:gas grill"]),
     "tent": (["camping tent"], ["park", "camping"], ["om:26FA", "as:p_5s", "sb:dome tent"]),
     "fire": (["campfire", "bonfire", "flame"], ["camping"], ["om:1F525", "as:t_14s", "sb:fire pit"]),
@@ -208,7 +208,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fire engine": (["fire truck", "firetruck"], ["vehicle", "road"],
                     ["om:1F692", "sb:ladder fire engine", "sb:vintage fire engine"]),
     "tram": (["streetcar", "trolley"], ["vehicle", "road"], ["om:1F68A", "om:1F68B", "sb:heritage tram"]),
-    "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"], ["om:1F6F4", "om:1F6F5"]),
+    "scooter": (["kick scooter", "motor scooter", "moped", "vespa"], ["vehicle", "road"],
+                ["om:1F6F4", "om:1F6F5", "sb:vespa scooter"]),
     "skateboard": (["skate board"], ["sport", "toy"], ["om:1F6F9", "sb:red skateboard", "sb:longboard from above"]),
     "skis": (["ski"], ["sport"], ["om:1F3BF", "sb:skis", "sb:skis lying flat"]),
     "traffic light": (["traffic signal", "stoplight"], ["road"],
@@ -265,12 +266,12 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "guitar": ([], ["music"], ["om:1F3B8", "sb:acoustic guitar", "sb:upright classical guitar"]),
     "book": (["books", "novel"], ["indoor"], ["om:1F4D5", "om:1F4D6", "om:1F4DA"]),
     "basket": ([], ["indoor"], ["om:1F9FA", "sb:picnic basket", "sb:laundry basket"]),
-    "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder"]),
+    "ladder": ([], ["tool"], ["om:1FA9C", "sb:step ladder", "sb:extension ladder"]),
     "broom": ([], ["tool"], ["om:1F9F9", "sb:push broom", "sb:angle broom"]),
-    "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow"]),
-    "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower"]),
+    "wheelbarrow": ([], ["tool", "garden"], ["om:E344", "sb:blue wheelbarrow", "sb:wooden wheelbarrow"]),
+    "lawn mower": (["mower"], ["tool", "garden"], ["om:E343", "sb:ride-on mower", "sb:reel mower"]),
     "shopping cart": (["trolley cart", "cart"], ["city"], ["om:1F6D2", "sb:shopping trolley", "sb:full shopping cart"]),
-    "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327"]),
+    "wheelchair": ([], ["vehicle"], ["om:1F9BD", "om:E327", "sb:wheelchair from the front"]),
     # --- drawn for sketchbot: COCO objects OpenMoji has no whole picture of ---
     "fire hydrant": (["hydrant", "fireplug", "fire plug", "water hydrant"], ["road", "city", "street"],
                      ["sb:fire hydrant", "sb:yellow hydrant", "sb:silver hydrant"]),
@@ -323,7 +324,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "carriage": (["horse drawn carriage", "horse-drawn carriage", "stagecoach"],
                  ["vehicle", "road"], ["sb:carriage", "sb:open carriage", "sb:golden coach"]),
     "pram": (["baby carriage", "stroller", "pushchair", "baby buggy", "perambulator"],
-             ["vehicle", "people"], ["sb:pram", "sb:folding pushchair"]),
+             ["vehicle", "people"], ["sb:pram", "sb:folding pushchair", "sb:jogging stroller"]),
     "license plate": (["licence plate", "number plate", "registration plate"], ["vehicle", "road"],
                       ["sb:license plate", "sb:yellow license plate", "sb:square motorcycle plate"]),
     "cutting board": ([], ["kitchen"],
@@ -392,11 +393,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "grasshopper": (["locust"], ["animal", "insect"], ["om:1F997", "sb:brown locust", "sb:grasshopper from above"]),
     "tablet": (["ipad"], ["electronics"], ["om:E1CC", "sb:upright tablet", "sb:landscape tablet"]),
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase", "sb:leather satchel briefcase"]),
-    "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower"]),
+    "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower", "sb:seaside hotel"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
     "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
     "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate", "sb:salad in a wooden bowl"]),
-    "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp"]),
+    "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp", "sb:half pipe"]),
     "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries", "sb:basket of fries"]),
     "fireplace": (["hearth"], ["indoor", "furniture"],
                   ["sb:fireplace", "sb:stone fireplace", "sb:white mantel fireplace"]),
@@ -406,13 +407,13 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "branch": (["twig", "bough"], ["plant", "park"], ["sb:branch", "sb:leafy branch", "sb:blossom branch"]),
     "dock": (["pier", "jetty", "wharf"], ["sea"], ["sb:dock", "sb:stone quay", "sb:floating jetty"]),
     "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin", "sb:twin silos"]),
-    "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
-    "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel"]),
+    "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence", "sb:cone hurdle"]),
+    "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel", "sb:road tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift", "sb:gift bag"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
-    "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
+    "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter", "sb:wooden bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
@@ -461,6 +462,9 @@ FACING: dict[str, str] = {
         "sb:black swan", "sb:sitting tiger", "sb:sea turtle", "sb:hermit crab", "sb:resting goose",
         "sb:spotted fawn",
         "sb:crawling baby",  # third pictures, round thirds8: the baby crawls head first to the left
+        # third pictures, round thirds11: the container ship's bow, the patrol car's and the scooter's fronts, the
+        # jogging stroller's front wheel (pushed from its handle on the right)
+        "sb:container ship", "sb:patrol car", "sb:vespa scooter", "sb:jogging stroller",
         # Unicode's running person runs to the left, as the walking one walks
         "om:1F3C3", "om:1F3C3-200D-2642-FE0F", "om:1F3C3-200D-2640-FE0F",
         # the seated people look left, the way the mounts face, so most of them need no mirroring
@@ -494,8 +498,10 @@ FACING: dict[str, str] = {
         "as:hb0_0s", "as:hb1_0s", "as:hb0_11s", "as:hb1_11s",
         "om:2708", "om:1F6E9", "as:s_7s", "om:1F681", "as:s_0s", "om:1F680", "om:1FA91",
         "sb:blue wheelbarrow",  # it goes the way of its wheel
+        "sb:wooden wheelbarrow",  # as the blue one (third pictures, round thirds11)
         "sb:wagon",  # the little wagon goes the way of its pull handle
         "om:E343",  # the push mower is pushed from its handle on the left
+        "sb:reel mower",  # so is the reel mower (third pictures, round thirds11)
         "sb:rescue helicopter",  # its nose on the right, as the other helicopters (third pictures, round thirds7)
         "om:1FACD",  # OpenMoji's orca leaps to the right (the whale's others face left)
     ), "right"),
@@ -571,6 +577,7 @@ SEAT: dict[str, tuple[float, float, float]] = {
     "om:1F6B2": (41.0, 48.0, 24.75), "sb:bicycle": (36.0, 48.0, 21.0), "sb:bmx bike": (40.0, 50.0, 27.0),
     "om:1F3CD": (36.0, 50.0, 30.5), "sb:motorcycle": (29.0, 44.0, 27.0), "sb:dirt bike": (31.0, 52.0, 25.0),
     "om:1F6F4": (28.0, 50.0, 51.0), "om:1F6F5": (40.0, 57.0, 28.5),
+    "sb:vespa scooter": (41.0, 58.0, 31.0),  # its saddle (third pictures, round thirds11)
     # a bed's line is the top of its blanket between the headboard and the footboard, where one lies on the bed
     # (the pillow at the headboard end is a little higher: the lying figures' heads are too)
     "om:1F6CF": (8.0, 65.0, 29.7), "sb:bed": (13.0, 60.0, 32.0),
@@ -581,6 +588,7 @@ SEAT: dict[str, tuple[float, float, float]] = {
     # (a sloping deck: the stretch near one height, the speedboat's behind its windscreen, the motor boat's middle)
     "om:26F5": (18.0, 56.0, 39.3), "om:1F6A4": (12.0, 36.0, 36.6), "om:1F6E5": (20.0, 44.0, 40.2),
     "om:1F6F6": (10.0, 62.0, 26.4), "om:1F6A2": (33.0, 45.0, 24.6), "om:1F6F3": (16.0, 56.0, 30.0),
+    "sb:container ship": (5.0, 16.0, 37.0),  # the foredeck before the containers (round thirds11)
     # dishes and boards seen from above the front: what is on them rests on the face they show, not on the top
     # of the picture, which is the back rim ("a sandwich on a plate" stood on the far edge, above the dish). Their
     # line is the row six tenths of the way from the back rim's outer edge to the front rim down the middle column
@@ -635,6 +643,7 @@ WINDOWS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
                          (44.25, 25.25, 5.5, 7.5), (55.25, 25.25, 5.5, 7.5)),
     "sb:blue tractor": ((42.25, 18.25, 15.5, 11.5),),
     "sb:battenburg ambulance": ((17.5, 23.25, 9.25, 7.5),),
+    "sb:patrol car": ((29, 29, 7, 5), (41, 29, 6, 5)),
 }
 
 #: Pictures that show only the head of what they stand for (OpenMoji's lion, frog, fox and wolf, second to the
@@ -768,7 +777,14 @@ NOTES = {
     "pottery": "om:1F3FA is OpenMoji's amphora, a piece of pottery ('amphora' itself stays the vase's synonym).",
     "meat": "om:1F969 is a cut of meat (a steak), om:1F356 meat on a bone.",
     "bus stop": "om:1F68F is a bus stop sign on its post, without a shelter; sb:bus shelter is a shelter with its "
-                "sign.",
+                "sign; sb:wooden bus shelter a wooden country shelter, its sign on a post beside it.",
+    "ship": "third pictures (round thirds11) drawn for sketchbot (sb:), another kind or view of each: ship (a "
+            "container ship), police car (a black and white patrol car), scooter (a Vespa-style motor scooter), pram "
+            "(a three-wheeled jogging stroller), hot air balloon (blue with zigzag bands), hotel (a pink seaside hotel"
+            " under a sign on its roof), tunnel (a road running into a concrete portal in a hillside), bus stop (a "
+            "wooden shelter), wheelbarrow (a wooden one heaped with cuttings), slide (a tower with a wavy chute), "
+            "sandbox (a sandpit in a tyre), ramp (a half pipe), ladder (an extension ladder), hurdle (a pole across "
+            "two cones), lawn mower (a push reel mower) and wheelchair (seen from the front).",
     "ambulance": "second pictures drawn for sketchbot (sb:) for vehicles, buildings and fixtures that had one: "
                  "ambulance (a box ambulance), fire engine (its ladder raised), tractor (red, with a front loader), "
                  "carriage (an open carriage, its hood folded), lawn mower (a ride-on mower), pram (a folding "
@@ -4134,6 +4150,212 @@ SKETCHBOT_SVGS.update({
          ("#6a462f", 'path d="M36 38c-2 2-2.5 5-1.5 7 2-1 2.5-4 1.5-7z"'),
          ("#6a462f", 'path d="M36 47c2 2 2.5 5 1.5 7-2-1-2.5-4-1.5-7z"')],
         'path d="M36 14v22"'),
+})
+
+
+# --- third pictures, round thirds11 (issue 12: "a second and third picture for every label that has one", so that
+# "replace the X" has something to switch to twice): another kind of each of these vehicles, places and things of
+# the park, drawn for sketchbot in the house style (closed outlines over a solid silhouette, 72 x 72 like
+# OpenMoji); vehicles in profile have their front where the label's others have it (FACING).
+def _thirds11_band(w, y0: float, y1: float, lo, hi, n: int = 24) -> str:
+    """The part of an outline of half-width w(y) about x = 36 between two edges across it, lo(x) above and hi(x)
+    below (functions of x, for a zigzag band), from y0 to y1 where the edges meet the sides: a band of a balloon's
+    envelope as one closed path whose sides lie on the envelope's outline (an element without paint)."""
+    def side(sign: float, a: float, b: float) -> list[tuple[float, float]]:
+        return [(36 + sign * w(a + (b - a) * k / n), a + (b - a) * k / n) for k in range(n + 1)]
+    xl, xr = 36 - w(y0), 36 + w(y0)
+    top = [(xl + (xr - xl) * k / n, lo(xl + (xr - xl) * k / n)) for k in range(n + 1)]
+    xl1, xr1 = 36 - w(y1), 36 + w(y1)
+    bottom = [(xr1 - (xr1 - xl1) * k / n, hi(xr1 - (xr1 - xl1) * k / n)) for k in range(n + 1)]
+    pts = top + side(1, lo(xr), hi(xr1))[1:] + bottom[1:] + side(-1, hi(xl1), lo(xl))[1:]
+    return 'path d="M' + "L".join(f"{_coord(x)} {_coord(y)}" for x, y in pts) + 'z"'
+
+
+def _thirds11_envelope(y: float) -> float:
+    """The half-width of the banded balloon's envelope at height y: a round crown down to y = 28, then a taper to
+    its mouth at y = 52."""
+    if y <= 28:
+        return math.sqrt(max(0.0, 24.0 ** 2 - (y - 28) ** 2))
+    t = (y - 28) / 24
+    return 24 - 17 * (3 * t * t - 2 * t * t * t)
+
+
+def _thirds11_zigzag(y: float, depth: float, teeth: int = 6):
+    """An edge across the balloon at height y, zigzagging ``depth`` up and down, ``teeth`` points across."""
+    def edge(x: float) -> float:
+        u = ((x - 12) / 48 * teeth) % 1
+        return y + depth * (abs(2 * u - 1) * 2 - 1)
+    return edge
+
+
+def _thirds11_spokes(cx: float, cy: float, r0: float, r1: float, n: int, phase: float = 0.0) -> str:
+    """n spokes of a wheel from radius r0 to r1 about (cx, cy), as one path (an element without paint)."""
+    return 'path d="' + "".join(
+        f"M{_coord(cx + r0 * math.cos(t))} {_coord(cy + r0 * math.sin(t))}"
+        f"L{_coord(cx + r1 * math.cos(t))} {_coord(cy + r1 * math.sin(t))}"
+        for t in (phase + 2 * math.pi * k / n for k in range(n))) + '"'
+
+
+def _thirds11_chute(x0: float, y0: float, x1: float, y1: float, waves: int, amp: float, depth: float,
+                    n: int = 40) -> str:
+    """A wavy slide's chute seen from the side: a band ``depth`` thick whose top runs from (x0, y0) down to (x1, y1)
+    in ``waves`` humps of ``amp``, flat for its last tenth where one lands (an element without paint)."""
+    top = []
+    for k in range(n + 1):
+        t = k / n
+        x = x0 + (x1 - x0) * t
+        s = min(t / 0.9, 1.0)
+        top.append((x, y0 + (y1 - y0) * s - amp * math.sin(math.pi * waves * s) * (1 if s < 1 else 0)))
+    pts = top + [(x, y + depth) for x, y in reversed(top)]
+    return 'path d="M' + "L".join(f"{_coord(x)} {_coord(y)}" for x, y in pts) + 'z"'
+
+
+SKETCHBOT_SVGS.update({
+    "container ship": _art(  # a container ship, bow on the left: a blue hull over a red boot-topping, two stacks
+        # of coloured containers on the deck, the white bridge and the funnel at the stern
+        [("#3f3f3f", 'path d="M55 9H62V13H55z"'), ("#d22f27", 'path d="M55 13H62V22H55z"'),
+         ("#ffffff", 'path d="M50 22H66V38H50z"'), ("#92d3f5", 'path d="M52 25H64V29H52z"'),
+         *((c, f'path d="M{x} {y}h12v7h-12z"') for c, x, y in (
+             ("#e27022", 18, 31), ("#5c9e31", 30, 31), ("#1e50a0", 18, 24), ("#f1b31c", 30, 24))),
+         ("#d22f27", 'path d="M42 31h7v7h-7z"'),
+         ("#1e50a0", 'path d="M2 38H68V52H11z"'), ("#d22f27", 'path d="M8.9 48H68V52H11z"')],
+        'path d="M56 33H62V38"'),
+    "patrol car": _art(  # a black and white patrol car, front on the left: black bonnet and boot, white doors
+        # and roof, a red and blue light bar, a gold star on the front door
+        [("#d22f27", 'path d="M30 21H37.5V25H30z"'), ("#1e50a0", 'path d="M37.5 21H45V25H37.5z"'),
+         ("#ffffff", 'path d="M3 50V41C3 38 5 36 8 36H18L25 27C26 25.5 27.5 25 29 25H46C48 25 49 25.5 50 27L56 36H64'
+                     'C66.5 36 68 38 68 41V50H64.5A7.5 7.5 0 0 0 49.5 50H22.5A7.5 7.5 0 0 0 7.5 50z"'),
+         ("#3f3f3f", 'path d="M3 50V41C3 38 5 36 8 36H23V50H22.5A7.5 7.5 0 0 0 7.5 50z"'),
+         ("#3f3f3f", 'path d="M49 36H64C66.5 36 68 38 68 41V50H64.5A7.5 7.5 0 0 0 49.5 50H49z"'),
+         ("#92d3f5", 'path d="M28 28H37V35H21z"'), ("#92d3f5", 'path d="M40 28H47.5L52.5 35H40z"'),
+         ("#f1b31c", 'path d="M31 38.5L32.2 41.3L35.2 41.5L32.9 43.4L33.6 46.3L31 44.7L28.4 46.3L29.1 43.4L26.8 41.5'
+                     'L29.8 41.3z"'),
+         ("#3f3f3f", 'circle cx="15" cy="50" r="6.5"'), ("#d0cfce", 'circle cx="15" cy="50" r="2.5"'),
+         ("#3f3f3f", 'circle cx="57" cy="50" r="6.5"'), ("#d0cfce", 'circle cx="57" cy="50" r="2.5"')],
+        'path d="M38.5 36V50"'),
+    "vespa scooter": _art(  # a classic Italian motor scooter, front on the left: a rounded light blue body, a leg
+        # shield, a round headlamp on the handlebars, a brown saddle, small wheels under rounded fenders
+        # (each part ends where the next begins: the pen draws no hidden edge)
+        [("#3f3f3f", 'circle cx="14" cy="55" r="7"'), ("#d0cfce", 'circle cx="14" cy="55" r="2.5"'),
+         ("#3f3f3f", 'circle cx="53" cy="55" r="7"'), ("#d0cfce", 'circle cx="53" cy="55" r="2.5"'),
+         ("#61b2e4", 'path d="M25.5 50H33.5V55H25.5z"'),
+         ("#61b2e4", 'path d="M33 55C33 43 40 37 50 37C58 37 64 42 64 49V55H61A8 8 0 0 0 45 55z"'),
+         ("#61b2e4", 'path d="M2.5 55A11.5 11.5 0 0 1 25.5 55H22A8 8 0 0 0 6 55z"'),
+         ("#61b2e4", 'path d="M18.5 44.4L22 22H28L25.5 50A11.5 11.5 0 0 0 18.5 44.4z"'),
+         ("#3f3f3f", 'path d="M15 19H31V22H15z"'), ("#fcea2b", 'circle cx="23" cy="15.5" r="3.5"'),
+         ("#6a462f", 'path d="M39 37C39 34 41 32 44 32H58C60 32 61 33 61 35V37z"')],
+        'path d="M46 44C52 44 57 46 59 50"'),
+    "jogging stroller": _art(  # a three-wheeled jogging pushchair, front on the left: a big front wheel on a long
+        # fork, an orange hood over a dark seat, the push handle up on the right, a big rear wheel
+        [("#3f3f3f", 'circle cx="52" cy="56" r="9"'), ("#d0cfce", 'circle cx="52" cy="56" r="3"'),
+         ("#3f3f3f", 'circle cx="14" cy="57" r="8"'), ("#d0cfce", 'circle cx="14" cy="57" r="2.5"'),
+         ("#9b9b9a", _limb([(14, 57), (29.8, 46.6)], 3.0)),
+         ("#9b9b9a", _limb([(47.8, 29.5), (60, 11)], 3.0)), ("#3f3f3f", _limb([(56, 10), (67, 10)], 4.0)),
+         ("#3f3f3f", 'path d="M25 31H46L51 46H31z"'),
+         ("#e27022", 'path d="M22 32C22 21 30 13 43 13L47 32z"')],
+        'path d="M52 56L47.5 47"'),
+    "banded balloon": _art(  # a hot air balloon in blue with a white and a yellow zigzag band round it, a red skirt
+        # down to a wicker basket
+        [("#6a462f", 'path d="M30 57H42V66H30z"'), ("#d22f27", 'path d="M29 51H43L41 57H31z"'),
+         ("#1e50a0", _thirds11_band(_thirds11_envelope, 4, 52, lambda x: 4 - 0 * x, lambda x: 52 - 0 * x, n=40)),
+         ("#ffffff", _thirds11_band(_thirds11_envelope, 17, 23, _thirds11_zigzag(17, 2.5), _thirds11_zigzag(23, 2.5))),
+         ("#fcea2b", _thirds11_band(_thirds11_envelope, 30, 36, _thirds11_zigzag(30, 2.5), _thirds11_zigzag(36, 2.5)))],
+        'path d="M30 61.5H42"'),
+    "seaside hotel": _art(  # a pink seaside hotel: a yellow HOTEL sign on its roof, rows of windows over white
+        # balconies, a red canopy over its glass door
+        [("#3f3f3f", 'path d="M22 15H25V19H22zM47 15H50V19H47z"'),
+         ("#fcea2b", 'path d="M17 3H55V15H17z"'),
+         ("#ffb3c1", 'path d="M8 19H64V66H8z"'),
+         *(("#92d3f5", f'path d="M{x} {y}h7v7h-7z"') for x in (13, 25, 40, 52) for y in (23, 36)),
+         *(("#ffffff", f'path d="M{x - 1} {y + 7}h9v3h-9z"') for x in (13, 25, 40, 52) for y in (23, 36)),
+         ("#92d3f5", 'path d="M29 53H43V66H29z"'), ("#d22f27", 'path d="M24 49H48L51 54H21z"'),
+         ("#92d3f5", 'path d="M12 53H20V60H12zM52 53H60V60H52z"')],
+        'path d="M20 6.5V11.5M24 6.5V11.5M20 9H24"|path d="M27 6.5H31V11.5H27z"|path d="M34 6.5H38M36 6.5V11.5"|'
+        'path d="M45 6.5H41V11.5H45M41 9H44"|path d="M48 6.5V11.5H52"|path d="M36 54V66"'),
+    "road tunnel": _art(  # a road tunnel: a concrete portal set in a green hillside, the road running into the
+        # dark mouth with its centre line, a row of yellow lights over the mouth
+        # (the hillside is drawn round the portal, not behind it: the pen draws no hidden edge)
+        [("#5c9e31", 'path d="M2 56C4 32 18 14 36 14S68 32 70 56H60V21H12V56z"'),
+         ("#d0cfce", 'path d="M12 21H60V56H12z"'),
+         ("#3f3f3f", 'path d="M21 56V40C21 33 27 30 36 30S51 33 51 40V56z"'),
+         ("#9b9b9a", 'path d="M3 68L21 56H51L69 68z"'),
+         *(("#fcea2b", f'circle cx="{x}" cy="25.5" r="1.8"') for x in (20, 28, 36, 44, 52))],
+        'path d="M36 58V60.5M36 63.5V67"'),
+    "wooden bus shelter": _art(  # a country bus shelter: a wooden shed, open at the front, under a pitched red roof,
+        # a bench inside, a round bus stop sign on a post at its side
+        [("#6a462f", 'path d="M4 30H48V64H4z"'), ("#3f3f3f", 'path d="M9 34H43V64H9z"'),
+         ("#a57939", 'path d="M11 48H41V52H11z"'), ("#a57939", 'path d="M13 52H16V58H13zM36 52H39V58H36z"'),
+         ("#d22f27", 'path d="M1 31L12 16H40L51 31z"'),
+         ("#9b9b9a", 'path d="M57 26H60V66H57z"'), ("#fcea2b", 'circle cx="58.5" cy="18" r="9"'),
+         ("#5c9e31", 'circle cx="58.5" cy="18" r="5.5"')],
+        'path d="M56.5 15V21M60.5 15V21M56.5 18H60.5"|path d="M2 64H70"'),
+    "wooden wheelbarrow": _art(  # a wooden wheelbarrow heaped with green garden cuttings: a plank tray, a spoked
+        # wooden wheel in front on the right, the handles behind on the left, a leg
+        # (each part ends where the next begins: the pen draws no hidden edge)
+        [("#6a462f", 'path d="M4.84 25.47L14.35 30.7L17.1 36.2L3.16 28.53A1.75 1.75 0 0 1 4.84 25.47z"'),
+         ("#6a462f", 'path d="M22 46H25.5L24.5 59H21.5z"'), ("#6a462f", 'path d="M46.5 46H51L53.6 48.6L51 51z"'),
+         ("#a57939", 'circle cx="58" cy="55" r="8"'), ("#6a462f", 'circle cx="58" cy="55" r="2.5"'),
+         ("#5c9e31", _t6_mound(37, 26, 23, 10, 5, 0.12)),
+         ("#a57939", 'path d="M12 26H62L54 46H22z"')],
+        'path d="M15.5 33H59.2M18.75 39.5H56.6"|' + _thirds11_spokes(58, 55, 2.5, 6.5, 6, 0.3)),
+    "wavy slide": _art(  # a playground tower slide: a wooden tower under a red roof, a ladder up its side, a
+        # yellow wavy chute down to the right
+        [("#d22f27", 'path d="M4 16L16 4L28 16z"'),
+         ("#a57939", 'path d="M7 16H10V30H7zM22 16H25V30H22z"'),
+         ("#a57939", 'path d="M5 30H27V64H5z"'),
+         ("#f1b31c", _thirds11_chute(27, 30, 68, 60, 2, 4, 5))],
+        'path d="M10 36H22M10 43H22M10 50H22M10 57H22"|path d="M10 36V64M22 36V64"'),
+    "tyre sandbox": _art(  # a sandpit in a big tractor tyre seen from above the front, full of sand, a red bucket
+        # and a blue spade in it
+        [("#3f3f3f", 'ellipse cx="36" cy="47" rx="32" ry="16"'),
+         ("#f1b31c", 'ellipse cx="36" cy="45" rx="23" ry="9"'),
+         ("#d22f27", 'path d="M22 40H33L31.5 50H23.5z"'),
+         ("#a57939", _limb([(38, 49.5), (47.8, 44.3)], 2.5)),
+         ("#1e50a0", 'path d="M46.5 41.5L52 39.5L55 44.5L49.5 47z"')],
+        'path d="M22 40C22 36 33 36 33 40"|path d="M10 52L13 55M19 57L21 60.5M29 59L30 62M43 59L42 62M53 57L51 60.5'
+        'M62 52L59 55"'),
+    "half pipe": _art(  # a skateboard half pipe from the side: two curved walls, a steel deck on both tops, a
+        # wooden frame under them
+        [("#a57939", 'path d="M4 64V22H12C12 46 20 58 32 58H40C52 58 60 46 60 22H68V64z"'),
+         ("#9b9b9a", 'path d="M2 19H12V22H2zM60 19H70V22H60z"')],
+        'path d="M8 22V64M64 22V64"|path d="M8 40L14 46M64 40L58 46"|path d="M2 64H70"'),
+    "extension ladder": _art(  # an aluminium extension ladder standing upright: its fly section in front of the
+        # base section and pulled up out of it, rungs in line, black rubber feet
+        [*(("#d0cfce", f'path d="M{x} 28H{x + 5}V63H{x}z"') for x in (15, 52)),
+         *(("#3f3f3f", f'path d="M{x} 63H{x + 7}V68H{x}z"') for x in (14, 51)),
+         *(("#9b9b9a", f'path d="M20 {y}H52V{y + 3.5}H20z"') for y in (51, 58)),
+         *(("#d0cfce", f'path d="M{x} 3H{x + 5}V47H{x}z"') for x in (21, 46)),
+         *(("#9b9b9a", f'path d="M26 {y}H46V{y + 3.5}H26z"') for y in (9, 17, 25, 33, 41))]),
+    "cone hurdle": _art(  # a training hurdle: a red and white pole across two yellow cones (each cone drawn above
+        # and below the pole in front of it: the pen draws no hidden edge)
+        [*(("#fcea2b", f'path d="M{c} 18L{c + 4} 34H{c - 4}z"') for c in (16, 56)),
+         *(("#fcea2b", f'path d="M{c - 5} 38H{c + 5}L{c + 10} 58H{c + 12}V62H{c - 12}V58H{c - 10}z"')
+           for c in (16, 56)),
+         *((("#d22f27" if k % 2 == 0 else "#ffffff"), f'path d="M{8 + 8 * k} 34H{16 + 8 * k}V38H{8 + 8 * k}z"')
+           for k in range(7))]),
+    "reel mower": _art(  # a push reel mower seen from the front on the left: the near wheel, the cylinder of
+        # curved blades running back to the far wheel, a wooden handle up to the left with a T grip (the far wheel
+        # and the cylinder are fills: the pen draws only the edges that show)
+        [("#3f3f3f", 'circle cx="20" cy="52" r="11"'), ("#5c9e31", 'circle cx="20" cy="52" r="3.5"'),
+         ("#6a462f", _limb([(32.63, 40.49), (9.2, 11.5)], 3.0)),
+         ("#3f3f3f", _limb([(2.6, 14.44), (13.4, 5.56)], 3.5))],
+        'path d="M40.34 37.4A10 10 0 1 1 44.8 48.54"|path d="M26.33 43L47.77 34.43A6 6 0 0 1 52.23 45.57L30.79 54.15"|'
+        + "|".join(f'path d="M{_coord(20 + t * 0.9285 - 2.228)} {_coord(52 - t * 0.3714 - 5.571)}'
+                   f'L{_coord(20 + (t - 4) * 0.9285 + 2.228)} {_coord(52 - (t - 4) * 0.3714 + 5.571)}"'
+                   for t in (14, 18.5, 23, 27.5)),
+        fills=(("#3f3f3f", 'circle cx="50" cy="40" r="10"'),
+               ("#d0cfce", 'path d="M17.77 46.43L47.77 34.43A6 6 0 0 1 52.23 45.57L22.23 57.57A6 6 0 0 1 17.77 '
+                           '46.43z"'))),
+    "wheelchair from the front": _art(  # a manual wheelchair seen from the front: its two big wheels leaning in at
+        # the top, a blue sling seat and back between the frame's push handles, footplates and casters
+        [*(("#3f3f3f", f'ellipse cx="{x}" cy="46.5" rx="3.5" ry="20.5" transform="rotate({a} {x} 46.5)"')
+           for x, a in ((12.5, 5), (59.5, -5))),
+         *(("#9b9b9a", f'path d="M{x} 12H{x + 3}V58H{x}z"') for x in (17.5, 51.5)),
+         *(("#3f3f3f", f'path d="M{x} 7H{x + 4}V12H{x}z"') for x in (17, 51)),
+         ("#1e50a0", 'path d="M20.5 14H51.5V36H20.5z"'), ("#61b2e4", 'path d="M20.5 36H51.5V44H20.5z"'),
+         *(("#9b9b9a", f'path d="M{x} 44H{x + 3}V58H{x}z"') for x in (26, 43)),
+         *(("#3f3f3f", f'path d="M{x} 58H{x + 12}V62H{x}z"') for x in (20.5, 39.5)),
+         *(("#3f3f3f", f'path d="M{x} 62H{x + 4}V67H{x}z"') for x in (17, 51))]),
 })
 
 

@@ -113,6 +113,13 @@ THIRDS = {
     "butterfly": "sketchbot-butterfly-with-folded-wings",
     "bee": "sketchbot-bee-from-above",
     "snail": "sketchbot-pond-snail",
+    # labels outside COCO that had two, round thirds11: vehicles, places and things of the park
+    "ship": "sketchbot-container-ship", "police car": "sketchbot-patrol-car", "scooter": "sketchbot-vespa-scooter",
+    "pram": "sketchbot-jogging-stroller", "hot air balloon": "sketchbot-banded-balloon",
+    "hotel": "sketchbot-seaside-hotel", "tunnel": "sketchbot-road-tunnel", "bus stop": "sketchbot-wooden-bus-shelter",
+    "wheelbarrow": "sketchbot-wooden-wheelbarrow", "slide": "sketchbot-wavy-slide", "sandbox": "sketchbot-tyre-sandbox",
+    "ramp": "sketchbot-half-pipe", "ladder": "sketchbot-extension-ladder", "hurdle": "sketchbot-cone-hurdle",
+    "lawn mower": "sketchbot-reel-mower", "wheelchair": "sketchbot-wheelchair-from-the-front",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
@@ -121,6 +128,7 @@ THIN = {
     "sketchbot-humpback-footbridge", "sketchbot-iron-railings", "sketchbot-leaning-palm-tree",
     "sketchbot-rain-shower", "sketchbot-striped-pole", "sketchbot-twin-lamp-post",
     "sketchbot-grasshopper-from-above",  # six thin legs and two feelers, as the brown locust's
+    "sketchbot-extension-ladder",  # rails and rungs, as the step ladder's (round thirds11)
 }
 #: Taken as OpenMoji draws it: Mount Fuji's line art outlines about half of its colour (its snow and slopes).
 AS_DRAWN = {"openmoji-1F5FB"}
