@@ -117,11 +117,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s", "sb:summer sun"]),
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
-    "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315"]),
+    "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315", "om:1F31B"]),
     "star": ([], ["sky"], ["om:2B50", "om:1F31F", "sb:twinkling star"]),
     "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
-    "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree"]),
+    "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree", "sb:apple harvest tree"]),
     "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree", "sb:leaning palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
@@ -216,7 +216,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fountain": ([], ["city"], ["om:26F2", "sb:tiered fountain", "sb:jet fountain"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
-    "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
+    "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus", "sb:prickly pear cactus"]),
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8", "sb:parasol mushroom"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1", "sb:two-storey house"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF", "sb:fairy-tale castle"]),
@@ -238,8 +238,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0", "sb:orange wedge"]),
     "pear": ([], ["food", "fruit"], ["om:1F350", "sb:pear", "sb:halved pear"]),
     "grapes": (["grape"], ["food", "fruit"], ["om:1F347", "sb:bunch of grapes", "sb:green grapes"]),
-    "strawberry": ([], ["food", "fruit"], ["om:1F353", "sb:strawberry"]),
-    "watermelon": ([], ["food", "fruit"], ["om:1F349", "sb:whole watermelon"]),
+    "strawberry": ([], ["food", "fruit"], ["om:1F353", "sb:strawberry", "sb:halved strawberry"]),
+    "watermelon": ([], ["food", "fruit"], ["om:1F349", "sb:whole watermelon", "sb:half watermelon"]),
     "broccoli": ([], ["food", "vegetable"], ["om:1F966", "sb:broccoli", "sb:broccoli spear"]),
     "carrot": ([], ["food", "vegetable"], ["om:1F955", "sb:carrot", "sb:bunch of carrots"]),
     "sandwich": ([], ["food"], ["om:1F96A", "sb:club sandwich", "sb:sub sandwich"]),
@@ -413,7 +413,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
     "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
-    "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
+    "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple", "sb:halved pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
     "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5", "om:1F4B0", "sb:bundle of banknotes"]),
@@ -4169,6 +4169,151 @@ SKETCHBOT_SVGS.update({
          ("#92d3f5", 'path d="M50 26C55 26 59 30 60 35H50z"'),
          ("#d22f27", 'path d="M30 36H64C63 42 59 46 54 46H34C31.8 46 30 44.2 30 42z"'),
          ("#3f3f3f", 'path d="M32 46H62V51H32z"')]),
+})
+
+
+# --- third pictures, round thirds10 (issue 12: "a second and third picture for every label that has one"): apple
+# tree, cactus, strawberry, watermelon, pineapple, ... each another kind or view of the thing than its two pictures,
+# added last to the label's candidates so "replace the X" twice reaches it. Most are layers of closed shapes
+# (_thirds10_layers): each is filled whole and the pen draws only what of its outline no later shape covers.
+
+
+def _thirds10_ellipse(cx: float, cy: float, rx: float, ry: float, rot: float = 0.0,
+                      n: int = 72) -> list[tuple[float, float]]:
+    """The outline of an ellipse turned ``rot`` degrees, as n points."""
+    a = math.radians(rot)
+    return [(cx + rx * math.cos(t) * math.cos(a) - ry * math.sin(t) * math.sin(a),
+             cy + rx * math.cos(t) * math.sin(a) + ry * math.sin(t) * math.cos(a))
+            for t in (2 * math.pi * k / n for k in range(n))]
+
+
+def _thirds10_arc(cx: float, cy: float, rx: float, ry: float, t0: float, t1: float,
+                  n: int = 36) -> list[tuple[float, float]]:
+    """Points along an ellipse's arc from angle t0 to t1 (degrees, clockwise on the page from the right)."""
+    return [(cx + rx * math.cos(math.radians(t0 + (t1 - t0) * k / n)),
+             cy + ry * math.sin(math.radians(t0 + (t1 - t0) * k / n))) for k in range(n + 1)]
+
+
+def _thirds10_scaled(points: list[tuple[float, float]], about: tuple[float, float], sx: float,
+                     sy: float | None = None) -> list[tuple[float, float]]:
+    sy = sx if sy is None else sy
+    return [(about[0] + (x - about[0]) * sx, about[1] + (y - about[1]) * sy) for x, y in points]
+
+
+def _thirds10_inside(poly: list[tuple[float, float]], pts: np.ndarray) -> np.ndarray:
+    """Which of the points (N x 2) lie inside the closed polygon (even-odd rule)."""
+    q = np.asarray(poly, dtype=float)
+    x0, y0, x1, y1 = q[:, 0], q[:, 1], np.roll(q[:, 0], -1), np.roll(q[:, 1], -1)
+    px, py = pts[:, :1], pts[:, 1:]
+    crosses = ((y0 > py) != (y1 > py)) & (px < x0 + (py - y0) * (x1 - x0) / np.where(y1 == y0, 1e-9, y1 - y0))
+    return crosses.sum(axis=1) % 2 == 1
+
+
+def _thirds10_poly(points: list[tuple[float, float]], closed: bool = True) -> str:
+    return 'path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in points) + ('z"' if closed else '"')
+
+
+def _thirds10_layers(parts: list[tuple[str, list[tuple[float, float]]]], details: str = "") -> tuple[str, str]:
+    """(colour layer, line layer) of closed shapes (fill, outline points) drawn in order, later on top: each is
+    filled whole, and its outline is drawn where no later shape covers it (the pen draws no hidden edge, and the
+    edge between two shapes is drawn once, by the one in front). details: inner lines, as for _art."""
+    fills, lines = [], []
+    for i, (fill, poly) in enumerate(parts):
+        fills.append((fill, _thirds10_poly(poly)))
+        ring = [*poly, poly[0]]
+        samples = [(x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n)
+                   for (x0, y0), (x1, y1) in zip(ring, ring[1:], strict=False)
+                   for n in (max(1, math.ceil(math.hypot(x1 - x0, y1 - y0) / 0.4)),) for k in range(n)]
+        pts = np.asarray(samples)
+        hidden = np.zeros(len(pts), dtype=bool)
+        for _, later in parts[i + 1:]:
+            hidden |= _thirds10_inside(later, pts)
+        if not hidden.any():
+            lines.append(_thirds10_poly(poly))
+            continue
+        start = int(np.argmax(hidden))  # walk round from a hidden point: each visible run is one open line
+        order = [*range(start, len(pts)), *range(start)]
+        run: list[tuple[float, float]] = []
+        for k in [*order, order[0]]:
+            if hidden[k]:
+                if len(run) > 1:
+                    lines.append(_thirds10_poly([*run, samples[k]], closed=False))
+                run = []
+            else:
+                run.append(samples[k] if run else samples[k - 1])
+                if len(run) == 1:
+                    run.append(samples[k])
+    return _art([], "|".join([*lines, *(el for el in details.split("|") if el.strip())]), fills=tuple(fills))
+
+
+def _thirds10_frill(cx: float, cy: float, rx: float, ry: float, waves: int,
+                    depth: float) -> list[tuple[float, float]]:
+    """An ellipse with ``waves`` round bumps on its edge (a tree's crown), as points."""
+    return [(cx + rx * f * math.cos(t), cy + ry * f * math.sin(t))
+            for t in (2 * math.pi * k / (waves * 12) for k in range(waves * 12))
+            for f in (1 + depth * abs(math.sin(waves * t / 2)),)]
+
+
+def _thirds10_circle(cx: float, cy: float, r: float) -> list[tuple[float, float]]:
+    return _thirds10_ellipse(cx, cy, r, r, n=36)
+
+
+_T10_STRAWBERRY = _bezier((36, 66), (22, 60), (10, 46), (12, 30), (13, 21), (22, 17), (36, 19), (50, 17), (59, 21),
+                          (60, 30), (62, 46), (50, 60), (36, 66), n=16)[:-1]
+
+SKETCHBOT_SVGS.update({
+    "apple harvest tree": _thirds10_layers(  # an apple tree at harvest: a wide crown full of red apples on a short
+        # trunk, two apples fallen in the grass on the left and a basket heaped with apples at its foot on the right
+        [("#a57939", [(31, 64), (33, 38), (39, 38), (41, 64)]),
+         ("#5c9e31", _thirds10_frill(36, 24, 31, 18, 10, 0.07)),
+         *(("#d22f27", _thirds10_circle(x, y, 3.3)) for x, y in
+           ((14, 22), (24, 14), (37, 10), (50, 14), (60, 23), (20, 32), (33, 24), (46, 28), (55, 35), (28, 37),
+            (42, 38))),
+         ("#d22f27", _thirds10_circle(13, 61, 3)), ("#d22f27", _thirds10_circle(21, 61.5, 2.5)),
+         *(("#d22f27", _thirds10_circle(x, y, 3.3)) for x, y in ((50.5, 55), (56, 54), (61.5, 55), (53.5, 51),
+                                                                  (59, 51))),
+         ("#f4aa41", [(46, 56), (66, 56), (63, 65), (49, 65)])],
+        "|".join(f'path d="M{x} {y - 3.3}l1-2"' for x, y in ((24, 14), (37, 10), (50, 14), (33, 24), (46, 28)))
+        + '|path d="M47.6 60.5H64.4"'),
+    "prickly pear cactus": _thirds10_layers(  # a prickly pear: flat oval pads grown one out of another, tufts of
+        # spines, red fruits on the rims of the top pads
+        [("#d22f27", _thirds10_ellipse(12.5, 5.5, 2.4, 3.2, -40)),
+         ("#d22f27", _thirds10_ellipse(19.5, 3.8, 2.4, 3.2, -10)), ("#d22f27", _thirds10_ellipse(52, 16, 2.4, 3.2, 20)),
+         ("#5c9e31", _thirds10_ellipse(18, 15, 6.5, 9.5, -30)),
+         ("#5c9e31", _thirds10_ellipse(28, 31, 8.5, 12.5, -18)), ("#5c9e31", _thirds10_ellipse(47, 31, 8, 12, 22)),
+         ("#5c9e31", _thirds10_ellipse(36, 50, 12, 15))],
+        "|".join(f'path d="M{x - .7} {y - .7}l1.4 1.4M{x + .7} {y - .7}l-1.4 1.4"' for x, y in
+                 ((30, 44), (42, 44), (36, 51), (29, 57), (43, 57), (36, 61), (26, 24), (31, 31), (24, 35),
+                  (17, 11), (19, 18), (46, 23), (49, 31), (44, 36)))),
+    "halved strawberry": _thirds10_layers(  # a strawberry cut in half from its leaves to its tip: the red skin round
+        # pink flesh, a white heart, the green leaves and stalk on top
+        [("#d22f27", _T10_STRAWBERRY),
+         ("#ffa7c0", _thirds10_scaled(_T10_STRAWBERRY, (36, 42), 0.84)),
+         ("#ffffff", _bezier((36, 27), (30, 34), (31, 47), (36, 55), (41, 47), (42, 34), (36, 27), n=12)[:-1]),
+         ("#5c9e31", [(35, 5), (38, 5), (38, 17), (35, 17)]),
+         ("#5c9e31", [(20, 23), (17, 15), (27, 17), (29, 10), (36, 15), (43, 10), (45, 17), (55, 15), (52, 23),
+                      (45, 21), (36, 23), (27, 21)])],
+        'path d="M27 33c1 3 2 7 2 11M45 33c-1 3-2 7-2 11M22 38c1 2 1.5 4 2 6M50 38c-1 2-1.5 4-2 6"'),
+    "half watermelon": _thirds10_layers(  # half a watermelon lying cut face up: the striped rind round the red face,
+        # a band of white, black pips
+        [("#5c9e31", [*_thirds10_arc(36, 36, 31, 27, 0, 180)]),
+         ("#b1cc33", _thirds10_ellipse(36, 36, 31, 11)),
+         ("#ffffff", _thirds10_ellipse(36, 36.4, 28.6, 9.4)),
+         ("#ea5a47", _thirds10_ellipse(36, 36.7, 26.4, 8.2)),
+         *(("#3f3f3f", _thirds10_ellipse(x, y, 1, 1.4, 20 if x > 36 else -20, n=16)) for x, y in
+           ((22, 34), (30, 32), (40, 32), (48, 34), (26, 39), (36, 37), (46, 39), (17, 37.5), (55, 37.5)))],
+        'path d="M13 53C18 49 20 50 22 48M22 60C28 54 30 52 32 49M40 62C43 57 45 53 46 48M55 56C57 52 57 50 58 47"'),
+    "halved pineapple": _thirds10_layers(  # a pineapple cut in half from its crown down: the yellow flesh and its
+        # pale core inside the rind, under the crown of spiky leaves
+        [("#5c9e31", _thirds10_ellipse(25, 18, 3, 10, -45)), ("#5c9e31", _thirds10_ellipse(47, 18, 3, 10, 45)),
+         ("#b1cc33", _thirds10_ellipse(30, 15, 3.2, 11, -20)), ("#b1cc33", _thirds10_ellipse(42, 15, 3.2, 11, 20)),
+         ("#5c9e31", _thirds10_ellipse(36, 13, 3.5, 12)),
+         ("#a57939", _thirds10_ellipse(36, 47, 19, 22)),
+         ("#fcea2b", _thirds10_ellipse(36, 47, 14, 17)),
+         ("#fcf3c8", _thirds10_ellipse(36, 47, 3, 15.5))],
+        "|".join(f'path d="M{_num(36 + 14 * math.cos(t))} {_num(47 + 17 * math.sin(t))}'
+                 f'L{_num(36 + 19 * math.cos(t))} {_num(47 + 22 * math.sin(t))}"'
+                 for t in (2 * math.pi * (k + 0.5) / 14 for k in range(14)))),
 })
 
 
