@@ -119,7 +119,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
     "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315", "om:1F31B"]),
     "star": ([], ["sky"], ["om:2B50", "om:1F31F", "sb:twinkling star"]),
-    "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch"]),
+    "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch", "sb:rainbow between clouds"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
     "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree", "sb:apple harvest tree"]),
     "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree", "sb:leaning palm tree"]),
@@ -341,7 +341,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage", "sb:hamster cage"]),
     "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup", "sb:halved boiled egg"]),
-    "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
+    "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk", "sb:celery in a glass"]),
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube", "sb:standing toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4", "sb:china cabinet"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon", "sb:covered wagon"]),
@@ -375,7 +375,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hippopotamus": (["hippo"], ["animal", "zoo"], ["om:1F99B", "sb:yawning hippo"]),
     "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard"]),
     "fire extinguisher": (["extinguisher"], ["indoor"], ["om:1F9EF", "sb:extinguisher with hose"]),
-    "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
+    "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet", "sb:bouquet of sunflowers"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer", "sb:bottle of beer"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack", "sb:tossed pancake"]),
@@ -407,7 +407,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel"]),
     "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
-    "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
+    "coin": ([], ["money"], ["om:1FA99", "sb:gold coin", "sb:stack of coins"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift", "sb:gift bag"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
@@ -4258,6 +4258,58 @@ def _thirds10_circle(cx: float, cy: float, r: float) -> list[tuple[float, float]
     return _thirds10_ellipse(cx, cy, r, r, n=36)
 
 
+def _thirds10_cloud(circles: list[tuple[float, float, float]], flat: float | None = None) -> list[tuple[float, float]]:
+    """The outline of a cloud: what of the circles' edges (cx, cy, r) lies outside every other circle, in order
+    round its middle (the circles make a shape every ray from the middle leaves once); cut flat at y = ``flat``."""
+    pts = []
+    for i, (cx, cy, r) in enumerate(circles):
+        for x, y in _thirds10_ellipse(cx, cy, r, r, n=90):
+            if all(math.hypot(x - ox, y - oy) >= orr - 1e-6 for j, (ox, oy, orr) in enumerate(circles) if j != i):
+                pts.append((x, min(y, flat) if flat is not None else y))
+    mx = sum(x for x, _ in pts) / len(pts)
+    my = sum(y for _, y in pts) / len(pts)
+    return sorted(pts, key=lambda p: math.atan2(p[1] - my, p[0] - mx))
+
+
+def _thirds10_coin(cx: float, top: float, rx: float, ry: float, thick: float) -> list[tuple[float, float]]:
+    """A coin lying flat seen from in front and above: its rim's band and the face on top, one outline."""
+    return [*_thirds10_arc(cx, top, rx, ry, 180, 360), *_thirds10_arc(cx, top + thick, rx, ry, 0, 180)]
+
+
+def _thirds10_limb(points: list[tuple[float, float]], width: float) -> list[tuple[float, float]]:
+    """The outline of a stalk or a twig ``width`` thick along a polyline, round at both ends, as points."""
+    r = width / 2
+    dirs = [((x1 - x0) / math.hypot(x1 - x0, y1 - y0), (y1 - y0) / math.hypot(x1 - x0, y1 - y0))
+            for (x0, y0), (x1, y1) in zip(points, points[1:], strict=False)]
+    normals = [(-dy, dx) for dx, dy in dirs]
+
+    def side(s: float) -> list[tuple[float, float]]:
+        out = []
+        for i, (x, y) in enumerate(points):
+            if i in (0, len(points) - 1):
+                nx, ny = normals[min(i, len(normals) - 1)]
+                out.append((x + s * r * nx, y + s * r * ny))
+            else:
+                (ax, ay), (bx, by) = normals[i - 1], normals[i]
+                k = s * r / (1 + ax * bx + ay * by)
+                out.append((x + k * (ax + bx), y + k * (ay + by)))
+        return out
+
+    def cap(x: float, y: float, d: tuple[float, float]) -> list[tuple[float, float]]:
+        a = math.atan2(d[1], d[0])  # half a circle round the end, from the left side to the right
+        return [(x + r * math.cos(a + math.pi / 2 - math.pi * k / 8),
+                 y + r * math.sin(a + math.pi / 2 - math.pi * k / 8)) for k in range(1, 8)]
+
+    (ex, ey), (sx, sy) = points[-1], points[0]
+    return [*side(1.0), *cap(ex, ey, dirs[-1]), *side(-1.0)[::-1], *cap(sx, sy, (-dirs[0][0], -dirs[0][1]))]
+
+
+def _thirds10_star(cx: float, cy: float, r0: float, r1: float, n: int, turn: float = 0.0) -> list[tuple[float, float]]:
+    """A star of n points between radii r1 (its tips) and r0 (between them): a jagged leaf seen face on."""
+    return [(cx + r * math.cos(a), cy + r * math.sin(a))
+            for k in range(2 * n) for r, a in (((r1 if k % 2 == 0 else r0), math.radians(turn) + math.pi * k / n),)]
+
+
 _T10_STRAWBERRY = _bezier((36, 66), (22, 60), (10, 46), (12, 30), (13, 21), (22, 17), (36, 19), (50, 17), (59, 21),
                           (60, 30), (62, 46), (50, 60), (36, 66), n=16)[:-1]
 
@@ -4314,6 +4366,35 @@ SKETCHBOT_SVGS.update({
         "|".join(f'path d="M{_num(36 + 14 * math.cos(t))} {_num(47 + 17 * math.sin(t))}'
                  f'L{_num(36 + 19 * math.cos(t))} {_num(47 + 22 * math.sin(t))}"'
                  for t in (2 * math.pi * (k + 0.5) / 14 for k in range(14)))),
+    "celery in a glass": _thirds10_layers(  # celery sticks standing in a glass of water, their leafy tops out of it
+        [*(("#5c9e31", _thirds10_star(x, y, 6.5, 11, 8, t)) for x, y, t in ((16, 13, -80), (36, 12, -90),
+                                                                               (56, 13, -100))),
+         ("#b1cc33", _thirds10_limb([(28, 50), (18, 17)], 8.5)), ("#b1cc33", _thirds10_limb([(44, 50), (54, 17)], 8.5)),
+         ("#b1cc33", _thirds10_limb([(36, 50), (36, 14)], 9)),
+         ("#eaf6fd", [(22, 40), (50, 40), (48, 66), (24, 66)]),
+         ("#92d3f5", [(22.6, 48), (49.4, 48), (48, 66), (24, 66)])],
+        'path d="M18.6 22l5.5 18M21.8 21l4.6 19M53.4 22l-5.5 18M50.2 21l-4.6 19M34 20v20M38 20v20"|'
+        'path d="M44 43l-1.5 19"'),
+    "bouquet of sunflowers": _thirds10_layers(  # three sunflowers on long stems, leaves among them, tied with a red
+        # ribbon
+        [("#5c9e31", _thirds10_limb([(20, 24), (35, 50), (30, 67)], 3.2)),
+         ("#5c9e31", _thirds10_limb([(52, 24), (37, 50), (42, 67)], 3.2)),
+         ("#5c9e31", _thirds10_limb([(36, 20), (36, 67)], 3.2)),
+         ("#5c9e31", _thirds10_ellipse(22, 44, 3.8, 9, -55)), ("#5c9e31", _thirds10_ellipse(50, 44, 3.8, 9, 55)),
+         *(f for cx, cy, r in ((19, 22, 12), (53, 22, 12), (36, 16, 13)) for f in (
+             ("#fcea2b", _thirds10_frill(cx, cy, r, r, 12, 0.22)), ("#6a462f", _thirds10_circle(cx, cy, r * 0.45)))),
+         ("#d22f27", [(29, 50), (36, 54), (43, 50), (43, 60), (36, 56), (29, 60)]),
+         ("#d22f27", _thirds10_circle(36, 55, 2.8))],
+        ""),
+    "rainbow between clouds": _thirds10_layers(  # a rainbow arched from one cloud to another
+        [*((fill, [*_thirds10_arc(36, 52, r, r, 180, 360), *_thirds10_arc(36, 52, r - 4, r - 4, 360, 180)])
+           for fill, r in (("#d22f27", 30), ("#f1b31c", 26), ("#fcea2b", 22), ("#5c9e31", 18), ("#61b2e4", 14))),
+         ("#ffffff", _thirds10_cloud([(6, 54, 5), (12, 49, 6.5), (19, 53, 5), (12, 57, 5)], flat=60)),
+         ("#ffffff", _thirds10_cloud([(53, 54, 5), (60, 49, 6.5), (67, 53, 4.5), (60, 57, 5)], flat=60))]),
+    "stack of coins": _thirds10_layers(  # gold coins stacked a little askew, the top one's face and rim
+        [*(("#f1b31c", _thirds10_coin(33 + dx, 58 - 5 * k, 20, 6, 4.5)) for k, dx in
+           enumerate((0, 2, -1, 1.5, -0.5, 1))),
+         ("#fcea2b", _thirds10_ellipse(34, 33, 20, 6)), ("#f1b31c", _thirds10_ellipse(34, 33, 14.5, 3.9))]),
 })
 
 
