@@ -138,7 +138,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s", "sb:rescue helicopter"]),
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s", "sb:space rocket"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
-    "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
+    "crown": ([], ["clothing"], ["om:1F451", "as:c_1s", "sb:imperial crown"]),
     "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s", "sb:round glasses"]),
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s", "sb:aviator sunglasses"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
@@ -406,7 +406,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin", "sb:twin silos"]),
     "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence"]),
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel"]),
-    "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
+    "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F", "sb:boarding pass"]),
     "coin": ([], ["money"], ["om:1FA99", "sb:gold coin", "sb:stack of coins"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift", "sb:gift bag"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
@@ -415,7 +415,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple", "sb:halved pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
-    "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
+    "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow", "sb:prize rosette"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5", "om:1F4B0", "sb:bundle of banknotes"]),
 }
 
@@ -4310,6 +4310,15 @@ def _thirds10_star(cx: float, cy: float, r0: float, r1: float, n: int, turn: flo
             for k in range(2 * n) for r, a in (((r1 if k % 2 == 0 else r0), math.radians(turn) + math.pi * k / n),)]
 
 
+def _thirds10_rounded(x0: float, y0: float, x1: float, y1: float, r: float, top: bool = True,
+                      bottom: bool = True) -> list[tuple[float, float]]:
+    """A rectangle with its top and/or bottom corners rounded to radius r, as points."""
+    return [*(_thirds10_arc(x1 - r, y1 - r, r, r, 0, 90, 6) if bottom else [(x1, y1)]),
+            *(_thirds10_arc(x0 + r, y1 - r, r, r, 90, 180, 6) if bottom else [(x0, y1)]),
+            *(_thirds10_arc(x0 + r, y0 + r, r, r, 180, 270, 6) if top else [(x0, y0)]),
+            *(_thirds10_arc(x1 - r, y0 + r, r, r, 270, 360, 6) if top else [(x1, y0)])]
+
+
 _T10_STRAWBERRY = _bezier((36, 66), (22, 60), (10, 46), (12, 30), (13, 21), (22, 17), (36, 19), (50, 17), (59, 21),
                           (60, 30), (62, 46), (50, 60), (36, 66), n=16)[:-1]
 
@@ -4395,6 +4404,39 @@ SKETCHBOT_SVGS.update({
         [*(("#f1b31c", _thirds10_coin(33 + dx, 58 - 5 * k, 20, 6, 4.5)) for k, dx in
            enumerate((0, 2, -1, 1.5, -0.5, 1))),
          ("#fcea2b", _thirds10_ellipse(34, 33, 20, 6)), ("#f1b31c", _thirds10_ellipse(34, 33, 14.5, 3.9))]),
+    "imperial crown": _thirds10_layers(  # a king's state crown: a red velvet cap under gold arches, an orb and a
+        # cross on top, jewels on its gold band and a white fur rim
+        [("#d22f27", _thirds10_arc(36, 46, 17, 27, 180, 360)),
+         ("#f1b31c", _thirds10_limb(_bezier((18, 46), (17, 30), (26, 19), (36, 18), n=10), 4)),
+         ("#f1b31c", _thirds10_limb(_bezier((54, 46), (55, 30), (46, 19), (36, 18), n=10), 4)),
+         ("#f1b31c", _thirds10_limb([(36, 46), (36, 18)], 4)),
+         ("#f1b31c", _thirds10_limb([(36, 3), (36, 11)], 2.6)),
+         ("#f1b31c", _thirds10_limb([(32.5, 6), (39.5, 6)], 2.6)),
+         ("#fcea2b", _thirds10_circle(36, 13.5, 4.2)),
+         ("#f1b31c", [(16, 44), (56, 44), (56, 55), (16, 55)]),
+         ("#61b2e4", _thirds10_ellipse(25, 49.5, 3, 2.6)), ("#d22f27", _thirds10_ellipse(36, 49.5, 3.4, 3)),
+         ("#5c9e31", _thirds10_ellipse(47, 49.5, 3, 2.6)),
+         ("#ffffff", _thirds10_rounded(13, 54, 59, 63, 3))]),
+    "prize rosette": _thirds10_layers(  # a blue prize ribbon: a pleated rosette round a gold middle, two tails
+        # hanging below it with notched ends
+        [("#1e50a0", [(29, 38), (37, 42), (31, 66), (27, 61.5), (22, 65)]),
+         ("#1e50a0", [(43, 38), (35, 42), (41, 66), (45, 61.5), (50, 65)]),
+         ("#61b2e4", _thirds10_frill(36, 27, 21, 21, 18, 0.09)),
+         ("#1e50a0", _thirds10_circle(36, 27, 13.5)),
+         ("#f1b31c", _thirds10_circle(36, 27, 9))],
+        "|".join(f'path d="M{_num(36 + 14.5 * math.cos(t))} {_num(27 + 14.5 * math.sin(t))}'
+                 f'L{_num(36 + 20.5 * math.cos(t))} {_num(27 + 20.5 * math.sin(t))}"'
+                 for t in (2 * math.pi * k / 18 for k in range(18))) + '|circle cx="36" cy="27" r="5.5"'),
+    "boarding pass": _thirds10_layers(  # a boarding pass: a white card under a blue band with a plane on it, lines
+        # of print, a tear-off stub with a barcode past a dotted line
+        [("#ffffff", _thirds10_rounded(4, 17, 68, 55, 3)),
+         ("#1e50a0", _thirds10_rounded(4, 17, 68, 28, 3, bottom=False)),
+         ("#ffffff", [(9, 21.8), (14, 21.8), (16.5, 18.8), (18.5, 18.8), (17.3, 21.8), (21, 21.8), (22.5, 22.8),
+                      (21, 23.8), (17.3, 23.8), (18.5, 26.8), (16.5, 26.8), (14, 23.8), (9, 23.8), (8, 20.5),
+                      (9.5, 20.5)])],
+        "|".join(f'path d="M50 {y}v1.6"' for y in (29.5, 33, 36.5, 40, 43.5, 47, 50.5))
+        + '|path d="M9 34h18M9 40h28M9 46h12M30 46h12"'
+        + "|" + "|".join(f'path d="M{x} 36v13"' for x in (55, 57, 60, 61.5, 64))),
 })
 
 
