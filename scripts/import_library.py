@@ -411,7 +411,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift", "sb:gift bag"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter"]),
-    "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
+    "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel", "sb:block of swiss cheese"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
     "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple", "sb:halved pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer"]),
@@ -4437,7 +4437,29 @@ SKETCHBOT_SVGS.update({
         "|".join(f'path d="M50 {y}v1.6"' for y in (29.5, 33, 36.5, 40, 43.5, 47, 50.5))
         + '|path d="M9 34h18M9 40h28M9 46h12M30 46h12"'
         + "|" + "|".join(f'path d="M{x} 36v13"' for x in (55, 57, 60, 61.5, 64))),
+    "block of swiss cheese": _thirds10_layers(  # a block of Swiss cheese seen from in front and above: its three
+        # faces, holes in each (the top's and the side's squashed as the faces are turned)
+        [("#f1b31c", [(7, 34), (50, 34), (50, 63), (7, 63)]),
+         ("#fcea2b", [(7, 34), (21, 19), (65, 19), (50, 34)]),
+         ("#f4aa41", [(50, 34), (65, 19), (65, 48), (50, 63)]),
+         *(("#e27022", _thirds10_ellipse(x, y, rx, ry, n=36)) for x, y, rx, ry in
+           ((18, 44, 4.2, 3.8), (35, 53, 5, 4.5), (42, 41, 3, 2.8), (14, 56, 2.4, 2.2), (26, 55, 1.8, 1.7))),
+         *(("#f1b31c", _thirds10_ellipse(x, y, rx, ry, n=36)) for x, y, rx, ry in
+           ((29, 27, 4.5, 2), (47, 24, 3.2, 1.4), (40, 30, 2.6, 1.2))),
+         *(("#e27022", _thirds10_ellipse(x, y, rx, ry, -45, n=36)) for x, y, rx, ry in
+           ((57, 37, 2, 3.4), (59, 49, 1.8, 3)))]),
 })
+
+# the round's note, on a label of it that had none (the library's README lists the notes)
+NOTES["cactus"] = (
+    "third pictures (round thirds10) for labels that had two, drawn for sketchbot (sb:) unless named, another kind "
+    "or view of each: apple tree (at harvest, a basket of apples at its foot), cactus (a prickly pear), strawberry "
+    "(halved), watermelon (half of one), pineapple (halved), moon (OpenMoji's first quarter moon with a face, "
+    "1F31B), celery (sticks in a glass of water), bouquet (sunflowers), rainbow (between two clouds), coin (a stack "
+    "of them), crown (a king's state crown), ribbon (a prize rosette), ticket (a boarding pass) and cheese (a block "
+    "of Swiss cheese). Looked at and left out: OpenMoji's reminder ribbon 1F397 (a third of its colour not "
+    "outlined), a red and green mango (it read as an apple or a pear) and a hank of rope (its lines were much of "
+    "it: it read as a ring or a collar).")
 
 
 # --- third pictures for group thirds2 (issue 12: "a second and third picture for every label that has one"):

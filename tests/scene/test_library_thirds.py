@@ -83,13 +83,13 @@ THIRDS = {
     "snowman": "sketchbot-snowman-with-a-scarf", "bin": "sketchbot-wheelie-bin", "gift": "sketchbot-gift-bag",
     "traffic cone": "sketchbot-cone-with-a-lamp",
     # labels outside COCO that had two, round thirds10: fruit and vegetables, plants, the sky, money, a crown, a
-    # ribbon, a ticket (the moon's is OpenMoji's first quarter moon with a face)
+    # ribbon, a ticket, cheese (the moon's is OpenMoji's first quarter moon with a face)
     "apple tree": "sketchbot-apple-harvest-tree", "cactus": "sketchbot-prickly-pear-cactus",
     "strawberry": "sketchbot-halved-strawberry", "watermelon": "sketchbot-half-watermelon",
     "pineapple": "sketchbot-halved-pineapple", "moon": "openmoji-1F31B", "celery": "sketchbot-celery-in-a-glass",
     "bouquet": "sketchbot-bouquet-of-sunflowers", "rainbow": "sketchbot-rainbow-between-clouds",
     "coin": "sketchbot-stack-of-coins", "crown": "sketchbot-imperial-crown", "ribbon": "sketchbot-prize-rosette",
-    "ticket": "sketchbot-boarding-pass",
+    "ticket": "sketchbot-boarding-pass", "cheese": "sketchbot-block-of-swiss-cheese",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
