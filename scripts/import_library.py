@@ -117,11 +117,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     # --- Abstract Scenes kinds ---
     "sun": (["sunshine"], ["sky"], ["om:2600", "as:s_3s", "sb:summer sun"]),
     "cloud": (["clouds"], ["sky"], ["om:2601", "as:s_2s", "as:s_5s"]),
-    "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315"]),
+    "moon": (["crescent", "full moon"], ["sky"], ["om:1F319", "om:1F315", "om:1F31B"]),
     "star": ([], ["sky"], ["om:2B50", "om:1F31F", "sb:twinkling star"]),
-    "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch"]),
+    "rainbow": ([], ["sky"], ["om:1F308", "sb:rainbow arch", "sb:rainbow between clouds"]),
     "tree": (["oak", "pine", "fir"], ["plant", "park"], ["om:1F333", "om:1F332", "as:p_8s", "as:p_7s"]),
-    "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree"]),
+    "apple tree": (["fruit tree"], ["plant", "park"], ["as:p_9s", "sb:apple tree", "sb:apple harvest tree"]),
     "palm tree": (["palm"], ["plant", "beach"], ["om:1F334", "sb:palm tree", "sb:leaning palm tree"]),
     "ball": (["soccer ball", "soccerball", "football ball", "beach ball"], ["toy", "sport"],
              ["om:26BD", "as:t_2s", "as:t_4s"]),
@@ -138,7 +138,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "helicopter": (["chopper"], ["vehicle", "sky"], ["om:1F681", "as:s_0s", "sb:rescue helicopter"]),
     "rocket": (["spaceship"], ["vehicle", "sky"], ["om:1F680", "as:s_6s", "sb:space rocket"]),
     "hat": (["cap", "top hat", "bonnet"], ["clothing"], ["om:1F452", "om:1F3A9", "om:1F9E2", "as:c_0s"]),
-    "crown": ([], ["clothing"], ["om:1F451", "as:c_1s"]),
+    "crown": ([], ["clothing"], ["om:1F451", "as:c_1s", "sb:imperial crown"]),
     "glasses": (["eyeglasses", "spectacles"], ["clothing"], ["om:1F453", "as:c_8s", "sb:round glasses"]),
     "sunglasses": (["shades"], ["clothing"], ["om:1F576", "as:c_9s", "sb:aviator sunglasses"]),
     "pizza": ([], ["food"], ["om:1F355", "as:e_1s", "sb:pizza slice"]),
@@ -218,7 +218,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "fountain": ([], ["city"], ["om:26F2", "sb:tiered fountain", "sb:jet fountain"]),
     "flower": (["tulip", "rose", "sunflower", "daisy", "blossom"], ["plant"],
                ["om:1F337", "om:1F33B", "om:1F339", "om:1F33C"]),
-    "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus"]),
+    "cactus": ([], ["plant"], ["om:1F335", "sb:potted cactus", "sb:prickly pear cactus"]),
     "mushroom": (["toadstool"], ["plant"], ["om:1F344", "om:E0C8", "sb:parasol mushroom"]),
     "house": (["home", "cottage"], ["building"], ["om:1F3E0", "om:1F3E1", "sb:two-storey house"]),
     "castle": (["palace", "fortress"], ["building"], ["om:1F3F0", "om:1F3EF", "sb:fairy-tale castle"]),
@@ -240,8 +240,8 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "orange": (["tangerine"], ["food", "fruit"], ["om:1F34A", "om:E0C0", "sb:orange wedge"]),
     "pear": ([], ["food", "fruit"], ["om:1F350", "sb:pear", "sb:halved pear"]),
     "grapes": (["grape"], ["food", "fruit"], ["om:1F347", "sb:bunch of grapes", "sb:green grapes"]),
-    "strawberry": ([], ["food", "fruit"], ["om:1F353", "sb:strawberry"]),
-    "watermelon": ([], ["food", "fruit"], ["om:1F349", "sb:whole watermelon"]),
+    "strawberry": ([], ["food", "fruit"], ["om:1F353", "sb:strawberry", "sb:halved strawberry"]),
+    "watermelon": ([], ["food", "fruit"], ["om:1F349", "sb:whole watermelon", "sb:half watermelon"]),
     "broccoli": ([], ["food", "vegetable"], ["om:1F966", "sb:broccoli", "sb:broccoli spear"]),
     "carrot": ([], ["food", "vegetable"], ["om:1F955", "sb:carrot", "sb:bunch of carrots"]),
     "sandwich": ([], ["food"], ["om:1F96A", "sb:club sandwich", "sb:sub sandwich"]),
@@ -343,7 +343,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "hay bale": (["hay", "bale", "haybale"], ["farm"], ["sb:hay bale", "sb:square hay bale", "sb:stack of hay bales"]),
     "cage": (["birdcage", "bird cage"], ["indoor", "animal"], ["sb:cage", "sb:pet cage", "sb:hamster cage"]),
     "egg": ([], ["food"], ["om:1F95A", "sb:egg in an egg cup", "sb:halved boiled egg"]),
-    "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk"]),
+    "celery": ([], ["food", "vegetable"], ["sb:celery", "sb:celery stalk", "sb:celery in a glass"]),
     "toothpaste": ([], ["bathroom"], ["sb:toothpaste", "sb:toothpaste tube", "sb:standing toothpaste tube"]),
     "cabinet": (["cupboard", "cabinetry"], ["furniture", "indoor"], ["sb:cabinet", "om:1F5C4", "sb:china cabinet"]),
     "wagon": ([], ["toy", "vehicle"], ["sb:wagon", "sb:wooden wagon", "sb:covered wagon"]),
@@ -378,7 +378,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "leopard": ([], ["animal", "zoo"], ["om:1F406", "sb:lying leopard", "sb:sitting leopard"]),
     "fire extinguisher": (["extinguisher"], ["indoor"],
                           ["om:1F9EF", "sb:extinguisher with hose", "sb:wheeled fire extinguisher"]),
-    "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet"]),
+    "bouquet": ([], ["plant", "decoration"], ["om:1F490", "sb:wrapped bouquet", "sb:bouquet of sunflowers"]),
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer", "sb:bottle of beer"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack", "sb:tossed pancake"]),
@@ -409,16 +409,16 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "silo": ([], ["farm", "building"], ["sb:silo", "sb:grain bin", "sb:twin silos"]),
     "hurdle": ([], ["sport"], ["sb:hurdle", "sb:show jumping fence", "sb:cone hurdle"]),
     "tunnel": ([], ["landscape", "road"], ["sb:tunnel", "sb:mountain tunnel", "sb:road tunnel"]),
-    "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F"]),
-    "coin": ([], ["money"], ["om:1FA99", "sb:gold coin"]),
+    "ticket": ([], ["office"], ["om:1F3AB", "om:1F39F", "sb:boarding pass"]),
+    "coin": ([], ["money"], ["om:1FA99", "sb:gold coin", "sb:stack of coins"]),
     "gift": (["present"], ["party"], ["om:1F381", "sb:wrapped gift", "sb:gift bag"]),
     "pottery": (["ceramics", "earthenware"], ["decoration"], ["om:1F3FA", "sb:jar and bowl", "sb:earthenware jug"]),
     "bus stop": ([], ["road", "street", "city"], ["om:1F68F", "sb:bus shelter", "sb:wooden bus shelter"]),
-    "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel"]),
+    "cheese": ([], ["food"], ["om:1F9C0", "sb:cheese wheel", "sb:block of swiss cheese"]),
     "meat": (["steak"], ["food"], ["om:1F969", "om:1F356", "sb:salami"]),
-    "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple"]),
+    "pineapple": ([], ["food", "fruit"], ["om:1F34D", "sb:pineapple", "sb:halved pineapple"]),
     "printer": ([], ["office", "electronics"], ["om:1F5A8", "sb:office printer", "sb:dot matrix printer"]),
-    "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow"]),
+    "ribbon": ([], ["decoration"], ["om:1F380", "sb:ribbon bow", "sb:prize rosette"]),
     "money": (["cash", "banknote"], ["money"], ["om:1F4B5", "om:1F4B0", "sb:bundle of banknotes"]),
 }
 
@@ -4684,6 +4684,296 @@ SKETCHBOT_SVGS.update({
          ("#d22f27", 'path d="M30 36H64C63 42 59 46 54 46H34C31.8 46 30 44.2 30 42z"'),
          ("#3f3f3f", 'path d="M32 46H62V51H32z"')]),
 })
+
+
+# --- third pictures, round thirds10 (issue 12: "a second and third picture for every label that has one"): apple
+# tree, cactus, strawberry, watermelon, pineapple, ... each another kind or view of the thing than its two pictures,
+# added last to the label's candidates so "replace the X" twice reaches it. Most are layers of closed shapes
+# (_thirds10_layers): each is filled whole and the pen draws only what of its outline no later shape covers.
+
+
+def _thirds10_ellipse(cx: float, cy: float, rx: float, ry: float, rot: float = 0.0,
+                      n: int = 72) -> list[tuple[float, float]]:
+    """The outline of an ellipse turned ``rot`` degrees, as n points."""
+    a = math.radians(rot)
+    return [(cx + rx * math.cos(t) * math.cos(a) - ry * math.sin(t) * math.sin(a),
+             cy + rx * math.cos(t) * math.sin(a) + ry * math.sin(t) * math.cos(a))
+            for t in (2 * math.pi * k / n for k in range(n))]
+
+
+def _thirds10_arc(cx: float, cy: float, rx: float, ry: float, t0: float, t1: float,
+                  n: int = 36) -> list[tuple[float, float]]:
+    """Points along an ellipse's arc from angle t0 to t1 (degrees, clockwise on the page from the right)."""
+    return [(cx + rx * math.cos(math.radians(t0 + (t1 - t0) * k / n)),
+             cy + ry * math.sin(math.radians(t0 + (t1 - t0) * k / n))) for k in range(n + 1)]
+
+
+def _thirds10_scaled(points: list[tuple[float, float]], about: tuple[float, float], sx: float,
+                     sy: float | None = None) -> list[tuple[float, float]]:
+    sy = sx if sy is None else sy
+    return [(about[0] + (x - about[0]) * sx, about[1] + (y - about[1]) * sy) for x, y in points]
+
+
+def _thirds10_inside(poly: list[tuple[float, float]], pts: np.ndarray) -> np.ndarray:
+    """Which of the points (N x 2) lie inside the closed polygon (even-odd rule)."""
+    q = np.asarray(poly, dtype=float)
+    x0, y0, x1, y1 = q[:, 0], q[:, 1], np.roll(q[:, 0], -1), np.roll(q[:, 1], -1)
+    px, py = pts[:, :1], pts[:, 1:]
+    crosses = ((y0 > py) != (y1 > py)) & (px < x0 + (py - y0) * (x1 - x0) / np.where(y1 == y0, 1e-9, y1 - y0))
+    return crosses.sum(axis=1) % 2 == 1
+
+
+def _thirds10_poly(points: list[tuple[float, float]], closed: bool = True) -> str:
+    return 'path d="M' + "L".join(f"{_num(x)} {_num(y)}" for x, y in points) + ('z"' if closed else '"')
+
+
+def _thirds10_layers(parts: list[tuple[str, list[tuple[float, float]]]], details: str = "") -> tuple[str, str]:
+    """(colour layer, line layer) of closed shapes (fill, outline points) drawn in order, later on top: each is
+    filled whole, and its outline is drawn where no later shape covers it (the pen draws no hidden edge, and the
+    edge between two shapes is drawn once, by the one in front). details: inner lines, as for _art."""
+    fills, lines = [], []
+    for i, (fill, poly) in enumerate(parts):
+        fills.append((fill, _thirds10_poly(poly)))
+        ring = [*poly, poly[0]]
+        samples = [(x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n)
+                   for (x0, y0), (x1, y1) in zip(ring, ring[1:], strict=False)
+                   for n in (max(1, math.ceil(math.hypot(x1 - x0, y1 - y0) / 0.4)),) for k in range(n)]
+        pts = np.asarray(samples)
+        hidden = np.zeros(len(pts), dtype=bool)
+        for _, later in parts[i + 1:]:
+            hidden |= _thirds10_inside(later, pts)
+        if not hidden.any():
+            lines.append(_thirds10_poly(poly))
+            continue
+        start = int(np.argmax(hidden))  # walk round from a hidden point: each visible run is one open line
+        order = [*range(start, len(pts)), *range(start)]
+        run: list[tuple[float, float]] = []
+        for k in [*order, order[0]]:
+            if hidden[k]:
+                if len(run) > 1:
+                    lines.append(_thirds10_poly([*run, samples[k]], closed=False))
+                run = []
+            else:
+                run.append(samples[k] if run else samples[k - 1])
+                if len(run) == 1:
+                    run.append(samples[k])
+    return _art([], "|".join([*lines, *(el for el in details.split("|") if el.strip())]), fills=tuple(fills))
+
+
+def _thirds10_frill(cx: float, cy: float, rx: float, ry: float, waves: int,
+                    depth: float) -> list[tuple[float, float]]:
+    """An ellipse with ``waves`` round bumps on its edge (a tree's crown), as points."""
+    return [(cx + rx * f * math.cos(t), cy + ry * f * math.sin(t))
+            for t in (2 * math.pi * k / (waves * 12) for k in range(waves * 12))
+            for f in (1 + depth * abs(math.sin(waves * t / 2)),)]
+
+
+def _thirds10_circle(cx: float, cy: float, r: float) -> list[tuple[float, float]]:
+    return _thirds10_ellipse(cx, cy, r, r, n=36)
+
+
+def _thirds10_cloud(circles: list[tuple[float, float, float]], flat: float | None = None) -> list[tuple[float, float]]:
+    """The outline of a cloud: what of the circles' edges (cx, cy, r) lies outside every other circle, in order
+    round its middle (the circles make a shape every ray from the middle leaves once); cut flat at y = ``flat``."""
+    pts = []
+    for i, (cx, cy, r) in enumerate(circles):
+        for x, y in _thirds10_ellipse(cx, cy, r, r, n=90):
+            if all(math.hypot(x - ox, y - oy) >= orr - 1e-6 for j, (ox, oy, orr) in enumerate(circles) if j != i):
+                pts.append((x, min(y, flat) if flat is not None else y))
+    mx = sum(x for x, _ in pts) / len(pts)
+    my = sum(y for _, y in pts) / len(pts)
+    return sorted(pts, key=lambda p: math.atan2(p[1] - my, p[0] - mx))
+
+
+def _thirds10_coin(cx: float, top: float, rx: float, ry: float, thick: float) -> list[tuple[float, float]]:
+    """A coin lying flat seen from in front and above: its rim's band and the face on top, one outline."""
+    return [*_thirds10_arc(cx, top, rx, ry, 180, 360), *_thirds10_arc(cx, top + thick, rx, ry, 0, 180)]
+
+
+def _thirds10_limb(points: list[tuple[float, float]], width: float) -> list[tuple[float, float]]:
+    """The outline of a stalk or a twig ``width`` thick along a polyline, round at both ends, as points."""
+    r = width / 2
+    dirs = [((x1 - x0) / math.hypot(x1 - x0, y1 - y0), (y1 - y0) / math.hypot(x1 - x0, y1 - y0))
+            for (x0, y0), (x1, y1) in zip(points, points[1:], strict=False)]
+    normals = [(-dy, dx) for dx, dy in dirs]
+
+    def side(s: float) -> list[tuple[float, float]]:
+        out = []
+        for i, (x, y) in enumerate(points):
+            if i in (0, len(points) - 1):
+                nx, ny = normals[min(i, len(normals) - 1)]
+                out.append((x + s * r * nx, y + s * r * ny))
+            else:
+                (ax, ay), (bx, by) = normals[i - 1], normals[i]
+                k = s * r / (1 + ax * bx + ay * by)
+                out.append((x + k * (ax + bx), y + k * (ay + by)))
+        return out
+
+    def cap(x: float, y: float, d: tuple[float, float]) -> list[tuple[float, float]]:
+        a = math.atan2(d[1], d[0])  # half a circle round the end, from the left side to the right
+        return [(x + r * math.cos(a + math.pi / 2 - math.pi * k / 8),
+                 y + r * math.sin(a + math.pi / 2 - math.pi * k / 8)) for k in range(1, 8)]
+
+    (ex, ey), (sx, sy) = points[-1], points[0]
+    return [*side(1.0), *cap(ex, ey, dirs[-1]), *side(-1.0)[::-1], *cap(sx, sy, (-dirs[0][0], -dirs[0][1]))]
+
+
+def _thirds10_star(cx: float, cy: float, r0: float, r1: float, n: int, turn: float = 0.0) -> list[tuple[float, float]]:
+    """A star of n points between radii r1 (its tips) and r0 (between them): a jagged leaf seen face on."""
+    return [(cx + r * math.cos(a), cy + r * math.sin(a))
+            for k in range(2 * n) for r, a in (((r1 if k % 2 == 0 else r0), math.radians(turn) + math.pi * k / n),)]
+
+
+def _thirds10_rounded(x0: float, y0: float, x1: float, y1: float, r: float, top: bool = True,
+                      bottom: bool = True) -> list[tuple[float, float]]:
+    """A rectangle with its top and/or bottom corners rounded to radius r, as points."""
+    return [*(_thirds10_arc(x1 - r, y1 - r, r, r, 0, 90, 6) if bottom else [(x1, y1)]),
+            *(_thirds10_arc(x0 + r, y1 - r, r, r, 90, 180, 6) if bottom else [(x0, y1)]),
+            *(_thirds10_arc(x0 + r, y0 + r, r, r, 180, 270, 6) if top else [(x0, y0)]),
+            *(_thirds10_arc(x1 - r, y0 + r, r, r, 270, 360, 6) if top else [(x1, y0)])]
+
+
+_T10_STRAWBERRY = _bezier((36, 66), (22, 60), (10, 46), (12, 30), (13, 21), (22, 17), (36, 19), (50, 17), (59, 21),
+                          (60, 30), (62, 46), (50, 60), (36, 66), n=16)[:-1]
+
+SKETCHBOT_SVGS.update({
+    "apple harvest tree": _thirds10_layers(  # an apple tree at harvest: a wide crown full of red apples on a short
+        # trunk, two apples fallen in the grass on the left and a basket heaped with apples at its foot on the right
+        [("#a57939", [(31, 64), (33, 38), (39, 38), (41, 64)]),
+         ("#5c9e31", _thirds10_frill(36, 24, 31, 18, 10, 0.07)),
+         *(("#d22f27", _thirds10_circle(x, y, 3.3)) for x, y in
+           ((14, 22), (24, 14), (37, 10), (50, 14), (60, 23), (20, 32), (33, 24), (46, 28), (55, 35), (28, 37),
+            (42, 38))),
+         ("#d22f27", _thirds10_circle(13, 61, 3)), ("#d22f27", _thirds10_circle(21, 61.5, 2.5)),
+         *(("#d22f27", _thirds10_circle(x, y, 3.3)) for x, y in ((50.5, 55), (56, 54), (61.5, 55), (53.5, 51),
+                                                                  (59, 51))),
+         ("#f4aa41", [(46, 56), (66, 56), (63, 65), (49, 65)])],
+        "|".join(f'path d="M{x} {y - 3.3}l1-2"' for x, y in ((24, 14), (37, 10), (50, 14), (33, 24), (46, 28)))
+        + '|path d="M47.6 60.5H64.4"'),
+    "prickly pear cactus": _thirds10_layers(  # a prickly pear: flat oval pads grown one out of another, tufts of
+        # spines, red fruits on the rims of the top pads
+        [("#d22f27", _thirds10_ellipse(12.5, 5.5, 2.4, 3.2, -40)),
+         ("#d22f27", _thirds10_ellipse(19.5, 3.8, 2.4, 3.2, -10)), ("#d22f27", _thirds10_ellipse(52, 16, 2.4, 3.2, 20)),
+         ("#5c9e31", _thirds10_ellipse(18, 15, 6.5, 9.5, -30)),
+         ("#5c9e31", _thirds10_ellipse(28, 31, 8.5, 12.5, -18)), ("#5c9e31", _thirds10_ellipse(47, 31, 8, 12, 22)),
+         ("#5c9e31", _thirds10_ellipse(36, 50, 12, 15))],
+        "|".join(f'path d="M{x - .7} {y - .7}l1.4 1.4M{x + .7} {y - .7}l-1.4 1.4"' for x, y in
+                 ((30, 44), (42, 44), (36, 51), (29, 57), (43, 57), (36, 61), (26, 24), (31, 31), (24, 35),
+                  (17, 11), (19, 18), (46, 23), (49, 31), (44, 36)))),
+    "halved strawberry": _thirds10_layers(  # a strawberry cut in half from its leaves to its tip: the red skin round
+        # pink flesh, a white heart, the green leaves and stalk on top
+        [("#d22f27", _T10_STRAWBERRY),
+         ("#ffa7c0", _thirds10_scaled(_T10_STRAWBERRY, (36, 42), 0.84)),
+         ("#ffffff", _bezier((36, 27), (30, 34), (31, 47), (36, 55), (41, 47), (42, 34), (36, 27), n=12)[:-1]),
+         ("#5c9e31", [(35, 5), (38, 5), (38, 17), (35, 17)]),
+         ("#5c9e31", [(20, 23), (17, 15), (27, 17), (29, 10), (36, 15), (43, 10), (45, 17), (55, 15), (52, 23),
+                      (45, 21), (36, 23), (27, 21)])],
+        'path d="M27 33c1 3 2 7 2 11M45 33c-1 3-2 7-2 11M22 38c1 2 1.5 4 2 6M50 38c-1 2-1.5 4-2 6"'),
+    "half watermelon": _thirds10_layers(  # half a watermelon lying cut face up: the striped rind round the red face,
+        # a band of white, black pips
+        [("#5c9e31", [*_thirds10_arc(36, 36, 31, 27, 0, 180)]),
+         ("#b1cc33", _thirds10_ellipse(36, 36, 31, 11)),
+         ("#ffffff", _thirds10_ellipse(36, 36.4, 28.6, 9.4)),
+         ("#ea5a47", _thirds10_ellipse(36, 36.7, 26.4, 8.2)),
+         *(("#3f3f3f", _thirds10_ellipse(x, y, 1, 1.4, 20 if x > 36 else -20, n=16)) for x, y in
+           ((22, 34), (30, 32), (40, 32), (48, 34), (26, 39), (36, 37), (46, 39), (17, 37.5), (55, 37.5)))],
+        'path d="M13 53C18 49 20 50 22 48M22 60C28 54 30 52 32 49M40 62C43 57 45 53 46 48M55 56C57 52 57 50 58 47"'),
+    "halved pineapple": _thirds10_layers(  # a pineapple cut in half from its crown down: the yellow flesh and its
+        # pale core inside the rind, under the crown of spiky leaves
+        [("#5c9e31", _thirds10_ellipse(25, 18, 3, 10, -45)), ("#5c9e31", _thirds10_ellipse(47, 18, 3, 10, 45)),
+         ("#b1cc33", _thirds10_ellipse(30, 15, 3.2, 11, -20)), ("#b1cc33", _thirds10_ellipse(42, 15, 3.2, 11, 20)),
+         ("#5c9e31", _thirds10_ellipse(36, 13, 3.5, 12)),
+         ("#a57939", _thirds10_ellipse(36, 47, 19, 22)),
+         ("#fcea2b", _thirds10_ellipse(36, 47, 14, 17)),
+         ("#fcf3c8", _thirds10_ellipse(36, 47, 3, 15.5))],
+        "|".join(f'path d="M{_num(36 + 14 * math.cos(t))} {_num(47 + 17 * math.sin(t))}'
+                 f'L{_num(36 + 19 * math.cos(t))} {_num(47 + 22 * math.sin(t))}"'
+                 for t in (2 * math.pi * (k + 0.5) / 14 for k in range(14)))),
+    "celery in a glass": _thirds10_layers(  # celery sticks standing in a glass of water, their leafy tops out of it
+        [*(("#5c9e31", _thirds10_star(x, y, 6.5, 11, 8, t)) for x, y, t in ((16, 13, -80), (36, 12, -90),
+                                                                               (56, 13, -100))),
+         ("#b1cc33", _thirds10_limb([(28, 50), (18, 17)], 8.5)), ("#b1cc33", _thirds10_limb([(44, 50), (54, 17)], 8.5)),
+         ("#b1cc33", _thirds10_limb([(36, 50), (36, 14)], 9)),
+         ("#eaf6fd", [(22, 40), (50, 40), (48, 66), (24, 66)]),
+         ("#92d3f5", [(22.6, 48), (49.4, 48), (48, 66), (24, 66)])],
+        'path d="M18.6 22l5.5 18M21.8 21l4.6 19M53.4 22l-5.5 18M50.2 21l-4.6 19M34 20v20M38 20v20"|'
+        'path d="M44 43l-1.5 19"'),
+    "bouquet of sunflowers": _thirds10_layers(  # three sunflowers on long stems, leaves among them, tied with a red
+        # ribbon
+        [("#5c9e31", _thirds10_limb([(20, 24), (35, 50), (30, 67)], 3.2)),
+         ("#5c9e31", _thirds10_limb([(52, 24), (37, 50), (42, 67)], 3.2)),
+         ("#5c9e31", _thirds10_limb([(36, 20), (36, 67)], 3.2)),
+         ("#5c9e31", _thirds10_ellipse(22, 44, 3.8, 9, -55)), ("#5c9e31", _thirds10_ellipse(50, 44, 3.8, 9, 55)),
+         *(f for cx, cy, r in ((19, 22, 12), (53, 22, 12), (36, 16, 13)) for f in (
+             ("#fcea2b", _thirds10_frill(cx, cy, r, r, 12, 0.22)), ("#6a462f", _thirds10_circle(cx, cy, r * 0.45)))),
+         ("#d22f27", [(29, 50), (36, 54), (43, 50), (43, 60), (36, 56), (29, 60)]),
+         ("#d22f27", _thirds10_circle(36, 55, 2.8))],
+        ""),
+    "rainbow between clouds": _thirds10_layers(  # a rainbow arched from one cloud to another
+        [*((fill, [*_thirds10_arc(36, 52, r, r, 180, 360), *_thirds10_arc(36, 52, r - 4, r - 4, 360, 180)])
+           for fill, r in (("#d22f27", 30), ("#f1b31c", 26), ("#fcea2b", 22), ("#5c9e31", 18), ("#61b2e4", 14))),
+         ("#ffffff", _thirds10_cloud([(6, 54, 5), (12, 49, 6.5), (19, 53, 5), (12, 57, 5)], flat=60)),
+         ("#ffffff", _thirds10_cloud([(53, 54, 5), (60, 49, 6.5), (67, 53, 4.5), (60, 57, 5)], flat=60))]),
+    "stack of coins": _thirds10_layers(  # gold coins stacked a little askew, the top one's face and rim
+        [*(("#f1b31c", _thirds10_coin(33 + dx, 58 - 5 * k, 20, 6, 4.5)) for k, dx in
+           enumerate((0, 2, -1, 1.5, -0.5, 1))),
+         ("#fcea2b", _thirds10_ellipse(34, 33, 20, 6)), ("#f1b31c", _thirds10_ellipse(34, 33, 14.5, 3.9))]),
+    "imperial crown": _thirds10_layers(  # a king's state crown: a red velvet cap under gold arches, an orb and a
+        # cross on top, jewels on its gold band and a white fur rim
+        [("#d22f27", _thirds10_arc(36, 46, 17, 27, 180, 360)),
+         ("#f1b31c", _thirds10_limb(_bezier((18, 46), (17, 30), (26, 19), (36, 18), n=10), 4)),
+         ("#f1b31c", _thirds10_limb(_bezier((54, 46), (55, 30), (46, 19), (36, 18), n=10), 4)),
+         ("#f1b31c", _thirds10_limb([(36, 46), (36, 18)], 4)),
+         ("#f1b31c", _thirds10_limb([(36, 3), (36, 11)], 2.6)),
+         ("#f1b31c", _thirds10_limb([(32.5, 6), (39.5, 6)], 2.6)),
+         ("#fcea2b", _thirds10_circle(36, 13.5, 4.2)),
+         ("#f1b31c", [(16, 44), (56, 44), (56, 55), (16, 55)]),
+         ("#61b2e4", _thirds10_ellipse(25, 49.5, 3, 2.6)), ("#d22f27", _thirds10_ellipse(36, 49.5, 3.4, 3)),
+         ("#5c9e31", _thirds10_ellipse(47, 49.5, 3, 2.6)),
+         ("#ffffff", _thirds10_rounded(13, 54, 59, 63, 3))]),
+    "prize rosette": _thirds10_layers(  # a blue prize ribbon: a pleated rosette round a gold middle, two tails
+        # hanging below it with notched ends
+        [("#1e50a0", [(29, 38), (37, 42), (31, 66), (27, 61.5), (22, 65)]),
+         ("#1e50a0", [(43, 38), (35, 42), (41, 66), (45, 61.5), (50, 65)]),
+         ("#61b2e4", _thirds10_frill(36, 27, 21, 21, 18, 0.09)),
+         ("#1e50a0", _thirds10_circle(36, 27, 13.5)),
+         ("#f1b31c", _thirds10_circle(36, 27, 9))],
+        "|".join(f'path d="M{_num(36 + 14.5 * math.cos(t))} {_num(27 + 14.5 * math.sin(t))}'
+                 f'L{_num(36 + 20.5 * math.cos(t))} {_num(27 + 20.5 * math.sin(t))}"'
+                 for t in (2 * math.pi * k / 18 for k in range(18))) + '|circle cx="36" cy="27" r="5.5"'),
+    "boarding pass": _thirds10_layers(  # a boarding pass: a white card under a blue band with a plane on it, lines
+        # of print, a tear-off stub with a barcode past a dotted line
+        [("#ffffff", _thirds10_rounded(4, 17, 68, 55, 3)),
+         ("#1e50a0", _thirds10_rounded(4, 17, 68, 28, 3, bottom=False)),
+         ("#ffffff", [(9, 21.8), (14, 21.8), (16.5, 18.8), (18.5, 18.8), (17.3, 21.8), (21, 21.8), (22.5, 22.8),
+                      (21, 23.8), (17.3, 23.8), (18.5, 26.8), (16.5, 26.8), (14, 23.8), (9, 23.8), (8, 20.5),
+                      (9.5, 20.5)])],
+        "|".join(f'path d="M50 {y}v1.6"' for y in (29.5, 33, 36.5, 40, 43.5, 47, 50.5))
+        + '|path d="M9 34h18M9 40h28M9 46h12M30 46h12"'
+        + "|" + "|".join(f'path d="M{x} 36v13"' for x in (55, 57, 60, 61.5, 64))),
+    "block of swiss cheese": _thirds10_layers(  # a block of Swiss cheese seen from in front and above: its three
+        # faces, holes in each (the top's and the side's squashed as the faces are turned)
+        [("#f1b31c", [(7, 34), (50, 34), (50, 63), (7, 63)]),
+         ("#fcea2b", [(7, 34), (21, 19), (65, 19), (50, 34)]),
+         ("#f4aa41", [(50, 34), (65, 19), (65, 48), (50, 63)]),
+         *(("#e27022", _thirds10_ellipse(x, y, rx, ry, n=36)) for x, y, rx, ry in
+           ((18, 44, 4.2, 3.8), (35, 53, 5, 4.5), (42, 41, 3, 2.8), (14, 56, 2.4, 2.2), (26, 55, 1.8, 1.7))),
+         *(("#f1b31c", _thirds10_ellipse(x, y, rx, ry, n=36)) for x, y, rx, ry in
+           ((29, 27, 4.5, 2), (47, 24, 3.2, 1.4), (40, 30, 2.6, 1.2))),
+         *(("#e27022", _thirds10_ellipse(x, y, rx, ry, -45, n=36)) for x, y, rx, ry in
+           ((57, 37, 2, 3.4), (59, 49, 1.8, 3)))]),
+})
+
+# the round's note, on a label of it that had none (the library's README lists the notes)
+NOTES["cactus"] = (
+    "third pictures (round thirds10) for labels that had two, drawn for sketchbot (sb:) unless named, another kind "
+    "or view of each: apple tree (at harvest, a basket of apples at its foot), cactus (a prickly pear), strawberry "
+    "(halved), watermelon (half of one), pineapple (halved), moon (OpenMoji's first quarter moon with a face, "
+    "1F31B), celery (sticks in a glass of water), bouquet (sunflowers), rainbow (between two clouds), coin (a stack "
+    "of them), crown (a king's state crown), ribbon (a prize rosette), ticket (a boarding pass) and cheese (a block "
+    "of Swiss cheese). Looked at and left out: OpenMoji's reminder ribbon 1F397 (a third of its colour not "
+    "outlined), a red and green mango (it read as an apple or a pear) and a hank of rope (its lines were much of "
+    "it: it read as a ring or a collar).")
 
 
 # --- third pictures for group thirds2 (issue 12: "a second and third picture for every label that has one"):
