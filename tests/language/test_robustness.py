@@ -30,7 +30,8 @@ def test_only_documented_errors(text):
         d = parse_description(text)
     except SketchbotInputError:
         return
-    assert isinstance(d, Description) and d.entities
+    # a text that names a setting and no object is that setting's backdrop alone ("ROOM"); any other names one
+    assert isinstance(d, Description) and (d.entities or d.names_setting)
     ids = {e.id for e in d.entities}
     for f in d.frames:
         assert f.agent in ids and set(f.themes) <= ids and f.agent not in f.themes
