@@ -101,9 +101,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
             ["om:1F9CD-200D-2642-FE0F", "om:1F6B6-200D-2642-FE0F", "om:1F3C3-200D-2642-FE0F"]),
     "woman": (["lady", "mother", "mom", "wife"], ["people", "person"],
               ["om:1F9CD-200D-2640-FE0F", "om:1F6B6-200D-2640-FE0F", "om:1F3C3-200D-2640-FE0F"]),
-    "boy": (["son", "lad"], ["people", "person", "child"], ["as:hb0_0s", "as:hb0_5s"]),
-    "girl": (["daughter", "lass"], ["people", "person", "child"], ["as:hb1_0s", "as:hb1_5s"]),
-    "child": (["kid", "toddler", "youngster"], ["people", "person"], ["as:hb0_11s", "as:hb1_11s"]),
+    "boy": (["son", "lad"], ["people", "person", "child"], ["as:hb0_0s", "as:hb0_5s", "sb:boy in a hoodie"]),
+    "girl": (["daughter", "lass"], ["people", "person", "child"],
+             ["as:hb1_0s", "as:hb1_5s", "sb:girl in a purple dress"]),
+    "child": (["kid", "toddler", "youngster"], ["people", "person"],
+              ["as:hb0_11s", "as:hb1_11s", "sb:child in a raincoat"]),
     "potted plant": (["houseplant", "pot plant", "plant pot", "pottedplant", "plant"], ["plant", "indoor"],
                      ["om:1FAB4", "sb:potted plant", "sb:flower pot"]),
     "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F", "sb:woolly sheep"]),
@@ -5521,6 +5523,82 @@ def _background_svgs() -> dict[str, tuple[str, str]]:
 
 def _svg(view_box: str, body: str) -> str:
     return f'<svg viewBox="{view_box}" xmlns="http://www.w3.org/2000/svg">{body}</svg>\n'
+
+
+# --- third pictures, round thirds13 (issue 12: "replace the X" twice reaches a third): the boy, the girl and
+# the child standing, seen from the front, in sketchbot's line style with the clipart's proportions (a big head,
+# a fifth of the height or more); each is layers of closed shapes, each outline drawn where no later one covers
+# it (_thirds10_layers), so the pen draws no hidden edge.
+
+
+def _thirds13_shoes(y: float, colour: str) -> list[tuple[str, list[tuple[float, float]]]]:
+    """A pair of shoes seen from the front, their soles on y."""
+    return [(colour, _thirds10_rounded(25, y - 4.5, 34.8, y, 2)), (colour, _thirds10_rounded(37.2, y - 4.5, 47, y, 2))]
+
+
+def _thirds13_arms(sleeve: str, skin: str, cuff: float) -> list[tuple[str, list[tuple[float, float]]]]:
+    """Both arms hanging a little away from the body, a sleeve from the shoulder to ``cuff`` (0 to 1 down the
+    arm) and the bare arm and hand below it."""
+    out = []
+    for s in (1, -1):
+        sh, el, wr = (36 - s * 8, 25.5), (36 - s * 12.2, 34), (36 - s * 13.4, 41.5)
+        pts = [sh, el, wr]
+        if cuff < 1:
+            out.append((skin, _thirds10_limb(pts, 4.4)))
+        k = cuff * 2
+        end = el if k <= 1 else (el[0] + (wr[0] - el[0]) * (k - 1), el[1] + (wr[1] - el[1]) * (k - 1))
+        if k <= 1:
+            end = (sh[0] + (el[0] - sh[0]) * k, sh[1] + (el[1] - sh[1]) * k)
+            out.append((sleeve, _thirds10_limb([sh, end], 5.4)))
+        else:
+            out.append((sleeve, _thirds10_limb([sh, el, end], 5.4)))
+        out.append((skin, _thirds10_circle(wr[0], wr[1] + 1.6, 2.7)))
+    return out
+
+
+SKETCHBOT_SVGS.update({
+    # a boy in a red hoodie, its hood down round his neck, blue jeans and white trainers; the clipart boy's dark
+    # hair and skin
+    "boy in a hoodie": _thirds10_layers(
+        [("#1e50a0", [(27, 43), (45, 43), (45.6, 63.5), (37.2, 63.5), (36, 50), (34.8, 63.5), (26.4, 63.5)]),
+         *_thirds13_shoes(67.5, "#ffffff"),
+         *_thirds13_arms("#d22f27", "#b58270", 0.95),
+         ("#d22f27", _thirds10_rounded(26.5, 22, 45.5, 46, 4)),
+         ("#d22f27", _thirds10_ellipse(36, 22, 10, 4.2)),
+         ("#b58270", _thirds10_circle(36, 14, 8.5)),
+         ("#1f0f00", [*_thirds10_arc(36, 14, 8.8, 8.8, 175, 365), (42.5, 10.5), (39.5, 12), (36.5, 10),
+                      (33.5, 12), (30.5, 10.5), (27.4, 13.5)])],
+        'path d="M32.5 15.5h0"|path d="M39.5 15.5h0"|path d="M33 18.8q3 2 6 0"|path d="M33.5 26.5v5"|'
+        'path d="M38.5 26.5v5"|path d="M30 40.5h12l-2-5h-8z"'),
+    # a girl in a short-sleeved purple dress and red shoes, her long fair hair down to her shoulders; the clipart
+    # girl's hair and skin
+    "girl in a purple dress": _thirds10_layers(
+        [("#e2b49b", _thirds10_limb([(32, 47), (31.6, 62.5)], 4.4)),
+         ("#e2b49b", _thirds10_limb([(40, 47), (40.4, 62.5)], 4.4)),
+         *_thirds13_shoes(67.5, "#d22f27"),
+         *_thirds13_arms("#b399c8", "#e2b49b", 0.3),
+         ("#b399c8", [(29, 22), (43, 22), (46.5, 25), (50, 50), (22, 50), (25.5, 25)]),
+         ("#edd524", [*_thirds10_arc(36, 14.5, 11, 11, 180, 360), (47.2, 29.5), (45, 31.5), (42.6, 30.5),
+                      (41.5, 18), (30.5, 18), (29.4, 30.5), (27, 31.5), (24.8, 29.5)]),
+         ("#e2b49b", _thirds10_circle(36, 14.5, 8.3)),
+         ("#edd524", [*_thirds10_arc(36, 14.5, 8.6, 8.6, 175, 365), (43, 11.5), (36, 10.2), (29, 11.5),
+                      (27.4, 14)])],
+        'path d="M32.5 16h0"|path d="M39.5 16h0"|path d="M33 19.3q3 2 6 0"|path d="M25.2 33H46.8"'),
+    # a child in a yellow raincoat buttoned down its front, grey trousers and red wellingtons
+    "child in a raincoat": _thirds10_layers(
+        [("#9b9b9a", [(29.5, 50), (35, 50), (35, 60), (29.5, 60)]),
+         ("#9b9b9a", [(37, 50), (42.5, 50), (42.5, 60), (37, 60)]),
+         ("#d22f27", _thirds10_rounded(27, 57.5, 35.2, 67.5, 1.5)),
+         ("#d22f27", _thirds10_rounded(36.8, 57.5, 45, 67.5, 1.5)),
+         *_thirds13_arms("#fcea2b", "#a57939", 0.95),
+         ("#fcea2b", [(28.5, 22), (43.5, 22), (46, 24.5), (48, 52), (24, 52), (26, 24.5)]),
+         ("#a57939", _thirds10_circle(36, 14, 8.5)),
+         ("#1f0f00", [*_thirds10_arc(36, 14, 8.8, 8.8, 175, 365), (44.6, 13), (40, 10.8), (33, 11.2),
+                      (27.4, 14.5)])],
+        'path d="M32.5 15.5h0"|path d="M39.5 15.5h0"|path d="M33 18.8q3 2 6 0"|path d="M36 23V52"|'
+        'path d="M33 23l3 4 3-4"|path d="M33.5 31h0"|path d="M33.5 38h0"|path d="M33.5 45h0"|'
+        'path d="M27 43.5h5M40 43.5h5"'),
+})
 
 
 # --- helpers ------------------------------------------------------------------------------------------------

@@ -128,6 +128,9 @@ THIRDS = {
     "bouquet": "sketchbot-bouquet-of-sunflowers", "rainbow": "sketchbot-rainbow-between-clouds",
     "coin": "sketchbot-stack-of-coins", "crown": "sketchbot-imperial-crown", "ribbon": "sketchbot-prize-rosette",
     "ticket": "sketchbot-boarding-pass", "cheese": "sketchbot-block-of-swiss-cheese",
+    # people outside COCO that had two, round thirds13: the boy, the girl and the child standing, from the front
+    "boy": "sketchbot-boy-in-a-hoodie", "girl": "sketchbot-girl-in-a-purple-dress",
+    "child": "sketchbot-child-in-a-raincoat",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
