@@ -384,7 +384,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer", "sb:bottle of beer"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack", "sb:tossed pancake"]),
-    "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
+    "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango", "sb:halved mango"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar", "sb:heart box of chocolates"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti", "sb:nest of spaghetti"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399", "sb:vintage microphone"]),
@@ -5556,6 +5556,37 @@ def _thirds13_arms(sleeve: str, skin: str, cuff: float) -> list[tuple[str, list[
     return out
 
 
+def _thirds13_mango(scale: float, stone: bool = False) -> list[tuple[float, float]]:
+    """The outline of a mango half (kidney-shaped, its back dented in a little, a beak at its lower end, tilted),
+    shrunk by ``scale`` about its middle; stone: the long flat stone's outline (an ellipse, ``scale`` its share
+    of the mango's length)."""
+    rx, ry = (7.5 * scale / 0.7, 28.0 * scale) if stone else (19.0 * scale, 28.0 * scale)
+    pts = []
+    for k in range(96):
+        t = 2 * math.pi * k / 96
+        x, y = rx * math.cos(t), ry * math.sin(t)
+        if not stone:
+            x += 4.5 * scale * math.exp(-((t - math.pi) / 0.55) ** 2)  # the dent along its back
+            y += 3.0 * scale * math.exp(-((t - 2.2) / 0.35) ** 2)  # the beak at its lower end
+        pts.append(_thirds13_tilted(x, y))
+    return pts
+
+
+def _thirds13_blushed(art: tuple[str, str]) -> tuple[str, str]:
+    """The halved mango with the red blush of its skin over the green at its upper end: colour alone, over the
+    skin and under the flesh (the skin's outline is the mango's)."""
+    col, lin = art
+    blush = [p for p in _thirds13_mango(1.0) if p[1] + 0.6 * p[0] < 58]
+    cut = col.index("/>", col.index("/>") + 2) + 2
+    return col[:cut] + f'<{_thirds10_poly(blush)} fill="#d22f27"/>' + col[cut:], lin
+
+
+def _thirds13_tilted(x: float, y: float) -> tuple[float, float]:
+    """A point of the mango's own frame (its long axis down y) on the page: about its middle, turned 28 degrees."""
+    turn = math.radians(28)
+    return 36 + x * math.cos(turn) - y * math.sin(turn), 37 + x * math.sin(turn) + y * math.cos(turn)
+
+
 SKETCHBOT_SVGS.update({
     # a boy in a red hoodie, its hood down round his neck, blue jeans and white trainers; the clipart boy's dark
     # hair and skin
@@ -5598,6 +5629,15 @@ SKETCHBOT_SVGS.update({
         'path d="M32.5 15.5h0"|path d="M39.5 15.5h0"|path d="M33 18.8q3 2 6 0"|path d="M36 23V52"|'
         'path d="M33 23l3 4 3-4"|path d="M33.5 31h0"|path d="M33.5 38h0"|path d="M33.5 45h0"|'
         'path d="M27 43.5h5M40 43.5h5"'),
+    # a mango cut in half along its flat stone, lying tilted: the red and green skin round its rim, the orange
+    # flesh and the long pale stone with its fibres
+    "halved mango": _thirds13_blushed(_thirds10_layers(
+        [("#6a462f", _thirds10_limb([(45.5, 9.5), (47.5, 5)], 2.6)),
+         ("#5c9e31", _thirds13_mango(1.0)),
+         ("#f1b31c", _thirds13_mango(0.8)),
+         ("#f1e0a8", _thirds13_mango(0.66, stone=True))],
+        "|".join(_thirds10_poly([_thirds13_tilted(x, y) for y in (-a, a)], closed=False)
+                 for x, a in ((-2.5, 10), (0, 14), (2.5, 10))))),
 })
 
 
