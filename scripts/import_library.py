@@ -397,7 +397,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase", "sb:leather satchel briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower", "sb:seaside hotel"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
-    "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
+    "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope", "sb:skipping rope"]),
     "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate", "sb:salad in a wooden bowl"]),
     "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp", "sb:half pipe"]),
     "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries", "sb:basket of fries"]),
@@ -5638,6 +5638,13 @@ SKETCHBOT_SVGS.update({
          ("#f1e0a8", _thirds13_mango(0.66, stone=True))],
         "|".join(_thirds10_poly([_thirds13_tilted(x, y) for y in (-a, a)], closed=False)
                  for x, a in ((-2.5, 10), (0, 14), (2.5, 10))))),
+    # a skipping rope lying in a loose loop, its two wooden handles splayed at the bottom
+    "skipping rope": _thirds10_layers(
+        [("#61b2e4", _thirds10_limb(_bezier((24, 47), (25, 32), (5, 27), (14, 13), (22, 2), (48, 3), (57, 13),
+                                            (66, 24), (47, 32), (48, 47), n=14), 6)),
+         *(("#a57939", _thirds10_limb([(x0, 48), (x1, 63.5)], 9)) for x0, x1 in ((24, 20), (48, 52))),
+         *(("#6a462f", _thirds10_circle(x, 66, 4.2)) for x in (19.4, 52.6))],
+        'path d="M21.8 52.5l-1.4 6M50.2 52.5l1.4 6"'),
 })
 
 

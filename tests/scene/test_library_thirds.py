@@ -131,7 +131,7 @@ THIRDS = {
     # people outside COCO that had two, round thirds13: the boy, the girl and the child standing, from the front
     "boy": "sketchbot-boy-in-a-hoodie", "girl": "sketchbot-girl-in-a-purple-dress",
     "child": "sketchbot-child-in-a-raincoat",
-    "mango": "sketchbot-halved-mango",
+    "mango": "sketchbot-halved-mango", "rope": "sketchbot-skipping-rope",
 }
 #: Thin things (bars, keys, drops, a mesh, a post, a branch, an insect's legs): the 2-unit pen's lines are much of
 #: their area (see test_library_gaps.THIN), so they are filled to 1.5 x their ink, not 2 x.
