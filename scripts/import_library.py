@@ -5638,7 +5638,7 @@ SKETCHBOT_SVGS.update({
          ("#f1e0a8", _thirds13_mango(0.66, stone=True))],
         "|".join(_thirds10_poly([_thirds13_tilted(x, y) for y in (-a, a)], closed=False)
                  for x, a in ((-2.5, 10), (0, 14), (2.5, 10))))),
-    # a skipping rope lying in a loose loop, its two wooden handles splayed at the bottom
+    # a skipping rope lying in a loose loop, a light blue cord, its two wooden handles splayed at the bottom
     "skipping rope": _thirds10_layers(
         [("#61b2e4", _thirds10_limb(_bezier((24, 47), (25, 32), (5, 27), (14, 13), (22, 2), (48, 3), (57, 13),
                                             (66, 24), (47, 32), (48, 47), n=14), 6)),
@@ -5646,6 +5646,14 @@ SKETCHBOT_SVGS.update({
          *(("#6a462f", _thirds10_circle(x, 66, 4.2)) for x in (19.4, 52.6))],
         'path d="M21.8 52.5l-1.4 6M50.2 52.5l1.4 6"'),
 })
+# the round's note, on the boy (which had none), as the earlier rounds' notes on one of their labels
+NOTES["boy"] = (
+    "third pictures drawn for sketchbot (sb:) for labels that had two (round thirds13), another kind or view of "
+    "each: boy (in a red hoodie and jeans), girl (in a purple dress, long fair hair) and child (in a yellow "
+    "raincoat and red wellingtons), standing and seen from the front, their seated and lying pictures those of "
+    "the boy and the girl; mango (halved along its long flat stone) and rope (a skipping rope). Drawn and left "
+    "out, for the rope: a climbing rope hanging from a beam (it read as a bell pull), a length of rope hanging in "
+    "an S (it read as a bottle) and a tug-of-war rope (it read as a bone or a wrapped sweet).")
 
 
 # --- helpers ------------------------------------------------------------------------------------------------
