@@ -101,9 +101,11 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
             ["om:1F9CD-200D-2642-FE0F", "om:1F6B6-200D-2642-FE0F", "om:1F3C3-200D-2642-FE0F"]),
     "woman": (["lady", "mother", "mom", "wife"], ["people", "person"],
               ["om:1F9CD-200D-2640-FE0F", "om:1F6B6-200D-2640-FE0F", "om:1F3C3-200D-2640-FE0F"]),
-    "boy": (["son", "lad"], ["people", "person", "child"], ["as:hb0_0s", "as:hb0_5s"]),
-    "girl": (["daughter", "lass"], ["people", "person", "child"], ["as:hb1_0s", "as:hb1_5s"]),
-    "child": (["kid", "toddler", "youngster"], ["people", "person"], ["as:hb0_11s", "as:hb1_11s"]),
+    "boy": (["son", "lad"], ["people", "person", "child"], ["as:hb0_0s", "as:hb0_5s", "sb:boy in a hoodie"]),
+    "girl": (["daughter", "lass"], ["people", "person", "child"],
+             ["as:hb1_0s", "as:hb1_5s", "sb:girl in a purple dress"]),
+    "child": (["kid", "toddler", "youngster"], ["people", "person"],
+              ["as:hb0_11s", "as:hb1_11s", "sb:child in a raincoat"]),
     "potted plant": (["houseplant", "pot plant", "plant pot", "pottedplant", "plant"], ["plant", "indoor"],
                      ["om:1FAB4", "sb:potted plant", "sb:flower pot"]),
     "sheep": (["lamb", "ewe", "ram"], ["animal", "farm"], ["om:1F411", "om:1F40F", "sb:woolly sheep"]),
@@ -382,7 +384,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "cookie": (["biscuit"], ["food"], ["om:1F36A", "sb:chocolate chip cookie", "sb:sandwich cookie"]),
     "beer": (["beer mug", "tankard"], ["drink"], ["om:1F37A", "sb:pint of beer", "sb:bottle of beer"]),
     "pancake": (["hotcake", "flapjack"], ["food"], ["om:1F95E", "sb:pancake stack", "sb:tossed pancake"]),
-    "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango"]),
+    "mango": ([], ["food", "fruit"], ["om:1F96D", "sb:cubed mango", "sb:halved mango"]),
     "chocolate": ([], ["food"], ["om:1F36B", "sb:chocolate bar", "sb:heart box of chocolates"]),
     "spaghetti": (["pasta"], ["food"], ["om:1F35D", "sb:plate of spaghetti", "sb:nest of spaghetti"]),
     "microphone": (["mic"], ["music", "electronics"], ["om:1F3A4", "om:1F399", "sb:vintage microphone"]),
@@ -395,7 +397,7 @@ CURATION: dict[str, tuple[list[str], list[str], list[str]]] = {
     "briefcase": ([], ["bag", "office"], ["om:1F4BC", "sb:leather briefcase", "sb:leather satchel briefcase"]),
     "hotel": ([], ["building", "city"], ["om:1F3E8", "sb:hotel tower", "sb:seaside hotel"]),
     # --- second round: nouns of COCO captions still without a picture, most frequent first ---
-    "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope"]),
+    "rope": ([], ["tool"], ["om:1FAA2", "sb:coil of rope", "sb:skipping rope"]),
     "salad": ([], ["food", "vegetable"], ["sb:salad", "sb:salad on a plate", "sb:salad in a wooden bowl"]),
     "ramp": ([], ["sport", "park"], ["sb:ramp", "sb:kicker ramp", "sb:half pipe"]),
     "french fries": (["fries", "fry"], ["food"], ["om:1F35F", "sb:carton of fries", "sb:basket of fries"]),
@@ -5521,6 +5523,137 @@ def _background_svgs() -> dict[str, tuple[str, str]]:
 
 def _svg(view_box: str, body: str) -> str:
     return f'<svg viewBox="{view_box}" xmlns="http://www.w3.org/2000/svg">{body}</svg>\n'
+
+
+# --- third pictures, round thirds13 (issue 12: "replace the X" twice reaches a third): the boy, the girl and
+# the child standing, seen from the front, in sketchbot's line style with the clipart's proportions (a big head,
+# a fifth of the height or more); each is layers of closed shapes, each outline drawn where no later one covers
+# it (_thirds10_layers), so the pen draws no hidden edge.
+
+
+def _thirds13_shoes(y: float, colour: str) -> list[tuple[str, list[tuple[float, float]]]]:
+    """A pair of shoes seen from the front, their soles on y."""
+    return [(colour, _thirds10_rounded(25, y - 4.5, 34.8, y, 2)), (colour, _thirds10_rounded(37.2, y - 4.5, 47, y, 2))]
+
+
+def _thirds13_arms(sleeve: str, skin: str, cuff: float) -> list[tuple[str, list[tuple[float, float]]]]:
+    """Both arms hanging a little away from the body, a sleeve from the shoulder to ``cuff`` (0 to 1 down the
+    arm) and the bare arm and hand below it."""
+    out = []
+    for s in (1, -1):
+        sh, el, wr = (36 - s * 8, 25.5), (36 - s * 12.2, 34), (36 - s * 13.4, 41.5)
+        pts = [sh, el, wr]
+        if cuff < 1:
+            out.append((skin, _thirds10_limb(pts, 4.4)))
+        k = cuff * 2
+        end = el if k <= 1 else (el[0] + (wr[0] - el[0]) * (k - 1), el[1] + (wr[1] - el[1]) * (k - 1))
+        if k <= 1:
+            end = (sh[0] + (el[0] - sh[0]) * k, sh[1] + (el[1] - sh[1]) * k)
+            out.append((sleeve, _thirds10_limb([sh, end], 5.4)))
+        else:
+            out.append((sleeve, _thirds10_limb([sh, el, end], 5.4)))
+        out.append((skin, _thirds10_circle(wr[0], wr[1] + 1.6, 2.7)))
+    return out
+
+
+def _thirds13_mango(scale: float, stone: bool = False) -> list[tuple[float, float]]:
+    """The outline of a mango half (kidney-shaped, its back dented in a little, a beak at its lower end, tilted),
+    shrunk by ``scale`` about its middle; stone: the long flat stone's outline (an ellipse, ``scale`` its share
+    of the mango's length)."""
+    rx, ry = (7.5 * scale / 0.7, 28.0 * scale) if stone else (19.0 * scale, 28.0 * scale)
+    pts = []
+    for k in range(96):
+        t = 2 * math.pi * k / 96
+        x, y = rx * math.cos(t), ry * math.sin(t)
+        if not stone:
+            x += 4.5 * scale * math.exp(-((t - math.pi) / 0.55) ** 2)  # the dent along its back
+            y += 3.0 * scale * math.exp(-((t - 2.2) / 0.35) ** 2)  # the beak at its lower end
+        pts.append(_thirds13_tilted(x, y))
+    return pts
+
+
+def _thirds13_blushed(art: tuple[str, str]) -> tuple[str, str]:
+    """The halved mango with the red blush of its skin over the green at its upper end: colour alone, over the
+    skin and under the flesh (the skin's outline is the mango's)."""
+    col, lin = art
+    blush = [p for p in _thirds13_mango(1.0) if p[1] + 0.6 * p[0] < 58]
+    cut = col.index("/>", col.index("/>") + 2) + 2
+    return col[:cut] + f'<{_thirds10_poly(blush)} fill="#d22f27"/>' + col[cut:], lin
+
+
+def _thirds13_tilted(x: float, y: float) -> tuple[float, float]:
+    """A point of the mango's own frame (its long axis down y) on the page: about its middle, turned 28 degrees."""
+    turn = math.radians(28)
+    return 36 + x * math.cos(turn) - y * math.sin(turn), 37 + x * math.sin(turn) + y * math.cos(turn)
+
+
+SKETCHBOT_SVGS.update({
+    # a boy in a red hoodie, its hood down round his neck, blue jeans and white trainers; the clipart boy's dark
+    # hair and skin
+    "boy in a hoodie": _thirds10_layers(
+        [("#1e50a0", [(27, 43), (45, 43), (45.6, 63.5), (37.2, 63.5), (36, 50), (34.8, 63.5), (26.4, 63.5)]),
+         *_thirds13_shoes(67.5, "#ffffff"),
+         *_thirds13_arms("#d22f27", "#b58270", 0.95),
+         ("#d22f27", _thirds10_rounded(26.5, 22, 45.5, 46, 4)),
+         ("#d22f27", _thirds10_ellipse(36, 22, 10, 4.2)),
+         ("#b58270", _thirds10_circle(36, 14, 8.5)),
+         ("#1f0f00", [*_thirds10_arc(36, 14, 8.8, 8.8, 175, 365), (42.5, 10.5), (39.5, 12), (36.5, 10),
+                      (33.5, 12), (30.5, 10.5), (27.4, 13.5)])],
+        'path d="M32.5 15.5h0"|path d="M39.5 15.5h0"|path d="M33 18.8q3 2 6 0"|path d="M33.5 26.5v5"|'
+        'path d="M38.5 26.5v5"|path d="M30 40.5h12l-2-5h-8z"'),
+    # a girl in a short-sleeved purple dress and red shoes, her long fair hair down to her shoulders; the clipart
+    # girl's hair and skin
+    "girl in a purple dress": _thirds10_layers(
+        [("#e2b49b", _thirds10_limb([(32, 47), (31.6, 62.5)], 4.4)),
+         ("#e2b49b", _thirds10_limb([(40, 47), (40.4, 62.5)], 4.4)),
+         *_thirds13_shoes(67.5, "#d22f27"),
+         *_thirds13_arms("#b399c8", "#e2b49b", 0.3),
+         ("#b399c8", [(29, 22), (43, 22), (46.5, 25), (50, 50), (22, 50), (25.5, 25)]),
+         ("#edd524", [*_thirds10_arc(36, 14.5, 11, 11, 180, 360), (47.2, 29.5), (45, 31.5), (42.6, 30.5),
+                      (41.5, 18), (30.5, 18), (29.4, 30.5), (27, 31.5), (24.8, 29.5)]),
+         ("#e2b49b", _thirds10_circle(36, 14.5, 8.3)),
+         ("#edd524", [*_thirds10_arc(36, 14.5, 8.6, 8.6, 175, 365), (43, 11.5), (36, 10.2), (29, 11.5),
+                      (27.4, 14)])],
+        'path d="M32.5 16h0"|path d="M39.5 16h0"|path d="M33 19.3q3 2 6 0"|path d="M25.2 33H46.8"'),
+    # a child in a yellow raincoat buttoned down its front, grey trousers and red wellingtons
+    "child in a raincoat": _thirds10_layers(
+        [("#9b9b9a", [(29.5, 50), (35, 50), (35, 60), (29.5, 60)]),
+         ("#9b9b9a", [(37, 50), (42.5, 50), (42.5, 60), (37, 60)]),
+         ("#d22f27", _thirds10_rounded(27, 57.5, 35.2, 67.5, 1.5)),
+         ("#d22f27", _thirds10_rounded(36.8, 57.5, 45, 67.5, 1.5)),
+         *_thirds13_arms("#fcea2b", "#a57939", 0.95),
+         ("#fcea2b", [(28.5, 22), (43.5, 22), (46, 24.5), (48, 52), (24, 52), (26, 24.5)]),
+         ("#a57939", _thirds10_circle(36, 14, 8.5)),
+         ("#1f0f00", [*_thirds10_arc(36, 14, 8.8, 8.8, 175, 365), (44.6, 13), (40, 10.8), (33, 11.2),
+                      (27.4, 14.5)])],
+        'path d="M32.5 15.5h0"|path d="M39.5 15.5h0"|path d="M33 18.8q3 2 6 0"|path d="M36 23V52"|'
+        'path d="M33 23l3 4 3-4"|path d="M33.5 31h0"|path d="M33.5 38h0"|path d="M33.5 45h0"|'
+        'path d="M27 43.5h5M40 43.5h5"'),
+    # a mango cut in half along its flat stone, lying tilted: the red and green skin round its rim, the orange
+    # flesh and the long pale stone with its fibres
+    "halved mango": _thirds13_blushed(_thirds10_layers(
+        [("#6a462f", _thirds10_limb([(45.5, 9.5), (47.5, 5)], 2.6)),
+         ("#5c9e31", _thirds13_mango(1.0)),
+         ("#f1b31c", _thirds13_mango(0.8)),
+         ("#f1e0a8", _thirds13_mango(0.66, stone=True))],
+        "|".join(_thirds10_poly([_thirds13_tilted(x, y) for y in (-a, a)], closed=False)
+                 for x, a in ((-2.5, 10), (0, 14), (2.5, 10))))),
+    # a skipping rope lying in a loose loop, a light blue cord, its two wooden handles splayed at the bottom
+    "skipping rope": _thirds10_layers(
+        [("#61b2e4", _thirds10_limb(_bezier((24, 47), (25, 32), (5, 27), (14, 13), (22, 2), (48, 3), (57, 13),
+                                            (66, 24), (47, 32), (48, 47), n=14), 6)),
+         *(("#a57939", _thirds10_limb([(x0, 48), (x1, 63.5)], 9)) for x0, x1 in ((24, 20), (48, 52))),
+         *(("#6a462f", _thirds10_circle(x, 66, 4.2)) for x in (19.4, 52.6))],
+        'path d="M21.8 52.5l-1.4 6M50.2 52.5l1.4 6"'),
+})
+# the round's note, on the boy (which had none), as the earlier rounds' notes on one of their labels
+NOTES["boy"] = (
+    "third pictures drawn for sketchbot (sb:) for labels that had two (round thirds13), another kind or view of "
+    "each: boy (in a red hoodie and jeans), girl (in a purple dress, long fair hair) and child (in a yellow "
+    "raincoat and red wellingtons), standing and seen from the front, their seated and lying pictures those of "
+    "the boy and the girl; mango (halved along its long flat stone) and rope (a skipping rope). Drawn and left "
+    "out, for the rope: a climbing rope hanging from a beam (it read as a bell pull), a length of rope hanging in "
+    "an S (it read as a bottle) and a tug-of-war rope (it read as a bone or a wrapped sweet).")
 
 
 # --- helpers ------------------------------------------------------------------------------------------------
