@@ -108,3 +108,55 @@ def held_in_hand(frames: Sequence[RelationFrame], labels: dict[str, str]) -> lis
                          theme_properties=(fr.agent_properties,))
         out.append(fr)
     return out
+
+
+#: What one sits or stands "at" to eat or work: what is used there lies on it.
+AT_SURFACES: frozenset[str] = frozenset({"table", "desk", "counter"})
+#: Relations that already say where a thing is (on a plate, in a bowl, under a lamp...): it keeps them.
+_PLACED = frozenset({Relation.ON, Relation.IN, Relation.ABOVE, Relation.UNDER, Relation.HANGING_FROM})
+
+
+def used_at_table(frames: Sequence[RelationFrame], labels: dict[str, str],
+                  at_labels: frozenset[str]) -> list[RelationFrame]:
+    """The frames, with what one uses at a table on the table: "a family eating dinner at a table", "a woman
+    working on a laptop at a desk", "two children eating cake at a table" put the eater beside the table and beside
+    the food, and the food stood on the floor or in the air beside them; a viewer sees it on the table. For an agent
+    beside a table (:data:`AT_SURFACES`, named after "at": ``at_labels``) by a verb, the thing beside it by the same
+    verb is on that table, unless it is animate, held (:func:`held_in_hand` ran before: a sandwich eaten is in the
+    hand) or already placed somewhere ("eating from a bowl on the floor" keeps the floor)."""
+    frames = [_user_at(fr, frames, labels, at_labels) for fr in frames]
+    placed = {fr.agent for fr in frames if Relation(fr.relation) in _PLACED or fr.verb == "holding"}
+    out = list(frames)
+    done: set[str] = set()
+    for at in frames:
+        if (Relation(at.relation) is not Relation.NEXT_TO or not at.verb or len(at.themes) != 1
+                or labels.get(at.themes[0]) not in AT_SURFACES or labels.get(at.themes[0]) not in at_labels):
+            continue
+        table = at.themes[0]
+        for fr in frames:
+            if (fr.agent != at.agent or fr.verb != at.verb or Relation(fr.relation) is not Relation.NEXT_TO
+                    or len(fr.themes) != 1):
+                continue
+            thing = fr.themes[0]
+            if (thing == table or thing in done or thing in placed or labels.get(thing) in lx.ANIMATE_LABELS
+                    or labels.get(thing) in AT_SURFACES):
+                continue
+            done.add(thing)
+            out.append(RelationFrame(agent=thing, relation=Relation.ON, themes=(table,), sentence=fr.sentence,
+                                     agent_properties=fr.theme_properties[0] if fr.theme_properties else (),
+                                     theme_properties=at.theme_properties))
+    return out
+
+
+def _user_at(fr: RelationFrame, frames: Sequence[RelationFrame], labels: dict[str, str],
+             at_labels: frozenset[str]) -> RelationFrame:
+    """``fr``, or, when the parse hung "at the table" on the thing used ("a boy eating a pizza at the table": the
+    pizza by the verb beside the table), the one using it beside the table (the boy, whose frame beside the pizza
+    has the same verb)."""
+    if (Relation(fr.relation) is not Relation.NEXT_TO or not fr.verb or len(fr.themes) != 1
+            or labels.get(fr.themes[0]) not in AT_SURFACES or labels.get(fr.themes[0]) not in at_labels
+            or labels.get(fr.agent) in lx.ANIMATE_LABELS):
+        return fr
+    user = next((u for u in frames if u.themes == (fr.agent,) and u.verb == fr.verb
+                 and Relation(u.relation) is Relation.NEXT_TO and labels.get(u.agent) in lx.ANIMATE_LABELS), None)
+    return fr if user is None else replace(fr, agent=user.agent, agent_properties=user.agent_properties)

@@ -26,7 +26,7 @@ from app.language import lexicon as lx
 from app.language.counts import solve_counts
 from app.language.facing import sentence_facings
 from app.language.frames import sentence_frames
-from app.language.in_hand import held_in_hand
+from app.language.in_hand import held_in_hand, used_at_table
 from app.language.instruments import activity_roles, implied_instruments
 from app.language.members import drawable, pictured_of, set_pictured
 from app.language.mentions import Mention, find_mentions, lemma, not_drawn_words, note_not_drawn
@@ -243,6 +243,8 @@ def description_from_doc(doc: Doc) -> Description:
     roles = activity_roles(doc, sentences, by_sentence)  # "a man skiing down a hill" is a skier
     frames.extend(implied_instruments(state, frames, pictured or None, roles))  # "a cyclist": on a bicycle
     frames = held_in_hand(frames, {e.id: e.label for e in state.entities})  # "a boy reading a book": in his hands
+    at_labels = frozenset(lemma(c) for t in doc if t.lower_ == "at" for c in t.children if c.dep_ == "pobj")
+    frames = used_at_table(frames, {e.id: e.label for e in state.entities}, at_labels)  # the cake eaten at a table
     if not any(drawable(pictured, e.label) for e in state.entities):
         _draw_the_room(doc, all_mentions, state)
     weather, weather_at = _weather(doc)
