@@ -41,6 +41,9 @@ _PULLED_TOWARDS: frozenset[str] = frozenset({
     "rope", "string", "cord", "lever", "handle", "door", "drawer", "chain", "hair", "tail", "ear", "trigger", "weed",
     "curtain", "blanket", "sheet", "plug", "tooth", "shirt", "sleeve", "leash", "kite", "net", "line", "thread",
 })
+#: Verbs of pushing: the one who pushes faces what it pushes, and what it pushes faces away from it, ahead of it (the
+#: handle towards it): "a woman pushing a stroller", "a man pushing a wheelbarrow", "a boy pushes a cart".
+_PUSH_VERBS: frozenset[str] = frozenset({"push", "wheel", "shove"})
 _AT_WORDS = frozenset({"at", "to", "into", "toward", "towards"})
 _HEADING_WORDS = frozenset({"toward", "towards"})
 _SIDES = {"left": "left", "right": "right", "leftward": "left", "rightward": "right", "leftwards": "left",
@@ -153,6 +156,15 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
             continue
         word = _lemma(tok)
         facing_verb = word in _AIMED
+        passive = _passive_haul(tok, mentions)
+        if passive is not None:
+            doers, done, away = passive  # "a stroller pushed by a woman", "a wagon pulled by two horses"
+            for doer in doers:
+                if not any(f.agent == doer for f in out):
+                    out.append(Facing(agent=doer, toward=done, away=away, verb=tok.text, sentence=s_index))
+            if not any(f.agent == done for f in out):
+                out.append(Facing(agent=done, toward=doers[0], away=not away, verb=tok.text, sentence=s_index))
+            continue
         agent = verb_agent(tok, mentions) if tok.pos_ != "NOUN" else None
         if agent is None and tok.pos_ == "NOUN" and facing_verb and tok.i > sent.start:
             # "A fox stares at a rabbit" tagged a noun after its subject: the subject is the mention before it
@@ -165,6 +177,9 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
         hauled = _hauled(tok, mentions) if tok.pos_ != "NOUN" else None
         if hauled is not None:
             toward, away = hauled, True
+        pushed = _pushed(tok, mentions) if tok.pos_ != "NOUN" else None
+        if pushed is not None:
+            toward = pushed
         agents = _agents(tok, agent, sent, mentions)
         if (facing_verb and _at_each_other(tok, mentions)) or _face_to_face(tok):
             # "a pig and a sheep look at each other": each faces the next of them, the last the first
@@ -201,6 +216,8 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
             out.append(Facing(agent=agent_id, toward=theme, away=away, side=side, verb=tok.text, sentence=s_index))
         if hauled is not None and theme is not None and theme not in agents and not any(f.agent == theme for f in out):
             out.append(Facing(agent=theme, toward=agents[0], verb=tok.text, sentence=s_index))  # (its pole to it)
+        if pushed is not None and theme is not None and theme not in agents and not any(f.agent == theme for f in out):
+            out.append(Facing(agent=theme, toward=agents[0], away=True, verb=tok.text, sentence=s_index))  # (ahead)
     return out
 
 
@@ -213,3 +230,31 @@ def _hauled(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
     if obj is None or obj.lemma_.lower() in _PULLED_TOWARDS:
         return None
     return _object(obj, mentions)
+
+
+def _pushed(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
+    """What a verb of pushing (:data:`_PUSH_VERBS`) pushes ahead of its agent: its direct object."""
+    if verb.lemma_.lower() not in _PUSH_VERBS:
+        return None
+    obj = next((c for c in verb.children if c.dep_ == "dobj"), None)
+    return None if obj is None else _object(obj, mentions)
+
+
+def _passive_haul(verb: Token, mentions: Sequence[Mention]) -> tuple[tuple[str, ...], str, bool] | None:
+    """(those who pull or push, what it pulls or pushes, whether the one turns away from it) of a verb of hauling
+    or pushing in the passive, its doer after "by": "a wagon pulled by a horse" (the horse turned away from the
+    wagon, the wagon to the horse), "a child in a stroller pushed by a woman" (she faces the stroller, which faces
+    away from her)."""
+    word = verb.lemma_.lower()
+    if word not in _HAUL_VERBS and word not in _PUSH_VERBS:
+        return None
+    by = next((c for c in verb.children if c.dep_ == "agent"), None)
+    obj = next((g for g in by.children if g.dep_ == "pobj"), None) if by is not None else None
+    subj = next((c for c in verb.children if c.dep_ == "nsubjpass"), None)
+    done_tok = subj if subj is not None else (verb.head if verb.dep_ == "acl" else None)
+    if obj is None or done_tok is None or done_tok.lemma_.lower() in _PULLED_TOWARDS:
+        return None
+    doer, done = _object(obj, mentions), _object(done_tok, mentions)
+    if doer is None or done is None or set(doer.entity_ids) & set(done.entity_ids):
+        return None
+    return tuple(doer.entity_ids), done.entity_ids[0], word in _HAUL_VERBS
