@@ -584,7 +584,7 @@ ABSTRACT_NOUNS: frozenset[str] = frozenset(
 #: Containers: in "a cup of coffee", "a bowl of fruit salad", "a basket of apples" the container is the thing drawn.
 CONTAINER_NOUNS: frozenset[str] = frozenset(
     _words("cup mug glass glasses bowl plate bottle jar basket box bag tray pot vase bucket carton can pitcher gallon "
-           "kettle teapot dish pan crate")
+           "kettle teapot dish pan crate cart wagon wheelbarrow trolley")
 )
 #: What a container holds that is drawn with it, not as an object of its own ("a cup of coffee": one cup).
 CONTENT_NOUNS: frozenset[str] = frozenset(
