@@ -686,7 +686,34 @@ class SceneGenerator:
                 out[at[agent]] = self._rested(thing, [out[at[t]] for t in supports[agent]], settle=settle,
                                               recorded=lambda s, sits=sits: not (
                                                   sits and s.instance.label.lower() in SEATED_ON | LYING_ON))
+                self._carry_contents(out, at, layout, agent, thing, supports, movable)
         return out
+
+    def _carry_contents(self, out: list[Drawn], at: dict[str, int], layout: Layout, holder: str, before: Drawn,
+                        supports: dict[str, list[str]], movable: Collection[str] | None) -> None:
+        """What is in ``holder`` moves with it when it is rested (``before``: as it was): "a bucket of fish on a
+        boat" lowered the bucket from the top of the sail onto the deck and left the fish at the top of the sail.
+        Not what rests on something itself (it is rested in its turn), nor, after an edit, what may not move; what
+        is in the carried things goes with them."""
+        bx, by, _, _ = before.instance.box_px
+        nx, ny, _, _ = out[at[holder]].instance.box_px
+        dx, dy = nx - bx, ny - by
+        if not dx and not dy:
+            return
+        stack, seen = [holder], {holder}
+        while stack:
+            h = stack.pop()
+            for r in layout.relations:
+                k = r.agent
+                if (r.relation != "in" or r.themes != (h,) or k not in at or k in seen or k in supports
+                        or (movable is not None and k not in movable)):
+                    continue
+                seen.add(k)
+                stack.append(k)
+                inst = out[at[k]].instance
+                x, y, w, h_ = inst.box_px
+                box = (max(0, min(x + dx, self.width - w)), max(0, min(y + dy, self.height - h_)), w, h_)
+                out[at[k]] = Drawn(replace(inst, box_px=box), out[at[k]].image)
 
     def _spread_on_surfaces(self, drawn: list[Drawn], supports: dict[str, list[str]], at: dict[str, int],
                             movable: Collection[str] | None) -> list[Drawn]:
