@@ -126,8 +126,9 @@ def test_in_something_that_holds_nothing_keeps_the_agent():
 @pytest.mark.parametrize(
     ("text", "want"),
     [
-        # where he is (and the cake he eats is at hand)
-        ("a boy eating cake at a table", [("boy_1", "next_to", ("table_1",)), ("boy_1", "next_to", ("cake_1",))]),
+        # where he is (and the cake he eats is at hand, on the table: app.language.in_hand.used_at_table)
+        ("a boy eating cake at a table", [("boy_1", "next_to", ("table_1",)), ("boy_1", "next_to", ("cake_1",)),
+                                          ("cake_1", "on", ("table_1",))]),
         ("a woman standing at the sink", [("woman_1", "next_to", ("sink_1",))]),
         ("a puppy barking at a goat", []),  # where it barks, not where it is
         ("a child throws a ball at a dog", []),
