@@ -113,8 +113,9 @@ def in_containers(drawn: list[Drawn], layout: Layout, description: Description, 
                   asset_of: Callable[[Drawn], Asset | None], sil: Silhouette, size: tuple[int, int],
                   movable: Collection[str] | None = None) -> tuple[list[Drawn], Layout]:
     """Each thing in an open container drawn in it over its rim (see the module docstring): all, when ``movable``
-    is None; after an edit only those of it and those in a container of it. Returns the drawn objects and the
-    layout with their boxes made what is seen of them; the inputs are not modified."""
+    is None; after an edit those in a container of it or with one of it among them. Returns the drawn objects and
+    the layout with their boxes where they are now drawn (the whole of each, in its container); the inputs are not
+    modified."""
     pairs = container_pairs(layout, drawn, asset_of)
     if not pairs:
         return drawn, layout
