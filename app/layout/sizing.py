@@ -23,7 +23,7 @@ from dataclasses import replace
 import numpy as np
 
 from app.language.lexicon import FOOD_CLASS_WORDS, YOUNG_ANIMAL_WORDS
-from app.language.model import Entity, Relation
+from app.language.model import LYING, Entity, Relation
 from app.layout.drm import Constraint
 from app.layout.kinds import (
     FLAT_WHEN_STOOD_ON,
@@ -35,6 +35,7 @@ from app.layout.kinds import (
     YOUNG_SIZE,
     hang_line,
     hangs_on_wall,
+    label_group,
     overhead_rise,
 )
 from app.layout.priors import BOX_BACKOFF_WEIGHT, SpatialPriors, box_target
@@ -336,8 +337,33 @@ def object_sizes(entities: Sequence[Entity], constraints: Sequence[Constraint], 
             f = max(1.0, 1.3 * wb / w, 1.3 * hb / h)
             f = min(f, 0.95 * aspect / w, 0.95 / h)
             sizes[c.agent] = (w * f, h * f)
-    return stack_fitted(sizes, ground, constraints, overhead,
-                        {k: overhead_rise(entity_label[k]) for k in overhead if k in entity_label})
+    return lying_fitted(stack_fitted(sizes, ground, constraints, overhead,
+                                     {k: overhead_rise(entity_label[k]) for k in overhead if k in entity_label}),
+                        ground, aspect)
+
+
+#: People lying on the ground, with the animals lying there, take at most this share of the canvas width together.
+LYING_ROW_FILL = 0.75
+
+
+def lying_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity], aspect: float
+                 ) -> dict[str, tuple[float, float]]:
+    """``sizes`` with the ground objects scaled down together (proportions kept) until the people lying on the
+    ground side by side fit :data:`LYING_ROW_FILL` of the canvas width: a person's box is sized standing and the
+    scene stage lays the body down at that stature (app.scene.in_setting), so "four people lying on the beach" at
+    their standing size had room to lay one, and three stood. A lying person takes its stature, a lying animal its
+    own width; never below recognisable (:data:`MIN_VISIBLE_SIDE`)."""
+    lying = [e for e in ground if e.state == LYING and e.id in sizes]
+    people = [e.id for e in lying if label_group(e.label) == "person"]
+    if len(people) < 2:
+        return sizes  # one lies along the canvas, as tall as it stood
+    row = sum(sizes[k][1] for k in people) + sum(sizes[e.id][0] for e in lying if e.id not in people)
+    f = min(1.0, LYING_ROW_FILL * aspect / row)
+    ids = [e.id for e in ground if e.id in sizes]
+    f = max(f, min(1.0, MIN_VISIBLE_SIDE / min(math.sqrt(sizes[k][0] * sizes[k][1]) for k in ids)))
+    if f >= 1.0:
+        return sizes
+    return {k: (w * f, h * f) if k in ids else (w, h) for k, (w, h) in sizes.items()}
 
 
 def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity],

@@ -71,6 +71,10 @@ LYING_PLACES = (0.0, -0.5, 0.5, -1.0, 1.0)
 #: sizes a lone person to stand as tall as the canvas, and lying that tall leaves no room for another person or the
 #: dog beside it.
 LYING_LENGTHS = (1.0, 0.75, 0.5)
+#: The foot lines a lying body is tried on, in shares of the standing stature below the foot: where it stood first;
+#: a row nearer the viewer only where no place there keeps the relations and hides no one ("three boys lying on the
+#: grass next to a tree": three standing boys side by side leave no room for three lying, and the third stood up).
+LYING_ROWS = (0.0, 0.3)
 
 
 def seen_share(label: str, state: str | None) -> float | None:
@@ -106,20 +110,21 @@ LYING_RAISE_PX = 8.0
 
 
 def lying_on_ground(d: Drawn, posed: PosedPicture, current: Asset | None, stature_px: float, ground_top: float,
-                    size: tuple[int, int], along: float = 0.0) -> Drawn | None:
+                    size: tuple[int, int], along: float = 0.0, nearer: float = 0.0) -> Drawn | None:
     """``d`` drawn with its label's lying picture, the hip on the ground line at its foot, the body centred where
     it stood (or ``along`` its length to the side: :data:`LYING_PLACES`), at its standing stature ``stature_px``
     (its layout box's height), facing as drawn; lowered so that the whole body lies below ``ground_top`` (px, the
     top of the context's ground band: on the sea shore the sand begins there, and a body drawn across the horizon
     would lie in the sea), as far as the canvas allows; raised a little when it does not fit below the foot; None
-    when the library has no lying picture for it or it does not fit on the canvas. ``current``: its picture's asset."""
+    when the library has no lying picture for it or it does not fit on the canvas. ``current``: its picture's asset.
+    ``nearer``: px its foot line is moved down, nearer the viewer (:data:`LYING_ROWS`)."""
     pick = posed(d, LYING)
     if pick is None:
         return None
     asset, image = pick
     x, y, w, h = d.instance.box_px
     facing = d.instance.facing or asset.facing
-    line = Seat(0.0, float(size[0]), float(y + h))
+    line = Seat(0.0, float(size[0]), float(min(y + h + nearer, size[1])))
     assert asset.stature is not None
     column = x + w / 2 + along * stature_px * asset.box[2] / asset.stature
     new = placed_seated(d, asset, image, line, column, facing, size, current, stature_px)
@@ -187,8 +192,8 @@ def in_setting(drawn: list[Drawn], layout: Layout, description: Description, *, 
                 sand = WATER_BAND[2] if layout.context == "sea shore" else ground_band(layout.context, label)[0]
                 top = sand * size[1]
                 stature = by_id[oid].box[3] * size[1]
-                tries = [lying_on_ground(d, posed_picture, current, length * stature, top, size, f)
-                         for length in LYING_LENGTHS for f in LYING_PLACES]
+                tries = [lying_on_ground(d, posed_picture, current, length * stature, top, size, f, row * stature)
+                         for row in LYING_ROWS for length in LYING_LENGTHS for f in LYING_PLACES]
         for new in tries:
             if new is None:
                 continue

@@ -137,6 +137,21 @@ def test_two_lying_on_the_sand_lie_beside_each_other_and_both_are_seen(pipeline:
 
 
 @pytest.mark.parametrize("seed", range(3))
+@pytest.mark.parametrize("text", ["Three boys lying on the grass.", "Three girls lying in a meadow.",
+                                  "Four people lying on the beach."])
+def test_three_lying_side_by_side_all_lie_one_nearer_where_the_row_is_full(pipeline: Pipeline, text: str,
+                                                                         seed: int) -> None:
+    # standing side by side they left no room for three lying bodies, and the third stood up (LYING_ROWS)
+    state = pipeline.create(text, seed=seed)
+    lying = [e.id for e in state.description.entities if e.state == "lying"]
+    assert len(lying) >= 3
+    for p in lying:
+        assert _asset(pipeline, state, p).pose == LYING, (p, state.scene.instance(p).asset.asset_id)
+        assert state.scene.visible_share(p) >= 0.5, (p, state.scene.visible_share(p))
+    assert all(r.satisfied for r in state.layout.relations), [r.to_dict() for r in state.layout.relations]
+
+
+@pytest.mark.parametrize("seed", range(3))
 def test_lying_is_left_when_it_would_break_what_else_is_said(pipeline: Pipeline, seed: int) -> None:
     state = pipeline.create("A girl sleeping on the floor next to a dog.", seed=seed)
     assert _asset(pipeline, state, "girl_1").pose in (None, LYING)
