@@ -174,12 +174,9 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
         toward: Mention | None = None
         away = False
         side = _side_word(tok) if facing_verb else None
-        hauled = _hauled(tok, mentions) if tok.pos_ != "NOUN" else None
-        if hauled is not None:
-            toward, away = hauled, True
-        pushed = _pushed(tok, mentions) if tok.pos_ != "NOUN" else None
-        if pushed is not None:
-            toward = pushed
+        moved = _moved(tok, mentions) if tok.pos_ != "NOUN" else None
+        if moved is not None:
+            toward, away = moved
         agents = _agents(tok, agent, sent, mentions)
         if (facing_verb and _at_each_other(tok, mentions)) or _face_to_face(tok):
             # "a pig and a sheep look at each other": each faces the next of them, the last the first
@@ -214,30 +211,25 @@ def sentence_facings(sent: Span, mentions: Sequence[Mention], s_index: int) -> l
             if agent_id == theme or any(f.agent == agent_id for f in out):
                 continue
             out.append(Facing(agent=agent_id, toward=theme, away=away, side=side, verb=tok.text, sentence=s_index))
-        if hauled is not None and theme is not None and theme not in agents and not any(f.agent == theme for f in out):
-            out.append(Facing(agent=theme, toward=agents[0], verb=tok.text, sentence=s_index))  # (its pole to it)
-        if pushed is not None and theme is not None and theme not in agents and not any(f.agent == theme for f in out):
-            out.append(Facing(agent=theme, toward=agents[0], away=True, verb=tok.text, sentence=s_index))  # (ahead)
+        if moved is not None and theme is not None and theme not in agents and not any(f.agent == theme for f in out):
+            # what is pulled faces its puller (its pole to it), what is pushed faces away from its pusher (ahead)
+            out.append(Facing(agent=theme, toward=agents[0], away=not moved[1], verb=tok.text, sentence=s_index))
     return out
 
 
-def _hauled(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
-    """What a verb of hauling (:data:`_HAUL_VERBS`) pulls along behind its agent: its direct object, unless a thing
-    pulled towards oneself (:data:`_PULLED_TOWARDS`)."""
-    if verb.lemma_.lower() not in _HAUL_VERBS:
+def _moved(verb: Token, mentions: Sequence[Mention]) -> tuple[Mention, bool] | None:
+    """(what a verb of hauling or pushing moves along, whether its agent turns away from it): the direct object of
+    one of :data:`_HAUL_VERBS` (pulled along behind the agent, who turns away from it: not a thing pulled towards
+    oneself, :data:`_PULLED_TOWARDS`) or of :data:`_PUSH_VERBS` (pushed ahead of the agent, who faces it)."""
+    word = verb.lemma_.lower()
+    if word not in _HAUL_VERBS and word not in _PUSH_VERBS:
         return None
     obj = next((c for c in verb.children if c.dep_ == "dobj"), None)
-    if obj is None or obj.lemma_.lower() in _PULLED_TOWARDS:
+    hauled = word in _HAUL_VERBS
+    if obj is None or (hauled and obj.lemma_.lower() in _PULLED_TOWARDS):
         return None
-    return _object(obj, mentions)
-
-
-def _pushed(verb: Token, mentions: Sequence[Mention]) -> Mention | None:
-    """What a verb of pushing (:data:`_PUSH_VERBS`) pushes ahead of its agent: its direct object."""
-    if verb.lemma_.lower() not in _PUSH_VERBS:
-        return None
-    obj = next((c for c in verb.children if c.dep_ == "dobj"), None)
-    return None if obj is None else _object(obj, mentions)
+    m = _object(obj, mentions)
+    return None if m is None else (m, hauled)
 
 
 def _passive_haul(verb: Token, mentions: Sequence[Mention]) -> tuple[tuple[str, ...], str, bool] | None:

@@ -358,12 +358,23 @@ def lying_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
     if len(people) < 2:
         return sizes  # one lies along the canvas, as tall as it stood
     row = sum(sizes[k][1] for k in people) + sum(sizes[e.id][0] for e in lying if e.id not in people)
-    f = min(1.0, LYING_ROW_FILL * aspect / row)
-    ids = [e.id for e in ground if e.id in sizes]
-    f = max(f, min(1.0, MIN_VISIBLE_SIDE / min(math.sqrt(sizes[k][0] * sizes[k][1]) for k in ids)))
+    return _shrunk_together(sizes, [e.id for e in ground if e.id in sizes], LYING_ROW_FILL * aspect / row)
+
+
+def _shrunk_together(sizes: dict[str, tuple[float, float]], ids: Sequence[str], f: float,
+                     also: Collection[str] = ()) -> dict[str, tuple[float, float]]:
+    """``sizes`` with those of ``ids`` (and ``also``) times ``f`` when it is below 1, but no further than where the
+    smallest of ``ids`` stops being recognisable (:data:`MIN_VISIBLE_SIDE`); ``sizes`` itself when nothing shrinks."""
     if f >= 1.0:
         return sizes
-    return {k: (w * f, h * f) if k in ids else (w, h) for k, (w, h) in sizes.items()}
+    smallest = min(math.sqrt(sizes[k][0] * sizes[k][1]) for k in ids)
+    f = max(f, min(1.0, MIN_VISIBLE_SIDE / smallest))
+    if f >= 1.0:
+        return sizes
+    out = dict(sizes)
+    for k in {*ids, *also}:
+        out[k] = (sizes[k][0] * f, sizes[k][1] * f)
+    return out
 
 
 def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity],
@@ -423,16 +434,7 @@ def stack_fitted(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity]
             below = {k: v for k, v in ground_sizes.items() if k != c.agent}
             chain = _chain(below, carrying, 1, frozenset({Relation.ON}), frozenset(), depth, start=c.themes[0])
             f = min(f, OVERHEAD_FILL / (chain + up))
-    if f >= 1.0:
-        return sizes
-    smallest = min(math.sqrt(sizes[k][0] * sizes[k][1]) for k in ids)
-    f = max(f, min(1.0, MIN_VISIBLE_SIDE / smallest))
-    if f >= 1.0:
-        return sizes
-    out = dict(sizes)
-    for k in {*ids, *(c.agent for c in held_up)}:
-        out[k] = (sizes[k][0] * f, sizes[k][1] * f)
-    return out
+    return _shrunk_together(sizes, ids, f, [c.agent for c in held_up])
 
 
 def toward_picture_sizes(sizes: dict[str, tuple[float, float]], ground: Sequence[Entity],
